@@ -1,0 +1,184 @@
+/* main.c - options, the choice of front end, and where text and errors go.
+ * The only file of src/ that may exit. */
+#include <getopt.h>
+#include <locale.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "config.h"
+#include "pave.h"
+#include "../ui/ui.h"
+
+static void write_stdout(void *u, const char *text, size_t n)
+{
+	(void)u;
+	fwrite(text, 1, n, stdout);
+}
+
+/* FILE:LINE: error: MESSAGE, then the line with a caret under the bad word
+ * when the column is known. */
+static void report_stderr(void *u, const pv_err *e, const char *line)
+{
+	(void)u;
+	fflush(stdout);
+	if (e->line > 0)
+		fprintf(stderr, "%s:%d: error: %s\n", e->file, e->line, e->msg);
+	else
+		fprintf(stderr, "%s: error: %s\n", e->file, e->msg);
+	if (line && e->col > 0 && (size_t)e->col <= strlen(line) + 1 &&
+	    strlen(line) < 400) {
+		int i;
+		fprintf(stderr, "    %s\n    ", line);
+		for (i = 0; i < e->col - 1; i++)
+			fputc(line[i] == '\t' ? '\t' : ' ', stderr);
+		fputc('^', stderr);
+		for (i = 1; i < e->width; i++)
+			fputc('~', stderr);
+		fputc('\n', stderr);
+	}
+}
+
+static void usage(FILE *f)
+{
+	fprintf(f,
+		"Usage: pave [OPTION]... [FILE.pave]...\n"
+		"Road-surface roughness and vehicle response workbench.\n"
+		"\n"
+		"With no FILE on a terminal, opens the interactive workbench;\n"
+		"otherwise runs the session files (or standard input) without\n"
+		"curses, results on stdout, errors on stderr.\n"
+		"\n"
+		"  -s, --script=FILE   run the session file FILE\n"
+		"  -c, --command=CMDS  run the commands CMDS (separated by ;)\n"
+		"  -k, --keep-going    go on after errors (exit 1 at the end)\n"
+		"      --line          plain readline prompt instead of curses\n"
+		"      --list-commands print the name of every command\n"
+		"      --help          display this help and exit\n"
+		"      --version       output version information and exit\n"
+		"  -                   read commands from standard input\n"
+		"\n"
+		"Exit status: 0 if every command succeeded, 1 if one failed,\n"
+		"2 for a bad option.  help inside pave lists the commands;\n"
+		"see also pave(1) and pave-formats(5).\n"
+		"Report bugs to: %s\n", PACKAGE_BUGREPORT);
+}
+
+static void version(void)
+{
+	printf("pave %s\n"
+	       "Copyright (C) 2026 the pave developers.\n"
+	       "This is free software: you are free to change and "
+	       "redistribute it.\n"
+	       "There is NO WARRANTY, to the extent permitted by law.\n",
+	       PACKAGE_VERSION);
+}
+
+static void list_commands(void)
+{
+	const pv_cmdgroup *g;
+	const pv_cmd *c;
+	for (g = pv_cmd_groups; g->title; g++)
+		for (c = g->cmds; c->name; c++)
+			printf("%s\n", c->name);
+}
+
+/* Run one source; returns 0 to go on, 1 to stop. */
+static int run_one(pv_ctx *c, const char *kind, const char *arg)
+{
+	pv_err e;
+	pv_status rc;
+	pv_err_clear(&e);
+	if (strcmp(kind, "c") == 0)
+		rc = pv_run_text(c, "-c", arg, &e);
+	else if (strcmp(arg, "-") == 0)
+		rc = pv_run_stream(c, "<stdin>", stdin, &e);
+	else
+		rc = pv_run_file(c, arg, &e);
+	if (rc == PV_QUIT)
+		return 1;
+	if (rc != PV_OK && rc != PV_EREPORTED) {
+		/* the file itself could not be read */
+		snprintf(e.file, sizeof e.file, "pave");
+		e.line = 0;
+		report_stderr(NULL, &e, NULL);
+		c->nfail++;
+	}
+	return rc != PV_OK && !c->keep_going;
+}
+
+int main(int argc, char **argv)
+{
+	static const struct option opts[] = {
+		{"script", required_argument, NULL, 's'},
+		{"command", required_argument, NULL, 'c'},
+		{"keep-going", no_argument, NULL, 'k'},
+		{"line", no_argument, NULL, 'L'},
+		{"list-commands", no_argument, NULL, 'C'},
+		{"help", no_argument, NULL, 'h'},
+		{"version", no_argument, NULL, 'V'},
+		{NULL, 0, NULL, 0},
+	};
+	/* sources in the order given: kind 's' (file) or 'c' (text) */
+	const char **kinds = calloc((size_t)argc + 1, sizeof *kinds);
+	const char **args = calloc((size_t)argc + 1, sizeof *args);
+	int nsrc = 0, line_mode = 0, keep = 0, opt, i, status;
+	pv_ctx *c;
+
+	/* Only the character type follows the user's locale: numbers are
+	 * read and printed the same way everywhere (DESIGN.md "Running it"). */
+	setlocale(LC_ALL, "");
+	setlocale(LC_NUMERIC, "C");
+	setlocale(LC_MESSAGES, "C");
+	pv_gsl_install();
+	if (!kinds || !args) {
+		fprintf(stderr, "pave: out of memory\n");
+		return 1;
+	}
+	while ((opt = getopt_long(argc, argv, "s:c:k", opts, NULL)) != -1) {
+		switch (opt) {
+		case 's': kinds[nsrc] = "s"; args[nsrc++] = optarg; break;
+		case 'c': kinds[nsrc] = "c"; args[nsrc++] = optarg; break;
+		case 'k': keep = 1; break;
+		case 'L': line_mode = 1; break;
+		case 'C': list_commands(); return 0;
+		case 'h': usage(stdout); return 0;
+		case 'V': version(); return 0;
+		default:
+			fprintf(stderr, "Try 'pave --help' for more "
+				"information.\n");
+			return 2;
+		}
+	}
+	for (i = optind; i < argc; i++) {
+		kinds[nsrc] = "s";
+		args[nsrc++] = argv[i];
+	}
+	c = pv_ctx_new();
+	if (!c) {
+		fprintf(stderr, "pave: out of memory\n");
+		return 1;
+	}
+	c->write = write_stdout;
+	c->report = report_stderr;
+	c->keep_going = keep;
+	if (nsrc == 0 && isatty(0) && isatty(1)) {
+		status = pv_ui_line(c);
+	} else {
+		if (nsrc == 0) {
+			kinds[0] = "s";
+			args[nsrc++] = "-";
+		}
+		for (i = 0; i < nsrc; i++)
+			if (run_one(c, kinds[i], args[i]))
+				break;
+		status = c->nfail ? 1 : 0;
+	}
+	(void)line_mode;
+	fflush(stdout);
+	pv_ctx_free(c);
+	free(kinds);
+	free(args);
+	return status;
+}

@@ -1,0 +1,96 @@
+/* complete.c - completion candidates from the command table, its key specs
+ * and keyword tables, and the workspace.  File names are left to readline. */
+#include <stdio.h>
+#include <string.h>
+
+#include "commands.h"
+#include "ui.h"
+
+static int starts(const char *w, const char *p)
+{
+	return strncmp(w, p, strlen(p)) == 0;
+}
+
+/* The command word of the statement the cursor is in, or "" when the
+ * cursor is on the command word itself. */
+static void current_cmd(const char *line, int start, char *cmd, size_t n)
+{
+	const char *st = line, *p, *q;
+	int i, words = 0;
+	for (i = 0; i < start; i++)
+		if (line[i] == ';')
+			st = line + i + 1;
+	cmd[0] = '\0';
+	p = st;
+	while (p < line + start) {
+		while (p < line + start && (*p == ' ' || *p == '\t'))
+			p++;
+		if (p >= line + start)
+			break;
+		q = p;
+		while (q < line + start && *q != ' ' && *q != '\t')
+			q++;
+		if (q >= line + start)
+			break; /* the word being completed */
+		words++;
+		if (!(q - p == 1 && *p == '=') && !memchr(p, '=', (size_t)(q - p))) {
+			if (!cmd[0] || (words == 3 && cmd[0] == '='))
+				snprintf(cmd, n, "%.*s", (int)(q - p), p);
+		} else if (q - p == 1 && *p == '=') {
+			snprintf(cmd, n, "=");
+		}
+		p = q;
+	}
+	if (cmd[0] == '=')
+		cmd[0] = '\0';
+}
+
+void pv_ui_complete(const pv_ctx *c, const char *line, int start,
+		    const char *prefix, void (*add)(void *u, const char *w),
+		    void *u)
+{
+	char cmd[64], buf[128];
+	const pv_cmd *pc;
+	const char *eq = strchr(prefix, '=');
+	int i, n;
+
+	current_cmd(line, start, cmd, sizeof cmd);
+	if (!cmd[0]) {
+		const pv_cmdgroup *g;
+		for (g = pv_cmd_groups; g->title; g++)
+			for (pc = g->cmds; pc->name; pc++)
+				if (starts(pc->name, prefix))
+					add(u, pc->name);
+		return;
+	}
+	pc = pv_cmd_find(cmd);
+	if (pc && pc->keys) {
+		for (i = 0; pc->keys[i].name; i++) {
+			const pv_keyspec *k = &pc->keys[i];
+			size_t kl = strlen(k->name);
+			if (!eq) {
+				snprintf(buf, sizeof buf, "%s=", k->name);
+				if (starts(buf, prefix))
+					add(u, buf);
+			} else if (k->choices && (size_t)(eq - prefix) == kl &&
+				   strncmp(prefix, k->name, kl) == 0) {
+				const pv_keyword *w;
+				for (w = k->choices; w->name; w++) {
+					snprintf(buf, sizeof buf, "%s=%s",
+						 k->name, w->name);
+					if (starts(buf, prefix))
+						add(u, buf);
+				}
+			}
+		}
+	}
+	if (eq)
+		return;
+	n = pv_ws_count(c->ws);
+	for (i = 0; i < n; i++) {
+		const char *name;
+		pv_ws_at(c->ws, i, &name);
+		if (starts(name, prefix))
+			add(u, name);
+	}
+}
