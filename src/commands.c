@@ -7,11 +7,19 @@
 extern const pv_cmd pv_cmds_session[];
 extern const pv_cmd pv_cmds_data[];
 extern const pv_cmd pv_cmds_profile[];
+extern const pv_cmd pv_cmds_spectrum[];
+extern const pv_cmd pv_cmds_road[];
+extern const pv_cmd pv_cmds_vehicle[];
+extern const pv_cmd pv_cmds_plot[];
 
 const pv_cmdgroup pv_cmd_groups[] = {
 	{"Session", pv_cmds_session},
 	{"Data and workspace", pv_cmds_data},
 	{"Profiles", pv_cmds_profile},
+	{"Filters and spectra", pv_cmds_spectrum},
+	{"Road models, classification and synthesis", pv_cmds_road},
+	{"Vehicles and responses", pv_cmds_vehicle},
+	{"Plots and the workbench", pv_cmds_plot},
 	{NULL, NULL},
 };
 
@@ -69,6 +77,37 @@ const char *pv_cmd_suggest(const char *name)
 	return best;
 }
 
+/* Append text wrapped at width columns, each line indented by indent. */
+static void wrap(pv_buf *b, const char *text, int indent, int width)
+{
+	const char *p = text;
+	int col = 0;
+	while (*p) {
+		const char *w = p;
+		int len;
+		while (*p && *p != ' ')
+			p++;
+		len = (int)(p - w);
+		if (col > indent && col + 1 + len > width) {
+			pv_buf_putc(b, '\n');
+			col = 0;
+		}
+		if (col == 0) {
+			pv_buf_printf(b, "%*s", indent, "");
+			col = indent;
+		} else {
+			pv_buf_putc(b, ' ');
+			col++;
+		}
+		pv_buf_put(b, w, (size_t)len);
+		col += len;
+		while (*p == ' ')
+			p++;
+	}
+	if (col)
+		pv_buf_putc(b, '\n');
+}
+
 void pv_help_all(pv_buf *b)
 {
 	const pv_cmdgroup *g;
@@ -94,20 +133,26 @@ pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
 				  "lists commands)", name);
 	}
 	pv_buf_printf(b, "usage: %s\n%s\n", c->usage, c->summary);
-	if (c->help && c->help[0])
-		pv_buf_printf(b, "\n%s\n", c->help);
+	if (c->help && c->help[0]) {
+		pv_buf_putc(b, '\n');
+		wrap(b, c->help, 0, 76);
+	}
 	if (c->keys && c->keys[0].name) {
-		pv_buf_puts(b, "\nkeys:");
+		pv_buf keys;
+		pv_buf_init(&keys);
+		pv_buf_puts(&keys, "keys:");
 		for (i = 0; c->keys[i].name; i++) {
-			pv_buf_printf(b, " %s", c->keys[i].name);
+			pv_buf_printf(&keys, " %s", c->keys[i].name);
 			if (c->keys[i].choices) {
 				char list[256];
 				pv_keyword_list(c->keys[i].choices, list,
 						sizeof list);
-				pv_buf_printf(b, "=(%s)", list);
+				pv_buf_printf(&keys, "=(%s)", list);
 			}
 		}
 		pv_buf_putc(b, '\n');
+		wrap(b, keys.s, 0, 76);
+		pv_buf_release(&keys);
 	}
 	return PV_OK;
 }

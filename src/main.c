@@ -53,6 +53,7 @@ static void usage(FILE *f)
 		"  -s, --script=FILE   run the session file FILE\n"
 		"  -c, --command=CMDS  run the commands CMDS (separated by ;)\n"
 		"  -k, --keep-going    go on after errors (exit 1 at the end)\n"
+		"  -i, --interactive   after running the sources, open the workbench\n"
 		"      --line          plain readline prompt instead of curses\n"
 		"      --list-commands print the name of every command\n"
 		"      --help          display this help and exit\n"
@@ -115,6 +116,7 @@ int main(int argc, char **argv)
 		{"command", required_argument, NULL, 'c'},
 		{"keep-going", no_argument, NULL, 'k'},
 		{"line", no_argument, NULL, 'L'},
+		{"interactive", no_argument, NULL, 'i'},
 		{"list-commands", no_argument, NULL, 'C'},
 		{"help", no_argument, NULL, 'h'},
 		{"version", no_argument, NULL, 'V'},
@@ -123,7 +125,7 @@ int main(int argc, char **argv)
 	/* sources in the order given: kind 's' (file) or 'c' (text) */
 	const char **kinds = calloc((size_t)argc + 1, sizeof *kinds);
 	const char **args = calloc((size_t)argc + 1, sizeof *args);
-	int nsrc = 0, line_mode = 0, keep = 0, opt, i, status;
+	int nsrc = 0, line_mode = 0, keep = 0, inter = 0, opt, i, status;
 	pv_ctx *c;
 
 	/* Only the character type follows the user's locale: numbers are
@@ -136,12 +138,14 @@ int main(int argc, char **argv)
 		fprintf(stderr, "pave: out of memory\n");
 		return 1;
 	}
-	while ((opt = getopt_long(argc, argv, "s:c:k", opts, NULL)) != -1) {
+	while ((opt = getopt_long(argc, argv, "-s:c:ki", opts, NULL)) != -1) {
 		switch (opt) {
 		case 's': kinds[nsrc] = "s"; args[nsrc++] = optarg; break;
 		case 'c': kinds[nsrc] = "c"; args[nsrc++] = optarg; break;
+		case 1: kinds[nsrc] = "s"; args[nsrc++] = optarg; break;
 		case 'k': keep = 1; break;
 		case 'L': line_mode = 1; break;
+		case 'i': inter = 1; break;
 		case 'C': list_commands(); return 0;
 		case 'h': usage(stdout); return 0;
 		case 'V': version(); return 0;
@@ -163,19 +167,21 @@ int main(int argc, char **argv)
 	c->write = write_stdout;
 	c->report = report_stderr;
 	c->keep_going = keep;
-	if (nsrc == 0 && isatty(0) && isatty(1)) {
-		status = pv_ui_line(c);
-	} else {
-		if (nsrc == 0) {
-			kinds[0] = "s";
-			args[nsrc++] = "-";
-		}
-		for (i = 0; i < nsrc; i++)
-			if (run_one(c, kinds[i], args[i]))
-				break;
-		status = c->nfail ? 1 : 0;
+	if (nsrc == 0 && isatty(0) && isatty(1))
+		inter = 1;
+	if (nsrc == 0 && !inter) {
+		kinds[0] = "s";
+		args[nsrc++] = "-";
 	}
-	(void)line_mode;
+	for (i = 0; i < nsrc; i++)
+		if (run_one(c, kinds[i], args[i]))
+			break;
+	status = c->nfail ? 1 : 0;
+	if (inter && !c->quit && (status == 0 || keep)) {
+		c->nfail = 0;
+		(void)line_mode; /* the curses workbench is not built yet */
+		status = pv_ui_line(c);
+	}
 	fflush(stdout);
 	pv_ctx_free(c);
 	free(kinds);

@@ -75,9 +75,10 @@ int main(void)
 	}
 	o.dx = 0;
 	o.units = NULL;
-	p = load("e.txt", "0 1\n0.1 1\n0.3 1\n", NULL, &e);
+	p = load("e.txt", "# c\n0 1\n0.1 1\n0.2 1\n0.35 1\n0.4 1\n", NULL, &e);
 	pt_ok(p == NULL, "non-uniform x fails");
-	pt_has(e.msg, "e.txt:3: x = 0.3 is off the uniform spacing", "names line 3");
+	pt_has(e.msg, "e.txt:5: x = 0.35 is off the uniform spacing 0.1 m",
+	       "names line 5");
 	o.resample = 1;
 	o.dx = 0.1;
 	p = load("e.txt", "0 0\n0.1 1\n0.3 3\n", &o, &e);

@@ -96,7 +96,7 @@ int main(void)
 		      PV_EARG, "bad keyword fails");
 		pt_has(e.msg, "method=wave: expected one of: bt, fft, welch",
 		       "expected-one-of message");
-		pt_ok(e.col == 8, "caret at the value (col %d)", e.col);
+		pt_ok(e.col == 14, "caret at the value (col %d)", e.col);
 	}
 	pt_ok(parse("r speed=48kmh"), "parse");
 	pt_ok(pv_key_double(&st[0], "speed", PV_Q_SPEED, 0, &v, NULL, &e) ==

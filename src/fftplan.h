@@ -1,0 +1,38 @@
+/* fftplan.h - the only user of FFTW in pave.
+ *
+ * One plan per (size, kind) is made with FFTW_ESTIMATE (so results are the
+ * same bytes on every run: no measured plans) and kept for the life of the
+ * process; transforms run with FFTW's new-array execute on caller arrays
+ * from pv_fft_alloc(), so any aligned array of the right size can be used.
+ * Normalisation: FFTW's transforms are unnormalised; pv_fft_r2c computes
+ * A_k = sum_j x_j e^{-2 pi i jk/N} (thesis A2.14 without the 1/N), and
+ * pv_fft_c2r computes x_j = sum_k A_k e^{+2 pi i jk/N} (no 1/N either);
+ * callers apply the factor their equation needs, with its number.
+ */
+#ifndef PV_FFTPLAN_H
+#define PV_FFTPLAN_H
+
+#include <complex.h>
+#include <stddef.h>
+
+/* Aligned arrays for the transforms; free with pv_fft_free.  NULL when out
+ * of memory. */
+double *pv_fft_alloc_real(size_t n);
+double complex *pv_fft_alloc_complex(size_t n);
+void pv_fft_free(void *p);
+
+/* Real to half-complex: in[n] -> out[n/2 + 1].  in is preserved.
+ * Returns 0, or -1 when no plan could be made. */
+int pv_fft_r2c(size_t n, double *in, double complex *out);
+/* Half-complex to real: in[n/2 + 1] -> out[n].  in is destroyed. */
+int pv_fft_c2r(size_t n, double complex *in, double *out);
+/* Complex to complex, sign -1 (forward) or +1 (backward). */
+int pv_fft_c2c(size_t n, double complex *in, double complex *out, int sign);
+
+/* Smallest size >= n of the form 2^a 3^b 5^c (fast for FFTW). */
+size_t pv_fft_good_size(size_t n);
+
+/* Free every cached plan (at exit, for leak checkers). */
+void pv_fft_cleanup(void);
+
+#endif
