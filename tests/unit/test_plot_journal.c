@@ -1,0 +1,144 @@
+/* test_plot_journal.c - the session journal (src/journal.c): statements
+ * appended as they run, failures marked, record's script, reading a
+ * journal back, the newest journal, pruning to 20. */
+#include "../lib/ptest.h"
+
+#include <stdlib.h>
+#include <unistd.h>
+
+#include "journal.h"
+
+static char dir[] = "/tmp/pave-test-journal-XXXXXX";
+
+static char *slurp(const char *path)
+{
+	FILE *f = fopen(path, "rb");
+	static char buf[8192];
+	size_t n;
+	if (!f)
+		return NULL;
+	n = fread(buf, 1, sizeof buf - 1, f);
+	buf[n] = '\0';
+	fclose(f);
+	return buf;
+}
+
+int main(void)
+{
+	pv_journal *j;
+	pv_ctx *c = pv_ctx_new();
+	pv_err e;
+	pv_buf b;
+	char path[1100], cwd[1024], first[1100];
+	int i;
+
+	if (!mkdtemp(dir))
+		return 1;
+	pv_err_clear(&e);
+	pt_ok(pv_journal_open(&j, "/nonexistent/pave", "/", &e) == PV_EIO &&
+	      j == NULL, "a journal in a missing folder fails");
+	pt_has(e.msg, "cannot open journal", "message");
+	pt_ok(pv_journal_open(&j, dir, "/some/where", &e) == PV_OK && j,
+	      "open a journal");
+	snprintf(first, sizeof first, "%s", pv_journal_path(j));
+	pt_has(first, "/session-", "journal file name");
+
+	pv_journal_note(j, c, "P = load x.csv");
+	pv_journal_settle(j, c);             /* it succeeded */
+	pv_journal_note(j, c, "bogus");
+	c->nfail++;                           /* the interpreter reports it */
+	pv_journal_note(j, c, "st = stats P"); /* settles bogus as failed */
+	pv_journal_note(j, c, "screendump s.txt");
+	pv_journal_note(j, c, "quit");
+	pv_journal_settle(j, c);
+
+	{
+		const char *t = slurp(first);
+		pt_has(t, "# cwd: /some/where\n", "the journal records the cwd");
+		pt_has(t, "P = load x.csv\nbogus\n#! failed\nst = stats P\n",
+		       "statements written as they run, the failure marked");
+	}
+	pv_buf_init(&b);
+	pv_journal_script(j, &b);
+	pt_ok(strstr(b.s, "P = load x.csv\nst = stats P\n") &&
+	      !strstr(b.s, "bogus") && !strstr(b.s, "quit") &&
+	      !strstr(b.s, "screendump"), "record's script: what succeeded, "
+	      "without quit and screendump");
+	pt_ok(b.s[0] == '#', "the script starts with a comment");
+	pv_buf_release(&b);
+
+	pv_buf_init(&b);
+	pt_ok(pv_journal_load(first, &b, cwd, sizeof cwd, &e) == PV_OK,
+	      "load the journal");
+	pt_str(b.s, "P = load x.csv\nst = stats P\n", "its statements to replay");
+	pt_str(cwd, "/some/where", "its cwd");
+	pv_buf_release(&b);
+
+	/* a journal cut short (killed mid-statement): the last one replays */
+	{
+		FILE *f;
+		snprintf(path, sizeof path, "%s/session-20000101-000000-1.pave",
+			 dir);
+		f = fopen(path, "w");
+		fputs("# pave journal\n# cwd: /x\necho a\nbogus\n#! failed\n"
+		      "echo b", f);
+		fclose(f);
+		pv_buf_init(&b);
+		pt_ok(pv_journal_load(path, &b, cwd, sizeof cwd, &e) == PV_OK,
+		      "load a journal without its last newline");
+		pt_str(b.s, "echo a\necho b\n", "statements kept, failure dropped");
+		pv_buf_release(&b);
+	}
+	pt_ok(pv_journal_last(dir, NULL, path, sizeof path) == 0 &&
+	      strcmp(path, first) == 0, "the newest journal is the one opened "
+	      "last");
+	pt_ok(pv_journal_last(dir, first, path, sizeof path) == 0 &&
+	      strstr(path, "session-20000101") != NULL, "skipping it gives the "
+	      "older one");
+	pt_ok(pv_journal_last("/nonexistent", NULL, path, sizeof path) == -1,
+	      "no journal in a missing folder");
+	pt_ok(pv_journal_load("/nonexistent/j.pave", &b, cwd, sizeof cwd, &e) ==
+	      PV_EIO, "loading a missing journal fails");
+	pv_journal_close(j);
+
+	/* pruning keeps the newest 20 */
+	for (i = 0; i < 25; i++) {
+		FILE *f;
+		snprintf(path, sizeof path, "%s/session-19990101-0000%02d-1.pave",
+			 dir, i);
+		f = fopen(path, "w");
+		fclose(f);
+	}
+	pt_ok(pv_journal_open(&j, dir, "/", &e) == PV_OK, "open another");
+	{
+		int kept = 0;
+		for (i = 0; i < 25; i++) {
+			snprintf(path, sizeof path,
+				 "%s/session-19990101-0000%02d-1.pave", dir, i);
+			kept += access(path, F_OK) == 0;
+		}
+		pt_ok(kept == 17, "the oldest removed, 20 journals kept (%d old "
+		      "ones left)", kept);
+	}
+	{
+		pv_journal *m = pv_journal_mem("/tmp");
+		pv_journal_note(m, c, "echo in memory");
+		pv_buf_init(&b);
+		pv_journal_script(m, &b);
+		pt_has(b.s, "echo in memory\n", "an in-memory journal records");
+		pt_str(pv_journal_path(m), "", "and has no file");
+		pv_buf_release(&b);
+		pv_journal_close(m);
+	}
+	pv_journal_close(j);
+	pv_ctx_free(c);
+	{
+		char cmd[256];
+		snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+		if (system(cmd) != 0)
+			return 1;
+	}
+	pt_abs(0, 0, 0, "done");
+	pt_rel(1, 1, 0, "done");
+	return pt_done();
+}

@@ -1,0 +1,187 @@
+/* test_plot_obj.c - plots of objects (src/plotobj.c): defaults by kind,
+ * bands from lower/upper, column selection, labels, and the errors. */
+#include "../lib/ptest.h"
+
+#include <stdlib.h>
+
+#include "plotobj.h"
+#include "profile.h"
+#include "specobj.h"
+
+static pv_ws *ws;
+
+/* A spectrum J = 1e-4 n^-2 on 0.02..5 c/m with a band J/2..2J. */
+static void make_spectrum(const char *name, double scale)
+{
+	double *n, *J, *lo, *hi;
+	pv_obj *S = pv_spec_new(40, &n, &J);
+	int i;
+	lo = pv_obj_add_col(S, "lower", "m3");
+	hi = pv_obj_add_col(S, "upper", "m3");
+	for (i = 0; i < 40; i++) {
+		n[i] = 0.02 * pow(250, i / 39.0);
+		J[i] = scale * 1e-4 / (n[i] * n[i]);
+		lo[i] = J[i] / 2;
+		hi[i] = 2 * J[i];
+	}
+	pv_obj_set_field(S, "level", 0.95, "");
+	pv_obj_describe(S, "test spectrum");
+	pv_ws_put(ws, name, S);
+}
+
+static void make_function(void)
+{
+	pv_obj *g = pv_obj_new(PV_OBJ_FUNCTION, 30), *T;
+	double *n = pv_obj_add_col(g, "n", "c/m"), *gg = pv_obj_add_col(g, "g", ""),
+	       *g2 = pv_obj_add_col(g, "gamma2", ""), *f, *t;
+	int i;
+	for (i = 0; i < 30; i++) {
+		n[i] = 0.01 * pow(100, i / 29.0);
+		gg[i] = exp(-n[i]);
+		g2[i] = gg[i] * gg[i];
+	}
+	pv_ws_put(ws, "G", g);
+	T = pv_obj_new(PV_OBJ_FUNCTION, 30);
+	f = pv_obj_add_col(T, "f", "Hz");
+	t = pv_obj_add_col(T, "T2", "");
+	for (i = 0; i < 30; i++) {
+		f[i] = 0.1 * pow(1000, i / 29.0);
+		t[i] = 1 / (1e-4 + pow(f[i] - 1, 2) * pow(f[i], 2));
+	}
+	pv_ws_put(ws, "T", T);
+}
+
+static void make_profile(void)
+{
+	static const char *const tracks[] = {"left", "right"};
+	pv_obj *P = pv_profile_new(100, 0, 0.5, 2, tracks);
+	double *l = pv_profile_track_mut(P, 0), *r = pv_profile_track_mut(P, 1);
+	int i;
+	for (i = 0; i < 100; i++) {
+		l[i] = 0.01 * sin(i / 7.0);
+		r[i] = 0.01 * cos(i / 7.0);
+	}
+	pv_profile_finish(P, "test");
+	pv_ws_put(ws, "P", P);
+	pv_ws_put(ws, "V", pv_obj_new(PV_OBJ_VEHICLE, 0));
+}
+
+static pv_status build(pv_objplot *op, const char *a, const char *b,
+		       int scale, pv_err *e)
+{
+	pv_plotreq rq;
+	pv_plotreq_one(&rq, a);
+	if (b) {
+		snprintf(rq.src[1], sizeof rq.src[1], "%s", b);
+		rq.n = 2;
+	}
+	rq.scale = scale;
+	pv_err_clear(e);
+	return pv_objplot_build(op, ws, &rq, e);
+}
+
+int main(void)
+{
+	pv_objplot op;
+	pv_err e;
+	pv_plotreq rq;
+	pv_canvas *cv = pv_canvas_new(80, 24);
+	pv_buf b;
+
+	ws = pv_ws_new();
+	make_spectrum("S", 1);
+	make_spectrum("S2", 10);
+	make_function();
+	make_profile();
+
+	pt_ok(build(&op, "S", NULL, PV_PLOT_AUTO, &e) == PV_OK, "spectrum");
+	pt_ok(op.p.x.scale == PV_SCALE_LOG && op.p.y.scale == PV_SCALE_LOG,
+	      "a spectrum is log-log by default");
+	pt_ok(op.p.ns == 2 && op.s[0].band && op.s[0].lo && op.s[0].hi &&
+	      !op.s[1].band && op.s[1].y, "a band from lower/upper, then J");
+	pt_str(op.s[0].label, "95% band", "band label from the level field");
+	pt_str(op.s[1].label, "J", "curve label: the column");
+	pt_str(op.p.x.label, "n [c/m]", "x label with unit");
+	pt_str(op.p.y.label, "J [m3]", "y label with unit");
+	pt_str(op.p.title, "S: test spectrum", "default title");
+	pt_ok(pv_plot_render(&op.p, cv, &e) == PV_OK, "renders");
+	pv_buf_init(&b);
+	pv_canvas_text(cv, &b);
+	pt_has(b.s, ". 95% band   * J", "legend");
+	pt_has(b.s, "0.01", "decade label 0.01");
+	pt_has(b.s, "10", "decade label 10");
+	pv_buf_release(&b);
+
+	pt_ok(build(&op, "S", "S2", PV_PLOT_AUTO, &e) == PV_OK && op.p.ns == 4,
+	      "two spectra: two bands and two curves");
+	pt_str(op.s[1].label, "S", "one curve per object: labelled by object");
+	pt_str(op.s[2].label, "S2 95% band", "band named by object");
+	pt_str(op.p.title, "S, S2", "title lists the objects");
+
+	pt_ok(build(&op, "S.J", NULL, PV_PLOT_LINEAR, &e) == PV_OK &&
+	      op.p.ns == 2 && op.p.x.scale == PV_SCALE_LIN &&
+	      op.p.y.scale == PV_SCALE_LIN, "S.J linear: J with its band, "
+	      "linear axes");
+	pt_ok(build(&op, "S.upper", NULL, PV_PLOT_AUTO, &e) == PV_OK &&
+	      op.p.ns == 1 && !op.s[0].band, "S.upper alone is a curve");
+	pt_ok(build(&op, "S.K", NULL, PV_PLOT_AUTO, &e) == PV_ENOTFOUND,
+	      "an unknown column fails");
+	pt_has(e.msg, "'S' has no column 'K' to plot; columns: J, lower, upper",
+	       "message lists the columns");
+	pt_ok(build(&op, "S.n", NULL, PV_PLOT_AUTO, &e) == PV_ENOTFOUND,
+	      "the abscissa is no curve");
+
+	pt_ok(build(&op, "G", NULL, PV_PLOT_AUTO, &e) == PV_OK &&
+	      op.p.x.scale == PV_SCALE_LOG && op.p.y.scale == PV_SCALE_LIN,
+	      "a coherency: log n, linear y");
+	pt_str(op.p.y.label, "g, gamma2", "two unitless columns: both named");
+	pt_ok(op.p.ns == 2 && strcmp(op.s[1].label, "gamma2") == 0, "curves g, "
+	      "gamma2");
+	pt_ok(build(&op, "T", NULL, PV_PLOT_AUTO, &e) == PV_OK &&
+	      op.p.x.scale == PV_SCALE_LOG && op.p.y.scale == PV_SCALE_LOG,
+	      "a transfer function spanning decades: log-log");
+	pt_ok(build(&op, "T", NULL, PV_PLOT_LOGX, &e) == PV_OK &&
+	      op.p.x.scale == PV_SCALE_LOG && op.p.y.scale == PV_SCALE_LIN,
+	      "logx overrides");
+	pt_ok(build(&op, "T", NULL, PV_PLOT_LOGY, &e) == PV_OK &&
+	      op.p.x.scale == PV_SCALE_LIN && op.p.y.scale == PV_SCALE_LOG,
+	      "logy overrides");
+
+	pt_ok(build(&op, "P", NULL, PV_PLOT_AUTO, &e) == PV_OK &&
+	      op.p.x.scale == PV_SCALE_LIN && op.p.y.scale == PV_SCALE_LIN &&
+	      op.p.ns == 2, "a profile: linear, two tracks");
+	pt_ok(op.s[0].x == NULL && op.s[0].dx == 0.5, "the implicit x column "
+	      "is not copied");
+	pt_str(op.p.y.label, "[m]", "tracks share the unit");
+	pt_str(op.p.x.label, "x [m]", "x label");
+	pt_ok(pv_plot_render(&op.p, cv, &e) == PV_OK, "a profile renders");
+
+	pt_ok(build(&op, "P", "S", PV_PLOT_AUTO, &e) == PV_EARG,
+	      "a profile and a spectrum together fail");
+	pt_has(e.msg, "'S' is plotted against n [c/m] but 'P' against x [m]",
+	       "message");
+	pt_ok(build(&op, "V", NULL, PV_PLOT_AUTO, &e) == PV_ETYPE,
+	      "a vehicle has nothing to plot");
+	pt_has(e.msg, "plot its transfer, receptance or response", "message");
+	pt_ok(build(&op, "nothing", NULL, PV_PLOT_AUTO, &e) == PV_ENOTFOUND,
+	      "a missing object");
+	pt_ok(!pv_obj_plottable(pv_ws_get(ws, "V")) &&
+	      pv_obj_plottable(pv_ws_get(ws, "S")), "plottable");
+
+	pv_plotreq_one(&rq, "S");
+	rq.has_title = 1;
+	rq.title[0] = '\0';
+	rq.xfixed = 1;
+	rq.x0 = 0.1;
+	rq.x1 = 1;
+	pt_ok(pv_plot_request(ws, &rq, cv, &e) == PV_OK, "request with x range "
+	      "and no title");
+	pv_buf_init(&b);
+	pv_canvas_text(cv, &b);
+	pt_ok(strncmp(b.s, "J [m3]\n", 7) == 0, "no title row, the y label on top");
+	pt_has(b.s, "0.1", "x from 0.1");
+	pv_buf_release(&b);
+	pv_canvas_free(cv);
+	pv_ws_free(ws);
+	return pt_done();
+}
