@@ -13,10 +13,7 @@
 #include "textfile.h"
 #include "units.h"
 
-static const pv_keyword scale_words[] = {
-	{"linear", PV_PLOT_LINEAR}, {"logx", PV_PLOT_LOGX},
-	{"logy", PV_PLOT_LOGY},     {"loglog", PV_PLOT_LOGLOG},
-	{NULL, 0}};
+#define scale_words pv_plot_scales
 
 static int has_suffix(const char *s, const char *suf)
 {

@@ -40,13 +40,22 @@ static void report_stderr(void *u, const pv_err *e, const char *line)
 	}
 }
 
+/* The workbench needs a terminal on both ends that can address the
+ * cursor; TERM=dumb or no TERM means the plain prompt. */
+static int use_curses(void)
+{
+	const char *t = getenv("TERM");
+	return isatty(0) && isatty(1) && t && t[0] && strcmp(t, "dumb") != 0;
+}
+
 static void usage(FILE *f)
 {
 	fprintf(f,
 		"Usage: pave [OPTION]... [FILE.pave]...\n"
 		"Road-surface roughness and vehicle response workbench.\n"
 		"\n"
-		"With no FILE on a terminal, opens the interactive workbench;\n"
+		"With no FILE on a terminal, opens the interactive workbench\n"
+		"(a plain prompt when TERM is dumb or --line is given);\n"
 		"otherwise runs the session files (or standard input) without\n"
 		"curses, results on stdout, errors on stderr.\n"
 		"\n"
@@ -55,6 +64,8 @@ static void usage(FILE *f)
 		"  -k, --keep-going    go on after errors (exit 1 at the end)\n"
 		"  -i, --interactive   after running the sources, open the workbench\n"
 		"      --line          plain readline prompt instead of curses\n"
+		"      --recover       replay the journal of the last interactive\n"
+		"                      session, then go on interactively\n"
 		"      --list-commands print the name of every command\n"
 		"      --help          display this help and exit\n"
 		"      --version       output version information and exit\n"
@@ -116,6 +127,7 @@ int main(int argc, char **argv)
 		{"command", required_argument, NULL, 'c'},
 		{"keep-going", no_argument, NULL, 'k'},
 		{"line", no_argument, NULL, 'L'},
+		{"recover", no_argument, NULL, 'R'},
 		{"interactive", no_argument, NULL, 'i'},
 		{"list-commands", no_argument, NULL, 'C'},
 		{"help", no_argument, NULL, 'h'},
@@ -125,7 +137,8 @@ int main(int argc, char **argv)
 	/* sources in the order given: kind 's' (file) or 'c' (text) */
 	const char **kinds = calloc((size_t)argc + 1, sizeof *kinds);
 	const char **args = calloc((size_t)argc + 1, sizeof *args);
-	int nsrc = 0, line_mode = 0, keep = 0, inter = 0, opt, i, status;
+	int nsrc = 0, line_mode = 0, keep = 0, inter = 0, recover = 0, opt, i;
+	int status;
 	pv_ctx *c;
 
 	/* Only the character type follows the user's locale: numbers are
@@ -144,7 +157,8 @@ int main(int argc, char **argv)
 		case 'c': kinds[nsrc] = "c"; args[nsrc++] = optarg; break;
 		case 1: kinds[nsrc] = "s"; args[nsrc++] = optarg; break;
 		case 'k': keep = 1; break;
-		case 'L': line_mode = 1; break;
+		case 'L': line_mode = 1; inter = 1; break;
+		case 'R': recover = 1; inter = 1; break;
 		case 'i': inter = 1; break;
 		case 'C': list_commands(); return 0;
 		case 'h': usage(stdout); return 0;
@@ -179,8 +193,11 @@ int main(int argc, char **argv)
 	status = c->nfail ? 1 : 0;
 	if (inter && !c->quit && (status == 0 || keep)) {
 		c->nfail = 0;
-		(void)line_mode; /* the curses workbench is not built yet */
-		status = pv_ui_line(c);
+		status = -1;
+		if (!line_mode && use_curses())
+			status = pv_ui_run(c, recover);
+		if (status < 0) /* no usable terminal: the plain prompt */
+			status = pv_ui_line(c, recover);
 	}
 	fflush(stdout);
 	pv_ctx_free(c);

@@ -5,6 +5,11 @@
 #include <stdio.h>
 #include <string.h>
 
+const pv_keyword pv_plot_scales[] = {
+	{"linear", PV_PLOT_LINEAR}, {"logx", PV_PLOT_LOGX},
+	{"logy", PV_PLOT_LOGY},     {"loglog", PV_PLOT_LOGLOG},
+	{NULL, 0}};
+
 void pv_plotreq_one(pv_plotreq *rq, const char *name)
 {
 	memset(rq, 0, sizeof *rq);

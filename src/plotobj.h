@@ -18,6 +18,7 @@
 #ifndef PV_PLOTOBJ_H
 #define PV_PLOTOBJ_H
 
+#include "keywords.h"
 #include "plot.h"
 #include "workspace.h"
 
@@ -28,6 +29,9 @@ enum {
 	PV_PLOT_LOGY,
 	PV_PLOT_LOGLOG
 };
+
+/* The scale words of `plot` (loglog, logx, logy, linear). */
+extern const pv_keyword pv_plot_scales[];
 
 #define PV_PLOT_MAXSRC 16
 #define PV_PLOT_MAXSERIES 32

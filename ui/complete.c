@@ -1,9 +1,14 @@
 /* complete.c - completion candidates from the command table, its key specs
- * and keyword tables, and the workspace.  File names are left to readline. */
+ * and keyword tables, and the workspace; and the readline glue that offers
+ * them (both front ends).  File names are left to readline. */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
+#include <readline/readline.h>
+
 #include "commands.h"
+#include "plotobj.h"
 #include "ui.h"
 
 static int starts(const char *w, const char *p)
@@ -86,6 +91,12 @@ void pv_ui_complete(const pv_ctx *c, const char *line, int start,
 	}
 	if (eq)
 		return;
+	if (strcmp(cmd, "plot") == 0) {
+		const pv_keyword *w;
+		for (w = pv_plot_scales; w->name; w++)
+			if (starts(w->name, prefix))
+				add(u, w->name);
+	}
 	n = pv_ws_count(c->ws);
 	for (i = 0; i < n; i++) {
 		const char *name;
@@ -93,4 +104,68 @@ void pv_ui_complete(const pv_ctx *c, const char *line, int start,
 		if (starts(name, prefix))
 			add(u, name);
 	}
+}
+
+/* ---- readline glue ---- */
+
+static const pv_ctx *rl_ctx;
+
+/* Collected candidates for one completion request. */
+typedef struct {
+	char **v;
+	int n, cap;
+} cands;
+
+static cands found;
+static int found_i;
+
+static void add_cand(void *u, const char *w)
+{
+	cands *c = u;
+	char *d;
+	if (c->n + 2 > c->cap) {
+		int cap = c->cap ? 2 * c->cap : 16;
+		char **v = realloc(c->v, sizeof *v * (size_t)cap);
+		if (!v)
+			return;
+		c->v = v;
+		c->cap = cap;
+	}
+	d = strdup(w);
+	if (d)
+		c->v[c->n++] = d;
+}
+
+/* readline frees the strings it is given; the array is ours. */
+static char *gen(const char *text, int state)
+{
+	(void)text;
+	if (state == 0)
+		found_i = 0;
+	return found_i < found.n ? found.v[found_i++] : NULL;
+}
+
+static char **complete(const char *text, int start, int end)
+{
+	int i;
+	(void)end;
+	for (i = found_i; i < found.n; i++)
+		free(found.v[i]); /* not handed to readline last time */
+	free(found.v);
+	memset(&found, 0, sizeof found);
+	found_i = 0;
+	pv_ui_complete(rl_ctx, rl_line_buffer, start, text, add_cand, &found);
+	if (found.n == 0)
+		return NULL; /* readline falls back to file names */
+	rl_attempted_completion_over = 1;
+	if (found.n == 1 && found.v[0][strlen(found.v[0]) - 1] == '=')
+		rl_completion_append_character = '\0';
+	return rl_completion_matches(text, gen);
+}
+
+void pv_ui_rl_completion(const pv_ctx *c)
+{
+	rl_ctx = c;
+	rl_attempted_completion_function = complete;
+	rl_basic_word_break_characters = " \t;";
 }

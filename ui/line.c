@@ -1,9 +1,11 @@
-/* line.c - pave --line: a plain readline prompt with history kept in the
- * state directory and completion from the command table. */
+/* line.c - pave --line (and the fallback when there is no usable
+ * terminal): a plain readline prompt with history and the journal in the
+ * state directory (state.c) and completion from the command table. */
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include <readline/history.h>
 #include <readline/readline.h>
@@ -12,54 +14,7 @@
 #include "ui.h"
 
 static pv_ctx *ctx;
-
-/* Collected candidates for one completion request. */
-typedef struct {
-	char **v;
-	int n, cap;
-} cands;
-
-static void add_cand(void *u, const char *w)
-{
-	cands *c = u;
-	char *d;
-	if (c->n + 2 > c->cap) {
-		int cap = c->cap ? 2 * c->cap : 16;
-		char **v = realloc(c->v, sizeof *v * (size_t)cap);
-		if (!v)
-			return;
-		c->v = v;
-		c->cap = cap;
-	}
-	d = strdup(w);
-	if (d)
-		c->v[c->n++] = d;
-}
-
-static cands found;
-static int found_i;
-
-static char *gen(const char *text, int state)
-{
-	(void)text;
-	if (state == 0)
-		found_i = 0;
-	return found_i < found.n ? found.v[found_i++] : NULL;
-}
-
-static char **complete(const char *text, int start, int end)
-{
-	(void)end;
-	free(found.v);
-	memset(&found, 0, sizeof found);
-	pv_ui_complete(ctx, rl_line_buffer, start, text, add_cand, &found);
-	if (found.n == 0)
-		return NULL; /* readline falls back to file names */
-	rl_attempted_completion_over = 1;
-	if (found.n == 1 && found.v[0][strlen(found.v[0]) - 1] == '=')
-		rl_completion_append_character = '\0';
-	return rl_completion_matches(text, gen);
-}
+static pv_uisess *sess;
 
 static void on_sigint(int sig)
 {
@@ -71,34 +26,60 @@ static void on_sigint(int sig)
 	rl_redisplay();
 }
 
-int pv_ui_line(pv_ctx *c)
+static void run_line(const char *line)
 {
-	char dir[1024], hist[1100];
+	pv_run_line(ctx, line);
+	pv_journal_settle(sess->journal, ctx);
+}
+
+static void replay(void *u, const char *stmt)
+{
+	(void)u;
+	printf("pave> %s\n", stmt);
+	fflush(stdout);
+	if (!ctx->quit)
+		run_line(stmt);
+}
+
+int pv_ui_line(pv_ctx *c, int recover)
+{
+	pv_uisess s;
 	char *line;
-	int have_hist = pv_ui_state_dir(dir, sizeof dir) == 0;
+	int tty = isatty(0);
 
 	ctx = c;
+	sess = &s;
 	c->file = "<stdin>";
+	pv_ui_sess_begin(&s, c);
+	pv_frontend_set(c, &s.fe);
 	rl_readline_name = "pave";
-	rl_attempted_completion_function = complete;
-	rl_basic_word_break_characters = " \t;";
+	pv_ui_rl_completion(c);
 	signal(SIGINT, on_sigint);
 	using_history();
-	if (have_hist) {
-		snprintf(hist, sizeof hist, "%s/history", dir);
-		read_history(hist);
+	if (s.hist[0])
+		read_history(s.hist);
+	if (recover) {
+		pv_err e;
+		pv_err_clear(&e);
+		if (pv_ui_recover(&s, replay, NULL, &e) < 0) {
+			fprintf(stderr, "pave: %s\n", e.msg);
+			c->nfail++;
+		} else {
+			fprintf(stderr, "pave: %s\n", s.note);
+		}
 	}
-	while (!c->quit && (line = readline("pave> ")) != NULL) {
+	while (!c->quit && (line = readline(tty ? "pave> " : "")) != NULL) {
 		if (line[0]) {
 			add_history(line);
-			if (have_hist)
-				append_history(1, hist);
+			if (s.hist[0])
+				append_history(1, s.hist);
 		}
-		pv_run_line(c, line);
+		run_line(line);
 		free(line);
 	}
-	if (have_hist)
-		history_truncate_file(hist, 1000);
+	if (s.hist[0])
+		history_truncate_file(s.hist, 1000);
 	signal(SIGINT, SIG_DFL);
+	pv_ui_sess_end(&s, c);
 	return c->nfail ? 1 : 0;
 }

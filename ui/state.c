@@ -1,11 +1,14 @@
-/* state.c - where the interactive front ends keep history and journals:
- * $XDG_STATE_HOME/pave, else ~/.local/state/pave (XDG Base Directory
- * Specification 0.8). */
+/* state.c - what an interactive session keeps: the state directory
+ * ($XDG_STATE_HOME/pave, else ~/.local/state/pave; XDG Base Directory
+ * Specification 0.8), the history file there, the journal of every
+ * statement (src/journal.h), and the replay of the last journal
+ * (--recover).  Nothing is written anywhere else. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include "ui.h"
 
@@ -38,4 +41,104 @@ int pv_ui_state_dir(char *dir, size_t n)
 	if (w < 0 || (size_t)w >= n)
 		return -1;
 	return mkdirs(dir);
+}
+
+static pv_uisess *cur;     /* the session the journal hook writes to */
+static pv_ctx *cur_ctx;
+
+static void journal_hook(void *user, const char *stmt)
+{
+	(void)user;
+	if (cur && cur->journal)
+		pv_journal_note(cur->journal, cur_ctx, stmt);
+}
+
+void pv_ui_sess_begin(pv_uisess *s, pv_ctx *c)
+{
+	char cwd[1024];
+	pv_err e;
+	memset(s, 0, sizeof s[0]);
+	if (!getcwd(cwd, sizeof cwd))
+		cwd[0] = '\0';
+	pv_err_clear(&e);
+	if (pv_ui_state_dir(s->dir, sizeof s->dir) != 0) {
+		s->dir[0] = '\0';
+		snprintf(s->note, sizeof s->note, "no state directory (set "
+			 "XDG_STATE_HOME or HOME): the journal is kept in memory "
+			 "only");
+	} else {
+		snprintf(s->hist, sizeof s->hist, "%s/history", s->dir);
+		if (pv_journal_open(&s->journal, s->dir, cwd, &e) == PV_OK)
+			snprintf(s->note, sizeof s->note, "journal: %s",
+				 pv_journal_path(s->journal));
+		else
+			snprintf(s->note, sizeof s->note, "%s; the journal is "
+				 "kept in memory only", e.msg);
+	}
+	if (!s->journal)
+		s->journal = pv_journal_mem(cwd);
+	s->fe.journal = s->journal;
+	cur = s;
+	cur_ctx = c;
+	c->journal = journal_hook;
+}
+
+void pv_ui_sess_end(pv_uisess *s, pv_ctx *c)
+{
+	if (s->journal)
+		pv_journal_settle(s->journal, c);
+	pv_frontend_set(c, NULL);
+	c->journal = NULL;
+	pv_journal_close(s->journal);
+	s->journal = NULL;
+	cur = NULL;
+	cur_ctx = NULL;
+}
+
+int pv_ui_recover(pv_uisess *s, void (*run)(void *u, const char *stmt),
+		  void *u, pv_err *e)
+{
+	char path[1100], cwd[1024];
+	pv_buf b;
+	const char *p;
+	int n = 0;
+	if (!s->dir[0]) {
+		pv_err_set(e, PV_ENOTFOUND, "no state directory, so no journal "
+			   "to recover");
+		return -1;
+	}
+	if (pv_journal_last(s->dir, s->journal ? pv_journal_path(s->journal)
+					       : NULL, path, sizeof path) != 0) {
+		pv_err_set(e, PV_ENOTFOUND, "no journal to recover in '%s'",
+			   s->dir);
+		return -1;
+	}
+	pv_buf_init(&b);
+	if (pv_journal_load(path, &b, cwd, sizeof cwd, e) != PV_OK) {
+		pv_buf_release(&b);
+		return -1;
+	}
+	if (cwd[0] && chdir(cwd) != 0) {
+		pv_err_set(e, PV_EIO, "recovering '%s': cannot change to its "
+			   "directory '%s'", path, cwd);
+		pv_buf_release(&b);
+		return -1;
+	}
+	for (p = b.s ? b.s : ""; *p;) {
+		const char *nl = strchr(p, '\n');
+		size_t len = nl ? (size_t)(nl - p) : strlen(p);
+		char *line = malloc(len + 1);
+		if (!line)
+			break;
+		memcpy(line, p, len);
+		line[len] = '\0';
+		run(u, line);
+		free(line);
+		n++;
+		p += len + (nl ? 1 : 0);
+	}
+	pv_buf_release(&b);
+	snprintf(s->note, sizeof s->note, "recovered %d statement%s from %.500s "
+		 "(in %.500s)", n, n == 1 ? "" : "s", path, cwd[0] ? cwd : ".");
+	return n;
 }

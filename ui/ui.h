@@ -1,16 +1,53 @@
 /* ui.h - the interactive front ends (libpaveui): drawing and input only;
- * every command goes through the core's interpreter. */
+ * every command goes through the core's interpreter (session.h).
+ *
+ * Two front ends share one interactive session (state.c): the history
+ * file and the journal in the state directory, `record`, and `pave
+ * --recover`.  pv_ui_run() is the curses workbench, pv_ui_line() the plain
+ * readline prompt (--line, TERM=dumb, or no terminal).
+ */
 #ifndef PV_UI_H
 #define PV_UI_H
 
+#include "frontend.h"
 #include "interp.h"
+#include "journal.h"
 
 /* The state directory: $XDG_STATE_HOME/pave or ~/.local/state/pave,
  * created if missing.  Returns 0 and fills dir, or -1. */
 int pv_ui_state_dir(char *dir, size_t n);
 
-/* Plain readline prompt (pave --line).  Returns the exit status. */
-int pv_ui_line(pv_ctx *c);
+/* An interactive session: where its history and journal live. */
+typedef struct pv_uisess {
+	char dir[1024];       /* the state directory, "" when there is none */
+	char hist[1100];      /* the history file, "" when none */
+	pv_journal *journal;  /* this session's journal; owned */
+	pv_frontend fe;       /* registered for the context; fe.journal */
+	char note[1200];      /* what the user should know (journal path, or
+			       * why there is no journal) */
+} pv_uisess;
+
+/* Open the state directory and a new journal, and make the context's
+ * journal hook write to it.  The front end then sets fe's other hooks
+ * and calls pv_frontend_set(c, &s->fe).  Never fails: without a state
+ * directory the journal is kept in memory (record still works). */
+void pv_ui_sess_begin(pv_uisess *s, pv_ctx *c);
+void pv_ui_sess_end(pv_uisess *s, pv_ctx *c);
+
+/* Replay the newest journal before this session's: change to the
+ * directory it was made in, then run each statement that had succeeded
+ * through run(u, stmt), the way the front end runs a typed line (so it
+ * lands in the new journal too).  Returns the number of statements, or -1
+ * with e set (no journal, unreadable). */
+int pv_ui_recover(pv_uisess *s, void (*run)(void *u, const char *stmt),
+		  void *u, pv_err *e);
+
+/* Plain readline prompt.  Returns the exit status. */
+int pv_ui_line(pv_ctx *c, int recover);
+
+/* The curses workbench.  Returns the exit status, or -1 when the terminal
+ * cannot be used (nothing was run; the caller falls back to pv_ui_line). */
+int pv_ui_run(pv_ctx *c, int recover);
 
 /* Words for completing the text before the cursor: commands, keys of the
  * command being typed, key values, object names.  Calls add() for each
@@ -18,5 +55,7 @@ int pv_ui_line(pv_ctx *c);
 void pv_ui_complete(const pv_ctx *c, const char *line, int start,
 		    const char *prefix, void (*add)(void *u, const char *w),
 		    void *u);
+/* Make readline complete with pv_ui_complete (file names otherwise). */
+void pv_ui_rl_completion(const pv_ctx *c);
 
 #endif

@@ -1,0 +1,47 @@
+#!/bin/sh
+# plot.sh - the workbench through a real terminal: load a survey and see
+# it plotted (its spectrum too when psd exists), plot a column, see the
+# object list, the inspector and errors in the log, open and close help.
+. "$top_srcdir/tests/tmux/lib.sh"
+start w 100 30
+wait_for w "pave>" && ok "the workbench starts" || not_ok "no prompt"
+wait_for w "Objects" && wait_for w "Inspector" && wait_for w "Log" \
+	&& ok "plot, objects, inspector and log panes" || not_ok "panes"
+type_line w "P = load data/surveys/demo_two_track.csv"
+wait_for w "Plot: P" && ok "the new profile is plotted" || not_ok "plot pane"
+wait_for w "* left   + right" && ok "its legend" || not_ok "legend"
+screen w | grep -q "x \[m\]" && ok "its x axis label" || not_ok "x label"
+screen w | grep -q ">P  *profile  *20001" && ok "listed in the object list" || not_ok "object list"
+screen w | grep -q "length  *2000" && ok "inspected" || not_ok "inspector"
+if "$PAVE" --list-commands | grep -qx psd; then
+	type_line w "S = psd P"
+	wait_for w "Plot: S" && ok "the spectrum is plotted" || not_ok "spectrum"
+	wait_for w "n [c/m]" && ok "against n" || not_ok "n axis"
+	type_line w "plot S P.left"
+	wait_for w "error: " && ok "plotting a spectrum with a profile is refused" || not_ok "mixed units"
+else
+	ok "# SKIP psd is not built: no spectrum to plot"
+	ok "# SKIP"
+	ok "# SKIP"
+fi
+type_line w "plot P.right title=\"right track\""
+wait_for w "Plot: P.right" && wait_for w "right track" && ok "plot P.right title=" || not_ok "plot column"
+type_line w "st = stats P"
+wait_for w "st: statistics of P" && ok "a table without columns: its summary in the log" || not_ok "stats"
+screen w | grep -q "Plot: P.right" && ok "and the plot stays" || not_ok "plot replaced"
+type_line w "plot nothing"
+wait_for w "error: no object named 'nothing'" && ok "errors in the log" || not_ok "error"
+screen w | grep -q "^error: no object named" && ok "and on the status line" || not_ok "status line"
+keys w F1
+wait_for w "Keys:" && wait_for w "Session:" && ok "F1 opens the help" || not_ok "help"
+keys w Escape
+sleep 0.3
+screen w | grep -q "Keys:" && not_ok "Esc closes help" || ok "Esc closes the help"
+keys w "?"
+wait_for w "Keys:" && ok "? on an empty line opens the help" || not_ok "?"
+keys w q
+sleep 0.2
+type_line w "quit"
+n=0; while [ ! -f "$work/w.status" ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+[ "$(cat "$work/w.status" 2>/dev/null)" = 1 ] && ok "quit leaves (exit 1: statements failed)" || not_ok "exit status $(cat "$work/w.status" 2>/dev/null)"
+done_testing

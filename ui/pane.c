@@ -1,0 +1,106 @@
+/* pane.c - drawing helpers shared by the panes (boxes, clipped text,
+ * attributes for canvas cells) and the drawing of the whole screen.  All
+ * drawing goes to stdscr; curses sends only what changed. */
+#include <string.h>
+
+#include "wb.h"
+
+/* Colour pairs: 1..6 the plot's series, 7 the band, 8 errors. */
+enum { PAIR_BAND = 7, PAIR_ERR = 8 };
+
+int wb_attr(const pv_wb *wb, int a)
+{
+	if (a >= PV_CA_SERIES) {
+		int k = (a - PV_CA_SERIES) % PV_CA_NSERIES;
+		if (!wb->color)
+			return k % 2 ? A_BOLD : A_NORMAL;
+		return (int)COLOR_PAIR(1 + k) | A_BOLD;
+	}
+	switch (a) {
+	case PV_CA_TITLE:
+		return A_BOLD;
+	case PV_CA_BAND:
+		return wb->color ? (int)COLOR_PAIR(PAIR_BAND) : A_NORMAL;
+	case -1: /* errors */
+		return wb->color ? (int)COLOR_PAIR(PAIR_ERR) | A_BOLD : A_BOLD;
+	default:
+		return A_NORMAL;
+	}
+}
+
+void wb_box(const pv_wb *wb, const wb_rect *r, const char *title, int focus)
+{
+	int i;
+	(void)wb;
+	if (r->w < 2 || r->h < 2)
+		return;
+	mvaddch(r->y, r->x, ACS_ULCORNER);
+	mvaddch(r->y, r->x + r->w - 1, ACS_URCORNER);
+	mvaddch(r->y + r->h - 1, r->x, ACS_LLCORNER);
+	mvaddch(r->y + r->h - 1, r->x + r->w - 1, ACS_LRCORNER);
+	for (i = 1; i < r->w - 1; i++) {
+		mvaddch(r->y, r->x + i, ACS_HLINE);
+		mvaddch(r->y + r->h - 1, r->x + i, ACS_HLINE);
+	}
+	for (i = 1; i < r->h - 1; i++) {
+		mvaddch(r->y + i, r->x, ACS_VLINE);
+		mvaddch(r->y + i, r->x + r->w - 1, ACS_VLINE);
+	}
+	if (title && r->w > 6) {
+		int n = (int)strlen(title), max = r->w - 4;
+		attr_t a = focus ? A_REVERSE | A_BOLD : A_BOLD;
+		if (n > max)
+			n = max;
+		attron(a);
+		mvprintw(r->y, r->x + 1, " %.*s ", n, title);
+		attroff(a);
+	}
+}
+
+/* Text on row `row` inside the box r (its border excluded), clipped. */
+void wb_text(const wb_rect *r, int row, const char *s, int attr)
+{
+	int w = r->w - 2;
+	if (row < 0 || row >= r->h - 2 || w <= 0)
+		return;
+	attron(attr);
+	mvaddnstr(r->y + 1 + row, r->x + 1, s, w);
+	attroff(attr);
+}
+
+static void draw_small(pv_wb *wb)
+{
+	char m[128];
+	int n = snprintf(m, sizeof m, "pave needs %dx%d (this is %dx%d)",
+			 WB_MINW, WB_MINH, wb->W, wb->H);
+	int y = (wb->H - 1) / 2, x = (wb->W - n) / 2;
+	if (x < 0)
+		x = 0;
+	if (wb->H < 2)
+		return;
+	mvaddnstr(y, x, m, wb->W);
+	if (y + 1 < wb->H - 1)
+		mvaddnstr(y + 1, x, "enlarge the window", wb->W - x);
+}
+
+void wb_draw(pv_wb *wb)
+{
+	erase();
+	if (wb->small) {
+		draw_small(wb);
+	} else if (wb->help) {
+		wb_help_draw(wb);
+		wb_status_draw(wb);
+	} else {
+		wb_plot_draw(wb);
+		if (wb->form) {
+			wb_form_draw(wb);
+		} else {
+			wb_objects_draw(wb);
+			wb_inspect_draw(wb);
+		}
+		wb_log_draw(wb);
+		wb_status_draw(wb);
+	}
+	wb_cmd_draw(wb);
+}

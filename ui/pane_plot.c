@@ -1,0 +1,103 @@
+/* pane_plot.c - the plot pane: the core draws the plot into a canvas of
+ * the pane's size (plotobj.h), and this copies it to the screen, mapping
+ * cell attributes to colours.  It computes nothing. */
+#include <stdio.h>
+#include <string.h>
+
+#include "wb.h"
+
+void wb_plot_show(pv_wb *wb, const pv_plotreq *rq)
+{
+	wb->req = *rq;
+	wb->have_req = 1;
+	wb->plot_dirty = 1;
+}
+
+static void title(const pv_wb *wb, char *t, size_t n)
+{
+	int i;
+	size_t len;
+	snprintf(t, n, "Plot");
+	if (!wb->have_req)
+		return;
+	for (i = 0; i < wb->req.n; i++) {
+		len = strlen(t);
+		snprintf(t + len, n - len, "%s%s", i ? ", " : ": ", wb->req.src[i]);
+	}
+}
+
+/* Draw the canvas again when something changed. */
+static void render(pv_wb *wb, int w, int h)
+{
+	pv_err e;
+	if (!wb->plot_dirty && wb->cv && wb->cv->w == w && wb->cv->h == h)
+		return;
+	wb->plot_dirty = 0;
+	wb->plot_msg[0] = '\0';
+	if (!wb->cv)
+		wb->cv = pv_canvas_new(w, h);
+	else if (wb->cv->w != w || wb->cv->h != h)
+		pv_canvas_resize(wb->cv, w, h);
+	if (!wb->cv || wb->cv->w != w || wb->cv->h != h) {
+		snprintf(wb->plot_msg, sizeof wb->plot_msg, "out of memory");
+		return;
+	}
+	pv_err_clear(&e);
+	if (!wb->have_req) {
+		pv_canvas_clear(wb->cv);
+		snprintf(wb->plot_msg, sizeof wb->plot_msg, "the newest result "
+			 "is plotted here; plot OBJ... chooses");
+		return;
+	}
+	if (pv_plot_request(wb->c->ws, &wb->req, wb->cv, &e) != PV_OK)
+		snprintf(wb->plot_msg, sizeof wb->plot_msg, "%s", e.msg);
+}
+
+void wb_plot_draw(pv_wb *wb)
+{
+	const wb_rect *r = &wb->r[WB_PLOT];
+	char t[256];
+	int x, y, w = r->w - 2, h = r->h - 2;
+	title(wb, t, sizeof t);
+	wb_box(wb, r, t, wb->focus == WB_FOCUS_PLOT);
+	if (w < 1 || h < 1)
+		return;
+	render(wb, w, h);
+	if (wb->plot_msg[0]) {
+		/* the message, wrapped to the pane */
+		const char *p = wb->plot_msg;
+		int row = h / 2 - 1;
+		while (*p && row < h) {
+			int n = (int)strlen(p);
+			if (n > w) {
+				n = w;
+				while (n > 1 && p[n] != ' ')
+					n--;
+				if (n <= 1)
+					n = w;
+			}
+			mvaddnstr(r->y + 1 + row++, r->x + 1, p, n);
+			p += n;
+			while (*p == ' ')
+				p++;
+		}
+		return;
+	}
+	for (y = 0; y < h; y++)
+		for (x = 0; x < w; x++) {
+			char ch = pv_canvas_get(wb->cv, x, y);
+			if (ch != ' ')
+				mvaddch(r->y + 1 + y, r->x + 1 + x,
+					(chtype)(unsigned char)ch |
+						(chtype)wb_attr(wb, pv_canvas_attr(wb->cv, x, y)));
+		}
+}
+
+/* The plot pane has no keys of its own: axes and ranges are chosen by
+ * typing a plot command, so the journal records them. */
+int wb_plot_key(pv_wb *wb, int ch)
+{
+	(void)wb;
+	(void)ch;
+	return 0;
+}
