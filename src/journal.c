@@ -145,8 +145,11 @@ void pv_journal_close(pv_journal *j)
 	int i;
 	if (!j)
 		return;
-	if (j->f)
+	if (j->f) {
 		fclose(j->f);
+		if (j->n == 0) /* nothing typed: nothing to recover */
+			remove(j->path);
+	}
 	for (i = 0; i < j->n; i++)
 		free(j->v[i].text);
 	free(j->v);
@@ -225,6 +228,20 @@ void pv_journal_script(const pv_journal *j, pv_buf *b)
 			pv_buf_printf(b, "%s\n", j->v[i].text);
 }
 
+/* Whether a journal file holds a statement (a line that is no comment). */
+static int has_statement(const char *path)
+{
+	FILE *f = fopen(path, "r");
+	char line[256];
+	int r = 0;
+	if (!f)
+		return 0;
+	while (!r && fgets(line, sizeof line, f))
+		r = line[0] != '#' && line[0] != '\n';
+	fclose(f);
+	return r;
+}
+
 int pv_journal_last(const char *dir, const char *skip, char *path, size_t n)
 {
 	int m, i, r = -1;
@@ -232,7 +249,7 @@ int pv_journal_last(const char *dir, const char *skip, char *path, size_t n)
 	for (i = m - 1; i >= 0; i--) {
 		char p[1100];
 		snprintf(p, sizeof p, "%s/%s", dir, v[i]);
-		if (skip && strcmp(p, skip) == 0)
+		if ((skip && strcmp(p, skip) == 0) || !has_statement(p))
 			continue;
 		snprintf(path, n, "%s", p);
 		r = 0;

@@ -44,8 +44,9 @@ void pv_journal_settle(pv_journal *j, const pv_ctx *c);
  * comments, then one statement per line). */
 void pv_journal_script(const pv_journal *j, pv_buf *b);
 
-/* The newest journal file in dir other than skip (may be NULL), into
- * path; returns 0, or -1 when there is none. */
+/* The newest journal file in dir other than skip (may be NULL) that holds
+ * a statement, into path; returns 0, or -1 when there is none.  (A
+ * journal closed with no statement is removed.) */
 int pv_journal_last(const char *dir, const char *skip, char *path, size_t n);
 
 /* Read a journal file: its statements that did not fail (without quit,

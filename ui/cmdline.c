@@ -94,6 +94,9 @@ static void on_line(char *line)
 		if (cw->sess->hist[0])
 			append_history(1, cw->sess->hist);
 	}
+	/* the line is taken: show an empty prompt while it runs */
+	rl_replace_line("", 0);
+	rl_point = rl_end = rl_mark = 0;
 	wb_run(cw, line);
 	free(line);
 }
@@ -115,8 +118,8 @@ void wb_cmd_init(pv_wb *wb)
 	rl_completion_display_matches_hook = show_matches;
 	pv_ui_rl_completion(wb->c);
 	using_history();
-	if (wb->sess->hist[0])
-		read_history(wb->sess->hist);
+	if (wb->sess->hist[0] && read_history(wb->sess->hist) != 0)
+		write_history(wb->sess->hist); /* append_history needs a file */
 	rl_callback_handler_install(PROMPT, on_line);
 	/* after readline read its init file: never wait for more of a key
 	 * sequence (whole sequences are queued), never ring a bell */

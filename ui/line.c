@@ -56,8 +56,8 @@ int pv_ui_line(pv_ctx *c, int recover)
 	pv_ui_rl_completion(c);
 	signal(SIGINT, on_sigint);
 	using_history();
-	if (s.hist[0])
-		read_history(s.hist);
+	if (s.hist[0] && read_history(s.hist) != 0)
+		write_history(s.hist); /* append_history needs a file */
 	if (recover) {
 		pv_err e;
 		pv_err_clear(&e);

@@ -95,6 +95,17 @@ int main(void)
 	pt_ok(pv_journal_last(dir, first, path, sizeof path) == 0 &&
 	      strstr(path, "session-20000101") != NULL, "skipping it gives the "
 	      "older one");
+	{
+		pv_journal *j2;
+		char p2[1100];
+		pt_ok(pv_journal_open(&j2, dir, "/", &e) == PV_OK, "a journal "
+		      "with no statement");
+		snprintf(p2, sizeof p2, "%s", pv_journal_path(j2));
+		pt_ok(pv_journal_last(dir, NULL, path, sizeof path) == 0 &&
+		      strcmp(path, first) == 0, "is not the one to recover");
+		pv_journal_close(j2);
+		pt_ok(access(p2, F_OK) != 0, "and is removed when closed");
+	}
 	pt_ok(pv_journal_last("/nonexistent", NULL, path, sizeof path) == -1,
 	      "no journal in a missing folder");
 	pt_ok(pv_journal_load("/nonexistent/j.pave", &b, cwd, sizeof cwd, &e) ==

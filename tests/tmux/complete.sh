@@ -1,0 +1,53 @@
+#!/bin/sh
+# complete.sh - Tab completion on the workbench's command line: command
+# names, keys, key values, scale words, object names; Tab on an empty line
+# moves between panes; Ctrl-C cancels the line; history with Up.
+. "$top_srcdir/tests/tmux/lib.sh"
+start c 100 30
+wait_for c "pave>" || { not_ok "no prompt"; done_testing; exit 1; }
+type_line c "Pdemo = load data/surveys/demo_two_track.csv"
+wait_for c "Plot: Pdemo" > /dev/null
+keys c -l "st = sta"; keys c Tab
+wait_for c "pave> st = stats" 3 && ok "a command name" || not_ok "command: $(cmdline c)"
+keys c -l "Pd"; keys c Tab
+wait_for c "pave> st = stats Pdemo" 3 && ok "an object name" || not_ok "object: $(cmdline c)"
+keys c Enter
+wait_for c "st: statistics of Pdemo" && ok "the completed line runs" || not_ok "run"
+keys c -l "plot Pdemo logl"; keys c Tab
+wait_for c "pave> plot Pdemo loglog" 3 && ok "a scale word of plot" || not_ok "scale: $(cmdline c)"
+keys c -l "tit"; keys c Tab
+wait_for c "pave> plot Pdemo loglog title=" 3 && ok "a key, with its =" || not_ok "key: $(cmdline c)"
+keys c C-c
+sleep 0.3
+[ "$(cmdline c)" = "pave>" ] && ok "Ctrl-C cancels the line" || not_ok "Ctrl-C: '$(cmdline c)'"
+screen c | grep -q "line cancelled" && ok "and says so" || not_ok "no message"
+keys c -l "load x format=e"; keys c Tab
+wait_for c "pave> load x format=erd" 3 && ok "a key value" || not_ok "value: $(cmdline c)"
+keys c C-c
+keys c -l "load data/surveys/demo_two"; keys c Tab
+wait_for c "pave> load data/surveys/demo_two_track.csv" 3 && ok "a file name" || not_ok "file: $(cmdline c)"
+keys c C-c
+keys c -l "s"; keys c Tab; sleep 0.2; keys c Tab
+wait_for c "matches:" 3 && ok "several matches listed on the status line" || not_ok "matches"
+keys c C-c
+sleep 0.2
+keys c Up
+wait_for c "pave> st = stats Pdemo" 3 && ok "Up recalls the history" || not_ok "history: $(cmdline c)"
+keys c C-c
+sleep 0.2
+keys c Tab
+sleep 0.2
+keys c Tab
+sleep 0.2
+screen c | grep -qE "Objects" && ok "Tab on an empty line: panes" || not_ok "focus"
+keys c Up
+wait_for c "plotting Pdemo" 3 && ok "Up in the object list chooses the object to plot" || not_ok "object list"
+keys c -l "echo typed"
+keys c Enter
+wait_for c "> echo typed" 3 && ok "typing in another pane types a command" || not_ok "typing"
+keys c F10
+n=0; while [ ! -f "$work/c.status" ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+[ -f "$work/c.status" ] && ok "F10 quits" || not_ok "F10"
+[ -s "$work/state/pave/history" ] && grep -q "st = stats Pdemo" "$work/state/pave/history" \
+	&& ok "the history is kept in the state directory" || not_ok "history file"
+done_testing
