@@ -64,9 +64,6 @@ static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		rc = pv_save_erd(o, path, e);
 	else if (o->ops && o->ops->save && !has_suffix(path, ".csv"))
 		rc = o->ops->save(o, path, e);
-	else if (o->ncols == 0)
-		rc = pv_err_set(e, PV_EARG, "'%s' has no table to save as CSV",
-				s->args[0].text);
 	else
 		rc = pv_save_csv(o, path, e);
 	if (rc != PV_OK)

@@ -264,9 +264,9 @@ static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		snprintf(vs, sizeof vs, "%.10g", f->v);
 		snprintf(ws, sizeof ws, "%.10g", want);
 		return pv_err_set(e, PV_ECHECK, "check failed: %s = %s%s%s, "
-				  "expected %s within %s", s->args[0].text, vs,
+				  "expected %s %s%s", s->args[0].text, vs,
 				  f->unit[0] ? " " : "", f->unit, ws,
-				  ts ? ts : "0");
+				  ts ? "within " : "exactly", ts ? ts : "");
 	}
 	pv_out(c, "check %s = ", s->args[0].text);
 	pv_outnum(c, f->v);

@@ -118,9 +118,12 @@ pv_status pv_lookup_field(const pv_ctx *c, const char *ref,
 		pv_buf b;
 		int i;
 		pv_buf_init(&b);
-		for (i = 0; i < o->nfields && i < 40; i++)
+		for (i = 0; i < o->nfields && i < 12; i++)
 			pv_buf_printf(&b, "%s%s", i ? ", " : "",
 				      o->fields[i].name);
+		if (o->nfields > 12)
+			pv_buf_printf(&b, ", ... (%d in all; info %s lists "
+				      "them)", o->nfields, name);
 		pv_err_set(e, PV_ENOTFOUND, "'%s' has no field '%s'%s%s", name,
 			   dot + 1, o->nfields ? "; fields: " : " (it has no fields)",
 			   b.s ? b.s : "");

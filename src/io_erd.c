@@ -246,8 +246,9 @@ static pv_status read_data(pv_lines *rd, const char *path, const erdhead *h,
 			if (got == total)
 				return pv_err_set(e, PV_EFORMAT, "%s:%d: more data "
 						  "than the header's %ld samples "
-						  "of %ld channels", path,
-						  rd->line, h->ns, h->nch);
+						  "of %ld channel%s", path,
+						  rd->line, h->ns, h->nch,
+						  h->nch == 1 ? "" : "s");
 			cols[got % h->nch][got / h->nch] = v * fac[got % h->nch];
 			if (got % h->nch == 0)
 				lines[got / h->nch] = rd->line;
@@ -271,8 +272,9 @@ static pv_status read_data(pv_lines *rd, const char *path, const erdhead *h,
 	}
 	if (got != total)
 		return pv_err_set(e, PV_EFORMAT, "%s:%d: %ld numbers, expected "
-				  "%ld (%ld samples of %ld channels)", path,
-				  rd->line, got, total, h->ns, h->nch);
+				  "%ld (%ld samples of %ld channel%s)", path,
+				  rd->line, got, total, h->ns, h->nch,
+				  h->nch == 1 ? "" : "s");
 	return PV_OK;
 }
 

@@ -176,6 +176,10 @@ static pv_status length_factor(const char *path, int line, const char *u,
 	if (pv_unit_find(u, 1, &k, f) == PV_OK && k == PV_Q_LENGTH)
 		return PV_OK;
 	pv_units_list(PV_Q_LENGTH, list, sizeof list);
+	if (pv_unit_find(u, 1, &k, f) == PV_OK && line > 0)
+		return pv_err_set(e, PV_EUNIT, "%s:%d: '%s' is a unit of %s, "
+				  "expected a length unit (%s)", path, line, u,
+				  pv_qkind_name(k), list);
 	if (line > 0)
 		return pv_err_set(e, PV_EUNIT, "%s:%d: unknown length unit "
 				  "'%s'; length units: %s", path, line, u, list);

@@ -333,6 +333,19 @@ void pv_obj_csv(const pv_obj *o, pv_buf *b)
 {
 	size_t r;
 	int i;
+	if (o->ncols == 0) { /* an object of fields only: one row each */
+		pv_buf_puts(b, "field,value,unit\n");
+		for (i = 0; i < o->nfields; i++) {
+			const pv_field *f = &o->fields[i];
+			pv_buf_printf(b, "%s,", f->name);
+			if (f->str)
+				pv_buf_puts(b, f->str);
+			else
+				pv_buf_num(b, f->v, 17);
+			pv_buf_printf(b, ",%s\n", f->unit);
+		}
+		return;
+	}
 	for (i = 0; i < o->ncols; i++) {
 		if (i)
 			pv_buf_putc(b, ',');
