@@ -40,3 +40,9 @@ $(srcdir)/man/pave.1: $(MAN_PARTS:%=$(srcdir)/%)
 bench: $(bench_programs)
 	@for b in $(bench_programs); do ./$$b || exit 1; done
 .PHONY: bench
+
+# Folders in EXTRA_DIST are copied whole: drop what an in-tree build left.
+dist-hook:
+	find $(distdir)/tests $(distdir)/scripts $(distdir)/data \
+		\( -name '*.log' -o -name '*.trs' -o -name '.logdir' \) \
+		-exec rm -f {} +

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "config.h"
+#include "fftplan.h"
 #include "pave.h"
 #include "../ui/ui.h"
 
@@ -146,13 +147,14 @@ int main(int argc, char **argv)
 		case 'k': keep = 1; break;
 		case 'L': line_mode = 1; break;
 		case 'i': inter = 1; break;
-		case 'C': list_commands(); return 0;
-		case 'h': usage(stdout); return 0;
-		case 'V': version(); return 0;
+		case 'C': list_commands(); status = 0; goto out;
+		case 'h': usage(stdout); status = 0; goto out;
+		case 'V': version(); status = 0; goto out;
 		default:
 			fprintf(stderr, "Try 'pave --help' for more "
 				"information.\n");
-			return 2;
+			status = 2;
+			goto out;
 		}
 	}
 	for (i = optind; i < argc; i++) {
@@ -162,7 +164,8 @@ int main(int argc, char **argv)
 	c = pv_ctx_new();
 	if (!c) {
 		fprintf(stderr, "pave: out of memory\n");
-		return 1;
+		status = 1;
+		goto out;
 	}
 	c->write = write_stdout;
 	c->report = report_stderr;
@@ -184,6 +187,8 @@ int main(int argc, char **argv)
 	}
 	fflush(stdout);
 	pv_ctx_free(c);
+	pv_fft_cleanup();
+out:
 	free(kinds);
 	free(args);
 	return status;
