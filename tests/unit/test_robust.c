@@ -12,6 +12,8 @@
 #include "io_survey.h"
 #include "session.h"
 
+#include <gsl/gsl_sf_bessel.h>
+
 static unsigned long long seed = 88172645463325252ull;
 
 static unsigned rnd(void)
@@ -75,6 +77,12 @@ int main(int argc, char **argv)
 	pv_gsl_install();
 	if (!c || !mkdtemp(dir))
 		return 1;
+	/* GSL's default handler would abort here (K1 of a negative number is
+	 * a domain error); ours records the error and returns */
+	pv_gsl_clear();
+	(void)gsl_sf_bessel_K1(-1.0);
+	pt_ok(pv_gsl_last() != NULL, "a GSL domain error is recorded, not "
+	      "fatal: %s", pv_gsl_last() ? pv_gsl_last() : "(none)");
 	/* run in the scratch folder, where `save` may write what it likes,
 	 * with the test data linked in */
 	if (top) {
