@@ -86,7 +86,8 @@ int pv_ui_line(pv_ctx *c)
 	using_history();
 	if (have_hist) {
 		snprintf(hist, sizeof hist, "%s/history", dir);
-		read_history(hist);
+		if (read_history(hist) != 0)
+			write_history(hist); /* append_history needs the file */
 	}
 	while (!c->quit && (line = readline("pave> ")) != NULL) {
 		if (line[0]) {
