@@ -12,6 +12,7 @@ EXTRA_DIST =
 dist_man_MANS = man/pave.1 man/pave-formats.5
 CLEANFILES =
 bench_programs =
+EXTRA_PROGRAMS =
 
 # man/pave.1 is assembled from its parts, one per command group, so each
 # group's commands are documented beside the others of the group; the
@@ -37,6 +38,7 @@ $(srcdir)/man/pave.1: $(MAN_PARTS:%=$(srcdir)/%)
 	$(AM_V_GEN)cat $(MAN_PARTS:%=$(srcdir)/%) > $@.tmp && mv $@.tmp $@
 
 # Benchmarks are run by hand (make bench), never as tests.
+CLEANFILES += $(EXTRA_PROGRAMS)
 bench: $(bench_programs)
 	@for b in $(bench_programs); do ./$$b || exit 1; done
 .PHONY: bench

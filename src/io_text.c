@@ -289,15 +289,17 @@ static pv_status data_line(const char *path, int line, char **f, int nf,
 				  "found %d", path, line, L->ncol, nf);
 	for (i = 0; i < nf; i++) {
 		double v;
-		if (nonfinite_word(f[i]))
-			return pv_err_set(e, PV_EFORMAT, "%s:%d: column %d: "
-					  "'%s' is not a finite number", path,
-					  line, i + 1, f[i]);
-		if (!is_number(f[i]))
+		size_t k = pv_number_scan(f[i], &v);
+		if (k == 0 || f[i][k] != '\0') {
+			if (nonfinite_word(f[i]))
+				return pv_err_set(e, PV_EFORMAT, "%s:%d: column "
+						  "%d: '%s' is not a finite "
+						  "number", path, line, i + 1,
+						  f[i]);
 			return pv_err_set(e, PV_EFORMAT, "%s:%d: column %d: "
 					  "'%.40s' is not a number", path, line,
 					  i + 1, f[i]);
-		pv_number_scan(f[i], &v);
+		}
 		if (!isfinite(v))
 			return pv_err_set(e, PV_EFORMAT, "%s:%d: column %d: "
 					  "'%.40s' is out of range", path, line,

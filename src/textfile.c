@@ -64,7 +64,7 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 		if (!r->s)
 			return fail(r, e, "out of memory");
 	}
-	c = getc(r->f);
+	c = getc_unlocked(r->f);
 	if (c == EOF) {
 		if (ferror(r->f))
 			return fail(r, e, "read error");
@@ -88,7 +88,7 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 			r->cap *= 2;
 		}
 		r->s[n++] = (char)c;
-		c = getc(r->f);
+		c = getc_unlocked(r->f);
 	}
 	if (n && r->s[n - 1] == '\r')
 		n--;

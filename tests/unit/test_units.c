@@ -1,6 +1,8 @@
 /* test_units.c - units and quantities (src/units.c). */
 #include "../lib/ptest.h"
 
+#include <stdlib.h>
+
 #include "status.h"
 #include "units.h"
 
@@ -76,6 +78,27 @@ int main(void)
 		pt_ok(pv_number_scan("5.", &v) == 2 && v == 5.0, "trailing point");
 		pt_ok(pv_number_scan("1e", &v) == 1 && v == 1.0,
 		      "an e without digits is not an exponent");
+	}
+	/* the fast decimal path rounds exactly as strtod does */
+	{
+		unsigned long long x = 12345;
+		int i, bad = 0;
+		char txt[64];
+		for (i = 0; i < 200000; i++) {
+			double a, b;
+			x = x * 6364136223846793005ull + 1442695040888963407ull;
+			snprintf(txt, sizeof txt, "%s%llu.%0*llue%d",
+				 (x >> 7) & 1 ? "-" : "", (x >> 40) % 100000,
+				 (int)((x >> 20) % 12 + 1),
+				 (x >> 3) % 1000000000000ull,
+				 (int)((x >> 50) % 40) - 20);
+			pv_number_scan(txt, &a);
+			b = strtod(txt, NULL);
+			if (a != b && bad++ < 3)
+				pt_ok(0, "'%s': %.17g vs strtod %.17g", txt, a, b);
+		}
+		pt_ok(bad == 0, "200000 random decimals read as strtod reads "
+		      "them (%d differ)", bad);
 	}
 	/* unit names by kind */
 	pt_str(pv_qkind_si(PV_Q_PSD), "m3", "SI unit of spectral density");
