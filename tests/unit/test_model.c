@@ -1,0 +1,324 @@
+/* test_model.c - the generic model and the builders: complex LU against
+ * residuals; the sdof receptances against the closed forms 3.1.3-3.1.5 and
+ * 3.2.4; the half car's matrices against the thesis' 3.4.3-3.4.6; the
+ * full car's static check (all four wheels up 1 -> heave 1, no pitch or
+ * roll) and its reduction to the half car; the adjoint receptance against
+ * the forward solve; modes against closed forms. */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../lib/ptest.h"
+#include "clu.h"
+#include "model.h"
+#include "vehicle.h"
+
+#define PI 3.14159265358979323846
+
+static double urand(unsigned *s)
+{
+	*s = *s * 1103515245u + 12345u;
+	return ((*s >> 8) & 0xffffff) / 16777216.0 - 0.5;
+}
+
+static void test_clu(void)
+{
+	unsigned seed = 7;
+	int n = 7, i, j, piv[PV_CLU_MAXN];
+	double ar[64], ai[64], fr[64], fi[64], br[8], bi[8], xr[8], xi[8];
+	double worst = 0, worst_t = 0;
+	for (i = 0; i < n * n; i++) {
+		ar[i] = fr[i] = urand(&seed);
+		ai[i] = fi[i] = urand(&seed);
+	}
+	for (i = 0; i < n; i++) {
+		br[i] = xr[i] = urand(&seed);
+		bi[i] = xi[i] = urand(&seed);
+	}
+	pt_ok(pv_clu_factor(n, fr, fi, piv) == 0, "factor a random 7x7");
+	pv_clu_solve(n, fr, fi, piv, xr, xi);
+	for (i = 0; i < n; i++) {
+		double complex s = 0;
+		for (j = 0; j < n; j++)
+			s += (ar[i * n + j] + I * ai[i * n + j]) *
+			     (xr[j] + I * xi[j]);
+		worst = fmax(worst, cabs(s - (br[i] + I * bi[i])));
+	}
+	pt_ok(worst < 1e-13, "A x = b residual %g", worst);
+	for (i = 0; i < n; i++) {
+		xr[i] = br[i];
+		xi[i] = bi[i];
+	}
+	pv_clu_solve_t(n, fr, fi, piv, xr, xi);
+	for (i = 0; i < n; i++) {
+		double complex s = 0;
+		for (j = 0; j < n; j++)
+			s += (ar[j * n + i] + I * ai[j * n + i]) *
+			     (xr[j] + I * xi[j]);
+		worst_t = fmax(worst_t, cabs(s - (br[i] + I * bi[i])));
+	}
+	pt_ok(worst_t < 1e-13, "A^T y = c residual %g", worst_t);
+	for (i = 0; i < n * n; i++)
+		fr[i] = fi[i] = 0;
+	pt_ok(pv_clu_factor(n, fr, fi, piv) == -1, "singular matrix refused");
+}
+
+static double complex alpha1(const pv_vehicle *v, const char *out, double f,
+			     int input)
+{
+	pv_model m;
+	pv_outrow o;
+	pv_model_ws ws;
+	pv_err e;
+	double ar[4], ai[4];
+	if (pv_vehicle_build(v, &m, &e) || pv_vehicle_output(v, out, &o, &e) ||
+	    pv_model_receptance(&m, &o, 2 * PI * f, &ws, ar, ai, &e)) {
+		printf("# %s: %s\n", out, e.msg);
+		return NAN;
+	}
+	return ar[input] + I * ai[input];
+}
+
+static void test_sdof(void)
+{
+	pv_vehicle v;
+	double worst[4] = {0}, fn = 1.5, z = 0.1;
+	int k;
+	pv_vehicle_default(&v, PV_VM_SDOF);
+	for (k = 0; k < 200; k++) {
+		double f = 0.05 * pow(1.04, k);
+		double complex den = fn * fn - f * f + I * 2 * z * f * fn;
+		double complex X = (fn * fn + I * 2 * z * f * fn) / den; /* 3.1.4 */
+		double complex w = I * 2 * PI * f;
+		worst[0] = fmax(worst[0], cabs(alpha1(&v, "body.disp", f, 0) - X) /
+						  cabs(X));
+		worst[1] = fmax(worst[1], cabs(alpha1(&v, "body.vel", f, 0) -
+					       w * X) / cabs(w * X));
+		worst[2] = fmax(worst[2], cabs(alpha1(&v, "body.acc", f, 0) -
+					       w * w * X) / cabs(w * w * X));
+		worst[3] = fmax(worst[3], cabs(alpha1(&v, "travel", f, 0) -
+					       f * f / den) / cabs(f * f / den));
+	}
+	pt_ok(worst[0] < 1e-13, "sdof body.disp = X of eq 3.1.4 (%g)", worst[0]);
+	pt_ok(worst[1] < 1e-13, "sdof body.vel = i 2pi f X, eq 3.1.3 (%g)",
+	      worst[1]);
+	pt_ok(worst[2] < 1e-13, "sdof body.acc = -4pi^2 f^2 X (%g)", worst[2]);
+	pt_ok(worst[3] < 1e-12, "sdof travel = eq 3.1.5 (%g)", worst[3]);
+
+	pv_vehicle_default(&v, PV_VM_SDOF2);
+	worst[0] = worst[1] = 0;
+	for (k = 0; k < 100; k++) {
+		double f = 0.1 * pow(1.05, k);
+		double complex X = (fn * fn + I * 2 * z * f * fn) /
+				   (fn * fn - f * f + I * 2 * z * f * fn);
+		worst[0] = fmax(worst[0], cabs(alpha1(&v, "body.disp", f, 0) -
+					       X / 2) / cabs(X / 2));
+		worst[1] = fmax(worst[1], cabs(alpha1(&v, "body.disp", f, 1) -
+					       X / 2) / cabs(X / 2));
+	}
+	pt_ok(worst[0] < 1e-13 && worst[1] < 1e-13,
+	      "sdof2 alpha1 = alpha2 = X/2, eq 3.2.4 (%g, %g)", worst[0],
+	      worst[1]);
+}
+
+/* The thesis' half-car matrix 3.4.4 written out, order [zu1, z, th, zu2]. */
+static void thesis_344(double c1, double c2, double ct1, double ct2,
+		       double l1, double l2, double *C)
+{
+	double up[4][4] = {
+		{ct1 + c1, -c1, -l1 * c1, 0},
+		{0, c1 + c2, c1 * l1 - c2 * l2, -c2},
+		{0, 0, c1 * l1 * l1 + c2 * l2 * l2, c2 * l2},
+		{0, 0, 0, ct2 + c2}};
+	int i, j;
+	for (i = 0; i < 4; i++)
+		for (j = 0; j < 4; j++)
+			C[i * 4 + j] = j >= i ? up[i][j] : up[j][i];
+}
+
+static void test_half_matrices(void)
+{
+	pv_vehicle v;
+	pv_model m;
+	pv_err e;
+	double C[16], K[16], dc = 0, dk = 0;
+	const double *p;
+	int i;
+	pv_vehicle_default(&v, PV_VM_HALF);
+	p = v.p;
+	pt_ok(pv_vehicle_build(&v, &m, &e) == PV_OK, "build half car");
+	thesis_344(p[PV_P_C1], p[PV_P_C2], p[PV_P_CT1], p[PV_P_CT2],
+		   p[PV_P_L1], p[PV_P_L2], C);
+	thesis_344(p[PV_P_K1], p[PV_P_K2], p[PV_P_KT1], p[PV_P_KT2],
+		   p[PV_P_L1], p[PV_P_L2], K);
+	for (i = 0; i < 16; i++) {
+		dc = fmax(dc, fabs(C[i] - m.C[i]));
+		dk = fmax(dk, fabs(K[i] - m.K[i]));
+	}
+	pt_ok(dc < 1e-9, "half car C = thesis 3.4.4 (%g)", dc);
+	pt_ok(dk < 1e-6, "half car K = 3.4.4 with k for c (%g)", dk);
+	pt_ok(m.M[0] == p[PV_P_MU1] && m.M[5] == p[PV_P_M] &&
+	      m.M[10] == p[PV_P_IP] && m.M[15] == p[PV_P_MU2],
+	      "M = diag(mu1, m, ip, mu2), eq 3.4.3");
+	pt_ok(m.bk[0][0] == p[PV_P_KT1] && m.bc[0][0] == p[PV_P_CT1] &&
+	      m.bk[1][3] == p[PV_P_KT2] && m.bc[1][3] == p[PV_P_CT2],
+	      "inputs eq 3.4.5, 3.4.6");
+}
+
+static void test_full_static(void)
+{
+	pv_vehicle v;
+	pv_model m;
+	pv_model_ws ws;
+	pv_err e;
+	double sr[7] = {0}, qr[7], qi[7], worst = 0;
+	int r, i;
+	pv_vehicle_default(&v, PV_VM_FULL);
+	v.p[pv_vparam_find("k1l")] = 21e3; /* asymmetry must not matter */
+	v.p[PV_P_KARB1] = 5e3;
+	pt_ok(pv_vehicle_build(&v, &m, &e) == PV_OK, "build full car");
+	pv_model_factor(&m, 0, &ws, &e);
+	for (r = 0; r < 4; r++) {
+		pv_model_solve(&m, 0, r, &ws, qr, qi);
+		for (i = 0; i < 7; i++)
+			sr[i] += qr[i];
+	}
+	for (i = 0; i < 7; i++)
+		worst = fmax(worst, fabs(sr[i] - (i == 0 || i > 2 ? 1 : 0)));
+	pt_ok(worst < 1e-12, "four wheels up 1: heave 1, pitch 0, roll 0, "
+	      "wheels 1 (%g)", worst);
+}
+
+/* Full car of twice the half car's masses, both wheels of an axle driven
+ * together: its centre-line receptances equal the half car's. */
+static void test_full_vs_half(void)
+{
+	pv_vehicle h, f;
+	const char *outs[] = {"body.acc", "point(x=0.4).acc", "pitch.acc",
+			      "spring(front).force", "tyre(rear).force",
+			      "travel(rear)", "wheel(front).acc"};
+	int k, o;
+	double worst = 0;
+	pv_vehicle_default(&h, PV_VM_HALF);
+	pv_vehicle_convert(&h, PV_VM_FULL, &f);
+	f.p[PV_P_IR] = 260;
+	for (o = 0; o < 7; o++)
+		for (k = 0; k < 40; k++) {
+			double fr = 0.2 * pow(1.15, k);
+			double complex a1 = alpha1(&h, outs[o], fr, 0);
+			double complex a2 = alpha1(&h, outs[o], fr, 1);
+			double complex b1 = alpha1(&f, outs[o], fr, 0) +
+					    alpha1(&f, outs[o], fr, 2);
+			double complex b2 = alpha1(&f, outs[o], fr, 1) +
+					    alpha1(&f, outs[o], fr, 3);
+			double d = fmax(cabs(a1 - b1) / cabs(a1),
+					cabs(a2 - b2) / cabs(a2));
+			worst = fmax(worst, d);
+		}
+	pt_ok(worst < 1e-10, "full car, axle wheels together = half car "
+	      "(%g)", worst);
+}
+
+static void test_adjoint(void)
+{
+	pv_vehicle v;
+	pv_model m;
+	pv_outrow o;
+	pv_model_ws ws;
+	pv_err e;
+	double ar[4], ai[4], qr[7], qi[7], worst = 0, w = 2 * PI * 3.7;
+	int r, i;
+	pv_vehicle_default(&v, PV_VM_FULL);
+	pv_vehicle_build(&v, &m, &e);
+	pv_vehicle_output(&v, "sill(x=0.3,y=-0.5).acc", &o, &e);
+	pv_model_factor(&m, w, &ws, &e);
+	pv_model_alpha(&m, &o, w, &ws, ar, ai);
+	for (r = 0; r < 4; r++) {
+		double complex s = 0;
+		pv_model_solve(&m, w, r, &ws, qr, qi);
+		for (i = 0; i < 7; i++)
+			s += (o.d0[i] + I * w * o.d1[i] - w * w * o.d2[i]) *
+			     (qr[i] + I * qi[i]);
+		worst = fmax(worst, cabs(s - (ar[r] + I * ai[r])) / cabs(s));
+	}
+	pt_ok(worst < 1e-13, "transposed solve = forward solve (%g)", worst);
+}
+
+static void test_outputs_errors(void)
+{
+	pv_vehicle v;
+	pv_outrow o;
+	pv_err e;
+	pv_vehicle_default(&v, PV_VM_HALF);
+	pt_ok(pv_vehicle_output(&v, "roll.acc", &o, &e) == PV_EARG &&
+	      strstr(e.msg, "half model has no roll"), "half car: no roll");
+	pt_ok(pv_vehicle_output(&v, "body.jerk", &o, &e) == PV_EARG &&
+	      strstr(e.msg, "'jerk' is not a quantity"), "bad quantity");
+	pt_ok(pv_vehicle_output(&v, "spring(left).force", &o, &e) == PV_EARG &&
+	      strstr(e.msg, "'left' is not a wheel"), "bad wheel");
+	pt_ok(pv_vehicle_output(&v, "bonnet.acc", &o, &e) == PV_EARG &&
+	      strstr(e.msg, "unknown output 'bonnet.acc'"), "unknown output");
+	pt_ok(pv_vehicle_output(&v, "point(x=0.4, y=1).acc", &o, &e) ==
+		      PV_EARG, "half car point with y refused");
+	pt_ok(pv_vehicle_output(&v, "point(x=40cm).acc", &o, &e) == PV_OK &&
+	      fabs(o.d2[2] - 0.4) < 1e-15 && !strcmp(o.unit, "m/s2"),
+	      "point(x=40cm).acc");
+	pv_vehicle_default(&v, PV_VM_SDOF);
+	pt_ok(pv_vehicle_output(&v, "tyre.force", &o, &e) == PV_EARG,
+	      "sdof has no tyre");
+}
+
+static void test_modes(void)
+{
+	pv_vehicle v;
+	pv_model m;
+	pv_modes md;
+	pv_err e;
+	double fn = 1.5, z = 0.1;
+	pv_vehicle_default(&v, PV_VM_SDOF);
+	pv_vehicle_build(&v, &m, &e);
+	pt_ok(pv_model_modes(&m, &md, &e) == PV_OK, "sdof modes");
+	pt_ok(md.nd == 1, "one damped mode");
+	pt_rel(md.fn[0], fn, 1e-12, "sdof |lambda|/2pi = fn");
+	pt_rel(md.fd[0], fn * sqrt(1 - z * z), 1e-12, "sdof fd = fn sqrt(1-z^2)");
+	pt_rel(md.zeta[0], z, 1e-12, "sdof zeta");
+	pt_rel(md.fu[0], fn, 1e-12, "sdof undamped");
+	v.p[PV_P_ZETA] = 2; /* overdamped: two real eigenvalues */
+	pv_vehicle_build(&v, &m, &e);
+	pv_model_modes(&m, &md, &e);
+	pt_ok(md.nd == 2 && md.fd[0] == 0 && md.fd[1] == 0,
+	      "overdamped: two non-oscillatory modes");
+	pt_rel(md.fn[0] * md.fn[1], fn * fn, 1e-10,
+	       "overdamped: product of the real roots = fn^2");
+	{
+		/* quarter car undamped: roots of the 2-DOF characteristic
+		 * equation mu ms w^4 - (ms (k + kt) + mu k) w^2 + k kt = 0 */
+		double ms = 180, mu = 24.3, k = 17.8e3, kt = 110e3;
+		double a = mu * ms, b = -(ms * (k + kt) + mu * k), c = k * kt;
+		double w1 = sqrt((-b - sqrt(b * b - 4 * a * c)) / (2 * a));
+		double w2 = sqrt((-b + sqrt(b * b - 4 * a * c)) / (2 * a));
+		pv_vehicle_default(&v, PV_VM_QUARTER);
+		pv_vehicle_build(&v, &m, &e);
+		pv_model_modes(&m, &md, &e);
+		pt_rel(md.fu[0], w1 / (2 * PI), 1e-12, "quarter undamped 1");
+		pt_rel(md.fu[1], w2 / (2 * PI), 1e-12, "quarter undamped 2");
+		pt_ok(md.domu[0] == 1 && md.domu[1] == 0,
+		      "quarter: body mode then wheel hop");
+	}
+}
+
+int main(void)
+{
+	pv_gsl_install();
+	test_clu();
+	test_sdof();
+	test_half_matrices();
+	test_full_static();
+	test_full_vs_half();
+	test_adjoint();
+	test_outputs_errors();
+	test_modes();
+	return pt_done();
+}
