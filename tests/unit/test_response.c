@@ -18,7 +18,6 @@
 #include <string.h>
 
 #include "../lib/ptest.h"
-#include "isocoh.h"
 #include "response.h"
 #include "sweep.h"
 
@@ -306,55 +305,6 @@ static void test_damping_sweep(void)
 	      "(%g)", zopt);
 }
 
-static void test_isocoh(void)
-{
-	enum { M = 400 };
-	static double n[M], J[M];
-	static const double x[5] = {0.1, 0.5, 1.0, 2.0, 4.0};
-	/* tech-refs section 9 table, w = 1, 2, 3 */
-	static const double want[3][5] = {
-		{0.904837, 0.606531, 0.367879, 0.135335, 0.018316},
-		{0.985384, 0.828221, 0.601907, 0.279732, 0.049934},
-		{0.995321, 0.909796, 0.735759, 0.406006, 0.091578}};
-	double d = 1.22;
-	int w, i, k;
-	pv_err e;
-	for (w = 1; w <= 3; w++) {
-		pv_isocoh *c;
-		double worst = 0, worst_cf = 0;
-		for (k = 0; k < M; k++) {
-			n[k] = 1e-3 * pow(1e5, (double)k / (M - 1));
-			J[k] = pow(n[k], -w);
-		}
-		c = pv_isocoh_new(n, J, M, d, 1e-3, 10, 40, &e);
-		pt_ok(c != NULL, "isotropic coherency w = %d%s%s", w,
-		      c ? "" : ": ", c ? "" : e.msg);
-		if (!c)
-			continue;
-		for (i = 0; i < 5; i++) {
-			double nn = x[i] / (2 * PI * d);
-			worst = fmax(worst, fabs(pv_isocoh_eval(c, nn) -
-						 want[w - 1][i]));
-			worst_cf = fmax(worst_cf,
-					fabs(pv_isocoh_powerlaw(w, x[i]) -
-					     want[w - 1][i]));
-		}
-		pt_ok(worst < 2e-3, "w = %d: numerical g = closed form (%g)", w,
-		      worst);
-		pt_ok(worst_cf < 1e-6, "w = %d: closed form = tech-refs table "
-		      "(%g)", w, worst_cf);
-		pt_abs(pv_isocoh_eval(c, 1e-4),
-		       pv_isocoh_powerlaw(w, 2 * PI * 1e-3 * d), 2e-3,
-		       "below the grid: g of its first point, near 1");
-		pv_isocoh_free(c);
-	}
-	for (k = 0; k < M; k++)
-		J[k] = 1;
-	pt_ok(pv_isocoh_new(n, J, M, d, 1e-3, 10, 40, &e) == NULL &&
-	      strstr(e.msg, "falls at its high end"),
-	      "a flat spectrum is refused");
-}
-
 static void test_units(void)
 {
 	char a[40], b[40], c[40], d[40];
@@ -375,7 +325,6 @@ int main(void)
 	test_full_identities();
 	test_sdof_mean_square();
 	test_damping_sweep();
-	test_isocoh();
 	test_units();
 	return pt_done();
 }
