@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "args.h"
+#include "cmd_road.h"
 #include "interp.h"
 #include "roadspec.h"
 #include "specobj.h"
@@ -319,9 +320,6 @@ static pv_status road_build(const pv_stmt *s, road_spec *r, pv_err *e)
 	}
 }
 
-/* Fields of a model spectrum object (shared with fit). */
-int pv_road_fields(pv_obj *o, const pv_roadspec *m, int single, double n1,
-		   double n2);
 int pv_road_fields(pv_obj *o, const pv_roadspec *m, int single, double n1,
 		   double n2)
 {
@@ -350,9 +348,6 @@ int pv_road_fields(pv_obj *o, const pv_roadspec *m, int single, double n1,
 	return bad;
 }
 
-/* A model tabulated on [n1, n2] as a spectrum object, or NULL. */
-pv_obj *pv_road_table(const pv_roadspec *m, double n1, double n2,
-		      size_t points);
 pv_obj *pv_road_table(const pv_roadspec *m, double n1, double n2,
 		      size_t points)
 {
@@ -364,9 +359,6 @@ pv_obj *pv_road_table(const pv_roadspec *m, double n1, double n2,
 	return o;
 }
 
-/* band= and points= (default 0.01:10 c/m, 100 points a decade) */
-pv_status pv_road_band(const pv_stmt *s, double *n1, double *n2,
-		       long *points, pv_err *e);
 pv_status pv_road_band(const pv_stmt *s, double *n1, double *n2,
 		       long *points, pv_err *e)
 {
@@ -424,6 +416,9 @@ static const pv_keyspec road_keys[] = {
 	{"route", kw_route}, {"band", NULL}, {"points", NULL},
 	{NULL, NULL}};
 
+static const pv_keyspec fit_keys[] = {
+	{"range", NULL}, {"model", pv_kw_fitmodel}, {NULL, NULL}};
+
 const pv_cmd pv_cmds_road[] = {
 	{"road", cmd_road, 0, 1, "w", road_keys, PV_CMD_MAKES,
 	 "road [two-slope J0= w1= w2= [n0=] | single J0= w= [n0=] | "
@@ -450,5 +445,26 @@ const pv_cmd pv_cmds_road[] = {
 	 "the break n0 is added as a row) and is 0 outside the band. "
 	 "Fields: J0 = J(1/2 pi), Gd = J(0.1), n0, w1, w2 (and w), ms and "
 	 "rms over the band (exact), n1, n2, model, source."},
+	{"fit", pv_cmd_fit, 1, 1, "s", fit_keys, PV_CMD_MAKES,
+	 "fit S [range=] [model=two-slope|single|iso]",
+	 "least-squares fit of eq 4.2.3 (or 4.2.2, or ISO 8608) in log-log "
+	 "over third-octave bands",
+	 "The spectrum S (columns n, J) is averaged over base-10 third-octave "
+	 "bands wholly inside range= (default 0.011:2.83 c/m, the ISO 8608 "
+	 "octave centres, clipped to S); the model is averaged over the same "
+	 "bands exactly and ln(band means) are fitted by least squares. "
+	 "two-slope: J0, w1, w2 with n0 = 1/(2 pi) fixed; single: J0, w; "
+	 "iso: Gd at 0.1 c/m with w = 2. The result is the fitted law "
+	 "tabulated over the bands, with fields J0, Gd, w1, w2 (w), their "
+	 "standard errors J0.se, Gd.se, w1.se, w2.se, bands, resid, and the "
+	 "text fields class (thesis table 5) and iso (ISO 8608 class of "
+	 "Gd)."},
+	{"classify", pv_cmd_classify, 1, 1, "s", fit_keys, PV_CMD_MAKES,
+	 "classify S [range=] [model=two-slope|single|iso]",
+	 "thesis table 5 class and ISO 8608 class of a spectrum, with the rows",
+	 "Fits S as `fit` does, then prints the table 5 class of J(n0) with "
+	 "every table 5 row of that range (and how the fitted w1, w2 compare "
+	 "with the row's mean and standard deviation), and the ISO 8608 "
+	 "class of Gd(0.1 c/m) with its row. Makes the same object as fit."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };
