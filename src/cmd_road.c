@@ -416,6 +416,12 @@ static const pv_keyspec road_keys[] = {
 	{"route", kw_route}, {"band", NULL}, {"points", NULL},
 	{NULL, NULL}};
 
+static const pv_keyspec synth_keys[] = {
+	{"length", NULL}, {"dx", NULL}, {"tracks", NULL}, {"track", NULL},
+	{"coherency", NULL}, {"roll", NULL}, {"seed", NULL},
+	{"method", pv_kw_synth_method}, {"terms", NULL},
+	{"amplitudes", pv_kw_amplitudes}, {NULL, NULL}};
+
 static const pv_keyspec fit_keys[] = {
 	{"range", NULL}, {"model", pv_kw_fitmodel}, {NULL, NULL}};
 
@@ -466,5 +472,26 @@ const pv_cmd pv_cmds_road[] = {
 	 "every table 5 row of that range (and how the fitted w1, w2 compare "
 	 "with the row's mean and standard deviation), and the ISO 8608 "
 	 "class of Gd(0.1 c/m) with its row. Makes the same object as fit."},
+	{"synth", pv_cmd_synth, 1, 1, "s", synth_keys, PV_CMD_MAKES,
+	 "synth S length= dx= [tracks=1|2] [track=] "
+	 "[coherency=isotropic|parkhilovski|G] [roll=R] [seed=] "
+	 "[method=fft|shinozuka] [terms=] [amplitudes=fixed|random]",
+	 "a Gaussian profile (one or two tracks) with the spectrum S",
+	 "FFT random-phase method (default): N = length/dx samples, one "
+	 "period N dx long, lines k/(N dx) up to the Nyquist frequency "
+	 "1/(2 dx) with amplitude sqrt(2 J dn) and uniform random phase, so "
+	 "the record's mean square is sum J dn exactly; S is used where it "
+	 "is defined (0 outside its band, nothing above Nyquist). "
+	 "amplitudes=random makes the line amplitudes Rayleigh (exactly "
+	 "Gaussian). method=shinozuka: eq 5.4.3 with terms= random "
+	 "frequencies drawn from J/sigma^2. tracks=2: left and right track= "
+	 "apart (default 1.2 m) by eq 5.3.1-5.3.3: the mean track has "
+	 "(1+g)/2 J, b psi has (1-g)/2 J, right = z + b psi, left = z - b "
+	 "psi. coherency=isotropic (default) computes g for a homogeneous "
+	 "isotropic surface with spectrum S (eq 2.7.14; x K1(x) for w = 2); "
+	 "parkhilovski takes the cross-slope spectrum roll=R (g = 1 - "
+	 "2 b^2 R/J); or the name of a function with columns n, g. seed= "
+	 "defaults to `set seed`. Fields: seed, period, dn, nyquist, ms (the "
+	 "mean square synthesised), ms_target (of S), captured, track."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };

@@ -26,5 +26,7 @@ pv_status pv_cmd_synth(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		       pv_err *e);
 
 extern const pv_keyword pv_kw_fitmodel[];
+extern const pv_keyword pv_kw_synth_method[];
+extern const pv_keyword pv_kw_amplitudes[];
 
 #endif
