@@ -179,29 +179,8 @@ static pv_status coherency_at(const synth_req *q, const double *x,
 {
 	size_t i;
 	double b2 = 0.25 * q->d * q->d;
-	if (q->coh == COH_ISO) {
-		/* g on a log grid of 50 points a decade, then interpolated
-		 * linearly in log n (g is smooth; error ~1e-4) */
-		double lo = x[0], hi = x[m - 1];
-		size_t k, ng = (size_t)ceil(50 * log10(hi / lo)) + 2, j = 0;
-		double *gn = malloc(2 * ng * sizeof *gn), *gg;
-		pv_status rc;
-		if (!gn)
-			return pv_err_set(e, PV_ENOMEM, "out of memory");
-		gg = gn + ng;
-		for (k = 0; k < ng; k++)
-			gn[k] = lo * pow(hi / lo, (double)k / (double)(ng - 1));
-		rc = pv_isocoh(q->n, q->J, q->rows, q->d, gn, ng, gg, e);
-		for (i = 0; rc == PV_OK && i < m; i++) {
-			double t;
-			while (j + 2 < ng && gn[j + 1] <= x[i])
-				j++;
-			t = log(x[i] / gn[j]) / log(gn[j + 1] / gn[j]);
-			g[i] = gg[j] + t * (gg[j + 1] - gg[j]);
-		}
-		free(gn);
-		return rc;
-	}
+	if (q->coh == COH_ISO)
+		return pv_isocoh_many(q->n, q->J, q->rows, q->d, x, m, g, e);
 	for (i = 0; i < m; i++) {
 		if (q->coh == COH_PARK) {
 			double R = pv_spec_eval(q->G, "J", x[i]);

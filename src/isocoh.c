@@ -168,3 +168,36 @@ pv_status pv_isocoh(const double *n, const double *J, size_t rows, double d,
 	gsl_integration_workspace_free(W.w);
 	return PV_OK;
 }
+
+pv_status pv_isocoh_many(const double *n, const double *J, size_t rows,
+			 double d, const double *x, size_t m, double *g,
+			 pv_err *e)
+{
+	double lo, hi, *gn, *gg;
+	size_t k, ng, i, j = 0;
+	pv_status rc;
+	if (m == 0)
+		return PV_OK;
+	lo = x[0];
+	hi = x[m - 1];
+	if (m < 3 || !(hi > lo))
+		return pv_isocoh(n, J, rows, d, x, m, g, e);
+	ng = (size_t)ceil(50 * log10(hi / lo)) + 2;
+	gn = malloc(2 * ng * sizeof *gn);
+	if (!gn)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	gg = gn + ng;
+	for (k = 0; k < ng; k++)
+		gn[k] = k + 1 == ng ? hi
+				    : lo * pow(hi / lo, (double)k / (double)(ng - 1));
+	rc = pv_isocoh(n, J, rows, d, gn, ng, gg, e);
+	for (i = 0; rc == PV_OK && i < m; i++) {
+		double t;
+		while (j + 2 < ng && gn[j + 1] <= x[i])
+			j++;
+		t = log(x[i] / gn[j]) / log(gn[j + 1] / gn[j]);
+		g[i] = gg[j] + t * (gg[j + 1] - gg[j]);
+	}
+	free(gn);
+	return rc;
+}

@@ -34,4 +34,12 @@
 pv_status pv_isocoh(const double *n, const double *J, size_t rows, double d,
 		    const double *nq, size_t nqn, double *g, pv_err *e);
 
+/* As pv_isocoh at many increasing frequencies x[m] (within [x[0],
+ * x[m-1]]): g is computed on a log grid of 50 points a decade over that
+ * range and interpolated linearly in log n (g is smooth; the error is
+ * below 1e-4, checked by the unit test).  Allocates the grid. */
+pv_status pv_isocoh_many(const double *n, const double *J, size_t rows,
+			 double d, const double *x, size_t m, double *g,
+			 pv_err *e);
+
 #endif

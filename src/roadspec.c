@@ -83,11 +83,22 @@ double pv_powerseg_integral(double x0, double y0, double x1, double y1,
 
 /* Pevzner: the integral over [a, b] by 10-21-43-87 point Gauss-Kronrod
  * (gsl_integration_qng, no workspace) on panels 1/20 decade wide, each
- * split at the resonance k^2 = q2 where it lies inside; relative accuracy
- * about 1e-13 for the table 3 rows. */
+ * split at the resonance k^2 = q2 where it lies inside and halved again
+ * (to depth 20) wherever qng misses a relative accuracy of 1e-12. */
 static double pevzner_fn(double n, void *p)
 {
 	return pv_roadspec_eval((const pv_roadspec *)p, n);
+}
+
+static double qng_split(gsl_function *f, double lo, double hi, int depth)
+{
+	double r = 0, err;
+	size_t neval;
+	int rc = gsl_integration_qng(f, lo, hi, 0, 1e-12, &r, &err, &neval);
+	if (rc == 0 || depth >= 20)
+		return r;
+	return qng_split(f, lo, 0.5 * (lo + hi), depth + 1) +
+	       qng_split(f, 0.5 * (lo + hi), hi, depth + 1);
 }
 
 static double pevzner_integral(const pv_roadspec *m, double a, double b)
@@ -100,19 +111,10 @@ static double pevzner_integral(const pv_roadspec *m, double a, double b)
 	for (i = 0; i < np; i++) {
 		double lo = a * pow(b / a, (double)i / np);
 		double hi = i + 1 == np ? b : a * pow(b / a, (double)(i + 1) / np);
-		double cut[3] = {lo, hi, hi};
-		int j, nc = 2;
-		if (nr > lo && nr < hi) {
-			cut[1] = nr;
-			nc = 3;
-		}
-		for (j = 0; j + 1 < nc; j++) {
-			double r, err;
-			size_t neval;
-			gsl_integration_qng(&f, cut[j], cut[j + 1], 0, 1e-13,
-					    &r, &err, &neval);
-			s += r;
-		}
+		if (nr > lo && nr < hi)
+			s += qng_split(&f, lo, nr, 0) + qng_split(&f, nr, hi, 0);
+		else
+			s += qng_split(&f, lo, hi, 0);
 	}
 	return s;
 }
