@@ -33,4 +33,12 @@ double pv_cv_wheelbase(const pv_vehicle *v);
 /* Caret on the value of key (when present). */
 pv_status pv_cv_at_key(const pv_stmt *s, const char *key, pv_err *e);
 
+/* invert and errorfn (cmd_invert.c), listed in cmd_response.c's table. */
+pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			pv_err *e);
+pv_status pv_cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			 pv_err *e);
+extern const pv_keyspec pv_invert_keys[];
+extern const pv_keyspec pv_errorfn_keys[];
+
 #endif

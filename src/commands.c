@@ -10,6 +10,7 @@ extern const pv_cmd pv_cmds_profile[];
 extern const pv_cmd pv_cmds_spectrum[];
 extern const pv_cmd pv_cmds_road[];
 extern const pv_cmd pv_cmds_vehicle[];
+extern const pv_cmd pv_cmds_response[];
 extern const pv_cmd pv_cmds_plot[];
 
 const pv_cmdgroup pv_cmd_groups[] = {
@@ -18,7 +19,8 @@ const pv_cmdgroup pv_cmd_groups[] = {
 	{"Profiles", pv_cmds_profile},
 	{"Filters and spectra", pv_cmds_spectrum},
 	{"Road models, classification and synthesis", pv_cmds_road},
-	{"Vehicles and responses", pv_cmds_vehicle},
+	{"Vehicles and models", pv_cmds_vehicle},
+	{"Responses on random roads", pv_cmds_response},
 	{"Plots and the workbench", pv_cmds_plot},
 	{NULL, NULL},
 };
