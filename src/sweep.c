@@ -12,6 +12,13 @@
 void pv_roadfn_sample(const pv_roadfn *rf, const double *f, int nf, double v,
 		      double a, int inputs, double *buf, pv_roadin *out)
 {
+	pv_roadfn_view(rf, f, nf, v, a, inputs, buf, 1, out);
+}
+
+void pv_roadfn_view(const pv_roadfn *rf, const double *f, int nf, double v,
+		    double a, int inputs, double *buf, int fill,
+		    pv_roadin *out)
+{
 	double *J = buf, *g = buf + nf;
 	int k;
 	memset(out, 0, sizeof *out);
@@ -22,17 +29,17 @@ void pv_roadfn_sample(const pv_roadfn *rf, const double *f, int nf, double v,
 	out->inputs = inputs;
 	out->J = J;
 	out->gconst = rf->gconst;
-	for (k = 0; k < nf; k++)
+	for (k = 0; fill && k < nf; k++)
 		J[k] = rf->J(rf->ju, f[k] / v);
 	if (rf->g) {
-		for (k = 0; k < nf; k++)
+		for (k = 0; fill && k < nf; k++)
 			g[k] = rf->g(rf->gu, f[k] / v);
 		out->g = g;
 	}
 	if (rf->cross && inputs == 4) {
 		double *JR = buf + 2 * nf, *JL = buf + 3 * nf;
 		double *xr = buf + 4 * nf, *xi = buf + 5 * nf;
-		for (k = 0; k < nf; k++)
+		for (k = 0; fill && k < nf; k++)
 			rf->cross(rf->cu, f[k] / v, &JR[k], &JL[k], &xr[k],
 				  &xi[k]);
 		out->JR = JR;
@@ -152,7 +159,7 @@ pv_status pv_sweep_apply(const pv_sweep_spec *sp, double value,
 }
 
 pv_status pv_sweep_ms(const pv_sweep_spec *sp, double value, double *S,
-		      double *roadbuf, double *ms, pv_err *e)
+		      double *roadbuf, int sampled, double *ms, pv_err *e)
 {
 	pv_vehicle v;
 	pv_model m;
@@ -166,9 +173,9 @@ pv_status pv_sweep_ms(const pv_sweep_spec *sp, double value, double *S,
 	{
 		pv_vderived d;
 		pv_vehicle_derive(&v, &d);
-		pv_roadfn_sample(sp->road, sp->f, sp->nf, speed,
-				 isfinite(d.wheelbase) ? d.wheelbase : 0,
-				 sp->inputs, roadbuf, &r);
+		pv_roadfn_view(sp->road, sp->f, sp->nf, speed,
+			       isfinite(d.wheelbase) ? d.wheelbase : 0,
+			       sp->inputs, roadbuf, !sampled, &r);
 	}
 	if (pv_response_eval(&m, &o, &r, S, NULL, e) != PV_OK)
 		return e->code;
@@ -187,7 +194,8 @@ static double brent_f(double x, void *p)
 {
 	brent_ctx *b = p;
 	double ms = NAN;
-	if (pv_sweep_ms(b->sp, x, b->S, b->buf, &ms, b->e) != PV_OK)
+	if (pv_sweep_ms(b->sp, x, b->S, b->buf, b->sp->kind != PV_SW_SPEED,
+			&ms, b->e) != PV_OK)
 		b->failed = 1;
 	return ms;
 }
@@ -227,7 +235,9 @@ pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 	if (!S)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	for (i = 0; i < nv && rc == PV_OK; i++) {
-		rc = pv_sweep_ms(sp, values[i], S, S + sp->nf, &ms[i], e);
+		int sampled = i > 0 && sp->kind != PV_SW_SPEED;
+		rc = pv_sweep_ms(sp, values[i], S, S + sp->nf, sampled, &ms[i],
+				 e);
 		if (rc == PV_OK && ms[i] < ms[best])
 			best = i;
 	}

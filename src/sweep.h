@@ -30,9 +30,13 @@ typedef struct pv_roadfn {
 } pv_roadfn;
 
 /* Sample the road at f/v into out, whose arrays point into buf (6 nf
- * doubles, caller-owned). */
+ * doubles, caller-owned).  With fill = 0 only the pointers are set (buf
+ * already holds a sampling at the same speed). */
 void pv_roadfn_sample(const pv_roadfn *rf, const double *f, int nf, double v,
 		      double a, int inputs, double *buf, pv_roadin *out);
+void pv_roadfn_view(const pv_roadfn *rf, const double *f, int nf, double v,
+		    double a, int inputs, double *buf, int fill,
+		    pv_roadin *out);
 
 typedef enum {
 	PV_SW_PARAM,     /* a vehicle parameter */
@@ -74,8 +78,10 @@ pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		       int nv, double *ms, pv_sweep_min *min, pv_err *e);
 
 /* The mean square for one value (used by pv_sweep_run and the tests).
- * S and roadbuf are work arrays of nf and 6 nf doubles. */
+ * S and roadbuf are work arrays of nf and 6 nf doubles; sampled says
+ * roadbuf already holds the road at this value's speed (so a sweep that
+ * does not change the speed samples the road once). */
 pv_status pv_sweep_ms(const pv_sweep_spec *sp, double value, double *S,
-		      double *roadbuf, double *ms, pv_err *e);
+		      double *roadbuf, int sampled, double *ms, pv_err *e);
 
 #endif
