@@ -91,14 +91,13 @@ void wb_draw(pv_wb *wb)
 	} else if (wb->help) {
 		wb_help_draw(wb);
 		wb_status_draw(wb);
+	} else if (wb->form) {
+		wb_form_draw(wb); /* preview, parameters, derived values */
+		wb_status_draw(wb);
 	} else {
 		wb_plot_draw(wb);
-		if (wb->form) {
-			wb_form_draw(wb);
-		} else {
-			wb_objects_draw(wb);
-			wb_inspect_draw(wb);
-		}
+		wb_objects_draw(wb);
+		wb_inspect_draw(wb);
 		wb_log_draw(wb);
 		wb_status_draw(wb);
 	}

@@ -135,6 +135,7 @@ int wb_help_key(pv_wb *wb, int ch);
 pv_status wb_screendump(pv_wb *wb, const char *path, pv_err *e);
 
 /* form.c: the vehicle editor (edit V with no keys) */
+int wb_form_open(pv_wb *wb, const char *name);
 int wb_form_wants(pv_wb *wb, const char *line);
 void wb_form_draw(pv_wb *wb);
 int wb_form_key(pv_wb *wb, int ch);
