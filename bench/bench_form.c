@@ -1,0 +1,162 @@
+/* bench_form.c - make bench: the time from a keystroke in the vehicle
+ * form to the updated screen.  One '+' (or '-') nudges a parameter; the
+ * form then recomputes the derived values, the modes and |T|^2 at 4096
+ * log-spaced frequencies (vehpreview.h), renders the preview canvas and
+ * redraws the screen, which curses sends to a terminal (xterm, written to
+ * /dev/null).  Target: under 16 ms (one frame at 60 Hz).  Compared, in the
+ * same run, with the same change made through the interpreter as a user
+ * would type it (edit, transfer at 4096 frequencies, plot printed), and
+ * split into its parts. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "session.h"
+#include "vehobj.h"
+#include "vehpreview.h"
+#include "wb.h"
+
+#define N 200
+
+static double now(void)
+{
+	struct timespec t;
+	clock_gettime(CLOCK_MONOTONIC, &t);
+	return t.tv_sec + 1e-9 * t.tv_nsec;
+}
+
+static int cmp(const void *a, const void *b)
+{
+	double x = *(const double *)a, y = *(const double *)b;
+	return (x > y) - (x < y);
+}
+
+static void report(const char *what, double *t, int n)
+{
+	qsort(t, (size_t)n, sizeof *t, cmp);
+	printf("  %-44s median %7.3f ms  90%% %7.3f ms  max %7.3f ms\n", what,
+	       1e3 * t[n / 2], 1e3 * t[n * 9 / 10], 1e3 * t[n - 1]);
+}
+
+static void sink(void *u, const char *s, size_t n)
+{
+	(void)u;
+	(void)s;
+	(void)n;
+}
+
+static void sink_err(void *u, const pv_err *e, const char *l)
+{
+	(void)u;
+	(void)l;
+	fprintf(stderr, "bench_form: %s\n", e->msg);
+}
+
+static int bench_model(const char *model, SCREEN *scr)
+{
+	static double t[N];
+	pv_ctx *c = pv_ctx_new();
+	pv_uisess sess;
+	pv_wb wb;
+	pv_err e;
+	pv_vpreview pv;
+	pv_canvas *cv = pv_canvas_new(107, 29);
+	pv_plot pl;
+	const pv_vehicle *veh;
+	char cmd[256];
+	int i;
+
+	(void)scr;
+	c->write = sink;
+	c->report = sink_err;
+	snprintf(cmd, sizeof cmd, "V = vehicle new %s", model);
+	pv_err_clear(&e);
+	if (pv_run_text(c, "bench", cmd, &e) != PV_OK)
+		return 1;
+	veh = pv_vehobj_get(pv_ws_get(c->ws, "V"));
+	printf("%s car (%d coordinates, %d inputs), 160x48 screen, 4096 "
+	       "frequencies, %d keystrokes:\n", model,
+	       pv_vmodel_ndof(veh->model), pv_vmodel_ninputs(veh->model), N);
+
+	memset(&wb, 0, sizeof wb);
+	memset(&sess, 0, sizeof sess);
+	pv_buf_init(&wb.helptext);
+	wb.c = c;
+	wb.sess = &sess;
+	wb_layout(&wb, COLS, LINES);
+	if (wb_form_open(&wb, "V") != 0)
+		return 1;
+	wb_draw(&wb);
+	refresh();
+	for (i = 0; i < N; i++) {
+		double t0 = now();
+		wb_key(&wb, i % 2 ? '-' : '+');
+		wb_draw(&wb);
+		refresh();
+		t[i] = now() - t0;
+	}
+	report("keystroke -> updated screen", t, N);
+
+	/* the parts */
+	pv_vpreview_init(&pv, 4096, 0.1, 100, &e);
+	for (i = 0; i < N; i++) {
+		double t0 = now();
+		pv_vpreview_update(&pv, veh, "body.acc", 13.3, &e);
+		t[i] = now() - t0;
+	}
+	report("  recompute (derived, modes, 4096 |T|^2)", t, N);
+	for (i = 0; i < N; i++) {
+		double t0 = now();
+		pv_vpreview_plot(&pv, &pl);
+		pv_plot_render(&pl, cv, &e);
+		t[i] = now() - t0;
+	}
+	report("  render the preview canvas (107x29)", t, N);
+	for (i = 0; i < N; i++) {
+		double t0 = now();
+		wb_draw(&wb);
+		refresh();
+		t[i] = now() - t0;
+	}
+	report("  draw the screen and refresh", t, N);
+
+	/* the same through the interpreter, as typed */
+	for (i = 0; i < N / 4; i++) {
+		double t0 = now();
+		snprintf(cmd, sizeof cmd, "edit V m=%g; T = transfer V "
+			 "output=body.acc speed=13.3 f=0.1:100Hz:4096; plot T",
+			 i % 2 ? 950.0 : 997.5);
+		pv_run_text(c, "bench", cmd, &e);
+		t[i] = now() - t0;
+	}
+	report("same-run comparison: edit; transfer; plot", t, N / 4);
+	printf("  target: 16 ms per keystroke\n");
+	pv_vpreview_release(&pv);
+	pv_canvas_free(cv);
+	wb_form_close(&wb);
+	pv_buf_release(&wb.helptext);
+	pv_ctx_free(c);
+	return 0;
+}
+
+int main(void)
+{
+	FILE *out = fopen("/dev/null", "w"), *in = fopen("/dev/null", "r");
+	SCREEN *scr = out && in ? newterm("xterm", out, in) : NULL;
+	int r;
+	if (!scr) {
+		printf("bench_form: no xterm terminal description: skipped\n");
+		return 0;
+	}
+	set_term(scr);
+	resizeterm(48, 160);
+	pv_gsl_install();
+	r = bench_model("half", scr) || bench_model("full", scr);
+	endwin();
+	delscreen(scr);
+	fclose(out);
+	fclose(in);
+	return r;
+}
