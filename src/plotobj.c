@@ -23,6 +23,22 @@ int pv_obj_plottable(const pv_obj *o)
 	return o && o->ncols > 0 && o->nrows > 0;
 }
 
+/* Columns that, when an object has them, are its only default curves
+ * (the others are drawn when asked for, NAME.COLUMN): a response's
+ * spectrum S, a transfer's |T|^2 (T2, and GD2, GX2 of four inputs), a
+ * receptance's magnitude, a sweep's rms. */
+static const char *const preferred[] = {"S", "T2", "GD2", "GX2", "mag",
+					"rms", NULL};
+
+static int is_preferred(const char *name)
+{
+	int i;
+	for (i = 0; preferred[i]; i++)
+		if (strcmp(name, preferred[i]) == 0)
+			return 1;
+	return 0;
+}
+
 static int is_band(const char *name)
 {
 	return strcmp(name, "lower") == 0 || strcmp(name, "upper") == 0;
@@ -100,9 +116,14 @@ static pv_status resolve(const pv_ws *ws, const char *src, source *sr,
 		sr->ycols[sr->ny++] = c;
 		sr->band = strcmp(dot + 1, "J") == 0;
 	} else {
+		int pref = 0;
+		for (i = 0; i < sr->o->ncols; i++)
+			pref |= i != sr->xc && sr->o->cols[i].v &&
+				is_preferred(sr->o->cols[i].name);
 		for (i = 0; i < sr->o->ncols && sr->ny < PV_PLOT_MAXSERIES; i++) {
 			const pv_col *c = &sr->o->cols[i];
-			if (i == sr->xc || !c->v)
+			if (i == sr->xc || !c->v ||
+			    (pref && !is_preferred(c->name) && !is_band(c->name)))
 				continue;
 			if (is_band(c->name)) {
 				sr->band = 1;

@@ -5,7 +5,9 @@
  * ("S.left").  For each object the abscissa is its first column named n,
  * f, x, t or lag (else its first column; a one-column table is drawn
  * against the row number) and every other column is a curve, except
- * "lower" and "upper", which make the confidence band (specobj.h).  The
+ * "lower" and "upper", which make the confidence band (specobj.h), and
+ * except that an object with a column S, T2, GD2, GX2, mag or rms (a
+ * response, a transfer, a receptance, a sweep) shows only those.  The
  * default axes follow the first source's kind: log-log for spectra and
  * responses; linear for profiles and signals; for functions and tables a
  * log x axis when the abscissa is n or f (and above 0), and a log y axis

@@ -24,6 +24,15 @@ else
 	ok "# SKIP"
 	ok "# SKIP"
 fi
+if "$PAVE" --list-commands | grep -qx modes; then
+	type_line w "V = vehicle new half"
+	type_line w "M = modes V"
+	wait_for w "Plot: M" && ok "a table (modes) is plotted" || not_ok "table"
+	screen w | grep -q "o fn  *mode" && ok "its columns against the first, mode" || not_ok "table x label"
+else
+	ok "# SKIP modes is not built: no table with columns"
+	ok "# SKIP"
+fi
 type_line w "plot P.right title=\"right track\""
 wait_for w "Plot: P.right" && wait_for w "right track" && ok "plot P.right title=" || not_ok "plot column"
 type_line w "st = stats P"

@@ -17,8 +17,8 @@ for f in "$top_srcdir"/tests/tui/*.pave; do
 		not_ok "$name: no screendump"
 		continue
 	fi
-	sed -e 's|journal: .*session-[0-9-]*\.pave|journal: JOURNAL|' \
-	    -e 's|pave [0-9][0-9.]* workbench|pave VERSION workbench|' \
+	sed -E -e 's#^(.)journal: .*#\1journal: JOURNAL#' \
+	    -e 's#^(.)pave [0-9][0-9.]* workbench.*#\1pave VERSION workbench#' \
 		"$work/run/screen.txt" > "$work/$name.screen"
 	if [ -n "$PAVE_UPDATE" ]; then
 		cp "$work/$name.screen" "${f%.pave}.screen"

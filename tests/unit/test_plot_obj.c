@@ -33,7 +33,7 @@ static void make_function(void)
 {
 	pv_obj *g = pv_obj_new(PV_OBJ_FUNCTION, 30), *T;
 	double *n = pv_obj_add_col(g, "n", "c/m"), *gg = pv_obj_add_col(g, "g", ""),
-	       *g2 = pv_obj_add_col(g, "gamma2", ""), *f, *t;
+	       *g2 = pv_obj_add_col(g, "gamma2", ""), *f, *t, *bb;
 	int i;
 	for (i = 0; i < 30; i++) {
 		n[i] = 0.01 * pow(100, i / 29.0);
@@ -44,9 +44,11 @@ static void make_function(void)
 	T = pv_obj_new(PV_OBJ_FUNCTION, 30);
 	f = pv_obj_add_col(T, "f", "Hz");
 	t = pv_obj_add_col(T, "T2", "");
+	bb = pv_obj_add_col(T, "B", "");
 	for (i = 0; i < 30; i++) {
 		f[i] = 0.1 * pow(1000, i / 29.0);
 		t[i] = 1 / (1e-4 + pow(f[i] - 1, 2) * pow(f[i], 2));
+		bb[i] = -t[i] / 2; /* a cross term, negative */
 	}
 	pv_ws_put(ws, "T", T);
 }
@@ -140,6 +142,11 @@ int main(void)
 	pt_ok(build(&op, "T", NULL, PV_PLOT_AUTO, &e) == PV_OK &&
 	      op.p.x.scale == PV_SCALE_LOG && op.p.y.scale == PV_SCALE_LOG,
 	      "a transfer function spanning decades: log-log");
+	pt_ok(op.p.ns == 1 && strcmp(op.s[0].label, "T2") == 0, "only T2 by "
+	      "default, not its coefficients");
+	pt_ok(build(&op, "T.B", NULL, PV_PLOT_AUTO, &e) == PV_OK &&
+	      op.p.ns == 1 && op.p.y.scale == PV_SCALE_LIN, "T.B when asked: "
+	      "negative, so a linear y");
 	pt_ok(build(&op, "T", NULL, PV_PLOT_LOGX, &e) == PV_OK &&
 	      op.p.x.scale == PV_SCALE_LOG && op.p.y.scale == PV_SCALE_LIN,
 	      "logx overrides");
