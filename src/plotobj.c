@@ -39,11 +39,6 @@ static int is_preferred(const char *name)
 	return 0;
 }
 
-static int is_band(const char *name)
-{
-	return strcmp(name, "lower") == 0 || strcmp(name, "upper") == 0;
-}
-
 /* The abscissa column, or -1 for the row number. */
 static int x_column(const pv_obj *o)
 {
@@ -67,22 +62,117 @@ static int col_index(const pv_obj *o, const char *name)
 	return -1;
 }
 
-/* One source resolved: the object, its abscissa and its curves. */
+/* One source resolved: the object, its abscissa, its curves and their
+ * bands. */
 typedef struct source {
-	const char *name;    /* object name as typed (before the dot) */
-	char obj[96];
+	const char *name;    /* the source as typed */
+	char obj[96];        /* the object's name */
 	const pv_obj *o;
 	int xc;              /* abscissa column, -1: row number */
-	int ycols[PV_PLOT_MAXSERIES];
+	int ycols[PV_PLOT_MAXSERIES]; /* curve columns */
 	int ny;
-	int band;            /* draw lower/upper */
+	int blo[PV_PLOT_MAXSERIES], bhi[PV_PLOT_MAXSERIES]; /* band columns */
+	int bof[PV_PLOT_MAXSERIES];   /* the curve (index in ycols) of each */
+	int nb;
 } source;
+
+/* Suffixed band columns: "g_lower", "g_upper" are the band of g. */
+static int suffixed(const char *name, const char *suf, char *base, size_t n)
+{
+	size_t l = strlen(name), m = strlen(suf);
+	if (l <= m || strcmp(name + l - m, suf) != 0)
+		return 0;
+	snprintf(base, n, "%.*s", (int)(l - m), name);
+	return 1;
+}
+
+static int data_col(const source *sr, int c)
+{
+	return c != sr->xc && sr->o->cols[c].v != NULL;
+}
+
+/* The first data column that is no band column. */
+static int first_curve(const source *sr);
+
+/* The band of curve column c: C_lower and C_upper, or, for J (or the
+ * first curve when there is no J), lower and upper (specobj.h). */
+static int band_of(const source *sr, int c, int *lo, int *hi)
+{
+	const pv_obj *o = sr->o;
+	char a[80], b[80];
+	snprintf(a, sizeof a, "%s_lower", o->cols[c].name);
+	snprintf(b, sizeof b, "%s_upper", o->cols[c].name);
+	*lo = col_index(o, a);
+	*hi = col_index(o, b);
+	if (*lo < 0 || *hi < 0) {
+		int j = col_index(o, "J");
+		if (!(c == j || (j < 0 && c == first_curve(sr))))
+			return 0;
+		*lo = col_index(o, "lower");
+		*hi = col_index(o, "upper");
+	}
+	return *lo >= 0 && *hi >= 0 && data_col(sr, *lo) && data_col(sr, *hi);
+}
+
+/* Is column c part of a band (lower, upper, X_lower, X_upper with X)? */
+static int is_band_col(const source *sr, int c)
+{
+	const char *nm = sr->o->cols[c].name;
+	char base[80];
+	if (strcmp(nm, "lower") == 0 || strcmp(nm, "upper") == 0)
+		return 1;
+	return (suffixed(nm, "_lower", base, sizeof base) ||
+		suffixed(nm, "_upper", base, sizeof base)) &&
+	       col_index(sr->o, base) >= 0;
+}
+
+static int first_curve(const source *sr)
+{
+	int i;
+	for (i = 0; i < sr->o->ncols; i++)
+		if (data_col(sr, i) && !is_band_col(sr, i))
+			return i;
+	return -1;
+}
+
+static pv_status no_column(const source *sr, const char *col, pv_err *e)
+{
+	pv_buf b;
+	int i;
+	pv_buf_init(&b);
+	for (i = 0; i < sr->o->ncols; i++)
+		if (data_col(sr, i))
+			pv_buf_printf(&b, "%s%s", b.len ? ", " : "",
+				      sr->o->cols[i].name);
+	pv_err_set(e, PV_ENOTFOUND, "'%s' has no column '%s' to plot; "
+		   "columns: %s", sr->obj, col, b.s ? b.s : "(none)");
+	pv_buf_release(&b);
+	return PV_ENOTFOUND;
+}
+
+/* The default curves of a whole object (see plotobj.h). */
+static void default_curves(source *sr)
+{
+	const pv_obj *o = sr->o;
+	int i, pref = 0, j = col_index(o, "J");
+	for (i = 0; i < o->ncols; i++)
+		pref |= data_col(sr, i) && is_preferred(o->cols[i].name);
+	for (i = 0; i < o->ncols && sr->ny < PV_PLOT_MAXSERIES; i++) {
+		if (!data_col(sr, i) || is_band_col(sr, i))
+			continue;
+		if (pref && !is_preferred(o->cols[i].name))
+			continue;
+		if (!pref && o->kind == PV_OBJ_SPECTRUM && j >= 0 && i != j)
+			continue; /* a spectrum: J (the tracks' mean) */
+		sr->ycols[sr->ny++] = i;
+	}
+}
 
 static pv_status resolve(const pv_ws *ws, const char *src, source *sr,
 			 pv_err *e)
 {
 	const char *dot = strchr(src, '.');
-	int i;
+	int k;
 	memset(sr, 0, sizeof *sr);
 	snprintf(sr->obj, sizeof sr->obj, "%.*s",
 		 dot ? (int)(dot - src) : (int)strlen(src), src);
@@ -100,46 +190,18 @@ static pv_status resolve(const pv_ws *ws, const char *src, source *sr,
 	sr->xc = x_column(sr->o);
 	if (dot) {
 		int c = col_index(sr->o, dot + 1);
-		if (c < 0 || c == sr->xc || !sr->o->cols[c].v) {
-			pv_buf b;
-			pv_buf_init(&b);
-			for (i = 0; i < sr->o->ncols; i++)
-				if (i != sr->xc && sr->o->cols[i].v)
-					pv_buf_printf(&b, "%s%s", b.len ? ", " : "",
-						      sr->o->cols[i].name);
-			pv_err_set(e, PV_ENOTFOUND, "'%s' has no column '%s' to "
-				   "plot; columns: %s", sr->obj, dot + 1,
-				   b.s ? b.s : "(none)");
-			pv_buf_release(&b);
-			return PV_ENOTFOUND;
-		}
+		if (c < 0 || !data_col(sr, c))
+			return no_column(sr, dot + 1, e);
 		sr->ycols[sr->ny++] = c;
-		sr->band = strcmp(dot + 1, "J") == 0;
 	} else {
-		int pref = 0;
-		for (i = 0; i < sr->o->ncols; i++)
-			pref |= i != sr->xc && sr->o->cols[i].v &&
-				is_preferred(sr->o->cols[i].name);
-		for (i = 0; i < sr->o->ncols && sr->ny < PV_PLOT_MAXSERIES; i++) {
-			const pv_col *c = &sr->o->cols[i];
-			if (i == sr->xc || !c->v ||
-			    (pref && !is_preferred(c->name) && !is_band(c->name)))
-				continue;
-			if (is_band(c->name)) {
-				sr->band = 1;
-				continue;
-			}
-			sr->ycols[sr->ny++] = i;
-		}
+		default_curves(sr);
 	}
-	if (sr->band && (col_index(sr->o, "lower") < 0 ||
-			 col_index(sr->o, "upper") < 0 ||
-			 !pv_obj_col(sr->o, "lower")->v ||
-			 !pv_obj_col(sr->o, "upper")->v))
-		sr->band = 0;
-	if (sr->ny == 0 && !sr->band)
+	if (sr->ny == 0)
 		return pv_err_set(e, PV_ETYPE, "'%s' has only its abscissa, no "
 				  "column to plot against it", sr->obj);
+	for (k = 0; k < sr->ny; k++)
+		if (band_of(sr, sr->ycols[k], &sr->blo[sr->nb], &sr->bhi[sr->nb]))
+			sr->bof[sr->nb++] = k;
 	return PV_OK;
 }
 
@@ -230,11 +292,6 @@ static void y_label(pv_objplot *op, const source *sr, int ns)
 			same_unit &= strcmp(unit0, c->unit) == 0;
 		}
 	op->ylabel[0] = '\0';
-	if (!name0) { /* bands only */
-		label_axis(op->ylabel, sizeof op->ylabel, "J",
-			   pv_obj_col(sr[0].o, "lower")->unit);
-		return;
-	}
 	if (same_name) {
 		label_axis(op->ylabel, sizeof op->ylabel, name0, unit0);
 		return;
@@ -256,18 +313,26 @@ static void y_label(pv_objplot *op, const source *sr, int ns)
 		}
 }
 
-static void band_label(char *buf, size_t n, const source *sr, int many)
+/* "95% band", "g 95% band", "S2 95% band": the curve when it is not J,
+ * the object when there are several. */
+static void band_label(char *buf, size_t n, const source *sr, int k,
+		       int many)
 {
 	const pv_field *lv = pv_obj_field(sr->o, "level");
-	char lev[32];
+	const char *cn = sr->o->cols[sr->ycols[sr->bof[k]]].name;
+	char lev[32], who[200];
+	int named = strcmp(cn, "J") != 0;
 	if (lv && lv->v > 0 && lv->v < 1)
 		snprintf(lev, sizeof lev, "%.4g%% band", 100 * lv->v);
 	else
 		snprintf(lev, sizeof lev, "lower-upper band");
-	if (many)
-		snprintf(buf, n, "%s %s", sr->obj, lev);
+	if (many && named)
+		snprintf(who, sizeof who, "%s.%s ", sr->obj, cn);
+	else if (many || named)
+		snprintf(who, sizeof who, "%s ", many ? sr->obj : cn);
 	else
-		snprintf(buf, n, "%s", lev);
+		who[0] = '\0';
+	snprintf(buf, n, "%s%s", who, lev);
 }
 
 static void set_x(pv_series *s, const source *sr)
@@ -289,7 +354,7 @@ static pv_status add_series(pv_objplot *op, const source *sr, int nsrc,
 	int i, k;
 	for (i = 0; i < nsrc; i++) {
 		const source *r = &sr[i];
-		if (r->band) {
+		for (k = 0; k < r->nb; k++) {
 			pv_series *s;
 			if (op->p.ns >= PV_PLOT_MAXSERIES)
 				goto many;
@@ -297,10 +362,10 @@ static pv_status add_series(pv_objplot *op, const source *sr, int nsrc,
 			memset(s, 0, sizeof *s);
 			set_x(s, r);
 			s->band = 1;
-			s->lo = pv_obj_col(r->o, "lower")->v;
-			s->hi = pv_obj_col(r->o, "upper")->v;
+			s->lo = r->o->cols[r->blo[k]].v;
+			s->hi = r->o->cols[r->bhi[k]].v;
 			s->n = r->o->nrows;
-			band_label(op->label[op->p.ns], sizeof op->label[0], r,
+			band_label(op->label[op->p.ns], sizeof op->label[0], r, k,
 				   nsrc > 1);
 			s->label = op->label[op->p.ns];
 			op->p.ns++;

@@ -4,15 +4,17 @@
  * A plot request names sources: an object ("S") or one column of it
  * ("S.left").  For each object the abscissa is its first column named n,
  * f, x, t or lag (else its first column; a one-column table is drawn
- * against the row number) and every other column is a curve, except
- * "lower" and "upper", which make the confidence band (specobj.h), and
- * except that an object with a column S, T2, GD2, GX2, mag or rms (a
- * response, a transfer, a receptance, a sweep) shows only those.  The
- * default axes follow the first source's kind: log-log for spectra and
- * responses; linear for profiles and signals; for functions and tables a
- * log x axis when the abscissa is n or f (and above 0), and a log y axis
- * when every value is above 0 and they span at least three decades (a
- * transfer function, not a coherency).  Scale words override them.
+ * against the row number) and every other column is a curve, except:
+ * bands -- "lower" and "upper" are the confidence band of J (specobj.h),
+ * "X_lower" and "X_upper" that of X, drawn under their curve; a spectrum
+ * shows J alone (the mean of its tracks; S.left, S.co ... when named); and
+ * an object with a column S, T2, GD2, GX2, mag or rms (a response, a
+ * transfer, a receptance, a sweep) shows only those.  The default axes
+ * follow the first source's kind: log-log for spectra and responses;
+ * linear for profiles and signals; for functions and tables a log x axis
+ * when the abscissa is n or f (and above 0), and a log y axis when every
+ * value is above 0 and they span at least three decades (a transfer
+ * function, not a coherency).  Scale words override them.
  *
  * Ownership: a pv_objplot owns its series and label text; its series
  * borrow the objects' columns, so release it before the workspace changes.

@@ -188,7 +188,7 @@ static void test_loglog(int w, int h)
 	pv_plot p;
 	pv_canvas *cv = pv_canvas_new(w, h);
 	pv_err e;
-	area a;
+	area a = {0, 0, 0, 0, 0, 0};
 	int i, miss = 0, stray = 0, nstar = 0, xx, yy;
 	for (i = 0; i < N; i++) {
 		x[i] = pow(10, -1 + 3.0 * i / (N - 1));
@@ -281,7 +281,7 @@ static void test_series(void)
 	pv_plot p;
 	pv_canvas *cv = pv_canvas_new(80, 24);
 	pv_err e;
-	area a;
+	area a = {0, 0, 0, 0, 0, 0};
 	int i, xx, yy, bad = 0, dots = 0;
 	for (i = 0; i < N; i++) {
 		x[i] = i;
@@ -405,5 +405,7 @@ int main(void)
 	test_loglog(40, 12);
 	test_series();
 	test_errors();
+	pt_rel(1, 1, 0, "(tolerance helpers linked)");
+	pt_abs(0, 0, 0, "(tolerance helpers linked)");
 	return pt_done();
 }

@@ -13,16 +13,20 @@ static pv_ws *ws;
 /* A spectrum J = 1e-4 n^-2 on 0.02..5 c/m with a band J/2..2J. */
 static void make_spectrum(const char *name, double scale)
 {
-	double *n, *J, *lo, *hi;
+	double *n, *J, *lo, *hi, *l, *r;
 	pv_obj *S = pv_spec_new(40, &n, &J);
 	int i;
 	lo = pv_obj_add_col(S, "lower", "m3");
 	hi = pv_obj_add_col(S, "upper", "m3");
+	l = pv_obj_add_col(S, "left", "m3");
+	r = pv_obj_add_col(S, "right", "m3");
 	for (i = 0; i < 40; i++) {
 		n[i] = 0.02 * pow(250, i / 39.0);
 		J[i] = scale * 1e-4 / (n[i] * n[i]);
 		lo[i] = J[i] / 2;
 		hi[i] = 2 * J[i];
+		l[i] = 0.9 * J[i];
+		r[i] = 1.1 * J[i];
 	}
 	pv_obj_set_field(S, "level", 0.95, "");
 	pv_obj_describe(S, "test spectrum");
@@ -33,13 +37,18 @@ static void make_function(void)
 {
 	pv_obj *g = pv_obj_new(PV_OBJ_FUNCTION, 30), *T;
 	double *n = pv_obj_add_col(g, "n", "c/m"), *gg = pv_obj_add_col(g, "g", ""),
-	       *g2 = pv_obj_add_col(g, "gamma2", ""), *f, *t, *bb;
+	       *g2 = pv_obj_add_col(g, "gamma2", ""), *f, *t, *bb,
+	       *gl = pv_obj_add_col(g, "g_lower", ""),
+	       *gu = pv_obj_add_col(g, "g_upper", "");
 	int i;
 	for (i = 0; i < 30; i++) {
 		n[i] = 0.01 * pow(100, i / 29.0);
 		gg[i] = exp(-n[i]);
 		g2[i] = gg[i] * gg[i];
+		gl[i] = gg[i] - 0.1;
+		gu[i] = gg[i] + 0.1;
 	}
+	pv_obj_set_field(g, "level", 0.9, "");
 	pv_ws_put(ws, "G", g);
 	T = pv_obj_new(PV_OBJ_FUNCTION, 30);
 	f = pv_obj_add_col(T, "f", "Hz");
@@ -100,7 +109,8 @@ int main(void)
 	pt_ok(op.p.x.scale == PV_SCALE_LOG && op.p.y.scale == PV_SCALE_LOG,
 	      "a spectrum is log-log by default");
 	pt_ok(op.p.ns == 2 && op.s[0].band && op.s[0].lo && op.s[0].hi &&
-	      !op.s[1].band && op.s[1].y, "a band from lower/upper, then J");
+	      !op.s[1].band && op.s[1].y, "a band from lower/upper, then J "
+	      "(not the tracks left and right)");
 	pt_str(op.s[0].label, "95% band", "band label from the level field");
 	pt_str(op.s[1].label, "J", "curve label: the column");
 	pt_str(op.p.x.label, "n [c/m]", "x label with unit");
@@ -128,7 +138,8 @@ int main(void)
 	      op.p.ns == 1 && !op.s[0].band, "S.upper alone is a curve");
 	pt_ok(build(&op, "S.K", NULL, PV_PLOT_AUTO, &e) == PV_ENOTFOUND,
 	      "an unknown column fails");
-	pt_has(e.msg, "'S' has no column 'K' to plot; columns: J, lower, upper",
+	pt_has(e.msg, "'S' has no column 'K' to plot; columns: J, lower, upper, "
+	       "left, right",
 	       "message lists the columns");
 	pt_ok(build(&op, "S.n", NULL, PV_PLOT_AUTO, &e) == PV_ENOTFOUND,
 	      "the abscissa is no curve");
@@ -137,8 +148,14 @@ int main(void)
 	      op.p.x.scale == PV_SCALE_LOG && op.p.y.scale == PV_SCALE_LIN,
 	      "a coherency: log n, linear y");
 	pt_str(op.p.y.label, "g, gamma2", "two unitless columns: both named");
-	pt_ok(op.p.ns == 2 && strcmp(op.s[1].label, "gamma2") == 0, "curves g, "
-	      "gamma2");
+	pt_ok(op.p.ns == 3 && op.s[0].band && strcmp(op.s[2].label, "gamma2") == 0,
+	      "g with its band g_lower..g_upper, and gamma2");
+	pt_str(op.s[0].label, "g 90% band", "the band named by its curve");
+	pt_ok(build(&op, "G.gamma2", NULL, PV_PLOT_AUTO, &e) == PV_OK &&
+	      op.p.ns == 1, "gamma2 alone has no band");
+	pt_ok(build(&op, "S.left", "S.right", PV_PLOT_AUTO, &e) == PV_OK &&
+	      op.p.ns == 2 && strcmp(op.s[0].label, "S.left") == 0,
+	      "the tracks of a spectrum when asked");
 	pt_ok(build(&op, "T", NULL, PV_PLOT_AUTO, &e) == PV_OK &&
 	      op.p.x.scale == PV_SCALE_LOG && op.p.y.scale == PV_SCALE_LOG,
 	      "a transfer function spanning decades: log-log");
@@ -190,5 +207,7 @@ int main(void)
 	pv_buf_release(&b);
 	pv_canvas_free(cv);
 	pv_ws_free(ws);
+	pt_rel(1, 1, 0, "(tolerance helpers linked)");
+	pt_abs(0, 0, 0, "(tolerance helpers linked)");
 	return pt_done();
 }
