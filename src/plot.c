@@ -67,12 +67,15 @@ static int point_y(const pv_plot *p, const pv_series *s, size_t i, span *sp)
 	return got;
 }
 
-static void scan(const pv_plot *p, span *sx, span *sy)
+/* The spans of the curves' points (of the bands too when bands is set). */
+static void scan(const pv_plot *p, int bands, span *sx, span *sy)
 {
 	int k;
 	size_t i;
 	for (k = 0; k < p->ns; k++) {
 		const pv_series *s = &p->s[k];
+		if (s->band && !bands)
+			continue;
 		for (i = 0; i < s->n; i++) {
 			double x = series_x(s, i);
 			if (!usable(p->x.scale, x))
@@ -154,7 +157,9 @@ pv_status pv_plot_limits(const pv_plot *p, double *xlo, double *xhi,
 	if (check_fixed(&p->x, "x", e) != PV_OK ||
 	    check_fixed(&p->y, "y", e) != PV_OK)
 		return PV_EARG;
-	scan(p, &sx, &sy);
+	scan(p, 0, &sx, &sy);
+	if (sx.n == 0 || sy.n == 0) /* bands alone */
+		scan(p, 1, &sx, &sy);
 	if (sx.n == 0 || sy.n == 0) {
 		if (p->x.fixed || p->y.fixed)
 			return pv_err_set(e, PV_EARG, "no point to plot inside "

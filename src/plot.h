@@ -13,10 +13,11 @@
  * Ticks of a log axis are at decades (10^k), thinned to every second,
  * third ... decade when there is no room, and at 1-2-5 steps when the
  * range holds at most two decades (and they fit); ticks of a linear axis
- * are at 1-2-5 steps.  Automatic ranges cover every finite point (and band)
- * that can be shown, widened to whole decades on a log axis; a linear
- * abscissa spans the data exactly, a linear ordinate is rounded out to
- * 1-2-5 steps of about a tenth of its span.
+ * are at 1-2-5 steps.  Automatic ranges cover every finite point of the
+ * curves that can be shown (bands are cut at the edges, so a wide band
+ * never squeezes its curve), widened to whole decades on a log axis; a
+ * linear abscissa spans the data exactly, a linear ordinate is rounded out
+ * to 1-2-5 steps of about a tenth of its span.
  *
  * Points that cannot be shown (not finite, <= 0 on a log axis) break the
  * line; lines running out of a given range are cut at its edge.  Curves are

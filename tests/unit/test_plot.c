@@ -310,12 +310,14 @@ static void test_series(void)
 		for (xx = a.px0; xx <= a.px1; xx++) {
 			double xv = (double)(xx - a.px0) / (a.px1 - a.px0) * 60;
 			double yv = 10 + 5 * sin(xv / 6.0), ylo, yhi;
-			t = 0; /* y range found in the picture: ticks at 0 and 30 */
+			/* the y range covers the curves (5..30), not the
+			 * band (2..18): 5 to 30 */
+			t = 0;
 			(void)t;
 			ylo = yv - 3;
 			yhi = yv + 3;
 			for (yy = a.py0; yy <= a.py1; yy++) {
-				double v = 0 + (a.py1 - yy) * 30.0 / (a.py1 - a.py0);
+				double v = 5 + (a.py1 - yy) * 25.0 / (a.py1 - a.py0);
 				char c = pv_canvas_get(cv, xx, yy);
 				if (c == '.')
 					dots++;
