@@ -9,6 +9,7 @@
 
 #include "commands.h"
 #include "plotobj.h"
+#include "vehicle.h"
 #include "ui.h"
 
 static int starts(const char *w, const char *p)
@@ -48,6 +49,30 @@ static void current_cmd(const char *line, int start, char *cmd, size_t n)
 	}
 	if (cmd[0] == '=')
 		cmd[0] = '\0';
+}
+
+/* NAME.FIELD and NAME.COLUMN of the object NAME. */
+static void dotted(const pv_ctx *c, const char *prefix,
+		   void (*add)(void *u, const char *w), void *u)
+{
+	const char *dot = strchr(prefix, '.');
+	char name[64], buf[192];
+	const pv_obj *o;
+	int i;
+	snprintf(name, sizeof name, "%.*s", (int)(dot - prefix), prefix);
+	o = pv_ws_get(c->ws, name);
+	if (!o)
+		return;
+	for (i = 0; i < o->nfields; i++) {
+		snprintf(buf, sizeof buf, "%s.%s", name, o->fields[i].name);
+		if (starts(buf, prefix))
+			add(u, buf);
+	}
+	for (i = 0; i < o->ncols; i++) {
+		snprintf(buf, sizeof buf, "%s.%s", name, o->cols[i].name);
+		if (starts(buf, prefix) && !pv_obj_field(o, o->cols[i].name))
+			add(u, buf);
+	}
 }
 
 void pv_ui_complete(const pv_ctx *c, const char *line, int start,
@@ -96,6 +121,16 @@ void pv_ui_complete(const pv_ctx *c, const char *line, int start,
 		for (w = pv_plot_scales; w->name; w++)
 			if (starts(w->name, prefix))
 				add(u, w->name);
+	}
+	if (strcmp(cmd, "edit") == 0) /* a vehicle's parameters */
+		for (i = 0; i < PV_P_COUNT; i++) {
+			snprintf(buf, sizeof buf, "%s=", pv_vparam_name(i));
+			if (starts(buf, prefix))
+				add(u, buf);
+		}
+	if (strchr(prefix, '.')) {
+		dotted(c, prefix, add, u);
+		return;
 	}
 	n = pv_ws_count(c->ws);
 	for (i = 0; i < n; i++) {

@@ -21,6 +21,15 @@ keys c C-c
 sleep 0.3
 [ "$(cmdline c)" = "pave>" ] && ok "Ctrl-C cancels the line" || not_ok "Ctrl-C: '$(cmdline c)'"
 screen c | grep -q "line cancelled" && ok "and says so" || not_ok "no message"
+keys c -l "print Pdemo.len"; keys c Tab
+wait_for c "pave> print Pdemo.length" 3 && ok "a field NAME.FIELD" || not_ok "field: $(cmdline c)"
+keys c C-c
+keys c -l "plot Pdemo.ri"; keys c Tab
+wait_for c "pave> plot Pdemo.right" 3 && ok "a column NAME.COLUMN" || not_ok "column: $(cmdline c)"
+keys c C-c
+keys c -l "edit V i"; keys c Tab; sleep 0.2; keys c -l "p"; keys c Tab
+wait_for c "pave> edit V ip=" 3 && ok "a vehicle parameter of edit" || not_ok "edit: $(cmdline c)"
+keys c C-c
 keys c -l "load x format=e"; keys c Tab
 wait_for c "pave> load x format=erd" 3 && ok "a key value" || not_ok "value: $(cmdline c)"
 keys c C-c
