@@ -416,7 +416,7 @@ static void row_text(const wb_form *f, int row, char *buf, size_t n)
 		return;
 	}
 	if (p == ROW_SPEED) {
-		snprintf(buf, n, " speed    %.4g m/s (%.4g km/h)", f->speed,
+		snprintf(buf, n, " speed    %.4g m/s (%.3g km/h)", f->speed,
 			 f->speed * 3.6);
 		return;
 	}
@@ -462,67 +462,88 @@ static void draw_rows(pv_wb *wb, wb_form *f)
 	}
 }
 
-/* Values with 4 digits and their unit, "1.583 Hz". */
-static void val(pv_buf *b, const char *name, double v, const char *unit)
+/* Lines of items ("fn_body 1.583 Hz") packed into rows of width w,
+ * breaking between items; each line starts on a new row. */
+typedef struct packer {
+	const wb_rect *r;
+	int w, row, x;
+} packer;
+
+static void item(packer *k, const char *s)
 {
-	if (isfinite(v))
-		pv_buf_printf(b, "%s %.4g%s%s   ", name, v, unit[0] ? " " : "",
-			      unit);
+	int n = (int)strlen(s);
+	if (k->x > 0 && k->x + 2 + n > k->w) {
+		k->row++;
+		k->x = 2; /* continuation, indented */
+	} else if (k->x > 0) {
+		k->x += 2;
+	}
+	if (k->row < k->r->h - 2)
+		mvaddnstr(k->r->y + 1 + k->row, k->r->x + 1 + k->x, s,
+			  k->w - k->x);
+	k->x += n;
+}
+
+static void newline(packer *k)
+{
+	if (k->x > 0)
+		k->row++;
+	k->x = 0;
+}
+
+static void val(packer *k, const char *name, double v, const char *unit,
+		int digits)
+{
+	char b[80];
+	if (!isfinite(v))
+		return;
+	snprintf(b, sizeof b, "%s %.*g%s%s", name, digits, v, unit[0] ? " " : "",
+		 unit);
+	item(k, b);
 }
 
 static void draw_values(pv_wb *wb, wb_form *f)
 {
 	const wb_rect *r = &wb->r[WB_LOG];
 	const pv_vderived *d = &f->pv.d;
-	pv_buf b;
-	int i, row = 0, w = r->w - 2;
-	char stmt[2048];
-	const char *p;
+	packer k = {r, r->w - 2, 0, 0};
+	char stmt[2048], b[160];
+	int i;
 	wb_box(wb, r, "Derived values (eqs 3.3.2-3.3.5) and modes", 0);
-	pv_buf_init(&b);
-	pv_buf_puts(&b, "front: ");
-	val(&b, "fn_body", d->fn_body, "Hz");
-	val(&b, "zeta_body", d->zeta_body, "");
-	val(&b, "fn_axle", d->fn_axle, "Hz");
-	val(&b, "zeta_tyre", d->zeta_tyre, "");
-	pv_buf_putc(&b, '\n');
+	item(&k, "front:");
+	val(&k, "fn_body", d->fn_body, "Hz", 4);
+	val(&k, "zeta_body", d->zeta_body, "", 3);
+	val(&k, "fn_axle", d->fn_axle, "Hz", 4);
+	val(&k, "zeta_tyre", d->zeta_tyre, "", 3);
+	newline(&k);
 	if (isfinite(d->fn_body2) || isfinite(d->fn_axle2)) {
-		pv_buf_puts(&b, "rear:  ");
-		val(&b, "fn_body2", d->fn_body2, "Hz");
-		val(&b, "zeta_body2", d->zeta_body2, "");
-		val(&b, "fn_axle2", d->fn_axle2, "Hz");
-		val(&b, "zeta_tyre2", d->zeta_tyre2, "");
-		pv_buf_putc(&b, '\n');
+		item(&k, "rear: ");
+		val(&k, "fn_body2", d->fn_body2, "Hz", 4);
+		val(&k, "zeta_body2", d->zeta_body2, "", 3);
+		val(&k, "fn_axle2", d->fn_axle2, "Hz", 4);
+		val(&k, "zeta_tyre2", d->zeta_tyre2, "", 3);
+		newline(&k);
 	}
 	if (f->pv.have_modes) {
-		pv_buf_puts(&b, "modes:");
-		for (i = 0; i < f->pv.md.nd; i++)
-			pv_buf_printf(&b, " %.4g Hz zeta %.3g (%s)%s",
-				      f->pv.md.fn[i], f->pv.md.zeta[i],
-				      f->pv.m.dof[f->pv.md.dom[i]],
-				      i + 1 < f->pv.md.nd ? ";" : "");
-		pv_buf_putc(&b, '\n');
-	}
-	if (f->pv.ok)
-		pv_buf_printf(&b, "peak |T|^2 %.4g %s at %.4g Hz\n", f->pv.peak,
-			      f->pv.unit, f->pv.f_peak);
-	edit_statement(f, stmt, sizeof stmt);
-	pv_buf_printf(&b, "Esc records: %s\n", stmt[0] ? stmt : "(no change)");
-	for (p = b.s ? b.s : ""; *p && row < r->h - 2;) {
-		const char *nl = strchr(p, '\n');
-		int len = nl ? (int)(nl - p) : (int)strlen(p);
-		/* wrap long lines */
-		while (len > 0 && row < r->h - 2) {
-			int n = len > w ? w : len;
-			mvaddnstr(r->y + 1 + row++, r->x + 1, p, n);
-			p += n;
-			len -= n;
+		item(&k, "modes:");
+		for (i = 0; i < f->pv.md.nd; i++) {
+			snprintf(b, sizeof b, "%.4g Hz zeta %.3g (%s)%s",
+				 f->pv.md.fn[i], f->pv.md.zeta[i],
+				 f->pv.m.dof[f->pv.md.dom[i]],
+				 i + 1 < f->pv.md.nd ? ";" : "");
+			item(&k, b);
 		}
-		p += nl ? 1 : 0;
-		if (!nl)
-			break;
+		newline(&k);
 	}
-	pv_buf_release(&b);
+	edit_statement(f, stmt, sizeof stmt);
+	item(&k, "Esc records:");
+	item(&k, stmt[0] ? stmt : "(no change)");
+	newline(&k);
+	if (f->pv.ok) {
+		snprintf(b, sizeof b, "peak |T|^2 %.4g %s at %.4g Hz", f->pv.peak,
+			 f->pv.unit, f->pv.f_peak);
+		item(&k, b);
+	}
 }
 
 void wb_form_draw(pv_wb *wb)

@@ -14,7 +14,7 @@ type_line f "edit V"
 wait_for f "Edit V (half)" && ok "edit V opens the form" || not_ok "no form"
 screen f | grep -q "k1  *17800 N/m" && screen f | grep -q "ip  *440 kgm2" && ok "parameters with units" || not_ok "rows"
 screen f | grep -q "fn_body 1.583 Hz" && ok "derived natural frequency 1.583 Hz" || not_ok "fn_body"
-screen f | grep -q "modes: 1.426 Hz zeta 0.209 (z)" && ok "coupled modes" || not_ok "modes"
+screen f | grep -q "modes:  *1.426 Hz zeta 0.209 (z)" && ok "coupled modes" || not_ok "modes"
 screen f | grep -q "Preview: |T|^2 of body.acc" && screen f | grep -q "f \[Hz\]" && ok "the transfer preview" || not_ok "preview"
 for i in 1 2 3 4 5 6; do keys f Down; done
 keys f Enter
@@ -25,7 +25,7 @@ screen f | grep -q "\*k1  *20000 N/m" && ok "the changed row is marked" || not_o
 before=$(screen f | grep -A3 "Preview" | head -12)
 keys f +
 wait_for f "fn_body 1.719 Hz" 3 && ok "+ nudges k1 by 5%: 1.719 Hz" || not_ok "nudge"
-screen f | grep -q "Esc records: edit V k1=21000N/m" && ok "the statement to record" || not_ok "statement"
+screen f | grep -q "Esc records:  *edit V k1=21000N/m" && ok "the statement to record" || not_ok "statement"
 keys f -; keys f -
 wait_for f "k1       19048 N/m" 3 && ok "- nudges down" || not_ok "nudge down: $(screen f | grep 'k1 ')"
 keys f +
