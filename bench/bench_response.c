@@ -105,6 +105,7 @@ int main(void)
 	int i, reps = 300;
 	char cmd[2048], path[] = "/tmp/pave-bench-XXXXXX";
 	FILE *py;
+	const char *py_exe;
 
 	pv_gsl_install();
 	pv_vehicle_default(&v, PV_VM_FULL);
@@ -179,7 +180,10 @@ int main(void)
 	       1e3 * sweep_t, sweep_t < 0.2 ? "met" : "NOT met");
 
 	/* 3. numpy's batched solve of the same systems, same run */
-	if (system("python3 -c 'import numpy' >/dev/null 2>&1") != 0) {
+	py_exe = system("/usr/bin/python3 -c 'import numpy' >/dev/null 2>&1") == 0
+			 ? "/usr/bin/python3" : "python3";
+	if (system("python3 -c 'import numpy' >/dev/null 2>&1") != 0 &&
+	    strcmp(py_exe, "/usr/bin/python3") != 0) {
 		printf("  numpy: not available; reference/perf-baseline.md "
 		       "(NOT same-run): batched solve, car7 4 RHS, 39.3 ms "
 		       "default, 3.68 ms OPENBLAS_NUM_THREADS=1; assemble + "
@@ -195,8 +199,8 @@ int main(void)
 	write_system(path, &m, &o, f, ri.J, ri.g, speed, a);
 	for (i = 0; i < 2; i++) {
 		char line[512];
-		snprintf(cmd, sizeof cmd, "%s python3 %s/bench/bench_response_np.py "
-			 "%s %.17g", i ? "OPENBLAS_NUM_THREADS=1" : "",
+		snprintf(cmd, sizeof cmd, "%s %s %s/bench/bench_response_np.py "
+			 "%s %.17g", i ? "OPENBLAS_NUM_THREADS=1" : "", py_exe,
 			 PV_SRCDIR, path, ms_c);
 		py = popen(cmd, "r");
 		if (!py)

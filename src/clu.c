@@ -1,16 +1,31 @@
 /* clu.c - small dense complex LU with partial pivoting (Golub & Van Loan,
  * "Matrix Computations", algorithm 3.4.1, in complex arithmetic written
- * out on split real/imaginary arrays). */
+ * out on split real/imaginary arrays), skipping structural zeros. */
 #include "clu.h"
 
-int pv_clu_factor(int n, double *ar, double *ai, int *piv)
+static void swap_rows(pv_clu *f, int a, int b)
 {
-	int i, j, k;
+	int j, n = f->n;
+	for (j = 0; j < n; j++) {
+		double t = f->ar[a * n + j];
+		f->ar[a * n + j] = f->ar[b * n + j];
+		f->ar[b * n + j] = t;
+		t = f->ai[a * n + j];
+		f->ai[a * n + j] = f->ai[b * n + j];
+		f->ai[b * n + j] = t;
+	}
+}
+
+int pv_clu_factor(pv_clu *f)
+{
+	int i, j, k, n = f->n;
+	double *ar = f->ar, *ai = f->ai;
 	for (k = 0; k < n; k++) {
-		int p = k;
+		int p = k, nz[PV_CLU_MAXN], nnz = 0;
 		double best = ar[k * n + k] * ar[k * n + k] +
 			      ai[k * n + k] * ai[k * n + k];
-		double dr, di, inv_r, inv_i, mag;
+		double dr, di, mag, inv_r, inv_i;
+		const double *kr, *ki;
 		for (i = k + 1; i < n; i++) {
 			double m = ar[i * n + k] * ar[i * n + k] +
 				   ai[i * n + k] * ai[i * n + k];
@@ -19,33 +34,33 @@ int pv_clu_factor(int n, double *ar, double *ai, int *piv)
 				p = i;
 			}
 		}
-		piv[k] = p;
+		f->piv[k] = p;
 		if (best == 0.0)
 			return -1;
 		if (p != k)
-			for (j = 0; j < n; j++) {
-				double t = ar[k * n + j];
-				ar[k * n + j] = ar[p * n + j];
-				ar[p * n + j] = t;
-				t = ai[k * n + j];
-				ai[k * n + j] = ai[p * n + j];
-				ai[p * n + j] = t;
-			}
+			swap_rows(f, k, p);
 		dr = ar[k * n + k];
 		di = ai[k * n + k];
 		mag = 1.0 / (dr * dr + di * di);
-		inv_r = dr * mag;
-		inv_i = -di * mag;
+		inv_r = f->rr[k] = dr * mag;
+		inv_i = f->ri[k] = -di * mag;
+		kr = ar + k * n;
+		ki = ai + k * n;
+		for (j = k + 1; j < n; j++)
+			if (kr[j] != 0.0 || ki[j] != 0.0)
+				nz[nnz++] = j;
 		for (i = k + 1; i < n; i++) {
 			double *rr = ar + i * n, *ri = ai + i * n;
-			const double *kr = ar + k * n, *ki = ai + k * n;
-			double lr = rr[k] * inv_r - ri[k] * inv_i;
-			double li = rr[k] * inv_i + ri[k] * inv_r;
+			double lr, li;
+			int q;
+			if (rr[k] == 0.0 && ri[k] == 0.0)
+				continue; /* structural zero: nothing to do */
+			lr = rr[k] * inv_r - ri[k] * inv_i;
+			li = rr[k] * inv_i + ri[k] * inv_r;
 			rr[k] = lr;
 			ri[k] = li;
-			if (lr == 0.0 && li == 0.0)
-				continue; /* structural zero: nothing to do */
-			for (j = k + 1; j < n; j++) {
+			for (q = 0; q < nnz; q++) {
+				j = nz[q];
 				rr[j] -= lr * kr[j] - li * ki[j];
 				ri[j] -= lr * ki[j] + li * kr[j];
 			}
@@ -54,27 +69,19 @@ int pv_clu_factor(int n, double *ar, double *ai, int *piv)
 	return 0;
 }
 
-/* (xr + i xi) / (dr + i di) into (*qr, *qi) */
-static void cdiv(double xr, double xi, double dr, double di, double *qr,
-		 double *qi)
+void pv_clu_solve(const pv_clu *f, double *br, double *bi)
 {
-	double m = 1.0 / (dr * dr + di * di);
-	*qr = (xr * dr + xi * di) * m;
-	*qi = (xi * dr - xr * di) * m;
-}
-
-void pv_clu_solve(int n, const double *ar, const double *ai, const int *piv,
-		  double *br, double *bi)
-{
-	int i, j;
+	int i, j, n = f->n;
+	const double *ar = f->ar, *ai = f->ai;
 	for (i = 0; i < n; i++)
-		if (piv[i] != i) {
+		if (f->piv[i] != i) {
+			int p = f->piv[i];
 			double t = br[i];
-			br[i] = br[piv[i]];
-			br[piv[i]] = t;
+			br[i] = br[p];
+			br[p] = t;
 			t = bi[i];
-			bi[i] = bi[piv[i]];
-			bi[piv[i]] = t;
+			bi[i] = bi[p];
+			bi[p] = t;
 		}
 	for (i = 1; i < n; i++) { /* L z = P b, L unit lower */
 		double sr = br[i], si = bi[i];
@@ -93,14 +100,15 @@ void pv_clu_solve(int n, const double *ar, const double *ai, const int *piv,
 			sr -= ur * br[j] - ui * bi[j];
 			si -= ur * bi[j] + ui * br[j];
 		}
-		cdiv(sr, si, ar[i * n + i], ai[i * n + i], &br[i], &bi[i]);
+		br[i] = sr * f->rr[i] - si * f->ri[i];
+		bi[i] = sr * f->ri[i] + si * f->rr[i];
 	}
 }
 
-void pv_clu_solve_t(int n, const double *ar, const double *ai,
-		    const int *piv, double *cr, double *ci)
+void pv_clu_solve_t(const pv_clu *f, double *cr, double *ci)
 {
-	int i, j;
+	int i, j, n = f->n;
+	const double *ar = f->ar, *ai = f->ai;
 	/* A^T = U^T L^T P: solve U^T w = c (forward), L^T v = w (backward),
 	 * then y = P^T v (the swaps undone in reverse order). */
 	for (i = 0; i < n; i++) {
@@ -110,7 +118,8 @@ void pv_clu_solve_t(int n, const double *ar, const double *ai,
 			sr -= ur * cr[j] - ui * ci[j];
 			si -= ur * ci[j] + ui * cr[j];
 		}
-		cdiv(sr, si, ar[i * n + i], ai[i * n + i], &cr[i], &ci[i]);
+		cr[i] = sr * f->rr[i] - si * f->ri[i];
+		ci[i] = sr * f->ri[i] + si * f->rr[i];
 	}
 	for (i = n - 2; i >= 0; i--) {
 		double sr = cr[i], si = ci[i];
@@ -123,12 +132,13 @@ void pv_clu_solve_t(int n, const double *ar, const double *ai,
 		ci[i] = si;
 	}
 	for (i = n - 1; i >= 0; i--)
-		if (piv[i] != i) {
+		if (f->piv[i] != i) {
+			int p = f->piv[i];
 			double t = cr[i];
-			cr[i] = cr[piv[i]];
-			cr[piv[i]] = t;
+			cr[i] = cr[p];
+			cr[p] = t;
 			t = ci[i];
-			ci[i] = ci[piv[i]];
-			ci[piv[i]] = t;
+			ci[i] = ci[p];
+			ci[p] = t;
 		}
 }

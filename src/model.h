@@ -39,6 +39,23 @@ typedef struct pv_model {
 	char dof[PV_MODEL_MAXN][16];      /* coordinate names: "z", "theta" */
 	char dofdesc[PV_MODEL_MAXN][24];  /* "body bounce", "wheel 1 hop" */
 	char input[PV_MODEL_MAXIN][16];   /* input names: "front", "1" */
+	int order[PV_MODEL_MAXN];  /* elimination order (pv_model_order) */
+	int nleaf;                 /* leading coordinates of the order that
+				    * couple to none of each other (wheels) */
+	/* the leaves' blocks in the order, compact (pv_model_order):
+	 * diagonals, leaf-to-rest U (nleaf x nrest), rest-to-leaf L
+	 * (nrest x nleaf) and the rest's block B, each as K, M, C parts */
+	double dk[PV_MODEL_MAXN], dm[PV_MODEL_MAXN], dc[PV_MODEL_MAXN];
+	double uk[PV_MODEL_MAXN * PV_MODEL_MAXN], um[PV_MODEL_MAXN * PV_MODEL_MAXN];
+	double uc[PV_MODEL_MAXN * PV_MODEL_MAXN];
+	double lk[PV_MODEL_MAXN * PV_MODEL_MAXN], lm[PV_MODEL_MAXN * PV_MODEL_MAXN];
+	double lc[PV_MODEL_MAXN * PV_MODEL_MAXN];
+	double rk[PV_MODEL_MAXN * PV_MODEL_MAXN], rm[PV_MODEL_MAXN * PV_MODEL_MAXN];
+	double rc[PV_MODEL_MAXN * PV_MODEL_MAXN];
+	int sym;                   /* M, C, K symmetric (the builders') */
+	int nbz[PV_MODEL_MAXIN];   /* nonzeros of input r's vector ... */
+	int bz[PV_MODEL_MAXIN][PV_MODEL_MAXN]; /* ... at these positions of
+				    * the order (set by pv_model_order) */
 } pv_model;
 
 typedef struct pv_outrow {
@@ -52,16 +69,45 @@ typedef struct pv_outrow {
 	double f2[PV_MODEL_MAXIN]; /* ... of input acceleration */
 } pv_outrow;
 
-/* Per-frequency scratch space of the solvers. */
+/* Per-frequency scratch space of the solvers: the factors of the dynamic
+ * stiffness with its coordinates in the model's elimination order, and the
+ * solution vector. */
 typedef struct pv_model_ws {
-	double ar[PV_MODEL_MAXN * PV_MODEL_MAXN]; /* dynamic stiffness, re */
-	double ai[PV_MODEL_MAXN * PV_MODEL_MAXN]; /* ... im; then LU */
-	int piv[PV_MODEL_MAXN];                   /* pivots */
-	double yr[PV_MODEL_MAXN], yi[PV_MODEL_MAXN]; /* solution vector */
+	pv_clu lu;                  /* factors of P D P^T */
+	double yr[PV_MODEL_MAXN], yi[PV_MODEL_MAXN]; /* solution, permuted */
+	double w;                   /* frequency factored, rad/s */
+	/* block elimination of the leaf coordinates (model_arrow.c) */
+	int fast;                   /* 1 when the factors below hold */
+	double pr[PV_MODEL_MAXN], pi[PV_MODEL_MAXN]; /* 1/d_i of the leaves */
+	double ur[PV_MODEL_MAXN * PV_MODEL_MAXN];    /* leaf-to-rest D, re */
+	double ui[PV_MODEL_MAXN * PV_MODEL_MAXN];    /* ... im */
+	double lr[PV_MODEL_MAXN * PV_MODEL_MAXN];    /* rest-to-leaf D/d, re */
+	double li[PV_MODEL_MAXN * PV_MODEL_MAXN];    /* ... im */
+	pv_clu s;                   /* factors of the Schur complement */
 } pv_model_ws;
 
-/* An empty model of n coordinates and nin inputs (all zero). */
+/* The block elimination (model_arrow.c): the leaves' dynamic stiffness
+ * is diagonal, so eliminating them first (the Schur complement of the
+ * rest) is Gaussian elimination without fill-in.  It is used while each
+ * leaf's diagonal passes a threshold pivot test (|d_i| >= 0.1 |L_ji|);
+ * otherwise pv_model_factor uses pv_clu with full partial pivoting.
+ * Returns 1 when it applies, 0 when the general path must be used. */
+int pv_arrow_factor(const pv_model *m, double w, pv_model_ws *ws);
+/* Copy the blocks into the model's compact arrays (pv_model_order). */
+void pv_arrow_setup(pv_model *m);
+void pv_arrow_solve_t(const pv_model *m, pv_model_ws *ws);
+
+/* An empty model of n coordinates and nin inputs (all zero; the
+ * elimination order the identity). */
 void pv_model_init(pv_model *m, int n, int nin);
+/* Set the elimination order once the matrices and inputs are filled (and
+ * the inputs' nonzero lists; a model not ordered is solved all the same,
+ * densely, in its own order): sparsest rows
+ * first (a static minimum-degree order; for the cars the wheels, which
+ * couple only to the body, so that elimination makes no fill-in unless a
+ * pivot is swapped).  Any order gives the same solution (to round-off);
+ * this one is faster. */
+void pv_model_order(pv_model *m);
 /* An output row with every coefficient zero. */
 void pv_outrow_init(pv_outrow *o, const char *name, const char *unit);
 

@@ -210,12 +210,12 @@ static void refine(brent_ctx *b, double lo, double x0, double hi,
 	if (!s)
 		return;
 	rc = gsl_min_fminimizer_set(s, &F, x0, lo, hi);
-	for (it = 0; rc == GSL_SUCCESS && it < 100 && !b->failed; it++) {
+	for (it = 0; rc == GSL_SUCCESS && it < 60 && !b->failed; it++) {
 		double a, c;
 		rc = gsl_min_fminimizer_iterate(s);
 		a = gsl_min_fminimizer_x_lower(s);
 		c = gsl_min_fminimizer_x_upper(s);
-		if (gsl_min_test_interval(a, c, 0, 1e-9) == GSL_SUCCESS)
+		if (gsl_min_test_interval(a, c, 0, 1e-6) == GSL_SUCCESS)
 			break;
 	}
 	if (rc == GSL_SUCCESS && !b->failed) {

@@ -222,5 +222,6 @@ pv_status pv_vehicle_build(const pv_vehicle *v, pv_model *m, pv_err *e)
 		antiroll(v, st, m, 0);
 		antiroll(v, st, m, 1);
 	}
+	pv_model_order(m);
 	return PV_OK;
 }

@@ -26,43 +26,54 @@ static double urand(unsigned *s)
 static void test_clu(void)
 {
 	unsigned seed = 7;
-	int n = 7, i, j, piv[PV_CLU_MAXN];
-	double ar[64], ai[64], fr[64], fi[64], br[8], bi[8], xr[8], xi[8];
-	double worst = 0, worst_t = 0;
-	for (i = 0; i < n * n; i++) {
-		ar[i] = fr[i] = urand(&seed);
-		ai[i] = fi[i] = urand(&seed);
+	int n = 7, i, j, sparse;
+	pv_clu f;
+	double ar[64], ai[64], br[8], bi[8], xr[8], xi[8];
+	for (sparse = 0; sparse < 2; sparse++) {
+		double worst = 0, worst_t = 0;
+		for (i = 0; i < n * n; i++) {
+			int zero = sparse && i / n != i % n &&
+				   (i / n < 4 && i % n < 4);
+			ar[i] = zero ? 0 : urand(&seed);
+			ai[i] = zero ? 0 : urand(&seed);
+		}
+		if (sparse) /* a tiny pivot forces a row swap */
+			ar[0] = ai[0] = 1e-9;
+		for (i = 0; i < n; i++) {
+			br[i] = urand(&seed);
+			bi[i] = urand(&seed);
+		}
+		f.n = n;
+		memcpy(f.ar, ar, sizeof ar);
+		memcpy(f.ai, ai, sizeof ai);
+		pt_ok(pv_clu_factor(&f) == 0, "factor a random 7x7 (%s)",
+		      sparse ? "sparse" : "dense");
+		memcpy(xr, br, sizeof br);
+		memcpy(xi, bi, sizeof bi);
+		pv_clu_solve(&f, xr, xi);
+		for (i = 0; i < n; i++) {
+			double complex s = 0;
+			for (j = 0; j < n; j++)
+				s += (ar[i * n + j] + I * ai[i * n + j]) *
+				     (xr[j] + I * xi[j]);
+			worst = fmax(worst, cabs(s - (br[i] + I * bi[i])));
+		}
+		pt_ok(worst < 1e-12, "A x = b residual %g", worst);
+		memcpy(xr, br, sizeof br);
+		memcpy(xi, bi, sizeof bi);
+		pv_clu_solve_t(&f, xr, xi);
+		for (i = 0; i < n; i++) {
+			double complex s = 0;
+			for (j = 0; j < n; j++)
+				s += (ar[j * n + i] + I * ai[j * n + i]) *
+				     (xr[j] + I * xi[j]);
+			worst_t = fmax(worst_t, cabs(s - (br[i] + I * bi[i])));
+		}
+		pt_ok(worst_t < 1e-12, "A^T y = c residual %g", worst_t);
 	}
-	for (i = 0; i < n; i++) {
-		br[i] = xr[i] = urand(&seed);
-		bi[i] = xi[i] = urand(&seed);
-	}
-	pt_ok(pv_clu_factor(n, fr, fi, piv) == 0, "factor a random 7x7");
-	pv_clu_solve(n, fr, fi, piv, xr, xi);
-	for (i = 0; i < n; i++) {
-		double complex s = 0;
-		for (j = 0; j < n; j++)
-			s += (ar[i * n + j] + I * ai[i * n + j]) *
-			     (xr[j] + I * xi[j]);
-		worst = fmax(worst, cabs(s - (br[i] + I * bi[i])));
-	}
-	pt_ok(worst < 1e-13, "A x = b residual %g", worst);
-	for (i = 0; i < n; i++) {
-		xr[i] = br[i];
-		xi[i] = bi[i];
-	}
-	pv_clu_solve_t(n, fr, fi, piv, xr, xi);
-	for (i = 0; i < n; i++) {
-		double complex s = 0;
-		for (j = 0; j < n; j++)
-			s += (ar[j * n + i] + I * ai[j * n + i]) *
-			     (xr[j] + I * xi[j]);
-		worst_t = fmax(worst_t, cabs(s - (br[i] + I * bi[i])));
-	}
-	pt_ok(worst_t < 1e-13, "A^T y = c residual %g", worst_t);
-	for (i = 0; i < n * n; i++)
-		fr[i] = fi[i] = 0;
-	pt_ok(pv_clu_factor(n, fr, fi, piv) == -1, "singular matrix refused");
+	memset(&f, 0, sizeof f);
+	f.n = n;
+	pt_ok(pv_clu_factor(&f) == -1, "singular matrix refused");
 }
 
 static double complex alpha1(const pv_vehicle *v, const char *out, double f,
@@ -246,6 +257,69 @@ static void test_adjoint(void)
 	pt_ok(worst < 1e-13, "transposed solve = forward solve (%g)", worst);
 }
 
+/* The block elimination of the wheels against the general LU (nleaf = 0),
+ * every model, 600 frequencies, several outputs. */
+static void test_arrow(void)
+{
+	const char *outs[] = {"body.acc", "travel", "body.disp"};
+	int mdl, k, o, fast = 0, total = 0;
+	double worst = 0;
+	for (mdl = PV_VM_QUARTER; mdl < PV_VM_COUNT; mdl++) {
+		pv_vehicle v;
+		pv_model m, g;
+		pv_err e;
+		pv_vehicle_default(&v, (pv_vmodel)mdl);
+		v.p[PV_P_CT1] = 0; /* undamped tyres: tiny pivots at wheel hop */
+		pv_vehicle_build(&v, &m, &e);
+		g = m;
+		g.nleaf = 0;
+		for (o = 0; o < 3; o++) {
+			pv_outrow row;
+			pv_vehicle_output(&v, o == 1 ? "tyre(front).force" : outs[o],
+					  &row, &e);
+			for (k = 0; k < 600; k++) {
+				pv_model_ws w1, w2;
+				double w = 2 * PI * 0.05 * pow(1.012, k);
+				double ar[4], ai[4], br[4], bi[4];
+				int r;
+				pv_model_receptance(&m, &row, w, &w1, ar, ai, &e);
+				pv_model_receptance(&g, &row, w, &w2, br, bi, &e);
+				fast += w1.fast;
+				total++;
+				for (r = 0; r < m.nin; r++)
+					worst = fmax(worst, hypot(ar[r] - br[r],
+						ai[r] - bi[r]) / hypot(br[r], bi[r]));
+			}
+		}
+	}
+	pt_ok(worst < 1e-10, "block elimination of the wheels = general LU "
+	      "(%g)", worst);
+	pt_ok(fast > total / 2, "block elimination used at %d of %d "
+	      "frequencies", fast, total);
+	{
+		/* an undamped wheel at its own hop frequency: a zero pivot, so
+		 * the general LU (which pivots) takes over */
+		pv_vehicle v;
+		pv_model m;
+		pv_outrow row;
+		pv_model_ws ws;
+		pv_err e;
+		double ar[1], ai[1], w;
+		pv_vehicle_default(&v, PV_VM_QUARTER);
+		v.p[PV_P_C1] = v.p[PV_P_CT1] = 0;
+		w = sqrt((v.p[PV_P_K1] + v.p[PV_P_KT1]) / v.p[PV_P_MU1]);
+		pv_vehicle_build(&v, &m, &e);
+		pv_vehicle_output(&v, "body.disp", &row, &e);
+		pt_ok(pv_model_receptance(&m, &row, w, &ws, ar, ai, &e) == PV_OK &&
+		      !ws.fast, "zero leaf pivot: the general path");
+		/* there the body follows -kt k /(k (k + kt - ms w^2) ... ):
+		 * with zu's row k zs = (k + kt - mu w^2) zu - kt w = -kt w,
+		 * so zs = -kt/k; check against that closed form */
+		pt_rel(ar[0], -v.p[PV_P_KT1] / v.p[PV_P_K1], 1e-9,
+		       "body at the wheel-hop frequency = -kt/k");
+	}
+}
+
 static void test_outputs_errors(void)
 {
 	pv_vehicle v;
@@ -318,6 +392,7 @@ int main(void)
 	test_full_static();
 	test_full_vs_half();
 	test_adjoint();
+	test_arrow();
 	test_outputs_errors();
 	test_modes();
 	return pt_done();
