@@ -246,8 +246,9 @@ static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			 m.dofdesc[i]);
 	if (modes_object(&m, &d, made) != PV_OK)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
-	pv_obj_describe(*made, "%d modes of %s, damped %.3g Hz (zeta %.3g) "
-			"to %.3g Hz", d.md.nd, s->args[0].text, d.md.fd[0],
+	pv_obj_describe(*made, "%d mode%s of %s, damped %.3g Hz (zeta %.3g) "
+			"to %.3g Hz", d.md.nd, d.md.nd == 1 ? "" : "s",
+			s->args[0].text, d.md.fd[0],
 			d.md.zeta[0], d.md.fd[d.md.nd - 1]);
 	return PV_OK;
 }

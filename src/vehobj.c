@@ -69,12 +69,17 @@ static int derived_list(const pv_vehicle *v, dval *out)
 			{"zeta_tyre2", "", d.zeta_tyre2, "ct2/(2 sqrt(kt2 mu2))"},
 			{"wheelbase", "m", d.wheelbase, "l1 + l2 (sdof2: a)"},
 		};
+		int sd = v->model == PV_VM_SDOF || v->model == PV_VM_SDOF2;
 		for (i = 0; i < (int)(sizeof all / sizeof all[0]); i++) {
 			if (!isfinite(all[i].v))
 				continue;
-			if (i == 0 && !isnan(v->p[PV_P_MS1]))
+			if (i == 0 && (sd || !isnan(v->p[PV_P_MS1])))
 				continue; /* a parameter already */
-			out[n++] = all[i];
+			out[n] = all[i];
+			if (sd) /* the sdof models' own fn, zeta, a */
+				out[n].help = i == 2 ? "= fn" : i == 4 ?
+					      "= zeta" : "= a";
+			n++;
 		}
 	}
 	return n;
@@ -93,8 +98,9 @@ void pv_vehicle_print(const pv_vehicle *v, pv_buf *b, int digits)
 {
 	dval d[16];
 	int p, n, i;
-	pv_buf_printf(b, "# %s, %d coordinates, %d input%s\n",
+	pv_buf_printf(b, "# %s, %d coordinate%s, %d input%s\n",
 		      model_title(v->model), pv_vmodel_ndof(v->model),
+		      pv_vmodel_ndof(v->model) == 1 ? "" : "s",
 		      pv_vmodel_ninputs(v->model),
 		      pv_vmodel_ninputs(v->model) == 1 ? "" : "s");
 	pv_buf_printf(b, "model = %s\n", pv_vmodel_name(v->model));
