@@ -1,0 +1,108 @@
+/* test_vehicle_cmd.c - the response commands end to end where no session
+ * can reach yet: a two-track cross-spectrum road (columns co, quad, left,
+ * right) drives the full car by eq 2.5.15; with J_L = J_R = J and a real
+ * cross spectrum co = g J it must equal eq 2.5.26 with coherency=g, and a
+ * quad-spectrum must change the response of an off-centre point. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "../lib/ptest.h"
+#include "interp.h"
+#include "specobj.h"
+
+static void sink(void *u, const char *t, size_t n)
+{
+	(void)u;
+	(void)t;
+	(void)n;
+}
+
+static void report(void *u, const pv_err *e, const char *line)
+{
+	(void)u;
+	(void)line;
+	printf("# error: %s\n", e->msg);
+}
+
+static pv_status run(pv_ctx *c, const char *line)
+{
+	pv_stmt *st = NULL;
+	int n = 0, i;
+	pv_err e;
+	pv_status rc;
+	pv_err_clear(&e);
+	rc = pv_parse(line, &st, &n, &e);
+	if (rc != PV_OK) {
+		printf("# %s: %s\n", line, e.msg);
+		return rc;
+	}
+	for (i = 0; rc == PV_OK && i < n; i++)
+		rc = pv_exec(c, &st[i], &e);
+	if (rc != PV_OK)
+		printf("# %s: %s\n", line, e.msg);
+	pv_stmts_free(st, n);
+	return rc;
+}
+
+static double field(pv_ctx *c, const char *ref)
+{
+	const pv_field *f;
+	pv_err e;
+	return pv_lookup_field(c, ref, &f, &e) == PV_OK ? f->v : NAN;
+}
+
+/* a cross-spectrum road: J = n^-2 on 0.001..10 c/m, co = g J, quad = q J */
+static pv_obj *cross_road(double g, double q)
+{
+	enum { N = 400 };
+	double *n, *J, *co, *qu, *l, *r;
+	pv_obj *S = pv_spec_new(N, &n, &J);
+	int i;
+	co = pv_obj_add_col(S, "co", "m3");
+	qu = pv_obj_add_col(S, "quad", "m3");
+	l = pv_obj_add_col(S, "left", "m3");
+	r = pv_obj_add_col(S, "right", "m3");
+	for (i = 0; i < N; i++) {
+		n[i] = 1e-3 * pow(1e4, i / (N - 1.0));
+		J[i] = l[i] = r[i] = 1e-6 / (4 * 9.8696044010893586 * n[i] * n[i]);
+		co[i] = g * J[i];
+		qu[i] = q * J[i];
+	}
+	pv_obj_describe(S, "test cross spectrum");
+	return S;
+}
+
+int main(void)
+{
+	pv_ctx *c = pv_ctx_new();
+	double a, b;
+	pv_gsl_install();
+	c->write = sink;
+	c->report = report;
+	pv_ws_put(c->ws, "X", cross_road(0.6, 0));
+	pv_ws_put(c->ws, "Y", cross_road(0.6, 0.3));
+	pt_ok(run(c, "V = vehicle new full") == PV_OK, "vehicle new full");
+	pt_ok(run(c, "R1 = response V road=X speed=13.3 output=sill(x=0.2,y=0.5).acc")
+	      == PV_OK, "response on a cross spectrum (eq 2.5.15)");
+	pt_ok(run(c, "R2 = response V road=X speed=13.3 output=sill(x=0.2,y=0.5).acc "
+		  "coherency=0.6") == PV_OK, "response with coherency=0.6");
+	a = field(c, "R1.ms");
+	b = field(c, "R2.ms");
+	pt_rel(a, b, 1e-12, "eq 2.5.15 with J_RL = 0.6 J equals eq 2.5.26 with "
+	       "g = 0.6");
+	run(c, "R3 = response V road=Y speed=13.3 output=sill(x=0.2,y=0.5).acc");
+	pt_ok(fabs(field(c, "R3.ms") - a) > 1e-3 * a, "a quad-spectrum changes "
+	      "an off-centre response");
+	run(c, "R4 = response V road=Y speed=13.3 output=body.acc");
+	run(c, "R5 = response V road=X speed=13.3 output=body.acc");
+	/* on the centre line alpha_1 = alpha_3, alpha_2 = alpha_4: the
+	 * imaginary part of J_RL cancels in eq 2.5.15 */
+	pt_rel(field(c, "R4.ms"), field(c, "R5.ms"), 1e-12,
+	       "on the centre line the quad-spectrum cancels");
+	(void)pt_abs;
+	(void)pt_str;
+	(void)pt_has;
+	pv_ctx_free(c);
+	return pt_done();
+}
