@@ -3,7 +3,7 @@
  * frequencies 0.1-100 Hz (eq 2.5.26 with an isotropic coherency), and a
  * 100-value sweep of the same response; compared with numpy's batched
  * complex solve of the same 4096 systems, measured in the same run by
- * bench/bench_response_np.py when python3 and numpy are present (else the
+ * bench/response_np.py when python3 and numpy are present (else the
  * figure of reference/perf-baseline.md is printed, marked as not
  * same-run).  The frequency loop allocates nothing (pv_response_eval works
  * on a fixed-size stack workspace). */
@@ -199,7 +199,7 @@ int main(void)
 	write_system(path, &m, &o, f, ri.J, ri.g, speed, a);
 	for (i = 0; i < 2; i++) {
 		char line[512];
-		snprintf(cmd, sizeof cmd, "%s %s %s/bench/bench_response_np.py "
+		snprintf(cmd, sizeof cmd, "%s %s %s/bench/response_np.py "
 			 "%s %.17g", i ? "OPENBLAS_NUM_THREADS=1" : "", py_exe,
 			 PV_SRCDIR, path, ms_c);
 		py = popen(cmd, "r");
