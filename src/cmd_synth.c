@@ -212,10 +212,14 @@ static pv_status split_lines(const synth_req *q, const double *G,
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	Jx = x + half + 1;
 	g = Jx + half + 1;
+	/* g at each line's frequency (held inside S's rows for the edge
+	 * cells), with S's own value there */
 	for (k = 0; k <= half; k++)
 		if (G[k] > 0) {
-			x[m] = (double)k * dn;
-			Jx[m++] = G[k];
+			x[m] = fmin(fmax((double)k * dn, q->n[0]),
+				    q->n[q->rows - 1]);
+			Jx[m] = pv_spec_eval(q->S, "J", x[m]);
+			m++;
 		}
 	rc = coherency_at(q, x, Jx, m, g, e);
 	for (k = 0, m = 0; rc == PV_OK && k <= half; k++) {

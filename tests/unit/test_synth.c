@@ -28,7 +28,10 @@
 
 #include "../lib/ptest.h"
 #include "fftplan.h"
+#include "interp.h"
 #include "isocoh.h"
+#include "parse.h"
+#include "profile.h"
 #include "rng.h"
 #include "roadfit.h"
 #include "roadspec.h"
@@ -474,6 +477,101 @@ static void test_fit_iso_means(void)
 	}
 }
 
+/* ---- the synth command in process: coherency=G and parkhilovski ---- */
+
+static void sink(void *u, const char *t, size_t n)
+{
+	(void)u;
+	(void)t;
+	(void)n;
+}
+
+static pv_err last_err;
+static void report(void *u, const pv_err *e, const char *line)
+{
+	(void)u;
+	(void)line;
+	last_err = *e;
+}
+
+static pv_status run(pv_ctx *c, const char *line)
+{
+	pv_stmt *s;
+	int n, i;
+	pv_err e;
+	pv_status rc = pv_parse(line, &s, &n, &e);
+	if (rc)
+		return rc;
+	for (i = 0; i < n && rc == PV_OK; i++)
+		rc = pv_exec(c, &s[i], &e);
+	if (rc)
+		last_err = e;
+	pv_stmts_free(s, n);
+	return rc;
+}
+
+static pv_obj *const_g(double g)
+{
+	pv_obj *o = pv_obj_new(PV_OBJ_FUNCTION, 2);
+	double *n = pv_obj_add_col(o, "n", "c/m"), *v = pv_obj_add_col(o, "g", "");
+	n[0] = 0.001;
+	n[1] = 100;
+	v[0] = v[1] = g;
+	return o;
+}
+
+/* max |right - sign left| over the profile P */
+static double track_diff(pv_ctx *c, const char *P, double sign)
+{
+	const pv_obj *p = pv_ws_get(c->ws, P);
+	const pv_col *l = pv_profile_track(p, 0), *r = pv_profile_track(p, 1);
+	double worst = 0, big = 0;
+	size_t i;
+	for (i = 0; i < p->nrows; i++) {
+		worst = fmax(worst, fabs(r->v[i] - sign * l->v[i]));
+		big = fmax(big, fabs(l->v[i]));
+	}
+	return worst / big;
+}
+
+static void test_command(void)
+{
+	pv_ctx *c = pv_ctx_new();
+	c->write = sink;
+	c->report = report;
+	pt_ok(run(c, "S = road iso8608 class=B") == PV_OK, "road in process");
+	pv_ws_put(c->ws, "G1", const_g(1));
+	pv_ws_put(c->ws, "Gm", const_g(-1));
+	pt_ok(run(c, "P = synth S length=200 dx=0.1 tracks=2 coherency=G1") ==
+		      PV_OK, "synth coherency=G runs");
+	pt_ok(track_diff(c, "P", 1) < 1e-12, "g = 1: right = left");
+	run(c, "P = synth S length=200 dx=0.1 tracks=2 coherency=Gm");
+	pt_ok(track_diff(c, "P", -1) < 1e-12, "g = -1: right = -left");
+	/* parkhilovski with b = 1 m and roll R = S: b^2 R = J, g = -1 */
+	pt_ok(run(c, "P = synth S length=200 dx=0.1 tracks=2 track=2m "
+		     "coherency=parkhilovski roll=S") == PV_OK,
+	      "synth coherency=parkhilovski runs (%s)", last_err.msg);
+	pt_ok(track_diff(c, "P", -1) < 1e-12,
+	      "parkhilovski, b^2 R = J: right = -left");
+	run(c, "R = road iso8608 class=A");
+	run(c, "P = synth S length=200 dx=0.1 tracks=2 track=2m "
+	       "coherency=parkhilovski roll=R");
+	pt_ok(track_diff(c, "P", 1) > 0.01 && track_diff(c, "P", -1) > 0.01,
+	      "parkhilovski, b^2 R = J/4: tracks neither equal nor opposite");
+	pt_ok(run(c, "P = synth S length=200 dx=0.1 tracks=2 track=4m "
+		     "coherency=parkhilovski roll=S") == PV_EARG,
+	      "b^2 R > J refused");
+	pt_has(last_err.msg, "exceeds", "... saying why");
+	pt_ok(run(c, "P = synth S length=200 dx=0.1 coherency=G1") == PV_EARG,
+	      "coherency= without tracks=2 refused");
+	pt_ok(run(c, "P = synth S length=200 dx=0.1 tracks=2 coherency=S") ==
+		      PV_EARG, "a coherency object without g refused");
+	pt_ok(run(c, "P = synth S length=1 dx=0.1") == PV_EARG,
+	      "too few samples refused");
+	pt_ok(pv_ws_get(c->ws, "P") != NULL, "failed commands kept the old P");
+	pv_ctx_free(c);
+}
+
 int main(void)
 {
 	pv_gsl_install();
@@ -484,6 +582,7 @@ int main(void)
 	test_two_track();
 	test_fit_routes();
 	test_fit_iso_means();
+	test_command();
 	pv_fft_cleanup();
 	return pt_done();
 }
