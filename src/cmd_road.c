@@ -478,10 +478,11 @@ const pv_cmd pv_cmds_road[] = {
 	 "[method=fft|shinozuka] [terms=] [amplitudes=fixed|random]",
 	 "a Gaussian profile (one or two tracks) with the spectrum S",
 	 "FFT random-phase method (default): N = length/dx samples, one "
-	 "period N dx long, lines k/(N dx) up to the Nyquist frequency "
-	 "1/(2 dx) with amplitude sqrt(2 J dn) and uniform random phase, so "
-	 "the record's mean square is sum J dn exactly; S is used where it "
-	 "is defined (0 outside its band, nothing above Nyquist). "
+	 "period N dx long, lines k/(N dx) below the Nyquist frequency "
+	 "1/(2 dx) with amplitude sqrt(2 G dn), G the mean of S over the "
+	 "line's cell, and uniform random phase, so the record's mean square "
+	 "is sum G dn exactly; S is used where it is defined (0 outside its "
+	 "band, nothing above Nyquist). "
 	 "amplitudes=random makes the line amplitudes Rayleigh (exactly "
 	 "Gaussian). method=shinozuka: eq 5.4.3 with terms= random "
 	 "frequencies drawn from J/sigma^2. tracks=2: left and right track= "
