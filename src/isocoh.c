@@ -28,6 +28,7 @@ typedef struct iso_ws {
 	size_t rows;
 	double q;             /* the query frequency n */
 	double a;             /* 2 pi d */
+	double wend;          /* slope used beyond the last row */
 	gsl_integration_workspace *w;
 } iso_ws;
 
@@ -36,6 +37,10 @@ static double spec_at(const iso_ws *W, double m, double *slope)
 {
 	size_t lo = 0, hi = W->rows - 1;
 	double w;
+	if (m > W->n[hi]) {
+		*slope = W->wend;
+		return W->J[hi] * pow(m / W->n[hi], -W->wend);
+	}
 	while (hi - lo > 1) {
 		size_t mid = lo + (hi - lo) / 2;
 		if (W->n[mid] <= m)
@@ -143,7 +148,11 @@ pv_status pv_isocoh(const double *n, const double *J, size_t rows, double d,
 					  "isotropic coherency: row %zu of the "
 					  "spectrum is not n > 0 increasing "
 					  "with J > 0", i + 1);
-	wend = -log(J[rows - 1] / J[rows - 2]) / log(n[rows - 1] / n[rows - 2]);
+	/* the end slope over the last octave of rows (robust to the scatter
+	 * of an estimate): from the first row at or above n_last/2 */
+	for (i = rows - 2; i > 0 && n[i - 1] >= 0.5 * n[rows - 1]; i--)
+		;
+	wend = -log(J[rows - 1] / J[i]) / log(n[rows - 1] / n[i]);
 	if (!(wend > 0.05))
 		return pv_err_set(e, PV_EARG,
 				  "isotropic coherency: the spectrum must fall "
@@ -157,6 +166,7 @@ pv_status pv_isocoh(const double *n, const double *J, size_t rows, double d,
 	W.J = J;
 	W.rows = rows;
 	W.a = TWO_PI * d;
+	W.wend = wend;
 	W.w = gsl_integration_workspace_alloc(LIMIT);
 	if (!W.w)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");

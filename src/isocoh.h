@@ -17,10 +17,12 @@
  * tests/unit/test_synth.c.)
  *
  * The spectrum is the log-log interpolation of rows (n[i], J[i] > 0),
- * continued beyond the last row with the last segment's slope (which must
- * fall: the integral needs J ~ m^-w with w > 0 at its upper end) and below
- * the first with the first segment's, so g describes the isotropic surface
- * of the unlimited law; band-limiting is left to the caller.
+ * continued beyond the last row with the mean slope of its last octave of
+ * rows (which must fall: the integral needs J ~ m^-w with w > 0 at its
+ * upper end; an octave, not one segment, so that an estimate's scatter
+ * does not decide it) and below the first with the first segment's, so g
+ * describes the isotropic surface of the unlimited law; band-limiting is
+ * left to the caller.
  */
 #ifndef PV_ISOCOH_H
 #define PV_ISOCOH_H
