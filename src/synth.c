@@ -10,13 +10,23 @@
 
 #define TWO_PI 6.283185307179586
 
+/* antiderivative from x0 of y0 (m/x0)^-w, at x in the segment */
+static double seg_anti(double x0, double y0, double w, double x)
+{
+	double t = 1 - w;
+	if (fabs(t) < 1e-9)
+		return y0 * x0 * log(x / x0);
+	return y0 * x0 * (pow(x / x0, t) - 1) / t;
+}
+
 size_t pv_synth_lines(const double *n, const double *J, size_t rows,
 		      size_t N, double dx, double *G)
 {
-	size_t k, half = N / 2, nz = 0;
-	double dn = 1.0 / ((double)N * dx);
+	size_t k, half = N / 2, nz = 0, i = 0, seg = (size_t)-1;
+	double dn = 1.0 / ((double)N * dx), w = 0, Fa = 0, xa = -1;
 	for (k = 0; k <= half; k++) {
 		double lo = ((double)k - 0.5) * dn, hi = ((double)k + 0.5) * dn;
+		double sum = 0, a;
 		G[k] = 0;
 		if (k == 0 || (N % 2 == 0 && k == half) || rows < 2)
 			continue;
@@ -24,10 +34,33 @@ size_t pv_synth_lines(const double *n, const double *J, size_t rows,
 		hi = fmin(hi, n[rows - 1]);
 		if (hi <= lo)
 			continue;
-		/* the cell's integral of the interpolated spectrum, over dn */
-		G[k] = pv_table_band_mean(n, J, rows, lo, hi) * (hi - lo) / dn;
-		if (!(G[k] > 0))
-			G[k] = 0;
+		/* the cell's integral of the interpolated spectrum, piece by
+		 * piece over the rows' segments; each piece is a difference of
+		 * the segment's antiderivative, kept from the cell before */
+		for (a = lo; a < hi;) {
+			double b;
+			while (i + 2 < rows && n[i + 1] <= a)
+				i++;
+			b = fmin(hi, n[i + 1]);
+			if (!(J[i] > 0 && J[i + 1] > 0)) {
+				sum += pv_table_band_mean(n, J, rows, a, b) * (b - a);
+			} else {
+				double Fb;
+				if (seg != i) {
+					seg = i;
+					w = -log(J[i + 1] / J[i]) / log(n[i + 1] / n[i]);
+					xa = -1;
+				}
+				if (xa != a)
+					Fa = seg_anti(n[i], J[i], w, a);
+				Fb = seg_anti(n[i], J[i], w, b);
+				sum += Fb - Fa;
+				Fa = Fb;
+				xa = b;
+			}
+			a = b;
+		}
+		G[k] = sum > 0 ? sum / dn : 0;
 		nz += G[k] > 0;
 	}
 	return nz;
