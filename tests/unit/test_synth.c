@@ -569,6 +569,31 @@ static void test_command(void)
 	pt_ok(run(c, "P = synth S length=1 dx=0.1") == PV_EARG,
 	      "too few samples refused");
 	pt_ok(pv_ws_get(c->ws, "P") != NULL, "failed commands kept the old P");
+	/* road and fit: bad input gets a message naming what was expected */
+	{
+		static const struct {
+			const char *line, *msg;
+		} bad[] = {
+			{"road two-slope J0=-1 w1=2 w2=1", "J0=-1"},
+			{"road two-slope J0=1cm3 w1=2", "w2= is required"},
+			{"road iso8608 class=B Gd=1cm3", "not both"},
+			{"road iso8608 class=Z", "expected one of"},
+			{"road mira type=motorway class=poor", "no such class"},
+			{"road pevzner surface=asphalt", "rms= is required"},
+			{"road route=A J0=1", "not a key of road route="},
+			{"road single J0=1 w=2 band=0:1", "0 < a < b"},
+			{"road white J1=1 points=1", "from 2 to"},
+			{"fit S range=0.5:0.6", "two-slope fit needs"},
+			{"fit S model=iso range=20:30", "not inside the spectrum"},
+			{"synth S length=100 dx=0.1 method=fft terms=5", "only for method=shinozuka"},
+		};
+		size_t i;
+		for (i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+			pt_ok(run(c, bad[i].line) != PV_OK, "refused: %s",
+			      bad[i].line);
+			pt_has(last_err.msg, bad[i].msg, "... message");
+		}
+	}
 	pv_ctx_free(c);
 }
 
