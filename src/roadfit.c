@@ -302,13 +302,13 @@ pv_status pv_roadfit(const double *n, const double *J, size_t rows,
 	if (rows < 2)
 		return pv_err_set(e, PV_EARG, "fit: the spectrum has %zu row%s",
 				  rows, rows == 1 ? "" : "s");
+	if (!(fmax(r1, n[0]) > 0) || !(fmin(r2, n[rows - 1]) > fmax(r1, n[0])))
+		return pv_err_set(e, PV_EARG,
+				  "fit: the range %g:%g c/m does not overlap "
+				  "the spectrum (%g to %g c/m)",
+				  r1, r2, n[0], n[rows - 1]);
 	r1 = fmax(r1, n[0]);
 	r2 = fmin(r2, n[rows - 1]);
-	if (!(r1 > 0) || !(r2 > r1))
-		return pv_err_set(e, PV_EARG,
-				  "fit: the range %g:%g c/m is empty or not "
-				  "inside the spectrum (%g to %g c/m)",
-				  r1, r2, n[0], n[rows - 1]);
 	make_bands(r1, r2, &B);
 	if (count_bands(&B, model, p, out, r1, r2, e))
 		return e->code;

@@ -584,7 +584,7 @@ static void test_command(void)
 			{"road single J0=1 w=2 band=0:1", "0 < a < b"},
 			{"road white J1=1 points=1", "from 2 to"},
 			{"fit S range=0.5:0.6", "two-slope fit needs"},
-			{"fit S model=iso range=20:30", "not inside the spectrum"},
+			{"fit S model=iso range=20:30", "does not overlap"},
 			{"synth S length=100 dx=0.1 method=fft terms=5", "only for method=shinozuka"},
 		};
 		size_t i;
