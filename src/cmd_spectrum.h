@@ -1,0 +1,59 @@
+/* cmd_spectrum.h - private to the command files of the "Filters and
+ * spectra" group (cmd_spectrum.c, cmd_filter.c, cmd_correl.c,
+ * cmd_surface.c): their handlers, which cmd_spectrum.c lists in the
+ * command table, and small helpers they share.
+ */
+#ifndef PV_CMD_SPECTRUM_H
+#define PV_CMD_SPECTRUM_H
+
+#include "interp.h"
+
+/* Handlers (each in the file named). */
+pv_status pvc_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status pvc_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status pvc_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			pv_err *e);                              /* cmd_gauss.c */
+pv_status pvc_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status pvc_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status pvc_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status pvc_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			pv_err *e);                              /* cmd_surface.c */
+pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			pv_err *e);
+
+extern const pv_keyword pvc_filter_methods[];  /* average, martin */
+extern const pv_keyword pvc_detrend_methods[]; /* mean, linear, + above */
+extern const pv_keyword pvc_ends[];            /* drop, reflect */
+extern const pv_keyword pvc_tracks[];          /* left, right, mean, slope */
+
+/* Track selections of track= (values of pvc_tracks). */
+enum { PVC_TRACK_ALL = -1, PVC_TRACK_LEFT, PVC_TRACK_RIGHT, PVC_TRACK_MEAN,
+       PVC_TRACK_SLOPE };
+
+/* Default track width 2b (m): the thesis' measured tracks, 4 ft = 1.2 m
+ * apart (section 4.3). */
+#define PVC_TRACK_WIDTH 1.2
+
+/* Set "KEY=VALUE: message" with the caret under the value of key (which
+ * must be present in s).  Returns PV_EARG. */
+pv_status pvc_keyerr(const pv_stmt *s, const char *key, pv_err *e,
+		     const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+
+/* Out-of-memory error. */
+pv_status pvc_nomem(pv_err *e);
+
+/* One series of a profile, selected by track= (PVC_TRACK_*):
+ * left/right/z by name, mean and slope per eq 2.5.16 (slope needs the
+ * track width 2b).  A profile made by `decompose` has columns "mean" and
+ * "slope" itself, used as they are.  The series is returned in a newly
+ * allocated array *z of p->nrows values (free it), its name in *name and
+ * the unit of its square spectrum in *unit.  PVC_TRACK_ALL means the
+ * first track.  Errors name the profile (pname) and what it lacks. */
+pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
+		     double width, double **z, const char **name,
+		     const char **unit, pv_err *e);
+
+/* The track width 2b from track_width=, default PVC_TRACK_WIDTH. */
+pv_status pvc_width(const pv_stmt *s, double *w, pv_err *e);
+
+#endif

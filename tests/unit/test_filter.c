@@ -1,0 +1,257 @@
+/* test_filter.c - the detrending filters of thesis section 4.3 against the
+ * worked Martin design of pave tech-refs section 1 (values computed there
+ * independently with numpy), the 2 % half-length rule, exact removal of
+ * constants and lines, the gain of sinusoids, the FFT path against a
+ * direct sum, and the error paths. */
+#include <math.h>
+#include <stdlib.h>
+
+#include "../lib/ptest.h"
+#include "filter.h"
+#include "fftplan.h"
+#include "window.h"
+
+#define K 300
+
+/* Amplitude of the component at frequency f (c/m) of y[0..n-1] (spacing
+ * dx, first sample at x0), by least squares on sin and cos. */
+static double amplitude(const double *y, size_t n, double dx, double x0,
+			double f)
+{
+	double ss = 0, cc = 0, sc = 0, ys = 0, yc = 0, det, a, b;
+	size_t i;
+	for (i = 0; i < n; i++) {
+		double x = x0 + (double)i * dx;
+		double s = sin(2 * PV_PI * f * x), c = cos(2 * PV_PI * f * x);
+		ss += s * s;
+		cc += c * c;
+		sc += s * c;
+		ys += y[i] * s;
+		yc += y[i] * c;
+	}
+	det = ss * cc - sc * sc;
+	a = (ys * cc - yc * sc) / det;
+	b = (yc * ss - ys * sc) / det;
+	return sqrt(a * a + b * b);
+}
+
+static void worked_design(void)
+{
+	double b[K + 1], raw, dev;
+	pv_err e;
+	/* tech-refs section 1: fc = 0.01, ft = 0.02 c/m, dx = 0.5 m, k = 300 */
+	pt_abs(pv_martin_raw(0.01, 0.02, 0.5, 0), 0.015, 1e-15, "raw b_0");
+	pt_abs(pv_martin_raw(0.01, 0.02, 0.5, 1), 0.0149941, 5e-8, "raw b_1");
+	pt_abs(pv_martin_raw(0.01, 0.02, 0.5, 50), 0.0042441, 5e-8,
+	       "raw b_50");
+	pt_abs(pv_martin_raw(0.01, 0.02, 0.5, 100), -0.0025, 1e-15,
+	       "raw b_100 (removable singularity)");
+	pt_abs(pv_martin_raw(0.01, 0.02 + 1e-11, 0.5, 100), -0.0025, 1e-9,
+	       "weight next to the singularity is continuous");
+	pt_abs(pv_martin_raw(0.01, 0.02, 0.5, 200), 0.0, 1e-17, "raw b_200");
+	pt_ok(pv_martin_raw(0.01, 0.02, 0.5, -7) ==
+		      pv_martin_raw(0.01, 0.02, 0.5, 7), "weights symmetric");
+	pt_ok(pv_martin_design(0.01, 0.02, 0.5, K, b, &raw, &e) == PV_OK,
+	      "design k = 300");
+	pt_abs(raw, 0.998317, 5e-7, "raw sum of weights");
+	pt_rel(b[1] / b[0], 0.0149941 / 0.015, 1e-5, "b_1 / b_0 unchanged by "
+	       "the normalisation");
+	pt_abs(b[0], 0.0150253, 5e-8, "normalised b_0");
+	pt_abs(pv_fir_response(b, K, 0.5, 0), 1.0, 1e-14, "B(0) = 1");
+	pt_abs(pv_fir_response(b, K, 0.5, 0.01), 1.00015, 5e-6, "B(0.01)");
+	pt_abs(pv_fir_response(b, K, 0.5, 0.015), 0.50079, 5e-6, "B(0.015)");
+	pt_abs(pv_fir_response(b, K, 0.5, 0.0125), 0.85723, 5e-6,
+	       "B(0.0125)");
+	pt_abs(pv_fir_response(b, K, 0.5, 0.0175), 0.14448, 5e-6,
+	       "B(0.0175)");
+	pt_abs(pv_fir_response(b, K, 0.5, 0.02), 0.00169, 5e-6, "B(0.02)");
+	pt_abs(pv_fir_response(b, K, 0.5, 0.1), -5e-5, 1e-5, "B(0.1)");
+	pt_ok(pv_martin_maxdev(b, K, 0.5, 0.01, 0.02, &dev, &e) == PV_OK,
+	      "max deviation computed");
+	pt_abs(dev, 0.0080, 5e-5, "max |B - H| = 0.0080");
+	pt_abs(pv_martin_ideal(0.01, 0.02, 0.0125), 0.8535533905932737, 1e-15,
+	       "ideal H(0.0125)");
+}
+
+/* The 2 % claim of section 4.3 holds when k follows the rule or exceeds
+ * it, and fails when k is far below it (so the rule is what makes it
+ * hold).  fc/ft = 1/3 (the {0.05, 0.1, 0.3} row) is the worst case found:
+ * tech-refs' 1.25 rule gives 2.03 % there. */
+static void half_rule(void)
+{
+	static const double d[][3] = {
+		/* dx, fc, ft */
+		{0.5, 0.01, 0.02}, {0.1, 0.01, 0.02}, {0.25, 0.005, 0.02},
+		{0.1, 0.02, 0.025}, {0.05, 0.1, 0.3}, {1.0, 0.0, 0.05},
+		{0.3048, 0.0164, 0.0328}, {0.1, 0.4, 0.5}};
+	size_t i;
+	for (i = 0; i < sizeof d / sizeof d[0]; i++) {
+		size_t k = pv_martin_half_rule(d[i][1], d[i][2], d[i][0]);
+		double *b = malloc((k + 1) * sizeof *b), dev = 1;
+		pv_err e;
+		pv_martin_design(d[i][1], d[i][2], d[i][0], k, b, NULL, &e);
+		pv_martin_maxdev(b, k, d[i][0], d[i][1], d[i][2], &dev, &e);
+		pt_ok(dev < 0.02, "dx %g, fc %g, ft %g: k = %zu, max dev %.4f "
+		      "< 0.02", d[i][0], d[i][1], d[i][2], k, dev);
+		{
+			size_t k2 = k + k / 3 + 1;
+			double *b2 = malloc((k2 + 1) * sizeof *b2);
+			pv_martin_design(d[i][1], d[i][2], d[i][0], k2, b2, NULL,
+					 &e);
+			pv_martin_maxdev(b2, k2, d[i][0], d[i][1], d[i][2],
+					 &dev, &e);
+			pt_ok(dev < 0.02, "and with k = %zu above the rule: "
+			      "%.4f", k2, dev);
+			free(b2);
+		}
+		pv_martin_design(d[i][1], d[i][2], d[i][0], k / 3, b, NULL, &e);
+		pv_martin_maxdev(b, k / 3, d[i][0], d[i][1], d[i][2], &dev, &e);
+		pt_ok(dev > 0.02, "same design with k/3 = %zu: max dev %.4f "
+		      "> 0.02", k / 3, dev);
+		free(b);
+	}
+	pt_ok(pv_martin_half_rule(0.01, 0.02, 0.5) == 300,
+	      "rule: 1.5/(0.5 * 0.01) = 300, the worked design");
+}
+
+/* A high-pass by the direct sum of eq 4.3.2 (interior samples). */
+static void direct(const double *b, size_t k, const double *z, size_t n,
+		   double *out)
+{
+	size_t r, s;
+	for (r = k; r + k < n; r++) {
+		double acc = b[0] * z[r];
+		for (s = 1; s <= k; s++)
+			acc += b[s] * (z[r - s] + z[r + s]);
+		out[r - k] = z[r] - acc;
+	}
+}
+
+static double maxabs(const double *y, size_t n)
+{
+	double m = 0;
+	size_t i;
+	for (i = 0; i < n; i++)
+		if (fabs(y[i]) > m)
+			m = fabs(y[i]);
+	return m;
+}
+
+static void trends_and_gain(void)
+{
+	enum { N = 20000 };
+	static double z[N], y[N], w[N];
+	double b[K + 1], bs[11], dx = 0.5, f;
+	size_t i, k = pv_martin_half_rule(0.01, 0.02, dx);
+	pv_err e;
+	pv_martin_design(0.01, 0.02, dx, k, b, NULL, &e);
+	pv_martin_design(0.1, 0.2, dx, 10, bs, NULL, &e);
+	for (i = 0; i < N; i++)
+		z[i] = 3.0 + 0.01 * (double)i * dx;
+	pt_ok(pv_highpass(b, k, z, N, PV_ENDS_DROP, y, &e) == PV_OK,
+	      "high-pass, ends dropped (FFT path)");
+	pt_abs(maxabs(y, N - 2 * k), 0, 1e-12,
+	       "3 + 0.01 x removed exactly on the interior");
+	pt_ok(pv_highpass(b, k, z, N, PV_ENDS_REFLECT, y, &e) == PV_OK,
+	      "high-pass, ends reflected");
+	pt_abs(maxabs(y, N), 0, 1e-12,
+	       "line removed exactly up to the ends by odd reflection");
+	pv_highpass(bs, 10, z, N, PV_ENDS_REFLECT, y, &e);
+	pt_abs(maxabs(y, N), 0, 1e-12, "line removed by the direct path");
+	pt_ok(pv_highpass_len(N, k, PV_ENDS_DROP) == N - 2 * k &&
+		      pv_highpass_len(N, k, PV_ENDS_REFLECT) == N,
+	      "output lengths");
+
+	for (f = 0.02; f < 0.5; f *= 1.7) {
+		for (i = 0; i < N; i++)
+			z[i] = sin(2 * PV_PI * f * (double)i * dx + 0.3);
+		pv_highpass(b, k, z, N, PV_ENDS_DROP, y, &e);
+		pt_abs(amplitude(y, N - 2 * k, dx, (double)k * dx, f), 1.0,
+		       0.02, "sinusoid above the termination frequency: "
+		       "gain 1 +- 0.02");
+	}
+	for (i = 0; i < N; i++)
+		z[i] = sin(2 * PV_PI * 0.005 * (double)i * dx);
+	pv_highpass(b, k, z, N, PV_ENDS_DROP, y, &e);
+	pt_abs(amplitude(y, N - 2 * k, dx, (double)k * dx, 0.005), 0.0, 0.02,
+	       "sinusoid below the pass frequency removed");
+
+	/* FFT overlap-save against the direct sum on irregular data */
+	for (i = 0; i < N; i++)
+		z[i] = sin(0.37 * (double)i) + cos(0.0011 * (double)i *
+						    (double)i) + 1e-3 * i;
+	pv_highpass(b, k, z, N, PV_ENDS_DROP, y, &e);
+	direct(b, k, z, N, w);
+	for (i = 0; i < N - 2 * k; i++)
+		w[i] -= y[i];
+	pt_abs(maxabs(w, N - 2 * k), 0, 1e-12 * maxabs(z, N),
+	       "FFT path equals the direct sum of eq 4.3.2");
+}
+
+static void moving_average(void)
+{
+	enum { N = 5000 };
+	static double z[N], y[N];
+	double b[300];
+	size_t k = pv_ma_half(45.7, 0.1), i;
+	pv_err e;
+	pt_ok(k == 228, "45.7 m at 0.1 m: 457 samples, k = 228 (got %zu)", k);
+	pt_ok(pv_ma_half(0.2, 0.1) == 0, "under 3 samples: no filter");
+	pv_ma_design(k, b);
+	pt_abs(pv_fir_response(b, k, 0.1, 1.0 / 45.7), 0.0, 1e-12,
+	       "low-pass zero at n = 1/L");
+	pt_abs(pv_fir_response(b, k, 0.1, 0.01),
+	       sin(457 * PV_PI * 0.001) / (457 * sin(PV_PI * 0.001)), 1e-12,
+	       "response is the Dirichlet kernel");
+	pt_abs(pv_ma_maxdev(k, 0.1), 0.2172, 1e-3,
+	       "passband ripple: the first sidelobe, 0.217");
+	for (i = 0; i < N; i++)
+		z[i] = -2.0 + 0.003 * (double)i;
+	pv_highpass(b, k, z, N, PV_ENDS_DROP, y, &e);
+	pt_abs(maxabs(y, N - 2 * k), 0, 1e-12, "moving average removes a line");
+}
+
+static void simple(void)
+{
+	double z[5] = {1, 3, 5, 7, 9.5}, y[5], a, c, m;
+	pv_detrend_mean(z, 5, y, &m);
+	pt_abs(m, 5.1, 1e-15, "mean");
+	pt_abs(y[0], -4.1, 1e-15, "mean removed");
+	z[4] = 9;
+	pv_detrend_linear(z, 5, 0.5, y, &a, &c);
+	pt_abs(a, 1.0, 1e-14, "offset at the first sample");
+	pt_abs(c, 4.0, 1e-14, "slope per m");
+	pt_abs(maxabs(y, 5), 0, 1e-14, "line removed");
+}
+
+static void errors(void)
+{
+	double b[K + 1], z[100] = {0}, y[100];
+	pv_err e;
+	pt_ok(pv_martin_design(0.02, 0.01, 0.5, 10, b, NULL, &e) == PV_EARG,
+	      "fc above ft rejected");
+	pt_has(e.msg, "below the termination frequency", "message");
+	pt_ok(pv_martin_design(0.01, 2.0, 0.5, 10, b, NULL, &e) == PV_EARG,
+	      "ft above Nyquist rejected");
+	pt_has(e.msg, "Nyquist", "message");
+	pv_martin_design(0.01, 0.02, 0.5, 60, b, NULL, &e);
+	pt_ok(pv_highpass(b, 60, z, 100, PV_ENDS_DROP, y, &e) == PV_EARG,
+	      "record too short for the filter");
+	pt_has(e.msg, "too short", "message");
+	pt_str(e.msg, "record of 100 samples is too short for a filter of 121 "
+	       "weights (needs more than 120)", "whole message");
+	pt_ok(pv_highpass(b, 60, z, 100, PV_ENDS_REFLECT, y, &e) == PV_OK,
+	      "reflection needs only n > k");
+}
+
+int main(void)
+{
+	worked_design();
+	half_rule();
+	trends_and_gain();
+	moving_average();
+	simple();
+	errors();
+	pv_fft_cleanup();
+	return pt_done();
+}
