@@ -185,10 +185,9 @@ static void lag_sequence(const double *Rp, const double *Rn, size_t m,
 	c[m] = pv_lagwin(m, m) * 0.5 * (Rp[m] + Rn[m]);
 }
 
-/* DFT of the 2m-point lag sequence: out[r] = 2 dx C_r, r = 0..m. */
-static pv_status lag_transform(const double *Rp, const double *Rn,
-			       size_t m, double dx, double *re,
-			       double complex *cx, pv_err *e)
+pv_status pv_bt_transform(const double *Rp, const double *Rn, size_t m,
+			  double dx, double *re, double complex *cx,
+			  pv_err *e)
 {
 	double *c = pv_fft_alloc_real(2 * m);
 	double complex *C = pv_fft_alloc_complex(m + 1);
@@ -239,7 +238,7 @@ pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
 	if (!y) {
 		rc = pv_correl_auto(w, x, n, pv_mean(x, n), m, R, e);
 		if (rc == PV_OK)
-			rc = lag_transform(R, R, m, dx, Jxx, NULL, e);
+			rc = pv_bt_transform(R, R, m, dx, Jxx, NULL, e);
 		goto out;
 	}
 	{
@@ -255,11 +254,11 @@ pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
 		free(Rxy);
 	}
 	if (rc == PV_OK)
-		rc = lag_transform(R, R, m, dx, Jxx, NULL, e);
+		rc = pv_bt_transform(R, R, m, dx, Jxx, NULL, e);
 	if (rc == PV_OK)
-		rc = lag_transform(Ry, Ry, m, dx, Jyy, NULL, e);
+		rc = pv_bt_transform(Ry, Ry, m, dx, Jyy, NULL, e);
 	if (rc == PV_OK)
-		rc = lag_transform(Rp, Rn, m, dx, NULL, Jxy, e);
+		rc = pv_bt_transform(Rp, Rn, m, dx, NULL, Jxy, e);
 out:
 	free(R);
 	pv_correl_free(w);

@@ -95,6 +95,14 @@ pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
 		size_t m, double *Jxx, double *Jyy, double complex *Jxy,
 		pv_err *e);
 
+/* The smoothed spectrum A2.9-A2.13 of a given correlation sequence:
+ * Rp[k] = R(k), Rn[k] = R(-k), k = 0..m (pass Rn = Rp for an auto-
+ * correlation).  Real output re[0..m] (auto) or complex cx[0..m] (cross);
+ * pass NULL for the other.  Used by pv_bt and the homogeneous surface. */
+pv_status pv_bt_transform(const double *Rp, const double *Rn, size_t m,
+			  double dx, double *re, double complex *cx,
+			  pv_err *e);
+
 /* The same, term by term (reference). */
 pv_status pv_bt_direct(const double *x, const double *y, size_t n,
 		       double dx, size_t m, double *Jxx, double *Jyy,

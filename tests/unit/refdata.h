@@ -44,7 +44,13 @@ static int ref_load(ref_file *f, const char *name)
 			c = &f->s[f->ns++];
 			memset(c, 0, sizeof *c);
 			line[strcspn(line, "\n")] = '\0';
-			strncpy(c->name, line + 2, sizeof c->name - 1);
+			{
+				size_t len = strlen(line + 2);
+				if (len >= sizeof c->name)
+					len = sizeof c->name - 1;
+				memcpy(c->name, line + 2, len);
+				c->name[len] = '\0';
+			}
 			continue;
 		}
 		if (f->ns == 0)
