@@ -34,6 +34,15 @@ pv_status pvc_keyerr(const pv_stmt *s, const char *key, pv_err *e,
 	return PV_EARG;
 }
 
+const char *pvc_kwname(const pv_keyword *tab, int v)
+{
+	int i;
+	for (i = 0; tab[i].name; i++)
+		if (tab[i].value == v)
+			return tab[i].name;
+	return "?";
+}
+
 pv_status pvc_nomem(pv_err *e)
 {
 	return pv_err_set(e, PV_ENOMEM, "out of memory");
@@ -48,6 +57,7 @@ pv_status pvc_width(const pv_stmt *s, double *w, pv_err *e)
 static pv_status no_track(const pv_obj *p, const char *pname,
 			  const char *want, pv_err *e)
 {
+	/* the caller's statement is not known here: no caret */
 	char list[128] = "";
 	int t;
 	for (t = 0; t < pv_profile_ntracks(p); t++) {
@@ -114,6 +124,34 @@ static const pv_keyspec filter_keys[] = {
 	{"cutoff", NULL}, {"wavelength", NULL}, {"transition", NULL},
 	{"half", NULL}, {"range", NULL}, {"points", NULL}, {NULL, NULL}};
 
+static const pv_keyspec psd_keys[] = {
+	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
+	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
+	{"track", pvc_tracks}, {"track_width", NULL}, {"level", NULL},
+	{NULL, NULL}};
+static const pv_keyspec csd_keys[] = {
+	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
+	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
+	{"level", NULL}, {NULL, NULL}};
+
+static const pv_keyspec hist_keys[] = {
+	{"bins", NULL}, {"span", NULL}, {"track", pvc_tracks},
+	{"track_width", NULL}, {NULL, NULL}};
+static const pv_keyspec peaks_keys[] = {
+	{"level", NULL}, {"track", pvc_tracks}, {"track_width", NULL},
+	{NULL, NULL}};
+static const pv_keyspec acf_keys[] = {
+	{"maxlag", NULL}, {"track", pvc_tracks}, {"track_width", NULL},
+	{NULL, NULL}};
+static const pv_keyspec ccf_keys[] = {{"maxlag", NULL}, {NULL, NULL}};
+static const pv_keyspec decompose_keys[] = {
+	{"track_width", NULL}, {"maxlag", NULL}, {NULL, NULL}};
+static const pv_keyword iso_outputs[] = {
+	{"coherency", 0}, {"correlation", 1}, {NULL, 0}};
+static const pv_keyspec iso_keys[] = {
+	{"track", NULL}, {"lags", NULL}, {"dx", NULL},
+	{"output", iso_outputs}, {NULL, NULL}};
+
 const pv_cmd pv_cmds_spectrum[] = {
 	{"detrend", pvc_detrend, 1, 1, "p", detrend_keys, PV_CMD_MAKES,
 	 "detrend P [method=mean|linear|average|martin] [length=] "
@@ -142,5 +180,101 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "the whole band for Martin, above 1/L for the moving average. "
 	 "range= (default 0 to the Nyquist frequency) and points= (1001) "
 	 "set the grid."},
+	{"histogram", pvc_histogram, 1, 1, "p", hist_keys, PV_CMD_MAKES,
+	 "histogram P [bins=] [span=] [track=left|right|mean|slope] "
+	 "[track_width=]",
+	 "amplitude density against the Gaussian of the same variance "
+	 "(fig 45), with a chi-square test",
+	 "bins= classes (default 32) over mean +- span= standard deviations "
+	 "(4). Columns z, density, gauss (eq 4.1.4 with the sample mean and "
+	 "variance), count. Fields chi2, dof (classes - 3 after merging "
+	 "classes until each expects 5 samples), p, mean, sigma, outside. "
+	 "Road samples are correlated, so p is too small for long records: "
+	 "read chi2/dof and the curve. One track: the first unless track= "
+	 "is given."},
+	{"peaks", pvc_peaks, 1, 1, "p", peaks_keys, PV_CMD_MAKES,
+	 "peaks P [level=] [track=left|right|mean|slope] [track_width=]",
+	 "rate of peaks above level sigma against Rice's formula (eqs "
+	 "2.8.3-2.8.4)",
+	 "Counts up-crossings of mean + level sigma (default level 3) per "
+	 "metre, and local maxima above it, against eq 2.8.4, "
+	 "sqrt(int n^2 J dn / int J dn) exp(-level^2/2), with J the track's "
+	 "periodogram. Fields TRACK.crossings, .rate, .expected, .ratio, "
+	 ".maxima, .max_rate, .zero_rate, .sigma for each track (or the one "
+	 "track= names)."},
+	{"acf", pvc_acf, 1, 1, "p", acf_keys, PV_CMD_MAKES,
+	 "acf P [maxlag=] [track=left|right|mean|slope] [track_width=]",
+	 "autocorrelation A2.6 (divisor N - r), raw and normalised",
+	 "Lags 0 to maxlag= (a length, default N/10 samples, at most N/2), "
+	 "the record mean removed, by FFT. Columns lag, R, rho = R/R(0); a "
+	 "two-track profile gives R = (R_L + R_R)/2 and columns left and "
+	 "right."},
+	{"ccf", pvc_ccf, 1, 1, "p", ccf_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "ccf P [maxlag=]",
+	 "cross-correlation R_RL of the two tracks (A2.6, eq 2.5.8)",
+	 "R_RL(xi) = <z_R(x) z_L(x + xi)> for xi from -maxlag to maxlag, "
+	 "divisor N - |r|. Columns lag, R, rho = R/sqrt(R_R(0) R_L(0)). "
+	 "Fields evenness (max |rho(xi) - rho(-xi)|, fig 51), peak, "
+	 "peak_lag."},
+	{"psd", pvc_psd, 1, 1, "p", psd_keys, PV_CMD_MAKES,
+	 "psd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	 "[overlap=] [window=hann|hamming|rect] [track=left|right|mean|slope] "
+	 "[track_width=] [level=]",
+	 "one-sided spectral density (m3/cycle) with chi-square confidence "
+	 "limits",
+	 "method=bt (default): Blackman-Tukey as in appendix 2 (A2.6-A2.13), "
+	 "lags= m (default N/10), n_r = r/(2 m dx); dof 2.516 N/m, the "
+	 "Hamming lag window's (the thesis' 2N/m is field dof_thesis). "
+	 "method=fft: the periodogram A2.14-A2.15, averaged over smooth= "
+	 "adjacent ordinates (default 1; dof 2 smooth). method=welch: "
+	 "segment= samples (default the power of two <= N/8), overlap= "
+	 "(0.5), window= (hann); overlap-corrected dof. Columns n, J, lower, "
+	 "upper (level=, default 95 %); a two-track profile also gives left "
+	 "and right, with J = J_D their mean. track= analyses one series: "
+	 "mean and slope are eq 2.5.16 (track_width= 2b, default 1.2 m). "
+	 "Rows lie strictly between 0 and the Nyquist frequency."},
+	{"csd", pvc_csd, 1, 1, "p", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "csd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	 "[overlap=] [window=hann|hamming|rect] [level=]",
+	 "co- and quad-spectrum of the two tracks, J_RL (eq 2.5.10)",
+	 "Columns n, co, quad (real and imaginary parts of J_RL, the "
+	 "transform of R_RL(xi) = <z_R(x) z_L(x + xi)>, eq 2.5.8) and J = "
+	 "J_D. Field quad_db: 10 log10 of the integral of |co| over that of "
+	 "|quad|, how far the quad-spectrum lies below the co-spectrum "
+	 "(about 20 dB in section 4.4). Estimator keys as for psd."},
+	{"coherency", pvc_coherency, 1, 1, "p", csd_keys,
+	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "coherency P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	 "[overlap=] [window=hann|hamming|rect] [level=]",
+	 "Dodds' coherency g = J_X/J_D (eq 2.5.24) and gamma^2 (2.5.23)",
+	 "Columns n, g (not squared: Re J_RL over (J_R + J_L)/2), gamma2 "
+	 "(|J_RL|^2/(J_R J_L)), and g_lower, g_upper: g -+ z (1 - g^2)/"
+	 "sqrt(dof), an approximate level= interval. Field threshold: the "
+	 "value gamma^2 of independent tracks exceeds with probability 1 - "
+	 "level, 1 - (1 - level)^(1/(dof/2 - 1)). Estimator keys as for psd "
+	 "(method=fft needs smooth= at least 2)."},
+	{"decompose", pvc_decompose, 1, 1, "p", decompose_keys,
+	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "decompose P [track_width=] [maxlag=]",
+	 "mean track and slope (eq 2.5.16) as a profile, with the "
+	 "Parkhilovski checks",
+	 "Tracks mean = (z_R + z_L)/2 (m) and slope = (z_R - z_L)/2b (rad), "
+	 "track_width= 2b (default 1.2 m). Fields rho_max (largest |normalised "
+	 "cross-correlation| of mean and slope over lags -maxlag..maxlag; 0 "
+	 "under Parkhilovski's hypothesis, eq 2.5.17), rho_lag, evenness "
+	 "(max |R_RL(xi) - R_RL(-xi)| / sqrt(R_R(0) R_L(0)), eq 2.5.19), lost "
+	 "(0). psd D track=mean and track=slope give the spectra of eqs "
+	 "2.6.7-2.6.8."},
+	{"isotropic", pvc_isotropic, 1, 1, "o", iso_keys, PV_CMD_MAKES,
+	 "isotropic S|P [track=] [lags=] [dx=] [output=coherency|correlation]",
+	 "coherency of a homogeneous isotropic surface, eqs 2.7.14-2.7.20",
+	 "R_RL(xi) = R(sqrt(xi^2 + d^2)), d = track= (default 1.2 m), from "
+	 "the A2.6 autocorrelation of profile P (the mean of both tracks' "
+	 "for two) or from spectrum S (R = int J cos(2 pi n rho) dn over its "
+	 "rows). J_D and J_X come from R and R_RL through the same lag window "
+	 "and transform as psd method=bt, so g = J_X/J_D compares with a "
+	 "measured coherency. lags= (default N/10 for P, 10/(n_first dx) for "
+	 "S), dx= (S only, default 1/(2 n_last)). Columns n, g, J, JX; "
+	 "output=correlation gives lag, R, RX instead."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };

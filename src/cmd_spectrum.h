@@ -13,9 +13,15 @@ pv_status pvc_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
 pv_status pvc_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
 pv_status pvc_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e);                              /* cmd_gauss.c */
-pv_status pvc_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status pvc_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		    pv_err *e);
+/* cmd_correl.c */
 pv_status pvc_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
 pv_status pvc_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			pv_err *e);                              /* cmd_psd.c */
 pv_status pvc_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e);                              /* cmd_surface.c */
 pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
@@ -25,6 +31,11 @@ extern const pv_keyword pvc_filter_methods[];  /* average, martin */
 extern const pv_keyword pvc_detrend_methods[]; /* mean, linear, + above */
 extern const pv_keyword pvc_ends[];            /* drop, reflect */
 extern const pv_keyword pvc_tracks[];          /* left, right, mean, slope */
+extern const pv_keyword pvc_psd_methods[];     /* bt, fft, welch */
+extern const pv_keyword pvc_windows[];         /* hann, hamming, rect */
+
+/* The name of value v in tab ("?" if none). */
+const char *pvc_kwname(const pv_keyword *tab, int v);
 
 /* Track selections of track= (values of pvc_tracks). */
 enum { PVC_TRACK_ALL = -1, PVC_TRACK_LEFT, PVC_TRACK_RIGHT, PVC_TRACK_MEAN,
@@ -38,6 +49,23 @@ enum { PVC_TRACK_ALL = -1, PVC_TRACK_LEFT, PVC_TRACK_RIGHT, PVC_TRACK_MEAN,
  * must be present in s).  Returns PV_EARG. */
 pv_status pvc_keyerr(const pv_stmt *s, const char *key, pv_err *e,
 		     const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+
+/* Spectral options from method=, lags=, smooth=, segment=, overlap=,
+ * window= for a record of n samples (cmd_psd.c): defaults lags = N/10,
+ * segment = the largest power of two <= N/8 (>= 16), overlap 0.5, hann,
+ * smooth = minsmooth.  Keys of another method are errors. */
+struct pv_psdopts;
+pv_status pvc_psdopts(const pv_stmt *s, size_t n, int defmethod,
+		      size_t minsmooth, struct pv_psdopts *o, pv_err *e);
+
+/* maxlag= (a length, default N/10 samples) as a lag count m, 1 <= m <=
+ * N/2 (cmd_correl.c). */
+pv_status pvc_maxlag(const pv_stmt *s, size_t n, double dx, size_t *m,
+		     pv_err *e);
+
+/* level=, default the setting; 0 < level < 1. */
+pv_status pvc_level(const pv_stmt *s, const pv_ctx *c, double *level,
+		    pv_err *e);
 
 /* Out-of-memory error. */
 pv_status pvc_nomem(pv_err *e);

@@ -138,29 +138,37 @@ void pv_iso_corr(const double *R, size_t m, double dx, double d,
 	}
 }
 
-/* int_a^b (Ja + (Jb - Ja)(n - a)/h) cos(w n) dn, h = b - a: exact,
- * (Jb sin wb - Ja sin wa)/w + (Jb - Ja)(cos wb - cos wa)/(h w^2); by
- * Simpson's rule when w h is small (error ~ (w h)^4/2880 relative). */
-static double piece(double a, double b, double Ja, double Jb, double w)
+/* int_a^b (Ja + (Jb - Ja)(n - a)/h) cos(w n) dn, h = b - a, is exactly
+ * (Jb sin wb - Ja sin wa)/w + (Jb - Ja)(cos wb - cos wa)/(h w^2); when
+ * w h is small that cancels, and Simpson's rule is used instead (error
+ * ~ (w h)^4/2880 relative).  ca, sa, cb, sb are the cosines and sines at
+ * the ends. */
+static double piece(double a, double b, double Ja, double Jb, double w,
+		    double ca, double sa, double cb, double sb)
 {
 	double h = b - a;
-	if (w * h < 1e-2) {
-		double m = 0.5 * (a + b);
-		return h / 6 * (Ja * cos(w * a) + 2 * (Ja + Jb) * cos(w * m) +
-				Jb * cos(w * b));
-	}
-	return (Jb * sin(w * b) - Ja * sin(w * a)) / w +
-	       (Jb - Ja) * (cos(w * b) - cos(w * a)) / (h * w * w);
+	if (w * h < 1e-2)
+		return h / 6 * (Ja * ca + 2 * (Ja + Jb) * cos(w * 0.5 * (a + b)) +
+				Jb * cb);
+	return (Jb * sb - Ja * sa) / w + (Jb - Ja) * (cb - ca) / (h * w * w);
 }
 
 double pv_spec_corr(const double *n, const double *J, size_t rows,
 		    double rho)
 {
-	double w = 2.0 * PV_PI * rho, s = 0;
+	double w = 2.0 * PV_PI * rho, sum = 0, c0, s0;
 	size_t i;
-	for (i = 0; i + 1 < rows; i++)
-		s += piece(n[i], n[i + 1], J[i], J[i + 1], w);
-	return s;
+	if (rows < 2)
+		return 0.0;
+	c0 = cos(w * n[0]);
+	s0 = sin(w * n[0]);
+	for (i = 0; i + 1 < rows; i++) {
+		double c1 = cos(w * n[i + 1]), s1 = sin(w * n[i + 1]);
+		sum += piece(n[i], n[i + 1], J[i], J[i + 1], w, c0, s0, c1, s1);
+		c0 = c1;
+		s0 = s1;
+	}
+	return sum;
 }
 
 pv_status pv_iso_spectra(const double *R, const double *RX, size_t m,
