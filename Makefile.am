@@ -12,6 +12,7 @@ EXTRA_DIST =
 dist_man_MANS = man/pave.1 man/pave-formats.5
 CLEANFILES =
 bench_programs =
+EXTRA_PROGRAMS =
 
 # man/pave.1 is assembled from its parts, one per command group, so each
 # group's commands are documented beside the others of the group; the
