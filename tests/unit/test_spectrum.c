@@ -183,11 +183,11 @@ static void bt_fast_direct(void)
 		pv_err e;
 		for (k = 0; k < 4; k++)
 			a[k] = malloc((m + 1) * 8);
-		for (k = 0; k < n; k++) {
+		for (k = 0; k < n; k++)
 			x[k] = sin(0.001 * (double)k * (double)k) + 0.3 +
 			       cos(1.3 * (double)k);
+		for (k = 0; k < n; k++)
 			y[k] = x[(k * 7) % n] + 0.5 * sin(0.2 * (double)k);
-		}
 		pv_bt(x, y, n, DX, m, a[0], a[1], axy, &e);
 		pv_bt_direct(x, y, n, DX, m, a[2], a[3], axy + m + 1, &e);
 		for (k = 0; k <= m; k++) {
