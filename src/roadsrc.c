@@ -67,7 +67,8 @@ static double g_func(const void *u, double n)
 					   (x - x0) / (x1 - x0);
 }
 
-/* eq 2.5.15 inputs: J_R, J_L and J_RL = conj(J_LR) = co - i quad */
+/* eq 2.5.15 inputs: J_R, J_L and J_RL = co + i quad (the csd object's
+ * convention: the transform of R_RL(xi) = <z_R(x) z_L(x + xi)>) */
 static void cross_of(const void *u, double n, double *JR, double *JL,
 		     double *xr, double *xi)
 {
@@ -76,7 +77,7 @@ static void cross_of(const void *u, double n, double *JR, double *JL,
 	*JR = pv_obj_col(S, "right") ? pv_spec_eval(S, "right", n) : J;
 	*JL = pv_obj_col(S, "left") ? pv_spec_eval(S, "left", n) : J;
 	*xr = pv_spec_eval(S, "co", n);
-	*xi = -pv_spec_eval(S, "quad", n);
+	*xi = pv_spec_eval(S, "quad", n);
 }
 
 static pv_status isotropic(pv_roadsrc *r, double d, double n_lo, double n_hi,

@@ -7,9 +7,10 @@
  * isotropic surface of thesis 2.7 for the vehicle's track, src/isocoh.h);
  * or the name of a function object with columns n and g (the `coherency`
  * command's), read linearly in ln n with its end values held outside it.
- * Without coherency=, a cross-spectrum object (columns co and quad, of the
- * left track then the right: J_LR = co + i quad) drives the four wheels by
- * eq 2.5.15; any other spectrum is taken as isotropic.
+ * Without coherency=, a cross-spectrum object (the csd command's: columns
+ * co and quad, J_RL = co + i quad, the transform of R_RL(xi) = <z_R(x)
+ * z_L(x + xi)>, eq 2.5.8) drives the four wheels by eq 2.5.15; any other
+ * spectrum is taken as isotropic.
  *
  * Ownership: pv_roadsrc_release frees the tables it made; the objects are
  * borrowed and must outlive it.
