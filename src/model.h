@@ -44,7 +44,8 @@ typedef struct pv_model {
 				    * couple to none of each other (wheels) */
 	/* the leaves' blocks in the order, compact (pv_model_order):
 	 * diagonals, leaf-to-rest U (nleaf x nrest), rest-to-leaf L
-	 * (nrest x nleaf) and the rest's block B, each as K, M, C parts */
+	 * (stored transposed, nleaf x nrest) and the rest's block B, each
+	 * as K, M, C parts */
 	double dk[PV_MODEL_MAXN], dm[PV_MODEL_MAXN], dc[PV_MODEL_MAXN];
 	double uk[PV_MODEL_MAXN * PV_MODEL_MAXN], um[PV_MODEL_MAXN * PV_MODEL_MAXN];
 	double uc[PV_MODEL_MAXN * PV_MODEL_MAXN];
@@ -80,8 +81,10 @@ typedef struct pv_model_ws {
 	int fast;                   /* 1 when the factors below hold */
 	double pr[PV_MODEL_MAXN], pi[PV_MODEL_MAXN]; /* 1/d_i of the leaves */
 	double ur[PV_MODEL_MAXN * PV_MODEL_MAXN];    /* leaf-to-rest D, re */
-	double ui[PV_MODEL_MAXN * PV_MODEL_MAXN];    /* ... im */
-	double lr[PV_MODEL_MAXN * PV_MODEL_MAXN];    /* rest-to-leaf D/d, re */
+	double ui[PV_MODEL_MAXN * PV_MODEL_MAXN];    /* ... im (unused when
+						      * the model is symmetric) */
+	double lr[PV_MODEL_MAXN * PV_MODEL_MAXN];    /* rest-to-leaf D,
+						      * leaf-major, re */
 	double li[PV_MODEL_MAXN * PV_MODEL_MAXN];    /* ... im */
 	pv_clu s;                   /* factors of the Schur complement */
 } pv_model_ws;

@@ -38,9 +38,9 @@ void pv_arrow_setup(pv_model *m)
 			m->uk[i * nb + j] = m->K[u];
 			m->um[i * nb + j] = m->M[u];
 			m->uc[i * nb + j] = m->C[u];
-			m->lk[j * nw + i] = m->K[l];
-			m->lm[j * nw + i] = m->M[l];
-			m->lc[j * nw + i] = m->C[l];
+			m->lk[i * nb + j] = m->K[l]; /* leaf-major, as U */
+			m->lm[i * nb + j] = m->M[l];
+			m->lc[i * nb + j] = m->C[l];
 		}
 	}
 	for (j = 0; j < nb; j++)
@@ -54,38 +54,31 @@ void pv_arrow_setup(pv_model *m)
 
 int pv_arrow_factor(const pv_model *m, double w, pv_model_ws *ws)
 {
-	int nw = m->nleaf, nb = m->n - nw, i, j, k;
+	int nw = m->nleaf, nb = m->n - nw, i, j, k, sym = m->sym;
 	double w2 = w * w;
 	double *restrict sr = ws->s.ar, *restrict si = ws->s.ai;
-	double *restrict Lr = ws->lr, *restrict Li = ws->li;
-	double *restrict Ur = ws->ur, *restrict Ui = ws->ui;
 	for (j = 0; j < nb * nb; j++) {
 		sr[j] = m->rk[j] - w2 * m->rm[j];
 		si[j] = w * m->rc[j];
 	}
-	for (j = 0; j < nb * nw; j++) {
-		Lr[j] = m->lk[j] - w2 * m->lm[j];
-		Li[j] = w * m->lc[j];
-	}
-	if (m->sym) /* U = L^T */
-		for (i = 0; i < nw; i++)
-			for (j = 0; j < nb; j++) {
-				Ur[i * nb + j] = Lr[j * nw + i];
-				Ui[i * nb + j] = Li[j * nw + i];
-			}
-	else
-		for (j = 0; j < nb * nw; j++) {
-			Ur[j] = m->uk[j] - w2 * m->um[j];
-			Ui[j] = w * m->uc[j];
-		}
 	for (i = 0; i < nw; i++) {
+		/* L_.i and U_i. of leaf i, both stored leaf-major */
+		double *restrict lr = ws->lr + i * nb, *restrict li = ws->li + i * nb;
+		double *ur = sym ? lr : ws->ur + i * nb;
+		double *ui = sym ? li : ws->ui + i * nb;
 		double dr = m->dk[i] - w2 * m->dm[i], di = w * m->dc[i];
 		double d2 = dr * dr + di * di, big = 0, pr, pi;
-		const double *ur = Ur + i * nb, *ui = Ui + i * nb;
 		for (j = 0; j < nb; j++) {
-			double lr = Lr[j * nw + i], li = Li[j * nw + i];
-			double l2 = lr * lr + li * li;
+			int q = i * nb + j;
+			double l2;
+			lr[j] = m->lk[q] - w2 * m->lm[q];
+			li[j] = w * m->lc[q];
+			l2 = lr[j] * lr[j] + li[j] * li[j];
 			big = l2 > big ? l2 : big;
+			if (!sym) {
+				ur[j] = m->uk[q] - w2 * m->um[q];
+				ui[j] = w * m->uc[q];
+			}
 		}
 		if (TAU * TAU * big > d2 || d2 == 0.0)
 			return 0; /* a small pivot: the general path */
@@ -93,16 +86,21 @@ int pv_arrow_factor(const pv_model *m, double w, pv_model_ws *ws)
 		pr = ws->pr[i] = dr * big;
 		pi = ws->pi[i] = -di * big;
 		for (j = 0; j < nb; j++) {
-			/* l = L_ji / d_i; S_j. -= l U_i. */
-			double xr = Lr[j * nw + i], xi = Li[j * nw + i];
-			double lr = xr * pr - xi * pi, li = xr * pi + xi * pr;
+			/* l = L_ji / d_i; S_j. -= l U_i. (upper half if symmetric) */
+			double xr = lr[j] * pr - li[j] * pi, xi = lr[j] * pi + li[j] * pr;
 			double *restrict srj = sr + j * nb, *restrict sij = si + j * nb;
-			for (k = 0; k < nb; k++) {
-				srj[k] -= lr * ur[k] - li * ui[k];
-				sij[k] -= lr * ui[k] + li * ur[k];
+			for (k = sym ? j : 0; k < nb; k++) {
+				srj[k] -= xr * ur[k] - xi * ui[k];
+				sij[k] -= xr * ui[k] + xi * ur[k];
 			}
 		}
 	}
+	if (sym) /* S is complex symmetric: mirror the upper half */
+		for (j = 1; j < nb; j++)
+			for (k = 0; k < j; k++) {
+				sr[j * nb + k] = sr[k * nb + j];
+				si[j * nb + k] = si[k * nb + j];
+			}
 	ws->s.n = nb;
 	if (pv_clu_factor(&ws->s) != 0)
 		return 0;
@@ -117,10 +115,13 @@ void pv_arrow_solve_t(const pv_model *m, pv_model_ws *ws)
 	double *br = yr + nw, *bi = yi + nw;
 	/* c_w / d_i, then c_b - U^T (c_w / d) */
 	for (i = 0; i < nw; i++) {
-		double cr = yr[i], ci = yi[i];
-		double qr = cr * ws->pr[i] - ci * ws->pi[i];
-		double qi = cr * ws->pi[i] + ci * ws->pr[i];
-		const double *ur = ws->ur + i * nb, *ui = ws->ui + i * nb;
+		double cr = yr[i], ci = yi[i], qr, qi;
+		const double *ur = (m->sym ? ws->lr : ws->ur) + i * nb;
+		const double *ui = (m->sym ? ws->li : ws->ui) + i * nb;
+		if (cr == 0.0 && ci == 0.0)
+			continue;
+		qr = cr * ws->pr[i] - ci * ws->pi[i];
+		qi = cr * ws->pi[i] + ci * ws->pr[i];
 		for (j = 0; j < nb; j++) {
 			br[j] -= ur[j] * qr - ui[j] * qi;
 			bi[j] -= ur[j] * qi + ui[j] * qr;
@@ -130,10 +131,10 @@ void pv_arrow_solve_t(const pv_model *m, pv_model_ws *ws)
 	/* y_w = (c_w - L^T y_b) / d */
 	for (i = 0; i < nw; i++) {
 		double sr = yr[i], si = yi[i];
+		const double *lr = ws->lr + i * nb, *li = ws->li + i * nb;
 		for (j = 0; j < nb; j++) {
-			double lr = ws->lr[j * nw + i], li = ws->li[j * nw + i];
-			sr -= lr * br[j] - li * bi[j];
-			si -= lr * bi[j] + li * br[j];
+			sr -= lr[j] * br[j] - li[j] * bi[j];
+			si -= lr[j] * bi[j] + li[j] * br[j];
 		}
 		yr[i] = sr * ws->pr[i] - si * ws->pi[i];
 		yi[i] = sr * ws->pi[i] + si * ws->pr[i];
