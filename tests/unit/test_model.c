@@ -386,6 +386,7 @@ static void test_modes(void)
 int main(void)
 {
 	pv_gsl_install();
+	(void)pt_abs; (void)pt_str; (void)pt_has; /* unused helpers */
 	test_clu();
 	test_sdof();
 	test_half_matrices();
