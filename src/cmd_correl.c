@@ -80,7 +80,7 @@ pv_status pvc_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	if (pvc_maxlag(s, p->nrows, dx, &m, e) ||
 	    pv_key_choice(s, "track", pvc_tracks, PVC_TRACK_ALL, &sel, NULL,
 			  e) ||
-	    pvc_width(s, &width, e))
+	    pvc_slope_width(s, sel, &width, e))
 		return e->code;
 	o = *made = corr_object(m + 1, 0, dx);
 	if (!o)

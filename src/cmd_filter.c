@@ -108,11 +108,19 @@ static pv_status design_martin(const pv_stmt *s, double dx, design *d,
 	return PV_OK;
 }
 
+static const char *const martin_keys[] = {"cutoff", "wavelength",
+					  "transition", "half", NULL};
+static const char *const ma_keys[] = {"length", NULL};
+
 static pv_status make_design(const pv_stmt *s, int method, double dx,
 			     design *d, pv_err *e)
 {
 	memset(d, 0, sizeof *d);
 	d->method = method;
+	if (pvc_reject(s, method == M_AVERAGE ? martin_keys : ma_keys,
+		       method == M_AVERAGE ? "method=average"
+					   : "method=martin", e))
+		return e->code;
 	return method == M_AVERAGE ? design_ma(s, dx, d, e)
 				   : design_martin(s, dx, d, e);
 }
@@ -228,8 +236,14 @@ pv_status pvc_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		return pv_err_set(e, PV_EARG, "'%s' has no samples",
 				  s->args[0].text);
 	memset(&d, 0, sizeof d);
-	if (method == M_MEAN || method == M_LINEAR)
+	if (method == M_MEAN || method == M_LINEAR) {
+		static const char *const keys[] = {"length", "cutoff",
+			"wavelength", "transition", "half", "ends", NULL};
+		if (pvc_reject(s, keys, method == M_MEAN ? "method=mean"
+							 : "method=linear", e))
+			return e->code;
 		rc = detrend_simple(p, method, made, e);
+	}
 	else if ((rc = make_design(s, method, dx, &d, e)) == PV_OK)
 		rc = detrend_fir(s, p, &d, (pv_ends)ends, made, e);
 	free(d.b);

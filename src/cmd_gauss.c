@@ -30,7 +30,7 @@ pv_status pvc_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    pv_key_positive(s, "span", PV_Q_NONE, HIST_SPAN, &span, NULL, e) ||
 	    pv_key_choice(s, "track", pvc_tracks, PVC_TRACK_ALL, &sel, NULL,
 			  e) ||
-	    pvc_width(s, &width, e))
+	    pvc_slope_width(s, sel, &width, e))
 		return e->code;
 	if ((rc = pvc_series(p, s->args[0].text, sel, width, &z, &name, &unit,
 			     e)) != PV_OK)
@@ -102,7 +102,7 @@ pv_status pvc_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 			  e) ||
 	    pv_key_choice(s, "track", pvc_tracks, PVC_TRACK_ALL, &sel, NULL,
 			  e) ||
-	    pvc_width(s, &width, e))
+	    pvc_slope_width(s, sel, &width, e))
 		return e->code;
 	if (lambda < 0)
 		return pvc_keyerr(s, "level", e, "expected a level lambda >= 0 "

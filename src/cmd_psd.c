@@ -210,11 +210,8 @@ static pv_status choose(const pv_stmt *s, const pv_obj *p, psdjob *j,
 	j->unit = "m3";
 	if (pv_key_choice(s, "track", pvc_tracks, PVC_TRACK_ALL, &sel, NULL,
 			  e) ||
-	    pvc_width(s, &j->width, e))
+	    pvc_slope_width(s, sel, &j->width, e))
 		return e->code;
-	if (pv_key_has(s, "track_width") && sel != PVC_TRACK_SLOPE)
-		return pvc_keyerr(s, "track_width", e, "applies to "
-				  "track=slope only");
 	if (sel == PVC_TRACK_ALL && L && R) {
 		j->mode = PAIR;
 		j->x = R;

@@ -54,6 +54,24 @@ pv_status pvc_width(const pv_stmt *s, double *w, pv_err *e)
 			       w, NULL, e);
 }
 
+pv_status pvc_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e)
+{
+	if (pv_key_has(s, "track_width") && sel != PVC_TRACK_SLOPE)
+		return pvc_keyerr(s, "track_width", e, "applies to "
+				  "track=slope only");
+	return pvc_width(s, w, e);
+}
+
+pv_status pvc_reject(const pv_stmt *s, const char *const *keys,
+		     const char *what, pv_err *e)
+{
+	for (; *keys; keys++)
+		if (pv_key_has(s, *keys))
+			return pvc_keyerr(s, *keys, e, "does not apply to %s",
+					  what);
+	return PV_OK;
+}
+
 static pv_status no_track(const pv_obj *p, const char *pname,
 			  const char *want, pv_err *e)
 {

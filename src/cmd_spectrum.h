@@ -83,5 +83,13 @@ pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
 
 /* The track width 2b from track_width=, default PVC_TRACK_WIDTH. */
 pv_status pvc_width(const pv_stmt *s, double *w, pv_err *e);
+/* The same for commands where only track=slope needs it: track_width=
+ * with another selection sel is an error. */
+pv_status pvc_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e);
+
+/* Error if any of the NULL-terminated keys is given: they do not apply to
+ * what (e.g. "method=mean"). */
+pv_status pvc_reject(const pv_stmt *s, const char *const *keys,
+		     const char *what, pv_err *e);
 
 #endif

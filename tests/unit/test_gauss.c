@@ -85,6 +85,7 @@ static void peaks(gsl_rng *rng)
 	}
 	pt_ok(r.maxima >= r.crossings, "at least one maximum per excursion");
 	pt_ok(pv_peaks(z, 2, dx, 1, &r, &e) == PV_EARG, "two samples rejected");
+	pt_str(e.msg, "2 samples: need at least 3", "message");
 	pv_fft_free(z);
 	pv_fft_free(X);
 }
