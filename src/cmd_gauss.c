@@ -68,7 +68,8 @@ pv_status pvc_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static int peak_fields(pv_obj *o, const char *t, const pv_peakrate *r)
+static int peak_fields(pv_obj *o, const char *t, const char *unit,
+		       const pv_peakrate *r)
 {
 	static const char *const names[] = {"crossings", "rate", "expected",
 		"ratio", "maxima", "max_rate", "zero_rate", "sigma"};
@@ -87,7 +88,7 @@ static int peak_fields(pv_obj *o, const char *t, const pv_peakrate *r)
 	v[7] = r->sigma;
 	for (i = 0; i < 8; i++) {
 		snprintf(f, sizeof f, "%s.%s", t, names[i]);
-		bad |= pv_obj_set_field(o, f, v[i], units[i]);
+		bad |= pv_obj_set_field(o, f, v[i], i == 7 ? unit : units[i]);
 	}
 	return bad;
 }
@@ -112,7 +113,7 @@ pv_status pvc_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		return pvc_nomem(e);
 	nt = sel == PVC_TRACK_ALL ? pv_profile_ntracks(p) : 1;
 	for (t = 0; t < nt; t++) {
-		const char *name = NULL, *unit;
+		const char *name = NULL, *unit = "m";
 		double *own = NULL;
 		const double *z;
 		pv_peakrate r;
@@ -120,6 +121,7 @@ pv_status pvc_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		if (sel == PVC_TRACK_ALL) {
 			const pv_col *col = pv_profile_track(p, t);
 			name = col->name;
+			unit = col->unit;
 			z = col->v;
 		} else {
 			rc = pvc_series(p, s->args[0].text, sel, width, &own,
@@ -133,7 +135,7 @@ pv_status pvc_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		if (rc != PV_OK)
 			return rc;
 		len = r.length;
-		if (peak_fields(o, name, &r))
+		if (peak_fields(o, name, unit, &r))
 			return pvc_nomem(e);
 	}
 	if (pv_obj_set_field(o, "level", lambda, "") ||
