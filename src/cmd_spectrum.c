@@ -291,8 +291,9 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "for two) or from spectrum S (R = int J cos(2 pi n rho) dn over its "
 	 "rows). J_D and J_X come from R and R_RL through the same lag window "
 	 "and transform as psd method=bt, so g = J_X/J_D compares with a "
-	 "measured coherency. lags= (default N/10 for P, 10/(n_first dx) for "
-	 "S), dx= (S only, default 1/(2 n_last)). Columns n, g, J, JX; "
+	 "measured coherency. lags= (default N/10 for P; for S 5/(n_first dx), "
+	 "at most 65536), dx= (S only, default 1/(2 n_last)). Columns n, g, "
+	 "J, JX; "
 	 "output=correlation gives lag, R, RX instead."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };
