@@ -11,7 +11,7 @@
  *              by /usr/bin/python3 when it can import scipy (same run);
  * and it prints the scipy figures of /work/shared/reference/perf-baseline.md
  * for comparison (quoted from that file, not measured here).
- * Times are medians of several runs, in ms. */
+ * Times: the best and the median of several runs, each kind in turn. */
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 #include <complex.h>
@@ -85,45 +85,58 @@ static void fft_only(const double *x, size_t n, double *a,
 	sink += creal(X[1]);
 }
 
-static double run(int kind, const double *x, const double *y, size_t n,
-		  int reps)
+/* One timed call of kind k on n samples, in ms. */
+static double once(int kind, const double *x, const double *y, size_t n,
+		   const double *w, double *a, double complex *X, double *P)
 {
-	double t[15], *w = malloc(SEG * sizeof *w), *P = malloc(SEG * 8);
+	pv_psdopts o = {PV_PSD_WELCH, LAGS, 1, SEG, SEG / 2, PV_WIN_HANN};
+	double t0 = now_ms();
+	pv_specest s;
+	pv_err e;
+	if (kind == K_BARE) {
+		bare_welch(x, n, w, a, X, P);
+	} else if (kind == K_FFTONLY) {
+		fft_only(x, n, a, X);
+	} else {
+		if (kind == K_BT)
+			o.method = PV_PSD_BT;
+		pv_specest_run(x, kind == K_COH ? y : NULL, n, DX, &o, &s, &e);
+		if (kind == K_COH) {
+			double *g = malloc(2 * s.nrows * sizeof *g);
+			pv_coherency(s.pxx, s.pyy, s.pxy, s.nrows, g, g + s.nrows);
+			sink += g[1];
+			free(g);
+		}
+		sink += s.pxx[1];
+		pv_specest_release(&s);
+	}
+	return now_ms() - t0;
+}
+
+/* The kinds timed in turn, rep after rep, so that all of them see the
+ * same load on a shared machine; best[k] and med[k] get the fastest and
+ * the median of each. */
+static void run_all(const double *x, const double *y, size_t n, int reps,
+		    double *best, double *med)
+{
+	double t[5][15], *w = malloc(SEG * sizeof *w), *P = malloc(SEG * 8);
 	double *a = pv_fft_alloc_real(SEG);
 	double complex *X = pv_fft_alloc_complex(SEG / 2 + 1);
-	pv_psdopts o = {PV_PSD_WELCH, LAGS, 1, SEG, SEG / 2, PV_WIN_HANN};
-	pv_err e;
-	int r;
+	int r, k;
 	pv_window_fill(PV_WIN_HANN, SEG, w);
-	if (kind == K_BT)
-		o.method = PV_PSD_BT;
-	for (r = 0; r < reps; r++) {
-		double t0 = now_ms();
-		pv_specest s;
-		if (kind == K_BARE) {
-			bare_welch(x, n, w, a, X, P);
-		} else if (kind == K_FFTONLY) {
-			fft_only(x, n, a, X);
-		} else {
-			pv_specest_run(x, kind == K_COH ? y : NULL, n, DX, &o,
-				       &s, &e);
-			if (kind == K_COH) {
-				double *g = malloc(2 * s.nrows * sizeof *g);
-				pv_coherency(s.pxx, s.pyy, s.pxy, s.nrows, g,
-					     g + s.nrows);
-				sink += g[1];
-				free(g);
-			}
-			sink += s.pxx[1];
-			pv_specest_release(&s);
-		}
-		t[r] = now_ms() - t0;
+	for (k = 0; k < 5; k++)      /* warm the plans and the pages */
+		once(k, x, y, n, w, a, X, P);
+	for (r = 0; r < reps; r++)
+		for (k = 0; k < 5; k++)
+			t[k][r] = once(k, x, y, n, w, a, X, P);
+	for (k = 0; k < 5; k++) {
+		med[k] = median(t[k], reps);
+		best[k] = t[k][0];   /* sorted by median() */
 	}
 	free(w);
 	free(P);
 	pv_fft_free(a);
 	pv_fft_free(X);
-	return median(t, reps);
 }
 
 /* The naive A2.6 sums for lags 0..m, timed once. */
@@ -168,29 +181,28 @@ static void one_size(int log2n, gsl_rng *rng, int with_naive)
 {
 	size_t n = (size_t)1 << log2n, i;
 	double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y);
-	double tw, tb, tf, tbt, tc, sw, sc;
-	int reps = log2n >= 22 ? 5 : 9;
+	double b[5], md[5], tw, tbt, tc, sw, sc;
+	int reps = log2n >= 22 ? 7 : 11;
 	x[0] = y[0] = 0;
 	for (i = 1; i < n; i++) {
 		x[i] = 0.95 * x[i - 1] + gsl_ran_gaussian(rng, 1.0);
 		y[i] = 0.5 * x[i] + 0.5 * gsl_ran_gaussian(rng, 1.0);
 	}
-	run(K_WELCH, x, y, n, 1);  /* warm the plans and the pages */
-	run(K_BT, x, y, n, 1);
-	tw = run(K_WELCH, x, y, n, reps);
-	tb = run(K_BARE, x, y, n, reps);
-	tf = run(K_FFTONLY, x, y, n, reps);
-	tbt = run(K_BT, x, y, n, reps);
-	tc = run(K_COH, x, y, n, reps);
+	run_all(x, y, n, reps, b, md);
 	printf("N = 2^%d = %zu samples, Welch segment %d Hann 50 %%, "
-	       "bt %d lags (medians of %d runs)\n", log2n, n, SEG, LAGS, reps);
-	printf("  psd welch     %8.2f ms   plain Welch loop %7.2f ms (ratio "
-	       "%.2f; target <= 1.3)   FFTs alone %7.2f ms\n", tw, tb, tw / tb,
-	       tf);
-	printf("  psd bt        %8.2f ms   = %.2f x welch (target <= 2)\n", tbt,
-	       tbt / tw);
-	printf("  coherency     %8.2f ms   (two-track Welch + g, gamma^2)\n",
-	       tc);
+	       "bt %d lags; best [median] of %d interleaved runs, ms\n", log2n,
+	       n, SEG, LAGS, reps);
+	printf("  psd welch   %7.2f [%7.2f]   plain Welch loop %7.2f [%7.2f] "
+	       "(ratio %.2f; target <= 1.3)   FFTs alone %7.2f\n", b[K_WELCH],
+	       md[K_WELCH], b[K_BARE], md[K_BARE], b[K_WELCH] / b[K_BARE],
+	       b[K_FFTONLY]);
+	printf("  psd bt      %7.2f [%7.2f]   = %.2f x welch (target <= 2)\n",
+	       b[K_BT], md[K_BT], b[K_BT] / b[K_WELCH]);
+	printf("  coherency   %7.2f [%7.2f]   (two-track Welch + g, gamma^2)\n",
+	       b[K_COH], md[K_COH]);
+	tw = b[K_WELCH];
+	tbt = b[K_BT];
+	tc = b[K_COH];
 	if (with_naive) {
 		double tn = naive_bt(x, n);
 		printf("  naive O(N m) autocorrelation, %d lags: %.0f ms, %.0f x "
