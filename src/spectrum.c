@@ -185,6 +185,9 @@ static void lag_sequence(const double *Rp, const double *Rn, size_t m,
 	c[m] = pv_lagwin(m, m) * 0.5 * (Rp[m] + Rn[m]);
 }
 
+/* A2.9-A2.13 through the lag window (spectrum.h): J_r = 2 dx C_r,
+ * r = 0..m, C the DFT of the 2m-point lag sequence; 2 dx is A2.12's
+ * factor, and FFTW's forward r2c needs no other. */
 pv_status pv_bt_transform(const double *Rp, const double *Rn, size_t m,
 			  double dx, double *re, double complex *cx,
 			  pv_err *e)
