@@ -54,6 +54,24 @@ pv_status pvc_width(const pv_stmt *s, double *w, pv_err *e)
 			       w, NULL, e);
 }
 
+pv_status pvc_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e)
+{
+	if (pv_key_has(s, "track_width") && sel != PVC_TRACK_SLOPE)
+		return pvc_keyerr(s, "track_width", e, "applies to "
+				  "track=slope only");
+	return pvc_width(s, w, e);
+}
+
+pv_status pvc_reject(const pv_stmt *s, const char *const *keys,
+		     const char *what, pv_err *e)
+{
+	for (; *keys; keys++)
+		if (pv_key_has(s, *keys))
+			return pvc_keyerr(s, *keys, e, "does not apply to %s",
+					  what);
+	return PV_OK;
+}
+
 static pv_status no_track(const pv_obj *p, const char *pname,
 			  const char *want, pv_err *e)
 {
@@ -273,8 +291,9 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "for two) or from spectrum S (R = int J cos(2 pi n rho) dn over its "
 	 "rows). J_D and J_X come from R and R_RL through the same lag window "
 	 "and transform as psd method=bt, so g = J_X/J_D compares with a "
-	 "measured coherency. lags= (default N/10 for P, 10/(n_first dx) for "
-	 "S), dx= (S only, default 1/(2 n_last)). Columns n, g, J, JX; "
+	 "measured coherency. lags= (default N/10 for P; for S 5/(n_first dx), "
+	 "at most 65536), dx= (S only, default 1/(2 n_last)). Columns n, g, "
+	 "J, JX; "
 	 "output=correlation gives lag, R, RX instead."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };
