@@ -120,7 +120,7 @@ static int bench_model(const char *model, SCREEN *scr)
 		refresh();
 		t[i] = now() - t0;
 	}
-	report("  draw the screen and refresh", t, N);
+	report("  draw the screen (canvas too), refresh", t, N);
 
 	/* the same through the interpreter, as typed */
 	for (i = 0; i < N / 4; i++) {
