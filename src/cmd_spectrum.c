@@ -269,8 +269,11 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "(|J_RL|^2/(J_R J_L)), and g_lower, g_upper: g -+ z (1 - g^2)/"
 	 "sqrt(dof), an approximate level= interval. Field threshold: the "
 	 "value gamma^2 of independent tracks exceeds with probability 1 - "
-	 "level, 1 - (1 - level)^(1/(dof/2 - 1)). Estimator keys as for psd "
-	 "(method=fft needs smooth= at least 2)."},
+	 "level, 1 - (1 - level)^(1/(dof/2 - 1)). With method=bt, gamma2 and "
+	 "g may exceed 1 where the tracks are nearly independent (a "
+	 "lag-windowed estimate is not non-negative definite); welch keeps "
+	 "gamma2 in 0..1. Estimator keys as for psd (method=fft needs smooth= "
+	 "at least 2)."},
 	{"decompose", pvc_decompose, 1, 1, "p", decompose_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
 	 "decompose P [track_width=] [maxlag=]",
