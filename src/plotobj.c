@@ -24,19 +24,24 @@ int pv_obj_plottable(const pv_obj *o)
 }
 
 /* Columns that, when an object has them, are its only default curves
- * (the others are drawn when asked for, NAME.COLUMN): a response's
- * spectrum S, a transfer's |T|^2 (T2, and GD2, GX2 of four inputs), a
- * receptance's magnitude, a sweep's rms. */
-static const char *const preferred[] = {"S", "T2", "GD2", "GX2", "mag",
-					"rms", NULL};
+ * (the others are drawn when asked for, NAME.COLUMN), in ranks: a
+ * response's spectrum S before its |T|^2 (curves of different units do not
+ * share an axis), then a transfer's |T|^2 (T2, or GD2 and GX2 of four
+ * inputs, drawn together), a receptance's magnitude, a sweep's rms. */
+static const struct {
+	const char *name;
+	int rank;
+} preferred[] = {{"S", 0}, {"T2", 1}, {"GD2", 1}, {"GX2", 1}, {"mag", 2},
+		 {"rms", 3}, {NULL, 0}};
 
-static int is_preferred(const char *name)
+/* Rank of a preferred column, or -1. */
+static int pref_rank(const char *name)
 {
 	int i;
-	for (i = 0; preferred[i]; i++)
-		if (strcmp(name, preferred[i]) == 0)
-			return 1;
-	return 0;
+	for (i = 0; preferred[i].name; i++)
+		if (strcmp(name, preferred[i].name) == 0)
+			return preferred[i].rank;
+	return -1;
 }
 
 /* The abscissa column, or -1 for the row number. */
@@ -154,15 +159,18 @@ static pv_status no_column(const source *sr, const char *col, pv_err *e)
 static void default_curves(source *sr)
 {
 	const pv_obj *o = sr->o;
-	int i, pref = 0, j = col_index(o, "J");
-	for (i = 0; i < o->ncols; i++)
-		pref |= data_col(sr, i) && is_preferred(o->cols[i].name);
+	int i, best = -1, j = col_index(o, "J");
+	for (i = 0; i < o->ncols; i++) {
+		int r = data_col(sr, i) ? pref_rank(o->cols[i].name) : -1;
+		if (r >= 0 && (best < 0 || r < best))
+			best = r;
+	}
 	for (i = 0; i < o->ncols && sr->ny < PV_PLOT_MAXSERIES; i++) {
 		if (!data_col(sr, i) || is_band_col(sr, i))
 			continue;
-		if (pref && !is_preferred(o->cols[i].name))
+		if (best >= 0 && pref_rank(o->cols[i].name) != best)
 			continue;
-		if (!pref && o->kind == PV_OBJ_SPECTRUM && j >= 0 && i != j)
+		if (best < 0 && o->kind == PV_OBJ_SPECTRUM && j >= 0 && i != j)
 			continue; /* a spectrum: J (the tracks' mean) */
 		sr->ycols[sr->ny++] = i;
 	}
