@@ -171,7 +171,7 @@ static pv_status write_text(pv_ctx *c, const pv_objplot *op, const char *path,
 		pv_buf_init(&b);
 		pv_canvas_text(cv, &b);
 		if (path)
-			rc = pv_file_write(path, b.s, b.len, e);
+			rc = pv_file_write_buf(path, &b, e);
 		else
 			pv_out(c, "%s", b.s);
 		pv_buf_release(&b);
@@ -240,7 +240,7 @@ static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_journal_settle(fe->journal, c);
 	pv_buf_init(&b);
 	pv_journal_script(fe->journal, &b);
-	rc = pv_file_write(s->args[0].text, b.s ? b.s : "", b.len, e);
+	rc = pv_file_write_buf(s->args[0].text, &b, e);
 	pv_buf_release(&b);
 	if (rc != PV_OK)
 		return at(e, &s->args[0]);

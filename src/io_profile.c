@@ -165,10 +165,7 @@ pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e)
 	pv_status rc;
 	pv_buf_init(&b);
 	pv_obj_csv(o, &b);
-	if (b.oom)
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory writing '%s'", path);
-	else
-		rc = pv_file_write(path, b.s, b.len, e);
+	rc = pv_file_write_buf(path, &b, e);
 	pv_buf_release(&b);
 	return rc;
 }
@@ -205,10 +202,7 @@ pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
 		}
 		pv_buf_putc(&b, '\n');
 	}
-	if (b.oom)
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory writing '%s'", path);
-	else
-		rc = pv_file_write(path, b.s, b.len, e);
+	rc = pv_file_write_buf(path, &b, e);
 	pv_buf_release(&b);
 	return rc;
 }

@@ -226,10 +226,7 @@ pv_status pv_vehicle_write(const char *path, const pv_vehicle *v, pv_err *e)
 	pv_status rc;
 	pv_buf_init(&b);
 	pv_vehicle_format(v, &b);
-	if (b.oom)
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
-	else
-		rc = pv_file_write(path, b.s, b.len, e);
+	rc = pv_file_write_buf(path, &b, e);
 	pv_buf_release(&b);
 	return rc;
 }

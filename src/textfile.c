@@ -148,3 +148,11 @@ pv_status pv_file_write(const char *path, const char *data, size_t n,
 	free(tmp);
 	return PV_OK;
 }
+
+pv_status pv_file_write_buf(const char *path, const pv_buf *b, pv_err *e)
+{
+	if (b->oom)
+		return pv_err_set(e, PV_ENOMEM, "out of memory writing '%s'",
+				  path);
+	return pv_file_write(path, b->s ? b->s : "", b->len, e);
+}

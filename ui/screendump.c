@@ -37,10 +37,7 @@ pv_status wb_screendump(pv_wb *wb, const char *path, pv_err *e)
 		pv_buf_putc(&b, '\n');
 	}
 	move(cy, cx);
-	if (b.oom)
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
-	else
-		rc = pv_file_write(path, b.s, b.len, e);
+	rc = pv_file_write_buf(path, &b, e);
 	pv_buf_release(&b);
 	return rc;
 }
