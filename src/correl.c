@@ -196,15 +196,7 @@ pv_status pv_correl_cross(pv_correl *w, const double *x, const double *y,
 			  size_t n, double xmean, double ymean, size_t m,
 			  double *R, pv_err *e)
 {
-	pv_correl *own = NULL;
-	pv_status rc;
-	if (!w && !(w = own = pv_correl_new(m)))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
-	rc = check(w, n, m, e);
-	if (rc == PV_OK)
-		rc = run_pair(w, x, y, n, xmean, ymean, m, NULL, NULL, R, e);
-	pv_correl_free(own);
-	return rc;
+	return pv_correl_pair(w, x, y, n, xmean, ymean, m, NULL, NULL, R, e);
 }
 
 pv_status pv_correl_pair(pv_correl *w, const double *x, const double *y,
