@@ -26,8 +26,7 @@ const char *pv_key_str(const pv_stmt *s, const char *key, const char *def);
 
 pv_status pv_key_double(const pv_stmt *s, const char *key, pv_qkind k,
 			double def, double *out, int *given, pv_err *e);
-/* As pv_key_double, and the value must satisfy lo < v (open) when
- * positive is set. */
+/* As pv_key_double, and a given value must be greater than 0. */
 pv_status pv_key_positive(const pv_stmt *s, const char *key, pv_qkind k,
 			  double def, double *out, int *given, pv_err *e);
 pv_status pv_key_long(const pv_stmt *s, const char *key, long def, long lo,

@@ -84,26 +84,19 @@ void pv_buf_printf(pv_buf *b, const char *fmt, ...)
 	b->len += (size_t)n;
 }
 
-void pv_buf_num(pv_buf *b, double v, int digits)
+char *pv_fmt_num(char *out, size_t n, double v, int digits)
 {
-	if (isnan(v)) {
-		pv_buf_puts(b, "nan");
-		return;
-	}
-	if (isinf(v)) {
-		pv_buf_puts(b, v > 0 ? "inf" : "-inf");
-		return;
-	}
-	if (v == 0.0)
-		v = 0.0; /* turns -0 into 0 */
-	pv_buf_printf(b, "%.*g", digits, v);
+	if (isnan(v))
+		snprintf(out, n, "nan");
+	else if (isinf(v))
+		snprintf(out, n, "%s", v > 0 ? "inf" : "-inf");
+	else
+		snprintf(out, n, "%.*g", digits, v == 0.0 ? 0.0 : v); /* no -0 */
+	return out;
 }
 
-char *pv_buf_take(pv_buf *b)
+void pv_buf_num(pv_buf *b, double v, int digits)
 {
-	char *s = b->s;
-	if (!s)
-		s = calloc(1, 1);
-	pv_buf_init(b);
-	return s;
+	char tmp[40];
+	pv_buf_puts(b, pv_fmt_num(tmp, sizeof tmp, v, digits));
 }

@@ -25,10 +25,10 @@ void pv_buf_puts(pv_buf *b, const char *s);
 void pv_buf_putc(pv_buf *b, int c);
 void pv_buf_printf(pv_buf *b, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
-/* Append a number in the house format: %.*g with the C locale, "-0" shown as
- * "0", non-finite values as nan, inf, -inf. */
+/* A number in the house format: %.*g with the C locale, "-0" shown as
+ * "0", non-finite values as nan, inf, -inf.  pv_fmt_num writes it into
+ * out (n bytes, 32 is always enough) and returns out. */
+char *pv_fmt_num(char *out, size_t n, double v, int digits);
 void pv_buf_num(pv_buf *b, double v, int digits);
-/* Take the text: the caller frees it; the buffer is left empty. */
-char *pv_buf_take(pv_buf *b);
 
 #endif

@@ -22,14 +22,13 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		const pv_col *tr = pv_profile_track(p, t);
 		pv_moments m;
 		char f[64];
-		const struct {
+		static const struct field {
 			const char *name, *unit;
-			double v;
-		} *q, list[] = {
-			{"n", "", 0}, {"length", "m", 0}, {"dx", "m", 0},
-			{"mean", "m", 0}, {"rms", "m", 0}, {"std", "m", 0},
-			{"min", "m", 0}, {"max", "m", 0}, {"skewness", "", 0},
-			{"kurtosis", "", 0}, {NULL, NULL, 0}};
+		} list[] = {
+			{"n", ""}, {"length", "m"}, {"dx", "m"}, {"mean", "m"},
+			{"rms", "m"}, {"std", "m"}, {"min", "m"}, {"max", "m"},
+			{"skewness", ""}, {"kurtosis", ""}, {NULL, NULL}};
+		const struct field *q;
 		double vals[10];
 		int i;
 		pv_moments_of(tr->v, p->nrows, &m);

@@ -7,7 +7,7 @@
 
 typedef struct plan {
 	size_t n;
-	int kind;  /* 0 r2c, 1 c2r, 2 c2c forward, 3 c2c backward */
+	int kind;  /* 0 r2c, 1 c2r */
 	fftw_plan p;
 	struct plan *next;
 } plan;
@@ -34,8 +34,8 @@ void pv_fft_free(void *p)
 static fftw_plan get(size_t n, int kind)
 {
 	plan *q;
-	double *r = NULL;
-	fftw_complex *a = NULL, *b = NULL;
+	double *r;
+	fftw_complex *a;
 	fftw_plan p = NULL;
 	for (q = plans; q; q = q->next)
 		if (q->n == n && q->kind == kind)
@@ -45,25 +45,13 @@ static fftw_plan get(size_t n, int kind)
 	q = malloc(sizeof *q);
 	if (!q)
 		return NULL;
-	a = fftw_alloc_complex(kind >= 2 ? n : n / 2 + 1);
-	if (kind < 2)
-		r = fftw_alloc_real(n);
-	else
-		b = fftw_alloc_complex(n);
-	if (a && (r || b)) {
-		int ni = (int)n;
-		if (kind == 0)
-			p = fftw_plan_dft_r2c_1d(ni, r, a, FFTW_ESTIMATE);
-		else if (kind == 1)
-			p = fftw_plan_dft_c2r_1d(ni, a, r, FFTW_ESTIMATE);
-		else
-			p = fftw_plan_dft_1d(ni, a, b, kind == 2 ? FFTW_FORWARD
-							    : FFTW_BACKWARD,
-					     FFTW_ESTIMATE);
-	}
+	a = fftw_alloc_complex(n / 2 + 1);
+	r = fftw_alloc_real(n);
+	if (a && r)
+		p = kind == 0 ? fftw_plan_dft_r2c_1d((int)n, r, a, FFTW_ESTIMATE)
+			      : fftw_plan_dft_c2r_1d((int)n, a, r, FFTW_ESTIMATE);
 	fftw_free(r);
 	fftw_free(a);
-	fftw_free(b);
 	if (!p) {
 		free(q);
 		return NULL;
@@ -91,15 +79,6 @@ int pv_fft_c2r(size_t n, double complex *in, double *out)
 	if (!p)
 		return -1;
 	fftw_execute_dft_c2r(p, (fftw_complex *)in, out);
-	return 0;
-}
-
-int pv_fft_c2c(size_t n, double complex *in, double complex *out, int sign)
-{
-	fftw_plan p = get(n, sign < 0 ? 2 : 3);
-	if (!p)
-		return -1;
-	fftw_execute_dft(p, (fftw_complex *)in, (fftw_complex *)out);
 	return 0;
 }
 

@@ -26,8 +26,6 @@ void pv_fft_free(void *p);
 int pv_fft_r2c(size_t n, double *in, double complex *out);
 /* Half-complex to real: in[n/2 + 1] -> out[n].  in is destroyed. */
 int pv_fft_c2r(size_t n, double complex *in, double *out);
-/* Complex to complex, sign -1 (forward) or +1 (backward). */
-int pv_fft_c2c(size_t n, double complex *in, double complex *out, int sign);
 
 /* Smallest size >= n of the form 2^a 3^b 5^c (fast for FFTW). */
 size_t pv_fft_good_size(size_t n);

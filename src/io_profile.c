@@ -48,7 +48,8 @@ static pv_status find_roles(const char *path, const pv_colrole *roles,
 	return PV_OK;
 }
 
-/* Check x is uniform; sets *dx.  *bad is the first bad row or -1. */
+/* Check x increases and, unless resampling, lies on a uniform grid to
+ * PV_X_TOL of a step; sets *dx.  Errors name the first bad line. */
 static pv_status check_x(const char *path, const double *x, size_t n,
 			 const int *lineno, double *dx, int resample,
 			 pv_err *e)
@@ -90,8 +91,7 @@ static void interp(const double *x, const double *y, size_t n, double x0,
 
 pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
 			       double *const *cols, int ncol, size_t nrow,
-			       const pv_loadopts *o, int firstline,
-			       const int *linenos, pv_obj **out, pv_err *e)
+			       const pv_loadopts *o, const int *linenos, pv_obj **out, pv_err *e)
 {
 	roleidx ri;
 	const char *names[2];
@@ -101,7 +101,6 @@ pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
 	pv_obj *p;
 	pv_status rc = find_roles(path, roles, ncol, &ri, e);
 
-	(void)firstline;
 	if (rc != PV_OK)
 		return rc;
 	if (nrow < 2)

@@ -44,7 +44,6 @@ int pv_col_role(const char *name, char *unit, size_t n);
  * cols[i] has nrow values; x may be NULL (then dx must be > 0). */
 pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
 			       double *const *cols, int ncol, size_t nrow,
-			       const pv_loadopts *o, int firstline,
-			       const int *linenos, pv_obj **out, pv_err *e);
+			       const pv_loadopts *o, const int *linenos, pv_obj **out, pv_err *e);
 
 #endif

@@ -191,7 +191,6 @@ typedef struct {
 	pv_colrole role[MAXCOL];
 	double factor[MAXCOL];
 	int ncol;       /* 0 until known */
-	int header_line;
 } layout;
 
 /* Roles from columns= or from a header's fields. */
@@ -338,7 +337,6 @@ static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
 					header = 1;
 			if (header && !o->columns) {
 				rc = roles_from_names(path, rd.line, f, nf, L, e);
-				L->header_line = rd.line;
 			} else if (!L->ncol) {
 				default_roles(nf > MAXCOL ? MAXCOL + 1 : nf, L);
 				if (nf > MAXCOL)
@@ -404,7 +402,7 @@ pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
 				"lines of numbers)", path);
 	if (rc == PV_OK)
 		rc = pv_profile_from_cols(path, L.role, R.v, L.ncol, R.n, o,
-					  L.header_line, R.lineno, out, e);
+					  R.lineno, out, e);
 	rows_free(&R);
 	return rc;
 }

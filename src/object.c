@@ -280,20 +280,19 @@ void pv_obj_print(const pv_obj *o, pv_buf *b, int digits)
 	}
 	pv_buf_puts(b, "#");
 	for (i = 0; i < o->ncols; i++) {
-		pv_buf tmp;
-		pv_buf_init(&tmp);
-		col_head(&tmp, &o->cols[i]);
-		pv_buf_printf(b, " %*s", i ? w : w - 1, tmp.s ? tmp.s : "");
-		pv_buf_release(&tmp);
+		const pv_col *c = &o->cols[i];
+		char head[160];
+		snprintf(head, sizeof head, c->unit[0] ? "%s[%s]" : "%s",
+			 c->name, c->unit);
+		pv_buf_printf(b, " %*s", i ? w : w - 1, head);
 	}
 	pv_buf_putc(b, '\n');
 	for (r = 0; r < o->nrows; r++) {
 		for (i = 0; i < o->ncols; i++) {
-			pv_buf tmp;
-			pv_buf_init(&tmp);
-			pv_buf_num(&tmp, pv_col_at(&o->cols[i], r), digits);
-			pv_buf_printf(b, "%s%*s", i ? " " : "", w, tmp.s);
-			pv_buf_release(&tmp);
+			char num[40];
+			pv_fmt_num(num, sizeof num, pv_col_at(&o->cols[i], r),
+				   digits);
+			pv_buf_printf(b, "%s%*s", i ? " " : "", w, num);
 		}
 		pv_buf_putc(b, '\n');
 	}

@@ -272,12 +272,3 @@ pv_status pv_quantity_parse(const char *text, pv_qkind want, double *si,
 		*got = k;
 	return PV_OK;
 }
-
-pv_status pv_unit_from_si(double si, const char *unit, double *out)
-{
-	double f;
-	if (pv_unit_find(unit, 0, NULL, &f) != PV_OK)
-		return PV_ENOTFOUND;
-	*out = si / f;
-	return PV_OK;
-}

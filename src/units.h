@@ -56,7 +56,5 @@ size_t pv_number_scan(const char *s, double *v);
 pv_status pv_quantity_parse(const char *text, pv_qkind want, double *si,
 			    pv_qkind *got, pv_err *e);
 
-/* Convert an SI value to the given unit of its kind (for printing). */
-pv_status pv_unit_from_si(double si, const char *unit, double *out);
 
 #endif
