@@ -104,6 +104,24 @@ int main(void)
 	p = load("l.txt", "0 1\n0 2\n", NULL, &e);
 	pt_has(e.msg, "x must increase", "x not increasing");
 
+	/* a deep copy owns its columns, fields and metadata */
+	p = load("cp.csv", "x,z\n0,1\n0.5,2\n", NULL, &e);
+	if (p && pv_obj_add_meta(p, "TITLE", "t") == 0 &&
+	    pv_obj_set_field(p, "dx", 0.5, "m") == 0) {
+		pv_obj *q = pv_obj_copy(p);
+		pt_ok(q && q->nrows == 2 && pv_profile_track(q, 0)->v !=
+		      pv_profile_track(p, 0)->v, "copy has its own columns");
+		pv_obj_free(p);
+		pt_ok(q && pv_profile_track(q, 0)->v[1] == 2.0 &&
+		      pv_obj_field(q, "dx")->v == 0.5 &&
+		      strcmp(pv_obj_meta(q, "TITLE"), "t") == 0 &&
+		      pv_profile_dx(q) == 0.5,
+		      "copy outlives its original");
+		pv_obj_free(q);
+	} else {
+		pt_ok(0, "copy test set-up");
+	}
+
 	/* ERD */
 	p = load("m.erd", "ERDFILEV2.00\n   2,   3,  -1,   1,   5,  0.5,  -1,\n"
 		 "TITLE   test run\nUNITSNAMmm      mm      \nXUNITS  ft\nEND\n"

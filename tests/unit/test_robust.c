@@ -71,7 +71,7 @@ int main(int argc, char **argv)
 {
 	char line[1024], path[256], dir[] = "/tmp/pave-robust-XXXXXX";
 	pv_ctx *c = pv_ctx_new();
-	int i, iters = argc > 1 ? atoi(argv[1]) : 3000;
+	int i, iters = argc > 1 ? atoi(argv[1]) : 3000, nread = 0, silent = 0;
 	const char *top = getenv("top_srcdir");
 
 	pv_gsl_install();
@@ -101,8 +101,17 @@ int main(int argc, char **argv)
 		random_line(line, sizeof line);
 		pv_run_line(c, line);
 	}
-	pt_ok(1, "%d random statements ran without a crash (%d errors)",
-	      iters, nerr);
+	/* after all that, the interpreter is still sound: a known script gives
+	 * its known answer (4 samples of the test survey, rms of the left
+	 * track from the file's values 1.5, 2.5, 0.5, -1.5 mm) */
+	nerr = 0;
+	c->keep_going = 0;
+	pt_ok(pv_run_text(c, "after", "K = load tests/sessions/small.csv\n"
+			  "k = stats K\ncheck k.left.n 4\n"
+			  "check k.left.rms 1.6583123951777e-3 tol=1e-12%\n",
+			  NULL) == PV_OK && nerr == 0,
+	      "%d random statements ran without a crash; the interpreter "
+	      "still gives known answers", iters);
 	/* random survey files: digits, separators, headers, ERD headers */
 	for (i = 0; i < iters / 3; i++) {
 		static const char *const bits[] = {
@@ -119,21 +128,38 @@ int main(int argc, char **argv)
 		f = fopen(path, "wb");
 		if (!f)
 			return 1;
-		if (rnd() % 4 == 0)
-			fputs("ERDFILEV2.00\n", f);
-		while (k-- > 0)
-			fputs(bits[rnd() % (sizeof bits / sizeof bits[0])], f);
+		if (rnd() % 3 == 0) {
+			/* a good survey with one random bit of damage (or none) */
+			int rows = 2 + (int)(rnd() % 20), r, hit = (int)(rnd() % 30);
+			fputs(rnd() % 2 ? "x,z[mm]\n" : "# a comment\n", f);
+			for (r = 0; r < rows; r++)
+				if (r == hit)
+					fprintf(f, "%d,%s\n", r, bits[rnd() %
+						(sizeof bits / sizeof bits[0])]);
+				else
+					fprintf(f, "%d,%u\n", r, rnd() % 100);
+		} else {
+			if (rnd() % 4 == 0)
+				fputs("ERDFILEV2.00\n", f);
+			while (k-- > 0)
+				fputs(bits[rnd() % (sizeof bits / sizeof bits[0])],
+				      f);
+		}
 		fclose(f);
 		if (rnd() % 2)
 			o.dx = 0.25;
 		pv_err_clear(&e);
 		if ((pv_is_erd(path) ? pv_load_erd : pv_load_text)(path, &o, &p,
-								    &e) == PV_OK)
+								    &e) == PV_OK) {
+			nread++;
 			pv_obj_free(p);
-		else if (!e.msg[0])
-			pt_ok(0, "a failed read left no message (file %d)", i);
+		} else if (!e.msg[0]) {
+			silent++;
+		}
 	}
-	pt_ok(1, "%d random survey files read without a crash", iters / 3);
+	pt_ok(silent == 0, "%d random survey files read without a crash; "
+	      "every refusal says why (%d were good profiles)", iters / 3,
+	      nread);
 	snprintf(line, sizeof line, "rm -rf '%s'", dir);
 	if (system(line) != 0)
 		pt_ok(0, "could not remove %s", dir);
