@@ -7,7 +7,7 @@ trap 'rm -rf "$work"' EXIT INT TERM
 ln -s "$top_srcdir/data" "$work/data"
 ln -s "$top_srcdir/tests" "$work/tests"
 ln -s "$top_srcdir/scripts" "$work/scripts"
-for s in scripts/demo.pave $(cd "$top_srcdir" && ls tests/sessions/*.pave | grep -v '_err' | head -40); do
+for s in scripts/demo.pave $(cd "$top_srcdir" && ls tests/sessions/*.pave | head -40); do
 	(cd "$work" && "$PAVE" -k "$s" > "$work/a" 2>&1)
 	(cd "$work" && "$PAVE" -k "$s" > "$work/b" 2>&1)
 	(cd "$work" && LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8 "$PAVE" -k "$s" > "$work/c" 2>&1)
