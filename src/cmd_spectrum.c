@@ -297,6 +297,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "measured coherency. lags= (default N/10 for P; for S 5/(n_first dx), "
 	 "at most 65536), dx= (S only, default 1/(2 n_last)). Columns n, g, "
 	 "J, JX; "
-	 "output=correlation gives lag, R, RX instead."},
+	 "output=correlation gives lag, R, RX instead (from P, RX is 0 where "
+	 "sqrt(xi^2 + d^2) passes the largest lag)."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };
