@@ -161,6 +161,26 @@ static int est_fields(pv_obj *o, const pv_psdopts *op, const pv_specest *t,
 	return bad;
 }
 
+/* The object every estimate makes: kind k with t->nrows rows, column n
+ * (c/m) copied from t->n, then the columns names[i] (NULL-terminated) in
+ * units[i], whose arrays are returned in cols[i].  *made is set as soon
+ * as the object exists. */
+static pv_status est_object(pv_kind k, const pv_specest *t,
+			    const char *const *names, const char *const *units,
+			    double **cols, pv_obj **made, pv_err *e)
+{
+	pv_obj *o = *made = pv_obj_new(k, t->nrows);
+	double *n = o ? pv_obj_add_col(o, "n", "c/m") : NULL;
+	size_t i;
+	if (!n)
+		return pvc_nomem(e);
+	memcpy(n, t->n, t->nrows * sizeof *n);
+	for (i = 0; names[i]; i++)
+		if (!(cols[i] = pv_obj_add_col(o, names[i], units[i])))
+			return pvc_nomem(e);
+	return PV_OK;
+}
+
 static double variance(const double *x, size_t n)
 {
 	double m = 0, v = 0;
@@ -279,31 +299,23 @@ static double job_var(const psdjob *j, size_t n)
 static pv_status psd_object(const psdjob *j, const pv_specest *t,
 			    double level, pv_obj **made, pv_err *e)
 {
-	pv_obj *o = pv_obj_new(PV_OBJ_SPECTRUM, t->nrows);
-	double *n, *J, *lo, *hi, *l = NULL, *r = NULL, flo, fhi;
+	const char *const names[] = {"J", "lower", "upper",
+				     j->mode == PAIR ? "left" : NULL, "right",
+				     NULL};
+	const char *const units[] = {j->unit, j->unit, j->unit, j->unit,
+				     j->unit};
+	double *col[5], flo, fhi;
 	size_t i;
-	if (!o)
-		return pvc_nomem(e);
-	*made = o;
-	n = pv_obj_add_col(o, "n", "c/m");
-	J = pv_obj_add_col(o, "J", j->unit);
-	lo = pv_obj_add_col(o, "lower", j->unit);
-	hi = pv_obj_add_col(o, "upper", j->unit);
-	if (j->mode == PAIR) {
-		l = pv_obj_add_col(o, "left", j->unit);
-		r = pv_obj_add_col(o, "right", j->unit);
-	}
-	if (!n || !J || !lo || !hi || (j->mode == PAIR && (!l || !r)))
-		return pvc_nomem(e);
+	if (est_object(PV_OBJ_SPECTRUM, t, names, units, col, made, e))
+		return e->code;
 	pv_chi2_factors(t->dof, level, &flo, &fhi);
 	for (i = 0; i < t->nrows; i++) {
-		n[i] = t->n[i];
-		J[i] = row_J(j, t, i);
-		lo[i] = flo * J[i];
-		hi[i] = fhi * J[i];
-		if (l) {
-			l[i] = t->pyy[i];
-			r[i] = t->pxx[i];
+		col[0][i] = row_J(j, t, i);
+		col[1][i] = flo * col[0][i];
+		col[2][i] = fhi * col[0][i];
+		if (j->mode == PAIR) {
+			col[3][i] = t->pyy[i];
+			col[4][i] = t->pxx[i];
 		}
 	}
 	return PV_OK;
@@ -383,40 +395,30 @@ static pv_status two_tracks(const pv_ctx *c, const pv_stmt *s, int def,
 
 pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
+	static const char *const names[] = {"co", "quad", "J", NULL};
+	static const char *const units[] = {"m3", "m3", "m3"};
 	const pv_obj *p = pv_arg_obj(c, s, 0);
-	double level, *n, *co, *qu, *J;
+	double level, *col[3], qdb;
 	pv_psdopts o;
 	pv_specest t;
-	pv_obj *S;
 	size_t i;
 	pv_status rc = two_tracks(c, s, PV_PSD_BT, 1, &o, &t, &level, e);
+	if (rc == PV_OK)
+		rc = est_object(PV_OBJ_SPECTRUM, &t, names, units, col, made, e);
 	if (rc != PV_OK)
 		goto out;
-	S = *made = pv_obj_new(PV_OBJ_SPECTRUM, t.nrows);
-	if (!S) {
-		rc = pvc_nomem(e);
-		goto out;
-	}
-	n = pv_obj_add_col(S, "n", "c/m");
-	co = pv_obj_add_col(S, "co", "m3");
-	qu = pv_obj_add_col(S, "quad", "m3");
-	J = pv_obj_add_col(S, "J", "m3");
-	if (!n || !co || !qu || !J) {
-		rc = pvc_nomem(e);
-		goto out;
-	}
 	for (i = 0; i < t.nrows; i++) {
-		n[i] = t.n[i];
-		co[i] = creal(t.pxy[i]);
-		qu[i] = cimag(t.pxy[i]);
-		J[i] = 0.5 * (t.pxx[i] + t.pyy[i]);
+		col[0][i] = creal(t.pxy[i]);
+		col[1][i] = cimag(t.pxy[i]);
+		col[2][i] = 0.5 * (t.pxx[i] + t.pyy[i]);
 	}
-	if (est_fields(S, &o, &t, level, p->nrows, pv_profile_dx(p)) ||
-	    pv_obj_set_field(S, "quad_db", quad_db(&t), "dB") ||
-	    pv_obj_describe(S, "cross spectrum J_RL of %s: %s, dof %.3g, "
+	qdb = quad_db(&t);
+	if (est_fields(*made, &o, &t, level, p->nrows, pv_profile_dx(p)) ||
+	    pv_obj_set_field(*made, "quad_db", qdb, "dB") ||
+	    pv_obj_describe(*made, "cross spectrum J_RL of %s: %s, dof %.3g, "
 			    "quad %.3g dB below co, %zu rows", s->args[0].text,
-			    pvc_psd_methods[o.method].name, t.dof,
-			    quad_db(&t), t.nrows))
+			    pvc_psd_methods[o.method].name, t.dof, qdb,
+			    t.nrows))
 		rc = pvc_nomem(e);
 out:
 	pv_specest_release(&t);
@@ -426,42 +428,31 @@ out:
 pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e)
 {
+	static const char *const names[] = {"g", "gamma2", "g_lower",
+					    "g_upper", NULL};
+	static const char *const units[] = {"", "", "", ""};
 	const pv_obj *p = pv_arg_obj(c, s, 0);
-	double level, *n, *g, *g2, *lo, *hi, z, thr;
+	double level, *col[4], z, thr;
 	pv_psdopts o;
 	pv_specest t;
-	pv_obj *F;
 	size_t i;
 	pv_status rc = two_tracks(c, s, PV_PSD_BT, 2, &o, &t, &level, e);
+	if (rc == PV_OK)
+		rc = est_object(PV_OBJ_FUNCTION, &t, names, units, col, made, e);
 	if (rc != PV_OK)
 		goto out;
-	F = *made = pv_obj_new(PV_OBJ_FUNCTION, t.nrows);
-	if (!F) {
-		rc = pvc_nomem(e);
-		goto out;
-	}
-	n = pv_obj_add_col(F, "n", "c/m");
-	g = pv_obj_add_col(F, "g", "");
-	g2 = pv_obj_add_col(F, "gamma2", "");
-	lo = pv_obj_add_col(F, "g_lower", "");
-	hi = pv_obj_add_col(F, "g_upper", "");
-	if (!n || !g || !g2 || !lo || !hi) {
-		rc = pvc_nomem(e);
-		goto out;
-	}
-	pv_coherency(t.pxx, t.pyy, t.pxy, t.nrows, g, g2);
+	pv_coherency(t.pxx, t.pyy, t.pxy, t.nrows, col[0], col[1]);
 	z = gsl_cdf_ugaussian_Pinv(0.5 + 0.5 * level);
 	for (i = 0; i < t.nrows; i++) {
-		double se = pv_coherency_se(g[i], t.dof);
-		n[i] = t.n[i];
-		lo[i] = g[i] - z * se;
-		hi[i] = g[i] + z * se;
+		double se = pv_coherency_se(col[0][i], t.dof);
+		col[2][i] = col[0][i] - z * se;
+		col[3][i] = col[0][i] + z * se;
 	}
 	thr = pv_gamma2_threshold(t.dof, level);
-	if (est_fields(F, &o, &t, level, p->nrows, pv_profile_dx(p)) ||
-	    pv_obj_set_field(F, "threshold", thr, "") ||
-	    pv_obj_describe(F, "coherency of %s: g = J_X/J_D (eq 2.5.24) and "
-			    "gamma^2, %s, dof %.3g, gamma^2 threshold %.3g",
+	if (est_fields(*made, &o, &t, level, p->nrows, pv_profile_dx(p)) ||
+	    pv_obj_set_field(*made, "threshold", thr, "") ||
+	    pv_obj_describe(*made, "coherency of %s: g = J_X/J_D (eq 2.5.24) "
+			    "and gamma^2, %s, dof %.3g, gamma^2 threshold %.3g",
 			    s->args[0].text, pvc_psd_methods[o.method].name,
 			    t.dof, thr))
 		rc = pvc_nomem(e);
