@@ -451,6 +451,7 @@ pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	thr = pv_gamma2_threshold(t.dof, level);
 	if (est_fields(*made, &o, &t, level, p->nrows, pv_profile_dx(p)) ||
 	    pv_obj_set_field(*made, "threshold", thr, "") ||
+	    pv_obj_set_field(*made, "g_low", col[0][0], "") ||
 	    pv_obj_describe(*made, "coherency of %s: g = J_X/J_D (eq 2.5.24) "
 			    "and gamma^2, %s, dof %.3g, gamma^2 threshold %.3g",
 			    s->args[0].text, pvc_psd_methods[o.method].name,

@@ -269,9 +269,9 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "(|J_RL|^2/(J_R J_L)), and g_lower, g_upper: g -+ z (1 - g^2)/"
 	 "sqrt(dof), an approximate level= interval. Field threshold: the "
 	 "value gamma^2 of independent tracks exceeds with probability 1 - "
-	 "level, 1 - (1 - level)^(1/(dof/2 - 1)). With method=bt, gamma2 and "
-	 "g may exceed 1 where the tracks are nearly independent (a "
-	 "lag-windowed estimate is not non-negative definite); welch keeps "
+	 "level, 1 - (1 - level)^(1/(dof/2 - 1)); g_low: g at the first "
+	 "row. With method=bt, gamma2 and g may exceed 1 where the tracks "
+	 "are nearly independent (a lag-windowed estimate is not non-negative definite); welch keeps "
 	 "gamma2 in 0..1. Estimator keys as for psd (method=fft needs smooth= "
 	 "at least 2)."},
 	{"decompose", pvc_decompose, 1, 1, "p", decompose_keys,
@@ -296,7 +296,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "and transform as psd method=bt, so g = J_X/J_D compares with a "
 	 "measured coherency. lags= (default N/10 for P; for S 5/(n_first dx), "
 	 "at most 65536), dx= (S only, default 1/(2 n_last)). Columns n, g, "
-	 "J, JX; "
+	 "J, JX and field g_low (g at the first row); "
 	 "output=correlation gives lag, R, RX instead (from P, RX is 0 where "
 	 "sqrt(xi^2 + d^2) passes the largest lag)."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},

@@ -220,6 +220,9 @@ static pv_status iso_coherency(const isojob *j, pv_obj **made, pv_err *e)
 		ox[i] = JX[r];
 		i++;
 	}
+	/* g at the lowest frequency shown, as a field (0 rows: none) */
+	if (rc == PV_OK && rows && pv_obj_set_field(o, "g_low", og[0], ""))
+		rc = pvc_nomem(e);
 	free(JD);
 	return rc;
 }
