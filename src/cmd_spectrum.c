@@ -164,11 +164,9 @@ static const pv_keyspec acf_keys[] = {
 static const pv_keyspec ccf_keys[] = {{"maxlag", NULL}, {NULL, NULL}};
 static const pv_keyspec decompose_keys[] = {
 	{"track_width", NULL}, {"maxlag", NULL}, {NULL, NULL}};
-static const pv_keyword iso_outputs[] = {
-	{"coherency", 0}, {"correlation", 1}, {NULL, 0}};
 static const pv_keyspec iso_keys[] = {
 	{"track", NULL}, {"lags", NULL}, {"dx", NULL},
-	{"output", iso_outputs}, {NULL, NULL}};
+	{"output", pvc_iso_outputs}, {NULL, NULL}};
 
 const pv_cmd pv_cmds_spectrum[] = {
 	{"detrend", pvc_detrend, 1, 1, "p", detrend_keys, PV_CMD_MAKES,

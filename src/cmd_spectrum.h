@@ -33,6 +33,7 @@ extern const pv_keyword pvc_ends[];            /* drop, reflect */
 extern const pv_keyword pvc_tracks[];          /* left, right, mean, slope */
 extern const pv_keyword pvc_psd_methods[];     /* bt, fft, welch */
 extern const pv_keyword pvc_windows[];         /* hann, hamming, rect */
+extern const pv_keyword pvc_iso_outputs[];     /* coherency, correlation */
 
 /* The name of value v in tab ("?" if none). */
 const char *pvc_kwname(const pv_keyword *tab, int v);

@@ -74,7 +74,7 @@ pv_status pvc_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 /* ---- isotropic ---- */
 
 enum { OUT_COHERENCY, OUT_CORRELATION };
-static const pv_keyword iso_outputs[] = {
+const pv_keyword pvc_iso_outputs[] = {
 	{"coherency", OUT_COHERENCY}, {"correlation", OUT_CORRELATION},
 	{NULL, 0}};
 
@@ -257,7 +257,7 @@ pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	}
 	if (pv_key_positive(s, "track", PV_Q_LENGTH, PVC_TRACK_WIDTH, &j.d,
 			    NULL, e) ||
-	    pv_key_choice(s, "output", iso_outputs, OUT_COHERENCY, &out, NULL,
+	    pv_key_choice(s, "output", pvc_iso_outputs, OUT_COHERENCY, &out, NULL,
 			  e))
 		return e->code;
 	rc = a->kind == PV_OBJ_PROFILE ? iso_profile(s, a, &j, e)
