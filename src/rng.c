@@ -39,11 +39,6 @@ double pv_rng_uniform(pv_rng *r)
 	return gsl_rng_uniform(r->g);
 }
 
-double pv_rng_uniform_pos(pv_rng *r)
-{
-	return gsl_rng_uniform_pos(r->g);
-}
-
 double pv_rng_gauss(pv_rng *r)
 {
 	double u, v, rad;

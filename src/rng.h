@@ -22,8 +22,6 @@ pv_rng *pv_rng_new(unsigned long seed);
 void pv_rng_free(pv_rng *r);
 /* Uniform on [0, 1). */
 double pv_rng_uniform(pv_rng *r);
-/* Uniform on (0, 1). */
-double pv_rng_uniform_pos(pv_rng *r);
 /* Standard normal (Box-Muller, one of each pair kept for the next call). */
 double pv_rng_gauss(pv_rng *r);
 
