@@ -41,8 +41,7 @@ static pv_obj *corr_object(size_t rows, double lag0, double dx)
 	return o;
 }
 
-static pv_status acf_pair(const pv_obj *p, const char *pname, size_t m,
-			  pv_obj *o, pv_err *e)
+static pv_status acf_pair(const pv_obj *p, size_t m, pv_obj *o, pv_err *e)
 {
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	double *mr = pv_obj_add_col(o, "R", "m2");
@@ -52,7 +51,6 @@ static pv_status acf_pair(const pv_obj *p, const char *pname, size_t m,
 	pv_correl *w = pv_correl_new(m);
 	size_t i, n = p->nrows;
 	pv_status rc;
-	(void)pname;
 	if (!mr || !rho || !l || !r || !w) {
 		pv_correl_free(w);
 		return pvc_nomem(e);
@@ -87,7 +85,7 @@ pv_status pvc_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		return pvc_nomem(e);
 	if (sel == PVC_TRACK_ALL && pv_obj_col(p, "left") &&
 	    pv_obj_col(p, "right"))
-		rc = acf_pair(p, s->args[0].text, m, o, e);
+		rc = acf_pair(p, m, o, e);
 	else if ((rc = pvc_series(p, s->args[0].text, sel, width, &z, &name,
 				  &unit, e)) == PV_OK) {
 		R = pv_obj_add_col(o, "R", unit[0] == 'm' ? "m2" : "rad2");

@@ -57,7 +57,7 @@ static pv_status design_ma(const pv_stmt *s, double dx, design *d,
 	if (!d->b)
 		return pvc_nomem(e);
 	pv_ma_design(d->k, d->b);
-	d->maxdev = pv_ma_maxdev(d->k, dx);
+	d->maxdev = pv_ma_maxdev(d->k);
 	return PV_OK;
 }
 

@@ -61,11 +61,10 @@ void pv_ma_design(size_t k, double *b)
 		b[s] = 1.0 / (double)(2 * k + 1);
 }
 
-double pv_ma_maxdev(size_t k, double dx)
+double pv_ma_maxdev(size_t k)
 {
 	double M = (double)(2 * k + 1), worst = 0;
 	size_t i, npts = 64 * (2 * k + 1);
-	(void)dx;   /* D depends on n dx only */
 	for (i = 0; i <= npts; i++) {
 		/* theta = pi n dx from pi/M to pi/2 */
 		double th = PV_PI / M + (PV_PI / 2 - PV_PI / M) * (double)i /

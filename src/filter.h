@@ -92,8 +92,9 @@ pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
  * from an ideal high-pass at n_t = 1/((2k + 1) dx), the first zero of its
  * low-pass: max |D(n)| over n_t <= n <= 1/(2 dx), where
  * D(n) = sin(M pi n dx) / (M sin(pi n dx)) and M = 2k + 1 (the passband
- * ripple that "contaminates the data", thesis fig 42). */
-double pv_ma_maxdev(size_t k, double dx);
+ * ripple that "contaminates the data", thesis fig 42).  D depends on
+ * n dx only, so the result does not depend on the spacing. */
+double pv_ma_maxdev(size_t k);
 
 /* Number of output samples of pv_highpass for n inputs (0 if too short). */
 size_t pv_highpass_len(size_t n, size_t k, pv_ends ends);

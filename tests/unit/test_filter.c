@@ -203,7 +203,7 @@ static void moving_average(void)
 	pt_abs(pv_fir_response(b, k, 0.1, 0.01),
 	       sin(457 * PV_PI * 0.001) / (457 * sin(PV_PI * 0.001)), 1e-12,
 	       "response is the Dirichlet kernel");
-	pt_abs(pv_ma_maxdev(k, 0.1), 0.2172, 1e-3,
+	pt_abs(pv_ma_maxdev(k), 0.2172, 1e-3,
 	       "passband ripple: the first sidelobe, 0.217");
 	for (i = 0; i < N; i++)
 		z[i] = -2.0 + 0.003 * (double)i;
