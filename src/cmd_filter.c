@@ -35,7 +35,7 @@ typedef struct design {
 	size_t k;         /* half-length, samples */
 	double *b;        /* k + 1 weights; owned */
 	double rawsum;    /* Martin: sum of the raw weights */
-	double maxdev;    /* Martin: max |B - H| */
+	double maxdev;    /* largest deviation from the ideal (both) */
 } design;
 
 static pv_status design_ma(const pv_stmt *s, double dx, design *d,
