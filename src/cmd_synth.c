@@ -12,6 +12,7 @@
 #include "fftplan.h"
 #include "isocoh.h"
 #include "profile.h"
+#include "roadfit.h"
 #include "specobj.h"
 #include "synth.h"
 
@@ -345,18 +346,11 @@ static pv_status run_shino(const synth_req *q, pv_rng *r, double *z0,
 	return rc;
 }
 
+/* the mean square of S over its rows */
 static double spectrum_ms(const synth_req *q)
 {
-	double s = 0;
-	size_t i;
-	for (i = 0; i + 1 < q->rows; i++)
-		s += (q->J[i] > 0 && q->J[i + 1] > 0)
-			     ? pv_powerseg_integral(q->n[i], q->J[i], q->n[i + 1],
-						    q->J[i + 1], q->n[i],
-						    q->n[i + 1])
-			     : 0.5 * (q->J[i] + q->J[i + 1]) *
-				       (q->n[i + 1] - q->n[i]);
-	return s;
+	return pv_table_integral(q->n, q->J, q->rows, q->n[0],
+				 q->n[q->rows - 1]);
 }
 
 pv_status pv_cmd_synth(pv_ctx *c, const pv_stmt *s, pv_obj **made,

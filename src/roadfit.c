@@ -20,8 +20,8 @@ static size_t first_row(const double *n, size_t rows, double v)
 	return lo;
 }
 
-double pv_table_band_mean(const double *n, const double *J, size_t rows,
-			  double a, double b)
+double pv_table_integral(const double *n, const double *J, size_t rows,
+			 double a, double b)
 {
 	double s = 0;
 	size_t i;
@@ -42,7 +42,13 @@ double pv_table_band_mean(const double *n, const double *J, size_t rows,
 			s += 0.5 * (y0 + y1) * (hi - lo);
 		}
 	}
-	return s / (b - a);
+	return s;
+}
+
+double pv_table_band_mean(const double *n, const double *J, size_t rows,
+			  double a, double b)
+{
+	return b > a ? pv_table_integral(n, J, rows, a, b) / (b - a) : 0.0;
 }
 
 /* parameters -> law */

@@ -55,8 +55,13 @@ pv_status pv_roadfit(const double *n, const double *J, size_t rows,
 		     double r1, double r2, pv_fitmodel model, pv_fit *out,
 		     pv_err *e);
 
-/* Mean over [a, b] of the log-log interpolation of the rows (0 outside
- * the rows' span counts as 0). */
+/* Integral over [a, b] of the log-log interpolation of the rows (linear
+ * between rows where a J is <= 0, as pv_spec_eval; 0 outside the rows'
+ * span). */
+double pv_table_integral(const double *n, const double *J, size_t rows,
+			 double a, double b);
+
+/* The same divided by b - a: the band mean. */
 double pv_table_band_mean(const double *n, const double *J, size_t rows,
 			  double a, double b);
 

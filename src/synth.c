@@ -43,7 +43,7 @@ size_t pv_synth_lines(const double *n, const double *J, size_t rows,
 				i++;
 			b = fmin(hi, n[i + 1]);
 			if (!(J[i] > 0 && J[i + 1] > 0)) {
-				sum += pv_table_band_mean(n, J, rows, a, b) * (b - a);
+				sum += pv_table_integral(n, J, rows, a, b);
 			} else {
 				double Fb;
 				if (seg != i) {
@@ -105,9 +105,7 @@ static double seg_integral(const pv_shino *w, size_t i, double lo, double hi)
 {
 	double x0 = w->x[i], x1 = w->x[i + 1], y0 = w->y[i], y1 = w->y[i + 1];
 	if (y0 > 0 && y1 > 0) {
-		double s = -log(y1 / y0) / log(x1 / x0), L = log(hi / lo);
-		double t = (1 - s) * L, f = fabs(t) < 1e-12 ? L : L * expm1(t) / t;
-		return y0 * pow(lo / x0, -s) * lo * f;
+		return pv_powerseg_integral(x0, y0, x1, y1, lo, hi);
 	} else {
 		double ya = y0 + (lo - x0) / (x1 - x0) * (y1 - y0);
 		double yb = y0 + (hi - x0) / (x1 - x0) * (y1 - y0);
