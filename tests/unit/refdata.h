@@ -10,6 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "window.h"
+
 /* One "@ NAME" section: count values, each re (and im for csd). */
 typedef struct ref_section {
 	char name[160];
@@ -88,6 +90,21 @@ static void ref_free(ref_file *f)
 	}
 	free(f->s);
 }
+
+/* The Welch cases of spectrum_ref.py (its `cases`): record length, scipy's
+ * window name and pave's, segment, overlap. */
+typedef struct ref_welch_case {
+	size_t n;
+	const char *win;
+	pv_window w;
+	size_t L, ov;
+} ref_welch_case;
+#define REF_WELCH_CASES 4
+static const ref_welch_case ref_welch_cases[REF_WELCH_CASES] = {
+	{5000, "hann", PV_WIN_HANN, 512, 256},
+	{5000, "hamming", PV_WIN_HAMMING, 300, 100},
+	{4999, "boxcar", PV_WIN_RECT, 257, 0},
+	{3001, "hann", PV_WIN_HANN, 1000, 999}};
 
 /* The two tracks of spectrum_ref.py:
  *   u_{k+1} = (1103515245 u_k + 12345) mod 2^31, e_k = u_k / 2^31 - 0.5

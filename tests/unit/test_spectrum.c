@@ -69,17 +69,9 @@ static void input(const ref_file *f)
 
 static void welch_cases(const ref_file *f)
 {
-	static const struct {
-		size_t n;
-		const char *win;
-		pv_window w;
-		size_t L, ov;
-	} c[] = {{5000, "hann", PV_WIN_HANN, 512, 256},
-		 {5000, "hamming", PV_WIN_HAMMING, 300, 100},
-		 {4999, "boxcar", PV_WIN_RECT, 257, 0},
-		 {3001, "hann", PV_WIN_HANN, 1000, 999}};
+	const ref_welch_case *c = ref_welch_cases;
 	size_t i, k;
-	for (i = 0; i < sizeof c / sizeof c[0]; i++) {
+	for (i = 0; i < REF_WELCH_CASES; i++) {
 		size_t h = c[i].L / 2 + 1, K;
 		double *pxx = malloc(h * sizeof *pxx), *pyy = malloc(h * 8);
 		double *re = malloc(h * 8), *im = malloc(h * 8);

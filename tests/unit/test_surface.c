@@ -22,15 +22,7 @@
 
 static void coherence_scipy(void)
 {
-	static const struct {
-		size_t n;
-		const char *win;
-		pv_window w;
-		size_t L, ov;
-	} c[] = {{5000, "hann", PV_WIN_HANN, 512, 256},
-		 {5000, "hamming", PV_WIN_HAMMING, 300, 100},
-		 {4999, "boxcar", PV_WIN_RECT, 257, 0},
-		 {3001, "hann", PV_WIN_HANN, 1000, 999}};
+	const ref_welch_case *c = ref_welch_cases;
 	static double x[5000], y[5000];
 	ref_file f;
 	size_t i, k;
@@ -39,7 +31,7 @@ static void coherence_scipy(void)
 		pt_ok(0, "read tests/ref/spectrum_ref.txt");
 		return;
 	}
-	for (i = 0; i < sizeof c / sizeof c[0]; i++) {
+	for (i = 0; i < REF_WELCH_CASES; i++) {
 		size_t h = c[i].L / 2 + 1, K;
 		double *pxx = malloc(h * 8), *pyy = malloc(h * 8);
 		double *g2 = malloc(h * 8), worst = 0;
