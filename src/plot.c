@@ -23,14 +23,12 @@ typedef struct frame {
 
 static double fcol(const frame *f, double x)
 {
-	return f->px0 + (pv_plot_tr(f->xs, x) - f->tx0) / (f->tx1 - f->tx0) *
-			      (f->px1 - f->px0);
+	return pv_plot_map(f->xs, x, f->tx0, f->tx1, f->px0, f->px1);
 }
 
 static double frow(const frame *f, double y)
 {
-	return f->py1 - (pv_plot_tr(f->ys, y) - f->ty0) / (f->ty1 - f->ty0) *
-			      (f->py1 - f->py0);
+	return pv_plot_map(f->ys, y, f->ty0, f->ty1, f->py1, f->py0);
 }
 
 static int cell(double v)

@@ -3,7 +3,7 @@
  * form.  Built with cairo when configure found it (HAVE_CAIRO); otherwise
  * pv_plot_image() explains that image export is not available. */
 #include "config.h"
-#include "plot.h"
+#include "plot_int.h"
 
 #include <string.h>
 
@@ -34,7 +34,6 @@ pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e)
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
 #include <cairo.h>
-#include <math.h>
 #include <stdio.h>
 
 #define IMG_W 900.0
@@ -59,31 +58,14 @@ static const double palette[PV_CA_NSERIES][3] = {
 	{0.12, 0.35, 0.70}, {0.80, 0.25, 0.15}, {0.15, 0.55, 0.25},
 	{0.55, 0.25, 0.60}, {0.85, 0.55, 0.10}, {0.20, 0.60, 0.65}};
 
-static int ok_val(pv_scale s, double v)
-{
-	return isfinite(v) && (s != PV_SCALE_LOG || v > 0);
-}
-
-static double trv(pv_scale s, double v)
-{
-	return s == PV_SCALE_LOG ? log10(v) : v;
-}
-
 static double gx(const geom *g, double x)
 {
-	return g->x0 + (trv(g->xs, x) - g->tx0) / (g->tx1 - g->tx0) *
-			       (g->x1 - g->x0);
+	return pv_plot_map(g->xs, x, g->tx0, g->tx1, g->x0, g->x1);
 }
 
 static double gy(const geom *g, double y)
 {
-	return g->y1 - (trv(g->ys, y) - g->ty0) / (g->ty1 - g->ty0) *
-			       (g->y1 - g->y0);
-}
-
-static double sx(const pv_series *s, size_t i)
-{
-	return s->x ? s->x[i] : s->x0 + (double)i * s->dx;
+	return pv_plot_map(g->ys, y, g->ty0, g->ty1, g->y1, g->y0);
 }
 
 static void text_at(cairo_t *cr, double x, double y, const char *t,
@@ -142,19 +124,19 @@ static void band(cairo_t *cr, const geom *g, const pv_series *s)
 	size_t i, j, start = 0;
 	int open = 0;
 	for (i = 0; i <= s->n; i++) {
-		int good = i < s->n && ok_val(g->xs, sx(s, i)) &&
-			   ok_val(g->ys, s->hi[i]) && isfinite(s->lo[i]);
+		int good = i < s->n && pv_plot_usable(g->xs, pv_plot_x(s, i)) &&
+			   pv_plot_usable(g->ys, s->hi[i]) && isfinite(s->lo[i]);
 		if (good && !open) {
 			start = i;
 			open = 1;
 		}
 		if (!good && open) {
 			for (j = start; j < i; j++)
-				cairo_line_to(cr, gx(g, sx(s, j)), gy(g, s->hi[j]));
+				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), gy(g, s->hi[j]));
 			for (j = i; j-- > start;) {
-				double y = ok_val(g->ys, s->lo[j]) ? gy(g, s->lo[j])
+				double y = pv_plot_usable(g->ys, s->lo[j]) ? gy(g, s->lo[j])
 								    : g->y1 + 1;
-				cairo_line_to(cr, gx(g, sx(s, j)), y);
+				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), y);
 			}
 			cairo_close_path(cr);
 			open = 0;
@@ -169,8 +151,8 @@ static void curve(cairo_t *cr, const geom *g, const pv_series *s, int k)
 	size_t i;
 	int pen = 0;
 	for (i = 0; i < s->n; i++) {
-		double x = sx(s, i), y = s->y[i];
-		if (!ok_val(g->xs, x) || !ok_val(g->ys, y)) {
+		double x = pv_plot_x(s, i), y = s->y[i];
+		if (!pv_plot_usable(g->xs, x) || !pv_plot_usable(g->ys, y)) {
 			pen = 0;
 			continue;
 		}
@@ -228,10 +210,10 @@ static void draw(cairo_t *cr, const pv_plot *p, double xlo, double xhi,
 	g.y1 = IMG_H - MB;
 	g.xs = p->x.scale;
 	g.ys = p->y.scale;
-	g.tx0 = trv(g.xs, xlo);
-	g.tx1 = trv(g.xs, xhi);
-	g.ty0 = trv(g.ys, ylo);
-	g.ty1 = trv(g.ys, yhi);
+	g.tx0 = pv_plot_tr(g.xs, xlo);
+	g.tx1 = pv_plot_tr(g.xs, xhi);
+	g.ty0 = pv_plot_tr(g.ys, ylo);
+	g.ty1 = pv_plot_tr(g.ys, yhi);
 	cairo_set_source_rgb(cr, 1, 1, 1);
 	cairo_paint(cr);
 	cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,

@@ -1,5 +1,5 @@
-/* plot_int.h - helpers shared by plot.c (drawing) and plot_axes.c
- * (ranges and ticks); internal to the plot engine. */
+/* plot_int.h - helpers shared by plot.c (drawing), plot_axes.c (ranges
+ * and ticks) and plot_cairo.c (images); internal to the plot engine. */
 #ifndef PV_PLOT_INT_H
 #define PV_PLOT_INT_H
 
@@ -19,6 +19,14 @@ static inline int pv_plot_usable(pv_scale sc, double v)
 static inline double pv_plot_tr(pv_scale sc, double v)
 {
 	return sc == PV_SCALE_LOG ? log10(v) : v;
+}
+
+/* v (on scale sc) placed on a device axis: its transformed range t0..t1
+ * mapped linearly onto a..b (b < a for rows and pixels counted down). */
+static inline double pv_plot_map(pv_scale sc, double v, double t0, double t1,
+				 double a, double b)
+{
+	return a + (pv_plot_tr(sc, v) - t0) / (t1 - t0) * (b - a);
 }
 
 /* Abscissa i of a series (explicit or x0 + i dx). */
