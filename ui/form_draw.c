@@ -21,7 +21,7 @@ static void recompute(wb_form *f)
 static void draw_preview(pv_wb *wb, wb_form *f)
 {
 	const wb_rect *r = &wb->r[WB_PLOT];
-	int w = r->w - 2, h = r->h - 2, x, y;
+	int w = r->w - 2, h = r->h - 2;
 	pv_plot pl;
 	pv_err e;
 	char t[200];
@@ -29,11 +29,7 @@ static void draw_preview(pv_wb *wb, wb_form *f)
 	wb_box(wb, r, t, 0);
 	if (w < 1 || h < 1)
 		return;
-	if (!f->cv)
-		f->cv = pv_canvas_new(w, h);
-	else if (f->cv->w != w || f->cv->h != h)
-		pv_canvas_resize(f->cv, w, h);
-	if (!f->cv)
+	if (wb_canvas_fit(&f->cv, w, h) != 0)
 		return;
 	if (f->err[0]) {
 		mvaddnstr(r->y + 1 + h / 2, r->x + 1, f->err, w);
@@ -45,14 +41,7 @@ static void draw_preview(pv_wb *wb, wb_form *f)
 		mvaddnstr(r->y + 1 + h / 2, r->x + 1, e.msg, w);
 		return;
 	}
-	for (y = 0; y < h; y++)
-		for (x = 0; x < w; x++) {
-			char ch = pv_canvas_get(f->cv, x, y);
-			if (ch != ' ')
-				mvaddch(r->y + 1 + y, r->x + 1 + x,
-					(chtype)(unsigned char)ch |
-						(chtype)wb_attr(wb, pv_canvas_attr(f->cv, x, y)));
-		}
+	wb_canvas_show(wb, r, f->cv);
 }
 
 static void row_text(const wb_form *f, int row, char *buf, size_t n)

@@ -68,6 +68,28 @@ void wb_text(const wb_rect *r, int row, const char *s, int attr)
 	attroff(attr);
 }
 
+int wb_canvas_fit(pv_canvas **cv, int w, int h)
+{
+	if (!*cv)
+		*cv = pv_canvas_new(w, h);
+	else if ((*cv)->w != w || (*cv)->h != h)
+		pv_canvas_resize(*cv, w, h);
+	return *cv && (*cv)->w == w && (*cv)->h == h ? 0 : -1;
+}
+
+void wb_canvas_show(const pv_wb *wb, const wb_rect *r, const pv_canvas *cv)
+{
+	int x, y;
+	for (y = 0; y < cv->h && y < r->h - 2; y++)
+		for (x = 0; x < cv->w && x < r->w - 2; x++) {
+			char ch = pv_canvas_get(cv, x, y);
+			if (ch != ' ')
+				mvaddch(r->y + 1 + y, r->x + 1 + x,
+					(chtype)(unsigned char)ch |
+						(chtype)wb_attr(wb, pv_canvas_attr(cv, x, y)));
+		}
+}
+
 static void draw_small(pv_wb *wb)
 {
 	char m[128];

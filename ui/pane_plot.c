@@ -34,11 +34,7 @@ static void render(pv_wb *wb, int w, int h)
 		return;
 	wb->plot_dirty = 0;
 	wb->plot_msg[0] = '\0';
-	if (!wb->cv)
-		wb->cv = pv_canvas_new(w, h);
-	else if (wb->cv->w != w || wb->cv->h != h)
-		pv_canvas_resize(wb->cv, w, h);
-	if (!wb->cv || wb->cv->w != w || wb->cv->h != h) {
+	if (wb_canvas_fit(&wb->cv, w, h) != 0) {
 		snprintf(wb->plot_msg, sizeof wb->plot_msg, "out of memory");
 		return;
 	}
@@ -57,7 +53,7 @@ void wb_plot_draw(pv_wb *wb)
 {
 	const wb_rect *r = &wb->r[WB_PLOT];
 	char t[256];
-	int x, y, w = r->w - 2, h = r->h - 2;
+	int w = r->w - 2, h = r->h - 2;
 	title(wb, t, sizeof t);
 	wb_box(wb, r, t, wb->focus == WB_FOCUS_PLOT);
 	if (w < 1 || h < 1)
@@ -83,14 +79,7 @@ void wb_plot_draw(pv_wb *wb)
 		}
 		return;
 	}
-	for (y = 0; y < h; y++)
-		for (x = 0; x < w; x++) {
-			char ch = pv_canvas_get(wb->cv, x, y);
-			if (ch != ' ')
-				mvaddch(r->y + 1 + y, r->x + 1 + x,
-					(chtype)(unsigned char)ch |
-						(chtype)wb_attr(wb, pv_canvas_attr(wb->cv, x, y)));
-		}
+	wb_canvas_show(wb, r, wb->cv);
 }
 
 /* The plot pane has no keys of its own: axes and ranges are chosen by

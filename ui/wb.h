@@ -88,6 +88,12 @@ void wb_layout(pv_wb *wb, int W, int H);
 int wb_attr(const pv_wb *wb, int canvas_attr);
 void wb_box(const pv_wb *wb, const wb_rect *r, const char *title, int focus);
 void wb_text(const wb_rect *r, int row, const char *s, int attr);
+/* Make *cv a canvas of w x h cells (new, or resized and blank); returns
+ * 0, or -1 when it could not (out of memory). */
+int wb_canvas_fit(pv_canvas **cv, int w, int h);
+/* The canvas inside the box r (its border excluded), cell attributes
+ * shown as colours; blank cells are left as they are. */
+void wb_canvas_show(const pv_wb *wb, const wb_rect *r, const pv_canvas *cv);
 void wb_draw(pv_wb *wb);
 
 /* pane_plot.c */
