@@ -306,14 +306,11 @@ static void test_series(void)
 	      "legend: band, then distinct markers * and +");
 	/* inside the band, at every column, only band dots or curve marks */
 	{
-		double t;
 		for (xx = a.px0; xx <= a.px1; xx++) {
 			double xv = (double)(xx - a.px0) / (a.px1 - a.px0) * 60;
 			double yv = 10 + 5 * sin(xv / 6.0), ylo, yhi;
 			/* the y range covers the curves (5..30), not the
 			 * band (2..18): 5 to 30 */
-			t = 0;
-			(void)t;
 			ylo = yv - 3;
 			yhi = yv + 3;
 			for (yy = a.py0; yy <= a.py1; yy++) {
@@ -388,8 +385,12 @@ static void test_errors(void)
 		s.y = yy;
 		p.title = "a title that is much longer than the sixty columns of "
 			  "this canvas, so it is cut";
-		pt_ok(pv_plot_render(&p, cv, &e) == PV_OK, "a long title is cut, "
-		      "not an error");
+		pt_ok(pv_plot_render(&p, cv, &e) == PV_OK &&
+		      pv_canvas_get(cv, 0, 0) == 'a' &&
+		      pv_canvas_get(cv, 56, 0) != '.' &&
+		      pv_canvas_get(cv, 57, 0) == '.' &&
+		      pv_canvas_get(cv, 59, 0) == '.', "a long title is cut, "
+		      "ending in ..., not an error");
 		pv_canvas_resize(cv, 40, 8);
 		p.title = NULL;
 		pt_ok(pv_plot_render(&p, cv, &e) == PV_OK, "40x8 still renders");
@@ -407,7 +408,7 @@ int main(void)
 	test_loglog(40, 12);
 	test_series();
 	test_errors();
-	pt_rel(1, 1, 0, "(tolerance helpers linked)");
-	pt_abs(0, 0, 0, "(tolerance helpers linked)");
+	(void)pt_rel; /* ptest.h's helpers are static; these are unused here */
+	(void)pt_abs;
 	return pt_done();
 }

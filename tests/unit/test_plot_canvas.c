@@ -69,8 +69,14 @@ int main(void)
 	for (n = 0, y = 0; y < 11; y++)
 		n += pv_canvas_get(cv, 3, y) == '|';
 	pt_ok(n == 10, "a vertical line of 10 cells");
-	pv_canvas_line(cv, 20, 5, 30, 5, '-', 1); /* off the grid: no crash */
-	pt_ok(1, "a line off the grid is clipped");
+	pv_canvas_line(cv, 20, 5, 30, 5, '-', 1); /* off the grid */
+	pv_canvas_line(cv, 8, 7, 30, 7, '-', 1);  /* partly off it */
+	for (n = 0, y = 0; y < 11; y++)
+		for (x = 0; x < 11; x++)
+			n += pv_canvas_get(cv, x, y) == '-';
+	pt_ok(n == 3 && pv_canvas_get(cv, 8, 7) == '-' &&
+	      pv_canvas_get(cv, 10, 7) == '-', "a line off the grid draws "
+	      "nothing, one partly off it only its cells inside (%d)", n);
 	pv_canvas_free(cv);
 	pv_canvas_free(NULL);
 	return pt_done();

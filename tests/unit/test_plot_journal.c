@@ -149,7 +149,7 @@ int main(void)
 		if (system(cmd) != 0)
 			return 1;
 	}
-	pt_abs(0, 0, 0, "done");
-	pt_rel(1, 1, 0, "done");
+	(void)pt_rel; /* ptest.h's helpers are static; these are unused here */
+	(void)pt_abs;
 	return pt_done();
 }

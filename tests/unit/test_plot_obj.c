@@ -207,7 +207,7 @@ int main(void)
 	pv_buf_release(&b);
 	pv_canvas_free(cv);
 	pv_ws_free(ws);
-	pt_rel(1, 1, 0, "(tolerance helpers linked)");
-	pt_abs(0, 0, 0, "(tolerance helpers linked)");
+	(void)pt_rel; /* ptest.h's helpers are static; these are unused here */
+	(void)pt_abs;
 	return pt_done();
 }

@@ -120,7 +120,7 @@ int main(void)
 	pt_ok(pv_vpreview_update(&p, &v, "body.acc", 0, &e) == PV_EARG,
 	      "speed 0 fails");
 	pt_has(e.msg, "positive speed", "message");
-	pt_abs(0, 0, 0, "-");
+	(void)pt_abs; /* ptest.h's helpers are static; unused here */
 	pv_vpreview_release(&p);
 	pv_canvas_free(cv);
 	return pt_done();
