@@ -129,16 +129,6 @@ static pv_status range_unit(const pv_stmt *s, const char *key,
 	return PV_OK;
 }
 
-static const char *col_unit(const pv_objplot *op, int y)
-{
-	const char *l = y ? op->ylabel : op->xlabel, *b = strchr(l, '[');
-	static char u[64];
-	if (!b || strchr(l, ','))
-		return NULL; /* no single unit to compare with */
-	snprintf(u, sizeof u, "%.*s", (int)strcspn(b + 1, "]"), b + 1);
-	return u;
-}
-
 /* The error of pv_objplot_build or of the data, with the caret on the
  * key of a bad range, else on the first source word. */
 static pv_status plot_error(const pv_stmt *s, pv_err *e)
@@ -214,8 +204,8 @@ static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return e->code;
 	if (pv_objplot_build(&op, c->ws, &rq, e) != PV_OK)
 		return plot_error(s, e);
-	if ((col_unit(&op, 0) && range_unit(s, "x", col_unit(&op, 0), e)) ||
-	    (col_unit(&op, 1) && range_unit(s, "y", col_unit(&op, 1), e)))
+	if ((op.xunit && range_unit(s, "x", op.xunit, e)) ||
+	    (op.yunit && range_unit(s, "y", op.yunit, e)))
 		return e->code;
 	if (pv_plot_limits(&op.p, &a, &b, &y0, &y1, e) != PV_OK)
 		return plot_error(s, e);

@@ -300,6 +300,8 @@ static void y_label(pv_objplot *op, const source *sr, int ns)
 			same_unit &= strcmp(unit0, c->unit) == 0;
 		}
 	op->ylabel[0] = '\0';
+	if ((same_name || same_unit) && unit0[0])
+		op->yunit = unit0;
 	if (same_name) {
 		label_axis(op->ylabel, sizeof op->ylabel, name0, unit0);
 		return;
@@ -477,6 +479,7 @@ pv_status pv_objplot_build(pv_objplot *op, const pv_ws *ws,
 	set_scales(op, rq, &sr[0]);
 	label_axis(op->xlabel, sizeof op->xlabel, x_name(&sr[0]),
 		   x_unit(&sr[0]));
+	op->xunit = x_unit(&sr[0])[0] ? x_unit(&sr[0]) : NULL;
 	y_label(op, sr, rq->n);
 	set_title(op, rq, sr);
 	op->p.x.label = op->xlabel;

@@ -61,6 +61,9 @@ typedef struct pv_objplot {
 	char label[PV_PLOT_MAXSERIES][112];   /* legend texts */
 	char xlabel[128], ylabel[160];        /* axis labels */
 	char title[256];                      /* title shown */
+	const char *xunit, *yunit;            /* the unit of each axis, NULL
+					       * when none or several; borrowed
+					       * from the columns */
 } pv_objplot;
 
 /* Build the plot of rq from the objects of ws.  Errors name the source

@@ -116,6 +116,8 @@ int main(void)
 	pt_str(op.p.x.label, "n [c/m]", "x label with unit");
 	pt_str(op.p.y.label, "J [m3]", "y label with unit");
 	pt_str(op.p.title, "S: test spectrum", "default title");
+	pt_ok(op.xunit && op.yunit && strcmp(op.xunit, "c/m") == 0 &&
+	      strcmp(op.yunit, "m3") == 0, "the axes' units, for x= and y=");
 	pt_ok(pv_plot_render(&op.p, cv, &e) == PV_OK, "renders");
 	pv_buf_init(&b);
 	pv_canvas_text(cv, &b);
@@ -148,6 +150,7 @@ int main(void)
 	      op.p.x.scale == PV_SCALE_LOG && op.p.y.scale == PV_SCALE_LIN,
 	      "a coherency: log n, linear y");
 	pt_str(op.p.y.label, "g, gamma2", "two unitless columns: both named");
+	pt_ok(op.yunit == NULL, "and no unit to check y= against");
 	pt_ok(op.p.ns == 3 && op.s[0].band && strcmp(op.s[2].label, "gamma2") == 0,
 	      "g with its band g_lower..g_upper, and gamma2");
 	pt_str(op.s[0].label, "g 90% band", "the band named by its curve");
@@ -177,6 +180,7 @@ int main(void)
 	pt_ok(op.s[0].x == NULL && op.s[0].dx == 0.5, "the implicit x column "
 	      "is not copied");
 	pt_str(op.p.y.label, "[m]", "tracks share the unit");
+	pt_ok(op.yunit && strcmp(op.yunit, "m") == 0, "the y axis in m");
 	pt_str(op.p.x.label, "x [m]", "x label");
 	pt_ok(pv_plot_render(&op.p, cv, &e) == PV_OK, "a profile renders");
 
