@@ -14,6 +14,8 @@
 #include "units.h"
 
 #define scale_words pv_plot_scales
+#define PLOT_USAGE "plot OBJ... [loglog|logx|logy|linear] [x=a:b] [y=a:b] " \
+		   "[title=] [output=FILE]"
 
 static int has_suffix(const char *s, const char *suf)
 {
@@ -74,8 +76,7 @@ static pv_status parse_plot(const pv_ctx *c, const pv_stmt *s, pv_plotreq *rq,
 			return e->code;
 	if (rq->n == 0) {
 		pv_err_set(e, PV_EARG, "'plot' needs an object to plot; usage: "
-			   "plot OBJ... [loglog|logx|logy|linear] [x=a:b] "
-			   "[y=a:b] [title=] [output=FILE]");
+			   PLOT_USAGE);
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
 		return PV_EARG;
 	}
@@ -258,9 +259,7 @@ static const pv_keyspec plot_keys[] = {
 	{NULL, NULL}};
 
 const pv_cmd pv_cmds_plot[] = {
-	{"plot", cmd_plot, 1, -1, "w", plot_keys, 0,
-	 "plot OBJ... [loglog|logx|logy|linear] [x=a:b] [y=a:b] [title=] "
-	 "[output=FILE]",
+	{"plot", cmd_plot, 1, -1, "w", plot_keys, 0, PLOT_USAGE,
 	 "plot objects or columns as text (or an image)",
 	 "Draws each OBJ (an object, or one column of it written "
 	 "OBJ.COLUMN) against its abscissa: spectra and responses log-log "
