@@ -32,6 +32,7 @@ static const char *const outputs[] = {
 	"travel(rear)", "tyre(front).force", "tyre(rear).force",
 	"wheel(front).acc", "spring(front).force", "damper(front).force",
 	NULL};
+#define NOUTPUTS ((int)(sizeof outputs / sizeof outputs[0]) - 1)
 
 /* ---- opening and closing ---- */
 
@@ -186,8 +187,9 @@ static void nudge(pv_wb *wb, wb_form *f, int up)
 	if (row == ROW_OUTPUT) {
 		for (k = 0; outputs[k] && strcmp(outputs[k], f->output); k++)
 			;
-		for (i = 1; i <= 12; i++) {
-			int j = ((up ? k + i : k - i) % 11 + 11) % 11;
+		for (i = 1; i <= NOUTPUTS; i++) {
+			int j = ((up ? k + i : k - i) % NOUTPUTS + NOUTPUTS) %
+				NOUTPUTS;
 			if (output_ok(f, outputs[j])) {
 				snprintf(f->output, sizeof f->output, "%s",
 					 outputs[j]);
@@ -224,9 +226,8 @@ static void commit_text(pv_wb *wb, wb_form *f)
 	if (!f->text[0])
 		return;
 	if (row == ROW_OUTPUT) {
-		if (!output_ok(f, f->text)) {
-			pv_outrow o;
-			pv_vehicle_output(&f->v, f->text, &o, &e);
+		pv_outrow o;
+		if (pv_vehicle_output(&f->v, f->text, &o, &e) != PV_OK) {
 			wb_status(wb, 1, "%s", e.msg);
 			return;
 		}
