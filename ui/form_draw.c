@@ -26,7 +26,7 @@ static void draw_preview(pv_wb *wb, wb_form *f)
 	pv_err e;
 	char t[200];
 	snprintf(t, sizeof t, "Preview: |T|^2 of %s, %s", f->output, f->name);
-	wb_box(wb, r, t, 0);
+	wb_box(r, t, 0);
 	if (w < 1 || h < 1)
 		return;
 	if (wb_canvas_fit(&f->cv, w, h) != 0)
@@ -77,7 +77,7 @@ static void draw_rows(pv_wb *wb, wb_form *f)
 	r.h += wb->r[WB_INSPECT].h;
 	snprintf(t, sizeof t, "Edit %s (%s)", f->name,
 		 pv_vmodel_name(f->v.model));
-	wb_box(wb, &r, t, 1);
+	wb_box(&r, t, 1);
 	rows = r.h - 2;
 	if (rows < 1)
 		return;
@@ -145,7 +145,7 @@ static void draw_values(pv_wb *wb, wb_form *f)
 	packer k = {r, r->w - 2, 0, 0};
 	char stmt[2048], b[160];
 	int i;
-	wb_box(wb, r, "Derived values (eqs 3.3.2-3.3.5) and modes", 0);
+	wb_box(r, "Derived values (eqs 3.3.2-3.3.5) and modes", 0);
 	item(&k, "front:");
 	val(&k, "fn_body", d->fn_body, "Hz", 4);
 	val(&k, "zeta_body", d->zeta_body, "", 3);

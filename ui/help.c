@@ -34,7 +34,7 @@ void wb_help_draw(pv_wb *wb)
 	wb_rect r = {0, 0, wb->W, wb->H - 2};
 	const char *p = wb->helptext.s ? wb->helptext.s : "";
 	int row = 0, skip = wb->help_scroll;
-	wb_box(wb, &r, "Help (Esc closes; Up/Down, PgUp/PgDn scroll)", 1);
+	wb_box(&r, "Help (Esc closes; Up/Down, PgUp/PgDn scroll)", 1);
 	while (*p && row < r.h - 2) {
 		const char *nl = strchr(p, '\n');
 		int len = nl ? (int)(nl - p) : (int)strlen(p), w = r.w - 2, ind = 0;

@@ -79,8 +79,6 @@ int wb_key(pv_wb *wb, int ch)
 	}
 	if (wb->focus == WB_FOCUS_OBJECTS && (r = wb_objects_key(wb, ch)) != 0)
 		return r;
-	if (wb->focus == WB_FOCUS_PLOT && (r = wb_plot_key(wb, ch)) != 0)
-		return r;
 	if ((r = wb_log_key(wb, ch)) != 0)
 		return r;
 	if (wb->focus == WB_FOCUS_CMD) {

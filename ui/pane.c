@@ -28,10 +28,9 @@ int wb_attr(const pv_wb *wb, int a)
 	}
 }
 
-void wb_box(const pv_wb *wb, const wb_rect *r, const char *title, int focus)
+void wb_box(const wb_rect *r, const char *title, int focus)
 {
 	int i;
-	(void)wb;
 	if (r->w < 2 || r->h < 2)
 		return;
 	mvaddch(r->y, r->x, ACS_ULCORNER);

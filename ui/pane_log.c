@@ -84,7 +84,7 @@ void wb_log_draw(pv_wb *wb)
 		snprintf(t, sizeof t, "Log (%d lines up; PgDn)", wb->log_scroll);
 	else
 		snprintf(t, sizeof t, "Log");
-	wb_box(wb, r, t, wb->focus == WB_FOCUS_LOG);
+	wb_box(r, t, wb->focus == WB_FOCUS_LOG);
 	if (w < 1 || h < 1)
 		return;
 	/* walk back from the newest line to fill h rows, skipping scroll */

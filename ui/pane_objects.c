@@ -40,7 +40,7 @@ void wb_objects_draw(pv_wb *wb)
 	int n = count(wb), rows = r->h - 2, first = 0, i;
 	char line[256];
 	clamp_sel(wb);
-	wb_box(wb, r, "Objects", wb->focus == WB_FOCUS_OBJECTS);
+	wb_box(r, "Objects", wb->focus == WB_FOCUS_OBJECTS);
 	if (rows < 1)
 		return;
 	if (n == 0) {
@@ -73,7 +73,7 @@ void wb_inspect_draw(pv_wb *wb)
 	clamp_sel(wb);
 	o = count(wb) ? pv_ws_at(wb->c->ws, wb->sel, &nm) : NULL;
 	snprintf(t, sizeof t, "Inspector%s%s", nm ? ": " : "", nm ? nm : "");
-	wb_box(wb, r, t, 0);
+	wb_box(r, t, 0);
 	if (!o)
 		return;
 	pv_buf_init(&b);

@@ -1,6 +1,8 @@
 /* pane_plot.c - the plot pane: the core draws the plot into a canvas of
  * the pane's size (plotobj.h), and this copies it to the screen, mapping
- * cell attributes to colours.  It computes nothing. */
+ * cell attributes to colours.  It computes nothing, and has no keys of its
+ * own: axes and ranges are chosen by typing a plot command, so the journal
+ * records them. */
 #include <stdio.h>
 #include <string.h>
 
@@ -55,7 +57,7 @@ void wb_plot_draw(pv_wb *wb)
 	char t[256];
 	int w = r->w - 2, h = r->h - 2;
 	title(wb, t, sizeof t);
-	wb_box(wb, r, t, wb->focus == WB_FOCUS_PLOT);
+	wb_box(r, t, wb->focus == WB_FOCUS_PLOT);
 	if (w < 1 || h < 1)
 		return;
 	render(wb, w, h);
@@ -80,13 +82,4 @@ void wb_plot_draw(pv_wb *wb)
 		return;
 	}
 	wb_canvas_show(wb, r, wb->cv);
-}
-
-/* The plot pane has no keys of its own: axes and ranges are chosen by
- * typing a plot command, so the journal records them. */
-int wb_plot_key(pv_wb *wb, int ch)
-{
-	(void)wb;
-	(void)ch;
-	return 0;
 }

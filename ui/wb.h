@@ -86,7 +86,7 @@ void wb_layout(pv_wb *wb, int W, int H);
 
 /* pane.c: drawing helpers and the whole screen */
 int wb_attr(const pv_wb *wb, int canvas_attr);
-void wb_box(const pv_wb *wb, const wb_rect *r, const char *title, int focus);
+void wb_box(const wb_rect *r, const char *title, int focus);
 void wb_text(const wb_rect *r, int row, const char *s, int attr);
 /* Make *cv a canvas of w x h cells (new, or resized and blank); returns
  * 0, or -1 when it could not (out of memory). */
@@ -99,7 +99,6 @@ void wb_draw(pv_wb *wb);
 /* pane_plot.c */
 void wb_plot_draw(pv_wb *wb);
 void wb_plot_show(pv_wb *wb, const pv_plotreq *rq);
-int wb_plot_key(pv_wb *wb, int ch);
 
 /* pane_objects.c: the object list and the inspector */
 void wb_objects_draw(pv_wb *wb);
