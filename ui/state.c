@@ -100,7 +100,7 @@ int pv_ui_recover(pv_uisess *s, void (*run)(void *u, const char *stmt),
 {
 	char path[1100], cwd[1024];
 	pv_buf b;
-	const char *p;
+	char *p;
 	int n = 0;
 	if (!s->dir[0]) {
 		pv_err_set(e, PV_ENOTFOUND, "no state directory, so no journal "
@@ -124,18 +124,13 @@ int pv_ui_recover(pv_uisess *s, void (*run)(void *u, const char *stmt),
 		pv_buf_release(&b);
 		return -1;
 	}
-	for (p = b.s ? b.s : ""; *p;) {
-		const char *nl = strchr(p, '\n');
-		size_t len = nl ? (size_t)(nl - p) : strlen(p);
-		char *line = malloc(len + 1);
-		if (!line)
-			break;
-		memcpy(line, p, len);
-		line[len] = '\0';
-		run(u, line);
-		free(line);
+	for (p = b.s; p && *p;) { /* one statement a line, cut in place */
+		char *nl = strchr(p, '\n');
+		if (nl)
+			*nl = '\0';
+		run(u, p);
 		n++;
-		p += len + (nl ? 1 : 0);
+		p = nl ? nl + 1 : p + strlen(p);
 	}
 	pv_buf_release(&b);
 	snprintf(s->note, sizeof s->note, "recovered %d statement%s from %.500s "
