@@ -83,6 +83,7 @@ static int bench_model(const char *model, SCREEN *scr)
 	memset(&wb, 0, sizeof wb);
 	memset(&sess, 0, sizeof sess);
 	pv_buf_init(&wb.helptext);
+	pv_buf_init(&wb.insp);
 	wb.c = c;
 	wb.sess = &sess;
 	wb_layout(&wb, COLS, LINES);
@@ -137,6 +138,7 @@ static int bench_model(const char *model, SCREEN *scr)
 	pv_canvas_free(cv);
 	wb_form_close(&wb);
 	pv_buf_release(&wb.helptext);
+	pv_buf_release(&wb.insp);
 	pv_ctx_free(c);
 	return 0;
 }

@@ -66,7 +66,7 @@ void wb_inspect_draw(pv_wb *wb)
 	const wb_rect *r = &wb->r[WB_INSPECT];
 	const char *nm = NULL;
 	const pv_obj *o;
-	pv_buf b;
+	pv_buf *b = &wb->insp;
 	char t[96];
 	const char *p;
 	int row = 0, skip;
@@ -76,10 +76,10 @@ void wb_inspect_draw(pv_wb *wb)
 	wb_box(r, t, 0);
 	if (!o)
 		return;
-	pv_buf_init(&b);
-	pv_obj_info(o, nm, &b, wb->c->set.digits);
+	pv_buf_reset(b);
+	pv_obj_info(o, nm, b, wb->c->set.digits);
 	skip = wb->insp_scroll;
-	for (p = b.s ? b.s : ""; *p && row < r->h - 2;) {
+	for (p = b->s ? b->s : ""; *p && row < r->h - 2;) {
 		const char *nl = strchr(p, '\n');
 		int len = nl ? (int)(nl - p) : (int)strlen(p);
 		char line[512];
@@ -90,7 +90,6 @@ void wb_inspect_draw(pv_wb *wb)
 			wb_text(r, row++, line, A_NORMAL);
 		p += len + (nl ? 1 : 0);
 	}
-	pv_buf_release(&b);
 }
 
 static void choose(pv_wb *wb)

@@ -249,6 +249,7 @@ int pv_ui_run(pv_ctx *c, int recover)
 	set_escdelay(25);
 	memset(&wb, 0, sizeof wb);
 	pv_buf_init(&wb.helptext);
+	pv_buf_init(&wb.insp);
 	colours(&wb);
 	catch_signals();
 
@@ -282,5 +283,6 @@ int pv_ui_run(pv_ctx *c, int recover)
 	wb_log_free(&wb);
 	pv_canvas_free(wb.cv);
 	pv_buf_release(&wb.helptext);
+	pv_buf_release(&wb.insp);
 	return c->nfail ? 1 : 0;
 }

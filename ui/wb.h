@@ -7,7 +7,8 @@
  * line.  layout.c computes the rectangles from the screen size; below
  * WB_MINW x WB_MINH a message replaces the panes.
  *
- * Ownership: the pv_wb owns its log lines, its canvas and its help text;
+ * Ownership: the pv_wb owns its log lines, its canvas, its inspector and
+ * help text;
  * it borrows the context and the session.
  */
 #ifndef PV_WB_H
@@ -70,6 +71,8 @@ typedef struct pv_wb {
 
 	int sel;                 /* selected object (index in the workspace) */
 	int insp_scroll;         /* inspector lines scrolled */
+	pv_buf insp;             /* the inspector's text, rebuilt in place
+				  * at each draw; owned */
 
 	char msg[PV_ERR_MSG + 64]; /* status line message */
 	int msg_err;             /* it is an error */
