@@ -1,19 +1,26 @@
 /* pane_log.c - the output log: every command typed (echoed after "> "),
  * what it printed, and its errors, wrapped to the pane; PgUp/PgDn scroll
- * it, new output goes back to the bottom.  The oldest lines beyond
- * WB_LOGMAX are dropped. */
+ * it, new output goes back to the bottom.  At most WB_LOGMAX lines are
+ * kept: the oldest are dropped. */
 #include <stdlib.h>
 #include <string.h>
 
 #include "wb.h"
 
+/* When the log is full its oldest quarter goes at once, so a command
+ * printing many lines moves the array a few times, not once a line. */
+#define LOG_DROP (WB_LOGMAX / 4)
+
 static void add_line(pv_wb *wb, int kind, const char *s, size_t n)
 {
 	char *t;
+	int k;
 	if (wb->nlog == WB_LOGMAX) {
-		free(wb->log[0].s);
-		memmove(wb->log, wb->log + 1, sizeof *wb->log * (WB_LOGMAX - 1));
-		wb->nlog--;
+		for (k = 0; k < LOG_DROP; k++)
+			free(wb->log[k].s);
+		memmove(wb->log, wb->log + LOG_DROP,
+			sizeof *wb->log * (WB_LOGMAX - LOG_DROP));
+		wb->nlog -= LOG_DROP;
 	}
 	if (wb->nlog == wb->caplog) {
 		int cap = wb->caplog ? 2 * wb->caplog : 256;

@@ -1,7 +1,8 @@
 #!/bin/sh
 # plot.sh - the workbench through a real terminal: load a survey and see
 # it plotted (its spectrum too when psd exists), plot a column, see the
-# object list, the inspector and errors in the log, open and close help.
+# object list, the inspector, long output and errors in the log, open and
+# close help.
 . "$top_srcdir/tests/tmux/lib.sh"
 start w 100 30
 wait_for w "pave>" && ok "the workbench starts" || not_ok "no prompt"
@@ -38,6 +39,10 @@ wait_for w "Plot: P.right" && wait_for w "right track" && ok "plot P.right title
 type_line w "st = stats P"
 wait_for w "st: statistics of P" && ok "a table without columns: its summary in the log" || not_ok "stats"
 screen w | grep -q "Plot: P.right" && ok "and the plot stays" || not_ok "plot replaced"
+type_line w "print P"
+wait_for w "2000     0.0175427     0.0017788" 20 && ok "print P: 20003 lines through the log (more than it keeps)" || not_ok "long output"
+type_line w "echo after the long output"
+wait_for w "> echo after the long output" 3 && ok "and the log goes on" || not_ok "log after long output"
 type_line w "plot nothing"
 wait_for w "error: no object named 'nothing'" && ok "errors in the log" || not_ok "error"
 screen w | grep -q "^error: no object named" && ok "and on the status line" || not_ok "status line"
