@@ -54,7 +54,7 @@ static void sink_err(void *u, const pv_err *e, const char *l)
 	fprintf(stderr, "bench_form: %s\n", e->msg);
 }
 
-static int bench_model(const char *model, SCREEN *scr)
+static int bench_model(const char *model)
 {
 	static double t[N];
 	pv_ctx *c = pv_ctx_new();
@@ -68,7 +68,6 @@ static int bench_model(const char *model, SCREEN *scr)
 	char cmd[256];
 	int i;
 
-	(void)scr;
 	c->write = sink;
 	c->report = sink_err;
 	snprintf(cmd, sizeof cmd, "V = vehicle new %s", model);
@@ -155,7 +154,7 @@ int main(void)
 	set_term(scr);
 	resizeterm(48, 160);
 	pv_gsl_install();
-	r = bench_model("half", scr) || bench_model("full", scr);
+	r = bench_model("half") || bench_model("full");
 	endwin();
 	delscreen(scr);
 	fclose(out);
