@@ -4,7 +4,7 @@
 # moves between panes; Ctrl-C cancels the line; history with Up.
 . "$top_srcdir/tests/tmux/lib.sh"
 start c 100 30
-wait_for c "pave>" || { not_ok "no prompt"; done_testing; exit 1; }
+ready c
 type_line c "Pdemo = load data/surveys/demo_two_track.csv"
 wait_for c "Plot: Pdemo" > /dev/null
 keys c -l "st = sta"; keys c Tab

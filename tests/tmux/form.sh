@@ -7,7 +7,7 @@
 # (journaled, replayable); Ctrl-C leaves V as it was.
 . "$top_srcdir/tests/tmux/lib.sh"
 start f 100 30
-wait_for f "pave>" || { not_ok "no prompt"; done_testing; exit 1; }
+ready f
 type_line f "V = vehicle data/vehicles/vehicle_b.veh"
 wait_for f "V: half car" > /dev/null
 type_line f "edit V"

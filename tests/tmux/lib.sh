@@ -1,5 +1,5 @@
 # lib.sh - helpers for the workbench tests that need a real terminal
-# (sourced): a private tmux server (its own socket in the test's folder,
+# and of tests/line-mode.sh (sourced): a private tmux server (its own socket in the test's folder,
 # no user configuration), pave started in a detached session of fixed
 # size with HOME and XDG_STATE_HOME in the test's folder, keys sent, the
 # pane captured and searched.  Without tmux the test is skipped.
@@ -46,6 +46,9 @@ wait_for() {
 	screen "$1" | sed 's/^/#   /'
 	return 1
 }
+
+# ready NAME: wait for the prompt; without one the test cannot go on
+ready() { wait_for "$1" "pave>" || { not_ok "no prompt"; done_testing; exit 1; }; }
 
 # type NAME TEXT: the text literally, then Enter
 type_line() { tm send-keys -t "$1" -l -- "$2"; tm send-keys -t "$1" Enter; }

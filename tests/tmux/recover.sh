@@ -5,7 +5,7 @@
 # replays the session.
 . "$top_srcdir/tests/tmux/lib.sh"
 start r1 100 30
-wait_for r1 "pave>" || { not_ok "no prompt"; done_testing; exit 1; }
+ready r1
 type_line r1 "P = load data/surveys/triangle_bump_profile_dx0.25m.csv"
 wait_for r1 "Plot: P" > /dev/null
 type_line r1 "st = stats P"

@@ -5,7 +5,7 @@
 # monochrome terminal draw without colour; TERM=dumb gives the plain prompt.
 . "$top_srcdir/tests/tmux/lib.sh"
 start z 100 30
-wait_for z "pave>" || { not_ok "no prompt"; done_testing; exit 1; }
+ready z
 type_line z "B = load data/surveys/triangle_bump_profile_dx0.25m.csv"
 wait_for z "Plot: B" > /dev/null
 # the column where the x label ends tells the plot's width
