@@ -14,6 +14,8 @@
 #include "units.h"
 
 #define scale_words pv_plot_scales
+#define PLOT_USAGE "plot OBJ... [loglog|logx|logy|linear] [x=a:b] [y=a:b] " \
+		   "[title=] [output=FILE]"
 
 static int has_suffix(const char *s, const char *suf)
 {
@@ -74,8 +76,7 @@ static pv_status parse_plot(const pv_ctx *c, const pv_stmt *s, pv_plotreq *rq,
 			return e->code;
 	if (rq->n == 0) {
 		pv_err_set(e, PV_EARG, "'plot' needs an object to plot; usage: "
-			   "plot OBJ... [loglog|logx|logy|linear] [x=a:b] "
-			   "[y=a:b] [title=] [output=FILE]");
+			   PLOT_USAGE);
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
 		return PV_EARG;
 	}
@@ -127,16 +128,6 @@ static pv_status range_unit(const pv_stmt *s, const char *key,
 		}
 	}
 	return PV_OK;
-}
-
-static const char *col_unit(const pv_objplot *op, int y)
-{
-	const char *l = y ? op->ylabel : op->xlabel, *b = strchr(l, '[');
-	static char u[64];
-	if (!b || strchr(l, ','))
-		return NULL; /* no single unit to compare with */
-	snprintf(u, sizeof u, "%.*s", (int)strcspn(b + 1, "]"), b + 1);
-	return u;
 }
 
 /* The error of pv_objplot_build or of the data, with the caret on the
@@ -214,8 +205,8 @@ static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return e->code;
 	if (pv_objplot_build(&op, c->ws, &rq, e) != PV_OK)
 		return plot_error(s, e);
-	if ((col_unit(&op, 0) && range_unit(s, "x", col_unit(&op, 0), e)) ||
-	    (col_unit(&op, 1) && range_unit(s, "y", col_unit(&op, 1), e)))
+	if ((op.xunit && range_unit(s, "x", op.xunit, e)) ||
+	    (op.yunit && range_unit(s, "y", op.yunit, e)))
 		return e->code;
 	if (pv_plot_limits(&op.p, &a, &b, &y0, &y1, e) != PV_OK)
 		return plot_error(s, e);
@@ -268,9 +259,7 @@ static const pv_keyspec plot_keys[] = {
 	{NULL, NULL}};
 
 const pv_cmd pv_cmds_plot[] = {
-	{"plot", cmd_plot, 1, -1, "w", plot_keys, 0,
-	 "plot OBJ... [loglog|logx|logy|linear] [x=a:b] [y=a:b] [title=] "
-	 "[output=FILE]",
+	{"plot", cmd_plot, 1, -1, "w", plot_keys, 0, PLOT_USAGE,
 	 "plot objects or columns as text (or an image)",
 	 "Draws each OBJ (an object, or one column of it written "
 	 "OBJ.COLUMN) against its abscissa: spectra and responses log-log "

@@ -28,10 +28,9 @@ int wb_attr(const pv_wb *wb, int a)
 	}
 }
 
-void wb_box(const pv_wb *wb, const wb_rect *r, const char *title, int focus)
+void wb_box(const wb_rect *r, const char *title, int focus)
 {
 	int i;
-	(void)wb;
 	if (r->w < 2 || r->h < 2)
 		return;
 	mvaddch(r->y, r->x, ACS_ULCORNER);
@@ -66,6 +65,28 @@ void wb_text(const wb_rect *r, int row, const char *s, int attr)
 	attron(attr);
 	mvaddnstr(r->y + 1 + row, r->x + 1, s, w);
 	attroff(attr);
+}
+
+int wb_canvas_fit(pv_canvas **cv, int w, int h)
+{
+	if (!*cv)
+		*cv = pv_canvas_new(w, h);
+	else if ((*cv)->w != w || (*cv)->h != h)
+		pv_canvas_resize(*cv, w, h);
+	return *cv && (*cv)->w == w && (*cv)->h == h ? 0 : -1;
+}
+
+void wb_canvas_show(const pv_wb *wb, const wb_rect *r, const pv_canvas *cv)
+{
+	int x, y;
+	for (y = 0; y < cv->h && y < r->h - 2; y++)
+		for (x = 0; x < cv->w && x < r->w - 2; x++) {
+			char ch = pv_canvas_get(cv, x, y);
+			if (ch != ' ')
+				mvaddch(r->y + 1 + y, r->x + 1 + x,
+					(chtype)(unsigned char)ch |
+						(chtype)wb_attr(wb, pv_canvas_attr(cv, x, y)));
+		}
 }
 
 static void draw_small(pv_wb *wb)

@@ -40,7 +40,7 @@ void wb_objects_draw(pv_wb *wb)
 	int n = count(wb), rows = r->h - 2, first = 0, i;
 	char line[256];
 	clamp_sel(wb);
-	wb_box(wb, r, "Objects", wb->focus == WB_FOCUS_OBJECTS);
+	wb_box(r, "Objects", wb->focus == WB_FOCUS_OBJECTS);
 	if (rows < 1)
 		return;
 	if (n == 0) {
@@ -66,20 +66,20 @@ void wb_inspect_draw(pv_wb *wb)
 	const wb_rect *r = &wb->r[WB_INSPECT];
 	const char *nm = NULL;
 	const pv_obj *o;
-	pv_buf b;
+	pv_buf *b = &wb->insp;
 	char t[96];
 	const char *p;
 	int row = 0, skip;
 	clamp_sel(wb);
 	o = count(wb) ? pv_ws_at(wb->c->ws, wb->sel, &nm) : NULL;
 	snprintf(t, sizeof t, "Inspector%s%s", nm ? ": " : "", nm ? nm : "");
-	wb_box(wb, r, t, 0);
+	wb_box(r, t, 0);
 	if (!o)
 		return;
-	pv_buf_init(&b);
-	pv_obj_info(o, nm, &b, wb->c->set.digits);
+	pv_buf_reset(b);
+	pv_obj_info(o, nm, b, wb->c->set.digits);
 	skip = wb->insp_scroll;
-	for (p = b.s ? b.s : ""; *p && row < r->h - 2;) {
+	for (p = b->s ? b->s : ""; *p && row < r->h - 2;) {
 		const char *nl = strchr(p, '\n');
 		int len = nl ? (int)(nl - p) : (int)strlen(p);
 		char line[512];
@@ -90,7 +90,6 @@ void wb_inspect_draw(pv_wb *wb)
 			wb_text(r, row++, line, A_NORMAL);
 		p += len + (nl ? 1 : 0);
 	}
-	pv_buf_release(&b);
 }
 
 static void choose(pv_wb *wb)

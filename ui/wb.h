@@ -7,7 +7,8 @@
  * line.  layout.c computes the rectangles from the screen size; below
  * WB_MINW x WB_MINH a message replaces the panes.
  *
- * Ownership: the pv_wb owns its log lines, its canvas and its help text;
+ * Ownership: the pv_wb owns its log lines, its canvas, its inspector and
+ * help text;
  * it borrows the context and the session.
  */
 #ifndef PV_WB_H
@@ -70,6 +71,8 @@ typedef struct pv_wb {
 
 	int sel;                 /* selected object (index in the workspace) */
 	int insp_scroll;         /* inspector lines scrolled */
+	pv_buf insp;             /* the inspector's text, rebuilt in place
+				  * at each draw; owned */
 
 	char msg[PV_ERR_MSG + 64]; /* status line message */
 	int msg_err;             /* it is an error */
@@ -86,14 +89,19 @@ void wb_layout(pv_wb *wb, int W, int H);
 
 /* pane.c: drawing helpers and the whole screen */
 int wb_attr(const pv_wb *wb, int canvas_attr);
-void wb_box(const pv_wb *wb, const wb_rect *r, const char *title, int focus);
+void wb_box(const wb_rect *r, const char *title, int focus);
 void wb_text(const wb_rect *r, int row, const char *s, int attr);
+/* Make *cv a canvas of w x h cells (new, or resized and blank); returns
+ * 0, or -1 when it could not (out of memory). */
+int wb_canvas_fit(pv_canvas **cv, int w, int h);
+/* The canvas inside the box r (its border excluded), cell attributes
+ * shown as colours; blank cells are left as they are. */
+void wb_canvas_show(const pv_wb *wb, const wb_rect *r, const pv_canvas *cv);
 void wb_draw(pv_wb *wb);
 
 /* pane_plot.c */
 void wb_plot_draw(pv_wb *wb);
 void wb_plot_show(pv_wb *wb, const pv_plotreq *rq);
-int wb_plot_key(pv_wb *wb, int ch);
 
 /* pane_objects.c: the object list and the inspector */
 void wb_objects_draw(pv_wb *wb);
