@@ -82,8 +82,11 @@ double pv_resp_alpha_sin_alpha(const double *ar, const double *ai,
 	return sum;
 }
 
-void pv_resp_reduce(int nin, int inputs, const double *ar, const double *ai,
-		    double *rr, double *ri)
+/* The effective receptances of a reduced input set (see
+ * pv_response_eval): full car with inputs < 4, each axle's wheels
+ * together; otherwise the first `inputs` inputs. */
+static void reduce(int nin, int inputs, const double *ar, const double *ai,
+		   double *rr, double *ri)
 {
 	int k;
 	if (nin == 4 && inputs < 4) {
@@ -111,70 +114,22 @@ static pv_status check_inputs(const pv_model *m, int inputs, pv_err *e)
 	return PV_OK;
 }
 
-pv_status pv_response_eval(const pv_model *m, const pv_outrow *o,
-			   const pv_roadin *r, double *S, double *T2,
-			   pv_err *e)
-{
-	pv_model_ws ws;
-	double ar[PV_MODEL_MAXIN], ai[PV_MODEL_MAXIN];
-	double rr[PV_MODEL_MAXIN], ri[PV_MODEL_MAXIN];
-	int k;
-	if (check_inputs(m, r->inputs, e) != PV_OK)
-		return e->code;
-	if (!(r->speed > 0))
-		return pv_err_set(e, PV_EARG, "speed must be positive");
-	for (k = 0; k < r->nf; k++) {
-		double f = r->f[k], w = TWO_PI * f;
-		double phi = TWO_PI * f / r->speed * r->a, t2, vs;
-		pv_afcoef c;
-		if (pv_model_factor(m, w, &ws, e) != PV_OK)
-			return e->code;
-		pv_model_alpha(m, o, w, &ws, ar, ai);
-		pv_resp_reduce(m->nin, r->inputs, ar, ai, rr, ri);
-		switch (r->inputs) {
-		case 1:
-			t2 = rr[0] * rr[0] + ri[0] * ri[0];
-			vs = t2 * r->J[k];
-			break;
-		case 2:
-			pv_resp_abc(rr, ri, &c);
-			t2 = c.A + c.B * cos(phi) + c.C * sin(phi);
-			vs = t2 * r->J[k];
-			break;
-		default:
-			if (r->JR) {
-				vs = pv_resp_alpha_sin_alpha(rr, ri, phi,
-					r->JR[k], r->JL[k], r->xr[k], r->xi[k]);
-				t2 = r->J[k] > 0 ? vs / r->J[k] : 0;
-				break;
-			}
-			pv_resp_af(rr, ri, &c);
-			t2 = c.A + c.B * cos(phi) + c.C * sin(phi) +
-			     (r->g ? r->g[k] : r->gconst) *
-				     (c.D + c.E * cos(phi) + c.F * sin(phi));
-			vs = t2 * r->J[k];
-			break;
-		}
-		S[k] = vs / r->speed;
-		if (T2)
-			T2[k] = t2;
-	}
-	return PV_OK;
-}
-
-pv_status pv_transfer_at(const pv_model *m, const pv_outrow *o, int inputs,
-			 double a, double f, double v, pv_model_ws *ws,
-			 pv_afcoef *c, double *gd2, double *gx2, pv_err *e)
+/* The one per-frequency solve of pv_response_eval and pv_transfer_at
+ * (inputs already checked): factor at f, the receptances of the reduced
+ * inputs into (rr, ri), the coefficients c (eq 2.3.8 or 2.5.20; A alone
+ * for one input), Gamma_D^2 into *gd2 and Gamma_X^2 into *gx2 (eq
+ * 2.4.1, 2.5.22; 0 unless four inputs). */
+static pv_status transfer(const pv_model *m, const pv_outrow *o, int inputs,
+			  double a, double f, double v, pv_model_ws *ws,
+			  double *rr, double *ri, pv_afcoef *c, double *gd2,
+			  double *gx2, pv_err *e)
 {
 	double ar[PV_MODEL_MAXIN], ai[PV_MODEL_MAXIN];
-	double rr[PV_MODEL_MAXIN], ri[PV_MODEL_MAXIN];
 	double w = TWO_PI * f, phi = TWO_PI * f / v * a;
-	if (check_inputs(m, inputs, e) != PV_OK)
-		return e->code;
 	if (pv_model_factor(m, w, ws, e) != PV_OK)
 		return e->code;
 	pv_model_alpha(m, o, w, ws, ar, ai);
-	pv_resp_reduce(m->nin, inputs, ar, ai, rr, ri);
+	reduce(m->nin, inputs, ar, ai, rr, ri);
 	memset(c, 0, sizeof *c);
 	*gx2 = 0;
 	if (inputs == 1) {
@@ -188,6 +143,50 @@ pv_status pv_transfer_at(const pv_model *m, const pv_outrow *o, int inputs,
 	*gd2 = c->A + c->B * cos(phi) + c->C * sin(phi);
 	*gx2 = c->D + c->E * cos(phi) + c->F * sin(phi);
 	return PV_OK;
+}
+
+pv_status pv_response_eval(const pv_model *m, const pv_outrow *o,
+			   const pv_roadin *r, double *S, double *T2,
+			   pv_err *e)
+{
+	pv_model_ws ws;
+	double rr[PV_MODEL_MAXIN], ri[PV_MODEL_MAXIN];
+	int k;
+	if (check_inputs(m, r->inputs, e) != PV_OK)
+		return e->code;
+	if (!(r->speed > 0))
+		return pv_err_set(e, PV_EARG, "speed must be positive");
+	for (k = 0; k < r->nf; k++) {
+		double t2, vs, gd, gx;
+		pv_afcoef c;
+		if (transfer(m, o, r->inputs, r->a, r->f[k], r->speed, &ws, rr,
+			     ri, &c, &gd, &gx, e) != PV_OK)
+			return e->code;
+		if (r->inputs == 4 && r->JR) { /* two measured tracks, 2.5.15 */
+			vs = pv_resp_alpha_sin_alpha(rr, ri, TWO_PI * r->f[k] /
+						     r->speed * r->a, r->JR[k],
+						     r->JL[k], r->xr[k], r->xi[k]);
+			t2 = r->J[k] > 0 ? vs / r->J[k] : 0;
+		} else { /* eqs 2.2.6, 2.3.8, 2.5.26 (gx = 0 below four) */
+			double g = r->g ? r->g[k] : r->gconst;
+			t2 = r->inputs == 4 ? gd + g * gx : gd;
+			vs = t2 * r->J[k];
+		}
+		S[k] = vs / r->speed;
+		if (T2)
+			T2[k] = t2;
+	}
+	return PV_OK;
+}
+
+pv_status pv_transfer_at(const pv_model *m, const pv_outrow *o, int inputs,
+			 double a, double f, double v, pv_model_ws *ws,
+			 pv_afcoef *c, double *gd2, double *gx2, pv_err *e)
+{
+	double rr[PV_MODEL_MAXIN], ri[PV_MODEL_MAXIN];
+	if (check_inputs(m, inputs, e) != PV_OK)
+		return e->code;
+	return transfer(m, o, inputs, a, f, v, ws, rr, ri, c, gd2, gx2, e);
 }
 
 double pv_resp_integral(const double *f, const double *y, int n, double f1,

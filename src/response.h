@@ -70,15 +70,11 @@ pv_status pv_response_eval(const pv_model *m, const pv_outrow *o,
 			   const pv_roadin *r, double *S, double *T2,
 			   pv_err *e);
 
-/* The effective receptances of a reduced input set (see above) at one
- * factored frequency: alpha for `inputs` inputs into (ar, ai). */
-void pv_resp_reduce(int nin, int inputs, const double *ar, const double *ai,
-		    double *rr, double *ri);
-
 /* The transfer of eq 2.4.1 / 2.5.22 at one frequency f (Hz) and speed v:
  * the coefficients c (A for one input; A, B, C for two; A..F for four),
  * Gamma_D^2 into *gd2 and Gamma_X^2 into *gx2 (0 unless four inputs), so
- * that |T|^2 = gd2 + g gx2.  Factors the model at f in ws. */
+ * that |T|^2 = gd2 + g gx2.  Factors the model at f in ws.  This is the
+ * per-frequency solve pv_response_eval does (the same code). */
 pv_status pv_transfer_at(const pv_model *m, const pv_outrow *o, int inputs,
 			 double a, double f, double v, pv_model_ws *ws,
 			 pv_afcoef *c, double *gd2, double *gx2, pv_err *e);
