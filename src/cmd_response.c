@@ -94,7 +94,7 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		goto done;
 	}
 	memcpy(R->cols[0].v, f, sizeof *f * (size_t)nf);
-	pv_roadfn_sample(&rs.fn, f, nf, speed, pv_cv_wheelbase(v), inputs, buf,
+	pv_roadfn_sample(&rs.fn, f, nf, speed, pv_vehicle_wheelbase(v), inputs, buf,
 			 &ri);
 	rc = pv_response_eval(&m, &o, &ri, S, T2, e);
 	if (rc != PV_OK)

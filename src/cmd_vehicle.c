@@ -351,7 +351,7 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			   pv_stmt_key(s, "speed", NULL));
 		return pv_cv_at_key(s, "speed", e);
 	}
-	a = pv_cv_wheelbase(v);
+	a = pv_vehicle_wheelbase(v);
 	pv_resp_units(o.unit, ru, t2u, psd, ms, sizeof ru);
 	nc = inputs == 1 ? 1 : inputs == 2 ? 4 : 9;
 	k = along_v ? vg.n : nf;

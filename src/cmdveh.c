@@ -1,7 +1,6 @@
 /* cmdveh.c - argument helpers of the vehicle and response commands. */
 #include "cmdveh.h"
 
-#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -108,11 +107,4 @@ pv_status pv_cv_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
 		return pv_cv_at_key(s, key, e);
 	}
 	return PV_OK;
-}
-
-double pv_cv_wheelbase(const pv_vehicle *v)
-{
-	pv_vderived d;
-	pv_vehicle_derive(v, &d);
-	return isfinite(d.wheelbase) ? d.wheelbase : 0.0;
 }

@@ -28,8 +28,6 @@ pv_status pv_cv_inputs(const pv_stmt *s, const pv_vehicle *v, int *inputs,
 /* The object named by key `key` (required), of kind k. */
 pv_status pv_cv_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
 		       pv_kind k, const pv_obj **o, pv_err *e);
-/* The wheelbase that delays the rear inputs (l1 + l2, or a). */
-double pv_cv_wheelbase(const pv_vehicle *v);
 /* Caret on the value of key (when present). */
 pv_status pv_cv_at_key(const pv_stmt *s, const char *key, pv_err *e);
 

@@ -170,13 +170,8 @@ pv_status pv_sweep_ms(const pv_sweep_spec *sp, double value, double *S,
 	if (pv_sweep_apply(sp, value, &v, out, sizeof out, &speed, e) ||
 	    pv_vehicle_build(&v, &m, e) || pv_vehicle_output(&v, out, &o, e))
 		return e->code;
-	{
-		pv_vderived d;
-		pv_vehicle_derive(&v, &d);
-		pv_roadfn_view(sp->road, sp->f, sp->nf, speed,
-			       isfinite(d.wheelbase) ? d.wheelbase : 0,
-			       sp->inputs, roadbuf, !sampled, &r);
-	}
+	pv_roadfn_view(sp->road, sp->f, sp->nf, speed, pv_vehicle_wheelbase(&v),
+		       sp->inputs, roadbuf, !sampled, &r);
 	if (pv_response_eval(&m, &o, &r, S, NULL, e) != PV_OK)
 		return e->code;
 	*ms = pv_resp_integral(sp->f, S, sp->nf, sp->f1, sp->f2);

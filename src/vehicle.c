@@ -345,6 +345,13 @@ void pv_vehicle_derive(const pv_vehicle *v, pv_vderived *d)
 	}
 }
 
+double pv_vehicle_wheelbase(const pv_vehicle *v)
+{
+	pv_vderived d;
+	pv_vehicle_derive(v, &d);
+	return isfinite(d.wheelbase) ? d.wheelbase : 0.0;
+}
+
 void pv_vehicle_convert(const pv_vehicle *src, pv_vmodel to, pv_vehicle *dst)
 {
 	pv_vderived d;

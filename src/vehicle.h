@@ -124,6 +124,9 @@ double pv_vehicle_get(const pv_vehicle *v, int p);
 double pv_vehicle_wheel(const pv_vehicle *v, int q, int w);
 
 void pv_vehicle_derive(const pv_vehicle *v, pv_vderived *d);
+/* The distance a by which the rear inputs follow the front ones (a/v
+ * later, eq 2.3.1): l1 + l2, a for sdof2, 0 for the one-axle models. */
+double pv_vehicle_wheelbase(const pv_vehicle *v);
 
 /* Convert src to model `to` (see `edit V model=` in pave(1)): half -> full
  * doubles m and ip (half-vehicle values, appendix 3 note 2) and needs ir

@@ -60,7 +60,7 @@ pv_status pv_vpreview_update(pv_vpreview *p, const pv_vehicle *v,
 	p->inputs = pv_vmodel_ninputs(v->model);
 	/* the rear inputs follow a wheelbase behind (eq 2.3.1), as in
 	 * `transfer` */
-	a = isfinite(p->d.wheelbase) ? p->d.wheelbase : 0.0;
+	a = pv_vehicle_wheelbase(v);
 	p->peak = -1;
 	for (i = 0; i < p->nf; i++) {
 		pv_afcoef c;

@@ -68,13 +68,11 @@ static pv_status response(const pv_vehicle *v, const char *out, int inputs,
 	pv_outrow o;
 	pv_roadin r;
 	pv_roadfn rf = {white_slope, NULL, NULL, NULL, g, NULL, NULL};
-	pv_vderived d;
 	pv_err e;
 	double *buf = malloc(sizeof *buf * 6 * (size_t)nf);
 	pv_status rc;
-	pv_vehicle_derive(v, &d);
-	pv_roadfn_sample(&rf, f, nf, speed, isfinite(d.wheelbase) ?
-			 d.wheelbase : 0, inputs, buf, &r);
+	pv_roadfn_sample(&rf, f, nf, speed, pv_vehicle_wheelbase(v), inputs,
+			 buf, &r);
 	rc = pv_vehicle_build(v, &m, &e);
 	if (!rc)
 		rc = pv_vehicle_output(v, out, &o, &e);

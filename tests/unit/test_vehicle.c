@@ -50,6 +50,12 @@ static void test_vehicle_b(void)
 	pt_abs(d.zeta_tyre2, 0.039, 0.001, "rear zeta_tyre = 0.039");
 	pt_rel(d.wheelbase, 2.085, 1e-12, "wheelbase l1 + l2");
 	pt_rel(d.ms2, 475 * 1.3 / 2.085, 1e-12, "ms2 by note 1");
+	pt_rel(pv_vehicle_wheelbase(&v), 1.3 + 0.785, 1e-12,
+	       "rear inputs delayed by l1 + l2");
+	pv_vehicle_default(&v, PV_VM_SDOF2);
+	pt_abs(pv_vehicle_wheelbase(&v), 2.63, 0, "sdof2 delay: a");
+	pv_vehicle_default(&v, PV_VM_QUARTER);
+	pt_abs(pv_vehicle_wheelbase(&v), 0, 0, "quarter car: no rear input");
 }
 
 static void test_vehicle_a(void)
