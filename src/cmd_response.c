@@ -208,6 +208,12 @@ static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 	}
 	if (strchr(t, ',')) {
 		char buf[1024], *tok, *save = NULL;
+		if (strlen(t) >= sizeof buf) {
+			pv_err_set(e, PV_EARG, "values=: a list of at most %d "
+				   "characters (or a grid a:b:n)",
+				   (int)sizeof buf - 1);
+			return pv_cv_at_key(s, "values", e);
+		}
 		snprintf(buf, sizeof buf, "%s", t);
 		*vals = malloc(sizeof **vals * (strlen(t) / 2 + 2));
 		if (!*vals)
@@ -220,6 +226,11 @@ static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 				pv_err_prefix(e, "values=%s", t);
 				return pv_cv_at_key(s, "values", e);
 			}
+		if (*nv == 0) {
+			pv_err_set(e, PV_EARG, "values=%s: expected at least "
+				   "one value", t);
+			return pv_cv_at_key(s, "values", e);
+		}
 		return PV_OK;
 	}
 	if (pv_key_grid(s, "values", k, &g, &given, e) != PV_OK)

@@ -224,9 +224,12 @@ static void refine(brent_ctx *b, double lo, double x0, double hi,
 pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		       int nv, double *ms, pv_sweep_min *min, pv_err *e)
 {
-	double *S = malloc(sizeof *S * (size_t)sp->nf * 7);
+	double *S;
 	int i, best = 0;
 	pv_status rc = PV_OK;
+	if (nv < 1)
+		return pv_err_set(e, PV_EARG, "a sweep needs at least one value");
+	S = malloc(sizeof *S * (size_t)sp->nf * 7);
 	if (!S)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	for (i = 0; i < nv && rc == PV_OK; i++) {

@@ -72,8 +72,8 @@ pv_status pv_sweep_apply(const pv_sweep_spec *sp, double value,
 			 pv_vehicle *v, char *output, size_t outsize,
 			 double *speed, pv_err *e);
 
-/* Mean square of the output for each of the nv values into ms[], and the
- * minimum into *min (may be NULL). */
+/* Mean square of the output for each of the nv values (nv >= 1, else
+ * PV_EARG) into ms[], and the minimum into *min (may be NULL). */
 pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		       int nv, double *ms, pv_sweep_min *min, pv_err *e);
 

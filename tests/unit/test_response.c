@@ -295,6 +295,8 @@ static void test_damping_sweep(void)
 	pt_ok(pv_sweep_run(&sp, vals, NV, ms, &mn, &e) == PV_OK,
 	      "damping sweep runs");
 	pt_ok(mn.refined, "interior minimum refined");
+	pt_ok(pv_sweep_run(&sp, vals, 0, ms, &mn, &e) == PV_EARG,
+	      "a sweep of no values is refused");
 	pt_abs(mn.value, zopt, 2e-3, "damping sweep minimum = golden-section "
 	       "search on the closed form (fig 13)");
 	printf("# zeta_opt = %.6f (closed form), %.6f (sweep)\n", zopt,
