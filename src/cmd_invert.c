@@ -82,9 +82,16 @@ pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if ((rc = pv_key_positive(s, "speed", PV_Q_SPEED, 0, &v, NULL, e)) ||
 	    (rc = measured(c, s, &f, &S, &n, unit, sizeof unit, e)))
 		goto done;
-	for (i = 0; i < n; i++)
-		if (f[i] > 0 && pv_spec_eval(road, "J", f[i] / v) > 0)
+	/* |T|^2 in place of S where the road is not 0; f[i] = 0 marks the
+	 * other rows (dropped), so the road is evaluated once per row */
+	for (i = 0; i < n; i++) {
+		double J = f[i] > 0 ? pv_spec_eval(road, "J", f[i] / v) : 0;
+		if (J > 0) {
+			S[i] = v * S[i] / J; /* eq 4.6.3 */
 			k++;
+		} else
+			f[i] = 0;
+	}
 	if (k == 0) {
 		rc = pv_err_set(e, PV_EARG, "no frequency of '%s' falls in the "
 				"band of road=%s at %g m/s", s->args[0].text,
@@ -99,13 +106,12 @@ pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		goto done;
 	}
 	for (i = 0, k = 0; i < n; i++) {
-		double J = f[i] > 0 ? pv_spec_eval(road, "J", f[i] / v) : 0;
-		if (!(J > 0))
+		if (!(f[i] > 0))
 			continue;
 		o->cols[0].v[k] = f[i];
-		o->cols[1].v[k] = v * S[i] / J; /* eq 4.6.3 */
-		if (o->cols[1].v[k] > peak) {
-			peak = o->cols[1].v[k];
+		o->cols[1].v[k] = S[i];
+		if (S[i] > peak) {
+			peak = S[i];
 			fpk = f[i];
 		}
 		k++;
