@@ -374,16 +374,14 @@ fail:
 	return e->code;
 }
 
-static const pv_keyword inputs_kw[] = {
-	{"1", 1}, {"2", 2}, {"4", 4}, {NULL, 0}};
 static const pv_keyspec response_keys[] = {
 	{"road", NULL}, {"speed", NULL}, {"output", NULL},
-	{"inputs", inputs_kw}, {"coherency", NULL}, {"band", NULL},
+	{"inputs", pv_cv_inputs_kw}, {"coherency", NULL}, {"band", NULL},
 	{"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
 static const pv_keyspec rms_keys[] = {{"band", NULL}, {NULL, NULL}};
 static const pv_keyspec sweep_keys[] = {
 	{"param", NULL}, {"values", NULL}, {"road", NULL}, {"speed", NULL},
-	{"output", NULL}, {"inputs", inputs_kw}, {"coherency", NULL},
+	{"output", NULL}, {"inputs", pv_cv_inputs_kw}, {"coherency", NULL},
 	{"band", NULL}, {"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
 
 const pv_cmd pv_cmds_response[] = {

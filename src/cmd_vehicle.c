@@ -416,14 +416,12 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static const pv_keyword inputs_kw[] = {
-	{"1", 1}, {"2", 2}, {"4", 4}, {NULL, 0}};
 static const pv_keyspec receptance_keys[] = {
 	{"output", NULL}, {"input", NULL}, {"f", NULL}, {"spacing", NULL},
 	{NULL, NULL}};
 static const pv_keyspec transfer_keys[] = {
-	{"output", NULL}, {"speed", NULL}, {"inputs", inputs_kw}, {"f", NULL},
-	{"spacing", NULL}, {NULL, NULL}};
+	{"output", NULL}, {"speed", NULL}, {"inputs", pv_cv_inputs_kw},
+	{"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
 
 const pv_cmd pv_cmds_vehicle[] = {
 	{"vehicle", cmd_vehicle, 1, 2, "w", NULL, PV_CMD_MAKES,

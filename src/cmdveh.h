@@ -22,7 +22,9 @@ pv_status pv_cv_output(const pv_stmt *s, const pv_vehicle *v, pv_outrow *o,
 		       pv_err *e);
 /* f= as a new array (free() it) of *nf frequencies (Hz, > 0 unless lin). */
 pv_status pv_cv_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e);
-/* inputs= (default: every input of the model). */
+/* inputs= (default: every input of the model); its keyword table 1, 2, 4
+ * for the command tables. */
+extern const pv_keyword pv_cv_inputs_kw[];
 pv_status pv_cv_inputs(const pv_stmt *s, const pv_vehicle *v, int *inputs,
 		       pv_err *e);
 /* The object named by key `key` (required), of kind k. */
