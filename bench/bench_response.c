@@ -11,8 +11,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "bench.h"
 #include "isocoh.h"
 #include "response.h"
 #include "sweep.h"
@@ -25,19 +25,6 @@
 #define NF 4096
 #define NV 100
 #define PI 3.14159265358979323846
-
-static double now(void)
-{
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-	return (x > y) - (x < y);
-}
 
 /* route B, thesis table 6: two-slope eq 4.2.3 */
 static double route_b(const void *u, double n)
@@ -137,11 +124,11 @@ int main(void)
 	{
 		double *tm = malloc(sizeof *tm * (size_t)reps);
 		for (i = 0; i < reps; i++) {
-			t0 = now();
+			t0 = pv_bench_now();
 			pv_response_eval(&m, &o, &ri, S, T2, &e);
-			tm[i] = now() - t0;
+			tm[i] = pv_bench_now() - t0;
 		}
-		qsort(tm, (size_t)reps, sizeof *tm, cmp);
+		pv_bench_sort(tm, reps);
 		med = tm[reps / 2];
 		best = tm[0];
 		free(tm);
@@ -169,12 +156,12 @@ int main(void)
 	sp.f2 = f[NF - 1];
 	for (i = 0; i < NV; i++)
 		vals[i] = 10e3 + 200.0 * i;
-	t0 = now();
+	t0 = pv_bench_now();
 	if (pv_sweep_run(&sp, vals, NV, ms, &mn, &e) != PV_OK) {
 		fprintf(stderr, "bench_response: %s\n", e.msg);
 		return 1;
 	}
-	sweep_t = now() - t0;
+	sweep_t = pv_bench_now() - t0;
 	printf("  sweep of k1 over %d values (4096 frequencies each, minimum "
 	       "refined by Brent): %.1f ms; target < 200 ms: %s\n", NV,
 	       1e3 * sweep_t, sweep_t < 0.2 ? "met" : "NOT met");
