@@ -148,6 +148,30 @@ static void test_files(void)
 	char dir[] = "/tmp/pave-veh-XXXXXX", path[256];
 	int p, same = 1;
 	pv_buf b;
+	/* bad files: each is refused with an error naming file and line */
+	static const struct {
+		const char *text, *want, *what;
+	} bad[] = {
+		{"model = quarter\nms1 = 180 kg\nk1 = -3 kN/m\n",
+		 "x.veh:3: k1: k1=-3000 N/m: expected a positive",
+		 "negative stiffness names file and line"},
+		{"model = quarter\nms1 = 180 kg\nms1 = 10\n",
+		 "x.veh:3: 'ms1' given twice (first on line 2)", "duplicate key"},
+		{"model = quarter\nmass = 3 kg\n",
+		 "x.veh:2: unknown parameter 'mass'", "unknown key"},
+		{"model = quarter\nk1 = 3 kg\n", "x.veh:2: k1:",
+		 "wrong unit names the key"},
+		{"model = tank\n", "model = tank: expected one of: sdof, sdof2",
+		 "bad model"},
+		{"ms1 = 3 kg\n", "no 'model = ...' line", "missing model"},
+		{"model = quarter\nms1 = 3 kg\n",
+		 "x.veh: quarter car needs 'mu1'", "missing parameter"},
+		{"model = quarter\nms1 3 kg\n",
+		 "x.veh:2: 'ms1 3 kg': expected 'key = value unit'",
+		 "no equals sign"},
+		{"model = quarter\nms1 = 3 kg extra\n",
+		 "expected a value and an optional unit", "three words"},
+	};
 	if (!mkdtemp(dir)) {
 		pt_ok(0, "mkdtemp");
 		return;
@@ -172,36 +196,16 @@ static void test_files(void)
 	pt_abs(w.p[PV_P_K1], 17800, 1e-9, "17.8 kN/m");
 	pt_str(w.name, "Q # 1", "# inside quotes is not a comment");
 
-	write_file(path, "model = quarter\nms1 = 180 kg\nk1 = -3 kN/m\n");
-	pv_vehicle_read(path, &w, &e);
-	pt_has(e.msg, "x.veh:3: k1: k1=-3000 N/m: expected a positive",
-	       "negative stiffness names file and line");
-	write_file(path, "model = quarter\nms1 = 180 kg\nms1 = 10\n");
-	pv_vehicle_read(path, &w, &e);
-	pt_has(e.msg, "x.veh:3: 'ms1' given twice (first on line 2)",
-	       "duplicate key");
-	write_file(path, "model = quarter\nmass = 3 kg\n");
-	pv_vehicle_read(path, &w, &e);
-	pt_has(e.msg, "x.veh:2: unknown parameter 'mass'", "unknown key");
-	write_file(path, "model = quarter\nk1 = 3 kg\n");
-	pv_vehicle_read(path, &w, &e);
-	pt_has(e.msg, "x.veh:2: k1:", "wrong unit names the key");
-	write_file(path, "model = tank\n");
-	pv_vehicle_read(path, &w, &e);
-	pt_has(e.msg, "model = tank: expected one of: sdof, sdof2", "bad model");
-	write_file(path, "ms1 = 3 kg\n");
-	pv_vehicle_read(path, &w, &e);
-	pt_has(e.msg, "no 'model = ...' line", "missing model");
-	write_file(path, "model = quarter\nms1 = 3 kg\n");
-	pv_vehicle_read(path, &w, &e);
-	pt_has(e.msg, "x.veh: quarter car needs 'mu1'", "missing parameter");
-	write_file(path, "model = quarter\nms1 3 kg\n");
-	pv_vehicle_read(path, &w, &e);
-	pt_has(e.msg, "x.veh:2: 'ms1 3 kg': expected 'key = value unit'",
-	       "no equals sign");
-	write_file(path, "model = quarter\nms1 = 3 kg extra\n");
-	pv_vehicle_read(path, &w, &e);
-	pt_has(e.msg, "expected a value and an optional unit", "three words");
+	for (p = 0; p < (int)(sizeof bad / sizeof bad[0]); p++) {
+		pv_status rc;
+		write_file(path, bad[p].text);
+		pv_err_clear(&e);
+		rc = pv_vehicle_read(path, &w, &e);
+		pt_ok(rc != PV_OK && strstr(e.msg, bad[p].want), "%s: '%s' in "
+		      "'%s'", bad[p].what, bad[p].want, e.msg);
+	}
+	pt_ok(!strcmp(w.name, "Q # 1") && w.p[PV_P_K1] == 17800,
+	      "a refused file leaves the vehicle as it was");
 	pt_ok(pv_vehicle_read("/nonexistent/x.veh", &w, &e) == PV_EIO,
 	      "missing file");
 
