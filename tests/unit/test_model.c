@@ -23,14 +23,32 @@ static double urand(unsigned *s)
 	return ((*s >> 8) & 0xffffff) / 16777216.0 - 0.5;
 }
 
+/* max_i |(A x - b)_i|, or with A^T when trans, for the n x n (ar, ai) */
+static double residual(const double *ar, const double *ai, int n, int trans,
+		       const double *xr, const double *xi, const double *br,
+		       const double *bi)
+{
+	double worst = 0;
+	int i, j;
+	for (i = 0; i < n; i++) {
+		double complex s = 0;
+		for (j = 0; j < n; j++) {
+			int q = trans ? j * n + i : i * n + j;
+			s += (ar[q] + I * ai[q]) * (xr[j] + I * xi[j]);
+		}
+		worst = fmax(worst, cabs(s - (br[i] + I * bi[i])));
+	}
+	return worst;
+}
+
 static void test_clu(void)
 {
 	unsigned seed = 7;
-	int n = 7, i, j, sparse;
+	int n = 7, i, sparse;
 	pv_clu f;
 	double ar[64], ai[64], br[8], bi[8], xr[8], xi[8];
 	for (sparse = 0; sparse < 2; sparse++) {
-		double worst = 0, worst_t = 0;
+		double worst, worst_t;
 		for (i = 0; i < n * n; i++) {
 			int zero = sparse && i / n != i % n &&
 				   (i / n < 4 && i % n < 4);
@@ -51,24 +69,12 @@ static void test_clu(void)
 		memcpy(xr, br, sizeof br);
 		memcpy(xi, bi, sizeof bi);
 		pv_clu_solve(&f, xr, xi);
-		for (i = 0; i < n; i++) {
-			double complex s = 0;
-			for (j = 0; j < n; j++)
-				s += (ar[i * n + j] + I * ai[i * n + j]) *
-				     (xr[j] + I * xi[j]);
-			worst = fmax(worst, cabs(s - (br[i] + I * bi[i])));
-		}
+		worst = residual(ar, ai, n, 0, xr, xi, br, bi);
 		pt_ok(worst < 1e-12, "A x = b residual %g", worst);
 		memcpy(xr, br, sizeof br);
 		memcpy(xi, bi, sizeof bi);
 		pv_clu_solve_t(&f, xr, xi);
-		for (i = 0; i < n; i++) {
-			double complex s = 0;
-			for (j = 0; j < n; j++)
-				s += (ar[j * n + i] + I * ai[j * n + i]) *
-				     (xr[j] + I * xi[j]);
-			worst_t = fmax(worst_t, cabs(s - (br[i] + I * bi[i])));
-		}
+		worst_t = residual(ar, ai, n, 1, xr, xi, br, bi);
 		pt_ok(worst_t < 1e-12, "A^T y = c residual %g", worst_t);
 	}
 	memset(&f, 0, sizeof f);
