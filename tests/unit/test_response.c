@@ -9,8 +9,9 @@
  *   sdof on a white-slope road: mean square = GSL adaptive integral of the
  *     closed form 3.1.9/3.1.10, growing linearly with v; the damping
  *     sweep's minimum where a golden-section search on the closed form
- *     puts it (fig 13);
- *   isotropic coherency against the closed forms of tech-refs 9. */
+ *     puts it (fig 13).
+ * (The isotropic coherency is tested against tech-refs 9's closed forms in
+ * test_synth.c.) */
 #include <gsl/gsl_integration.h>
 #include <math.h>
 #include <stdio.h>
