@@ -158,8 +158,12 @@ pv_status pv_sweep_apply(const pv_sweep_spec *sp, double value,
 	return pv_vehicle_validate(v, e);
 }
 
-pv_status pv_sweep_ms(const pv_sweep_spec *sp, double value, double *S,
-		      double *roadbuf, int sampled, double *ms, pv_err *e)
+/* The mean square for one value.  S and roadbuf are work arrays of nf and
+ * 6 nf doubles; sampled says roadbuf already holds the road at this
+ * value's speed (so a sweep that does not change the speed samples the
+ * road once). */
+static pv_status sweep_ms(const pv_sweep_spec *sp, double value, double *S,
+			  double *roadbuf, int sampled, double *ms, pv_err *e)
 {
 	pv_vehicle v;
 	pv_model m;
@@ -189,7 +193,7 @@ static double brent_f(double x, void *p)
 {
 	brent_ctx *b = p;
 	double ms = NAN;
-	if (pv_sweep_ms(b->sp, x, b->S, b->buf, b->sp->kind != PV_SW_SPEED,
+	if (sweep_ms(b->sp, x, b->S, b->buf, b->sp->kind != PV_SW_SPEED,
 			&ms, b->e) != PV_OK)
 		b->failed = 1;
 	return ms;
@@ -234,7 +238,7 @@ pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	for (i = 0; i < nv && rc == PV_OK; i++) {
 		int sampled = i > 0 && sp->kind != PV_SW_SPEED;
-		rc = pv_sweep_ms(sp, values[i], S, S + sp->nf, sampled, &ms[i],
+		rc = sweep_ms(sp, values[i], S, S + sp->nf, sampled, &ms[i],
 				 e);
 		if (rc == PV_OK && ms[i] < ms[best])
 			best = i;

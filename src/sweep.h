@@ -77,11 +77,4 @@ pv_status pv_sweep_apply(const pv_sweep_spec *sp, double value,
 pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		       int nv, double *ms, pv_sweep_min *min, pv_err *e);
 
-/* The mean square for one value (used by pv_sweep_run and the tests).
- * S and roadbuf are work arrays of nf and 6 nf doubles; sampled says
- * roadbuf already holds the road at this value's speed (so a sweep that
- * does not change the speed samples the road once). */
-pv_status pv_sweep_ms(const pv_sweep_spec *sp, double value, double *S,
-		      double *roadbuf, int sampled, double *ms, pv_err *e);
-
 #endif
