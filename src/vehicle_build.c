@@ -53,8 +53,7 @@ static void station(pv_station *s, int zu, int input, double x, double y,
 	snprintf(s->name, sizeof s->name, "%s", name);
 }
 
-/* Body point (x, y) in the coordinates of model m. */
-static void body_point(pv_vmodel m, double x, double y, double *b)
+void pv_vehicle_body_point(pv_vmodel m, double x, double y, double *b)
 {
 	int z, th, ph;
 	pv_vehicle_body_dofs(m, &z, &th, &ph);
@@ -95,7 +94,7 @@ int pv_vehicle_stations(const pv_vehicle *v, pv_station *st)
 		station(&st[0], 0, 0, p[PV_P_L1], 0, "front");
 		station(&st[1], 3, 1, -p[PV_P_L2], 0, "rear");
 		for (w = 0; w < 2; w++) {
-			body_point(v->model, st[w].x, 0, st[w].body);
+			pv_vehicle_body_point(v->model, st[w].x, 0, st[w].body);
 			st[w].k = p[PV_P_K1 + w];
 			st[w].c = p[PV_P_C1 + w];
 			st[w].kt = p[PV_P_KT1 + w];
@@ -110,7 +109,7 @@ int pv_vehicle_stations(const pv_vehicle *v, pv_station *st)
 			double y = (w < 2 ? 0.5 : -0.5) * p[PV_P_TRACK];
 			snprintf(nm, sizeof nm, "%d", w + 1);
 			station(&st[w], 3 + w, w, x, y, nm);
-			body_point(v->model, x, y, st[w].body);
+			pv_vehicle_body_point(v->model, x, y, st[w].body);
 			st[w].k = pv_vehicle_wheel(v, PV_WQ_K, w);
 			st[w].c = pv_vehicle_wheel(v, PV_WQ_C, w);
 			st[w].kt = pv_vehicle_wheel(v, PV_WQ_KT, w);

@@ -25,4 +25,9 @@ int pv_vehicle_stations(const pv_vehicle *v, pv_station *st);
 /* Coordinate indices of the body's heave, pitch and roll, -1 if absent. */
 void pv_vehicle_body_dofs(pv_vmodel m, int *z, int *theta, int *phi);
 
+/* Set, in b (zeroed by the caller), the body coordinates' share of the
+ * vertical displacement of the body point (x, y) of model m: z + x theta
+ * + y phi (the terms the model has). */
+void pv_vehicle_body_point(pv_vmodel m, double x, double y, double *b);
+
 #endif

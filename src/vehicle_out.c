@@ -255,10 +255,7 @@ pv_status pv_vehicle_output(const pv_vehicle *v, const char *name,
 		    need(ph >= 0 || (!has_y && is(&on, "point")), v, name,
 			 "roll (y= needs the full car)", e))
 			return e->code;
-		c[z] = 1;
-		c[th] = x;
-		if (ph >= 0)
-			c[ph] = y;
+		pv_vehicle_body_point(v->model, x, y, c);
 		motion(o, n, nin, c, NULL, q, "m");
 	} else if (is(&on, "pitch") || is(&on, "roll")) {
 		int dof = is(&on, "pitch") ? th : ph;
