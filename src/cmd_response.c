@@ -94,7 +94,7 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		goto done;
 	}
 	memcpy(R->cols[0].v, f, sizeof *f * (size_t)nf);
-	pv_roadfn_sample(&rs.fn, f, nf, speed, pv_cv_wheelbase(v), inputs, buf,
+	pv_roadfn_sample(&rs.fn, f, nf, speed, pv_vehicle_wheelbase(v), inputs, buf,
 			 &ri);
 	rc = pv_response_eval(&m, &o, &ri, S, T2, e);
 	if (rc != PV_OK)
@@ -208,6 +208,12 @@ static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 	}
 	if (strchr(t, ',')) {
 		char buf[1024], *tok, *save = NULL;
+		if (strlen(t) >= sizeof buf) {
+			pv_err_set(e, PV_EARG, "values=: a list of at most %d "
+				   "characters (or a grid a:b:n)",
+				   (int)sizeof buf - 1);
+			return pv_cv_at_key(s, "values", e);
+		}
 		snprintf(buf, sizeof buf, "%s", t);
 		*vals = malloc(sizeof **vals * (strlen(t) / 2 + 2));
 		if (!*vals)
@@ -220,6 +226,11 @@ static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 				pv_err_prefix(e, "values=%s", t);
 				return pv_cv_at_key(s, "values", e);
 			}
+		if (*nv == 0) {
+			pv_err_set(e, PV_EARG, "values=%s: expected at least "
+				   "one value", t);
+			return pv_cv_at_key(s, "values", e);
+		}
 		return PV_OK;
 	}
 	if (pv_key_grid(s, "values", k, &g, &given, e) != PV_OK)
@@ -363,16 +374,14 @@ fail:
 	return e->code;
 }
 
-static const pv_keyword inputs_kw[] = {
-	{"1", 1}, {"2", 2}, {"4", 4}, {NULL, 0}};
 static const pv_keyspec response_keys[] = {
 	{"road", NULL}, {"speed", NULL}, {"output", NULL},
-	{"inputs", inputs_kw}, {"coherency", NULL}, {"band", NULL},
+	{"inputs", pv_cv_inputs_kw}, {"coherency", NULL}, {"band", NULL},
 	{"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
 static const pv_keyspec rms_keys[] = {{"band", NULL}, {NULL, NULL}};
 static const pv_keyspec sweep_keys[] = {
 	{"param", NULL}, {"values", NULL}, {"road", NULL}, {"speed", NULL},
-	{"output", NULL}, {"inputs", inputs_kw}, {"coherency", NULL},
+	{"output", NULL}, {"inputs", pv_cv_inputs_kw}, {"coherency", NULL},
 	{"band", NULL}, {"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
 
 const pv_cmd pv_cmds_response[] = {

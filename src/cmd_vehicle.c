@@ -351,7 +351,7 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			   pv_stmt_key(s, "speed", NULL));
 		return pv_cv_at_key(s, "speed", e);
 	}
-	a = pv_cv_wheelbase(v);
+	a = pv_vehicle_wheelbase(v);
 	pv_resp_units(o.unit, ru, t2u, psd, ms, sizeof ru);
 	nc = inputs == 1 ? 1 : inputs == 2 ? 4 : 9;
 	k = along_v ? vg.n : nf;
@@ -416,14 +416,12 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static const pv_keyword inputs_kw[] = {
-	{"1", 1}, {"2", 2}, {"4", 4}, {NULL, 0}};
 static const pv_keyspec receptance_keys[] = {
 	{"output", NULL}, {"input", NULL}, {"f", NULL}, {"spacing", NULL},
 	{NULL, NULL}};
 static const pv_keyspec transfer_keys[] = {
-	{"output", NULL}, {"speed", NULL}, {"inputs", inputs_kw}, {"f", NULL},
-	{"spacing", NULL}, {NULL, NULL}};
+	{"output", NULL}, {"speed", NULL}, {"inputs", pv_cv_inputs_kw},
+	{"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
 
 const pv_cmd pv_cmds_vehicle[] = {
 	{"vehicle", cmd_vehicle, 1, 2, "w", NULL, PV_CMD_MAKES,

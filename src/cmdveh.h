@@ -22,14 +22,14 @@ pv_status pv_cv_output(const pv_stmt *s, const pv_vehicle *v, pv_outrow *o,
 		       pv_err *e);
 /* f= as a new array (free() it) of *nf frequencies (Hz, > 0 unless lin). */
 pv_status pv_cv_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e);
-/* inputs= (default: every input of the model). */
+/* inputs= (default: every input of the model); its keyword table 1, 2, 4
+ * for the command tables. */
+extern const pv_keyword pv_cv_inputs_kw[];
 pv_status pv_cv_inputs(const pv_stmt *s, const pv_vehicle *v, int *inputs,
 		       pv_err *e);
 /* The object named by key `key` (required), of kind k. */
 pv_status pv_cv_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
 		       pv_kind k, const pv_obj **o, pv_err *e);
-/* The wheelbase that delays the rear inputs (l1 + l2, or a). */
-double pv_cv_wheelbase(const pv_vehicle *v);
 /* Caret on the value of key (when present). */
 pv_status pv_cv_at_key(const pv_stmt *s, const char *key, pv_err *e);
 

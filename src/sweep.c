@@ -158,8 +158,12 @@ pv_status pv_sweep_apply(const pv_sweep_spec *sp, double value,
 	return pv_vehicle_validate(v, e);
 }
 
-pv_status pv_sweep_ms(const pv_sweep_spec *sp, double value, double *S,
-		      double *roadbuf, int sampled, double *ms, pv_err *e)
+/* The mean square for one value.  S and roadbuf are work arrays of nf and
+ * 6 nf doubles; sampled says roadbuf already holds the road at this
+ * value's speed (so a sweep that does not change the speed samples the
+ * road once). */
+static pv_status sweep_ms(const pv_sweep_spec *sp, double value, double *S,
+			  double *roadbuf, int sampled, double *ms, pv_err *e)
 {
 	pv_vehicle v;
 	pv_model m;
@@ -170,13 +174,8 @@ pv_status pv_sweep_ms(const pv_sweep_spec *sp, double value, double *S,
 	if (pv_sweep_apply(sp, value, &v, out, sizeof out, &speed, e) ||
 	    pv_vehicle_build(&v, &m, e) || pv_vehicle_output(&v, out, &o, e))
 		return e->code;
-	{
-		pv_vderived d;
-		pv_vehicle_derive(&v, &d);
-		pv_roadfn_view(sp->road, sp->f, sp->nf, speed,
-			       isfinite(d.wheelbase) ? d.wheelbase : 0,
-			       sp->inputs, roadbuf, !sampled, &r);
-	}
+	pv_roadfn_view(sp->road, sp->f, sp->nf, speed, pv_vehicle_wheelbase(&v),
+		       sp->inputs, roadbuf, !sampled, &r);
 	if (pv_response_eval(&m, &o, &r, S, NULL, e) != PV_OK)
 		return e->code;
 	*ms = pv_resp_integral(sp->f, S, sp->nf, sp->f1, sp->f2);
@@ -194,7 +193,7 @@ static double brent_f(double x, void *p)
 {
 	brent_ctx *b = p;
 	double ms = NAN;
-	if (pv_sweep_ms(b->sp, x, b->S, b->buf, b->sp->kind != PV_SW_SPEED,
+	if (sweep_ms(b->sp, x, b->S, b->buf, b->sp->kind != PV_SW_SPEED,
 			&ms, b->e) != PV_OK)
 		b->failed = 1;
 	return ms;
@@ -229,14 +228,17 @@ static void refine(brent_ctx *b, double lo, double x0, double hi,
 pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		       int nv, double *ms, pv_sweep_min *min, pv_err *e)
 {
-	double *S = malloc(sizeof *S * (size_t)sp->nf * 7);
+	double *S;
 	int i, best = 0;
 	pv_status rc = PV_OK;
+	if (nv < 1)
+		return pv_err_set(e, PV_EARG, "a sweep needs at least one value");
+	S = malloc(sizeof *S * (size_t)sp->nf * 7);
 	if (!S)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	for (i = 0; i < nv && rc == PV_OK; i++) {
 		int sampled = i > 0 && sp->kind != PV_SW_SPEED;
-		rc = pv_sweep_ms(sp, values[i], S, S + sp->nf, sampled, &ms[i],
+		rc = sweep_ms(sp, values[i], S, S + sp->nf, sampled, &ms[i],
 				 e);
 		if (rc == PV_OK && ms[i] < ms[best])
 			best = i;

@@ -72,16 +72,9 @@ pv_status pv_sweep_apply(const pv_sweep_spec *sp, double value,
 			 pv_vehicle *v, char *output, size_t outsize,
 			 double *speed, pv_err *e);
 
-/* Mean square of the output for each of the nv values into ms[], and the
- * minimum into *min (may be NULL). */
+/* Mean square of the output for each of the nv values (nv >= 1, else
+ * PV_EARG) into ms[], and the minimum into *min (may be NULL). */
 pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		       int nv, double *ms, pv_sweep_min *min, pv_err *e);
-
-/* The mean square for one value (used by pv_sweep_run and the tests).
- * S and roadbuf are work arrays of nf and 6 nf doubles; sampled says
- * roadbuf already holds the road at this value's speed (so a sweep that
- * does not change the speed samples the road once). */
-pv_status pv_sweep_ms(const pv_sweep_spec *sp, double value, double *S,
-		      double *roadbuf, int sampled, double *ms, pv_err *e);
 
 #endif

@@ -9,8 +9,9 @@
  *   sdof on a white-slope road: mean square = GSL adaptive integral of the
  *     closed form 3.1.9/3.1.10, growing linearly with v; the damping
  *     sweep's minimum where a golden-section search on the closed form
- *     puts it (fig 13);
- *   isotropic coherency against the closed forms of tech-refs 9. */
+ *     puts it (fig 13).
+ * (The isotropic coherency is tested against tech-refs 9's closed forms in
+ * test_synth.c.) */
 #include <gsl/gsl_integration.h>
 #include <math.h>
 #include <stdio.h>
@@ -68,13 +69,11 @@ static pv_status response(const pv_vehicle *v, const char *out, int inputs,
 	pv_outrow o;
 	pv_roadin r;
 	pv_roadfn rf = {white_slope, NULL, NULL, NULL, g, NULL, NULL};
-	pv_vderived d;
 	pv_err e;
 	double *buf = malloc(sizeof *buf * 6 * (size_t)nf);
 	pv_status rc;
-	pv_vehicle_derive(v, &d);
-	pv_roadfn_sample(&rf, f, nf, speed, isfinite(d.wheelbase) ?
-			 d.wheelbase : 0, inputs, buf, &r);
+	pv_roadfn_sample(&rf, f, nf, speed, pv_vehicle_wheelbase(v), inputs,
+			 buf, &r);
 	rc = pv_vehicle_build(v, &m, &e);
 	if (!rc)
 		rc = pv_vehicle_output(v, out, &o, &e);
@@ -297,6 +296,8 @@ static void test_damping_sweep(void)
 	pt_ok(pv_sweep_run(&sp, vals, NV, ms, &mn, &e) == PV_OK,
 	      "damping sweep runs");
 	pt_ok(mn.refined, "interior minimum refined");
+	pt_ok(pv_sweep_run(&sp, vals, 0, ms, &mn, &e) == PV_EARG,
+	      "a sweep of no values is refused");
 	pt_abs(mn.value, zopt, 2e-3, "damping sweep minimum = golden-section "
 	       "search on the closed form (fig 13)");
 	printf("# zeta_opt = %.6f (closed form), %.6f (sweep)\n", zopt,
