@@ -7,6 +7,7 @@
 #include "interp.h"
 #include "io_survey.h"
 #include "profile.h"
+#include "textfile.h"
 #include "units.h"
 
 enum { FMT_AUTO, FMT_CSV, FMT_ERD };
@@ -15,12 +16,6 @@ static const pv_keyword load_formats[] = {
 	{"csv", FMT_CSV}, {"txt", FMT_CSV}, {"erd", FMT_ERD}, {NULL, 0}};
 static const pv_keyword resample_kw[] = {
 	{"none", 0}, {"linear", 1}, {NULL, 0}};
-
-static int has_suffix(const char *s, const char *suf)
-{
-	size_t n = strlen(s), m = strlen(suf);
-	return n >= m && strcmp(s + n - m, suf) == 0;
-}
 
 static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			  pv_err *e)
@@ -60,9 +55,9 @@ static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	const char *path = s->args[1].text;
 	pv_status rc;
 	(void)made;
-	if (has_suffix(path, ".erd"))
+	if (pv_path_has_suffix(path, ".erd"))
 		rc = pv_save_erd(o, path, e);
-	else if (o->ops && o->ops->save && !has_suffix(path, ".csv"))
+	else if (o->ops && o->ops->save && !pv_path_has_suffix(path, ".csv"))
 		rc = o->ops->save(o, path, e);
 	else
 		rc = pv_save_csv(o, path, e);

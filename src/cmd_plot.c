@@ -17,12 +17,6 @@
 #define PLOT_USAGE "plot OBJ... [loglog|logx|logy|linear] [x=a:b] [y=a:b] " \
 		   "[title=] [output=FILE]"
 
-static int has_suffix(const char *s, const char *suf)
-{
-	size_t n = strlen(s), m = strlen(suf);
-	return n >= m && strcmp(s + n - m, suf) == 0;
-}
-
 static pv_status at(pv_err *e, const pv_word *w)
 {
 	pv_err_at(e, w->col, w->len > 0 ? w->len : 1);
@@ -176,10 +170,10 @@ static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
 {
 	const char *path = w->text;
 	pv_status rc;
-	if (has_suffix(path, ".txt"))
+	if (pv_path_has_suffix(path, ".txt"))
 		rc = write_text(c, op, path, e);
-	else if (has_suffix(path, ".png") || has_suffix(path, ".svg") ||
-		 has_suffix(path, ".pdf"))
+	else if (pv_path_has_suffix(path, ".png") || pv_path_has_suffix(path, ".svg") ||
+		 pv_path_has_suffix(path, ".pdf"))
 		rc = pv_plot_image(&op->p, path, e);
 	else
 		rc = pv_err_set(e, PV_EARG, "output=%s: expected a file name "

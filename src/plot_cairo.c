@@ -4,14 +4,9 @@
  * pv_plot_image() explains that image export is not available. */
 #include "config.h"
 #include "plot_int.h"
+#include "textfile.h"
 
 #include <string.h>
-
-static int suffix(const char *s, const char *suf)
-{
-	size_t n = strlen(s), m = strlen(suf);
-	return n >= m && strcmp(s + n - m, suf) == 0;
-}
 
 #ifndef HAVE_CAIRO
 
@@ -23,7 +18,6 @@ int pv_plot_image_available(void)
 pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e)
 {
 	(void)p;
-	(void)suffix;
 	return pv_err_set(e, PV_EARG, "'%s': this pave was built without "
 			  "cairo, so it writes no images; use a .txt file, or "
 			  "install libcairo2-dev and run configure again", path);
@@ -242,15 +236,17 @@ pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e)
 	cairo_t *cr;
 	cairo_status_t st;
 	char tmp[1100];
-	int png = suffix(path, ".png");
+	int png = pv_path_has_suffix(path, ".png");
 	if (pv_plot_limits(p, &xlo, &xhi, &ylo, &yhi, e) != PV_OK)
 		return e->code;
 	/* written beside the target, then renamed (no half-written file) */
-	snprintf(tmp, sizeof tmp, "%s.tmp", path);
+	if ((size_t)snprintf(tmp, sizeof tmp, "%s.tmp", path) >= sizeof tmp)
+		return pv_err_set(e, PV_EARG, "cannot write '%.60s...': the "
+				  "file name is too long", path);
 	if (png)
 		sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)IMG_W,
 						(int)IMG_H);
-	else if (suffix(path, ".svg"))
+	else if (pv_path_has_suffix(path, ".svg"))
 		sf = cairo_svg_surface_create(tmp, IMG_W, IMG_H);
 	else
 		sf = cairo_pdf_surface_create(tmp, IMG_W, IMG_H);

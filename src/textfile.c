@@ -156,3 +156,9 @@ pv_status pv_file_write_buf(const char *path, const pv_buf *b, pv_err *e)
 				  path);
 	return pv_file_write(path, b->s ? b->s : "", b->len, e);
 }
+
+int pv_path_has_suffix(const char *path, const char *suffix)
+{
+	size_t n = strlen(path), m = strlen(suffix);
+	return n >= m && strcmp(path + n - m, suffix) == 0;
+}

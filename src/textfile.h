@@ -38,6 +38,9 @@ int pv_lines_next(pv_lines *r, pv_err *e);
 pv_status pv_file_write(const char *path, const char *data, size_t n,
 			pv_err *e);
 
+/* True when the file name path ends in suffix (".erd"). */
+int pv_path_has_suffix(const char *path, const char *suffix);
+
 /* pv_file_write of a built buffer: fails with "out of memory" when the
  * buffer could not grow, so a partial text is never written. */
 pv_status pv_file_write_buf(const char *path, const pv_buf *b, pv_err *e);

@@ -11,9 +11,12 @@
 
 static int pt_n, pt_fail;
 
-static void pt_ok(int cond, const char *fmt, ...)
+/* Not every test uses every helper. */
+#define PT_HELPER static __attribute__((unused))
+
+PT_HELPER void pt_ok(int cond, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
-static void pt_ok(int cond, const char *fmt, ...)
+PT_HELPER void pt_ok(int cond, const char *fmt, ...)
 {
 	va_list ap;
 	pt_n++;
@@ -27,20 +30,20 @@ static void pt_ok(int cond, const char *fmt, ...)
 }
 
 /* |got - want| <= tol */
-static void pt_abs(double got, double want, double tol, const char *what)
+PT_HELPER void pt_abs(double got, double want, double tol, const char *what)
 {
 	int ok = fabs(got - want) <= tol;
 	pt_ok(ok, "%s: %.17g vs %.17g (abs tol %g)", what, got, want, tol);
 }
 
 /* |got - want| <= tol |want| */
-static void pt_rel(double got, double want, double tol, const char *what)
+PT_HELPER void pt_rel(double got, double want, double tol, const char *what)
 {
 	int ok = fabs(got - want) <= tol * fabs(want);
 	pt_ok(ok, "%s: %.17g vs %.17g (rel tol %g)", what, got, want, tol);
 }
 
-static void pt_str(const char *got, const char *want, const char *what)
+PT_HELPER void pt_str(const char *got, const char *want, const char *what)
 {
 	int ok = got && want && strcmp(got, want) == 0;
 	pt_ok(ok, "%s: '%s' vs '%s'", what, got ? got : "(null)",
@@ -48,14 +51,14 @@ static void pt_str(const char *got, const char *want, const char *what)
 }
 
 /* got contains want */
-static void pt_has(const char *got, const char *want, const char *what)
+PT_HELPER void pt_has(const char *got, const char *want, const char *what)
 {
 	int ok = got && want && strstr(got, want) != NULL;
 	pt_ok(ok, "%s: '%s' contains '%s'", what, got ? got : "(null)",
 	      want ? want : "(null)");
 }
 
-static int pt_done(void)
+PT_HELPER int pt_done(void)
 {
 	printf("1..%d\n", pt_n);
 	return pt_fail ? 1 : 0;
