@@ -13,6 +13,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "bench.h"
 #include "session.h"
 #include "vehobj.h"
 #include "vehpreview.h"
@@ -20,22 +21,9 @@
 
 #define N 200
 
-static double now(void)
-{
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return t.tv_sec + 1e-9 * t.tv_nsec;
-}
-
-static int cmp(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-	return (x > y) - (x < y);
-}
-
 static void report(const char *what, double *t, int n)
 {
-	qsort(t, (size_t)n, sizeof *t, cmp);
+	pv_bench_sort(t, n);
 	printf("  %-44s median %7.3f ms  90%% %7.3f ms  max %7.3f ms\n", what,
 	       1e3 * t[n / 2], 1e3 * t[n * 9 / 10], 1e3 * t[n - 1]);
 }
@@ -91,45 +79,45 @@ static int bench_model(const char *model)
 	wb_draw(&wb);
 	refresh();
 	for (i = 0; i < N; i++) {
-		double t0 = now();
+		double t0 = pv_bench_now();
 		wb_key(&wb, i % 2 ? '-' : '+');
 		wb_draw(&wb);
 		refresh();
-		t[i] = now() - t0;
+		t[i] = pv_bench_now() - t0;
 	}
 	report("keystroke -> updated screen", t, N);
 
 	/* the parts */
 	pv_vpreview_init(&pv, 4096, 0.1, 100, &e);
 	for (i = 0; i < N; i++) {
-		double t0 = now();
+		double t0 = pv_bench_now();
 		pv_vpreview_update(&pv, veh, "body.acc", 13.3, &e);
-		t[i] = now() - t0;
+		t[i] = pv_bench_now() - t0;
 	}
 	report("  recompute (derived, modes, 4096 |T|^2)", t, N);
 	for (i = 0; i < N; i++) {
-		double t0 = now();
+		double t0 = pv_bench_now();
 		pv_vpreview_plot(&pv, &pl);
 		pv_plot_render(&pl, cv, &e);
-		t[i] = now() - t0;
+		t[i] = pv_bench_now() - t0;
 	}
 	report("  render the preview canvas (107x29)", t, N);
 	for (i = 0; i < N; i++) {
-		double t0 = now();
+		double t0 = pv_bench_now();
 		wb_draw(&wb);
 		refresh();
-		t[i] = now() - t0;
+		t[i] = pv_bench_now() - t0;
 	}
 	report("  draw the screen (canvas too), refresh", t, N);
 
 	/* the same through the interpreter, as typed */
 	for (i = 0; i < N / 4; i++) {
-		double t0 = now();
+		double t0 = pv_bench_now();
 		snprintf(cmd, sizeof cmd, "edit V m=%g; T = transfer V "
 			 "output=body.acc speed=13.3 f=0.1:100Hz:4096; plot T",
 			 i % 2 ? 950.0 : 997.5);
 		pv_run_text(c, "bench", cmd, &e);
-		t[i] = now() - t0;
+		t[i] = pv_bench_now() - t0;
 	}
 	report("same-run comparison: edit; transfer; plot", t, N / 4);
 	printf("  target: 16 ms per keystroke\n");

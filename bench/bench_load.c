@@ -6,14 +6,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "bench.h"
 #include "io_survey.h"
-
-static double now(void)
-{
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 int main(void)
 {
@@ -37,19 +31,19 @@ int main(void)
 			(double)(x >> 40) / 1e4 - 800, (double)(x >> 44) / 1e3 - 500);
 	}
 	fclose(f);
-	t0 = now();
+	t0 = pv_bench_now();
 	if (pv_load_text(path, &o, &p, &e) != PV_OK) {
 		fprintf(stderr, "%s\n", e.msg);
 		return 1;
 	}
-	t1 = now();
+	t1 = pv_bench_now();
 	f = fopen(path, "r");
 	if (!f || fscanf(f, "%*[^\n]\n") != 0)
 		return 1;
 	while (fscanf(f, "%lf,%lf,%lf", &a, &b, &c) == 3)
 		sum += a + b + c;
 	fclose(f);
-	t2 = now();
+	t2 = pv_bench_now();
 	printf("load: %ld-row two-track CSV: pave %.3f s (%.1f Mrows/s); "
 	       "plain fscanf loop, same file, same run: %.3f s\n", n, t1 - t0,
 	       (double)n / (t1 - t0) / 1e6, t2 - t1);
