@@ -1,5 +1,5 @@
 # Makefile.am - one non-recursive makefile; each part of the tree adds its
-# files in its own fragment (src/core.am, tests/tests.am, ...).
+# files in its own fragment (src/main.am, src/DIR/DIR.am, tests/tests.am, ...).
 ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_srcdir)/src -I$(top_builddir)
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(FFTW_CFLAGS) $(GSL_CFLAGS)
@@ -21,18 +21,24 @@ EXTRA_PROGRAMS =
 MAN_PARTS = man/pave-head.man man/cmd-session.man man/cmd-data.man \
 	man/cmd-profile.man
 
-include src/core.am
-include src/spectrum.am
-include src/road.am
-include src/vehicle.am
-include src/plot.am
+include src/main.am
+include src/base/base.am
+include src/lang/lang.am
+include src/shell/shell.am
+include src/profile/profile.am
+include src/spectrum/spectrum.am
+include src/road/road.am
+include src/vehicle/vehicle.am
+include src/plot/plot.am
 include ui/ui.am
 include tests/tests.am
 include data/data.am
 
 MAN_PARTS += man/pave-tail.man
-EXTRA_DIST += $(MAN_PARTS) src/spectrum.am src/road.am src/vehicle.am \
-	src/plot.am src/core.am ui/ui.am tests/tests.am
+EXTRA_DIST += $(MAN_PARTS) src/main.am src/base/base.am src/lang/lang.am \
+	src/shell/shell.am src/profile/profile.am src/spectrum/spectrum.am \
+	src/road/road.am src/vehicle/vehicle.am src/plot/plot.am \
+	ui/ui.am tests/tests.am
 
 $(srcdir)/man/pave.1: $(MAN_PARTS:%=$(srcdir)/%)
 	$(AM_V_GEN)cat $(MAN_PARTS:%=$(srcdir)/%) > $@.tmp && mv $@.tmp $@

@@ -14,9 +14,9 @@
 #include <time.h>
 
 #include "bench.h"
-#include "session.h"
-#include "vehobj.h"
-#include "vehpreview.h"
+#include "shell/session.h"
+#include "vehicle/vehobj.h"
+#include "vehicle/vehpreview.h"
 #include "wb.h"
 
 #define N 200

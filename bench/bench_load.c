@@ -7,7 +7,7 @@
 #include <unistd.h>
 
 #include "bench.h"
-#include "io_survey.h"
+#include "profile/io_survey.h"
 
 int main(void)
 {

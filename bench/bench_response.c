@@ -13,10 +13,10 @@
 #include <string.h>
 
 #include "bench.h"
-#include "isocoh.h"
-#include "response.h"
-#include "sweep.h"
-#include "vehicle.h"
+#include "road/isocoh.h"
+#include "vehicle/response.h"
+#include "vehicle/sweep.h"
+#include "vehicle/vehicle.h"
 
 #ifndef PV_SRCDIR
 #define PV_SRCDIR "."

@@ -20,10 +20,10 @@
 #include <string.h>
 #include <time.h>
 
-#include "correl.h"
-#include "fftplan.h"
-#include "spectrum.h"
-#include "surface.h"
+#include "spectrum/correl.h"
+#include "base/fftplan.h"
+#include "spectrum/spectrum.h"
+#include "spectrum/surface.h"
 
 #define SEG 4096
 #define LAGS 4096

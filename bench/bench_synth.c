@@ -7,11 +7,11 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "fftplan.h"
-#include "isocoh.h"
-#include "rng.h"
-#include "roadspec.h"
-#include "synth.h"
+#include "base/fftplan.h"
+#include "road/isocoh.h"
+#include "base/rng.h"
+#include "road/roadspec.h"
+#include "road/synth.h"
 
 static double now(void)
 {

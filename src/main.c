@@ -8,7 +8,7 @@
 #include <unistd.h>
 
 #include "config.h"
-#include "fftplan.h"
+#include "base/fftplan.h"
 #include "pave.h"
 #include "../ui/ui.h"
 

@@ -3,14 +3,14 @@
 #ifndef PV_PAVE_H
 #define PV_PAVE_H
 
-#include "args.h"
-#include "buf.h"
-#include "commands.h"
-#include "interp.h"
-#include "object.h"
-#include "session.h"
-#include "status.h"
-#include "units.h"
-#include "workspace.h"
+#include "lang/args.h"
+#include "base/buf.h"
+#include "lang/commands.h"
+#include "lang/interp.h"
+#include "base/object.h"
+#include "shell/session.h"
+#include "base/status.h"
+#include "base/units.h"
+#include "lang/workspace.h"
 
 #endif

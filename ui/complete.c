@@ -7,9 +7,9 @@
 
 #include <readline/readline.h>
 
-#include "commands.h"
-#include "plotobj.h"
-#include "vehicle.h"
+#include "lang/commands.h"
+#include "plot/plotobj.h"
+#include "vehicle/vehicle.h"
 #include "ui.h"
 
 static int starts(const char *w, const char *p)

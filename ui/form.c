@@ -17,8 +17,8 @@
 #include <string.h>
 
 #include "form.h"
-#include "parse.h"
-#include "vehobj.h"
+#include "lang/parse.h"
+#include "vehicle/vehobj.h"
 
 #define FORM_NF 4096          /* frequencies of the preview */
 #define FORM_F1 0.1           /* Hz */

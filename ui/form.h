@@ -3,7 +3,7 @@
 #ifndef PV_FORM_H
 #define PV_FORM_H
 
-#include "vehpreview.h"
+#include "vehicle/vehpreview.h"
 #include "wb.h"
 
 #define ROW_OUTPUT (-1)   /* rows that are no parameter */

@@ -4,7 +4,7 @@
  * command's details in the log. */
 #include <string.h>
 
-#include "commands.h"
+#include "lang/commands.h"
 #include "wb.h"
 
 void wb_help_open(pv_wb *wb)

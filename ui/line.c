@@ -10,7 +10,7 @@
 #include <readline/history.h>
 #include <readline/readline.h>
 
-#include "session.h"
+#include "shell/session.h"
 #include "ui.h"
 
 static pv_ctx *ctx;

@@ -4,7 +4,7 @@
  * trailing blanks are removed.  The file is written whole or not at all. */
 #include <stdio.h>
 
-#include "textfile.h"
+#include "base/textfile.h"
 #include "wb.h"
 
 static char plain(chtype c)

@@ -1,7 +1,7 @@
 /* state.c - what an interactive session keeps: the state directory
  * ($XDG_STATE_HOME/pave, else ~/.local/state/pave; XDG Base Directory
  * Specification 0.8), the history file there, the journal of every
- * statement (src/journal.h), and the replay of the last journal
+ * statement (src/shell/journal.h), and the replay of the last journal
  * (--recover).  Nothing is written anywhere else. */
 #include <errno.h>
 #include <stdio.h>

@@ -13,7 +13,7 @@
 #include <string.h>
 
 #include "config.h"
-#include "session.h"
+#include "shell/session.h"
 #include "wb.h"
 
 #define TYPED "<workbench>"   /* c->file of typed lines */

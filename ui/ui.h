@@ -9,9 +9,9 @@
 #ifndef PV_UI_H
 #define PV_UI_H
 
-#include "frontend.h"
-#include "interp.h"
-#include "journal.h"
+#include "shell/frontend.h"
+#include "lang/interp.h"
+#include "shell/journal.h"
 
 /* The state directory: $XDG_STATE_HOME/pave or ~/.local/state/pave,
  * created if missing.  Returns 0 and fills dir, or -1. */

@@ -16,8 +16,8 @@
 
 #include <curses.h>
 
-#include "canvas.h"
-#include "plotobj.h"
+#include "base/canvas.h"
+#include "plot/plotobj.h"
 #include "ui.h"
 
 #define WB_MINW 60

@@ -10,8 +10,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "interp.h"
-#include "session.h"
+#include "lang/interp.h"
+#include "shell/session.h"
 
 static void sink(void *u, const char *t, size_t n)
 {

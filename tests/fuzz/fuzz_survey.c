@@ -6,7 +6,7 @@
 #include <stdio.h>
 #include <unistd.h>
 
-#include "io_survey.h"
+#include "profile/io_survey.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {

@@ -10,7 +10,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "window.h"
+#include "base/window.h"
 
 /* One "@ NAME" section: count values, each re (and im for csd). */
 typedef struct ref_section {

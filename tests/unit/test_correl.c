@@ -5,8 +5,8 @@
 #include <stdlib.h>
 
 #include "../lib/ptest.h"
-#include "correl.h"
-#include "fftplan.h"
+#include "spectrum/correl.h"
+#include "base/fftplan.h"
 
 static double maxdiff(const double *a, const double *b, size_t n)
 {

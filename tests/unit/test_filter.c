@@ -7,9 +7,9 @@
 #include <stdlib.h>
 
 #include "../lib/ptest.h"
-#include "filter.h"
-#include "fftplan.h"
-#include "window.h"
+#include "spectrum/filter.h"
+#include "base/fftplan.h"
+#include "base/window.h"
 
 #define K 300
 

@@ -10,9 +10,9 @@
 #include <stdlib.h>
 
 #include "../lib/ptest.h"
-#include "fftplan.h"
-#include "gauss.h"
-#include "window.h"
+#include "base/fftplan.h"
+#include "spectrum/gauss.h"
+#include "base/window.h"
 
 #define BINS 32
 

@@ -1,12 +1,12 @@
-/* test_io.c - survey readers and writers (src/io_*.c, src/textfile.c). */
+/* test_io.c - survey readers and writers (src/io_*.c, src/base/textfile.c). */
 #include "../lib/ptest.h"
 
 #include <stdlib.h>
 #include <unistd.h>
 
-#include "io_survey.h"
-#include "profile.h"
-#include "textfile.h"
+#include "profile/io_survey.h"
+#include "profile/profile.h"
+#include "base/textfile.h"
 
 static char dir[] = "/tmp/pave-test-io-XXXXXX";
 

@@ -1,7 +1,7 @@
-/* test_lex.c - the tokeniser (src/lex.c). */
+/* test_lex.c - the tokeniser (src/lang/lex.c). */
 #include "../lib/ptest.h"
 
-#include "lex.h"
+#include "lang/lex.h"
 
 static pv_words *st;
 static int nst;

@@ -11,9 +11,9 @@
 #include <string.h>
 
 #include "../lib/ptest.h"
-#include "clu.h"
-#include "model.h"
-#include "vehicle.h"
+#include "base/clu.h"
+#include "vehicle/model.h"
+#include "vehicle/vehicle.h"
 
 #define PI 3.14159265358979323846
 

@@ -1,8 +1,8 @@
-/* test_parse.c - statements (src/parse.c) and typed values (src/args.c). */
+/* test_parse.c - statements (src/lang/parse.c) and typed values (src/lang/args.c). */
 #include "../lib/ptest.h"
 
-#include "args.h"
-#include "parse.h"
+#include "lang/args.h"
+#include "lang/parse.h"
 
 static pv_stmt *st;
 static int nst;

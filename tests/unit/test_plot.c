@@ -1,11 +1,11 @@
-/* test_plot.c - the plot engine (src/plot.c): ticks and their labels,
+/* test_plot.c - the plot engine (src/plot/plot.c): ticks and their labels,
  * automatic ranges, where points land on log and linear axes at several
  * canvas sizes, legends, bands, gaps, clipping, and every error. */
 #include "../lib/ptest.h"
 
 #include <stdlib.h>
 
-#include "plot.h"
+#include "plot/plot.h"
 
 /* The plotting area found in the drawn text: the x axis is the lowest
  * row with a run of '-', the y axis the column of its first '+'. */

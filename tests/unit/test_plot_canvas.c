@@ -1,9 +1,9 @@
-/* test_plot_canvas.c - the character grid (src/canvas.c). */
+/* test_plot_canvas.c - the character grid (src/base/canvas.c). */
 #include "../lib/ptest.h"
 
 #include <stdlib.h>
 
-#include "canvas.h"
+#include "base/canvas.h"
 
 int main(void)
 {

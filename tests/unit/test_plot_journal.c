@@ -1,4 +1,4 @@
-/* test_plot_journal.c - the session journal (src/journal.c): statements
+/* test_plot_journal.c - the session journal (src/shell/journal.c): statements
  * appended as they run, failures marked, record's script, reading a
  * journal back, the newest journal, pruning to 20. */
 #include "../lib/ptest.h"
@@ -6,7 +6,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-#include "journal.h"
+#include "shell/journal.h"
 
 static char dir[] = "/tmp/pave-test-journal-XXXXXX";
 

@@ -1,12 +1,12 @@
-/* test_plot_obj.c - plots of objects (src/plotobj.c): defaults by kind,
+/* test_plot_obj.c - plots of objects (src/plot/plotobj.c): defaults by kind,
  * bands from lower/upper, column selection, labels, and the errors. */
 #include "../lib/ptest.h"
 
 #include <stdlib.h>
 
-#include "plotobj.h"
-#include "profile.h"
-#include "specobj.h"
+#include "plot/plotobj.h"
+#include "profile/profile.h"
+#include "spectrum/specobj.h"
 
 static pv_ws *ws;
 

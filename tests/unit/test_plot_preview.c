@@ -1,4 +1,4 @@
-/* test_plot_preview.c - the vehicle form's live values (src/vehpreview.c)
+/* test_plot_preview.c - the vehicle form's live values (src/vehicle/vehpreview.c)
  * against closed forms: the sdof body acceleration transmissibility
  * (thesis eq 3.1.4: |a/w|^2 = w^4 (1 + (2 zeta r)^2) / ((1 - r^2)^2 +
  * (2 zeta r)^2), r = f/fn) and the sdof2 two-input transfer, whose equal
@@ -9,7 +9,7 @@
 
 #include <stdlib.h>
 
-#include "vehpreview.h"
+#include "vehicle/vehpreview.h"
 
 #define TWO_PI 6.283185307179586
 

@@ -19,8 +19,8 @@
 #include <string.h>
 
 #include "../lib/ptest.h"
-#include "response.h"
-#include "sweep.h"
+#include "vehicle/response.h"
+#include "vehicle/sweep.h"
 
 #define PI 3.14159265358979323846
 #define J1 1e-6 /* white slope level, m^3 x (c/m)^2 */

@@ -14,9 +14,9 @@
 #include <string.h>
 
 #include "../lib/ptest.h"
-#include "roadfit.h"
-#include "roadspec.h"
-#include "roadtab.h"
+#include "road/roadfit.h"
+#include "road/roadspec.h"
+#include "road/roadtab.h"
 
 #define PI 3.14159265358979323846
 #define CM3 1e-6

@@ -8,9 +8,9 @@
 #include <stdlib.h>
 #include <unistd.h>
 
-#include "interp.h"
-#include "io_survey.h"
-#include "session.h"
+#include "lang/interp.h"
+#include "profile/io_survey.h"
+#include "shell/session.h"
 
 #include <gsl/gsl_sf_bessel.h>
 

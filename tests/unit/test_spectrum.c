@@ -11,9 +11,9 @@
 #include <stdlib.h>
 
 #include "../lib/ptest.h"
-#include "fftplan.h"
+#include "base/fftplan.h"
 #include "refdata.h"
-#include "spectrum.h"
+#include "spectrum/spectrum.h"
 
 #define N_REF 5000
 #define DX 0.1

@@ -1,4 +1,4 @@
-/* test_stats.c - moments of a track (src/stats.c) against hand values and
+/* test_stats.c - moments of a track (src/profile/stats.c) against hand values and
  * a Gaussian sample's known kurtosis. */
 #include "../lib/ptest.h"
 
@@ -6,7 +6,7 @@
 #include <gsl/gsl_rng.h>
 #include <stdlib.h>
 
-#include "stats.h"
+#include "profile/stats.h"
 
 int main(void)
 {

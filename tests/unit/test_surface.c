@@ -13,10 +13,10 @@
 #include <stdlib.h>
 
 #include "../lib/ptest.h"
-#include "fftplan.h"
+#include "base/fftplan.h"
 #include "refdata.h"
-#include "spectrum.h"
-#include "surface.h"
+#include "spectrum/spectrum.h"
+#include "spectrum/surface.h"
 
 #define DX 0.1
 

@@ -27,15 +27,15 @@
 #include <gsl/gsl_sf_gamma.h>
 
 #include "../lib/ptest.h"
-#include "fftplan.h"
-#include "interp.h"
-#include "isocoh.h"
-#include "parse.h"
-#include "profile.h"
-#include "rng.h"
-#include "roadfit.h"
-#include "roadspec.h"
-#include "synth.h"
+#include "base/fftplan.h"
+#include "lang/interp.h"
+#include "road/isocoh.h"
+#include "lang/parse.h"
+#include "profile/profile.h"
+#include "base/rng.h"
+#include "road/roadfit.h"
+#include "road/roadspec.h"
+#include "road/synth.h"
 
 #define PI 3.14159265358979323846
 

@@ -1,10 +1,10 @@
-/* test_units.c - units and quantities (src/units.c). */
+/* test_units.c - units and quantities (src/base/units.c). */
 #include "../lib/ptest.h"
 
 #include <stdlib.h>
 
-#include "status.h"
-#include "units.h"
+#include "base/status.h"
+#include "base/units.h"
 
 static double q(const char *t, pv_qkind k)
 {

@@ -8,8 +8,8 @@
 #include <unistd.h>
 
 #include "../lib/ptest.h"
-#include "vehicle.h"
-#include "vehobj.h"
+#include "vehicle/vehicle.h"
+#include "vehicle/vehobj.h"
 
 #define PI 3.14159265358979323846
 

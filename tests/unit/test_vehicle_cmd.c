@@ -8,8 +8,8 @@
 #include <string.h>
 
 #include "../lib/ptest.h"
-#include "interp.h"
-#include "specobj.h"
+#include "lang/interp.h"
+#include "spectrum/specobj.h"
 
 static void sink(void *u, const char *t, size_t n)
 {

@@ -8,7 +8,7 @@
 #include <string.h>
 
 #include "../lib/ptest.h"
-#include "vehicle.h"
+#include "vehicle/vehicle.h"
 
 #define PI 3.14159265358979323846
 

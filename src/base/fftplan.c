@@ -1,0 +1,112 @@
+/* fftplan.c - FFTW plan cache (FFTW manual, "New-array Execute Functions":
+ * a plan may be applied to other arrays of the same size and alignment). */
+#include "base/fftplan.h"
+
+#include <fftw3.h>
+#include <stdlib.h>
+
+typedef struct plan {
+	size_t n;
+	int kind;  /* 0 r2c, 1 c2r */
+	fftw_plan p;
+	struct plan *next;
+} plan;
+
+static plan *plans;
+
+double *pv_fft_alloc_real(size_t n)
+{
+	return fftw_alloc_real(n ? n : 1);
+}
+
+double complex *pv_fft_alloc_complex(size_t n)
+{
+	return (double complex *)fftw_alloc_complex(n ? n : 1);
+}
+
+void pv_fft_free(void *p)
+{
+	fftw_free(p);
+}
+
+/* Plans are made on scratch arrays, never on the caller's data: planning
+ * may overwrite its arrays. */
+static fftw_plan get(size_t n, int kind)
+{
+	plan *q;
+	double *r;
+	fftw_complex *a;
+	fftw_plan p = NULL;
+	for (q = plans; q; q = q->next)
+		if (q->n == n && q->kind == kind)
+			return q->p;
+	if (n == 0 || n > (size_t)1 << 30)
+		return NULL;
+	q = malloc(sizeof *q);
+	if (!q)
+		return NULL;
+	a = fftw_alloc_complex(n / 2 + 1);
+	r = fftw_alloc_real(n);
+	if (a && r)
+		p = kind == 0 ? fftw_plan_dft_r2c_1d((int)n, r, a, FFTW_ESTIMATE)
+			      : fftw_plan_dft_c2r_1d((int)n, a, r, FFTW_ESTIMATE);
+	fftw_free(r);
+	fftw_free(a);
+	if (!p) {
+		free(q);
+		return NULL;
+	}
+	q->n = n;
+	q->kind = kind;
+	q->p = p;
+	q->next = plans;
+	plans = q;
+	return p;
+}
+
+int pv_fft_r2c(size_t n, double *in, double complex *out)
+{
+	fftw_plan p = get(n, 0);
+	if (!p)
+		return -1;
+	fftw_execute_dft_r2c(p, in, (fftw_complex *)out);
+	return 0;
+}
+
+int pv_fft_c2r(size_t n, double complex *in, double *out)
+{
+	fftw_plan p = get(n, 1);
+	if (!p)
+		return -1;
+	fftw_execute_dft_c2r(p, (fftw_complex *)in, out);
+	return 0;
+}
+
+size_t pv_fft_good_size(size_t n)
+{
+	size_t m;
+	if (n <= 1)
+		return 1;
+	for (m = n;; m++) {
+		size_t k = m;
+		while (k % 2 == 0)
+			k /= 2;
+		while (k % 3 == 0)
+			k /= 3;
+		while (k % 5 == 0)
+			k /= 5;
+		if (k == 1)
+			return m;
+	}
+}
+
+void pv_fft_cleanup(void)
+{
+	while (plans) {
+		plan *q = plans->next;
+		fftw_destroy_plan(plans->p);
+		free(plans);
+		plans = q;
+	}
+	fftw_cleanup();
+}

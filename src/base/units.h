@@ -1,0 +1,60 @@
+/* units.h - physical quantities and the units pave accepts for them.
+ *
+ * Values inside pave are SI (DESIGN.md "Conventions"): m, m/s, Hz, c/m, kg,
+ * N/m, N s/m, kg m^2, m^3/cycle (road spectral density, one-sided), s, m/s^2,
+ * N, rad.  A value typed by a user or read from a file may carry a unit
+ * written straight after the number ("48km/h", "17.8kN/m", "28.4cm3");
+ * pv_quantity_parse() converts it to SI and checks that it is of the kind
+ * the caller wants.  A bare number is SI.
+ */
+#ifndef PV_UNITS_H
+#define PV_UNITS_H
+
+#include <stddef.h>
+
+#include "base/status.h"
+
+typedef enum {
+	PV_Q_NONE,     /* dimensionless: a plain number (or %) */
+	PV_Q_LENGTH,   /* m */
+	PV_Q_SPEED,    /* m/s */
+	PV_Q_FREQ,     /* Hz */
+	PV_Q_SPFREQ,   /* spatial frequency, cycles/m */
+	PV_Q_MASS,     /* kg */
+	PV_Q_STIFF,    /* N/m */
+	PV_Q_DAMP,     /* N s/m */
+	PV_Q_INERTIA,  /* kg m^2 */
+	PV_Q_PSD,      /* road spectral density, m^3/cycle */
+	PV_Q_TIME,     /* s */
+	PV_Q_ACCEL,    /* m/s^2 */
+	PV_Q_FORCE,    /* N */
+	PV_Q_ANGLE,    /* rad */
+	PV_Q_ANY,      /* accept any known unit (pv_quantity_parse reports it) */
+	PV_Q_COUNT
+} pv_qkind;
+
+/* Name of the quantity ("speed") and its SI unit as printed ("m/s"). */
+const char *pv_qkind_name(pv_qkind k);
+const char *pv_qkind_si(pv_qkind k);
+
+/* Append to buf (size n) the comma-separated list of units of kind k. */
+void pv_units_list(pv_qkind k, char *buf, size_t n);
+
+/* Look up a unit name.  On success sets *kind and *factor (SI per unit) and
+ * returns PV_OK.  nocase accepts "FT" for "ft" (used for file headers). */
+pv_status pv_unit_find(const char *unit, int nocase, pv_qkind *kind,
+		       double *factor);
+
+/* Parse a decimal number at the start of s (no locale, no hex, no inf/nan).
+ * Returns the number of characters used, 0 if s does not start with one. */
+size_t pv_number_scan(const char *s, double *v);
+
+/* Parse "NUMBER[UNIT]" as a quantity of kind want.  Errors (PV_EUNIT or
+ * PV_ESYNTAX) name the text and, for units, list the units of the kind.
+ * When want is PV_Q_ANY, *got receives the kind found (may be NULL
+ * otherwise). */
+pv_status pv_quantity_parse(const char *text, pv_qkind want, double *si,
+			    pv_qkind *got, pv_err *e);
+
+
+#endif

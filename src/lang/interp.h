@@ -1,0 +1,72 @@
+/* interp.h - the interpreter context and the execution of one statement.
+ *
+ * A pv_ctx holds the workspace, the settings, the text the running statement
+ * prints, and the front end's hooks (where text and errors go).  pv_exec()
+ * runs one parsed statement: it looks the command up in the table, checks
+ * arity, keys and argument kinds, calls the handler, and only if that
+ * succeeds stores the new object (as NAME or `ans`) and prints its summary.
+ * A statement that fails changes nothing.
+ */
+#ifndef PV_INTERP_H
+#define PV_INTERP_H
+
+#include "base/buf.h"
+#include "lang/commands.h"
+#include "lang/workspace.h"
+
+typedef struct pv_settings {
+	int digits;           /* significant digits of printed numbers */
+	double level;         /* default confidence level of spectra */
+	int width, height;    /* plot size in characters, script mode */
+	unsigned long seed;   /* default seed of random synthesis */
+	int echo;             /* echo each statement before its output */
+} pv_settings;
+
+struct pv_ctx {
+	pv_ws *ws;            /* owned */
+	pv_settings set;
+	pv_buf out;           /* text of the running statement */
+	/* front end hooks; write and report must be set */
+	void (*write)(void *user, const char *text, size_t n);
+	void (*report)(void *user, const pv_err *e, const char *line);
+	void (*journal)(void *user, const char *stmt); /* top level, may be NULL */
+	void *user;
+	/* where the input comes from (maintained by session.c) */
+	const char *file;     /* current source name ("-c", "<stdin>", path) */
+	int line;             /* current line */
+	char dir[1024];       /* directory of the current script, "" if none */
+	int depth;            /* `source` nesting */
+	int keep_going;       /* -k: go on after errors */
+	int nfail;            /* statements that failed */
+	int quit;             /* `quit` was run */
+	char last[64];        /* name of the newest object made */
+};
+
+/* A context with an empty workspace and default settings, or NULL.  The
+ * caller sets write and report. */
+pv_ctx *pv_ctx_new(void);
+void pv_ctx_free(pv_ctx *c);
+
+/* Run one statement.  On failure e is filled; nothing is stored. */
+pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e);
+
+/* Append text to the running statement's output. */
+void pv_out(pv_ctx *c, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+/* Append a number in the house format with the current digits. */
+void pv_outnum(pv_ctx *c, double v);
+/* Send text to the front end now (used by the session loop). */
+void pv_emit(pv_ctx *c, const char *text, size_t n);
+
+/* The object named by positional argument i (checked by pv_exec). */
+const pv_obj *pv_arg_obj(const pv_ctx *c, const pv_stmt *s, int i);
+
+/* Resolve a file name for reading: as given if it exists (or is absolute),
+ * else relative to the directory of the running script. */
+void pv_resolve_path(const pv_ctx *c, const char *path, char *out, size_t n);
+
+/* "NAME.FIELD" -> the field, or an error naming what is missing. */
+pv_status pv_lookup_field(const pv_ctx *c, const char *ref,
+			  const pv_field **f, pv_err *e);
+
+#endif

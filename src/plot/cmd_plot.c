@@ -1,0 +1,281 @@
+/* cmd_plot.c - plots and the workbench's commands: plot, record,
+ * screendump (issue 5).  `plot` draws through plotobj.c; in a script it
+ * prints the canvas (c->set.width x c->set.height), in the workbench it
+ * hands the request to the plot pane (frontend.h); output= writes a file
+ * in either case.  record and screendump need an interactive front end. */
+#include <stdio.h>
+#include <string.h>
+
+#include "lang/args.h"
+#include "shell/frontend.h"
+#include "lang/interp.h"
+#include "plot/plotobj.h"
+#include "base/textfile.h"
+#include "base/units.h"
+
+#define scale_words pv_plot_scales
+#define PLOT_USAGE "plot OBJ... [loglog|logx|logy|linear] [x=a:b] [y=a:b] " \
+		   "[title=] [output=FILE]"
+
+static pv_status at(pv_err *e, const pv_word *w)
+{
+	pv_err_at(e, w->col, w->len > 0 ? w->len : 1);
+	return e->code;
+}
+
+/* One positional word: a scale word or a source NAME[.COLUMN]. */
+static pv_status plot_word(const pv_ctx *c, const pv_word *w, pv_plotreq *rq,
+			   pv_err *e)
+{
+	int k = pv_keyword_find(scale_words, w->text);
+	char name[96];
+	const char *dot;
+	if (k >= 0) {
+		if (rq->scale != PV_PLOT_AUTO) {
+			pv_err_set(e, PV_EARG, "'%s': one scale only (loglog, "
+				   "logx, logy or linear)", w->text);
+			return at(e, w);
+		}
+		rq->scale = scale_words[k].value;
+		return PV_OK;
+	}
+	if (rq->n >= PV_PLOT_MAXSRC) {
+		pv_err_set(e, PV_EARG, "at most %d objects in one plot",
+			   PV_PLOT_MAXSRC);
+		return at(e, w);
+	}
+	dot = strchr(w->text, '.');
+	snprintf(name, sizeof name, "%.*s",
+		 dot ? (int)(dot - w->text) : (int)strlen(w->text), w->text);
+	if (!pv_ws_get(c->ws, name)) {
+		pv_err_set(e, PV_ENOTFOUND, "no object named '%s'", name);
+		return at(e, w);
+	}
+	if (strlen(w->text) >= sizeof rq->src[0]) {
+		pv_err_set(e, PV_EARG, "'%s': name too long", w->text);
+		return at(e, w);
+	}
+	snprintf(rq->src[rq->n++], sizeof rq->src[0], "%s", w->text);
+	return PV_OK;
+}
+
+static pv_status parse_plot(const pv_ctx *c, const pv_stmt *s, pv_plotreq *rq,
+			    pv_err *e)
+{
+	int i;
+	const char *t;
+	memset(rq, 0, sizeof *rq);
+	for (i = 0; i < s->nargs; i++)
+		if (plot_word(c, &s->args[i], rq, e) != PV_OK)
+			return e->code;
+	if (rq->n == 0) {
+		pv_err_set(e, PV_EARG, "'plot' needs an object to plot; usage: "
+			   PLOT_USAGE);
+		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
+		return PV_EARG;
+	}
+	if (pv_key_range(s, "x", PV_Q_ANY, &rq->x0, &rq->x1, &rq->xfixed, e) ||
+	    pv_key_range(s, "y", PV_Q_ANY, &rq->y0, &rq->y1, &rq->yfixed, e))
+		return e->code;
+	t = pv_key_str(s, "title", NULL);
+	if (t) {
+		rq->has_title = 1;
+		snprintf(rq->title, sizeof rq->title, "%s", t);
+	}
+	return PV_OK;
+}
+
+/* The unit written on either end of x= or y= must be that of the axis
+ * (a bare number is SI). */
+static pv_status range_unit(const pv_stmt *s, const char *key,
+			    const char *unit, pv_err *e)
+{
+	const pv_word *w;
+	const char *p;
+	if (!pv_stmt_key(s, key, &w))
+		return PV_OK;
+	for (p = w->text; *p;) {
+		double v;
+		size_t n = pv_number_scan(p, &v);
+		char u[64];
+		size_t m = 0;
+		pv_qkind k;
+		double f;
+		p += n;
+		while (p[m] && p[m] != ':' && m + 1 < sizeof u) {
+			u[m] = p[m];
+			m++;
+		}
+		u[m] = '\0';
+		p += m;
+		if (*p == ':')
+			p++;
+		if (!u[0] || pv_unit_find(u, 0, &k, &f) != PV_OK)
+			continue; /* no unit, or already refused by the reader */
+		if (strcmp(pv_qkind_si(k), unit) != 0) {
+			pv_err_set(e, PV_EUNIT, "%s=%s: the %s axis is in %s, not "
+				   "in %s (a %s)", key, w->text, key,
+				   unit[0] ? unit : "plain numbers", u,
+				   pv_qkind_name(k));
+			pv_err_at(e, w->vcol, (int)strlen(w->text));
+			return PV_EUNIT;
+		}
+	}
+	return PV_OK;
+}
+
+/* The error of pv_objplot_build or of the data, with the caret on the
+ * key of a bad range, else on the first source word. */
+static pv_status plot_error(const pv_stmt *s, pv_err *e)
+{
+	const pv_word *w;
+	int i;
+	if ((e->msg[0] == 'x' || e->msg[0] == 'y') && e->msg[1] == '=') {
+		char key[2] = {e->msg[0], '\0'};
+		if (pv_stmt_key(s, key, &w)) {
+			pv_err_at(e, w->vcol, (int)strlen(w->text));
+			return e->code;
+		}
+	}
+	for (i = 0; i < s->nargs; i++)
+		if (pv_keyword_find(scale_words, s->args[i].text) < 0)
+			return at(e, &s->args[i]);
+	return e->code;
+}
+
+static pv_status write_text(pv_ctx *c, const pv_objplot *op, const char *path,
+			    pv_err *e)
+{
+	pv_canvas *cv = pv_canvas_new(c->set.width, c->set.height);
+	pv_buf b;
+	pv_status rc;
+	if (!cv)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	rc = pv_plot_render(&op->p, cv, e);
+	if (rc == PV_OK) {
+		pv_buf_init(&b);
+		pv_canvas_text(cv, &b);
+		if (path)
+			rc = pv_file_write_buf(path, &b, e);
+		else
+			pv_out(c, "%s", b.s);
+		pv_buf_release(&b);
+	}
+	pv_canvas_free(cv);
+	return rc;
+}
+
+static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
+			     const pv_word *w, pv_err *e)
+{
+	const char *path = w->text;
+	pv_status rc;
+	if (pv_path_has_suffix(path, ".txt"))
+		rc = write_text(c, op, path, e);
+	else if (pv_path_has_suffix(path, ".png") || pv_path_has_suffix(path, ".svg") ||
+		 pv_path_has_suffix(path, ".pdf"))
+		rc = pv_plot_image(&op->p, path, e);
+	else
+		rc = pv_err_set(e, PV_EARG, "output=%s: expected a file name "
+				"ending in .txt, .png, .svg or .pdf", path);
+	if (rc != PV_OK) {
+		pv_err_at(e, w->vcol, (int)strlen(path) ? (int)strlen(path) : 1);
+		return rc;
+	}
+	pv_out(c, "plot written to %s\n", path);
+	return PV_OK;
+}
+
+static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	pv_plotreq rq;
+	pv_objplot op;
+	const pv_word *ow = NULL;
+	const pv_frontend *fe = pv_frontend_get(c);
+	double a, b, y0, y1;
+	(void)made;
+	if (parse_plot(c, s, &rq, e) != PV_OK)
+		return e->code;
+	if (pv_objplot_build(&op, c->ws, &rq, e) != PV_OK)
+		return plot_error(s, e);
+	if ((op.xunit && range_unit(s, "x", op.xunit, e)) ||
+	    (op.yunit && range_unit(s, "y", op.yunit, e)))
+		return e->code;
+	if (pv_plot_limits(&op.p, &a, &b, &y0, &y1, e) != PV_OK)
+		return plot_error(s, e);
+	if (pv_stmt_key(s, "output", &ow))
+		return plot_output(c, &op, ow, e);
+	if (fe && fe->show_plot)
+		return fe->show_plot(fe->user, &rq, e);
+	return write_text(c, &op, NULL, e);
+}
+
+static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			    pv_err *e)
+{
+	const pv_frontend *fe = pv_frontend_get(c);
+	pv_buf b;
+	pv_status rc;
+	(void)made;
+	if (!fe || !fe->journal)
+		return pv_err_set(e, PV_EARG, "'record' keeps what was typed in "
+				  "the workbench or at the --line prompt; a "
+				  "script is its own record");
+	pv_journal_settle(fe->journal, c);
+	pv_buf_init(&b);
+	pv_journal_script(fe->journal, &b);
+	rc = pv_file_write_buf(s->args[0].text, &b, e);
+	pv_buf_release(&b);
+	if (rc != PV_OK)
+		return at(e, &s->args[0]);
+	pv_out(c, "session recorded to %s\n", s->args[0].text);
+	return PV_OK;
+}
+
+static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+				pv_err *e)
+{
+	const pv_frontend *fe = pv_frontend_get(c);
+	(void)made;
+	if (!fe || !fe->screendump)
+		return pv_err_set(e, PV_EARG, "'screendump' writes the "
+				  "workbench's screen; there is none in a "
+				  "script (plot prints its canvas instead)");
+	if (fe->screendump(fe->user, s->args[0].text, e) != PV_OK)
+		return at(e, &s->args[0]);
+	pv_out(c, "screen written to %s\n", s->args[0].text);
+	return PV_OK;
+}
+
+static const pv_keyspec plot_keys[] = {
+	{"x", NULL}, {"y", NULL}, {"title", NULL}, {"output", NULL},
+	{NULL, NULL}};
+
+const pv_cmd pv_cmds_plot[] = {
+	{"plot", cmd_plot, 1, -1, "w", plot_keys, 0, PLOT_USAGE,
+	 "plot objects or columns as text (or an image)",
+	 "Draws each OBJ (an object, or one column of it written "
+	 "OBJ.COLUMN) against its abscissa: spectra and responses log-log "
+	 "with their confidence band (columns lower and upper), profiles and "
+	 "signals on linear axes, functions and tables on a log frequency axis "
+	 "when their abscissa is n or f. loglog, logx, logy and linear choose "
+	 "the axes; x= and y= give the ranges (units allowed, e.g. "
+	 "x=0.01:10c/m); title= the title. In a script the plot is printed, "
+	 "set width and set height giving its size; in the workbench it is "
+	 "shown in the plot pane. output=FILE.txt writes the text, "
+	 "output=FILE.png, .svg or .pdf an image (when pave was built with "
+	 "cairo)."},
+	{"record", cmd_record, 1, 1, "w", NULL, 0, "record FILE",
+	 "save the statements of this session as a script",
+	 "Writes every statement typed in this interactive session (the "
+	 "workbench or --line) that succeeded, in order, to FILE, a session "
+	 "file that replays the work: pave FILE. quit, record and screendump "
+	 "are left out."},
+	{"screendump", cmd_screendump, 1, 1, "w", NULL, 0, "screendump FILE",
+	 "write the workbench's screen as text",
+	 "Writes the visible screen of the workbench to FILE as plain text, "
+	 "one line per screen row (trailing blanks removed), for tests and "
+	 "reports."},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+};

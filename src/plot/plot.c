@@ -1,0 +1,394 @@
+/* plot.c - the text plot engine's drawing: the layout of the canvas,
+ * axes, curves along their lines, bands, the legend and the title (see
+ * plot.h for the rules; ranges and ticks are in plot_axes.c). */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "plot/plot_int.h"
+
+
+char pv_plot_marker(int k)
+{
+	static const char m[] = "*+ox#@%=";
+	return m[(k < 0 ? -k : k) % (int)(sizeof m - 1)];
+}
+
+/* Geometry of one render. */
+typedef struct frame {
+	int px0, px1, py0, py1;  /* plotting area, cells, inclusive */
+	double tx0, tx1, ty0, ty1; /* its transformed ranges */
+	pv_scale xs, ys;
+} frame;
+
+static double fcol(const frame *f, double x)
+{
+	return pv_plot_map(f->xs, x, f->tx0, f->tx1, f->px0, f->px1);
+}
+
+static double frow(const frame *f, double y)
+{
+	return pv_plot_map(f->ys, y, f->ty0, f->ty1, f->py1, f->py0);
+}
+
+static int cell(double v)
+{
+	return (int)floor(v + 0.5);
+}
+
+/* Liang-Barsky: clip the segment to the area (half a cell around it, less
+ * on the far sides, where a half rounds up into the next cell); returns 0
+ * when nothing is left. */
+#define HALF (0.5 - 1e-6)
+static int clip(const frame *f, double *x0, double *y0, double *x1,
+		double *y1)
+{
+	double dx = *x1 - *x0, dy = *y1 - *y0, a = 0, b = 1;
+	double p[4], q[4];
+	int i;
+	p[0] = -dx; q[0] = *x0 - (f->px0 - 0.5);
+	p[1] = dx;  q[1] = (f->px1 + HALF) - *x0;
+	p[2] = -dy; q[2] = *y0 - (f->py0 - 0.5);
+	p[3] = dy;  q[3] = (f->py1 + HALF) - *y0;
+	for (i = 0; i < 4; i++) {
+		if (p[i] == 0) {
+			if (q[i] < 0)
+				return 0;
+			continue;
+		}
+		{
+			double r = q[i] / p[i];
+			if (p[i] < 0 && r > a)
+				a = r;
+			if (p[i] > 0 && r < b)
+				b = r;
+		}
+	}
+	if (a > b)
+		return 0;
+	*x1 = *x0 + b * dx;
+	*y1 = *y0 + b * dy;
+	*x0 = *x0 + a * dx;
+	*y0 = *y0 + a * dy;
+	return 1;
+}
+
+/* The cells along the exact segment: one per column (or per row when it is
+ * steep), each the nearest to the line at that column's centre. */
+static void segment(pv_canvas *cv, double x0, double y0, double x1,
+		    double y1, char m, int attr)
+{
+	double dx = x1 - x0, dy = y1 - y0;
+	int steep = fabs(dy) > fabs(dx), i, a, b;
+	double u0 = steep ? y0 : x0, u1 = steep ? y1 : x1;
+	double du = steep ? dy : dx;
+	a = cell(u0 < u1 ? u0 : u1);
+	b = cell(u0 < u1 ? u1 : u0);
+	for (i = a; i <= b; i++) {
+		double t = du == 0 ? 0 : (i - u0) / du, v;
+		if (t < 0)
+			t = 0;
+		if (t > 1)
+			t = 1;
+		v = steep ? x0 + t * dx : y0 + t * dy;
+		if (steep)
+			pv_canvas_put(cv, cell(v), i, m, attr);
+		else
+			pv_canvas_put(cv, i, cell(v), m, attr);
+	}
+}
+
+static int in_area(const frame *f, int x, int y)
+{
+	return x >= f->px0 && x <= f->px1 && y >= f->py0 && y <= f->py1;
+}
+
+static void draw_curve(pv_canvas *cv, const frame *f, const pv_series *s,
+		       char m, int attr)
+{
+	size_t i;
+	int have = 0;
+	double px = 0, py = 0;
+	for (i = 0; i < s->n; i++) {
+		double x = pv_plot_x(s, i), y = s->y[i], cx, cy;
+		if (!pv_plot_usable(f->xs, x) || !pv_plot_usable(f->ys, y)) {
+			have = 0;
+			continue;
+		}
+		cx = fcol(f, x);
+		cy = frow(f, y);
+		if (have) {
+			double a = px, b = py, c = cx, d = cy;
+			if (clip(f, &a, &b, &c, &d))
+				segment(cv, a, b, c, d, m, attr);
+		}
+		if (in_area(f, cell(cx), cell(cy)))
+			pv_canvas_put(cv, cell(cx), cell(cy), m, attr);
+		px = cx;
+		py = cy;
+		have = 1;
+	}
+}
+
+/* The band's rows at one column between points a and b (transformed
+ * values interpolated linearly, as the curve is drawn). */
+static void band_column(pv_canvas *cv, const frame *f, int col, double r0,
+			double r1)
+{
+	int y, ya = cell(r0 < r1 ? r0 : r1), yb = cell(r0 < r1 ? r1 : r0);
+	if (ya < f->py0)
+		ya = f->py0;
+	if (yb > f->py1)
+		yb = f->py1;
+	for (y = ya; y <= yb; y++)
+		pv_canvas_put(cv, col, y, PV_PLOT_BANDCHAR, PV_CA_BAND);
+}
+
+/* Row of a band edge; a lower edge that a log axis cannot show lies at the
+ * bottom of the area.  Returns 0 when the edge cannot be drawn. */
+static int band_row(const frame *f, double v, int lower, double *r)
+{
+	if (pv_plot_usable(f->ys, v)) {
+		*r = frow(f, v);
+		return 1;
+	}
+	if (lower && isfinite(v)) {
+		*r = f->py1 + 0.5;
+		return 1;
+	}
+	return 0;
+}
+
+static void draw_band(pv_canvas *cv, const frame *f, const pv_series *s)
+{
+	size_t i;
+	int have = 0;
+	double pc = 0, plo = 0, phi = 0;
+	for (i = 0; i < s->n; i++) {
+		double x = pv_plot_x(s, i), c, rlo, rhi;
+		int col, c0, c1;
+		if (!pv_plot_usable(f->xs, x) || !band_row(f, s->lo[i], 1, &rlo) ||
+		    !band_row(f, s->hi[i], 0, &rhi)) {
+			have = 0;
+			continue;
+		}
+		c = fcol(f, x);
+		if (!have) {
+			col = cell(c);
+			if (col >= f->px0 && col <= f->px1)
+				band_column(cv, f, col, rlo, rhi);
+		} else {
+			c0 = (int)ceil(pc < c ? pc : c);
+			c1 = (int)floor(pc < c ? c : pc);
+			if (c0 < f->px0)
+				c0 = f->px0;
+			if (c1 > f->px1)
+				c1 = f->px1;
+			for (col = c0; col <= c1; col++) {
+				double u = c == pc ? 1 : (col - pc) / (c - pc);
+				band_column(cv, f, col, plo + u * (rlo - plo),
+					    phi + u * (rhi - phi));
+			}
+		}
+		pc = c;
+		plo = rlo;
+		phi = rhi;
+		have = 1;
+	}
+}
+
+/* Legend entries packed into lines of width w: returns the number of
+ * lines; draws them from row y when draw is set.  The x label goes at the
+ * right of the last line when it fits, else on a line of its own. */
+static int legend(pv_canvas *cv, const pv_plot *p, int w, int y, int draw)
+{
+	int k, curve = 0, x = 0, lines = 0, used = 0;
+	const char *xl = p->x.label ? p->x.label : "";
+	int xlw = (int)strlen(xl);
+	for (k = 0; k < p->ns; k++) {
+		const pv_series *s = &p->s[k];
+		char m = s->band ? PV_PLOT_BANDCHAR
+				 : (s->marker ? s->marker : pv_plot_marker(curve));
+		int attr = s->band ? PV_CA_BAND : PV_CA_SERIES + curve % PV_CA_NSERIES;
+		int len;
+		if (!s->band)
+			curve++;
+		if (!s->label)
+			continue;
+		len = 2 + (int)strlen(s->label);
+		if (used && x + 3 + len > w) {
+			lines++;
+			x = 0;
+			used = 0;
+		}
+		if (used)
+			x += 3;
+		if (draw) {
+			pv_canvas_put(cv, x, y + lines, m, attr);
+			pv_canvas_str(cv, x + 2, y + lines, s->label, PV_CA_LABEL);
+		}
+		x += len;
+		used = 1;
+	}
+	if (used && xlw && x + 3 + xlw > w) {
+		lines++;
+		used = 0;
+	}
+	if (used || xlw) {
+		if (draw && xlw)
+			pv_canvas_str(cv, w - xlw < 0 ? 0 : w - xlw, y + lines,
+				      xl, PV_CA_LABEL);
+		lines++;
+	}
+	return lines;
+}
+
+static void draw_yaxis(pv_canvas *cv, const frame *f, const double *t,
+		       int nt, char lab[][32], int ax)
+{
+	int i, y;
+	for (y = f->py0; y <= f->py1; y++)
+		pv_canvas_put(cv, ax, y, '|', PV_CA_AXIS);
+	for (i = 0; i < nt; i++) {
+		int r = cell(frow(f, t[i]));
+		if (r < f->py0 || r > f->py1)
+			continue;
+		pv_canvas_put(cv, ax, r, '+', PV_CA_AXIS);
+		pv_canvas_str(cv, ax - (int)strlen(lab[i]), r, lab[i],
+			      PV_CA_LABEL);
+	}
+}
+
+static void draw_xaxis(pv_canvas *cv, const frame *f, const double *t,
+		       int nt, char lab[][32], int ax)
+{
+	int i, x, right = -2, y = f->py1 + 1;
+	for (x = ax + 1; x <= f->px1; x++)
+		pv_canvas_put(cv, x, y, '-', PV_CA_AXIS);
+	pv_canvas_put(cv, ax, y, '+', PV_CA_AXIS);
+	for (i = 0; i < nt; i++) {
+		int c = cell(fcol(f, t[i])), len = (int)strlen(lab[i]);
+		int at = c - (len - 1) / 2;
+		if (c < f->px0 || c > f->px1)
+			continue;
+		pv_canvas_put(cv, c, y, '+', PV_CA_AXIS);
+		if (at + len > cv->w)
+			at = cv->w - len;
+		if (at < 0)
+			at = 0;
+		if (at <= right + 1)
+			continue; /* would touch the previous label */
+		pv_canvas_str(cv, at, y + 1, lab[i], PV_CA_LABEL);
+		right = at + len - 1;
+	}
+}
+
+static int label_width(char lab[][32], int n)
+{
+	int i, w = 0;
+	for (i = 0; i < n; i++)
+		if ((int)strlen(lab[i]) > w)
+			w = (int)strlen(lab[i]);
+	return w;
+}
+
+static void make_labels(pv_scale sc, const double *t, int n, char lab[][32])
+{
+	int i;
+	double step = n > 1 ? t[1] - t[0] : 0;
+	for (i = 0; i < n; i++)
+		pv_plot_ticklabel(t[i], sc == PV_SCALE_LOG ? 0 : step, sc,
+				  lab[i], 32);
+}
+
+/* Rows above the area: title and y label share a row when both fit. */
+static int draw_top(pv_canvas *cv, const pv_plot *p, int draw)
+{
+	const char *t = p->title && p->title[0] ? p->title : NULL;
+	const char *yl = p->y.label && p->y.label[0] ? p->y.label : NULL;
+	int w = cv->w, tl = t ? (int)strlen(t) : 0, yw = yl ? (int)strlen(yl) : 0;
+	int tx = tl >= w ? 0 : (w - tl) / 2, row = 0;
+	if (t) {
+		if (draw) {
+			pv_canvas_str(cv, tx, 0, t, PV_CA_TITLE);
+			if (tl > w) /* cut: say so */
+				pv_canvas_str(cv, w - 3, 0, "...", PV_CA_TITLE);
+		}
+		row = 1;
+		if (yl && yw + 2 <= tx)
+			row = 0;
+	}
+	if (yl && draw)
+		pv_canvas_str(cv, 0, row, yl, PV_CA_LABEL);
+	return (t || yl) ? row + 1 : 0;
+}
+
+pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
+{
+	frame f;
+	double xlo, xhi, ylo, yhi, xt[PV_PLOT_MAXTICKS], yt[PV_PLOT_MAXTICKS];
+	char xl[PV_PLOT_MAXTICKS][32], yl[PV_PLOT_MAXTICKS][32];
+	int top, nbot, nxt, nyt, ax, k, curve = 0, lw, ph;
+
+	pv_canvas_clear(cv);
+	if (cv->w < PV_PLOT_MINW || cv->h < PV_PLOT_MINH)
+		return pv_err_set(e, PV_EARG, "a plot needs at least %dx%d "
+				  "characters, got %dx%d", PV_PLOT_MINW,
+				  PV_PLOT_MINH, cv->w, cv->h);
+	if (pv_plot_limits(p, &xlo, &xhi, &ylo, &yhi, e) != PV_OK)
+		return e->code;
+	top = draw_top(cv, p, 0);
+	nbot = 1 + legend(cv, p, cv->w, 0, 0);
+	f.py0 = top;
+	f.py1 = cv->h - nbot - 2;
+	ph = f.py1 - f.py0 + 1;
+	if (ph < 3)
+		return pv_err_set(e, PV_EARG, "a plot of %dx%d characters has no "
+				  "room left for its area (a shorter legend or "
+				  "title?)", cv->w, cv->h);
+	nyt = pv_plot_ticks(p->y.scale, ylo, yhi, ph / 3 + 1, yt);
+	make_labels(p->y.scale, yt, nyt, yl);
+	lw = label_width(yl, nyt);
+	ax = lw;
+	f.px0 = ax + 1;
+	f.px1 = cv->w - 3;
+	if (f.px1 - f.px0 < 10)
+		return pv_err_set(e, PV_EARG, "a plot of %dx%d characters has no "
+				  "room left for its area", cv->w, cv->h);
+	nxt = pv_plot_ticks(p->x.scale, xlo, xhi, (f.px1 - f.px0) / 6 + 1, xt);
+	make_labels(p->x.scale, xt, nxt, xl);
+	{
+		int allowed = (f.px1 - f.px0 + 1) / (label_width(xl, nxt) + 2);
+		if (allowed < 2)
+			allowed = 2;
+		if (nxt > allowed) {
+			nxt = pv_plot_ticks(p->x.scale, xlo, xhi, allowed, xt);
+			make_labels(p->x.scale, xt, nxt, xl);
+		}
+	}
+	f.xs = p->x.scale;
+	f.ys = p->y.scale;
+	f.tx0 = pv_plot_tr(f.xs, xlo);
+	f.tx1 = pv_plot_tr(f.xs, xhi);
+	f.ty0 = pv_plot_tr(f.ys, ylo);
+	f.ty1 = pv_plot_tr(f.ys, yhi);
+
+	draw_top(cv, p, 1);
+	draw_yaxis(cv, &f, yt, nyt, yl, ax);
+	draw_xaxis(cv, &f, xt, nxt, xl, ax);
+	for (k = 0; k < p->ns; k++)
+		if (p->s[k].band && p->s[k].lo && p->s[k].hi)
+			draw_band(cv, &f, &p->s[k]);
+	for (k = 0; k < p->ns; k++) {
+		const pv_series *s = &p->s[k];
+		if (s->band)
+			continue;
+		if (s->y)
+			draw_curve(cv, &f, s,
+				   s->marker ? s->marker : pv_plot_marker(curve),
+				   PV_CA_SERIES + curve % PV_CA_NSERIES);
+		curve++;
+	}
+	legend(cv, p, cv->w, f.py1 + 3, 1);
+	return PV_OK;
+}

@@ -1,0 +1,102 @@
+/* plot.h - the plot engine: series of (x, y) points, confidence bands,
+ * linear or logarithmic axes, ticks, labels, a legend and a title, drawn
+ * into a text canvas (canvas.h).  No terminal calls and no objects here:
+ * plain arrays in, characters out.  plotobj.h turns workspace objects into
+ * a pv_plot; plot_cairo.c draws the same pv_plot as an image.
+ *
+ * Layout of the canvas, top to bottom: the title (centred, when there is
+ * one), the y-axis label, the plotting area with the y tick labels on its
+ * left, the x axis with its tick labels, then a line with the legend on the
+ * left and the x-axis label on the right (more lines when the legend needs
+ * them).
+ *
+ * Ticks of a log axis are at decades (10^k), thinned to every second,
+ * third ... decade when there is no room, and at 1-2-5 steps when the
+ * range holds at most two decades (and they fit); ticks of a linear axis
+ * are at 1-2-5 steps.  Automatic ranges cover every finite point of the
+ * curves that can be shown (bands are cut at the edges, so a wide band
+ * never squeezes its curve), widened to whole decades on a log axis; a
+ * linear abscissa spans the data exactly, a linear ordinate is rounded out
+ * to 1-2-5 steps of about a tenth of its span.
+ *
+ * Points that cannot be shown (not finite, <= 0 on a log axis) break the
+ * line; lines running out of a given range are cut at its edge.  Curves are
+ * drawn with their marker along the line joining the points (the cell
+ * nearest the line at each column), so a dense curve reads as a trace.
+ *
+ * Usage: fill a pv_plot (its series borrow their arrays), make a canvas,
+ * call pv_plot_render(), print pv_canvas_text().
+ */
+#ifndef PV_PLOT_H
+#define PV_PLOT_H
+
+#include <stddef.h>
+
+#include "base/canvas.h"
+#include "base/status.h"
+
+typedef enum { PV_SCALE_LIN, PV_SCALE_LOG } pv_scale;
+
+/* One curve, or (band set) the region between lo and hi. */
+typedef struct pv_series {
+	const double *x;      /* n abscissae; NULL: x0 + i dx; borrowed */
+	double x0, dx;        /* the implicit abscissae when x is NULL */
+	const double *y;      /* n ordinates (a curve); borrowed */
+	const double *lo, *hi;/* n lower and upper values (a band); borrowed */
+	size_t n;             /* number of points */
+	int band;             /* 1: a band (lo, hi), 0: a curve (y) */
+	const char *label;    /* legend text; borrowed; NULL: not listed */
+	char marker;          /* character drawn; 0: by curve number */
+} pv_series;
+
+typedef struct pv_axis {
+	pv_scale scale;       /* linear or log10 */
+	int fixed;            /* 1: use lo, hi as given */
+	double lo, hi;        /* the range (set by pv_plot_limits otherwise) */
+	const char *label;    /* e.g. "n [c/m]"; borrowed; may be NULL */
+} pv_axis;
+
+typedef struct pv_plot {
+	pv_axis x, y;
+	const char *title;    /* borrowed; NULL or "": none */
+	const pv_series *s;   /* ns series, drawn in order; borrowed */
+	int ns;
+} pv_plot;
+
+#define PV_PLOT_MINW 30   /* smallest canvas a plot is drawn on */
+#define PV_PLOT_MINH 8
+#define PV_PLOT_MAXTICKS 64
+
+/* The marker of curve number k (bands not counted): * + o x # @ ... */
+char pv_plot_marker(int k);
+/* The character that fills bands. */
+#define PV_PLOT_BANDCHAR '.'
+
+/* The x and y ranges the plot will use: the fixed ones as given, the
+ * others from the data as described above.  Fails (PV_EARG) when a fixed
+ * range is empty or not positive on a log axis, or when no point at all
+ * can be shown (the message says why). */
+pv_status pv_plot_limits(const pv_plot *p, double *xlo, double *xhi,
+			 double *ylo, double *yhi, pv_err *e);
+
+/* At most maxn (<= PV_PLOT_MAXTICKS) tick positions in [lo, hi] for a
+ * scale, into t; returns how many.  See the header comment for the rule. */
+int pv_plot_ticks(pv_scale sc, double lo, double hi, int maxn, double *t);
+/* Tick label text: decades as 0.01 ... 10000 or 1e-5, 1e5; linear ticks
+ * with as many decimals as the step needs.  step is the tick spacing (of
+ * a linear axis), or 0 on a log axis. */
+void pv_plot_ticklabel(double v, double step, pv_scale sc, char *buf,
+		       size_t n);
+
+/* Draw p into cv (cleared first).  Fails when the canvas is smaller than
+ * PV_PLOT_MINW x PV_PLOT_MINH or as pv_plot_limits does; cv is blank then. */
+pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e);
+
+/* Write p as an image: the format follows the suffix of path (.png,
+ * .svg or .pdf), 900 x 560 pixels or points.  Needs cairo (plot_cairo.c);
+ * without it returns PV_EARG saying so.  pv_plot_image_available() tells
+ * which. */
+pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e);
+int pv_plot_image_available(void);
+
+#endif

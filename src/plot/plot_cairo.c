@@ -1,0 +1,274 @@
+/* plot_cairo.c - a pv_plot drawn as an image with cairo (PNG, SVG, PDF):
+ * the same series, ranges and ticks as the text plot (plot.c), in vector
+ * form.  Built with cairo when configure found it (HAVE_CAIRO); otherwise
+ * pv_plot_image() explains that image export is not available. */
+#include "config.h"
+#include "plot/plot_int.h"
+#include "base/textfile.h"
+
+#include <string.h>
+
+#ifndef HAVE_CAIRO
+
+int pv_plot_image_available(void)
+{
+	return 0;
+}
+
+pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e)
+{
+	(void)p;
+	return pv_err_set(e, PV_EARG, "'%s': this pave was built without "
+			  "cairo, so it writes no images; use a .txt file, or "
+			  "install libcairo2-dev and run configure again", path);
+}
+
+#else
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <cairo.h>
+#include <stdio.h>
+
+#define IMG_W 900.0
+#define IMG_H 560.0
+#define ML 90.0   /* margins: left, right, top, bottom */
+#define MR 30.0
+#define MT 44.0
+#define MB 84.0
+
+int pv_plot_image_available(void)
+{
+	return 1;
+}
+
+typedef struct geom {
+	double x0, x1, y0, y1;      /* plotting area in device units */
+	double tx0, tx1, ty0, ty1;  /* transformed ranges */
+	pv_scale xs, ys;
+} geom;
+
+static const double palette[PV_CA_NSERIES][3] = {
+	{0.12, 0.35, 0.70}, {0.80, 0.25, 0.15}, {0.15, 0.55, 0.25},
+	{0.55, 0.25, 0.60}, {0.85, 0.55, 0.10}, {0.20, 0.60, 0.65}};
+
+static double gx(const geom *g, double x)
+{
+	return pv_plot_map(g->xs, x, g->tx0, g->tx1, g->x0, g->x1);
+}
+
+static double gy(const geom *g, double y)
+{
+	return pv_plot_map(g->ys, y, g->ty0, g->ty1, g->y1, g->y0);
+}
+
+static void text_at(cairo_t *cr, double x, double y, const char *t,
+		    double ax, double ay)
+{
+	cairo_text_extents_t te;
+	cairo_text_extents(cr, t, &te);
+	cairo_move_to(cr, x - ax * te.width - te.x_bearing,
+		      y + ay * te.height);
+	cairo_show_text(cr, t);
+}
+
+static void axes(cairo_t *cr, const pv_plot *p, const geom *g, double xlo,
+		 double xhi, double ylo, double yhi)
+{
+	double t[PV_PLOT_MAXTICKS];
+	char lab[32];
+	int n, i;
+	cairo_set_source_rgb(cr, 0, 0, 0);
+	cairo_set_line_width(cr, 1);
+	cairo_rectangle(cr, g->x0, g->y0, g->x1 - g->x0, g->y1 - g->y0);
+	cairo_stroke(cr);
+	cairo_set_font_size(cr, 12);
+	n = pv_plot_ticks(p->x.scale, xlo, xhi, 10, t);
+	for (i = 0; i < n; i++) {
+		double x = gx(g, t[i]);
+		pv_plot_ticklabel(t[i], n > 1 && p->x.scale == PV_SCALE_LIN
+				  ? t[1] - t[0] : 0, p->x.scale, lab, sizeof lab);
+		cairo_move_to(cr, x, g->y1);
+		cairo_line_to(cr, x, g->y1 - 6);
+		cairo_stroke(cr);
+		text_at(cr, x, g->y1 + 8, lab, 0.5, 1);
+	}
+	n = pv_plot_ticks(p->y.scale, ylo, yhi, 8, t);
+	for (i = 0; i < n; i++) {
+		double y = gy(g, t[i]);
+		pv_plot_ticklabel(t[i], n > 1 && p->y.scale == PV_SCALE_LIN
+				  ? t[1] - t[0] : 0, p->y.scale, lab, sizeof lab);
+		cairo_move_to(cr, g->x0, y);
+		cairo_line_to(cr, g->x0 + 6, y);
+		cairo_stroke(cr);
+		text_at(cr, g->x0 - 6, y, lab, 1, 0.5);
+	}
+	if (p->x.label)
+		text_at(cr, (g->x0 + g->x1) / 2, g->y1 + 30, p->x.label, 0.5, 1);
+	if (p->y.label)
+		text_at(cr, 8, g->y0 - 12, p->y.label, 0, 0);
+	if (p->title && p->title[0]) {
+		cairo_set_font_size(cr, 14);
+		text_at(cr, IMG_W / 2, 14, p->title, 0.5, 1);
+	}
+}
+
+static void band(cairo_t *cr, const geom *g, const pv_series *s)
+{
+	size_t i, j, start = 0;
+	int open = 0;
+	for (i = 0; i <= s->n; i++) {
+		int good = i < s->n && pv_plot_usable(g->xs, pv_plot_x(s, i)) &&
+			   pv_plot_usable(g->ys, s->hi[i]) && isfinite(s->lo[i]);
+		if (good && !open) {
+			start = i;
+			open = 1;
+		}
+		if (!good && open) {
+			for (j = start; j < i; j++)
+				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), gy(g, s->hi[j]));
+			for (j = i; j-- > start;) {
+				double y = pv_plot_usable(g->ys, s->lo[j]) ? gy(g, s->lo[j])
+								    : g->y1 + 1;
+				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), y);
+			}
+			cairo_close_path(cr);
+			open = 0;
+		}
+	}
+	cairo_set_source_rgba(cr, 0.3, 0.3, 0.3, 0.25);
+	cairo_fill(cr);
+}
+
+static void curve(cairo_t *cr, const geom *g, const pv_series *s, int k)
+{
+	size_t i;
+	int pen = 0;
+	for (i = 0; i < s->n; i++) {
+		double x = pv_plot_x(s, i), y = s->y[i];
+		if (!pv_plot_usable(g->xs, x) || !pv_plot_usable(g->ys, y)) {
+			pen = 0;
+			continue;
+		}
+		if (pen)
+			cairo_line_to(cr, gx(g, x), gy(g, y));
+		else
+			cairo_move_to(cr, gx(g, x), gy(g, y));
+		pen = 1;
+	}
+	cairo_set_source_rgb(cr, palette[k][0], palette[k][1], palette[k][2]);
+	cairo_set_line_width(cr, 1.4);
+	cairo_stroke(cr);
+}
+
+static void legend(cairo_t *cr, const pv_plot *p)
+{
+	double x = ML, y = IMG_H - 22;
+	int k, curvek = 0;
+	cairo_set_font_size(cr, 12);
+	for (k = 0; k < p->ns; k++) {
+		const pv_series *s = &p->s[k];
+		cairo_text_extents_t te;
+		int c = curvek % PV_CA_NSERIES;
+		if (!s->band)
+			curvek++;
+		if (!s->label)
+			continue;
+		if (s->band) {
+			cairo_set_source_rgba(cr, 0.3, 0.3, 0.3, 0.25);
+			cairo_rectangle(cr, x, y - 5, 22, 10);
+			cairo_fill(cr);
+		} else {
+			cairo_set_source_rgb(cr, palette[c][0], palette[c][1],
+					     palette[c][2]);
+			cairo_set_line_width(cr, 2);
+			cairo_move_to(cr, x, y);
+			cairo_line_to(cr, x + 22, y);
+			cairo_stroke(cr);
+		}
+		cairo_set_source_rgb(cr, 0, 0, 0);
+		text_at(cr, x + 28, y, s->label, 0, 0.5);
+		cairo_text_extents(cr, s->label, &te);
+		x += 28 + te.x_advance + 24;
+	}
+}
+
+static void draw(cairo_t *cr, const pv_plot *p, double xlo, double xhi,
+		 double ylo, double yhi)
+{
+	geom g;
+	int k, c = 0;
+	g.x0 = ML;
+	g.x1 = IMG_W - MR;
+	g.y0 = MT;
+	g.y1 = IMG_H - MB;
+	g.xs = p->x.scale;
+	g.ys = p->y.scale;
+	g.tx0 = pv_plot_tr(g.xs, xlo);
+	g.tx1 = pv_plot_tr(g.xs, xhi);
+	g.ty0 = pv_plot_tr(g.ys, ylo);
+	g.ty1 = pv_plot_tr(g.ys, yhi);
+	cairo_set_source_rgb(cr, 1, 1, 1);
+	cairo_paint(cr);
+	cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+			       CAIRO_FONT_WEIGHT_NORMAL);
+	cairo_save(cr);
+	cairo_rectangle(cr, g.x0, g.y0, g.x1 - g.x0, g.y1 - g.y0);
+	cairo_clip(cr);
+	for (k = 0; k < p->ns; k++)
+		if (p->s[k].band && p->s[k].lo && p->s[k].hi)
+			band(cr, &g, &p->s[k]);
+	for (k = 0; k < p->ns; k++)
+		if (!p->s[k].band) {
+			if (p->s[k].y)
+				curve(cr, &g, &p->s[k], c % PV_CA_NSERIES);
+			c++;
+		}
+	cairo_restore(cr);
+	axes(cr, p, &g, xlo, xhi, ylo, yhi);
+	legend(cr, p);
+}
+
+pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e)
+{
+	double xlo, xhi, ylo, yhi;
+	cairo_surface_t *sf;
+	cairo_t *cr;
+	cairo_status_t st;
+	char tmp[1100];
+	int png = pv_path_has_suffix(path, ".png");
+	if (pv_plot_limits(p, &xlo, &xhi, &ylo, &yhi, e) != PV_OK)
+		return e->code;
+	/* written beside the target, then renamed (no half-written file) */
+	if ((size_t)snprintf(tmp, sizeof tmp, "%s.tmp", path) >= sizeof tmp)
+		return pv_err_set(e, PV_EARG, "cannot write '%.60s...': the "
+				  "file name is too long", path);
+	if (png)
+		sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)IMG_W,
+						(int)IMG_H);
+	else if (pv_path_has_suffix(path, ".svg"))
+		sf = cairo_svg_surface_create(tmp, IMG_W, IMG_H);
+	else
+		sf = cairo_pdf_surface_create(tmp, IMG_W, IMG_H);
+	cr = cairo_create(sf);
+	draw(cr, p, xlo, xhi, ylo, yhi);
+	cairo_destroy(cr);
+	cairo_surface_flush(sf);
+	st = png ? cairo_surface_write_to_png(sf, tmp) : cairo_surface_status(sf);
+	cairo_surface_finish(sf);
+	if (st == CAIRO_STATUS_SUCCESS)
+		st = cairo_surface_status(sf);
+	cairo_surface_destroy(sf);
+	if (st != CAIRO_STATUS_SUCCESS) {
+		remove(tmp);
+		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", path,
+				  cairo_status_to_string(st));
+	}
+	if (rename(tmp, path) != 0) {
+		remove(tmp);
+		return pv_err_set(e, PV_EIO, "cannot write '%s'", path);
+	}
+	return PV_OK;
+}
+
+#endif

@@ -1,0 +1,175 @@
+/* cmd_data.c - files and the workspace: load, save, print, info, list,
+ * delete. */
+#include <stdio.h>
+#include <string.h>
+
+#include "lang/args.h"
+#include "lang/interp.h"
+#include "profile/io_survey.h"
+#include "profile/profile.h"
+#include "base/textfile.h"
+#include "base/units.h"
+
+enum { FMT_AUTO, FMT_CSV, FMT_ERD };
+
+static const pv_keyword load_formats[] = {
+	{"csv", FMT_CSV}, {"txt", FMT_CSV}, {"erd", FMT_ERD}, {NULL, 0}};
+static const pv_keyword resample_kw[] = {
+	{"none", 0}, {"linear", 1}, {NULL, 0}};
+
+static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	pv_loadopts o;
+	char path[1024];
+	int fmt;
+	pv_status rc;
+	const pv_word *w = &s->args[0];
+
+	memset(&o, 0, sizeof o);
+	if (pv_key_choice(s, "format", load_formats, FMT_AUTO, &fmt, NULL, e) ||
+	    pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &o.dx, NULL, e) ||
+	    pv_key_choice(s, "resample", resample_kw, 0, &o.resample, NULL, e))
+		return e->code;
+	o.units = pv_key_str(s, "units", NULL);
+	o.columns = pv_key_str(s, "columns", NULL);
+	pv_resolve_path(c, w->text, path, sizeof path);
+	if (fmt == FMT_AUTO)
+		fmt = pv_is_erd(path) ? FMT_ERD : FMT_CSV;
+	rc = fmt == FMT_ERD ? pv_load_erd(path, &o, made, e)
+			    : pv_load_text(path, &o, made, e);
+	if (rc != PV_OK) {
+		if (rc == PV_EIO)
+			pv_err_at(e, w->col, w->len);
+		return rc;
+	}
+	if (pv_profile_finish(*made, w->text) != 0)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	return PV_OK;
+}
+
+static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	const pv_obj *o = pv_arg_obj(c, s, 0);
+	const char *path = s->args[1].text;
+	pv_status rc;
+	(void)made;
+	if (pv_path_has_suffix(path, ".erd"))
+		rc = pv_save_erd(o, path, e);
+	else if (o->ops && o->ops->save && !pv_path_has_suffix(path, ".csv"))
+		rc = o->ops->save(o, path, e);
+	else
+		rc = pv_save_csv(o, path, e);
+	if (rc != PV_OK)
+		return rc;
+	pv_out(c, "saved %s to %s\n", s->args[0].text, path);
+	return PV_OK;
+}
+
+static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			   pv_err *e)
+{
+	const char *ref = s->args[0].text;
+	(void)made;
+	if (strchr(ref, '.')) {
+		const pv_field *f;
+		if (pv_lookup_field(c, ref, &f, e) != PV_OK) {
+			pv_err_at(e, s->args[0].col, s->args[0].len);
+			return e->code;
+		}
+		if (f->str)
+			pv_out(c, "%s\n", f->str);
+		else {
+			pv_buf_num(&c->out, f->v, 17);
+			pv_out(c, "\n");
+		}
+		return PV_OK;
+	}
+	{
+		const pv_obj *o = pv_ws_get(c->ws, ref);
+		if (!o) {
+			pv_err_set(e, PV_ENOTFOUND, "no object named '%s'", ref);
+			pv_err_at(e, s->args[0].col, s->args[0].len);
+			return PV_ENOTFOUND;
+		}
+		pv_obj_print(o, &c->out, c->set.digits);
+	}
+	return PV_OK;
+}
+
+static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	(void)made;
+	(void)e;
+	pv_obj_info(pv_arg_obj(c, s, 0), s->args[0].text, &c->out,
+		    c->set.digits);
+	return PV_OK;
+}
+
+static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	int i, n = pv_ws_count(c->ws);
+	(void)s;
+	(void)made;
+	(void)e;
+	if (n == 0)
+		pv_out(c, "(workspace empty)\n");
+	for (i = 0; i < n; i++) {
+		const char *name;
+		const pv_obj *o = pv_ws_at(c->ws, i, &name);
+		pv_out(c, "%-10s %s\n", name,
+		       o->desc ? o->desc : pv_kind_name(o->kind));
+	}
+	return PV_OK;
+}
+
+static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			    pv_err *e)
+{
+	int i;
+	(void)made;
+	(void)e;
+	/* every name was checked by the interpreter before we change anything */
+	for (i = 0; i < s->nargs; i++)
+		pv_ws_delete(c->ws, s->args[i].text);
+	return PV_OK;
+}
+
+static const pv_keyspec load_keys[] = {
+	{"format", load_formats}, {"dx", NULL}, {"units", NULL},
+	{"columns", NULL}, {"resample", resample_kw}, {NULL, NULL}};
+
+const pv_cmd pv_cmds_data[] = {
+	{"load", cmd_load, 1, 1, "w", load_keys, PV_CMD_MAKES,
+	 "load FILE [format=csv|txt|erd] [dx=] [units=] [columns=] "
+	 "[resample=linear]",
+	 "read a survey file (CSV, text or ERD) as a profile",
+	 "Reads one or two tracks of elevation. Text files: CSV or whitespace "
+	 "columns, # comments, an optional header naming the columns x, z, "
+	 "left, right (units as left[mm], left(mm) or left_mm). Without a "
+	 "header, 1 column is z, 2 are x z, 3 are x left right; columns= names "
+	 "them (- skips one). units= gives the elevation unit, or one per "
+	 "column. The spacing comes from the x column, which must be uniform "
+	 "(resample=linear interpolates), or from dx=. ERD files are "
+	 "recognised by their first line; their header keys become metadata."},
+	{"save", cmd_save, 2, 2, "ow", NULL, 0, "save NAME FILE",
+	 "write an object to a file (CSV; .erd for ERD, .veh for vehicles)",
+	 "Writes CSV with a header naming each column and its unit, or ERD "
+	 "when FILE ends in .erd (profiles; elevations in mm), or a vehicle "
+	 "file for a vehicle. The file is written to a temporary name and "
+	 "renamed, so it is never left half-written."},
+	{"print", cmd_print, 1, 1, "w", NULL, 0, "print NAME|NAME.FIELD",
+	 "print an object as a table, or one field at full precision",
+	 "print NAME prints the object's table with the current digits; "
+	 "print NAME.FIELD prints one value alone with 17 significant digits."},
+	{"info", cmd_info, 1, 1, "o", NULL, 0, "info NAME",
+	 "describe an object: columns, fields with units, metadata", ""},
+	{"list", cmd_list, 0, 0, NULL, NULL, 0, "list",
+	 "list the objects of the workspace", ""},
+	{"delete", cmd_delete, 1, -1, "o", NULL, 0, "delete NAME...",
+	 "remove objects from the workspace", ""},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+};

@@ -1,0 +1,361 @@
+/* io_erd.c - the ERD survey format (UMTRI; Sayers & Karamihas, "ERD file
+ * format", reprinted in the RoadRuf manual; see tech-refs section 3):
+ *
+ *     ERDFILEV2.00
+ *     NCHAN, NSAMPLES, code, code, code, INCREMENT, code,
+ *     KEYWORD value...        (8-character keyword field)
+ *     END
+ *     data: NSAMPLES rows of NCHAN numbers (text form)
+ *
+ * Per-channel values (SHORTNAM, UNITSNAM) are 8-character fields.  Binary
+ * data (a separate FILE.bin) is refused: its layout is not documented in
+ * anything we could read.
+ */
+#include "profile/io_survey.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <sys/stat.h>
+
+#include "profile/profile.h"
+#include "base/textfile.h"
+#include "base/units.h"
+
+#define ERD_MAXCH 16
+
+typedef struct {
+	long nch, ns;
+	double inc;
+	char units[ERD_MAXCH][9];  /* UNITSNAM fields */
+	char shortn[ERD_MAXCH][9]; /* SHORTNAM fields */
+	char xunits[32];
+} erdhead;
+
+int pv_is_erd(const char *path)
+{
+	FILE *f = fopen(path, "rb");
+	char sig[12];
+	int ok;
+	if (!f)
+		return 0;
+	ok = fread(sig, 1, sizeof sig, f) == sizeof sig &&
+	     memcmp(sig, "ERDFILEV2.00", 12) == 0;
+	fclose(f);
+	return ok;
+}
+
+static void trim(char *s)
+{
+	size_t n = strlen(s);
+	while (n && (s[n - 1] == ' ' || s[n - 1] == '\t'))
+		s[--n] = '\0';
+	while (*s == ' ')
+		memmove(s, s + 1, strlen(s));
+}
+
+/* The 8-character fields of a per-channel value. */
+static void fields8(const char *v, char out[][9], long nch)
+{
+	long i;
+	size_t len = strlen(v);
+	for (i = 0; i < nch && i < ERD_MAXCH; i++) {
+		size_t at = (size_t)i * 8;
+		out[i][0] = '\0';
+		if (at < len) {
+			snprintf(out[i], 9, "%.8s", v + at);
+			trim(out[i]);
+		}
+	}
+}
+
+static pv_status layout_line(const char *path, const char *s, erdhead *h,
+			     pv_err *e)
+{
+	double v[7];
+	int n = 0;
+	const char *p = s;
+	while (n < 7) {
+		size_t k;
+		while (*p == ' ' || *p == '\t')
+			p++;
+		k = pv_number_scan(p, &v[n]);
+		if (!k)
+			break;
+		p += k;
+		while (*p == ' ' || *p == '\t')
+			p++;
+		n++;
+		if (*p != ',')
+			break;
+		p++;
+	}
+	if (n != 7)
+		return pv_err_set(e, PV_EFORMAT, "%s:2: expected the ERD layout "
+				  "line (7 numbers, each followed by a comma: "
+				  "channels, samples, ..., increment, ...)",
+				  path);
+	h->nch = (long)v[0];
+	h->ns = (long)v[1];
+	h->inc = v[5];
+	if (v[0] != (double)h->nch || h->nch < 1 || h->nch > ERD_MAXCH)
+		return pv_err_set(e, PV_EFORMAT, "%s:2: channel count %.10g; "
+				  "expected a whole number from 1 to %d", path,
+				  v[0], ERD_MAXCH);
+	if (v[1] != (double)h->ns || h->ns < 2)
+		return pv_err_set(e, PV_EFORMAT, "%s:2: sample count %.10g; "
+				  "expected a whole number of at least 2", path,
+				  v[1]);
+	if (!(h->inc > 0) || !isfinite(h->inc))
+		return pv_err_set(e, PV_EFORMAT, "%s:2: sample increment %.10g "
+				  "(field 6); expected a positive number", path,
+				  h->inc);
+	return PV_OK;
+}
+
+static pv_status read_header(pv_lines *rd, const char *path, erdhead *h,
+			     pv_obj *meta, pv_err *e)
+{
+	int r;
+	pv_status rc;
+	memset(h, 0, sizeof *h);
+	r = pv_lines_next(rd, e);
+	if (r <= 0 || strncmp(rd->s, "ERDFILEV2.00", 12) != 0)
+		return r < 0 ? PV_EFORMAT
+			     : pv_err_set(e, PV_EFORMAT, "%s:1: expected "
+					  "'ERDFILEV2.00' (an ERD file)", path);
+	r = pv_lines_next(rd, e);
+	if (r < 0)
+		return PV_EFORMAT;
+	if (r == 0)
+		return pv_err_set(e, PV_EFORMAT, "%s:2: end of file; expected "
+				  "the ERD layout line", path);
+	rc = layout_line(path, rd->s, h, e);
+	if (rc != PV_OK)
+		return rc;
+	while ((r = pv_lines_next(rd, e)) > 0) {
+		char key[9], *val;
+		snprintf(key, sizeof key, "%.8s", rd->s);
+		trim(key);
+		val = strlen(rd->s) > 8 ? rd->s + 8 : "";
+		if (strcmp(key, "END") == 0)
+			return PV_OK;
+		if (!key[0])
+			continue;
+		if (strcmp(key, "UNITSNAM") == 0)
+			fields8(val, h->units, h->nch);
+		else if (strcmp(key, "SHORTNAM") == 0)
+			fields8(val, h->shortn, h->nch);
+		else if (strcmp(key, "XUNITS") == 0) {
+			snprintf(h->xunits, sizeof h->xunits, "%s", val);
+			trim(h->xunits);
+		}
+		{
+			char v[512];
+			snprintf(v, sizeof v, "%s", val);
+			trim(v);
+			if (pv_obj_add_meta(meta, key, v) != 0)
+				return pv_err_set(e, PV_ENOMEM, "out of memory");
+		}
+	}
+	if (r < 0)
+		return PV_EFORMAT;
+	return pv_err_set(e, PV_EFORMAT, "%s:%d: end of file before the END "
+			  "line of the ERD header", path, rd->line);
+}
+
+static pv_status unit_factor(const char *path, const char *what,
+			     const char *u, double *f, pv_err *e)
+{
+	pv_qkind k;
+	char list[256];
+	if (!u[0]) {
+		*f = 1.0;
+		return PV_OK;
+	}
+	if (pv_unit_find(u, 1, &k, f) == PV_OK && k == PV_Q_LENGTH)
+		return PV_OK;
+	pv_units_list(PV_Q_LENGTH, list, sizeof list);
+	return pv_err_set(e, PV_EFORMAT, "%s: %s unit '%s' is not a length "
+			  "unit known to pave (%s)", path, what, u, list);
+}
+
+/* Default channel roles: 1 channel is z, 2 are left and right. */
+static pv_status erd_roles(const char *path, const erdhead *h,
+			   const pv_loadopts *o, pv_colrole *roles, pv_err *e)
+{
+	long i;
+	if (o->columns) {
+		char tmp[256], unit[32];
+		char *tok, *save = NULL;
+		long n = 0;
+		snprintf(tmp, sizeof tmp, "%s", o->columns);
+		for (tok = strtok_r(tmp, ",", &save); tok;
+		     tok = strtok_r(NULL, ",", &save)) {
+			int r = pv_col_role(tok, unit, sizeof unit);
+			if (r < 0 || r == PV_COL_X)
+				return pv_err_set(e, PV_EARG, "columns=: '%s' is "
+						  "not a track (expected z, left, "
+						  "right or -)", tok);
+			if (n < ERD_MAXCH)
+				roles[n] = (pv_colrole)r;
+			n++;
+		}
+		if (n != h->nch)
+			return pv_err_set(e, PV_EARG, "columns=%s names %ld "
+					  "columns; '%s' has %ld channels",
+					  o->columns, n, path, h->nch);
+		return PV_OK;
+	}
+	if (h->nch > 2)
+		return pv_err_set(e, PV_EFORMAT, "%s: %ld channels; give "
+				  "columns= to choose the tracks (e.g. "
+				  "columns=left,right,-)", path, h->nch);
+	for (i = 0; i < h->nch; i++)
+		roles[i] = h->nch == 1 ? PV_COL_Z
+			 : i == 0 ? PV_COL_LEFT : PV_COL_RIGHT;
+	return PV_OK;
+}
+
+static pv_status read_data(pv_lines *rd, const char *path, const erdhead *h,
+			   double **cols, const double *fac, int *lines,
+			   pv_err *e)
+{
+	long got = 0, total = h->nch * h->ns;
+	int r;
+	while ((r = pv_lines_next(rd, e)) > 0) {
+		const char *p = rd->s;
+		for (;;) {
+			double v;
+			size_t k;
+			while (*p == ' ' || *p == '\t' || *p == ',')
+				p++;
+			if (!*p)
+				break;
+			k = pv_number_scan(p, &v);
+			if (!k || (p[k] && p[k] != ' ' && p[k] != '\t' &&
+				   p[k] != ','))
+				return pv_err_set(e, PV_EFORMAT, "%s:%d: '%.20s' "
+						  "is not a number", path,
+						  rd->line, p);
+			if (!isfinite(v))
+				return pv_err_set(e, PV_EFORMAT, "%s:%d: number "
+						  "out of range", path, rd->line);
+			if (got == total)
+				return pv_err_set(e, PV_EFORMAT, "%s:%d: more data "
+						  "than the header's %ld samples "
+						  "of %ld channel%s", path,
+						  rd->line, h->ns, h->nch,
+						  h->nch == 1 ? "" : "s");
+			cols[got % h->nch][got / h->nch] = v * fac[got % h->nch];
+			if (got % h->nch == 0)
+				lines[got / h->nch] = rd->line;
+			got++;
+			p += k;
+		}
+	}
+	if (r < 0)
+		return PV_EFORMAT;
+	if (got == 0) {
+		char bin[1100];
+		struct stat st;
+		snprintf(bin, sizeof bin, "%s.bin", path);
+		if (stat(bin, &st) == 0)
+			return pv_err_set(e, PV_EFORMAT, "%s: binary ERD data "
+					  "('%s') is not supported; export the "
+					  "survey as text ERD or CSV", path, bin);
+		return pv_err_set(e, PV_EFORMAT, "%s:%d: no data after the END "
+				  "line (binary ERD data is not supported)",
+				  path, rd->line);
+	}
+	if (got != total)
+		return pv_err_set(e, PV_EFORMAT, "%s:%d: %ld numbers, expected "
+				  "%ld (%ld samples of %ld channel%s)", path,
+				  rd->line, got, total, h->ns, h->nch,
+				  h->nch == 1 ? "" : "s");
+	return PV_OK;
+}
+
+static pv_status fix_line_error(pv_status rc, const char *path, pv_err *e)
+{
+	/* errors of the line reader carry file and line separately */
+	if (rc != PV_OK && e->line) {
+		char msg[PV_ERR_MSG];
+		snprintf(msg, sizeof msg, "%s", e->msg);
+		pv_err_set(e, rc, "%s:%d: %s", path, e->line, msg);
+		e->file[0] = '\0';
+		e->line = 0;
+	}
+	return rc;
+}
+
+pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
+		      pv_err *e)
+{
+	FILE *fp;
+	pv_lines rd;
+	erdhead h;
+	pv_obj *meta = pv_obj_new(PV_OBJ_PROFILE, 0), *p = NULL;
+	double *cols[ERD_MAXCH] = {0}, fac[ERD_MAXCH], xf;
+	int *lines = NULL;
+	pv_colrole roles[ERD_MAXCH];
+	pv_loadopts oo = *o;
+	pv_status rc;
+	long i;
+
+	if (!meta)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	rc = pv_file_open(path, &fp, e);
+	if (rc != PV_OK) {
+		pv_obj_free(meta);
+		return rc;
+	}
+	pv_lines_init(&rd, fp, path);
+	rc = fix_line_error(read_header(&rd, path, &h, meta, e), path, e);
+	if (rc == PV_OK)
+		rc = erd_roles(path, &h, o, roles, e);
+	if (rc == PV_OK)
+		rc = unit_factor(path, "XUNITS", h.xunits, &xf, e);
+	for (i = 0; rc == PV_OK && i < h.nch; i++)
+		rc = unit_factor(path, "UNITSNAM", o->units ? o->units
+				 : h.units[i], &fac[i], e);
+	if (rc == PV_OK && (size_t)h.ns > ((size_t)1 << 31))
+		rc = pv_err_set(e, PV_EFORMAT, "%s:2: %ld samples is more than "
+				"pave reads", path, h.ns);
+	for (i = 0; rc == PV_OK && i < h.nch; i++)
+		if (!(cols[i] = malloc(sizeof(double) * (size_t)h.ns)))
+			rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
+	if (rc == PV_OK && !(lines = malloc(sizeof(int) * (size_t)h.ns)))
+		rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
+	if (rc == PV_OK)
+		rc = fix_line_error(read_data(&rd, path, &h, cols, fac, lines, e),
+				    path, e);
+	pv_lines_release(&rd);
+	fclose(fp);
+	if (rc == PV_OK) {
+		if (oo.dx > 0 && fabs(oo.dx - h.inc * xf) > 1e-9 * oo.dx)
+			rc = pv_err_set(e, PV_EARG, "dx=%.10g m disagrees with "
+					"the increment in '%s' (%.10g m)", oo.dx,
+					path, h.inc * xf);
+		oo.dx = h.inc * xf;
+		oo.resample = 0;
+	}
+	if (rc == PV_OK)
+		rc = pv_profile_from_cols(path, roles, cols, (int)h.nch,
+					  (size_t)h.ns, &oo, lines, &p, e);
+	for (i = 0; rc == PV_OK && i < meta->nmeta; i++)
+		if (pv_obj_add_meta(p, meta->meta[i].key, meta->meta[i].value))
+			rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+	for (i = 0; i < ERD_MAXCH; i++)
+		free(cols[i]);
+	free(lines);
+	pv_obj_free(meta);
+	if (rc != PV_OK) {
+		pv_obj_free(p);
+		return rc;
+	}
+	*out = p;
+	return PV_OK;
+}

@@ -1,0 +1,207 @@
+/* io_profile.c - turning columns read from a survey into a profile, and
+ * writing profiles (CSV, ERD).  Shared by the text and ERD readers. */
+#include "profile/io_survey.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "profile/profile.h"
+#include "base/textfile.h"
+
+/* Relative tolerance on sample positions: coordinates printed with few
+ * decimals are off the grid by rounding, never by a whole step. */
+#define PV_X_TOL 0.01
+
+typedef struct {
+	int x, z, left, right; /* column index of each role, -1 if none */
+} roleidx;
+
+static pv_status find_roles(const char *path, const pv_colrole *roles,
+			    int ncol, roleidx *ri, pv_err *e)
+{
+	static const char *const rname[] = {"-", "x", "z", "left", "right"};
+	int i, *slot;
+	ri->x = ri->z = ri->left = ri->right = -1;
+	for (i = 0; i < ncol; i++) {
+		switch (roles[i]) {
+		case PV_COL_X: slot = &ri->x; break;
+		case PV_COL_Z: slot = &ri->z; break;
+		case PV_COL_LEFT: slot = &ri->left; break;
+		case PV_COL_RIGHT: slot = &ri->right; break;
+		default: continue;
+		}
+		if (*slot >= 0)
+			return pv_err_set(e, PV_EFORMAT, "%s: two '%s' columns "
+					  "(%d and %d)", path, rname[roles[i]],
+					  *slot + 1, i + 1);
+		*slot = i;
+	}
+	if (ri->z >= 0 && (ri->left >= 0 || ri->right >= 0))
+		return pv_err_set(e, PV_EFORMAT, "%s: both 'z' and left/right "
+				  "columns; expected one track z, or left and "
+				  "right", path);
+	if (ri->z < 0 && ri->left < 0 && ri->right < 0)
+		return pv_err_set(e, PV_EFORMAT, "%s: no elevation column "
+				  "(expected z, or left and right)", path);
+	return PV_OK;
+}
+
+/* Check x increases and, unless resampling, lies on a uniform grid to
+ * PV_X_TOL of a step; sets *dx.  Errors name the first bad line. */
+static pv_status check_x(const char *path, const double *x, size_t n,
+			 const int *lineno, double *dx, int resample,
+			 pv_err *e)
+{
+	size_t i;
+	double d = (x[n - 1] - x[0]) / (double)(n - 1);
+	for (i = 1; i < n; i++)
+		if (!(x[i] > x[i - 1]))
+			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g is not "
+					  "greater than the x before it (%.10g); "
+					  "x must increase", path, lineno[i],
+					  x[i], x[i - 1]);
+	if (!resample)
+		for (i = 1; i < n; i++)
+			if (fabs(x[i] - (x[0] + (double)i * d)) > PV_X_TOL * d)
+				return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g "
+						  "is off the uniform spacing "
+						  "%.10g m (expected %.10g); give "
+						  "resample=linear to interpolate",
+						  path, lineno[i], x[i], d,
+						  x[0] + (double)i * d);
+	*dx = d;
+	return PV_OK;
+}
+
+/* Linear interpolation of y(x) onto x0 + k dx, k < m. */
+static void interp(const double *x, const double *y, size_t n, double x0,
+		   double dx, double *out, size_t m)
+{
+	size_t k, j = 0;
+	for (k = 0; k < m; k++) {
+		double xk = x0 + (double)k * dx, t;
+		while (j + 2 < n && x[j + 1] < xk)
+			j++;
+		t = (xk - x[j]) / (x[j + 1] - x[j]);
+		out[k] = y[j] + t * (y[j + 1] - y[j]);
+	}
+}
+
+pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
+			       double *const *cols, int ncol, size_t nrow,
+			       const pv_loadopts *o, const int *linenos, pv_obj **out, pv_err *e)
+{
+	roleidx ri;
+	const char *names[2];
+	int src[2], nt = 0, t;
+	double dx = o->dx, x0 = 0.0;
+	size_t m = nrow, i;
+	pv_obj *p;
+	pv_status rc = find_roles(path, roles, ncol, &ri, e);
+
+	if (rc != PV_OK)
+		return rc;
+	if (nrow < 2)
+		return pv_err_set(e, PV_EFORMAT, "%s: %zu sample%s; a profile "
+				  "needs at least 2", path, nrow,
+				  nrow == 1 ? "" : "s");
+	if (ri.z >= 0) {
+		names[nt] = "z";
+		src[nt++] = ri.z;
+	}
+	if (ri.left >= 0) {
+		names[nt] = "left";
+		src[nt++] = ri.left;
+	}
+	if (ri.right >= 0) {
+		names[nt] = "right";
+		src[nt++] = ri.right;
+	}
+	if (ri.x >= 0) {
+		double dxx = 0;
+		rc = check_x(path, cols[ri.x], nrow, linenos, &dxx, o->resample,
+			     e);
+		if (rc != PV_OK)
+			return rc;
+		x0 = cols[ri.x][0];
+		if (o->dx > 0 && !o->resample &&
+		    fabs(o->dx - dxx) > PV_X_TOL * dxx)
+			return pv_err_set(e, PV_EARG, "dx=%.10g m disagrees with "
+					  "the spacing of the x column in '%s' "
+					  "(%.10g m)", o->dx, path, dxx);
+		if (o->dx <= 0)
+			dx = dxx;
+		if (o->resample)
+			m = (size_t)floor((cols[ri.x][nrow - 1] - x0) / dx *
+					  (1 + 1e-12)) + 1;
+	} else if (!(dx > 0)) {
+		return pv_err_set(e, PV_EARG, "%s: no x column; give dx= (the "
+				  "sample spacing)", path);
+	}
+	if (m < 2)
+		return pv_err_set(e, PV_EARG, "%s: resampling at %.10g m leaves "
+				  "fewer than 2 samples", path, dx);
+	p = pv_profile_new(m, x0, dx, nt, names);
+	if (!p)
+		return pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
+	for (t = 0; t < nt; t++) {
+		double *z = pv_profile_track_mut(p, t);
+		if (o->resample && ri.x >= 0)
+			interp(cols[ri.x], cols[src[t]], nrow, x0, dx, z, m);
+		else
+			for (i = 0; i < m; i++)
+				z[i] = cols[src[t]][i];
+	}
+	*out = p;
+	return PV_OK;
+}
+
+pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e)
+{
+	pv_buf b;
+	pv_status rc;
+	pv_buf_init(&b);
+	pv_obj_csv(o, &b);
+	rc = pv_file_write_buf(path, &b, e);
+	pv_buf_release(&b);
+	return rc;
+}
+
+/* ERD header (pave-formats(5)): signature, the layout line (channels,
+ * samples, -1, 1, 5, increment, -1: the storage codes of text files as
+ * written by profilers), keyword lines with 8-character keys, END. */
+pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
+{
+	pv_buf b;
+	int nt = pv_profile_ntracks(p), t;
+	size_t i;
+	const char *title = pv_obj_meta(p, "TITLE");
+	pv_status rc;
+
+	if (p->kind != PV_OBJ_PROFILE)
+		return pv_err_set(e, PV_ETYPE, "only profiles can be saved as "
+				  "ERD");
+	pv_buf_init(&b);
+	pv_buf_printf(&b, "ERDFILEV2.00\n%7d,%8zu,%7d,%7d,%7d,%15.7g,%7d,\n",
+		      nt, p->nrows, -1, 1, 5, pv_profile_dx(p), -1);
+	pv_buf_printf(&b, "TITLE   %s\nSHORTNAM", title ? title : "pave profile");
+	for (t = 0; t < nt; t++)
+		pv_buf_printf(&b, "%-8s", pv_profile_track(p, t)->name);
+	pv_buf_puts(&b, "\nUNITSNAM");
+	for (t = 0; t < nt; t++)
+		pv_buf_printf(&b, "%-8s", "mm");
+	pv_buf_puts(&b, "\nXUNITS  m\nEND\n");
+	for (i = 0; i < p->nrows; i++) {
+		for (t = 0; t < nt; t++) {
+			if (t)
+				pv_buf_putc(&b, ' ');
+			pv_buf_num(&b, pv_profile_track(p, t)->v[i] * 1e3, 10);
+		}
+		pv_buf_putc(&b, '\n');
+	}
+	rc = pv_file_write_buf(path, &b, e);
+	pv_buf_release(&b);
+	return rc;
+}

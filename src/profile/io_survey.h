@@ -1,0 +1,49 @@
+/* io_survey.h - reading and writing survey files (man pave-formats(5)).
+ *
+ * Text surveys: CSV or whitespace-separated columns, `#` comments, an
+ * optional header naming columns x, z, left, right with units in brackets
+ * (`left[mm]`), parentheses or a suffix (`z_mm`).  ERD: the UMTRI/ProVAL
+ * interchange format, text data only.  Every error names the file and line
+ * and nothing is returned unless the whole file was good.
+ */
+#ifndef PV_IO_SURVEY_H
+#define PV_IO_SURVEY_H
+
+#include "base/object.h"
+
+typedef struct pv_loadopts {
+	double dx;            /* sample spacing in m when > 0 (dx=) */
+	const char *units;    /* units= : "mm" or one per column "m,mm,mm" */
+	const char *columns;  /* columns= : "x,left,right", "-" skips */
+	int resample;         /* resample=linear: interpolate onto uniform x */
+} pv_loadopts;
+
+/* Read path as a text survey.  *out is a new profile on success. */
+pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
+		       pv_err *e);
+/* Read path as an ERD file. */
+pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
+		      pv_err *e);
+/* True when the file starts with the ERD signature. */
+int pv_is_erd(const char *path);
+
+/* Write a profile (or any object) as CSV, atomically. */
+pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e);
+/* Write a profile as a text ERD file (elevations in mm, x in m). */
+pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e);
+
+/* Roles of survey columns; shared by both readers. */
+typedef enum { PV_COL_SKIP, PV_COL_X, PV_COL_Z, PV_COL_LEFT, PV_COL_RIGHT }
+	pv_colrole;
+
+/* Role of a column name ("x", "Left", "z_mm" ...) and the unit written in
+ * it (copied into unit, "" when none).  Returns -1 for an unknown name. */
+int pv_col_role(const char *name, char *unit, size_t n);
+
+/* Build the profile from per-column data; checks the roles make sense.
+ * cols[i] has nrow values; x may be NULL (then dx must be > 0). */
+pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
+			       double *const *cols, int ncol, size_t nrow,
+			       const pv_loadopts *o, const int *linenos, pv_obj **out, pv_err *e);
+
+#endif

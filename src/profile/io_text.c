@@ -1,0 +1,408 @@
+/* io_text.c - text surveys: CSV or whitespace columns (pave-formats(5)). */
+#include "profile/io_survey.h"
+
+#include <ctype.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+
+#include "profile/profile.h"
+#include "base/textfile.h"
+#include "base/units.h"
+
+#define MAXCOL 16
+
+typedef struct {
+	double *v[MAXCOL]; /* column data; owned */
+	int *lineno;       /* line of each row; owned */
+	size_t n, cap;
+	int ncol;
+} rows;
+
+static void rows_free(rows *r)
+{
+	int i;
+	for (i = 0; i < MAXCOL; i++)
+		free(r->v[i]);
+	free(r->lineno);
+}
+
+static int rows_push(rows *r, const double *vals, int line)
+{
+	int i;
+	if (r->n == r->cap) {
+		size_t cap = r->cap ? 2 * r->cap : 1024;
+		int *ln = realloc(r->lineno, sizeof *ln * cap);
+		if (!ln)
+			return -1;
+		r->lineno = ln;
+		for (i = 0; i < r->ncol; i++) {
+			double *v = realloc(r->v[i], sizeof *v * cap);
+			if (!v)
+				return -1;
+			r->v[i] = v;
+		}
+		r->cap = cap;
+	}
+	for (i = 0; i < r->ncol; i++)
+		r->v[i][r->n] = vals[i];
+	r->lineno[r->n++] = line;
+	return 0;
+}
+
+static const struct {
+	const char *name;
+	pv_colrole role;
+} names[] = {
+	{"x", PV_COL_X},          {"distance", PV_COL_X},
+	{"dist", PV_COL_X},       {"station", PV_COL_X},
+	{"z", PV_COL_Z},          {"elevation", PV_COL_Z},
+	{"elev", PV_COL_Z},       {"height", PV_COL_Z},
+	{"profile", PV_COL_Z},    {"left", PV_COL_LEFT},
+	{"lwp", PV_COL_LEFT},     {"lelev", PV_COL_LEFT},
+	{"right", PV_COL_RIGHT},  {"rwp", PV_COL_RIGHT},
+	{"relev", PV_COL_RIGHT},  {"-", PV_COL_SKIP},
+};
+
+int pv_col_role(const char *name, char *unit, size_t n)
+{
+	char base[64];
+	const char *u = "";
+	size_t len, i;
+	const char *open = strpbrk(name, "[(");
+
+	unit[0] = '\0';
+	while (*name == ' ')
+		name++;
+	if (open) {
+		len = (size_t)(open - name);
+		u = open + 1;
+	} else {
+		len = strlen(name);
+	}
+	while (len && name[len - 1] == ' ')
+		len--;
+	if (len == 0 || len >= sizeof base)
+		return -1;
+	memcpy(base, name, len);
+	base[len] = '\0';
+	if (open) {
+		const char *close = strchr(u, *open == '[' ? ']' : ')');
+		size_t ul = close ? (size_t)(close - u) : strlen(u);
+		if (!close || close[1] || ul >= n)
+			return -1;
+		memcpy(unit, u, ul);
+		unit[ul] = '\0';
+	} else {
+		/* "z_mm": a suffix that is a length unit */
+		char *us = strrchr(base, '_');
+		if (us && pv_unit_find(us + 1, 1, NULL, NULL) == PV_OK &&
+		    strlen(us + 1) < n) {
+			strcpy(unit, us + 1);
+			*us = '\0';
+		}
+	}
+	for (i = 0; i < sizeof names / sizeof names[0]; i++)
+		if (strcasecmp(base, names[i].name) == 0)
+			return (int)names[i].role;
+	return -1;
+}
+
+/* Split line into fields at delim (',' or ';'), or at whitespace when delim
+ * is 0.  Fields are trimmed in place; returns the count (may exceed max). */
+static int split(char *line, char delim, char **f, int max)
+{
+	int n = 0;
+	char *p = line;
+	if (!delim) {
+		for (;;) {
+			while (*p == ' ' || *p == '\t')
+				p++;
+			if (!*p)
+				return n;
+			if (n < max)
+				f[n] = p;
+			n++;
+			while (*p && *p != ' ' && *p != '\t')
+				p++;
+			if (*p)
+				*p++ = '\0';
+		}
+	}
+	for (;;) {
+		char *end = strchr(p, delim), *q;
+		if (end)
+			*end = '\0';
+		while (*p == ' ' || *p == '\t')
+			p++;
+		q = p + strlen(p);
+		while (q > p && (q[-1] == ' ' || q[-1] == '\t'))
+			*--q = '\0';
+		if (n < max)
+			f[n] = p;
+		n++;
+		if (!end)
+			return n;
+		p = end + 1;
+	}
+}
+
+static int is_number(const char *s)
+{
+	double v;
+	size_t k = pv_number_scan(s, &v);
+	return k > 0 && s[k] == '\0';
+}
+
+static int nonfinite_word(const char *s)
+{
+	if (*s == '+' || *s == '-')
+		s++;
+	return strncasecmp(s, "nan", 3) == 0 || strncasecmp(s, "inf", 3) == 0;
+}
+
+/* Unit factor of a length unit name, with a clear error. */
+static pv_status length_factor(const char *path, int line, const char *u,
+			       double *f, pv_err *e)
+{
+	pv_qkind k;
+	char list[256];
+	if (!*u) {
+		*f = 1.0;
+		return PV_OK;
+	}
+	if (pv_unit_find(u, 1, &k, f) == PV_OK && k == PV_Q_LENGTH)
+		return PV_OK;
+	pv_units_list(PV_Q_LENGTH, list, sizeof list);
+	if (pv_unit_find(u, 1, &k, f) == PV_OK && line > 0)
+		return pv_err_set(e, PV_EUNIT, "%s:%d: '%s' is a unit of %s, "
+				  "expected a length unit (%s)", path, line, u,
+				  pv_qkind_name(k), list);
+	if (line > 0)
+		return pv_err_set(e, PV_EUNIT, "%s:%d: unknown length unit "
+				  "'%s'; length units: %s", path, line, u, list);
+	return pv_err_set(e, PV_EUNIT, "unknown length unit '%s'; length "
+			  "units: %s", u, list);
+}
+
+typedef struct {
+	pv_colrole role[MAXCOL];
+	double factor[MAXCOL];
+	int ncol;       /* 0 until known */
+} layout;
+
+/* Roles from columns= or from a header's fields. */
+static pv_status roles_from_names(const char *path, int line, char **f,
+				  int nf, layout *L, pv_err *e)
+{
+	int i;
+	if (nf > MAXCOL)
+		return pv_err_set(e, PV_EFORMAT, "%s:%d: %d columns; pave reads "
+				  "at most %d", path, line, nf, MAXCOL);
+	for (i = 0; i < nf; i++) {
+		char unit[32];
+		int r = pv_col_role(f[i], unit, sizeof unit);
+		pv_status rc;
+		if (r < 0 && line > 0)
+			return pv_err_set(e, PV_EFORMAT, "%s:%d: unknown column "
+					  "'%s'; expected x, z, left, right or - "
+					  "(columns= names them)", path, line,
+					  f[i]);
+		if (r < 0)
+			return pv_err_set(e, PV_EARG, "columns=: unknown column "
+					  "'%s'; expected x, z, left, right or -",
+					  f[i]);
+		L->role[i] = (pv_colrole)r;
+		rc = length_factor(path, line, unit, &L->factor[i], e);
+		if (rc != PV_OK)
+			return rc;
+	}
+	L->ncol = nf;
+	return PV_OK;
+}
+
+static void default_roles(int nf, layout *L)
+{
+	int i;
+	static const pv_colrole two[] = {PV_COL_X, PV_COL_Z};
+	static const pv_colrole three[] = {PV_COL_X, PV_COL_LEFT, PV_COL_RIGHT};
+	for (i = 0; i < nf && i < MAXCOL; i++) {
+		L->role[i] = nf == 1 ? PV_COL_Z : nf == 2 ? two[i]
+			   : i < 3 ? three[i] : PV_COL_SKIP;
+		L->factor[i] = 1.0;
+	}
+	L->ncol = nf;
+}
+
+/* Apply units=: one unit for every elevation column, or one per column. */
+static pv_status apply_units(const char *path, const char *units, layout *L,
+			     pv_err *e)
+{
+	char tmp[256], *f[MAXCOL];
+	int n, i;
+	double fac;
+	pv_status rc;
+	if (!units)
+		return PV_OK;
+	snprintf(tmp, sizeof tmp, "%s", units);
+	n = split(tmp, ',', f, MAXCOL);
+	if (n == 1) {
+		rc = length_factor(path, 0, f[0], &fac, e);
+		if (rc != PV_OK)
+			return rc;
+		for (i = 0; i < L->ncol; i++)
+			if (L->role[i] != PV_COL_X)
+				L->factor[i] = fac;
+		return PV_OK;
+	}
+	if (n != L->ncol)
+		return pv_err_set(e, PV_EARG, "units=%s: %d units for %d "
+				  "columns; give one unit, or one per column",
+				  units, n, L->ncol);
+	for (i = 0; i < n; i++) {
+		rc = length_factor(path, 0, f[i], &L->factor[i], e);
+		if (rc != PV_OK)
+			return rc;
+	}
+	return PV_OK;
+}
+
+static char detect_delim(const char *s)
+{
+	if (strchr(s, ','))
+		return ',';
+	if (strchr(s, ';'))
+		return ';';
+	return 0;
+}
+
+/* Parse one data line into vals; errors name the line and column. */
+static pv_status data_line(const char *path, int line, char **f, int nf,
+			   const layout *L, double *vals, pv_err *e)
+{
+	int i;
+	if (nf != L->ncol)
+		return pv_err_set(e, PV_EFORMAT, "%s:%d: expected %d columns, "
+				  "found %d", path, line, L->ncol, nf);
+	for (i = 0; i < nf; i++) {
+		double v;
+		size_t k = pv_number_scan(f[i], &v);
+		if (k == 0 || f[i][k] != '\0') {
+			if (nonfinite_word(f[i]))
+				return pv_err_set(e, PV_EFORMAT, "%s:%d: column "
+						  "%d: '%s' is not a finite "
+						  "number", path, line, i + 1,
+						  f[i]);
+			return pv_err_set(e, PV_EFORMAT, "%s:%d: column %d: "
+					  "'%.40s' is not a number", path, line,
+					  i + 1, f[i]);
+		}
+		if (!isfinite(v))
+			return pv_err_set(e, PV_EFORMAT, "%s:%d: column %d: "
+					  "'%.40s' is out of range", path, line,
+					  i + 1, f[i]);
+		vals[i] = v * L->factor[i];
+	}
+	return PV_OK;
+}
+
+static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
+			   layout *L, rows *R, pv_err *e)
+{
+	pv_lines rd;
+	char *f[MAXCOL + 1];
+	double vals[MAXCOL];
+	char delim = 0;
+	int first = 1, r;
+	pv_status rc = PV_OK;
+
+	pv_lines_init(&rd, fp, path);
+	while ((r = pv_lines_next(&rd, e)) > 0) {
+		char *s = rd.s;
+		int nf;
+		while (*s == ' ' || *s == '\t')
+			s++;
+		if (*s == '#' || *s == '\0')
+			continue;
+		if (first)
+			delim = detect_delim(s);
+		nf = split(s, delim, f, MAXCOL + 1);
+		if (first) {
+			int i, header = 0;
+			first = 0;
+			for (i = 0; i < nf && i < MAXCOL; i++)
+				if (!is_number(f[i]) && !nonfinite_word(f[i]))
+					header = 1;
+			if (header && !o->columns) {
+				rc = roles_from_names(path, rd.line, f, nf, L, e);
+			} else if (!L->ncol) {
+				default_roles(nf > MAXCOL ? MAXCOL + 1 : nf, L);
+				if (nf > MAXCOL)
+					rc = pv_err_set(e, PV_EFORMAT, "%s:%d: %d "
+							"columns; pave reads at "
+							"most %d", path, rd.line,
+							nf, MAXCOL);
+			}
+			if (rc == PV_OK)
+				rc = apply_units(path, o->units, L, e);
+			if (rc != PV_OK)
+				break;
+			R->ncol = L->ncol;
+			if (header)
+				continue;
+		}
+		rc = data_line(path, rd.line, f, nf > MAXCOL ? MAXCOL + 1 : nf,
+			       L, vals, e);
+		if (rc != PV_OK)
+			break;
+		if (rows_push(R, vals, rd.line) != 0) {
+			rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
+			break;
+		}
+	}
+	if (r < 0) {
+		char msg[PV_ERR_MSG];
+		snprintf(msg, sizeof msg, "%s", e->msg);
+		rc = pv_err_set(e, PV_EFORMAT, "%s:%d: %s", path, e->line, msg);
+		e->file[0] = '\0';
+		e->line = 0;
+	}
+	pv_lines_release(&rd);
+	return rc;
+}
+
+pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
+		       pv_err *e)
+{
+	FILE *fp;
+	layout L;
+	rows R;
+	pv_status rc;
+
+	memset(&L, 0, sizeof L);
+	memset(&R, 0, sizeof R);
+	if (o->columns) {
+		char tmp[256], *f[MAXCOL + 1];
+		int n;
+		snprintf(tmp, sizeof tmp, "%s", o->columns);
+		n = split(tmp, ',', f, MAXCOL + 1);
+		rc = roles_from_names(path, 0, f, n, &L, e);
+		if (rc != PV_OK)
+			return rc;
+	}
+	rc = pv_file_open(path, &fp, e);
+	if (rc != PV_OK)
+		return rc;
+	rc = read_rows(fp, path, o, &L, &R, e);
+	fclose(fp);
+	if (rc == PV_OK && R.n == 0)
+		rc = pv_err_set(e, PV_EFORMAT, "%s: no data rows (expected "
+				"lines of numbers)", path);
+	if (rc == PV_OK)
+		rc = pv_profile_from_cols(path, L.role, R.v, L.ncol, R.n, o,
+					  R.lineno, out, e);
+	rows_free(&R);
+	return rc;
+}

@@ -1,0 +1,73 @@
+/* profile.c - profiles as tables with an implicit x column. */
+#include "profile/profile.h"
+
+#include <string.h>
+
+pv_obj *pv_profile_new(size_t n, double x0, double dx, int ntracks,
+		       const char *const *names)
+{
+	pv_obj *p = pv_obj_new(PV_OBJ_PROFILE, n);
+	int i;
+	if (!p)
+		return NULL;
+	if (pv_obj_add_xcol(p, "x", "m", x0, dx) != 0)
+		goto fail;
+	for (i = 0; i < ntracks; i++)
+		if (!pv_obj_add_col(p, names[i], "m"))
+			goto fail;
+	return p;
+fail:
+	pv_obj_free(p);
+	return NULL;
+}
+
+int pv_profile_ntracks(const pv_obj *p)
+{
+	return p->ncols > 0 ? p->ncols - 1 : 0;
+}
+
+const pv_col *pv_profile_track(const pv_obj *p, int i)
+{
+	if (i < 0 || i >= pv_profile_ntracks(p))
+		return NULL;
+	return &p->cols[i + 1];
+}
+
+double *pv_profile_track_mut(pv_obj *p, int i)
+{
+	if (i < 0 || i >= pv_profile_ntracks(p))
+		return NULL;
+	return p->cols[i + 1].v;
+}
+
+double pv_profile_dx(const pv_obj *p)
+{
+	return p->ncols ? p->cols[0].dx : 0.0;
+}
+
+double pv_profile_x0(const pv_obj *p)
+{
+	return p->ncols ? p->cols[0].x0 : 0.0;
+}
+
+int pv_profile_finish(pv_obj *p, const char *source)
+{
+	double dx = pv_profile_dx(p);
+	double len = p->nrows > 1 ? (double)(p->nrows - 1) * dx : 0.0;
+	int nt = pv_profile_ntracks(p);
+	char tracks[64] = "";
+	int i;
+	for (i = 0; i < nt; i++) {
+		strncat(tracks, i ? ", " : "", sizeof tracks - strlen(tracks) - 1);
+		strncat(tracks, p->cols[i + 1].name,
+			sizeof tracks - strlen(tracks) - 1);
+	}
+	if (pv_obj_set_field(p, "n", (double)p->nrows, "") ||
+	    pv_obj_set_field(p, "dx", dx, "m") ||
+	    pv_obj_set_field(p, "length", len, "m"))
+		return -1;
+	return pv_obj_describe(p, "profile, %d track%s (%s), %zu samples at "
+			       "%.6g m, %.6g m%s%s", nt, nt == 1 ? "" : "s",
+			       tracks, p->nrows, dx, len,
+			       source ? ", from " : "", source ? source : "");
+}

@@ -1,0 +1,168 @@
+/* cmd_fit.c - fit and classify: the two-slope (eq 4.2.3), single-slope
+ * (eq 4.2.2) or ISO 8608 law fitted to a spectrum (roadfit.h), and its
+ * classes by thesis table 5 and ISO 8608. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "lang/args.h"
+#include "road/cmd_road.h"
+#include "road/roadfit.h"
+#include "spectrum/specobj.h"
+
+#define CM3 1e-6
+
+const pv_keyword pv_kw_fitmodel[] = {
+	{"two-slope", PV_FIT_TWOSLOPE}, {"single", PV_FIT_SINGLE},
+	{"iso", PV_FIT_ISO}, {NULL, 0}};
+
+/* Fit the statement's spectrum; f filled.  Default range 0.011:2.83 c/m,
+ * the span of the ISO 8608 octave centres, clipped to the spectrum. */
+static pv_status do_fit(pv_ctx *c, const pv_stmt *s, pv_fit *f, pv_err *e)
+{
+	const pv_obj *S = pv_arg_obj(c, s, 0);
+	const pv_col *n = pv_obj_col(S, "n"), *J = pv_obj_col(S, "J");
+	double r1 = 0.011, r2 = 2.83;
+	int model;
+	if (!n || !J || !n->v || !J->v)
+		return pv_err_set(e, PV_ETYPE,
+				  "'%s' has no columns n and J to fit",
+				  s->args[0].text);
+	if (pv_key_range(s, "range", PV_Q_SPFREQ, &r1, &r2, NULL, e) ||
+	    pv_key_choice(s, "model", pv_kw_fitmodel, PV_FIT_TWOSLOPE, &model,
+			  NULL, e))
+		return e->code;
+	if (pv_roadfit(n->v, J->v, S->nrows, r1, r2, (pv_fitmodel)model, f,
+		       e)) {
+		pv_err_prefix(e, "%s", s->args[0].text);
+		return e->code;
+	}
+	return PV_OK;
+}
+
+static const char *iso_name(double Gd)
+{
+	int k = pv_iso_class(Gd);
+	return k < 0 ? "none" : pv_iso8608[k].name;
+}
+
+/* The fitted law as a spectrum object over the bands fitted, with fields. */
+static pv_status fit_object(const pv_stmt *s, const pv_fit *f, pv_obj **made,
+			    pv_err *e)
+{
+	static const char *const names[] = {"two-slope", "single", "iso"};
+	double J0 = pv_roadspec_eval(&f->m, PV_N0_DODDS);
+	double Gd = pv_roadspec_eval(&f->m, PV_N0_ISO);
+	const char *c5 = pv_class5_name(J0);
+	pv_obj *o = pv_road_table(&f->m, f->n1, f->n2,
+				  (size_t)ceil(100 * log10(f->n2 / f->n1)) + 1);
+	int bad;
+	if (!o)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	*made = o;
+	bad = pv_road_fields(o, &f->m, f->model != PV_FIT_TWOSLOPE, f->n1,
+			     f->n2);
+	bad |= pv_obj_set_field(o, "J0.se", J0 * f->se_lnJ0, "m3");
+	bad |= pv_obj_set_field(o, "Gd.se", Gd * f->se_lnGd, "m3");
+	bad |= pv_obj_set_field(o, "w1.se", f->se_w1, "");
+	bad |= pv_obj_set_field(o, "w2.se", f->se_w2, "");
+	if (f->model != PV_FIT_TWOSLOPE)
+		bad |= pv_obj_set_field(o, "w.se", f->se_w1, "");
+	bad |= pv_obj_set_field(o, "bands", f->nbands, "");
+	bad |= pv_obj_set_field(o, "resid", f->resid, "");
+	bad |= pv_obj_set_field_str(o, "model", names[f->model]);
+	bad |= pv_obj_set_field_str(o, "class", c5 ? c5 : "none");
+	bad |= pv_obj_set_field_str(o, "iso", iso_name(Gd));
+	bad |= pv_obj_set_field_str(o, "method", "fit");
+	if (bad || pv_obj_describe(o,
+				   "%s fit to %s over %.3g-%.3g c/m (%d bands): "
+				   "J(n0)=%.4g cm3 w1=%.3f w2=%.3f, Gd=%.4g "
+				   "cm3, table 5 %s, ISO %s",
+				   names[f->model], s->args[0].text, f->n1,
+				   f->n2, f->nbands, J0 / CM3, f->m.w1, f->m.w2,
+				   Gd / CM3, c5 ? c5 : "none", iso_name(Gd)))
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	return PV_OK;
+}
+
+pv_status pv_cmd_fit(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+{
+	pv_fit f;
+	if (do_fit(c, s, &f, e))
+		return e->code;
+	return fit_object(s, &f, made, e);
+}
+
+/* an error for printing: below 1e-9 it is round-off, shown as 0, so the
+ * text is the same bytes whatever the compiler's rounding */
+static double shown(double se)
+{
+	return se < 1e-9 ? 0.0 : se;
+}
+
+static const char *within(double v, double mean, double sd)
+{
+	double z = fabs(v - mean) / sd;
+	return z <= 1 ? "within 1 sd" : z <= 2 ? "within 2 sd" : "outside 2 sd";
+}
+
+/* the table 5 verdict and every row with that J(n0) range */
+static void say_table5(pv_ctx *c, const pv_fit *f, double J0)
+{
+	const char *c5 = pv_class5_name(J0);
+	int i;
+	pv_out(c, "thesis table 5: J(n0) = %.4g cm3 at n0 = 1/(2 pi) c/m -> "
+		  "%s\n", J0 / CM3, c5 ? c5 : "none");
+	if (!c5) {
+		pv_out(c, "  (table 5 covers %g <= J(n0) < %g cm3)\n",
+		       pv_tab5_classes[0].lo / CM3, 2048.0);
+		return;
+	}
+	for (i = 0; pv_tab5_classes[i].type; i++) {
+		const pv_class5_row *q = &pv_tab5_classes[i];
+		if (!(J0 >= q->lo && J0 < q->hi))
+			continue;
+		pv_out(c, "  row %s %s: %g <= J(n0) < %g cm3; w1 %.3f vs %.3f "
+			  "+- %.3f (%s); w2 %.3f vs %.3f +- %.3f (%s)\n",
+		       q->type, q->cls, q->lo / CM3, q->hi / CM3, f->m.w1,
+		       q->w1m, q->w1sd, within(f->m.w1, q->w1m, q->w1sd),
+		       f->m.w2, q->w2m, q->w2sd,
+		       within(f->m.w2, q->w2m, q->w2sd));
+	}
+}
+
+static void say_iso(pv_ctx *c, const pv_fit *f, double Gd)
+{
+	int k = pv_iso_class(Gd);
+	pv_out(c, "ISO 8608: Gd(0.1 c/m) = %.4g cm3 (+- %.2g %%) -> %s\n",
+	       Gd / CM3, shown(100 * f->se_lnGd), k < 0 ? "none" : pv_iso8608[k].name);
+	if (k < 0)
+		return;
+	if (isinf(pv_iso8608[k].hi))
+		pv_out(c, "  row %s: Gd >= %g cm3 (mean %g)\n",
+		       pv_iso8608[k].name, pv_iso8608[k].lo / CM3,
+		       pv_iso8608[k].mean / CM3);
+	else
+		pv_out(c, "  row %s: %g <= Gd < %g cm3 (mean %g)\n",
+		       pv_iso8608[k].name, pv_iso8608[k].lo / CM3,
+		       pv_iso8608[k].hi / CM3, pv_iso8608[k].mean / CM3);
+}
+
+pv_status pv_cmd_classify(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	pv_fit f;
+	double J0, Gd;
+	if (do_fit(c, s, &f, e))
+		return e->code;
+	J0 = pv_roadspec_eval(&f.m, PV_N0_DODDS);
+	Gd = pv_roadspec_eval(&f.m, PV_N0_ISO);
+	pv_out(c, "fit over %.3g-%.3g c/m, %d third-octave bands: J(n0) = "
+		  "%.4g cm3 (+- %.2g %%), w1 = %.3f +- %.2g, w2 = %.3f +- "
+		  "%.2g\n",
+	       f.n1, f.n2, f.nbands, J0 / CM3, shown(100 * f.se_lnJ0), f.m.w1,
+	       shown(f.se_w1), f.m.w2, shown(f.se_w2));
+	say_table5(c, &f, J0);
+	say_iso(c, &f, Gd);
+	return fit_object(s, &f, made, e);
+}

@@ -1,0 +1,498 @@
+/* cmd_road.c - analytic road spectra, fitting, classification and
+ * synthesis (issue 3): road, fit, classify, synth.  The numerics are in
+ * roadspec.c (spectra), roadfit.c (fits) and synth.c (profiles); this file
+ * parses keys and builds objects. */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "lang/args.h"
+#include "road/cmd_road.h"
+#include "lang/interp.h"
+#include "road/roadspec.h"
+#include "spectrum/specobj.h"
+
+#define CM3 1e-6
+
+enum { M_TWOSLOPE, M_SINGLE, M_ISO, M_BRAUN, M_PEVZNER, M_WHITE, M_MIRA };
+
+static const pv_keyword road_models[] = {
+	{"two-slope", M_TWOSLOPE}, {"single", M_SINGLE}, {"iso8608", M_ISO},
+	{"braun", M_BRAUN},        {"pevzner", M_PEVZNER}, {"white", M_WHITE},
+	{"mira", M_MIRA},          {NULL, 0}};
+static const pv_keyword kw_route[] = {
+	{"A", 0}, {"B", 1}, {"C", 2}, {NULL, 0}};
+static const pv_keyword kw_iso[] = {
+	{"A", 0}, {"B", 1}, {"C", 2}, {"D", 3}, {"E", 4},
+	{"F", 5}, {"G", 6}, {"H", 7}, {NULL, 0}};
+static const pv_keyword kw_surface[] = {
+	{"cobbles", 0}, {"cobbles-holes", 1}, {"asphalt", 2},
+	{"concrete", 3}, {NULL, 0}};
+static const pv_keyword kw_braun_type[] = {
+	{"cement", 0}, {"asphalt", 1}, {"macadam", 2}, {"cobble", 3},
+	{"unsurfaced", 4}, {NULL, 0}};
+static const char *const braun_types[] = {
+	"Cement-Concrete", "Asphalt-Concrete", "Macadam", "Cobble_Stone",
+	"Unsurfaced"};
+static const pv_keyword kw_condition[] = {
+	{"very-good", 0}, {"good", 1}, {"medium", 2}, {"bad", 3},
+	{"very-bad", 4}, {NULL, 0}};
+static const char *const conditions[] = {
+	"Very_Good", "Good", "Medium", "Bad", "Very_Bad"};
+static const pv_keyword kw_mira_type[] = {
+	{"motorway", 0}, {"principal", 1}, {"minor", 2}, {NULL, 0}};
+static const char *const mira_types[] = {
+	"Motorways", "Principal_Roads", "Minor_Roads"};
+static const pv_keyword kw_mira_class[] = {
+	{"very-good", 0}, {"good", 1}, {"average", 2}, {"poor", 3},
+	{"very-poor", 4}, {NULL, 0}};
+static const char *const mira_classes[] = {
+	"Very_Good", "Good", "Average", "Poor", "Very_Poor"};
+
+/* keys each model takes, besides band= and points= */
+static const char *const model_keys[][5] = {
+	[M_TWOSLOPE] = {"J0", "w1", "w2", "n0", NULL},
+	[M_SINGLE] = {"J0", "w", "n0", NULL},
+	[M_ISO] = {"class", "Gd", "w", NULL},
+	[M_BRAUN] = {"type", "condition", NULL},
+	[M_PEVZNER] = {"surface", "rms", NULL},
+	[M_WHITE] = {"J1", NULL},
+	[M_MIRA] = {"type", "class", NULL},
+};
+
+/* What `road` computed: the model and words for fields and summary. */
+typedef struct road_spec {
+	pv_roadspec m;
+	const char *model;   /* "two-slope", ... */
+	char source[160];    /* the equation or table row */
+	int single;          /* one slope: field w */
+	double phi0;         /* Braun: the printed value per rad/m, else 0 */
+} road_spec;
+
+/* Reject keys that the chosen model does not take, with the caret on it. */
+static pv_status check_model_keys(const pv_stmt *s, int model,
+				  const char *mname, pv_err *e)
+{
+	int i, j;
+	for (i = 0; i < s->nkeys; i++) {
+		const pv_word *w = &s->keys[i];
+		int ok = !strcmp(w->key, "band") || !strcmp(w->key, "points");
+		char list[128] = "";
+		for (j = 0; model_keys[model][j]; j++) {
+			ok |= !strcmp(w->key, model_keys[model][j]);
+			snprintf(list + strlen(list), sizeof list - strlen(list),
+				 "%s=, ", model_keys[model][j]);
+		}
+		if (ok)
+			continue;
+		pv_err_set(e, PV_EARG,
+			   "%s=: not a key of road %s (it takes %sband=, "
+			   "points=)", w->key, mname, list);
+		pv_err_at(e, w->col, w->len);
+		return PV_EARG;
+	}
+	return PV_OK;
+}
+
+static pv_status need(const pv_stmt *s, const char *key, const char *mname,
+		      pv_err *e)
+{
+	if (pv_key_has(s, key))
+		return PV_OK;
+	return pv_err_set(e, PV_EARG, "road %s: %s= is required", mname, key);
+}
+
+static pv_status need_double(const pv_stmt *s, const char *key, pv_qkind k,
+			     const char *mname, double *v, pv_err *e)
+{
+	if (need(s, key, mname, e))
+		return e->code;
+	return pv_key_double(s, key, k, 0, v, NULL, e);
+}
+
+static pv_status need_positive(const pv_stmt *s, const char *key,
+			       pv_qkind k, const char *mname, double *v,
+			       pv_err *e)
+{
+	if (need(s, key, mname, e))
+		return e->code;
+	return pv_key_positive(s, key, k, 0, v, NULL, e);
+}
+
+static pv_status need_choice(const pv_stmt *s, const char *key,
+			     const pv_keyword *tab, const char *mname,
+			     int *v, pv_err *e)
+{
+	if (need(s, key, mname, e))
+		return e->code;
+	return pv_key_choice(s, key, tab, 0, v, NULL, e);
+}
+
+static pv_status build_twoslope(const pv_stmt *s, road_spec *r, int single,
+				pv_err *e)
+{
+	double J0, w1, w2, n0;
+	if (need_positive(s, "J0", PV_Q_PSD, r->model, &J0, e) ||
+	    (single ? need_double(s, "w", PV_Q_NONE, r->model, &w1, e)
+		    : (need_double(s, "w1", PV_Q_NONE, r->model, &w1, e) ||
+		       need_double(s, "w2", PV_Q_NONE, r->model, &w2, e))) ||
+	    pv_key_positive(s, "n0", PV_Q_SPFREQ, PV_N0_DODDS, &n0, NULL, e))
+		return e->code;
+	if (single)
+		w2 = w1;
+	r->m = pv_roadspec_power(J0, n0, w1, w2);
+	r->single = single;
+	snprintf(r->source, sizeof r->source, single ? "eq 4.2.2" : "eq 4.2.3");
+	return PV_OK;
+}
+
+static pv_status build_iso(const pv_stmt *s, road_spec *r, pv_err *e)
+{
+	int cls = -1, hasc = pv_key_has(s, "class"), hasg = pv_key_has(s, "Gd");
+	double Gd = 0, w;
+	if (hasc == hasg)
+		return pv_err_set(e, PV_EARG,
+				  "road iso8608: give class=A..H or Gd=, "
+				  "not %s", hasc ? "both" : "neither");
+	if ((hasc && pv_key_choice(s, "class", kw_iso, 0, &cls, NULL, e)) ||
+	    (hasg && pv_key_positive(s, "Gd", PV_Q_PSD, 0, &Gd, NULL, e)) ||
+	    pv_key_double(s, "w", PV_Q_NONE, 2.0, &w, NULL, e))
+		return e->code;
+	if (hasc) {
+		Gd = pv_iso8608[cls].mean;
+		snprintf(r->source, sizeof r->source,
+			 "ISO 8608 class %s mean", pv_iso8608[cls].name);
+	} else {
+		snprintf(r->source, sizeof r->source, "ISO 8608 Gd(n0)");
+	}
+	r->m = pv_roadspec_power(Gd, PV_N0_ISO, w, w);
+	r->single = 1;
+	return PV_OK;
+}
+
+static pv_status build_braun(const pv_stmt *s, road_spec *r, pv_err *e)
+{
+	int t, c, i;
+	char have[96] = "";
+	if (need_choice(s, "type", kw_braun_type, r->model, &t, e) ||
+	    need_choice(s, "condition", kw_condition, r->model, &c, e))
+		return e->code;
+	for (i = 0; pv_tab4_braun[i].type; i++) {
+		const pv_braun_row *b = &pv_tab4_braun[i];
+		int j;
+		if (strcmp(b->type, braun_types[t]))
+			continue;
+		if (!strcmp(b->condition, conditions[c])) {
+			/* table 4 is per rad/m at 1 rad/m: x 2 pi per cycle */
+			r->phi0 = b->phi0 * CM3;
+			r->m = pv_roadspec_power(6.283185307179586 * b->phi0 * CM3,
+						 PV_N0_DODDS, b->w, b->w);
+			r->single = 1;
+			snprintf(r->source, sizeof r->source,
+				 "table 4 %s %s", b->type, b->condition);
+			return PV_OK;
+		}
+		for (j = 0; kw_condition[j].name; j++)
+			if (!strcmp(conditions[j], b->condition))
+				snprintf(have + strlen(have),
+					 sizeof have - strlen(have), "%s%s",
+					 *have ? ", " : "", kw_condition[j].name);
+	}
+	return pv_err_set(e, PV_EARG,
+			  "condition=%s: table 4 has no such row for "
+			  "type=%s (it has %s)",
+			  kw_condition[c].name, kw_braun_type[t].name, have);
+}
+
+static pv_status build_pevzner(const pv_stmt *s, road_spec *r, pv_err *e)
+{
+	int k;
+	double rms;
+	if (need_choice(s, "surface", kw_surface, r->model, &k, e) ||
+	    need_positive(s, "rms", PV_Q_LENGTH, r->model, &rms, e))
+		return e->code;
+	r->m = pv_roadspec_pevzner(&pv_tab3_pevzner[k], rms * rms);
+	snprintf(r->source, sizeof r->source, "table 3 %s",
+		 pv_tab3_pevzner[k].surface);
+	return PV_OK;
+}
+
+static pv_status build_mira(const pv_stmt *s, road_spec *r, pv_err *e)
+{
+	int t, c, i;
+	char have[96] = "";
+	if (need_choice(s, "type", kw_mira_type, r->model, &t, e) ||
+	    need_choice(s, "class", kw_mira_class, r->model, &c, e))
+		return e->code;
+	for (i = 0; pv_tab5_classes[i].type; i++) {
+		const pv_class5_row *q = &pv_tab5_classes[i];
+		int j;
+		if (strcmp(q->type, mira_types[t]))
+			continue;
+		if (!strcmp(q->cls, mira_classes[c])) {
+			/* the class centre: geometric mean of its range */
+			r->m = pv_roadspec_power(sqrt(q->lo * q->hi),
+						 PV_N0_DODDS, q->w1m, q->w2m);
+			snprintf(r->source, sizeof r->source,
+				 "table 5 %s %s", q->type, q->cls);
+			return PV_OK;
+		}
+		for (j = 0; kw_mira_class[j].name; j++)
+			if (!strcmp(mira_classes[j], q->cls))
+				snprintf(have + strlen(have),
+					 sizeof have - strlen(have), "%s%s",
+					 *have ? ", " : "", kw_mira_class[j].name);
+	}
+	return pv_err_set(e, PV_EARG,
+			  "class=%s: table 5 has no such class for type=%s "
+			  "(it has %s)",
+			  kw_mira_class[c].name, kw_mira_type[t].name, have);
+}
+
+/* The model named by the statement (a word, or route= alone). */
+static pv_status road_build(const pv_stmt *s, road_spec *r, pv_err *e)
+{
+	int model, k;
+	memset(r, 0, sizeof *r);
+	if (s->nargs == 0) {
+		const pv_route_row *q;
+		if (!pv_key_has(s, "route"))
+			return pv_err_set(e, PV_EARG,
+					  "road: expected a model (two-slope, "
+					  "single, iso8608, braun, pevzner, "
+					  "white, mira) or route=A|B|C");
+		if (s->nkeys > 1)
+			for (k = 0; k < s->nkeys; k++)
+				if (strcmp(s->keys[k].key, "route") &&
+				    strcmp(s->keys[k].key, "band") &&
+				    strcmp(s->keys[k].key, "points")) {
+					pv_err_set(e, PV_EARG,
+						   "%s=: not a key of road "
+						   "route= (it takes band=, "
+						   "points=)", s->keys[k].key);
+					pv_err_at(e, s->keys[k].col,
+						  s->keys[k].len);
+					return PV_EARG;
+				}
+		if (pv_key_choice(s, "route", kw_route, 0, &k, NULL, e))
+			return e->code;
+		q = &pv_tab6_routes[k];
+		r->model = "two-slope";
+		r->m = pv_roadspec_power(q->J0, PV_N0_DODDS, q->w1, q->w2);
+		snprintf(r->source, sizeof r->source, "table 6 route %s %s",
+			 q->name, q->desc);
+		return PV_OK;
+	}
+	if (pv_keyword_lookup(road_models, "model", s->args[0].text, &model,
+			      e)) {
+		pv_err_set(e, PV_EARG, "'%s': not a road model (expected one "
+			   "of: two-slope, single, iso8608, braun, pevzner, "
+			   "white, mira)", s->args[0].text);
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return PV_EARG;
+	}
+	r->model = road_models[model].name;
+	if (check_model_keys(s, model, r->model, e))
+		return e->code;
+	switch (model) {
+	case M_TWOSLOPE:
+		return build_twoslope(s, r, 0, e);
+	case M_SINGLE:
+		return build_twoslope(s, r, 1, e);
+	case M_ISO:
+		return build_iso(s, r, e);
+	case M_BRAUN:
+		return build_braun(s, r, e);
+	case M_PEVZNER:
+		return build_pevzner(s, r, e);
+	case M_WHITE: {
+		double J1;
+		if (need_positive(s, "J1", PV_Q_LENGTH, r->model, &J1, e))
+			return e->code;
+		/* eq 3.1.7: J1/(4 pi^2 n^2) = J1 (n/n0)^-2 at n0 = 1/2pi */
+		r->m = pv_roadspec_power(J1, PV_N0_DODDS, 2, 2);
+		r->single = 1;
+		snprintf(r->source, sizeof r->source, "eq 3.1.7");
+		return PV_OK;
+	}
+	default:
+		return build_mira(s, r, e);
+	}
+}
+
+int pv_road_fields(pv_obj *o, const pv_roadspec *m, int single, double n1,
+		   double n2)
+{
+	double ms = pv_roadspec_integral(m, n1, n2);
+	int bad = 0;
+	bad |= pv_obj_set_field(o, "J0", pv_roadspec_eval(m, PV_N0_DODDS), "m3");
+	bad |= pv_obj_set_field(o, "Gd", pv_roadspec_eval(m, PV_N0_ISO), "m3");
+	if (m->kind == PV_RS_POWER) {
+		bad |= pv_obj_set_field(o, "n0", m->n0, "c/m");
+		bad |= pv_obj_set_field(o, "w1", m->w1, "");
+		bad |= pv_obj_set_field(o, "w2", m->w2, "");
+		if (single)
+			bad |= pv_obj_set_field(o, "w", m->w1, "");
+	} else {
+		bad |= pv_obj_set_field(o, "R0", m->R0, "m2");
+		bad |= pv_obj_set_field(o, "A1", m->A1, "");
+		bad |= pv_obj_set_field(o, "a1", m->a1, "1/m");
+		bad |= pv_obj_set_field(o, "A2", m->A2, "");
+		bad |= pv_obj_set_field(o, "a2", m->a2, "1/m");
+		bad |= pv_obj_set_field(o, "beta", m->beta, "1/m");
+	}
+	bad |= pv_obj_set_field(o, "n1", n1, "c/m");
+	bad |= pv_obj_set_field(o, "n2", n2, "c/m");
+	bad |= pv_obj_set_field(o, "ms", ms, "m2");
+	bad |= pv_obj_set_field(o, "rms", sqrt(ms), "m");
+	return bad;
+}
+
+pv_obj *pv_road_table(const pv_roadspec *m, double n1, double n2,
+		      size_t points)
+{
+	size_t rows = pv_roadspec_rows(m, n1, n2, points);
+	double *n, *J;
+	pv_obj *o = pv_spec_new(rows, &n, &J);
+	if (o)
+		pv_roadspec_tabulate(m, n1, n2, points, n, J);
+	return o;
+}
+
+pv_status pv_road_band(const pv_stmt *s, double *n1, double *n2,
+		       long *points, pv_err *e)
+{
+	int given;
+	*n1 = 0.01;
+	*n2 = 10.0;
+	if (pv_key_range(s, "band", PV_Q_SPFREQ, n1, n2, &given, e))
+		return e->code;
+	if (!(*n1 > 0)) {
+		const pv_word *w;
+		pv_stmt_key(s, "band", &w);
+		pv_err_set(e, PV_EARG, "band=%s: expected 0 < a < b (c/m)",
+			   w->text);
+		pv_err_at(e, w->vcol, (int)strlen(w->text));
+		return PV_EARG;
+	}
+	return pv_key_long(s, "points", (long)ceil(100 * log10(*n2 / *n1)) + 1,
+			   2, 1000000, points, NULL, e);
+}
+
+static pv_status cmd_road(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	road_spec r;
+	double n1, n2;
+	long points;
+	pv_obj *o;
+	(void)c;
+	if (road_build(s, &r, e) || pv_road_band(s, &n1, &n2, &points, e))
+		return e->code;
+	o = pv_road_table(&r.m, n1, n2, (size_t)points);
+	if (!o)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	*made = o;
+	if (pv_road_fields(o, &r.m, r.single, n1, n2) ||
+	    pv_obj_set_field_str(o, "model", r.model) ||
+	    pv_obj_set_field_str(o, "source", r.source) ||
+	    pv_obj_set_field_str(o, "method", "analytic") ||
+	    (r.phi0 > 0 && pv_obj_set_field(o, "phi0", r.phi0, "m3/rad")))
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	if (pv_obj_describe(o,
+			    "road spectrum %s (%s), J(n0)=%.4g cm3, %g-%g c/m, "
+			    "%zu rows",
+			    r.model, r.source, pv_roadspec_eval(&r.m, PV_N0_DODDS) / CM3,
+			    n1, n2, o->nrows))
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	return PV_OK;
+}
+
+static const pv_keyspec road_keys[] = {
+	{"J0", NULL},      {"w1", NULL},   {"w2", NULL},
+	{"n0", NULL},      {"w", NULL},    {"class", NULL},
+	{"Gd", NULL},      {"type", NULL}, {"condition", kw_condition},
+	{"surface", kw_surface}, {"rms", NULL}, {"J1", NULL},
+	{"route", kw_route}, {"band", NULL}, {"points", NULL},
+	{NULL, NULL}};
+
+static const pv_keyspec synth_keys[] = {
+	{"length", NULL}, {"dx", NULL}, {"tracks", NULL}, {"track", NULL},
+	{"coherency", NULL}, {"roll", NULL}, {"seed", NULL},
+	{"method", pv_kw_synth_method}, {"terms", NULL},
+	{"amplitudes", pv_kw_amplitudes}, {NULL, NULL}};
+
+static const pv_keyspec fit_keys[] = {
+	{"range", NULL}, {"model", pv_kw_fitmodel}, {NULL, NULL}};
+
+const pv_cmd pv_cmds_road[] = {
+	{"road", cmd_road, 0, 1, "w", road_keys, PV_CMD_MAKES,
+	 "road [two-slope J0= w1= w2= [n0=] | single J0= w= [n0=] | "
+	 "iso8608 class=|Gd= [w=] | braun type= condition= | "
+	 "pevzner surface= rms= | white J1= | mira type= class= | route=A|B|C] "
+	 "[band=] [points=]",
+	 "an analytic road spectrum (thesis 4.2, ISO 8608) tabulated over a "
+	 "band",
+	 "two-slope: eq 4.2.3, J(n0) (n/n0)^-w1 below n0 and ^-w2 above, n0 = "
+	 "1/(2 pi) c/m unless n0= is given. single: eq 4.2.2 in the form "
+	 "J(n0) (n/n0)^-w. iso8608: Gd(0.1 c/m) of class A..H (the class "
+	 "mean) or Gd=, slope w (default 2). braun: table 4 (type=cement, "
+	 "asphalt, macadam, cobble, unsurfaced; condition=very-good, good, "
+	 "medium, bad, very-bad); its J(n0) is per rad/m and is multiplied "
+	 "by 2 pi. pevzner: table 3 (surface=cobbles, cobbles-holes, "
+	 "asphalt, concrete) with mean square rms^2, turned into a spatial "
+	 "spectrum J(n) = 4 pi v R(0) Sbar(2 pi n v), which does not depend "
+	 "on v. white: the white slope spectrum eq 3.1.7, J1/(4 pi^2 n^2). "
+	 "mira: a table 5 class (type=motorway, principal, minor; "
+	 "class=very-good, good, average, poor, very-poor) at the geometric "
+	 "centre of its J(n0) range with the type's mean w1, w2. route=: "
+	 "table 6. The spectrum is tabulated on points= log-spaced "
+	 "frequencies over band= (default 0.01:10 c/m, 100 points a decade; "
+	 "the break n0 is added as a row) and is 0 outside the band. "
+	 "Fields: J0 = J(1/2 pi), Gd = J(0.1), n0, w1, w2 (and w), ms and "
+	 "rms over the band (exact), n1, n2, model, source."},
+	{"fit", pv_cmd_fit, 1, 1, "s", fit_keys, PV_CMD_MAKES,
+	 "fit S [range=] [model=two-slope|single|iso]",
+	 "least-squares fit of eq 4.2.3 (or 4.2.2, or ISO 8608) in log-log "
+	 "over third-octave bands",
+	 "The spectrum S (columns n, J) is averaged over base-10 third-octave "
+	 "bands wholly inside range= (default 0.011:2.83 c/m, the ISO 8608 "
+	 "octave centres, clipped to S); the model is averaged over the same "
+	 "bands exactly and ln(band means) are fitted by least squares. "
+	 "two-slope: J0, w1, w2 with n0 = 1/(2 pi) fixed; single: J0, w; "
+	 "iso: Gd at 0.1 c/m with w = 2. The result is the fitted law "
+	 "tabulated over the bands, with fields J0, Gd, w1, w2 (w), their "
+	 "standard errors J0.se, Gd.se, w1.se, w2.se, bands, resid, and the "
+	 "text fields class (thesis table 5) and iso (ISO 8608 class of "
+	 "Gd)."},
+	{"classify", pv_cmd_classify, 1, 1, "s", fit_keys, PV_CMD_MAKES,
+	 "classify S [range=] [model=two-slope|single|iso]",
+	 "thesis table 5 class and ISO 8608 class of a spectrum, with the rows",
+	 "Fits S as `fit` does, then prints the table 5 class of J(n0) with "
+	 "every table 5 row of that range (and how the fitted w1, w2 compare "
+	 "with the row's mean and standard deviation), and the ISO 8608 "
+	 "class of Gd(0.1 c/m) with its row. Makes the same object as fit."},
+	{"synth", pv_cmd_synth, 1, 1, "s", synth_keys, PV_CMD_MAKES,
+	 "synth S length= dx= [tracks=1|2] [track=] "
+	 "[coherency=isotropic|parkhilovski|G] [roll=R] [seed=] "
+	 "[method=fft|shinozuka] [terms=] [amplitudes=fixed|random]",
+	 "a Gaussian profile (one or two tracks) with the spectrum S",
+	 "FFT random-phase method (default): N = length/dx samples, one "
+	 "period N dx long, lines k/(N dx) below the Nyquist frequency "
+	 "1/(2 dx) with amplitude sqrt(2 G dn), G the mean of S over the "
+	 "line's cell, and uniform random phase, so the record's mean square "
+	 "is sum G dn exactly; S is used where it is defined (0 outside its "
+	 "band, nothing above Nyquist). "
+	 "amplitudes=random makes the line amplitudes Rayleigh (exactly "
+	 "Gaussian). method=shinozuka: eq 5.4.3 with terms= random "
+	 "frequencies drawn from J/sigma^2. tracks=2: left and right track= "
+	 "apart (default 1.2 m) by eq 5.3.1-5.3.3: the mean track has "
+	 "(1+g)/2 J, b psi has (1-g)/2 J, right = z + b psi, left = z - b "
+	 "psi. coherency=isotropic (default) computes g for a homogeneous "
+	 "isotropic surface with spectrum S (eq 2.7.14; x K1(x) for w = 2); "
+	 "parkhilovski takes the cross-slope spectrum roll=R (g = 1 - "
+	 "2 b^2 R/J); or the name of a function with columns n, g. seed= "
+	 "defaults to `set seed`. Fields: seed, period, dn, nyquist, ms (the "
+	 "mean square synthesised), ms_target (of S), captured, track."},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+};

@@ -1,0 +1,325 @@
+/* cmd_session.c - commands about the session itself: help, echo, set,
+ * show, source, check, quit. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/args.h"
+#include "lang/interp.h"
+#include "shell/session.h"
+#include "base/units.h"
+
+/* ---- settings: a table drives set, show and their help ---- */
+
+typedef struct {
+	const char *name;
+	const char *help;
+	double lo, hi;  /* allowed range */
+	int is_bool;
+} setting;
+
+static const setting settings[] = {
+	{"digits", "significant digits of printed numbers", 1, 17, 0},
+	{"level", "confidence level of spectra (0.95 or 95%)", 0, 1, 0},
+	{"width", "plot width in characters (script mode)", 40, 400, 0},
+	{"height", "plot height in characters (script mode)", 10, 200, 0},
+	{"seed", "default seed of random synthesis", 0, 4294967295.0, 0},
+	{"echo", "echo each statement before its output (on, off)", 0, 1, 1},
+	{NULL, NULL, 0, 0, 0},
+};
+
+static double setting_get(const pv_ctx *c, int i)
+{
+	switch (i) {
+	case 0: return c->set.digits;
+	case 1: return c->set.level;
+	case 2: return c->set.width;
+	case 3: return c->set.height;
+	case 4: return (double)c->set.seed;
+	default: return c->set.echo;
+	}
+}
+
+static void setting_put(pv_ctx *c, int i, double v)
+{
+	switch (i) {
+	case 0: c->set.digits = (int)v; break;
+	case 1: c->set.level = v; break;
+	case 2: c->set.width = (int)v; break;
+	case 3: c->set.height = (int)v; break;
+	case 4: c->set.seed = (unsigned long)v; break;
+	default: c->set.echo = (int)v; break;
+	}
+}
+
+static int setting_find(const char *name)
+{
+	int i;
+	for (i = 0; settings[i].name; i++)
+		if (strcmp(settings[i].name, name) == 0)
+			return i;
+	return -1;
+}
+
+static pv_status unknown_setting(const pv_stmt *s, pv_err *e)
+{
+	pv_buf b;
+	int i;
+	pv_buf_init(&b);
+	for (i = 0; settings[i].name; i++)
+		pv_buf_printf(&b, "%s%s", i ? ", " : "", settings[i].name);
+	pv_err_set(e, PV_EARG, "unknown setting '%s'; expected one of: %s",
+		   s->args[0].text, b.s);
+	pv_buf_release(&b);
+	pv_err_at(e, s->args[0].col, s->args[0].len);
+	return PV_EARG;
+}
+
+static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			 pv_err *e)
+{
+	int i = setting_find(s->args[0].text);
+	const setting *st;
+	const char *t = s->args[1].text;
+	double v;
+	(void)made;
+	if (i < 0)
+		return unknown_setting(s, e);
+	st = &settings[i];
+	if (st->is_bool) {
+		if (strcmp(t, "on") && strcmp(t, "off")) {
+			pv_err_set(e, PV_EARG, "set %s: expected on or off, got "
+				   "'%s'", st->name, t);
+			pv_err_at(e, s->args[1].col, s->args[1].len);
+			return PV_EARG;
+		}
+		setting_put(c, i, strcmp(t, "on") == 0);
+		return PV_OK;
+	}
+	if (pv_value_double(t, PV_Q_NONE, &v, e) != PV_OK ||
+	    v < st->lo || v > st->hi || (i != 1 && v != floor(v)) ||
+	    (i == 1 && (v <= 0 || v >= 1))) {
+		pv_err_set(e, PV_EARG, "set %s: '%s' is out of range (%s; "
+			   "%.10g to %.10g)", st->name, t, st->help, st->lo,
+			   st->hi);
+		pv_err_at(e, s->args[1].col, s->args[1].len);
+		return PV_EARG;
+	}
+	setting_put(c, i, v);
+	return PV_OK;
+}
+
+static void show_one(pv_ctx *c, int i)
+{
+	pv_out(c, "%-8s ", settings[i].name);
+	if (settings[i].is_bool)
+		pv_out(c, "%s", setting_get(c, i) != 0 ? "on" : "off");
+	else
+		pv_out(c, "%.10g", setting_get(c, i));
+	pv_out(c, "  # %s\n", settings[i].help);
+}
+
+static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	int i;
+	(void)made;
+	if (s->nargs == 1) {
+		i = setting_find(s->args[0].text);
+		if (i < 0)
+			return unknown_setting(s, e);
+		show_one(c, i);
+		return PV_OK;
+	}
+	for (i = 0; settings[i].name; i++)
+		show_one(c, i);
+	return PV_OK;
+}
+
+/* ---- help, echo, source, check, quit ---- */
+
+static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	(void)made;
+	if (s->nargs == 0) {
+		pv_help_all(&c->out);
+		return PV_OK;
+	}
+	if (pv_help_cmd(s->args[0].text, &c->out, e) != PV_OK) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return e->code;
+	}
+	return PV_OK;
+}
+
+/* echo prints its text as written; ${NAME.FIELD} is replaced by the
+ * field's value (so a report can quote results). */
+static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	const char *p = s->rest;
+	(void)made;
+	while (*p) {
+		const char *end;
+		if (p[0] == '$' && p[1] == '{' && (end = strchr(p, '}'))) {
+			char ref[128];
+			const pv_field *f;
+			snprintf(ref, sizeof ref, "%.*s", (int)(end - p - 2), p + 2);
+			if (pv_lookup_field(c, ref, &f, e) != PV_OK)
+				return e->code;
+			if (f->str)
+				pv_out(c, "%s", f->str);
+			else
+				pv_outnum(c, f->v);
+			p = end + 1;
+			continue;
+		}
+		if (*p == '"') { /* quotes group words; they are not printed */
+			p++;
+			continue;
+		}
+		pv_out(c, "%c", *p++);
+	}
+	pv_out(c, "\n");
+	return PV_OK;
+}
+
+static pv_status cmd_source(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			    pv_err *e)
+{
+	char path[1024];
+	pv_status rc;
+	(void)made;
+	pv_resolve_path(c, s->args[0].text, path, sizeof path);
+	rc = pv_run_file(c, path, e);
+	if (rc == PV_QUIT)
+		return PV_OK;
+	if (rc == PV_EREPORTED)
+		return pv_err_set(e, PV_EREPORTED, "%s", "");
+	if (rc != PV_OK)
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+	return rc;
+}
+
+static pv_status check_string(pv_ctx *c, const pv_stmt *s, const pv_field *f,
+			      pv_err *e)
+{
+	const char *want = s->args[1].text;
+	if (strcmp(f->str, want) != 0)
+		return pv_err_set(e, PV_ECHECK, "check failed: %s is '%s', "
+				  "expected '%s'", s->args[0].text, f->str, want);
+	pv_out(c, "check %s = %s: ok\n", s->args[0].text, f->str);
+	return PV_OK;
+}
+
+static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			   pv_err *e)
+{
+	const pv_field *f;
+	const pv_word *tw;
+	double want, tol = 0, err;
+	pv_qkind k;
+	int rel = 0;
+	const char *ts;
+	(void)made;
+
+	if (pv_lookup_field(c, s->args[0].text, &f, e) != PV_OK) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return e->code;
+	}
+	if (f->str)
+		return check_string(c, s, f, e);
+	if (pv_quantity_parse(s->args[1].text, PV_Q_ANY, &want, &k, e) != PV_OK) {
+		pv_err_at(e, s->args[1].col, s->args[1].len);
+		return e->code;
+	}
+	if (k != PV_Q_NONE && strcmp(pv_qkind_si(k), f->unit) != 0) {
+		pv_err_set(e, PV_EUNIT, "'%s' is a %s but %s is in '%s'",
+			   s->args[1].text, pv_qkind_name(k), s->args[0].text,
+			   f->unit);
+		pv_err_at(e, s->args[1].col, s->args[1].len);
+		return PV_EUNIT;
+	}
+	ts = pv_stmt_key(s, "tol", &tw);
+	if (ts) {
+		size_t n = strlen(ts);
+		rel = n && ts[n - 1] == '%';
+		if (pv_quantity_parse(ts, rel ? PV_Q_NONE : PV_Q_ANY, &tol, NULL,
+				      e) != PV_OK || tol < 0) {
+			if (tol < 0)
+				pv_err_set(e, PV_EARG, "tolerance must not be "
+					   "negative");
+			pv_err_prefix(e, "tol=%s", ts);
+			pv_err_at(e, tw->vcol, (int)n);
+			return PV_EARG;
+		}
+	}
+	err = fabs(f->v - want);
+	if (rel)
+		tol *= fabs(want);
+	if (!(err <= tol)) {
+		char vs[64], ws[64];
+		snprintf(vs, sizeof vs, "%.10g", f->v);
+		snprintf(ws, sizeof ws, "%.10g", want);
+		return pv_err_set(e, PV_ECHECK, "check failed: %s = %s%s%s, "
+				  "expected %s %s%s", s->args[0].text, vs,
+				  f->unit[0] ? " " : "", f->unit, ws,
+				  ts ? "within " : "exactly", ts ? ts : "");
+	}
+	pv_out(c, "check %s = ", s->args[0].text);
+	pv_outnum(c, f->v);
+	pv_out(c, "%s%s: ok\n", f->unit[0] ? " " : "", f->unit);
+	return PV_OK;
+}
+
+static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	(void)s;
+	(void)made;
+	(void)e;
+	c->quit = 1;
+	return PV_OK;
+}
+
+static const pv_keyspec check_keys[] = {{"tol", NULL}, {NULL, NULL}};
+
+const pv_cmd pv_cmds_session[] = {
+	{"help", cmd_help, 0, 1, "w", NULL, 0, "help [COMMAND]",
+	 "list the commands, or describe one",
+	 "With no argument, lists every command with a one-line summary. "
+	 "help COMMAND prints its usage line, what it does and the keys it "
+	 "accepts."},
+	{"echo", cmd_echo, 0, -1, "w", NULL, PV_CMD_ANYKEY, "echo TEXT",
+	 "print a line of text",
+	 "Prints TEXT as written (double quotes are removed). ${NAME.FIELD} "
+	 "is replaced by the value of that field, so a script can report its "
+	 "results."},
+	{"set", cmd_set, 2, 2, "w", NULL, 0, "set KEY VALUE",
+	 "change a setting (digits, level, width, height, seed, echo)",
+	 "Settings: digits (significant digits printed, 6), level (confidence "
+	 "level of spectra, 0.95), width and height (plot size in characters, "
+	 "72 x 20), seed (default seed of random synthesis, 1), echo (on: "
+	 "print each statement before its output, off)."},
+	{"show", cmd_show, 0, 1, "w", NULL, 0, "show [KEY]",
+	 "show the settings", "Prints one setting, or all of them."},
+	{"source", cmd_source, 1, 1, "w", NULL, 0, "source FILE",
+	 "run the commands of a session file",
+	 "Runs FILE as if its lines were typed here. A relative FILE is looked "
+	 "for in the current directory, then beside the running script. "
+	 "Scripts may nest 16 deep. Statements of FILE that succeeded keep "
+	 "their effect when a later one fails."},
+	{"check", cmd_check, 2, 2, "ww", check_keys, 0,
+	 "check NAME.FIELD VALUE [tol=T]",
+	 "fail the script unless a field has the expected value",
+	 "Compares the field with VALUE: it passes when |field - VALUE| <= T, "
+	 "with T absolute (in the field's unit) or relative when written with "
+	 "% (tol=1%). Without tol= the values must be equal. VALUE may carry "
+	 "a unit of the field's kind. A text field (a class letter) is "
+	 "compared as text."},
+	{"quit", cmd_quit, 0, 0, NULL, NULL, 0, "quit",
+	 "stop reading commands", "Ends the script (or the workbench)."},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+};

@@ -1,0 +1,240 @@
+/* session.c - the input loop. */
+#include "shell/session.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/textfile.h"
+
+/* A source of physical lines: a stream or a string. */
+typedef struct src {
+	pv_lines rd;      /* stream reader, when f != NULL */
+	const char *text; /* string source: rest of the text */
+	pv_buf tl;        /* string source: current line */
+	int line;
+} src;
+
+static int src_next(src *s, const char **out, pv_err *e)
+{
+	if (s->rd.f) {
+		int r = pv_lines_next(&s->rd, e);
+		s->line = s->rd.line;
+		*out = s->rd.s;
+		return r;
+	}
+	if (!s->text || !*s->text)
+		return 0;
+	{
+		const char *nl = strchr(s->text, '\n');
+		size_t n = nl ? (size_t)(nl - s->text) : strlen(s->text);
+		pv_buf_reset(&s->tl);
+		pv_buf_put(&s->tl, s->text, n);
+		if (s->tl.len && s->tl.s[s->tl.len - 1] == '\r')
+			s->tl.s[--s->tl.len] = '\0';
+		s->text = nl ? nl + 1 : s->text + n;
+		s->line++;
+		*out = s->tl.s ? s->tl.s : "";
+		return 1;
+	}
+}
+
+static void report(pv_ctx *c, pv_err *e, int line, const char *text)
+{
+	if (e->code == PV_EREPORTED)
+		return;
+	if (!e->file[0])
+		snprintf(e->file, sizeof e->file, "%s", c->file);
+	if (!e->line)
+		e->line = line;
+	if (c->report)
+		c->report(c->user, e, text);
+	c->nfail++;
+}
+
+/* Run one logical line that began at line `line`. */
+static pv_status run_logical(pv_ctx *c, const char *text, int line)
+{
+	pv_stmt *st;
+	int n, i;
+	pv_err e;
+	pv_status rc;
+	int failed = 0;
+
+	pv_err_clear(&e);
+	c->line = line;
+	rc = pv_parse(text, &st, &n, &e);
+	if (rc != PV_OK) {
+		report(c, &e, line, text);
+		return PV_EREPORTED;
+	}
+	for (i = 0; i < n; i++) {
+		if (c->journal && c->depth == 0)
+			c->journal(c->user, st[i].text);
+		pv_err_clear(&e);
+		c->line = line;
+		rc = pv_exec(c, &st[i], &e);
+		if (c->quit)
+			break;
+		if (rc != PV_OK) {
+			report(c, &e, line, text);
+			failed = 1;
+			if (!c->keep_going)
+				break;
+		}
+	}
+	pv_stmts_free(st, n);
+	if (c->quit)
+		return PV_QUIT;
+	return failed ? PV_EREPORTED : PV_OK;
+}
+
+static pv_status loop(pv_ctx *c, src *s)
+{
+	pv_buf logical;
+	const char *ln;
+	int r, first = 0, failed = 0;
+	pv_status rc = PV_OK;
+	pv_err e;
+
+	pv_buf_init(&logical);
+	for (;;) {
+		pv_err_clear(&e);
+		r = src_next(s, &ln, &e);
+		if (r < 0) {
+			report(c, &e, s->line, NULL);
+			failed = 1;
+			break;
+		}
+		if (r == 0)
+			break;
+		if (logical.len == 0)
+			first = s->line;
+		{
+			size_t n = strlen(ln);
+			if (n && ln[n - 1] == '\\') {
+				pv_buf_put(&logical, ln, n - 1);
+				pv_buf_putc(&logical, ' ');
+				continue;
+			}
+			pv_buf_put(&logical, ln, n);
+		}
+		rc = run_logical(c, logical.s ? logical.s : "", first);
+		pv_buf_reset(&logical);
+		if (rc == PV_QUIT)
+			break;
+		if (rc != PV_OK) {
+			failed = 1;
+			if (!c->keep_going)
+				break;
+		}
+	}
+	if (logical.len && rc != PV_QUIT && (!failed || c->keep_going)) {
+		/* a continuation at the end of the file */
+		rc = run_logical(c, logical.s, first);
+		if (rc != PV_OK && rc != PV_QUIT)
+			failed = 1;
+	}
+	pv_buf_release(&logical);
+	if (rc == PV_QUIT)
+		return PV_QUIT;
+	return failed ? PV_EREPORTED : PV_OK;
+}
+
+/* Run src with c->file, c->dir set for it; restores them after. */
+static pv_status run_src(pv_ctx *c, const char *name, const char *dir, src *s)
+{
+	const char *ofile = c->file;
+	int oline = c->line;
+	char odir[sizeof c->dir];
+	pv_status rc;
+
+	memcpy(odir, c->dir, sizeof odir);
+	c->file = name;
+	if (dir)
+		snprintf(c->dir, sizeof c->dir, "%s", dir);
+	c->depth++;
+	rc = loop(c, s);
+	c->depth--;
+	c->file = ofile;
+	c->line = oline;
+	memcpy(c->dir, odir, sizeof odir);
+	return rc;
+}
+
+static void dir_of(const char *path, char *dir, size_t n)
+{
+	const char *slash = strrchr(path, '/');
+	if (!slash)
+		snprintf(dir, n, ".");
+	else if (slash == path)
+		snprintf(dir, n, "/");
+	else
+		snprintf(dir, n, "%.*s", (int)(slash - path), path);
+}
+
+pv_status pv_run_stream(pv_ctx *c, const char *name, FILE *f, pv_err *e)
+{
+	src s;
+	pv_status rc;
+	(void)e;
+	memset(&s, 0, sizeof s);
+	pv_lines_init(&s.rd, f, name);
+	pv_buf_init(&s.tl);
+	rc = run_src(c, name, NULL, &s);
+	pv_lines_release(&s.rd);
+	return rc;
+}
+
+pv_status pv_run_file(pv_ctx *c, const char *path, pv_err *e)
+{
+	FILE *f;
+	src s;
+	char dir[1024];
+	pv_status rc;
+
+	if (c->depth >= PV_MAX_DEPTH)
+		return pv_err_set(e, PV_EARG, "'%s': scripts nested more than "
+				  "%d deep (a script that sources itself?)",
+				  path, PV_MAX_DEPTH);
+	rc = pv_file_open(path, &f, e);
+	if (rc != PV_OK)
+		return rc;
+	dir_of(path, dir, sizeof dir);
+	memset(&s, 0, sizeof s);
+	pv_lines_init(&s.rd, f, path);
+	pv_buf_init(&s.tl);
+	rc = run_src(c, path, dir, &s);
+	pv_lines_release(&s.rd);
+	fclose(f);
+	return rc;
+}
+
+pv_status pv_run_text(pv_ctx *c, const char *name, const char *text,
+		      pv_err *e)
+{
+	src s;
+	pv_status rc;
+	(void)e;
+	memset(&s, 0, sizeof s);
+	s.text = text;
+	pv_buf_init(&s.tl);
+	rc = run_src(c, name, NULL, &s);
+	pv_buf_release(&s.tl);
+	return rc;
+}
+
+pv_status pv_run_line(pv_ctx *c, const char *line)
+{
+	pv_status rc;
+	c->line++;
+	if (strlen(line) > PV_MAX_LINE) {
+		pv_err e;
+		pv_err_clear(&e);
+		pv_err_set(&e, PV_EARG, "line longer than %d bytes",
+			   PV_MAX_LINE);
+		report(c, &e, c->line, NULL);
+		return PV_EREPORTED;
+	}
+	rc = run_logical(c, line, c->line);
+	return rc;
+}

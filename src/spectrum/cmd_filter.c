@@ -1,0 +1,362 @@
+/* cmd_filter.c - detrend and filter: the high-passes of thesis section
+ * 4.3 applied to profiles, and their attenuation functions (figs 42, 43).
+ * The numerics are in filter.c. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/args.h"
+#include "spectrum/cmd_spectrum.h"
+#include "spectrum/filter.h"
+#include "profile/profile.h"
+#include "base/window.h"
+
+enum { M_MEAN, M_LINEAR, M_AVERAGE, M_MARTIN };
+
+const pv_keyword pvc_filter_methods[] = {
+	{"average", M_AVERAGE}, {"martin", M_MARTIN}, {NULL, 0}};
+const pv_keyword pvc_detrend_methods[] = {
+	{"mean", M_MEAN}, {"linear", M_LINEAR}, {"average", M_AVERAGE},
+	{"martin", M_MARTIN}, {NULL, 0}};
+const pv_keyword pvc_ends[] = {
+	{"drop", PV_ENDS_DROP}, {"reflect", PV_ENDS_REFLECT}, {NULL, 0}};
+
+/* Defaults: eq 4.3.1's 150 ft = 45.7 m; a termination wavelength of 50 m
+ * (section 2.8: wavelengths above 50 m do not excite a vehicle). */
+#define MA_LENGTH 45.7
+#define MARTIN_CUTOFF 0.02
+
+/* A high-pass design read from the keys. */
+typedef struct design {
+	int method;       /* M_AVERAGE or M_MARTIN */
+	double length;    /* moving average: nominal length, m */
+	double ft, fc;    /* Martin: termination and pass frequencies, c/m */
+	size_t k;         /* half-length, samples */
+	double *b;        /* k + 1 weights; owned */
+	double rawsum;    /* Martin: sum of the raw weights */
+	double maxdev;    /* largest deviation from the ideal (both) */
+} design;
+
+static pv_status design_ma(const pv_stmt *s, double dx, design *d,
+			   pv_err *e)
+{
+	if (pv_key_positive(s, "length", PV_Q_LENGTH, MA_LENGTH, &d->length,
+			    NULL, e))
+		return e->code;
+	d->k = pv_ma_half(d->length, dx);
+	if (d->k == 0) {
+		if (pv_key_has(s, "length"))
+			return pvc_keyerr(s, "length", e, "expected at least "
+					  "3 samples (%g m)", 3 * dx);
+		return pv_err_set(e, PV_EARG, "the default length %g m is "
+				  "under 3 samples at dx = %g m", MA_LENGTH,
+				  dx);
+	}
+	d->b = malloc((d->k + 1) * sizeof *d->b);
+	if (!d->b)
+		return pvc_nomem(e);
+	pv_ma_design(d->k, d->b);
+	d->maxdev = pv_ma_maxdev(d->k);
+	return PV_OK;
+}
+
+static pv_status martin_band(const pv_stmt *s, double dx, design *d,
+			     pv_err *e)
+{
+	double wl, tr;
+	int gc, gw, gt;
+	if (pv_key_positive(s, "cutoff", PV_Q_SPFREQ, MARTIN_CUTOFF, &d->ft,
+			    &gc, e) ||
+	    pv_key_positive(s, "wavelength", PV_Q_LENGTH, 0, &wl, &gw, e) ||
+	    pv_key_positive(s, "transition", PV_Q_SPFREQ, 0, &tr, &gt, e))
+		return e->code;
+	if (gc && gw)
+		return pvc_keyerr(s, "wavelength", e, "give cutoff= or "
+				  "wavelength=, not both");
+	if (gw)
+		d->ft = 1.0 / wl;
+	if (d->ft > 0.5 / dx * (1 + 1e-12))
+		return pvc_keyerr(s, gw ? "wavelength" : gc ? "cutoff"
+					: "dx", e,
+				  "termination frequency %g c/m is above the "
+				  "Nyquist frequency %g c/m", d->ft, 0.5 / dx);
+	if (!gt)
+		tr = d->ft / 2;
+	if (tr > d->ft)
+		return pvc_keyerr(s, "transition", e, "expected at most the "
+				  "termination frequency %g c/m", d->ft);
+	d->fc = d->ft - tr;
+	return PV_OK;
+}
+
+static pv_status design_martin(const pv_stmt *s, double dx, design *d,
+			       pv_err *e)
+{
+	long half;
+	int gh;
+	if (martin_band(s, dx, d, e) ||
+	    pv_key_long(s, "half", 0, 1, 100000000L, &half, &gh, e))
+		return e->code;
+	d->k = gh ? (size_t)half : pv_martin_half_rule(d->fc, d->ft, dx);
+	d->b = malloc((d->k + 1) * sizeof *d->b);
+	if (!d->b)
+		return pvc_nomem(e);
+	if (pv_martin_design(d->fc, d->ft, dx, d->k, d->b, &d->rawsum, e) ||
+	    pv_martin_maxdev(d->b, d->k, dx, d->fc, d->ft, &d->maxdev, e))
+		return e->code;
+	return PV_OK;
+}
+
+static const char *const martin_keys[] = {"cutoff", "wavelength",
+					  "transition", "half", NULL};
+static const char *const ma_keys[] = {"length", NULL};
+
+static pv_status make_design(const pv_stmt *s, int method, double dx,
+			     design *d, pv_err *e)
+{
+	memset(d, 0, sizeof *d);
+	d->method = method;
+	if (pvc_reject(s, method == M_AVERAGE ? martin_keys : ma_keys,
+		       method == M_AVERAGE ? "method=average"
+					   : "method=martin", e))
+		return e->code;
+	return method == M_AVERAGE ? design_ma(s, dx, d, e)
+				   : design_martin(s, dx, d, e);
+}
+
+static int design_fields(pv_obj *o, const design *d, double dx)
+{
+	int bad = pv_obj_set_field(o, "half", (double)d->k, "") |
+		  pv_obj_set_field(o, "weights", (double)(2 * d->k + 1), "");
+	bad |= pv_obj_set_field(o, "max_dev", d->maxdev, "");
+	if (d->method == M_AVERAGE)
+		return bad | pv_obj_set_field(o, "ma_length",
+					      (double)(2 * d->k + 1) * dx, "m");
+	return bad | pv_obj_set_field(o, "cutoff", d->ft, "c/m") |
+	       pv_obj_set_field(o, "pass", d->fc, "c/m") |
+	       pv_obj_set_field(o, "transition", d->ft - d->fc, "c/m");
+}
+
+/* ---- detrend ---- */
+
+static int detrend_track(pv_obj *q, int t, const double *z, size_t n,
+			 int method, double dx)
+{
+	char f[64];
+	const char *name = q->cols[t + 1].name;
+	double *out = pv_profile_track_mut(q, t), a, c;
+	if (method == M_MEAN) {
+		pv_detrend_mean(z, n, out, &a);
+		snprintf(f, sizeof f, "%s.mean", name);
+		return pv_obj_set_field(q, f, a, "m");
+	}
+	pv_detrend_linear(z, n, dx, out, &a, &c);
+	snprintf(f, sizeof f, "%s.offset", name);
+	if (pv_obj_set_field(q, f, a, "m"))
+		return -1;
+	snprintf(f, sizeof f, "%s.slope", name);
+	return pv_obj_set_field(q, f, c, "");
+}
+
+static pv_obj *new_like(const pv_obj *p, size_t n, double x0)
+{
+	const char *names[PV_MAX_TRACKS];
+	int t, nt = pv_profile_ntracks(p);
+	for (t = 0; t < nt && t < PV_MAX_TRACKS; t++)
+		names[t] = pv_profile_track(p, t)->name;
+	return pv_profile_new(n, x0, pv_profile_dx(p), nt, names);
+}
+
+static pv_status detrend_simple(const pv_obj *p, int method, pv_obj **made,
+				pv_err *e)
+{
+	int t, nt = pv_profile_ntracks(p);
+	pv_obj *q;
+	if (method == M_LINEAR && p->nrows < 2)
+		return pv_err_set(e, PV_EARG, "a line needs at least 2 "
+				  "samples, the profile has %zu", p->nrows);
+	q = new_like(p, p->nrows, pv_profile_x0(p));
+	if (!q)
+		return pvc_nomem(e);
+	*made = q;
+	for (t = 0; t < nt; t++)
+		if (detrend_track(q, t, pv_profile_track(p, t)->v, p->nrows,
+				  method, pv_profile_dx(p)))
+			return pvc_nomem(e);
+	return PV_OK;
+}
+
+static pv_status detrend_fir(const pv_stmt *s, const pv_obj *p,
+			     const design *d, pv_ends ends, pv_obj **made,
+			     pv_err *e)
+{
+	int t, nt = pv_profile_ntracks(p);
+	size_t nout = pv_highpass_len(p->nrows, d->k, ends);
+	double dx = pv_profile_dx(p);
+	size_t lost = ends == PV_ENDS_DROP ? d->k : 0;
+	pv_obj *q;
+	if (nout == 0)
+		return pv_err_set(e, PV_EARG, "'%s' has %zu samples, too few "
+				  "for a filter of %zu weights (%g m)%s",
+				  s->args[0].text, p->nrows, 2 * d->k + 1,
+				  (double)(2 * d->k) * dx,
+				  ends == PV_ENDS_DROP ? " when ends are dropped"
+						       : "");
+	q = new_like(p, nout, pv_profile_x0(p) + (double)lost * dx);
+	if (!q)
+		return pvc_nomem(e);
+	*made = q;
+	for (t = 0; t < nt; t++)
+		if (pv_highpass(d->b, d->k, pv_profile_track(p, t)->v,
+				p->nrows, ends, pv_profile_track_mut(q, t), e))
+			return e->code;
+	if (pv_obj_set_field(q, "lost_start", (double)lost, "") ||
+	    pv_obj_set_field(q, "lost_end", (double)lost, "") ||
+	    design_fields(q, d, dx))
+		return pvc_nomem(e);
+	return PV_OK;
+}
+
+pv_status pvc_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+{
+	const pv_obj *p = pv_arg_obj(c, s, 0);
+	double dx = pv_profile_dx(p);
+	int method, ends;
+	design d;
+	pv_status rc;
+	pv_obj *q;
+	size_t lost;
+
+	if (pv_key_choice(s, "method", pvc_detrend_methods, M_MARTIN, &method,
+			  NULL, e) ||
+	    pv_key_choice(s, "ends", pvc_ends, PV_ENDS_DROP, &ends, NULL, e))
+		return e->code;
+	if (p->nrows == 0)
+		return pv_err_set(e, PV_EARG, "'%s' has no samples",
+				  s->args[0].text);
+	memset(&d, 0, sizeof d);
+	if (method == M_MEAN || method == M_LINEAR) {
+		static const char *const keys[] = {"length", "cutoff",
+			"wavelength", "transition", "half", "ends", NULL};
+		if (pvc_reject(s, keys, method == M_MEAN ? "method=mean"
+							 : "method=linear", e))
+			return e->code;
+		rc = detrend_simple(p, method, made, e);
+	}
+	else if ((rc = make_design(s, method, dx, &d, e)) == PV_OK)
+		rc = detrend_fir(s, p, &d, (pv_ends)ends, made, e);
+	free(d.b);
+	if (rc != PV_OK)
+		return rc;
+	q = *made;
+	lost = (size_t)(p->nrows - q->nrows);
+	if (method <= M_LINEAR &&
+	    (pv_obj_set_field(q, "lost_start", 0, "") ||
+	     pv_obj_set_field(q, "lost_end", 0, "")))
+		return pvc_nomem(e);
+	if (pv_obj_set_field_str(q, "method",
+				 pvc_detrend_methods[method].name) ||
+	    pv_obj_set_field_str(q, "ends", method <= M_LINEAR ? "none"
+				 : ends == PV_ENDS_DROP ? "dropped"
+							: "reflected") ||
+	    pv_obj_set_field(q, "lost", (double)lost, "") ||
+	    pv_profile_finish(q, NULL) ||
+	    pv_obj_describe(q, "profile, %d track%s, %zu samples at %g m, "
+			    "%s-detrended %s%s", pv_profile_ntracks(q),
+			    pv_profile_ntracks(q) == 1 ? "" : "s", q->nrows,
+			    dx, pvc_detrend_methods[method].name,
+			    s->args[0].text,
+			    method <= M_LINEAR ? ""
+			    : ends == PV_ENDS_DROP ? " (ends dropped)"
+						   : " (ends reflected)"))
+		return pvc_nomem(e);
+	return PV_OK;
+}
+
+/* ---- filter ---- */
+
+/* Row values of the attenuation function at n (c/m). */
+static void filter_row(const design *d, double dx, double n, double *amp,
+		       double *ideal, double *thesis)
+{
+	double B = pv_fir_response(d->b, d->k, dx, n);
+	*amp = 1.0 - B;
+	if (d->method == M_MARTIN) {
+		*ideal = 1.0 - pv_martin_ideal(d->fc, d->ft, n);
+		*thesis = *amp;
+	} else {
+		double L = (double)(2 * d->k + 1) * dx, u = PV_PI * n * L;
+		*ideal = n * L >= 1.0 ? 1.0 : 0.0;
+		*thesis = 1.0 - (u == 0 ? 1.0 : sin(u) / u);
+	}
+}
+
+static pv_status filter_table(const design *d, double dx, double a,
+			      double b, size_t npts, pv_obj **made, pv_err *e)
+{
+	pv_obj *o = pv_obj_new(PV_OBJ_FUNCTION, npts);
+	double *n, *g, *am, *id, *th = NULL;
+	size_t i;
+	if (!o)
+		return pvc_nomem(e);
+	*made = o;
+	n = pv_obj_add_col(o, "n", "c/m");
+	g = pv_obj_add_col(o, "gain", "");
+	am = pv_obj_add_col(o, "amplitude", "");
+	id = pv_obj_add_col(o, "ideal", "");
+	if (d->method == M_AVERAGE)
+		th = pv_obj_add_col(o, "thesis", "");
+	if (!n || !g || !am || !id || (d->method == M_AVERAGE && !th))
+		return pvc_nomem(e);
+	for (i = 0; i < npts; i++) {
+		double t;
+		n[i] = npts > 1 ? a + (b - a) * (double)i / (double)(npts - 1)
+				: a;
+		filter_row(d, dx, n[i], &am[i], &id[i], &t);
+		g[i] = am[i] * am[i];
+		id[i] *= id[i];
+		if (th)
+			th[i] = t * t;
+	}
+	return PV_OK;
+}
+
+pv_status pvc_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+{
+	double dx, a = 0, b;
+	long npts;
+	int method, gr;
+	design d;
+	pv_status rc;
+	(void)c;
+	if (pv_key_choice(s, "method", pvc_filter_methods, M_MARTIN, &method,
+			  NULL, e) ||
+	    pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &dx, NULL, e) ||
+	    pv_key_long(s, "points", 1001, 2, 1000000, &npts, NULL, e))
+		return e->code;
+	if (!pv_key_has(s, "dx"))
+		return pv_err_set(e, PV_EARG, "'filter' needs the sample "
+				  "spacing dx= (e.g. dx=0.1m)");
+	b = 0.5 / dx;
+	if (pv_key_range(s, "range", PV_Q_SPFREQ, &a, &b, &gr, e))
+		return e->code;
+	if (gr && a < 0)
+		return pvc_keyerr(s, "range", e, "expected frequencies >= 0");
+	rc = make_design(s, method, dx, &d, e);
+	if (rc == PV_OK)
+		rc = filter_table(&d, dx, a, b, (size_t)npts, made, e);
+	if (rc == PV_OK && (design_fields(*made, &d, dx) ||
+			    pv_obj_set_field(*made, "dx", dx, "m") ||
+			    pv_obj_set_field_str(*made, "method",
+				   pvc_filter_methods[method - M_AVERAGE].name) ||
+			    pv_obj_describe(*made, "attenuation of the %s "
+					    "high-pass, %zu weights at %g m, "
+					    "max deviation from ideal %.3g",
+					    pvc_filter_methods[method -
+							       M_AVERAGE].name,
+					    2 * d.k + 1, dx, d.maxdev)))
+		rc = pvc_nomem(e);
+	free(d.b);
+	return rc;
+}

@@ -1,0 +1,463 @@
+/* cmd_psd.c - psd, csd and coherency: spectral estimates of profiles as
+ * spectrum and function objects in the shape of specobj.h.  Numerics in
+ * spectrum.c, specest.c and surface.c. */
+#include <gsl/gsl_cdf.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/args.h"
+#include "spectrum/cmd_spectrum.h"
+#include "profile/profile.h"
+#include "spectrum/specobj.h"
+#include "spectrum/spectrum.h"
+#include "spectrum/surface.h"
+
+const pv_keyword pvc_psd_methods[] = {
+	{"bt", PV_PSD_BT}, {"fft", PV_PSD_FFT}, {"welch", PV_PSD_WELCH},
+	{NULL, 0}};
+const pv_keyword pvc_windows[] = {
+	{"hann", PV_WIN_HANN}, {"hamming", PV_WIN_HAMMING},
+	{"rect", PV_WIN_RECT}, {NULL, 0}};
+
+/* A key that does not apply to the chosen method is an error, not
+ * silently ignored. */
+static pv_status only_for(const pv_stmt *s, const char *key, int method,
+			  int want, pv_err *e)
+{
+	if (method == want || !pv_key_has(s, key))
+		return PV_OK;
+	return pvc_keyerr(s, key, e, "applies to method=%s only",
+			  pvc_psd_methods[want].name);
+}
+
+/* Largest power of two <= n/8, at least 16 (and at most n). */
+static size_t default_segment(size_t n)
+{
+	size_t L = 16;
+	while (2 * L <= n / 8)
+		L *= 2;
+	return L < n ? L : n;
+}
+
+static pv_status read_lags(const pv_stmt *s, size_t n, pv_psdopts *o,
+			   pv_err *e)
+{
+	long v;
+	int given;
+	size_t def = n / 10 < 2 ? 2 : n / 10;
+	if (pv_key_long(s, "lags", (long)def, 1, 2000000000L, &v, &given, e))
+		return e->code;
+	if (given && v < 2)
+		return pvc_keyerr(s, "lags", e, "expected at least 2");
+	if ((size_t)v > n / 2)
+		return given ? pvc_keyerr(s, "lags", e, "expected at most N/2 "
+					  "(%zu)", n / 2)
+			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
+					  "for a spectrum (need at least 4)", n);
+	o->lags = (size_t)v;
+	return PV_OK;
+}
+
+static pv_status read_welch(const pv_stmt *s, size_t n, pv_psdopts *o,
+			    pv_err *e)
+{
+	long L;
+	double ov;
+	int w, given;
+	if (pv_key_long(s, "segment", (long)default_segment(n), 1,
+			2000000000L, &L, &given, e) ||
+	    pv_key_double(s, "overlap", PV_Q_NONE, 0.5, &ov, NULL, e) ||
+	    pv_key_choice(s, "window", pvc_windows, PV_WIN_HANN, &w, NULL, e))
+		return e->code;
+	if (L < 4)
+		return pvc_keyerr(s, "segment", e, "expected at least 4 "
+				  "samples");
+	if ((size_t)L > n)
+		return given ? pvc_keyerr(s, "segment", e, "longer than the "
+					  "data (N = %zu samples)", n)
+			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
+					  "for a spectrum (need at least 4)", n);
+	if (!(ov >= 0 && ov < 1))
+		return pvc_keyerr(s, "overlap", e, "expected a fraction from 0 "
+				  "to below 1 (e.g. 0.5 or 50%%)");
+	o->segment = (size_t)L;
+	o->noverlap = (size_t)floor(ov * (double)L + 1e-9);
+	o->window = (pv_window)w;
+	return PV_OK;
+}
+
+pv_status pvc_psdopts(const pv_stmt *s, size_t n, int defmethod,
+		      size_t minsmooth, pv_psdopts *o, pv_err *e)
+{
+	int m;
+	long sm;
+	memset(o, 0, sizeof *o);
+	if (pv_key_choice(s, "method", pvc_psd_methods, defmethod, &m, NULL,
+			  e) ||
+	    only_for(s, "lags", m, PV_PSD_BT, e) ||
+	    only_for(s, "smooth", m, PV_PSD_FFT, e) ||
+	    only_for(s, "segment", m, PV_PSD_WELCH, e) ||
+	    only_for(s, "overlap", m, PV_PSD_WELCH, e) ||
+	    only_for(s, "window", m, PV_PSD_WELCH, e))
+		return e->code;
+	o->method = (pv_psd_method)m;
+	o->smooth = 1;
+	if (m == PV_PSD_BT)
+		return read_lags(s, n, o, e);
+	if (m == PV_PSD_WELCH)
+		return read_welch(s, n, o, e);
+	if (pv_key_long(s, "smooth", (long)minsmooth, 1, 2000000000L, &sm,
+			NULL, e))
+		return e->code;
+	if ((size_t)sm < minsmooth)
+		return pvc_keyerr(s, "smooth", e, "expected at least %zu (a "
+				  "single periodogram ordinate has no "
+				  "averaging)", minsmooth);
+	if (n < 3 || (size_t)sm > (n - 1) / 2)
+		return pvc_keyerr(s, "smooth", e, "expected at most %zu for "
+				  "%zu samples", n < 3 ? 0 : (n - 1) / 2, n);
+	o->smooth = (size_t)sm;
+	return PV_OK;
+}
+
+pv_status pvc_level(const pv_stmt *s, const pv_ctx *c, double *level,
+		    pv_err *e)
+{
+	if (pv_key_double(s, "level", PV_Q_NONE, c->set.level, level, NULL, e))
+		return e->code;
+	if (!(*level > 0 && *level < 1))
+		return pvc_keyerr(s, "level", e, "expected a confidence level "
+				  "between 0 and 1 (e.g. 0.95 or 95%%)");
+	return PV_OK;
+}
+
+/* Fields and description common to every estimate. */
+static int est_fields(pv_obj *o, const pv_psdopts *op, const pv_specest *t,
+		      double level, size_t n, double dx)
+{
+	int bad = pv_obj_set_field(o, "dof", t->dof, "") |
+		  pv_obj_set_field(o, "bandwidth", t->bandwidth, "c/m") |
+		  pv_obj_set_field(o, "level", level, "") |
+		  pv_obj_set_field_str(o, "method",
+				       pvc_psd_methods[op->method].name);
+	if (op->method == PV_PSD_BT)
+		bad |= pv_obj_set_field(o, "lags", (double)op->lags, "") |
+		       pv_obj_set_field(o, "maxlag", (double)op->lags * dx,
+					"m") |
+		       pv_obj_set_field(o, "dof_thesis",
+					2.0 * (double)n / (double)op->lags, "") |
+		       pv_obj_set_field(o, "bandwidth_thesis",
+					1.0 / ((double)op->lags * dx), "c/m");
+	else if (op->method == PV_PSD_FFT)
+		bad |= pv_obj_set_field(o, "smooth", (double)op->smooth, "");
+	else
+		bad |= pv_obj_set_field(o, "segment", (double)op->segment, "") |
+		       pv_obj_set_field(o, "overlap", (double)op->noverlap, "") |
+		       pv_obj_set_field(o, "segments", (double)t->nseg, "") |
+		       pv_obj_set_field_str(o, "window",
+					    pvc_kwname(pvc_windows, op->window));
+	return bad;
+}
+
+/* The object every estimate makes: kind k with t->nrows rows, column n
+ * (c/m) copied from t->n, then the columns names[i] (NULL-terminated) in
+ * units[i], whose arrays are returned in cols[i].  *made is set as soon
+ * as the object exists. */
+static pv_status est_object(pv_kind k, const pv_specest *t,
+			    const char *const *names, const char *const *units,
+			    double **cols, pv_obj **made, pv_err *e)
+{
+	pv_obj *o = *made = pv_obj_new(k, t->nrows);
+	double *n = o ? pv_obj_add_col(o, "n", "c/m") : NULL;
+	size_t i;
+	if (!n)
+		return pvc_nomem(e);
+	memcpy(n, t->n, t->nrows * sizeof *n);
+	for (i = 0; names[i]; i++)
+		if (!(cols[i] = pv_obj_add_col(o, names[i], units[i])))
+			return pvc_nomem(e);
+	return PV_OK;
+}
+
+static double variance(const double *x, size_t n)
+{
+	double m = 0, v = 0;
+	size_t i;
+	for (i = 0; i < n; i++)
+		m += x[i];
+	m /= (double)n;
+	for (i = 0; i < n; i++)
+		v += (x[i] - m) * (x[i] - m);
+	return v / (double)n;
+}
+
+/* Variance of a x + c y (the mean track, a = c = 1/2, or the slope,
+ * a = -c = 1/(2b), of eq 2.5.16). */
+static double variance2(const double *x, const double *y, size_t n,
+			double a, double c)
+{
+	double m = 0, v = 0;
+	size_t i;
+	for (i = 0; i < n; i++)
+		m += a * x[i] + c * y[i];
+	m /= (double)n;
+	for (i = 0; i < n; i++) {
+		double d = a * x[i] + c * y[i] - m;
+		v += d * d;
+	}
+	return v / (double)n;
+}
+
+/* What psd analyses. */
+enum { ONE, PAIR, MEAN2, SLOPE2 };
+
+typedef struct psdjob {
+	int mode;             /* ONE, PAIR, MEAN2 or SLOPE2 */
+	const pv_col *x, *y;  /* ONE: x; else right and left */
+	const char *what;     /* track name shown */
+	const char *unit;     /* unit of J */
+	double width;         /* 2b for SLOPE2 */
+} psdjob;
+
+static pv_status choose(const pv_stmt *s, const pv_obj *p, psdjob *j,
+			pv_err *e)
+{
+	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
+	int sel;
+	memset(j, 0, sizeof *j);
+	j->unit = "m3";
+	if (pv_key_choice(s, "track", pvc_tracks, PVC_TRACK_ALL, &sel, NULL,
+			  e) ||
+	    pvc_slope_width(s, sel, &j->width, e))
+		return e->code;
+	if (sel == PVC_TRACK_ALL && L && R) {
+		j->mode = PAIR;
+		j->x = R;
+		j->y = L;
+		j->what = "left and right (J = J_D)";
+		return PV_OK;
+	}
+	if (sel == PVC_TRACK_ALL)
+		j->x = pv_profile_track(p, 0);
+	else
+		j->x = pv_obj_col(p, pvc_tracks[sel].name);
+	if (sel == PVC_TRACK_SLOPE)
+		j->unit = "rad2m";
+	if (j->x) {
+		j->mode = ONE;
+		j->what = j->x->name;
+		return PV_OK;
+	}
+	if (sel <= PVC_TRACK_RIGHT || !L || !R)
+		return pvc_keyerr(s, "track", e, "'%s' has no %s",
+				  s->args[0].text,
+				  sel <= PVC_TRACK_RIGHT
+					  ? (sel ? "track 'right'" : "track 'left'")
+					  : "left and right tracks for the mean "
+					    "track and slope (eq 2.5.16)");
+	j->mode = sel == PVC_TRACK_MEAN ? MEAN2 : SLOPE2;
+	j->x = R;
+	j->y = L;
+	j->what = sel == PVC_TRACK_MEAN ? "mean track (eq 2.5.16)"
+					: "slope (eq 2.5.16)";
+	return PV_OK;
+}
+
+/* J of row i for the job (eqs 2.6.5, 2.6.6 for the mean track and slope:
+ * exact on the estimates, which are bilinear in the tracks). */
+static double row_J(const psdjob *j, const pv_specest *t, size_t i)
+{
+	double c = t->pxy ? creal(t->pxy[i]) : 0;
+	switch (j->mode) {
+	case PAIR:
+		return 0.5 * (t->pxx[i] + t->pyy[i]);
+	case MEAN2:
+		return 0.25 * (t->pxx[i] + t->pyy[i] + 2 * c);
+	case SLOPE2:
+		return (t->pxx[i] + t->pyy[i] - 2 * c) /
+		       (j->width * j->width);
+	}
+	return t->pxx[i];
+}
+
+static double job_var(const psdjob *j, size_t n)
+{
+	switch (j->mode) {
+	case PAIR:
+		return 0.5 * (variance(j->x->v, n) + variance(j->y->v, n));
+	case MEAN2:
+		return variance2(j->x->v, j->y->v, n, 0.5, 0.5);
+	case SLOPE2:
+		return variance2(j->x->v, j->y->v, n, 1 / j->width,
+				 -1 / j->width);
+	}
+	return variance(j->x->v, n);
+}
+
+static pv_status psd_object(const psdjob *j, const pv_specest *t,
+			    double level, pv_obj **made, pv_err *e)
+{
+	const char *const names[] = {"J", "lower", "upper",
+				     j->mode == PAIR ? "left" : NULL, "right",
+				     NULL};
+	const char *const units[] = {j->unit, j->unit, j->unit, j->unit,
+				     j->unit};
+	double *col[5], flo, fhi;
+	size_t i;
+	if (est_object(PV_OBJ_SPECTRUM, t, names, units, col, made, e))
+		return e->code;
+	pv_chi2_factors(t->dof, level, &flo, &fhi);
+	for (i = 0; i < t->nrows; i++) {
+		col[0][i] = row_J(j, t, i);
+		col[1][i] = flo * col[0][i];
+		col[2][i] = fhi * col[0][i];
+		if (j->mode == PAIR) {
+			col[3][i] = t->pyy[i];
+			col[4][i] = t->pxx[i];
+		}
+	}
+	return PV_OK;
+}
+
+pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+{
+	const pv_obj *p = pv_arg_obj(c, s, 0);
+	size_t n = p->nrows;
+	double dx = pv_profile_dx(p), level;
+	pv_psdopts o;
+	pv_specest t;
+	psdjob j;
+	pv_status rc;
+	pv_obj *S;
+	if (choose(s, p, &j, e) || pvc_psdopts(s, n, PV_PSD_BT, 1, &o, e) ||
+	    pvc_level(s, c, &level, e))
+		return e->code;
+	rc = pv_specest_run(j.x->v, j.mode == ONE ? NULL : j.y->v, n, dx, &o,
+			    &t, e);
+	if (rc == PV_OK)
+		rc = psd_object(&j, &t, level, made, e);
+	if (rc == PV_OK) {
+		S = *made;
+		if (est_fields(S, &o, &t, level, n, dx) ||
+		    pv_obj_set_field(S, "ms", pv_spec_integral(S, "J", 0,
+							       HUGE_VAL),
+				     j.mode == SLOPE2 ? "rad2" : "m2") ||
+		    pv_obj_set_field(S, "var", job_var(&j, n),
+				     j.mode == SLOPE2 ? "rad2" : "m2") ||
+		    (j.mode == SLOPE2 &&
+		     pv_obj_set_field(S, "track_width", j.width, "m")) ||
+		    pv_obj_describe(S, "spectrum of %s, %s: %s, dof %.3g, "
+				    "bandwidth %.3g c/m, %zu rows",
+				    s->args[0].text, j.what,
+				    pvc_psd_methods[o.method].name, t.dof,
+				    t.bandwidth, t.nrows))
+			rc = pvc_nomem(e);
+	}
+	pv_specest_release(&t);
+	return rc;
+}
+
+/* 10 log10 of the ratio of the integrals of |co| and |quad| over n: how
+ * far (dB, a power ratio of densities) the quad-spectrum lies below the
+ * co-spectrum (section 4.4: about 20 dB). */
+static double quad_db(const pv_specest *t)
+{
+	double sc = 0, sq = 0;
+	size_t i;
+	for (i = 0; i + 1 < t->nrows; i++) {
+		double dn = t->n[i + 1] - t->n[i];
+		sc += 0.5 * dn * (fabs(creal(t->pxy[i])) +
+				  fabs(creal(t->pxy[i + 1])));
+		sq += 0.5 * dn * (fabs(cimag(t->pxy[i])) +
+				  fabs(cimag(t->pxy[i + 1])));
+	}
+	return sq > 0 ? 10.0 * log10(sc / sq) : HUGE_VAL;
+}
+
+static pv_status two_tracks(const pv_ctx *c, const pv_stmt *s, int def,
+			    size_t minsmooth, pv_psdopts *o, pv_specest *t,
+			    double *level, pv_err *e)
+{
+	const pv_obj *p = pv_arg_obj(c, s, 0);
+	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
+	memset(t, 0, sizeof *t);
+	if (!L)
+		return pv_err_set(e, PV_EARG, "'%s' has no left track",
+				  s->args[0].text);
+	if (pvc_psdopts(s, p->nrows, def, minsmooth, o, e) ||
+	    pvc_level(s, c, level, e))
+		return e->code;
+	/* x = right, y = left: conj(X) Y is J_RL (eq 2.5.8) */
+	return pv_specest_run(R->v, L->v, p->nrows, pv_profile_dx(p), o, t, e);
+}
+
+pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+{
+	static const char *const names[] = {"co", "quad", "J", NULL};
+	static const char *const units[] = {"m3", "m3", "m3"};
+	const pv_obj *p = pv_arg_obj(c, s, 0);
+	double level, *col[3], qdb;
+	pv_psdopts o;
+	pv_specest t;
+	size_t i;
+	pv_status rc = two_tracks(c, s, PV_PSD_BT, 1, &o, &t, &level, e);
+	if (rc == PV_OK)
+		rc = est_object(PV_OBJ_SPECTRUM, &t, names, units, col, made, e);
+	if (rc != PV_OK)
+		goto out;
+	for (i = 0; i < t.nrows; i++) {
+		col[0][i] = creal(t.pxy[i]);
+		col[1][i] = cimag(t.pxy[i]);
+		col[2][i] = 0.5 * (t.pxx[i] + t.pyy[i]);
+	}
+	qdb = quad_db(&t);
+	if (est_fields(*made, &o, &t, level, p->nrows, pv_profile_dx(p)) ||
+	    pv_obj_set_field(*made, "quad_db", qdb, "dB") ||
+	    pv_obj_describe(*made, "cross spectrum J_RL of %s: %s, dof %.3g, "
+			    "quad %.3g dB below co, %zu rows", s->args[0].text,
+			    pvc_psd_methods[o.method].name, t.dof, qdb,
+			    t.nrows))
+		rc = pvc_nomem(e);
+out:
+	pv_specest_release(&t);
+	return rc;
+}
+
+pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			pv_err *e)
+{
+	static const char *const names[] = {"g", "gamma2", "g_lower",
+					    "g_upper", NULL};
+	static const char *const units[] = {"", "", "", ""};
+	const pv_obj *p = pv_arg_obj(c, s, 0);
+	double level, *col[4], z, thr;
+	pv_psdopts o;
+	pv_specest t;
+	size_t i;
+	pv_status rc = two_tracks(c, s, PV_PSD_BT, 2, &o, &t, &level, e);
+	if (rc == PV_OK)
+		rc = est_object(PV_OBJ_FUNCTION, &t, names, units, col, made, e);
+	if (rc != PV_OK)
+		goto out;
+	pv_coherency(t.pxx, t.pyy, t.pxy, t.nrows, col[0], col[1]);
+	z = gsl_cdf_ugaussian_Pinv(0.5 + 0.5 * level);
+	for (i = 0; i < t.nrows; i++) {
+		double se = pv_coherency_se(col[0][i], t.dof);
+		col[2][i] = col[0][i] - z * se;
+		col[3][i] = col[0][i] + z * se;
+	}
+	thr = pv_gamma2_threshold(t.dof, level);
+	if (est_fields(*made, &o, &t, level, p->nrows, pv_profile_dx(p)) ||
+	    pv_obj_set_field(*made, "threshold", thr, "") ||
+	    pv_obj_set_field(*made, "g_low", col[0][0], "") ||
+	    pv_obj_describe(*made, "coherency of %s: g = J_X/J_D (eq 2.5.24) "
+			    "and gamma^2, %s, dof %.3g, gamma^2 threshold %.3g",
+			    s->args[0].text, pvc_psd_methods[o.method].name,
+			    t.dof, thr))
+		rc = pvc_nomem(e);
+out:
+	pv_specest_release(&t);
+	return rc;
+}

@@ -1,0 +1,301 @@
+/* cmd_spectrum.c - the "Filters and spectra" command group (issue 3):
+ * detrend, filter, histogram, peaks, acf, ccf, psd, csd, coherency,
+ * decompose, isotropic.  This file holds the command table, the helpers
+ * the group's handlers share (cmd_spectrum.h) and the spectrum handlers;
+ * the others are in cmd_filter.c, cmd_gauss.c, cmd_correl.c and
+ * cmd_surface.c. */
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/args.h"
+#include "spectrum/cmd_spectrum.h"
+#include "profile/profile.h"
+
+const pv_keyword pvc_tracks[] = {
+	{"left", PVC_TRACK_LEFT}, {"right", PVC_TRACK_RIGHT},
+	{"mean", PVC_TRACK_MEAN}, {"slope", PVC_TRACK_SLOPE}, {NULL, 0}};
+
+pv_status pvc_keyerr(const pv_stmt *s, const char *key, pv_err *e,
+		     const char *fmt, ...)
+{
+	const pv_word *w = NULL;
+	va_list ap;
+	va_start(ap, fmt);
+	pv_err_vset(e, PV_EARG, fmt, ap);
+	va_end(ap);
+	if (pv_stmt_key(s, key, &w) && w) {
+		pv_err_prefix(e, "%s=%s", w->key, w->text);
+		pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text) : 1);
+	} else {
+		pv_err_prefix(e, "%s", key);
+	}
+	return PV_EARG;
+}
+
+const char *pvc_kwname(const pv_keyword *tab, int v)
+{
+	int i;
+	for (i = 0; tab[i].name; i++)
+		if (tab[i].value == v)
+			return tab[i].name;
+	return "?";
+}
+
+pv_status pvc_nomem(pv_err *e)
+{
+	return pv_err_set(e, PV_ENOMEM, "out of memory");
+}
+
+pv_status pvc_width(const pv_stmt *s, double *w, pv_err *e)
+{
+	return pv_key_positive(s, "track_width", PV_Q_LENGTH, PVC_TRACK_WIDTH,
+			       w, NULL, e);
+}
+
+pv_status pvc_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e)
+{
+	if (pv_key_has(s, "track_width") && sel != PVC_TRACK_SLOPE)
+		return pvc_keyerr(s, "track_width", e, "applies to "
+				  "track=slope only");
+	return pvc_width(s, w, e);
+}
+
+pv_status pvc_reject(const pv_stmt *s, const char *const *keys,
+		     const char *what, pv_err *e)
+{
+	for (; *keys; keys++)
+		if (pv_key_has(s, *keys))
+			return pvc_keyerr(s, *keys, e, "does not apply to %s",
+					  what);
+	return PV_OK;
+}
+
+static pv_status no_track(const pv_obj *p, const char *pname,
+			  const char *want, pv_err *e)
+{
+	/* the caller's statement is not known here: no caret */
+	char list[128] = "";
+	int t;
+	for (t = 0; t < pv_profile_ntracks(p); t++) {
+		strncat(list, t ? ", " : "", sizeof list - strlen(list) - 1);
+		strncat(list, pv_profile_track(p, t)->name,
+			sizeof list - strlen(list) - 1);
+	}
+	return pv_err_set(e, PV_EARG, "'%s' has no %s (its tracks: %s)",
+			  pname, want, list[0] ? list : "none");
+}
+
+pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
+		     double width, double **z, const char **name,
+		     const char **unit, pv_err *e)
+{
+	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
+	const pv_col *col = NULL;
+	size_t i, n = p->nrows;
+	double *out;
+
+	*unit = "m";
+	if (sel == PVC_TRACK_ALL) {
+		col = pv_profile_track(p, 0);
+		if (!col)
+			return no_track(p, pname, "track", e);
+	} else {
+		*name = pvc_tracks[sel].name;
+		col = pv_obj_col(p, *name);
+		if (!col && sel <= PVC_TRACK_RIGHT)
+			return no_track(p, pname, sel == PVC_TRACK_LEFT ?
+					"track 'left'" : "track 'right'", e);
+		if (!col && (!L || !R))
+			return no_track(p, pname, "left and right tracks for "
+					"the mean track and slope "
+					"(eq 2.5.16)", e);
+	}
+	if (sel == PVC_TRACK_SLOPE)
+		*unit = "rad";
+	out = malloc((n ? n : 1) * sizeof *out);
+	if (!out)
+		return pvc_nomem(e);
+	if (col) {
+		*name = col->name;
+		memcpy(out, col->v, n * sizeof *out);
+	} else if (sel == PVC_TRACK_MEAN) {
+		for (i = 0; i < n; i++)     /* eq 2.5.16 */
+			out[i] = 0.5 * (R->v[i] + L->v[i]);
+	} else {
+		for (i = 0; i < n; i++)     /* eq 2.5.16 */
+			out[i] = (R->v[i] - L->v[i]) / width;
+	}
+	*z = out;
+	return PV_OK;
+}
+
+/* ---- the command table ---- */
+
+static const pv_keyspec detrend_keys[] = {
+	{"method", pvc_detrend_methods}, {"length", NULL}, {"cutoff", NULL},
+	{"wavelength", NULL}, {"transition", NULL}, {"half", NULL},
+	{"ends", pvc_ends}, {NULL, NULL}};
+static const pv_keyspec filter_keys[] = {
+	{"method", pvc_filter_methods}, {"dx", NULL}, {"length", NULL},
+	{"cutoff", NULL}, {"wavelength", NULL}, {"transition", NULL},
+	{"half", NULL}, {"range", NULL}, {"points", NULL}, {NULL, NULL}};
+
+static const pv_keyspec psd_keys[] = {
+	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
+	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
+	{"track", pvc_tracks}, {"track_width", NULL}, {"level", NULL},
+	{NULL, NULL}};
+static const pv_keyspec csd_keys[] = {
+	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
+	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
+	{"level", NULL}, {NULL, NULL}};
+
+static const pv_keyspec hist_keys[] = {
+	{"bins", NULL}, {"span", NULL}, {"track", pvc_tracks},
+	{"track_width", NULL}, {NULL, NULL}};
+static const pv_keyspec peaks_keys[] = {
+	{"level", NULL}, {"track", pvc_tracks}, {"track_width", NULL},
+	{NULL, NULL}};
+static const pv_keyspec acf_keys[] = {
+	{"maxlag", NULL}, {"track", pvc_tracks}, {"track_width", NULL},
+	{NULL, NULL}};
+static const pv_keyspec ccf_keys[] = {{"maxlag", NULL}, {NULL, NULL}};
+static const pv_keyspec decompose_keys[] = {
+	{"track_width", NULL}, {"maxlag", NULL}, {NULL, NULL}};
+static const pv_keyspec iso_keys[] = {
+	{"track", NULL}, {"lags", NULL}, {"dx", NULL},
+	{"output", pvc_iso_outputs}, {NULL, NULL}};
+
+const pv_cmd pv_cmds_spectrum[] = {
+	{"detrend", pvc_detrend, 1, 1, "p", detrend_keys, PV_CMD_MAKES,
+	 "detrend P [method=mean|linear|average|martin] [length=] "
+	 "[cutoff=|wavelength=] [transition=] [half=] [ends=drop|reflect]",
+	 "remove the mean, a line, or long waves (moving average eq 4.3.1, "
+	 "Martin eq 4.3.2)",
+	 "method=martin (the default) subtracts Martin's cosine-tapered "
+	 "low-pass (eq 4.3.2): everything above cutoff= (default 0.02 c/m, "
+	 "or wavelength=50m) passes, everything below cutoff - transition "
+	 "(default transition = cutoff/2) is removed; the half-length k is "
+	 "chosen so the response is within 2 % of the ideal unless half= is "
+	 "given. method=average subtracts a centred moving average of "
+	 "length= (default 45.7 m, eq 4.3.1). Both lose k samples at each "
+	 "end (ends=drop, the default) or extend the record by odd "
+	 "reflection (ends=reflect). Fields: lost, lost_start, lost_end, "
+	 "ends, half, weights, max_dev, and for mean/linear each track's "
+	 "mean, or offset and slope."},
+	{"filter", pvc_filter, 0, 0, NULL, filter_keys, PV_CMD_MAKES,
+	 "filter method=average|martin dx= [length=] [cutoff=|wavelength=] "
+	 "[transition=] [half=] [range=] [points=]",
+	 "the attenuation function of a detrending high-pass (figs 42, 43)",
+	 "Columns n, gain (power |1 - B(n)|^2), amplitude (1 - B), ideal "
+	 "(the ideal high-pass, power) and, for the moving average, thesis "
+	 "(eq 4.3.1 with its argument corrected: (1 - sinc(n L))^2). Field "
+	 "max_dev is the largest amplitude deviation from the ideal: over "
+	 "the whole band for Martin, above 1/L for the moving average. "
+	 "range= (default 0 to the Nyquist frequency) and points= (1001) "
+	 "set the grid."},
+	{"histogram", pvc_histogram, 1, 1, "p", hist_keys, PV_CMD_MAKES,
+	 "histogram P [bins=] [span=] [track=left|right|mean|slope] "
+	 "[track_width=]",
+	 "amplitude density against the Gaussian of the same variance "
+	 "(fig 45), with a chi-square test",
+	 "bins= classes (default 32) over mean +- span= standard deviations "
+	 "(4). Columns z, density, gauss (eq 4.1.4 with the sample mean and "
+	 "variance), count. Fields chi2, dof (classes - 3 after merging "
+	 "classes until each expects 5 samples), p, mean, sigma, outside. "
+	 "Road samples are correlated, so p is too small for long records: "
+	 "read chi2/dof and the curve. One track: the first unless track= "
+	 "is given."},
+	{"peaks", pvc_peaks, 1, 1, "p", peaks_keys, PV_CMD_MAKES,
+	 "peaks P [level=] [track=left|right|mean|slope] [track_width=]",
+	 "rate of peaks above level sigma against Rice's formula (eqs "
+	 "2.8.3-2.8.4)",
+	 "Counts up-crossings of mean + level sigma (default level 3) per "
+	 "metre, and local maxima above it, against eq 2.8.4, "
+	 "sqrt(int n^2 J dn / int J dn) exp(-level^2/2), with J the track's "
+	 "periodogram. Fields TRACK.crossings, .rate, .expected, .ratio, "
+	 ".maxima, .max_rate, .zero_rate, .sigma for each track (or the one "
+	 "track= names)."},
+	{"acf", pvc_acf, 1, 1, "p", acf_keys, PV_CMD_MAKES,
+	 "acf P [maxlag=] [track=left|right|mean|slope] [track_width=]",
+	 "autocorrelation A2.6 (divisor N - r), raw and normalised",
+	 "Lags 0 to maxlag= (a length, default N/10 samples, at most N/2), "
+	 "the record mean removed, by FFT. Columns lag, R, rho = R/R(0); a "
+	 "two-track profile gives R = (R_L + R_R)/2 and columns left and "
+	 "right."},
+	{"ccf", pvc_ccf, 1, 1, "p", ccf_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "ccf P [maxlag=]",
+	 "cross-correlation R_RL of the two tracks (A2.6, eq 2.5.8)",
+	 "R_RL(xi) = <z_R(x) z_L(x + xi)> for xi from -maxlag to maxlag, "
+	 "divisor N - |r|. Columns lag, R, rho = R/sqrt(R_R(0) R_L(0)). "
+	 "Fields evenness (max |rho(xi) - rho(-xi)|, fig 51), peak, "
+	 "peak_lag."},
+	{"psd", pvc_psd, 1, 1, "p", psd_keys, PV_CMD_MAKES,
+	 "psd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	 "[overlap=] [window=hann|hamming|rect] [track=left|right|mean|slope] "
+	 "[track_width=] [level=]",
+	 "one-sided spectral density (m3/cycle) with chi-square confidence "
+	 "limits",
+	 "method=bt (default): Blackman-Tukey as in appendix 2 (A2.6-A2.13), "
+	 "lags= m (default N/10), n_r = r/(2 m dx); dof 2.516 N/m, the "
+	 "Hamming lag window's (the thesis' 2N/m is field dof_thesis). "
+	 "method=fft: the periodogram A2.14-A2.15, averaged over smooth= "
+	 "adjacent ordinates (default 1; dof 2 smooth). method=welch: "
+	 "segment= samples (default the power of two <= N/8), overlap= "
+	 "(0.5), window= (hann); overlap-corrected dof. Columns n, J, lower, "
+	 "upper (level=, default 95 %); a two-track profile also gives left "
+	 "and right, with J = J_D their mean. track= analyses one series: "
+	 "mean and slope are eq 2.5.16 (track_width= 2b, default 1.2 m). "
+	 "Rows lie strictly between 0 and the Nyquist frequency."},
+	{"csd", pvc_csd, 1, 1, "p", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "csd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	 "[overlap=] [window=hann|hamming|rect] [level=]",
+	 "co- and quad-spectrum of the two tracks, J_RL (eq 2.5.10)",
+	 "Columns n, co, quad (real and imaginary parts of J_RL, the "
+	 "transform of R_RL(xi) = <z_R(x) z_L(x + xi)>, eq 2.5.8) and J = "
+	 "J_D. Field quad_db: 10 log10 of the integral of |co| over that of "
+	 "|quad|, how far the quad-spectrum lies below the co-spectrum "
+	 "(about 20 dB in section 4.4). Estimator keys as for psd."},
+	{"coherency", pvc_coherency, 1, 1, "p", csd_keys,
+	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "coherency P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	 "[overlap=] [window=hann|hamming|rect] [level=]",
+	 "Dodds' coherency g = J_X/J_D (eq 2.5.24) and gamma^2 (2.5.23)",
+	 "Columns n, g (not squared: Re J_RL over (J_R + J_L)/2), gamma2 "
+	 "(|J_RL|^2/(J_R J_L)), and g_lower, g_upper: g -+ z (1 - g^2)/"
+	 "sqrt(dof), an approximate level= interval. Field threshold: the "
+	 "value gamma^2 of independent tracks exceeds with probability 1 - "
+	 "level, 1 - (1 - level)^(1/(dof/2 - 1)); g_low: g at the first "
+	 "row. With method=bt, gamma2 and g may exceed 1 where the tracks "
+	 "are nearly independent (a lag-windowed estimate is not non-negative definite); welch keeps "
+	 "gamma2 in 0..1. Estimator keys as for psd (method=fft needs smooth= "
+	 "at least 2)."},
+	{"decompose", pvc_decompose, 1, 1, "p", decompose_keys,
+	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "decompose P [track_width=] [maxlag=]",
+	 "mean track and slope (eq 2.5.16) as a profile, with the "
+	 "Parkhilovski checks",
+	 "Tracks mean = (z_R + z_L)/2 (m) and slope = (z_R - z_L)/2b (rad), "
+	 "track_width= 2b (default 1.2 m). Fields rho_max (largest |normalised "
+	 "cross-correlation| of mean and slope over lags -maxlag..maxlag; 0 "
+	 "under Parkhilovski's hypothesis, eq 2.5.17), rho_lag, evenness "
+	 "(max |R_RL(xi) - R_RL(-xi)| / sqrt(R_R(0) R_L(0)), eq 2.5.19), lost "
+	 "(0). psd D track=mean and track=slope give the spectra of eqs "
+	 "2.6.7-2.6.8."},
+	{"isotropic", pvc_isotropic, 1, 1, "o", iso_keys, PV_CMD_MAKES,
+	 "isotropic S|P [track=] [lags=] [dx=] [output=coherency|correlation]",
+	 "coherency of a homogeneous isotropic surface, eqs 2.7.14-2.7.20",
+	 "R_RL(xi) = R(sqrt(xi^2 + d^2)), d = track= (default 1.2 m), from "
+	 "the A2.6 autocorrelation of profile P (the mean of both tracks' "
+	 "for two) or from spectrum S (R = int J cos(2 pi n rho) dn over its "
+	 "rows). J_D and J_X come from R and R_RL through the same lag window "
+	 "and transform as psd method=bt, so g = J_X/J_D compares with a "
+	 "measured coherency. lags= (default N/10 for P; for S 5/(n_first dx), "
+	 "at most 65536), dx= (S only, default 1/(2 n_last)). Columns n, g, "
+	 "J, JX and field g_low (g at the first row); "
+	 "output=correlation gives lag, R, RX instead (from P, RX is 0 where "
+	 "sqrt(xi^2 + d^2) passes the largest lag)."},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+};

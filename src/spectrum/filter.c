@@ -1,0 +1,275 @@
+/* filter.c - mean, line, moving-average and Martin high-passes
+ * (thesis eqs 4.3.1, 4.3.2; formulas and end rules in filter.h). */
+#include "spectrum/filter.h"
+
+#include <complex.h>
+#include <math.h>
+#include <string.h>
+
+#include "base/fftplan.h"
+#include "base/window.h"
+
+/* Above this half-length the high-pass runs by FFT overlap-save. */
+#define DIRECT_MAX_HALF 32
+
+void pv_detrend_mean(const double *z, size_t n, double *out, double *mean)
+{
+	double s = 0;
+	size_t i;
+	for (i = 0; i < n; i++)
+		s += z[i];
+	s = n ? s / (double)n : 0.0;
+	for (i = 0; i < n; i++)
+		out[i] = z[i] - s;
+	*mean = s;
+}
+
+/* Least squares about the centre index for conditioning:
+ * z ~ zbar + c dx (i - ic). */
+void pv_detrend_linear(const double *z, size_t n, double dx, double *out,
+		       double *offset, double *slope)
+{
+	double ic = 0.5 * (double)(n - 1), zbar = 0, sxz = 0, sxx = 0, c;
+	size_t i;
+	for (i = 0; i < n; i++)
+		zbar += z[i];
+	zbar /= (double)n;
+	for (i = 0; i < n; i++) {
+		double u = (double)i - ic;
+		sxz += u * (z[i] - zbar);
+		sxx += u * u;
+	}
+	c = sxx > 0 ? sxz / sxx : 0.0;   /* per sample */
+	for (i = 0; i < n; i++)
+		out[i] = z[i] - zbar - c * ((double)i - ic);
+	*offset = zbar - c * ic;
+	*slope = c / dx;
+}
+
+size_t pv_ma_half(double length, double dx)
+{
+	double m = length / dx;
+	if (!(m >= 3.0))
+		return 0;
+	return (size_t)floor((m - 1.0) / 2.0 + 0.5);
+}
+
+void pv_ma_design(size_t k, double *b)
+{
+	size_t s;
+	for (s = 0; s <= k; s++)
+		b[s] = 1.0 / (double)(2 * k + 1);
+}
+
+double pv_ma_maxdev(size_t k)
+{
+	double M = (double)(2 * k + 1), worst = 0;
+	size_t i, npts = 64 * (2 * k + 1);
+	for (i = 0; i <= npts; i++) {
+		/* theta = pi n dx from pi/M to pi/2 */
+		double th = PV_PI / M + (PV_PI / 2 - PV_PI / M) * (double)i /
+					     (double)npts;
+		double D = fabs(sin(M * th) / (M * sin(th)));
+		if (D > worst)
+			worst = D;
+	}
+	return worst;
+}
+
+/* h(t) rewritten to stay accurate near its removable singularity: with
+ * S = ft + fc, D = ft - fc and v = 1 - 2 D t,
+ *   h(t) = sin(pi S t) sin(pi v / 2) / (pi t v (1 + 2 D t)),
+ * since sin a + sin b = 2 sin((a+b)/2) cos((a-b)/2) and
+ * cos(pi D t) = sin(pi v / 2); at v = 0 the factor sin(pi v/2)/v is pi/2,
+ * which gives tech-refs' b_s = dx (D/2) sin(pi S / (2 D)). */
+double pv_martin_raw(double fc, double ft, double dx, long s)
+{
+	double S = ft + fc, D = ft - fc, t = fabs((double)s) * dx, v, q;
+	if (s == 0)
+		return dx * S;
+	v = 1.0 - 2.0 * D * t;
+	q = fabs(v) < 1e-12 ? PV_PI / 2.0 : sin(PV_PI * v / 2.0) / v;
+	return dx * sin(PV_PI * S * t) * q / (PV_PI * t * (1.0 + 2.0 * D * t));
+}
+
+size_t pv_martin_half_rule(double fc, double ft, double dx)
+{
+	return (size_t)ceil(1.5 / (dx * (ft - fc)) - 1e-9);
+}
+
+pv_status pv_martin_design(double fc, double ft, double dx, size_t k,
+			   double *b, double *rawsum, pv_err *e)
+{
+	double sum = 0;
+	size_t s;
+	if (!(fc >= 0 && fc < ft))
+		return pv_err_set(e, PV_EARG, "pass frequency %g c/m must be "
+				  "below the termination frequency %g c/m",
+				  fc, ft);
+	if (ft > 0.5 / dx * (1 + 1e-12))
+		return pv_err_set(e, PV_EARG, "termination frequency %g c/m "
+				  "is above the Nyquist frequency %g c/m",
+				  ft, 0.5 / dx);
+	if (k < 1)
+		return pv_err_set(e, PV_EARG, "half-length must be at least 1");
+	for (s = 0; s <= k; s++) {
+		b[s] = pv_martin_raw(fc, ft, dx, (long)s);
+		sum += s ? 2.0 * b[s] : b[s];
+	}
+	if (!(fabs(sum) > 0))
+		return pv_err_set(e, PV_ENUM, "Martin weights sum to zero");
+	for (s = 0; s <= k; s++)
+		b[s] /= sum;
+	if (rawsum)
+		*rawsum = sum;
+	return PV_OK;
+}
+
+double pv_martin_ideal(double fc, double ft, double f)
+{
+	f = fabs(f);
+	if (f <= fc)
+		return 1.0;
+	if (f >= ft)
+		return 0.0;
+	return 0.5 * (1.0 + cos(PV_PI * (f - fc) / (ft - fc)));
+}
+
+double pv_fir_response(const double *b, size_t k, double dx, double f)
+{
+	double B = b[0];
+	size_t s;
+	for (s = 1; s <= k; s++)
+		B += 2.0 * b[s] * cos(2.0 * PV_PI * f * (double)s * dx);
+	return B;
+}
+
+pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
+			   double ft, double *dev, pv_err *e)
+{
+	size_t P = pv_fft_good_size(16 * k > 4096 ? 16 * k : 4096), s, j;
+	double *a = pv_fft_alloc_real(P), worst = 0;
+	double complex *A = pv_fft_alloc_complex(P / 2 + 1);
+	pv_status rc = PV_OK;
+	if (!a || !A) {
+		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		goto out;
+	}
+	memset(a, 0, P * sizeof *a);
+	a[0] = b[0];
+	for (s = 1; s <= k; s++)
+		a[s] = a[P - s] = b[s];
+	if (pv_fft_r2c(P, a, A) != 0) {
+		rc = pv_err_set(e, PV_ENUM, "no FFT plan for %zu points", P);
+		goto out;
+	}
+	for (j = 0; j <= P / 2; j++) {
+		double f = (double)j / ((double)P * dx);
+		double d = fabs(creal(A[j]) - pv_martin_ideal(fc, ft, f));
+		if (d > worst)
+			worst = d;
+	}
+	*dev = worst;
+out:
+	pv_fft_free(a);
+	pv_fft_free(A);
+	return rc;
+}
+
+size_t pv_highpass_len(size_t n, size_t k, pv_ends ends)
+{
+	if (ends == PV_ENDS_DROP)
+		return n > 2 * k ? n - 2 * k : 0;
+	return n > k ? n : 0;
+}
+
+/* Sample j of the record extended by odd reflection (j may be < 0 or
+ * >= n; |overshoot| <= k < n); 0 beyond the reflected part. */
+static double ext(const double *z, size_t n, long j)
+{
+	long nn = (long)n;
+	if (j >= 0 && j < nn)
+		return z[j];
+	if (j < 0 && -j < nn)
+		return 2.0 * z[0] - z[-j];
+	if (j >= nn && 2 * (nn - 1) - j >= 0)
+		return 2.0 * z[n - 1] - z[2 * (nn - 1) - j];
+	return 0.0;
+}
+
+static void highpass_direct(const double *b, size_t k, const double *z,
+			    size_t n, long c0, size_t nout, double *out)
+{
+	size_t i, s;
+	for (i = 0; i < nout; i++) {
+		long c = c0 + (long)i;
+		double acc = b[0] * ext(z, n, c);
+		for (s = 1; s <= k; s++)
+			acc += b[s] * (ext(z, n, c - (long)s) +
+				       ext(z, n, c + (long)s));
+		out[i] = ext(z, n, c) - acc;
+	}
+}
+
+/* Overlap-save: blocks of P inputs give P - 2k outputs each. */
+static pv_status highpass_fft(const double *b, size_t k, const double *z,
+			      size_t n, long c0, size_t nout, double *out,
+			      pv_err *e)
+{
+	size_t K = 2 * k + 1;
+	size_t P = pv_fft_good_size(8 * K > 8192 ? 8 * K : 8192);
+	size_t step = P - 2 * k, done = 0, i, j;
+	double *u = pv_fft_alloc_real(P);
+	double complex *H = pv_fft_alloc_complex(P / 2 + 1);
+	double complex *U = pv_fft_alloc_complex(P / 2 + 1);
+	pv_status rc = PV_OK;
+	if (!u || !H || !U) {
+		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		goto out;
+	}
+	memset(u, 0, P * sizeof *u);
+	for (j = 0; j < K; j++)
+		u[j] = b[j > k ? j - k : k - j];
+	if (pv_fft_r2c(P, u, H) != 0) {
+		rc = pv_err_set(e, PV_ENUM, "no FFT plan for %zu points", P);
+		goto out;
+	}
+	while (done < nout) {
+		long cb = c0 + (long)done;   /* centre of the first output */
+		size_t take = nout - done < step ? nout - done : step;
+		for (i = 0; i < P; i++)
+			u[i] = ext(z, n, cb - (long)k + (long)i);
+		pv_fft_r2c(P, u, U);
+		for (j = 0; j <= P / 2; j++)
+			U[j] *= H[j];
+		pv_fft_c2r(P, U, u);
+		for (i = 0; i < take; i++) {
+			long c = cb + (long)i;
+			/* FFTW's c2r is unnormalised: divide by P */
+			out[done + i] = ext(z, n, c) - u[2 * k + i] / (double)P;
+		}
+		done += take;
+	}
+out:
+	pv_fft_free(u);
+	pv_fft_free(H);
+	pv_fft_free(U);
+	return rc;
+}
+
+pv_status pv_highpass(const double *b, size_t k, const double *z, size_t n,
+		      pv_ends ends, double *out, pv_err *e)
+{
+	size_t nout = pv_highpass_len(n, k, ends);
+	long c0 = ends == PV_ENDS_DROP ? (long)k : 0;
+	if (nout == 0)
+		return pv_err_set(e, PV_EARG, "record of %zu samples is too "
+				  "short for a filter of %zu weights (needs "
+				  "more than %zu)", n, 2 * k + 1,
+				  ends == PV_ENDS_DROP ? 2 * k : k);
+	if (k <= DIRECT_MAX_HALF) {
+		highpass_direct(b, k, z, n, c0, nout, out);
+		return PV_OK;
+	}
+	return highpass_fft(b, k, z, n, c0, nout, out, e);
+}

@@ -1,0 +1,225 @@
+/* specest.c - degrees of freedom, bandwidths and confidence factors of the
+ * estimators, and the assembly of the rows the commands show (formulas
+ * in spectrum.h). */
+#include "spectrum/spectrum.h"
+
+#include <gsl/gsl_cdf.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+double pv_bt_dof(size_t n, size_t m)
+{
+	return 2.0 * (double)n / ((double)m * pv_lagwin_sq_integral());
+}
+
+double pv_bt_bandwidth(size_t m, double dx)
+{
+	return 1.0 / ((double)m * dx * pv_lagwin_sq_integral());
+}
+
+double pv_window_enbw(size_t L, pv_window win)
+{
+	double *w = malloc(L * sizeof *w), s = 0, s2 = 0;
+	size_t i;
+	if (!w)
+		return NAN;
+	pv_window_fill(win, L, w);
+	for (i = 0; i < L; i++) {
+		s += w[i];
+		s2 += w[i] * w[i];
+	}
+	free(w);
+	return (double)L * s2 / (s * s);
+}
+
+/* Welch (1967): the variance of the average of K overlapped segment
+ * periodograms is (1/K)[1 + 2 sum (1 - q/K) rho^2(q S)] times that of one,
+ * where rho is the window's normalised overlap correlation. */
+double pv_welch_dof(size_t L, size_t noverlap, size_t K, pv_window win)
+{
+	double *w = malloc(L * sizeof *w), U = 0, sum = 0;
+	size_t S = L - noverlap, q, i;
+	if (!w)
+		return NAN;
+	pv_window_fill(win, L, w);
+	for (i = 0; i < L; i++)
+		U += w[i] * w[i];
+	for (q = 1; q < K && q * S < L; q++) {
+		double c = 0, rho;
+		for (i = 0; i + q * S < L; i++)
+			c += w[i] * w[i + q * S];
+		rho = c / U;
+		sum += (1.0 - (double)q / (double)K) * rho * rho;
+	}
+	free(w);
+	return 2.0 * (double)K / (1.0 + 2.0 * sum);
+}
+
+void pv_chi2_factors(double dof, double level, double *lo, double *hi)
+{
+	double a = 1.0 - level;
+	*lo = dof / gsl_cdf_chisq_Pinv(1.0 - a / 2.0, dof);
+	*hi = dof / gsl_cdf_chisq_Pinv(a / 2.0, dof);
+}
+
+void pv_specest_release(pv_specest *s)
+{
+	free(s->n);
+	free(s->pxx);
+	free(s->pyy);
+	free(s->pxy);
+	memset(s, 0, sizeof *s);
+}
+
+static pv_status nomem(pv_err *e)
+{
+	return pv_err_set(e, PV_ENOMEM, "out of memory");
+}
+
+static pv_status alloc_rows(pv_specest *s, size_t rows, int two, pv_err *e)
+{
+	s->nrows = rows;
+	s->n = malloc((rows ? rows : 1) * sizeof *s->n);
+	s->pxx = malloc((rows ? rows : 1) * sizeof *s->pxx);
+	if (two) {
+		s->pyy = malloc((rows ? rows : 1) * sizeof *s->pyy);
+		s->pxy = malloc((rows ? rows : 1) * sizeof *s->pxy);
+	}
+	if (!s->n || !s->pxx || (two && (!s->pyy || !s->pxy)))
+		return nomem(e);
+	return PV_OK;
+}
+
+/* Raw arrays of h ordinates (index 0 .. Nyquist) from an estimator. */
+typedef struct raw {
+	size_t h;
+	double *xx, *yy;
+	double complex *xy;
+} raw;
+
+static pv_status raw_alloc(raw *r, size_t h, int two, pv_err *e)
+{
+	r->h = h;
+	r->xx = malloc(h * sizeof *r->xx);
+	r->yy = two ? malloc(h * sizeof *r->yy) : NULL;
+	r->xy = two ? malloc(h * sizeof *r->xy) : NULL;
+	if (!r->xx || (two && (!r->yy || !r->xy)))
+		return nomem(e);
+	return PV_OK;
+}
+
+static void raw_free(raw *r)
+{
+	free(r->xx);
+	free(r->yy);
+	free(r->xy);
+}
+
+/* Rows = averages of `width` ordinates starting at index 1, `rows` of
+ * them, frequency spacing df. */
+static void take_rows(pv_specest *s, const raw *r, size_t width, double df)
+{
+	size_t b, i;
+	for (b = 0; b < s->nrows; b++) {
+		double xx = 0, yy = 0, f = 0;
+		double complex xy = 0;
+		for (i = 1 + b * width; i <= (b + 1) * width; i++) {
+			f += (double)i;
+			xx += r->xx[i];
+			if (r->yy) {
+				yy += r->yy[i];
+				xy += r->xy[i];
+			}
+		}
+		s->n[b] = f / (double)width * df;
+		s->pxx[b] = xx / (double)width;
+		if (r->yy) {
+			s->pyy[b] = yy / (double)width;
+			s->pxy[b] = xy / (double)width;
+		}
+	}
+}
+
+static pv_status check(const pv_psdopts *o, size_t n, pv_err *e)
+{
+	switch (o->method) {
+	case PV_PSD_BT:
+		if (o->lags < 2 || o->lags > n / 2)
+			return pv_err_set(e, PV_EARG, "lags %zu: expected 2 to "
+					  "N/2 (%zu)", o->lags, n / 2);
+		break;
+	case PV_PSD_FFT:
+		if (o->smooth < 1 || n < 3 || o->smooth > (n - 1) / 2)
+			return pv_err_set(e, PV_EARG, "smooth %zu: expected 1 "
+					  "to %zu", o->smooth,
+					  n < 3 ? 0 : (n - 1) / 2);
+		break;
+	case PV_PSD_WELCH:
+		if (o->segment < 4 || o->segment > n)
+			return pv_err_set(e, PV_EARG, "segment %zu: expected 4 "
+					  "to N (%zu)", o->segment, n);
+		if (o->noverlap >= o->segment)
+			return pv_err_set(e, PV_EARG, "overlap of %zu samples: "
+					  "expected fewer than the segment's "
+					  "%zu", o->noverlap, o->segment);
+		break;
+	}
+	return PV_OK;
+}
+
+static pv_status run(const double *x, const double *y, size_t n, double dx,
+		     const pv_psdopts *o, pv_specest *s, raw *r, pv_err *e)
+{
+	size_t L;
+	pv_status rc;
+	switch (o->method) {
+	case PV_PSD_BT:
+		L = o->lags;
+		if ((rc = raw_alloc(r, L + 1, y != NULL, e)) ||
+		    (rc = pv_bt(x, y, n, dx, L, r->xx, r->yy, r->xy, e)) ||
+		    (rc = alloc_rows(s, L - 1, y != NULL, e)))
+			return rc;
+		take_rows(s, r, 1, 1.0 / (2.0 * (double)L * dx));
+		s->dof = pv_bt_dof(n, L);
+		s->bandwidth = pv_bt_bandwidth(L, dx);
+		return PV_OK;
+	case PV_PSD_FFT:
+		if ((rc = raw_alloc(r, n / 2 + 1, y != NULL, e)) ||
+		    (rc = pv_periodogram(x, y, n, dx, 1, r->xx, r->yy, r->xy,
+					 e)) ||
+		    (rc = alloc_rows(s, (n - 1) / 2 / o->smooth, y != NULL, e)))
+			return rc;
+		take_rows(s, r, o->smooth, 1.0 / ((double)n * dx));
+		s->dof = 2.0 * (double)o->smooth;
+		s->bandwidth = (double)o->smooth / ((double)n * dx);
+		return PV_OK;
+	case PV_PSD_WELCH:
+		L = o->segment;
+		if ((rc = raw_alloc(r, L / 2 + 1, y != NULL, e)) ||
+		    (rc = pv_welch(x, y, n, dx, L, o->noverlap, o->window, r->xx,
+				   r->yy, r->xy, &s->nseg, e)) ||
+		    (rc = alloc_rows(s, (L - 1) / 2, y != NULL, e)))
+			return rc;
+		take_rows(s, r, 1, 1.0 / ((double)L * dx));
+		s->dof = pv_welch_dof(L, o->noverlap, s->nseg, o->window);
+		s->bandwidth = pv_window_enbw(L, o->window) / ((double)L * dx);
+		return PV_OK;
+	}
+	return pv_err_set(e, PV_EARG, "unknown method");
+}
+
+pv_status pv_specest_run(const double *x, const double *y, size_t n,
+			 double dx, const pv_psdopts *o, pv_specest *s,
+			 pv_err *e)
+{
+	raw r;
+	pv_status rc;
+	memset(s, 0, sizeof *s);
+	memset(&r, 0, sizeof r);
+	if ((rc = check(o, n, e)) != PV_OK)
+		return rc;
+	rc = run(x, y, n, dx, o, s, &r, e);
+	raw_free(&r);
+	return rc;
+}

@@ -1,0 +1,89 @@
+/* specobj.c - spectrum objects: creation, evaluation between rows. */
+#include "spectrum/specobj.h"
+
+#include <math.h>
+
+pv_obj *pv_spec_new(size_t nrows, double **n, double **J)
+{
+	pv_obj *S = pv_obj_new(PV_OBJ_SPECTRUM, nrows);
+	double *a, *b;
+	if (!S)
+		return NULL;
+	a = pv_obj_add_col(S, "n", "c/m");
+	b = a ? pv_obj_add_col(S, "J", "m3") : NULL;
+	if (!b) {
+		pv_obj_free(S);
+		return NULL;
+	}
+	if (n)
+		*n = a;
+	if (J)
+		*J = b;
+	return S;
+}
+
+/* Index i with x[i] <= v < x[i+1], by bisection; x increasing. */
+static size_t bracket(const pv_col *x, size_t rows, double v)
+{
+	size_t lo = 0, hi = rows - 1;
+	while (hi - lo > 1) {
+		size_t mid = lo + (hi - lo) / 2;
+		if (pv_col_at(x, mid) <= v)
+			lo = mid;
+		else
+			hi = mid;
+	}
+	return lo;
+}
+
+double pv_spec_eval(const pv_obj *S, const char *col, double n)
+{
+	const pv_col *x = pv_obj_col(S, S->ncols ? S->cols[0].name : "n");
+	const pv_col *y = pv_obj_col(S, col);
+	size_t i;
+	double x0, x1, y0, y1, t;
+	if (!x || !y || S->nrows == 0)
+		return 0.0;
+	if (S->nrows == 1)
+		return n == pv_col_at(x, 0) ? pv_col_at(y, 0) : 0.0;
+	if (n < pv_col_at(x, 0) || n > pv_col_at(x, S->nrows - 1))
+		return 0.0;
+	i = bracket(x, S->nrows, n);
+	x0 = pv_col_at(x, i);
+	x1 = pv_col_at(x, i + 1);
+	y0 = pv_col_at(y, i);
+	y1 = pv_col_at(y, i + 1);
+	if (x0 > 0 && y0 > 0 && y1 > 0) {
+		t = log(n / x0) / log(x1 / x0);
+		return exp(log(y0) + t * log(y1 / y0));
+	}
+	t = (n - x0) / (x1 - x0);
+	return y0 + t * (y1 - y0);
+}
+
+double pv_spec_integral(const pv_obj *S, const char *col, double n1,
+			double n2)
+{
+	const pv_col *x = S->ncols ? &S->cols[0] : NULL;
+	const pv_col *y = pv_obj_col(S, col);
+	double sum = 0;
+	size_t i;
+	if (!x || !y)
+		return 0.0;
+	for (i = 0; i + 1 < S->nrows; i++) {
+		double a = pv_col_at(x, i), b = pv_col_at(x, i + 1);
+		double ya = pv_col_at(y, i), yb = pv_col_at(y, i + 1);
+		if (b <= n1 || a >= n2)
+			continue;
+		if (a < n1) {
+			ya = pv_spec_eval(S, col, n1);
+			a = n1;
+		}
+		if (b > n2) {
+			yb = pv_spec_eval(S, col, n2);
+			b = n2;
+		}
+		sum += 0.5 * (ya + yb) * (b - a);
+	}
+	return sum;
+}

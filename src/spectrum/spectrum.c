@@ -1,0 +1,355 @@
+/* spectrum.c - the raw estimators of spectrum.h: periodogram (A2.14-A2.15),
+ * Welch, Blackman-Tukey (A2.6-A2.13) fast and direct. */
+#include "spectrum/spectrum.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "spectrum/correl.h"
+#include "base/fftplan.h"
+
+static pv_status nomem(pv_err *e)
+{
+	return pv_err_set(e, PV_ENOMEM, "out of memory");
+}
+
+static pv_status noplan(pv_err *e, size_t n)
+{
+	return pv_err_set(e, PV_ENUM, "no FFT plan for %zu points", n);
+}
+
+/* One-sided scale of ordinate k of an L-point transform: the factor 2
+ * folds the negative frequencies, except at 0 and at L/2 (even L), which
+ * have no mirror (A2.15 with the Parseval fix of tech-refs 2a). */
+static double fold(size_t k, size_t L)
+{
+	return (k == 0 || 2 * k == L) ? 1.0 : 2.0;
+}
+
+/* |X|^2, |Y|^2 and conj(X) Y times scale into the outputs (+= if add). */
+static void products(const double complex *X, const double complex *Y,
+		     size_t h, double *Pxx, double *Pyy, double complex *Pxy,
+		     int add)
+{
+	size_t k;
+	for (k = 0; k < h; k++) {
+		double xx = creal(X[k]) * creal(X[k]) + cimag(X[k]) * cimag(X[k]);
+		if (!add) {
+			Pxx[k] = 0;
+			if (Y) {
+				Pyy[k] = 0;
+				Pxy[k] = 0;
+			}
+		}
+		Pxx[k] += xx;
+		if (Y) {
+			Pyy[k] += creal(Y[k]) * creal(Y[k]) +
+				  cimag(Y[k]) * cimag(Y[k]);
+			Pxy[k] += conj(X[k]) * Y[k];
+		}
+	}
+}
+
+static void scale_all(size_t h, size_t L, double s, double *Pxx,
+		      double *Pyy, double complex *Pxy)
+{
+	size_t k;
+	for (k = 0; k < h; k++) {
+		double f = s * fold(k, L);
+		Pxx[k] *= f;
+		if (Pyy) {
+			Pyy[k] *= f;
+			Pxy[k] *= f;
+		}
+	}
+}
+
+pv_status pv_periodogram(const double *x, const double *y, size_t n,
+			 double dx, int demean, double *Pxx, double *Pyy,
+			 double complex *Pxy, pv_err *e)
+{
+	size_t h = n / 2 + 1, i;
+	double *a = pv_fft_alloc_real(n), mx, my;
+	double complex *X = pv_fft_alloc_complex(h);
+	double complex *Y = y ? pv_fft_alloc_complex(h) : NULL;
+	pv_status rc = PV_OK;
+	if (n < 2) {
+		rc = pv_err_set(e, PV_EARG, "a periodogram needs at least 2 "
+				"samples");
+		goto out;
+	}
+	if (!a || !X || (y && !Y)) {
+		rc = nomem(e);
+		goto out;
+	}
+	mx = demean ? pv_mean(x, n) : 0.0;
+	for (i = 0; i < n; i++)
+		a[i] = x[i] - mx;
+	if (pv_fft_r2c(n, a, X) != 0) {
+		rc = noplan(e, n);
+		goto out;
+	}
+	if (y) {
+		my = demean ? pv_mean(y, n) : 0.0;
+		for (i = 0; i < n; i++)
+			a[i] = y[i] - my;
+		pv_fft_r2c(n, a, Y);
+	}
+	products(X, Y, h, Pxx, Pyy, Pxy, 0);
+	scale_all(h, n, dx / (double)n, Pxx, y ? Pyy : NULL, Pxy); /* A2.15 */
+out:
+	pv_fft_free(a);
+	pv_fft_free(X);
+	pv_fft_free(Y);
+	return rc;
+}
+
+/* a = (seg - mean(seg)) w */
+static void taper(const double *seg, const double *w, size_t L, double *a)
+{
+	double m = pv_mean(seg, L);
+	size_t i;
+	for (i = 0; i < L; i++)
+		a[i] = (seg[i] - m) * w[i];
+}
+
+pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
+		   size_t L, size_t noverlap, pv_window win, double *Pxx,
+		   double *Pyy, double complex *Pxy, size_t *nseg, pv_err *e)
+{
+	size_t h = L / 2 + 1, step, K, j, i;
+	double *w = malloc((L ? L : 1) * sizeof *w), *a = pv_fft_alloc_real(L);
+	double complex *X = pv_fft_alloc_complex(h);
+	double complex *Y = y ? pv_fft_alloc_complex(h) : NULL;
+	double U = 0;
+	pv_status rc = PV_OK;
+	if (L < 2 || L > n || noverlap >= L) {
+		rc = pv_err_set(e, PV_EARG, "segment of %zu samples with "
+				"overlap %zu does not fit %zu samples", L,
+				noverlap, n);
+		goto out;
+	}
+	if (!w || !a || !X || (y && !Y)) {
+		rc = nomem(e);
+		goto out;
+	}
+	pv_window_fill(win, L, w);
+	for (i = 0; i < L; i++)
+		U += w[i] * w[i];
+	step = L - noverlap;
+	K = (n - L) / step + 1;   /* as scipy: the tail is not used */
+	for (j = 0; j < K; j++) {
+		taper(x + j * step, w, L, a);
+		if (pv_fft_r2c(L, a, X) != 0) {
+			rc = noplan(e, L);
+			goto out;
+		}
+		if (y) {
+			taper(y + j * step, w, L, a);
+			pv_fft_r2c(L, a, Y);
+		}
+		products(X, Y, h, Pxx, Pyy, Pxy, j > 0);
+	}
+	scale_all(h, L, dx / (U * (double)K), Pxx, y ? Pyy : NULL, Pxy);
+	*nseg = K;
+out:
+	free(w);
+	pv_fft_free(a);
+	pv_fft_free(X);
+	pv_fft_free(Y);
+	return rc;
+}
+
+static pv_status bt_check(size_t n, size_t m, pv_err *e)
+{
+	if (m < 2 || m >= n)
+		return pv_err_set(e, PV_EARG, "%zu lags do not fit %zu samples "
+				  "(expected 2 <= m < N)", m, n);
+	return PV_OK;
+}
+
+/* The lag-windowed sequence of 2m points whose DFT times 2 dx is the
+ * smoothed estimate (A2.9-A2.13): c_0 = R(0), c_k = P(k) R(k) and
+ * c_{2m-k} = P(k) R(-k) for 0 < k < m, c_m = P(m) (R(m) + R(-m))/2. */
+static void lag_sequence(const double *Rp, const double *Rn, size_t m,
+			 double *c)
+{
+	size_t k;
+	c[0] = Rp[0];
+	for (k = 1; k < m; k++) {
+		double w = pv_lagwin(k, m);
+		c[k] = w * Rp[k];
+		c[2 * m - k] = w * Rn[k];
+	}
+	c[m] = pv_lagwin(m, m) * 0.5 * (Rp[m] + Rn[m]);
+}
+
+/* A2.9-A2.13 through the lag window (spectrum.h): J_r = 2 dx C_r,
+ * r = 0..m, C the DFT of the 2m-point lag sequence; 2 dx is A2.12's
+ * factor, and FFTW's forward r2c needs no other. */
+pv_status pv_bt_transform(const double *Rp, const double *Rn, size_t m,
+			  double dx, double *re, double complex *cx,
+			  pv_err *e)
+{
+	double *c = pv_fft_alloc_real(2 * m);
+	double complex *C = pv_fft_alloc_complex(m + 1);
+	size_t r;
+	pv_status rc = PV_OK;
+	if (!c || !C)
+		rc = nomem(e);
+	else {
+		lag_sequence(Rp, Rn, m, c);
+		if (pv_fft_r2c(2 * m, c, C) != 0)
+			rc = noplan(e, 2 * m);
+	}
+	for (r = 0; rc == PV_OK && r <= m; r++) {
+		if (re)
+			re[r] = 2.0 * dx * creal(C[r]);
+		else
+			cx[r] = 2.0 * dx * C[r];
+	}
+	pv_fft_free(c);
+	pv_fft_free(C);
+	return rc;
+}
+
+/* Negative-lag view of a cross-correlation R[m + r]: Rn[k] = R(-k). */
+static void split_cross(const double *R, size_t m, double *Rp, double *Rn)
+{
+	size_t k;
+	for (k = 0; k <= m; k++) {
+		Rp[k] = R[m + k];
+		Rn[k] = R[m - k];
+	}
+}
+
+pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
+		size_t m, double *Jxx, double *Jyy, double complex *Jxy,
+		pv_err *e)
+{
+	double *R = malloc((4 * m + 4) * sizeof *R), *Ry, *Rp, *Rn;
+	pv_correl *w = pv_correl_new(m);
+	pv_status rc = bt_check(n, m, e);
+	if (rc == PV_OK && (!R || !w))
+		rc = nomem(e);
+	if (rc != PV_OK)
+		goto out;
+	Ry = R + (m + 1);
+	Rp = R + 2 * (m + 1);
+	Rn = Rp + (m + 1);
+	if (!y) {
+		rc = pv_correl_auto(w, x, n, pv_mean(x, n), m, R, e);
+		if (rc == PV_OK)
+			rc = pv_bt_transform(R, R, m, dx, Jxx, NULL, e);
+		goto out;
+	}
+	{
+		double *Rxy = malloc((2 * m + 1) * sizeof *Rxy);
+		if (!Rxy) {
+			rc = nomem(e);
+			goto out;
+		}
+		rc = pv_correl_pair(w, x, y, n, pv_mean(x, n), pv_mean(y, n),
+				    m, R, Ry, Rxy, e);
+		if (rc == PV_OK)
+			split_cross(Rxy, m, Rp, Rn);
+		free(Rxy);
+	}
+	if (rc == PV_OK)
+		rc = pv_bt_transform(R, R, m, dx, Jxx, NULL, e);
+	if (rc == PV_OK)
+		rc = pv_bt_transform(Ry, Ry, m, dx, Jyy, NULL, e);
+	if (rc == PV_OK)
+		rc = pv_bt_transform(Rp, Rn, m, dx, NULL, Jxy, e);
+out:
+	free(R);
+	pv_correl_free(w);
+	return rc;
+}
+
+/* ---- the reference: A2.6, A2.12 and A2.13 term by term ---- */
+
+/* A2.12, generalised to a cross-correlation (Rp = R(k), Rn = R(-k)):
+ * J~(n_r) = 2dx [R(0) + sum_{k=1}^{m-1} (R(k) e^{-i pi k r/m} +
+ *            R(-k) e^{+i pi k r/m}) + (-1)^r (R(m) + R(-m))/2];
+ * for an auto-correlation this is 2dx [R(0) + 2 sum R(k) cos(pi k r/m) +
+ * (-1)^r R(m)] as printed. */
+static void rough(const double *Rp, const double *Rn, size_t m, double dx,
+		  double complex *J)
+{
+	size_t r, k;
+	for (r = 0; r <= m; r++) {
+		double complex s = Rp[0];
+		for (k = 1; k < m; k++) {
+			double b = PV_PI * (double)k * (double)r / (double)m;
+			s += Rp[k] * cexp(-I * b) + Rn[k] * cexp(I * b);
+		}
+		s += (r % 2 ? -0.5 : 0.5) * (Rp[m] + Rn[m]);
+		J[r] = 2.0 * dx * s;
+	}
+}
+
+/* A2.13 with the end rules of spectrum.h: the rough spectrum is even in
+ * n (its real part) and odd (its imaginary part), so J~_{-1} = conj J~_1
+ * and J~_{m+1} = conj J~_{m-1}. */
+static void smooth(const double complex *Jr, size_t m, double complex *J)
+{
+	size_t r;
+	for (r = 0; r <= m; r++) {
+		double complex lo = r ? Jr[r - 1] : conj(Jr[1]);
+		double complex hi = r < m ? Jr[r + 1] : conj(Jr[m - 1]);
+		J[r] = 0.23 * lo + 0.54 * Jr[r] + 0.23 * hi;
+	}
+}
+
+static pv_status bt_one(const double *Rp, const double *Rn, size_t m,
+			double dx, double *re, double complex *cx, pv_err *e)
+{
+	double complex *Jr = malloc(2 * (m + 1) * sizeof *Jr), *J;
+	size_t r;
+	if (!Jr)
+		return nomem(e);
+	J = Jr + (m + 1);
+	rough(Rp, Rn, m, dx, Jr);
+	smooth(Jr, m, J);
+	for (r = 0; r <= m; r++) {
+		if (re)
+			re[r] = creal(J[r]);
+		else
+			cx[r] = J[r];
+	}
+	free(Jr);
+	return PV_OK;
+}
+
+pv_status pv_bt_direct(const double *x, const double *y, size_t n,
+		       double dx, size_t m, double *Jxx, double *Jyy,
+		       double complex *Jxy, pv_err *e)
+{
+	double *R, *Rp, *Rn, *Rxy;
+	double mx, my;
+	pv_status rc = bt_check(n, m, e);
+	if (rc != PV_OK)
+		return rc;
+	R = malloc((5 * m + 5) * sizeof *R);
+	if (!R)
+		return nomem(e);
+	Rp = R + (m + 1);
+	Rn = Rp + (m + 1);
+	Rxy = Rn + (m + 1);
+	mx = pv_mean(x, n);
+	pv_correl_auto_direct(x, n, mx, m, R);
+	rc = bt_one(R, R, m, dx, Jxx, NULL, e);
+	if (y && rc == PV_OK) {
+		my = pv_mean(y, n);
+		pv_correl_auto_direct(y, n, my, m, R);
+		rc = bt_one(R, R, m, dx, Jyy, NULL, e);
+		pv_correl_cross_direct(x, y, n, mx, my, m, Rxy);
+		split_cross(Rxy, m, Rp, Rn);
+		if (rc == PV_OK)
+			rc = bt_one(Rp, Rn, m, dx, NULL, Jxy, e);
+	}
+	free(R);
+	return rc;
+}

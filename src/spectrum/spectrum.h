@@ -1,0 +1,154 @@
+/* spectrum.h - spectral estimates of one or two tracks (thesis appendix 2).
+ *
+ * Owns the estimators, their degrees of freedom and bandwidths, and the
+ * chi-square confidence factors.  Conventions (thesis A2.3, eq 2.1.6):
+ * one-sided densities, so the integral over 0 <= n <= 1/(2 dx) is the mean
+ * square; spacing dx in m, n in c/m, J in (track unit)^2 per c/m (m3 for
+ * elevations).  The cross spectrum of x and y is the transform of
+ * R_xy(r) = <x_k y_{k+r}>, estimated as conj(X) Y (scipy.signal.csd's
+ * order); its real part is the co-spectrum, its imaginary part the
+ * quad-spectrum.
+ *
+ * The raw estimators fill arrays in scipy.signal's layout, index 0 (n = 0)
+ * to the Nyquist index, so they can be compared with scipy term by term:
+ *   pv_periodogram  A2.14-A2.15: I_r = (2 dx/N)|A_r|^2, n_r = r/(N dx),
+ *                   r = 0..N/2, with dx/N (not 2dx/N) at r = 0 and at
+ *                   r = N/2 for even N, so Parseval holds exactly;
+ *   pv_welch        Welch (1967): segments of L samples stepping L - overlap,
+ *                   each less its mean, times a periodic data window
+ *                   w (window.h), G_k = 2 dx / (K U) sum_j |DFT_k|^2,
+ *                   U = sum w_i^2, n_k = k/(L dx), k = 0..L/2 (dx, not
+ *                   2 dx, at 0 and at L/2 for even L);
+ *   pv_bt           Blackman-Tukey, A2.6-A2.13 exactly: R~ of A2.6 (record
+ *                   mean removed), the rough spectrum A2.12 at
+ *                   n_r = r/(2 m dx), r = 0..m, smoothed 0.23/0.54/0.23
+ *                   (A2.13) with even extension at the ends
+ *                   (J_0 = 0.54 J~_0 + 0.46 J~_1, J_m = 0.46 J~_{m-1} +
+ *                   0.54 J~_m).  The fast path multiplies R~ by the lag
+ *                   window A2.10 (which is the same smoothing exactly on
+ *                   this grid) and does the cosine sum as one real FFT of
+ *                   2m points; pv_bt_direct evaluates A2.6, A2.12 and A2.13
+ *                   term by term in O(N m + m^2) as the reference.
+ * For two tracks the cross spectrum uses R_xy(r) for r = -m..m: its even
+ * part gives the co-spectrum by A2.12 and its odd part the quad-spectrum by
+ * the matching sine sum (at r = m both R_xy(m) and R_xy(-m) carry half
+ * weight, as the trapezoidal rule A2.12 gives R~(m) and R~(-m)).
+ *
+ * Statistics (tech-refs section 2; Jenkins & Watts 1968; Welch 1967):
+ *   bt     dof = 2 N / (m int w^2) = 2.516 N/m (Hamming lag window,
+ *          int_{-1}^{1} w^2 du = 0.7948), bandwidth 1/(m dx int w^2) =
+ *          1.258/(m dx); the thesis' own figures, 2N/m and 1/(m dx)
+ *          (A2.7), are reported beside them;
+ *   fft    dof = 2 s for averages of s adjacent periodogram ordinates,
+ *          bandwidth s/(N dx);
+ *   welch  dof = 2K / [1 + 2 sum_{q=1}^{K-1} (1 - q/K) rho^2(q S)],
+ *          rho(j) = sum_i w_i w_{i+j} / U, S the step; bandwidth the
+ *          window's equivalent noise bandwidth L U / (sum w)^2 bins.
+ *   confidence  nu J^/J ~ chi^2_nu: [nu J^/chi^2_nu(1 - a/2),
+ *          nu J^/chi^2_nu(a/2)], a = 1 - level (gsl_cdf_chisq_Pinv).
+ *
+ * pv_specest assembles what the commands show: the rows strictly inside
+ * 0 < n < 1/(2 dx) (the zero and Nyquist ordinates have half the degrees
+ * of freedom and, with the mean removed, the zero one is meaningless), and
+ * for the fft method averages of smooth= adjacent ordinates in disjoint
+ * bands (an incomplete last band is dropped).
+ *
+ * Source files: spectrum.c (raw estimators), specest.c (statistics,
+ * assembly).
+ *
+ * Memory: bt and welch use O(m) and O(L) workspace however long the record
+ * (blocked FFT correlation, correl.h); fft needs O(N).  Plans come from
+ * fftplan.h and are reused.
+ */
+#ifndef PV_SPECTRUM_H
+#define PV_SPECTRUM_H
+
+#include <complex.h>
+#include <stddef.h>
+
+#include "base/status.h"
+#include "base/window.h"
+
+typedef enum {
+	PV_PSD_BT,     /* Blackman-Tukey, A2.6-A2.13 */
+	PV_PSD_FFT,    /* periodogram, A2.14-A2.15, smoothed */
+	PV_PSD_WELCH   /* Welch's overlapped segments */
+} pv_psd_method;
+
+/* ---- raw estimators (scipy layout, index 0 .. Nyquist) ---- */
+
+/* Periodogram of x (and y) of n samples, each less its mean when demean
+ * is set: Pxx[0..n/2] (and Pyy, Pxy; pass NULL for one series). */
+pv_status pv_periodogram(const double *x, const double *y, size_t n,
+			 double dx, int demean, double *Pxx, double *Pyy,
+			 double complex *Pxy, pv_err *e);
+
+/* Welch estimate with segments of L samples overlapping by noverlap
+ * (< L), window win: Pxx[0..L/2] (and Pyy, Pxy).  *nseg receives K. */
+pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
+		   size_t L, size_t noverlap, pv_window win, double *Pxx,
+		   double *Pyy, double complex *Pxy, size_t *nseg, pv_err *e);
+
+/* Blackman-Tukey estimate with m lags (2 <= m < n): Jxx[0..m] (and Jyy,
+ * Jxy).  Fast path. */
+pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
+		size_t m, double *Jxx, double *Jyy, double complex *Jxy,
+		pv_err *e);
+
+/* The smoothed spectrum A2.9-A2.13 of a given correlation sequence:
+ * Rp[k] = R(k), Rn[k] = R(-k), k = 0..m (pass Rn = Rp for an auto-
+ * correlation).  Real output re[0..m] (auto) or complex cx[0..m] (cross);
+ * pass NULL for the other.  Used by pv_bt and the homogeneous surface. */
+pv_status pv_bt_transform(const double *Rp, const double *Rn, size_t m,
+			  double dx, double *re, double complex *cx,
+			  pv_err *e);
+
+/* The same, term by term (reference). */
+pv_status pv_bt_direct(const double *x, const double *y, size_t n,
+		       double dx, size_t m, double *Jxx, double *Jyy,
+		       double complex *Jxy, pv_err *e);
+
+/* ---- statistics ---- */
+
+double pv_bt_dof(size_t n, size_t m);
+double pv_bt_bandwidth(size_t m, double dx);
+/* Welch dof for K segments of L with the given overlap and window. */
+double pv_welch_dof(size_t L, size_t noverlap, size_t K, pv_window win);
+/* Equivalent noise bandwidth of the window, in bins of 1/(L dx). */
+double pv_window_enbw(size_t L, pv_window win);
+
+/* Factors lo, hi with lo J^ <= J <= hi J^ at the given level (0..1). */
+void pv_chi2_factors(double dof, double level, double *lo, double *hi);
+
+/* ---- assembled estimates ---- */
+
+typedef struct pv_psdopts {
+	pv_psd_method method;
+	size_t lags;        /* bt: m */
+	size_t smooth;      /* fft: ordinates per band, >= 1 */
+	size_t segment;     /* welch: L */
+	size_t noverlap;    /* welch: samples shared by neighbours */
+	pv_window window;   /* welch */
+} pv_psdopts;
+
+/* The cross-spectral matrix of one or two series on the rows shown. */
+typedef struct pv_specest {
+	size_t nrows;
+	double *n;            /* c/m, increasing, > 0; owned */
+	double *pxx, *pyy;    /* auto spectra; pyy NULL for one series */
+	double complex *pxy;  /* cross spectrum conj(X) Y; NULL likewise */
+	double dof;           /* equivalent degrees of freedom */
+	double bandwidth;     /* c/m */
+	size_t nseg;          /* welch: segments K */
+} pv_specest;
+
+/* Estimate; y may be NULL.  Options are checked (lags 2..n/2, segment
+ * 4..n, overlap < segment, smooth 1..(n-1)/2) with messages naming the
+ * option; the command layer checks its keys first for better ones.
+ * Release with pv_specest_release (also after a failure). */
+pv_status pv_specest_run(const double *x, const double *y, size_t n,
+			 double dx, const pv_psdopts *o, pv_specest *s,
+			 pv_err *e);
+void pv_specest_release(pv_specest *s);
+
+#endif

@@ -1,0 +1,41 @@
+/* cmd_roadsrc.h - a road spectrum object (specobj.h) and a coherency choice as
+ * the pv_roadfn the response and sweep modules read (internal to the
+ * response commands).
+ *
+ * coherency= accepts: a number g in [-1, 1] (1: one cylindrical surface,
+ * 0: unrelated tracks; thesis 2.6.1); `isotropic` (the homogeneous
+ * isotropic surface of thesis 2.7 for the vehicle's track, src/road/isocoh.h);
+ * or the name of a function object with columns n and g (the `coherency`
+ * command's), read linearly in ln n with its end values held outside it.
+ * Without coherency=, a cross-spectrum object (the csd command's: columns
+ * co and quad, J_RL = co + i quad, the transform of R_RL(xi) = <z_R(x)
+ * z_L(x + xi)>, eq 2.5.8) drives the four wheels by eq 2.5.15; any other
+ * spectrum is taken as isotropic.
+ *
+ * Ownership: pv_roadsrc_release frees the tables it made; the objects are
+ * borrowed and must outlive it.
+ */
+#ifndef PV_CMD_ROADSRC_H
+#define PV_CMD_ROADSRC_H
+
+#include "lang/interp.h"
+#include "vehicle/sweep.h"
+
+typedef struct pv_roadsrc {
+	pv_roadfn fn;            /* what the numerics read */
+	const pv_obj *S;         /* road spectrum, borrowed */
+	const pv_obj *G;         /* coherency function, or NULL */
+	double *gn, *gg;         /* isotropic g tabulated: ln n, g; owned */
+	int ng;
+	char what[64];           /* "isotropic", "g = 1", "G", "measured" */
+} pv_roadsrc;
+
+/* Read road= and coherency= of statement s for `inputs` inputs of a
+ * vehicle with track d (m; used by isotropic), tabulating g over
+ * [n_lo, n_hi] c/m when needed. */
+pv_status pv_roadsrc_init(pv_roadsrc *r, const pv_ctx *c, const pv_stmt *s,
+			  int inputs, double d, double n_lo, double n_hi,
+			  pv_err *e);
+void pv_roadsrc_release(pv_roadsrc *r);
+
+#endif

@@ -1,0 +1,44 @@
+/* cmd_vehargs.h - argument helpers shared by cmd_vehicle.c and cmd_response.c
+ * (internal to those two files): the vehicle argument and its model, the
+ * output= key, the frequency grid, the road spectrum, inputs=.  Errors
+ * put the caret on the offending word. */
+#ifndef PV_CMD_VEHARGS_H
+#define PV_CMD_VEHARGS_H
+
+#include "lang/interp.h"
+#include "vehicle/model.h"
+#include "vehicle/vehicle.h"
+
+/* The default frequency grid: log-spaced, 0.1-100 Hz, 2048 points. */
+#define PV_F_LO 0.1
+#define PV_F_HI 100.0
+#define PV_F_N 2048
+
+/* The vehicle of positional argument i and its model. */
+pv_status pv_cv_vehicle(const pv_ctx *c, const pv_stmt *s, int i,
+			const pv_vehicle **v, pv_model *m, pv_err *e);
+/* output= (required) as a row of v's model. */
+pv_status pv_cv_output(const pv_stmt *s, const pv_vehicle *v, pv_outrow *o,
+		       pv_err *e);
+/* f= as a new array (free() it) of *nf frequencies (Hz, > 0 unless lin). */
+pv_status pv_cv_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e);
+/* inputs= (default: every input of the model); its keyword table 1, 2, 4
+ * for the command tables. */
+extern const pv_keyword pv_cv_inputs_kw[];
+pv_status pv_cv_inputs(const pv_stmt *s, const pv_vehicle *v, int *inputs,
+		       pv_err *e);
+/* The object named by key `key` (required), of kind k. */
+pv_status pv_cv_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
+		       pv_kind k, const pv_obj **o, pv_err *e);
+/* Caret on the value of key (when present). */
+pv_status pv_cv_at_key(const pv_stmt *s, const char *key, pv_err *e);
+
+/* invert and errorfn (cmd_invert.c), listed in cmd_response.c's table. */
+pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			pv_err *e);
+pv_status pv_cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			 pv_err *e);
+extern const pv_keyspec pv_invert_keys[];
+extern const pv_keyspec pv_errorfn_keys[];
+
+#endif

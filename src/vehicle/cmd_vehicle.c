@@ -1,0 +1,474 @@
+/* cmd_vehicle.c - vehicles and their models: vehicle, edit, modes,
+ * receptance, transfer (issue 4; responses are in cmd_response.c). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/args.h"
+#include "vehicle/cmd_vehargs.h"
+#include "lang/interp.h"
+#include "vehicle/response.h"
+#include "vehicle/vehobj.h"
+
+#define TWO_PI 6.283185307179586
+
+/* ---- vehicle FILE | vehicle new MODEL ---- */
+
+static pv_status cmd_vehicle(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			     pv_err *e)
+{
+	pv_vehicle v;
+	char path[1024];
+	const char *src = NULL;
+	const pv_word *w = &s->args[0];
+	if (strcmp(w->text, "new") == 0 && s->nargs == 1) {
+		pv_err_set(e, PV_EARG, "vehicle new: expected a model: %s",
+			   pv_vmodel_list());
+		pv_err_at(e, w->col, w->len);
+		return PV_EARG;
+	}
+	if (s->nargs == 2) {
+		int m;
+		if (strcmp(w->text, "new") != 0) {
+			pv_err_set(e, PV_EARG, "expected 'vehicle FILE' or "
+				   "'vehicle new MODEL'");
+			pv_err_at(e, s->args[1].col, s->args[1].len);
+			return PV_EARG;
+		}
+		m = pv_vmodel_find(s->args[1].text);
+		if (m < 0) {
+			pv_err_set(e, PV_EARG, "vehicle new %s: expected one "
+				   "of: %s", s->args[1].text, pv_vmodel_list());
+			pv_err_at(e, s->args[1].col, s->args[1].len);
+			return PV_EARG;
+		}
+		pv_vehicle_default(&v, (pv_vmodel)m);
+	} else {
+		pv_resolve_path(c, w->text, path, sizeof path);
+		if (pv_vehicle_read(path, &v, e) != PV_OK) {
+			pv_err_at(e, w->col, w->len);
+			return e->code;
+		}
+		src = w->text;
+	}
+	*made = pv_vehobj_new(&v, src);
+	return *made ? PV_OK : pv_err_set(e, PV_ENOMEM, "out of memory");
+}
+
+/* ---- edit V key=value... ---- */
+
+static pv_status edit_apply(const pv_stmt *s, pv_vehicle *v, pv_err *e)
+{
+	int i;
+	const pv_word *mw;
+	const char *model = pv_stmt_key(s, "model", &mw);
+	if (model) {
+		pv_vehicle t;
+		int m = pv_vmodel_find(model);
+		if (m < 0) {
+			pv_err_set(e, PV_EARG, "model=%s: expected one of: %s",
+				   model, pv_vmodel_list());
+			pv_err_at(e, mw->vcol, (int)strlen(model));
+			return PV_EARG;
+		}
+		pv_vehicle_convert(v, (pv_vmodel)m, &t);
+		*v = t;
+	}
+	for (i = 0; i < s->nkeys; i++) {
+		const pv_word *w = &s->keys[i];
+		int p;
+		double x;
+		if (strcmp(w->key, "model") == 0)
+			continue;
+		if (strcmp(w->key, "name") == 0) {
+			snprintf(v->name, sizeof v->name, "%s", w->text);
+			continue;
+		}
+		p = pv_vparam_find(w->key);
+		if (p < 0) {
+			pv_err_set(e, PV_EARG, "unknown parameter '%s' for "
+				   "'edit' (see help edit; print %s lists the "
+				   "parameters)", w->key, s->args[0].text);
+			pv_err_at(e, w->col, (int)strlen(w->key));
+			return PV_EARG;
+		}
+		if (strcmp(w->text, "default") == 0) {
+			v->p[p] = NAN;
+			continue;
+		}
+		if (pv_quantity_parse(w->text, pv_vparam_kind(p), &x, NULL, e) ||
+		    pv_vparam_check(p, x, e)) {
+			if (e->msg[0] && strncmp(e->msg, w->key,
+						 strlen(w->key)) != 0)
+				pv_err_prefix(e, "%s=%s", w->key, w->text);
+			pv_err_at(e, w->vcol, (int)strlen(w->text));
+			return e->code;
+		}
+		v->p[p] = x;
+	}
+	if (pv_vehicle_validate(v, e) != PV_OK) {
+		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
+		return e->code;
+	}
+	return PV_OK;
+}
+
+static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	const pv_vehicle *old;
+	const char *name = s->args[0].text;
+	pv_vehicle v;
+	pv_obj *o;
+	if (pv_cv_vehicle(c, s, 0, &old, NULL, e) != PV_OK)
+		return e->code;
+	if (s->nkeys == 0 && !s->target) {
+		/* script mode: the TUI shows its form; here, the parameters */
+		pv_vehicle_print(old, &c->out, c->set.digits);
+		return PV_OK;
+	}
+	v = *old;
+	if (edit_apply(s, &v, e) != PV_OK)
+		return e->code;
+	o = pv_vehobj_new(&v, NULL);
+	if (!o)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	if (s->target) {
+		*made = o;
+		return PV_OK;
+	}
+	/* edit V key=... replaces V itself (nothing failed up to here) */
+	pv_out(c, "%s: %s\n", name, o->desc);
+	if (pv_ws_put(c->ws, name, o) != 0)
+		return pv_err_set(e, PV_ENOMEM, "out of memory storing '%s'",
+				  name);
+	snprintf(c->last, sizeof c->last, "%s", name);
+	return PV_OK;
+}
+
+/* ---- modes V ---- */
+
+typedef struct {
+	pv_modes md;
+	char dof[PV_MODEL_MAXN][48];
+} modes_data;
+
+static void md_free(void *d)
+{
+	free(d);
+}
+
+static void *md_copy(const void *d)
+{
+	modes_data *c = malloc(sizeof *c);
+	if (c)
+		memcpy(c, d, sizeof *c);
+	return c;
+}
+
+static void md_print(const pv_obj *o, pv_buf *b, int digits)
+{
+	const modes_data *d = o->data;
+	int i;
+	pv_buf_puts(b, "# damped modes (state-space eigenproblem)\n"
+		    "# mode   f_damped[Hz]           zeta         fn[Hz]  "
+		    "dominant coordinate\n");
+	for (i = 0; i < d->md.nd; i++) {
+		pv_buf_printf(b, "%6d ", i + 1);
+		pv_buf_printf(b, "%14.*g %14.*g %14.*g  %s%s\n", digits,
+			      d->md.fd[i], digits, d->md.zeta[i], digits,
+			      d->md.fn[i], d->dof[d->md.dom[i]],
+			      d->md.fd[i] == 0 ? " (not oscillatory)" : "");
+	}
+	pv_buf_puts(b, "# undamped modes (K phi = w^2 M phi)\n"
+		    "# mode         fu[Hz]  dominant coordinate\n");
+	for (i = 0; i < d->md.nu; i++)
+		pv_buf_printf(b, "%6d %14.*g  %s\n", i + 1, digits,
+			      d->md.fu[i], d->dof[d->md.domu[i]]);
+}
+
+static const pv_objops modes_ops = {md_free, md_copy, md_print, NULL};
+
+static pv_status modes_object(const pv_model *m, const modes_data *d,
+			      pv_obj **made)
+{
+	pv_obj *o = pv_obj_new(PV_OBJ_TABLE, (size_t)d->md.nd);
+	double *cm, *cf, *cz, *cn;
+	int i, bad = 0;
+	if (!o)
+		return PV_ENOMEM;
+	*made = o;
+	cm = pv_obj_add_col(o, "mode", "");
+	cf = pv_obj_add_col(o, "fd", "Hz");
+	cz = pv_obj_add_col(o, "zeta", "");
+	cn = pv_obj_add_col(o, "fn", "Hz");
+	if (!cm || !cf || !cz || !cn)
+		return PV_ENOMEM;
+	for (i = 0; i < d->md.nd; i++) {
+		char f[32];
+		cm[i] = i + 1;
+		cf[i] = d->md.fd[i];
+		cz[i] = d->md.zeta[i];
+		cn[i] = d->md.fn[i];
+		snprintf(f, sizeof f, "f%d", i + 1);
+		bad |= pv_obj_set_field(o, f, d->md.fd[i], "Hz");
+		snprintf(f, sizeof f, "zeta%d", i + 1);
+		bad |= pv_obj_set_field(o, f, d->md.zeta[i], "");
+		snprintf(f, sizeof f, "dof%d", i + 1);
+		bad |= pv_obj_set_field_str(o, f, m->dof[d->md.dom[i]]);
+	}
+	for (i = 0; i < d->md.nu; i++) {
+		char f[32];
+		snprintf(f, sizeof f, "fu%d", i + 1);
+		bad |= pv_obj_set_field(o, f, d->md.fu[i], "Hz");
+	}
+	o->data = md_copy(d);
+	if (!o->data || bad)
+		return PV_ENOMEM;
+	o->ops = &modes_ops;
+	return PV_OK;
+}
+
+static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			   pv_err *e)
+{
+	const pv_vehicle *v;
+	pv_model m;
+	modes_data d;
+	int i;
+	if (pv_cv_vehicle(c, s, 0, &v, &m, e) != PV_OK)
+		return e->code;
+	if (pv_model_modes(&m, &d.md, e) != PV_OK)
+		return e->code;
+	for (i = 0; i < m.n; i++)
+		snprintf(d.dof[i], sizeof d.dof[i], "%s (%s)", m.dof[i],
+			 m.dofdesc[i]);
+	if (modes_object(&m, &d, made) != PV_OK)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	pv_obj_describe(*made, "%d mode%s of %s, damped %.3g Hz (zeta %.3g) "
+			"to %.3g Hz", d.md.nd, d.md.nd == 1 ? "" : "s",
+			s->args[0].text, d.md.fd[0],
+			d.md.zeta[0], d.md.fd[d.md.nd - 1]);
+	return PV_OK;
+}
+
+/* ---- receptance V output= [input=] [f=] ---- */
+
+static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+				pv_err *e)
+{
+	const pv_vehicle *v;
+	pv_model m;
+	pv_outrow o;
+	pv_model_ws ws;
+	double *f = NULL, *re, *im, *mag, *ph, ar[4], ai[4], peak = -1, fpk = 0;
+	int nf, r = 0, k;
+	char ru[40], t2[40], psd[40], ms[40];
+	const char *in = pv_stmt_key(s, "input", NULL);
+	pv_obj *fo;
+	if (pv_cv_vehicle(c, s, 0, &v, &m, e) || pv_cv_output(s, v, &o, e))
+		return e->code;
+	if (in && pv_vehicle_input(v, in, &r, e) != PV_OK)
+		return pv_cv_at_key(s, "input", e);
+	if (pv_cv_fgrid(s, &f, &nf, e) != PV_OK)
+		return e->code;
+	pv_resp_units(o.unit, ru, t2, psd, ms, sizeof ru);
+	fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)nf);
+	if (!fo || pv_obj_add_col(fo, "f", "Hz") == NULL ||
+	    !(re = pv_obj_add_col(fo, "re", ru)) ||
+	    !(im = pv_obj_add_col(fo, "im", ru)) ||
+	    !(mag = pv_obj_add_col(fo, "mag", ru)) ||
+	    !(ph = pv_obj_add_col(fo, "phase", "deg"))) {
+		free(f);
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	}
+	memcpy(fo->cols[0].v, f, sizeof *f * (size_t)nf);
+	for (k = 0; k < nf; k++) {
+		if (pv_model_receptance(&m, &o, TWO_PI * f[k], &ws, ar, ai, e)) {
+			free(f);
+			return e->code;
+		}
+		re[k] = ar[r];
+		im[k] = ai[r];
+		mag[k] = hypot(ar[r], ai[r]);
+		ph[k] = atan2(ai[r], ar[r]) * 360 / TWO_PI;
+		if (mag[k] > peak) {
+			peak = mag[k];
+			fpk = f[k];
+		}
+	}
+	pv_obj_set_field(fo, "peak", peak, ru);
+	pv_obj_set_field(fo, "f_peak", fpk, "Hz");
+	if (nf == 1) {
+		pv_obj_set_field(fo, "re", re[0], ru);
+		pv_obj_set_field(fo, "im", im[0], ru);
+		pv_obj_set_field(fo, "mag", mag[0], ru);
+		pv_obj_set_field(fo, "phase", ph[0], "deg");
+	}
+	pv_obj_set_field_str(fo, "output", o.name);
+	pv_obj_describe(fo, "receptance of %s to input %s of %s, %d "
+			"frequencies %g-%g Hz, peak %.4g %s at %.4g Hz", o.name,
+			m.input[r], s->args[0].text, nf, f[0], f[nf - 1], peak,
+			ru, fpk);
+	free(f);
+	return PV_OK;
+}
+
+/* ---- transfer V output= speed= [inputs=] [f=] ---- */
+
+static const char *const coef_names[] = {"A", "B", "C", "D", "E", "F"};
+
+static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			      pv_err *e)
+{
+	const pv_vehicle *v;
+	pv_model m;
+	pv_outrow o;
+	pv_model_ws ws;
+	pv_grid vg = {0, 0, 1, 0};
+	double *f = NULL, *cols[10], a, peak = -1, xpk = 0;
+	int nf, inputs, k, nc, i, vgiven, along_v;
+	char ru[40], t2u[40], psd[40], ms[40];
+	pv_obj *fo;
+	if (pv_cv_vehicle(c, s, 0, &v, &m, e) || pv_cv_output(s, v, &o, e) ||
+	    pv_cv_inputs(s, v, &inputs, e))
+		return e->code;
+	if (pv_key_grid(s, "speed", PV_Q_SPEED, &vg, &vgiven, e) != PV_OK)
+		return e->code;
+	if (!vgiven || !(vg.a > 0)) {
+		pv_err_set(e, PV_EARG, "transfer needs speed= (a positive "
+			   "speed, or a grid v1:v2:n with f= one frequency)");
+		return vgiven ? pv_cv_at_key(s, "speed", e) : e->code;
+	}
+	if (pv_cv_fgrid(s, &f, &nf, e) != PV_OK)
+		return e->code;
+	along_v = vg.n > 1;
+	if (along_v && nf != 1) {
+		free(f);
+		pv_err_set(e, PV_EARG, "speed=%s is a grid: give f= one "
+			   "frequency (a transfer against speed, fig 5)",
+			   pv_stmt_key(s, "speed", NULL));
+		return pv_cv_at_key(s, "speed", e);
+	}
+	a = pv_vehicle_wheelbase(v);
+	pv_resp_units(o.unit, ru, t2u, psd, ms, sizeof ru);
+	nc = inputs == 1 ? 1 : inputs == 2 ? 4 : 9;
+	k = along_v ? vg.n : nf;
+	fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)k);
+	if (!fo || !pv_obj_add_col(fo, along_v ? "v" : "f",
+				   along_v ? "m/s" : "Hz")) {
+		free(f);
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	}
+	for (i = 0; i < nc; i++) {
+		const char *nm = inputs == 4 ? (i == 0 ? "T2" : i == 1 ? "GD2" :
+				 i == 2 ? "GX2" : coef_names[i - 3])
+					     : (i == 0 ? "T2" : coef_names[i - 1]);
+		if (!(cols[i] = pv_obj_add_col(fo, nm, t2u))) {
+			free(f);
+			return pv_err_set(e, PV_ENOMEM, "out of memory");
+		}
+	}
+	for (k = 0; k < (int)fo->nrows; k++) {
+		double fk = along_v ? f[0] : f[k];
+		double vk = along_v ? pv_grid_at(&vg, k) : vg.a, gd, gx;
+		pv_afcoef cf;
+		const double *cv = &cf.A;
+		fo->cols[0].v[k] = along_v ? vk : fk;
+		if (pv_transfer_at(&m, &o, inputs, a, fk, vk, &ws, &cf, &gd,
+				   &gx, e) != PV_OK) {
+			free(f);
+			return e->code;
+		}
+		cols[0][k] = gd + gx; /* g = 1 for four inputs (eq 3.5.8) */
+		if (inputs == 4) {
+			cols[1][k] = gd;
+			cols[2][k] = gx;
+		}
+		for (i = inputs == 4 ? 3 : 1; i < nc; i++)
+			cols[i][k] = cv[i - (inputs == 4 ? 3 : 1)];
+		if (cols[0][k] > peak) {
+			peak = cols[0][k];
+			xpk = fo->cols[0].v[k];
+		}
+	}
+	pv_obj_set_field(fo, "peak", peak, t2u);
+	pv_obj_set_field(fo, along_v ? "v_peak" : "f_peak", xpk,
+			 along_v ? "m/s" : "Hz");
+	if (!along_v)
+		pv_obj_set_field(fo, "speed", vg.a, "m/s");
+	else
+		pv_obj_set_field(fo, "f", f[0], "Hz");
+	pv_obj_set_field(fo, "wheelbase", a, "m");
+	pv_obj_set_field_str(fo, "output", o.name);
+	if (along_v)
+		pv_obj_describe(fo, "|T|^2 of %s (%d input%s) at %g Hz against "
+				"speed %g-%g m/s, peak %.4g %s at %.4g m/s",
+				o.name, inputs, inputs == 1 ? "" : "s", f[0],
+				vg.a, vg.b, peak, t2u, xpk);
+	else
+		pv_obj_describe(fo, "|T|^2 of %s (%d input%s) at %g m/s, %d "
+				"frequencies %g-%g Hz, peak %.4g %s at %.4g Hz",
+				o.name, inputs, inputs == 1 ? "" : "s", vg.a,
+				nf, f[0], f[nf - 1], peak, t2u, xpk);
+	free(f);
+	return PV_OK;
+}
+
+static const pv_keyspec receptance_keys[] = {
+	{"output", NULL}, {"input", NULL}, {"f", NULL}, {"spacing", NULL},
+	{NULL, NULL}};
+static const pv_keyspec transfer_keys[] = {
+	{"output", NULL}, {"speed", NULL}, {"inputs", pv_cv_inputs_kw},
+	{"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
+
+const pv_cmd pv_cmds_vehicle[] = {
+	{"vehicle", cmd_vehicle, 1, 2, "w", NULL, PV_CMD_MAKES,
+	 "vehicle FILE | vehicle new sdof|sdof2|quarter|half|full",
+	 "read a vehicle file, or start from a model's default parameters",
+	 "A vehicle file has 'key = value unit' lines, # comments, 'model = "
+	 "NAME' and 'name = \"...\"' (pave-formats(5)); an error names the "
+	 "file and line. 'vehicle new MODEL' starts from thesis table 1 "
+	 "(sdof: fn 1.5 Hz, zeta 0.1; sdof2 adds a = 2.63 m) or vehicle B of "
+	 "appendix 3 (quarter, half; full doubles the half-vehicle masses and "
+	 "ASSUMES ir = 260 kgm2). Fields: every parameter (V.k1) and the "
+	 "derived values fn_body, zeta_body, fn_axle, zeta_tyre (rear: ...2) "
+	 "of eqs 3.3.2-3.3.5, ms1, ms2, wheelbase."},
+	{"edit", cmd_edit, 1, 1, "v", NULL, PV_CMD_MAKES | PV_CMD_ANYKEY,
+	 "edit V [model=] [name=] [PARAM=VALUE...]",
+	 "change a vehicle's parameters (validated); no keys: print them",
+	 "Each key is a parameter (m, ip, ir, l1, l2, track, ms1, mu1, mu2, "
+	 "k1, k2, c1, c2, kt1, kt2, ct1, ct2, karb1, karb2, fn, zeta, a; "
+	 "full car per wheel mu1r, k2l, ...; VALUE 'default' unsets one). A "
+	 "bad value (a negative mass, a zero stiffness) is an error naming "
+	 "the parameter, and nothing changes. 'edit V k1=20kN/m' replaces V; "
+	 "'W = edit V ...' leaves V alone and makes W. model= converts first "
+	 "(half to full doubles m and ip; needs ir). Without keys, in a "
+	 "script, prints the parameters as a vehicle file with their "
+	 "meanings and the derived values (the workbench opens its form)."},
+	{"modes", cmd_modes, 1, 1, "v", NULL, PV_CMD_MAKES, "modes V",
+	 "damped and undamped natural frequencies, damping ratios",
+	 "Damped modes from the state-space eigenproblem [0 I; -K -C] x = "
+	 "lambda [I 0; 0 M] x (GSL): fd = Im lambda/2pi, fn = |lambda|/2pi, "
+	 "zeta = -Re lambda/|lambda|, and the coordinate that dominates each "
+	 "mode; undamped modes from K phi = w^2 M phi. Fields f1.., zeta1.., "
+	 "dof1.., fu1..."},
+	{"receptance", cmd_receptance, 1, 1, "v", receptance_keys,
+	 PV_CMD_MAKES, "receptance V output= [input=] [f=]",
+	 "complex receptance of an output to a unit displacement at a wheel",
+	 "alpha_r(if) of output= to input= (a wheel: front, rear, 1-4; default "
+	 "1, the front), solved at each frequency from (K - w^2 M + i w C) x "
+	 "= b, never by inverting a matrix. Columns f, re, im, mag, phase; "
+	 "fields peak, f_peak (and re, im, mag, phase for one frequency). "
+	 "Default f=0.1:100Hz:2048 (log)."},
+	{"transfer", cmd_transfer, 1, 1, "v", transfer_keys, PV_CMD_MAKES,
+	 "transfer V output= speed= [inputs=1|2|4] [f=]",
+	 "the speed-dependent transfer |T(f)|^2 of eq 2.4.1, or Gamma_D^2, "
+	 "Gamma_X^2",
+	 "One input: |alpha|^2. Two: T2 = A + B cos 2pi fa/v + C sin 2pi fa/v "
+	 "with columns A, B, C (eq 2.3.8). Four (full car): GD2 and GX2 of eq "
+	 "2.5.22 with A..F (2.5.20), and T2 = GD2 + GX2 (g = 1, eq 3.5.8). "
+	 "speed=v1:v2:n with one f= gives T2 against speed (fig 5)."},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+};

@@ -1,0 +1,126 @@
+/* io_response.c - reading a measured response spectrum (f, S) for
+ * `invert` (eq 4.6.3). */
+#include "vehicle/io_response.h"
+
+#include <ctype.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/textfile.h"
+#include "base/units.h"
+
+/* Split s at commas, semicolons, tabs and spaces into at most 2 fields;
+ * returns the number of fields found (3 means "more than 2"). */
+static int split2(char *s, char **a, char **b)
+{
+	int n = 0;
+	char *p = s;
+	*a = *b = NULL;
+	for (;;) {
+		while (*p && (isspace((unsigned char)*p) || *p == ',' ||
+			      *p == ';'))
+			p++;
+		if (!*p)
+			return n;
+		if (n == 2)
+			return 3;
+		if (n == 0)
+			*a = p;
+		else
+			*b = p;
+		n++;
+		while (*p && !isspace((unsigned char)*p) && *p != ',' &&
+		       *p != ';')
+			p++;
+		if (*p)
+			*p++ = '\0';
+	}
+}
+
+static int number(const char *t, double *v)
+{
+	size_t k = pv_number_scan(t, v);
+	return k > 0 && t[k] == '\0';
+}
+
+static pv_status push(double **f, double **S, size_t *n, size_t *cap,
+		      double x, double y)
+{
+	if (*n == *cap) {
+		size_t c = *cap ? 2 * *cap : 256;
+		double *nf = realloc(*f, sizeof *nf * c), *ns;
+		if (!nf)
+			return PV_ENOMEM;
+		*f = nf;
+		ns = realloc(*S, sizeof *ns * c);
+		if (!ns)
+			return PV_ENOMEM;
+		*S = ns;
+		*cap = c;
+	}
+	(*f)[*n] = x;
+	(*S)[*n] = y;
+	(*n)++;
+	return PV_OK;
+}
+
+pv_status pv_read_response(const char *path, double **f, double **S,
+			   size_t *n, pv_err *e)
+{
+	FILE *fp;
+	pv_lines r;
+	size_t cap = 0;
+	int got = 0, data = 0;
+	pv_status rc = PV_OK;
+	*f = *S = NULL;
+	*n = 0;
+	if (pv_file_open(path, &fp, e) != PV_OK)
+		return e->code;
+	pv_lines_init(&r, fp, path);
+	while (rc == PV_OK && (got = pv_lines_next(&r, e)) > 0) {
+		char *hash = strchr(r.s, '#'), *a, *b;
+		double x, y;
+		int k;
+		if (hash)
+			*hash = '\0';
+		k = split2(r.s, &a, &b);
+		if (k == 0)
+			continue;
+		if (k != 2)
+			rc = pv_err_set(e, PV_EFORMAT, "%s:%d: expected two "
+					"columns f [Hz] and S", path, r.line);
+		else if (!number(a, &x) || !number(b, &y)) {
+			if (!data && !number(a, &x)) /* a header line */
+				continue;
+			rc = pv_err_set(e, PV_EFORMAT, "%s:%d: '%s': expected "
+					"two numbers f [Hz] and S", path,
+					r.line, number(a, &x) ? b : a);
+		} else if (*n && !(x > (*f)[*n - 1]))
+			rc = pv_err_set(e, PV_EFORMAT, "%s:%d: f = %g is not "
+					"above the previous row's", path,
+					r.line, x);
+		else if (push(f, S, n, &cap, x, y) != PV_OK)
+			rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		data = 1;
+	}
+	if (rc == PV_OK && got < 0) {
+		char msg[PV_ERR_MSG];
+		snprintf(msg, sizeof msg, "%s", e->msg);
+		rc = pv_err_set(e, PV_EFORMAT, "%s:%d: %s", path, r.line, msg);
+		e->file[0] = '\0';
+		e->line = 0;
+	}
+	if (rc == PV_OK && *n < 2)
+		rc = pv_err_set(e, PV_EFORMAT, "%s: expected at least two rows "
+				"of f [Hz] and S", path);
+	pv_lines_release(&r);
+	fclose(fp);
+	if (rc != PV_OK) {
+		free(*f);
+		free(*S);
+		*f = *S = NULL;
+		*n = 0;
+	}
+	return rc;
+}

@@ -1,0 +1,15 @@
+/* io_response.h - a measured response spectrum from a text file: two
+ * columns f [Hz] and S (CSV or whitespace), # comments, an optional
+ * header line of names.  Errors name the file and line.  *f and *S are
+ * new arrays of *n rows (the caller frees them); f must increase. */
+#ifndef PV_IO_RESPONSE_H
+#define PV_IO_RESPONSE_H
+
+#include <stddef.h>
+
+#include "base/status.h"
+
+pv_status pv_read_response(const char *path, double **f, double **S,
+			   size_t *n, pv_err *e);
+
+#endif

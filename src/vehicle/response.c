@@ -1,0 +1,228 @@
+/* response.c - thesis eqs 2.2.6, 2.3.8, 2.5.15, 2.5.20-2.5.26 and 3.1.11:
+ * response spectra from receptances, and band mean squares. */
+#include "vehicle/response.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#define TWO_PI 6.283185307179586
+
+/* Re and Im of conj(a) b */
+static void cjmul(double ar, double ai, double br, double bi, double *re,
+		  double *im)
+{
+	*re = ar * br + ai * bi;
+	*im = ar * bi - ai * br;
+}
+
+void pv_resp_abc(const double *ar, const double *ai, pv_afcoef *c)
+{
+	double re, im;
+	cjmul(ar[0], ai[0], ar[1], ai[1], &re, &im);
+	c->A = ar[0] * ar[0] + ai[0] * ai[0] + ar[1] * ar[1] + ai[1] * ai[1];
+	c->B = 2 * re;
+	c->C = 2 * im;
+	c->D = c->E = c->F = 0;
+}
+
+void pv_resp_af(const double *ar, const double *ai, pv_afcoef *c)
+{
+	double r12, i12, r34, i34, r13, i13, r24, i24, r14, i14, r32, i32;
+	int k;
+	cjmul(ar[0], ai[0], ar[1], ai[1], &r12, &i12);
+	cjmul(ar[2], ai[2], ar[3], ai[3], &r34, &i34);
+	cjmul(ar[0], ai[0], ar[2], ai[2], &r13, &i13);
+	cjmul(ar[1], ai[1], ar[3], ai[3], &r24, &i24);
+	cjmul(ar[0], ai[0], ar[3], ai[3], &r14, &i14);
+	cjmul(ar[2], ai[2], ar[1], ai[1], &r32, &i32);
+	c->A = 0;
+	for (k = 0; k < 4; k++)
+		c->A += ar[k] * ar[k] + ai[k] * ai[k];
+	c->B = 2 * (r12 + r34);
+	c->C = 2 * (i12 + i34);
+	c->D = 2 * (r13 + r24);
+	c->E = 2 * (r14 + r32);
+	c->F = 2 * (i14 + i32);
+	(void)i13;
+	(void)i24;
+}
+
+double pv_resp_alpha_sin_alpha(const double *ar, const double *ai,
+			       double phi, double JR, double JL, double xr,
+			       double xi)
+{
+	/* S_rs (times v) of eqs 2.5.2-2.5.14, order 1 FR, 2 RR, 3 FL, 4 RL;
+	 * J_LR = conj(J_RL) */
+	double c = cos(phi), s = sin(phi);
+	double Sr[4][4], Si[4][4], sum = 0;
+	int r, q;
+	/* e^{-i phi} J_RL and e^{+i phi} J_RL */
+	double mr = c * xr + s * xi, mi = c * xi - s * xr;
+	double pr = c * xr - s * xi, pi = c * xi + s * xr;
+	Sr[0][0] = Sr[1][1] = JR, Si[0][0] = Si[1][1] = 0;
+	Sr[2][2] = Sr[3][3] = JL, Si[2][2] = Si[3][3] = 0;
+	Sr[0][1] = c * JR, Si[0][1] = -s * JR;        /* 2.5.4 */
+	Sr[2][3] = c * JL, Si[2][3] = -s * JL;        /* 2.5.5 */
+	Sr[0][2] = Sr[1][3] = xr, Si[0][2] = Si[1][3] = xi; /* 2.5.10, 2.5.9 */
+	Sr[0][3] = mr, Si[0][3] = mi;                 /* 2.5.11 */
+	Sr[1][2] = pr, Si[1][2] = pi;                 /* 2.5.14 */
+	for (r = 0; r < 4; r++)
+		for (q = 0; q < r; q++) { /* Hermitian */
+			Sr[r][q] = Sr[q][r];
+			Si[r][q] = -Si[q][r];
+		}
+	/* sum_r sum_s conj(a_r) a_s S_rs (eq 2.1.10) */
+	for (r = 0; r < 4; r++)
+		for (q = 0; q < 4; q++) {
+			double re, im;
+			cjmul(ar[r], ai[r], ar[q], ai[q], &re, &im);
+			sum += re * Sr[r][q] - im * Si[r][q];
+		}
+	return sum;
+}
+
+/* The effective receptances of a reduced input set (see
+ * pv_response_eval): full car with inputs < 4, each axle's wheels
+ * together; otherwise the first `inputs` inputs. */
+static void reduce(int nin, int inputs, const double *ar, const double *ai,
+		   double *rr, double *ri)
+{
+	int k;
+	if (nin == 4 && inputs < 4) {
+		rr[0] = ar[0] + ar[2];
+		ri[0] = ai[0] + ai[2];
+		rr[1] = ar[1] + ar[3];
+		ri[1] = ai[1] + ai[3];
+		return;
+	}
+	for (k = 0; k < inputs; k++) {
+		rr[k] = ar[k];
+		ri[k] = ai[k];
+	}
+}
+
+static pv_status check_inputs(const pv_model *m, int inputs, pv_err *e)
+{
+	if (inputs != 1 && inputs != 2 && inputs != 4)
+		return pv_err_set(e, PV_EARG, "inputs=%d: expected 1, 2 or 4",
+				  inputs);
+	if (inputs > m->nin)
+		return pv_err_set(e, PV_EARG, "inputs=%d: the model has %d "
+				  "input%s", inputs, m->nin,
+				  m->nin == 1 ? "" : "s");
+	return PV_OK;
+}
+
+/* The one per-frequency solve of pv_response_eval and pv_transfer_at
+ * (inputs already checked): factor at f, the receptances of the reduced
+ * inputs into (rr, ri), the coefficients c (eq 2.3.8 or 2.5.20; A alone
+ * for one input), Gamma_D^2 into *gd2 and Gamma_X^2 into *gx2 (eq
+ * 2.4.1, 2.5.22; 0 unless four inputs). */
+static pv_status transfer(const pv_model *m, const pv_outrow *o, int inputs,
+			  double a, double f, double v, pv_model_ws *ws,
+			  double *rr, double *ri, pv_afcoef *c, double *gd2,
+			  double *gx2, pv_err *e)
+{
+	double ar[PV_MODEL_MAXIN], ai[PV_MODEL_MAXIN];
+	double w = TWO_PI * f, phi = TWO_PI * f / v * a;
+	if (pv_model_factor(m, w, ws, e) != PV_OK)
+		return e->code;
+	pv_model_alpha(m, o, w, ws, ar, ai);
+	reduce(m->nin, inputs, ar, ai, rr, ri);
+	memset(c, 0, sizeof *c);
+	*gx2 = 0;
+	if (inputs == 1) {
+		c->A = *gd2 = rr[0] * rr[0] + ri[0] * ri[0];
+		return PV_OK;
+	}
+	if (inputs == 2)
+		pv_resp_abc(rr, ri, c);
+	else
+		pv_resp_af(rr, ri, c);
+	*gd2 = c->A + c->B * cos(phi) + c->C * sin(phi);
+	*gx2 = c->D + c->E * cos(phi) + c->F * sin(phi);
+	return PV_OK;
+}
+
+pv_status pv_response_eval(const pv_model *m, const pv_outrow *o,
+			   const pv_roadin *r, double *S, double *T2,
+			   pv_err *e)
+{
+	pv_model_ws ws;
+	double rr[PV_MODEL_MAXIN], ri[PV_MODEL_MAXIN];
+	int k;
+	if (check_inputs(m, r->inputs, e) != PV_OK)
+		return e->code;
+	if (!(r->speed > 0))
+		return pv_err_set(e, PV_EARG, "speed must be positive");
+	for (k = 0; k < r->nf; k++) {
+		double t2, vs, gd, gx;
+		pv_afcoef c;
+		if (transfer(m, o, r->inputs, r->a, r->f[k], r->speed, &ws, rr,
+			     ri, &c, &gd, &gx, e) != PV_OK)
+			return e->code;
+		if (r->inputs == 4 && r->JR) { /* two measured tracks, 2.5.15 */
+			vs = pv_resp_alpha_sin_alpha(rr, ri, TWO_PI * r->f[k] /
+						     r->speed * r->a, r->JR[k],
+						     r->JL[k], r->xr[k], r->xi[k]);
+			t2 = r->J[k] > 0 ? vs / r->J[k] : 0;
+		} else { /* eqs 2.2.6, 2.3.8, 2.5.26 (gx = 0 below four) */
+			double g = r->g ? r->g[k] : r->gconst;
+			t2 = r->inputs == 4 ? gd + g * gx : gd;
+			vs = t2 * r->J[k];
+		}
+		S[k] = vs / r->speed;
+		if (T2)
+			T2[k] = t2;
+	}
+	return PV_OK;
+}
+
+pv_status pv_transfer_at(const pv_model *m, const pv_outrow *o, int inputs,
+			 double a, double f, double v, pv_model_ws *ws,
+			 pv_afcoef *c, double *gd2, double *gx2, pv_err *e)
+{
+	double rr[PV_MODEL_MAXIN], ri[PV_MODEL_MAXIN];
+	if (check_inputs(m, inputs, e) != PV_OK)
+		return e->code;
+	return transfer(m, o, inputs, a, f, v, ws, rr, ri, c, gd2, gx2, e);
+}
+
+double pv_resp_integral(const double *f, const double *y, int n, double f1,
+			double f2)
+{
+	double sum = 0;
+	int i;
+	for (i = 0; i + 1 < n; i++) {
+		double a = f[i], b = f[i + 1], ya = y[i], yb = y[i + 1];
+		if (b <= f1 || a >= f2 || b <= a)
+			continue;
+		if (a < f1) {
+			ya += (yb - ya) * (f1 - a) / (b - a);
+			a = f1;
+		}
+		if (b > f2) {
+			yb = y[i] + (y[i + 1] - y[i]) * (f2 - f[i]) /
+					    (f[i + 1] - f[i]);
+			b = f2;
+		}
+		sum += 0.5 * (ya + yb) * (b - a);
+	}
+	return sum;
+}
+
+void pv_resp_units(const char *u, char *recept, char *t2, char *psd,
+		   char *ms, size_t n)
+{
+	int plain = strchr(u, '/') == NULL;
+	snprintf(recept, n, "%s/m", u);
+	snprintf(t2, n, "(%s/m)2", u);
+	if (plain) {
+		snprintf(psd, n, "%s2/Hz", u);
+		snprintf(ms, n, "%s2", u);
+	} else {
+		snprintf(psd, n, "(%s)2/Hz", u);
+		snprintf(ms, n, "(%s)2", u);
+	}
+}

@@ -1,0 +1,93 @@
+/* response.h - response spectra of a linear vehicle model on a random road
+ * (thesis chapter 2), and their mean squares.
+ *
+ *   one input   S(f) = |alpha|^2 J(n)/v                          eq 2.2.6
+ *   two inputs  S(f) = [A + B cos phi + C sin phi] J(n)/v        eq 2.3.8
+ *               A = |a1|^2 + |a2|^2, B = 2 Re a1* a2, C = 2 Im a1* a2
+ *   four inputs S(f) = [Gamma_D^2 + g Gamma_X^2] J_D(n)/v        eq 2.5.26
+ *               Gamma_D^2 = A + B cos phi + C sin phi, Gamma_X^2 = D +
+ *               E cos phi + F sin phi with A..F of eq 2.5.20, or from two
+ *               measured tracks S(f) = alpha^H S_in alpha        eq 2.5.15
+ * with n = f/v, phi = 2 pi n a (a the wheelbase: the rear wheels follow
+ * the front ones a/v later, eq 2.3.1), and wheels numbered as thesis
+ * fig 7 (1 front right, 2 rear right, 3 front left, 4 rear left).
+ * Mean square over a band: the trapezoidal integral of S(f) (eq 3.1.11).
+ *
+ * Units: f in Hz, v in m/s, J in m^3/cycle, S in (output unit)^2/Hz.
+ * Nothing here allocates; callers own every array.
+ */
+#ifndef PV_RESPONSE_H
+#define PV_RESPONSE_H
+
+#include <stddef.h>
+
+#include "vehicle/model.h"
+
+/* The coefficients of eq 2.3.8 (A, B, C; a1, a2 = receptances 0, 1) and
+ * of eq 2.5.20 (A..F; a1..a4 = receptances 0..3). */
+typedef struct pv_afcoef {
+	double A, B, C, D, E, F;
+} pv_afcoef;
+
+void pv_resp_abc(const double *ar, const double *ai, pv_afcoef *c);
+void pv_resp_af(const double *ar, const double *ai, pv_afcoef *c);
+
+/* alpha^H S_in alpha for the four wheels, eq 2.5.15 written as in eq 2.1.10,
+ * with S_in built from the two tracks' spectra JR, JL and the cross
+ * spectrum J_RL = xr + i xi (of the right track then the left: the Fourier
+ * transform of <z_R(x) z_L(x + delta)>, so S_13 = J_RL/v) at phase phi.
+ * Returns v S(f) (multiply by 1/v for the response spectrum). */
+double pv_resp_alpha_sin_alpha(const double *ar, const double *ai,
+			       double phi, double JR, double JL, double xr,
+			       double xi);
+
+/* The road as a response sees it, sampled on the frequency grid. */
+typedef struct pv_roadin {
+	int nf;             /* frequencies */
+	const double *f;    /* Hz, increasing */
+	double speed;       /* v, m/s */
+	double a;           /* wheelbase: delay a/v of the rear inputs, m */
+	int inputs;         /* 1, 2 or 4 (see pv_response_eval) */
+	const double *J;    /* J_D(f/v), m^3; 0 outside the road's band */
+	const double *g;    /* coherency g(f/v) (eq 2.5.25), or NULL: gconst */
+	double gconst;
+	/* measured two-track spectra for eq 2.5.15, or all NULL */
+	const double *JR, *JL, *xr, *xi;
+} pv_roadin;
+
+/* Response spectrum S and transfer |T|^2 = v S / J_D (eq 4.6.3) of output
+ * o of model m on road r; S and T2 have r->nf entries (T2 may be NULL).
+ * Inputs used: with a model of nin inputs,
+ *   inputs=1  the front input alone (full car: front right and front left
+ *             together, a single track), the rear held still (eq 2.2.6);
+ *   inputs=2  front and rear on one track (full car: each axle's wheels
+ *             together; eq 2.3.8);
+ *   inputs=4  four wheels on two tracks (full car only; eq 2.5.26, or
+ *             2.5.15 when r->JR is given).
+ * PV_EARG when the model has fewer inputs than asked; PV_ENUM when the
+ * dynamic stiffness is singular at some frequency. */
+pv_status pv_response_eval(const pv_model *m, const pv_outrow *o,
+			   const pv_roadin *r, double *S, double *T2,
+			   pv_err *e);
+
+/* The transfer of eq 2.4.1 / 2.5.22 at one frequency f (Hz) and speed v:
+ * the coefficients c (A for one input; A, B, C for two; A..F for four),
+ * Gamma_D^2 into *gd2 and Gamma_X^2 into *gx2 (0 unless four inputs), so
+ * that |T|^2 = gd2 + g gx2.  Factors the model at f in ws.  This is the
+ * per-frequency solve pv_response_eval does (the same code). */
+pv_status pv_transfer_at(const pv_model *m, const pv_outrow *o, int inputs,
+			 double a, double f, double v, pv_model_ws *ws,
+			 pv_afcoef *c, double *gd2, double *gx2, pv_err *e);
+
+/* Trapezoidal integral of y(f) over [f1, f2] clipped to the grid, with
+ * linear interpolation at the ends (eq 3.1.11). */
+double pv_resp_integral(const double *f, const double *y, int n, double f1,
+			double f2);
+
+/* Units for an output unit u ("m/s2"): the receptance "u/m", |T|^2
+ * "(u/m)2", the spectrum "(u)2/Hz" and the mean square "(u)2" (no
+ * parentheses around a plain symbol: "m2/Hz"). */
+void pv_resp_units(const char *u, char *recept, char *t2, char *psd,
+		   char *ms, size_t n);
+
+#endif
