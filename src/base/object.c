@@ -1,6 +1,9 @@
 /* object.c - tables with units, fields and metadata. */
 #include "base/object.h"
 
+#include "base/table.h"
+
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -164,6 +167,39 @@ const pv_col *pv_obj_col(const pv_obj *o, const char *name)
 double pv_col_at(const pv_col *c, size_t i)
 {
 	return c->v ? c->v[i] : c->x0 + (double)i * c->dx;
+}
+
+size_t pv_col_find(const pv_col *x, size_t nrows, double v)
+{
+	size_t i;
+	double g;
+	if (x->v)
+		return pv_table_find(x->v, nrows, v);
+	if (nrows < 2 || !(x->dx > 0) || !(v >= x->x0))
+		return 0;
+	/* the index by division, then made the largest with at(i) <= v, as
+	 * the bisection of pv_table_find would find it */
+	g = floor((v - x->x0) / x->dx);
+	i = g < (double)(nrows - 2) ? (size_t)g : nrows - 2;
+	while (i + 2 < nrows && pv_col_at(x, i + 1) <= v)
+		i++;
+	while (i > 0 && pv_col_at(x, i) > v)
+		i--;
+	return i;
+}
+
+double pv_col_interp(const pv_col *x, const pv_col *y, size_t nrows,
+		     double v, unsigned mode)
+{
+	double bx[2], by[2];
+	size_t i = pv_col_find(x, nrows, v), k;
+	/* the segment alone stands for the table: outside it the search
+	 * gave an end segment, whose outer row is the table's end */
+	for (k = 0; k < 2 && i + k < nrows; k++) {
+		bx[k] = pv_col_at(x, i + k);
+		by[k] = pv_col_at(y, i + k);
+	}
+	return pv_table_interp(bx, by, k, v, mode);
 }
 
 static pv_field *field_slot(pv_obj *o, const char *name)

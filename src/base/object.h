@@ -89,6 +89,11 @@ int pv_obj_add_xcol(pv_obj *o, const char *name, const char *unit,
 /* Column by name, or NULL. */
 const pv_col *pv_obj_col(const pv_obj *o, const char *name);
 double pv_col_at(const pv_col *c, size_t i);
+/* pv_table_find and pv_table_interp (base/table.h: modes, the ends, NaN)
+ * on columns x (increasing) and y of nrows rows, implicit ones too. */
+size_t pv_col_find(const pv_col *x, size_t nrows, double v);
+double pv_col_interp(const pv_col *x, const pv_col *y, size_t nrows,
+		     double v, unsigned mode);
 
 /* Add or replace a field.  Returns 0 on success. */
 int pv_obj_set_field(pv_obj *o, const char *name, double v, const char *unit);

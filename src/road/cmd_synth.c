@@ -12,7 +12,7 @@
 #include "base/fftplan.h"
 #include "road/isocoh.h"
 #include "profile/profile.h"
-#include "road/roadfit.h"
+#include "base/table.h"
 #include "spectrum/specobj.h"
 #include "road/synth.h"
 
@@ -151,26 +151,8 @@ static pv_status read_request(pv_ctx *c, const pv_stmt *s, synth_req *q,
 /* linear interpolation of column col of o in n, clamped to its ends */
 static double clamp_eval(const pv_obj *o, const char *col, double x)
 {
-	const pv_col *n = pv_obj_col(o, "n"), *y = pv_obj_col(o, col);
-	size_t lo = 0, hi = o->nrows - 1;
-	double x0, x1;
-	if (o->nrows == 0)
-		return 0;
-	if (x <= pv_col_at(n, 0))
-		return pv_col_at(y, 0);
-	if (x >= pv_col_at(n, hi))
-		return pv_col_at(y, hi);
-	while (hi - lo > 1) {
-		size_t mid = lo + (hi - lo) / 2;
-		if (pv_col_at(n, mid) <= x)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	x0 = pv_col_at(n, lo);
-	x1 = pv_col_at(n, hi);
-	return pv_col_at(y, lo) +
-	       (x - x0) / (x1 - x0) * (pv_col_at(y, hi) - pv_col_at(y, lo));
+	return pv_col_interp(pv_obj_col(o, "n"), pv_obj_col(o, col), o->nrows,
+			     x, PV_TAB_LIN | PV_TAB_HOLD);
 }
 
 /* g at the m frequencies x[] (increasing, inside S's band) for J there */

@@ -19,6 +19,8 @@
 #include <gsl/gsl_sf_bessel.h>
 #include <gsl/gsl_sum.h>
 
+#include "base/table.h"
+
 #define TWO_PI 6.283185307179586
 #define TAIL_TERMS 40
 #define LIMIT 200
@@ -35,19 +37,13 @@ typedef struct iso_ws {
 /* J and its local slope w (J ~ m^-w) at m, by the segment holding m */
 static double spec_at(const iso_ws *W, double m, double *slope)
 {
-	size_t lo = 0, hi = W->rows - 1;
+	size_t lo, hi = W->rows - 1;
 	double w;
 	if (m > W->n[hi]) {
 		*slope = W->wend;
 		return W->J[hi] * pow(m / W->n[hi], -W->wend);
 	}
-	while (hi - lo > 1) {
-		size_t mid = lo + (hi - lo) / 2;
-		if (W->n[mid] <= m)
-			lo = mid;
-		else
-			hi = mid;
-	}
+	lo = pv_table_find(W->n, W->rows, m);
 	w = -log(W->J[lo + 1] / W->J[lo]) / log(W->n[lo + 1] / W->n[lo]);
 	*slope = w;
 	return W->J[lo] * pow(m / W->n[lo], -w);
@@ -202,11 +198,10 @@ pv_status pv_isocoh_many(const double *n, const double *J, size_t rows,
 				    : lo * pow(hi / lo, (double)k / (double)(ng - 1));
 	rc = pv_isocoh(n, J, rows, d, gn, ng, gg, e);
 	for (i = 0; rc == PV_OK && i < m; i++) {
-		double t;
 		while (j + 2 < ng && gn[j + 1] <= x[i])
 			j++;
-		t = log(x[i] / gn[j]) / log(gn[j + 1] / gn[j]);
-		g[i] = gg[j] + t * (gg[j + 1] - gg[j]);
+		g[i] = pv_table_seg(gn[j], gg[j], gn[j + 1], gg[j + 1], x[i],
+				    PV_TAB_LNX);
 	}
 	free(gn);
 	return rc;

@@ -5,51 +5,9 @@
 #include <math.h>
 #include <string.h>
 
+#include "base/table.h"
+
 #define MAXP 3
-
-static size_t first_row(const double *n, size_t rows, double v)
-{
-	size_t lo = 0, hi = rows - 1;
-	while (hi - lo > 1) {
-		size_t mid = lo + (hi - lo) / 2;
-		if (n[mid] <= v)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	return lo;
-}
-
-double pv_table_integral(const double *n, const double *J, size_t rows,
-			 double a, double b)
-{
-	double s = 0;
-	size_t i;
-	if (rows < 2 || !(b > a))
-		return 0.0;
-	for (i = first_row(n, rows, a); i + 1 < rows && n[i] < b; i++) {
-		double lo = fmax(a, n[i]), hi = fmin(b, n[i + 1]);
-		if (hi <= lo)
-			continue;
-		if (J[i] > 0 && J[i + 1] > 0 && n[i] > 0)
-			s += pv_powerseg_integral(n[i], J[i], n[i + 1],
-						  J[i + 1], lo, hi);
-		else { /* linear between rows, as pv_spec_eval */
-			double t0 = (lo - n[i]) / (n[i + 1] - n[i]);
-			double t1 = (hi - n[i]) / (n[i + 1] - n[i]);
-			double y0 = J[i] + t0 * (J[i + 1] - J[i]);
-			double y1 = J[i] + t1 * (J[i + 1] - J[i]);
-			s += 0.5 * (y0 + y1) * (hi - lo);
-		}
-	}
-	return s;
-}
-
-double pv_table_band_mean(const double *n, const double *J, size_t rows,
-			  double a, double b)
-{
-	return b > a ? pv_table_integral(n, J, rows, a, b) / (b - a) : 0.0;
-}
 
 /* parameters -> law */
 static pv_roadspec law(pv_fitmodel model, const double *t)

@@ -5,7 +5,8 @@
  * averaged over base-10 third-octave bands (centres 10^(k/10) c/m, edges
  * centre * 10^(+-1/20)) lying wholly inside the fit range: the band average
  * is the integral of the log-log interpolation of the rows (exact for a
- * power law between rows) divided by the band width.  The model is averaged
+ * power law between rows) divided by the band width (pv_table_band_mean,
+ * base/table.h).  The model is averaged
  * over the same bands exactly, and the sum over bands of
  * (ln Jbar_data - ln Jbar_model)^2 is minimised (Gauss-Newton with
  * Levenberg damping).  So an analytic spectrum of the model's form is
@@ -54,15 +55,5 @@ typedef struct pv_fit {
 pv_status pv_roadfit(const double *n, const double *J, size_t rows,
 		     double r1, double r2, pv_fitmodel model, pv_fit *out,
 		     pv_err *e);
-
-/* Integral over [a, b] of the log-log interpolation of the rows (linear
- * between rows where a J is <= 0, as pv_spec_eval; 0 outside the rows'
- * span). */
-double pv_table_integral(const double *n, const double *J, size_t rows,
-			 double a, double b);
-
-/* The same divided by b - a: the band mean. */
-double pv_table_band_mean(const double *n, const double *J, size_t rows,
-			  double a, double b);
 
 #endif

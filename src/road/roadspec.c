@@ -6,6 +6,8 @@
 
 #include <gsl/gsl_integration.h>
 
+#include "base/table.h"
+
 #define TWO_PI 6.283185307179586
 #define M_PI_ 3.141592653589793
 
@@ -59,28 +61,6 @@ double pv_roadspec_eval(const pv_roadspec *m, double n)
 	return 4 * M_PI_ * m->R0 * J;
 }
 
-/* integral over [a, b] of c (n/n0)^-w, 0 < a <= b, stable near w = 1:
- * c n0^w a^(1-w) L expm1(t)/t with L = ln(b/a), t = (1-w) L. */
-static double power_integral(double c, double n0, double w, double a,
-			     double b)
-{
-	double L = log(b / a), t = (1 - w) * L;
-	double f = fabs(t) < 1e-12 ? L : L * expm1(t) / t;
-	return c * pow(a / n0, -w) * a * f;
-}
-
-double pv_powerseg_integral(double x0, double y0, double x1, double y1,
-			    double a, double b)
-{
-	double w;
-	if (b <= a)
-		return 0.0;
-	if (x1 == x0)
-		return 0.0;
-	w = -log(y1 / y0) / log(x1 / x0);
-	return power_integral(y0, x0, w, a, b);
-}
-
 /* Pevzner: the integral over [a, b] by 10-21-43-87 point Gauss-Kronrod
  * (gsl_integration_qng, no workspace) on panels 1/20 decade wide, each
  * split at the resonance k^2 = q2 where it lies inside and halved again
@@ -127,9 +107,11 @@ double pv_roadspec_integral(const pv_roadspec *m, double a, double b)
 	if (m->kind == PV_RS_PEVZNER)
 		return pevzner_integral(m, a, b);
 	if (a < m->n0)
-		s += power_integral(m->J0, m->n0, m->w1, a, fmin(b, m->n0));
+		s += pv_table_power_integral(m->J0, m->n0, m->w1, a,
+					     fmin(b, m->n0));
 	if (b > m->n0)
-		s += power_integral(m->J0, m->n0, m->w2, fmax(a, m->n0), b);
+		s += pv_table_power_integral(m->J0, m->n0, m->w2,
+					     fmax(a, m->n0), b);
 	return s;
 }
 

@@ -50,11 +50,6 @@ double pv_roadspec_eval(const pv_roadspec *m, double n);
 /* Exact integral of J over [a, b], 0 < a <= b (mean square in the band). */
 double pv_roadspec_integral(const pv_roadspec *m, double a, double b);
 
-/* Exact integral over [a, b] of the power law through (x0, y0), (x1, y1)
- * (x, y > 0): the log-log interpolation of a tabulated spectrum. */
-double pv_powerseg_integral(double x0, double y0, double x1, double y1,
-			    double a, double b);
-
 /* Rows of the tabulation of m over [n1, n2] with `points` log-spaced
  * points, plus n0 when a two-slope break lies strictly inside. */
 size_t pv_roadspec_rows(const pv_roadspec *m, double n1, double n2,

@@ -6,7 +6,7 @@
 #include <string.h>
 
 #include "base/fftplan.h"
-#include "road/roadfit.h"
+#include "base/table.h"
 
 #define TWO_PI 6.283185307179586
 
@@ -103,26 +103,8 @@ struct pv_shino {
 
 static double seg_integral(const pv_shino *w, size_t i, double lo, double hi)
 {
-	double x0 = w->x[i], x1 = w->x[i + 1], y0 = w->y[i], y1 = w->y[i + 1];
-	if (y0 > 0 && y1 > 0) {
-		return pv_powerseg_integral(x0, y0, x1, y1, lo, hi);
-	} else {
-		double ya = y0 + (lo - x0) / (x1 - x0) * (y1 - y0);
-		double yb = y0 + (hi - x0) / (x1 - x0) * (y1 - y0);
-		return 0.5 * (ya + yb) * (hi - lo);
-	}
-}
-
-static double interp(const double *n, const double *J, size_t rows,
-		     double x)
-{
-	size_t i = 0;
-	while (i + 2 < rows && n[i + 1] <= x)
-		i++;
-	if (J[i] > 0 && J[i + 1] > 0)
-		return J[i] * pow(x / n[i], log(J[i + 1] / J[i]) /
-						log(n[i + 1] / n[i]));
-	return J[i] + (x - n[i]) / (n[i + 1] - n[i]) * (J[i + 1] - J[i]);
+	return pv_table_seg_integral(w->x[i], w->y[i], w->x[i + 1],
+				     w->y[i + 1], lo, hi);
 }
 
 pv_shino *pv_shino_new(const double *n, const double *J, size_t rows,
@@ -145,14 +127,14 @@ pv_shino *pv_shino_new(const double *n, const double *J, size_t rows,
 		return NULL;
 	}
 	w->x[m] = a;
-	w->y[m++] = interp(n, J, rows, a);
+	w->y[m++] = pv_table_interp(n, J, rows, a, PV_TAB_LOG);
 	for (i = 0; i < rows; i++)
 		if (n[i] > a && n[i] < b) {
 			w->x[m] = n[i];
 			w->y[m++] = J[i];
 		}
 	w->x[m] = b;
-	w->y[m++] = interp(n, J, rows, b);
+	w->y[m++] = pv_table_interp(n, J, rows, b, PV_TAB_LOG);
 	w->m = m;
 	w->C[0] = 0;
 	for (i = 0; i + 1 < m; i++)
@@ -178,15 +160,8 @@ double pv_shino_ms(const pv_shino *w)
 double pv_shino_draw(const pv_shino *w, double u)
 {
 	double t = u * w->C[w->m - 1], x0, y0, x1, y1, lo, hi;
-	size_t i = 0, j = w->m - 1;
+	size_t i = pv_table_find(w->C, w->m, t); /* C[i] <= t < C[i + 1] */
 	int it;
-	while (j - i > 1) { /* C[i] <= t < C[j] */
-		size_t mid = i + (j - i) / 2;
-		if (w->C[mid] <= t)
-			i = mid;
-		else
-			j = mid;
-	}
 	t -= w->C[i];
 	x0 = w->x[i];
 	x1 = w->x[i + 1];

@@ -3,6 +3,8 @@
 
 #include <math.h>
 
+#include "base/table.h"
+
 pv_obj *pv_spec_new(size_t nrows, double **n, double **J)
 {
 	pv_obj *S = pv_obj_new(PV_OBJ_SPECTRUM, nrows);
@@ -22,43 +24,13 @@ pv_obj *pv_spec_new(size_t nrows, double **n, double **J)
 	return S;
 }
 
-/* Index i with x[i] <= v < x[i+1], by bisection; x increasing. */
-static size_t bracket(const pv_col *x, size_t rows, double v)
-{
-	size_t lo = 0, hi = rows - 1;
-	while (hi - lo > 1) {
-		size_t mid = lo + (hi - lo) / 2;
-		if (pv_col_at(x, mid) <= v)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	return lo;
-}
-
 double pv_spec_eval(const pv_obj *S, const char *col, double n)
 {
 	const pv_col *x = pv_obj_col(S, S->ncols ? S->cols[0].name : "n");
 	const pv_col *y = pv_obj_col(S, col);
-	size_t i;
-	double x0, x1, y0, y1, t;
-	if (!x || !y || S->nrows == 0)
+	if (!x || !y)
 		return 0.0;
-	if (S->nrows == 1)
-		return n == pv_col_at(x, 0) ? pv_col_at(y, 0) : 0.0;
-	if (n < pv_col_at(x, 0) || n > pv_col_at(x, S->nrows - 1))
-		return 0.0;
-	i = bracket(x, S->nrows, n);
-	x0 = pv_col_at(x, i);
-	x1 = pv_col_at(x, i + 1);
-	y0 = pv_col_at(y, i);
-	y1 = pv_col_at(y, i + 1);
-	if (x0 > 0 && y0 > 0 && y1 > 0) {
-		t = log(n / x0) / log(x1 / x0);
-		return exp(log(y0) + t * log(y1 / y0));
-	}
-	t = (n - x0) / (x1 - x0);
-	return y0 + t * (y1 - y0);
+	return pv_col_interp(x, y, S->nrows, n, PV_TAB_LOG);
 }
 
 double pv_spec_integral(const pv_obj *S, const char *col, double n1,

@@ -14,8 +14,8 @@
  *   optionally "gamma2" (2.5.23); field "threshold" for gamma2.
  * Analytic road spectra (`road`) are tabulated on a dense log grid over
  *   their band; readers evaluate any spectrum between grid points by
- *   pv_spec_eval (linear in log J against log n), and as 0 outside the
- *   tabulated band.
+ *   pv_spec_eval (linear in log J against log n: pv_table_interp's
+ *   PV_TAB_LOG, base/table.h), and as 0 outside the tabulated band.
  */
 #ifndef PV_SPECOBJ_H
 #define PV_SPECOBJ_H
@@ -28,7 +28,8 @@ pv_obj *pv_spec_new(size_t nrows, double **n, double **J);
 
 /* The values of column col of S at spatial frequency n: log-log
  * interpolation between rows (linear when a value is <= 0), 0 outside
- * [n_first, n_last].  col is usually "J". */
+ * [n_first, n_last], a row's own value at its n (PV_TAB_LOG of
+ * base/table.h).  col is usually "J". */
 double pv_spec_eval(const pv_obj *S, const char *col, double n);
 
 /* Mean square: trapezoidal integral of column col over n (eq 2.1.6). */

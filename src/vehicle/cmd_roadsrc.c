@@ -10,6 +10,7 @@
 #include "vehicle/cmd_vehargs.h"
 #include "road/isocoh.h"
 #include "spectrum/specobj.h"
+#include "base/table.h"
 #include "base/units.h"
 
 static double J_of(const void *u, double n)
@@ -17,54 +18,20 @@ static double J_of(const void *u, double n)
 	return pv_spec_eval(u, "J", n);
 }
 
-/* linear in ln n through (x[i], y[i]), x = ln n increasing, ends held */
-static double interp_ln(const double *x, const double *y, int m, double n)
-{
-	double t = log(n);
-	int lo = 0, hi = m - 1;
-	if (m == 1 || t <= x[0])
-		return y[0];
-	if (t >= x[hi])
-		return y[hi];
-	while (hi - lo > 1) {
-		int mid = (lo + hi) / 2;
-		if (x[mid] <= t)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	return y[lo] + (y[hi] - y[lo]) * (t - x[lo]) / (x[hi] - x[lo]);
-}
-
+/* the isotropic g tabulated against ln n: linear there, ends held */
 static double g_table(const void *u, double n)
 {
 	const pv_roadsrc *r = u;
-	return interp_ln(r->gn, r->gg, r->ng, n);
+	return pv_table_interp(r->gn, r->gg, (size_t)r->ng, log(n),
+			       PV_TAB_LIN | PV_TAB_HOLD);
 }
 
-/* a coherency function object: columns n, g */
+/* a coherency function object: columns n, g; linear in ln n, ends held */
 static double g_func(const void *u, double n)
 {
 	const pv_obj *G = u;
-	const pv_col *cn = pv_obj_col(G, "n"), *cg = pv_obj_col(G, "g");
-	size_t lo = 0, hi = G->nrows - 1;
-	double x, x0, x1;
-	if (n <= pv_col_at(cn, 0) || G->nrows == 1)
-		return pv_col_at(cg, 0);
-	if (n >= pv_col_at(cn, hi))
-		return pv_col_at(cg, hi);
-	while (hi - lo > 1) {
-		size_t mid = (lo + hi) / 2;
-		if (pv_col_at(cn, mid) <= n)
-			lo = mid;
-		else
-			hi = mid;
-	}
-	x = log(n);
-	x0 = log(pv_col_at(cn, lo));
-	x1 = log(pv_col_at(cn, hi));
-	return pv_col_at(cg, lo) + (pv_col_at(cg, hi) - pv_col_at(cg, lo)) *
-					   (x - x0) / (x1 - x0);
+	return pv_col_interp(pv_obj_col(G, "n"), pv_obj_col(G, "g"), G->nrows,
+			     n, PV_TAB_LNX | PV_TAB_HOLD);
 }
 
 /* eq 2.5.15 inputs: J_R, J_L and J_RL = co + i quad (the csd object's

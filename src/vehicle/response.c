@@ -6,6 +6,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/table.h"
+
 #define TWO_PI 6.283185307179586
 
 /* Re and Im of conj(a) b */
@@ -192,24 +194,7 @@ pv_status pv_transfer_at(const pv_model *m, const pv_outrow *o, int inputs,
 double pv_resp_integral(const double *f, const double *y, int n, double f1,
 			double f2)
 {
-	double sum = 0;
-	int i;
-	for (i = 0; i + 1 < n; i++) {
-		double a = f[i], b = f[i + 1], ya = y[i], yb = y[i + 1];
-		if (b <= f1 || a >= f2 || b <= a)
-			continue;
-		if (a < f1) {
-			ya += (yb - ya) * (f1 - a) / (b - a);
-			a = f1;
-		}
-		if (b > f2) {
-			yb = y[i] + (y[i + 1] - y[i]) * (f2 - f[i]) /
-					    (f[i + 1] - f[i]);
-			b = f2;
-		}
-		sum += 0.5 * (ya + yb) * (b - a);
-	}
-	return sum;
+	return n > 0 ? pv_table_trapz(f, y, (size_t)n, f1, f2) : 0.0;
 }
 
 void pv_resp_units(const char *u, char *recept, char *t2, char *psd,

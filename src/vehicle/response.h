@@ -80,7 +80,7 @@ pv_status pv_transfer_at(const pv_model *m, const pv_outrow *o, int inputs,
 			 pv_afcoef *c, double *gd2, double *gx2, pv_err *e);
 
 /* Trapezoidal integral of y(f) over [f1, f2] clipped to the grid, with
- * linear interpolation at the ends (eq 3.1.11). */
+ * linear interpolation at the ends (eq 3.1.11): pv_table_trapz. */
 double pv_resp_integral(const double *f, const double *y, int n, double f1,
 			double f2);
 
