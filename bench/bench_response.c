@@ -3,9 +3,8 @@
  * frequencies 0.1-100 Hz (eq 2.5.26 with an isotropic coherency), and a
  * 100-value sweep of the same response; compared with numpy's batched
  * complex solve of the same 4096 systems, measured in the same run by
- * bench/response_np.py when python3 and numpy are present (else the
- * figure of reference/perf-baseline.md is printed, marked as not
- * same-run).  The frequency loop allocates nothing (pv_response_eval works
+ * bench/response_np.py when python3 and numpy are present (else it says
+ * so: every figure printed is measured in this run).  The frequency loop allocates nothing (pv_response_eval works
  * on a fixed-size stack workspace). */
 #include <math.h>
 #include <stdio.h>
@@ -171,10 +170,7 @@ int main(void)
 			 ? "/usr/bin/python3" : "python3";
 	if (system("python3 -c 'import numpy' >/dev/null 2>&1") != 0 &&
 	    strcmp(py_exe, "/usr/bin/python3") != 0) {
-		printf("  numpy: not available; reference/perf-baseline.md "
-		       "(NOT same-run): batched solve, car7 4 RHS, 39.3 ms "
-		       "default, 3.68 ms OPENBLAS_NUM_THREADS=1; assemble + "
-		       "solve 40.6 / 4.63 ms\n");
+		printf("  numpy: not available in this run\n");
 		return 0;
 	}
 	{

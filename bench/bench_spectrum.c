@@ -8,9 +8,8 @@
  *              against a naive O(N m) autocorrelation (one run);
  *   coherency  two-track Welch plus g and gamma^2;
  *   scipy      scipy.signal.welch and coherence on data of the same size, run
- *              by /usr/bin/python3 when it can import scipy (same run);
- * and it prints the scipy figures of /work/shared/reference/perf-baseline.md
- * for comparison (quoted from that file, not measured here).
+ *              by /usr/bin/python3 when it can import scipy (same run).
+ * Every figure printed is measured in this run; none is quoted.
  * Times: the best and the median of several runs, each kind in turn. */
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
@@ -18,8 +17,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "bench.h"
 #include "spectrum/correl.h"
 #include "base/fftplan.h"
 #include "spectrum/spectrum.h"
@@ -31,20 +30,13 @@
 
 static double now_ms(void)
 {
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (double)t.tv_sec * 1e3 + (double)t.tv_nsec * 1e-6;
+	return 1e3 * pv_bench_now();
 }
 
-static int cmp(const void *a, const void *b)
-{
-	double x = *(const double *)a, y = *(const double *)b;
-	return x < y ? -1 : x > y;
-}
-
+/* sorts t: afterwards t[0] is the best */
 static double median(double *t, int n)
 {
-	qsort(t, (size_t)n, sizeof *t, cmp);
+	pv_bench_sort(t, n);
 	return t[n / 2];
 }
 
@@ -225,12 +217,6 @@ int main(void)
 	gsl_rng_set(rng, 1);
 	one_size(20, rng, 1);
 	one_size(22, rng, 0);
-	printf("from /work/shared/reference/perf-baseline.md (not this run), "
-	       "segment 4096, default environment:\n"
-	       "  scipy welch 59.6 ms (2^20), 111 ms (2^22); scipy coherence "
-	       "185 ms (2^20), 405 ms (2^22);\n"
-	       "  C FFTW Welch loop, ESTIMATE: 5.06 ms (2^20), 19.9 ms (2^22); "
-	       "C coherence 10.2 ms (2^20), 42.0 ms (2^22)\n");
 	gsl_rng_free(rng);
 	pv_fft_cleanup();
 	return sink == 12345.678 ? 1 : 0;

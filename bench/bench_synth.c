@@ -5,20 +5,13 @@
 #include <complex.h>
 #include <stdio.h>
 #include <stdlib.h>
-#include <time.h>
 
+#include "bench.h"
 #include "base/fftplan.h"
 #include "road/isocoh.h"
 #include "base/rng.h"
 #include "road/roadspec.h"
 #include "road/synth.h"
-
-static double now(void)
-{
-	struct timespec t;
-	clock_gettime(CLOCK_MONOTONIC, &t);
-	return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
-}
 
 int main(void)
 {
@@ -40,21 +33,21 @@ int main(void)
 		for (r = 0; r < reps; r++) {
 			for (k = 0; k <= half; k++)
 				w[k] = 1.0 / (double)(k + 1);
-			t0 = now();
+			t0 = pv_bench_now();
 			pv_fft_c2r(N, w, zb);
-			t0 = now() - t0;
+			t0 = pv_bench_now() - t0;
 			tbare = t0 < tbare ? t0 : tbare;
-			t0 = now();
+			t0 = pv_bench_now();
 			pv_synth_lines(n, J, rows, N, dx, G);
 			pv_synth_fft(N, dx, G, 0, rng, w, zb, z, &e);
-			t0 = now() - t0;
+			t0 = pv_bench_now() - t0;
 			tsyn = t0 < tsyn ? t0 : tsyn;
 		}
 		for (k = 1; k < half; k++)
 			x[k - 1] = (double)k / ((double)N * dx);
-		t0 = now();
+		t0 = pv_bench_now();
 		pv_isocoh_many(n, J, rows, 1.2, x, half - 1, g, &e);
-		tiso = now() - t0;
+		tiso = pv_bench_now() - t0;
 		printf("synth fft, N = 2^%d: %.1f ms (lines + phases + inverse "
 		       "FFT); bare FFTW c2r %.1f ms; ratio %.1f\n",
 		       s ? 22 : 20, 1e3 * tsyn, 1e3 * tbare, tsyn / tbare);
