@@ -3,17 +3,22 @@
  * out on split real/imaginary arrays), skipping structural zeros. */
 #include "base/clu.h"
 
+/* exchange the complex entries a and b of the split array (xr, xi) */
+static void swap2(double *xr, double *xi, int a, int b)
+{
+	double t = xr[a];
+	xr[a] = xr[b];
+	xr[b] = t;
+	t = xi[a];
+	xi[a] = xi[b];
+	xi[b] = t;
+}
+
 static void swap_rows(pv_clu *f, int a, int b)
 {
 	int j, n = f->n;
-	for (j = 0; j < n; j++) {
-		double t = f->ar[a * n + j];
-		f->ar[a * n + j] = f->ar[b * n + j];
-		f->ar[b * n + j] = t;
-		t = f->ai[a * n + j];
-		f->ai[a * n + j] = f->ai[b * n + j];
-		f->ai[b * n + j] = t;
-	}
+	for (j = 0; j < n; j++)
+		swap2(f->ar, f->ai, a * n + j, b * n + j);
 }
 
 int pv_clu_factor(pv_clu *f)
@@ -74,15 +79,8 @@ void pv_clu_solve(const pv_clu *f, double *br, double *bi)
 	int i, j, n = f->n;
 	const double *ar = f->ar, *ai = f->ai;
 	for (i = 0; i < n; i++)
-		if (f->piv[i] != i) {
-			int p = f->piv[i];
-			double t = br[i];
-			br[i] = br[p];
-			br[p] = t;
-			t = bi[i];
-			bi[i] = bi[p];
-			bi[p] = t;
-		}
+		if (f->piv[i] != i)
+			swap2(br, bi, i, f->piv[i]);
 	for (i = 1; i < n; i++) { /* L z = P b, L unit lower */
 		double sr = br[i], si = bi[i];
 		for (j = 0; j < i; j++) {
@@ -132,13 +130,6 @@ void pv_clu_solve_t(const pv_clu *f, double *cr, double *ci)
 		ci[i] = si;
 	}
 	for (i = n - 1; i >= 0; i--)
-		if (f->piv[i] != i) {
-			int p = f->piv[i];
-			double t = cr[i];
-			cr[i] = cr[p];
-			cr[p] = t;
-			t = ci[i];
-			ci[i] = ci[p];
-			ci[p] = t;
-		}
+		if (f->piv[i] != i)
+			swap2(cr, ci, i, f->piv[i]);
 }

@@ -334,6 +334,15 @@ void pv_obj_print(const pv_obj *o, pv_buf *b, int digits)
 	}
 }
 
+/* a field's value: its text, or its number to `digits` */
+static void field_value(pv_buf *b, const pv_field *f, int digits)
+{
+	if (f->str)
+		pv_buf_puts(b, f->str);
+	else
+		pv_buf_num(b, f->v, digits);
+}
+
 void pv_obj_info(const pv_obj *o, const char *name, pv_buf *b, int digits)
 {
 	int i;
@@ -351,10 +360,7 @@ void pv_obj_info(const pv_obj *o, const char *name, pv_buf *b, int digits)
 	for (i = 0; i < o->nfields; i++) {
 		const pv_field *f = &o->fields[i];
 		pv_buf_printf(b, "  %-22s ", f->name);
-		if (f->str)
-			pv_buf_puts(b, f->str);
-		else
-			pv_buf_num(b, f->v, digits);
+		field_value(b, f, digits);
 		if (f->unit && f->unit[0])
 			pv_buf_printf(b, " %s", f->unit);
 		pv_buf_putc(b, '\n');
@@ -373,10 +379,7 @@ void pv_obj_csv(const pv_obj *o, pv_buf *b)
 		for (i = 0; i < o->nfields; i++) {
 			const pv_field *f = &o->fields[i];
 			pv_buf_printf(b, "%s,", f->name);
-			if (f->str)
-				pv_buf_puts(b, f->str);
-			else
-				pv_buf_num(b, f->v, 17);
+			field_value(b, f, 17);
 			pv_buf_printf(b, ",%s\n", f->unit);
 		}
 		return;

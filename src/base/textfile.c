@@ -54,6 +54,18 @@ static int fail(pv_lines *r, pv_err *e, const char *fmt, ...)
 	return -1;
 }
 
+pv_status pv_lines_fold_error(pv_status rc, const char *path, pv_err *e)
+{
+	if (rc != PV_OK && e->line) {
+		char msg[PV_ERR_MSG];
+		snprintf(msg, sizeof msg, "%s", e->msg);
+		pv_err_set(e, rc, "%s:%d: %s", path, e->line, msg);
+		e->file[0] = '\0';
+		e->line = 0;
+	}
+	return rc;
+}
+
 int pv_lines_next(pv_lines *r, pv_err *e)
 {
 	size_t n = 0;

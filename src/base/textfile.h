@@ -31,6 +31,10 @@ void pv_lines_release(pv_lines *r);
  * of file, -1 on error (e set with file and line: a NUL byte or other
  * binary data, a line longer than PV_MAX_LINE, a read error). */
 int pv_lines_next(pv_lines *r, pv_err *e);
+/* For a reader whose messages say "path:line: ...": when rc is an error
+ * that carries a line apart (as pv_lines_next sets it), fold path and
+ * line into the message and clear them.  Returns rc. */
+pv_status pv_lines_fold_error(pv_status rc, const char *path, pv_err *e);
 
 /* Write n bytes to path atomically: a temporary file in the same folder,
  * flushed and closed, then renamed over path.  On failure path is

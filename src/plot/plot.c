@@ -17,18 +17,17 @@ char pv_plot_marker(int k)
 /* Geometry of one render. */
 typedef struct frame {
 	int px0, px1, py0, py1;  /* plotting area, cells, inclusive */
-	double tx0, tx1, ty0, ty1; /* its transformed ranges */
-	pv_scale xs, ys;
+	pv_plot_view v;          /* the data placed on it */
 } frame;
 
 static double fcol(const frame *f, double x)
 {
-	return pv_plot_map(f->xs, x, f->tx0, f->tx1, f->px0, f->px1);
+	return pv_plot_map(f->v.xs, x, f->v.tx0, f->v.tx1, f->px0, f->px1);
 }
 
 static double frow(const frame *f, double y)
 {
-	return pv_plot_map(f->ys, y, f->ty0, f->ty1, f->py1, f->py0);
+	return pv_plot_map(f->v.ys, y, f->v.ty0, f->v.ty1, f->py1, f->py0);
 }
 
 static int cell(double v)
@@ -111,7 +110,7 @@ static void draw_curve(pv_canvas *cv, const frame *f, const pv_series *s,
 	double px = 0, py = 0;
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), y = s->y[i], cx, cy;
-		if (!pv_plot_usable(f->xs, x) || !pv_plot_usable(f->ys, y)) {
+		if (!pv_plot_usable(f->v.xs, x) || !pv_plot_usable(f->v.ys, y)) {
 			have = 0;
 			continue;
 		}
@@ -148,7 +147,7 @@ static void band_column(pv_canvas *cv, const frame *f, int col, double r0,
  * bottom of the area.  Returns 0 when the edge cannot be drawn. */
 static int band_row(const frame *f, double v, int lower, double *r)
 {
-	if (pv_plot_usable(f->ys, v)) {
+	if (pv_plot_usable(f->v.ys, v)) {
 		*r = frow(f, v);
 		return 1;
 	}
@@ -167,7 +166,7 @@ static void draw_band(pv_canvas *cv, const frame *f, const pv_series *s)
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), c, rlo, rhi;
 		int col, c0, c1;
-		if (!pv_plot_usable(f->xs, x) || !band_row(f, s->lo[i], 1, &rlo) ||
+		if (!pv_plot_usable(f->v.xs, x) || !band_row(f, s->lo[i], 1, &rlo) ||
 		    !band_row(f, s->hi[i], 0, &rhi)) {
 			have = 0;
 			continue;
@@ -366,12 +365,7 @@ pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
 			make_labels(p->x.scale, xt, nxt, xl);
 		}
 	}
-	f.xs = p->x.scale;
-	f.ys = p->y.scale;
-	f.tx0 = pv_plot_tr(f.xs, xlo);
-	f.tx1 = pv_plot_tr(f.xs, xhi);
-	f.ty0 = pv_plot_tr(f.ys, ylo);
-	f.ty1 = pv_plot_tr(f.ys, yhi);
+	f.v = pv_plot_view_of(p, xlo, xhi, ylo, yhi);
 
 	draw_top(cv, p, 1);
 	draw_yaxis(cv, &f, yt, nyt, yl, ax);

@@ -44,8 +44,7 @@ int pv_plot_image_available(void)
 
 typedef struct geom {
 	double x0, x1, y0, y1;      /* plotting area in device units */
-	double tx0, tx1, ty0, ty1;  /* transformed ranges */
-	pv_scale xs, ys;
+	pv_plot_view v;             /* the data placed on it */
 } geom;
 
 static const double palette[PV_CA_NSERIES][3] = {
@@ -54,12 +53,12 @@ static const double palette[PV_CA_NSERIES][3] = {
 
 static double gx(const geom *g, double x)
 {
-	return pv_plot_map(g->xs, x, g->tx0, g->tx1, g->x0, g->x1);
+	return pv_plot_map(g->v.xs, x, g->v.tx0, g->v.tx1, g->x0, g->x1);
 }
 
 static double gy(const geom *g, double y)
 {
-	return pv_plot_map(g->ys, y, g->ty0, g->ty1, g->y1, g->y0);
+	return pv_plot_map(g->v.ys, y, g->v.ty0, g->v.ty1, g->y1, g->y0);
 }
 
 static void text_at(cairo_t *cr, double x, double y, const char *t,
@@ -118,8 +117,8 @@ static void band(cairo_t *cr, const geom *g, const pv_series *s)
 	size_t i, j, start = 0;
 	int open = 0;
 	for (i = 0; i <= s->n; i++) {
-		int good = i < s->n && pv_plot_usable(g->xs, pv_plot_x(s, i)) &&
-			   pv_plot_usable(g->ys, s->hi[i]) && isfinite(s->lo[i]);
+		int good = i < s->n && pv_plot_usable(g->v.xs, pv_plot_x(s, i)) &&
+			   pv_plot_usable(g->v.ys, s->hi[i]) && isfinite(s->lo[i]);
 		if (good && !open) {
 			start = i;
 			open = 1;
@@ -128,7 +127,7 @@ static void band(cairo_t *cr, const geom *g, const pv_series *s)
 			for (j = start; j < i; j++)
 				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), gy(g, s->hi[j]));
 			for (j = i; j-- > start;) {
-				double y = pv_plot_usable(g->ys, s->lo[j]) ? gy(g, s->lo[j])
+				double y = pv_plot_usable(g->v.ys, s->lo[j]) ? gy(g, s->lo[j])
 								    : g->y1 + 1;
 				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), y);
 			}
@@ -146,7 +145,7 @@ static void curve(cairo_t *cr, const geom *g, const pv_series *s, int k)
 	int pen = 0;
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), y = s->y[i];
-		if (!pv_plot_usable(g->xs, x) || !pv_plot_usable(g->ys, y)) {
+		if (!pv_plot_usable(g->v.xs, x) || !pv_plot_usable(g->v.ys, y)) {
 			pen = 0;
 			continue;
 		}
@@ -202,12 +201,7 @@ static void draw(cairo_t *cr, const pv_plot *p, double xlo, double xhi,
 	g.x1 = IMG_W - MR;
 	g.y0 = MT;
 	g.y1 = IMG_H - MB;
-	g.xs = p->x.scale;
-	g.ys = p->y.scale;
-	g.tx0 = pv_plot_tr(g.xs, xlo);
-	g.tx1 = pv_plot_tr(g.xs, xhi);
-	g.ty0 = pv_plot_tr(g.ys, ylo);
-	g.ty1 = pv_plot_tr(g.ys, yhi);
+	g.v = pv_plot_view_of(p, xlo, xhi, ylo, yhi);
 	cairo_set_source_rgb(cr, 1, 1, 1);
 	cairo_paint(cr);
 	cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,

@@ -29,6 +29,27 @@ static inline double pv_plot_map(pv_scale sc, double v, double t0, double t1,
 	return a + (pv_plot_tr(sc, v) - t0) / (t1 - t0) * (b - a);
 }
 
+/* The data's window on a device, as the text and the image engines both
+ * place it: the axes' scales and their ranges transformed by pv_plot_tr. */
+typedef struct pv_plot_view {
+	pv_scale xs, ys;           /* the axes' scales */
+	double tx0, tx1, ty0, ty1; /* the transformed x and y ranges */
+} pv_plot_view;
+
+/* The view of p's axes over [xlo, xhi] x [ylo, yhi]. */
+static inline pv_plot_view pv_plot_view_of(const pv_plot *p, double xlo,
+					   double xhi, double ylo, double yhi)
+{
+	pv_plot_view v;
+	v.xs = p->x.scale;
+	v.ys = p->y.scale;
+	v.tx0 = pv_plot_tr(v.xs, xlo);
+	v.tx1 = pv_plot_tr(v.xs, xhi);
+	v.ty0 = pv_plot_tr(v.ys, ylo);
+	v.ty1 = pv_plot_tr(v.ys, yhi);
+	return v;
+}
+
 /* Abscissa i of a series (explicit or x0 + i dx). */
 static inline double pv_plot_x(const pv_series *s, size_t i)
 {

@@ -278,19 +278,6 @@ static pv_status read_data(pv_lines *rd, const char *path, const erdhead *h,
 	return PV_OK;
 }
 
-static pv_status fix_line_error(pv_status rc, const char *path, pv_err *e)
-{
-	/* errors of the line reader carry file and line separately */
-	if (rc != PV_OK && e->line) {
-		char msg[PV_ERR_MSG];
-		snprintf(msg, sizeof msg, "%s", e->msg);
-		pv_err_set(e, rc, "%s:%d: %s", path, e->line, msg);
-		e->file[0] = '\0';
-		e->line = 0;
-	}
-	return rc;
-}
-
 pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 		      pv_err *e)
 {
@@ -313,7 +300,7 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 		return rc;
 	}
 	pv_lines_init(&rd, fp, path);
-	rc = fix_line_error(read_header(&rd, path, &h, meta, e), path, e);
+	rc = pv_lines_fold_error(read_header(&rd, path, &h, meta, e), path, e);
 	if (rc == PV_OK)
 		rc = erd_roles(path, &h, o, roles, e);
 	if (rc == PV_OK)
@@ -330,8 +317,8 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 	if (rc == PV_OK && !(lines = malloc(sizeof(int) * (size_t)h.ns)))
 		rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
 	if (rc == PV_OK)
-		rc = fix_line_error(read_data(&rd, path, &h, cols, fac, lines, e),
-				    path, e);
+		rc = pv_lines_fold_error(read_data(&rd, path, &h, cols, fac,
+						   lines, e), path, e);
 	pv_lines_release(&rd);
 	fclose(fp);
 	if (rc == PV_OK) {

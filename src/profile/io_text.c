@@ -362,13 +362,8 @@ static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
 			break;
 		}
 	}
-	if (r < 0) {
-		char msg[PV_ERR_MSG];
-		snprintf(msg, sizeof msg, "%s", e->msg);
-		rc = pv_err_set(e, PV_EFORMAT, "%s:%d: %s", path, e->line, msg);
-		e->file[0] = '\0';
-		e->line = 0;
-	}
+	if (r < 0) /* the line reader's error */
+		rc = pv_lines_fold_error(PV_EFORMAT, path, e);
 	pv_lines_release(&rd);
 	return rc;
 }

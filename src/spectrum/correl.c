@@ -131,14 +131,22 @@ static pv_status run_auto(pv_correl *w, const double *x, size_t n,
 	return PV_OK;
 }
 
+/* *w, or when it is NULL a workspace for m lags made for this call (also
+ * in *own, for the caller to free), checked against n and m. */
+static pv_status ready(pv_correl **w, pv_correl **own, size_t n, size_t m,
+		       pv_err *e)
+{
+	*own = NULL;
+	if (!*w && !(*w = *own = pv_correl_new(m)))
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	return check(*w, n, m, e);
+}
+
 pv_status pv_correl_auto(pv_correl *w, const double *x, size_t n,
 			 double xmean, size_t m, double *R, pv_err *e)
 {
-	pv_correl *own = NULL;
-	pv_status rc;
-	if (!w && !(w = own = pv_correl_new(m)))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
-	rc = check(w, n, m, e);
+	pv_correl *own;
+	pv_status rc = ready(&w, &own, n, m, e);
 	if (rc == PV_OK)
 		rc = run_auto(w, x, n, xmean, m, R, e);
 	pv_correl_free(own);
@@ -203,11 +211,8 @@ pv_status pv_correl_pair(pv_correl *w, const double *x, const double *y,
 			 size_t n, double xmean, double ymean, size_t m,
 			 double *Rxx, double *Ryy, double *Rxy, pv_err *e)
 {
-	pv_correl *own = NULL;
-	pv_status rc;
-	if (!w && !(w = own = pv_correl_new(m)))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
-	rc = check(w, n, m, e);
+	pv_correl *own;
+	pv_status rc = ready(&w, &own, n, m, e);
 	if (rc == PV_OK)
 		rc = run_pair(w, x, y, n, xmean, ymean, m, Rxx, Ryy, Rxy, e);
 	pv_correl_free(own);
