@@ -4,8 +4,9 @@
  * 100-value sweep of the same response; compared with numpy's batched
  * complex solve of the same 4096 systems, measured in the same run by
  * bench/response_np.py when python3 and numpy are present (else it says
- * so: every figure printed is measured in this run).  The frequency loop allocates nothing (pv_response_eval works
- * on a fixed-size stack workspace). */
+ * so: every figure printed is measured in this run).  The frequency
+ * loop allocates nothing (pv_response_eval works on a fixed-size stack
+ * workspace). */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>

@@ -12,10 +12,10 @@ pv_status pv_table_check(const double *x, size_t n, const char *what,
 			return pv_err_set(e, PV_EARG, "%s: row %zu is not a "
 					  "finite number", what, i + 1);
 		if (i && !(x[i] > x[i - 1]))
-			return pv_err_set(e, PV_EARG, "%s: row %zu (%g) is not "
-					  "greater than the row before it (%g); "
-					  "expected increasing values", what,
-					  i + 1, x[i], x[i - 1]);
+			return pv_err_set(e, PV_EARG, "%s: row %zu (%g) is "
+					  "not greater than the row before it "
+					  "(%g); expected increasing values",
+					  what, i + 1, x[i], x[i - 1]);
 	}
 	return PV_OK;
 }
@@ -124,8 +124,10 @@ double pv_table_trapz(const double *x, const double *y, size_t n, double a,
 		if (hi <= lo)
 			continue;
 		/* the rows' own values where the band does not cut them */
-		ya = lo > x0 ? pv_table_seg(x0, y0, x1, y1, lo, PV_TAB_LIN) : y0;
-		yb = hi < x1 ? pv_table_seg(x0, y0, x1, y1, hi, PV_TAB_LIN) : y1;
+		ya = lo > x0 ? pv_table_seg(x0, y0, x1, y1, lo, PV_TAB_LIN)
+			     : y0;
+		yb = hi < x1 ? pv_table_seg(x0, y0, x1, y1, hi, PV_TAB_LIN)
+			     : y1;
 		s += 0.5 * (ya + yb) * (hi - lo);
 	}
 	return s;

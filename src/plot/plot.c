@@ -110,7 +110,8 @@ static void draw_curve(pv_canvas *cv, const frame *f, const pv_series *s,
 	double px = 0, py = 0;
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), y = s->y[i], cx, cy;
-		if (!pv_plot_usable(f->v.xs, x) || !pv_plot_usable(f->v.ys, y)) {
+		if (!pv_plot_usable(f->v.xs, x) ||
+		    !pv_plot_usable(f->v.ys, y)) {
 			have = 0;
 			continue;
 		}
@@ -166,7 +167,8 @@ static void draw_band(pv_canvas *cv, const frame *f, const pv_series *s)
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), c, rlo, rhi;
 		int col, c0, c1;
-		if (!pv_plot_usable(f->v.xs, x) || !band_row(f, s->lo[i], 1, &rlo) ||
+		if (!pv_plot_usable(f->v.xs, x) ||
+		    !band_row(f, s->lo[i], 1, &rlo) ||
 		    !band_row(f, s->hi[i], 0, &rhi)) {
 			have = 0;
 			continue;

@@ -117,8 +117,10 @@ static void band(cairo_t *cr, const geom *g, const pv_series *s)
 	size_t i, j, start = 0;
 	int open = 0;
 	for (i = 0; i <= s->n; i++) {
-		int good = i < s->n && pv_plot_usable(g->v.xs, pv_plot_x(s, i)) &&
-			   pv_plot_usable(g->v.ys, s->hi[i]) && isfinite(s->lo[i]);
+		int good = i < s->n &&
+			   pv_plot_usable(g->v.xs, pv_plot_x(s, i)) &&
+			   pv_plot_usable(g->v.ys, s->hi[i]) &&
+			   isfinite(s->lo[i]);
 		if (good && !open) {
 			start = i;
 			open = 1;
@@ -127,8 +129,8 @@ static void band(cairo_t *cr, const geom *g, const pv_series *s)
 			for (j = start; j < i; j++)
 				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), gy(g, s->hi[j]));
 			for (j = i; j-- > start;) {
-				double y = pv_plot_usable(g->v.ys, s->lo[j]) ? gy(g, s->lo[j])
-								    : g->y1 + 1;
+				double y = pv_plot_usable(g->v.ys, s->lo[j])
+						   ? gy(g, s->lo[j]) : g->y1 + 1;
 				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), y);
 			}
 			cairo_close_path(cr);
@@ -145,7 +147,8 @@ static void curve(cairo_t *cr, const geom *g, const pv_series *s, int k)
 	int pen = 0;
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), y = s->y[i];
-		if (!pv_plot_usable(g->v.xs, x) || !pv_plot_usable(g->v.ys, y)) {
+		if (!pv_plot_usable(g->v.xs, x) ||
+		    !pv_plot_usable(g->v.ys, y)) {
 			pen = 0;
 			continue;
 		}
