@@ -36,6 +36,13 @@ size_t pv_table_find(const double *x, size_t n, double v)
 	return lo;
 }
 
+size_t pv_table_walk(const double *x, size_t n, size_t i, double v)
+{
+	while (i + 2 < n && x[i + 1] <= v)
+		i++;
+	return i;
+}
+
 double pv_table_seg(double x0, double y0, double x1, double y1, double v,
 		    unsigned mode)
 {

@@ -53,6 +53,11 @@ pv_status pv_table_check(const double *x, size_t n, const char *what,
  * Non-decreasing x will do (a cumulative sum with flat steps). */
 size_t pv_table_find(const double *x, size_t n, double v);
 
+/* pv_table_find for queries in increasing order: the same answer, found
+ * by stepping forward from the segment i of the query before (0 for the
+ * first), so a sweep of m queries costs O(n + m). */
+size_t pv_table_walk(const double *x, size_t n, size_t i, double v);
+
 /* y at v on the segment (x0, y0) - (x1, y1) by mode (PV_TAB_HOLD is
  * ignored: v outside [x0, x1] extends the segment). */
 double pv_table_seg(double x0, double y0, double x1, double y1, double v,

@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "profile/profile.h"
+#include "base/table.h"
 #include "base/textfile.h"
 
 /* Relative tolerance on sample positions: coordinates printed with few
@@ -81,11 +82,10 @@ static void interp(const double *x, const double *y, size_t n, double x0,
 {
 	size_t k, j = 0;
 	for (k = 0; k < m; k++) {
-		double xk = x0 + (double)k * dx, t;
-		while (j + 2 < n && x[j + 1] < xk)
-			j++;
-		t = (xk - x[j]) / (x[j + 1] - x[j]);
-		out[k] = y[j] + t * (y[j + 1] - y[j]);
+		double xk = x0 + (double)k * dx;
+		j = pv_table_walk(x, n, j, xk);
+		out[k] = pv_table_seg(x[j], y[j], x[j + 1], y[j + 1], xk,
+				      PV_TAB_LIN);
 	}
 }
 

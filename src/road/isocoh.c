@@ -198,8 +198,7 @@ pv_status pv_isocoh_many(const double *n, const double *J, size_t rows,
 				    : lo * pow(hi / lo, (double)k / (double)(ng - 1));
 	rc = pv_isocoh(n, J, rows, d, gn, ng, gg, e);
 	for (i = 0; rc == PV_OK && i < m; i++) {
-		while (j + 2 < ng && gn[j + 1] <= x[i])
-			j++;
+		j = pv_table_walk(gn, ng, j, x[i]);
 		g[i] = pv_table_seg(gn[j], gg[j], gn[j + 1], gg[j + 1], x[i],
 				    PV_TAB_LNX);
 	}

@@ -39,8 +39,7 @@ size_t pv_synth_lines(const double *n, const double *J, size_t rows,
 		 * the segment's antiderivative, kept from the cell before */
 		for (a = lo; a < hi;) {
 			double b;
-			while (i + 2 < rows && n[i + 1] <= a)
-				i++;
+			i = pv_table_walk(n, rows, i, a);
 			b = fmin(hi, n[i + 1]);
 			if (!(J[i] > 0 && J[i + 1] > 0)) {
 				sum += pv_table_integral(n, J, rows, a, b);

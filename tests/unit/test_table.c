@@ -85,6 +85,23 @@ static void test_find(void)
 	}
 	pt_ok(bad == 0, "find: 2000 random tables agree with a scan (%d differ)",
 	      bad);
+	/* walk: increasing queries, each from the answer before */
+	for (k = 0, bad = 0; k < 200; k++) {
+		size_t n = 2 + (size_t)(uni() * 38), j = 0;
+		double v;
+		r[0] = uni();
+		for (i = 1; i < n; i++)
+			r[i] = r[i - 1] + (k % 2 ? 1.0 : uni() + 1e-9);
+		for (v = r[0] - 1; v < r[n - 1] + 1; v += 0.37 * uni()) {
+			j = pv_table_walk(r, n, j, v);
+			bad += j != scan_find(r, n, v);
+		}
+		for (i = 0; i < n; i++) /* at the rows themselves */
+			bad += pv_table_walk(r, n, i ? i - 1 : 0, r[i]) !=
+			       scan_find(r, n, r[i]);
+	}
+	pt_ok(bad == 0, "walk: sweeps of 200 tables agree with a scan (%d "
+	      "differ)", bad);
 }
 
 static void test_interp(void)
