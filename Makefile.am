@@ -35,7 +35,7 @@ include tests/tests.am
 include data/data.am
 
 MAN_PARTS += man/pave-tail.man
-EXTRA_DIST += $(MAN_PARTS) src/main.am src/base/base.am src/lang/lang.am \
+EXTRA_DIST += DESIGN.md $(MAN_PARTS) src/main.am src/base/base.am src/lang/lang.am \
 	src/shell/shell.am src/profile/profile.am src/spectrum/spectrum.am \
 	src/road/road.am src/vehicle/vehicle.am src/plot/plot.am \
 	ui/ui.am tests/tests.am
