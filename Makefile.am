@@ -19,7 +19,7 @@ EXTRA_PROGRAMS =
 # result is distributed, and checked against the command table by
 # tests/docs/check-commands.sh.
 MAN_PARTS = man/pave-head.man man/cmd-session.man man/cmd-data.man \
-	man/cmd-profile.man
+	man/cmd-profile.man man/cmd-batch.man
 
 include src/main.am
 include src/base/base.am

@@ -10,6 +10,7 @@
 #include "config.h"
 #include "base/fftplan.h"
 #include "pave.h"
+#include "shell/defines.h"
 #include "../ui/ui.h"
 
 static void write_stdout(void *u, const char *text, size_t n)
@@ -63,6 +64,10 @@ static void usage(FILE *f)
 		"  -s, --script=FILE   run the session file FILE\n"
 		"  -c, --command=CMDS  run the commands CMDS (separated by ;)\n"
 		"  -k, --keep-going    go on after errors (exit 1 at the end)\n"
+		"  -q, --quiet         print no summary line for the objects made\n"
+		"                      (only what the statements print: rows)\n"
+		"  -D, --define=NAME=VALUE  ${NAME} in the statements stands\n"
+		"                      for VALUE (one session file, any survey)\n"
 		"  -i, --interactive   after running the sources, open the workbench\n"
 		"      --line          plain readline prompt instead of curses\n"
 		"      --recover       replay the journal of the last interactive\n"
@@ -127,6 +132,8 @@ int main(int argc, char **argv)
 		{"script", required_argument, NULL, 's'},
 		{"command", required_argument, NULL, 'c'},
 		{"keep-going", no_argument, NULL, 'k'},
+		{"define", required_argument, NULL, 'D'},
+		{"quiet", no_argument, NULL, 'q'},
 		{"line", no_argument, NULL, 'L'},
 		{"recover", no_argument, NULL, 'R'},
 		{"interactive", no_argument, NULL, 'i'},
@@ -138,9 +145,12 @@ int main(int argc, char **argv)
 	/* sources in the order given: kind 's' (file) or 'c' (text) */
 	const char **kinds = calloc((size_t)argc + 1, sizeof *kinds);
 	const char **args = calloc((size_t)argc + 1, sizeof *args);
-	int nsrc = 0, line_mode = 0, keep = 0, inter = 0, recover = 0, opt, i;
+	int nsrc = 0, line_mode = 0, keep = 0, quiet = 0, inter = 0;
+	int recover = 0, opt, i;
 	int status;
 	pv_ctx *c;
+	pv_defs defs;
+	pv_err derr;
 
 	/* Only the character type follows the user's locale: numbers are
 	 * read and printed the same way everywhere (DESIGN.md "Running it"). */
@@ -148,16 +158,26 @@ int main(int argc, char **argv)
 	setlocale(LC_NUMERIC, "C");
 	setlocale(LC_MESSAGES, "C");
 	pv_gsl_install();
+	pv_defs_init(&defs);
 	if (!kinds || !args) {
 		fprintf(stderr, "pave: out of memory\n");
 		return 1;
 	}
-	while ((opt = getopt_long(argc, argv, "-s:c:ki", opts, NULL)) != -1) {
+	while ((opt = getopt_long(argc, argv, "-s:c:kiqD:", opts, NULL)) != -1) {
 		switch (opt) {
 		case 's': kinds[nsrc] = "s"; args[nsrc++] = optarg; break;
 		case 'c': kinds[nsrc] = "c"; args[nsrc++] = optarg; break;
 		case 1: kinds[nsrc] = "s"; args[nsrc++] = optarg; break;
 		case 'k': keep = 1; break;
+		case 'q': quiet = 1; break;
+		case 'D':
+			pv_err_clear(&derr);
+			if (pv_defs_add(&defs, optarg, &derr) != PV_OK) {
+				fprintf(stderr, "pave: %s\n", derr.msg);
+				status = 2;
+				goto out;
+			}
+			break;
 		case 'L': line_mode = 1; inter = 1; break;
 		case 'R': recover = 1; inter = 1; break;
 		case 'i': inter = 1; break;
@@ -184,6 +204,8 @@ int main(int argc, char **argv)
 	c->write = write_stdout;
 	c->report = report_stderr;
 	c->keep_going = keep;
+	c->quiet = quiet;
+	c->defs = &defs;
 	if (nsrc == 0 && isatty(0) && isatty(1))
 		inter = 1;
 	if (nsrc == 0 && !inter) {
@@ -206,6 +228,7 @@ int main(int argc, char **argv)
 	pv_ctx_free(c);
 	pv_fft_cleanup();
 out:
+	pv_defs_release(&defs);
 	free(kinds);
 	free(args);
 	return status;

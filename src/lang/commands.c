@@ -12,6 +12,7 @@ extern const pv_cmd pv_cmds_road[];
 extern const pv_cmd pv_cmds_vehicle[];
 extern const pv_cmd pv_cmds_response[];
 extern const pv_cmd pv_cmds_plot[];
+extern const pv_cmd pv_cmds_batch[];
 
 const pv_cmdgroup pv_cmd_groups[] = {
 	{"Session", pv_cmds_session},
@@ -22,6 +23,7 @@ const pv_cmdgroup pv_cmd_groups[] = {
 	{"Vehicles and models", pv_cmds_vehicle},
 	{"Responses on random roads", pv_cmds_response},
 	{"Plots and the workbench", pv_cmds_plot},
+	{"Batch work", pv_cmds_batch},
 	{NULL, NULL},
 };
 

@@ -299,8 +299,9 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 	}
 	if (made) {
 		name = s->target ? s->target : "ans";
-		pv_out(c, "%s: %s\n", name,
-		       made->desc ? made->desc : pv_kind_name(made->kind));
+		if (!c->quiet)
+			pv_out(c, "%s: %s\n", name, made->desc ? made->desc
+			       : pv_kind_name(made->kind));
 		if (pv_ws_put(c->ws, name, made) != 0) {
 			pv_buf_reset(&c->out);
 			return pv_err_set(e, PV_ENOMEM, "out of memory storing "

@@ -37,9 +37,13 @@ struct pv_ctx {
 	char dir[1024];       /* directory of the current script, "" if none */
 	int depth;            /* `source` nesting */
 	int keep_going;       /* -k: go on after errors */
+	int quiet;            /* -q: no summary line for the objects made */
 	int nfail;            /* statements that failed */
 	int quit;             /* `quit` was run */
 	char last[64];        /* name of the newest object made */
+	/* ${NAME} parameters of `pave -D` (shell/defines.h); borrowed, may
+	 * be NULL */
+	const struct pv_defs *defs;
 };
 
 /* A context with an empty workspace and default settings, or NULL.  The

@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "base/textfile.h"
+#include "shell/defines.h"
 
 /* A source of physical lines: a stream or a string. */
 typedef struct src {
@@ -59,12 +60,27 @@ static pv_status run_logical(pv_ctx *c, const char *text, int line)
 	pv_err e;
 	pv_status rc;
 	int failed = 0;
+	pv_buf xp;
 
 	pv_err_clear(&e);
 	c->line = line;
+	/* -D parameters first; errors and carets then refer to the line as
+	 * it was run */
+	pv_buf_init(&xp);
+	if (strstr(text, "${")) {
+		int r = pv_defs_expand(c->defs, text, &xp, &e);
+		if (r < 0) {
+			report(c, &e, line, text);
+			pv_buf_release(&xp);
+			return PV_EREPORTED;
+		}
+		if (r > 0)
+			text = xp.s;
+	}
 	rc = pv_parse(text, &st, &n, &e);
 	if (rc != PV_OK) {
 		report(c, &e, line, text);
+		pv_buf_release(&xp);
 		return PV_EREPORTED;
 	}
 	for (i = 0; i < n; i++) {
@@ -83,6 +99,7 @@ static pv_status run_logical(pv_ctx *c, const char *text, int line)
 		}
 	}
 	pv_stmts_free(st, n);
+	pv_buf_release(&xp);
 	if (c->quit)
 		return PV_QUIT;
 	return failed ? PV_EREPORTED : PV_OK;

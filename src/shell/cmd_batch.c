@@ -1,0 +1,197 @@
+/* cmd_batch.c - results as rows, for batch work over many surveys:
+ *
+ *     row FILE=${FILE} I.mri F.J0 F.iso [output=rows.csv]
+ *
+ * writes one CSV row of the values a script names -- key=value words as
+ * literal columns, NAME.FIELD words as the fields' values -- in the order
+ * written, with a header naming each column (and its unit, name[unit], as
+ * every CSV pave writes).  Numbers are printed %.17g in the C locale, so a
+ * row reads back to the same doubles and the same script gives the same
+ * bytes on every run: the rows of many runs concatenate into one table
+ * (scripts/batch does that).
+ *
+ * To standard output the header is printed before the first row and again
+ * only when the columns change; to output=FILE the row is appended in one
+ * write, after a header when the file is new or empty, and refused when
+ * the file's header names other columns.
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "base/buf.h"
+#include "lang/interp.h"
+
+/* A CSV cell: quoted when it holds a comma, a quote, a line end or blanks
+ * at its ends (RFC 4180). */
+static void csv_cell(pv_buf *b, const char *s)
+{
+	size_t n = strlen(s);
+	if (strpbrk(s, ",\"\r\n") || (n && (s[0] == ' ' || s[n - 1] == ' '))) {
+		pv_buf_putc(b, '"');
+		for (; *s; s++) {
+			if (*s == '"')
+				pv_buf_putc(b, '"');
+			pv_buf_putc(b, *s);
+		}
+		pv_buf_putc(b, '"');
+	} else
+		pv_buf_put(b, s, n);
+}
+
+/* The last header printed to standard output (process state, like the
+ * terminal it describes). */
+static char *last_header;
+
+/* The statement's words in the order written: keys and arguments merged
+ * by column. */
+static pv_status build(const pv_ctx *c, const pv_stmt *s, pv_buf *head,
+		       pv_buf *row, const char **out, pv_err *e)
+{
+	int ia = 0, ik = 0, ncell = 0;
+	*out = NULL;
+	while (ia < s->nargs || ik < s->nkeys) {
+		int take_key = ik < s->nkeys &&
+			(ia >= s->nargs || s->keys[ik].col < s->args[ia].col);
+		if (take_key) {
+			const pv_word *w = &s->keys[ik++];
+			if (strcmp(w->key, "output") == 0) {
+				*out = w->text;
+				continue;
+			}
+			if (ncell++) {
+				pv_buf_putc(head, ',');
+				pv_buf_putc(row, ',');
+			}
+			csv_cell(head, w->key);
+			csv_cell(row, w->text);
+		} else {
+			const pv_word *w = &s->args[ia++];
+			const pv_field *f;
+			char num[40];
+			if (pv_lookup_field(c, w->text, &f, e) != PV_OK) {
+				pv_err_at(e, w->col, w->len);
+				return e->code;
+			}
+			if (ncell++) {
+				pv_buf_putc(head, ',');
+				pv_buf_putc(row, ',');
+			}
+			if (f->unit && f->unit[0]) {
+				pv_buf_printf(head, "%s[%s]", w->text, f->unit);
+			} else
+				csv_cell(head, w->text);
+			if (f->str)
+				csv_cell(row, f->str);
+			else
+				csv_cell(row, pv_fmt_num(num, sizeof num, f->v, 17));
+		}
+	}
+	if (ncell == 0)
+		return pv_err_set(e, PV_EARG, "row needs at least one NAME.FIELD "
+				  "or KEY=VALUE");
+	pv_buf_putc(head, '\n');
+	pv_buf_putc(row, '\n');
+	return PV_OK;
+}
+
+static pv_status append(const pv_ctx *c, const char *name, const pv_buf *head,
+			const pv_buf *row, pv_err *e)
+{
+	char path[1024];
+	struct stat st;
+	pv_buf all;
+	int fd;
+	ssize_t w;
+
+	pv_resolve_path(c, name, path, sizeof path);
+	fd = open(path, O_RDWR | O_APPEND | O_CREAT, 0666);
+	if (fd < 0)
+		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", name,
+				  strerror(errno));
+	if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
+		close(fd);
+		return pv_err_set(e, PV_EIO, "'%s' is not a regular file", name);
+	}
+	pv_buf_init(&all);
+	if (st.st_size == 0)
+		pv_buf_put(&all, head->s, head->len);
+	else {
+		/* the file's header must be ours */
+		char *have = malloc(head->len + 1);
+		ssize_t r = have ? pread(fd, have, head->len, 0) : -1;
+		int same = r == (ssize_t)head->len &&
+			memcmp(have, head->s, head->len) == 0;
+		free(have);
+		if (!same) {
+			close(fd);
+			pv_buf_release(&all);
+			return pv_err_set(e, PV_EARG, "'%s' has other columns than "
+					  "%.*s", name, (int)head->len - 1, head->s);
+		}
+	}
+	pv_buf_put(&all, row->s, row->len);
+	w = write(fd, all.s, all.len);
+	if (w != (ssize_t)all.len || close(fd) != 0) {
+		int err = errno;
+		pv_buf_release(&all);
+		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", name,
+				  w < 0 || w == (ssize_t)all.len ? strerror(err)
+				  : "short write");
+	}
+	pv_buf_release(&all);
+	return PV_OK;
+}
+
+static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			 pv_err *e)
+{
+	pv_buf head, row;
+	const char *out;
+	pv_status rc;
+	(void)made;
+
+	pv_buf_init(&head);
+	pv_buf_init(&row);
+	rc = build(c, s, &head, &row, &out, e);
+	if (rc == PV_OK && out)
+		rc = append(c, out, &head, &row, e);
+	else if (rc == PV_OK) {
+		if (!last_header || strcmp(last_header, head.s) != 0) {
+			char *h = strdup(head.s);
+			if (!h) {
+				rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+				goto done;
+			}
+			free(last_header);
+			last_header = h;
+			pv_out(c, "%s", head.s);
+		}
+		pv_out(c, "%s", row.s);
+	}
+done:
+	pv_buf_release(&head);
+	pv_buf_release(&row);
+	return rc;
+}
+
+const pv_cmd pv_cmds_batch[] = {
+	{"row", cmd_row, 0, -1, "w", NULL, PV_CMD_ANYKEY,
+	 "row [KEY=VALUE|NAME.FIELD]... [output=FILE]",
+	 "write results as one CSV row (batch work over many surveys)",
+	 "Writes one CSV row: each KEY=VALUE is a column KEY holding VALUE as "
+	 "written, each NAME.FIELD a column holding the field's value (%.17g, "
+	 "the C locale: it reads back to the same number), in the order "
+	 "written. A header names the columns, with the field's unit as "
+	 "NAME.FIELD[unit]. On standard output the header comes before the "
+	 "first row and again when the columns change; with output=FILE the "
+	 "row is appended to FILE, after a header when FILE is new or empty, "
+	 "and refused when FILE's header names other columns. With `pave -D "
+	 "FILE=a.erd job.pave` and scripts/batch, the rows of many surveys "
+	 "make one table."},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+};

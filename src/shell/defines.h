@@ -1,0 +1,44 @@
+/* defines.h - script parameters: `pave -D NAME=VALUE` makes `${NAME}` in
+ * a statement's words stand for VALUE, so one session file processes any
+ * survey (`pave -D FILE=a.erd iri-report.pave`).
+ *
+ * Expansion is textual, on each logical line before it is parsed, so a
+ * value lands where it is written: inside "..." it stays one word whatever
+ * blanks it holds; outside quotes it splits on blanks as typed text would.
+ * A comment (a word starting with `#` outside quotes) is not expanded.
+ * `${NAME.FIELD}` (with a dot) is left alone for `echo`, which reads fields.
+ * An undefined `${NAME}` is an error at the column that uses it.
+ *
+ * Ownership: a pv_defs owns its names and values; the context borrows it
+ * (pv_ctx.defs) and main.c frees it after the context.
+ */
+#ifndef PV_DEFINES_H
+#define PV_DEFINES_H
+
+#include "base/buf.h"
+#include "base/status.h"
+
+#define PV_DEF_MAX 256   /* parameters one run may define */
+
+typedef struct pv_defs {
+	char *name[PV_DEF_MAX];  /* owned */
+	char *value[PV_DEF_MAX]; /* owned */
+	int n;
+} pv_defs;
+
+void pv_defs_init(pv_defs *d);
+void pv_defs_release(pv_defs *d);
+
+/* Define from "NAME=VALUE" (a later definition of NAME replaces the
+ * earlier).  Errors: no `=`, NAME not an identifier, too many. */
+pv_status pv_defs_add(pv_defs *d, const char *assign, pv_err *e);
+/* The value of name, or NULL. */
+const char *pv_defs_get(const pv_defs *d, const char *name);
+
+/* Expand line into out (reset first).  Returns 1 when something was
+ * substituted, 0 when out equals line, or -1 with e set (column and width
+ * of the offending `${...}`). d may be NULL (nothing is defined). */
+int pv_defs_expand(const pv_defs *d, const char *line, pv_buf *out,
+		   pv_err *e);
+
+#endif
