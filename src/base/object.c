@@ -1,5 +1,6 @@
 /* object.c - tables with units, fields and metadata. */
 #include "base/object.h"
+#include "base/numfmt.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -355,7 +356,9 @@ void pv_obj_csv(const pv_obj *o, pv_buf *b)
 		for (i = 0; i < o->ncols; i++) {
 			if (i)
 				pv_buf_putc(b, ',');
-			pv_buf_num(b, pv_col_at(&o->cols[i], r), 12);
+			char num[PV_FMT_SHORTEST_MAX];
+			int len = pv_fmt_shortest(num, pv_col_at(&o->cols[i], r));
+			pv_buf_put(b, num, (size_t)len);
 		}
 		pv_buf_putc(b, '\n');
 	}

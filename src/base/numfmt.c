@@ -1,0 +1,417 @@
+/* numfmt.c - the shortest round-trip decimal of a double (numfmt.h). */
+#include "base/numfmt.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+
+typedef unsigned __int128 u128;
+
+/* ---- exact comparison of d 10^F with n 2^f (big integers) ---- */
+
+/* 2^1077 5^342 and its like need < 1900 bits */
+#define BIG_LIMBS 34
+
+typedef struct {
+	uint64_t w[BIG_LIMBS]; /* little-endian limbs */
+	int n;                 /* limbs in use; 0 is the number 0 */
+} big;
+
+static void big_set(big *b, uint64_t v)
+{
+	b->w[0] = v;
+	b->n = v != 0;
+}
+
+static void big_mul(big *b, uint64_t f)
+{
+	u128 carry = 0;
+	int i;
+	for (i = 0; i < b->n; i++) {
+		u128 p = (u128)b->w[i] * f + carry;
+		b->w[i] = (uint64_t)p;
+		carry = p >> 64;
+	}
+	if (carry)
+		b->w[b->n++] = (uint64_t)carry;
+}
+
+static void big_pow5(big *b, int q)
+{
+	static const uint64_t p5_27 = 7450580596923828125ull; /* 5^27 */
+	uint64_t f = 1;
+	for (; q >= 27; q -= 27)
+		big_mul(b, p5_27);
+	while (q-- > 0)
+		f *= 5;
+	if (f > 1)
+		big_mul(b, f);
+}
+
+static void big_shl(big *b, int s)
+{
+	int limbs = s / 64, bits = s % 64, i;
+	if (b->n == 0 || s == 0)
+		return;
+	if (bits) {
+		uint64_t carry = 0;
+		for (i = 0; i < b->n; i++) {
+			uint64_t w = b->w[i];
+			b->w[i] = (w << bits) | carry;
+			carry = w >> (64 - bits);
+		}
+		if (carry)
+			b->w[b->n++] = carry;
+	}
+	if (limbs) {
+		for (i = b->n - 1; i >= 0; i--)
+			b->w[i + limbs] = b->w[i];
+		for (i = 0; i < limbs; i++)
+			b->w[i] = 0;
+		b->n += limbs;
+	}
+}
+
+static int big_cmp(const big *a, const big *b)
+{
+	int i;
+	if (a->n != b->n)
+		return a->n < b->n ? -1 : 1;
+	for (i = a->n - 1; i >= 0; i--)
+		if (a->w[i] != b->w[i])
+			return a->w[i] < b->w[i] ? -1 : 1;
+	return 0;
+}
+
+/* sign of d 10^F - n 2^f, exactly: d 5^F 2^F against n 2^f, with the
+ * powers of 5 moved to the side where they multiply and the common power
+ * of 2 cancelled */
+static int cmp_dec_bin(uint64_t d, int F, uint64_t n, int f)
+{
+	big l, r;
+	int s;
+	big_set(&l, d);
+	big_set(&r, n);
+	if (F >= 0)
+		big_pow5(&l, F);
+	else
+		big_pow5(&r, -F);
+	s = F < f ? F : f;
+	big_shl(&l, F - s);
+	big_shl(&r, f - s);
+	return big_cmp(&l, &r);
+}
+
+/* ---- powers of ten to 128 bits, built once ---- */
+
+/* 10^k = p10[k].P 2^p10[k].pe, P in [2^127, 2^128) truncated: relative
+ * error below 2^-126 */
+#define P10_MIN (-345)
+#define P10_MAX 345
+typedef struct {
+	u128 P;
+	int pe;
+} pow10e;
+static pow10e p10tab[P10_MAX - P10_MIN + 1];
+static int p10ready;
+
+static int big_bits(const big *b)
+{
+	return b->n == 0 ? 0 : 64 * (b->n - 1) + 64 - __builtin_clzll(b->w[b->n - 1]);
+}
+
+/* the top 128 bits of b, and the power of 2 they stand at */
+static pow10e big_top(const big *b)
+{
+	pow10e r;
+	int nb = big_bits(b), i;
+	u128 acc = 0;
+	r.pe = nb - 128;
+	for (i = 127; i >= 0; i--) {
+		int bit = r.pe + i;
+		acc <<= 1;
+		if (bit >= 0 && ((b->w[bit / 64] >> (bit % 64)) & 1))
+			acc |= 1;
+	}
+	r.P = acc;
+	return r;
+}
+
+static void big_div10(big *b)
+{
+	u128 rem = 0;
+	int i;
+	for (i = b->n - 1; i >= 0; i--) {
+		u128 cur = (rem << 64) | b->w[i];
+		b->w[i] = (uint64_t)(cur / 10);
+		rem = cur % 10;
+	}
+	while (b->n > 0 && b->w[b->n - 1] == 0)
+		b->n--;
+}
+
+static void p10_build(void)
+{
+	big b;
+	int k;
+	/* 10^k for k >= 0 exactly */
+	big_set(&b, 1);
+	for (k = 0; k <= P10_MAX; k++) {
+		p10tab[k - P10_MIN] = big_top(&b);
+		big_mul(&b, 10);
+	}
+	/* 10^-k as floor(2^S / 10^k) 2^-S, S = 64 BIG_LIMBS - 1: each
+	 * from the last by a division by 10 (a floor of a floor is the
+	 * floor) */
+	memset(&b, 0, sizeof b);
+	b.n = BIG_LIMBS;
+	b.w[BIG_LIMBS - 1] = 1ull << 63;
+	for (k = 1; k <= -P10_MIN; k++) {
+		pow10e t;
+		big_div10(&b);
+		t = big_top(&b);
+		t.pe -= 64 * BIG_LIMBS - 1;
+		p10tab[-k - P10_MIN] = t;
+	}
+	p10ready = 1;
+}
+
+static const pow10e *p10(int k)
+{
+	if (!p10ready)
+		p10_build();
+	return &p10tab[k - P10_MIN];
+}
+
+/* ---- the search ---- */
+
+typedef struct {
+	uint64_t m;    /* v = m 2^e */
+	int e;
+	uint64_t nlo;  /* lower end (nlo 2^(e-2)) */
+	uint64_t nhi;  /* upper end */
+	int closed;    /* the ends belong to the interval (m even) */
+} interval;
+
+/* Is d 10^F inside v's rounding interval? */
+static int inside(const interval *I, uint64_t d, int F)
+{
+	int c = cmp_dec_bin(d, F, I->nhi, I->e - 2);
+	if (c > 0 || (c == 0 && !I->closed))
+		return 0;
+	c = cmp_dec_bin(d, F, I->nlo, I->e - 2);
+	return c > 0 || (c == 0 && I->closed);
+}
+
+static const uint64_t pow10u[20] = {
+	1ull, 10ull, 100ull, 1000ull, 10000ull, 100000ull, 1000000ull,
+	10000000ull, 100000000ull, 1000000000ull, 10000000000ull,
+	100000000000ull, 1000000000000ull, 10000000000000ull,
+	100000000000000ull, 1000000000000000ull, 10000000000000000ull,
+	100000000000000000ull, 1000000000000000000ull,
+	10000000000000000000ull,
+};
+
+/* X = m 2^e 10^k in fixed point, 64 fractional bits (X < 2^57); s is
+ * the shift that took m P down to it. */
+static u128 scale(uint64_t m, int e, const pow10e *p, int *s)
+{
+	u128 t1 = (u128)m * (uint64_t)(p->P >> 64);
+	u128 t0 = (u128)m * (uint64_t)p->P;
+	*s = -(e + p->pe + 64);
+	if (*s >= 64)
+		return (t1 + (t0 >> 64)) >> (*s - 64);
+	return (t1 << (64 - *s)) + (t0 >> *s);
+}
+
+#define FIX(x) ((u128)(x) << 64)
+
+/* The digits d and exponent F (v ~ d 10^F) of the shortest decimal. */
+static void shortest(double v, uint64_t *dout, int *Fout)
+{
+	uint64_t bits;
+	int be, k, j, s;
+	interval I;
+	u128 X, hl, hr, lo, hi;
+	/* X, lo and hi are within 2^-60 of v 10^k and its ends (P's 2^-126
+	 * times X < 2^57, and the truncations): far inside this */
+	const u128 slack = (u128)1 << 32;
+
+	memcpy(&bits, &v, sizeof bits);
+	be = (int)((bits >> 52) & 0x7ff);
+	I.m = bits & ((1ull << 52) - 1);
+	if (be == 0) {
+		I.e = -1074;
+	} else {
+		I.e = be - 1075;
+		I.m |= 1ull << 52;
+	}
+	I.nhi = 4 * I.m + 2;
+	/* at a power of two the double below is half as far away */
+	I.nlo = (I.m == 1ull << 52 && be > 1) ? 4 * I.m - 1 : 4 * I.m - 2;
+	I.closed = (I.m & 1) == 0;
+
+	/* k puts X on the 17-digit scale [1e16, 1e17); log10(2) = 0.30103
+	 * gives it to within one from v's binary exponent */
+	k = 16 - (int)floor((double)(I.e + 63 - __builtin_clzll(I.m)) *
+			    0.30102999566398120);
+	X = scale(I.m, I.e, p10(k), &s);
+	while (X >= FIX(100000000000000000ull))
+		X = scale(I.m, I.e, p10(--k), &s);
+	while (X < FIX(10000000000000000ull))
+		X = scale(I.m, I.e, p10(++k), &s);
+	for (;;) {
+		uint64_t a, b;
+		/* half an ulp on the X scale: 2^(e-1) 10^k */
+		hr = p10(k)->P >> (s + 1);
+		hl = I.nlo == 4 * I.m - 1 ? hr / 2 : hr;
+		lo = X - hl;
+		hi = X + hr;
+		/* integers in [lo - slack, hi + slack] are those in (a, b]; a
+		 * multiple of 10^j is among them while a and b differ above
+		 * digit j: the largest such j gives the shortest candidate */
+		a = (uint64_t)((lo - slack + FIX(1) - 1) >> 64) - 1;
+		b = (uint64_t)((hi + slack) >> 64);
+		for (j = -1; a / 10000 != b / 10000; j += 4) {
+			a /= 10000;
+			b /= 10000;
+		}
+		for (; a != b; j++) {
+			a /= 10;
+			b /= 10;
+		}
+		for (; j >= 0; j--) {
+			uint64_t u = pow10u[j], q0 = (uint64_t)(X >> 64) / u;
+			uint64_t best = 0;
+			u128 bestdist = 0;
+			int found = 0, t;
+			for (t = -1; t <= 2; t++) {
+				uint64_t d = q0 + (uint64_t)(int64_t)t;
+				u128 c = FIX(d * u), dist;
+				int side;
+				if (d == 0 || (t == -1 && q0 == 0))
+					continue;
+				dist = c > X ? c - X : X - c;
+				if (c > lo + slack && c < hi - slack)
+					side = 1;
+				else if (c + slack < lo || c > hi + slack)
+					side = -1;
+				else
+					side = inside(&I, d, j - k) ? 1 : -1;
+				if (side < 0)
+					continue;
+				if (!found) {
+					best = d;
+					bestdist = dist;
+					found = 1;
+				} else if (dist + slack < bestdist) {
+					best = d;
+					bestdist = dist;
+				} else if (dist <= bestdist + slack) {
+					/* too close to call: (best + d)/2 10^F
+					 * against v = m 2^e, exactly */
+					int cm = cmp_dec_bin(best + d, j - k, I.m,
+							     I.e + 1);
+					if (cm < 0 || (cm == 0 && (d & 1) == 0)) {
+						best = d;
+						bestdist = dist;
+					}
+				}
+			}
+			if (found) {
+				while (best % 10 == 0) {
+					best /= 10;
+					j++;
+				}
+				*dout = best;
+				*Fout = j - k;
+				return;
+			}
+		}
+		/* no 17-digit decimal fits (cannot happen for doubles, but the
+		 * search must end): one more digit */
+		k++;
+		X = scale(I.m, I.e, p10(k), &s);
+	}
+}
+
+/* "00" to "99" */
+static const char two[201] =
+	"00010203040506070809101112131415161718192021222324252627282930313233"
+	"34353637383940414243444546474849505152535455565758596061626364656667"
+	"6869707172737475767778798081828384858687888990919293949596979899";
+
+int pv_fmt_shortest(char *out, double v)
+{
+	char buf[24], *dig;
+	uint64_t d;
+	int F, nd, x10, n = 0, i, p = (int)sizeof buf;
+
+	if (isnan(v))
+		return snprintf(out, PV_FMT_SHORTEST_MAX, "nan");
+	if (isinf(v))
+		return snprintf(out, PV_FMT_SHORTEST_MAX, "%s",
+				v > 0 ? "inf" : "-inf");
+	if (v == 0.0) {
+		out[0] = '0';
+		out[1] = '\0';
+		return 1;
+	}
+	if (v < 0)
+		out[n++] = '-';
+	shortest(fabs(v), &d, &F);
+	/* the digits, first first, two at a time */
+	while (d >= 100) {
+		unsigned r = (unsigned)(d % 100);
+		d /= 100;
+		p -= 2;
+		memcpy(buf + p, two + 2 * r, 2);
+	}
+	if (d >= 10) {
+		p -= 2;
+		memcpy(buf + p, two + 2 * d, 2);
+	} else
+		buf[--p] = (char)('0' + d);
+	dig = buf + p;
+	nd = (int)sizeof buf - p;
+	x10 = nd - 1 + F; /* exponent of the first digit */
+	if (x10 < -5 || x10 >= 17) {
+		out[n++] = dig[0];
+		if (nd > 1) {
+			out[n++] = '.';
+			memcpy(out + n, dig + 1, (size_t)nd - 1);
+			n += nd - 1;
+		}
+		out[n++] = 'e';
+		out[n++] = x10 < 0 ? '-' : '+';
+		x10 = abs(x10);
+		if (x10 >= 100)
+			out[n++] = (char)('0' + x10 / 100);
+		memcpy(out + n, two + 2 * (x10 % 100), 2);
+		n += 2;
+	} else if (x10 < 0) {
+		out[n++] = '0';
+		out[n++] = '.';
+		for (i = -1; i > x10; i--)
+			out[n++] = '0';
+		memcpy(out + n, dig, (size_t)nd);
+		n += nd;
+	} else if (nd <= x10 + 1) {
+		/* an integer: the digits, then zeros */
+		memcpy(out + n, dig, (size_t)nd);
+		n += nd;
+		for (i = nd; i <= x10; i++)
+			out[n++] = '0';
+	} else {
+		memcpy(out + n, dig, (size_t)x10 + 1);
+		n += x10 + 1;
+		out[n++] = '.';
+		memcpy(out + n, dig + x10 + 1, (size_t)(nd - x10 - 1));
+		n += nd - x10 - 1;
+	}
+	out[n] = '\0';
+	return n;
+}
