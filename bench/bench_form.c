@@ -17,7 +17,7 @@
 #include "shell/session.h"
 #include "vehicle/vehobj.h"
 #include "vehicle/vehpreview.h"
-#include "wb.h"
+#include "loop.h"
 
 #define N 200
 
@@ -73,8 +73,9 @@ static int bench_model(const char *model)
 	pv_buf_init(&wb.insp);
 	wb.c = c;
 	wb.sess = &sess;
+	wb.keys = wb_keys_defaults();
 	wb_layout(&wb, COLS, LINES);
-	if (wb_form_open(&wb, "V") != 0)
+	if (!wb.keys || wb_form_open(&wb, "V") != 0)
 		return 1;
 	wb_draw(&wb);
 	refresh();
@@ -124,6 +125,7 @@ static int bench_model(const char *model)
 	pv_vpreview_release(&pv);
 	pv_canvas_free(cv);
 	wb_form_close(&wb);
+	wb_keys_free(wb.keys);
 	pv_buf_release(&wb.helptext);
 	pv_buf_release(&wb.insp);
 	pv_ctx_free(c);

@@ -10,6 +10,7 @@
 #include "config.h"
 #include "base/fftplan.h"
 #include "pave.h"
+#include "shell/report.h"
 #include "../ui/ui.h"
 
 static void write_stdout(void *u, const char *text, size_t n)
@@ -19,26 +20,16 @@ static void write_stdout(void *u, const char *text, size_t n)
 }
 
 /* FILE:LINE: error: MESSAGE, then the line with a caret under the bad word
- * when the column is known. */
+ * when the column is known (shell/report.h). */
 static void report_stderr(void *u, const pv_err *e, const char *line)
 {
+	pv_buf b;
 	(void)u;
 	fflush(stdout);
-	if (e->line > 0)
-		fprintf(stderr, "%s:%d: error: %s\n", e->file, e->line, e->msg);
-	else
-		fprintf(stderr, "%s: error: %s\n", e->file, e->msg);
-	if (line && e->col > 0 && (size_t)e->col <= strlen(line) + 1 &&
-	    strlen(line) < 400) {
-		int i;
-		fprintf(stderr, "    %s\n    ", line);
-		for (i = 0; i < e->col - 1; i++)
-			fputc(line[i] == '\t' ? '\t' : ' ', stderr);
-		fputc('^', stderr);
-		for (i = 1; i < e->width; i++)
-			fputc('~', stderr);
-		fputc('\n', stderr);
-	}
+	pv_buf_init(&b);
+	pv_report_format(&b, e, line, 4, 0);
+	fwrite(b.s, 1, b.len, stderr);
+	pv_buf_release(&b);
 }
 
 /* The workbench needs a terminal on both ends that can address the
@@ -139,6 +130,7 @@ int main(int argc, char **argv)
 	const char **kinds = calloc((size_t)argc + 1, sizeof *kinds);
 	const char **args = calloc((size_t)argc + 1, sizeof *args);
 	int nsrc = 0, line_mode = 0, keep = 0, inter = 0, recover = 0, opt, i;
+	int inside;
 	int status;
 	pv_ctx *c;
 
@@ -190,6 +182,18 @@ int main(int argc, char **argv)
 		kinds[0] = "s";
 		args[nsrc++] = "-";
 	}
+	/* the workbench runs the sources itself, so their output is in its
+	 * log and their statements in its journal (not with stdin: that is
+	 * the terminal it reads keys from) */
+	inside = inter && !line_mode && use_curses();
+	for (i = 0; i < nsrc; i++)
+		if (strcmp(args[i], "-") == 0 && kinds[i][0] == 's')
+			inside = 0;
+	if (inside) {
+		status = pv_ui_run(c, recover, kinds, args, nsrc);
+		if (status >= 0)
+			goto done;
+	}
 	for (i = 0; i < nsrc; i++)
 		if (run_one(c, kinds[i], args[i]))
 			break;
@@ -197,11 +201,12 @@ int main(int argc, char **argv)
 	if (inter && !c->quit && (status == 0 || keep)) {
 		c->nfail = 0;
 		status = -1;
-		if (!line_mode && use_curses())
-			status = pv_ui_run(c, recover);
+		if (!line_mode && use_curses() && !inside)
+			status = pv_ui_run(c, recover, NULL, NULL, 0);
 		if (status < 0) /* no usable terminal: the plain prompt */
 			status = pv_ui_line(c, recover);
 	}
+done:
 	fflush(stdout);
 	pv_ctx_free(c);
 	pv_fft_cleanup();

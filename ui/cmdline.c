@@ -4,7 +4,8 @@
  * command-line row, completion lists go to the status line, and readline
  * is kept away from the terminal (no terminal preparation, no signal or
  * SIGWINCH handling, no environment changes, output to /dev/null).
- * History is kept in the state directory (state.c). */
+ * History is kept in the state directory (state.c).  A finished line is
+ * handed up to the loop (wb->run), which runs it. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -12,7 +13,7 @@
 #include <readline/history.h>
 #include <readline/readline.h>
 
-#include "wb.h"
+#include "pane.h"
 
 #define PROMPT "pave> "
 
@@ -20,6 +21,7 @@ static pv_wb *cw;                 /* the workbench readline serves */
 static unsigned char q[512];      /* bytes waiting for readline */
 static int qh, qt;
 static FILE *devnull;
+static int result;                /* WB_RUN, WB_QUIT from on_line */
 
 static void push(int ch)
 {
@@ -78,15 +80,14 @@ static void show_matches(char **m, int n, int maxlen)
 			break;
 		snprintf(buf + len, sizeof buf - len, " %s", m[i]);
 	}
-	wb_status(cw, 0, "%s", buf);
-	wb_draw(cw);
-	refresh();
+	wb_status(cw, 0, "%s", buf); /* drawn by the loop after this key */
 }
 
 static void on_line(char *line)
 {
 	if (!line) { /* Ctrl-D on an empty line */
 		cw->quit = 1;
+		result |= WB_QUIT;
 		return;
 	}
 	if (line[0]) {
@@ -97,7 +98,7 @@ static void on_line(char *line)
 	/* the line is taken: show an empty prompt while it runs */
 	rl_replace_line("", 0);
 	rl_point = rl_end = rl_mark = 0;
-	wb_run(cw, line);
+	result |= wb_hand_up(cw, line);
 	free(line);
 }
 
@@ -154,11 +155,28 @@ void wb_cmd_cancel(void)
 	rl_set_prompt(PROMPT);
 }
 
-/* One key for the command line: editing keys call readline's commands,
- * other bytes go through readline's key map. */
-void wb_cmd_key(pv_wb *wb, int ch)
+/* Give readline the queued bytes, up to the end of a line: the loop runs
+ * that line, then resumes (wb_cmd_resume) with what is left. */
+static int feed(void)
 {
-	(void)wb;
+	while (qh != qt && cw && !(result & WB_RUN))
+		rl_callback_read_char();
+	if (cw)
+		redisplay();
+	return WB_HANDLED | WB_REDRAW | result;
+}
+
+/* One key for the command line: editing keys call readline's commands,
+ * other bytes go through readline's key map; Alt-x goes as Esc x, the
+ * way a terminal sends it, so readline's Meta bindings (M-b, M-f, M-.,
+ * and those of ~/.inputrc) work. */
+int wb_cmd_key(pv_wb *wb, int ch)
+{
+	result = 0;
+	if (ch & WB_META_BIT) {
+		push(27);
+		ch &= ~WB_META_BIT;
+	}
 	switch (ch) {
 	case KEY_LEFT: rl_backward_char(1, 0); break;
 	case KEY_RIGHT: rl_forward_char(1, 0); break;
@@ -178,10 +196,14 @@ void wb_cmd_key(pv_wb *wb, int ch)
 			push(ch);
 		break;
 	}
-	while (qh != qt && cw)
-		rl_callback_read_char();
-	if (cw)
-		redisplay();
+	return feed();
+}
+
+int wb_cmd_resume(pv_wb *wb)
+{
+	(void)wb;
+	result = 0;
+	return qh != qt ? feed() : 0;
 }
 
 /* The prompt and the line, scrolled sideways to keep the cursor in view;

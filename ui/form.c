@@ -55,7 +55,6 @@ static int output_ok(const wb_form *f, const char *name)
 	return pv_vehicle_output(&f->v, name, &o, &e) == PV_OK;
 }
 
-/* Open the form on vehicle `name` (a vehicle object of the workspace). */
 int wb_form_open(pv_wb *wb, const char *name)
 {
 	const pv_vehicle *v = pv_vehobj_get(pv_ws_get(wb->c->ws, name));
@@ -137,18 +136,19 @@ void wb_form_statement(const wb_form *f, char *buf, size_t n)
 		buf[0] = '\0';
 }
 
-static int leave(pv_wb *wb, int keep)
+int wb_form_leave(pv_wb *wb, int keep)
 {
 	char stmt[2048];
+	int r = WB_HANDLED | WB_REDRAW;
 	wb_form_statement(wb->form, stmt, sizeof stmt);
 	wb_form_close(wb);
 	if (keep && stmt[0])
-		wb_run(wb, stmt); /* interpreter, journal, log */
+		r |= wb_hand_up(wb, stmt); /* the loop runs it: journal, log */
 	else
 		wb_status(wb, 0, keep ? "no change" : "edit cancelled: nothing "
 			  "changed");
 	wb->plot_dirty = 1;
-	return WB_HANDLED | WB_REDRAW;
+	return r;
 }
 
 /* ---- changing values ---- */
@@ -175,14 +175,15 @@ static void set_param(pv_wb *wb, wb_form *f, int p, double x)
 	wb->msg_err = 0;
 }
 
-static void nudge(pv_wb *wb, wb_form *f, int up)
+int wb_form_nudge(pv_wb *wb, int up)
 {
+	wb_form *f = wb->form;
 	int row = f->rows[f->cur], k, i;
 	wb->msg_err = 0;
 	if (row == ROW_SPEED) {
 		f->speed = tidy(up ? f->speed * SPEED_NUDGE : f->speed / SPEED_NUDGE);
 		f->dirty = 1;
-		return;
+		return WB_HANDLED | WB_REDRAW;
 	}
 	if (row == ROW_OUTPUT) {
 		for (k = 0; outputs[k] && strcmp(outputs[k], f->output); k++)
@@ -197,7 +198,7 @@ static void nudge(pv_wb *wb, wb_form *f, int up)
 			}
 		}
 		f->dirty = 1;
-		return;
+		return WB_HANDLED | WB_REDRAW;
 	}
 	{
 		double x = pv_vehicle_get(&f->v, row);
@@ -213,6 +214,7 @@ static void nudge(pv_wb *wb, wb_form *f, int up)
 		}
 		set_param(wb, f, row, x);
 	}
+	return WB_HANDLED | WB_REDRAW;
 }
 
 static void commit_text(pv_wb *wb, wb_form *f)
@@ -256,8 +258,14 @@ static void commit_text(pv_wb *wb, wb_form *f)
 	f->dirty = 1;
 }
 
-static int typing_key(pv_wb *wb, wb_form *f, int ch)
+int wb_form_typing(const pv_wb *wb)
 {
+	return wb->form && wb->form->typing;
+}
+
+int wb_form_typing_key(pv_wb *wb, int ch)
+{
+	wb_form *f = wb->form;
 	size_t n = strlen(f->text);
 	switch (ch) {
 	case 27:
@@ -285,56 +293,17 @@ static int typing_key(pv_wb *wb, wb_form *f, int ch)
 	return WB_HANDLED | WB_REDRAW;
 }
 
-int wb_form_key(pv_wb *wb, int ch)
+int wb_form_move(pv_wb *wb, int by)
 {
 	wb_form *f = wb->form;
-	if (f->typing)
-		return typing_key(wb, f, ch);
-	switch (ch) {
-	case KEY_F(1):
-	case KEY_F(10):
-	case 12:
-		return 0; /* the workbench's */
-	case 27:
-		return leave(wb, 1);
-	case 3:
-		return leave(wb, 0);
-	case KEY_UP:
-		if (f->cur > 0)
-			f->cur--;
-		break;
-	case KEY_DOWN:
-		if (f->cur < f->nrows - 1)
-			f->cur++;
-		break;
-	case KEY_HOME:
-		f->cur = 0;
-		break;
-	case KEY_END:
-		f->cur = f->nrows - 1;
-		break;
-	case KEY_PPAGE:
-		f->cur = f->cur > 8 ? f->cur - 8 : 0;
-		break;
-	case KEY_NPAGE:
-		f->cur = f->cur + 8 < f->nrows ? f->cur + 8 : f->nrows - 1;
-		break;
-	case '+':
-	case '=':
-		nudge(wb, f, 1);
-		break;
-	case '-':
-	case '_':
-		nudge(wb, f, 0);
-		break;
-	case '\r':
-	case '\n':
-	case KEY_ENTER:
-		f->typing = 1;
-		f->text[0] = '\0';
-		break;
-	default:
-		break;
-	}
+	long to = (long)f->cur + by;
+	f->cur = to >= f->nrows ? f->nrows - 1 : to < 0 ? 0 : (int)to;
+	return WB_HANDLED | WB_REDRAW;
+}
+
+int wb_form_type(pv_wb *wb)
+{
+	wb->form->typing = 1;
+	wb->form->text[0] = '\0';
 	return WB_HANDLED | WB_REDRAW;
 }

@@ -1,26 +1,30 @@
-/* help.c - the help screen (F1 or ?): the keys (keys.c) and every command
- * with its summary, generated from the command table (commands.h), so it
- * is never written twice.  help COMMAND on the command line gives one
- * command's details in the log. */
+/* help.c - the help screen (F1 or ?): the keys (the list keys.c makes
+ * from the bindings in force) and every command with its summary,
+ * generated from the command table (commands.h), so neither is written
+ * twice.  help COMMAND on the command line gives one command's details in
+ * the log. */
 #include <string.h>
 
 #include "lang/commands.h"
-#include "wb.h"
+#include "help.h"
 
-void wb_help_open(pv_wb *wb)
+void wb_help_open(pv_wb *wb, const char *keys, const char *pane_keys)
 {
 	pv_buf_release(&wb->helptext);
 	pv_buf_init(&wb->helptext);
 	pv_buf_puts(&wb->helptext, "Keys:\n");
-	pv_buf_puts(&wb->helptext, wb_keys_help());
+	pv_buf_puts(&wb->helptext, keys);
 	pv_buf_puts(&wb->helptext, "\nType a command and Enter; help COMMAND "
 		    "shows one command in the log.\n\n");
 	pv_help_all(&wb->helptext);
+	pv_buf_puts(&wb->helptext, "\nKeys of the panes, the form and this "
+		    "screen:\n");
+	pv_buf_puts(&wb->helptext, pane_keys);
 	wb->help = 1;
 	wb->help_scroll = 0;
 }
 
-static int lines(const pv_wb *wb)
+int wb_help_lines(const pv_wb *wb)
 {
 	const char *p;
 	int n = 0;
@@ -65,30 +69,23 @@ void wb_help_draw(pv_wb *wb)
 	}
 }
 
-int wb_help_key(pv_wb *wb, int ch)
+void wb_help_close(pv_wb *wb)
 {
-	int page = wb->H - 5 > 1 ? wb->H - 5 : 1, max = lines(wb) - page;
-	switch (ch) {
-	case 27:
-	case 'q':
-	case KEY_F(1):
-	case 3:
-		wb->help = 0;
-		break;
-	case KEY_F(10):
-		return WB_QUIT;
-	case KEY_UP: wb->help_scroll--; break;
-	case KEY_DOWN: wb->help_scroll++; break;
-	case KEY_PPAGE: wb->help_scroll -= page; break;
-	case KEY_NPAGE:
-	case ' ': wb->help_scroll += page; break;
-	case KEY_HOME: wb->help_scroll = 0; break;
-	case KEY_END: wb->help_scroll = max; break;
-	default: return WB_HANDLED;
-	}
-	if (wb->help_scroll > max)
-		wb->help_scroll = max;
-	if (wb->help_scroll < 0)
-		wb->help_scroll = 0;
-	return WB_HANDLED | WB_REDRAW;
+	wb->help = 0;
+}
+
+int wb_help_page(const pv_wb *wb)
+{
+	return wb->H - 5 > 1 ? wb->H - 5 : 1;
+}
+
+void wb_help_scroll(pv_wb *wb, int by)
+{
+	int max = wb_help_lines(wb) - wb_help_page(wb);
+	long to = (long)wb->help_scroll + by;
+	if (to > max)
+		to = max;
+	if (to < 0)
+		to = 0;
+	wb->help_scroll = (int)to;
 }

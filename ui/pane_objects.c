@@ -1,10 +1,10 @@
 /* pane_objects.c - the object list (the workspace, newest last) and the
- * inspector (what `info` says of the selected object).  Up and Down choose
- * the object; it is plotted when it has columns. */
+ * inspector (what `info` says of the selected object).  Moving the
+ * selection plots the object when it has columns. */
 #include <stdio.h>
 #include <string.h>
 
-#include "wb.h"
+#include "pane.h"
 
 static int count(const pv_wb *wb)
 {
@@ -112,42 +112,18 @@ static void choose(pv_wb *wb)
 	}
 }
 
-int wb_objects_key(pv_wb *wb, int ch)
+void wb_objects_move(pv_wb *wb, int by)
 {
 	int n = count(wb);
-	switch (ch) {
-	case KEY_UP:
-		if (wb->sel > 0)
-			wb->sel--;
-		choose(wb);
-		return WB_HANDLED | WB_REDRAW;
-	case KEY_DOWN:
-		if (wb->sel < n - 1)
-			wb->sel++;
-		choose(wb);
-		return WB_HANDLED | WB_REDRAW;
-	case KEY_HOME:
-		wb->sel = 0;
-		choose(wb);
-		return WB_HANDLED | WB_REDRAW;
-	case KEY_END:
-		wb->sel = n - 1;
-		choose(wb);
-		return WB_HANDLED | WB_REDRAW;
-	case '\n':
-	case '\r':
-	case KEY_ENTER:
-		choose(wb);
-		return WB_HANDLED | WB_REDRAW;
-	case KEY_NPAGE:
-		wb->insp_scroll += wb->r[WB_INSPECT].h > 3 ? wb->r[WB_INSPECT].h - 3 : 1;
-		return WB_HANDLED | WB_REDRAW;
-	case KEY_PPAGE:
-		wb->insp_scroll -= wb->r[WB_INSPECT].h > 3 ? wb->r[WB_INSPECT].h - 3 : 1;
-		if (wb->insp_scroll < 0)
-			wb->insp_scroll = 0;
-		return WB_HANDLED | WB_REDRAW;
-	default:
-		return 0;
-	}
+	long to = (long)wb->sel + by;
+	wb->sel = to >= n ? n - 1 : to < 0 ? 0 : (int)to;
+	choose(wb);
+}
+
+void wb_inspect_scroll(pv_wb *wb, int pages)
+{
+	int page = wb->r[WB_INSPECT].h > 3 ? wb->r[WB_INSPECT].h - 3 : 1;
+	wb->insp_scroll += pages * page;
+	if (wb->insp_scroll < 0)
+		wb->insp_scroll = 0;
 }

@@ -6,14 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "wb.h"
-
-void wb_plot_show(pv_wb *wb, const pv_plotreq *rq)
-{
-	wb->req = *rq;
-	wb->have_req = 1;
-	wb->plot_dirty = 1;
-}
+#include "pane.h"
 
 static void title(const pv_wb *wb, char *t, size_t n)
 {

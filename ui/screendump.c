@@ -5,7 +5,7 @@
 #include <stdio.h>
 
 #include "base/textfile.h"
-#include "wb.h"
+#include "loop.h"
 
 static char plain(chtype c)
 {

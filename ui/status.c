@@ -1,42 +1,14 @@
 /* status.c - the status line: the last message or error (errors from the
- * interpreter, in its own words), and the main keys on the right. */
-#include <stdarg.h>
+ * interpreter, in its own words), and the main keys on the right (the
+ * hint the key table makes, keys.h). */
 #include <stdio.h>
 #include <string.h>
 
-#include "wb.h"
+#include "pane.h"
 
-void wb_status(pv_wb *wb, int err, const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	vsnprintf(wb->msg, sizeof wb->msg, fmt, ap);
-	va_end(ap);
-	wb->msg_err = err;
-}
-
-static const char *hint(const pv_wb *wb)
-{
-	if (wb->help)
-		return "Esc close  PgUp/PgDn scroll";
-	if (wb->form)
-		return "arrows move  +/- nudge  Enter type  Esc leave";
-	switch (wb->focus) {
-	case WB_FOCUS_OBJECTS:
-		return "Up/Down choose  PgUp/PgDn inspect  Tab next";
-	case WB_FOCUS_LOG:
-		return "Up/Down/PgUp/PgDn scroll  Tab next";
-	case WB_FOCUS_PLOT:
-		return "Tab next  Esc command line";
-	default:
-		return "F1 help  Tab panes  F10 quit";
-	}
-}
-
-void wb_status_draw(pv_wb *wb)
+void wb_status_draw(pv_wb *wb, const char *h)
 {
 	const wb_rect *r = &wb->r[WB_STATUS];
-	const char *h = hint(wb);
 	int hl = (int)strlen(h), x;
 	if (r->w < 1)
 		return;

@@ -45,9 +45,14 @@ int pv_ui_recover(pv_uisess *s, void (*run)(void *u, const char *stmt),
 /* Plain readline prompt.  Returns the exit status. */
 int pv_ui_line(pv_ctx *c, int recover);
 
-/* The curses workbench.  Returns the exit status, or -1 when the terminal
- * cannot be used (nothing was run; the caller falls back to pv_ui_line). */
-int pv_ui_run(pv_ctx *c, int recover);
+/* The curses workbench.  The nsrc sources of the command line (kinds[i]
+ * "s" for a file, "c" for a text of commands; args[i] the file or text)
+ * are run in it first, as if typed, so their output is in the log and
+ * their statements in the journal.  Returns the exit status, or -1 when
+ * the terminal cannot be used (nothing was run; the caller falls back to
+ * running the sources and pv_ui_line). */
+int pv_ui_run(pv_ctx *c, int recover, const char **kinds, const char **args,
+	      int nsrc);
 
 /* Words for completing the text before the cursor: commands, keys of the
  * command being typed, key values, object names.  Calls add() for each

@@ -1,6 +1,20 @@
-/* wb.h - the curses workbench's state and the functions its files share
- * (internal to ui/).  One pv_wb exists while the workbench runs; every
- * pane draws from it into stdscr, and every key goes through keys.c.
+/* wb.h - the curses workbench's state, the bottom layer of ui/ (internal
+ * to ui/).  One pv_wb exists while the workbench runs; every pane draws
+ * from it into stdscr, and every key goes through keys.c.
+ *
+ * The layers of ui/, each header including only those below it (checked
+ * by tests/ui-layering.sh):
+ *   wb.h     the state, its setters (wb.c), the layout (layout.c)
+ *   draw.h   drawing primitives: boxes, clipped text, canvases (draw.c)
+ *   pane.h   the panes: plot, objects and inspector, log, status line,
+ *            command line (pane_*.c, status.c, cmdline.c)
+ *   form.h   the vehicle form (form.c, form_draw.c)
+ *   help.h   the help screen (help.c)
+ *   keys.h   the key table: bindings read from keys.pave, dispatch and
+ *            the help's key list from the same table (keys.c, keyfile.c)
+ *   loop.h   the screen, the running of lines, the event loop (ui.c,
+ *            screen.c, screendump.c)
+ * A layer hands a result up (a flag, wb->run) instead of calling up.
  *
  * Screen, top to bottom: the plot pane (left) beside the object list and
  * the inspector (right); the output log; the status line; the command
@@ -43,10 +57,16 @@ typedef struct wb_line {
 	int kind;                /* WB_LOG_* */
 } wb_line;
 
-/* Results of a key handler: the loop, not the handler, redraws. */
-enum { WB_HANDLED = 1, WB_REDRAW = 2, WB_QUIT = 4 };
+/* Results of a key handler: the loop, not the handler, redraws, and
+ * runs the line handed up in wb->run (WB_RUN). */
+enum { WB_HANDLED = 1, WB_REDRAW = 2, WB_QUIT = 4, WB_RUN = 8 };
+
+/* A key read with Alt (Meta) held: the terminal sends Esc, then the key. */
+#define WB_META_BIT 0x100000
+#define WB_META(ch) ((ch) | WB_META_BIT)
 
 struct wb_form;
+struct wb_keymap;
 
 typedef struct pv_wb {
 	pv_ctx *c;               /* borrowed */
@@ -82,71 +102,25 @@ typedef struct pv_wb {
 	pv_buf helptext;         /* its text, made when opened; owned */
 
 	struct wb_form *form;    /* the vehicle form when open, else NULL */
+	struct wb_keymap *keys;  /* the key bindings in force (keys.h); owned */
+	char *run;               /* a line handed up to the loop to run, or
+				  * NULL; owned */
 } pv_wb;
 
-/* layout.c */
-void wb_layout(pv_wb *wb, int W, int H);
+/* Make the pending line (wb->run) a copy of line, for the loop to run:
+ * what the command line and the form hand up instead of running it
+ * themselves.  Returns WB_RUN, or 0 when out of memory. */
+int wb_hand_up(pv_wb *wb, const char *line);
 
-/* pane.c: drawing helpers and the whole screen */
-int wb_attr(const pv_wb *wb, int canvas_attr);
-void wb_box(const wb_rect *r, const char *title, int focus);
-void wb_text(const wb_rect *r, int row, const char *s, int attr);
-/* Make *cv a canvas of w x h cells (new, or resized and blank); returns
- * 0, or -1 when it could not (out of memory). */
-int wb_canvas_fit(pv_canvas **cv, int w, int h);
-/* The canvas inside the box r (its border excluded), cell attributes
- * shown as colours; blank cells are left as they are. */
-void wb_canvas_show(const pv_wb *wb, const wb_rect *r, const pv_canvas *cv);
-void wb_draw(pv_wb *wb);
-
-/* pane_plot.c */
-void wb_plot_draw(pv_wb *wb);
-void wb_plot_show(pv_wb *wb, const pv_plotreq *rq);
-
-/* pane_objects.c: the object list and the inspector */
-void wb_objects_draw(pv_wb *wb);
-void wb_inspect_draw(pv_wb *wb);
-int wb_objects_key(pv_wb *wb, int ch);
-void wb_objects_follow(pv_wb *wb, const char *name);
-
-/* pane_log.c */
-void wb_log_add(pv_wb *wb, int kind, const char *text, size_t n);
-void wb_log_free(pv_wb *wb);
-void wb_log_draw(pv_wb *wb);
-int wb_log_key(pv_wb *wb, int ch);
-
-/* status.c */
+/* wb.c: the state's own changes (no drawing) */
 void wb_status(pv_wb *wb, int err, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
-void wb_status_draw(pv_wb *wb);
+void wb_log_add(pv_wb *wb, int kind, const char *text, size_t n);
+void wb_log_free(pv_wb *wb);
+/* Show rq in the plot pane at the next draw. */
+void wb_plot_show(pv_wb *wb, const pv_plotreq *rq);
 
-/* cmdline.c: readline inside curses */
-void wb_cmd_init(pv_wb *wb);
-void wb_cmd_end(pv_wb *wb);
-void wb_cmd_key(pv_wb *wb, int ch);
-void wb_cmd_draw(pv_wb *wb);
-int wb_cmd_empty(void);
-void wb_cmd_cancel(void);
-/* Run a line as if typed (echo, interpreter, plot, journal). */
-void wb_run(pv_wb *wb, const char *line);
-
-/* keys.c */
-int wb_key(pv_wb *wb, int ch);
-const char *wb_keys_help(void);
-
-/* help.c */
-void wb_help_open(pv_wb *wb);
-void wb_help_draw(pv_wb *wb);
-int wb_help_key(pv_wb *wb, int ch);
-
-/* screendump.c */
-pv_status wb_screendump(pv_wb *wb, const char *path, pv_err *e);
-
-/* form.c: the vehicle editor (edit V with no keys) */
-int wb_form_open(pv_wb *wb, const char *name);
-int wb_form_wants(pv_wb *wb, const char *line);
-void wb_form_draw(pv_wb *wb);
-int wb_form_key(pv_wb *wb, int ch);
-void wb_form_close(pv_wb *wb);
+/* layout.c: the pane rectangles from the screen size */
+void wb_layout(pv_wb *wb, int W, int H);
 
 #endif

@@ -1,20 +1,25 @@
-/* ui.c - the curses workbench: start-up and shut-down of curses, the
- * front-end hooks the interpreter calls (text, errors, plots, screen
- * dumps), the running of typed lines, and the one event loop.  KEY_RESIZE
- * (curses' answer to SIGWINCH) lays the panes out again; SIGHUP and
- * SIGTERM end the loop cleanly (the journal is already on disk).
+/* loop.c - the curses workbench: start-up and shut-down of curses, the
+ * key bindings read, the front-end hooks the interpreter calls (text,
+ * errors, plots, screen dumps), the running of lines, and the one event
+ * loop.  KEY_RESIZE (curses' answer to SIGWINCH) lays the panes out
+ * again; SIGHUP and SIGTERM end the loop cleanly (the journal is already
+ * on disk).  A line handed up by the command line or the form (WB_RUN)
+ * is run here, so everything typed goes the same way.
  *
- * Nothing is computed here: a typed line goes to pv_run_line(), the same
- * entry point scripts use, and the newest object with columns is plotted
- * by the core's plot engine into the plot pane. */
+ * Nothing is computed here: a line goes to pv_run_line(), the same entry
+ * point scripts use, and the newest object with columns is plotted by the
+ * core's plot engine into the plot pane. */
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "config.h"
+#include "base/textfile.h"
+#include "shell/report.h"
 #include "shell/session.h"
-#include "wb.h"
+#include "loop.h"
 
 #define TYPED "<workbench>"   /* c->file of typed lines */
 
@@ -30,35 +35,25 @@ static void wb_write(void *u, const char *text, size_t n)
 	wb_log_add(u, WB_LOG_TEXT, text, n);
 }
 
+/* An error in the log, in the words of shell/report.h: a typed line is
+ * echoed already ("> " + line), so only the caret goes under it; a
+ * script's line is quoted first. */
 static void wb_report(void *u, const pv_err *e, const char *line)
 {
 	pv_wb *wb = u;
 	pv_buf b;
-	int typed = strcmp(e->file, TYPED) == 0, i;
+	int typed = strcmp(e->file, TYPED) == 0, n, i;
+	const char *p;
 	pv_buf_init(&b);
-	if (typed)
-		pv_buf_printf(&b, "error: %s", e->msg);
-	else if (e->line > 0)
-		pv_buf_printf(&b, "%s:%d: error: %s", e->file, e->line, e->msg);
-	else
-		pv_buf_printf(&b, "%s: error: %s", e->file, e->msg);
-	wb_log_add(wb, WB_LOG_ERROR, b.s, b.len);
-	pv_buf_reset(&b);
-	if (line && e->col > 0 && (size_t)e->col <= strlen(line) + 1) {
-		/* the caret under the echoed line ("> " + line), or under the
-		 * line of the script quoted */
-		if (!typed) {
-			pv_buf_printf(&b, "  %s", line);
-			wb_log_add(wb, WB_LOG_TEXT, b.s, b.len);
-			pv_buf_reset(&b);
-		}
-		pv_buf_puts(&b, "  ");
-		for (i = 1; i < e->col; i++)
-			pv_buf_putc(&b, ' ');
-		pv_buf_putc(&b, '^');
-		for (i = 1; i < e->width; i++)
-			pv_buf_putc(&b, '~');
-		wb_log_add(wb, WB_LOG_ERROR, b.s, b.len);
+	n = pv_report_format(&b, e, line, 2, typed ? PV_REPORT_NOFILE |
+			     PV_REPORT_NOQUOTE : 0);
+	for (i = 0, p = b.s ? b.s : ""; i < n && *p; i++) {
+		const char *nl = strchr(p, '\n');
+		size_t len = nl ? (size_t)(nl - p) : strlen(p);
+		/* the quoted line is text; the heading and the caret errors */
+		wb_log_add(wb, i == 1 && n == 3 ? WB_LOG_TEXT : WB_LOG_ERROR, p,
+			   len);
+		p += len + (nl ? 1 : 0);
 	}
 	pv_buf_release(&b);
 	wb_status(wb, 1, "%s", e->msg);
@@ -169,13 +164,58 @@ static void catch_signals(void)
 	sigaction(SIGTERM, &sa, NULL);
 }
 
-static void welcome(pv_wb *wb, int recover)
+/* The sources of the command line (pave -i FILE -c TEXT), run here as
+ * if typed, so what they print is in the log and what they made is in
+ * the journal: a file as `source FILE`, a text line by line.  A failure
+ * stops the rest, unless -k. */
+static void run_sources(pv_wb *wb, const char **kinds, const char **args,
+			int nsrc)
+{
+	pv_buf l;
+	int i;
+	pv_buf_init(&l);
+	for (i = 0; i < nsrc && !wb->quit && !wb->c->quit; i++) {
+		int before = wb->c->nfail;
+		const char *p = args[i];
+		if (kinds[i][0] == 's') {
+			pv_buf_reset(&l);
+			pv_buf_puts(&l, "source ");
+			if (strcspn(p, " \t\";#\\") == strlen(p) && p[0]) {
+				pv_buf_puts(&l, p);
+			} else { /* quoted: blanks, ; # " and \ in the name */
+				pv_buf_putc(&l, '"');
+				for (; *p; p++) {
+					if (*p == '"' || *p == '\\')
+						pv_buf_putc(&l, '\\');
+					pv_buf_putc(&l, *p);
+				}
+				pv_buf_putc(&l, '"');
+			}
+			wb_run(wb, l.s);
+		} else {
+			while (*p && !wb->quit && !wb->c->quit) {
+				size_t n = strcspn(p, "\n");
+				pv_buf_reset(&l);
+				pv_buf_put(&l, p, n);
+				wb_run(wb, l.s ? l.s : "");
+				p += n + (p[n] ? 1 : 0);
+			}
+		}
+		if (wb->c->nfail > before && !wb->c->keep_going)
+			break;
+	}
+	pv_buf_release(&l);
+}
+
+static void welcome(pv_wb *wb, int recover, const char **kinds,
+		    const char **args, int nsrc)
 {
 	char m[1400];
 	pv_err e;
 	int n = snprintf(m, sizeof m, "pave %s workbench: type a command "
 			 "(help lists them), F1 for the keys", PACKAGE_VERSION);
 	wb_log_add(wb, WB_LOG_NOTE, m, (size_t)n);
+	run_sources(wb, kinds, args, nsrc);
 	if (recover) {
 		pv_err_clear(&e);
 		if (pv_ui_recover(wb->sess, replay, wb, &e) < 0) {
@@ -189,6 +229,57 @@ static void welcome(pv_wb *wb, int recover)
 	wb_log_add(wb, WB_LOG_NOTE, m, (size_t)n);
 	if (!wb->msg[0])
 		wb_status(wb, 0, "%s", m);
+}
+
+/* The key bindings: the defaults, then the user's file when there is
+ * one; an error in it is reported like a script's, and the file is not
+ * used. */
+static pv_status read_text(const char *path, pv_buf *b, pv_err *e)
+{
+	FILE *f;
+	pv_lines r;
+	int got;
+	if (pv_file_open(path, &f, e) != PV_OK)
+		return e->code;
+	pv_lines_init(&r, f, path);
+	while ((got = pv_lines_next(&r, e)) == 1) {
+		pv_buf_puts(b, r.s);
+		pv_buf_putc(b, '\n');
+	}
+	pv_lines_release(&r);
+	fclose(f);
+	return got < 0 ? e->code : PV_OK;
+}
+
+static void read_keys(pv_wb *wb)
+{
+	char path[1100], line[512];
+	pv_buf text;
+	pv_err e;
+	wb->keys = wb_keys_defaults();
+	if (!wb->keys) {
+		wb_status(wb, 1, "out of memory reading the key bindings");
+		return;
+	}
+	if (wb_keys_user_path(path, sizeof path) != 0 ||
+	    access(path, F_OK) != 0)
+		return;
+	pv_buf_init(&text);
+	pv_err_clear(&e);
+	if (read_text(path, &text, &e) != PV_OK) {
+		wb_report(wb, &e, NULL);
+	} else if (wb_keys_read(wb->keys, path, text.s ? text.s : "", line,
+				sizeof line, &e) != PV_OK) {
+		wb_report(wb, &e, line);
+		snprintf(line, sizeof line, "%.400s: not used (the defaults "
+			 "are in force)", path);
+		wb_log_add(wb, WB_LOG_NOTE, line, strlen(line));
+	} else {
+		size_t n = strlen(wb->keys->from);
+		snprintf(wb->keys->from + n, sizeof wb->keys->from - n,
+			 ", then %s", path);
+	}
+	pv_buf_release(&text);
 }
 
 /* Objects made before the workbench opened (pave -i FILE): plot the
@@ -208,10 +299,10 @@ static void show_existing(pv_wb *wb)
 static void loop(pv_wb *wb)
 {
 	while (!wb->quit && !wb->c->quit && !got_signal) {
-		int ch;
+		int ch, r;
 		wb_draw(wb);
 		refresh();
-		ch = wgetch(stdscr);
+		ch = wb_key_get();
 		if (ch == ERR)
 			continue;
 		if (ch == KEY_RESIZE) {
@@ -219,16 +310,21 @@ static void loop(pv_wb *wb)
 			wb->plot_dirty = 1;
 			continue;
 		}
-		if (wb->small && ch != KEY_F(10)) {
-			wb_cmd_key(wb, ch);
-			continue;
+		r = wb_key(wb, ch);
+		while ((r & WB_RUN) && wb->run) { /* handed up: run it here */
+			char *line = wb->run;
+			wb->run = NULL;
+			wb_run(wb, line);
+			free(line);
+			r = (r & WB_QUIT) | wb_cmd_resume(wb);
 		}
-		if (wb_key(wb, ch) & WB_QUIT)
+		if (r & WB_QUIT)
 			break;
 	}
 }
 
-int pv_ui_run(pv_ctx *c, int recover)
+int pv_ui_run(pv_ctx *c, int recover, const char **kinds, const char **args,
+	      int nsrc)
 {
 	pv_wb wb;
 	pv_uisess s;
@@ -266,8 +362,9 @@ int pv_ui_run(pv_ctx *c, int recover)
 	wb.sess = &s;
 	wb_layout(&wb, COLS, LINES);
 	wb_cmd_init(&wb);
+	read_keys(&wb);
 	show_existing(&wb);
-	welcome(&wb, recover);
+	welcome(&wb, recover, kinds, args, nsrc);
 
 	loop(&wb);
 
@@ -280,6 +377,8 @@ int pv_ui_run(pv_ctx *c, int recover)
 	c->user = ouser;
 	c->file = ofile;
 	wb_form_close(&wb);
+	wb_keys_free(wb.keys);
+	free(wb.run);
 	wb_log_free(&wb);
 	pv_canvas_free(wb.cv);
 	pv_buf_release(&wb.helptext);

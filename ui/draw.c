@@ -1,9 +1,9 @@
-/* pane.c - drawing helpers shared by the panes (boxes, clipped text,
- * attributes for canvas cells) and the drawing of the whole screen.  All
- * drawing goes to stdscr; curses sends only what changed. */
+/* draw.c - the drawing primitives every pane uses: boxes, clipped text,
+ * attributes for canvas cells, a canvas copied into a box.  All drawing
+ * goes to stdscr; curses sends only what changed. */
 #include <string.h>
 
-#include "wb.h"
+#include "draw.h"
 
 /* Colour pairs: 1..6 the plot's series, 7 the band, 8 errors. */
 enum { PAIR_BAND = 7, PAIR_ERR = 8 };
@@ -87,40 +87,4 @@ void wb_canvas_show(const pv_wb *wb, const wb_rect *r, const pv_canvas *cv)
 					(chtype)(unsigned char)ch |
 						(chtype)wb_attr(wb, pv_canvas_attr(cv, x, y)));
 		}
-}
-
-static void draw_small(pv_wb *wb)
-{
-	char m[128];
-	int n = snprintf(m, sizeof m, "pave needs %dx%d (this is %dx%d)",
-			 WB_MINW, WB_MINH, wb->W, wb->H);
-	int y = (wb->H - 1) / 2, x = (wb->W - n) / 2;
-	if (x < 0)
-		x = 0;
-	if (wb->H < 2)
-		return;
-	mvaddnstr(y, x, m, wb->W);
-	if (y + 1 < wb->H - 1)
-		mvaddnstr(y + 1, x, "enlarge the window", wb->W - x);
-}
-
-void wb_draw(pv_wb *wb)
-{
-	erase();
-	if (wb->small) {
-		draw_small(wb);
-	} else if (wb->help) {
-		wb_help_draw(wb);
-		wb_status_draw(wb);
-	} else if (wb->form) {
-		wb_form_draw(wb); /* preview, parameters, derived values */
-		wb_status_draw(wb);
-	} else {
-		wb_plot_draw(wb);
-		wb_objects_draw(wb);
-		wb_inspect_draw(wb);
-		wb_log_draw(wb);
-		wb_status_draw(wb);
-	}
-	wb_cmd_draw(wb);
 }
