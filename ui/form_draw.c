@@ -18,9 +18,8 @@ static void recompute(wb_form *f)
 	f->dirty = 0;
 }
 
-static void draw_preview(pv_wb *wb, wb_form *f)
+static void draw_preview(pv_wb *wb, wb_form *f, const wb_rect *r)
 {
-	const wb_rect *r = &wb->r[WB_PLOT];
 	int w = r->w - 2, h = r->h - 2;
 	pv_plot pl;
 	pv_err e;
@@ -69,12 +68,10 @@ static void row_text(const wb_form *f, int row, char *buf, size_t n)
 	}
 }
 
-static void draw_rows(pv_wb *wb, wb_form *f)
+static void draw_rows(wb_form *f, wb_rect r)
 {
-	wb_rect r = wb->r[WB_OBJECTS];
 	int rows, i;
 	char t[120], line[160];
-	r.h += wb->r[WB_INSPECT].h;
 	snprintf(t, sizeof t, "Edit %s (%s)", f->name,
 		 pv_vmodel_name(f->v.model));
 	wb_box(&r, t, 1);
@@ -103,6 +100,7 @@ static void draw_rows(pv_wb *wb, wb_form *f)
 typedef struct packer {
 	const wb_rect *r;
 	int w, row, x;
+	int dry;                 /* only count the rows */
 } packer;
 
 static void item(packer *k, const char *s)
@@ -114,7 +112,7 @@ static void item(packer *k, const char *s)
 	} else if (k->x > 0) {
 		k->x += 2;
 	}
-	if (k->row < k->r->h - 2)
+	if (!k->dry && k->row < k->r->h - 2)
 		mvaddnstr(k->r->y + 1 + k->row, k->r->x + 1 + k->x, s,
 			  k->w - k->x);
 	k->x += n;
@@ -138,14 +136,16 @@ static void val(packer *k, const char *name, double v, const char *unit,
 	item(k, b);
 }
 
-static void draw_values(pv_wb *wb, wb_form *f)
+/* The derived values, the modes, the statement Esc records and the peak,
+ * in the box r; returns the rows they take (dry: only counts them). */
+static int draw_values(wb_form *f, const wb_rect *r, int dry)
 {
-	const wb_rect *r = &wb->r[WB_LOG];
 	const pv_vderived *d = &f->pv.d;
-	packer k = {r, r->w - 2, 0, 0};
+	packer k = {r, r->w - 2, 0, 0, dry};
 	char stmt[2048], b[160];
 	int i;
-	wb_box(r, "Derived values (eqs 3.3.2-3.3.5) and modes", 0);
+	if (!dry)
+		wb_box(r, "Derived values (eqs 3.3.2-3.3.5) and modes", 0);
 	item(&k, "front:");
 	val(&k, "fn_body", d->fn_body, "Hz", 4);
 	val(&k, "zeta_body", d->zeta_body, "", 3);
@@ -179,18 +179,37 @@ static void draw_values(pv_wb *wb, wb_form *f)
 		snprintf(b, sizeof b, "peak |T|^2 %.4g %s at %.4g Hz", f->pv.peak,
 			 f->pv.unit, f->pv.f_peak);
 		item(&k, b);
+		newline(&k);
 	}
+	return k.row;
 }
 
 void wb_form_draw(pv_wb *wb)
 {
 	wb_form *f = wb->form;
 	int row;
+	wb_rect top, side, low;
+	int need, logh;
 	if (f->dirty)
 		recompute(f);
-	draw_preview(wb, f);
-	draw_rows(wb, f);
-	draw_values(wb, f);
+	/* the values get the rows they need (at 80x24 more than the log's),
+	 * while the preview and the parameters keep 8 */
+	low = wb->r[WB_LOG];
+	need = draw_values(f, &low, 1) + 2;
+	logh = low.h;
+	if (need > logh)
+		logh = need < low.y + low.h - 8 ? need : low.y + low.h - 8;
+	if (logh < low.h)
+		logh = low.h;
+	top = wb->r[WB_PLOT];
+	top.h = low.y + low.h - logh;
+	side = wb->r[WB_OBJECTS];
+	side.h = top.h;
+	low.y = top.h;
+	low.h = logh;
+	draw_preview(wb, f, &top);
+	draw_rows(f, side);
+	draw_values(f, &low, 0);
 	row = f->rows[f->cur];
 	if (!wb->msg_err && row >= 0)
 		wb_status(wb, 0, "%s: %s", pv_vparam_name(row),

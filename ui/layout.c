@@ -11,8 +11,9 @@
  *   command line
  *
  * The log takes 3/10 of the rows (at least 4), the right column 32% of
- * the width (24 to 60 columns); the plot gets the rest, so it grows with
- * the terminal.  Below WB_MINW x WB_MINH only the command line is placed
+ * the width (24 to 60 columns), but 30 columns or 40% when that is less
+ * (so at 80x24 the object list shows row counts and the inspector
+ * values); the plot gets the rest, so it grows with the terminal.  Below WB_MINW x WB_MINH only the command line is placed
  * and a message replaces the panes. */
 #include <string.h>
 
@@ -45,6 +46,8 @@ void wb_layout(pv_wb *wb, int W, int H)
 		logh = 4;
 	toph = avail - logh;
 	side = W * 32 / 100;
+	if (side < 30 && side < W * 40 / 100) /* 80x24 first: values in view */
+		side = W * 40 / 100 < 30 ? W * 40 / 100 : 30;
 	if (side < 24)
 		side = 24;
 	if (side > 60)

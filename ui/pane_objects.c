@@ -37,7 +37,7 @@ void wb_objects_follow(pv_wb *wb, const char *name)
 void wb_objects_draw(pv_wb *wb)
 {
 	const wb_rect *r = &wb->r[WB_OBJECTS];
-	int n = count(wb), rows = r->h - 2, first = 0, i;
+	int n = count(wb), rows = r->h - 2, first = 0, i, narrow = 0, wn = 1, wk = 1;
 	char line[256];
 	clamp_sel(wb);
 	wb_box(r, "Objects", wb->focus == WB_FOCUS_OBJECTS);
@@ -49,16 +49,68 @@ void wb_objects_draw(pv_wb *wb)
 	}
 	if (wb->sel >= rows)
 		first = wb->sel - rows + 1;
+	/* names in 10 columns and kinds in 8 when the rows still fit (wide
+	 * screens); else columns as wide as the longest shown, so the row
+	 * counts stay in view at 80x24 */
+	for (i = first; i < n && i - first < rows; i++) {
+		const char *nm;
+		const pv_obj *o = pv_ws_at(wb->c->ws, i, &nm);
+		int ln = (int)strlen(nm), lk = (int)strlen(pv_kind_name(o->kind));
+		int wide = snprintf(line, sizeof line, "%c%-10s %-8s %zu", ' ', nm,
+				    pv_kind_name(o->kind), o->nrows);
+		if (wide > r->w - 2)
+			narrow = 1;
+		wn = ln > wn ? ln : wn;
+		wk = lk > wk ? lk : wk;
+	}
+	if (!narrow)
+		wn = 10, wk = 8;
 	for (i = first; i < n && i - first < rows; i++) {
 		const char *nm;
 		const pv_obj *o = pv_ws_at(wb->c->ws, i, &nm);
 		int a = A_NORMAL;
-		snprintf(line, sizeof line, "%c%-10s %-8s %zu", i == wb->sel ? '>' : ' ',
-			 nm, pv_kind_name(o->kind), o->nrows);
+		snprintf(line, sizeof line, "%c%-*s %-*s %zu", i == wb->sel ? '>' : ' ',
+			 wn, nm, wk, pv_kind_name(o->kind), o->nrows);
 		if (i == wb->sel)
 			a = wb->focus == WB_FOCUS_OBJECTS ? A_REVERSE : A_BOLD;
 		wb_text(r, i - first, line, a);
 	}
+}
+
+/* A field line of `info` ("  rms                    0.653928 m/s2"):
+ * the name's length and where the value starts; 0 for other lines. */
+static int field(const char *p, int len, int *nlen, int *vat)
+{
+	int i = 2, j;
+	if (len < 4 || p[0] != ' ' || p[1] != ' ' || p[2] == ' ')
+		return 0;
+	while (i < len && p[i] != ' ')
+		i++;
+	for (j = i; j < len && p[j] == ' '; j++)
+		;
+	if (j - i < 2 || j >= len)
+		return 0;
+	*nlen = i - 2;
+	*vat = j;
+	return 1;
+}
+
+/* The width to pad field names to, when info's own alignment would cut
+ * a field line at width w (the values go next to the names then); 0 to
+ * keep info's alignment. */
+static int field_width(const char *s, int w)
+{
+	int cut = 0, max = 0, nlen, vat;
+	while (*s) {
+		const char *nl = strchr(s, '\n');
+		int len = nl ? (int)(nl - s) : (int)strlen(s);
+		if (field(s, len, &nlen, &vat)) {
+			cut |= len > w;
+			max = nlen > max ? nlen : max;
+		}
+		s += len + (nl ? 1 : 0);
+	}
+	return cut ? max : 0;
 }
 
 void wb_inspect_draw(pv_wb *wb)
@@ -69,7 +121,7 @@ void wb_inspect_draw(pv_wb *wb)
 	pv_buf *b = &wb->insp;
 	char t[96];
 	const char *p;
-	int row = 0, skip;
+	int row = 0, skip, name_w;
 	clamp_sel(wb);
 	o = count(wb) ? pv_ws_at(wb->c->ws, wb->sel, &nm) : NULL;
 	snprintf(t, sizeof t, "Inspector%s%s", nm ? ": " : "", nm ? nm : "");
@@ -79,11 +131,19 @@ void wb_inspect_draw(pv_wb *wb)
 	pv_buf_reset(b);
 	pv_obj_info(o, nm, b, wb->c->set.digits);
 	skip = wb->insp_scroll;
+	name_w = field_width(b->s ? b->s : "", r->w - 2);
 	for (p = b->s ? b->s : ""; *p && row < r->h - 2;) {
 		const char *nl = strchr(p, '\n');
-		int len = nl ? (int)(nl - p) : (int)strlen(p);
+		int len = nl ? (int)(nl - p) : (int)strlen(p), nlen, vat;
 		char line[512];
-		snprintf(line, sizeof line, "%.*s", len < 511 ? len : 511, p);
+		if (name_w > 0 && field(p, len, &nlen, &vat)) {
+			/* aligned when it fits, else the value just after */
+			int pad = 3 + name_w + len - vat <= r->w - 2 ? name_w : nlen;
+			snprintf(line, sizeof line, "  %-*.*s %.*s", pad, nlen,
+				 p + 2, len - vat < 400 ? len - vat : 400, p + vat);
+		}
+		else
+			snprintf(line, sizeof line, "%.*s", len < 511 ? len : 511, p);
 		if (skip > 0)
 			skip--;
 		else
