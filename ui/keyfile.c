@@ -149,9 +149,9 @@ static void list_actions(int ctx, char *buf, size_t n)
 				 buf[0] ? ", " : "", wb_action_name(a));
 }
 
-static const char key_names[] = "F1..F12, Tab, S-Tab, Esc, Enter, Space, "
-	"Backspace, Up, Down, Left, Right, Home, End, PgUp, PgDn, Ins, Del, "
-	"C-x, M-x or one character";
+static const char key_names[] = "F1..F12, a named key (Tab, S-Tab, Esc, "
+	"Enter, Space, Backspace, Up, Down, Left, Right, Home, End, PgUp, PgDn, "
+	"Ins, Del), C-x, M-x or one character";
 
 /* One line of a keys file into km (bindings appended). */
 static pv_status one_line(wb_keymap *km, const char *line, pv_err *e)

@@ -164,6 +164,58 @@ static void catch_signals(void)
 	sigaction(SIGTERM, &sa, NULL);
 }
 
+/* A whole text file, lines ended by newlines (textfile.h's checks). */
+static pv_status read_text(const char *path, pv_buf *b, pv_err *e)
+{
+	FILE *f;
+	pv_lines r;
+	int got;
+	if (pv_file_open(path, &f, e) != PV_OK)
+		return e->code;
+	pv_lines_init(&r, f, path);
+	while ((got = pv_lines_next(&r, e)) == 1) {
+		pv_buf_puts(b, r.s);
+		pv_buf_putc(b, '\n');
+	}
+	pv_lines_release(&r);
+	fclose(f);
+	return got < 0 ? e->code : PV_OK;
+}
+
+/* The key bindings: the defaults, then the user's file when there is
+ * one; an error in it is reported like a script's, and the file is not
+ * used. */
+static void read_keys(pv_wb *wb)
+{
+	char path[1100], line[512];
+	pv_buf text;
+	pv_err e;
+	wb->keys = wb_keys_defaults();
+	if (!wb->keys) {
+		wb_status(wb, 1, "out of memory reading the key bindings");
+		return;
+	}
+	if (wb_keys_user_path(path, sizeof path) != 0 ||
+	    access(path, F_OK) != 0)
+		return;
+	pv_buf_init(&text);
+	pv_err_clear(&e);
+	if (read_text(path, &text, &e) != PV_OK) {
+		wb_report(wb, &e, NULL);
+	} else if (wb_keys_read(wb->keys, path, text.s ? text.s : "", line,
+				sizeof line, &e) != PV_OK) {
+		wb_report(wb, &e, line);
+		snprintf(line, sizeof line, "%.400s: not used (the defaults "
+			 "are in force)", path);
+		wb_log_add(wb, WB_LOG_NOTE, line, strlen(line));
+	} else {
+		size_t n = strlen(wb->keys->from);
+		snprintf(wb->keys->from + n, sizeof wb->keys->from - n,
+			 ", then %s", path);
+	}
+	pv_buf_release(&text);
+}
+
 /* The sources of the command line (pave -i FILE -c TEXT), run here as
  * if typed, so what they print is in the log and what they made is in
  * the journal: a file as `source FILE`, a text line by line.  A failure
@@ -215,6 +267,7 @@ static void welcome(pv_wb *wb, int recover, const char **kinds,
 	int n = snprintf(m, sizeof m, "pave %s workbench: type a command "
 			 "(help lists them), F1 for the keys", PACKAGE_VERSION);
 	wb_log_add(wb, WB_LOG_NOTE, m, (size_t)n);
+	read_keys(wb);
 	run_sources(wb, kinds, args, nsrc);
 	if (recover) {
 		pv_err_clear(&e);
@@ -229,57 +282,6 @@ static void welcome(pv_wb *wb, int recover, const char **kinds,
 	wb_log_add(wb, WB_LOG_NOTE, m, (size_t)n);
 	if (!wb->msg[0])
 		wb_status(wb, 0, "%s", m);
-}
-
-/* The key bindings: the defaults, then the user's file when there is
- * one; an error in it is reported like a script's, and the file is not
- * used. */
-static pv_status read_text(const char *path, pv_buf *b, pv_err *e)
-{
-	FILE *f;
-	pv_lines r;
-	int got;
-	if (pv_file_open(path, &f, e) != PV_OK)
-		return e->code;
-	pv_lines_init(&r, f, path);
-	while ((got = pv_lines_next(&r, e)) == 1) {
-		pv_buf_puts(b, r.s);
-		pv_buf_putc(b, '\n');
-	}
-	pv_lines_release(&r);
-	fclose(f);
-	return got < 0 ? e->code : PV_OK;
-}
-
-static void read_keys(pv_wb *wb)
-{
-	char path[1100], line[512];
-	pv_buf text;
-	pv_err e;
-	wb->keys = wb_keys_defaults();
-	if (!wb->keys) {
-		wb_status(wb, 1, "out of memory reading the key bindings");
-		return;
-	}
-	if (wb_keys_user_path(path, sizeof path) != 0 ||
-	    access(path, F_OK) != 0)
-		return;
-	pv_buf_init(&text);
-	pv_err_clear(&e);
-	if (read_text(path, &text, &e) != PV_OK) {
-		wb_report(wb, &e, NULL);
-	} else if (wb_keys_read(wb->keys, path, text.s ? text.s : "", line,
-				sizeof line, &e) != PV_OK) {
-		wb_report(wb, &e, line);
-		snprintf(line, sizeof line, "%.400s: not used (the defaults "
-			 "are in force)", path);
-		wb_log_add(wb, WB_LOG_NOTE, line, strlen(line));
-	} else {
-		size_t n = strlen(wb->keys->from);
-		snprintf(wb->keys->from + n, sizeof wb->keys->from - n,
-			 ", then %s", path);
-	}
-	pv_buf_release(&text);
 }
 
 /* Objects made before the workbench opened (pave -i FILE): plot the
@@ -362,7 +364,6 @@ int pv_ui_run(pv_ctx *c, int recover, const char **kinds, const char **args,
 	wb.sess = &s;
 	wb_layout(&wb, COLS, LINES);
 	wb_cmd_init(&wb);
-	read_keys(&wb);
 	show_existing(&wb);
 	welcome(&wb, recover, kinds, args, nsrc);
 

@@ -1,0 +1,35 @@
+#!/bin/sh
+# small.sh - the workbench at 80x24 (the SSH default), laid out for it:
+# the object list shows each object's row count, the inspector its
+# fields' values with their units (R.rms of the demo is 0.653928 m/s2, as
+# `print R.rms` says), and the vehicle form its derived values, the
+# statement Esc records (its last line) and the peak.
+. "$top_srcdir/tests/tmux/lib.sh"
+start s 80 24
+ready s
+type_line s "source scripts/demo.pave"
+wait_for s "Inspector: R" 30 > /dev/null
+screen s | grep -q "D  *profile  *17001 *x" && screen s | grep -q ">R  *response  *2048 *x" \
+	&& ok "80x24: the object list shows the row counts" || not_ok "row counts"
+screen s | grep -q "x  rms  *0.653928 m/s2 *x" && screen s | grep -q "x  f2  *100 Hz *x" \
+	&& ok "80x24: the inspector shows values with units" || not_ok "inspector values"
+type_line s "print R.rms"
+wait_for s "0.65392829" 3 && ok "the value is R.rms" || not_ok "print"
+keys s Tab Tab Up
+wait_for s "Inspector: V" 3 > /dev/null
+screen s | grep -q "x  m  *475 kg *x" && ok "80x24: a vehicle's parameters" || not_ok "vehicle inspector"
+keys s NPage; keys s NPage
+wait_for s "k1  *17800 N/m *x" 3 && ok "PgDn in the object list scrolls the inspector" || not_ok "inspector scroll"
+keys s Escape
+type_line s "edit V"
+wait_for s "Edit V (half)" 3 > /dev/null
+screen s | grep -q "modes:  *1.426 Hz zeta 0.209 (z)" && ok "80x24 form: the modes" || not_ok "modes"
+screen s | grep -q "Esc records:  *(no change)" && ok "80x24 form: its Esc records line" || not_ok "Esc records"
+screen s | grep -q "peak |T|^2 2.738e+05" && ok "80x24 form: and its last line, the peak" || not_ok "peak"
+keys s Down Down Down Down Down Down +
+wait_for s "Esc records:  edit V k1=18690N/m" 3 && ok "80x24 form: the statement follows the change" || not_ok "statement"
+keys s Escape
+wait_for s "> edit V k1=18690N/m" 3 && ok "and Esc runs it" || not_ok "edit run"
+keys s F1
+wait_for s "Keys:" 3 && screen s | grep -q "Tab  *the next pane" && ok "80x24: F1 lists the keys" || not_ok "help"
+done_testing
