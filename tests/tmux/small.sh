@@ -19,7 +19,7 @@ keys s Tab Tab Up
 wait_for s "Inspector: V" 3 > /dev/null
 screen s | grep -q "x  m  *475 kg *x" && ok "80x24: a vehicle's parameters" || not_ok "vehicle inspector"
 keys s NPage; keys s NPage
-wait_for s "k1  *17800 N/m *x" 3 && ok "PgDn in the object list scrolls the inspector" || not_ok "inspector scroll"
+sleep 0.3; screen s | grep -q "k1  *17800 N/m *x" && ok "PgDn in the object list scrolls the inspector" || not_ok "inspector scroll"
 keys s Escape
 type_line s "edit V"
 wait_for s "Edit V (half)" 3 > /dev/null
