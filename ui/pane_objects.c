@@ -95,22 +95,29 @@ static int field(const char *p, int len, int *nlen, int *vat)
 	return 1;
 }
 
-/* The width to pad field names to, when info's own alignment would cut
- * a field line at width w (the values go next to the names then); 0 to
- * keep info's alignment. */
+/* Columns a value gets at least in info's own alignment; with fewer
+ * (80x24) the values move next to their names.  (At 100 columns the
+ * inspector keeps info's alignment, as the golden screens of tests/tui
+ * show it.) */
+#define VALUE_ROOM 5
+
+/* The width to pad field names to, when info's own alignment would leave
+ * the values fewer than VALUE_ROOM columns at width w; 0 to keep info's
+ * alignment. */
 static int field_width(const char *s, int w)
 {
-	int cut = 0, max = 0, nlen, vat;
+	int cut = 0, max = 0, nlen, vat, at = 0;
 	while (*s) {
 		const char *nl = strchr(s, '\n');
 		int len = nl ? (int)(nl - s) : (int)strlen(s);
 		if (field(s, len, &nlen, &vat)) {
 			cut |= len > w;
 			max = nlen > max ? nlen : max;
+			at = vat > at ? vat : at;
 		}
 		s += len + (nl ? 1 : 0);
 	}
-	return cut ? max : 0;
+	return cut && w - at < VALUE_ROOM ? max : 0;
 }
 
 void wb_inspect_draw(pv_wb *wb)
