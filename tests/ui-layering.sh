@@ -85,7 +85,11 @@ fi
 
 # what the objects call: wb_ symbols defined per layer, used per layer
 : "${NM:=nm}"
-objs=$(ls "$top_builddir"/ui/libpaveui_a-*.o 2>/dev/null)
+# (objects of sources no longer in ui/, left by an older build, are not
+# the tree's)
+objs=$(for o in "$top_builddir"/ui/libpaveui_a-*.o; do
+	b=${o##*/libpaveui_a-}; [ -f "$top_srcdir/ui/${b%.o}.c" ] && echo "$o"
+done)
 [ -n "$objs" ] || { not_ok "no ui objects in $top_builddir/ui"; done_testing; exit 1; }
 for o in $objs; do
 	b=${o##*/libpaveui_a-}; b=${b%.o}.c
