@@ -105,15 +105,19 @@ calls() {
 }
 calls | sort > "$work/uses"
 sort "$work/defs" > "$work/defs.s"
-join "$work/uses" "$work/defs.s" | awk '$2 < $4 || ($2 == $4 && $2 == 4 && substr($3,1,4) != substr($5,1,4)) { print $3 " calls " $1 " of " $5 }' > "$work/upcalls"
+upcalls() {
+	join "$1" "$work/defs.s" | awk '$2 < $4 || ($2 == $4 && $2 == 4 && substr($3,1,4) != substr($5,1,4)) { print $3 " calls " $1 " of " $5 }'
+}
+upcalls "$work/uses" > "$work/upcalls"
 if [ -s "$work/upcalls" ]; then
 	not_ok "no object calls a higher layer: $(tr '\n' ';' < "$work/upcalls")"
 else
 	ok "no object calls a higher layer ($(wc -l < "$work/uses") calls of wb_ functions checked)"
 fi
-# and that check can fail: the loop does call the panes (a lower layer),
-# so reversing the ranks must find calls
-join "$work/uses" "$work/defs.s" | awk '$2 > $4' | grep -q . \
-	&& ok "the call check sees calls downward (so reversed it would fail)" \
-	|| not_ok "the call check found no calls at all"
+# and that check can fail: the log pane calling wb_draw (the loop's), as
+# cmdline.c once did, and the form calling the help screen
+{ cat "$work/uses"; echo "wb_draw 3 pane_log.c"; echo "wb_help_open 4 form.c"; } | sort > "$work/uses2"
+[ "$(upcalls "$work/uses2" | wc -l)" -eq 2 ] && upcalls "$work/uses2" | grep -q "pane_log.c calls wb_draw of screen.c" \
+	&& ok "the call check finds two planted calls upward (so it can fail)" \
+	|| not_ok "the call check missed a planted call: $(upcalls "$work/uses2" | tr '\n' ';')"
 done_testing

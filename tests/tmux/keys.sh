@@ -3,8 +3,8 @@
 # them, a user's ~/.config/pave/keys.pave that rebinds and unbinds keys
 # and binds one to a command line, $XDG_CONFIG_HOME/pave/keys.pave taking
 # the place of ~/.config, a bad line reported as FILE:LINE with a caret
-# (and the file then not used), and Alt keys reaching readline (M-b moves
-# a word back, M-. inserts the last word of the previous line).
+# (and the file then not used), and Alt keys reaching readline (M-b and
+# M-f move a word, M-. inserts the last word of the previous line).
 . "$top_srcdir/tests/tmux/lib.sh"
 
 # the defaults
@@ -19,8 +19,10 @@ type_line k "echo abc def"
 wait_for k "> echo abc def" > /dev/null
 keys k -l "echo one two"; keys k M-b; keys k -l "X"; keys k Enter
 wait_for k "> echo one Xtwo" 3 && ok "M-b reaches readline (a word back)" || not_ok "M-b: $(cmdline k)"
+keys k -l "echo ab cd"; keys k C-a; keys k M-f; keys k M-f; keys k -l "Z"; keys k Enter
+wait_for k "> echo abZ cd" 3 && ok "M-f reaches readline (a word forward; C-a to the start)" || not_ok "M-f: $(cmdline k)"
 keys k -l "echo "; keys k M-.; keys k Enter
-wait_for k "> echo Xtwo" 3 && ok "M-. reaches readline (the last word of the line before)" || not_ok "M-.: $(cmdline k)"
+wait_for k "> echo cd" 3 && ok "M-. reaches readline (the last word of the line before)" || not_ok "M-.: $(cmdline k)"
 keys k F10
 n=0; while [ ! -f "$work/k.status" ] && [ $n -lt 30 ]; do sleep 0.1; n=$((n + 1)); done
 [ -f "$work/k.status" ] && ok "F10 quits by default" || not_ok "F10"
