@@ -14,7 +14,7 @@ keys k F1
 wait_for k "Keys:" > /dev/null
 screen k | grep -q "(bindings read from the defaults, data/keys.pave)" && ok "F1 names where the bindings come from" || not_ok "from"
 screen k | grep -q "^x  F10  *quit" && screen k | grep -q "^x  C-l  *redraw the screen" && ok "F1 lists the default bindings" || not_ok "defaults"
-keys k Escape
+keys k Escape; sleep 0.2 # (Esc then a key at once is Alt-key)
 type_line k "echo abc def"
 wait_for k "> echo abc def" > /dev/null
 keys k -l "echo one two"; keys k M-b; keys k -l "X"; keys k Enter
@@ -48,7 +48,7 @@ wait_for u "Keys:" > /dev/null
 screen u | grep -q "then $work/home/.config/pave/keys.pave" && ok "F1 names the user's file" || not_ok "from user"
 screen u | grep -q "^x  F2  *quit" && screen u | grep -q "^x  F5  *run echo hello from F5" && ok "F1 lists the bindings in force" || not_ok "list"
 screen u | grep -q "^x  F10 " && not_ok "F1 lists F10" || ok "and not the unbound F10"
-keys u Escape
+keys u Escape; sleep 0.2
 keys u F2
 n=0; while [ ! -f "$work/u.status" ] && [ $n -lt 30 ]; do sleep 0.1; n=$((n + 1)); done
 [ -f "$work/u.status" ] && ok "F2 quits" || not_ok "F2"

@@ -14,7 +14,7 @@ session() {
 	type_line "$1" "st = stats B"
 	type_line "$1" "plot B title=bump"
 	type_line "$1" "help plot"
-	keys "$1" F1; sleep 0.2; keys "$1" Escape
+	keys "$1" F1; sleep 0.2; keys "$1" Escape; sleep 0.2 # (Esc then a key at once is Alt-key)
 	type_line "$1" "bogus"
 	wait_for "$1" "unknown command" > /dev/null
 	type_line "$1" "quit"
