@@ -1,6 +1,6 @@
 /* loop.h - the top layer of the workbench: the whole screen (screen.c),
  * its text dump (screendump.c), the running of a line (run.c) and the
- * event loop (loop.c, whose entry is pv_ui_run() of ui.h).  Internal to
+ * event loop (ui.c, whose entry is pv_ui_run() of ui.h).  Internal to
  * ui/. */
 #ifndef PV_LOOP_H
 #define PV_LOOP_H

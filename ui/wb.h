@@ -12,7 +12,7 @@
  *   help.h   the help screen (help.c)
  *   keys.h   the key table: bindings read from keys.pave, dispatch and
  *            the help's key list from the same table (keys.c, keyfile.c)
- *   loop.h   the screen, the running of lines, the event loop (loop.c,
+ *   loop.h   the screen, the running of lines, the event loop (ui.c,
  *            run.c, screen.c, screendump.c)
  * A layer hands a result up (a flag, wb->run) instead of calling up.
  *

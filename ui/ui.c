@@ -1,4 +1,4 @@
-/* loop.c - the curses workbench: start-up and shut-down of curses, the
+/* ui.c - the curses workbench: start-up and shut-down of curses, the
  * key bindings read, and the one event loop (the running of a line is
  * run.c's).  KEY_RESIZE (curses' answer to SIGWINCH) lays the panes out
  * again; SIGHUP and SIGTERM end the loop cleanly (the journal is already
