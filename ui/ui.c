@@ -1,137 +1,24 @@
 /* ui.c - the curses workbench: start-up and shut-down of curses, the
- * front-end hooks the interpreter calls (text, errors, plots, screen
- * dumps), the running of typed lines, and the one event loop.  KEY_RESIZE
- * (curses' answer to SIGWINCH) lays the panes out again; SIGHUP and
- * SIGTERM end the loop cleanly (the journal is already on disk).
- *
- * Nothing is computed here: a typed line goes to pv_run_line(), the same
- * entry point scripts use, and the newest object with columns is plotted
- * by the core's plot engine into the plot pane. */
+ * key bindings read, and the one event loop (the running of a line is
+ * run.c's).  KEY_RESIZE (curses' answer to SIGWINCH) lays the panes out
+ * again; SIGHUP and SIGTERM end the loop cleanly (the journal is already
+ * on disk).  A line handed up by the command line or the form (WB_RUN)
+ * is run here, so everything typed goes the same way. */
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "config.h"
-#include "shell/session.h"
-#include "wb.h"
-
-#define TYPED "<workbench>"   /* c->file of typed lines */
+#include "base/textfile.h"
+#include "loop.h"
 
 static volatile sig_atomic_t got_signal;
 
 static void on_signal(int sig)
 {
 	got_signal = sig;
-}
-
-static void wb_write(void *u, const char *text, size_t n)
-{
-	wb_log_add(u, WB_LOG_TEXT, text, n);
-}
-
-static void wb_report(void *u, const pv_err *e, const char *line)
-{
-	pv_wb *wb = u;
-	pv_buf b;
-	int typed = strcmp(e->file, TYPED) == 0, i;
-	pv_buf_init(&b);
-	if (typed)
-		pv_buf_printf(&b, "error: %s", e->msg);
-	else if (e->line > 0)
-		pv_buf_printf(&b, "%s:%d: error: %s", e->file, e->line, e->msg);
-	else
-		pv_buf_printf(&b, "%s: error: %s", e->file, e->msg);
-	wb_log_add(wb, WB_LOG_ERROR, b.s, b.len);
-	pv_buf_reset(&b);
-	if (line && e->col > 0 && (size_t)e->col <= strlen(line) + 1) {
-		/* the caret under the echoed line ("> " + line), or under the
-		 * line of the script quoted */
-		if (!typed) {
-			pv_buf_printf(&b, "  %s", line);
-			wb_log_add(wb, WB_LOG_TEXT, b.s, b.len);
-			pv_buf_reset(&b);
-		}
-		pv_buf_puts(&b, "  ");
-		for (i = 1; i < e->col; i++)
-			pv_buf_putc(&b, ' ');
-		pv_buf_putc(&b, '^');
-		for (i = 1; i < e->width; i++)
-			pv_buf_putc(&b, '~');
-		wb_log_add(wb, WB_LOG_ERROR, b.s, b.len);
-	}
-	pv_buf_release(&b);
-	wb_status(wb, 1, "%s", e->msg);
-}
-
-static pv_status fe_show_plot(void *u, const pv_plotreq *rq, pv_err *e)
-{
-	pv_wb *wb = u;
-	(void)e;
-	wb_plot_show(wb, rq);
-	wb->plotted = 1;
-	return PV_OK;
-}
-
-/* What a line made so far: select the newest object and, unless `plot`
- * chose what to show, plot it. */
-static void follow_newest(pv_wb *wb)
-{
-	pv_ctx *c = wb->c;
-	const pv_obj *o;
-	if (!c->last[0])
-		return;
-	o = pv_ws_get(c->ws, c->last);
-	wb_objects_follow(wb, c->last);
-	if (o && !wb->plotted && pv_obj_plottable(o)) {
-		pv_plotreq rq;
-		pv_plotreq_one(&rq, c->last);
-		wb_plot_show(wb, &rq);
-	}
-}
-
-static pv_status fe_screendump(void *u, const char *path, pv_err *e)
-{
-	follow_newest(u);
-	return wb_screendump(u, path, e);
-}
-
-void wb_run(pv_wb *wb, const char *line)
-{
-	pv_ctx *c = wb->c;
-	char before[sizeof c->last];
-	const char *p = line;
-	pv_buf echo;
-	while (*p == ' ' || *p == '\t')
-		p++;
-	if (!*p)
-		return;
-	pv_buf_init(&echo);
-	pv_buf_printf(&echo, "> %s", line);
-	wb_log_add(wb, WB_LOG_ECHO, echo.s, echo.len);
-	pv_buf_release(&echo);
-	wb->msg[0] = '\0';
-	wb->msg_err = 0;
-	if (wb_form_wants(wb, line))
-		return;
-	/* c->last tells what this line made (cleared, then restored) */
-	memcpy(before, c->last, sizeof before);
-	c->last[0] = '\0';
-	wb->plotted = 0;
-	pv_run_line(c, line);
-	pv_journal_settle(wb->sess->journal, c);
-	if (c->last[0]) {
-		const pv_obj *o = pv_ws_get(c->ws, c->last);
-		follow_newest(wb);
-		if (o && !wb->msg_err)
-			wb_status(wb, 0, "%s: %s", c->last,
-				  o->desc ? o->desc : pv_kind_name(o->kind));
-	} else {
-		memcpy(c->last, before, sizeof before);
-	}
-	wb->plot_dirty = 1;
-	if (c->quit)
-		wb->quit = 1;
 }
 
 static void replay(void *u, const char *stmt)
@@ -169,13 +56,68 @@ static void catch_signals(void)
 	sigaction(SIGTERM, &sa, NULL);
 }
 
-static void welcome(pv_wb *wb, int recover)
+/* A whole text file, lines ended by newlines (textfile.h's checks). */
+static pv_status read_text(const char *path, pv_buf *b, pv_err *e)
+{
+	FILE *f;
+	pv_lines r;
+	int got;
+	if (pv_file_open(path, &f, e) != PV_OK)
+		return e->code;
+	pv_lines_init(&r, f, path);
+	while ((got = pv_lines_next(&r, e)) == 1) {
+		pv_buf_puts(b, r.s);
+		pv_buf_putc(b, '\n');
+	}
+	pv_lines_release(&r);
+	fclose(f);
+	return got < 0 ? e->code : PV_OK;
+}
+
+/* The key bindings: the defaults, then the user's file when there is
+ * one; an error in it is reported like a script's, and the file is not
+ * used. */
+static void read_keys(pv_wb *wb)
+{
+	char path[1100], line[512];
+	pv_buf text;
+	pv_err e;
+	wb->keys = wb_keys_defaults();
+	if (!wb->keys) {
+		wb_status(wb, 1, "out of memory reading the key bindings");
+		return;
+	}
+	if (wb_keys_user_path(path, sizeof path) != 0 ||
+	    access(path, F_OK) != 0)
+		return;
+	pv_buf_init(&text);
+	pv_err_clear(&e);
+	if (read_text(path, &text, &e) != PV_OK) {
+		wb_report(wb, &e, NULL);
+	} else if (wb_keys_read(wb->keys, path, text.s ? text.s : "", line,
+				sizeof line, &e) != PV_OK) {
+		wb_report(wb, &e, line);
+		snprintf(line, sizeof line, "%.400s: not used (the defaults "
+			 "are in force)", path);
+		wb_log_add(wb, WB_LOG_NOTE, line, strlen(line));
+	} else {
+		size_t n = strlen(wb->keys->from);
+		snprintf(wb->keys->from + n, sizeof wb->keys->from - n,
+			 ", then %s", path);
+	}
+	pv_buf_release(&text);
+}
+
+static void welcome(pv_wb *wb, int recover, const char **kinds,
+		    const char **args, int nsrc)
 {
 	char m[1400];
 	pv_err e;
 	int n = snprintf(m, sizeof m, "pave %s workbench: type a command "
 			 "(help lists them), F1 for the keys", PACKAGE_VERSION);
 	wb_log_add(wb, WB_LOG_NOTE, m, (size_t)n);
+	read_keys(wb);
+	wb_run_sources(wb, kinds, args, nsrc);
 	if (recover) {
 		pv_err_clear(&e);
 		if (pv_ui_recover(wb->sess, replay, wb, &e) < 0) {
@@ -208,10 +150,10 @@ static void show_existing(pv_wb *wb)
 static void loop(pv_wb *wb)
 {
 	while (!wb->quit && !wb->c->quit && !got_signal) {
-		int ch;
+		int ch, r;
 		wb_draw(wb);
 		refresh();
-		ch = wgetch(stdscr);
+		ch = wb_key_get();
 		if (ch == ERR)
 			continue;
 		if (ch == KEY_RESIZE) {
@@ -219,16 +161,21 @@ static void loop(pv_wb *wb)
 			wb->plot_dirty = 1;
 			continue;
 		}
-		if (wb->small && ch != KEY_F(10)) {
-			wb_cmd_key(wb, ch);
-			continue;
+		r = wb_key(wb, ch);
+		while ((r & WB_RUN) && wb->run) { /* handed up: run it here */
+			char *line = wb->run;
+			wb->run = NULL;
+			wb_run(wb, line);
+			free(line);
+			r = (r & WB_QUIT) | wb_cmd_resume(wb);
 		}
-		if (wb_key(wb, ch) & WB_QUIT)
+		if (r & WB_QUIT)
 			break;
 	}
 }
 
-int pv_ui_run(pv_ctx *c, int recover)
+int pv_ui_run(pv_ctx *c, int recover, const char **kinds, const char **args,
+	      int nsrc)
 {
 	pv_wb wb;
 	pv_uisess s;
@@ -254,20 +201,14 @@ int pv_ui_run(pv_ctx *c, int recover)
 	catch_signals();
 
 	pv_ui_sess_begin(&s, c);
-	s.fe.show_plot = fe_show_plot;
-	s.fe.screendump = fe_screendump;
-	s.fe.user = &wb;
-	pv_frontend_set(c, &s.fe);
-	c->write = wb_write;
-	c->report = wb_report;
-	c->user = &wb;
-	c->file = TYPED;
 	wb.c = c;
 	wb.sess = &s;
+	wb_run_attach(&wb, &s.fe);
+	pv_frontend_set(c, &s.fe);
 	wb_layout(&wb, COLS, LINES);
 	wb_cmd_init(&wb);
 	show_existing(&wb);
-	welcome(&wb, recover);
+	welcome(&wb, recover, kinds, args, nsrc);
 
 	loop(&wb);
 
@@ -280,6 +221,8 @@ int pv_ui_run(pv_ctx *c, int recover)
 	c->user = ouser;
 	c->file = ofile;
 	wb_form_close(&wb);
+	wb_keys_free(wb.keys);
+	free(wb.run);
 	wb_log_free(&wb);
 	pv_canvas_free(wb.cv);
 	pv_buf_release(&wb.helptext);
