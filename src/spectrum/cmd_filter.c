@@ -125,11 +125,25 @@ static pv_status make_design(const pv_stmt *s, int method, double dx,
 				   : design_martin(s, dx, d, e);
 }
 
+/* The lowest frequency the high-pass passes, recorded as n_pass so that
+ * psd and fit can start there: Martin's termination frequency (within
+ * max_dev above it); for the moving average of M samples, where the
+ * envelope 1/(M sin(pi n dx)) of its ripple falls to 0.1 (the Nyquist
+ * frequency when it never does). */
+static double pass_of(const design *d, double dx)
+{
+	double M = (double)(2 * d->k + 1);
+	if (d->method == M_MARTIN)
+		return d->ft;
+	return 10.0 / M >= 1.0 ? 0.5 / dx : asin(10.0 / M) / (PV_PI * dx);
+}
+
 static int design_fields(pv_obj *o, const design *d, double dx)
 {
 	int bad = pv_obj_set_field(o, "half", (double)d->k, "") |
 		  pv_obj_set_field(o, "weights", (double)(2 * d->k + 1), "");
 	bad |= pv_obj_set_field(o, "max_dev", d->maxdev, "");
+	bad |= pv_obj_set_field(o, "n_pass", pass_of(d, dx), "c/m");
 	if (d->method == M_AVERAGE)
 		return bad | pv_obj_set_field(o, "ma_length",
 					      (double)(2 * d->k + 1) * dx, "m");

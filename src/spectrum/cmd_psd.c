@@ -20,6 +20,12 @@ const pv_keyword pvc_psd_methods[] = {
 const pv_keyword pvc_windows[] = {
 	{"hann", PV_WIN_HANN}, {"hamming", PV_WIN_HAMMING},
 	{"rect", PV_WIN_RECT}, {NULL, 0}};
+const pv_keyword pvc_yesno[] = {{"yes", 1}, {"no", 0}, {NULL, 0}};
+const pv_keyword pvc_lagwins[] = {
+	{"parzen", PV_LAG_PARZEN}, {"hamming", PV_LAG_HAMMING}, {NULL, 0}};
+
+/* Below this many degrees of freedom an estimate carries a warning. */
+#define FEW_DOF 8.0
 
 /* A key that does not apply to the chosen method is an error, not
  * silently ignored. */
@@ -41,12 +47,27 @@ static size_t default_segment(size_t n)
 	return L < n ? L : n;
 }
 
-static pv_status read_lags(const pv_stmt *s, size_t n, pv_psdopts *o,
-			   pv_err *e)
+/* The default grows from `def` to `want` (a resolution the detrend asks
+ * for) but not beyond `cap`. */
+static size_t grow(size_t def, double want, size_t cap, int *capped)
+{
+	if (want > (double)def)
+		def = want < (double)cap ? (size_t)ceil(want) : cap;
+	if (want > (double)cap)
+		*capped = 1;
+	return def;
+}
+
+static pv_status read_lags(const pv_stmt *s, size_t n, double dx,
+			   pv_psdopts *o, pvc_psdchoice *ch, pv_err *e)
 {
 	long v;
 	int given;
 	size_t def = n / 10 < 2 ? 2 : n / 10;
+	if (ch->n_pass > 0) /* 2 bandwidths = n_pass (spectrum.h) */
+		def = grow(def, 2.0 / (pv_lagwin_kind_sq(o->lagwin) *
+				       ch->n_pass * dx),
+			   n / 5 < 2 ? 2 : n / 5, &ch->capped);
 	if (pv_key_long(s, "lags", (long)def, 1, 2000000000L, &v, &given, e))
 		return e->code;
 	if (given && v < 2)
@@ -57,19 +78,36 @@ static pv_status read_lags(const pv_stmt *s, size_t n, pv_psdopts *o,
 			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
 					  "for a spectrum (need at least 4)", n);
 	o->lags = (size_t)v;
+	if (given)
+		ch->capped = 0;
+	snprintf(ch->chosen, sizeof ch->chosen, "lags=%ld (%s)", v,
+		 given ? "given"
+		 : ch->n_pass > 0 ? (ch->capped ? "default: N/5, too few to "
+				     "resolve the detrend's pass frequency"
+				   : "default: N/10, or enough to resolve the "
+				     "detrend's pass frequency")
+				  : "default: N/10");
 	return PV_OK;
 }
 
-static pv_status read_welch(const pv_stmt *s, size_t n, pv_psdopts *o,
-			    pv_err *e)
+static pv_status read_welch(const pv_stmt *s, size_t n, double dx,
+			    pv_psdopts *o, pvc_psdchoice *ch, pv_err *e)
 {
 	long L;
 	double ov;
 	int w, given;
-	if (pv_key_long(s, "segment", (long)default_segment(n), 1,
-			2000000000L, &L, &given, e) ||
-	    pv_key_double(s, "overlap", PV_Q_NONE, 0.5, &ov, NULL, e) ||
-	    pv_key_choice(s, "window", pvc_windows, PV_WIN_HANN, &w, NULL, e))
+	size_t def;
+	if (pv_key_choice(s, "window", pvc_windows, PV_WIN_HANN, &w, NULL, e))
+		return e->code;
+	def = default_segment(n);
+	if (ch->n_pass > 0) { /* 2 bandwidths = n_pass */
+		double want = 2.0 * pv_window_enbw(1024, (pv_window)w) /
+			      (ch->n_pass * dx);
+		def = grow(def, want, n / 3 < 4 ? 4 : n / 3, &ch->capped);
+	}
+	if (pv_key_long(s, "segment", (long)def, 1, 2000000000L, &L, &given,
+			e) ||
+	    pv_key_double(s, "overlap", PV_Q_NONE, 0.5, &ov, NULL, e))
 		return e->code;
 	if (L < 4)
 		return pvc_keyerr(s, "segment", e, "expected at least 4 "
@@ -85,29 +123,52 @@ static pv_status read_welch(const pv_stmt *s, size_t n, pv_psdopts *o,
 	o->segment = (size_t)L;
 	o->noverlap = (size_t)floor(ov * (double)L + 1e-9);
 	o->window = (pv_window)w;
+	if (given)
+		ch->capped = 0;
+	snprintf(ch->chosen, sizeof ch->chosen, "segment=%ld (%s)", L,
+		 given ? "given"
+		 : ch->n_pass > 0 ? (ch->capped ? "default: N/3, too short "
+				     "to resolve the detrend's pass frequency"
+				   : "default: the power of two <= N/8, or long "
+				     "enough to resolve the detrend's pass "
+				     "frequency")
+				  : "default: the power of two <= N/8");
 	return PV_OK;
 }
 
-pv_status pvc_psdopts(const pv_stmt *s, size_t n, int defmethod,
-		      size_t minsmooth, pv_psdopts *o, pv_err *e)
+pv_status pvc_psdopts(const pv_stmt *s, const pv_obj *p, int defmethod,
+		      size_t minsmooth, pv_psdopts *o, pvc_psdchoice *ch,
+		      pv_err *e)
 {
-	int m;
+	int m, pw, lw;
 	long sm;
+	size_t n = p->nrows;
+	double dx = pv_profile_dx(p);
 	memset(o, 0, sizeof *o);
+	memset(ch, 0, sizeof *ch);
+	ch->n_pass = pvc_field_or(p, "n_pass", 0);
 	if (pv_key_choice(s, "method", pvc_psd_methods, defmethod, &m, NULL,
 			  e) ||
+	    pv_key_choice(s, "prewhiten", pvc_yesno, 1, &pw, NULL, e) ||
+	    pv_key_choice(s, "lagwindow", pvc_lagwins, PV_LAG_PARZEN, &lw,
+			  NULL, e) ||
 	    only_for(s, "lags", m, PV_PSD_BT, e) ||
+	    only_for(s, "lagwindow", m, PV_PSD_BT, e) ||
 	    only_for(s, "smooth", m, PV_PSD_FFT, e) ||
 	    only_for(s, "segment", m, PV_PSD_WELCH, e) ||
 	    only_for(s, "overlap", m, PV_PSD_WELCH, e) ||
 	    only_for(s, "window", m, PV_PSD_WELCH, e))
 		return e->code;
 	o->method = (pv_psd_method)m;
+	o->prewhiten = pw;
+	o->lagwin = (pv_lagwin_kind)lw;
 	o->smooth = 1;
+	if (pw && n >= 2)
+		n--; /* the first differences */
 	if (m == PV_PSD_BT)
-		return read_lags(s, n, o, e);
+		return read_lags(s, n, dx, o, ch, e);
 	if (m == PV_PSD_WELCH)
-		return read_welch(s, n, o, e);
+		return read_welch(s, n, dx, o, ch, e);
 	if (pv_key_long(s, "smooth", (long)minsmooth, 1, 2000000000L, &sm,
 			NULL, e))
 		return e->code;
@@ -119,6 +180,7 @@ pv_status pvc_psdopts(const pv_stmt *s, size_t n, int defmethod,
 		return pvc_keyerr(s, "smooth", e, "expected at most %zu for "
 				  "%zu samples", n < 3 ? 0 : (n - 1) / 2, n);
 	o->smooth = (size_t)sm;
+	snprintf(ch->chosen, sizeof ch->chosen, "smooth=%ld", sm);
 	return PV_OK;
 }
 
@@ -135,15 +197,24 @@ pv_status pvc_level(const pv_stmt *s, const pv_ctx *c, double *level,
 
 /* Fields and description common to every estimate. */
 static int est_fields(pv_obj *o, const pv_psdopts *op, const pv_specest *t,
-		      double level, size_t n, double dx)
+		      const pvc_psdchoice *ch, double level, size_t n,
+		      double dx)
 {
 	int bad = pv_obj_set_field(o, "dof", t->dof, "") |
 		  pv_obj_set_field(o, "bandwidth", t->bandwidth, "c/m") |
 		  pv_obj_set_field(o, "level", level, "") |
 		  pv_obj_set_field_str(o, "method",
-				       pvc_psd_methods[op->method].name);
+				       pvc_psd_methods[op->method].name) |
+		  pv_obj_set_field_str(o, "prewhiten",
+				       op->prewhiten ? "yes" : "no") |
+		  pv_obj_set_field(o, "n_resolved", t->n_resolved, "c/m") |
+		  pv_obj_set_field_str(o, "chosen", ch->chosen);
+	if (ch->n_pass > 0)
+		bad |= pv_obj_set_field(o, "n_pass", ch->n_pass, "c/m");
 	if (op->method == PV_PSD_BT)
 		bad |= pv_obj_set_field(o, "lags", (double)op->lags, "") |
+		       pv_obj_set_field_str(o, "lagwindow",
+					    pvc_kwname(pvc_lagwins, op->lagwin)) |
 		       pv_obj_set_field(o, "maxlag", (double)op->lags * dx,
 					"m") |
 		       pv_obj_set_field(o, "dof_thesis",
@@ -159,6 +230,57 @@ static int est_fields(pv_obj *o, const pv_psdopts *op, const pv_specest *t,
 		       pv_obj_set_field_str(o, "window",
 					    pvc_kwname(pvc_windows, op->window));
 	return bad;
+}
+
+/* The estimator in words, for summaries: "bt (prewhitened, parzen)". */
+static void est_name(const pv_psdopts *o, char *buf, size_t len)
+{
+	snprintf(buf, len, "%s (%s%s%s)", pvc_psd_methods[o->method].name,
+		 o->prewhiten ? "prewhitened" : "not prewhitened",
+		 o->method == PV_PSD_BT ? ", " : "",
+		 o->method == PV_PSD_BT ? pvc_kwname(pvc_lagwins, o->lagwin)
+					: "");
+}
+
+/* Warnings every estimate can carry: rows dropped, resolution short of
+ * the detrend's pass frequency, few dof. */
+static void est_warnings(pvc_warn *w, const pv_specest *t,
+			 const pvc_psdchoice *ch, size_t dropped,
+			 size_t before, const char *what)
+{
+	if (dropped)
+		pvc_warn_add(w, "%zu of %zu rows with %s dropped (leakage "
+			     "through the lag window's negative sidelobes; "
+			     "see help psd)", dropped, before, what);
+	if (ch->n_pass > 0 && t->n_resolved > ch->n_pass * (1 + 1e-9))
+		pvc_warn_add(w, "lowest resolved frequency %.3g c/m is above "
+			     "the detrend's pass frequency %.3g c/m%s",
+			     t->n_resolved, ch->n_pass,
+			     ch->capped ? " (the record is too short: default "
+					  "size capped)" : "");
+	if (t->dof < FEW_DOF)
+		pvc_warn_add(w, "only %.3g degrees of freedom", t->dof);
+}
+
+/* Keep only the rows `bad` does not reject; returns how many went. */
+typedef int (*rowtest)(const void *u, const pv_specest *t, size_t i);
+static size_t drop_rows(pv_specest *t, rowtest bad, const void *u)
+{
+	size_t i, k = 0;
+	for (i = 0; i < t->nrows; i++) {
+		if (bad(u, t, i))
+			continue;
+		t->n[k] = t->n[i];
+		t->pxx[k] = t->pxx[i];
+		if (t->pyy) {
+			t->pyy[k] = t->pyy[i];
+			t->pxy[k] = t->pxy[i];
+		}
+		k++;
+	}
+	i = t->nrows - k;
+	t->nrows = k;
+	return i;
 }
 
 /* The object every estimate makes: kind k with t->nrows rows, column n
@@ -219,6 +341,7 @@ typedef struct psdjob {
 	const char *what;     /* track name shown */
 	const char *unit;     /* unit of J */
 	double width;         /* 2b for SLOPE2 */
+	double nmin;          /* rows below are not shown */
 } psdjob;
 
 static pv_status choose(const pv_stmt *s, const pv_obj *p, psdjob *j,
@@ -296,6 +419,13 @@ static double job_var(const psdjob *j, size_t n)
 	return variance(j->x->v, n);
 }
 
+static int psd_bad(const void *u, const pv_specest *t, size_t i)
+{
+	const psdjob *j = u;
+	return t->n[i] < j->nmin || !(row_J(j, t, i) > 0) ||
+	       (j->mode == PAIR && !(t->pxx[i] > 0 && t->pyy[i] > 0));
+}
+
 static pv_status psd_object(const psdjob *j, const pv_specest *t,
 			    double level, pv_obj **made, pv_err *e)
 {
@@ -310,7 +440,7 @@ static pv_status psd_object(const psdjob *j, const pv_specest *t,
 		return e->code;
 	pv_chi2_factors(t->dof, level, &flo, &fhi);
 	for (i = 0; i < t->nrows; i++) {
-		col[0][i] = row_J(j, t, i);
+		col[0][i] = row_J(j, t, i);   /* > 0: psd_bad dropped the rest */
 		col[1][i] = flo * col[0][i];
 		col[2][i] = fhi * col[0][i];
 		if (j->mode == PAIR) {
@@ -321,26 +451,64 @@ static pv_status psd_object(const psdjob *j, const pv_specest *t,
 	return PV_OK;
 }
 
+/* Prewhitened, the rows below n_resolved are not shown: the
+ * recolouring divides by 4 sin^2(pi n dx) there, which magnifies what
+ * leaks into them from the resolved band (tech-refs 2b').  Returns that
+ * lowest n (0 when every row is shown); *before gets the rows left to
+ * test for J <= 0. */
+static double below_resolved(const pv_psdopts *o, const pv_specest *t,
+			     size_t *before)
+{
+	size_t i = 0;
+	double nmin = o->prewhiten ? t->n_resolved * (1 - 1e-9) : 0;
+	while (i < t->nrows && t->n[i] < nmin)
+		i++;
+	*before = t->nrows - i;
+	return nmin;
+}
+
+static pv_status no_rows(const pv_stmt *s, size_t before, pv_err *e)
+{
+	return pv_err_set(e, PV_ENUM, "the estimate of '%s' has no row with "
+			  "a positive spectrum (%zu rows); try the defaults "
+			  "(prewhiten=yes lagwindow=parzen)", s->args[0].text,
+			  before);
+}
+
 pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
-	size_t n = p->nrows;
+	size_t n = p->nrows, before, dropped, all;
 	double dx = pv_profile_dx(p), level;
+	char est[64];
 	pv_psdopts o;
+	pvc_psdchoice ch;
+	pvc_warn w;
 	pv_specest t;
 	psdjob j;
 	pv_status rc;
 	pv_obj *S;
-	if (choose(s, p, &j, e) || pvc_psdopts(s, n, PV_PSD_BT, 1, &o, e) ||
+	memset(&w, 0, sizeof w);
+	if (choose(s, p, &j, e) ||
+	    pvc_psdopts(s, p, PV_PSD_BT, 1, &o, &ch, e) ||
 	    pvc_level(s, c, &level, e))
 		return e->code;
 	rc = pv_specest_run(j.x->v, j.mode == ONE ? NULL : j.y->v, n, dx, &o,
 			    &t, e);
+	all = t.nrows;
+	j.nmin = below_resolved(&o, &t, &before);
+	dropped = rc == PV_OK ? drop_rows(&t, psd_bad, &j) - (all - before)
+			      : 0;
+	if (rc == PV_OK && t.nrows == 0)
+		rc = no_rows(s, before, e);
 	if (rc == PV_OK)
 		rc = psd_object(&j, &t, level, made, e);
 	if (rc == PV_OK) {
 		S = *made;
-		if (est_fields(S, &o, &t, level, n, dx) ||
+		est_warnings(&w, &t, &ch, dropped, before, "J <= 0");
+		est_name(&o, est, sizeof est);
+		if (est_fields(S, &o, &t, &ch, level, n, dx) ||
+		    pvc_warn_fields(S, &w) ||
 		    pv_obj_set_field(S, "ms", pv_spec_integral(S, "J", 0,
 							       HUGE_VAL),
 				     j.mode == SLOPE2 ? "rad2" : "m2") ||
@@ -348,11 +516,12 @@ pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 				     j.mode == SLOPE2 ? "rad2" : "m2") ||
 		    (j.mode == SLOPE2 &&
 		     pv_obj_set_field(S, "track_width", j.width, "m")) ||
-		    pv_obj_describe(S, "spectrum of %s, %s: %s, dof %.3g, "
-				    "bandwidth %.3g c/m, %zu rows",
-				    s->args[0].text, j.what,
-				    pvc_psd_methods[o.method].name, t.dof,
-				    t.bandwidth, t.nrows))
+		    pv_obj_describe(S, "spectrum of %s, %s: %s, %s, dof %.3g, "
+				    "bandwidth %.3g c/m, resolved above %.3g "
+				    "c/m, %zu rows%s", s->args[0].text, j.what,
+				    est, ch.chosen, t.dof, t.bandwidth,
+				    t.n_resolved, t.nrows,
+				    w.n ? ", with warnings" : ""))
 			rc = pvc_nomem(e);
 	}
 	pv_specest_release(&t);
@@ -377,8 +546,9 @@ static double quad_db(const pv_specest *t)
 }
 
 static pv_status two_tracks(const pv_ctx *c, const pv_stmt *s, int def,
-			    size_t minsmooth, pv_psdopts *o, pv_specest *t,
-			    double *level, pv_err *e)
+			    size_t minsmooth, pv_psdopts *o,
+			    pvc_psdchoice *ch, pv_specest *t, double *level,
+			    pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
@@ -386,43 +556,92 @@ static pv_status two_tracks(const pv_ctx *c, const pv_stmt *s, int def,
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
-	if (pvc_psdopts(s, p->nrows, def, minsmooth, o, e) ||
+	if (pvc_psdopts(s, p, def, minsmooth, o, ch, e) ||
 	    pvc_level(s, c, level, e))
 		return e->code;
 	/* x = right, y = left: conj(X) Y is J_RL (eq 2.5.8) */
 	return pv_specest_run(R->v, L->v, p->nrows, pv_profile_dx(p), o, t, e);
 }
 
+/* Both auto-spectra must be positive (J_D, gamma^2 and g need them). */
+static int pair_bad(const void *u, const pv_specest *t, size_t i)
+{
+	(void)u;
+	return !(t->pxx[i] > 0 && t->pyy[i] > 0);
+}
+
+/* csd: the same, and prewhitened the rows below n_resolved go */
+static int csd_bad(const void *u, const pv_specest *t, size_t i)
+{
+	return t->n[i] < *(const double *)u || pair_bad(NULL, t, i);
+}
+
 pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
-	static const char *const names[] = {"co", "quad", "J", NULL};
-	static const char *const units[] = {"m3", "m3", "m3"};
+	static const char *const names[] = {"co", "quad", "J", "lower",
+					    "upper", "left", "right", NULL};
+	static const char *const units[] = {"m3", "m3", "m3", "m3", "m3",
+					    "m3", "m3"};
 	const pv_obj *p = pv_arg_obj(c, s, 0);
-	double level, *col[3], qdb;
+	double level, *col[7], qdb, flo, fhi;
+	char est[64];
 	pv_psdopts o;
+	pvc_psdchoice ch;
+	pvc_warn w;
 	pv_specest t;
-	size_t i;
-	pv_status rc = two_tracks(c, s, PV_PSD_BT, 1, &o, &t, &level, e);
+	size_t i, before = 0, dropped = 0;
+	double nmin;
+	pv_status rc = two_tracks(c, s, PV_PSD_BT, 1, &o, &ch, &t, &level, e);
+	memset(&w, 0, sizeof w);
+	if (rc == PV_OK) {
+		nmin = below_resolved(&o, &t, &before);
+		size_t all = t.nrows;
+		dropped = drop_rows(&t, csd_bad, &nmin) - (all - before);
+		if (t.nrows == 0)
+			rc = no_rows(s, before, e);
+	}
 	if (rc == PV_OK)
 		rc = est_object(PV_OBJ_SPECTRUM, &t, names, units, col, made, e);
 	if (rc != PV_OK)
 		goto out;
+	pv_chi2_factors(t.dof, level, &flo, &fhi);
 	for (i = 0; i < t.nrows; i++) {
 		col[0][i] = creal(t.pxy[i]);
 		col[1][i] = cimag(t.pxy[i]);
 		col[2][i] = 0.5 * (t.pxx[i] + t.pyy[i]);
+		col[3][i] = flo * col[2][i];
+		col[4][i] = fhi * col[2][i];
+		col[5][i] = t.pyy[i];  /* y is the left track */
+		col[6][i] = t.pxx[i];
 	}
 	qdb = quad_db(&t);
-	if (est_fields(*made, &o, &t, level, p->nrows, pv_profile_dx(p)) ||
+	est_warnings(&w, &t, &ch, dropped, before, "J_L or J_R <= 0");
+	est_name(&o, est, sizeof est);
+	if (est_fields(*made, &o, &t, &ch, level, p->nrows,
+		       pv_profile_dx(p)) ||
+	    pvc_warn_fields(*made, &w) ||
 	    pv_obj_set_field(*made, "quad_db", qdb, "dB") ||
-	    pv_obj_describe(*made, "cross spectrum J_RL of %s: %s, dof %.3g, "
-			    "quad %.3g dB below co, %zu rows", s->args[0].text,
-			    pvc_psd_methods[o.method].name, t.dof, qdb,
-			    t.nrows))
+	    pv_obj_describe(*made, "cross spectrum J_RL of %s: %s, %s, dof "
+			    "%.3g, quad %.3g dB below co, %zu rows%s",
+			    s->args[0].text, est, ch.chosen, t.dof, qdb,
+			    t.nrows, w.n ? ", with warnings" : ""))
 		rc = pvc_nomem(e);
 out:
 	pv_specest_release(&t);
 	return rc;
+}
+
+/* Round-off may put an exact bound a few ulps out: within this it is the
+ * bound; beyond it the value is kept and warned about. */
+#define ROUNDOFF 1e-9
+
+static double onto_bound(double v, double lo, double hi)
+{
+	if (v > hi && v <= hi + ROUNDOFF)
+		return hi;
+	if (v < lo && v >= lo - ROUNDOFF)
+		return lo;
+	return v;
 }
 
 pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
@@ -432,30 +651,63 @@ pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 					    "g_upper", NULL};
 	static const char *const units[] = {"", "", "", ""};
 	const pv_obj *p = pv_arg_obj(c, s, 0);
-	double level, *col[4], z, thr;
+	double level, *col[4], z, thr, nlow, glow;
+	char est[64];
 	pv_psdopts o;
+	pvc_psdchoice ch;
+	pvc_warn w;
 	pv_specest t;
-	size_t i;
-	pv_status rc = two_tracks(c, s, PV_PSD_BT, 2, &o, &t, &level, e);
+	size_t i, before = 0, dropped = 0, outside = 0;
+	pv_status rc = two_tracks(c, s, PV_PSD_WELCH, 2, &o, &ch, &t, &level,
+				  e);
+	memset(&w, 0, sizeof w);
+	if (rc == PV_OK) {
+		before = t.nrows;
+		dropped = drop_rows(&t, pair_bad, NULL);
+		if (t.nrows == 0)
+			rc = no_rows(s, before, e);
+	}
 	if (rc == PV_OK)
 		rc = est_object(PV_OBJ_FUNCTION, &t, names, units, col, made, e);
 	if (rc != PV_OK)
 		goto out;
 	pv_coherency(t.pxx, t.pyy, t.pxy, t.nrows, col[0], col[1]);
 	z = gsl_cdf_ugaussian_Pinv(0.5 + 0.5 * level);
+	/* g at the first row resolved and passed by the detrend */
 	for (i = 0; i < t.nrows; i++) {
-		double se = pv_coherency_se(col[0][i], t.dof);
-		col[2][i] = col[0][i] - z * se;
-		col[3][i] = col[0][i] + z * se;
+		double g, se, lo, hi;
+		col[0][i] = g = onto_bound(col[0][i], -1, 1);
+		col[1][i] = onto_bound(col[1][i], 0, 1);
+		outside += fabs(g) > 1 || col[1][i] > 1 || col[1][i] < 0;
+		/* the band holds g and lies in [-1, 1], the possible range */
+		se = pv_coherency_se(fmin(fabs(g), 1), t.dof);
+		lo = fmax(g - z * se, -1);
+		hi = fmin(g + z * se, 1);
+		col[2][i] = fmin(lo, g);
+		col[3][i] = fmax(hi, g);
 	}
+	/* g at the first row resolved and passed by the detrend */
+	nlow = fmax(t.n_resolved, ch.n_pass);
+	glow = col[0][0];
+	for (i = t.nrows; i-- > 0;)
+		if (t.n[i] >= nlow)
+			glow = col[0][i];
 	thr = pv_gamma2_threshold(t.dof, level);
-	if (est_fields(*made, &o, &t, level, p->nrows, pv_profile_dx(p)) ||
+	est_warnings(&w, &t, &ch, dropped, before, "J_L or J_R <= 0");
+	if (outside)
+		pvc_warn_add(&w, "%zu rows with gamma^2 or |g| above 1 (the "
+			     "estimate is not non-negative definite: use the "
+			     "defaults)", outside);
+	est_name(&o, est, sizeof est);
+	if (est_fields(*made, &o, &t, &ch, level, p->nrows,
+		       pv_profile_dx(p)) ||
+	    pvc_warn_fields(*made, &w) ||
 	    pv_obj_set_field(*made, "threshold", thr, "") ||
-	    pv_obj_set_field(*made, "g_low", col[0][0], "") ||
+	    pv_obj_set_field(*made, "g_low", glow, "") ||
 	    pv_obj_describe(*made, "coherency of %s: g = J_X/J_D (eq 2.5.24) "
-			    "and gamma^2, %s, dof %.3g, gamma^2 threshold %.3g",
-			    s->args[0].text, pvc_psd_methods[o.method].name,
-			    t.dof, thr))
+			    "and gamma^2, %s, %s, dof %.3g, gamma^2 threshold "
+			    "%.3g%s", s->args[0].text, est, ch.chosen, t.dof,
+			    thr, w.n ? ", with warnings" : ""))
 		rc = pvc_nomem(e);
 out:
 	pv_specest_release(&t);

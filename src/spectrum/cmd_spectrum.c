@@ -34,6 +34,32 @@ pv_status pvc_keyerr(const pv_stmt *s, const char *key, pv_err *e,
 	return PV_EARG;
 }
 
+void pvc_warn_add(pvc_warn *w, const char *fmt, ...)
+{
+	size_t used = strlen(w->text);
+	va_list ap;
+	if (used && used + 2 < sizeof w->text) {
+		strcpy(w->text + used, "; ");
+		used += 2;
+	}
+	va_start(ap, fmt);
+	vsnprintf(w->text + used, sizeof w->text - used, fmt, ap);
+	va_end(ap);
+	w->n++;
+}
+
+int pvc_warn_fields(pv_obj *o, const pvc_warn *w)
+{
+	return pv_obj_set_field_str(o, "warnings", w->n ? w->text : "none") |
+	       pv_obj_set_field(o, "nwarnings", (double)w->n, "");
+}
+
+double pvc_field_or(const pv_obj *o, const char *name, double def)
+{
+	const pv_field *f = pv_obj_field(o, name);
+	return f && !f->str ? f->v : def;
+}
+
 const char *pvc_kwname(const pv_keyword *tab, int v)
 {
 	int i;
@@ -143,12 +169,14 @@ static const pv_keyspec filter_keys[] = {
 	{"half", NULL}, {"range", NULL}, {"points", NULL}, {NULL, NULL}};
 
 static const pv_keyspec psd_keys[] = {
-	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
+	{"method", pvc_psd_methods}, {"prewhiten", pvc_yesno},
+	{"lagwindow", pvc_lagwins}, {"lags", NULL}, {"smooth", NULL},
 	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
 	{"track", pvc_tracks}, {"track_width", NULL}, {"level", NULL},
 	{NULL, NULL}};
 static const pv_keyspec csd_keys[] = {
-	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
+	{"method", pvc_psd_methods}, {"prewhiten", pvc_yesno},
+	{"lagwindow", pvc_lagwins}, {"lags", NULL}, {"smooth", NULL},
 	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
 	{"level", NULL}, {NULL, NULL}};
 

@@ -33,6 +33,9 @@ extern const pv_keyword pvc_ends[];            /* drop, reflect */
 extern const pv_keyword pvc_tracks[];          /* left, right, mean, slope */
 extern const pv_keyword pvc_psd_methods[];     /* bt, fft, welch */
 extern const pv_keyword pvc_windows[];         /* hann, hamming, rect */
+extern const pv_keyword pvc_yesno[];           /* yes, no */
+extern const pv_keyword pvc_lagwins[];         /* parzen, hamming */
+extern const pv_keyword pvc_iso_routes[];      /* fit, raw */
 extern const pv_keyword pvc_iso_outputs[];     /* coherency, correlation */
 
 /* The name of value v in tab ("?" if none). */
@@ -51,13 +54,41 @@ enum { PVC_TRACK_ALL = -1, PVC_TRACK_LEFT, PVC_TRACK_RIGHT, PVC_TRACK_MEAN,
 pv_status pvc_keyerr(const pv_stmt *s, const char *key, pv_err *e,
 		     const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 
-/* Spectral options from method=, lags=, smooth=, segment=, overlap=,
- * window= for a record of n samples (cmd_psd.c): defaults lags = N/10,
- * segment = the largest power of two <= N/8 (>= 16), overlap 0.5, hann,
- * smooth = minsmooth.  Keys of another method are errors. */
+/* What the defaults of an estimate followed, for its summary. */
+typedef struct pvc_psdchoice {
+	double n_pass;     /* the profile's field n_pass (detrend), 0: none */
+	int capped;        /* the default size hit its cap (N/5 lags, N/3
+			      samples a segment) */
+	char chosen[200];  /* "lags=..." and why */
+} pvc_psdchoice;
+
+/* Spectral options from method=, prewhiten=, lagwindow=, lags=, smooth=,
+ * segment=, overlap=, window= for profile p (cmd_psd.c).  Defaults:
+ * prewhiten=yes, lagwindow=parzen; N' = N - 1 prewhitened, else N;
+ * lags = N'/10, or more so that twice the bandwidth is the detrend's
+ * pass frequency n_pass, at most N'/5; segment = the largest power of two
+ * <= N'/8 (>= 16), or more so that twice the window's bandwidth is
+ * n_pass, at most N'/3; overlap 0.5, hann, smooth = minsmooth.  Keys of
+ * another method are errors. */
 struct pv_psdopts;
-pv_status pvc_psdopts(const pv_stmt *s, size_t n, int defmethod,
-		      size_t minsmooth, struct pv_psdopts *o, pv_err *e);
+pv_status pvc_psdopts(const pv_stmt *s, const pv_obj *p, int defmethod,
+		      size_t minsmooth, struct pv_psdopts *o,
+		      pvc_psdchoice *ch, pv_err *e);
+
+/* Warnings carried by an estimate as data (fields "warnings", text,
+ * "none" when there are none, and "nwarnings"), shown by info and tested
+ * by check. */
+typedef struct pvc_warn {
+	char text[1024];
+	int n;
+} pvc_warn;
+void pvc_warn_add(pvc_warn *w, const char *fmt, ...)
+	__attribute__((format(printf, 2, 3)));
+/* Set the two fields on o; 0 on success. */
+int pvc_warn_fields(pv_obj *o, const pvc_warn *w);
+
+/* Numeric field name of o, or def when o has none. */
+double pvc_field_or(const pv_obj *o, const char *name, double def);
 
 /* maxlag= (a length, default N/10 samples) as a lag count m, 1 <= m <=
  * N/2 (cmd_correl.c). */

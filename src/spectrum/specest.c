@@ -18,6 +18,23 @@ double pv_bt_bandwidth(size_t m, double dx)
 	return 1.0 / ((double)m * dx * pv_lagwin_sq_integral());
 }
 
+double pv_lagwin_kind_sq(pv_lagwin_kind lw)
+{
+	/* Parzen: 2 [int_0^1/2 (1 - 6u^2 + 6u^3)^2 du +
+	 * int_1/2^1 4 (1 - u)^6 du] = 151/280 */
+	return lw == PV_LAG_PARZEN ? 151.0 / 280.0 : pv_lagwin_sq_integral();
+}
+
+double pv_bt_lw_dof(size_t n, size_t m, pv_lagwin_kind lw)
+{
+	return 2.0 * (double)n / ((double)m * pv_lagwin_kind_sq(lw));
+}
+
+double pv_bt_lw_bandwidth(size_t m, double dx, pv_lagwin_kind lw)
+{
+	return 1.0 / ((double)m * dx * pv_lagwin_kind_sq(lw));
+}
+
 double pv_window_enbw(size_t L, pv_window win)
 {
 	double *w = malloc(L * sizeof *w), s = 0, s2 = 0;
@@ -168,29 +185,54 @@ static pv_status check(const pv_psdopts *o, size_t n, pv_err *e)
 	return PV_OK;
 }
 
+/* Recolour raw ordinate k at n_k = k df: divide by the first
+ * difference's power response 4 sin^2(pi n dx) (spectrum.h); the n = 0
+ * ordinate, never shown, becomes 0. */
+static void recolour(raw *r, double df, double dx)
+{
+	size_t k;
+	for (k = 0; k < r->h; k++) {
+		double sn = sin(PV_PI * (double)k * df * dx);
+		double f = k ? 1.0 / (4.0 * sn * sn) : 0.0;
+		r->xx[k] *= f;
+		if (r->yy) {
+			r->yy[k] *= f;
+			r->xy[k] *= f;
+		}
+	}
+}
+
 static pv_status run(const double *x, const double *y, size_t n, double dx,
 		     const pv_psdopts *o, pv_specest *s, raw *r, pv_err *e)
 {
 	size_t L;
 	pv_status rc;
+	double df;
 	switch (o->method) {
 	case PV_PSD_BT:
 		L = o->lags;
+		df = 1.0 / (2.0 * (double)L * dx);
 		if ((rc = raw_alloc(r, L + 1, y != NULL, e)) ||
-		    (rc = pv_bt(x, y, n, dx, L, r->xx, r->yy, r->xy, e)) ||
+		    (rc = pv_bt_lw(x, y, n, dx, L, o->lagwin, r->xx, r->yy,
+				   r->xy, e)) ||
 		    (rc = alloc_rows(s, L - 1, y != NULL, e)))
 			return rc;
-		take_rows(s, r, 1, 1.0 / (2.0 * (double)L * dx));
-		s->dof = pv_bt_dof(n, L);
-		s->bandwidth = pv_bt_bandwidth(L, dx);
+		if (o->prewhiten)
+			recolour(r, df, dx);
+		take_rows(s, r, 1, df);
+		s->dof = pv_bt_lw_dof(n, L, o->lagwin);
+		s->bandwidth = pv_bt_lw_bandwidth(L, dx, o->lagwin);
 		return PV_OK;
 	case PV_PSD_FFT:
+		df = 1.0 / ((double)n * dx);
 		if ((rc = raw_alloc(r, n / 2 + 1, y != NULL, e)) ||
 		    (rc = pv_periodogram(x, y, n, dx, 1, r->xx, r->yy, r->xy,
 					 e)) ||
 		    (rc = alloc_rows(s, (n - 1) / 2 / o->smooth, y != NULL, e)))
 			return rc;
-		take_rows(s, r, o->smooth, 1.0 / ((double)n * dx));
+		if (o->prewhiten)
+			recolour(r, df, dx);
+		take_rows(s, r, o->smooth, df);
 		s->dof = 2.0 * (double)o->smooth;
 		s->bandwidth = (double)o->smooth / ((double)n * dx);
 		return PV_OK;
@@ -201,6 +243,8 @@ static pv_status run(const double *x, const double *y, size_t n, double dx,
 				   r->yy, r->xy, &s->nseg, e)) ||
 		    (rc = alloc_rows(s, (L - 1) / 2, y != NULL, e)))
 			return rc;
+		if (o->prewhiten)
+			recolour(r, 1.0 / ((double)L * dx), dx);
 		take_rows(s, r, 1, 1.0 / ((double)L * dx));
 		s->dof = pv_welch_dof(L, o->noverlap, s->nseg, o->window);
 		s->bandwidth = pv_window_enbw(L, o->window) / ((double)L * dx);
@@ -215,11 +259,32 @@ pv_status pv_specest_run(const double *x, const double *y, size_t n,
 {
 	raw r;
 	pv_status rc;
+	double *u = NULL;
 	memset(s, 0, sizeof *s);
 	memset(&r, 0, sizeof r);
-	if ((rc = check(o, n, e)) != PV_OK)
-		return rc;
-	rc = run(x, y, n, dx, o, s, &r, e);
+	if (o->prewhiten) {
+		/* the first differences, N - 1 of them (spectrum.h) */
+		size_t i, two = y != NULL;
+		if (n < 2)
+			return pv_err_set(e, PV_EARG, "%zu samples are too few "
+					  "for a spectrum", n);
+		u = malloc((two + 1) * (n - 1) * sizeof *u);
+		if (!u)
+			return nomem(e);
+		for (i = 0; i + 1 < n; i++) {
+			u[i] = x[i + 1] - x[i];
+			if (two)
+				u[n - 1 + i] = y[i + 1] - y[i];
+		}
+		x = u;
+		y = two ? u + (n - 1) : NULL;
+		n--;
+	}
+	if ((rc = check(o, n, e)) == PV_OK)
+		rc = run(x, y, n, dx, o, s, &r, e);
+	if (rc == PV_OK)
+		s->n_resolved = 2.0 * s->bandwidth;
 	raw_free(&r);
+	free(u);
 	return rc;
 }

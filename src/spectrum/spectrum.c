@@ -172,25 +172,40 @@ static pv_status bt_check(size_t n, size_t m, pv_err *e)
 /* The lag-windowed sequence of 2m points whose DFT times 2 dx is the
  * smoothed estimate (A2.9-A2.13): c_0 = R(0), c_k = P(k) R(k) and
  * c_{2m-k} = P(k) R(-k) for 0 < k < m, c_m = P(m) (R(m) + R(-m))/2. */
+double pv_parzen(size_t k, size_t m)
+{
+	double u = (double)k / (double)m;
+	if (u >= 1.0)
+		return 0.0;
+	if (u <= 0.5)
+		return 1.0 - 6.0 * u * u + 6.0 * u * u * u;
+	return 2.0 * (1.0 - u) * (1.0 - u) * (1.0 - u);
+}
+
+static double lagwin_at(pv_lagwin_kind lw, size_t k, size_t m)
+{
+	return lw == PV_LAG_PARZEN ? pv_parzen(k, m) : pv_lagwin(k, m);
+}
+
 static void lag_sequence(const double *Rp, const double *Rn, size_t m,
-			 double *c)
+			 pv_lagwin_kind lw, double *c)
 {
 	size_t k;
 	c[0] = Rp[0];
 	for (k = 1; k < m; k++) {
-		double w = pv_lagwin(k, m);
+		double w = lagwin_at(lw, k, m);
 		c[k] = w * Rp[k];
 		c[2 * m - k] = w * Rn[k];
 	}
-	c[m] = pv_lagwin(m, m) * 0.5 * (Rp[m] + Rn[m]);
+	c[m] = lagwin_at(lw, m, m) * 0.5 * (Rp[m] + Rn[m]);
 }
 
 /* A2.9-A2.13 through the lag window (spectrum.h): J_r = 2 dx C_r,
  * r = 0..m, C the DFT of the 2m-point lag sequence; 2 dx is A2.12's
  * factor, and FFTW's forward r2c needs no other. */
-pv_status pv_bt_transform(const double *Rp, const double *Rn, size_t m,
-			  double dx, double *re, double complex *cx,
-			  pv_err *e)
+static pv_status transform_lw(const double *Rp, const double *Rn, size_t m,
+			      double dx, pv_lagwin_kind lw, double *re,
+			      double complex *cx, pv_err *e)
 {
 	double *c = pv_fft_alloc_real(2 * m);
 	double complex *C = pv_fft_alloc_complex(m + 1);
@@ -199,7 +214,7 @@ pv_status pv_bt_transform(const double *Rp, const double *Rn, size_t m,
 	if (!c || !C)
 		rc = nomem(e);
 	else {
-		lag_sequence(Rp, Rn, m, c);
+		lag_sequence(Rp, Rn, m, lw, c);
 		if (pv_fft_r2c(2 * m, c, C) != 0)
 			rc = noplan(e, 2 * m);
 	}
@@ -214,6 +229,13 @@ pv_status pv_bt_transform(const double *Rp, const double *Rn, size_t m,
 	return rc;
 }
 
+pv_status pv_bt_transform(const double *Rp, const double *Rn, size_t m,
+			  double dx, double *re, double complex *cx,
+			  pv_err *e)
+{
+	return transform_lw(Rp, Rn, m, dx, PV_LAG_HAMMING, re, cx, e);
+}
+
 /* Negative-lag view of a cross-correlation R[m + r]: Rn[k] = R(-k). */
 static void split_cross(const double *R, size_t m, double *Rp, double *Rn)
 {
@@ -224,10 +246,34 @@ static void split_cross(const double *R, size_t m, double *Rp, double *Rn)
 	}
 }
 
+/* A2.6's divisor N - |r| turned into the biased N: R(r) (N - |r|)/N,
+ * for R[0..m] (auto) or R[m + r], r = -m..m (cross, when cross). */
+static void to_biased(double *R, size_t m, size_t n, int cross)
+{
+	size_t k;
+	for (k = 0; k <= m; k++) {
+		double f = (double)(n - k) / (double)n;
+		if (cross) {
+			R[m + k] *= f;
+			if (k)
+				R[m - k] *= f;
+		} else
+			R[k] *= f;
+	}
+}
+
 pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
 		size_t m, double *Jxx, double *Jyy, double complex *Jxy,
 		pv_err *e)
 {
+	return pv_bt_lw(x, y, n, dx, m, PV_LAG_HAMMING, Jxx, Jyy, Jxy, e);
+}
+
+pv_status pv_bt_lw(const double *x, const double *y, size_t n, double dx,
+		   size_t m, pv_lagwin_kind lw, double *Jxx, double *Jyy,
+		   double complex *Jxy, pv_err *e)
+{
+	int biased = lw == PV_LAG_PARZEN;
 	double *R = malloc((4 * m + 4) * sizeof *R), *Ry, *Rp, *Rn;
 	pv_correl *w = pv_correl_new(m);
 	pv_status rc = bt_check(n, m, e);
@@ -240,8 +286,10 @@ pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
 	Rn = Rp + (m + 1);
 	if (!y) {
 		rc = pv_correl_auto(w, x, n, pv_mean(x, n), m, R, e);
+		if (rc == PV_OK && biased)
+			to_biased(R, m, n, 0);
 		if (rc == PV_OK)
-			rc = pv_bt_transform(R, R, m, dx, Jxx, NULL, e);
+			rc = transform_lw(R, R, m, dx, lw, Jxx, NULL, e);
 		goto out;
 	}
 	{
@@ -252,16 +300,21 @@ pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
 		}
 		rc = pv_correl_pair(w, x, y, n, pv_mean(x, n), pv_mean(y, n),
 				    m, R, Ry, Rxy, e);
+		if (rc == PV_OK && biased) {
+			to_biased(R, m, n, 0);
+			to_biased(Ry, m, n, 0);
+			to_biased(Rxy, m, n, 1);
+		}
 		if (rc == PV_OK)
 			split_cross(Rxy, m, Rp, Rn);
 		free(Rxy);
 	}
 	if (rc == PV_OK)
-		rc = pv_bt_transform(R, R, m, dx, Jxx, NULL, e);
+		rc = transform_lw(R, R, m, dx, lw, Jxx, NULL, e);
 	if (rc == PV_OK)
-		rc = pv_bt_transform(Ry, Ry, m, dx, Jyy, NULL, e);
+		rc = transform_lw(Ry, Ry, m, dx, lw, Jyy, NULL, e);
 	if (rc == PV_OK)
-		rc = pv_bt_transform(Rp, Rn, m, dx, NULL, Jxy, e);
+		rc = transform_lw(Rp, Rn, m, dx, lw, NULL, Jxy, e);
 out:
 	free(R);
 	pv_correl_free(w);

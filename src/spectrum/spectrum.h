@@ -29,6 +29,23 @@
  *                   this grid) and does the cosine sum as one real FFT of
  *                   2m points; pv_bt_direct evaluates A2.6, A2.12 and A2.13
  *                   term by term in O(N m + m^2) as the reference.
+ *   pv_bt_lw        the same lag-window route with a choice of lag window:
+ *                   PV_LAG_HAMMING is pv_bt (A2.6's R~, divisor N - r,
+ *                   and A2.10); PV_LAG_PARZEN uses the biased correlation
+ *                   (divisor N, which is non-negative definite: it is the
+ *                   transform of the zero-padded periodogram) and Parzen's
+ *                   window w(u) = 1 - 6u^2 + 6|u|^3 (|u| <= 1/2),
+ *                   2(1 - |u|)^3 (1/2 <= |u| <= 1), whose transform is
+ *                   ~ sinc^4 >= 0 and, by Poisson summation, so is that of
+ *                   its samples: the estimate is the periodogram matrix
+ *                   smoothed with non-negative weights, so J >= 0 and
+ *                   |J_xy|^2 <= J_xx J_yy (tech-refs 2b').
+ * Prewhitening (pv_psdopts.prewhiten; Blackman & Tukey 1958, Jenkins &
+ * Watts 1968 ch. 7, tech-refs 2b'): the estimate is made of the first
+ * differences u_i = z_{i+1} - z_i (N - 1 samples; a road's slope is
+ * nearly white, so no decade-deep leakage) and recoloured ordinate by
+ * ordinate, J_z(n) = J_u(n) / (4 sin^2(pi n dx)), before any averaging
+ * over bands; the dof and bandwidth are those of the estimate of u.
  * For two tracks the cross spectrum uses R_xy(r) for r = -m..m: its even
  * part gives the co-spectrum by A2.12 and its odd part the quad-spectrum by
  * the matching sine sum (at r = m both R_xy(m) and R_xy(-m) carry half
@@ -36,9 +53,10 @@
  *
  * Statistics (tech-refs section 2; Jenkins & Watts 1968; Welch 1967):
  *   bt     dof = 2 N / (m int w^2) = 2.516 N/m (Hamming lag window,
- *          int_{-1}^{1} w^2 du = 0.7948), bandwidth 1/(m dx int w^2) =
- *          1.258/(m dx); the thesis' own figures, 2N/m and 1/(m dx)
- *          (A2.7), are reported beside them;
+ *          int_{-1}^{1} w^2 du = 0.7948; Parzen 151/280 = 0.5393, dof
+ *          3.709 N/m), bandwidth 1/(m dx int w^2) = 1.258/(m dx)
+ *          (Parzen 1.854/(m dx)); the thesis' own figures, 2N/m and
+ *          1/(m dx) (A2.7), are reported beside them;
  *   fft    dof = 2 s for averages of s adjacent periodogram ordinates,
  *          bandwidth s/(N dx);
  *   welch  dof = 2K / [1 + 2 sum_{q=1}^{K-1} (1 - q/K) rho^2(q S)],
@@ -46,6 +64,11 @@
  *          window's equivalent noise bandwidth L U / (sum w)^2 bins.
  *   confidence  nu J^/J ~ chi^2_nu: [nu J^/chi^2_nu(1 - a/2),
  *          nu J^/chi^2_nu(a/2)], a = 1 - level (gsl_cdf_chisq_Pinv).
+ *
+ * The lowest resolved frequency of an estimate is taken as twice its
+ * bandwidth (n_resolved): below it the spectral window reaches n = 0,
+ * where the mean removal (and, prewhitened, the recolouring) decide the
+ * value, not the data.
  *
  * pv_specest assembles what the commands show: the rows strictly inside
  * 0 < n < 1/(2 dx) (the zero and Nyquist ordinates have half the degrees
@@ -75,6 +98,11 @@ typedef enum {
 	PV_PSD_WELCH   /* Welch's overlapped segments */
 } pv_psd_method;
 
+typedef enum {
+	PV_LAG_HAMMING, /* A2.6 (divisor N - r) and A2.10: the thesis */
+	PV_LAG_PARZEN   /* biased correlation and Parzen: never negative */
+} pv_lagwin_kind;
+
 /* ---- raw estimators (scipy layout, index 0 .. Nyquist) ---- */
 
 /* Periodogram of x (and y) of n samples, each less its mean when demean
@@ -95,6 +123,12 @@ pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
 		size_t m, double *Jxx, double *Jyy, double complex *Jxy,
 		pv_err *e);
 
+/* The same with lag window lw (for PV_LAG_PARZEN on the biased
+ * correlation). */
+pv_status pv_bt_lw(const double *x, const double *y, size_t n, double dx,
+		   size_t m, pv_lagwin_kind lw, double *Jxx, double *Jyy,
+		   double complex *Jxy, pv_err *e);
+
 /* The smoothed spectrum A2.9-A2.13 of a given correlation sequence:
  * Rp[k] = R(k), Rn[k] = R(-k), k = 0..m (pass Rn = Rp for an auto-
  * correlation).  Real output re[0..m] (auto) or complex cx[0..m] (cross);
@@ -112,6 +146,12 @@ pv_status pv_bt_direct(const double *x, const double *y, size_t n,
 
 double pv_bt_dof(size_t n, size_t m);
 double pv_bt_bandwidth(size_t m, double dx);
+/* int_{-1}^{1} w^2 du of the lag window; dof and bandwidth for it. */
+double pv_lagwin_kind_sq(pv_lagwin_kind lw);
+double pv_bt_lw_dof(size_t n, size_t m, pv_lagwin_kind lw);
+double pv_bt_lw_bandwidth(size_t m, double dx, pv_lagwin_kind lw);
+/* Parzen's lag window at lag k of m. */
+double pv_parzen(size_t k, size_t m);
 /* Welch dof for K segments of L with the given overlap and window. */
 double pv_welch_dof(size_t L, size_t noverlap, size_t K, pv_window win);
 /* Equivalent noise bandwidth of the window, in bins of 1/(L dx). */
@@ -125,6 +165,8 @@ void pv_chi2_factors(double dof, double level, double *lo, double *hi);
 typedef struct pv_psdopts {
 	pv_psd_method method;
 	size_t lags;        /* bt: m */
+	pv_lagwin_kind lagwin; /* bt: the lag window */
+	int prewhiten;      /* estimate first differences and recolour */
 	size_t smooth;      /* fft: ordinates per band, >= 1 */
 	size_t segment;     /* welch: L */
 	size_t noverlap;    /* welch: samples shared by neighbours */
@@ -140,6 +182,7 @@ typedef struct pv_specest {
 	double dof;           /* equivalent degrees of freedom */
 	double bandwidth;     /* c/m */
 	size_t nseg;          /* welch: segments K */
+	double n_resolved;    /* 2 x bandwidth: the lowest resolved n */
 } pv_specest;
 
 /* Estimate; y may be NULL.  Options are checked (lags 2..n/2, segment
