@@ -8,6 +8,7 @@
 #include "lang/args.h"
 #include "road/cmd_road.h"
 #include "road/roadfit.h"
+#include "spectrum/cmd_spectrum.h"
 #include "spectrum/specobj.h"
 
 #define CM3 1e-6
@@ -16,22 +17,54 @@ const pv_keyword pv_kw_fitmodel[] = {
 	{"two-slope", PV_FIT_TWOSLOPE}, {"single", PV_FIT_SINGLE},
 	{"iso", PV_FIT_ISO}, {NULL, 0}};
 
+/* What the fit's range followed, and its warnings. */
+typedef struct fitwhy {
+	char from[160];
+	pvc_warn w;
+} fitwhy;
+
 /* Fit the statement's spectrum; f filled.  Default range 0.011:2.83 c/m,
- * the span of the ISO 8608 octave centres, clipped to the spectrum. */
-static pv_status do_fit(pv_ctx *c, const pv_stmt *s, pv_fit *f, pv_err *e)
+ * the span of the ISO 8608 octave centres, starting no lower than the
+ * detrend's pass frequency (field n_pass, recorded by detrend and carried
+ * by psd) and the estimate's lowest resolved frequency (n_resolved), and
+ * clipped to the spectrum.  A given range below either is fitted as
+ * asked, with a warning. */
+static pv_status do_fit(pv_ctx *c, const pv_stmt *s, pv_fit *f, fitwhy *y,
+			pv_err *e)
 {
 	const pv_obj *S = pv_arg_obj(c, s, 0);
 	const pv_col *n = pv_obj_col(S, "n"), *J = pv_obj_col(S, "J");
 	double r1 = 0.011, r2 = 2.83;
-	int model;
+	double np = pvc_field_or(S, "n_pass", 0);
+	double nr = pvc_field_or(S, "n_resolved", 0);
+	int model, given;
+	memset(y, 0, sizeof *y);
 	if (!n || !J || !n->v || !J->v)
 		return pv_err_set(e, PV_ETYPE,
 				  "'%s' has no columns n and J to fit",
 				  s->args[0].text);
-	if (pv_key_range(s, "range", PV_Q_SPFREQ, &r1, &r2, NULL, e) ||
+	if (pv_key_range(s, "range", PV_Q_SPFREQ, &r1, &r2, &given, e) ||
 	    pv_key_choice(s, "model", pv_kw_fitmodel, PV_FIT_TWOSLOPE, &model,
 			  NULL, e))
 		return e->code;
+	if (given) {
+		snprintf(y->from, sizeof y->from, "range given");
+		if (r1 < np * (1 - 1e-9))
+			pvc_warn_add(&y->w, "range starts at %g c/m, below the "
+				     "detrend's pass frequency %.3g c/m", r1,
+				     np);
+		if (r1 < nr * (1 - 1e-9))
+			pvc_warn_add(&y->w, "range starts at %g c/m, below the "
+				     "estimate's lowest resolved frequency "
+				     "%.3g c/m", r1, nr);
+	} else if (np > r1 || nr > r1) {
+		r1 = fmax(np, nr);
+		snprintf(y->from, sizeof y->from, "from the %s %.3g c/m",
+			 np >= nr ? "detrend's pass frequency"
+				  : "estimate's lowest resolved frequency", r1);
+	} else
+		snprintf(y->from, sizeof y->from, "default range 0.011-2.83 "
+			 "c/m");
 	if (pv_roadfit(n->v, J->v, S->nrows, r1, r2, (pv_fitmodel)model, f,
 		       e)) {
 		pv_err_prefix(e, "%s", s->args[0].text);
@@ -47,8 +80,8 @@ static const char *iso_name(double Gd)
 }
 
 /* The fitted law as a spectrum object over the bands fitted, with fields. */
-static pv_status fit_object(const pv_stmt *s, const pv_fit *f, pv_obj **made,
-			    pv_err *e)
+static pv_status fit_object(const pv_stmt *s, const pv_fit *f,
+			    const fitwhy *y, pv_obj **made, pv_err *e)
 {
 	static const char *const names[] = {"two-slope", "single", "iso"};
 	double J0 = pv_roadspec_eval(&f->m, PV_N0_DODDS);
@@ -74,13 +107,17 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f, pv_obj **made,
 	bad |= pv_obj_set_field_str(o, "class", c5 ? c5 : "none");
 	bad |= pv_obj_set_field_str(o, "iso", iso_name(Gd));
 	bad |= pv_obj_set_field_str(o, "method", "fit");
+	bad |= pv_obj_set_field_str(o, "range_from", y->from);
+	bad |= pvc_warn_fields(o, &y->w);
 	if (bad || pv_obj_describe(o,
-				   "%s fit to %s over %.3g-%.3g c/m (%d bands): "
-				   "J(n0)=%.4g cm3 w1=%.3f w2=%.3f, Gd=%.4g "
-				   "cm3, table 5 %s, ISO %s",
+				   "%s fit to %s over %.3g-%.3g c/m (%s, %d "
+				   "bands): J(n0)=%.4g cm3 w1=%.3f w2=%.3f, "
+				   "Gd=%.4g cm3, table 5 %s, ISO %s%s",
 				   names[f->model], s->args[0].text, f->n1,
-				   f->n2, f->nbands, J0 / CM3, f->m.w1, f->m.w2,
-				   Gd / CM3, c5 ? c5 : "none", iso_name(Gd)))
+				   f->n2, y->from, f->nbands, J0 / CM3, f->m.w1,
+				   f->m.w2, Gd / CM3, c5 ? c5 : "none",
+				   iso_name(Gd),
+				   y->w.n ? ", with warnings" : ""))
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	return PV_OK;
 }
@@ -88,9 +125,10 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f, pv_obj **made,
 pv_status pv_cmd_fit(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	pv_fit f;
-	if (do_fit(c, s, &f, e))
+	fitwhy y;
+	if (do_fit(c, s, &f, &y, e))
 		return e->code;
-	return fit_object(s, &f, made, e);
+	return fit_object(s, &f, &y, made, e);
 }
 
 /* an error for printing: below 1e-9 it is round-off, shown as 0, so the
@@ -152,8 +190,9 @@ pv_status pv_cmd_classify(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			  pv_err *e)
 {
 	pv_fit f;
+	fitwhy y;
 	double J0, Gd;
-	if (do_fit(c, s, &f, e))
+	if (do_fit(c, s, &f, &y, e))
 		return e->code;
 	J0 = pv_roadspec_eval(&f.m, PV_N0_DODDS);
 	Gd = pv_roadspec_eval(&f.m, PV_N0_ISO);
@@ -162,7 +201,10 @@ pv_status pv_cmd_classify(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		  "%.2g\n",
 	       f.n1, f.n2, f.nbands, J0 / CM3, shown(100 * f.se_lnJ0), f.m.w1,
 	       shown(f.se_w1), f.m.w2, shown(f.se_w2));
+	pv_out(c, "range: %s\n", y.from);
+	if (y.w.n)
+		pv_out(c, "warnings: %s\n", y.w.text);
 	say_table5(c, &f, J0);
 	say_iso(c, &f, Gd);
-	return fit_object(s, &f, made, e);
+	return fit_object(s, &f, &y, made, e);
 }

@@ -194,7 +194,8 @@ static const pv_keyspec decompose_keys[] = {
 	{"track_width", NULL}, {"maxlag", NULL}, {NULL, NULL}};
 static const pv_keyspec iso_keys[] = {
 	{"track", NULL}, {"lags", NULL}, {"dx", NULL},
-	{"output", pvc_iso_outputs}, {NULL, NULL}};
+	{"output", pvc_iso_outputs}, {"route", pvc_iso_routes},
+	{NULL, NULL}};
 
 const pv_cmd pv_cmds_spectrum[] = {
 	{"detrend", pvc_detrend, 1, 1, "p", detrend_keys, PV_CMD_MAKES,

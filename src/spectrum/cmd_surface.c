@@ -2,6 +2,7 @@
  * Parkhilovski checks) and isotropic (the homogeneous surface, eqs
  * 2.7.14-2.7.20).  Numerics in surface.c. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -12,6 +13,8 @@
 #include "spectrum/specobj.h"
 #include "spectrum/spectrum.h"
 #include "spectrum/surface.h"
+#include "road/isocoh.h"
+#include "road/roadfit.h"
 
 /* Largest lag count isotropic accepts (the spectrum route costs
  * lags x rows cosine pieces). */
@@ -77,6 +80,9 @@ enum { OUT_COHERENCY, OUT_CORRELATION };
 const pv_keyword pvc_iso_outputs[] = {
 	{"coherency", OUT_COHERENCY}, {"correlation", OUT_CORRELATION},
 	{NULL, 0}};
+enum { ROUTE_FIT, ROUTE_RAW };
+const pv_keyword pvc_iso_routes[] = {
+	{"fit", ROUTE_FIT}, {"raw", ROUTE_RAW}, {NULL, 0}};
 
 typedef struct isojob {
 	double d;          /* track width 2b, m */
@@ -84,6 +90,8 @@ typedef struct isojob {
 	size_t m;          /* lags */
 	double nlo, nhi;   /* rows shown: n in [nlo, nhi] */
 	double *R, *RX;    /* m + 1 each; owned */
+	pvc_warn w;        /* warnings */
+	char how[200];     /* the route, for the summary */
 } isojob;
 
 static pv_status iso_lags(const pv_stmt *s, size_t def, size_t max,
@@ -107,8 +115,9 @@ static pv_status iso_lags(const pv_stmt *s, size_t def, size_t max,
 	return PV_OK;
 }
 
-/* From a profile: R is the A2.6 autocorrelation (for two tracks the mean
- * of theirs), R_RL by eq 2.7.14 with cubic interpolation. */
+/* From a profile, route=raw: R is the A2.6 autocorrelation (for two
+ * tracks the mean of theirs), R_RL by eq 2.7.14 with cubic
+ * interpolation. */
 static pv_status iso_profile(const pv_stmt *s, const pv_obj *p, isojob *j,
 			     pv_err *e)
 {
@@ -140,43 +149,77 @@ static pv_status iso_profile(const pv_stmt *s, const pv_obj *p, isojob *j,
 		pv_iso_corr(j->R, j->m, j->dx, j->d, j->RX);
 	j->nlo = 0;
 	j->nhi = HUGE_VAL;
+	snprintf(j->how, sizeof j->how, "raw transform of the A2.6 "
+		 "correlation, Hamming lag window");
 	return rc;
 }
 
-/* From a spectrum: R(rho) = int J cos(2 pi n rho) dn at every lag and at
- * every sqrt(xi^2 + d^2), directly. */
+/* The rows of S with n > 0 and J > 0, copied; *rows their number.  Rows
+ * without are counted in a warning. */
+static pv_status positive_rows(const pv_stmt *s, const pv_obj *S, isojob *j,
+			       double **nout, double **Jout, size_t *rows,
+			       pv_err *e)
+{
+	const pv_col *cn = pv_obj_col(S, "n"), *cj = pv_obj_col(S, "J");
+	size_t k, m = 0;
+	double *n, *J;
+	if (!cn || !cj || S->nrows < 2)
+		return pv_err_set(e, PV_EARG, "'%s' has no spectrum columns n "
+				  "and J with at least 2 rows", s->args[0].text);
+	n = malloc(2 * S->nrows * sizeof *n);
+	if (!n)
+		return pvc_nomem(e);
+	J = n + S->nrows;
+	for (k = 0; k < S->nrows; k++) {
+		double nk = pv_col_at(cn, k), Jk = pv_col_at(cj, k);
+		if (!(nk > 0 && Jk > 0) || (m && !(nk > n[m - 1])))
+			continue;
+		n[m] = nk;
+		J[m++] = Jk;
+	}
+	if (m < S->nrows)
+		pvc_warn_add(&j->w, "%zu rows of '%s' without n > 0 and J > 0 "
+			     "left out", S->nrows - m, s->args[0].text);
+	if (m < 2) {
+		free(n);
+		return pv_err_set(e, PV_EARG, "'%s' has fewer than 2 rows with "
+				  "n > 0 and J > 0", s->args[0].text);
+	}
+	*nout = n;
+	*Jout = J;
+	*rows = m;
+	return PV_OK;
+}
+
+/* From a spectrum, output=correlation: R(rho) = int J cos(2 pi n rho) dn
+ * at every lag and at every sqrt(xi^2 + d^2), directly. */
 static pv_status iso_spectrum(const pv_stmt *s, const pv_obj *S, isojob *j,
 			      pv_err *e)
 {
-	const pv_col *cn = pv_obj_col(S, "n"), *cj = pv_obj_col(S, "J");
-	size_t rows = S->nrows, k, def;
-	double *n, *J;
+	size_t rows, k, def;
+	double *n, *J, want;
 	int given;
-	if (!cn || !cj || rows < 2)
-		return pv_err_set(e, PV_EARG, "'%s' has no spectrum columns n "
-				  "and J with at least 2 rows", s->args[0].text);
-	j->nlo = pv_col_at(cn, 0);
-	j->nhi = pv_col_at(cn, rows - 1);
-	if (!(j->nlo > 0))
-		return pv_err_set(e, PV_EARG, "'%s' starts at n = %g: expected "
-				  "n > 0", s->args[0].text, j->nlo);
-	if (pv_key_positive(s, "dx", PV_Q_LENGTH, 0.5 / j->nhi, &j->dx,
-			    &given, e))
+	if (positive_rows(s, S, j, &n, &J, &rows, e))
 		return e->code;
+	j->nlo = n[0];
+	j->nhi = n[rows - 1];
+	if (pv_key_positive(s, "dx", PV_Q_LENGTH, 0.5 / j->nhi, &j->dx,
+			    &given, e)) {
+		free(n);
+		return e->code;
+	}
 	/* maximum lag 5/n_first, so the lag window's bandwidth is a quarter
 	 * of the lowest frequency; at most ISO_DEF_LAGS lags */
-	def = (size_t)ceil(5.0 / (j->nlo * j->dx));
-	if (def > ISO_DEF_LAGS)
-		def = ISO_DEF_LAGS;
-	if (iso_lags(s, def < 2 ? 2 : def, ISO_MAX_LAGS, j, e))
+	want = ceil(5.0 / (j->nlo * j->dx));
+	def = want > ISO_DEF_LAGS ? ISO_DEF_LAGS : (size_t)want;
+	if (!pv_key_has(s, "lags") && want > ISO_DEF_LAGS)
+		pvc_warn_add(&j->w, "lags capped at %d (5/(n_first dx) would "
+			     "be %.0f): R is not resolved below %.3g c/m",
+			     ISO_DEF_LAGS, want,
+			     5.0 / (ISO_DEF_LAGS * j->dx));
+	if (iso_lags(s, def < 2 ? 2 : def, ISO_MAX_LAGS, j, e)) {
+		free(n);
 		return e->code;
-	n = malloc(2 * rows * sizeof *n);
-	if (!n)
-		return pvc_nomem(e);
-	J = n + rows;
-	for (k = 0; k < rows; k++) {
-		n[k] = pv_col_at(cn, k);
-		J[k] = pv_col_at(cj, k);
 	}
 	for (k = 0; k <= j->m; k++) {
 		double xi = (double)k * j->dx;
@@ -188,12 +231,25 @@ static pv_status iso_spectrum(const pv_stmt *s, const pv_obj *S, isojob *j,
 	return PV_OK;
 }
 
-static pv_status iso_coherency(const isojob *j, pv_obj **made, pv_err *e)
+/* The coherency object: columns n, g, J, JX of rows rows (arrays
+ * returned). */
+static pv_status coh_object(size_t rows, pv_obj **made, double **on,
+			    double **og, double **oj, double **ox, pv_err *e)
+{
+	pv_obj *o = *made = pv_obj_new(PV_OBJ_FUNCTION, rows);
+	*on = o ? pv_obj_add_col(o, "n", "c/m") : NULL;
+	*og = *on ? pv_obj_add_col(o, "g", "") : NULL;
+	*oj = *og ? pv_obj_add_col(o, "J", "m3") : NULL;
+	*ox = *oj ? pv_obj_add_col(o, "JX", "m3") : NULL;
+	return *ox ? PV_OK : pvc_nomem(e);
+}
+
+/* Raw route: J_D and J_X through the lag window (A2.9-A2.13). */
+static pv_status iso_coherency(isojob *j, pv_obj **made, pv_err *e)
 {
 	double *JD = malloc(2 * (j->m + 1) * sizeof *JD), *JX, *on, *og, *oj,
 	       *ox;
-	size_t r, rows = 0, i = 0;
-	pv_obj *o;
+	size_t r, rows = 0, i = 0, outside = 0;
 	pv_status rc;
 	if (!JD)
 		return pvc_nomem(e);
@@ -203,27 +259,159 @@ static pv_status iso_coherency(const isojob *j, pv_obj **made, pv_err *e)
 		double n = (double)r / (2.0 * (double)j->m * j->dx);
 		rows += n >= j->nlo * (1 - 1e-12) && n <= j->nhi * (1 + 1e-12);
 	}
-	o = *made = rc == PV_OK ? pv_obj_new(PV_OBJ_FUNCTION, rows) : NULL;
-	on = o ? pv_obj_add_col(o, "n", "c/m") : NULL;
-	og = on ? pv_obj_add_col(o, "g", "") : NULL;
-	oj = og ? pv_obj_add_col(o, "J", "m3") : NULL;
-	ox = oj ? pv_obj_add_col(o, "JX", "m3") : NULL;
-	if (rc == PV_OK && !ox)
-		rc = pvc_nomem(e);
+	if (rc == PV_OK)
+		rc = coh_object(rows, made, &on, &og, &oj, &ox, e);
 	for (r = 1; rc == PV_OK && r < j->m; r++) {
 		double n = (double)r / (2.0 * (double)j->m * j->dx);
 		if (n < j->nlo * (1 - 1e-12) || n > j->nhi * (1 + 1e-12))
 			continue;
 		on[i] = n;
 		og[i] = JD[r] > 0 ? JX[r] / JD[r] : 0.0;    /* 2.7.20 */
+		outside += !(fabs(og[i]) <= 1) || !(JD[r] > 0);
 		oj[i] = JD[r];
 		ox[i] = JX[r];
 		i++;
 	}
+	if (outside)
+		pvc_warn_add(&j->w, "%zu of %zu rows with |g| > 1 or J_D <= 0 "
+			     "(the raw transform is not bounded: lag-window "
+			     "leakage, and R_RL is cut at the largest lag)",
+			     outside, rows);
 	/* g at the lowest frequency shown, as a field (0 rows: none) */
-	if (rc == PV_OK && rows && pv_obj_set_field(o, "g_low", og[0], ""))
+	if (rc == PV_OK && rows && pv_obj_set_field(*made, "g_low", og[0], ""))
 		rc = pvc_nomem(e);
 	free(JD);
+	return rc;
+}
+
+/* g of the isotropic surface whose one-track spectrum is the log-log
+ * interpolation of (n[k], J[k]) at the queries q[0..nq-1] (isocoh.h),
+ * into the coherency object; |g| > 1 (a spectrum that rises somewhere,
+ * which no isotropic surface has) is clipped with a warning. */
+static pv_status iso_exact(isojob *j, const double *n, const double *J,
+			   size_t rows, const double *q, const double *Jq,
+			   size_t nq, pv_obj **made, pv_err *e)
+{
+	double *on, *og, *oj, *ox;
+	size_t i, outside = 0;
+	if (coh_object(nq, made, &on, &og, &oj, &ox, e) ||
+	    pv_isocoh_many(n, J, rows, j->d, q, nq, og, e))
+		return e->code;
+	for (i = 0; i < nq; i++) {
+		on[i] = q[i];
+		if (fabs(og[i]) > 1 + 1e-9)
+			outside++;
+		og[i] = fmax(-1, fmin(1, og[i]));
+		oj[i] = Jq[i];
+		ox[i] = og[i] * Jq[i];
+	}
+	if (outside)
+		pvc_warn_add(&j->w, "%zu rows with |g| > 1 clipped to the "
+			     "bound: the spectrum rises between some rows, "
+			     "which no isotropic surface's does", outside);
+	if (nq && pv_obj_set_field(*made, "g_low", og[0], ""))
+		return pvc_nomem(e);
+	return PV_OK;
+}
+
+/* From a spectrum: g at its rows by the exact single integral of
+ * isocoh.h (accurate for any slope; no lag window). */
+static pv_status iso_spec_coh(const pv_stmt *s, const pv_obj *S, isojob *j,
+			      pv_obj **made, pv_err *e)
+{
+	double *n, *J;
+	size_t rows;
+	pv_status rc;
+	if (pv_key_has(s, "lags") || pv_key_has(s, "dx"))
+		return pvc_keyerr(s, pv_key_has(s, "lags") ? "lags" : "dx", e,
+				  "applies to output=correlation (from a "
+				  "spectrum, g is the exact integral)");
+	if (positive_rows(s, S, j, &n, &J, &rows, e))
+		return e->code;
+	rc = iso_exact(j, n, J, rows, n, J, rows, made, e);
+	snprintf(j->how, sizeof j->how, "exact integral over the spectrum's "
+		 "%zu rows (inverse Abel, isocoh.h)", rows);
+	free(n);
+	return rc;
+}
+
+/* From a profile, route=fit (the default): the default spectral estimate
+ * of the profile (as psd gives it), the two-slope law fitted to it over
+ * fit's default range (from the detrend's pass frequency and the lowest
+ * resolved band), and g of that law at the estimate's rows. */
+static pv_status iso_fit(const pv_stmt *s, const pv_obj *p, isojob *j,
+			 pv_obj **made, pv_err *e)
+{
+	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
+	const pv_col *X = R ? R : pv_profile_track(p, 0);
+	pv_psdopts o;
+	pvc_psdchoice ch;
+	pv_specest t;
+	pv_fit f;
+	double *J = NULL, *tn = NULL, *tJ = NULL, r1, lo, hi;
+	size_t i, k = 0, rows, pts;
+	pv_status rc;
+	if (pv_key_has(s, "lags") || pv_key_has(s, "dx"))
+		return pvc_keyerr(s, pv_key_has(s, "lags") ? "lags" : "dx", e,
+				  "applies to route=raw or output=correlation");
+	if (!X)
+		return pv_err_set(e, PV_EARG, "'%s' has no track",
+				  s->args[0].text);
+	if (pvc_psdopts(s, p, PV_PSD_BT, 1, &o, &ch, e))
+		return e->code;
+	rc = pv_specest_run(X->v, R && L ? L->v : NULL, p->nrows,
+			    pv_profile_dx(p), &o, &t, e);
+	if (rc == PV_OK && !(J = malloc((t.nrows ? t.nrows : 1) * sizeof *J)))
+		rc = pvc_nomem(e);
+	for (i = 0; rc == PV_OK && i < t.nrows; i++) {
+		double v = t.pyy ? 0.5 * (t.pxx[i] + t.pyy[i]) : t.pxx[i];
+		if (t.n[i] < t.n_resolved * (1 - 1e-9) || !(v > 0))
+			continue;
+		t.n[k] = t.n[i];
+		J[k++] = v;
+	}
+	r1 = fmax(0.011, fmax(ch.n_pass, t.n_resolved));
+	if (rc == PV_OK && k < 2)
+		rc = pv_err_set(e, PV_EARG, "'%s': the spectral estimate has "
+				"too few rows to fit (try route=raw)",
+				s->args[0].text);
+	if (rc == PV_OK &&
+	    pv_roadfit(t.n, J, k, r1, 2.83, PV_FIT_TWOSLOPE, &f, e) != PV_OK) {
+		pv_err_prefix(e, "'%s' (route=fit; try route=raw)",
+			      s->args[0].text);
+		rc = e->code;
+	}
+	if (rc == PV_OK) {
+		/* the law tabulated over the rows and n0 on both sides */
+		lo = fmin(t.n[0], 0.5 * PV_N0_DODDS);
+		hi = fmax(t.n[k - 1], 2.0 * PV_N0_DODDS);
+		pts = (size_t)ceil(50 * log10(hi / lo)) + 2;
+		rows = pv_roadspec_rows(&f.m, lo, hi, pts);
+		tn = malloc(2 * rows * sizeof *tn);
+		if (!tn)
+			rc = pvc_nomem(e);
+	}
+	if (rc == PV_OK) {
+		tJ = tn + rows;
+		pv_roadspec_tabulate(&f.m, lo, hi, pts, tn, tJ);
+		for (i = 0; i < k; i++)
+			J[i] = pv_roadspec_eval(&f.m, t.n[i]);
+		rc = iso_exact(j, tn, tJ, rows, t.n, J, k, made, e);
+	}
+	if (rc == PV_OK) {
+		snprintf(j->how, sizeof j->how, "the two-slope law fitted over "
+			 "%.3g-%.3g c/m (J(n0) %.4g cm3, w1 %.3f, w2 %.3f)",
+			 f.n1, f.n2, pv_roadspec_eval(&f.m, PV_N0_DODDS) * 1e6,
+			 f.m.w1, f.m.w2);
+		if (pv_obj_set_field(*made, "J0", f.m.J0, "m3") ||
+		    pv_obj_set_field(*made, "w1", f.m.w1, "") ||
+		    pv_obj_set_field(*made, "w2", f.m.w2, "") ||
+		    pv_obj_set_field(*made, "n_resolved", t.n_resolved, "c/m"))
+			rc = pvc_nomem(e);
+	}
+	free(J);
+	free(tn);
+	pv_specest_release(&t);
 	return rc;
 }
 
@@ -245,11 +433,12 @@ pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e)
 {
 	const pv_obj *a = pv_arg_obj(c, s, 0);
+	int prof = a->kind == PV_OBJ_PROFILE;
 	isojob j;
-	int out;
+	int out, route, lagged;
 	pv_status rc;
 	memset(&j, 0, sizeof j);
-	if (a->kind != PV_OBJ_SPECTRUM && a->kind != PV_OBJ_PROFILE) {
+	if (a->kind != PV_OBJ_SPECTRUM && !prof) {
 		pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a spectrum or "
 			   "a profile", s->args[0].text, pv_kind_name(a->kind));
 		pv_err_at(e, s->args[0].col, (int)strlen(s->args[0].text));
@@ -257,28 +446,48 @@ pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	}
 	if (pv_key_positive(s, "track", PV_Q_LENGTH, PVC_TRACK_WIDTH, &j.d,
 			    NULL, e) ||
-	    pv_key_choice(s, "output", pvc_iso_outputs, OUT_COHERENCY, &out, NULL,
+	    pv_key_choice(s, "output", pvc_iso_outputs, OUT_COHERENCY, &out,
+			  NULL, e) ||
+	    pv_key_choice(s, "route", pvc_iso_routes, ROUTE_FIT, &route, NULL,
 			  e))
 		return e->code;
-	rc = a->kind == PV_OBJ_PROFILE ? iso_profile(s, a, &j, e)
-				       : iso_spectrum(s, a, &j, e);
-	if (rc == PV_OK)
-		rc = out == OUT_COHERENCY ? iso_coherency(&j, made, e)
-					  : iso_correlation(&j, made, e);
-	if (rc == PV_OK &&
-	    (pv_obj_set_field(*made, "track", j.d, "m") ||
-	     pv_obj_set_field(*made, "lags", (double)j.m, "") ||
+	if (!prof && pv_key_has(s, "route"))
+		return pvc_keyerr(s, "route", e, "applies to a profile only");
+	if (prof && out == OUT_CORRELATION)
+		route = ROUTE_RAW;
+	lagged = out == OUT_CORRELATION || (prof && route == ROUTE_RAW);
+	if (!lagged)
+		rc = prof ? iso_fit(s, a, &j, made, e)
+			  : iso_spec_coh(s, a, &j, made, e);
+	else {
+		rc = prof ? iso_profile(s, a, &j, e) : iso_spectrum(s, a, &j, e);
+		if (rc == PV_OK)
+			rc = out == OUT_COHERENCY ? iso_coherency(&j, made, e)
+						  : iso_correlation(&j, made, e);
+		if (out == OUT_CORRELATION)
+			snprintf(j.how, sizeof j.how, "%zu lags at %g m", j.m,
+				 j.dx);
+	}
+	if (rc == PV_OK && lagged &&
+	    (pv_obj_set_field(*made, "lags", (double)j.m, "") ||
 	     pv_obj_set_field(*made, "dx", j.dx, "m") ||
 	     pv_obj_set_field(*made, "maxlag", (double)j.m * j.dx, "m") ||
 	     pv_obj_set_field(*made, "bandwidth", pv_bt_bandwidth(j.m, j.dx),
-			      "c/m") ||
+			      "c/m")))
+		rc = pvc_nomem(e);
+	if (rc == PV_OK &&
+	    (pv_obj_set_field(*made, "track", j.d, "m") ||
 	     pv_obj_set_field_str(*made, "method", "isotropic") ||
+	     pv_obj_set_field_str(*made, "route",
+				  lagged ? (prof ? "raw" : "correlation")
+					 : prof ? "fit" : "exact") ||
+	     pvc_warn_fields(*made, &j.w) ||
 	     pv_obj_describe(*made, "homogeneous isotropic surface (eq 2.7.14) "
-			     "from %s %s, track 2b = %g m: %s, %zu lags at %g "
-			     "m", pv_kind_name(a->kind), s->args[0].text, j.d,
+			     "from %s %s, track 2b = %g m: %s, %s%s",
+			     pv_kind_name(a->kind), s->args[0].text, j.d,
 			     out == OUT_COHERENCY ? "g = J_X/J_D (eq 2.7.20)"
 						  : "R and R_RL",
-			     j.m, j.dx)))
+			     j.how, j.w.n ? ", with warnings" : "")))
 		rc = pvc_nomem(e);
 	free(j.R);
 	return rc;
