@@ -144,6 +144,41 @@ double pv_fir_response(const double *b, size_t k, double dx, double f)
 	return B;
 }
 
+static double dev_at(const double *b, size_t k, double dx, double fc,
+		     double ft, double f)
+{
+	return fabs(pv_fir_response(b, k, dx, f) - pv_martin_ideal(fc, ft, f));
+}
+
+/* Largest deviation on [lo, hi] by golden-section search (the deviation
+ * is one ripple there), to 1e-9 of the interval; the ends are included. */
+static double golden_dev(const double *b, size_t k, double dx, double fc,
+			 double ft, double lo, double hi)
+{
+	const double r = 0.6180339887498949;
+	double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
+	double f1 = dev_at(b, k, dx, fc, ft, x1), f2 = dev_at(b, k, dx, fc, ft, x2);
+	double best = fmax(dev_at(b, k, dx, fc, ft, lo),
+			   dev_at(b, k, dx, fc, ft, hi));
+	int it;
+	for (it = 0; it < 60 && hi - lo > 1e-9 * (hi + 1e-300); it++) {
+		if (f1 > f2) {
+			hi = x2;
+			x2 = x1;
+			f2 = f1;
+			x1 = hi - r * (hi - lo);
+			f1 = dev_at(b, k, dx, fc, ft, x1);
+		} else {
+			lo = x1;
+			x1 = x2;
+			f1 = f2;
+			x2 = lo + r * (hi - lo);
+			f2 = dev_at(b, k, dx, fc, ft, x2);
+		}
+	}
+	return fmax(best, fmax(f1, f2));
+}
+
 pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
 			   double ft, double *dev, pv_err *e)
 {
@@ -166,8 +201,23 @@ pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
 	for (j = 0; j <= P / 2; j++) {
 		double f = (double)j / ((double)P * dx);
 		double d = fabs(creal(A[j]) - pv_martin_ideal(fc, ft, f));
+		a[j] = d; /* the grid's deviations, kept for the refinement */
 		if (d > worst)
 			worst = d;
+	}
+	/* the grid misses the top of a ripple by up to ~3 %: refine every
+	 * grid maximum near the largest by golden section between its
+	 * neighbours */
+	for (j = 0; j <= P / 2; j++) {
+		double l = j ? a[j - 1] : -1, r = j < P / 2 ? a[j + 1] : -1;
+		double df = 1.0 / ((double)P * dx), g;
+		if (a[j] < 0.8 * worst || a[j] < l || a[j] < r)
+			continue;
+		g = golden_dev(b, k, dx, fc, ft,
+			       fmax(0, (double)j * df - df),
+			       fmin(0.5 / dx, (double)j * df + df));
+		if (g > worst)
+			worst = g;
 	}
 	*dev = worst;
 out:

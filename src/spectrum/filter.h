@@ -83,8 +83,11 @@ double pv_martin_ideal(double fc, double ft, double f);
  * B(f) = b_0 + 2 sum_{s=1}^{k} b_s cos(2 pi f s dx). */
 double pv_fir_response(const double *b, size_t k, double dx, double f);
 
-/* Largest |B(f) - H(f)| over 0 <= f <= 1/(2 dx), on a grid of at least 16
- * points per ripple period 1/(k dx) (FFT of the zero-padded weights). */
+/* Largest |B(f) - H(f)| over 0 <= f <= 1/(2 dx): a grid of at least 16
+ * points per ripple period 1/(k dx) (FFT of the zero-padded weights),
+ * then each grid maximum within 80 % of the largest refined by golden
+ * section between its grid neighbours (the grid alone reads a ripple's
+ * top up to ~3 % low). */
 pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
 			   double ft, double *dev, pv_err *e);
 
