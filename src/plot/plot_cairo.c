@@ -125,7 +125,12 @@ static void band(cairo_t *cr, const geom *g, const pv_series *s)
 			open = 1;
 		}
 		if (!good && open) {
-			for (j = start; j < i; j++)
+			/* each run of usable rows is its own closed polygon:
+			 * move_to, or cairo joins it to the last one's start
+			 * across the rows it cannot show */
+			cairo_move_to(cr, gx(g, pv_plot_x(s, start)),
+				      gy(g, s->hi[start]));
+			for (j = start + 1; j < i; j++)
 				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), gy(g, s->hi[j]));
 			for (j = i; j-- > start;) {
 				double y = pv_plot_usable(g->ys, s->lo[j]) ? gy(g, s->lo[j])
