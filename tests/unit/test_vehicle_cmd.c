@@ -53,6 +53,23 @@ static double field(pv_ctx *c, const char *ref)
 }
 
 /* a cross-spectrum road: J = n^-2 on 0.001..10 c/m, co = g J, quad = q J */
+static pv_obj *cross_road(double g, double q);
+
+/* the same with left = a J, right = b J, J = J_D = (a + b) J / 2 and
+ * co = quad = 0 (independent tracks, as csd keeps them since issue 9) */
+static pv_obj *uneven_road(double a, double b)
+{
+	pv_obj *S = cross_road(0, 0);
+	double *J = S->cols[1].v, *l = S->cols[4].v, *r = S->cols[5].v;
+	size_t i;
+	for (i = 0; i < S->nrows; i++) {
+		l[i] = a * J[i];
+		r[i] = b * J[i];
+		J[i] *= 0.5 * (a + b);
+	}
+	return S;
+}
+
 static pv_obj *cross_road(double g, double q)
 {
 	enum { N = 400 };
@@ -100,6 +117,23 @@ int main(void)
 	 * imaginary part of J_RL cancels in eq 2.5.15 */
 	pt_rel(field(c, "R4.ms"), field(c, "R5.ms"), 1e-12,
 	       "on the centre line the quad-spectrum cancels");
+	/* each track's own spectrum in eq 2.5.15: at an off-centre sill,
+	 * the rougher track on the near side gives more; the sum over both
+	 * ways round is exactly twice that of J_D on both (linear in J_L,
+	 * J_R), which taking J_D for both tracks would also give, but with
+	 * equal halves */
+	pv_ws_put(c->ws, "U1", uneven_road(3, 1));
+	pv_ws_put(c->ws, "U2", uneven_road(1, 3));
+	pv_ws_put(c->ws, "U0", uneven_road(2, 2));
+	run(c, "Q1 = response V road=U1 speed=13.3 output=sill(x=0.2,y=0.5).acc");
+	run(c, "Q2 = response V road=U2 speed=13.3 output=sill(x=0.2,y=0.5).acc");
+	run(c, "Q0 = response V road=U0 speed=13.3 output=sill(x=0.2,y=0.5).acc");
+	pt_ok(fabs(field(c, "Q1.ms") - field(c, "Q2.ms")) >
+	      1e-3 * field(c, "Q0.ms"), "left and right spectra of a cross "
+	      "spectrum are each track's own (%.6g against %.6g)",
+	      field(c, "Q1.ms"), field(c, "Q2.ms"));
+	pt_rel(field(c, "Q1.ms") + field(c, "Q2.ms"), 2 * field(c, "Q0.ms"),
+	       1e-9, "and the response is linear in them");
 	(void)pt_abs;
 	(void)pt_str;
 	(void)pt_has;
