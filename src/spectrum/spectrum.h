@@ -165,12 +165,13 @@ void pv_chi2_factors(double dof, double level, double *lo, double *hi);
 typedef struct pv_psdopts {
 	pv_psd_method method;
 	size_t lags;        /* bt: m */
-	pv_lagwin_kind lagwin; /* bt: the lag window */
-	int prewhiten;      /* estimate first differences and recolour */
 	size_t smooth;      /* fft: ordinates per band, >= 1 */
 	size_t segment;     /* welch: L */
 	size_t noverlap;    /* welch: samples shared by neighbours */
 	pv_window window;   /* welch */
+	/* last, so that zeroed or positional options are the thesis' */
+	pv_lagwin_kind lagwin; /* bt: the lag window (0: Hamming) */
+	int prewhiten;      /* estimate first differences and recolour */
 } pv_psdopts;
 
 /* The cross-spectral matrix of one or two series on the rows shown. */
