@@ -89,7 +89,7 @@ static void fft_only(const double *x, size_t n, double *a,
 static double once(int kind, const double *x, const double *y, size_t n,
 		   const double *w, double *a, double complex *X, double *P)
 {
-	pv_psdopts o = {PV_PSD_WELCH, LAGS, 1, SEG, SEG / 2, PV_WIN_HANN};
+	pv_psdopts o = {PV_PSD_WELCH, LAGS, 1, SEG, SEG / 2, PV_WIN_HANN, PV_LAG_HAMMING, 0};
 	double t0 = now_ms();
 	pv_specest s;
 	pv_err e;

@@ -13,6 +13,7 @@
 #include "../lib/ptest.h"
 #include "base/fftplan.h"
 #include "refdata.h"
+#include "spectrum/filter.h"
 #include "spectrum/spectrum.h"
 
 #define N_REF 5000
@@ -211,7 +212,7 @@ static void bt_exponential(void)
 	double phi = exp(-a * dx), lo, hi, nc = 0.5 / dx;
 	double *z = malloc(n * sizeof *z);
 	gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-	pv_psdopts o = {PV_PSD_BT, m, 1, 0, 0, PV_WIN_HANN};
+	pv_psdopts o = {PV_PSD_BT, m, 1, 0, 0, PV_WIN_HANN, PV_LAG_HAMMING, 0};
 	pv_specest est;
 	size_t i, in_c = 0, rows_c = 0, in_a = 0;
 	pv_err e;
@@ -245,6 +246,120 @@ static void bt_exponential(void)
 	      in_a, est.nrows, 100.0 * (double)in_a / (double)est.nrows);
 	pt_ok((double)in_a <= 0.995 * (double)est.nrows,
 	      "and not in all of them (the band is not too wide)");
+	pv_specest_release(&est);
+	gsl_rng_free(rng);
+	free(z);
+}
+
+/* Issue 9: the defaults on a steep, band-limited spectrum, as the demo
+ * survey's: x by random phases (FFT form, tech-refs 7c) with
+ * J ~ n^-2.5 on 0.02..2.5 c/m and nothing above (half the Nyquist
+ * frequency), y = x + a little noise.  The thesis' literal path (Hamming,
+ * A2.6) goes negative above the band (so the checks below can fail); the
+ * biased correlation with Parzen's window never does, prewhitened or not,
+ * and its cross-spectral matrix keeps |J_xy|^2 <= J_xx J_yy.
+ * Prewhitened, the AR(1) spectrum lies in the 95 % band as for the
+ * thesis' path, with Parzen's dof 3.709 N'/m. */
+static void defaults_steep(void)
+{
+	const size_t M = 32768, n = 17000, m = 1700;
+	double *x = pv_fft_alloc_real(M), *y = malloc(n * sizeof *y);
+	double complex *X = pv_fft_alloc_complex(M / 2 + 1);
+	double sq = 0, worst = 0;
+	gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+	pv_psdopts o = {PV_PSD_BT, m, 1, 0, 0, PV_WIN_HANN,
+			PV_LAG_HAMMING, 0};
+	pv_specest t;
+	size_t i, neg = 0, bad2 = 0;
+	pv_err e;
+	gsl_rng_set(rng, 9);
+	for (i = 0; i <= M / 2; i++) {
+		double f = (double)i / ((double)M * DX);
+		double ph = 2 * PV_PI * gsl_rng_uniform(rng);
+		X[i] = f >= 0.02 && f <= 2.5 ? pow(f, -1.25) * cexp(I * ph) : 0;
+	}
+	pv_fft_c2r(M, X, x);
+	for (i = 0; i < n; i++)
+		y[i] = x[i] + gsl_ran_gaussian(rng, 0.5);
+	pv_specest_run(x, y, n, DX, &o, &t, &e);
+	for (i = 0; i < t.nrows; i++)
+		neg += !(t.pxx[i] > 0);
+	pt_ok(neg > 0, "thesis path, J ~ n^-2.5 cut at 2.5 c/m: %zu of %zu rows <= 0", neg,
+	      t.nrows);
+	pv_specest_release(&t);
+	o.lagwin = PV_LAG_PARZEN;
+	for (o.prewhiten = 0; o.prewhiten <= 1; o.prewhiten++) {
+		pv_specest_run(x, y, n, DX, &o, &t, &e);
+		neg = bad2 = 0;
+		for (i = 0; i < t.nrows; i++) {
+			double g2 = (creal(t.pxy[i]) * creal(t.pxy[i]) +
+				     cimag(t.pxy[i]) * cimag(t.pxy[i])) /
+				    (t.pxx[i] * t.pyy[i]);
+			neg += !(t.pxx[i] > 0 && t.pyy[i] > 0);
+			bad2 += !(g2 <= 1 + 1e-12);
+		}
+		pt_ok(neg == 0, "Parzen, biased R%s: every row > 0 (%zu of %zu "
+		      "not)", o.prewhiten ? ", prewhitened" : "", neg, t.nrows);
+		pt_ok(bad2 == 0, "and gamma^2 <= 1 in every row (%zu not)",
+		      bad2);
+		pv_specest_release(&t);
+	}
+	/* the window's int w^2 by the midpoint rule */
+	for (i = 0; i < 200000; i++) {
+		double w = pv_parzen(i, 200000);
+		sq += 2 * w * w / 200000.0;
+	}
+	pt_abs(sq, 151.0 / 280.0, 1e-5, "Parzen int w^2 du = 151/280");
+	pt_abs(pv_lagwin_kind_sq(PV_LAG_PARZEN), 151.0 / 280.0, 1e-15,
+	       "as the dof uses it");
+	/* the sampled Parzen window's transform is never negative */
+	for (i = 0; i <= 400; i++) {
+		double f = 0.5 * (double)i / 400.0, W = 1;
+		size_t k;
+		for (k = 1; k < 64; k++)
+			W += 2 * pv_parzen(k, 64) * cos(2 * PV_PI * f * (double)k);
+		worst = fmin(worst, W);
+	}
+	pt_ok(worst >= -1e-12, "the spectral window of Parzen's 64 lags is "
+	      ">= 0 (min %.2e)", worst);
+	gsl_rng_free(rng);
+	pv_fft_free(x);
+	pv_fft_free(X);
+	free(y);
+}
+
+static void prewhitened_exponential(void)
+{
+	const size_t n = 1u << 18, m = 512;
+	const double dx = 0.05, a = 2 * PV_PI * 0.2, s = 0.01;
+	double phi = exp(-a * dx), lo, hi;
+	double *z = malloc(n * sizeof *z);
+	gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
+	pv_psdopts o = {PV_PSD_BT, m, 1, 0, 0, PV_WIN_HANN, PV_LAG_PARZEN, 1};
+	pv_specest est;
+	size_t i, in_a = 0;
+	pv_err e;
+	gsl_rng_set(rng, 1972);
+	z[0] = gsl_ran_gaussian(rng, s);
+	for (i = 1; i < n; i++)
+		z[i] = phi * z[i - 1] +
+		       gsl_ran_gaussian(rng, s * sqrt(1 - phi * phi));
+	pt_ok(pv_specest_run(z, NULL, n, dx, &o, &est, &e) == PV_OK,
+	      "prewhitened Parzen estimate of 2^18 samples");
+	pt_rel(est.dof, 3.709 * (double)(n - 1) / (double)m, 1e-3,
+	       "dof = 3.709 N'/m, N' = N - 1 differences");
+	pt_rel(est.n_resolved, 2 * 1.854 / ((double)m * dx), 1e-3,
+	       "n_resolved = twice the bandwidth 1.854/(m dx)");
+	pv_chi2_factors(est.dof, 0.95, &lo, &hi);
+	for (i = 0; i < est.nrows; i++) {
+		double w = 2 * PV_PI * est.n[i];
+		double Ja = 2 * dx * s * s * (1 - phi * phi) /
+			    (1 - 2 * phi * cos(w * dx) + phi * phi);
+		in_a += Ja >= lo * est.pxx[i] && Ja <= hi * est.pxx[i];
+	}
+	pt_ok((double)in_a >= 0.9 * (double)est.nrows, "recoloured AR(1) "
+	      "spectrum inside the 95 %% band in %zu of %zu rows", in_a,
+	      est.nrows);
 	pv_specest_release(&est);
 	gsl_rng_free(rng);
 	free(z);
@@ -286,9 +401,9 @@ static void white(void)
 	const size_t n = 1u << 16;
 	double *z = malloc(n * sizeof *z), lo, hi;
 	gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
-	pv_psdopts o[3] = {{PV_PSD_BT, 256, 1, 0, 0, PV_WIN_HANN},
-			   {PV_PSD_FFT, 0, 16, 0, 0, PV_WIN_HANN},
-			   {PV_PSD_WELCH, 0, 1, 1024, 512, PV_WIN_HANN}};
+	pv_psdopts o[3] = {{PV_PSD_BT, 256, 1, 0, 0, PV_WIN_HANN, PV_LAG_HAMMING, 0},
+			   {PV_PSD_FFT, 0, 16, 0, 0, PV_WIN_HANN, PV_LAG_HAMMING, 0},
+			   {PV_PSD_WELCH, 0, 1, 1024, 512, PV_WIN_HANN, PV_LAG_HAMMING, 0}};
 	const char *name[3] = {"bt", "fft smooth=16", "welch"};
 	size_t i, j;
 	pv_err e;
@@ -319,7 +434,7 @@ static void errors(void)
 	double p[10];
 	size_t K;
 	pv_specest s;
-	pv_psdopts o = {PV_PSD_BT, 5000, 1, 0, 0, PV_WIN_HANN};
+	pv_psdopts o = {PV_PSD_BT, 5000, 1, 0, 0, PV_WIN_HANN, PV_LAG_HAMMING, 0};
 	pv_err e;
 	pt_ok(pv_bt(xs, NULL, 100, DX, 100, p, NULL, NULL, &e) == PV_EARG,
 	      "bt: m >= N rejected");
@@ -354,6 +469,8 @@ int main(void)
 	bt_cases(&f);
 	bt_fast_direct();
 	bt_exponential();
+	defaults_steep();
+	prewhitened_exponential();
 	statistics();
 	white();
 	errors();

@@ -68,7 +68,7 @@ static void known_coherency(gsl_rng *rng)
 	const size_t n = 1u << 17;
 	double *r = malloc(n * 8), *l = malloc(n * 8), *g = NULL, *g2 = NULL;
 	double se, thr, sum = 0;
-	pv_psdopts o = {PV_PSD_WELCH, 0, 1, 1024, 512, PV_WIN_HANN};
+	pv_psdopts o = {PV_PSD_WELCH, 0, 1, 1024, 512, PV_WIN_HANN, PV_LAG_HAMMING, 0};
 	pv_specest s;
 	size_t i, in = 0, above = 0;
 	pv_err e;
@@ -132,8 +132,8 @@ static void mean_slope_identity(gsl_rng *rng)
 	double *r = malloc(n * 8), *l = malloc(n * 8);
 	double *zm = malloc(n * 8), *ps = malloc(n * 8), *g = malloc(n * 8);
 	double w1 = 0, w2 = 0;
-	pv_psdopts o[2] = {{PV_PSD_BT, 400, 1, 0, 0, PV_WIN_HANN},
-			   {PV_PSD_WELCH, 0, 1, 2048, 1024, PV_WIN_HAMMING}};
+	pv_psdopts o[2] = {{PV_PSD_BT, 400, 1, 0, 0, PV_WIN_HANN, PV_LAG_HAMMING, 0},
+			   {PV_PSD_WELCH, 0, 1, 2048, 1024, PV_WIN_HAMMING, PV_LAG_HAMMING, 0}};
 	size_t i, j;
 	pv_err e;
 	r[0] = l[0] = 0;
