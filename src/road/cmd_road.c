@@ -457,14 +457,18 @@ const pv_cmd pv_cmds_road[] = {
 	 "over third-octave bands",
 	 "The spectrum S (columns n, J) is averaged over base-10 third-octave "
 	 "bands wholly inside range= (default 0.011:2.83 c/m, the ISO 8608 "
-	 "octave centres, clipped to S); the model is averaged over the same "
+	 "octave centres, starting no lower than S's fields n_pass, the "
+	 "detrend's pass frequency, and n_resolved, the estimate's lowest "
+	 "resolved frequency, and clipped to S; a range= below either is "
+	 "fitted as given, with a warning); the model is averaged over the same "
 	 "bands exactly and ln(band means) are fitted by least squares. "
 	 "two-slope: J0, w1, w2 with n0 = 1/(2 pi) fixed; single: J0, w; "
 	 "iso: Gd at 0.1 c/m with w = 2. The result is the fitted law "
 	 "tabulated over the bands, with fields J0, Gd, w1, w2 (w), their "
 	 "standard errors J0.se, Gd.se, w1.se, w2.se, bands, resid, and the "
-	 "text fields class (thesis table 5) and iso (ISO 8608 class of "
-	 "Gd)."},
+	 "text fields class (thesis table 5), iso (ISO 8608 class of Gd), "
+	 "range_from (why the range starts where it does) and warnings (with "
+	 "nwarnings)."},
 	{"classify", pv_cmd_classify, 1, 1, "s", fit_keys, PV_CMD_MAKES,
 	 "classify S [range=] [model=two-slope|single|iso]",
 	 "thesis table 5 class and ISO 8608 class of a spectrum, with the rows",

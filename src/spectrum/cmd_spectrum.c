@@ -212,8 +212,10 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "length= (default 45.7 m, eq 4.3.1). Both lose k samples at each "
 	 "end (ends=drop, the default) or extend the record by odd "
 	 "reflection (ends=reflect). Fields: lost, lost_start, lost_end, "
-	 "ends, half, weights, max_dev, and for mean/linear each track's "
-	 "mean, or offset and slope."},
+	 "ends, half, weights, max_dev, n_pass (the lowest frequency passed: "
+	 "cutoff for Martin; for the average where its ripple's envelope "
+	 "falls to 0.1; psd and fit start from it), and for mean/linear each "
+	 "track's mean, or offset and slope."},
 	{"filter", pvc_filter, 0, 0, NULL, filter_keys, PV_CMD_MAKES,
 	 "filter method=average|martin dx= [length=] [cutoff=|wavelength=] "
 	 "[transition=] [half=] [range=] [points=]",
@@ -222,7 +224,9 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "(the ideal high-pass, power) and, for the moving average, thesis "
 	 "(eq 4.3.1 with its argument corrected: (1 - sinc(n L))^2). Field "
 	 "max_dev is the largest amplitude deviation from the ideal: over "
-	 "the whole band for Martin, above 1/L for the moving average. "
+	 "the whole band for Martin (a fine grid, each ripple's top refined "
+	 "by golden section), above 1/L for the moving average. Field n_pass "
+	 "as for detrend. "
 	 "range= (default 0 to the Nyquist frequency) and points= (1001) "
 	 "set the grid."},
 	{"histogram", pvc_histogram, 1, 1, "p", hist_keys, PV_CMD_MAKES,
@@ -262,45 +266,72 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "Fields evenness (max |rho(xi) - rho(-xi)|, fig 51), peak, "
 	 "peak_lag."},
 	{"psd", pvc_psd, 1, 1, "p", psd_keys, PV_CMD_MAKES,
-	 "psd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	 "psd P [method=bt|fft|welch] [prewhiten=yes|no] "
+	 "[lagwindow=parzen|hamming] [lags=] [smooth=] [segment=] "
 	 "[overlap=] [window=hann|hamming|rect] [track=left|right|mean|slope] "
 	 "[track_width=] [level=]",
 	 "one-sided spectral density (m3/cycle) with chi-square confidence "
 	 "limits",
-	 "method=bt (default): Blackman-Tukey as in appendix 2 (A2.6-A2.13), "
-	 "lags= m (default N/10), n_r = r/(2 m dx); dof 2.516 N/m, the "
-	 "Hamming lag window's (the thesis' 2N/m is field dof_thesis). "
-	 "method=fft: the periodogram A2.14-A2.15, averaged over smooth= "
-	 "adjacent ordinates (default 1; dof 2 smooth). method=welch: "
-	 "segment= samples (default the power of two <= N/8), overlap= "
-	 "(0.5), window= (hann); overlap-corrected dof. Columns n, J, lower, "
+	 "method=bt (default): Blackman-Tukey, n_r = r/(2 m dx). Its defaults "
+	 "are prewhiten=yes and lagwindow=parzen, chosen because on steep road "
+	 "spectra the thesis' literal A2.6-A2.13 (prewhiten=no "
+	 "lagwindow=hamming) goes negative: the Hamming lag window's spectral "
+	 "window has negative sidelobes, through which the decades of power "
+	 "at low n leak into the rows where the spectrum has fallen (or into a "
+	 "band a survey or a detrend left empty). Prewhitening (Blackman & "
+	 "Tukey 1958; Jenkins & Watts) estimates the spectrum of the first "
+	 "differences, nearly white, and recolours it by 1/(4 sin^2(pi n dx)); "
+	 "Parzen's window on the biased correlation (divisor N) is the "
+	 "periodogram smoothed with non-negative weights, so J > 0 and "
+	 "gamma^2 <= 1 by construction. dof 2N/(m int w^2): 3.709 N/m Parzen, "
+	 "2.516 N/m Hamming (the thesis' 2N/m is field dof_thesis). lags= m: "
+	 "default N/10, or enough that twice the bandwidth reaches the "
+	 "detrend's pass frequency (field n_pass of a detrended profile), at "
+	 "most N/5. method=fft: the periodogram A2.14-A2.15, averaged over "
+	 "smooth= adjacent ordinates (default 1; dof 2 smooth). method=welch: "
+	 "segment= samples (default the power of two <= N/8, or long enough "
+	 "that twice the window's bandwidth reaches n_pass, at most N/3), "
+	 "overlap= (0.5), window= (hann); overlap-corrected dof. prewhiten= "
+	 "applies to every method (N' = N - 1 differences). Prewhitened, rows "
+	 "below n_resolved (twice the bandwidth) are not shown: recolouring "
+	 "magnifies what leaks into them. Rows with J <= 0 are dropped and "
+	 "counted in the field warnings (with nwarnings), which also notes a "
+	 "resolution short of n_pass and fewer than 8 dof; field chosen says "
+	 "what the defaults chose and why. Columns n, J, lower, "
 	 "upper (level=, default 95 %); a two-track profile also gives left "
 	 "and right, with J = J_D their mean. track= analyses one series: "
 	 "mean and slope are eq 2.5.16 (track_width= 2b, default 1.2 m). "
 	 "Rows lie strictly between 0 and the Nyquist frequency."},
 	{"csd", pvc_csd, 1, 1, "p", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "csd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	 "csd P [method=bt|fft|welch] [prewhiten=yes|no] "
+	 "[lagwindow=parzen|hamming] [lags=] [smooth=] [segment=] "
 	 "[overlap=] [window=hann|hamming|rect] [level=]",
 	 "co- and quad-spectrum of the two tracks, J_RL (eq 2.5.10)",
 	 "Columns n, co, quad (real and imaginary parts of J_RL, the "
-	 "transform of R_RL(xi) = <z_R(x) z_L(x + xi)>, eq 2.5.8) and J = "
-	 "J_D. Field quad_db: 10 log10 of the integral of |co| over that of "
+	 "transform of R_RL(xi) = <z_R(x) z_L(x + xi)>, eq 2.5.8), J = "
+	 "J_D with lower and upper, and left and right, the two tracks' own "
+	 "spectra (response uses each in eq 2.5.15). Field quad_db: 10 log10 of the integral of |co| over that of "
 	 "|quad|, how far the quad-spectrum lies below the co-spectrum "
 	 "(about 20 dB in section 4.4). Estimator keys as for psd."},
 	{"coherency", pvc_coherency, 1, 1, "p", csd_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "coherency P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	 "coherency P [method=bt|fft|welch] [prewhiten=yes|no] "
+	 "[lagwindow=parzen|hamming] [lags=] [smooth=] [segment=] "
 	 "[overlap=] [window=hann|hamming|rect] [level=]",
 	 "Dodds' coherency g = J_X/J_D (eq 2.5.24) and gamma^2 (2.5.23)",
 	 "Columns n, g (not squared: Re J_RL over (J_R + J_L)/2), gamma2 "
 	 "(|J_RL|^2/(J_R J_L)), and g_lower, g_upper: g -+ z (1 - g^2)/"
-	 "sqrt(dof), an approximate level= interval. Field threshold: the "
-	 "value gamma^2 of independent tracks exceeds with probability 1 - "
-	 "level, 1 - (1 - level)^(1/(dof/2 - 1)); g_low: g at the first "
-	 "row. With method=bt, gamma2 and g may exceed 1 where the tracks "
-	 "are nearly independent (a lag-windowed estimate is not non-negative definite); welch keeps "
-	 "gamma2 in 0..1. Estimator keys as for psd (method=fft needs smooth= "
-	 "at least 2)."},
+	 "sqrt(dof), an approximate level= interval, clipped to [-1, 1] and "
+	 "always holding g. Field threshold: the value gamma^2 of "
+	 "independent tracks exceeds with probability 1 - level, 1 - (1 - "
+	 "level)^(1/(dof/2 - 1)); g_low: g at the first row at or above "
+	 "n_resolved and the detrend's pass frequency. The default is "
+	 "method=welch (prewhitened): averaged segment periodograms keep "
+	 "gamma2 in 0..1 and |g| <= 1 (Cauchy-Schwarz), as does bt with its "
+	 "default Parzen window; with lagwindow=hamming (the thesis' window) "
+	 "gamma2 and g may exceed 1 where the tracks are nearly independent, "
+	 "and the rows that do are counted in the field warnings. Estimator "
+	 "keys as for psd (method=fft needs smooth= at least 2)."},
 	{"decompose", pvc_decompose, 1, 1, "p", decompose_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
 	 "decompose P [track_width=] [maxlag=]",
@@ -314,17 +345,27 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "(0). psd D track=mean and track=slope give the spectra of eqs "
 	 "2.6.7-2.6.8."},
 	{"isotropic", pvc_isotropic, 1, 1, "o", iso_keys, PV_CMD_MAKES,
-	 "isotropic S|P [track=] [lags=] [dx=] [output=coherency|correlation]",
+	 "isotropic S|P [track=] [route=fit|raw] [lags=] [dx=] "
+	 "[output=coherency|correlation]",
 	 "coherency of a homogeneous isotropic surface, eqs 2.7.14-2.7.20",
-	 "R_RL(xi) = R(sqrt(xi^2 + d^2)), d = track= (default 1.2 m), from "
-	 "the A2.6 autocorrelation of profile P (the mean of both tracks' "
-	 "for two) or from spectrum S (R = int J cos(2 pi n rho) dn over its "
-	 "rows). J_D and J_X come from R and R_RL through the same lag window "
-	 "and transform as psd method=bt, so g = J_X/J_D compares with a "
-	 "measured coherency. lags= (default N/10 for P; for S 5/(n_first dx), "
-	 "at most 65536), dx= (S only, default 1/(2 n_last)). Columns n, g, "
-	 "J, JX and field g_low (g at the first row); "
-	 "output=correlation gives lag, R, RX instead (from P, RX is 0 where "
-	 "sqrt(xi^2 + d^2) passes the largest lag)."},
+	 "R_RL(xi) = R(sqrt(xi^2 + d^2)), d = track= (default 1.2 m), and g "
+	 "= J_X/J_D. From a spectrum S: g at S's rows by the exact single "
+	 "integral J_X(n) = -int_n^inf J'(m) J0(2 pi d sqrt(m^2 - n^2)) dm "
+	 "over S's log-log interpolation, continued beyond its ends with its "
+	 "end slopes (for J ~ n^-w this is (2/Gamma(w/2)) (x/2)^(w/2) "
+	 "K_(w/2)(x), x = 2 pi n d); |g| <= 1 wherever J falls, and rows "
+	 "where a rising spectrum would pass 1 are clipped with a warning. "
+	 "From a profile P, route=fit (default): the two-slope law fitted to "
+	 "P's default spectrum (psd, then fit's default range) and that law's "
+	 "g at the estimate's rows, with fields J0, w1, w2; route=raw: the "
+	 "A2.6 autocorrelation (lags= default N/10), R_RL by cubic "
+	 "interpolation and 0 beyond the largest lag, both transformed with "
+	 "the Hamming lag window of A2.9-A2.13 - limits: g is not bounded "
+	 "(lag-window leakage on steep spectra and the cut R_RL give |g| > 1 "
+	 "and J_D <= 0 rows, counted in the field warnings). Columns n, g, J, "
+	 "JX and field g_low (g at the first row). output=correlation gives "
+	 "lag, R, RX instead (from S, R = int J cos(2 pi n rho) dn with lags= "
+	 "default 5/(n_first dx), at most 65536 with a warning, and dx= "
+	 "default 1/(2 n_last)). Fields warnings, nwarnings, route."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };
