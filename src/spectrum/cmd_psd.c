@@ -64,9 +64,8 @@ static pv_status read_lags(const pv_stmt *s, size_t n, double dx,
 	long v;
 	int given;
 	size_t def = n / 10 < 2 ? 2 : n / 10;
-	if (ch->n_pass > 0) /* 2 bandwidths = n_pass (spectrum.h) */
-		def = grow(def, 2.0 / (pv_lagwin_kind_sq(o->lagwin) *
-				       ch->n_pass * dx),
+	if (ch->n_pass > 0) /* n_resolved = 2/(m dx) at most n_pass */
+		def = grow(def, 2.0 / (ch->n_pass * dx),
 			   n / 5 < 2 ? 2 : n / 5, &ch->capped);
 	if (pv_key_long(s, "lags", (long)def, 1, 2000000000L, &v, &given, e))
 		return e->code;
@@ -100,8 +99,8 @@ static pv_status read_welch(const pv_stmt *s, size_t n, double dx,
 	if (pv_key_choice(s, "window", pvc_windows, PV_WIN_HANN, &w, NULL, e))
 		return e->code;
 	def = default_segment(n);
-	if (ch->n_pass > 0) { /* 2 bandwidths = n_pass */
-		double want = 2.0 * pv_window_enbw(1024, (pv_window)w) /
+	if (ch->n_pass > 0) { /* n_resolved (first null) at most n_pass */
+		double want = (w == PV_WIN_RECT ? 1.0 : 2.0) /
 			      (ch->n_pass * dx);
 		def = grow(def, want, n / 3 < 4 ? 4 : n / 3, &ch->capped);
 	}

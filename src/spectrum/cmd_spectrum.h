@@ -65,9 +65,9 @@ typedef struct pvc_psdchoice {
 /* Spectral options from method=, prewhiten=, lagwindow=, lags=, smooth=,
  * segment=, overlap=, window= for profile p (cmd_psd.c).  Defaults:
  * prewhiten=yes, lagwindow=parzen; N' = N - 1 prewhitened, else N;
- * lags = N'/10, or more so that twice the bandwidth is the detrend's
+ * lags = N'/10, or more so that n_resolved = 2/(m dx) is the detrend's
  * pass frequency n_pass, at most N'/5; segment = the largest power of two
- * <= N'/8 (>= 16), or more so that twice the window's bandwidth is
+ * <= N'/8 (>= 16), or more so that n_resolved = 2/(L dx) is
  * n_pass, at most N'/3; overlap 0.5, hann, smooth = minsmooth.  Keys of
  * another method are errors. */
 struct pv_psdopts;

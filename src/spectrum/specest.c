@@ -253,6 +253,25 @@ static pv_status run(const double *x, const double *y, size_t n, double dx,
 	return pv_err_set(e, PV_EARG, "unknown method");
 }
 
+/* The first null of the spectral window (spectrum.h): Parzen's
+ * sinc^4(f m dx / 2) and the Hamming lag window's both at 2/(m dx); a
+ * Hann or Hamming data window of L samples at 2/(L dx), a rectangular one
+ * at 1/(L dx); the averaged periodogram's band is its own bandwidth. */
+static double first_null(const pv_psdopts *o, size_t n, double dx,
+			 double bandwidth)
+{
+	(void)n;
+	switch (o->method) {
+	case PV_PSD_BT:
+		return 2.0 / ((double)o->lags * dx);
+	case PV_PSD_WELCH:
+		return (o->window == PV_WIN_RECT ? 1.0 : 2.0) /
+		       ((double)o->segment * dx);
+	default:
+		return bandwidth;
+	}
+}
+
 pv_status pv_specest_run(const double *x, const double *y, size_t n,
 			 double dx, const pv_psdopts *o, pv_specest *s,
 			 pv_err *e)
@@ -283,7 +302,7 @@ pv_status pv_specest_run(const double *x, const double *y, size_t n,
 	if ((rc = check(o, n, e)) == PV_OK)
 		rc = run(x, y, n, dx, o, s, &r, e);
 	if (rc == PV_OK)
-		s->n_resolved = 2.0 * s->bandwidth;
+		s->n_resolved = first_null(o, n, dx, s->bandwidth);
 	raw_free(&r);
 	free(u);
 	return rc;

@@ -65,10 +65,13 @@
  *   confidence  nu J^/J ~ chi^2_nu: [nu J^/chi^2_nu(1 - a/2),
  *          nu J^/chi^2_nu(a/2)], a = 1 - level (gsl_cdf_chisq_Pinv).
  *
- * The lowest resolved frequency of an estimate is taken as twice its
- * bandwidth (n_resolved): below it the spectral window reaches n = 0,
- * where the mean removal (and, prewhitened, the recolouring) decide the
- * value, not the data.
+ * The lowest resolved frequency of an estimate (n_resolved) is the first
+ * null of its spectral window: below it the window's main lobe reaches
+ * n = 0, where the mean removal (and, prewhitened, the recolouring)
+ * decide the value, not the data.  bt: 2/(m dx) (Parzen's sinc^4(f m
+ * dx/2), and near enough the Hamming lag window's); welch: 2/(L dx) for
+ * the Hann and Hamming data windows, 1/(L dx) for rect; fft: the band
+ * width smooth/(N dx).
  *
  * pv_specest assembles what the commands show: the rows strictly inside
  * 0 < n < 1/(2 dx) (the zero and Nyquist ordinates have half the degrees
@@ -183,7 +186,7 @@ typedef struct pv_specest {
 	double dof;           /* equivalent degrees of freedom */
 	double bandwidth;     /* c/m */
 	size_t nseg;          /* welch: segments K */
-	double n_resolved;    /* 2 x bandwidth: the lowest resolved n */
+	double n_resolved;    /* the lowest resolved n (first null) */
 } pv_specest;
 
 /* Estimate; y may be NULL.  Options are checked (lags 2..n/2, segment

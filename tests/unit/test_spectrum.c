@@ -348,8 +348,8 @@ static void prewhitened_exponential(void)
 	      "prewhitened Parzen estimate of 2^18 samples");
 	pt_rel(est.dof, 3.709 * (double)(n - 1) / (double)m, 1e-3,
 	       "dof = 3.709 N'/m, N' = N - 1 differences");
-	pt_rel(est.n_resolved, 2 * 1.854 / ((double)m * dx), 1e-3,
-	       "n_resolved = twice the bandwidth 1.854/(m dx)");
+	pt_rel(est.n_resolved, 2 / ((double)m * dx), 1e-12,
+	       "n_resolved = 2/(m dx), the first null of Parzen's window");
 	pv_chi2_factors(est.dof, 0.95, &lo, &hi);
 	for (i = 0; i < est.nrows; i++) {
 		double w = 2 * PV_PI * est.n[i];
