@@ -11,13 +11,13 @@ f="$top_srcdir/../shared/data/external/basic.erd"
 want="$top_srcdir/tests/ref/spectrum_basic_erd.out"
 [ -f "$f" ] || skip_all "no ../shared/data/external/basic.erd"
 got=$("$PAVE" -c "E = load $f
-S = psd E method=welch segment=2048
+S = psd E method=welch segment=2048 prewhiten=no
 print S.dof; print S.ms; print S.var
-B = psd E lags=1000
+B = psd E lags=1000 prewhiten=no lagwindow=hamming
 print B.dof; print B.ms
-G = coherency E method=welch segment=2048
+G = coherency E method=welch segment=2048 prewhiten=no
 print G.threshold
-X = csd E method=welch segment=2048
+X = csd E method=welch segment=2048 prewhiten=no
 print X.quad_db
 D = detrend E
 M = decompose D track_width=1.7m
@@ -27,9 +27,9 @@ print H.chi2; print H.dof
 K = peaks D level=3
 print K.left.crossings; print K.left.expected
 set digits 10
-T = psd E method=welch segment=128
+T = psd E method=welch segment=128 prewhiten=no
 print T
-U = coherency E method=welch segment=128
+U = coherency E method=welch segment=128 prewhiten=no
 print U" 2>&1 | sed "s|$f|basic.erd|")
 if [ -n "$PAVE_UPDATE" ]; then
 	printf '%s\n' "$got" > "$want"

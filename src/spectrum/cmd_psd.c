@@ -73,7 +73,9 @@ static pv_status read_lags(const pv_stmt *s, size_t n, double dx,
 		return pvc_keyerr(s, "lags", e, "expected at least 2");
 	if ((size_t)v > n / 2)
 		return given ? pvc_keyerr(s, "lags", e, "expected at most N/2 "
-					  "(%zu)", n / 2)
+					  "(%zu; N = %zu%s)", n / 2, n,
+					  o->prewhiten ? " first differences"
+						       : " samples")
 			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
 					  "for a spectrum (need at least 4)", n);
 	o->lags = (size_t)v;
@@ -113,7 +115,9 @@ static pv_status read_welch(const pv_stmt *s, size_t n, double dx,
 				  "samples");
 	if ((size_t)L > n)
 		return given ? pvc_keyerr(s, "segment", e, "longer than the "
-					  "data (N = %zu samples)", n)
+					  "data (N = %zu %s)", n,
+					  o->prewhiten ? "first differences"
+						       : "samples")
 			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
 					  "for a spectrum (need at least 4)", n);
 	if (!(ov >= 0 && ov < 1))

@@ -18,3 +18,15 @@ f, pxy = ss.csd(right, left, **kw)
 _, pxx = ss.welch(right, **kw)
 _, pyy = ss.welch(left, **kw)
 print("n = %.10g c/m, g_low = %.10f" % (f[1], pxy[1].real / (0.5 * (pxx[1] + pyy[1]))))
+# g_low is g at the first row at or above n_resolved = 2/(L dx) since
+# issue 9 (check G0.g_low, method=welch prewhiten=no): index 2
+print("n = %.10g c/m, g = %.10f" % (f[2], pxy[2].real / (0.5 * (pxx[2] + pyy[2]))))
+# Since issue 9 coherency prewhitens by default (the first differences,
+# recoloured; the recolouring cancels in g) and g_low is g at the first
+# row at or above n_resolved = 2/(L dx), the first null of the Hann
+# window: index 2.  Checked as check G1.g_low.
+du_l, du_r = np.diff(left), np.diff(right)
+f, pxy = ss.csd(du_r, du_l, **kw)
+_, pxx = ss.welch(du_r, **kw)
+_, pyy = ss.welch(du_l, **kw)
+print("prewhitened: n = %.10g c/m, g_low = %.10f" % (f[2], pxy[2].real / (0.5 * (pxx[2] + pyy[2]))))
