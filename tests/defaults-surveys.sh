@@ -68,6 +68,10 @@ survey() {
 			echo "echo Xw=\${X.nwarnings}"
 			echo "echo Gw=\${G.nwarnings}"
 		fi
+		if [ "$two" = 2 ]; then
+			echo "H = coherency D method=bt prewhiten=no lagwindow=hamming"
+			echo "echo == H"; echo "print H"
+		fi
 		echo "echo == end"
 		echo "echo pass=\${D.n_pass}"
 		echo "echo res=\${S.n_resolved}"
@@ -99,6 +103,12 @@ survey() {
 		check "$name: csd left, right > 0" rows "$work/$name.X" tracks
 		check "$name: coherency 0 <= gamma2 <= 1, |g| <= 1, bands inside [-1, 1] ($(rows "$work/$name.G" coherency))" \
 			rows "$work/$name.G" coherency
+		part H
+		if rows "$work/$name.H" coherency > /dev/null; then
+			not_ok "$name: the thesis' lag window breaks 0 <= gamma2 <= 1 somewhere (so the check can fail)"
+		else
+			ok "$name: the thesis' lag window breaks it ($(rows "$work/$name.H" coherency)), so the check can fail"
+		fi
 		check "$name: csd and coherency defaults carry no warnings" \
 			test "$(field "$work/$name.out" Xw)$(field "$work/$name.out" Gw)" = 00
 	fi
@@ -127,9 +137,20 @@ survey sorel "$top_srcdir/data/surveys/sorel_profile_1.txt" 1
 f="$top_srcdir/../shared/data/external/basic.erd"
 if [ -f "$f" ]; then
 	survey basic "$f" 2
+	(cd "$top_srcdir" && "$PAVE" scripts/thesis-vs-default.pave) > "$work/teach.out" 2>&1
+	check "scripts/thesis-vs-default.pave runs on basic.erd and shows the dropped rows" \
+		grep -q "rows with J <= 0 dropped" "$work/teach.out"
 else
 	ok "# SKIP no ../shared/data/external/basic.erd"
 fi
+
+# isotropic from route B's law over a wide band (the lag-window route
+# gave g down to -714 there): every row inside [-1, 1], no warning
+printf 'set digits 12\nR = road route=B band=0.001:100\nI = isotropic R track=1.22m\nprint I\necho Iw=${I.nwarnings}\n' > "$work/iso.pave"
+"$PAVE" "$work/iso.pave" > "$work/iso.out" 2>&1
+sed '/^Iw=/d' "$work/iso.out" > "$work/iso.rows"
+check "route B over 0.001-100 c/m: isotropic |g| <= 1 ($(rows "$work/iso.rows" isotropic))" rows "$work/iso.rows" isotropic
+check "and no warning" test "$(field "$work/iso.out" Iw)" = 0
 
 # The WTP 46 bump is 30 m long: the default detrend refuses it (clearly),
 # and the defaults of psd on the profile itself still give a spectrum.
