@@ -7,11 +7,20 @@
  *                       left and right auto-spectra)
  *   optional "lower", "upper" [m3]  confidence limits of J (fields "dof",
  *                       "level"); "left", "right" [m3] the two auto-spectra
- *   fields: "bandwidth" [c/m], "dof", "level", text field "method"
+ *   fields: "bandwidth" [c/m], "dof", "level", text field "method";
+ *   estimates (psd, csd, coherency) also "n_resolved" [c/m] (their
+ *   lowest resolved frequency), "n_pass" [c/m] (copied from the detrended
+ *   profile: the detrend's pass frequency), text "chosen" (what the
+ *   defaults chose), and their warnings as data: text "warnings" ("none"
+ *   or "; "-separated) and "nwarnings".  Every row has J > 0 and, with
+ *   limits, lower <= J <= upper: rows an estimator made <= 0 are dropped
+ *   and counted in warnings.
  * Cross spectrum (csd): columns "n", "co", "quad" [m3] (co- and
- *   quad-spectrum of left and right), and "J" = J_D.
+ *   quad-spectrum of left and right), "J" = J_D with "lower", "upper", and
+ *   "left", "right" (each track's own spectrum, for eq 2.5.15).
  * Coherency (PV_OBJ_FUNCTION): columns "n", "g" (eq 2.5.24, not squared),
- *   optionally "gamma2" (2.5.23); field "threshold" for gamma2.
+ *   optionally "gamma2" (2.5.23) and "g_lower", "g_upper" (inside
+ *   [-1, 1]); field "threshold" for gamma2, warnings as above.
  * Analytic road spectra (`road`) are tabulated on a dense log grid over
  *   their band; readers evaluate any spectrum between grid points by
  *   pv_spec_eval (linear in log J against log n), and as 0 outside the

@@ -83,7 +83,8 @@
  * assembly).
  *
  * Memory: bt and welch use O(m) and O(L) workspace however long the record
- * (blocked FFT correlation, correl.h); fft needs O(N).  Plans come from
+ * (blocked FFT correlation, correl.h); fft needs O(N), and prewhitening a
+ * copy of the N - 1 differences of each series.  Plans come from
  * fftplan.h and are reused.
  */
 #ifndef PV_SPECTRUM_H
