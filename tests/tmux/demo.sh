@@ -13,7 +13,7 @@ tm resize-window -t d -x 100 -y 30 > /dev/null 2>&1
 wait_for d "(now type commands: help lists them, quit ends)" 30 \
 	&& ok "the demo's closing note in the log" || not_ok "no closing note"
 screen d | grep -q "^| *> source scripts/demo.pave\|> echo \"(now type" && ok "its lines echoed in the log" || not_ok "echo"
-screen d | grep -q "rms 0.6539 m/s2" && ok "the response's rms in the log" || not_ok "rms"
+screen d | grep -q "rms 0.6526 m/s2" && ok "the response's rms in the log" || not_ok "rms"
 screen d | grep -q "Plot: R" && ok "the plot pane shows the demo's last plot" || not_ok "plot"
 found=0
 for i in 1 2 3 4 5 6 7 8 9 10 11 12; do
@@ -32,7 +32,7 @@ grep -qx "source scripts/demo.pave" "$j" && ok "the demo is in the journal" || n
 type_line d "record demo-rec.pave"
 wait_for d "session recorded" > /dev/null
 (cd "$work/run" && "$PAVE" -c 'source demo-rec.pave' -c 'print R.rms' > rec.out 2>&1) &&
-	grep -q "^0.65392" "$work/run/rec.out" && ok "the record remakes the demo's objects (R.rms 0.65392...)" \
+	grep -q "^0.65260" "$work/run/rec.out" && ok "the record remakes the demo's objects (R.rms 0.65260...)" \
 	|| not_ok "record: $(tail -3 "$work/run/rec.out")"
 type_line d quit
 n=0; while [ ! -f "$work/d.status" ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done

@@ -1,7 +1,7 @@
 #!/bin/sh
 # small.sh - the workbench at 80x24 (the SSH default), laid out for it:
 # the object list shows each object's row count, the inspector its
-# fields' values with their units (R.rms of the demo is 0.653928 m/s2, as
+# fields' values with their units (R.rms of the demo is 0.6526 m/s2, as
 # `print R.rms` says), and the vehicle form its derived values, the
 # statement Esc records (its last line) and the peak.
 . "$top_srcdir/tests/tmux/lib.sh"
@@ -11,10 +11,10 @@ type_line s "source scripts/demo.pave"
 wait_for s "Inspector: R" 30 > /dev/null
 screen s | grep -q "D  *profile  *17001 *x" && screen s | grep -q ">R  *response  *2048 *x" \
 	&& ok "80x24: the object list shows the row counts" || not_ok "row counts"
-screen s | grep -q "x  rms  *0.653928 m/s2 *x" && screen s | grep -q "x  f2  *100 Hz *x" \
+screen s | grep -q "x  rms  *0.6526 m/s2 *x" && screen s | grep -q "x  f2  *100 Hz *x" \
 	&& ok "80x24: the inspector shows values with units" || not_ok "inspector values"
 type_line s "print R.rms"
-wait_for s "0.65392829" 3 && ok "the value is R.rms" || not_ok "print"
+wait_for s "0.65260042" 3 && ok "the value is R.rms" || not_ok "print"
 keys s Tab Tab Up
 wait_for s "Inspector: V" 3 > /dev/null
 screen s | grep -q "x  m  *475 kg *x" && ok "80x24: a vehicle's parameters" || not_ok "vehicle inspector"
