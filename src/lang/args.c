@@ -6,6 +6,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+const pv_keyword pv_kw_spacing[] = {{"lin", 0}, {"log", 1}, {NULL, 0}};
+
 double pv_grid_at(const pv_grid *g, int i)
 {
 	double t;
@@ -205,7 +207,6 @@ pv_status pv_key_range(const pv_stmt *s, const char *key, pv_qkind k,
 pv_status pv_key_grid(const pv_stmt *s, const char *key, pv_qkind k,
 		      pv_grid *g, int *given, pv_err *e)
 {
-	static const pv_keyword spacing[] = {{"lin", 0}, {"log", 1}, {NULL, 0}};
 	const pv_word *w;
 	int n, lg = (k == PV_Q_FREQ || k == PV_Q_SPFREQ);
 	pv_status rc;
@@ -213,7 +214,7 @@ pv_status pv_key_grid(const pv_stmt *s, const char *key, pv_qkind k,
 		*given = 0;
 	if (!pv_stmt_key(s, key, &w))
 		return PV_OK;
-	rc = pv_key_choice(s, "spacing", spacing, lg, &lg, NULL, e);
+	rc = pv_key_choice(s, "spacing", pv_kw_spacing, lg, &lg, NULL, e);
 	if (rc != PV_OK)
 		return rc;
 	rc = pv_value_range(w->text, k, &g->a, &g->b, &n, e);

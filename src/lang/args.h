@@ -19,6 +19,9 @@ typedef struct pv_grid {
 	int log;       /* log spacing */
 } pv_grid;
 
+/* spacing= of a grid: lin, log. */
+extern const pv_keyword pv_kw_spacing[];
+
 double pv_grid_at(const pv_grid *g, int i);
 
 int pv_key_has(const pv_stmt *s, const char *key);

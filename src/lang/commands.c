@@ -36,6 +36,147 @@ const pv_cmd *pv_cmd_find(const char *name)
 	return NULL;
 }
 
+const pv_keyspec *pv_cmd_key(const pv_cmd *cmd, const char *key)
+{
+	const pv_keyspec *k;
+	for (k = cmd->keys; k && k->name; k++)
+		if (strcmp(k->name, key) == 0)
+			return k;
+	return NULL;
+}
+
+/* Does the synopsis spell out "key=" itself (road's model grammar)? */
+static int in_synopsis(const char *syn, const char *key)
+{
+	size_t n = strlen(key);
+	const char *p;
+	for (p = strstr(syn, key); p; p = strstr(p + 1, key))
+		if ((p == syn || strchr(" [|", p[-1])) && p[n] == '=')
+			return 1;
+	return 0;
+}
+
+/* "key=META" of one key into b. */
+static void key_usage(pv_buf *b, const pv_keyspec *k)
+{
+	pv_buf_printf(b, "%s=", k->name);
+	if (k->meta)
+		pv_buf_puts(b, k->meta);
+	else if (k->kind == PV_K_WORD && k->choices) {
+		const pv_keyword *w;
+		for (w = k->choices; w->name; w++)
+			pv_buf_printf(b, "%s%s", w == k->choices ? "" : "|",
+				      w->name);
+	}
+}
+
+void pv_cmd_usage(const pv_cmd *cmd, char *buf, size_t n)
+{
+	pv_buf b;
+	const pv_keyspec *k;
+	pv_buf_init(&b);
+	pv_buf_puts(&b, cmd->synopsis);
+	for (k = cmd->keys; k && k->name; k++) {
+		int req = (k->flags & PV_KEY_REQUIRED) != 0;
+		if (in_synopsis(cmd->synopsis, k->name))
+			continue;
+		pv_buf_puts(&b, req ? " " : " [");
+		key_usage(&b, k);
+		while (k[1].name && (k[1].flags & PV_KEY_OR)) {
+			k++;
+			pv_buf_putc(&b, '|');
+			key_usage(&b, k);
+		}
+		if (!req)
+			pv_buf_putc(&b, ']');
+	}
+	snprintf(buf, n, "%s", b.s ? b.s : "");
+	pv_buf_release(&b);
+}
+
+static const char *const kind_names[] = {
+	[PV_K_QTY] = "number", [PV_K_COUNT] = "count",
+	[PV_K_FRACTION] = "fraction", [PV_K_WORD] = "word",
+	[PV_K_OBJECT] = "object", [PV_K_FILE_IN] = "file to read",
+	[PV_K_FILE_OUT] = "file to write", [PV_K_RANGE] = "range a:b",
+	[PV_K_GRID] = "grid a:b:count", [PV_K_BOOL] = "yes or no",
+	[PV_K_OUTPUT] = "vehicle output", [PV_K_TEXT] = "text"};
+
+static void bound(pv_buf *b, const pv_keyspec *k)
+{
+	int lo = (k->flags & PV_KEY_MIN) != 0, hi = (k->flags & PV_KEY_MAX) != 0;
+	if (k->kind == PV_K_GRID) {
+		if (hi)
+			pv_buf_printf(b, ", at most %.15g points", k->max);
+		lo = hi = 0;
+	}
+	if (k->flags & PV_KEY_POSITIVE)
+		pv_buf_puts(b, ", > 0");
+	if (lo && hi)
+		pv_buf_printf(b, ", %.15g to %.15g", k->min, k->max);
+	else if (lo)
+		pv_buf_printf(b, ", >= %.15g", k->min);
+	else if (hi)
+		pv_buf_printf(b, ", <= %.15g", k->max);
+}
+
+void pv_key_describe(const pv_keyspec *k, char *buf, size_t n)
+{
+	pv_buf b;
+	pv_buf_init(&b);
+	switch (k->kind) {
+	case PV_K_QTY:
+	case PV_K_RANGE:
+	case PV_K_GRID:
+		if (k->kind == PV_K_QTY && k->q == PV_Q_NONE)
+			pv_buf_puts(&b, "number");
+		else if (k->q == PV_Q_NONE || k->q == PV_Q_ANY)
+			pv_buf_printf(&b, "%s%s", kind_names[k->kind],
+				      k->q == PV_Q_ANY ? " (any unit)" : "");
+		else if (k->kind == PV_K_QTY)
+			pv_buf_printf(&b, "%s (%s)", pv_qkind_name(k->q),
+				      pv_qkind_si(k->q));
+		else
+			pv_buf_printf(&b, "%s %s (%s)", pv_qkind_name(k->q),
+				      k->kind == PV_K_RANGE ? "range a:b"
+							    : "grid a:b:count",
+				      pv_qkind_si(k->q));
+		if (k->flags & PV_KEY_LIST)
+			pv_buf_puts(&b, " or list v1,v2,...");
+		break;
+	case PV_K_WORD:
+		if (k->choices) {
+			const pv_keyword *w;
+			pv_buf_puts(&b, "one of ");
+			for (w = k->choices; w->name; w++)
+				pv_buf_printf(&b, "%s%s", w == k->choices ? ""
+					      : ", ", w->name);
+		} else
+			pv_buf_puts(&b, "word");
+		break;
+	case PV_K_OBJECT:
+		pv_buf_printf(&b, "%s name", k->obj == PV_OBJ_ANY ? "object"
+			      : pv_kind_name(k->obj));
+		if (k->choices) {
+			const pv_keyword *w;
+			for (w = k->choices; w->name; w++)
+				pv_buf_printf(&b, ", %s", w->name);
+		}
+		if (k->flags & PV_KEY_NUMBER)
+			pv_buf_puts(&b, " or a number");
+		break;
+	default:
+		pv_buf_puts(&b, kind_names[k->kind]);
+	}
+	bound(&b, k);
+	if (k->flags & PV_KEY_REQUIRED)
+		pv_buf_puts(&b, "; required");
+	else if (k->def)
+		pv_buf_printf(&b, "; default %s", k->def);
+	snprintf(buf, n, "%s", b.s ? b.s : "");
+	pv_buf_release(&b);
+}
+
 /* Edit distance, capped: command names are short. */
 static int distance(const char *a, const char *b)
 {
@@ -134,7 +275,9 @@ pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
 		return pv_err_set(e, PV_ENOTFOUND, "no help for '%s' (help "
 				  "lists commands)", name);
 	}
-	pv_buf_printf(b, "usage: %s\n%s\n", c->usage, c->summary);
+	char usage[512];
+	pv_cmd_usage(c, usage, sizeof usage);
+	pv_buf_printf(b, "usage: %s\n%s\n", usage, c->summary);
 	if (c->help && c->help[0]) {
 		pv_buf_putc(b, '\n');
 		wrap(b, c->help, 0, 76);
@@ -145,7 +288,7 @@ pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
 		pv_buf_puts(&keys, "keys:");
 		for (i = 0; c->keys[i].name; i++) {
 			pv_buf_printf(&keys, " %s", c->keys[i].name);
-			if (c->keys[i].choices) {
+			if (c->keys[i].kind == PV_K_WORD && c->keys[i].choices) {
 				char list[256];
 				pv_keyword_list(c->keys[i].choices, list,
 						sizeof list);

@@ -1,32 +1,99 @@
 /* commands.h - THE command table: one entry per command, the single source
- * for dispatch, argument checks, `help`, completion, `--list-commands` and
- * the man-page check (tests/docs/check-commands.sh).
+ * for dispatch, argument and key checks, the usage line, `help`,
+ * completion, `--list-commands`, the journal's and the workbench's special
+ * cases (flags) and the man-page check (tests/docs/check-commands.sh).
  *
  * Commands are grouped by topic; each topic file (cmd_data.c, ...) defines
  * one static-storage array ending in an entry whose name is NULL, and
  * commands.c lists the groups.  Only full command names are accepted, so a
  * new command can never break a saved script by making a prefix ambiguous.
+ *
+ * Names, one prefix per role:
+ *   cmd_NAME        the handler of command NAME, in its topic's cmd_*.c
+ *                   (static unless the table sits in another file of the
+ *                   topic; then declared in the topic's cmd_*.h)
+ *   pv_cmds_TOPIC   a topic's command array (listed in commands.c)
+ *   NAME_keys       a command's key specs, static beside its table
+ *   pv_kw_WHAT      a keyword table (the words a key accepts)
+ *   pv_arg_WHAT     a helper that reads or reports an argument or key of a
+ *                   statement, shared by handlers (lang/args.h and the
+ *                   topics' cmd_*.h)
  */
 #ifndef PV_COMMANDS_H
 #define PV_COMMANDS_H
 
 #include "lang/keywords.h"
 #include "base/object.h"
+#include "base/units.h"
 #include "lang/parse.h"
 
 typedef struct pv_ctx pv_ctx;
 
-/* A key a command accepts, and its allowed words (NULL: any value). */
+/* What a key's value is.  The interpreter checks a given value against its
+ * kind, unit and bounds before the handler runs; help, the usage line and
+ * completion are written from the same entry. */
+typedef enum {
+	PV_K_QTY,      /* a number of unit kind .q (PV_Q_NONE: plain number) */
+	PV_K_COUNT,    /* a whole number */
+	PV_K_FRACTION, /* a number from 0 to 1, or a percentage (50%) */
+	PV_K_WORD,     /* one of .choices (NULL: a word the handler checks) */
+	PV_K_OBJECT,   /* the name of an object of kind .obj (or PV_OBJ_ANY) */
+	PV_K_FILE_IN,  /* a file to read */
+	PV_K_FILE_OUT, /* a file to write */
+	PV_K_RANGE,    /* a:b of unit kind .q */
+	PV_K_GRID,     /* a:b:count of unit kind .q, or one value; count <= .max */
+	PV_K_BOOL,     /* yes or no (on/off) */
+	PV_K_OUTPUT,   /* a vehicle output (body.acc, spring(front).force) */
+	PV_K_TEXT      /* free text */
+} pv_keykind;
+
+#define PV_OBJ_ANY PV_OBJ_KIND_COUNT
+
+/* Key flags. */
+enum {
+	PV_KEY_REQUIRED = 1u << 0, /* must be given: checked before the handler */
+	PV_KEY_OR = 1u << 1,       /* an alternative to the key before it:
+				    * usage [cutoff=|wavelength=] */
+	PV_KEY_POSITIVE = 1u << 2, /* a number must be greater than 0 */
+	PV_KEY_MIN = 1u << 3,      /* .min is a bound (inclusive) */
+	PV_KEY_MAX = 1u << 4,      /* .max is a bound (inclusive; for a grid:
+				    * its largest count) */
+	PV_KEY_LIST = 1u << 5,     /* also a list v1,v2,... (values=) */
+	PV_KEY_NUMBER = 1u << 6    /* an OBJECT key that also takes a plain
+				    * number within the bounds */
+};
+
+/* A key a command accepts: everything the key is, in one entry. */
 typedef struct pv_keyspec {
-	const char *name;
-	const pv_keyword *choices;
+	const char *name;           /* "dx"; NULL ends the array */
+	pv_keykind kind;
+	pv_qkind q;                 /* unit kind of QTY, RANGE and GRID */
+	const pv_keyword *choices;  /* WORD: the words; other kinds: words
+				     * accepted besides a value (isotropic) */
+	pv_kind obj;                /* OBJECT (and kinds whose .choices name
+				     * objects): the kind expected */
+	const char *def;            /* the default as help shows it ("0.5",
+				     * "N/10", "the whole spectrum"); NULL:
+				     * absent means not used */
+	double min, max;            /* bounds, with PV_KEY_MIN/PV_KEY_MAX */
+	unsigned flags;             /* PV_KEY_* */
+	const char *meta;           /* the value in the usage line: road=S,
+				     * [x=a:b]; NULL: "key=" (WORD: the words) */
 } pv_keyspec;
 
-/* Flags: preconditions checked by the interpreter, not by handlers. */
+/* Command flags: preconditions checked by the interpreter, and what the
+ * front ends treat specially, so nothing outside the table tests a
+ * command's name. */
 enum {
-	PV_CMD_MAKES = 1u << 0,   /* makes an object, stored as NAME or ans */
-	PV_CMD_ANYKEY = 1u << 1,  /* keys are checked by the handler */
-	PV_CMD_TWOTRACK = 1u << 2 /* argument 1 must be a two-track profile */
+	PV_CMD_MAKES = 1u << 0,    /* makes an object, stored as NAME or ans */
+	PV_CMD_ANYKEY = 1u << 1,   /* keys are checked by the handler */
+	PV_CMD_TWOTRACK = 1u << 2, /* argument 1 must be a two-track profile */
+	PV_CMD_NOJOURNAL = 1u << 3,/* left out of the journal and of record */
+	PV_CMD_FORM = 1u << 4,     /* without keys the workbench opens its form */
+	PV_CMD_FILEARG = 1u << 5,  /* positional words are file names
+				    * (completion) */
+	PV_CMD_VPARAMS = 1u << 6   /* keys are a vehicle's parameters
+				    * (completion) */
 };
 
 /* A handler parses its arguments, calls the core, writes any text with
@@ -46,7 +113,10 @@ typedef struct pv_cmd {
 	const char *argkinds;
 	const pv_keyspec *keys;  /* allowed keys ending in {NULL}; or NULL */
 	unsigned flags;          /* PV_CMD_* */
-	const char *usage;       /* "stats P" -- identical in man/pave.1 */
+	/* The usage line up to the keys: "detrend P".  The usage line is
+	 * this followed by every key not named in it (pv_cmd_usage); a
+	 * synopsis may spell out a grammar of keys itself (road). */
+	const char *synopsis;
 	const char *summary;     /* one line for `help` */
 	const char *help;        /* paragraphs for `help COMMAND` */
 } pv_cmd;
@@ -62,6 +132,14 @@ extern const pv_cmdgroup pv_cmd_groups[];
 const pv_cmd *pv_cmd_find(const char *name);
 /* The closest command name to a misspelt one, or NULL (for "did you mean"). */
 const char *pv_cmd_suggest(const char *name);
+/* The spec of key `key` of cmd, or NULL. */
+const pv_keyspec *pv_cmd_key(const pv_cmd *cmd, const char *key);
+
+/* The usage line of cmd ("detrend P [method=mean|linear] ...") into buf
+ * (size n; truncated). */
+void pv_cmd_usage(const pv_cmd *cmd, char *buf, size_t n);
+/* How a key's value is described in help: "length (m), default 1.2 m". */
+void pv_key_describe(const pv_keyspec *k, char *buf, size_t n);
 
 /* Text of `help` and `help NAME` (NAME a command or a key topic). */
 void pv_help_all(pv_buf *b);

@@ -167,7 +167,7 @@ static pv_status check_keys(const pv_cmd *cmd, const pv_stmt *s, pv_err *e)
 			pv_buf_release(&b);
 			return at_word(e, w->col, w->key);
 		}
-		if (k->choices) {
+		if (k->kind == PV_K_WORD && k->choices) {
 			int v;
 			if (pv_keyword_lookup(k->choices, w->key, w->text, &v,
 					      e) != PV_OK) {
@@ -241,21 +241,23 @@ static pv_status check(const pv_ctx *c, const pv_cmd *cmd, const pv_stmt *s,
 	}
 	if (s->nargs < cmd->min_args ||
 	    (cmd->max_args >= 0 && s->nargs > cmd->max_args)) {
+		char usage[512];
+		pv_cmd_usage(cmd, usage, sizeof usage);
 		if (cmd->min_args == cmd->max_args)
 			pv_err_set(e, PV_EARG, "'%s' takes %d argument%s, "
 				   "got %d; usage: %s", cmd->name,
 				   cmd->min_args, cmd->min_args == 1 ? "" : "s",
-				   s->nargs, cmd->usage);
+				   s->nargs, usage);
 		else if (s->nargs < cmd->min_args)
 			pv_err_set(e, PV_EARG, "'%s' needs at least %d "
 				   "argument%s, got %d; usage: %s", cmd->name,
 				   cmd->min_args, cmd->min_args == 1 ? "" : "s",
-				   s->nargs, cmd->usage);
+				   s->nargs, usage);
 		else
 			pv_err_set(e, PV_EARG, "'%s' takes at most %d "
 				   "argument%s, got %d; usage: %s", cmd->name,
 				   cmd->max_args, cmd->max_args == 1 ? "" : "s",
-				   s->nargs, cmd->usage);
+				   s->nargs, usage);
 		if (s->nargs > cmd->max_args && cmd->max_args >= 0)
 			return at_word(e, s->args[cmd->max_args].col,
 				       s->args[cmd->max_args].text);

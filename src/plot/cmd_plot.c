@@ -14,8 +14,6 @@
 #include "base/units.h"
 
 #define scale_words pv_plot_scales
-#define PLOT_USAGE "plot OBJ... [loglog|logx|logy|linear] [x=a:b] [y=a:b] " \
-		   "[title=] [output=FILE]"
 
 static pv_status at(pv_err *e, const pv_word *w)
 {
@@ -69,8 +67,10 @@ static pv_status parse_plot(const pv_ctx *c, const pv_stmt *s, pv_plotreq *rq,
 		if (plot_word(c, &s->args[i], rq, e) != PV_OK)
 			return e->code;
 	if (rq->n == 0) {
+		char usage[256];
+		pv_cmd_usage(pv_cmd_find("plot"), usage, sizeof usage);
 		pv_err_set(e, PV_EARG, "'plot' needs an object to plot; usage: "
-			   PLOT_USAGE);
+			   "%s", usage);
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
 		return PV_EARG;
 	}
@@ -249,11 +249,15 @@ static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 }
 
 static const pv_keyspec plot_keys[] = {
-	{"x", NULL}, {"y", NULL}, {"title", NULL}, {"output", NULL},
-	{NULL, NULL}};
+	{"x", PV_K_RANGE, PV_Q_ANY, .def = "the data", .meta = "a:b"},
+	{"y", PV_K_RANGE, PV_Q_ANY, .def = "the data", .meta = "a:b"},
+	{"title", PV_K_TEXT, .def = "none"},
+	{"output", PV_K_FILE_OUT, .def = "the screen", .meta = "FILE"},
+	{NULL}};
 
 const pv_cmd pv_cmds_plot[] = {
-	{"plot", cmd_plot, 1, -1, "w", plot_keys, 0, PLOT_USAGE,
+	{"plot", cmd_plot, 1, -1, "w", plot_keys, 0,
+	 "plot OBJ... [loglog|logx|logy|linear]",
 	 "plot objects or columns as text (or an image)",
 	 "Draws each OBJ (an object, or one column of it written "
 	 "OBJ.COLUMN) against its abscissa: spectra and responses log-log "

@@ -139,13 +139,19 @@ static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 }
 
 static const pv_keyspec load_keys[] = {
-	{"format", load_formats}, {"dx", NULL}, {"units", NULL},
-	{"columns", NULL}, {"resample", resample_kw}, {NULL, NULL}};
+	{"format", PV_K_WORD, .choices = load_formats,
+	 .def = "from the file's first line"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "from the x column"},
+	{"units", PV_K_TEXT, .def = "m, or the header's"},
+	{"columns", PV_K_TEXT, .def = "from the header or the count"},
+	{"resample", PV_K_WORD, .choices = resample_kw, .def = "none",
+	 .meta = "linear"},
+	{NULL}};
 
 const pv_cmd pv_cmds_data[] = {
 	{"load", cmd_load, 1, 1, "w", load_keys, PV_CMD_MAKES,
-	 "load FILE [format=csv|txt|erd] [dx=] [units=] [columns=] "
-	 "[resample=linear]",
+	 "load FILE",
 	 "read a survey file (CSV, text or ERD) as a profile",
 	 "Reads one or two tracks of elevation. Text files: CSV or whitespace "
 	 "columns, # comments, an optional header naming the columns x, z, "

@@ -408,29 +408,59 @@ static pv_status cmd_road(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
+/* The model keys are spelt out in the synopsis (which key belongs to which
+ * model); the handler checks that a model's keys are given. */
 static const pv_keyspec road_keys[] = {
-	{"J0", NULL},      {"w1", NULL},   {"w2", NULL},
-	{"n0", NULL},      {"w", NULL},    {"class", NULL},
-	{"Gd", NULL},      {"type", NULL}, {"condition", kw_condition},
-	{"surface", kw_surface}, {"rms", NULL}, {"J1", NULL},
-	{"route", kw_route}, {"band", NULL}, {"points", NULL},
-	{NULL, NULL}};
+	{"J0", PV_K_QTY, PV_Q_PSD, .flags = PV_KEY_POSITIVE},
+	{"w1", PV_K_QTY, .q = PV_Q_NONE},
+	{"w2", PV_K_QTY, .q = PV_Q_NONE},
+	{"n0", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_POSITIVE,
+	 .def = "1/(2 pi) c/m"},
+	{"w", PV_K_QTY, PV_Q_NONE, .def = "2 (iso8608)"},
+	{"class", PV_K_WORD, .choices = NULL},
+	{"Gd", PV_K_QTY, PV_Q_PSD, .flags = PV_KEY_POSITIVE},
+	{"type", PV_K_WORD, .choices = NULL},
+	{"condition", PV_K_WORD, .choices = kw_condition},
+	{"surface", PV_K_WORD, .choices = kw_surface},
+	{"rms", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE},
+	{"J1", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE},
+	{"route", PV_K_WORD, .choices = kw_route},
+	{"band", PV_K_RANGE, PV_Q_SPFREQ, .def = "0.01:10 c/m"},
+	{"points", PV_K_COUNT, .def = "100 a decade"},
+	{NULL}};
 
 static const pv_keyspec synth_keys[] = {
-	{"length", NULL}, {"dx", NULL}, {"tracks", NULL}, {"track", NULL},
-	{"coherency", NULL}, {"roll", NULL}, {"seed", NULL},
-	{"method", pv_kw_synth_method}, {"terms", NULL},
-	{"amplitudes", pv_kw_amplitudes}, {NULL, NULL}};
+	{"length", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
+	 PV_KEY_REQUIRED},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
+	 PV_KEY_REQUIRED},
+	{"tracks", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1,
+	 .max = 2, .def = "1", .meta = "1|2"},
+	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "1.2 m"},
+	{"coherency", PV_K_OBJECT, .obj = PV_OBJ_FUNCTION,
+	 .choices = pv_kw_synth_coherency, .def = "isotropic",
+	 .meta = "isotropic|parkhilovski|G"},
+	{"roll", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM, .meta = "R"},
+	{"seed", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 0,
+	 .max = 4294967295.0, .def = "set seed"},
+	{"method", PV_K_WORD, .choices = pv_kw_synth_method, .def = "fft"},
+	{"terms", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1,
+	 .max = 1e7, .def = "1000"},
+	{"amplitudes", PV_K_WORD, .choices = pv_kw_amplitudes,
+	 .def = "fixed"},
+	{NULL}};
 
 static const pv_keyspec fit_keys[] = {
-	{"range", NULL}, {"model", pv_kw_fitmodel}, {NULL, NULL}};
+	{"range", PV_K_RANGE, PV_Q_SPFREQ, .def = "0.011:2.83 c/m"},
+	{"model", PV_K_WORD, .choices = pv_kw_fitmodel, .def = "two-slope"},
+	{NULL}};
 
 const pv_cmd pv_cmds_road[] = {
 	{"road", cmd_road, 0, 1, "w", road_keys, PV_CMD_MAKES,
 	 "road [two-slope J0= w1= w2= [n0=] | single J0= w= [n0=] | "
 	 "iso8608 class=|Gd= [w=] | braun type= condition= | "
-	 "pevzner surface= rms= | white J1= | mira type= class= | route=A|B|C] "
-	 "[band=] [points=]",
+	 "pevzner surface= rms= | white J1= | mira type= class= | route=A|B|C]",
 	 "an analytic road spectrum (thesis 4.2, ISO 8608) tabulated over a "
 	 "band",
 	 "two-slope: eq 4.2.3, J(n0) (n/n0)^-w1 below n0 and ^-w2 above, n0 = "
@@ -452,7 +482,7 @@ const pv_cmd pv_cmds_road[] = {
 	 "Fields: J0 = J(1/2 pi), Gd = J(0.1), n0, w1, w2 (and w), ms and "
 	 "rms over the band (exact), n1, n2, model, source."},
 	{"fit", pv_cmd_fit, 1, 1, "s", fit_keys, PV_CMD_MAKES,
-	 "fit S [range=] [model=two-slope|single|iso]",
+	 "fit S",
 	 "least-squares fit of eq 4.2.3 (or 4.2.2, or ISO 8608) in log-log "
 	 "over third-octave bands",
 	 "The spectrum S (columns n, J) is averaged over base-10 third-octave "
@@ -466,16 +496,14 @@ const pv_cmd pv_cmds_road[] = {
 	 "text fields class (thesis table 5) and iso (ISO 8608 class of "
 	 "Gd)."},
 	{"classify", pv_cmd_classify, 1, 1, "s", fit_keys, PV_CMD_MAKES,
-	 "classify S [range=] [model=two-slope|single|iso]",
+	 "classify S",
 	 "thesis table 5 class and ISO 8608 class of a spectrum, with the rows",
 	 "Fits S as `fit` does, then prints the table 5 class of J(n0) with "
 	 "every table 5 row of that range (and how the fitted w1, w2 compare "
 	 "with the row's mean and standard deviation), and the ISO 8608 "
 	 "class of Gd(0.1 c/m) with its row. Makes the same object as fit."},
 	{"synth", pv_cmd_synth, 1, 1, "s", synth_keys, PV_CMD_MAKES,
-	 "synth S length= dx= [tracks=1|2] [track=] "
-	 "[coherency=isotropic|parkhilovski|G] [roll=R] [seed=] "
-	 "[method=fft|shinozuka] [terms=] [amplitudes=fixed|random]",
+	 "synth S",
 	 "a Gaussian profile (one or two tracks) with the spectrum S",
 	 "FFT random-phase method (default): N = length/dx samples, one "
 	 "period N dx long, lines k/(N dx) below the Nyquist frequency "

@@ -28,5 +28,6 @@ pv_status pv_cmd_synth(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 extern const pv_keyword pv_kw_fitmodel[];
 extern const pv_keyword pv_kw_synth_method[];
 extern const pv_keyword pv_kw_amplitudes[];
+extern const pv_keyword pv_kw_synth_coherency[]; /* besides a function */
 
 #endif

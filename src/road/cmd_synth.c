@@ -23,6 +23,8 @@ const pv_keyword pv_kw_synth_method[] = {
 	{"fft", METHOD_FFT}, {"shinozuka", METHOD_SHINO}, {NULL, 0}};
 const pv_keyword pv_kw_amplitudes[] = {
 	{"fixed", 0}, {"random", 1}, {NULL, 0}};
+const pv_keyword pv_kw_synth_coherency[] = {
+	{"isotropic", COH_ISO}, {"parkhilovski", COH_PARK}, {NULL, 0}};
 
 typedef struct synth_req {
 	const pv_obj *S;      /* the spectrum, borrowed */

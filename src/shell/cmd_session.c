@@ -284,7 +284,8 @@ static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static const pv_keyspec check_keys[] = {{"tol", NULL}, {NULL, NULL}};
+static const pv_keyspec check_keys[] = {
+	{"tol", PV_K_TEXT, .def = "0 (equal)", .meta = "T"}, {NULL}};
 
 const pv_cmd pv_cmds_session[] = {
 	{"help", cmd_help, 0, 1, "w", NULL, 0, "help [COMMAND]",
@@ -312,7 +313,7 @@ const pv_cmd pv_cmds_session[] = {
 	 "Scripts may nest 16 deep. Statements of FILE that succeeded keep "
 	 "their effect when a later one fails."},
 	{"check", cmd_check, 2, 2, "ww", check_keys, 0,
-	 "check NAME.FIELD VALUE [tol=T]",
+	 "check NAME.FIELD VALUE",
 	 "fail the script unless a field has the expected value",
 	 "Compares the field with VALUE: it passes when |field - VALUE| <= T, "
 	 "with T absolute (in the field's unit) or relative when written with "

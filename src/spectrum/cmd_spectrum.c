@@ -133,45 +133,82 @@ pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
 
 /* ---- the command table ---- */
 
+/* Keys several commands share. */
+#define K_TRACK {"track", PV_K_WORD, .choices = pvc_tracks, \
+		 .def = "every track"}
+#define K_TRACK_WIDTH {"track_width", PV_K_QTY, PV_Q_LENGTH, \
+		       .flags = PV_KEY_POSITIVE, .def = "1.2 m"}
+#define K_MAXLAG {"maxlag", PV_K_QTY, PV_Q_LENGTH, \
+		  .flags = PV_KEY_POSITIVE, .def = "N/10 samples"}
+#define K_LEVEL {"level", PV_K_FRACTION, .def = "set level (0.95)"}
+#define K_ESTIMATOR \
+	{"method", PV_K_WORD, .choices = pvc_psd_methods, .def = "bt"}, \
+	{"lags", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, .def = "N/10"}, \
+	{"smooth", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, .def = "1"}, \
+	{"segment", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, \
+	 .def = "the power of two <= N/8"}, \
+	{"overlap", PV_K_FRACTION, .def = "0.5"}, \
+	{"window", PV_K_WORD, .choices = pvc_windows, .def = "hann"}
+#define K_HIGHPASS \
+	{"length", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE, \
+	 .def = "45.7 m"}, \
+	{"cutoff", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_POSITIVE, \
+	 .def = "0.02 c/m"}, \
+	{"wavelength", PV_K_QTY, PV_Q_LENGTH, \
+	 .flags = PV_KEY_POSITIVE | PV_KEY_OR, .def = "1/cutoff"}, \
+	{"transition", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_POSITIVE, \
+	 .def = "cutoff/2"}, \
+	{"half", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1, \
+	 .max = 1e8, .def = "within 2 % of the ideal"}
+
 static const pv_keyspec detrend_keys[] = {
-	{"method", pvc_detrend_methods}, {"length", NULL}, {"cutoff", NULL},
-	{"wavelength", NULL}, {"transition", NULL}, {"half", NULL},
-	{"ends", pvc_ends}, {NULL, NULL}};
+	{"method", PV_K_WORD, .choices = pvc_detrend_methods, .def = "martin"},
+	K_HIGHPASS,
+	{"ends", PV_K_WORD, .choices = pvc_ends, .def = "drop"},
+	{NULL}};
 static const pv_keyspec filter_keys[] = {
-	{"method", pvc_filter_methods}, {"dx", NULL}, {"length", NULL},
-	{"cutoff", NULL}, {"wavelength", NULL}, {"transition", NULL},
-	{"half", NULL}, {"range", NULL}, {"points", NULL}, {NULL, NULL}};
+	{"method", PV_K_WORD, .choices = pvc_filter_methods, .def = "martin"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
+	 PV_KEY_REQUIRED},
+	K_HIGHPASS,
+	{"range", PV_K_RANGE, PV_Q_SPFREQ, .def = "0 to the Nyquist "
+	 "frequency"},
+	{"points", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 2,
+	 .max = 1e6, .def = "1001"},
+	{NULL}};
 
 static const pv_keyspec psd_keys[] = {
-	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
-	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
-	{"track", pvc_tracks}, {"track_width", NULL}, {"level", NULL},
-	{NULL, NULL}};
-static const pv_keyspec csd_keys[] = {
-	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
-	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
-	{"level", NULL}, {NULL, NULL}};
+	K_ESTIMATOR, K_TRACK, K_TRACK_WIDTH, K_LEVEL, {NULL}};
+static const pv_keyspec csd_keys[] = {K_ESTIMATOR, K_LEVEL, {NULL}};
 
 static const pv_keyspec hist_keys[] = {
-	{"bins", NULL}, {"span", NULL}, {"track", pvc_tracks},
-	{"track_width", NULL}, {NULL, NULL}};
+	{"bins", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 4,
+	 .max = 100000, .def = "32"},
+	{"span", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_POSITIVE,
+	 .def = "4 (standard deviations)"},
+	K_TRACK, K_TRACK_WIDTH, {NULL}};
 static const pv_keyspec peaks_keys[] = {
-	{"level", NULL}, {"track", pvc_tracks}, {"track_width", NULL},
-	{NULL, NULL}};
+	{"level", PV_K_QTY, PV_Q_NONE, .def = "3 (standard deviations)"},
+	K_TRACK, K_TRACK_WIDTH, {NULL}};
 static const pv_keyspec acf_keys[] = {
-	{"maxlag", NULL}, {"track", pvc_tracks}, {"track_width", NULL},
-	{NULL, NULL}};
-static const pv_keyspec ccf_keys[] = {{"maxlag", NULL}, {NULL, NULL}};
+	K_MAXLAG, K_TRACK, K_TRACK_WIDTH, {NULL}};
+static const pv_keyspec ccf_keys[] = {K_MAXLAG, {NULL}};
 static const pv_keyspec decompose_keys[] = {
-	{"track_width", NULL}, {"maxlag", NULL}, {NULL, NULL}};
+	K_TRACK_WIDTH, K_MAXLAG, {NULL}};
 static const pv_keyspec iso_keys[] = {
-	{"track", NULL}, {"lags", NULL}, {"dx", NULL},
-	{"output", pvc_iso_outputs}, {NULL, NULL}};
+	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "1.2 m"},
+	{"lags", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1,
+	 .def = "N/10 for P, 5/(n_first dx) for S"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "1/(2 n_last)"},
+	{"output", PV_K_WORD, .choices = pvc_iso_outputs,
+	 .def = "coherency"},
+	{NULL}};
 
 const pv_cmd pv_cmds_spectrum[] = {
 	{"detrend", pvc_detrend, 1, 1, "p", detrend_keys, PV_CMD_MAKES,
-	 "detrend P [method=mean|linear|average|martin] [length=] "
-	 "[cutoff=|wavelength=] [transition=] [half=] [ends=drop|reflect]",
+	 "detrend P",
 	 "remove the mean, a line, or long waves (moving average eq 4.3.1, "
 	 "Martin eq 4.3.2)",
 	 "method=martin (the default) subtracts Martin's cosine-tapered "
@@ -186,8 +223,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "ends, half, weights, max_dev, and for mean/linear each track's "
 	 "mean, or offset and slope."},
 	{"filter", pvc_filter, 0, 0, NULL, filter_keys, PV_CMD_MAKES,
-	 "filter method=average|martin dx= [length=] [cutoff=|wavelength=] "
-	 "[transition=] [half=] [range=] [points=]",
+	 "filter",
 	 "the attenuation function of a detrending high-pass (figs 42, 43)",
 	 "Columns n, gain (power |1 - B(n)|^2), amplitude (1 - B), ideal "
 	 "(the ideal high-pass, power) and, for the moving average, thesis "
@@ -197,8 +233,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "range= (default 0 to the Nyquist frequency) and points= (1001) "
 	 "set the grid."},
 	{"histogram", pvc_histogram, 1, 1, "p", hist_keys, PV_CMD_MAKES,
-	 "histogram P [bins=] [span=] [track=left|right|mean|slope] "
-	 "[track_width=]",
+	 "histogram P",
 	 "amplitude density against the Gaussian of the same variance "
 	 "(fig 45), with a chi-square test",
 	 "bins= classes (default 32) over mean +- span= standard deviations "
@@ -209,7 +244,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "read chi2/dof and the curve. One track: the first unless track= "
 	 "is given."},
 	{"peaks", pvc_peaks, 1, 1, "p", peaks_keys, PV_CMD_MAKES,
-	 "peaks P [level=] [track=left|right|mean|slope] [track_width=]",
+	 "peaks P",
 	 "rate of peaks above level sigma against Rice's formula (eqs "
 	 "2.8.3-2.8.4)",
 	 "Counts up-crossings of mean + level sigma (default level 3) per "
@@ -219,23 +254,21 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 ".maxima, .max_rate, .zero_rate, .sigma for each track (or the one "
 	 "track= names)."},
 	{"acf", pvc_acf, 1, 1, "p", acf_keys, PV_CMD_MAKES,
-	 "acf P [maxlag=] [track=left|right|mean|slope] [track_width=]",
+	 "acf P",
 	 "autocorrelation A2.6 (divisor N - r), raw and normalised",
 	 "Lags 0 to maxlag= (a length, default N/10 samples, at most N/2), "
 	 "the record mean removed, by FFT. Columns lag, R, rho = R/R(0); a "
 	 "two-track profile gives R = (R_L + R_R)/2 and columns left and "
 	 "right."},
 	{"ccf", pvc_ccf, 1, 1, "p", ccf_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "ccf P [maxlag=]",
+	 "ccf P",
 	 "cross-correlation R_RL of the two tracks (A2.6, eq 2.5.8)",
 	 "R_RL(xi) = <z_R(x) z_L(x + xi)> for xi from -maxlag to maxlag, "
 	 "divisor N - |r|. Columns lag, R, rho = R/sqrt(R_R(0) R_L(0)). "
 	 "Fields evenness (max |rho(xi) - rho(-xi)|, fig 51), peak, "
 	 "peak_lag."},
 	{"psd", pvc_psd, 1, 1, "p", psd_keys, PV_CMD_MAKES,
-	 "psd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
-	 "[overlap=] [window=hann|hamming|rect] [track=left|right|mean|slope] "
-	 "[track_width=] [level=]",
+	 "psd P",
 	 "one-sided spectral density (m3/cycle) with chi-square confidence "
 	 "limits",
 	 "method=bt (default): Blackman-Tukey as in appendix 2 (A2.6-A2.13), "
@@ -250,8 +283,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "mean and slope are eq 2.5.16 (track_width= 2b, default 1.2 m). "
 	 "Rows lie strictly between 0 and the Nyquist frequency."},
 	{"csd", pvc_csd, 1, 1, "p", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "csd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
-	 "[overlap=] [window=hann|hamming|rect] [level=]",
+	 "csd P",
 	 "co- and quad-spectrum of the two tracks, J_RL (eq 2.5.10)",
 	 "Columns n, co, quad (real and imaginary parts of J_RL, the "
 	 "transform of R_RL(xi) = <z_R(x) z_L(x + xi)>, eq 2.5.8) and J = "
@@ -260,8 +292,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "(about 20 dB in section 4.4). Estimator keys as for psd."},
 	{"coherency", pvc_coherency, 1, 1, "p", csd_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "coherency P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
-	 "[overlap=] [window=hann|hamming|rect] [level=]",
+	 "coherency P",
 	 "Dodds' coherency g = J_X/J_D (eq 2.5.24) and gamma^2 (2.5.23)",
 	 "Columns n, g (not squared: Re J_RL over (J_R + J_L)/2), gamma2 "
 	 "(|J_RL|^2/(J_R J_L)), and g_lower, g_upper: g -+ z (1 - g^2)/"
@@ -274,7 +305,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "at least 2)."},
 	{"decompose", pvc_decompose, 1, 1, "p", decompose_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "decompose P [track_width=] [maxlag=]",
+	 "decompose P",
 	 "mean track and slope (eq 2.5.16) as a profile, with the "
 	 "Parkhilovski checks",
 	 "Tracks mean = (z_R + z_L)/2 (m) and slope = (z_R - z_L)/2b (rad), "
@@ -285,7 +316,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "(0). psd D track=mean and track=slope give the spectra of eqs "
 	 "2.6.7-2.6.8."},
 	{"isotropic", pvc_isotropic, 1, 1, "o", iso_keys, PV_CMD_MAKES,
-	 "isotropic S|P [track=] [lags=] [dx=] [output=coherency|correlation]",
+	 "isotropic S|P",
 	 "coherency of a homogeneous isotropic surface, eqs 2.7.14-2.7.20",
 	 "R_RL(xi) = R(sqrt(xi^2 + d^2)), d = track= (default 1.2 m), from "
 	 "the A2.6 autocorrelation of profile P (the mean of both tracks' "

@@ -14,11 +14,25 @@
 #define TWO_PI 6.283185307179586
 
 const pv_keyspec pv_invert_keys[] = {
-	{"road", NULL}, {"speed", NULL}, {NULL, NULL}};
+	{"road", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM,
+	 .flags = PV_KEY_REQUIRED},
+	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_REQUIRED |
+	 PV_KEY_POSITIVE},
+	{NULL}};
 const pv_keyspec pv_errorfn_keys[] = {
-	{"m", NULL}, {"kt", NULL}, {"ct", NULL}, {"k", NULL}, {"c", NULL},
-	{"kalpha", NULL}, {"kbeta", NULL}, {"f", NULL}, {"spacing", NULL},
-	{NULL, NULL}};
+	{"m", PV_K_QTY, PV_Q_MASS, .flags = PV_KEY_POSITIVE,
+	 .def = "V's mu1"},
+	{"kt", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE,
+	 .def = "V's kt1"},
+	{"ct", PV_K_QTY, PV_Q_DAMP, .flags = PV_KEY_MIN, .min = 0,
+	 .def = "V's ct1"},
+	{"k", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE,
+	 .def = "V's k1"},
+	{"c", PV_K_QTY, PV_Q_DAMP, .flags = PV_KEY_MIN, .min = 0,
+	 .def = "V's c1"},
+	{"kalpha", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE},
+	{"kbeta", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE},
+	PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
 
 /* f and S of an object (columns f and S, else its first two) or a file */
 static pv_status measured(const pv_ctx *c, const pv_stmt *s, double **f,

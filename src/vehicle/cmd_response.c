@@ -375,19 +375,31 @@ fail:
 }
 
 static const pv_keyspec response_keys[] = {
-	{"road", NULL}, {"speed", NULL}, {"output", NULL},
-	{"inputs", pv_cv_inputs_kw}, {"coherency", NULL}, {"band", NULL},
-	{"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
-static const pv_keyspec rms_keys[] = {{"band", NULL}, {NULL, NULL}};
+	{"road", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM, .meta = "S",
+	 .flags = PV_KEY_REQUIRED},
+	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_REQUIRED |
+	 PV_KEY_POSITIVE},
+	PV_ARG_K_OUTPUT, PV_ARG_K_INPUTS, PV_ARG_K_COHERENCY,
+	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "none"},
+	PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
+static const pv_keyspec rms_keys[] = {
+	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "the whole spectrum"},
+	{NULL}};
 static const pv_keyspec sweep_keys[] = {
-	{"param", NULL}, {"values", NULL}, {"road", NULL}, {"speed", NULL},
-	{"output", NULL}, {"inputs", pv_cv_inputs_kw}, {"coherency", NULL},
-	{"band", NULL}, {"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
+	{"param", PV_K_WORD, .flags = PV_KEY_REQUIRED},
+	{"values", PV_K_GRID, PV_Q_ANY, .flags = PV_KEY_REQUIRED |
+	 PV_KEY_LIST | PV_KEY_MAX, .max = 1e7},
+	{"road", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM,
+	 .flags = PV_KEY_REQUIRED},
+	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_POSITIVE,
+	 .def = "none: needed unless param=speed"},
+	PV_ARG_K_OUTPUT, PV_ARG_K_INPUTS, PV_ARG_K_COHERENCY,
+	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "the grid"},
+	PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
 
 const pv_cmd pv_cmds_response[] = {
 	{"response", cmd_response, 1, 1, "v", response_keys, PV_CMD_MAKES,
-	 "response V road=S speed= output= [inputs=1|2|4] "
-	 "[coherency=G|isotropic|1|0] [band=] [f=]",
+	 "response V",
 	 "response spectrum of a vehicle output on a random road, with its "
 	 "mean square and rms",
 	 "S(f) = |T(f)|^2 J(f/v)/v: one input eq 2.2.6, two 2.3.8, four "
@@ -399,14 +411,13 @@ const pv_cmd pv_cmds_response[] = {
 	 "eq 2.2.5); fields ms, rms over the grid (default f=0.1:100Hz:2048) "
 	 "and ms_band, rms_band over band=f1:f2 (eq 3.1.11), speed. The road "
 	 "is 0 outside its tabulated band."},
-	{"rms", cmd_rms, 1, 1, "r", rms_keys, PV_CMD_MAKES, "rms R [band=]",
+	{"rms", cmd_rms, 1, 1, "r", rms_keys, PV_CMD_MAKES, "rms R",
 	 "mean square and rms of a response over a band (eq 3.1.11)",
 	 "Trapezoidal integral of S(f) over band=f1:f2 (default the whole "
 	 "spectrum), with linear interpolation at the band edges. Fields ms, "
 	 "rms, f1, f2."},
 	{"sweep", cmd_sweep, 1, 1, "v", sweep_keys, PV_CMD_MAKES,
-	 "sweep V param= values= road= speed= output= [inputs=] "
-	 "[coherency=] [band=] [f=]",
+	 "sweep V",
 	 "mean square response against speed, a parameter or a position, "
 	 "with the minimum",
 	 "param= is speed (fig 16), x (the position of a point(...) or "
@@ -420,7 +431,7 @@ const pv_cmd pv_cmds_response[] = {
 	 "neighbours. Columns PARAM, ms, rms; fields min, min_ms, min_rms, "
 	 "refined."},
 	{"invert", pv_cmd_invert, 1, 1, "w", pv_invert_keys, PV_CMD_MAKES,
-	 "invert R road= speed=",
+	 "invert R",
 	 "the transfer |T(f)|^2 = v S(f)/J(f/v) from a measured response "
 	 "spectrum (eq 4.6.3)",
 	 "R is a response object, or a file of two columns f [Hz] and S "
@@ -428,7 +439,7 @@ const pv_cmd pv_cmds_response[] = {
 	 "the road spectrum is 0 (outside its band) are dropped. Columns f, "
 	 "T2; fields speed, peak, f_peak."},
 	{"errorfn", pv_cmd_errorfn, 0, 1, "v", pv_errorfn_keys, PV_CMD_MAKES,
-	 "errorfn [V] [m=] [kt=] [ct=] [k=] [c=] [kalpha=] [kbeta=] [f=]",
+	 "errorfn [V]",
 	 "Lambda(f) of eq 5.2.8 and the test-error ratio of eq 5.2.6",
 	 "Lambda = (m w^2 - pT - p1)/(p1 (m w^2 - pT)), pT = kt + i w ct, "
 	 "p1 = k + i w c: the suspension of fig 68 (axle mass m between the "

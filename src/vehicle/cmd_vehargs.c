@@ -64,6 +64,8 @@ pv_status pv_cv_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e)
 	return PV_OK;
 }
 
+const pv_keyword pv_kw_coherency[] = {{"isotropic", 0}, {NULL, 0}};
+
 const pv_keyword pv_cv_inputs_kw[] = {
 	{"1", 1}, {"2", 2}, {"4", 4}, {NULL, 0}};
 

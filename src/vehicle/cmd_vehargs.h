@@ -5,6 +5,7 @@
 #ifndef PV_CMD_VEHARGS_H
 #define PV_CMD_VEHARGS_H
 
+#include "lang/args.h"
 #include "lang/interp.h"
 #include "vehicle/model.h"
 #include "vehicle/vehicle.h"
@@ -13,6 +14,20 @@
 #define PV_F_LO 0.1
 #define PV_F_HI 100.0
 #define PV_F_N 2048
+
+/* Key specs the vehicle and response commands share. */
+#define PV_ARG_K_OUTPUT {"output", PV_K_OUTPUT, .flags = PV_KEY_REQUIRED}
+#define PV_ARG_K_F {"f", PV_K_GRID, PV_Q_FREQ, .flags = PV_KEY_MAX, \
+		    .max = 1e7, .def = "0.1:100Hz:2048"}
+#define PV_ARG_K_SPACING {"spacing", PV_K_WORD, .choices = pv_kw_spacing, \
+			  .def = "log"}
+#define PV_ARG_K_INPUTS {"inputs", PV_K_WORD, .choices = pv_cv_inputs_kw, \
+			 .def = "every input of the model"}
+#define PV_ARG_K_COHERENCY {"coherency", PV_K_OBJECT, \
+	.obj = PV_OBJ_FUNCTION, .choices = pv_kw_coherency, \
+	.flags = PV_KEY_NUMBER | PV_KEY_MIN | PV_KEY_MAX, .min = -1, .max = 1, \
+	.def = "isotropic (four inputs)", .meta = "G|isotropic|1|0"}
+extern const pv_keyword pv_kw_coherency[]; /* isotropic, besides G or g */
 
 /* The vehicle of positional argument i and its model. */
 pv_status pv_cv_vehicle(const pv_ctx *c, const pv_stmt *s, int i,

@@ -417,11 +417,15 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 }
 
 static const pv_keyspec receptance_keys[] = {
-	{"output", NULL}, {"input", NULL}, {"f", NULL}, {"spacing", NULL},
-	{NULL, NULL}};
+	PV_ARG_K_OUTPUT,
+	{"input", PV_K_WORD, .def = "1 (front)",
+	 .meta = NULL},
+	PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
 static const pv_keyspec transfer_keys[] = {
-	{"output", NULL}, {"speed", NULL}, {"inputs", pv_cv_inputs_kw},
-	{"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
+	PV_ARG_K_OUTPUT,
+	{"speed", PV_K_GRID, PV_Q_SPEED, .flags = PV_KEY_REQUIRED |
+	 PV_KEY_POSITIVE | PV_KEY_MAX, .max = 1e7},
+	PV_ARG_K_INPUTS, PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
 
 const pv_cmd pv_cmds_vehicle[] = {
 	{"vehicle", cmd_vehicle, 1, 2, "w", NULL, PV_CMD_MAKES,
@@ -455,7 +459,7 @@ const pv_cmd pv_cmds_vehicle[] = {
 	 "mode; undamped modes from K phi = w^2 M phi. Fields f1.., zeta1.., "
 	 "dof1.., fu1..."},
 	{"receptance", cmd_receptance, 1, 1, "v", receptance_keys,
-	 PV_CMD_MAKES, "receptance V output= [input=] [f=]",
+	 PV_CMD_MAKES, "receptance V",
 	 "complex receptance of an output to a unit displacement at a wheel",
 	 "alpha_r(if) of output= to input= (a wheel: front, rear, 1-4; default "
 	 "1, the front), solved at each frequency from (K - w^2 M + i w C) x "
@@ -463,7 +467,7 @@ const pv_cmd pv_cmds_vehicle[] = {
 	 "fields peak, f_peak (and re, im, mag, phase for one frequency). "
 	 "Default f=0.1:100Hz:2048 (log)."},
 	{"transfer", cmd_transfer, 1, 1, "v", transfer_keys, PV_CMD_MAKES,
-	 "transfer V output= speed= [inputs=1|2|4] [f=]",
+	 "transfer V",
 	 "the speed-dependent transfer |T(f)|^2 of eq 2.4.1, or Gamma_D^2, "
 	 "Gamma_X^2",
 	 "One input: |alpha|^2. Two: T2 = A + B cos 2pi fa/v + C sin 2pi fa/v "
