@@ -173,11 +173,11 @@ pv_status pv_value_range(const char *text, pv_qkind k, double *a, double *b,
 	if (np == 3) {
 		char *end;
 		long c = strtol(part[2], &end, 10);
-		if (end == part[2] || *end || c < 1 || c > 10000000)
+		if (end == part[2] || *end || c < 1 || c > PV_GRID_MAX)
 			return pv_err_set(e, PV_ESYNTAX,
 					  "'%s' is not a point count "
-					  "(expected a whole number >= 1)",
-					  part[2]);
+					  "(expected a whole number from 1 "
+					  "to %d)", part[2], PV_GRID_MAX);
 		*n = (int)c;
 	}
 	return PV_OK;

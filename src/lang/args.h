@@ -12,6 +12,9 @@
 #include "lang/parse.h"
 #include "base/units.h"
 
+/* The most points any grid may have (a key spec may allow fewer). */
+#define PV_GRID_MAX 10000000
+
 /* A grid a:b:count; log spacing for frequencies unless spacing=lin. */
 typedef struct pv_grid {
 	double a, b;   /* ends, SI */

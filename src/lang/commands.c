@@ -1,6 +1,8 @@
 /* commands.c - the list of command groups, lookup and generated help. */
 #include "lang/commands.h"
 
+#include "lang/args.h"
+
 #include <stdio.h>
 #include <string.h>
 
@@ -95,72 +97,87 @@ void pv_cmd_usage(const pv_cmd *cmd, char *buf, size_t n)
 }
 
 static const char *const kind_names[] = {
-	[PV_K_QTY] = "number", [PV_K_COUNT] = "count",
-	[PV_K_FRACTION] = "fraction", [PV_K_WORD] = "word",
+	[PV_K_QTY] = "number", [PV_K_COUNT] = "whole number",
+	[PV_K_FRACTION] = "fraction (0.5 or 50%)", [PV_K_WORD] = "word",
 	[PV_K_OBJECT] = "object", [PV_K_FILE_IN] = "file to read",
 	[PV_K_FILE_OUT] = "file to write", [PV_K_RANGE] = "range a:b",
 	[PV_K_GRID] = "grid a:b:count", [PV_K_BOOL] = "yes or no",
-	[PV_K_OUTPUT] = "vehicle output", [PV_K_TEXT] = "text"};
+	[PV_K_OUTPUT] = "vehicle output such as body.acc or "
+			"spring(front).force",
+	[PV_K_TEXT] = "text"};
 
-static void bound(pv_buf *b, const pv_keyspec *k)
+/* ", > 0", ", from 1 to 2" */
+static void bounds(pv_buf *b, const pv_keyspec *k)
 {
 	int lo = (k->flags & PV_KEY_MIN) != 0, hi = (k->flags & PV_KEY_MAX) != 0;
-	if (k->kind == PV_K_GRID) {
-		if (hi)
-			pv_buf_printf(b, ", at most %.15g points", k->max);
-		lo = hi = 0;
-	}
+	if (k->kind == PV_K_GRID)
+		lo = hi = 0; /* its .max is the count, said with the kind */
 	if (k->flags & PV_KEY_POSITIVE)
 		pv_buf_puts(b, ", > 0");
 	if (lo && hi)
-		pv_buf_printf(b, ", %.15g to %.15g", k->min, k->max);
+		pv_buf_printf(b, ", from %.15g to %.15g", k->min, k->max);
 	else if (lo)
 		pv_buf_printf(b, ", >= %.15g", k->min);
 	else if (hi)
 		pv_buf_printf(b, ", <= %.15g", k->max);
 }
 
+static void words(pv_buf *b, const pv_keyword *w, const char *sep)
+{
+	const pv_keyword *w0 = w;
+	for (; w && w->name; w++)
+		pv_buf_printf(b, "%s%s", w == w0 ? "" : sep, w->name);
+}
+
 void pv_key_describe(const pv_keyspec *k, char *buf, size_t n)
 {
 	pv_buf b;
+	const char *si = pv_qkind_si(k->q);
 	pv_buf_init(&b);
 	switch (k->kind) {
 	case PV_K_QTY:
-	case PV_K_RANGE:
-	case PV_K_GRID:
-		if (k->kind == PV_K_QTY && k->q == PV_Q_NONE)
+		if (k->q == PV_Q_NONE)
 			pv_buf_puts(&b, "number");
-		else if (k->q == PV_Q_NONE || k->q == PV_Q_ANY)
-			pv_buf_printf(&b, "%s%s", kind_names[k->kind],
-				      k->q == PV_Q_ANY ? " (any unit)" : "");
-		else if (k->kind == PV_K_QTY)
-			pv_buf_printf(&b, "%s (%s)", pv_qkind_name(k->q),
-				      pv_qkind_si(k->q));
+		else if (k->q == PV_Q_ANY)
+			pv_buf_puts(&b, "number with any unit");
 		else
-			pv_buf_printf(&b, "%s %s (%s)", pv_qkind_name(k->q),
-				      k->kind == PV_K_RANGE ? "range a:b"
-							    : "grid a:b:count",
-				      pv_qkind_si(k->q));
+			pv_buf_printf(&b, "%s in %s", pv_qkind_name(k->q), si);
+		break;
+	case PV_K_RANGE:
+		if (k->q == PV_Q_NONE || k->q == PV_Q_ANY)
+			pv_buf_printf(&b, "range a:b%s", k->q == PV_Q_ANY
+				      ? " with any unit" : "");
+		else
+			pv_buf_printf(&b, "%s range a:b in %s",
+				      pv_qkind_name(k->q), si);
+		break;
+	case PV_K_GRID:
+		if (k->q == PV_Q_NONE || k->q == PV_Q_ANY)
+			pv_buf_puts(&b, "value or grid a:b:count");
+		else
+			pv_buf_printf(&b, "%s in %s or grid a:b:count",
+				      pv_qkind_name(k->q), si);
 		if (k->flags & PV_KEY_LIST)
 			pv_buf_puts(&b, " or list v1,v2,...");
+		pv_buf_printf(&b, " of at most %.15g points",
+			      (k->flags & PV_KEY_MAX) ? k->max
+			      : (double)PV_GRID_MAX);
 		break;
 	case PV_K_WORD:
 		if (k->choices) {
-			const pv_keyword *w;
 			pv_buf_puts(&b, "one of ");
-			for (w = k->choices; w->name; w++)
-				pv_buf_printf(&b, "%s%s", w == k->choices ? ""
-					      : ", ", w->name);
-		} else
+			words(&b, k->choices, ", ");
+		} else if (k->meta)
+			pv_buf_printf(&b, "one of %s", k->meta);
+		else
 			pv_buf_puts(&b, "word");
 		break;
 	case PV_K_OBJECT:
 		pv_buf_printf(&b, "%s name", k->obj == PV_OBJ_ANY ? "object"
 			      : pv_kind_name(k->obj));
 		if (k->choices) {
-			const pv_keyword *w;
-			for (w = k->choices; w->name; w++)
-				pv_buf_printf(&b, ", %s", w->name);
+			pv_buf_puts(&b, " or ");
+			words(&b, k->choices, " or ");
 		}
 		if (k->flags & PV_KEY_NUMBER)
 			pv_buf_puts(&b, " or a number");
@@ -168,11 +185,7 @@ void pv_key_describe(const pv_keyspec *k, char *buf, size_t n)
 	default:
 		pv_buf_puts(&b, kind_names[k->kind]);
 	}
-	bound(&b, k);
-	if (k->flags & PV_KEY_REQUIRED)
-		pv_buf_puts(&b, "; required");
-	else if (k->def)
-		pv_buf_printf(&b, "; default %s", k->def);
+	bounds(&b, k);
 	snprintf(buf, n, "%s", b.s ? b.s : "");
 	pv_buf_release(&b);
 }
@@ -251,6 +264,45 @@ static void wrap(pv_buf *b, const char *text, int indent, int width)
 		pv_buf_putc(b, '\n');
 }
 
+/* One key of `help CMD`: "  dx=          length in m, > 0; required",
+ * the description wrapped under itself. */
+static void key_help(pv_buf *b, const pv_keyspec *k)
+{
+	enum { COL = 16, WIDTH = 76 };
+	char what[512], name[64];
+	const char *p;
+	int col;
+	pv_key_describe(k, what, sizeof what - 128);
+	if (k->flags & PV_KEY_REQUIRED)
+		snprintf(what + strlen(what), sizeof what - strlen(what),
+			 "; required");
+	else if (k->def)
+		snprintf(what + strlen(what), sizeof what - strlen(what),
+			 "; default %s", k->def);
+	snprintf(name, sizeof name, "%s=", k->name);
+	pv_buf_printf(b, "  %-*s", COL - 3, name);
+	col = 2 + (int)strlen(name) < COL - 1 ? COL - 1 : 2 + (int)strlen(name);
+	for (p = what; *p;) {
+		const char *w = p;
+		int len;
+		while (*p && *p != ' ')
+			p++;
+		len = (int)(p - w);
+		if (col > COL && col + 1 + len > WIDTH) {
+			pv_buf_printf(b, "\n%*s", COL, "");
+			col = COL;
+		} else {
+			pv_buf_putc(b, ' ');
+			col++;
+		}
+		pv_buf_put(b, w, (size_t)len);
+		col += len;
+		while (*p == ' ')
+			p++;
+	}
+	pv_buf_putc(b, '\n');
+}
+
 void pv_help_all(pv_buf *b)
 {
 	const pv_cmdgroup *g;
@@ -283,21 +335,9 @@ pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
 		wrap(b, c->help, 0, 76);
 	}
 	if (c->keys && c->keys[0].name) {
-		pv_buf keys;
-		pv_buf_init(&keys);
-		pv_buf_puts(&keys, "keys:");
-		for (i = 0; c->keys[i].name; i++) {
-			pv_buf_printf(&keys, " %s", c->keys[i].name);
-			if (c->keys[i].kind == PV_K_WORD && c->keys[i].choices) {
-				char list[256];
-				pv_keyword_list(c->keys[i].choices, list,
-						sizeof list);
-				pv_buf_printf(&keys, "=(%s)", list);
-			}
-		}
-		pv_buf_putc(b, '\n');
-		wrap(b, keys.s, 0, 76);
-		pv_buf_release(&keys);
+		pv_buf_puts(b, "\nkeys:\n");
+		for (i = 0; c->keys[i].name; i++)
+			key_help(b, &c->keys[i]);
 	}
 	return PV_OK;
 }

@@ -112,9 +112,6 @@ static pv_status read_request(pv_ctx *c, const pv_stmt *s, synth_req *q,
 	memset(q, 0, sizeof *q);
 	if (read_spectrum(s, pv_arg_obj(c, s, 0), q, e))
 		return e->code;
-	if (!pv_key_has(s, "length") || !pv_key_has(s, "dx"))
-		return pv_err_set(e, PV_EARG, "synth: length= and dx= are "
-				  "required");
 	if (pv_key_positive(s, "length", PV_Q_LENGTH, 0, &len, NULL, e) ||
 	    pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &q->dx, NULL, e) ||
 	    pv_key_long(s, "tracks", 1, 1, 2, &tracks, NULL, e) ||

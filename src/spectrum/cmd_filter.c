@@ -335,9 +335,6 @@ pv_status pvc_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	    pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &dx, NULL, e) ||
 	    pv_key_long(s, "points", 1001, 2, 1000000, &npts, NULL, e))
 		return e->code;
-	if (!pv_key_has(s, "dx"))
-		return pv_err_set(e, PV_EARG, "'filter' needs the sample "
-				  "spacing dx= (e.g. dx=0.1m)");
 	b = 0.5 / dx;
 	if (pv_key_range(s, "range", PV_Q_SPFREQ, &a, &b, &gr, e))
 		return e->code;

@@ -89,10 +89,6 @@ pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_status rc = PV_OK;
 	if (pv_cv_keyobj(c, s, "road", PV_OBJ_SPECTRUM, &road, e))
 		return e->code;
-	if (!pv_key_has(s, "speed")) {
-		pv_err_set(e, PV_EARG, "invert needs speed=");
-		return pv_cv_at_key(s, "speed", e);
-	}
 	if ((rc = pv_key_positive(s, "speed", PV_Q_SPEED, 0, &v, NULL, e)) ||
 	    (rc = measured(c, s, &f, &S, &n, unit, sizeof unit, e)))
 		goto done;

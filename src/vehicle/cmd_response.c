@@ -70,10 +70,6 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (pv_cv_vehicle(c, s, 0, &v, &m, e) || pv_cv_output(s, v, &o, e) ||
 	    pv_cv_inputs(s, v, &inputs, e))
 		return e->code;
-	if (!pv_key_has(s, "speed")) {
-		pv_err_set(e, PV_EARG, "response needs speed=");
-		return pv_cv_at_key(s, "speed", e);
-	}
 	if (pv_key_positive(s, "speed", PV_Q_SPEED, 0, &speed, NULL, e) ||
 	    pv_cv_fgrid(s, &f, &nf, e))
 		return e->code;
@@ -167,12 +163,7 @@ static pv_status cmd_rms(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 static pv_status sweep_param(const pv_stmt *s, const pv_vehicle *v,
 			     pv_sweep_spec *sp, pv_qkind *k, pv_err *e)
 {
-	const char *p = pv_stmt_key(s, "param", NULL);
-	if (!p) {
-		pv_err_set(e, PV_EARG, "sweep needs param= (speed, x, "
-			   "zeta_body, wheelbase or a vehicle parameter)");
-		return pv_cv_at_key(s, "param", e);
-	}
+	const char *p = pv_stmt_key(s, "param", NULL); /* required */
 	sp->param = -1;
 	if (strcmp(p, "speed") == 0)
 		sp->kind = PV_SW_SPEED, *k = PV_Q_SPEED;
@@ -198,14 +189,9 @@ static pv_status sweep_param(const pv_stmt *s, const pv_vehicle *v,
 static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 			      int *nv, pv_err *e)
 {
-	const char *t = pv_stmt_key(s, "values", NULL);
+	const char *t = pv_stmt_key(s, "values", NULL); /* required */
 	pv_grid g;
 	int i, given;
-	if (!t) {
-		pv_err_set(e, PV_EARG, "sweep needs values= (a:b:n or "
-			   "v1,v2,...)");
-		return pv_cv_at_key(s, "values", e);
-	}
 	if (strchr(t, ',')) {
 		char buf[1024], *tok, *save = NULL;
 		if (strlen(t) >= sizeof buf) {
@@ -302,11 +288,7 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    sweep_param(s, v, &sp, &k, e) || pv_cv_inputs(s, v, &sp.inputs, e))
 		return e->code;
 	sp.v = v;
-	sp.output = pv_stmt_key(s, "output", NULL);
-	if (!sp.output) {
-		pv_err_set(e, PV_EARG, "sweep needs output=");
-		return pv_cv_at_key(s, "output", e);
-	}
+	sp.output = pv_stmt_key(s, "output", NULL); /* required */
 	if (sp.kind != PV_SW_SPEED) {
 		if (!pv_key_has(s, "speed")) {
 			pv_err_set(e, PV_EARG, "sweep needs speed= (unless "
@@ -386,7 +368,8 @@ static const pv_keyspec rms_keys[] = {
 	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "the whole spectrum"},
 	{NULL}};
 static const pv_keyspec sweep_keys[] = {
-	{"param", PV_K_WORD, .flags = PV_KEY_REQUIRED},
+	{"param", PV_K_WORD, .flags = PV_KEY_REQUIRED,
+	 .meta = "speed|x|zeta_body|wheelbase|PARAM"},
 	{"values", PV_K_GRID, PV_Q_ANY, .flags = PV_KEY_REQUIRED |
 	 PV_KEY_LIST | PV_KEY_MAX, .max = 1e7},
 	{"road", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM,

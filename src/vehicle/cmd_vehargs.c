@@ -34,12 +34,9 @@ pv_status pv_cv_output(const pv_stmt *s, const pv_vehicle *v, pv_outrow *o,
 		       pv_err *e)
 {
 	const char *name = pv_stmt_key(s, "output", NULL);
-	if (!name) {
-		pv_err_set(e, PV_EARG, "'%s' needs output= (e.g. body.acc, "
-			   "spring(front).force)", s->cmd);
-		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
-		return PV_EARG;
-	}
+	if (!name) /* a command table without PV_KEY_REQUIRED on output= */
+		return pv_err_set(e, PV_EARG, "'%s': output= is not required "
+				  "by the command table", s->cmd);
 	if (pv_vehicle_output(v, name, o, e) != PV_OK)
 		return pv_cv_at_key(s, "output", e);
 	return PV_OK;
@@ -94,11 +91,9 @@ pv_status pv_cv_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
 		       pv_kind k, const pv_obj **o, pv_err *e)
 {
 	const char *name = pv_stmt_key(s, key, NULL);
-	if (!name) {
-		pv_err_set(e, PV_EARG, "'%s' needs %s=", s->cmd, key);
-		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
-		return PV_EARG;
-	}
+	if (!name) /* a command table without PV_KEY_REQUIRED on key */
+		return pv_err_set(e, PV_EARG, "'%s': %s= is not required by "
+				  "the command table", s->cmd, key);
 	*o = pv_ws_get(c->ws, name);
 	if (!*o) {
 		pv_err_set(e, PV_ENOTFOUND, "%s=%s: no object named '%s'", key,

@@ -32,7 +32,7 @@ extern const pv_keyword pv_kw_coherency[]; /* isotropic, besides G or g */
 /* The vehicle of positional argument i and its model. */
 pv_status pv_cv_vehicle(const pv_ctx *c, const pv_stmt *s, int i,
 			const pv_vehicle **v, pv_model *m, pv_err *e);
-/* output= (required) as a row of v's model. */
+/* output= (PV_KEY_REQUIRED in the table) as a row of v's model. */
 pv_status pv_cv_output(const pv_stmt *s, const pv_vehicle *v, pv_outrow *o,
 		       pv_err *e);
 /* f= as a new array (free() it) of *nf frequencies (Hz, > 0 unless lin). */
@@ -42,7 +42,7 @@ pv_status pv_cv_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e);
 extern const pv_keyword pv_cv_inputs_kw[];
 pv_status pv_cv_inputs(const pv_stmt *s, const pv_vehicle *v, int *inputs,
 		       pv_err *e);
-/* The object named by key `key` (required), of kind k. */
+/* The object named by key `key` (PV_KEY_REQUIRED in the table), of kind k. */
 pv_status pv_cv_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
 		       pv_kind k, const pv_obj **o, pv_err *e);
 /* Caret on the value of key (when present). */

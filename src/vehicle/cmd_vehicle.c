@@ -328,19 +328,15 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_model_ws ws;
 	pv_grid vg = {0, 0, 1, 0};
 	double *f = NULL, *cols[10], a, peak = -1, xpk = 0;
-	int nf, inputs, k, nc, i, vgiven, along_v;
+	int nf, inputs, k, nc, i, along_v;
 	char ru[40], t2u[40], psd[40], ms[40];
 	pv_obj *fo;
 	if (pv_cv_vehicle(c, s, 0, &v, &m, e) || pv_cv_output(s, v, &o, e) ||
 	    pv_cv_inputs(s, v, &inputs, e))
 		return e->code;
-	if (pv_key_grid(s, "speed", PV_Q_SPEED, &vg, &vgiven, e) != PV_OK)
+	/* speed= is required and > 0 (the table) */
+	if (pv_key_grid(s, "speed", PV_Q_SPEED, &vg, NULL, e) != PV_OK)
 		return e->code;
-	if (!vgiven || !(vg.a > 0)) {
-		pv_err_set(e, PV_EARG, "transfer needs speed= (a positive "
-			   "speed, or a grid v1:v2:n with f= one frequency)");
-		return vgiven ? pv_cv_at_key(s, "speed", e) : e->code;
-	}
 	if (pv_cv_fgrid(s, &f, &nf, e) != PV_OK)
 		return e->code;
 	along_v = vg.n > 1;

@@ -565,7 +565,7 @@ static void test_command(void)
 	pt_ok(run(c, "P = synth S length=200 dx=0.1 coherency=G1") == PV_EARG,
 	      "coherency= without tracks=2 refused");
 	pt_ok(run(c, "P = synth S length=200 dx=0.1 tracks=2 coherency=S") ==
-		      PV_EARG, "a coherency object without g refused");
+		      PV_ETYPE, "a coherency= that is not a function refused");
 	pt_ok(run(c, "P = synth S length=1 dx=0.1") == PV_EARG,
 	      "too few samples refused");
 	pt_ok(pv_ws_get(c->ws, "P") != NULL, "failed commands kept the old P");
