@@ -89,11 +89,11 @@ enum {
 	PV_CMD_ANYKEY = 1u << 1,   /* keys are checked by the handler */
 	PV_CMD_TWOTRACK = 1u << 2, /* argument 1 must be a two-track profile */
 	PV_CMD_NOJOURNAL = 1u << 3,/* left out of the journal and of record */
-	PV_CMD_FORM = 1u << 4,     /* without keys the workbench opens its form */
-	PV_CMD_FILEARG = 1u << 5,  /* positional words are file names
+	PV_CMD_FORM = 1u << 4,     /* NAME alone: the workbench opens its form */
+	PV_CMD_VPARAMS = 1u << 5,  /* keys are a vehicle's parameters
 				    * (completion) */
-	PV_CMD_VPARAMS = 1u << 6   /* keys are a vehicle's parameters
-				    * (completion) */
+	PV_CMD_PLOTWORDS = 1u << 6 /* positional words include the plot scale
+				    * words loglog, ... (completion) */
 };
 
 /* A handler parses its arguments, calls the core, writes any text with
@@ -109,7 +109,7 @@ typedef struct pv_cmd {
 	int min_args, max_args;  /* positional arguments; max -1: no limit */
 	/* kinds of positional arguments, one letter each, the last repeats:
 	 * p profile, s spectrum, f function, v vehicle, r response,
-	 * t table, g signal, o any object, w a word (file name, text) */
+	 * t table, g signal, o any object, F a file name, w a word */
 	const char *argkinds;
 	const pv_keyspec *keys;  /* allowed keys ending in {NULL}; or NULL */
 	unsigned flags;          /* PV_CMD_* */

@@ -323,7 +323,7 @@ static pv_status check_args(const pv_ctx *c, const pv_cmd *cmd,
 		char l = kind_letter(cmd, i);
 		const pv_word *w = &s->args[i];
 		const pv_obj *o;
-		if (l == 'w')
+		if (l == 'w' || l == 'F')
 			continue;
 		o = pv_ws_get(c->ws, w->text);
 		if (!o) {

@@ -256,7 +256,7 @@ static const pv_keyspec plot_keys[] = {
 	{NULL}};
 
 const pv_cmd pv_cmds_plot[] = {
-	{"plot", cmd_plot, 1, -1, "w", plot_keys, 0,
+	{"plot", cmd_plot, 1, -1, "w", plot_keys, PV_CMD_PLOTWORDS,
 	 "plot OBJ... [loglog|logx|logy|linear]",
 	 "plot objects or columns as text (or an image)",
 	 "Draws each OBJ (an object, or one column of it written "
@@ -270,13 +270,14 @@ const pv_cmd pv_cmds_plot[] = {
 	 "shown in the plot pane. output=FILE.txt writes the text, "
 	 "output=FILE.png, .svg or .pdf an image (when pave was built with "
 	 "cairo)."},
-	{"record", cmd_record, 1, 1, "w", NULL, 0, "record FILE",
+	{"record", cmd_record, 1, 1, "F", NULL, PV_CMD_NOJOURNAL, "record FILE",
 	 "save the statements of this session as a script",
 	 "Writes every statement typed in this interactive session (the "
 	 "workbench or --line) that succeeded, in order, to FILE, a session "
 	 "file that replays the work: pave FILE. quit, record and screendump "
 	 "are left out."},
-	{"screendump", cmd_screendump, 1, 1, "w", NULL, 0, "screendump FILE",
+	{"screendump", cmd_screendump, 1, 1, "F", NULL,
+	 PV_CMD_NOJOURNAL, "screendump FILE",
 	 "write the workbench's screen as text",
 	 "Writes the visible screen of the workbench to FILE as plain text, "
 	 "one line per screen row (trailing blanks removed), for tests and "

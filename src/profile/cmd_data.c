@@ -150,7 +150,7 @@ static const pv_keyspec load_keys[] = {
 	{NULL}};
 
 const pv_cmd pv_cmds_data[] = {
-	{"load", cmd_load, 1, 1, "w", load_keys, PV_CMD_MAKES,
+	{"load", cmd_load, 1, 1, "F", load_keys, PV_CMD_MAKES,
 	 "load FILE",
 	 "read a survey file (CSV, text or ERD) as a profile",
 	 "Reads one or two tracks of elevation. Text files: CSV or whitespace "
@@ -161,7 +161,7 @@ const pv_cmd pv_cmds_data[] = {
 	 "column. The spacing comes from the x column, which must be uniform "
 	 "(resample=linear interpolates), or from dx=. ERD files are "
 	 "recognised by their first line; their header keys become metadata."},
-	{"save", cmd_save, 2, 2, "ow", NULL, 0, "save NAME FILE",
+	{"save", cmd_save, 2, 2, "oF", NULL, 0, "save NAME FILE",
 	 "write an object to a file (CSV; .erd for ERD, .veh for vehicles)",
 	 "Writes CSV with a header naming each column and its unit, or ERD "
 	 "when FILE ends in .erd (profiles; elevations in mm), or a vehicle "

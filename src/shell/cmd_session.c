@@ -306,7 +306,7 @@ const pv_cmd pv_cmds_session[] = {
 	 "print each statement before its output, off)."},
 	{"show", cmd_show, 0, 1, "w", NULL, 0, "show [KEY]",
 	 "show the settings", "Prints one setting, or all of them."},
-	{"source", cmd_source, 1, 1, "w", NULL, 0, "source FILE",
+	{"source", cmd_source, 1, 1, "F", NULL, 0, "source FILE",
 	 "run the commands of a session file",
 	 "Runs FILE as if its lines were typed here. A relative FILE is looked "
 	 "for in the current directory, then beside the running script. "
@@ -320,7 +320,7 @@ const pv_cmd pv_cmds_session[] = {
 	 "% (tol=1%). Without tol= the values must be equal. VALUE may carry "
 	 "a unit of the field's kind. A text field (a class letter) is "
 	 "compared as text."},
-	{"quit", cmd_quit, 0, 0, NULL, NULL, 0, "quit",
+	{"quit", cmd_quit, 0, 0, NULL, NULL, PV_CMD_NOJOURNAL, "quit",
 	 "stop reading commands", "Ends the script (or the workbench)."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };

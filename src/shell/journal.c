@@ -199,19 +199,18 @@ void pv_journal_note(pv_journal *j, const pv_ctx *c, const char *stmt)
 	}
 }
 
-/* Statements not to replay: they change nothing or must not repeat. */
+/* Statements not to replay (PV_CMD_NOJOURNAL in the command table): they
+ * change nothing or must not repeat. */
 static int skipped(const char *stmt)
 {
-	static const char *const skip[] = {"quit", "record", "screendump",
-					   NULL};
 	pv_stmt *st;
-	int n, i, r = 0;
+	const pv_cmd *cmd;
+	int n, r = 0;
 	pv_err e;
 	if (pv_parse(stmt, &st, &n, &e) != PV_OK)
 		return 1;
-	for (i = 0; skip[i] && n > 0; i++)
-		if (strcmp(st[0].cmd, skip[i]) == 0)
-			r = 1;
+	if (n > 0 && (cmd = pv_cmd_find(st[0].cmd)) != NULL)
+		r = (cmd->flags & PV_CMD_NOJOURNAL) != 0;
 	pv_stmts_free(st, n);
 	return r || n == 0;
 }

@@ -424,7 +424,7 @@ static const pv_keyspec transfer_keys[] = {
 	PV_ARG_K_INPUTS, PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
 
 const pv_cmd pv_cmds_vehicle[] = {
-	{"vehicle", cmd_vehicle, 1, 2, "w", NULL, PV_CMD_MAKES,
+	{"vehicle", cmd_vehicle, 1, 2, "Fw", NULL, PV_CMD_MAKES,
 	 "vehicle FILE | vehicle new sdof|sdof2|quarter|half|full",
 	 "read a vehicle file, or start from a model's default parameters",
 	 "A vehicle file has 'key = value unit' lines, # comments, 'model = "
@@ -435,7 +435,8 @@ const pv_cmd pv_cmds_vehicle[] = {
 	 "ASSUMES ir = 260 kgm2). Fields: every parameter (V.k1) and the "
 	 "derived values fn_body, zeta_body, fn_axle, zeta_tyre (rear: ...2) "
 	 "of eqs 3.3.2-3.3.5, ms1, ms2, wheelbase."},
-	{"edit", cmd_edit, 1, 1, "v", NULL, PV_CMD_MAKES | PV_CMD_ANYKEY,
+	{"edit", cmd_edit, 1, 1, "v", NULL,
+	 PV_CMD_MAKES | PV_CMD_ANYKEY | PV_CMD_FORM | PV_CMD_VPARAMS,
 	 "edit V [model=] [name=] [PARAM=VALUE...]",
 	 "change a vehicle's parameters (validated); no keys: print them",
 	 "Each key is a parameter (m, ip, ir, l1, l2, track, ms1, mu1, mu2, "
