@@ -82,8 +82,8 @@ int main(void)
 	pv_vehicle v;
 	pv_model m;
 	pv_outrow o;
-	pv_roadin ri;
-	pv_roadfn rf = {route_b, NULL, g_of, &gt, 0, NULL, NULL};
+	pv_roadsamples ri;
+	pv_roadmodel rf = {route_b, NULL, g_of, &gt, 0, NULL, NULL};
 	pv_sweep_spec sp;
 	pv_sweep_min mn;
 	pv_err e;
@@ -118,7 +118,7 @@ int main(void)
 		fprintf(stderr, "bench_response: %s\n", e.msg);
 		return 1;
 	}
-	pv_roadfn_sample(&rf, f, NF, speed, a, 4, buf, &ri);
+	pv_roadmodel_sample(&rf, f, NF, speed, a, 4, buf, &ri);
 
 	/* 1. the response at 4096 frequencies */
 	{

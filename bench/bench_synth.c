@@ -23,12 +23,12 @@ static double now(void)
 int main(void)
 {
 	static const size_t sizes[] = {1u << 20, 1u << 22};
-	pv_roadspec A = pv_roadspec_power(13e-6, PV_N0_DODDS, 2.1, 1.42);
-	size_t rows = pv_roadspec_rows(&A, 0.001, 10, 401), s;
+	pv_roadlaw A = pv_roadlaw_power(13e-6, PV_N0_DODDS, 2.1, 1.42);
+	size_t rows = pv_roadlaw_rows(&A, 0.001, 10, 401), s;
 	double *n = malloc(rows * sizeof *n), *J = malloc(rows * sizeof *J);
 	pv_err e;
 	pv_gsl_install();
-	pv_roadspec_tabulate(&A, 0.001, 10, 401, n, J);
+	pv_roadlaw_tabulate(&A, 0.001, 10, 401, n, J);
 	for (s = 0; s < 2; s++) {
 		size_t N = sizes[s], half = N / 2, k, reps = 5, r;
 		double dx = 0.05, *G = malloc((half + 1) * sizeof *G);

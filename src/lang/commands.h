@@ -14,10 +14,18 @@
  *                   topic; then declared in the topic's cmd_*.h)
  *   pv_cmds_TOPIC   a topic's command array (listed in commands.c)
  *   NAME_keys       a command's key specs, static beside its table
- *   pv_kw_WHAT      a keyword table (the words a key accepts)
+ *   pv_kw_WHAT      a keyword table (the words a key accepts) shared
+ *                   between files; kw_WHAT when static
  *   pv_arg_WHAT     a helper that reads or reports an argument or key of a
- *                   statement, shared by handlers (lang/args.h and the
- *                   topics' cmd_*.h)
+ *                   statement, shared by handlers (pv_arg_obj in
+ *                   lang/interp.h, the topics' cmd_*.h: pv_arg_vehicle,
+ *                   pv_arg_road_init, pv_arg_keyerr, ...)
+ *   pv_key_WHAT     lang/args.c's readers of one typed key (pv_key_double)
+ * The road's numerics name what they hold: pv_roadlaw (an analytic
+ * spectrum law, road/roadspec.h), pv_roadmodel (the road a response
+ * reads: J_D(n), g(n) or measured cross spectra, vehicle/sweep.h),
+ * pv_roadsamples (that road sampled on the frequency grid,
+ * vehicle/response.h).
  */
 #ifndef PV_COMMANDS_H
 #define PV_COMMANDS_H

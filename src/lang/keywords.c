@@ -41,3 +41,12 @@ pv_status pv_keyword_lookup(const pv_keyword *tab, const char *key,
 	return pv_err_set(e, PV_EARG, "%s=%s: expected one of: %s", key, word,
 			  list);
 }
+
+const char *pv_keyword_name(const pv_keyword *tab, int v)
+{
+	int i;
+	for (i = 0; tab[i].name; i++)
+		if (tab[i].value == v)
+			return tab[i].name;
+	return "?";
+}

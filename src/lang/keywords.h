@@ -18,6 +18,8 @@ typedef struct pv_keyword {
 
 /* Index of word in tab, or -1. */
 int pv_keyword_find(const pv_keyword *tab, const char *word);
+/* The name of value v in tab ("?" if none). */
+const char *pv_keyword_name(const pv_keyword *tab, int v);
 /* "a, b, c" into buf. */
 void pv_keyword_list(const pv_keyword *tab, char *buf, size_t n);
 /* Look word up; on failure set "KEY=WORD: expected one of: ..." in e. */

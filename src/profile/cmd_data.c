@@ -12,9 +12,9 @@
 
 enum { FMT_AUTO, FMT_CSV, FMT_ERD };
 
-static const pv_keyword load_formats[] = {
+static const pv_keyword kw_formats[] = {
 	{"csv", FMT_CSV}, {"txt", FMT_CSV}, {"erd", FMT_ERD}, {NULL, 0}};
-static const pv_keyword resample_kw[] = {
+static const pv_keyword kw_resample[] = {
 	{"none", 0}, {"linear", 1}, {NULL, 0}};
 
 static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
@@ -27,9 +27,9 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	const pv_word *w = &s->args[0];
 
 	memset(&o, 0, sizeof o);
-	if (pv_key_choice(s, "format", load_formats, FMT_AUTO, &fmt, NULL, e) ||
+	if (pv_key_choice(s, "format", kw_formats, FMT_AUTO, &fmt, NULL, e) ||
 	    pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &o.dx, NULL, e) ||
-	    pv_key_choice(s, "resample", resample_kw, 0, &o.resample, NULL, e))
+	    pv_key_choice(s, "resample", kw_resample, 0, &o.resample, NULL, e))
 		return e->code;
 	o.units = pv_key_str(s, "units", NULL);
 	o.columns = pv_key_str(s, "columns", NULL);
@@ -139,13 +139,13 @@ static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 }
 
 static const pv_keyspec load_keys[] = {
-	{"format", PV_K_WORD, .choices = load_formats,
+	{"format", PV_K_WORD, .choices = kw_formats,
 	 .def = "from the file's first line"},
 	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
 	 .def = "from the x column"},
 	{"units", PV_K_TEXT, .def = "m, or the header's"},
 	{"columns", PV_K_TEXT, .def = "from the header or the count"},
-	{"resample", PV_K_WORD, .choices = resample_kw, .def = "none",
+	{"resample", PV_K_WORD, .choices = kw_resample, .def = "none",
 	 .meta = "linear"},
 	{NULL}};
 

@@ -32,8 +32,8 @@ static pv_status do_fit(pv_ctx *c, const pv_stmt *s, pv_fit *f, pv_err *e)
 	    pv_key_choice(s, "model", pv_kw_fitmodel, PV_FIT_TWOSLOPE, &model,
 			  NULL, e))
 		return e->code;
-	if (pv_roadfit(n->v, J->v, S->nrows, r1, r2, (pv_fitmodel)model, f,
-		       e)) {
+	if (pv_roadlaw_fit(n->v, J->v, S->nrows, r1, r2, (pv_fitmodel)model, f,
+			   e)) {
 		pv_err_prefix(e, "%s", s->args[0].text);
 		return e->code;
 	}
@@ -51,17 +51,17 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f, pv_obj **made,
 			    pv_err *e)
 {
 	static const char *const names[] = {"two-slope", "single", "iso"};
-	double J0 = pv_roadspec_eval(&f->m, PV_N0_DODDS);
-	double Gd = pv_roadspec_eval(&f->m, PV_N0_ISO);
+	double J0 = pv_roadlaw_eval(&f->m, PV_N0_DODDS);
+	double Gd = pv_roadlaw_eval(&f->m, PV_N0_ISO);
 	const char *c5 = pv_class5_name(J0);
-	pv_obj *o = pv_road_table(&f->m, f->n1, f->n2,
-				  (size_t)ceil(100 * log10(f->n2 / f->n1)) + 1);
+	pv_obj *o = pv_roadlaw_object(&f->m, f->n1, f->n2,
+				      (size_t)ceil(100 * log10(f->n2 / f->n1)) + 1);
 	int bad;
 	if (!o)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	*made = o;
-	bad = pv_road_fields(o, &f->m, f->model != PV_FIT_TWOSLOPE, f->n1,
-			     f->n2);
+	bad = pv_roadlaw_fields(o, &f->m, f->model != PV_FIT_TWOSLOPE, f->n1,
+				f->n2);
 	bad |= pv_obj_set_field(o, "J0.se", J0 * f->se_lnJ0, "m3");
 	bad |= pv_obj_set_field(o, "Gd.se", Gd * f->se_lnGd, "m3");
 	bad |= pv_obj_set_field(o, "w1.se", f->se_w1, "");
@@ -85,7 +85,7 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f, pv_obj **made,
 	return PV_OK;
 }
 
-pv_status pv_cmd_fit(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_fit(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	pv_fit f;
 	if (do_fit(c, s, &f, e))
@@ -148,15 +148,15 @@ static void say_iso(pv_ctx *c, const pv_fit *f, double Gd)
 		       pv_iso8608[k].hi / CM3, pv_iso8608[k].mean / CM3);
 }
 
-pv_status pv_cmd_classify(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e)
+pv_status cmd_classify(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		       pv_err *e)
 {
 	pv_fit f;
 	double J0, Gd;
 	if (do_fit(c, s, &f, e))
 		return e->code;
-	J0 = pv_roadspec_eval(&f.m, PV_N0_DODDS);
-	Gd = pv_roadspec_eval(&f.m, PV_N0_ISO);
+	J0 = pv_roadlaw_eval(&f.m, PV_N0_DODDS);
+	Gd = pv_roadlaw_eval(&f.m, PV_N0_ISO);
 	pv_out(c, "fit over %.3g-%.3g c/m, %d third-octave bands: J(n0) = "
 		  "%.4g cm3 (+- %.2g %%), w1 = %.3f +- %.2g, w2 = %.3f +- "
 		  "%.2g\n",

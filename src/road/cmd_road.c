@@ -62,7 +62,7 @@ static const char *const model_keys[][5] = {
 
 /* What `road` computed: the model and words for fields and summary. */
 typedef struct road_spec {
-	pv_roadspec m;
+	pv_roadlaw m;
 	const char *model;   /* "two-slope", ... */
 	char source[160];    /* the equation or table row */
 	int single;          /* one slope: field w */
@@ -140,7 +140,7 @@ static pv_status build_twoslope(const pv_stmt *s, road_spec *r, int single,
 		return e->code;
 	if (single)
 		w2 = w1;
-	r->m = pv_roadspec_power(J0, n0, w1, w2);
+	r->m = pv_roadlaw_power(J0, n0, w1, w2);
 	r->single = single;
 	snprintf(r->source, sizeof r->source, single ? "eq 4.2.2" : "eq 4.2.3");
 	return PV_OK;
@@ -165,7 +165,7 @@ static pv_status build_iso(const pv_stmt *s, road_spec *r, pv_err *e)
 	} else {
 		snprintf(r->source, sizeof r->source, "ISO 8608 Gd(n0)");
 	}
-	r->m = pv_roadspec_power(Gd, PV_N0_ISO, w, w);
+	r->m = pv_roadlaw_power(Gd, PV_N0_ISO, w, w);
 	r->single = 1;
 	return PV_OK;
 }
@@ -185,8 +185,8 @@ static pv_status build_braun(const pv_stmt *s, road_spec *r, pv_err *e)
 		if (!strcmp(b->condition, conditions[c])) {
 			/* table 4 is per rad/m at 1 rad/m: x 2 pi per cycle */
 			r->phi0 = b->phi0 * CM3;
-			r->m = pv_roadspec_power(6.283185307179586 * b->phi0 * CM3,
-						 PV_N0_DODDS, b->w, b->w);
+			r->m = pv_roadlaw_power(6.283185307179586 * b->phi0 * CM3,
+						PV_N0_DODDS, b->w, b->w);
 			r->single = 1;
 			snprintf(r->source, sizeof r->source,
 				 "table 4 %s %s", b->type, b->condition);
@@ -211,7 +211,7 @@ static pv_status build_pevzner(const pv_stmt *s, road_spec *r, pv_err *e)
 	if (need_choice(s, "surface", kw_surface, r->model, &k, e) ||
 	    need_positive(s, "rms", PV_Q_LENGTH, r->model, &rms, e))
 		return e->code;
-	r->m = pv_roadspec_pevzner(&pv_tab3_pevzner[k], rms * rms);
+	r->m = pv_roadlaw_pevzner(&pv_tab3_pevzner[k], rms * rms);
 	snprintf(r->source, sizeof r->source, "table 3 %s",
 		 pv_tab3_pevzner[k].surface);
 	return PV_OK;
@@ -231,8 +231,8 @@ static pv_status build_mira(const pv_stmt *s, road_spec *r, pv_err *e)
 			continue;
 		if (!strcmp(q->cls, mira_classes[c])) {
 			/* the class centre: geometric mean of its range */
-			r->m = pv_roadspec_power(sqrt(q->lo * q->hi),
-						 PV_N0_DODDS, q->w1m, q->w2m);
+			r->m = pv_roadlaw_power(sqrt(q->lo * q->hi),
+						PV_N0_DODDS, q->w1m, q->w2m);
 			snprintf(r->source, sizeof r->source,
 				 "table 5 %s %s", q->type, q->cls);
 			return PV_OK;
@@ -278,7 +278,7 @@ static pv_status road_build(const pv_stmt *s, road_spec *r, pv_err *e)
 			return e->code;
 		q = &pv_tab6_routes[k];
 		r->model = "two-slope";
-		r->m = pv_roadspec_power(q->J0, PV_N0_DODDS, q->w1, q->w2);
+		r->m = pv_roadlaw_power(q->J0, PV_N0_DODDS, q->w1, q->w2);
 		snprintf(r->source, sizeof r->source, "table 6 route %s %s",
 			 q->name, q->desc);
 		return PV_OK;
@@ -310,7 +310,7 @@ static pv_status road_build(const pv_stmt *s, road_spec *r, pv_err *e)
 		if (need_positive(s, "J1", PV_Q_LENGTH, r->model, &J1, e))
 			return e->code;
 		/* eq 3.1.7: J1/(4 pi^2 n^2) = J1 (n/n0)^-2 at n0 = 1/2pi */
-		r->m = pv_roadspec_power(J1, PV_N0_DODDS, 2, 2);
+		r->m = pv_roadlaw_power(J1, PV_N0_DODDS, 2, 2);
 		r->single = 1;
 		snprintf(r->source, sizeof r->source, "eq 3.1.7");
 		return PV_OK;
@@ -320,13 +320,13 @@ static pv_status road_build(const pv_stmt *s, road_spec *r, pv_err *e)
 	}
 }
 
-int pv_road_fields(pv_obj *o, const pv_roadspec *m, int single, double n1,
-		   double n2)
+int pv_roadlaw_fields(pv_obj *o, const pv_roadlaw *m, int single, double n1,
+		      double n2)
 {
-	double ms = pv_roadspec_integral(m, n1, n2);
+	double ms = pv_roadlaw_integral(m, n1, n2);
 	int bad = 0;
-	bad |= pv_obj_set_field(o, "J0", pv_roadspec_eval(m, PV_N0_DODDS), "m3");
-	bad |= pv_obj_set_field(o, "Gd", pv_roadspec_eval(m, PV_N0_ISO), "m3");
+	bad |= pv_obj_set_field(o, "J0", pv_roadlaw_eval(m, PV_N0_DODDS), "m3");
+	bad |= pv_obj_set_field(o, "Gd", pv_roadlaw_eval(m, PV_N0_ISO), "m3");
 	if (m->kind == PV_RS_POWER) {
 		bad |= pv_obj_set_field(o, "n0", m->n0, "c/m");
 		bad |= pv_obj_set_field(o, "w1", m->w1, "");
@@ -348,19 +348,19 @@ int pv_road_fields(pv_obj *o, const pv_roadspec *m, int single, double n1,
 	return bad;
 }
 
-pv_obj *pv_road_table(const pv_roadspec *m, double n1, double n2,
-		      size_t points)
+pv_obj *pv_roadlaw_object(const pv_roadlaw *m, double n1, double n2,
+			  size_t points)
 {
-	size_t rows = pv_roadspec_rows(m, n1, n2, points);
+	size_t rows = pv_roadlaw_rows(m, n1, n2, points);
 	double *n, *J;
 	pv_obj *o = pv_spec_new(rows, &n, &J);
 	if (o)
-		pv_roadspec_tabulate(m, n1, n2, points, n, J);
+		pv_roadlaw_tabulate(m, n1, n2, points, n, J);
 	return o;
 }
 
-pv_status pv_road_band(const pv_stmt *s, double *n1, double *n2,
-		       long *points, pv_err *e)
+pv_status pv_arg_band(const pv_stmt *s, double *n1, double *n2,
+		      long *points, pv_err *e)
 {
 	int given;
 	*n1 = 0.01;
@@ -387,13 +387,13 @@ static pv_status cmd_road(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	long points;
 	pv_obj *o;
 	(void)c;
-	if (road_build(s, &r, e) || pv_road_band(s, &n1, &n2, &points, e))
+	if (road_build(s, &r, e) || pv_arg_band(s, &n1, &n2, &points, e))
 		return e->code;
-	o = pv_road_table(&r.m, n1, n2, (size_t)points);
+	o = pv_roadlaw_object(&r.m, n1, n2, (size_t)points);
 	if (!o)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	*made = o;
-	if (pv_road_fields(o, &r.m, r.single, n1, n2) ||
+	if (pv_roadlaw_fields(o, &r.m, r.single, n1, n2) ||
 	    pv_obj_set_field_str(o, "model", r.model) ||
 	    pv_obj_set_field_str(o, "source", r.source) ||
 	    pv_obj_set_field_str(o, "method", "analytic") ||
@@ -402,7 +402,7 @@ static pv_status cmd_road(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (pv_obj_describe(o,
 			    "road spectrum %s (%s), J(n0)=%.4g cm3, %g-%g c/m, "
 			    "%zu rows",
-			    r.model, r.source, pv_roadspec_eval(&r.m, PV_N0_DODDS) / CM3,
+			    r.model, r.source, pv_roadlaw_eval(&r.m, PV_N0_DODDS) / CM3,
 			    n1, n2, o->nrows))
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	return PV_OK;
@@ -481,7 +481,7 @@ const pv_cmd pv_cmds_road[] = {
 	 "the break n0 is added as a row) and is 0 outside the band. "
 	 "Fields: J0 = J(1/2 pi), Gd = J(0.1), n0, w1, w2 (and w), ms and "
 	 "rms over the band (exact), n1, n2, model, source."},
-	{"fit", pv_cmd_fit, 1, 1, "s", fit_keys, PV_CMD_MAKES,
+	{"fit", cmd_fit, 1, 1, "s", fit_keys, PV_CMD_MAKES,
 	 "fit S",
 	 "least-squares fit of eq 4.2.3 (or 4.2.2, or ISO 8608) in log-log "
 	 "over third-octave bands",
@@ -495,14 +495,14 @@ const pv_cmd pv_cmds_road[] = {
 	 "standard errors J0.se, Gd.se, w1.se, w2.se, bands, resid, and the "
 	 "text fields class (thesis table 5) and iso (ISO 8608 class of "
 	 "Gd)."},
-	{"classify", pv_cmd_classify, 1, 1, "s", fit_keys, PV_CMD_MAKES,
+	{"classify", cmd_classify, 1, 1, "s", fit_keys, PV_CMD_MAKES,
 	 "classify S",
 	 "thesis table 5 class and ISO 8608 class of a spectrum, with the rows",
 	 "Fits S as `fit` does, then prints the table 5 class of J(n0) with "
 	 "every table 5 row of that range (and how the fitted w1, w2 compare "
 	 "with the row's mean and standard deviation), and the ISO 8608 "
 	 "class of Gd(0.1 c/m) with its row. Makes the same object as fit."},
-	{"synth", pv_cmd_synth, 1, 1, "s", synth_keys, PV_CMD_MAKES,
+	{"synth", cmd_synth, 1, 1, "s", synth_keys, PV_CMD_MAKES,
 	 "synth S",
 	 "a Gaussian profile (one or two tracks) with the spectrum S",
 	 "FFT random-phase method (default): N = length/dx samples, one "

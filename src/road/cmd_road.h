@@ -8,22 +8,22 @@
 
 /* The fields of a model spectrum object: J0, Gd, n0, w1, w2 (w when
  * single), n1, n2, ms, rms (Pevzner: R0, A1 .. beta).  0 on success. */
-int pv_road_fields(pv_obj *o, const pv_roadspec *m, int single, double n1,
-		   double n2);
+int pv_roadlaw_fields(pv_obj *o, const pv_roadlaw *m, int single, double n1,
+		      double n2);
 /* m tabulated on [n1, n2] (points log-spaced, plus n0) as a new spectrum
  * object, or NULL when out of memory. */
-pv_obj *pv_road_table(const pv_roadspec *m, double n1, double n2,
-		      size_t points);
+pv_obj *pv_roadlaw_object(const pv_roadlaw *m, double n1, double n2,
+			  size_t points);
 /* band= (default 0.01:10 c/m) and points= (default 100 a decade). */
-pv_status pv_road_band(const pv_stmt *s, double *n1, double *n2,
-		       long *points, pv_err *e);
+pv_status pv_arg_band(const pv_stmt *s, double *n1, double *n2,
+		      long *points, pv_err *e);
 
-pv_status pv_cmd_fit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-		     pv_err *e);
-pv_status pv_cmd_classify(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e);
-pv_status pv_cmd_synth(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_fit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		  pv_err *e);
+pv_status cmd_classify(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		       pv_err *e);
+pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		    pv_err *e);
 
 extern const pv_keyword pv_kw_fitmodel[];
 extern const pv_keyword pv_kw_synth_method[];

@@ -352,8 +352,8 @@ static double spectrum_ms(const synth_req *q)
 				 q->n[q->rows - 1]);
 }
 
-pv_status pv_cmd_synth(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-		       pv_err *e)
+pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		    pv_err *e)
 {
 	static const char *const one[] = {"z"}, *const two[] = {"left",
 								 "right"};

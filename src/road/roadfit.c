@@ -52,13 +52,13 @@ double pv_table_band_mean(const double *n, const double *J, size_t rows,
 }
 
 /* parameters -> law */
-static pv_roadspec law(pv_fitmodel model, const double *t)
+static pv_roadlaw law(pv_fitmodel model, const double *t)
 {
 	if (model == PV_FIT_TWOSLOPE)
-		return pv_roadspec_power(exp(t[0]), PV_N0_DODDS, t[1], t[2]);
+		return pv_roadlaw_power(exp(t[0]), PV_N0_DODDS, t[1], t[2]);
 	if (model == PV_FIT_SINGLE)
-		return pv_roadspec_power(exp(t[0]), PV_N0_DODDS, t[1], t[1]);
-	return pv_roadspec_power(exp(t[0]), PV_N0_ISO, 2, 2);
+		return pv_roadlaw_power(exp(t[0]), PV_N0_DODDS, t[1], t[1]);
+	return pv_roadlaw_power(exp(t[0]), PV_N0_ISO, 2, 2);
 }
 
 typedef struct bands {
@@ -71,11 +71,11 @@ typedef struct bands {
 static double resid(const bands *B, pv_fitmodel model, const double *t,
 		    double *r)
 {
-	pv_roadspec m = law(model, t);
+	pv_roadlaw m = law(model, t);
 	double rss = 0;
 	int i;
 	for (i = 0; i < B->nb; i++) {
-		double M = pv_roadspec_integral(&m, B->lo[i], B->hi[i]) /
+		double M = pv_roadlaw_integral(&m, B->lo[i], B->hi[i]) /
 			   (B->hi[i] - B->lo[i]);
 		r[i] = B->lnd[i] - log(M);
 		rss += r[i] * r[i];
@@ -296,9 +296,9 @@ static void errors(const bands *B, pv_fitmodel model, int p, const double *t,
 		out->se_lnJ0 = out->se_lnGd;
 }
 
-pv_status pv_roadfit(const double *n, const double *J, size_t rows,
-		     double r1, double r2, pv_fitmodel model, pv_fit *out,
-		     pv_err *e)
+pv_status pv_roadlaw_fit(const double *n, const double *J, size_t rows,
+			 double r1, double r2, pv_fitmodel model, pv_fit *out,
+			 pv_err *e)
 {
 	bands B;
 	double t[MAXP];
@@ -338,7 +338,7 @@ pv_status pv_roadfit(const double *n, const double *J, size_t rows,
 	for (i = 0; i < B.nb; i++) {
 		out->centre[i] = sqrt(B.lo[i] * B.hi[i]);
 		out->data[i] = exp(B.lnd[i]);
-		out->fitted[i] = pv_roadspec_integral(&out->m, B.lo[i], B.hi[i]) /
+		out->fitted[i] = pv_roadlaw_integral(&out->m, B.lo[i], B.hi[i]) /
 				 (B.hi[i] - B.lo[i]);
 	}
 	return PV_OK;

@@ -30,7 +30,7 @@ typedef enum { PV_FIT_TWOSLOPE, PV_FIT_SINGLE, PV_FIT_ISO } pv_fitmodel;
 
 typedef struct pv_fit {
 	pv_fitmodel model;
-	pv_roadspec m;      /* the fitted law (PV_RS_POWER) */
+	pv_roadlaw m;      /* the fitted law (PV_RS_POWER) */
 	double se_lnJ0;     /* standard error of ln J(n0) (ln Gd for iso) */
 	double se_w1, se_w2;/* standard errors of the slopes (0 when fixed) */
 	double se_lnGd;     /* standard error of ln J(0.1 c/m) */
@@ -51,9 +51,9 @@ typedef struct pv_fit {
  * an error.  Fails (PV_EARG, e set) when fewer bands than the model needs
  * fit in the range: two per parameter, and for two-slope two wholly below
  * and two wholly above n0. */
-pv_status pv_roadfit(const double *n, const double *J, size_t rows,
-		     double r1, double r2, pv_fitmodel model, pv_fit *out,
-		     pv_err *e);
+pv_status pv_roadlaw_fit(const double *n, const double *J, size_t rows,
+			 double r1, double r2, pv_fitmodel model, pv_fit *out,
+			 pv_err *e);
 
 /* Integral over [a, b] of the log-log interpolation of the rows (linear
  * between rows where a J is <= 0, as pv_spec_eval; 0 outside the rows'

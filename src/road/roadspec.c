@@ -9,9 +9,9 @@
 #define TWO_PI 6.283185307179586
 #define M_PI_ 3.141592653589793
 
-pv_roadspec pv_roadspec_power(double J0, double n0, double w1, double w2)
+pv_roadlaw pv_roadlaw_power(double J0, double n0, double w1, double w2)
 {
-	pv_roadspec m;
+	pv_roadlaw m;
 	memset(&m, 0, sizeof m);
 	m.kind = PV_RS_POWER;
 	m.J0 = J0;
@@ -21,9 +21,9 @@ pv_roadspec pv_roadspec_power(double J0, double n0, double w1, double w2)
 	return m;
 }
 
-pv_roadspec pv_roadspec_pevzner(const pv_pevzner_row *r, double R0)
+pv_roadlaw pv_roadlaw_pevzner(const pv_pevzner_row *r, double R0)
 {
-	pv_roadspec m;
+	pv_roadlaw m;
 	memset(&m, 0, sizeof m);
 	m.kind = PV_RS_PEVZNER;
 	m.R0 = R0;
@@ -39,11 +39,11 @@ pv_roadspec pv_roadspec_pevzner(const pv_pevzner_row *r, double R0)
 	m.q2 = r->q2;
 	m.r2 = r->r2;
 	m.n0 = PV_N0_DODDS;
-	m.J0 = pv_roadspec_eval(&m, m.n0);
+	m.J0 = pv_roadlaw_eval(&m, m.n0);
 	return m;
 }
 
-double pv_roadspec_eval(const pv_roadspec *m, double n)
+double pv_roadlaw_eval(const pv_roadlaw *m, double n)
 {
 	double k, J;
 	if (!(n > 0))
@@ -87,7 +87,7 @@ double pv_powerseg_integral(double x0, double y0, double x1, double y1,
  * (to depth 20) wherever qng misses a relative accuracy of 1e-12. */
 static double pevzner_fn(double n, void *p)
 {
-	return pv_roadspec_eval((const pv_roadspec *)p, n);
+	return pv_roadlaw_eval((const pv_roadlaw *)p, n);
 }
 
 static double qng_split(gsl_function *f, double lo, double hi, int depth)
@@ -101,7 +101,7 @@ static double qng_split(gsl_function *f, double lo, double hi, int depth)
 	       qng_split(f, 0.5 * (lo + hi), hi, depth + 1);
 }
 
-static double pevzner_integral(const pv_roadspec *m, double a, double b)
+static double pevzner_integral(const pv_roadlaw *m, double a, double b)
 {
 	gsl_function f;
 	double s = 0, nr = m->q2 > 0 ? sqrt(m->q2) / TWO_PI : 0;
@@ -119,7 +119,7 @@ static double pevzner_integral(const pv_roadspec *m, double a, double b)
 	return s;
 }
 
-double pv_roadspec_integral(const pv_roadspec *m, double a, double b)
+double pv_roadlaw_integral(const pv_roadlaw *m, double a, double b)
 {
 	double s = 0;
 	if (!(a > 0) || b <= a)
@@ -142,7 +142,7 @@ static double grid_at(double n1, double n2, size_t points, size_t i)
 
 /* 1 when the two-slope break n0 lies strictly inside (n1, n2) and is not
  * (to 1e-9) a point of the log grid, so it must be added as a row. */
-static int needs_break(const pv_roadspec *m, double n1, double n2,
+static int needs_break(const pv_roadlaw *m, double n1, double n2,
 		       size_t points)
 {
 	double t;
@@ -155,16 +155,16 @@ static int needs_break(const pv_roadspec *m, double n1, double n2,
 	return fabs(grid_at(n1, n2, points, i) / m->n0 - 1) > 1e-9;
 }
 
-size_t pv_roadspec_rows(const pv_roadspec *m, double n1, double n2,
-			size_t points)
+size_t pv_roadlaw_rows(const pv_roadlaw *m, double n1, double n2,
+		       size_t points)
 {
 	if (points < 2)
 		points = 2;
 	return points + (size_t)needs_break(m, n1, n2, points);
 }
 
-void pv_roadspec_tabulate(const pv_roadspec *m, double n1, double n2,
-			  size_t points, double *n, double *J)
+void pv_roadlaw_tabulate(const pv_roadlaw *m, double n1, double n2,
+			 size_t points, double *n, double *J)
 {
 	size_t i, r = 0;
 	int brk;
@@ -182,7 +182,7 @@ void pv_roadspec_tabulate(const pv_roadspec *m, double n1, double n2,
 		n[r++] = x;
 	}
 	for (i = 0; i < r; i++)
-		J[i] = pv_roadspec_eval(m, n[i]);
+		J[i] = pv_roadlaw_eval(m, n[i]);
 }
 
 int pv_iso_class(double Gd)

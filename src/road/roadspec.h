@@ -20,7 +20,7 @@ typedef enum {
 	PV_RS_PEVZNER  /* table 3 / eq 4.2.4 transformed to J(n) */
 } pv_rskind;
 
-typedef struct pv_roadspec {
+typedef struct pv_roadlaw {
 	pv_rskind kind;
 	double J0;     /* J(n0), m^3/cycle (power) */
 	double n0;     /* c/m: the break of the two slopes */
@@ -28,10 +28,10 @@ typedef struct pv_roadspec {
 	double R0;     /* Pevzner: mean square R(0), m^2 */
 	double C1, a1sq, C2, p2, q2, r2; /* Pevzner table 3 as printed */
 	double A1, a1, A2, a2, beta; /* eq 4.2.4 reconstruction (fields only) */
-} pv_roadspec;
+} pv_roadlaw;
 
 /* Two-slope spectrum eq 4.2.3 (w1 == w2 gives eq 4.2.2). */
-pv_roadspec pv_roadspec_power(double J0, double n0, double w1, double w2);
+pv_roadlaw pv_roadlaw_power(double J0, double n0, double w1, double w2);
 /* The Pevzner & Tikhonov surface of table 3 row r with mean square R0.
  * The table is a normalised, two-sided time spectrum Sbar(omega) =
  * S(omega)/R(0) seen at speed v,
@@ -43,12 +43,12 @@ pv_roadspec pv_roadspec_power(double J0, double n0, double w1, double w2);
  * k = 2 pi n, in which v cancels.  The printed coefficients are used (the
  * asphalted C1 corrected to 0.054); they are, to their printed digits, the
  * transform of R0 times eq 4.2.4 with the row's A1, a1, A2, a2, beta. */
-pv_roadspec pv_roadspec_pevzner(const pv_pevzner_row *r, double R0);
+pv_roadlaw pv_roadlaw_pevzner(const pv_pevzner_row *r, double R0);
 
 /* J(n), m^3/cycle; 0 for n <= 0. */
-double pv_roadspec_eval(const pv_roadspec *m, double n);
+double pv_roadlaw_eval(const pv_roadlaw *m, double n);
 /* Exact integral of J over [a, b], 0 < a <= b (mean square in the band). */
-double pv_roadspec_integral(const pv_roadspec *m, double a, double b);
+double pv_roadlaw_integral(const pv_roadlaw *m, double a, double b);
 
 /* Exact integral over [a, b] of the power law through (x0, y0), (x1, y1)
  * (x, y > 0): the log-log interpolation of a tabulated spectrum. */
@@ -57,11 +57,11 @@ double pv_powerseg_integral(double x0, double y0, double x1, double y1,
 
 /* Rows of the tabulation of m over [n1, n2] with `points` log-spaced
  * points, plus n0 when a two-slope break lies strictly inside. */
-size_t pv_roadspec_rows(const pv_roadspec *m, double n1, double n2,
-			size_t points);
-/* Fill n[rows] (increasing) and J[rows]; rows from pv_roadspec_rows. */
-void pv_roadspec_tabulate(const pv_roadspec *m, double n1, double n2,
-			  size_t points, double *n, double *J);
+size_t pv_roadlaw_rows(const pv_roadlaw *m, double n1, double n2,
+		       size_t points);
+/* Fill n[rows] (increasing) and J[rows]; rows from pv_roadlaw_rows. */
+void pv_roadlaw_tabulate(const pv_roadlaw *m, double n1, double n2,
+			 size_t points, double *n, double *J);
 
 /* Index in pv_iso8608 of the class with lo <= Gd < hi, or -1 (Gd <= 0 or
  * not finite). */

@@ -8,8 +8,8 @@
 #include "spectrum/correl.h"
 #include "profile/profile.h"
 
-pv_status pvc_maxlag(const pv_stmt *s, size_t n, double dx, size_t *m,
-		     pv_err *e)
+pv_status pv_arg_maxlag(const pv_stmt *s, size_t n, double dx, size_t *m,
+			pv_err *e)
 {
 	double L;
 	int given;
@@ -19,12 +19,12 @@ pv_status pvc_maxlag(const pv_stmt *s, size_t n, double dx, size_t *m,
 		return e->code;
 	*m = (size_t)floor(L / dx + 1e-9);
 	if (given && *m < 1)
-		return pvc_keyerr(s, "maxlag", e, "expected at least one sample "
-				  "spacing (%g m)", dx);
+		return pv_arg_keyerr(s, "maxlag", e, "expected at least one sample "
+				     "spacing (%g m)", dx);
 	if (*m > n / 2)
-		return given ? pvc_keyerr(s, "maxlag", e, "expected at most "
-					  "N/2 samples (%g m)",
-					  (double)(n / 2) * dx)
+		return given ? pv_arg_keyerr(s, "maxlag", e, "expected at most "
+					     "N/2 samples (%g m)",
+					     (double)(n / 2) * dx)
 			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
 					  "for a correlation", n);
 	return PV_OK;
@@ -66,7 +66,7 @@ static pv_status acf_pair(const pv_obj *p, size_t m, pv_obj *o, pv_err *e)
 	return rc;
 }
 
-pv_status pvc_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	double dx = pv_profile_dx(p), width, *z = NULL, *R, *rho;
@@ -75,19 +75,19 @@ pv_status pvc_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	int sel;
 	pv_obj *o;
 	pv_status rc;
-	if (pvc_maxlag(s, p->nrows, dx, &m, e) ||
-	    pv_key_choice(s, "track", pvc_tracks, PVC_TRACK_ALL, &sel, NULL,
+	if (pv_arg_maxlag(s, p->nrows, dx, &m, e) ||
+	    pv_key_choice(s, "track", pv_kw_tracks, PV_TRACK_ALL, &sel, NULL,
 			  e) ||
-	    pvc_slope_width(s, sel, &width, e))
+	    pv_arg_slope_width(s, sel, &width, e))
 		return e->code;
 	o = *made = corr_object(m + 1, 0, dx);
 	if (!o)
 		return pvc_nomem(e);
-	if (sel == PVC_TRACK_ALL && pv_obj_col(p, "left") &&
+	if (sel == PV_TRACK_ALL && pv_obj_col(p, "left") &&
 	    pv_obj_col(p, "right"))
 		rc = acf_pair(p, m, o, e);
-	else if ((rc = pvc_series(p, s->args[0].text, sel, width, &z, &name,
-				  &unit, e)) == PV_OK) {
+	else if ((rc = pv_arg_series(p, s->args[0].text, sel, width, &z, &name,
+				     &unit, e)) == PV_OK) {
 		R = pv_obj_add_col(o, "R", unit[0] == 'm' ? "m2" : "rad2");
 		rho = pv_obj_add_col(o, "rho", "");
 		if (!R || !rho)
@@ -110,7 +110,7 @@ pv_status pvc_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	return rc;
 }
 
-pv_status pvc_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
@@ -122,7 +122,7 @@ pv_status pvc_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
-	if (pvc_maxlag(s, n, dx, &m, e))
+	if (pv_arg_maxlag(s, n, dx, &m, e))
 		return e->code;
 	o = *made = corr_object(2 * m + 1, -(double)m * dx, dx);
 	cr = o ? pv_obj_add_col(o, "R", "m2") : NULL;

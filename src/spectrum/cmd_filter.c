@@ -14,12 +14,12 @@
 
 enum { M_MEAN, M_LINEAR, M_AVERAGE, M_MARTIN };
 
-const pv_keyword pvc_filter_methods[] = {
+const pv_keyword pv_kw_filter_methods[] = {
 	{"average", M_AVERAGE}, {"martin", M_MARTIN}, {NULL, 0}};
-const pv_keyword pvc_detrend_methods[] = {
+const pv_keyword pv_kw_detrend_methods[] = {
 	{"mean", M_MEAN}, {"linear", M_LINEAR}, {"average", M_AVERAGE},
 	{"martin", M_MARTIN}, {NULL, 0}};
-const pv_keyword pvc_ends[] = {
+const pv_keyword pv_kw_ends[] = {
 	{"drop", PV_ENDS_DROP}, {"reflect", PV_ENDS_REFLECT}, {NULL, 0}};
 
 /* Defaults: eq 4.3.1's 150 ft = 45.7 m; a termination wavelength of 50 m
@@ -47,8 +47,8 @@ static pv_status design_ma(const pv_stmt *s, double dx, design *d,
 	d->k = pv_ma_half(d->length, dx);
 	if (d->k == 0) {
 		if (pv_key_has(s, "length"))
-			return pvc_keyerr(s, "length", e, "expected at least "
-					  "3 samples (%g m)", 3 * dx);
+			return pv_arg_keyerr(s, "length", e, "expected at least "
+					     "3 samples (%g m)", 3 * dx);
 		return pv_err_set(e, PV_EARG, "the default length %g m is "
 				  "under 3 samples at dx = %g m", MA_LENGTH,
 				  dx);
@@ -72,20 +72,20 @@ static pv_status martin_band(const pv_stmt *s, double dx, design *d,
 	    pv_key_positive(s, "transition", PV_Q_SPFREQ, 0, &tr, &gt, e))
 		return e->code;
 	if (gc && gw)
-		return pvc_keyerr(s, "wavelength", e, "give cutoff= or "
-				  "wavelength=, not both");
+		return pv_arg_keyerr(s, "wavelength", e, "give cutoff= or "
+				     "wavelength=, not both");
 	if (gw)
 		d->ft = 1.0 / wl;
 	if (d->ft > 0.5 / dx * (1 + 1e-12))
-		return pvc_keyerr(s, gw ? "wavelength" : gc ? "cutoff"
+		return pv_arg_keyerr(s, gw ? "wavelength" : gc ? "cutoff"
 					: "dx", e,
 				  "termination frequency %g c/m is above the "
 				  "Nyquist frequency %g c/m", d->ft, 0.5 / dx);
 	if (!gt)
 		tr = d->ft / 2;
 	if (tr > d->ft)
-		return pvc_keyerr(s, "transition", e, "expected at most the "
-				  "termination frequency %g c/m", d->ft);
+		return pv_arg_keyerr(s, "transition", e, "expected at most the "
+				     "termination frequency %g c/m", d->ft);
 	d->fc = d->ft - tr;
 	return PV_OK;
 }
@@ -117,8 +117,8 @@ static pv_status make_design(const pv_stmt *s, int method, double dx,
 {
 	memset(d, 0, sizeof *d);
 	d->method = method;
-	if (pvc_reject(s, method == M_AVERAGE ? martin_keys : ma_keys,
-		       method == M_AVERAGE ? "method=average"
+	if (pv_arg_reject(s, method == M_AVERAGE ? martin_keys : ma_keys,
+			  method == M_AVERAGE ? "method=average"
 					   : "method=martin", e))
 		return e->code;
 	return method == M_AVERAGE ? design_ma(s, dx, d, e)
@@ -218,7 +218,7 @@ static pv_status detrend_fir(const pv_stmt *s, const pv_obj *p,
 	return PV_OK;
 }
 
-pv_status pvc_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	double dx = pv_profile_dx(p);
@@ -228,9 +228,9 @@ pv_status pvc_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	pv_obj *q;
 	size_t lost;
 
-	if (pv_key_choice(s, "method", pvc_detrend_methods, M_MARTIN, &method,
+	if (pv_key_choice(s, "method", pv_kw_detrend_methods, M_MARTIN, &method,
 			  NULL, e) ||
-	    pv_key_choice(s, "ends", pvc_ends, PV_ENDS_DROP, &ends, NULL, e))
+	    pv_key_choice(s, "ends", pv_kw_ends, PV_ENDS_DROP, &ends, NULL, e))
 		return e->code;
 	if (p->nrows == 0)
 		return pv_err_set(e, PV_EARG, "'%s' has no samples",
@@ -239,7 +239,7 @@ pv_status pvc_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	if (method == M_MEAN || method == M_LINEAR) {
 		static const char *const keys[] = {"length", "cutoff",
 			"wavelength", "transition", "half", "ends", NULL};
-		if (pvc_reject(s, keys, method == M_MEAN ? "method=mean"
+		if (pv_arg_reject(s, keys, method == M_MEAN ? "method=mean"
 							 : "method=linear", e))
 			return e->code;
 		rc = detrend_simple(p, method, made, e);
@@ -256,7 +256,7 @@ pv_status pvc_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	     pv_obj_set_field(q, "lost_end", 0, "")))
 		return pvc_nomem(e);
 	if (pv_obj_set_field_str(q, "method",
-				 pvc_detrend_methods[method].name) ||
+				 pv_kw_detrend_methods[method].name) ||
 	    pv_obj_set_field_str(q, "ends", method <= M_LINEAR ? "none"
 				 : ends == PV_ENDS_DROP ? "dropped"
 							: "reflected") ||
@@ -265,7 +265,7 @@ pv_status pvc_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	    pv_obj_describe(q, "profile, %d track%s, %zu samples at %g m, "
 			    "%s-detrended %s%s", pv_profile_ntracks(q),
 			    pv_profile_ntracks(q) == 1 ? "" : "s", q->nrows,
-			    dx, pvc_detrend_methods[method].name,
+			    dx, pv_kw_detrend_methods[method].name,
 			    s->args[0].text,
 			    method <= M_LINEAR ? ""
 			    : ends == PV_ENDS_DROP ? " (ends dropped)"
@@ -322,7 +322,7 @@ static pv_status filter_table(const design *d, double dx, double a,
 	return PV_OK;
 }
 
-pv_status pvc_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	double dx, a = 0, b;
 	long npts;
@@ -330,7 +330,7 @@ pv_status pvc_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	design d;
 	pv_status rc;
 	(void)c;
-	if (pv_key_choice(s, "method", pvc_filter_methods, M_MARTIN, &method,
+	if (pv_key_choice(s, "method", pv_kw_filter_methods, M_MARTIN, &method,
 			  NULL, e) ||
 	    pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &dx, NULL, e) ||
 	    pv_key_long(s, "points", 1001, 2, 1000000, &npts, NULL, e))
@@ -339,18 +339,18 @@ pv_status pvc_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	if (pv_key_range(s, "range", PV_Q_SPFREQ, &a, &b, &gr, e))
 		return e->code;
 	if (gr && a < 0)
-		return pvc_keyerr(s, "range", e, "expected frequencies >= 0");
+		return pv_arg_keyerr(s, "range", e, "expected frequencies >= 0");
 	rc = make_design(s, method, dx, &d, e);
 	if (rc == PV_OK)
 		rc = filter_table(&d, dx, a, b, (size_t)npts, made, e);
 	if (rc == PV_OK && (design_fields(*made, &d, dx) ||
 			    pv_obj_set_field(*made, "dx", dx, "m") ||
 			    pv_obj_set_field_str(*made, "method",
-				   pvc_filter_methods[method - M_AVERAGE].name) ||
+				   pv_kw_filter_methods[method - M_AVERAGE].name) ||
 			    pv_obj_describe(*made, "attenuation of the %s "
 					    "high-pass, %zu weights at %g m, "
 					    "max deviation from ideal %.3g",
-					    pvc_filter_methods[method -
+					    pv_kw_filter_methods[method -
 							       M_AVERAGE].name,
 					    2 * d.k + 1, dx, d.maxdev)))
 		rc = pvc_nomem(e);

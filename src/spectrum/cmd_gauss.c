@@ -14,7 +14,7 @@
 /* Default peak level: the thesis' example, 3 sigma (section 2.8). */
 #define PEAK_LEVEL 3.0
 
-pv_status pvc_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
@@ -28,12 +28,12 @@ pv_status pvc_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_status rc;
 	if (pv_key_long(s, "bins", HIST_BINS, 4, 100000, &bins, NULL, e) ||
 	    pv_key_positive(s, "span", PV_Q_NONE, HIST_SPAN, &span, NULL, e) ||
-	    pv_key_choice(s, "track", pvc_tracks, PVC_TRACK_ALL, &sel, NULL,
+	    pv_key_choice(s, "track", pv_kw_tracks, PV_TRACK_ALL, &sel, NULL,
 			  e) ||
-	    pvc_slope_width(s, sel, &width, e))
+	    pv_arg_slope_width(s, sel, &width, e))
 		return e->code;
-	if ((rc = pvc_series(p, s->args[0].text, sel, width, &z, &name, &unit,
-			     e)) != PV_OK)
+	if ((rc = pv_arg_series(p, s->args[0].text, sel, width, &z, &name, &unit,
+				e)) != PV_OK)
 		return rc;
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)bins);
 	zc = o ? pv_obj_add_col(o, "z", unit) : NULL;
@@ -93,7 +93,7 @@ static int peak_fields(pv_obj *o, const char *t, const char *unit,
 	return bad;
 }
 
-pv_status pvc_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	double lambda, width, len = 0;
@@ -101,31 +101,31 @@ pv_status pvc_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	pv_obj *o;
 	if (pv_key_double(s, "level", PV_Q_NONE, PEAK_LEVEL, &lambda, NULL,
 			  e) ||
-	    pv_key_choice(s, "track", pvc_tracks, PVC_TRACK_ALL, &sel, NULL,
+	    pv_key_choice(s, "track", pv_kw_tracks, PV_TRACK_ALL, &sel, NULL,
 			  e) ||
-	    pvc_slope_width(s, sel, &width, e))
+	    pv_arg_slope_width(s, sel, &width, e))
 		return e->code;
 	if (lambda < 0)
-		return pvc_keyerr(s, "level", e, "expected a level lambda >= 0 "
-				  "in standard deviations");
+		return pv_arg_keyerr(s, "level", e, "expected a level lambda >= 0 "
+				     "in standard deviations");
 	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o)
 		return pvc_nomem(e);
-	nt = sel == PVC_TRACK_ALL ? pv_profile_ntracks(p) : 1;
+	nt = sel == PV_TRACK_ALL ? pv_profile_ntracks(p) : 1;
 	for (t = 0; t < nt; t++) {
 		const char *name = NULL, *unit = "m";
 		double *own = NULL;
 		const double *z;
 		pv_peakrate r;
 		pv_status rc = PV_OK;
-		if (sel == PVC_TRACK_ALL) {
+		if (sel == PV_TRACK_ALL) {
 			const pv_col *col = pv_profile_track(p, t);
 			name = col->name;
 			unit = col->unit;
 			z = col->v;
 		} else {
-			rc = pvc_series(p, s->args[0].text, sel, width, &own,
-					&name, &unit, e);
+			rc = pv_arg_series(p, s->args[0].text, sel, width, &own,
+					   &name, &unit, e);
 			z = own;
 		}
 		if (rc == PV_OK)

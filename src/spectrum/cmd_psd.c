@@ -14,10 +14,10 @@
 #include "spectrum/spectrum.h"
 #include "spectrum/surface.h"
 
-const pv_keyword pvc_psd_methods[] = {
+const pv_keyword pv_kw_psd_methods[] = {
 	{"bt", PV_PSD_BT}, {"fft", PV_PSD_FFT}, {"welch", PV_PSD_WELCH},
 	{NULL, 0}};
-const pv_keyword pvc_windows[] = {
+const pv_keyword pv_kw_windows[] = {
 	{"hann", PV_WIN_HANN}, {"hamming", PV_WIN_HAMMING},
 	{"rect", PV_WIN_RECT}, {NULL, 0}};
 
@@ -28,8 +28,8 @@ static pv_status only_for(const pv_stmt *s, const char *key, int method,
 {
 	if (method == want || !pv_key_has(s, key))
 		return PV_OK;
-	return pvc_keyerr(s, key, e, "applies to method=%s only",
-			  pvc_psd_methods[want].name);
+	return pv_arg_keyerr(s, key, e, "applies to method=%s only",
+			     pv_kw_psd_methods[want].name);
 }
 
 /* Largest power of two <= n/8, at least 16 (and at most n). */
@@ -50,10 +50,10 @@ static pv_status read_lags(const pv_stmt *s, size_t n, pv_psdopts *o,
 	if (pv_key_long(s, "lags", (long)def, 1, 2000000000L, &v, &given, e))
 		return e->code;
 	if (given && v < 2)
-		return pvc_keyerr(s, "lags", e, "expected at least 2");
+		return pv_arg_keyerr(s, "lags", e, "expected at least 2");
 	if ((size_t)v > n / 2)
-		return given ? pvc_keyerr(s, "lags", e, "expected at most N/2 "
-					  "(%zu)", n / 2)
+		return given ? pv_arg_keyerr(s, "lags", e, "expected at most N/2 "
+					     "(%zu)", n / 2)
 			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
 					  "for a spectrum (need at least 4)", n);
 	o->lags = (size_t)v;
@@ -69,32 +69,32 @@ static pv_status read_welch(const pv_stmt *s, size_t n, pv_psdopts *o,
 	if (pv_key_long(s, "segment", (long)default_segment(n), 1,
 			2000000000L, &L, &given, e) ||
 	    pv_key_double(s, "overlap", PV_Q_NONE, 0.5, &ov, NULL, e) ||
-	    pv_key_choice(s, "window", pvc_windows, PV_WIN_HANN, &w, NULL, e))
+	    pv_key_choice(s, "window", pv_kw_windows, PV_WIN_HANN, &w, NULL, e))
 		return e->code;
 	if (L < 4)
-		return pvc_keyerr(s, "segment", e, "expected at least 4 "
-				  "samples");
+		return pv_arg_keyerr(s, "segment", e, "expected at least 4 "
+				     "samples");
 	if ((size_t)L > n)
-		return given ? pvc_keyerr(s, "segment", e, "longer than the "
-					  "data (N = %zu samples)", n)
+		return given ? pv_arg_keyerr(s, "segment", e, "longer than the "
+					     "data (N = %zu samples)", n)
 			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
 					  "for a spectrum (need at least 4)", n);
 	if (!(ov >= 0 && ov < 1))
-		return pvc_keyerr(s, "overlap", e, "expected a fraction from 0 "
-				  "to below 1 (e.g. 0.5 or 50%%)");
+		return pv_arg_keyerr(s, "overlap", e, "expected a fraction from 0 "
+				     "to below 1 (e.g. 0.5 or 50%%)");
 	o->segment = (size_t)L;
 	o->noverlap = (size_t)floor(ov * (double)L + 1e-9);
 	o->window = (pv_window)w;
 	return PV_OK;
 }
 
-pv_status pvc_psdopts(const pv_stmt *s, size_t n, int defmethod,
-		      size_t minsmooth, pv_psdopts *o, pv_err *e)
+pv_status pv_arg_psdopts(const pv_stmt *s, size_t n, int defmethod,
+			 size_t minsmooth, pv_psdopts *o, pv_err *e)
 {
 	int m;
 	long sm;
 	memset(o, 0, sizeof *o);
-	if (pv_key_choice(s, "method", pvc_psd_methods, defmethod, &m, NULL,
+	if (pv_key_choice(s, "method", pv_kw_psd_methods, defmethod, &m, NULL,
 			  e) ||
 	    only_for(s, "lags", m, PV_PSD_BT, e) ||
 	    only_for(s, "smooth", m, PV_PSD_FFT, e) ||
@@ -112,24 +112,24 @@ pv_status pvc_psdopts(const pv_stmt *s, size_t n, int defmethod,
 			NULL, e))
 		return e->code;
 	if ((size_t)sm < minsmooth)
-		return pvc_keyerr(s, "smooth", e, "expected at least %zu (a "
+		return pv_arg_keyerr(s, "smooth", e, "expected at least %zu (a "
 				  "single periodogram ordinate has no "
 				  "averaging)", minsmooth);
 	if (n < 3 || (size_t)sm > (n - 1) / 2)
-		return pvc_keyerr(s, "smooth", e, "expected at most %zu for "
-				  "%zu samples", n < 3 ? 0 : (n - 1) / 2, n);
+		return pv_arg_keyerr(s, "smooth", e, "expected at most %zu for "
+				     "%zu samples", n < 3 ? 0 : (n - 1) / 2, n);
 	o->smooth = (size_t)sm;
 	return PV_OK;
 }
 
-pv_status pvc_level(const pv_stmt *s, const pv_ctx *c, double *level,
-		    pv_err *e)
+pv_status pv_arg_level(const pv_stmt *s, const pv_ctx *c, double *level,
+		       pv_err *e)
 {
 	if (pv_key_double(s, "level", PV_Q_NONE, c->set.level, level, NULL, e))
 		return e->code;
 	if (!(*level > 0 && *level < 1))
-		return pvc_keyerr(s, "level", e, "expected a confidence level "
-				  "between 0 and 1 (e.g. 0.95 or 95%%)");
+		return pv_arg_keyerr(s, "level", e, "expected a confidence level "
+				     "between 0 and 1 (e.g. 0.95 or 95%%)");
 	return PV_OK;
 }
 
@@ -141,7 +141,7 @@ static int est_fields(pv_obj *o, const pv_psdopts *op, const pv_specest *t,
 		  pv_obj_set_field(o, "bandwidth", t->bandwidth, "c/m") |
 		  pv_obj_set_field(o, "level", level, "") |
 		  pv_obj_set_field_str(o, "method",
-				       pvc_psd_methods[op->method].name);
+				       pv_kw_psd_methods[op->method].name);
 	if (op->method == PV_PSD_BT)
 		bad |= pv_obj_set_field(o, "lags", (double)op->lags, "") |
 		       pv_obj_set_field(o, "maxlag", (double)op->lags * dx,
@@ -157,7 +157,7 @@ static int est_fields(pv_obj *o, const pv_psdopts *op, const pv_specest *t,
 		       pv_obj_set_field(o, "overlap", (double)op->noverlap, "") |
 		       pv_obj_set_field(o, "segments", (double)t->nseg, "") |
 		       pv_obj_set_field_str(o, "window",
-					    pvc_kwname(pvc_windows, op->window));
+					    pv_keyword_name(pv_kw_windows, op->window));
 	return bad;
 }
 
@@ -228,39 +228,39 @@ static pv_status choose(const pv_stmt *s, const pv_obj *p, psdjob *j,
 	int sel;
 	memset(j, 0, sizeof *j);
 	j->unit = "m3";
-	if (pv_key_choice(s, "track", pvc_tracks, PVC_TRACK_ALL, &sel, NULL,
+	if (pv_key_choice(s, "track", pv_kw_tracks, PV_TRACK_ALL, &sel, NULL,
 			  e) ||
-	    pvc_slope_width(s, sel, &j->width, e))
+	    pv_arg_slope_width(s, sel, &j->width, e))
 		return e->code;
-	if (sel == PVC_TRACK_ALL && L && R) {
+	if (sel == PV_TRACK_ALL && L && R) {
 		j->mode = PAIR;
 		j->x = R;
 		j->y = L;
 		j->what = "left and right (J = J_D)";
 		return PV_OK;
 	}
-	if (sel == PVC_TRACK_ALL)
+	if (sel == PV_TRACK_ALL)
 		j->x = pv_profile_track(p, 0);
 	else
-		j->x = pv_obj_col(p, pvc_tracks[sel].name);
-	if (sel == PVC_TRACK_SLOPE)
+		j->x = pv_obj_col(p, pv_kw_tracks[sel].name);
+	if (sel == PV_TRACK_SLOPE)
 		j->unit = "rad2m";
 	if (j->x) {
 		j->mode = ONE;
 		j->what = j->x->name;
 		return PV_OK;
 	}
-	if (sel <= PVC_TRACK_RIGHT || !L || !R)
-		return pvc_keyerr(s, "track", e, "'%s' has no %s",
-				  s->args[0].text,
-				  sel <= PVC_TRACK_RIGHT
+	if (sel <= PV_TRACK_RIGHT || !L || !R)
+		return pv_arg_keyerr(s, "track", e, "'%s' has no %s",
+				     s->args[0].text,
+				     sel <= PV_TRACK_RIGHT
 					  ? (sel ? "track 'right'" : "track 'left'")
 					  : "left and right tracks for the mean "
 					    "track and slope (eq 2.5.16)");
-	j->mode = sel == PVC_TRACK_MEAN ? MEAN2 : SLOPE2;
+	j->mode = sel == PV_TRACK_MEAN ? MEAN2 : SLOPE2;
 	j->x = R;
 	j->y = L;
-	j->what = sel == PVC_TRACK_MEAN ? "mean track (eq 2.5.16)"
+	j->what = sel == PV_TRACK_MEAN ? "mean track (eq 2.5.16)"
 					: "slope (eq 2.5.16)";
 	return PV_OK;
 }
@@ -321,7 +321,7 @@ static pv_status psd_object(const psdjob *j, const pv_specest *t,
 	return PV_OK;
 }
 
-pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	size_t n = p->nrows;
@@ -331,8 +331,8 @@ pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	psdjob j;
 	pv_status rc;
 	pv_obj *S;
-	if (choose(s, p, &j, e) || pvc_psdopts(s, n, PV_PSD_BT, 1, &o, e) ||
-	    pvc_level(s, c, &level, e))
+	if (choose(s, p, &j, e) || pv_arg_psdopts(s, n, PV_PSD_BT, 1, &o, e) ||
+	    pv_arg_level(s, c, &level, e))
 		return e->code;
 	rc = pv_specest_run(j.x->v, j.mode == ONE ? NULL : j.y->v, n, dx, &o,
 			    &t, e);
@@ -351,7 +351,7 @@ pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		    pv_obj_describe(S, "spectrum of %s, %s: %s, dof %.3g, "
 				    "bandwidth %.3g c/m, %zu rows",
 				    s->args[0].text, j.what,
-				    pvc_psd_methods[o.method].name, t.dof,
+				    pv_kw_psd_methods[o.method].name, t.dof,
 				    t.bandwidth, t.nrows))
 			rc = pvc_nomem(e);
 	}
@@ -386,14 +386,14 @@ static pv_status two_tracks(const pv_ctx *c, const pv_stmt *s, int def,
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
-	if (pvc_psdopts(s, p->nrows, def, minsmooth, o, e) ||
-	    pvc_level(s, c, level, e))
+	if (pv_arg_psdopts(s, p->nrows, def, minsmooth, o, e) ||
+	    pv_arg_level(s, c, level, e))
 		return e->code;
 	/* x = right, y = left: conj(X) Y is J_RL (eq 2.5.8) */
 	return pv_specest_run(R->v, L->v, p->nrows, pv_profile_dx(p), o, t, e);
 }
 
-pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	static const char *const names[] = {"co", "quad", "J", NULL};
 	static const char *const units[] = {"m3", "m3", "m3"};
@@ -417,7 +417,7 @@ pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	    pv_obj_set_field(*made, "quad_db", qdb, "dB") ||
 	    pv_obj_describe(*made, "cross spectrum J_RL of %s: %s, dof %.3g, "
 			    "quad %.3g dB below co, %zu rows", s->args[0].text,
-			    pvc_psd_methods[o.method].name, t.dof, qdb,
+			    pv_kw_psd_methods[o.method].name, t.dof, qdb,
 			    t.nrows))
 		rc = pvc_nomem(e);
 out:
@@ -425,7 +425,7 @@ out:
 	return rc;
 }
 
-pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e)
 {
 	static const char *const names[] = {"g", "gamma2", "g_lower",
@@ -454,7 +454,7 @@ pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    pv_obj_set_field(*made, "g_low", col[0][0], "") ||
 	    pv_obj_describe(*made, "coherency of %s: g = J_X/J_D (eq 2.5.24) "
 			    "and gamma^2, %s, dof %.3g, gamma^2 threshold %.3g",
-			    s->args[0].text, pvc_psd_methods[o.method].name,
+			    s->args[0].text, pv_kw_psd_methods[o.method].name,
 			    t.dof, thr))
 		rc = pvc_nomem(e);
 out:

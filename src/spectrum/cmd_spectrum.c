@@ -13,12 +13,12 @@
 #include "spectrum/cmd_spectrum.h"
 #include "profile/profile.h"
 
-const pv_keyword pvc_tracks[] = {
-	{"left", PVC_TRACK_LEFT}, {"right", PVC_TRACK_RIGHT},
-	{"mean", PVC_TRACK_MEAN}, {"slope", PVC_TRACK_SLOPE}, {NULL, 0}};
+const pv_keyword pv_kw_tracks[] = {
+	{"left", PV_TRACK_LEFT}, {"right", PV_TRACK_RIGHT},
+	{"mean", PV_TRACK_MEAN}, {"slope", PV_TRACK_SLOPE}, {NULL, 0}};
 
-pv_status pvc_keyerr(const pv_stmt *s, const char *key, pv_err *e,
-		     const char *fmt, ...)
+pv_status pv_arg_keyerr(const pv_stmt *s, const char *key, pv_err *e,
+			const char *fmt, ...)
 {
 	const pv_word *w = NULL;
 	va_list ap;
@@ -34,41 +34,32 @@ pv_status pvc_keyerr(const pv_stmt *s, const char *key, pv_err *e,
 	return PV_EARG;
 }
 
-const char *pvc_kwname(const pv_keyword *tab, int v)
-{
-	int i;
-	for (i = 0; tab[i].name; i++)
-		if (tab[i].value == v)
-			return tab[i].name;
-	return "?";
-}
-
 pv_status pvc_nomem(pv_err *e)
 {
 	return pv_err_set(e, PV_ENOMEM, "out of memory");
 }
 
-pv_status pvc_width(const pv_stmt *s, double *w, pv_err *e)
+pv_status pv_arg_width(const pv_stmt *s, double *w, pv_err *e)
 {
-	return pv_key_positive(s, "track_width", PV_Q_LENGTH, PVC_TRACK_WIDTH,
+	return pv_key_positive(s, "track_width", PV_Q_LENGTH, PV_TRACK_WIDTH,
 			       w, NULL, e);
 }
 
-pv_status pvc_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e)
+pv_status pv_arg_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e)
 {
-	if (pv_key_has(s, "track_width") && sel != PVC_TRACK_SLOPE)
-		return pvc_keyerr(s, "track_width", e, "applies to "
-				  "track=slope only");
-	return pvc_width(s, w, e);
+	if (pv_key_has(s, "track_width") && sel != PV_TRACK_SLOPE)
+		return pv_arg_keyerr(s, "track_width", e, "applies to "
+				     "track=slope only");
+	return pv_arg_width(s, w, e);
 }
 
-pv_status pvc_reject(const pv_stmt *s, const char *const *keys,
-		     const char *what, pv_err *e)
+pv_status pv_arg_reject(const pv_stmt *s, const char *const *keys,
+			const char *what, pv_err *e)
 {
 	for (; *keys; keys++)
 		if (pv_key_has(s, *keys))
-			return pvc_keyerr(s, *keys, e, "does not apply to %s",
-					  what);
+			return pv_arg_keyerr(s, *keys, e, "does not apply to %s",
+					     what);
 	return PV_OK;
 }
 
@@ -87,9 +78,9 @@ static pv_status no_track(const pv_obj *p, const char *pname,
 			  pname, want, list[0] ? list : "none");
 }
 
-pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
-		     double width, double **z, const char **name,
-		     const char **unit, pv_err *e)
+pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
+			double width, double **z, const char **name,
+			const char **unit, pv_err *e)
 {
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	const pv_col *col = NULL;
@@ -97,22 +88,22 @@ pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
 	double *out;
 
 	*unit = "m";
-	if (sel == PVC_TRACK_ALL) {
+	if (sel == PV_TRACK_ALL) {
 		col = pv_profile_track(p, 0);
 		if (!col)
 			return no_track(p, pname, "track", e);
 	} else {
-		*name = pvc_tracks[sel].name;
+		*name = pv_kw_tracks[sel].name;
 		col = pv_obj_col(p, *name);
-		if (!col && sel <= PVC_TRACK_RIGHT)
-			return no_track(p, pname, sel == PVC_TRACK_LEFT ?
+		if (!col && sel <= PV_TRACK_RIGHT)
+			return no_track(p, pname, sel == PV_TRACK_LEFT ?
 					"track 'left'" : "track 'right'", e);
 		if (!col && (!L || !R))
 			return no_track(p, pname, "left and right tracks for "
 					"the mean track and slope "
 					"(eq 2.5.16)", e);
 	}
-	if (sel == PVC_TRACK_SLOPE)
+	if (sel == PV_TRACK_SLOPE)
 		*unit = "rad";
 	out = malloc((n ? n : 1) * sizeof *out);
 	if (!out)
@@ -120,7 +111,7 @@ pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
 	if (col) {
 		*name = col->name;
 		memcpy(out, col->v, n * sizeof *out);
-	} else if (sel == PVC_TRACK_MEAN) {
+	} else if (sel == PV_TRACK_MEAN) {
 		for (i = 0; i < n; i++)     /* eq 2.5.16 */
 			out[i] = 0.5 * (R->v[i] + L->v[i]);
 	} else {
@@ -134,7 +125,7 @@ pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
 /* ---- the command table ---- */
 
 /* Keys several commands share. */
-#define K_TRACK {"track", PV_K_WORD, .choices = pvc_tracks, \
+#define K_TRACK {"track", PV_K_WORD, .choices = pv_kw_tracks, \
 		 .def = "every track"}
 #define K_TRACK_WIDTH {"track_width", PV_K_QTY, PV_Q_LENGTH, \
 		       .flags = PV_KEY_POSITIVE, .def = "1.2 m"}
@@ -142,13 +133,13 @@ pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
 		  .flags = PV_KEY_POSITIVE, .def = "N/10 samples"}
 #define K_LEVEL {"level", PV_K_FRACTION, .def = "set level (0.95)"}
 #define K_ESTIMATOR \
-	{"method", PV_K_WORD, .choices = pvc_psd_methods, .def = "bt"}, \
+	{"method", PV_K_WORD, .choices = pv_kw_psd_methods, .def = "bt"}, \
 	{"lags", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, .def = "N/10"}, \
 	{"smooth", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, .def = "1"}, \
 	{"segment", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, \
 	 .def = "the power of two <= N/8"}, \
 	{"overlap", PV_K_FRACTION, .def = "0.5"}, \
-	{"window", PV_K_WORD, .choices = pvc_windows, .def = "hann"}
+	{"window", PV_K_WORD, .choices = pv_kw_windows, .def = "hann"}
 #define K_HIGHPASS \
 	{"length", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE, \
 	 .def = "45.7 m"}, \
@@ -162,12 +153,12 @@ pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
 	 .max = 1e8, .def = "within 2 % of the ideal"}
 
 static const pv_keyspec detrend_keys[] = {
-	{"method", PV_K_WORD, .choices = pvc_detrend_methods, .def = "martin"},
+	{"method", PV_K_WORD, .choices = pv_kw_detrend_methods, .def = "martin"},
 	K_HIGHPASS,
-	{"ends", PV_K_WORD, .choices = pvc_ends, .def = "drop"},
+	{"ends", PV_K_WORD, .choices = pv_kw_ends, .def = "drop"},
 	{NULL}};
 static const pv_keyspec filter_keys[] = {
-	{"method", PV_K_WORD, .choices = pvc_filter_methods, .def = "martin"},
+	{"method", PV_K_WORD, .choices = pv_kw_filter_methods, .def = "martin"},
 	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
 	 PV_KEY_REQUIRED},
 	K_HIGHPASS,
@@ -202,12 +193,12 @@ static const pv_keyspec iso_keys[] = {
 	 .def = "N/10 for P, 5/(n_first dx) for S"},
 	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
 	 .def = "1/(2 n_last)"},
-	{"output", PV_K_WORD, .choices = pvc_iso_outputs,
+	{"output", PV_K_WORD, .choices = pv_kw_iso_outputs,
 	 .def = "coherency"},
 	{NULL}};
 
 const pv_cmd pv_cmds_spectrum[] = {
-	{"detrend", pvc_detrend, 1, 1, "p", detrend_keys, PV_CMD_MAKES,
+	{"detrend", cmd_detrend, 1, 1, "p", detrend_keys, PV_CMD_MAKES,
 	 "detrend P",
 	 "remove the mean, a line, or long waves (moving average eq 4.3.1, "
 	 "Martin eq 4.3.2)",
@@ -222,7 +213,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "reflection (ends=reflect). Fields: lost, lost_start, lost_end, "
 	 "ends, half, weights, max_dev, and for mean/linear each track's "
 	 "mean, or offset and slope."},
-	{"filter", pvc_filter, 0, 0, NULL, filter_keys, PV_CMD_MAKES,
+	{"filter", cmd_filter, 0, 0, NULL, filter_keys, PV_CMD_MAKES,
 	 "filter",
 	 "the attenuation function of a detrending high-pass (figs 42, 43)",
 	 "Columns n, gain (power |1 - B(n)|^2), amplitude (1 - B), ideal "
@@ -232,7 +223,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "the whole band for Martin, above 1/L for the moving average. "
 	 "range= (default 0 to the Nyquist frequency) and points= (1001) "
 	 "set the grid."},
-	{"histogram", pvc_histogram, 1, 1, "p", hist_keys, PV_CMD_MAKES,
+	{"histogram", cmd_histogram, 1, 1, "p", hist_keys, PV_CMD_MAKES,
 	 "histogram P",
 	 "amplitude density against the Gaussian of the same variance "
 	 "(fig 45), with a chi-square test",
@@ -243,7 +234,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "Road samples are correlated, so p is too small for long records: "
 	 "read chi2/dof and the curve. One track: the first unless track= "
 	 "is given."},
-	{"peaks", pvc_peaks, 1, 1, "p", peaks_keys, PV_CMD_MAKES,
+	{"peaks", cmd_peaks, 1, 1, "p", peaks_keys, PV_CMD_MAKES,
 	 "peaks P",
 	 "rate of peaks above level sigma against Rice's formula (eqs "
 	 "2.8.3-2.8.4)",
@@ -253,21 +244,21 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "periodogram. Fields TRACK.crossings, .rate, .expected, .ratio, "
 	 ".maxima, .max_rate, .zero_rate, .sigma for each track (or the one "
 	 "track= names)."},
-	{"acf", pvc_acf, 1, 1, "p", acf_keys, PV_CMD_MAKES,
+	{"acf", cmd_acf, 1, 1, "p", acf_keys, PV_CMD_MAKES,
 	 "acf P",
 	 "autocorrelation A2.6 (divisor N - r), raw and normalised",
 	 "Lags 0 to maxlag= (a length, default N/10 samples, at most N/2), "
 	 "the record mean removed, by FFT. Columns lag, R, rho = R/R(0); a "
 	 "two-track profile gives R = (R_L + R_R)/2 and columns left and "
 	 "right."},
-	{"ccf", pvc_ccf, 1, 1, "p", ccf_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	{"ccf", cmd_ccf, 1, 1, "p", ccf_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
 	 "ccf P",
 	 "cross-correlation R_RL of the two tracks (A2.6, eq 2.5.8)",
 	 "R_RL(xi) = <z_R(x) z_L(x + xi)> for xi from -maxlag to maxlag, "
 	 "divisor N - |r|. Columns lag, R, rho = R/sqrt(R_R(0) R_L(0)). "
 	 "Fields evenness (max |rho(xi) - rho(-xi)|, fig 51), peak, "
 	 "peak_lag."},
-	{"psd", pvc_psd, 1, 1, "p", psd_keys, PV_CMD_MAKES,
+	{"psd", cmd_psd, 1, 1, "p", psd_keys, PV_CMD_MAKES,
 	 "psd P",
 	 "one-sided spectral density (m3/cycle) with chi-square confidence "
 	 "limits",
@@ -282,7 +273,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "and right, with J = J_D their mean. track= analyses one series: "
 	 "mean and slope are eq 2.5.16 (track_width= 2b, default 1.2 m). "
 	 "Rows lie strictly between 0 and the Nyquist frequency."},
-	{"csd", pvc_csd, 1, 1, "p", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	{"csd", cmd_csd, 1, 1, "p", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
 	 "csd P",
 	 "co- and quad-spectrum of the two tracks, J_RL (eq 2.5.10)",
 	 "Columns n, co, quad (real and imaginary parts of J_RL, the "
@@ -290,7 +281,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "J_D. Field quad_db: 10 log10 of the integral of |co| over that of "
 	 "|quad|, how far the quad-spectrum lies below the co-spectrum "
 	 "(about 20 dB in section 4.4). Estimator keys as for psd."},
-	{"coherency", pvc_coherency, 1, 1, "p", csd_keys,
+	{"coherency", cmd_coherency, 1, 1, "p", csd_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
 	 "coherency P",
 	 "Dodds' coherency g = J_X/J_D (eq 2.5.24) and gamma^2 (2.5.23)",
@@ -303,7 +294,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "are nearly independent (a lag-windowed estimate is not non-negative definite); welch keeps "
 	 "gamma2 in 0..1. Estimator keys as for psd (method=fft needs smooth= "
 	 "at least 2)."},
-	{"decompose", pvc_decompose, 1, 1, "p", decompose_keys,
+	{"decompose", cmd_decompose, 1, 1, "p", decompose_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
 	 "decompose P",
 	 "mean track and slope (eq 2.5.16) as a profile, with the "
@@ -315,7 +306,7 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "(max |R_RL(xi) - R_RL(-xi)| / sqrt(R_R(0) R_L(0)), eq 2.5.19), lost "
 	 "(0). psd D track=mean and track=slope give the spectra of eqs "
 	 "2.6.7-2.6.8."},
-	{"isotropic", pvc_isotropic, 1, 1, "o", iso_keys, PV_CMD_MAKES,
+	{"isotropic", cmd_isotropic, 1, 1, "o", iso_keys, PV_CMD_MAKES,
 	 "isotropic S|P",
 	 "coherency of a homogeneous isotropic surface, eqs 2.7.14-2.7.20",
 	 "R_RL(xi) = R(sqrt(xi^2 + d^2)), d = track= (default 1.2 m), from "

@@ -9,88 +9,85 @@
 #include "lang/interp.h"
 
 /* Handlers (each in the file named). */
-pv_status pvc_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status pvc_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status pvc_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e);                              /* cmd_gauss.c */
-pv_status pvc_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		    pv_err *e);
 /* cmd_correl.c */
-pv_status pvc_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status pvc_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e);                              /* cmd_psd.c */
-pv_status pvc_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e);                              /* cmd_surface.c */
-pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e);
 
-extern const pv_keyword pvc_filter_methods[];  /* average, martin */
-extern const pv_keyword pvc_detrend_methods[]; /* mean, linear, + above */
-extern const pv_keyword pvc_ends[];            /* drop, reflect */
-extern const pv_keyword pvc_tracks[];          /* left, right, mean, slope */
-extern const pv_keyword pvc_psd_methods[];     /* bt, fft, welch */
-extern const pv_keyword pvc_windows[];         /* hann, hamming, rect */
-extern const pv_keyword pvc_iso_outputs[];     /* coherency, correlation */
+extern const pv_keyword pv_kw_filter_methods[];  /* average, martin */
+extern const pv_keyword pv_kw_detrend_methods[]; /* mean, linear, + above */
+extern const pv_keyword pv_kw_ends[];            /* drop, reflect */
+extern const pv_keyword pv_kw_tracks[];          /* left, right, mean, slope */
+extern const pv_keyword pv_kw_psd_methods[];     /* bt, fft, welch */
+extern const pv_keyword pv_kw_windows[];         /* hann, hamming, rect */
+extern const pv_keyword pv_kw_iso_outputs[];     /* coherency, correlation */
 
-/* The name of value v in tab ("?" if none). */
-const char *pvc_kwname(const pv_keyword *tab, int v);
-
-/* Track selections of track= (values of pvc_tracks). */
-enum { PVC_TRACK_ALL = -1, PVC_TRACK_LEFT, PVC_TRACK_RIGHT, PVC_TRACK_MEAN,
-       PVC_TRACK_SLOPE };
+/* Track selections of track= (values of pv_kw_tracks). */
+enum { PV_TRACK_ALL = -1, PV_TRACK_LEFT, PV_TRACK_RIGHT, PV_TRACK_MEAN,
+       PV_TRACK_SLOPE };
 
 /* Default track width 2b (m): the thesis' measured tracks, 4 ft = 1.2 m
  * apart (section 4.3). */
-#define PVC_TRACK_WIDTH 1.2
+#define PV_TRACK_WIDTH 1.2
 
 /* Set "KEY=VALUE: message" with the caret under the value of key (which
  * must be present in s).  Returns PV_EARG. */
-pv_status pvc_keyerr(const pv_stmt *s, const char *key, pv_err *e,
-		     const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+pv_status pv_arg_keyerr(const pv_stmt *s, const char *key, pv_err *e,
+			const char *fmt, ...) __attribute__((format(printf, 4, 5)));
 
 /* Spectral options from method=, lags=, smooth=, segment=, overlap=,
  * window= for a record of n samples (cmd_psd.c): defaults lags = N/10,
  * segment = the largest power of two <= N/8 (>= 16), overlap 0.5, hann,
  * smooth = minsmooth.  Keys of another method are errors. */
 struct pv_psdopts;
-pv_status pvc_psdopts(const pv_stmt *s, size_t n, int defmethod,
-		      size_t minsmooth, struct pv_psdopts *o, pv_err *e);
+pv_status pv_arg_psdopts(const pv_stmt *s, size_t n, int defmethod,
+			 size_t minsmooth, struct pv_psdopts *o, pv_err *e);
 
 /* maxlag= (a length, default N/10 samples) as a lag count m, 1 <= m <=
  * N/2 (cmd_correl.c). */
-pv_status pvc_maxlag(const pv_stmt *s, size_t n, double dx, size_t *m,
-		     pv_err *e);
+pv_status pv_arg_maxlag(const pv_stmt *s, size_t n, double dx, size_t *m,
+			pv_err *e);
 
 /* level=, default the setting; 0 < level < 1. */
-pv_status pvc_level(const pv_stmt *s, const pv_ctx *c, double *level,
-		    pv_err *e);
+pv_status pv_arg_level(const pv_stmt *s, const pv_ctx *c, double *level,
+		       pv_err *e);
 
 /* Out-of-memory error. */
 pv_status pvc_nomem(pv_err *e);
 
-/* One series of a profile, selected by track= (PVC_TRACK_*):
+/* One series of a profile, selected by track= (PV_TRACK_*):
  * left/right/z by name, mean and slope per eq 2.5.16 (slope needs the
  * track width 2b).  A profile made by `decompose` has columns "mean" and
  * "slope" itself, used as they are.  The series is returned in a newly
  * allocated array *z of p->nrows values (free it), its name in *name and
- * the unit of its square spectrum in *unit.  PVC_TRACK_ALL means the
+ * the unit of its square spectrum in *unit.  PV_TRACK_ALL means the
  * first track.  Errors name the profile (pname) and what it lacks. */
-pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
-		     double width, double **z, const char **name,
-		     const char **unit, pv_err *e);
+pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
+			double width, double **z, const char **name,
+			const char **unit, pv_err *e);
 
-/* The track width 2b from track_width=, default PVC_TRACK_WIDTH. */
-pv_status pvc_width(const pv_stmt *s, double *w, pv_err *e);
+/* The track width 2b from track_width=, default PV_TRACK_WIDTH. */
+pv_status pv_arg_width(const pv_stmt *s, double *w, pv_err *e);
 /* The same for commands where only track=slope needs it: track_width=
  * with another selection sel is an error. */
-pv_status pvc_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e);
+pv_status pv_arg_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e);
 
 /* Error if any of the NULL-terminated keys is given: they do not apply to
  * what (e.g. "method=mean"). */
-pv_status pvc_reject(const pv_stmt *s, const char *const *keys,
-		     const char *what, pv_err *e);
+pv_status pv_arg_reject(const pv_stmt *s, const char *const *keys,
+			const char *what, pv_err *e);
 
 #endif

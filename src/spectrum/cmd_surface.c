@@ -29,7 +29,7 @@ static int set_unit(pv_col *c, const char *unit)
 	return 0;
 }
 
-pv_status pvc_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e)
 {
 	static const char *const names[2] = {"mean", "slope"};
@@ -43,7 +43,7 @@ pv_status pvc_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
-	if (pvc_width(s, &width, e) || pvc_maxlag(s, n, dx, &m, e))
+	if (pv_arg_width(s, &width, e) || pv_arg_maxlag(s, n, dx, &m, e))
 		return e->code;
 	q = *made = pv_profile_new(n, pv_profile_x0(p), dx, 2, names);
 	if (!q || set_unit(&q->cols[2], "rad"))
@@ -74,7 +74,7 @@ pv_status pvc_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 /* ---- isotropic ---- */
 
 enum { OUT_COHERENCY, OUT_CORRELATION };
-const pv_keyword pvc_iso_outputs[] = {
+const pv_keyword pv_kw_iso_outputs[] = {
 	{"coherency", OUT_COHERENCY}, {"correlation", OUT_CORRELATION},
 	{NULL, 0}};
 
@@ -94,8 +94,8 @@ static pv_status iso_lags(const pv_stmt *s, size_t def, size_t max,
 	if (pv_key_long(s, "lags", (long)def, 2, 2000000000L, &v, &given, e))
 		return e->code;
 	if ((size_t)v > max)
-		return given ? pvc_keyerr(s, "lags", e, "expected at most %zu",
-					  max)
+		return given ? pv_arg_keyerr(s, "lags", e, "expected at most %zu",
+					     max)
 			     : pv_err_set(e, PV_EARG, "too few samples or "
 					  "spectrum rows for the isotropic "
 					  "model");
@@ -118,7 +118,7 @@ static pv_status iso_profile(const pv_stmt *s, const pv_obj *p, isojob *j,
 	pv_status rc = PV_OK;
 	j->dx = pv_profile_dx(p);
 	if (pv_key_has(s, "dx"))
-		return pvc_keyerr(s, "dx", e, "applies to a spectrum only (a "
+		return pv_arg_keyerr(s, "dx", e, "applies to a spectrum only (a "
 				  "profile has its own spacing)");
 	if (iso_lags(s, n / 10 < 2 ? 2 : n / 10, n / 2, j, e))
 		return e->code;
@@ -241,7 +241,7 @@ static pv_status iso_correlation(const isojob *j, pv_obj **made,
 	return PV_OK;
 }
 
-pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e)
 {
 	const pv_obj *a = pv_arg_obj(c, s, 0);
@@ -255,9 +255,9 @@ pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		pv_err_at(e, s->args[0].col, (int)strlen(s->args[0].text));
 		return PV_ETYPE;
 	}
-	if (pv_key_positive(s, "track", PV_Q_LENGTH, PVC_TRACK_WIDTH, &j.d,
+	if (pv_key_positive(s, "track", PV_Q_LENGTH, PV_TRACK_WIDTH, &j.d,
 			    NULL, e) ||
-	    pv_key_choice(s, "output", pvc_iso_outputs, OUT_COHERENCY, &out, NULL,
+	    pv_key_choice(s, "output", pv_kw_iso_outputs, OUT_COHERENCY, &out, NULL,
 			  e))
 		return e->code;
 	rc = a->kind == PV_OBJ_PROFILE ? iso_profile(s, a, &j, e)

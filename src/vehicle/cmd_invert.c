@@ -78,8 +78,8 @@ static pv_status measured(const pv_ctx *c, const pv_stmt *s, double **f,
 	return PV_OK;
 }
 
-pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			pv_err *e)
+pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		     pv_err *e)
 {
 	const pv_obj *road;
 	double *f = NULL, *S = NULL, v, peak = -1, fpk = 0;
@@ -87,7 +87,7 @@ pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	char unit[32], t2u[48] = "", ru[48], psd[48], msu[48];
 	pv_obj *o;
 	pv_status rc = PV_OK;
-	if (pv_cv_keyobj(c, s, "road", PV_OBJ_SPECTRUM, &road, e))
+	if (pv_arg_keyobj(c, s, "road", PV_OBJ_SPECTRUM, &road, e))
 		return e->code;
 	if ((rc = pv_key_positive(s, "speed", PV_Q_SPEED, 0, &v, NULL, e)) ||
 	    (rc = measured(c, s, &f, &S, &n, unit, sizeof unit, e)))
@@ -158,13 +158,13 @@ static pv_status ef_param(const pv_stmt *s, const char *key, pv_qkind k,
 	if (positive ? !(*out > 0) : !(*out >= 0)) {
 		pv_err_set(e, PV_EARG, "%s=%g: expected a %s value", key, *out,
 			   positive ? "positive" : "non-negative");
-		return pv_cv_at_key(s, key, e);
+		return pv_arg_at_key(s, key, e);
 	}
 	return PV_OK;
 }
 
-pv_status pv_cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			 pv_err *e)
+pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		      pv_err *e)
 {
 	const pv_vehicle *v = NULL;
 	double m = NAN, kt = NAN, ct = 0, k = NAN, cc = 0, ka = NAN, kb = NAN;
@@ -172,7 +172,7 @@ pv_status pv_cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	int nf, i, ratio;
 	pv_obj *o;
 	if (s->nargs == 1) {
-		if (pv_cv_vehicle(c, s, 0, &v, NULL, e) != PV_OK)
+		if (pv_arg_vehicle(c, s, 0, &v, NULL, e) != PV_OK)
 			return e->code;
 		m = pv_vehicle_get(v, PV_P_MU1);
 		kt = pv_vehicle_get(v, PV_P_KT1);
@@ -190,7 +190,7 @@ pv_status pv_cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (ratio && (ef_param(s, "kalpha", PV_Q_STIFF, ka, 1, &ka, e) ||
 		      ef_param(s, "kbeta", PV_Q_STIFF, kb, 1, &kb, e)))
 		return e->code;
-	if (pv_cv_fgrid(s, &f, &nf, e) != PV_OK)
+	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
 		return e->code;
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)nf);
 	if (!o || !(cols[0] = pv_obj_add_col(o, "f", "Hz")) ||

@@ -59,23 +59,23 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	const pv_vehicle *v;
 	pv_model m;
 	pv_outrow o;
-	pv_roadsrc rs;
-	pv_roadin ri;
+	pv_arg_road rs;
+	pv_roadsamples ri;
 	double *f = NULL, *buf = NULL, *S, *T2, *Si, speed, f1, f2;
 	int nf, inputs, band, k;
 	char ru[40], t2u[40], psd[40], msu[40];
 	pv_obj *R;
 	pv_status rc;
 
-	if (pv_cv_vehicle(c, s, 0, &v, &m, e) || pv_cv_output(s, v, &o, e) ||
-	    pv_cv_inputs(s, v, &inputs, e))
+	if (pv_arg_vehicle(c, s, 0, &v, &m, e) || pv_arg_output(s, v, &o, e) ||
+	    pv_arg_inputs(s, v, &inputs, e))
 		return e->code;
 	if (pv_key_positive(s, "speed", PV_Q_SPEED, 0, &speed, NULL, e) ||
-	    pv_cv_fgrid(s, &f, &nf, e))
+	    pv_arg_fgrid(s, &f, &nf, e))
 		return e->code;
 	if (band_of(s, f, nf, &f1, &f2, &band, e) != PV_OK ||
-	    pv_roadsrc_init(&rs, c, s, inputs, track_of(v), f[0] / speed,
-			    f[nf - 1] / speed, e) != PV_OK) {
+	    pv_arg_road_init(&rs, c, s, inputs, track_of(v), f[0] / speed,
+			     f[nf - 1] / speed, e) != PV_OK) {
 		free(f);
 		return e->code;
 	}
@@ -90,8 +90,8 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		goto done;
 	}
 	memcpy(R->cols[0].v, f, sizeof *f * (size_t)nf);
-	pv_roadfn_sample(&rs.fn, f, nf, speed, pv_vehicle_wheelbase(v), inputs, buf,
-			 &ri);
+	pv_roadmodel_sample(&rs.fn, f, nf, speed, pv_vehicle_wheelbase(v), inputs, buf,
+			    &ri);
 	rc = pv_response_eval(&m, &o, &ri, S, T2, e);
 	if (rc != PV_OK)
 		goto done;
@@ -122,7 +122,7 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 				f[nf - 1], bandtxt);
 	}
 done:
-	pv_roadsrc_release(&rs);
+	pv_arg_road_release(&rs);
 	free(buf);
 	free(f);
 	return rc;
@@ -180,7 +180,7 @@ static pv_status sweep_param(const pv_stmt *s, const pv_vehicle *v,
 		pv_err_set(e, PV_EARG, "param=%s: expected speed, x, "
 			   "zeta_body, wheelbase or a parameter of the %s "
 			   "model", p, pv_vmodel_name(v->model));
-		return pv_cv_at_key(s, "param", e);
+		return pv_arg_at_key(s, "param", e);
 	}
 	return PV_OK;
 }
@@ -198,7 +198,7 @@ static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 			pv_err_set(e, PV_EARG, "values=: a list of at most %d "
 				   "characters (or a grid a:b:n)",
 				   (int)sizeof buf - 1);
-			return pv_cv_at_key(s, "values", e);
+			return pv_arg_at_key(s, "values", e);
 		}
 		snprintf(buf, sizeof buf, "%s", t);
 		*vals = malloc(sizeof **vals * (strlen(t) / 2 + 2));
@@ -210,12 +210,12 @@ static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 			if (pv_quantity_parse(tok, k, &(*vals)[(*nv)++], NULL,
 					      e) != PV_OK) {
 				pv_err_prefix(e, "values=%s", t);
-				return pv_cv_at_key(s, "values", e);
+				return pv_arg_at_key(s, "values", e);
 			}
 		if (*nv == 0) {
 			pv_err_set(e, PV_EARG, "values=%s: expected at least "
 				   "one value", t);
-			return pv_cv_at_key(s, "values", e);
+			return pv_arg_at_key(s, "values", e);
 		}
 		return PV_OK;
 	}
@@ -275,7 +275,7 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_outrow o;
 	pv_sweep_spec sp;
 	pv_sweep_min mn;
-	pv_roadsrc rs;
+	pv_arg_road rs;
 	pv_qkind k = PV_Q_NONE;
 	double *f = NULL, *vals = NULL, *ms = NULL, vlo, vhi;
 	int nf, nv = 0, band, i;
@@ -284,8 +284,8 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 	memset(&sp, 0, sizeof sp);
 	memset(&rs, 0, sizeof rs);
-	if (pv_cv_vehicle(c, s, 0, &v, NULL, e) ||
-	    sweep_param(s, v, &sp, &k, e) || pv_cv_inputs(s, v, &sp.inputs, e))
+	if (pv_arg_vehicle(c, s, 0, &v, NULL, e) ||
+	    sweep_param(s, v, &sp, &k, e) || pv_arg_inputs(s, v, &sp.inputs, e))
 		return e->code;
 	sp.v = v;
 	sp.output = pv_stmt_key(s, "output", NULL); /* required */
@@ -307,16 +307,16 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		double sv;
 		if (pv_sweep_apply(&sp, vals[i], &vv, outname, sizeof outname,
 				   &sv, e) != PV_OK) {
-			pv_cv_at_key(s, sp.kind == PV_SW_X ? "output" :
-				     "values", e);
+			pv_arg_at_key(s, sp.kind == PV_SW_X ? "output" :
+				      "values", e);
 			goto fail;
 		}
 		if (pv_vehicle_output(&vv, outname, &o, e) != PV_OK) {
-			pv_cv_at_key(s, "output", e);
+			pv_arg_at_key(s, "output", e);
 			goto fail;
 		}
 	}
-	if (pv_cv_fgrid(s, &f, &nf, e) != PV_OK)
+	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
 		goto fail;
 	sp.f = f;
 	sp.nf = nf;
@@ -328,8 +328,8 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			vlo = fmin(vlo, vals[i]);
 			vhi = fmax(vhi, vals[i]);
 		}
-	if (pv_roadsrc_init(&rs, c, s, sp.inputs, track_of(v), f[0] / vhi,
-			    f[nf - 1] / vlo, e) != PV_OK)
+	if (pv_arg_road_init(&rs, c, s, sp.inputs, track_of(v), f[0] / vhi,
+			     f[nf - 1] / vlo, e) != PV_OK)
 		goto fail;
 	sp.road = &rs.fn;
 	ms = malloc(sizeof *ms * (size_t)nv);
@@ -343,13 +343,13 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	rc = sweep_table(s, &sp, vals, ms, nv, &mn, k, o.unit, msu, made);
 	if (rc != PV_OK)
 		pv_err_set(e, rc, "out of memory");
-	pv_roadsrc_release(&rs);
+	pv_arg_road_release(&rs);
 	free(f);
 	free(vals);
 	free(ms);
 	return rc;
 fail:
-	pv_roadsrc_release(&rs);
+	pv_arg_road_release(&rs);
 	free(f);
 	free(vals);
 	free(ms);
@@ -413,7 +413,7 @@ const pv_cmd pv_cmds_response[] = {
 	 "interior minimum is refined by Brent's method between its "
 	 "neighbours. Columns PARAM, ms, rms; fields min, min_ms, min_rms, "
 	 "refined."},
-	{"invert", pv_cmd_invert, 1, 1, "w", pv_invert_keys, PV_CMD_MAKES,
+	{"invert", cmd_invert, 1, 1, "w", pv_invert_keys, PV_CMD_MAKES,
 	 "invert R",
 	 "the transfer |T(f)|^2 = v S(f)/J(f/v) from a measured response "
 	 "spectrum (eq 4.6.3)",
@@ -421,7 +421,7 @@ const pv_cmd pv_cmds_response[] = {
 	 "(CSV or whitespace, # comments, an optional header). Rows where "
 	 "the road spectrum is 0 (outside its band) are dropped. Columns f, "
 	 "T2; fields speed, peak, f_peak."},
-	{"errorfn", pv_cmd_errorfn, 0, 1, "v", pv_errorfn_keys, PV_CMD_MAKES,
+	{"errorfn", cmd_errorfn, 0, 1, "v", pv_errorfn_keys, PV_CMD_MAKES,
 	 "errorfn [V]",
 	 "Lambda(f) of eq 5.2.8 and the test-error ratio of eq 5.2.6",
 	 "Lambda = (m w^2 - pT - p1)/(p1 (m w^2 - pT)), pT = kt + i w ct, "

@@ -1,4 +1,4 @@
-/* cmd_roadsrc.c - road spectrum objects and coherency choices as pv_roadfn. */
+/* cmd_roadsrc.c - road= and coherency= as the pv_roadmodel of a response. */
 #include "vehicle/cmd_roadsrc.h"
 
 #include <math.h>
@@ -38,7 +38,7 @@ static double interp_ln(const double *x, const double *y, int m, double n)
 
 static double g_table(const void *u, double n)
 {
-	const pv_roadsrc *r = u;
+	const pv_arg_road *r = u;
 	return interp_ln(r->gn, r->gg, r->ng, n);
 }
 
@@ -80,7 +80,7 @@ static void cross_of(const void *u, double n, double *JR, double *JL,
 	*xi = pv_spec_eval(S, "quad", n);
 }
 
-static pv_status isotropic(pv_roadsrc *r, double d, double n_lo, double n_hi,
+static pv_status isotropic(pv_arg_road *r, double d, double n_lo, double n_hi,
 			   pv_err *e)
 {
 	const pv_col *cn = pv_obj_col(r->S, "n"), *cj = pv_obj_col(r->S, "J");
@@ -127,7 +127,7 @@ static pv_status isotropic(pv_roadsrc *r, double d, double n_lo, double n_hi,
 	return rc;
 }
 
-static pv_status coherency(pv_roadsrc *r, const pv_ctx *c, const pv_stmt *s,
+static pv_status coherency(pv_arg_road *r, const pv_ctx *c, const pv_stmt *s,
 			   double d, double n_lo, double n_hi, pv_err *e)
 {
 	const char *w = pv_stmt_key(s, "coherency", NULL);
@@ -143,7 +143,7 @@ static pv_status coherency(pv_roadsrc *r, const pv_ctx *c, const pv_stmt *s,
 	}
 	if (!w || strcmp(w, "isotropic") == 0) {
 		if (isotropic(r, d, n_lo, n_hi, e) != PV_OK)
-			return pv_cv_at_key(s, "coherency", e);
+			return pv_arg_at_key(s, "coherency", e);
 		r->fn.g = g_table;
 		r->fn.gu = r;
 		snprintf(r->what, sizeof r->what, "isotropic, track %g m", d);
@@ -153,7 +153,7 @@ static pv_status coherency(pv_roadsrc *r, const pv_ctx *c, const pv_stmt *s,
 		if (!(g >= -1 && g <= 1)) {
 			pv_err_set(e, PV_EARG, "coherency=%s: expected g in "
 				   "[-1, 1] (eq 2.6.14)", w);
-			return pv_cv_at_key(s, "coherency", e);
+			return pv_arg_at_key(s, "coherency", e);
 		}
 		r->fn.gconst = g;
 		snprintf(r->what, sizeof r->what, "g = %g", g);
@@ -165,7 +165,7 @@ static pv_status coherency(pv_roadsrc *r, const pv_ctx *c, const pv_stmt *s,
 		pv_err_set(e, PV_EARG, "coherency=%s: expected a number in "
 			   "[-1, 1], isotropic, or a coherency function "
 			   "(columns n, g)", w);
-		return pv_cv_at_key(s, "coherency", e);
+		return pv_arg_at_key(s, "coherency", e);
 	}
 	r->fn.g = g_func;
 	r->fn.gu = r->G;
@@ -173,17 +173,17 @@ static pv_status coherency(pv_roadsrc *r, const pv_ctx *c, const pv_stmt *s,
 	return PV_OK;
 }
 
-pv_status pv_roadsrc_init(pv_roadsrc *r, const pv_ctx *c, const pv_stmt *s,
-			  int inputs, double d, double n_lo, double n_hi,
-			  pv_err *e)
+pv_status pv_arg_road_init(pv_arg_road *r, const pv_ctx *c, const pv_stmt *s,
+			   int inputs, double d, double n_lo, double n_hi,
+			   pv_err *e)
 {
 	memset(r, 0, sizeof *r);
-	if (pv_cv_keyobj(c, s, "road", PV_OBJ_SPECTRUM, &r->S, e) != PV_OK)
+	if (pv_arg_keyobj(c, s, "road", PV_OBJ_SPECTRUM, &r->S, e) != PV_OK)
 		return e->code;
 	if (!pv_obj_col(r->S, "n") || !pv_obj_col(r->S, "J")) {
 		pv_err_set(e, PV_EARG, "road=%s: expected a spectrum with "
 			   "columns n and J", pv_stmt_key(s, "road", NULL));
-		return pv_cv_at_key(s, "road", e);
+		return pv_arg_at_key(s, "road", e);
 	}
 	r->fn.J = J_of;
 	r->fn.ju = r->S;
@@ -191,19 +191,19 @@ pv_status pv_roadsrc_init(pv_roadsrc *r, const pv_ctx *c, const pv_stmt *s,
 		if (pv_key_has(s, "coherency")) {
 			pv_err_set(e, PV_EARG, "coherency= applies to inputs=4 "
 				   "only (one track here)");
-			return pv_cv_at_key(s, "coherency", e);
+			return pv_arg_at_key(s, "coherency", e);
 		}
 		snprintf(r->what, sizeof r->what, "one track");
 		return PV_OK;
 	}
 	if (coherency(r, c, s, d, n_lo, n_hi, e) != PV_OK) {
-		pv_roadsrc_release(r);
+		pv_arg_road_release(r);
 		return e->code;
 	}
 	return PV_OK;
 }
 
-void pv_roadsrc_release(pv_roadsrc *r)
+void pv_arg_road_release(pv_arg_road *r)
 {
 	free(r->gn);
 	free(r->gg);

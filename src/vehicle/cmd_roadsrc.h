@@ -1,5 +1,5 @@
 /* cmd_roadsrc.h - a road spectrum object (specobj.h) and a coherency choice as
- * the pv_roadfn the response and sweep modules read (internal to the
+ * the pv_roadmodel the response and sweep modules read (internal to the
  * response commands).
  *
  * coherency= accepts: a number g in [-1, 1] (1: one cylindrical surface,
@@ -12,7 +12,7 @@
  * z_L(x + xi)>, eq 2.5.8) drives the four wheels by eq 2.5.15; any other
  * spectrum is taken as isotropic.
  *
- * Ownership: pv_roadsrc_release frees the tables it made; the objects are
+ * Ownership: pv_arg_road_release frees the tables it made; the objects are
  * borrowed and must outlive it.
  */
 #ifndef PV_CMD_ROADSRC_H
@@ -21,21 +21,21 @@
 #include "lang/interp.h"
 #include "vehicle/sweep.h"
 
-typedef struct pv_roadsrc {
-	pv_roadfn fn;            /* what the numerics read */
+typedef struct pv_arg_road {
+	pv_roadmodel fn;            /* what the numerics read */
 	const pv_obj *S;         /* road spectrum, borrowed */
 	const pv_obj *G;         /* coherency function, or NULL */
 	double *gn, *gg;         /* isotropic g tabulated: ln n, g; owned */
 	int ng;
 	char what[64];           /* "isotropic", "g = 1", "G", "measured" */
-} pv_roadsrc;
+} pv_arg_road;
 
 /* Read road= and coherency= of statement s for `inputs` inputs of a
  * vehicle with track d (m; used by isotropic), tabulating g over
  * [n_lo, n_hi] c/m when needed. */
-pv_status pv_roadsrc_init(pv_roadsrc *r, const pv_ctx *c, const pv_stmt *s,
-			  int inputs, double d, double n_lo, double n_hi,
-			  pv_err *e);
-void pv_roadsrc_release(pv_roadsrc *r);
+pv_status pv_arg_road_init(pv_arg_road *r, const pv_ctx *c, const pv_stmt *s,
+			   int inputs, double d, double n_lo, double n_hi,
+			   pv_err *e);
+void pv_arg_road_release(pv_arg_road *r);
 
 #endif

@@ -7,7 +7,7 @@
 #include "lang/args.h"
 #include "vehicle/vehobj.h"
 
-pv_status pv_cv_at_key(const pv_stmt *s, const char *key, pv_err *e)
+pv_status pv_arg_at_key(const pv_stmt *s, const char *key, pv_err *e)
 {
 	const pv_word *w;
 	if (pv_stmt_key(s, key, &w))
@@ -15,8 +15,8 @@ pv_status pv_cv_at_key(const pv_stmt *s, const char *key, pv_err *e)
 	return e->code;
 }
 
-pv_status pv_cv_vehicle(const pv_ctx *c, const pv_stmt *s, int i,
-			const pv_vehicle **v, pv_model *m, pv_err *e)
+pv_status pv_arg_vehicle(const pv_ctx *c, const pv_stmt *s, int i,
+			 const pv_vehicle **v, pv_model *m, pv_err *e)
 {
 	*v = pv_vehobj_get(pv_arg_obj(c, s, i));
 	if (!*v)
@@ -30,19 +30,19 @@ pv_status pv_cv_vehicle(const pv_ctx *c, const pv_stmt *s, int i,
 	return PV_OK;
 }
 
-pv_status pv_cv_output(const pv_stmt *s, const pv_vehicle *v, pv_outrow *o,
-		       pv_err *e)
+pv_status pv_arg_output(const pv_stmt *s, const pv_vehicle *v, pv_outrow *o,
+			pv_err *e)
 {
 	const char *name = pv_stmt_key(s, "output", NULL);
 	if (!name) /* a command table without PV_KEY_REQUIRED on output= */
 		return pv_err_set(e, PV_EARG, "'%s': output= is not required "
 				  "by the command table", s->cmd);
 	if (pv_vehicle_output(v, name, o, e) != PV_OK)
-		return pv_cv_at_key(s, "output", e);
+		return pv_arg_at_key(s, "output", e);
 	return PV_OK;
 }
 
-pv_status pv_cv_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e)
+pv_status pv_arg_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e)
 {
 	pv_grid g = {PV_F_LO, PV_F_HI, PV_F_N, 1};
 	int i, given;
@@ -50,7 +50,7 @@ pv_status pv_cv_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e)
 		return e->code;
 	if (given && !(g.a >= 0)) {
 		pv_err_set(e, PV_EARG, "f=: expected frequencies >= 0");
-		return pv_cv_at_key(s, "f", e);
+		return pv_arg_at_key(s, "f", e);
 	}
 	*f = malloc(sizeof **f * (size_t)g.n);
 	if (!*f)
@@ -63,11 +63,11 @@ pv_status pv_cv_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e)
 
 const pv_keyword pv_kw_coherency[] = {{"isotropic", 0}, {NULL, 0}};
 
-const pv_keyword pv_cv_inputs_kw[] = {
+const pv_keyword pv_kw_inputs[] = {
 	{"1", 1}, {"2", 2}, {"4", 4}, {NULL, 0}};
 
-pv_status pv_cv_inputs(const pv_stmt *s, const pv_vehicle *v, int *inputs,
-		       pv_err *e)
+pv_status pv_arg_inputs(const pv_stmt *s, const pv_vehicle *v, int *inputs,
+			pv_err *e)
 {
 	long n;
 	int nin = pv_vmodel_ninputs(v->model);
@@ -75,20 +75,20 @@ pv_status pv_cv_inputs(const pv_stmt *s, const pv_vehicle *v, int *inputs,
 		return e->code;
 	if (n == 3) {
 		pv_err_set(e, PV_EARG, "inputs=3: expected 1, 2 or 4");
-		return pv_cv_at_key(s, "inputs", e);
+		return pv_arg_at_key(s, "inputs", e);
 	}
 	if (n > nin) {
 		pv_err_set(e, PV_EARG, "inputs=%ld: the %s model has %d "
 			   "input%s", n, pv_vmodel_name(v->model), nin,
 			   nin == 1 ? "" : "s");
-		return pv_cv_at_key(s, "inputs", e);
+		return pv_arg_at_key(s, "inputs", e);
 	}
 	*inputs = (int)n;
 	return PV_OK;
 }
 
-pv_status pv_cv_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
-		       pv_kind k, const pv_obj **o, pv_err *e)
+pv_status pv_arg_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
+			pv_kind k, const pv_obj **o, pv_err *e)
 {
 	const char *name = pv_stmt_key(s, key, NULL);
 	if (!name) /* a command table without PV_KEY_REQUIRED on key */
@@ -98,13 +98,13 @@ pv_status pv_cv_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
 	if (!*o) {
 		pv_err_set(e, PV_ENOTFOUND, "%s=%s: no object named '%s'", key,
 			   name, name);
-		return pv_cv_at_key(s, key, e);
+		return pv_arg_at_key(s, key, e);
 	}
 	if ((*o)->kind != k) {
 		pv_err_set(e, PV_ETYPE, "%s=%s: '%s' is a %s, expected a %s",
 			   key, name, name, pv_kind_name((*o)->kind),
 			   pv_kind_name(k));
-		return pv_cv_at_key(s, key, e);
+		return pv_arg_at_key(s, key, e);
 	}
 	return PV_OK;
 }

@@ -21,7 +21,7 @@
 		    .max = 1e7, .def = "0.1:100Hz:2048"}
 #define PV_ARG_K_SPACING {"spacing", PV_K_WORD, .choices = pv_kw_spacing, \
 			  .def = "log"}
-#define PV_ARG_K_INPUTS {"inputs", PV_K_WORD, .choices = pv_cv_inputs_kw, \
+#define PV_ARG_K_INPUTS {"inputs", PV_K_WORD, .choices = pv_kw_inputs, \
 			 .def = "every input of the model"}
 #define PV_ARG_K_COHERENCY {"coherency", PV_K_OBJECT, \
 	.obj = PV_OBJ_FUNCTION, .choices = pv_kw_coherency, \
@@ -30,29 +30,29 @@
 extern const pv_keyword pv_kw_coherency[]; /* isotropic, besides G or g */
 
 /* The vehicle of positional argument i and its model. */
-pv_status pv_cv_vehicle(const pv_ctx *c, const pv_stmt *s, int i,
-			const pv_vehicle **v, pv_model *m, pv_err *e);
+pv_status pv_arg_vehicle(const pv_ctx *c, const pv_stmt *s, int i,
+			 const pv_vehicle **v, pv_model *m, pv_err *e);
 /* output= (PV_KEY_REQUIRED in the table) as a row of v's model. */
-pv_status pv_cv_output(const pv_stmt *s, const pv_vehicle *v, pv_outrow *o,
-		       pv_err *e);
+pv_status pv_arg_output(const pv_stmt *s, const pv_vehicle *v, pv_outrow *o,
+			pv_err *e);
 /* f= as a new array (free() it) of *nf frequencies (Hz, > 0 unless lin). */
-pv_status pv_cv_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e);
+pv_status pv_arg_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e);
 /* inputs= (default: every input of the model); its keyword table 1, 2, 4
  * for the command tables. */
-extern const pv_keyword pv_cv_inputs_kw[];
-pv_status pv_cv_inputs(const pv_stmt *s, const pv_vehicle *v, int *inputs,
-		       pv_err *e);
+extern const pv_keyword pv_kw_inputs[];
+pv_status pv_arg_inputs(const pv_stmt *s, const pv_vehicle *v, int *inputs,
+			pv_err *e);
 /* The object named by key `key` (PV_KEY_REQUIRED in the table), of kind k. */
-pv_status pv_cv_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
-		       pv_kind k, const pv_obj **o, pv_err *e);
+pv_status pv_arg_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
+			pv_kind k, const pv_obj **o, pv_err *e);
 /* Caret on the value of key (when present). */
-pv_status pv_cv_at_key(const pv_stmt *s, const char *key, pv_err *e);
+pv_status pv_arg_at_key(const pv_stmt *s, const char *key, pv_err *e);
 
 /* invert and errorfn (cmd_invert.c), listed in cmd_response.c's table. */
-pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			pv_err *e);
-pv_status pv_cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			 pv_err *e);
+pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		     pv_err *e);
+pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		      pv_err *e);
 extern const pv_keyspec pv_invert_keys[];
 extern const pv_keyspec pv_errorfn_keys[];
 

@@ -121,7 +121,7 @@ static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	const char *name = s->args[0].text;
 	pv_vehicle v;
 	pv_obj *o;
-	if (pv_cv_vehicle(c, s, 0, &old, NULL, e) != PV_OK)
+	if (pv_arg_vehicle(c, s, 0, &old, NULL, e) != PV_OK)
 		return e->code;
 	if (s->nkeys == 0 && !s->target) {
 		/* script mode: the TUI shows its form; here, the parameters */
@@ -237,7 +237,7 @@ static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_model m;
 	modes_data d;
 	int i;
-	if (pv_cv_vehicle(c, s, 0, &v, &m, e) != PV_OK)
+	if (pv_arg_vehicle(c, s, 0, &v, &m, e) != PV_OK)
 		return e->code;
 	if (pv_model_modes(&m, &d.md, e) != PV_OK)
 		return e->code;
@@ -267,11 +267,11 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	char ru[40], t2[40], psd[40], ms[40];
 	const char *in = pv_stmt_key(s, "input", NULL);
 	pv_obj *fo;
-	if (pv_cv_vehicle(c, s, 0, &v, &m, e) || pv_cv_output(s, v, &o, e))
+	if (pv_arg_vehicle(c, s, 0, &v, &m, e) || pv_arg_output(s, v, &o, e))
 		return e->code;
 	if (in && pv_vehicle_input(v, in, &r, e) != PV_OK)
-		return pv_cv_at_key(s, "input", e);
-	if (pv_cv_fgrid(s, &f, &nf, e) != PV_OK)
+		return pv_arg_at_key(s, "input", e);
+	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
 		return e->code;
 	pv_resp_units(o.unit, ru, t2, psd, ms, sizeof ru);
 	fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)nf);
@@ -331,13 +331,13 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	int nf, inputs, k, nc, i, along_v;
 	char ru[40], t2u[40], psd[40], ms[40];
 	pv_obj *fo;
-	if (pv_cv_vehicle(c, s, 0, &v, &m, e) || pv_cv_output(s, v, &o, e) ||
-	    pv_cv_inputs(s, v, &inputs, e))
+	if (pv_arg_vehicle(c, s, 0, &v, &m, e) || pv_arg_output(s, v, &o, e) ||
+	    pv_arg_inputs(s, v, &inputs, e))
 		return e->code;
 	/* speed= is required and > 0 (the table) */
 	if (pv_key_grid(s, "speed", PV_Q_SPEED, &vg, NULL, e) != PV_OK)
 		return e->code;
-	if (pv_cv_fgrid(s, &f, &nf, e) != PV_OK)
+	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
 		return e->code;
 	along_v = vg.n > 1;
 	if (along_v && nf != 1) {
@@ -345,7 +345,7 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		pv_err_set(e, PV_EARG, "speed=%s is a grid: give f= one "
 			   "frequency (a transfer against speed, fig 5)",
 			   pv_stmt_key(s, "speed", NULL));
-		return pv_cv_at_key(s, "speed", e);
+		return pv_arg_at_key(s, "speed", e);
 	}
 	a = pv_vehicle_wheelbase(v);
 	pv_resp_units(o.unit, ru, t2u, psd, ms, sizeof ru);

@@ -146,7 +146,7 @@ static pv_status transfer(const pv_model *m, const pv_outrow *o, int inputs,
 }
 
 pv_status pv_response_eval(const pv_model *m, const pv_outrow *o,
-			   const pv_roadin *r, double *S, double *T2,
+			   const pv_roadsamples *r, double *S, double *T2,
 			   pv_err *e)
 {
 	pv_model_ws ws;

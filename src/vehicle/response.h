@@ -42,7 +42,7 @@ double pv_resp_alpha_sin_alpha(const double *ar, const double *ai,
 			       double xi);
 
 /* The road as a response sees it, sampled on the frequency grid. */
-typedef struct pv_roadin {
+typedef struct pv_roadsamples {
 	int nf;             /* frequencies */
 	const double *f;    /* Hz, increasing */
 	double speed;       /* v, m/s */
@@ -53,7 +53,7 @@ typedef struct pv_roadin {
 	double gconst;
 	/* measured two-track spectra for eq 2.5.15, or all NULL */
 	const double *JR, *JL, *xr, *xi;
-} pv_roadin;
+} pv_roadsamples;
 
 /* Response spectrum S and transfer |T|^2 = v S / J_D (eq 4.6.3) of output
  * o of model m on road r; S and T2 have r->nf entries (T2 may be NULL).
@@ -67,7 +67,7 @@ typedef struct pv_roadin {
  * PV_EARG when the model has fewer inputs than asked; PV_ENUM when the
  * dynamic stiffness is singular at some frequency. */
 pv_status pv_response_eval(const pv_model *m, const pv_outrow *o,
-			   const pv_roadin *r, double *S, double *T2,
+			   const pv_roadsamples *r, double *S, double *T2,
 			   pv_err *e);
 
 /* The transfer of eq 2.4.1 / 2.5.22 at one frequency f (Hz) and speed v:

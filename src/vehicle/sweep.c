@@ -9,15 +9,16 @@
 #include <stdlib.h>
 #include <string.h>
 
-void pv_roadfn_sample(const pv_roadfn *rf, const double *f, int nf, double v,
-		      double a, int inputs, double *buf, pv_roadin *out)
+void pv_roadmodel_sample(const pv_roadmodel *rf, const double *f, int nf,
+			 double v, double a, int inputs, double *buf,
+			 pv_roadsamples *out)
 {
-	pv_roadfn_view(rf, f, nf, v, a, inputs, buf, 1, out);
+	pv_roadmodel_view(rf, f, nf, v, a, inputs, buf, 1, out);
 }
 
-void pv_roadfn_view(const pv_roadfn *rf, const double *f, int nf, double v,
-		    double a, int inputs, double *buf, int fill,
-		    pv_roadin *out)
+void pv_roadmodel_view(const pv_roadmodel *rf, const double *f, int nf,
+		       double v, double a, int inputs, double *buf, int fill,
+		       pv_roadsamples *out)
 {
 	double *J = buf, *g = buf + nf;
 	int k;
@@ -168,14 +169,15 @@ static pv_status sweep_ms(const pv_sweep_spec *sp, double value, double *S,
 	pv_vehicle v;
 	pv_model m;
 	pv_outrow o;
-	pv_roadin r;
+	pv_roadsamples r;
 	char out[160];
 	double speed;
 	if (pv_sweep_apply(sp, value, &v, out, sizeof out, &speed, e) ||
 	    pv_vehicle_build(&v, &m, e) || pv_vehicle_output(&v, out, &o, e))
 		return e->code;
-	pv_roadfn_view(sp->road, sp->f, sp->nf, speed, pv_vehicle_wheelbase(&v),
-		       sp->inputs, roadbuf, !sampled, &r);
+	pv_roadmodel_view(sp->road, sp->f, sp->nf, speed,
+			  pv_vehicle_wheelbase(&v), sp->inputs, roadbuf,
+			  !sampled, &r);
 	if (pv_response_eval(&m, &o, &r, S, NULL, e) != PV_OK)
 		return e->code;
 	*ms = pv_resp_integral(sp->f, S, sp->nf, sp->f1, sp->f2);

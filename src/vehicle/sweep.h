@@ -17,7 +17,7 @@
 
 /* The road: J_D(n) and a coherency g(n) (or a constant), or the measured
  * two-track spectra for eq 2.5.15. */
-typedef struct pv_roadfn {
+typedef struct pv_roadmodel {
 	double (*J)(const void *u, double n);   /* J_D, m^3, 0 off-band */
 	const void *ju;
 	double (*g)(const void *u, double n);   /* NULL: gconst */
@@ -27,16 +27,17 @@ typedef struct pv_roadfn {
 	void (*cross)(const void *u, double n, double *JR, double *JL,
 		      double *xr, double *xi);
 	const void *cu;
-} pv_roadfn;
+} pv_roadmodel;
 
 /* Sample the road at f/v into out, whose arrays point into buf (6 nf
  * doubles, caller-owned).  With fill = 0 only the pointers are set (buf
  * already holds a sampling at the same speed). */
-void pv_roadfn_sample(const pv_roadfn *rf, const double *f, int nf, double v,
-		      double a, int inputs, double *buf, pv_roadin *out);
-void pv_roadfn_view(const pv_roadfn *rf, const double *f, int nf, double v,
-		    double a, int inputs, double *buf, int fill,
-		    pv_roadin *out);
+void pv_roadmodel_sample(const pv_roadmodel *rf, const double *f, int nf,
+			 double v, double a, int inputs, double *buf,
+			 pv_roadsamples *out);
+void pv_roadmodel_view(const pv_roadmodel *rf, const double *f, int nf,
+		       double v, double a, int inputs, double *buf, int fill,
+		       pv_roadsamples *out);
 
 typedef enum {
 	PV_SW_PARAM,     /* a vehicle parameter */
@@ -54,7 +55,7 @@ typedef struct pv_sweep_spec {
 	const char *output;      /* output name (for PV_SW_X: point/sill) */
 	int inputs;              /* 1, 2, 4 */
 	double speed;            /* m/s, unless swept */
-	const pv_roadfn *road;   /* borrowed */
+	const pv_roadmodel *road;   /* borrowed */
 	const double *f;         /* frequency grid, Hz */
 	int nf;
 	double f1, f2;           /* band of the mean square, Hz */

@@ -67,13 +67,13 @@ static pv_status response(const pv_vehicle *v, const char *out, int inputs,
 {
 	pv_model m;
 	pv_outrow o;
-	pv_roadin r;
-	pv_roadfn rf = {white_slope, NULL, NULL, NULL, g, NULL, NULL};
+	pv_roadsamples r;
+	pv_roadmodel rf = {white_slope, NULL, NULL, NULL, g, NULL, NULL};
 	pv_err e;
 	double *buf = malloc(sizeof *buf * 6 * (size_t)nf);
 	pv_status rc;
-	pv_roadfn_sample(&rf, f, nf, speed, pv_vehicle_wheelbase(v), inputs,
-			 buf, &r);
+	pv_roadmodel_sample(&rf, f, nf, speed, pv_vehicle_wheelbase(v), inputs,
+			    buf, &r);
 	rc = pv_vehicle_build(v, &m, &e);
 	if (!rc)
 		rc = pv_vehicle_output(v, out, &o, &e);
@@ -271,7 +271,7 @@ static void test_damping_sweep(void)
 	enum { NF = 4096, NV = 20 };
 	static double f[NF], ms[NV], vals[NV];
 	pv_vehicle v;
-	pv_roadfn rf = {white_slope, NULL, NULL, NULL, 0, NULL, NULL};
+	pv_roadmodel rf = {white_slope, NULL, NULL, NULL, 0, NULL, NULL};
 	pv_sweep_spec sp;
 	pv_sweep_min mn;
 	pv_err e;

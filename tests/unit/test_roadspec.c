@@ -214,12 +214,12 @@ static void test_iso(void)
 }
 
 /* composite Simpson in log n over [a, b] of m */
-static double simpson(const pv_roadspec *m, double a, double b, int panels)
+static double simpson(const pv_roadlaw *m, double a, double b, int panels)
 {
 	double L = log(b / a), h = L / panels, s = 0;
 	int i;
 	for (i = 0; i <= panels; i++) {
-		double x = a * exp(h * i), f = pv_roadspec_eval(m, x) * x;
+		double x = a * exp(h * i), f = pv_roadlaw_eval(m, x) * x;
 		s += f * (i == 0 || i == panels ? 1 : i % 2 ? 4 : 2);
 	}
 	return s * h / 3;
@@ -228,32 +228,32 @@ static double simpson(const pv_roadspec *m, double a, double b, int panels)
 static void test_eval(void)
 {
 	double n0 = 1 / (2 * PI), n;
-	pv_roadspec A = pv_roadspec_power(13e-6, n0, 2.1, 1.42);
-	pv_roadspec W = pv_roadspec_power(2e-6, PV_N0_DODDS, 2, 2);
+	pv_roadlaw A = pv_roadlaw_power(13e-6, n0, 2.1, 1.42);
+	pv_roadlaw W = pv_roadlaw_power(2e-6, PV_N0_DODDS, 2, 2);
 	int i;
 	for (n = 0.013; n < 8; n *= 1.7) {
 		double want = 13e-6 * pow(n / n0, n <= n0 ? -2.1 : -1.42);
-		pt_rel(pv_roadspec_eval(&A, n), want, 1e-14, "eq 4.2.3");
-		pt_rel(pv_roadspec_eval(&W, n), 2e-6 / (4 * PI * PI * n * n),
+		pt_rel(pv_roadlaw_eval(&A, n), want, 1e-14, "eq 4.2.3");
+		pt_rel(pv_roadlaw_eval(&W, n), 2e-6 / (4 * PI * PI * n * n),
 		       1e-13, "eq 3.1.7 white slope J1/(4 pi^2 n^2)");
 	}
-	pt_rel(pv_roadspec_eval(&A, n0), 13e-6, 1e-15, "eq 4.2.3 at n0");
-	pt_ok(pv_roadspec_eval(&A, 0) == 0 && pv_roadspec_eval(&A, -1) == 0,
+	pt_rel(pv_roadlaw_eval(&A, n0), 13e-6, 1e-15, "eq 4.2.3 at n0");
+	pt_ok(pv_roadlaw_eval(&A, 0) == 0 && pv_roadlaw_eval(&A, -1) == 0,
 	      "J = 0 for n <= 0");
 	/* split at n0: the two Simpson halves */
-	pt_rel(pv_roadspec_integral(&A, 0.01, 10),
+	pt_rel(pv_roadlaw_integral(&A, 0.01, 10),
 	       simpson(&A, 0.01, n0, 2000) + simpson(&A, n0, 10, 2000), 1e-11,
 	       "two-slope mean square vs Simpson");
 	{
-		pv_roadspec one = pv_roadspec_power(1e-5, 0.3, 1, 1);
-		pt_rel(pv_roadspec_integral(&one, 0.1, 2), 1e-5 * 0.3 * log(20),
+		pv_roadlaw one = pv_roadlaw_power(1e-5, 0.3, 1, 1);
+		pt_rel(pv_roadlaw_integral(&one, 0.1, 2), 1e-5 * 0.3 * log(20),
 		       1e-14, "w = 1: J0 n0 ln(b/a)");
 	}
 	/* Pevzner, every row: the printed Sbar at two speeds, and the eq
 	 * 4.2.4 reconstruction */
 	for (i = 0; pv_tab3_pevzner[i].name; i++) {
 		const pv_pevzner_row *r = &pv_tab3_pevzner[i];
-		pv_roadspec P = pv_roadspec_pevzner(r, 1e-4);
+		pv_roadlaw P = pv_roadlaw_pevzner(r, 1e-4);
 		double worst = 0, worst4 = 0, tot;
 		for (n = 0.005; n < 20; n *= 1.03) {
 			int v;
@@ -265,7 +265,7 @@ static void test_eval(void)
 					S += r->C2 * sp * (w * w + r->p2 * sp * sp) /
 					     (pow(w * w - r->q2 * sp * sp, 2) +
 					      r->r2 * pow(sp, 4));
-				worst = fmax(worst, fabs(pv_roadspec_eval(&P, n) /
+				worst = fmax(worst, fabs(pv_roadlaw_eval(&P, n) /
 							 (4 * PI * sp * 1e-4 * S) -
 							 1));
 			}
@@ -274,7 +274,7 @@ static void test_eval(void)
 				J4 += 2 * r->A2 * r->a2 *
 				      (1 / (r->a2 * r->a2 + pow(k - r->beta, 2)) +
 				       1 / (r->a2 * r->a2 + pow(k + r->beta, 2)));
-			worst4 = fmax(worst4, fabs(pv_roadspec_eval(&P, n) /
+			worst4 = fmax(worst4, fabs(pv_roadlaw_eval(&P, n) /
 						   (1e-4 * J4) - 1));
 		}
 		pt_ok(worst < 1e-12,
@@ -283,10 +283,10 @@ static void test_eval(void)
 		pt_ok(worst4 < 0.05,
 		      "table 3 %s: within 5%% of R0 x transform of eq 4.2.4 "
 		      "(printed rounding; worst %.2g)", r->name, worst4);
-		tot = pv_roadspec_integral(&P, 1e-6, 1e6);
+		tot = pv_roadlaw_integral(&P, 1e-6, 1e6);
 		pt_rel(tot, 1e-4, 0.01,
 		       "table 3: the spectrum integrates to R(0)");
-		pt_rel(pv_roadspec_integral(&P, 0.01, 10),
+		pt_rel(pv_roadlaw_integral(&P, 0.01, 10),
 		       simpson(&P, 0.01, 10, 20000), 1e-9,
 		       "table 3 integral vs Simpson");
 	}
@@ -294,12 +294,12 @@ static void test_eval(void)
 
 static void test_tabulate(void)
 {
-	pv_roadspec A = pv_roadspec_power(13e-6, PV_N0_DODDS, 2.1, 1.42);
-	pv_roadspec I = pv_roadspec_power(64e-6, PV_N0_ISO, 2, 2);
+	pv_roadlaw A = pv_roadlaw_power(13e-6, PV_N0_DODDS, 2.1, 1.42);
+	pv_roadlaw I = pv_roadlaw_power(64e-6, PV_N0_ISO, 2, 2);
 	double n[400], J[400];
-	size_t r = pv_roadspec_rows(&A, 0.01, 10, 301), i, has = 0, inc = 1;
+	size_t r = pv_roadlaw_rows(&A, 0.01, 10, 301), i, has = 0, inc = 1;
 	pt_ok(r == 302, "two-slope: 301 points + n0 (%zu)", r);
-	pv_roadspec_tabulate(&A, 0.01, 10, 301, n, J);
+	pv_roadlaw_tabulate(&A, 0.01, 10, 301, n, J);
 	for (i = 0; i < r; i++) {
 		has += n[i] == PV_N0_DODDS;
 		if (i)
@@ -307,11 +307,11 @@ static void test_tabulate(void)
 	}
 	pt_ok(has == 1 && inc, "n0 is a row; rows increase");
 	pt_ok(n[0] == 0.01 && n[r - 1] == 10, "rows span the band exactly");
-	pt_ok(pv_roadspec_rows(&I, 0.01, 10, 301) == 301,
+	pt_ok(pv_roadlaw_rows(&I, 0.01, 10, 301) == 301,
 	      "one slope: no extra row");
 	/* n0 on the grid: no extra row, and it is n0 exactly */
-	r = pv_roadspec_rows(&A, PV_N0_DODDS / 10, PV_N0_DODDS * 10, 21);
-	pv_roadspec_tabulate(&A, PV_N0_DODDS / 10, PV_N0_DODDS * 10, 21, n, J);
+	r = pv_roadlaw_rows(&A, PV_N0_DODDS / 10, PV_N0_DODDS * 10, 21);
+	pv_roadlaw_tabulate(&A, PV_N0_DODDS / 10, PV_N0_DODDS * 10, 21, n, J);
 	pt_ok(r == 21 && n[10] == PV_N0_DODDS, "n0 on the grid: kept once");
 }
 
@@ -325,13 +325,13 @@ static void test_fit(void)
 	pv_fit f;
 	pv_err e;
 	for (i = 0; i < sizeof par / sizeof par[0]; i++) {
-		pv_roadspec m = pv_roadspec_power(par[i][0], PV_N0_DODDS,
-						  par[i][1], par[i][2]);
+		pv_roadlaw m = pv_roadlaw_power(par[i][0], PV_N0_DODDS,
+						par[i][1], par[i][2]);
 		size_t pts = 57 + 300 * i; /* coarse and fine grids */
-		rows = pv_roadspec_rows(&m, 0.005, 12, pts);
-		pv_roadspec_tabulate(&m, 0.005, 12, pts, n, J);
-		pt_ok(pv_roadfit(n, J, rows, 0.011, 2.83, PV_FIT_TWOSLOPE, &f,
-				 &e) == PV_OK, "fit two-slope runs");
+		rows = pv_roadlaw_rows(&m, 0.005, 12, pts);
+		pv_roadlaw_tabulate(&m, 0.005, 12, pts, n, J);
+		pt_ok(pv_roadlaw_fit(n, J, rows, 0.011, 2.83, PV_FIT_TWOSLOPE, &f,
+				     &e) == PV_OK, "fit two-slope runs");
 		pt_rel(f.m.J0, par[i][0], 1e-10, "fit recovers J0");
 		pt_abs(f.m.w1, par[i][1], 1e-10, "fit recovers w1");
 		pt_abs(f.m.w2, par[i][2], 1e-10, "fit recovers w2");
@@ -342,49 +342,49 @@ static void test_fit(void)
 		      "exact law: residual and errors vanish");
 	}
 	{
-		pv_roadspec m = pv_roadspec_power(5e-6, PV_N0_DODDS, 1.7, 1.7);
-		rows = pv_roadspec_rows(&m, 0.01, 10, 200);
-		pv_roadspec_tabulate(&m, 0.01, 10, 200, n, J);
-		pt_ok(pv_roadfit(n, J, rows, 0, 1e9, PV_FIT_SINGLE, &f, &e) == 0,
+		pv_roadlaw m = pv_roadlaw_power(5e-6, PV_N0_DODDS, 1.7, 1.7);
+		rows = pv_roadlaw_rows(&m, 0.01, 10, 200);
+		pv_roadlaw_tabulate(&m, 0.01, 10, 200, n, J);
+		pt_ok(pv_roadlaw_fit(n, J, rows, 0, 1e9, PV_FIT_SINGLE, &f, &e) == 0,
 		      "single fit runs");
 		pt_rel(f.m.J0, 5e-6, 1e-10, "single: J0");
 		pt_abs(f.m.w1, 1.7, 1e-10, "single: w");
-		pt_ok(pv_roadfit(n, J, rows, 0, 1e9, PV_FIT_ISO, &f, &e) == 0,
+		pt_ok(pv_roadlaw_fit(n, J, rows, 0, 1e9, PV_FIT_ISO, &f, &e) == 0,
 		      "iso fit runs");
 		pt_abs(f.m.w1, 2, 0, "iso: w fixed at 2");
 	}
 	{
-		pv_roadspec m = pv_roadspec_power(256e-6, PV_N0_ISO, 2, 2);
-		rows = pv_roadspec_rows(&m, 0.01, 10, 100);
-		pv_roadspec_tabulate(&m, 0.01, 10, 100, n, J);
-		pv_roadfit(n, J, rows, 0.011, 2.83, PV_FIT_ISO, &f, &e);
+		pv_roadlaw m = pv_roadlaw_power(256e-6, PV_N0_ISO, 2, 2);
+		rows = pv_roadlaw_rows(&m, 0.01, 10, 100);
+		pv_roadlaw_tabulate(&m, 0.01, 10, 100, n, J);
+		pv_roadlaw_fit(n, J, rows, 0.011, 2.83, PV_FIT_ISO, &f, &e);
 		pt_rel(f.m.J0, 256e-6, 1e-12, "iso fit of a w = 2 law: Gd");
 		pt_ok(f.m.n0 == PV_N0_ISO, "iso fit: n0 = 0.1");
 	}
 	/* a linear grid (like an estimate): the band means still agree
 	 * closely with the law's */
 	{
-		pv_roadspec m = pv_roadspec_power(13e-6, PV_N0_DODDS, 2.1, 1.42);
+		pv_roadlaw m = pv_roadlaw_power(13e-6, PV_N0_DODDS, 2.1, 1.42);
 		for (i = 0; i < 1200; i++) {
 			n[i] = 0.0025 * (double)(i + 1);
-			J[i] = pv_roadspec_eval(&m, n[i]);
+			J[i] = pv_roadlaw_eval(&m, n[i]);
 		}
-		pv_roadfit(n, J, 1200, 0.011, 2.83, PV_FIT_TWOSLOPE, &f, &e);
+		pv_roadlaw_fit(n, J, 1200, 0.011, 2.83, PV_FIT_TWOSLOPE, &f, &e);
 		pt_rel(f.m.J0, 13e-6, 2e-3, "linear grid: J0 to 0.2 %");
 		pt_abs(f.m.w1, 2.1, 5e-3, "linear grid: w1");
 		pt_abs(f.m.w2, 1.42, 5e-3, "linear grid: w2");
 	}
 	/* errors */
-	pt_ok(pv_roadfit(n, J, 1200, 0.2, 1, PV_FIT_TWOSLOPE, &f, &e) == PV_EARG,
+	pt_ok(pv_roadlaw_fit(n, J, 1200, 0.2, 1, PV_FIT_TWOSLOPE, &f, &e) == PV_EARG,
 	      "no bands below n0: refused");
 	pt_has(e.msg, "wholly below", "... saying why");
-	pt_ok(pv_roadfit(n, J, 1200, 0.5, 0.8, PV_FIT_SINGLE, &f, &e) == PV_EARG,
+	pt_ok(pv_roadlaw_fit(n, J, 1200, 0.5, 0.8, PV_FIT_SINGLE, &f, &e) == PV_EARG,
 	      "too few bands: refused");
-	pt_ok(pv_roadfit(n, J, 1200, 50, 80, PV_FIT_SINGLE, &f, &e) == PV_EARG,
+	pt_ok(pv_roadlaw_fit(n, J, 1200, 50, 80, PV_FIT_SINGLE, &f, &e) == PV_EARG,
 	      "range outside the spectrum: refused");
 	for (i = 0; i < 1200; i++)
 		J[i] = 0;
-	pt_ok(pv_roadfit(n, J, 1200, 0.011, 2.83, PV_FIT_SINGLE, &f, &e) ==
+	pt_ok(pv_roadlaw_fit(n, J, 1200, 0.011, 2.83, PV_FIT_SINGLE, &f, &e) ==
 		      PV_EARG, "zero spectrum: refused");
 	pt_has(e.msg, "<= 0", "... saying why");
 }

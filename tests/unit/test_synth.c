@@ -64,8 +64,8 @@ static void test_isocoh(void)
 	size_t i, j;
 	pv_err e;
 	for (j = 0; j < 4; j++) {
-		pv_roadspec m = pv_roadspec_power(1e-5, PV_N0_DODDS, ws[j], ws[j]);
-		pv_roadspec_tabulate(&m, 0.01, 10, 301, n, J);
+		pv_roadlaw m = pv_roadlaw_power(1e-5, PV_N0_DODDS, ws[j], ws[j]);
+		pv_roadlaw_tabulate(&m, 0.01, 10, 301, n, J);
 		for (i = 0; i < 5; i++)
 			q[i] = xs[i] / (2 * PI * d);
 		pt_ok(pv_isocoh(n, J, 301, d, q, 5, g, &e) == PV_OK,
@@ -216,11 +216,11 @@ static void welch_free(welch *W)
 }
 
 /* one or two tracks synthesised from the two-slope law m over [lo, hi] */
-static double *make(const pv_roadspec *m, double lo, double hi, size_t N,
+static double *make(const pv_roadlaw *m, double lo, double hi, size_t N,
 		    double dx, unsigned long seed, int random_amp,
 		    double *ms)
 {
-	size_t rows = pv_roadspec_rows(m, lo, hi, 400);
+	size_t rows = pv_roadlaw_rows(m, lo, hi, 400);
 	double *n = malloc(rows * sizeof *n), *J = malloc(rows * sizeof *J);
 	double *G = malloc((N / 2 + 1) * sizeof *G), *z = malloc(N * sizeof *z);
 	double complex *work = pv_fft_alloc_complex(N / 2 + 1);
@@ -228,7 +228,7 @@ static double *make(const pv_roadspec *m, double lo, double hi, size_t N,
 	pv_rng *r = pv_rng_new(seed);
 	pv_err e;
 	size_t k;
-	pv_roadspec_tabulate(m, lo, hi, 400, n, J);
+	pv_roadlaw_tabulate(m, lo, hi, 400, n, J);
 	pv_synth_lines(n, J, rows, N, dx, G);
 	pv_synth_fft(N, dx, G, random_amp, r, work, zbuf, z, &e);
 	*ms = 0;
@@ -245,7 +245,7 @@ static double *make(const pv_roadspec *m, double lo, double hi, size_t N,
 
 static void test_variance_and_seed(void)
 {
-	pv_roadspec A = pv_roadspec_power(13e-6, PV_N0_DODDS, 2.1, 1.42);
+	pv_roadlaw A = pv_roadlaw_power(13e-6, PV_N0_DODDS, 2.1, 1.42);
 	size_t N = 1 << 16, i;
 	double ms, ms2, s = 0, dx = 0.05;
 	double *z = make(&A, 0.01, 10, N, dx, 3, 0, &ms);
@@ -257,7 +257,7 @@ static void test_variance_and_seed(void)
 	       "FFT record mean square = sum G dn (tech-refs 7c)");
 	pt_ok(memcmp(z, z2, N * sizeof *z) == 0, "same seed, same bytes");
 	pt_ok(memcmp(z, z3, N * sizeof *z) != 0, "another seed, other bytes");
-	pt_rel(ms, pv_roadspec_integral(&A, 0.01, 10), 2e-2,
+	pt_rel(ms, pv_roadlaw_integral(&A, 0.01, 10), 2e-2,
 	       "sum G dn = the band's integral (edge cells aside)");
 	free(z);
 	free(z2);
@@ -271,14 +271,14 @@ static void test_variance_and_seed(void)
 }
 
 /* fraction of bins k in [k1, k2) whose chi-square band holds the target */
-static double coverage(const welch *W, const pv_roadspec *m, double dx,
+static double coverage(const welch *W, const pv_roadlaw *m, double dx,
 		       size_t k1, size_t k2)
 {
 	double lo = W->nu / gsl_cdf_chisq_Pinv(0.975, W->nu);
 	double hi = W->nu / gsl_cdf_chisq_Pinv(0.025, W->nu);
 	size_t k, in = 0;
 	for (k = k1; k < k2; k++) {
-		double t = pv_roadspec_eval(m, (double)k / ((double)W->M * dx));
+		double t = pv_roadlaw_eval(m, (double)k / ((double)W->M * dx));
 		in += W->P[k] * lo <= t && t <= W->P[k] * hi;
 	}
 	return (double)in / (double)(k2 - k1);
@@ -291,7 +291,7 @@ static void test_chisq_band(void)
 	double dx = 0.05;
 	for (r = 0; r < 3; r++) {
 		const pv_route_row *q = &pv_tab6_routes[r];
-		pv_roadspec m = pv_roadspec_power(q->J0, PV_N0_DODDS, q->w1, q->w2);
+		pv_roadlaw m = pv_roadlaw_power(q->J0, PV_N0_DODDS, q->w1, q->w2);
 		int amp;
 		for (amp = 0; amp < 2; amp++) {
 			double ms, *z = make(&m, 0.001, 10, N, dx, 10 + r, amp, &ms);
@@ -314,7 +314,7 @@ static void test_chisq_band(void)
 /* two tracks by eq 5.3.1-5.3.3 with the isotropic g; g recovered */
 static void test_two_track(void)
 {
-	pv_roadspec m = pv_roadspec_power(28.4e-6, PV_N0_DODDS, 3.3, 1.48);
+	pv_roadlaw m = pv_roadlaw_power(28.4e-6, PV_N0_DODDS, 3.3, 1.48);
 	size_t N = 1 << 18, M = 1 << 12, half = N / 2, k, rows, ok = 0, tot = 0;
 	double dx = 0.05, d = 1.2, dn = 1 / ((double)N * dx), *n, *J, *G, *Gm,
 	       *Gs, *x, *g, *u, *v, *zbuf, s0 = 0, s1 = 0, ms = 0;
@@ -322,10 +322,10 @@ static void test_two_track(void)
 	pv_rng *r = pv_rng_new(99);
 	welch W;
 	pv_err e;
-	rows = pv_roadspec_rows(&m, 0.001, 10, 400);
+	rows = pv_roadlaw_rows(&m, 0.001, 10, 400);
 	n = malloc(rows * sizeof *n);
 	J = malloc(rows * sizeof *J);
-	pv_roadspec_tabulate(&m, 0.001, 10, 400, n, J);
+	pv_roadlaw_tabulate(&m, 0.001, 10, 400, n, J);
 	G = malloc((half + 1) * sizeof *G);
 	Gm = malloc((half + 1) * sizeof *G);
 	Gs = malloc((half + 1) * sizeof *G);
@@ -404,7 +404,7 @@ static void test_two_track(void)
 }
 
 /* fit of a Welch estimate of a synthesised profile */
-static int fit_synth(const pv_roadspec *m, unsigned long seed, pv_fit *f)
+static int fit_synth(const pv_roadlaw *m, unsigned long seed, pv_fit *f)
 {
 	size_t N = 1 << 20, M = 1 << 15, k, nb;
 	double dx = 0.05, ms, *z = make(m, 0.002, 10, N, dx, seed, 0, &ms);
@@ -420,7 +420,7 @@ static int fit_synth(const pv_roadspec *m, unsigned long seed, pv_fit *f)
 		n[k - 1] = (double)k / ((double)M * dx);
 		J[k - 1] = W.P[k];
 	}
-	rc = pv_roadfit(n, J, nb, 0.011, 2.83, PV_FIT_TWOSLOPE, f, &e);
+	rc = pv_roadlaw_fit(n, J, nb, 0.011, 2.83, PV_FIT_TWOSLOPE, f, &e);
 	welch_free(&W);
 	free(z);
 	free(n);
@@ -434,7 +434,7 @@ static void test_fit_routes(void)
 	size_t r;
 	for (r = 0; r < 3; r++) {
 		const pv_route_row *q = &pv_tab6_routes[r];
-		pv_roadspec m = pv_roadspec_power(q->J0, PV_N0_DODDS, q->w1, q->w2);
+		pv_roadlaw m = pv_roadlaw_power(q->J0, PV_N0_DODDS, q->w1, q->w2);
 		pv_fit f;
 		double Gd;
 		int k;
@@ -443,7 +443,7 @@ static void test_fit_routes(void)
 		printf("# route %s: J0 %.4g (+- %.2g %%) w1 %.4f +- %.4f w2 "
 		       "%.4f +- %.4f Gd %.4g cm3 (+- %.2g %%)\n",
 		       q->name, f.m.J0 * 1e6, 100 * f.se_lnJ0, f.m.w1, f.se_w1,
-		       f.m.w2, f.se_w2, pv_roadspec_eval(&f.m, 0.1) * 1e6,
+		       f.m.w2, f.se_w2, pv_roadlaw_eval(&f.m, 0.1) * 1e6,
 		       100 * f.se_lnGd);
 		pt_ok(fabs(log(f.m.J0 / q->J0)) <= 3 * f.se_lnJ0,
 		      "route %s: J0 %.4g within 3 se of %.4g", q->name,
@@ -454,7 +454,7 @@ static void test_fit_routes(void)
 		pt_ok(fabs(f.m.w2 - q->w2) <= 3 * f.se_w2,
 		      "route %s: w2 %.4f within 3 se (%.4f) of %.2f", q->name,
 		      f.m.w2, f.se_w2, q->w2);
-		Gd = pv_roadspec_eval(&f.m, PV_N0_ISO);
+		Gd = pv_roadlaw_eval(&f.m, PV_N0_ISO);
 		k = pv_iso_class(Gd);
 		pt_str(k < 0 ? "none" : pv_iso8608[k].name, want_iso[r],
 		       "ISO 8608 class of the synthesised route (issue: B, C, D)");
@@ -465,13 +465,13 @@ static void test_fit_iso_means(void)
 {
 	int k;
 	for (k = 0; pv_iso8608[k].name; k++) {
-		pv_roadspec m = pv_roadspec_power(pv_iso8608[k].mean, PV_N0_ISO,
-						  2, 2);
+		pv_roadlaw m = pv_roadlaw_power(pv_iso8608[k].mean, PV_N0_ISO,
+						2, 2);
 		pv_fit f;
 		int c;
 		pt_ok(fit_synth(&m, 200 + (unsigned long)k, &f) == PV_OK,
 		      "class %s: fit runs", pv_iso8608[k].name);
-		c = pv_iso_class(pv_roadspec_eval(&f.m, PV_N0_ISO));
+		c = pv_iso_class(pv_roadlaw_eval(&f.m, PV_N0_ISO));
 		pt_str(c < 0 ? "none" : pv_iso8608[c].name, pv_iso8608[k].name,
 		       "profile synthesised at the ISO class mean gets the class");
 	}
