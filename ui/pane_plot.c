@@ -37,7 +37,8 @@ static void render(pv_wb *wb, int w, int h)
 	wb->plot_dirty = 0;
 	wb->plot_msg[0] = '\0';
 	if (wb_canvas_fit(&wb->cv, w, h) != 0) {
-		snprintf(wb->plot_msg, sizeof wb->plot_msg, "out of memory");
+		snprintf(wb->plot_msg, sizeof wb->plot_msg, "%s",
+			 pv_status_text(PV_ENOMEM));
 		return;
 	}
 	pv_err_clear(&e);

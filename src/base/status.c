@@ -30,6 +30,11 @@ void pv_err_clear(pv_err *e)
 	e->width = 0;
 }
 
+pv_status pv_err_nomem(pv_err *e)
+{
+	return pv_err_set(e, PV_ENOMEM, "%s", pv_status_text(PV_ENOMEM));
+}
+
 pv_status pv_err_vset(pv_err *e, pv_status code, const char *fmt, va_list ap)
 {
 	if (!e)

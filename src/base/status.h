@@ -56,6 +56,10 @@ pv_status pv_err_set(pv_err *e, pv_status code, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 pv_status pv_err_vset(pv_err *e, pv_status code, const char *fmt, va_list ap);
 
+/* The one out-of-memory error: PV_ENOMEM, "out of memory".  Returns
+ * PV_ENOMEM, for `return pv_err_nomem(e)`. */
+pv_status pv_err_nomem(pv_err *e);
+
 /* Record the column (1-based) and width of the offending word. */
 void pv_err_at(pv_err *e, int col, int width);
 

@@ -62,7 +62,7 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 		r->cap = 256;
 		r->s = malloc(r->cap);
 		if (!r->s)
-			return fail(r, e, "out of memory");
+			return fail(r, e, "%s", pv_status_text(PV_ENOMEM));
 	}
 	c = getc_unlocked(r->f);
 	if (c == EOF) {
@@ -83,7 +83,7 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 					    PV_MAX_LINE);
 			s = realloc(r->s, r->cap * 2);
 			if (!s)
-				return fail(r, e, "out of memory");
+				return fail(r, e, "%s", pv_status_text(PV_ENOMEM));
 			r->s = s;
 			r->cap *= 2;
 		}
@@ -108,7 +108,7 @@ pv_status pv_file_write(const char *path, const char *data, size_t n,
 	struct stat st;
 
 	if (!tmp)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
 		free(tmp);
 		return pv_err_set(e, PV_EIO, "cannot write '%s': it is a "

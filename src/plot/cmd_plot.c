@@ -150,7 +150,7 @@ static pv_status write_text(pv_ctx *c, const pv_objplot *op, const char *path,
 	pv_buf b;
 	pv_status rc;
 	if (!cv)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	rc = pv_plot_render(&op->p, cv, e);
 	if (rc == PV_OK) {
 		pv_buf_init(&b);

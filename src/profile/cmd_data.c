@@ -44,7 +44,7 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return rc;
 	}
 	if (pv_profile_finish(*made, w->text) != 0)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 

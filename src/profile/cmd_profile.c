@@ -16,7 +16,7 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	double dx = pv_profile_dx(p);
 
 	if (!o)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	*made = o;
 	for (t = 0; t < nt; t++) {
 		const pv_col *tr = pv_profile_track(p, t);
@@ -49,7 +49,7 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	}
 	if (bad || pv_obj_describe(o, "statistics of %s (%d track%s)",
 				   s->args[0].text, nt, nt == 1 ? "" : "s"))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 

@@ -157,7 +157,7 @@ static pv_status read_header(pv_lines *rd, const char *path, erdhead *h,
 			snprintf(v, sizeof v, "%s", val);
 			trim(v);
 			if (pv_obj_add_meta(meta, key, v) != 0)
-				return pv_err_set(e, PV_ENOMEM, "out of memory");
+				return pv_err_nomem(e);
 		}
 	}
 	if (r < 0)
@@ -306,7 +306,7 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 	long i;
 
 	if (!meta)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	rc = pv_file_open(path, &fp, e);
 	if (rc != PV_OK) {
 		pv_obj_free(meta);
@@ -347,7 +347,7 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 					  (size_t)h.ns, &oo, lines, &p, e);
 	for (i = 0; rc == PV_OK && i < meta->nmeta; i++)
 		if (pv_obj_add_meta(p, meta->meta[i].key, meta->meta[i].value))
-			rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+			rc = pv_err_nomem(e);
 	for (i = 0; i < ERD_MAXCH; i++)
 		free(cols[i]);
 	free(lines);

@@ -58,7 +58,7 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f, pv_obj **made,
 				      (size_t)ceil(100 * log10(f->n2 / f->n1)) + 1);
 	int bad;
 	if (!o)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	*made = o;
 	bad = pv_roadlaw_fields(o, &f->m, f->model != PV_FIT_TWOSLOPE, f->n1,
 				f->n2);
@@ -81,7 +81,7 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f, pv_obj **made,
 				   names[f->model], s->args[0].text, f->n1,
 				   f->n2, f->nbands, J0 / CM3, f->m.w1, f->m.w2,
 				   Gd / CM3, c5 ? c5 : "none", iso_name(Gd)))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 

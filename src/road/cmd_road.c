@@ -391,20 +391,20 @@ static pv_status cmd_road(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return e->code;
 	o = pv_roadlaw_object(&r.m, n1, n2, (size_t)points);
 	if (!o)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	*made = o;
 	if (pv_roadlaw_fields(o, &r.m, r.single, n1, n2) ||
 	    pv_obj_set_field_str(o, "model", r.model) ||
 	    pv_obj_set_field_str(o, "source", r.source) ||
 	    pv_obj_set_field_str(o, "method", "analytic") ||
 	    (r.phi0 > 0 && pv_obj_set_field(o, "phi0", r.phi0, "m3/rad")))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	if (pv_obj_describe(o,
 			    "road spectrum %s (%s), J(n0)=%.4g cm3, %g-%g c/m, "
 			    "%zu rows",
 			    r.model, r.source, pv_roadlaw_eval(&r.m, PV_N0_DODDS) / CM3,
 			    n1, n2, o->nrows))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 

@@ -209,7 +209,7 @@ static pv_status split_lines(const synth_req *q, const double *G,
 	pv_status rc;
 	x = malloc(3 * (half + 1) * sizeof *x);
 	if (!x)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	Jx = x + half + 1;
 	g = Jx + half + 1;
 	/* g at each line's frequency (held inside S's rows for the edge
@@ -250,7 +250,7 @@ static pv_status run_fft(const synth_req *q, pv_rng *r, double *z0,
 	double *zbuf = pv_fft_alloc_real(q->N);
 	pv_status rc = PV_OK;
 	if (!G || !work || !zbuf) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto out;
 	}
 	if (pv_synth_lines(q->n, q->J, q->rows, q->N, q->dx, G) == 0) {
@@ -302,7 +302,7 @@ static pv_status run_shino(const synth_req *q, pv_rng *r, double *z0,
 	if (q->tracks == 1) {
 		w0 = pv_shino_new(q->n, q->J, q->rows, q->n[0], hi);
 		if (!w0)
-			return pv_err_set(e, PV_ENOMEM, "out of memory");
+			return pv_err_nomem(e);
 		*ms = pv_shino_ms(w0);
 		rc = pv_synth_shinozuka(w0, (size_t)q->terms, q->N, q->dx, r,
 					z0, e);
@@ -311,7 +311,7 @@ static pv_status run_shino(const synth_req *q, pv_rng *r, double *z0,
 	}
 	Jm = malloc(3 * q->rows * sizeof *Jm);
 	if (!Jm)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	g = Jm + 2 * q->rows;
 	rc = coherency_at(q, q->n, q->J, q->rows, g, e);
 	for (i = 0; i < q->rows; i++) {
@@ -322,7 +322,7 @@ static pv_status run_shino(const synth_req *q, pv_rng *r, double *z0,
 		w0 = pv_shino_new(q->n, Jm, q->rows, q->n[0], hi);
 		w1 = pv_shino_new(q->n, Jm + q->rows, q->rows, q->n[0], hi);
 		if (!w0 || !w1)
-			rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+			rc = pv_err_nomem(e);
 	}
 	if (rc == PV_OK) {
 		*ms = pv_shino_ms(w0) + pv_shino_ms(w1);
@@ -371,7 +371,7 @@ pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (!p || !r) {
 		pv_obj_free(p);
 		pv_rng_free(r);
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	}
 	*made = p;
 	/* tracks: right then left in the columns' order left, right */
@@ -405,5 +405,5 @@ pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	}
 	bad |= pv_obj_set_field_str(p, "method",
 				    pv_kw_synth_method[q.method].name);
-	return bad ? pv_err_set(e, PV_ENOMEM, "out of memory") : PV_OK;
+	return bad ? pv_err_nomem(e) : PV_OK;
 }

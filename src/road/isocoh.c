@@ -169,7 +169,7 @@ pv_status pv_isocoh(const double *n, const double *J, size_t rows, double d,
 	W.wend = wend;
 	W.w = gsl_integration_workspace_alloc(LIMIT);
 	if (!W.w)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	for (i = 0; i < nqn; i++) {
 		double w;
 		W.q = nq[i];
@@ -195,7 +195,7 @@ pv_status pv_isocoh_many(const double *n, const double *J, size_t rows,
 	ng = (size_t)ceil(50 * log10(hi / lo)) + 2;
 	gn = malloc(2 * ng * sizeof *gn);
 	if (!gn)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	gg = gn + ng;
 	for (k = 0; k < ng; k++)
 		gn[k] = k + 1 == ng ? hi

@@ -164,7 +164,7 @@ static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		if (!last_header || strcmp(last_header, head.s) != 0) {
 			char *h = strdup(head.s);
 			if (!h) {
-				rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+				rc = pv_err_nomem(e);
 				goto done;
 			}
 			free(last_header);

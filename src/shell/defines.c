@@ -65,7 +65,7 @@ pv_status pv_defs_add(pv_defs *d, const char *assign, pv_err *e)
 	if (!name || !value) {
 		free(name);
 		free(value);
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	}
 	memcpy(name, assign, n);
 	name[n] = '\0';

@@ -109,7 +109,7 @@ pv_status pv_journal_open(pv_journal **jp, const char *dir, const char *cwd,
 	int k;
 	*jp = NULL;
 	if (!j)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	gmtime_r(&now, &tm);
 	strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
 	for (k = 1; k < 100 && !j->f; k++) {

@@ -53,7 +53,7 @@ static pv_status acf_pair(const pv_obj *p, size_t m, pv_obj *o, pv_err *e)
 	pv_status rc;
 	if (!mr || !rho || !l || !r || !w) {
 		pv_correl_free(w);
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	}
 	rc = pv_correl_auto(w, L->v, n, pv_mean(L->v, n), m, l, e);
 	if (rc == PV_OK)
@@ -82,7 +82,7 @@ pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		return e->code;
 	o = *made = corr_object(m + 1, 0, dx);
 	if (!o)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	if (sel == PV_TRACK_ALL && pv_obj_col(p, "left") &&
 	    pv_obj_col(p, "right"))
 		rc = acf_pair(p, m, o, e);
@@ -91,7 +91,7 @@ pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		R = pv_obj_add_col(o, "R", unit[0] == 'm' ? "m2" : "rad2");
 		rho = pv_obj_add_col(o, "rho", "");
 		if (!R || !rho)
-			rc = pvc_nomem(e);
+			rc = pv_err_nomem(e);
 		else
 			rc = pv_correl_auto(NULL, z, p->nrows,
 					    pv_mean(z, p->nrows), m, R, e);
@@ -106,7 +106,7 @@ pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 			      unit[0] == 'm' ? "m2" : "rad2") ||
 	     pv_obj_describe(o, "autocorrelation (A2.6) of %s, %s, lags 0 to "
 			     "%g m", s->args[0].text, name, (double)m * dx)))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 	return rc;
 }
 
@@ -130,7 +130,7 @@ pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	A = malloc(2 * (m + 1) * sizeof *A);
 	if (!rho || !A) {
 		free(A);
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	}
 	/* x = right, y = left: R_RL(xi) = <z_R(x) z_L(x + xi)> (eq 2.5.8) */
 	rc = pv_correl_pair(NULL, R->v, L->v, n, pv_mean(R->v, n),
@@ -156,6 +156,6 @@ pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	    pv_obj_describe(o, "cross-correlation R_RL (A2.6, eq 2.5.8) of %s, "
 			    "lags -%g to %g m, evenness %.3g", s->args[0].text,
 			    (double)m * dx, (double)m * dx, odd))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	return PV_OK;
 }

@@ -55,7 +55,7 @@ static pv_status design_ma(const pv_stmt *s, double dx, design *d,
 	}
 	d->b = malloc((d->k + 1) * sizeof *d->b);
 	if (!d->b)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	pv_ma_design(d->k, d->b);
 	d->maxdev = pv_ma_maxdev(d->k);
 	return PV_OK;
@@ -101,7 +101,7 @@ static pv_status design_martin(const pv_stmt *s, double dx, design *d,
 	d->k = gh ? (size_t)half : pv_martin_half_rule(d->fc, d->ft, dx);
 	d->b = malloc((d->k + 1) * sizeof *d->b);
 	if (!d->b)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	if (pv_martin_design(d->fc, d->ft, dx, d->k, d->b, &d->rawsum, e) ||
 	    pv_martin_maxdev(d->b, d->k, dx, d->fc, d->ft, &d->maxdev, e))
 		return e->code;
@@ -178,12 +178,12 @@ static pv_status detrend_simple(const pv_obj *p, int method, pv_obj **made,
 				  "samples, the profile has %zu", p->nrows);
 	q = new_like(p, p->nrows, pv_profile_x0(p));
 	if (!q)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	*made = q;
 	for (t = 0; t < nt; t++)
 		if (detrend_track(q, t, pv_profile_track(p, t)->v, p->nrows,
 				  method, pv_profile_dx(p)))
-			return pvc_nomem(e);
+			return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -205,7 +205,7 @@ static pv_status detrend_fir(const pv_stmt *s, const pv_obj *p,
 						       : "");
 	q = new_like(p, nout, pv_profile_x0(p) + (double)lost * dx);
 	if (!q)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	*made = q;
 	for (t = 0; t < nt; t++)
 		if (pv_highpass(d->b, d->k, pv_profile_track(p, t)->v,
@@ -214,7 +214,7 @@ static pv_status detrend_fir(const pv_stmt *s, const pv_obj *p,
 	if (pv_obj_set_field(q, "lost_start", (double)lost, "") ||
 	    pv_obj_set_field(q, "lost_end", (double)lost, "") ||
 	    design_fields(q, d, dx))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -254,7 +254,7 @@ pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	if (method <= M_LINEAR &&
 	    (pv_obj_set_field(q, "lost_start", 0, "") ||
 	     pv_obj_set_field(q, "lost_end", 0, "")))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	if (pv_obj_set_field_str(q, "method",
 				 pv_kw_detrend_methods[method].name) ||
 	    pv_obj_set_field_str(q, "ends", method <= M_LINEAR ? "none"
@@ -270,7 +270,7 @@ pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 			    method <= M_LINEAR ? ""
 			    : ends == PV_ENDS_DROP ? " (ends dropped)"
 						   : " (ends reflected)"))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -299,7 +299,7 @@ static pv_status filter_table(const design *d, double dx, double a,
 	double *n, *g, *am, *id, *th = NULL;
 	size_t i;
 	if (!o)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	*made = o;
 	n = pv_obj_add_col(o, "n", "c/m");
 	g = pv_obj_add_col(o, "gain", "");
@@ -308,7 +308,7 @@ static pv_status filter_table(const design *d, double dx, double a,
 	if (d->method == M_AVERAGE)
 		th = pv_obj_add_col(o, "thesis", "");
 	if (!n || !g || !am || !id || (d->method == M_AVERAGE && !th))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	for (i = 0; i < npts; i++) {
 		double t;
 		n[i] = npts > 1 ? a + (b - a) * (double)i / (double)(npts - 1)
@@ -353,7 +353,7 @@ pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 					    pv_kw_filter_methods[method -
 							       M_AVERAGE].name,
 					    2 * d.k + 1, dx, d.maxdev)))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 	free(d.b);
 	return rc;
 }

@@ -44,7 +44,7 @@ pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	cnt = gs ? pv_obj_add_col(o, "count", "") : NULL;
 	if (!cnt) {
 		free(z);
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	}
 	rc = pv_histogram(z, p->nrows, (size_t)bins, span, cnt, den, gs, &h, e);
 	free(z);
@@ -64,7 +64,7 @@ pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    pv_obj_describe(o, "histogram of %s.%s against the Gaussian of "
 			    "the same variance: chi2 %.4g on %d dof, p %.3g",
 			    s->args[0].text, name, h.chi2, h.dof, h.p))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -110,7 +110,7 @@ pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 				     "in standard deviations");
 	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	nt = sel == PV_TRACK_ALL ? pv_profile_ntracks(p) : 1;
 	for (t = 0; t < nt; t++) {
 		const char *name = NULL, *unit = "m";
@@ -136,12 +136,12 @@ pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 			return rc;
 		len = r.length;
 		if (peak_fields(o, name, unit, &r))
-			return pvc_nomem(e);
+			return pv_err_nomem(e);
 	}
 	if (pv_obj_set_field(o, "level", lambda, "") ||
 	    pv_obj_set_field(o, "length", len, "m") ||
 	    pv_obj_describe(o, "peaks of %s above %g sigma against eq 2.8.4",
 			    s->args[0].text, lambda))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	return PV_OK;
 }

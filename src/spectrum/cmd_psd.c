@@ -173,11 +173,11 @@ static pv_status est_object(pv_kind k, const pv_specest *t,
 	double *n = o ? pv_obj_add_col(o, "n", "c/m") : NULL;
 	size_t i;
 	if (!n)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	memcpy(n, t->n, t->nrows * sizeof *n);
 	for (i = 0; names[i]; i++)
 		if (!(cols[i] = pv_obj_add_col(o, names[i], units[i])))
-			return pvc_nomem(e);
+			return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -353,7 +353,7 @@ pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 				    s->args[0].text, j.what,
 				    pv_kw_psd_methods[o.method].name, t.dof,
 				    t.bandwidth, t.nrows))
-			rc = pvc_nomem(e);
+			rc = pv_err_nomem(e);
 	}
 	pv_specest_release(&t);
 	return rc;
@@ -419,7 +419,7 @@ pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 			    "quad %.3g dB below co, %zu rows", s->args[0].text,
 			    pv_kw_psd_methods[o.method].name, t.dof, qdb,
 			    t.nrows))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 out:
 	pv_specest_release(&t);
 	return rc;
@@ -456,7 +456,7 @@ pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			    "and gamma^2, %s, dof %.3g, gamma^2 threshold %.3g",
 			    s->args[0].text, pv_kw_psd_methods[o.method].name,
 			    t.dof, thr))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 out:
 	pv_specest_release(&t);
 	return rc;

@@ -34,11 +34,6 @@ pv_status pv_arg_keyerr(const pv_stmt *s, const char *key, pv_err *e,
 	return PV_EARG;
 }
 
-pv_status pvc_nomem(pv_err *e)
-{
-	return pv_err_set(e, PV_ENOMEM, "out of memory");
-}
-
 pv_status pv_arg_width(const pv_stmt *s, double *w, pv_err *e)
 {
 	return pv_key_positive(s, "track_width", PV_Q_LENGTH, PV_TRACK_WIDTH,
@@ -107,7 +102,7 @@ pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
 		*unit = "rad";
 	out = malloc((n ? n : 1) * sizeof *out);
 	if (!out)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	if (col) {
 		*name = col->name;
 		memcpy(out, col->v, n * sizeof *out);

@@ -65,9 +65,6 @@ pv_status pv_arg_maxlag(const pv_stmt *s, size_t n, double dx, size_t *m,
 pv_status pv_arg_level(const pv_stmt *s, const pv_ctx *c, double *level,
 		       pv_err *e);
 
-/* Out-of-memory error. */
-pv_status pvc_nomem(pv_err *e);
-
 /* One series of a profile, selected by track= (PV_TRACK_*):
  * left/right/z by name, mean and slope per eq 2.5.16 (slope needs the
  * track width 2b).  A profile made by `decompose` has columns "mean" and

@@ -47,7 +47,7 @@ pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return e->code;
 	q = *made = pv_profile_new(n, pv_profile_x0(p), dx, 2, names);
 	if (!q || set_unit(&q->cols[2], "rad"))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	pv_mean_slope(R->v, L->v, n, width, pv_profile_track_mut(q, 0),
 		      pv_profile_track_mut(q, 1));
 	rc = pv_parkhilovski(R->v, L->v, n, dx, width, m, &k, e);
@@ -67,7 +67,7 @@ pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			    "= %g m) of %s, %zu samples at %g m; Parkhilovski: "
 			    "max |rho_z,psi| %.3g, R_RL evenness %.3g", width,
 			    s->args[0].text, n, dx, k.rho_max, k.evenness))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -102,7 +102,7 @@ static pv_status iso_lags(const pv_stmt *s, size_t def, size_t max,
 	j->m = (size_t)v;
 	j->R = malloc(2 * (j->m + 1) * sizeof *j->R);
 	if (!j->R)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	j->RX = j->R + j->m + 1;
 	return PV_OK;
 }
@@ -126,7 +126,7 @@ static pv_status iso_profile(const pv_stmt *s, const pv_obj *p, isojob *j,
 		nt = 1;
 	w = pv_correl_new(j->m);
 	if (!w)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	memset(j->R, 0, (j->m + 1) * sizeof *j->R);
 	for (t = 0; t < nt && rc == PV_OK; t++) {
 		const pv_col *c = pv_profile_track(p, t);
@@ -172,7 +172,7 @@ static pv_status iso_spectrum(const pv_stmt *s, const pv_obj *S, isojob *j,
 		return e->code;
 	n = malloc(2 * rows * sizeof *n);
 	if (!n)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	J = n + rows;
 	for (k = 0; k < rows; k++) {
 		n[k] = pv_col_at(cn, k);
@@ -196,7 +196,7 @@ static pv_status iso_coherency(const isojob *j, pv_obj **made, pv_err *e)
 	pv_obj *o;
 	pv_status rc;
 	if (!JD)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	JX = JD + j->m + 1;
 	rc = pv_iso_spectra(j->R, j->RX, j->m, j->dx, JD, JX, e);
 	for (r = 1; r < j->m; r++) {
@@ -209,7 +209,7 @@ static pv_status iso_coherency(const isojob *j, pv_obj **made, pv_err *e)
 	oj = og ? pv_obj_add_col(o, "J", "m3") : NULL;
 	ox = oj ? pv_obj_add_col(o, "JX", "m3") : NULL;
 	if (rc == PV_OK && !ox)
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 	for (r = 1; rc == PV_OK && r < j->m; r++) {
 		double n = (double)r / (2.0 * (double)j->m * j->dx);
 		if (n < j->nlo * (1 - 1e-12) || n > j->nhi * (1 + 1e-12))
@@ -222,7 +222,7 @@ static pv_status iso_coherency(const isojob *j, pv_obj **made, pv_err *e)
 	}
 	/* g at the lowest frequency shown, as a field (0 rows: none) */
 	if (rc == PV_OK && rows && pv_obj_set_field(o, "g_low", og[0], ""))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 	free(JD);
 	return rc;
 }
@@ -235,7 +235,7 @@ static pv_status iso_correlation(const isojob *j, pv_obj **made,
 	if (!o || pv_obj_add_xcol(o, "lag", "m", 0, j->dx) ||
 	    !(R = pv_obj_add_col(o, "R", "m2")) ||
 	    !(RX = pv_obj_add_col(o, "RX", "m2")))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	memcpy(R, j->R, (j->m + 1) * sizeof *R);
 	memcpy(RX, j->RX, (j->m + 1) * sizeof *RX);
 	return PV_OK;
@@ -279,7 +279,7 @@ pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			     out == OUT_COHERENCY ? "g = J_X/J_D (eq 2.7.20)"
 						  : "R and R_RL",
 			     j.m, j.dx)))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 	free(j.R);
 	return rc;
 }

@@ -137,7 +137,7 @@ pv_status pv_correl_auto(pv_correl *w, const double *x, size_t n,
 	pv_correl *own = NULL;
 	pv_status rc;
 	if (!w && !(w = own = pv_correl_new(m)))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	rc = check(w, n, m, e);
 	if (rc == PV_OK)
 		rc = run_auto(w, x, n, xmean, m, R, e);
@@ -206,7 +206,7 @@ pv_status pv_correl_pair(pv_correl *w, const double *x, const double *y,
 	pv_correl *own = NULL;
 	pv_status rc;
 	if (!w && !(w = own = pv_correl_new(m)))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	rc = check(w, n, m, e);
 	if (rc == PV_OK)
 		rc = run_pair(w, x, y, n, xmean, ymean, m, Rxx, Ryy, Rxy, e);

@@ -152,7 +152,7 @@ pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
 	double complex *A = pv_fft_alloc_complex(P / 2 + 1);
 	pv_status rc = PV_OK;
 	if (!a || !A) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto out;
 	}
 	memset(a, 0, P * sizeof *a);
@@ -224,7 +224,7 @@ static pv_status highpass_fft(const double *b, size_t k, const double *z,
 	double complex *U = pv_fft_alloc_complex(P / 2 + 1);
 	pv_status rc = PV_OK;
 	if (!u || !H || !U) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto out;
 	}
 	memset(u, 0, P * sizeof *u);

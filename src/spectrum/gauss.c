@@ -70,7 +70,7 @@ pv_status pv_histogram(const double *z, size_t n, size_t bins, double span,
 	h->width = 2.0 * span * s / (double)bins;
 	O = calloc(2 * bins, sizeof *O);
 	if (!O)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	E = O + bins;
 	for (i = 0; i < n; i++) {
 		double t = floor((z[i] - h->lo) / h->width);
@@ -113,7 +113,7 @@ static pv_status moment_ratio(const double *z, size_t n, double dx,
 	size_t r;
 	pv_status rc;
 	if (!P)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	rc = pv_periodogram(z, NULL, n, dx, 1, P, NULL, NULL, e);
 	for (r = 0; rc == PV_OK && r <= n / 2; r++) {
 		double f = (double)r / ((double)n * dx);

@@ -74,7 +74,7 @@ void pv_specest_release(pv_specest *s)
 
 static pv_status nomem(pv_err *e)
 {
-	return pv_err_set(e, PV_ENOMEM, "out of memory");
+	return pv_err_nomem(e);
 }
 
 static pv_status alloc_rows(pv_specest *s, size_t rows, int two, pv_err *e)

@@ -11,7 +11,7 @@
 
 static pv_status nomem(pv_err *e)
 {
-	return pv_err_set(e, PV_ENOMEM, "out of memory");
+	return pv_err_nomem(e);
 }
 
 static pv_status noplan(pv_err *e, size_t n)

@@ -80,7 +80,7 @@ pv_status pv_parkhilovski(const double *right, const double *left,
 	pv_correl *w = pv_correl_new(m);
 	pv_status rc;
 	if (!z || !R || !w) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto out;
 	}
 	rc = pv_correl_pair(w, right, left, n, pv_mean(right, n),

@@ -61,7 +61,7 @@ static pv_status measured(const pv_ctx *c, const pv_stmt *s, double **f,
 		*f = malloc(sizeof **f * *n);
 		*S = malloc(sizeof **S * *n);
 		if (!*f || !*S)
-			return pv_err_set(e, PV_ENOMEM, "out of memory");
+			return pv_err_nomem(e);
 		for (i = 0; i < *n; i++) {
 			(*f)[i] = pv_col_at(cf, i);
 			(*S)[i] = pv_col_at(cs, i);
@@ -112,7 +112,7 @@ pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		pv_resp_units(unit, ru, t2u, psd, msu, sizeof ru);
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, k);
 	if (!o || !pv_obj_add_col(o, "f", "Hz") || !pv_obj_add_col(o, "T2", t2u)) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto done;
 	}
 	for (i = 0, k = 0; i < n; i++) {
@@ -129,7 +129,7 @@ pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (pv_obj_set_field(o, "speed", v, "m/s") ||
 	    pv_obj_set_field(o, "peak", peak, t2u) ||
 	    pv_obj_set_field(o, "f_peak", fpk, "Hz")) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto done;
 	}
 	pv_obj_describe(o, "|T|^2 = v S/J from %s on %s at %g m/s (eq 4.6.3), "
@@ -199,7 +199,7 @@ pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    !(cols[3] = pv_obj_add_col(o, "Lim", "m/N")) ||
 	    (ratio && !(cols[4] = pv_obj_add_col(o, "ratio", "")))) {
 		free(f);
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	}
 	for (i = 0; i < nf; i++) {
 		double lr, li, rr, rim;

@@ -86,7 +86,7 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    !(S = pv_obj_add_col(R, "S", psd)) ||
 	    !(T2 = pv_obj_add_col(R, "T2", t2u)) ||
 	    !(Si = pv_obj_add_col(R, "Si", "m2/Hz"))) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto done;
 	}
 	memcpy(R->cols[0].v, f, sizeof *f * (size_t)nf);
@@ -103,7 +103,7 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    pv_obj_set_field_str(R, "output", o.name) ||
 	    pv_obj_set_field_str(R, "unit", o.unit) ||
 	    pv_obj_set_field_str(R, "coherency", rs.what)) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto done;
 	}
 	{
@@ -151,7 +151,7 @@ static pv_status cmd_rms(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    pv_obj_set_field(o, "rms", sqrt(ms), u) ||
 	    pv_obj_set_field(o, "f1", fmax(f1, cf->v[0]), "Hz") ||
 	    pv_obj_set_field(o, "f2", fmin(f2, cf->v[nf - 1]), "Hz"))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	pv_obj_describe(o, "rms of %s over %g-%g Hz: %.6g %s (mean square "
 			"%.6g %s)", s->args[0].text, fmax(f1, cf->v[0]),
 			fmin(f2, cf->v[nf - 1]), sqrt(ms), u, ms, mu);
@@ -203,7 +203,7 @@ static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 		snprintf(buf, sizeof buf, "%s", t);
 		*vals = malloc(sizeof **vals * (strlen(t) / 2 + 2));
 		if (!*vals)
-			return pv_err_set(e, PV_ENOMEM, "out of memory");
+			return pv_err_nomem(e);
 		*nv = 0;
 		for (tok = strtok_r(buf, ",", &save); tok;
 		     tok = strtok_r(NULL, ",", &save))
@@ -223,7 +223,7 @@ static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 		return e->code;
 	*vals = malloc(sizeof **vals * (size_t)g.n);
 	if (!*vals)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	for (i = 0; i < g.n; i++)
 		(*vals)[i] = pv_grid_at(&g, i);
 	*nv = g.n;
@@ -334,7 +334,7 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	sp.road = &rs.fn;
 	ms = malloc(sizeof *ms * (size_t)nv);
 	if (!ms) {
-		pv_err_set(e, PV_ENOMEM, "out of memory");
+		pv_err_nomem(e);
 		goto fail;
 	}
 	if (pv_sweep_run(&sp, vals, nv, ms, &mn, e) != PV_OK)
@@ -342,7 +342,7 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_resp_units(o.unit, ru, t2u, psd, msu, sizeof ru);
 	rc = sweep_table(s, &sp, vals, ms, nv, &mn, k, o.unit, msu, made);
 	if (rc != PV_OK)
-		pv_err_set(e, rc, "out of memory");
+		pv_err_nomem(e);
 	pv_arg_road_release(&rs);
 	free(f);
 	free(vals);

@@ -92,7 +92,7 @@ static pv_status isotropic(pv_arg_road *r, double d, double n_lo, double n_hi,
 	if (!n || !J) {
 		free(n);
 		free(J);
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	}
 	for (i = 0; i < rows; i++)
 		if (pv_col_at(cj, i) > 0 && pv_col_at(cn, i) > 0) {
@@ -114,7 +114,7 @@ static pv_status isotropic(pv_arg_road *r, double d, double n_lo, double n_hi,
 	r->gg = malloc(sizeof *r->gg * (size_t)r->ng);
 	x = malloc(sizeof *x * (size_t)r->ng);
 	if (!r->gn || !r->gg || !x)
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 	for (k = 0; rc == PV_OK && k < r->ng; k++) {
 		r->gn[k] = log(n_lo) + fmin(k * step, log(n_hi / n_lo));
 		x[k] = exp(r->gn[k]);

@@ -54,7 +54,7 @@ pv_status pv_arg_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e)
 	}
 	*f = malloc(sizeof **f * (size_t)g.n);
 	if (!*f)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	for (i = 0; i < g.n; i++)
 		(*f)[i] = pv_grid_at(&g, i);
 	*nf = g.n;

@@ -53,7 +53,7 @@ static pv_status cmd_vehicle(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		src = w->text;
 	}
 	*made = pv_vehobj_new(&v, src);
-	return *made ? PV_OK : pv_err_set(e, PV_ENOMEM, "out of memory");
+	return *made ? PV_OK : pv_err_nomem(e);
 }
 
 /* ---- edit V key=value... ---- */
@@ -133,7 +133,7 @@ static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return e->code;
 	o = pv_vehobj_new(&v, NULL);
 	if (!o)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	if (s->target) {
 		*made = o;
 		return PV_OK;
@@ -245,7 +245,7 @@ static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		snprintf(d.dof[i], sizeof d.dof[i], "%s (%s)", m.dof[i],
 			 m.dofdesc[i]);
 	if (modes_object(&m, &d, made) != PV_OK)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	pv_obj_describe(*made, "%d mode%s of %s, damped %.3g Hz (zeta %.3g) "
 			"to %.3g Hz", d.md.nd, d.md.nd == 1 ? "" : "s",
 			s->args[0].text, d.md.fd[0],
@@ -281,7 +281,7 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    !(mag = pv_obj_add_col(fo, "mag", ru)) ||
 	    !(ph = pv_obj_add_col(fo, "phase", "deg"))) {
 		free(f);
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	}
 	memcpy(fo->cols[0].v, f, sizeof *f * (size_t)nf);
 	for (k = 0; k < nf; k++) {
@@ -355,7 +355,7 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (!fo || !pv_obj_add_col(fo, along_v ? "v" : "f",
 				   along_v ? "m/s" : "Hz")) {
 		free(f);
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	}
 	for (i = 0; i < nc; i++) {
 		const char *nm = inputs == 4 ? (i == 0 ? "T2" : i == 1 ? "GD2" :
@@ -363,7 +363,7 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 					     : (i == 0 ? "T2" : coef_names[i - 1]);
 		if (!(cols[i] = pv_obj_add_col(fo, nm, t2u))) {
 			free(f);
-			return pv_err_set(e, PV_ENOMEM, "out of memory");
+			return pv_err_nomem(e);
 		}
 	}
 	for (k = 0; k < (int)fo->nrows; k++) {

@@ -101,7 +101,7 @@ pv_status pv_read_response(const char *path, double **f, double **S,
 					"above the previous row's", path,
 					r.line, x);
 		else if (push(f, S, n, &cap, x, y) != PV_OK)
-			rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+			rc = pv_err_nomem(e);
 		data = 1;
 	}
 	if (rc == PV_OK && got < 0) {

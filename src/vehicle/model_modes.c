@@ -62,7 +62,7 @@ static pv_status damped(const pv_model *m, pv_modes *o, pv_err *e)
 	pv_status st = PV_OK;
 
 	if (!A || !B || !alpha || !beta || !evec || !w) {
-		st = pv_err_set(e, PV_ENOMEM, "out of memory");
+		st = pv_err_nomem(e);
 		goto done;
 	}
 	for (i = 0; i < n; i++) {
@@ -125,7 +125,7 @@ static pv_status undamped(const pv_model *m, pv_modes *o, pv_err *e)
 	gsl_eigen_gensymmv_workspace *w = gsl_eigen_gensymmv_alloc(n);
 	pv_status st = PV_OK;
 	if (!K || !M || !evec || !ev || !w) {
-		st = pv_err_set(e, PV_ENOMEM, "out of memory");
+		st = pv_err_nomem(e);
 		goto done;
 	}
 	for (i = 0; i < n; i++)

@@ -237,7 +237,7 @@ pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		return pv_err_set(e, PV_EARG, "a sweep needs at least one value");
 	S = malloc(sizeof *S * (size_t)sp->nf * 7);
 	if (!S)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	for (i = 0; i < nv && rc == PV_OK; i++) {
 		int sampled = i > 0 && sp->kind != PV_SW_SPEED;
 		rc = sweep_ms(sp, values[i], S, S + sp->nf, sampled, &ms[i],

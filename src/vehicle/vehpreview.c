@@ -20,7 +20,7 @@ pv_status pv_vpreview_init(pv_vpreview *p, int nf, double f1, double f2,
 	p->T2 = malloc(sizeof *p->T2 * (size_t)nf);
 	if (!p->f || !p->T2) {
 		pv_vpreview_release(p);
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	}
 	p->nf = nf;
 	for (i = 0; i < nf; i++)

@@ -31,6 +31,11 @@ static void err_has(const char *t, pv_qkind k, pv_status want,
 
 int main(void)
 {
+	pv_err ne;
+	pt_ok(pv_err_nomem(&ne) == PV_ENOMEM && ne.code == PV_ENOMEM &&
+	      strcmp(ne.msg, "out of memory") == 0,
+	      "pv_err_nomem: PV_ENOMEM, \"out of memory\"");
+	pt_ok(pv_err_nomem(NULL) == PV_ENOMEM, "pv_err_nomem(NULL)");
 	/* every unit DESIGN.md lists */
 	pt_rel(q("48km/h", PV_Q_SPEED), 13.333333333333334, 1e-15, "48km/h");
 	pt_rel(q("30mph", PV_Q_SPEED), 13.4112, 1e-15, "30mph");
