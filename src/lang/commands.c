@@ -320,6 +320,7 @@ void pv_help_all(pv_buf *b)
 pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
 {
 	const pv_cmd *c = pv_cmd_find(name);
+	char usage[1024];
 	int i;
 	if (!c) {
 		const char *sug = pv_cmd_suggest(name);
@@ -329,7 +330,6 @@ pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
 		return pv_err_set(e, PV_ENOTFOUND, "no help for '%s' (help "
 				  "lists commands)", name);
 	}
-	char usage[512];
 	pv_cmd_usage(c, usage, sizeof usage);
 	pv_buf_printf(b, "usage: %s\n%s\n", usage, c->summary);
 	if (c->help && c->help[0]) {

@@ -361,7 +361,7 @@ static pv_status check(const pv_ctx *c, const pv_cmd *cmd, const pv_stmt *s,
 	}
 	if (s->nargs < cmd->min_args ||
 	    (cmd->max_args >= 0 && s->nargs > cmd->max_args)) {
-		char usage[512];
+		char usage[1024];
 		pv_cmd_usage(cmd, usage, sizeof usage);
 		if (cmd->min_args == cmd->max_args)
 			pv_err_set(e, PV_EARG, "'%s' takes %d argument%s, "
