@@ -12,6 +12,7 @@
 
 #include "lang/args.h"
 
+#include <limits.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -193,12 +194,20 @@ static pv_status check_value(const pv_ctx *c, const pv_stmt *s,
 			return e->code;
 		return check_bounds(k, w, v, e);
 	case PV_K_COUNT:
-		if (pv_key_long(s, w->key, 0, k->flags & PV_KEY_MIN ?
-				(long)k->min : -2147483647L,
-				k->flags & PV_KEY_MAX ? (long)k->max
-				: 2147483647L, &n, NULL, e) != PV_OK)
+		/* both bounds: the message of pv_key_long, as the handlers' */
+		if ((k->flags & PV_KEY_MIN) && (k->flags & PV_KEY_MAX))
+			return pv_key_long(s, w->key, 0, (long)k->min,
+					   (long)k->max, &n, NULL, e);
+		if (pv_key_long(s, w->key, 0, LONG_MIN, LONG_MAX, &n, NULL,
+				e) != PV_OK)
 			return e->code;
-		return check_bounds(k, w, (double)n, e);
+		if ((k->flags & PV_KEY_MIN) && n < (long)k->min)
+			return bad_value(e, w, "expected a whole number >= %.15g",
+					 k->min, 0);
+		if ((k->flags & PV_KEY_MAX) && n > (long)k->max)
+			return bad_value(e, w, "expected a whole number <= %.15g",
+					 k->max, 0);
+		return PV_OK;
 	case PV_K_WORD:
 		if (k->choices && pv_keyword_lookup(k->choices, w->key, w->text,
 						    &i, e) != PV_OK) {
