@@ -3,7 +3,8 @@
  * A pv_ctx holds the workspace, the settings, the text the running statement
  * prints, and the front end's hooks (where text and errors go).  pv_exec()
  * runs one parsed statement: it looks the command up in the table, checks
- * arity, keys and argument kinds, calls the handler, and only if that
+ * arity, keys, each key's value against its spec, argument kinds and the
+ * required keys, calls the handler, and only if that
  * succeeds stores the new object (as NAME or `ans`) and prints its summary.
  * A statement that fails changes nothing.
  */
