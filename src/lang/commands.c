@@ -1,6 +1,8 @@
 /* commands.c - the list of command groups, lookup and generated help. */
 #include "lang/commands.h"
 
+#include "lang/args.h"
+
 #include <stdio.h>
 #include <string.h>
 
@@ -36,6 +38,158 @@ const pv_cmd *pv_cmd_find(const char *name)
 			if (strcmp(c->name, name) == 0)
 				return c;
 	return NULL;
+}
+
+const pv_keyspec *pv_cmd_key(const pv_cmd *cmd, const char *key)
+{
+	const pv_keyspec *k;
+	for (k = cmd->keys; k && k->name; k++)
+		if (strcmp(k->name, key) == 0)
+			return k;
+	return NULL;
+}
+
+/* Does the synopsis spell out "key=" itself (road's model grammar)? */
+static int in_synopsis(const char *syn, const char *key)
+{
+	size_t n = strlen(key);
+	const char *p;
+	for (p = strstr(syn, key); p; p = strstr(p + 1, key))
+		if ((p == syn || strchr(" [|", p[-1])) && p[n] == '=')
+			return 1;
+	return 0;
+}
+
+/* "key=META" of one key into b. */
+static void key_usage(pv_buf *b, const pv_keyspec *k)
+{
+	pv_buf_printf(b, "%s=", k->name);
+	if (k->meta)
+		pv_buf_puts(b, k->meta);
+	else if (k->kind == PV_K_WORD && k->choices) {
+		const pv_keyword *w;
+		for (w = k->choices; w->name; w++)
+			pv_buf_printf(b, "%s%s", w == k->choices ? "" : "|",
+				      w->name);
+	}
+}
+
+void pv_cmd_usage(const pv_cmd *cmd, char *buf, size_t n)
+{
+	pv_buf b;
+	const pv_keyspec *k;
+	pv_buf_init(&b);
+	pv_buf_puts(&b, cmd->synopsis);
+	for (k = cmd->keys; k && k->name; k++) {
+		int req = (k->flags & PV_KEY_REQUIRED) != 0;
+		if (in_synopsis(cmd->synopsis, k->name))
+			continue;
+		pv_buf_puts(&b, req ? " " : " [");
+		key_usage(&b, k);
+		while (k[1].name && (k[1].flags & PV_KEY_OR)) {
+			k++;
+			pv_buf_putc(&b, '|');
+			key_usage(&b, k);
+		}
+		if (!req)
+			pv_buf_putc(&b, ']');
+	}
+	snprintf(buf, n, "%s", b.s ? b.s : "");
+	pv_buf_release(&b);
+}
+
+static const char *const kind_names[] = {
+	[PV_K_QTY] = "number", [PV_K_COUNT] = "whole number",
+	[PV_K_FRACTION] = "fraction (0.5 or 50%)", [PV_K_WORD] = "word",
+	[PV_K_OBJECT] = "object", [PV_K_FILE_IN] = "file to read",
+	[PV_K_FILE_OUT] = "file to write", [PV_K_RANGE] = "range a:b",
+	[PV_K_GRID] = "grid a:b:count", [PV_K_BOOL] = "yes or no",
+	[PV_K_OUTPUT] = "vehicle output such as body.acc or "
+			"spring(front).force",
+	[PV_K_TEXT] = "text"};
+
+/* ", > 0", ", from 1 to 2" */
+static void bounds(pv_buf *b, const pv_keyspec *k)
+{
+	int lo = (k->flags & PV_KEY_MIN) != 0, hi = (k->flags & PV_KEY_MAX) != 0;
+	if (k->kind == PV_K_GRID)
+		lo = hi = 0; /* its .max is the count, said with the kind */
+	if (k->flags & PV_KEY_POSITIVE)
+		pv_buf_puts(b, ", > 0");
+	if (lo && hi)
+		pv_buf_printf(b, ", from %.15g to %.15g", k->min, k->max);
+	else if (lo)
+		pv_buf_printf(b, ", >= %.15g", k->min);
+	else if (hi)
+		pv_buf_printf(b, ", <= %.15g", k->max);
+}
+
+static void words(pv_buf *b, const pv_keyword *w, const char *sep)
+{
+	const pv_keyword *w0 = w;
+	for (; w && w->name; w++)
+		pv_buf_printf(b, "%s%s", w == w0 ? "" : sep, w->name);
+}
+
+void pv_key_describe(const pv_keyspec *k, char *buf, size_t n)
+{
+	pv_buf b;
+	const char *si = pv_qkind_si(k->q);
+	pv_buf_init(&b);
+	switch (k->kind) {
+	case PV_K_QTY:
+		if (k->q == PV_Q_NONE)
+			pv_buf_puts(&b, "number");
+		else if (k->q == PV_Q_ANY)
+			pv_buf_puts(&b, "number with any unit");
+		else
+			pv_buf_printf(&b, "%s in %s", pv_qkind_name(k->q), si);
+		break;
+	case PV_K_RANGE:
+		if (k->q == PV_Q_NONE || k->q == PV_Q_ANY)
+			pv_buf_printf(&b, "range a:b%s", k->q == PV_Q_ANY
+				      ? " with any unit" : "");
+		else
+			pv_buf_printf(&b, "%s range a:b in %s",
+				      pv_qkind_name(k->q), si);
+		break;
+	case PV_K_GRID:
+		if (k->q == PV_Q_NONE || k->q == PV_Q_ANY)
+			pv_buf_puts(&b, "value or grid a:b:count");
+		else
+			pv_buf_printf(&b, "%s in %s or grid a:b:count",
+				      pv_qkind_name(k->q), si);
+		if (k->flags & PV_KEY_LIST)
+			pv_buf_puts(&b, " or list v1,v2,...");
+		pv_buf_printf(&b, " of at most %.15g points",
+			      (k->flags & PV_KEY_MAX) ? k->max
+			      : (double)PV_GRID_MAX);
+		break;
+	case PV_K_WORD:
+		if (k->choices) {
+			pv_buf_puts(&b, "one of ");
+			words(&b, k->choices, ", ");
+		} else if (k->meta)
+			pv_buf_printf(&b, "one of %s", k->meta);
+		else
+			pv_buf_puts(&b, "word");
+		break;
+	case PV_K_OBJECT:
+		pv_buf_printf(&b, "%s name", k->obj == PV_OBJ_ANY ? "object"
+			      : pv_kind_name(k->obj));
+		if (k->choices) {
+			pv_buf_puts(&b, " or ");
+			words(&b, k->choices, " or ");
+		}
+		if (k->flags & PV_KEY_NUMBER)
+			pv_buf_puts(&b, " or a number");
+		break;
+	default:
+		pv_buf_puts(&b, kind_names[k->kind]);
+	}
+	bounds(&b, k);
+	snprintf(buf, n, "%s", b.s ? b.s : "");
+	pv_buf_release(&b);
 }
 
 /* Edit distance, capped: command names are short. */
@@ -112,6 +266,45 @@ static void wrap(pv_buf *b, const char *text, int indent, int width)
 		pv_buf_putc(b, '\n');
 }
 
+/* One key of `help CMD`: "  dx=          length in m, > 0; required",
+ * the description wrapped under itself. */
+static void key_help(pv_buf *b, const pv_keyspec *k)
+{
+	enum { COL = 16, WIDTH = 76 };
+	char what[512], name[64];
+	const char *p;
+	int col;
+	pv_key_describe(k, what, sizeof what - 128);
+	if (k->flags & PV_KEY_REQUIRED)
+		snprintf(what + strlen(what), sizeof what - strlen(what),
+			 "; required");
+	else if (k->def)
+		snprintf(what + strlen(what), sizeof what - strlen(what),
+			 "; default %s", k->def);
+	snprintf(name, sizeof name, "%s=", k->name);
+	pv_buf_printf(b, "  %-*s", COL - 3, name);
+	col = 2 + (int)strlen(name) < COL - 1 ? COL - 1 : 2 + (int)strlen(name);
+	for (p = what; *p;) {
+		const char *w = p;
+		int len;
+		while (*p && *p != ' ')
+			p++;
+		len = (int)(p - w);
+		if (col > COL && col + 1 + len > WIDTH) {
+			pv_buf_printf(b, "\n%*s", COL, "");
+			col = COL;
+		} else {
+			pv_buf_putc(b, ' ');
+			col++;
+		}
+		pv_buf_put(b, w, (size_t)len);
+		col += len;
+		while (*p == ' ')
+			p++;
+	}
+	pv_buf_putc(b, '\n');
+}
+
 void pv_help_all(pv_buf *b)
 {
 	const pv_cmdgroup *g;
@@ -127,6 +320,7 @@ void pv_help_all(pv_buf *b)
 pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
 {
 	const pv_cmd *c = pv_cmd_find(name);
+	char usage[1024];
 	int i;
 	if (!c) {
 		const char *sug = pv_cmd_suggest(name);
@@ -136,27 +330,16 @@ pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
 		return pv_err_set(e, PV_ENOTFOUND, "no help for '%s' (help "
 				  "lists commands)", name);
 	}
-	pv_buf_printf(b, "usage: %s\n%s\n", c->usage, c->summary);
+	pv_cmd_usage(c, usage, sizeof usage);
+	pv_buf_printf(b, "usage: %s\n%s\n", usage, c->summary);
 	if (c->help && c->help[0]) {
 		pv_buf_putc(b, '\n');
 		wrap(b, c->help, 0, 76);
 	}
 	if (c->keys && c->keys[0].name) {
-		pv_buf keys;
-		pv_buf_init(&keys);
-		pv_buf_puts(&keys, "keys:");
-		for (i = 0; c->keys[i].name; i++) {
-			pv_buf_printf(&keys, " %s", c->keys[i].name);
-			if (c->keys[i].choices) {
-				char list[256];
-				pv_keyword_list(c->keys[i].choices, list,
-						sizeof list);
-				pv_buf_printf(&keys, "=(%s)", list);
-			}
-		}
-		pv_buf_putc(b, '\n');
-		wrap(b, keys.s, 0, 76);
-		pv_buf_release(&keys);
+		pv_buf_puts(b, "\nkeys:\n");
+		for (i = 0; c->keys[i].name; i++)
+			key_help(b, &c->keys[i]);
 	}
 	return PV_OK;
 }

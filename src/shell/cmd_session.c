@@ -284,7 +284,8 @@ static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static const pv_keyspec check_keys[] = {{"tol", NULL}, {NULL, NULL}};
+static const pv_keyspec check_keys[] = {
+	{"tol", PV_K_TEXT, .def = "0 (equal)", .meta = "T"}, {NULL}};
 
 const pv_cmd pv_cmds_session[] = {
 	{"help", cmd_help, 0, 1, "w", NULL, 0, "help [COMMAND]",
@@ -305,21 +306,21 @@ const pv_cmd pv_cmds_session[] = {
 	 "print each statement before its output, off)."},
 	{"show", cmd_show, 0, 1, "w", NULL, 0, "show [KEY]",
 	 "show the settings", "Prints one setting, or all of them."},
-	{"source", cmd_source, 1, 1, "w", NULL, 0, "source FILE",
+	{"source", cmd_source, 1, 1, "F", NULL, 0, "source FILE",
 	 "run the commands of a session file",
 	 "Runs FILE as if its lines were typed here. A relative FILE is looked "
 	 "for in the current directory, then beside the running script. "
 	 "Scripts may nest 16 deep. Statements of FILE that succeeded keep "
 	 "their effect when a later one fails."},
 	{"check", cmd_check, 2, 2, "ww", check_keys, 0,
-	 "check NAME.FIELD VALUE [tol=T]",
+	 "check NAME.FIELD VALUE",
 	 "fail the script unless a field has the expected value",
 	 "Compares the field with VALUE: it passes when |field - VALUE| <= T, "
 	 "with T absolute (in the field's unit) or relative when written with "
 	 "% (tol=1%). Without tol= the values must be equal. VALUE may carry "
 	 "a unit of the field's kind. A text field (a class letter) is "
 	 "compared as text."},
-	{"quit", cmd_quit, 0, 0, NULL, NULL, 0, "quit",
+	{"quit", cmd_quit, 0, 0, NULL, NULL, PV_CMD_NOJOURNAL, "quit",
 	 "stop reading commands", "Ends the script (or the workbench)."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };
