@@ -138,7 +138,7 @@ static pv_status ready(pv_correl **w, pv_correl **own, size_t n, size_t m,
 {
 	*own = NULL;
 	if (!*w && !(*w = *own = pv_correl_new(m)))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	return check(*w, n, m, e);
 }
 

@@ -14,11 +14,25 @@
 #define TWO_PI 6.283185307179586
 
 const pv_keyspec pv_invert_keys[] = {
-	{"road", NULL}, {"speed", NULL}, {NULL, NULL}};
+	{"road", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM,
+	 .flags = PV_KEY_REQUIRED},
+	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_REQUIRED |
+	 PV_KEY_POSITIVE},
+	{NULL}};
 const pv_keyspec pv_errorfn_keys[] = {
-	{"m", NULL}, {"kt", NULL}, {"ct", NULL}, {"k", NULL}, {"c", NULL},
-	{"kalpha", NULL}, {"kbeta", NULL}, {"f", NULL}, {"spacing", NULL},
-	{NULL, NULL}};
+	{"m", PV_K_QTY, PV_Q_MASS, .flags = PV_KEY_POSITIVE,
+	 .def = "V's mu1"},
+	{"kt", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE,
+	 .def = "V's kt1"},
+	{"ct", PV_K_QTY, PV_Q_DAMP, .flags = PV_KEY_MIN, .min = 0,
+	 .def = "V's ct1"},
+	{"k", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE,
+	 .def = "V's k1"},
+	{"c", PV_K_QTY, PV_Q_DAMP, .flags = PV_KEY_MIN, .min = 0,
+	 .def = "V's c1"},
+	{"kalpha", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE},
+	{"kbeta", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE},
+	PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
 
 /* f and S of an object (columns f and S, else its first two) or a file */
 static pv_status measured(const pv_ctx *c, const pv_stmt *s, double **f,
@@ -47,7 +61,7 @@ static pv_status measured(const pv_ctx *c, const pv_stmt *s, double **f,
 		*f = malloc(sizeof **f * *n);
 		*S = malloc(sizeof **S * *n);
 		if (!*f || !*S)
-			return pv_err_set(e, PV_ENOMEM, "out of memory");
+			return pv_err_nomem(e);
 		for (i = 0; i < *n; i++) {
 			(*f)[i] = pv_col_at(cf, i);
 			(*S)[i] = pv_col_at(cs, i);
@@ -64,8 +78,8 @@ static pv_status measured(const pv_ctx *c, const pv_stmt *s, double **f,
 	return PV_OK;
 }
 
-pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			pv_err *e)
+pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		     pv_err *e)
 {
 	const pv_obj *road;
 	double *f = NULL, *S = NULL, v, peak = -1, fpk = 0;
@@ -73,12 +87,8 @@ pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	char unit[32], t2u[48] = "", ru[48], psd[48], msu[48];
 	pv_obj *o;
 	pv_status rc = PV_OK;
-	if (pv_cv_keyobj(c, s, "road", PV_OBJ_SPECTRUM, &road, e))
+	if (pv_arg_keyobj(c, s, "road", PV_OBJ_SPECTRUM, &road, e))
 		return e->code;
-	if (!pv_key_has(s, "speed")) {
-		pv_err_set(e, PV_EARG, "invert needs speed=");
-		return pv_cv_at_key(s, "speed", e);
-	}
 	if ((rc = pv_key_positive(s, "speed", PV_Q_SPEED, 0, &v, NULL, e)) ||
 	    (rc = measured(c, s, &f, &S, &n, unit, sizeof unit, e)))
 		goto done;
@@ -102,7 +112,7 @@ pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		pv_resp_units(unit, ru, t2u, psd, msu, sizeof ru);
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, k);
 	if (!o || !pv_obj_add_col(o, "f", "Hz") || !pv_obj_add_col(o, "T2", t2u)) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto done;
 	}
 	for (i = 0, k = 0; i < n; i++) {
@@ -119,7 +129,7 @@ pv_status pv_cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (pv_obj_set_field(o, "speed", v, "m/s") ||
 	    pv_obj_set_field(o, "peak", peak, t2u) ||
 	    pv_obj_set_field(o, "f_peak", fpk, "Hz")) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto done;
 	}
 	pv_obj_describe(o, "|T|^2 = v S/J from %s on %s at %g m/s (eq 4.6.3), "
@@ -148,13 +158,13 @@ static pv_status ef_param(const pv_stmt *s, const char *key, pv_qkind k,
 	if (positive ? !(*out > 0) : !(*out >= 0)) {
 		pv_err_set(e, PV_EARG, "%s=%g: expected a %s value", key, *out,
 			   positive ? "positive" : "non-negative");
-		return pv_cv_at_key(s, key, e);
+		return pv_arg_at_key(s, key, e);
 	}
 	return PV_OK;
 }
 
-pv_status pv_cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			 pv_err *e)
+pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		      pv_err *e)
 {
 	const pv_vehicle *v = NULL;
 	double m = NAN, kt = NAN, ct = 0, k = NAN, cc = 0, ka = NAN, kb = NAN;
@@ -162,7 +172,7 @@ pv_status pv_cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	int nf, i, ratio;
 	pv_obj *o;
 	if (s->nargs == 1) {
-		if (pv_cv_vehicle(c, s, 0, &v, NULL, e) != PV_OK)
+		if (pv_arg_vehicle(c, s, 0, &v, NULL, e) != PV_OK)
 			return e->code;
 		m = pv_vehicle_get(v, PV_P_MU1);
 		kt = pv_vehicle_get(v, PV_P_KT1);
@@ -180,7 +190,7 @@ pv_status pv_cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (ratio && (ef_param(s, "kalpha", PV_Q_STIFF, ka, 1, &ka, e) ||
 		      ef_param(s, "kbeta", PV_Q_STIFF, kb, 1, &kb, e)))
 		return e->code;
-	if (pv_cv_fgrid(s, &f, &nf, e) != PV_OK)
+	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
 		return e->code;
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)nf);
 	if (!o || !(cols[0] = pv_obj_add_col(o, "f", "Hz")) ||
@@ -189,7 +199,7 @@ pv_status pv_cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    !(cols[3] = pv_obj_add_col(o, "Lim", "m/N")) ||
 	    (ratio && !(cols[4] = pv_obj_add_col(o, "ratio", "")))) {
 		free(f);
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	}
 	for (i = 0; i < nf; i++) {
 		double lr, li, rr, rim;
