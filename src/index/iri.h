@@ -1,0 +1,124 @@
+/* iri.h - the International Roughness Index of a longitudinal profile
+ * (ASTM E1926; Sayers, TRR 1501, 1995; Sayers, Gillespie & Paterson, World
+ * Bank Technical Paper 46, 1986; pave tech-refs section 5).
+ *
+ * Owns: the quarter car normalised by its sprung mass (the Golden Car and
+ * any other), its exact state transition matrices for one sample step, the
+ * 250 mm moving average, the 11 m slope initialisation, the recursion and
+ * its rectified output, and the Gaussian-profile IRI of a road spectrum.
+ *
+ * The model (tech-refs 5): state z = [zs, zs', zu, zu'] in slope units
+ * (the profile's derivative, so the states are slopes and their rates),
+ * input the smoothed profile slope s held constant over a step,
+ *     z' = A z + B s,  A = [0 1 0 0; -k2 -c k2 c; 0 0 0 1;
+ *                           k2/mu c/mu -(k1+k2)/mu -c/mu],  B = k1/mu e4,
+ * and over one step dt = dx/v exactly
+ *     z <- S z + P s,   S = e^{A dt},  P = (int_0^dt e^{A t} dt) B,
+ * both from one matrix exponential of the augmented [A B; 0 0] dt (so A
+ * need not be inverted).  IRI = 1000 mean |z1 - z3| (m/km = mm/m).
+ *
+ * Smoothing (the 250 mm moving average, base b = 0.25 m): the slope of the
+ * moving average of the profile over b is exactly (y(x + b) - y(x))/b, so
+ *     s_i = (y(x_i + b) - y_i)/b,
+ * with y(x_i + b) interpolated linearly between samples when dx does not
+ * divide b (for dx = 0.25/k it is E1926's (y_{i+k} - y_i)/(k dx)).  When
+ * dx >= 0.25 m there is no smoothing (E1926): s_i = (y_{i+1} - y_i)/dx.
+ * The steps are i = 0 .. m-1, m the number of samples i with x_i + b (or
+ * x_{i+1}) inside the record.
+ *
+ * Initialisation (E1926, TP 46): z1 = z3 = (y(x_0 + 11 m) - y_0)/11 m, the
+ * slope over the first 11 m (0.5 s at 80 km/h), interpolated; z2 = z4 = 0.
+ * A record shorter than 11 m uses its whole length.  So a ramp gives 0.
+ *
+ * Units: dx, b, x in m; v in m/s; profile elevations in m; IRI in m/km.
+ * Memory: the filter is a plain value; the recursion allocates nothing.
+ */
+#ifndef PV_IRI_H
+#define PV_IRI_H
+
+#include <complex.h>
+#include <stddef.h>
+
+#include "base/status.h"
+
+#define PV_IRI_SPEED (80.0 / 3.6) /* m/s: the reference speed */
+#define PV_IRI_BASE 0.25          /* m: moving-average base length */
+#define PV_IRI_INIT 11.0          /* m: initial-slope distance */
+#define PV_IN_PER_MI_PER_M_PER_KM 63.36 /* 1 m/km = 63.36 in/mi */
+
+/* A quarter car per unit sprung mass. */
+typedef struct pv_qcar {
+	double k1;   /* tyre stiffness / sprung mass, s^-2 */
+	double k2;   /* suspension stiffness / sprung mass, s^-2 */
+	double c;    /* suspension damping / sprung mass, s^-1 */
+	double mu;   /* unsprung mass / sprung mass */
+} pv_qcar;
+
+/* The Golden Car: k1 653, k2 63.3, c 6.0, mu 0.15 (E1926). */
+extern const pv_qcar pv_golden_car;
+
+/* Parameters positive (c >= 0), with a message naming the bad one. */
+pv_status pv_qcar_check(const pv_qcar *q, pv_err *e);
+
+/* The discrete filter for one spacing and speed. */
+typedef struct pv_iri_filter {
+	double S[16];   /* transition matrix, row major */
+	double P[4];    /* input vector */
+	double dx;      /* sample spacing, m */
+	double v;       /* speed, m/s */
+	double base;    /* smoothing base used, m; 0 when dx >= 0.25 m */
+	size_t k;       /* y(x_i + base) lies between samples i+k and i+k+1 */
+	double frac;    /* ... at fraction frac of the way (0 when exact) */
+} pv_iri_filter;
+
+/* The filter of quarter car q for spacing dx > 0 and speed v > 0.
+ * base < 0 asks for E1926's rule (0.25 m when dx < 0.25 m, else none);
+ * base = 0 turns smoothing off; base > 0 sets it. */
+pv_status pv_iri_filter_init(pv_iri_filter *f, const pv_qcar *q, double dx,
+			     double v, double base, pv_err *e);
+
+/* S and P of quarter car q for one time step dt (the exact discretisation
+ * above, matrix exponential by scaling and squaring of a Taylor series). */
+void pv_qcar_discrete(const pv_qcar *q, double dt, double S[16],
+		      double P[4]);
+
+/* Number of filter steps (outputs) for a record of n samples. */
+size_t pv_iri_nsteps(const pv_iri_filter *f, size_t n);
+
+/* Run the filter over y[0 .. n-1] (or over the mean profile (y + y2)/2
+ * when y2 is not NULL: the HRI), initialised as above.  Outputs:
+ *   r      when not NULL, r[i] = z1 - z3 after step i (nsteps values),
+ *          the filtered relative slope (m/m) that `agree` correlates;
+ *   acc    when not NULL, acc[j] += |r_i| for the steps edges[j] <= i <
+ *          edges[j+1], j = 0 .. nbins-1 (edges increasing, the last at
+ *          most nsteps): the sums behind segment IRIs.
+ * Needs n >= 2.  Allocates nothing. */
+pv_status pv_iri_run(const pv_iri_filter *f, const double *y,
+		     const double *y2, size_t n, double *r,
+		     const size_t *edges, size_t nbins, double *acc,
+		     pv_err *e);
+
+/* The IRI (m/km) of the whole record: 1000 mean |r|. */
+pv_status pv_iri_of(const pv_iri_filter *f, const double *y,
+		    const double *y2, size_t n, double *iri, pv_err *e);
+
+/* H_rel(i omega) = (zs - zu)/y, the relative displacement over the
+ * profile displacement (tech-refs 5):
+ *   -k1 s^2 / ((mu s^2 + k1)(s^2 + c s + k2) + (c s + k2) s^2). */
+double complex pv_qcar_hrel(const pv_qcar *q, double omega);
+
+/* IRI (m/km) of a long sinusoid y = amp sin(2 pi x/lambda) at speed v and
+ * base b (0: no smoothing): 1000 (4 amp/lambda) |H_rel| sinc(b/lambda). */
+double pv_iri_sinusoid(const pv_qcar *q, double amp, double lambda,
+		       double v, double b);
+
+/* IRI (m/km) of a Gaussian profile with one-sided spectrum G(n) (m^3 per
+ * c/m) tabulated at rows n[0] < ... < n[rows-1] (c/m):
+ *   IRI = 1000 sqrt(2/pi) sigma / v,
+ *   sigma^2 = int (2 pi n v)^2 |H_rel(2 pi n v)|^2 sinc^2(b n) G(n) dn,
+ * G interpolated log-log between rows (linearly where a value is <= 0),
+ * each interval split into 32 Simpson panels; 0 outside the rows. */
+double pv_iri_spectral(const pv_qcar *q, double v, double b,
+		       const double *n, const double *G, size_t rows);
+
+#endif
