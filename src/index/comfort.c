@@ -1,0 +1,240 @@
+/* comfort.c - ISO 2631-1 weightings, their digital filters and the clause
+ * 6 evaluation (comfort.h). */
+#include "index/comfort.h"
+
+#include <math.h>
+#include <string.h>
+
+#define PI 3.141592653589793
+
+/* Table A.2 (ISO 2631-1:1997; tech-refs section 6).  f3 = INFINITY: no
+ * zero in Ht; f5 = 0: no upward step. */
+typedef struct {
+	double f1, f2, f3, f4, q4, f5, q5, f6, q6;
+} wparams;
+
+static const wparams params[PV_W_COUNT] = {
+	[PV_W_K] = {0.4, 100, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91},
+	[PV_W_D] = {0.4, 100, 2.0, 2.0, 0.63, 0, 0, 0, 0},
+	[PV_W_F] = {0.08, 0.63, INFINITY, 0.25, 0.86, 0.0625, 0.80, 0.10, 0.80},
+	[PV_W_E] = {0.4, 100, 1.0, 1.0, 0.63, 0, 0, 0, 0},
+};
+
+static const char *const names[PV_W_COUNT] = {"wk", "wd", "wf", "we"};
+
+const char *pv_weighting_name(pv_wtype w)
+{
+	return (unsigned)w < PV_W_COUNT ? names[w] : "?";
+}
+
+/* One analogue section (B0 s^2 + B1 s + B2)/(A0 s^2 + A1 s + A2) and the
+ * frequency (rad/s) its bilinear transform is pre-warped at. */
+typedef struct {
+	double B[3], A[3], wp;
+} section;
+
+static int sections(pv_wtype w, section *s)
+{
+	const wparams *p = &params[w];
+	double w1 = 2 * PI * p->f1, w2 = 2 * PI * p->f2, w3 = 2 * PI * p->f3,
+	       w4 = 2 * PI * p->f4, q1 = 1 / sqrt(2.0);
+	int k = 0;
+	s[k++] = (section){{1, 0, 0}, {1, w1 / q1, w1 * w1}, w1};
+	s[k++] = (section){{0, 0, w2 * w2}, {1, w2 / q1, w2 * w2}, w2};
+	s[k++] = (section){{0, isinf(p->f3) ? 0 : 1 / w3, 1},
+			   {1 / (w4 * w4), 1 / (p->q4 * w4), 1}, w4};
+	if (p->f5 > 0) {
+		double w5 = 2 * PI * p->f5, w6 = 2 * PI * p->f6;
+		s[k++] = (section){{1, w5 / p->q5, w5 * w5},
+				   {1, w6 / p->q6, w6 * w6}, sqrt(w5 * w6)};
+	}
+	return k;
+}
+
+static double complex sec_h(const section *s, double complex z)
+{
+	return (s->B[0] * z * z + s->B[1] * z + s->B[2])
+	       / (s->A[0] * z * z + s->A[1] * z + s->A[2]);
+}
+
+double complex pv_weighting_h(pv_wtype w, double f)
+{
+	section s[4];
+	int k = sections(w, s), i;
+	double complex h = 1, z = I * 2 * PI * f;
+	for (i = 0; i < k; i++)
+		h *= sec_h(&s[i], z);
+	return h;
+}
+
+double pv_weighting(pv_wtype w, double f)
+{
+	return cabs(pv_weighting_h(w, f));
+}
+
+pv_status pv_wfilter_design(pv_wfilter *d, pv_wtype w, double fs, pv_err *e)
+{
+	section s[4];
+	int k, i, j;
+	if (!(fs > 0) || !isfinite(fs))
+		return pv_err_set(e, PV_EARG, "sample rate %g Hz: expected a "
+				  "positive rate", fs);
+	if ((unsigned)w >= PV_W_COUNT)
+		return pv_err_set(e, PV_EARG, "unknown weighting");
+	memset(d, 0, sizeof *d);
+	d->fs = fs;
+	k = sections(w, s);
+	for (i = 0; i < k; i++) {
+		double K, b[3], a[3];
+		if (s[i].wp >= PI * fs) {
+			if (i == 1) { /* the band limit above Nyquist */
+				d->no_lowpass = 1;
+				continue;
+			}
+			return pv_err_set(e, PV_EARG, "%s at %g Hz: a corner "
+					  "of %g Hz is above the Nyquist "
+					  "frequency", names[w], fs,
+					  s[i].wp / (2 * PI));
+		}
+		/* s = K (1 - z^-1)/(1 + z^-1), K = wp / tan(wp T/2) */
+		K = s[i].wp / tan(s[i].wp / (2 * fs));
+		b[0] = s[i].B[0] * K * K + s[i].B[1] * K + s[i].B[2];
+		b[1] = 2 * (s[i].B[2] - s[i].B[0] * K * K);
+		b[2] = s[i].B[0] * K * K - s[i].B[1] * K + s[i].B[2];
+		a[0] = s[i].A[0] * K * K + s[i].A[1] * K + s[i].A[2];
+		a[1] = 2 * (s[i].A[2] - s[i].A[0] * K * K);
+		a[2] = s[i].A[0] * K * K - s[i].A[1] * K + s[i].A[2];
+		for (j = 0; j < 3; j++) {
+			d->b[d->nsec][j] = b[j] / a[0];
+			d->a[d->nsec][j] = a[j] / a[0];
+		}
+		d->nsec++;
+	}
+	return PV_OK;
+}
+
+void pv_wfilter_apply(const pv_wfilter *d, const double *x, size_t n,
+		      double *y)
+{
+	int k;
+	size_t i;
+	if (y != x)
+		memmove(y, x, n * sizeof *y);
+	/* direct form II transposed, one section at a time */
+	for (k = 0; k < d->nsec; k++) {
+		const double *b = d->b[k], *a = d->a[k];
+		double s1 = 0, s2 = 0;
+		for (i = 0; i < n; i++) {
+			double in = y[i], out = b[0] * in + s1;
+			s1 = b[1] * in - a[1] * out + s2;
+			s2 = b[2] * in - a[2] * out;
+			y[i] = out;
+		}
+	}
+}
+
+double complex pv_wfilter_response(const pv_wfilter *d, double f)
+{
+	double complex zi = cexp(-I * 2 * PI * f / d->fs), h = 1;
+	int k;
+	for (k = 0; k < d->nsec; k++)
+		h *= (d->b[k][0] + d->b[k][1] * zi + d->b[k][2] * zi * zi)
+		     / (1 + d->a[k][1] * zi + d->a[k][2] * zi * zi);
+	return h;
+}
+
+double pv_comfort_spectral(pv_wtype w, const double *f, const double *S,
+			   size_t n)
+{
+	double sum = 0, prev = 0;
+	size_t i;
+	for (i = 0; i < n; i++) {
+		double W = pv_weighting(w, f[i]), cur = W * W * S[i];
+		if (i > 0)
+			sum += 0.5 * (cur + prev) * (f[i] - f[i - 1]);
+		prev = cur;
+	}
+	return sqrt(sum > 0 ? sum : 0);
+}
+
+pv_status pv_comfort_time(const double *aw, size_t n, double fs, double tau,
+			  pv_comfort *out, pv_err *e)
+{
+	double s2 = 0, s4 = 0, peak = 0, run = 0, mt = 0, T;
+	size_t i, win;
+	if (n == 0)
+		return pv_err_set(e, PV_EARG, "comfort: an empty history");
+	if (!(fs > 0) || !(tau > 0))
+		return pv_err_set(e, PV_EARG, "comfort: expected a positive "
+				  "sample rate and integration time");
+	win = (size_t)floor(tau * fs + 0.5);
+	if (win < 1)
+		win = 1;
+	if (win > n)
+		win = n;
+	for (i = 0; i < n; i++) {
+		double a2 = aw[i] * aw[i];
+		s2 += a2;
+		s4 += a2 * a2;
+		if (fabs(aw[i]) > peak)
+			peak = fabs(aw[i]);
+		/* the window sum, recomputed at each window start so that
+		 * round-off cannot build up over a long record */
+		if (i % win == 0 && i >= win) {
+			size_t j;
+			run = 0;
+			for (j = i - win + 1; j <= i; j++)
+				run += aw[j] * aw[j];
+		} else {
+			run += a2;
+			if (i >= win)
+				run -= aw[i - win] * aw[i - win];
+		}
+		if (i + 1 >= win && run / (double)win > mt)
+			mt = run / (double)win;
+	}
+	T = (double)n / fs;
+	memset(out, 0, sizeof *out);
+	out->duration = T;
+	out->aw = sqrt(s2 / (double)n);
+	out->mtvv = sqrt(mt);
+	out->vdv = pow(s4 / fs, 0.25);
+	out->peak = peak;
+	out->crest = out->aw > 0 ? peak / out->aw : 0;
+	out->r_mtvv = out->aw > 0 ? out->mtvv / out->aw : 0;
+	out->r_vdv = out->aw > 0 ? out->vdv / (out->aw * pow(T, 0.25)) : 0;
+	return PV_OK;
+}
+
+/* Annex C: the likely reactions of public transport passengers */
+static const struct {
+	double lo, hi;
+	const char *text;
+} reactions[] = {
+	{0, 0.315, "not uncomfortable"},
+	{0.315, 0.63, "a little uncomfortable"},
+	{0.5, 1.0, "fairly uncomfortable"},
+	{0.8, 1.6, "uncomfortable"},
+	{1.25, 2.5, "very uncomfortable"},
+	{2.0, INFINITY, "extremely uncomfortable"},
+};
+
+const char *pv_comfort_reaction(double aw, int *row)
+{
+	static const char *const both[] = {
+		"",
+		"a little uncomfortable to fairly uncomfortable",
+		"fairly uncomfortable to uncomfortable",
+		"uncomfortable to very uncomfortable",
+		"very uncomfortable to extremely uncomfortable"};
+	int i, n = (int)(sizeof reactions / sizeof reactions[0]);
+	for (i = 0; i < n; i++)
+		if (aw < reactions[i].hi) {
+			*row = i + 1;
+			if (i + 1 < n && aw >= reactions[i + 1].lo)
+				return both[i];
+			return reactions[i].text;
+		}
+	*row = n;
+	return reactions[n - 1].text;
+}

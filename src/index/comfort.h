@@ -1,0 +1,98 @@
+/* comfort.h - ISO 2631-1:1997 ride comfort: the frequency weightings,
+ * their digital filters, and the weighted rms, running rms, MTVV, VDV and
+ * crest factor of an acceleration (pave tech-refs section 6; the same
+ * filter definitions are in ISO 8041).
+ *
+ * Owns: the analogue weightings W(f) = |Hh Hl Ht Hs| of Annex A
+ *   Hh = s^2/(s^2 + w1 s/Q1 + w1^2)              band limit, high pass
+ *   Hl = w2^2/(s^2 + w2 s/Q1 + w2^2)             band limit, low pass
+ *   Ht = (1 + s/w3)/(1 + s/(Q4 w4) + s^2/w4^2)   a-v transition
+ *   Hs = (s^2 + w5 s/Q5 + w5^2)/(s^2 + w6 s/Q6 + w6^2)  upward step
+ * (Q1 = 1/sqrt 2, s = i 2 pi f, w_j = 2 pi f_j) with the parameters of
+ * Table A.2 for Wk (z, seat), Wd (x, y), Wf (motion sickness) and We
+ * (rotation); their discrete form (each section by the bilinear
+ * transform pre-warped at its own corner, so the corners are exact); and
+ * the evaluation of clause 6:
+ *   a_w  = [int W^2 S_a df]^1/2 from a one-sided acceleration spectrum,
+ *          or the rms of the weighted history (eq 1);
+ *   a_w(t0) = [(1/tau) int_{t0-tau}^{t0} a_w^2 dt]^1/2, tau = 1 s
+ *          (eq 6, linear integration), MTVV its maximum (eq 7);
+ *   VDV  = [int a_w^4 dt]^1/4 (eq 8), m/s^1.75;
+ *   crest factor = max |a_w(t)| / a_w.
+ * Units: f in Hz, acceleration in m/s^2, time in s.
+ * Memory: filters and results are plain values; nothing allocates.
+ */
+#ifndef PV_COMFORT_H
+#define PV_COMFORT_H
+
+#include <complex.h>
+#include <stddef.h>
+
+#include "base/status.h"
+
+typedef enum {
+	PV_W_K,   /* vertical, seat (z) */
+	PV_W_D,   /* horizontal (x, y) */
+	PV_W_F,   /* motion sickness (z), 0.1 - 0.5 Hz */
+	PV_W_E,   /* rotational (rx, ry, rz) */
+	PV_W_COUNT
+} pv_wtype;
+
+/* "wk", "wd", "wf", "we" */
+const char *pv_weighting_name(pv_wtype w);
+
+/* The complex analogue weighting at f >= 0 Hz, and its magnitude. */
+double complex pv_weighting_h(pv_wtype w, double f);
+double pv_weighting(pv_wtype w, double f);
+
+/* The weighting as a cascade of biquads at sample rate fs. */
+typedef struct pv_wfilter {
+	int nsec;          /* sections used (<= 4) */
+	double b[4][3];    /* numerators b0 + b1 z^-1 + b2 z^-2 */
+	double a[4][3];    /* denominators, a0 = 1 */
+	double fs;         /* sample rate, Hz */
+	int no_lowpass;    /* 1 when f2 >= fs/2 and Hl was left out */
+} pv_wfilter;
+
+/* Design the filter of weighting w for sample rate fs > 0.  The band
+ * limiting low pass at f2 is left out (no_lowpass) when f2 is at or above
+ * the Nyquist frequency, where its corner cannot be pre-warped; a
+ * corner of the other sections that high is an error. */
+pv_status pv_wfilter_design(pv_wfilter *d, pv_wtype w, double fs, pv_err *e);
+
+/* y = the weighted x (zero initial state); y may equal x. */
+void pv_wfilter_apply(const pv_wfilter *d, const double *x, size_t n,
+		      double *y);
+
+/* The digital filter's complex response at f Hz. */
+double complex pv_wfilter_response(const pv_wfilter *d, double f);
+
+/* a_w = [int W(f)^2 S(f) df]^1/2 over rows (f[i], S[i]) (trapezoid on the
+ * weighted values), S a one-sided acceleration PSD in (m/s^2)^2/Hz. */
+double pv_comfort_spectral(pv_wtype w, const double *f, const double *S,
+			   size_t n);
+
+/* Clause 6 evaluation of an already weighted history. */
+typedef struct pv_comfort {
+	double aw;       /* rms, m/s^2 (eq 1) */
+	double mtvv;     /* maximum of the 1 s running rms, m/s^2 (eq 7) */
+	double vdv;      /* fourth-power vibration dose, m/s^1.75 (eq 8) */
+	double peak;     /* max |a_w(t)|, m/s^2 */
+	double crest;    /* peak / aw */
+	double duration; /* n / fs, s */
+	double r_mtvv;   /* MTVV / aw (eq 9: additional methods above 1.5) */
+	double r_vdv;    /* VDV / (aw T^1/4) (eq 10: above 1.75) */
+} pv_comfort;
+
+/* Evaluate aw[n] sampled at fs, running rms over tau seconds (1 s in the
+ * standard; a record shorter than tau uses its whole length). */
+pv_status pv_comfort_time(const double *aw, size_t n, double fs, double tau,
+			  pv_comfort *out, pv_err *e);
+
+/* Annex C: the reaction to a_w (m/s^2), and the 1-based row of the table
+ * (1 not uncomfortable .. 6 extremely uncomfortable).  The ranges overlap;
+ * in an overlap the text names both rows ("a little uncomfortable to
+ * fairly uncomfortable") and *row is the lower one. */
+const char *pv_comfort_reaction(double aw, int *row);
+
+#endif

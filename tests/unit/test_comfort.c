@@ -1,0 +1,252 @@
+/* test_comfort.c - ISO 2631-1 weightings and evaluation (src/index/
+ * comfort.c): |Wk| and |Wd| against the standard's tabulated factors
+ * (tech-refs section 6), all four weightings against scipy.signal.freqs
+ * (tests/ref/comfort_ref.py), the digital filters against the analogue
+ * weighting with sinusoids and white noise, VDV, MTVV and crest factor of
+ * signals worked by hand, and the Annex C rows. */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "../lib/ptest.h"
+#include "base/rng.h"
+#include "index/comfort.h"
+
+#define PI 3.14159265358979323846
+
+/* ISO 2631-1 Table 3, Wk x 1000 (tech-refs section 6) */
+static const double wk_f[] = {0.1, 0.2, 0.5, 1, 2, 4, 5, 6.3, 8, 10, 12.5,
+			      16, 20, 31.5, 50, 80, 100, 125, 200, 400};
+static const double wk_t[] = {31.2, 121, 418, 482, 531, 966, 1038, 1053,
+			      1035, 987, 901, 768, 635, 404, 246, 132, 88.7,
+			      54.0, 15.2, 1.95};
+
+/* third-octave nominal frequency -> exact centre 10^(k/10) */
+static double exact(double f)
+{
+	return pow(10, floor(10 * log10(f) + 0.5) / 10);
+}
+
+static void test_tables(void)
+{
+	size_t i, bad = 0;
+	double worst = 0;
+	for (i = 0; i < sizeof wk_f / sizeof wk_f[0]; i++) {
+		double got = 1000 * pv_weighting(PV_W_K, exact(wk_f[i]));
+		double tol = (wk_f[i] < 0.5 || wk_f[i] >= 80) ? 0.02 : 0.01;
+		double d = fabs(got - wk_t[i]) / wk_t[i];
+		if (d > worst)
+			worst = d;
+		if (d > tol) {
+			bad++;
+			pt_ok(0, "Wk at %g Hz: %g vs %g", wk_f[i], got, wk_t[i]);
+		}
+	}
+	pt_ok(bad == 0, "|Wk| at 20 third-octave centres within 1 %% of "
+	      "Table 3 (2 %% at the band edges, below 0.5 and from 80 Hz; worst %.2g)", worst);
+	/* Wd, tech-refs: 853, 1011, 890, 512, 253 at 0.5 .. 8 Hz */
+	pt_rel(pv_weighting(PV_W_D, exact(0.5)), 0.853, 0.01, "Wd 0.5 Hz");
+	pt_rel(pv_weighting(PV_W_D, 1), 1.011, 0.01, "Wd 1 Hz");
+	pt_rel(pv_weighting(PV_W_D, exact(2)), 0.890, 0.01, "Wd 2 Hz");
+	pt_rel(pv_weighting(PV_W_D, exact(4)), 0.512, 0.01, "Wd 4 Hz");
+	pt_rel(pv_weighting(PV_W_D, exact(8)), 0.253, 0.01, "Wd 8 Hz");
+	/* ISO 8041-1 Annex B factors quoted in tech-refs */
+	pt_rel(pv_weighting(PV_W_D, 19.95), 0.1004, 0.01, "Wd 19.95 Hz");
+	pt_rel(pv_weighting(PV_W_K, 15.915), 0.7718, 0.01, "Wk 15.915 Hz");
+	pt_rel(pv_weighting(PV_W_K, 100), 0.08873, 0.01, "Wk 100 Hz");
+	pt_str(pv_weighting_name(PV_W_F), "wf", "name of Wf");
+}
+
+static void test_scipy(void)
+{
+	const char *top = getenv("top_srcdir");
+	char path[512], line[256], name[8];
+	double f, want, worst = 0;
+	int count = 0, bad = 0;
+	FILE *fp;
+	snprintf(path, sizeof path, "%s/tests/ref/comfort_ref.txt",
+		 top ? top : ".");
+	fp = fopen(path, "r");
+	pt_ok(fp != NULL, "open %s", path);
+	if (!fp)
+		return;
+	while (fgets(line, sizeof line, fp)) {
+		int w;
+		double got, d;
+		if (sscanf(line, "%7s %lf %lf", name, &f, &want) != 3)
+			continue;
+		for (w = 0; w < PV_W_COUNT; w++)
+			if (strcmp(name, pv_weighting_name(w)) == 0)
+				break;
+		if (w == PV_W_COUNT)
+			continue;
+		got = pv_weighting(w, f);
+		d = fabs(got - want) / want;
+		if (d > worst)
+			worst = d;
+		bad += d > 1e-8; /* the file's 10 digits of f */
+		count++;
+	}
+	fclose(fp);
+	pt_ok(count == 176 && bad == 0, "Wk, Wd, Wf, We at %d third-octave "
+	      "centres match scipy.signal.freqs to 1e-8 (worst %.2g)", count,
+	      worst);
+}
+
+/* a_w of a 1 m/s^2 rms sinusoid through the digital filter is W(f) */
+static void test_sine(void)
+{
+	static const double fr[] = {0.5, 1, 2, 5, 8, 16, 31.5, 63};
+	double fs = 2000, *x;
+	size_t n, i, skip;
+	int j;
+	pv_wfilter d;
+	pv_err e;
+	pt_ok(pv_wfilter_design(&d, PV_W_K, fs, &e) == PV_OK && d.nsec == 4
+	      && !d.no_lowpass, "Wk filter at 2 kHz: four sections");
+	n = (size_t)(60 * fs);
+	skip = (size_t)(20 * fs); /* the 0.4 Hz band limit settles */
+	x = malloc(n * sizeof *x);
+	for (j = 0; j < 8; j++) {
+		double s = 0, want = pv_weighting(PV_W_K, fr[j]);
+		for (i = 0; i < n; i++)
+			x[i] = sqrt(2.0) * sin(2 * PI * fr[j] * (double)i / fs);
+		pv_wfilter_apply(&d, x, n, x);
+		/* a whole number of periods after skip */
+		{
+			size_t per = (size_t)floor((double)(n - skip) * fr[j] / fs);
+			size_t m = (size_t)((double)per * fs / fr[j]);
+			for (i = n - m; i < n; i++)
+				s += x[i] * x[i];
+			s = sqrt(s / (double)m);
+		}
+		pt_rel(s, want, 0.01, "a_w of a unit-rms sinusoid = Wk(f)");
+	}
+	free(x);
+	/* the filter's own response against the analogue one */
+	{
+		double worst = 0, f;
+		for (f = 0.1; f <= 100; f *= 1.1) {
+			double dd = fabs(cabs(pv_wfilter_response(&d, f))
+					 / pv_weighting(PV_W_K, f) - 1);
+			if (dd > worst)
+				worst = dd;
+		}
+		pt_ok(worst < 0.01, "digital Wk at 2 kHz within 1 %% of the "
+		      "analogue 0.1 .. 100 Hz (worst %.2g)", worst);
+	}
+	pt_ok(pv_wfilter_design(&d, PV_W_K, 150, &e) == PV_OK && d.no_lowpass
+	      && d.nsec == 3, "at 150 Hz the 100 Hz band limit is left out");
+	pt_ok(pv_wfilter_design(&d, PV_W_K, 20, &e) == PV_EARG,
+	      "at 20 Hz Wk's 12.5 Hz corner is refused: %s", e.msg);
+	pt_ok(pv_wfilter_design(&d, PV_W_F, 10, &e) == PV_OK && d.nsec == 4,
+	      "Wf at 10 Hz: four sections");
+}
+
+/* White noise: the time-domain a_w against the spectral one, within the
+ * sampling error estimated from 40 batches.  At 2 kHz the bilinear
+ * transform's frequency warping is negligible below 100 Hz (at 400 Hz
+ * it shifts 50 Hz by 5 % and a_w^2 reads 2 % low). */
+static void test_noise(void)
+{
+	enum { NB = 40 };
+	double fs = 2000, sigma = 1.5, *x, batch[NB], mean = 0, var = 0, se;
+	size_t n = 4000000, i, per = n / NB;
+	double *ff, *SS, spec, got;
+	int k, m = 20001;
+	pv_wfilter d;
+	pv_comfort c;
+	pv_rng *r = pv_rng_new(8041);
+	pv_err e;
+	x = malloc(n * sizeof *x);
+	for (i = 0; i < n; i++)
+		x[i] = sigma * pv_rng_gauss(r);
+	pv_wfilter_design(&d, PV_W_K, fs, &e);
+	pv_wfilter_apply(&d, x, n, x);
+	for (k = 0; k < NB; k++) {
+		double s = 0;
+		for (i = (size_t)k * per; i < (size_t)(k + 1) * per; i++)
+			s += x[i] * x[i];
+		batch[k] = s / (double)per;
+		mean += batch[k] / NB;
+	}
+	for (k = 0; k < NB; k++)
+		var += (batch[k] - mean) * (batch[k] - mean) / (NB - 1);
+	se = sqrt(var / NB);
+	pv_comfort_time(x, n, fs, 1, &c, &e);
+	got = c.aw * c.aw;
+	/* one-sided PSD of white noise: 2 sigma^2/fs on [0, fs/2] */
+	ff = malloc((size_t)m * sizeof *ff);
+	SS = malloc((size_t)m * sizeof *SS);
+	for (k = 0; k < m; k++) {
+		ff[k] = 0.5 * fs * k / (m - 1);
+		SS[k] = 2 * sigma * sigma / fs;
+	}
+	spec = pv_comfort_spectral(PV_W_K, ff, SS, (size_t)m);
+	pt_ok(fabs(got - spec * spec) <= 3 * se, "white noise: time-domain "
+	      "a_w^2 %.5f vs spectral %.5f within 3 standard errors (%.5f)",
+	      got, spec * spec, se);
+	pt_ok(se < 0.01 * got, "the sampling error is small (%.2f %%)",
+	      100 * se / got);
+	free(ff);
+	free(SS);
+	free(x);
+	pv_rng_free(r);
+}
+
+static void test_dose(void)
+{
+	double fs = 100, x[2000];
+	size_t i;
+	pv_comfort c;
+	pv_err e;
+	int row;
+	/* a square wave +-1 for 16 s: VDV = 16^1/4 = 2, crest 1 */
+	for (i = 0; i < 1600; i++)
+		x[i] = (i / 50) % 2 ? -1 : 1;
+	pv_comfort_time(x, 1600, fs, 1, &c, &e);
+	pt_rel(c.vdv, 2, 1e-12, "VDV of a unit square wave over 16 s = 2");
+	pt_rel(c.aw, 1, 1e-12, "its rms");
+	pt_rel(c.crest, 1, 1e-12, "its crest factor");
+	pt_rel(c.r_vdv, 1, 1e-12, "VDV/(a_w T^1/4) = 1 for it");
+	/* a sine of amplitude 3 over 20 whole periods of 1 s:
+	 * int A^4 sin^4 = 3/8 A^4 T */
+	for (i = 0; i < 2000; i++)
+		x[i] = 3 * sin(2 * PI * (double)i / fs);
+	pv_comfort_time(x, 2000, fs, 1, &c, &e);
+	pt_rel(c.vdv, 3 * pow(3.0 / 8 * 20, 0.25), 1e-9, "VDV of a sine "
+	       "= A (3T/8)^1/4");
+	pt_rel(c.mtvv, 3 / sqrt(2.0), 1e-9, "MTVV of a steady sine = its rms");
+	/* a 0.5 s burst of 4 m/s^2 in 10 s of rest */
+	memset(x, 0, sizeof x);
+	for (i = 300; i < 350; i++)
+		x[i] = 4;
+	pv_comfort_time(x, 1000, fs, 1, &c, &e);
+	pt_rel(c.mtvv, sqrt(16 * 0.5), 1e-9, "MTVV of a 0.5 s burst over "
+	       "1 s windows");
+	pt_rel(c.aw, sqrt(16 * 0.5 / 10), 1e-9, "its rms over 10 s");
+	pt_rel(c.crest, 4 / sqrt(0.8), 1e-9, "its crest factor");
+	pt_rel(c.vdv, pow(256 * 0.5, 0.25), 1e-9, "its VDV");
+	pt_ok(pv_comfort_time(x, 0, fs, 1, &c, &e) == PV_EARG,
+	      "an empty history refused: %s", e.msg);
+	pt_str(pv_comfort_reaction(0.2, &row), "not uncomfortable", "0.2");
+	pt_ok(row == 1, "0.2 m/s2: row 1");
+	pt_str(pv_comfort_reaction(0.55, &row),
+	       "a little uncomfortable to fairly uncomfortable", "0.55");
+	pt_ok(row == 2, "0.55 m/s2: row 2");
+	pt_str(pv_comfort_reaction(0.7, &row), "fairly uncomfortable", "0.7");
+	pt_str(pv_comfort_reaction(3, &row), "extremely uncomfortable", "3");
+	pt_ok(row == 6, "3 m/s2: row 6");
+}
+
+int main(void)
+{
+	pv_gsl_install();
+	test_tables();
+	test_scipy();
+	test_sine();
+	test_noise();
+	test_dose();
+	return pt_done();
+}
