@@ -1,0 +1,85 @@
+/* agree.c - the best-lag correlation of two runs (agree.h). */
+#include "index/agree.h"
+
+#include <math.h>
+
+double pv_agree_at(const double *a, size_t na, const double *b, size_t nb,
+		   long lag, double *gain, size_t *overlap)
+{
+	/* b[i] against a[i + lag] for the i where both exist */
+	size_t i0 = lag < 0 ? (size_t)(-lag) : 0, i1 = nb, i, m;
+	double sa = 0, sb = 0, saa = 0, sbb = 0, sab = 0, va, vb, cov;
+	if (lag > 0 && (size_t)lag >= na)
+		i1 = 0;
+	else if ((long)na - lag < (long)i1)
+		i1 = (size_t)((long)na - lag);
+	m = i1 > i0 ? i1 - i0 : 0;
+	if (overlap)
+		*overlap = m;
+	if (m < 2)
+		return NAN;
+	/* shifted sums: subtract the first pair to keep round-off small */
+	{
+		double a0 = a[(size_t)((long)i0 + lag)], b0 = b[i0];
+		for (i = i0; i < i1; i++) {
+			double x = a[(size_t)((long)i + lag)] - a0, y = b[i] - b0;
+			sa += x;
+			sb += y;
+			saa += x * x;
+			sbb += y * y;
+			sab += x * y;
+		}
+	}
+	va = saa - sa * sa / (double)m;
+	vb = sbb - sb * sb / (double)m;
+	cov = sab - sa * sb / (double)m;
+	if (gain)
+		*gain = va > 0 ? sqrt(vb / va) : NAN;
+	if (!(va > 0) || !(vb > 0))
+		return NAN;
+	return cov / sqrt(va * vb);
+}
+
+pv_status pv_agree_best(const double *a, size_t na, const double *b,
+			size_t nb, long maxlag, pv_agree *out, pv_err *e)
+{
+	size_t shorter = na < nb ? na : nb, half;
+	long lo, hi, L, best = 0;
+	double bestr = -INFINITY, rm, rp;
+	if (na < 4 || nb < 4)
+		return pv_err_set(e, PV_EARG, "agree: records of %zu and %zu "
+				  "samples: expected at least 4 each", na, nb);
+	if (maxlag < 0)
+		return pv_err_set(e, PV_EARG, "agree: maxlag %ld: expected "
+				  "0 or more samples", maxlag);
+	half = (shorter + 1) / 2;
+	/* overlap >= half: -(nb - half) <= L <= na - half */
+	lo = -maxlag;
+	hi = maxlag;
+	if (lo < -(long)(nb - half))
+		lo = -(long)(nb - half);
+	if (hi > (long)(na - half))
+		hi = (long)(na - half);
+	for (L = lo; L <= hi; L++) {
+		double r = pv_agree_at(a, na, b, nb, L, NULL, NULL);
+		if (r > bestr) {
+			bestr = r;
+			best = L;
+		}
+	}
+	if (!isfinite(bestr))
+		return pv_err_set(e, PV_ENUM, "agree: a run has no variance "
+				  "(a constant or a straight line after the "
+				  "filter)");
+	out->lag = best;
+	out->corr = pv_agree_at(a, na, b, nb, best, &out->gain, &out->overlap);
+	out->frac = 0;
+	/* a parabola through the peak and its neighbours */
+	if (best > lo && best < hi) {
+		rm = pv_agree_at(a, na, b, nb, best - 1, NULL, NULL);
+		rp = pv_agree_at(a, na, b, nb, best + 1, NULL, NULL);
+		if (isfinite(rm) && isfinite(rp) && rm + rp - 2 * bestr < 0)
+			out->frac = 0.5 * (rm - rp) / (rm + rp - 2 * bestr);
+	}
+	return PV_OK;
+}

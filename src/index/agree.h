@@ -1,0 +1,45 @@
+/* agree.h - the agreement of two runs of one road: the cross-correlation
+ * of their profiles, each filtered by the IRI quarter car first (the
+ * method of Karamihas, "Development of cross correlation for objective
+ * comparison of profiles", behind ASTM E950 and AASHTO R 56 profiler
+ * certification).  Repeatability (runs of one profiler) and accuracy
+ * (a run against a reference profile) are the same computation.
+ *
+ * Owns: the search for the lag, in samples, that best aligns b with a,
+ * and the correlation at it.  Convention: at lag L, b[i] is compared with
+ * a[i + L], so L > 0 means that b starts L samples further along the road
+ * than a.  At each lag the correlation is Pearson's coefficient over the
+ * overlap of the two records (means removed),
+ *     rho(L) = sum (a - abar)(b - bbar) / sqrt(sum (a - abar)^2 sum (b - bbar)^2),
+ * and only lags whose overlap is at least half the shorter record count.
+ * The gain sigma_b/sigma_a at the best lag is reported beside it: Pearson's
+ * coefficient ignores a difference of scale, which a profiler's
+ * calibration error is.
+ * Cost: O(n (2 maxlag + 1)); allocates nothing.
+ */
+#ifndef PV_AGREE_H
+#define PV_AGREE_H
+
+#include <stddef.h>
+
+#include "base/status.h"
+
+typedef struct pv_agree {
+	long lag;        /* best lag, samples (b[i] ~ a[i + lag]) */
+	double frac;     /* parabolic refinement of the peak, -0.5 .. 0.5 */
+	double corr;     /* rho at lag, -1 .. 1 */
+	double gain;     /* sigma_b / sigma_a over that overlap */
+	size_t overlap;  /* samples compared at lag */
+} pv_agree;
+
+/* Search lags -maxlag .. maxlag (limited so that the overlap stays at
+ * least half the shorter record).  Needs na, nb >= 4. */
+pv_status pv_agree_best(const double *a, size_t na, const double *b,
+			size_t nb, long maxlag, pv_agree *out, pv_err *e);
+
+/* rho at one lag (NAN when the overlap has fewer than 2 samples or no
+ * variance); *gain and *overlap may be NULL. */
+double pv_agree_at(const double *a, size_t na, const double *b, size_t nb,
+		   long lag, double *gain, size_t *overlap);
+
+#endif
