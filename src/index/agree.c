@@ -41,7 +41,8 @@ double pv_agree_at(const double *a, size_t na, const double *b, size_t nb,
 }
 
 pv_status pv_agree_best(const double *a, size_t na, const double *b,
-			size_t nb, long maxlag, pv_agree *out, pv_err *e)
+			size_t nb, long maxlag, pv_agree *out, double *curve,
+			pv_err *e)
 {
 	size_t shorter = na < nb ? na : nb, half;
 	long lo, hi, L, best = 0;
@@ -60,8 +61,13 @@ pv_status pv_agree_best(const double *a, size_t na, const double *b,
 		lo = -(long)(nb - half);
 	if (hi > (long)(na - half))
 		hi = (long)(na - half);
+	if (curve)
+		for (L = -maxlag; L <= maxlag; L++)
+			curve[L + maxlag] = NAN;
 	for (L = lo; L <= hi; L++) {
 		double r = pv_agree_at(a, na, b, nb, L, NULL, NULL);
+		if (curve)
+			curve[L + maxlag] = r;
 		if (r > bestr) {
 			bestr = r;
 			best = L;

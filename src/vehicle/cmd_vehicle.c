@@ -37,13 +37,19 @@ static pv_status cmd_vehicle(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			return PV_EARG;
 		}
 		m = pv_vmodel_find(s->args[1].text);
+		if (strcmp(s->args[1].text, "golden") == 0)
+			m = PV_VM_COUNT; /* a quarter car's parameter set */
 		if (m < 0) {
 			pv_err_set(e, PV_EARG, "vehicle new %s: expected one "
-				   "of: %s", s->args[1].text, pv_vmodel_list());
+				   "of: %s, golden", s->args[1].text,
+				   pv_vmodel_list());
 			pv_err_at(e, s->args[1].col, s->args[1].len);
 			return PV_EARG;
 		}
-		pv_vehicle_default(&v, (pv_vmodel)m);
+		if (m == PV_VM_COUNT)
+			pv_vehicle_golden(&v);
+		else
+			pv_vehicle_default(&v, (pv_vmodel)m);
 	} else {
 		pv_resolve_path(c, w->text, path, sizeof path);
 		if (pv_vehicle_read(path, &v, e) != PV_OK) {
@@ -425,14 +431,16 @@ static const pv_keyspec transfer_keys[] = {
 
 const pv_cmd pv_cmds_vehicle[] = {
 	{"vehicle", cmd_vehicle, 1, 2, "w", NULL, PV_CMD_MAKES,
-	 "vehicle FILE | vehicle new sdof|sdof2|quarter|half|full",
+	 "vehicle FILE | vehicle new sdof|sdof2|quarter|half|full|golden",
 	 "read a vehicle file, or start from a model's default parameters",
 	 "A vehicle file has 'key = value unit' lines, # comments, 'model = "
 	 "NAME' and 'name = \"...\"' (pave-formats(5)); an error names the "
 	 "file and line. 'vehicle new MODEL' starts from thesis table 1 "
 	 "(sdof: fn 1.5 Hz, zeta 0.1; sdof2 adds a = 2.63 m) or vehicle B of "
 	 "appendix 3 (quarter, half; full doubles the half-vehicle masses and "
-	 "ASSUMES ir = 260 kgm2). Fields: every parameter (V.k1) and the "
+	 "ASSUMES ir = 260 kgm2); golden is the IRI's Golden Car as a quarter "
+	 "car of 1 kg sprung mass (mu1 0.15 kg, k1 63.3 N/m, c1 6 Ns/m, kt1 "
+	 "653 N/m, ct1 0). Fields: every parameter (V.k1) and the "
 	 "derived values fn_body, zeta_body, fn_axle, zeta_tyre (rear: ...2) "
 	 "of eqs 3.3.2-3.3.5, ms1, ms2, wheelbase."},
 	{"edit", cmd_edit, 1, 1, "v", NULL, PV_CMD_MAKES | PV_CMD_ANYKEY,

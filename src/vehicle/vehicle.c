@@ -241,6 +241,18 @@ void pv_vehicle_default(pv_vehicle *v, pv_vmodel m)
 		snprintf(v->name, sizeof v->name, "Vehicle B");
 }
 
+void pv_vehicle_golden(pv_vehicle *v)
+{
+	pv_vehicle_clear(v, PV_VM_QUARTER);
+	v->p[PV_P_MS1] = 1; /* per unit sprung mass */
+	v->p[PV_P_MU1] = 0.15;
+	v->p[PV_P_K1] = 63.3;
+	v->p[PV_P_C1] = 6.0;
+	v->p[PV_P_KT1] = 653;
+	v->p[PV_P_CT1] = 0;
+	snprintf(v->name, sizeof v->name, "Golden Car (ASTM E1926)");
+}
+
 static const char *kind_word(pv_qkind k)
 {
 	switch (k) {

@@ -109,6 +109,10 @@ void pv_vehicle_clear(pv_vehicle *v, pv_vmodel m);
 /* The parameters of `vehicle new MODEL`: thesis table 1 for sdof and
  * sdof2, vehicle B (appendix 3) for the others (see vehicle.c). */
 void pv_vehicle_default(pv_vehicle *v, pv_vmodel m);
+/* `vehicle new golden`: the IRI's Golden Car (ASTM E1926) as a quarter
+ * car of 1 kg sprung mass: mu1 0.15 kg, k1 63.3 N/m, c1 6 Ns/m, kt1 653
+ * N/m, ct1 0. */
+void pv_vehicle_golden(pv_vehicle *v);
 
 /* Check one value against its parameter's rule; the message names the
  * parameter: "k1=0 N/m: expected a positive stiffness". */

@@ -62,7 +62,7 @@ int main(void)
 	/* run 1: the first 1 km; run 2: 1 km starting 7.3 m later */
 	ra = filtered(z, n1, dx, &na);
 	rb = filtered(z + shift, n1, dx, &nb);
-	pt_ok(pv_agree_best(ra, na, rb, nb, 200, &g, &e) == PV_OK,
+	pt_ok(pv_agree_best(ra, na, rb, nb, 200, &g, NULL, &e) == PV_OK,
 	      "agree over +-20 m");
 	pt_ok(g.lag == (long)shift, "the lag is 7.3 m (%ld samples of 0.1 m)",
 	      g.lag);
@@ -71,7 +71,7 @@ int main(void)
 	pt_ok(fabs(g.frac) < 0.05, "the peak is on the sample (%.3f)", g.frac);
 	pt_rel(g.gain, 1, 0.02, "gain 1");
 	/* the other way round */
-	pv_agree_best(rb, nb, ra, na, 200, &g, &e);
+	pv_agree_best(rb, nb, ra, na, 200, &g, NULL, &e);
 	pt_ok(g.lag == -(long)shift && g.corr > 0.99,
 	      "swapped: lag -7.3 m (%ld), %.2f %%", g.lag, 100 * g.corr);
 	/* scaled by 2: Pearson's rho does not see it, the gain does */
@@ -80,7 +80,7 @@ int main(void)
 		w[i] = 2 * z[i + shift];
 	free(rb);
 	rb = filtered(w, n1, dx, &nb);
-	pv_agree_best(ra, na, rb, nb, 200, &g, &e);
+	pv_agree_best(ra, na, rb, nb, 200, &g, NULL, &e);
 	pt_ok(g.lag == (long)shift && g.corr > 0.99, "scaled run: same lag "
 	      "and correlation");
 	pt_rel(g.gain, 2, 0.02, "scaled run: gain 2");
@@ -88,15 +88,15 @@ int main(void)
 	free(w);
 	w = class_c(20000, dx, 2026);
 	rc = filtered(w, n1, dx, &nc);
-	pv_agree_best(ra, na, rc, nc, 200, &g, &e);
+	pv_agree_best(ra, na, rc, nc, 200, &g, NULL, &e);
 	pt_ok(g.corr < 0.3, "an independent profile: low (%.1f %%)",
 	      100 * g.corr);
 	/* errors */
-	pt_ok(pv_agree_best(ra, 3, rc, nc, 10, &g, &e) == PV_EARG,
+	pt_ok(pv_agree_best(ra, 3, rc, nc, 10, &g, NULL, &e) == PV_EARG,
 	      "3 samples refused: %s", e.msg);
 	for (i = 0; i < 100; i++)
 		w[i] = 1;
-	pt_ok(pv_agree_best(w, 100, w, 100, 10, &g, &e) == PV_ENUM,
+	pt_ok(pv_agree_best(w, 100, w, 100, 10, &g, NULL, &e) == PV_ENUM,
 	      "constant runs refused: %s", e.msg);
 	pt_ok(isnan(pv_agree_at(ra, na, rc, nc, (long)na + 5, NULL, NULL)),
 	      "no overlap: NAN");

@@ -1,0 +1,31 @@
+/* cmd_index.h - the handlers of the index commands (issue 12), shared by
+ * their topic files and the group's table in cmd_index.c. */
+#ifndef PV_CMD_INDEX_H
+#define PV_CMD_INDEX_H
+
+#include "index/iri.h"
+#include "lang/interp.h"
+
+/* cmd_iri.c */
+pv_status pv_cmd_iri(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status pv_cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		       pv_err *e);
+/* cmd_comfort.c */
+pv_status pv_cmd_comfort(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			 pv_err *e);
+pv_status pv_cmd_weighting(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			   pv_err *e);
+
+/* The quarter car of vehicle= (a quarter-car vehicle object, divided by
+ * its sprung mass), or the Golden Car when the key is absent. */
+pv_status pv_index_qcar(const pv_ctx *c, const pv_stmt *s, pv_qcar *q,
+			const char **name, pv_err *e);
+
+/* Keyword tables of the group (for the command table). */
+extern const pv_keyword pv_iri_track_kw[];
+extern const pv_keyword pv_iri_units_kw[];
+extern const pv_keyword pv_agree_filter_kw[];
+extern const pv_keyword pv_weighting_kw[];
+extern const pv_keyword pv_axis_kw[];
+
+#endif
