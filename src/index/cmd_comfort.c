@@ -208,11 +208,13 @@ pv_status pv_cmd_weighting(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_wfilter d;
 	pv_obj *o;
 	(void)c;
-	if (pv_keyword_lookup(pv_weighting_kw, "weighting", s->args[0].text,
-			      &w, e) != PV_OK) {
+	if ((w = pv_keyword_find(pv_weighting_kw, s->args[0].text)) < 0) {
+		pv_err_set(e, PV_EARG, "weighting '%s': expected one of: wk, "
+			   "wd, wf, we", s->args[0].text);
 		pv_err_at(e, s->args[0].col, s->args[0].len);
-		return e->code;
+		return PV_EARG;
 	}
+	w = pv_weighting_kw[w].value;
 	if (pv_key_grid(s, "f", PV_Q_FREQ, &g, NULL, e) ||
 	    pv_key_positive(s, "fs", PV_Q_FREQ, 0, &fs, &given, e))
 		return e->code;

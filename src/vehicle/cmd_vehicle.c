@@ -23,8 +23,8 @@ static pv_status cmd_vehicle(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	const char *src = NULL;
 	const pv_word *w = &s->args[0];
 	if (strcmp(w->text, "new") == 0 && s->nargs == 1) {
-		pv_err_set(e, PV_EARG, "vehicle new: expected a model: %s",
-			   pv_vmodel_list());
+		pv_err_set(e, PV_EARG, "vehicle new: expected a model: %s, "
+			   "golden", pv_vmodel_list());
 		pv_err_at(e, w->col, w->len);
 		return PV_EARG;
 	}
