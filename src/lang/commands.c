@@ -13,6 +13,7 @@ extern const pv_cmd pv_cmds_vehicle[];
 extern const pv_cmd pv_cmds_response[];
 extern const pv_cmd pv_cmds_index[];
 extern const pv_cmd pv_cmds_plot[];
+extern const pv_cmd pv_cmds_batch[];
 
 const pv_cmdgroup pv_cmd_groups[] = {
 	{"Session", pv_cmds_session},
@@ -24,6 +25,7 @@ const pv_cmdgroup pv_cmd_groups[] = {
 	{"Responses on random roads", pv_cmds_response},
 	{"Indices: roughness, ride comfort, agreement", pv_cmds_index},
 	{"Plots and the workbench", pv_cmds_plot},
+	{"Batch work", pv_cmds_batch},
 	{NULL, NULL},
 };
 
