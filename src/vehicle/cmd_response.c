@@ -10,6 +10,8 @@
 #include "vehicle/response.h"
 #include "vehicle/cmd_roadsrc.h"
 #include "vehicle/sweep.h"
+#include "index/cmd_index.h"
+#include "index/comfort.h"
 
 /* band= (default: the whole grid) */
 static pv_status band_of(const pv_stmt *s, const double *f, int nf,
@@ -99,6 +101,25 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	rc = pv_response_eval(&m, &o, &ri, S, T2, e);
 	if (rc != PV_OK)
 		goto done;
+	if (pv_key_has(s, "weighting")) { /* ISO 2631-1: S_w = W(f)^2 S */
+		int w;
+		if ((rc = pv_key_choice(s, "weighting", pv_weighting_kw, 0, &w,
+					NULL, e)))
+			goto done;
+		if (strcmp(o.unit, "m/s2") != 0) {
+			rc = pv_err_set(e, PV_EARG, "weighting= needs an "
+					"acceleration output, not %s", o.name);
+			pv_cv_at_key(s, "weighting", e);
+			goto done;
+		}
+		for (k = 0; k < nf; k++)
+			S[k] *= pow(pv_weighting((pv_wtype)w, f[k]), 2);
+		if (pv_obj_set_field_str(R, "weighting",
+					 pv_weighting_name((pv_wtype)w))) {
+			rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+			goto done;
+		}
+	}
 	for (k = 0; k < nf; k++)
 		Si[k] = ri.J[k] / speed; /* eq 2.2.5 */
 	if (ms_fields(R, f, S, nf, f1, f2, band, msu, o.unit) ||
@@ -117,9 +138,10 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			snprintf(bandtxt, sizeof bandtxt, ", %.4g %s over "
 				 "%g-%g Hz", pv_obj_field(R, "rms_band")->v,
 				 o.unit, f1, f2);
-		pv_obj_describe(R, "response %s of %s on %s at %g m/s, %d "
+		pv_obj_describe(R, "response %s%s of %s on %s at %g m/s, %d "
 				"input%s%s%s, rms %.4g %s over %g-%g Hz%s",
-				o.name, s->args[0].text,
+				o.name, pv_key_has(s, "weighting") ?
+				" (ISO 2631-1 weighted)" : "", s->args[0].text,
 				pv_stmt_key(s, "road", NULL), speed, inputs,
 				inputs == 1 ? "" : "s", inputs == 4 ? ", " : "",
 				inputs == 4 ? rs.what : "", rms, o.unit, f[0],
@@ -377,7 +399,8 @@ fail:
 static const pv_keyspec response_keys[] = {
 	{"road", NULL}, {"speed", NULL}, {"output", NULL},
 	{"inputs", pv_cv_inputs_kw}, {"coherency", NULL}, {"band", NULL},
-	{"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
+	{"f", NULL}, {"spacing", NULL}, {"weighting", pv_weighting_kw},
+	{NULL, NULL}};
 static const pv_keyspec rms_keys[] = {{"band", NULL}, {NULL, NULL}};
 static const pv_keyspec sweep_keys[] = {
 	{"param", NULL}, {"values", NULL}, {"road", NULL}, {"speed", NULL},
@@ -387,7 +410,7 @@ static const pv_keyspec sweep_keys[] = {
 const pv_cmd pv_cmds_response[] = {
 	{"response", cmd_response, 1, 1, "v", response_keys, PV_CMD_MAKES,
 	 "response V road=S speed= output= [inputs=1|2|4] "
-	 "[coherency=G|isotropic|1|0] [band=] [f=]",
+	 "[coherency=G|isotropic|1|0] [band=] [f=] [weighting=wk|wd|wf|we]",
 	 "response spectrum of a vehicle output on a random road, with its "
 	 "mean square and rms",
 	 "S(f) = |T(f)|^2 J(f/v)/v: one input eq 2.2.6, two 2.3.8, four "
@@ -398,7 +421,9 @@ const pv_cmd pv_cmds_response[] = {
 	 "use isotropic. Columns f, S, T2 (= v S/J), Si (the input spectrum J/v, "
 	 "eq 2.2.5); fields ms, rms over the grid (default f=0.1:100Hz:2048) "
 	 "and ms_band, rms_band over band=f1:f2 (eq 3.1.11), speed. The road "
-	 "is 0 outside its tabulated band."},
+	 "is 0 outside its tabulated band. weighting= (an acceleration "
+	 "output) multiplies S by the ISO 2631-1 W(f)^2, so rms is a_w "
+	 "(see comfort)."},
 	{"rms", cmd_rms, 1, 1, "r", rms_keys, PV_CMD_MAKES, "rms R [band=]",
 	 "mean square and rms of a response over a band (eq 3.1.11)",
 	 "Trapezoidal integral of S(f) over band=f1:f2 (default the whole "
