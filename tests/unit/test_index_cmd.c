@@ -9,6 +9,7 @@
 
 #include "../lib/ptest.h"
 #include "index/comfort.h"
+#include "index/iri.h"
 #include "lang/interp.h"
 #include "profile/profile.h"
 
@@ -171,12 +172,39 @@ static void test_agree(pv_ctx *c)
 	      "a half car refused: %s", e.msg);
 }
 
+/* The closed-form H_rel of iri.h (tech-refs 5) against pave's general
+ * receptance solver on `vehicle new golden`: two independent routes. */
+static void test_hrel(pv_ctx *c)
+{
+	static const double fr[] = {0.5, 1.27, 3, 10.5, 30};
+	double worst = 0;
+	int i;
+	pv_err e;
+	char line[128];
+	run(c, "G = vehicle new golden", &e);
+	for (i = 0; i < 5; i++) {
+		double want = cabs(pv_qcar_hrel(&pv_golden_car, 2 * PI * fr[i]));
+		double got, d;
+		snprintf(line, sizeof line, "RG = receptance G output=travel "
+			 "f=%gHz", fr[i]);
+		run(c, line, &e);
+		got = field(c, "RG.mag");
+		d = fabs(got - want) / want;
+		if (!(d <= worst))
+			worst = d;
+	}
+	pt_ok(worst < 1e-9, "|H_rel| of the closed form = pave's receptance "
+	      "of travel on vehicle new golden at 5 frequencies (worst %.2g)",
+	      worst);
+}
+
 int main(void)
 {
 	pv_ctx *c = pv_ctx_new();
 	pv_gsl_install();
 	c->write = sink;
 	c->report = report;
+	test_hrel(c);
 	test_comfort(c);
 	test_agree(c);
 	pv_ctx_free(c);
