@@ -418,8 +418,9 @@ static pv_status iri_continuous(pv_ctx *c, const pv_stmt *s, iri_job *j,
 			xs = pv_col_at(&o->cols[0], k);
 			xe = pv_col_at(&o->cols[0], k1 - 1);
 			len_above += xe - xs + dx;
-			pv_out(c, "stretch %zu: %.6g-%.6g m, peak %.4g %s\n",
-			       nstretch, xs, xe, peak, j->unit);
+			if (nstretch <= 20) /* the rest only as fields */
+				pv_out(c, "stretch %zu: %.6g-%.6g m, peak %.4g "
+				       "%s\n", nstretch, xs, xe, peak, j->unit);
 			snprintf(f, sizeof f, "s%zu.start", nstretch);
 			bad |= pv_obj_set_field(o, f, xs, "m");
 			snprintf(f, sizeof f, "s%zu.end", nstretch);
@@ -428,6 +429,9 @@ static pv_status iri_continuous(pv_ctx *c, const pv_stmt *s, iri_job *j,
 			bad |= pv_obj_set_field(o, f, peak, j->unit);
 			k = k1;
 		}
+		if (nstretch > 20)
+			pv_out(c, "... and %zu more stretches (fields s21.start "
+			       "...)\n", nstretch - 20);
 		bad |= pv_obj_set_field(o, "stretches", (double)nstretch, "");
 		bad |= pv_obj_set_field(o, "above_length", len_above, "m");
 		bad |= pv_obj_set_field(o, "above", above, j->unit);
