@@ -350,7 +350,6 @@ static pv_status iri_continuous(pv_ctx *c, const pv_stmt *s, iri_job *j,
 	size_t W, rows, i, k, nstretch = 0;
 	pv_obj *o;
 	pv_status rc = PV_OK;
-	(void)c;
 	if (pv_key_has(s, "segment")) {
 		pv_err_set(e, PV_EARG, "segment= is for the segment table, "
 			   "not 'continuous' (use base=)");
