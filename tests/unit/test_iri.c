@@ -144,6 +144,16 @@ static void test_sinusoids(void)
 				       PV_IRI_SPEED, 0.25);
 		pt_rel(iri, want, 0.005, "sinusoid IRI against the closed form");
 	}
+	/* another speed: the same closed form at 50 km/h */
+	{
+		pv_iri_filter g;
+		pv_iri_filter_init(&g, &pv_golden_car, dx, 50 / 3.6, -1, &e);
+		sine(y, n, dx, amp, 5, 0);
+		pv_iri_of(&g, y, NULL, n, &iri, &e);
+		pt_rel(iri, pv_iri_sinusoid(&pv_golden_car, amp, 5, 50 / 3.6,
+					    0.25), 0.005,
+		       "lambda 5 m at 50 km/h against the closed form");
+	}
 	/* the closed form itself against tech-refs' table (A = 5 mm) */
 	pt_rel(pv_iri_sinusoid(&pv_golden_car, amp, 2, PV_IRI_SPEED, 0.25),
 	       14.9443, 1e-4, "closed form, lambda 2 m");
