@@ -299,7 +299,7 @@ static pv_status iri_segments(pv_ctx *c, const pv_stmt *s, iri_job *j,
 	}
 	for (t = 0; t < j->nser; t++) {
 		whole[t] = 1000 * whole[t] / (double)j->m * j->scale;
-		bad |= pv_obj_set_field(o, j->nser == 1 && !j->y2[t] ? "iri" :
+		bad |= pv_obj_set_field(o, pv_profile_ntracks(j->p) == 1 ? "iri" :
 					j->name[t], whole[t], j->unit);
 	}
 	if (j->two) {
