@@ -12,11 +12,11 @@
 
 #define TWO_PI 6.283185307179586
 
-const pv_keyword pv_weighting_kw[] = {
+const pv_keyword pv_kw_weighting[] = {
 	{"wk", PV_W_K}, {"wd", PV_W_D}, {"wf", PV_W_F}, {"we", PV_W_E},
 	{NULL, 0}};
 enum { AX_Z, AX_X, AX_Y };
-const pv_keyword pv_axis_kw[] = {
+const pv_keyword pv_kw_axis[] = {
 	{"z", AX_Z}, {"x", AX_X}, {"y", AX_Y}, {NULL, 0}};
 
 static pv_status at_key(const pv_stmt *s, const char *key, pv_err *e)
@@ -78,7 +78,7 @@ static pv_status comfort_spectrum(pv_ctx *c, const pv_stmt *s, pv_wtype w,
 				  "acceleration", s->args[0].text, oname);
 	Sa = malloc(n * sizeof *Sa);
 	if (!Sa)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	for (i = 0; i < n; i++)
 		Sa[i] = cs->v[i] * pow(TWO_PI * cf->v[i], power);
 	aw = pv_comfort_spectral(w, cf->v, Sa, n);
@@ -91,7 +91,7 @@ static pv_status comfort_spectrum(pv_ctx *c, const pv_stmt *s, pv_wtype w,
 			    "%g-%g Hz, %s", s->args[0].text, oname,
 			    pv_weighting_name(w), aw, cf->v[0], cf->v[n - 1],
 			    pv_obj_field(o, "reaction")->str))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -133,7 +133,7 @@ static pv_status comfort_history(pv_ctx *c, const pv_stmt *s, pv_wtype w,
 	o = *made = pv_obj_new(PV_OBJ_TABLE, n);
 	if (!o || pv_obj_add_xcol(o, "t", "s", pv_col_at(ct, 0), dt) ||
 	    !(a = pv_obj_add_col(o, "aw", "m/s2")))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	for (i = 0; i < n; i++)
 		a[i] = pv_col_at(ca, i);
 	pv_wfilter_apply(&d, a, n, a);
@@ -173,24 +173,24 @@ static pv_status comfort_history(pv_ctx *c, const pv_stmt *s, pv_wtype w,
 			       ca->name, pv_weighting_name(w), 1 / dt, r.aw,
 			       r.mtvv, r.vdv, r.crest,
 			       pv_obj_field(o, "reaction")->str);
-	return bad ? pv_err_set(e, PV_ENOMEM, "out of memory") : PV_OK;
+	return bad ? pv_err_nomem(e) : PV_OK;
 }
 
-pv_status pv_cmd_comfort(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_comfort(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			 pv_err *e)
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
 	int ax, w, given;
-	if (pv_key_choice(s, "axis", pv_axis_kw, AX_Z, &ax, NULL, e) ||
-	    pv_key_choice(s, "weighting", pv_weighting_kw,
+	if (pv_key_choice(s, "axis", pv_kw_axis, AX_Z, &ax, NULL, e) ||
+	    pv_key_choice(s, "weighting", pv_kw_weighting,
 			  ax == AX_Z ? PV_W_K : PV_W_D, &w, &given, e))
 		return e->code;
 	if (o->kind == PV_OBJ_RESPONSE)
 		return comfort_spectrum(c, s, (pv_wtype)w,
-					pv_axis_kw[ax].name, made, e);
+					pv_kw_axis[ax].name, made, e);
 	if (o->kind == PV_OBJ_SIGNAL)
 		return comfort_history(c, s, (pv_wtype)w,
-				       pv_axis_kw[ax].name, made, e);
+				       pv_kw_axis[ax].name, made, e);
 	pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a response or a "
 		   "signal", s->args[0].text, pv_kind_name(o->kind));
 	pv_err_at(e, s->args[0].col, s->args[0].len);
@@ -199,7 +199,7 @@ pv_status pv_cmd_comfort(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 /* ---- weighting NAME [f=] [fs=] ---- */
 
-pv_status pv_cmd_weighting(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_weighting(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			   pv_err *e)
 {
 	pv_grid g = {0.01, 400, 300, 1};
@@ -208,13 +208,13 @@ pv_status pv_cmd_weighting(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_wfilter d;
 	pv_obj *o;
 	(void)c;
-	if ((w = pv_keyword_find(pv_weighting_kw, s->args[0].text)) < 0) {
+	if ((w = pv_keyword_find(pv_kw_weighting, s->args[0].text)) < 0) {
 		pv_err_set(e, PV_EARG, "weighting '%s': expected one of: wk, "
 			   "wd, wf, we", s->args[0].text);
 		pv_err_at(e, s->args[0].col, s->args[0].len);
 		return PV_EARG;
 	}
-	w = pv_weighting_kw[w].value;
+	w = pv_kw_weighting[w].value;
 	if (pv_key_grid(s, "f", PV_Q_FREQ, &g, NULL, e) ||
 	    pv_key_positive(s, "fs", PV_Q_FREQ, 0, &fs, &given, e))
 		return e->code;
@@ -229,7 +229,7 @@ pv_status pv_cmd_weighting(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (!o || !pv_obj_add_col(o, "f", "Hz") ||
 	    !(W = pv_obj_add_col(o, "W", "")) ||
 	    (given && !(D = pv_obj_add_col(o, "digital", ""))))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	for (i = 0; i < g.n; i++) {
 		double f = pv_grid_at(&g, i);
 		o->cols[0].v[i] = f;
@@ -242,7 +242,7 @@ pv_status pv_cmd_weighting(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    pv_obj_describe(o, "ISO 2631-1 weighting %s, %g-%g Hz%s",
 			    pv_weighting_name((pv_wtype)w), g.a, g.b,
 			    given ? " with its digital filter" : ""))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	{
 		double pk = 0, fp = 0;
 		for (i = 0; i < g.n; i++)
@@ -252,7 +252,7 @@ pv_status pv_cmd_weighting(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			}
 		if (pv_obj_set_field(o, "peak", pk, "") ||
 		    pv_obj_set_field(o, "f_peak", fp, "Hz"))
-			return pv_err_set(e, PV_ENOMEM, "out of memory");
+			return pv_err_nomem(e);
 	}
 	return PV_OK;
 }

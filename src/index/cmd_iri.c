@@ -14,11 +14,11 @@
 
 enum { TR_LEFT, TR_RIGHT, TR_MEAN, TR_ALL };
 
-const pv_keyword pv_iri_track_kw[] = {
+const pv_keyword pv_kw_iri_track[] = {
 	{"left", TR_LEFT}, {"right", TR_RIGHT}, {"mean", TR_MEAN},
 	{"all", TR_ALL}, {NULL, 0}};
-const pv_keyword pv_iri_units_kw[] = {{"m/km", 0}, {"in/mi", 1}, {NULL, 0}};
-const pv_keyword pv_agree_filter_kw[] = {{"iri", 1}, {"none", 0}, {NULL, 0}};
+const pv_keyword pv_kw_iri_units[] = {{"m/km", 0}, {"in/mi", 1}, {NULL, 0}};
+const pv_keyword pv_kw_agree_filter[] = {{"iri", 1}, {"none", 0}, {NULL, 0}};
 
 #define MAXSER 3 /* series run through the filter: left, right, mean */
 
@@ -30,7 +30,7 @@ static pv_status at_key(const pv_stmt *s, const char *key, pv_err *e)
 	return e->code;
 }
 
-pv_status pv_index_qcar(const pv_ctx *c, const pv_stmt *s, pv_qcar *q,
+pv_status pv_arg_qcar(const pv_ctx *c, const pv_stmt *s, pv_qcar *q,
 			const char **name, pv_err *e)
 {
 	const char *vn = pv_stmt_key(s, "vehicle", NULL);
@@ -42,16 +42,11 @@ pv_status pv_index_qcar(const pv_ctx *c, const pv_stmt *s, pv_qcar *q,
 		*name = "the Golden Car";
 		return PV_OK;
 	}
+	/* the interpreter has checked that vn names a vehicle */
 	o = pv_ws_get(c->ws, vn);
-	if (!o) {
-		pv_err_set(e, PV_ENOTFOUND, "vehicle=%s: no object named '%s'",
-			   vn, vn);
-		return at_key(s, "vehicle", e);
-	}
-	v = pv_vehobj_get(o);
+	v = o ? pv_vehobj_get(o) : NULL;
 	if (!v) {
-		pv_err_set(e, PV_ETYPE, "vehicle=%s: '%s' is a %s, expected a "
-			   "vehicle", vn, vn, pv_kind_name(o->kind));
+		pv_err_set(e, PV_ETYPE, "vehicle=%s: expected a vehicle", vn);
 		return at_key(s, "vehicle", e);
 	}
 	if (v->model != PV_VM_QUARTER) {
@@ -112,8 +107,8 @@ static pv_status iri_spectrum(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 				  "(columns n, J)", s->args[0].text);
 	if (pv_key_positive(s, "speed", PV_Q_SPEED, PV_IRI_SPEED, &v, NULL,
 			    e) ||
-	    pv_key_choice(s, "units", pv_iri_units_kw, 0, &units, NULL, e) ||
-	    pv_index_qcar(c, s, &q, &qn, e))
+	    pv_key_choice(s, "units", pv_kw_iri_units, 0, &units, NULL, e) ||
+	    pv_arg_qcar(c, s, &q, &qn, e))
 		return e->code;
 	iri = pv_iri_spectral(&q, v, PV_IRI_BASE, cn->v, cj->v, S->nrows);
 	scale = units ? PV_IN_PER_MI_PER_M_PER_KM : 1;
@@ -129,7 +124,7 @@ static pv_status iri_spectrum(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			    s->args[0].text, iri * scale,
 			    units ? "in/mi" : "m/km", v * 3.6, qn, cn->v[0],
 			    cn->v[S->nrows - 1]))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -163,10 +158,10 @@ static pv_status iri_setup(pv_ctx *c, const pv_stmt *s, iri_job *j,
 	j->p = p;
 	if (pv_key_positive(s, "speed", PV_Q_SPEED, PV_IRI_SPEED, &v, NULL,
 			    e) ||
-	    pv_key_choice(s, "units", pv_iri_units_kw, 0, &units, NULL, e) ||
-	    pv_key_choice(s, "track", pv_iri_track_kw, TR_ALL, &j->sel,
+	    pv_key_choice(s, "units", pv_kw_iri_units, 0, &units, NULL, e) ||
+	    pv_key_choice(s, "track", pv_kw_iri_track, TR_ALL, &j->sel,
 			  &given, e) ||
-	    pv_index_qcar(c, s, &q, &j->qname, e))
+	    pv_arg_qcar(c, s, &q, &j->qname, e))
 		return e->code;
 	j->scale = units ? PV_IN_PER_MI_PER_M_PER_KM : 1;
 	j->unit = units ? "in/mi" : "m/km";
@@ -273,7 +268,7 @@ static pv_status iri_segments(pv_ctx *c, const pv_stmt *s, iri_job *j,
 	o = *made = pv_obj_new(PV_OBJ_TABLE, nseg);
 	if (!edges || !acc || !o || !pv_obj_add_col(o, "start", "m") ||
 	    !pv_obj_add_col(o, "end", "m") || add_cols(o, j, col)) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto done;
 	}
 	for (k = 0; k <= nseg; k++) {
@@ -332,7 +327,7 @@ static pv_status iri_segments(pv_ctx *c, const pv_stmt *s, iri_job *j,
 				       j->unit);
 	}
 	if (bad)
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 done:
 	free(edges);
 	free(acc);
@@ -372,7 +367,7 @@ static pv_status iri_continuous(pv_ctx *c, const pv_stmt *s, iri_job *j,
 	if (!r || !o || pv_obj_add_xcol(o, "x", "m", j->x0 + 0.5 *
 					(double)W * dx, dx) ||
 	    add_cols(o, j, col)) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto done;
 	}
 	for (t = 0; t < j->nser; t++) {
@@ -447,13 +442,13 @@ static pv_status iri_continuous(pv_ctx *c, const pv_stmt *s, iri_job *j,
 				       j->f.v * 3.6, j->qname, rows, d);
 	}
 	if (bad)
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 done:
 	free(r);
 	return rc;
 }
 
-pv_status pv_cmd_iri(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_iri(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
 	iri_job j;
@@ -488,7 +483,7 @@ pv_status pv_cmd_iri(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 
 /* ---- agree P1 P2 [filter=iri|none] [maxlag=] [track=] ---- */
 
-pv_status pv_cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		       pv_err *e)
 {
 	const pv_obj *p[2] = {pv_arg_obj(c, s, 0), pv_arg_obj(c, s, 1)};
@@ -509,14 +504,14 @@ pv_status pv_cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		pv_err_at(e, s->args[1].col, s->args[1].len);
 		return PV_EARG;
 	}
-	if (pv_key_choice(s, "filter", pv_agree_filter_kw, 1, &filt, NULL,
+	if (pv_key_choice(s, "filter", pv_kw_agree_filter, 1, &filt, NULL,
 			  e) ||
-	    pv_key_choice(s, "track", pv_iri_track_kw, TR_ALL, &sel, &given,
+	    pv_key_choice(s, "track", pv_kw_iri_track, TR_ALL, &sel, &given,
 			  e) ||
 	    pv_key_positive(s, "speed", PV_Q_SPEED, PV_IRI_SPEED, &v, NULL,
 			    e) ||
 	    pv_key_positive(s, "maxlag", PV_Q_LENGTH, 20, &maxlag_m, NULL, e) ||
-	    pv_index_qcar(c, s, &q, &qn, e) ||
+	    pv_arg_qcar(c, s, &q, &qn, e) ||
 	    pv_iri_filter_init(&f, &q, dx, v, -1, e))
 		return e->code;
 	nt[0] = pv_profile_ntracks(p[0]);
@@ -561,7 +556,7 @@ pv_status pv_cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		L = (long)(m[0] < m[1] ? m[0] : m[1]);
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)(2 * L + 1));
 	if (!o || pv_obj_add_xcol(o, "lag", "m", -(double)L * dx, dx))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	for (k = 0; k < npair; k++) {
 		pv_agree g;
 		double iri[2];
@@ -570,7 +565,7 @@ pv_status pv_cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_profile_track(p[0], pair[k][0])->name;
 		tname[k] = nm;
 		if (!(col[k] = pv_obj_add_col(o, nm, "%"))) {
-			rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+			rc = pv_err_nomem(e);
 			goto done;
 		}
 		for (t = 0; t < 2; t++) {
@@ -586,7 +581,7 @@ pv_status pv_cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			free(buf[t][0]);
 			buf[t][0] = malloc(m[t] * sizeof(double));
 			if (!buf[t][0]) {
-				rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+				rc = pv_err_nomem(e);
 				goto done;
 			}
 			if ((rc = pv_iri_run(&f, y, y2, n[t], buf[t][0], edges,
@@ -598,8 +593,7 @@ pv_status pv_cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 				free(buf[t][1]);
 				buf[t][1] = malloc(n[t] * sizeof(double));
 				if (!buf[t][1]) {
-					rc = pv_err_set(e, PV_ENOMEM,
-							"out of memory");
+					rc = pv_err_nomem(e);
 					goto done;
 				}
 				for (i = 0; i < n[t]; i++)
@@ -643,7 +637,7 @@ pv_status pv_cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			       tname[0], filt ? "IRI" : "no", npair,
 			       npair == 1 ? "" : "s", (double)L * dx);
 	if (bad)
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 done:
 	for (t = 0; t < 2; t++) {
 		free(buf[t][0]);

@@ -61,27 +61,23 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	const pv_vehicle *v;
 	pv_model m;
 	pv_outrow o;
-	pv_roadsrc rs;
-	pv_roadin ri;
+	pv_arg_road rs;
+	pv_roadsamples ri;
 	double *f = NULL, *buf = NULL, *S, *T2, *Si, speed, f1, f2;
 	int nf, inputs, band, k;
 	char ru[40], t2u[40], psd[40], msu[40];
 	pv_obj *R;
 	pv_status rc;
 
-	if (pv_cv_vehicle(c, s, 0, &v, &m, e) || pv_cv_output(s, v, &o, e) ||
-	    pv_cv_inputs(s, v, &inputs, e))
+	if (pv_arg_vehicle(c, s, 0, &v, &m, e) || pv_arg_output(s, v, &o, e) ||
+	    pv_arg_inputs(s, v, &inputs, e))
 		return e->code;
-	if (!pv_key_has(s, "speed")) {
-		pv_err_set(e, PV_EARG, "response needs speed=");
-		return pv_cv_at_key(s, "speed", e);
-	}
 	if (pv_key_positive(s, "speed", PV_Q_SPEED, 0, &speed, NULL, e) ||
-	    pv_cv_fgrid(s, &f, &nf, e))
+	    pv_arg_fgrid(s, &f, &nf, e))
 		return e->code;
 	if (band_of(s, f, nf, &f1, &f2, &band, e) != PV_OK ||
-	    pv_roadsrc_init(&rs, c, s, inputs, track_of(v), f[0] / speed,
-			    f[nf - 1] / speed, e) != PV_OK) {
+	    pv_arg_road_init(&rs, c, s, inputs, track_of(v), f[0] / speed,
+			     f[nf - 1] / speed, e) != PV_OK) {
 		free(f);
 		return e->code;
 	}
@@ -92,24 +88,24 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    !(S = pv_obj_add_col(R, "S", psd)) ||
 	    !(T2 = pv_obj_add_col(R, "T2", t2u)) ||
 	    !(Si = pv_obj_add_col(R, "Si", "m2/Hz"))) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto done;
 	}
 	memcpy(R->cols[0].v, f, sizeof *f * (size_t)nf);
-	pv_roadfn_sample(&rs.fn, f, nf, speed, pv_vehicle_wheelbase(v), inputs, buf,
-			 &ri);
+	pv_roadmodel_sample(&rs.fn, f, nf, speed, pv_vehicle_wheelbase(v), inputs, buf,
+			    &ri);
 	rc = pv_response_eval(&m, &o, &ri, S, T2, e);
 	if (rc != PV_OK)
 		goto done;
 	if (pv_key_has(s, "weighting")) { /* ISO 2631-1: S_w = W(f)^2 S */
 		int w;
-		if ((rc = pv_key_choice(s, "weighting", pv_weighting_kw, 0, &w,
+		if ((rc = pv_key_choice(s, "weighting", pv_kw_weighting, 0, &w,
 					NULL, e)))
 			goto done;
 		if (strcmp(o.unit, "m/s2") != 0) {
 			rc = pv_err_set(e, PV_EARG, "weighting= needs an "
 					"acceleration output, not %s", o.name);
-			pv_cv_at_key(s, "weighting", e);
+			pv_arg_at_key(s, "weighting", e);
 			goto done;
 		}
 		for (k = 0; k < nf; k++)
@@ -128,7 +124,7 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    pv_obj_set_field_str(R, "output", o.name) ||
 	    pv_obj_set_field_str(R, "unit", o.unit) ||
 	    pv_obj_set_field_str(R, "coherency", rs.what)) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = pv_err_nomem(e);
 		goto done;
 	}
 	{
@@ -148,7 +144,7 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 				f[nf - 1], bandtxt);
 	}
 done:
-	pv_roadsrc_release(&rs);
+	pv_arg_road_release(&rs);
 	free(buf);
 	free(f);
 	return rc;
@@ -177,7 +173,7 @@ static pv_status cmd_rms(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    pv_obj_set_field(o, "rms", sqrt(ms), u) ||
 	    pv_obj_set_field(o, "f1", fmax(f1, cf->v[0]), "Hz") ||
 	    pv_obj_set_field(o, "f2", fmin(f2, cf->v[nf - 1]), "Hz"))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	pv_obj_describe(o, "rms of %s over %g-%g Hz: %.6g %s (mean square "
 			"%.6g %s)", s->args[0].text, fmax(f1, cf->v[0]),
 			fmin(f2, cf->v[nf - 1]), sqrt(ms), u, ms, mu);
@@ -189,12 +185,7 @@ static pv_status cmd_rms(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 static pv_status sweep_param(const pv_stmt *s, const pv_vehicle *v,
 			     pv_sweep_spec *sp, pv_qkind *k, pv_err *e)
 {
-	const char *p = pv_stmt_key(s, "param", NULL);
-	if (!p) {
-		pv_err_set(e, PV_EARG, "sweep needs param= (speed, x, "
-			   "zeta_body, wheelbase or a vehicle parameter)");
-		return pv_cv_at_key(s, "param", e);
-	}
+	const char *p = pv_stmt_key(s, "param", NULL); /* required */
 	sp->param = -1;
 	if (strcmp(p, "speed") == 0)
 		sp->kind = PV_SW_SPEED, *k = PV_Q_SPEED;
@@ -211,7 +202,7 @@ static pv_status sweep_param(const pv_stmt *s, const pv_vehicle *v,
 		pv_err_set(e, PV_EARG, "param=%s: expected speed, x, "
 			   "zeta_body, wheelbase or a parameter of the %s "
 			   "model", p, pv_vmodel_name(v->model));
-		return pv_cv_at_key(s, "param", e);
+		return pv_arg_at_key(s, "param", e);
 	}
 	return PV_OK;
 }
@@ -220,38 +211,33 @@ static pv_status sweep_param(const pv_stmt *s, const pv_vehicle *v,
 static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 			      int *nv, pv_err *e)
 {
-	const char *t = pv_stmt_key(s, "values", NULL);
+	const char *t = pv_stmt_key(s, "values", NULL); /* required */
 	pv_grid g;
 	int i, given;
-	if (!t) {
-		pv_err_set(e, PV_EARG, "sweep needs values= (a:b:n or "
-			   "v1,v2,...)");
-		return pv_cv_at_key(s, "values", e);
-	}
 	if (strchr(t, ',')) {
 		char buf[1024], *tok, *save = NULL;
 		if (strlen(t) >= sizeof buf) {
 			pv_err_set(e, PV_EARG, "values=: a list of at most %d "
 				   "characters (or a grid a:b:n)",
 				   (int)sizeof buf - 1);
-			return pv_cv_at_key(s, "values", e);
+			return pv_arg_at_key(s, "values", e);
 		}
 		snprintf(buf, sizeof buf, "%s", t);
 		*vals = malloc(sizeof **vals * (strlen(t) / 2 + 2));
 		if (!*vals)
-			return pv_err_set(e, PV_ENOMEM, "out of memory");
+			return pv_err_nomem(e);
 		*nv = 0;
 		for (tok = strtok_r(buf, ",", &save); tok;
 		     tok = strtok_r(NULL, ",", &save))
 			if (pv_quantity_parse(tok, k, &(*vals)[(*nv)++], NULL,
 					      e) != PV_OK) {
 				pv_err_prefix(e, "values=%s", t);
-				return pv_cv_at_key(s, "values", e);
+				return pv_arg_at_key(s, "values", e);
 			}
 		if (*nv == 0) {
 			pv_err_set(e, PV_EARG, "values=%s: expected at least "
 				   "one value", t);
-			return pv_cv_at_key(s, "values", e);
+			return pv_arg_at_key(s, "values", e);
 		}
 		return PV_OK;
 	}
@@ -259,7 +245,7 @@ static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 		return e->code;
 	*vals = malloc(sizeof **vals * (size_t)g.n);
 	if (!*vals)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	for (i = 0; i < g.n; i++)
 		(*vals)[i] = pv_grid_at(&g, i);
 	*nv = g.n;
@@ -311,7 +297,7 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_outrow o;
 	pv_sweep_spec sp;
 	pv_sweep_min mn;
-	pv_roadsrc rs;
+	pv_arg_road rs;
 	pv_qkind k = PV_Q_NONE;
 	double *f = NULL, *vals = NULL, *ms = NULL, vlo, vhi;
 	int nf, nv = 0, band, i;
@@ -320,15 +306,11 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 	memset(&sp, 0, sizeof sp);
 	memset(&rs, 0, sizeof rs);
-	if (pv_cv_vehicle(c, s, 0, &v, NULL, e) ||
-	    sweep_param(s, v, &sp, &k, e) || pv_cv_inputs(s, v, &sp.inputs, e))
+	if (pv_arg_vehicle(c, s, 0, &v, NULL, e) ||
+	    sweep_param(s, v, &sp, &k, e) || pv_arg_inputs(s, v, &sp.inputs, e))
 		return e->code;
 	sp.v = v;
-	sp.output = pv_stmt_key(s, "output", NULL);
-	if (!sp.output) {
-		pv_err_set(e, PV_EARG, "sweep needs output=");
-		return pv_cv_at_key(s, "output", e);
-	}
+	sp.output = pv_stmt_key(s, "output", NULL); /* required */
 	if (sp.kind != PV_SW_SPEED) {
 		if (!pv_key_has(s, "speed")) {
 			pv_err_set(e, PV_EARG, "sweep needs speed= (unless "
@@ -347,16 +329,16 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		double sv;
 		if (pv_sweep_apply(&sp, vals[i], &vv, outname, sizeof outname,
 				   &sv, e) != PV_OK) {
-			pv_cv_at_key(s, sp.kind == PV_SW_X ? "output" :
-				     "values", e);
+			pv_arg_at_key(s, sp.kind == PV_SW_X ? "output" :
+				      "values", e);
 			goto fail;
 		}
 		if (pv_vehicle_output(&vv, outname, &o, e) != PV_OK) {
-			pv_cv_at_key(s, "output", e);
+			pv_arg_at_key(s, "output", e);
 			goto fail;
 		}
 	}
-	if (pv_cv_fgrid(s, &f, &nf, e) != PV_OK)
+	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
 		goto fail;
 	sp.f = f;
 	sp.nf = nf;
@@ -368,13 +350,13 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			vlo = fmin(vlo, vals[i]);
 			vhi = fmax(vhi, vals[i]);
 		}
-	if (pv_roadsrc_init(&rs, c, s, sp.inputs, track_of(v), f[0] / vhi,
-			    f[nf - 1] / vlo, e) != PV_OK)
+	if (pv_arg_road_init(&rs, c, s, sp.inputs, track_of(v), f[0] / vhi,
+			     f[nf - 1] / vlo, e) != PV_OK)
 		goto fail;
 	sp.road = &rs.fn;
 	ms = malloc(sizeof *ms * (size_t)nv);
 	if (!ms) {
-		pv_err_set(e, PV_ENOMEM, "out of memory");
+		pv_err_nomem(e);
 		goto fail;
 	}
 	if (pv_sweep_run(&sp, vals, nv, ms, &mn, e) != PV_OK)
@@ -382,14 +364,14 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_resp_units(o.unit, ru, t2u, psd, msu, sizeof ru);
 	rc = sweep_table(s, &sp, vals, ms, nv, &mn, k, o.unit, msu, made);
 	if (rc != PV_OK)
-		pv_err_set(e, rc, "out of memory");
-	pv_roadsrc_release(&rs);
+		pv_err_nomem(e);
+	pv_arg_road_release(&rs);
 	free(f);
 	free(vals);
 	free(ms);
 	return rc;
 fail:
-	pv_roadsrc_release(&rs);
+	pv_arg_road_release(&rs);
 	free(f);
 	free(vals);
 	free(ms);
@@ -397,20 +379,35 @@ fail:
 }
 
 static const pv_keyspec response_keys[] = {
-	{"road", NULL}, {"speed", NULL}, {"output", NULL},
-	{"inputs", pv_cv_inputs_kw}, {"coherency", NULL}, {"band", NULL},
-	{"f", NULL}, {"spacing", NULL}, {"weighting", pv_weighting_kw},
-	{NULL, NULL}};
-static const pv_keyspec rms_keys[] = {{"band", NULL}, {NULL, NULL}};
+	{"road", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM, .meta = "S",
+	 .flags = PV_KEY_REQUIRED},
+	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_REQUIRED |
+	 PV_KEY_POSITIVE},
+	PV_ARG_K_OUTPUT, PV_ARG_K_INPUTS, PV_ARG_K_COHERENCY,
+	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "none"},
+	PV_ARG_K_F, PV_ARG_K_SPACING,
+	{"weighting", PV_K_WORD, .choices = pv_kw_weighting,
+	 .def = "none"},
+	{NULL}};
+static const pv_keyspec rms_keys[] = {
+	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "the whole spectrum"},
+	{NULL}};
 static const pv_keyspec sweep_keys[] = {
-	{"param", NULL}, {"values", NULL}, {"road", NULL}, {"speed", NULL},
-	{"output", NULL}, {"inputs", pv_cv_inputs_kw}, {"coherency", NULL},
-	{"band", NULL}, {"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
+	{"param", PV_K_WORD, .flags = PV_KEY_REQUIRED,
+	 .meta = "speed|x|zeta_body|wheelbase|PARAM"},
+	{"values", PV_K_GRID, PV_Q_ANY, .flags = PV_KEY_REQUIRED |
+	 PV_KEY_LIST | PV_KEY_MAX, .max = 1e7},
+	{"road", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM,
+	 .flags = PV_KEY_REQUIRED},
+	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_POSITIVE,
+	 .def = "none: needed unless param=speed"},
+	PV_ARG_K_OUTPUT, PV_ARG_K_INPUTS, PV_ARG_K_COHERENCY,
+	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "the grid"},
+	PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
 
 const pv_cmd pv_cmds_response[] = {
 	{"response", cmd_response, 1, 1, "v", response_keys, PV_CMD_MAKES,
-	 "response V road=S speed= output= [inputs=1|2|4] "
-	 "[coherency=G|isotropic|1|0] [band=] [f=] [weighting=wk|wd|wf|we]",
+	 "response V",
 	 "response spectrum of a vehicle output on a random road, with its "
 	 "mean square and rms",
 	 "S(f) = |T(f)|^2 J(f/v)/v: one input eq 2.2.6, two 2.3.8, four "
@@ -424,14 +421,13 @@ const pv_cmd pv_cmds_response[] = {
 	 "is 0 outside its tabulated band. weighting= (an acceleration "
 	 "output) multiplies S by the ISO 2631-1 W(f)^2, so rms is a_w "
 	 "(see comfort)."},
-	{"rms", cmd_rms, 1, 1, "r", rms_keys, PV_CMD_MAKES, "rms R [band=]",
+	{"rms", cmd_rms, 1, 1, "r", rms_keys, PV_CMD_MAKES, "rms R",
 	 "mean square and rms of a response over a band (eq 3.1.11)",
 	 "Trapezoidal integral of S(f) over band=f1:f2 (default the whole "
 	 "spectrum), with linear interpolation at the band edges. Fields ms, "
 	 "rms, f1, f2."},
 	{"sweep", cmd_sweep, 1, 1, "v", sweep_keys, PV_CMD_MAKES,
-	 "sweep V param= values= road= speed= output= [inputs=] "
-	 "[coherency=] [band=] [f=]",
+	 "sweep V",
 	 "mean square response against speed, a parameter or a position, "
 	 "with the minimum",
 	 "param= is speed (fig 16), x (the position of a point(...) or "
@@ -444,16 +440,16 @@ const pv_cmd pv_cmds_response[] = {
 	 "interior minimum is refined by Brent's method between its "
 	 "neighbours. Columns PARAM, ms, rms; fields min, min_ms, min_rms, "
 	 "refined."},
-	{"invert", pv_cmd_invert, 1, 1, "w", pv_invert_keys, PV_CMD_MAKES,
-	 "invert R road= speed=",
+	{"invert", cmd_invert, 1, 1, "w", pv_invert_keys, PV_CMD_MAKES,
+	 "invert R",
 	 "the transfer |T(f)|^2 = v S(f)/J(f/v) from a measured response "
 	 "spectrum (eq 4.6.3)",
 	 "R is a response object, or a file of two columns f [Hz] and S "
 	 "(CSV or whitespace, # comments, an optional header). Rows where "
 	 "the road spectrum is 0 (outside its band) are dropped. Columns f, "
 	 "T2; fields speed, peak, f_peak."},
-	{"errorfn", pv_cmd_errorfn, 0, 1, "v", pv_errorfn_keys, PV_CMD_MAKES,
-	 "errorfn [V] [m=] [kt=] [ct=] [k=] [c=] [kalpha=] [kbeta=] [f=]",
+	{"errorfn", cmd_errorfn, 0, 1, "v", pv_errorfn_keys, PV_CMD_MAKES,
+	 "errorfn [V]",
 	 "Lambda(f) of eq 5.2.8 and the test-error ratio of eq 5.2.6",
 	 "Lambda = (m w^2 - pT - p1)/(p1 (m w^2 - pT)), pT = kt + i w ct, "
 	 "p1 = k + i w c: the suspension of fig 68 (axle mass m between the "
