@@ -3,6 +3,9 @@
 ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_srcdir)/src -I$(top_builddir)
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(FFTW_CFLAGS) $(GSL_CFLAGS)
+# automake's default "cru" makes binutils ar warn that `u' is ignored
+# (deterministic archives); plain cr builds the same archive.
+ARFLAGS = cr
 
 noinst_LIBRARIES =
 bin_PROGRAMS =

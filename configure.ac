@@ -1,6 +1,6 @@
 # configure.ac - pave: road-surface roughness and vehicle response workbench
 AC_PREREQ([2.69])
-AC_INIT([pave], [0.1.0], [https://example.invalid/pave/issues], [pave])
+AC_INIT([pave], [0.1.0], [], [pave])
 AC_CONFIG_SRCDIR([src/lang/interp.c])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_REQUIRE_AUX_FILE([tap-driver.sh])

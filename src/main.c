@@ -74,8 +74,10 @@ static void usage(FILE *f)
 		"\n"
 		"Exit status: 0 if every command succeeded, 1 if one failed,\n"
 		"2 for a bad option.  help inside pave lists the commands;\n"
-		"see also pave(1) and pave-formats(5).\n"
-		"Report bugs to: %s\n", PACKAGE_BUGREPORT);
+		"see also pave(1) and pave-formats(5).\n");
+	/* configure.ac names a bug address only when there is a real one */
+	if (PACKAGE_BUGREPORT[0])
+		fprintf(f, "Report bugs to: %s\n", PACKAGE_BUGREPORT);
 }
 
 static void version(void)

@@ -7,6 +7,9 @@ cd "$work" || exit 1
 
 "$PAVE" --help > out 2>&1; st=$?
 [ $st -eq 0 ] && grep -q '^Usage: pave' out && ok "--help" || not_ok "--help ($st)"
+# no placeholder bug address (issue 14): a real one, or none at all
+! grep -qi 'invalid\|Report bugs to: *$' out && ok "--help names no fake bug address" ||
+	not_ok "--help: $(grep 'Report bugs' out)"
 "$PAVE" --version > out 2>&1; st=$?
 [ $st -eq 0 ] && grep -q '^pave [0-9]' out && ok "--version" || not_ok "--version"
 "$PAVE" --frobnicate > out 2>&1; st=$?
