@@ -69,6 +69,24 @@ void pv_canvas_put(pv_canvas *cv, int x, int y, char c, int attr)
 	cv->at[i] = (unsigned char)attr;
 }
 
+int pv_canvas_mark(pv_canvas *cv, int x, int y, char c, int attr)
+{
+	size_t i;
+	if (!inside(cv, x, y))
+		return 0;
+	i = (size_t)y * (size_t)cv->w + (size_t)x;
+	if (cv->at[i] == PV_CA_OVERLAP ||
+	    (cv->at[i] >= PV_CA_SERIES &&
+	     (cv->ch[i] != c || cv->at[i] != (unsigned char)attr))) {
+		cv->ch[i] = PV_CANVAS_OVERLAP;
+		cv->at[i] = PV_CA_OVERLAP;
+		return 1;
+	}
+	cv->ch[i] = c;
+	cv->at[i] = (unsigned char)attr;
+	return 0;
+}
+
 char pv_canvas_get(const pv_canvas *cv, int x, int y)
 {
 	return inside(cv, x, y) ? cv->ch[(size_t)y * (size_t)cv->w + (size_t)x]

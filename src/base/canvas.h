@@ -23,6 +23,7 @@ enum {
 	PV_CA_LABEL,      /* tick and axis labels, legend text */
 	PV_CA_TITLE,      /* the title */
 	PV_CA_BAND,       /* a confidence band's fill */
+	PV_CA_OVERLAP,    /* a cell where several curves meet */
 	PV_CA_SERIES,     /* first series; the others follow */
 	PV_CA_NSERIES = 6
 };
@@ -44,6 +45,14 @@ void pv_canvas_clear(pv_canvas *cv);
 void pv_canvas_put(pv_canvas *cv, int x, int y, char c, int attr);
 char pv_canvas_get(const pv_canvas *cv, int x, int y);
 int pv_canvas_attr(const pv_canvas *cv, int x, int y);
+/* The mark drawn where curves meet (pv_canvas_mark). */
+#define PV_CANVAS_OVERLAP '&'
+/* A curve's mark c (attribute attr >= PV_CA_SERIES) at one cell.  Drawn as
+ * pv_canvas_put would, unless the cell holds another curve's mark (a series
+ * attribute with another character or attribute, or an overlap already):
+ * then it becomes PV_CANVAS_OVERLAP with PV_CA_OVERLAP, so a later curve
+ * never hides an earlier one.  Returns 1 when the cell is an overlap. */
+int pv_canvas_mark(pv_canvas *cv, int x, int y, char c, int attr);
 /* Text from (x, y) to the right, clipped; returns the cells written. */
 int pv_canvas_str(pv_canvas *cv, int x, int y, const char *s, int attr);
 /* A straight run of cells from (x0, y0) to (x1, y1), ends included

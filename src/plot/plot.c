@@ -76,7 +76,7 @@ static int clip(const frame *f, double *x0, double *y0, double *x1,
 /* The cells along the exact segment: one per column (or per row when it is
  * steep), each the nearest to the line at that column's centre. */
 static void segment(pv_canvas *cv, double x0, double y0, double x1,
-		    double y1, char m, int attr)
+		    double y1, char m, int attr, int *nov)
 {
 	double dx = x1 - x0, dy = y1 - y0;
 	int steep = fabs(dy) > fabs(dx), i, a, b;
@@ -92,9 +92,9 @@ static void segment(pv_canvas *cv, double x0, double y0, double x1,
 			t = 1;
 		v = steep ? x0 + t * dx : y0 + t * dy;
 		if (steep)
-			pv_canvas_put(cv, cell(v), i, m, attr);
+			*nov += pv_canvas_mark(cv, cell(v), i, m, attr);
 		else
-			pv_canvas_put(cv, i, cell(v), m, attr);
+			*nov += pv_canvas_mark(cv, i, cell(v), m, attr);
 	}
 }
 
@@ -103,8 +103,10 @@ static int in_area(const frame *f, int x, int y)
 	return x >= f->px0 && x <= f->px1 && y >= f->py0 && y <= f->py1;
 }
 
+/* A curve's cells; where it meets an earlier curve the cell shows the
+ * overlap mark (canvas.h), counted in *nov. */
 static void draw_curve(pv_canvas *cv, const frame *f, const pv_series *s,
-		       char m, int attr)
+		       char m, int attr, int *nov)
 {
 	size_t i;
 	int have = 0;
@@ -120,10 +122,10 @@ static void draw_curve(pv_canvas *cv, const frame *f, const pv_series *s,
 		if (have) {
 			double a = px, b = py, c = cx, d = cy;
 			if (clip(f, &a, &b, &c, &d))
-				segment(cv, a, b, c, d, m, attr);
+				segment(cv, a, b, c, d, m, attr, nov);
 		}
 		if (in_area(f, cell(cx), cell(cy)))
-			pv_canvas_put(cv, cell(cx), cell(cy), m, attr);
+			*nov += pv_canvas_mark(cv, cell(cx), cell(cy), m, attr);
 		px = cx;
 		py = cy;
 		have = 1;
@@ -198,24 +200,28 @@ static void draw_band(pv_canvas *cv, const frame *f, const pv_series *s)
 }
 
 /* Legend entries packed into lines of width w: returns the number of
- * lines; draws them from row y when draw is set.  The x label goes at the
- * right of the last line when it fits, else on a line of its own. */
-static int legend(pv_canvas *cv, const pv_plot *p, int w, int y, int draw)
+ * lines; draws them from row y when draw is set.  With ovl, a last entry
+ * explains the overlap mark.  The x label goes at the right of the last
+ * line when it fits, else on a line of its own. */
+static int legend(pv_canvas *cv, const pv_plot *p, int w, int y, int draw,
+		  int ovl)
 {
 	int k, curve = 0, x = 0, lines = 0, used = 0;
 	const char *xl = p->x.label ? p->x.label : "";
 	int xlw = (int)strlen(xl);
-	for (k = 0; k < p->ns; k++) {
-		const pv_series *s = &p->s[k];
-		char m = s->band ? PV_PLOT_BANDCHAR
-				 : (s->marker ? s->marker : pv_plot_marker(curve));
-		int attr = s->band ? PV_CA_BAND : PV_CA_SERIES + curve % PV_CA_NSERIES;
+	for (k = 0; k < p->ns + (ovl != 0); k++) {
+		const pv_series *s = k < p->ns ? &p->s[k] : NULL;
+		char m = !s ? PV_CANVAS_OVERLAP : s->band ? PV_PLOT_BANDCHAR
+			 : (s->marker ? s->marker : pv_plot_marker(curve));
+		int attr = !s ? PV_CA_OVERLAP : s->band ? PV_CA_BAND
+			   : PV_CA_SERIES + curve % PV_CA_NSERIES;
+		const char *label = s ? s->label : PV_PLOT_OVERLAP_LABEL;
 		int len;
-		if (!s->band)
+		if (s && !s->band)
 			curve++;
-		if (!s->label)
+		if (!label)
 			continue;
-		len = 2 + (int)strlen(s->label);
+		len = 2 + (int)strlen(label);
 		if (used && x + 3 + len > w) {
 			lines++;
 			x = 0;
@@ -225,7 +231,7 @@ static int legend(pv_canvas *cv, const pv_plot *p, int w, int y, int draw)
 			x += 3;
 		if (draw) {
 			pv_canvas_put(cv, x, y + lines, m, attr);
-			pv_canvas_str(cv, x + 2, y + lines, s->label, PV_CA_LABEL);
+			pv_canvas_str(cv, x + 2, y + lines, label, PV_CA_LABEL);
 		}
 		x += len;
 		used = 1;
@@ -323,7 +329,10 @@ static int draw_top(pv_canvas *cv, const pv_plot *p, int draw)
 	return (t || yl) ? row + 1 : 0;
 }
 
-pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
+/* One render; ovl: the legend explains the overlap mark.  *nov counts the
+ * cells where curves met. */
+static pv_status render(const pv_plot *p, pv_canvas *cv, int ovl, int *nov,
+			pv_err *e)
 {
 	frame f;
 	double xlo, xhi, ylo, yhi, xt[PV_PLOT_MAXTICKS], yt[PV_PLOT_MAXTICKS];
@@ -338,7 +347,7 @@ pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
 	if (pv_plot_limits(p, &xlo, &xhi, &ylo, &yhi, e) != PV_OK)
 		return e->code;
 	top = draw_top(cv, p, 0);
-	nbot = 1 + legend(cv, p, cv->w, 0, 0);
+	nbot = 1 + legend(cv, p, cv->w, 0, 0, ovl);
 	f.py0 = top;
 	f.py1 = cv->h - nbot - 2;
 	ph = f.py1 - f.py0 + 1;
@@ -386,9 +395,20 @@ pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
 		if (s->y)
 			draw_curve(cv, &f, s,
 				   s->marker ? s->marker : pv_plot_marker(curve),
-				   PV_CA_SERIES + curve % PV_CA_NSERIES);
+				   PV_CA_SERIES + curve % PV_CA_NSERIES, nov);
 		curve++;
 	}
-	legend(cv, p, cv->w, f.py1 + 3, 1);
+	legend(cv, p, cv->w, f.py1 + 3, 1, ovl);
 	return PV_OK;
+}
+
+pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
+{
+	int nov = 0;
+	pv_status rc = render(p, cv, 0, &nov, e);
+	/* curves met: again, with room in the legend to say what & means
+	 * (a plot without overlaps keeps its layout) */
+	if (rc == PV_OK && nov > 0)
+		rc = render(p, cv, 1, &nov, e);
+	return rc;
 }

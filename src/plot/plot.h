@@ -22,7 +22,10 @@
  * Points that cannot be shown (not finite, <= 0 on a log axis) break the
  * line; lines running out of a given range are cut at its edge.  Curves are
  * drawn with their marker along the line joining the points (the cell
- * nearest the line at each column), so a dense curve reads as a trace.
+ * nearest the line at each column), so a dense curve reads as a trace; a
+ * cell two curves share shows the overlap mark '&' (and the legend then
+ * says so), so no curve in the legend is hidden by a later one.  The text
+ * stays 7-bit ASCII: the same bytes in every locale and in golden tests.
  *
  * Usage: fill a pv_plot (its series borrow their arrays), make a canvas,
  * call pv_plot_render(), print pv_canvas_text().
@@ -71,6 +74,10 @@ typedef struct pv_plot {
 char pv_plot_marker(int k);
 /* The character that fills bands. */
 #define PV_PLOT_BANDCHAR '.'
+/* Where two curves share a cell it shows PV_CANVAS_OVERLAP ('&'), and the
+ * legend ends with this entry; so every curve listed has cells on the
+ * screen, its marker or the overlap mark. */
+#define PV_PLOT_OVERLAP_LABEL "overlap"
 
 /* The x and y ranges the plot will use: the fixed ones as given, the
  * others from the data as described above.  Fails (PV_EARG) when a fixed

@@ -319,7 +319,7 @@ static void test_series(void)
 				if (c == '.')
 					dots++;
 				if (v > ylo + 1.5 && v < yhi - 1.5 && c != '.' &&
-				    c != '*' && c != '+')
+				    c != '*' && c != '+' && c != PV_CANVAS_OVERLAP)
 					bad++;
 				if ((v < ylo - 2.5 || v > yhi + 2.5) && c == '.')
 					bad++;
@@ -398,6 +398,111 @@ static void test_errors(void)
 	pv_canvas_free(cv);
 }
 
+/* Issue 14: a later curve never hides an earlier one.  Each curve is first
+ * drawn alone on the same fixed axes; in the plot of them all, every cell
+ * of its solo drawing shows its own marker or the overlap mark, and each
+ * curve listed in the legend has cells on the screen. */
+static int curve_visible(const pv_plot *all, int k, int w, int h,
+			 int *own, int *lost) /* own: cells drawn solo */
+{
+	pv_canvas *solo = pv_canvas_new(w, h), *cv = pv_canvas_new(w, h);
+	pv_plot one = *all;
+	pv_err e;
+	char m = pv_plot_marker(k);
+	int x, y, ok;
+	one.s = &all->s[k];
+	one.ns = 1;
+	*own = *lost = 0;
+	ok = solo && cv && pv_plot_render(&one, solo, &e) == PV_OK &&
+	     pv_plot_render(all, cv, &e) == PV_OK;
+	for (y = 0; ok && y < h - 3; y++) /* the area; not the legend rows */
+		for (x = 0; x < w; x++) {
+			char c = pv_canvas_get(cv, x, y);
+			if (pv_canvas_get(solo, x, y) != '*' ||
+			    pv_canvas_attr(solo, x, y) < PV_CA_SERIES)
+				continue;
+			(*own)++; /* a cell of the solo drawing */
+			if (c != m && c != PV_CANVAS_OVERLAP)
+				(*lost)++;
+		}
+	pv_canvas_free(solo);
+	pv_canvas_free(cv);
+	return ok;
+}
+
+static void test_overlap(int w, int h)
+{
+	static double x[N], ya[N], yb[N], yc[N];
+	pv_series s[3];
+	pv_plot p;
+	pv_canvas *cv = pv_canvas_new(w, h);
+	pv_err e;
+	int i, k, own, lost, n, amp;
+	const char *lab[3] = {"R", "R2", "C"};
+	for (i = 0; i < N; i++) {
+		x[i] = i;
+		ya[i] = 10 + 5 * sin(i / 6.0);
+		yb[i] = ya[i];                   /* R2: R after a tiny edit */
+		yc[i] = 10 + 5 * cos(i / 6.0);   /* C crosses them */
+	}
+	yb[N / 2] += 0.01;
+	memset(s, 0, sizeof s);
+	for (k = 0; k < 3; k++) {
+		s[k].x = x;
+		s[k].n = N;
+		s[k].label = lab[k];
+	}
+	s[0].y = ya;
+	s[1].y = yb;
+	s[2].y = yc;
+	memset(&p, 0, sizeof p);
+	p.s = s;
+	p.x.fixed = p.y.fixed = 1;
+	p.x.lo = 0;
+	p.x.hi = 60;
+	p.y.lo = 4;
+	p.y.hi = 16;
+	for (n = 2; n <= 3; n++) {
+		p.ns = n;
+		for (k = 0; k < n; k++) {
+			int ok = curve_visible(&p, k, w, h, &own, &lost);
+			pt_ok(ok && own > 0 && lost == 0,
+			      "%dx%d, %d curves: every cell of %s shows its "
+			      "marker or the overlap mark (%d cells, %d lost)", w,
+			      h, n, lab[k], own, lost);
+		}
+		pt_ok(pv_plot_render(&p, cv, &e) == PV_OK, "%d curves render", n);
+		for (amp = 0, i = 0; i < w * h; i++)
+			amp += cv->ch[i] == PV_CANVAS_OVERLAP;
+		pt_ok(amp > 0 && row_has(cv, h - 1, "& overlap"),
+		      "%dx%d: R2 on top of R shows & (%d cells), and the "
+		      "legend says what & means", w, h, amp);
+		for (k = 0; k < n; k++) {
+			char m = pv_plot_marker(k), want[8];
+			int cells = 0, y, xx;
+			for (y = 0; y < h - 2; y++)
+				for (xx = 0; xx < w; xx++) {
+					char c = pv_canvas_get(cv, xx, y);
+					cells += c == m || c == PV_CANVAS_OVERLAP;
+				}
+			snprintf(want, sizeof want, "%c %s", m, lab[k]);
+			pt_ok(row_has(cv, h - 1, want) && cells > 0,
+			      "%dx%d: legend entry '%s' has %d cells on the "
+			      "screen", w, h, want, cells);
+		}
+	}
+	/* curves that never meet: no overlap mark, no legend entry (the
+	 * layout of such plots is unchanged) */
+	for (i = 0; i < N; i++)
+		yb[i] = ya[i] - 6;
+	p.ns = 2;
+	p.y.lo = 2;
+	pt_ok(pv_plot_render(&p, cv, &e) == PV_OK &&
+	      !row_has(cv, h - 1, "overlap") && !memchr(cv->ch, '&',
+	      (size_t)w * h), "%dx%d: curves apart: no & at all", w, h);
+	pv_canvas_free(cv);
+}
+
 int main(void)
 {
 	test_ticks();
@@ -408,6 +513,9 @@ int main(void)
 	test_loglog(40, 12);
 	test_series();
 	test_errors();
+	test_overlap(120, 40);
+	test_overlap(80, 24);
+	test_overlap(72, 20);
 	(void)pt_rel; /* ptest.h's helpers are static; these are unused here */
 	(void)pt_abs;
 	return pt_done();

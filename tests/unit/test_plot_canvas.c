@@ -77,6 +77,29 @@ int main(void)
 	pt_ok(n == 3 && pv_canvas_get(cv, 8, 7) == '-' &&
 	      pv_canvas_get(cv, 10, 7) == '-', "a line off the grid draws "
 	      "nothing, one partly off it only its cells inside (%d)", n);
+	/* curve marks: a second curve on a cell makes it an overlap, the
+	 * same curve again does not, and an overlap stays one */
+	pv_canvas_clear(cv);
+	pt_ok(pv_canvas_mark(cv, 1, 1, '*', PV_CA_SERIES) == 0 &&
+	      pv_canvas_mark(cv, 1, 1, '*', PV_CA_SERIES) == 0 &&
+	      pv_canvas_get(cv, 1, 1) == '*', "a curve over its own cell stays");
+	pt_ok(pv_canvas_mark(cv, 1, 1, '+', PV_CA_SERIES + 1) == 1 &&
+	      pv_canvas_get(cv, 1, 1) == PV_CANVAS_OVERLAP &&
+	      pv_canvas_attr(cv, 1, 1) == PV_CA_OVERLAP, "another curve makes "
+	      "an overlap");
+	pt_ok(pv_canvas_mark(cv, 1, 1, '*', PV_CA_SERIES) == 1 &&
+	      pv_canvas_get(cv, 1, 1) == PV_CANVAS_OVERLAP, "an overlap stays");
+	pv_canvas_put(cv, 2, 2, '.', PV_CA_BAND);
+	pv_canvas_put(cv, 3, 2, '|', PV_CA_AXIS);
+	pt_ok(pv_canvas_mark(cv, 2, 2, 'o', PV_CA_SERIES + 2) == 0 &&
+	      pv_canvas_mark(cv, 3, 2, 'o', PV_CA_SERIES + 2) == 0 &&
+	      pv_canvas_get(cv, 2, 2) == 'o' && pv_canvas_get(cv, 3, 2) == 'o',
+	      "a curve covers a band or other cells, no overlap");
+	pt_ok(pv_canvas_mark(cv, 4, 4, '%', PV_CA_SERIES) == 0 &&
+	      pv_canvas_mark(cv, 4, 4, '*', PV_CA_SERIES) == 1,
+	      "same colour, other marker (curves 1 and 7): an overlap");
+	pt_ok(pv_canvas_mark(cv, -1, 4, '*', PV_CA_SERIES) == 0,
+	      "outside the grid: nothing");
 	pv_canvas_free(cv);
 	pv_canvas_free(NULL);
 	return pt_done();
