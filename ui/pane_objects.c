@@ -53,8 +53,13 @@ void wb_objects_draw(pv_wb *wb)
 		const char *nm;
 		const pv_obj *o = pv_ws_at(wb->c->ws, i, &nm);
 		int a = A_NORMAL;
-		snprintf(line, sizeof line, "%c%-10s %-8s %zu", i == wb->sel ? '>' : ' ',
-			 nm, pv_kind_name(o->kind), o->nrows);
+		char rows_s[24] = "";
+		/* rows only for objects with columns (a vehicle has none) */
+		if (o->ncols > 0)
+			snprintf(rows_s, sizeof rows_s, "%zu", o->nrows);
+		snprintf(line, sizeof line, "%c%-10s %-8s %s%s", i == wb->sel ? '>' : ' ',
+			 nm, pv_kind_name(o->kind), rows_s,
+			 pv_ws_stale(wb->c->ws, nm, NULL, 0) ? " stale" : "");
 		if (i == wb->sel)
 			a = wb->focus == WB_FOCUS_OBJECTS ? A_REVERSE : A_BOLD;
 		wb_text(r, i - first, line, a);
@@ -78,6 +83,7 @@ void wb_inspect_draw(pv_wb *wb)
 		return;
 	pv_buf_reset(b);
 	pv_obj_info(o, nm, b, wb->c->set.digits);
+	pv_ws_info(wb->c->ws, nm, b);
 	skip = wb->insp_scroll;
 	for (p = b->s ? b->s : ""; *p && row < r->h - 2;) {
 		const char *nl = strchr(p, '\n');

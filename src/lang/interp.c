@@ -291,8 +291,13 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 	if (c->set.echo)
 		pv_out(c, "> %s\n", s->text);
 	pv_gsl_clear();
+	/* note what the handler reads, so that what it makes remembers this
+	 * statement and its inputs (workspace.h); a handler that runs
+	 * statements itself (source, update) makes no object */
+	pv_ws_begin(c->ws, s->text);
 	rc = cmd->run(c, s, &made, e);
 	if (rc != PV_OK) {
+		pv_ws_end(c->ws);
 		pv_obj_free(made);
 		pv_buf_reset(&c->out);
 		return rc;
@@ -302,12 +307,14 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 		pv_out(c, "%s: %s\n", name,
 		       made->desc ? made->desc : pv_kind_name(made->kind));
 		if (pv_ws_put(c->ws, name, made) != 0) {
+			pv_ws_end(c->ws);
 			pv_buf_reset(&c->out);
 			return pv_err_set(e, PV_ENOMEM, "out of memory storing "
 					  "'%s'", name);
 		}
 		snprintf(c->last, sizeof c->last, "%s", name);
 	}
+	pv_ws_end(c->ws);
 	pv_emit(c, c->out.s ? c->out.s : "", c->out.len);
 	pv_buf_reset(&c->out);
 	return PV_OK;

@@ -105,6 +105,7 @@ static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	(void)e;
 	pv_obj_info(pv_arg_obj(c, s, 0), s->args[0].text, &c->out,
 		    c->set.digits);
+	pv_ws_info(c->ws, s->args[0].text, &c->out);
 	return PV_OK;
 }
 
@@ -120,8 +121,12 @@ static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	for (i = 0; i < n; i++) {
 		const char *name;
 		const pv_obj *o = pv_ws_at(c->ws, i, &name);
-		pv_out(c, "%-10s %s\n", name,
+		char why[160];
+		pv_out(c, "%-10s %s", name,
 		       o->desc ? o->desc : pv_kind_name(o->kind));
+		if (pv_ws_stale(c->ws, name, why, sizeof why))
+			pv_out(c, " [stale: %s]", why);
+		pv_out(c, "\n");
 	}
 	return PV_OK;
 }

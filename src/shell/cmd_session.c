@@ -1,5 +1,5 @@
 /* cmd_session.c - commands about the session itself: help, echo, set,
- * show, source, check, quit. */
+ * show, source, check, update, quit. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -9,6 +9,7 @@
 #include "lang/interp.h"
 #include "shell/session.h"
 #include "base/units.h"
+#include "lang/parse.h"
 
 /* ---- settings: a table drives set, show and their help ---- */
 
@@ -286,6 +287,136 @@ static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 static const pv_keyspec check_keys[] = {{"tol", NULL}, {NULL, NULL}};
 
+/* ---- update [NAME] ---- */
+
+/* Is workspace entry i among what `update NAME` must refresh: NAME itself
+ * or something NAME reads, however indirectly?  want marks them. */
+static void want_closure(const pv_ws *ws, const char *name, char *want,
+			 int depth)
+{
+	int i, n = pv_ws_count(ws);
+	const char *r;
+	if (depth > n)
+		return;
+	for (i = 0; i < n; i++) {
+		const char *nm;
+		pv_ws_at(ws, i, &nm);
+		if (strcmp(nm, name) == 0) {
+			if (want[i])
+				return;
+			want[i] = 1;
+		}
+	}
+	for (i = 0; (r = pv_ws_read(ws, name, i)) != NULL; i++)
+		want_closure(ws, r, want, depth + 1);
+}
+
+/* Can entry nm run now: are all its reads fresh? */
+static int inputs_fresh(const pv_ws *ws, const char *nm)
+{
+	int k;
+	const char *r;
+	for (k = 0; (r = pv_ws_read(ws, nm, k)) != NULL; k++)
+		if (pv_ws_stale(ws, r, NULL, 0))
+			return 0;
+	return 1;
+}
+
+/* Re-runs the statements of stale objects, oldest first and each once, an
+ * object only after what it reads is fresh.  The statements run as typed
+ * (their output shows), so a failure stops here with what ran so far kept,
+ * as in a script. */
+static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			    pv_err *e)
+{
+	int n = pv_ws_count(c->ws), i, ran = 0, left = 0;
+	char *want, *done;
+	const char *only = s->nargs ? s->args[0].text : NULL;
+	pv_status rc = PV_OK;
+	(void)made;
+	if (n == 0) {
+		pv_out(c, "nothing to update (workspace empty)\n");
+		return PV_OK;
+	}
+	want = calloc((size_t)n * 2, 1);
+	if (!want)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	done = want + n;
+	if (only)
+		want_closure(c->ws, only, want, 0);
+	else
+		memset(want, 1, (size_t)n);
+	for (;;) {
+		int pick = -1;
+		for (i = 0; i < n && pick < 0; i++) {
+			const char *nm;
+			int rerun;
+			pv_ws_at(c->ws, i, &nm);
+			if (!want[i] || done[i] || !pv_ws_stale(c->ws, nm, NULL, 0))
+				continue;
+			if (!pv_ws_made_by(c->ws, nm, &rerun) || !rerun) {
+				done[i] = 1; /* stays stale: say so below */
+				left++;
+				continue;
+			}
+			if (inputs_fresh(c->ws, nm))
+				pick = i;
+		}
+		if (pick < 0)
+			break;
+		{
+			const char *nm, *st;
+			char *text;
+			pv_stmt *sv;
+			int ns;
+			pv_ws_at(c->ws, pick, &nm);
+			done[pick] = 1;
+			st = pv_ws_made_by(c->ws, nm, NULL);
+			text = malloc(strlen(st) + 1);
+			if (!text) {
+				rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+				break;
+			}
+			strcpy(text, st); /* the entry's copy goes with the run */
+			pv_emit(c, "update: ", 8);
+			pv_emit(c, text, strlen(text));
+			pv_emit(c, "\n", 1);
+			rc = pv_parse(text, &sv, &ns, e);
+			if (rc == PV_OK) {
+				int k;
+				for (k = 0; k < ns && rc == PV_OK; k++)
+					rc = pv_exec(c, &sv[k], e);
+				pv_stmts_free(sv, ns);
+			}
+			if (rc != PV_OK) {
+				pv_err_prefix(e, "update: '%s' failed", text);
+				pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
+				free(text);
+				break;
+			}
+			free(text);
+			ran++;
+		}
+	}
+	pv_buf_reset(&c->out);
+	if (rc == PV_OK) {
+		for (i = 0; i < n; i++) {
+			const char *nm;
+			char why[160];
+			pv_ws_at(c->ws, i, &nm);
+			if (want[i] && pv_ws_stale(c->ws, nm, why, sizeof why))
+				pv_out(c, "%s: still stale (%s): it was made from "
+				       "its own earlier value; make it again\n",
+				       nm, why);
+		}
+		if (!ran && !left)
+			pv_out(c, only ? "%s is up to date\n"
+				       : "nothing to update\n", only);
+	}
+	free(want);
+	return rc;
+}
+
 const pv_cmd pv_cmds_session[] = {
 	{"help", cmd_help, 0, 1, "w", NULL, 0, "help [COMMAND]",
 	 "list the commands, or describe one",
@@ -319,6 +450,15 @@ const pv_cmd pv_cmds_session[] = {
 	 "% (tol=1%). Without tol= the values must be equal. VALUE may carry "
 	 "a unit of the field's kind. A text field (a class letter) is "
 	 "compared as text."},
+	{"update", cmd_update, 0, 1, "o", NULL, 0, "update [NAME]",
+	 "re-run the statements of stale objects",
+	 "An object remembers the statement that made it and the objects it "
+	 "read; when one of those is replaced (edit V ..., V = vehicle ...) "
+	 "or deleted, the object is stale, and list and info say so. update "
+	 "re-runs the statements of the stale objects in the order they were "
+	 "made, each after what it reads; update NAME only those NAME "
+	 "needs, and NAME. An object made from its own earlier value (edit V "
+	 "..., P = detrend P) is left stale: make it again."},
 	{"quit", cmd_quit, 0, 0, NULL, NULL, 0, "quit",
 	 "stop reading commands", "Ends the script (or the workbench)."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
