@@ -57,9 +57,11 @@ void wb_objects_draw(pv_wb *wb)
 		/* rows only for objects with columns (a vehicle has none) */
 		if (o->ncols > 0)
 			snprintf(rows_s, sizeof rows_s, "%zu", o->nrows);
-		snprintf(line, sizeof line, "%c%-10s %-8s %s%s", i == wb->sel ? '>' : ' ',
-			 nm, pv_kind_name(o->kind), rows_s,
-			 pv_ws_stale(wb->c->ws, nm, NULL, 0) ? " stale" : "");
+		/* a stale object says so where its kind is (the inspector
+		 * still names the kind), so it shows in a narrow pane */
+		snprintf(line, sizeof line, "%c%-10s %-8s %s", i == wb->sel ? '>' : ' ',
+			 nm, pv_ws_stale(wb->c->ws, nm, NULL, 0) ? "(stale)"
+			 : pv_kind_name(o->kind), rows_s);
 		if (i == wb->sel)
 			a = wb->focus == WB_FOCUS_OBJECTS ? A_REVERSE : A_BOLD;
 		wb_text(r, i - first, line, a);

@@ -378,9 +378,9 @@ static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 				break;
 			}
 			strcpy(text, st); /* the entry's copy goes with the run */
-			pv_emit(c, "update: ", 8);
-			pv_emit(c, text, strlen(text));
-			pv_emit(c, "\n", 1);
+			pv_out(c, "update: %s\n", text); /* one piece: one log line */
+			pv_emit(c, c->out.s, c->out.len);
+			pv_buf_reset(&c->out);
 			rc = pv_parse(text, &sv, &ns, e);
 			if (rc == PV_OK) {
 				int k;
