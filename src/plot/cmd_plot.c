@@ -3,7 +3,9 @@
  * prints the canvas (c->set.width x c->set.height), in the workbench it
  * hands the request to the plot pane (frontend.h); output= writes a file
  * in either case.  record and screendump need an interactive front end. */
+#include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "lang/args.h"
@@ -15,13 +17,24 @@
 
 #define scale_words pv_plot_scales
 #define PLOT_USAGE "plot OBJ... [loglog|logx|logy|linear] [x=a:b] [y=a:b] " \
-		   "[title=] [output=FILE]"
+		   "[title=] [output=FILE] [width=] [height=] [dpi=] [font=]"
 
 static pv_status at(pv_err *e, const pv_word *w)
 {
 	pv_err_at(e, w->col, w->len > 0 ? w->len : 1);
 	return e->code;
 }
+
+/* The caret under a key's value. */
+static pv_status at_value(pv_err *e, const pv_word *w)
+{
+	pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text) : 1);
+	return e->code;
+}
+
+/* Keys that only an image has. */
+static const char *const image_keys[] = {"width", "height", "dpi", "font",
+					 NULL};
 
 /* One positional word: a scale word or a source NAME[.COLUMN]. */
 static pv_status plot_word(const pv_ctx *c, const pv_word *w, pv_plotreq *rq,
@@ -165,17 +178,98 @@ static pv_status write_text(pv_ctx *c, const pv_objplot *op, const char *path,
 	return rc;
 }
 
+/* One side of an image: pixels ("800", "800px"), or a length ("12cm",
+ * "4in") turned into pixels at dpi for PNG, into points for SVG and PDF. */
+static pv_status image_side(const pv_stmt *s, const char *key, int png,
+			    double dpi, double *out, pv_err *e)
+{
+	const pv_word *w;
+	const char *t = pv_stmt_key(s, key, &w);
+	char num[64];
+	size_t n;
+	pv_qkind k;
+	double v;
+	if (!t)
+		return PV_OK;
+	n = strlen(t);
+	snprintf(num, sizeof num, "%s", t);
+	if (n > 2 && n < sizeof num && strcmp(t + n - 2, "px") == 0)
+		num[n - 2] = '\0';
+	if (pv_quantity_parse(num, PV_Q_ANY, &v, &k, e) != PV_OK ||
+	    (k != PV_Q_NONE && k != PV_Q_LENGTH) || !(v > 0)) {
+		pv_err_set(e, PV_EARG, "%s=%s: expected pixels (800 or 800px) "
+			   "or a length (12cm, 4in)", key, t);
+		return at_value(e, w);
+	}
+	if (k == PV_Q_LENGTH)
+		v = v / 0.0254 * (png ? dpi : 72);
+	if (v < PV_IMG_MIN || v > PV_IMG_MAX) {
+		pv_err_set(e, PV_EARG, "%s=%s is %.0f %s; expected %d to %d", key,
+			   t, v, png ? "pixels" : "points", PV_IMG_MIN,
+			   PV_IMG_MAX);
+		return at_value(e, w);
+	}
+	*out = floor(v + 0.5);
+	return PV_OK;
+}
+
+/* width=, height=, dpi= and font=FAMILY[:SIZE] of an image. */
+static pv_status image_options(const pv_stmt *s, const char *path,
+			       pv_imgopt *o, char *font, size_t nfont,
+			       pv_err *e)
+{
+	int png = pv_path_has_suffix(path, ".png");
+	double dpi = 96;
+	const pv_word *w;
+	const char *f;
+	memset(o, 0, sizeof *o);
+	if (pv_key_positive(s, "dpi", PV_Q_NONE, 96, &dpi, NULL, e) != PV_OK)
+		return e->code;
+	if (image_side(s, "width", png, dpi, &o->w, e) != PV_OK ||
+	    image_side(s, "height", png, dpi, &o->h, e) != PV_OK)
+		return e->code;
+	f = pv_stmt_key(s, "font", &w);
+	if (f) {
+		const char *colon = strrchr(f, ':');
+		size_t len = colon ? (size_t)(colon - f) : strlen(f);
+		if (colon) {
+			char *end;
+			o->fontsize = strtod(colon + 1, &end);
+			if (end == colon + 1 || *end || !(o->fontsize >= 4 &&
+							   o->fontsize <= 72)) {
+				pv_err_set(e, PV_EARG, "font=%s: expected "
+					   "FAMILY, FAMILY:SIZE or :SIZE, a size "
+					   "of 4 to 72 points", f);
+				return at_value(e, w);
+			}
+		}
+		if (len >= nfont) {
+			pv_err_set(e, PV_EARG, "font=%s: the family name is too "
+				   "long", f);
+			return at_value(e, w);
+		}
+		memcpy(font, f, len);
+		font[len] = '\0';
+		o->font = font;
+	}
+	return PV_OK;
+}
+
 static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
-			     const pv_word *w, pv_err *e)
+			     const pv_stmt *s, const pv_word *w, pv_err *e)
 {
 	const char *path = w->text;
 	pv_status rc;
 	if (pv_path_has_suffix(path, ".txt"))
 		rc = write_text(c, op, path, e);
 	else if (pv_path_has_suffix(path, ".png") || pv_path_has_suffix(path, ".svg") ||
-		 pv_path_has_suffix(path, ".pdf"))
-		rc = pv_plot_image(&op->p, path, e);
-	else
+		 pv_path_has_suffix(path, ".pdf")) {
+		pv_imgopt o;
+		char font[128];
+		if (image_options(s, path, &o, font, sizeof font, e) != PV_OK)
+			return e->code;
+		rc = pv_plot_image(&op->p, path, &o, e);
+	} else
 		rc = pv_err_set(e, PV_EARG, "output=%s: expected a file name "
 				"ending in .txt, .png, .svg or .pdf", path);
 	if (rc != PV_OK) {
@@ -204,8 +298,21 @@ static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return e->code;
 	if (pv_plot_limits(&op.p, &a, &b, &y0, &y1, e) != PV_OK)
 		return plot_error(s, e);
-	if (pv_stmt_key(s, "output", &ow))
-		return plot_output(c, &op, ow, e);
+	if (!pv_stmt_key(s, "output", &ow) || pv_path_has_suffix(ow->text, ".txt")) {
+		int i;
+		const pv_word *kw;
+		for (i = 0; image_keys[i]; i++)
+			if (pv_stmt_key(s, image_keys[i], &kw)) {
+				pv_err_set(e, PV_EARG, "%s= is for images "
+					   "(output=FILE.png, .svg or .pdf); a "
+					   "text plot's size is set width and set "
+					   "height", image_keys[i]);
+				pv_err_at(e, kw->col, (int)strlen(kw->key));
+				return e->code;
+			}
+	}
+	if (ow)
+		return plot_output(c, &op, s, ow, e);
 	if (fe && fe->show_plot)
 		return fe->show_plot(fe->user, &rq, e);
 	return write_text(c, &op, NULL, e);
@@ -250,6 +357,7 @@ static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 static const pv_keyspec plot_keys[] = {
 	{"x", NULL}, {"y", NULL}, {"title", NULL}, {"output", NULL},
+	{"width", NULL}, {"height", NULL}, {"dpi", NULL}, {"font", NULL},
 	{NULL, NULL}};
 
 const pv_cmd pv_cmds_plot[] = {
@@ -265,7 +373,10 @@ const pv_cmd pv_cmds_plot[] = {
 	 "set width and set height giving its size; in the workbench it is "
 	 "shown in the plot pane. output=FILE.txt writes the text, "
 	 "output=FILE.png, .svg or .pdf an image (when pave was built with "
-	 "cairo)."},
+	 "cairo) of 900 x 560 pixels (points for SVG and PDF) unless width= "
+	 "and height= say otherwise: pixels (800, 800px) or lengths (12cm, "
+	 "4in; PNG pixels at dpi=, default 96). font=FAMILY[:SIZE] chooses "
+	 "the labels' font (sans-serif:12)."},
 	{"record", cmd_record, 1, 1, "w", NULL, 0, "record FILE",
 	 "save the statements of this session as a script",
 	 "Writes every statement typed in this interactive session (the "

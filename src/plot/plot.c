@@ -146,16 +146,14 @@ static void band_column(pv_canvas *cv, const frame *f, int col, double r0,
 		pv_canvas_put(cv, col, y, PV_PLOT_BANDCHAR, PV_CA_BAND);
 }
 
-/* Row of a band edge; a lower edge that a log axis cannot show lies at the
- * bottom of the area.  Returns 0 when the edge cannot be drawn. */
+/* Row of a band edge; returns 0 when the edge cannot be shown (not
+ * finite, or not positive on a log axis): the band is left out there, as
+ * in images, rather than filled to the edge of the area. */
 static int band_row(const frame *f, double v, int lower, double *r)
 {
+	(void)lower;
 	if (pv_plot_usable(f->ys, v)) {
 		*r = frow(f, v);
-		return 1;
-	}
-	if (lower && isfinite(v)) {
-		*r = f->py1 + 0.5;
 		return 1;
 	}
 	return 0;

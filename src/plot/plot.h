@@ -99,11 +99,29 @@ void pv_plot_ticklabel(double v, double step, pv_scale sc, char *buf,
  * PV_PLOT_MINW x PV_PLOT_MINH or as pv_plot_limits does; cv is blank then. */
 pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e);
 
+/* How an image is made.  Sizes are pixels for PNG, points (1/72 in) for
+ * SVG and PDF. */
+typedef struct pv_imgopt {
+	double w, h;          /* size; 0: PV_IMG_W x PV_IMG_H */
+	const char *font;     /* font family; NULL: "sans-serif"; borrowed */
+	double fontsize;      /* of tick and axis labels, points; 0: 12 */
+} pv_imgopt;
+
+#define PV_IMG_W 900
+#define PV_IMG_H 560
+#define PV_IMG_MIN 200    /* smallest and largest side accepted */
+#define PV_IMG_MAX 10000
+
 /* Write p as an image: the format follows the suffix of path (.png,
- * .svg or .pdf), 900 x 560 pixels or points.  Needs cairo (plot_cairo.c);
+ * .svg or .pdf), o giving its size and font (NULL: the defaults).  Log
+ * axes carry minor ticks at 2..9 times each decade; a band is drawn only
+ * where both its edges can be shown (finite, and positive on a log axis).
+ * The file is written to PATH.tmp and renamed; a file that cannot be
+ * written fails with the system's reason.  Needs cairo (plot_cairo.c);
  * without it returns PV_EARG saying so.  pv_plot_image_available() tells
  * which. */
-pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e);
+pv_status pv_plot_image(const pv_plot *p, const char *path,
+			const pv_imgopt *o, pv_err *e);
 int pv_plot_image_available(void);
 
 #endif

@@ -6,6 +6,7 @@
 #include "plot/plot_int.h"
 #include "base/textfile.h"
 
+#include <errno.h>
 #include <string.h>
 
 #ifndef HAVE_CAIRO
@@ -15,9 +16,11 @@ int pv_plot_image_available(void)
 	return 0;
 }
 
-pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e)
+pv_status pv_plot_image(const pv_plot *p, const char *path,
+			const pv_imgopt *o, pv_err *e)
 {
 	(void)p;
+	(void)o;
 	return pv_err_set(e, PV_EARG, "'%s': this pave was built without "
 			  "cairo, so it writes no images; use a .txt file, or "
 			  "install libcairo2-dev and run configure again", path);
@@ -30,12 +33,12 @@ pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e)
 #include <cairo.h>
 #include <stdio.h>
 
-#define IMG_W 900.0
-#define IMG_H 560.0
-#define ML 90.0   /* margins: left, right, top, bottom */
-#define MR 30.0
-#define MT 44.0
-#define MB 84.0
+/* Margins (left, right, top, bottom) in units of the label font size, so
+ * that a larger font keeps its labels inside the image. */
+#define ML 7.5
+#define MR 2.5
+#define MT 3.7
+#define MB 7.0
 
 int pv_plot_image_available(void)
 {
@@ -44,6 +47,7 @@ int pv_plot_image_available(void)
 
 typedef struct geom {
 	double x0, x1, y0, y1;      /* plotting area in device units */
+	double w, h, fs;            /* image size, label font size */
 	double tx0, tx1, ty0, ty1;  /* transformed ranges */
 	pv_scale xs, ys;
 } geom;
@@ -72,6 +76,37 @@ static void text_at(cairo_t *cr, double x, double y, const char *t,
 	cairo_show_text(cr, t);
 }
 
+/* Minor ticks of a log axis (y: 0 the x axis, 1 the y axis): 2..9 times
+ * each decade, and the decades themselves (a thinned axis labels only
+ * some); over more than ten decades only the decades. */
+static void minor_ticks(cairo_t *cr, const geom *g, int y, double lo,
+			double hi)
+{
+	pv_scale sc = y ? g->ys : g->xs;
+	int d, d0, d1, k;
+	if (sc != PV_SCALE_LOG)
+		return;
+	d0 = (int)floor(log10(lo) + PV_PLOT_SLOP);
+	d1 = (int)ceil(log10(hi) - PV_PLOT_SLOP);
+	for (d = d0; d <= d1; d++)
+		for (k = 1; k <= 9; k++) {
+			double v = k * pow(10, d), at;
+			if ((d1 - d0 > 10 && k > 1) || v < lo * (1 - PV_PLOT_SLOP) ||
+			    v > hi * (1 + PV_PLOT_SLOP))
+				continue;
+			if (y) {
+				at = gy(g, v);
+				cairo_move_to(cr, g->x0, at);
+				cairo_line_to(cr, g->x0 + 3, at);
+			} else {
+				at = gx(g, v);
+				cairo_move_to(cr, at, g->y1);
+				cairo_line_to(cr, at, g->y1 - 3);
+			}
+		}
+	cairo_stroke(cr);
+}
+
 static void axes(cairo_t *cr, const pv_plot *p, const geom *g, double xlo,
 		 double xhi, double ylo, double yhi)
 {
@@ -82,7 +117,9 @@ static void axes(cairo_t *cr, const pv_plot *p, const geom *g, double xlo,
 	cairo_set_line_width(cr, 1);
 	cairo_rectangle(cr, g->x0, g->y0, g->x1 - g->x0, g->y1 - g->y0);
 	cairo_stroke(cr);
-	cairo_set_font_size(cr, 12);
+	cairo_set_font_size(cr, g->fs);
+	minor_ticks(cr, g, 0, xlo, xhi);
+	minor_ticks(cr, g, 1, ylo, yhi);
 	n = pv_plot_ticks(p->x.scale, xlo, xhi, 10, t);
 	for (i = 0; i < n; i++) {
 		double x = gx(g, t[i]);
@@ -91,7 +128,7 @@ static void axes(cairo_t *cr, const pv_plot *p, const geom *g, double xlo,
 		cairo_move_to(cr, x, g->y1);
 		cairo_line_to(cr, x, g->y1 - 6);
 		cairo_stroke(cr);
-		text_at(cr, x, g->y1 + 8, lab, 0.5, 1);
+		text_at(cr, x, g->y1 + 0.67 * g->fs, lab, 0.5, 1);
 	}
 	n = pv_plot_ticks(p->y.scale, ylo, yhi, 8, t);
 	for (i = 0; i < n; i++) {
@@ -101,15 +138,16 @@ static void axes(cairo_t *cr, const pv_plot *p, const geom *g, double xlo,
 		cairo_move_to(cr, g->x0, y);
 		cairo_line_to(cr, g->x0 + 6, y);
 		cairo_stroke(cr);
-		text_at(cr, g->x0 - 6, y, lab, 1, 0.5);
+		text_at(cr, g->x0 - 0.5 * g->fs, y, lab, 1, 0.5);
 	}
 	if (p->x.label)
-		text_at(cr, (g->x0 + g->x1) / 2, g->y1 + 30, p->x.label, 0.5, 1);
+		text_at(cr, (g->x0 + g->x1) / 2, g->y1 + 2.5 * g->fs, p->x.label,
+			0.5, 1);
 	if (p->y.label)
-		text_at(cr, 8, g->y0 - 12, p->y.label, 0, 0);
+		text_at(cr, 0.67 * g->fs, g->y0 - g->fs, p->y.label, 0, 0);
 	if (p->title && p->title[0]) {
-		cairo_set_font_size(cr, 14);
-		text_at(cr, IMG_W / 2, 14, p->title, 0.5, 1);
+		cairo_set_font_size(cr, g->fs * 14 / 12);
+		text_at(cr, g->w / 2, g->fs * 14 / 12, p->title, 0.5, 1);
 	}
 }
 
@@ -118,8 +156,11 @@ static void band(cairo_t *cr, const geom *g, const pv_series *s)
 	size_t i, j, start = 0;
 	int open = 0;
 	for (i = 0; i <= s->n; i++) {
+		/* only where both edges can be shown: a chi-square band
+		 * with an infinite or zero edge is left out there */
 		int good = i < s->n && pv_plot_usable(g->xs, pv_plot_x(s, i)) &&
-			   pv_plot_usable(g->ys, s->hi[i]) && isfinite(s->lo[i]);
+			   pv_plot_usable(g->ys, s->hi[i]) &&
+			   pv_plot_usable(g->ys, s->lo[i]);
 		if (good && !open) {
 			start = i;
 			open = 1;
@@ -127,11 +168,8 @@ static void band(cairo_t *cr, const geom *g, const pv_series *s)
 		if (!good && open) {
 			for (j = start; j < i; j++)
 				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), gy(g, s->hi[j]));
-			for (j = i; j-- > start;) {
-				double y = pv_plot_usable(g->ys, s->lo[j]) ? gy(g, s->lo[j])
-								    : g->y1 + 1;
-				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), y);
-			}
+			for (j = i; j-- > start;)
+				cairo_line_to(cr, gx(g, pv_plot_x(s, j)), gy(g, s->lo[j]));
 			cairo_close_path(cr);
 			open = 0;
 		}
@@ -161,11 +199,11 @@ static void curve(cairo_t *cr, const geom *g, const pv_series *s, int k)
 	cairo_stroke(cr);
 }
 
-static void legend(cairo_t *cr, const pv_plot *p)
+static void legend(cairo_t *cr, const pv_plot *p, const geom *g)
 {
-	double x = ML, y = IMG_H - 22;
+	double x = g->x0, y = g->h - 1.8 * g->fs, u = g->fs / 12;
 	int k, curvek = 0;
-	cairo_set_font_size(cr, 12);
+	cairo_set_font_size(cr, g->fs);
 	for (k = 0; k < p->ns; k++) {
 		const pv_series *s = &p->s[k];
 		cairo_text_extents_t te;
@@ -176,32 +214,27 @@ static void legend(cairo_t *cr, const pv_plot *p)
 			continue;
 		if (s->band) {
 			cairo_set_source_rgba(cr, 0.3, 0.3, 0.3, 0.25);
-			cairo_rectangle(cr, x, y - 5, 22, 10);
+			cairo_rectangle(cr, x, y - 5 * u, 22 * u, 10 * u);
 			cairo_fill(cr);
 		} else {
 			cairo_set_source_rgb(cr, palette[c][0], palette[c][1],
 					     palette[c][2]);
 			cairo_set_line_width(cr, 2);
 			cairo_move_to(cr, x, y);
-			cairo_line_to(cr, x + 22, y);
+			cairo_line_to(cr, x + 22 * u, y);
 			cairo_stroke(cr);
 		}
 		cairo_set_source_rgb(cr, 0, 0, 0);
-		text_at(cr, x + 28, y, s->label, 0, 0.5);
+		text_at(cr, x + 28 * u, y, s->label, 0, 0.5);
 		cairo_text_extents(cr, s->label, &te);
-		x += 28 + te.x_advance + 24;
+		x += (28 + 24) * u + te.x_advance;
 	}
 }
 
-static void draw(cairo_t *cr, const pv_plot *p, double xlo, double xhi,
-		 double ylo, double yhi)
+static void draw(cairo_t *cr, const pv_plot *p, geom g, const char *font,
+		 double xlo, double xhi, double ylo, double yhi)
 {
-	geom g;
 	int k, c = 0;
-	g.x0 = ML;
-	g.x1 = IMG_W - MR;
-	g.y0 = MT;
-	g.y1 = IMG_H - MB;
 	g.xs = p->x.scale;
 	g.ys = p->y.scale;
 	g.tx0 = pv_plot_tr(g.xs, xlo);
@@ -210,7 +243,7 @@ static void draw(cairo_t *cr, const pv_plot *p, double xlo, double xhi,
 	g.ty1 = pv_plot_tr(g.ys, yhi);
 	cairo_set_source_rgb(cr, 1, 1, 1);
 	cairo_paint(cr);
-	cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL,
+	cairo_select_font_face(cr, font, CAIRO_FONT_SLANT_NORMAL,
 			       CAIRO_FONT_WEIGHT_NORMAL);
 	cairo_save(cr);
 	cairo_rectangle(cr, g.x0, g.y0, g.x1 - g.x0, g.y1 - g.y0);
@@ -226,10 +259,101 @@ static void draw(cairo_t *cr, const pv_plot *p, double xlo, double xhi,
 		}
 	cairo_restore(cr);
 	axes(cr, p, &g, xlo, xhi, ylo, yhi);
-	legend(cr, p);
+	legend(cr, p, &g);
 }
 
-pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e)
+/* The image goes through our own FILE, so that a failure to write has the
+ * system's reason (errno), not cairo's "error while writing". */
+typedef struct sink {
+	FILE *f;
+	int err;     /* errno of the first failed write, 0 */
+	pv_buf *mem; /* SVG: collected here first (see svg_finish) */
+} sink;
+
+static cairo_status_t sink_write(void *closure, const unsigned char *data,
+				 unsigned int len)
+{
+	sink *k = closure;
+	if (k->mem) {
+		pv_buf_put(k->mem, (const char *)data, len);
+		return k->mem->oom ? CAIRO_STATUS_NO_MEMORY : CAIRO_STATUS_SUCCESS;
+	}
+	errno = 0;
+	if (fwrite(data, 1, len, k->f) != len) {
+		if (!k->err)
+			k->err = errno ? errno : EIO;
+		return CAIRO_STATUS_WRITE_ERROR;
+	}
+	return CAIRO_STATUS_SUCCESS;
+}
+
+static void xml_text(pv_buf *b, const char *t)
+{
+	for (; t && *t; t++) {
+		if (*t == '&')
+			pv_buf_puts(b, "&amp;");
+		else if (*t == '<')
+			pv_buf_puts(b, "&lt;");
+		else if (*t == '>')
+			pv_buf_puts(b, "&gt;");
+		else
+			pv_buf_putc(b, *t);
+	}
+}
+
+/* What the plot shows, in words: cairo draws SVG text as glyph outlines,
+ * so a <title> and <desc> carry the title, the axes and the curves for
+ * readers, search and tests; a PDF gets the same as its subject. */
+static void describe(const pv_plot *p, pv_buf *b)
+{
+	int k, first = 1;
+	pv_buf_puts(b, "x: ");
+	pv_buf_puts(b, p->x.label ? p->x.label : "(no label)");
+	pv_buf_puts(b, p->x.scale == PV_SCALE_LOG ? " (log)" : "");
+	pv_buf_puts(b, "; y: ");
+	pv_buf_puts(b, p->y.label ? p->y.label : "(no label)");
+	pv_buf_puts(b, p->y.scale == PV_SCALE_LOG ? " (log)" : "");
+	for (k = 0; k < p->ns; k++)
+		if (p->s[k].label) {
+			pv_buf_puts(b, first ? "; shows: " : ", ");
+			pv_buf_puts(b, p->s[k].label);
+			first = 0;
+		}
+}
+
+/* Write the collected SVG to the file, with <title> and <desc> right
+ * after its <svg ...> tag. */
+static void svg_finish(sink *k, const pv_plot *p)
+{
+	pv_buf *m = k->mem, extra, d;
+	const char *svg = m->s ? strstr(m->s, "<svg") : NULL;
+	const char *gt = svg ? strchr(svg, '>') : NULL;
+	size_t head = gt ? (size_t)(gt + 1 - m->s) : 0;
+	pv_buf_init(&extra);
+	pv_buf_init(&d);
+	if (gt) {
+		describe(p, &d);
+		pv_buf_puts(&extra, "\n<title>");
+		xml_text(&extra, p->title && p->title[0] ? p->title : "pave plot");
+		pv_buf_puts(&extra, "</title>\n<desc>");
+		xml_text(&extra, d.s);
+		pv_buf_puts(&extra, "</desc>");
+	}
+	k->mem = NULL; /* from here on, to the file */
+	if (m->oom || extra.oom || d.oom) {
+		k->err = ENOMEM;
+	} else {
+		sink_write(k, (const unsigned char *)m->s, (unsigned)head);
+		sink_write(k, (const unsigned char *)extra.s, (unsigned)extra.len);
+		sink_write(k, (const unsigned char *)m->s + head,
+			   (unsigned)(m->len - head));
+	}
+	pv_buf_release(&extra);
+	pv_buf_release(&d);
+}
+
+pv_status pv_plot_image(const pv_plot *p, const char *path,
+			const pv_imgopt *o, pv_err *e)
 {
 	double xlo, xhi, ylo, yhi;
 	cairo_surface_t *sf;
@@ -237,36 +361,85 @@ pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e)
 	cairo_status_t st;
 	char tmp[1100];
 	int png = pv_path_has_suffix(path, ".png");
+	const char *font = o && o->font && o->font[0] ? o->font : "sans-serif";
+	sink k = {NULL, 0, NULL};
+	pv_buf svgbuf;
+	geom g;
+	g.w = o && o->w > 0 ? o->w : PV_IMG_W;
+	g.h = o && o->h > 0 ? o->h : PV_IMG_H;
+	g.fs = o && o->fontsize > 0 ? o->fontsize : 12;
+	if (g.w < PV_IMG_MIN || g.h < PV_IMG_MIN || g.w > PV_IMG_MAX ||
+	    g.h > PV_IMG_MAX)
+		return pv_err_set(e, PV_EARG, "an image of %.0fx%.0f: each side "
+				  "must be %d to %d pixels (points)", g.w, g.h,
+				  PV_IMG_MIN, PV_IMG_MAX);
+	g.x0 = ML * g.fs;
+	g.x1 = g.w - MR * g.fs;
+	g.y0 = MT * g.fs;
+	g.y1 = g.h - MB * g.fs;
+	if (g.x1 - g.x0 < 10 * g.fs || g.y1 - g.y0 < 5 * g.fs)
+		return pv_err_set(e, PV_EARG, "an image of %.0fx%.0f has no room "
+				  "for its plot with %g-point labels (a larger "
+				  "image or a smaller font)", g.w, g.h, g.fs);
 	if (pv_plot_limits(p, &xlo, &xhi, &ylo, &yhi, e) != PV_OK)
 		return e->code;
 	/* written beside the target, then renamed (no half-written file) */
 	if ((size_t)snprintf(tmp, sizeof tmp, "%s.tmp", path) >= sizeof tmp)
 		return pv_err_set(e, PV_EARG, "cannot write '%.60s...': the "
 				  "file name is too long", path);
+	k.f = fopen(tmp, "wb");
+	if (!k.f)
+		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", path,
+				  strerror(errno));
 	if (png)
-		sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)IMG_W,
-						(int)IMG_H);
-	else if (pv_path_has_suffix(path, ".svg"))
-		sf = cairo_svg_surface_create(tmp, IMG_W, IMG_H);
-	else
-		sf = cairo_pdf_surface_create(tmp, IMG_W, IMG_H);
+		sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)g.w,
+						(int)g.h);
+	else if (pv_path_has_suffix(path, ".svg")) {
+		pv_buf_init(&svgbuf);
+		k.mem = &svgbuf;
+		sf = cairo_svg_surface_create_for_stream(sink_write, &k, g.w, g.h);
+	} else {
+		pv_buf d;
+		sf = cairo_pdf_surface_create_for_stream(sink_write, &k, g.w, g.h);
+		pv_buf_init(&d);
+		describe(p, &d);
+		if (p->title && p->title[0])
+			cairo_pdf_surface_set_metadata(sf, CAIRO_PDF_METADATA_TITLE,
+						       p->title);
+		if (d.s)
+			cairo_pdf_surface_set_metadata(sf, CAIRO_PDF_METADATA_SUBJECT,
+						       d.s);
+		pv_buf_release(&d);
+	}
 	cr = cairo_create(sf);
-	draw(cr, p, xlo, xhi, ylo, yhi);
+	draw(cr, p, g, font, xlo, xhi, ylo, yhi);
 	cairo_destroy(cr);
 	cairo_surface_flush(sf);
-	st = png ? cairo_surface_write_to_png(sf, tmp) : cairo_surface_status(sf);
+	st = png ? cairo_surface_write_to_png_stream(sf, sink_write, &k)
+		 : cairo_surface_status(sf);
 	cairo_surface_finish(sf);
 	if (st == CAIRO_STATUS_SUCCESS)
 		st = cairo_surface_status(sf);
 	cairo_surface_destroy(sf);
-	if (st != CAIRO_STATUS_SUCCESS) {
+	if (k.mem) {
+		if (st == CAIRO_STATUS_SUCCESS)
+			svg_finish(&k, p);
+		pv_buf_release(&svgbuf);
+	}
+	errno = 0;
+	if (fclose(k.f) != 0 && !k.err)
+		k.err = errno ? errno : EIO;
+	if (k.err || st != CAIRO_STATUS_SUCCESS) {
 		remove(tmp);
 		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", path,
-				  cairo_status_to_string(st));
+				  k.err ? strerror(k.err)
+					: cairo_status_to_string(st));
 	}
 	if (rename(tmp, path) != 0) {
+		int en = errno;
 		remove(tmp);
-		return pv_err_set(e, PV_EIO, "cannot write '%s'", path);
+		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", path,
+				  strerror(en));
 	}
 	return PV_OK;
 }

@@ -503,6 +503,58 @@ static void test_overlap(int w, int h)
 	pv_canvas_free(cv);
 }
 
+/* Issue 14: a band is drawn only where both edges can be shown: on a log
+ * axis a zero or infinite edge leaves the band out there (it used to be
+ * filled to the bottom of the area). */
+static void test_band_shown(void)
+{
+	static double x[N], y[N], lo[N], hi[N];
+	pv_series s[2];
+	pv_plot p;
+	pv_canvas *cv = pv_canvas_new(72, 20);
+	pv_err e;
+	area a;
+	int i, left = 0, right = 0, xx, yy;
+	for (i = 0; i < N; i++) {
+		x[i] = i + 1;
+		y[i] = 1e-3 * (i + 1);
+		lo[i] = i < N / 2 ? 0 : y[i] / 3;          /* zero: not shown */
+		hi[i] = i < N / 4 ? INFINITY : y[i] * 3;   /* inf: not shown */
+	}
+	memset(s, 0, sizeof s);
+	s[0].x = x;
+	s[0].n = N;
+	s[0].band = 1;
+	s[0].lo = lo;
+	s[0].hi = hi;
+	s[0].label = "band";
+	s[1].x = x;
+	s[1].n = N;
+	s[1].y = y;
+	s[1].label = "y";
+	memset(&p, 0, sizeof p);
+	p.s = s;
+	p.ns = 2;
+	p.x.scale = p.y.scale = PV_SCALE_LOG;
+	pt_ok(pv_plot_render(&p, cv, &e) == PV_OK && find_area(cv, &a) == 0,
+	      "a band with zero and infinite edges renders");
+	for (xx = a.px0; xx <= a.px1; xx++)
+		for (yy = a.py0; yy <= a.py1; yy++) {
+			double xv = pow(10, log10(1.0) + (xx - a.px0) *
+					(log10(100.0) - log10(1.0)) /
+					(a.px1 - a.px0));
+			if (pv_canvas_get(cv, xx, yy) != '.')
+				continue;
+			if (xv < N / 2 - 1)
+				left++;
+			else if (xv > N / 2 + 2)
+				right++;
+		}
+	pt_ok(left == 0 && right > 20, "band dots only where both edges are "
+	      "positive and finite (%d left of n/2, %d right)", left, right);
+	pv_canvas_free(cv);
+}
+
 int main(void)
 {
 	test_ticks();
@@ -513,6 +565,7 @@ int main(void)
 	test_loglog(40, 12);
 	test_series();
 	test_errors();
+	test_band_shown();
 	test_overlap(120, 40);
 	test_overlap(80, 24);
 	test_overlap(72, 20);
