@@ -5,6 +5,7 @@
 
 #include "lang/args.h"
 #include "lang/interp.h"
+#include "shell/frontend.h"
 #include "profile/io_survey.h"
 #include "profile/profile.h"
 #include "base/textfile.h"
@@ -80,7 +81,15 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		}
 		if (f->str)
 			pv_out(c, "%s\n", f->str);
-		else {
+		else if (pv_frontend_get(c) && pv_frontend_get(c)->journal) {
+			/* typed at a prompt: for a person, the current digits
+			 * and the unit (set digits 17 for all of them) */
+			pv_buf_num(&c->out, f->v, c->set.digits);
+			pv_out(c, "%s%s\n", f->unit && f->unit[0] ? " " : "",
+			       f->unit ? f->unit : "");
+		} else {
+			/* a script: every digit, alone, as always (its output
+			 * is compared byte for byte) */
 			pv_buf_num(&c->out, f->v, 17);
 			pv_out(c, "\n");
 		}
@@ -167,9 +176,12 @@ const pv_cmd pv_cmds_data[] = {
 	 "file for a vehicle. The file is written to a temporary name and "
 	 "renamed, so it is never left half-written."},
 	{"print", cmd_print, 1, 1, "w", NULL, 0, "print NAME|NAME.FIELD",
-	 "print an object as a table, or one field at full precision",
-	 "print NAME prints the object's table with the current digits; "
-	 "print NAME.FIELD prints one value alone with 17 significant digits."},
+	 "print an object as a table, or one field (in full in a script)",
+	 "print NAME prints the object's table with the current digits. "
+	 "print NAME.FIELD in a script prints one value alone with 17 "
+	 "significant digits (a script's output never changes); typed at the "
+	 "workbench or --line prompt, with the current digits (set digits) "
+	 "and its unit."},
 	{"info", cmd_info, 1, 1, "o", NULL, 0, "info NAME",
 	 "describe an object: columns, fields with units, metadata", ""},
 	{"list", cmd_list, 0, 0, NULL, NULL, 0, "list",

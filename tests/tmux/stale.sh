@@ -32,6 +32,12 @@ for size in 120x40 80x24; do
 	n3=$(cells $t $rows 'o&')
 	[ "$n3" -gt 3 ] && ok "$size: R3 has $n3 cells (o or &)" || not_ok "$size: R3 $n3 cells"
 
+	# print at a prompt: the current digits and the unit (issue 14)
+	type_line $t "r = rms R"
+	type_line $t "print r.rms"
+	wait_for $t "x0.660185 m/s2 " && ok "$size: print r.rms at the prompt: 6 digits and the unit" ||
+		not_ok "$size: print r.rms"
+	type_line $t "delete r"
 	type_line $t "edit V c1=2000"
 	wait_for $t "zeta 0.559" && ok "$size: edit V" || not_ok "$size: edit V"
 	screen $t | grep -q "R  *(stale)" && ok "$size: the object list marks R stale" ||
