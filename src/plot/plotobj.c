@@ -390,9 +390,14 @@ static pv_status add_series(pv_objplot *op, const source *sr, int nsrc,
 			set_x(s, r);
 			s->y = r->o->cols[r->ycols[k]].v;
 			s->n = r->o->nrows;
-			if (nsrc == 1)
+			/* a response's columns (S, T2) read like objects of
+			 * the workspace (S the road spectrum): name its own */
+			if (nsrc == 1 && r->o->kind != PV_OBJ_RESPONSE)
 				snprintf(op->label[op->p.ns], sizeof op->label[0],
 					 "%s", cn);
+			else if (nsrc == 1)
+				snprintf(op->label[op->p.ns], sizeof op->label[0],
+					 "%s.%s", r->obj, cn);
 			else if (r->ny == 1 && !strchr(r->name, '.'))
 				snprintf(op->label[op->p.ns], sizeof op->label[0],
 					 "%s", r->obj);
