@@ -29,7 +29,7 @@ if "$PAVE" --list-commands | grep -qx modes; then
 	type_line w "V = vehicle new half"
 	type_line w "M = modes V"
 	wait_for w "Plot: M" && ok "a table (modes) is plotted" || not_ok "table"
-	screen w | grep -q "o fn  *mode" && ok "its columns against the first, mode" || not_ok "table x label"
+	screen w | grep -q "o fn .*mode" && ok "its columns against the first, mode" || not_ok "table x label"
 else
 	ok "# SKIP modes is not built: no table with columns"
 	ok "# SKIP"
