@@ -403,8 +403,14 @@ static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		for (i = 0; i < n; i++) {
 			const char *nm;
 			char why[160];
+			int rerun;
 			pv_ws_at(c->ws, i, &nm);
-			if (want[i] && pv_ws_stale(c->ws, nm, why, sizeof why))
+			if (!want[i] || !pv_ws_stale(c->ws, nm, why, sizeof why))
+				continue;
+			if (pv_ws_made_by(c->ws, nm, &rerun) && rerun)
+				pv_out(c, "%s: still stale (%s): what it reads "
+				       "could not be updated\n", nm, why);
+			else
 				pv_out(c, "%s: still stale (%s): it was made from "
 				       "its own earlier value; make it again\n",
 				       nm, why);
