@@ -1,7 +1,11 @@
 /* plot_cairo.c - a pv_plot drawn as an image with cairo (PNG, SVG, PDF):
  * the same series, ranges and ticks as the text plot (plot.c), in vector
- * form.  Built with cairo when configure found it (HAVE_CAIRO); otherwise
- * pv_plot_image() explains that image export is not available. */
+ * form, at the size and font of a pv_imgopt (margins in units of the font
+ * size), with minor ticks on log axes.  Every format is written through
+ * our own FILE (cairo's stream functions), so a failed write reports the
+ * system's reason; an SVG is collected in memory first to add its <title>
+ * and <desc>.  Built with cairo when configure found it (HAVE_CAIRO);
+ * otherwise pv_plot_image() explains that image export is not available. */
 #include "config.h"
 #include "plot/plot_int.h"
 #include "base/textfile.h"
