@@ -15,6 +15,9 @@ cd "$work" || exit 1
 "$PAVE" --frobnicate > out 2>&1; st=$?
 [ $st -eq 2 ] && grep -q "Try 'pave --help'" out && ok "bad option: exit 2" || not_ok "bad option ($st)"
 "$PAVE" --list-commands | grep -qx load && ok "--list-commands" || not_ok "--list-commands"
+# -q: update re-runs quietly, as the statements it re-runs would be
+out=$("$PAVE" -q -c "W = road white J1=1e-6; S1 = vehicle new sdof; R = response S1 road=W speed=10 output=body.acc; W = road white J1=4e-6; update; print R.ms"); st=$?
+[ $st -eq 0 ] && [ "$(printf '%s\n' "$out" | wc -l)" -eq 1 ] && ok "-q: update prints nothing of its own" || not_ok "-q update: '$out'"
 
 out=$("$PAVE" -c 'echo one; echo two'); st=$?
 [ $st -eq 0 ] && [ "$out" = "one

@@ -378,9 +378,11 @@ static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 				break;
 			}
 			strcpy(text, st); /* the entry's copy goes with the run */
-			pv_out(c, "update: %s\n", text); /* one piece: one log line */
-			pv_emit(c, c->out.s, c->out.len);
-			pv_buf_reset(&c->out);
+			if (!c->quiet) { /* -q: no summaries, nor these */
+				pv_out(c, "update: %s\n", text); /* one log line */
+				pv_emit(c, c->out.s, c->out.len);
+				pv_buf_reset(&c->out);
+			}
 			rc = pv_parse(text, &sv, &ns, e);
 			if (rc == PV_OK) {
 				int k;
