@@ -3,6 +3,7 @@
  * plot.h for the rules; ranges and ticks are in plot_axes.c). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "plot/plot_int.h"
@@ -13,6 +14,9 @@ char pv_plot_marker(int k)
 	static const char m[] = "*+ox#@%=";
 	return m[(k < 0 ? -k : k) % (int)(sizeof m - 1)];
 }
+
+/* After the label of a curve that shows only as the overlap mark. */
+#define UNDER " (under &)"
 
 /* Geometry of one render. */
 typedef struct frame {
@@ -199,10 +203,11 @@ static void draw_band(pv_canvas *cv, const frame *f, const pv_series *s)
 
 /* Legend entries packed into lines of width w: returns the number of
  * lines; draws them from row y when draw is set.  With ovl, a last entry
- * explains the overlap mark.  The x label goes at the right of the last
- * line when it fits, else on a line of its own. */
+ * explains the overlap mark, and a curve k with hid[k] set (none of its
+ * cells shows its own marker) says it is under it.  The x label goes at
+ * the right of the last line when it fits, else on a line of its own. */
 static int legend(pv_canvas *cv, const pv_plot *p, int w, int y, int draw,
-		  int ovl)
+		  int ovl, const unsigned char *hid)
 {
 	int k, curve = 0, x = 0, lines = 0, used = 0;
 	const char *xl = p->x.label ? p->x.label : "";
@@ -214,12 +219,12 @@ static int legend(pv_canvas *cv, const pv_plot *p, int w, int y, int draw,
 		int attr = !s ? PV_CA_OVERLAP : s->band ? PV_CA_BAND
 			   : PV_CA_SERIES + curve % PV_CA_NSERIES;
 		const char *label = s ? s->label : PV_PLOT_OVERLAP_LABEL;
-		int len;
+		int len, under = s && hid && hid[k];
 		if (s && !s->band)
 			curve++;
 		if (!label)
 			continue;
-		len = 2 + (int)strlen(label);
+		len = 2 + (int)strlen(label) + (under ? (int)strlen(UNDER) : 0);
 		if (used && x + 3 + len > w) {
 			lines++;
 			x = 0;
@@ -229,7 +234,11 @@ static int legend(pv_canvas *cv, const pv_plot *p, int w, int y, int draw,
 			x += 3;
 		if (draw) {
 			pv_canvas_put(cv, x, y + lines, m, attr);
-			pv_canvas_str(cv, x + 2, y + lines, label, PV_CA_LABEL);
+			int n = pv_canvas_str(cv, x + 2, y + lines, label,
+					      PV_CA_LABEL);
+			if (under)
+				pv_canvas_str(cv, x + 2 + n, y + lines, UNDER,
+					      PV_CA_LABEL);
 		}
 		x += len;
 		used = 1;
@@ -329,8 +338,8 @@ static int draw_top(pv_canvas *cv, const pv_plot *p, int draw)
 
 /* One render; ovl: the legend explains the overlap mark.  *nov counts the
  * cells where curves met. */
-static pv_status render(const pv_plot *p, pv_canvas *cv, int ovl, int *nov,
-			pv_err *e)
+static pv_status render(const pv_plot *p, pv_canvas *cv, int ovl,
+			const unsigned char *hid, int *nov, pv_err *e)
 {
 	frame f;
 	double xlo, xhi, ylo, yhi, xt[PV_PLOT_MAXTICKS], yt[PV_PLOT_MAXTICKS];
@@ -345,7 +354,7 @@ static pv_status render(const pv_plot *p, pv_canvas *cv, int ovl, int *nov,
 	if (pv_plot_limits(p, &xlo, &xhi, &ylo, &yhi, e) != PV_OK)
 		return e->code;
 	top = draw_top(cv, p, 0);
-	nbot = 1 + legend(cv, p, cv->w, 0, 0, ovl);
+	nbot = 1 + legend(cv, p, cv->w, 0, 0, ovl, hid);
 	f.py0 = top;
 	f.py1 = cv->h - nbot - 2;
 	ph = f.py1 - f.py0 + 1;
@@ -396,17 +405,47 @@ static pv_status render(const pv_plot *p, pv_canvas *cv, int ovl, int *nov,
 				   PV_CA_SERIES + curve % PV_CA_NSERIES, nov);
 		curve++;
 	}
-	legend(cv, p, cv->w, f.py1 + 3, 1, ovl);
+	legend(cv, p, cv->w, f.py1 + 3, 1, ovl, hid);
 	return PV_OK;
+}
+
+/* Which curves show none of their own cells (all under the overlap mark):
+ * hid[k] for series k.  The one cell of its marker in the legend does not
+ * count. */
+static void hidden(const pv_plot *p, const pv_canvas *cv, unsigned char *hid)
+{
+	int k, curve = 0;
+	size_t i, n = (size_t)cv->w * (size_t)cv->h;
+	for (k = 0; k < p->ns; k++) {
+		const pv_series *s = &p->s[k];
+		char m;
+		int attr, own = 0;
+		hid[k] = 0;
+		if (s->band)
+			continue;
+		m = s->marker ? s->marker : pv_plot_marker(curve);
+		attr = PV_CA_SERIES + curve % PV_CA_NSERIES;
+		curve++;
+		for (i = 0; i < n && own < 2; i++)
+			own += cv->ch[i] == m && cv->at[i] == attr;
+		hid[k] = s->y && s->label && own < 2;
+	}
 }
 
 pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
 {
 	int nov = 0;
-	pv_status rc = render(p, cv, 0, &nov, e);
+	unsigned char *hid;
+	pv_status rc = render(p, cv, 0, NULL, &nov, e);
+	if (rc != PV_OK || nov == 0)
+		return rc;
 	/* curves met: again, with room in the legend to say what & means
-	 * (a plot without overlaps keeps its layout) */
-	if (rc == PV_OK && nov > 0)
-		rc = render(p, cv, 1, &nov, e);
+	 * and which curves lie wholly under it (a plot without overlaps
+	 * keeps its layout) */
+	hid = calloc((size_t)p->ns, 1);
+	if (hid)
+		hidden(p, cv, hid);
+	rc = render(p, cv, 1, hid, &nov, e);
+	free(hid);
 	return rc;
 }

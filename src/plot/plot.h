@@ -24,7 +24,8 @@
  * drawn with their marker along the line joining the points (the cell
  * nearest the line at each column), so a dense curve reads as a trace; a
  * cell two curves share shows the overlap mark '&' (and the legend then
- * says so), so no curve in the legend is hidden by a later one.  The text
+ * says so, and names "(under &)" a curve with no cell of its own left),
+ * so no curve in the legend is hidden by a later one.  The text
  * stays 7-bit ASCII: the same bytes in every locale and in golden tests.
  *
  * Usage: fill a pv_plot (its series borrow their arrays), make a canvas,

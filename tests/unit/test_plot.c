@@ -491,6 +491,16 @@ static void test_overlap(int w, int h)
 			      "screen", w, h, want, cells);
 		}
 	}
+	/* identical curves: each lies wholly under &, and the legend says so */
+	for (i = 0; i < N; i++)
+		yb[i] = ya[i];
+	p.ns = 2;
+	pt_ok(pv_plot_render(&p, cv, &e) == PV_OK &&
+	      row_has(cv, h - 1, "* R (under &)   + R2 (under &)   & overlap"),
+	      "%dx%d: identical curves: both '(under &)' in the legend", w, h);
+	p.ns = 3;
+	pt_ok(pv_plot_render(&p, cv, &e) == PV_OK && row_has(cv, h - 1, "o C   &"),
+	      "%dx%d: the crossing curve keeps cells of its own", w, h);
 	/* curves that never meet: no overlap mark, no legend entry (the
 	 * layout of such plots is unchanged) */
 	for (i = 0; i < N; i++)
