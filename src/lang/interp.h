@@ -20,6 +20,7 @@ typedef struct pv_settings {
 	int width, height;    /* plot size in characters, script mode */
 	unsigned long seed;   /* default seed of random synthesis */
 	int echo;             /* echo each statement before its output */
+	int autoupdate;       /* re-run stale statements after each one */
 } pv_settings;
 
 struct pv_ctx {

@@ -27,6 +27,8 @@ static const setting settings[] = {
 	{"height", "plot height in characters (script mode)", 10, 200, 0},
 	{"seed", "default seed of random synthesis", 0, 4294967295.0, 0},
 	{"echo", "echo each statement before its output (on, off)", 0, 1, 1},
+	{"autoupdate", "after each statement, update the stale objects (on, off)",
+	 0, 1, 1},
 	{NULL, NULL, 0, 0, 0},
 };
 
@@ -38,7 +40,8 @@ static double setting_get(const pv_ctx *c, int i)
 	case 2: return c->set.width;
 	case 3: return c->set.height;
 	case 4: return (double)c->set.seed;
-	default: return c->set.echo;
+	case 5: return c->set.echo;
+	default: return c->set.autoupdate;
 	}
 }
 
@@ -50,7 +53,8 @@ static void setting_put(pv_ctx *c, int i, double v)
 	case 2: c->set.width = (int)v; break;
 	case 3: c->set.height = (int)v; break;
 	case 4: c->set.seed = (unsigned long)v; break;
-	default: c->set.echo = (int)v; break;
+	case 5: c->set.echo = (int)v; break;
+	default: c->set.autoupdate = (int)v; break;
 	}
 }
 
@@ -322,20 +326,18 @@ static int inputs_fresh(const pv_ws *ws, const char *nm)
 	return 1;
 }
 
-/* Re-runs the statements of stale objects, oldest first and each once, an
- * object only after what it reads is fresh.  The statements run as typed
- * (their output shows), so a failure stops here with what ran so far kept,
- * as in a script. */
-static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			    pv_err *e)
+/* Re-runs the statements of stale objects (session.h), oldest first and
+ * each once, an object only after what it reads is fresh.  The statements
+ * run as typed (their output shows), so a failure stops here with what ran
+ * so far kept, as in a script. */
+pv_status pv_update(pv_ctx *c, const char *only, int quiet, pv_err *e)
 {
 	int n = pv_ws_count(c->ws), i, ran = 0, left = 0;
 	char *want, *done;
-	const char *only = s->nargs ? s->args[0].text : NULL;
 	pv_status rc = PV_OK;
-	(void)made;
 	if (n == 0) {
-		pv_out(c, "nothing to update (workspace empty)\n");
+		if (!quiet)
+			pv_out(c, "nothing to update (workspace empty)\n");
 		return PV_OK;
 	}
 	want = calloc((size_t)n * 2, 1);
@@ -392,7 +394,7 @@ static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			}
 			if (rc != PV_OK) {
 				pv_err_prefix(e, "update: '%s' failed", text);
-				pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
+				e->col = 0; /* its column is in that statement */
 				free(text);
 				break;
 			}
@@ -417,12 +419,23 @@ static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 				       "its own earlier value; make it again\n",
 				       nm, why);
 		}
-		if (!ran && !left)
+		if (!ran && !left && !quiet)
 			pv_out(c, only ? "%s is up to date\n"
 				       : "nothing to update\n", only);
 	}
 	free(want);
 	return rc;
+}
+
+static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			    pv_err *e)
+{
+	(void)made;
+	if (pv_update(c, s->nargs ? s->args[0].text : NULL, 0, e) != PV_OK) {
+		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
+		return e->code;
+	}
+	return PV_OK;
 }
 
 const pv_cmd pv_cmds_session[] = {
@@ -437,11 +450,14 @@ const pv_cmd pv_cmds_session[] = {
 	 "is replaced by the value of that field, so a script can report its "
 	 "results."},
 	{"set", cmd_set, 2, 2, "w", NULL, 0, "set KEY VALUE",
-	 "change a setting (digits, level, width, height, seed, echo)",
+	 "change a setting (digits, level, width, height, seed, echo, "
+	 "autoupdate)",
 	 "Settings: digits (significant digits printed, 6), level (confidence "
 	 "level of spectra, 0.95), width and height (plot size in characters, "
 	 "72 x 20), seed (default seed of random synthesis, 1), echo (on: "
-	 "print each statement before its output, off)."},
+	 "print each statement before its output, off), autoupdate (on: after "
+	 "each statement, re-run the statements of stale objects as update "
+	 "does, so results follow an edit; off)."},
 	{"show", cmd_show, 0, 1, "w", NULL, 0, "show [KEY]",
 	 "show the settings", "Prints one setting, or all of them."},
 	{"source", cmd_source, 1, 1, "w", NULL, 0, "source FILE",

@@ -48,6 +48,12 @@ for size in 120x40 80x24; do
 	wait_for $t "R: response body.acc of V on S at 13.3333 m/s, 2 inputs, rms 0.6907" && ok "$size: update re-runs R: new numbers" || not_ok "$size: update"
 	screen $t | grep -q "R  *(stale)" && not_ok "$size: R still stale" ||
 		ok "$size: and R is no longer stale"
+	# set autoupdate on: the next edit refreshes R by itself
+	type_line $t "set autoupdate on"
+	type_line $t "edit V c1=1000"
+	wait_for $t "R: response body.acc of V on S at 13.3333 m/s, 2 inputs, rms 0.6548" &&
+		! screen $t | grep -q "R  *(stale)" && ok "$size: autoupdate: R follows the edit" ||
+		not_ok "$size: autoupdate"
 	tm kill-session -t $t
 done
 done_testing
