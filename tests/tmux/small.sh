@@ -14,7 +14,8 @@ screen s | grep -q "D  *profile  *17001 *x" && screen s | grep -q ">R  *response
 screen s | grep -q "x  rms  *0.653928 m/s2 *x" && screen s | grep -q "x  f2  *100 Hz *x" \
 	&& ok "80x24: the inspector shows values with units" || not_ok "inspector values"
 type_line s "print R.rms"
-wait_for s "0.65392829" 3 && ok "the value is R.rms" || not_ok "print"
+# at a prompt print shows the current digits and the unit (issue 14 item 6)
+wait_for s "x0.653928 m/s2 " 3 && ok "the value is R.rms" || not_ok "print"
 keys s Tab Tab Up
 wait_for s "Inspector: V" 3 > /dev/null
 screen s | grep -q "x  m  *475 kg *x" && ok "80x24: a vehicle's parameters" || not_ok "vehicle inspector"
