@@ -53,7 +53,7 @@ static pv_status cmd_vehicle(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		src = w->text;
 	}
 	*made = pv_vehobj_new(&v, src);
-	return *made ? PV_OK : pv_err_set(e, PV_ENOMEM, "out of memory");
+	return *made ? PV_OK : pv_err_nomem(e);
 }
 
 /* ---- edit V key=value... ---- */
@@ -121,7 +121,7 @@ static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	const char *name = s->args[0].text;
 	pv_vehicle v;
 	pv_obj *o;
-	if (pv_cv_vehicle(c, s, 0, &old, NULL, e) != PV_OK)
+	if (pv_arg_vehicle(c, s, 0, &old, NULL, e) != PV_OK)
 		return e->code;
 	if (s->nkeys == 0 && !s->target) {
 		/* script mode: the TUI shows its form; here, the parameters */
@@ -133,7 +133,7 @@ static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return e->code;
 	o = pv_vehobj_new(&v, NULL);
 	if (!o)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	if (s->target) {
 		*made = o;
 		return PV_OK;
@@ -237,7 +237,7 @@ static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_model m;
 	modes_data d;
 	int i;
-	if (pv_cv_vehicle(c, s, 0, &v, &m, e) != PV_OK)
+	if (pv_arg_vehicle(c, s, 0, &v, &m, e) != PV_OK)
 		return e->code;
 	if (pv_model_modes(&m, &d.md, e) != PV_OK)
 		return e->code;
@@ -245,7 +245,7 @@ static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		snprintf(d.dof[i], sizeof d.dof[i], "%s (%s)", m.dof[i],
 			 m.dofdesc[i]);
 	if (modes_object(&m, &d, made) != PV_OK)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	pv_obj_describe(*made, "%d mode%s of %s, damped %.3g Hz (zeta %.3g) "
 			"to %.3g Hz", d.md.nd, d.md.nd == 1 ? "" : "s",
 			s->args[0].text, d.md.fd[0],
@@ -267,11 +267,11 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	char ru[40], t2[40], psd[40], ms[40];
 	const char *in = pv_stmt_key(s, "input", NULL);
 	pv_obj *fo;
-	if (pv_cv_vehicle(c, s, 0, &v, &m, e) || pv_cv_output(s, v, &o, e))
+	if (pv_arg_vehicle(c, s, 0, &v, &m, e) || pv_arg_output(s, v, &o, e))
 		return e->code;
 	if (in && pv_vehicle_input(v, in, &r, e) != PV_OK)
-		return pv_cv_at_key(s, "input", e);
-	if (pv_cv_fgrid(s, &f, &nf, e) != PV_OK)
+		return pv_arg_at_key(s, "input", e);
+	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
 		return e->code;
 	pv_resp_units(o.unit, ru, t2, psd, ms, sizeof ru);
 	fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)nf);
@@ -281,7 +281,7 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    !(mag = pv_obj_add_col(fo, "mag", ru)) ||
 	    !(ph = pv_obj_add_col(fo, "phase", "deg"))) {
 		free(f);
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	}
 	memcpy(fo->cols[0].v, f, sizeof *f * (size_t)nf);
 	for (k = 0; k < nf; k++) {
@@ -328,20 +328,16 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_model_ws ws;
 	pv_grid vg = {0, 0, 1, 0};
 	double *f = NULL, *cols[10], a, peak = -1, xpk = 0;
-	int nf, inputs, k, nc, i, vgiven, along_v;
+	int nf, inputs, k, nc, i, along_v;
 	char ru[40], t2u[40], psd[40], ms[40];
 	pv_obj *fo;
-	if (pv_cv_vehicle(c, s, 0, &v, &m, e) || pv_cv_output(s, v, &o, e) ||
-	    pv_cv_inputs(s, v, &inputs, e))
+	if (pv_arg_vehicle(c, s, 0, &v, &m, e) || pv_arg_output(s, v, &o, e) ||
+	    pv_arg_inputs(s, v, &inputs, e))
 		return e->code;
-	if (pv_key_grid(s, "speed", PV_Q_SPEED, &vg, &vgiven, e) != PV_OK)
+	/* speed= is required and > 0 (the table) */
+	if (pv_key_grid(s, "speed", PV_Q_SPEED, &vg, NULL, e) != PV_OK)
 		return e->code;
-	if (!vgiven || !(vg.a > 0)) {
-		pv_err_set(e, PV_EARG, "transfer needs speed= (a positive "
-			   "speed, or a grid v1:v2:n with f= one frequency)");
-		return vgiven ? pv_cv_at_key(s, "speed", e) : e->code;
-	}
-	if (pv_cv_fgrid(s, &f, &nf, e) != PV_OK)
+	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
 		return e->code;
 	along_v = vg.n > 1;
 	if (along_v && nf != 1) {
@@ -349,7 +345,7 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		pv_err_set(e, PV_EARG, "speed=%s is a grid: give f= one "
 			   "frequency (a transfer against speed, fig 5)",
 			   pv_stmt_key(s, "speed", NULL));
-		return pv_cv_at_key(s, "speed", e);
+		return pv_arg_at_key(s, "speed", e);
 	}
 	a = pv_vehicle_wheelbase(v);
 	pv_resp_units(o.unit, ru, t2u, psd, ms, sizeof ru);
@@ -359,7 +355,7 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (!fo || !pv_obj_add_col(fo, along_v ? "v" : "f",
 				   along_v ? "m/s" : "Hz")) {
 		free(f);
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	}
 	for (i = 0; i < nc; i++) {
 		const char *nm = inputs == 4 ? (i == 0 ? "T2" : i == 1 ? "GD2" :
@@ -367,7 +363,7 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 					     : (i == 0 ? "T2" : coef_names[i - 1]);
 		if (!(cols[i] = pv_obj_add_col(fo, nm, t2u))) {
 			free(f);
-			return pv_err_set(e, PV_ENOMEM, "out of memory");
+			return pv_err_nomem(e);
 		}
 	}
 	for (k = 0; k < (int)fo->nrows; k++) {
@@ -417,14 +413,18 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 }
 
 static const pv_keyspec receptance_keys[] = {
-	{"output", NULL}, {"input", NULL}, {"f", NULL}, {"spacing", NULL},
-	{NULL, NULL}};
+	PV_ARG_K_OUTPUT,
+	{"input", PV_K_WORD, .def = "1 (front)",
+	 .meta = NULL},
+	PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
 static const pv_keyspec transfer_keys[] = {
-	{"output", NULL}, {"speed", NULL}, {"inputs", pv_cv_inputs_kw},
-	{"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
+	PV_ARG_K_OUTPUT,
+	{"speed", PV_K_GRID, PV_Q_SPEED, .flags = PV_KEY_REQUIRED |
+	 PV_KEY_POSITIVE | PV_KEY_MAX, .max = 1e7},
+	PV_ARG_K_INPUTS, PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
 
 const pv_cmd pv_cmds_vehicle[] = {
-	{"vehicle", cmd_vehicle, 1, 2, "w", NULL, PV_CMD_MAKES,
+	{"vehicle", cmd_vehicle, 1, 2, "Fw", NULL, PV_CMD_MAKES,
 	 "vehicle FILE | vehicle new sdof|sdof2|quarter|half|full",
 	 "read a vehicle file, or start from a model's default parameters",
 	 "A vehicle file has 'key = value unit' lines, # comments, 'model = "
@@ -435,7 +435,8 @@ const pv_cmd pv_cmds_vehicle[] = {
 	 "ASSUMES ir = 260 kgm2). Fields: every parameter (V.k1) and the "
 	 "derived values fn_body, zeta_body, fn_axle, zeta_tyre (rear: ...2) "
 	 "of eqs 3.3.2-3.3.5, ms1, ms2, wheelbase."},
-	{"edit", cmd_edit, 1, 1, "v", NULL, PV_CMD_MAKES | PV_CMD_ANYKEY,
+	{"edit", cmd_edit, 1, 1, "v", NULL,
+	 PV_CMD_MAKES | PV_CMD_ANYKEY | PV_CMD_FORM | PV_CMD_VPARAMS,
 	 "edit V [model=] [name=] [PARAM=VALUE...]",
 	 "change a vehicle's parameters (validated); no keys: print them",
 	 "Each key is a parameter (m, ip, ir, l1, l2, track, ms1, mu1, mu2, "
@@ -455,7 +456,7 @@ const pv_cmd pv_cmds_vehicle[] = {
 	 "mode; undamped modes from K phi = w^2 M phi. Fields f1.., zeta1.., "
 	 "dof1.., fu1..."},
 	{"receptance", cmd_receptance, 1, 1, "v", receptance_keys,
-	 PV_CMD_MAKES, "receptance V output= [input=] [f=]",
+	 PV_CMD_MAKES, "receptance V",
 	 "complex receptance of an output to a unit displacement at a wheel",
 	 "alpha_r(if) of output= to input= (a wheel: front, rear, 1-4; default "
 	 "1, the front), solved at each frequency from (K - w^2 M + i w C) x "
@@ -463,7 +464,7 @@ const pv_cmd pv_cmds_vehicle[] = {
 	 "fields peak, f_peak (and re, im, mag, phase for one frequency). "
 	 "Default f=0.1:100Hz:2048 (log)."},
 	{"transfer", cmd_transfer, 1, 1, "v", transfer_keys, PV_CMD_MAKES,
-	 "transfer V output= speed= [inputs=1|2|4] [f=]",
+	 "transfer V",
 	 "the speed-dependent transfer |T(f)|^2 of eq 2.4.1, or Gamma_D^2, "
 	 "Gamma_X^2",
 	 "One input: |alpha|^2. Two: T2 = A + B cos 2pi fa/v + C sin 2pi fa/v "
