@@ -2,6 +2,7 @@
  * The only file of src/ that may exit. */
 #include <getopt.h>
 #include <locale.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,6 +10,7 @@
 
 #include "config.h"
 #include "base/fftplan.h"
+#include "base/interrupt.h"
 #include "pave.h"
 #include "../ui/ui.h"
 
@@ -39,6 +41,34 @@ static void report_stderr(void *u, const pv_err *e, const char *line)
 			fputc('~', stderr);
 		fputc('\n', stderr);
 	}
+}
+
+/* SIGINT stops the running statement (its loops poll the flag, and the
+ * statement fails, changing nothing); SIGHUP and SIGTERM also end the
+ * session once the statement has stopped, so a dropped SSH link stops
+ * computing.  The handlers only store a flag (interrupt.h). */
+static void on_interrupt(int sig)
+{
+	(void)sig;
+	pv_intr_raise();
+}
+
+static void on_end(int sig)
+{
+	pv_intr_end(sig);
+}
+
+static void catch_signals(void)
+{
+	struct sigaction sa;
+	memset(&sa, 0, sizeof sa);
+	sigemptyset(&sa.sa_mask);
+	sa.sa_flags = SA_RESTART;
+	sa.sa_handler = on_interrupt;
+	sigaction(SIGINT, &sa, NULL);
+	sa.sa_handler = on_end;
+	sigaction(SIGHUP, &sa, NULL);
+	sigaction(SIGTERM, &sa, NULL);
 }
 
 /* The workbench needs a terminal on both ends that can address the
@@ -184,17 +214,20 @@ int main(int argc, char **argv)
 	c->write = write_stdout;
 	c->report = report_stderr;
 	c->keep_going = keep;
+	catch_signals();
 	if (nsrc == 0 && isatty(0) && isatty(1))
 		inter = 1;
 	if (nsrc == 0 && !inter) {
 		kinds[0] = "s";
 		args[nsrc++] = "-";
 	}
-	for (i = 0; i < nsrc; i++)
+	for (i = 0; i < nsrc && !pv_intr_ending(); i++)
 		if (run_one(c, kinds[i], args[i]))
 			break;
 	status = c->nfail ? 1 : 0;
-	if (inter && !c->quit && (status == 0 || keep)) {
+	if (c->nintr && !inter)
+		status = 128 + SIGINT; /* the shell's convention */
+	if (inter && !c->quit && (status == 0 || keep) && !pv_intr_ending()) {
 		c->nfail = 0;
 		status = -1;
 		if (!line_mode && use_curses())
@@ -202,6 +235,8 @@ int main(int argc, char **argv)
 		if (status < 0) /* no usable terminal: the plain prompt */
 			status = pv_ui_line(c, recover);
 	}
+	if (pv_intr_ending())
+		status = 128 + pv_intr_ending();
 	fflush(stdout);
 	pv_ctx_free(c);
 	pv_fft_cleanup();

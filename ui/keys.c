@@ -18,7 +18,7 @@ static const struct {
 		     "to plot and inspect; in the log, scroll"},
 	{"PgUp, PgDn", "scroll the log (the inspector from the object list)"},
 	{"Enter", "run the command line; in the object list, plot the object"},
-	{"Ctrl-C", "cancel the line being typed"},
+	{"Ctrl-C", "cancel the line being typed; stop the running command"},
 	{"Ctrl-L", "redraw the screen"},
 	{"Ctrl-D, F10", "quit (Ctrl-D on an empty line); so does quit"},
 	{"edit V", "the vehicle form: Up/Down move, +/- nudge, Enter types a "

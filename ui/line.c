@@ -10,20 +10,41 @@
 #include <readline/history.h>
 #include <readline/readline.h>
 
+#include "base/interrupt.h"
 #include "shell/session.h"
 #include "ui.h"
 
 static pv_ctx *ctx;
 static pv_uisess *sess;
 
+/* The handler only raises the flag (interrupt.h): a running statement
+ * stops at its next poll.  At the prompt, readline's read is interrupted
+ * (no SA_RESTART) and calls the event hook below, outside the handler,
+ * which drops the line being typed. */
 static void on_sigint(int sig)
 {
 	(void)sig;
-	/* Ctrl-C drops the line being typed, not the session */
-	rl_replace_line("", 0);
-	rl_crlf();
-	rl_on_new_line();
-	rl_redisplay();
+	pv_intr_raise();
+}
+
+static int on_signal_event(void)
+{
+	if (pv_intr_pending() && !pv_intr_ending()) {
+		pv_intr_clear();
+		rl_replace_line("", 0);
+		rl_crlf();
+		rl_on_new_line();
+		rl_redisplay();
+	}
+	if (pv_intr_ending()) {
+		/* SIGHUP/SIGTERM at the prompt: nothing runs and the journal
+		 * and history are on disk; end as the signal asks */
+		int sig = pv_intr_ending();
+		rl_deprep_terminal();
+		signal(sig, SIG_DFL);
+		raise(sig);
+	}
+	return 0;
 }
 
 static void run_line(const char *line)
@@ -54,7 +75,15 @@ int pv_ui_line(pv_ctx *c, int recover)
 	pv_frontend_set(c, &s.fe);
 	rl_readline_name = "pave";
 	pv_ui_rl_completion(c);
-	signal(SIGINT, on_sigint);
+	{
+		struct sigaction sa;
+		memset(&sa, 0, sizeof sa);
+		sigemptyset(&sa.sa_mask);
+		sa.sa_handler = on_sigint;
+		sigaction(SIGINT, &sa, NULL);
+	}
+	rl_catch_signals = 0; /* readline's own handlers re-raise; ours flag */
+	rl_signal_event_hook = on_signal_event;
 	using_history();
 	if (s.hist[0] && read_history(s.hist) != 0)
 		write_history(s.hist); /* append_history needs a file */
@@ -68,7 +97,12 @@ int pv_ui_line(pv_ctx *c, int recover)
 			fprintf(stderr, "pave: %s\n", s.note);
 		}
 	}
-	while (!c->quit && (line = readline(tty ? "pave> " : "")) != NULL) {
+	while (!c->quit && !pv_intr_ending() &&
+	       (line = readline(tty ? "pave> " : "")) != NULL) {
+		if (pv_intr_ending()) {
+			free(line);
+			break;
+		}
 		if (line[0]) {
 			add_history(line);
 			if (s.hist[0])
@@ -79,7 +113,7 @@ int pv_ui_line(pv_ctx *c, int recover)
 	}
 	if (s.hist[0])
 		history_truncate_file(s.hist, 1000);
-	signal(SIGINT, SIG_DFL);
+	rl_signal_event_hook = NULL;
 	pv_ui_sess_end(&s, c);
 	return c->nfail ? 1 : 0;
 }

@@ -2,7 +2,8 @@
  * front-end hooks the interpreter calls (text, errors, plots, screen
  * dumps), the running of typed lines, and the one event loop.  KEY_RESIZE
  * (curses' answer to SIGWINCH) lays the panes out again; SIGHUP and
- * SIGTERM end the loop cleanly (the journal is already on disk).
+ * SIGTERM end the loop cleanly (the journal is already on disk); Ctrl-C
+ * while a line runs stops it (wb_run).
  *
  * Nothing is computed here: a typed line goes to pv_run_line(), the same
  * entry point scripts use, and the newest object with columns is plotted
@@ -13,6 +14,7 @@
 #include <string.h>
 
 #include "config.h"
+#include "base/interrupt.h"
 #include "shell/session.h"
 #include "wb.h"
 
@@ -23,6 +25,7 @@ static volatile sig_atomic_t got_signal;
 static void on_signal(int sig)
 {
 	got_signal = sig;
+	pv_intr_end(sig); /* and stop a statement that is running */
 }
 
 static void wb_write(void *u, const char *text, size_t n)
@@ -118,7 +121,12 @@ void wb_run(pv_wb *wb, const char *line)
 	memcpy(before, c->last, sizeof before);
 	c->last[0] = '\0';
 	wb->plotted = 0;
+	/* raw mode reads Ctrl-C as a key; while the line runs the terminal
+	 * makes it SIGINT, which stops the statement (main.c, interrupt.h) */
+	noraw();
+	cbreak();
 	pv_run_line(c, line);
+	raw();
 	pv_journal_settle(wb->sess->journal, c);
 	if (c->last[0]) {
 		const pv_obj *o = pv_ws_get(c->ws, c->last);

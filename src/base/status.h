@@ -24,6 +24,8 @@
 	X(PV_ETYPE, "wrong kind of object")                 \
 	X(PV_ENUM, "numerical failure")                     \
 	X(PV_ECHECK, "check failed")                        \
+	X(PV_EINTR, "interrupted")                          \
+	X(PV_ELIMIT, "beyond a limit")                      \
 	X(PV_QUIT, "quit requested")                       \
 	X(PV_EREPORTED, "error already reported")
 

@@ -38,6 +38,7 @@ struct pv_ctx {
 	int depth;            /* `source` nesting */
 	int keep_going;       /* -k: go on after errors */
 	int nfail;            /* statements that failed */
+	int nintr;            /* of them, interrupted (SIGINT, interrupt.h) */
 	int quit;             /* `quit` was run */
 	char last[64];        /* name of the newest object made */
 };

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "lang/args.h"
 #include "road/cmd_road.h"
 #include "base/fftplan.h"
@@ -130,6 +131,17 @@ static pv_status read_request(pv_ctx *c, const pv_stmt *s, synth_req *q,
 		return pv_err_set(e, PV_EARG,
 				  "length=%g m, dx=%g m: %.0f samples; "
 				  "expected 16 to 2^28", len, q->dx, N);
+	/* the profile (x and the tracks), then the FFT method's line
+	 * spectra (3 (N/2 + 1) values twice), its complex work array and a
+	 * real track buffer: about (8 tracks + 48) bytes a sample */
+	{
+		char kv[128];
+		const char *t = pv_stmt_key(s, "length", NULL);
+		snprintf(kv, sizeof kv, "length=%s", t ? t : "?");
+		if (pv_budget_need(N * (8.0 * (double)tracks + 56.0), kv,
+				   "a synthesis of that many samples", e))
+			return e->code;
+	}
 	q->N = (size_t)N;
 	q->period = N * q->dx;
 	q->tracks = (int)tracks;

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "base/fftplan.h"
+#include "base/interrupt.h"
 #include "road/roadfit.h"
 
 #define TWO_PI 6.283185307179586
@@ -217,12 +218,13 @@ pv_status pv_synth_shinozuka(const pv_shino *w, size_t terms, size_t N,
 {
 	double amp = sqrt(2 * pv_shino_ms(w) / (double)terms);
 	size_t t, j;
-	(void)e;
 	memset(z, 0, N * sizeof *z);
 	for (t = 0; t < terms; t++) {
 		double n = pv_shino_draw(w, pv_rng_uniform(r));
 		double V = TWO_PI * pv_rng_uniform(r), d = TWO_PI * n * dx;
 		double complex rot = cos(d) + I * sin(d), p = 0;
+		if (pv_intr_poll(e))
+			return PV_EINTR;
 		/* cos(2 pi n x_j + V) by rotation, refreshed every 512 steps */
 		for (j = 0; j < N; j++) {
 			if (j % 512 == 0) {

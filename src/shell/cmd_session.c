@@ -8,6 +8,7 @@
 #include "lang/args.h"
 #include "lang/interp.h"
 #include "shell/session.h"
+#include "base/budget.h"
 #include "base/units.h"
 
 /* ---- settings: a table drives set, show and their help ---- */
@@ -16,7 +17,7 @@ typedef struct {
 	const char *name;
 	const char *help;
 	double lo, hi;  /* allowed range */
-	int is_bool;
+	int is_bool;    /* 1: on/off; 2: a size in bytes (the budget) */
 } setting;
 
 static const setting settings[] = {
@@ -26,6 +27,8 @@ static const setting settings[] = {
 	{"height", "plot height in characters (script mode)", 10, 200, 0},
 	{"seed", "default seed of random synthesis", 0, 4294967295.0, 0},
 	{"echo", "echo each statement before its output (on, off)", 0, 1, 1},
+	{"memory", "memory budget of one statement (512MB, 2GiB)",
+	 PV_BUDGET_MIN, PV_BUDGET_MAX, 2},
 	{NULL, NULL, 0, 0, 0},
 };
 
@@ -37,6 +40,7 @@ static double setting_get(const pv_ctx *c, int i)
 	case 2: return c->set.width;
 	case 3: return c->set.height;
 	case 4: return (double)c->set.seed;
+	case 6: return pv_budget_get();
 	default: return c->set.echo;
 	}
 }
@@ -49,6 +53,7 @@ static void setting_put(pv_ctx *c, int i, double v)
 	case 2: c->set.width = (int)v; break;
 	case 3: c->set.height = (int)v; break;
 	case 4: c->set.seed = (unsigned long)v; break;
+	case 6: pv_budget_set(v); break;
 	default: c->set.echo = (int)v; break;
 	}
 }
@@ -97,6 +102,23 @@ static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		setting_put(c, i, strcmp(t, "on") == 0);
 		return PV_OK;
 	}
+	if (st->is_bool == 2) {
+		char lo[32], hi[32];
+		if (pv_budget_parse(t, &v, e) != PV_OK) {
+			pv_err_at(e, s->args[1].col, s->args[1].len);
+			return e->code;
+		}
+		if (v < st->lo || v > st->hi) {
+			pv_budget_format(st->lo, lo, sizeof lo);
+			pv_budget_format(st->hi, hi, sizeof hi);
+			pv_err_set(e, PV_EARG, "set %s: '%s' is out of range "
+				   "(%s to %s)", st->name, t, lo, hi);
+			pv_err_at(e, s->args[1].col, s->args[1].len);
+			return PV_EARG;
+		}
+		setting_put(c, i, v);
+		return PV_OK;
+	}
 	if (pv_value_double(t, PV_Q_NONE, &v, e) != PV_OK ||
 	    v < st->lo || v > st->hi || (i != 1 && v != floor(v)) ||
 	    (i == 1 && (v <= 0 || v >= 1))) {
@@ -110,10 +132,17 @@ static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static void show_one(pv_ctx *c, int i)
+/* all: listing every setting, where the default budget (which depends on
+ * the machine) is shown as "default" so the listing is the same
+ * everywhere; `show memory` gives the size. */
+static void show_one(pv_ctx *c, int i, int all)
 {
 	pv_out(c, "%-8s ", settings[i].name);
-	if (settings[i].is_bool)
+	if (settings[i].is_bool == 2) {
+		char b[32];
+		pv_budget_format(setting_get(c, i), b, sizeof b);
+		pv_out(c, "%s", all && pv_budget_is_default() ? "default" : b);
+	} else if (settings[i].is_bool)
 		pv_out(c, "%s", setting_get(c, i) != 0 ? "on" : "off");
 	else
 		pv_out(c, "%.10g", setting_get(c, i));
@@ -129,11 +158,11 @@ static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		i = setting_find(s->args[0].text);
 		if (i < 0)
 			return unknown_setting(s, e);
-		show_one(c, i);
+		show_one(c, i, 0);
 		return PV_OK;
 	}
 	for (i = 0; settings[i].name; i++)
-		show_one(c, i);
+		show_one(c, i, 1);
 	return PV_OK;
 }
 
@@ -298,11 +327,14 @@ const pv_cmd pv_cmds_session[] = {
 	 "is replaced by the value of that field, so a script can report its "
 	 "results."},
 	{"set", cmd_set, 2, 2, "w", NULL, 0, "set KEY VALUE",
-	 "change a setting (digits, level, width, height, seed, echo)",
+	 "change a setting (digits, level, width, height, seed, echo, memory)",
 	 "Settings: digits (significant digits printed, 6), level (confidence "
 	 "level of spectra, 0.95), width and height (plot size in characters, "
 	 "72 x 20), seed (default seed of random synthesis, 1), echo (on: "
-	 "print each statement before its output, off)."},
+	 "print each statement before its output, off), memory (the memory "
+	 "budget of one statement, e.g. 512MB or 2GiB; a command that would "
+	 "need more refuses before it allocates; default an eighth of the "
+	 "machine's memory, 256 MiB to 4 GiB)."},
 	{"show", cmd_show, 0, 1, "w", NULL, 0, "show [KEY]",
 	 "show the settings", "Prints one setting, or all of them."},
 	{"source", cmd_source, 1, 1, "w", NULL, 0, "source FILE",

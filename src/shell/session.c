@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/interrupt.h"
 #include "base/textfile.h"
 
 /* A source of physical lines: a stream or a string. */
@@ -49,6 +50,8 @@ static void report(pv_ctx *c, pv_err *e, int line, const char *text)
 	if (c->report)
 		c->report(c->user, e, text);
 	c->nfail++;
+	if (e->code == PV_EINTR)
+		c->nintr++;
 }
 
 /* Run one logical line that began at line `line`. */
@@ -68,17 +71,28 @@ static pv_status run_logical(pv_ctx *c, const char *text, int line)
 		return PV_EREPORTED;
 	}
 	for (i = 0; i < n; i++) {
-		if (c->journal && c->depth == 0)
-			c->journal(c->user, st[i].text);
 		pv_err_clear(&e);
 		c->line = line;
+		if (pv_intr_pending()) {
+			/* Ctrl-C between statements: the rest is not run */
+			pv_intr_poll(&e);
+			report(c, &e, line, NULL);
+			failed = 1;
+			break;
+		}
+		/* every statement, sourced ones too, so that --recover
+		 * rebuilds what a `source` made (journal.h) */
+		if (c->journal)
+			c->journal(c->user, st[i].text);
 		rc = pv_exec(c, &st[i], &e);
 		if (c->quit)
 			break;
 		if (rc != PV_OK) {
+			if (rc == PV_EINTR && e.code != PV_EINTR)
+				pv_err_set(&e, PV_EINTR, "interrupted");
 			report(c, &e, line, text);
 			failed = 1;
-			if (!c->keep_going)
+			if (!c->keep_going || rc == PV_EINTR)
 				break;
 		}
 	}
@@ -124,11 +138,12 @@ static pv_status loop(pv_ctx *c, src *s)
 			break;
 		if (rc != PV_OK) {
 			failed = 1;
-			if (!c->keep_going)
+			if (!c->keep_going || pv_intr_pending())
 				break;
 		}
 	}
-	if (logical.len && rc != PV_QUIT && (!failed || c->keep_going)) {
+	if (logical.len && rc != PV_QUIT && (!failed || c->keep_going) &&
+	    !pv_intr_pending()) {
 		/* a continuation at the end of the file */
 		rc = run_logical(c, logical.s, first);
 		if (rc != PV_OK && rc != PV_QUIT)
@@ -227,6 +242,7 @@ pv_status pv_run_line(pv_ctx *c, const char *line)
 {
 	pv_status rc;
 	c->line++;
+	pv_intr_clear(); /* a Ctrl-C typed before this line is spent */
 	if (strlen(line) > PV_MAX_LINE) {
 		pv_err e;
 		pv_err_clear(&e);

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "lang/args.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/filter.h"
@@ -36,7 +37,46 @@ typedef struct design {
 	double *b;        /* k + 1 weights; owned */
 	double rawsum;    /* Martin: sum of the raw weights */
 	double maxdev;    /* largest deviation from the ideal (both) */
+	/* what it is for, checked before the weights are allocated */
+	const char *name; /* the profile, or NULL (filter: no record) */
+	size_t n;         /* its samples */
+	int ends;         /* pv_ends */
 } design;
+
+/* The half-length k just chosen must fit the record (when there is one)
+ * and the memory budget, before anything is allocated: the weights, and
+ * for Martin's filter the 16k-point check of pv_martin_maxdev (a real
+ * and a complex array). */
+static pv_status design_fits(const pv_stmt *s, const design *d, double dx,
+			     const char *key, pv_err *e)
+{
+	char what[96], kv[160];
+	const pv_word *w = NULL;
+	const char *t = pv_stmt_key(s, key, &w);
+	double bytes = 8.0 * ((double)d->k + 1);
+	if (d->method == M_MARTIN)
+		bytes += 8.0 * 2.0 * 16.0 * (double)d->k;
+	if (d->name && pv_highpass_len(d->n, d->k, (pv_ends)d->ends) == 0)
+		return pv_err_set(e, PV_EARG, "'%s' has %zu samples, too few "
+				  "for a filter of %zu weights (%g m)%s",
+				  d->name, d->n, 2 * d->k + 1,
+				  (double)(2 * d->k) * dx,
+				  d->ends == PV_ENDS_DROP ? " when ends are "
+				  "dropped" : "");
+	snprintf(what, sizeof what, "a filter of %.0f weights",
+		 2.0 * (double)d->k + 1);
+	if (t)
+		snprintf(kv, sizeof kv, "%s=%s", key, t);
+	else
+		snprintf(kv, sizeof kv, "dx=%g m", dx);
+	if (pv_budget_need(bytes, kv, what, e) != PV_OK) {
+		if (w)
+			pv_err_at(e, w->col, (int)strlen(w->key) + 1 +
+				  (int)strlen(w->text));
+		return e->code;
+	}
+	return PV_OK;
+}
 
 static pv_status design_ma(const pv_stmt *s, double dx, design *d,
 			   pv_err *e)
@@ -53,6 +93,8 @@ static pv_status design_ma(const pv_stmt *s, double dx, design *d,
 				  "under 3 samples at dx = %g m", MA_LENGTH,
 				  dx);
 	}
+	if (design_fits(s, d, dx, "length", e))
+		return e->code;
 	d->b = malloc((d->k + 1) * sizeof *d->b);
 	if (!d->b)
 		return pvc_nomem(e);
@@ -99,6 +141,10 @@ static pv_status design_martin(const pv_stmt *s, double dx, design *d,
 	    pv_key_long(s, "half", 0, 1, 100000000L, &half, &gh, e))
 		return e->code;
 	d->k = gh ? (size_t)half : pv_martin_half_rule(d->fc, d->ft, dx);
+	if (design_fits(s, d, dx, gh ? "half" : pv_key_has(s, "wavelength")
+			? "wavelength" : pv_key_has(s, "transition")
+			? "transition" : "cutoff", e))
+		return e->code;
 	d->b = malloc((d->k + 1) * sizeof *d->b);
 	if (!d->b)
 		return pvc_nomem(e);
@@ -112,11 +158,16 @@ static const char *const martin_keys[] = {"cutoff", "wavelength",
 					  "transition", "half", NULL};
 static const char *const ma_keys[] = {"length", NULL};
 
+/* name, n, ends: the profile to be filtered (name NULL: none). */
 static pv_status make_design(const pv_stmt *s, int method, double dx,
-			     design *d, pv_err *e)
+			     const char *name, size_t n, int ends, design *d,
+			     pv_err *e)
 {
 	memset(d, 0, sizeof *d);
 	d->method = method;
+	d->name = name;
+	d->n = n;
+	d->ends = ends;
 	if (pvc_reject(s, method == M_AVERAGE ? martin_keys : ma_keys,
 		       method == M_AVERAGE ? "method=average"
 					   : "method=martin", e))
@@ -244,7 +295,8 @@ pv_status pvc_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 			return e->code;
 		rc = detrend_simple(p, method, made, e);
 	}
-	else if ((rc = make_design(s, method, dx, &d, e)) == PV_OK)
+	else if ((rc = make_design(s, method, dx, s->args[0].text, p->nrows,
+				   ends, &d, e)) == PV_OK)
 		rc = detrend_fir(s, p, &d, (pv_ends)ends, made, e);
 	free(d.b);
 	if (rc != PV_OK)
@@ -343,7 +395,7 @@ pv_status pvc_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		return e->code;
 	if (gr && a < 0)
 		return pvc_keyerr(s, "range", e, "expected frequencies >= 0");
-	rc = make_design(s, method, dx, &d, e);
+	rc = make_design(s, method, dx, NULL, 0, PV_ENDS_DROP, &d, e);
 	if (rc == PV_OK)
 		rc = filter_table(&d, dx, a, b, (size_t)npts, made, e);
 	if (rc == PV_OK && (design_fields(*made, &d, dx) ||

@@ -2,11 +2,13 @@
  * method is described in correl.h). */
 #include "spectrum/correl.h"
 
+
 #include <complex.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "base/fftplan.h"
+#include "base/interrupt.h"
 
 /* Smallest block: below this FFT overheads dominate. */
 #define MIN_BLOCK 1024
@@ -118,6 +120,8 @@ static pv_status run_auto(pv_correl *w, const double *x, size_t n,
 	memset(w->acc[0], 0, h * sizeof *w->acc[0]);
 	bad |= block(w, x, n, mean, 0, w->X[0]);
 	for (j = 0; j < nb; j++) {
+		if (pv_intr_poll(e))
+			return PV_EINTR;
 		bad |= block(w, x, n, mean, j + 1, w->X[!cur]);
 		accumulate(w->acc[0], w->X[cur], w->X[cur], w->X[!cur], h);
 		cur = !cur;
@@ -158,6 +162,8 @@ static pv_status run_pair(pv_correl *w, const double *x, const double *y,
 	bad |= block(w, x, n, mx, 0, w->X[0]);
 	bad |= block(w, y, n, my, 0, w->Y[0]);
 	for (j = 0; j < nb; j++) {
+		if (pv_intr_poll(e))
+			return PV_EINTR;
 		bad |= block(w, x, n, mx, j + 1, w->X[!cur]);
 		bad |= block(w, y, n, my, j + 1, w->Y[!cur]);
 		/* lags r >= 0: sum x_k y_{k+r}; lags -r: sum y_k x_{k+r} */

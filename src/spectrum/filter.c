@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "base/fftplan.h"
+#include "base/interrupt.h"
 #include "base/window.h"
 
 /* Above this half-length the high-pass runs by FFT overlap-save. */
@@ -51,6 +52,8 @@ size_t pv_ma_half(double length, double dx)
 	double m = length / dx;
 	if (!(m >= 3.0))
 		return 0;
+	if (m > 1e15) /* absurd: the caller's budget refuses it */
+		m = 1e15;
 	return (size_t)floor((m - 1.0) / 2.0 + 0.5);
 }
 
@@ -94,7 +97,8 @@ double pv_martin_raw(double fc, double ft, double dx, long s)
 
 size_t pv_martin_half_rule(double fc, double ft, double dx)
 {
-	return (size_t)ceil(1.5 / (dx * (ft - fc)) - 1e-9);
+	double k = ceil(1.5 / (dx * (ft - fc)) - 1e-9);
+	return k < 5e14 ? (size_t)k : (size_t)5e14; /* see pv_ma_half */
 }
 
 pv_status pv_martin_design(double fc, double ft, double dx, size_t k,
@@ -237,6 +241,8 @@ static pv_status highpass_fft(const double *b, size_t k, const double *z,
 	while (done < nout) {
 		long cb = c0 + (long)done;   /* centre of the first output */
 		size_t take = nout - done < step ? nout - done : step;
+		if ((rc = pv_intr_poll(e)) != PV_OK)
+			goto out;
 		for (i = 0; i < P; i++)
 			u[i] = ext(z, n, cb - (long)k + (long)i);
 		pv_fft_r2c(P, u, U);

@@ -8,6 +8,7 @@
 
 #include "spectrum/correl.h"
 #include "base/fftplan.h"
+#include "base/interrupt.h"
 
 static pv_status nomem(pv_err *e)
 {
@@ -140,6 +141,8 @@ pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
 	step = L - noverlap;
 	K = (n - L) / step + 1;   /* as scipy: the tail is not used */
 	for (j = 0; j < K; j++) {
+		if ((rc = pv_intr_poll(e)) != PV_OK)
+			goto out;
 		taper(x + j * step, w, L, a);
 		if (pv_fft_r2c(L, a, X) != 0) {
 			rc = noplan(e, L);

@@ -235,6 +235,11 @@ static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 	}
 	if (pv_key_grid(s, "values", k, &g, &given, e) != PV_OK)
 		return e->code;
+	if (g.n > PV_SWEEP_MAX) {
+		pv_err_set(e, PV_ELIMIT, "values=%s: %d values, more than the "
+			   "%d a sweep takes", t, g.n, PV_SWEEP_MAX);
+		return pv_cv_at_key(s, "values", e);
+	}
 	*vals = malloc(sizeof **vals * (size_t)g.n);
 	if (!*vals)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");

@@ -9,6 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/interrupt.h"
+
 void pv_roadfn_sample(const pv_roadfn *rf, const double *f, int nf, double v,
 		      double a, int inputs, double *buf, pv_roadin *out)
 {
@@ -238,6 +240,8 @@ pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	for (i = 0; i < nv && rc == PV_OK; i++) {
 		int sampled = i > 0 && sp->kind != PV_SW_SPEED;
+		if ((rc = pv_intr_poll(e)) != PV_OK)
+			break;
 		rc = sweep_ms(sp, values[i], S, S + sp->nf, sampled, &ms[i],
 				 e);
 		if (rc == PV_OK && ms[i] < ms[best])

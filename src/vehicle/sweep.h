@@ -12,6 +12,10 @@
 #ifndef PV_SWEEP_H
 #define PV_SWEEP_H
 
+/* The most values one sweep takes (values=a:b:n); each costs one response
+ * over the frequency grid, so more is a typo, not a study. */
+#define PV_SWEEP_MAX 100000
+
 #include "vehicle/response.h"
 #include "vehicle/vehicle.h"
 

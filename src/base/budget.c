@@ -1,0 +1,97 @@
+/* budget.c - the memory budget (see budget.h). */
+#include "base/budget.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <unistd.h>
+
+static double budget; /* 0: not set, use the default */
+
+double pv_budget_default(void)
+{
+	long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
+	double b = 2.0 * 1024 * 1024 * 1024;
+	if (pages > 0 && size > 0)
+		b = (double)pages * (double)size / 8;
+	return fmin(fmax(b, 256.0 * 1024 * 1024), 4.0 * 1024 * 1024 * 1024);
+}
+
+double pv_budget_get(void)
+{
+	return budget > 0 ? budget : pv_budget_default();
+}
+
+int pv_budget_is_default(void)
+{
+	return budget <= 0;
+}
+
+void pv_budget_set(double bytes)
+{
+	budget = bytes;
+}
+
+pv_status pv_budget_parse(const char *text, double *bytes, pv_err *e)
+{
+	static const struct {
+		const char *unit;
+		double f;
+	} units[] = {{"", 1}, {"B", 1}, {"kB", 1e3}, {"KB", 1e3},
+		     {"MB", 1e6}, {"GB", 1e9}, {"TB", 1e12},
+		     {"KiB", 1024.0}, {"MiB", 1048576.0},
+		     {"GiB", 1073741824.0}, {"TiB", 1099511627776.0}};
+	char *end;
+	double v = strtod(text, &end);
+	size_t i;
+	if (end == text || !isfinite(v) || v < 0)
+		return pv_err_set(e, PV_EARG, "'%s' is not a size (expected a "
+				  "number of bytes such as 512MB or 2GiB)", text);
+	while (*end == ' ')
+		end++;
+	for (i = 0; i < sizeof units / sizeof units[0]; i++)
+		if (strcmp(end, units[i].unit) == 0) {
+			*bytes = v * units[i].f;
+			return PV_OK;
+		}
+	return pv_err_set(e, PV_EARG, "'%s': unknown size unit '%s' (expected "
+			  "one of: B, kB, MB, GB, TB, KiB, MiB, GiB, TiB)", text,
+			  end);
+}
+
+void pv_budget_format(double b, char *out, size_t n)
+{
+	static const char *const u[] = {"B", "KiB", "MiB", "GiB", "TiB",
+					"PiB", "EiB"};
+	int k = 0;
+	if (!isfinite(b)) {
+		snprintf(out, n, "more than 1e300 B");
+		return;
+	}
+	while (b >= 1024 && k < 6) {
+		b /= 1024;
+		k++;
+	}
+	if (k == 6 && b >= 1024)
+		snprintf(out, n, "%.3g EiB", b);
+	else if (k == 0 || b >= 100 || b == floor(b))
+		snprintf(out, n, "%.0f %s", b, u[k]);
+	else
+		snprintf(out, n, "%.3g %s", b, u[k]);
+}
+
+pv_status pv_budget_need(double bytes, const char *key, const char *what,
+			 pv_err *e)
+{
+	char need[32], have[32];
+	double lim = pv_budget_get();
+	if (bytes <= lim)
+		return PV_OK;
+	pv_budget_format(bytes, need, sizeof need);
+	pv_budget_format(lim, have, sizeof have);
+	return pv_err_set(e, PV_ELIMIT, "%s: %s needs %s, more than the memory "
+			  "budget of %s (set memory to change it)", key, what,
+			  need, have);
+}
