@@ -71,6 +71,18 @@ static void catch_signals(void)
 	sigaction(SIGTERM, &sa, NULL);
 }
 
+/* Before an interactive session (pave -c 'source demo.pave' -i), what the
+ * sources run is journaled in memory; the session's journal adopts it
+ * (ui/state.c), so --recover rebuilds it too. */
+static pv_journal *prelude;
+static pv_ctx *prelude_ctx;
+
+static void prelude_note(void *u, const char *stmt)
+{
+	(void)u;
+	pv_journal_note(prelude, prelude_ctx, stmt);
+}
+
 /* The workbench needs a terminal on both ends that can address the
  * cursor; TERM=dumb or no TERM means the plain prompt. */
 static int use_curses(void)
@@ -221,9 +233,26 @@ int main(int argc, char **argv)
 		kinds[0] = "s";
 		args[nsrc++] = "-";
 	}
-	for (i = 0; i < nsrc && !pv_intr_ending(); i++)
-		if (run_one(c, kinds[i], args[i]))
+	if (inter && nsrc > 0) {
+		char cwd[1024];
+		static pv_frontend fe;
+		if (!getcwd(cwd, sizeof cwd))
+			cwd[0] = '\0';
+		prelude = pv_journal_mem(cwd);
+		prelude_ctx = c;
+		fe.journal = prelude;
+		if (prelude) {
+			c->journal = prelude_note;
+			pv_frontend_set(c, &fe);
+		}
+	}
+	for (i = 0; i < nsrc && !pv_intr_ending(); i++) {
+		int stop = run_one(c, kinds[i], args[i]);
+		if (prelude)
+			pv_journal_settle(prelude, c);
+		if (stop)
 			break;
+	}
 	status = c->nfail ? 1 : 0;
 	if (c->nintr && !inter)
 		status = 128 + SIGINT; /* the shell's convention */
@@ -238,6 +267,13 @@ int main(int argc, char **argv)
 	if (pv_intr_ending())
 		status = 128 + pv_intr_ending();
 	fflush(stdout);
+	if (prelude) {
+		if (c->journal == prelude_note)
+			c->journal = NULL;
+		if (pv_frontend_get(c) && pv_frontend_get(c)->journal == prelude)
+			pv_frontend_set(c, NULL);
+		pv_journal_close(prelude);
+	}
 	pv_ctx_free(c);
 	pv_fft_cleanup();
 out:

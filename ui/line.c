@@ -97,6 +97,20 @@ int pv_ui_line(pv_ctx *c, int recover)
 			fprintf(stderr, "pave: %s\n", s.note);
 		}
 	}
+	if (s.unfinished) {
+		/* it may be what killed the session: run it only when the
+		 * user at the terminal says so (a piped script never does) */
+		char *a = NULL;
+		if (tty) {
+			printf("%s\n", s.unfinished);
+			a = readline("run this unfinished statement again? [y/N] ");
+		} else
+			fprintf(stderr, "pave: not run (no terminal to ask): %s\n",
+				s.unfinished);
+		if (a && (a[0] == 'y' || a[0] == 'Y'))
+			run_line(s.unfinished);
+		free(a);
+	}
 	while (!c->quit && !pv_intr_ending() &&
 	       (line = readline(tty ? "pave> " : "")) != NULL) {
 		if (pv_intr_ending()) {

@@ -57,6 +57,7 @@ void pv_ui_sess_begin(pv_uisess *s, pv_ctx *c)
 {
 	char cwd[1024];
 	pv_err e;
+	const pv_frontend *before = pv_frontend_get(c);
 	memset(s, 0, sizeof s[0]);
 	if (!getcwd(cwd, sizeof cwd))
 		cwd[0] = '\0';
@@ -77,6 +78,10 @@ void pv_ui_sess_begin(pv_uisess *s, pv_ctx *c)
 	}
 	if (!s->journal)
 		s->journal = pv_journal_mem(cwd);
+	/* what the sources before the session ran (main.c), so that
+	 * --recover rebuilds it too */
+	if (s->journal && before && before->journal)
+		pv_journal_adopt(s->journal, c, before->journal);
 	s->fe.journal = s->journal;
 	cur = s;
 	cur_ctx = c;
@@ -91,6 +96,8 @@ void pv_ui_sess_end(pv_uisess *s, pv_ctx *c)
 	c->journal = NULL;
 	pv_journal_close(s->journal);
 	s->journal = NULL;
+	free(s->unfinished);
+	s->unfinished = NULL;
 	cur = NULL;
 	cur_ctx = NULL;
 }
@@ -98,10 +105,12 @@ void pv_ui_sess_end(pv_uisess *s, pv_ctx *c)
 int pv_ui_recover(pv_uisess *s, void (*run)(void *u, const char *stmt),
 		  void *u, pv_err *e)
 {
-	char path[1100], cwd[1024];
+	char path[1100], cwd[1024], more[600] = "";
 	pv_buf b;
+	pv_journal_info in;
 	char *p;
-	int n = 0;
+	int n = 0, again = 0;
+	size_t len;
 	if (!s->dir[0]) {
 		pv_err_set(e, PV_ENOTFOUND, "no state directory, so no journal "
 			   "to recover");
@@ -114,26 +123,48 @@ int pv_ui_recover(pv_uisess *s, void (*run)(void *u, const char *stmt),
 		return -1;
 	}
 	pv_buf_init(&b);
-	if (pv_journal_load(path, &b, cwd, sizeof cwd, e) != PV_OK) {
+	pv_journal_info_init(&in);
+	if (pv_journal_load(path, &b, cwd, sizeof cwd, &in, e) != PV_OK) {
 		pv_buf_release(&b);
+		pv_journal_info_release(&in);
 		return -1;
 	}
 	if (cwd[0] && chdir(cwd) != 0) {
 		pv_err_set(e, PV_EIO, "recovering '%s': cannot change to its "
 			   "directory '%s'", path, cwd);
 		pv_buf_release(&b);
+		pv_journal_info_release(&in);
 		return -1;
 	}
 	for (p = b.s; p && *p;) { /* one statement a line, cut in place */
 		char *nl = strchr(p, '\n');
+		int before = cur_ctx ? cur_ctx->nfail : 0;
 		if (nl)
 			*nl = '\0';
 		run(u, p);
 		n++;
+		if (cur_ctx && cur_ctx->nfail > before)
+			again++;
 		p = nl ? nl + 1 : p + strlen(p);
 	}
 	pv_buf_release(&b);
-	snprintf(s->note, sizeof s->note, "recovered %d statement%s from %.500s "
-		 "(in %.500s)", n, n == 1 ? "" : "s", path, cwd[0] ? cwd : ".");
+	/* say exactly what was not rebuilt */
+	len = 0;
+	if (again)
+		len += (size_t)snprintf(more + len, sizeof more - len, "; %d "
+					"failed again", again);
+	if (in.nfailed || in.nintr)
+		len += (size_t)snprintf(more + len, sizeof more - len, "; not "
+					"replayed: %d that had failed, %d "
+					"interrupted", in.nfailed, in.nintr);
+	if (in.unfinished.len) {
+		s->unfinished = strdup(in.unfinished.s);
+		snprintf(more + len, sizeof more - len, "; not run: '%.300s', "
+			 "running when that session ended", in.unfinished.s);
+	}
+	pv_journal_info_release(&in);
+	snprintf(s->note, sizeof s->note, "recovered %d statement%s from %.400s "
+		 "(in %.300s)%s", n, n == 1 ? "" : "s", path,
+		 cwd[0] ? cwd : ".", more);
 	return n;
 }

@@ -197,6 +197,20 @@ static void welcome(pv_wb *wb, int recover)
 	wb_log_add(wb, WB_LOG_NOTE, m, (size_t)n);
 	if (!wb->msg[0])
 		wb_status(wb, 0, "%s", m);
+	if (recover && wb->sess->unfinished) {
+		/* it may be what killed the session: run it only on 'y' */
+		int ch;
+		wb_status(wb, 1, "run the unfinished statement '%.200s' again? "
+			  "y/N", wb->sess->unfinished);
+		wb_draw(wb);
+		refresh();
+		ch = wgetch(stdscr);
+		if (ch == 'y' || ch == 'Y')
+			wb_run(wb, wb->sess->unfinished);
+		else
+			wb_status(wb, 0, "not run: %.200s",
+				  wb->sess->unfinished);
+	}
 }
 
 /* Objects made before the workbench opened (pave -i FILE): plot the

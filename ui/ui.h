@@ -25,6 +25,9 @@ typedef struct pv_uisess {
 	pv_frontend fe;       /* registered for the context; fe.journal */
 	char note[1200];      /* what the user should know (journal path, or
 			       * why there is no journal) */
+	char *unfinished;     /* after pv_ui_recover: the statement that was
+			       * running when the recovered session died, not
+			       * run; the front end asks (default no); owned */
 } pv_uisess;
 
 /* Open the state directory and a new journal, and make the context's
@@ -35,10 +38,13 @@ void pv_ui_sess_begin(pv_uisess *s, pv_ctx *c);
 void pv_ui_sess_end(pv_uisess *s, pv_ctx *c);
 
 /* Replay the newest journal before this session's: change to the
- * directory it was made in, then run each statement that had succeeded
+ * directory it was made in, then run each statement that had finished
  * through run(u, stmt), the way the front end runs a typed line (so it
- * lands in the new journal too).  Returns the number of statements, or -1
- * with e set (no journal, unreadable). */
+ * lands in the new journal too).  A statement that was running when that
+ * session died is not run: it is left in s->unfinished for the front end
+ * to ask about.  s->note says what was rebuilt and what was not.  Returns
+ * the number of statements run, or -1 with e set (no journal,
+ * unreadable). */
 int pv_ui_recover(pv_uisess *s, void (*run)(void *u, const char *stmt),
 		  void *u, pv_err *e);
 

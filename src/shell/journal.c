@@ -13,11 +13,17 @@
 #include "base/textfile.h"
 
 #define KEEP_JOURNALS 20
+#define DONE_MARK "#! done"
 #define FAILED_MARK "#! failed"
+#define INTR_MARK "#! interrupted"
+#define SOURCE_MARK "#> " /* a `source`, whose statements follow */
+
+enum { RUNNING, DONE, FAILED, INTERRUPTED };
 
 typedef struct entry {
 	char *text;      /* the statement; owned */
-	int failed;      /* it failed */
+	int state;       /* RUNNING until settled */
+	int container;   /* a `source`: its statements are entries too */
 } entry;
 
 struct pv_journal {
@@ -28,6 +34,8 @@ struct pv_journal {
 	int n, cap;
 	int pending;     /* the last statement's outcome is not known yet */
 	int nfail;       /* c->nfail when it was noted */
+	int nintr;       /* c->nintr when it was noted */
+	int werr;        /* a write failed (warned once) */
 };
 
 static int is_journal(const char *name)
@@ -161,41 +169,109 @@ const char *pv_journal_path(const pv_journal *j)
 	return j->f ? j->path : "";
 }
 
+/* Write a line and flush it; the first failure is reported once through
+ * the context's report hook (a full disk must not pass unnoticed) and the
+ * journal file is given up, the statements still kept in memory. */
+static void put_line(pv_journal *j, const pv_ctx *c, const char *pre,
+		     const char *text)
+{
+	pv_err e;
+	int ok;
+	if (!j->f || j->werr)
+		return;
+	errno = 0;
+	ok = fprintf(j->f, "%s%s\n", pre, text) >= 0;
+	ok = fflush(j->f) == 0 && ok;
+	if (ok)
+		return;
+	j->werr = 1;
+	pv_err_clear(&e);
+	pv_err_set(&e, PV_EIO, "cannot write the journal '%s': %s; from here "
+		   "on the session is journaled in memory only (record still "
+		   "works)", j->path, strerror(errno ? errno : EIO));
+	snprintf(e.file, sizeof e.file, "pave");
+	if (c && c->report)
+		c->report(c->user, &e, NULL);
+}
+
+static const char *mark_of(int state)
+{
+	return state == FAILED ? FAILED_MARK : state == INTERRUPTED
+	       ? INTR_MARK : DONE_MARK;
+}
+
 void pv_journal_settle(pv_journal *j, const pv_ctx *c)
 {
-	if (j->pending && c->nfail > j->nfail && j->n > 0) {
-		j->v[j->n - 1].failed = 1;
-		if (j->f) {
-			fputs(FAILED_MARK "\n", j->f);
-			fflush(j->f);
-		}
+	if (j->pending && j->n > 0) {
+		entry *en = &j->v[j->n - 1];
+		en->state = c->nintr > j->nintr ? INTERRUPTED
+			    : c->nfail > j->nfail ? FAILED : DONE;
+		put_line(j, c, "", mark_of(en->state));
 	}
 	j->pending = 0;
 	j->nfail = c->nfail;
+	j->nintr = c->nintr;
 }
 
-void pv_journal_note(pv_journal *j, const pv_ctx *c, const char *stmt)
+/* A `source` statement: replay runs its statements, not the file again. */
+static int is_source(const char *stmt)
+{
+	pv_stmt *st;
+	int n, r = 0;
+	pv_err e;
+	if (pv_parse(stmt, &st, &n, &e) != PV_OK)
+		return 0;
+	r = n == 1 && strcmp(st[0].cmd, "source") == 0;
+	pv_stmts_free(st, n);
+	return r;
+}
+
+static int append(pv_journal *j, const char *stmt, int state, int container)
 {
 	char *t;
-	pv_journal_settle(j, c);
 	if (j->n == j->cap) {
 		int cap = j->cap ? 2 * j->cap : 64;
 		entry *v = realloc(j->v, sizeof *v * (size_t)cap);
 		if (!v)
-			return;
+			return -1;
 		j->v = v;
 		j->cap = cap;
 	}
 	t = strdup(stmt);
 	if (!t)
-		return;
+		return -1;
 	j->v[j->n].text = t;
-	j->v[j->n].failed = 0;
+	j->v[j->n].state = state;
+	j->v[j->n].container = container;
 	j->n++;
+	return 0;
+}
+
+void pv_journal_note(pv_journal *j, const pv_ctx *c, const char *stmt)
+{
+	int container = is_source(stmt);
+	pv_journal_settle(j, c);
+	if (append(j, stmt, container ? DONE : RUNNING, container) != 0)
+		return;
+	if (container) {
+		put_line(j, c, SOURCE_MARK, stmt);
+		return;
+	}
 	j->pending = 1;
-	if (j->f) {
-		fprintf(j->f, "%s\n", stmt);
-		fflush(j->f);
+	put_line(j, c, "", stmt);
+}
+
+void pv_journal_adopt(pv_journal *j, const pv_ctx *c, const pv_journal *from)
+{
+	int i;
+	pv_journal_settle(j, c);
+	for (i = 0; from && i < from->n; i++) {
+		const entry *en = &from->v[i];
+		if (append(j, en->text, en->state, en->container) != 0)
+			return;
+		put_line(j, c, en->container ? SOURCE_MARK : "", en->text);
+		if (!en->container)
+			put_line(j, c, "", mark_of(en->state));
 	}
 }
 
@@ -224,7 +300,10 @@ void pv_journal_script(const pv_journal *j, pv_buf *b)
 	if (j->cwd[0])
 		pv_buf_printf(b, "# cwd: %s\n", j->cwd);
 	for (i = 0; i < j->n; i++)
-		if (!j->v[i].failed && !skipped(j->v[i].text))
+		/* (the one running is `record` itself, or not yet settled) */
+		if ((j->v[i].state == DONE || j->v[i].state == RUNNING) &&
+		    !j->v[i].container &&
+		    !skipped(j->v[i].text))
 			pv_buf_printf(b, "%s\n", j->v[i].text);
 }
 
@@ -259,8 +338,34 @@ int pv_journal_last(const char *dir, const char *skip, char *path, size_t n)
 	return r;
 }
 
+void pv_journal_info_init(pv_journal_info *in)
+{
+	memset(in, 0, sizeof *in);
+	pv_buf_init(&in->unfinished);
+}
+
+void pv_journal_info_release(pv_journal_info *in)
+{
+	pv_buf_release(&in->unfinished);
+}
+
+/* The outcome of the statement held in prev: into b when it finished. */
+static void settle_loaded(pv_buf *b, const pv_buf *prev, int state,
+			  pv_journal_info *in)
+{
+	if (skipped(prev->s))
+		return;
+	if (state == DONE) {
+		pv_buf_printf(b, "%s\n", prev->s);
+		in->ndone++;
+	} else if (state == FAILED)
+		in->nfailed++;
+	else if (state == INTERRUPTED)
+		in->nintr++;
+}
+
 pv_status pv_journal_load(const char *path, pv_buf *b, char *cwd, size_t n,
-			  pv_err *e)
+			  pv_journal_info *in, pv_err *e)
 {
 	FILE *f;
 	pv_lines rd;
@@ -274,24 +379,35 @@ pv_status pv_journal_load(const char *path, pv_buf *b, char *cwd, size_t n,
 	pv_lines_init(&rd, f, path);
 	while ((r = pv_lines_next(&rd, e)) > 0) {
 		const char *s = rd.s;
+		int state = -1;
 		if (strncmp(s, "# cwd: ", 7) == 0 && !cwd[0]) {
 			snprintf(cwd, n, "%s", s + 7);
 			continue;
 		}
-		if (strcmp(s, FAILED_MARK) == 0) {
+		if (strcmp(s, DONE_MARK) == 0)
+			state = DONE;
+		else if (strcmp(s, FAILED_MARK) == 0)
+			state = FAILED;
+		else if (strcmp(s, INTR_MARK) == 0)
+			state = INTERRUPTED;
+		if (state >= 0) {
+			if (have)
+				settle_loaded(b, &prev, state, in);
 			have = 0;
 			continue;
 		}
 		if (s[0] == '#' || !s[0])
 			continue;
-		if (have && !skipped(prev.s))
-			pv_buf_printf(b, "%s\n", prev.s);
+		/* a statement after one without a mark: a journal written
+		 * before the marks, where going on meant it succeeded */
+		if (have)
+			settle_loaded(b, &prev, DONE, in);
 		pv_buf_reset(&prev);
 		pv_buf_puts(&prev, s);
 		have = 1;
 	}
-	if (have && r == 0 && !skipped(prev.s))
-		pv_buf_printf(b, "%s\n", prev.s);
+	if (have && r == 0 && !skipped(prev.s)) /* the session ended in it */
+		pv_buf_puts(&in->unfinished, prev.s);
 	pv_buf_release(&prev);
 	pv_lines_release(&rd);
 	fclose(f);

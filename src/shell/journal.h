@@ -4,10 +4,19 @@
  * nothing), and kept in memory with its outcome for `record`.
  *
  * A journal file is a session file: comment lines (the first ones say when
- * and where it was made, "# cwd: DIR"), then one statement per line; a
- * statement that failed is followed by the line "#! failed".  Statements
- * that change nothing on replay or must not be repeated (quit, record,
- * screendump) are left out of what pv_journal_load() and record return.
+ * and where it was made, "# cwd: DIR"), then one statement per line,
+ * written when it starts and followed, when it ends, by its outcome:
+ * "#! done", "#! failed" or "#! interrupted" (Ctrl-C).  A statement with
+ * no outcome was running when the session died (kill -9, a crash): it is
+ * not replayed without asking.  Statements run by `source` (at any depth,
+ * and those of -c/-s sources run before an interactive session) are
+ * journaled themselves, each with its outcome; the `source` line is kept
+ * as the comment "#> source FILE", so a replay rebuilds what the file
+ * made even if the file has changed since.  Statements that change
+ * nothing on replay or must not be repeated (quit, record, screendump)
+ * are left out of what pv_journal_load() and record return.  A write that
+ * fails (a full disk) is reported once through the context's report hook;
+ * the journal goes on in memory.
  *
  * Ownership: pv_journal_open() returns a journal freed by
  * pv_journal_close(); it owns its file and its statements.
@@ -34,11 +43,17 @@ void pv_journal_close(pv_journal *j);
 const char *pv_journal_path(const pv_journal *j);
 
 /* The journal hook of a context: settle the previous statement (see
- * below), then append stmt.  c is used only to read c->nfail. */
+ * below), then append stmt.  c is used to read c->nfail and c->nintr and
+ * to report a failing write. */
 void pv_journal_note(pv_journal *j, const pv_ctx *c, const char *stmt);
-/* Record the outcome of the last statement noted: failed when c->nfail
- * grew since it was noted.  Call after each line has run. */
+/* Record the outcome of the last statement noted: interrupted when
+ * c->nintr grew since it was noted, else failed when c->nfail grew, else
+ * done.  Call after each line has run. */
 void pv_journal_settle(pv_journal *j, const pv_ctx *c);
+/* Append the statements of from (an in-memory journal of what ran before
+ * the session opened, e.g. the -c 'source demo.pave' of scripts/demo)
+ * with their outcomes. */
+void pv_journal_adopt(pv_journal *j, const pv_ctx *c, const pv_journal *from);
 
 /* The statements that succeeded, as a session file, into b (a header of
  * comments, then one statement per line). */
@@ -49,10 +64,23 @@ void pv_journal_script(const pv_journal *j, pv_buf *b);
  * journal closed with no statement is removed.) */
 int pv_journal_last(const char *dir, const char *skip, char *path, size_t n);
 
-/* Read a journal file: its statements that did not fail (without quit,
- * record, screendump) one per line into b, and the recorded cwd into
- * cwd ("" when absent). */
+/* What pv_journal_load found besides the statements to replay. */
+typedef struct pv_journal_info {
+	int ndone;           /* statements that finished (those in b) */
+	int nfailed;         /* failed: not replayed */
+	int nintr;           /* interrupted: not replayed */
+	pv_buf unfinished;   /* the one running when the session ended, or
+			      * empty; owned */
+} pv_journal_info;
+
+void pv_journal_info_init(pv_journal_info *in);
+void pv_journal_info_release(pv_journal_info *in);
+
+/* Read a journal file: its statements that finished (without quit,
+ * record, screendump) one per line into b, the recorded cwd into cwd (""
+ * when absent), and the counts and the unfinished statement into in
+ * (initialised by the caller). */
 pv_status pv_journal_load(const char *path, pv_buf *b, char *cwd, size_t n,
-			  pv_err *e);
+			  pv_journal_info *in, pv_err *e);
 
 #endif

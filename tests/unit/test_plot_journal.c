@@ -29,6 +29,7 @@ int main(void)
 	pv_ctx *c = pv_ctx_new();
 	pv_err e;
 	pv_buf b;
+	pv_journal_info in;
 	char path[1100], cwd[1024], first[1100];
 	int i;
 
@@ -55,8 +56,9 @@ int main(void)
 	{
 		const char *t = slurp(first);
 		pt_has(t, "# cwd: /some/where\n", "the journal records the cwd");
-		pt_has(t, "P = load x.csv\nbogus\n#! failed\nst = stats P\n",
-		       "statements written as they run, the failure marked");
+		pt_has(t, "P = load x.csv\n#! done\nbogus\n#! failed\n"
+		       "st = stats P\n#! done\n", "statements written as they "
+		       "start, each outcome marked");
 	}
 	pv_buf_init(&b);
 	pv_journal_script(j, &b);
@@ -68,26 +70,59 @@ int main(void)
 	pv_buf_release(&b);
 
 	pv_buf_init(&b);
-	pt_ok(pv_journal_load(first, &b, cwd, sizeof cwd, &e) == PV_OK,
+	pv_journal_info_init(&in);
+	pt_ok(pv_journal_load(first, &b, cwd, sizeof cwd, &in, &e) == PV_OK,
 	      "load the journal");
 	pt_str(b.s, "P = load x.csv\nst = stats P\n", "its statements to replay");
 	pt_str(cwd, "/some/where", "its cwd");
+	pt_ok(in.ndone == 2 && in.nfailed == 1 && in.nintr == 0 &&
+	      in.unfinished.len == 0, "2 done, 1 failed, none unfinished");
 	pv_buf_release(&b);
+	pv_journal_info_release(&in);
 
-	/* a journal cut short (killed mid-statement): the last one replays */
+	/* a journal cut short (killed mid-statement): the statement that was
+	 * running is not replayed but handed back to ask about */
 	{
 		FILE *f;
 		snprintf(path, sizeof path, "%s/session-20000101-000000-1.pave",
 			 dir);
 		f = fopen(path, "w");
-		fputs("# pave journal\n# cwd: /x\necho a\nbogus\n#! failed\n"
-		      "echo b", f);
+		fputs("# pave journal\n# cwd: /x\necho a\n#! done\nbogus\n"
+		      "#! failed\nW = sweep\n#! interrupted\n#> source f.pave\n"
+		      "echo s\n#! done\necho b", f);
 		fclose(f);
 		pv_buf_init(&b);
-		pt_ok(pv_journal_load(path, &b, cwd, sizeof cwd, &e) == PV_OK,
-		      "load a journal without its last newline");
-		pt_str(b.s, "echo a\necho b\n", "statements kept, failure dropped");
+		pv_journal_info_init(&in);
+		pt_ok(pv_journal_load(path, &b, cwd, sizeof cwd, &in, &e) ==
+		      PV_OK, "load a journal without its last newline");
+		pt_str(b.s, "echo a\necho s\n", "finished statements kept (the "
+		       "sourced one, not the source), failed and interrupted "
+		       "dropped");
+		pt_ok(in.ndone == 2 && in.nfailed == 1 && in.nintr == 1,
+		      "counted: 2 done, 1 failed, 1 interrupted");
+		pt_str(in.unfinished.s, "echo b", "the unfinished statement");
 		pv_buf_release(&b);
+		pv_journal_info_release(&in);
+	}
+	/* a journal from before the outcome marks: going on meant success */
+	{
+		FILE *f;
+		char old[1100];
+		snprintf(old, sizeof old, "%s/old.pave", dir);
+		f = fopen(old, "w");
+		fputs("# cwd: /x\necho a\nbogus\n#! failed\necho b\necho c\n",
+		      f);
+		fclose(f);
+		pv_buf_init(&b);
+		pv_journal_info_init(&in);
+		pt_ok(pv_journal_load(old, &b, cwd, sizeof cwd, &in, &e) == PV_OK &&
+		      b.s && strcmp(b.s, "echo a\necho b\n") == 0 &&
+		      strcmp(in.unfinished.s, "echo c") == 0,
+		      "an old journal: unmarked statements followed by others "
+		      "count as done");
+		pv_buf_release(&b);
+		pv_journal_info_release(&in);
+		remove(old);
 	}
 	pt_ok(pv_journal_last(dir, NULL, path, sizeof path) == 0 &&
 	      strcmp(path, first) == 0, "the newest journal is the one opened "
@@ -108,8 +143,10 @@ int main(void)
 	}
 	pt_ok(pv_journal_last("/nonexistent", NULL, path, sizeof path) == -1,
 	      "no journal in a missing folder");
-	pt_ok(pv_journal_load("/nonexistent/j.pave", &b, cwd, sizeof cwd, &e) ==
-	      PV_EIO, "loading a missing journal fails");
+	pv_journal_info_init(&in);
+	pt_ok(pv_journal_load("/nonexistent/j.pave", &b, cwd, sizeof cwd, &in,
+			      &e) == PV_EIO, "loading a missing journal fails");
+	pv_journal_info_release(&in);
 	pv_journal_close(j);
 
 	/* pruning keeps the newest 20 */
