@@ -1,12 +1,17 @@
 /* textfile.c - careful file access shared by every reader and writer. */
 #include "base/textfile.h"
 
+#include <dirent.h>
 #include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+
+#include "base/interrupt.h"
 
 pv_status pv_file_open(const char *path, FILE **f, pv_err *e)
 {
@@ -98,55 +103,215 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 	return 1;
 }
 
+/* ---- safe save ---- */
+
+#define TMP_TAG ".pave-tmp-" /* .NAME.pave-tmp-PID-XXXXXX beside NAME */
+
+static char allowed[4096]; /* pv_file_allow_readonly: the one path */
+
+void pv_file_allow_readonly(const char *path)
+{
+	snprintf(allowed, sizeof allowed, "%s", path ? path : "");
+}
+
+/* The file a write to path must replace: path itself, or the end of its
+ * chain of symbolic links (a relative link is relative to its folder).
+ * Returns 0, or -1 with errno (ELOOP for a chain too long). */
+static int resolve(const char *path, char *out, size_t n)
+{
+	char cur[4096], link[4096];
+	int hops;
+	snprintf(cur, sizeof cur, "%s", path);
+	for (hops = 0; hops < 40; hops++) {
+		struct stat st;
+		ssize_t k;
+		if (lstat(cur, &st) != 0 || !S_ISLNK(st.st_mode)) {
+			if (strlen(cur) >= n) {
+				errno = ENAMETOOLONG;
+				return -1;
+			}
+			snprintf(out, n, "%s", cur);
+			return 0;
+		}
+		k = readlink(cur, link, sizeof link - 1);
+		if (k < 0)
+			return -1;
+		link[k] = '\0';
+		if (link[0] == '/') {
+			snprintf(cur, sizeof cur, "%s", link);
+		} else {
+			char *slash = strrchr(cur, '/');
+			char next[8200];
+			if (slash)
+				snprintf(next, sizeof next, "%.*s/%s",
+					 (int)(slash - cur), cur, link);
+			else
+				snprintf(next, sizeof next, "%s", link);
+			if (strlen(next) >= sizeof cur) {
+				errno = ENAMETOOLONG;
+				return -1;
+			}
+			snprintf(cur, sizeof cur, "%s", next);
+		}
+	}
+	errno = ELOOP;
+	return -1;
+}
+
+static const char *kind_of(mode_t m)
+{
+	return S_ISDIR(m) ? "a directory" : S_ISCHR(m) ? "a character device"
+	       : S_ISBLK(m) ? "a block device" : S_ISFIFO(m) ? "a FIFO"
+	       : S_ISSOCK(m) ? "a socket" : "not a regular file";
+}
+
+/* dir and base of target into the buffers ("." when no slash). */
+static void split_path(const char *target, char *dir, size_t nd,
+		       const char **base)
+{
+	const char *slash = strrchr(target, '/');
+	if (!slash) {
+		snprintf(dir, nd, ".");
+		*base = target;
+	} else if (slash == target) {
+		snprintf(dir, nd, "/");
+		*base = slash + 1;
+	} else {
+		snprintf(dir, nd, "%.*s", (int)(slash - target), target);
+		*base = slash + 1;
+	}
+}
+
+/* Remove temporaries of ours for base in dir whose writer is gone (a save
+ * killed with SIGKILL cannot clean up after itself). */
+static void clean_stale(const char *dir, const char *base)
+{
+	DIR *d = opendir(dir);
+	struct dirent *de;
+	size_t bl = strlen(base), tl = strlen(TMP_TAG);
+	if (!d)
+		return;
+	while ((de = readdir(d)) != NULL) {
+		const char *nm = de->d_name, *p;
+		char *end, full[8400];
+		long pid;
+		if (nm[0] != '.' || strncmp(nm + 1, base, bl) != 0 ||
+		    strncmp(nm + 1 + bl, TMP_TAG, tl) != 0)
+			continue;
+		p = nm + 1 + bl + tl;
+		pid = strtol(p, &end, 10);
+		if (end == p || *end != '-' || strlen(end + 1) != 6 || pid <= 0)
+			continue;
+		if (pid != (long)getpid() &&
+		    (kill((pid_t)pid, 0) == 0 || errno != ESRCH))
+			continue; /* another pave is writing it now */
+		snprintf(full, sizeof full, "%s/%s", dir, nm);
+		unlink(full);
+	}
+	closedir(d);
+}
+
+static pv_status werr(pv_err *e, const char *path, const char *tmp, int err)
+{
+	if (tmp)
+		unlink(tmp);
+	return pv_err_set(e, err == EINTR ? PV_EINTR : PV_EIO,
+			  err == EINTR ? "interrupted writing '%s'; it is "
+			  "unchanged" : "cannot write '%s': %s", path,
+			  strerror(err));
+}
+
 pv_status pv_file_write(const char *path, const char *data, size_t n,
 			pv_err *e)
 {
-	size_t len = strlen(path);
-	char *tmp = malloc(len + 16);
-	FILE *f;
-	int fd, ok;
+	char target[4096], dir[4096], *tmp = NULL;
+	const char *base;
 	struct stat st;
+	int fd = -1, exists, err, dfd;
+	size_t done = 0;
+	mode_t mode;
 
-	if (!tmp)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
-	if (stat(path, &st) == 0 && S_ISDIR(st.st_mode)) {
-		free(tmp);
-		return pv_err_set(e, PV_EIO, "cannot write '%s': it is a "
-				  "directory", path);
-	}
-	snprintf(tmp, len + 16, "%s.tmpXXXXXX", path);
-	fd = mkstemp(tmp);
-	if (fd < 0) {
-		pv_err_set(e, PV_EIO, "cannot write '%s': %s", path,
-			   strerror(errno));
-		free(tmp);
-		return PV_EIO;
-	}
-	f = fdopen(fd, "wb");
-	if (!f) {
-		close(fd);
-		unlink(tmp);
-		free(tmp);
-		return pv_err_set(e, PV_EIO, "cannot write '%s'", path);
-	}
-	ok = fwrite(data, 1, n, f) == n;
-	ok = (fflush(f) == 0) && ok;
-	ok = (fsync(fd) == 0 || errno == EINVAL) && ok;
-	ok = (fclose(f) == 0) && ok;
-	if (ok) {
+	if (resolve(path, target, sizeof target) != 0)
+		return werr(e, path, NULL, errno);
+	exists = stat(target, &st) == 0;
+	if (!exists && errno != ENOENT)
+		return werr(e, path, NULL, errno);
+	if (exists && !S_ISREG(st.st_mode))
+		return pv_err_set(e, PV_EIO, "cannot write '%s': it is %s, "
+				  "expected a regular file", path,
+				  kind_of(st.st_mode));
+	/* no write bit at all counts as read-only even for root */
+	if (exists && (!(st.st_mode & 0222) ||
+		       (access(target, W_OK) != 0 && errno == EACCES)) &&
+	    strcmp(allowed, path) != 0)
+		return pv_err_set(e, PV_EIO, "cannot write '%s': it is "
+				  "read-only (save NAME FILE force=yes replaces "
+				  "it)", path);
+	if (exists)
+		mode = st.st_mode & 07777;
+	else {
 		mode_t mask = umask(0);
 		umask(mask);
-		(void)chmod(tmp, 0666 & ~mask);
+		mode = 0666 & ~mask;
 	}
-	if (!ok || rename(tmp, path) != 0) {
-		pv_err_set(e, PV_EIO, "cannot write '%s': %s", path,
-			   strerror(errno));
-		unlink(tmp);
+	split_path(target, dir, sizeof dir, &base);
+	clean_stale(dir, base);
+	tmp = malloc(strlen(dir) + strlen(base) + 64);
+	if (!tmp)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	sprintf(tmp, "%s/.%s" TMP_TAG "%ld-XXXXXX", dir, base, (long)getpid());
+	fd = mkstemp(tmp);
+	if (fd < 0) {
+		err = errno;
 		free(tmp);
-		return PV_EIO;
+		return werr(e, path, NULL, err);
+	}
+	/* in chunks, so that Ctrl-C (interrupt.h) can stop a big one */
+	while (done < n) {
+		size_t k = n - done < (1u << 20) ? n - done : (1u << 20);
+		ssize_t w;
+		if (pv_intr_pending()) {
+			errno = EINTR;
+			goto fail;
+		}
+		w = write(fd, data + done, k);
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w <= 0) {
+			if (w == 0)
+				errno = EIO;
+			goto fail;
+		}
+		done += (size_t)w;
+	}
+	if (fchmod(fd, mode) != 0 || (fsync(fd) != 0 && errno != EINVAL))
+		goto fail;
+	if (close(fd) != 0) {
+		fd = -1;
+		goto fail;
+	}
+	fd = -1;
+	if (pv_intr_pending()) {
+		errno = EINTR;
+		goto fail;
+	}
+	if (rename(tmp, target) != 0)
+		goto fail;
+	/* the rename itself is durable once the folder is synced */
+	dfd = open(dir, O_RDONLY | O_DIRECTORY);
+	if (dfd >= 0) {
+		(void)fsync(dfd);
+		close(dfd);
 	}
 	free(tmp);
 	return PV_OK;
+fail:
+	err = errno;
+	if (fd >= 0)
+		close(fd);
+	werr(e, path, tmp, err);
+	free(tmp);
+	return e->code;
 }
 
 pv_status pv_file_write_buf(const char *path, const pv_buf *b, pv_err *e)

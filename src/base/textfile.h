@@ -1,6 +1,7 @@
 /* textfile.h - opening, reading and writing files the way every pave
  * reader and writer must: clear errors for missing files, directories and
- * binary data; a line-length limit; whole-file atomic writes.
+ * binary data; a line-length limit; whole-file atomic writes that replace
+ * only regular files (pv_file_write).
  */
 #ifndef PV_TEXTFILE_H
 #define PV_TEXTFILE_H
@@ -32,11 +33,24 @@ void pv_lines_release(pv_lines *r);
  * binary data, a line longer than PV_MAX_LINE, a read error). */
 int pv_lines_next(pv_lines *r, pv_err *e);
 
-/* Write n bytes to path atomically: a temporary file in the same folder,
- * flushed and closed, then renamed over path.  On failure path is
- * untouched and the temporary file removed. */
+/* Write n bytes to path atomically and safely:
+ *  - only a regular file is replaced: a directory, device, FIFO or socket
+ *    is an error (so `save X /dev/null` never turns it into a file);
+ *  - a symbolic link is followed and its target replaced, the link kept;
+ *  - an existing file keeps its permission bits; a read-only one is
+ *    refused unless pv_file_allow_readonly(path) was called (force=yes);
+ *  - the data go to .NAME.pave-tmp-PID-XXXXXX in the target's folder,
+ *    in 1 MiB chunks (a pending interruption stops the write), fsync'ed,
+ *    renamed over the target, and the folder fsync'ed;
+ *  - on any failure or interruption the target is untouched and the
+ *    temporary removed; temporaries left by a writer that is gone
+ *    (SIGKILL) are removed by the next write beside them.
+ * Not for many writers of one file at once: the last rename wins. */
 pv_status pv_file_write(const char *path, const char *data, size_t n,
 			pv_err *e);
+/* Let the next writes to exactly this path replace a read-only file
+ * (save force=yes); NULL ends the permission.  Process state. */
+void pv_file_allow_readonly(const char *path);
 
 /* True when the file name path ends in suffix (".erd"). */
 int pv_path_has_suffix(const char *path, const char *suffix);

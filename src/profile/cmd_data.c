@@ -48,19 +48,28 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
+static const pv_keyword force_kw[] = {{"no", 0}, {"yes", 1}, {NULL, 0}};
+static const pv_keyspec save_keys[] = {{"force", force_kw}, {NULL, NULL}};
+
 static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			  pv_err *e)
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
 	const char *path = s->args[1].text;
 	pv_status rc;
+	int force;
 	(void)made;
+	if (pv_key_choice(s, "force", force_kw, 0, &force, NULL, e))
+		return e->code;
+	if (force) /* a read-only FILE may be replaced (textfile.h) */
+		pv_file_allow_readonly(path);
 	if (pv_path_has_suffix(path, ".erd"))
 		rc = pv_save_erd(o, path, e);
 	else if (o->ops && o->ops->save && !pv_path_has_suffix(path, ".csv"))
 		rc = o->ops->save(o, path, e);
 	else
 		rc = pv_save_csv(o, path, e);
+	pv_file_allow_readonly(NULL);
 	if (rc != PV_OK)
 		return rc;
 	pv_out(c, "saved %s to %s\n", s->args[0].text, path);
@@ -155,12 +164,16 @@ const pv_cmd pv_cmds_data[] = {
 	 "column. The spacing comes from the x column, which must be uniform "
 	 "(resample=linear interpolates), or from dx=. ERD files are "
 	 "recognised by their first line; their header keys become metadata."},
-	{"save", cmd_save, 2, 2, "ow", NULL, 0, "save NAME FILE",
+	{"save", cmd_save, 2, 2, "ow", save_keys, 0,
+	 "save NAME FILE [force=yes]",
 	 "write an object to a file (CSV; .erd for ERD, .veh for vehicles)",
 	 "Writes CSV with a header naming each column and its unit, or ERD "
 	 "when FILE ends in .erd (profiles; elevations in mm), or a vehicle "
-	 "file for a vehicle. The file is written to a temporary name and "
-	 "renamed, so it is never left half-written."},
+	 "file for a vehicle. The file is written to a temporary name beside "
+	 "it and renamed, so it is never left half-written; only a regular "
+	 "file is replaced (a device, FIFO or directory is an error), a "
+	 "symbolic link is written through to its target, and the file keeps "
+	 "its permissions. A read-only FILE is refused unless force=yes."},
 	{"print", cmd_print, 1, 1, "w", NULL, 0, "print NAME|NAME.FIELD",
 	 "print an object as a table, or one field at full precision",
 	 "print NAME prints the object's table with the current digits; "
