@@ -37,10 +37,14 @@ struct pv_ctx {
 	char dir[1024];       /* directory of the current script, "" if none */
 	int depth;            /* `source` nesting */
 	int keep_going;       /* -k: go on after errors */
+	int quiet;            /* -q: no summary line for the objects made */
 	int nfail;            /* statements that failed */
 	int nintr;            /* of them, interrupted (SIGINT, interrupt.h) */
 	int quit;             /* `quit` was run */
 	char last[64];        /* name of the newest object made */
+	/* ${NAME} parameters of `pave -D` (shell/defines.h); borrowed, may
+	 * be NULL */
+	const struct pv_defs *defs;
 };
 
 /* A context with an empty workspace and default settings, or NULL.  The
