@@ -246,12 +246,9 @@ int main(int argc, char **argv)
 	c->write = write_stdout;
 	c->report = report_stderr;
 	c->keep_going = keep;
-<<<<<<< HEAD
-	catch_signals();
-=======
 	c->quiet = quiet;
 	c->defs = &defs;
->>>>>>> main
+	catch_signals();
 	if (nsrc == 0 && isatty(0) && isatty(1))
 		inter = 1;
 	if (nsrc == 0 && !inter) {
