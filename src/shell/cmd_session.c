@@ -92,7 +92,7 @@ static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (i < 0)
 		return unknown_setting(s, e);
 	st = &settings[i];
-	if (st->is_bool) {
+	if (st->is_bool == 1) {
 		if (strcmp(t, "on") && strcmp(t, "off")) {
 			pv_err_set(e, PV_EARG, "set %s: expected on or off, got "
 				   "'%s'", st->name, t);
