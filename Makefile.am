@@ -32,6 +32,7 @@ include src/vehicle/vehicle.am
 include src/plot/plot.am
 include ui/ui.am
 include tests/tests.am
+include tests/fuzz/fuzz.am
 include data/data.am
 
 MAN_PARTS += man/pave-tail.man

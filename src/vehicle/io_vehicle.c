@@ -17,13 +17,16 @@
 #include "base/textfile.h"
 #include "vehicle/vehicle.h"
 
-/* Cut a # comment that is not inside double quotes; trim both ends. */
+/* Cut a # comment that is not inside double quotes (where \" and \\ are
+ * escapes); trim both ends. */
 static char *clean(char *s)
 {
 	char *p, *end;
 	int quoted = 0;
 	for (p = s; *p; p++) {
-		if (*p == '"')
+		if (quoted && *p == '\\' && (p[1] == '"' || p[1] == '\\'))
+			p++;
+		else if (*p == '"')
 			quoted = !quoted;
 		else if (*p == '#' && !quoted) {
 			*p = '\0';
@@ -46,23 +49,32 @@ static pv_status at(pv_err *e, const pv_lines *r, pv_status code,
 	return pv_err_set(e, code, "%s:%d: %s", r->name, r->line, msg);
 }
 
-/* name = "text" (quotes optional) */
+/* name = "text" (quotes optional; inside them \" is a quote and \\ a
+ * backslash, as pv_vehicle_format writes them) */
 static pv_status read_name(const pv_lines *r, const char *val, pv_vehicle *v,
 			   pv_err *e)
 {
-	size_t n = strlen(val);
-	if (val[0] == '"') {
-		if (n < 2 || val[n - 1] != '"')
-			return at(e, r, PV_EFORMAT, "name = %s: expected a "
-				  "closing '\"'%s", val, "");
-		val++;
-		n -= 2;
+	size_t n = strlen(val), k = 0;
+	const char *p;
+	if (val[0] != '"') {
+		if (n >= sizeof v->name)
+			return at(e, r, PV_EFORMAT, "name is longer than %s "
+				  "characters%s", "127", "");
+		memcpy(v->name, val, n + 1);
+		return PV_OK;
 	}
-	if (n >= sizeof v->name)
-		return at(e, r, PV_EFORMAT, "name is longer than %s "
-			  "characters%s", "127", "");
-	memcpy(v->name, val, n);
-	v->name[n] = '\0';
+	for (p = val + 1; *p && *p != '"'; p++) {
+		if (*p == '\\' && (p[1] == '"' || p[1] == '\\'))
+			p++;
+		if (k + 1 >= sizeof v->name)
+			return at(e, r, PV_EFORMAT, "name is longer than %s "
+				  "characters%s", "127", "");
+		v->name[k++] = *p;
+	}
+	if (*p != '"' || p[1])
+		return at(e, r, PV_EFORMAT, "name = %s: expected a closing "
+			  "'\"' at the end%s", val, "");
+	v->name[k] = '\0';
 	return PV_OK;
 }
 
@@ -206,8 +218,16 @@ void pv_vehicle_format(const pv_vehicle *v, pv_buf *b)
 	pv_buf_puts(b, "# pave vehicle file: key = value unit (SI); see "
 		    "pave-formats(5)\n");
 	pv_buf_printf(b, "model = %s\n", pv_vmodel_name(v->model));
-	if (v->name[0])
-		pv_buf_printf(b, "name = \"%s\"\n", v->name);
+	if (v->name[0]) {
+		const char *q;
+		pv_buf_puts(b, "name = \"");
+		for (q = v->name; *q; q++) {
+			if (*q == '"' || *q == '\\')
+				pv_buf_putc(b, '\\');
+			pv_buf_putc(b, *q);
+		}
+		pv_buf_puts(b, "\"\n");
+	}
 	for (p = 0; p < PV_P_COUNT; p++) {
 		const char *unit = pv_qkind_si(pv_vparam_kind(p));
 		if (isnan(v->p[p]))

@@ -1,11 +1,9 @@
 /* fuzz_statements.c - libFuzzer harness: any bytes as a session text, run
- * through the whole interpreter.  Build and run by hand (not in make check):
- *   clang -g -O1 -fsanitize=fuzzer,address,undefined -D_POSIX_C_SOURCE=200809L \
- *     -Isrc -I. tests/fuzz/fuzz_statements.c $(ls src/[a-z]*.c | grep -v main) \
- *     -o fuzz_statements \
- *     $(pkg-config --libs fftw3 gsl) -lm
- *   ./fuzz_statements -max_total_time=60 CORPUS  # seed it with tests/sessions/*.pave
- * Run it in a scratch folder: `save` may write files. */
+ * through the whole interpreter.  make check replays its corpus
+ * (tests/fuzz/corpus/statements and tests/sessions) through the plain
+ * driver replay.c; make fuzz FUZZ_TIME=600 fuzzes it with libFuzzer, ASan
+ * and UBSan (tests/fuzz/fuzz.am).  Run in a scratch folder: `save` may
+ * write files. */
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>

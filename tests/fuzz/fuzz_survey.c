@@ -1,7 +1,8 @@
 /* fuzz_survey.c - libFuzzer harness: any bytes as a survey file, read as
- * text and as ERD.  Build like fuzz_statements.c; seed the corpus with
- * tests/bad/ and data/surveys/.  (436k and 363k runs of the two harnesses
- * for 150 s each found no crash on 2026-12-14.) */
+ * text and as ERD.  Replayed by make check over tests/fuzz/corpus/survey,
+ * tests/bad and data/surveys; fuzzed by make fuzz (tests/fuzz/fuzz.am).
+ * (436k and 363k runs of the two harnesses for 150 s each found no crash
+ * on 2026-12-14.) */
 #include <stdint.h>
 #include <stdio.h>
 #include <unistd.h>
