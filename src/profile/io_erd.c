@@ -21,6 +21,7 @@
 #include <sys/stat.h>
 
 #include "profile/profile.h"
+#include "base/budget.h"
 #include "base/textfile.h"
 #include "base/units.h"
 
@@ -32,6 +33,7 @@ typedef struct {
 	char units[ERD_MAXCH][9];  /* UNITSNAM fields */
 	char shortn[ERD_MAXCH][9]; /* SHORTNAM fields */
 	char xunits[32];
+	int units_line, xunits_line; /* where they were, for errors */
 } erdhead;
 
 int pv_is_erd(const char *path)
@@ -97,8 +99,9 @@ static pv_status layout_line(const char *path, const char *s, erdhead *h,
 				  "line (7 numbers, each followed by a comma: "
 				  "channels, samples, ..., increment, ...)",
 				  path);
-	h->nch = (long)v[0];
-	h->ns = (long)v[1];
+	/* range first: a count of 1e22 must not be cast to long */
+	h->nch = v[0] >= 1 && v[0] <= ERD_MAXCH ? (long)v[0] : 0;
+	h->ns = v[1] >= 2 && v[1] <= 4e9 ? (long)v[1] : 0;
 	h->inc = v[5];
 	if (v[0] != (double)h->nch || h->nch < 1 || h->nch > ERD_MAXCH)
 		return pv_err_set(e, PV_EFORMAT, "%s:2: channel count %.10g; "
@@ -106,7 +109,7 @@ static pv_status layout_line(const char *path, const char *s, erdhead *h,
 				  v[0], ERD_MAXCH);
 	if (v[1] != (double)h->ns || h->ns < 2)
 		return pv_err_set(e, PV_EFORMAT, "%s:2: sample count %.10g; "
-				  "expected a whole number of at least 2", path,
+				  "expected a whole number from 2 to 4e9", path,
 				  v[1]);
 	if (!(h->inc > 0) || !isfinite(h->inc))
 		return pv_err_set(e, PV_EFORMAT, "%s:2: sample increment %.10g "
@@ -144,13 +147,16 @@ static pv_status read_header(pv_lines *rd, const char *path, erdhead *h,
 			return PV_OK;
 		if (!key[0])
 			continue;
-		if (strcmp(key, "UNITSNAM") == 0)
+		if (strcmp(key, "UNITSNAM") == 0) {
 			fields8(val, h->units, h->nch);
+			h->units_line = rd->line;
+		}
 		else if (strcmp(key, "SHORTNAM") == 0)
 			fields8(val, h->shortn, h->nch);
 		else if (strcmp(key, "XUNITS") == 0) {
 			snprintf(h->xunits, sizeof h->xunits, "%s", val);
 			trim(h->xunits);
+			h->xunits_line = rd->line;
 		}
 		{
 			char v[512];
@@ -166,9 +172,11 @@ static pv_status read_header(pv_lines *rd, const char *path, erdhead *h,
 			  "line of the ERD header", path, rd->line);
 }
 
-static pv_status unit_factor(const char *path, const char *what,
+/* line: where the unit was read, 0 when it came from units= */
+static pv_status unit_factor(const char *path, int line, const char *what,
 			     const char *u, double *f, pv_err *e)
 {
+	char at[300];
 	pv_qkind k;
 	char list[256];
 	if (!u[0]) {
@@ -178,8 +186,12 @@ static pv_status unit_factor(const char *path, const char *what,
 	if (pv_unit_find(u, 1, &k, f) == PV_OK && k == PV_Q_LENGTH)
 		return PV_OK;
 	pv_units_list(PV_Q_LENGTH, list, sizeof list);
+	if (line > 0)
+		snprintf(at, sizeof at, "%s:%d", path, line);
+	else
+		snprintf(at, sizeof at, "%s", path);
 	return pv_err_set(e, PV_EFORMAT, "%s: %s unit '%s' is not a length "
-			  "unit known to pave (%s)", path, what, u, list);
+			  "unit known to pave (%s)", at, what, u, list);
 }
 
 /* Default channel roles: 1 channel is z, 2 are left and right. */
@@ -317,13 +329,22 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 	if (rc == PV_OK)
 		rc = erd_roles(path, &h, o, roles, e);
 	if (rc == PV_OK)
-		rc = unit_factor(path, "XUNITS", h.xunits, &xf, e);
+		rc = unit_factor(path, h.xunits_line, "XUNITS", h.xunits, &xf,
+				 e);
 	for (i = 0; rc == PV_OK && i < h.nch; i++)
-		rc = unit_factor(path, "UNITSNAM", o->units ? o->units
-				 : h.units[i], &fac[i], e);
+		rc = unit_factor(path, o->units ? 0 : h.units_line,
+				 o->units ? "units=" : "UNITSNAM", o->units
+				 ? o->units : h.units[i], &fac[i], e);
 	if (rc == PV_OK && (size_t)h.ns > ((size_t)1 << 31))
 		rc = pv_err_set(e, PV_EFORMAT, "%s:2: %ld samples is more than "
 				"pave reads", path, h.ns);
+	if (rc == PV_OK) {
+		/* the header's count is allocated before the data are read */
+		char key[300];
+		snprintf(key, sizeof key, "%s:2", path);
+		rc = pv_budget_need((double)h.ns * (8.0 * (double)h.nch + 4.0),
+				    key, "the sample count of the header", e);
+	}
 	for (i = 0; rc == PV_OK && i < h.nch; i++)
 		if (!(cols[i] = malloc(sizeof(double) * (size_t)h.ns)))
 			rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);

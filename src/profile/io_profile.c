@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "profile/profile.h"
 #include "base/textfile.h"
 
@@ -50,12 +51,24 @@ static pv_status find_roles(const char *path, const pv_colrole *roles,
 
 /* Check x increases and, unless resampling, lies on a uniform grid to
  * PV_X_TOL of a step; sets *dx.  Errors name the first bad line. */
+/* What a survey may hold: beyond these a value is a unit mix-up or
+ * garbage, not a road (and x = 1e308 would make dx infinite). */
+#define PV_MAX_X 1e9   /* m: a million kilometres */
+#define PV_MAX_DX 1e6  /* m */
+#define PV_MAX_Z 1e6   /* m */
+
 static pv_status check_x(const char *path, const double *x, size_t n,
 			 const int *lineno, double *dx, int resample,
 			 pv_err *e)
 {
 	size_t i;
-	double d = (x[n - 1] - x[0]) / (double)(n - 1);
+	double d;
+	for (i = 0; i < n; i++)
+		if (!(fabs(x[i]) <= PV_MAX_X))
+			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g m is "
+					  "beyond +-%g m", path, lineno[i], x[i],
+					  PV_MAX_X);
+	d = (x[n - 1] - x[0]) / (double)(n - 1);
 	for (i = 1; i < n; i++)
 		if (!(x[i] > x[i - 1]))
 			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g is not "
@@ -140,9 +153,32 @@ pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
 		return pv_err_set(e, PV_EARG, "%s: no x column; give dx= (the "
 				  "sample spacing)", path);
 	}
+	if (!(dx <= PV_MAX_DX))
+		return pv_err_set(e, PV_EARG, "%s: a sample spacing of %.10g m; "
+				  "expected at most %g m", path, dx, PV_MAX_DX);
 	if (m < 2)
 		return pv_err_set(e, PV_EARG, "%s: resampling at %.10g m leaves "
 				  "fewer than 2 samples", path, dx);
+	for (t = 0; t < nt; t++)
+		for (i = 0; i < nrow; i++)
+			if (!(fabs(cols[src[t]][i]) <= PV_MAX_Z)) {
+				char at[300];
+				if (linenos)
+					snprintf(at, sizeof at, "%s:%d", path,
+						 linenos[i]);
+				else
+					snprintf(at, sizeof at, "%s", path);
+				return pv_err_set(e, PV_EFORMAT, "%s: %s = %.10g m "
+						  "is beyond +-%g m", at,
+						  names[t], cols[src[t]][i],
+						  PV_MAX_Z);
+			}
+	{
+		char what[64];
+		snprintf(what, sizeof what, "a profile of %zu samples", m);
+		if (pv_budget_need(8.0 * (double)m * (nt + 1), path, what, e))
+			return e->code;
+	}
 	p = pv_profile_new(m, x0, dx, nt, names);
 	if (!p)
 		return pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
