@@ -35,11 +35,15 @@ static void report_stderr(void *u, const pv_err *e, const char *line)
 	    strlen(line) < 400) {
 		int i;
 		fprintf(stderr, "    %s\n    ", line);
+		/* one column a character: UTF-8 continuation bytes take none */
 		for (i = 0; i < e->col - 1; i++)
-			fputc(line[i] == '\t' ? '\t' : ' ', stderr);
+			if (((unsigned char)line[i] & 0xC0) != 0x80)
+				fputc(line[i] == '\t' ? '\t' : ' ', stderr);
 		fputc('^', stderr);
-		for (i = 1; i < e->width; i++)
-			fputc('~', stderr);
+		for (i = 1; i < e->width && e->col - 1 + i < (int)strlen(line);
+		     i++)
+			if (((unsigned char)line[e->col - 1 + i] & 0xC0) != 0x80)
+				fputc('~', stderr);
 		fputc('\n', stderr);
 	}
 }

@@ -98,6 +98,9 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 	if (n && r->s[n - 1] == '\r')
 		n--;
 	r->s[n] = '\0';
+	/* a UTF-8 byte order mark (Windows editors write one) is not text */
+	if (r->line == 1 && n >= 3 && memcmp(r->s, "\xEF\xBB\xBF", 3) == 0)
+		memmove(r->s, r->s + 3, n - 2);
 	if (ferror(r->f))
 		return fail(r, e, "read error");
 	return 1;

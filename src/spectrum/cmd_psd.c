@@ -115,9 +115,14 @@ pv_status pvc_psdopts(const pv_stmt *s, size_t n, int defmethod,
 		return pvc_keyerr(s, "smooth", e, "expected at least %zu (a "
 				  "single periodogram ordinate has no "
 				  "averaging)", minsmooth);
-	if (n < 3 || (size_t)sm > (n - 1) / 2)
+	if (n < 3 || (size_t)sm > (n - 1) / 2) {
+		if (!pv_key_has(s, "smooth")) /* not the key's fault */
+			return pv_err_set(e, PV_EARG, "%zu samples are too few "
+					  "for a spectrum (need at least %zu)",
+					  n, 2 * minsmooth + 1);
 		return pvc_keyerr(s, "smooth", e, "expected at most %zu for "
 				  "%zu samples", n < 3 ? 0 : (n - 1) / 2, n);
+	}
 	o->smooth = (size_t)sm;
 	return PV_OK;
 }
