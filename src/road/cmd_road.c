@@ -128,6 +128,18 @@ static pv_status need_choice(const pv_stmt *s, const char *key,
 	return pv_key_choice(s, key, tab, 0, v, NULL, e);
 }
 
+/* "KEY=VALUE: what" with the caret under the key */
+static pv_status range_err(const pv_stmt *s, const char *key,
+			   const char *what, pv_err *e)
+{
+	const pv_word *w = NULL;
+	const char *t = pv_stmt_key(s, key, &w);
+	pv_err_set(e, PV_EARG, "%s=%s: %s", key, t ? t : "", what);
+	if (w)
+		pv_err_at(e, w->col, (int)(strlen(w->key) + 1 + strlen(w->text)));
+	return PV_EARG;
+}
+
 static pv_status build_twoslope(const pv_stmt *s, road_spec *r, int single,
 				pv_err *e)
 {
@@ -140,6 +152,22 @@ static pv_status build_twoslope(const pv_stmt *s, road_spec *r, int single,
 		return e->code;
 	if (single)
 		w2 = w1;
+	/* physical ranges: measured slopes lie between 1 and 4 (table 6),
+	 * roughness far below 1 m3; beyond is a typo that would give inf */
+	{
+		static const char *const wk[] = {"w1", "w2", "w"};
+		double wv[] = {w1, w2, w1};
+		int i;
+		for (i = single ? 2 : 0; i < (single ? 3 : 2); i++)
+			if (!(wv[i] >= 0 && wv[i] <= 10))
+				return range_err(s, wk[i], "expected a slope "
+						 "from 0 to 10", e);
+		if (!(J0 <= 1))
+			return range_err(s, "J0", "expected at most 1 m3", e);
+		if (!(n0 >= 1e-6 && n0 <= 1e3))
+			return range_err(s, "n0", "expected 1e-6 to 1000 c/m",
+					 e);
+	}
 	r->m = pv_roadspec_power(J0, n0, w1, w2);
 	r->single = single;
 	snprintf(r->source, sizeof r->source, single ? "eq 4.2.2" : "eq 4.2.3");

@@ -255,10 +255,33 @@ static const char *kind_word(pv_qkind k)
 	}
 }
 
+/* The largest physical value of a kind: far beyond any road vehicle, so
+ * only typos and garbage (fn = 1e300 Hz) are refused, before they become
+ * NaN responses. */
+static double kind_max(pv_qkind k)
+{
+	switch (k) {
+	case PV_Q_MASS: return 1e7;      /* kg */
+	case PV_Q_INERTIA: return 1e9;   /* kg m2 */
+	case PV_Q_STIFF: return 1e11;    /* N/m */
+	case PV_Q_DAMP: return 1e9;      /* N s/m */
+	case PV_Q_LENGTH: return 1e3;    /* m */
+	case PV_Q_FREQ: return 1e4;      /* Hz */
+	case PV_Q_SPEED: return 1e3;     /* m/s */
+	case PV_Q_NONE: return 1e3;      /* ratios (zeta) */
+	default: return 1e12;
+	}
+}
+
 pv_status pv_vparam_check(int p, double value, pv_err *e)
 {
 	const char *unit = pv_qkind_si(pv_vparam_kind(p));
 	int pos = rule_of(p) == POS;
+	double hi = kind_max(pv_vparam_kind(p));
+	if (isfinite(value) && value > hi)
+		return pv_err_set(e, PV_EARG, "%s=%g%s%s: expected at most %g%s%s",
+				  pv_vparam_name(p), value, unit[0] ? " " : "",
+				  unit, hi, unit[0] ? " " : "", unit);
 	if (isfinite(value) && (pos ? value > 0 : value >= 0))
 		return PV_OK;
 	return pv_err_set(e, PV_EARG, "%s=%g%s%s: expected a %s %s",
