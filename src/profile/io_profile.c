@@ -228,7 +228,19 @@ pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
 	pv_buf_puts(&b, "\nUNITSNAM");
 	for (t = 0; t < nt; t++)
 		pv_buf_printf(&b, "%-8s", "mm");
-	pv_buf_puts(&b, "\nXUNITS  m\nEND\n");
+	pv_buf_puts(&b, "\nXUNITS  m\n");
+	/* the other header keys read from an ERD file go back as they came
+	 * (SURVDATE, IRI, XLABEL, ...); those written above are not repeated */
+	for (t = 0; t < p->nmeta; t++) {
+		const char *k = p->meta[t].key;
+		if (strcmp(k, "TITLE") == 0 || strcmp(k, "SHORTNAM") == 0 ||
+		    strcmp(k, "UNITSNAM") == 0 || strcmp(k, "XUNITS") == 0 ||
+		    strcmp(k, "END") == 0 || strlen(k) > 8 || !k[0] ||
+		    strchr(p->meta[t].value, '\n'))
+			continue;
+		pv_buf_printf(&b, "%-8s%s\n", k, p->meta[t].value);
+	}
+	pv_buf_puts(&b, "END\n");
 	for (i = 0; i < p->nrows; i++) {
 		for (t = 0; t < nt; t++) {
 			if (t)
