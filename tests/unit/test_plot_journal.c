@@ -3,7 +3,9 @@
  * journal back, the newest journal, pruning to 20. */
 #include "../lib/ptest.h"
 
+#include <signal.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "shell/journal.h"
@@ -21,6 +23,17 @@ static char *slurp(const char *path)
 	buf[n] = '\0';
 	fclose(f);
 	return buf;
+}
+
+static int nreports;
+static char last_report[PV_ERR_MSG];
+
+static void count_report(void *u, const pv_err *e, const char *line)
+{
+	(void)u;
+	(void)line;
+	nreports++;
+	snprintf(last_report, sizeof last_report, "%s", e->msg);
 }
 
 int main(void)
@@ -179,6 +192,50 @@ int main(void)
 		pv_journal_close(m);
 	}
 	pv_journal_close(j);
+
+	/* a journal that cannot be written (a full disk, here a file-size
+	 * limit): one report, then the statements still in memory */
+	{
+		struct rlimit old, lim;
+		pv_journal *jf;
+		pv_buf rb;
+		void (*orep)(void *, const pv_err *, const char *) = c->report;
+		int k;
+		nreports = 0;
+		pt_ok(pv_journal_open(&jf, dir, "/", &e) == PV_OK, "a journal "
+		      "to fill");
+		getrlimit(RLIMIT_FSIZE, &old);
+		lim = old;
+		lim.rlim_cur = 200;
+		signal(SIGXFSZ, SIG_IGN);
+		setrlimit(RLIMIT_FSIZE, &lim);
+		c->report = count_report;
+		for (k = 0; k < 20; k++) {
+			pv_journal_note(jf, c, "echo a statement long enough to "
+					"fill the journal soon");
+			pv_journal_settle(jf, c);
+		}
+		setrlimit(RLIMIT_FSIZE, &old);
+		c->report = orep;
+		pt_ok(nreports == 1, "a failing write is reported once (%d)",
+		      nreports);
+		pt_has(last_report, "cannot write the journal '", "the warning "
+		       "names the journal");
+		pv_buf_init(&rb);
+		pv_journal_script(jf, &rb);
+		{
+			const char *q = rb.s ? rb.s : "";
+			int nst = 0;
+			while ((q = strstr(q, "soon\n")) != NULL) {
+				nst++;
+				q++;
+			}
+			pt_ok(nst == 20, "record still has the 20 statements "
+			      "(%d)", nst);
+		}
+		pv_buf_release(&rb);
+		pv_journal_close(jf);
+	}
 	pv_ctx_free(c);
 	{
 		char cmd[256];
