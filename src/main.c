@@ -63,17 +63,25 @@ static void on_end(int sig)
 	pv_intr_end(sig);
 }
 
-static void catch_signals(void)
+/* A signal ignored when pave started stays ignored: nohup's SIGHUP, and
+ * SIGINT of a job the shell runs in the background. */
+static void catch_one(int sig, void (*fn)(int))
 {
-	struct sigaction sa;
+	struct sigaction sa, old;
+	if (sigaction(sig, NULL, &old) == 0 && old.sa_handler == SIG_IGN)
+		return;
 	memset(&sa, 0, sizeof sa);
 	sigemptyset(&sa.sa_mask);
 	sa.sa_flags = SA_RESTART;
-	sa.sa_handler = on_interrupt;
-	sigaction(SIGINT, &sa, NULL);
-	sa.sa_handler = on_end;
-	sigaction(SIGHUP, &sa, NULL);
-	sigaction(SIGTERM, &sa, NULL);
+	sa.sa_handler = fn;
+	sigaction(sig, &sa, NULL);
+}
+
+static void catch_signals(void)
+{
+	catch_one(SIGINT, on_interrupt);
+	catch_one(SIGHUP, on_end);
+	catch_one(SIGTERM, on_end);
 }
 
 /* Before an interactive session (pave -c 'source demo.pave' -i), what the
@@ -124,7 +132,8 @@ static void usage(FILE *f)
 		"  -                   read commands from standard input\n"
 		"\n"
 		"Exit status: 0 if every command succeeded, 1 if one failed,\n"
-		"2 for a bad option.  help inside pave lists the commands;\n"
+		"2 for a bad option, 130 when Ctrl-C stopped a script, 128+N\n"
+		"when signal N ended pave.  help inside pave lists the commands;\n"
 		"see also pave(1) and pave-formats(5).\n"
 		"Report bugs to: %s\n", PACKAGE_BUGREPORT);
 }

@@ -46,4 +46,39 @@ run_case() {
 
 run_case ln --line
 run_case wb
+
+# SIGTERM (and SIGHUP) stop the statement and end pave, the journal settled
+rm -rf "$work/state"; mkdir -p "$work/state"
+start tm 110 30 TERM=xterm -- --line
+wait_for tm "pave>" > /dev/null
+type_line tm "B = vehicle data/vehicles/vehicle_b.veh; S = road route=B"
+type_line tm "W = sweep B param=speed values=1:40m/s:100000 road=S output=body.acc"
+sleep 1.5
+j=$(ls "$work/state/pave"/session-*.pave | head -1)
+pid=$(basename "$j" .pave | sed 's/^session-[0-9]*-[0-9]*-\([0-9]*\).*/\1/')
+t0=$(now_ms)
+kill -TERM "$pid"
+n=0; while [ ! -f "$work/tm.status" ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+t1=$(now_ms)
+[ "$(cat "$work/tm.status" 2>/dev/null)" = 143 ] && [ $((t1 - t0)) -lt 1500 ] \
+	&& ok "SIGTERM during the sweep: pave ends in $((t1 - t0)) ms, status 143" \
+	|| not_ok "SIGTERM: status '$(cat "$work/tm.status" 2>/dev/null)' after $((t1 - t0)) ms"
+grep -A1 "^W = sweep" "$j" | grep -qx "#! interrupted" && ok "and the journal marks the sweep interrupted" \
+	|| not_ok "journal after SIGTERM: $(cat "$j")"
+
+# a script: Ctrl-C stops it (exit 130) with the statement reported
+cat > "$work/run/long.pave" <<'PAVE'
+B = vehicle data/vehicles/vehicle_b.veh
+S = road route=B
+W = sweep B param=speed values=1:40m/s:100000 road=S output=body.acc
+echo not-reached
+PAVE
+start sc 110 30 TERM=xterm -- long.pave
+wait_for sc "S: road spectrum" > /dev/null
+sleep 1
+keys sc C-c
+n=0; while [ ! -f "$work/sc.status" ] && [ $n -lt 20 ]; do sleep 0.1; n=$((n + 1)); done
+[ "$(cat "$work/sc.status" 2>/dev/null)" = 130 ] && screen sc | grep -q "long.pave:3: error: interrupted" \
+	&& ! screen sc | grep -q not-reached && ok "a script: Ctrl-C stops it at line 3, exit 130" \
+	|| not_ok "script Ctrl-C: status '$(cat "$work/sc.status" 2>/dev/null)': $(screen sc)"
 done_testing
