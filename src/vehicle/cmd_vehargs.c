@@ -1,9 +1,11 @@
 /* cmd_vehargs.c - argument helpers of the vehicle and response commands. */
 #include "vehicle/cmd_vehargs.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "lang/args.h"
 #include "vehicle/vehobj.h"
 
@@ -54,6 +56,15 @@ pv_status pv_cv_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e)
 	if (given && !(g.a >= 0)) {
 		pv_err_set(e, PV_EARG, "f=: expected frequencies >= 0");
 		return pv_cv_at_key(s, "f", e);
+	}
+	if (given) {
+		/* the grid, and the response columns kept per frequency
+		 * (up to 12 doubles) */
+		char kv[160], what[64];
+		snprintf(kv, sizeof kv, "f=%s", pv_stmt_key(s, "f", NULL));
+		snprintf(what, sizeof what, "a grid of %d frequencies", g.n);
+		if (pv_budget_need(8.0 * 13.0 * (double)g.n, kv, what, e))
+			return pv_cv_at_key(s, "f", e);
 	}
 	*f = malloc(sizeof **f * (size_t)g.n);
 	if (!*f)
