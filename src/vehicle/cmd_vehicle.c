@@ -293,6 +293,12 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		im[k] = ai[r];
 		mag[k] = hypot(ar[r], ai[r]);
 		ph[k] = atan2(ai[r], ar[r]) * 360 / TWO_PI;
+		if (!isfinite(mag[k])) { /* never a NaN or a sentinel out */
+			free(f);
+			return pv_err_set(e, PV_ENUM, "the receptance is not "
+					  "finite at %g Hz (parameters out of "
+					  "range?)", f[k]);
+		}
 		if (mag[k] > peak) {
 			peak = mag[k];
 			fpk = f[k];
@@ -388,6 +394,12 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		}
 		for (i = inputs == 4 ? 3 : 1; i < nc; i++)
 			cols[i][k] = cv[i - (inputs == 4 ? 3 : 1)];
+		if (!isfinite(cols[0][k])) { /* never a NaN or a sentinel out */
+			free(f);
+			return pv_err_set(e, PV_ENUM, "the transfer is not finite "
+					  "at %g (parameters out of range?)",
+					  fo->cols[0].v[k]);
+		}
 		if (cols[0][k] > peak) {
 			peak = cols[0][k];
 			xpk = fo->cols[0].v[k];
