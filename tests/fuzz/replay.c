@@ -16,9 +16,16 @@ static int n;
 
 static void one(const char *path)
 {
-	FILE *f = fopen(path, "rb");
+	struct stat st;
+	FILE *f;
 	unsigned char *buf;
 	long len;
+	if (stat(path, &st) == 0 && !S_ISREG(st.st_mode)) {
+		/* tests/bad holds a directory named like a survey */
+		printf("ok %d - %s # SKIP not a regular file\n", ++n, path);
+		return;
+	}
+	f = fopen(path, "rb");
 	if (!f) {
 		printf("not ok %d - cannot open %s\n", ++n, path);
 		return;
@@ -26,6 +33,11 @@ static void one(const char *path)
 	fseek(f, 0, SEEK_END);
 	len = ftell(f);
 	fseek(f, 0, SEEK_SET);
+	if (len < 0 || len > (1L << 28)) {
+		printf("not ok %d - %s: size %ld\n", ++n, path, len);
+		fclose(f);
+		return;
+	}
 	buf = malloc(len > 0 ? (size_t)len : 1);
 	if (!buf || (len > 0 && fread(buf, 1, (size_t)len, f) != (size_t)len)) {
 		printf("not ok %d - cannot read %s\n", ++n, path);
