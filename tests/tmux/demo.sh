@@ -28,7 +28,10 @@ done
 screen d | grep -q "left track rms 0.0[0-9]* m, right 0.0[0-9]* m" && ok "and the survey's rms values" || not_ok "survey rms"
 keys d End
 j=$(ls "$work/state/pave"/session-*.pave)
-grep -qx "source scripts/demo.pave" "$j" && ok "the demo is in the journal" || not_ok "journal: $(cat "$j")"
+# the source line as a comment, then its statements each with its outcome
+# (journal.h), so --recover rebuilds what the demo made
+grep -qx "#> source scripts/demo.pave" "$j" && grep -A1 -x "R = response.*" "$j" | grep -qx "#! done" \
+	&& ok "the demo is in the journal" || not_ok "journal: $(cat "$j")"
 type_line d "record demo-rec.pave"
 wait_for d "session recorded" > /dev/null
 (cd "$work/run" && "$PAVE" -c 'source demo-rec.pave' -c 'print R.rms' > rec.out 2>&1) &&
