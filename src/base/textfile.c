@@ -67,7 +67,7 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 		r->cap = 256;
 		r->s = malloc(r->cap);
 		if (!r->s)
-			return fail(r, e, "out of memory");
+			return fail(r, e, "%s", pv_status_text(PV_ENOMEM));
 	}
 	c = getc_unlocked(r->f);
 	if (c == EOF) {
@@ -88,7 +88,7 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 					    PV_MAX_LINE);
 			s = realloc(r->s, r->cap * 2);
 			if (!s)
-				return fail(r, e, "out of memory");
+				return fail(r, e, "%s", pv_status_text(PV_ENOMEM));
 			r->s = s;
 			r->cap *= 2;
 		}

@@ -12,12 +12,18 @@
 #include "lang/parse.h"
 #include "base/units.h"
 
+/* The most points any grid may have (a key spec may allow fewer). */
+#define PV_GRID_MAX 10000000
+
 /* A grid a:b:count; log spacing for frequencies unless spacing=lin. */
 typedef struct pv_grid {
 	double a, b;   /* ends, SI */
 	int n;         /* number of points (>= 1) */
 	int log;       /* log spacing */
 } pv_grid;
+
+/* spacing= of a grid: lin, log. */
+extern const pv_keyword pv_kw_spacing[];
 
 double pv_grid_at(const pv_grid *g, int i);
 
