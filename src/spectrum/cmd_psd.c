@@ -181,8 +181,9 @@ pv_status pv_arg_psdopts(const pv_stmt *s, const pv_obj *p, int defmethod,
 				  "averaging)", minsmooth);
 	if (n < 3 || (size_t)sm > (n - 1) / 2) {
 		if (!pv_key_has(s, "smooth")) /* not the key's fault */
-			return pv_err_set(e, PV_EARG, "%zu samples are too few "
-					  "for a spectrum (need at least %zu)",
+			return pv_err_set(e, PV_EARG, "too few samples for a "
+					  "spectrum: %zu used (after any "
+					  "prewhitening), at least %zu needed",
 					  n, 2 * minsmooth + 1);
 		return pv_arg_keyerr(s, "smooth", e, "expected at most %zu for "
 				     "%zu samples", n < 3 ? 0 : (n - 1) / 2, n);
