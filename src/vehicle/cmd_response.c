@@ -10,6 +10,8 @@
 #include "vehicle/response.h"
 #include "vehicle/cmd_roadsrc.h"
 #include "vehicle/sweep.h"
+#include "index/cmd_index.h"
+#include "index/comfort.h"
 
 /* band= (default: the whole grid) */
 static pv_status band_of(const pv_stmt *s, const double *f, int nf,
@@ -95,6 +97,25 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	rc = pv_response_eval(&m, &o, &ri, S, T2, e);
 	if (rc != PV_OK)
 		goto done;
+	if (pv_key_has(s, "weighting")) { /* ISO 2631-1: S_w = W(f)^2 S */
+		int w;
+		if ((rc = pv_key_choice(s, "weighting", pv_kw_weighting, 0, &w,
+					NULL, e)))
+			goto done;
+		if (strcmp(o.unit, "m/s2") != 0) {
+			rc = pv_err_set(e, PV_EARG, "weighting= needs an "
+					"acceleration output, not %s", o.name);
+			pv_arg_at_key(s, "weighting", e);
+			goto done;
+		}
+		for (k = 0; k < nf; k++)
+			S[k] *= pow(pv_weighting((pv_wtype)w, f[k]), 2);
+		if (pv_obj_set_field_str(R, "weighting",
+					 pv_weighting_name((pv_wtype)w))) {
+			rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+			goto done;
+		}
+	}
 	for (k = 0; k < nf; k++)
 		Si[k] = ri.J[k] / speed; /* eq 2.2.5 */
 	if (ms_fields(R, f, S, nf, f1, f2, band, msu, o.unit) ||
@@ -113,9 +134,10 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			snprintf(bandtxt, sizeof bandtxt, ", %.4g %s over "
 				 "%g-%g Hz", pv_obj_field(R, "rms_band")->v,
 				 o.unit, f1, f2);
-		pv_obj_describe(R, "response %s of %s on %s at %g m/s, %d "
+		pv_obj_describe(R, "response %s%s of %s on %s at %g m/s, %d "
 				"input%s%s%s, rms %.4g %s over %g-%g Hz%s",
-				o.name, s->args[0].text,
+				o.name, pv_key_has(s, "weighting") ?
+				" (ISO 2631-1 weighted)" : "", s->args[0].text,
 				pv_stmt_key(s, "road", NULL), speed, inputs,
 				inputs == 1 ? "" : "s", inputs == 4 ? ", " : "",
 				inputs == 4 ? rs.what : "", rms, o.unit, f[0],
@@ -368,7 +390,10 @@ static const pv_keyspec response_keys[] = {
 	 PV_KEY_POSITIVE},
 	PV_ARG_K_OUTPUT, PV_ARG_K_INPUTS, PV_ARG_K_COHERENCY,
 	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "none"},
-	PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
+	PV_ARG_K_F, PV_ARG_K_SPACING,
+	{"weighting", PV_K_WORD, .choices = pv_kw_weighting,
+	 .def = "none"},
+	{NULL}};
 static const pv_keyspec rms_keys[] = {
 	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "the whole spectrum"},
 	{NULL}};
@@ -398,7 +423,9 @@ const pv_cmd pv_cmds_response[] = {
 	 "use isotropic. Columns f, S, T2 (= v S/J), Si (the input spectrum J/v, "
 	 "eq 2.2.5); fields ms, rms over the grid (default f=0.1:100Hz:2048) "
 	 "and ms_band, rms_band over band=f1:f2 (eq 3.1.11), speed. The road "
-	 "is 0 outside its tabulated band."},
+	 "is 0 outside its tabulated band. weighting= (an acceleration "
+	 "output) multiplies S by the ISO 2631-1 W(f)^2, so rms is a_w "
+	 "(see comfort)."},
 	{"rms", cmd_rms, 1, 1, "r", rms_keys, PV_CMD_MAKES, "rms R",
 	 "mean square and rms of a response over a band (eq 3.1.11)",
 	 "Trapezoidal integral of S(f) over band=f1:f2 (default the whole "
