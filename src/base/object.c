@@ -2,6 +2,9 @@
 #include "base/object.h"
 #include "base/numfmt.h"
 
+#include "base/table.h"
+
+#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -167,6 +170,39 @@ double pv_col_at(const pv_col *c, size_t i)
 	return c->v ? c->v[i] : c->x0 + (double)i * c->dx;
 }
 
+size_t pv_col_find(const pv_col *x, size_t nrows, double v)
+{
+	size_t i;
+	double g;
+	if (x->v)
+		return pv_table_find(x->v, nrows, v);
+	if (nrows < 2 || !(x->dx > 0) || !(v >= x->x0))
+		return 0;
+	/* the index by division, then made the largest with at(i) <= v, as
+	 * the bisection of pv_table_find would find it */
+	g = floor((v - x->x0) / x->dx);
+	i = g < (double)(nrows - 2) ? (size_t)g : nrows - 2;
+	while (i + 2 < nrows && pv_col_at(x, i + 1) <= v)
+		i++;
+	while (i > 0 && pv_col_at(x, i) > v)
+		i--;
+	return i;
+}
+
+double pv_col_interp(const pv_col *x, const pv_col *y, size_t nrows,
+		     double v, unsigned mode)
+{
+	double bx[2], by[2];
+	size_t i = pv_col_find(x, nrows, v), k;
+	/* the segment alone stands for the table: outside it the search
+	 * gave an end segment, whose outer row is the table's end */
+	for (k = 0; k < 2 && i + k < nrows; k++) {
+		bx[k] = pv_col_at(x, i + k);
+		by[k] = pv_col_at(y, i + k);
+	}
+	return pv_table_interp(bx, by, k, v, mode);
+}
+
 static pv_field *field_slot(pv_obj *o, const char *name)
 {
 	pv_field *f;
@@ -299,6 +335,15 @@ void pv_obj_print(const pv_obj *o, pv_buf *b, int digits)
 	}
 }
 
+/* a field's value: its text, or its number to `digits` */
+static void field_value(pv_buf *b, const pv_field *f, int digits)
+{
+	if (f->str)
+		pv_buf_puts(b, f->str);
+	else
+		pv_buf_num(b, f->v, digits);
+}
+
 void pv_obj_info(const pv_obj *o, const char *name, pv_buf *b, int digits)
 {
 	int i;
@@ -316,10 +361,7 @@ void pv_obj_info(const pv_obj *o, const char *name, pv_buf *b, int digits)
 	for (i = 0; i < o->nfields; i++) {
 		const pv_field *f = &o->fields[i];
 		pv_buf_printf(b, "  %-22s ", f->name);
-		if (f->str)
-			pv_buf_puts(b, f->str);
-		else
-			pv_buf_num(b, f->v, digits);
+		field_value(b, f, digits);
 		if (f->unit && f->unit[0])
 			pv_buf_printf(b, " %s", f->unit);
 		pv_buf_putc(b, '\n');
@@ -338,10 +380,7 @@ void pv_obj_csv(const pv_obj *o, pv_buf *b)
 		for (i = 0; i < o->nfields; i++) {
 			const pv_field *f = &o->fields[i];
 			pv_buf_printf(b, "%s,", f->name);
-			if (f->str)
-				pv_buf_puts(b, f->str);
-			else
-				pv_buf_num(b, f->v, 17);
+			field_value(b, f, 17);
 			pv_buf_printf(b, ",%s\n", f->unit);
 		}
 		return;
