@@ -2,6 +2,7 @@
  * The only file of src/ that may exit. */
 #include <getopt.h>
 #include <locale.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -9,6 +10,7 @@
 
 #include "config.h"
 #include "base/fftplan.h"
+#include "base/interrupt.h"
 #include "pave.h"
 #include "shell/defines.h"
 #include "shell/report.h"
@@ -31,6 +33,54 @@ static void report_stderr(void *u, const pv_err *e, const char *line)
 	pv_report_format(&b, e, line, 4, 0);
 	fwrite(b.s, 1, b.len, stderr);
 	pv_buf_release(&b);
+}
+
+/* SIGINT stops the running statement (its loops poll the flag, and the
+ * statement fails, changing nothing); SIGHUP and SIGTERM also end the
+ * session once the statement has stopped, so a dropped SSH link stops
+ * computing.  The handlers only store a flag (interrupt.h). */
+static void on_interrupt(int sig)
+{
+	(void)sig;
+	pv_intr_raise();
+}
+
+static void on_end(int sig)
+{
+	pv_intr_end(sig);
+}
+
+/* A signal ignored when pave started stays ignored: nohup's SIGHUP, and
+ * SIGINT of a job the shell runs in the background. */
+static void catch_one(int sig, void (*fn)(int))
+{
+	struct sigaction sa, old;
+	if (sigaction(sig, NULL, &old) == 0 && old.sa_handler == SIG_IGN)
+		return;
+	memset(&sa, 0, sizeof sa);
+	sigemptyset(&sa.sa_mask);
+	sa.sa_flags = SA_RESTART;
+	sa.sa_handler = fn;
+	sigaction(sig, &sa, NULL);
+}
+
+static void catch_signals(void)
+{
+	catch_one(SIGINT, on_interrupt);
+	catch_one(SIGHUP, on_end);
+	catch_one(SIGTERM, on_end);
+}
+
+/* Before an interactive session (pave -c 'source demo.pave' -i), what the
+ * sources run is journaled in memory; the session's journal adopts it
+ * (ui/state.c), so --recover rebuilds it too. */
+static pv_journal *prelude;
+static pv_ctx *prelude_ctx;
+
+static void prelude_note(void *u, const char *stmt)
+{
+	(void)u;
+	pv_journal_note(prelude, prelude_ctx, stmt);
 }
 
 /* The workbench needs a terminal on both ends that can address the
@@ -69,7 +119,8 @@ static void usage(FILE *f)
 		"  -                   read commands from standard input\n"
 		"\n"
 		"Exit status: 0 if every command succeeded, 1 if one failed,\n"
-		"2 for a bad option.  help inside pave lists the commands;\n"
+		"2 for a bad option, 130 when Ctrl-C stopped a script, 128+N\n"
+		"when signal N ended pave.  help inside pave lists the commands;\n"
 		"see also pave(1) and pave-formats(5).\n");
 	/* configure.ac names a bug address only when there is a real one */
 	if (PACKAGE_BUGREPORT[0])
@@ -199,6 +250,7 @@ int main(int argc, char **argv)
 	c->keep_going = keep;
 	c->quiet = quiet;
 	c->defs = &defs;
+	catch_signals();
 	if (nsrc == 0 && isatty(0) && isatty(1))
 		inter = 1;
 	if (nsrc == 0 && !inter) {
@@ -217,11 +269,31 @@ int main(int argc, char **argv)
 		if (status >= 0)
 			goto done;
 	}
-	for (i = 0; i < nsrc; i++)
-		if (run_one(c, kinds[i], args[i]))
+	if (inter && nsrc > 0) {
+		/* --line (or no usable terminal): the prelude journal */
+		char cwd[1024];
+		static pv_frontend fe;
+		if (!getcwd(cwd, sizeof cwd))
+			cwd[0] = '\0';
+		prelude = pv_journal_mem(cwd);
+		prelude_ctx = c;
+		fe.journal = prelude;
+		if (prelude) {
+			c->journal = prelude_note;
+			pv_frontend_set(c, &fe);
+		}
+	}
+	for (i = 0; i < nsrc && !pv_intr_ending(); i++) {
+		int stop = run_one(c, kinds[i], args[i]);
+		if (prelude)
+			pv_journal_settle(prelude, c);
+		if (stop)
 			break;
+	}
 	status = c->nfail ? 1 : 0;
-	if (inter && !c->quit && (status == 0 || keep)) {
+	if (c->nintr && !inter)
+		status = 128 + SIGINT; /* the shell's convention */
+	if (inter && !c->quit && (status == 0 || keep) && !pv_intr_ending()) {
 		c->nfail = 0;
 		status = -1;
 		if (!line_mode && use_curses() && !inside)
@@ -230,7 +302,16 @@ int main(int argc, char **argv)
 			status = pv_ui_line(c, recover);
 	}
 done:
+	if (pv_intr_ending())
+		status = 128 + pv_intr_ending();
 	fflush(stdout);
+	if (prelude) {
+		if (c->journal == prelude_note)
+			c->journal = NULL;
+		if (pv_frontend_get(c) && pv_frontend_get(c)->journal == prelude)
+			pv_frontend_set(c, NULL);
+		pv_journal_close(prelude);
+	}
 	pv_ctx_free(c);
 	pv_fft_cleanup();
 out:

@@ -1,8 +1,9 @@
 /* ui.c - the curses workbench: start-up and shut-down of curses, the
  * key bindings read, and the one event loop (the running of a line is
  * run.c's).  KEY_RESIZE (curses' answer to SIGWINCH) lays the panes out
- * again; SIGHUP and SIGTERM end the loop cleanly (the journal is already
- * on disk).  A line handed up by the command line or the form (WB_RUN)
+ * again; SIGHUP and SIGTERM stop a running statement and end the loop
+ * cleanly (the journal is already on disk); Ctrl-C while a line runs
+ * stops it (run.c).  A line handed up by the command line or the form (WB_RUN)
  * is run here, so everything typed goes the same way. */
 #include <signal.h>
 #include <stdio.h>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 #include "config.h"
+#include "base/interrupt.h"
 #include "base/textfile.h"
 #include "loop.h"
 
@@ -19,6 +21,7 @@ static volatile sig_atomic_t got_signal;
 static void on_signal(int sig)
 {
 	got_signal = sig;
+	pv_intr_end(sig); /* and stop a statement that is running */
 }
 
 static void replay(void *u, const char *stmt)
@@ -131,6 +134,20 @@ static void welcome(pv_wb *wb, int recover, const char **kinds,
 	wb_log_add(wb, WB_LOG_NOTE, m, (size_t)n);
 	if (!wb->msg[0])
 		wb_status(wb, 0, "%s", m);
+	if (recover && wb->sess->unfinished) {
+		/* it may be what killed the session: run it only on 'y' */
+		int ch;
+		wb_status(wb, 1, "run the unfinished statement '%.200s' again? "
+			  "y/N", wb->sess->unfinished);
+		wb_draw(wb);
+		refresh();
+		ch = wgetch(stdscr);
+		if (ch == 'y' || ch == 'Y')
+			wb_run(wb, wb->sess->unfinished);
+		else
+			wb_status(wb, 0, "not run: %.200s",
+				  wb->sess->unfinished);
+	}
 }
 
 /* Objects made before the workbench opened (pave -i FILE): plot the

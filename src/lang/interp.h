@@ -41,6 +41,7 @@ struct pv_ctx {
 	int keep_going;       /* -k: go on after errors */
 	int quiet;            /* -q: no summary line for the objects made */
 	int nfail;            /* statements that failed */
+	int nintr;            /* of them, interrupted (SIGINT, interrupt.h) */
 	int quit;             /* `quit` was run */
 	char last[64];        /* name of the newest object made */
 	/* ${NAME} parameters of `pave -D` (shell/defines.h); borrowed, may

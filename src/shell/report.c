@@ -30,11 +30,15 @@ int pv_report_format(pv_buf *b, const pv_err *e, const char *line,
 		n++;
 	}
 	indent_by(b, indent);
+	/* one column a character: UTF-8 continuation bytes take none */
 	for (i = 0; i < e->col - 1; i++)
-		pv_buf_putc(b, line[i] == '\t' ? '\t' : ' ');
+		if (((unsigned char)line[i] & 0xC0) != 0x80)
+			pv_buf_putc(b, line[i] == '\t' ? '\t' : ' ');
 	pv_buf_putc(b, '^');
 	for (i = 1; i < e->width; i++)
-		pv_buf_putc(b, '~');
+		if ((size_t)(e->col - 1 + i) >= len ||
+		    ((unsigned char)line[e->col - 1 + i] & 0xC0) != 0x80)
+			pv_buf_putc(b, '~');
 	pv_buf_putc(b, '\n');
 	return n + 1;
 }
