@@ -29,6 +29,7 @@ include src/profile/profile.am
 include src/spectrum/spectrum.am
 include src/road/road.am
 include src/vehicle/vehicle.am
+include src/rig/rig.am
 include src/plot/plot.am
 include ui/ui.am
 include tests/tests.am
@@ -37,7 +38,7 @@ include data/data.am
 MAN_PARTS += man/pave-tail.man
 EXTRA_DIST += $(MAN_PARTS) src/main.am src/base/base.am src/lang/lang.am \
 	src/shell/shell.am src/profile/profile.am src/spectrum/spectrum.am \
-	src/road/road.am src/vehicle/vehicle.am src/plot/plot.am \
+	src/road/road.am src/vehicle/vehicle.am src/rig/rig.am src/plot/plot.am \
 	ui/ui.am tests/tests.am
 
 $(srcdir)/man/pave.1: $(MAN_PARTS:%=$(srcdir)/%)

@@ -11,6 +11,7 @@ extern const pv_cmd pv_cmds_spectrum[];
 extern const pv_cmd pv_cmds_road[];
 extern const pv_cmd pv_cmds_vehicle[];
 extern const pv_cmd pv_cmds_response[];
+extern const pv_cmd pv_cmds_rig[];
 extern const pv_cmd pv_cmds_plot[];
 
 const pv_cmdgroup pv_cmd_groups[] = {
@@ -21,6 +22,7 @@ const pv_cmdgroup pv_cmd_groups[] = {
 	{"Road models, classification and synthesis", pv_cmds_road},
 	{"Vehicles and models", pv_cmds_vehicle},
 	{"Responses on random roads", pv_cmds_response},
+	{"From road to rig (chapter 5)", pv_cmds_rig},
 	{"Plots and the workbench", pv_cmds_plot},
 	{NULL, NULL},
 };

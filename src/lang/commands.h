@@ -26,7 +26,7 @@ typedef struct pv_keyspec {
 enum {
 	PV_CMD_MAKES = 1u << 0,   /* makes an object, stored as NAME or ans */
 	PV_CMD_ANYKEY = 1u << 1,  /* keys are checked by the handler */
-	PV_CMD_TWOTRACK = 1u << 2 /* argument 1 must be a two-track profile */
+	PV_CMD_TWOTRACK = 1u << 2 /* argument 1, a profile, must have two tracks */
 };
 
 /* A handler parses its arguments, calls the core, writes any text with
@@ -42,7 +42,8 @@ typedef struct pv_cmd {
 	int min_args, max_args;  /* positional arguments; max -1: no limit */
 	/* kinds of positional arguments, one letter each, the last repeats:
 	 * p profile, s spectrum, f function, v vehicle, r response,
-	 * t table, g signal, o any object, w a word (file name, text) */
+	 * t table, g signal, q profile or signal, o any object, w a word
+	 * (file name, text) */
 	const char *argkinds;
 	const pv_keyspec *keys;  /* allowed keys ending in {NULL}; or NULL */
 	unsigned flags;          /* PV_CMD_* */

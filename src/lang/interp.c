@@ -211,6 +211,13 @@ static pv_status check_args(const pv_ctx *c, const pv_cmd *cmd,
 				   w->text);
 			return at_word(e, w->col, w->text);
 		}
+		if (l == 'q' && o->kind != PV_OBJ_PROFILE &&
+		    o->kind != PV_OBJ_SIGNAL) {
+			pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a "
+				   "profile or a signal", w->text,
+				   pv_kind_name(o->kind));
+			return at_word(e, w->col, w->text);
+		}
 		for (k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
 			if (kinds[k].letter == l && o->kind != kinds[k].kind) {
 				pv_err_set(e, PV_ETYPE,
@@ -220,7 +227,7 @@ static pv_status check_args(const pv_ctx *c, const pv_cmd *cmd,
 				return at_word(e, w->col, w->text);
 			}
 		if (i == 0 && (cmd->flags & PV_CMD_TWOTRACK) &&
-		    !pv_obj_col(o, "right")) {
+		    o->kind == PV_OBJ_PROFILE && !pv_obj_col(o, "right")) {
 			pv_err_set(e, PV_ETYPE,
 				   "'%s' has one track; '%s' needs a two-track "
 				   "profile (left and right)", w->text,

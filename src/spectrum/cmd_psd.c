@@ -331,6 +331,10 @@ pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	psdjob j;
 	pv_status rc;
 	pv_obj *S;
+	if (p->kind == PV_OBJ_SIGNAL)
+		return pvc_psd_signal(c, s, made, e);
+	if (pv_key_has(s, "channel"))
+		return pvc_keyerr(s, "channel", e, "applies to signals only");
 	if (choose(s, p, &j, e) || pvc_psdopts(s, n, PV_PSD_BT, 1, &o, e) ||
 	    pvc_level(s, c, &level, e))
 		return e->code;
@@ -383,6 +387,8 @@ static pv_status two_tracks(const pv_ctx *c, const pv_stmt *s, int def,
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	memset(t, 0, sizeof *t);
+	if (pv_key_has(s, "channel"))
+		return pvc_keyerr(s, "channel", e, "applies to signals only");
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
@@ -402,7 +408,10 @@ pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	pv_psdopts o;
 	pv_specest t;
 	size_t i;
-	pv_status rc = two_tracks(c, s, PV_PSD_BT, 1, &o, &t, &level, e);
+	pv_status rc;
+	if (p->kind == PV_OBJ_SIGNAL)
+		return pvc_csd_signal(c, s, made, e);
+	rc = two_tracks(c, s, PV_PSD_BT, 1, &o, &t, &level, e);
 	if (rc == PV_OK)
 		rc = est_object(PV_OBJ_SPECTRUM, &t, names, units, col, made, e);
 	if (rc != PV_OK)
@@ -436,7 +445,10 @@ pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_psdopts o;
 	pv_specest t;
 	size_t i;
-	pv_status rc = two_tracks(c, s, PV_PSD_BT, 2, &o, &t, &level, e);
+	pv_status rc;
+	if (p->kind == PV_OBJ_SIGNAL)
+		return pvc_coherency_signal(c, s, made, e);
+	rc = two_tracks(c, s, PV_PSD_BT, 2, &o, &t, &level, e);
 	if (rc == PV_OK)
 		rc = est_object(PV_OBJ_FUNCTION, &t, names, units, col, made, e);
 	if (rc != PV_OK)

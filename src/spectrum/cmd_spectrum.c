@@ -146,11 +146,11 @@ static const pv_keyspec psd_keys[] = {
 	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
 	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
 	{"track", pvc_tracks}, {"track_width", NULL}, {"level", NULL},
-	{NULL, NULL}};
+	{"channel", NULL}, {NULL, NULL}};
 static const pv_keyspec csd_keys[] = {
 	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
 	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
-	{"level", NULL}, {NULL, NULL}};
+	{"level", NULL}, {"channel", NULL}, {NULL, NULL}};
 
 static const pv_keyspec hist_keys[] = {
 	{"bins", NULL}, {"span", NULL}, {"track", pvc_tracks},
@@ -232,10 +232,10 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "divisor N - |r|. Columns lag, R, rho = R/sqrt(R_R(0) R_L(0)). "
 	 "Fields evenness (max |rho(xi) - rho(-xi)|, fig 51), peak, "
 	 "peak_lag."},
-	{"psd", pvc_psd, 1, 1, "p", psd_keys, PV_CMD_MAKES,
-	 "psd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	{"psd", pvc_psd, 1, 1, "q", psd_keys, PV_CMD_MAKES,
+	 "psd P|W [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
 	 "[overlap=] [window=hann|hamming|rect] [track=left|right|mean|slope] "
-	 "[track_width=] [level=]",
+	 "[track_width=] [level=] [channel=]",
 	 "one-sided spectral density (m3/cycle) with chi-square confidence "
 	 "limits",
 	 "method=bt (default): Blackman-Tukey as in appendix 2 (A2.6-A2.13), "
@@ -248,20 +248,25 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "upper (level=, default 95 %); a two-track profile also gives left "
 	 "and right, with J = J_D their mean. track= analyses one series: "
 	 "mean and slope are eq 2.5.16 (track_width= 2b, default 1.2 m). "
-	 "Rows lie strictly between 0 and the Nyquist frequency."},
-	{"csd", pvc_csd, 1, 1, "p", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "csd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
-	 "[overlap=] [window=hann|hamming|rect] [level=]",
+	 "Rows lie strictly between 0 and the Nyquist frequency. On a "
+	 "signal W: channel= (default the first), columns f (Hz), S, lower, "
+	 "upper per Hz in the channel's unit squared, field ms."},
+	{"csd", pvc_csd, 1, 1, "q", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "csd P|W [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	 "[overlap=] [window=hann|hamming|rect] [level=] [channel=a,b]",
 	 "co- and quad-spectrum of the two tracks, J_RL (eq 2.5.10)",
 	 "Columns n, co, quad (real and imaginary parts of J_RL, the "
 	 "transform of R_RL(xi) = <z_R(x) z_L(x + xi)>, eq 2.5.8) and J = "
 	 "J_D. Field quad_db: 10 log10 of the integral of |co| over that of "
 	 "|quad|, how far the quad-spectrum lies below the co-spectrum "
-	 "(about 20 dB in section 4.4). Estimator keys as for psd."},
-	{"coherency", pvc_coherency, 1, 1, "p", csd_keys,
+	 "(about 20 dB in section 4.4). Estimator keys as for psd. On a "
+	 "signal W: channel=a,b (default the first two), columns f (Hz), "
+	 "co, quad and phase of S_ab = conj(A) B (a b delayed by tau from a "
+	 "has phase -2 pi f tau), S1, S2 the two auto-spectra."},
+	{"coherency", pvc_coherency, 1, 1, "q", csd_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "coherency P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
-	 "[overlap=] [window=hann|hamming|rect] [level=]",
+	 "coherency P|W [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	 "[overlap=] [window=hann|hamming|rect] [level=] [channel=a,b]",
 	 "Dodds' coherency g = J_X/J_D (eq 2.5.24) and gamma^2 (2.5.23)",
 	 "Columns n, g (not squared: Re J_RL over (J_R + J_L)/2), gamma2 "
 	 "(|J_RL|^2/(J_R J_L)), and g_lower, g_upper: g -+ z (1 - g^2)/"
@@ -271,7 +276,8 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "row. With method=bt, gamma2 and g may exceed 1 where the tracks "
 	 "are nearly independent (a lag-windowed estimate is not non-negative definite); welch keeps "
 	 "gamma2 in 0..1. Estimator keys as for psd (method=fft needs smooth= "
-	 "at least 2)."},
+	 "at least 2). On a signal W: channel=a,b (default the first two), "
+	 "rows f in Hz."},
 	{"decompose", pvc_decompose, 1, 1, "p", decompose_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
 	 "decompose P [track_width=] [maxlag=]",

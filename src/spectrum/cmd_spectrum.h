@@ -22,6 +22,13 @@ pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
 pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
 pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e);                              /* cmd_psd.c */
+/* cmd_sigspec.c: the same on a signal (rig/signal.h) */
+pv_status pvc_psd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			 pv_err *e);
+pv_status pvc_csd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			 pv_err *e);
+pv_status pvc_coherency_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			       pv_err *e);
 pv_status pvc_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e);                              /* cmd_surface.c */
 pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,

@@ -1,0 +1,294 @@
+/* cmd_rig.c - the rig group: wheels (cmd_wheels.c), simulate
+ * (cmd_simulate.c) and rig, the equipment requirements of 5.4.6-5.4.9
+ * (numerics in rigsize.c), and the group's command table. */
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/args.h"
+#include "profile/stats.h"
+#include "rig/cmd_rig.h"
+#include "rig/rigsize.h"
+#include "rig/signal.h"
+
+pv_status pv_rig_at_key(const pv_stmt *s, const char *key, pv_err *e)
+{
+	const pv_word *w;
+	if (pv_stmt_key(s, key, &w) && w)
+		pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text) : 1);
+	return e->code;
+}
+
+pv_status pv_rig_keyerr(const pv_stmt *s, const char *key, pv_err *e,
+			const char *fmt, ...)
+{
+	const pv_word *w = NULL;
+	va_list ap;
+	va_start(ap, fmt);
+	pv_err_vset(e, PV_EARG, fmt, ap);
+	va_end(ap);
+	if (pv_stmt_key(s, key, &w) && w) {
+		pv_err_prefix(e, "%s=%s", w->key, w->text);
+		pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text) : 1);
+	} else {
+		pv_err_prefix(e, "%s", key);
+	}
+	return PV_EARG;
+}
+
+/* the columns of rig's table */
+enum { C_WHEEL, C_RMS, C_STROKE, C_VRMS, C_VMAX, C_ARMS, C_AMAX, C_NPRED };
+static const char *const pred_names[] = {"wheel", "rms", "stroke", "vel_rms",
+					 "vel_max", "acc_rms", "acc_max"};
+static const char *const pred_units[] = {"", "m", "m", "m/s", "m/s",
+					 "m/s2", "m/s2"};
+
+/* rig S speed= [band=] [lambda=]: the predicted requirements */
+static pv_status rig_spectrum(pv_ctx *c, const pv_stmt *s, const pv_obj *S,
+			      double lambda, pv_obj **made, pv_err *e)
+{
+	const pv_col *n = pv_obj_col(S, "n"), *J = pv_obj_col(S, "J");
+	const pv_field *model = pv_obj_field(S, "model");
+	double v, fa, fb, ms[3], *col[C_NPRED];
+	int given, p, i, bad = 0;
+	pv_obj *T;
+	(void)c;
+	if (!n || !J || !n->v || !J->v || S->nrows < 2)
+		return pv_err_set(e, PV_ETYPE, "'%s' has no columns n and J of "
+				  "at least 2 rows", s->args[0].text);
+	if (!pv_key_has(s, "speed")) {
+		pv_err_set(e, PV_EARG, "rig on spectrum '%s' needs speed=",
+			   s->args[0].text);
+		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
+		return PV_EARG;
+	}
+	if (pv_key_positive(s, "speed", PV_Q_SPEED, 0, &v, NULL, e) ||
+	    pv_key_range(s, "band", PV_Q_FREQ, &fa, &fb, &given, e))
+		return e->code;
+	if (!given) {
+		fa = n->v[0] * v;
+		fb = n->v[S->nrows - 1] * v;
+	} else if (!(fa > 0 && fb > fa)) {
+		return pv_rig_keyerr(s, "band", e, "expected f2:f1 with 0 < f2 "
+				     "< f1");
+	}
+	for (p = 0; p < 3; p++)
+		ms[p] = pv_rig_ms_table(n->v, J->v, S->nrows, v, fa, fb, p);
+	T = *made = pv_obj_new(PV_OBJ_TABLE, 4);
+	if (!T)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	for (i = 0; i < C_NPRED; i++)
+		if (!(col[i] = pv_obj_add_col(T, pred_names[i], pred_units[i])))
+			return pv_err_set(e, PV_ENOMEM, "out of memory");
+	for (i = 0; i < 4; i++) { /* every wheel sees J_D (eq 5.4.7) */
+		col[C_WHEEL][i] = i + 1;
+		col[C_RMS][i] = sqrt(ms[0]);
+		col[C_STROKE][i] = 2 * lambda * sqrt(ms[0]);
+		col[C_VRMS][i] = sqrt(ms[1]);
+		col[C_VMAX][i] = lambda * sqrt(ms[1]);
+		col[C_ARMS][i] = sqrt(ms[2]);
+		col[C_AMAX][i] = lambda * sqrt(ms[2]);
+	}
+	bad |= pv_obj_set_field(T, "ms", ms[0], "m2");
+	bad |= pv_obj_set_field(T, "rms", sqrt(ms[0]), "m");
+	bad |= pv_obj_set_field(T, "stroke", 2 * lambda * sqrt(ms[0]), "m");
+	bad |= pv_obj_set_field(T, "vel_ms", ms[1], "m2/s2");
+	bad |= pv_obj_set_field(T, "vel_rms", sqrt(ms[1]), "m/s");
+	bad |= pv_obj_set_field(T, "vel_max", lambda * sqrt(ms[1]), "m/s");
+	bad |= pv_obj_set_field(T, "acc_ms", ms[2], "m2/s4");
+	bad |= pv_obj_set_field(T, "acc_rms", sqrt(ms[2]), "m/s2");
+	bad |= pv_obj_set_field(T, "acc_max", lambda * sqrt(ms[2]), "m/s2");
+	if (model && model->str && !strcmp(model->str, "two-slope")) {
+		const pv_field *J0 = pv_obj_field(S, "J0"),
+			       *n0 = pv_obj_field(S, "n0"),
+			       *w1 = pv_obj_field(S, "w1"),
+			       *w2 = pv_obj_field(S, "w2");
+		if (J0 && n0 && w1 && w2) {
+			/* the closed form 5.4.9 over the band clipped to the
+			 * table's (the law is 0 outside it) */
+			double a = fmax(fa, n->v[0] * v);
+			double b = fmin(fb, n->v[S->nrows - 1] * v);
+			bad |= pv_obj_set_field(T, "ms_closed",
+				pv_rig_ms_twoslope(J0->v, n0->v, w1->v, w2->v,
+						   v, a, b, 0), "m2");
+			bad |= pv_obj_set_field(T, "vel_ms_closed",
+				pv_rig_ms_twoslope(J0->v, n0->v, w1->v, w2->v,
+						   v, a, b, 1), "m2/s2");
+			bad |= pv_obj_set_field(T, "acc_ms_closed",
+				pv_rig_ms_twoslope(J0->v, n0->v, w1->v, w2->v,
+						   v, a, b, 2), "m2/s4");
+		}
+	}
+	bad |= pv_obj_set_field(T, "speed", v, "m/s");
+	bad |= pv_obj_set_field(T, "f2", fa, "Hz");
+	bad |= pv_obj_set_field(T, "f1", fb, "Hz");
+	bad |= pv_obj_set_field(T, "lambda", lambda, "");
+	bad |= pv_obj_describe(T, "rig requirements for %s at %g m/s, %g to "
+			       "%g Hz, lambda %g (eq 5.4.9)", s->args[0].text,
+			       v, fa, fb, lambda);
+	return bad ? pv_err_set(e, PV_ENOMEM, "out of memory") : PV_OK;
+}
+
+/* rms about the mean and largest |z - mean| of z[0..n-1] */
+static void rms_peak(const double *z, size_t n, double *rms, double *peak)
+{
+	pv_moments m;
+	size_t i;
+	pv_moments_of(z, n, &m);
+	*rms = m.std * sqrt((double)(n - 1) / (double)n);
+	*peak = 0;
+	for (i = 0; i < n; i++)
+		*peak = fmax(*peak, fabs(z[i] - m.mean));
+}
+
+enum { M_WHEEL, M_RMS, M_STROKE, M_SEEN, M_PF, M_VRMS, M_VPEAK, M_ARMS,
+       M_APEAK, M_NCOL };
+static const char *const meas_names[] = {
+	"wheel", "rms", "stroke", "stroke_seen", "peak_factor", "vel_rms",
+	"vel_peak", "acc_rms", "acc_peak"};
+static const char *const meas_units[] = {"", "m", "m", "m", "", "m/s",
+					 "m/s", "m/s2", "m/s2"};
+
+/* rig W [lambda=]: what the signals need, measured */
+static pv_status rig_signal(const pv_stmt *s, const pv_obj *W, double lambda,
+			    pv_obj **made, pv_err *e)
+{
+	int nch = pv_signal_nch(W), i, bad = 0;
+	size_t n = W->nrows, k;
+	double dt = pv_signal_dt(W), *col[M_NCOL], *d;
+	pv_obj *T;
+	if (pv_key_has(s, "speed") || pv_key_has(s, "band"))
+		return pv_rig_keyerr(s, pv_key_has(s, "speed") ? "speed" : "band",
+				     e, "applies to a spectrum only; signal "
+				     "'%s' is measured as it is",
+				     s->args[0].text);
+	if (n < 3)
+		return pv_err_set(e, PV_EARG, "'%s' has fewer than 3 samples",
+				  s->args[0].text);
+	d = malloc(n * sizeof *d);
+	T = *made = pv_obj_new(PV_OBJ_TABLE, (size_t)nch);
+	if (!d || !T) {
+		free(d);
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	}
+	for (i = 0; i < M_NCOL; i++)
+		if (!(col[i] = pv_obj_add_col(T, meas_names[i], meas_units[i]))) {
+			free(d);
+			return pv_err_set(e, PV_ENOMEM, "out of memory");
+		}
+	for (i = 0; i < nch; i++) {
+		const double *z = pv_signal_ch(W, i)->v;
+		double rms, peak, lo = z[0], hi = z[0];
+		char f[80];
+		for (k = 0; k < n; k++) {
+			lo = fmin(lo, z[k]);
+			hi = fmax(hi, z[k]);
+		}
+		rms_peak(z, n, &rms, &peak);
+		col[M_WHEEL][i] = i + 1;
+		col[M_RMS][i] = rms;
+		col[M_STROKE][i] = 2 * lambda * rms;
+		col[M_SEEN][i] = hi - lo;
+		col[M_PF][i] = rms > 0 ? peak / rms : 0;
+		/* velocity and acceleration by central differences */
+		for (k = 1; k + 1 < n; k++)
+			d[k - 1] = (z[k + 1] - z[k - 1]) / (2 * dt);
+		rms_peak(d, n - 2, &col[M_VRMS][i], &col[M_VPEAK][i]);
+		for (k = 1; k + 1 < n; k++)
+			d[k - 1] = (z[k + 1] - 2 * z[k] + z[k - 1]) / (dt * dt);
+		rms_peak(d, n - 2, &col[M_ARMS][i], &col[M_APEAK][i]);
+		snprintf(f, sizeof f, "%s.rms", pv_signal_ch(W, i)->name);
+		bad |= pv_obj_set_field(T, f, rms, pv_signal_ch(W, i)->unit);
+		snprintf(f, sizeof f, "%s.peak_factor",
+			 pv_signal_ch(W, i)->name);
+		bad |= pv_obj_set_field(T, f, col[M_PF][i], "");
+	}
+	free(d);
+	bad |= pv_obj_set_field(T, "lambda", lambda, "");
+	bad |= pv_obj_describe(T, "rig requirements measured on %s (%d "
+			       "channels, lambda %g)", s->args[0].text, nch,
+			       lambda);
+	return bad ? pv_err_set(e, PV_ENOMEM, "out of memory") : PV_OK;
+}
+
+pv_status pv_cmd_rig(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+{
+	const pv_obj *o = pv_arg_obj(c, s, 0);
+	double lambda;
+	if (pv_key_positive(s, "lambda", PV_Q_NONE, 3, &lambda, NULL, e))
+		return e->code;
+	if (o->kind == PV_OBJ_SPECTRUM)
+		return rig_spectrum(c, s, o, lambda, made, e);
+	if (o->kind == PV_OBJ_SIGNAL)
+		return rig_signal(s, o, lambda, made, e);
+	return pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a spectrum or "
+			  "a signal", s->args[0].text, pv_kind_name(o->kind));
+}
+
+static const pv_keyspec wheels_keys[] = {
+	{"speed", NULL}, {"vehicle", NULL}, {"wheelbase", NULL},
+	{"track", NULL}, {"duration", NULL}, {"dt", NULL},
+	{"coherency", NULL}, {"seed", NULL},
+	{"method", pv_rig_wheel_methods}, {"amplitudes", pv_rig_amplitudes},
+	{"terms", NULL}, {NULL, NULL}};
+static const pv_keyspec simulate_keys[] = {
+	{"output", NULL}, {"method", pv_rig_sim_methods}, {NULL, NULL}};
+static const pv_keyspec rig_keys[] = {
+	{"speed", NULL}, {"band", NULL}, {"lambda", NULL}, {NULL, NULL}};
+
+const pv_cmd pv_cmds_rig[] = {
+	{"wheels", pv_cmd_wheels, 1, 1, "o", wheels_keys, PV_CMD_MAKES,
+	 "wheels S|P speed= [vehicle=V | wheelbase= track=] [duration=] "
+	 "[dt=] [coherency=isotropic|g|G] [seed=] [method=fft|cosines] "
+	 "[amplitudes=fixed|random] [terms=]",
+	 "the four wheel displacements of eq 5.3.3 as a signal (t, z1..z4)",
+	 "Wheels numbered as fig 7: z1 front right, z2 rear right, z3 front "
+	 "left, z4 rear left; the rear wheels are the front ones delayed by "
+	 "a/v exactly (a phase e^(-i 2 pi f a/v) on every line, not a "
+	 "rounding to a sample). From a road spectrum S: the mean track and "
+	 "the slope are synthesised independent with the spectra of eq "
+	 "5.3.2, g from coherency= (isotropic, the default, for the track "
+	 "2b: eq 5.4.1; a number; or a coherency function), by method=fft "
+	 "(random phases on the lines k/T, amplitudes=fixed or random) or "
+	 "method=cosines (Shinozuka's random frequencies, eq 5.4.3-5.4.4, "
+	 "terms= each, default 1000). dt= defaults to 1/(2 v n_last), "
+	 "duration= to 60 s. From a profile P (right track -> z1, left -> "
+	 "z3; one track feeds both sides): read at x = v t by linear "
+	 "interpolation, the front wheels a ahead of the rear, dt= default "
+	 "dx/v, duration= default the whole road past the wheelbase. The "
+	 "wheelbase a and track 2b come from vehicle=V or wheelbase= and "
+	 "track= (default 1.2 m). Fields speed, wheelbase, track, delay "
+	 "(a/v), and for a spectrum seed, ms (the lines' sum), method, "
+	 "coherency."},
+	{"simulate", pv_cmd_simulate, 2, 2, "vg", simulate_keys, PV_CMD_MAKES,
+	 "simulate V W [output=NAME,...] [method=exact|rk]",
+	 "the response in time of vehicle V to the wheel signals W",
+	 "Inputs: z1 for a one-input model, z1 and z2 (front, rear) for "
+	 "sdof2 and half, z1..z4 for the full car. method=exact (default): "
+	 "inputs linear between samples, x_{k+1} = Phi x_k + G0 w_k + G1 "
+	 "(w_{k+1} - w_k)/dt from the matrix exponential of the augmented "
+	 "system (Pade 6/6, scaling and squaring); method=rk: GSL's rk8pd "
+	 "on the same system from sample to sample (tolerance 1e-10). "
+	 "output= is a comma-separated list of outputs response knows "
+	 "(default body.acc); each becomes a channel with its unit. The "
+	 "state starts at rest at the static position of the first inputs. "
+	 "psd, stats and save read the result."},
+	{"rig", pv_cmd_rig, 1, 1, "o", rig_keys, PV_CMD_MAKES,
+	 "rig S|W [speed=] [band=f2:f1] [lambda=]",
+	 "actuator stroke, velocity and acceleration a road rig needs "
+	 "(eq 5.4.6-5.4.9)",
+	 "From a road spectrum S at speed=: S_h(f) = J(f/v)/v (5.4.8) "
+	 "integrated over band= (default the spectrum's, f = v n) for the "
+	 "mean squares of displacement (5.4.9), velocity ((2 pi f)^2 S_h) "
+	 "and acceleration ((2 pi f)^4 S_h), exactly on each log-log "
+	 "segment; stroke 2 lambda sigma, velocity and acceleration lambda "
+	 "sigma (lambda= default 3). A two-slope road also gives the closed "
+	 "form 5.4.9 (fields ms_closed, vel_ms_closed, acc_ms_closed). From "
+	 "signals W: per channel the measured rms, 2 lambda rms, the stroke "
+	 "seen (max - min), the peak factor (largest |z - mean| over rms), "
+	 "and velocity and acceleration by central differences. A table "
+	 "with one row per wheel."},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+};

@@ -1,0 +1,31 @@
+/* cmd_rig.h - private to the command files of the rig group
+ * (cmd_rig.c, cmd_wheels.c, cmd_simulate.c): their handlers, which
+ * cmd_rig.c lists in the command table, and small helpers they share. */
+#ifndef PV_CMD_RIG_H
+#define PV_CMD_RIG_H
+
+#include "lang/interp.h"
+
+pv_status pv_cmd_wheels(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			pv_err *e);
+pv_status pv_cmd_simulate(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e);
+pv_status pv_cmd_rig(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+
+extern const pv_keyword pv_rig_wheel_methods[];  /* fft, cosines */
+extern const pv_keyword pv_rig_amplitudes[];     /* fixed, random */
+extern const pv_keyword pv_rig_sim_methods[];    /* exact, rk */
+
+/* The wheelbase a (vehicle=V's, or wheelbase=; required) and the track
+ * 2b (track=, else the vehicle's, else 1.2 m) of a rig command. */
+pv_status pv_rig_geometry(const pv_ctx *c, const pv_stmt *s, double *a,
+			  double *track, pv_err *e);
+
+/* Caret on the value of key (when present); returns e->code. */
+pv_status pv_rig_at_key(const pv_stmt *s, const char *key, pv_err *e);
+/* "KEY=VALUE: message" with the caret under the value.  Returns PV_EARG. */
+pv_status pv_rig_keyerr(const pv_stmt *s, const char *key, pv_err *e,
+			const char *fmt, ...)
+	__attribute__((format(printf, 4, 5)));
+
+#endif

@@ -1,0 +1,35 @@
+/* rigsize.h - the equipment a road simulation rig needs (thesis
+ * 5.4.6-5.4.9): the actuator stroke, velocity and acceleration at speed v.
+ *
+ * Each actuator plays one wheel's track, whose spectrum is J_D (5.4.7), so
+ * its displacement spectrum in time is S_h(f) = J(f/v)/v (5.4.8), and
+ *     sigma^2_p = int_{f2}^{f1} (2 pi f)^(2p) S_h(f) df,   p = 0, 1, 2
+ * gives the mean squares of displacement (5.4.9), velocity and
+ * acceleration.  For the two-slope law 5.4.2, with f_m = n0 v,
+ *     int (2 pi f)^(2p) v^(w-1) J(n0) n0^w f^(-w) df
+ *       = (2 pi)^(2p) J(n0) v^(w-1) n0^w (b^(e+1) - a^(e+1))/(e + 1),
+ *         e = 2p - w  (ln(b/a) when e = -1),
+ * on [f2, f_m] with w1 and [f_m, f1] with w2: 5.4.9 itself for p = 0.
+ * For any tabulated spectrum (rows n_i, J_i, log-log interpolated as
+ * specobj.h reads them) the same integral is exact segment by segment,
+ * substituting n = f/v: int J(n) (2 pi v n)^(2p) dn over [f2/v, f1/v].
+ * The maximum stroke is 2 lambda sigma_0 (end of 5.4), the largest
+ * velocity and acceleration lambda sigma_1 and lambda sigma_2.
+ *
+ * Units: J in m^3/cycle, n0 in c/m, v in m/s, f in Hz; results in m^2,
+ * (m/s)^2, (m/s^2)^2.  Nothing allocates.
+ */
+#ifndef PV_RIGSIZE_H
+#define PV_RIGSIZE_H
+
+#include <stddef.h>
+
+/* sigma^2_p of the two-slope law over [fa, fb] Hz (closed form). */
+double pv_rig_ms_twoslope(double J0, double n0, double w1, double w2,
+			  double v, double fa, double fb, int p);
+
+/* sigma^2_p of a tabulated spectrum (0 outside its rows) over [fa, fb]. */
+double pv_rig_ms_table(const double *n, const double *J, size_t rows,
+		       double v, double fa, double fb, int p);
+
+#endif

@@ -1,0 +1,291 @@
+/* simulate.c - state space, exact first-order-hold discretisation and
+ * the rk8pd path (simulate.h). */
+#include "rig/simulate.h"
+
+#include <math.h>
+#include <string.h>
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_linalg.h>
+#include <gsl/gsl_odeiv2.h>
+
+#include "rig/expm.h"
+
+#define MAXA (PV_SIM_MAXS + 2 * PV_MODEL_MAXIN)
+
+/* Solve A X = B for nrhs columns of B (n x nrhs, row-major) in place, A
+ * n x n (destroyed).  Returns -1 when A is singular. */
+static int solve(int n, double *A, double *B, int nrhs)
+{
+	gsl_matrix_view av = gsl_matrix_view_array(A, (size_t)n, (size_t)n);
+	gsl_matrix_view bv = gsl_matrix_view_array(B, (size_t)n, (size_t)nrhs);
+	size_t pd[PV_MODEL_MAXN];
+	gsl_permutation p = {(size_t)n, pd};
+	int sign, i;
+	gsl_permutation_init(&p);
+	gsl_linalg_LU_decomp(&av.matrix, &p, &sign);
+	for (i = 0; i < n; i++)
+		if (A[i * n + i] == 0)
+			return -1;
+	for (i = 0; i < nrhs; i++) {
+		gsl_vector_view c = gsl_matrix_column(&bv.matrix, (size_t)i);
+		gsl_linalg_LU_svx(&av.matrix, &p, &c.vector);
+	}
+	return 0;
+}
+
+pv_status pv_sim_system(const pv_model *m, pv_simsys *s, pv_err *e)
+{
+	int n = m->n, ns = 2 * n, nin = m->nin, i, j, r, nr = 2 * n + 2 * nin;
+	double Mw[PV_MODEL_MAXN * PV_MODEL_MAXN];
+	/* right-hand sides of M X = [K C bk bc]: n x (2n + 2 nin) */
+	double R[PV_MODEL_MAXN * (2 * PV_MODEL_MAXN + 2 * PV_MODEL_MAXIN)];
+	memset(s, 0, sizeof *s);
+	s->n = n;
+	s->ns = ns;
+	s->nin = nin;
+	memcpy(Mw, m->M, sizeof(double) * (size_t)(n * n));
+	for (i = 0; i < n; i++) {
+		for (j = 0; j < n; j++) {
+			R[i * nr + j] = m->K[i * n + j];
+			R[i * nr + n + j] = m->C[i * n + j];
+		}
+		for (r = 0; r < nin; r++) {
+			R[i * nr + 2 * n + r] = m->bk[r][i];
+			R[i * nr + 2 * n + nin + r] = m->bc[r][i];
+		}
+	}
+	if (solve(n, Mw, R, nr))
+		return pv_err_set(e, PV_ENUM, "simulate: the mass matrix is "
+				  "singular");
+	for (i = 0; i < n; i++) {
+		s->A[i * ns + n + i] = 1;
+		for (j = 0; j < n; j++) {
+			s->A[(n + i) * ns + j] = -R[i * nr + j];
+			s->A[(n + i) * ns + n + j] = -R[i * nr + n + j];
+		}
+		for (r = 0; r < nin; r++) {
+			s->B0[(n + i) * nin + r] = R[i * nr + 2 * n + r];
+			s->B1[(n + i) * nin + r] = R[i * nr + 2 * n + nin + r];
+		}
+	}
+	/* static states K q = bk_r (none when K is singular: start at 0) */
+	memcpy(Mw, m->K, sizeof(double) * (size_t)(n * n));
+	for (i = 0; i < n; i++)
+		for (r = 0; r < nin; r++)
+			R[i * nin + r] = m->bk[r][i];
+	if (solve(n, Mw, R, nin) == 0)
+		for (r = 0; r < nin; r++)
+			for (i = 0; i < n; i++)
+				s->x0w[r][i] = R[i * nin + r];
+	return PV_OK;
+}
+
+pv_status pv_sim_discretise(const pv_simsys *s, double dt, pv_simdisc *d,
+			    pv_err *e)
+{
+	int ns = s->ns, nin = s->nin, na = ns + 2 * nin, i, r;
+	double Aug[MAXA * MAXA], E[MAXA * MAXA];
+	double work[5 * MAXA * MAXA + MAXA];
+	pv_status rc;
+	if (!(dt > 0))
+		return pv_err_set(e, PV_EARG, "simulate: dt must be > 0");
+	memset(Aug, 0, sizeof Aug);
+	for (i = 0; i < ns; i++) {
+		memcpy(Aug + i * na, s->A + i * ns, sizeof(double) * (size_t)ns);
+		for (r = 0; r < nin; r++) {
+			Aug[i * na + ns + r] = s->B0[i * nin + r];
+			Aug[i * na + ns + nin + r] = s->B1[i * nin + r];
+		}
+	}
+	for (r = 0; r < nin; r++) /* w' = s */
+		Aug[(ns + r) * na + ns + nin + r] = 1;
+	for (i = 0; i < na * na; i++)
+		Aug[i] *= dt;
+	if ((rc = pv_expm(na, Aug, E, work, e)))
+		return rc;
+	d->ns = ns;
+	d->nin = nin;
+	d->nc = na;
+	d->dt = dt;
+	/* x_{k+1} = Phi x_k + G0 w_k + G1 (w_{k+1} - w_k)/dt */
+	for (i = 0; i < ns; i++) {
+		double *f = d->F + i * na;
+		memcpy(f, E + i * na, sizeof(double) * (size_t)ns);
+		for (r = 0; r < nin; r++) {
+			double g0 = E[i * na + ns + r];
+			double g1 = E[i * na + ns + nin + r] / dt;
+			f[ns + r] = g0 - g1;
+			f[ns + nin + r] = g1;
+		}
+	}
+	return PV_OK;
+}
+
+void pv_sim_output(const pv_model *m, const pv_simsys *s,
+		   const pv_outrow *o, pv_simout *out)
+{
+	int n = s->n, ns = s->ns, nin = s->nin, i, j, r;
+	memset(out, 0, sizeof *out);
+	for (i = 0; i < n; i++) {
+		out->cx[i] = o->d0[i];
+		out->cx[n + i] = o->d1[i];
+	}
+	for (r = 0; r < nin && r < m->nin; r++) {
+		out->dw[r] = o->f0[r];
+		out->dv[r] = o->f1[r];
+		out->da[r] = o->f2[r];
+	}
+	/* d2.q'' = d2.(lower rows of A x + B0 w + B1 w') */
+	for (i = 0; i < n; i++) {
+		double c = o->d2[i];
+		if (c == 0)
+			continue;
+		for (j = 0; j < ns; j++)
+			out->cx[j] += c * s->A[(n + i) * ns + j];
+		for (r = 0; r < nin; r++) {
+			out->dw[r] += c * s->B0[(n + i) * nin + r];
+			out->dv[r] += c * s->B1[(n + i) * nin + r];
+		}
+	}
+}
+
+/* the state at rest for inputs w[.][0] */
+static void initial_state(const pv_simsys *s, const double *const *w,
+			  double *x)
+{
+	int i, r;
+	for (i = 0; i < s->ns; i++)
+		x[i] = 0;
+	for (r = 0; r < s->nin; r++)
+		for (i = 0; i < s->n; i++)
+			x[i] += s->x0w[r][i] * w[r][0];
+}
+
+/* outputs at sample k from the state x */
+static void outputs(const pv_simsys *s, const double *x,
+		    const double *const *w, size_t N, size_t k, double dt,
+		    const pv_simout *out, int nout, double *const *y)
+{
+	int j, r, i;
+	for (j = 0; j < nout; j++) {
+		const pv_simout *o = &out[j];
+		double v = 0;
+		for (i = 0; i < s->ns; i++)
+			v += o->cx[i] * x[i];
+		for (r = 0; r < s->nin; r++) {
+			double wd, wdd = 0;
+			if (N < 2)
+				wd = 0;
+			else if (k == 0)
+				wd = (w[r][1] - w[r][0]) / dt;
+			else if (k + 1 == N)
+				wd = (w[r][k] - w[r][k - 1]) / dt;
+			else {
+				wd = (w[r][k + 1] - w[r][k - 1]) / (2 * dt);
+				wdd = (w[r][k + 1] - 2 * w[r][k] + w[r][k - 1]) /
+				      (dt * dt);
+			}
+			v += o->dw[r] * w[r][k] + o->dv[r] * wd + o->da[r] * wdd;
+		}
+		y[j][k] = v;
+	}
+}
+
+pv_status pv_sim_run(const pv_simdisc *d, const pv_simsys *s,
+		     const double *const *w, size_t N, const pv_simout *out,
+		     int nout, double *const *y, pv_err *e)
+{
+	double z[MAXA], xn[PV_SIM_MAXS];
+	int ns = d->ns, nin = d->nin, nc = d->nc, i, r;
+	size_t k;
+	(void)e;
+	if (N == 0)
+		return PV_OK;
+	initial_state(s, w, z);
+	for (k = 0;; k++) {
+		outputs(s, z, w, N, k, d->dt, out, nout, y);
+		if (k + 1 == N)
+			break;
+		for (r = 0; r < nin; r++) {
+			z[ns + r] = w[r][k];
+			z[ns + nin + r] = w[r][k + 1];
+		}
+		for (i = 0; i < ns; i++) { /* one dense mat-vec */
+			const double *f = d->F + i * nc;
+			double a = 0;
+			int j;
+			for (j = 0; j < nc; j++)
+				a += f[j] * z[j];
+			xn[i] = a;
+		}
+		memcpy(z, xn, sizeof(double) * (size_t)ns);
+	}
+	return PV_OK;
+}
+
+typedef struct rkpar {
+	const pv_simsys *s;
+	double tk;                    /* start of the interval */
+	double wk[PV_MODEL_MAXIN];    /* inputs at tk */
+	double sk[PV_MODEL_MAXIN];    /* their slopes on the interval */
+} rkpar;
+
+static int rk_f(double t, const double x[], double dx[], void *params)
+{
+	const rkpar *p = params;
+	const pv_simsys *s = p->s;
+	int i, j, r;
+	for (i = 0; i < s->ns; i++) {
+		double a = 0;
+		for (j = 0; j < s->ns; j++)
+			a += s->A[i * s->ns + j] * x[j];
+		for (r = 0; r < s->nin; r++)
+			a += s->B0[i * s->nin + r] *
+				     (p->wk[r] + p->sk[r] * (t - p->tk)) +
+			     s->B1[i * s->nin + r] * p->sk[r];
+		dx[i] = a;
+	}
+	return GSL_SUCCESS;
+}
+
+pv_status pv_sim_rk(const pv_simsys *s, double dt, double tol,
+		    const double *const *w, size_t N, const pv_simout *out,
+		    int nout, double *const *y, pv_err *e)
+{
+	rkpar p;
+	gsl_odeiv2_system sys = {rk_f, NULL, (size_t)s->ns, &p};
+	gsl_odeiv2_driver *drv;
+	double x[PV_SIM_MAXS];
+	size_t k;
+	int r;
+	if (N == 0)
+		return PV_OK;
+	drv = gsl_odeiv2_driver_alloc_standard_new(&sys, gsl_odeiv2_step_rk8pd,
+						   dt, tol, tol, 1, 0);
+	if (!drv)
+		return pv_err_set(e, PV_ENOMEM, "simulate: out of memory");
+	p.s = s;
+	initial_state(s, w, x);
+	for (k = 0;; k++) {
+		double t;
+		int st;
+		outputs(s, x, w, N, k, dt, out, nout, y);
+		if (k + 1 == N)
+			break;
+		p.tk = t = (double)k * dt;
+		for (r = 0; r < s->nin; r++) {
+			p.wk[r] = w[r][k];
+			p.sk[r] = (w[r][k + 1] - w[r][k]) / dt;
+		}
+		gsl_odeiv2_driver_reset(drv);
+		st = gsl_odeiv2_driver_apply(drv, &t, (double)(k + 1) * dt, x);
+		if (st != GSL_SUCCESS) {
+			gsl_odeiv2_driver_free(drv);
+			return pv_err_set(e, PV_ENUM, "simulate: rk8pd failed at "
+					  "t = %g s (%s)", t, gsl_strerror(st));
+		}
+	}
+	gsl_odeiv2_driver_free(drv);
+	return PV_OK;
+}

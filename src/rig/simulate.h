@@ -1,0 +1,88 @@
+/* simulate.h - the response in time of a linear vehicle model (model.h)
+ * to sampled road inputs: the check in time of the frequency-domain
+ * predictions of chapters 2-4, and the virtual rig of chapter 5.
+ *
+ * State space: with x = [q; q'] (2n states) the model
+ * M q'' + C q' + K q = sum_r (bk_r w_r + bc_r w_r') is
+ *     x' = A x + B0 w + B1 w',   A = [0 I; -M^-1 K  -M^-1 C],
+ *     B0 = [0; M^-1 bk],  B1 = [0; M^-1 bc]
+ * (M^-1 applied by LU, column by column).  The inputs are taken linear
+ * between samples (first-order hold): on [t_k, t_k + dt] w = w_k + s_k
+ * (t - t_k), s_k = (w_{k+1} - w_k)/dt, so w' = s_k.
+ *
+ * Exact discretisation: the augmented state [x; w; s] obeys
+ *     d/dt [x; w; s] = [A B0 B1; 0 0 I; 0 0 0] [x; w; s],
+ * so one matrix exponential of dt times that matrix (expm.h) gives
+ *     x_{k+1} = Phi x_k + G0 w_k + G1 s_k
+ * with Phi, G0, G1 its top blocks: no other approximation than the hold.
+ * method rk integrates the same x' = A x + B0 w(t) + B1 w'(t) with GSL's
+ * odeiv2 rk8pd (embedded Runge-Kutta Prince-Dormand 8(9)) from knot to
+ * knot, restarting at each knot where w' jumps: an independent path.
+ *
+ * Outputs (model.h pv_outrow): y = d0.q + d1.q' + d2.q'' + f0.w + f1.w'
+ * + f2.w'' with q'' from the equation of motion; at a sample, where the
+ * held input's slope jumps, w' is the mean of the two slopes (the central
+ * difference) and w'' the second difference (0 at the ends).
+ *
+ * The state starts at rest at the static equilibrium of the first inputs
+ * (K q = bk w_0), so a record that starts away from zero has no step.
+ *
+ * Units SI; t in s.  Memory: pv_simsys and pv_simdisc are plain fixed-size
+ * values; the run loops allocate nothing (rk allocates its GSL driver once
+ * per call).
+ */
+#ifndef PV_SIMULATE_H
+#define PV_SIMULATE_H
+
+#include <stddef.h>
+
+#include "base/status.h"
+#include "vehicle/model.h"
+
+#define PV_SIM_MAXS (2 * PV_MODEL_MAXN)
+
+typedef struct pv_simsys {
+	int n, ns, nin;                              /* coords, 2n, inputs */
+	double A[PV_SIM_MAXS * PV_SIM_MAXS];         /* ns x ns, row-major */
+	double B0[PV_SIM_MAXS * PV_MODEL_MAXIN];     /* ns x nin */
+	double B1[PV_SIM_MAXS * PV_MODEL_MAXIN];     /* ns x nin */
+	double x0w[PV_MODEL_MAXIN][PV_SIM_MAXS];     /* static state per unit
+						      * input r (K q = bk_r) */
+} pv_simsys;
+
+/* The discrete system of one step dt: x_{k+1} = F [x_k; w_k; w_{k+1}],
+ * F = [Phi, G0 - G1/dt, G1/dt] stored row by row (ns x (ns + 2 nin)) so
+ * that a step is one dense mat-vec. */
+typedef struct pv_simdisc {
+	int ns, nin, nc;                             /* nc = ns + 2 nin */
+	double dt;
+	double F[PV_SIM_MAXS * (PV_SIM_MAXS + 2 * PV_MODEL_MAXIN)];
+} pv_simdisc;
+
+/* An output row in state form: y = cx.x + dw.w + dv.w' + da.w''. */
+typedef struct pv_simout {
+	double cx[PV_SIM_MAXS];
+	double dw[PV_MODEL_MAXIN], dv[PV_MODEL_MAXIN], da[PV_MODEL_MAXIN];
+} pv_simout;
+
+/* A, B0, B1 and the static states of model m.  PV_ENUM when M is
+ * singular. */
+pv_status pv_sim_system(const pv_model *m, pv_simsys *s, pv_err *e);
+/* The exact one-step map for interval dt (> 0). */
+pv_status pv_sim_discretise(const pv_simsys *s, double dt, pv_simdisc *d,
+			    pv_err *e);
+/* Output row o in state form (q'' replaced by the equation of motion). */
+void pv_sim_output(const pv_model *m, const pv_simsys *s,
+		   const pv_outrow *o, pv_simout *out);
+
+/* Run N samples: w[r][k] the inputs (r < nin), y[j][k] the outputs
+ * (j < nout).  The exact method steps d; the rk method integrates s with
+ * absolute and relative tolerance tol per step (pv_sim_rk). */
+pv_status pv_sim_run(const pv_simdisc *d, const pv_simsys *s,
+		     const double *const *w, size_t N, const pv_simout *out,
+		     int nout, double *const *y, pv_err *e);
+pv_status pv_sim_rk(const pv_simsys *s, double dt, double tol,
+		    const double *const *w, size_t N, const pv_simout *out,
+		    int nout, double *const *y, pv_err *e);
+
+#endif

@@ -1,0 +1,68 @@
+/* wheels.h - the four imposed wheel displacements of thesis eq 5.3.3 as
+ * time histories at a constant speed v (section 5.3-5.4; tech-refs 7).
+ *
+ * Space and time: a wheel at speed v sees the road at x = v t, so a
+ * record of N samples at dt is one of N samples at dx = v dt, and the
+ * time spectrum of a track is S(f) = J(f/v)/v (5.4.8).  Everything here
+ * works on the x grid x_j = j dx; the caller converts.
+ *
+ * Tracks (5.3.1-5.3.3): the mean track u with spectrum (1 + g)/2 J_D and
+ * v = b psi with (1 - g)/2 J_D (5.3.2), independent; then
+ *     z1 = u + v (front right),  z3 = u - v (front left),
+ *     z2(x) = z1(x - a), z4(x) = z3(x - a)  (rear = front a later),
+ * the convention of eq 2.3.1 (tech-refs 7e; 5.3.3 writes x + a with x at
+ * the rear axle).  So S_11 = S_33 = J_D (5.4.7), S_13 = g J_D and
+ * S_12 = e^{-i 2 pi n a} J_D.
+ *
+ * Method fft (tech-refs 7c, as synth.h): lines n_k = k/(N dx) with
+ * values G_k; u and v get their coefficients X_k = sqrt(G_k N/(2 dx))
+ * e^{i phi_k} (or complex Gaussian with random_amp), and the rear wheels'
+ * coefficients are the front ones times e^{-2 pi i k a/(N dx)}: the exact
+ * delay by a/v of the periodic record, whatever fraction of a sample it
+ * is.  Four c2r transforms make z1..z4.
+ * Method cosines (5.4.3-5.4.4, Shinozuka): u = sigma_u sqrt(2/T) sum_r
+ * cos(2 pi n_r x + V_r) with n_r drawn from J_u/sigma_u^2 (pv_shino), v
+ * likewise; the rear wheels evaluate the same series at x - a, exactly.
+ *
+ * Ownership: the caller owns every array; each function allocates its
+ * own workspace once per call (none inside its loops).
+ */
+#ifndef PV_WHEELS_H
+#define PV_WHEELS_H
+
+#include <stddef.h>
+
+#include "base/rng.h"
+#include "base/status.h"
+#include "road/synth.h"
+
+/* Split line values G[0..half] with coherency g[0..half] into the mean
+ * track's Gm = (1 + g)/2 G and the slope's Gs = (1 - g)/2 G (eq 5.3.2;
+ * Gs is b^2 S_psi). */
+void pv_wheels_split(const double *G, const double *g, size_t half,
+		     double *Gm, double *Gs);
+
+/* Method fft: z[0..3] (each N values; wheels 1..4) from the lines Gm, Gs
+ * (N/2 + 1 values, m^3 per c/m, on n_k = k/(N dx)) with wheelbase a (m).
+ * The generator draws the mean track's lines k = 1, 2, ... then the
+ * slope's.  PV_ENOMEM, PV_ENUM (no FFT plan). */
+pv_status pv_wheels_fft(size_t N, double dx, double a, const double *Gm,
+			const double *Gs, int random_amp, pv_rng *r,
+			double *const z[4], pv_err *e);
+
+/* Method cosines: z[0..3] from `terms` random frequencies of the mean
+ * track (wm) and of the slope (ws; either may be NULL for a zero part).
+ * The generator draws each term's frequency then its phase, the mean
+ * track's terms first. */
+pv_status pv_wheels_cosines(const pv_shino *wm, const pv_shino *ws,
+			    size_t terms, size_t N, double dx, double a,
+			    pv_rng *r, double *const z[4], pv_err *e);
+
+/* A measured track z[0..n-1] at x0 + i dxp, read at s + j dx for j <
+ * N by linear interpolation (one function of x, so two readings a apart
+ * are exactly the same function delayed).  The positions must lie in
+ * [x0, x0 + (n-1) dxp]. */
+void pv_wheels_resample(const double *z, size_t n, double x0, double dxp,
+			double s, double dx, size_t N, double *out);
+
+#endif

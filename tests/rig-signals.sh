@@ -1,0 +1,3 @@
+#!/bin/sh
+. "$top_srcdir/tests/lib/ptest.sh"
+done_testing

@@ -1,0 +1,2 @@
+#include "../lib/ptest.h"
+int main(void) { return pt_done(); }
