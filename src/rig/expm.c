@@ -42,8 +42,9 @@ static double norm_inf(int n, const double *A)
 		double s = 0;
 		for (j = 0; j < n; j++)
 			s += fabs(A[(size_t)i * n + j]);
-		if (!(s <= best)) /* NaN propagates */
-			best = s;
+		if (!isfinite(s))
+			return s; /* NaN or infinity: refused by the caller */
+		best = fmax(best, s);
 	}
 	return best;
 }

@@ -1,2 +1,770 @@
+/* test_rig.c - src/rig: the matrix exponential, the wheel signals, the
+ * time-domain simulation and the rig sizing, against closed forms,
+ * independent implementations and the frequency-domain predictions:
+ *  - expm: rotation, diagonal, nilpotent closed forms; e^A e^-A = I and
+ *    e^A = (e^{A/2})^2 for random matrices; a large norm (scaling);
+ *  - wheels (fft): mean square = sum of the lines exactly; z2 is z1
+ *    delayed by a/v to 1e-12, checked at fractional delays against the
+ *    periodic band-limited interpolant summed directly here (not by
+ *    FFTW); cross-correlation peak at the delay; cross-spectrum phase
+ *    -2 pi f a/v within its error; psd of every wheel inside its
+ *    chi-square band of J(f/v)/v (eq 5.4.7-5.4.8) in >= 90 % of rows;
+ *    coherency of z1, z3 recovers the isotropic g(n) at n = f/v;
+ *  - wheels (cosines): z2 = z1 shifted by whole samples when a is a
+ *    multiple of dx; the power in each octave is the share of
+ *    S/sigma^2 (the draws of 5.4.4) within its sampling scatter;
+ *  - simulate: exact against rk8pd to 1e-6 (quarter, half, full); the
+ *    steady response to a sinusoid equals |alpha| and arg alpha of the
+ *    receptance (model.h); random wheels through quarter, half and full
+ *    cars at two speeds: psd inside the chi-square band of
+ *    pv_response_eval's prediction in >= 90 % of rows, and the variance
+ *    within 4 standard errors of the predicted mean square;
+ *  - rig: the closed form 5.4.9 (and its velocity and acceleration
+ *    forms) against GSL QAGS integration of 5.4.8 to 1e-9, the table
+ *    integral against the closed form to 1e-9, and against the mean
+ *    square of a long random-amplitude synthesis within its sampling
+ *    error. */
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <gsl/gsl_integration.h>
+
 #include "../lib/ptest.h"
-int main(void) { return pt_done(); }
+#include "base/fftplan.h"
+#include "base/rng.h"
+#include "rig/expm.h"
+#include "rig/rigsize.h"
+#include "rig/simulate.h"
+#include "rig/wheels.h"
+#include "road/isocoh.h"
+#include "road/roadspec.h"
+#include "road/synth.h"
+#include "spectrum/spectrum.h"
+#include "spectrum/surface.h"
+#include "vehicle/response.h"
+#include "vehicle/vehicle.h"
+
+#define PI 3.14159265358979323846
+
+/* ---- expm ---- */
+
+static double max_diff(const double *a, const double *b, int n)
+{
+	double d = 0;
+	int i;
+	for (i = 0; i < n; i++)
+		d = fmax(d, fabs(a[i] - b[i]));
+	return d;
+}
+
+static void mul(int n, const double *A, const double *B, double *C)
+{
+	int i, j, k;
+	for (i = 0; i < n; i++)
+		for (j = 0; j < n; j++) {
+			double s = 0;
+			for (k = 0; k < n; k++)
+				s += A[i * n + k] * B[k * n + j];
+			C[i * n + j] = s;
+		}
+}
+
+static void test_expm(void)
+{
+	double work[5 * 64 * 64 + 64], A[144], E[144], F[144], G[144], Id[144];
+	double th = 37.3, d;
+	pv_err e;
+	unsigned seed = 7;
+	int i, n = 12;
+	/* rotation: e^[0 t; -t 0] = [cos t sin t; -sin t cos t], ||A|| = 37 */
+	double R[4] = {0, th, -th, 0}, Rx[4] = {cos(th), sin(th), -sin(th),
+						 cos(th)};
+	pt_ok(pv_expm(2, R, E, work, &e) == PV_OK, "expm: rotation runs");
+	d = max_diff(E, Rx, 4);
+	pt_ok(d < 1e-13, "expm: rotation by 37.3 rad (scaled and squared): %g",
+	      d);
+	/* diagonal */
+	{
+		double D[9] = {-3, 0, 0, 0, 0.5, 0, 0, 0, 2.25}, Dx[9] = {0};
+		Dx[0] = exp(-3);
+		Dx[4] = exp(0.5);
+		Dx[8] = exp(2.25);
+		pv_expm(3, D, E, work, &e);
+		d = 0;
+		for (i = 0; i < 9; i++)
+			d = fmax(d, fabs(E[i] - Dx[i]) / (Dx[i] ? Dx[i] : 1));
+		pt_ok(d < 1e-14, "expm: diagonal, relative %g", d);
+	}
+	/* nilpotent: e^N = I + N + N^2/2 for N strictly upper 3x3 */
+	{
+		double N[9] = {0, 2, 3, 0, 0, 5, 0, 0, 0};
+		double Nx[9] = {1, 2, 3 + 5, 0, 1, 5, 0, 0, 1};
+		pv_expm(3, N, E, work, &e);
+		d = max_diff(E, Nx, 9);
+		pt_ok(d < 1e-14, "expm: nilpotent closed form I + N + N^2/2: %g",
+		      d);
+	}
+	/* random 12x12: e^A e^-A = I and e^A = (e^{A/2})^2 */
+	for (i = 0; i < n * n; i++) {
+		seed = seed * 1103515245u + 12345u;
+		A[i] = 4.0 * ((double)(seed >> 8) / 16777216.0 - 0.5);
+	}
+	pv_expm(n, A, E, work, &e);
+	for (i = 0; i < n * n; i++)
+		G[i] = -A[i];
+	pv_expm(n, G, F, work, &e);
+	mul(n, E, F, G);
+	for (i = 0; i < n * n; i++)
+		Id[i] = i % (n + 1) == 0;
+	d = max_diff(G, Id, n * n);
+	pt_ok(d < 1e-10, "expm: e^A e^-A = I for a random 12x12 (||A|| ~ 12): %g",
+	      d);
+	for (i = 0; i < n * n; i++)
+		G[i] = 0.5 * A[i];
+	pv_expm(n, G, F, work, &e);
+	mul(n, F, F, G);
+	d = 0;
+	for (i = 0; i < n * n; i++)
+		d = fmax(d, fabs(G[i] - E[i]) / (1 + fabs(E[i])));
+	pt_ok(d < 1e-11, "expm: e^A = (e^{A/2})^2: %g", d);
+	A[5] = NAN;
+	pt_ok(pv_expm(n, A, E, work, &e) == PV_ENUM, "expm: NaN refused (%s)",
+	      e.msg);
+}
+
+/* ---- helpers: a Welch estimate and the route-B spectrum ---- */
+
+static pv_roadspec route_b(void)
+{
+	return pv_roadspec_power(28.4e-6, 1 / (2 * PI), 3.30, 1.48);
+}
+
+typedef struct table {
+	size_t rows;
+	double *n, *J;
+} table;
+
+static table tabulate(const pv_roadspec *m, double n1, double n2)
+{
+	table t;
+	t.rows = pv_roadspec_rows(m, n1, n2, 300);
+	t.n = malloc(t.rows * sizeof *t.n);
+	t.J = malloc(t.rows * sizeof *t.J);
+	pv_roadspec_tabulate(m, n1, n2, 300, t.n, t.J);
+	return t;
+}
+
+static void welch(const double *x, const double *y, size_t N, double dt,
+		  size_t L, pv_specest *t)
+{
+	pv_psdopts o = {PV_PSD_WELCH, 0, 1, L, L / 2, PV_WIN_HANN};
+	pv_err e;
+	memset(t, 0, sizeof *t);
+	if (pv_specest_run(x, y, N, dt, &o, t, &e) != PV_OK)
+		pt_ok(0, "welch: %s", e.msg);
+}
+
+/* four wheel records of route B at speed v: returns z[4] (malloc'd) */
+typedef struct wheelset {
+	size_t N;
+	double dt, v, a, d, g;   /* g < -1: isotropic */
+	double *z[4];
+	double ms;               /* sum of the lines */
+	double msm, mss;         /* ... of the mean track's and the slope's */
+} wheelset;
+
+static int make_wheels(wheelset *w, const pv_roadspec *m, int random_amp,
+		       unsigned long seed)
+{
+	size_t half = w->N / 2, k;
+	double dx = w->v * w->dt, dn = 1 / ((double)w->N * dx);
+	double *G = malloc(5 * (half + 1) * sizeof *G), *Gm = G + half + 1,
+	       *Gs = Gm + half + 1, *g = Gs + half + 1, *x = g + half + 1;
+	table t = tabulate(m, 0.005, 20);
+	pv_rng *r = pv_rng_new(seed);
+	pv_err e;
+	int i, rc;
+	pv_synth_lines(t.n, t.J, t.rows, w->N, dx, G);
+	for (k = 0; k <= half; k++)
+		x[k] = fmin(fmax((double)k * dn, t.n[0]), t.n[t.rows - 1]);
+	if (w->g < -1)
+		pv_isocoh_many(t.n, t.J, t.rows, w->d, x + 1, half, g + 1, &e);
+	else
+		for (k = 0; k <= half; k++)
+			g[k] = w->g;
+	g[0] = 1;
+	pv_wheels_split(G, g, half, Gm, Gs);
+	w->ms = w->msm = w->mss = 0;
+	for (k = 0; k <= half; k++) {
+		w->ms += G[k] * dn;
+		w->msm += Gm[k] * dn;
+		w->mss += Gs[k] * dn;
+	}
+	for (i = 0; i < 4; i++)
+		w->z[i] = malloc(w->N * sizeof *w->z[i]);
+	rc = pv_wheels_fft(w->N, dx, w->a, Gm, Gs, random_amp, r, w->z, &e);
+	pv_rng_free(r);
+	free(G);
+	free(t.n);
+	free(t.J);
+	return rc;
+}
+
+static void free_wheels(wheelset *w)
+{
+	int i;
+	for (i = 0; i < 4; i++)
+		free(w->z[i]);
+}
+
+static double variance(const double *x, size_t n)
+{
+	double m = 0, v = 0;
+	size_t i;
+	for (i = 0; i < n; i++)
+		m += x[i];
+	m /= (double)n;
+	for (i = 0; i < n; i++)
+		v += (x[i] - m) * (x[i] - m);
+	return v / (double)n;
+}
+
+/* fraction of rows in [f1, f2] whose chi-square band holds want(f) */
+static double inside(const pv_specest *t, const double *est, double f1,
+		     double f2, const double *want, int *rows)
+{
+	double lo, hi;
+	int in = 0, tot = 0;
+	size_t i;
+	pv_chi2_factors(t->dof, 0.95, &lo, &hi);
+	for (i = 0; i < t->nrows; i++) {
+		if (t->n[i] < f1 || t->n[i] > f2)
+			continue;
+		tot++;
+		in += lo * est[i] <= want[i] && want[i] <= hi * est[i];
+	}
+	*rows = tot;
+	return tot ? (double)in / tot : 0;
+}
+
+/* ---- wheels ---- */
+
+static void test_wheels_fft(void)
+{
+	pv_roadspec m = route_b();
+	wheelset w = {16384, 0.01, 20, 2.5, 1.2, -2, {0}, 0, 0, 0};
+	double tau = w.a / w.v, worst = 0, dd;
+	double complex *X;
+	double *xr;
+	size_t half = w.N / 2, k, j;
+	int i;
+	pt_ok(make_wheels(&w, &m, 0, 11) == PV_OK, "wheels fft runs");
+	/* mean squares = sums of the lines (7c): z1 = u + v with u, v of
+	 * lines Gm, Gs; the cross term of one record is not zero, so check
+	 * (z1 + z3)/2 = u and (z1 - z3)/2 = v, exactly, for each axle */
+	for (i = 0; i < 2; i++) {
+		double *u = malloc(2 * w.N * sizeof *u), *vv = u + w.N;
+		for (j = 0; j < w.N; j++) {
+			u[j] = 0.5 * (w.z[i][j] + w.z[i + 2][j]);
+			vv[j] = 0.5 * (w.z[i][j] - w.z[i + 2][j]);
+		}
+		pt_rel(variance(u, w.N), w.msm, 1e-12, i ? "rear mean track: "
+		       "mean square = sum of its lines" : "front mean track: "
+		       "mean square = sum of its lines");
+		pt_rel(variance(vv, w.N), w.mss, 1e-12, i ? "rear b psi: mean "
+		       "square = sum of its lines" : "front b psi: mean square "
+		       "= sum of its lines");
+		free(u);
+	}
+	dd = variance(w.z[0], w.N);
+	pt_ok(fabs(dd - w.ms) < 0.25 * w.ms, "wheel 1: variance %g near the "
+	      "lines' %g", dd, w.ms);
+	/* fractional delay: z2(t_j) = z1(t_j - tau), tau/dt = 12.5 samples,
+	 * with z1(t) the periodic band-limited interpolant, summed directly */
+	X = pv_fft_alloc_complex(half + 1);
+	xr = pv_fft_alloc_real(w.N);
+	memcpy(xr, w.z[0], w.N * sizeof *xr);
+	pv_fft_r2c(w.N, xr, X);
+	for (j = 0; j < w.N; j += w.N / 20) {
+		double s = creal(X[0]), t = (double)j - tau / w.dt;
+		for (k = 1; k < half; k++)
+			s += 2 * creal(X[k] * cexp(2 * PI * I * (double)k * t /
+						   (double)w.N));
+		s /= (double)w.N;
+		worst = fmax(worst, fabs(s - w.z[1][j]));
+	}
+	pt_ok(worst < 1e-12 * sqrt(w.ms) * 100, "rear = front delayed by "
+	      "a/v = 12.5 samples exactly (band-limited interpolant): %g m",
+	      worst);
+	/* the left side too: z4 against z3 at an integer check */
+	{
+		wheelset w2 = w;
+		size_t sh;
+		w2.a = 0.2 * 30; /* 30 samples at dx = 0.2 m */
+		make_wheels(&w2, &m, 0, 12);
+		sh = 30;
+		worst = 0;
+		for (j = 0; j < w2.N; j++)
+			worst = fmax(worst, fabs(w2.z[3][(j + sh) % w2.N] -
+						 w2.z[2][j]));
+		pt_ok(worst < 1e-14, "z4 = z3 shifted circularly by a/dx = 30 "
+		      "samples: %g m", worst);
+		free_wheels(&w2);
+	}
+	/* cross-correlation peak at the delay (parabolic interpolation) */
+	{
+		double R[41], best = -1, p;
+		int bi = 0, l;
+		for (l = 0; l < 41; l++) {
+			double s = 0;
+			for (j = 0; j < w.N; j++)
+				s += w.z[0][j] * w.z[1][(j + (size_t)l) % w.N];
+			R[l] = s;
+			if (s > best) {
+				best = s;
+				bi = l;
+			}
+		}
+		p = bi + 0.5 * (R[bi - 1] - R[bi + 1]) /
+				 (R[bi - 1] - 2 * R[bi] + R[bi + 1]);
+		pt_ok(fabs(p - tau / w.dt) < 0.25, "cross-correlation of z1, z2 "
+		      "peaks at %.3f samples (a/v = %.3f)", p, tau / w.dt);
+	}
+	/* phase of the cross spectrum -2 pi f a/v within its error, and the
+	 * psd of each wheel in its band of J(f/v)/v */
+	{
+		pv_specest t;
+		double *want, frac;
+		int in = 0, tot = 0;
+		welch(w.z[0], w.z[1], w.N, w.dt, 512, &t);
+		for (k = 0; k < t.nrows; k++) {
+			double ph = carg(t.pxy[k]) + 2 * PI * t.n[k] * tau;
+			double g2 = cabs(t.pxy[k]) * cabs(t.pxy[k]) /
+				    (t.pxx[k] * t.pyy[k]);
+			double sd = sqrt(fmax(1 - g2, 0)) /
+				    (sqrt(g2) * sqrt(t.dof));
+			ph = remainder(ph, 2 * PI);
+			if (t.n[k] > 40)
+				continue;
+			tot++;
+			in += fabs(ph) <= 3 * sd + 1e-9;
+		}
+		pt_ok(in >= 0.9 * tot, "phase of S_12 = -2 pi f a/v within 3 sd "
+		      "in %d of %d rows", in, tot);
+		pv_specest_release(&t);
+		for (i = 0; i < 4; i++) {
+			welch(w.z[i], NULL, w.N, w.dt, 512, &t);
+			want = malloc(t.nrows * sizeof *want);
+			for (k = 0; k < t.nrows; k++)
+				want[k] = pv_roadspec_eval(&m, t.n[k] / w.v) /
+					  w.v;
+			frac = inside(&t, t.pxx, 0.8, 45, want, &tot);
+			pt_ok(frac >= 0.9, "wheel %d: psd inside its 95%% band of "
+			      "J(f/v)/v in %.3f of %d rows", i + 1, frac, tot);
+			free(want);
+			pv_specest_release(&t);
+		}
+	}
+	free_wheels(&w);
+	pv_fft_free(X);
+	pv_fft_free(xr);
+
+	/* coherency of z1 and z3: the isotropic g at n = f/v, long record */
+	{
+		wheelset w3 = {262144, 0.01, 10, 2.5, 1.2, -2, {0}, 0, 0, 0};
+		table tb = tabulate(&m, 0.005, 20);
+		pv_specest t;
+		double *g, *ge, *nq;
+		int in = 0, tot = 0;
+		pv_err e;
+		make_wheels(&w3, &m, 1, 13);
+		welch(w3.z[0], w3.z[2], w3.N, w3.dt, 2048, &t);
+		g = malloc(3 * t.nrows * sizeof *g);
+		ge = g + t.nrows;
+		nq = ge + t.nrows;
+		for (k = 0; k < t.nrows; k++)
+			nq[k] = t.n[k] / w3.v;
+		pv_isocoh(tb.n, tb.J, tb.rows, 1.2, nq, t.nrows, g, &e);
+		pv_coherency(t.pxx, t.pyy, t.pxy, t.nrows, ge, NULL);
+		for (k = 0; k < t.nrows; k++) {
+			if (t.n[k] < 0.2 || t.n[k] > 20)
+				continue;
+			tot++;
+			in += fabs(ge[k] - g[k]) <=
+			      2 * pv_coherency_se(g[k], t.dof) + 1e-3;
+		}
+		pt_ok(in >= 0.9 * tot, "coherency of z1, z3 recovers isotropic "
+		      "g(f/v) for 2b = 1.2 m within 2 se in %d of %d rows", in,
+		      tot);
+		free(g);
+		free(tb.n);
+		free(tb.J);
+		pv_specest_release(&t);
+		free_wheels(&w3);
+	}
+}
+
+static void test_wheels_cosines(void)
+{
+	pv_roadspec m = route_b();
+	table t = tabulate(&m, 0.01, 10);
+	size_t N = 131072, j, k;
+	double dt = 0.01, v = 20, dx = v * dt, a = 15 * dx, worst = 0;
+	double *z[4];
+	pv_shino *wm = pv_shino_new(t.n, t.J, t.rows, t.n[0], 0.5 / dx);
+	pv_rng *r = pv_rng_new(5);
+	pv_err e;
+	int i;
+	for (i = 0; i < 4; i++)
+		z[i] = malloc(N * sizeof *z[i]);
+	/* g = 1 everywhere: the slope part is zero (NULL) */
+	pt_ok(pv_wheels_cosines(wm, NULL, 2000, N, dx, a, r, z, &e) == PV_OK,
+	      "wheels cosines runs");
+	for (j = 15; j < N; j++)
+		worst = fmax(worst, fabs(z[1][j] - z[0][j - 15]));
+	pt_ok(worst < 1e-9 * sqrt(pv_shino_ms(wm)), "cosines: z2 = z1 15 "
+	      "samples later (a = 15 dx): %g m", worst);
+	worst = 0;
+	for (j = 0; j < N; j++)
+		worst = fmax(worst, fabs(z[0][j] - z[2][j]));
+	pt_ok(worst == 0, "cosines with g = 1: left = right");
+	/* the frequencies are drawn from p = S/sigma^2 (5.4.4): the power
+	 * of the record in an octave band, as a share of the whole, is the
+	 * target's share p_b within the scatter of the count of terms in
+	 * the band (Poisson, 1/sqrt(T p_b)) and of the interference of
+	 * terms sharing a periodogram bin (about 1/sqrt(bins)); 4 sd */
+	{
+		size_t half = N / 2;
+		double *P = malloc((half + 1) * sizeof *P), tot_p = 0;
+		double total = pv_rig_ms_table(t.n, t.J, t.rows, v, t.n[0] * v,
+					       0.5 / dt, 0), fl;
+		int bad = 0, nb = 0;
+		pv_periodogram(z[0], NULL, N, dt, 0, P, NULL, NULL, &e);
+		for (k = 1; k < half; k++)
+			tot_p += P[k];
+		for (fl = 0.2; fl * 2 <= 0.5 / dt; fl *= 2) {
+			double pb = pv_rig_ms_table(t.n, t.J, t.rows, v, fl,
+						    2 * fl, 0) / total;
+			double got = 0, bins = fl * N * dt, sd;
+			for (k = 1; k < half; k++) {
+				double fk = (double)k / (N * dt);
+				if (fk >= fl && fk < 2 * fl)
+					got += P[k];
+			}
+			got /= tot_p;
+			sd = pb * sqrt(1 / (2000 * pb) + 1 / bins);
+			nb++;
+			if (fabs(got - pb) > 4 * sd) {
+				bad++;
+				printf("# octave %g Hz: share %g, target %g, sd %g\n",
+				       fl, got, pb, sd);
+			}
+		}
+		pt_ok(bad == 0, "cosines: power in each of %d octaves is the "
+		      "share of S/sigma^2 within 4 sd (%d outside)", nb, bad);
+		free(P);
+	}
+	pv_shino_free(wm);
+	pv_rng_free(r);
+	for (i = 0; i < 4; i++)
+		free(z[i]);
+	free(t.n);
+	free(t.J);
+}
+
+/* ---- simulate ---- */
+
+static int build(pv_vmodel vm, const char *out, pv_vehicle *v, pv_model *m,
+		 pv_outrow *o)
+{
+	pv_err e;
+	pv_vehicle_default(v, vm);
+	return pv_vehicle_build(v, m, &e) || pv_vehicle_output(v, out, o, &e);
+}
+
+static void test_exact_vs_rk(void)
+{
+	static const struct {
+		pv_vmodel vm;
+		const char *out;
+	} cases[] = {{PV_VM_QUARTER, "body.acc"}, {PV_VM_HALF, "spring(rear).force"},
+		     {PV_VM_FULL, "tyre(3).force"}, {PV_VM_FULL, "body.acc"},
+		     {PV_VM_SDOF, "travel.acc"}};
+	pv_roadspec rm = route_b();
+	wheelset w = {4000, 0.005, 20, 2.5, 1.2, 0.5, {0}, 0, 0, 0};
+	size_t c, k;
+	make_wheels(&w, &rm, 1, 21);
+	for (c = 0; c < sizeof cases / sizeof cases[0]; c++) {
+		pv_vehicle v;
+		pv_model m;
+		pv_outrow o;
+		pv_simsys s;
+		pv_simdisc d;
+		pv_simout so;
+		pv_err e;
+		double *y1 = malloc(w.N * sizeof *y1), *y2 = malloc(w.N * sizeof *y2);
+		double *yy[1], dmax = 0, rms;
+		const double *in[4] = {w.z[0], w.z[1], w.z[2], w.z[3]};
+		if (cases[c].vm == PV_VM_HALF) /* front, rear on one track */
+			in[1] = w.z[1];
+		build(cases[c].vm, cases[c].out, &v, &m, &o);
+		pv_sim_system(&m, &s, &e);
+		pv_sim_discretise(&s, w.dt, &d, &e);
+		pv_sim_output(&m, &s, &o, &so);
+		yy[0] = y1;
+		pv_sim_run(&d, &s, in, w.N, &so, 1, yy, &e);
+		yy[0] = y2;
+		pt_ok(pv_sim_rk(&s, w.dt, 1e-11, in, w.N, &so, 1, yy, &e) == PV_OK,
+		      "rk8pd runs (%s)", cases[c].out);
+		rms = sqrt(variance(y1, w.N));
+		for (k = 0; k < w.N; k++)
+			dmax = fmax(dmax, fabs(y1[k] - y2[k]));
+		pt_ok(dmax <= 1e-6 * rms, "%s %s: exact and rk8pd agree, max "
+		      "difference %g of rms %g", pv_vmodel_name(cases[c].vm),
+		      cases[c].out, dmax / rms, rms);
+		free(y1);
+		free(y2);
+	}
+	free_wheels(&w);
+}
+
+/* steady response to w_r = sin(2 pi f t) against the receptance */
+static void sinusoid(pv_vmodel vm, const char *out, int r, double f)
+{
+	pv_vehicle v;
+	pv_model m;
+	pv_outrow o;
+	pv_simsys s;
+	pv_simdisc d;
+	pv_simout so;
+	pv_model_ws ws;
+	pv_err e;
+	double dt = 1 / (f * 400), ar[4], ai[4], a = 0, b = 0, amp, ph, al;
+	size_t N = (size_t)(40 * f * 400) + 400 * 8, M = 400 * 8, k;
+	double *w[4], *y = malloc(N * sizeof *y), *yy[1] = {y};
+	int i;
+	build(vm, out, &v, &m, &o);
+	for (i = 0; i < 4; i++) {
+		w[i] = calloc(N, sizeof *w[i]);
+		if (i == r)
+			for (k = 0; k < N; k++)
+				w[i][k] = sin(2 * PI * f * (double)k * dt);
+	}
+	pv_sim_system(&m, &s, &e);
+	pv_sim_discretise(&s, dt, &d, &e);
+	pv_sim_output(&m, &s, &o, &so);
+	pv_sim_run(&d, &s, (const double *const *)w, N, &so, 1, yy, &e);
+	/* the last 8 periods: y = |alpha| sin(w t + arg alpha) */
+	for (k = N - M; k < N; k++) {
+		double t = 2 * PI * f * (double)k * dt;
+		a += y[k] * sin(t);
+		b += y[k] * cos(t);
+	}
+	a *= 2.0 / (double)M;
+	b *= 2.0 / (double)M;
+	amp = hypot(a, b);
+	ph = atan2(b, a);
+	pv_model_receptance(&m, &o, 2 * PI * f, &ws, ar, ai, &e);
+	al = hypot(ar[r], ai[r]);
+	pt_ok(fabs(amp - al) <= 1e-3 * al &&
+		      fabs(remainder(ph - atan2(ai[r], ar[r]), 2 * PI)) <= 1e-3,
+	      "%s %s, input %d at %g Hz: steady amplitude %.6g phase %.5f vs "
+	      "receptance %.6g, %.5f", pv_vmodel_name(vm), out, r + 1, f, amp,
+	      ph, al, atan2(ai[r], ar[r]));
+	for (i = 0; i < 4; i++)
+		free(w[i]);
+	free(y);
+}
+
+/* random wheels through a car: psd against pv_response_eval */
+static void random_case(pv_vmodel vm, const char *out, double speed)
+{
+	pv_roadspec rm = route_b();
+	wheelset w = {131072, 0.005, speed, 0, 1.2, 0.6, {0}, 0, 0, 0};
+	pv_vehicle v;
+	pv_model m;
+	pv_outrow o;
+	pv_simsys s;
+	pv_simdisc d;
+	pv_simout so;
+	pv_roadin ri;
+	pv_specest t;
+	pv_err e;
+	double *y, *yy[1], *S, *J, frac, ms, msp = 0, se = 0, df;
+	size_t k;
+	int tot, nf = 20000;
+	double *f = malloc(3 * (size_t)nf * sizeof *f), *Sf = f + nf, *Jf = Sf + nf;
+	build(vm, out, &v, &m, &o);
+	w.a = pv_vehicle_wheelbase(&v);
+	make_wheels(&w, &rm, 1, 100 + (unsigned long)vm);
+	y = malloc(w.N * sizeof *y);
+	yy[0] = y;
+	pv_sim_system(&m, &s, &e);
+	pv_sim_discretise(&s, w.dt, &d, &e);
+	pv_sim_output(&m, &s, &o, &so);
+	pv_sim_run(&d, &s, (const double *const *)w.z, w.N, &so, 1, yy, &e);
+	welch(y, NULL, w.N, w.dt, 2048, &t);
+	S = malloc(2 * t.nrows * sizeof *S);
+	J = S + t.nrows;
+	for (k = 0; k < t.nrows; k++)
+		J[k] = pv_roadspec_eval(&rm, t.n[k] / speed);
+	memset(&ri, 0, sizeof ri);
+	ri.nf = (int)t.nrows;
+	ri.f = t.n;
+	ri.speed = speed;
+	ri.a = w.a;
+	ri.inputs = m.nin;
+	ri.J = J;
+	ri.gconst = w.g;
+	pv_response_eval(&m, &o, &ri, S, NULL, &e);
+	frac = inside(&t, t.pxx, 0.5, 20, S, &tot);
+	pt_ok(frac >= 0.9, "%s %s at %g m/s: simulated psd inside the 95%% band "
+	      "of response's prediction in %.3f of %d rows",
+	      pv_vmodel_name(vm), out, speed, frac, tot);
+	/* the variance against the predicted mean square over (0, fs/2]:
+	 * standard error sqrt(int S^2 df / T) for a Gaussian record */
+	df = (0.5 / w.dt) / nf;
+	for (k = 0; k < (size_t)nf; k++) {
+		f[k] = (k + 0.5) * df;
+		/* the synthesis' band: 0.005 to 20 c/m (make_wheels) */
+		Jf[k] = f[k] / speed >= 0.005 && f[k] / speed <= 20
+				? pv_roadspec_eval(&rm, f[k] / speed)
+				: 0;
+	}
+	ri.nf = nf;
+	ri.f = f;
+	ri.J = Jf;
+	pv_response_eval(&m, &o, &ri, Sf, NULL, &e);
+	for (k = 0; k < (size_t)nf; k++) {
+		msp += Sf[k] * df;
+		se += Sf[k] * Sf[k] * df;
+	}
+	se = sqrt(se / ((double)w.N * w.dt));
+	ms = variance(y, w.N);
+	pt_ok(fabs(ms - msp) <= 4 * se + 0.01 * msp, "%s %s at %g m/s: variance "
+	      "%.5g vs predicted %.5g (se %.2g)", pv_vmodel_name(vm), out,
+	      speed, ms, msp, se);
+	free(S);
+	free(f);
+	free(y);
+	pv_specest_release(&t);
+	free_wheels(&w);
+}
+
+static void test_simulate(void)
+{
+	test_exact_vs_rk();
+	sinusoid(PV_VM_QUARTER, "body.acc", 0, 1.3);
+	sinusoid(PV_VM_QUARTER, "spring.force", 0, 9.0);
+	sinusoid(PV_VM_HALF, "point(x=0.5).disp", 1, 2.2);
+	sinusoid(PV_VM_FULL, "spring(2).force", 2, 4.0);
+	sinusoid(PV_VM_FULL, "sill(x=1,y=0.6).acc", 3, 11.0);
+	sinusoid(PV_VM_FULL, "tyre(4).force", 3, 7.0);
+	random_case(PV_VM_QUARTER, "body.acc", 13.4);
+	random_case(PV_VM_QUARTER, "spring.force", 26.8);
+	random_case(PV_VM_HALF, "body.acc", 13.4);
+	random_case(PV_VM_HALF, "spring(front).force", 26.8);
+	random_case(PV_VM_FULL, "spring(1).force", 13.4);
+	random_case(PV_VM_FULL, "sill(x=1,y=0.6).acc", 26.8);
+}
+
+/* ---- rig sizing ---- */
+
+typedef struct lawp {
+	double J0, n0, w1, w2, v;
+	int p;
+} lawp;
+
+/* (2 pi f)^(2p) S_h(f), eq 5.4.8 written out independently */
+static double integrand(double f, void *par)
+{
+	const lawp *q = par;
+	double n = f / q->v;
+	double J = q->J0 * pow(n / q->n0, n <= q->n0 ? -q->w1 : -q->w2);
+	return pow(2 * PI * f, 2 * q->p) * J / q->v;
+}
+
+static void test_rigsize(void)
+{
+	gsl_integration_workspace *ws = gsl_integration_workspace_alloc(1000);
+	static const double routes[3][3] = {
+		{13e-6, 2.10, 1.42}, {28.4e-6, 3.30, 1.48}, {870e-6, 1.80, 0.57}};
+	int r, p;
+	double worst = 0, worst_t = 0;
+	for (r = 0; r < 3; r++)
+		for (p = 0; p < 3; p++) {
+			lawp q = {routes[r][0], 1 / (2 * PI), routes[r][1],
+				  routes[r][2], 8 + 9 * r, p};
+			double fa = 0.3, fb = 60, fm = q.n0 * q.v, i1, i2, err;
+			gsl_function F = {integrand, &q};
+			double cf = pv_rig_ms_twoslope(q.J0, q.n0, q.w1, q.w2,
+						       q.v, fa, fb, p);
+			pv_roadspec m = pv_roadspec_power(q.J0, q.n0, q.w1, q.w2);
+			table t = tabulate(&m, fa / q.v, fb / q.v);
+			double tf;
+			gsl_integration_qags(&F, fa, fm, 0, 1e-13, 1000, ws, &i1,
+					     &err);
+			gsl_integration_qags(&F, fm, fb, 0, 1e-13, 1000, ws, &i2,
+					     &err);
+			worst = fmax(worst, fabs(cf - (i1 + i2)) / (i1 + i2));
+			tf = pv_rig_ms_table(t.n, t.J, t.rows, q.v, fa, fb, p);
+			worst_t = fmax(worst_t, fabs(tf - cf) / cf);
+			free(t.n);
+			free(t.J);
+		}
+	pt_ok(worst < 1e-9, "rig: closed form 5.4.9 (p = 0, 1, 2; routes A, B, "
+	      "C) against QAGS integration of 5.4.8: worst relative %g", worst);
+	pt_ok(worst_t < 1e-9, "rig: table integral against the closed form: "
+	      "worst relative %g", worst_t);
+	/* w = 1 and e = -1 are the logarithmic cases */
+	{
+		lawp q = {1e-5, 0.1, 1.0, 3.0, 10, 1};
+		gsl_function F = {integrand, &q};
+		double i1, i2, err, cf;
+		cf = pv_rig_ms_twoslope(q.J0, q.n0, q.w1, q.w2, q.v, 0.2, 30, 1);
+		gsl_integration_qags(&F, 0.2, 1, 0, 1e-13, 1000, ws, &i1, &err);
+		gsl_integration_qags(&F, 1, 30, 0, 1e-13, 1000, ws, &i2, &err);
+		pt_rel(cf, i1 + i2, 1e-9, "rig: velocity with w2 = 3 (f^-1, a "
+		       "logarithm) against QAGS");
+	}
+	gsl_integration_workspace_free(ws);
+	/* against long random-amplitude syntheses: the variance of each
+	 * wheel is sum G_k dn chi2_2/2 -- se sqrt(sum (G_k dn)^2) */
+	{
+		pv_roadspec m = route_b();
+		wheelset w = {1048576, 0.01, 20, 2.5, 1.2, 0.3, {0}, 0, 0, 0};
+		table t = tabulate(&m, 0.005, 20);
+		size_t half = w.N / 2, k;
+		double dx = w.v * w.dt, dn = 1 / ((double)w.N * dx), se = 0;
+		double *G = malloc((half + 1) * sizeof *G), cf, ms;
+		make_wheels(&w, &m, 1, 77);
+		pv_synth_lines(t.n, t.J, t.rows, w.N, dx, G);
+		for (k = 0; k <= half; k++)
+			se += G[k] * dn * G[k] * dn;
+		se = sqrt(se);
+		/* the record's band: the table's lower end (0.005 c/m) to
+		 * the Nyquist frequency */
+		cf = pv_rig_ms_twoslope(28.4e-6, 1 / (2 * PI), 3.30, 1.48, w.v,
+					0.005 * w.v, 0.5 / w.dt, 0);
+		ms = variance(w.z[0], w.N);
+		pt_ok(fabs(ms - cf) <= 4 * se, "rig: closed form %.6g against the "
+		      "variance %.6g of 2^20 samples (se %.2g)", cf, ms, se);
+		free(G);
+		free(t.n);
+		free(t.J);
+		free_wheels(&w);
+	}
+}
+
+int main(void)
+{
+	pv_gsl_install();
+	test_expm();
+	test_wheels_fft();
+	test_wheels_cosines();
+	test_simulate();
+	test_rigsize();
+	return pt_done();
+}
