@@ -171,33 +171,47 @@ pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e)
 
 /* ERD header (pave-formats(5)): signature, the layout line (channels,
  * samples, -1, 1, 5, increment, -1: the storage codes of text files as
- * written by profilers), keyword lines with 8-character keys, END. */
+ * written by profilers), keyword lines with 8-character keys, END.  A
+ * signal (a time history: implicit t column, then channels) is written
+ * the same way with the time step as the increment, XUNITS s, and each
+ * channel in its unit (m as mm, as for profiles): a rig drive file. */
 pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
 {
 	pv_buf b;
-	int nt = pv_profile_ntracks(p), t;
+	int sig = p->kind == PV_OBJ_SIGNAL, t;
+	int nt = sig ? p->ncols - 1 : pv_profile_ntracks(p);
 	size_t i;
 	const char *title = pv_obj_meta(p, "TITLE");
+	double scale[64];
 	pv_status rc;
 
-	if (p->kind != PV_OBJ_PROFILE)
-		return pv_err_set(e, PV_ETYPE, "only profiles can be saved as "
-				  "ERD");
+	if (p->kind != PV_OBJ_PROFILE && !sig)
+		return pv_err_set(e, PV_ETYPE, "only profiles and signals can "
+				  "be saved as ERD");
+	if (nt > 64)
+		return pv_err_set(e, PV_EARG, "ERD: %d channels, at most 64 "
+				  "are written", nt);
 	pv_buf_init(&b);
 	pv_buf_printf(&b, "ERDFILEV2.00\n%7d,%8zu,%7d,%7d,%7d,%15.7g,%7d,\n",
-		      nt, p->nrows, -1, 1, 5, pv_profile_dx(p), -1);
-	pv_buf_printf(&b, "TITLE   %s\nSHORTNAM", title ? title : "pave profile");
+		      nt, p->nrows, -1, 1, 5,
+		      sig ? p->cols[0].dx : pv_profile_dx(p), -1);
+	pv_buf_printf(&b, "TITLE   %s\nSHORTNAM",
+		      title ? title : sig ? "pave signal" : "pave profile");
 	for (t = 0; t < nt; t++)
-		pv_buf_printf(&b, "%-8s", pv_profile_track(p, t)->name);
+		pv_buf_printf(&b, "%-8s", p->cols[t + 1].name);
 	pv_buf_puts(&b, "\nUNITSNAM");
-	for (t = 0; t < nt; t++)
-		pv_buf_printf(&b, "%-8s", "mm");
-	pv_buf_puts(&b, "\nXUNITS  m\nEND\n");
+	for (t = 0; t < nt; t++) {
+		const char *u = p->cols[t + 1].unit;
+		int m = !sig || strcmp(u, "m") == 0;
+		scale[t] = m ? 1e3 : 1;
+		pv_buf_printf(&b, "%-8s", m ? "mm" : u);
+	}
+	pv_buf_printf(&b, "\nXUNITS  %s\nEND\n", sig ? "s" : "m");
 	for (i = 0; i < p->nrows; i++) {
 		for (t = 0; t < nt; t++) {
 			if (t)
 				pv_buf_putc(&b, ' ');
-			pv_buf_num(&b, pv_profile_track(p, t)->v[i] * 1e3, 10);
+			pv_buf_num(&b, p->cols[t + 1].v[i] * scale[t], 10);
 		}
 		pv_buf_putc(&b, '\n');
 	}

@@ -45,14 +45,32 @@ static const char *const pred_names[] = {"wheel", "rms", "stroke", "vel_rms",
 static const char *const pred_units[] = {"", "m", "m", "m/s", "m/s",
 					 "m/s2", "m/s2"};
 
-/* rig S speed= [band=] [lambda=]: the predicted requirements */
+/* the two-slope law's parameters when S is one (road's fields) */
+static int two_slope(const pv_obj *S, double *J0, double *n0, double *w1,
+		     double *w2)
+{
+	const pv_field *model = pv_obj_field(S, "model");
+	const pv_field *a = pv_obj_field(S, "J0"), *b = pv_obj_field(S, "n0"),
+		       *c = pv_obj_field(S, "w1"), *d = pv_obj_field(S, "w2");
+	if (!model || !model->str || strcmp(model->str, "two-slope") ||
+	    !a || !b || !c || !d)
+		return 0;
+	*J0 = a->v;
+	*n0 = b->v;
+	*w1 = c->v;
+	*w2 = d->v;
+	return 1;
+}
+
+/* rig S speed=v|v1:v2:k [band=] [lambda=]: the predicted requirements;
+ * one speed gives a row per wheel, a grid a row per speed */
 static pv_status rig_spectrum(pv_ctx *c, const pv_stmt *s, const pv_obj *S,
 			      double lambda, pv_obj **made, pv_err *e)
 {
 	const pv_col *n = pv_obj_col(S, "n"), *J = pv_obj_col(S, "J");
-	const pv_field *model = pv_obj_field(S, "model");
-	double v, fa, fb, ms[3], *col[C_NPRED];
-	int given, p, i, bad = 0;
+	double J0 = 0, n0 = 0, w1 = 0, w2 = 0, bfa, bfb, *col[C_NPRED + 1];
+	int given, i, k, bad = 0, closed, rows;
+	pv_grid g = {0, 0, 1, 0};
 	pv_obj *T;
 	(void)c;
 	if (!n || !J || !n->v || !J->v || S->nrows < 2)
@@ -64,70 +82,86 @@ static pv_status rig_spectrum(pv_ctx *c, const pv_stmt *s, const pv_obj *S,
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
 		return PV_EARG;
 	}
-	if (pv_key_positive(s, "speed", PV_Q_SPEED, 0, &v, NULL, e) ||
-	    pv_key_range(s, "band", PV_Q_FREQ, &fa, &fb, &given, e))
+	if (pv_key_grid(s, "speed", PV_Q_SPEED, &g, NULL, e) ||
+	    pv_key_range(s, "band", PV_Q_FREQ, &bfa, &bfb, &given, e))
 		return e->code;
-	if (!given) {
-		fa = n->v[0] * v;
-		fb = n->v[S->nrows - 1] * v;
-	} else if (!(fa > 0 && fb > fa)) {
+	if (!(g.a > 0))
+		return pv_rig_keyerr(s, "speed", e, "expected speeds > 0");
+	if (given && !(bfa > 0 && bfb > bfa))
 		return pv_rig_keyerr(s, "band", e, "expected f2:f1 with 0 < f2 "
 				     "< f1");
-	}
-	for (p = 0; p < 3; p++)
-		ms[p] = pv_rig_ms_table(n->v, J->v, S->nrows, v, fa, fb, p);
-	T = *made = pv_obj_new(PV_OBJ_TABLE, 4);
+	closed = two_slope(S, &J0, &n0, &w1, &w2);
+	rows = g.n > 1 ? g.n : 4;
+	T = *made = pv_obj_new(PV_OBJ_TABLE, (size_t)rows);
 	if (!T)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	for (i = 0; i < C_NPRED; i++)
-		if (!(col[i] = pv_obj_add_col(T, pred_names[i], pred_units[i])))
+		if (!(col[i] = pv_obj_add_col(T, i == 0 && g.n > 1 ? "speed"
+							   : pred_names[i],
+					      i == 0 && g.n > 1 ? "m/s"
+								: pred_units[i])))
 			return pv_err_set(e, PV_ENOMEM, "out of memory");
-	for (i = 0; i < 4; i++) { /* every wheel sees J_D (eq 5.4.7) */
-		col[C_WHEEL][i] = i + 1;
-		col[C_RMS][i] = sqrt(ms[0]);
-		col[C_STROKE][i] = 2 * lambda * sqrt(ms[0]);
-		col[C_VRMS][i] = sqrt(ms[1]);
-		col[C_VMAX][i] = lambda * sqrt(ms[1]);
-		col[C_ARMS][i] = sqrt(ms[2]);
-		col[C_AMAX][i] = lambda * sqrt(ms[2]);
-	}
-	bad |= pv_obj_set_field(T, "ms", ms[0], "m2");
-	bad |= pv_obj_set_field(T, "rms", sqrt(ms[0]), "m");
-	bad |= pv_obj_set_field(T, "stroke", 2 * lambda * sqrt(ms[0]), "m");
-	bad |= pv_obj_set_field(T, "vel_ms", ms[1], "m2/s2");
-	bad |= pv_obj_set_field(T, "vel_rms", sqrt(ms[1]), "m/s");
-	bad |= pv_obj_set_field(T, "vel_max", lambda * sqrt(ms[1]), "m/s");
-	bad |= pv_obj_set_field(T, "acc_ms", ms[2], "m2/s4");
-	bad |= pv_obj_set_field(T, "acc_rms", sqrt(ms[2]), "m/s2");
-	bad |= pv_obj_set_field(T, "acc_max", lambda * sqrt(ms[2]), "m/s2");
-	if (model && model->str && !strcmp(model->str, "two-slope")) {
-		const pv_field *J0 = pv_obj_field(S, "J0"),
-			       *n0 = pv_obj_field(S, "n0"),
-			       *w1 = pv_obj_field(S, "w1"),
-			       *w2 = pv_obj_field(S, "w2");
-		if (J0 && n0 && w1 && w2) {
+	if (closed && !(col[C_NPRED] = pv_obj_add_col(T, "ms_closed", "m2")))
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	for (k = 0; k < rows; k++) {
+		double v = g.n > 1 ? pv_grid_at(&g, k) : g.a, ms[3], mc[3];
+		double fa = given ? bfa : n->v[0] * v;
+		double fb = given ? bfb : n->v[S->nrows - 1] * v;
+		int p;
+		for (p = 0; p < 3; p++) {
+			ms[p] = pv_rig_ms_table(n->v, J->v, S->nrows, v, fa, fb,
+						p);
 			/* the closed form 5.4.9 over the band clipped to the
 			 * table's (the law is 0 outside it) */
-			double a = fmax(fa, n->v[0] * v);
-			double b = fmin(fb, n->v[S->nrows - 1] * v);
-			bad |= pv_obj_set_field(T, "ms_closed",
-				pv_rig_ms_twoslope(J0->v, n0->v, w1->v, w2->v,
-						   v, a, b, 0), "m2");
-			bad |= pv_obj_set_field(T, "vel_ms_closed",
-				pv_rig_ms_twoslope(J0->v, n0->v, w1->v, w2->v,
-						   v, a, b, 1), "m2/s2");
-			bad |= pv_obj_set_field(T, "acc_ms_closed",
-				pv_rig_ms_twoslope(J0->v, n0->v, w1->v, w2->v,
-						   v, a, b, 2), "m2/s4");
+			mc[p] = closed ? pv_rig_ms_twoslope(
+						 J0, n0, w1, w2, v,
+						 fmax(fa, n->v[0] * v),
+						 fmin(fb, n->v[S->nrows - 1] * v), p)
+				       : 0;
 		}
+		/* every wheel sees J_D (eq 5.4.7): one speed, four equal
+		 * rows */
+		col[C_WHEEL][k] = g.n > 1 ? v : k + 1;
+		col[C_RMS][k] = sqrt(ms[0]);
+		col[C_STROKE][k] = 2 * lambda * sqrt(ms[0]);
+		col[C_VRMS][k] = sqrt(ms[1]);
+		col[C_VMAX][k] = lambda * sqrt(ms[1]);
+		col[C_ARMS][k] = sqrt(ms[2]);
+		col[C_AMAX][k] = lambda * sqrt(ms[2]);
+		if (closed)
+			col[C_NPRED][k] = mc[0];
+		if (g.n > 1 || k > 0)
+			continue;
+		bad |= pv_obj_set_field(T, "ms", ms[0], "m2");
+		bad |= pv_obj_set_field(T, "rms", sqrt(ms[0]), "m");
+		bad |= pv_obj_set_field(T, "stroke", 2 * lambda * sqrt(ms[0]), "m");
+		bad |= pv_obj_set_field(T, "vel_ms", ms[1], "m2/s2");
+		bad |= pv_obj_set_field(T, "vel_rms", sqrt(ms[1]), "m/s");
+		bad |= pv_obj_set_field(T, "vel_max", lambda * sqrt(ms[1]), "m/s");
+		bad |= pv_obj_set_field(T, "acc_ms", ms[2], "m2/s4");
+		bad |= pv_obj_set_field(T, "acc_rms", sqrt(ms[2]), "m/s2");
+		bad |= pv_obj_set_field(T, "acc_max", lambda * sqrt(ms[2]), "m/s2");
+		if (closed) {
+			bad |= pv_obj_set_field(T, "ms_closed", mc[0], "m2");
+			bad |= pv_obj_set_field(T, "vel_ms_closed", mc[1], "m2/s2");
+			bad |= pv_obj_set_field(T, "acc_ms_closed", mc[2], "m2/s4");
+		}
+		bad |= pv_obj_set_field(T, "speed", v, "m/s");
+		bad |= pv_obj_set_field(T, "f2", fa, "Hz");
+		bad |= pv_obj_set_field(T, "f1", fb, "Hz");
 	}
-	bad |= pv_obj_set_field(T, "speed", v, "m/s");
-	bad |= pv_obj_set_field(T, "f2", fa, "Hz");
-	bad |= pv_obj_set_field(T, "f1", fb, "Hz");
 	bad |= pv_obj_set_field(T, "lambda", lambda, "");
-	bad |= pv_obj_describe(T, "rig requirements for %s at %g m/s, %g to "
-			       "%g Hz, lambda %g (eq 5.4.9)", s->args[0].text,
-			       v, fa, fb, lambda);
+	if (g.n > 1)
+		bad |= pv_obj_describe(T, "rig requirements for %s at %d speeds "
+				       "%g to %g m/s, lambda %g (eq 5.4.9)",
+				       s->args[0].text, g.n, g.a, g.b, lambda);
+	else
+		bad |= pv_obj_describe(T, "rig requirements for %s at %g m/s, "
+				       "%g to %g Hz, lambda %g (eq 5.4.9)",
+				       s->args[0].text, g.a,
+				       given ? bfa : n->v[0] * g.a,
+				       given ? bfb : n->v[S->nrows - 1] * g.a,
+				       lambda);
 	return bad ? pv_err_set(e, PV_ENOMEM, "out of memory") : PV_OK;
 }
 
@@ -223,8 +257,10 @@ pv_status pv_cmd_rig(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		return rig_spectrum(c, s, o, lambda, made, e);
 	if (o->kind == PV_OBJ_SIGNAL)
 		return rig_signal(s, o, lambda, made, e);
-	return pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a spectrum or "
-			  "a signal", s->args[0].text, pv_kind_name(o->kind));
+	pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a spectrum or a "
+		   "signal", s->args[0].text, pv_kind_name(o->kind));
+	pv_err_at(e, s->args[0].col, s->args[0].len);
+	return PV_ETYPE;
 }
 
 static const pv_keyspec wheels_keys[] = {
@@ -276,7 +312,7 @@ const pv_cmd pv_cmds_rig[] = {
 	 "state starts at rest at the static position of the first inputs. "
 	 "psd, stats and save read the result."},
 	{"rig", pv_cmd_rig, 1, 1, "o", rig_keys, PV_CMD_MAKES,
-	 "rig S|W [speed=] [band=f2:f1] [lambda=]",
+	 "rig S|W [speed=v|v1:v2:count] [band=f2:f1] [lambda=]",
 	 "actuator stroke, velocity and acceleration a road rig needs "
 	 "(eq 5.4.6-5.4.9)",
 	 "From a road spectrum S at speed=: S_h(f) = J(f/v)/v (5.4.8) "
@@ -285,7 +321,10 @@ const pv_cmd pv_cmds_rig[] = {
 	 "and acceleration ((2 pi f)^4 S_h), exactly on each log-log "
 	 "segment; stroke 2 lambda sigma, velocity and acceleration lambda "
 	 "sigma (lambda= default 3). A two-slope road also gives the closed "
-	 "form 5.4.9 (fields ms_closed, vel_ms_closed, acc_ms_closed). From "
+	 "form 5.4.9 (fields ms_closed, vel_ms_closed, acc_ms_closed). "
+	 "With a grid of speeds (speed=5:40:8, linear), one row per speed "
+	 "(columns speed, rms, stroke, vel_rms, vel_max, acc_rms, acc_max, "
+	 "ms_closed) for plots of 5.4.9 against speed. From "
 	 "signals W: per channel the measured rms, 2 lambda rms, the stroke "
 	 "seen (max - min), the peak factor (largest |z - mean| over rms), "
 	 "and velocity and acceleration by central differences. A table "

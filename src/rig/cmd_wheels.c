@@ -282,10 +282,13 @@ pv_status pv_cmd_wheels(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	long seed;
 	int i, bad = 0;
 	memset(&q, 0, sizeof q);
-	if (src->kind != PV_OBJ_SPECTRUM && src->kind != PV_OBJ_PROFILE)
-		return pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a "
-				  "spectrum or a profile", s->args[0].text,
-				  pv_kind_name(src->kind));
+	if (src->kind != PV_OBJ_SPECTRUM && src->kind != PV_OBJ_PROFILE) {
+		pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a spectrum or "
+			   "a profile", s->args[0].text,
+			   pv_kind_name(src->kind));
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return PV_ETYPE;
+	}
 	if (!pv_key_has(s, "speed")) {
 		pv_err_set(e, PV_EARG, "wheels needs speed=");
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));

@@ -175,7 +175,7 @@ pv_status pvc_csd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 					    NULL};
 	const pv_obj *W = pv_arg_obj(c, s, 0);
 	const pv_col *ch[2];
-	char u[80];
+	char u[80], u1[40], u2[40];
 	const char *units[5];
 	double level, *col[5];
 	pv_psdopts o;
@@ -188,9 +188,12 @@ pv_status pvc_csd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		per_hz(ch[0]->unit, u, sizeof u, 0);
 	else
 		snprintf(u, sizeof u, "%s %s/Hz", ch[0]->unit, ch[1]->unit);
+	per_hz(ch[0]->unit, u1, sizeof u1, 0);
+	per_hz(ch[1]->unit, u2, sizeof u2, 0);
 	units[0] = units[1] = u;
 	units[2] = "rad";
-	units[3] = units[4] = "";
+	units[3] = u1;
+	units[4] = u2;
 	rc = run(c, s, W, ch[0], ch[1], 1, &o, &t, &level, e);
 	if (rc == PV_OK)
 		rc = sig_object(PV_OBJ_SPECTRUM, &t, names, units, col, made, e);
