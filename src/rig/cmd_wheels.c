@@ -169,9 +169,11 @@ static pv_status from_spectrum_fft(const wreq *q, const double *n,
 	double dx = q->v * q->dt, dn = 1 / ((double)q->N * dx);
 	double *G = malloc(5 * (half + 1) * sizeof *G), *Gm, *Gs, *x, *g;
 	pv_rng *r = pv_rng_new(q->seed);
+	pv_wheels_ws *ws = pv_wheels_ws_new(q->N);
 	pv_status rc = PV_OK;
-	if (!G || !r) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+	if (!G || !r || !ws) {
+		rc = pv_err_set(e, PV_ENOMEM, "wheels: out of memory for %zu "
+				"samples", q->N);
 		goto out;
 	}
 	Gm = G + half + 1;
@@ -198,10 +200,11 @@ static pv_status from_spectrum_fft(const wreq *q, const double *n,
 	*ms = 0;
 	for (k = 0; k <= half; k++)
 		*ms += G[k] * dn;
-	rc = pv_wheels_fft(q->N, dx, q->a, Gm, Gs, q->random_amp, r, z, e);
+	rc = pv_wheels_fft(q->N, dx, q->a, Gm, Gs, q->random_amp, r, ws, z, e);
 out:
 	free(G);
 	pv_rng_free(r);
+	pv_wheels_ws_free(ws);
 	return rc;
 }
 

@@ -106,17 +106,22 @@ pv_status pv_sim_discretise(const pv_simsys *s, double dt, pv_simdisc *d,
 		return rc;
 	d->ns = ns;
 	d->nin = nin;
-	d->nc = na;
+	d->nc = ns + nin;
 	d->dt = dt;
-	/* x_{k+1} = Phi x_k + G0 w_k + G1 (w_{k+1} - w_k)/dt */
+	/* Phi = E[0:ns, 0:ns], G0 = E[0:ns, ns:ns+nin], G1 = next block;
+	 * Gb = G1/dt, and the input column of the xi step Phi Gb + G0 - Gb */
+	for (i = 0; i < ns; i++)
+		for (r = 0; r < nin; r++)
+			d->Gb[i * nin + r] = E[i * na + ns + nin + r] / dt;
 	for (i = 0; i < ns; i++) {
-		double *f = d->F + i * na;
-		memcpy(f, E + i * na, sizeof(double) * (size_t)ns);
+		int j;
+		for (j = 0; j < ns; j++)
+			d->F[j * ns + i] = E[i * na + j];
 		for (r = 0; r < nin; r++) {
-			double g0 = E[i * na + ns + r];
-			double g1 = E[i * na + ns + nin + r] / dt;
-			f[ns + r] = g0 - g1;
-			f[ns + nin + r] = g1;
+			double h = E[i * na + ns + r] - d->Gb[i * nin + r];
+			for (j = 0; j < ns; j++)
+				h += E[i * na + j] * d->Gb[j * nin + r];
+			d->F[(ns + r) * ns + i] = h;
 		}
 	}
 	return PV_OK;
@@ -192,35 +197,88 @@ static void outputs(const pv_simsys *s, const double *x,
 	}
 }
 
+/* The steps of pv_sim_run from xi_0 in z (its first ns values).  Inlined
+ * with constant sizes for the builders' models (below), so that the
+ * compiler unrolls the mat-vec; the generic call handles any size. */
+static inline __attribute__((always_inline)) void
+run_core(const pv_simdisc *d, const pv_simsys *s, const double *const *w,
+	 size_t N, const pv_simout *xo, int nout, int diff, double *const *y,
+	 double *z, const int ns, const int nin)
+{
+	const int nc = ns + nin;
+	double xn[PV_SIM_MAXS];
+	size_t k;
+	int i, j, r;
+	for (k = 0;; k++) {
+		for (r = 0; r < nin; r++)
+			z[ns + r] = w[r][k];
+		if (diff) {
+			outputs(s, z, w, N, k, d->dt, xo, nout, y);
+		} else {
+			for (j = 0; j < nout; j++) {
+				double v = 0;
+				for (i = 0; i < ns; i++)
+					v += xo[j].cx[i] * z[i];
+				for (r = 0; r < nin; r++)
+					v += xo[j].dw[r] * z[ns + r];
+				y[j][k] = v;
+			}
+		}
+		if (k + 1 == N)
+			break;
+		/* xi_{k+1} = F [xi_k; w_k], a sum of F's columns */
+		for (i = 0; i < ns; i++)
+			xn[i] = 0;
+		for (j = 0; j < nc; j++) {
+			const double *f = d->F + j * ns;
+			double c = z[j];
+			for (i = 0; i < ns; i++)
+				xn[i] += f[i] * c;
+		}
+		for (i = 0; i < ns; i++)
+			z[i] = xn[i];
+	}
+}
+
 pv_status pv_sim_run(const pv_simdisc *d, const pv_simsys *s,
 		     const double *const *w, size_t N, const pv_simout *out,
 		     int nout, double *const *y, pv_err *e)
 {
-	double z[MAXA], xn[PV_SIM_MAXS];
-	int ns = d->ns, nin = d->nin, nc = d->nc, i, r;
-	size_t k;
-	(void)e;
+	double z[PV_SIM_MAXS + PV_MODEL_MAXIN], x[PV_SIM_MAXS];
+	pv_simout xo[16];
+	int ns = d->ns, nin = d->nin, i, j, r, diff = 0;
 	if (N == 0)
 		return PV_OK;
-	initial_state(s, w, z);
-	for (k = 0;; k++) {
-		outputs(s, z, w, N, k, d->dt, out, nout, y);
-		if (k + 1 == N)
-			break;
+	if (nout > 16)
+		return pv_err_set(e, PV_EARG, "simulate: at most 16 outputs");
+	/* outputs in xi: y = cx.(xi + Gb w) + ... = cx.xi + (dw + cx Gb).w */
+	for (j = 0; j < nout; j++) {
+		xo[j] = out[j];
 		for (r = 0; r < nin; r++) {
-			z[ns + r] = w[r][k];
-			z[ns + nin + r] = w[r][k + 1];
+			for (i = 0; i < ns; i++)
+				xo[j].dw[r] += out[j].cx[i] * d->Gb[i * nin + r];
+			diff |= out[j].dv[r] != 0 || out[j].da[r] != 0;
 		}
-		for (i = 0; i < ns; i++) { /* one dense mat-vec */
-			const double *f = d->F + i * nc;
-			double a = 0;
-			int j;
-			for (j = 0; j < nc; j++)
-				a += f[j] * z[j];
-			xn[i] = a;
-		}
-		memcpy(z, xn, sizeof(double) * (size_t)ns);
 	}
+	initial_state(s, w, x);
+	for (i = 0; i < ns; i++) { /* xi_0 = x_0 - Gb w_0 */
+		z[i] = x[i];
+		for (r = 0; r < nin; r++)
+			z[i] -= d->Gb[i * nin + r] * w[r][0];
+	}
+	/* the builders' sizes: sdof, sdof2, quarter, half, full */
+	if (ns == 2 && nin == 1)
+		run_core(d, s, w, N, xo, nout, diff, y, z, 2, 1);
+	else if (ns == 2 && nin == 2)
+		run_core(d, s, w, N, xo, nout, diff, y, z, 2, 2);
+	else if (ns == 4 && nin == 1)
+		run_core(d, s, w, N, xo, nout, diff, y, z, 4, 1);
+	else if (ns == 8 && nin == 2)
+		run_core(d, s, w, N, xo, nout, diff, y, z, 8, 2);
+	else if (ns == 14 && nin == 4)
+		run_core(d, s, w, N, xo, nout, diff, y, z, 14, 4);
+	else
+		run_core(d, s, w, N, xo, nout, diff, y, z, ns, nin);
 	return PV_OK;
 }
 

@@ -27,6 +27,13 @@
  * The state starts at rest at the static equilibrium of the first inputs
  * (K q = bk w_0), so a record that starts away from zero has no step.
  *
+ * The hold is a filter: a sampled line at f comes out of it with
+ * amplitude sinc^2(f dt) (the transform of the triangle between samples;
+ * sinc x = sin(pi x)/(pi x)), plus images near multiples of 1/dt that the
+ * car does not pass; so the spectrum of a simulated output lies below the
+ * continuous prediction by sinc^4(f dt) (4 % at f dt = 0.075).  Choose dt
+ * well below the highest frequency of interest.
+ *
  * Units SI; t in s.  Memory: pv_simsys and pv_simdisc are plain fixed-size
  * values; the run loops allocate nothing (rk allocates its GSL driver once
  * per call).
@@ -50,13 +57,17 @@ typedef struct pv_simsys {
 						      * input r (K q = bk_r) */
 } pv_simsys;
 
-/* The discrete system of one step dt: x_{k+1} = F [x_k; w_k; w_{k+1}],
- * F = [Phi, G0 - G1/dt, G1/dt] stored row by row (ns x (ns + 2 nin)) so
- * that a step is one dense mat-vec. */
+/* The discrete system of one step dt: x_{k+1} = Phi x_k + Ga w_k +
+ * Gb w_{k+1} with Ga = G0 - G1/dt, Gb = G1/dt.  It is stepped in the
+ * state xi_k = x_k - Gb w_k, for which
+ *     xi_{k+1} = Phi xi_k + (Phi Gb + Ga) w_k,
+ * one dense mat-vec a step with F = [Phi, Phi Gb + Ga] (ns x (ns + nin))
+ * stored column by column, so that the step is a sum of columns. */
 typedef struct pv_simdisc {
-	int ns, nin, nc;                             /* nc = ns + 2 nin */
+	int ns, nin, nc;                             /* nc = ns + nin */
 	double dt;
-	double F[PV_SIM_MAXS * (PV_SIM_MAXS + 2 * PV_MODEL_MAXIN)];
+	double F[PV_SIM_MAXS * (PV_SIM_MAXS + PV_MODEL_MAXIN)]; /* by column */
+	double Gb[PV_SIM_MAXS * PV_MODEL_MAXIN];     /* ns x nin, row-major */
 } pv_simdisc;
 
 /* An output row in state form: y = cx.x + dw.w + dv.w' + da.w''. */

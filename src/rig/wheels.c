@@ -25,90 +25,134 @@ void pv_wheels_split(const double *G, const double *g, size_t half,
 	}
 }
 
-/* coefficients X_k of one series (tech-refs 7c) into X[0..half] */
-static void draw_lines(size_t N, double dx, const double *G, int random_amp,
-		       pv_rng *r, double complex *X)
+/* one coefficient of amplitude a (tech-refs 7c): a e^{i phi}, or complex
+ * Gaussian with E|X|^2 = a^2 */
+static double complex draw_one(double a, int random_amp, pv_rng *r)
+{
+	double u, v, q;
+	if (random_amp) {
+		u = pv_rng_gauss(r);
+		v = pv_rng_gauss(r);
+		return a * 0.70710678118654752 * (u + I * v);
+	}
+	/* e^{i phi}, phi uniform on [0, 2 pi), as a point drawn uniformly
+	 * in the unit disc and normalised (rejection: on average 1.27 pairs,
+	 * no trigonometry) */
+	do {
+		u = 2 * pv_rng_uniform(r) - 1;
+		v = 2 * pv_rng_uniform(r) - 1;
+		q = u * u + v * v;
+	} while (q > 1 || q < 1e-300);
+	q = a / sqrt(q);
+	return q * u + I * (q * v);
+}
+
+/* the lines of both sides: A = X_u + X_v (right), B = X_u - X_v (left),
+ * drawing for each line k the mean track's coefficient then the slope's */
+static void draw_lines(size_t N, double dx, const double *Gm, const double *Gs,
+		       int random_amp, pv_rng *r, double complex *A,
+		       double complex *B)
 {
 	size_t k, half = N / 2;
 	double c = (double)N / (2 * dx);
 	for (k = 0; k <= half; k++) {
-		double a = sqrt(G[k] * c);
-		if (!(G[k] > 0) || k == 0 || (N % 2 == 0 && k == half)) {
-			X[k] = 0;
-			continue;
+		double complex u = 0, v = 0;
+		if (k > 0 && !(N % 2 == 0 && k == half)) {
+			if (Gm[k] > 0)
+				u = draw_one(sqrt(Gm[k] * c), random_amp, r);
+			if (Gs[k] > 0)
+				v = draw_one(sqrt(Gs[k] * c), random_amp, r);
 		}
-		if (random_amp) {
-			double re = pv_rng_gauss(r), im = pv_rng_gauss(r);
-			X[k] = a * 0.70710678118654752 * (re + I * im);
-		} else {
-			double ph = TWO_PI * pv_rng_uniform(r);
-			X[k] = a * (cos(ph) + I * sin(ph));
-		}
+		A[k] = u + v;
+		B[k] = u - v;
 	}
 }
 
-/* z = (1/N) IDFT(X) (tech-refs 7c; pv_fft_c2r omits the 1/N), X kept */
-static int one_channel(size_t N, const double complex *X,
-		       double complex *work, double *zbuf, double *z)
+struct pv_wheels_ws {
+	size_t N;
+	double complex *A, *B;  /* the right and left sides' lines */
+	double complex *work;   /* a copy c2r may destroy */
+	double *zbuf;           /* c2r output (aligned) */
+};
+
+pv_wheels_ws *pv_wheels_ws_new(size_t N)
 {
-	size_t k, half = N / 2;
+	pv_wheels_ws *w = calloc(1, sizeof *w);
+	size_t half = N / 2;
+	if (!w)
+		return NULL;
+	w->N = N;
+	w->A = pv_fft_alloc_complex(half + 1);
+	w->B = pv_fft_alloc_complex(half + 1);
+	w->work = pv_fft_alloc_complex(half + 1);
+	w->zbuf = pv_fft_alloc_real(N);
+	if (!w->A || !w->B || !w->work || !w->zbuf) {
+		pv_wheels_ws_free(w);
+		return NULL;
+	}
+	return w;
+}
+
+void pv_wheels_ws_free(pv_wheels_ws *w)
+{
+	if (!w)
+		return;
+	pv_fft_free(w->A);
+	pv_fft_free(w->B);
+	pv_fft_free(w->work);
+	pv_fft_free(w->zbuf);
+	free(w);
+}
+
+/* z = (1/N) IDFT(X) (tech-refs 7c; pv_fft_c2r omits the 1/N) */
+static int one_channel(pv_wheels_ws *w, double complex *X, double *z)
+{
+	size_t k, N = w->N;
 	double inv = 1.0 / (double)N;
-	memcpy(work, X, (half + 1) * sizeof *work);
-	if (pv_fft_c2r(N, work, zbuf))
+	if (pv_fft_c2r(N, X, w->zbuf))
 		return -1;
 	for (k = 0; k < N; k++)
-		z[k] = zbuf[k] * inv;
+		z[k] = w->zbuf[k] * inv;
 	return 0;
+}
+
+/* work = X (the front wheel's lines, for c2r to destroy), and X times
+ * e^{-2 pi i k a/(N dx)} in place (the rear wheel's: the delay a/v), the
+ * phasor by recurrence restarted exactly every REFRESH lines */
+static void copy_delay(size_t half, double th, double complex *X,
+		       double complex *work)
+{
+	double complex p = 1, step = cexp(I * th);
+	size_t k;
+	for (k = 0; k <= half; k++) {
+		if (k % REFRESH == 0)
+			p = cexp(I * th * (double)k);
+		work[k] = X[k];
+		X[k] *= p;
+		p *= step;
+	}
 }
 
 pv_status pv_wheels_fft(size_t N, double dx, double a, const double *Gm,
 			const double *Gs, int random_amp, pv_rng *r,
-			double *const z[4], pv_err *e)
+			pv_wheels_ws *ws, double *const z[4], pv_err *e)
 {
-	size_t k, half = N / 2;
-	double complex *A = pv_fft_alloc_complex(half + 1);
-	double complex *B = pv_fft_alloc_complex(half + 1);
-	double complex *work = pv_fft_alloc_complex(half + 1);
-	double *zbuf = pv_fft_alloc_real(N);
+	size_t half = N / 2;
 	double th = -TWO_PI * a / ((double)N * dx);
-	double complex p = 1, step = cexp(I * th);
-	pv_status rc = PV_OK;
-	if (!A || !B || !work || !zbuf) {
-		rc = pv_err_set(e, PV_ENOMEM, "wheels: out of memory for %zu "
-				"samples", N);
-		goto out;
-	}
-	draw_lines(N, dx, Gm, random_amp, r, A);
-	draw_lines(N, dx, Gs, random_amp, r, B);
-	for (k = 0; k <= half; k++) { /* right = u + v, left = u - v */
-		double complex u = A[k], v = B[k];
-		A[k] = u + v;
-		B[k] = u - v;
-	}
-	if (one_channel(N, A, work, zbuf, z[0]) ||
-	    one_channel(N, B, work, zbuf, z[2]))
+	if (ws->N != N)
+		return pv_err_set(e, PV_EARG, "wheels: workspace for %zu "
+				  "samples, not %zu", ws->N, N);
+	draw_lines(N, dx, Gm, Gs, random_amp, r, ws->A, ws->B);
+	copy_delay(half, th, ws->A, ws->work);
+	if (one_channel(ws, ws->work, z[0]))
 		goto noplan;
-	/* the rear: X_k e^{-2 pi i k a/(N dx)}, the phasor by recurrence
-	 * restarted exactly every REFRESH lines */
-	for (k = 0; k <= half; k++) {
-		if (k % REFRESH == 0)
-			p = cexp(I * th * (double)k);
-		A[k] *= p;
-		B[k] *= p;
-		p *= step;
-	}
-	if (one_channel(N, A, work, zbuf, z[1]) ||
-	    one_channel(N, B, work, zbuf, z[3]))
+	copy_delay(half, th, ws->B, ws->work);
+	if (one_channel(ws, ws->work, z[2]) || one_channel(ws, ws->A, z[1]) ||
+	    one_channel(ws, ws->B, z[3]))
 		goto noplan;
-	goto out;
+	return PV_OK;
 noplan:
-	rc = pv_err_set(e, PV_ENUM, "wheels: no FFT plan for %zu points", N);
-out:
-	pv_fft_free(A);
-	pv_fft_free(B);
-	pv_fft_free(work);
-	pv_fft_free(zbuf);
-	return rc;
+	return pv_err_set(e, PV_ENUM, "wheels: no FFT plan for %zu points", N);
 }
 
 /* add amp cos(2 pi nr x_j + ph) to f[j] and amp cos(2 pi nr (x_j - a) +

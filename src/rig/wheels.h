@@ -16,7 +16,9 @@
  *
  * Method fft (tech-refs 7c, as synth.h): lines n_k = k/(N dx) with
  * values G_k; u and v get their coefficients X_k = sqrt(G_k N/(2 dx))
- * e^{i phi_k} (or complex Gaussian with random_amp), and the rear wheels'
+ * e^{i phi_k} (or complex Gaussian with random_amp; e^{i phi} uniform on
+ * the circle is drawn as a uniform point of the unit disc, normalised,
+ * which needs no sine or cosine), and the rear wheels'
  * coefficients are the front ones times e^{-2 pi i k a/(N dx)}: the exact
  * delay by a/v of the periodic record, whatever fraction of a sample it
  * is.  Four c2r transforms make z1..z4.
@@ -24,8 +26,9 @@
  * cos(2 pi n_r x + V_r) with n_r drawn from J_u/sigma_u^2 (pv_shino), v
  * likewise; the rear wheels evaluate the same series at x - a, exactly.
  *
- * Ownership: the caller owns every array; each function allocates its
- * own workspace once per call (none inside its loops).
+ * Ownership: the caller owns every array; method fft works in a
+ * workspace the caller makes (pv_wheels_ws_new), method cosines
+ * allocates its own once per call; nothing allocates inside a loop.
  */
 #ifndef PV_WHEELS_H
 #define PV_WHEELS_H
@@ -42,13 +45,21 @@
 void pv_wheels_split(const double *G, const double *g, size_t half,
 		     double *Gm, double *Gs);
 
+/* The FFT arrays of method fft for records of N samples (3 (N/2 + 1)
+ * complex and N real values, FFTW-aligned), made once and reused; NULL
+ * when out of memory.  Free with pv_wheels_ws_free. */
+typedef struct pv_wheels_ws pv_wheels_ws;
+pv_wheels_ws *pv_wheels_ws_new(size_t N);
+void pv_wheels_ws_free(pv_wheels_ws *w);
+
 /* Method fft: z[0..3] (each N values; wheels 1..4) from the lines Gm, Gs
- * (N/2 + 1 values, m^3 per c/m, on n_k = k/(N dx)) with wheelbase a (m).
- * The generator draws the mean track's lines k = 1, 2, ... then the
- * slope's.  PV_ENOMEM, PV_ENUM (no FFT plan). */
+ * (N/2 + 1 values, m^3 per c/m, on n_k = k/(N dx)) with wheelbase a (m),
+ * in workspace ws (from pv_wheels_ws_new(N)).  The generator draws, for
+ * each line k = 1, 2, ..., the mean track's coefficient then the
+ * slope's.  PV_ENUM (no FFT plan). */
 pv_status pv_wheels_fft(size_t N, double dx, double a, const double *Gm,
 			const double *Gs, int random_amp, pv_rng *r,
-			double *const z[4], pv_err *e);
+			pv_wheels_ws *ws, double *const z[4], pv_err *e);
 
 /* Method cosines: z[0..3] from `terms` random frequencies of the mean
  * track (wm) and of the slope (ws; either may be NULL for a zero part).

@@ -17,8 +17,9 @@
  *    steady response to a sinusoid equals |alpha| and arg alpha of the
  *    receptance (model.h); random wheels through quarter, half and full
  *    cars at two speeds: psd inside the chi-square band of
- *    pv_response_eval's prediction in >= 90 % of rows, and the variance
- *    within 4 standard errors of the predicted mean square;
+ *    pv_response_eval's prediction times the hold's sinc^4(f dt) in >= 90
+ *    % of rows, and the variance within 4 standard errors of the
+ *    predicted mean square;
  *  - rig: the closed form 5.4.9 (and its velocity and acceleration
  *    forms) against GSL QAGS integration of 5.4.8 to 1e-9, the table
  *    integral against the closed form to 1e-9, and against the mean
@@ -204,7 +205,12 @@ static int make_wheels(wheelset *w, const pv_roadspec *m, int random_amp,
 	}
 	for (i = 0; i < 4; i++)
 		w->z[i] = malloc(w->N * sizeof *w->z[i]);
-	rc = pv_wheels_fft(w->N, dx, w->a, Gm, Gs, random_amp, r, w->z, &e);
+	{
+		pv_wheels_ws *ws = pv_wheels_ws_new(w->N);
+		rc = pv_wheels_fft(w->N, dx, w->a, Gm, Gs, random_amp, r, ws,
+				   w->z, &e);
+		pv_wheels_ws_free(ws);
+	}
 	pv_rng_free(r);
 	free(G);
 	free(t.n);
@@ -578,7 +584,16 @@ static void sinusoid(pv_vmodel vm, const char *out, int r, double f)
 	free(y);
 }
 
-/* random wheels through a car: psd against pv_response_eval */
+/* sinc^4(x) = (sin(pi x)/(pi x))^4: the power gain of the first-order
+ * hold at x = f dt */
+static double hold4(double x)
+{
+	double s = x == 0 ? 1 : sin(PI * x) / (PI * x);
+	return s * s * s * s;
+}
+
+/* random wheels through a car: psd against pv_response_eval (times the
+ * hold's gain) */
 static void random_case(pv_vmodel vm, const char *out, double speed)
 {
 	pv_roadspec rm = route_b();
@@ -619,6 +634,11 @@ static void random_case(pv_vmodel vm, const char *out, double speed)
 	ri.J = J;
 	ri.gconst = w.g;
 	pv_response_eval(&m, &o, &ri, S, NULL, &e);
+	/* the first-order hold passes a line at f with amplitude
+	 * sinc^2(f dt) (the triangle's transform): the spectrum the exact
+	 * discretisation answers is the prediction times sinc^4 */
+	for (k = 0; k < t.nrows; k++)
+		S[k] *= hold4(t.n[k] * w.dt);
 	frac = inside(&t, t.pxx, 0.5, 20, S, &tot);
 	pt_ok(frac >= 0.9, "%s %s at %g m/s: simulated psd inside the 95%% band "
 	      "of response's prediction in %.3f of %d rows",
@@ -638,12 +658,13 @@ static void random_case(pv_vmodel vm, const char *out, double speed)
 	ri.J = Jf;
 	pv_response_eval(&m, &o, &ri, Sf, NULL, &e);
 	for (k = 0; k < (size_t)nf; k++) {
+		Sf[k] *= hold4(f[k] * w.dt);
 		msp += Sf[k] * df;
 		se += Sf[k] * Sf[k] * df;
 	}
 	se = sqrt(se / ((double)w.N * w.dt));
 	ms = variance(y, w.N);
-	pt_ok(fabs(ms - msp) <= 4 * se + 0.01 * msp, "%s %s at %g m/s: variance "
+	pt_ok(fabs(ms - msp) <= 4 * se, "%s %s at %g m/s: variance "
 	      "%.5g vs predicted %.5g (se %.2g)", pv_vmodel_name(vm), out,
 	      speed, ms, msp, se);
 	free(S);
