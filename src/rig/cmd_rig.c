@@ -271,6 +271,11 @@ static const pv_keyspec wheels_keys[] = {
 	{"terms", NULL}, {NULL, NULL}};
 static const pv_keyspec simulate_keys[] = {
 	{"output", NULL}, {"method", pv_rig_sim_methods}, {NULL, NULL}};
+static const pv_keyspec points_keys[] = {
+	{"output", NULL}, {"road", NULL}, {"speed", NULL},
+	{"coherency", NULL}, {"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
+static const pv_keyspec drive_keys[] = {
+	{"duration", NULL}, {"dt", NULL}, {"seed", NULL}, {NULL, NULL}};
 static const pv_keyspec rig_keys[] = {
 	{"speed", NULL}, {"band", NULL}, {"lambda", NULL}, {NULL, NULL}};
 
@@ -329,5 +334,30 @@ const pv_cmd pv_cmds_rig[] = {
 	 "seen (max - min), the peak factor (largest |z - mean| over rms), "
 	 "and velocity and acceleration by central differences. A table "
 	 "with one row per wheel."},
+	{"points", pv_cmd_points, 1, 1, "v", points_keys, PV_CMD_MAKES,
+	 "points V output=a,b,... road=S speed= [coherency=] [f=]",
+	 "cross-spectral matrix of several outputs of V on a random road "
+	 "(component test, end of 5.3)",
+	 "M_ij(f) = sum_rs conj(alpha_ir) S_in,rs alpha_js (eq 2.1.10, "
+	 "2.5.26), the inputs' matrix S_in from the road spectrum at f/v "
+	 "over v, the rear wheels a/v later and coherency= between the "
+	 "tracks (as for response; four wheels for the full car, front and "
+	 "rear for sdof2 and half, one input otherwise). Up to 8 outputs, "
+	 "e.g. the displacements where a component meets the car. Columns f "
+	 "(Hz; f= as for response), Sii (auto-spectra) and Cij, Qij (co- "
+	 "and quad-spectrum of the pair i < j, the csd convention); fields "
+	 "k, outI and unitI. drive turns it into time histories."},
+	{"drive", pv_cmd_drive, 1, 1, "s", drive_keys, PV_CMD_MAKES,
+	 "drive M [duration=] [dt=] [seed=]",
+	 "k time histories with the cross-spectral matrix M (Shinozuka's "
+	 "multivariate method)",
+	 "On each line f_k = k/T the Hermitian matrix M(f_k) (linear between "
+	 "M's rows, 0 outside them) is factored as L L^H through its "
+	 "eigenvectors, so a singular M (points that move together) is "
+	 "factored without loss, and channel j gets sqrt(N/(2 dt)) sum_m "
+	 "conj(L_jm) e^(i theta_m) with independent random phases. dt= "
+	 "defaults to 1/(2 f_last), duration= to 60 s. The signal's channels "
+	 "are named and in units as M's outputs; field rank is the smallest "
+	 "rank of M met."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };

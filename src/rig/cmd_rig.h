@@ -11,6 +11,16 @@ pv_status pv_cmd_wheels(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 pv_status pv_cmd_simulate(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			  pv_err *e);
 pv_status pv_cmd_rig(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			pv_err *e);                         /* cmd_drive.c */
+pv_status pv_cmd_drive(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		       pv_err *e);
+
+#define PV_RIG_MAXOUT 16
+/* Split output= at the commas outside parentheses ("sill(x=1,y=0).acc,
+ * body.acc" is two outputs) into names (at most max, 63 characters). */
+pv_status pv_rig_outputs(const pv_stmt *s, const char *list,
+			 char names[][64], int max, int *n, pv_err *e);
 
 extern const pv_keyword pv_rig_wheel_methods[];  /* fft, cosines */
 extern const pv_keyword pv_rig_amplitudes[];     /* fixed, random */

@@ -17,14 +17,12 @@ enum { SIM_EXACT, SIM_RK };
 const pv_keyword pv_rig_sim_methods[] = {
 	{"exact", SIM_EXACT}, {"rk", SIM_RK}, {NULL, 0}};
 
-#define MAXOUT 16
+#define MAXOUT PV_RIG_MAXOUT
 /* rk8pd's absolute and relative tolerance per step */
 #define RK_TOL 1e-10
 
-/* split output= at the commas outside parentheses: "sill(x=1,y=0).acc,
- * body.acc" is two outputs */
-static pv_status split_outputs(const pv_stmt *s, const char *list,
-			       char names[MAXOUT][64], int *n, pv_err *e)
+pv_status pv_rig_outputs(const pv_stmt *s, const char *list,
+			 char names[][64], int max, int *n, pv_err *e)
 {
 	const char *p = list;
 	*n = 0;
@@ -37,10 +35,9 @@ static pv_status split_outputs(const pv_stmt *s, const char *list,
 			q++;
 		}
 		len = (size_t)(q - p);
-		if (len == 0 || len >= 64 || *n == MAXOUT)
+		if (len == 0 || len >= 64 || *n == max)
 			return pv_rig_keyerr(s, "output", e, "expected up to %d "
-					     "outputs separated by commas",
-					     MAXOUT);
+					     "outputs separated by commas", max);
 		memcpy(names[*n], p, len);
 		names[(*n)++][len] = 0;
 		p = *q ? q + 1 : q;
@@ -69,8 +66,8 @@ pv_status pv_cmd_simulate(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	int nout, method, r, j, bad;
 	const pv_field *sp;
 	if (pv_cv_vehicle(c, s, 0, &v, &m, e) ||
-	    split_outputs(s, pv_key_str(s, "output", "body.acc"), names, &nout,
-			  e) ||
+	    pv_rig_outputs(s, pv_key_str(s, "output", "body.acc"), names,
+			   MAXOUT, &nout, e) ||
 	    pv_key_choice(s, "method", pv_rig_sim_methods, SIM_EXACT, &method,
 			  NULL, e))
 		return e->code;

@@ -38,10 +38,19 @@ static pv_status channels(const pv_stmt *s, const pv_obj *W, int want,
 	if (want == 1) {
 		snprintf(buf[0], sizeof buf[0], "%s", v);
 	} else {
-		const char *comma = strchr(v, ',');
-		size_t l = comma ? (size_t)(comma - v) : 0;
-		if (!comma || l == 0 || l >= sizeof buf[0] || !comma[1] ||
-		    strchr(comma + 1, ','))
+		/* the comma outside parentheses: names such as
+		 * sill(x=1,y=0.6).acc hold commas of their own */
+		const char *comma = NULL, *p;
+		int depth = 0, commas = 0;
+		size_t l;
+		for (p = v; *p; p++) {
+			depth += *p == '(' ? 1 : *p == ')' ? -1 : 0;
+			if (*p == ',' && depth == 0 && commas++ == 0)
+				comma = p;
+		}
+		l = comma ? (size_t)(comma - v) : 0;
+		if (!comma || commas != 1 || l == 0 || l >= sizeof buf[0] ||
+		    !comma[1])
 			return pvc_keyerr(s, "channel", e, "expected two "
 					  "channels a,b (e.g. z1,z3)");
 		memcpy(buf[0], v, l);

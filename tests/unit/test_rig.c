@@ -20,6 +20,13 @@
  *    pv_response_eval's prediction times the hold's sinc^4(f dt) in >= 90
  *    % of rows, and the variance within 4 standard errors of the
  *    predicted mean square;
+ *  - points: the diagonal of A^H S_in A equals pv_response_eval's
+ *    spectrum (eq 2.5.26 by the A..F coefficients, another path) for the
+ *    full car with g = 0.4 and the half car;
+ *  - drive: a random full-rank 3x3 and a rank-1 and rank-2 matrix: the
+ *    factor reproduces M, the rank is found, and the cross-spectra of
+ *    the synthesised channels lie within 3 sd of M (co and quad, Bendat
+ *    and Piersol's variances) in >= 90 % of rows;
  *  - rig: the closed form 5.4.9 (and its velocity and acceleration
  *    forms) against GSL QAGS integration of 5.4.8 to 1e-9, the table
  *    integral against the closed form to 1e-9, and against the mean
@@ -35,6 +42,7 @@
 #include "../lib/ptest.h"
 #include "base/fftplan.h"
 #include "base/rng.h"
+#include "rig/drive.h"
 #include "rig/expm.h"
 #include "rig/rigsize.h"
 #include "rig/simulate.h"
@@ -779,6 +787,142 @@ static void test_rigsize(void)
 	}
 }
 
+/* ---- points and drive ---- */
+
+static void points_case(pv_vmodel vm, const char *out, double g)
+{
+	pv_vehicle v;
+	pv_model m;
+	pv_outrow o;
+	pv_roadin ri;
+	pv_model_ws ws;
+	pv_err e;
+	double f[50], J[50], S[50], speed = 17, a, worst = 0;
+	int q, r;
+	build(vm, out, &v, &m, &o);
+	a = pv_vehicle_wheelbase(&v);
+	for (q = 0; q < 50; q++) {
+		f[q] = 0.3 * pow(1.12, q);
+		J[q] = 1e-6 * pow(f[q] / speed, -2.3);
+	}
+	memset(&ri, 0, sizeof ri);
+	ri.nf = 50;
+	ri.f = f;
+	ri.speed = speed;
+	ri.a = a;
+	ri.inputs = m.nin;
+	ri.J = J;
+	ri.gconst = g;
+	pv_response_eval(&m, &o, &ri, S, NULL, &e);
+	for (q = 0; q < 50; q++) {
+		double w = 2 * PI * f[q], ar[4], ai[4];
+		double complex A[4], Sin[16], M;
+		pv_model_factor(&m, w, &ws, &e);
+		pv_model_alpha(&m, &o, w, &ws, ar, ai);
+		for (r = 0; r < m.nin; r++)
+			A[r] = ar[r] + I * ai[r];
+		pv_points_sin(m.nin, J[q] / speed, g, w * a / speed, Sin);
+		pv_points_matrix(m.nin, 1, A, Sin, &M);
+		worst = fmax(worst, fabs(creal(M) - S[q]) / S[q]);
+		worst = fmax(worst, fabs(cimag(M)) / S[q]);
+	}
+	pt_ok(worst < 1e-10, "points: %s %s, diagonal of A^H S_in A = "
+	      "response's spectrum (g = %g): %g", pv_vmodel_name(vm), out, g,
+	      worst);
+}
+
+/* k = 3 matrix of rank `rank` (constant over a band), its factor, and the
+ * cross-spectra of a synthesis */
+static void drive_case(int rank, unsigned seed)
+{
+	enum { K = 3 };
+	double complex B[K * K], M[K * K], L[K * K], LL[K * K];
+	double f[2] = {0.5, 20}, dt = 0.02, worst = 0;
+	double complex Mr[2 * K * K];
+	size_t N = 1u << 17, q;
+	double *z[K];
+	pv_rng *r = pv_rng_new(seed);
+	pv_err e;
+	int i, j, m, got, minrank, in = 0, tot = 0;
+	for (i = 0; i < K * K; i++) {
+		seed = seed * 1103515245u + 12345u;
+		B[i] = ((double)(seed >> 8) / 16777216.0 - 0.5);
+		seed = seed * 1103515245u + 12345u;
+		B[i] += I * ((double)(seed >> 8) / 16777216.0 - 0.5);
+	}
+	/* M = B D B^H with D = diag(1, .., 1, 0, ..) of the given rank */
+	for (i = 0; i < K; i++)
+		for (j = 0; j < K; j++) {
+			double complex a = 0;
+			for (m = 0; m < rank; m++)
+				a += B[i * K + m] * conj(B[j * K + m]);
+			M[i * K + j] = 1e-3 * a;
+		}
+	i = pv_drive_factor(K, M, L, &got, &e);
+	pt_ok(i == PV_OK && got == rank, "drive: factor of a rank-%d 3x3 "
+	      "matrix, rank found %d", rank, got);
+	for (i = 0; i < K; i++)
+		for (j = 0; j < K; j++) {
+			LL[i * K + j] = 0;
+			for (m = 0; m < K; m++)
+				LL[i * K + j] += L[i * K + m] * conj(L[j * K + m]);
+			worst = fmax(worst, cabs(LL[i * K + j] - M[i * K + j]));
+		}
+	pt_ok(worst < 1e-15, "drive: L L^H = M (rank %d): %g", rank, worst);
+	for (i = 0; i < K * K; i++)
+		Mr[i] = Mr[K * K + i] = M[i];
+	for (i = 0; i < K; i++)
+		z[i] = malloc(N * sizeof *z[i]);
+	pv_drive_synth(K, f, Mr, 2, N, dt, r, z, &minrank, &e);
+	pt_ok(minrank == rank, "drive: rank %d reported on the lines", minrank);
+	for (i = 0; i < K; i++)
+		for (j = i + 1; j < K; j++) {
+			pv_specest t;
+			welch(z[i], z[j], N, dt, 512, &t);
+			for (q = 0; q < t.nrows; q++) {
+				double complex Mij = M[i * K + j];
+				double gxx = creal(M[i * K + i]), gyy = creal(M[j * K + j]);
+				double C = creal(Mij), Qd = cimag(Mij);
+				double nd = t.dof / 2;
+				double sc = sqrt((gxx * gyy + C * C - Qd * Qd) / (2 * nd));
+				double sq = sqrt((gxx * gyy - C * C + Qd * Qd) / (2 * nd));
+				if (t.n[q] < 1 || t.n[q] > 19)
+					continue;
+				tot += 2;
+				in += fabs(creal(t.pxy[q]) - C) <= 3 * sc + 1e-12;
+				in += fabs(cimag(t.pxy[q]) - Qd) <= 3 * sq + 1e-12;
+			}
+			pv_specest_release(&t);
+		}
+	pt_ok(in >= 0.9 * tot, "drive: rank %d, co- and quad-spectra of the 3 "
+	      "pairs within 3 sd of M in %d of %d", rank, in, tot);
+	if (rank == 1) { /* one process: every pair fully coherent */
+		pv_specest t;
+		double g2min = 1;
+		welch(z[0], z[2], N, dt, 512, &t);
+		for (q = 0; q < t.nrows; q++)
+			if (t.n[q] >= 1 && t.n[q] <= 19)
+				g2min = fmin(g2min, cabs(t.pxy[q]) * cabs(t.pxy[q]) /
+							    (t.pxx[q] * t.pyy[q]));
+		pt_ok(g2min > 0.999, "drive: rank 1, gamma^2 of channels 1, 3 >= "
+		      "%.6f", g2min);
+		pv_specest_release(&t);
+	}
+	for (i = 0; i < K; i++)
+		free(z[i]);
+	pv_rng_free(r);
+}
+
+static void test_drive(void)
+{
+	points_case(PV_VM_FULL, "spring(1).force", 0.4);
+	points_case(PV_VM_FULL, "sill(x=1,y=0.6).acc", -0.2);
+	points_case(PV_VM_HALF, "body.acc", 1);
+	drive_case(3, 41);
+	drive_case(2, 42);
+	drive_case(1, 43);
+}
+
 int main(void)
 {
 	pv_gsl_install();
@@ -786,6 +930,7 @@ int main(void)
 	test_wheels_fft();
 	test_wheels_cosines();
 	test_simulate();
+	test_drive();
 	test_rigsize();
 	return pt_done();
 }

@@ -1,0 +1,277 @@
+/* cmd_drive.c - points (the cross-spectral matrix of several outputs of a
+ * vehicle on a random road) and drive (time histories with a given
+ * cross-spectral matrix): the component test at the end of thesis 5.3.
+ * Numerics in drive.c; receptances from vehicle/model.h.
+ *
+ * A matrix object (kind spectrum): column f [Hz], then for each output i
+ * the auto-spectrum Sii and for each pair i < j the co- and quad-spectra
+ * Cij and Qij (M_ij = Cij + i Qij, the csd convention); fields k and,
+ * as text, outI and unitI (the output's name and unit). */
+#include <complex.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lang/args.h"
+#include "rig/cmd_rig.h"
+#include "rig/drive.h"
+#include "rig/signal.h"
+#include "vehicle/cmd_roadsrc.h"
+#include "vehicle/cmd_vehargs.h"
+#include "vehicle/response.h"
+#include "vehicle/vehicle.h"
+
+#define TWO_PI 6.283185307179586
+
+/* "m" -> "m2/Hz"; "m/s2" -> "(m/s2)2/Hz"; a pair: "m N/Hz" */
+static void psd_unit(const char *a, const char *b, char *out, size_t n)
+{
+	int plain = strspn(a, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ") ==
+		    strlen(a);
+	if (strcmp(a, b))
+		snprintf(out, n, "%s %s/Hz", a, b);
+	else if (plain)
+		snprintf(out, n, "%s2/Hz", a);
+	else
+		snprintf(out, n, "(%s)2/Hz", a);
+}
+
+pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			pv_err *e)
+{
+	const pv_vehicle *v;
+	pv_model m;
+	pv_outrow o[PV_DRIVE_MAXK];
+	char names[PV_DRIVE_MAXK][64];
+	pv_roadsrc rs;
+	pv_roadin ri;
+	pv_model_ws ws;
+	double *f = NULL, *buf = NULL, speed, a, track;
+	double complex A[PV_MODEL_MAXIN * PV_DRIVE_MAXK];
+	double complex Sin[16], Mk[PV_DRIVE_MAXK * PV_DRIVE_MAXK];
+	double *col[PV_DRIVE_MAXK * PV_DRIVE_MAXK];
+	int nf, k, i, j, r, q, bad = 0, road = 0;
+	pv_status rc = PV_OK;
+	pv_obj *M;
+	if (pv_cv_vehicle(c, s, 0, &v, &m, e))
+		return e->code;
+	if (!pv_key_has(s, "output")) {
+		pv_err_set(e, PV_EARG, "points needs output=a,b,... (the "
+			   "points where the component meets the car)");
+		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
+		return PV_EARG;
+	}
+	if (pv_rig_outputs(s, pv_key_str(s, "output", ""), names,
+			   PV_DRIVE_MAXK, &k, e))
+		return e->code;
+	for (i = 0; i < k; i++)
+		if (pv_vehicle_output(v, names[i], &o[i], e) != PV_OK)
+			return pv_rig_at_key(s, "output", e);
+	if (!pv_key_has(s, "speed")) {
+		pv_err_set(e, PV_EARG, "points needs speed=");
+		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
+		return PV_EARG;
+	}
+	if (pv_key_positive(s, "speed", PV_Q_SPEED, 0, &speed, NULL, e) ||
+	    pv_cv_fgrid(s, &f, &nf, e))
+		return e->code;
+	a = pv_vehicle_wheelbase(v);
+	track = isfinite(v->p[PV_P_TRACK]) ? v->p[PV_P_TRACK] : 0;
+	if (pv_roadsrc_init(&rs, c, s, m.nin, track, f[0] / speed,
+			    f[nf - 1] / speed, e) != PV_OK) {
+		free(f);
+		return e->code;
+	}
+	road = 1;
+	if (rs.fn.cross) {
+		rc = pv_err_set(e, PV_EARG, "points: a measured cross spectrum "
+				"is not read here; give a road spectrum and "
+				"coherency=");
+		goto out;
+	}
+	buf = malloc(sizeof *buf * 6 * (size_t)nf);
+	M = *made = pv_obj_new(PV_OBJ_SPECTRUM, (size_t)nf);
+	if (!buf || !M || !pv_obj_add_col(M, "f", "Hz")) {
+		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		goto out;
+	}
+	memcpy(M->cols[0].v, f, sizeof *f * (size_t)nf);
+	for (i = 0, q = 0; i < k; i++)
+		for (j = i; j < k; j++) {
+			char cn[32], u[80];
+			psd_unit(o[i].unit, o[j].unit, u, sizeof u);
+			snprintf(cn, sizeof cn, i == j ? "S%d%d" : "C%d%d", i + 1,
+				 j + 1);
+			if (!(col[q++] = pv_obj_add_col(M, cn, u))) {
+				rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+				goto out;
+			}
+			if (i == j)
+				continue;
+			snprintf(cn, sizeof cn, "Q%d%d", i + 1, j + 1);
+			if (!(col[q++] = pv_obj_add_col(M, cn, u))) {
+				rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+				goto out;
+			}
+		}
+	pv_roadfn_sample(&rs.fn, f, nf, speed, a, m.nin, buf, &ri);
+	for (q = 0; q < nf; q++) {
+		double w = TWO_PI * f[q], ar[PV_MODEL_MAXIN], ai[PV_MODEL_MAXIN];
+		double g = ri.g ? ri.g[q] : ri.gconst;
+		int p = 0;
+		if ((rc = pv_model_factor(&m, w, &ws, e)))
+			goto out;
+		for (i = 0; i < k; i++) {
+			pv_model_alpha(&m, &o[i], w, &ws, ar, ai);
+			for (r = 0; r < m.nin; r++)
+				A[r * k + i] = ar[r] + I * ai[r];
+		}
+		/* eq 2.2.5: the inputs' spectrum in time is J(f/v)/v */
+		pv_points_sin(m.nin, ri.J[q] / speed, g, w * a / speed, Sin);
+		pv_points_matrix(m.nin, k, A, Sin, Mk);
+		for (i = 0; i < k; i++)
+			for (j = i; j < k; j++) {
+				col[p++][q] = creal(Mk[i * k + j]);
+				if (i != j)
+					col[p++][q] = cimag(Mk[i * k + j]);
+			}
+	}
+	bad |= pv_obj_set_field(M, "k", k, "");
+	bad |= pv_obj_set_field(M, "speed", speed, "m/s");
+	for (i = 0; i < k; i++) {
+		char fn[32];
+		snprintf(fn, sizeof fn, "out%d", i + 1);
+		bad |= pv_obj_set_field_str(M, fn, o[i].name);
+		snprintf(fn, sizeof fn, "unit%d", i + 1);
+		bad |= pv_obj_set_field_str(M, fn, o[i].unit);
+	}
+	bad |= pv_obj_describe(M, "cross-spectral matrix of %d outputs of %s "
+			       "on %s at %g m/s (%s), %d rows", k,
+			       s->args[0].text, pv_key_str(s, "road", "?"),
+			       speed, rs.what, nf);
+	if (bad)
+		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+out:
+	if (road)
+		pv_roadsrc_release(&rs);
+	free(buf);
+	free(f);
+	return rc;
+}
+
+/* the matrix rows of a points object, Hermitian-filled */
+static pv_status read_matrix(const pv_stmt *s, const pv_obj *M, int *k,
+			     const pv_col **fc, double complex **out,
+			     pv_err *e)
+{
+	const pv_field *kf = pv_obj_field(M, "k");
+	size_t q, n = M->nrows;
+	int i, j;
+	*fc = pv_obj_col(M, "f");
+	if (!kf || !*fc || !(kf->v >= 1 && kf->v <= PV_DRIVE_MAXK) || n < 1)
+		return pv_err_set(e, PV_ETYPE, "'%s' is not a cross-spectral "
+				  "matrix (made by points: column f, field k)",
+				  s->args[0].text);
+	*k = (int)kf->v;
+	*out = malloc(n * (size_t)(*k * *k) * sizeof **out);
+	if (!*out)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	for (i = 0; i < *k; i++)
+		for (j = i; j < *k; j++) {
+			char cn[32], qn[32];
+			const pv_col *C, *Q = NULL;
+			snprintf(cn, sizeof cn, i == j ? "S%d%d" : "C%d%d", i + 1,
+				 j + 1);
+			snprintf(qn, sizeof qn, "Q%d%d", i + 1, j + 1);
+			C = pv_obj_col(M, cn);
+			if (i != j)
+				Q = pv_obj_col(M, qn);
+			if (!C || (i != j && !Q)) {
+				free(*out);
+				return pv_err_set(e, PV_ETYPE, "'%s' has no column "
+						  "%s", s->args[0].text,
+						  C ? qn : cn);
+			}
+			for (q = 0; q < n; q++) {
+				double complex v = pv_col_at(C, q) +
+						   (Q ? I * pv_col_at(Q, q) : 0);
+				(*out)[q * (size_t)(*k * *k) + (size_t)(i * *k + j)] = v;
+				(*out)[q * (size_t)(*k * *k) + (size_t)(j * *k + i)] =
+					conj(v);
+			}
+		}
+	return PV_OK;
+}
+
+pv_status pv_cmd_drive(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		       pv_err *e)
+{
+	const pv_obj *M = pv_arg_obj(c, s, 0);
+	const pv_col *fc;
+	double complex *Mr = NULL;
+	double dt, T, N, *fv = NULL, *z[PV_DRIVE_MAXK];
+	const char *names[PV_DRIVE_MAXK], *units[PV_DRIVE_MAXK];
+	long seed;
+	int k = 0, i, minrank = 0, bad = 0;
+	pv_rng *r = NULL;
+	pv_obj *D;
+	pv_status rc;
+	size_t q;
+	if (read_matrix(s, M, &k, &fc, &Mr, e))
+		return e->code;
+	rc = PV_OK;
+	if (pv_key_positive(s, "dt", PV_Q_TIME,
+			    1 / (2 * pv_col_at(fc, M->nrows - 1)), &dt, NULL, e) ||
+	    pv_key_positive(s, "duration", PV_Q_TIME, 60, &T, NULL, e) ||
+	    pv_key_long(s, "seed", (long)c->set.seed, 0, 4294967295L, &seed,
+			NULL, e)) {
+		rc = e->code;
+		goto out;
+	}
+	N = floor(T / dt + 0.5);
+	if (N < 16 || N > 268435456.0) {
+		rc = pv_err_set(e, PV_EARG, "duration=%g s, dt=%g s: %.0f "
+				"samples; expected 16 to 2^28", T, dt, N);
+		goto out;
+	}
+	for (i = 0; i < k; i++) {
+		char fn[32];
+		const pv_field *nf, *uf;
+		snprintf(fn, sizeof fn, "out%d", i + 1);
+		nf = pv_obj_field(M, fn);
+		snprintf(fn, sizeof fn, "unit%d", i + 1);
+		uf = pv_obj_field(M, fn);
+		names[i] = nf && nf->str ? nf->str : "z";
+		units[i] = uf && uf->str ? uf->str : "";
+	}
+	fv = malloc(M->nrows * sizeof *fv);
+	r = pv_rng_new((unsigned long)seed);
+	D = *made = pv_signal_new((size_t)N, dt, k, names, units);
+	if (!fv || !r || !D) {
+		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		goto out;
+	}
+	for (q = 0; q < M->nrows; q++)
+		fv[q] = pv_col_at(fc, q);
+	for (i = 0; i < k; i++)
+		z[i] = pv_signal_ch_mut(D, i);
+	if ((rc = pv_drive_synth(k, fv, Mr, M->nrows, (size_t)N, dt, r, z,
+				 &minrank, e)))
+		goto out;
+	{
+		char what[160];
+		snprintf(what, sizeof what, "drive %s (seed %ld)",
+			 s->args[0].text, seed);
+		bad |= pv_signal_finish(D, what);
+	}
+	bad |= pv_obj_set_field(D, "seed", (double)seed, "");
+	bad |= pv_obj_set_field(D, "rank", minrank, "");
+	if (bad)
+		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+out:
+	free(Mr);
+	free(fv);
+	pv_rng_free(r);
+	return rc;
+}
