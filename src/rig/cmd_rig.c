@@ -276,6 +276,9 @@ static const pv_keyspec points_keys[] = {
 	{"coherency", NULL}, {"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
 static const pv_keyspec drive_keys[] = {
 	{"duration", NULL}, {"dt", NULL}, {"seed", NULL}, {NULL, NULL}};
+static const pv_keyspec shape_keys[] = {
+	{"speed", NULL}, {"band", NULL}, {"order", NULL}, {"dt", NULL},
+	{"duration", NULL}, {"seed", NULL}, {NULL, NULL}};
 static const pv_keyspec rig_keys[] = {
 	{"speed", NULL}, {"band", NULL}, {"lambda", NULL}, {NULL, NULL}};
 
@@ -359,5 +362,19 @@ const pv_cmd pv_cmds_rig[] = {
 	 "defaults to 1/(2 f_last), duration= to 60 s. The signal's channels "
 	 "are named and in units as M's outputs; field rank is the smallest "
 	 "rank of M met."},
+	{"shape", pv_cmd_shape, 1, 1, "s", shape_keys, PV_CMD_MAKES,
+	 "shape S speed= band=f2:f1 [order=] [dt=] [duration=] [seed=]",
+	 "white noise through an IIR filter fitted to the road's spectrum "
+	 "(the filter alternative of 5.4)",
+	 "The all-pole filter y_k = e_k - sum_j a_j y_(k-j) of order= p "
+	 "(default 20) whose spectrum 2 s2 dt/|A|^2 matches the first p "
+	 "autocovariances of the time spectrum J(f/v)/v (5.4.8) inside band= "
+	 "(Hz) and held at its end values outside it (Yule-Walker by "
+	 "Levinson-Durbin: the maximum-entropy fit), as a real-time rig "
+	 "controller would use. The result is a signal (channel z, m) "
+	 "driven by Gaussian white noise, started in steady state; fields "
+	 "fit_rms_db and fit_max_db (the filter's error against the target "
+	 "over the band, dB), order, s2, a1..ap, f2, f1, speed. dt= "
+	 "defaults to 1/(2.5 f1), duration= to 60 s."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };

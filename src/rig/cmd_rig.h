@@ -15,6 +15,8 @@ pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e);                         /* cmd_drive.c */
 pv_status pv_cmd_drive(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		       pv_err *e);
+pv_status pv_cmd_shape(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		       pv_err *e);                          /* cmd_shape.c */
 
 #define PV_RIG_MAXOUT 16
 /* Split output= at the commas outside parentheses ("sill(x=1,y=0).acc,

@@ -27,6 +27,11 @@
  *    factor reproduces M, the rank is found, and the cross-spectra of
  *    the synthesised channels lie within 3 sd of M (co and quad, Bendat
  *    and Piersol's variances) in >= 90 % of rows;
+ *  - shape: an AR(2) spectrum as the target gives back its coefficients
+ *    (the trapezoidal autocovariances of a periodic integrand are exact);
+ *    the filter's gain against route B's time spectrum within the
+ *    reported fit error on a 2000-point grid; the psd of its output
+ *    inside its chi-square band of the gain in >= 90 % of rows;
  *  - rig: the closed form 5.4.9 (and its velocity and acceleration
  *    forms) against GSL QAGS integration of 5.4.8 to 1e-9, the table
  *    integral against the closed form to 1e-9, and against the mean
@@ -45,6 +50,7 @@
 #include "rig/drive.h"
 #include "rig/expm.h"
 #include "rig/rigsize.h"
+#include "rig/shape.h"
 #include "rig/simulate.h"
 #include "rig/wheels.h"
 #include "road/isocoh.h"
@@ -923,6 +929,73 @@ static void test_drive(void)
 	drive_case(1, 43);
 }
 
+/* ---- shape ---- */
+
+typedef struct ar2 {
+	double a1, a2, s2, dt;
+} ar2;
+
+static double ar2_spec(const void *u, double f)
+{
+	const ar2 *q = u;
+	double complex z = cexp(-2 * PI * I * f * q->dt);
+	double complex A = 1 + q->a1 * z + q->a2 * z * z;
+	return 2 * q->s2 * q->dt / (cabs(A) * cabs(A));
+}
+
+static double route_b_time(const void *u, double f)
+{
+	(void)u;
+	pv_roadspec m = route_b();
+	return pv_roadspec_eval(&m, f / 20) / 20;
+}
+
+static void test_shape(void)
+{
+	ar2 q = {-1.2, 0.5, 3e-4, 0.01};
+	pv_shape h;
+	pv_err e;
+	double worst = 0;
+	int i, tot;
+	size_t N = 1u << 17, k;
+	double *y, *want, frac;
+	pv_specest t;
+	pv_rng *r;
+	pt_ok(pv_shape_design(ar2_spec, &q, 1e-9, 50, q.dt, 2, &h, &e) == PV_OK,
+	      "shape: AR(2) target designs");
+	pt_ok(fabs(h.a[1] - q.a1) < 1e-9 && fabs(h.a[2] - q.a2) < 1e-9 &&
+		      fabs(h.s2 - q.s2) < 1e-9 * q.s2,
+	      "shape: AR(2) coefficients recovered: a1 %.12f a2 %.12f s2 %.6g",
+	      h.a[1], h.a[2], h.s2);
+	pt_ok(pv_shape_design(route_b_time, NULL, 0.5, 40, 0.01, 20, &h, &e) ==
+		      PV_OK, "shape: route B at 20 m/s, order 20");
+	for (i = 0; i < 2000; i++) {
+		double f = 0.5 * pow(80, i / 1999.0);
+		worst = fmax(worst, fabs(10 * log10(pv_shape_gain(&h, f) /
+						     route_b_time(NULL, f))));
+	}
+	pt_ok(worst <= h.max_db + 0.05, "shape: gain against the target within "
+	      "the stated fit error: %.3f dB (stated %.3f, rms %.3f)", worst,
+	      h.max_db, h.rms_db);
+	y = malloc(N * sizeof *y);
+	r = pv_rng_new(9);
+	pv_shape_run(&h, r, 8192, N, y);
+	welch(y, NULL, N, 0.01, 1024, &t);
+	want = malloc(t.nrows * sizeof *want);
+	for (k = 0; k < t.nrows; k++)
+		want[k] = pv_shape_gain(&h, t.n[k]);
+	frac = inside(&t, t.pxx, 0.5, 40, want, &tot);
+	pt_ok(frac >= 0.9, "shape: output psd inside its band of the filter's "
+	      "gain in %.3f of %d rows", frac, tot);
+	free(want);
+	free(y);
+	pv_rng_free(r);
+	pv_specest_release(&t);
+	/* an order the recursion cannot reach is refused, not garbage */
+	pt_ok(pv_shape_design(ar2_spec, &q, 1e-9, 50, q.dt, 40, &h, &e) ==
+		      PV_EARG, "shape: order 40 refused (%s)", e.msg);
+}
+
 int main(void)
 {
 	pv_gsl_install();
@@ -931,6 +1004,7 @@ int main(void)
 	test_wheels_cosines();
 	test_simulate();
 	test_drive();
+	test_shape();
 	test_rigsize();
 	return pt_done();
 }
