@@ -158,8 +158,9 @@ const pv_cmd pv_cmds_data[] = {
 	{"save", cmd_save, 2, 2, "ow", NULL, 0, "save NAME FILE",
 	 "write an object to a file (CSV; .erd for ERD, .veh for vehicles)",
 	 "Writes CSV with a header naming each column and its unit, or ERD "
-	 "when FILE ends in .erd (profiles; elevations in mm), or a vehicle "
-	 "file for a vehicle. The file is written to a temporary name and "
+	 "when FILE ends in .erd (profiles: elevations in mm, x in m; "
+	 "signals: a rig drive file, channels in m as mm, XUNITS s), or a "
+	 "vehicle file for a vehicle. The file is written to a temporary name and "
 	 "renamed, so it is never left half-written."},
 	{"print", cmd_print, 1, 1, "w", NULL, 0, "print NAME|NAME.FIELD",
 	 "print an object as a table, or one field at full precision",

@@ -12,6 +12,11 @@
 #include "rig/cmd_rig.h"
 #include "rig/rigsize.h"
 #include "rig/signal.h"
+#include "spectrum/specobj.h"
+#include "road/isocoh.h"
+#include "vehicle/response.h"
+#include "vehicle/vehicle.h"
+#include "vehicle/vehobj.h"
 
 pv_status pv_rig_at_key(const pv_stmt *s, const char *key, pv_err *e)
 {
@@ -62,6 +67,77 @@ static int two_slope(const pv_obj *S, double *J0, double *n0, double *w1,
 	return 1;
 }
 
+/* The dynamic tyre force at each wheel of vehicle V (vehicle=) on S at
+ * speed v over [fa, fb]: the force an actuator must add to hold the
+ * wheel's platform on its path (5.4, "could easily be expanded,
+ * utilising the response analysis of Chapter 3"); its rms per wheel row
+ * (NAN for a wheel the model lacks) by response.h with the model's
+ * inputs, the isotropic g for the full car's track. */
+static pv_status tyre_forces(const pv_ctx *c, const pv_stmt *s,
+			     const pv_obj *S, double v, double fa, double fb,
+			     double rms[4], pv_err *e)
+{
+	static const char *const half_names[4] = {"tyre(front).force",
+						  "tyre(rear).force",
+						  "tyre(front).force",
+						  "tyre(rear).force"};
+	const char *vn = pv_stmt_key(s, "vehicle", NULL);
+	const pv_obj *o = pv_ws_get(c->ws, vn);
+	const pv_vehicle *V = o ? pv_vehobj_get(o) : NULL;
+	const pv_col *n = pv_obj_col(S, "n");
+	pv_model m;
+	pv_roadin ri;
+	double f[400], J[400], g[400], nq[400], Sr[400];
+	int i, q, nf = 400;
+	if (!V) {
+		pv_err_set(e, PV_EARG, "vehicle=%s: expected a vehicle object",
+			   vn);
+		return pv_rig_at_key(s, "vehicle", e);
+	}
+	if (V->model != PV_VM_QUARTER && V->model != PV_VM_HALF &&
+	    V->model != PV_VM_FULL)
+		return pv_rig_keyerr(s, "vehicle", e, "the %s model has no "
+				     "tyres (expected quarter, half or full)",
+				     pv_vmodel_name(V->model));
+	if (pv_vehicle_build(V, &m, e))
+		return e->code;
+	for (q = 0; q < nf; q++) {
+		f[q] = fa * pow(fb / fa, q / (nf - 1.0));
+		nq[q] = f[q] / v;
+		J[q] = pv_spec_eval(S, "J", nq[q]);
+	}
+	memset(&ri, 0, sizeof ri);
+	ri.nf = nf;
+	ri.f = f;
+	ri.speed = v;
+	ri.a = pv_vehicle_wheelbase(V);
+	ri.inputs = m.nin;
+	ri.J = J;
+	ri.gconst = 1;
+	if (m.nin == 4) {
+		if (pv_isocoh_many(n->v, pv_obj_col(S, "J")->v, S->nrows,
+				   V->p[PV_P_TRACK], nq, (size_t)nf, g, e))
+			return e->code;
+		ri.g = g;
+	}
+	for (i = 0; i < 4; i++) {
+		char name[32];
+		pv_outrow o;
+		rms[i] = NAN;
+		if (V->model == PV_VM_QUARTER && i % 2)
+			continue;
+		if (V->model == PV_VM_FULL)
+			snprintf(name, sizeof name, "tyre(%d).force", i + 1);
+		else
+			snprintf(name, sizeof name, "%s", half_names[i]);
+		if (pv_vehicle_output(V, name, &o, e) ||
+		    pv_response_eval(&m, &o, &ri, Sr, NULL, e))
+			return e->code;
+		rms[i] = sqrt(pv_resp_integral(f, Sr, nf, fa, fb));
+	}
+	return PV_OK;
+}
+
 /* rig S speed=v|v1:v2:k [band=] [lambda=]: the predicted requirements;
  * one speed gives a row per wheel, a grid a row per speed */
 static pv_status rig_spectrum(pv_ctx *c, const pv_stmt *s, const pv_obj *S,
@@ -72,7 +148,6 @@ static pv_status rig_spectrum(pv_ctx *c, const pv_stmt *s, const pv_obj *S,
 	int given, i, k, bad = 0, closed, rows;
 	pv_grid g = {0, 0, 1, 0};
 	pv_obj *T;
-	(void)c;
 	if (!n || !J || !n->v || !J->v || S->nrows < 2)
 		return pv_err_set(e, PV_ETYPE, "'%s' has no columns n and J of "
 				  "at least 2 rows", s->args[0].text);
@@ -92,6 +167,8 @@ static pv_status rig_spectrum(pv_ctx *c, const pv_stmt *s, const pv_obj *S,
 				     "< f1");
 	closed = two_slope(S, &J0, &n0, &w1, &w2);
 	rows = g.n > 1 ? g.n : 4;
+	if (pv_key_has(s, "vehicle") && g.n > 1)
+		return pv_rig_keyerr(s, "vehicle", e, "needs a single speed");
 	T = *made = pv_obj_new(PV_OBJ_TABLE, (size_t)rows);
 	if (!T)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
@@ -132,6 +209,23 @@ static pv_status rig_spectrum(pv_ctx *c, const pv_stmt *s, const pv_obj *S,
 			col[C_NPRED][k] = mc[0];
 		if (g.n > 1 || k > 0)
 			continue;
+		if (pv_key_has(s, "vehicle")) {
+			double F[4];
+			double *fr, *fm;
+			int w;
+			if (tyre_forces(c, s, S, v, fa, fb, F, e))
+				return e->code;
+			fr = pv_obj_add_col(T, "force_rms", "N");
+			fm = pv_obj_add_col(T, "force_max", "N");
+			if (!fr || !fm)
+				return pv_err_set(e, PV_ENOMEM, "out of memory");
+			for (w = 0; w < 4; w++) {
+				fr[w] = F[w];
+				fm[w] = lambda * F[w];
+			}
+			bad |= pv_obj_set_field(T, "force_rms", F[0], "N");
+			bad |= pv_obj_set_field(T, "force_max", lambda * F[0], "N");
+		}
 		bad |= pv_obj_set_field(T, "ms", ms[0], "m2");
 		bad |= pv_obj_set_field(T, "rms", sqrt(ms[0]), "m");
 		bad |= pv_obj_set_field(T, "stroke", 2 * lambda * sqrt(ms[0]), "m");
@@ -193,8 +287,11 @@ static pv_status rig_signal(const pv_stmt *s, const pv_obj *W, double lambda,
 	size_t n = W->nrows, k;
 	double dt = pv_signal_dt(W), *col[M_NCOL], *d;
 	pv_obj *T;
-	if (pv_key_has(s, "speed") || pv_key_has(s, "band"))
-		return pv_rig_keyerr(s, pv_key_has(s, "speed") ? "speed" : "band",
+	if (pv_key_has(s, "speed") || pv_key_has(s, "band") ||
+	    pv_key_has(s, "vehicle"))
+		return pv_rig_keyerr(s, pv_key_has(s, "speed")	? "speed"
+					: pv_key_has(s, "band") ? "band"
+								: "vehicle",
 				     e, "applies to a spectrum only; signal "
 				     "'%s' is measured as it is",
 				     s->args[0].text);
@@ -280,7 +377,8 @@ static const pv_keyspec shape_keys[] = {
 	{"speed", NULL}, {"band", NULL}, {"order", NULL}, {"dt", NULL},
 	{"duration", NULL}, {"seed", NULL}, {NULL, NULL}};
 static const pv_keyspec rig_keys[] = {
-	{"speed", NULL}, {"band", NULL}, {"lambda", NULL}, {NULL, NULL}};
+	{"speed", NULL}, {"band", NULL}, {"lambda", NULL}, {"vehicle", NULL},
+	{NULL, NULL}};
 
 const pv_cmd pv_cmds_rig[] = {
 	{"wheels", pv_cmd_wheels, 1, 1, "o", wheels_keys, PV_CMD_MAKES,
@@ -320,7 +418,7 @@ const pv_cmd pv_cmds_rig[] = {
 	 "state starts at rest at the static position of the first inputs. "
 	 "psd, stats and save read the result."},
 	{"rig", pv_cmd_rig, 1, 1, "o", rig_keys, PV_CMD_MAKES,
-	 "rig S|W [speed=v|v1:v2:count] [band=f2:f1] [lambda=]",
+	 "rig S|W [speed=v|v1:v2:count] [band=f2:f1] [lambda=] [vehicle=V]",
 	 "actuator stroke, velocity and acceleration a road rig needs "
 	 "(eq 5.4.6-5.4.9)",
 	 "From a road spectrum S at speed=: S_h(f) = J(f/v)/v (5.4.8) "
@@ -332,7 +430,11 @@ const pv_cmd pv_cmds_rig[] = {
 	 "form 5.4.9 (fields ms_closed, vel_ms_closed, acc_ms_closed). "
 	 "With a grid of speeds (speed=5:40:8, linear), one row per speed "
 	 "(columns speed, rms, stroke, vel_rms, vel_max, acc_rms, acc_max, "
-	 "ms_closed) for plots of 5.4.9 against speed. From "
+	 "ms_closed) for plots of 5.4.9 against speed. With vehicle=V (one "
+	 "speed; quarter, half or full car) also the dynamic tyre force at "
+	 "each wheel, the force the actuator adds to hold the wheel on its "
+	 "path, from response's prediction over the band: columns force_rms "
+	 "and force_max (lambda sigma). From "
 	 "signals W: per channel the measured rms, 2 lambda rms, the stroke "
 	 "seen (max - min), the peak factor (largest |z - mean| over rms), "
 	 "and velocity and acceleration by central differences. A table "
