@@ -12,8 +12,8 @@
 #include "spectrum/specobj.h"
 
 typedef struct target {
-	const pv_obj *S;
-	double v;
+	const pv_obj *S;     /* the road spectrum, borrowed */
+	double v;            /* speed, m/s */
 } target;
 
 /* the time spectrum J(f/v)/v of eq 5.4.8 */

@@ -83,9 +83,9 @@ static pv_status spectrum_rows(const pv_stmt *s, const pv_obj *S,
 
 typedef struct coh {
 	int kind;            /* COH_* */
-	double g;            /* COH_CONST */
-	const pv_obj *G;     /* COH_FUNC: columns n, g */
-	const char *name;
+	double g;            /* COH_CONST: the value */
+	const pv_obj *G;     /* COH_FUNC: columns n, g; borrowed */
+	const char *name;    /* as given, for the description */
 } coh;
 
 static pv_status read_coh(const pv_ctx *c, const pv_stmt *s, coh *h,
@@ -152,12 +152,15 @@ static pv_status coh_at(const coh *h, const double *n, const double *J,
 }
 
 typedef struct wreq {
-	double v, a, track, dt, T;
-	size_t N;
-	int method, random_amp;
-	long terms;
+	double v;            /* speed, m/s */
+	double a, track;     /* wheelbase and track 2b, m */
+	double dt, T;        /* sample interval and duration, s */
+	size_t N;            /* samples */
+	int method;          /* WM_* */
+	int random_amp;      /* fft: Gaussian coefficients */
+	long terms;          /* cosines: frequencies per part */
 	unsigned long seed;
-	coh h;
+	coh h;               /* the coherency of the tracks */
 } wreq;
 
 /* method fft: lines of J on the record's grid, split by g */

@@ -283,7 +283,7 @@ pv_status pv_sim_run(const pv_simdisc *d, const pv_simsys *s,
 }
 
 typedef struct rkpar {
-	const pv_simsys *s;
+	const pv_simsys *s;           /* the system, borrowed */
 	double tk;                    /* start of the interval */
 	double wk[PV_MODEL_MAXIN];    /* inputs at tk */
 	double sk[PV_MODEL_MAXIN];    /* their slopes on the interval */
