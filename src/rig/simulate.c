@@ -5,6 +5,7 @@
 #include <math.h>
 #include <string.h>
 
+#include <gsl/gsl_eigen.h>
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_odeiv2.h>
@@ -81,6 +82,101 @@ pv_status pv_sim_system(const pv_model *m, pv_simsys *s, pv_err *e)
 	return PV_OK;
 }
 
+static double norm1(int n, const double *A)
+{
+	double best = 0;
+	int i, j;
+	for (j = 0; j < n; j++) {
+		double c = 0;
+		for (i = 0; i < n; i++)
+			c += fabs(A[i * n + j]);
+		best = fmax(best, c);
+	}
+	return best;
+}
+
+/* The modal form of d (simulate.h), or d->modal = 0 when it does not
+ * apply; the dense step is always there to fall back on. */
+static void modal_setup(pv_simdisc *d)
+{
+	int ns = d->ns, nin = d->nin, i, j, r, col = 0;
+	double A[PV_SIM_MAXS * PV_SIM_MAXS], W[PV_SIM_MAXS * PV_SIM_MAXS];
+	double ev[2 * PV_SIM_MAXS], evec[2 * PV_SIM_MAXS * PV_SIM_MAXS];
+	gsl_matrix_view av, tv, wv;
+	gsl_vector_complex_view lv;
+	gsl_matrix_complex_view vv;
+	gsl_eigen_nonsymmv_workspace *ws;
+	size_t pd[PV_SIM_MAXS];
+	gsl_permutation p = {(size_t)ns, pd};
+	int sign, ok;
+	d->modal = 0;
+	for (i = 0; i < ns; i++)
+		for (j = 0; j < ns; j++)
+			A[i * ns + j] = d->F[j * ns + i];
+	av = gsl_matrix_view_array(A, (size_t)ns, (size_t)ns);
+	lv = gsl_vector_complex_view_array(ev, (size_t)ns);
+	vv = gsl_matrix_complex_view_array(evec, (size_t)ns, (size_t)ns);
+	ws = gsl_eigen_nonsymmv_alloc((size_t)ns);
+	if (!ws)
+		return;
+	ok = gsl_eigen_nonsymmv(&av.matrix, &lv.vector, &vv.matrix, ws) == 0;
+	gsl_eigen_nonsymmv_free(ws);
+	if (!ok)
+		return;
+	/* the basis: Re v, Im v of each pair (Im lambda > 0), v of each real
+	 * eigenvalue; T's columns */
+	d->nblk = 0;
+	for (j = 0; j < ns && col <= ns; j++) {
+		double re = ev[2 * j], im = ev[2 * j + 1];
+		if (im < 0 && fabs(im) > 1e-14 * fabs(re))
+			continue; /* the conjugate of a pair taken */
+		if (fabs(im) <= 1e-14 * (fabs(re) + 1e-300)) {
+			if (col + 1 > ns)
+				return;
+			for (i = 0; i < ns; i++)
+				d->T[i * ns + col] = evec[2 * (i * ns + j)];
+			d->bsize[d->nblk] = 1;
+			d->bc[d->nblk] = re;
+			d->bs[d->nblk++] = 0;
+			col += 1;
+		} else {
+			if (col + 2 > ns)
+				return;
+			for (i = 0; i < ns; i++) {
+				d->T[i * ns + col] = evec[2 * (i * ns + j)];
+				d->T[i * ns + col + 1] = evec[2 * (i * ns + j) + 1];
+			}
+			d->bsize[d->nblk] = 2;
+			d->bc[d->nblk] = re;
+			d->bs[d->nblk++] = im;
+			col += 2;
+		}
+	}
+	if (col != ns)
+		return;
+	/* T^-1 by LU, and its condition in the 1-norm */
+	memcpy(W, d->T, sizeof(double) * (size_t)(ns * ns));
+	wv = gsl_matrix_view_array(W, (size_t)ns, (size_t)ns);
+	tv = gsl_matrix_view_array(d->Ti, (size_t)ns, (size_t)ns);
+	gsl_permutation_init(&p);
+	gsl_linalg_LU_decomp(&wv.matrix, &p, &sign);
+	for (i = 0; i < ns; i++)
+		if (W[i * ns + i] == 0)
+			return;
+	if (gsl_linalg_LU_invert(&wv.matrix, &p, &tv.matrix) != 0)
+		return;
+	if (!(norm1(ns, d->T) * norm1(ns, d->Ti) < 1e6))
+		return;
+	for (i = 0; i < ns; i++)
+		for (r = 0; r < nin; r++) {
+			double h = 0;
+			for (j = 0; j < ns; j++)
+				h += d->Ti[i * ns + j] * d->F[(ns + r) * ns + j];
+			d->Hm[i * nin + r] = h;
+		}
+	d->modal = 1;
+}
+
 pv_status pv_sim_discretise(const pv_simsys *s, double dt, pv_simdisc *d,
 			    pv_err *e)
 {
@@ -124,6 +220,7 @@ pv_status pv_sim_discretise(const pv_simsys *s, double dt, pv_simdisc *d,
 			d->F[(ns + r) * ns + i] = h;
 		}
 	}
+	modal_setup(d);
 	return PV_OK;
 }
 
@@ -240,6 +337,81 @@ run_core(const pv_simdisc *d, const pv_simsys *s, const double *const *w,
 	}
 }
 
+/* The steps in modal coordinates: eta_0 = T^-1 xi_0; y from xi = T eta
+ * folded into the output rows (cx T). */
+static void run_modal(const pv_simdisc *d, const pv_simsys *s,
+		      const double *const *w, size_t N, const pv_simout *xo,
+		      int nout, int diff, double *const *y, double *z)
+{
+	int ns = d->ns, nin = d->nin, i, j, b, r;
+	double eta[PV_SIM_MAXS], xi[PV_SIM_MAXS + PV_MODEL_MAXIN];
+	pv_simout mo[16];
+	size_t k;
+	for (i = 0; i < ns; i++) {
+		double a = 0;
+		for (j = 0; j < ns; j++)
+			a += d->Ti[i * ns + j] * z[j];
+		eta[i] = a;
+	}
+	for (j = 0; j < nout; j++) {
+		mo[j] = xo[j];
+		for (i = 0; i < ns; i++) {
+			double a = 0;
+			int q;
+			for (q = 0; q < ns; q++)
+				a += xo[j].cx[q] * d->T[q * ns + i];
+			mo[j].cx[i] = a;
+		}
+	}
+	for (k = 0;; k++) {
+		double u[PV_MODEL_MAXIN];
+		for (r = 0; r < nin; r++)
+			u[r] = w[r][k];
+		if (diff) {
+			/* the general outputs want xi itself */
+			for (i = 0; i < ns; i++) {
+				double a = 0;
+				for (j = 0; j < ns; j++)
+					a += d->T[i * ns + j] * eta[j];
+				xi[i] = a;
+			}
+			outputs(s, xi, w, N, k, d->dt, xo, nout, y);
+		} else {
+			for (j = 0; j < nout; j++) {
+				double v = 0;
+				for (i = 0; i < ns; i++)
+					v += mo[j].cx[i] * eta[i];
+				for (r = 0; r < nin; r++)
+					v += mo[j].dw[r] * u[r];
+				y[j][k] = v;
+			}
+		}
+		if (k + 1 == N)
+			break;
+		for (b = 0, i = 0; b < d->nblk; b++) {
+			double c = d->bc[b], sn = d->bs[b], e0, e1;
+			if (d->bsize[b] == 1) {
+				e0 = c * eta[i];
+				for (r = 0; r < nin; r++)
+					e0 += d->Hm[i * nin + r] * u[r];
+				eta[i++] = e0;
+				continue;
+			}
+			/* [vr vi] [c s; -s c]: eta_r' = c eta_r + s eta_i,
+			 * eta_i' = -s eta_r + c eta_i */
+			e0 = c * eta[i] + sn * eta[i + 1];
+			e1 = -sn * eta[i] + c * eta[i + 1];
+			for (r = 0; r < nin; r++) {
+				e0 += d->Hm[i * nin + r] * u[r];
+				e1 += d->Hm[(i + 1) * nin + r] * u[r];
+			}
+			eta[i] = e0;
+			eta[i + 1] = e1;
+			i += 2;
+		}
+	}
+}
+
 pv_status pv_sim_run(const pv_simdisc *d, const pv_simsys *s,
 		     const double *const *w, size_t N, const pv_simout *out,
 		     int nout, double *const *y, pv_err *e)
@@ -265,6 +437,10 @@ pv_status pv_sim_run(const pv_simdisc *d, const pv_simsys *s,
 		z[i] = x[i];
 		for (r = 0; r < nin; r++)
 			z[i] -= d->Gb[i * nin + r] * w[r][0];
+	}
+	if (d->modal) {
+		run_modal(d, s, w, N, xo, nout, diff, y, z);
+		return PV_OK;
 	}
 	/* the builders' sizes: sdof, sdof2, quarter, half, full */
 	if (ns == 2 && nin == 1)

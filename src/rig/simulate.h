@@ -68,6 +68,19 @@ typedef struct pv_simdisc {
 	double dt;
 	double F[PV_SIM_MAXS * (PV_SIM_MAXS + PV_MODEL_MAXIN)]; /* by column */
 	double Gb[PV_SIM_MAXS * PV_MODEL_MAXIN];     /* ns x nin, row-major */
+	/* the same step in modal coordinates eta = T^-1 xi, when Phi has
+	 * ns distinct eigenvalues and a well-conditioned basis (cond(T) <
+	 * 1e6): Phi's real block-diagonal form, 2x2 blocks [c s; -s c] for
+	 * a pair c +- i s and 1x1 for a real eigenvalue, so a step costs
+	 * 2 ns + ns nin instead of ns (ns + nin) */
+	int modal;                                   /* 1 when set */
+	int nblk;                                    /* blocks */
+	int bsize[PV_SIM_MAXS];                      /* 1 or 2 */
+	double bc[PV_SIM_MAXS], bs[PV_SIM_MAXS];     /* c, s (s = 0: real) */
+	double T[PV_SIM_MAXS * PV_SIM_MAXS];         /* basis, row-major */
+	double Ti[PV_SIM_MAXS * PV_SIM_MAXS];        /* its inverse */
+	double Hm[PV_SIM_MAXS * PV_MODEL_MAXIN];     /* T^-1 (Phi Gb + Ga),
+						      * ns x nin row-major */
 } pv_simdisc;
 
 /* An output row in state form: y = cx.x + dw.w + dv.w' + da.w''. */

@@ -13,7 +13,9 @@
  *  - wheels (cosines): z2 = z1 shifted by whole samples when a is a
  *    multiple of dx; the power in each octave is the share of
  *    S/sigma^2 (the draws of 5.4.4) within its sampling scatter;
- *  - simulate: exact against rk8pd to 1e-6 (quarter, half, full); the
+ *  - simulate: exact against rk8pd to 1e-6 (quarter, half, full; a
+ *    critically damped sdof too); the modal step against the dense one
+ *    to 1e-10, and the dense fallback for a double eigenvalue; the
  *    steady response to a sinusoid equals |alpha| and arg alpha of the
  *    receptance (model.h); random wheels through quarter, half and full
  *    cars at two speeds: psd inside the chi-square band of
@@ -504,6 +506,82 @@ static int build(pv_vmodel vm, const char *out, pv_vehicle *v, pv_model *m,
 	return pv_vehicle_build(v, m, &e) || pv_vehicle_output(v, out, o, &e);
 }
 
+/* the modal step against the dense one, and the fallback */
+static void test_modal(void)
+{
+	pv_roadspec rm = route_b();
+	wheelset w = {3000, 0.005, 20, 2.5, 1.2, 0.5, {0}, 0, 0, 0};
+	static const pv_vmodel vms[] = {PV_VM_QUARTER, PV_VM_HALF, PV_VM_FULL};
+	size_t c, k;
+	make_wheels(&w, &rm, 1, 23);
+	for (c = 0; c < 3; c++) {
+		pv_vehicle v;
+		pv_model m;
+		pv_outrow o;
+		pv_simsys s;
+		pv_simdisc d;
+		pv_simout so;
+		pv_err e;
+		double *y1 = malloc(w.N * sizeof *y1), *y2 = malloc(w.N * sizeof *y2);
+		double *yy[1], dmax = 0, rms;
+		const double *in[4] = {w.z[0], w.z[1], w.z[2], w.z[3]};
+		build(vms[c], "body.acc", &v, &m, &o);
+		pv_sim_system(&m, &s, &e);
+		pv_sim_discretise(&s, w.dt, &d, &e);
+		pt_ok(d.modal == 1, "%s: modal form set (%d blocks)",
+		      pv_vmodel_name(vms[c]), d.nblk);
+		pv_sim_output(&m, &s, &o, &so);
+		yy[0] = y1;
+		pv_sim_run(&d, &s, in, w.N, &so, 1, yy, &e);
+		d.modal = 0;
+		yy[0] = y2;
+		pv_sim_run(&d, &s, in, w.N, &so, 1, yy, &e);
+		rms = sqrt(variance(y2, w.N));
+		for (k = 0; k < w.N; k++)
+			dmax = fmax(dmax, fabs(y1[k] - y2[k]));
+		pt_ok(dmax <= 1e-10 * rms, "%s: modal and dense steps agree: %g "
+		      "of rms", pv_vmodel_name(vms[c]), dmax / rms);
+		free(y1);
+		free(y2);
+	}
+	/* zeta = 1: a repeated eigenvalue, no modal basis; the dense step */
+	{
+		pv_vehicle v;
+		pv_model m;
+		pv_simsys s;
+		pv_simdisc d;
+		pv_err e;
+		pv_vehicle_default(&v, PV_VM_SDOF);
+		v.p[PV_P_ZETA] = 1;
+		pv_vehicle_build(&v, &m, &e);
+		pv_sim_system(&m, &s, &e);
+		pv_sim_discretise(&s, 0.01, &d, &e);
+		pt_ok(d.modal == 0, "sdof with zeta = 1 (a double eigenvalue): "
+		      "no modal form, the dense step");
+		{
+			pv_outrow o;
+			pv_simout so;
+			double *y1 = malloc(w.N * sizeof *y1);
+			double *y2 = malloc(w.N * sizeof *y2), *yy[1], dmax = 0;
+			const double *in[1] = {w.z[0]};
+			pv_sim_discretise(&s, w.dt, &d, &e);
+			pv_vehicle_output(&v, "body.acc", &o, &e);
+			pv_sim_output(&m, &s, &o, &so);
+			yy[0] = y1;
+			pv_sim_run(&d, &s, in, w.N, &so, 1, yy, &e);
+			yy[0] = y2;
+			pv_sim_rk(&s, w.dt, 1e-11, in, w.N, &so, 1, yy, &e);
+			for (k = 0; k < w.N; k++)
+				dmax = fmax(dmax, fabs(y1[k] - y2[k]));
+			pt_ok(dmax <= 1e-6 * sqrt(variance(y1, w.N)), "sdof zeta "
+			      "= 1: exact (dense) and rk8pd agree: %g", dmax);
+			free(y1);
+			free(y2);
+		}
+	}
+	free_wheels(&w);
+}
+
 static void test_exact_vs_rk(void)
 {
 	static const struct {
@@ -691,6 +769,7 @@ static void random_case(pv_vmodel vm, const char *out, double speed)
 static void test_simulate(void)
 {
 	test_exact_vs_rk();
+	test_modal();
 	sinusoid(PV_VM_QUARTER, "body.acc", 0, 1.3);
 	sinusoid(PV_VM_QUARTER, "spring.force", 0, 9.0);
 	sinusoid(PV_VM_HALF, "point(x=0.5).disp", 1, 2.2);
