@@ -2,7 +2,8 @@
  * their phases, the rear delay and four inverse FFTs) for 4 channels of
  * 2^22 samples against four bare FFTW c2r transforms of that size in the
  * same run (the issue asks for within 2x), and of `simulate` (exact
- * method: the matrix exponential once, then one dense mat-vec a step) of
+ * method: the matrix exponential once, then a step in modal coordinates,
+ * or one dense mat-vec, with no allocation) of
  * the 7-DOF full car over 10^6 steps (asked: under 100 ms).  The wheel
  * lines are split with a constant g (the isotropic g's own cost is
  * bench_synth's).  Run by `make bench`; prints the figures, asserts
@@ -84,8 +85,10 @@ int main(void)
 	       "delay, 4 c2r); four bare FFTW c2r %.1f ms; ratio %.2f (best of "
 	       "%d; the machine's load when run: the two are timed in turn)\n",
 	       1e3 * t[0], 1e3 * tl[0], 1e3 * tb[0], t[0] / tb[0], REPS);
-	printf("  CPU time: wheels %.1f ms, four c2r %.1f ms, ratio %.2f\n",
-	       1e3 * tcw[0], 1e3 * tcb[0], tcw[0] / tcb[0]);
+	printf("  CPU time: wheels %.1f ms, four c2r %.1f ms, ratio %.2f; "
+	       "without the lines (synth.c's pv_synth_lines) %.2f\n",
+	       1e3 * tcw[0], 1e3 * tcb[0], tcw[0] / tcb[0],
+	       (t[0] - tl[0]) / tb[0]);
 	{
 		pv_vehicle v;
 		pv_model m;

@@ -15,6 +15,10 @@
  * so one matrix exponential of dt times that matrix (expm.h) gives
  *     x_{k+1} = Phi x_k + G0 w_k + G1 s_k
  * with Phi, G0, G1 its top blocks: no other approximation than the hold.
+ * When Phi has a well-conditioned eigenbasis (distinct eigenvalues, as
+ * the damped cars have) the step runs in its real modal coordinates,
+ * 2x2 rotations-with-decay per mode pair, about three times fewer
+ * operations than the dense mat-vec, which is the fallback.
  * method rk integrates the same x' = A x + B0 w(t) + B1 w'(t) with GSL's
  * odeiv2 rk8pd (embedded Runge-Kutta Prince-Dormand 8(9)) from knot to
  * knot, restarting at each knot where w' jumps: an independent path.
