@@ -85,10 +85,10 @@ int main(void)
 	       "delay, 4 c2r); four bare FFTW c2r %.1f ms; ratio %.2f (best of "
 	       "%d; the machine's load when run: the two are timed in turn)\n",
 	       1e3 * t[0], 1e3 * tl[0], 1e3 * tb[0], t[0] / tb[0], REPS);
-	printf("  CPU time: wheels %.1f ms, four c2r %.1f ms, ratio %.2f; "
-	       "without the lines (synth.c's pv_synth_lines) %.2f\n",
-	       1e3 * tcw[0], 1e3 * tcb[0], tcw[0] / tcb[0],
-	       (t[0] - tl[0]) / tb[0]);
+	printf("  without the lines (synth.c's pv_synth_lines), wall: ratio "
+	       "%.2f; CPU time: wheels %.1f ms, four c2r %.1f ms, ratio %.2f\n",
+	       (t[0] - tl[0]) / tb[0], 1e3 * tcw[0], 1e3 * tcb[0],
+	       tcw[0] / tcb[0]);
 	{
 		pv_vehicle v;
 		pv_model m;
