@@ -419,8 +419,8 @@ const pv_cmd pv_cmds_rig[] = {
 	 "psd, stats and save read the result."},
 	{"rig", pv_cmd_rig, 1, 1, "o", rig_keys, PV_CMD_MAKES,
 	 "rig S|W [speed=v|v1:v2:count] [band=f2:f1] [lambda=] [vehicle=V]",
-	 "actuator stroke, velocity and acceleration a road rig needs "
-	 "(eq 5.4.6-5.4.9)",
+	 "actuator stroke, velocity, acceleration (and force) a road rig "
+	 "needs, eq 5.4.9",
 	 "From a road spectrum S at speed=: S_h(f) = J(f/v)/v (5.4.8) "
 	 "integrated over band= (default the spectrum's, f = v n) for the "
 	 "mean squares of displacement (5.4.9), velocity ((2 pi f)^2 S_h) "
@@ -441,8 +441,8 @@ const pv_cmd pv_cmds_rig[] = {
 	 "with one row per wheel."},
 	{"points", pv_cmd_points, 1, 1, "v", points_keys, PV_CMD_MAKES,
 	 "points V output=a,b,... road=S speed= [coherency=] [f=]",
-	 "cross-spectral matrix of several outputs of V on a random road "
-	 "(component test, end of 5.3)",
+	 "cross-spectral matrix of outputs of V on a random road (component "
+	 "test, 5.3)",
 	 "M_ij(f) = sum_rs conj(alpha_ir) S_in,rs alpha_js (eq 2.1.10, "
 	 "2.5.26), the inputs' matrix S_in from the road spectrum at f/v "
 	 "over v, the rear wheels a/v later and coherency= between the "
@@ -454,8 +454,8 @@ const pv_cmd pv_cmds_rig[] = {
 	 "k, outI and unitI. drive turns it into time histories."},
 	{"drive", pv_cmd_drive, 1, 1, "s", drive_keys, PV_CMD_MAKES,
 	 "drive M [duration=] [dt=] [seed=]",
-	 "k time histories with the cross-spectral matrix M (Shinozuka's "
-	 "multivariate method)",
+	 "time histories with the cross-spectral matrix M (Shinozuka, "
+	 "multivariate)",
 	 "On each line f_k = k/T the Hermitian matrix M(f_k) (linear between "
 	 "M's rows, 0 outside them) is factored as L L^H through its "
 	 "eigenvectors, so a singular M (points that move together) is "
@@ -466,8 +466,7 @@ const pv_cmd pv_cmds_rig[] = {
 	 "rank of M met."},
 	{"shape", pv_cmd_shape, 1, 1, "s", shape_keys, PV_CMD_MAKES,
 	 "shape S speed= band=f2:f1 [order=] [dt=] [duration=] [seed=]",
-	 "white noise through an IIR filter fitted to the road's spectrum "
-	 "(the filter alternative of 5.4)",
+	 "white noise through an IIR filter with the road's spectrum (5.4)",
 	 "The all-pole filter y_k = e_k - sum_j a_j y_(k-j) of order= p "
 	 "(default 20) whose spectrum 2 s2 dt/|A|^2 matches the first p "
 	 "autocovariances of the time spectrum J(f/v)/v (5.4.8) inside band= "
