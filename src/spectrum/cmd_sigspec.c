@@ -117,16 +117,46 @@ static double trapz(const double *x, const double *y, size_t n)
 	return a;
 }
 
+/* The rows a profile's estimate keeps (cmd_psd.c): prewhitened, none
+ * below n_resolved (recolouring magnifies what leaks there), and only
+ * positive auto-spectra.  Returns the rows dropped. */
+static size_t keep_rows(const pv_psdopts *o, pv_specest *t)
+{
+	double nmin = o->prewhiten ? t->n_resolved * (1 - 1e-9) : 0;
+	size_t i, k = 0, all = t->nrows;
+	for (i = 0; i < all; i++) {
+		if (t->n[i] < nmin || !(t->pxx[i] > 0) ||
+		    (t->pyy && !(t->pyy[i] > 0)))
+			continue;
+		t->n[k] = t->n[i];
+		t->pxx[k] = t->pxx[i];
+		if (t->pyy) {
+			t->pyy[k] = t->pyy[i];
+			t->pxy[k] = t->pxy[i];
+		}
+		k++;
+	}
+	t->nrows = k;
+	return all - k;
+}
+
 static pv_status run(const pv_ctx *c, const pv_stmt *s, const pv_obj *W,
-		     const pv_col *x, const pv_col *y, size_t minsmooth,
+		     const pv_col *x, const pv_col *y, int def, size_t minsmooth,
 		     pv_psdopts *o, pv_specest *t, double *level, pv_err *e)
 {
+	pvc_psdchoice ch;
 	memset(t, 0, sizeof *t);
-	if (pvc_psdopts(s, W->nrows, PV_PSD_BT, minsmooth, o, e) ||
+	if (pvc_psdopts(s, W, def, minsmooth, o, &ch, e) ||
 	    pvc_level(s, c, level, e))
 		return e->code;
-	return pv_specest_run(x->v, y ? y->v : NULL, W->nrows,
-			      pv_signal_dt(W), o, t, e);
+	if (pv_specest_run(x->v, y ? y->v : NULL, W->nrows, pv_signal_dt(W),
+			   o, t, e))
+		return e->code;
+	keep_rows(o, t);
+	if (t->nrows == 0)
+		return pv_err_set(e, PV_ENUM, "the estimate of '%s' has no row "
+				  "with a positive spectrum", s->args[0].text);
+	return PV_OK;
 }
 
 pv_status pvc_psd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
@@ -152,7 +182,7 @@ pv_status pvc_psd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	per_hz(ch[0]->unit, u, sizeof u, 0);
 	per_hz(ch[0]->unit, msu, sizeof msu, 1);
 	units[0] = units[1] = units[2] = u;
-	rc = run(c, s, W, ch[0], NULL, 1, &o, &t, &level, e);
+	rc = run(c, s, W, ch[0], NULL, PV_PSD_BT, 1, &o, &t, &level, e);
 	if (rc == PV_OK)
 		rc = sig_object(PV_OBJ_SPECTRUM, &t, names, units, col, made, e);
 	if (rc == PV_OK) {
@@ -203,7 +233,7 @@ pv_status pvc_csd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	units[2] = "rad";
 	units[3] = u1;
 	units[4] = u2;
-	rc = run(c, s, W, ch[0], ch[1], 1, &o, &t, &level, e);
+	rc = run(c, s, W, ch[0], ch[1], PV_PSD_BT, 1, &o, &t, &level, e);
 	if (rc == PV_OK)
 		rc = sig_object(PV_OBJ_SPECTRUM, &t, names, units, col, made, e);
 	if (rc != PV_OK)
@@ -243,7 +273,7 @@ pv_status pvc_coherency_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_status rc;
 	if (channels(s, W, 2, ch, e))
 		return e->code;
-	rc = run(c, s, W, ch[0], ch[1], 2, &o, &t, &level, e);
+	rc = run(c, s, W, ch[0], ch[1], PV_PSD_WELCH, 2, &o, &t, &level, e);
 	if (rc == PV_OK)
 		rc = sig_object(PV_OBJ_FUNCTION, &t, names, units, col, made, e);
 	if (rc != PV_OK)
