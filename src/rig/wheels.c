@@ -54,7 +54,9 @@ static void draw_lines(size_t N, double dx, const double *Gm, const double *Gs,
 		       double complex *B)
 {
 	size_t k, half = N / 2;
-	double c = (double)N / (2 * dx);
+	/* sqrt(G N/(2 dx)) with the 1/N of the inverse transform folded in
+	 * (tech-refs 7c), so that c2r gives z itself */
+	double c = 1 / (2 * dx * (double)N);
 	for (k = 0; k <= half; k++) {
 		double complex u = 0, v = 0;
 		if (k > 0 && !(N % 2 == 0 && k == half)) {
@@ -104,15 +106,12 @@ void pv_wheels_ws_free(pv_wheels_ws *w)
 	free(w);
 }
 
-/* z = (1/N) IDFT(X) (tech-refs 7c; pv_fft_c2r omits the 1/N) */
+/* z = IDFT(X) (the 1/N of tech-refs 7c is in the lines already) */
 static int one_channel(pv_wheels_ws *w, double complex *X, double *z)
 {
-	size_t k, N = w->N;
-	double inv = 1.0 / (double)N;
-	if (pv_fft_c2r(N, X, w->zbuf))
+	if (pv_fft_c2r(w->N, X, w->zbuf))
 		return -1;
-	for (k = 0; k < N; k++)
-		z[k] = w->zbuf[k] * inv;
+	memcpy(z, w->zbuf, w->N * sizeof *z);
 	return 0;
 }
 
