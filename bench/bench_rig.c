@@ -35,8 +35,8 @@ static double cpu_now(void)
 
 int main(void)
 {
-	pv_roadspec B = pv_roadspec_power(28.4e-6, PV_N0_DODDS, 3.30, 1.48);
-	size_t rows = pv_roadspec_rows(&B, 0.01, 10, 301), N = 1u << 22;
+	pv_roadlaw B = pv_roadlaw_power(28.4e-6, PV_N0_DODDS, 3.30, 1.48);
+	size_t rows = pv_roadlaw_rows(&B, 0.01, 10, 301), N = 1u << 22;
 	size_t half = N / 2, k, r, j;
 	double *n = malloc(rows * sizeof *n), *J = malloc(rows * sizeof *J);
 	double *G = malloc(4 * (half + 1) * sizeof *G), *Gm = G + half + 1,
@@ -50,7 +50,7 @@ int main(void)
 	pv_wheels_ws *ws = pv_wheels_ws_new(N);
 	pv_err e;
 	pv_gsl_install();
-	pv_roadspec_tabulate(&B, 0.01, 10, 301, n, J);
+	pv_roadlaw_tabulate(&B, 0.01, 10, 301, n, J);
 	for (k = 0; k < 4; k++)
 		z[k] = malloc(N * sizeof *z[k]);
 	for (r = 0; r < REPS; r++) {

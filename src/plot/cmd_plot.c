@@ -14,8 +14,6 @@
 #include "base/units.h"
 
 #define scale_words pv_plot_scales
-#define PLOT_USAGE "plot OBJ... [loglog|logx|logy|linear] [x=a:b] [y=a:b] " \
-		   "[title=] [output=FILE]"
 
 static pv_status at(pv_err *e, const pv_word *w)
 {
@@ -69,8 +67,10 @@ static pv_status parse_plot(const pv_ctx *c, const pv_stmt *s, pv_plotreq *rq,
 		if (plot_word(c, &s->args[i], rq, e) != PV_OK)
 			return e->code;
 	if (rq->n == 0) {
+		char usage[256];
+		pv_cmd_usage(pv_cmd_find(s->cmd), usage, sizeof usage);
 		pv_err_set(e, PV_EARG, "'plot' needs an object to plot; usage: "
-			   PLOT_USAGE);
+			   "%s", usage);
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
 		return PV_EARG;
 	}
@@ -150,7 +150,7 @@ static pv_status write_text(pv_ctx *c, const pv_objplot *op, const char *path,
 	pv_buf b;
 	pv_status rc;
 	if (!cv)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	rc = pv_plot_render(&op->p, cv, e);
 	if (rc == PV_OK) {
 		pv_buf_init(&b);
@@ -249,11 +249,15 @@ static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 }
 
 static const pv_keyspec plot_keys[] = {
-	{"x", NULL}, {"y", NULL}, {"title", NULL}, {"output", NULL},
-	{NULL, NULL}};
+	{"x", PV_K_RANGE, PV_Q_ANY, .def = "the data", .meta = "a:b"},
+	{"y", PV_K_RANGE, PV_Q_ANY, .def = "the data", .meta = "a:b"},
+	{"title", PV_K_TEXT, .def = "none"},
+	{"output", PV_K_FILE_OUT, .def = "the screen", .meta = "FILE"},
+	{NULL}};
 
 const pv_cmd pv_cmds_plot[] = {
-	{"plot", cmd_plot, 1, -1, "w", plot_keys, 0, PLOT_USAGE,
+	{"plot", cmd_plot, 1, -1, "w", plot_keys, PV_CMD_PLOTWORDS,
+	 "plot OBJ... [loglog|logx|logy|linear]",
 	 "plot objects or columns as text (or an image)",
 	 "Draws each OBJ (an object, or one column of it written "
 	 "OBJ.COLUMN) against its abscissa: spectra and responses log-log "
@@ -266,13 +270,14 @@ const pv_cmd pv_cmds_plot[] = {
 	 "shown in the plot pane. output=FILE.txt writes the text, "
 	 "output=FILE.png, .svg or .pdf an image (when pave was built with "
 	 "cairo)."},
-	{"record", cmd_record, 1, 1, "w", NULL, 0, "record FILE",
+	{"record", cmd_record, 1, 1, "F", NULL, PV_CMD_NOJOURNAL, "record FILE",
 	 "save the statements of this session as a script",
 	 "Writes every statement typed in this interactive session (the "
 	 "workbench or --line) that succeeded, in order, to FILE, a session "
 	 "file that replays the work: pave FILE. quit, record and screendump "
 	 "are left out."},
-	{"screendump", cmd_screendump, 1, 1, "w", NULL, 0, "screendump FILE",
+	{"screendump", cmd_screendump, 1, 1, "F", NULL,
+	 PV_CMD_NOJOURNAL, "screendump FILE",
 	 "write the workbench's screen as text",
 	 "Writes the visible screen of the workbench to FILE as plain text, "
 	 "one line per screen row (trailing blanks removed), for tests and "

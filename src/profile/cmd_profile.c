@@ -19,7 +19,7 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	double dx = sig ? p->cols[0].dx : pv_profile_dx(p);
 
 	if (!o)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	*made = o;
 	for (t = 0; t < nt; t++) {
 		const pv_col *tr = sig ? &p->cols[t + 1] : pv_profile_track(p, t);
@@ -59,7 +59,7 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (bad || pv_obj_describe(o, "statistics of %s (%d %s%s)",
 				   s->args[0].text, nt,
 				   sig ? "channel" : "track", nt == 1 ? "" : "s"))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 

@@ -44,8 +44,8 @@ pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_model m;
 	pv_outrow o[PV_DRIVE_MAXK];
 	char names[PV_DRIVE_MAXK][64];
-	pv_roadsrc rs;
-	pv_roadin ri;
+	pv_arg_road rs;
+	pv_roadsamples ri;
 	pv_model_ws ws;
 	double *f = NULL, *buf = NULL, speed, a, track;
 	double complex A[PV_MODEL_MAXIN * PV_DRIVE_MAXK];
@@ -54,7 +54,7 @@ pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	int nf, k, i, j, r, q, bad = 0, road = 0;
 	pv_status rc = PV_OK;
 	pv_obj *M;
-	if (pv_cv_vehicle(c, s, 0, &v, &m, e))
+	if (pv_arg_vehicle(c, s, 0, &v, &m, e))
 		return e->code;
 	if (!pv_key_has(s, "output")) {
 		pv_err_set(e, PV_EARG, "points needs output=a,b,... (the "
@@ -74,11 +74,11 @@ pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return PV_EARG;
 	}
 	if (pv_key_positive(s, "speed", PV_Q_SPEED, 0, &speed, NULL, e) ||
-	    pv_cv_fgrid(s, &f, &nf, e))
+	    pv_arg_fgrid(s, &f, &nf, e))
 		return e->code;
 	a = pv_vehicle_wheelbase(v);
 	track = isfinite(v->p[PV_P_TRACK]) ? v->p[PV_P_TRACK] : 0;
-	if (pv_roadsrc_init(&rs, c, s, m.nin, track, f[0] / speed,
+	if (pv_arg_road_init(&rs, c, s, m.nin, track, f[0] / speed,
 			    f[nf - 1] / speed, e) != PV_OK) {
 		free(f);
 		return e->code;
@@ -115,7 +115,7 @@ pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 				goto out;
 			}
 		}
-	pv_roadfn_sample(&rs.fn, f, nf, speed, a, m.nin, buf, &ri);
+	pv_roadmodel_sample(&rs.fn, f, nf, speed, a, m.nin, buf, &ri);
 	for (q = 0; q < nf; q++) {
 		double w = TWO_PI * f[q], ar[PV_MODEL_MAXIN], ai[PV_MODEL_MAXIN];
 		double g = ri.g ? ri.g[q] : ri.gconst;
@@ -154,7 +154,7 @@ pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
 out:
 	if (road)
-		pv_roadsrc_release(&rs);
+		pv_arg_road_release(&rs);
 	free(buf);
 	free(f);
 	return rc;

@@ -8,9 +8,11 @@
 #include <string.h>
 
 #include "lang/args.h"
+#include "vehicle/cmd_vehargs.h"
 #include "profile/stats.h"
 #include "rig/cmd_rig.h"
 #include "rig/rigsize.h"
+#include "rig/shape.h"
 #include "rig/signal.h"
 #include "spectrum/specobj.h"
 #include "road/isocoh.h"
@@ -86,7 +88,7 @@ static pv_status tyre_forces(const pv_ctx *c, const pv_stmt *s,
 	const pv_vehicle *V = o ? pv_vehobj_get(o) : NULL;
 	const pv_col *n = pv_obj_col(S, "n");
 	pv_model m;
-	pv_roadin ri;
+	pv_roadsamples ri;
 	double f[400], J[400], g[400], nq[400], Sr[400];
 	int i, q, nf = 400;
 	if (!V) {
@@ -360,25 +362,69 @@ pv_status pv_cmd_rig(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	return PV_ETYPE;
 }
 
+static const pv_keyword kw_isotropic[] = {{"isotropic", 0}, {NULL, 0}};
+#define K_SEED {"seed", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, \
+		.min = 0, .max = 4294967295.0, .def = "the set seed"}
+
 static const pv_keyspec wheels_keys[] = {
-	{"speed", NULL}, {"vehicle", NULL}, {"wheelbase", NULL},
-	{"track", NULL}, {"duration", NULL}, {"dt", NULL},
-	{"coherency", NULL}, {"seed", NULL},
-	{"method", pv_rig_wheel_methods}, {"amplitudes", pv_rig_amplitudes},
-	{"terms", NULL}, {NULL, NULL}};
+	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_REQUIRED |
+	 PV_KEY_POSITIVE},
+	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V"},
+	{"wheelbase", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_MIN, .min = 0,
+	 .def = "the vehicle's"},
+	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "the vehicle's, else 1.2 m"},
+	{"duration", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
+	 .def = "60 s; P: the whole road"},
+	{"dt", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
+	 .def = "1/(2 v n_last); P: dx/v"},
+	{"coherency", PV_K_OBJECT, .obj = PV_OBJ_FUNCTION,
+	 .choices = kw_isotropic, .flags = PV_KEY_NUMBER | PV_KEY_MIN |
+	 PV_KEY_MAX, .min = -1, .max = 1, .def = "isotropic"},
+	K_SEED,
+	{"method", PV_K_WORD, .choices = pv_rig_wheel_methods, .def = "fft"},
+	{"amplitudes", PV_K_WORD, .choices = pv_rig_amplitudes,
+	 .def = "fixed"},
+	{"terms", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1,
+	 .max = 1e7, .def = "1000"},
+	{NULL}};
 static const pv_keyspec simulate_keys[] = {
-	{"output", NULL}, {"method", pv_rig_sim_methods}, {NULL, NULL}};
+	{"output", PV_K_TEXT, .def = "body.acc", .meta = "NAME,..."},
+	{"method", PV_K_WORD, .choices = pv_rig_sim_methods, .def = "exact"},
+	{NULL}};
 static const pv_keyspec points_keys[] = {
-	{"output", NULL}, {"road", NULL}, {"speed", NULL},
-	{"coherency", NULL}, {"f", NULL}, {"spacing", NULL}, {NULL, NULL}};
+	{"output", PV_K_TEXT, .flags = PV_KEY_REQUIRED, .meta = "a,b,..."},
+	{"road", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM, .meta = "S",
+	 .flags = PV_KEY_REQUIRED},
+	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_REQUIRED |
+	 PV_KEY_POSITIVE},
+	PV_ARG_K_COHERENCY, PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
 static const pv_keyspec drive_keys[] = {
-	{"duration", NULL}, {"dt", NULL}, {"seed", NULL}, {NULL, NULL}};
+	{"duration", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
+	 .def = "60 s"},
+	{"dt", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
+	 .def = "1/(2 f_last)"},
+	K_SEED, {NULL}};
 static const pv_keyspec shape_keys[] = {
-	{"speed", NULL}, {"band", NULL}, {"order", NULL}, {"dt", NULL},
-	{"duration", NULL}, {"seed", NULL}, {NULL, NULL}};
+	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_REQUIRED |
+	 PV_KEY_POSITIVE},
+	{"band", PV_K_RANGE, PV_Q_FREQ, .flags = PV_KEY_REQUIRED,
+	 .meta = "f2:f1"},
+	{"order", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1,
+	 .max = PV_SHAPE_MAXP, .def = "20"},
+	{"dt", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
+	 .def = "1/(2.5 f1)"},
+	{"duration", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
+	 .def = "60 s"},
+	K_SEED, {NULL}};
 static const pv_keyspec rig_keys[] = {
-	{"speed", NULL}, {"band", NULL}, {"lambda", NULL}, {"vehicle", NULL},
-	{NULL, NULL}};
+	{"speed", PV_K_GRID, PV_Q_SPEED, .flags = PV_KEY_MAX, .max = 10000,
+	 .meta = "v|v1:v2:count", .def = "none: needed for S"},
+	{"band", PV_K_RANGE, PV_Q_FREQ, .meta = "f2:f1",
+	 .def = "the spectrum's, f = v n"},
+	{"lambda", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_POSITIVE, .def = "3"},
+	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V"},
+	{NULL}};
 
 const pv_cmd pv_cmds_rig[] = {
 	{"wheels", pv_cmd_wheels, 1, 1, "o", wheels_keys, PV_CMD_MAKES,
@@ -441,7 +487,8 @@ const pv_cmd pv_cmds_rig[] = {
 	 "and velocity and acceleration by central differences. A table "
 	 "with one row per wheel."},
 	{"points", pv_cmd_points, 1, 1, "v", points_keys, PV_CMD_MAKES,
-	 "points V output=a,b,... road=S speed= [coherency=] [f=]",
+	 "points V output=a,b,... road=S speed= [coherency=] [f=] "
+	 "[spacing=lin|log]",
 	 "cross-spectral matrix of outputs of V on a random road (component "
 	 "test, 5.3)",
 	 "M_ij(f) = sum_rs conj(alpha_ir) S_in,rs alpha_js (eq 2.1.10, "

@@ -65,7 +65,7 @@ pv_status pv_cmd_simulate(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_status rc = PV_OK;
 	int nout, method, r, j, bad;
 	const pv_field *sp;
-	if (pv_cv_vehicle(c, s, 0, &v, &m, e) ||
+	if (pv_arg_vehicle(c, s, 0, &v, &m, e) ||
 	    pv_rig_outputs(s, pv_key_str(s, "output", "body.acc"), names,
 			   MAXOUT, &nout, e) ||
 	    pv_key_choice(s, "method", pv_rig_sim_methods, SIM_EXACT, &method,

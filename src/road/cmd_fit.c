@@ -20,7 +20,7 @@ const pv_keyword pv_kw_fitmodel[] = {
 /* What the fit's range followed, and its warnings. */
 typedef struct fitwhy {
 	char from[160];
-	pvc_warn w;
+	pv_warn w;
 } fitwhy;
 
 /* Fit the statement's spectrum; f filled.  Default range 0.011:2.83 c/m,
@@ -35,8 +35,8 @@ static pv_status do_fit(pv_ctx *c, const pv_stmt *s, pv_fit *f, fitwhy *y,
 	const pv_obj *S = pv_arg_obj(c, s, 0);
 	const pv_col *n = pv_obj_col(S, "n"), *J = pv_obj_col(S, "J");
 	double r1 = 0.011, r2 = 2.83;
-	double np = pvc_field_or(S, "n_pass", 0);
-	double nr = pvc_field_or(S, "n_resolved", 0);
+	double np = pv_arg_field_or(S, "n_pass", 0);
+	double nr = pv_arg_field_or(S, "n_resolved", 0);
 	int model, given;
 	memset(y, 0, sizeof *y);
 	if (!n || !J || !n->v || !J->v)
@@ -50,11 +50,11 @@ static pv_status do_fit(pv_ctx *c, const pv_stmt *s, pv_fit *f, fitwhy *y,
 	if (given) {
 		snprintf(y->from, sizeof y->from, "range given");
 		if (r1 < np * (1 - 1e-9))
-			pvc_warn_add(&y->w, "range starts at %g c/m, below the "
+			pv_warn_add(&y->w, "range starts at %g c/m, below the "
 				     "detrend's pass frequency %.3g c/m", r1,
 				     np);
 		if (r1 < nr * (1 - 1e-9))
-			pvc_warn_add(&y->w, "range starts at %g c/m, below the "
+			pv_warn_add(&y->w, "range starts at %g c/m, below the "
 				     "estimate's lowest resolved frequency "
 				     "%.3g c/m", r1, nr);
 	} else if (np > r1 || nr > r1) {
@@ -65,8 +65,8 @@ static pv_status do_fit(pv_ctx *c, const pv_stmt *s, pv_fit *f, fitwhy *y,
 	} else
 		snprintf(y->from, sizeof y->from, "default range 0.011-2.83 "
 			 "c/m");
-	if (pv_roadfit(n->v, J->v, S->nrows, r1, r2, (pv_fitmodel)model, f,
-		       e)) {
+	if (pv_roadlaw_fit(n->v, J->v, S->nrows, r1, r2, (pv_fitmodel)model, f,
+			   e)) {
 		pv_err_prefix(e, "%s", s->args[0].text);
 		return e->code;
 	}
@@ -84,17 +84,17 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f,
 			    const fitwhy *y, pv_obj **made, pv_err *e)
 {
 	static const char *const names[] = {"two-slope", "single", "iso"};
-	double J0 = pv_roadspec_eval(&f->m, PV_N0_DODDS);
-	double Gd = pv_roadspec_eval(&f->m, PV_N0_ISO);
+	double J0 = pv_roadlaw_eval(&f->m, PV_N0_DODDS);
+	double Gd = pv_roadlaw_eval(&f->m, PV_N0_ISO);
 	const char *c5 = pv_class5_name(J0);
-	pv_obj *o = pv_road_table(&f->m, f->n1, f->n2,
-				  (size_t)ceil(100 * log10(f->n2 / f->n1)) + 1);
+	pv_obj *o = pv_roadlaw_object(&f->m, f->n1, f->n2,
+				      (size_t)ceil(100 * log10(f->n2 / f->n1)) + 1);
 	int bad;
 	if (!o)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	*made = o;
-	bad = pv_road_fields(o, &f->m, f->model != PV_FIT_TWOSLOPE, f->n1,
-			     f->n2);
+	bad = pv_roadlaw_fields(o, &f->m, f->model != PV_FIT_TWOSLOPE, f->n1,
+				f->n2);
 	bad |= pv_obj_set_field(o, "J0.se", J0 * f->se_lnJ0, "m3");
 	bad |= pv_obj_set_field(o, "Gd.se", Gd * f->se_lnGd, "m3");
 	bad |= pv_obj_set_field(o, "w1.se", f->se_w1, "");
@@ -108,7 +108,7 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f,
 	bad |= pv_obj_set_field_str(o, "iso", iso_name(Gd));
 	bad |= pv_obj_set_field_str(o, "method", "fit");
 	bad |= pv_obj_set_field_str(o, "range_from", y->from);
-	bad |= pvc_warn_fields(o, &y->w);
+	bad |= pv_warn_fields(o, &y->w);
 	if (bad || pv_obj_describe(o,
 				   "%s fit to %s over %.3g-%.3g c/m (%s, %d "
 				   "bands): J(n0)=%.4g cm3 w1=%.3f w2=%.3f, "
@@ -118,11 +118,11 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f,
 				   f->m.w2, Gd / CM3, c5 ? c5 : "none",
 				   iso_name(Gd),
 				   y->w.n ? ", with warnings" : ""))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
-pv_status pv_cmd_fit(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_fit(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	pv_fit f;
 	fitwhy y;
@@ -186,16 +186,16 @@ static void say_iso(pv_ctx *c, const pv_fit *f, double Gd)
 		       pv_iso8608[k].hi / CM3, pv_iso8608[k].mean / CM3);
 }
 
-pv_status pv_cmd_classify(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e)
+pv_status cmd_classify(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+		       pv_err *e)
 {
 	pv_fit f;
 	fitwhy y;
 	double J0, Gd;
 	if (do_fit(c, s, &f, &y, e))
 		return e->code;
-	J0 = pv_roadspec_eval(&f.m, PV_N0_DODDS);
-	Gd = pv_roadspec_eval(&f.m, PV_N0_ISO);
+	J0 = pv_roadlaw_eval(&f.m, PV_N0_DODDS);
+	Gd = pv_roadlaw_eval(&f.m, PV_N0_ISO);
 	pv_out(c, "fit over %.3g-%.3g c/m, %d third-octave bands: J(n0) = "
 		  "%.4g cm3 (+- %.2g %%), w1 = %.3f +- %.2g, w2 = %.3f +- "
 		  "%.2g\n",

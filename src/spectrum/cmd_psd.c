@@ -14,14 +14,14 @@
 #include "spectrum/spectrum.h"
 #include "spectrum/surface.h"
 
-const pv_keyword pvc_psd_methods[] = {
+const pv_keyword pv_kw_psd_methods[] = {
 	{"bt", PV_PSD_BT}, {"fft", PV_PSD_FFT}, {"welch", PV_PSD_WELCH},
 	{NULL, 0}};
-const pv_keyword pvc_windows[] = {
+const pv_keyword pv_kw_windows[] = {
 	{"hann", PV_WIN_HANN}, {"hamming", PV_WIN_HAMMING},
 	{"rect", PV_WIN_RECT}, {NULL, 0}};
-const pv_keyword pvc_yesno[] = {{"yes", 1}, {"no", 0}, {NULL, 0}};
-const pv_keyword pvc_lagwins[] = {
+const pv_keyword pv_kw_yesno[] = {{"yes", 1}, {"no", 0}, {NULL, 0}};
+const pv_keyword pv_kw_lagwins[] = {
 	{"parzen", PV_LAG_PARZEN}, {"hamming", PV_LAG_HAMMING}, {NULL, 0}};
 
 /* Below this many degrees of freedom an estimate carries a warning. */
@@ -34,8 +34,8 @@ static pv_status only_for(const pv_stmt *s, const char *key, int method,
 {
 	if (method == want || !pv_key_has(s, key))
 		return PV_OK;
-	return pvc_keyerr(s, key, e, "applies to method=%s only",
-			  pvc_psd_methods[want].name);
+	return pv_arg_keyerr(s, key, e, "applies to method=%s only",
+			     pv_kw_psd_methods[want].name);
 }
 
 /* Largest power of two <= n/8, at least 16 (and at most n). */
@@ -59,7 +59,7 @@ static size_t grow(size_t def, double want, size_t cap, int *capped)
 }
 
 static pv_status read_lags(const pv_stmt *s, size_t n, double dx,
-			   pv_psdopts *o, pvc_psdchoice *ch, pv_err *e)
+			   pv_psdopts *o, pv_arg_psdchoice *ch, pv_err *e)
 {
 	long v;
 	int given;
@@ -70,9 +70,9 @@ static pv_status read_lags(const pv_stmt *s, size_t n, double dx,
 	if (pv_key_long(s, "lags", (long)def, 1, 2000000000L, &v, &given, e))
 		return e->code;
 	if (given && v < 2)
-		return pvc_keyerr(s, "lags", e, "expected at least 2");
+		return pv_arg_keyerr(s, "lags", e, "expected at least 2");
 	if ((size_t)v > n / 2)
-		return given ? pvc_keyerr(s, "lags", e, "expected at most N/2 "
+		return given ? pv_arg_keyerr(s, "lags", e, "expected at most N/2 "
 					  "(%zu; N = %zu%s)", n / 2, n,
 					  o->prewhiten ? " first differences"
 						       : " samples")
@@ -92,13 +92,13 @@ static pv_status read_lags(const pv_stmt *s, size_t n, double dx,
 }
 
 static pv_status read_welch(const pv_stmt *s, size_t n, double dx,
-			    pv_psdopts *o, pvc_psdchoice *ch, pv_err *e)
+			    pv_psdopts *o, pv_arg_psdchoice *ch, pv_err *e)
 {
 	long L;
 	double ov;
 	int w, given;
 	size_t def;
-	if (pv_key_choice(s, "window", pvc_windows, PV_WIN_HANN, &w, NULL, e))
+	if (pv_key_choice(s, "window", pv_kw_windows, PV_WIN_HANN, &w, NULL, e))
 		return e->code;
 	def = default_segment(n);
 	if (ch->n_pass > 0) { /* n_resolved (first null) at most n_pass */
@@ -111,18 +111,18 @@ static pv_status read_welch(const pv_stmt *s, size_t n, double dx,
 	    pv_key_double(s, "overlap", PV_Q_NONE, 0.5, &ov, NULL, e))
 		return e->code;
 	if (L < 4)
-		return pvc_keyerr(s, "segment", e, "expected at least 4 "
-				  "samples");
+		return pv_arg_keyerr(s, "segment", e, "expected at least 4 "
+				     "samples");
 	if ((size_t)L > n)
-		return given ? pvc_keyerr(s, "segment", e, "longer than the "
+		return given ? pv_arg_keyerr(s, "segment", e, "longer than the "
 					  "data (N = %zu %s)", n,
 					  o->prewhiten ? "first differences"
 						       : "samples")
 			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
 					  "for a spectrum (need at least 4)", n);
 	if (!(ov >= 0 && ov < 1))
-		return pvc_keyerr(s, "overlap", e, "expected a fraction from 0 "
-				  "to below 1 (e.g. 0.5 or 50%%)");
+		return pv_arg_keyerr(s, "overlap", e, "expected a fraction from 0 "
+				     "to below 1 (e.g. 0.5 or 50%%)");
 	o->segment = (size_t)L;
 	o->noverlap = (size_t)floor(ov * (double)L + 1e-9);
 	o->window = (pv_window)w;
@@ -139,8 +139,8 @@ static pv_status read_welch(const pv_stmt *s, size_t n, double dx,
 	return PV_OK;
 }
 
-pv_status pvc_psdopts(const pv_stmt *s, const pv_obj *p, int defmethod,
-		      size_t minsmooth, pv_psdopts *o, pvc_psdchoice *ch,
+pv_status pv_arg_psdopts(const pv_stmt *s, const pv_obj *p, int defmethod,
+		      size_t minsmooth, pv_psdopts *o, pv_arg_psdchoice *ch,
 		      pv_err *e)
 {
 	int m, pw, lw;
@@ -149,11 +149,11 @@ pv_status pvc_psdopts(const pv_stmt *s, const pv_obj *p, int defmethod,
 	double dx = pv_profile_dx(p);
 	memset(o, 0, sizeof *o);
 	memset(ch, 0, sizeof *ch);
-	ch->n_pass = pvc_field_or(p, "n_pass", 0);
-	if (pv_key_choice(s, "method", pvc_psd_methods, defmethod, &m, NULL,
+	ch->n_pass = pv_arg_field_or(p, "n_pass", 0);
+	if (pv_key_choice(s, "method", pv_kw_psd_methods, defmethod, &m, NULL,
 			  e) ||
-	    pv_key_choice(s, "prewhiten", pvc_yesno, 1, &pw, NULL, e) ||
-	    pv_key_choice(s, "lagwindow", pvc_lagwins, PV_LAG_PARZEN, &lw,
+	    pv_key_choice(s, "prewhiten", pv_kw_yesno, 1, &pw, NULL, e) ||
+	    pv_key_choice(s, "lagwindow", pv_kw_lagwins, PV_LAG_PARZEN, &lw,
 			  NULL, e) ||
 	    only_for(s, "lags", m, PV_PSD_BT, e) ||
 	    only_for(s, "lagwindow", m, PV_PSD_BT, e) ||
@@ -176,38 +176,38 @@ pv_status pvc_psdopts(const pv_stmt *s, const pv_obj *p, int defmethod,
 			NULL, e))
 		return e->code;
 	if ((size_t)sm < minsmooth)
-		return pvc_keyerr(s, "smooth", e, "expected at least %zu (a "
+		return pv_arg_keyerr(s, "smooth", e, "expected at least %zu (a "
 				  "single periodogram ordinate has no "
 				  "averaging)", minsmooth);
 	if (n < 3 || (size_t)sm > (n - 1) / 2)
-		return pvc_keyerr(s, "smooth", e, "expected at most %zu for "
-				  "%zu samples", n < 3 ? 0 : (n - 1) / 2, n);
+		return pv_arg_keyerr(s, "smooth", e, "expected at most %zu for "
+				     "%zu samples", n < 3 ? 0 : (n - 1) / 2, n);
 	o->smooth = (size_t)sm;
 	snprintf(ch->chosen, sizeof ch->chosen, "smooth=%ld", sm);
 	return PV_OK;
 }
 
-pv_status pvc_level(const pv_stmt *s, const pv_ctx *c, double *level,
-		    pv_err *e)
+pv_status pv_arg_level(const pv_stmt *s, const pv_ctx *c, double *level,
+		       pv_err *e)
 {
 	if (pv_key_double(s, "level", PV_Q_NONE, c->set.level, level, NULL, e))
 		return e->code;
 	if (!(*level > 0 && *level < 1))
-		return pvc_keyerr(s, "level", e, "expected a confidence level "
-				  "between 0 and 1 (e.g. 0.95 or 95%%)");
+		return pv_arg_keyerr(s, "level", e, "expected a confidence level "
+				     "between 0 and 1 (e.g. 0.95 or 95%%)");
 	return PV_OK;
 }
 
 /* Fields and description common to every estimate. */
 static int est_fields(pv_obj *o, const pv_psdopts *op, const pv_specest *t,
-		      const pvc_psdchoice *ch, double level, size_t n,
+		      const pv_arg_psdchoice *ch, double level, size_t n,
 		      double dx)
 {
 	int bad = pv_obj_set_field(o, "dof", t->dof, "") |
 		  pv_obj_set_field(o, "bandwidth", t->bandwidth, "c/m") |
 		  pv_obj_set_field(o, "level", level, "") |
 		  pv_obj_set_field_str(o, "method",
-				       pvc_psd_methods[op->method].name) |
+				       pv_kw_psd_methods[op->method].name) |
 		  pv_obj_set_field_str(o, "prewhiten",
 				       op->prewhiten ? "yes" : "no") |
 		  pv_obj_set_field(o, "n_resolved", t->n_resolved, "c/m") |
@@ -217,7 +217,7 @@ static int est_fields(pv_obj *o, const pv_psdopts *op, const pv_specest *t,
 	if (op->method == PV_PSD_BT)
 		bad |= pv_obj_set_field(o, "lags", (double)op->lags, "") |
 		       pv_obj_set_field_str(o, "lagwindow",
-					    pvc_kwname(pvc_lagwins, op->lagwin)) |
+					    pv_keyword_name(pv_kw_lagwins, op->lagwin)) |
 		       pv_obj_set_field(o, "maxlag", (double)op->lags * dx,
 					"m") |
 		       pv_obj_set_field(o, "dof_thesis",
@@ -231,38 +231,38 @@ static int est_fields(pv_obj *o, const pv_psdopts *op, const pv_specest *t,
 		       pv_obj_set_field(o, "overlap", (double)op->noverlap, "") |
 		       pv_obj_set_field(o, "segments", (double)t->nseg, "") |
 		       pv_obj_set_field_str(o, "window",
-					    pvc_kwname(pvc_windows, op->window));
+					    pv_keyword_name(pv_kw_windows, op->window));
 	return bad;
 }
 
 /* The estimator in words, for summaries: "bt (prewhitened, parzen)". */
 static void est_name(const pv_psdopts *o, char *buf, size_t len)
 {
-	snprintf(buf, len, "%s (%s%s%s)", pvc_psd_methods[o->method].name,
+	snprintf(buf, len, "%s (%s%s%s)", pv_kw_psd_methods[o->method].name,
 		 o->prewhiten ? "prewhitened" : "not prewhitened",
 		 o->method == PV_PSD_BT ? ", " : "",
-		 o->method == PV_PSD_BT ? pvc_kwname(pvc_lagwins, o->lagwin)
+		 o->method == PV_PSD_BT ? pv_keyword_name(pv_kw_lagwins, o->lagwin)
 					: "");
 }
 
 /* Warnings every estimate can carry: rows dropped, resolution short of
  * the detrend's pass frequency, few dof. */
-static void est_warnings(pvc_warn *w, const pv_specest *t,
-			 const pvc_psdchoice *ch, size_t dropped,
+static void est_warnings(pv_warn *w, const pv_specest *t,
+			 const pv_arg_psdchoice *ch, size_t dropped,
 			 size_t before, const char *what)
 {
 	if (dropped)
-		pvc_warn_add(w, "%zu of %zu rows with %s dropped (leakage "
+		pv_warn_add(w, "%zu of %zu rows with %s dropped (leakage "
 			     "through the lag window's negative sidelobes; "
 			     "see help psd)", dropped, before, what);
 	if (ch->n_pass > 0 && t->n_resolved > ch->n_pass * (1 + 1e-9))
-		pvc_warn_add(w, "lowest resolved frequency %.3g c/m is above "
+		pv_warn_add(w, "lowest resolved frequency %.3g c/m is above "
 			     "the detrend's pass frequency %.3g c/m%s",
 			     t->n_resolved, ch->n_pass,
 			     ch->capped ? " (the record is too short: default "
 					  "size capped)" : "");
 	if (t->dof < FEW_DOF)
-		pvc_warn_add(w, "only %.3g degrees of freedom", t->dof);
+		pv_warn_add(w, "only %.3g degrees of freedom", t->dof);
 }
 
 /* Keep only the rows `bad` does not reject; returns how many went. */
@@ -298,11 +298,11 @@ static pv_status est_object(pv_kind k, const pv_specest *t,
 	double *n = o ? pv_obj_add_col(o, "n", "c/m") : NULL;
 	size_t i;
 	if (!n)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	memcpy(n, t->n, t->nrows * sizeof *n);
 	for (i = 0; names[i]; i++)
 		if (!(cols[i] = pv_obj_add_col(o, names[i], units[i])))
-			return pvc_nomem(e);
+			return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -354,39 +354,39 @@ static pv_status choose(const pv_stmt *s, const pv_obj *p, psdjob *j,
 	int sel;
 	memset(j, 0, sizeof *j);
 	j->unit = "m3";
-	if (pv_key_choice(s, "track", pvc_tracks, PVC_TRACK_ALL, &sel, NULL,
+	if (pv_key_choice(s, "track", pv_kw_tracks, PV_TRACK_ALL, &sel, NULL,
 			  e) ||
-	    pvc_slope_width(s, sel, &j->width, e))
+	    pv_arg_slope_width(s, sel, &j->width, e))
 		return e->code;
-	if (sel == PVC_TRACK_ALL && L && R) {
+	if (sel == PV_TRACK_ALL && L && R) {
 		j->mode = PAIR;
 		j->x = R;
 		j->y = L;
 		j->what = "left and right (J = J_D)";
 		return PV_OK;
 	}
-	if (sel == PVC_TRACK_ALL)
+	if (sel == PV_TRACK_ALL)
 		j->x = pv_profile_track(p, 0);
 	else
-		j->x = pv_obj_col(p, pvc_tracks[sel].name);
-	if (sel == PVC_TRACK_SLOPE)
+		j->x = pv_obj_col(p, pv_kw_tracks[sel].name);
+	if (sel == PV_TRACK_SLOPE)
 		j->unit = "rad2m";
 	if (j->x) {
 		j->mode = ONE;
 		j->what = j->x->name;
 		return PV_OK;
 	}
-	if (sel <= PVC_TRACK_RIGHT || !L || !R)
-		return pvc_keyerr(s, "track", e, "'%s' has no %s",
-				  s->args[0].text,
-				  sel <= PVC_TRACK_RIGHT
+	if (sel <= PV_TRACK_RIGHT || !L || !R)
+		return pv_arg_keyerr(s, "track", e, "'%s' has no %s",
+				     s->args[0].text,
+				     sel <= PV_TRACK_RIGHT
 					  ? (sel ? "track 'right'" : "track 'left'")
 					  : "left and right tracks for the mean "
 					    "track and slope (eq 2.5.16)");
-	j->mode = sel == PVC_TRACK_MEAN ? MEAN2 : SLOPE2;
+	j->mode = sel == PV_TRACK_MEAN ? MEAN2 : SLOPE2;
 	j->x = R;
 	j->y = L;
-	j->what = sel == PVC_TRACK_MEAN ? "mean track (eq 2.5.16)"
+	j->what = sel == PV_TRACK_MEAN ? "mean track (eq 2.5.16)"
 					: "slope (eq 2.5.16)";
 	return PV_OK;
 }
@@ -478,27 +478,27 @@ static pv_status no_rows(const pv_stmt *s, size_t before, pv_err *e)
 			  before);
 }
 
-pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	size_t n = p->nrows, before, dropped, all;
 	double dx = pv_profile_dx(p), level;
 	char est[64];
 	pv_psdopts o;
-	pvc_psdchoice ch;
-	pvc_warn w;
+	pv_arg_psdchoice ch;
+	pv_warn w;
 	pv_specest t;
 	psdjob j;
 	pv_status rc;
 	pv_obj *S;
 	if (p->kind == PV_OBJ_SIGNAL)
-		return pvc_psd_signal(c, s, made, e);
+		return cmd_psd_signal(c, s, made, e);
 	if (pv_key_has(s, "channel"))
-		return pvc_keyerr(s, "channel", e, "applies to signals only");
+		return pv_arg_keyerr(s, "channel", e, "applies to signals only");
 	memset(&w, 0, sizeof w);
 	if (choose(s, p, &j, e) ||
-	    pvc_psdopts(s, p, PV_PSD_BT, 1, &o, &ch, e) ||
-	    pvc_level(s, c, &level, e))
+	    pv_arg_psdopts(s, p, PV_PSD_BT, 1, &o, &ch, e) ||
+	    pv_arg_level(s, c, &level, e))
 		return e->code;
 	rc = pv_specest_run(j.x->v, j.mode == ONE ? NULL : j.y->v, n, dx, &o,
 			    &t, e);
@@ -515,7 +515,7 @@ pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		est_warnings(&w, &t, &ch, dropped, before, "J <= 0");
 		est_name(&o, est, sizeof est);
 		if (est_fields(S, &o, &t, &ch, level, n, dx) ||
-		    pvc_warn_fields(S, &w) ||
+		    pv_warn_fields(S, &w) ||
 		    pv_obj_set_field(S, "ms", pv_spec_integral(S, "J", 0,
 							       HUGE_VAL),
 				     j.mode == SLOPE2 ? "rad2" : "m2") ||
@@ -529,7 +529,7 @@ pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 				    est, ch.chosen, t.dof, t.bandwidth,
 				    t.n_resolved, t.nrows,
 				    w.n ? ", with warnings" : ""))
-			rc = pvc_nomem(e);
+			rc = pv_err_nomem(e);
 	}
 	pv_specest_release(&t);
 	return rc;
@@ -554,19 +554,19 @@ static double quad_db(const pv_specest *t)
 
 static pv_status two_tracks(const pv_ctx *c, const pv_stmt *s, int def,
 			    size_t minsmooth, pv_psdopts *o,
-			    pvc_psdchoice *ch, pv_specest *t, double *level,
+			    pv_arg_psdchoice *ch, pv_specest *t, double *level,
 			    pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	memset(t, 0, sizeof *t);
 	if (pv_key_has(s, "channel"))
-		return pvc_keyerr(s, "channel", e, "applies to signals only");
+		return pv_arg_keyerr(s, "channel", e, "applies to signals only");
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
-	if (pvc_psdopts(s, p, def, minsmooth, o, ch, e) ||
-	    pvc_level(s, c, level, e))
+	if (pv_arg_psdopts(s, p, def, minsmooth, o, ch, e) ||
+	    pv_arg_level(s, c, level, e))
 		return e->code;
 	/* x = right, y = left: conj(X) Y is J_RL (eq 2.5.8) */
 	return pv_specest_run(R->v, L->v, p->nrows, pv_profile_dx(p), o, t, e);
@@ -585,7 +585,7 @@ static int csd_bad(const void *u, const pv_specest *t, size_t i)
 	return t->n[i] < *(const double *)u || pair_bad(NULL, t, i);
 }
 
-pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
 	static const char *const names[] = {"co", "quad", "J", "lower",
 					    "upper", "left", "right", NULL};
@@ -595,14 +595,14 @@ pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	double level, *col[7], qdb, flo, fhi;
 	char est[64];
 	pv_psdopts o;
-	pvc_psdchoice ch;
-	pvc_warn w;
+	pv_arg_psdchoice ch;
+	pv_warn w;
 	pv_specest t;
 	size_t i, before = 0, dropped = 0;
 	double nmin;
 	pv_status rc;
 	if (p->kind == PV_OBJ_SIGNAL)
-		return pvc_csd_signal(c, s, made, e);
+		return cmd_csd_signal(c, s, made, e);
 	rc = two_tracks(c, s, PV_PSD_BT, 1, &o, &ch, &t, &level, e);
 	memset(&w, 0, sizeof w);
 	if (rc == PV_OK) {
@@ -632,13 +632,13 @@ pv_status pvc_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	est_name(&o, est, sizeof est);
 	if (est_fields(*made, &o, &t, &ch, level, p->nrows,
 		       pv_profile_dx(p)) ||
-	    pvc_warn_fields(*made, &w) ||
+	    pv_warn_fields(*made, &w) ||
 	    pv_obj_set_field(*made, "quad_db", qdb, "dB") ||
 	    pv_obj_describe(*made, "cross spectrum J_RL of %s: %s, %s, dof "
 			    "%.3g, quad %.3g dB below co, %zu rows%s",
 			    s->args[0].text, est, ch.chosen, t.dof, qdb,
 			    t.nrows, w.n ? ", with warnings" : ""))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 out:
 	pv_specest_release(&t);
 	return rc;
@@ -657,7 +657,7 @@ static double onto_bound(double v, double lo, double hi)
 	return v;
 }
 
-pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e)
 {
 	static const char *const names[] = {"g", "gamma2", "g_lower",
@@ -667,13 +667,13 @@ pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	double level, *col[4], z, thr, nlow, glow;
 	char est[64];
 	pv_psdopts o;
-	pvc_psdchoice ch;
-	pvc_warn w;
+	pv_arg_psdchoice ch;
+	pv_warn w;
 	pv_specest t;
 	size_t i, before = 0, dropped = 0, outside = 0;
 	pv_status rc;
 	if (p->kind == PV_OBJ_SIGNAL)
-		return pvc_coherency_signal(c, s, made, e);
+		return cmd_coherency_signal(c, s, made, e);
 	rc = two_tracks(c, s, PV_PSD_WELCH, 2, &o, &ch, &t, &level, e);
 	memset(&w, 0, sizeof w);
 	if (rc == PV_OK) {
@@ -710,20 +710,20 @@ pv_status pvc_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	thr = pv_gamma2_threshold(t.dof, level);
 	est_warnings(&w, &t, &ch, dropped, before, "J_L or J_R <= 0");
 	if (outside)
-		pvc_warn_add(&w, "%zu rows with gamma^2 or |g| above 1 (the "
+		pv_warn_add(&w, "%zu rows with gamma^2 or |g| above 1 (the "
 			     "estimate is not non-negative definite: use the "
 			     "defaults)", outside);
 	est_name(&o, est, sizeof est);
 	if (est_fields(*made, &o, &t, &ch, level, p->nrows,
 		       pv_profile_dx(p)) ||
-	    pvc_warn_fields(*made, &w) ||
+	    pv_warn_fields(*made, &w) ||
 	    pv_obj_set_field(*made, "threshold", thr, "") ||
 	    pv_obj_set_field(*made, "g_low", glow, "") ||
 	    pv_obj_describe(*made, "coherency of %s: g = J_X/J_D (eq 2.5.24) "
 			    "and gamma^2, %s, %s, dof %.3g, gamma^2 threshold "
 			    "%.3g%s", s->args[0].text, est, ch.chosen, t.dof,
 			    thr, w.n ? ", with warnings" : ""))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 out:
 	pv_specest_release(&t);
 	return rc;

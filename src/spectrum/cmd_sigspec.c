@@ -51,7 +51,7 @@ static pv_status channels(const pv_stmt *s, const pv_obj *W, int want,
 		l = comma ? (size_t)(comma - v) : 0;
 		if (!comma || commas != 1 || l == 0 || l >= sizeof buf[0] ||
 		    !comma[1])
-			return pvc_keyerr(s, "channel", e, "expected two "
+			return pv_arg_keyerr(s, "channel", e, "expected two "
 					  "channels a,b (e.g. z1,z3)");
 		memcpy(buf[0], v, l);
 		buf[0][l] = 0;
@@ -60,7 +60,7 @@ static pv_status channels(const pv_stmt *s, const pv_obj *W, int want,
 	for (i = 0; i < want; i++) {
 		ch[i] = pv_signal_find(W, buf[i]);
 		if (!ch[i] || !ch[i]->v)
-			return pvc_keyerr(s, "channel", e, "signal '%s' has no "
+			return pv_arg_keyerr(s, "channel", e, "signal '%s' has no "
 					  "channel '%s'", s->args[0].text,
 					  buf[i]);
 	}
@@ -76,11 +76,11 @@ static pv_status sig_object(pv_kind k, const pv_specest *t,
 	double *f = o ? pv_obj_add_col(o, "f", "Hz") : NULL;
 	size_t i;
 	if (!f)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	memcpy(f, t->n, t->nrows * sizeof *f);
 	for (i = 0; names[i]; i++)
 		if (!(cols[i] = pv_obj_add_col(o, names[i], units[i])))
-			return pvc_nomem(e);
+			return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -91,7 +91,7 @@ static int sig_fields(pv_obj *o, const pv_psdopts *op, const pv_specest *t,
 	       pv_obj_set_field(o, "bandwidth", t->bandwidth, "Hz") |
 	       pv_obj_set_field(o, "level", level, "") |
 	       pv_obj_set_field_str(o, "method",
-				    pvc_psd_methods[op->method].name);
+				    pv_kw_psd_methods[op->method].name);
 }
 
 /* "m" -> "m2/Hz", "m/s2" -> "(m/s2)2/Hz" */
@@ -144,10 +144,10 @@ static pv_status run(const pv_ctx *c, const pv_stmt *s, const pv_obj *W,
 		     const pv_col *x, const pv_col *y, int def, size_t minsmooth,
 		     pv_psdopts *o, pv_specest *t, double *level, pv_err *e)
 {
-	pvc_psdchoice ch;
+	pv_arg_psdchoice ch;
 	memset(t, 0, sizeof *t);
-	if (pvc_psdopts(s, W, def, minsmooth, o, &ch, e) ||
-	    pvc_level(s, c, level, e))
+	if (pv_arg_psdopts(s, W, def, minsmooth, o, &ch, e) ||
+	    pv_arg_level(s, c, level, e))
 		return e->code;
 	if (pv_specest_run(x->v, y ? y->v : NULL, W->nrows, pv_signal_dt(W),
 			   o, t, e))
@@ -159,7 +159,7 @@ static pv_status run(const pv_ctx *c, const pv_stmt *s, const pv_obj *W,
 	return PV_OK;
 }
 
-pv_status pvc_psd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_psd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			 pv_err *e)
 {
 	static const char *const names[] = {"S", "lower", "upper", NULL};
@@ -173,7 +173,7 @@ pv_status pvc_psd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	size_t i;
 	pv_status rc;
 	if (pv_key_has(s, "track") || pv_key_has(s, "track_width"))
-		return pvc_keyerr(s, pv_key_has(s, "track") ? "track"
+		return pv_arg_keyerr(s, pv_key_has(s, "track") ? "track"
 							    : "track_width",
 				  e, "applies to profiles; choose a channel of "
 				  "signal '%s' with channel=", s->args[0].text);
@@ -199,15 +199,15 @@ pv_status pvc_psd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		    pv_obj_describe(*made, "spectrum of %s channel %s: %s, dof "
 				    "%.3g, bandwidth %.3g Hz, %zu rows",
 				    s->args[0].text, ch[0]->name,
-				    pvc_psd_methods[o.method].name, t.dof,
+				    pv_kw_psd_methods[o.method].name, t.dof,
 				    t.bandwidth, t.nrows))
-			rc = pvc_nomem(e);
+			rc = pv_err_nomem(e);
 	}
 	pv_specest_release(&t);
 	return rc;
 }
 
-pv_status pvc_csd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_csd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			 pv_err *e)
 {
 	static const char *const names[] = {"co", "quad", "phase", "S1", "S2",
@@ -250,15 +250,15 @@ pv_status pvc_csd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    pv_obj_set_field_str(*made, "channel2", ch[1]->name) ||
 	    pv_obj_describe(*made, "cross spectrum of %s channels %s, %s: %s, "
 			    "dof %.3g, %zu rows", s->args[0].text, ch[0]->name,
-			    ch[1]->name, pvc_psd_methods[o.method].name, t.dof,
+			    ch[1]->name, pv_kw_psd_methods[o.method].name, t.dof,
 			    t.nrows))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 out:
 	pv_specest_release(&t);
 	return rc;
 }
 
-pv_status pvc_coherency_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_coherency_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			       pv_err *e)
 {
 	static const char *const names[] = {"g", "gamma2", "g_lower",
@@ -293,8 +293,8 @@ pv_status pvc_coherency_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    pv_obj_describe(*made, "coherency of %s channels %s, %s: g = "
 			    "Re S12/((S11 + S22)/2) and gamma^2, %s, dof %.3g",
 			    s->args[0].text, ch[0]->name, ch[1]->name,
-			    pvc_psd_methods[o.method].name, t.dof))
-		rc = pvc_nomem(e);
+			    pv_kw_psd_methods[o.method].name, t.dof))
+		rc = pv_err_nomem(e);
 out:
 	pv_specest_release(&t);
 	return rc;

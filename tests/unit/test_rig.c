@@ -153,9 +153,9 @@ static void test_expm(void)
 
 /* ---- helpers: a Welch estimate and the route-B spectrum ---- */
 
-static pv_roadspec route_b(void)
+static pv_roadlaw route_b(void)
 {
-	return pv_roadspec_power(28.4e-6, 1 / (2 * PI), 3.30, 1.48);
+	return pv_roadlaw_power(28.4e-6, 1 / (2 * PI), 3.30, 1.48);
 }
 
 typedef struct table {
@@ -163,13 +163,13 @@ typedef struct table {
 	double *n, *J;
 } table;
 
-static table tabulate(const pv_roadspec *m, double n1, double n2)
+static table tabulate(const pv_roadlaw *m, double n1, double n2)
 {
 	table t;
-	t.rows = pv_roadspec_rows(m, n1, n2, 300);
+	t.rows = pv_roadlaw_rows(m, n1, n2, 300);
 	t.n = malloc(t.rows * sizeof *t.n);
 	t.J = malloc(t.rows * sizeof *t.J);
-	pv_roadspec_tabulate(m, n1, n2, 300, t.n, t.J);
+	pv_roadlaw_tabulate(m, n1, n2, 300, t.n, t.J);
 	return t;
 }
 
@@ -192,7 +192,7 @@ typedef struct wheelset {
 	double msm, mss;         /* ... of the mean track's and the slope's */
 } wheelset;
 
-static int make_wheels(wheelset *w, const pv_roadspec *m, int random_amp,
+static int make_wheels(wheelset *w, const pv_roadlaw *m, int random_amp,
 		       unsigned long seed)
 {
 	size_t half = w->N / 2, k;
@@ -275,7 +275,7 @@ static double inside(const pv_specest *t, const double *est, double f1,
 
 static void test_wheels_fft(void)
 {
-	pv_roadspec m = route_b();
+	pv_roadlaw m = route_b();
 	wheelset w = {16384, 0.01, 20, 2.5, 1.2, -2, {0}, 0, 0, 0};
 	double tau = w.a / w.v, worst = 0, dd;
 	double complex *X;
@@ -380,7 +380,7 @@ static void test_wheels_fft(void)
 			welch(w.z[i], NULL, w.N, w.dt, 512, &t);
 			want = malloc(t.nrows * sizeof *want);
 			for (k = 0; k < t.nrows; k++)
-				want[k] = pv_roadspec_eval(&m, t.n[k] / w.v) /
+				want[k] = pv_roadlaw_eval(&m, t.n[k] / w.v) /
 					  w.v;
 			frac = inside(&t, t.pxx, 0.8, 45, want, &tot);
 			pt_ok(frac >= 0.9, "wheel %d: psd inside its 95%% band of "
@@ -430,7 +430,7 @@ static void test_wheels_fft(void)
 
 static void test_wheels_cosines(void)
 {
-	pv_roadspec m = route_b();
+	pv_roadlaw m = route_b();
 	table t = tabulate(&m, 0.01, 10);
 	size_t N = 131072, j, k;
 	double dt = 0.01, v = 20, dx = v * dt, a = 15 * dx, worst = 0;
@@ -509,7 +509,7 @@ static int build(pv_vmodel vm, const char *out, pv_vehicle *v, pv_model *m,
 /* the modal step against the dense one, and the fallback */
 static void test_modal(void)
 {
-	pv_roadspec rm = route_b();
+	pv_roadlaw rm = route_b();
 	wheelset w = {3000, 0.005, 20, 2.5, 1.2, 0.5, {0}, 0, 0, 0};
 	static const pv_vmodel vms[] = {PV_VM_QUARTER, PV_VM_HALF, PV_VM_FULL};
 	size_t c, k;
@@ -590,7 +590,7 @@ static void test_exact_vs_rk(void)
 	} cases[] = {{PV_VM_QUARTER, "body.acc"}, {PV_VM_HALF, "spring(rear).force"},
 		     {PV_VM_FULL, "tyre(3).force"}, {PV_VM_FULL, "body.acc"},
 		     {PV_VM_SDOF, "travel.acc"}};
-	pv_roadspec rm = route_b();
+	pv_roadlaw rm = route_b();
 	wheelset w = {4000, 0.005, 20, 2.5, 1.2, 0.5, {0}, 0, 0, 0};
 	size_t c, k;
 	make_wheels(&w, &rm, 1, 21);
@@ -688,7 +688,7 @@ static double hold4(double x)
  * hold's gain) */
 static void random_case(pv_vmodel vm, const char *out, double speed)
 {
-	pv_roadspec rm = route_b();
+	pv_roadlaw rm = route_b();
 	wheelset w = {131072, 0.005, speed, 0, 1.2, 0.6, {0}, 0, 0, 0};
 	pv_vehicle v;
 	pv_model m;
@@ -696,7 +696,7 @@ static void random_case(pv_vmodel vm, const char *out, double speed)
 	pv_simsys s;
 	pv_simdisc d;
 	pv_simout so;
-	pv_roadin ri;
+	pv_roadsamples ri;
 	pv_specest t;
 	pv_err e;
 	double *y, *yy[1], *S, *J, frac, ms, msp = 0, se = 0, df;
@@ -716,7 +716,7 @@ static void random_case(pv_vmodel vm, const char *out, double speed)
 	S = malloc(2 * t.nrows * sizeof *S);
 	J = S + t.nrows;
 	for (k = 0; k < t.nrows; k++)
-		J[k] = pv_roadspec_eval(&rm, t.n[k] / speed);
+		J[k] = pv_roadlaw_eval(&rm, t.n[k] / speed);
 	memset(&ri, 0, sizeof ri);
 	ri.nf = (int)t.nrows;
 	ri.f = t.n;
@@ -742,7 +742,7 @@ static void random_case(pv_vmodel vm, const char *out, double speed)
 		f[k] = (k + 0.5) * df;
 		/* the synthesis' band: 0.005 to 20 c/m (make_wheels) */
 		Jf[k] = f[k] / speed >= 0.005 && f[k] / speed <= 20
-				? pv_roadspec_eval(&rm, f[k] / speed)
+				? pv_roadlaw_eval(&rm, f[k] / speed)
 				: 0;
 	}
 	ri.nf = nf;
@@ -815,7 +815,7 @@ static void test_rigsize(void)
 			gsl_function F = {integrand, &q};
 			double cf = pv_rig_ms_twoslope(q.J0, q.n0, q.w1, q.w2,
 						       q.v, fa, fb, p);
-			pv_roadspec m = pv_roadspec_power(q.J0, q.n0, q.w1, q.w2);
+			pv_roadlaw m = pv_roadlaw_power(q.J0, q.n0, q.w1, q.w2);
 			table t = tabulate(&m, fa / q.v, fb / q.v);
 			double tf;
 			gsl_integration_qags(&F, fa, fm, 0, 1e-13, 1000, ws, &i1,
@@ -847,7 +847,7 @@ static void test_rigsize(void)
 	/* against long random-amplitude syntheses: the variance of each
 	 * wheel is sum G_k dn chi2_2/2 -- se sqrt(sum (G_k dn)^2) */
 	{
-		pv_roadspec m = route_b();
+		pv_roadlaw m = route_b();
 		wheelset w = {1048576, 0.01, 20, 2.5, 1.2, 0.3, {0}, 0, 0, 0};
 		table t = tabulate(&m, 0.005, 20);
 		size_t half = w.N / 2, k;
@@ -879,7 +879,7 @@ static void points_case(pv_vmodel vm, const char *out, double g)
 	pv_vehicle v;
 	pv_model m;
 	pv_outrow o;
-	pv_roadin ri;
+	pv_roadsamples ri;
 	pv_model_ws ws;
 	pv_err e;
 	double f[50], J[50], S[50], speed = 17, a, worst = 0;
@@ -1025,8 +1025,8 @@ static double ar2_spec(const void *u, double f)
 static double route_b_time(const void *u, double f)
 {
 	(void)u;
-	pv_roadspec m = route_b();
-	return pv_roadspec_eval(&m, f / 20) / 20;
+	pv_roadlaw m = route_b();
+	return pv_roadlaw_eval(&m, f / 20) / 20;
 }
 
 static void test_shape(void)
