@@ -117,7 +117,8 @@ typedef struct pv_cmd {
 	int min_args, max_args;  /* positional arguments; max -1: no limit */
 	/* kinds of positional arguments, one letter each, the last repeats:
 	 * p profile, s spectrum, f function, v vehicle, r response,
-	 * t table, g signal, o any object, F a file name, w a word */
+	 * t table, g signal, q profile or signal, o any object, F a file
+	 * name, w a word */
 	const char *argkinds;
 	const pv_keyspec *keys;  /* allowed keys ending in {NULL}; or NULL */
 	unsigned flags;          /* PV_CMD_* */

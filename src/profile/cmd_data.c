@@ -189,12 +189,14 @@ const pv_cmd pv_cmds_data[] = {
 	{"save", cmd_save, 2, 2, "oF", save_keys, 0, "save NAME FILE",
 	 "write an object to a file (CSV; .erd for ERD, .veh for vehicles)",
 	 "Writes CSV with a header naming each column and its unit, or ERD "
-	 "when FILE ends in .erd (profiles; elevations in mm), or a vehicle "
-	 "file for a vehicle. The file is written to a temporary name beside "
-	 "it and renamed, so it is never left half-written; only a regular "
-	 "file is replaced (a device, FIFO or directory is an error), a "
-	 "symbolic link is written through to its target, and the file keeps "
-	 "its permissions. A read-only FILE is refused unless force=yes."},
+	 "when FILE ends in .erd (profiles: elevations in mm, x in m; "
+	 "signals: a rig drive file, channels in m as mm, XUNITS s), or a "
+	 "vehicle file for a vehicle. The file is written to a temporary name "
+	 "beside it and renamed, so it is never left half-written; only a "
+	 "regular file is replaced (a device, FIFO or directory is an error), "
+	 "a symbolic link is written through to its target, and the file "
+	 "keeps its permissions. A read-only FILE is refused unless "
+	 "force=yes."},
 	{"print", cmd_print, 1, 1, "w", NULL, 0, "print NAME|NAME.FIELD",
 	 "print an object as a table, or one field (in full in a script)",
 	 "print NAME prints the object's table with the current digits. "

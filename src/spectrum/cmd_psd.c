@@ -497,6 +497,10 @@ pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	psdjob j;
 	pv_status rc;
 	pv_obj *S;
+	if (p->kind == PV_OBJ_SIGNAL)
+		return cmd_psd_signal(c, s, made, e);
+	if (pv_key_has(s, "channel"))
+		return pv_arg_keyerr(s, "channel", e, "applies to signals only");
 	memset(&w, 0, sizeof w);
 	if (choose(s, p, &j, e) ||
 	    pv_arg_psdopts(s, p, PV_PSD_BT, 1, &o, &ch, e) ||
@@ -562,6 +566,8 @@ static pv_status two_tracks(const pv_ctx *c, const pv_stmt *s, int def,
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	memset(t, 0, sizeof *t);
+	if (pv_key_has(s, "channel"))
+		return pv_arg_keyerr(s, "channel", e, "applies to signals only");
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
@@ -600,11 +606,15 @@ pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	pv_specest t;
 	size_t i, before = 0, dropped = 0;
 	double nmin;
-	pv_status rc = two_tracks(c, s, PV_PSD_BT, 1, &o, &ch, &t, &level, e);
+	pv_status rc;
+	if (p->kind == PV_OBJ_SIGNAL)
+		return cmd_csd_signal(c, s, made, e);
+	rc = two_tracks(c, s, PV_PSD_BT, 1, &o, &ch, &t, &level, e);
 	memset(&w, 0, sizeof w);
 	if (rc == PV_OK) {
+		size_t all;
 		nmin = below_resolved(&o, &t, &before);
-		size_t all = t.nrows;
+		all = t.nrows;
 		dropped = drop_rows(&t, csd_bad, &nmin) - (all - before);
 		if (t.nrows == 0)
 			rc = no_rows(s, before, e);
@@ -667,8 +677,10 @@ pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_warn w;
 	pv_specest t;
 	size_t i, before = 0, dropped = 0, outside = 0;
-	pv_status rc = two_tracks(c, s, PV_PSD_WELCH, 2, &o, &ch, &t, &level,
-				  e);
+	pv_status rc;
+	if (p->kind == PV_OBJ_SIGNAL)
+		return cmd_coherency_signal(c, s, made, e);
+	rc = two_tracks(c, s, PV_PSD_WELCH, 2, &o, &ch, &t, &level, e);
 	memset(&w, 0, sizeof w);
 	if (rc == PV_OK) {
 		before = t.nrows;
