@@ -28,23 +28,6 @@ pv_status pv_rig_at_key(const pv_stmt *s, const char *key, pv_err *e)
 	return e->code;
 }
 
-pv_status pv_rig_keyerr(const pv_stmt *s, const char *key, pv_err *e,
-			const char *fmt, ...)
-{
-	const pv_word *w = NULL;
-	va_list ap;
-	va_start(ap, fmt);
-	pv_err_vset(e, PV_EARG, fmt, ap);
-	va_end(ap);
-	if (pv_stmt_key(s, key, &w) && w) {
-		pv_err_prefix(e, "%s=%s", w->key, w->text);
-		pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text) : 1);
-	} else {
-		pv_err_prefix(e, "%s", key);
-	}
-	return PV_EARG;
-}
-
 /* the columns of rig's table */
 enum { C_WHEEL, C_RMS, C_STROKE, C_VRMS, C_VMAX, C_ARMS, C_AMAX, C_NPRED };
 static const char *const pred_names[] = {"wheel", "rms", "stroke", "vel_rms",
@@ -98,7 +81,7 @@ static pv_status tyre_forces(const pv_ctx *c, const pv_stmt *s,
 	}
 	if (V->model != PV_VM_QUARTER && V->model != PV_VM_HALF &&
 	    V->model != PV_VM_FULL)
-		return pv_rig_keyerr(s, "vehicle", e, "the %s model has no "
+		return pv_arg_keyerr(s, "vehicle", e, "the %s model has no "
 				     "tyres (expected quarter, half or full)",
 				     pv_vmodel_name(V->model));
 	if (pv_vehicle_build(V, &m, e))
@@ -163,14 +146,14 @@ static pv_status rig_spectrum(pv_ctx *c, const pv_stmt *s, const pv_obj *S,
 	    pv_key_range(s, "band", PV_Q_FREQ, &bfa, &bfb, &given, e))
 		return e->code;
 	if (!(g.a > 0))
-		return pv_rig_keyerr(s, "speed", e, "expected speeds > 0");
+		return pv_arg_keyerr(s, "speed", e, "expected speeds > 0");
 	if (given && !(bfa > 0 && bfb > bfa))
-		return pv_rig_keyerr(s, "band", e, "expected f2:f1 with 0 < f2 "
+		return pv_arg_keyerr(s, "band", e, "expected f2:f1 with 0 < f2 "
 				     "< f1");
 	closed = two_slope(S, &J0, &n0, &w1, &w2);
 	rows = g.n > 1 ? g.n : 4;
 	if (pv_key_has(s, "vehicle") && g.n > 1)
-		return pv_rig_keyerr(s, "vehicle", e, "needs a single speed");
+		return pv_arg_keyerr(s, "vehicle", e, "needs a single speed");
 	T = *made = pv_obj_new(PV_OBJ_TABLE, (size_t)rows);
 	if (!T)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
@@ -291,7 +274,7 @@ static pv_status rig_signal(const pv_stmt *s, const pv_obj *W, double lambda,
 	pv_obj *T;
 	if (pv_key_has(s, "speed") || pv_key_has(s, "band") ||
 	    pv_key_has(s, "vehicle"))
-		return pv_rig_keyerr(s, pv_key_has(s, "speed")	? "speed"
+		return pv_arg_keyerr(s, pv_key_has(s, "speed")	? "speed"
 					: pv_key_has(s, "band") ? "band"
 								: "vehicle",
 				     e, "applies to a spectrum only; signal "

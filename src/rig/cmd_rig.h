@@ -5,6 +5,7 @@
 #define PV_CMD_RIG_H
 
 #include "lang/interp.h"
+#include "spectrum/cmd_spectrum.h"
 
 pv_status pv_cmd_wheels(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e);
@@ -35,9 +36,7 @@ pv_status pv_rig_geometry(const pv_ctx *c, const pv_stmt *s, double *a,
 
 /* Caret on the value of key (when present); returns e->code. */
 pv_status pv_rig_at_key(const pv_stmt *s, const char *key, pv_err *e);
-/* "KEY=VALUE: message" with the caret under the value.  Returns PV_EARG. */
-pv_status pv_rig_keyerr(const pv_stmt *s, const char *key, pv_err *e,
-			const char *fmt, ...)
-	__attribute__((format(printf, 4, 5)));
+/* "KEY=VALUE: message" errors are spectrum/cmd_spectrum.h's
+ * pv_arg_keyerr, shared by every command that reports on a key. */
 
 #endif

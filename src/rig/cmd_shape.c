@@ -49,10 +49,10 @@ pv_status pv_cmd_shape(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	    pv_key_long(s, "order", 20, 1, PV_SHAPE_MAXP, &order, NULL, e))
 		return e->code;
 	if (!(f2 > 0))
-		return pv_rig_keyerr(s, "band", e, "expected f2:f1 with 0 < f2 "
+		return pv_arg_keyerr(s, "band", e, "expected f2:f1 with 0 < f2 "
 				     "< f1");
 	if (!(time_spectrum(&t, f2) > 0 && time_spectrum(&t, f1) > 0))
-		return pv_rig_keyerr(s, "band", e, "the spectrum is 0 at an end "
+		return pv_arg_keyerr(s, "band", e, "the spectrum is 0 at an end "
 				     "of the band (%g to %g c/m at %g m/s)",
 				     f2 / t.v, f1 / t.v, t.v);
 	if (pv_key_positive(s, "dt", PV_Q_TIME, 1 / (2.5 * f1), &dt, NULL, e) ||
@@ -61,7 +61,7 @@ pv_status pv_cmd_shape(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			NULL, e))
 		return e->code;
 	if (f1 > 0.5 / dt)
-		return pv_rig_keyerr(s, "band", e, "f1 = %g Hz is above the "
+		return pv_arg_keyerr(s, "band", e, "f1 = %g Hz is above the "
 				     "Nyquist frequency 1/(2 dt) = %g Hz", f1,
 				     0.5 / dt);
 	N = floor(T / dt + 0.5);

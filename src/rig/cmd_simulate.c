@@ -36,14 +36,14 @@ pv_status pv_rig_outputs(const pv_stmt *s, const char *list,
 		}
 		len = (size_t)(q - p);
 		if (len == 0 || len >= 64 || *n == max)
-			return pv_rig_keyerr(s, "output", e, "expected up to %d "
+			return pv_arg_keyerr(s, "output", e, "expected up to %d "
 					     "outputs separated by commas", max);
 		memcpy(names[*n], p, len);
 		names[(*n)++][len] = 0;
 		p = *q ? q + 1 : q;
 	}
 	if (*n == 0)
-		return pv_rig_keyerr(s, "output", e, "expected an output name");
+		return pv_arg_keyerr(s, "output", e, "expected an output name");
 	return PV_OK;
 }
 

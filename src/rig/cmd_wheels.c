@@ -55,7 +55,7 @@ pv_status pv_rig_geometry(const pv_ctx *c, const pv_stmt *s, double *a,
 		return PV_EARG;
 	}
 	if (!(*a >= 0))
-		return pv_rig_keyerr(s, "wheelbase", e, "expected a length "
+		return pv_arg_keyerr(s, "wheelbase", e, "expected a length "
 				     ">= 0");
 	return PV_OK;
 }
@@ -100,7 +100,7 @@ static pv_status read_coh(const pv_ctx *c, const pv_stmt *s, coh *h,
 	h->g = strtod(v, &end);
 	if (end != v && *end == 0) {
 		if (!(h->g >= -1 && h->g <= 1))
-			return pv_rig_keyerr(s, "coherency", e, "expected g "
+			return pv_arg_keyerr(s, "coherency", e, "expected g "
 					     "in -1..1");
 		h->kind = COH_CONST;
 		return PV_OK;
@@ -108,7 +108,7 @@ static pv_status read_coh(const pv_ctx *c, const pv_stmt *s, coh *h,
 	h->G = pv_ws_get(c->ws, v);
 	if (!h->G || !pv_obj_col(h->G, "n") || !pv_obj_col(h->G, "g") ||
 	    h->G->nrows < 1)
-		return pv_rig_keyerr(s, "coherency", e, "expected isotropic, a "
+		return pv_arg_keyerr(s, "coherency", e, "expected isotropic, a "
 				     "number g or a coherency function "
 				     "(columns n, g)");
 	h->kind = COH_FUNC;
@@ -313,7 +313,7 @@ pv_status pv_cmd_wheels(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		const char *const *k;
 		for (k = spec_only; *k; k++)
 			if (pv_key_has(s, *k))
-				return pv_rig_keyerr(s, *k, e, "applies to a "
+				return pv_arg_keyerr(s, *k, e, "applies to a "
 						     "spectrum only, not to "
 						     "profile '%s'",
 						     s->args[0].text);
@@ -364,10 +364,10 @@ pv_status pv_cmd_wheels(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		    read_coh(c, s, &q.h, e))
 			return e->code;
 		if (q.method == WM_COSINES && pv_key_has(s, "amplitudes"))
-			return pv_rig_keyerr(s, "amplitudes", e, "applies to "
+			return pv_arg_keyerr(s, "amplitudes", e, "applies to "
 					     "method=fft only");
 		if (q.method == WM_FFT && pv_key_has(s, "terms"))
-			return pv_rig_keyerr(s, "terms", e, "applies to "
+			return pv_arg_keyerr(s, "terms", e, "applies to "
 					     "method=cosines only");
 		q.seed = (unsigned long)seed;
 		W = *made = pv_signal_new(q.N, q.dt, 4, wheel_names, wheel_units);
