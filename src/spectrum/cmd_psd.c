@@ -292,16 +292,18 @@ static size_t drop_rows(pv_specest *t, rowtest bad, const void *u)
 	return i;
 }
 
-/* The object every estimate makes: kind k with t->nrows rows, column n
- * (c/m) copied from t->n, then the columns names[i] (NULL-terminated) in
- * units[i], whose arrays are returned in cols[i].  *made is set as soon
- * as the object exists. */
-static pv_status est_object(pv_kind k, const pv_specest *t,
-			    const char *const *names, const char *const *units,
-			    double **cols, pv_obj **made, pv_err *e)
+/* The object every estimate makes: kind k with t->nrows rows, the axis
+ * column axis [unit] copied from t->n (n in c/m for surveys, f in Hz for
+ * signals), then the columns names[i] (NULL-terminated) in units[i],
+ * whose arrays are returned in cols[i].  *made is set as soon as the
+ * object exists. */
+pv_status pv_arg_est_object(pv_kind k, const pv_specest *t, const char *axis,
+			    const char *unit, const char *const *names,
+			    const char *const *units, double **cols,
+			    pv_obj **made, pv_err *e)
 {
 	pv_obj *o = *made = pv_obj_new(k, t->nrows);
-	double *n = o ? pv_obj_add_col(o, "n", "c/m") : NULL;
+	double *n = o ? pv_obj_add_col(o, axis, unit) : NULL;
 	size_t i;
 	if (!n)
 		return pv_err_nomem(e);
@@ -445,7 +447,8 @@ static pv_status psd_object(const psdjob *j, const pv_specest *t,
 				     j->unit};
 	double *col[5], flo, fhi;
 	size_t i;
-	if (est_object(PV_OBJ_SPECTRUM, t, names, units, col, made, e))
+	if (pv_arg_est_object(PV_OBJ_SPECTRUM, t, "n", "c/m",
+				       names, units, col, made, e))
 		return e->code;
 	pv_chi2_factors(t->dof, level, &flo, &fhi);
 	for (i = 0; i < t->nrows; i++) {
@@ -620,7 +623,8 @@ pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 			rc = no_rows(s, before, e);
 	}
 	if (rc == PV_OK)
-		rc = est_object(PV_OBJ_SPECTRUM, &t, names, units, col, made, e);
+		rc = pv_arg_est_object(PV_OBJ_SPECTRUM, &t, "n", "c/m",
+				       names, units, col, made, e);
 	if (rc != PV_OK)
 		goto out;
 	pv_chi2_factors(t.dof, level, &flo, &fhi);
@@ -689,7 +693,8 @@ pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			rc = no_rows(s, before, e);
 	}
 	if (rc == PV_OK)
-		rc = est_object(PV_OBJ_FUNCTION, &t, names, units, col, made, e);
+		rc = pv_arg_est_object(PV_OBJ_FUNCTION, &t, "n", "c/m",
+				       names, units, col, made, e);
 	if (rc != PV_OK)
 		goto out;
 	pv_coherency(t.pxx, t.pyy, t.pxy, t.nrows, col[0], col[1]);

@@ -67,23 +67,6 @@ static pv_status channels(const pv_stmt *s, const pv_obj *W, int want,
 	return PV_OK;
 }
 
-/* the object: kind k, column f (Hz), then names[i] in units[i] */
-static pv_status sig_object(pv_kind k, const pv_specest *t,
-			    const char *const *names, const char *const *units,
-			    double **cols, pv_obj **made, pv_err *e)
-{
-	pv_obj *o = *made = pv_obj_new(k, t->nrows);
-	double *f = o ? pv_obj_add_col(o, "f", "Hz") : NULL;
-	size_t i;
-	if (!f)
-		return pv_err_nomem(e);
-	memcpy(f, t->n, t->nrows * sizeof *f);
-	for (i = 0; names[i]; i++)
-		if (!(cols[i] = pv_obj_add_col(o, names[i], units[i])))
-			return pv_err_nomem(e);
-	return PV_OK;
-}
-
 static int sig_fields(pv_obj *o, const pv_psdopts *op, const pv_specest *t,
 		      double level)
 {
@@ -184,7 +167,8 @@ pv_status cmd_psd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	units[0] = units[1] = units[2] = u;
 	rc = run(c, s, W, ch[0], NULL, PV_PSD_BT, 1, &o, &t, &level, e);
 	if (rc == PV_OK)
-		rc = sig_object(PV_OBJ_SPECTRUM, &t, names, units, col, made, e);
+		rc = pv_arg_est_object(PV_OBJ_SPECTRUM, &t, "f", "Hz",
+				       names, units, col, made, e);
 	if (rc == PV_OK) {
 		pv_chi2_factors(t.dof, level, &flo, &fhi);
 		for (i = 0; i < t.nrows; i++) {
@@ -235,7 +219,8 @@ pv_status cmd_csd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	units[4] = u2;
 	rc = run(c, s, W, ch[0], ch[1], PV_PSD_BT, 1, &o, &t, &level, e);
 	if (rc == PV_OK)
-		rc = sig_object(PV_OBJ_SPECTRUM, &t, names, units, col, made, e);
+		rc = pv_arg_est_object(PV_OBJ_SPECTRUM, &t, "f", "Hz",
+				       names, units, col, made, e);
 	if (rc != PV_OK)
 		goto out;
 	for (i = 0; i < t.nrows; i++) {
@@ -275,7 +260,8 @@ pv_status cmd_coherency_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return e->code;
 	rc = run(c, s, W, ch[0], ch[1], PV_PSD_WELCH, 2, &o, &t, &level, e);
 	if (rc == PV_OK)
-		rc = sig_object(PV_OBJ_FUNCTION, &t, names, units, col, made, e);
+		rc = pv_arg_est_object(PV_OBJ_FUNCTION, &t, "f", "Hz",
+				       names, units, col, made, e);
 	if (rc != PV_OK)
 		goto out;
 	pv_coherency(t.pxx, t.pyy, t.pxy, t.nrows, col[0], col[1]);

@@ -75,6 +75,13 @@ typedef struct pv_arg_psdchoice {
  * n_pass, at most N'/3; overlap 0.5, hann, smooth = minsmooth.  Keys of
  * another method are errors. */
 struct pv_psdopts;
+/* A new estimate object (cmd_psd.c): column axis [unit] from t->n, then
+ * names[i] in units[i] (arrays in cols[i]); *made set once it exists. */
+struct pv_specest;
+pv_status pv_arg_est_object(pv_kind k, const struct pv_specest *t,
+			    const char *axis, const char *unit,
+			    const char *const *names, const char *const *units,
+			    double **cols, pv_obj **made, pv_err *e);
 pv_status pv_arg_psdopts(const pv_stmt *s, const pv_obj *p, int defmethod,
 		      size_t minsmooth, struct pv_psdopts *o,
 		      pv_arg_psdchoice *ch, pv_err *e);
