@@ -7,6 +7,7 @@
 #include <string.h>
 #include <strings.h>
 #include <unistd.h>
+#include <sys/mman.h>
 
 static double budget; /* 0: not set, use the default */
 
@@ -94,4 +95,18 @@ pv_status pv_budget_need(double bytes, const char *key, const char *what,
 	return pv_err_set(e, PV_ELIMIT, "%s: %s needs %s, more than the memory "
 			  "budget of %s (set memory to change it)", key, what,
 			  need, have);
+}
+
+void *pv_big_alloc(size_t n)
+{
+	const size_t huge = (size_t)2 << 20;
+	void *q;
+	if (n < 4 * huge)
+		return malloc(n ? n : 1);
+	if (posix_memalign(&q, huge, n) != 0)
+		return NULL;
+#ifdef MADV_HUGEPAGE
+	(void)madvise(q, n & ~(huge - 1), MADV_HUGEPAGE); /* a hint only */
+#endif
+	return q;
 }

@@ -39,4 +39,10 @@ void pv_budget_format(double bytes, char *out, size_t n);
 pv_status pv_budget_need(double bytes, const char *key, const char *what,
 			 pv_err *e);
 
+/* A fresh array of n bytes for a large reader's columns (malloc family:
+ * free() and realloc() take it): from 8 MiB on, aligned to 2 MiB and
+ * marked for transparent huge pages, so that filling 10^7 rows takes
+ * a few hundred page faults instead of 10^5.  NULL when out of memory. */
+void *pv_big_alloc(size_t n);
+
 #endif

@@ -2,6 +2,7 @@
 #include "base/numfmt.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -176,13 +177,15 @@ static void p10_build(void)
 		t.pe -= 64 * BIG_LIMBS - 1;
 		p10tab[-k - P10_MIN] = t;
 	}
-	p10ready = 1;
+	__atomic_store_n(&p10ready, 1, __ATOMIC_RELEASE);
 }
+
+static pthread_once_t p10once = PTHREAD_ONCE_INIT;
 
 static const pow10e *p10(int k)
 {
-	if (!p10ready)
-		p10_build();
+	if (!__atomic_load_n(&p10ready, __ATOMIC_ACQUIRE))
+		pthread_once(&p10once, p10_build);
 	return &p10tab[k - P10_MIN];
 }
 
@@ -414,4 +417,172 @@ int pv_fmt_shortest(char *out, double v)
 	}
 	out[n] = '\0';
 	return n;
+}
+
+/* ---- reading: the double nearest a decimal ---- */
+
+static double from_bits(uint64_t b)
+{
+	double x;
+	memcpy(&x, &b, sizeof x);
+	return x;
+}
+
+/* m 2^u as a double, m < 2^53 (m >= 2^52 unless u = -1074): built from
+ * its bits, the overflow to infinity included */
+static double make_double(uint64_t m, int u)
+{
+	int biased;
+	if (m < (1ull << 52)) /* subnormal (or 0): u is -1074 */
+		return from_bits(m);
+	biased = u + 1075;
+	if (biased >= 2047)
+		return HUGE_VAL;
+	return from_bits(((uint64_t)biased << 52) | (m - (1ull << 52)));
+}
+
+double pv_dec_value(uint64_t w, int q)
+{
+	const pow10e *p;
+	u128 Z, rem, half, lo;
+	uint64_t W, m;
+	int lz, zb, E2, u, sh, c;
+
+	if (w == 0)
+		return 0.0;
+	/* w < 2^64 < 10^20: below 10^-345 the value is under half the
+	 * smallest subnormal; from 10^309 it is beyond the largest double */
+	if (q < P10_MIN)
+		return 0.0;
+	if (q > 308)
+		return HUGE_VAL;
+	/* w 10^q ~ W P 2^(pe - lz) with W normalised to 64 bits: Z, the top
+	 * 128 bits of the 192-bit product, is below the exact value (on its
+	 * scale) by less than 2 (P truncated by < 1 in its last bit, times
+	 * W < 2^64, is < 1; the dropped low word, < 1) */
+	p = p10(q);
+	lz = __builtin_clzll(w);
+	W = w << lz;
+	lo = (u128)W * (uint64_t)p->P;
+	Z = (u128)W * (uint64_t)(p->P >> 64) + (lo >> 64);
+	zb = (Z >> 127) ? 128 : 127;
+	/* the value is Z 2^(pe - lz + 64), in [2^E2, 2^(E2+1)) */
+	E2 = p->pe - lz + 64 + zb - 1;
+	u = E2 - 52 < -1074 ? -1074 : E2 - 52; /* the exponent of one ulp */
+	sh = u - (p->pe - lz + 64);            /* bits of Z below the ulp */
+	if (sh > 128) {
+		/* at most half the smallest subnormal (to the error): exactly */
+		c = cmp_dec_bin(w, q, 1, -1075);
+		return c > 0 ? from_bits(1) : 0.0;
+	}
+	if (sh == 128) {
+		m = 0;
+		rem = Z;
+	} else {
+		m = (uint64_t)(Z >> sh);
+		rem = Z & (((u128)1 << sh) - 1);
+	}
+	half = (u128)1 << (sh - 1);
+	if (rem <= half - 2) {
+		/* below the halfway point whatever the error */
+	} else if (rem > half) {
+		m++;
+	} else {
+		/* within the error of the halfway point (2m + 1) 2^(u-1), as
+		 * exact halves (9007199254740993) are: compared exactly */
+		c = cmp_dec_bin(w, q, 2 * m + 1, u - 1);
+		if (c > 0 || (c == 0 && (m & 1)))
+			m++;
+	}
+	if (m == (1ull << 53)) { /* rounded up to the next power of two */
+		m >>= 1;
+		u++;
+	}
+	return make_double(m, u);
+}
+
+static const double pow10d[23] = {
+	1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
+	1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
+};
+
+size_t pv_dec_scan(const char *s, double *v)
+{
+	const char *p = s, *start;
+	uint64_t w = 0;
+	int nsig = 0, q = 0, neg = 0, dropped = 0, any = 0;
+	double d;
+
+	if (*p == '+' || *p == '-')
+		neg = *p++ == '-';
+	start = p;
+	/* the first 19 significant digits go into w exactly; a digit after
+	 * them only moves the exponent (integer part) and is remembered when
+	 * it is not 0 */
+	while (*p == '0')
+		p++;
+	for (; (unsigned)(*p - '0') < 10; p++) {
+		if (nsig < 19) {
+			w = w * 10 + (uint64_t)(*p - '0');
+			nsig++;
+		} else {
+			q++;
+			dropped |= *p != '0';
+		}
+	}
+	any = p > start;
+	if (*p == '.') {
+		const char *f = ++p;
+		if (w == 0)
+			while (*p == '0') {
+				p++;
+				q--;
+			}
+		for (; (unsigned)(*p - '0') < 10; p++) {
+			if (nsig < 19) {
+				w = w * 10 + (uint64_t)(*p - '0');
+				nsig++;
+				q--;
+			} else {
+				dropped |= *p != '0';
+			}
+		}
+		any |= p > f;
+	}
+	if (!any)
+		return 0;
+	if (*p == 'e' || *p == 'E') {
+		const char *x = p + 1;
+		int eneg = 0, ex = 0;
+		if (*x == '+' || *x == '-')
+			eneg = *x++ == '-';
+		if ((unsigned)(*x - '0') < 10) {
+			for (; (unsigned)(*x - '0') < 10; x++)
+				if (ex < 100000)
+					ex = ex * 10 + (*x - '0');
+			q += eneg ? -ex : ex;
+			p = x;
+		}
+	}
+	if (w == 0) {
+		d = 0.0;
+	} else if (!dropped && w < (1ull << 53) && q >= -22 && q <= 22) {
+		/* Clinger's fast path (W. D. Clinger, "How to read floating
+		 * point numbers accurately", PLDI 1990): w and 10^|q| are
+		 * exact doubles, so one operation rounds correctly */
+		d = (double)w;
+		d = q < 0 ? d / pow10d[-q] : d * pow10d[q];
+	} else if (!dropped) {
+		d = pv_dec_value(w, q);
+	} else {
+		/* more than 19 digits: the value lies in [w, w + 1) 10^q;
+		 * when both ends round alike so does it, else (near a
+		 * halfway point, rarely) strtod reads the whole string
+		 * (LC_NUMERIC stays "C" in pave: '.' is the point) */
+		d = pv_dec_value(w, q);
+		if (d != pv_dec_value(w + 1, q))
+			d = fabs(strtod(s, NULL));
+	}
+	*v = neg ? -d : d;
+	return (size_t)(p - s);
 }

@@ -1,4 +1,6 @@
-/* numfmt.h - the shortest decimal that reads back to the same double.
+/* numfmt.h - decimals and doubles, both ways, exactly: the shortest
+ * decimal that reads back to the same double, and the double nearest a
+ * decimal.
  *
  * pv_fmt_shortest(out, v) writes the decimal with the fewest significant
  * digits that a correctly rounding reader (strtod, pave's own) turns into
@@ -29,10 +31,29 @@
 #define PV_NUMFMT_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #define PV_FMT_SHORTEST_MAX 32
 
 /* Write v into out (PV_FMT_SHORTEST_MAX bytes); returns the length. */
 int pv_fmt_shortest(char *out, double v);
+
+/* Reading: the double nearest w 10^q (w < 2^64 exact, any q), ties to
+ * the even significand, as strtod rounds; 0 below half the smallest
+ * subnormal, HUGE_VAL beyond the largest double.  The 128-bit power of
+ * ten of the table above gives w 10^q to 2 units in 2^-126 of it; only
+ * a value that close to a halfway point between two doubles is settled
+ * by the exact big-integer comparison (as exact halves are). */
+double pv_dec_value(uint64_t w, int q);
+
+/* Parse [+-]digits[.digits][(e|E)[+-]digits] at the start of s (at
+ * least one digit; no locale, hex, inf or nan) into the correctly
+ * rounded double: Clinger's fast path when it is exact, else
+ * pv_dec_value on the first 19 significant digits; with more digits,
+ * when w and w + 1 in the last place round apart (a decimal within
+ * 10^-19 of a halfway point), strtod on the whole string.  Returns the
+ * characters used, 0 when s does not start with a number.  Reads no
+ * byte after the number's last character but the one that ends it. */
+size_t pv_dec_scan(const char *s, double *v);
 
 #endif

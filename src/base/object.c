@@ -145,6 +145,16 @@ double *pv_obj_add_col(pv_obj *o, const char *name, const char *unit)
 	return v;
 }
 
+int pv_obj_adopt_col(pv_obj *o, const char *name, const char *unit,
+		     double *v)
+{
+	pv_col *c = new_col(o, name, unit);
+	if (!c)
+		return -1;
+	c->v = v;
+	return 0;
+}
+
 int pv_obj_add_xcol(pv_obj *o, const char *name, const char *unit,
 		    double x0, double dx)
 {

@@ -83,6 +83,11 @@ pv_obj *pv_obj_copy(const pv_obj *o);
 
 /* Add a column of nrows values (zeroed) and return its array, or NULL. */
 double *pv_obj_add_col(pv_obj *o, const char *name, const char *unit);
+/* Add a column whose nrows values are v (malloc'ed): on success the
+ * object owns v (a reader's array becomes the column, not copied);
+ * returns 0, or -1 when out of memory (v still the caller's). */
+int pv_obj_adopt_col(pv_obj *o, const char *name, const char *unit,
+		     double *v);
 /* Add an implicit column x0 + i dx.  Returns 0 on success. */
 int pv_obj_add_xcol(pv_obj *o, const char *name, const char *unit,
 		    double x0, double dx);

@@ -36,13 +36,26 @@ void pv_lines_init(pv_lines *r, FILE *f, const char *name)
 	r->line = 0;
 	r->s = NULL;
 	r->cap = 0;
+	r->buf = NULL;
+	r->bcap = r->pos = r->end = 0;
+	r->block = r->eof = 0;
+}
+
+void pv_lines_init_file(pv_lines *r, FILE *f, const char *name)
+{
+	pv_lines_init(r, f, name);
+	r->block = 1;
 }
 
 void pv_lines_release(pv_lines *r)
 {
-	free(r->s);
+	if (!r->block)
+		free(r->s);
+	free(r->buf);
 	r->s = NULL;
 	r->cap = 0;
+	r->buf = NULL;
+	r->bcap = r->pos = r->end = 0;
 }
 
 static int fail(pv_lines *r, pv_err *e, const char *fmt, ...)
@@ -71,10 +84,89 @@ pv_status pv_lines_fold_error(pv_status rc, const char *path, pv_err *e)
 	return rc;
 }
 
+/* Bytes that are not text: NUL and the controls but tab, CR, FF, VT. */
+static const unsigned char ctl[256] = {
+	1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 1, 1,
+	1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
+};
+
+/* Move the unread bytes to the front of buf (growing it when they fill
+ * it) and read more.  Returns 0, or -1 with e set. */
+static int refill(pv_lines *r, pv_err *e)
+{
+	size_t k, got;
+	if (r->pos > 0) {
+		memmove(r->buf, r->buf + r->pos, r->end - r->pos);
+		r->end -= r->pos;
+		r->pos = 0;
+	}
+	if (r->end == r->bcap) {
+		size_t cap = r->bcap ? 2 * r->bcap : PV_LINES_BLOCK;
+		char *b = realloc(r->buf, cap + 1);
+		if (!b)
+			return fail(r, e, "%s", pv_status_text(PV_ENOMEM));
+		r->buf = b;
+		r->bcap = cap;
+	}
+	k = r->bcap - r->end;
+	got = fread(r->buf + r->end, 1, k, r->f);
+	r->end += got;
+	if (got < k) {
+		if (ferror(r->f))
+			return fail(r, e, "read error");
+		r->eof = 1;
+	}
+	return 0;
+}
+
+static int next_block(pv_lines *r, pv_err *e)
+{
+	char *a, *nl = NULL;
+	size_t n, i;
+	unsigned char bad = 0;
+	for (;;) {
+		size_t avail = r->end - r->pos;
+		/* a line of PV_MAX_LINE - 1 bytes and its newline at most */
+		nl = avail ? memchr(r->buf + r->pos, '\n', avail < PV_MAX_LINE
+				    ? avail : PV_MAX_LINE) : NULL;
+		if (nl || avail >= PV_MAX_LINE || r->eof)
+			break;
+		if (refill(r, e) != 0)
+			return -1;
+	}
+	if (!nl && r->pos == r->end)
+		return 0;
+	r->line++;
+	a = r->buf + r->pos;
+	n = nl ? (size_t)(nl - a) : r->end - r->pos;
+	if (!nl && n >= PV_MAX_LINE)
+		n = PV_MAX_LINE; /* the bytes the getc reader checks first */
+	for (i = 0; i < n; i++)
+		bad |= ctl[(unsigned char)a[i]];
+	if (bad)
+		for (i = 0; i < n; i++)
+			if (ctl[(unsigned char)a[i]])
+				return fail(r, e, "binary data (byte 0x%02x); "
+					    "expected text", (unsigned char)a[i]);
+	if (!nl && r->end - r->pos >= PV_MAX_LINE)
+		return fail(r, e, "line longer than %d bytes", PV_MAX_LINE);
+	r->pos += nl ? n + 1 : n;
+	if (n && a[n - 1] == '\r')
+		n--;
+	a[n] = '\0'; /* the newline's place, or the spare byte after end */
+	/* a UTF-8 byte order mark (Windows editors write one) is not text */
+	if (r->line == 1 && n >= 3 && memcmp(a, "\xEF\xBB\xBF", 3) == 0)
+		a += 3;
+	r->s = a;
+	return 1;
+}
+
 int pv_lines_next(pv_lines *r, pv_err *e)
 {
 	size_t n = 0;
 	int c;
+	if (r->block)
+		return next_block(r, e);
 	if (!r->s) {
 		r->cap = 256;
 		r->s = malloc(r->cap);

@@ -17,16 +17,31 @@
  * "'x' is a directory, expected a file"). */
 pv_status pv_file_open(const char *path, FILE **f, pv_err *e);
 
-/* A line reader over an open stream. */
+/* A line reader over an open stream.  s may be changed in place (a
+ * reader cuts fields there) up to its NUL, and lasts until the next
+ * call. */
 typedef struct pv_lines {
 	FILE *f;          /* borrowed */
 	const char *name; /* file name for errors; borrowed */
 	int line;         /* number of the line last read, 1-based */
-	char *s;          /* the line, without its newline; owned */
+	char *s;          /* the line, without its newline; in buf or owned */
 	size_t cap;
+	/* block mode (pv_lines_init_file): buf holds bytes pos..end of
+	 * what was read; lines are found with memchr and handed out in
+	 * place, never copied; buf grows to a line's length at most */
+	char *buf;        /* owned */
+	size_t bcap, pos, end;
+	int block, eof;
 } pv_lines;
 
+/* A reader that takes one byte at a time (getc), so that f can be read
+ * further by others after each line (a session on standard input). */
 void pv_lines_init(pv_lines *r, FILE *f, const char *name);
+/* A reader that owns the rest of f and reads it in blocks of
+ * PV_LINES_BLOCK bytes (fread: few system calls, no byte-by-byte
+ * loop), for survey files.  Same lines, same errors. */
+#define PV_LINES_BLOCK (256 * 1024)
+void pv_lines_init_file(pv_lines *r, FILE *f, const char *name);
 void pv_lines_release(pv_lines *r);
 /* Read the next line into r->s.  Returns 1 when a line was read, 0 at end
  * of file, -1 on error (e set with file and line: a NUL byte or other

@@ -5,6 +5,7 @@
  * lbf = lb g0; slug = lbf s^2/ft.
  */
 #include "base/units.h"
+#include "base/numfmt.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -168,68 +169,10 @@ found:
 	return PV_OK;
 }
 
-/* Clinger's fast path (W. D. Clinger, "How to read floating point numbers
- * accurately", PLDI 1990): when the decimal significand is below 2^53 and
- * the power of ten is at most 22 in size, both are exact doubles and one
- * multiplication or division rounds correctly.  Anything else goes to
- * strtod.  Survey files are almost all fast-path numbers. */
-static const double pow10[23] = {
-	1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11,
-	1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22,
-};
-
+/* numfmt.h: correctly rounded, strtod's result for every decimal */
 size_t pv_number_scan(const char *s, double *v)
 {
-	size_t i = 0, digits = 0;
-	unsigned long long mant = 0;
-	int frac = 0, exp10 = 0, neg = 0, exact = 1;
-	char tmp[128];
-	if (s[i] == '+' || s[i] == '-')
-		neg = s[i++] == '-';
-	for (; s[i] >= '0' && s[i] <= '9'; i++, digits++) {
-		if (mant < 1000000000000000000ull)
-			mant = mant * 10 + (unsigned)(s[i] - '0');
-		else
-			exact = 0;
-	}
-	if (s[i] == '.') {
-		i++;
-		for (; s[i] >= '0' && s[i] <= '9'; i++, digits++, frac++) {
-			if (mant < 1000000000000000000ull)
-				mant = mant * 10 + (unsigned)(s[i] - '0');
-			else
-				exact = 0;
-		}
-	}
-	if (digits == 0)
-		return 0;
-	if (s[i] == 'e' || s[i] == 'E') {
-		size_t j = i + 1;
-		int eneg = 0, e = 0;
-		if (s[j] == '+' || s[j] == '-')
-			eneg = s[j++] == '-';
-		if (s[j] >= '0' && s[j] <= '9') {
-			for (; s[j] >= '0' && s[j] <= '9'; j++)
-				if (e < 100000)
-					e = e * 10 + (s[j] - '0');
-			exp10 = eneg ? -e : e;
-			i = j;
-		}
-	}
-	exp10 -= frac;
-	if (exact && mant < (1ull << 53) && exp10 >= -22 && exp10 <= 22) {
-		double d = (double)mant;
-		d = exp10 < 0 ? d / pow10[-exp10] : d * pow10[exp10];
-		*v = neg ? -d : d;
-		return i;
-	}
-	if (i >= sizeof tmp)
-		return 0;
-	memcpy(tmp, s, i);
-	tmp[i] = '\0';
-	/* LC_NUMERIC stays "C" in pave, so strtod reads '.' as the point */
-	*v = strtod(tmp, NULL);
-	return i;
+	return pv_dec_scan(s, v);
 }
 
 pv_status pv_quantity_parse(const char *text, pv_qkind want, double *si,

@@ -311,7 +311,7 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 		pv_obj_free(meta);
 		return rc;
 	}
-	pv_lines_init(&rd, fp, path);
+	pv_lines_init_file(&rd, fp, path);
 	rc = pv_lines_fold_error(read_header(&rd, path, &h, meta, e), path, e);
 	if (rc == PV_OK)
 		rc = erd_roles(path, &h, o, roles, e);
@@ -333,9 +333,9 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 				    key, "the sample count of the header", e);
 	}
 	for (i = 0; rc == PV_OK && i < h.nch; i++)
-		if (!(cols[i] = malloc(sizeof(double) * (size_t)h.ns)))
+		if (!(cols[i] = pv_big_alloc(sizeof(double) * (size_t)h.ns)))
 			rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
-	if (rc == PV_OK && !(lines = malloc(sizeof(int) * (size_t)h.ns)))
+	if (rc == PV_OK && !(lines = pv_big_alloc(sizeof(int) * (size_t)h.ns)))
 		rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
 	if (rc == PV_OK)
 		rc = pv_lines_fold_error(read_data(&rd, path, &h, cols, fac,
@@ -351,7 +351,7 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 		oo.resample = 0;
 	}
 	if (rc == PV_OK)
-		rc = pv_profile_from_cols(path, roles, cols, (int)h.nch,
+		rc = pv_profile_take_cols(path, roles, cols, (int)h.nch,
 					  (size_t)h.ns, &oo, lines, &p, e);
 	for (i = 0; rc == PV_OK && i < meta->nmeta; i++)
 		if (pv_obj_add_meta(p, meta->meta[i].key, meta->meta[i].value))

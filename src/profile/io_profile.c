@@ -102,9 +102,10 @@ static void interp(const double *x, const double *y, size_t n, double x0,
 	}
 }
 
-pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
-			       double *const *cols, int ncol, size_t nrow,
-			       const pv_loadopts *o, const int *linenos, pv_obj **out, pv_err *e)
+static pv_status from_cols(const char *path, const pv_colrole *roles,
+			   double **cols, int ncol, size_t nrow,
+			   const pv_loadopts *o, const int *linenos, int take,
+			   pv_obj **out, pv_err *e)
 {
 	roleidx ri;
 	const char *names[2];
@@ -179,6 +180,25 @@ pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
 		if (pv_budget_need(8.0 * (double)m * (nt + 1), path, what, e))
 			return e->code;
 	}
+	if (take && !(o->resample && ri.x >= 0)) {
+		/* the reader's arrays become the tracks: no second copy */
+		p = pv_profile_new(m, x0, dx, 0, names);
+		for (t = 0; p && t < nt; t++) {
+			double *v = cols[src[t]], *fit = realloc(v, sizeof *v * m);
+			if (fit)
+				v = fit; /* shrunk to the rows read */
+			if (pv_obj_adopt_col(p, names[t], "m", v) != 0) {
+				pv_obj_free(p);
+				p = NULL;
+			} else {
+				cols[src[t]] = NULL;
+			}
+		}
+		if (!p)
+			return pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
+		*out = p;
+		return PV_OK;
+	}
 	p = pv_profile_new(m, x0, dx, nt, names);
 	if (!p)
 		return pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
@@ -192,6 +212,23 @@ pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
 	}
 	*out = p;
 	return PV_OK;
+}
+
+pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
+			       double *const *cols, int ncol, size_t nrow,
+			       const pv_loadopts *o, const int *linenos,
+			       pv_obj **out, pv_err *e)
+{
+	return from_cols(path, roles, (double **)cols, ncol, nrow, o, linenos,
+			 0, out, e);
+}
+
+pv_status pv_profile_take_cols(const char *path, const pv_colrole *roles,
+			       double **cols, int ncol, size_t nrow,
+			       const pv_loadopts *o, const int *linenos,
+			       pv_obj **out, pv_err *e)
+{
+	return from_cols(path, roles, cols, ncol, nrow, o, linenos, 1, out, e);
 }
 
 pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e)

@@ -45,5 +45,13 @@ int pv_col_role(const char *name, char *unit, size_t n);
 pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
 			       double *const *cols, int ncol, size_t nrow,
 			       const pv_loadopts *o, const int *linenos, pv_obj **out, pv_err *e);
+/* The same, taking the arrays of the tracks it keeps: on success each
+ * such cols[i] (malloc'ed, at least nrow values) becomes a track and is
+ * set to NULL; the caller frees the rest (all of them with resample=,
+ * which interpolates into new tracks). */
+pv_status pv_profile_take_cols(const char *path, const pv_colrole *roles,
+			       double **cols, int ncol, size_t nrow,
+			       const pv_loadopts *o, const int *linenos,
+			       pv_obj **out, pv_err *e);
 
 #endif

@@ -7,8 +7,10 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 
 #include "profile/profile.h"
+#include "base/budget.h"
 #include "base/textfile.h"
 #include "base/units.h"
 
@@ -19,6 +21,7 @@ typedef struct {
 	int *lineno;       /* line of each row; owned */
 	size_t n, cap;
 	int ncol;
+	double bytes;      /* the file's size, for the first allocation */
 } rows;
 
 static void rows_free(rows *r)
@@ -33,13 +36,22 @@ static int rows_push(rows *r, const double *vals, int line)
 {
 	int i;
 	if (r->n == r->cap) {
-		size_t cap = r->cap ? 2 * r->cap : 1024;
-		int *ln = realloc(r->lineno, sizeof *ln * cap);
+		/* first as many rows as the file may hold at 4 bytes a value
+		 * (more than most do: pages never written cost nothing, and
+		 * the tracks are cut to size when kept), within the memory
+		 * budget; then doubling */
+		double most = pv_budget_get() / (8.0 * r->ncol + 4);
+		double hint = r->bytes / (4.0 * r->ncol);
+		size_t cap = r->cap ? 2 * r->cap : hint > 1024 && most > 1024
+			? (size_t)(hint < most ? hint : most) : 1024;
+		int *ln = r->cap ? realloc(r->lineno, sizeof *ln * cap)
+				 : pv_big_alloc(sizeof *ln * cap);
 		if (!ln)
 			return -1;
 		r->lineno = ln;
 		for (i = 0; i < r->ncol; i++) {
-			double *v = realloc(r->v[i], sizeof *v * cap);
+			double *v = r->cap ? realloc(r->v[i], sizeof *v * cap)
+				    : pv_big_alloc(sizeof *v * cap);
 			if (!v)
 				return -1;
 			r->v[i] = v;
@@ -308,6 +320,44 @@ static pv_status data_line(const char *path, int line, char **f, int nf,
 	return PV_OK;
 }
 
+/* A data line of the usual kind, parsed where it lies: ncol numbers
+ * separated by delim (or by blanks when 0), no field split off, cut or
+ * measured.  Returns 0 with vals set for a good row, -1 for anything
+ * else: the general path (split, data_line) reads that line again and
+ * gives its answer or its message, so both paths accept the same rows
+ * with the same values. */
+static int fast_line(const char *s, char delim, const layout *L,
+		     double *vals)
+{
+	int i = 0;
+	for (;;) {
+		double v;
+		size_t k;
+		while (*s == ' ' || *s == '\t')
+			s++;
+		k = pv_number_scan(s, &v);
+		if (!k || i >= L->ncol || !isfinite(v))
+			return -1;
+		vals[i] = v * L->factor[i];
+		i++;
+		s += k;
+		if (delim) {
+			while (*s == ' ' || *s == '\t')
+				s++;
+			if (*s == delim) {
+				s++;
+				continue;
+			}
+		} else if (*s == ' ' || *s == '\t') {
+			while (*s == ' ' || *s == '\t')
+				s++;
+			if (*s)
+				continue;
+		}
+		return *s == '\0' && i == L->ncol ? 0 : -1;
+	}
+}
+
 static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
 			   layout *L, rows *R, pv_err *e)
 {
@@ -318,7 +368,7 @@ static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
 	int first = 1, r;
 	pv_status rc = PV_OK;
 
-	pv_lines_init(&rd, fp, path);
+	pv_lines_init_file(&rd, fp, path);
 	while ((r = pv_lines_next(&rd, e)) > 0) {
 		char *s = rd.s;
 		int nf;
@@ -328,6 +378,14 @@ static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
 			continue;
 		if (first)
 			delim = detect_delim(s);
+		if (!first && fast_line(s, delim, L, vals) == 0) {
+			if (rows_push(R, vals, rd.line) != 0) {
+				rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory",
+						path);
+				break;
+			}
+			continue;
+		}
 		nf = split(s, delim, f, MAXCOL + 1);
 		if (first) {
 			int i, header = 0;
@@ -390,13 +448,18 @@ pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
 	rc = pv_file_open(path, &fp, e);
 	if (rc != PV_OK)
 		return rc;
+	{
+		struct stat st;
+		if (fstat(fileno(fp), &st) == 0 && S_ISREG(st.st_mode))
+			R.bytes = (double)st.st_size;
+	}
 	rc = read_rows(fp, path, o, &L, &R, e);
 	fclose(fp);
 	if (rc == PV_OK && R.n == 0)
 		rc = pv_err_set(e, PV_EFORMAT, "%s: no data rows (expected "
 				"lines of numbers)", path);
 	if (rc == PV_OK)
-		rc = pv_profile_from_cols(path, L.role, R.v, L.ncol, R.n, o,
+		rc = pv_profile_take_cols(path, L.role, R.v, L.ncol, R.n, o,
 					  R.lineno, out, e);
 	rows_free(&R);
 	return rc;
