@@ -232,6 +232,66 @@ static u128 scale(uint64_t m, int e, const pow10e *p, int *s)
 
 #define FIX(x) ((u128)(x) << 64)
 
+/* The answer of shortest() the quick way, for a normal v that is not a
+ * power of two (its rounding interval is symmetric, so when a decimal
+ * of n digits fits it, the nearest one of n digits fits): the nearest
+ * decimals of 15, 16 and 17 digits, from X, tried in turn by reading
+ * them back (a decimal of at most 15 digits that fits is the only one
+ * of its length or shorter: DBL_DIG).  Returns 0 when X is too close to
+ * a rounding point to decide; shortest() then searches. */
+static inline __attribute__((always_inline)) int round_div(u128 X,
+							   uint64_t div,
+							   uint64_t *c)
+{
+	const u128 slack = (u128)1 << 32;
+	uint64_t I = (uint64_t)(X >> 64), q = I / div, r = I - q * div;
+	u128 rest = ((u128)r << 64) | (uint64_t)X, halfway = FIX(div) / 2;
+	if (rest + slack > halfway && rest < halfway + slack)
+		return 0;
+	*c = q + (rest > halfway);
+	return 1;
+}
+
+static int nearest_short(double v, u128 X, int k, uint64_t *dout,
+			 int *Fout)
+{
+	static const double p10d[23] = {
+		1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10,
+		1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20,
+		1e21, 1e22,
+	};
+	uint64_t c;
+	int F, j;
+	for (j = 2; j >= 0; j--) {
+		double back;
+		/* constant divisors: multiplications, not divisions */
+		if (!(j == 2 ? round_div(X, 100, &c) : j == 1 ? round_div(X, 10, &c)
+		      : round_div(X, 1, &c)))
+			return 0;
+		F = j - k;
+		if (c < (1ull << 53) && F >= -22 && F <= 22)
+			back = F < 0 ? (double)c / p10d[-F] : (double)c * p10d[F];
+		else
+			back = pv_dec_value(c, F);
+		if (back == v || j == 0) {
+			if (back != v)
+				return 0;
+			while (c % 10000 == 0) {
+				c /= 10000;
+				F += 4;
+			}
+			while (c % 10 == 0) {
+				c /= 10;
+				F++;
+			}
+			*dout = c;
+			*Fout = F;
+			return 1;
+		}
+	}
+	return 0;
+}
+
 /* The digits d and exponent F (v ~ d 10^F) of the shortest decimal. */
 static void shortest(double v, uint64_t *dout, int *Fout)
 {
@@ -257,15 +317,18 @@ static void shortest(double v, uint64_t *dout, int *Fout)
 	I.nlo = (I.m == 1ull << 52 && be > 1) ? 4 * I.m - 1 : 4 * I.m - 2;
 	I.closed = (I.m & 1) == 0;
 
-	/* k puts X on the 17-digit scale [1e16, 1e17); log10(2) = 0.30103
-	 * gives it to within one from v's binary exponent */
-	k = 16 - (int)floor((double)(I.e + 63 - __builtin_clzll(I.m)) *
-			    0.30102999566398120);
+	/* k puts X on the 17-digit scale [1e16, 1e17); floor(b log10 2),
+	 * as (b 315653) >> 20 (exact for |b| < 1700), gives it to within
+	 * one from v's binary exponent b */
+	k = 16 - ((I.e + 63 - __builtin_clzll(I.m)) * 315653 >> 20);
 	X = scale(I.m, I.e, p10(k), &s);
 	while (X >= FIX(100000000000000000ull))
 		X = scale(I.m, I.e, p10(--k), &s);
 	while (X < FIX(10000000000000000ull))
 		X = scale(I.m, I.e, p10(++k), &s);
+	if (I.m != 1ull << 52 && be > 0 && k >= -300 && k <= 300 &&
+	    nearest_short(v, X, k, dout, Fout))
+		return;
 	for (;;) {
 		uint64_t a, b;
 		/* half an ulp on the X scale: 2^(e-1) 10^k */

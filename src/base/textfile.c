@@ -328,8 +328,30 @@ static pv_status werr(pv_err *e, const char *path, const char *tmp, int err)
 			  strerror(err));
 }
 
-pv_status pv_file_write(const char *path, const char *data, size_t n,
-			pv_err *e)
+#define CHUNK PV_FILL_CHUNK /* bytes a write, between interrupt checks */
+
+/* write all of data to fd; 0, or -1 with errno */
+static int write_all(int fd, const char *data, size_t n)
+{
+	size_t done = 0;
+	while (done < n) {
+		ssize_t w = write(fd, data + done, n - done);
+		if (w < 0 && errno == EINTR)
+			continue;
+		if (w <= 0) {
+			if (w == 0)
+				errno = EIO;
+			return -1;
+		}
+		done += (size_t)w;
+	}
+	return 0;
+}
+
+/* The safe save (textfile.h) of data[0..n), or, when fill is given, of
+ * the bytes fill produces chunk by chunk. */
+static pv_status safe_write(const char *path, const char *data, size_t n,
+			    pv_fill_fn fill, void *ctx, pv_err *e)
 {
 	char target[4096], dir[4096], *tmp = NULL;
 	const char *base;
@@ -337,6 +359,7 @@ pv_status pv_file_write(const char *path, const char *data, size_t n,
 	int fd = -1, exists, err, dfd;
 	size_t done = 0;
 	mode_t mode;
+	char *chunk = NULL;
 
 	if (resolve(path, target, sizeof target) != 0)
 		return werr(e, path, NULL, errno);
@@ -374,23 +397,31 @@ pv_status pv_file_write(const char *path, const char *data, size_t n,
 		return werr(e, path, NULL, err);
 	}
 	/* in chunks, so that Ctrl-C (interrupt.h) can stop a big one */
-	while (done < n) {
-		size_t k = n - done < (1u << 20) ? n - done : (1u << 20);
-		ssize_t w;
+	if (fill && !(chunk = malloc(CHUNK))) {
+		errno = ENOMEM;
+		goto fail;
+	}
+	for (;;) {
+		const char *at = data + done;
+		size_t k;
 		if (pv_intr_pending()) {
 			errno = EINTR;
 			goto fail;
 		}
-		w = write(fd, data + done, k);
-		if (w < 0 && errno == EINTR)
-			continue;
-		if (w <= 0) {
-			if (w == 0)
-				errno = EIO;
-			goto fail;
+		if (fill) {
+			k = fill(ctx, chunk, CHUNK);
+			at = chunk;
+		} else {
+			k = n - done < CHUNK ? n - done : CHUNK;
 		}
-		done += (size_t)w;
+		if (k == 0)
+			break;
+		if (write_all(fd, at, k) != 0)
+			goto fail;
+		done += k;
 	}
+	free(chunk);
+	chunk = NULL;
 	if (fchmod(fd, mode) != 0 || (fsync(fd) != 0 && errno != EINVAL))
 		goto fail;
 	if (close(fd) != 0) {
@@ -414,11 +445,24 @@ pv_status pv_file_write(const char *path, const char *data, size_t n,
 	return PV_OK;
 fail:
 	err = errno;
+	free(chunk);
 	if (fd >= 0)
 		close(fd);
 	werr(e, path, tmp, err);
 	free(tmp);
 	return e->code;
+}
+
+pv_status pv_file_write(const char *path, const char *data, size_t n,
+			pv_err *e)
+{
+	return safe_write(path, data, n, NULL, NULL, e);
+}
+
+pv_status pv_file_write_from(const char *path, pv_fill_fn fill, void *ctx,
+			     pv_err *e)
+{
+	return safe_write(path, NULL, 0, fill, ctx, e);
 }
 
 pv_status pv_file_write_buf(const char *path, const pv_buf *b, pv_err *e)

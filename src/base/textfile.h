@@ -67,6 +67,15 @@ pv_status pv_lines_fold_error(pv_status rc, const char *path, pv_err *e);
  * Not for many writers of one file at once: the last rename wins. */
 pv_status pv_file_write(const char *path, const char *data, size_t n,
 			pv_err *e);
+/* The bytes of a file made while it is written: fill puts at most cap
+ * bytes (PV_FILL_CHUNK) into buf and returns how many, 0 at the end. */
+#define PV_FILL_CHUNK ((size_t)1 << 20)
+typedef size_t (*pv_fill_fn)(void *ctx, char *buf, size_t cap);
+/* pv_file_write of what fill makes, a chunk at a time: a writer formats
+ * straight into the chunk and nothing the size of the file is held.
+ * Same rules; an interruption is seen between chunks. */
+pv_status pv_file_write_from(const char *path, pv_fill_fn fill, void *ctx,
+			     pv_err *e);
 /* Let the next writes to exactly this path replace a read-only file
  * (save force=yes); NULL ends the permission.  Process state. */
 void pv_file_allow_readonly(const char *path);

@@ -11,6 +11,8 @@
 #include "profile/profile.h"
 #include "base/table.h"
 #include "base/textfile.h"
+#include "base/units.h"
+#include "base/numfmt.h"
 
 /* Relative tolerance on sample positions: coordinates printed with few
  * decimals are off the grid by rounding, never by a whole step. */
@@ -231,15 +233,97 @@ pv_status pv_profile_take_cols(const char *path, const pv_colrole *roles,
 	return from_cols(path, roles, cols, ncol, nrow, o, linenos, 1, out, e);
 }
 
+/* What the writers below stream into pv_file_write_from: a header made
+ * in a buffer, then rows formatted a chunk at a time. */
+typedef struct {
+	const pv_obj *o;
+	pv_buf head;
+	size_t hoff, row;
+	int nt;              /* ERD: channels */
+	double scale[64];    /* ERD: factor to the written unit */
+	double back[64];     /* ERD: the reader's factor back to the value */
+} writer;
+
+static size_t put_head(writer *w, char *buf, size_t cap)
+{
+	size_t k = w->head.len - w->hoff;
+	if (k > cap)
+		k = cap;
+	memcpy(buf, w->head.s + w->hoff, k);
+	w->hoff += k;
+	return k;
+}
+
+static size_t csv_fill(void *ctx, char *buf, size_t cap)
+{
+	writer *w = ctx;
+	size_t n = put_head(w, buf, cap);
+	return n + pv_obj_csv_rows(w->o, &w->row, buf + n, cap - n);
+}
+
 pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e)
 {
 	pv_buf b;
 	pv_status rc;
+	if (o->ncols > 0 && (size_t)o->ncols * PV_FMT_SHORTEST_MAX * 2 <=
+	    PV_FILL_CHUNK) {
+		writer w;
+		memset(&w, 0, sizeof w);
+		w.o = o;
+		pv_buf_init(&w.head);
+		pv_obj_csv_head(o, &w.head);
+		rc = w.head.oom ? pv_err_set(e, PV_ENOMEM, "out of memory "
+					     "writing '%s'", path)
+		     : pv_file_write_from(path, csv_fill, &w, e);
+		pv_buf_release(&w.head);
+		return rc;
+	}
 	pv_buf_init(&b);
 	pv_obj_csv(o, &b);
 	rc = pv_file_write_buf(path, &b, e);
 	pv_buf_release(&b);
 	return rc;
+}
+
+/* The number to write for v in a unit scale times smaller, so that the
+ * reader's v' = written * back is v again: scale v is the first guess;
+ * when the two roundings lose v, a neighbour of it a few ulps away is
+ * (mm to m and back: one in ~40 values).  Then the shortest decimal of
+ * that number, as pv_fmt_shortest gives, reads back bit for bit. */
+static double erd_value(double v, double scale, double back)
+{
+	double y = v * scale, up = y, dn = y;
+	int i;
+	if (scale == 1 || y * back == v || !isfinite(y))
+		return y;
+	for (i = 0; i < 4; i++) {
+		up = nextafter(up, HUGE_VAL);
+		dn = nextafter(dn, -HUGE_VAL);
+		if (up * back == v)
+			return up;
+		if (dn * back == v)
+			return dn;
+	}
+	return y; /* none: within an ulp of v */
+}
+
+static size_t erd_fill(void *ctx, char *buf, size_t cap)
+{
+	writer *w = ctx;
+	const pv_obj *p = w->o;
+	size_t n = put_head(w, buf, cap), most = (size_t)w->nt *
+						 PV_FMT_SHORTEST_MAX;
+	int t;
+	for (; w->row < p->nrows && cap - n >= most; w->row++) {
+		for (t = 0; t < w->nt; t++) {
+			if (t)
+				buf[n++] = ' ';
+			n += (size_t)pv_fmt_shortest(buf + n, erd_value(
+				p->cols[t + 1].v[w->row], w->scale[t], w->back[t]));
+		}
+		buf[n++] = '\n';
+	}
+	return n;
 }
 
 /* ERD header (pave-formats(5)): signature, the layout line (channels,
@@ -250,12 +334,12 @@ pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e)
  * channel in its unit (m as mm, as for profiles): a rig drive file. */
 pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
 {
+	writer w;
 	pv_buf b;
 	int sig = p->kind == PV_OBJ_SIGNAL, t;
 	int nt = sig ? p->ncols - 1 : pv_profile_ntracks(p);
-	size_t i;
 	const char *title = pv_obj_meta(p, "TITLE");
-	double scale[64];
+	double *scale = w.scale, mm;
 	pv_status rc;
 
 	if (p->kind != PV_OBJ_PROFILE && !sig)
@@ -264,6 +348,9 @@ pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
 	if (nt > 64)
 		return pv_err_set(e, PV_EARG, "ERD: %d channels, at most 64 "
 				  "are written", nt);
+	memset(&w, 0, sizeof w);
+	if (pv_unit_find("mm", 0, NULL, &mm) != PV_OK)
+		mm = 1e-3;
 	pv_buf_init(&b);
 	pv_buf_printf(&b, "ERDFILEV2.00\n%7d,%8zu,%7d,%7d,%7d,%15.7g,%7d,\n",
 		      nt, p->nrows, -1, 1, 5,
@@ -277,6 +364,7 @@ pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
 		const char *u = p->cols[t + 1].unit;
 		int m = !sig || strcmp(u, "m") == 0;
 		scale[t] = m ? 1e3 : 1;
+		w.back[t] = m ? mm : 1; /* as the reader's UNITSNAM factor */
 		pv_buf_printf(&b, "%-8s", m ? "mm" : u);
 	}
 	pv_buf_printf(&b, "\nXUNITS  %s\n", sig ? "s" : "m");
@@ -292,15 +380,15 @@ pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
 		pv_buf_printf(&b, "%-8s%s\n", k, p->meta[t].value);
 	}
 	pv_buf_puts(&b, "END\n");
-	for (i = 0; i < p->nrows; i++) {
-		for (t = 0; t < nt; t++) {
-			if (t)
-				pv_buf_putc(&b, ' ');
-			pv_buf_num(&b, p->cols[t + 1].v[i] * scale[t], 10);
-		}
-		pv_buf_putc(&b, '\n');
+	if (b.oom) {
+		pv_buf_release(&b);
+		return pv_err_set(e, PV_ENOMEM, "out of memory writing '%s'",
+				  path);
 	}
-	rc = pv_file_write_buf(path, &b, e);
+	w.o = p;
+	w.nt = nt;
+	w.head = b;
+	rc = pv_file_write_from(path, erd_fill, &w, e);
 	pv_buf_release(&b);
 	return rc;
 }
