@@ -235,10 +235,11 @@ static u128 scale(uint64_t m, int e, const pow10e *p, int *s)
 /* The answer of shortest() the quick way, for a normal v that is not a
  * power of two (its rounding interval is symmetric, so when a decimal
  * of n digits fits it, the nearest one of n digits fits): the nearest
- * decimals of 15, 16 and 17 digits, from X, tried in turn by reading
- * them back (a decimal of at most 15 digits that fits is the only one
- * of its length or shorter: DBL_DIG).  Returns 0 when X is too close to
- * a rounding point to decide; shortest() then searches. */
+ * decimals of 15, 16 and 17 digits, from X, tried in turn against the
+ * interval's half width hr (a decimal of at most 15 digits that fits is
+ * the only one of its length or shorter: DBL_DIG).  Returns 0 when X is
+ * too close to a rounding point or an end to decide; shortest() then
+ * searches. */
 static inline __attribute__((always_inline)) int round_div(u128 X,
 							   uint64_t div,
 							   uint64_t *c)
@@ -252,30 +253,25 @@ static inline __attribute__((always_inline)) int round_div(u128 X,
 	return 1;
 }
 
-static int nearest_short(double v, u128 X, int k, uint64_t *dout,
+static int nearest_short(u128 X, u128 hr, int k, uint64_t *dout,
 			 int *Fout)
 {
-	static const double p10d[23] = {
-		1e0, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10,
-		1e11, 1e12, 1e13, 1e14, 1e15, 1e16, 1e17, 1e18, 1e19, 1e20,
-		1e21, 1e22,
-	};
+	/* X and hr are within 2^-60 of v 10^k and half v's ulp there */
+	const u128 slack = (u128)1 << 32;
 	uint64_t c;
-	int F, j;
+	int j;
 	for (j = 2; j >= 0; j--) {
-		double back;
+		u128 C, dist;
 		/* constant divisors: multiplications, not divisions */
 		if (!(j == 2 ? round_div(X, 100, &c) : j == 1 ? round_div(X, 10, &c)
 		      : round_div(X, 1, &c)))
 			return 0;
-		F = j - k;
-		if (c < (1ull << 53) && F >= -22 && F <= 22)
-			back = F < 0 ? (double)c / p10d[-F] : (double)c * p10d[F];
-		else
-			back = pv_dec_value(c, F);
-		if (back == v || j == 0) {
-			if (back != v)
-				return 0;
+		C = FIX(c * pow10u[j]);
+		dist = C > X ? C - X : X - C;
+		if (dist <= hr + slack && dist + slack >= hr)
+			return 0; /* on the interval's end: searched exactly */
+		if (dist < hr) {
+			int F = j - k;
 			while (c % 10000 == 0) {
 				c /= 10000;
 				F += 4;
@@ -326,8 +322,8 @@ static void shortest(double v, uint64_t *dout, int *Fout)
 		X = scale(I.m, I.e, p10(--k), &s);
 	while (X < FIX(10000000000000000ull))
 		X = scale(I.m, I.e, p10(++k), &s);
-	if (I.m != 1ull << 52 && be > 0 && k >= -300 && k <= 300 &&
-	    nearest_short(v, X, k, dout, Fout))
+	if (I.m != 1ull << 52 && be > 0 &&
+	    nearest_short(X, p10(k)->P >> (s + 1), k, dout, Fout))
 		return;
 	for (;;) {
 		uint64_t a, b;
@@ -429,10 +425,21 @@ int pv_fmt_shortest(char *out, double v)
 	if (v < 0)
 		out[n++] = '-';
 	shortest(fabs(v), &d, &F);
-	/* the digits, first first, two at a time */
+	/* the digits, first first, two at a time; eight at a time in 32-bit
+	 * arithmetic while d is long */
+	while (d >= 100000000) {
+		uint32_t lo = (uint32_t)(d % 100000000);
+		int q;
+		d /= 100000000;
+		for (q = 0; q < 4; q++) {
+			p -= 2;
+			memcpy(buf + p, two + 2 * (lo % 100), 2);
+			lo /= 100;
+		}
+	}
 	while (d >= 100) {
-		unsigned r = (unsigned)(d % 100);
-		d /= 100;
+		uint32_t r = (uint32_t)d % 100;
+		d = (uint32_t)d / 100;
 		p -= 2;
 		memcpy(buf + p, two + 2 * r, 2);
 	}
