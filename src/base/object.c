@@ -381,40 +381,8 @@ void pv_obj_info(const pv_obj *o, const char *name, pv_buf *b, int digits)
 			      o->meta[i].value);
 }
 
-void pv_obj_csv_head(const pv_obj *o, pv_buf *b)
-{
-	int i;
-	for (i = 0; i < o->ncols; i++) {
-		if (i)
-			pv_buf_putc(b, ',');
-		col_head(b, &o->cols[i]);
-	}
-	pv_buf_putc(b, '\n');
-}
-
-size_t pv_obj_csv_rows(const pv_obj *o, size_t *row, char *out, size_t cap)
-{
-	size_t r = *row, n = 0, most = (size_t)o->ncols * PV_FMT_SHORTEST_MAX;
-	int i;
-	/* each value straight into out, no per-value copy or growth check */
-	for (; r < o->nrows && cap - n >= most; r++) {
-		for (i = 0; i < o->ncols; i++) {
-			const pv_col *c = &o->cols[i];
-			if (i)
-				out[n++] = ',';
-			n += (size_t)pv_fmt_shortest(out + n, c->v ? c->v[r]
-						     : c->x0 + (double)r * c->dx);
-		}
-		out[n++] = '\n';
-	}
-	*row = r;
-	return n;
-}
-
 void pv_obj_csv(const pv_obj *o, pv_buf *b)
 {
-	size_t r = 0, cap;
-	char *chunk;
 	int i;
 	if (o->ncols == 0) { /* an object of fields only: one row each */
 		pv_buf_puts(b, "field,value,unit\n");
@@ -427,13 +395,51 @@ void pv_obj_csv(const pv_obj *o, pv_buf *b)
 		return;
 	}
 	pv_obj_csv_head(o, b);
-	cap = (size_t)o->ncols * PV_FMT_SHORTEST_MAX * 64;
-	chunk = malloc(cap);
-	if (!chunk) {
-		b->oom = 1;
-		return;
+	pv_obj_csv_rows(o, 0, o->nrows, b);
+}
+
+void pv_obj_csv_head(const pv_obj *o, pv_buf *b)
+{
+	int i;
+	for (i = 0; i < o->ncols; i++) {
+		if (i)
+			pv_buf_putc(b, ',');
+		col_head(b, &o->cols[i]);
 	}
-	while (r < o->nrows)
-		pv_buf_put(b, chunk, pv_obj_csv_rows(o, &r, chunk, cap));
-	free(chunk);
+	pv_buf_putc(b, '\n');
+}
+
+void pv_obj_csv_rows(const pv_obj *o, size_t r0, size_t r1, pv_buf *b)
+{
+	size_t r;
+	int i;
+	for (r = r0; r < r1 && r < o->nrows; r++) {
+		for (i = 0; i < o->ncols; i++) {
+			if (i)
+				pv_buf_putc(b, ',');
+			char num[PV_FMT_SHORTEST_MAX];
+			int len = pv_fmt_shortest(num, pv_col_at(&o->cols[i], r));
+			pv_buf_put(b, num, (size_t)len);
+		}
+		pv_buf_putc(b, '\n');
+	}
+}
+
+size_t pv_obj_csv_fill(const pv_obj *o, size_t *row, char *out, size_t cap)
+{
+	size_t r = *row, n = 0, most = (size_t)o->ncols * PV_FMT_SHORTEST_MAX;
+	int i;
+	/* each value straight into out: no copy, no growth check */
+	for (; r < o->nrows && cap - n >= most; r++) {
+		for (i = 0; i < o->ncols; i++) {
+			const pv_col *c = &o->cols[i];
+			if (i)
+				out[n++] = ',';
+			n += (size_t)pv_fmt_shortest(out + n, c->v ? c->v[r]
+						     : c->x0 + (double)r * c->dx);
+		}
+		out[n++] = '\n';
+	}
+	*row = r;
+	return n;
 }

@@ -118,11 +118,14 @@ void pv_obj_print(const pv_obj *o, pv_buf *b, int digits);
 void pv_obj_info(const pv_obj *o, const char *name, pv_buf *b, int digits);
 /* Write the table as CSV: header "name[unit],...", then rows. */
 void pv_obj_csv(const pv_obj *o, pv_buf *b);
-/* Its two parts, for writers that stream (save): the header line; and
- * the rows from *row on, whole rows only, as many as fit into out (cap
- * bytes; a row takes at most ncols PV_FMT_SHORTEST_MAX bytes), each
- * value formatted in place; returns the bytes written, *row advanced. */
+/* Its two parts, for a table written in pieces: the header line of the
+ * columns, and data rows r0 .. r1-1. */
 void pv_obj_csv_head(const pv_obj *o, pv_buf *b);
-size_t pv_obj_csv_rows(const pv_obj *o, size_t *row, char *out, size_t cap);
+void pv_obj_csv_rows(const pv_obj *o, size_t r0, size_t r1, pv_buf *b);
+/* The rows of pv_obj_csv_rows from *row on, whole rows only, as many as
+ * fit into out (cap bytes; a row takes at most ncols PV_FMT_SHORTEST_MAX
+ * bytes), each value formatted in place: for writers that stream (save).
+ * Returns the bytes written; *row is advanced. */
+size_t pv_obj_csv_fill(const pv_obj *o, size_t *row, char *out, size_t cap);
 
 #endif

@@ -233,32 +233,46 @@ pv_status pv_profile_take_cols(const char *path, const pv_colrole *roles,
 	return from_cols(path, roles, cols, ncol, nrow, o, linenos, 1, out, e);
 }
 
-/* What the writers below stream into pv_file_write_from: a header made
- * in a buffer, then rows formatted a chunk at a time. */
-typedef struct {
+/* The writers below: a header made in a buffer, then rows formatted a
+ * chunk at a time straight into one buffer and appended to the safe
+ * save's temporary (pv_filew: a few hundred writes for 10^7 rows, and
+ * nothing the size of the file in memory). */
+#define CHUNK ((size_t)1 << 20)
+
+typedef struct writer writer;
+struct writer {
 	const pv_obj *o;
-	pv_buf head;
-	size_t hoff, row;
+	size_t row;
 	int nt;              /* ERD: channels */
 	double scale[64];    /* ERD: factor to the written unit */
 	double back[64];     /* ERD: the reader's factor back to the value */
-} writer;
+	size_t (*fill)(writer *w, char *buf, size_t cap);
+};
 
-static size_t put_head(writer *w, char *buf, size_t cap)
+static pv_status write_chunks(const char *path, const pv_buf *head,
+			      writer *w, pv_err *e)
 {
-	size_t k = w->head.len - w->hoff;
-	if (k > cap)
-		k = cap;
-	memcpy(buf, w->head.s + w->hoff, k);
-	w->hoff += k;
-	return k;
+	pv_filew f;
+	pv_status rc;
+	size_t n;
+	char *chunk;
+	if (head->oom || !(chunk = malloc(CHUNK)))
+		return pv_err_set(e, PV_ENOMEM, "out of memory writing '%s'",
+				  path);
+	rc = pv_filew_open(&f, path, e);
+	if (rc == PV_OK)
+		rc = pv_filew_write(&f, head->s ? head->s : "", head->len, e);
+	while (rc == PV_OK && (n = w->fill(w, chunk, CHUNK)) > 0)
+		rc = pv_filew_write(&f, chunk, n, e);
+	if (rc == PV_OK)
+		rc = pv_filew_commit(&f, e);
+	free(chunk);
+	return rc;
 }
 
-static size_t csv_fill(void *ctx, char *buf, size_t cap)
+static size_t csv_fill(writer *w, char *buf, size_t cap)
 {
-	writer *w = ctx;
-	size_t n = put_head(w, buf, cap);
-	return n + pv_obj_csv_rows(w->o, &w->row, buf + n, cap - n);
+	return pv_obj_csv_fill(w->o, &w->row, buf, cap);
 }
 
 pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e)
@@ -266,16 +280,15 @@ pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e)
 	pv_buf b;
 	pv_status rc;
 	if (o->ncols > 0 && (size_t)o->ncols * PV_FMT_SHORTEST_MAX * 2 <=
-	    PV_FILL_CHUNK) {
+	    CHUNK) {
 		writer w;
 		memset(&w, 0, sizeof w);
 		w.o = o;
-		pv_buf_init(&w.head);
-		pv_obj_csv_head(o, &w.head);
-		rc = w.head.oom ? pv_err_set(e, PV_ENOMEM, "out of memory "
-					     "writing '%s'", path)
-		     : pv_file_write_from(path, csv_fill, &w, e);
-		pv_buf_release(&w.head);
+		w.fill = csv_fill;
+		pv_buf_init(&b);
+		pv_obj_csv_head(o, &b);
+		rc = write_chunks(path, &b, &w, e);
+		pv_buf_release(&b);
 		return rc;
 	}
 	pv_buf_init(&b);
@@ -307,11 +320,10 @@ static double erd_value(double v, double scale, double back)
 	return y; /* none: within an ulp of v */
 }
 
-static size_t erd_fill(void *ctx, char *buf, size_t cap)
+static size_t erd_fill(writer *w, char *buf, size_t cap)
 {
-	writer *w = ctx;
 	const pv_obj *p = w->o;
-	size_t n = put_head(w, buf, cap), most = (size_t)w->nt *
+	size_t n = 0, most = (size_t)w->nt *
 						 PV_FMT_SHORTEST_MAX;
 	int t;
 	for (; w->row < p->nrows && cap - n >= most; w->row++) {
@@ -380,15 +392,10 @@ pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
 		pv_buf_printf(&b, "%-8s%s\n", k, p->meta[t].value);
 	}
 	pv_buf_puts(&b, "END\n");
-	if (b.oom) {
-		pv_buf_release(&b);
-		return pv_err_set(e, PV_ENOMEM, "out of memory writing '%s'",
-				  path);
-	}
 	w.o = p;
 	w.nt = nt;
-	w.head = b;
-	rc = pv_file_write_from(path, erd_fill, &w, e);
+	w.fill = erd_fill;
+	rc = write_chunks(path, &b, &w, e);
 	pv_buf_release(&b);
 	return rc;
 }
