@@ -352,7 +352,7 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 	}
 	if (rc == PV_OK)
 		rc = pv_profile_take_cols(path, roles, cols, (int)h.nch,
-					  (size_t)h.ns, &oo, lines, &p, e);
+					  (size_t)h.ns, &oo, lines, 0, &p, e);
 	for (i = 0; rc == PV_OK && i < meta->nmeta; i++)
 		if (pv_obj_add_meta(p, meta->meta[i].key, meta->meta[i].value))
 			rc = pv_err_nomem(e);

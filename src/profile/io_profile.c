@@ -60,8 +60,19 @@ static pv_status find_roles(const char *path, const pv_colrole *roles,
 #define PV_MAX_DX 1e6  /* m */
 #define PV_MAX_Z 1e6   /* m */
 
+/* The line of row i: from the array, or first + i when it is NULL. */
+typedef struct {
+	const int *v;
+	int first;
+} linemap;
+
+static int line_at(const linemap *L, size_t i)
+{
+	return !L ? 0 : L->v ? L->v[i] : L->first + (int)i;
+}
+
 static pv_status check_x(const char *path, const double *x, size_t n,
-			 const int *lineno, double *dx, int resample,
+			 const linemap *lineno, double *dx, int resample,
 			 pv_err *e)
 {
 	size_t i;
@@ -69,14 +80,14 @@ static pv_status check_x(const char *path, const double *x, size_t n,
 	for (i = 0; i < n; i++)
 		if (!(fabs(x[i]) <= PV_MAX_X))
 			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g m is "
-					  "beyond +-%g m", path, lineno[i], x[i],
+					  "beyond +-%g m", path, line_at(lineno, i), x[i],
 					  PV_MAX_X);
 	d = (x[n - 1] - x[0]) / (double)(n - 1);
 	for (i = 1; i < n; i++)
 		if (!(x[i] > x[i - 1]))
 			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g is not "
 					  "greater than the x before it (%.10g); "
-					  "x must increase", path, lineno[i],
+					  "x must increase", path, line_at(lineno, i),
 					  x[i], x[i - 1]);
 	if (!resample)
 		for (i = 1; i < n; i++)
@@ -85,7 +96,7 @@ static pv_status check_x(const char *path, const double *x, size_t n,
 						  "is off the uniform spacing "
 						  "%.10g m (expected %.10g); give "
 						  "resample=linear to interpolate",
-						  path, lineno[i], x[i], d,
+						  path, line_at(lineno, i), x[i], d,
 						  x[0] + (double)i * d);
 	*dx = d;
 	return PV_OK;
@@ -106,7 +117,7 @@ static void interp(const double *x, const double *y, size_t n, double x0,
 
 static pv_status from_cols(const char *path, const pv_colrole *roles,
 			   double **cols, int ncol, size_t nrow,
-			   const pv_loadopts *o, const int *linenos, int take,
+			   const pv_loadopts *o, const linemap *linenos, int take,
 			   pv_obj **out, pv_err *e)
 {
 	roleidx ri;
@@ -168,7 +179,7 @@ static pv_status from_cols(const char *path, const pv_colrole *roles,
 				char at[300];
 				if (linenos)
 					snprintf(at, sizeof at, "%s:%d", path,
-						 linenos[i]);
+						 line_at(linenos, i));
 				else
 					snprintf(at, sizeof at, "%s", path);
 				return pv_err_set(e, PV_EFORMAT, "%s: %s = %.10g m "
@@ -221,16 +232,18 @@ pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
 			       const pv_loadopts *o, const int *linenos,
 			       pv_obj **out, pv_err *e)
 {
-	return from_cols(path, roles, (double **)cols, ncol, nrow, o, linenos,
-			 0, out, e);
+	linemap L = {linenos, 0};
+	return from_cols(path, roles, (double **)cols, ncol, nrow, o,
+			 linenos ? &L : NULL, 0, out, e);
 }
 
 pv_status pv_profile_take_cols(const char *path, const pv_colrole *roles,
 			       double **cols, int ncol, size_t nrow,
 			       const pv_loadopts *o, const int *linenos,
-			       pv_obj **out, pv_err *e)
+			       int first_line, pv_obj **out, pv_err *e)
 {
-	return from_cols(path, roles, cols, ncol, nrow, o, linenos, 1, out, e);
+	linemap L = {linenos, first_line};
+	return from_cols(path, roles, cols, ncol, nrow, o, &L, 1, out, e);
 }
 
 /* The writers below: a header made in a buffer, then rows formatted a

@@ -48,10 +48,11 @@ pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
 /* The same, taking the arrays of the tracks it keeps: on success each
  * such cols[i] (malloc'ed, at least nrow values) becomes a track and is
  * set to NULL; the caller frees the rest (all of them with resample=,
- * which interpolates into new tracks). */
+ * which interpolates into new tracks).  linenos NULL: row i was line
+ * first_line + i (no array for the usual file). */
 pv_status pv_profile_take_cols(const char *path, const pv_colrole *roles,
 			       double **cols, int ncol, size_t nrow,
 			       const pv_loadopts *o, const int *linenos,
-			       pv_obj **out, pv_err *e);
+			       int first_line, pv_obj **out, pv_err *e);
 
 #endif

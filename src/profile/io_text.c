@@ -18,7 +18,9 @@
 
 typedef struct {
 	double *v[MAXCOL]; /* column data; owned */
-	int *lineno;       /* line of each row; owned */
+	int *lineno;       /* line of each row; owned; NULL while row i is
+			    * line first + i (no comment or blank between) */
+	int first;
 	size_t n, cap;
 	int ncol;
 	double bytes;      /* the file's size, for the first allocation */
@@ -44,11 +46,12 @@ static int rows_push(rows *r, const double *vals, int line)
 		double hint = r->bytes / (4.0 * r->ncol);
 		size_t cap = r->cap ? 2 * r->cap : hint > 1024 && most > 1024
 			? (size_t)(hint < most ? hint : most) : 1024;
-		int *ln = r->cap ? realloc(r->lineno, sizeof *ln * cap)
-				 : pv_big_alloc(sizeof *ln * cap);
-		if (!ln)
-			return -1;
-		r->lineno = ln;
+		if (r->lineno) {
+			int *ln = realloc(r->lineno, sizeof *ln * cap);
+			if (!ln)
+				return -1;
+			r->lineno = ln;
+		}
 		for (i = 0; i < r->ncol; i++) {
 			double *v = r->cap ? realloc(r->v[i], sizeof *v * cap)
 				    : pv_big_alloc(sizeof *v * cap);
@@ -58,9 +61,21 @@ static int rows_push(rows *r, const double *vals, int line)
 		}
 		r->cap = cap;
 	}
+	if (r->n == 0)
+		r->first = line;
+	if (!r->lineno && line != r->first + (int)r->n) {
+		/* the first gap: from here on each row's line is kept */
+		size_t k;
+		if (!(r->lineno = malloc(sizeof *r->lineno * r->cap)))
+			return -1;
+		for (k = 0; k < r->n; k++)
+			r->lineno[k] = r->first + (int)k;
+	}
 	for (i = 0; i < r->ncol; i++)
 		r->v[i][r->n] = vals[i];
-	r->lineno[r->n++] = line;
+	if (r->lineno)
+		r->lineno[r->n] = line;
+	r->n++;
 	return 0;
 }
 
@@ -460,7 +475,7 @@ pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
 				"lines of numbers)", path);
 	if (rc == PV_OK)
 		rc = pv_profile_take_cols(path, L.role, R.v, L.ncol, R.n, o,
-					  R.lineno, out, e);
+					  R.lineno, R.first, out, e);
 	rows_free(&R);
 	return rc;
 }
