@@ -5,7 +5,8 @@
 static const pv_keyspec iri_keys[] = {
 	{"segment", NULL}, {"speed", NULL}, {"track", pv_iri_track_kw},
 	{"start", NULL}, {"end", NULL}, {"base", NULL}, {"above", NULL},
-	{"units", pv_iri_units_kw}, {"vehicle", NULL}, {NULL, NULL}};
+	{"units", pv_iri_units_kw}, {"vehicle", NULL}, {"file", NULL},
+	{"dx", NULL}, {"columns", NULL}, {NULL, NULL}};
 static const pv_keyspec agree_keys[] = {
 	{"filter", pv_agree_filter_kw}, {"maxlag", NULL},
 	{"track", pv_iri_track_kw}, {"speed", NULL}, {"vehicle", NULL},
@@ -17,8 +18,8 @@ static const pv_keyspec weighting_keys[] = {
 	{"f", NULL}, {"fs", NULL}, {NULL, NULL}};
 
 const pv_cmd pv_cmds_index[] = {
-	{"iri", pv_cmd_iri, 1, 2, "ow", iri_keys, PV_CMD_MAKES,
-	 "iri P|S [continuous] [segment=100m] [speed=80km/h] "
+	{"iri", pv_cmd_iri, 0, 2, "ow", iri_keys, PV_CMD_MAKES,
+	 "iri P|S|file=F [continuous] [segment=100m] [speed=80km/h] "
 	 "[track=left|right|mean|all] [start=] [end=] [base=25ft] [above=] "
 	 "[units=m/km|in/mi] [vehicle=V]",
 	 "International Roughness Index (ASTM E1926) of a profile, per "
@@ -45,7 +46,11 @@ const pv_cmd pv_cmds_index[] = {
 	 "is the Gaussian-profile IRI = 1000 sqrt(2/pi) sigma/v, sigma^2 the "
 	 "integral of (2 pi n v)^2 |H_rel|^2 sinc^2(0.25 n) J(n) dn "
 	 "(tech-refs section 5). vehicle=V uses another quarter car (model "
-	 "quarter, ct1 = 0), divided by its sprung mass ms1."},
+	 "quarter, ct1 = 0), divided by its sprung mass ms1. 'iri file=F' reads the survey F "
+	 "in chunks instead of loading it (bounded memory whatever its size; "
+	 "dx= and columns= as for load) and gives the same numbers to the "
+	 "last bit as 'iri P' of the loaded file; not with continuous, "
+	 "start=, end=."},
 	{"agree", pv_cmd_agree, 2, 2, "pp", agree_keys, PV_CMD_MAKES,
 	 "agree P1 P2 [filter=iri|none] [maxlag=20m] [track=left|right|mean] "
 	 "[speed=] [vehicle=V]",

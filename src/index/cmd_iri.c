@@ -9,6 +9,7 @@
 #include "index/agree.h"
 #include "index/cmd_index.h"
 #include "lang/args.h"
+#include "profile/cmd_stream.h"
 #include "profile/profile.h"
 #include "vehicle/vehobj.h"
 
@@ -136,10 +137,12 @@ static pv_status iri_spectrum(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 /* ---- iri P: shared set-up ---- */
 
 typedef struct iri_job {
-	const pv_obj *p;
+	const char *label;    /* the profile's name, or the file's */
 	const double *y[MAXSER], *y2[MAXSER];  /* input of each series */
+	int ti[MAXSER], ti2[MAXSER];           /* its tracks (ti2 -1: none) */
 	const char *name[MAXSER];              /* its column name */
 	int nser;
+	int ntracks;
 	int two;              /* two tracks: columns left, right, mri, hri */
 	int sel;              /* TR_* */
 	size_t i0, nsub;      /* first sample and samples evaluated */
@@ -151,16 +154,18 @@ typedef struct iri_job {
 	const char *qname;
 } iri_job;
 
-static pv_status iri_setup(pv_ctx *c, const pv_stmt *s, iri_job *j,
-			   pv_err *e)
+/* The job on a grid of n samples x0 + i dx with tracks names[0..nt-1]. */
+static pv_status iri_setup(pv_ctx *c, const pv_stmt *s, iri_job *j, int nt,
+			   const char *const *names, double dx, double x0,
+			   size_t n, const char *label, pv_err *e)
 {
-	const pv_obj *p = pv_arg_obj(c, s, 0);
-	int nt = pv_profile_ntracks(p), units, given, sg, eg;
-	double dx = pv_profile_dx(p), x0 = pv_profile_x0(p), v, a, b, last;
-	size_t n = p->nrows, i1;
+	int units, given, sg, eg, t;
+	double v, a, b, last;
+	size_t i1;
 	pv_qcar q;
 	memset(j, 0, sizeof *j);
-	j->p = p;
+	j->label = label;
+	j->ntracks = nt;
 	if (pv_key_positive(s, "speed", PV_Q_SPEED, PV_IRI_SPEED, &v, NULL,
 			    e) ||
 	    pv_key_choice(s, "units", pv_iri_units_kw, 0, &units, NULL, e) ||
@@ -172,8 +177,7 @@ static pv_status iri_setup(pv_ctx *c, const pv_stmt *s, iri_job *j,
 	j->unit = units ? "in/mi" : "m/km";
 	if (nt == 1 && given && j->sel != TR_ALL) {
 		pv_err_set(e, PV_EARG, "track=%s: '%s' has one track (%s)",
-			   pv_stmt_key(s, "track", NULL), s->args[0].text,
-			   pv_profile_track(p, 0)->name);
+			   pv_stmt_key(s, "track", NULL), label, names[0]);
 		return at_key(s, "track", e);
 	}
 	/* the evaluated section */
@@ -202,32 +206,78 @@ static pv_status iri_setup(pv_ctx *c, const pv_stmt *s, iri_job *j,
 	j->m = pv_iri_nsteps(&j->f, j->nsub);
 	if (j->nsub < 2 || j->m == 0)
 		return pv_err_set(e, PV_EARG, "iri: %g .. %g m of '%s' is too "
-				  "short for the filter", a, b,
-				  s->args[0].text);
+				  "short for the filter", a, b, label);
 	/* the series */
+	for (t = 0; t < MAXSER; t++)
+		j->ti2[t] = -1;
 	if (nt == 1) {
-		j->y[0] = pv_profile_track(p, 0)->v + j->i0;
-		j->name[0] = pv_profile_track(p, 0)->name;
+		j->ti[0] = 0;
+		j->name[0] = names[0];
 		j->nser = 1;
 		return PV_OK;
 	}
-	{
-		const double *l = pv_profile_track(p, 0)->v + j->i0;
-		const double *r = pv_profile_track(p, 1)->v + j->i0;
-		if (j->sel == TR_LEFT || j->sel == TR_ALL) {
-			j->y[j->nser] = l;
-			j->name[j->nser++] = pv_profile_track(p, 0)->name;
-		}
-		if (j->sel == TR_RIGHT || j->sel == TR_ALL) {
-			j->y[j->nser] = r;
-			j->name[j->nser++] = pv_profile_track(p, 1)->name;
-		}
-		if (j->sel == TR_MEAN || j->sel == TR_ALL) {
-			j->y[j->nser] = l;
-			j->y2[j->nser] = r;
-			j->name[j->nser++] = "hri";
-		}
-		j->two = j->sel == TR_ALL;
+	if (j->sel == TR_LEFT || j->sel == TR_ALL) {
+		j->ti[j->nser] = 0;
+		j->name[j->nser++] = names[0];
+	}
+	if (j->sel == TR_RIGHT || j->sel == TR_ALL) {
+		j->ti[j->nser] = 1;
+		j->name[j->nser++] = names[1];
+	}
+	if (j->sel == TR_MEAN || j->sel == TR_ALL) {
+		j->ti[j->nser] = 0;
+		j->ti2[j->nser] = 1;
+		j->name[j->nser++] = "hri";
+	}
+	j->two = j->sel == TR_ALL;
+	return PV_OK;
+}
+
+/* The job on a loaded profile: the series point into its tracks. */
+static pv_status iri_setup_profile(pv_ctx *c, const pv_stmt *s, iri_job *j,
+				   pv_err *e)
+{
+	const pv_obj *p = pv_arg_obj(c, s, 0);
+	const char *names[PV_MAX_TRACKS];
+	int nt = pv_profile_ntracks(p), t;
+	for (t = 0; t < nt && t < PV_MAX_TRACKS; t++)
+		names[t] = pv_profile_track(p, t)->name;
+	if (iri_setup(c, s, j, nt, names, pv_profile_dx(p), pv_profile_x0(p),
+		      p->nrows, s->args[0].text, e) != PV_OK)
+		return e->code;
+	for (t = 0; t < j->nser; t++) {
+		j->y[t] = pv_profile_track(p, j->ti[t])->v + j->i0;
+		j->y2[t] = j->ti2[t] < 0 ? NULL
+			 : pv_profile_track(p, j->ti2[t])->v + j->i0;
+	}
+	return PV_OK;
+}
+
+/* iri file=F: the recursion of each series fed chunk by chunk. */
+typedef struct {
+	const iri_job *j;
+	pv_iri_state st[MAXSER];
+	const size_t *edges;
+	size_t nseg, look;
+	double *acc;
+} iri_stream;
+
+static pv_status iri_chunk(void *ctx, const double *const *tr, size_t n,
+			   size_t first, int last, pv_err *e)
+{
+	iri_stream *S = ctx;
+	const iri_job *j = S->j;
+	size_t end = last ? j->m : first + n > S->look ? first + n - S->look
+						       : 0;
+	int t;
+	for (t = 0; t < j->nser; t++) {
+		const double *y = tr[j->ti[t]];
+		const double *y2 = j->ti2[t] < 0 ? NULL : tr[j->ti2[t]];
+		if (first == 0 &&
+		    pv_iri_start(&j->f, y, y2, n, j->nsub, &S->st[t], e))
+			return e->code;
+		pv_iri_steps(&j->f, &S->st[t], y, y2, first, end, NULL,
+			     S->edges, S->nseg, S->acc + (size_t)t * S->nseg);
 	}
 	return PV_OK;
 }
@@ -247,7 +297,7 @@ static int add_cols(pv_obj *o, const iri_job *j, double **col)
 /* ---- iri P [segment=] ---- */
 
 static pv_status iri_segments(pv_ctx *c, const pv_stmt *s, iri_job *j,
-			      pv_obj **made, pv_err *e)
+			      pv_stream *st, pv_obj **made, pv_err *e)
 {
 	double seg, steps, *acc = NULL, *col[MAXSER + 1] = {0}, dx = j->f.dx;
 	double whole[MAXSER + 1] = {0};
@@ -281,10 +331,23 @@ static pv_status iri_segments(pv_ctx *c, const pv_stmt *s, iri_job *j,
 		edges[k] = ek > (double)j->m ? j->m : (size_t)ek;
 	}
 	edges[nseg] = j->m;
-	for (t = 0; t < j->nser; t++)
-		if ((rc = pv_iri_run(&j->f, j->y[t], j->y2[t], j->nsub, NULL,
-				     edges, nseg, acc + (size_t)t * nseg, e)))
+	if (st) {
+		iri_stream S;
+		memset(&S, 0, sizeof S);
+		S.j = j;
+		S.edges = edges;
+		S.nseg = nseg;
+		S.acc = acc;
+		S.look = pv_iri_lookahead(&j->f);
+		if ((rc = pv_stream_pass(st, S.look, iri_chunk, &S, e)))
 			goto done;
+	} else {
+		for (t = 0; t < j->nser; t++)
+			if ((rc = pv_iri_run(&j->f, j->y[t], j->y2[t], j->nsub,
+					     NULL, edges, nseg,
+					     acc + (size_t)t * nseg, e)))
+				goto done;
+	}
 	for (k = 0; k < nseg; k++) {
 		double cnt = (double)(edges[k + 1] - edges[k]);
 		o->cols[0].v[k] = j->x0 + (double)edges[k] * dx;
@@ -299,7 +362,7 @@ static pv_status iri_segments(pv_ctx *c, const pv_stmt *s, iri_job *j,
 	}
 	for (t = 0; t < j->nser; t++) {
 		whole[t] = 1000 * whole[t] / (double)j->m * j->scale;
-		bad |= pv_obj_set_field(o, pv_profile_ntracks(j->p) == 1 ? "iri" :
+		bad |= pv_obj_set_field(o, j->ntracks == 1 ? "iri" :
 					j->name[t], whole[t], j->unit);
 	}
 	if (j->two) {
@@ -326,7 +389,7 @@ static pv_status iri_segments(pv_ctx *c, const pv_stmt *s, iri_job *j,
 		snprintf(fld, sizeof fld, "%zu segment%s", nseg,
 			 nseg == 1 ? "" : "s");
 		bad |= pv_obj_describe(o, "IRI of %s, %g-%g m at %g km/h "
-				       "(%s, %s): %s %s", s->args[0].text,
+				       "(%s, %s): %s %s", j->label,
 				       j->x0, j->x0 + (double)j->m * dx,
 				       j->f.v * 3.6, j->qname, fld, txt,
 				       j->unit);
@@ -443,7 +506,7 @@ static pv_status iri_continuous(pv_ctx *c, const pv_stmt *s, iri_job *j,
 				 j->unit);
 		bad |= pv_obj_describe(o, "continuous IRI of %s over a %g m "
 				       "base at %g km/h (%s), %zu positions%s",
-				       s->args[0].text, (double)W * dx,
+				       j->label, (double)W * dx,
 				       j->f.v * 3.6, j->qname, rows, d);
 	}
 	if (bad)
@@ -453,11 +516,56 @@ done:
 	return rc;
 }
 
+/* iri file=F [segment=] ...: the whole survey, streamed. */
+static pv_status iri_file(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	static const char *const bad[] = {"start", "end", "base", "above",
+					  NULL};
+	pv_stream st;
+	iri_job j;
+	char path[1024];
+	size_t need;
+	int i;
+	for (i = 0; bad[i]; i++)
+		if (pv_key_has(s, bad[i])) {
+			pv_err_set(e, PV_EARG, "%s= is for a loaded profile, "
+				   "not file= (load the survey)", bad[i]);
+			return at_key(s, bad[i], e);
+		}
+	if (pv_stream_from_stmt(c, s, 0, &st, path, sizeof path, e) != PV_OK ||
+	    iri_setup(c, s, &j, st.ntracks, st.names, st.dx, st.x0, st.n,
+		      pv_key_str(s, "file", ""), e) != PV_OK)
+		return e->code;
+	/* the first chunk holds the 11 m of the initial slope */
+	need = (size_t)ceil(PV_IRI_INIT / st.dx) + 2 * pv_iri_lookahead(&j.f)
+	       + 4;
+	if (st.chunk < need)
+		st.chunk = need;
+	if (st.chunk > ((size_t)1 << 26))
+		return pv_err_set(e, PV_EARG, "%s: a spacing of %g m needs "
+				  "more than %zu samples at once", path, st.dx,
+				  (size_t)1 << 26);
+	return iri_segments(c, s, &j, &st, made, e);
+}
+
 pv_status pv_cmd_iri(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
-	const pv_obj *o = pv_arg_obj(c, s, 0);
+	const pv_obj *o;
 	iri_job j;
 	int cont = 0;
+	if (pv_stream_wanted(s)) {
+		if (s->nargs > 1) {
+			pv_err_set(e, PV_EARG, "'continuous' is for a loaded "
+				   "profile, not file=");
+			pv_err_at(e, s->args[1].col, s->args[1].len);
+			return PV_EARG;
+		}
+		return iri_file(c, s, made, e);
+	}
+	if (pv_stream_need_input(s, "iri", 0, e) != PV_OK)
+		return e->code;
+	o = pv_arg_obj(c, s, 0);
 	if (o->kind == PV_OBJ_SPECTRUM)
 		return iri_spectrum(c, s, made, e);
 	if (o->kind != PV_OBJ_PROFILE) {
@@ -480,10 +588,10 @@ pv_status pv_cmd_iri(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 			   pv_key_has(s, "base") ? "base" : "above");
 		return at_key(s, pv_key_has(s, "base") ? "base" : "above", e);
 	}
-	if (iri_setup(c, s, &j, e) != PV_OK)
+	if (iri_setup_profile(c, s, &j, e) != PV_OK)
 		return e->code;
 	return cont ? iri_continuous(c, s, &j, made, e)
-		    : iri_segments(c, s, &j, made, e);
+		    : iri_segments(c, s, &j, NULL, made, e);
 }
 
 /* ---- agree P1 P2 [filter=iri|none] [maxlag=] [track=] ---- */

@@ -141,20 +141,18 @@ size_t pv_iri_nsteps(const pv_iri_filter *f, size_t n)
 	return n > need ? n - need : 0;
 }
 
-/* y at sample i, or of the mean profile */
+/* y at sample i of the buffer, or of the mean profile */
 #define YAT(i) (y2 ? 0.5 * (y[i] + y2[i]) : y[i])
 
-pv_status pv_iri_run(const pv_iri_filter *f, const double *y,
-		     const double *y2, size_t n, double *r,
-		     const size_t *edges, size_t nbins, double *acc,
-		     pv_err *e)
+pv_status pv_iri_start(const pv_iri_filter *f, const double *y,
+		       const double *y2, size_t navail, size_t n,
+		       pv_iri_state *st, pv_err *e)
 {
-	const double *S = f->S, *P = f->P;
-	double z1, z2, z3, z4, slope0, len, xi, w;
-	size_t m = pv_iri_nsteps(f, n), i, j, k = f->k, next;
-	double fr = f->frac, inv;
-
-	if (n < 2 || m == 0)
+	double slope0, len, xi, w;
+	size_t j;
+	memset(st, 0, sizeof *st);
+	st->m = pv_iri_nsteps(f, n);
+	if (n < 2 || st->m == 0)
 		return pv_err_set(e, PV_EARG, "iri: a record of %zu samples "
 				  "is too short for the filter (needs more "
 				  "than the %g m base)", n, f->base);
@@ -172,20 +170,43 @@ pv_status pv_iri_run(const pv_iri_filter *f, const double *y,
 		if (w < TOL)
 			w = 0;
 	}
+	if (j + (w > 0) >= navail)
+		return pv_err_set(e, PV_EARG, "iri: the first %zu samples are "
+				  "needed at once (have %zu)", j + 2, navail);
 	slope0 = ((1 - w) * YAT(j) + (w > 0 ? w * YAT(j + 1) : 0) - YAT(0))
 		 / len;
-	z1 = z3 = slope0;
-	z2 = z4 = 0;
+	st->z[0] = st->z[2] = slope0;
+	st->z[1] = st->z[3] = 0;
+	return PV_OK;
+}
+
+size_t pv_iri_lookahead(const pv_iri_filter *f)
+{
+	size_t need = f->base > 0 ? f->k + (f->frac > 0) : 1;
+	return need ? need : 1;
+}
+
+void pv_iri_steps(const pv_iri_filter *f, pv_iri_state *st, const double *y,
+		  const double *y2, size_t first, size_t end, double *r,
+		  const size_t *edges, size_t nbins, double *acc)
+{
+	const double *S = f->S, *P = f->P;
+	double z1 = st->z[0], z2 = st->z[1], z3 = st->z[2], z4 = st->z[3];
+	size_t i, j = st->bin, k = f->k, next;
+	double fr = f->frac, inv;
 
 	inv = f->base > 0 ? 1.0 / f->base : 1.0 / f->dx;
 	if (f->base <= 0)
 		k = 1, fr = 0;
-	j = 0;
-	next = (acc && nbins) ? edges[0] : (size_t)-1;
-	for (i = 0; i < m; i++) {
-		double ya = YAT(i), yb, s, n1, n2, n3, n4, d;
-		yb = fr > 0 ? (1 - fr) * YAT(i + k) + fr * YAT(i + k + 1)
-			    : YAT(i + k);
+	if (end > st->m)
+		end = st->m;
+	/* y[] holds samples from first on: step i reads y[i - first] */
+#define YS(i) (y2 ? 0.5 * (y[(i) - first] + y2[(i) - first]) : y[(i) - first])
+	next = (acc && nbins && !st->binsdone) ? edges[0] : (size_t)-1;
+	for (i = st->i; i < end; i++) {
+		double ya = YS(i), yb, s, n1, n2, n3, n4, d;
+		yb = fr > 0 ? (1 - fr) * YS(i + k) + fr * YS(i + k + 1)
+			    : YS(i + k);
 		s = (yb - ya) * inv;
 		n1 = S[0] * z1 + S[1] * z2 + S[2] * z3 + S[3] * z4 + P[0] * s;
 		n2 = S[4] * z1 + S[5] * z2 + S[6] * z3 + S[7] * z4 + P[1] * s;
@@ -195,16 +216,33 @@ pv_status pv_iri_run(const pv_iri_filter *f, const double *y,
 		z1 = n1, z2 = n2, z3 = n3, z4 = n4;
 		d = z1 - z3;
 		if (r)
-			r[i] = d;
+			r[i - st->rbase] = d;
 		if (i >= next) {
 			while (j < nbins && i >= edges[j + 1])
 				j++;
-			if (j < nbins)
+			if (j < nbins) {
 				acc[j] += fabs(d);
-			else
+			} else {
 				next = (size_t)-1;
+				st->binsdone = 1;
+			}
 		}
 	}
+	st->z[0] = z1, st->z[1] = z2, st->z[2] = z3, st->z[3] = z4;
+	if (end > st->i)
+		st->i = end;
+	st->bin = j;
+}
+
+pv_status pv_iri_run(const pv_iri_filter *f, const double *y,
+		     const double *y2, size_t n, double *r,
+		     const size_t *edges, size_t nbins, double *acc,
+		     pv_err *e)
+{
+	pv_iri_state st;
+	if (pv_iri_start(f, y, y2, n, n, &st, e) != PV_OK)
+		return e->code;
+	pv_iri_steps(f, &st, y, y2, 0, st.m, r, edges, nbins, acc);
 	return PV_OK;
 }
 

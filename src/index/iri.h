@@ -98,6 +98,32 @@ pv_status pv_iri_run(const pv_iri_filter *f, const double *y,
 		     const size_t *edges, size_t nbins, double *acc,
 		     pv_err *e);
 
+/* The same recursion fed in pieces, for a record read in chunks
+ * (survey_stream.h): the state between pieces, so that the steps done piece
+ * by piece are the very operations of one pv_iri_run. */
+typedef struct pv_iri_state {
+	double z[4];      /* zs, zs', zu, zu' */
+	size_t i;         /* next step */
+	size_t m;         /* steps of the whole record */
+	size_t bin;       /* current segment of acc */
+	int binsdone;     /* past the last edge */
+	size_t rbase;     /* r[] holds outputs from step rbase on */
+} pv_iri_state;
+
+/* Start on a record of n samples whose first navail are in y (and y2):
+ * the 11 m initial slope needs the samples up to 11 m at once. */
+pv_status pv_iri_start(const pv_iri_filter *f, const double *y,
+		       const double *y2, size_t navail, size_t n,
+		       pv_iri_state *st, pv_err *e);
+/* Samples a step looks ahead of itself: step i reads y[i .. i+L]. */
+size_t pv_iri_lookahead(const pv_iri_filter *f);
+/* Steps st->i .. end-1 (end capped at st->m), y[] holding the samples
+ * from index first on (so step i needs first <= i and i + lookahead
+ * inside the buffer).  r, edges, nbins, acc as in pv_iri_run. */
+void pv_iri_steps(const pv_iri_filter *f, pv_iri_state *st, const double *y,
+		  const double *y2, size_t first, size_t end, double *r,
+		  const size_t *edges, size_t nbins, double *acc);
+
 /* The IRI (m/km) of the whole record: 1000 mean |r|. */
 pv_status pv_iri_of(const pv_iri_filter *f, const double *y,
 		    const double *y2, size_t n, double *iri, pv_err *e);

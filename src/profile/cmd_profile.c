@@ -1,51 +1,123 @@
-/* cmd_profile.c - commands on profiles: stats. */
+/* cmd_profile.c - commands on profiles: stats (of a profile, or streamed
+ * from a file). */
 #include <stdio.h>
+#include <string.h>
 
 #include "lang/interp.h"
+#include "lang/args.h"
+#include "profile/cmd_stream.h"
 #include "profile/profile.h"
 #include "profile/stats.h"
+
+/* The fields of one track. */
+static int stats_fields(pv_obj *o, const char *track, const pv_moments *m,
+			size_t n, double dx)
+{
+	static const struct field {
+		const char *name, *unit;
+	} list[] = {
+		{"n", ""}, {"length", "m"}, {"dx", "m"}, {"mean", "m"},
+		{"rms", "m"}, {"std", "m"}, {"min", "m"}, {"max", "m"},
+		{"skewness", ""}, {"kurtosis", ""}, {NULL, NULL}};
+	const struct field *q;
+	double vals[10];
+	char f[64];
+	int i, bad = 0;
+	vals[0] = (double)m->n;
+	vals[1] = (double)(n - 1) * dx;
+	vals[2] = dx;
+	vals[3] = m->mean;
+	vals[4] = m->rms;
+	vals[5] = m->std;
+	vals[6] = m->min;
+	vals[7] = m->max;
+	vals[8] = m->skew;
+	vals[9] = m->kurt;
+	for (i = 0, q = list; q->name; q++, i++) {
+		snprintf(f, sizeof f, "%s.%s", track, q->name);
+		bad |= pv_obj_set_field(o, f, vals[i], q->unit);
+	}
+	return bad;
+}
+
+/* stats file=F: the two passes of pv_moments_of, each over the chunks. */
+typedef struct {
+	pv_moments_acc a[PV_MAX_TRACKS];
+	int nt, pass;
+} stats_stream;
+
+static pv_status stats_chunk(void *ctx, const double *const *tr, size_t n,
+			     size_t first, int last, pv_err *e)
+{
+	stats_stream *S = ctx;
+	int t;
+	(void)first, (void)last, (void)e;
+	for (t = 0; t < S->nt; t++) {
+		if (S->pass == 1)
+			pv_moments_pass1(&S->a[t], tr[t], n);
+		else
+			pv_moments_pass2(&S->a[t], tr[t], n);
+	}
+	return PV_OK;
+}
+
+static pv_status stats_file(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			    pv_err *e)
+{
+	pv_stream st;
+	stats_stream S;
+	char path[1024];
+	pv_obj *o;
+	int t, bad = 0;
+	if (pv_stream_from_stmt(c, s, 1, &st, path, sizeof path, e) != PV_OK)
+		return e->code;
+	memset(&S, 0, sizeof S);
+	S.nt = st.ntracks;
+	for (t = 0; t < S.nt; t++)
+		pv_moments_init(&S.a[t]);
+	for (S.pass = 1; S.pass <= 2; S.pass++)
+		if (pv_stream_pass(&st, 0, stats_chunk, &S, e) != PV_OK)
+			return e->code;
+	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
+	if (!o)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	for (t = 0; t < S.nt; t++) {
+		pv_moments m;
+		pv_moments_finish(&S.a[t], &m);
+		bad |= stats_fields(o, st.names[t], &m, st.n, st.dx);
+	}
+	if (bad || pv_obj_describe(o, "statistics of %s (%d track%s, "
+				   "streamed)", pv_key_str(s, "file", ""),
+				   S.nt, S.nt == 1 ? "" : "s"))
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	return PV_OK;
+}
 
 /* stats P: per track n, length, dx, mean, rms, std, min, max, skewness and
  * kurtosis as fields TRACK.NAME (conventions in stats.h). */
 static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			   pv_err *e)
 {
-	const pv_obj *p = pv_arg_obj(c, s, 0);
-	pv_obj *o = pv_obj_new(PV_OBJ_TABLE, 0);
-	int t, nt = pv_profile_ntracks(p), bad = 0;
-	double dx = pv_profile_dx(p);
+	const pv_obj *p;
+	pv_obj *o;
+	int t, nt, bad = 0;
 
+	if (pv_stream_wanted(s))
+		return stats_file(c, s, made, e);
+	if (pv_stream_need_input(s, "stats", 1, e) != PV_OK)
+		return e->code;
+	p = pv_arg_obj(c, s, 0);
+	nt = pv_profile_ntracks(p);
+	o = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	*made = o;
 	for (t = 0; t < nt; t++) {
 		const pv_col *tr = pv_profile_track(p, t);
 		pv_moments m;
-		char f[64];
-		static const struct field {
-			const char *name, *unit;
-		} list[] = {
-			{"n", ""}, {"length", "m"}, {"dx", "m"}, {"mean", "m"},
-			{"rms", "m"}, {"std", "m"}, {"min", "m"}, {"max", "m"},
-			{"skewness", ""}, {"kurtosis", ""}, {NULL, NULL}};
-		const struct field *q;
-		double vals[10];
-		int i;
 		pv_moments_of(tr->v, p->nrows, &m);
-		vals[0] = (double)m.n;
-		vals[1] = (double)(p->nrows - 1) * dx;
-		vals[2] = dx;
-		vals[3] = m.mean;
-		vals[4] = m.rms;
-		vals[5] = m.std;
-		vals[6] = m.min;
-		vals[7] = m.max;
-		vals[8] = m.skew;
-		vals[9] = m.kurt;
-		for (i = 0, q = list; q->name; q++, i++) {
-			snprintf(f, sizeof f, "%s.%s", tr->name, q->name);
-			bad |= pv_obj_set_field(o, f, vals[i], q->unit);
-		}
+		bad |= stats_fields(o, tr->name, &m, p->nrows,
+				    pv_profile_dx(p));
 	}
 	if (bad || pv_obj_describe(o, "statistics of %s (%d track%s)",
 				   s->args[0].text, nt, nt == 1 ? "" : "s"))
@@ -53,12 +125,20 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
+static const pv_keyspec stats_keys[] = {
+	{"file", NULL}, {"dx", NULL}, {"units", NULL}, {"columns", NULL},
+	{NULL, NULL}};
+
 const pv_cmd pv_cmds_profile[] = {
-	{"stats", cmd_stats, 1, 1, "p", NULL, PV_CMD_MAKES, "stats P",
+	{"stats", cmd_stats, 0, 1, "p", stats_keys, PV_CMD_MAKES,
+	 "stats P|file=F [dx=] [units=] [columns=]",
 	 "statistics of each track: n, length, dx, mean, rms, std, min, max, "
 	 "skewness, kurtosis",
 	 "Fields are named TRACK.NAME (st.left.rms). rms is about zero, std "
 	 "about the mean with divisor N-1; skewness and kurtosis are the "
-	 "moment ratios m3/m2^1.5 and m4/m2^2 (3 for a Gaussian)."},
+	 "moment ratios m3/m2^1.5 and m4/m2^2 (3 for a Gaussian). 'stats "
+	 "file=F' reads the survey F in chunks instead of loading it "
+	 "(bounded memory whatever its size; dx=, units=, columns= as for "
+	 "load) and gives the same numbers to the last bit."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };

@@ -219,17 +219,21 @@ static pv_status erd_roles(const char *path, const erdhead *h,
 	return PV_OK;
 }
 
+/* The data: NSAMPLES rows of NCHAN numbers, a row possibly over several
+ * lines; each complete row goes to sink with the line it started on. */
 static pv_status read_data(pv_lines *rd, const char *path, const erdhead *h,
-			   double **cols, const double *fac, int *lines,
-			   pv_err *e)
+			   const double *fac, pv_rowsink *sink, pv_err *e)
 {
 	long got = 0, total = h->nch * h->ns;
-	int r;
+	double vals[ERD_MAXCH];
+	int r, line0 = 0;
+	pv_status rc;
 	while ((r = pv_lines_next(rd, e)) > 0) {
 		const char *p = rd->s;
 		for (;;) {
 			double v;
 			size_t k;
+			long c;
 			while (*p == ' ' || *p == '\t' || *p == ',')
 				p++;
 			if (!*p)
@@ -249,10 +253,14 @@ static pv_status read_data(pv_lines *rd, const char *path, const erdhead *h,
 						  "of %ld channel%s", path,
 						  rd->line, h->ns, h->nch,
 						  h->nch == 1 ? "" : "s");
-			cols[got % h->nch][got / h->nch] = v * fac[got % h->nch];
-			if (got % h->nch == 0)
-				lines[got / h->nch] = rd->line;
+			c = got % h->nch;
+			if (c == 0)
+				line0 = rd->line;
+			vals[c] = v * fac[c];
 			got++;
+			if (c == h->nch - 1 &&
+			    (rc = sink->row(sink, vals, line0, e)) != PV_OK)
+				return rc;
 			p += k;
 		}
 	}
@@ -291,6 +299,80 @@ static pv_status fix_line_error(pv_status rc, const char *path, pv_err *e)
 	return rc;
 }
 
+/* Header, roles and unit factors; on success the reader stands at the
+ * first data line and sink->roles, ncol and dx are set. */
+static pv_status erd_head(pv_lines *rd, const char *path,
+			  const pv_loadopts *o, erdhead *h, pv_obj *meta,
+			  double *fac, pv_rowsink *sink, pv_err *e)
+{
+	double xf;
+	long i;
+	pv_status rc = fix_line_error(read_header(rd, path, h, meta, e), path,
+				      e);
+	if (rc == PV_OK)
+		rc = erd_roles(path, h, o, sink->roles, e);
+	if (rc == PV_OK)
+		rc = unit_factor(path, "XUNITS", h->xunits, &xf, e);
+	for (i = 0; rc == PV_OK && i < h->nch; i++)
+		rc = unit_factor(path, "UNITSNAM", o->units ? o->units
+				 : h->units[i], &fac[i], e);
+	if (rc == PV_OK && (size_t)h->ns > ((size_t)1 << 31))
+		rc = pv_err_set(e, PV_EFORMAT, "%s:2: %ld samples is more than "
+				"pave reads", path, h->ns);
+	if (rc == PV_OK) {
+		sink->ncol = (int)h->nch;
+		sink->dx = h->inc * xf;
+	}
+	return rc;
+}
+
+pv_status pv_scan_erd(const char *path, const pv_loadopts *o,
+		      pv_rowsink *sink, pv_err *e)
+{
+	FILE *fp;
+	pv_lines rd;
+	erdhead h;
+	double fac[ERD_MAXCH];
+	pv_obj *meta = pv_obj_new(PV_OBJ_PROFILE, 0);
+	pv_status rc;
+	if (!meta)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	rc = pv_file_open(path, &fp, e);
+	if (rc != PV_OK) {
+		pv_obj_free(meta);
+		return rc;
+	}
+	pv_lines_init(&rd, fp, path);
+	rc = erd_head(&rd, path, o, &h, meta, fac, sink, e);
+	if (rc == PV_OK)
+		rc = fix_line_error(read_data(&rd, path, &h, fac, sink, e),
+				    path, e);
+	pv_lines_release(&rd);
+	fclose(fp);
+	pv_obj_free(meta);
+	return rc;
+}
+
+/* The in-memory sink: rows into columns sized by the header. */
+typedef struct {
+	pv_rowsink base;
+	double **cols;
+	int *lines;
+	size_t n;
+} cols_sink;
+
+static pv_status cols_row(pv_rowsink *s, const double *vals, int line,
+			  pv_err *e)
+{
+	cols_sink *c = (cols_sink *)s;
+	int i;
+	(void)e;
+	for (i = 0; i < s->ncol; i++)
+		c->cols[i][c->n] = vals[i];
+	c->lines[c->n++] = line;
+	return PV_OK;
+}
+
 pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 		      pv_err *e)
 {
@@ -298,9 +380,9 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 	pv_lines rd;
 	erdhead h;
 	pv_obj *meta = pv_obj_new(PV_OBJ_PROFILE, 0), *p = NULL;
-	double *cols[ERD_MAXCH] = {0}, fac[ERD_MAXCH], xf;
+	double *cols[ERD_MAXCH] = {0}, fac[ERD_MAXCH];
 	int *lines = NULL;
-	pv_colrole roles[ERD_MAXCH];
+	cols_sink S;
 	pv_loadopts oo = *o;
 	pv_status rc;
 	long i;
@@ -312,38 +394,32 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 		pv_obj_free(meta);
 		return rc;
 	}
+	memset(&S, 0, sizeof S);
+	S.base.row = cols_row;
+	S.cols = cols;
 	pv_lines_init(&rd, fp, path);
-	rc = fix_line_error(read_header(&rd, path, &h, meta, e), path, e);
-	if (rc == PV_OK)
-		rc = erd_roles(path, &h, o, roles, e);
-	if (rc == PV_OK)
-		rc = unit_factor(path, "XUNITS", h.xunits, &xf, e);
-	for (i = 0; rc == PV_OK && i < h.nch; i++)
-		rc = unit_factor(path, "UNITSNAM", o->units ? o->units
-				 : h.units[i], &fac[i], e);
-	if (rc == PV_OK && (size_t)h.ns > ((size_t)1 << 31))
-		rc = pv_err_set(e, PV_EFORMAT, "%s:2: %ld samples is more than "
-				"pave reads", path, h.ns);
+	rc = erd_head(&rd, path, o, &h, meta, fac, &S.base, e);
 	for (i = 0; rc == PV_OK && i < h.nch; i++)
 		if (!(cols[i] = malloc(sizeof(double) * (size_t)h.ns)))
 			rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
 	if (rc == PV_OK && !(lines = malloc(sizeof(int) * (size_t)h.ns)))
 		rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
+	S.lines = lines;
 	if (rc == PV_OK)
-		rc = fix_line_error(read_data(&rd, path, &h, cols, fac, lines, e),
+		rc = fix_line_error(read_data(&rd, path, &h, fac, &S.base, e),
 				    path, e);
 	pv_lines_release(&rd);
 	fclose(fp);
 	if (rc == PV_OK) {
-		if (oo.dx > 0 && fabs(oo.dx - h.inc * xf) > 1e-9 * oo.dx)
+		if (oo.dx > 0 && fabs(oo.dx - S.base.dx) > 1e-9 * oo.dx)
 			rc = pv_err_set(e, PV_EARG, "dx=%.10g m disagrees with "
 					"the increment in '%s' (%.10g m)", oo.dx,
-					path, h.inc * xf);
-		oo.dx = h.inc * xf;
+					path, S.base.dx);
+		oo.dx = S.base.dx;
 		oo.resample = 0;
 	}
 	if (rc == PV_OK)
-		rc = pv_profile_from_cols(path, roles, cols, (int)h.nch,
+		rc = pv_profile_from_cols(path, S.base.roles, cols, (int)h.nch,
 					  (size_t)h.ns, &oo, lines, &p, e);
 	for (i = 0; rc == PV_OK && i < meta->nmeta; i++)
 		if (pv_obj_add_meta(p, meta->meta[i].key, meta->meta[i].value))

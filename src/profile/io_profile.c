@@ -10,9 +10,8 @@
 #include "profile/profile.h"
 #include "base/textfile.h"
 
-/* Relative tolerance on sample positions: coordinates printed with few
- * decimals are off the grid by rounding, never by a whole step. */
-#define PV_X_TOL 0.01
+/* PV_X_TOL (io_survey.h): coordinates printed with few decimals are off
+ * the grid by rounding, never by a whole step. */
 
 typedef struct {
 	int x, z, left, right; /* column index of each role, -1 if none */
@@ -46,6 +45,16 @@ static pv_status find_roles(const char *path, const pv_colrole *roles,
 		return pv_err_set(e, PV_EFORMAT, "%s: no elevation column "
 				  "(expected z, or left and right)", path);
 	return PV_OK;
+}
+
+pv_status pv_survey_roles(const char *path, const pv_colrole *roles,
+			  int ncol, int *x, int *z, int *left, int *right,
+			  pv_err *e)
+{
+	roleidx ri;
+	pv_status rc = find_roles(path, roles, ncol, &ri, e);
+	*x = ri.x, *z = ri.z, *left = ri.left, *right = ri.right;
+	return rc;
 }
 
 /* Check x increases and, unless resampling, lies on a uniform grid to

@@ -46,4 +46,35 @@ pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
 			       double *const *cols, int ncol, size_t nrow,
 			       const pv_loadopts *o, const int *linenos, pv_obj **out, pv_err *e);
 
+/* A consumer of survey rows, for reading without holding the file: the
+ * scanners below fill roles and ncol (and dx for ERD: the increment in m)
+ * before the first call of row, then call row once per data row with the
+ * ncol values in m and the row's line number.  row returns PV_OK or an
+ * error it set in e, which stops the scan. */
+#define PV_SURVEY_MAXCOL 16
+typedef struct pv_rowsink pv_rowsink;
+struct pv_rowsink {
+	pv_status (*row)(pv_rowsink *s, const double *vals, int line,
+			 pv_err *e);
+	pv_colrole roles[PV_SURVEY_MAXCOL];
+	int ncol;
+	double dx;
+};
+
+/* The text and ERD readers without the profile: every check, unit and
+ * message of pv_load_text and pv_load_erd, the rows handed to sink. */
+pv_status pv_scan_text(const char *path, const pv_loadopts *o,
+		       pv_rowsink *sink, pv_err *e);
+pv_status pv_scan_erd(const char *path, const pv_loadopts *o,
+		      pv_rowsink *sink, pv_err *e);
+
+/* Column index of x, z, left, right (-1 when absent), with the checks and
+ * messages of pv_profile_from_cols. */
+pv_status pv_survey_roles(const char *path, const pv_colrole *roles,
+			  int ncol, int *x, int *z, int *left, int *right,
+			  pv_err *e);
+
+/* Relative tolerance on sample positions of an x column. */
+#define PV_X_TOL 0.01
+
 #endif

@@ -12,7 +12,7 @@
 #include "base/textfile.h"
 #include "base/units.h"
 
-#define MAXCOL 16
+#define MAXCOL PV_SURVEY_MAXCOL
 
 typedef struct {
 	double *v[MAXCOL]; /* column data; owned */
@@ -309,7 +309,7 @@ static pv_status data_line(const char *path, int line, char **f, int nf,
 }
 
 static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
-			   layout *L, rows *R, pv_err *e)
+			   layout *L, pv_rowsink *sink, pv_err *e)
 {
 	pv_lines rd;
 	char *f[MAXCOL + 1];
@@ -349,7 +349,8 @@ static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
 				rc = apply_units(path, o->units, L, e);
 			if (rc != PV_OK)
 				break;
-			R->ncol = L->ncol;
+			memcpy(sink->roles, L->role, sizeof L->role);
+			sink->ncol = L->ncol;
 			if (header)
 				continue;
 		}
@@ -357,10 +358,8 @@ static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
 			       L, vals, e);
 		if (rc != PV_OK)
 			break;
-		if (rows_push(R, vals, rd.line) != 0) {
-			rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
+		if ((rc = sink->row(sink, vals, rd.line, e)) != PV_OK)
 			break;
-		}
 	}
 	if (r < 0) {
 		char msg[PV_ERR_MSG];
@@ -373,16 +372,33 @@ static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
 	return rc;
 }
 
-pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
-		       pv_err *e)
+/* The in-memory sink: rows appended to growing columns. */
+typedef struct {
+	pv_rowsink base;
+	rows R;
+	const char *path;
+} rows_sink;
+
+static pv_status rows_row(pv_rowsink *s, const double *vals, int line,
+			  pv_err *e)
+{
+	rows_sink *r = (rows_sink *)s;
+	r->R.ncol = s->ncol;
+	if (rows_push(&r->R, vals, line) != 0)
+		return pv_err_set(e, PV_ENOMEM, "%s: out of memory", r->path);
+	return PV_OK;
+}
+
+pv_status pv_scan_text(const char *path, const pv_loadopts *o,
+		       pv_rowsink *sink, pv_err *e)
 {
 	FILE *fp;
 	layout L;
-	rows R;
 	pv_status rc;
 
 	memset(&L, 0, sizeof L);
-	memset(&R, 0, sizeof R);
+	sink->ncol = 0;
+	sink->dx = 0;
 	if (o->columns) {
 		char tmp[256], *f[MAXCOL + 1];
 		int n;
@@ -395,14 +411,28 @@ pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
 	rc = pv_file_open(path, &fp, e);
 	if (rc != PV_OK)
 		return rc;
-	rc = read_rows(fp, path, o, &L, &R, e);
+	rc = read_rows(fp, path, o, &L, sink, e);
 	fclose(fp);
-	if (rc == PV_OK && R.n == 0)
+	return rc;
+}
+
+pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
+		       pv_err *e)
+{
+	rows_sink S;
+	pv_status rc;
+
+	memset(&S, 0, sizeof S);
+	S.base.row = rows_row;
+	S.path = path;
+	rc = pv_scan_text(path, o, &S.base, e);
+	if (rc == PV_OK && S.R.n == 0)
 		rc = pv_err_set(e, PV_EFORMAT, "%s: no data rows (expected "
 				"lines of numbers)", path);
 	if (rc == PV_OK)
-		rc = pv_profile_from_cols(path, L.role, R.v, L.ncol, R.n, o,
-					  R.lineno, out, e);
-	rows_free(&R);
+		rc = pv_profile_from_cols(path, S.base.roles, S.R.v,
+					  S.base.ncol, S.R.n, o, S.R.lineno,
+					  out, e);
+	rows_free(&S.R);
 	return rc;
 }

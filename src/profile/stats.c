@@ -3,36 +3,69 @@
 #include "profile/stats.h"
 
 #include <math.h>
+#include <string.h>
 
-void pv_moments_of(const double *z, size_t n, pv_moments *m)
+void pv_moments_init(pv_moments_acc *a)
 {
-	double sum = 0, s2 = 0, s3 = 0, s4 = 0, sq = 0, mean;
+	memset(a, 0, sizeof *a);
+}
+
+void pv_moments_pass1(pv_moments_acc *a, const double *z, size_t n)
+{
 	size_t i;
-	m->n = n;
-	m->min = m->max = n ? z[0] : 0;
+	if (n && a->n == 0)
+		a->min = a->max = z[0];
 	for (i = 0; i < n; i++) {
-		sum += z[i];
-		if (z[i] < m->min)
-			m->min = z[i];
-		if (z[i] > m->max)
-			m->max = z[i];
+		a->sum += z[i];
+		if (z[i] < a->min)
+			a->min = z[i];
+		if (z[i] > a->max)
+			a->max = z[i];
 	}
-	mean = n ? sum / (double)n : 0;
+	a->n += n;
+}
+
+double pv_moments_mean(const pv_moments_acc *a)
+{
+	return a->n ? a->sum / (double)a->n : 0;
+}
+
+void pv_moments_pass2(pv_moments_acc *a, const double *z, size_t n)
+{
+	double mean = pv_moments_mean(a);
+	size_t i;
 	for (i = 0; i < n; i++) {
 		double d = z[i] - mean, d2 = d * d;
-		s2 += d2;
-		s3 += d2 * d;
-		s4 += d2 * d2;
-		sq += z[i] * z[i];
+		a->s2 += d2;
+		a->s3 += d2 * d;
+		a->s4 += d2 * d2;
+		a->sq += z[i] * z[i];
 	}
-	m->mean = mean;
-	m->rms = n ? sqrt(sq / (double)n) : 0;
-	m->std = n > 1 ? sqrt(s2 / (double)(n - 1)) : 0;
-	if (n > 0 && s2 > 0) {
-		double m2 = s2 / (double)n;
-		m->skew = (s3 / (double)n) / pow(m2, 1.5);
-		m->kurt = (s4 / (double)n) / (m2 * m2);
+}
+
+void pv_moments_finish(const pv_moments_acc *a, pv_moments *m)
+{
+	size_t n = a->n;
+	m->n = n;
+	m->min = a->min;
+	m->max = a->max;
+	m->mean = pv_moments_mean(a);
+	m->rms = n ? sqrt(a->sq / (double)n) : 0;
+	m->std = n > 1 ? sqrt(a->s2 / (double)(n - 1)) : 0;
+	if (n > 0 && a->s2 > 0) {
+		double m2 = a->s2 / (double)n;
+		m->skew = (a->s3 / (double)n) / pow(m2, 1.5);
+		m->kurt = (a->s4 / (double)n) / (m2 * m2);
 	} else {
 		m->skew = m->kurt = 0;
 	}
+}
+
+void pv_moments_of(const double *z, size_t n, pv_moments *m)
+{
+	pv_moments_acc a;
+	pv_moments_init(&a);
+	pv_moments_pass1(&a, z, n);
+	pv_moments_pass2(&a, z, n);
+	pv_moments_finish(&a, m);
 }

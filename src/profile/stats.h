@@ -18,4 +18,19 @@ typedef struct pv_moments {
 /* Moments of z[0..n-1] (n >= 1; std, skew, kurt are 0 when undefined). */
 void pv_moments_of(const double *z, size_t n, pv_moments *m);
 
+/* The same two passes fed in pieces (a file read in chunks): pass1 over
+ * every piece in order, then pass2 over every piece in order, then finish;
+ * pv_moments_of is exactly this on one piece, so both give the same bits. */
+typedef struct pv_moments_acc {
+	size_t n;
+	double sum, min, max;       /* pass 1 */
+	double s2, s3, s4, sq;      /* pass 2, about the pass-1 mean */
+} pv_moments_acc;
+
+void pv_moments_init(pv_moments_acc *a);
+void pv_moments_pass1(pv_moments_acc *a, const double *z, size_t n);
+double pv_moments_mean(const pv_moments_acc *a);
+void pv_moments_pass2(pv_moments_acc *a, const double *z, size_t n);
+void pv_moments_finish(const pv_moments_acc *a, pv_moments *m);
+
 #endif

@@ -1,0 +1,236 @@
+/* survey_stream.c - a survey read in chunks (survey_stream.h).  The rules
+ * that turn rows into a grid are pv_profile_from_cols' (io_profile.c),
+ * checked in the same order with the same messages. */
+#include "profile/survey_stream.h"
+
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+size_t pv_stream_chunk_default(void)
+{
+	const char *v = getenv("PAVE_STREAM_CHUNK");
+	char *end;
+	unsigned long long k;
+	if (!v || !*v)
+		return PV_STREAM_CHUNK;
+	k = strtoull(v, &end, 10);
+	return *end || k < 2 || k > ((size_t)1 << 26) ? PV_STREAM_CHUNK
+						      : (size_t)k;
+}
+
+/* ---- the first pass: count, x at both ends, x increasing ---- */
+
+typedef struct {
+	pv_rowsink base;
+	int xcol;          /* -1 until the roles are known, then x or -2 */
+	size_t n;
+	double x0, xlast;
+	int badline;       /* first row whose x does not increase, 0 */
+	double bad, before;
+	const char *path;
+} scan_sink;
+
+static int find_x(const pv_rowsink *s)
+{
+	int i;
+	for (i = 0; i < s->ncol; i++)
+		if (s->roles[i] == PV_COL_X)
+			return i;
+	return -2;
+}
+
+static pv_status scan_row(pv_rowsink *b, const double *v, int line,
+			  pv_err *e)
+{
+	scan_sink *s = (scan_sink *)b;
+	(void)e;
+	if (s->xcol == -1)
+		s->xcol = find_x(b);
+	if (s->xcol >= 0) {
+		double x = v[s->xcol];
+		if (s->n == 0)
+			s->x0 = x;
+		else if (!(x > s->xlast) && !s->badline) {
+			s->badline = line;
+			s->bad = x;
+			s->before = s->xlast;
+		}
+		s->xlast = x;
+	}
+	s->n++;
+	return PV_OK;
+}
+
+static pv_status scan(const pv_stream *st, pv_rowsink *k, pv_err *e)
+{
+	return st->erd ? pv_scan_erd(st->path, &st->opts, k, e)
+		       : pv_scan_text(st->path, &st->opts, k, e);
+}
+
+pv_status pv_stream_open(pv_stream *st, const char *path,
+			 const pv_loadopts *o, size_t chunk, pv_err *e)
+{
+	scan_sink S;
+	int x, z, l, r, nt = 0;
+	pv_status rc;
+
+	memset(st, 0, sizeof *st);
+	memset(&S, 0, sizeof S);
+	st->path = path;
+	st->opts = *o;
+	st->erd = pv_is_erd(path);
+	st->chunk = chunk ? chunk : pv_stream_chunk_default();
+	S.base.row = scan_row;
+	S.xcol = -1;
+	S.path = path;
+	if ((rc = scan(st, &S.base, e)) != PV_OK)
+		return rc;
+	if (!st->erd && S.n == 0)
+		return pv_err_set(e, PV_EFORMAT, "%s: no data rows (expected "
+				  "lines of numbers)", path);
+	if (st->erd) { /* pv_load_erd's rules for the increment */
+		if (o->dx > 0 && fabs(o->dx - S.base.dx) > 1e-9 * o->dx)
+			return pv_err_set(e, PV_EARG, "dx=%.10g m disagrees with "
+					  "the increment in '%s' (%.10g m)",
+					  o->dx, path, S.base.dx);
+		st->opts.dx = S.base.dx;
+		st->opts.resample = 0;
+	}
+	if ((rc = pv_survey_roles(path, S.base.roles, S.base.ncol, &x, &z, &l,
+				  &r, e)) != PV_OK)
+		return rc;
+	if (S.n < 2)
+		return pv_err_set(e, PV_EFORMAT, "%s: %zu sample%s; a profile "
+				  "needs at least 2", path, S.n,
+				  S.n == 1 ? "" : "s");
+	if (z >= 0) {
+		st->names[nt] = "z";
+		st->src[nt++] = z;
+	}
+	if (l >= 0) {
+		st->names[nt] = "left";
+		st->src[nt++] = l;
+	}
+	if (r >= 0) {
+		st->names[nt] = "right";
+		st->src[nt++] = r;
+	}
+	st->ntracks = nt;
+	st->xcol = x;
+	st->n = S.n;
+	st->dx = st->opts.dx;
+	if (x >= 0) {
+		double d = (S.xlast - S.x0) / (double)(S.n - 1);
+		if (S.badline)
+			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g is "
+					  "not greater than the x before it "
+					  "(%.10g); x must increase", path,
+					  S.badline, S.bad, S.before);
+		if (st->opts.resample)
+			return pv_err_set(e, PV_EARG, "%s: resample=linear is "
+					  "not done on a streamed file; load "
+					  "it (or resample it once and save "
+					  "it)", path);
+		/* the uniform-grid check needs d, so it runs in each pass */
+		st->x0 = S.x0;
+		if (o->dx > 0 && fabs(o->dx - d) > PV_X_TOL * d)
+			return pv_err_set(e, PV_EARG, "dx=%.10g m disagrees with "
+					  "the spacing of the x column in '%s' "
+					  "(%.10g m)", o->dx, path, d);
+		if (!(o->dx > 0))
+			st->dx = d;
+		st->xstep = d;
+	} else if (!(st->dx > 0)) {
+		return pv_err_set(e, PV_EARG, "%s: no x column; give dx= (the "
+				  "sample spacing)", path);
+	}
+	if (st->chunk > SIZE_MAX / sizeof(double) / PV_MAX_TRACKS)
+		return pv_err_set(e, PV_EARG, "chunk of %zu samples is too "
+				  "large", st->chunk);
+	return PV_OK;
+}
+
+/* ---- a pass: rows into chunks ---- */
+
+typedef struct {
+	pv_rowsink base;
+	const pv_stream *st;
+	double *buf[PV_MAX_TRACKS];
+	size_t fill, first, row, overlap;
+	pv_stream_fn fn;
+	void *ctx;
+} pass_sink;
+
+static pv_status pass_row(pv_rowsink *b, const double *v, int line,
+			  pv_err *e)
+{
+	pass_sink *p = (pass_sink *)b;
+	const pv_stream *st = p->st;
+	int t;
+	pv_status rc;
+	if (p->row >= st->n)
+		return pv_err_set(e, PV_EIO, "%s:%d: the file grew while it "
+				  "was read", st->path, line);
+	if (st->xcol >= 0) {
+		double x = v[st->xcol], d = st->xstep;
+		double want = st->x0 + (double)p->row * d;
+		if (fabs(x - want) > PV_X_TOL * d)
+			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g is off "
+					  "the uniform spacing %.10g m "
+					  "(expected %.10g); give "
+					  "resample=linear to interpolate",
+					  st->path, line, x, d, want);
+	}
+	for (t = 0; t < st->ntracks; t++)
+		p->buf[t][p->fill] = v[st->src[t]];
+	p->fill++;
+	p->row++;
+	if (p->fill == st->chunk) {
+		if ((rc = p->fn(p->ctx, (const double *const *)p->buf, p->fill,
+				p->first, 0, e)) != PV_OK)
+			return rc;
+		for (t = 0; t < st->ntracks; t++)
+			memmove(p->buf[t], p->buf[t] + p->fill - p->overlap,
+				p->overlap * sizeof(double));
+		p->first += p->fill - p->overlap;
+		p->fill = p->overlap;
+	}
+	return PV_OK;
+}
+
+pv_status pv_stream_pass(const pv_stream *st, size_t overlap, pv_stream_fn fn,
+			 void *ctx, pv_err *e)
+{
+	pass_sink P;
+	int t;
+	pv_status rc = PV_OK;
+	if (overlap >= st->chunk)
+		return pv_err_set(e, PV_EARG, "stream: an overlap of %zu "
+				  "samples needs chunks longer than %zu",
+				  overlap, st->chunk);
+	memset(&P, 0, sizeof P);
+	P.base.row = pass_row;
+	P.st = st;
+	P.overlap = overlap;
+	P.fn = fn;
+	P.ctx = ctx;
+	for (t = 0; t < st->ntracks; t++)
+		if (!(P.buf[t] = malloc(st->chunk * sizeof(double))))
+			rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory for a "
+					"chunk of %zu samples", st->path,
+					st->chunk);
+	if (rc == PV_OK)
+		rc = scan(st, &P.base, e);
+	if (rc == PV_OK && P.row != st->n)
+		rc = pv_err_set(e, PV_EIO, "%s: %zu samples, %zu at the first "
+				"reading: the file changed while it was read",
+				st->path, P.row, st->n);
+	if (rc == PV_OK)
+		rc = fn(ctx, (const double *const *)P.buf, P.fill, P.first, 1,
+			e);
+	for (t = 0; t < st->ntracks; t++)
+		free(P.buf[t]);
+	return rc;
+}
