@@ -4,6 +4,7 @@
 #include <string.h>
 
 #include "lang/args.h"
+#include "lang/commands.h"
 
 int pv_stream_wanted(const pv_stmt *s)
 {
@@ -56,8 +57,12 @@ pv_status pv_stream_need_input(const pv_stmt *s, const char *what,
 			pv_err_set(e, PV_EARG, "%s= is for file=", keys[i]);
 			return at_key(s, keys[i], e);
 		}
-	if (s->nargs == 0)
-		return pv_err_set(e, PV_EARG, "%s: expected a profile or "
-				  "file=FILE", what);
+	if (s->nargs == 0) {
+		const pv_cmd *cmd = pv_cmd_find(what);
+		pv_err_set(e, PV_EARG, "'%s' takes 1 argument or file=, got 0; "
+			   "usage: %s", what, cmd ? cmd->usage : what);
+		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
+		return PV_EARG;
+	}
 	return PV_OK;
 }

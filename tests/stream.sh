@@ -1,0 +1,100 @@
+#!/bin/sh
+# stream.sh - iri, stats and psd on a survey read in chunks (file=): the
+# same bytes as the loaded profile's results on files longer than a chunk
+# (CSV and ERD, one and two tracks, several chunk sizes), the load's error
+# messages for every bad file, and a peak RSS that does not grow with the
+# file (a file 10x larger than the first, measured by /usr/bin/time).
+# PAVE_STREAM_CHUNK (samples per chunk) keeps the files small.
+. "$top_srcdir/tests/lib/ptest.sh"
+work=$(mktemp -d "${TMPDIR:-/tmp}/pave-stream-t.XXXXXX") || exit 1
+trap 'rm -rf "$work"' EXIT INT TERM
+cd "$work" || exit 1
+
+# a random walk in two tracks, x in m, %.17g (an LCG: the same every run)
+survey() { # survey ROWS DX FILE
+	awk -v n="$1" -v dx="$2" 'BEGIN {
+		s = 12345; l = 0; r = 0; print "x,left,right"
+		for (i = 0; i < n; i++) {
+			s = (s * 1103515245 + 12345) % 2147483648; l += (s / 2147483648 - 0.5) * 2e-3
+			s = (s * 1103515245 + 12345) % 2147483648; r += (s / 2147483648 - 0.5) * 2e-3
+			printf "%.17g,%.17g,%.17g\n", i * dx, l, r
+		}
+	}' > "$3"
+}
+survey 30000 0.025 a.csv
+awk -F, 'NR > 1 { print $2 }' a.csv > z.txt     # one track, no x (dx=)
+
+# the in-memory results, as files
+"$PAVE" -q -c 'P = load a.csv; s = iri P segment=100m; save s mem_iri.csv
+t = stats P; row t.left.n t.left.mean t.left.rms t.left.std t.left.min t.left.max t.left.skewness t.left.kurtosis t.right.mean t.right.std t.right.kurtosis output=mem_stats.csv
+save P a.erd
+Z = load z.txt dx=0.05; u = iri Z segment=0.1mi units=in/mi; save u mem_z.csv
+v = stats Z; row v.z.mean v.z.std v.z.skewness output=mem_zstats.csv
+h = iri P track=mean segment=37m; save h mem_hri.csv
+E = load a.erd; w = iri E; save w mem_erd.csv' > /dev/null 2> err ||
+	{ not_ok "in-memory runs"; cat err; }
+
+for chunk in 700 4096 29999 1000000; do
+	rm -f st_*.csv
+	PAVE_STREAM_CHUNK=$chunk "$PAVE" -q -c 's = iri file=a.csv segment=100m; save s st_iri.csv
+t = stats file=a.csv; row t.left.n t.left.mean t.left.rms t.left.std t.left.min t.left.max t.left.skewness t.left.kurtosis t.right.mean t.right.std t.right.kurtosis output=st_stats.csv
+u = iri file=z.txt dx=0.05 segment=0.1mi units=in/mi; save u st_z.csv
+v = stats file=z.txt dx=0.05; row v.z.mean v.z.std v.z.skewness output=st_zstats.csv
+h = iri file=a.csv track=mean segment=37m; save h st_hri.csv
+w = iri file=a.erd; save w st_erd.csv' > /dev/null 2> err ||
+		{ not_ok "chunk $chunk: streamed runs"; cat err; }
+	for f in iri stats z zstats hri erd; do
+		cmp -s mem_$f.csv st_$f.csv &&
+			ok "chunk $chunk: $f streamed = in memory, byte for byte" ||
+			{ not_ok "chunk $chunk: $f differs"; diff mem_$f.csv st_$f.csv | head -5; }
+	done
+done
+# the comparison can fail: another survey gives other bytes
+survey 30001 0.025 b.csv
+"$PAVE" -q -c 's = iri file=b.csv segment=100m; save s other.csv' > /dev/null 2>&1
+[ -s other.csv ] && [ -s mem_iri.csv ] && ! cmp -s mem_iri.csv other.csv &&
+	ok "a different survey gives a different table (the comparison can fail)" ||
+	not_ok "a different survey gave the same table (or none)"
+
+# every bad file: the load's message (the first line) for stats file=
+for f in "$top_srcdir"/tests/bad/*.csv "$top_srcdir"/tests/bad/*.erd "$top_srcdir"/tests/bad/*.txt; do
+	[ -e "$f" ] || continue
+	"$PAVE" -c "P = load '$f'" 2> want.err > /dev/null
+	"$PAVE" -c "s = stats file='$f'" 2> got.err > /dev/null
+	w=$(head -1 want.err | sed 's/^-c:1: error: //')
+	g=$(head -1 got.err | sed 's/^-c:1: error: //')
+	[ -n "$w" ] && [ "$w" = "$g" ] && ok "bad $(basename "$f"): $w" ||
+		not_ok "bad $(basename "$f"): load '$w', stats file= '$g'"
+done
+"$PAVE" -c 's = iri file=a.csv start=10' 2> err > /dev/null
+grep -q "start= is for a loaded profile, not file=" err &&
+	ok "iri file= refuses start=" || { not_ok "iri file= start="; cat err; }
+"$PAVE" -c 'P = load a.csv; s = stats P file=a.csv' 2> err > /dev/null
+grep -q "give a profile or file=, not both" err &&
+	ok "a profile and file= together are refused" || { not_ok "both"; cat err; }
+
+# peak RSS: the streamed run on a file 10x larger stays under the bound
+# (and near the small file's), while loading that file does not
+if [ -x /usr/bin/time ]; then
+	survey 300000 0.025 big.csv
+	rss() { # rss SCRIPT: peak resident set of one pave run, in kB
+		PAVE_STREAM_CHUNK=4096 /usr/bin/time -f %M -o rss.txt "$PAVE" -q -c "$1" > /dev/null 2>&1 ||
+			{ echo 0; return; }
+		tail -1 rss.txt
+	}
+	small=$(rss 's = iri file=a.csv segment=100m; t = stats file=a.csv')
+	big=$(rss 's = iri file=big.csv segment=100m; t = stats file=big.csv')
+	loaded=$(rss 'P = load big.csv; s = iri P segment=100m; t = stats P')
+	echo "# peak RSS kB: streamed 30000 rows $small, 300000 rows $big; loaded $loaded"
+	[ "$big" -gt 0 ] && [ "$big" -lt 65536 ] && ok "streamed RSS on the 10x file ${big} kB < 64 MB" ||
+		not_ok "streamed RSS ${big} kB"
+	[ "$big" -lt $((small + 2048)) ] &&
+		ok "streamed RSS does not grow with the file ($small -> $big kB)" ||
+		not_ok "streamed RSS grew: $small -> $big kB"
+	[ "$loaded" -gt $((big + 8192)) ] &&
+		ok "loading the 10x file takes more ($loaded kB): the measure can fail" ||
+		not_ok "loaded RSS $loaded kB not above streamed $big kB"
+else
+	ok "# SKIP /usr/bin/time not installed"
+fi
+done_testing
