@@ -1,5 +1,5 @@
 #!/bin/sh
-# stream.sh - iri, stats and psd on a survey read in chunks (file=): the
+# stream.sh - iri, stats and psd (Welch) on a survey read in chunks (file=): the
 # same bytes as the loaded profile's results on files longer than a chunk
 # (CSV and ERD, one and two tracks, several chunk sizes), the load's error
 # messages for every bad file, and a peak RSS that does not grow with the
@@ -31,7 +31,10 @@ save P a.erd
 Z = load z.txt dx=0.05; u = iri Z segment=0.1mi units=in/mi; save u mem_z.csv
 v = stats Z; row v.z.mean v.z.std v.z.skewness output=mem_zstats.csv
 h = iri P track=mean segment=37m; save h mem_hri.csv
-E = load a.erd; w = iri E; save w mem_erd.csv' > /dev/null 2> err ||
+E = load a.erd; w = iri E; save w mem_erd.csv
+q = psd P method=welch segment=1024; save q mem_psd.csv; row q.var q.ms q.dof q.segments output=mem_psdf.csv
+q = psd P method=welch segment=300 overlap=0.7 window=hamming track=slope; save q mem_psds.csv
+q = psd Z method=welch; save q mem_psdz.csv' > /dev/null 2> err ||
 	{ not_ok "in-memory runs"; cat err; }
 
 for chunk in 700 4096 29999 1000000; do
@@ -41,9 +44,12 @@ t = stats file=a.csv; row t.left.n t.left.mean t.left.rms t.left.std t.left.min 
 u = iri file=z.txt dx=0.05 segment=0.1mi units=in/mi; save u st_z.csv
 v = stats file=z.txt dx=0.05; row v.z.mean v.z.std v.z.skewness output=st_zstats.csv
 h = iri file=a.csv track=mean segment=37m; save h st_hri.csv
-w = iri file=a.erd; save w st_erd.csv' > /dev/null 2> err ||
+w = iri file=a.erd; save w st_erd.csv
+q = psd file=a.csv method=welch segment=1024; save q st_psd.csv; row q.var q.ms q.dof q.segments output=st_psdf.csv
+q = psd file=a.csv segment=300 overlap=0.7 window=hamming track=slope; save q st_psds.csv
+q = psd file=z.txt dx=0.05 method=welch; save q st_psdz.csv' > /dev/null 2> err ||
 		{ not_ok "chunk $chunk: streamed runs"; cat err; }
-	for f in iri stats z zstats hri erd; do
+	for f in iri stats z zstats hri erd psd psdf psds psdz; do
 		cmp -s mem_$f.csv st_$f.csv &&
 			ok "chunk $chunk: $f streamed = in memory, byte for byte" ||
 			{ not_ok "chunk $chunk: $f differs"; diff mem_$f.csv st_$f.csv | head -5; }
@@ -69,6 +75,9 @@ done
 "$PAVE" -c 's = iri file=a.csv start=10' 2> err > /dev/null
 grep -q "start= is for a loaded profile, not file=" err &&
 	ok "iri file= refuses start=" || { not_ok "iri file= start="; cat err; }
+"$PAVE" -c 's = psd file=a.csv method=bt' 2> err > /dev/null
+grep -q "file= is streamed with method=welch only" err &&
+	ok "psd file= refuses method=bt" || { not_ok "psd file= method=bt"; cat err; }
 "$PAVE" -c 'P = load a.csv; s = stats P file=a.csv' 2> err > /dev/null
 grep -q "give a profile or file=, not both" err &&
 	ok "a profile and file= together are refused" || { not_ok "both"; cat err; }

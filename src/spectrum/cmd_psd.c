@@ -9,6 +9,7 @@
 
 #include "lang/args.h"
 #include "spectrum/cmd_spectrum.h"
+#include "profile/cmd_stream.h"
 #include "profile/profile.h"
 #include "spectrum/specobj.h"
 #include "spectrum/spectrum.h"
@@ -181,33 +182,62 @@ static pv_status est_object(pv_kind k, const pv_specest *t,
 	return PV_OK;
 }
 
-static double variance(const double *x, size_t n)
+/* Variances by two passes (the mean, then the squares about it), kept
+ * as sums so that a streamed file runs the same loops piece by piece.
+ * A series is x alone (two 0) or a x + c y (the mean track, a = c = 1/2,
+ * or the slope, a = -c = 1/(2b), of eq 2.5.16). */
+typedef struct varacc {
+	double m, v, mean;
+	size_t n;
+} varacc;
+
+static void var_pass1(varacc *A, const double *x, const double *y, int two,
+		      double a, double c, size_t n)
 {
-	double m = 0, v = 0;
 	size_t i;
-	for (i = 0; i < n; i++)
-		m += x[i];
-	m /= (double)n;
-	for (i = 0; i < n; i++)
-		v += (x[i] - m) * (x[i] - m);
-	return v / (double)n;
+	if (two)
+		for (i = 0; i < n; i++)
+			A->m += a * x[i] + c * y[i];
+	else
+		for (i = 0; i < n; i++)
+			A->m += x[i];
+	A->n += n;
 }
 
-/* Variance of a x + c y (the mean track, a = c = 1/2, or the slope,
- * a = -c = 1/(2b), of eq 2.5.16). */
-static double variance2(const double *x, const double *y, size_t n,
-			double a, double c)
+static void var_mean(varacc *A)
 {
-	double m = 0, v = 0;
+	A->mean = A->m / (double)A->n;
+}
+
+static void var_pass2(varacc *A, const double *x, const double *y, int two,
+		      double a, double c, size_t n)
+{
+	double m = A->mean;
 	size_t i;
-	for (i = 0; i < n; i++)
-		m += a * x[i] + c * y[i];
-	m /= (double)n;
-	for (i = 0; i < n; i++) {
-		double d = a * x[i] + c * y[i] - m;
-		v += d * d;
-	}
-	return v / (double)n;
+	if (two)
+		for (i = 0; i < n; i++) {
+			double d = a * x[i] + c * y[i] - m;
+			A->v += d * d;
+		}
+	else
+		for (i = 0; i < n; i++)
+			A->v += (x[i] - m) * (x[i] - m);
+}
+
+static double variance2(const double *x, const double *y, int two, double a,
+			double c, size_t n)
+{
+	varacc A;
+	memset(&A, 0, sizeof A);
+	var_pass1(&A, x, y, two, a, c, n);
+	var_mean(&A);
+	var_pass2(&A, x, y, two, a, c, n);
+	return A.v / (double)A.n;
+}
+
+static double variance(const double *x, size_t n)
+{
+	return variance2(x, NULL, 0, 1, 0, n);
 }
 
 /* What psd analyses. */
@@ -288,10 +318,10 @@ static double job_var(const psdjob *j, size_t n)
 	case PAIR:
 		return 0.5 * (variance(j->x->v, n) + variance(j->y->v, n));
 	case MEAN2:
-		return variance2(j->x->v, j->y->v, n, 0.5, 0.5);
+		return variance2(j->x->v, j->y->v, 1, 0.5, 0.5, n);
 	case SLOPE2:
-		return variance2(j->x->v, j->y->v, n, 1 / j->width,
-				 -1 / j->width);
+		return variance2(j->x->v, j->y->v, 1, 1 / j->width,
+				 -1 / j->width, n);
 	}
 	return variance(j->x->v, n);
 }
@@ -321,16 +351,171 @@ static pv_status psd_object(const psdjob *j, const pv_specest *t,
 	return PV_OK;
 }
 
+/* The fields and description of a psd result S of n samples. */
+static pv_status psd_finish(pv_obj *S, const psdjob *j, const pv_psdopts *o,
+			    const pv_specest *t, double level, size_t n,
+			    double dx, double var, const char *label,
+			    const char *how, pv_err *e)
+{
+	if (est_fields(S, o, t, level, n, dx) ||
+	    pv_obj_set_field(S, "ms", pv_spec_integral(S, "J", 0, HUGE_VAL),
+			     j->mode == SLOPE2 ? "rad2" : "m2") ||
+	    pv_obj_set_field(S, "var", var,
+			     j->mode == SLOPE2 ? "rad2" : "m2") ||
+	    (j->mode == SLOPE2 &&
+	     pv_obj_set_field(S, "track_width", j->width, "m")) ||
+	    pv_obj_describe(S, "spectrum of %s, %s: %s%s, dof %.3g, "
+			    "bandwidth %.3g c/m, %zu rows", label, j->what,
+			    pvc_psd_methods[o->method].name, how, t->dof,
+			    t->bandwidth, t->nrows))
+		return pvc_nomem(e);
+	return PV_OK;
+}
+
+/* psd file=F: Welch's segments and the variance, fed chunk by chunk. */
+typedef struct {
+	const psdjob *j;
+	int ix, iy;           /* tracks of x and y (iy -1: none) */
+	pv_welch_state *w;
+	varacc v[2];
+	double a, c;
+	int pass;
+	size_t done;          /* samples counted by the variance pass */
+} psd_stream;
+
+static pv_status psd_chunk(void *ctx, const double *const *tr, size_t n,
+			   size_t first, int last, pv_err *e)
+{
+	psd_stream *P = ctx;
+	const double *x = tr[P->ix], *y = P->iy < 0 ? NULL : tr[P->iy];
+	size_t skip = P->done > first ? P->done - first : 0;
+	int two = P->j->mode == MEAN2 || P->j->mode == SLOPE2;
+	(void)last;
+	if (P->pass == 1 && P->w->j < P->w->K &&
+	    pv_welch_feed(P->w, x, y, first, n, e) != PV_OK)
+		return e->code;
+	if (skip >= n)
+		return PV_OK;
+	/* the variance sees each sample once: not the repeated overlap */
+	x += skip;
+	if (y)
+		y += skip;
+	n -= skip;
+	if (P->pass == 1) {
+		var_pass1(&P->v[0], x, y, two, P->a, P->c, n);
+		if (P->j->mode == PAIR)
+			var_pass1(&P->v[1], y, NULL, 0, 1, 0, n);
+	} else {
+		var_pass2(&P->v[0], x, y, two, P->a, P->c, n);
+		if (P->j->mode == PAIR)
+			var_pass2(&P->v[1], y, NULL, 0, 1, 0, n);
+	}
+	P->done += n;
+	return PV_OK;
+}
+
+typedef struct {
+	pv_stream *st;
+	psd_stream *P;
+} psd_feed_ctx;
+
+static pv_status psd_feed(void *ctx, pv_welch_state *w, pv_err *e)
+{
+	psd_feed_ctx *F = ctx;
+	F->P->w = w;
+	F->P->pass = 1;
+	return pv_stream_pass(F->st, w->L - 1, psd_chunk, F->P, e);
+}
+
+static pv_status psd_file(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	pv_stream st;
+	psd_stream P;
+	psd_feed_ctx F;
+	char path[1024];
+	pv_obj *dummy = NULL;
+	pv_psdopts o;
+	pv_specest t;
+	psdjob j;
+	double level, var;
+	int k;
+	pv_status rc;
+	memset(&t, 0, sizeof t);
+	if (pv_stream_from_stmt(c, s, 1, &st, path, sizeof path, e) != PV_OK)
+		return e->code;
+	/* the job chosen as for a profile with these tracks */
+	dummy = pv_profile_new(2, st.x0, st.dx, st.ntracks, st.names);
+	if (!dummy)
+		return pvc_nomem(e);
+	memset(&P, 0, sizeof P);
+	if ((rc = choose(s, dummy, &j, e)) ||
+	    (rc = pvc_psdopts(s, st.n, PV_PSD_WELCH, 1, &o, e)) ||
+	    (rc = pvc_level(s, c, &level, e)))
+		goto out;
+	if (o.method != PV_PSD_WELCH) {
+		rc = pvc_keyerr(s, "method", e, "file= is streamed with "
+				"method=welch only (bt and fft need the whole "
+				"record: load it)");
+		goto out;
+	}
+	P.j = &j;
+	P.iy = -1;
+	for (k = 0; k < st.ntracks; k++) {
+		if (j.x == pv_profile_track(dummy, k))
+			P.ix = k;
+		if (j.y && j.y == pv_profile_track(dummy, k))
+			P.iy = k;
+	}
+	P.a = j.mode == SLOPE2 ? 1 / j.width : 0.5;
+	P.c = j.mode == SLOPE2 ? -1 / j.width : 0.5;
+	if (o.segment > ((size_t)1 << 25)) {
+		rc = pvc_keyerr(s, "segment", e, "at most %zu samples with "
+				"file=", (size_t)1 << 25);
+		goto out;
+	}
+	if (st.chunk < 2 * o.segment)
+		st.chunk = 2 * o.segment;
+	F.st = &st;
+	F.P = &P;
+	if ((rc = pv_specest_welch_fed(st.n, j.mode != ONE, st.dx, &o,
+				       psd_feed, &F, &t, e)))
+		goto out;
+	var_mean(&P.v[0]);
+	var_mean(&P.v[1]);
+	P.pass = 2;
+	P.done = 0;
+	P.w = NULL;
+	if ((rc = pv_stream_pass(&st, 0, psd_chunk, &P, e)))
+		goto out;
+	var = P.v[0].v / (double)P.v[0].n;
+	if (j.mode == PAIR)
+		var = 0.5 * (var + P.v[1].v / (double)P.v[1].n);
+	if ((rc = psd_object(&j, &t, level, made, e)) == PV_OK)
+		rc = psd_finish(*made, &j, &o, &t, level, st.n, st.dx, var,
+				pv_key_str(s, "file", ""), " (streamed)", e);
+out:
+	pv_specest_release(&t);
+	pv_obj_free(dummy);
+	return rc;
+}
+
 pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
-	const pv_obj *p = pv_arg_obj(c, s, 0);
-	size_t n = p->nrows;
-	double dx = pv_profile_dx(p), level;
+	const pv_obj *p;
+	size_t n;
+	double dx, level;
 	pv_psdopts o;
 	pv_specest t;
 	psdjob j;
 	pv_status rc;
-	pv_obj *S;
+	if (pv_stream_wanted(s))
+		return psd_file(c, s, made, e);
+	if (pv_stream_need_input(s, "psd", 1, e) != PV_OK)
+		return e->code;
+	p = pv_arg_obj(c, s, 0);
+	n = p->nrows;
+	dx = pv_profile_dx(p);
 	if (choose(s, p, &j, e) || pvc_psdopts(s, n, PV_PSD_BT, 1, &o, e) ||
 	    pvc_level(s, c, &level, e))
 		return e->code;
@@ -338,23 +523,9 @@ pv_status pvc_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 			    &t, e);
 	if (rc == PV_OK)
 		rc = psd_object(&j, &t, level, made, e);
-	if (rc == PV_OK) {
-		S = *made;
-		if (est_fields(S, &o, &t, level, n, dx) ||
-		    pv_obj_set_field(S, "ms", pv_spec_integral(S, "J", 0,
-							       HUGE_VAL),
-				     j.mode == SLOPE2 ? "rad2" : "m2") ||
-		    pv_obj_set_field(S, "var", job_var(&j, n),
-				     j.mode == SLOPE2 ? "rad2" : "m2") ||
-		    (j.mode == SLOPE2 &&
-		     pv_obj_set_field(S, "track_width", j.width, "m")) ||
-		    pv_obj_describe(S, "spectrum of %s, %s: %s, dof %.3g, "
-				    "bandwidth %.3g c/m, %zu rows",
-				    s->args[0].text, j.what,
-				    pvc_psd_methods[o.method].name, t.dof,
-				    t.bandwidth, t.nrows))
-			rc = pvc_nomem(e);
-	}
+	if (rc == PV_OK)
+		rc = psd_finish(*made, &j, &o, &t, level, n, dx,
+				job_var(&j, n), s->args[0].text, "", e);
 	pv_specest_release(&t);
 	return rc;
 }

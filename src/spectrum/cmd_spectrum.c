@@ -146,6 +146,7 @@ static const pv_keyspec psd_keys[] = {
 	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
 	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
 	{"track", pvc_tracks}, {"track_width", NULL}, {"level", NULL},
+	{"file", NULL}, {"dx", NULL}, {"units", NULL}, {"columns", NULL},
 	{NULL, NULL}};
 static const pv_keyspec csd_keys[] = {
 	{"method", pvc_psd_methods}, {"lags", NULL}, {"smooth", NULL},
@@ -232,8 +233,8 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "divisor N - |r|. Columns lag, R, rho = R/sqrt(R_R(0) R_L(0)). "
 	 "Fields evenness (max |rho(xi) - rho(-xi)|, fig 51), peak, "
 	 "peak_lag."},
-	{"psd", pvc_psd, 1, 1, "p", psd_keys, PV_CMD_MAKES,
-	 "psd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
+	{"psd", pvc_psd, 0, 1, "p", psd_keys, PV_CMD_MAKES,
+	 "psd P|file=F [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
 	 "[overlap=] [window=hann|hamming|rect] [track=left|right|mean|slope] "
 	 "[track_width=] [level=]",
 	 "one-sided spectral density (m3/cycle) with chi-square confidence "
@@ -248,7 +249,11 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "upper (level=, default 95 %); a two-track profile also gives left "
 	 "and right, with J = J_D their mean. track= analyses one series: "
 	 "mean and slope are eq 2.5.16 (track_width= 2b, default 1.2 m). "
-	 "Rows lie strictly between 0 and the Nyquist frequency."},
+	 "Rows lie strictly between 0 and the Nyquist frequency. 'psd "
+	 "file=F' reads the survey F in chunks instead of loading it "
+	 "(bounded memory whatever its size; dx=, units=, columns= as for "
+	 "load) with method=welch, its default there: the same segments in "
+	 "the same order, so the numbers are those of the loaded file."},
 	{"csd", pvc_csd, 1, 1, "p", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
 	 "csd P [method=bt|fft|welch] [lags=] [smooth=] [segment=] "
 	 "[overlap=] [window=hann|hamming|rect] [level=]",

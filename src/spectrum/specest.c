@@ -223,3 +223,37 @@ pv_status pv_specest_run(const double *x, const double *y, size_t n,
 	raw_free(&r);
 	return rc;
 }
+
+pv_status pv_specest_welch_fed(size_t n, int two, double dx,
+			       const pv_psdopts *o, pv_welch_feeder feed,
+			       void *ctx, pv_specest *s, pv_err *e)
+{
+	raw r;
+	pv_welch_state w;
+	size_t L = o->segment;
+	pv_status rc;
+	memset(s, 0, sizeof *s);
+	memset(&r, 0, sizeof r);
+	if (o->method != PV_PSD_WELCH)
+		return pv_err_set(e, PV_EARG, "only method=welch is fed in "
+				  "pieces");
+	if ((rc = check(o, n, e)) != PV_OK)
+		return rc;
+	if ((rc = raw_alloc(&r, L / 2 + 1, two, e)) ||
+	    (rc = pv_welch_begin(&w, n, two, L, o->noverlap, o->window, r.xx,
+				 r.yy, r.xy, e)))
+		goto out;
+	if ((rc = feed(ctx, &w, e)) != PV_OK) {
+		pv_welch_release(&w);
+		goto out;
+	}
+	if ((rc = pv_welch_end(&w, dx, &s->nseg, e)) ||
+	    (rc = alloc_rows(s, (L - 1) / 2, two, e)))
+		goto out;
+	take_rows(s, &r, 1, 1.0 / ((double)L * dx));
+	s->dof = pv_welch_dof(L, o->noverlap, s->nseg, o->window);
+	s->bandwidth = pv_window_enbw(L, o->window) / ((double)L * dx);
+out:
+	raw_free(&r);
+	return rc;
+}

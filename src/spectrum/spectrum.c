@@ -114,51 +114,98 @@ static void taper(const double *seg, const double *w, size_t L, double *a)
 		a[i] = (seg[i] - m) * w[i];
 }
 
+void pv_welch_release(pv_welch_state *st)
+{
+	free(st->w);
+	pv_fft_free(st->a);
+	pv_fft_free(st->X);
+	pv_fft_free(st->Y);
+	st->w = st->a = NULL;
+	st->X = st->Y = NULL;
+}
+
+pv_status pv_welch_begin(pv_welch_state *st, size_t n, int two, size_t L,
+			 size_t noverlap, pv_window win, double *Pxx,
+			 double *Pyy, double complex *Pxy, pv_err *e)
+{
+	size_t i;
+	memset(st, 0, sizeof *st);
+	if (L < 2 || L > n || noverlap >= L)
+		return pv_err_set(e, PV_EARG, "segment of %zu samples with "
+				  "overlap %zu does not fit %zu samples", L,
+				  noverlap, n);
+	st->L = L;
+	st->h = L / 2 + 1;
+	st->two = two;
+	st->w = malloc(L * sizeof *st->w);
+	st->a = pv_fft_alloc_real(L);
+	st->X = pv_fft_alloc_complex(st->h);
+	st->Y = two ? pv_fft_alloc_complex(st->h) : NULL;
+	if (!st->w || !st->a || !st->X || (two && !st->Y)) {
+		pv_welch_release(st);
+		return nomem(e);
+	}
+	pv_window_fill(win, L, st->w);
+	for (i = 0; i < L; i++)
+		st->U += st->w[i] * st->w[i];
+	st->step = L - noverlap;
+	st->K = (n - L) / st->step + 1;   /* as scipy: the tail is not used */
+	st->Pxx = Pxx;
+	st->Pyy = Pyy;
+	st->Pxy = Pxy;
+	return PV_OK;
+}
+
+pv_status pv_welch_feed(pv_welch_state *st, const double *x, const double *y,
+			size_t first, size_t navail, pv_err *e)
+{
+	size_t L = st->L;
+	for (; st->j < st->K; st->j++) {
+		size_t at = st->j * st->step;
+		if (at < first || at + L > first + navail)
+			break;
+		taper(x + (at - first), st->w, L, st->a);
+		if (pv_fft_r2c(L, st->a, st->X) != 0)
+			return noplan(e, L);
+		if (st->two) {
+			taper(y + (at - first), st->w, L, st->a);
+			pv_fft_r2c(L, st->a, st->Y);
+		}
+		products(st->X, st->two ? st->Y : NULL, st->h, st->Pxx,
+			 st->Pyy, st->Pxy, st->j > 0);
+	}
+	return PV_OK;
+}
+
+pv_status pv_welch_end(pv_welch_state *st, double dx, size_t *nseg,
+		       pv_err *e)
+{
+	pv_status rc = PV_OK;
+	if (st->j != st->K)
+		rc = pv_err_set(e, PV_EARG, "welch: %zu of %zu segments were "
+				"fed", st->j, st->K);
+	else
+		scale_all(st->h, st->L, dx / (st->U * (double)st->K),
+			  st->Pxx, st->two ? st->Pyy : NULL, st->Pxy);
+	*nseg = st->K;
+	pv_welch_release(st);
+	return rc;
+}
+
 pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
 		   size_t L, size_t noverlap, pv_window win, double *Pxx,
 		   double *Pyy, double complex *Pxy, size_t *nseg, pv_err *e)
 {
-	size_t h = L / 2 + 1, step, K, j, i;
-	double *w = malloc((L ? L : 1) * sizeof *w), *a = pv_fft_alloc_real(L);
-	double complex *X = pv_fft_alloc_complex(h);
-	double complex *Y = y ? pv_fft_alloc_complex(h) : NULL;
-	double U = 0;
-	pv_status rc = PV_OK;
-	if (L < 2 || L > n || noverlap >= L) {
-		rc = pv_err_set(e, PV_EARG, "segment of %zu samples with "
-				"overlap %zu does not fit %zu samples", L,
-				noverlap, n);
-		goto out;
+	pv_welch_state st;
+	pv_status rc;
+	if ((rc = pv_welch_begin(&st, n, y != NULL, L, noverlap, win, Pxx,
+				 Pyy, Pxy, e)) != PV_OK)
+		return rc;
+	if ((rc = pv_welch_feed(&st, x, y, 0, n, e)) != PV_OK) {
+		pv_welch_release(&st);
+		return rc;
 	}
-	if (!w || !a || !X || (y && !Y)) {
-		rc = nomem(e);
-		goto out;
-	}
-	pv_window_fill(win, L, w);
-	for (i = 0; i < L; i++)
-		U += w[i] * w[i];
-	step = L - noverlap;
-	K = (n - L) / step + 1;   /* as scipy: the tail is not used */
-	for (j = 0; j < K; j++) {
-		taper(x + j * step, w, L, a);
-		if (pv_fft_r2c(L, a, X) != 0) {
-			rc = noplan(e, L);
-			goto out;
-		}
-		if (y) {
-			taper(y + j * step, w, L, a);
-			pv_fft_r2c(L, a, Y);
-		}
-		products(X, Y, h, Pxx, Pyy, Pxy, j > 0);
-	}
-	scale_all(h, L, dx / (U * (double)K), Pxx, y ? Pyy : NULL, Pxy);
-	*nseg = K;
-out:
-	free(w);
-	pv_fft_free(a);
-	pv_fft_free(X);
-	pv_fft_free(Y);
-	return rc;
+	return pv_welch_end(&st, dx, nseg, e);
 }
 
 static pv_status bt_check(size_t n, size_t m, pv_err *e)

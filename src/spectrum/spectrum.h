@@ -89,6 +89,30 @@ pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
 		   size_t L, size_t noverlap, pv_window win, double *Pxx,
 		   double *Pyy, double complex *Pxy, size_t *nseg, pv_err *e);
 
+/* The same fed in pieces, for a record read in chunks (survey_stream.h):
+ * begin for a record of n samples (two: y too), feed pieces in order --
+ * x[0 .. navail-1] being samples first .. first+navail-1, each segment
+ * done once it lies wholly inside a piece, so pieces that overlap by L - 1
+ * see every segment -- then end (scale; frees the workspace).  pv_welch
+ * is begin, one feed and end: the same operations in the same order. */
+typedef struct pv_welch_state {
+	size_t L, h, step, K, j;  /* j: next segment */
+	int two;
+	double *w, *a, U;         /* window, its square sum; FFT input */
+	double complex *X, *Y;
+	double *Pxx, *Pyy;        /* borrowed outputs */
+	double complex *Pxy;
+} pv_welch_state;
+
+pv_status pv_welch_begin(pv_welch_state *st, size_t n, int two, size_t L,
+			 size_t noverlap, pv_window win, double *Pxx,
+			 double *Pyy, double complex *Pxy, pv_err *e);
+pv_status pv_welch_feed(pv_welch_state *st, const double *x, const double *y,
+			size_t first, size_t navail, pv_err *e);
+pv_status pv_welch_end(pv_welch_state *st, double dx, size_t *nseg,
+		       pv_err *e);
+void pv_welch_release(pv_welch_state *st);
+
 /* Blackman-Tukey estimate with m lags (2 <= m < n): Jxx[0..m] (and Jyy,
  * Jxy).  Fast path. */
 pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
@@ -150,5 +174,14 @@ pv_status pv_specest_run(const double *x, const double *y, size_t n,
 			 double dx, const pv_psdopts *o, pv_specest *s,
 			 pv_err *e);
 void pv_specest_release(pv_specest *s);
+
+/* pv_specest_run for method welch with the record fed by feed(ctx, w, e),
+ * which calls pv_welch_feed on w with every piece in order (a streamed
+ * file); n samples, two series when two. */
+typedef pv_status (*pv_welch_feeder)(void *ctx, pv_welch_state *w,
+				     pv_err *e);
+pv_status pv_specest_welch_fed(size_t n, int two, double dx,
+			       const pv_psdopts *o, pv_welch_feeder feed,
+			       void *ctx, pv_specest *s, pv_err *e);
 
 #endif
