@@ -47,8 +47,12 @@ $(srcdir)/man/pave.1: $(MAN_PARTS:%=$(srcdir)/%)
 
 # Benchmarks are run by hand (make bench), never as tests.
 CLEANFILES += $(EXTRA_PROGRAMS)
-bench: $(bench_programs)
+bench_scripts = bench/bench_stream.sh bench/bench_batch.sh
+EXTRA_DIST += $(bench_scripts)
+bench: $(bench_programs) src/pave
 	@for b in $(bench_programs); do ./$$b || exit 1; done
+	@for s in $(bench_scripts); do PAVE=./src/pave top_srcdir=$(srcdir) \
+		$(SHELL) $(srcdir)/$$s || exit 1; done
 .PHONY: bench
 
 # Folders in EXTRA_DIST are copied whole: drop what an in-tree build left.
