@@ -103,12 +103,156 @@ static int in_area(const frame *f, int x, int y)
 	return x >= f->px0 && x <= f->px1 && y >= f->py0 && y <= f->py1;
 }
 
+/* A curve of many more points than columns (a 10^7-sample profile),
+ * drawn per column as the run of cells from its lowest to its highest
+ * point, each column joined to the next by the segment from its last
+ * point to the next one's first: every point's cell is covered (the
+ * points of a column lie between its extremes) and the work is one pass
+ * with nothing stored.  Returns 0, drawing nothing, unless the abscissae
+ * increase and there are more than 4 points a column. */
+static int draw_curve_minmax(pv_canvas *cv, const frame *f,
+			     const pv_series *s, char m, int attr)
+{
+	size_t i;
+	int col = 0, open = 0, have = 0;
+	double rmin = 0, rmax = 0, lx = 0, ly = 0;
+	size_t ncol = (size_t)(f->px1 - f->px0 + 1);
+	if (s->allpoints || s->n <= 4 * ncol || (!s->x && !(s->dx > 0)))
+		return 0;
+	if (s->x)
+		for (i = 1; i < s->n; i++)
+			if (!(s->x[i] > s->x[i - 1]))
+				return 0;
+#define FLUSH()                                                          \
+	do {                                                             \
+		if (open && col >= f->px0 && col <= f->px1) {            \
+			int r0 = cell(rmin), r1 = cell(rmax), r;         \
+			if (r0 < f->py0)                                 \
+				r0 = f->py0;                             \
+			if (r1 > f->py1)                                 \
+				r1 = f->py1;                             \
+			for (r = r0; r <= r1; r++)                       \
+				pv_canvas_put(cv, col, r, m, attr);      \
+		}                                                        \
+		open = 0;                                                \
+	} while (0)
+	if (!s->x && f->xs == PV_SCALE_LIN) {
+		/* the grid x0 + i dx: whole columns at once, the index range
+		 * of each found by inverting the map and checked by it */
+		double per = (f->tx1 - f->tx0) / (double)(f->px1 - f->px0);
+		int lg = f->ys == PV_SCALE_LOG;
+		for (i = 0; i < s->n;) {
+			double cx = fcol(f, pv_plot_x(s, i)), lo, hi, est;
+			size_t j, k;
+			int c = cell(cx), bad = 0;
+			est = ((f->tx0 + ((double)c + 0.5 - f->px0) * per) - s->x0)
+			      / s->dx;
+			j = est <= (double)i ? i + 1
+			  : est >= (double)s->n ? s->n : (size_t)ceil(est);
+			while (j > i + 1 && cell(fcol(f, pv_plot_x(s, j - 1))) != c)
+				j--;
+			while (j < s->n && cell(fcol(f, pv_plot_x(s, j))) == c)
+				j++;
+			lo = hi = s->y[i];
+			for (k = i; k < j; k++) {
+				double y = s->y[k];
+				bad |= !(y - y == 0) || (lg && !(y > 0));
+				lo = y < lo ? y : lo;
+				hi = y > hi ? y : hi;
+			}
+			if (bad) { /* a gap: this column point by point */
+				for (k = i; k < j; k++) {
+					double y = s->y[k], cy;
+					if (!pv_plot_usable(f->ys, y)) {
+						FLUSH();
+						have = 0;
+						continue;
+					}
+					cy = frow(f, y);
+					if (!open) {
+						if (have) {
+							double a = lx, b = ly, cc = cx, d = cy;
+							if (clip(f, &a, &b, &cc, &d))
+								segment(cv, a, b, cc, d, m, attr);
+						}
+						col = c;
+						rmin = rmax = cy;
+						open = 1;
+					}
+					rmin = cy < rmin ? cy : rmin;
+					rmax = cy > rmax ? cy : rmax;
+					lx = cx;
+					ly = cy;
+					have = 1;
+				}
+				FLUSH();
+				i = j;
+				continue;
+			}
+			{
+				double cy0 = frow(f, s->y[i]);
+				if (have) {
+					double a = lx, b = ly, cc = cx, d = cy0;
+					if (clip(f, &a, &b, &cc, &d))
+						segment(cv, a, b, cc, d, m, attr);
+				}
+				col = c;
+				/* rows run downwards: the highest y is the lowest row */
+				rmin = frow(f, hi);
+				rmax = frow(f, lo);
+				open = 1;
+				FLUSH();
+				lx = fcol(f, pv_plot_x(s, j - 1));
+				ly = frow(f, s->y[j - 1]);
+				have = 1;
+			}
+			i = j;
+		}
+		return 1;
+	}
+	for (i = 0; i < s->n; i++) {
+		double x = pv_plot_x(s, i), y = s->y[i], cx, cy;
+		int c;
+		if (!pv_plot_usable(f->xs, x) || !pv_plot_usable(f->ys, y)) {
+			FLUSH();
+			have = 0;
+			continue;
+		}
+		cx = fcol(f, x);
+		cy = frow(f, y);
+		c = cell(cx);
+		if (!open || c != col) {
+			FLUSH();
+			if (have) { /* last point of the column before to this */
+				double a = lx, b = ly, cc = cx, d = cy;
+				if (clip(f, &a, &b, &cc, &d))
+					segment(cv, a, b, cc, d, m, attr);
+			}
+			col = c;
+			rmin = rmax = cy;
+			open = 1;
+		}
+		if (cy < rmin)
+			rmin = cy;
+		if (cy > rmax)
+			rmax = cy;
+		lx = cx;
+		ly = cy;
+		have = 1;
+	}
+	FLUSH();
+#undef FLUSH
+	return 1;
+}
+
 static void draw_curve(pv_canvas *cv, const frame *f, const pv_series *s,
 		       char m, int attr)
 {
 	size_t i;
 	int have = 0;
 	double px = 0, py = 0;
+	if (draw_curve_minmax(cv, f, s, m, attr))
+		return;
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), y = s->y[i], cx, cy;
 		if (!pv_plot_usable(f->xs, x) || !pv_plot_usable(f->ys, y)) {

@@ -19,6 +19,12 @@
  * linear abscissa spans the data exactly, a linear ordinate is rounded out
  * to 1-2-5 steps of about a tenth of its span.
  *
+ * A curve of more than 4 points a column (a 10^7-sample profile) with
+ * increasing abscissae is drawn per column: text as the run of cells from
+ * the column's lowest to its highest point, images as each pixel column's
+ * first, lowest, highest and last point; so no point is lost (a one-sample
+ * spike shows) and the work is one pass, the image path O(width) points.
+ *
  * Points that cannot be shown (not finite, <= 0 on a log axis) break the
  * line; lines running out of a given range are cut at its edge.  Curves are
  * drawn with their marker along the line joining the points (the cell
@@ -47,6 +53,9 @@ typedef struct pv_series {
 	int band;             /* 1: a band (lo, hi), 0: a curve (y) */
 	const char *label;    /* legend text; borrowed; NULL: not listed */
 	char marker;          /* character drawn; 0: by curve number */
+	int allpoints;        /* 1: join every point even when there are
+				 far more than columns (benchmarks, tests);
+				 0: min/max per column then */
 } pv_series;
 
 typedef struct pv_axis {

@@ -53,6 +53,27 @@ static void scan(const pv_plot *p, int bands, span *sx, span *sy)
 		const pv_series *s = &p->s[k];
 		if (s->band && !bands)
 			continue;
+		if (!s->band && !s->x && s->y && s->n > 0 && s->dx > 0 &&
+		    p->x.scale == PV_SCALE_LIN && !p->x.fixed && !p->y.fixed) {
+			/* a curve on the grid x0 + i dx (a long profile): one
+			 * tight pass, exact because tr is monotone; a value
+			 * that cannot be shown sends it the long way */
+			double lo = s->y[0], hi = s->y[0];
+			int bad = 0, lg = p->y.scale == PV_SCALE_LOG;
+			for (i = 0; i < s->n; i++) {
+				double y = s->y[i];
+				bad |= !(y - y == 0) || (lg && !(y > 0));
+				lo = y < lo ? y : lo;
+				hi = y > hi ? y : hi;
+			}
+			if (!bad) {
+				span_add(sx, pv_plot_x(s, 0));
+				span_add(sx, pv_plot_x(s, s->n - 1));
+				span_add(sy, pv_plot_tr(p->y.scale, lo));
+				span_add(sy, pv_plot_tr(p->y.scale, hi));
+				continue;
+			}
+		}
 		for (i = 0; i < s->n; i++) {
 			double x = pv_plot_x(s, i);
 			if (!pv_plot_usable(p->x.scale, x))

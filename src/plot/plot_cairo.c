@@ -145,10 +145,145 @@ static void band(cairo_t *cr, const geom *g, const pv_series *s)
 	cairo_fill(cr);
 }
 
+/* Many more points than pixel columns: per column its first, lowest,
+ * highest and last point, in their order along the curve, so the path
+ * has O(width) points and keeps every extreme (a spike). */
+static size_t curve_path(cairo_t *cr, const geom *g, const pv_series *s)
+{
+	size_t i, emitted = 0, idx[4];
+	int col = 0, open = 0, pen = 0, j, q, cnt;
+	size_t first = 0, imin = 0, imax = 0, last = 0;
+	double ymin = 0, ymax = 0;
+	double w = g->x1 - g->x0;
+	if (s->allpoints || s->n <= 8 * (size_t)(w > 1 ? w : 1) ||
+	    (!s->x && !(s->dx > 0)))
+		return 0;
+	if (s->x)
+		for (i = 1; i < s->n; i++)
+			if (!(s->x[i] > s->x[i - 1]))
+				return 0;
+#define EMIT()                                                           \
+	do {                                                             \
+		if (!open)                                               \
+			break;                                           \
+		idx[0] = first, idx[1] = imin < imax ? imin : imax;      \
+		idx[2] = imin < imax ? imax : imin, idx[3] = last;       \
+		for (cnt = 0, j = 0; j < 4; j++) {                       \
+			for (q = 0; q < j; q++)                          \
+				if (idx[q] == idx[j])                    \
+					break;                           \
+			if (q < j)                                       \
+				continue;                                \
+			{                                                \
+				double px = gx(g, pv_plot_x(s, idx[j]));  \
+				double py = gy(g, s->y[idx[j]]);          \
+				if (pen)                                 \
+					cairo_line_to(cr, px, py);       \
+				else                                     \
+					cairo_move_to(cr, px, py);       \
+				pen = 1;                                 \
+				emitted++;                               \
+			}                                                \
+		}                                                        \
+		open = 0;                                                \
+	} while (0)
+	if (!s->x && g->xs == PV_SCALE_LIN) {
+		/* the grid x0 + i dx: each pixel column's index range found by
+		 * inverting the map (checked by it), then a tight scan */
+		double per = (g->tx1 - g->tx0) / (g->x1 - g->x0);
+		int lg = g->ys == PV_SCALE_LOG;
+		for (i = 0; i < s->n;) {
+			size_t je, k;
+			double est;
+			int c = (int)floor(gx(g, pv_plot_x(s, i))), bad = 0;
+			est = (g->tx0 + ((double)c + 1 - g->x0) * per - s->x0) / s->dx;
+			je = est <= (double)i ? i + 1
+			  : est >= (double)s->n ? s->n : (size_t)ceil(est);
+			while (je > i + 1 &&
+			       (int)floor(gx(g, pv_plot_x(s, je - 1))) != c)
+				je--;
+			while (je < s->n && (int)floor(gx(g, pv_plot_x(s, je))) == c)
+				je++;
+			first = imin = imax = i;
+			ymin = ymax = s->y[i];
+			for (k = i; k < je; k++) {
+				double y = s->y[k];
+				bad |= !(y - y == 0) || (lg && !(y > 0));
+				if (y < ymin)
+					ymin = y, imin = k;
+				if (y > ymax)
+					ymax = y, imax = k;
+			}
+			if (bad) { /* a gap: this column point by point */
+				for (k = i; k < je; k++) {
+					double y = s->y[k];
+					if (!pv_plot_usable(g->ys, y)) {
+						EMIT();
+						pen = 0;
+						continue;
+					}
+					if (!open) {
+						first = imin = imax = k;
+						ymin = ymax = y;
+						open = 1;
+					}
+					if (y < ymin)
+						ymin = y, imin = k;
+					if (y > ymax)
+						ymax = y, imax = k;
+					last = k;
+				}
+				EMIT();
+			} else {
+				last = je - 1;
+				open = 1;
+				EMIT();
+			}
+			i = je;
+		}
+		(void)col;
+		(void)cnt;
+		return emitted ? emitted : 1;
+	}
+	for (i = 0; i < s->n; i++) {
+		double x = pv_plot_x(s, i), y = s->y[i];
+		int c;
+		if (!pv_plot_usable(g->xs, x) || !pv_plot_usable(g->ys, y)) {
+			EMIT();
+			pen = 0;
+			continue;
+		}
+		c = (int)floor(gx(g, x));
+		if (!open || c != col) {
+			EMIT();
+			col = c;
+			first = imin = imax = i;
+			ymin = ymax = y;
+			open = 1;
+		}
+		if (y < ymin)
+			ymin = y, imin = i;
+		if (y > ymax)
+			ymax = y, imax = i;
+		last = i;
+	}
+	EMIT();
+#undef EMIT
+	(void)cnt;
+	return emitted ? emitted : 1;
+}
+
 static void curve(cairo_t *cr, const geom *g, const pv_series *s, int k)
 {
 	size_t i;
 	int pen = 0;
+	if (curve_path(cr, g, s)) {
+		cairo_set_source_rgb(cr, palette[k][0], palette[k][1],
+				     palette[k][2]);
+		cairo_set_line_width(cr, 1.4);
+		cairo_stroke(cr);
+		return;
+	}
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), y = s->y[i];
 		if (!pv_plot_usable(g->xs, x) || !pv_plot_usable(g->ys, y)) {
