@@ -215,7 +215,7 @@ static pv_status one_line(wb_keymap *km, const char *line, pv_err *e)
 				n--;
 			arg = malloc(n + 1);
 			if (!arg)
-				return pv_err_set(e, PV_ENOMEM, "out of memory");
+				return pv_err_nomem(e);
 			memcpy(arg, ws.rest, n);
 			arg[n] = '\0';
 		} else if (ws.rest) {
@@ -227,7 +227,7 @@ static pv_status one_line(wb_keymap *km, const char *line, pv_err *e)
 	}
 	if ((rc = grow(km)) != PV_OK) {
 		free(arg);
-		return rc == PV_ENOMEM ? pv_err_set(e, rc, "out of memory")
+		return rc == PV_ENOMEM ? pv_err_nomem(e)
 				       : pv_err_set(e, rc, "more than %d key "
 						    "bindings", MAXBIND);
 	}

@@ -88,7 +88,7 @@ int wb_hand_up(pv_wb *wb, const char *line)
 	size_t n = strlen(line);
 	char *s = malloc(n + 1);
 	if (!s) {
-		wb_status(wb, 1, "out of memory");
+		wb_status(wb, 1, "%s", pv_status_text(PV_ENOMEM));
 		return 0;
 	}
 	memcpy(s, line, n + 1);

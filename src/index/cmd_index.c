@@ -3,25 +3,53 @@
 #include "index/cmd_index.h"
 
 static const pv_keyspec iri_keys[] = {
-	{"segment", NULL}, {"speed", NULL}, {"track", pv_iri_track_kw},
-	{"start", NULL}, {"end", NULL}, {"base", NULL}, {"above", NULL},
-	{"units", pv_iri_units_kw}, {"vehicle", NULL}, {"file", NULL},
-	{"dx", NULL}, {"columns", NULL}, {NULL, NULL}};
+	{"segment", PV_K_QTY, PV_Q_LENGTH, .def = "100 m",
+	 .flags = PV_KEY_POSITIVE, .meta = "100m"},
+	{"speed", PV_K_QTY, PV_Q_SPEED, .def = "80 km/h",
+	 .flags = PV_KEY_POSITIVE, .meta = "80km/h"},
+	{"track", PV_K_WORD, .choices = pv_kw_iri_track, .def = "all"},
+	{"start", PV_K_QTY, PV_Q_LENGTH, .def = "the first sample"},
+	{"end", PV_K_QTY, PV_Q_LENGTH, .def = "the last sample"},
+	{"base", PV_K_QTY, PV_Q_LENGTH, .def = "25 ft (continuous only)",
+	 .flags = PV_KEY_POSITIVE, .meta = "25ft"},
+	{"above", PV_K_QTY, PV_Q_NONE, .def = "none (continuous only)"},
+	{"units", PV_K_WORD, .choices = pv_kw_iri_units, .def = "m/km"},
+	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V",
+	 .def = "the Golden Car"},
+	{"file", PV_K_FILE_IN, .def = "none: the profile P",
+	 .meta = "F"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "file=: from the x column"},
+	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
+	{NULL}};
 static const pv_keyspec agree_keys[] = {
-	{"filter", pv_agree_filter_kw}, {"maxlag", NULL},
-	{"track", pv_iri_track_kw}, {"speed", NULL}, {"vehicle", NULL},
-	{NULL, NULL}};
+	{"filter", PV_K_WORD, .choices = pv_kw_agree_filter, .def = "iri"},
+	{"maxlag", PV_K_QTY, PV_Q_LENGTH, .def = "20 m",
+	 .flags = PV_KEY_POSITIVE, .meta = "20m"},
+	{"track", PV_K_WORD, .choices = pv_kw_iri_track, .def = "the common "
+	 "tracks", .meta = "left|right|mean"},
+	{"speed", PV_K_QTY, PV_Q_SPEED, .def = "80 km/h",
+	 .flags = PV_KEY_POSITIVE, .meta = ""},
+	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V",
+	 .def = "the Golden Car"},
+	{NULL}};
 static const pv_keyspec comfort_keys[] = {
-	{"weighting", pv_weighting_kw}, {"axis", pv_axis_kw}, {"tau", NULL},
-	{NULL, NULL}};
+	{"weighting", PV_K_WORD, .choices = pv_kw_weighting,
+	 .def = "wk for axis=z, wd for x and y"},
+	{"axis", PV_K_WORD, .choices = pv_kw_axis, .def = "z"},
+	{"tau", PV_K_QTY, PV_Q_TIME, .def = "1 s (histories only)",
+	 .flags = PV_KEY_POSITIVE, .meta = "1s"},
+	{NULL}};
 static const pv_keyspec weighting_keys[] = {
-	{"f", NULL}, {"fs", NULL}, {NULL, NULL}};
+	{"f", PV_K_GRID, PV_Q_FREQ, .def = "0.01:400Hz:300 (log)",
+	 .flags = PV_KEY_MAX, .max = 1e6, .meta = "0.01:400Hz:300"},
+	{"fs", PV_K_QTY, PV_Q_FREQ, .def = "none",
+	 .flags = PV_KEY_POSITIVE, .meta = ""},
+	{NULL}};
 
 const pv_cmd pv_cmds_index[] = {
-	{"iri", pv_cmd_iri, 0, 2, "ow", iri_keys, PV_CMD_MAKES,
-	 "iri P|S|file=F [continuous] [segment=100m] [speed=80km/h] "
-	 "[track=left|right|mean|all] [start=] [end=] [base=25ft] [above=] "
-	 "[units=m/km|in/mi] [vehicle=V]",
+	{"iri", cmd_iri, 0, 2, "ow", iri_keys, PV_CMD_MAKES,
+	 "iri P|S|file=F [continuous]",
 	 "International Roughness Index (ASTM E1926) of a profile, per "
 	 "segment or continuously, or of a road spectrum",
 	 "The Golden Car (k1 653, k2 63.3, c 6.0, mu 0.15 per unit sprung "
@@ -46,14 +74,13 @@ const pv_cmd pv_cmds_index[] = {
 	 "is the Gaussian-profile IRI = 1000 sqrt(2/pi) sigma/v, sigma^2 the "
 	 "integral of (2 pi n v)^2 |H_rel|^2 sinc^2(0.25 n) J(n) dn "
 	 "(tech-refs section 5). vehicle=V uses another quarter car (model "
-	 "quarter, ct1 = 0), divided by its sprung mass ms1. 'iri file=F' reads the survey F "
-	 "in chunks instead of loading it (bounded memory whatever its size; "
-	 "dx= and columns= as for load) and gives the same numbers to the "
-	 "last bit as 'iri P' of the loaded file; not with continuous, "
-	 "start=, end=."},
-	{"agree", pv_cmd_agree, 2, 2, "pp", agree_keys, PV_CMD_MAKES,
-	 "agree P1 P2 [filter=iri|none] [maxlag=20m] [track=left|right|mean] "
-	 "[speed=] [vehicle=V]",
+	 "quarter, ct1 = 0), divided by its sprung mass ms1. 'iri file=F' "
+	 "reads the survey F in chunks instead of loading it (bounded memory "
+	 "whatever its size; dx= and columns= as for load) and gives the "
+	 "same numbers to the last bit as 'iri P' of the loaded file; not "
+	 "with continuous, start=, end=."},
+	{"agree", cmd_agree, 2, 2, "pp", agree_keys, PV_CMD_MAKES,
+	 "agree P1 P2",
 	 "repeated-run agreement: the best lag and correlation of two runs, "
 	 "each filtered by the IRI quarter car",
 	 "Karamihas' cross-correlation (behind ASTM E950 and AASHTO R 56 "
@@ -69,8 +96,8 @@ const pv_cmd pv_cmds_index[] = {
 	 "which Pearson's coefficient ignores), TRACK.overlap, TRACK.iri1, "
 	 "TRACK.iri2. Repeatability (runs of one profiler) and accuracy "
 	 "(against a reference) are the same computation."},
-	{"comfort", pv_cmd_comfort, 1, 1, "o", comfort_keys, PV_CMD_MAKES,
-	 "comfort R|H [weighting=wk|wd|wf|we] [axis=z|x|y] [tau=1s]",
+	{"comfort", cmd_comfort, 1, 1, "o", comfort_keys, PV_CMD_MAKES,
+	 "comfort R|H",
 	 "ISO 2631-1 weighted acceleration of a response spectrum or a time "
 	 "history, with the comfort reaction of Annex C",
 	 "weighting= defaults to wk for axis=z and wd for x and y (the seat "
@@ -87,8 +114,8 @@ const pv_cmd pv_cmds_index[] = {
 	 "weighted history. Fields aw, reaction (Annex C; in an overlap of "
 	 "its ranges both rows) and row (1 not uncomfortable .. 6 extremely "
 	 "uncomfortable)."},
-	{"weighting", pv_cmd_weighting, 1, 1, "w", weighting_keys,
-	 PV_CMD_MAKES, "weighting wk|wd|wf|we [f=0.01:400Hz:300] [fs=]",
+	{"weighting", cmd_weighting, 1, 1, "w", weighting_keys,
+	 PV_CMD_MAKES, "weighting wk|wd|wf|we",
 	 "an ISO 2631-1 frequency weighting |W(f)| as a curve, for plots",
 	 "W(f) = |Hh Hl Ht Hs| of Annex A with the parameters of Table A.2 "
 	 "(wk vertical, wd horizontal, wf motion sickness, we rotational). "

@@ -7,25 +7,25 @@
 #include "lang/interp.h"
 
 /* cmd_iri.c */
-pv_status pv_cmd_iri(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status pv_cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_iri(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
+pv_status cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		       pv_err *e);
 /* cmd_comfort.c */
-pv_status pv_cmd_comfort(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_comfort(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			 pv_err *e);
-pv_status pv_cmd_weighting(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_weighting(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			   pv_err *e);
 
 /* The quarter car of vehicle= (a quarter-car vehicle object, divided by
  * its sprung mass), or the Golden Car when the key is absent. */
-pv_status pv_index_qcar(const pv_ctx *c, const pv_stmt *s, pv_qcar *q,
+pv_status pv_arg_qcar(const pv_ctx *c, const pv_stmt *s, pv_qcar *q,
 			const char **name, pv_err *e);
 
 /* Keyword tables of the group (for the command table). */
-extern const pv_keyword pv_iri_track_kw[];
-extern const pv_keyword pv_iri_units_kw[];
-extern const pv_keyword pv_agree_filter_kw[];
-extern const pv_keyword pv_weighting_kw[];
-extern const pv_keyword pv_axis_kw[];
+extern const pv_keyword pv_kw_iri_track[];
+extern const pv_keyword pv_kw_iri_units[];
+extern const pv_keyword pv_kw_agree_filter[];
+extern const pv_keyword pv_kw_weighting[];
+extern const pv_keyword pv_kw_axis[];
 
 #endif

@@ -12,9 +12,9 @@
 
 enum { FMT_AUTO, FMT_CSV, FMT_ERD };
 
-static const pv_keyword load_formats[] = {
+static const pv_keyword kw_formats[] = {
 	{"csv", FMT_CSV}, {"txt", FMT_CSV}, {"erd", FMT_ERD}, {NULL, 0}};
-static const pv_keyword resample_kw[] = {
+static const pv_keyword kw_resample[] = {
 	{"none", 0}, {"linear", 1}, {NULL, 0}};
 
 static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
@@ -27,9 +27,9 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	const pv_word *w = &s->args[0];
 
 	memset(&o, 0, sizeof o);
-	if (pv_key_choice(s, "format", load_formats, FMT_AUTO, &fmt, NULL, e) ||
+	if (pv_key_choice(s, "format", kw_formats, FMT_AUTO, &fmt, NULL, e) ||
 	    pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &o.dx, NULL, e) ||
-	    pv_key_choice(s, "resample", resample_kw, 0, &o.resample, NULL, e))
+	    pv_key_choice(s, "resample", kw_resample, 0, &o.resample, NULL, e))
 		return e->code;
 	o.units = pv_key_str(s, "units", NULL);
 	o.columns = pv_key_str(s, "columns", NULL);
@@ -44,7 +44,7 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return rc;
 	}
 	if (pv_profile_finish(*made, w->text) != 0)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -139,13 +139,19 @@ static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 }
 
 static const pv_keyspec load_keys[] = {
-	{"format", load_formats}, {"dx", NULL}, {"units", NULL},
-	{"columns", NULL}, {"resample", resample_kw}, {NULL, NULL}};
+	{"format", PV_K_WORD, .choices = kw_formats,
+	 .def = "from the file's first line"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "from the x column"},
+	{"units", PV_K_TEXT, .def = "m, or the header's"},
+	{"columns", PV_K_TEXT, .def = "from the header or the count"},
+	{"resample", PV_K_WORD, .choices = kw_resample, .def = "none",
+	 .meta = "linear"},
+	{NULL}};
 
 const pv_cmd pv_cmds_data[] = {
-	{"load", cmd_load, 1, 1, "w", load_keys, PV_CMD_MAKES,
-	 "load FILE [format=csv|txt|erd] [dx=] [units=] [columns=] "
-	 "[resample=linear]",
+	{"load", cmd_load, 1, 1, "F", load_keys, PV_CMD_MAKES,
+	 "load FILE",
 	 "read a survey file (CSV, text or ERD) as a profile",
 	 "Reads one or two tracks of elevation. Text files: CSV or whitespace "
 	 "columns, # comments, an optional header naming the columns x, z, "
@@ -155,7 +161,7 @@ const pv_cmd pv_cmds_data[] = {
 	 "column. The spacing comes from the x column, which must be uniform "
 	 "(resample=linear interpolates), or from dx=. ERD files are "
 	 "recognised by their first line; their header keys become metadata."},
-	{"save", cmd_save, 2, 2, "ow", NULL, 0, "save NAME FILE",
+	{"save", cmd_save, 2, 2, "oF", NULL, 0, "save NAME FILE",
 	 "write an object to a file (CSV; .erd for ERD, .veh for vehicles)",
 	 "Writes CSV with a header naming each column and its unit, or ERD "
 	 "when FILE ends in .erd (profiles; elevations in mm), or a vehicle "

@@ -110,7 +110,7 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	nt = pv_profile_ntracks(p);
 	o = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	*made = o;
 	for (t = 0; t < nt; t++) {
 		const pv_col *tr = pv_profile_track(p, t);
@@ -121,17 +121,21 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	}
 	if (bad || pv_obj_describe(o, "statistics of %s (%d track%s)",
 				   s->args[0].text, nt, nt == 1 ? "" : "s"))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
 static const pv_keyspec stats_keys[] = {
-	{"file", NULL}, {"dx", NULL}, {"units", NULL}, {"columns", NULL},
-	{NULL, NULL}};
+	{"file", PV_K_FILE_IN, .def = "none: the profile P", .meta = "F"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "file=: from the x column"},
+	{"units", PV_K_TEXT, .def = "file=: m, or the header's"},
+	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
+	{NULL}};
 
 const pv_cmd pv_cmds_profile[] = {
 	{"stats", cmd_stats, 0, 1, "p", stats_keys, PV_CMD_MAKES,
-	 "stats P|file=F [dx=] [units=] [columns=]",
+	 "stats P|file=F",
 	 "statistics of each track: n, length, dx, mean, rms, std, min, max, "
 	 "skewness, kurtosis",
 	 "Fields are named TRACK.NAME (st.left.rms). rms is about zero, std "

@@ -1,6 +1,7 @@
 /* cmd_stream.c - file= for the streaming commands (cmd_stream.h). */
 #include "profile/cmd_stream.h"
 
+#include <stdio.h>
 #include <string.h>
 
 #include "lang/args.h"
@@ -59,8 +60,12 @@ pv_status pv_stream_need_input(const pv_stmt *s, const char *what,
 		}
 	if (s->nargs == 0) {
 		const pv_cmd *cmd = pv_cmd_find(what);
+		char u[512];
+		snprintf(u, sizeof u, "%s", what);
+		if (cmd)
+			pv_cmd_usage(cmd, u, sizeof u);
 		pv_err_set(e, PV_EARG, "'%s' takes 1 argument or file=, got 0; "
-			   "usage: %s", what, cmd ? cmd->usage : what);
+			   "usage: %s", what, u);
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
 		return PV_EARG;
 	}

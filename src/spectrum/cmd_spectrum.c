@@ -13,12 +13,12 @@
 #include "spectrum/cmd_spectrum.h"
 #include "profile/profile.h"
 
-const pv_keyword pvc_tracks[] = {
-	{"left", PVC_TRACK_LEFT}, {"right", PVC_TRACK_RIGHT},
-	{"mean", PVC_TRACK_MEAN}, {"slope", PVC_TRACK_SLOPE}, {NULL, 0}};
+const pv_keyword pv_kw_tracks[] = {
+	{"left", PV_TRACK_LEFT}, {"right", PV_TRACK_RIGHT},
+	{"mean", PV_TRACK_MEAN}, {"slope", PV_TRACK_SLOPE}, {NULL, 0}};
 
-pv_status pvc_keyerr(const pv_stmt *s, const char *key, pv_err *e,
-		     const char *fmt, ...)
+pv_status pv_arg_keyerr(const pv_stmt *s, const char *key, pv_err *e,
+			const char *fmt, ...)
 {
 	const pv_word *w = NULL;
 	va_list ap;
@@ -34,7 +34,7 @@ pv_status pvc_keyerr(const pv_stmt *s, const char *key, pv_err *e,
 	return PV_EARG;
 }
 
-void pvc_warn_add(pvc_warn *w, const char *fmt, ...)
+void pv_warn_add(pv_warn *w, const char *fmt, ...)
 {
 	size_t used = strlen(w->text);
 	va_list ap;
@@ -48,53 +48,39 @@ void pvc_warn_add(pvc_warn *w, const char *fmt, ...)
 	w->n++;
 }
 
-int pvc_warn_fields(pv_obj *o, const pvc_warn *w)
+int pv_warn_fields(pv_obj *o, const pv_warn *w)
 {
 	return pv_obj_set_field_str(o, "warnings", w->n ? w->text : "none") |
 	       pv_obj_set_field(o, "nwarnings", (double)w->n, "");
 }
 
-double pvc_field_or(const pv_obj *o, const char *name, double def)
+double pv_arg_field_or(const pv_obj *o, const char *name, double def)
 {
 	const pv_field *f = pv_obj_field(o, name);
 	return f && !f->str ? f->v : def;
 }
 
-const char *pvc_kwname(const pv_keyword *tab, int v)
+pv_status pv_arg_width(const pv_stmt *s, double *w, pv_err *e)
 {
-	int i;
-	for (i = 0; tab[i].name; i++)
-		if (tab[i].value == v)
-			return tab[i].name;
-	return "?";
-}
-
-pv_status pvc_nomem(pv_err *e)
-{
-	return pv_err_set(e, PV_ENOMEM, "out of memory");
-}
-
-pv_status pvc_width(const pv_stmt *s, double *w, pv_err *e)
-{
-	return pv_key_positive(s, "track_width", PV_Q_LENGTH, PVC_TRACK_WIDTH,
+	return pv_key_positive(s, "track_width", PV_Q_LENGTH, PV_TRACK_WIDTH,
 			       w, NULL, e);
 }
 
-pv_status pvc_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e)
+pv_status pv_arg_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e)
 {
-	if (pv_key_has(s, "track_width") && sel != PVC_TRACK_SLOPE)
-		return pvc_keyerr(s, "track_width", e, "applies to "
-				  "track=slope only");
-	return pvc_width(s, w, e);
+	if (pv_key_has(s, "track_width") && sel != PV_TRACK_SLOPE)
+		return pv_arg_keyerr(s, "track_width", e, "applies to "
+				     "track=slope only");
+	return pv_arg_width(s, w, e);
 }
 
-pv_status pvc_reject(const pv_stmt *s, const char *const *keys,
-		     const char *what, pv_err *e)
+pv_status pv_arg_reject(const pv_stmt *s, const char *const *keys,
+			const char *what, pv_err *e)
 {
 	for (; *keys; keys++)
 		if (pv_key_has(s, *keys))
-			return pvc_keyerr(s, *keys, e, "does not apply to %s",
-					  what);
+			return pv_arg_keyerr(s, *keys, e, "does not apply to %s",
+					     what);
 	return PV_OK;
 }
 
@@ -113,9 +99,9 @@ static pv_status no_track(const pv_obj *p, const char *pname,
 			  pname, want, list[0] ? list : "none");
 }
 
-pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
-		     double width, double **z, const char **name,
-		     const char **unit, pv_err *e)
+pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
+			double width, double **z, const char **name,
+			const char **unit, pv_err *e)
 {
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	const pv_col *col = NULL;
@@ -123,30 +109,30 @@ pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
 	double *out;
 
 	*unit = "m";
-	if (sel == PVC_TRACK_ALL) {
+	if (sel == PV_TRACK_ALL) {
 		col = pv_profile_track(p, 0);
 		if (!col)
 			return no_track(p, pname, "track", e);
 	} else {
-		*name = pvc_tracks[sel].name;
+		*name = pv_kw_tracks[sel].name;
 		col = pv_obj_col(p, *name);
-		if (!col && sel <= PVC_TRACK_RIGHT)
-			return no_track(p, pname, sel == PVC_TRACK_LEFT ?
+		if (!col && sel <= PV_TRACK_RIGHT)
+			return no_track(p, pname, sel == PV_TRACK_LEFT ?
 					"track 'left'" : "track 'right'", e);
 		if (!col && (!L || !R))
 			return no_track(p, pname, "left and right tracks for "
 					"the mean track and slope "
 					"(eq 2.5.16)", e);
 	}
-	if (sel == PVC_TRACK_SLOPE)
+	if (sel == PV_TRACK_SLOPE)
 		*unit = "rad";
 	out = malloc((n ? n : 1) * sizeof *out);
 	if (!out)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	if (col) {
 		*name = col->name;
 		memcpy(out, col->v, n * sizeof *out);
-	} else if (sel == PVC_TRACK_MEAN) {
+	} else if (sel == PV_TRACK_MEAN) {
 		for (i = 0; i < n; i++)     /* eq 2.5.16 */
 			out[i] = 0.5 * (R->v[i] + L->v[i]);
 	} else {
@@ -159,49 +145,99 @@ pv_status pvc_series(const pv_obj *p, const char *pname, int sel,
 
 /* ---- the command table ---- */
 
+/* Keys several commands share. */
+#define K_TRACK {"track", PV_K_WORD, .choices = pv_kw_tracks, \
+		 .def = "every track"}
+#define K_TRACK_WIDTH {"track_width", PV_K_QTY, PV_Q_LENGTH, \
+		       .flags = PV_KEY_POSITIVE, .def = "1.2 m"}
+#define K_MAXLAG {"maxlag", PV_K_QTY, PV_Q_LENGTH, \
+		  .flags = PV_KEY_POSITIVE, .def = "N/10 samples"}
+#define K_LEVEL {"level", PV_K_FRACTION, .def = "set level (0.95)"}
+#define K_METHOD(d) \
+	{"method", PV_K_WORD, .choices = pv_kw_psd_methods, .def = d}
+#define K_ESTIMATOR \
+	{"prewhiten", PV_K_WORD, .choices = pv_kw_yesno, .def = "yes"}, \
+	{"lagwindow", PV_K_WORD, .choices = pv_kw_lagwins, .def = "parzen"}, \
+	{"lags", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, \
+	 .def = "N/10, more to resolve the detrend's pass frequency, at most " \
+		"N/5"}, \
+	{"smooth", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, .def = "1"}, \
+	{"segment", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, \
+	 .def = "the power of two <= N/8, longer to resolve the detrend's " \
+		"pass frequency, at most N/3"}, \
+	{"overlap", PV_K_FRACTION, .def = "0.5"}, \
+	{"window", PV_K_WORD, .choices = pv_kw_windows, .def = "hann"}
+#define K_HIGHPASS \
+	{"length", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE, \
+	 .def = "45.7 m"}, \
+	{"cutoff", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_POSITIVE, \
+	 .def = "0.02 c/m"}, \
+	{"wavelength", PV_K_QTY, PV_Q_LENGTH, \
+	 .flags = PV_KEY_POSITIVE | PV_KEY_OR, .def = "1/cutoff"}, \
+	{"transition", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_POSITIVE, \
+	 .def = "cutoff/2"}, \
+	{"half", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1, \
+	 .max = 1e8, .def = "within 2 % of the ideal"}
+
 static const pv_keyspec detrend_keys[] = {
-	{"method", pvc_detrend_methods}, {"length", NULL}, {"cutoff", NULL},
-	{"wavelength", NULL}, {"transition", NULL}, {"half", NULL},
-	{"ends", pvc_ends}, {NULL, NULL}};
+	{"method", PV_K_WORD, .choices = pv_kw_detrend_methods, .def = "martin"},
+	K_HIGHPASS,
+	{"ends", PV_K_WORD, .choices = pv_kw_ends, .def = "drop"},
+	{NULL}};
 static const pv_keyspec filter_keys[] = {
-	{"method", pvc_filter_methods}, {"dx", NULL}, {"length", NULL},
-	{"cutoff", NULL}, {"wavelength", NULL}, {"transition", NULL},
-	{"half", NULL}, {"range", NULL}, {"points", NULL}, {NULL, NULL}};
+	{"method", PV_K_WORD, .choices = pv_kw_filter_methods, .def = "martin"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
+	 PV_KEY_REQUIRED},
+	K_HIGHPASS,
+	{"range", PV_K_RANGE, PV_Q_SPFREQ, .def = "0 to the Nyquist "
+	 "frequency"},
+	{"points", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 2,
+	 .max = 1e6, .def = "1001"},
+	{NULL}};
 
 static const pv_keyspec psd_keys[] = {
-	{"method", pvc_psd_methods}, {"prewhiten", pvc_yesno},
-	{"lagwindow", pvc_lagwins}, {"lags", NULL}, {"smooth", NULL},
-	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
-	{"track", pvc_tracks}, {"track_width", NULL}, {"level", NULL},
-	{"file", NULL}, {"dx", NULL}, {"units", NULL}, {"columns", NULL},
-	{NULL, NULL}};
+	K_METHOD("bt"), K_ESTIMATOR, K_TRACK, K_TRACK_WIDTH, K_LEVEL,
+	{"file", PV_K_FILE_IN, .def = "none: the profile P", .meta = "F"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "file=: from the x column"},
+	{"units", PV_K_TEXT, .def = "file=: m, or the header's"},
+	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
+	{NULL}};
 static const pv_keyspec csd_keys[] = {
-	{"method", pvc_psd_methods}, {"prewhiten", pvc_yesno},
-	{"lagwindow", pvc_lagwins}, {"lags", NULL}, {"smooth", NULL},
-	{"segment", NULL}, {"overlap", NULL}, {"window", pvc_windows},
-	{"level", NULL}, {NULL, NULL}};
+	K_METHOD("bt"), K_ESTIMATOR, K_LEVEL, {NULL}};
+static const pv_keyspec coh_keys[] = {
+	K_METHOD("welch"), K_ESTIMATOR, K_LEVEL, {NULL}};
 
 static const pv_keyspec hist_keys[] = {
-	{"bins", NULL}, {"span", NULL}, {"track", pvc_tracks},
-	{"track_width", NULL}, {NULL, NULL}};
+	{"bins", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 4,
+	 .max = 100000, .def = "32"},
+	{"span", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_POSITIVE,
+	 .def = "4 (standard deviations)"},
+	K_TRACK, K_TRACK_WIDTH, {NULL}};
 static const pv_keyspec peaks_keys[] = {
-	{"level", NULL}, {"track", pvc_tracks}, {"track_width", NULL},
-	{NULL, NULL}};
+	{"level", PV_K_QTY, PV_Q_NONE, .def = "3 (standard deviations)"},
+	K_TRACK, K_TRACK_WIDTH, {NULL}};
 static const pv_keyspec acf_keys[] = {
-	{"maxlag", NULL}, {"track", pvc_tracks}, {"track_width", NULL},
-	{NULL, NULL}};
-static const pv_keyspec ccf_keys[] = {{"maxlag", NULL}, {NULL, NULL}};
+	K_MAXLAG, K_TRACK, K_TRACK_WIDTH, {NULL}};
+static const pv_keyspec ccf_keys[] = {K_MAXLAG, {NULL}};
 static const pv_keyspec decompose_keys[] = {
-	{"track_width", NULL}, {"maxlag", NULL}, {NULL, NULL}};
+	K_TRACK_WIDTH, K_MAXLAG, {NULL}};
 static const pv_keyspec iso_keys[] = {
-	{"track", NULL}, {"lags", NULL}, {"dx", NULL},
-	{"output", pvc_iso_outputs}, {"route", pvc_iso_routes},
-	{NULL, NULL}};
+	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "1.2 m"},
+	{"route", PV_K_WORD, .choices = pv_kw_iso_routes,
+	 .def = "fit (for P)"},
+	{"lags", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1,
+	 .def = "N/10 for P, 5/(n_first dx) for S"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "1/(2 n_last)"},
+	{"output", PV_K_WORD, .choices = pv_kw_iso_outputs,
+	 .def = "coherency"},
+	{NULL}};
 
 const pv_cmd pv_cmds_spectrum[] = {
-	{"detrend", pvc_detrend, 1, 1, "p", detrend_keys, PV_CMD_MAKES,
-	 "detrend P [method=mean|linear|average|martin] [length=] "
-	 "[cutoff=|wavelength=] [transition=] [half=] [ends=drop|reflect]",
+	{"detrend", cmd_detrend, 1, 1, "p", detrend_keys, PV_CMD_MAKES,
+	 "detrend P",
 	 "remove the mean, a line, or long waves (moving average eq 4.3.1, "
 	 "Martin eq 4.3.2)",
 	 "method=martin (the default) subtracts Martin's cosine-tapered "
@@ -217,9 +253,8 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "cutoff for Martin; for the average where its ripple's envelope "
 	 "falls to 0.1; psd and fit start from it), and for mean/linear each "
 	 "track's mean, or offset and slope."},
-	{"filter", pvc_filter, 0, 0, NULL, filter_keys, PV_CMD_MAKES,
-	 "filter method=average|martin dx= [length=] [cutoff=|wavelength=] "
-	 "[transition=] [half=] [range=] [points=]",
+	{"filter", cmd_filter, 0, 0, NULL, filter_keys, PV_CMD_MAKES,
+	 "filter",
 	 "the attenuation function of a detrending high-pass (figs 42, 43)",
 	 "Columns n, gain (power |1 - B(n)|^2), amplitude (1 - B), ideal "
 	 "(the ideal high-pass, power) and, for the moving average, thesis "
@@ -230,9 +265,8 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "as for detrend. "
 	 "range= (default 0 to the Nyquist frequency) and points= (1001) "
 	 "set the grid."},
-	{"histogram", pvc_histogram, 1, 1, "p", hist_keys, PV_CMD_MAKES,
-	 "histogram P [bins=] [span=] [track=left|right|mean|slope] "
-	 "[track_width=]",
+	{"histogram", cmd_histogram, 1, 1, "p", hist_keys, PV_CMD_MAKES,
+	 "histogram P",
 	 "amplitude density against the Gaussian of the same variance "
 	 "(fig 45), with a chi-square test",
 	 "bins= classes (default 32) over mean +- span= standard deviations "
@@ -242,8 +276,8 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "Road samples are correlated, so p is too small for long records: "
 	 "read chi2/dof and the curve. One track: the first unless track= "
 	 "is given."},
-	{"peaks", pvc_peaks, 1, 1, "p", peaks_keys, PV_CMD_MAKES,
-	 "peaks P [level=] [track=left|right|mean|slope] [track_width=]",
+	{"peaks", cmd_peaks, 1, 1, "p", peaks_keys, PV_CMD_MAKES,
+	 "peaks P",
 	 "rate of peaks above level sigma against Rice's formula (eqs "
 	 "2.8.3-2.8.4)",
 	 "Counts up-crossings of mean + level sigma (default level 3) per "
@@ -252,25 +286,22 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "periodogram. Fields TRACK.crossings, .rate, .expected, .ratio, "
 	 ".maxima, .max_rate, .zero_rate, .sigma for each track (or the one "
 	 "track= names)."},
-	{"acf", pvc_acf, 1, 1, "p", acf_keys, PV_CMD_MAKES,
-	 "acf P [maxlag=] [track=left|right|mean|slope] [track_width=]",
+	{"acf", cmd_acf, 1, 1, "p", acf_keys, PV_CMD_MAKES,
+	 "acf P",
 	 "autocorrelation A2.6 (divisor N - r), raw and normalised",
 	 "Lags 0 to maxlag= (a length, default N/10 samples, at most N/2), "
 	 "the record mean removed, by FFT. Columns lag, R, rho = R/R(0); a "
 	 "two-track profile gives R = (R_L + R_R)/2 and columns left and "
 	 "right."},
-	{"ccf", pvc_ccf, 1, 1, "p", ccf_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "ccf P [maxlag=]",
+	{"ccf", cmd_ccf, 1, 1, "p", ccf_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "ccf P",
 	 "cross-correlation R_RL of the two tracks (A2.6, eq 2.5.8)",
 	 "R_RL(xi) = <z_R(x) z_L(x + xi)> for xi from -maxlag to maxlag, "
 	 "divisor N - |r|. Columns lag, R, rho = R/sqrt(R_R(0) R_L(0)). "
 	 "Fields evenness (max |rho(xi) - rho(-xi)|, fig 51), peak, "
 	 "peak_lag."},
-	{"psd", pvc_psd, 0, 1, "p", psd_keys, PV_CMD_MAKES,
-	 "psd P|file=F [method=bt|fft|welch] [prewhiten=yes|no] "
-	 "[lagwindow=parzen|hamming] [lags=] [smooth=] [segment=] "
-	 "[overlap=] [window=hann|hamming|rect] [track=left|right|mean|slope] "
-	 "[track_width=] [level=]",
+	{"psd", cmd_psd, 0, 1, "p", psd_keys, PV_CMD_MAKES,
+	 "psd P|file=F",
 	 "one-sided spectral density (m3/cycle) with chi-square confidence "
 	 "limits",
 	 "method=bt (default): Blackman-Tukey, n_r = r/(2 m dx). Its defaults "
@@ -307,10 +338,8 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "(bounded memory whatever its size; dx=, units=, columns= as for "
 	 "load) with method=welch, its default there: the same segments in "
 	 "the same order, so the numbers are those of the loaded file."},
-	{"csd", pvc_csd, 1, 1, "p", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "csd P [method=bt|fft|welch] [prewhiten=yes|no] "
-	 "[lagwindow=parzen|hamming] [lags=] [smooth=] [segment=] "
-	 "[overlap=] [window=hann|hamming|rect] [level=]",
+	{"csd", cmd_csd, 1, 1, "p", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "csd P",
 	 "co- and quad-spectrum of the two tracks, J_RL (eq 2.5.10)",
 	 "Columns n, co, quad (real and imaginary parts of J_RL, the "
 	 "transform of R_RL(xi) = <z_R(x) z_L(x + xi)>, eq 2.5.8), J = "
@@ -318,11 +347,9 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "spectra (response uses each in eq 2.5.15). Field quad_db: 10 log10 of the integral of |co| over that of "
 	 "|quad|, how far the quad-spectrum lies below the co-spectrum "
 	 "(about 20 dB in section 4.4). Estimator keys as for psd."},
-	{"coherency", pvc_coherency, 1, 1, "p", csd_keys,
+	{"coherency", cmd_coherency, 1, 1, "p", coh_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "coherency P [method=bt|fft|welch] [prewhiten=yes|no] "
-	 "[lagwindow=parzen|hamming] [lags=] [smooth=] [segment=] "
-	 "[overlap=] [window=hann|hamming|rect] [level=]",
+	 "coherency P",
 	 "Dodds' coherency g = J_X/J_D (eq 2.5.24) and gamma^2 (2.5.23)",
 	 "Columns n, g (not squared: Re J_RL over (J_R + J_L)/2), gamma2 "
 	 "(|J_RL|^2/(J_R J_L)), and g_lower, g_upper: g -+ z (1 - g^2)/"
@@ -337,9 +364,9 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "gamma2 and g may exceed 1 where the tracks are nearly independent, "
 	 "and the rows that do are counted in the field warnings. Estimator "
 	 "keys as for psd (method=fft needs smooth= at least 2)."},
-	{"decompose", pvc_decompose, 1, 1, "p", decompose_keys,
+	{"decompose", cmd_decompose, 1, 1, "p", decompose_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "decompose P [track_width=] [maxlag=]",
+	 "decompose P",
 	 "mean track and slope (eq 2.5.16) as a profile, with the "
 	 "Parkhilovski checks",
 	 "Tracks mean = (z_R + z_L)/2 (m) and slope = (z_R - z_L)/2b (rad), "
@@ -349,9 +376,8 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "(max |R_RL(xi) - R_RL(-xi)| / sqrt(R_R(0) R_L(0)), eq 2.5.19), lost "
 	 "(0). psd D track=mean and track=slope give the spectra of eqs "
 	 "2.6.7-2.6.8."},
-	{"isotropic", pvc_isotropic, 1, 1, "o", iso_keys, PV_CMD_MAKES,
-	 "isotropic S|P [track=] [route=fit|raw] [lags=] [dx=] "
-	 "[output=coherency|correlation]",
+	{"isotropic", cmd_isotropic, 1, 1, "o", iso_keys, PV_CMD_MAKES,
+	 "isotropic S|P",
 	 "coherency of a homogeneous isotropic surface, eqs 2.7.14-2.7.20",
 	 "R_RL(xi) = R(sqrt(xi^2 + d^2)), d = track= (default 1.2 m), and g "
 	 "= J_X/J_D. From a spectrum S: g at S's rows by the exact single "

@@ -32,7 +32,7 @@ static int set_unit(pv_col *c, const char *unit)
 	return 0;
 }
 
-pv_status pvc_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e)
 {
 	static const char *const names[2] = {"mean", "slope"};
@@ -46,11 +46,11 @@ pv_status pvc_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
-	if (pvc_width(s, &width, e) || pvc_maxlag(s, n, dx, &m, e))
+	if (pv_arg_width(s, &width, e) || pv_arg_maxlag(s, n, dx, &m, e))
 		return e->code;
 	q = *made = pv_profile_new(n, pv_profile_x0(p), dx, 2, names);
 	if (!q || set_unit(&q->cols[2], "rad"))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	pv_mean_slope(R->v, L->v, n, width, pv_profile_track_mut(q, 0),
 		      pv_profile_track_mut(q, 1));
 	rc = pv_parkhilovski(R->v, L->v, n, dx, width, m, &k, e);
@@ -70,18 +70,18 @@ pv_status pvc_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			    "= %g m) of %s, %zu samples at %g m; Parkhilovski: "
 			    "max |rho_z,psi| %.3g, R_RL evenness %.3g", width,
 			    s->args[0].text, n, dx, k.rho_max, k.evenness))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
 /* ---- isotropic ---- */
 
 enum { OUT_COHERENCY, OUT_CORRELATION };
-const pv_keyword pvc_iso_outputs[] = {
+const pv_keyword pv_kw_iso_outputs[] = {
 	{"coherency", OUT_COHERENCY}, {"correlation", OUT_CORRELATION},
 	{NULL, 0}};
 enum { ROUTE_FIT, ROUTE_RAW };
-const pv_keyword pvc_iso_routes[] = {
+const pv_keyword pv_kw_iso_routes[] = {
 	{"fit", ROUTE_FIT}, {"raw", ROUTE_RAW}, {NULL, 0}};
 
 typedef struct isojob {
@@ -90,7 +90,7 @@ typedef struct isojob {
 	size_t m;          /* lags */
 	double nlo, nhi;   /* rows shown: n in [nlo, nhi] */
 	double *R, *RX;    /* m + 1 each; owned */
-	pvc_warn w;        /* warnings */
+	pv_warn w;        /* warnings */
 	char how[200];     /* the route, for the summary */
 } isojob;
 
@@ -102,15 +102,15 @@ static pv_status iso_lags(const pv_stmt *s, size_t def, size_t max,
 	if (pv_key_long(s, "lags", (long)def, 2, 2000000000L, &v, &given, e))
 		return e->code;
 	if ((size_t)v > max)
-		return given ? pvc_keyerr(s, "lags", e, "expected at most %zu",
-					  max)
+		return given ? pv_arg_keyerr(s, "lags", e, "expected at most %zu",
+					     max)
 			     : pv_err_set(e, PV_EARG, "too few samples or "
 					  "spectrum rows for the isotropic "
 					  "model");
 	j->m = (size_t)v;
 	j->R = malloc(2 * (j->m + 1) * sizeof *j->R);
 	if (!j->R)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	j->RX = j->R + j->m + 1;
 	return PV_OK;
 }
@@ -127,7 +127,7 @@ static pv_status iso_profile(const pv_stmt *s, const pv_obj *p, isojob *j,
 	pv_status rc = PV_OK;
 	j->dx = pv_profile_dx(p);
 	if (pv_key_has(s, "dx"))
-		return pvc_keyerr(s, "dx", e, "applies to a spectrum only (a "
+		return pv_arg_keyerr(s, "dx", e, "applies to a spectrum only (a "
 				  "profile has its own spacing)");
 	if (iso_lags(s, n / 10 < 2 ? 2 : n / 10, n / 2, j, e))
 		return e->code;
@@ -135,7 +135,7 @@ static pv_status iso_profile(const pv_stmt *s, const pv_obj *p, isojob *j,
 		nt = 1;
 	w = pv_correl_new(j->m);
 	if (!w)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	memset(j->R, 0, (j->m + 1) * sizeof *j->R);
 	for (t = 0; t < nt && rc == PV_OK; t++) {
 		const pv_col *c = pv_profile_track(p, t);
@@ -168,7 +168,7 @@ static pv_status positive_rows(const pv_stmt *s, const pv_obj *S, isojob *j,
 				  "and J with at least 2 rows", s->args[0].text);
 	n = malloc(2 * S->nrows * sizeof *n);
 	if (!n)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	J = n + S->nrows;
 	for (k = 0; k < S->nrows; k++) {
 		double nk = pv_col_at(cn, k), Jk = pv_col_at(cj, k);
@@ -178,7 +178,7 @@ static pv_status positive_rows(const pv_stmt *s, const pv_obj *S, isojob *j,
 		J[m++] = Jk;
 	}
 	if (m < S->nrows)
-		pvc_warn_add(&j->w, "%zu rows of '%s' without n > 0 and J > 0 "
+		pv_warn_add(&j->w, "%zu rows of '%s' without n > 0 and J > 0 "
 			     "left out", S->nrows - m, s->args[0].text);
 	if (m < 2) {
 		free(n);
@@ -213,7 +213,7 @@ static pv_status iso_spectrum(const pv_stmt *s, const pv_obj *S, isojob *j,
 	want = ceil(5.0 / (j->nlo * j->dx));
 	def = want > ISO_DEF_LAGS ? ISO_DEF_LAGS : (size_t)want;
 	if (!pv_key_has(s, "lags") && want > ISO_DEF_LAGS)
-		pvc_warn_add(&j->w, "lags capped at %d (5/(n_first dx) would "
+		pv_warn_add(&j->w, "lags capped at %d (5/(n_first dx) would "
 			     "be %.0f): R is not resolved below %.3g c/m",
 			     ISO_DEF_LAGS, want,
 			     5.0 / (ISO_DEF_LAGS * j->dx));
@@ -241,7 +241,7 @@ static pv_status coh_object(size_t rows, pv_obj **made, double **on,
 	*og = *on ? pv_obj_add_col(o, "g", "") : NULL;
 	*oj = *og ? pv_obj_add_col(o, "J", "m3") : NULL;
 	*ox = *oj ? pv_obj_add_col(o, "JX", "m3") : NULL;
-	return *ox ? PV_OK : pvc_nomem(e);
+	return *ox ? PV_OK : pv_err_nomem(e);
 }
 
 /* Raw route: J_D and J_X through the lag window (A2.9-A2.13). */
@@ -252,7 +252,7 @@ static pv_status iso_coherency(isojob *j, pv_obj **made, pv_err *e)
 	size_t r, rows = 0, i = 0, outside = 0;
 	pv_status rc;
 	if (!JD)
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	JX = JD + j->m + 1;
 	rc = pv_iso_spectra(j->R, j->RX, j->m, j->dx, JD, JX, e);
 	for (r = 1; r < j->m; r++) {
@@ -273,13 +273,13 @@ static pv_status iso_coherency(isojob *j, pv_obj **made, pv_err *e)
 		i++;
 	}
 	if (outside)
-		pvc_warn_add(&j->w, "%zu of %zu rows with |g| > 1 or J_D <= 0 "
+		pv_warn_add(&j->w, "%zu of %zu rows with |g| > 1 or J_D <= 0 "
 			     "(the raw transform is not bounded: lag-window "
 			     "leakage, and R_RL is cut at the largest lag)",
 			     outside, rows);
 	/* g at the lowest frequency shown, as a field (0 rows: none) */
 	if (rc == PV_OK && rows && pv_obj_set_field(*made, "g_low", og[0], ""))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 	free(JD);
 	return rc;
 }
@@ -306,11 +306,11 @@ static pv_status iso_exact(isojob *j, const double *n, const double *J,
 		ox[i] = og[i] * Jq[i];
 	}
 	if (outside)
-		pvc_warn_add(&j->w, "%zu rows with |g| > 1 clipped to the "
+		pv_warn_add(&j->w, "%zu rows with |g| > 1 clipped to the "
 			     "bound: the spectrum rises between some rows, "
 			     "which no isotropic surface's does", outside);
 	if (nq && pv_obj_set_field(*made, "g_low", og[0], ""))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
@@ -323,7 +323,7 @@ static pv_status iso_spec_coh(const pv_stmt *s, const pv_obj *S, isojob *j,
 	size_t rows;
 	pv_status rc;
 	if (pv_key_has(s, "lags") || pv_key_has(s, "dx"))
-		return pvc_keyerr(s, pv_key_has(s, "lags") ? "lags" : "dx", e,
+		return pv_arg_keyerr(s, pv_key_has(s, "lags") ? "lags" : "dx", e,
 				  "applies to output=correlation (from a "
 				  "spectrum, g is the exact integral)");
 	if (positive_rows(s, S, j, &n, &J, &rows, e))
@@ -345,24 +345,24 @@ static pv_status iso_fit(const pv_stmt *s, const pv_obj *p, isojob *j,
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	const pv_col *X = R ? R : pv_profile_track(p, 0);
 	pv_psdopts o;
-	pvc_psdchoice ch;
+	pv_arg_psdchoice ch;
 	pv_specest t;
 	pv_fit f;
 	double *J = NULL, *tn = NULL, *tJ = NULL, r1, lo, hi;
 	size_t i, k = 0, rows, pts;
 	pv_status rc;
 	if (pv_key_has(s, "lags") || pv_key_has(s, "dx"))
-		return pvc_keyerr(s, pv_key_has(s, "lags") ? "lags" : "dx", e,
+		return pv_arg_keyerr(s, pv_key_has(s, "lags") ? "lags" : "dx", e,
 				  "applies to route=raw or output=correlation");
 	if (!X)
 		return pv_err_set(e, PV_EARG, "'%s' has no track",
 				  s->args[0].text);
-	if (pvc_psdopts(s, p, PV_PSD_BT, 1, &o, &ch, e))
+	if (pv_arg_psdopts(s, p, PV_PSD_BT, 1, &o, &ch, e))
 		return e->code;
 	rc = pv_specest_run(X->v, R && L ? L->v : NULL, p->nrows,
 			    pv_profile_dx(p), &o, &t, e);
 	if (rc == PV_OK && !(J = malloc((t.nrows ? t.nrows : 1) * sizeof *J)))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 	for (i = 0; rc == PV_OK && i < t.nrows; i++) {
 		double v = t.pyy ? 0.5 * (t.pxx[i] + t.pyy[i]) : t.pxx[i];
 		if (t.n[i] < t.n_resolved * (1 - 1e-9) || !(v > 0))
@@ -376,7 +376,7 @@ static pv_status iso_fit(const pv_stmt *s, const pv_obj *p, isojob *j,
 				"too few rows to fit (try route=raw)",
 				s->args[0].text);
 	if (rc == PV_OK &&
-	    pv_roadfit(t.n, J, k, r1, 2.83, PV_FIT_TWOSLOPE, &f, e) != PV_OK) {
+	    pv_roadlaw_fit(t.n, J, k, r1, 2.83, PV_FIT_TWOSLOPE, &f, e) != PV_OK) {
 		pv_err_prefix(e, "'%s' (route=fit; try route=raw)",
 			      s->args[0].text);
 		rc = e->code;
@@ -386,28 +386,28 @@ static pv_status iso_fit(const pv_stmt *s, const pv_obj *p, isojob *j,
 		lo = fmin(t.n[0], 0.5 * PV_N0_DODDS);
 		hi = fmax(t.n[k - 1], 2.0 * PV_N0_DODDS);
 		pts = (size_t)ceil(50 * log10(hi / lo)) + 2;
-		rows = pv_roadspec_rows(&f.m, lo, hi, pts);
+		rows = pv_roadlaw_rows(&f.m, lo, hi, pts);
 		tn = malloc(2 * rows * sizeof *tn);
 		if (!tn)
-			rc = pvc_nomem(e);
+			rc = pv_err_nomem(e);
 	}
 	if (rc == PV_OK) {
 		tJ = tn + rows;
-		pv_roadspec_tabulate(&f.m, lo, hi, pts, tn, tJ);
+		pv_roadlaw_tabulate(&f.m, lo, hi, pts, tn, tJ);
 		for (i = 0; i < k; i++)
-			J[i] = pv_roadspec_eval(&f.m, t.n[i]);
+			J[i] = pv_roadlaw_eval(&f.m, t.n[i]);
 		rc = iso_exact(j, tn, tJ, rows, t.n, J, k, made, e);
 	}
 	if (rc == PV_OK) {
 		snprintf(j->how, sizeof j->how, "the two-slope law fitted over "
 			 "%.3g-%.3g c/m (J(n0) %.4g cm3, w1 %.3f, w2 %.3f)",
-			 f.n1, f.n2, pv_roadspec_eval(&f.m, PV_N0_DODDS) * 1e6,
+			 f.n1, f.n2, pv_roadlaw_eval(&f.m, PV_N0_DODDS) * 1e6,
 			 f.m.w1, f.m.w2);
 		if (pv_obj_set_field(*made, "J0", f.m.J0, "m3") ||
 		    pv_obj_set_field(*made, "w1", f.m.w1, "") ||
 		    pv_obj_set_field(*made, "w2", f.m.w2, "") ||
 		    pv_obj_set_field(*made, "n_resolved", t.n_resolved, "c/m"))
-			rc = pvc_nomem(e);
+			rc = pv_err_nomem(e);
 	}
 	free(J);
 	free(tn);
@@ -423,13 +423,13 @@ static pv_status iso_correlation(const isojob *j, pv_obj **made,
 	if (!o || pv_obj_add_xcol(o, "lag", "m", 0, j->dx) ||
 	    !(R = pv_obj_add_col(o, "R", "m2")) ||
 	    !(RX = pv_obj_add_col(o, "RX", "m2")))
-		return pvc_nomem(e);
+		return pv_err_nomem(e);
 	memcpy(R, j->R, (j->m + 1) * sizeof *R);
 	memcpy(RX, j->RX, (j->m + 1) * sizeof *RX);
 	return PV_OK;
 }
 
-pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e)
 {
 	const pv_obj *a = pv_arg_obj(c, s, 0);
@@ -444,15 +444,15 @@ pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		pv_err_at(e, s->args[0].col, (int)strlen(s->args[0].text));
 		return PV_ETYPE;
 	}
-	if (pv_key_positive(s, "track", PV_Q_LENGTH, PVC_TRACK_WIDTH, &j.d,
+	if (pv_key_positive(s, "track", PV_Q_LENGTH, PV_TRACK_WIDTH, &j.d,
 			    NULL, e) ||
-	    pv_key_choice(s, "output", pvc_iso_outputs, OUT_COHERENCY, &out,
+	    pv_key_choice(s, "output", pv_kw_iso_outputs, OUT_COHERENCY, &out,
 			  NULL, e) ||
-	    pv_key_choice(s, "route", pvc_iso_routes, ROUTE_FIT, &route, NULL,
+	    pv_key_choice(s, "route", pv_kw_iso_routes, ROUTE_FIT, &route, NULL,
 			  e))
 		return e->code;
 	if (!prof && pv_key_has(s, "route"))
-		return pvc_keyerr(s, "route", e, "applies to a profile only");
+		return pv_arg_keyerr(s, "route", e, "applies to a profile only");
 	if (prof && out == OUT_CORRELATION)
 		route = ROUTE_RAW;
 	lagged = out == OUT_CORRELATION || (prof && route == ROUTE_RAW);
@@ -474,21 +474,21 @@ pv_status pvc_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	     pv_obj_set_field(*made, "maxlag", (double)j.m * j.dx, "m") ||
 	     pv_obj_set_field(*made, "bandwidth", pv_bt_bandwidth(j.m, j.dx),
 			      "c/m")))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 	if (rc == PV_OK &&
 	    (pv_obj_set_field(*made, "track", j.d, "m") ||
 	     pv_obj_set_field_str(*made, "method", "isotropic") ||
 	     pv_obj_set_field_str(*made, "route",
 				  lagged ? (prof ? "raw" : "correlation")
 					 : prof ? "fit" : "exact") ||
-	     pvc_warn_fields(*made, &j.w) ||
+	     pv_warn_fields(*made, &j.w) ||
 	     pv_obj_describe(*made, "homogeneous isotropic surface (eq 2.7.14) "
 			     "from %s %s, track 2b = %g m: %s, %s%s",
 			     pv_kind_name(a->kind), s->args[0].text, j.d,
 			     out == OUT_COHERENCY ? "g = J_X/J_D (eq 2.7.20)"
 						  : "R and R_RL",
 			     j.how, j.w.n ? ", with warnings" : "")))
-		rc = pvc_nomem(e);
+		rc = pv_err_nomem(e);
 	free(j.R);
 	return rc;
 }
