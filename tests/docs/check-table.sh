@@ -15,7 +15,7 @@ else
 	not_ok "table, help and man page disagree"
 fi
 # plant: psd's usage line in the man page loses its last key
-sed 's/^\(\.B psd P .*\) \[level=\]$/\1/' "$man" > "$work/pave.1"
+sed 's/^\(\.B psd P[^ ]* .*\) \[[a-z_]*=\]$/\1/' "$man" > "$work/pave.1"
 if cmp -s "$man" "$work/pave.1"; then
 	not_ok "could not plant the mismatch (psd's usage line changed?)"
 elif "$prog" "$work/pave.1" > "$work/out2"; then
