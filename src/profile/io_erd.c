@@ -286,19 +286,6 @@ static pv_status read_data(pv_lines *rd, const char *path, const erdhead *h,
 	return PV_OK;
 }
 
-static pv_status fix_line_error(pv_status rc, const char *path, pv_err *e)
-{
-	/* errors of the line reader carry file and line separately */
-	if (rc != PV_OK && e->line) {
-		char msg[PV_ERR_MSG];
-		snprintf(msg, sizeof msg, "%s", e->msg);
-		pv_err_set(e, rc, "%s:%d: %s", path, e->line, msg);
-		e->file[0] = '\0';
-		e->line = 0;
-	}
-	return rc;
-}
-
 /* Header, roles and unit factors; on success the reader stands at the
  * first data line and sink->roles, ncol and dx are set. */
 static pv_status erd_head(pv_lines *rd, const char *path,
@@ -307,7 +294,7 @@ static pv_status erd_head(pv_lines *rd, const char *path,
 {
 	double xf;
 	long i;
-	pv_status rc = fix_line_error(read_header(rd, path, h, meta, e), path,
+	pv_status rc = pv_lines_fold_error(read_header(rd, path, h, meta, e), path,
 				      e);
 	if (rc == PV_OK)
 		rc = erd_roles(path, h, o, sink->roles, e);
@@ -345,7 +332,7 @@ pv_status pv_scan_erd(const char *path, const pv_loadopts *o,
 	pv_lines_init(&rd, fp, path);
 	rc = erd_head(&rd, path, o, &h, meta, fac, sink, e);
 	if (rc == PV_OK)
-		rc = fix_line_error(read_data(&rd, path, &h, fac, sink, e),
+		rc = pv_lines_fold_error(read_data(&rd, path, &h, fac, sink, e),
 				    path, e);
 	pv_lines_release(&rd);
 	fclose(fp);
@@ -406,7 +393,7 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 		rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
 	S.lines = lines;
 	if (rc == PV_OK)
-		rc = fix_line_error(read_data(&rd, path, &h, fac, &S.base, e),
+		rc = pv_lines_fold_error(read_data(&rd, path, &h, fac, &S.base, e),
 				    path, e);
 	pv_lines_release(&rd);
 	fclose(fp);
