@@ -135,16 +135,16 @@ static int draw_curve_minmax(pv_canvas *cv, const frame *f,
 		}                                                        \
 		open = 0;                                                \
 	} while (0)
-	if (!s->x && f->xs == PV_SCALE_LIN) {
+	if (!s->x && f->v.xs == PV_SCALE_LIN) {
 		/* the grid x0 + i dx: whole columns at once, the index range
 		 * of each found by inverting the map and checked by it */
-		double per = (f->tx1 - f->tx0) / (double)(f->px1 - f->px0);
-		int lg = f->ys == PV_SCALE_LOG;
+		double per = (f->v.tx1 - f->v.tx0) / (double)(f->px1 - f->px0);
+		int lg = f->v.ys == PV_SCALE_LOG;
 		for (i = 0; i < s->n;) {
 			double cx = fcol(f, pv_plot_x(s, i)), lo, hi, est;
 			size_t j, k;
 			int c = cell(cx), bad = 0;
-			est = ((f->tx0 + ((double)c + 0.5 - f->px0) * per) - s->x0)
+			est = ((f->v.tx0 + ((double)c + 0.5 - f->px0) * per) - s->x0)
 			      / s->dx;
 			j = est <= (double)i ? i + 1
 			  : est >= (double)s->n ? s->n : (size_t)ceil(est);
@@ -162,7 +162,7 @@ static int draw_curve_minmax(pv_canvas *cv, const frame *f,
 			if (bad) { /* a gap: this column point by point */
 				for (k = i; k < j; k++) {
 					double y = s->y[k], cy;
-					if (!pv_plot_usable(f->ys, y)) {
+					if (!pv_plot_usable(f->v.ys, y)) {
 						FLUSH();
 						have = 0;
 						continue;
@@ -212,7 +212,7 @@ static int draw_curve_minmax(pv_canvas *cv, const frame *f,
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), y = s->y[i], cx, cy;
 		int c;
-		if (!pv_plot_usable(f->xs, x) || !pv_plot_usable(f->ys, y)) {
+		if (!pv_plot_usable(f->v.xs, x) || !pv_plot_usable(f->v.ys, y)) {
 			FLUSH();
 			have = 0;
 			continue;

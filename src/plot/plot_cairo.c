@@ -188,16 +188,16 @@ static size_t curve_path(cairo_t *cr, const geom *g, const pv_series *s)
 		}                                                        \
 		open = 0;                                                \
 	} while (0)
-	if (!s->x && g->xs == PV_SCALE_LIN) {
+	if (!s->x && g->v.xs == PV_SCALE_LIN) {
 		/* the grid x0 + i dx: each pixel column's index range found by
 		 * inverting the map (checked by it), then a tight scan */
-		double per = (g->tx1 - g->tx0) / (g->x1 - g->x0);
-		int lg = g->ys == PV_SCALE_LOG;
+		double per = (g->v.tx1 - g->v.tx0) / (g->x1 - g->x0);
+		int lg = g->v.ys == PV_SCALE_LOG;
 		for (i = 0; i < s->n;) {
 			size_t je, k;
 			double est;
 			int c = (int)floor(gx(g, pv_plot_x(s, i))), bad = 0;
-			est = (g->tx0 + ((double)c + 1 - g->x0) * per - s->x0) / s->dx;
+			est = (g->v.tx0 + ((double)c + 1 - g->x0) * per - s->x0) / s->dx;
 			je = est <= (double)i ? i + 1
 			  : est >= (double)s->n ? s->n : (size_t)ceil(est);
 			while (je > i + 1 &&
@@ -218,7 +218,7 @@ static size_t curve_path(cairo_t *cr, const geom *g, const pv_series *s)
 			if (bad) { /* a gap: this column point by point */
 				for (k = i; k < je; k++) {
 					double y = s->y[k];
-					if (!pv_plot_usable(g->ys, y)) {
+					if (!pv_plot_usable(g->v.ys, y)) {
 						EMIT();
 						pen = 0;
 						continue;
@@ -249,7 +249,7 @@ static size_t curve_path(cairo_t *cr, const geom *g, const pv_series *s)
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), y = s->y[i];
 		int c;
-		if (!pv_plot_usable(g->xs, x) || !pv_plot_usable(g->ys, y)) {
+		if (!pv_plot_usable(g->v.xs, x) || !pv_plot_usable(g->v.ys, y)) {
 			EMIT();
 			pen = 0;
 			continue;
