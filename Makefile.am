@@ -3,6 +3,9 @@
 ACLOCAL_AMFLAGS = -I m4
 AM_CPPFLAGS = -D_POSIX_C_SOURCE=200809L -I$(top_srcdir)/src -I$(top_builddir)
 AM_CFLAGS = -std=c11 $(WARN_CFLAGS) $(FFTW_CFLAGS) $(GSL_CFLAGS)
+# automake's default "cru" makes binutils ar warn that `u' is ignored
+# (deterministic archives); plain cr builds the same archive.
+ARFLAGS = cr
 
 noinst_LIBRARIES =
 bin_PROGRAMS =
@@ -30,16 +33,18 @@ include src/spectrum/spectrum.am
 include src/road/road.am
 include src/vehicle/vehicle.am
 include src/index/index.am
+include src/rig/rig.am
 include src/plot/plot.am
 include ui/ui.am
 include tests/tests.am
+include tests/fuzz/fuzz.am
 include data/data.am
 
 MAN_PARTS += man/pave-tail.man
 EXTRA_DIST += DESIGN.md $(MAN_PARTS) src/main.am src/base/base.am src/lang/lang.am \
 	src/shell/shell.am src/profile/profile.am src/spectrum/spectrum.am \
 	src/road/road.am src/vehicle/vehicle.am src/index/index.am \
-	src/plot/plot.am \
+	src/rig/rig.am src/plot/plot.am \
 	ui/ui.am tests/tests.am
 
 $(srcdir)/man/pave.1: $(MAN_PARTS:%=$(srcdir)/%)

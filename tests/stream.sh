@@ -62,16 +62,39 @@ survey 30001 0.025 b.csv
 	ok "a different survey gives a different table (the comparison can fail)" ||
 	not_ok "a different survey gave the same table (or none)"
 
-# every bad file: the load's message (the first line) for stats file=
-for f in "$top_srcdir"/tests/bad/*.csv "$top_srcdir"/tests/bad/*.erd "$top_srcdir"/tests/bad/*.txt; do
+# every bad file: the load's message (the first line) for stats file=;
+# and load's bounds (x beyond 1e9 m, elevations beyond 1e6 m, a spacing
+# beyond 1e6 m), one file with both an elevation beyond and x off the grid
+# (load names the grid first), and an ERD elevation beyond
+mkdir bad
+printf 'x,left,right\n0,0,0\n1,0,0\n2e9,0,0\n3,0,0\n' > bad/far_x.csv
+printf 'x,left,right\n0,0,0\n1,0,0\n2,0,0\n3,0,-2e6\n4,3e6,0\n' > bad/far_z.csv
+printf 'x,z\n0,0\n1,2e6\n2,0\n3.5,0\n4,0\n' > bad/far_z_offgrid.csv
+printf 'x,z\n0,0\n2e6,0\n4e6,0\n' > bad/far_dx.csv
+printf 'ERDFILEV2.00\n1,3,-1,1,5,0.25,-1,\nTITLE   t\nUNITSNAM mm\nXUNITS  m\nEND\n0\n2e9\n0\n' > bad/far_z.erd
+for f in "$top_srcdir"/tests/bad/*.csv "$top_srcdir"/tests/bad/*.erd "$top_srcdir"/tests/bad/*.txt bad/*; do
 	[ -e "$f" ] || continue
-	"$PAVE" -c "P = load '$f'" 2> want.err > /dev/null
-	"$PAVE" -c "s = stats file='$f'" 2> got.err > /dev/null
+	"$PAVE" -c "P = load \"$f\"" 2> want.err > /dev/null
+	"$PAVE" -c "s = stats file=\"$f\"" 2> got.err > /dev/null
 	w=$(head -1 want.err | sed 's/^-c:1: error: //')
 	g=$(head -1 got.err | sed 's/^-c:1: error: //')
+	# the file was read: a message about its content, not its name
+	case "$w" in *"cannot open"*) [ -d "$f" ] || w= ;; esac
 	[ -n "$w" ] && [ "$w" = "$g" ] && ok "bad $(basename "$f"): $w" ||
 		not_ok "bad $(basename "$f"): load '$w', stats file= '$g'"
 done
+"$PAVE" -c "P = load z.txt dx=2e6m" 2> want.err > /dev/null
+"$PAVE" -c "s = iri file=z.txt dx=2e6m" 2> got.err > /dev/null
+w=$(head -1 want.err | sed 's/^-c:1: error: //')
+g=$(head -1 got.err | sed 's/^-c:1: error: //')
+[ -n "$w" ] && [ "$w" = "$g" ] && ok "dx=2e6m: $w" ||
+	not_ok "dx=2e6m: load '$w', iri file= '$g'"
+# the memory budget holds for the chunks too
+"$PAVE" -c "set memory 16MiB; s = stats file=a.csv" > /dev/null 2> err &&
+	ok "the default chunk fits the smallest budget" || { not_ok "16MiB budget"; cat err; }
+PAVE_STREAM_CHUNK=67108864 "$PAVE" -c "set memory 16MiB; s = stats file=a.csv" > /dev/null 2> err
+grep -q "a.csv: a chunk of 67108864 samples needs 1 GiB, more than the memory budget of 16 MiB" err &&
+	ok "a chunk beyond the budget is refused: $(head -1 err)" || { not_ok "chunk beyond the budget"; cat err; }
 "$PAVE" -c 's = iri file=a.csv start=10' 2> err > /dev/null
 grep -q "start= is for a loaded profile, not file=" err &&
 	ok "iri file= refuses start=" || { not_ok "iri file= start="; cat err; }

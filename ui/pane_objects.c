@@ -69,8 +69,15 @@ void wb_objects_draw(pv_wb *wb)
 		const char *nm;
 		const pv_obj *o = pv_ws_at(wb->c->ws, i, &nm);
 		int a = A_NORMAL;
-		snprintf(line, sizeof line, "%c%-*s %-*s %zu", i == wb->sel ? '>' : ' ',
-			 wn, nm, wk, pv_kind_name(o->kind), o->nrows);
+		char rows_s[24] = "";
+		/* rows only for objects with columns (a vehicle has none); a
+		 * stale object says so where its kind is (the inspector still
+		 * names the kind), so it shows in a narrow pane */
+		if (o->ncols > 0)
+			snprintf(rows_s, sizeof rows_s, "%zu", o->nrows);
+		snprintf(line, sizeof line, "%c%-*s %-*s %s", i == wb->sel ? '>' : ' ',
+			 wn, nm, wk, pv_ws_stale(wb->c->ws, nm, NULL, 0) ? "(stale)"
+			 : pv_kind_name(o->kind), rows_s);
 		if (i == wb->sel)
 			a = wb->focus == WB_FOCUS_OBJECTS ? A_REVERSE : A_BOLD;
 		wb_text(r, i - first, line, a);
@@ -137,6 +144,7 @@ void wb_inspect_draw(pv_wb *wb)
 		return;
 	pv_buf_reset(b);
 	pv_obj_info(o, nm, b, wb->c->set.digits);
+	pv_ws_info(wb->c->ws, nm, b);
 	skip = wb->insp_scroll;
 	name_w = field_width(b->s ? b->s : "", r->w - 2);
 	for (p = b->s ? b->s : ""; *p && row < r->h - 2;) {

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/interrupt.h"
 #include "shell/report.h"
 #include "shell/session.h"
 #include "loop.h"
@@ -97,7 +98,12 @@ void wb_run(pv_wb *wb, const char *line)
 	memcpy(before, c->last, sizeof before);
 	c->last[0] = '\0';
 	wb->plotted = 0;
+	/* raw mode reads Ctrl-C as a key; while the line runs the terminal
+	 * makes it SIGINT, which stops the statement (main.c, interrupt.h) */
+	noraw();
+	cbreak();
 	pv_run_line(c, line);
+	raw();
 	pv_journal_settle(wb->sess->journal, c);
 	if (c->last[0]) {
 		const pv_obj *o = pv_ws_get(c->ws, c->last);

@@ -14,6 +14,7 @@ extern const pv_cmd pv_cmds_road[];
 extern const pv_cmd pv_cmds_vehicle[];
 extern const pv_cmd pv_cmds_response[];
 extern const pv_cmd pv_cmds_index[];
+extern const pv_cmd pv_cmds_rig[];
 extern const pv_cmd pv_cmds_plot[];
 extern const pv_cmd pv_cmds_batch[];
 
@@ -26,6 +27,7 @@ const pv_cmdgroup pv_cmd_groups[] = {
 	{"Vehicles and models", pv_cmds_vehicle},
 	{"Responses on random roads", pv_cmds_response},
 	{"Indices: roughness, ride comfort, agreement", pv_cmds_index},
+	{"From road to rig (chapter 5)", pv_cmds_rig},
 	{"Plots and the workbench", pv_cmds_plot},
 	{"Batch work", pv_cmds_batch},
 	{NULL, NULL},

@@ -340,6 +340,13 @@ static pv_status check_args(const pv_ctx *c, const pv_cmd *cmd,
 				   w->text);
 			return at_word(e, w->col, w->text);
 		}
+		if (l == 'q' && o->kind != PV_OBJ_PROFILE &&
+		    o->kind != PV_OBJ_SIGNAL) {
+			pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a "
+				   "profile or a signal", w->text,
+				   pv_kind_name(o->kind));
+			return at_word(e, w->col, w->text);
+		}
 		for (k = 0; k < sizeof kinds / sizeof kinds[0]; k++)
 			if (kinds[k].letter == l && o->kind != kinds[k].kind) {
 				pv_err_set(e, PV_ETYPE,
@@ -349,7 +356,7 @@ static pv_status check_args(const pv_ctx *c, const pv_cmd *cmd,
 				return at_word(e, w->col, w->text);
 			}
 		if (i == 0 && (cmd->flags & PV_CMD_TWOTRACK) &&
-		    !pv_obj_col(o, "right")) {
+		    o->kind == PV_OBJ_PROFILE && !pv_obj_col(o, "right")) {
 			pv_err_set(e, PV_ETYPE,
 				   "'%s' has one track; '%s' needs a two-track "
 				   "profile (left and right)", w->text,
@@ -423,8 +430,13 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 	if (c->set.echo)
 		pv_out(c, "> %s\n", s->text);
 	pv_gsl_clear();
+	/* note what the handler reads, so that what it makes remembers this
+	 * statement and its inputs (workspace.h); a handler that runs
+	 * statements itself (source, update) makes no object */
+	pv_ws_begin(c->ws, s->text);
 	rc = cmd->run(c, s, &made, e);
 	if (rc != PV_OK) {
+		pv_ws_end(c->ws);
 		pv_obj_free(made);
 		pv_buf_reset(&c->out);
 		return rc;
@@ -435,12 +447,14 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 			pv_out(c, "%s: %s\n", name, made->desc ? made->desc
 			       : pv_kind_name(made->kind));
 		if (pv_ws_put(c->ws, name, made) != 0) {
+			pv_ws_end(c->ws);
 			pv_buf_reset(&c->out);
 			return pv_err_set(e, PV_ENOMEM, "out of memory storing "
 					  "'%s'", name);
 		}
 		snprintf(c->last, sizeof c->last, "%s", name);
 	}
+	pv_ws_end(c->ws);
 	pv_emit(c, c->out.s ? c->out.s : "", c->out.len);
 	pv_buf_reset(&c->out);
 	return PV_OK;

@@ -21,6 +21,7 @@ typedef struct pv_settings {
 	int width, height;    /* plot size in characters, script mode */
 	unsigned long seed;   /* default seed of random synthesis */
 	int echo;             /* echo each statement before its output */
+	int autoupdate;       /* re-run stale statements after each one */
 } pv_settings;
 
 struct pv_ctx {
@@ -40,6 +41,7 @@ struct pv_ctx {
 	int keep_going;       /* -k: go on after errors */
 	int quiet;            /* -q: no summary line for the objects made */
 	int nfail;            /* statements that failed */
+	int nintr;            /* of them, interrupted (SIGINT, interrupt.h) */
 	int quit;             /* `quit` was run */
 	char last[64];        /* name of the newest object made */
 	/* ${NAME} parameters of `pave -D` (shell/defines.h); borrowed, may

@@ -3,6 +3,7 @@
  * plot.h for the rules; ranges and ticks are in plot_axes.c). */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "plot/plot_int.h"
@@ -13,6 +14,9 @@ char pv_plot_marker(int k)
 	static const char m[] = "*+ox#@%=";
 	return m[(k < 0 ? -k : k) % (int)(sizeof m - 1)];
 }
+
+/* After the label of a curve that shows only as the overlap mark. */
+#define UNDER " (under &)"
 
 /* Geometry of one render. */
 typedef struct frame {
@@ -75,7 +79,7 @@ static int clip(const frame *f, double *x0, double *y0, double *x1,
 /* The cells along the exact segment: one per column (or per row when it is
  * steep), each the nearest to the line at that column's centre. */
 static void segment(pv_canvas *cv, double x0, double y0, double x1,
-		    double y1, char m, int attr)
+		    double y1, char m, int attr, int *nov)
 {
 	double dx = x1 - x0, dy = y1 - y0;
 	int steep = fabs(dy) > fabs(dx), i, a, b;
@@ -91,9 +95,9 @@ static void segment(pv_canvas *cv, double x0, double y0, double x1,
 			t = 1;
 		v = steep ? x0 + t * dx : y0 + t * dy;
 		if (steep)
-			pv_canvas_put(cv, cell(v), i, m, attr);
+			*nov += pv_canvas_mark(cv, cell(v), i, m, attr);
 		else
-			pv_canvas_put(cv, i, cell(v), m, attr);
+			*nov += pv_canvas_mark(cv, i, cell(v), m, attr);
 	}
 }
 
@@ -107,10 +111,12 @@ static int in_area(const frame *f, int x, int y)
  * point, each column joined to the next by the segment from its last
  * point to the next one's first: every point's cell is covered (the
  * points of a column lie between its extremes) and the work is one pass
- * with nothing stored.  Returns 0, drawing nothing, unless the abscissae
- * increase and there are more than 4 points a column. */
+ * with nothing stored.  Where it meets an earlier curve the cell shows
+ * the overlap mark, as in draw_curve.  Returns 0, drawing nothing,
+ * unless the abscissae increase and there are more than 4 points a
+ * column. */
 static int draw_curve_minmax(pv_canvas *cv, const frame *f,
-			     const pv_series *s, char m, int attr)
+			     const pv_series *s, char m, int attr, int *nov)
 {
 	size_t i;
 	int col = 0, open = 0, have = 0;
@@ -131,7 +137,7 @@ static int draw_curve_minmax(pv_canvas *cv, const frame *f,
 			if (r1 > f->py1)                                 \
 				r1 = f->py1;                             \
 			for (r = r0; r <= r1; r++)                       \
-				pv_canvas_put(cv, col, r, m, attr);      \
+				*nov += pv_canvas_mark(cv, col, r, m, attr); \
 		}                                                        \
 		open = 0;                                                \
 	} while (0)
@@ -172,7 +178,7 @@ static int draw_curve_minmax(pv_canvas *cv, const frame *f,
 						if (have) {
 							double a = lx, b = ly, cc = cx, d = cy;
 							if (clip(f, &a, &b, &cc, &d))
-								segment(cv, a, b, cc, d, m, attr);
+								segment(cv, a, b, cc, d, m, attr, nov);
 						}
 						col = c;
 						rmin = rmax = cy;
@@ -193,7 +199,7 @@ static int draw_curve_minmax(pv_canvas *cv, const frame *f,
 				if (have) {
 					double a = lx, b = ly, cc = cx, d = cy0;
 					if (clip(f, &a, &b, &cc, &d))
-						segment(cv, a, b, cc, d, m, attr);
+						segment(cv, a, b, cc, d, m, attr, nov);
 				}
 				col = c;
 				/* rows run downwards: the highest y is the lowest row */
@@ -225,7 +231,7 @@ static int draw_curve_minmax(pv_canvas *cv, const frame *f,
 			if (have) { /* last point of the column before to this */
 				double a = lx, b = ly, cc = cx, d = cy;
 				if (clip(f, &a, &b, &cc, &d))
-					segment(cv, a, b, cc, d, m, attr);
+					segment(cv, a, b, cc, d, m, attr, nov);
 			}
 			col = c;
 			rmin = rmax = cy;
@@ -244,13 +250,15 @@ static int draw_curve_minmax(pv_canvas *cv, const frame *f,
 	return 1;
 }
 
+/* A curve's cells; where it meets an earlier curve the cell shows the
+ * overlap mark (canvas.h), counted in *nov. */
 static void draw_curve(pv_canvas *cv, const frame *f, const pv_series *s,
-		       char m, int attr)
+		       char m, int attr, int *nov)
 {
 	size_t i;
 	int have = 0;
 	double px = 0, py = 0;
-	if (draw_curve_minmax(cv, f, s, m, attr))
+	if (draw_curve_minmax(cv, f, s, m, attr, nov))
 		return;
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), y = s->y[i], cx, cy;
@@ -264,10 +272,10 @@ static void draw_curve(pv_canvas *cv, const frame *f, const pv_series *s,
 		if (have) {
 			double a = px, b = py, c = cx, d = cy;
 			if (clip(f, &a, &b, &c, &d))
-				segment(cv, a, b, c, d, m, attr);
+				segment(cv, a, b, c, d, m, attr, nov);
 		}
 		if (in_area(f, cell(cx), cell(cy)))
-			pv_canvas_put(cv, cell(cx), cell(cy), m, attr);
+			*nov += pv_canvas_mark(cv, cell(cx), cell(cy), m, attr);
 		px = cx;
 		py = cy;
 		have = 1;
@@ -288,16 +296,14 @@ static void band_column(pv_canvas *cv, const frame *f, int col, double r0,
 		pv_canvas_put(cv, col, y, PV_PLOT_BANDCHAR, PV_CA_BAND);
 }
 
-/* Row of a band edge; a lower edge that a log axis cannot show lies at the
- * bottom of the area.  Returns 0 when the edge cannot be drawn. */
+/* Row of a band edge; returns 0 when the edge cannot be shown (not
+ * finite, or not positive on a log axis): the band is left out there, as
+ * in images, rather than filled to the edge of the area. */
 static int band_row(const frame *f, double v, int lower, double *r)
 {
+	(void)lower;
 	if (pv_plot_usable(f->v.ys, v)) {
 		*r = frow(f, v);
-		return 1;
-	}
-	if (lower && isfinite(v)) {
-		*r = f->py1 + 0.5;
 		return 1;
 	}
 	return 0;
@@ -343,24 +349,29 @@ static void draw_band(pv_canvas *cv, const frame *f, const pv_series *s)
 }
 
 /* Legend entries packed into lines of width w: returns the number of
- * lines; draws them from row y when draw is set.  The x label goes at the
- * right of the last line when it fits, else on a line of its own. */
-static int legend(pv_canvas *cv, const pv_plot *p, int w, int y, int draw)
+ * lines; draws them from row y when draw is set.  With ovl, a last entry
+ * explains the overlap mark, and a curve k with hid[k] set (none of its
+ * cells shows its own marker) says it is under it.  The x label goes at
+ * the right of the last line when it fits, else on a line of its own. */
+static int legend(pv_canvas *cv, const pv_plot *p, int w, int y, int draw,
+		  int ovl, const unsigned char *hid)
 {
 	int k, curve = 0, x = 0, lines = 0, used = 0;
 	const char *xl = p->x.label ? p->x.label : "";
 	int xlw = (int)strlen(xl);
-	for (k = 0; k < p->ns; k++) {
-		const pv_series *s = &p->s[k];
-		char m = s->band ? PV_PLOT_BANDCHAR
-				 : (s->marker ? s->marker : pv_plot_marker(curve));
-		int attr = s->band ? PV_CA_BAND : PV_CA_SERIES + curve % PV_CA_NSERIES;
-		int len;
-		if (!s->band)
+	for (k = 0; k < p->ns + (ovl != 0); k++) {
+		const pv_series *s = k < p->ns ? &p->s[k] : NULL;
+		char m = !s ? PV_CANVAS_OVERLAP : s->band ? PV_PLOT_BANDCHAR
+			 : (s->marker ? s->marker : pv_plot_marker(curve));
+		int attr = !s ? PV_CA_OVERLAP : s->band ? PV_CA_BAND
+			   : PV_CA_SERIES + curve % PV_CA_NSERIES;
+		const char *label = s ? s->label : PV_PLOT_OVERLAP_LABEL;
+		int len, under = s && hid && hid[k];
+		if (s && !s->band)
 			curve++;
-		if (!s->label)
+		if (!label)
 			continue;
-		len = 2 + (int)strlen(s->label);
+		len = 2 + (int)strlen(label) + (under ? (int)strlen(UNDER) : 0);
 		if (used && x + 3 + len > w) {
 			lines++;
 			x = 0;
@@ -370,7 +381,11 @@ static int legend(pv_canvas *cv, const pv_plot *p, int w, int y, int draw)
 			x += 3;
 		if (draw) {
 			pv_canvas_put(cv, x, y + lines, m, attr);
-			pv_canvas_str(cv, x + 2, y + lines, s->label, PV_CA_LABEL);
+			int n = pv_canvas_str(cv, x + 2, y + lines, label,
+					      PV_CA_LABEL);
+			if (under)
+				pv_canvas_str(cv, x + 2 + n, y + lines, UNDER,
+					      PV_CA_LABEL);
 		}
 		x += len;
 		used = 1;
@@ -468,7 +483,10 @@ static int draw_top(pv_canvas *cv, const pv_plot *p, int draw)
 	return (t || yl) ? row + 1 : 0;
 }
 
-pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
+/* One render; ovl: the legend explains the overlap mark.  *nov counts the
+ * cells where curves met. */
+static pv_status render(const pv_plot *p, pv_canvas *cv, int ovl,
+			const unsigned char *hid, int *nov, pv_err *e)
 {
 	frame f;
 	double xlo, xhi, ylo, yhi, xt[PV_PLOT_MAXTICKS], yt[PV_PLOT_MAXTICKS];
@@ -483,7 +501,7 @@ pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
 	if (pv_plot_limits(p, &xlo, &xhi, &ylo, &yhi, e) != PV_OK)
 		return e->code;
 	top = draw_top(cv, p, 0);
-	nbot = 1 + legend(cv, p, cv->w, 0, 0);
+	nbot = 1 + legend(cv, p, cv->w, 0, 0, ovl, hid);
 	f.py0 = top;
 	f.py1 = cv->h - nbot - 2;
 	ph = f.py1 - f.py0 + 1;
@@ -526,9 +544,50 @@ pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
 		if (s->y)
 			draw_curve(cv, &f, s,
 				   s->marker ? s->marker : pv_plot_marker(curve),
-				   PV_CA_SERIES + curve % PV_CA_NSERIES);
+				   PV_CA_SERIES + curve % PV_CA_NSERIES, nov);
 		curve++;
 	}
-	legend(cv, p, cv->w, f.py1 + 3, 1);
+	legend(cv, p, cv->w, f.py1 + 3, 1, ovl, hid);
 	return PV_OK;
+}
+
+/* Which curves show none of their own cells (all under the overlap mark):
+ * hid[k] for series k.  The one cell of its marker in the legend does not
+ * count. */
+static void hidden(const pv_plot *p, const pv_canvas *cv, unsigned char *hid)
+{
+	int k, curve = 0;
+	size_t i, n = (size_t)cv->w * (size_t)cv->h;
+	for (k = 0; k < p->ns; k++) {
+		const pv_series *s = &p->s[k];
+		char m;
+		int attr, own = 0;
+		hid[k] = 0;
+		if (s->band)
+			continue;
+		m = s->marker ? s->marker : pv_plot_marker(curve);
+		attr = PV_CA_SERIES + curve % PV_CA_NSERIES;
+		curve++;
+		for (i = 0; i < n && own < 2; i++)
+			own += cv->ch[i] == m && cv->at[i] == attr;
+		hid[k] = s->y && s->label && own < 2;
+	}
+}
+
+pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
+{
+	int nov = 0;
+	unsigned char *hid;
+	pv_status rc = render(p, cv, 0, NULL, &nov, e);
+	if (rc != PV_OK || nov == 0)
+		return rc;
+	/* curves met: again, with room in the legend to say what & means
+	 * and which curves lie wholly under it (a plot without overlaps
+	 * keeps its layout) */
+	hid = calloc((size_t)p->ns, 1);
+	if (hid)
+		hidden(p, cv, hid);
+	rc = render(p, cv, 1, hid, &nov, e);
+	free(hid);
+	return rc;
 }

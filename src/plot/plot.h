@@ -28,7 +28,11 @@
  * Points that cannot be shown (not finite, <= 0 on a log axis) break the
  * line; lines running out of a given range are cut at its edge.  Curves are
  * drawn with their marker along the line joining the points (the cell
- * nearest the line at each column), so a dense curve reads as a trace.
+ * nearest the line at each column), so a dense curve reads as a trace; a
+ * cell two curves share shows the overlap mark '&' (and the legend then
+ * says so, and names "(under &)" a curve with no cell of its own left),
+ * so no curve in the legend is hidden by a later one.  The text
+ * stays 7-bit ASCII: the same bytes in every locale and in golden tests.
  *
  * Usage: fill a pv_plot (its series borrow their arrays), make a canvas,
  * call pv_plot_render(), print pv_canvas_text().
@@ -80,6 +84,10 @@ typedef struct pv_plot {
 char pv_plot_marker(int k);
 /* The character that fills bands. */
 #define PV_PLOT_BANDCHAR '.'
+/* Where two curves share a cell it shows PV_CANVAS_OVERLAP ('&'), and the
+ * legend ends with this entry; so every curve listed has cells on the
+ * screen, its marker or the overlap mark. */
+#define PV_PLOT_OVERLAP_LABEL "overlap"
 
 /* The x and y ranges the plot will use: the fixed ones as given, the
  * others from the data as described above.  Fails (PV_EARG) when a fixed
@@ -101,11 +109,29 @@ void pv_plot_ticklabel(double v, double step, pv_scale sc, char *buf,
  * PV_PLOT_MINW x PV_PLOT_MINH or as pv_plot_limits does; cv is blank then. */
 pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e);
 
+/* How an image is made.  Sizes are pixels for PNG, points (1/72 in) for
+ * SVG and PDF. */
+typedef struct pv_imgopt {
+	double w, h;          /* size; 0: PV_IMG_W x PV_IMG_H */
+	const char *font;     /* font family; NULL: "sans-serif"; borrowed */
+	double fontsize;      /* of tick and axis labels, points; 0: 12 */
+} pv_imgopt;
+
+#define PV_IMG_W 900
+#define PV_IMG_H 560
+#define PV_IMG_MIN 200    /* smallest and largest side accepted */
+#define PV_IMG_MAX 10000
+
 /* Write p as an image: the format follows the suffix of path (.png,
- * .svg or .pdf), 900 x 560 pixels or points.  Needs cairo (plot_cairo.c);
+ * .svg or .pdf), o giving its size and font (NULL: the defaults).  Log
+ * axes carry minor ticks at 2..9 times each decade; a band is drawn only
+ * where both its edges can be shown (finite, and positive on a log axis).
+ * The file is written to PATH.tmp and renamed; a file that cannot be
+ * written fails with the system's reason.  Needs cairo (plot_cairo.c);
  * without it returns PV_EARG saying so.  pv_plot_image_available() tells
  * which. */
-pv_status pv_plot_image(const pv_plot *p, const char *path, pv_err *e);
+pv_status pv_plot_image(const pv_plot *p, const char *path,
+			const pv_imgopt *o, pv_err *e);
 int pv_plot_image_available(void);
 
 #endif

@@ -5,6 +5,7 @@
 
 #include "lang/args.h"
 #include "lang/interp.h"
+#include "shell/frontend.h"
 #include "profile/io_survey.h"
 #include "profile/profile.h"
 #include "base/textfile.h"
@@ -48,19 +49,30 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
+static const pv_keyword force_kw[] = {{"no", 0}, {"yes", 1}, {NULL, 0}};
+static const pv_keyspec save_keys[] = {
+	{"force", PV_K_WORD, .choices = force_kw, .def = "no", .meta = "yes"},
+	{NULL}};
+
 static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			  pv_err *e)
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
 	const char *path = s->args[1].text;
 	pv_status rc;
+	int force;
 	(void)made;
+	if (pv_key_choice(s, "force", force_kw, 0, &force, NULL, e))
+		return e->code;
+	if (force) /* a read-only FILE may be replaced (textfile.h) */
+		pv_file_allow_readonly(path);
 	if (pv_path_has_suffix(path, ".erd"))
 		rc = pv_save_erd(o, path, e);
 	else if (o->ops && o->ops->save && !pv_path_has_suffix(path, ".csv"))
 		rc = o->ops->save(o, path, e);
 	else
 		rc = pv_save_csv(o, path, e);
+	pv_file_allow_readonly(NULL);
 	if (rc != PV_OK)
 		return rc;
 	pv_out(c, "saved %s to %s\n", s->args[0].text, path);
@@ -80,7 +92,15 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		}
 		if (f->str)
 			pv_out(c, "%s\n", f->str);
-		else {
+		else if (pv_frontend_get(c) && pv_frontend_get(c)->journal) {
+			/* typed at a prompt: for a person, the current digits
+			 * and the unit (set digits 17 for all of them) */
+			pv_buf_num(&c->out, f->v, c->set.digits);
+			pv_out(c, "%s%s\n", f->unit && f->unit[0] ? " " : "",
+			       f->unit ? f->unit : "");
+		} else {
+			/* a script: every digit, alone, as always (its output
+			 * is compared byte for byte) */
 			pv_buf_num(&c->out, f->v, 17);
 			pv_out(c, "\n");
 		}
@@ -105,6 +125,7 @@ static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	(void)e;
 	pv_obj_info(pv_arg_obj(c, s, 0), s->args[0].text, &c->out,
 		    c->set.digits);
+	pv_ws_info(c->ws, s->args[0].text, &c->out);
 	return PV_OK;
 }
 
@@ -120,8 +141,12 @@ static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	for (i = 0; i < n; i++) {
 		const char *name;
 		const pv_obj *o = pv_ws_at(c->ws, i, &name);
-		pv_out(c, "%-10s %s\n", name,
+		char why[160];
+		pv_out(c, "%-10s %s", name,
 		       o->desc ? o->desc : pv_kind_name(o->kind));
+		if (pv_ws_stale(c->ws, name, why, sizeof why))
+			pv_out(c, " [stale: %s]", why);
+		pv_out(c, "\n");
 	}
 	return PV_OK;
 }
@@ -161,16 +186,24 @@ const pv_cmd pv_cmds_data[] = {
 	 "column. The spacing comes from the x column, which must be uniform "
 	 "(resample=linear interpolates), or from dx=. ERD files are "
 	 "recognised by their first line; their header keys become metadata."},
-	{"save", cmd_save, 2, 2, "oF", NULL, 0, "save NAME FILE",
+	{"save", cmd_save, 2, 2, "oF", save_keys, 0, "save NAME FILE",
 	 "write an object to a file (CSV; .erd for ERD, .veh for vehicles)",
 	 "Writes CSV with a header naming each column and its unit, or ERD "
-	 "when FILE ends in .erd (profiles; elevations in mm), or a vehicle "
-	 "file for a vehicle. The file is written to a temporary name and "
-	 "renamed, so it is never left half-written."},
+	 "when FILE ends in .erd (profiles: elevations in mm, x in m; "
+	 "signals: a rig drive file, channels in m as mm, XUNITS s), or a "
+	 "vehicle file for a vehicle. The file is written to a temporary name "
+	 "beside it and renamed, so it is never left half-written; only a "
+	 "regular file is replaced (a device, FIFO or directory is an error), "
+	 "a symbolic link is written through to its target, and the file "
+	 "keeps its permissions. A read-only FILE is refused unless "
+	 "force=yes."},
 	{"print", cmd_print, 1, 1, "w", NULL, 0, "print NAME|NAME.FIELD",
-	 "print an object as a table, or one field at full precision",
-	 "print NAME prints the object's table with the current digits; "
-	 "print NAME.FIELD prints one value alone with 17 significant digits."},
+	 "print an object as a table, or one field (in full in a script)",
+	 "print NAME prints the object's table with the current digits. "
+	 "print NAME.FIELD in a script prints one value alone with 17 "
+	 "significant digits (a script's output never changes); typed at the "
+	 "workbench or --line prompt, with the current digits (set digits) "
+	 "and its unit."},
 	{"info", cmd_info, 1, 1, "o", NULL, 0, "info NAME",
 	 "describe an object: columns, fields with units, metadata", ""},
 	{"list", cmd_list, 0, 0, NULL, NULL, 0, "list",

@@ -1,5 +1,5 @@
-/* cmd_profile.c - commands on profiles: stats (of a profile, or streamed
- * from a file). */
+/* cmd_profile.c - commands on profiles (and signals): stats, of an
+ * object or streamed from a file. */
 #include <stdio.h>
 #include <string.h>
 
@@ -9,16 +9,21 @@
 #include "profile/profile.h"
 #include "profile/stats.h"
 
-/* The fields of one track. */
-static int stats_fields(pv_obj *o, const char *track, const pv_moments *m,
-			size_t n, double dx)
+/* The fields of one track, or of a signal's channel (sig) in its unit. */
+static int stats_fields(pv_obj *o, const char *track, const char *unit,
+			int sig, const pv_moments *m, size_t n, double dx)
 {
 	static const struct field {
 		const char *name, *unit;
 	} list[] = {
 		{"n", ""}, {"length", "m"}, {"dx", "m"}, {"mean", "m"},
 		{"rms", "m"}, {"std", "m"}, {"min", "m"}, {"max", "m"},
-		{"skewness", ""}, {"kurtosis", ""}, {NULL, NULL}};
+		{"skewness", ""}, {"kurtosis", ""}, {NULL, NULL}},
+	  slist[] = {
+		{"n", ""}, {"duration", "s"}, {"dt", "s"}, {"mean", NULL},
+		{"rms", NULL}, {"std", NULL}, {"min", NULL},
+		{"max", NULL}, {"skewness", ""}, {"kurtosis", ""},
+		{NULL, NULL}};
 	const struct field *q;
 	double vals[10];
 	char f[64];
@@ -33,9 +38,10 @@ static int stats_fields(pv_obj *o, const char *track, const pv_moments *m,
 	vals[7] = m->max;
 	vals[8] = m->skew;
 	vals[9] = m->kurt;
-	for (i = 0, q = list; q->name; q++, i++) {
+	for (i = 0, q = sig ? slist : list; q->name; q++, i++) {
 		snprintf(f, sizeof f, "%s.%s", track, q->name);
-		bad |= pv_obj_set_field(o, f, vals[i], q->unit);
+		bad |= pv_obj_set_field(o, f, vals[i],
+					q->unit ? q->unit : unit);
 	}
 	return bad;
 }
@@ -84,7 +90,7 @@ static pv_status stats_file(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	for (t = 0; t < S.nt; t++) {
 		pv_moments m;
 		pv_moments_finish(&S.a[t], &m);
-		bad |= stats_fields(o, st.names[t], &m, st.n, st.dx);
+		bad |= stats_fields(o, st.names[t], "m", 0, &m, st.n, st.dx);
 	}
 	if (bad || pv_obj_describe(o, "statistics of %s (%d track%s, "
 				   "streamed)", pv_key_str(s, "file", ""),
@@ -100,33 +106,39 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 {
 	const pv_obj *p;
 	pv_obj *o;
-	int t, nt, bad = 0;
+	int t, nt, sig, bad = 0;
+	double dx;
 
 	if (pv_stream_wanted(s))
 		return stats_file(c, s, made, e);
 	if (pv_stream_need_input(s, "stats", 1, e) != PV_OK)
 		return e->code;
 	p = pv_arg_obj(c, s, 0);
-	nt = pv_profile_ntracks(p);
+	/* a signal (rig/signal.h) has the same shape: an implicit first
+	 * column (t, s) and then its channels, each with its own unit */
+	sig = p->kind == PV_OBJ_SIGNAL;
+	nt = sig ? p->ncols - 1 : pv_profile_ntracks(p);
+	dx = sig ? p->cols[0].dx : pv_profile_dx(p);
 	o = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o)
 		return pv_err_nomem(e);
 	*made = o;
 	for (t = 0; t < nt; t++) {
-		const pv_col *tr = pv_profile_track(p, t);
+		const pv_col *tr = sig ? &p->cols[t + 1] : pv_profile_track(p, t);
 		pv_moments m;
 		pv_moments_of(tr->v, p->nrows, &m);
-		bad |= stats_fields(o, tr->name, &m, p->nrows,
-				    pv_profile_dx(p));
+		bad |= stats_fields(o, tr->name, tr->unit, sig, &m, p->nrows,
+				    dx);
 	}
-	if (bad || pv_obj_describe(o, "statistics of %s (%d track%s)",
-				   s->args[0].text, nt, nt == 1 ? "" : "s"))
+	if (bad || pv_obj_describe(o, "statistics of %s (%d %s%s)",
+				   s->args[0].text, nt,
+				   sig ? "channel" : "track", nt == 1 ? "" : "s"))
 		return pv_err_nomem(e);
 	return PV_OK;
 }
 
 static const pv_keyspec stats_keys[] = {
-	{"file", PV_K_FILE_IN, .def = "none: the profile P", .meta = "F"},
+	{"file", PV_K_FILE_IN, .def = "none: the object P or W", .meta = "F"},
 	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
 	 .def = "file=: from the x column"},
 	{"units", PV_K_TEXT, .def = "file=: m, or the header's"},
@@ -134,15 +146,17 @@ static const pv_keyspec stats_keys[] = {
 	{NULL}};
 
 const pv_cmd pv_cmds_profile[] = {
-	{"stats", cmd_stats, 0, 1, "p", stats_keys, PV_CMD_MAKES,
-	 "stats P|file=F",
+	{"stats", cmd_stats, 0, 1, "q", stats_keys, PV_CMD_MAKES,
+	 "stats P|W|file=F",
 	 "statistics of each track: n, length, dx, mean, rms, std, min, max, "
 	 "skewness, kurtosis",
 	 "Fields are named TRACK.NAME (st.left.rms). rms is about zero, std "
 	 "about the mean with divisor N-1; skewness and kurtosis are the "
-	 "moment ratios m3/m2^1.5 and m4/m2^2 (3 for a Gaussian). 'stats "
-	 "file=F' reads the survey F in chunks instead of loading it "
-	 "(bounded memory whatever its size; dx=, units=, columns= as for "
-	 "load) and gives the same numbers to the last bit."},
+	 "moment ratios m3/m2^1.5 and m4/m2^2 (3 for a Gaussian). A signal W "
+	 "gives the same per channel (CHANNEL.NAME) with duration and dt "
+	 "in s and values in the channel's unit. 'stats file=F' reads the "
+	 "survey F in chunks instead of loading it (bounded memory whatever "
+	 "its size; dx=, units=, columns= as for load) and gives the same "
+	 "numbers to the last bit."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };

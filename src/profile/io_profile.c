@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "profile/profile.h"
 #include "base/table.h"
 #include "base/textfile.h"
@@ -65,7 +66,13 @@ static pv_status check_x(const char *path, const double *x, size_t n,
 			 pv_err *e)
 {
 	size_t i;
-	double d = (x[n - 1] - x[0]) / (double)(n - 1);
+	double d;
+	for (i = 0; i < n; i++)
+		if (!(fabs(x[i]) <= PV_MAX_X))
+			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g m is "
+					  "beyond +-%g m", path, lineno[i], x[i],
+					  PV_MAX_X);
+	d = (x[n - 1] - x[0]) / (double)(n - 1);
 	for (i = 1; i < n; i++)
 		if (!(x[i] > x[i - 1]))
 			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g is not "
@@ -149,9 +156,32 @@ pv_status pv_profile_from_cols(const char *path, const pv_colrole *roles,
 		return pv_err_set(e, PV_EARG, "%s: no x column; give dx= (the "
 				  "sample spacing)", path);
 	}
+	if (!(dx <= PV_MAX_DX))
+		return pv_err_set(e, PV_EARG, "%s: a sample spacing of %.10g m; "
+				  "expected at most %g m", path, dx, PV_MAX_DX);
 	if (m < 2)
 		return pv_err_set(e, PV_EARG, "%s: resampling at %.10g m leaves "
 				  "fewer than 2 samples", path, dx);
+	for (t = 0; t < nt; t++)
+		for (i = 0; i < nrow; i++)
+			if (!(fabs(cols[src[t]][i]) <= PV_MAX_Z)) {
+				char at[300];
+				if (linenos)
+					snprintf(at, sizeof at, "%s:%d", path,
+						 linenos[i]);
+				else
+					snprintf(at, sizeof at, "%s", path);
+				return pv_err_set(e, PV_EFORMAT, "%s: %s = %.10g m "
+						  "is beyond +-%g m", at,
+						  names[t], cols[src[t]][i],
+						  PV_MAX_Z);
+			}
+	{
+		char what[64];
+		snprintf(what, sizeof what, "a profile of %zu samples", m);
+		if (pv_budget_need(8.0 * (double)m * (nt + 1), path, what, e))
+			return e->code;
+	}
 	p = pv_profile_new(m, x0, dx, nt, names);
 	if (!p)
 		return pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
@@ -180,33 +210,59 @@ pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e)
 
 /* ERD header (pave-formats(5)): signature, the layout line (channels,
  * samples, -1, 1, 5, increment, -1: the storage codes of text files as
- * written by profilers), keyword lines with 8-character keys, END. */
+ * written by profilers), keyword lines with 8-character keys, END.  A
+ * signal (a time history: implicit t column, then channels) is written
+ * the same way with the time step as the increment, XUNITS s, and each
+ * channel in its unit (m as mm, as for profiles): a rig drive file. */
 pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
 {
 	pv_buf b;
-	int nt = pv_profile_ntracks(p), t;
+	int sig = p->kind == PV_OBJ_SIGNAL, t;
+	int nt = sig ? p->ncols - 1 : pv_profile_ntracks(p);
 	size_t i;
 	const char *title = pv_obj_meta(p, "TITLE");
+	double scale[64];
 	pv_status rc;
 
-	if (p->kind != PV_OBJ_PROFILE)
-		return pv_err_set(e, PV_ETYPE, "only profiles can be saved as "
-				  "ERD");
+	if (p->kind != PV_OBJ_PROFILE && !sig)
+		return pv_err_set(e, PV_ETYPE, "only profiles and signals can "
+				  "be saved as ERD");
+	if (nt > 64)
+		return pv_err_set(e, PV_EARG, "ERD: %d channels, at most 64 "
+				  "are written", nt);
 	pv_buf_init(&b);
 	pv_buf_printf(&b, "ERDFILEV2.00\n%7d,%8zu,%7d,%7d,%7d,%15.7g,%7d,\n",
-		      nt, p->nrows, -1, 1, 5, pv_profile_dx(p), -1);
-	pv_buf_printf(&b, "TITLE   %s\nSHORTNAM", title ? title : "pave profile");
+		      nt, p->nrows, -1, 1, 5,
+		      sig ? p->cols[0].dx : pv_profile_dx(p), -1);
+	pv_buf_printf(&b, "TITLE   %s\nSHORTNAM",
+		      title ? title : sig ? "pave signal" : "pave profile");
 	for (t = 0; t < nt; t++)
-		pv_buf_printf(&b, "%-8s", pv_profile_track(p, t)->name);
+		pv_buf_printf(&b, "%-8s", p->cols[t + 1].name);
 	pv_buf_puts(&b, "\nUNITSNAM");
-	for (t = 0; t < nt; t++)
-		pv_buf_printf(&b, "%-8s", "mm");
-	pv_buf_puts(&b, "\nXUNITS  m\nEND\n");
+	for (t = 0; t < nt; t++) {
+		const char *u = p->cols[t + 1].unit;
+		int m = !sig || strcmp(u, "m") == 0;
+		scale[t] = m ? 1e3 : 1;
+		pv_buf_printf(&b, "%-8s", m ? "mm" : u);
+	}
+	pv_buf_printf(&b, "\nXUNITS  %s\n", sig ? "s" : "m");
+	/* the other header keys read from an ERD file go back as they came
+	 * (SURVDATE, IRI, XLABEL, ...); those written above are not repeated */
+	for (t = 0; t < p->nmeta; t++) {
+		const char *k = p->meta[t].key;
+		if (strcmp(k, "TITLE") == 0 || strcmp(k, "SHORTNAM") == 0 ||
+		    strcmp(k, "UNITSNAM") == 0 || strcmp(k, "XUNITS") == 0 ||
+		    strcmp(k, "END") == 0 || strlen(k) > 8 || !k[0] ||
+		    strchr(p->meta[t].value, '\n'))
+			continue;
+		pv_buf_printf(&b, "%-8s%s\n", k, p->meta[t].value);
+	}
+	pv_buf_puts(&b, "END\n");
 	for (i = 0; i < p->nrows; i++) {
 		for (t = 0; t < nt; t++) {
 			if (t)
 				pv_buf_putc(&b, ' ');
-			pv_buf_num(&b, pv_profile_track(p, t)->v[i] * 1e3, 10);
+			pv_buf_num(&b, p->cols[t + 1].v[i] * scale[t], 10);
 		}
 		pv_buf_putc(&b, '\n');
 	}

@@ -74,6 +74,13 @@ pv_status pv_survey_roles(const char *path, const pv_colrole *roles,
 			  int ncol, int *x, int *z, int *left, int *right,
 			  pv_err *e);
 
+/* What a survey may hold: beyond these a value is a unit mix-up or
+ * garbage, not a road (and x = 1e308 would make dx infinite).  Checked
+ * by pv_profile_from_cols and by the streamed reader alike. */
+#define PV_MAX_X 1e9   /* m: a million kilometres */
+#define PV_MAX_DX 1e6  /* m */
+#define PV_MAX_Z 1e6   /* m */
+
 /* Relative tolerance on sample positions of an x column. */
 #define PV_X_TOL 0.01
 

@@ -3,8 +3,12 @@
  * checked in the same order with the same messages. */
 #include "profile/survey_stream.h"
 
+#include "base/budget.h"
+#include "base/interrupt.h"
+
 #include <math.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -20,6 +24,10 @@ size_t pv_stream_chunk_default(void)
 						      : (size_t)k;
 }
 
+/* A pass over a file larger than memory takes minutes: Ctrl-C is
+ * polled every POLL_ROWS rows (and by the consumers' own loops). */
+#define POLL_ROWS 65536
+
 /* ---- the first pass: count, x at both ends, x increasing ---- */
 
 typedef struct {
@@ -29,6 +37,10 @@ typedef struct {
 	double x0, xlast;
 	int badline;       /* first row whose x does not increase, 0 */
 	double bad, before;
+	int farline;       /* first row whose x is beyond PV_MAX_X, 0 */
+	double far;
+	int zline[PV_SURVEY_MAXCOL]; /* each column's first value beyond */
+	double z[PV_SURVEY_MAXCOL];  /* PV_MAX_Z (a track's, if it is one) */
 	const char *path;
 } scan_sink;
 
@@ -45,11 +57,22 @@ static pv_status scan_row(pv_rowsink *b, const double *v, int line,
 			  pv_err *e)
 {
 	scan_sink *s = (scan_sink *)b;
-	(void)e;
+	int c;
+	if ((s->n + 1) % POLL_ROWS == 0 && pv_intr_poll(e) != PV_OK)
+		return PV_EINTR;
 	if (s->xcol == -1)
 		s->xcol = find_x(b);
+	for (c = 0; c < b->ncol && c < PV_SURVEY_MAXCOL; c++)
+		if (!(fabs(v[c]) <= PV_MAX_Z) && !s->zline[c]) {
+			s->zline[c] = line;
+			s->z[c] = v[c];
+		}
 	if (s->xcol >= 0) {
 		double x = v[s->xcol];
+		if (!(fabs(x) <= PV_MAX_X) && !s->farline) {
+			s->farline = line;
+			s->far = x;
+		}
 		if (s->n == 0)
 			s->x0 = x;
 		else if (!(x > s->xlast) && !s->badline) {
@@ -69,11 +92,18 @@ static pv_status scan(const pv_stream *st, pv_rowsink *k, pv_err *e)
 		       : pv_scan_text(st->path, &st->opts, k, e);
 }
 
+static pv_status no_fn(void *ctx, const double *const *tr, size_t n,
+			size_t first, int last, pv_err *e)
+{
+	(void)ctx, (void)tr, (void)n, (void)first, (void)last, (void)e;
+	return PV_OK;
+}
+
 pv_status pv_stream_open(pv_stream *st, const char *path,
 			 const pv_loadopts *o, size_t chunk, pv_err *e)
 {
 	scan_sink S;
-	int x, z, l, r, nt = 0;
+	int x, z, l, r, nt = 0, t;
 	pv_status rc;
 
 	memset(st, 0, sizeof *st);
@@ -82,6 +112,9 @@ pv_status pv_stream_open(pv_stream *st, const char *path,
 	st->opts = *o;
 	st->erd = pv_is_erd(path);
 	st->chunk = chunk ? chunk : pv_stream_chunk_default();
+	if (st->chunk > SIZE_MAX / sizeof(double) / PV_MAX_TRACKS)
+		return pv_err_set(e, PV_EARG, "chunk of %zu samples is too "
+				  "large", st->chunk);
 	S.base.row = scan_row;
 	S.xcol = -1;
 	S.path = path;
@@ -123,6 +156,10 @@ pv_status pv_stream_open(pv_stream *st, const char *path,
 	st->dx = st->opts.dx;
 	if (x >= 0) {
 		double d = (S.xlast - S.x0) / (double)(S.n - 1);
+		if (S.farline)
+			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g m is "
+					  "beyond +-%g m", path, S.farline,
+					  S.far, PV_MAX_X);
 		if (S.badline)
 			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g is "
 					  "not greater than the x before it "
@@ -146,9 +183,22 @@ pv_status pv_stream_open(pv_stream *st, const char *path,
 		return pv_err_set(e, PV_EARG, "%s: no x column; give dx= (the "
 				  "sample spacing)", path);
 	}
-	if (st->chunk > SIZE_MAX / sizeof(double) / PV_MAX_TRACKS)
-		return pv_err_set(e, PV_EARG, "chunk of %zu samples is too "
-				  "large", st->chunk);
+	if (!(st->dx <= PV_MAX_DX))
+		return pv_err_set(e, PV_EARG, "%s: a sample spacing of %.10g m; "
+				  "expected at most %g m", path, st->dx,
+				  PV_MAX_DX);
+	for (t = 0; t < nt; t++)
+		if (st->src[t] < PV_SURVEY_MAXCOL && S.zline[st->src[t]]) {
+			/* load checks the grid before the values: an x off
+			 * the grid is found by a pass, so look for it first */
+			if (x >= 0 && (rc = pv_stream_pass(st, 0, no_fn, NULL,
+							   e)) != PV_OK)
+				return rc;
+			return pv_err_set(e, PV_EFORMAT, "%s:%d: %s = %.10g m "
+					  "is beyond +-%g m", path,
+					  S.zline[st->src[t]], st->names[t],
+					  S.z[st->src[t]], PV_MAX_Z);
+		}
 	return PV_OK;
 }
 
@@ -173,6 +223,8 @@ static pv_status pass_row(pv_rowsink *b, const double *v, int line,
 	if (p->row >= st->n)
 		return pv_err_set(e, PV_EIO, "%s:%d: the file grew while it "
 				  "was read", st->path, line);
+	if ((p->row + 1) % POLL_ROWS == 0 && pv_intr_poll(e) != PV_OK)
+		return PV_EINTR;
 	if (st->xcol >= 0) {
 		double x = v[st->xcol], d = st->xstep;
 		double want = st->x0 + (double)p->row * d;
@@ -216,6 +268,16 @@ pv_status pv_stream_pass(const pv_stream *st, size_t overlap, pv_stream_fn fn,
 	P.overlap = overlap;
 	P.fn = fn;
 	P.ctx = ctx;
+	{
+		/* the chunks are all a pass holds, so they are what the
+		 * budget is asked for */
+		char what[64];
+		snprintf(what, sizeof what, "a chunk of %zu samples", st->chunk);
+		if ((rc = pv_budget_need(8.0 * (double)st->chunk *
+					 st->ntracks, st->path, what, e))
+		    != PV_OK)
+			return rc;
+	}
 	for (t = 0; t < st->ntracks; t++)
 		if (!(P.buf[t] = malloc(st->chunk * sizeof(double))))
 			rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory for a "

@@ -15,6 +15,10 @@
  * chunks; load the file instead).
  * Memory: ntracks * (chunk + overlap) doubles, whatever the file's size;
  * the default chunk (PV_STREAM_CHUNK samples) is 16 MB for two tracks.
+ * The chunks are asked of the memory budget (base/budget.h) before a pass
+ * allocates them; the values are checked against load's bounds (PV_MAX_X,
+ * PV_MAX_Z, PV_MAX_DX) with its messages, and a pass polls the
+ * interruption flag (base/interrupt.h) every 65536 rows.
  */
 #ifndef PV_SURVEY_STREAM_H
 #define PV_SURVEY_STREAM_H

@@ -1,5 +1,5 @@
 /* cmd_session.c - commands about the session itself: help, echo, set,
- * show, source, check, quit. */
+ * show, source, check, update, quit. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -8,7 +8,9 @@
 #include "lang/args.h"
 #include "lang/interp.h"
 #include "shell/session.h"
+#include "base/budget.h"
 #include "base/units.h"
+#include "lang/parse.h"
 
 /* ---- settings: a table drives set, show and their help ---- */
 
@@ -16,7 +18,7 @@ typedef struct {
 	const char *name;
 	const char *help;
 	double lo, hi;  /* allowed range */
-	int is_bool;
+	int is_bool;    /* 1: on/off; 2: a size in bytes (the budget) */
 } setting;
 
 static const setting settings[] = {
@@ -26,6 +28,10 @@ static const setting settings[] = {
 	{"height", "plot height in characters (script mode)", 10, 200, 0},
 	{"seed", "default seed of random synthesis", 0, 4294967295.0, 0},
 	{"echo", "echo each statement before its output (on, off)", 0, 1, 1},
+	{"autoupdate", "after each statement, update the stale objects (on, off)",
+	 0, 1, 1},
+	{"memory", "memory budget of one statement (512MB, 2GiB)",
+	 PV_BUDGET_MIN, PV_BUDGET_MAX, 2},
 	{NULL, NULL, 0, 0, 0},
 };
 
@@ -37,7 +43,9 @@ static double setting_get(const pv_ctx *c, int i)
 	case 2: return c->set.width;
 	case 3: return c->set.height;
 	case 4: return (double)c->set.seed;
-	default: return c->set.echo;
+	case 5: return c->set.echo;
+	case 6: return c->set.autoupdate;
+	default: return pv_budget_get();
 	}
 }
 
@@ -49,7 +57,9 @@ static void setting_put(pv_ctx *c, int i, double v)
 	case 2: c->set.width = (int)v; break;
 	case 3: c->set.height = (int)v; break;
 	case 4: c->set.seed = (unsigned long)v; break;
-	default: c->set.echo = (int)v; break;
+	case 5: c->set.echo = (int)v; break;
+	case 6: c->set.autoupdate = (int)v; break;
+	default: pv_budget_set(v); break;
 	}
 }
 
@@ -87,7 +97,7 @@ static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (i < 0)
 		return unknown_setting(s, e);
 	st = &settings[i];
-	if (st->is_bool) {
+	if (st->is_bool == 1) {
 		if (strcmp(t, "on") && strcmp(t, "off")) {
 			pv_err_set(e, PV_EARG, "set %s: expected on or off, got "
 				   "'%s'", st->name, t);
@@ -95,6 +105,23 @@ static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			return PV_EARG;
 		}
 		setting_put(c, i, strcmp(t, "on") == 0);
+		return PV_OK;
+	}
+	if (st->is_bool == 2) {
+		char lo[32], hi[32];
+		if (pv_budget_parse(t, &v, e) != PV_OK) {
+			pv_err_at(e, s->args[1].col, s->args[1].len);
+			return e->code;
+		}
+		if (v < st->lo || v > st->hi) {
+			pv_budget_format(st->lo, lo, sizeof lo);
+			pv_budget_format(st->hi, hi, sizeof hi);
+			pv_err_set(e, PV_EARG, "set %s: '%s' is out of range "
+				   "(%s to %s)", st->name, t, lo, hi);
+			pv_err_at(e, s->args[1].col, s->args[1].len);
+			return PV_EARG;
+		}
+		setting_put(c, i, v);
 		return PV_OK;
 	}
 	if (pv_value_double(t, PV_Q_NONE, &v, e) != PV_OK ||
@@ -110,10 +137,17 @@ static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static void show_one(pv_ctx *c, int i)
+/* all: listing every setting, where the default budget (which depends on
+ * the machine) is shown as "default" so the listing is the same
+ * everywhere; `show memory` gives the size. */
+static void show_one(pv_ctx *c, int i, int all)
 {
 	pv_out(c, "%-8s ", settings[i].name);
-	if (settings[i].is_bool)
+	if (settings[i].is_bool == 2) {
+		char b[32];
+		pv_budget_format(setting_get(c, i), b, sizeof b);
+		pv_out(c, "%s", all && pv_budget_is_default() ? "default" : b);
+	} else if (settings[i].is_bool)
 		pv_out(c, "%s", setting_get(c, i) != 0 ? "on" : "off");
 	else
 		pv_out(c, "%.10g", setting_get(c, i));
@@ -129,11 +163,11 @@ static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		i = setting_find(s->args[0].text);
 		if (i < 0)
 			return unknown_setting(s, e);
-		show_one(c, i);
+		show_one(c, i, 0);
 		return PV_OK;
 	}
 	for (i = 0; settings[i].name; i++)
-		show_one(c, i);
+		show_one(c, i, 1);
 	return PV_OK;
 }
 
@@ -287,6 +321,153 @@ static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 static const pv_keyspec check_keys[] = {
 	{"tol", PV_K_TEXT, .def = "0 (equal)", .meta = "T"}, {NULL}};
 
+/* ---- update [NAME] ---- */
+
+/* Is workspace entry i among what `update NAME` must refresh: NAME itself
+ * or something NAME reads, however indirectly?  want marks them. */
+static void want_closure(const pv_ws *ws, const char *name, char *want,
+			 int depth)
+{
+	int i, n = pv_ws_count(ws);
+	const char *r;
+	if (depth > n)
+		return;
+	for (i = 0; i < n; i++) {
+		const char *nm;
+		pv_ws_at(ws, i, &nm);
+		if (strcmp(nm, name) == 0) {
+			if (want[i])
+				return;
+			want[i] = 1;
+		}
+	}
+	for (i = 0; (r = pv_ws_read(ws, name, i)) != NULL; i++)
+		want_closure(ws, r, want, depth + 1);
+}
+
+/* Can entry nm run now: are all its reads fresh? */
+static int inputs_fresh(const pv_ws *ws, const char *nm)
+{
+	int k;
+	const char *r;
+	for (k = 0; (r = pv_ws_read(ws, nm, k)) != NULL; k++)
+		if (pv_ws_stale(ws, r, NULL, 0))
+			return 0;
+	return 1;
+}
+
+/* Re-runs the statements of stale objects (session.h), oldest first and
+ * each once, an object only after what it reads is fresh.  The statements
+ * run as typed (their output shows), so a failure stops here with what ran
+ * so far kept, as in a script. */
+pv_status pv_update(pv_ctx *c, const char *only, int quiet, pv_err *e)
+{
+	int n = pv_ws_count(c->ws), i, ran = 0, left = 0;
+	char *want, *done;
+	pv_status rc = PV_OK;
+	if (n == 0) {
+		if (!quiet)
+			pv_out(c, "nothing to update (workspace empty)\n");
+		return PV_OK;
+	}
+	want = calloc((size_t)n * 2, 1);
+	if (!want)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	done = want + n;
+	if (only)
+		want_closure(c->ws, only, want, 0);
+	else
+		memset(want, 1, (size_t)n);
+	for (;;) {
+		int pick = -1;
+		for (i = 0; i < n && pick < 0; i++) {
+			const char *nm;
+			int rerun;
+			pv_ws_at(c->ws, i, &nm);
+			if (!want[i] || done[i] || !pv_ws_stale(c->ws, nm, NULL, 0))
+				continue;
+			if (!pv_ws_made_by(c->ws, nm, &rerun) || !rerun) {
+				done[i] = 1; /* stays stale: say so below */
+				left++;
+				continue;
+			}
+			if (inputs_fresh(c->ws, nm))
+				pick = i;
+		}
+		if (pick < 0)
+			break;
+		{
+			const char *nm, *st;
+			char *text;
+			pv_stmt *sv;
+			int ns;
+			pv_ws_at(c->ws, pick, &nm);
+			done[pick] = 1;
+			st = pv_ws_made_by(c->ws, nm, NULL);
+			text = malloc(strlen(st) + 1);
+			if (!text) {
+				rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+				break;
+			}
+			strcpy(text, st); /* the entry's copy goes with the run */
+			if (!c->quiet) { /* -q: no summaries, nor these */
+				pv_out(c, "update: %s\n", text); /* one log line */
+				pv_emit(c, c->out.s, c->out.len);
+				pv_buf_reset(&c->out);
+			}
+			rc = pv_parse(text, &sv, &ns, e);
+			if (rc == PV_OK) {
+				int k;
+				for (k = 0; k < ns && rc == PV_OK; k++)
+					rc = pv_exec(c, &sv[k], e);
+				pv_stmts_free(sv, ns);
+			}
+			if (rc != PV_OK) {
+				pv_err_prefix(e, "update: '%s' failed", text);
+				e->col = 0; /* its column is in that statement */
+				free(text);
+				break;
+			}
+			free(text);
+			ran++;
+		}
+	}
+	pv_buf_reset(&c->out);
+	if (rc == PV_OK) {
+		for (i = 0; i < n; i++) {
+			const char *nm;
+			char why[160];
+			int rerun;
+			pv_ws_at(c->ws, i, &nm);
+			if (!want[i] || !pv_ws_stale(c->ws, nm, why, sizeof why))
+				continue;
+			if (pv_ws_made_by(c->ws, nm, &rerun) && rerun)
+				pv_out(c, "%s: still stale (%s): what it reads "
+				       "could not be updated\n", nm, why);
+			else
+				pv_out(c, "%s: still stale (%s): it was made from "
+				       "its own earlier value; make it again\n",
+				       nm, why);
+		}
+		if (!ran && !left && !quiet)
+			pv_out(c, only ? "%s is up to date\n"
+				       : "nothing to update\n", only);
+	}
+	free(want);
+	return rc;
+}
+
+static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			    pv_err *e)
+{
+	(void)made;
+	if (pv_update(c, s->nargs ? s->args[0].text : NULL, 0, e) != PV_OK) {
+		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
+		return e->code;
+	}
+	return PV_OK;
+}
+
 const pv_cmd pv_cmds_session[] = {
 	{"help", cmd_help, 0, 1, "w", NULL, 0, "help [COMMAND]",
 	 "list the commands, or describe one",
@@ -299,11 +480,17 @@ const pv_cmd pv_cmds_session[] = {
 	 "is replaced by the value of that field, so a script can report its "
 	 "results."},
 	{"set", cmd_set, 2, 2, "w", NULL, 0, "set KEY VALUE",
-	 "change a setting (digits, level, width, height, seed, echo)",
+	 "change a setting (digits, level, width, height, seed, echo, "
+	 "autoupdate, memory)",
 	 "Settings: digits (significant digits printed, 6), level (confidence "
 	 "level of spectra, 0.95), width and height (plot size in characters, "
 	 "72 x 20), seed (default seed of random synthesis, 1), echo (on: "
-	 "print each statement before its output, off)."},
+	 "print each statement before its output, off), autoupdate (on: after "
+	 "each statement, re-run the statements of stale objects as update "
+	 "does, so results follow an edit; off), memory (the memory budget of "
+	 "one statement, e.g. 512MB or 2GiB; a command that would need more "
+	 "refuses before it allocates; default an eighth of the machine's "
+	 "memory, 256 MiB to 4 GiB)."},
 	{"show", cmd_show, 0, 1, "w", NULL, 0, "show [KEY]",
 	 "show the settings", "Prints one setting, or all of them."},
 	{"source", cmd_source, 1, 1, "F", NULL, 0, "source FILE",
@@ -320,6 +507,15 @@ const pv_cmd pv_cmds_session[] = {
 	 "% (tol=1%). Without tol= the values must be equal. VALUE may carry "
 	 "a unit of the field's kind. A text field (a class letter) is "
 	 "compared as text."},
+	{"update", cmd_update, 0, 1, "o", NULL, 0, "update [NAME]",
+	 "re-run the statements of stale objects",
+	 "An object remembers the statement that made it and the objects it "
+	 "read; when one of those is replaced (edit V ..., V = vehicle ...) "
+	 "or deleted, the object is stale, and list and info say so. update "
+	 "re-runs the statements of the stale objects in the order they were "
+	 "made, each after what it reads; update NAME only those NAME "
+	 "needs, and NAME. An object made from its own earlier value (edit V "
+	 "..., P = detrend P) is left stale: make it again."},
 	{"quit", cmd_quit, 0, 0, NULL, NULL, PV_CMD_NOJOURNAL, "quit",
 	 "stop reading commands", "Ends the script (or the workbench)."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},

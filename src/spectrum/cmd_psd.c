@@ -187,9 +187,15 @@ pv_status pv_arg_psdopts_n(const pv_stmt *s, size_t n, double dx,
 		return pv_arg_keyerr(s, "smooth", e, "expected at least %zu (a "
 				  "single periodogram ordinate has no "
 				  "averaging)", minsmooth);
-	if (n < 3 || (size_t)sm > (n - 1) / 2)
+	if (n < 3 || (size_t)sm > (n - 1) / 2) {
+		if (!pv_key_has(s, "smooth")) /* not the key's fault */
+			return pv_err_set(e, PV_EARG, "too few samples for a "
+					  "spectrum: %zu used (after any "
+					  "prewhitening), at least %zu needed",
+					  n, 2 * minsmooth + 1);
 		return pv_arg_keyerr(s, "smooth", e, "expected at most %zu for "
 				     "%zu samples", n < 3 ? 0 : (n - 1) / 2, n);
+	}
 	o->smooth = (size_t)sm;
 	snprintf(ch->chosen, sizeof ch->chosen, "smooth=%ld", sm);
 	return PV_OK;
@@ -294,16 +300,18 @@ static size_t drop_rows(pv_specest *t, rowtest bad, const void *u)
 	return i;
 }
 
-/* The object every estimate makes: kind k with t->nrows rows, column n
- * (c/m) copied from t->n, then the columns names[i] (NULL-terminated) in
- * units[i], whose arrays are returned in cols[i].  *made is set as soon
- * as the object exists. */
-static pv_status est_object(pv_kind k, const pv_specest *t,
-			    const char *const *names, const char *const *units,
-			    double **cols, pv_obj **made, pv_err *e)
+/* The object every estimate makes: kind k with t->nrows rows, the axis
+ * column axis [unit] copied from t->n (n in c/m for surveys, f in Hz for
+ * signals), then the columns names[i] (NULL-terminated) in units[i],
+ * whose arrays are returned in cols[i].  *made is set as soon as the
+ * object exists. */
+pv_status pv_arg_est_object(pv_kind k, const pv_specest *t, const char *axis,
+			    const char *unit, const char *const *names,
+			    const char *const *units, double **cols,
+			    pv_obj **made, pv_err *e)
 {
 	pv_obj *o = *made = pv_obj_new(k, t->nrows);
-	double *n = o ? pv_obj_add_col(o, "n", "c/m") : NULL;
+	double *n = o ? pv_obj_add_col(o, axis, unit) : NULL;
 	size_t i;
 	if (!n)
 		return pv_err_nomem(e);
@@ -481,7 +489,8 @@ static pv_status psd_object(const psdjob *j, const pv_specest *t,
 				     j->unit};
 	double *col[5], flo, fhi;
 	size_t i;
-	if (est_object(PV_OBJ_SPECTRUM, t, names, units, col, made, e))
+	if (pv_arg_est_object(PV_OBJ_SPECTRUM, t, "n", "c/m",
+				       names, units, col, made, e))
 		return e->code;
 	pv_chi2_factors(t->dof, level, &flo, &fhi);
 	for (i = 0; i < t->nrows; i++) {
@@ -732,11 +741,19 @@ pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	pv_specest t;
 	psdjob j;
 	pv_status rc;
-	if (pv_stream_wanted(s))
+	if (pv_stream_wanted(s)) {
+		if (pv_key_has(s, "channel"))
+			return pv_arg_keyerr(s, "channel", e, "applies to "
+					     "signals only");
 		return psd_file(c, s, made, e);
+	}
 	if (pv_stream_need_input(s, "psd", 1, e) != PV_OK)
 		return e->code;
 	p = pv_arg_obj(c, s, 0);
+	if (p->kind == PV_OBJ_SIGNAL)
+		return cmd_psd_signal(c, s, made, e);
+	if (pv_key_has(s, "channel"))
+		return pv_arg_keyerr(s, "channel", e, "applies to signals only");
 	n = p->nrows;
 	dx = pv_profile_dx(p);
 	if (choose(s, p, &j, e) ||
@@ -777,6 +794,8 @@ static pv_status two_tracks(const pv_ctx *c, const pv_stmt *s, int def,
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	memset(t, 0, sizeof *t);
+	if (pv_key_has(s, "channel"))
+		return pv_arg_keyerr(s, "channel", e, "applies to signals only");
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
@@ -815,17 +834,22 @@ pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	pv_specest t;
 	size_t i, before = 0, dropped = 0;
 	double nmin;
-	pv_status rc = two_tracks(c, s, PV_PSD_BT, 1, &o, &ch, &t, &level, e);
+	pv_status rc;
+	if (p->kind == PV_OBJ_SIGNAL)
+		return cmd_csd_signal(c, s, made, e);
+	rc = two_tracks(c, s, PV_PSD_BT, 1, &o, &ch, &t, &level, e);
 	memset(&w, 0, sizeof w);
 	if (rc == PV_OK) {
+		size_t all;
 		nmin = below_resolved(&o, &t, &before);
-		size_t all = t.nrows;
+		all = t.nrows;
 		dropped = drop_rows(&t, csd_bad, &nmin) - (all - before);
 		if (t.nrows == 0)
 			rc = no_rows(s->args[0].text, before, e);
 	}
 	if (rc == PV_OK)
-		rc = est_object(PV_OBJ_SPECTRUM, &t, names, units, col, made, e);
+		rc = pv_arg_est_object(PV_OBJ_SPECTRUM, &t, "n", "c/m",
+				       names, units, col, made, e);
 	if (rc != PV_OK)
 		goto out;
 	pv_chi2_factors(t.dof, level, &flo, &fhi);
@@ -882,8 +906,10 @@ pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	pv_warn w;
 	pv_specest t;
 	size_t i, before = 0, dropped = 0, outside = 0;
-	pv_status rc = two_tracks(c, s, PV_PSD_WELCH, 2, &o, &ch, &t, &level,
-				  e);
+	pv_status rc;
+	if (p->kind == PV_OBJ_SIGNAL)
+		return cmd_coherency_signal(c, s, made, e);
+	rc = two_tracks(c, s, PV_PSD_WELCH, 2, &o, &ch, &t, &level, e);
 	memset(&w, 0, sizeof w);
 	if (rc == PV_OK) {
 		before = t.nrows;
@@ -892,7 +918,8 @@ pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			rc = no_rows(s->args[0].text, before, e);
 	}
 	if (rc == PV_OK)
-		rc = est_object(PV_OBJ_FUNCTION, &t, names, units, col, made, e);
+		rc = pv_arg_est_object(PV_OBJ_FUNCTION, &t, "n", "c/m",
+				       names, units, col, made, e);
 	if (rc != PV_OK)
 		goto out;
 	pv_coherency(t.pxx, t.pyy, t.pxy, t.nrows, col[0], col[1]);

@@ -197,16 +197,20 @@ static const pv_keyspec filter_keys[] = {
 
 static const pv_keyspec psd_keys[] = {
 	K_METHOD("bt"), K_ESTIMATOR, K_TRACK, K_TRACK_WIDTH, K_LEVEL,
-	{"file", PV_K_FILE_IN, .def = "none: the profile P", .meta = "F"},
+	{"file", PV_K_FILE_IN, .def = "none: the object P or W", .meta = "F"},
 	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
 	 .def = "file=: from the x column"},
 	{"units", PV_K_TEXT, .def = "file=: m, or the header's"},
 	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
-	{NULL}};
+	{"channel", PV_K_TEXT, .def = "the first (a signal's)"}, {NULL}};
 static const pv_keyspec csd_keys[] = {
-	K_METHOD("bt"), K_ESTIMATOR, K_LEVEL, {NULL}};
+	K_METHOD("bt"), K_ESTIMATOR, K_LEVEL,
+	{"channel", PV_K_TEXT, .def = "the first two (a signal's)",
+	 .meta = "a,b"}, {NULL}};
 static const pv_keyspec coh_keys[] = {
-	K_METHOD("welch"), K_ESTIMATOR, K_LEVEL, {NULL}};
+	K_METHOD("welch"), K_ESTIMATOR, K_LEVEL,
+	{"channel", PV_K_TEXT, .def = "the first two (a signal's)",
+	 .meta = "a,b"}, {NULL}};
 
 static const pv_keyspec hist_keys[] = {
 	{"bins", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 4,
@@ -300,8 +304,8 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "divisor N - |r|. Columns lag, R, rho = R/sqrt(R_R(0) R_L(0)). "
 	 "Fields evenness (max |rho(xi) - rho(-xi)|, fig 51), peak, "
 	 "peak_lag."},
-	{"psd", cmd_psd, 0, 1, "p", psd_keys, PV_CMD_MAKES,
-	 "psd P|file=F",
+	{"psd", cmd_psd, 0, 1, "q", psd_keys, PV_CMD_MAKES,
+	 "psd P|W|file=F",
 	 "one-sided spectral density (m3/cycle) with chi-square confidence "
 	 "limits",
 	 "method=bt (default): Blackman-Tukey, n_r = r/(2 m dx). Its defaults "
@@ -333,23 +337,28 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "upper (level=, default 95 %); a two-track profile also gives left "
 	 "and right, with J = J_D their mean. track= analyses one series: "
 	 "mean and slope are eq 2.5.16 (track_width= 2b, default 1.2 m). "
-	 "Rows lie strictly between 0 and the Nyquist frequency. 'psd "
+	 "Rows lie strictly between 0 and the Nyquist frequency. On a "
+	 "signal W: channel= (default the first), columns f (Hz), S, lower, "
+	 "upper per Hz in the channel's unit squared, field ms. 'psd "
 	 "file=F' reads the survey F in chunks instead of loading it "
 	 "(bounded memory whatever its size; dx=, units=, columns= as for "
 	 "load) with method=welch, its default there: the same segments in "
 	 "the same order, so the numbers are those of the loaded file."},
-	{"csd", cmd_csd, 1, 1, "p", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "csd P",
+	{"csd", cmd_csd, 1, 1, "q", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
+	 "csd P|W",
 	 "co- and quad-spectrum of the two tracks, J_RL (eq 2.5.10)",
 	 "Columns n, co, quad (real and imaginary parts of J_RL, the "
 	 "transform of R_RL(xi) = <z_R(x) z_L(x + xi)>, eq 2.5.8), J = "
 	 "J_D with lower and upper, and left and right, the two tracks' own "
 	 "spectra (response uses each in eq 2.5.15). Field quad_db: 10 log10 of the integral of |co| over that of "
 	 "|quad|, how far the quad-spectrum lies below the co-spectrum "
-	 "(about 20 dB in section 4.4). Estimator keys as for psd."},
-	{"coherency", cmd_coherency, 1, 1, "p", coh_keys,
+	 "(about 20 dB in section 4.4). Estimator keys as for psd. On a "
+	 "signal W: channel=a,b (default the first two), columns f (Hz), "
+	 "co, quad and phase of S_ab = conj(A) B (a b delayed by tau from a "
+	 "has phase -2 pi f tau), S1, S2 the two auto-spectra."},
+	{"coherency", cmd_coherency, 1, 1, "q", coh_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
-	 "coherency P",
+	 "coherency P|W",
 	 "Dodds' coherency g = J_X/J_D (eq 2.5.24) and gamma^2 (2.5.23)",
 	 "Columns n, g (not squared: Re J_RL over (J_R + J_L)/2), gamma2 "
 	 "(|J_RL|^2/(J_R J_L)), and g_lower, g_upper: g -+ z (1 - g^2)/"
@@ -363,7 +372,8 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "default Parzen window; with lagwindow=hamming (the thesis' window) "
 	 "gamma2 and g may exceed 1 where the tracks are nearly independent, "
 	 "and the rows that do are counted in the field warnings. Estimator "
-	 "keys as for psd (method=fft needs smooth= at least 2)."},
+	 "keys as for psd (method=fft needs smooth= at least 2). On a signal "
+	 "W: channel=a,b (default the first two), rows f in Hz."},
 	{"decompose", cmd_decompose, 1, 1, "p", decompose_keys,
 	 PV_CMD_MAKES | PV_CMD_TWOTRACK,
 	 "decompose P",

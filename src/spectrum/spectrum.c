@@ -8,6 +8,7 @@
 
 #include "spectrum/correl.h"
 #include "base/fftplan.h"
+#include "base/interrupt.h"
 
 static pv_status nomem(pv_err *e)
 {
@@ -164,6 +165,8 @@ pv_status pv_welch_feed(pv_welch_state *st, const double *x, const double *y,
 		size_t at = st->j * st->step;
 		if (at < first || at + L > first + navail)
 			break;
+		if (pv_intr_poll(e) != PV_OK)
+			return PV_EINTR;
 		taper(x + (at - first), st->w, L, st->a);
 		if (pv_fft_r2c(L, st->a, st->X) != 0)
 			return noplan(e, L);

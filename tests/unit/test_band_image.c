@@ -70,7 +70,7 @@ int main(void)
 	fd = mkstemps(path, 4);
 	if (fd < 0)
 		return 1;
-	pt_ok(pv_plot_image(&p, path, &e) == PV_OK, "the plot is exported");
+	pt_ok(pv_plot_image(&p, path, NULL, &e) == PV_OK, "the plot is exported");
 	f = fopen(path, "r");
 	fseek(f, 0, SEEK_END);
 	len = ftell(f);

@@ -1,0 +1,242 @@
+/* wheels.c - four wheel signals by FFT or random-frequency cosines, and
+ * the resampling of a measured track (wheels.h). */
+#include "rig/wheels.h"
+
+#include <complex.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/fftplan.h"
+
+#define TWO_PI 6.283185307179586
+/* recurrences are restarted exactly this often, so that their round-off
+ * stays near 1e-13 however long the record */
+#define REFRESH 512
+
+void pv_wheels_split(const double *G, const double *g, size_t half,
+		     double *Gm, double *Gs)
+{
+	size_t k;
+	for (k = 0; k <= half; k++) {
+		double gk = fmax(-1.0, fmin(1.0, g[k]));
+		Gm[k] = 0.5 * (1 + gk) * G[k];
+		Gs[k] = G[k] - Gm[k];
+	}
+}
+
+/* one coefficient of amplitude a (tech-refs 7c): a e^{i phi}, or complex
+ * Gaussian with E|X|^2 = a^2 */
+static double complex draw_one(double a, int random_amp, pv_rng *r)
+{
+	double u, v, q;
+	if (random_amp) {
+		u = pv_rng_gauss(r);
+		v = pv_rng_gauss(r);
+		return a * 0.70710678118654752 * (u + I * v);
+	}
+	/* e^{i phi}, phi uniform on [0, 2 pi), as a point drawn uniformly
+	 * in the unit disc and normalised (rejection: on average 1.27 pairs,
+	 * no trigonometry) */
+	do {
+		u = 2 * pv_rng_uniform(r) - 1;
+		v = 2 * pv_rng_uniform(r) - 1;
+		q = u * u + v * v;
+	} while (q > 1 || q < 1e-300);
+	q = a / sqrt(q);
+	return q * u + I * (q * v);
+}
+
+/* the lines of both sides: A = X_u + X_v (right), B = X_u - X_v (left),
+ * drawing for each line k the mean track's coefficient then the slope's */
+static void draw_lines(size_t N, double dx, const double *Gm, const double *Gs,
+		       int random_amp, pv_rng *r, double complex *A,
+		       double complex *B)
+{
+	size_t k, half = N / 2;
+	/* sqrt(G N/(2 dx)) with the 1/N of the inverse transform folded in
+	 * (tech-refs 7c), so that c2r gives z itself */
+	double c = 1 / (2 * dx * (double)N);
+	for (k = 0; k <= half; k++) {
+		double complex u = 0, v = 0;
+		if (k > 0 && !(N % 2 == 0 && k == half)) {
+			if (Gm[k] > 0)
+				u = draw_one(sqrt(Gm[k] * c), random_amp, r);
+			if (Gs[k] > 0)
+				v = draw_one(sqrt(Gs[k] * c), random_amp, r);
+		}
+		A[k] = u + v;
+		B[k] = u - v;
+	}
+}
+
+struct pv_wheels_ws {
+	size_t N;
+	double complex *A, *B;  /* the right and left sides' lines */
+	double complex *work;   /* a copy c2r may destroy */
+	double *zbuf;           /* c2r output (aligned) */
+};
+
+pv_wheels_ws *pv_wheels_ws_new(size_t N)
+{
+	pv_wheels_ws *w = calloc(1, sizeof *w);
+	size_t half = N / 2;
+	if (!w)
+		return NULL;
+	w->N = N;
+	w->A = pv_fft_alloc_complex(half + 1);
+	w->B = pv_fft_alloc_complex(half + 1);
+	w->work = pv_fft_alloc_complex(half + 1);
+	w->zbuf = pv_fft_alloc_real(N);
+	if (!w->A || !w->B || !w->work || !w->zbuf) {
+		pv_wheels_ws_free(w);
+		return NULL;
+	}
+	return w;
+}
+
+void pv_wheels_ws_free(pv_wheels_ws *w)
+{
+	if (!w)
+		return;
+	pv_fft_free(w->A);
+	pv_fft_free(w->B);
+	pv_fft_free(w->work);
+	pv_fft_free(w->zbuf);
+	free(w);
+}
+
+/* z = IDFT(X) (the 1/N of tech-refs 7c is in the lines already) */
+static int one_channel(pv_wheels_ws *w, double complex *X, double *z)
+{
+	if (pv_fft_c2r(w->N, X, w->zbuf))
+		return -1;
+	memcpy(z, w->zbuf, w->N * sizeof *z);
+	return 0;
+}
+
+/* work = X (the front wheel's lines, for c2r to destroy), and X times
+ * e^{-2 pi i k a/(N dx)} in place (the rear wheel's: the delay a/v), the
+ * phasor by recurrence restarted exactly every REFRESH lines */
+static void copy_delay(size_t half, double th, double complex *X,
+		       double complex *work)
+{
+	double complex p = 1, step = cexp(I * th);
+	size_t k;
+	for (k = 0; k <= half; k++) {
+		if (k % REFRESH == 0)
+			p = cexp(I * th * (double)k);
+		work[k] = X[k];
+		X[k] *= p;
+		p *= step;
+	}
+}
+
+pv_status pv_wheels_fft(size_t N, double dx, double a, const double *Gm,
+			const double *Gs, int random_amp, pv_rng *r,
+			pv_wheels_ws *ws, double *const z[4], pv_err *e)
+{
+	size_t half = N / 2;
+	double th = -TWO_PI * a / ((double)N * dx);
+	if (ws->N != N)
+		return pv_err_set(e, PV_EARG, "wheels: workspace for %zu "
+				  "samples, not %zu", ws->N, N);
+	draw_lines(N, dx, Gm, Gs, random_amp, r, ws->A, ws->B);
+	copy_delay(half, th, ws->A, ws->work);
+	if (one_channel(ws, ws->work, z[0]))
+		goto noplan;
+	copy_delay(half, th, ws->B, ws->work);
+	if (one_channel(ws, ws->work, z[2]) || one_channel(ws, ws->A, z[1]) ||
+	    one_channel(ws, ws->B, z[3]))
+		goto noplan;
+	return PV_OK;
+noplan:
+	return pv_err_set(e, PV_ENUM, "wheels: no FFT plan for %zu points", N);
+}
+
+/* add amp cos(2 pi nr x_j + ph) to f[j] and amp cos(2 pi nr (x_j - a) +
+ * ph) to rr[j], j < N, by rotation restarted every REFRESH samples */
+static void add_term(double amp, double nr, double ph, size_t N, double dx,
+		     double a, double *f, double *rr)
+{
+	double w = TWO_PI * nr * dx, cs = cos(w), sn = sin(w);
+	double ph2 = ph - TWO_PI * nr * a;
+	double c1 = 0, s1 = 0, c2 = 0, s2 = 0;
+	size_t j;
+	for (j = 0; j < N; j++) {
+		double t;
+		if (j % REFRESH == 0) {
+			double th = w * (double)j;
+			c1 = cos(th + ph);
+			s1 = sin(th + ph);
+			c2 = cos(th + ph2);
+			s2 = sin(th + ph2);
+		}
+		f[j] += amp * c1;
+		rr[j] += amp * c2;
+		t = c1 * cs - s1 * sn;
+		s1 = s1 * cs + c1 * sn;
+		c1 = t;
+		t = c2 * cs - s2 * sn;
+		s2 = s2 * cs + c2 * sn;
+		c2 = t;
+	}
+}
+
+pv_status pv_wheels_cosines(const pv_shino *wm, const pv_shino *ws,
+			    size_t terms, size_t N, double dx, double a,
+			    pv_rng *r, double *const z[4], pv_err *e)
+{
+	double *u = malloc(4 * N * sizeof *u), *ur, *v, *vr;
+	const pv_shino *part[2] = {wm, ws};
+	size_t i, t;
+	int s;
+	if (!u)
+		return pv_err_set(e, PV_ENOMEM, "wheels: out of memory for %zu "
+				  "samples", N);
+	memset(u, 0, 4 * N * sizeof *u);
+	ur = u + N;
+	v = ur + N;
+	vr = v + N;
+	for (s = 0; s < 2; s++) {
+		double amp;
+		if (!part[s] || !(pv_shino_ms(part[s]) > 0))
+			continue;
+		/* eq 5.4.3: sigma (2/T)^(1/2) per term */
+		amp = sqrt(2 * pv_shino_ms(part[s]) / (double)terms);
+		for (t = 0; t < terms; t++) {
+			double nr = pv_shino_draw(part[s], pv_rng_uniform(r));
+			double ph = TWO_PI * pv_rng_uniform(r);
+			add_term(amp, nr, ph, N, dx, a, s ? v : u, s ? vr : ur);
+		}
+	}
+	for (i = 0; i < N; i++) {
+		z[0][i] = u[i] + v[i];
+		z[1][i] = ur[i] + vr[i];
+		z[2][i] = u[i] - v[i];
+		z[3][i] = ur[i] - vr[i];
+	}
+	free(u);
+	return PV_OK;
+}
+
+void pv_wheels_resample(const double *z, size_t n, double x0, double dxp,
+			double s, double dx, size_t N, double *out)
+{
+	size_t j;
+	for (j = 0; j < N; j++) {
+		double p = (s + (double)j * dx - x0) / dxp, fr;
+		size_t i;
+		if (p <= 0) {
+			out[j] = z[0];
+			continue;
+		}
+		i = (size_t)p;
+		if (i + 1 >= n) {
+			out[j] = z[n - 1];
+			continue;
+		}
+		fr = p - (double)i;
+		out[j] = z[i] + fr * (z[i + 1] - z[i]);
+	}
+}
