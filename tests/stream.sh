@@ -1,6 +1,7 @@
 #!/bin/sh
-# stream.sh - iri, stats and psd (Welch) on a survey read in chunks (file=): the
-# same bytes as the loaded profile's results on files longer than a chunk
+# stream.sh - iri, stats, psd (Welch) and detrend on a survey read in chunks
+# (file=): the same bytes as the loaded profile's results (and, for detrend,
+# as the saved detrended profile) on files longer than a chunk
 # (CSV and ERD, one and two tracks, several chunk sizes), the load's error
 # messages for every bad file, and a peak RSS that does not grow with the
 # file (a file 10x larger than the first, measured by /usr/bin/time).
@@ -55,6 +56,60 @@ q = psd file=z.txt dx=0.05 method=welch; save q st_psdz.csv' > /dev/null 2> err 
 			{ not_ok "chunk $chunk: $f differs"; diff mem_$f.csv st_$f.csv | head -5; }
 	done
 done
+# detrend file=F output=G: the CSV written in chunks is the file that load,
+# detrend and save write, byte for byte -- Martin and moving average, both
+# end rules, the direct sum (half=20) and the FFT blocks (length=5m: 201
+# weights, blocks of 8192), ERD and one-track input; d.csv is several
+# chunks long for every filter here (the chunk grows to two blocks)
+survey 120000 0.025 d.csv
+"$PAVE" -q -c 'P = load d.csv
+D = detrend P; save D mem_d1.csv
+D = detrend P method=average length=5m; save D mem_d2.csv
+D = detrend P method=average length=5m ends=reflect; save D mem_d3.csv
+D = detrend P half=20 ends=reflect; save D mem_d4.csv
+D = detrend P cutoff=0.2 transition=0.1; save D mem_d5.csv
+E = load a.erd; D = detrend E method=average length=5m; save D mem_d6.csv
+Z = load z.txt dx=0.05; D = detrend Z half=20; save D mem_d7.csv' > /dev/null 2> err ||
+	{ not_ok "in-memory detrends"; cat err; }
+for chunk in 700 20000 1000000; do
+	rm -f st_d*.csv
+	PAVE_STREAM_CHUNK=$chunk "$PAVE" -q -c 'D = detrend file=d.csv output=st_d1.csv
+D = detrend file=d.csv method=average length=5m output=st_d2.csv
+D = detrend file=d.csv method=average length=5m ends=reflect output=st_d3.csv
+D = detrend file=d.csv half=20 ends=reflect output=st_d4.csv
+D = detrend file=d.csv cutoff=0.2 transition=0.1 output=st_d5.csv
+D = detrend file=a.erd method=average length=5m output=st_d6.csv
+D = detrend file=z.txt dx=0.05 half=20 output=st_d7.csv' > /dev/null 2> err ||
+		{ not_ok "chunk $chunk: streamed detrends"; cat err; }
+	for f in 1 2 3 4 5 6 7; do
+		[ -s mem_d$f.csv ] && cmp -s mem_d$f.csv st_d$f.csv &&
+			ok "chunk $chunk: detrend $f streamed = load, detrend, save, byte for byte" ||
+			{ not_ok "chunk $chunk: detrend $f differs"; cmp mem_d$f.csv st_d$f.csv; }
+	done
+done
+! cmp -s mem_d2.csv mem_d3.csv && ! cmp -s mem_d1.csv mem_d5.csv &&
+	ok "other detrends give other files (the comparison can fail)" ||
+	not_ok "two detrends gave the same file"
+"$PAVE" -q -c 'D = detrend file=d.csv method=average length=5m output=st_f.csv
+print D.n
+print D.lost
+print D.half' > fields.txt 2> err
+[ "$(cat fields.txt)" = "$(printf 'wrote 119800 rows to st_f.csv\n119800\n200\n100')" ] &&
+	ok "detrend file=: fields n, lost, half" || { not_ok "detrend fields"; cat fields.txt err; }
+dterr() { # dterr STATEMENT EXPECTED-TEXT
+	"$PAVE" -c "$1" > /dev/null 2> err &&
+		{ not_ok "$1: succeeded"; return; }
+	grep -qF "$2" err && ok "$1: $2" || { not_ok "$1"; cat err; }
+}
+dterr 'D = detrend file=d.csv' "'detrend file=' needs output="
+dterr 'D = detrend file=d.csv output=x.erd' "output=x.erd: a streamed detrend writes CSV"
+dterr 'D = detrend file=d.csv method=mean output=x.csv' "file= is streamed with method=martin or average only"
+dterr 'D = detrend file=d.csv output=d.csv' "output=d.csv: is the file being read"
+dterr 'P = load a.csv; D = detrend P output=x.csv' "output=x.csv: is for file="
+dterr 'D = detrend file=a.csv output=/nonexistent/x.csv' "cannot write '/nonexistent/x.csv'"
+dterr 'D = detrend file=a.csv half=20000 output=x.csv' "has 30000 samples, too few for a filter of 40001 weights"
+[ ! -e x.csv ] && ok "no output file is left by the failures" || not_ok "x.csv was written"
+
 # the comparison can fail: another survey gives other bytes
 survey 30001 0.025 b.csv
 "$PAVE" -q -c 's = iri file=b.csv segment=100m; save s other.csv' > /dev/null 2>&1
@@ -114,9 +169,11 @@ if [ -x /usr/bin/time ]; then
 			{ echo 0; return; }
 		tail -1 rss.txt
 	}
-	small=$(rss 's = iri file=a.csv segment=100m; t = stats file=a.csv')
-	big=$(rss 's = iri file=big.csv segment=100m; t = stats file=big.csv')
-	loaded=$(rss 'P = load big.csv; s = iri P segment=100m; t = stats P')
+	small=$(rss 's = iri file=a.csv segment=100m; t = stats file=a.csv; D = detrend file=a.csv method=average length=5m output=dt.csv')
+	big=$(rss 's = iri file=big.csv segment=100m; t = stats file=big.csv; D = detrend file=big.csv method=average length=5m output=dt.csv')
+	[ "$(wc -l < dt.csv)" -eq 299801 ] && ok "the streamed detrend of the 10x file wrote its 299800 rows" ||
+		not_ok "detrend of big.csv: $(wc -l < dt.csv) lines"
+	loaded=$(rss 'P = load big.csv; s = iri P segment=100m; t = stats P; D = detrend P method=average length=5m; save D dt.csv')
 	echo "# peak RSS kB: streamed 30000 rows $small, 300000 rows $big; loaded $loaded"
 	[ "$big" -gt 0 ] && [ "$big" -lt 65536 ] && ok "streamed RSS on the 10x file ${big} kB < 64 MB" ||
 		not_ok "streamed RSS ${big} kB"

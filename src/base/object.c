@@ -373,7 +373,6 @@ void pv_obj_info(const pv_obj *o, const char *name, pv_buf *b, int digits)
 
 void pv_obj_csv(const pv_obj *o, pv_buf *b)
 {
-	size_t r;
 	int i;
 	if (o->ncols == 0) { /* an object of fields only: one row each */
 		pv_buf_puts(b, "field,value,unit\n");
@@ -385,13 +384,26 @@ void pv_obj_csv(const pv_obj *o, pv_buf *b)
 		}
 		return;
 	}
+	pv_obj_csv_head(o, b);
+	pv_obj_csv_rows(o, 0, o->nrows, b);
+}
+
+void pv_obj_csv_head(const pv_obj *o, pv_buf *b)
+{
+	int i;
 	for (i = 0; i < o->ncols; i++) {
 		if (i)
 			pv_buf_putc(b, ',');
 		col_head(b, &o->cols[i]);
 	}
 	pv_buf_putc(b, '\n');
-	for (r = 0; r < o->nrows; r++) {
+}
+
+void pv_obj_csv_rows(const pv_obj *o, size_t r0, size_t r1, pv_buf *b)
+{
+	size_t r;
+	int i;
+	for (r = r0; r < r1 && r < o->nrows; r++) {
 		for (i = 0; i < o->ncols; i++) {
 			if (i)
 				pv_buf_putc(b, ',');

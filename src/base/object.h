@@ -113,5 +113,9 @@ void pv_obj_print(const pv_obj *o, pv_buf *b, int digits);
 void pv_obj_info(const pv_obj *o, const char *name, pv_buf *b, int digits);
 /* Write the table as CSV: header "name[unit],...", then rows. */
 void pv_obj_csv(const pv_obj *o, pv_buf *b);
+/* Its two parts, for a table written in pieces: the header line of the
+ * columns, and data rows r0 .. r1-1. */
+void pv_obj_csv_head(const pv_obj *o, pv_buf *b);
+void pv_obj_csv_rows(const pv_obj *o, size_t r0, size_t r1, pv_buf *b);
 
 #endif

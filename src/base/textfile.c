@@ -236,16 +236,16 @@ static pv_status werr(pv_err *e, const char *path, const char *tmp, int err)
 			  strerror(err));
 }
 
-pv_status pv_file_write(const char *path, const char *data, size_t n,
-			pv_err *e)
+pv_status pv_filew_open(pv_filew *w, const char *path, pv_err *e)
 {
-	char target[4096], dir[4096], *tmp = NULL;
+	char target[4096];
 	const char *base;
 	struct stat st;
-	int fd = -1, exists, err, dfd;
-	size_t done = 0;
-	mode_t mode;
+	int exists, err;
 
+	memset(w, 0, sizeof *w);
+	w->fd = -1;
+	w->path = path;
 	if (resolve(path, target, sizeof target) != 0)
 		return werr(e, path, NULL, errno);
 	exists = stat(target, &st) == 0;
@@ -263,70 +263,124 @@ pv_status pv_file_write(const char *path, const char *data, size_t n,
 				  "read-only (save NAME FILE force=yes replaces "
 				  "it)", path);
 	if (exists)
-		mode = st.st_mode & 07777;
+		w->mode = st.st_mode & 07777;
 	else {
 		mode_t mask = umask(0);
 		umask(mask);
-		mode = 0666 & ~mask;
+		w->mode = 0666 & ~mask;
 	}
-	split_path(target, dir, sizeof dir, &base);
-	clean_stale(dir, base);
-	tmp = malloc(strlen(dir) + strlen(base) + 64);
-	if (!tmp)
+	w->target = malloc(strlen(target) + 1);
+	w->dir = malloc(strlen(target) + 2);
+	if (!w->target || !w->dir) {
+		pv_filew_abort(w);
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
-	sprintf(tmp, "%s/.%s" TMP_TAG "%ld-XXXXXX", dir, base, (long)getpid());
-	fd = mkstemp(tmp);
-	if (fd < 0) {
+	}
+	strcpy(w->target, target);
+	split_path(target, w->dir, strlen(target) + 2, &base);
+	clean_stale(w->dir, base);
+	w->tmp = malloc(strlen(w->dir) + strlen(base) + 64);
+	if (!w->tmp) {
+		pv_filew_abort(w);
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	}
+	sprintf(w->tmp, "%s/.%s" TMP_TAG "%ld-XXXXXX", w->dir, base,
+		(long)getpid());
+	w->fd = mkstemp(w->tmp);
+	if (w->fd < 0) {
 		err = errno;
-		free(tmp);
+		free(w->tmp);
+		w->tmp = NULL;
+		pv_filew_abort(w);
 		return werr(e, path, NULL, err);
 	}
+	return PV_OK;
+}
+
+void pv_filew_abort(pv_filew *w)
+{
+	if (w->fd >= 0)
+		close(w->fd);
+	if (w->tmp)
+		unlink(w->tmp);
+	free(w->tmp);
+	free(w->target);
+	free(w->dir);
+	w->fd = -1;
+	w->tmp = w->target = w->dir = NULL;
+}
+
+/* The failure of a write in progress: e from errno, the temporary gone. */
+static pv_status wfail(pv_filew *w, pv_err *e)
+{
+	int err = errno;
+	werr(e, w->path, NULL, err);
+	pv_filew_abort(w);
+	return e->code;
+}
+
+pv_status pv_filew_write(pv_filew *w, const char *data, size_t n, pv_err *e)
+{
+	size_t done = 0;
 	/* in chunks, so that Ctrl-C (interrupt.h) can stop a big one */
 	while (done < n) {
 		size_t k = n - done < (1u << 20) ? n - done : (1u << 20);
-		ssize_t w;
+		ssize_t r;
 		if (pv_intr_pending()) {
 			errno = EINTR;
-			goto fail;
+			return wfail(w, e);
 		}
-		w = write(fd, data + done, k);
-		if (w < 0 && errno == EINTR)
+		r = write(w->fd, data + done, k);
+		if (r < 0 && errno == EINTR)
 			continue;
-		if (w <= 0) {
-			if (w == 0)
+		if (r <= 0) {
+			if (r == 0)
 				errno = EIO;
-			goto fail;
+			return wfail(w, e);
 		}
-		done += (size_t)w;
+		done += (size_t)r;
 	}
-	if (fchmod(fd, mode) != 0 || (fsync(fd) != 0 && errno != EINVAL))
-		goto fail;
-	if (close(fd) != 0) {
-		fd = -1;
-		goto fail;
+	return PV_OK;
+}
+
+pv_status pv_filew_commit(pv_filew *w, pv_err *e)
+{
+	int dfd;
+	if (fchmod(w->fd, w->mode) != 0 ||
+	    (fsync(w->fd) != 0 && errno != EINVAL))
+		return wfail(w, e);
+	if (close(w->fd) != 0) {
+		w->fd = -1;
+		return wfail(w, e);
 	}
-	fd = -1;
+	w->fd = -1;
 	if (pv_intr_pending()) {
 		errno = EINTR;
-		goto fail;
+		return wfail(w, e);
 	}
-	if (rename(tmp, target) != 0)
-		goto fail;
+	if (rename(w->tmp, w->target) != 0)
+		return wfail(w, e);
 	/* the rename itself is durable once the folder is synced */
-	dfd = open(dir, O_RDONLY | O_DIRECTORY);
+	dfd = open(w->dir, O_RDONLY | O_DIRECTORY);
 	if (dfd >= 0) {
 		(void)fsync(dfd);
 		close(dfd);
 	}
-	free(tmp);
+	free(w->tmp);
+	w->tmp = NULL;
+	pv_filew_abort(w);
 	return PV_OK;
-fail:
-	err = errno;
-	if (fd >= 0)
-		close(fd);
-	werr(e, path, tmp, err);
-	free(tmp);
-	return e->code;
+}
+
+pv_status pv_file_write(const char *path, const char *data, size_t n,
+			pv_err *e)
+{
+	pv_filew w;
+	pv_status rc = pv_filew_open(&w, path, e);
+	if (rc == PV_OK)
+		rc = pv_filew_write(&w, data, n, e);
+	if (rc == PV_OK)
+		rc = pv_filew_commit(&w, e);
+	return rc;
 }
 
 pv_status pv_file_write_buf(const char *path, const pv_buf *b, pv_err *e)

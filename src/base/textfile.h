@@ -52,6 +52,22 @@ pv_status pv_lines_fold_error(pv_status rc, const char *path, pv_err *e);
  * Not for many writers of one file at once: the last rename wins. */
 pv_status pv_file_write(const char *path, const char *data, size_t n,
 			pv_err *e);
+/* The same in pieces, for output that does not fit in memory (a streamed
+ * detrend): open makes the temporary (all of pv_file_write's checks),
+ * write appends, commit renames it over the target; abort (or any
+ * failure, which aborts itself) removes it and leaves the target as it
+ * was.  pv_file_write is open, one write and commit. */
+typedef struct pv_filew {
+	int fd;
+	const char *path;      /* as given, for messages; borrowed */
+	char *target, *dir, *tmp; /* owned */
+	unsigned mode;
+} pv_filew;
+pv_status pv_filew_open(pv_filew *w, const char *path, pv_err *e);
+pv_status pv_filew_write(pv_filew *w, const char *data, size_t n, pv_err *e);
+pv_status pv_filew_commit(pv_filew *w, pv_err *e);
+void pv_filew_abort(pv_filew *w);
+
 /* Let the next writes to exactly this path replace a read-only file
  * (save force=yes); NULL ends the permission.  Process state. */
 void pv_file_allow_readonly(const char *path);

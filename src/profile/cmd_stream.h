@@ -1,6 +1,6 @@
 /* cmd_stream.h - the file= form of the commands that stream a survey
- * (iri, stats, psd): `CMD file=F [dx=] [units=] [columns=]` instead of a
- * loaded profile (survey_stream.h, DESIGN.md "Streaming"). */
+ * (iri, stats, psd, detrend): `CMD file=F [dx=] [units=] [columns=]`
+ * instead of a loaded profile (survey_stream.h, DESIGN.md "Streaming"). */
 #ifndef PV_CMD_STREAM_H
 #define PV_CMD_STREAM_H
 

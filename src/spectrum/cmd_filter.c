@@ -7,7 +7,9 @@
 #include <string.h>
 
 #include "base/budget.h"
+#include "base/textfile.h"
 #include "lang/args.h"
+#include "profile/cmd_stream.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/filter.h"
 #include "profile/profile.h"
@@ -283,15 +285,232 @@ static pv_status detrend_fir(const pv_stmt *s, const pv_obj *p,
 	return PV_OK;
 }
 
+/* ---- detrend file=F output=G: the high-pass over the chunks ---- */
+
+#define DT_ROWS 8192        /* rows formatted at a time */
+#define DT_FLUSH (1u << 20) /* bytes of text held before they are written */
+
+typedef struct {
+	const design *d;
+	int nt;
+	pv_highpass_state hp[PV_MAX_TRACKS];
+	double *out[PV_MAX_TRACKS]; /* a piece's outputs, each track */
+	pv_obj *win;    /* DT_ROWS rows of the output, as `save` formats it */
+	double x0, dx;  /* the output's grid, as detrend P makes it */
+	size_t row;     /* output rows written */
+	pv_buf text;
+	pv_filew w;
+} dt_stream;
+
+static pv_status dt_rows(dt_stream *S, size_t m, pv_err *e)
+{
+	size_t i, j;
+	int t;
+	for (i = 0; i < m; i += DT_ROWS) {
+		size_t r = m - i < DT_ROWS ? m - i : DT_ROWS;
+		double *x = S->win->cols[0].v;
+		for (j = 0; j < r; j++) /* pv_col_at of the implicit x */
+			x[j] = S->x0 + (double)(S->row + j) * S->dx;
+		for (t = 0; t < S->nt; t++)
+			memcpy(S->win->cols[t + 1].v, S->out[t] + i,
+			       r * sizeof(double));
+		pv_obj_csv_rows(S->win, 0, r, &S->text);
+		S->row += r;
+		if (S->text.len >= DT_FLUSH) {
+			if (S->text.oom)
+				return pv_err_nomem(e);
+			if (pv_filew_write(&S->w, S->text.s, S->text.len, e))
+				return e->code;
+			pv_buf_reset(&S->text);
+		}
+	}
+	return PV_OK;
+}
+
+static pv_status dt_chunk(void *ctx, const double *const *tr, size_t n,
+			  size_t first, int last, pv_err *e)
+{
+	dt_stream *S = ctx;
+	size_t m0 = 0, m;
+	int t;
+	(void)last;
+	for (t = 0; t < S->nt; t++) {
+		if (pv_highpass_feed(&S->hp[t], tr[t], first, n, S->out[t], &m,
+				     e))
+			return e->code;
+		if (t == 0)
+			m0 = m;
+		else if (m != m0) /* the tracks share the blocks */
+			return pv_err_set(e, PV_EARG, "detrend: tracks out of "
+					  "step (%zu and %zu outputs)", m0, m);
+	}
+	return dt_rows(S, m0, e);
+}
+
+static pv_status detrend_file(pv_ctx *c, const pv_stmt *s, int method,
+			      int ends, pv_obj **made, pv_err *e)
+{
+	pv_stream st;
+	dt_stream S;
+	design d;
+	char path[1024], opath[1024];
+	const char *fname = pv_key_str(s, "file", "");
+	const char *oname = pv_key_str(s, "output", NULL);
+	const char *names[PV_MAX_TRACKS];
+	size_t lost, span, nout;
+	pv_status rc;
+	pv_obj *o;
+	int t, opened = 0;
+
+	if (method == M_MEAN || method == M_LINEAR)
+		return pv_arg_keyerr(s, "method", e, "file= is streamed with "
+				     "method=martin or average only (mean and "
+				     "linear need the whole record first; load "
+				     "the file)");
+	if (!oname || !*oname)
+		return pv_err_set(e, PV_EARG, "'detrend file=' needs output= "
+				  "(the CSV file the detrended survey is "
+				  "written to)");
+	if (pv_path_has_suffix(oname, ".erd"))
+		return pv_arg_keyerr(s, "output", e, "a streamed detrend writes "
+				     "CSV; save ERD from a loaded profile");
+	if (pv_stream_from_stmt(c, s, 1, &st, path, sizeof path, e) != PV_OK)
+		return e->code;
+	pv_resolve_path(c, oname, opath, sizeof opath);
+	if (strcmp(opath, path) == 0)
+		return pv_arg_keyerr(s, "output", e, "is the file being read");
+	if ((rc = make_design(s, method, st.dx, fname, st.n, ends, &d, e))
+	    != PV_OK)
+		goto out0;
+	memset(&S, 0, sizeof S);
+	S.d = &d;
+	S.nt = st.ntracks;
+	S.w.fd = -1;
+	pv_buf_init(&S.text);
+	lost = ends == PV_ENDS_DROP ? d.k : 0;
+	nout = pv_highpass_len(st.n, d.k, (pv_ends)ends);
+	S.dx = st.dx;
+	S.x0 = st.x0 + (double)lost * st.dx; /* detrend_fir's new_like */
+	for (t = 0; t < S.nt; t++)
+		if ((rc = pv_highpass_begin(&S.hp[t], d.b, d.k, st.n,
+					    (pv_ends)ends, e)) != PV_OK)
+			goto out;
+	span = S.hp[0].span;
+	/* pieces overlap by a block, so each block lies whole in one */
+	if (st.chunk < 2 * span)
+		st.chunk = 2 * span;
+	{
+		char what[96];
+		snprintf(what, sizeof what, "a detrend in chunks of %zu samples",
+			 st.chunk);
+		if ((rc = pv_budget_need(8.0 * (double)st.chunk * S.nt +
+					 8.0 * (DT_ROWS * (S.nt + 1.0) +
+						4.0 * span * S.nt) + DT_FLUSH,
+					 path, what, e)) != PV_OK)
+			goto out;
+	}
+	for (t = 0; t < S.nt; t++) {
+		names[t] = st.names[t];
+		if (!(S.out[t] = malloc(st.chunk * sizeof(double)))) {
+			rc = pv_err_nomem(e);
+			goto out;
+		}
+	}
+	/* the rows as `save` writes the detrended profile (pv_obj_csv) */
+	S.win = pv_obj_new(PV_OBJ_PROFILE, DT_ROWS);
+	if (!S.win || !pv_obj_add_col(S.win, "x", "m")) {
+		rc = pv_err_nomem(e);
+		goto out;
+	}
+	for (t = 0; t < S.nt; t++)
+		if (!pv_obj_add_col(S.win, names[t], "m")) {
+			rc = pv_err_nomem(e);
+			goto out;
+		}
+	if ((rc = pv_filew_open(&S.w, opath, e)) != PV_OK) {
+		const pv_word *w = NULL;
+		if (pv_stmt_key(s, "output", &w) && w)
+			pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text)
+				  : 1);
+		goto out;
+	}
+	opened = 1;
+	pv_obj_csv_head(S.win, &S.text);
+	rc = pv_stream_pass(&st, span, dt_chunk, &S, e);
+	for (t = 0; rc == PV_OK && t < S.nt; t++)
+		rc = pv_highpass_end(&S.hp[t], e);
+	if (rc == PV_OK && S.row != nout)
+		rc = pv_err_set(e, PV_EARG, "detrend: %zu of %zu rows written",
+				S.row, nout);
+	if (rc == PV_OK && S.text.oom)
+		rc = pv_err_nomem(e);
+	if (rc == PV_OK)
+		rc = pv_filew_write(&S.w, S.text.s, S.text.len, e);
+	if (rc == PV_OK) {
+		opened = 0; /* commit closes it, or aborts on failure */
+		rc = pv_filew_commit(&S.w, e);
+	}
+	if (rc != PV_OK)
+		goto out;
+	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
+	if (!o ||
+	    pv_obj_set_field(o, "n", (double)nout, "") ||
+	    pv_obj_set_field(o, "dx", st.dx, "m") ||
+	    pv_obj_set_field(o, "length", nout > 1 ? (double)(nout - 1) *
+			     st.dx : 0.0, "m") ||
+	    pv_obj_set_field(o, "lost", (double)(st.n - nout), "") ||
+	    pv_obj_set_field(o, "lost_start", (double)lost, "") ||
+	    pv_obj_set_field(o, "lost_end", (double)lost, "") ||
+	    design_fields(o, &d, st.dx) ||
+	    pv_obj_set_field_str(o, "method",
+				 pv_kw_detrend_methods[method].name) ||
+	    pv_obj_set_field_str(o, "ends", ends == PV_ENDS_DROP ? "dropped"
+				 : "reflected") ||
+	    pv_obj_set_field_str(o, "output", opath) ||
+	    pv_obj_describe(o, "%s-detrended %s written to %s (%d track%s, "
+			    "%zu samples at %g m, streamed)",
+			    pv_kw_detrend_methods[method].name, fname, oname,
+			    S.nt, S.nt == 1 ? "" : "s", nout, st.dx))
+		rc = pv_err_nomem(e);
+	if (rc == PV_OK)
+		pv_out(c, "wrote %zu rows to %s\n", nout, oname);
+out:
+	if (opened)
+		pv_filew_abort(&S.w);
+	for (t = 0; t < S.nt; t++) {
+		pv_highpass_release(&S.hp[t]);
+		free(S.out[t]);
+	}
+	pv_obj_free(S.win);
+	pv_buf_release(&S.text);
+out0:
+	free(d.b);
+	return rc;
+}
+
 pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
-	const pv_obj *p = pv_arg_obj(c, s, 0);
-	double dx = pv_profile_dx(p);
+	const pv_obj *p;
+	double dx;
 	int method, ends;
 	design d;
 	pv_status rc;
 	pv_obj *q;
 	size_t lost;
+
+	if (pv_key_choice(s, "method", pv_kw_detrend_methods, M_MARTIN, &method,
+			  NULL, e) ||
+	    pv_key_choice(s, "ends", pv_kw_ends, PV_ENDS_DROP, &ends, NULL, e))
+		return e->code;
+	if (pv_stream_wanted(s))
+		return detrend_file(c, s, method, ends, made, e);
+	if (pv_key_has(s, "output"))
+		return pv_arg_keyerr(s, "output", e, "is for file= (save "
+				     "writes a loaded profile)");
+	if (pv_stream_need_input(s, "detrend", 1, e) != PV_OK)
+		return e->code;
+	p = pv_arg_obj(c, s, 0);
+	dx = pv_profile_dx(p);
 
 	if (pv_key_choice(s, "method", pv_kw_detrend_methods, M_MARTIN, &method,
 			  NULL, e) ||

@@ -183,6 +183,13 @@ static const pv_keyspec detrend_keys[] = {
 	{"method", PV_K_WORD, .choices = pv_kw_detrend_methods, .def = "martin"},
 	K_HIGHPASS,
 	{"ends", PV_K_WORD, .choices = pv_kw_ends, .def = "drop"},
+	{"file", PV_K_FILE_IN, .def = "none: the profile P", .meta = "F"},
+	{"output", PV_K_FILE_OUT, .def = "file=: none, it must be given",
+	 .meta = "G"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "file=: from the x column"},
+	{"units", PV_K_TEXT, .def = "file=: m, or the header's"},
+	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
 	{NULL}};
 static const pv_keyspec filter_keys[] = {
 	{"method", PV_K_WORD, .choices = pv_kw_filter_methods, .def = "martin"},
@@ -240,8 +247,8 @@ static const pv_keyspec iso_keys[] = {
 	{NULL}};
 
 const pv_cmd pv_cmds_spectrum[] = {
-	{"detrend", cmd_detrend, 1, 1, "p", detrend_keys, PV_CMD_MAKES,
-	 "detrend P",
+	{"detrend", cmd_detrend, 0, 1, "p", detrend_keys, PV_CMD_MAKES,
+	 "detrend P|file=F",
 	 "remove the mean, a line, or long waves (moving average eq 4.3.1, "
 	 "Martin eq 4.3.2)",
 	 "method=martin (the default) subtracts Martin's cosine-tapered "
@@ -256,7 +263,12 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "ends, half, weights, max_dev, n_pass (the lowest frequency passed: "
 	 "cutoff for Martin; for the average where its ripple's envelope "
 	 "falls to 0.1; psd and fit start from it), and for mean/linear each "
-	 "track's mean, or offset and slope."},
+	 "track's mean, or offset and slope. 'detrend file=F output=G' "
+	 "(martin or average) reads the survey F in chunks (dx=, units=, "
+	 "columns= as for load) and writes the detrended survey to the CSV "
+	 "file G as it goes, in bounded memory whatever the size of F: the "
+	 "same bytes as load, detrend and save G; the object made holds the "
+	 "fields above (n, the rows written, and output)."},
 	{"filter", cmd_filter, 0, 0, NULL, filter_keys, PV_CMD_MAKES,
 	 "filter",
 	 "the attenuation function of a detrending high-pass (figs 42, 43)",

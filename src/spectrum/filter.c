@@ -238,94 +238,171 @@ size_t pv_highpass_len(size_t n, size_t k, pv_ends ends)
 }
 
 /* Sample j of the record extended by odd reflection (j may be < 0 or
- * >= n; |overshoot| <= k < n); 0 beyond the reflected part. */
-static double ext(const double *z, size_t n, long j)
+ * >= n; |overshoot| <= k < n); 0 beyond the reflected part.  z holds
+ * samples first .. first + navail - 1 of the record (all of it in memory:
+ * first 0, navail n); the caller has checked that what j needs is there
+ * (need_*), so a piece gives the same values as the whole record. */
+static double ext(const double *z, size_t first, size_t n, long j)
 {
-	long nn = (long)n;
+	long nn = (long)n, f = (long)first;
 	if (j >= 0 && j < nn)
-		return z[j];
+		return z[j - f];
 	if (j < 0 && -j < nn)
-		return 2.0 * z[0] - z[-j];
+		return 2.0 * z[0 - f] - z[-j - f];
 	if (j >= nn && 2 * (nn - 1) - j >= 0)
-		return 2.0 * z[n - 1] - z[2 * (nn - 1) - j];
+		return 2.0 * z[nn - 1 - f] - z[2 * (nn - 1) - j - f];
 	return 0.0;
 }
 
-static void highpass_direct(const double *b, size_t k, const double *z,
-			    size_t n, long c0, size_t nout, double *out)
+/* The record's samples that ext() reads for inputs lo .. hi (hi < n + k):
+ * [*a, *b]; the right reflection reaches back to 2 (n - 1) - hi. */
+static void need(long lo, long hi, size_t n, long *a, long *b)
 {
-	size_t i, s;
-	for (i = 0; i < nout; i++) {
-		long c = c0 + (long)i;
-		double acc = b[0] * ext(z, n, c);
+	long nn = (long)n, r = 2 * (nn - 1) - hi;
+	*a = lo < 0 ? 0 : lo;
+	if (hi >= nn && r < *a)
+		*a = r < 0 ? 0 : r;
+	*b = hi < nn ? hi : nn - 1;
+}
+
+void pv_highpass_release(pv_highpass_state *st)
+{
+	pv_fft_free(st->u);
+	pv_fft_free(st->H);
+	pv_fft_free(st->U);
+	st->u = NULL;
+	st->H = st->U = NULL;
+}
+
+pv_status pv_highpass_begin(pv_highpass_state *st, const double *b,
+			    size_t k, size_t n, pv_ends ends, pv_err *e)
+{
+	size_t j, K = 2 * k + 1;
+	memset(st, 0, sizeof *st);
+	st->b = b;
+	st->k = k;
+	st->n = n;
+	st->nout = pv_highpass_len(n, k, ends);
+	st->c0 = ends == PV_ENDS_DROP ? (long)k : 0;
+	if (st->nout == 0)
+		return pv_err_set(e, PV_EARG, "record of %zu samples is too "
+				  "short for a filter of %zu weights (needs "
+				  "more than %zu)", n, K,
+				  ends == PV_ENDS_DROP ? 2 * k : k);
+	if (k <= DIRECT_MAX_HALF) {
+		st->span = K;
+		return PV_OK;
+	}
+	/* overlap-save: blocks of P inputs give P - 2k outputs each */
+	st->P = pv_fft_good_size(8 * K > 8192 ? 8 * K : 8192);
+	st->step = st->P - 2 * k;
+	st->span = st->P;
+	st->u = pv_fft_alloc_real(st->P);
+	st->H = pv_fft_alloc_complex(st->P / 2 + 1);
+	st->U = pv_fft_alloc_complex(st->P / 2 + 1);
+	if (!st->u || !st->H || !st->U) {
+		pv_highpass_release(st);
+		return pv_err_nomem(e);
+	}
+	memset(st->u, 0, st->P * sizeof *st->u);
+	for (j = 0; j < K; j++)
+		st->u[j] = b[j > k ? j - k : k - j];
+	if (pv_fft_r2c(st->P, st->u, st->H) != 0) {
+		pv_highpass_release(st);
+		return pv_err_set(e, PV_ENUM, "no FFT plan for %zu points",
+				  st->P);
+	}
+	return PV_OK;
+}
+
+/* Outputs one at a time, each from its 2k + 1 inputs. */
+static void feed_direct(pv_highpass_state *st, const double *z, size_t first,
+			size_t navail, double *out, size_t *nput)
+{
+	const double *b = st->b;
+	size_t k = st->k, n = st->n, s;
+	for (; st->done < st->nout; st->done++) {
+		long c = st->c0 + (long)st->done, a, d;
+		double acc;
+		need(c - (long)k, c + (long)k, n, &a, &d);
+		if (a < (long)first || d >= (long)(first + navail))
+			break;
+		acc = b[0] * ext(z, first, n, c);
 		for (s = 1; s <= k; s++)
-			acc += b[s] * (ext(z, n, c - (long)s) +
-				       ext(z, n, c + (long)s));
-		out[i] = ext(z, n, c) - acc;
+			acc += b[s] * (ext(z, first, n, c - (long)s) +
+				       ext(z, first, n, c + (long)s));
+		out[(*nput)++] = ext(z, first, n, c) - acc;
 	}
 }
 
-/* Overlap-save: blocks of P inputs give P - 2k outputs each. */
-static pv_status highpass_fft(const double *b, size_t k, const double *z,
-			      size_t n, long c0, size_t nout, double *out,
-			      pv_err *e)
+static pv_status feed_fft(pv_highpass_state *st, const double *z,
+			  size_t first, size_t navail, double *out,
+			  size_t *nput, pv_err *e)
 {
-	size_t K = 2 * k + 1;
-	size_t P = pv_fft_good_size(8 * K > 8192 ? 8 * K : 8192);
-	size_t step = P - 2 * k, done = 0, i, j;
-	double *u = pv_fft_alloc_real(P);
-	double complex *H = pv_fft_alloc_complex(P / 2 + 1);
-	double complex *U = pv_fft_alloc_complex(P / 2 + 1);
-	pv_status rc = PV_OK;
-	if (!u || !H || !U) {
-		rc = pv_err_nomem(e);
-		goto out;
-	}
-	memset(u, 0, P * sizeof *u);
-	for (j = 0; j < K; j++)
-		u[j] = b[j > k ? j - k : k - j];
-	if (pv_fft_r2c(P, u, H) != 0) {
-		rc = pv_err_set(e, PV_ENUM, "no FFT plan for %zu points", P);
-		goto out;
-	}
-	while (done < nout) {
-		long cb = c0 + (long)done;   /* centre of the first output */
-		size_t take = nout - done < step ? nout - done : step;
+	size_t k = st->k, n = st->n, P = st->P, i, j;
+	double *u = st->u;
+	pv_status rc;
+	while (st->done < st->nout) {
+		long cb = st->c0 + (long)st->done; /* centre of the first output */
+		size_t take = st->nout - st->done < st->step
+			      ? st->nout - st->done : st->step;
+		long a, d;
+		need(cb - (long)k, cb - (long)k + (long)P - 1, n, &a, &d);
+		if (a < (long)first || d >= (long)(first + navail))
+			break;
 		if ((rc = pv_intr_poll(e)) != PV_OK)
-			goto out;
+			return rc;
 		for (i = 0; i < P; i++)
-			u[i] = ext(z, n, cb - (long)k + (long)i);
-		pv_fft_r2c(P, u, U);
+			u[i] = ext(z, first, n, cb - (long)k + (long)i);
+		pv_fft_r2c(P, u, st->U);
 		for (j = 0; j <= P / 2; j++)
-			U[j] *= H[j];
-		pv_fft_c2r(P, U, u);
+			st->U[j] *= st->H[j];
+		pv_fft_c2r(P, st->U, u);
 		for (i = 0; i < take; i++) {
 			long c = cb + (long)i;
 			/* FFTW's c2r is unnormalised: divide by P */
-			out[done + i] = ext(z, n, c) - u[2 * k + i] / (double)P;
+			out[(*nput)++] = ext(z, first, n, c) -
+					 u[2 * k + i] / (double)P;
 		}
-		done += take;
+		st->done += take;
 	}
-out:
-	pv_fft_free(u);
-	pv_fft_free(H);
-	pv_fft_free(U);
+	return PV_OK;
+}
+
+pv_status pv_highpass_feed(pv_highpass_state *st, const double *z,
+			   size_t first, size_t navail, double *out,
+			   size_t *nput, pv_err *e)
+{
+	*nput = 0;
+	if (!st->P) {
+		feed_direct(st, z, first, navail, out, nput);
+		return PV_OK;
+	}
+	return feed_fft(st, z, first, navail, out, nput, e);
+}
+
+pv_status pv_highpass_end(pv_highpass_state *st, pv_err *e)
+{
+	pv_status rc = PV_OK;
+	if (st->done != st->nout)
+		rc = pv_err_set(e, PV_EARG, "high-pass: %zu of %zu outputs "
+				"were made (pieces overlapping by less than "
+				"%zu samples)", st->done, st->nout, st->span);
+	pv_highpass_release(st);
 	return rc;
 }
 
 pv_status pv_highpass(const double *b, size_t k, const double *z, size_t n,
 		      pv_ends ends, double *out, pv_err *e)
 {
-	size_t nout = pv_highpass_len(n, k, ends);
-	long c0 = ends == PV_ENDS_DROP ? (long)k : 0;
-	if (nout == 0)
-		return pv_err_set(e, PV_EARG, "record of %zu samples is too "
-				  "short for a filter of %zu weights (needs "
-				  "more than %zu)", n, 2 * k + 1,
-				  ends == PV_ENDS_DROP ? 2 * k : k);
-	if (k <= DIRECT_MAX_HALF) {
-		highpass_direct(b, k, z, n, c0, nout, out);
-		return PV_OK;
+	pv_highpass_state st;
+	size_t m;
+	pv_status rc = pv_highpass_begin(&st, b, k, n, ends, e);
+	if (rc != PV_OK)
+		return rc;
+	if ((rc = pv_highpass_feed(&st, z, 0, n, out, &m, e)) != PV_OK) {
+		pv_highpass_release(&st);
+		return rc;
 	}
-	return highpass_fft(b, k, z, n, c0, nout, out, e);
+	return pv_highpass_end(&st, e);
 }

@@ -36,6 +36,7 @@
 #ifndef PV_FILTER_H
 #define PV_FILTER_H
 
+#include <complex.h>
 #include <stddef.h>
 
 #include "base/status.h"
@@ -109,5 +110,32 @@ size_t pv_highpass_len(size_t n, size_t k, pv_ends ends);
  * when reflecting); out of memory. */
 pv_status pv_highpass(const double *b, size_t k, const double *z, size_t n,
 		      pv_ends ends, double *out, pv_err *e);
+
+/* The same fed in pieces, for a record read in chunks (survey_stream.h):
+ * begin for a record of n samples, then feed pieces in order --
+ * z[0 .. navail-1] being samples first .. first+navail-1 -- each making
+ * the outputs (in order, into out, *nput of them) whose inputs lie wholly
+ * in the piece; pieces that overlap by span samples make every output.
+ * end checks all were made and frees the workspace.  pv_highpass is
+ * begin, one feed and end: the same blocks in the same order, so the
+ * outputs are the same to the last bit.  b is borrowed until end. */
+typedef struct pv_highpass_state {
+	const double *b;
+	size_t k, n, nout, done;  /* done: outputs made so far */
+	long c0;                  /* centre of output 0 */
+	size_t span;              /* inputs one output (block) reads */
+	size_t P, step;           /* overlap-save block, outputs a block;
+				   * P 0: the direct sum */
+	double *u;
+	double complex *H, *U;
+} pv_highpass_state;
+
+pv_status pv_highpass_begin(pv_highpass_state *st, const double *b,
+			    size_t k, size_t n, pv_ends ends, pv_err *e);
+pv_status pv_highpass_feed(pv_highpass_state *st, const double *z,
+			   size_t first, size_t navail, double *out,
+			   size_t *nput, pv_err *e);
+pv_status pv_highpass_end(pv_highpass_state *st, pv_err *e);
+void pv_highpass_release(pv_highpass_state *st);
 
 #endif

@@ -104,6 +104,21 @@ int main(void)
 		stops(c, "I", stmt);
 		snprintf(stmt, sizeof stmt, "T = stats file=%s", path);
 		stops(c, "T", stmt);
+		{ /* and the detrend leaves no output file */
+			char out[96];
+			snprintf(out, sizeof out, "%s/d.csv", dir);
+			snprintf(stmt, sizeof stmt, "DT = detrend file=%s "
+				 "output=%s", path, out);
+			pv_intr_raise();
+			pt_ok(run(c, stmt, &e) == PV_EINTR &&
+			      access(out, F_OK) != 0 && !pv_ws_get(c->ws, "DT"),
+			      "interrupted: %s: no file, nothing stored (%s)",
+			      stmt, e.msg);
+			pv_intr_clear();
+			pt_ok(run(c, stmt, &e) == PV_OK && access(out, F_OK) == 0,
+			      "  without the flag it writes it");
+			remove(out);
+		}
 		remove(path);
 		snprintf(path, sizeof path, "%s/s.csv", dir);
 		snprintf(stmt, sizeof stmt, "S = synth RB length=2000m dx=0.1m "

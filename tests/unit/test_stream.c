@@ -1,5 +1,6 @@
 /* test_stream.c - the kernels fed in pieces give the bits of one call
- * (pv_iri_steps vs pv_iri_run, the moments' passes vs pv_moments_of), and
+ * (pv_iri_steps vs pv_iri_run, the moments' passes vs pv_moments_of, the
+ * high-pass's pieces vs pv_highpass, direct and FFT, both end rules), and
  * pv_stream hands over exactly the loaded profile's samples, in order, with
  * each chunk's overlap repeated. */
 #include <stdlib.h>
@@ -10,6 +11,7 @@
 #include "profile/io_survey.h"
 #include "profile/stats.h"
 #include "profile/survey_stream.h"
+#include "spectrum/filter.h"
 #include "../lib/ptest.h"
 
 #define N 6000
@@ -161,8 +163,61 @@ static void stream_file(void)
 	unlink(path);
 }
 
+/* pv_highpass_feed over pieces of random lengths overlapping by span, as
+ * pv_stream_pass hands them over, against one pv_highpass call. */
+static void highpass_pieces(size_t k, pv_ends ends)
+{
+	enum { NH = 40000 };
+	static double z[NH], ref[NH], got[NH], b[20001];
+	pv_highpass_state st;
+	pv_err e;
+	size_t i, first = 0, m, have = 0, pieces = 0;
+	int ok = 1;
+	double w = 0;
+	for (i = 0; i < NH; i++) {
+		w += urand() - 0.5;
+		z[i] = w;
+	}
+	pv_ma_design(k, b);
+	ok &= pv_highpass(b, k, z, NH, ends, ref, &e) == PV_OK;
+	ok &= pv_highpass_begin(&st, b, k, NH, ends, &e) == PV_OK;
+	while (ok) {
+		size_t len = st.span + 1 + (size_t)(urand() * 2.0 * st.span);
+		int last = first + len >= NH;
+		if (last)
+			len = NH - first;
+		ok &= pv_highpass_feed(&st, z + first, first, len, got + have,
+				       &m, &e) == PV_OK;
+		have += m;
+		pieces++;
+		if (last)
+			break;
+		first += len - st.span;
+	}
+	ok &= pv_highpass_end(&st, &e) == PV_OK;
+	m = pv_highpass_len(NH, k, ends);
+	pt_ok(ok && have == m && memcmp(ref, got, m * sizeof *ref) == 0,
+	      "high-pass k=%zu %s in %zu pieces = one call, bit for bit (%s)",
+	      k, ends == PV_ENDS_DROP ? "ends dropped" : "ends reflected",
+	      pieces, st.P ? "FFT blocks" : "direct sums");
+	/* pieces overlapping by one sample leave outputs unmade */
+	pv_highpass_begin(&st, b, k, NH, ends, &e);
+	for (first = 0, have = 0; first < NH; first += 2 * st.span - 1)
+		pv_highpass_feed(&st, z + first, first, NH - first < 2 *
+				 st.span ? NH - first : 2 * st.span,
+				 got, &m, &e), have += m;
+	pt_ok(have < pv_highpass_len(NH, k, ends) &&
+	      pv_highpass_end(&st, &e) == PV_EARG,
+	      "  pieces overlapping by one sample: refused (%s)", e.msg);
+}
+
 int main(void)
 {
+	highpass_pieces(20, PV_ENDS_DROP);
+	highpass_pieces(20, PV_ENDS_REFLECT);
+	highpass_pieces(300, PV_ENDS_DROP);
+	highpass_pieces(300, PV_ENDS_REFLECT);
+	highpass_pieces(1000, PV_ENDS_REFLECT);
 	iri_pieces(0.025, 0);
 	iri_pieces(0.03, 1);
 	iri_pieces(0.3, 0);
