@@ -1,5 +1,5 @@
 /* test_comfort.c - ISO 2631-1 weightings and evaluation (src/index/
- * comfort.c): |Wk| and |Wd| against the standard's tabulated factors
+ * comfort.c): |Wk|, |Wd| and |Wf| against the standard's tabulated factors
  * (tech-refs section 6), all four weightings against scipy.signal.freqs
  * (tests/ref/comfort_ref.py), the digital filters against the analogue
  * weighting with sinusoids and white noise, VDV, MTVV and crest factor of
@@ -21,6 +21,21 @@ static const double wk_f[] = {0.1, 0.2, 0.5, 1, 2, 4, 5, 6.3, 8, 10, 12.5,
 static const double wk_t[] = {31.2, 121, 418, 482, 531, 966, 1038, 1053,
 			      1035, 987, 901, 768, 635, 404, 246, 132, 88.7,
 			      54.0, 15.2, 1.95};
+
+/* ISO 2631-1:1997's tabulated Wf x 1000, third-octave bands 0.02-4 Hz.
+ * No copy of the standard is in the library: the lead entered these from
+ * the standard's table as recalled, before computing the filter, and
+ * they agree with the filter of tech-refs section 6 (whose parameters
+ * project Chrono's ChISO2631_1_Wf repeats) to 3 figures.  Unlike Wk's,
+ * they hold at the nominal band frequencies, not at 10^(k/10): Wf's 4th-
+ * order skirts make the two differ by up to 4 % (1.6 Hz), a difference
+ * this test therefore sees. */
+static const double wf_f[] = {0.02, 0.025, 0.0315, 0.04, 0.05, 0.063, 0.08,
+			      0.1, 0.125, 0.16, 0.2, 0.25, 0.315, 0.4, 0.5,
+			      0.63, 0.8, 1, 1.25, 1.6, 2, 2.5, 3.15, 4};
+static const double wf_t[] = {24.2, 37.7, 59.7, 97.1, 157, 267, 461, 695,
+			      895, 1006, 992, 854, 619, 384, 224, 116, 53.0,
+			      23.5, 9.98, 3.77, 1.55, 0.64, 0.25, 0.097};
 
 /* third-octave nominal frequency -> exact centre 10^(k/10) */
 static double exact(double f)
@@ -56,6 +71,20 @@ static void test_tables(void)
 	pt_rel(pv_weighting(PV_W_K, 15.915), 0.7718, 0.01, "Wk 15.915 Hz");
 	pt_rel(pv_weighting(PV_W_K, 100), 0.08873, 0.01, "Wk 100 Hz");
 	pt_str(pv_weighting_name(PV_W_F), "wf", "name of Wf");
+	bad = 0;
+	worst = 0;
+	for (i = 0; i < sizeof wf_f / sizeof wf_f[0]; i++) {
+		double got = 1000 * pv_weighting(PV_W_F, wf_f[i]);
+		double d = fabs(got - wf_t[i]) / wf_t[i];
+		if (d > worst)
+			worst = d;
+		if (d > 0.01) {
+			bad++;
+			pt_ok(0, "Wf at %g Hz: %g vs %g", wf_f[i], got, wf_t[i]);
+		}
+	}
+	pt_ok(bad == 0, "|Wf| at 24 third-octave bands within 1 %% of the "
+	      "standard's table (worst %.2g)", worst);
 }
 
 static void test_scipy(void)
