@@ -409,28 +409,14 @@ void pv_obj_csv_head(const pv_obj *o, pv_buf *b)
 	pv_buf_putc(b, '\n');
 }
 
-void pv_obj_csv_rows(const pv_obj *o, size_t r0, size_t r1, pv_buf *b)
-{
-	size_t r;
-	int i;
-	for (r = r0; r < r1 && r < o->nrows; r++) {
-		for (i = 0; i < o->ncols; i++) {
-			if (i)
-				pv_buf_putc(b, ',');
-			char num[PV_FMT_SHORTEST_MAX];
-			int len = pv_fmt_shortest(num, pv_col_at(&o->cols[i], r));
-			pv_buf_put(b, num, (size_t)len);
-		}
-		pv_buf_putc(b, '\n');
-	}
-}
-
-size_t pv_obj_csv_fill(const pv_obj *o, size_t *row, char *out, size_t cap)
+/* Rows *row .. end-1 (as many as fit) into out: each value formatted in
+ * place, no copy, no growth check. */
+static size_t csv_fill(const pv_obj *o, size_t *row, size_t end, char *out,
+		       size_t cap)
 {
 	size_t r = *row, n = 0, most = (size_t)o->ncols * PV_FMT_SHORTEST_MAX;
 	int i;
-	/* each value straight into out: no copy, no growth check */
-	for (; r < o->nrows && cap - n >= most; r++) {
+	for (; r < end && cap - n >= most; r++) {
 		for (i = 0; i < o->ncols; i++) {
 			const pv_col *c = &o->cols[i];
 			if (i)
@@ -442,4 +428,29 @@ size_t pv_obj_csv_fill(const pv_obj *o, size_t *row, char *out, size_t cap)
 	}
 	*row = r;
 	return n;
+}
+
+void pv_obj_csv_rows(const pv_obj *o, size_t r0, size_t r1, pv_buf *b)
+{
+	size_t cap = (size_t)o->ncols * PV_FMT_SHORTEST_MAX * 256;
+	char *chunk;
+	if (r1 > o->nrows)
+		r1 = o->nrows;
+	if (o->ncols == 0) {
+		for (; r0 < r1; r0++)
+			pv_buf_putc(b, '\n');
+		return;
+	}
+	if (!(chunk = malloc(cap))) {
+		b->oom = 1;
+		return;
+	}
+	while (r0 < r1)
+		pv_buf_put(b, chunk, csv_fill(o, &r0, r1, chunk, cap));
+	free(chunk);
+}
+
+size_t pv_obj_csv_fill(const pv_obj *o, size_t *row, char *out, size_t cap)
+{
+	return csv_fill(o, row, o->nrows, out, cap);
 }

@@ -14,9 +14,8 @@
 #include "base/units.h"
 #include "base/numfmt.h"
 
-/* Relative tolerance on sample positions: coordinates printed with few
- * decimals are off the grid by rounding, never by a whole step. */
-#define PV_X_TOL 0.01
+/* PV_X_TOL (io_survey.h): coordinates printed with few decimals are off
+ * the grid by rounding, never by a whole step. */
 
 typedef struct {
 	int x, z, left, right; /* column index of each role, -1 if none */
@@ -52,14 +51,18 @@ static pv_status find_roles(const char *path, const pv_colrole *roles,
 	return PV_OK;
 }
 
+pv_status pv_survey_roles(const char *path, const pv_colrole *roles,
+			  int ncol, int *x, int *z, int *left, int *right,
+			  pv_err *e)
+{
+	roleidx ri;
+	pv_status rc = find_roles(path, roles, ncol, &ri, e);
+	*x = ri.x, *z = ri.z, *left = ri.left, *right = ri.right;
+	return rc;
+}
+
 /* Check x increases and, unless resampling, lies on a uniform grid to
  * PV_X_TOL of a step; sets *dx.  Errors name the first bad line. */
-/* What a survey may hold: beyond these a value is a unit mix-up or
- * garbage, not a road (and x = 1e308 would make dx infinite). */
-#define PV_MAX_X 1e9   /* m: a million kilometres */
-#define PV_MAX_DX 1e6  /* m */
-#define PV_MAX_Z 1e6   /* m */
-
 /* The line of row i: from the array, or first + i when it is NULL. */
 typedef struct {
 	const int *v;

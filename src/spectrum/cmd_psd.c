@@ -9,6 +9,7 @@
 
 #include "lang/args.h"
 #include "spectrum/cmd_spectrum.h"
+#include "profile/cmd_stream.h"
 #include "profile/profile.h"
 #include "spectrum/specobj.h"
 #include "spectrum/spectrum.h"
@@ -143,13 +144,20 @@ pv_status pv_arg_psdopts(const pv_stmt *s, const pv_obj *p, int defmethod,
 		      size_t minsmooth, pv_psdopts *o, pv_arg_psdchoice *ch,
 		      pv_err *e)
 {
+	return pv_arg_psdopts_n(s, p->nrows, pv_profile_dx(p),
+			     pv_arg_field_or(p, "n_pass", 0), defmethod,
+			     minsmooth, o, ch, e);
+}
+
+pv_status pv_arg_psdopts_n(const pv_stmt *s, size_t n, double dx,
+			double n_pass, int defmethod, size_t minsmooth,
+			pv_psdopts *o, pv_arg_psdchoice *ch, pv_err *e)
+{
 	int m, pw, lw;
 	long sm;
-	size_t n = p->nrows;
-	double dx = pv_profile_dx(p);
 	memset(o, 0, sizeof *o);
 	memset(ch, 0, sizeof *ch);
-	ch->n_pass = pv_arg_field_or(p, "n_pass", 0);
+	ch->n_pass = n_pass;
 	if (pv_key_choice(s, "method", pv_kw_psd_methods, defmethod, &m, NULL,
 			  e) ||
 	    pv_key_choice(s, "prewhiten", pv_kw_yesno, 1, &pw, NULL, e) ||
@@ -314,33 +322,67 @@ pv_status pv_arg_est_object(pv_kind k, const pv_specest *t, const char *axis,
 	return PV_OK;
 }
 
-static double variance(const double *x, size_t n)
+/* Variances by two passes (the mean, then the squares about it), kept
+ * as sums so that a streamed file runs the same loops piece by piece.
+ * A series is x alone (two 0) or a x + c y (the mean track, a = c = 1/2,
+ * or the slope, a = -c = 1/(2b), of eq 2.5.16). */
+typedef struct varacc {
+	double m, v, mean;
+	size_t n;
+} varacc;
+
+static void var_pass1(varacc *A, const double *x, const double *y, int two,
+		      double a, double c, size_t n)
 {
-	double m = 0, v = 0;
 	size_t i;
-	for (i = 0; i < n; i++)
-		m += x[i];
-	m /= (double)n;
-	for (i = 0; i < n; i++)
-		v += (x[i] - m) * (x[i] - m);
-	return v / (double)n;
+	if (two)
+		for (i = 0; i < n; i++)
+			A->m += a * x[i] + c * y[i];
+	else
+		for (i = 0; i < n; i++)
+			A->m += x[i];
+	A->n += n;
 }
 
-/* Variance of a x + c y (the mean track, a = c = 1/2, or the slope,
- * a = -c = 1/(2b), of eq 2.5.16). */
+static void var_mean(varacc *A)
+{
+	A->mean = A->m / (double)A->n;
+}
+
+static void var_pass2(varacc *A, const double *x, const double *y, int two,
+		      double a, double c, size_t n)
+{
+	double m = A->mean;
+	size_t i;
+	if (two)
+		for (i = 0; i < n; i++) {
+			double d = a * x[i] + c * y[i] - m;
+			A->v += d * d;
+		}
+	else
+		for (i = 0; i < n; i++)
+			A->v += (x[i] - m) * (x[i] - m);
+}
+
 static double variance2(const double *x, const double *y, size_t n,
 			double a, double c)
 {
-	double m = 0, v = 0;
-	size_t i;
-	for (i = 0; i < n; i++)
-		m += a * x[i] + c * y[i];
-	m /= (double)n;
-	for (i = 0; i < n; i++) {
-		double d = a * x[i] + c * y[i] - m;
-		v += d * d;
-	}
-	return v / (double)n;
+	varacc A;
+	memset(&A, 0, sizeof A);
+	var_pass1(&A, x, y, 1, a, c, n);
+	var_mean(&A);
+	var_pass2(&A, x, y, 1, a, c, n);
+	return A.v / (double)A.n;
+}
+
+static double variance(const double *x, size_t n)
+{
+	varacc A;
+	memset(&A, 0, sizeof A);
+	var_pass1(&A, x, NULL, 0, 1, 0, n);
+	var_mean(&A);
+	var_pass2(&A, x, NULL, 0, 1, 0, n);
+	return A.v / (double)A.n;
 }
 
 /* What psd analyses. */
@@ -479,67 +521,250 @@ static double below_resolved(const pv_psdopts *o, const pv_specest *t,
 	return nmin;
 }
 
-static pv_status no_rows(const pv_stmt *s, size_t before, pv_err *e)
+static pv_status no_rows(const char *label, size_t before, pv_err *e)
 {
 	return pv_err_set(e, PV_ENUM, "the estimate of '%s' has no row with "
 			  "a positive spectrum (%zu rows); try the defaults "
-			  "(prewhiten=yes lagwindow=parzen)", s->args[0].text,
-			  before);
+			  "(prewhiten=yes lagwindow=parzen)", label, before);
+}
+
+/* The object of an estimate t (status rc so far) of n samples, var the
+ * series' variance, label the profile's or file's name. */
+static pv_status psd_build(const psdjob *jj, const pv_psdopts *o,
+			   const pv_arg_psdchoice *ch, double level,
+			   pv_specest *t, pv_status rc, size_t n, double dx,
+			   double var, const char *label, pv_obj **made,
+			   pv_err *e)
+{
+	size_t before, dropped, all;
+	char est[64];
+	pv_warn w;
+	psdjob j = *jj;
+	pv_obj *S;
+	memset(&w, 0, sizeof w);
+	all = t->nrows;
+	j.nmin = below_resolved(o, t, &before);
+	dropped = rc == PV_OK ? drop_rows(t, psd_bad, &j) - (all - before)
+			      : 0;
+	if (rc == PV_OK && t->nrows == 0)
+		rc = no_rows(label, before, e);
+	if (rc == PV_OK)
+		rc = psd_object(&j, t, level, made, e);
+	if (rc == PV_OK) {
+		S = *made;
+		est_warnings(&w, t, ch, dropped, before, "J <= 0");
+		est_name(o, est, sizeof est);
+		if (est_fields(S, o, t, ch, level, n, dx) ||
+		    pv_warn_fields(S, &w) ||
+		    pv_obj_set_field(S, "ms", pv_spec_integral(S, "J", 0,
+							       HUGE_VAL),
+				     j.mode == SLOPE2 ? "rad2" : "m2") ||
+		    pv_obj_set_field(S, "var", var,
+				     j.mode == SLOPE2 ? "rad2" : "m2") ||
+		    (j.mode == SLOPE2 &&
+		     pv_obj_set_field(S, "track_width", j.width, "m")) ||
+		    pv_obj_describe(S, "spectrum of %s, %s: %s, %s, dof %.3g, "
+				    "bandwidth %.3g c/m, resolved above %.3g "
+				    "c/m, %zu rows%s", label, j.what,
+				    est, ch->chosen, t->dof, t->bandwidth,
+				    t->n_resolved, t->nrows,
+				    w.n ? ", with warnings" : ""))
+			rc = pv_err_nomem(e);
+	}
+	return rc;
+}
+
+/* psd file=F: Welch's segments (of the first differences when
+ * prewhitening) and the variance, fed chunk by chunk. */
+typedef struct {
+	const psdjob *j;
+	int ix, iy;           /* tracks of x and y (iy -1: none) */
+	int diff;             /* feed first differences */
+	double *dx_, *dy_;    /* their buffers, chunk long */
+	pv_welch_state *w;
+	varacc v[2];
+	double a, c;
+	int pass;
+	size_t done;          /* samples counted by the variance pass */
+} psd_stream;
+
+static pv_status psd_chunk(void *ctx, const double *const *tr, size_t n,
+			   size_t first, int last, pv_err *e)
+{
+	psd_stream *P = ctx;
+	const double *x = tr[P->ix], *y = P->iy < 0 ? NULL : tr[P->iy];
+	size_t skip = P->done > first ? P->done - first : 0, i;
+	int two = P->j->mode == MEAN2 || P->j->mode == SLOPE2;
+	(void)last;
+	if (P->pass == 1 && P->w->j < P->w->K) {
+		if (!P->diff) {
+			if (pv_welch_feed(P->w, x, y, first, n, e) != PV_OK)
+				return e->code;
+		} else if (n >= 2) {
+			/* the differences u_i = z_{i+1} - z_i, i from first */
+			for (i = 0; i + 1 < n; i++) {
+				P->dx_[i] = x[i + 1] - x[i];
+				if (y)
+					P->dy_[i] = y[i + 1] - y[i];
+			}
+			if (pv_welch_feed(P->w, P->dx_, y ? P->dy_ : NULL,
+					  first, n - 1, e) != PV_OK)
+				return e->code;
+		}
+	}
+	if (skip >= n)
+		return PV_OK;
+	/* the variance sees each sample once: not the repeated overlap */
+	x += skip;
+	if (y)
+		y += skip;
+	n -= skip;
+	if (P->pass == 1) {
+		var_pass1(&P->v[0], x, y, two, P->a, P->c, n);
+		if (P->j->mode == PAIR)
+			var_pass1(&P->v[1], y, NULL, 0, 1, 0, n);
+	} else {
+		var_pass2(&P->v[0], x, y, two, P->a, P->c, n);
+		if (P->j->mode == PAIR)
+			var_pass2(&P->v[1], y, NULL, 0, 1, 0, n);
+	}
+	P->done += n;
+	return PV_OK;
+}
+
+typedef struct {
+	pv_stream *st;
+	psd_stream *P;
+} psd_feed_ctx;
+
+static pv_status psd_feed(void *ctx, pv_welch_state *w, pv_err *e)
+{
+	psd_feed_ctx *F = ctx;
+	F->P->w = w;
+	F->P->pass = 1;
+	/* a segment of L differences spans L + 1 samples */
+	return pv_stream_pass(F->st, w->L - 1 + (size_t)F->P->diff,
+			      psd_chunk, F->P, e);
+}
+
+static pv_status psd_file(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+			  pv_err *e)
+{
+	pv_stream st;
+	psd_stream P;
+	psd_feed_ctx F;
+	char path[1024];
+	pv_obj *dummy = NULL;
+	pv_psdopts o;
+	pv_arg_psdchoice ch;
+	pv_specest t;
+	psdjob j;
+	double level, var;
+	int k;
+	pv_status rc;
+	memset(&t, 0, sizeof t);
+	memset(&P, 0, sizeof P);
+	if (pv_stream_from_stmt(c, s, 1, &st, path, sizeof path, e) != PV_OK)
+		return e->code;
+	/* the job chosen as for a profile with these tracks */
+	dummy = pv_profile_new(2, st.x0, st.dx, st.ntracks, st.names);
+	if (!dummy)
+		return pv_err_nomem(e);
+	if ((rc = choose(s, dummy, &j, e)) ||
+	    (rc = pv_arg_psdopts_n(s, st.n, st.dx, 0, PV_PSD_WELCH, 1, &o, &ch,
+				e)) ||
+	    (rc = pv_arg_level(s, c, &level, e)))
+		goto out;
+	if (o.method != PV_PSD_WELCH) {
+		rc = pv_arg_keyerr(s, "method", e, "file= is streamed with "
+				"method=welch only (bt and fft need the whole "
+				"record: load it)");
+		goto out;
+	}
+	P.j = &j;
+	P.iy = -1;
+	for (k = 0; k < st.ntracks; k++) {
+		if (j.x == pv_profile_track(dummy, k))
+			P.ix = k;
+		if (j.y && j.y == pv_profile_track(dummy, k))
+			P.iy = k;
+	}
+	P.a = j.mode == SLOPE2 ? 1 / j.width : 0.5;
+	P.c = j.mode == SLOPE2 ? -1 / j.width : 0.5;
+	P.diff = o.prewhiten;
+	if (o.segment > ((size_t)1 << 25)) {
+		rc = pv_arg_keyerr(s, "segment", e, "at most %zu samples with "
+				"file=", (size_t)1 << 25);
+		goto out;
+	}
+	if (st.chunk < 2 * o.segment + 2)
+		st.chunk = 2 * o.segment + 2;
+	if (P.diff && (!(P.dx_ = malloc(st.chunk * sizeof(double))) ||
+		       !(P.dy_ = malloc(st.chunk * sizeof(double))))) {
+		rc = pv_err_nomem(e);
+		goto out;
+	}
+	F.st = &st;
+	F.P = &P;
+	rc = pv_specest_welch_fed(st.n, j.mode != ONE, st.dx, &o, psd_feed,
+				  &F, &t, e);
+	if (rc == PV_OK) {
+		var_mean(&P.v[0]);
+		if (j.mode == PAIR)
+			var_mean(&P.v[1]);
+		P.pass = 2;
+		P.done = 0;
+		P.w = NULL;
+		rc = pv_stream_pass(&st, 0, psd_chunk, &P, e);
+	}
+	var = P.v[0].n ? P.v[0].v / (double)P.v[0].n : 0;
+	if (j.mode == PAIR && P.v[1].n)
+		var = 0.5 * (var + P.v[1].v / (double)P.v[1].n);
+	if (rc == PV_OK)
+		rc = psd_build(&j, &o, &ch, level, &t, rc, st.n, st.dx, var,
+			       pv_key_str(s, "file", ""), made, e);
+out:
+	pv_specest_release(&t);
+	pv_obj_free(dummy);
+	free(P.dx_);
+	free(P.dy_);
+	return rc;
 }
 
 pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 {
-	const pv_obj *p = pv_arg_obj(c, s, 0);
-	size_t n = p->nrows, before, dropped, all;
-	double dx = pv_profile_dx(p), level;
-	char est[64];
+	const pv_obj *p;
+	size_t n;
+	double dx, level;
 	pv_psdopts o;
 	pv_arg_psdchoice ch;
-	pv_warn w;
 	pv_specest t;
 	psdjob j;
 	pv_status rc;
-	pv_obj *S;
+	if (pv_stream_wanted(s)) {
+		if (pv_key_has(s, "channel"))
+			return pv_arg_keyerr(s, "channel", e, "applies to "
+					     "signals only");
+		return psd_file(c, s, made, e);
+	}
+	if (pv_stream_need_input(s, "psd", 1, e) != PV_OK)
+		return e->code;
+	p = pv_arg_obj(c, s, 0);
 	if (p->kind == PV_OBJ_SIGNAL)
 		return cmd_psd_signal(c, s, made, e);
 	if (pv_key_has(s, "channel"))
 		return pv_arg_keyerr(s, "channel", e, "applies to signals only");
-	memset(&w, 0, sizeof w);
+	n = p->nrows;
+	dx = pv_profile_dx(p);
 	if (choose(s, p, &j, e) ||
 	    pv_arg_psdopts(s, p, PV_PSD_BT, 1, &o, &ch, e) ||
 	    pv_arg_level(s, c, &level, e))
 		return e->code;
 	rc = pv_specest_run(j.x->v, j.mode == ONE ? NULL : j.y->v, n, dx, &o,
 			    &t, e);
-	all = t.nrows;
-	j.nmin = below_resolved(&o, &t, &before);
-	dropped = rc == PV_OK ? drop_rows(&t, psd_bad, &j) - (all - before)
-			      : 0;
-	if (rc == PV_OK && t.nrows == 0)
-		rc = no_rows(s, before, e);
-	if (rc == PV_OK)
-		rc = psd_object(&j, &t, level, made, e);
-	if (rc == PV_OK) {
-		S = *made;
-		est_warnings(&w, &t, &ch, dropped, before, "J <= 0");
-		est_name(&o, est, sizeof est);
-		if (est_fields(S, &o, &t, &ch, level, n, dx) ||
-		    pv_warn_fields(S, &w) ||
-		    pv_obj_set_field(S, "ms", pv_spec_integral(S, "J", 0,
-							       HUGE_VAL),
-				     j.mode == SLOPE2 ? "rad2" : "m2") ||
-		    pv_obj_set_field(S, "var", job_var(&j, n),
-				     j.mode == SLOPE2 ? "rad2" : "m2") ||
-		    (j.mode == SLOPE2 &&
-		     pv_obj_set_field(S, "track_width", j.width, "m")) ||
-		    pv_obj_describe(S, "spectrum of %s, %s: %s, %s, dof %.3g, "
-				    "bandwidth %.3g c/m, resolved above %.3g "
-				    "c/m, %zu rows%s", s->args[0].text, j.what,
-				    est, ch.chosen, t.dof, t.bandwidth,
-				    t.n_resolved, t.nrows,
-				    w.n ? ", with warnings" : ""))
-			rc = pv_err_nomem(e);
-	}
+	rc = psd_build(&j, &o, &ch, level, &t, rc, n, dx,
+		       rc == PV_OK ? job_var(&j, n) : 0, s->args[0].text,
+		       made, e);
 	pv_specest_release(&t);
 	return rc;
 }
@@ -620,7 +845,7 @@ pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 		all = t.nrows;
 		dropped = drop_rows(&t, csd_bad, &nmin) - (all - before);
 		if (t.nrows == 0)
-			rc = no_rows(s, before, e);
+			rc = no_rows(s->args[0].text, before, e);
 	}
 	if (rc == PV_OK)
 		rc = pv_arg_est_object(PV_OBJ_SPECTRUM, &t, "n", "c/m",
@@ -690,7 +915,7 @@ pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		before = t.nrows;
 		dropped = drop_rows(&t, pair_bad, NULL);
 		if (t.nrows == 0)
-			rc = no_rows(s, before, e);
+			rc = no_rows(s->args[0].text, before, e);
 	}
 	if (rc == PV_OK)
 		rc = pv_arg_est_object(PV_OBJ_FUNCTION, &t, "n", "c/m",

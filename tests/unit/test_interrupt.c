@@ -4,7 +4,8 @@
  * flag cleared the same statement succeeds, so it is the flag that stopped
  * it.  Covers the correlation blocks (BT psd, coherency), Welch segments,
  * the high-pass overlap-save blocks (detrend), Shinozuka terms (synth),
- * sweep values and the chunked save; also the budget's size parser. */
+ * sweep values, the chunked save and the streamed passes of file= (rows
+ * and Welch segments); also the budget's size parser. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -88,7 +89,7 @@ int main(void)
 	      "output=body.acc");
 	snprintf(path, sizeof path, "%s/p.csv", dir);
 	{
-		char stmt[128];
+		char stmt[256];
 		snprintf(stmt, sizeof stmt, "save P %s", path);
 		pv_intr_raise();
 		pt_ok(run(c, stmt, &e) == PV_EINTR && access(path, F_OK) != 0,
@@ -96,6 +97,35 @@ int main(void)
 		pv_intr_clear();
 		pt_ok(run(c, stmt, &e) == PV_OK && access(path, F_OK) == 0,
 		      "save without the flag writes it");
+		/* streamed (file=): the passes poll every 65536 rows (the
+		 * 200000-row file), and the Welch segments of a file shorter
+		 * than that are polled as in memory */
+		snprintf(stmt, sizeof stmt, "I = iri file=%s", path);
+		stops(c, "I", stmt);
+		snprintf(stmt, sizeof stmt, "T = stats file=%s", path);
+		stops(c, "T", stmt);
+		{ /* and the detrend leaves no output file */
+			char out[96];
+			snprintf(out, sizeof out, "%s/d.csv", dir);
+			snprintf(stmt, sizeof stmt, "DT = detrend file=%s "
+				 "output=%s", path, out);
+			pv_intr_raise();
+			pt_ok(run(c, stmt, &e) == PV_EINTR &&
+			      access(out, F_OK) != 0 && !pv_ws_get(c->ws, "DT"),
+			      "interrupted: %s: no file, nothing stored (%s)",
+			      stmt, e.msg);
+			pv_intr_clear();
+			pt_ok(run(c, stmt, &e) == PV_OK && access(out, F_OK) == 0,
+			      "  without the flag it writes it");
+			remove(out);
+		}
+		remove(path);
+		snprintf(path, sizeof path, "%s/s.csv", dir);
+		snprintf(stmt, sizeof stmt, "S = synth RB length=2000m dx=0.1m "
+			 "tracks=2; save S %s", path);
+		pt_ok(run(c, stmt, &e) == PV_OK, "a 20000-row file to stream");
+		snprintf(stmt, sizeof stmt, "F = psd file=%s method=welch", path);
+		stops(c, "F", stmt);
 		remove(path);
 	}
 	pt_ok(!pv_intr_pending(), "the flag is down");
