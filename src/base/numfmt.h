@@ -19,13 +19,18 @@
  * candidate digits; an exact big-integer comparison of candidate and
  * interval ends decides (stepping j down when the estimate was too
  * hopeful), so the result never depends on the estimate's rounding.
+ * First a quick path: for a normal v that is not a power of two (its
+ * interval is symmetric), the nearest decimals of 15, 16 and 17 digits
+ * are tried against the interval's half width, the first inside wins
+ * (DBL_DIG: a 15-digit one that fits is the shortest); only a candidate
+ * too near an end to call goes to the search.
  *
  * Format: fixed notation for decimal exponents -5 < x < 17 ("0.1",
  * "-12.5", "100"), otherwise "d.ddde-07" / "1e+300"; 0 as "0" (also -0:
  * the house format prints no -0); nan, inf, -inf as words. At most
  * PV_FMT_SHORTEST_MAX bytes including the NUL. No allocation; the table
- * of powers of ten is built once (thread-unsafe first call: call
- * pv_fmt_shortest once before starting threads).
+ * of powers of ten is built once, by whichever thread comes first
+ * (pthread_once).
  */
 #ifndef PV_NUMFMT_H
 #define PV_NUMFMT_H
