@@ -125,7 +125,7 @@ int main(void)
 	long i;
 	unsigned long long x = 1;
 	double tl[REPS], ts[REPS], tf[REPS], tp[REPS], sum = 0, size, t0;
-	double tcsv, terd, tlcsv, tlerd;
+	double tcsv, terd, tlcsv, tlerd, ml, mf, ms, mp;
 	pv_loadopts o = {0, NULL, NULL, 0};
 	pv_obj *p = NULL, *q = NULL;
 	pv_err e;
@@ -163,17 +163,19 @@ int main(void)
 		ts[r] = pv_bench_now() - t0;
 		tp[r] = printf_loop(outp, p);
 	}
+	ml = median(tl); /* medians first: median() sorts in place */
+	mf = median(tf);
+	ms = median(ts);
+	mp = median(tp);
 	printf("load: %ld-row two-track CSV (%.1f MB), median of %d: pave "
 	       "%.3f s (%.0f MB/s); plain fscanf loop, same file, same run: "
-	       "%.3f s (%.0f MB/s): pave %.1fx\n", n, size, REPS, median(tl),
-	       size / tl[REPS / 2], median(tf), size / tf[REPS / 2],
-	       tf[REPS / 2] / tl[REPS / 2]);
+	       "%.3f s (%.0f MB/s): pave %.1fx\n", n, size, REPS, ml,
+	       size / ml, mf, size / mf, mf / ml);
 	python_side(path, size);
 	printf("save: the same profile as CSV, median of %d: pave (shortest "
 	       "round-trip decimals) %.3f s (%.1f MB, %.0f MB/s); plain "
 	       "fprintf %%.17g loop, same run: %.3f s (%.1f MB, %.0f MB/s)\n",
-	       REPS, median(ts), mb(out), mb(out) / ts[REPS / 2], median(tp),
-	       mb(outp), mb(outp) / tp[REPS / 2]);
+	       REPS, ms, mb(out), mb(out) / ms, mp, mb(outp), mb(outp) / mp);
 	if (pv_load_text(out, &o, &q, &e) != PV_OK)
 		return fail(&e);
 	printf("save then load: the elevations %s bit for bit\n",

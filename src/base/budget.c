@@ -1,4 +1,5 @@
 /* budget.c - the memory budget (see budget.h). */
+#define _DEFAULT_SOURCE /* MADV_HUGEPAGE, beyond POSIX */
 #include "base/budget.h"
 
 #include <math.h>
