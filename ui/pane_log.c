@@ -1,16 +1,50 @@
 /* pane_log.c - the output log: every command typed (echoed after "> "),
- * what it printed, and its errors, wrapped to the pane; it scrolls, and
- * new output goes back to the bottom.  The lines are the state's
- * (wb.c). */
+ * what it printed, and its errors, wrapped to the pane by display column
+ * (a wide character is not cut); it scrolls, and new output goes back to
+ * the bottom.  An error's quoted line and its caret line are not wrapped
+ * (a wrapped caret would land under other text): both are clipped to the
+ * same window of columns around the caret, '<' and '>' marking what is
+ * cut off.  The lines are the state's (wb.c). */
 #include <string.h>
 
+#include "shell/report.h"
 #include "pane.h"
 
-/* Screen rows a line takes at width w. */
-static int rows_of(const char *s, int w)
+/* Bytes of s on one row of w columns (at least one character, so a
+ * character wider than the pane still moves on). */
+static size_t row_bytes(const char *s, int w)
 {
-	int n = (int)strlen(s);
-	return n <= w ? 1 : (n + w - 1) / w;
+	size_t k = pv_report_fit(s, w, NULL);
+	if (k == 0 && *s)
+		k = pv_report_fit(s, 2, NULL);
+	return k ? k : strlen(s) > 0;
+}
+
+static int blank(const char *s)
+{
+	return s[strspn(s, " ")] == '\0';
+}
+
+/* Screen rows a line takes at width w. */
+static int rows_of(const wb_line *l, int w)
+{
+	const char *s = l->s;
+	int n = 0;
+	if (l->pin >= 0 || !*s)
+		return 1;
+	while (*s) {
+		s += row_bytes(s, w);
+		n++;
+	}
+	return n;
+}
+
+/* The first display column shown of a pinned line: 0 while the pin fits,
+ * else the pin two thirds across the pane.  The quoted line and its caret
+ * line have the same pin, so the same window. */
+static int pin_from(int pin, int w)
+{
+	return pin < w - 2 ? 0 : pin - (2 * w) / 3;
 }
 
 static int attr_of(const pv_wb *wb, int kind)
@@ -21,6 +55,35 @@ static int attr_of(const pv_wb *wb, int kind)
 	case WB_LOG_NOTE: return A_DIM;
 	default: return A_NORMAL;
 	}
+}
+
+/* Row k of line l at (y, x), w columns wide. */
+static void draw_row(const wb_line *l, int k, int y, int x, int w)
+{
+	const char *s = l->s;
+	int i, from, skipped, used;
+	size_t n;
+	if (l->pin < 0) {
+		for (i = 0; i < k && *s; i++)
+			s += row_bytes(s, w);
+		mvaddnstr(y, x, s, (int)row_bytes(s, w));
+		return;
+	}
+	/* skip `from` columns (and a wide character across that edge) */
+	from = pin_from(l->pin, w);
+	s += pv_report_fit(s, from, &skipped);
+	while (skipped < from && *s) {
+		n = row_bytes(s, 2);
+		skipped += pv_report_cols(s, n);
+		s += n;
+	}
+	n = pv_report_fit(s, w, &used);
+	mvaddnstr(y, x, s, (int)n);
+	/* cut-off text is marked; the caret line's blanks are not */
+	if (from > 0 && !blank(l->s) && strspn(l->s, " ") < (size_t)(s - l->s))
+		mvaddch(y, x, '<');
+	if (s[n] && !blank(s + n))
+		mvaddch(y, x + w - 1, '>');
 }
 
 void wb_log_draw(pv_wb *wb)
@@ -39,8 +102,8 @@ void wb_log_draw(pv_wb *wb)
 	skip = wb->log_scroll;
 	row = h;
 	for (i = wb->nlog - 1; i >= 0 && row > 0; i--) {
-		const char *s = wb->log[i].s;
-		int k, nr = rows_of(s, w), a = attr_of(wb, wb->log[i].kind);
+		const wb_line *l = &wb->log[i];
+		int k, nr = rows_of(l, w), a = attr_of(wb, l->kind);
 		for (k = nr - 1; k >= 0 && row > 0; k--) {
 			if (skip > 0) {
 				skip--;
@@ -48,8 +111,7 @@ void wb_log_draw(pv_wb *wb)
 			}
 			row--;
 			attron(a);
-			mvaddnstr(r->y + 1 + row, r->x + 1, s + (size_t)k * (size_t)w,
-				  w);
+			draw_row(l, k, r->y + 1 + row, r->x + 1, w);
 			attroff(a);
 		}
 	}
@@ -61,7 +123,7 @@ int wb_log_rows(const pv_wb *wb)
 	if (w < 1)
 		return 0;
 	for (i = 0; i < wb->nlog; i++)
-		n += rows_of(wb->log[i].s, w);
+		n += rows_of(&wb->log[i], w);
 	return n;
 }
 

@@ -20,25 +20,37 @@ static void wb_write(void *u, const char *text, size_t n)
 	wb_log_add(u, WB_LOG_TEXT, text, n);
 }
 
-/* An error in the log, in the words of shell/report.h: a typed line is
- * echoed already ("> " + line), so only the caret goes under it; a
- * script's line is quoted first. */
+/* An error in the log, in the words of shell/report.h: the heading
+ * (wrapped like any text), then the line, quoted again also when it was
+ * typed (its echo may be far above, past the output of the line's
+ * earlier statements and a wrapped message), and the caret line.  Those
+ * two are pinned to the caret's column (wb_log_add_pinned), so the caret
+ * stays under its word at any pane width. */
 static void report(void *u, const pv_err *e, const char *line)
 {
 	pv_wb *wb = u;
 	pv_buf b;
-	int typed = strcmp(e->file, TYPED) == 0, n, i;
-	const char *p;
+	int typed = strcmp(e->file, TYPED) == 0, n, i, pin = 0;
+	const char *p, *rows[3] = {NULL, NULL, NULL};
+	size_t lens[3] = {0, 0, 0};
 	pv_buf_init(&b);
-	n = pv_report_format(&b, e, line, 2, typed ? PV_REPORT_NOFILE |
-			     PV_REPORT_NOQUOTE : 0);
-	for (i = 0, p = b.s ? b.s : ""; i < n && *p; i++) {
+	n = pv_report_format(&b, e, line, 2, typed ? PV_REPORT_NOFILE : 0);
+	for (i = 0, p = b.s ? b.s : ""; i < n && i < 3 && *p; i++) {
 		const char *nl = strchr(p, '\n');
-		size_t len = nl ? (size_t)(nl - p) : strlen(p);
-		/* the quoted line is text; the heading and the caret errors */
-		wb_log_add(wb, i == 1 && n == 3 ? WB_LOG_TEXT : WB_LOG_ERROR, p,
-			   len);
-		p += len + (nl ? 1 : 0);
+		rows[i] = p;
+		lens[i] = nl ? (size_t)(nl - p) : strlen(p);
+		p += lens[i] + (nl ? 1 : 0);
+	}
+	if (rows[0])
+		wb_log_add(wb, WB_LOG_ERROR, rows[0], lens[0]);
+	if (n == 3 && rows[2]) {
+		/* the caret line is blanks (a tab each, one cell in the log)
+		 * before the caret */
+		pin = (int)strspn(rows[2], " \t");
+		wb_log_add_pinned(wb, WB_LOG_TEXT, rows[1], lens[1], pin);
+		wb_log_add_pinned(wb, WB_LOG_ERROR, rows[2], lens[2], pin);
+	} else if (n == 2 && rows[1]) {
+		wb_log_add(wb, WB_LOG_ERROR, rows[1], lens[1]);
 	}
 	pv_buf_release(&b);
 	wb_status(wb, 1, "%s", e->msg);

@@ -22,7 +22,8 @@ void wb_status(pv_wb *wb, int err, const char *fmt, ...)
 	wb->msg_err = err;
 }
 
-static void add_line(pv_wb *wb, int kind, const char *s, size_t n)
+/* Returns 0, or -1 when out of memory (the line is dropped). */
+static int add_line(pv_wb *wb, int kind, const char *s, size_t n)
 {
 	char *t;
 	int k;
@@ -37,13 +38,13 @@ static void add_line(pv_wb *wb, int kind, const char *s, size_t n)
 		int cap = wb->caplog ? 2 * wb->caplog : 256;
 		wb_line *v = realloc(wb->log, sizeof *v * (size_t)cap);
 		if (!v)
-			return;
+			return -1;
 		wb->log = v;
 		wb->caplog = cap;
 	}
 	t = malloc(n + 1);
 	if (!t)
-		return;
+		return -1;
 	memcpy(t, s, n);
 	t[n] = '\0';
 	for (size_t i = 0; i < n; i++)
@@ -51,7 +52,9 @@ static void add_line(pv_wb *wb, int kind, const char *s, size_t n)
 			t[i] = ' ';
 	wb->log[wb->nlog].s = t;
 	wb->log[wb->nlog].kind = kind;
+	wb->log[wb->nlog].pin = -1;
 	wb->nlog++;
+	return 0;
 }
 
 void wb_log_add(pv_wb *wb, int kind, const char *text, size_t n)
@@ -63,6 +66,14 @@ void wb_log_add(pv_wb *wb, int kind, const char *text, size_t n)
 		add_line(wb, kind, p, len);
 		p += len + (nl ? 1 : 0);
 	}
+	wb->log_scroll = 0;
+}
+
+void wb_log_add_pinned(pv_wb *wb, int kind, const char *text, size_t n,
+		       int pin)
+{
+	if (add_line(wb, kind, text, n) == 0)
+		wb->log[wb->nlog - 1].pin = pin < 0 ? 0 : pin;
 	wb->log_scroll = 0;
 }
 

@@ -55,6 +55,11 @@ enum { WB_LOG_TEXT, WB_LOG_ECHO, WB_LOG_ERROR, WB_LOG_NOTE };
 typedef struct wb_line {
 	char *s;                 /* the text, no newline; owned */
 	int kind;                /* WB_LOG_* */
+	int pin;                 /* -1: wrapped to the pane; else one row,
+				  * clipped to show display column pin (an
+				  * error's quoted line and its caret line
+				  * share it, so the caret stays under its
+				  * word at any width) */
 } wb_line;
 
 /* Results of a key handler: the loop, not the handler, redraws, and
@@ -116,6 +121,10 @@ int wb_hand_up(pv_wb *wb, const char *line);
 void wb_status(pv_wb *wb, int err, const char *fmt, ...)
 	__attribute__((format(printf, 3, 4)));
 void wb_log_add(pv_wb *wb, int kind, const char *text, size_t n);
+/* One line that is never wrapped but clipped around display column pin
+ * (wb_line.pin). */
+void wb_log_add_pinned(pv_wb *wb, int kind, const char *text, size_t n,
+		       int pin);
 void wb_log_free(pv_wb *wb);
 /* Show rq in the plot pane at the next draw. */
 void wb_plot_show(pv_wb *wb, const pv_plotreq *rq);

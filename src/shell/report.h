@@ -7,7 +7,9 @@
  *             ^~~~~
  *
  * the caret under pv_err's column (1-based) and a ~ for each further
- * character of its width.  The text goes to a pv_buf; the caller chooses
+ * character of its width, placed by display column: a character takes
+ * the cells wcwidth() gives it in the current locale (two for most CJK,
+ * none for a combining mark), one when the locale cannot decode it.  The text goes to a pv_buf; the caller chooses
  * where it is written.  No curses, no stdio.
  */
 #ifndef PV_REPORT_H
@@ -34,5 +36,13 @@ enum {
  * and caret, PV_REPORT_NOQUOTE) or 3. */
 int pv_report_format(pv_buf *b, const pv_err *e, const char *line,
 		     int indent, unsigned flags);
+
+/* Display columns of the first n bytes of s (the rule of the caret: a
+ * tab and any byte the locale cannot decode count one, a UTF-8
+ * continuation byte that cannot be decoded none). */
+int pv_report_cols(const char *s, size_t n);
+/* Bytes of s that fit in cols display columns, never cutting a
+ * character; *used (may be NULL) gets the columns they take. */
+size_t pv_report_fit(const char *s, int cols, int *used);
 
 #endif

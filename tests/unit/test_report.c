@@ -4,6 +4,7 @@
  * caret is drawn.  Expected texts are written out by hand. */
 #include "../lib/ptest.h"
 
+#include <locale.h>
 #include <string.h>
 
 #include "shell/report.h"
@@ -73,6 +74,42 @@ int main(void)
 	fmt(&e, longline, 0, PV_REPORT_NOQUOTE | PV_REPORT_NOFILE, &n);
 	pt_ok(n == 2 && strcmp(b.s + strlen("error: m\n"), " ^\n") == 0,
 	      "but a typed one, on screen already, gets its caret");
+	/* by display column (issue 14): in the C locale a UTF-8 character
+	 * counts one (its continuation bytes none) */
+	e = err("u.pave", 1, 8, 3, "m"); /* "é" is 2 bytes: column 8 = 'b' */
+	pt_str(fmt(&e, "x=\"\xc3\xa9\" bad", 0, 0, &n),
+	       "u.pave:1: error: m\nx=\"\xc3\xa9\" bad\n      ^~~\n",
+	       "C locale: a 2-byte character before the word takes one column");
+	if (setlocale(LC_CTYPE, "C.UTF-8") || setlocale(LC_CTYPE, "C.utf8")) {
+		/* a CJK character (3 bytes, 2 columns), then the word */
+		e = err("u.pave", 1, 9, 3, "m");
+		pt_str(fmt(&e, "x=\"\xe5\xaf\xbd\" bad", 0, 0, &n),
+		       "u.pave:1: error: m\nx=\"\xe5\xaf\xbd\" bad\n"
+		       "       ^~~\n", "UTF-8: a wide character takes two columns");
+		e = err("u.pave", 1, 4, 3, "m"); /* the word itself is wide */
+		pt_str(fmt(&e, "ab \xe5\xaf\xbd", 0, 0, &n),
+		       "u.pave:1: error: m\nab \xe5\xaf\xbd\n   ^~\n",
+		       "a wide word gets a caret and a ~ for its two columns");
+		e = err("u.pave", 1, 6, 3, "m"); /* e + combining acute: 3 bytes */
+		pt_str(fmt(&e, "ae\xcc\x81 bad", 0, 0, &n),
+		       "u.pave:1: error: m\nae\xcc\x81 bad\n   ^~~\n",
+		       "a combining mark takes no column");
+		pt_ok(pv_report_cols("a\xe5\xaf\xbd" "b", 5) == 4,
+		      "cols: a, wide, b = 4 (%d)",
+		      pv_report_cols("a\xe5\xaf\xbd" "b", 5));
+		{
+			int used;
+			size_t k = pv_report_fit("a\xe5\xaf\xbd" "b", 2, &used);
+			pt_ok(k == 1 && used == 1, "fit: 2 columns hold 'a' only "
+			      "(the wide one is not cut): %zu bytes, %d", k, used);
+			k = pv_report_fit("a\xe5\xaf\xbd" "b", 3, &used);
+			pt_ok(k == 4 && used == 3, "fit: 3 columns hold 'a' and "
+			      "the wide one: %zu bytes, %d", k, used);
+		}
+		setlocale(LC_CTYPE, "C");
+	} else {
+		printf("ok %d # SKIP no C.UTF-8 locale\n", ++pt_n);
+	}
 	pv_buf_release(&b);
 	return pt_done();
 }
