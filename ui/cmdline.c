@@ -90,10 +90,12 @@ static void on_line(char *line)
 		result |= WB_QUIT;
 		return;
 	}
-	if (line[0]) {
-		add_history(line);
-		if (cw->sess->hist[0])
-			append_history(1, cw->sess->hist);
+	{
+		char msg[1200];
+		if (pv_ui_hist_add(cw->sess, line, msg, sizeof msg)) {
+			wb_log_add(cw, WB_LOG_ERROR, msg, strlen(msg));
+			wb_status(cw, 1, "%s", msg);
+		}
 	}
 	/* the line is taken: show an empty prompt while it runs */
 	rl_replace_line("", 0);
@@ -118,9 +120,11 @@ void wb_cmd_init(pv_wb *wb)
 	rl_change_environment = 0;
 	rl_completion_display_matches_hook = show_matches;
 	pv_ui_rl_completion(wb->c);
-	using_history();
-	if (wb->sess->hist[0] && read_history(wb->sess->hist) != 0)
-		write_history(wb->sess->hist); /* append_history needs a file */
+	{
+		char msg[1200];
+		if (pv_ui_hist_load(wb->sess, msg, sizeof msg))
+			wb_log_add(wb, WB_LOG_ERROR, msg, strlen(msg));
+	}
 	rl_callback_handler_install(PROMPT, on_line);
 	/* after readline read its init file: never wait for more of a key
 	 * sequence (whole sequences are queued), never ring a bell */
@@ -131,9 +135,8 @@ void wb_cmd_init(pv_wb *wb)
 
 void wb_cmd_end(pv_wb *wb)
 {
+	(void)wb;
 	rl_callback_handler_remove();
-	if (wb->sess->hist[0])
-		history_truncate_file(wb->sess->hist, 1000);
 	clear_history();
 	rl_outstream = stdout;
 	if (devnull)

@@ -65,7 +65,7 @@ static void replay(void *u, const char *stmt)
 int pv_ui_line(pv_ctx *c, int recover)
 {
 	pv_uisess s;
-	char *line;
+	char *line, msg[1200];
 	int tty = isatty(0);
 
 	ctx = c;
@@ -84,9 +84,8 @@ int pv_ui_line(pv_ctx *c, int recover)
 	}
 	rl_catch_signals = 0; /* readline's own handlers re-raise; ours flag */
 	rl_signal_event_hook = on_signal_event;
-	using_history();
-	if (s.hist[0] && read_history(s.hist) != 0)
-		write_history(s.hist); /* append_history needs a file */
+	if (pv_ui_hist_load(&s, msg, sizeof msg))
+		fprintf(stderr, "pave: warning: %s\n", msg);
 	if (recover) {
 		pv_err e;
 		pv_err_clear(&e);
@@ -117,16 +116,11 @@ int pv_ui_line(pv_ctx *c, int recover)
 			free(line);
 			break;
 		}
-		if (line[0]) {
-			add_history(line);
-			if (s.hist[0])
-				append_history(1, s.hist);
-		}
+		if (pv_ui_hist_add(&s, line, msg, sizeof msg))
+			fprintf(stderr, "pave: warning: %s\n", msg);
 		run_line(line);
 		free(line);
 	}
-	if (s.hist[0])
-		history_truncate_file(s.hist, 1000);
 	rl_signal_event_hook = NULL;
 	pv_ui_sess_end(&s, c);
 	return c->nfail ? 1 : 0;

@@ -2,7 +2,12 @@
  * ($XDG_STATE_HOME/pave, else ~/.local/state/pave; XDG Base Directory
  * Specification 0.8), the history file there, the journal of every
  * statement (src/shell/journal.h), and the replay of the last journal
- * (--recover).  Nothing is written anywhere else. */
+ * (--recover).  Nothing is written anywhere else.
+ *
+ * The history file is readline's format (one line each) but written
+ * here, whole, through pv_file_write after every line: readline's
+ * append_history and history_truncate_file write in place, and on a full
+ * disk left a history of 0 bytes (issue 10). */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -10,6 +15,9 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <readline/history.h>
+
+#include "base/textfile.h"
 #include "ui.h"
 
 static int mkdirs(char *path)
@@ -41,6 +49,80 @@ int pv_ui_state_dir(char *dir, size_t n)
 	if (w < 0 || (size_t)w >= n)
 		return -1;
 	return mkdirs(dir);
+}
+
+/* Keep a copy of line as the newest of s->hl; 0, or -1 out of memory. */
+static int keep_line(pv_uisess *s, const char *line)
+{
+	char *d;
+	if (!s->hl && !(s->hl = calloc(PV_UI_HISTMAX, sizeof *s->hl)))
+		return -1;
+	if (!(d = strdup(line)))
+		return -1;
+	if (s->nhl == PV_UI_HISTMAX) {
+		free(s->hl[0]);
+		memmove(s->hl, s->hl + 1, sizeof *s->hl * (PV_UI_HISTMAX - 1));
+		s->nhl--;
+	}
+	s->hl[s->nhl++] = d;
+	return 0;
+}
+
+int pv_ui_hist_load(pv_uisess *s, char *msg, size_t n)
+{
+	int err, i;
+	using_history();
+	stifle_history(PV_UI_HISTMAX);
+	if (!s->hist[0])
+		return 0;
+	err = read_history(s->hist);
+	if (err == 0) {
+		for (i = 0; i < history_length; i++) {
+			HIST_ENTRY *h = history_get(history_base + i);
+			if (h && h->line && keep_line(s, h->line) != 0)
+				err = ENOMEM;
+		}
+		if (err == 0)
+			return 0;
+	}
+	if (err == ENOENT)
+		return 0;
+	s->hist_keep = 1;
+	snprintf(msg, n, "cannot read the history '%.900s': %s; it is left "
+		 "as it is and this session's lines are not saved", s->hist,
+		 strerror(err));
+	return 1;
+}
+
+int pv_ui_hist_add(pv_uisess *s, const char *line, char *msg, size_t n)
+{
+	pv_buf b;
+	pv_err e;
+	int i, bad = 0;
+	if (!line[0])
+		return 0;
+	add_history(line);
+	if (!s->hist[0] || s->hist_keep)
+		return 0;
+	pv_err_clear(&e);
+	if (keep_line(s, line) != 0)
+		return 0; /* out of memory: the file keeps what it had */
+	pv_buf_init(&b);
+	for (i = 0; i < s->nhl; i++) {
+		pv_buf_puts(&b, s->hl[i]);
+		pv_buf_putc(&b, '\n');
+	}
+	if (b.oom)
+		bad = pv_err_set(&e, PV_ENOMEM, "out of memory") != PV_OK;
+	else if (pv_file_write(s->hist, b.s ? b.s : "", b.len, &e) != PV_OK)
+		bad = 1;
+	pv_buf_release(&b);
+	if (!bad || s->hist_warned)
+		return 0;
+	s->hist_warned = 1;
+	snprintf(msg, n, "history not saved: %.900s; the old history is "
+		 "kept (said once)", e.msg);
+	return 1;
 }
 
 static pv_uisess *cur;     /* the session the journal hook writes to */
@@ -98,6 +180,10 @@ void pv_ui_sess_end(pv_uisess *s, pv_ctx *c)
 	s->journal = NULL;
 	free(s->unfinished);
 	s->unfinished = NULL;
+	while (s->nhl > 0)
+		free(s->hl[--s->nhl]);
+	free(s->hl);
+	s->hl = NULL;
 	cur = NULL;
 	cur_ctx = NULL;
 }

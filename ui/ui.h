@@ -28,7 +28,30 @@ typedef struct pv_uisess {
 	char *unfinished;     /* after pv_ui_recover: the statement that was
 			       * running when the recovered session died, not
 			       * run; the front end asks (default no); owned */
+	int hist_keep;        /* the history file exists but could not be
+			       * read: never write over it */
+	int hist_warned;      /* a failed history write was reported */
+	char **hl;            /* the lines the history file gets, oldest
+			       * first, nhl <= PV_UI_HISTMAX; owned (kept
+			       * apart from readline's entries, which editing
+			       * a recalled line changes in place) */
+	int nhl;
 } pv_uisess;
+
+#define PV_UI_HISTMAX 1000  /* lines of history kept */
+
+/* Read the history file into readline's list (at most PV_UI_HISTMAX
+ * lines).  A file that exists but cannot be read is never written over
+ * this session; *msg (n bytes) then says so and 1 is returned (the front
+ * end shows it); else 0. */
+int pv_ui_hist_load(pv_uisess *s, char *msg, size_t n);
+/* Add line to the history and write the whole history file again: the
+ * last PV_UI_HISTMAX lines go to a temporary beside it, which is renamed
+ * over it (base/textfile.h, pv_file_write), so a full disk or any failed
+ * write leaves the old file whole -- never truncated first.  Returns 1
+ * with *msg set the first time a write fails (the front end shows it once,
+ * visibly), else 0. */
+int pv_ui_hist_add(pv_uisess *s, const char *line, char *msg, size_t n);
 
 /* Open the state directory and a new journal, and make the context's
  * journal hook write to it.  The front end then sets fe's other hooks
