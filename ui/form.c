@@ -10,7 +10,11 @@
  * plot pane, the values in place of the log.  Esc leaves and records the
  * changes as one `edit V key=value...` statement, run through the
  * interpreter like a typed line (so it is journaled and replays); Ctrl-C
- * leaves without changing anything.  Nothing is computed here. */
+ * leaves without changing anything.  The objects made from V (R =
+ * response V ...) follow each change in their own plot, re-made on a
+ * shadow of the workspace (shell/trial.h) that the form drops when it
+ * leaves, so the workspace changes only by the recorded statement.
+ * Nothing is computed here. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -81,6 +85,11 @@ int wb_form_open(pv_wb *wb, const char *name)
 	add_rows(f);
 	f->cur = 2;
 	f->dirty = 1;
+	if (pv_trial_init(&f->tr, wb->c, name) == 0)
+		f->have_tr = 1;
+	else
+		pv_trial_release(&f->tr);
+	f->live_dirty = 1;
 	wb->form = f;
 	return 0;
 }
@@ -92,6 +101,9 @@ void wb_form_close(pv_wb *wb)
 		return;
 	pv_vpreview_release(&f->pv);
 	pv_canvas_free(f->cv);
+	pv_canvas_free(f->lcv);
+	if (f->have_tr)
+		pv_trial_release(&f->tr);
 	free(f);
 	wb->form = NULL;
 }
@@ -173,6 +185,7 @@ static void set_param(pv_wb *wb, wb_form *f, int p, double x)
 	}
 	f->v.p[p] = x;
 	f->dirty = 1;
+	f->live_dirty = 1;
 	wb->msg[0] = '\0';
 	wb->msg_err = 0;
 }
@@ -300,6 +313,12 @@ int wb_form_move(pv_wb *wb, int by)
 	wb_form *f = wb->form;
 	long to = (long)f->cur + by;
 	f->cur = to >= f->nrows ? f->nrows - 1 : to < 0 ? 0 : (int)to;
+	return WB_HANDLED | WB_REDRAW;
+}
+
+int wb_form_view(pv_wb *wb)
+{
+	wb->form->view = !wb->form->view;
 	return WB_HANDLED | WB_REDRAW;
 }
 

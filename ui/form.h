@@ -6,6 +6,7 @@
 #ifndef PV_FORM_H
 #define PV_FORM_H
 
+#include "shell/trial.h"
 #include "vehicle/vehpreview.h"
 #include "pane.h"
 
@@ -26,6 +27,16 @@ typedef struct wb_form {
 	pv_canvas *cv;                /* the preview plot */
 	int dirty;                    /* recompute before drawing */
 	char err[PV_ERR_MSG];         /* why there is no preview, or "" */
+	/* the dependents' plots, following each change (trial.h) */
+	pv_trial tr;                  /* tr.n dependents of the vehicle */
+	int have_tr;                  /* tr is initialised */
+	int live_dirty;               /* re-run them before drawing */
+	int view;                     /* one box only: 0 dependents, 1 the
+				       * |T|^2 preview (form-view toggles) */
+	pv_canvas *lcv;               /* their plot; owned */
+	char live_msg[PV_ERR_MSG];    /* why it is not current, or "" */
+	double live_ms;               /* the last run's time */
+	char live_note[160];          /* "R rms 0.71 (was 0.66) m/s2", or "" */
 } wb_form;
 
 /* The statement that records the changes, "edit V k1=20000N/m ...", or
@@ -45,6 +56,7 @@ void wb_form_close(pv_wb *wb);
 int wb_form_move(pv_wb *wb, int by);      /* rows, clamped */
 int wb_form_nudge(pv_wb *wb, int up);    /* + and - */
 int wb_form_type(pv_wb *wb);              /* start typing a value */
+int wb_form_view(pv_wb *wb);              /* dependents <-> preview */
 /* Leave: keep = 1 hands "edit V ..." up to be run (WB_RUN) when
  * something changed; keep = 0 drops the changes. */
 int wb_form_leave(pv_wb *wb, int keep);

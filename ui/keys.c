@@ -165,6 +165,7 @@ FORM(a_form_pgdn, wb_form_move(wb, 8))
 FORM(a_form_more, wb_form_nudge(wb, 1))
 FORM(a_form_less, wb_form_nudge(wb, 0))
 FORM(a_form_type, wb_form_type(wb))
+FORM(a_form_view, wb_form_view(wb))
 FORM(a_form_record, wb_form_leave(wb, 1))
 FORM(a_form_cancel, wb_form_leave(wb, 0))
 
@@ -234,6 +235,8 @@ static const struct action {
 	{"form-less", C(FORM), a_form_less, "nudge it down"},
 	{"form-type", C(FORM), a_form_type, "type a value with its unit "
 	 "(20kN/m; default unsets it), Enter takes it, Esc drops it"},
+	{"form-view", C(FORM), a_form_view, "show the dependents' plot or "
+	 "the |T|^2 preview, when there is room for one only"},
 	{"form-record", C(FORM), a_form_record, "leave, and record the "
 	 "changes as one edit V key=value... statement"},
 	{"form-cancel", C(FORM), a_form_cancel, "leave without a change"},

@@ -18,6 +18,7 @@ typedef struct {
 	unsigned long ver;   /* version: the store count when stored */
 	char *stmt;          /* statement that made it, owned; NULL: unknown */
 	int self;            /* made from its own earlier value */
+	int lent;            /* obj is borrowed (a shadow's): not freed */
 	int nreads;          /* -1: more than PV_WS_MAXREADS, not known */
 	wsread reads[PV_WS_MAXREADS];
 } entry;
@@ -57,7 +58,8 @@ static void reads_clear(wsread *r, int *n)
 static void entry_release(entry *en)
 {
 	free(en->name);
-	pv_obj_free(en->obj);
+	if (!en->lent)
+		pv_obj_free(en->obj);
 	free(en->stmt);
 	if (en->nreads > 0)
 		reads_clear(en->reads, &en->nreads);
@@ -132,7 +134,9 @@ int pv_ws_put(pv_ws *ws, const char *name, pv_obj *o)
 	entry *en;
 	if (i >= 0) {
 		en = &ws->e[i];
-		pv_obj_free(en->obj);
+		if (!en->lent)
+			pv_obj_free(en->obj);
+		en->lent = 0;
 		free(en->stmt);
 		if (en->nreads > 0)
 			reads_clear(en->reads, &en->nreads);
@@ -164,6 +168,66 @@ int pv_ws_put(pv_ws *ws, const char *name, pv_obj *o)
 	provenance(ws, en);
 	ws->n++;
 	return 0;
+}
+
+int pv_ws_lend(pv_ws *ws, const char *name, pv_obj *o)
+{
+	pv_obj *own = pv_obj_new(PV_OBJ_TABLE, 0);
+	int i;
+	/* stored as an empty object of our own, then swapped: one path for
+	 * the version, the provenance and the failures */
+	if (!own || pv_ws_put(ws, name, own) != 0)
+		return -1;
+	i = find(ws, name);
+	pv_obj_free(ws->e[i].obj);
+	ws->e[i].obj = o;
+	ws->e[i].lent = 1;
+	return 0;
+}
+
+pv_ws *pv_ws_shadow(const pv_ws *ws)
+{
+	pv_ws *sh = pv_ws_new();
+	int i, k;
+	if (!sh)
+		return NULL;
+	sh->e = calloc(ws->n ? (size_t)ws->n : 1, sizeof *sh->e);
+	if (!sh->e) {
+		pv_ws_free(sh);
+		return NULL;
+	}
+	sh->cap = ws->n ? ws->n : 1;
+	sh->clock = ws->clock;
+	for (i = 0; i < ws->n; i++) {
+		const entry *a = &ws->e[i];
+		entry *b = &sh->e[i];
+		b->name = dup(a->name);
+		b->stmt = a->stmt ? dup(a->stmt) : NULL;
+		b->obj = a->obj;
+		b->lent = 1;
+		b->ver = a->ver;
+		b->self = a->self;
+		b->nreads = 0;
+		sh->n = i + 1; /* freed from here on, whatever fails */
+		if (!b->name || (a->stmt && !b->stmt)) {
+			pv_ws_free(sh);
+			return NULL;
+		}
+		if (a->nreads < 0) {
+			b->nreads = -1;
+			continue;
+		}
+		for (k = 0; k < a->nreads; k++) {
+			b->reads[k].name = dup(a->reads[k].name);
+			if (!b->reads[k].name) {
+				pv_ws_free(sh);
+				return NULL;
+			}
+			b->reads[k].ver = a->reads[k].ver;
+			b->nreads = k + 1;
+		}
+	}
+	return sh;
 }
 
 pv_obj *pv_ws_get(const pv_ws *ws, const char *name)

@@ -16,6 +16,13 @@
  * `P = detrend P`) is not re-run: its statement would apply twice.  At most
  * PV_WS_MAXREADS reads are kept per object; one that read more is never
  * called stale (its reads are not known).
+ *
+ * A shadow (pv_ws_shadow) is a workspace for trial runs (the vehicle
+ * form's live dependents): it lends every object of its original, with
+ * the same versions and provenance, and what is stored into it replaces
+ * only its own entry, so running statements on it leaves the original as
+ * it was.  Lent objects are never freed by the shadow; the original must
+ * not change while its shadow lives.
  */
 #ifndef PV_WORKSPACE_H
 #define PV_WORKSPACE_H
@@ -36,6 +43,13 @@ int pv_ws_put(pv_ws *ws, const char *name, pv_obj *o);
 pv_obj *pv_ws_get(const pv_ws *ws, const char *name);
 /* Delete name; returns 0, or -1 when there is no such object. */
 int pv_ws_delete(pv_ws *ws, const char *name);
+
+/* A shadow of ws (see above): O(objects), no object copied; NULL when
+ * out of memory.  Free it with pv_ws_free(). */
+pv_ws *pv_ws_shadow(const pv_ws *ws);
+/* Store o under name without taking it: ws lends it and never frees it
+ * (o must outlive ws, or the entry).  Returns 0, or -1 out of memory. */
+int pv_ws_lend(pv_ws *ws, const char *name, pv_obj *o);
 
 int pv_ws_count(const pv_ws *ws);
 /* The i-th object and its name, in order of first creation. */

@@ -7,6 +7,7 @@
 
 #include "lang/args.h"
 #include "lang/interp.h"
+#include "base/interrupt.h"
 #include "shell/session.h"
 #include "base/budget.h"
 #include "base/units.h"
@@ -396,6 +397,12 @@ pv_status pv_update(pv_ctx *c, const char *only, int quiet, pv_err *e)
 		}
 		if (pick < 0)
 			break;
+		/* Ctrl-C (or the form's bound on its trial runs) between
+		 * statements: the rest is not run */
+		if (pv_intr_poll(e) != PV_OK) {
+			rc = PV_EINTR;
+			break;
+		}
 		{
 			const char *nm, *st;
 			char *text;
