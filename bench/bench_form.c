@@ -121,6 +121,38 @@ static int bench_model(const char *model)
 		t[i] = pv_bench_now() - t0;
 	}
 	report("same-run comparison: edit; transfer; plot", t, N / 4);
+
+	/* with dependents following live: T (transfer, above) and R re-made on a shadow (trial.h)
+	 * and plotted beside their old values at each keystroke */
+	wb_form_close(&wb);
+	pv_err_clear(&e);
+	if (pv_run_text(c, "bench", "S = road route=B\nR = response V road=S "
+			"speed=13.3 output=body.acc", &e) != PV_OK ||
+	    wb_form_open(&wb, "V") != 0 || wb.form->tr.n < 1) {
+		printf("bench_form: no live dependent: %s\n", e.msg);
+		return 1;
+	}
+	wb_draw(&wb);
+	refresh();
+	for (i = 0; i < N; i++) {
+		double t0 = pv_bench_now();
+		wb_key(&wb, i % 2 ? '-' : '+');
+		wb_draw(&wb);
+		refresh();
+		t[i] = pv_bench_now() - t0;
+	}
+	report("keystroke -> screen, T and R of V live", t, N);
+	{
+		pv_obj *tv = pv_vehobj_new(&wb.form->v, NULL);
+		for (i = 0; i < N && tv; i++) {
+			double t0 = pv_bench_now();
+			pv_trial_run(&wb.form->tr, tv, &e);
+			pv_trial_drop(&wb.form->tr);
+			t[i] = pv_bench_now() - t0;
+		}
+		pv_obj_free(tv);
+	}
+	report("  re-make T, R on a shadow of the workspace", t, N);
 	printf("  target: 16 ms per keystroke\n");
 	pv_vpreview_release(&pv);
 	pv_canvas_free(cv);
@@ -143,6 +175,12 @@ int main(void)
 	}
 	set_term(scr);
 	resizeterm(48, 160);
+	/* the KEY_RESIZE that queues: the form's live run waits while a
+	 * key is queued, and nothing reads keys here */
+	nodelay(stdscr, TRUE);
+	while (wgetch(stdscr) != ERR)
+		;
+	nodelay(stdscr, FALSE);
 	pv_gsl_install();
 	r = bench_model("half") || bench_model("full");
 	endwin();
