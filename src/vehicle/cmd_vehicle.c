@@ -467,7 +467,8 @@ const pv_cmd pv_cmds_vehicle[] = {
 	 "'W = edit V ...' leaves V alone and makes W. model= converts first "
 	 "(half to full doubles m and ip; needs ir). Without keys, in a "
 	 "script, prints the parameters as a vehicle file with their "
-	 "meanings and the derived values (the workbench opens its form)."},
+	 "meanings and the derived values (the workbench opens its form, where the "
+	 "objects made from V follow each change live)."},
 	{"modes", cmd_modes, 1, 1, "v", NULL, PV_CMD_MAKES, "modes V",
 	 "damped and undamped natural frequencies, damping ratios",
 	 "Damped modes from the state-space eigenproblem [0 I; -K -C] x = "
