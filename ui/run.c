@@ -34,7 +34,8 @@ static void report(void *u, const pv_err *e, const char *line)
 	const char *p, *rows[3] = {NULL, NULL, NULL};
 	size_t lens[3] = {0, 0, 0};
 	pv_buf_init(&b);
-	n = pv_report_format(&b, e, line, 2, typed ? PV_REPORT_NOFILE : 0);
+	n = pv_report_format(&b, e, line, 2, PV_REPORT_ANYLEN |
+			     (typed ? PV_REPORT_NOFILE : 0));
 	for (i = 0, p = b.s ? b.s : ""; i < n && i < 3 && *p; i++) {
 		const char *nl = strchr(p, '\n');
 		rows[i] = p;

@@ -1,4 +1,5 @@
 /* report.c - the error report of report.h: heading, quoted line, caret. */
+#define _XOPEN_SOURCE 700 /* wcwidth (XSI), beside POSIX 2008 */
 #include <string.h>
 #include <wchar.h>
 
@@ -69,7 +70,7 @@ int pv_report_format(pv_buf *b, const pv_err *e, const char *line,
 	else
 		pv_buf_printf(b, "%s: error: %s\n", e->file, e->msg);
 	if (!line || e->col <= 0 || (size_t)e->col > len + 1 ||
-	    (quote && len >= PV_REPORT_MAXQUOTE))
+	    (quote && len >= PV_REPORT_MAXQUOTE && !(flags & PV_REPORT_ANYLEN)))
 		return n;
 	if (quote) {
 		indent_by(b, indent);

@@ -20,11 +20,14 @@
 
 enum {
 	PV_REPORT_NOFILE = 1,  /* "error: MESSAGE": the line was typed */
-	PV_REPORT_NOQUOTE = 2  /* the caret only: the line is on screen */
+	PV_REPORT_NOQUOTE = 2, /* the caret only: the line is on screen */
+	PV_REPORT_ANYLEN = 4   /* quote a line however long (the workbench
+				* clips it around the caret) */
 };
 
 /* Longest source line quoted under an error, bytes; a longer one gets no
- * quote and no caret (a caret 400 columns out helps nobody). */
+ * quote and no caret (a caret 400 columns out helps nobody), unless
+ * PV_REPORT_ANYLEN. */
 #define PV_REPORT_MAXQUOTE 400
 
 /* Append e's report to b: the heading ("FILE:LINE: error: MSG", or

@@ -74,6 +74,9 @@ int main(void)
 	fmt(&e, longline, 0, PV_REPORT_NOQUOTE | PV_REPORT_NOFILE, &n);
 	pt_ok(n == 2 && strcmp(b.s + strlen("error: m\n"), " ^\n") == 0,
 	      "but a typed one, on screen already, gets its caret");
+	fmt(&e, longline, 0, PV_REPORT_ANYLEN, &n);
+	pt_ok(n == 3, "PV_REPORT_ANYLEN quotes it anyway (the log clips it): %d "
+	      "lines", n);
 	/* by display column (issue 14): in the C locale a UTF-8 character
 	 * counts one (its continuation bytes none) */
 	e = err("u.pave", 1, 8, 3, "m"); /* "é" is 2 bytes: column 8 = 'b' */
