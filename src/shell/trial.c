@@ -127,6 +127,21 @@ pv_status pv_trial_run(pv_trial *t, const pv_obj *value, pv_err *e)
 			pv_trial_drop(t);
 			return e->code;
 		}
+		/* update leaves one whose other inputs cannot be re-made:
+		 * its old value must not pass for the new */
+		if (pv_ws_stale(t->c->ws, t->dep[i], NULL, 0)) {
+			const char *r = NULL;
+			int k;
+			for (k = 0; (r = pv_ws_read(t->real->ws, t->dep[i],
+						    k)) != NULL; k++)
+				if (pv_ws_stale(t->real->ws, r, NULL, 0))
+					break;
+			pv_buf_reset(&t->c->out);
+			pv_trial_drop(t);
+			return pv_err_set(e, PV_EARG, "%s cannot follow: %s%s is "
+					  "stale and cannot be re-made", t->dep[i],
+					  r ? "" : "what it reads", r ? r : "");
+		}
 	}
 	pv_buf_reset(&t->c->out);
 	/* the old values beside the new, lent from the workspace */
