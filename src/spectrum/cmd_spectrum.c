@@ -183,6 +183,13 @@ static const pv_keyspec detrend_keys[] = {
 	{"method", PV_K_WORD, .choices = pv_kw_detrend_methods, .def = "martin"},
 	K_HIGHPASS,
 	{"ends", PV_K_WORD, .choices = pv_kw_ends, .def = "drop"},
+	{"file", PV_K_FILE_IN, .def = "none: the profile P", .meta = "F"},
+	{"output", PV_K_FILE_OUT, .def = "file=: none, it must be given",
+	 .meta = "G"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "file=: from the x column"},
+	{"units", PV_K_TEXT, .def = "file=: m, or the header's"},
+	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
 	{NULL}};
 static const pv_keyspec filter_keys[] = {
 	{"method", PV_K_WORD, .choices = pv_kw_filter_methods, .def = "martin"},
@@ -197,6 +204,11 @@ static const pv_keyspec filter_keys[] = {
 
 static const pv_keyspec psd_keys[] = {
 	K_METHOD("bt"), K_ESTIMATOR, K_TRACK, K_TRACK_WIDTH, K_LEVEL,
+	{"file", PV_K_FILE_IN, .def = "none: the object P or W", .meta = "F"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "file=: from the x column"},
+	{"units", PV_K_TEXT, .def = "file=: m, or the header's"},
+	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
 	{"channel", PV_K_TEXT, .def = "the first (a signal's)"}, {NULL}};
 static const pv_keyspec csd_keys[] = {
 	K_METHOD("bt"), K_ESTIMATOR, K_LEVEL,
@@ -235,8 +247,8 @@ static const pv_keyspec iso_keys[] = {
 	{NULL}};
 
 const pv_cmd pv_cmds_spectrum[] = {
-	{"detrend", cmd_detrend, 1, 1, "p", detrend_keys, PV_CMD_MAKES,
-	 "detrend P",
+	{"detrend", cmd_detrend, 0, 1, "p", detrend_keys, PV_CMD_MAKES,
+	 "detrend P|file=F",
 	 "remove the mean, a line, or long waves (moving average eq 4.3.1, "
 	 "Martin eq 4.3.2)",
 	 "method=martin (the default) subtracts Martin's cosine-tapered "
@@ -251,7 +263,12 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "ends, half, weights, max_dev, n_pass (the lowest frequency passed: "
 	 "cutoff for Martin; for the average where its ripple's envelope "
 	 "falls to 0.1; psd and fit start from it), and for mean/linear each "
-	 "track's mean, or offset and slope."},
+	 "track's mean, or offset and slope. 'detrend file=F output=G' "
+	 "(martin or average) reads the survey F in chunks (dx=, units=, "
+	 "columns= as for load) and writes the detrended survey to the CSV "
+	 "file G as it goes, in bounded memory whatever the size of F: the "
+	 "same bytes as load, detrend and save G; the object made holds the "
+	 "fields above (n, the rows written, and output)."},
 	{"filter", cmd_filter, 0, 0, NULL, filter_keys, PV_CMD_MAKES,
 	 "filter",
 	 "the attenuation function of a detrending high-pass (figs 42, 43)",
@@ -299,8 +316,8 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "divisor N - |r|. Columns lag, R, rho = R/sqrt(R_R(0) R_L(0)). "
 	 "Fields evenness (max |rho(xi) - rho(-xi)|, fig 51), peak, "
 	 "peak_lag."},
-	{"psd", cmd_psd, 1, 1, "q", psd_keys, PV_CMD_MAKES,
-	 "psd P|W",
+	{"psd", cmd_psd, 0, 1, "q", psd_keys, PV_CMD_MAKES,
+	 "psd P|W|file=F",
 	 "one-sided spectral density (m3/cycle) with chi-square confidence "
 	 "limits",
 	 "method=bt (default): Blackman-Tukey, n_r = r/(2 m dx). Its defaults "
@@ -334,7 +351,11 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "mean and slope are eq 2.5.16 (track_width= 2b, default 1.2 m). "
 	 "Rows lie strictly between 0 and the Nyquist frequency. On a "
 	 "signal W: channel= (default the first), columns f (Hz), S, lower, "
-	 "upper per Hz in the channel's unit squared, field ms."},
+	 "upper per Hz in the channel's unit squared, field ms. 'psd "
+	 "file=F' reads the survey F in chunks instead of loading it "
+	 "(bounded memory whatever its size; dx=, units=, columns= as for "
+	 "load) with method=welch, its default there: the same segments in "
+	 "the same order, so the numbers are those of the loaded file."},
 	{"csd", cmd_csd, 1, 1, "q", csd_keys, PV_CMD_MAKES | PV_CMD_TWOTRACK,
 	 "csd P|W",
 	 "co- and quad-spectrum of the two tracks, J_RL (eq 2.5.10)",

@@ -85,6 +85,11 @@ pv_status pv_arg_est_object(pv_kind k, const struct pv_specest *t,
 pv_status pv_arg_psdopts(const pv_stmt *s, const pv_obj *p, int defmethod,
 		      size_t minsmooth, struct pv_psdopts *o,
 		      pv_arg_psdchoice *ch, pv_err *e);
+/* The same for a record of n samples at dx (a streamed file), n_pass the
+ * detrend's pass frequency (0: none). */
+pv_status pv_arg_psdopts_n(const pv_stmt *s, size_t n, double dx,
+			double n_pass, int defmethod, size_t minsmooth,
+			struct pv_psdopts *o, pv_arg_psdchoice *ch, pv_err *e);
 
 /* Warnings carried by an estimate as data (fields "warnings", text,
  * "none" when there are none, and "nwarnings"), shown by info and tested
