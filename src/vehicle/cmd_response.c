@@ -284,10 +284,15 @@ static pv_status sweep_table(const pv_stmt *s, const pv_sweep_spec *sp,
 	bad |= pv_obj_set_field(o, "f2", sp->f2, "Hz");
 	bad |= pv_obj_set_field_str(o, "output", sp->output);
 	bad |= pv_obj_set_field_str(o, "param", p);
+	if (sp->weighted)
+		bad |= pv_obj_set_field_str(o, "weighting",
+				pv_weighting_name((pv_wtype)sp->weighting));
 	if (bad)
 		return PV_ENOMEM;
-	pv_obj_describe(o, "sweep of %s over %s (%d values), minimum rms "
-			"%.4g %s at %s=%.6g%s%s (%s)", sp->output, p, nv,
+	pv_obj_describe(o, "sweep of %s%s%s over %s (%d values), minimum rms "
+			"%.4g %s at %s=%.6g%s%s (%s)", sp->output,
+			sp->weighted ? " weighted " : "", sp->weighted ?
+			pv_weighting_name((pv_wtype)sp->weighting) : "", p, nv,
 			sqrt(mn->ms), u, p, mn->value, vu[0] ? " " : "", vu,
 			mn->refined ? "refined by Brent's method" :
 			mn->index == 0 || mn->index == nv - 1 ?
@@ -342,6 +347,18 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_arg_at_key(s, "output", e);
 			goto fail;
 		}
+	}
+	if (pv_key_has(s, "weighting")) { /* ISO 2631-1: a_w^2 = int W^2 S */
+		if (pv_key_choice(s, "weighting", pv_kw_weighting, 0,
+				  &sp.weighting, NULL, e) != PV_OK)
+			goto fail;
+		if (strcmp(o.unit, "m/s2") != 0) {
+			pv_err_set(e, PV_EARG, "weighting= needs an "
+				   "acceleration output, not %s", o.name);
+			pv_arg_at_key(s, "weighting", e);
+			goto fail;
+		}
+		sp.weighted = 1;
 	}
 	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
 		goto fail;
@@ -408,7 +425,10 @@ static const pv_keyspec sweep_keys[] = {
 	 .def = "none: needed unless param=speed"},
 	PV_ARG_K_OUTPUT, PV_ARG_K_INPUTS, PV_ARG_K_COHERENCY,
 	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "the grid"},
-	PV_ARG_K_F, PV_ARG_K_SPACING, {NULL}};
+	PV_ARG_K_F, PV_ARG_K_SPACING,
+	{"weighting", PV_K_WORD, .choices = pv_kw_weighting,
+	 .def = "none"},
+	{NULL}};
 
 const pv_cmd pv_cmds_response[] = {
 	{"response", cmd_response, 1, 1, "v", response_keys, PV_CMD_MAKES,
@@ -444,7 +464,9 @@ const pv_cmd pv_cmds_response[] = {
 	 "response (see response) and its mean square over band=. An "
 	 "interior minimum is refined by Brent's method between its "
 	 "neighbours. Columns PARAM, ms, rms; fields min, min_ms, min_rms, "
-	 "refined."},
+	 "refined. weighting= (an acceleration output) sweeps the ISO 2631-1 "
+	 "weighted mean square a_w^2 = int W(f)^2 S(f) df instead (as "
+	 "response weighting=), so the minimum is that of a_w."},
 	{"invert", cmd_invert, 1, 1, "w", pv_invert_keys, PV_CMD_MAKES,
 	 "invert R",
 	 "the transfer |T(f)|^2 = v S(f)/J(f/v) from a measured response "

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "base/interrupt.h"
+#include "index/comfort.h"
 
 void pv_roadmodel_sample(const pv_roadmodel *rf, const double *f, int nf,
 			 double v, double a, int inputs, double *buf,
@@ -162,11 +163,12 @@ pv_status pv_sweep_apply(const pv_sweep_spec *sp, double value,
 }
 
 /* The mean square for one value.  S and roadbuf are work arrays of nf and
- * 6 nf doubles; sampled says roadbuf already holds the road at this
+ * 6 nf doubles, W2 the weighting W(f)^2 on the grid or NULL; sampled says roadbuf already holds the road at this
  * value's speed (so a sweep that does not change the speed samples the
  * road once). */
 static pv_status sweep_ms(const pv_sweep_spec *sp, double value, double *S,
-			  double *roadbuf, int sampled, double *ms, pv_err *e)
+			  double *roadbuf, const double *W2, int sampled,
+			  double *ms, pv_err *e)
 {
 	pv_vehicle v;
 	pv_model m;
@@ -182,6 +184,15 @@ static pv_status sweep_ms(const pv_sweep_spec *sp, double value, double *S,
 			  !sampled, &r);
 	if (pv_response_eval(&m, &o, &r, S, NULL, e) != PV_OK)
 		return e->code;
+	if (W2) {
+		int k;
+		if (strcmp(o.unit, "m/s2") != 0)
+			return pv_err_set(e, PV_EARG, "weighting= needs an "
+					  "acceleration output, not %s",
+					  o.name);
+		for (k = 0; k < sp->nf; k++)
+			S[k] *= W2[k]; /* ISO 2631-1 clause 6: a_w^2 */
+	}
 	*ms = pv_resp_integral(sp->f, S, sp->nf, sp->f1, sp->f2);
 	return PV_OK;
 }
@@ -189,6 +200,7 @@ static pv_status sweep_ms(const pv_sweep_spec *sp, double value, double *S,
 typedef struct {
 	const pv_sweep_spec *sp;
 	double *S, *buf;
+	const double *W2;
 	pv_err *e;
 	int failed;
 } brent_ctx;
@@ -197,8 +209,8 @@ static double brent_f(double x, void *p)
 {
 	brent_ctx *b = p;
 	double ms = NAN;
-	if (sweep_ms(b->sp, x, b->S, b->buf, b->sp->kind != PV_SW_SPEED,
-			&ms, b->e) != PV_OK)
+	if (sweep_ms(b->sp, x, b->S, b->buf, b->W2,
+		     b->sp->kind != PV_SW_SPEED, &ms, b->e) != PV_OK)
 		b->failed = 1;
 	return ms;
 }
@@ -232,20 +244,30 @@ static void refine(brent_ctx *b, double lo, double x0, double hi,
 pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		       int nv, double *ms, pv_sweep_min *min, pv_err *e)
 {
-	double *S;
+	double *S, *W2 = NULL;
 	int i, best = 0;
 	pv_status rc = PV_OK;
 	if (nv < 1)
 		return pv_err_set(e, PV_EARG, "a sweep needs at least one value");
-	S = malloc(sizeof *S * (size_t)sp->nf * 7);
+	if (sp->weighted && (sp->weighting < 0 || sp->weighting >= PV_W_COUNT))
+		return pv_err_set(e, PV_EARG, "weighting %d: expected a "
+				  "pv_wtype", sp->weighting);
+	/* S, the road (6 nf) and W^2 (nf), once per sweep */
+	S = malloc(sizeof *S * (size_t)sp->nf * 8);
 	if (!S)
 		return pv_err_nomem(e);
+	if (sp->weighted) {
+		W2 = S + 7 * (size_t)sp->nf;
+		for (i = 0; i < sp->nf; i++)
+			W2[i] = pow(pv_weighting((pv_wtype)sp->weighting,
+						 sp->f[i]), 2);
+	}
 	for (i = 0; i < nv && rc == PV_OK; i++) {
 		int sampled = i > 0 && sp->kind != PV_SW_SPEED;
 		if ((rc = pv_intr_poll(e)) != PV_OK)
 			break;
-		rc = sweep_ms(sp, values[i], S, S + sp->nf, sampled, &ms[i],
-				 e);
+		rc = sweep_ms(sp, values[i], S, S + sp->nf, W2, sampled,
+			      &ms[i], e);
 		if (rc == PV_OK && ms[i] < ms[best])
 			best = i;
 	}
@@ -256,7 +278,7 @@ pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		min->refined = 0;
 		if (best > 0 && best < nv - 1 && ms[best] < ms[best - 1] &&
 		    ms[best] < ms[best + 1]) {
-			brent_ctx b = {sp, S, S + sp->nf, e, 0};
+			brent_ctx b = {sp, S, S + sp->nf, W2, e, 0};
 			double lo = values[best - 1], hi = values[best + 1];
 			if (lo > hi) {
 				double t = lo;

@@ -4,7 +4,10 @@
  * with the minimum located.
  *
  * A sweep evaluates, for each value, the response spectrum of the output
- * (response.h) and its mean square over the band (eq 3.1.11).  An interior
+ * (response.h) and its mean square over the band (eq 3.1.11), optionally
+ * of the ISO 2631-1 weighted spectrum W(f)^2 S(f) (index/comfort.h), so
+ * the minimum is that of a_w^2 rather than of the plain mean square.  An
+ * interior
  * minimum of the swept values is refined by Brent's method (GSL) between
  * its neighbours, each trial a full response.  Work arrays are allocated
  * once per sweep, never per frequency.
@@ -63,6 +66,10 @@ typedef struct pv_sweep_spec {
 	const double *f;         /* frequency grid, Hz */
 	int nf;
 	double f1, f2;           /* band of the mean square, Hz */
+	int weighted;            /* 1: ms is int W^2 S df, the ISO 2631-1
+				  * a_w^2 of an acceleration output (m/s2);
+				  * 0 (a zeroed spec): the plain S */
+	int weighting;           /* the pv_wtype W when weighted */
 } pv_sweep_spec;
 
 typedef struct pv_sweep_min {

@@ -9,7 +9,13 @@
  *   sdof on a white-slope road: mean square = GSL adaptive integral of the
  *     closed form 3.1.9/3.1.10, growing linearly with v; the damping
  *     sweep's minimum where a golden-section search on the closed form
- *     puts it (fig 13).
+ *     puts it (fig 13);
+ *   the same sweep on the ISO 2631-1 Wk weighted a_w^2: each value's
+ *     weighted mean square = comfort's int W^2 S df on the unweighted
+ *     response (index/comfort.c), the minimum where a golden-section
+ *     search on the QAG of W_k^2 x eq 3.1.10 puts it, and it moves down
+ *     (Wk stresses 4-8 Hz, where S grows with zeta); a displacement
+ *     output is refused.
  * (The isotropic coherency is tested against tech-refs 9's closed forms in
  * test_synth.c.) */
 #include <gsl/gsl_integration.h>
@@ -19,6 +25,7 @@
 #include <string.h>
 
 #include "../lib/ptest.h"
+#include "index/comfort.h"
 #include "vehicle/response.h"
 #include "vehicle/sweep.h"
 
@@ -188,7 +195,7 @@ static void test_full_identities(void)
 /* the closed form of eq 3.1.10 (acceleration) or 3.1.9 (displacement) */
 typedef struct {
 	double fn, zeta, v;
-	int acc;
+	int acc;   /* 0 displacement, 1 acceleration, 2 Wk weighted acc */
 } sdof_par;
 
 static double sdof_closed(double f, void *p)
@@ -197,6 +204,9 @@ static double sdof_closed(double f, void *p)
 	double fn = s->fn, z = s->zeta;
 	double x2 = (pow(fn, 4) + 4 * z * z * f * f * fn * fn) /
 		    (pow(fn * fn - f * f, 2) + 4 * z * z * f * f * fn * fn);
+	if (s->acc == 2)
+		return 4 * PI * PI * f * f * x2 * s->v * J1 *
+		       pow(pv_weighting(PV_W_K, f), 2);
 	if (s->acc)
 		return 4 * PI * PI * f * f * x2 * s->v * J1;
 	return x2 * s->v * J1 / (4 * PI * PI * f * f);
@@ -250,13 +260,14 @@ static void test_sdof_mean_square(void)
 	}
 }
 
-/* golden-section minimum of the closed-form acceleration mean square */
-static double golden_zeta(void)
+/* golden-section minimum of the closed-form acceleration mean square
+ * (acc 1) or of its Wk weighted a_w^2 (acc 2) */
+static double golden_zeta(int acc)
 {
 	double a = 0.01, b = 2, r = (sqrt(5.0) - 1) / 2;
 	double c = b - r * (b - a), d = a + r * (b - a);
 	while (b - a > 1e-10) {
-		if (closed_ms(1.5, c, 13.3, 1) < closed_ms(1.5, d, 13.3, 1))
+		if (closed_ms(1.5, c, 13.3, acc) < closed_ms(1.5, d, 13.3, acc))
 			b = d;
 		else
 			a = c;
@@ -276,7 +287,7 @@ static void test_damping_sweep(void)
 	pv_sweep_min mn;
 	pv_err e;
 	int k;
-	double zopt = golden_zeta();
+	double zopt = golden_zeta(1);
 	for (k = 0; k < NF; k++)
 		f[k] = 0.1 * pow(250.0, (double)k / (NF - 1));
 	for (k = 0; k < NV; k++)
@@ -306,6 +317,69 @@ static void test_damping_sweep(void)
 	      "(%g)", zopt);
 }
 
+static void test_weighted_sweep(void)
+{
+	enum { NF = 4096, NV = 20 };
+	static double f[NF], S[NF], ms[NV], msw[NV], vals[NV];
+	pv_vehicle v;
+	pv_roadmodel rf = {white_slope, NULL, NULL, NULL, 0, NULL, NULL};
+	pv_sweep_spec sp;
+	pv_sweep_min mn, mw;
+	pv_err e;
+	int k, i;
+	double zplain = golden_zeta(1), zw = golden_zeta(2), worst = 0;
+	for (k = 0; k < NF; k++)
+		f[k] = 0.1 * pow(250.0, (double)k / (NF - 1));
+	for (k = 0; k < NV; k++)
+		vals[k] = 0.05 + 0.05 * k;
+	pv_vehicle_default(&v, PV_VM_SDOF);
+	memset(&sp, 0, sizeof sp);
+	sp.kind = PV_SW_ZETA;
+	sp.v = &v;
+	sp.output = "body.acc";
+	sp.inputs = 1;
+	sp.speed = 13.3;
+	sp.road = &rf;
+	sp.f = f;
+	sp.nf = NF;
+	sp.f1 = f[0];
+	sp.f2 = f[NF - 1];
+	pt_ok(pv_sweep_run(&sp, vals, NV, ms, &mn, &e) == PV_OK,
+	      "plain damping sweep runs");
+	sp.weighted = 1;
+	sp.weighting = PV_W_K;
+	pt_ok(pv_sweep_run(&sp, vals, NV, msw, &mw, &e) == PV_OK,
+	      "Wk weighted damping sweep runs");
+	/* independently: each value's unweighted response, weighted by
+	 * comfort's spectral a_w (its own trapezoid over W^2 S) */
+	for (i = 0; i < NV; i++) {
+		pv_vehicle vi = v;
+		double aw;
+		vi.p[PV_P_ZETA] = vals[i];
+		response(&vi, "body.acc", 1, 13.3, 0, f, NF, S, NULL);
+		aw = pv_comfort_spectral(PV_W_K, f, S, NF);
+		worst = fmax(worst, fabs(msw[i] - aw * aw) / (aw * aw));
+	}
+	pt_ok(worst < 1e-12, "weighted sweep ms = comfort's a_w^2 of the "
+	      "unweighted response, every value (%g)", worst);
+	pt_ok(mw.refined, "weighted interior minimum refined");
+	pt_abs(mw.value, zw, 2e-3, "weighted minimum = golden-section search "
+	       "on QAG of Wk^2 x eq 3.1.10");
+	pt_abs(mn.value, zplain, 2e-3, "plain minimum of the full grid = the "
+	       "closed form's");
+	/* above resonance S_acc grows as zeta^2 (eq 3.1.10: 4 zeta^2 fn^2 f^2
+	 * / f^2), the peak at fn falls with zeta; Wk (about 1 at 4-8 Hz, 0.5
+	 * at 1.5 Hz) gives the rising part more weight */
+	pt_ok(zw < zplain - 0.02, "the Wk optimum moves to less damping "
+	      "(%.4f < %.4f)", zw, zplain);
+	printf("# zeta_opt plain %.6f, Wk weighted %.6f (closed forms)\n",
+	       zplain, zw);
+	sp.output = "body.disp";
+	pt_ok(pv_sweep_run(&sp, vals, NV, msw, &mw, &e) == PV_EARG &&
+	      strstr(e.msg, "acceleration") != NULL,
+	      "weighting a displacement output is refused (%s)", e.msg);
+}
+
 static void test_units(void)
 {
 	char a[40], b[40], c[40], d[40];
@@ -326,6 +400,7 @@ int main(void)
 	test_full_identities();
 	test_sdof_mean_square();
 	test_damping_sweep();
+	test_weighted_sweep();
 	test_units();
 	return pt_done();
 }
