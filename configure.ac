@@ -28,6 +28,13 @@ PKG_CHECK_MODULES([READLINE], [readline], [],
    AC_CHECK_HEADER([readline/readline.h], [],
     [AC_MSG_ERROR([readline/readline.h not found; on Debian: apt-get install libreadline-dev])])])
 AC_CHECK_LIB([m], [cos])
+# POSIX threads for `set threads` (base/threads.c): in glibc's libc since
+# 2.34, in libpthread before; the barrier is the one call needed beyond
+# create and join.  FFTW's own threads (libfftw3_threads) are not used:
+# pave's transforms are many small ones, shared out whole, each with the
+# one-thread plan, so the results do not depend on the thread count.
+AC_SEARCH_LIBS([pthread_barrier_wait], [pthread], [],
+  [AC_MSG_ERROR([POSIX threads (pthread_barrier_wait) not found; on Debian they come with libc6-dev])])
 
 # Optional: cairo for image export of plots.
 AC_ARG_WITH([cairo], [AS_HELP_STRING([--without-cairo], [no PNG/SVG/PDF plot export])],
@@ -52,6 +59,7 @@ AC_MSG_NOTICE([
   pave $PACKAGE_VERSION
   compiler:   $CC $CFLAGS
   fftw3:      $FFTW_LIBS
+  threads:    ${ac_cv_search_pthread_barrier_wait}
   gsl:        $GSL_LIBS
   ncursesw:   $NCURSES_LIBS
   readline:   $READLINE_LIBS

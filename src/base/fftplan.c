@@ -1,5 +1,8 @@
 /* fftplan.c - FFTW plan cache (FFTW manual, "New-array Execute Functions":
- * a plan may be applied to other arrays of the same size and alignment). */
+ * a plan may be applied to other arrays of the same size and alignment;
+ * "Thread safety": only fftw_execute* may be called from several threads
+ * at once, so the list is only read while a team runs, pv_fft_prepare
+ * having made the plans before). */
 #include "base/fftplan.h"
 
 #include <fftw3.h>
@@ -62,6 +65,11 @@ static fftw_plan get(size_t n, int kind)
 	q->next = plans;
 	plans = q;
 	return p;
+}
+
+int pv_fft_prepare(size_t n, int kind)
+{
+	return get(n, kind) ? 0 : -1;
 }
 
 int pv_fft_r2c(size_t n, double *in, double complex *out)

@@ -27,6 +27,14 @@ int pv_fft_r2c(size_t n, double *in, double complex *out);
 /* Half-complex to real: in[n/2 + 1] -> out[n].  in is destroyed. */
 int pv_fft_c2r(size_t n, double complex *in, double *out);
 
+/* Make the plan of an r2c (kind 0) or c2r (kind 1) transform of n points
+ * now, so that worker threads (threads.h) only look it up: plans are made
+ * by one thread, and only the execute is thread-safe in FFTW.  0, or -1
+ * when no plan could be made.  The arrays given to a plan from threads
+ * must be aligned as pv_fft_alloc_* aligns them (PV_FFT_ALIGN bytes). */
+int pv_fft_prepare(size_t n, int kind);
+#define PV_FFT_ALIGN 64
+
 /* Smallest size >= n of the form 2^a 3^b 5^c (fast for FFTW). */
 size_t pv_fft_good_size(size_t n);
 

@@ -9,6 +9,7 @@
 #include "lang/interp.h"
 #include "shell/session.h"
 #include "base/budget.h"
+#include "base/threads.h"
 #include "base/units.h"
 #include "lang/parse.h"
 
@@ -18,7 +19,8 @@ typedef struct {
 	const char *name;
 	const char *help;
 	double lo, hi;  /* allowed range */
-	int is_bool;    /* 1: on/off; 2: a size in bytes (the budget) */
+	int is_bool;    /* 1: on/off; 2: a size in bytes (the budget);
+			 * 3: a count or auto (the threads) */
 } setting;
 
 static const setting settings[] = {
@@ -32,6 +34,8 @@ static const setting settings[] = {
 	 0, 1, 1},
 	{"memory", "memory budget of one statement (512MB, 2GiB)",
 	 PV_BUDGET_MIN, PV_BUDGET_MAX, 2},
+	{"threads", "threads of one spectrum (welch, bt; 1, 2, auto: the cores)",
+	 1, PV_THREADS_MAX, 3},
 	{NULL, NULL, 0, 0, 0},
 };
 
@@ -45,6 +49,7 @@ static double setting_get(const pv_ctx *c, int i)
 	case 4: return (double)c->set.seed;
 	case 5: return c->set.echo;
 	case 6: return c->set.autoupdate;
+	case 8: return pv_threads_get();
 	default: return pv_budget_get();
 	}
 }
@@ -59,6 +64,7 @@ static void setting_put(pv_ctx *c, int i, double v)
 	case 4: c->set.seed = (unsigned long)v; break;
 	case 5: c->set.echo = (int)v; break;
 	case 6: c->set.autoupdate = (int)v; break;
+	case 8: pv_threads_set((int)v); break;
 	default: pv_budget_set(v); break;
 	}
 }
@@ -124,6 +130,18 @@ static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		setting_put(c, i, v);
 		return PV_OK;
 	}
+	if (st->is_bool == 3 && strcmp(t, "auto") == 0) {
+		setting_put(c, i, 0); /* auto: the online cores at each use */
+		return PV_OK;
+	}
+	if (st->is_bool == 3 &&
+	    (pv_value_double(t, PV_Q_NONE, &v, e) != PV_OK || v < st->lo ||
+	     v > st->hi || v != floor(v))) {
+		pv_err_set(e, PV_EARG, "set %s: '%s': expected a count from "
+			   "%g to %g, or auto", st->name, t, st->lo, st->hi);
+		pv_err_at(e, s->args[1].col, s->args[1].len);
+		return PV_EARG;
+	}
 	if (pv_value_double(t, PV_Q_NONE, &v, e) != PV_OK ||
 	    v < st->lo || v > st->hi || (i != 1 && v != floor(v)) ||
 	    (i == 1 && (v <= 0 || v >= 1))) {
@@ -147,7 +165,13 @@ static void show_one(pv_ctx *c, int i, int all)
 		char b[32];
 		pv_budget_format(setting_get(c, i), b, sizeof b);
 		pv_out(c, "%s", all && pv_budget_is_default() ? "default" : b);
-	} else if (settings[i].is_bool)
+	} else if (settings[i].is_bool == 3 && pv_threads_is_auto()) {
+		/* the listing is the same on every machine */
+		if (all)
+			pv_out(c, "auto");
+		else
+			pv_out(c, "auto (%d)", pv_threads_get());
+	} else if (settings[i].is_bool == 1)
 		pv_out(c, "%s", setting_get(c, i) != 0 ? "on" : "off");
 	else
 		pv_out(c, "%.10g", setting_get(c, i));
@@ -481,7 +505,7 @@ const pv_cmd pv_cmds_session[] = {
 	 "results."},
 	{"set", cmd_set, 2, 2, "w", NULL, 0, "set KEY VALUE",
 	 "change a setting (digits, level, width, height, seed, echo, "
-	 "autoupdate, memory)",
+	 "autoupdate, memory, threads)",
 	 "Settings: digits (significant digits printed, 6), level (confidence "
 	 "level of spectra, 0.95), width and height (plot size in characters, "
 	 "72 x 20), seed (default seed of random synthesis, 1), echo (on: "
@@ -490,7 +514,11 @@ const pv_cmd pv_cmds_session[] = {
 	 "does, so results follow an edit; off), memory (the memory budget of "
 	 "one statement, e.g. 512MB or 2GiB; a command that would need more "
 	 "refuses before it allocates; default an eighth of the machine's "
-	 "memory, 256 MiB to 4 GiB)."},
+	 "memory, 256 MiB to 4 GiB), threads (the threads one spectrum may "
+	 "use: Welch's segments and the Blackman-Tukey correlation's blocks "
+	 "are shared out, with the same bytes of result as one thread; 1 to "
+	 "64, or auto for the online cores; default 1; each thread's buffers "
+	 "count against memory)."},
 	{"show", cmd_show, 0, 1, "w", NULL, 0, "show [KEY]",
 	 "show the settings", "Prints one setting, or all of them."},
 	{"source", cmd_source, 1, 1, "F", NULL, 0, "source FILE",

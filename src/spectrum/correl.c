@@ -4,11 +4,14 @@
 
 
 #include <complex.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "base/fftplan.h"
 #include "base/interrupt.h"
+#include "base/threads.h"
 
 /* Smallest block: below this FFT overheads dominate. */
 #define MIN_BLOCK 1024
@@ -16,10 +19,9 @@
 struct pv_correl {
 	size_t m;               /* largest lag */
 	size_t B, P;            /* block length, FFT length P = 2B */
-	double *a;              /* P reals: a block, then the result */
-	double complex *X[2];   /* x blocks j and j+1 */
-	double complex *Y[2];   /* y blocks j and j+1 */
+	double *a;              /* P reals: the inverted sums */
 	double complex *acc[4]; /* sums: xy lags >= 0, xy lags <= 0, xx, yy */
+	/* the blocks' spectra and FFT inputs are the team's (corr_run) */
 };
 
 pv_correl *pv_correl_new(size_t m)
@@ -34,14 +36,9 @@ pv_correl *pv_correl_new(size_t m)
 	w->P = 2 * w->B;
 	h = w->P / 2 + 1;
 	w->a = pv_fft_alloc_real(w->P);
-	for (i = 0; i < 2; i++) {
-		w->X[i] = pv_fft_alloc_complex(h);
-		w->Y[i] = pv_fft_alloc_complex(h);
-	}
 	for (i = 0; i < 4; i++)
 		w->acc[i] = pv_fft_alloc_complex(h);
-	if (!w->a || !w->X[0] || !w->X[1] || !w->Y[0] || !w->Y[1] ||
-	    !w->acc[0] || !w->acc[1] || !w->acc[2] || !w->acc[3]) {
+	if (!w->a || !w->acc[0] || !w->acc[1] || !w->acc[2] || !w->acc[3]) {
 		pv_correl_free(w);
 		return NULL;
 	}
@@ -54,10 +51,6 @@ void pv_correl_free(pv_correl *w)
 	if (!w)
 		return;
 	pv_fft_free(w->a);
-	for (i = 0; i < 2; i++) {
-		pv_fft_free(w->X[i]);
-		pv_fft_free(w->Y[i]);
-	}
 	for (i = 0; i < 4; i++)
 		pv_fft_free(w->acc[i]);
 	free(w);
@@ -72,24 +65,25 @@ double pv_mean(const double *x, size_t n)
 	return n ? s / (double)n : 0.0;
 }
 
-/* DFT of block j of x (less mean), zero-padded to P; zero past the end. */
-static int block(pv_correl *w, const double *x, size_t n, double mean,
-		 size_t j, double complex *out)
+/* DFT of block j of x (less mean), zero-padded to P into out, with a
+ * (P reals) as the FFT input; zero past the end. */
+static int block(const pv_correl *w, double *a, const double *x, size_t n,
+		 double mean, size_t j, double complex *out)
 {
 	size_t i, s = j * w->B;
 	for (i = 0; i < w->B; i++)
-		w->a[i] = s + i < n ? x[s + i] - mean : 0.0;
-	memset(w->a + w->B, 0, w->B * sizeof *w->a);
-	return pv_fft_r2c(w->P, w->a, out);
+		a[i] = s + i < n ? x[s + i] - mean : 0.0;
+	memset(a + w->B, 0, w->B * sizeof *a);
+	return pv_fft_r2c(w->P, a, out);
 }
 
-/* acc += conj(A) (C + (-1)^k D) */
+/* acc[k] += conj(A[k]) (C[k] + (-1)^k D[k]) for lo <= k < hi */
 static void accumulate(double complex *acc, const double complex *A,
 		       const double complex *C, const double complex *D,
-		       size_t h)
+		       size_t lo, size_t hi)
 {
 	size_t k;
-	for (k = 0; k < h; k++) {
+	for (k = lo; k < hi; k++) {
 		double complex t = (k & 1) ? C[k] - D[k] : C[k] + D[k];
 		acc[k] += conj(A[k]) * t;
 	}
@@ -112,22 +106,161 @@ static pv_status check(pv_correl *w, size_t n, size_t m, pv_err *e)
 	return PV_OK;
 }
 
+/* ---- the blocks on a team of threads (base/threads.h) ----
+ * A round of R blocks needs the spectra of blocks r0 .. r0 + R (the last
+ * is the next round's first, transformed again there); the workers share
+ * the transforms into slots, then the frequencies, each adding the
+ * round's terms to the sums in block order.  Every acc[k] is so the same
+ * additions in the same order for any team size. */
+typedef struct corr_job {
+	const pv_correl *w;
+	const double *x, *y;      /* y NULL: auto */
+	size_t n, nb, h, R, stride;
+	double mx, my;
+	int nacc;                 /* 1 auto; 2 cross; 4 cross and autos */
+	double complex *acc[4];
+	double complex *sx, *sy;  /* (R + 1) spectra each, stride apart */
+	double *a[PV_THREADS_MAX];
+	size_t done;              /* blocks added (worker 0 writes) */
+	int bad;                  /* a transform failed (never: prepared) */
+} corr_job;
+
+static void corr_worker(pv_team *t, int id, void *ctx)
+{
+	corr_job *J = ctx;
+	size_t r0, i, lo, hi, h = J->h, S = J->stride;
+	int bad = 0;
+	for (r0 = 0; pv_team_more(t, id, r0 < J->nb); r0 += J->R) {
+		size_t nr = J->nb - r0 < J->R ? J->nb - r0 : J->R;
+		int two = J->y != NULL;
+		/* nr + 1 spectra per series: item i < nr + 1 is x, else y */
+		pv_team_share(t, id, (nr + 1) * (two ? 2 : 1), &lo, &hi);
+		for (i = lo; i < hi; i++) {
+			int isy = i > nr;
+			size_t b = isy ? i - nr - 1 : i;
+			bad |= block(J->w, J->a[id], isy ? J->y : J->x, J->n,
+				     isy ? J->my : J->mx, r0 + b,
+				     (isy ? J->sy : J->sx) + b * S);
+		}
+		pv_team_barrier(t);
+		pv_team_share(t, id, h, &lo, &hi);
+		for (i = 0; i < nr; i++) {
+			const double complex *X0 = J->sx + i * S, *X1 = X0 + S;
+			if (!two) {
+				accumulate(J->acc[0], X0, X0, X1, lo, hi);
+				continue;
+			}
+			{
+				const double complex *Y0 = J->sy + i * S;
+				const double complex *Y1 = Y0 + S;
+				/* lags r >= 0: sum x_k y_{k+r}; lags -r:
+				 * sum y_k x_{k+r} */
+				accumulate(J->acc[0], X0, Y0, Y1, lo, hi);
+				accumulate(J->acc[1], Y0, X0, X1, lo, hi);
+				if (J->nacc == 4) {
+					accumulate(J->acc[2], X0, X0, X1, lo,
+						   hi);
+					accumulate(J->acc[3], Y0, Y0, Y1, lo,
+						   hi);
+				}
+			}
+		}
+		if (id == 0)
+			J->done = r0 + nr;
+	}
+	if (bad)
+		J->bad = 1; /* (a benign race: any worker may set it) */
+}
+
+/* Bytes the team adds to the workspace: each worker's FFT input and the
+ * round's spectra. */
+static size_t corr_stride(size_t h)
+{
+	size_t q = PV_FFT_ALIGN / sizeof(double complex);
+	return (h + q - 1) / q * q;
+}
+
+static size_t corr_round(size_t stride, int two, int nt)
+{
+	size_t c = ((size_t)2 << 20) /
+		   (stride * sizeof(double complex) * (two ? 2 : 1));
+	c = c < 1 ? 1 : c > 64 ? 64 : c;
+	return c * (size_t)nt;
+}
+
+static double corr_bytes(const pv_correl *w, int two, int nt)
+{
+	size_t h = w->P / 2 + 1, S = corr_stride(h);
+	return nt * (double)w->P * sizeof(double) +
+	       (two ? 2.0 : 1.0) * (double)(corr_round(S, two, nt) + 1) * S *
+	       sizeof(double complex);
+}
+
+/* The blocked sums of x (and y) into w->acc[0 .. nacc-1]. */
+static pv_status corr_run(pv_correl *w, const double *x, const double *y,
+			  size_t n, double mx, double my, int nacc,
+			  pv_err *e)
+{
+	corr_job J;
+	int nt = pv_threads_get(), i, two = y != NULL;
+	pv_status rc = PV_OK;
+	char key[48];
+	memset(&J, 0, sizeof J);
+	J.w = w;
+	J.x = x;
+	J.y = y;
+	J.n = n;
+	J.mx = mx;
+	J.my = my;
+	J.nacc = nacc;
+	J.h = w->P / 2 + 1;
+	J.nb = (n + w->B - 1) / w->B;
+	if ((size_t)nt > J.nb)
+		nt = (int)J.nb;
+	for (i = 0; i < nacc; i++) {
+		J.acc[i] = w->acc[i];
+		memset(w->acc[i], 0, J.h * sizeof *w->acc[i]);
+	}
+	snprintf(key, sizeof key, "lags=%zu", w->m);
+	if (pv_budget_need(corr_bytes(w, two, nt), key, nt > 1 ?
+			   "the correlation on this many threads (set "
+			   "threads)" : "the correlation", e) != PV_OK)
+		return e->code;
+	if (pv_fft_prepare(w->P, 0) != 0 || pv_fft_prepare(w->P, 1) != 0)
+		return pv_err_set(e, PV_ENUM, "no FFT plan for %zu points",
+				  w->P);
+	J.stride = corr_stride(J.h);
+	J.R = corr_round(J.stride, two, nt);
+	J.sx = pv_fft_alloc_complex((J.R + 1) * J.stride);
+	J.sy = two ? pv_fft_alloc_complex((J.R + 1) * J.stride) : NULL;
+	if (!J.sx || (two && !J.sy))
+		rc = pv_err_nomem(e);
+	for (i = 0; i < nt; i++)
+		if (!(J.a[i] = pv_fft_alloc_real(w->P)))
+			rc = pv_err_nomem(e);
+	if (rc == PV_OK) {
+		pv_team_run(nt, corr_worker, &J);
+		if (J.bad)
+			rc = pv_err_set(e, PV_ENUM, "no FFT plan for %zu "
+					"points", w->P);
+		else if (J.done < J.nb && (rc = pv_intr_poll(e)) == PV_OK)
+			rc = pv_err_set(e, PV_EINTR, "interrupted");
+	}
+	for (i = 0; i < nt; i++)
+		pv_fft_free(J.a[i]);
+	pv_fft_free(J.sx);
+	pv_fft_free(J.sy);
+	return rc;
+}
+
 static pv_status run_auto(pv_correl *w, const double *x, size_t n,
 			  double mean, size_t m, double *R, pv_err *e)
 {
-	size_t h = w->P / 2 + 1, nb = (n + w->B - 1) / w->B, j, r;
-	int cur = 0, bad = 0;
-	memset(w->acc[0], 0, h * sizeof *w->acc[0]);
-	bad |= block(w, x, n, mean, 0, w->X[0]);
-	for (j = 0; j < nb; j++) {
-		if (pv_intr_poll(e))
-			return PV_EINTR;
-		bad |= block(w, x, n, mean, j + 1, w->X[!cur]);
-		accumulate(w->acc[0], w->X[cur], w->X[cur], w->X[!cur], h);
-		cur = !cur;
-	}
-	bad |= finish(w, w->acc[0]);
-	if (bad)
+	size_t r;
+	pv_status rc = corr_run(w, x, NULL, n, mean, 0, 1, e);
+	if (rc != PV_OK)
+		return rc;
+	if (finish(w, w->acc[0]))
 		return pv_err_set(e, PV_ENUM, "no FFT plan for %zu points",
 				  w->P);
 	for (r = 0; r <= m; r++)   /* 1/P: FFTW's c2r is unnormalised */
@@ -162,29 +295,12 @@ static pv_status run_pair(pv_correl *w, const double *x, const double *y,
 			  size_t n, double mx, double my, size_t m,
 			  double *Rxx, double *Ryy, double *Rxy, pv_err *e)
 {
-	size_t h = w->P / 2 + 1, nb = (n + w->B - 1) / w->B, j, r;
-	int cur = 0, bad = 0, i, nacc = Rxx ? 4 : 2;
+	size_t r;
+	int bad = 0, i, nacc = Rxx ? 4 : 2;
 	double *out[4];
-	for (i = 0; i < nacc; i++)
-		memset(w->acc[i], 0, h * sizeof *w->acc[i]);
-	bad |= block(w, x, n, mx, 0, w->X[0]);
-	bad |= block(w, y, n, my, 0, w->Y[0]);
-	for (j = 0; j < nb; j++) {
-		if (pv_intr_poll(e))
-			return PV_EINTR;
-		bad |= block(w, x, n, mx, j + 1, w->X[!cur]);
-		bad |= block(w, y, n, my, j + 1, w->Y[!cur]);
-		/* lags r >= 0: sum x_k y_{k+r}; lags -r: sum y_k x_{k+r} */
-		accumulate(w->acc[0], w->X[cur], w->Y[cur], w->Y[!cur], h);
-		accumulate(w->acc[1], w->Y[cur], w->X[cur], w->X[!cur], h);
-		if (Rxx) {
-			accumulate(w->acc[2], w->X[cur], w->X[cur], w->X[!cur],
-				   h);
-			accumulate(w->acc[3], w->Y[cur], w->Y[cur], w->Y[!cur],
-				   h);
-		}
-		cur = !cur;
-	}
+	pv_status rc = corr_run(w, x, y, n, mx, my, nacc, e);
+	if (rc != PV_OK)
+		return rc;
 	out[0] = Rxy + m;
 	out[1] = NULL;
 	out[2] = Rxx;

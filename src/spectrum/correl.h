@@ -14,6 +14,12 @@
  * X_j + (-1)^k X_{j+1} (a shift by B in a 2B-point DFT), accumulated over
  * blocks and inverted once.  Cost ~ (N/B) FFTs of 2B points, memory O(B)
  * whatever N is.  The direct O(N m) sums are kept as the reference.
+ * Threads (base/threads.h, `set threads`): rounds of up to 64 blocks a
+ * worker are transformed by the team, and their terms added to the sums
+ * in block order, each worker a share of the frequencies -- the same
+ * additions whatever the team's size, so the same bytes as one thread.
+ * The team's spectra (about 2 MiB a worker) and FFT inputs are counted
+ * against the memory budget (budget.h) for the threads used.
  */
 #ifndef PV_CORREL_H
 #define PV_CORREL_H

@@ -3,12 +3,15 @@
 #include "spectrum/spectrum.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "spectrum/correl.h"
+#include "base/budget.h"
 #include "base/fftplan.h"
 #include "base/interrupt.h"
+#include "base/threads.h"
 
 static pv_status nomem(pv_err *e)
 {
@@ -115,52 +118,191 @@ static void taper(const double *seg, const double *w, size_t L, double *a)
 		a[i] = (seg[i] - m) * w[i];
 }
 
+/* ---- Welch's segments on a team of threads (base/threads.h) ----
+ * The segment kernel is taper, one r2c and the products of one segment
+ * into a slot of its own; a round of R segments is shared by the workers,
+ * then the slots are added to the sums in segment order, each worker
+ * taking a share of the frequencies.  Every P[k] is so the same sequence
+ * of additions, in segment order, whatever the team's size (threads=1
+ * runs the same code), and the same as segments fed one piece at a time. */
+
+/* doubles of one segment's products: |X|^2 (h), and for two series |Y|^2
+ * (h) and conj(X) Y (2h), rounded up to PV_FFT_ALIGN bytes */
+static size_t welch_slot(size_t h, int two)
+{
+	size_t d = two ? 4 * h : h, q = PV_FFT_ALIGN / sizeof(double);
+	return (d + q - 1) / q * q;
+}
+
+/* Segments per round: enough to share, bounded so the slots stay near 2
+ * MiB a worker. */
+static size_t welch_round(size_t slot, int nt)
+{
+	size_t c = ((size_t)2 << 20) / (slot * sizeof(double));
+	c = c < 1 ? 1 : c > 64 ? 64 : c;
+	return c * (size_t)nt;
+}
+
+/* Bytes of a Welch of L samples on nt workers: the window, each worker's
+ * FFT input and spectra, the round's slots. */
+static double welch_bytes(size_t L, int two, int nt)
+{
+	size_t h = L / 2 + 1, slot = welch_slot(h, two);
+	return (double)L * sizeof(double) +
+	       nt * ((double)L * sizeof(double) +
+		     (two ? 2.0 : 1.0) * h * sizeof(double complex)) +
+	       (double)welch_round(slot, nt) * slot * sizeof(double);
+}
+
+typedef struct welch_job {
+	const double *x, *y;      /* sample 'first' is x[0] */
+	size_t first, L, h, step;
+	const double *w;          /* the window */
+	size_t j0, j1;            /* segments to do */
+	size_t R, slot;           /* segments per round, doubles per slot */
+	double *slots;
+	double *a[PV_THREADS_MAX];           /* each worker's FFT input */
+	double complex *X[PV_THREADS_MAX], *Y[PV_THREADS_MAX];
+	double *Pxx, *Pyy;
+	double complex *Pxy;
+	size_t done;              /* segments added (worker 0 writes) */
+} welch_job;
+
+/* The segment kernel: segment j's products into slot s. */
+static void welch_segment(const welch_job *J, int id, size_t j, double *s)
+{
+	size_t at = j * J->step - J->first, h = J->h;
+	taper(J->x + at, J->w, J->L, J->a[id]);
+	pv_fft_r2c(J->L, J->a[id], J->X[id]);
+	if (J->y) {
+		taper(J->y + at, J->w, J->L, J->a[id]);
+		pv_fft_r2c(J->L, J->a[id], J->Y[id]);
+	}
+	products(J->X[id], J->y ? J->Y[id] : NULL, h, s, s + h,
+		 (double complex *)(s + 2 * h), 0);
+}
+
+static void welch_worker(pv_team *t, int id, void *ctx)
+{
+	welch_job *J = ctx;
+	size_t r0, i, k, lo, hi;
+	for (r0 = J->j0; pv_team_more(t, id, r0 < J->j1); r0 += J->R) {
+		size_t nr = J->j1 - r0 < J->R ? J->j1 - r0 : J->R;
+		pv_team_share(t, id, nr, &lo, &hi);
+		for (i = lo; i < hi; i++)
+			welch_segment(J, id, r0 + i, J->slots + i * J->slot);
+		pv_team_barrier(t);
+		pv_team_share(t, id, J->h, &lo, &hi);
+		for (i = 0; i < nr; i++) {
+			const double *s = J->slots + i * J->slot;
+			const double complex *sxy =
+				(const double complex *)(s + 2 * J->h);
+			for (k = lo; k < hi; k++)
+				J->Pxx[k] += s[k];
+			if (J->y)
+				for (k = lo; k < hi; k++) {
+					J->Pyy[k] += s[J->h + k];
+					J->Pxy[k] += sxy[k];
+				}
+		}
+		if (id == 0)
+			J->done = r0 + nr - J->j0;
+	}
+}
+
+/* Segments j0 .. j1-1 (of step samples; x[0] is sample first) added to
+ * Pxx (Pyy, Pxy) in order, on the threads the setting allows and the
+ * budget admits.  PV_EINTR when interrupted. */
+static pv_status welch_run(const double *x, const double *y, size_t first,
+			   size_t L, size_t step, const double *w, size_t j0,
+			   size_t j1, double *Pxx, double *Pyy,
+			   double complex *Pxy, pv_err *e)
+{
+	welch_job J;
+	int nt = pv_threads_get(), i, two = y != NULL;
+	pv_status rc = PV_OK;
+	char key[48];
+	if (j1 <= j0)
+		return PV_OK;
+	if ((size_t)nt > j1 - j0)
+		nt = (int)(j1 - j0);
+	snprintf(key, sizeof key, "segment=%zu", L);
+	if (pv_budget_need(welch_bytes(L, two, nt), key, nt > 1 ?
+			   "welch on this many threads (set threads)" :
+			   "welch", e) != PV_OK)
+		return e->code;
+	if (pv_fft_prepare(L, 0) != 0)
+		return noplan(e, L);
+	memset(&J, 0, sizeof J);
+	J.x = x;
+	J.y = y;
+	J.first = first;
+	J.L = L;
+	J.h = L / 2 + 1;
+	J.step = step;
+	J.w = w;
+	J.j0 = j0;
+	J.j1 = j1;
+	J.slot = welch_slot(J.h, two);
+	J.R = welch_round(J.slot, nt);
+	J.Pxx = Pxx;
+	J.Pyy = Pyy;
+	J.Pxy = Pxy;
+	J.slots = pv_fft_alloc_real(J.R * J.slot);
+	for (i = 0; i < nt; i++) {
+		J.a[i] = pv_fft_alloc_real(L);
+		J.X[i] = pv_fft_alloc_complex(J.h);
+		J.Y[i] = two ? pv_fft_alloc_complex(J.h) : NULL;
+		if (!J.a[i] || !J.X[i] || (two && !J.Y[i]))
+			rc = nomem(e);
+	}
+	if (!J.slots)
+		rc = nomem(e);
+	if (rc == PV_OK) {
+		pv_team_run(nt, welch_worker, &J);
+		if (J.done < j1 - j0 && (rc = pv_intr_poll(e)) == PV_OK)
+			rc = pv_err_set(e, PV_EINTR, "interrupted");
+	}
+	for (i = 0; i < nt; i++) {
+		pv_fft_free(J.a[i]);
+		pv_fft_free(J.X[i]);
+		pv_fft_free(J.Y[i]);
+	}
+	pv_fft_free(J.slots);
+	return rc;
+}
+
 pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
 		   size_t L, size_t noverlap, pv_window win, double *Pxx,
 		   double *Pyy, double complex *Pxy, size_t *nseg, pv_err *e)
 {
-	size_t h = L / 2 + 1, step, K, j, i;
-	double *w = malloc((L ? L : 1) * sizeof *w), *a = pv_fft_alloc_real(L);
-	double complex *X = pv_fft_alloc_complex(h);
-	double complex *Y = y ? pv_fft_alloc_complex(h) : NULL;
+	size_t h = L / 2 + 1, step, K, i;
+	double *w;
 	double U = 0;
 	pv_status rc = PV_OK;
-	if (L < 2 || L > n || noverlap >= L) {
-		rc = pv_err_set(e, PV_EARG, "segment of %zu samples with "
-				"overlap %zu does not fit %zu samples", L,
-				noverlap, n);
-		goto out;
-	}
-	if (!w || !a || !X || (y && !Y)) {
-		rc = nomem(e);
-		goto out;
-	}
+	if (L < 2 || L > n || noverlap >= L)
+		return pv_err_set(e, PV_EARG, "segment of %zu samples with "
+				  "overlap %zu does not fit %zu samples", L,
+				  noverlap, n);
+	if (!(w = malloc(L * sizeof *w)))
+		return nomem(e);
 	pv_window_fill(win, L, w);
 	for (i = 0; i < L; i++)
 		U += w[i] * w[i];
 	step = L - noverlap;
 	K = (n - L) / step + 1;   /* as scipy: the tail is not used */
-	for (j = 0; j < K; j++) {
-		if ((rc = pv_intr_poll(e)) != PV_OK)
-			goto out;
-		taper(x + j * step, w, L, a);
-		if (pv_fft_r2c(L, a, X) != 0) {
-			rc = noplan(e, L);
-			goto out;
-		}
-		if (y) {
-			taper(y + j * step, w, L, a);
-			pv_fft_r2c(L, a, Y);
-		}
-		products(X, Y, h, Pxx, Pyy, Pxy, j > 0);
+	memset(Pxx, 0, h * sizeof *Pxx);
+	if (y) {
+		memset(Pyy, 0, h * sizeof *Pyy);
+		memset(Pxy, 0, h * sizeof *Pxy);
 	}
-	scale_all(h, L, dx / (U * (double)K), Pxx, y ? Pyy : NULL, Pxy);
-	*nseg = K;
-out:
+	rc = welch_run(x, y, 0, L, step, w, 0, K, Pxx, Pyy, Pxy, e);
+	if (rc == PV_OK) {
+		scale_all(h, L, dx / (U * (double)K), Pxx, y ? Pyy : NULL,
+			  Pxy);
+		*nseg = K;
+	}
 	free(w);
-	pv_fft_free(a);
-	pv_fft_free(X);
-	pv_fft_free(Y);
 	return rc;
 }
 
