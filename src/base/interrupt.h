@@ -8,7 +8,7 @@
  * session loop clears the flag before each top-level line.
  *
  * Only pv_intr_raise() and pv_intr_end() may be called from a signal
- * handler (they store to a volatile sig_atomic_t and nothing else).
+ * handler (they store to lock-free atomics and nothing else).
  */
 #ifndef PV_INTERRUPT_H
 #define PV_INTERRUPT_H
