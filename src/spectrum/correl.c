@@ -204,7 +204,7 @@ static pv_status corr_run(pv_correl *w, const double *x, const double *y,
 	corr_job J;
 	int nt = pv_threads_get(), i, two = y != NULL;
 	pv_status rc = PV_OK;
-	char key[48];
+	char key[48], what[64];
 	memset(&J, 0, sizeof J);
 	J.w = w;
 	J.x = x;
@@ -222,9 +222,9 @@ static pv_status corr_run(pv_correl *w, const double *x, const double *y,
 		memset(w->acc[i], 0, J.h * sizeof *w->acc[i]);
 	}
 	snprintf(key, sizeof key, "lags=%zu", w->m);
-	if (pv_budget_need(corr_bytes(w, two, nt), key, nt > 1 ?
-			   "the correlation on this many threads (set "
-			   "threads)" : "the correlation", e) != PV_OK)
+	snprintf(what, sizeof what, nt > 1 ? "the correlation on %d threads "
+		 "(set threads)" : "the correlation", nt);
+	if (pv_budget_need(corr_bytes(w, two, nt), key, what, e) != PV_OK)
 		return e->code;
 	if (pv_fft_prepare(w->P, 0) != 0 || pv_fft_prepare(w->P, 1) != 0)
 		return pv_err_set(e, PV_ENUM, "no FFT plan for %zu points",

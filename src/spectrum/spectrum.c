@@ -221,15 +221,15 @@ static pv_status welch_run(const double *x, const double *y, size_t first,
 	welch_job J;
 	int nt = pv_threads_get(), i, two = y != NULL;
 	pv_status rc = PV_OK;
-	char key[48];
+	char key[48], what[64];
 	if (j1 <= j0)
 		return PV_OK;
 	if ((size_t)nt > j1 - j0)
 		nt = (int)(j1 - j0);
 	snprintf(key, sizeof key, "segment=%zu", L);
-	if (pv_budget_need(welch_bytes(L, two, nt), key, nt > 1 ?
-			   "welch on this many threads (set threads)" :
-			   "welch", e) != PV_OK)
+	snprintf(what, sizeof what, nt > 1 ? "welch on %d threads (set "
+		 "threads)" : "welch", nt);
+	if (pv_budget_need(welch_bytes(L, two, nt), key, what, e) != PV_OK)
 		return e->code;
 	if (pv_fft_prepare(L, 0) != 0)
 		return noplan(e, L);

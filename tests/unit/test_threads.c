@@ -298,7 +298,7 @@ static void test_budget(const double *x)
 	pv_threads_set(2);
 	pt_ok(pv_welch(x, NULL, 3 * LB, 0.05, LB, LB / 2, PV_WIN_HANN, P,
 		       NULL, NULL, &K, &e) == PV_ELIMIT &&
-	      strstr(e.msg, "threads") && strstr(e.msg, "segment=524288"),
+	      strstr(e.msg, "on 2 threads") && strstr(e.msg, "segment=524288"),
 	      "with two it does not, and the message names both (%s)", e.msg);
 	pv_budget_set(old);
 	pv_threads_set(1);
