@@ -8,6 +8,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/threads.h"
+
 double pv_bt_dof(size_t n, size_t m)
 {
 	return 2.0 * (double)n / ((double)m * pv_lagwin_sq_integral());
@@ -272,6 +274,28 @@ static double first_null(const pv_psdopts *o, size_t n, double dx,
 	}
 }
 
+/* The first differences u_i = z_{i+1} - z_i of x (and y), shared by the
+ * threads (base/threads.h): each element is one subtraction, so the
+ * bytes are the same for any team; on a long record the cost is mostly
+ * the first touch of the new pages, which the threads share too. */
+typedef struct diff_job {
+	const double *x, *y;
+	double *ux, *uy;
+	size_t n;            /* differences */
+} diff_job;
+
+static void diff_worker(pv_team *t, int id, void *ctx)
+{
+	diff_job *D = ctx;
+	size_t lo, hi, i;
+	pv_team_share(t, id, D->n, &lo, &hi);
+	for (i = lo; i < hi; i++)
+		D->ux[i] = D->x[i + 1] - D->x[i];
+	if (D->y)
+		for (i = lo; i < hi; i++)
+			D->uy[i] = D->y[i + 1] - D->y[i];
+}
+
 pv_status pv_specest_run(const double *x, const double *y, size_t n,
 			 double dx, const pv_psdopts *o, pv_specest *s,
 			 pv_err *e)
@@ -283,18 +307,22 @@ pv_status pv_specest_run(const double *x, const double *y, size_t n,
 	memset(&r, 0, sizeof r);
 	if (o->prewhiten) {
 		/* the first differences, N - 1 of them (spectrum.h) */
-		size_t i, two = y != NULL;
+		size_t two = y != NULL;
+		diff_job D;
+		int nt = pv_threads_get();
 		if (n < 2)
 			return pv_err_set(e, PV_EARG, "%zu samples are too few "
 					  "for a spectrum", n);
 		u = malloc((two + 1) * (n - 1) * sizeof *u);
 		if (!u)
 			return nomem(e);
-		for (i = 0; i + 1 < n; i++) {
-			u[i] = x[i + 1] - x[i];
-			if (two)
-				u[n - 1 + i] = y[i + 1] - y[i];
-		}
+		D.x = x;
+		D.y = y;
+		D.ux = u;
+		D.uy = u + (n - 1);
+		D.n = n - 1;
+		/* a thread is worth its start above some 10^5 samples */
+		pv_team_run(n < 100000 ? 1 : nt, diff_worker, &D);
 		x = u;
 		y = two ? u + (n - 1) : NULL;
 		n--;
