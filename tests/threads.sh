@@ -1,7 +1,8 @@
 #!/bin/sh
 # threads.sh - `set threads` (base/threads.h) changes nothing but the
 # speed: tests/threads-psd.pave (Welch and BT psd, csd, coherency of a
-# 1.2 million-sample two-track profile) run with threads 1, 2 and 4 prints
+# 1.2 million-sample two-track profile; Welch also streamed from a file
+# in pieces) run with threads 1, 2 and 4 prints
 # the same bytes (at 17 digits) and saves the same CSV files (shortest
 # round-trip decimals, so the same doubles); Ctrl-C (SIGINT) during a
 # threaded BT psd of 10^7 samples ends the statement "interrupted" and
@@ -12,13 +13,13 @@ trap 'rm -rf "$work"' EXIT INT TERM
 
 for t in 1 2 4; do
 	mkdir "$work/$t"
-	(cd "$work/$t" && "$PAVE" -D T=$t -D DIR=. "$top_srcdir/tests/threads-psd.pave" > out 2>&1)
+	(cd "$work/$t" && PAVE_STREAM_CHUNK=100000 "$PAVE" -D T=$t -D DIR=. "$top_srcdir/tests/threads-psd.pave" > out 2>&1)
 	[ $? -eq 0 ] && ok "threads $t: the script runs" || not_ok "threads $t: $(tail -2 "$work/$t/out")"
 done
 for t in 2 4; do
 	if cmp -s "$work/1/out" "$work/$t/out"; then ok "threads $t: printed output = threads 1 ($(wc -l < "$work/1/out") lines)"
 	else not_ok "threads $t: printed output differs from threads 1"; fi
-	for f in W B X Y H; do
+	for f in W B X Y H F; do
 		if [ -s "$work/1/$f.csv" ] && cmp -s "$work/1/$f.csv" "$work/$t/$f.csv"; then
 			ok "threads $t: $f.csv = threads 1 ($(wc -l < "$work/1/$f.csv") rows)"
 		else
@@ -26,6 +27,12 @@ for t in 2 4; do
 		fi
 	done
 done
+
+if [ -s "$work/1/F.csv" ] && cmp -s "$work/1/W.csv" "$work/1/F.csv"; then
+	ok "psd file= streamed in pieces of 100000 rows = psd in memory (same bytes)"
+else
+	not_ok "psd file= streamed differs from psd in memory"
+fi
 
 # Ctrl-C: the statement running on two threads stops, the script ends.
 # A background job starts with SIGINT ignored (POSIX), so env gives it

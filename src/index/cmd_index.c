@@ -16,6 +16,11 @@ static const pv_keyspec iri_keys[] = {
 	{"units", PV_K_WORD, .choices = pv_kw_iri_units, .def = "m/km"},
 	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V",
 	 .def = "the Golden Car"},
+	{"file", PV_K_FILE_IN, .def = "none: the profile P",
+	 .meta = "F"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .def = "file=: from the x column"},
+	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
 	{NULL}};
 static const pv_keyspec agree_keys[] = {
 	{"filter", PV_K_WORD, .choices = pv_kw_agree_filter, .def = "iri"},
@@ -43,8 +48,8 @@ static const pv_keyspec weighting_keys[] = {
 	{NULL}};
 
 const pv_cmd pv_cmds_index[] = {
-	{"iri", cmd_iri, 1, 2, "ow", iri_keys, PV_CMD_MAKES,
-	 "iri P|S [continuous]",
+	{"iri", cmd_iri, 0, 2, "ow", iri_keys, PV_CMD_MAKES,
+	 "iri P|S|file=F [continuous]",
 	 "International Roughness Index (ASTM E1926) of a profile, per "
 	 "segment or continuously, or of a road spectrum",
 	 "The Golden Car (k1 653, k2 63.3, c 6.0, mu 0.15 per unit sprung "
@@ -69,7 +74,11 @@ const pv_cmd pv_cmds_index[] = {
 	 "is the Gaussian-profile IRI = 1000 sqrt(2/pi) sigma/v, sigma^2 the "
 	 "integral of (2 pi n v)^2 |H_rel|^2 sinc^2(0.25 n) J(n) dn "
 	 "(tech-refs section 5). vehicle=V uses another quarter car (model "
-	 "quarter, ct1 = 0), divided by its sprung mass ms1."},
+	 "quarter, ct1 = 0), divided by its sprung mass ms1. 'iri file=F' "
+	 "reads the survey F in chunks instead of loading it (bounded memory "
+	 "whatever its size; dx= and columns= as for load) and gives the "
+	 "same numbers to the last bit as 'iri P' of the loaded file; not "
+	 "with continuous, start=, end=."},
 	{"agree", cmd_agree, 2, 2, "pp", agree_keys, PV_CMD_MAKES,
 	 "agree P1 P2",
 	 "repeated-run agreement: the best lag and correlation of two runs, "

@@ -272,38 +272,93 @@ static pv_status welch_run(const double *x, const double *y, size_t first,
 	return rc;
 }
 
-pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
-		   size_t L, size_t noverlap, pv_window win, double *Pxx,
-		   double *Pyy, double complex *Pxy, size_t *nseg, pv_err *e)
+void pv_welch_release(pv_welch_state *st)
 {
-	size_t h = L / 2 + 1, step, K, i;
-	double *w;
-	double U = 0;
-	pv_status rc = PV_OK;
+	free(st->w);
+	st->w = NULL;
+}
+
+pv_status pv_welch_begin(pv_welch_state *st, size_t n, int two, size_t L,
+			 size_t noverlap, pv_window win, double *Pxx,
+			 double *Pyy, double complex *Pxy, pv_err *e)
+{
+	size_t i;
+	memset(st, 0, sizeof *st);
 	if (L < 2 || L > n || noverlap >= L)
 		return pv_err_set(e, PV_EARG, "segment of %zu samples with "
 				  "overlap %zu does not fit %zu samples", L,
 				  noverlap, n);
-	if (!(w = malloc(L * sizeof *w)))
+	st->L = L;
+	st->h = L / 2 + 1;
+	st->two = two;
+	st->w = malloc(L * sizeof *st->w);
+	if (!st->w)
 		return nomem(e);
-	pv_window_fill(win, L, w);
+	pv_window_fill(win, L, st->w);
 	for (i = 0; i < L; i++)
-		U += w[i] * w[i];
-	step = L - noverlap;
-	K = (n - L) / step + 1;   /* as scipy: the tail is not used */
-	memset(Pxx, 0, h * sizeof *Pxx);
-	if (y) {
-		memset(Pyy, 0, h * sizeof *Pyy);
-		memset(Pxy, 0, h * sizeof *Pxy);
+		st->U += st->w[i] * st->w[i];
+	st->step = L - noverlap;
+	st->K = (n - L) / st->step + 1;   /* as scipy: the tail is not used */
+	st->Pxx = Pxx;
+	st->Pyy = Pyy;
+	st->Pxy = Pxy;
+	/* the team adds every segment to the sums, the first one too */
+	memset(Pxx, 0, st->h * sizeof *Pxx);
+	if (two) {
+		memset(Pyy, 0, st->h * sizeof *Pyy);
+		memset(Pxy, 0, st->h * sizeof *Pxy);
 	}
-	rc = welch_run(x, y, 0, L, step, w, 0, K, Pxx, Pyy, Pxy, e);
-	if (rc == PV_OK) {
-		scale_all(h, L, dx / (U * (double)K), Pxx, y ? Pyy : NULL,
-			  Pxy);
-		*nseg = K;
-	}
-	free(w);
+	return PV_OK;
+}
+
+/* The segments lying wholly inside this piece, from the next one on, are
+ * shared by the threads (welch_run) and added in segment order. */
+pv_status pv_welch_feed(pv_welch_state *st, const double *x, const double *y,
+			size_t first, size_t navail, pv_err *e)
+{
+	size_t at = st->j * st->step, j1;
+	pv_status rc;
+	if (st->j >= st->K || at < first || at + st->L > first + navail)
+		return PV_OK;
+	j1 = (first + navail - st->L) / st->step + 1;
+	if (j1 > st->K)
+		j1 = st->K;
+	rc = welch_run(x, st->two ? y : NULL, first, st->L, st->step, st->w,
+		       st->j, j1, st->Pxx, st->Pyy, st->Pxy, e);
+	if (rc == PV_OK)
+		st->j = j1;
 	return rc;
+}
+
+pv_status pv_welch_end(pv_welch_state *st, double dx, size_t *nseg,
+		       pv_err *e)
+{
+	pv_status rc = PV_OK;
+	if (st->j != st->K)
+		rc = pv_err_set(e, PV_EARG, "welch: %zu of %zu segments were "
+				"fed", st->j, st->K);
+	else
+		scale_all(st->h, st->L, dx / (st->U * (double)st->K),
+			  st->Pxx, st->two ? st->Pyy : NULL, st->Pxy);
+	*nseg = st->K;
+	pv_welch_release(st);
+	return rc;
+}
+
+pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
+		   size_t L, size_t noverlap, pv_window win, double *Pxx,
+		   double *Pyy, double complex *Pxy, size_t *nseg, pv_err *e)
+{
+	pv_welch_state st;
+	pv_status rc;
+	if ((rc = pv_welch_begin(&st, n, y != NULL, L, noverlap, win, Pxx,
+				 Pyy, Pxy, e)) != PV_OK)
+		return rc;
+	if ((rc = pv_welch_feed(&st, x, y, 0, n, e)) != PV_OK) {
+		pv_welch_release(&st);
+		return rc;
+	}
+	return pv_welch_end(&st, dx, nseg, e);
 }
 
 static pv_status bt_check(size_t n, size_t m, pv_err *e)
