@@ -126,12 +126,16 @@ pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
  * x[0 .. navail-1] being samples first .. first+navail-1, each segment
  * done once it lies wholly inside a piece, so pieces that overlap by L - 1
  * see every segment -- then end (scale; frees the workspace).  pv_welch
- * is begin, one feed and end: the same operations in the same order. */
+ * is begin, one feed and end: the same operations in the same order.
+ * Each feed shares the piece's segments among the threads `set threads`
+ * allows (base/threads.h), each segment's products in a slot of its own,
+ * added to the sums in segment order: the same bytes for any thread
+ * count and any cut into pieces; the team's buffers are asked of the
+ * budget at each feed. */
 typedef struct pv_welch_state {
 	size_t L, h, step, K, j;  /* j: next segment */
 	int two;
-	double *w, *a, U;         /* window, its square sum; FFT input */
-	double complex *X, *Y;
+	double *w, U;             /* window, its square sum */
 	double *Pxx, *Pyy;        /* borrowed outputs */
 	double complex *Pxy;
 } pv_welch_state;
