@@ -28,13 +28,6 @@ static void report(const char *what, double *t, int n)
 	       1e3 * t[n / 2], 1e3 * t[n * 9 / 10], 1e3 * t[n - 1]);
 }
 
-static void sink(void *u, const char *s, size_t n)
-{
-	(void)u;
-	(void)s;
-	(void)n;
-}
-
 static void sink_err(void *u, const pv_err *e, const char *l)
 {
 	(void)u;
@@ -56,7 +49,7 @@ static int bench_model(const char *model)
 	char cmd[256];
 	int i;
 
-	c->write = sink;
+	c->write = pv_write_discard;
 	c->report = sink_err;
 	snprintf(cmd, sizeof cmd, "V = vehicle new %s", model);
 	pv_err_clear(&e);

@@ -39,6 +39,20 @@ pv_ctx *pv_ctx_new(void)
 	return c;
 }
 
+void pv_write_discard(void *user, const char *text, size_t n)
+{
+	(void)user;
+	(void)text;
+	(void)n;
+}
+
+void pv_report_discard(void *user, const pv_err *e, const char *line)
+{
+	(void)user;
+	(void)e;
+	(void)line;
+}
+
 void pv_ctx_free(pv_ctx *c)
 {
 	if (!c)

@@ -54,6 +54,11 @@ struct pv_ctx {
 pv_ctx *pv_ctx_new(void);
 void pv_ctx_free(pv_ctx *c);
 
+/* Hooks that drop what they are given, for a context run for its effect
+ * only (the form's trial runs, tests, fuzzers, benches). */
+void pv_write_discard(void *user, const char *text, size_t n);
+void pv_report_discard(void *user, const pv_err *e, const char *line);
+
 /* Run one statement.  On failure e is filled; nothing is stored. */
 pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e);
 

@@ -14,20 +14,6 @@ static int curve(const pv_obj *o)
 		o->kind == PV_OBJ_FUNCTION || o->kind == PV_OBJ_SIGNAL);
 }
 
-static void sink(void *u, const char *text, size_t n)
-{
-	(void)u;
-	(void)text;
-	(void)n;
-}
-
-static void no_report(void *u, const pv_err *e, const char *line)
-{
-	(void)u;
-	(void)e;
-	(void)line;
-}
-
 /* Swap a new shadow of the real workspace into the scratch context. */
 static int fresh_shadow(pv_trial *t)
 {
@@ -64,8 +50,8 @@ int pv_trial_init(pv_trial *t, pv_ctx *real, const char *name)
 	t->c->set = real->set;
 	t->c->set.autoupdate = 0;
 	t->c->set.echo = 0;
-	t->c->write = sink;
-	t->c->report = no_report;
+	t->c->write = pv_write_discard;
+	t->c->report = pv_report_discard;
 	t->c->quiet = 1;
 	t->c->file = "<form>";
 	t->c->defs = real->defs;

@@ -11,20 +11,6 @@
 #include "lang/interp.h"
 #include "shell/session.h"
 
-static void sink(void *u, const char *t, size_t n)
-{
-	(void)u;
-	(void)t;
-	(void)n;
-}
-
-static void rep(void *u, const pv_err *e, const char *l)
-{
-	(void)u;
-	(void)e;
-	(void)l;
-}
-
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	char *text = malloc(size + 1);
@@ -37,8 +23,8 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	}
 	memcpy(text, data, size);
 	text[size] = '\0';
-	c->write = sink;
-	c->report = rep;
+	c->write = pv_write_discard;
+	c->report = pv_report_discard;
 	c->keep_going = 1;
 	pv_err_clear(&e);
 	pv_run_text(c, "fuzz", text, &e);

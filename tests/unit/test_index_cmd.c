@@ -8,26 +8,13 @@
 #include <string.h>
 
 #include "../lib/ptest.h"
+#include "../lib/ptest_ctx.h"
 #include "index/comfort.h"
 #include "index/iri.h"
 #include "lang/interp.h"
 #include "profile/profile.h"
 
 #define PI 3.14159265358979323846
-
-static void sink(void *u, const char *t, size_t n)
-{
-	(void)u;
-	(void)t;
-	(void)n;
-}
-
-static void report(void *u, const pv_err *e, const char *line)
-{
-	(void)u;
-	(void)line;
-	printf("# error: %s\n", e->msg);
-}
 
 static pv_status run(pv_ctx *c, const char *line, pv_err *e)
 {
@@ -202,8 +189,8 @@ int main(void)
 {
 	pv_ctx *c = pv_ctx_new();
 	pv_gsl_install();
-	c->write = sink;
-	c->report = report;
+	c->write = pv_write_discard;
+	c->report = pt_report;
 	test_hrel(c);
 	test_comfort(c);
 	test_agree(c);

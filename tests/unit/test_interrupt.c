@@ -12,24 +12,11 @@
 #include <unistd.h>
 
 #include "../lib/ptest.h"
+#include "../lib/ptest_ctx.h"
 #include "base/budget.h"
 #include "base/interrupt.h"
 #include "lang/interp.h"
 #include "lang/parse.h"
-
-static void sink(void *u, const char *t, size_t n)
-{
-	(void)u;
-	(void)t;
-	(void)n;
-}
-
-static void report(void *u, const pv_err *e, const char *line)
-{
-	(void)u;
-	(void)line;
-	printf("# error: %s\n", e->msg);
-}
 
 static pv_status run(pv_ctx *c, const char *line, pv_err *e)
 {
@@ -70,8 +57,8 @@ int main(void)
 	char dir[] = "/tmp/pave-intr.XXXXXX", path[64];
 	double b;
 	pv_gsl_install();
-	c->write = sink;
-	c->report = report;
+	c->write = pv_write_discard;
+	c->report = pt_report;
 	if (!mkdtemp(dir))
 		return 1;
 

@@ -35,13 +35,6 @@ static const char *const words[] = {
 };
 #define NW (sizeof words / sizeof words[0])
 
-static void sink(void *u, const char *t, size_t n)
-{
-	(void)u;
-	(void)t;
-	(void)n;
-}
-
 static int nerr;
 static void rep(void *u, const pv_err *e, const char *l)
 {
@@ -94,7 +87,7 @@ int main(int argc, char **argv)
 	}
 	if (chdir(dir) != 0)
 		return 1;
-	c->write = sink;
+	c->write = pv_write_discard;
 	c->report = rep;
 	c->keep_going = 1;
 	for (i = 0; i < iters; i++) {

@@ -479,13 +479,6 @@ static void test_fit_iso_means(void)
 
 /* ---- the synth command in process: coherency=G and parkhilovski ---- */
 
-static void sink(void *u, const char *t, size_t n)
-{
-	(void)u;
-	(void)t;
-	(void)n;
-}
-
 static pv_err last_err;
 static void report(void *u, const pv_err *e, const char *line)
 {
@@ -537,7 +530,7 @@ static double track_diff(pv_ctx *c, const char *P, double sign)
 static void test_command(void)
 {
 	pv_ctx *c = pv_ctx_new();
-	c->write = sink;
+	c->write = pv_write_discard;
 	c->report = report;
 	pt_ok(run(c, "S = road iso8608 class=B") == PV_OK, "road in process");
 	pv_ws_put(c->ws, "G1", const_g(1));

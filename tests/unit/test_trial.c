@@ -6,6 +6,7 @@
  * objects, same numbers, nothing stale), the old values are lent beside
  * the new, and an interrupted run keeps nothing. */
 #include "../lib/ptest.h"
+#include "../lib/ptest_ctx.h"
 
 #include <stdlib.h>
 #include <string.h>
@@ -15,20 +16,6 @@
 #include "shell/session.h"
 #include "shell/trial.h"
 #include "vehicle/vehobj.h"
-
-static void sink(void *u, const char *t, size_t n)
-{
-	(void)u;
-	(void)t;
-	(void)n;
-}
-
-static void rep(void *u, const pv_err *e, const char *l)
-{
-	(void)u;
-	(void)l;
-	printf("# error: %s\n", e->msg);
-}
 
 static const char *setup =
 	"V = vehicle new quarter\n"
@@ -45,8 +32,8 @@ static pv_ctx *session(void)
 	pv_err e;
 	if (!c)
 		return NULL;
-	c->write = sink;
-	c->report = rep;
+	c->write = pv_write_discard;
+	c->report = pt_report;
 	c->quiet = 1;
 	pv_err_clear(&e);
 	if (pv_run_text(c, "setup", setup, &e) != PV_OK) {

@@ -8,22 +8,9 @@
 #include <string.h>
 
 #include "../lib/ptest.h"
+#include "../lib/ptest_ctx.h"
 #include "lang/interp.h"
 #include "spectrum/specobj.h"
-
-static void sink(void *u, const char *t, size_t n)
-{
-	(void)u;
-	(void)t;
-	(void)n;
-}
-
-static void report(void *u, const pv_err *e, const char *line)
-{
-	(void)u;
-	(void)line;
-	printf("# error: %s\n", e->msg);
-}
 
 static pv_status run(pv_ctx *c, const char *line)
 {
@@ -95,8 +82,8 @@ int main(void)
 	pv_ctx *c = pv_ctx_new();
 	double a, b;
 	pv_gsl_install();
-	c->write = sink;
-	c->report = report;
+	c->write = pv_write_discard;
+	c->report = pt_report;
 	pv_ws_put(c->ws, "X", cross_road(0.6, 0));
 	pv_ws_put(c->ws, "Y", cross_road(0.6, 0.3));
 	pt_ok(run(c, "V = vehicle new full") == PV_OK, "vehicle new full");
