@@ -54,6 +54,9 @@ $(srcdir)/man/pave.1: $(MAN_PARTS:%=$(srcdir)/%)
 CLEANFILES += $(EXTRA_PROGRAMS)
 bench_scripts = bench/bench_stream.sh bench/bench_batch.sh
 EXTRA_DIST += $(bench_scripts)
+# make check compiles the benches (running them is make bench's), so an
+# interface change that breaks one fails the suite, not a later make bench.
+check_PROGRAMS += $(bench_programs)
 bench: $(bench_programs) src/pave
 	@for b in $(bench_programs); do ./$$b || exit 1; done
 	@for s in $(bench_scripts); do PAVE=./src/pave top_srcdir=$(srcdir) \

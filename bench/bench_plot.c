@@ -46,7 +46,7 @@ static double run_image(pv_series *s, int reps, const char *path)
 		memset(&e, 0, sizeof e);
 		p.s = s;
 		p.ns = 1;
-		if (pv_plot_image(&p, path, &e) != PV_OK)
+		if (pv_plot_image(&p, path, NULL, &e) != PV_OK)
 			return -1;
 		t[r] = pv_bench_now() - t0;
 	}
