@@ -3,6 +3,8 @@
 
 #include <math.h>
 
+#include "base/interrupt.h"
+
 double pv_agree_at(const double *a, size_t na, const double *b, size_t nb,
 		   long lag, double *gain, size_t *overlap)
 {
@@ -65,7 +67,11 @@ pv_status pv_agree_best(const double *a, size_t na, const double *b,
 		for (L = -maxlag; L <= maxlag; L++)
 			curve[L + maxlag] = NAN;
 	for (L = lo; L <= hi; L++) {
-		double r = pv_agree_at(a, na, b, nb, L, NULL, NULL);
+		double r;
+		/* a lag is at least half the shorter run of work: poll each */
+		if (pv_intr_poll(e))
+			return PV_EINTR;
+		r = pv_agree_at(a, na, b, nb, L, NULL, NULL);
 		if (curve)
 			curve[L + maxlag] = r;
 		if (r > bestr) {

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/interrupt.h"
 #include "index/cmd_index.h"
 #include "index/comfort.h"
 #include "lang/args.h"
@@ -137,7 +138,7 @@ static pv_status comfort_history(pv_ctx *c, const pv_stmt *s, pv_wtype w,
 	for (i = 0; i < n; i++)
 		a[i] = pv_col_at(ca, i);
 	pv_wfilter_apply(&d, a, n, a);
-	if (pv_comfort_time(a, n, 1 / dt, tau, &r, e) != PV_OK)
+	if (pv_intr_poll(e) || pv_comfort_time(a, n, 1 / dt, tau, &r, e) != PV_OK)
 		return e->code;
 	/* clause 6.2.1 and 6.3.3 */
 	if (r.crest > 9)

@@ -5,6 +5,8 @@
 #include <math.h>
 #include <string.h>
 
+#include "base/interrupt.h"
+
 #define PI 3.141592653589793
 
 /* Table A.2 (ISO 2631-1:1997; tech-refs section 6).  f3 = INFINITY: no
@@ -174,6 +176,8 @@ pv_status pv_comfort_time(const double *aw, size_t n, double fs, double tau,
 		win = n;
 	for (i = 0; i < n; i++) {
 		double a2 = aw[i] * aw[i];
+		if (i % 65536 == 0 && pv_intr_poll(e))
+			return PV_EINTR;
 		s2 += a2;
 		s4 += a2 * a2;
 		if (fabs(aw[i]) > peak)

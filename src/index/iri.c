@@ -5,10 +5,14 @@
 #include <math.h>
 #include <string.h>
 
+#include "base/interrupt.h"
+
 const pv_qcar pv_golden_car = {653.0, 63.3, 6.0, 0.15};
 
 #define PI 3.141592653589793
 #define TOL 1e-9 /* relative slack when comparing spacings to b and 11 m */
+/* steps between polls of the interruption flag (~1 ms; bench_iri) */
+#define IRI_CHUNK 65536
 
 pv_status pv_qcar_check(const pv_qcar *q, pv_err *e)
 {
@@ -240,9 +244,17 @@ pv_status pv_iri_run(const pv_iri_filter *f, const double *y,
 		     pv_err *e)
 {
 	pv_iri_state st;
+	size_t i;
 	if (pv_iri_start(f, y, y2, n, n, &st, e) != PV_OK)
 		return e->code;
-	pv_iri_steps(f, &st, y, y2, 0, st.m, r, edges, nbins, acc);
+	/* in chunks with a poll between: the steps resume from st, so the
+	 * sums are the same additions in the same order as one call */
+	for (i = 0; i < st.m; i += IRI_CHUNK) {
+		if (pv_intr_poll(e))
+			return PV_EINTR;
+		pv_iri_steps(f, &st, y, y2, 0, st.m - i > IRI_CHUNK ?
+			     i + IRI_CHUNK : st.m, r, edges, nbins, acc);
+	}
 	return PV_OK;
 }
 

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/interrupt.h"
 #include "lang/args.h"
 #include "vehicle/cmd_vehargs.h"
 #include "profile/stats.h"
@@ -170,6 +171,8 @@ static pv_status rig_spectrum(pv_ctx *c, const pv_stmt *s, const pv_obj *S,
 		double fa = given ? bfa : n->v[0] * v;
 		double fb = given ? bfb : n->v[S->nrows - 1] * v;
 		int p;
+		if (pv_intr_poll(e)) /* a speed is O(table rows) */
+			return PV_EINTR;
 		for (p = 0; p < 3; p++) {
 			ms[p] = pv_rig_ms_table(n->v, J->v, S->nrows, v, fa, fb,
 						p);

@@ -79,9 +79,11 @@ pv_status pv_cmd_shape(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	}
 	/* start in steady state: 20 time constants of the band's low end */
 	burn = fmax(4096, 20 / (f2 * dt));
-	pv_shape_run(&h, r, (size_t)fmin(burn, 1e8), (size_t)N,
-		     pv_signal_ch_mut(W, 0));
+	rc = pv_shape_run(&h, r, (size_t)fmin(burn, 1e8), (size_t)N,
+			  pv_signal_ch_mut(W, 0), e);
 	pv_rng_free(r);
+	if (rc)
+		return rc;
 	{
 		char what[160];
 		snprintf(what, sizeof what, "shape %s (order %ld, %g to %g Hz "

@@ -9,6 +9,7 @@
 #include <gsl/gsl_eigen.h>
 
 #include "base/fftplan.h"
+#include "base/interrupt.h"
 
 #define TWO_PI 6.283185307179586
 
@@ -147,6 +148,8 @@ pv_status pv_drive_synth(int k, const double *f, const double complex *M,
 		int rank;
 		if (N % 2 == 0 && i == half)
 			break;
+		if (i % 4096 == 1 && (rc = pv_intr_poll(e)))
+			goto out;
 		if (!matrix_at(k, f, M, nrows, fk, &hint, Mk))
 			continue;
 		if ((rc = pv_drive_factor(k, Mk, L, &rank, e)))

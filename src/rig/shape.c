@@ -6,6 +6,8 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "base/interrupt.h"
+
 #define TWO_PI 6.283185307179586
 #define CELLS 65536
 
@@ -94,15 +96,18 @@ pv_status pv_shape_design(double (*T)(const void *u, double f),
 	return PV_OK;
 }
 
-void pv_shape_run(const pv_shape *h, pv_rng *r, size_t burn, size_t N,
-		  double *y)
+pv_status pv_shape_run(const pv_shape *h, pv_rng *r, size_t burn, size_t N,
+		       double *y, pv_err *e)
 {
 	double past[PV_SHAPE_MAXP] = {0}, sd = sqrt(h->s2);
 	size_t k;
 	int j, p = h->p, pos = 0;
 	/* past[] is a ring of the last p outputs, newest at pos - 1 */
 	for (k = 0; k < burn + N; k++) {
-		double v = sd * pv_rng_gauss(r);
+		double v;
+		if (k % 65536 == 0 && pv_intr_poll(e))
+			return PV_EINTR;
+		v = sd * pv_rng_gauss(r);
 		for (j = 1; j <= p; j++)
 			v -= h->a[j] * past[(pos - j + p) % p];
 		past[pos] = v;
@@ -110,4 +115,5 @@ void pv_shape_run(const pv_shape *h, pv_rng *r, size_t burn, size_t N,
 		if (k >= burn)
 			y[k - burn] = v;
 	}
+	return PV_OK;
 }

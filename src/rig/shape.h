@@ -49,8 +49,9 @@ pv_status pv_shape_design(double (*T)(const void *u, double f),
 			  int p, pv_shape *h, pv_err *e);
 
 /* y[0..N-1]: the filter driven by Gaussian white noise from r, after
- * `burn` samples discarded so that the record starts in steady state. */
-void pv_shape_run(const pv_shape *h, pv_rng *r, size_t burn, size_t N,
-		  double *y);
+ * `burn` samples discarded so that the record starts in steady state.
+ * Polls the interruption flag (PV_EINTR, y partly written). */
+pv_status pv_shape_run(const pv_shape *h, pv_rng *r, size_t burn, size_t N,
+		       double *y, pv_err *e);
 
 #endif

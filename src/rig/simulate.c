@@ -10,9 +10,13 @@
 #include <gsl/gsl_linalg.h>
 #include <gsl/gsl_odeiv2.h>
 
+#include "base/interrupt.h"
 #include "rig/expm.h"
 
 #define MAXA (PV_SIM_MAXS + 2 * PV_MODEL_MAXIN)
+/* steps between polls of the interruption flag (~1 ms of the full car,
+ * bench_rig) */
+#define SIM_POLL 32768
 
 /* Solve A X = B for nrhs columns of B (n x nrhs, row-major) in place, A
  * n x n (destroyed).  Returns -1 when A is singular. */
@@ -297,7 +301,7 @@ static void outputs(const pv_simsys *s, const double *x,
 /* The steps of pv_sim_run from xi_0 in z (its first ns values).  Inlined
  * with constant sizes for the builders' models (below), so that the
  * compiler unrolls the mat-vec; the generic call handles any size. */
-static inline __attribute__((always_inline)) void
+static inline __attribute__((always_inline)) int
 run_core(const pv_simdisc *d, const pv_simsys *s, const double *const *w,
 	 size_t N, const pv_simout *xo, int nout, int diff, double *const *y,
 	 double *z, const int ns, const int nin)
@@ -307,6 +311,8 @@ run_core(const pv_simdisc *d, const pv_simsys *s, const double *const *w,
 	size_t k;
 	int i, j, r;
 	for (k = 0;; k++) {
+		if (k % SIM_POLL == 0 && pv_intr_pending())
+			return 1;
 		for (r = 0; r < nin; r++)
 			z[ns + r] = w[r][k];
 		if (diff) {
@@ -335,11 +341,12 @@ run_core(const pv_simdisc *d, const pv_simsys *s, const double *const *w,
 		for (i = 0; i < ns; i++)
 			z[i] = xn[i];
 	}
+	return 0;
 }
 
 /* The steps in modal coordinates: eta_0 = T^-1 xi_0; y from xi = T eta
  * folded into the output rows (cx T). */
-static void run_modal(const pv_simdisc *d, const pv_simsys *s,
+static int run_modal(const pv_simdisc *d, const pv_simsys *s,
 		      const double *const *w, size_t N, const pv_simout *xo,
 		      int nout, int diff, double *const *y, double *z)
 {
@@ -365,6 +372,8 @@ static void run_modal(const pv_simdisc *d, const pv_simsys *s,
 	}
 	for (k = 0;; k++) {
 		double u[PV_MODEL_MAXIN];
+		if (k % SIM_POLL == 0 && pv_intr_pending())
+			return 1;
 		for (r = 0; r < nin; r++)
 			u[r] = w[r][k];
 		if (diff) {
@@ -410,6 +419,7 @@ static void run_modal(const pv_simdisc *d, const pv_simsys *s,
 			i += 2;
 		}
 	}
+	return 0;
 }
 
 pv_status pv_sim_run(const pv_simdisc *d, const pv_simsys *s,
@@ -418,7 +428,7 @@ pv_status pv_sim_run(const pv_simdisc *d, const pv_simsys *s,
 {
 	double z[PV_SIM_MAXS + PV_MODEL_MAXIN], x[PV_SIM_MAXS];
 	pv_simout xo[16];
-	int ns = d->ns, nin = d->nin, i, j, r, diff = 0;
+	int ns = d->ns, nin = d->nin, i, j, r, diff = 0, stop;
 	if (N == 0)
 		return PV_OK;
 	if (nout > 16)
@@ -438,24 +448,23 @@ pv_status pv_sim_run(const pv_simdisc *d, const pv_simsys *s,
 		for (r = 0; r < nin; r++)
 			z[i] -= d->Gb[i * nin + r] * w[r][0];
 	}
-	if (d->modal) {
-		run_modal(d, s, w, N, xo, nout, diff, y, z);
-		return PV_OK;
-	}
+	if (d->modal)
+		stop = run_modal(d, s, w, N, xo, nout, diff, y, z);
 	/* the builders' sizes: sdof, sdof2, quarter, half, full */
-	if (ns == 2 && nin == 1)
-		run_core(d, s, w, N, xo, nout, diff, y, z, 2, 1);
+	else if (ns == 2 && nin == 1)
+		stop = run_core(d, s, w, N, xo, nout, diff, y, z, 2, 1);
 	else if (ns == 2 && nin == 2)
-		run_core(d, s, w, N, xo, nout, diff, y, z, 2, 2);
+		stop = run_core(d, s, w, N, xo, nout, diff, y, z, 2, 2);
 	else if (ns == 4 && nin == 1)
-		run_core(d, s, w, N, xo, nout, diff, y, z, 4, 1);
+		stop = run_core(d, s, w, N, xo, nout, diff, y, z, 4, 1);
 	else if (ns == 8 && nin == 2)
-		run_core(d, s, w, N, xo, nout, diff, y, z, 8, 2);
+		stop = run_core(d, s, w, N, xo, nout, diff, y, z, 8, 2);
 	else if (ns == 14 && nin == 4)
-		run_core(d, s, w, N, xo, nout, diff, y, z, 14, 4);
+		stop = run_core(d, s, w, N, xo, nout, diff, y, z, 14, 4);
 	else
-		run_core(d, s, w, N, xo, nout, diff, y, z, ns, nin);
-	return PV_OK;
+		stop = run_core(d, s, w, N, xo, nout, diff, y, z, ns, nin);
+	/* the steps saw the flag (pv_intr_pending, a load in the hot loop) */
+	return stop ? pv_err_set(e, PV_EINTR, "interrupted") : PV_OK;
 }
 
 typedef struct rkpar {
@@ -504,6 +513,10 @@ pv_status pv_sim_rk(const pv_simsys *s, double dt, double tol,
 	for (k = 0;; k++) {
 		double t;
 		int st;
+		if (k % 1024 == 0 && pv_intr_poll(e)) {
+			gsl_odeiv2_driver_free(drv);
+			return PV_EINTR;
+		}
 		outputs(s, x, w, N, k, dt, out, nout, y);
 		if (k + 1 == N)
 			break;

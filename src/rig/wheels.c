@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "base/fftplan.h"
+#include "base/interrupt.h"
 
 #define TWO_PI 6.283185307179586
 /* recurrences are restarted exactly this often, so that their round-off
@@ -141,10 +142,15 @@ pv_status pv_wheels_fft(size_t N, double dx, double a, const double *Gm,
 	if (ws->N != N)
 		return pv_err_set(e, PV_EARG, "wheels: workspace for %zu "
 				  "samples, not %zu", ws->N, N);
+	/* polls between the passes, each O(N log N) at most */
+	if (pv_intr_poll(e))
+		return PV_EINTR;
 	draw_lines(N, dx, Gm, Gs, random_amp, r, ws->A, ws->B);
 	copy_delay(half, th, ws->A, ws->work);
 	if (one_channel(ws, ws->work, z[0]))
 		goto noplan;
+	if (pv_intr_poll(e))
+		return PV_EINTR;
 	copy_delay(half, th, ws->B, ws->work);
 	if (one_channel(ws, ws->work, z[2]) || one_channel(ws, ws->A, z[1]) ||
 	    one_channel(ws, ws->B, z[3]))
@@ -207,6 +213,10 @@ pv_status pv_wheels_cosines(const pv_shino *wm, const pv_shino *ws,
 		for (t = 0; t < terms; t++) {
 			double nr = pv_shino_draw(part[s], pv_rng_uniform(r));
 			double ph = TWO_PI * pv_rng_uniform(r);
+			if (pv_intr_poll(e)) { /* a term is O(N): poll each */
+				free(u);
+				return PV_EINTR;
+			}
 			add_term(amp, nr, ph, N, dx, a, s ? v : u, s ? vr : ur);
 		}
 	}

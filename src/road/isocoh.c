@@ -19,6 +19,7 @@
 #include <gsl/gsl_sf_bessel.h>
 #include <gsl/gsl_sum.h>
 
+#include "base/interrupt.h"
 #include "base/table.h"
 
 #define TWO_PI 6.283185307179586
@@ -168,6 +169,10 @@ pv_status pv_isocoh(const double *n, const double *J, size_t rows, double d,
 		return pv_err_nomem(e);
 	for (i = 0; i < nqn; i++) {
 		double w;
+		if (pv_intr_poll(e)) { /* a point is an integral over rows */
+			gsl_integration_workspace_free(W.w);
+			return PV_EINTR;
+		}
 		W.q = nq[i];
 		g[i] = cross(&W) / spec_at(&W, nq[i], &w);
 	}

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/interrupt.h"
 #include "lang/args.h"
 #include "vehicle/cmd_vehargs.h"
 #include "lang/interp.h"
@@ -291,7 +292,8 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	}
 	memcpy(fo->cols[0].v, f, sizeof *f * (size_t)nf);
 	for (k = 0; k < nf; k++) {
-		if (pv_model_receptance(&m, &o, TWO_PI * f[k], &ws, ar, ai, e)) {
+		if ((k % 4096 == 0 && pv_intr_poll(e)) ||
+		    pv_model_receptance(&m, &o, TWO_PI * f[k], &ws, ar, ai, e)) {
 			free(f);
 			return e->code;
 		}
@@ -384,7 +386,8 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		pv_afcoef cf;
 		const double *cv = &cf.A;
 		fo->cols[0].v[k] = along_v ? vk : fk;
-		if (pv_transfer_at(&m, &o, inputs, a, fk, vk, &ws, &cf, &gd,
+		if ((k % 4096 == 0 && pv_intr_poll(e)) ||
+		    pv_transfer_at(&m, &o, inputs, a, fk, vk, &ws, &cf, &gd,
 				   &gx, e) != PV_OK) {
 			free(f);
 			return e->code;

@@ -6,9 +6,13 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/interrupt.h"
 #include "base/table.h"
 
 #define TWO_PI 6.283185307179586
+/* frequencies between polls of the interruption flag: ~1 ms of the
+ * 7-DOF car (bench_response: ~200 ns a frequency) */
+#define POLL_EVERY 4096
 
 /* Re and Im of conj(a) b */
 static void cjmul(double ar, double ai, double br, double bi, double *re,
@@ -161,6 +165,8 @@ pv_status pv_response_eval(const pv_model *m, const pv_outrow *o,
 	for (k = 0; k < r->nf; k++) {
 		double t2, vs, gd, gx;
 		pv_afcoef c;
+		if (k % POLL_EVERY == 0 && pv_intr_poll(e))
+			return PV_EINTR;
 		if (transfer(m, o, r->inputs, r->a, r->f[k], r->speed, &ws, rr,
 			     ri, &c, &gd, &gx, e) != PV_OK)
 			return e->code;

@@ -1058,7 +1058,7 @@ static void test_shape(void)
 	      h.max_db, h.rms_db);
 	y = malloc(N * sizeof *y);
 	r = pv_rng_new(9);
-	pv_shape_run(&h, r, 8192, N, y);
+	pv_shape_run(&h, r, 8192, N, y, &e);
 	welch(y, NULL, N, 0.01, 1024, &t);
 	want = malloc(t.nrows * sizeof *want);
 	for (k = 0; k < t.nrows; k++)
