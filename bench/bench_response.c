@@ -118,7 +118,7 @@ int main(void)
 		fprintf(stderr, "bench_response: %s\n", e.msg);
 		return 1;
 	}
-	pv_roadmodel_sample(&rf, f, NF, speed, a, 4, buf, &ri);
+	pv_roadmodel_sample(&rf, f, NF, speed, a, 4, buf, &ri, &e);
 
 	/* 1. the response at 4096 frequencies */
 	{

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/interrupt.h"
 #include "lang/args.h"
 #include "rig/cmd_rig.h"
 #include "rig/drive.h"
@@ -115,12 +116,15 @@ pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 				goto out;
 			}
 		}
-	pv_roadmodel_sample(&rs.fn, f, nf, speed, a, m.nin, buf, &ri);
+	if ((rc = pv_roadmodel_sample(&rs.fn, f, nf, speed, a, m.nin, buf,
+				      &ri, e)))
+		goto out;
 	for (q = 0; q < nf; q++) {
 		double w = TWO_PI * f[q], ar[PV_MODEL_MAXIN], ai[PV_MODEL_MAXIN];
 		double g = ri.g ? ri.g[q] : ri.gconst;
 		int p = 0;
-		if ((rc = pv_model_factor(&m, w, &ws, e)))
+		if ((q % 4096 == 0 && (rc = pv_intr_poll(e))) ||
+		    (rc = pv_model_factor(&m, w, &ws, e)))
 			goto out;
 		for (i = 0; i < k; i++) {
 			pv_model_alpha(&m, &o[i], w, &ws, ar, ai);

@@ -92,9 +92,10 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		goto done;
 	}
 	memcpy(R->cols[0].v, f, sizeof *f * (size_t)nf);
-	pv_roadmodel_sample(&rs.fn, f, nf, speed, pv_vehicle_wheelbase(v), inputs, buf,
-			    &ri);
-	rc = pv_response_eval(&m, &o, &ri, S, T2, e);
+	rc = pv_roadmodel_sample(&rs.fn, f, nf, speed, pv_vehicle_wheelbase(v),
+				 inputs, buf, &ri, e);
+	if (rc == PV_OK)
+		rc = pv_response_eval(&m, &o, &ri, S, T2, e);
 	if (rc != PV_OK)
 		goto done;
 	if (pv_key_has(s, "weighting")) { /* ISO 2631-1: S_w = W(f)^2 S */

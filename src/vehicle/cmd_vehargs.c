@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "base/budget.h"
+#include "base/interrupt.h"
 #include "lang/args.h"
 #include "vehicle/vehobj.h"
 
@@ -66,8 +67,14 @@ pv_status pv_arg_fgrid(const pv_stmt *s, double **f, int *nf, pv_err *e)
 	*f = malloc(sizeof **f * (size_t)g.n);
 	if (!*f)
 		return pv_err_nomem(e);
-	for (i = 0; i < g.n; i++)
+	for (i = 0; i < g.n; i++) {
+		if (i % 65536 == 65535 && pv_intr_poll(e)) { /* ~5 ms apart */
+			free(*f);
+			*f = NULL;
+			return PV_EINTR;
+		}
 		(*f)[i] = pv_grid_at(&g, i);
+	}
 	*nf = g.n;
 	return PV_OK;
 }

@@ -12,16 +12,20 @@
 #include "base/interrupt.h"
 #include "index/comfort.h"
 
-void pv_roadmodel_sample(const pv_roadmodel *rf, const double *f, int nf,
-			 double v, double a, int inputs, double *buf,
-			 pv_roadsamples *out)
+pv_status pv_roadmodel_sample(const pv_roadmodel *rf, const double *f,
+			      int nf, double v, double a, int inputs,
+			      double *buf, pv_roadsamples *out, pv_err *e)
 {
-	pv_roadmodel_view(rf, f, nf, v, a, inputs, buf, 1, out);
+	return pv_roadmodel_view(rf, f, nf, v, a, inputs, buf, 1, out, e);
 }
 
-void pv_roadmodel_view(const pv_roadmodel *rf, const double *f, int nf,
-		       double v, double a, int inputs, double *buf, int fill,
-		       pv_roadsamples *out)
+/* frequencies sampled between polls of the interruption flag (a table
+ * look-up each, so ~0.5 ms) */
+#define ROAD_POLL 4096
+
+pv_status pv_roadmodel_view(const pv_roadmodel *rf, const double *f, int nf,
+			    double v, double a, int inputs, double *buf,
+			    int fill, pv_roadsamples *out, pv_err *e)
 {
 	double *J = buf, *g = buf + nf;
 	int k;
@@ -33,24 +37,34 @@ void pv_roadmodel_view(const pv_roadmodel *rf, const double *f, int nf,
 	out->inputs = inputs;
 	out->J = J;
 	out->gconst = rf->gconst;
-	for (k = 0; fill && k < nf; k++)
+	for (k = 0; fill && k < nf; k++) {
+		if (k % ROAD_POLL == 0 && pv_intr_poll(e))
+			return PV_EINTR;
 		J[k] = rf->J(rf->ju, f[k] / v);
+	}
 	if (rf->g) {
-		for (k = 0; fill && k < nf; k++)
+		for (k = 0; fill && k < nf; k++) {
+			if (k % ROAD_POLL == 0 && pv_intr_poll(e))
+				return PV_EINTR;
 			g[k] = rf->g(rf->gu, f[k] / v);
+		}
 		out->g = g;
 	}
 	if (rf->cross && inputs == 4) {
 		double *JR = buf + 2 * nf, *JL = buf + 3 * nf;
 		double *xr = buf + 4 * nf, *xi = buf + 5 * nf;
-		for (k = 0; fill && k < nf; k++)
+		for (k = 0; fill && k < nf; k++) {
+			if (k % ROAD_POLL == 0 && pv_intr_poll(e))
+				return PV_EINTR;
 			rf->cross(rf->cu, f[k] / v, &JR[k], &JL[k], &xr[k],
 				  &xi[k]);
+		}
 		out->JR = JR;
 		out->JL = JL;
 		out->xr = xr;
 		out->xi = xi;
 	}
+	return PV_OK;
 }
 
 /* output name with x= set: "point(y=0.3).acc" -> "point(x=V,y=0.3).acc" */
@@ -179,10 +193,10 @@ static pv_status sweep_ms(const pv_sweep_spec *sp, double value, double *S,
 	if (pv_sweep_apply(sp, value, &v, out, sizeof out, &speed, e) ||
 	    pv_vehicle_build(&v, &m, e) || pv_vehicle_output(&v, out, &o, e))
 		return e->code;
-	pv_roadmodel_view(sp->road, sp->f, sp->nf, speed,
-			  pv_vehicle_wheelbase(&v), sp->inputs, roadbuf,
-			  !sampled, &r);
-	if (pv_response_eval(&m, &o, &r, S, NULL, e) != PV_OK)
+	if (pv_roadmodel_view(sp->road, sp->f, sp->nf, speed,
+			      pv_vehicle_wheelbase(&v), sp->inputs, roadbuf,
+			      !sampled, &r, e) != PV_OK ||
+	    pv_response_eval(&m, &o, &r, S, NULL, e) != PV_OK)
 		return e->code;
 	if (W2) {
 		int k;

@@ -38,13 +38,14 @@ typedef struct pv_roadmodel {
 
 /* Sample the road at f/v into out, whose arrays point into buf (6 nf
  * doubles, caller-owned).  With fill = 0 only the pointers are set (buf
- * already holds a sampling at the same speed). */
-void pv_roadmodel_sample(const pv_roadmodel *rf, const double *f, int nf,
-			 double v, double a, int inputs, double *buf,
-			 pv_roadsamples *out);
-void pv_roadmodel_view(const pv_roadmodel *rf, const double *f, int nf,
-		       double v, double a, int inputs, double *buf, int fill,
-		       pv_roadsamples *out);
+ * already holds a sampling at the same speed).  The sampling polls the
+ * interruption flag (PV_EINTR, buf partly filled). */
+pv_status pv_roadmodel_sample(const pv_roadmodel *rf, const double *f,
+			      int nf, double v, double a, int inputs,
+			      double *buf, pv_roadsamples *out, pv_err *e);
+pv_status pv_roadmodel_view(const pv_roadmodel *rf, const double *f, int nf,
+			    double v, double a, int inputs, double *buf,
+			    int fill, pv_roadsamples *out, pv_err *e);
 
 typedef enum {
 	PV_SW_PARAM,     /* a vehicle parameter */

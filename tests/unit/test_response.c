@@ -80,7 +80,7 @@ static pv_status response(const pv_vehicle *v, const char *out, int inputs,
 	double *buf = malloc(sizeof *buf * 6 * (size_t)nf);
 	pv_status rc;
 	pv_roadmodel_sample(&rf, f, nf, speed, pv_vehicle_wheelbase(v), inputs,
-			    buf, &r);
+			    buf, &r, &e);
 	rc = pv_vehicle_build(v, &m, &e);
 	if (!rc)
 		rc = pv_vehicle_output(v, out, &o, &e);
