@@ -5,7 +5,14 @@
  * it.  Covers the correlation blocks (BT psd, coherency), Welch segments,
  * the high-pass overlap-save blocks (detrend), Shinozuka terms (synth),
  * sweep values, the chunked save and the streamed passes of file= (rows
- * and Welch segments); also the budget's size parser. */
+ * and Welch segments); the frequency grids of response (road sampling
+ * and the per-frequency solve), receptance, transfer (against f and
+ * against speed) and points; the IRI chunks (iri, iri continuous,
+ * agree), agree's lags, comfort of a history; simulate's steps (exact
+ * and rk), wheels (FFT passes and cosine terms), drive's lines, shape's
+ * recursion, rig's speeds, the isotropic coherency's points; also the
+ * budget's size parser. */
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -15,6 +22,11 @@
 #include "../lib/ptest_ctx.h"
 #include "base/budget.h"
 #include "base/interrupt.h"
+#include "index/agree.h"
+#include "index/comfort.h"
+#include "road/isocoh.h"
+#include "vehicle/response.h"
+#include "vehicle/vehicle.h"
 #include "lang/interp.h"
 #include "lang/parse.h"
 
@@ -74,6 +86,91 @@ int main(void)
 	      "terms=50");
 	stops(c, "W", "W = sweep V param=speed values=5:30m/s:6 road=RB "
 	      "output=body.acc");
+	/* the frequency grids (more than one block of 4096 frequencies) */
+	pt_ok(run(c, "VQ = vehicle new quarter; VH = vehicle new half", &e) ==
+	      PV_OK, "a quarter and a half car");
+	stops(c, "R1", "R1 = response VQ road=RB speed=20 output=body.acc "
+	      "f=0.5:20Hz:10000");
+	stops(c, "R4", "R4 = response V road=RB speed=20 output=body.acc "
+	      "f=0.5:20Hz:10000");
+	stops(c, "X", "X = receptance V output=body.disp f=0.5:20Hz:10000");
+	stops(c, "TF", "TF = transfer V output=body.disp speed=20 "
+	      "f=0.5:20Hz:10000");
+	stops(c, "TV", "TV = transfer V output=body.disp speed=5:30m/s:10000 "
+	      "f=1.5Hz");
+	stops(c, "M", "M = points VH output=travel(front),body.acc road=RB "
+	      "speed=20 f=0.5:20Hz:10000");
+	/* the indices */
+	stops(c, "I1", "I1 = iri P");
+	stops(c, "I2", "I2 = iri P continuous");
+	stops(c, "A", "A = agree P P maxlag=10m");
+	/* the rig */
+	stops(c, "Z", "Z = shape RB speed=20 band=1:20Hz order=12 dt=0.02 "
+	      "duration=20.48 seed=5");
+	stops(c, "CZ", "CZ = comfort Z");
+	stops(c, "WF", "WF = wheels RB speed=20 wheelbase=2.5 duration=20.48 "
+	      "dt=0.02 seed=9 coherency=0.5");
+	stops(c, "WC", "WC = wheels RB speed=20 wheelbase=2.5 duration=20.48 "
+	      "dt=0.02 method=cosines terms=200 seed=9 coherency=0.5");
+	stops(c, "H", "H = simulate V WF output=body.acc");
+	stops(c, "HK", "HK = simulate V WF output=body.acc method=rk");
+	stops(c, "DR", "DR = drive M duration=80 dt=0.02 seed=3");
+	stops(c, "RG", "RG = rig RB speed=5:30m/s:20 band=1:20Hz lambda=2");
+	{ /* the per-frequency solve, the running rms, the lag loop and
+	   * the coherency's points by themselves (in the commands an
+	   * earlier poll, the road's sampling, the grid's, the filter's,
+	   * the IRI's, would see the flag first) */
+		static double f[5000], J[5000], S[5000];
+		pv_vehicle v;
+		pv_model m;
+		pv_outrow o;
+		pv_roadsamples r;
+		pv_comfort cf;
+		int k;
+		for (k = 0; k < 5000; k++) {
+			f[k] = 0.5 + 0.004 * k;
+			J[k] = 1e-6;
+		}
+		memset(&r, 0, sizeof r);
+		r.nf = 5000;
+		r.f = f;
+		r.speed = 20;
+		r.inputs = 1;
+		r.J = J;
+		r.gconst = 1;
+		pv_vehicle_default(&v, PV_VM_QUARTER);
+		pt_ok(pv_vehicle_build(&v, &m, &e) == PV_OK &&
+		      pv_vehicle_output(&v, "body.acc", &o, &e) == PV_OK,
+		      "a quarter car's model");
+		pv_intr_raise();
+		pt_ok(pv_response_eval(&m, &o, &r, S, NULL, &e) == PV_EINTR &&
+		      pv_comfort_time(J, 5000, 50, 1, &cf, &e) == PV_EINTR,
+		      "pv_response_eval, pv_comfort_time: interrupted");
+		pv_intr_clear();
+		pt_ok(pv_response_eval(&m, &o, &r, S, NULL, &e) == PV_OK &&
+		      S[0] > 0 && pv_comfort_time(J, 5000, 50, 1, &cf, &e) ==
+		      PV_OK && fabs(cf.aw - 1e-6) < 1e-18,
+		      "  and without the flag they succeed (a_w of a constant "
+		      "1e-6 is 1e-6)");
+	}
+	{
+		static double a[4000], nq[3] = {0.1, 0.2, 0.4}, g[3];
+		double n[3] = {0.01, 0.1, 1}, J[3] = {1e-3, 1e-5, 1e-7};
+		pv_agree ag;
+		int i;
+		for (i = 0; i < 4000; i++)
+			a[i] = sin(0.01 * i * i);
+		pv_intr_raise();
+		pt_ok(pv_agree_best(a, 4000, a, 4000, 50, &ag, NULL, &e) ==
+		      PV_EINTR && pv_isocoh(n, J, 3, 1.22, nq, 3, g, &e) ==
+		      PV_EINTR, "pv_agree_best, pv_isocoh: interrupted");
+		pv_intr_clear();
+		pt_ok(pv_agree_best(a, 4000, a, 4000, 50, &ag, NULL, &e) ==
+		      PV_OK && ag.lag == 0 &&
+		      pv_isocoh(n, J, 3, 1.22, nq, 3, g, &e) == PV_OK,
+		      "  and without the flag they succeed (lag 0 of a run "
+		      "against itself)");
+	}
 	snprintf(path, sizeof path, "%s/p.csv", dir);
 	{
 		char stmt[256];
