@@ -35,7 +35,8 @@ typedef struct pv_agree {
 /* Search lags -maxlag .. maxlag (limited so that the overlap stays at
  * least half the shorter record).  Needs na, nb >= 4.  When curve is not
  * NULL it receives rho at every lag, curve[L + maxlag] (2 maxlag + 1
- * values; NAN at the lags left out). */
+ * values; NAN at the lags left out).  Polls the interruption flag at
+ * each lag (PV_EINTR). */
 pv_status pv_agree_best(const double *a, size_t na, const double *b,
 			size_t nb, long maxlag, pv_agree *out, double *curve,
 			pv_err *e);

@@ -85,7 +85,8 @@ typedef struct pv_comfort {
 } pv_comfort;
 
 /* Evaluate aw[n] sampled at fs, running rms over tau seconds (1 s in the
- * standard; a record shorter than tau uses its whole length). */
+ * standard; a record shorter than tau uses its whole length).  Polls the
+ * interruption flag every 65536 samples (PV_EINTR). */
 pv_status pv_comfort_time(const double *aw, size_t n, double fs, double tau,
 			  pv_comfort *out, pv_err *e);
 

@@ -92,7 +92,8 @@ size_t pv_iri_nsteps(const pv_iri_filter *f, size_t n);
  *   acc    when not NULL, acc[j] += |r_i| for the steps edges[j] <= i <
  *          edges[j+1], j = 0 .. nbins-1 (edges increasing, the last at
  *          most nsteps): the sums behind segment IRIs.
- * Needs n >= 2.  Allocates nothing. */
+ * Needs n >= 2.  Allocates nothing.  Polls the interruption flag every
+ * 65536 steps (PV_EINTR; r and acc then hold the steps done). */
 pv_status pv_iri_run(const pv_iri_filter *f, const double *y,
 		     const double *y2, size_t n, double *r,
 		     const size_t *edges, size_t nbins, double *acc,

@@ -56,7 +56,8 @@ pv_status pv_drive_factor(int k, const double complex *M, double complex *L,
 /* z[j][0..N-1], j < k, from the matrix rows M[i] (k x k each) at
  * frequencies f[i] (Hz, increasing), nrows of them.  The generator draws
  * for each line the k phases in order.  *minrank gets the smallest rank
- * of a nonzero matrix met on a line inside the rows (0 when all are 0). */
+ * of a nonzero matrix met on a line inside the rows (0 when all are 0).
+ * Polls the interruption flag every 4096 lines (PV_EINTR). */
 pv_status pv_drive_synth(int k, const double *f, const double complex *M,
 			 size_t nrows, size_t N, double dt, pv_rng *r,
 			 double *const *z, int *minrank, pv_err *e);

@@ -105,7 +105,9 @@ void pv_sim_output(const pv_model *m, const pv_simsys *s,
 
 /* Run N samples: w[r][k] the inputs (r < nin), y[j][k] the outputs
  * (j < nout).  The exact method steps d; the rk method integrates s with
- * absolute and relative tolerance tol per step (pv_sim_rk). */
+ * absolute and relative tolerance tol per step (pv_sim_rk).  Both poll
+ * the interruption flag (exact: every 32768 steps; rk: every 1024) and
+ * give PV_EINTR with y partly written. */
 pv_status pv_sim_run(const pv_simdisc *d, const pv_simsys *s,
 		     const double *const *w, size_t N, const pv_simout *out,
 		     int nout, double *const *y, pv_err *e);

@@ -56,7 +56,8 @@ void pv_wheels_ws_free(pv_wheels_ws *w);
  * (N/2 + 1 values, m^3 per c/m, on n_k = k/(N dx)) with wheelbase a (m),
  * in workspace ws (from pv_wheels_ws_new(N)).  The generator draws, for
  * each line k = 1, 2, ..., the mean track's coefficient then the
- * slope's.  PV_ENUM (no FFT plan). */
+ * slope's.  PV_ENUM (no FFT plan); PV_EINTR (the flag, polled between
+ * the passes). */
 pv_status pv_wheels_fft(size_t N, double dx, double a, const double *Gm,
 			const double *Gs, int random_amp, pv_rng *r,
 			pv_wheels_ws *ws, double *const z[4], pv_err *e);
@@ -64,7 +65,7 @@ pv_status pv_wheels_fft(size_t N, double dx, double a, const double *Gm,
 /* Method cosines: z[0..3] from `terms` random frequencies of the mean
  * track (wm) and of the slope (ws; either may be NULL for a zero part).
  * The generator draws each term's frequency then its phase, the mean
- * track's terms first. */
+ * track's terms first.  Polls the interruption flag at each term. */
 pv_status pv_wheels_cosines(const pv_shino *wm, const pv_shino *ws,
 			    size_t terms, size_t N, double dx, double a,
 			    pv_rng *r, double *const z[4], pv_err *e);

@@ -32,7 +32,8 @@
 #include "base/status.h"
 
 /* g at the nq frequencies nq[] (c/m, > 0) into g[].  rows >= 2, n
- * increasing.  Allocates its integration workspace once per call. */
+ * increasing.  Allocates its integration workspace once per call.  Polls
+ * the interruption flag at each point (PV_EINTR). */
 pv_status pv_isocoh(const double *n, const double *J, size_t rows, double d,
 		    const double *nq, size_t nqn, double *g, pv_err *e);
 

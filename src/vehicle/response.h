@@ -65,7 +65,8 @@ typedef struct pv_roadsamples {
  *   inputs=4  four wheels on two tracks (full car only; eq 2.5.26, or
  *             2.5.15 when r->JR is given).
  * PV_EARG when the model has fewer inputs than asked; PV_ENUM when the
- * dynamic stiffness is singular at some frequency. */
+ * dynamic stiffness is singular at some frequency; PV_EINTR when the
+ * interruption flag is seen (polled every 4096 frequencies). */
 pv_status pv_response_eval(const pv_model *m, const pv_outrow *o,
 			   const pv_roadsamples *r, double *S, double *T2,
 			   pv_err *e);
