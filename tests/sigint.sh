@@ -1,5 +1,5 @@
 #!/bin/sh
-# interrupt.sh - Ctrl-C (a real SIGINT) stops a long statement in the loops
+# sigint.sh - Ctrl-C (a real SIGINT) stops a long statement in the loops
 # that poll the flag (base/interrupt.h): the 7-DOF response over 5 million
 # frequencies (pv_response_eval, ~3 s) and agree of two million-sample runs
 # over +-100 m of lags (pv_agree_best, ~2 s), each sent SIGINT 0.5 s after
