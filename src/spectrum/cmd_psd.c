@@ -1,7 +1,6 @@
 /* cmd_psd.c - psd, csd and coherency: spectral estimates of profiles as
  * spectrum and function objects in the shape of specobj.h.  Numerics in
  * spectrum.c, specest.c and surface.c. */
-#include <gsl/gsl_cdf.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -879,19 +878,6 @@ out:
 	return rc;
 }
 
-/* Round-off may put an exact bound a few ulps out: within this it is the
- * bound; beyond it the value is kept and warned about. */
-#define ROUNDOFF 1e-9
-
-static double onto_bound(double v, double lo, double hi)
-{
-	if (v > hi && v <= hi + ROUNDOFF)
-		return hi;
-	if (v < lo && v >= lo - ROUNDOFF)
-		return lo;
-	return v;
-}
-
 pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			pv_err *e)
 {
@@ -899,7 +885,7 @@ pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 					    "g_upper", NULL};
 	static const char *const units[] = {"", "", "", ""};
 	const pv_obj *p = pv_arg_obj(c, s, 0);
-	double level, *col[4], z, thr, nlow, glow;
+	double level, *col[4], thr, nlow, glow;
 	char est[64];
 	pv_psdopts o;
 	pv_arg_psdchoice ch;
@@ -923,20 +909,8 @@ pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (rc != PV_OK)
 		goto out;
 	pv_coherency(t.pxx, t.pyy, t.pxy, t.nrows, col[0], col[1]);
-	z = gsl_cdf_ugaussian_Pinv(0.5 + 0.5 * level);
-	/* g at the first row resolved and passed by the detrend */
-	for (i = 0; i < t.nrows; i++) {
-		double g, se, lo, hi;
-		col[0][i] = g = onto_bound(col[0][i], -1, 1);
-		col[1][i] = onto_bound(col[1][i], 0, 1);
-		outside += fabs(g) > 1 || col[1][i] > 1 || col[1][i] < 0;
-		/* the band holds g and lies in [-1, 1], the possible range */
-		se = pv_coherency_se(fmin(fabs(g), 1), t.dof);
-		lo = fmax(g - z * se, -1);
-		hi = fmin(g + z * se, 1);
-		col[2][i] = fmin(lo, g);
-		col[3][i] = fmax(hi, g);
-	}
+	outside = pv_coherency_bands(col[0], col[1], t.nrows, t.dof, level,
+				     col[2], col[3]);
 	/* g at the first row resolved and passed by the detrend */
 	nlow = fmax(t.n_resolved, ch.n_pass);
 	glow = col[0][0];

@@ -6,7 +6,6 @@
  * the first channel x and the second y, the transform of <x(t) y(t +
  * tau)>: a y that is x delayed by tau has phase -2 pi f tau. */
 #include <complex.h>
-#include <gsl/gsl_cdf.h>
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -251,10 +250,11 @@ pv_status cmd_coherency_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	static const char *const units[] = {"", "", "", ""};
 	const pv_obj *W = pv_arg_obj(c, s, 0);
 	const pv_col *ch[2];
-	double level, *col[4], z;
+	double level, *col[4];
 	pv_psdopts o;
 	pv_specest t;
-	size_t i;
+	pv_warn w;
+	size_t outside;
 	pv_status rc;
 	if (channels(s, W, 2, ch, e))
 		return e->code;
@@ -265,13 +265,13 @@ pv_status cmd_coherency_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (rc != PV_OK)
 		goto out;
 	pv_coherency(t.pxx, t.pyy, t.pxy, t.nrows, col[0], col[1]);
-	z = gsl_cdf_ugaussian_Pinv(0.5 + 0.5 * level);
-	for (i = 0; i < t.nrows; i++) {
-		double se = pv_coherency_se(col[0][i], t.dof);
-		col[2][i] = col[0][i] - z * se;
-		col[3][i] = col[0][i] + z * se;
-	}
-	if (sig_fields(*made, &o, &t, level) ||
+	outside = pv_coherency_bands(col[0], col[1], t.nrows, t.dof, level,
+				     col[2], col[3]);
+	memset(&w, 0, sizeof w);
+	if (outside)
+		pv_warn_add(&w, "%zu rows with gamma^2 or |g| above 1 (the "
+			    "estimate is not non-negative definite)", outside);
+	if (sig_fields(*made, &o, &t, level) || pv_warn_fields(*made, &w) ||
 	    pv_obj_set_field(*made, "threshold",
 			     pv_gamma2_threshold(t.dof, level), "") ||
 	    pv_obj_set_field_str(*made, "channel", ch[0]->name) ||

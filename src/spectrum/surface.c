@@ -2,6 +2,7 @@
  * homogeneous isotropic surface (formulas in surface.h). */
 #include "spectrum/surface.h"
 
+#include <gsl/gsl_cdf.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -34,6 +35,36 @@ double pv_gamma2_threshold(double dof, double level)
 double pv_coherency_se(double g, double dof)
 {
 	return (1.0 - g * g) / sqrt(dof);
+}
+
+/* Round-off may put an exact bound a few ulps out: within this it is the
+ * bound; beyond it the value is kept and counted. */
+#define ROUNDOFF 1e-9
+
+static double onto_bound(double v, double lo, double hi)
+{
+	if (v > hi && v <= hi + ROUNDOFF)
+		return hi;
+	if (v < lo && v >= lo - ROUNDOFF)
+		return lo;
+	return v;
+}
+
+size_t pv_coherency_bands(double *g, double *gamma2, size_t n, double dof,
+			  double level, double *lo, double *hi)
+{
+	double z = gsl_cdf_ugaussian_Pinv(0.5 + 0.5 * level);
+	size_t i, outside = 0;
+	for (i = 0; i < n; i++) {
+		double gi, se;
+		g[i] = gi = onto_bound(g[i], -1, 1);
+		gamma2[i] = onto_bound(gamma2[i], 0, 1);
+		outside += fabs(gi) > 1 || gamma2[i] > 1 || gamma2[i] < 0;
+		se = pv_coherency_se(fmin(fabs(gi), 1), dof);
+		lo[i] = fmin(fmax(gi - z * se, -1), gi);
+		hi[i] = fmax(fmin(gi + z * se, 1), gi);
+	}
+	return outside;
 }
 
 void pv_mean_slope(const double *right, const double *left, size_t n,

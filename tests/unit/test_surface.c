@@ -320,6 +320,30 @@ static void errors(void)
 	pt_has(e.msg, "samples", "message names the samples");
 }
 
+/* pv_coherency_bands: values a few ulps out go onto their bounds, the band
+ * holds g and stays in [-1, 1], rows truly outside are counted and kept;
+ * inside, the band is g -/+ z se with se = (1 - g^2)/sqrt(dof). */
+static void coherency_bands(void)
+{
+	double g[] = {0.5, 1 + 1e-12, -1 - 1e-12, 0.999, 1.2, 0};
+	double g2[] = {0.25, 1 + 1e-12, 1, -1e-12, 1.44, -0.1};
+	double lo[6], hi[6], z = 1.959963984540054, dof = 16;
+	size_t out = pv_coherency_bands(g, g2, 6, dof, 0.95, lo, hi), i;
+	int inrange = 1;
+	pt_ok(out == 2, "coherency bands: 2 rows truly outside counted (%zu)",
+	      out);
+	pt_ok(g[1] == 1 && g[2] == -1 && g2[1] == 1 && g2[3] == 0,
+	      "coherency bands: round-off beyond a bound is put on it");
+	pt_ok(g[4] == 1.2 && g2[5] == -0.1,
+	      "coherency bands: a value truly outside is kept, not clipped");
+	pt_rel(lo[0], 0.5 - z * 0.75 / 4, 1e-12, "coherency band lower at g 0.5");
+	pt_rel(hi[0], 0.5 + z * 0.75 / 4, 1e-12, "coherency band upper at g 0.5");
+	for (i = 0; i < 6; i++)
+		inrange &= lo[i] <= g[i] && g[i] <= hi[i] &&
+			    (fabs(g[i]) > 1 || (lo[i] >= -1 && hi[i] <= 1));
+	pt_ok(inrange, "coherency bands hold g and lie in [-1, 1]");
+}
+
 int main(void)
 {
 	gsl_rng *rng = gsl_rng_alloc(gsl_rng_mt19937);
@@ -327,6 +351,7 @@ int main(void)
 	coherence_scipy();
 	known_coherency(rng);
 	thresholds();
+	coherency_bands();
 	mean_slope_identity(rng);
 	parkhilovski(rng);
 	iso_exponential();
