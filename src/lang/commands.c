@@ -239,11 +239,12 @@ const char *pv_cmd_suggest(const char *name)
 	return best;
 }
 
-/* Append text wrapped at width columns, each line indented by indent. */
-static void wrap(pv_buf *b, const char *text, int indent, int width)
+/* Append text wrapped at width columns, each line indented by indent;
+ * col is where the current line already ends (0: a fresh line). */
+static void wrap_at(pv_buf *b, const char *text, int indent, int width,
+		    int col)
 {
 	const char *p = text;
-	int col = 0;
 	while (*p) {
 		const char *w = p;
 		int len;
@@ -270,13 +271,17 @@ static void wrap(pv_buf *b, const char *text, int indent, int width)
 		pv_buf_putc(b, '\n');
 }
 
+static void wrap(pv_buf *b, const char *text, int indent, int width)
+{
+	wrap_at(b, text, indent, width, 0);
+}
+
 /* One key of `help CMD`: "  dx=          length in m, > 0; required",
  * the description wrapped under itself. */
 static void key_help(pv_buf *b, const pv_keyspec *k)
 {
 	enum { COL = 16, WIDTH = 76 };
 	char what[512], name[64];
-	const char *p;
 	int col;
 	pv_key_describe(k, what, sizeof what - 128);
 	if (k->flags & PV_KEY_REQUIRED)
@@ -288,25 +293,7 @@ static void key_help(pv_buf *b, const pv_keyspec *k)
 	snprintf(name, sizeof name, "%s=", k->name);
 	pv_buf_printf(b, "  %-*s", COL - 3, name);
 	col = 2 + (int)strlen(name) < COL - 1 ? COL - 1 : 2 + (int)strlen(name);
-	for (p = what; *p;) {
-		const char *w = p;
-		int len;
-		while (*p && *p != ' ')
-			p++;
-		len = (int)(p - w);
-		if (col > COL && col + 1 + len > WIDTH) {
-			pv_buf_printf(b, "\n%*s", COL, "");
-			col = COL;
-		} else {
-			pv_buf_putc(b, ' ');
-			col++;
-		}
-		pv_buf_put(b, w, (size_t)len);
-		col += len;
-		while (*p == ' ')
-			p++;
-	}
-	pv_buf_putc(b, '\n');
+	wrap_at(b, what, COL, WIDTH, col);
 }
 
 void pv_help_all(pv_buf *b)
