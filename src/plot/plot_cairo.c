@@ -192,7 +192,7 @@ static void band(cairo_t *cr, const geom *g, const pv_series *s)
 static size_t curve_path(cairo_t *cr, const geom *g, const pv_series *s)
 {
 	size_t i, emitted = 0, idx[4];
-	int col = 0, open = 0, pen = 0, j, q, cnt;
+	int col = 0, open = 0, pen = 0, j, q;
 	size_t first = 0, imin = 0, imax = 0, last = 0;
 	double ymin = 0, ymax = 0;
 	double w = g->x1 - g->x0;
@@ -209,7 +209,7 @@ static size_t curve_path(cairo_t *cr, const geom *g, const pv_series *s)
 			break;                                           \
 		idx[0] = first, idx[1] = imin < imax ? imin : imax;      \
 		idx[2] = imin < imax ? imax : imin, idx[3] = last;       \
-		for (cnt = 0, j = 0; j < 4; j++) {                       \
+		for (j = 0; j < 4; j++) {                                \
 			for (q = 0; q < j; q++)                          \
 				if (idx[q] == idx[j])                    \
 					break;                           \
@@ -282,8 +282,6 @@ static size_t curve_path(cairo_t *cr, const geom *g, const pv_series *s)
 			}
 			i = je;
 		}
-		(void)col;
-		(void)cnt;
 		return emitted ? emitted : 1;
 	}
 	for (i = 0; i < s->n; i++) {
@@ -310,7 +308,6 @@ static size_t curve_path(cairo_t *cr, const geom *g, const pv_series *s)
 	}
 	EMIT();
 #undef EMIT
-	(void)cnt;
 	return emitted ? emitted : 1;
 }
 
