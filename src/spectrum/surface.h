@@ -53,12 +53,12 @@ double pv_gamma2_threshold(double dof, double level);
 /* Approximate standard error of g^ (see above). */
 double pv_coherency_se(double g, double dof);
 
-/* g and gamma^2 of pv_coherency made ready to report, with g's band at
- * the two-sided confidence level: a value a few ulps beyond its bound
- * (round-off) is put on it; lo..hi holds g and lies in [-1, 1], the
- * possible range.  Returns the rows still outside (|g| > 1, or gamma^2
- * outside [0, 1]: an estimate that is not non-negative definite), which
- * the caller warns about -- they are kept, not clipped. */
+/* g (eq 2.5.24) and gamma^2 of pv_coherency made ready to report, with
+ * g's band at the two-sided confidence level: a value a few ulps beyond
+ * its bound (round-off) is put on it; lo..hi holds g and lies in [-1, 1],
+ * the possible range.  Returns the rows still outside (|g| > 1, or
+ * gamma^2 outside [0, 1]: an estimate that is not non-negative definite),
+ * which the caller warns about -- they are kept, not clipped. */
 size_t pv_coherency_bands(double *g, double *gamma2, size_t n, double dof,
 			  double level, double *lo, double *hi);
 
