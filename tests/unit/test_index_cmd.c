@@ -16,28 +16,6 @@
 
 #define PI 3.14159265358979323846
 
-static pv_status run(pv_ctx *c, const char *line, pv_err *e)
-{
-	pv_stmt *st = NULL;
-	int n = 0, i;
-	pv_status rc;
-	pv_err_clear(e);
-	rc = pv_parse(line, &st, &n, e);
-	for (i = 0; rc == PV_OK && i < n; i++)
-		rc = pv_exec(c, &st[i], e);
-	if (rc != PV_OK)
-		printf("# %s: %s\n", line, e->msg);
-	pv_stmts_free(st, n);
-	return rc;
-}
-
-static double field(pv_ctx *c, const char *ref)
-{
-	const pv_field *f;
-	pv_err e;
-	return pv_lookup_field(c, ref, &f, &e) == PV_OK ? f->v : NAN;
-}
-
 static const char *sfield(pv_ctx *c, const char *ref)
 {
 	const pv_field *f;
@@ -69,32 +47,32 @@ static void test_comfort(pv_ctx *c)
 	pv_status rc;
 	/* 1 m/s2 rms at 4 Hz for 120 s at 500 Hz */
 	pv_ws_put(c->ws, "H", signal(60000, 500, 4, sqrt(2.0), 0));
-	pt_ok(run(c, "C = comfort H", &e) == PV_OK, "comfort of a signal");
+	pt_ok(pt_run(c, "C = comfort H", &e) == PV_OK, "comfort of a signal");
 	/* the first seconds carry the 0.4 Hz band limit's transient */
-	pt_rel(field(c, "C.aw"), pv_weighting(PV_W_K, 4), 0.01,
+	pt_rel(pt_field(c, "C.aw"), pv_weighting(PV_W_K, 4), 0.01,
 	       "a_w of a 1 m/s2 rms 4 Hz sine = Wk(4 Hz)");
-	pt_rel(field(c, "C.crest"), sqrt(2.0), 0.03, "its crest factor");
-	pt_rel(field(c, "C.duration"), 120, 1e-12, "its duration");
+	pt_rel(pt_field(c, "C.crest"), sqrt(2.0), 0.03, "its crest factor");
+	pt_rel(pt_field(c, "C.duration"), 120, 1e-12, "its duration");
 	pt_str(sfield(c, "C.weighting"), "wk", "axis z: Wk");
-	rc = run(c, "D = comfort H axis=x", &e);
+	rc = pt_run(c, "D = comfort H axis=x", &e);
 	pt_ok(rc == PV_OK &&
-	      fabs(field(c, "D.aw") / pv_weighting(PV_W_D, 4) - 1) < 0.01,
-	      "axis=x: Wd (%g vs %g)", field(c, "D.aw"),
+	      fabs(pt_field(c, "D.aw") / pv_weighting(PV_W_D, 4) - 1) < 0.01,
+	      "axis=x: Wd (%g vs %g)", pt_field(c, "D.aw"),
 	      pv_weighting(PV_W_D, 4));
 	pt_ok(sfield(c, "C.advice") == NULL, "a steady sine: no advice");
 	/* a shock: crest factor above 9 */
 	pv_ws_put(c->ws, "K", signal(60000, 500, 4, 0.1, 200));
-	rc = run(c, "CK = comfort K", &e);
-	pt_ok(rc == PV_OK && field(c, "CK.crest") > 9,
-	      "a shock: crest factor %g", field(c, "CK.crest"));
+	rc = pt_run(c, "CK = comfort K", &e);
+	pt_ok(rc == PV_OK && pt_field(c, "CK.crest") > 9,
+	      "a shock: crest factor %g", pt_field(c, "CK.crest"));
 	pt_has(sfield(c, "CK.advice"), "crest factor", "the advice names it");
 	/* too slow a sample rate for Wk */
 	pv_ws_put(c->ws, "L", signal(1000, 20, 1, 1, 0));
-	rc = run(c, "CL = comfort L", &e);
+	rc = pt_run(c, "CL = comfort L", &e);
 	pt_ok(rc == PV_EARG && strstr(e.msg, "Nyquist"), "Wk at 20 Hz refused: %s", e.msg);
 	pt_ok(pv_ws_get(c->ws, "CL") == NULL, "and nothing is made");
-	pt_ok(run(c, "CS = comfort H tau=0.5s", &e) == PV_OK &&
-	      field(c, "CS.tau") == 0.5, "tau=0.5s");
+	pt_ok(pt_run(c, "CS = comfort H tau=0.5s", &e) == PV_OK &&
+	      pt_field(c, "CS.tau") == 0.5, "tau=0.5s");
 }
 
 /* a deterministic rough road: sum of sines, class C amplitudes */
@@ -127,34 +105,34 @@ static void test_agree(pv_ctx *c)
 	pv_profile_finish(b, "test");
 	pv_ws_put(c->ws, "A", a);
 	pv_ws_put(c->ws, "B", b);
-	pt_ok(run(c, "G = agree A B", &e) == PV_OK, "agree A B");
-	pt_abs(field(c, "G.z.lag"), 7.3, 0.01, "lag 7.3 m");
-	pt_ok(field(c, "G.z.corr") > 99, "correlation %g %%",
-	      field(c, "G.z.corr"));
-	rc = run(c, "G = agree A B filter=none", &e);
-	pt_ok(rc == PV_OK && fabs(field(c, "G.z.lag") - 7.3) < 0.01, "filter=none: lag %g m",
-	      field(c, "G.z.lag"));
-	rc = run(c, "G = agree A B maxlag=5m", &e);
-	pt_ok(rc == PV_OK && field(c, "G.z.corr") < 60, "maxlag=5m misses it (%g %%)",
-	      field(c, "G.z.corr"));
-	pt_ok(run(c, "IA = iri A", &e) == PV_OK &&
-	      fabs(field(c, "IA.iri") - field(c, "G.z.iri1")) < 1e-9,
+	pt_ok(pt_run(c, "G = agree A B", &e) == PV_OK, "agree A B");
+	pt_abs(pt_field(c, "G.z.lag"), 7.3, 0.01, "lag 7.3 m");
+	pt_ok(pt_field(c, "G.z.corr") > 99, "correlation %g %%",
+	      pt_field(c, "G.z.corr"));
+	rc = pt_run(c, "G = agree A B filter=none", &e);
+	pt_ok(rc == PV_OK && fabs(pt_field(c, "G.z.lag") - 7.3) < 0.01, "filter=none: lag %g m",
+	      pt_field(c, "G.z.lag"));
+	rc = pt_run(c, "G = agree A B maxlag=5m", &e);
+	pt_ok(rc == PV_OK && pt_field(c, "G.z.corr") < 60, "maxlag=5m misses it (%g %%)",
+	      pt_field(c, "G.z.corr"));
+	pt_ok(pt_run(c, "IA = iri A", &e) == PV_OK &&
+	      fabs(pt_field(c, "IA.iri") - pt_field(c, "G.z.iri1")) < 1e-9,
 	      "agree's IRI of run 1 is iri's");
-	pt_ok(run(c, "V = vehicle new golden", &e) == PV_OK &&
-	      run(c, "IV = iri A vehicle=V", &e) == PV_OK &&
-	      fabs(field(c, "IV.iri") - field(c, "IA.iri")) < 1e-12 *
-	      field(c, "IA.iri"), "vehicle new golden gives the IRI");
-	rc = run(c, "W = edit V c1=12", &e);
-	rc |= run(c, "IW = iri A vehicle=W", &e);
-	pt_ok(rc == PV_OK && fabs(field(c, "IW.iri") - field(c, "IA.iri")) > 0.01,
-	      "another damper, another index (%g vs %g)", field(c, "IW.iri"),
-	      field(c, "IA.iri"));
-	run(c, "X = edit V ct1=1", &e);
-	rc = run(c, "IX = iri A vehicle=X", &e);
+	pt_ok(pt_run(c, "V = vehicle new golden", &e) == PV_OK &&
+	      pt_run(c, "IV = iri A vehicle=V", &e) == PV_OK &&
+	      fabs(pt_field(c, "IV.iri") - pt_field(c, "IA.iri")) < 1e-12 *
+	      pt_field(c, "IA.iri"), "vehicle new golden gives the IRI");
+	rc = pt_run(c, "W = edit V c1=12", &e);
+	rc |= pt_run(c, "IW = iri A vehicle=W", &e);
+	pt_ok(rc == PV_OK && fabs(pt_field(c, "IW.iri") - pt_field(c, "IA.iri")) > 0.01,
+	      "another damper, another index (%g vs %g)", pt_field(c, "IW.iri"),
+	      pt_field(c, "IA.iri"));
+	pt_run(c, "X = edit V ct1=1", &e);
+	rc = pt_run(c, "IX = iri A vehicle=X", &e);
 	pt_ok(rc == PV_EARG && strstr(e.msg, "tyre damping"), "tyre damping refused: %s",
 	      e.msg);
-	run(c, "H2 = vehicle new half", &e);
-	rc = run(c, "IH = iri A vehicle=H2", &e);
+	pt_run(c, "H2 = vehicle new half", &e);
+	rc = pt_run(c, "IH = iri A vehicle=H2", &e);
 	pt_ok(rc == PV_ETYPE,
 	      "a half car refused: %s", e.msg);
 }
@@ -168,14 +146,14 @@ static void test_hrel(pv_ctx *c)
 	int i;
 	pv_err e;
 	char line[128];
-	run(c, "G = vehicle new golden", &e);
+	pt_run(c, "G = vehicle new golden", &e);
 	for (i = 0; i < 5; i++) {
 		double want = cabs(pv_qcar_hrel(&pv_golden_car, 2 * PI * fr[i]));
 		double got, d;
 		snprintf(line, sizeof line, "RG = receptance G output=travel "
 			 "f=%gHz", fr[i]);
-		run(c, line, &e);
-		got = field(c, "RG.mag");
+		pt_run(c, line, &e);
+		got = pt_field(c, "RG.mag");
 		d = fabs(got - want) / want;
 		if (!(d <= worst))
 			worst = d;

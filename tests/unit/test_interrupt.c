@@ -30,33 +30,20 @@
 #include "lang/interp.h"
 #include "lang/parse.h"
 
-static pv_status run(pv_ctx *c, const char *line, pv_err *e)
-{
-	pv_stmt *st = NULL;
-	int n = 0, i;
-	pv_status rc;
-	pv_err_clear(e);
-	rc = pv_parse(line, &st, &n, e);
-	for (i = 0; rc == PV_OK && i < n; i++)
-		rc = pv_exec(c, &st[i], e);
-	pv_stmts_free(st, n);
-	return rc;
-}
-
 /* name = the object the statement makes ("" for none) */
 static void stops(pv_ctx *c, const char *name, const char *stmt)
 {
 	pv_err e;
 	pv_status rc;
 	pv_intr_raise();
-	rc = run(c, stmt, &e);
+	rc = pt_exec(c, stmt, &e);
 	pt_ok(rc == PV_EINTR && strstr(e.msg, "interrupted") != NULL,
 	      "interrupted: %s (%s)", stmt, e.msg);
 	if (name[0])
 		pt_ok(pv_ws_get(c->ws, name) == NULL, "  and '%s' not stored",
 		      name);
 	pv_intr_clear();
-	rc = run(c, stmt, &e);
+	rc = pt_exec(c, stmt, &e);
 	pt_ok(rc == PV_OK && (!name[0] || pv_ws_get(c->ws, name)),
 	      "  without the flag it succeeds%s%s", rc ? ": " : "",
 	      rc ? e.msg : "");
@@ -74,9 +61,9 @@ int main(void)
 	if (!mkdtemp(dir))
 		return 1;
 
-	pt_ok(run(c, "RB = road route=B", &e) == PV_OK &&
-	      run(c, "P = synth RB length=20000m dx=0.1m tracks=2", &e) ==
-	      PV_OK && run(c, "V = vehicle new full", &e) == PV_OK,
+	pt_ok(pt_exec(c, "RB = road route=B", &e) == PV_OK &&
+	      pt_exec(c, "P = synth RB length=20000m dx=0.1m tracks=2", &e) ==
+	      PV_OK && pt_exec(c, "V = vehicle new full", &e) == PV_OK,
 	      "set up a 200000-sample two-track profile, a road, a vehicle");
 	stops(c, "J", "J = psd P method=bt lags=2000 track=left");
 	stops(c, "K", "K = psd P method=welch track=left");
@@ -87,7 +74,7 @@ int main(void)
 	stops(c, "W", "W = sweep V param=speed values=5:30m/s:6 road=RB "
 	      "output=body.acc");
 	/* the frequency grids (more than one block of 4096 frequencies) */
-	pt_ok(run(c, "VQ = vehicle new quarter; VH = vehicle new half", &e) ==
+	pt_ok(pt_exec(c, "VQ = vehicle new quarter; VH = vehicle new half", &e) ==
 	      PV_OK, "a quarter and a half car");
 	stops(c, "R1", "R1 = response VQ road=RB speed=20 output=body.acc "
 	      "f=0.5:20Hz:10000");
@@ -176,10 +163,10 @@ int main(void)
 		char stmt[256];
 		snprintf(stmt, sizeof stmt, "save P %s", path);
 		pv_intr_raise();
-		pt_ok(run(c, stmt, &e) == PV_EINTR && access(path, F_OK) != 0,
+		pt_ok(pt_exec(c, stmt, &e) == PV_EINTR && access(path, F_OK) != 0,
 		      "save interrupted: no file (%s)", e.msg);
 		pv_intr_clear();
-		pt_ok(run(c, stmt, &e) == PV_OK && access(path, F_OK) == 0,
+		pt_ok(pt_exec(c, stmt, &e) == PV_OK && access(path, F_OK) == 0,
 		      "save without the flag writes it");
 		/* streamed (file=): the passes poll every 65536 rows (the
 		 * 200000-row file), and the Welch segments of a file shorter
@@ -194,12 +181,12 @@ int main(void)
 			snprintf(stmt, sizeof stmt, "DT = detrend file=%s "
 				 "output=%s", path, out);
 			pv_intr_raise();
-			pt_ok(run(c, stmt, &e) == PV_EINTR &&
+			pt_ok(pt_exec(c, stmt, &e) == PV_EINTR &&
 			      access(out, F_OK) != 0 && !pv_ws_get(c->ws, "DT"),
 			      "interrupted: %s: no file, nothing stored (%s)",
 			      stmt, e.msg);
 			pv_intr_clear();
-			pt_ok(run(c, stmt, &e) == PV_OK && access(out, F_OK) == 0,
+			pt_ok(pt_exec(c, stmt, &e) == PV_OK && access(out, F_OK) == 0,
 			      "  without the flag it writes it");
 			remove(out);
 		}
@@ -207,7 +194,7 @@ int main(void)
 		snprintf(path, sizeof path, "%s/s.csv", dir);
 		snprintf(stmt, sizeof stmt, "S = synth RB length=2000m dx=0.1m "
 			 "tracks=2; save S %s", path);
-		pt_ok(run(c, stmt, &e) == PV_OK, "a 20000-row file to stream");
+		pt_ok(pt_exec(c, stmt, &e) == PV_OK, "a 20000-row file to stream");
 		snprintf(stmt, sizeof stmt, "F = psd file=%s method=welch", path);
 		stops(c, "F", stmt);
 		remove(path);

@@ -14,29 +14,8 @@
 
 static pv_status run(pv_ctx *c, const char *line)
 {
-	pv_stmt *st = NULL;
-	int n = 0, i;
 	pv_err e;
-	pv_status rc;
-	pv_err_clear(&e);
-	rc = pv_parse(line, &st, &n, &e);
-	if (rc != PV_OK) {
-		printf("# %s: %s\n", line, e.msg);
-		return rc;
-	}
-	for (i = 0; rc == PV_OK && i < n; i++)
-		rc = pv_exec(c, &st[i], &e);
-	if (rc != PV_OK)
-		printf("# %s: %s\n", line, e.msg);
-	pv_stmts_free(st, n);
-	return rc;
-}
-
-static double field(pv_ctx *c, const char *ref)
-{
-	const pv_field *f;
-	pv_err e;
-	return pv_lookup_field(c, ref, &f, &e) == PV_OK ? f->v : NAN;
+	return pt_run(c, line, &e);
 }
 
 /* a cross-spectrum road: J = n^-2 on 0.001..10 c/m, co = g J, quad = q J */
@@ -91,18 +70,18 @@ int main(void)
 	      == PV_OK, "response on a cross spectrum (eq 2.5.15)");
 	pt_ok(run(c, "R2 = response V road=X speed=13.3 output=sill(x=0.2,y=0.5).acc "
 		  "coherency=0.6") == PV_OK, "response with coherency=0.6");
-	a = field(c, "R1.ms");
-	b = field(c, "R2.ms");
+	a = pt_field(c, "R1.ms");
+	b = pt_field(c, "R2.ms");
 	pt_rel(a, b, 1e-12, "eq 2.5.15 with J_RL = 0.6 J equals eq 2.5.26 with "
 	       "g = 0.6");
 	run(c, "R3 = response V road=Y speed=13.3 output=sill(x=0.2,y=0.5).acc");
-	pt_ok(fabs(field(c, "R3.ms") - a) > 1e-3 * a, "a quad-spectrum changes "
+	pt_ok(fabs(pt_field(c, "R3.ms") - a) > 1e-3 * a, "a quad-spectrum changes "
 	      "an off-centre response");
 	run(c, "R4 = response V road=Y speed=13.3 output=body.acc");
 	run(c, "R5 = response V road=X speed=13.3 output=body.acc");
 	/* on the centre line alpha_1 = alpha_3, alpha_2 = alpha_4: the
 	 * imaginary part of J_RL cancels in eq 2.5.15 */
-	pt_rel(field(c, "R4.ms"), field(c, "R5.ms"), 1e-12,
+	pt_rel(pt_field(c, "R4.ms"), pt_field(c, "R5.ms"), 1e-12,
 	       "on the centre line the quad-spectrum cancels");
 	/* each track's own spectrum in eq 2.5.15: at an off-centre sill,
 	 * the rougher track on the near side gives more; the sum over both
@@ -115,11 +94,11 @@ int main(void)
 	run(c, "Q1 = response V road=U1 speed=13.3 output=sill(x=0.2,y=0.5).acc");
 	run(c, "Q2 = response V road=U2 speed=13.3 output=sill(x=0.2,y=0.5).acc");
 	run(c, "Q0 = response V road=U0 speed=13.3 output=sill(x=0.2,y=0.5).acc");
-	pt_ok(fabs(field(c, "Q1.ms") - field(c, "Q2.ms")) >
-	      1e-3 * field(c, "Q0.ms"), "left and right spectra of a cross "
+	pt_ok(fabs(pt_field(c, "Q1.ms") - pt_field(c, "Q2.ms")) >
+	      1e-3 * pt_field(c, "Q0.ms"), "left and right spectra of a cross "
 	      "spectrum are each track's own (%.6g against %.6g)",
-	      field(c, "Q1.ms"), field(c, "Q2.ms"));
-	pt_rel(field(c, "Q1.ms") + field(c, "Q2.ms"), 2 * field(c, "Q0.ms"),
+	      pt_field(c, "Q1.ms"), pt_field(c, "Q2.ms"));
+	pt_rel(pt_field(c, "Q1.ms") + pt_field(c, "Q2.ms"), 2 * pt_field(c, "Q0.ms"),
 	       1e-9, "and the response is linear in them");
 	(void)pt_abs;
 	(void)pt_str;
