@@ -176,7 +176,8 @@ static table tabulate(const pv_roadlaw *m, double n1, double n2)
 static void welch(const double *x, const double *y, size_t N, double dt,
 		  size_t L, pv_specest *t)
 {
-	pv_psdopts o = {PV_PSD_WELCH, 0, 1, L, L / 2, PV_WIN_HANN};
+	pv_psdopts o = {.method = PV_PSD_WELCH, .smooth = 1, .segment = L,
+			 .noverlap = L / 2, .window = PV_WIN_HANN};
 	pv_err e;
 	memset(t, 0, sizeof *t);
 	if (pv_specest_run(x, y, N, dt, &o, t, &e) != PV_OK)
