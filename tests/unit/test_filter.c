@@ -115,58 +115,49 @@ static void half_rule(void)
 }
 
 /* max_dev against an independent fine scan: the direct response B(f)
- * at 400 points per ripple period 1/(k dx), then the best of those
- * refined by a 2000-point local scan.  pv_martin_maxdev must agree to
- * 0.1 %, including designs with k > 256 (where its FFT grid has only 16
- * points a ripple) and the designs of half_rule. */
-static double fine_dev(const double *b, size_t k, double dx, double fc,
-		       double ft)
-{
-	double nyq = 0.5 / dx, step = 1.0 / ((double)k * dx * 400.0);
-	double worst = 0, at = 0, f;
-	int i;
-	for (f = 0; f <= nyq; f += step) {
-		double d = fabs(pv_fir_response(b, k, dx, f) -
-				pv_martin_ideal(fc, ft, f));
-		if (d > worst) {
-			worst = d;
-			at = f;
-		}
-	}
-	for (i = -1000; i <= 1000; i++) {
-		double g = at + step * i / 1000.0, d;
-		if (g < 0 || g > nyq)
-			continue;
-		d = fabs(pv_fir_response(b, k, dx, g) -
-			 pv_martin_ideal(fc, ft, g));
-		worst = fmax(worst, d);
-	}
-	return worst;
-}
-
+ * at 400 points per ripple period 1/(k dx), then the worst of those
+ * refined by a 2001-point local scan, of weights made from the formula
+ * (tests/ref/martin_maxdev.py, numpy, made tests/ref/martin_maxdev.txt
+ * once: the scan takes a minute).  pv_martin_maxdev must agree to 0.1 %,
+ * including designs with k > 256 (where its FFT grid has only 16 points a
+ * ripple) and the designs of half_rule, whose k must be the file's. */
 static void maxdev_refined(void)
 {
-	static const double d[][4] = {
-		/* dx, fc, ft, k (0: the rule) */
-		{0.5, 0.01, 0.02, 0}, {0.1, 0.01, 0.02, 0},
-		{0.05, 0.1, 0.3, 0}, {0.25, 0.005, 0.02, 0},
-		{0.1, 0.01, 0.02, 400}, {0.2, 0.05, 0.1, 300},
-		{0.1, 0.02, 0.025, 0}, {0.3048, 0.0164, 0.0328, 0}};
-	size_t i;
-	for (i = 0; i < sizeof d / sizeof d[0]; i++) {
-		size_t k = d[i][3] > 0 ? (size_t)d[i][3]
-				       : pv_martin_half_rule(d[i][1], d[i][2],
-							     d[i][0]);
-		double *b = malloc((k + 1) * sizeof *b), dev = 0, ref;
+	const char *top = getenv("top_srcdir");
+	char path[512], line[256];
+	int rows = 0;
+	FILE *fp;
+	snprintf(path, sizeof path, "%s/tests/ref/martin_maxdev.txt",
+		 top ? top : ".");
+	fp = fopen(path, "r");
+	pt_ok(fp != NULL, "open %s", path);
+	if (!fp)
+		return;
+	while (fgets(line, sizeof line, fp)) {
+		double dx, fc, ft, ref, dev = 0, *b;
+		unsigned long kin, kref;
+		size_t k;
 		pv_err e;
-		pv_martin_design(d[i][1], d[i][2], d[i][0], k, b, NULL, &e);
-		pv_martin_maxdev(b, k, d[i][0], d[i][1], d[i][2], &dev, &e);
-		ref = fine_dev(b, k, d[i][0], d[i][1], d[i][2]);
+		if (sscanf(line, "%lf %lf %lf %lu %lu %lf", &dx, &fc, &ft, &kin,
+			   &kref, &ref) != 6)
+			continue;
+		rows++;
+		k = kin > 0 ? (size_t)kin : pv_martin_half_rule(fc, ft, dx);
+		if (k != kref) {
+			pt_ok(0, "dx %g, fc %g, ft %g: half-length %zu, the "
+			      "reference's %lu", dx, fc, ft, k, kref);
+			continue;
+		}
+		b = malloc((k + 1) * sizeof *b);
+		pv_martin_design(fc, ft, dx, k, b, NULL, &e);
+		pv_martin_maxdev(b, k, dx, fc, ft, &dev, &e);
 		pt_ok(fabs(dev - ref) <= 1e-3 * ref, "dx %g, fc %g, ft %g, k "
 		      "%zu: max_dev %.6f against a fine scan's %.6f",
-		      d[i][0], d[i][1], d[i][2], k, dev, ref);
+		      dx, fc, ft, k, dev, ref);
 		free(b);
 	}
+	fclose(fp);
+	pt_ok(rows == 8, "the reference's 8 designs (%d read)", rows);
 }
 
 /* A high-pass by the direct sum of eq 4.3.2 (interior samples). */
