@@ -47,8 +47,10 @@ EXTRA_DIST += DESIGN.md $(MAN_PARTS) src/main.am src/base/base.am src/lang/lang.
 	src/rig/rig.am src/plot/plot.am \
 	ui/ui.am tests/tests.am
 
+# (into the source tree, which two build folders may share: each writes
+# its own temporary, and the last mv wins with the same bytes)
 $(srcdir)/man/pave.1: $(MAN_PARTS:%=$(srcdir)/%)
-	$(AM_V_GEN)cat $(MAN_PARTS:%=$(srcdir)/%) > $@.tmp && mv $@.tmp $@
+	$(AM_V_GEN)cat $(MAN_PARTS:%=$(srcdir)/%) > $@.$$$$.tmp && mv $@.$$$$.tmp $@
 
 # Benchmarks are run by hand (make bench), never as tests.
 CLEANFILES += $(EXTRA_PROGRAMS)
@@ -62,6 +64,27 @@ bench: $(bench_programs) src/pave
 	@for s in $(bench_scripts); do PAVE=./src/pave top_srcdir=$(srcdir) \
 		$(SHELL) $(srcdir)/$$s || exit 1; done
 .PHONY: bench
+
+# The longest tests first: make -j starts the tests in the order of
+# TEST_LOGS, so these start at once and none of them is left running
+# alone at the end (the order of their times in the sanitizer build, where
+# they are longest; scripts/test runs both builds' suites at once).
+# make check TESTS='...' keeps working: the order is taken from TESTS.
+long_tests = tests/stream.sh tests/sessions/run-sessions.sh \
+	tests/threads.sh tests/batch.sh tests/save-safe.sh tests/determinism.sh \
+	tests/fuzz/replay.sh tests/unit/test_fastio tests/unit/test_rig \
+	tests/docs/check-commands.sh tests/layering.sh tests/ui-layering.sh
+all_test_logs = $(addsuffix .log,$(patsubst %.sh,%,$(TESTS)))
+long_test_logs = $(addsuffix .log,$(patsubst %.sh,%,$(long_tests)))
+TEST_LOGS = $(foreach l,$(long_test_logs),$(filter $(l),$(all_test_logs))) \
+	$(filter-out $(long_test_logs),$(all_test_logs))
+
+# make check-fast: the suite without the terminal tests (tmux), for the
+# edit-test loop; scripts/test runs everything, also under the sanitizers.
+fast_tests = $(filter-out tests/tmux/% tests/line-mode.sh,$(TESTS))
+check-fast:
+	@$(MAKE) $(AM_MAKEFLAGS) check TESTS='$(fast_tests)'
+.PHONY: check-fast
 
 # Folders in EXTRA_DIST are copied whole: drop what an in-tree build left.
 dist-hook:
