@@ -71,27 +71,54 @@ sed 's/seed=1/seed=2/' a.pave > b.pave
 "$PAVE" -c 'source b.pave' -c 'save S big.csv' > /dev/null && cp big.csv B.csv
 sa=$(cksum < A.csv) sb=$(cksum < B.csv)
 [ "$sa" != "$sb" ] && [ "$(wc -c < A.csv)" -gt 5000000 ] && ok "two versions of a big file" || not_ok "versions"
-# a run's length T (ms); the file is written in its last part, so the
-# kills land in [0.7 T, 1.05 T] (until 3 land in the write, at most 3x)
-t0=$(date +%s%3N)
-"$PAVE" -c 'source a.pave' -c 'save S big.csv' > /dev/null
-T=$(($(date +%s%3N) - t0))
+# The kills: the even ones at a random moment in [0.7 T, 1.05 T] of a
+# run of length T (ms; the file is written in its last part), so they land
+# before, in and after the write; the odd ones wait for the temporary to
+# appear (the write has begun) and land a random part of the write's
+# length W later, so they land in the write whatever the load of the
+# machine (a load that stretches the write only brings them earlier in
+# it).  Until 3 landed in the write, at most 3x the kills.
+# wait_tmp PID: until PID's temporary of big.csv exists (status 0), or
+# PID has ended (a zombie, until waited for) or 60 s passed (1)
+wait_tmp() {
+	n=0
+	while [ $n -lt 6000 ]; do
+		for f in .big.csv.pave-tmp-"$1"-*; do [ -e "$f" ] && return 0; done
+		st=; read -r st < "/proc/$1/stat" 2> /dev/null
+		st=${st#*) }
+		case $st in Z*|"") return 1 ;; esac
+		sleep 0.01
+		n=$((n + 1))
+	done
+	return 1
+}
+t0=$(now_ms)
+"$PAVE" -c 'source a.pave' -c 'save S big.csv' > /dev/null &
+p=$!
+wait_tmp $p; ta=$(now_ms)
+wait $p
+T=$(($(now_ms) - t0)) W=$(($(now_ms) - ta))
 kills=${PAVE_SAVE_KILLS:-30} i=0 bad=0 hit=0
 while [ $i -lt $kills ] || { [ $hit -lt 3 ] && [ $i -lt $((3 * kills)) ]; }; do
 	v=a; [ $((i % 2)) -eq 1 ] && v=b
 	"$PAVE" -c "source $v.pave" -c 'save S big.csv' > /dev/null 2>&1 &
 	p=$!
-	sleep "$(awk -v s=$i -v T=$T 'BEGIN { srand(s); printf "%.3f", T * (0.7 + rand() * 0.35) / 1000 }')"
+	if [ $((i % 2)) -eq 0 ]; then
+		sleep "$(awk -v s=$i -v T=$T 'BEGIN { srand(s); printf "%.3f", T * (0.7 + rand() * 0.35) / 1000 }')"
+	else
+		wait_tmp $p
+		sleep "$(awk -v s=$i -v W=$W 'BEGIN { srand(s); printf "%.3f", W * rand() / 1000 }')"
+	fi
 	kill -9 $p 2> /dev/null
 	wait $p 2> /dev/null
-	# a temporary left behind: this kill came while the file was written
-	ls -a | grep -q 'pave-tmp' && hit=$((hit + 1))
+	# its temporary left behind: this kill came while the file was written
+	for f in .big.csv.pave-tmp-"$p"-*; do [ -e "$f" ] && hit=$((hit + 1)); done
 	s=$(cksum < big.csv)
 	[ "$s" = "$sa" ] || [ "$s" = "$sb" ] || bad=$((bad + 1))
 	i=$((i + 1))
 done
 [ $bad -eq 0 ] && ok "$i SIGKILLs: the file always old or new, whole" || not_ok "$bad of $i left a broken file"
-[ $hit -gt 0 ] && ok "$hit of the kills landed while the file was written" || not_ok "no kill landed while the file was written (T=$T ms)"
+[ $hit -gt 0 ] && ok "$hit of the kills landed while the file was written" || not_ok "no kill landed while the file was written (T=$T ms, W=$W ms)"
 "$PAVE" -c "$mk" -c "save RB big.csv" > /dev/null
 [ -z "$(ls -a | grep 'pave-tmp')" ] && ok "after the next save no temporary is left" || not_ok "left: $(ls -a | grep pave-tmp)"
 done_testing
