@@ -17,13 +17,16 @@ wait_for pv "resample=" 5 && ok "completes a key of the command" || not_ok "key 
 keys pv 'li' Tab
 wait_for pv "resample=linear" 5 && ok "completes a key's value" || not_ok "value completion"
 keys pv C-c
-sleep 0.3
+# the new prompt before the next keys: Ctrl-C is a signal here, and keys
+# that reach readline before it is handled go with the dropped line
+prompt() { [ "$(screen pv | sed 's/ *$//' | grep . | tail -n 1)" = "pave>" ]; }
+wait_until prompt
 keys pv 'echo after-interrupt' Enter
 wait_for pv "after-interrupt" 5 && ok "Ctrl-C drops the line, the session goes on" || not_ok "ctrl-c"
 keys pv 'frobnicate' Enter
 wait_for pv "unknown command 'frobnicate'" 5 && ok "errors shown, session goes on" || not_ok "error"
 keys pv 'quit' Enter
-n=0; while [ ! -f "$work/pv.status" ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+wait_status pv
 [ "$(cat "$work/pv.status" 2>/dev/null)" = 1 ] && ok "quit ends pave (exit 1: a statement failed)" \
 	|| not_ok "quit: exit status '$(cat "$work/pv.status" 2>/dev/null)'"
 grep -q 'st = stats P; info st' "$work/state/pave/history" 2>/dev/null \

@@ -48,8 +48,10 @@ if env --default-signal=INT true 2> /dev/null; then
 		> "$work/int.out" 2> "$work/int.err" &
 	pid=$!
 	i=0
-	while [ $i -lt 300 ] && [ ! -s "$work/started.csv" ]; do sleep 0.1; i=$((i + 1)); done
-	sleep 0.2
+	while [ $i -lt 600 ] && [ ! -s "$work/started.csv" ]; do sleep 0.1; i=$((i + 1)); done
+	# in the first psd (0.2 s of processor time past the marker), however
+	# loaded the machine
+	wait_cpu $pid 200
 	kill -INT $pid
 	i=0
 	while [ $i -lt 300 ] && kill -0 $pid 2> /dev/null; do sleep 0.1; i=$((i + 1)); done

@@ -18,8 +18,8 @@ wait_for c "pave> plot Pdemo loglog" 3 && ok "a scale word of plot" || not_ok "s
 keys c -l "tit"; keys c Tab
 wait_for c "pave> plot Pdemo loglog title=" 3 && ok "a key, with its =" || not_ok "key: $(cmdline c)"
 keys c C-c
-sleep 0.3
-[ "$(cmdline c)" = "pave>" ] && ok "Ctrl-C cancels the line" || not_ok "Ctrl-C: '$(cmdline c)'"
+cancelled() { [ "$(cmdline c)" = "pave>" ]; }
+wait_until cancelled && ok "Ctrl-C cancels the line" || not_ok "Ctrl-C: '$(cmdline c)'"
 screen c | grep -q "line cancelled" && ok "and says so" || not_ok "no message"
 keys c -l "print Pdemo.len"; keys c Tab
 wait_for c "pave> print Pdemo.length" 3 && ok "a field NAME.FIELD" || not_ok "field: $(cmdline c)"
@@ -27,7 +27,7 @@ keys c C-c
 keys c -l "plot Pdemo.ri"; keys c Tab
 wait_for c "pave> plot Pdemo.right" 3 && ok "a column NAME.COLUMN" || not_ok "column: $(cmdline c)"
 keys c C-c
-keys c -l "edit V i"; keys c Tab; sleep 0.2; keys c -l "p"; keys c Tab
+keys c -l "edit V i"; keys c Tab; keys c -l "p"; keys c Tab
 wait_for c "pave> edit V ip=" 3 && ok "a vehicle parameter of edit" || not_ok "edit: $(cmdline c)"
 keys c C-c
 keys c -l "load x format=e"; keys c Tab
@@ -36,27 +36,24 @@ keys c C-c
 keys c -l "load data/surveys/demo_two"; keys c Tab
 wait_for c "pave> load data/surveys/demo_two_track.csv" 3 && ok "a file name" || not_ok "file: $(cmdline c)"
 keys c C-c
-keys c -l "s"; keys c Tab; sleep 0.2; keys c Tab
+keys c -l "s"; keys c Tab; keys c Tab
 wait_for c "matches:" 3 && ok "several matches listed on the status line" || not_ok "matches"
 keys c C-c
-sleep 0.2
+wait_until cancelled
 keys c Up
 wait_for c "pave> st = stats Pdemo" 3 && ok "Up recalls the history" || not_ok "history: $(cmdline c)"
 keys c C-c
-sleep 0.2
+wait_until cancelled
 keys c Tab
-sleep 0.2
 keys c Tab
-sleep 0.2
-screen c | grep -qE "Objects" && ok "Tab on an empty line: panes" || not_ok "focus"
+wait_for c "Objects" > /dev/null && ok "Tab on an empty line: panes" || not_ok "focus"
 keys c Up
 wait_for c "plotting Pdemo" 3 && ok "Up in the object list chooses the object to plot" || not_ok "object list"
 keys c -l "echo typed"
 keys c Enter
 wait_for c "> echo typed" 3 && ok "typing in another pane types a command" || not_ok "typing"
 keys c F10
-n=0; while [ ! -f "$work/c.status" ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
-[ -f "$work/c.status" ] && ok "F10 quits" || not_ok "F10"
+wait_status c && ok "F10 quits" || not_ok "F10"
 [ -s "$work/state/pave/history" ] && grep -q "st = stats Pdemo" "$work/state/pave/history" \
 	&& ok "the history is kept in the state directory" || not_ok "history file"
 done_testing

@@ -15,15 +15,23 @@ wait_for d "(now type commands: help lists them, quit ends)" 30 \
 screen d | grep -q "^| *> source scripts/demo.pave\|> echo \"(now type" && ok "its lines echoed in the log" || not_ok "echo"
 screen d | grep -q "rms 0.6526 m/s2" && ok "the response's rms in the log" || not_ok "rms"
 screen d | grep -q "Plot: R" && ok "the plot pane shows the demo's last plot" || not_ok "plot"
+# page_up: PgUp, and wait for the log to move (status 1: it did not, at
+# its top)
+page_up() {
+	before=$(screen d)
+	keys d PPage
+	moved() { [ "$(screen d)" != "$before" ]; }
+	wait_until moved > /dev/null
+}
 found=0
 for i in 1 2 3 4 5 6 7 8 9 10 11 12; do
 	if screen d | grep -q "table 5 class Good, ISO 8608 class B"; then found=1; break; fi
-	keys d PPage; sleep 0.1
+	page_up || break
 done
 [ $found = 1 ] && ok "scrolling up the log: table 5 class Good, ISO 8608 class B" || not_ok "class not in the log"
 for i in 1 2 3 4 5 6 7 8 9 10 11 12; do
 	if screen d | grep -q "left track rms"; then break; fi
-	keys d PPage; sleep 0.1
+	page_up || break
 done
 screen d | grep -q "left track rms 0.0[0-9]* m, right 0.0[0-9]* m" && ok "and the survey's rms values" || not_ok "survey rms"
 keys d End
@@ -38,6 +46,6 @@ wait_for d "session recorded" > /dev/null
 	grep -q "^0.65260" "$work/run/rec.out" && ok "the record remakes the demo's objects (R.rms 0.65260...)" \
 	|| not_ok "record: $(tail -3 "$work/run/rec.out")"
 type_line d quit
-n=0; while [ ! -f "$work/d.status" ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+wait_status d
 [ "$(cat "$work/d.status" 2>/dev/null)" = 0 ] && ok "quit: exit 0" || not_ok "exit $(cat "$work/d.status" 2>/dev/null)"
 done_testing

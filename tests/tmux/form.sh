@@ -44,7 +44,7 @@ wait_for f "20000" 3 && ok "V changed" || not_ok "V.k1"
 type_line f "edit V"
 wait_for f "Edit V (half)" > /dev/null
 keys f +
-sleep 0.2
+wait_gone f "Esc records:  (no change)" > /dev/null
 keys f C-c
 wait_for f "edit cancelled" 3 && ok "Ctrl-C leaves without a change" || not_ok "cancel"
 type_line f "check V.k1 20000"

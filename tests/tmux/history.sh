@@ -31,7 +31,7 @@ keys h Up
 wait_for h "pave> echo third" 3 && ok "the history still works in memory (Up)" || not_ok "Up: $(cmdline h)"
 keys h C-c
 keys h F10
-n=0; while [ ! -f "$work/h.status" ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+wait_status h
 cmp -s "$work/state/pave/history" "$work/history.before" && ok "the old history byte for byte" ||
 	not_ok "history changed: $(wc -c < "$work/state/pave/history") bytes"
 ls -A "$work/state/pave" | grep -q "^\.history\.pave-tmp" && not_ok "a temporary left" ||

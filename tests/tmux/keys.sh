@@ -14,7 +14,8 @@ keys k F1
 wait_for k "Keys:" > /dev/null
 screen k | grep -q "(bindings read from the defaults, data/keys.pave)" && ok "F1 names where the bindings come from" || not_ok "from"
 screen k | grep -q "^x  F10  *quit" && screen k | grep -q "^x  C-l  *redraw the screen" && ok "F1 lists the default bindings" || not_ok "defaults"
-keys k Escape; sleep 0.2 # (Esc then a key at once is Alt-key)
+# the help closed before the next key (Esc then a key at once is Alt-key)
+keys k Escape; wait_gone k "Keys:" > /dev/null
 type_line k "echo abc def"
 wait_for k "> echo abc def" > /dev/null
 keys k -l "echo one two"; keys k M-b; keys k -l "X"; keys k Enter
@@ -24,8 +25,7 @@ wait_for k "> echo abZ cd" 3 && ok "M-f reaches readline (a word forward; C-a to
 keys k -l "echo "; keys k M-.; keys k Enter
 wait_for k "> echo cd" 3 && ok "M-. reaches readline (the last word of the line before)" || not_ok "M-.: $(cmdline k)"
 keys k F10
-n=0; while [ ! -f "$work/k.status" ] && [ $n -lt 30 ]; do sleep 0.1; n=$((n + 1)); done
-[ -f "$work/k.status" ] && ok "F10 quits by default" || not_ok "F10"
+wait_status k && ok "F10 quits by default" || not_ok "F10"
 
 # a user's file: F10 unbound, F2 quits, F5 runs a command line
 mkdir -p "$work/home/.config/pave"
@@ -41,17 +41,16 @@ wait_for u "F1 help  Tab panes  F2 quit" 3 && ok "the status line's hint follows
 keys u F5
 wait_for u "> echo hello from F5" 3 && screen u | grep -q "^xhello from F5" && ok "F5 runs its command line" || not_ok "F5"
 keys u F10
-sleep 0.3
+sync_keys u > /dev/null
 [ -f "$work/u.status" ] && not_ok "F10 still quits" || ok "F10 unbound: it does not quit"
 keys u F1
 wait_for u "Keys:" > /dev/null
 screen u | grep -q "then $work/home/.config/pave/keys.pave" && ok "F1 names the user's file" || not_ok "from user"
 screen u | grep -q "^x  F2  *quit" && screen u | grep -q "^x  F5  *run echo hello from F5" && ok "F1 lists the bindings in force" || not_ok "list"
 screen u | grep -q "^x  F10 " && not_ok "F1 lists F10" || ok "and not the unbound F10"
-keys u Escape; sleep 0.2
+keys u Escape; wait_gone u "Keys:" > /dev/null
 keys u F2
-n=0; while [ ! -f "$work/u.status" ] && [ $n -lt 30 ]; do sleep 0.1; n=$((n + 1)); done
-[ -f "$work/u.status" ] && ok "F2 quits" || not_ok "F2"
+wait_status u && ok "F2 quits" || not_ok "F2"
 
 # XDG_CONFIG_HOME is honoured (and ~/.config then not read)
 mkdir -p "$work/xdg/pave"
@@ -59,11 +58,10 @@ printf 'bind any F3 quit\n' > "$work/xdg/pave/keys.pave"
 start x 120 40 XDG_CONFIG_HOME="$work/xdg"
 ready x
 keys x F2
-sleep 0.3
+sync_keys x > /dev/null
 [ -f "$work/x.status" ] && not_ok "~/.config read despite XDG_CONFIG_HOME" || ok "with XDG_CONFIG_HOME, ~/.config is not read"
 keys x F3
-n=0; while [ ! -f "$work/x.status" ] && [ $n -lt 30 ]; do sleep 0.1; n=$((n + 1)); done
-[ -f "$work/x.status" ] && ok "\$XDG_CONFIG_HOME/pave/keys.pave binds F3" || not_ok "F3"
+wait_status x && ok "\$XDG_CONFIG_HOME/pave/keys.pave binds F3" || not_ok "F3"
 
 # a bad line: FILE:LINE: error, the line, the caret; the file is not used
 printf '# bad\nbind any F4 quit\nbind any F99 help\n' > "$work/xdg/pave/keys.pave"
@@ -73,13 +71,12 @@ wait_for b "$work/xdg/pave/keys.pave:3: error: unknown key 'F99'" 3 && ok "a bad
 screen b | grep -q "^x  bind any F99 help" && screen b | grep -q "^x           ^~~ " && ok "the line quoted, the caret under F99" || not_ok "caret"
 screen b | grep -q "keys.pave: not used (the defaults are in force)" && ok "and the file is not used" || not_ok "not used"
 keys b F4
-sleep 0.3
+sync_keys b > /dev/null
 [ -f "$work/b.status" ] && not_ok "F4 of the bad file bound" || ok "not even its good lines"
 printf 'bind form Tab next-pane\n' > "$work/xdg/pave/keys.pave"
 start c 120 40 XDG_CONFIG_HOME="$work/xdg"
 ready c
 wait_for c "keys.pave:1: error: action 'next-pane' is not one of this context's: " 3 && ok "an action of another context is refused, with the context's list" || not_ok "context"
 keys c F10
-n=0; while [ ! -f "$work/c.status" ] && [ $n -lt 30 ]; do sleep 0.1; n=$((n + 1)); done
-[ -f "$work/c.status" ] && ok "the defaults are in force" || not_ok "defaults after error"
+wait_status c && ok "the defaults are in force" || not_ok "defaults after error"
 done_testing

@@ -18,13 +18,14 @@ for mode in line wb; do
 	type_line k$mode "P = load data/surveys/triangle_bump_profile_dx0.25m.csv"
 	wait_for k$mode "P: profile" > /dev/null
 	type_line k$mode "W = sweep B param=speed values=1:40m/s:100000 road=S output=body.acc"
-	sleep 1
 	j=$(ls "$work/state/pave"/session-*.pave | head -1)
 	pid=$(basename "$j" .pave | sed 's/^session-[0-9]*-[0-9]*-\([0-9]*\).*/\1/')
+	# journaled as it starts; it runs a minute
+	wait_file "$j" "W = sweep"
 	grep -q "^W = sweep" "$j" && ! grep -A1 "^W = sweep" "$j" | grep -q "^#!" \
 		&& ok "$mode: the running statement is journaled with no outcome yet" || not_ok "$mode: journal $(cat "$j")"
 	kill -9 "$pid"
-	sleep 0.3
+	wait_exit "$pid"
 	tm kill-session -t k$mode
 	ropt=; [ $mode = line ] && ropt=--line
 	start r$mode 110 30 TERM=xterm -- --recover $ropt
@@ -41,7 +42,6 @@ for mode in line wb; do
 		wait_for r$mode "recovered 3 statements" > /dev/null && screen r$mode | grep -q "not run: 'W = sweep" \
 			&& ok "$mode: says 3 rebuilt, the sweep not run" || not_ok "$mode: report"
 	fi
-	sleep 1
 	type_line r$mode "info W"
 	wait_for r$mode "no object named 'W'" > /dev/null && ok "$mode: the unfinished statement was not run" || not_ok "$mode: W exists"
 	if [ $mode = line ]; then

@@ -14,6 +14,9 @@ for l in data tests scripts; do ln -s "$top_srcdir/$l" "$work/run/$l"; done
 tm() { tmux -f /dev/null -L pave "$@"; }
 cleanup() { tm kill-server > /dev/null 2>&1; rm -rf "$work"; }
 trap cleanup EXIT INT TERM
+# a session that stays, so the server does not exit when a test kills its
+# last one (a new session could reach the server as it is going)
+tm new-session -d -s keep "sleep 3600"
 
 # start NAME WIDTH HEIGHT [ENV=VALUE...] [-- PAVE-ARGS...]: pave in the
 # folder $work/run; it is followed by a shell sleeping, so the pane stays
@@ -34,16 +37,106 @@ start() {
 
 screen() { tm capture-pane -p -t "$1"; }
 
+# The waits below poll every 50 ms until what they wait for is there (a
+# pass takes milliseconds), with a deadline of 30 s at least, whatever
+# the caller asks: only a failing test waits that long, and a loaded
+# machine does not fail a passing one.  No test sleeps a fixed time for
+# pave to get somewhere; it waits for the screen, a file or the process.
+wait_limit() { _l=${1:-0}; [ "$_l" -ge 30 ] || _l=30; echo $((_l * 20)); }
+
 # wait_for NAME TEXT [SECONDS]: until the pane shows TEXT (a fixed string)
 wait_for() {
-	n=0 limit=$((${3:-10} * 10))
-	while [ $n -lt $limit ]; do
+	n=0 limit=$(wait_limit "$3")
+	while [ $n -lt "$limit" ]; do
 		if screen "$1" | grep -qF -- "$2"; then return 0; fi
-		sleep 0.1
+		sleep 0.05
 		n=$((n + 1))
 	done
 	echo "# timed out waiting for '$2' on:"
 	screen "$1" | sed 's/^/#   /'
+	return 1
+}
+
+# wait_gone NAME TEXT [SECONDS]: until the pane no longer shows TEXT
+wait_gone() {
+	n=0 limit=$(wait_limit "$3")
+	while [ $n -lt "$limit" ]; do
+		screen "$1" | grep -qF -- "$2" || return 0
+		sleep 0.05
+		n=$((n + 1))
+	done
+	echo "# timed out waiting for '$2' to go from:"
+	screen "$1" | sed 's/^/#   /'
+	return 1
+}
+
+# wait_status NAME [SECONDS]: until pave in NAME has ended (start writes
+# its exit status to $work/NAME.status); status 1 if it has not
+wait_status() {
+	n=0 limit=$(wait_limit "$2")
+	while [ ! -f "$work/$1.status" ] && [ $n -lt "$limit" ]; do
+		sleep 0.05
+		n=$((n + 1))
+	done
+	[ -f "$work/$1.status" ]
+}
+
+# wait_file FILE TEXT [SECONDS]: until FILE holds a line with TEXT (fixed)
+wait_file() {
+	n=0 limit=$(wait_limit "$3")
+	while [ $n -lt "$limit" ]; do
+		grep -qF -- "$2" "$1" 2> /dev/null && return 0
+		sleep 0.05
+		n=$((n + 1))
+	done
+	return 1
+}
+
+# wait_until COMMAND...: until COMMAND succeeds (a condition on the
+# screen that no fixed string says: a width, a count)
+wait_until() {
+	n=0 limit=$(wait_limit)
+	while [ $n -lt "$limit" ]; do
+		"$@" && return 0
+		sleep 0.05
+		n=$((n + 1))
+	done
+	echo "# timed out waiting for: $*"
+	return 1
+}
+
+# wait_exit PID: until process PID has ended
+wait_exit() {
+	n=0 limit=$(wait_limit)
+	while [ $n -lt "$limit" ] && alive "$1"; do
+		sleep 0.05
+		n=$((n + 1))
+	done
+	! alive "$1"
+}
+
+# sync_keys NAME: type `echo "sync" "N"` (a new N each time) and wait for its
+# output, "sync N", which the typed line does not show: every key sent
+# before it has been handled.  For the keys that must do nothing (an
+# unbound key does not quit): after sync_keys, nothing is still to come.
+sync_n=0
+sync_keys() {
+	sync_n=$((sync_n + 1))
+	type_line "$1" "echo \"sync\" \"$sync_n\""
+	wait_for "$1" "sync $sync_n"
+}
+
+# pave_pid NAME: the process id of pave in NAME's pane (the child of the
+# pane's shell)
+pave_pid() {
+	_sh=$(tm display-message -p -t "$1" '#{pane_pid}') || return 1
+	for _d in /proc/[0-9]*; do
+		{ read -r _s < "$_d/stat"; } 2> /dev/null || continue
+		_c=${_s#*(}; _c=${_c%%)*}
+		# shellcheck disable=SC2086 # state, parent, ...
+		set -- ${_s##*) }
+		[ "$2" = "$_sh" ] && [ "$_c" = pave ] && { echo "${_d#/proc/}"; return 0; }
+	done
 	return 1
 }
 

@@ -31,10 +31,10 @@ for size in 120x40 80x24; do
 		not_ok "$size: c1 row: $(screen $t | grep ' c1 ')"
 	# the new rms follows (polled: each key re-runs R)
 	n=0
-	while [ $n -lt 50 ]; do
+	while [ $n -lt 600 ]; do
 		live=$(screen $t | grep -o "Live: R rms [0-9.]* m/s2 (was 0.6602)" | head -n 1)
 		case $live in *"rms 0.6602 "*|"") ;; *) break ;; esac
-		sleep 0.1; n=$((n + 1))
+		sleep 0.05; n=$((n + 1))
 	done
 	case $live in
 	*"rms 0.6602 "*|"") not_ok "$size: R did not follow: '$live'" ;;

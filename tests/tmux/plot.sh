@@ -49,13 +49,12 @@ screen w | grep -q "^error: no object named" && ok "and on the status line" || n
 keys w F1
 wait_for w "Keys:" && wait_for w "Session:" && ok "F1 opens the help" || not_ok "help"
 keys w Escape
-sleep 0.3
-screen w | grep -q "Keys:" && not_ok "Esc closes help" || ok "Esc closes the help"
+wait_gone w "Keys:" > /dev/null && ok "Esc closes the help" || not_ok "Esc closes help"
 keys w "?"
 wait_for w "Keys:" && ok "? on an empty line opens the help" || not_ok "?"
 keys w q
-sleep 0.2
+wait_gone w "Keys:" > /dev/null
 type_line w "quit"
-n=0; while [ ! -f "$work/w.status" ] && [ $n -lt 50 ]; do sleep 0.1; n=$((n + 1)); done
+wait_status w
 [ "$(cat "$work/w.status" 2>/dev/null)" = 1 ] && ok "quit leaves (exit 1: statements failed)" || not_ok "exit status $(cat "$work/w.status" 2>/dev/null)"
 done_testing

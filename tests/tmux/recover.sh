@@ -13,8 +13,9 @@ type_line r1 "bogus"
 wait_for r1 "unknown command 'bogus'" > /dev/null
 type_line r1 "W = load data/surveys/wtp46_running_iri.csv columns=x,z"
 wait_for r1 "Plot: W" > /dev/null && ok "work done" || not_ok "work"
+pid=$(pave_pid r1)
 tm kill-session -t r1
-sleep 0.5
+wait_exit "$pid"
 j=$(ls "$work/state/pave"/session-*.pave 2>/dev/null | head -1)
 [ -n "$j" ] && ok "a journal in the state directory" || not_ok "no journal"
 grep -q "^st = stats P$" "$j" && grep -q "^W = load data" "$j" && ok "it has the statements" || not_ok "journal: $(cat "$j")"
@@ -29,7 +30,7 @@ screen r2 | grep -q "Plot: W" && ok "the newest plotted" || not_ok "plot"
 type_line r2 "record rec.pave"
 wait_for r2 "session recorded to rec.pave" && ok "record" || not_ok "record"
 type_line r2 "quit"
-sleep 0.5
+wait_status r2
 [ "$(ls "$work/state/pave"/session-*.pave | wc -l)" -eq 2 ] && ok "a new journal for the new session" || not_ok "journals: $(ls "$work/state/pave")"
 grep -c "^P = load\|^st = stats\|^W = load" "$work/run/rec.pave" | grep -qx 3 && ok "the record holds the 3 statements" || not_ok "rec: $(cat "$work/run/rec.pave")"
 grep -v "^#" "$work/run/rec.pave" | grep -q "bogus\|record\|quit" && not_ok "record has too much" || ok "and nothing else"

@@ -13,7 +13,8 @@ xlab_end() { screen z | awk '/x \[m\]/ { print index($0, "x [m]") + 4; exit }'; 
 a=$(xlab_end)
 [ -n "$a" ] && [ "$a" -gt 50 ] && [ "$a" -le 68 ] && ok "at 100x30 the plot pane is 68 wide ($a)" || not_ok "plot at 100x30: '$a'"
 tm resize-window -t z -x 160 -y 48
-sleep 0.5
+grown() { [ "$(screen z | wc -l)" -eq 48 ] && [ "$(xlab_end)" -gt 100 ] 2> /dev/null; }
+wait_until grown
 b=$(xlab_end)
 [ -n "$b" ] && [ "$b" -gt 100 ] && [ "$b" -le 109 ] && ok "at 160x48 the plot grows to 109 ($b)" || not_ok "plot at 160x48: '$b'"
 [ "$(screen z | wc -l)" -eq 48 ] && ok "48 rows drawn" || not_ok "rows: $(screen z | wc -l)"
@@ -22,7 +23,8 @@ tm resize-window -t z -x 59 -y 20
 wait_for z "pave needs 60x16 (this is 59x20)" 3 && ok "59x20: the message" || not_ok "no message at 59x20"
 screen z | grep -q "Objects" && not_ok "panes still shown" || ok "no panes below 60 columns"
 type_line z "echo typed while small"
-sleep 0.3
+entered() { ! cmdline z | grep -q 'typed while small'; }
+wait_until entered
 tm resize-window -t z -x 80 -y 15
 wait_for z "this is 80x15" 3 && ok "80x15: the message" || not_ok "no message at 80x15"
 tm resize-window -t z -x 60 -y 16
@@ -36,12 +38,14 @@ sgr_colours() { tm capture-pane -e -p -t "$1" | grep -c "$(printf '\033')\[[0-9;
 start col 100 30
 wait_for col "pave>" > /dev/null
 type_line col "T = load tests/sessions/small.csv"
-wait_for col "Plot: T" > /dev/null; sleep 0.2
-[ "$(sgr_colours col)" -gt 0 ] && ok "series in colour by default" || not_ok "no colour"
+wait_for col "Plot: T" > /dev/null
+coloured() { [ "$(sgr_colours col)" -gt 0 ]; }
+wait_until coloured && ok "series in colour by default" || not_ok "no colour"
 start nc 100 30 NO_COLOR=1
 wait_for nc "pave>" > /dev/null
 type_line nc "T = load tests/sessions/small.csv"
-wait_for nc "Plot: T" > /dev/null; sleep 0.2
+# the legend drawn: the plot is whole
+wait_for nc "* left   + right" > /dev/null
 [ "$(sgr_colours nc)" -eq 0 ] && ok "NO_COLOR: no colour" || not_ok "NO_COLOR coloured"
 screen nc | grep -q "* left   + right" && ok "NO_COLOR: markers tell the series apart" || not_ok "NO_COLOR legend"
 start mono 100 30 TERM=vt100

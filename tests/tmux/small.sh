@@ -20,8 +20,11 @@ keys s Tab Tab Up
 wait_for s "Inspector: V" 3 > /dev/null
 screen s | grep -q "x  m  *475 kg *x" && ok "80x24: a vehicle's parameters" || not_ok "vehicle inspector"
 keys s NPage; keys s NPage
-sleep 0.3; screen s | grep -q "k1  *17800 N/m *x" && ok "PgDn in the object list scrolls the inspector" || not_ok "inspector scroll"
-keys s Escape; sleep 0.2 # (Esc then a key at once is Alt-key)
+scrolled() { screen s | grep -q "k1  *17800 N/m *x"; }
+wait_until scrolled > /dev/null && ok "PgDn in the object list scrolls the inspector" || not_ok "inspector scroll"
+# back on the command line before the next key (Esc then a key at once
+# is Alt-key): the status line's hint is the command line's again
+keys s Escape; wait_gone s "PgUp/PgDn inspect" > /dev/null
 type_line s "edit V"
 wait_for s "Edit V (half)" 3 > /dev/null
 screen s | grep -q "modes:  *1.426 Hz zeta 0.209 (z)" && ok "80x24 form: the modes" || not_ok "modes"
@@ -29,7 +32,7 @@ screen s | grep -q "Esc records:  *(no change)" && ok "80x24 form: its Esc recor
 screen s | grep -q "peak |T|^2 2.738e+05" && ok "80x24 form: and its last line, the peak" || not_ok "peak"
 keys s Down Down Down Down Down Down +
 wait_for s "Esc records:  edit V k1=18690N/m" 3 && ok "80x24 form: the statement follows the change" || not_ok "statement"
-keys s Escape; sleep 0.2 # (Esc then a key at once is Alt-key)
+keys s Escape
 wait_for s "> edit V k1=18690N/m" 3 && ok "and Esc runs it" || not_ok "edit run"
 keys s F1
 wait_for s "Keys:" 3 && screen s | grep -q "Tab  *the next pane" && ok "80x24: F1 lists the keys" || not_ok "help"
