@@ -12,7 +12,28 @@ export TMUX_TMPDIR
 mkdir -p "$TMUX_TMPDIR" "$work/home" "$work/state" "$work/run"
 for l in data tests scripts; do ln -s "$top_srcdir/$l" "$work/run/$l"; done
 tm() { tmux -f /dev/null -L pave "$@"; }
-cleanup() { tm kill-server > /dev/null 2>&1; rm -rf "$work"; }
+# children PID: the processes whose parent is PID, as "PID NAME" lines
+children() {
+	_pp=$1
+	for _d in /proc/[0-9]*; do
+		{ read -r _s < "$_d/stat"; } 2> /dev/null || continue
+		_c=${_s#*(}; _c=${_c%%)*}
+		# shellcheck disable=SC2086 # state, parent, ...
+		set -- ${_s##*) }
+		[ "$2" = "$_pp" ] && echo "${_d#/proc/} $_c"
+	done
+	return 0
+}
+# The panes' programs are killed before the server: a workbench that
+# loses its terminal when the server goes can be left running (seen
+# spinning on the dead terminal for an hour after its test).
+cleanup() {
+	for _pp in $(tm list-panes -a -F '#{pane_pid}' 2> /dev/null); do
+		children "$_pp" | while read -r _p _c; do kill -9 "$_p" 2> /dev/null; done
+	done
+	tm kill-server > /dev/null 2>&1
+	rm -rf "$work"
+}
 trap cleanup EXIT INT TERM
 # a session that stays, so the server does not exit when a test kills its
 # last one (a new session could reach the server as it is going)
@@ -130,14 +151,9 @@ sync_keys() {
 # pane's shell)
 pave_pid() {
 	_sh=$(tm display-message -p -t "$1" '#{pane_pid}') || return 1
-	for _d in /proc/[0-9]*; do
-		{ read -r _s < "$_d/stat"; } 2> /dev/null || continue
-		_c=${_s#*(}; _c=${_c%%)*}
-		# shellcheck disable=SC2086 # state, parent, ...
-		set -- ${_s##*) }
-		[ "$2" = "$_sh" ] && [ "$_c" = pave ] && { echo "${_d#/proc/}"; return 0; }
-	done
-	return 1
+	children "$_sh" | while read -r _p _c; do
+		[ "$_c" = pave ] && { echo "$_p"; break; }
+	done | grep .
 }
 
 # ready NAME: wait for the prompt; without one the test cannot go on
