@@ -85,6 +85,10 @@ fast_tests = $(filter-out tests/tmux/% tests/line-mode.sh,$(TESTS))
 check-fast:
 	@$(MAKE) $(AM_MAKEFLAGS) check TESTS='$(fast_tests)'
 .PHONY: check-fast
+# what make check builds, without running it (scripts/test times the two)
+check-programs: all
+	@$(MAKE) $(AM_MAKEFLAGS) $(check_PROGRAMS) $(check_DATA)
+.PHONY: check-programs
 
 # Folders in EXTRA_DIST are copied whole: drop what an in-tree build left.
 dist-hook:
