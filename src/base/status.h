@@ -27,7 +27,8 @@
 	X(PV_EINTR, "interrupted")                          \
 	X(PV_ELIMIT, "beyond a limit")                      \
 	X(PV_QUIT, "quit requested")                       \
-	X(PV_EREPORTED, "error already reported")
+	X(PV_EREPORTED, "error already reported")          \
+	X(PV_EINTERNAL, "internal error")
 
 typedef enum {
 #define PV_X_ENUM(code, text) code,

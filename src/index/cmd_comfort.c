@@ -177,7 +177,7 @@ static pv_status comfort_history(pv_ctx *c, const pv_stmt *s, pv_wtype w,
 	return bad ? pv_err_nomem(e) : PV_OK;
 }
 
-pv_status cmd_comfort(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_comfort(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			 pv_err *e)
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
@@ -200,7 +200,7 @@ pv_status cmd_comfort(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 /* ---- weighting NAME [f=] [fs=] ---- */
 
-pv_status cmd_weighting(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_weighting(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			   pv_err *e)
 {
 	pv_grid g = {0.01, 400, 300, 1};

@@ -8,34 +8,34 @@ static const pv_keyspec iri_keys[] = {
 	{"speed", PV_K_QTY, PV_Q_SPEED, .def = "80 km/h",
 	 .flags = PV_KEY_POSITIVE, .meta = "80km/h"},
 	{"track", PV_K_WORD, .choices = pv_kw_iri_track, .def = "all"},
-	{"start", PV_K_QTY, PV_Q_LENGTH, .def = "the first sample"},
-	{"end", PV_K_QTY, PV_Q_LENGTH, .def = "the last sample"},
+	{"start", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF, .def = "the first sample"},
+	{"end", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF, .def = "the last sample"},
 	{"base", PV_K_QTY, PV_Q_LENGTH, .def = "25 ft (continuous only)",
 	 .flags = PV_KEY_POSITIVE, .meta = "25ft"},
-	{"above", PV_K_QTY, PV_Q_NONE, .def = "none (continuous only)"},
+	{"above", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_DATADEF, .def = "none (continuous only)"},
 	{"units", PV_K_WORD, .choices = pv_kw_iri_units, .def = "m/km"},
 	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V",
-	 .def = "the Golden Car"},
-	{"file", PV_K_FILE_IN, .def = "none: the profile P",
+	 .flags = PV_KEY_DATADEF, .def = "the Golden Car"},
+	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = "none: the profile P",
 	 .meta = "F"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "file=: from the x column"},
-	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
+	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: from the header or the count"},
 	{NULL}};
 static const pv_keyspec agree_keys[] = {
 	{"filter", PV_K_WORD, .choices = pv_kw_agree_filter, .def = "iri"},
 	{"maxlag", PV_K_QTY, PV_Q_LENGTH, .def = "20 m",
 	 .flags = PV_KEY_POSITIVE, .meta = "20m"},
-	{"track", PV_K_WORD, .choices = pv_kw_iri_track, .def = "the common "
+	{"track", PV_K_WORD, .choices = pv_kw_iri_track, .flags = PV_KEY_DATADEF, .def = "the common "
 	 "tracks", .meta = "left|right|mean"},
 	{"speed", PV_K_QTY, PV_Q_SPEED, .def = "80 km/h",
 	 .flags = PV_KEY_POSITIVE, .meta = ""},
 	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V",
-	 .def = "the Golden Car"},
+	 .flags = PV_KEY_DATADEF, .def = "the Golden Car"},
 	{NULL}};
 static const pv_keyspec comfort_keys[] = {
 	{"weighting", PV_K_WORD, .choices = pv_kw_weighting,
-	 .def = "wk for axis=z, wd for x and y"},
+	 .flags = PV_KEY_DATADEF, .def = "wk for axis=z, wd for x and y"},
 	{"axis", PV_K_WORD, .choices = pv_kw_axis, .def = "z"},
 	{"tau", PV_K_QTY, PV_Q_TIME, .def = "1 s (histories only)",
 	 .flags = PV_KEY_POSITIVE, .meta = "1s"},
@@ -44,7 +44,7 @@ static const pv_keyspec weighting_keys[] = {
 	{"f", PV_K_GRID, PV_Q_FREQ, .def = "0.01:400Hz:300 (log)",
 	 .flags = PV_KEY_MAX, .max = 1e6, .meta = "0.01:400Hz:300"},
 	{"fs", PV_K_QTY, PV_Q_FREQ, .def = "none",
-	 .flags = PV_KEY_POSITIVE, .meta = ""},
+	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, .meta = ""},
 	{NULL}};
 
 const pv_cmd pv_cmds_index[] = {

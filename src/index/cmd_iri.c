@@ -544,7 +544,7 @@ static pv_status iri_file(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return iri_segments(c, s, &j, &st, made, e);
 }
 
-pv_status cmd_iri(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_iri(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_obj *o;
 	iri_job j;
@@ -591,7 +591,7 @@ pv_status cmd_iri(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 
 /* ---- agree P1 P2 [filter=iri|none] [maxlag=] [track=] ---- */
 
-pv_status cmd_agree(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_agree(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		       pv_err *e)
 {
 	const pv_obj *p[2] = {pv_arg_obj(c, s, 0), pv_arg_obj(c, s, 1)};

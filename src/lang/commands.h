@@ -67,8 +67,12 @@ enum {
 	PV_KEY_MAX = 1u << 4,      /* .max is a bound (inclusive; for a grid:
 				    * its largest count) */
 	PV_KEY_LIST = 1u << 5,     /* also a list v1,v2,... (values=) */
-	PV_KEY_NUMBER = 1u << 6    /* an OBJECT key that also takes a plain
+	PV_KEY_NUMBER = 1u << 6,   /* an OBJECT key that also takes a plain
 				    * number within the bounds */
+	PV_KEY_DATADEF = 1u << 7   /* the default depends on the data, a
+				    * setting or another key (or there is
+				    * none): .def documents it, the handler
+				    * fills it (values.h) */
 };
 
 /* A key a command accepts: everything the key is, in one entry. */
@@ -104,12 +108,16 @@ enum {
 				    * words loglog, ... (completion) */
 };
 
-/* A handler parses its arguments, calls the core, writes any text with
- * pv_out() and, for PV_CMD_MAKES commands, returns the new object in *made
- * (with its description set).  On failure it returns the status with e set
- * and must leave the workspace untouched; any *made is freed by the caller. */
-typedef pv_status (*pv_handler)(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-				pv_err *e);
+typedef struct pv_args pv_args;
+
+/* A handler takes its keys' values from a (lang/values.h: read and checked
+ * against the table, defaults applied), calls the core, writes any text
+ * with pv_out() and, for PV_CMD_MAKES commands, returns the new object in
+ * *made (with its description set).  On failure it returns the status with
+ * e set; any *made is freed by the caller.  It never changes the
+ * workspace: only the interpreter stores what it made. */
+typedef pv_status (*pv_handler)(pv_ctx *c, const pv_stmt *s,
+				const pv_args *av, pv_obj **made, pv_err *e);
 
 typedef struct pv_cmd {
 	const char *name;        /* full name; NULL ends a group */

@@ -10,7 +10,7 @@
  */
 #include "lang/interp.h"
 
-#include "lang/args.h"
+#include "lang/values.h"
 
 #include <limits.h>
 #include <stdarg.h>
@@ -159,152 +159,6 @@ static pv_status at_word(pv_err *e, int col, const char *word)
 	return e->code;
 }
 
-/* "KEY=VALUE: expected ..." with the caret on the value. */
-static pv_status bad_value(pv_err *e, const pv_word *w, const char *fmt,
-			   double a, double b)
-{
-	char msg[160];
-	snprintf(msg, sizeof msg, fmt, a, b);
-	pv_err_set(e, PV_EARG, "%s=%s: %s", w->key, w->text, msg);
-	pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text) : 1);
-	return PV_EARG;
-}
-
-/* A number against the spec's sign and bounds. */
-static pv_status check_bounds(const pv_keyspec *k, const pv_word *w,
-			      double v, pv_err *e)
-{
-	if ((k->flags & PV_KEY_POSITIVE) && !(v > 0))
-		return bad_value(e, w, "expected a value greater than 0", 0, 0);
-	if ((k->flags & PV_KEY_MIN) && (k->flags & PV_KEY_MAX) &&
-	    !(v >= k->min && v <= k->max))
-		return bad_value(e, w, "expected a value from %.15g to %.15g",
-				 k->min, k->max);
-	if ((k->flags & PV_KEY_MIN) && !(v >= k->min))
-		return bad_value(e, w, "expected a value >= %.15g", k->min, 0);
-	if ((k->flags & PV_KEY_MAX) && !(v <= k->max))
-		return bad_value(e, w, "expected a value <= %.15g", k->max, 0);
-	return PV_OK;
-}
-
-/* One key's value against its spec. */
-static pv_status check_value(const pv_ctx *c, const pv_stmt *s,
-			     const pv_keyspec *k, const pv_word *w, pv_err *e)
-{
-	double v, a, b;
-	long n;
-	int i;
-	pv_grid g;
-	const pv_obj *o;
-
-	if (k->kind != PV_K_WORD && k->choices &&
-	    pv_keyword_find(k->choices, w->text) >= 0)
-		return PV_OK; /* a word besides a value: coherency=isotropic */
-	switch (k->kind) {
-	case PV_K_QTY:
-	case PV_K_FRACTION:
-		if (pv_key_double(s, w->key, k->kind == PV_K_QTY ? k->q
-				  : PV_Q_NONE, 0, &v, NULL, e) != PV_OK)
-			return e->code;
-		return check_bounds(k, w, v, e);
-	case PV_K_COUNT:
-		/* both bounds: the message of pv_key_long, as the handlers' */
-		if ((k->flags & PV_KEY_MIN) && (k->flags & PV_KEY_MAX))
-			return pv_key_long(s, w->key, 0, (long)k->min,
-					   (long)k->max, &n, NULL, e);
-		if (pv_key_long(s, w->key, 0, LONG_MIN, LONG_MAX, &n, NULL,
-				e) != PV_OK)
-			return e->code;
-		if ((k->flags & PV_KEY_MIN) && n < (long)k->min)
-			return bad_value(e, w, "expected a whole number >= %.15g",
-					 k->min, 0);
-		if ((k->flags & PV_KEY_MAX) && n > (long)k->max)
-			return bad_value(e, w, "expected a whole number <= %.15g",
-					 k->max, 0);
-		return PV_OK;
-	case PV_K_WORD:
-		if (k->choices && pv_keyword_lookup(k->choices, w->key, w->text,
-						    &i, e) != PV_OK) {
-			pv_err_at(e, w->vcol, (int)strlen(w->text));
-			return e->code;
-		}
-		return PV_OK;
-	case PV_K_RANGE:
-		return pv_key_range(s, w->key, k->q, &a, &b, NULL, e);
-	case PV_K_GRID:
-		if ((k->flags & PV_KEY_LIST) && strchr(w->text, ','))
-			return PV_OK; /* a list: read by the handler */
-		if (pv_key_grid(s, w->key, k->q, &g, NULL, e) != PV_OK)
-			return e->code;
-		if ((k->flags & PV_KEY_MAX) && g.n > k->max)
-			return bad_value(e, w, "at most %.15g points", k->max, 0);
-		if (g.n == 1)
-			return check_bounds(k, w, g.a, e);
-		if (check_bounds(k, w, g.a, e) != PV_OK ||
-		    ((k->flags & PV_KEY_POSITIVE) && !(g.b > 0)))
-			return e->code;
-		return PV_OK;
-	case PV_K_OBJECT:
-		if ((k->flags & PV_KEY_NUMBER) &&
-		    pv_value_double(w->text, PV_Q_NONE, &v, NULL) == PV_OK)
-			return check_bounds(k, w, v, e);
-		o = pv_ws_get(c->ws, w->text);
-		if (!o) {
-			pv_err_set(e, PV_ENOTFOUND, "%s=%s: no object named "
-				   "'%s'", w->key, w->text, w->text);
-			pv_err_at(e, w->vcol, (int)strlen(w->text));
-			return e->code;
-		}
-		if (k->obj != PV_OBJ_ANY && o->kind != k->obj) {
-			pv_err_set(e, PV_ETYPE, "%s=%s: '%s' is a %s, expected "
-				   "a %s", w->key, w->text, w->text,
-				   pv_kind_name(o->kind), pv_kind_name(k->obj));
-			pv_err_at(e, w->vcol, (int)strlen(w->text));
-			return e->code;
-		}
-		return PV_OK;
-	case PV_K_BOOL:
-		if (strcmp(w->text, "yes") && strcmp(w->text, "no") &&
-		    strcmp(w->text, "on") && strcmp(w->text, "off"))
-			return bad_value(e, w, "expected yes or no", 0, 0);
-		return PV_OK;
-	default: /* files, outputs and text are read by the handler */
-		return PV_OK;
-	}
-}
-
-static pv_status check_keys(const pv_ctx *c, const pv_cmd *cmd,
-			    const pv_stmt *s, pv_err *e)
-{
-	int i, j;
-	if (cmd->flags & PV_CMD_ANYKEY)
-		return PV_OK;
-	for (i = 0; i < s->nkeys; i++) {
-		const pv_word *w = &s->keys[i];
-		const pv_keyspec *k = pv_cmd_key(cmd, w->key);
-		if (!k) {
-			pv_buf b;
-			pv_buf_init(&b);
-			for (j = 0; cmd->keys && cmd->keys[j].name; j++)
-				pv_buf_printf(&b, "%s%s", j ? ", " : "",
-					      cmd->keys[j].name);
-			if (b.len)
-				pv_err_set(e, PV_EARG,
-					   "unknown key '%s' for '%s'; expected "
-					   "one of: %s", w->key, cmd->name, b.s);
-			else
-				pv_err_set(e, PV_EARG,
-					   "unknown key '%s': '%s' takes no keys",
-					   w->key, cmd->name);
-			pv_buf_release(&b);
-			return at_word(e, w->col, w->key);
-		}
-		if (check_value(c, s, k, w, e) != PV_OK)
-			return e->code;
-	}
-	return PV_OK;
-}
-
 /* Keys the table marks required, named in one message. */
 static pv_status check_required(const pv_cmd *cmd, const pv_stmt *s,
 				pv_err *e)
@@ -382,7 +236,7 @@ static pv_status check_args(const pv_ctx *c, const pv_cmd *cmd,
 }
 
 static pv_status check(const pv_ctx *c, const pv_cmd *cmd, const pv_stmt *s,
-		       pv_err *e)
+		       pv_args *a, char *misuse, pv_err *e)
 {
 	if (s->target && !(cmd->flags & PV_CMD_MAKES)) {
 		pv_err_set(e, PV_EARG, "'%s' makes no object to name; "
@@ -413,7 +267,7 @@ static pv_status check(const pv_ctx *c, const pv_cmd *cmd, const pv_stmt *s,
 				       s->args[cmd->max_args].text);
 		return at_word(e, s->cmd_col, s->cmd);
 	}
-	if (check_keys(c, cmd, s, e) != PV_OK ||
+	if (pv_args_read(a, cmd, s, c->ws, misuse, e) != PV_OK ||
 	    check_args(c, cmd, s, e) != PV_OK)
 		return e->code;
 	return check_required(cmd, s, e);
@@ -425,6 +279,8 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 	pv_obj *made = NULL;
 	pv_status rc;
 	const char *name;
+	pv_args *a;
+	char misuse[PV_ARGS_MISUSE];
 
 	pv_buf_reset(&c->out);
 	if (!cmd) {
@@ -438,9 +294,16 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 				   "lists commands)", s->cmd);
 		return at_word(e, s->cmd_col, s->cmd);
 	}
-	rc = check(c, cmd, s, e);
-	if (rc != PV_OK)
+	/* a statement's keys (some kB): on the heap, as `source` and
+	 * `update` run statements from inside a handler */
+	a = malloc(sizeof *a);
+	if (!a)
+		return pv_err_nomem(e);
+	rc = check(c, cmd, s, a, misuse, e);
+	if (rc != PV_OK) {
+		free(a);
 		return rc;
+	}
 	if (c->set.echo)
 		pv_out(c, "> %s\n", s->text);
 	pv_gsl_clear();
@@ -448,7 +311,10 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 	 * statement and its inputs (workspace.h); a handler that runs
 	 * statements itself (source, update) makes no object */
 	pv_ws_begin(c->ws, s->text);
-	rc = cmd->run(c, s, &made, e);
+	rc = cmd->run(c, s, a, &made, e);
+	if (misuse[0]) /* a bug of the handler's (values.h) */
+		rc = pv_err_set(e, PV_EINTERNAL, "%s", misuse);
+	free(a);
 	if (rc != PV_OK) {
 		pv_ws_end(c->ws);
 		pv_obj_free(made);

@@ -280,7 +280,7 @@ static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
 	return PV_OK;
 }
 
-static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	pv_plotreq rq;
@@ -318,7 +318,7 @@ static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return write_text(c, &op, NULL, e);
 }
 
-static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			    pv_err *e)
 {
 	const pv_frontend *fe = pv_frontend_get(c);
@@ -340,7 +340,7 @@ static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 				pv_err *e)
 {
 	const pv_frontend *fe = pv_frontend_get(c);
@@ -356,14 +356,14 @@ static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 }
 
 static const pv_keyspec plot_keys[] = {
-	{"x", PV_K_RANGE, PV_Q_ANY, .def = "the data", .meta = "a:b"},
-	{"y", PV_K_RANGE, PV_Q_ANY, .def = "the data", .meta = "a:b"},
+	{"x", PV_K_RANGE, PV_Q_ANY, .flags = PV_KEY_DATADEF, .def = "the data", .meta = "a:b"},
+	{"y", PV_K_RANGE, PV_Q_ANY, .flags = PV_KEY_DATADEF, .def = "the data", .meta = "a:b"},
 	{"title", PV_K_TEXT, .def = "none"},
-	{"output", PV_K_FILE_OUT, .def = "the screen", .meta = "FILE"},
+	{"output", PV_K_FILE_OUT, .flags = PV_KEY_DATADEF, .def = "the screen", .meta = "FILE"},
 	/* images only (cmd_plot refuses them for text): pixels or lengths,
 	 * parsed by image_side() */
-	{"width", PV_K_TEXT, .def = "900 pixels"},
-	{"height", PV_K_TEXT, .def = "560 pixels"},
+	{"width", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "900 pixels"},
+	{"height", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "560 pixels"},
 	{"dpi", PV_K_QTY, PV_Q_NONE, .def = "96", .flags = PV_KEY_POSITIVE},
 	{"font", PV_K_TEXT, .def = "sans-serif:12"},
 	{NULL}};

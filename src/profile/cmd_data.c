@@ -18,7 +18,7 @@ static const pv_keyword kw_formats[] = {
 static const pv_keyword kw_resample[] = {
 	{"none", 0}, {"linear", 1}, {NULL, 0}};
 
-static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	pv_loadopts o;
@@ -54,7 +54,7 @@ static const pv_keyspec save_keys[] = {
 	{"force", PV_K_WORD, .choices = force_kw, .def = "no", .meta = "yes"},
 	{NULL}};
 
-static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
@@ -79,7 +79,7 @@ static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			   pv_err *e)
 {
 	const char *ref = s->args[0].text;
@@ -118,7 +118,7 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	(void)made;
@@ -129,7 +129,7 @@ static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	int i, n = pv_ws_count(c->ws);
@@ -151,7 +151,7 @@ static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			    pv_err *e)
 {
 	int i;
@@ -165,11 +165,11 @@ static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 static const pv_keyspec load_keys[] = {
 	{"format", PV_K_WORD, .choices = kw_formats,
-	 .def = "from the file's first line"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .flags = PV_KEY_DATADEF, .def = "from the file's first line"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "from the x column"},
-	{"units", PV_K_TEXT, .def = "m, or the header's"},
-	{"columns", PV_K_TEXT, .def = "from the header or the count"},
+	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "m, or the header's"},
+	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "from the header or the count"},
 	{"resample", PV_K_WORD, .choices = kw_resample, .def = "none",
 	 .meta = "linear"},
 	{NULL}};

@@ -101,7 +101,7 @@ static pv_status stats_file(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 /* stats P: per track n, length, dx, mean, rms, std, min, max, skewness and
  * kurtosis as fields TRACK.NAME (conventions in stats.h). */
-static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			   pv_err *e)
 {
 	const pv_obj *p;
@@ -138,11 +138,11 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 }
 
 static const pv_keyspec stats_keys[] = {
-	{"file", PV_K_FILE_IN, .def = "none: the object P or W", .meta = "F"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = "none: the object P or W", .meta = "F"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "file=: from the x column"},
-	{"units", PV_K_TEXT, .def = "file=: m, or the header's"},
-	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
+	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: m, or the header's"},
+	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: from the header or the count"},
 	{NULL}};
 
 const pv_cmd pv_cmds_profile[] = {

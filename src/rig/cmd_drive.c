@@ -38,7 +38,7 @@ static void psd_unit(const char *a, const char *b, char *out, size_t n)
 		snprintf(out, n, "(%s)2/Hz", a);
 }
 
-pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e)
 {
 	const pv_vehicle *v;
@@ -208,7 +208,7 @@ static pv_status read_matrix(const pv_stmt *s, const pv_obj *M, int *k,
 	return PV_OK;
 }
 
-pv_status pv_cmd_drive(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status pv_cmd_drive(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		       pv_err *e)
 {
 	const pv_obj *M = pv_arg_obj(c, s, 0);

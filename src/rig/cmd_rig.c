@@ -332,7 +332,7 @@ static pv_status rig_signal(const pv_stmt *s, const pv_obj *W, double lambda,
 	return bad ? pv_err_set(e, PV_ENOMEM, "out of memory") : PV_OK;
 }
 
-pv_status pv_cmd_rig(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status pv_cmd_rig(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
 	double lambda;
@@ -349,20 +349,20 @@ pv_status pv_cmd_rig(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 }
 
 static const pv_keyword kw_isotropic[] = {{"isotropic", 0}, {NULL, 0}};
-#define K_SEED {"seed", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, \
+#define K_SEED {"seed", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN | PV_KEY_MAX, \
 		.min = 0, .max = 4294967295.0, .def = "the set seed"}
 
 static const pv_keyspec wheels_keys[] = {
 	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_REQUIRED |
 	 PV_KEY_POSITIVE},
 	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V"},
-	{"wheelbase", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_MIN, .min = 0,
+	{"wheelbase", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 0,
 	 .def = "the vehicle's"},
-	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "the vehicle's, else 1.2 m"},
 	{"duration", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
 	 .def = "60 s; P: the whole road"},
-	{"dt", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
+	{"dt", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "1/(2 v n_last); P: dx/v"},
 	{"coherency", PV_K_OBJECT, .obj = PV_OBJ_FUNCTION,
 	 .choices = kw_isotropic, .flags = PV_KEY_NUMBER | PV_KEY_MIN |
@@ -388,7 +388,7 @@ static const pv_keyspec points_keys[] = {
 static const pv_keyspec drive_keys[] = {
 	{"duration", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
 	 .def = "60 s"},
-	{"dt", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
+	{"dt", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "1/(2 f_last)"},
 	K_SEED, {NULL}};
 static const pv_keyspec shape_keys[] = {
@@ -398,16 +398,16 @@ static const pv_keyspec shape_keys[] = {
 	 .meta = "f2:f1"},
 	{"order", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1,
 	 .max = PV_SHAPE_MAXP, .def = "20"},
-	{"dt", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
+	{"dt", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "1/(2.5 f1)"},
 	{"duration", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
 	 .def = "60 s"},
 	K_SEED, {NULL}};
 static const pv_keyspec rig_keys[] = {
-	{"speed", PV_K_GRID, PV_Q_SPEED, .flags = PV_KEY_MAX, .max = 10000,
+	{"speed", PV_K_GRID, PV_Q_SPEED, .flags = PV_KEY_DATADEF | PV_KEY_MAX, .max = 10000,
 	 .meta = "v|v1:v2:count", .def = "none: needed for S"},
 	{"band", PV_K_RANGE, PV_Q_FREQ, .meta = "f2:f1",
-	 .def = "the spectrum's, f = v n"},
+	 .flags = PV_KEY_DATADEF, .def = "the spectrum's, f = v n"},
 	{"lambda", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_POSITIVE, .def = "3"},
 	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V"},
 	{NULL}};

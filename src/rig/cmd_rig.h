@@ -7,16 +7,16 @@
 #include "lang/interp.h"
 #include "spectrum/cmd_spectrum.h"
 
-pv_status pv_cmd_wheels(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status pv_cmd_wheels(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e);
-pv_status pv_cmd_simulate(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status pv_cmd_simulate(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e);
-pv_status pv_cmd_rig(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status pv_cmd_rig(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
+pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e);                         /* cmd_drive.c */
-pv_status pv_cmd_drive(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status pv_cmd_drive(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		       pv_err *e);
-pv_status pv_cmd_shape(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status pv_cmd_shape(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		       pv_err *e);                          /* cmd_shape.c */
 
 #define PV_RIG_MAXOUT 16

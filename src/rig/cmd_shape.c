@@ -23,7 +23,7 @@ static double time_spectrum(const void *u, double f)
 	return pv_spec_eval(t->S, "J", f / t->v) / t->v;
 }
 
-pv_status pv_cmd_shape(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status pv_cmd_shape(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		       pv_err *e)
 {
 	static const char *const name[] = {"z"}, *const unit[] = {"m"};

@@ -47,7 +47,7 @@ pv_status pv_rig_outputs(const pv_stmt *s, const char *list,
 	return PV_OK;
 }
 
-pv_status pv_cmd_simulate(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status pv_cmd_simulate(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	const pv_vehicle *v;

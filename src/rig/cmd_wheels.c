@@ -275,7 +275,7 @@ static pv_status read_sizes(const pv_stmt *s, double defdt, double defT,
 	return PV_OK;
 }
 
-pv_status pv_cmd_wheels(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status pv_cmd_wheels(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e)
 {
 	static const char *const spec_only[] = {"coherency", "seed", "method",

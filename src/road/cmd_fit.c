@@ -122,7 +122,7 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f,
 	return PV_OK;
 }
 
-pv_status cmd_fit(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_fit(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
 {
 	pv_fit f;
 	fitwhy y;
@@ -186,7 +186,7 @@ static void say_iso(pv_ctx *c, const pv_fit *f, double Gd)
 		       pv_iso8608[k].hi / CM3, pv_iso8608[k].mean / CM3);
 }
 
-pv_status cmd_classify(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_classify(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		       pv_err *e)
 {
 	pv_fit f;

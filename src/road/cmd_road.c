@@ -407,7 +407,7 @@ pv_status pv_arg_band(const pv_stmt *s, double *n1, double *n2,
 			   2, 1000000, points, NULL, e);
 }
 
-static pv_status cmd_road(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_road(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	road_spec r;
@@ -442,7 +442,7 @@ static const pv_keyspec road_keys[] = {
 	{"J0", PV_K_QTY, PV_Q_PSD, .flags = PV_KEY_POSITIVE},
 	{"w1", PV_K_QTY, .q = PV_Q_NONE},
 	{"w2", PV_K_QTY, .q = PV_Q_NONE},
-	{"n0", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_POSITIVE,
+	{"n0", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "1/(2 pi) c/m"},
 	{"w", PV_K_QTY, PV_Q_NONE, .def = "2 (iso8608)"},
 	{"class", PV_K_WORD, .choices = NULL},
@@ -454,7 +454,7 @@ static const pv_keyspec road_keys[] = {
 	{"J1", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE},
 	{"route", PV_K_WORD, .choices = kw_route},
 	{"band", PV_K_RANGE, PV_Q_SPFREQ, .def = "0.01:10 c/m"},
-	{"points", PV_K_COUNT, .def = "100 a decade"},
+	{"points", PV_K_COUNT, .flags = PV_KEY_DATADEF, .def = "100 a decade"},
 	{NULL}};
 
 static const pv_keyspec synth_keys[] = {
@@ -470,8 +470,8 @@ static const pv_keyspec synth_keys[] = {
 	 .choices = pv_kw_synth_coherency, .def = "isotropic",
 	 .meta = "isotropic|parkhilovski|G"},
 	{"roll", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM, .meta = "R",
-	 .def = "none (coherency=parkhilovski needs it)"},
-	{"seed", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 0,
+	 .flags = PV_KEY_DATADEF, .def = "none (coherency=parkhilovski needs it)"},
+	{"seed", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN | PV_KEY_MAX, .min = 0,
 	 .max = 4294967295.0, .def = "set seed"},
 	{"method", PV_K_WORD, .choices = pv_kw_synth_method, .def = "fft"},
 	{"terms", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1,

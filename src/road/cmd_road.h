@@ -18,11 +18,11 @@ pv_obj *pv_roadlaw_object(const pv_roadlaw *m, double n1, double n2,
 pv_status pv_arg_band(const pv_stmt *s, double *n1, double *n2,
 		      long *points, pv_err *e);
 
-pv_status cmd_fit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_fit(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		  pv_err *e);
-pv_status cmd_classify(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_classify(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		       pv_err *e);
-pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		    pv_err *e);
 
 extern const pv_keyword pv_kw_fitmodel[];

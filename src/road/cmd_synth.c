@@ -346,7 +346,7 @@ static double spectrum_ms(const synth_req *q)
 				 q->n[q->rows - 1]);
 }
 
-pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		    pv_err *e)
 {
 	static const char *const one[] = {"z"}, *const two[] = {"left",

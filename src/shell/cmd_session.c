@@ -93,7 +93,7 @@ static pv_status unknown_setting(const pv_stmt *s, pv_err *e)
 	return PV_EARG;
 }
 
-static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			 pv_err *e)
 {
 	int i = setting_find(s->args[0].text);
@@ -179,7 +179,7 @@ static void show_one(pv_ctx *c, int i, int all)
 	pv_out(c, "  # %s\n", settings[i].help);
 }
 
-static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	int i;
@@ -198,7 +198,7 @@ static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 /* ---- help, echo, source, check, quit ---- */
 
-static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	(void)made;
@@ -215,7 +215,7 @@ static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 /* echo prints its text as written; ${NAME.FIELD} is replaced by the
  * field's value (so a report can quote results). */
-static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	const char *p = s->rest;
@@ -245,7 +245,7 @@ static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_source(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_source(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			    pv_err *e)
 {
 	char path[1024];
@@ -273,7 +273,7 @@ static pv_status check_string(pv_ctx *c, const pv_stmt *s, const pv_field *f,
 	return PV_OK;
 }
 
-static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			   pv_err *e)
 {
 	const pv_field *f;
@@ -333,7 +333,7 @@ static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	(void)s;
@@ -488,7 +488,7 @@ pv_status pv_update(pv_ctx *c, const char *only, int quiet, pv_err *e)
 	return rc;
 }
 
-static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			    pv_err *e)
 {
 	(void)made;

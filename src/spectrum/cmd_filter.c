@@ -488,7 +488,7 @@ out0:
 	return rc;
 }
 
-pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_obj *p;
 	double dx;
@@ -607,7 +607,7 @@ static pv_status filter_table(const design *d, double dx, double a,
 	return PV_OK;
 }
 
-pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
 {
 	double dx, a = 0, b;
 	long npts;

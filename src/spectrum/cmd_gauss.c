@@ -14,7 +14,7 @@
 /* Default peak level: the thesis' example, 3 sigma (section 2.8). */
 #define PEAK_LEVEL 3.0
 
-pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
@@ -93,7 +93,7 @@ static int peak_fields(pv_obj *o, const char *t, const char *unit,
 	return bad;
 }
 
-pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	double lambda, width, len = 0;

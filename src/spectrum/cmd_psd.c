@@ -730,7 +730,7 @@ out:
 	return rc;
 }
 
-pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_obj *p;
 	size_t n;
@@ -818,7 +818,7 @@ static int csd_bad(const void *u, const pv_specest *t, size_t i)
 	return t->n[i] < *(const double *)u || pair_bad(NULL, t, i);
 }
 
-pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
 {
 	static const char *const names[] = {"co", "quad", "J", "lower",
 					    "upper", "left", "right", NULL};
@@ -878,7 +878,7 @@ out:
 	return rc;
 }
 
-pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e)
 {
 	static const char *const names[] = {"g", "gamma2", "g_lower",

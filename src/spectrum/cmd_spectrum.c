@@ -147,22 +147,23 @@ pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
 
 /* Keys several commands share. */
 #define K_TRACK {"track", PV_K_WORD, .choices = pv_kw_tracks, \
-		 .def = "every track"}
+		 .flags = PV_KEY_DATADEF, .def = "every track"}
 #define K_TRACK_WIDTH {"track_width", PV_K_QTY, PV_Q_LENGTH, \
 		       .flags = PV_KEY_POSITIVE, .def = "1.2 m"}
 #define K_MAXLAG {"maxlag", PV_K_QTY, PV_Q_LENGTH, \
-		  .flags = PV_KEY_POSITIVE, .def = "N/10 samples"}
-#define K_LEVEL {"level", PV_K_FRACTION, .def = "set level (0.95)"}
+		  .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, .def = "N/10 samples"}
+#define K_LEVEL {"level", PV_K_FRACTION, .flags = PV_KEY_DATADEF, \
+		 .def = "set level (0.95)"}
 #define K_METHOD(d) \
 	{"method", PV_K_WORD, .choices = pv_kw_psd_methods, .def = d}
 #define K_ESTIMATOR \
 	{"prewhiten", PV_K_WORD, .choices = pv_kw_yesno, .def = "yes"}, \
 	{"lagwindow", PV_K_WORD, .choices = pv_kw_lagwins, .def = "parzen"}, \
-	{"lags", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, \
+	{"lags", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 1, \
 	 .def = "N/10, more to resolve the detrend's pass frequency, at most " \
 		"N/5"}, \
 	{"smooth", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, .def = "1"}, \
-	{"segment", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, \
+	{"segment", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 1, \
 	 .def = "the power of two <= N/8, longer to resolve the detrend's " \
 		"pass frequency, at most N/3"}, \
 	{"overlap", PV_K_FRACTION, .def = "0.5"}, \
@@ -173,30 +174,30 @@ pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
 	{"cutoff", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_POSITIVE, \
 	 .def = "0.02 c/m"}, \
 	{"wavelength", PV_K_QTY, PV_Q_LENGTH, \
-	 .flags = PV_KEY_POSITIVE | PV_KEY_OR, .def = "1/cutoff"}, \
-	{"transition", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_POSITIVE, \
+	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE | PV_KEY_OR, .def = "1/cutoff"}, \
+	{"transition", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, \
 	 .def = "cutoff/2"}, \
-	{"half", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1, \
+	{"half", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN | PV_KEY_MAX, .min = 1, \
 	 .max = 1e8, .def = "within 2 % of the ideal"}
 
 static const pv_keyspec detrend_keys[] = {
 	{"method", PV_K_WORD, .choices = pv_kw_detrend_methods, .def = "martin"},
 	K_HIGHPASS,
 	{"ends", PV_K_WORD, .choices = pv_kw_ends, .def = "drop"},
-	{"file", PV_K_FILE_IN, .def = "none: the profile P", .meta = "F"},
-	{"output", PV_K_FILE_OUT, .def = "file=: none, it must be given",
+	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = "none: the profile P", .meta = "F"},
+	{"output", PV_K_FILE_OUT, .flags = PV_KEY_DATADEF, .def = "file=: none, it must be given",
 	 .meta = "G"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "file=: from the x column"},
-	{"units", PV_K_TEXT, .def = "file=: m, or the header's"},
-	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
+	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: m, or the header's"},
+	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: from the header or the count"},
 	{NULL}};
 static const pv_keyspec filter_keys[] = {
 	{"method", PV_K_WORD, .choices = pv_kw_filter_methods, .def = "martin"},
 	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
 	 PV_KEY_REQUIRED},
 	K_HIGHPASS,
-	{"range", PV_K_RANGE, PV_Q_SPFREQ, .def = "0 to the Nyquist "
+	{"range", PV_K_RANGE, PV_Q_SPFREQ, .flags = PV_KEY_DATADEF, .def = "0 to the Nyquist "
 	 "frequency"},
 	{"points", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 2,
 	 .max = 1e6, .def = "1001"},
@@ -204,19 +205,19 @@ static const pv_keyspec filter_keys[] = {
 
 static const pv_keyspec psd_keys[] = {
 	K_METHOD("bt"), K_ESTIMATOR, K_TRACK, K_TRACK_WIDTH, K_LEVEL,
-	{"file", PV_K_FILE_IN, .def = "none: the object P or W", .meta = "F"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = "none: the object P or W", .meta = "F"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "file=: from the x column"},
-	{"units", PV_K_TEXT, .def = "file=: m, or the header's"},
-	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
-	{"channel", PV_K_TEXT, .def = "the first (a signal's)"}, {NULL}};
+	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: m, or the header's"},
+	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: from the header or the count"},
+	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first (a signal's)"}, {NULL}};
 static const pv_keyspec csd_keys[] = {
 	K_METHOD("bt"), K_ESTIMATOR, K_LEVEL,
-	{"channel", PV_K_TEXT, .def = "the first two (a signal's)",
+	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first two (a signal's)",
 	 .meta = "a,b"}, {NULL}};
 static const pv_keyspec coh_keys[] = {
 	K_METHOD("welch"), K_ESTIMATOR, K_LEVEL,
-	{"channel", PV_K_TEXT, .def = "the first two (a signal's)",
+	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first two (a signal's)",
 	 .meta = "a,b"}, {NULL}};
 
 static const pv_keyspec hist_keys[] = {
@@ -238,9 +239,9 @@ static const pv_keyspec iso_keys[] = {
 	 .def = "1.2 m"},
 	{"route", PV_K_WORD, .choices = pv_kw_iso_routes,
 	 .def = "fit (for P)"},
-	{"lags", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1,
+	{"lags", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 1,
 	 .def = "N/10 for P, 5/(n_first dx) for S"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "1/(2 n_last)"},
 	{"output", PV_K_WORD, .choices = pv_kw_iso_outputs,
 	 .def = "coherency"},

@@ -9,18 +9,18 @@
 #include "lang/interp.h"
 
 /* Handlers (each in the file named). */
-pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
+pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
+pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e);                              /* cmd_gauss.c */
-pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		    pv_err *e);
 /* cmd_correl.c */
-pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e);
-pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
+pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
+pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
+pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
+pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e);                              /* cmd_psd.c */
 /* cmd_sigspec.c: the same on a signal (rig/signal.h) */
 pv_status cmd_psd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
@@ -29,9 +29,9 @@ pv_status cmd_csd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			 pv_err *e);
 pv_status cmd_coherency_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			       pv_err *e);
-pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e);                              /* cmd_surface.c */
-pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e);
 
 extern const pv_keyword pv_kw_filter_methods[];  /* average, martin */

@@ -32,7 +32,7 @@ static int set_unit(pv_col *c, const char *unit)
 	return 0;
 }
 
-pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e)
 {
 	static const char *const names[2] = {"mean", "slope"};
@@ -429,7 +429,7 @@ static pv_status iso_correlation(const isojob *j, pv_obj **made,
 	return PV_OK;
 }
 
-pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e)
 {
 	const pv_obj *a = pv_arg_obj(c, s, 0);

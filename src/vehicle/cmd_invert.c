@@ -20,15 +20,15 @@ const pv_keyspec pv_invert_keys[] = {
 	 PV_KEY_POSITIVE},
 	{NULL}};
 const pv_keyspec pv_errorfn_keys[] = {
-	{"m", PV_K_QTY, PV_Q_MASS, .flags = PV_KEY_POSITIVE,
+	{"m", PV_K_QTY, PV_Q_MASS, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "V's mu1"},
-	{"kt", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE,
+	{"kt", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "V's kt1"},
-	{"ct", PV_K_QTY, PV_Q_DAMP, .flags = PV_KEY_MIN, .min = 0,
+	{"ct", PV_K_QTY, PV_Q_DAMP, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 0,
 	 .def = "V's ct1"},
-	{"k", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE,
+	{"k", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "V's k1"},
-	{"c", PV_K_QTY, PV_Q_DAMP, .flags = PV_KEY_MIN, .min = 0,
+	{"c", PV_K_QTY, PV_Q_DAMP, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 0,
 	 .def = "V's c1"},
 	{"kalpha", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE},
 	{"kbeta", PV_K_QTY, PV_Q_STIFF, .flags = PV_KEY_POSITIVE},
@@ -78,7 +78,7 @@ static pv_status measured(const pv_ctx *c, const pv_stmt *s, double **f,
 	return PV_OK;
 }
 
-pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		     pv_err *e)
 {
 	const pv_obj *road;
@@ -163,7 +163,7 @@ static pv_status ef_param(const pv_stmt *s, const char *key, pv_qkind k,
 	return PV_OK;
 }
 
-pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		      pv_err *e)
 {
 	const pv_vehicle *v = NULL;

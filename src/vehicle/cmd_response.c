@@ -55,7 +55,7 @@ static int ms_fields(pv_obj *o, const double *f, const double *S, int nf,
 
 /* ---- response V road=S speed= output= ---- */
 
-static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			      pv_err *e)
 {
 	const pv_vehicle *v;
@@ -153,7 +153,7 @@ done:
 
 /* ---- rms R [band=] ---- */
 
-static pv_status cmd_rms(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_rms(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			 pv_err *e)
 {
 	const pv_obj *R = pv_arg_obj(c, s, 0);
@@ -301,7 +301,7 @@ static pv_status sweep_table(const pv_stmt *s, const pv_sweep_spec *sp,
 	return PV_OK;
 }
 
-static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			   pv_err *e)
 {
 	const pv_vehicle *v;
@@ -407,13 +407,13 @@ static const pv_keyspec response_keys[] = {
 	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_REQUIRED |
 	 PV_KEY_POSITIVE},
 	PV_ARG_K_OUTPUT, PV_ARG_K_INPUTS, PV_ARG_K_COHERENCY,
-	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "none"},
+	{"band", PV_K_RANGE, PV_Q_FREQ, .flags = PV_KEY_DATADEF, .def = "none"},
 	PV_ARG_K_F, PV_ARG_K_SPACING,
 	{"weighting", PV_K_WORD, .choices = pv_kw_weighting,
-	 .def = "none"},
+	 .flags = PV_KEY_DATADEF, .def = "none"},
 	{NULL}};
 static const pv_keyspec rms_keys[] = {
-	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "the whole spectrum"},
+	{"band", PV_K_RANGE, PV_Q_FREQ, .flags = PV_KEY_DATADEF, .def = "the whole spectrum"},
 	{NULL}};
 static const pv_keyspec sweep_keys[] = {
 	{"param", PV_K_WORD, .flags = PV_KEY_REQUIRED,
@@ -422,13 +422,13 @@ static const pv_keyspec sweep_keys[] = {
 	 PV_KEY_LIST | PV_KEY_MAX, .max = 1e7},
 	{"road", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM,
 	 .flags = PV_KEY_REQUIRED},
-	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_POSITIVE,
+	{"speed", PV_K_QTY, PV_Q_SPEED, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "none: needed unless param=speed"},
 	PV_ARG_K_OUTPUT, PV_ARG_K_INPUTS, PV_ARG_K_COHERENCY,
-	{"band", PV_K_RANGE, PV_Q_FREQ, .def = "the grid"},
+	{"band", PV_K_RANGE, PV_Q_FREQ, .flags = PV_KEY_DATADEF, .def = "the grid"},
 	PV_ARG_K_F, PV_ARG_K_SPACING,
 	{"weighting", PV_K_WORD, .choices = pv_kw_weighting,
-	 .def = "none"},
+	 .flags = PV_KEY_DATADEF, .def = "none"},
 	{NULL}};
 
 const pv_cmd pv_cmds_response[] = {

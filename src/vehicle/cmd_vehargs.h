@@ -22,7 +22,7 @@
 #define PV_ARG_K_SPACING {"spacing", PV_K_WORD, .choices = pv_kw_spacing, \
 			  .def = "log"}
 #define PV_ARG_K_INPUTS {"inputs", PV_K_WORD, .choices = pv_kw_inputs, \
-			 .def = "every input of the model"}
+			 .flags = PV_KEY_DATADEF, .def = "every input of the model"}
 #define PV_ARG_K_COHERENCY {"coherency", PV_K_OBJECT, \
 	.obj = PV_OBJ_FUNCTION, .choices = pv_kw_coherency, \
 	.flags = PV_KEY_NUMBER | PV_KEY_MIN | PV_KEY_MAX, .min = -1, .max = 1, \
@@ -49,9 +49,9 @@ pv_status pv_arg_keyobj(const pv_ctx *c, const pv_stmt *s, const char *key,
 pv_status pv_arg_at_key(const pv_stmt *s, const char *key, pv_err *e);
 
 /* invert and errorfn (cmd_invert.c), listed in cmd_response.c's table. */
-pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		     pv_err *e);
-pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		      pv_err *e);
 extern const pv_keyspec pv_invert_keys[];
 extern const pv_keyspec pv_errorfn_keys[];

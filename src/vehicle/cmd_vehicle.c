@@ -16,7 +16,7 @@
 
 /* ---- vehicle FILE | vehicle new MODEL ---- */
 
-static pv_status cmd_vehicle(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_vehicle(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			     pv_err *e)
 {
 	pv_vehicle v;
@@ -121,7 +121,7 @@ static pv_status edit_apply(const pv_stmt *s, pv_vehicle *v, pv_err *e)
 	return PV_OK;
 }
 
-static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
 	const pv_vehicle *old;
@@ -237,7 +237,7 @@ static pv_status modes_object(const pv_model *m, const modes_data *d,
 	return PV_OK;
 }
 
-static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			   pv_err *e)
 {
 	const pv_vehicle *v;
@@ -262,7 +262,7 @@ static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 /* ---- receptance V output= [input=] [f=] ---- */
 
-static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 				pv_err *e)
 {
 	const pv_vehicle *v;
@@ -333,7 +333,7 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 static const char *const coef_names[] = {"A", "B", "C", "D", "E", "F"};
 
-static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			      pv_err *e)
 {
 	const pv_vehicle *v;
