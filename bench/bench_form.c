@@ -14,6 +14,7 @@
 #include <time.h>
 
 #include "bench.h"
+#include "groups.h"
 #include "shell/session.h"
 #include "vehicle/vehobj.h"
 #include "vehicle/vehpreview.h"
@@ -38,7 +39,7 @@ static void sink_err(void *u, const pv_err *e, const char *l)
 static int bench_model(const char *model)
 {
 	static double t[N];
-	pv_ctx *c = pv_ctx_new();
+	pv_ctx *c = pv_ctx_new(pv_groups);
 	pv_uisess sess;
 	pv_wb wb;
 	pv_err e;

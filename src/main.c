@@ -141,7 +141,7 @@ static void list_commands(void)
 {
 	const pv_cmdgroup *g;
 	const pv_cmd *c;
-	for (g = pv_cmd_groups; g->title; g++)
+	for (g = pv_groups; g->title; g++)
 		for (c = g->cmds; c->name; c++)
 			printf("%s\n", c->name);
 }
@@ -239,7 +239,7 @@ int main(int argc, char **argv)
 		kinds[nsrc] = "s";
 		args[nsrc++] = argv[i];
 	}
-	c = pv_ctx_new();
+	c = pv_ctx_new(pv_groups);
 	if (!c) {
 		fprintf(stderr, "pave: out of memory\n");
 		status = 1;
@@ -275,7 +275,7 @@ int main(int argc, char **argv)
 		static pv_frontend fe;
 		if (!getcwd(cwd, sizeof cwd))
 			cwd[0] = '\0';
-		prelude = pv_journal_mem(cwd);
+		prelude = pv_journal_mem(c->cmds, cwd);
 		prelude_ctx = c;
 		fe.journal = prelude;
 		if (prelude) {

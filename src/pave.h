@@ -11,6 +11,7 @@
 #include "shell/session.h"
 #include "base/status.h"
 #include "base/units.h"
+#include "groups.h"
 #include "lang/workspace.h"
 
 #endif

@@ -41,6 +41,7 @@ violations() {
 			config.h) continue ;;
 			../ui/*) [ "$f" = main.c ] || echo "$f: $inc (only main.c reaches ui/)"; continue ;;
 			pave.h) [ "$dir" = . ] || echo "$f: $inc (the umbrella header is for main.c and ui/)"; continue ;;
+			groups.h) [ "$dir" = . ] || echo "$f: $inc (the list of every topic is for the top level)"; continue ;;
 			*/*) ;;
 			*) echo "$f: $inc (name the header with its folder)"; continue ;;
 			esac

@@ -241,13 +241,13 @@ void pv_ui_complete(const pv_ctx *c, const char *line, int start,
 	current(line, start, &sa);
 	if (!sa.cmd[0]) {
 		const pv_cmdgroup *g;
-		for (g = pv_cmd_groups; g->title; g++)
+		for (g = c->cmds; g->title; g++)
 			for (pc = g->cmds; pc->name; pc++)
 				if (starts(pc->name, prefix))
 					add(u, pc->name);
 		return;
 	}
-	pc = pv_cmd_find(sa.cmd);
+	pc = pv_cmd_find(c->cmds, sa.cmd);
 	if (eq) {
 		if (pc)
 			key_values(c, pc, &sa, prefix, eq, add, u);

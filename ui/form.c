@@ -116,8 +116,9 @@ int wb_form_wants(pv_wb *wb, const char *line)
 	const pv_obj *o;
 	if (pv_parse(line, &st, &n, &e) != PV_OK)
 		return 0;
-	if (n == 1 && pv_cmd_find(st[0].cmd) &&
-	    (pv_cmd_find(st[0].cmd)->flags & PV_CMD_FORM) && !st[0].target &&
+	if (n == 1 && pv_cmd_find(wb->c->cmds, st[0].cmd) &&
+	    (pv_cmd_find(wb->c->cmds, st[0].cmd)->flags & PV_CMD_FORM) &&
+	    !st[0].target &&
 	    st[0].nargs == 1 && st[0].nkeys == 0) {
 		o = pv_ws_get(wb->c->ws, st[0].args[0].text);
 		want = o && o->kind == PV_OBJ_VEHICLE;

@@ -16,7 +16,7 @@ void wb_help_open(pv_wb *wb, const char *keys, const char *pane_keys)
 	pv_buf_puts(&wb->helptext, keys);
 	pv_buf_puts(&wb->helptext, "\nType a command and Enter; help COMMAND "
 		    "shows one command in the log.\n\n");
-	pv_help_all(&wb->helptext);
+	pv_help_all(wb->c->cmds, &wb->helptext);
 	pv_buf_puts(&wb->helptext, "\nKeys of the panes, the form and this "
 		    "screen:\n");
 	pv_buf_puts(&wb->helptext, pane_keys);

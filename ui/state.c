@@ -141,6 +141,7 @@ void pv_ui_sess_begin(pv_uisess *s, pv_ctx *c)
 	pv_err e;
 	const pv_frontend *before = pv_frontend_get(c);
 	memset(s, 0, sizeof s[0]);
+	s->cmds = c->cmds;
 	if (!getcwd(cwd, sizeof cwd))
 		cwd[0] = '\0';
 	pv_err_clear(&e);
@@ -151,7 +152,7 @@ void pv_ui_sess_begin(pv_uisess *s, pv_ctx *c)
 			 "only");
 	} else {
 		snprintf(s->hist, sizeof s->hist, "%s/history", s->dir);
-		if (pv_journal_open(&s->journal, s->dir, cwd, &e) == PV_OK)
+		if (pv_journal_open(&s->journal, c->cmds, s->dir, cwd, &e) == PV_OK)
 			snprintf(s->note, sizeof s->note, "journal: %s",
 				 pv_journal_path(s->journal));
 		else
@@ -159,7 +160,7 @@ void pv_ui_sess_begin(pv_uisess *s, pv_ctx *c)
 				 "kept in memory only", e.msg);
 	}
 	if (!s->journal)
-		s->journal = pv_journal_mem(cwd);
+		s->journal = pv_journal_mem(c->cmds, cwd);
 	/* what the sources before the session ran (main.c), so that
 	 * --recover rebuilds it too */
 	if (s->journal && before && before->journal)
@@ -210,7 +211,8 @@ int pv_ui_recover(pv_uisess *s, void (*run)(void *u, const char *stmt),
 	}
 	pv_buf_init(&b);
 	pv_journal_info_init(&in);
-	if (pv_journal_load(path, &b, cwd, sizeof cwd, &in, e) != PV_OK) {
+	if (pv_journal_load(s->cmds, path, &b, cwd, sizeof cwd, &in,
+			    e) != PV_OK) {
 		pv_buf_release(&b);
 		pv_journal_info_release(&in);
 		return -1;

@@ -22,6 +22,8 @@ typedef struct pv_uisess {
 	char dir[1024];       /* the state directory, "" when there is none */
 	char hist[1100];      /* the history file, "" when none */
 	pv_journal *journal;  /* this session's journal; owned */
+	const pv_cmdgroup *cmds; /* the context's commands (their flags say
+			       * what a recovered journal replays) */
 	pv_frontend fe;       /* registered for the context; fe.journal */
 	char note[1200];      /* what the user should know (journal path, or
 			       * why there is no journal) */

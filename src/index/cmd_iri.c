@@ -9,6 +9,7 @@
 #include "index/agree.h"
 #include "index/cmd_index.h"
 #include "lang/args.h"
+#include "lang/values.h"
 #include "profile/cmd_stream.h"
 #include "profile/profile.h"
 #include "vehicle/vehobj.h"
@@ -558,7 +559,7 @@ pv_status cmd_iri(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 		}
 		return iri_file(c, s, made, e);
 	}
-	if (pv_stream_need_input(s, "iri", 0, e) != PV_OK)
+	if (pv_stream_need_input(av, 0, e) != PV_OK)
 		return e->code;
 	o = pv_arg_obj(c, s, 0);
 	if (o->kind == PV_OBJ_SPECTRUM)

@@ -1,4 +1,5 @@
-/* commands.c - the list of command groups, lookup and generated help. */
+/* commands.c - lookup in the command groups, and the generated usage
+ * lines and help. */
 #include "lang/commands.h"
 
 #include "lang/args.h"
@@ -6,38 +7,11 @@
 #include <stdio.h>
 #include <string.h>
 
-extern const pv_cmd pv_cmds_session[];
-extern const pv_cmd pv_cmds_data[];
-extern const pv_cmd pv_cmds_profile[];
-extern const pv_cmd pv_cmds_spectrum[];
-extern const pv_cmd pv_cmds_road[];
-extern const pv_cmd pv_cmds_vehicle[];
-extern const pv_cmd pv_cmds_response[];
-extern const pv_cmd pv_cmds_index[];
-extern const pv_cmd pv_cmds_rig[];
-extern const pv_cmd pv_cmds_plot[];
-extern const pv_cmd pv_cmds_batch[];
-
-const pv_cmdgroup pv_cmd_groups[] = {
-	{"Session", pv_cmds_session},
-	{"Data and workspace", pv_cmds_data},
-	{"Profiles", pv_cmds_profile},
-	{"Filters and spectra", pv_cmds_spectrum},
-	{"Road models, classification and synthesis", pv_cmds_road},
-	{"Vehicles and models", pv_cmds_vehicle},
-	{"Responses on random roads", pv_cmds_response},
-	{"Indices: roughness, ride comfort, agreement", pv_cmds_index},
-	{"From road to rig (chapter 5)", pv_cmds_rig},
-	{"Plots and the workbench", pv_cmds_plot},
-	{"Batch work", pv_cmds_batch},
-	{NULL, NULL},
-};
-
-const pv_cmd *pv_cmd_find(const char *name)
+const pv_cmd *pv_cmd_find(const pv_cmdgroup *groups, const char *name)
 {
 	const pv_cmdgroup *g;
 	const pv_cmd *c;
-	for (g = pv_cmd_groups; g->title; g++)
+	for (g = groups; g && g->title; g++)
 		for (c = g->cmds; c->name; c++)
 			if (strcmp(c->name, name) == 0)
 				return c;
@@ -222,13 +196,13 @@ static int distance(const char *a, const char *b)
 	return row[lb];
 }
 
-const char *pv_cmd_suggest(const char *name)
+const char *pv_cmd_suggest(const pv_cmdgroup *groups, const char *name)
 {
 	const pv_cmdgroup *g;
 	const pv_cmd *c;
 	const char *best = NULL;
 	int bd = 3;
-	for (g = pv_cmd_groups; g->title; g++)
+	for (g = groups; g && g->title; g++)
 		for (c = g->cmds; c->name; c++) {
 			int d = distance(name, c->name);
 			if (d < bd) {
@@ -296,25 +270,26 @@ static void key_help(pv_buf *b, const pv_keyspec *k)
 	wrap_at(b, what, COL, WIDTH, col);
 }
 
-void pv_help_all(pv_buf *b)
+void pv_help_all(const pv_cmdgroup *groups, pv_buf *b)
 {
 	const pv_cmdgroup *g;
 	const pv_cmd *c;
 	pv_buf_puts(b, "Commands (help COMMAND for details):\n");
-	for (g = pv_cmd_groups; g->title; g++) {
+	for (g = groups; g && g->title; g++) {
 		pv_buf_printf(b, "\n%s:\n", g->title);
 		for (c = g->cmds; c->name; c++)
 			pv_buf_printf(b, "  %-11s %s\n", c->name, c->summary);
 	}
 }
 
-pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
+pv_status pv_help_cmd(const pv_cmdgroup *groups, const char *name, pv_buf *b,
+		      pv_err *e)
 {
-	const pv_cmd *c = pv_cmd_find(name);
+	const pv_cmd *c = pv_cmd_find(groups, name);
 	char usage[1024];
 	int i;
 	if (!c) {
-		const char *sug = pv_cmd_suggest(name);
+		const char *sug = pv_cmd_suggest(groups, name);
 		if (sug)
 			return pv_err_set(e, PV_ENOTFOUND, "no help for '%s'; "
 					  "did you mean '%s'?", name, sug);

@@ -4,8 +4,10 @@
  * cases (flags) and the man-page check (tests/docs/check-commands.sh).
  *
  * Commands are grouped by topic; each topic file (cmd_data.c, ...) defines
- * one static-storage array ending in an entry whose name is NULL, and
- * commands.c lists the groups.  Only full command names are accepted, so a
+ * one static-storage array ending in an entry whose name is NULL.  The
+ * language names no topic: the program lists the groups (src/groups.c)
+ * and registers them in its context (pv_ctx_new), and every lookup below
+ * is in the groups it is given.  Only full command names are accepted, so a
  * new command can never break a saved script by making a prefix ambiguous.
  *
  * Names, one prefix per role:
@@ -104,8 +106,17 @@ enum {
 	PV_CMD_FORM = 1u << 4,     /* NAME alone: the workbench opens its form */
 	PV_CMD_VPARAMS = 1u << 5,  /* keys are a vehicle's parameters
 				    * (completion) */
-	PV_CMD_PLOTWORDS = 1u << 6 /* positional words include the plot scale
+	PV_CMD_PLOTWORDS = 1u << 6,/* positional words include the plot scale
 				    * words loglog, ... (completion) */
+	PV_CMD_SOURCES = 1u << 7,  /* runs the statements of a file, each
+				    * journaled itself (the journal keeps
+				    * the statement as a comment) */
+	PV_CMD_UPDATES = 1u << 8,  /* re-runs stale statements itself: no
+				    * `set autoupdate` pass after it */
+	PV_CMD_INPLACE = 1u << 9,  /* without NAME =, what it makes replaces
+				    * its first argument (edit V k1=...) */
+	PV_CMD_DELETES = 1u << 10  /* on success the interpreter deletes
+				    * every object named as an argument */
 };
 
 typedef struct pv_args pv_args;
@@ -143,12 +154,11 @@ typedef struct pv_cmdgroup {
 	const pv_cmd *cmds;
 } pv_cmdgroup;
 
-/* The groups, ending in {NULL, NULL}. */
-extern const pv_cmdgroup pv_cmd_groups[];
-
-const pv_cmd *pv_cmd_find(const char *name);
+/* In groups (an array ending in {NULL, NULL}): the command called name, or
+ * NULL. */
+const pv_cmd *pv_cmd_find(const pv_cmdgroup *groups, const char *name);
 /* The closest command name to a misspelt one, or NULL (for "did you mean"). */
-const char *pv_cmd_suggest(const char *name);
+const char *pv_cmd_suggest(const pv_cmdgroup *groups, const char *name);
 /* The spec of key `key` of cmd, or NULL. */
 const pv_keyspec *pv_cmd_key(const pv_cmd *cmd, const char *key);
 
@@ -159,7 +169,8 @@ void pv_cmd_usage(const pv_cmd *cmd, char *buf, size_t n);
 void pv_key_describe(const pv_keyspec *k, char *buf, size_t n);
 
 /* Text of `help` and `help NAME` (NAME a command or a key topic). */
-void pv_help_all(pv_buf *b);
-pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e);
+void pv_help_all(const pv_cmdgroup *groups, pv_buf *b);
+pv_status pv_help_cmd(const pv_cmdgroup *groups, const char *name, pv_buf *b,
+		      pv_err *e);
 
 #endif

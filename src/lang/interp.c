@@ -19,11 +19,12 @@
 #include <string.h>
 #include <sys/stat.h>
 
-pv_ctx *pv_ctx_new(void)
+pv_ctx *pv_ctx_new(const pv_cmdgroup *groups)
 {
 	pv_ctx *c = calloc(1, sizeof *c);
 	if (!c)
 		return NULL;
+	c->cmds = groups;
 	c->ws = pv_ws_new();
 	if (!c->ws) {
 		free(c);
@@ -275,7 +276,7 @@ static pv_status check(const pv_ctx *c, const pv_cmd *cmd, const pv_stmt *s,
 
 pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 {
-	const pv_cmd *cmd = pv_cmd_find(s->cmd);
+	const pv_cmd *cmd = pv_cmd_find(c->cmds, s->cmd);
 	pv_obj *made = NULL;
 	pv_status rc;
 	const char *name;
@@ -284,7 +285,7 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 
 	pv_buf_reset(&c->out);
 	if (!cmd) {
-		const char *sug = pv_cmd_suggest(s->cmd);
+		const char *sug = pv_cmd_suggest(c->cmds, s->cmd);
 		if (sug)
 			pv_err_set(e, PV_EARG, "unknown command '%s'; did you "
 				   "mean '%s'? (help lists commands)", s->cmd,
@@ -322,7 +323,8 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 		return rc;
 	}
 	if (made) {
-		name = s->target ? s->target : "ans";
+		name = s->target ? s->target
+		       : (cmd->flags & PV_CMD_INPLACE) ? s->args[0].text : "ans";
 		if (!c->quiet)
 			pv_out(c, "%s: %s\n", name, made->desc ? made->desc
 			       : pv_kind_name(made->kind));
@@ -333,6 +335,11 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 					  "'%s'", name);
 		}
 		snprintf(c->last, sizeof c->last, "%s", name);
+	}
+	if (cmd->flags & PV_CMD_DELETES) {
+		int i; /* every name was checked to exist before the handler */
+		for (i = 0; i < s->nargs; i++)
+			pv_ws_delete(c->ws, s->args[i].text);
 	}
 	pv_ws_end(c->ws);
 	pv_emit(c, c->out.s ? c->out.s : "", c->out.len);

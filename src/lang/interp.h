@@ -25,6 +25,7 @@ typedef struct pv_settings {
 } pv_settings;
 
 struct pv_ctx {
+	const pv_cmdgroup *cmds; /* the commands (borrowed: static tables) */
 	pv_ws *ws;            /* owned */
 	pv_settings set;
 	pv_buf out;           /* text of the running statement */
@@ -49,9 +50,10 @@ struct pv_ctx {
 	const struct pv_defs *defs;
 };
 
-/* A context with an empty workspace and default settings, or NULL.  The
- * caller sets write and report. */
-pv_ctx *pv_ctx_new(void);
+/* A context running the commands of groups (borrowed; the program's are
+ * pv_groups, src/groups.h), with an empty workspace and default settings,
+ * or NULL.  The caller sets write and report. */
+pv_ctx *pv_ctx_new(const pv_cmdgroup *groups);
 void pv_ctx_free(pv_ctx *c);
 
 /* Hooks that drop what they are given, for a context run for its effect

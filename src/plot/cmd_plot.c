@@ -81,7 +81,7 @@ static pv_status parse_plot(const pv_ctx *c, const pv_stmt *s, pv_plotreq *rq,
 			return e->code;
 	if (rq->n == 0) {
 		char usage[256];
-		pv_cmd_usage(pv_cmd_find(s->cmd), usage, sizeof usage);
+		pv_cmd_usage(pv_cmd_find(c->cmds, s->cmd), usage, sizeof usage);
 		pv_err_set(e, PV_EARG, "'plot' needs an object to plot; usage: "
 			   "%s", usage);
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));

@@ -154,12 +154,13 @@ static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			    pv_err *e)
 {
-	int i;
+	/* the interpreter deletes the names (PV_CMD_DELETES): every one
+	 * exists, so nothing can fail */
+	(void)c;
+	(void)s;
+	(void)av;
 	(void)made;
 	(void)e;
-	/* every name was checked by the interpreter before we change anything */
-	for (i = 0; i < s->nargs; i++)
-		pv_ws_delete(c->ws, s->args[i].text);
 	return PV_OK;
 }
 
@@ -208,7 +209,7 @@ const pv_cmd pv_cmds_data[] = {
 	 "describe an object: columns, fields with units, metadata", ""},
 	{"list", cmd_list, 0, 0, NULL, NULL, 0, "list",
 	 "list the objects of the workspace", ""},
-	{"delete", cmd_delete, 1, -1, "o", NULL, 0, "delete NAME...",
+	{"delete", cmd_delete, 1, -1, "o", NULL, PV_CMD_DELETES, "delete NAME...",
 	 "remove objects from the workspace", ""},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };

@@ -5,6 +5,7 @@
 
 #include "lang/interp.h"
 #include "lang/args.h"
+#include "lang/values.h"
 #include "profile/cmd_stream.h"
 #include "profile/profile.h"
 #include "profile/stats.h"
@@ -111,7 +112,7 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 
 	if (pv_stream_wanted(s))
 		return stats_file(c, s, made, e);
-	if (pv_stream_need_input(s, "stats", 1, e) != PV_OK)
+	if (pv_stream_need_input(av, 1, e) != PV_OK)
 		return e->code;
 	p = pv_arg_obj(c, s, 0);
 	/* a signal (rig/signal.h) has the same shape: an implicit first

@@ -1,6 +1,8 @@
 /* cmd_stream.c - file= for the streaming commands (cmd_stream.h). */
 #include "profile/cmd_stream.h"
 
+#include "lang/values.h"
+
 #include <stdio.h>
 #include <string.h>
 
@@ -48,10 +50,11 @@ pv_status pv_stream_from_stmt(pv_ctx *c, const pv_stmt *s, int file_units,
 	return rc;
 }
 
-pv_status pv_stream_need_input(const pv_stmt *s, const char *what,
-			       int file_units, pv_err *e)
+pv_status pv_stream_need_input(const pv_args *av, int file_units, pv_err *e)
 {
 	static const char *const keys[] = {"dx", "units", "columns", NULL};
+	const pv_stmt *s = av->s;
+	const char *what = av->cmd->name;
 	int i;
 	for (i = 0; keys[i]; i++)
 		if (pv_key_has(s, keys[i]) && (file_units || i != 1)) {
@@ -59,11 +62,8 @@ pv_status pv_stream_need_input(const pv_stmt *s, const char *what,
 			return at_key(s, keys[i], e);
 		}
 	if (s->nargs == 0) {
-		const pv_cmd *cmd = pv_cmd_find(what);
 		char u[512];
-		snprintf(u, sizeof u, "%s", what);
-		if (cmd)
-			pv_cmd_usage(cmd, u, sizeof u);
+		pv_cmd_usage(av->cmd, u, sizeof u);
 		pv_err_set(e, PV_EARG, "'%s' takes 1 argument or file=, got 0; "
 			   "usage: %s", what, u);
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));

@@ -17,7 +17,6 @@ pv_status pv_stream_from_stmt(pv_ctx *c, const pv_stmt *s, int file_units,
 			      pv_stream *st, char *path, size_t n, pv_err *e);
 
 /* The error of a command given neither a profile nor file=. */
-pv_status pv_stream_need_input(const pv_stmt *s, const char *what,
-			       int file_units, pv_err *e);
+pv_status pv_stream_need_input(const pv_args *av, int file_units, pv_err *e);
 
 #endif

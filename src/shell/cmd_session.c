@@ -203,10 +203,10 @@ static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 {
 	(void)made;
 	if (s->nargs == 0) {
-		pv_help_all(&c->out);
+		pv_help_all(c->cmds, &c->out);
 		return PV_OK;
 	}
-	if (pv_help_cmd(s->args[0].text, &c->out, e) != PV_OK) {
+	if (pv_help_cmd(c->cmds, s->args[0].text, &c->out, e) != PV_OK) {
 		pv_err_at(e, s->args[0].col, s->args[0].len);
 		return e->code;
 	}
@@ -528,7 +528,7 @@ const pv_cmd pv_cmds_session[] = {
 	 "count against memory)."},
 	{"show", cmd_show, 0, 1, "w", NULL, 0, "show [KEY]",
 	 "show the settings", "Prints one setting, or all of them."},
-	{"source", cmd_source, 1, 1, "F", NULL, 0, "source FILE",
+	{"source", cmd_source, 1, 1, "F", NULL, PV_CMD_SOURCES, "source FILE",
 	 "run the commands of a session file",
 	 "Runs FILE as if its lines were typed here. A relative FILE is looked "
 	 "for in the current directory, then beside the running script. "
@@ -542,7 +542,7 @@ const pv_cmd pv_cmds_session[] = {
 	 "% (tol=1%). Without tol= the values must be equal. VALUE may carry "
 	 "a unit of the field's kind. A text field (a class letter) is "
 	 "compared as text."},
-	{"update", cmd_update, 0, 1, "o", NULL, 0, "update [NAME]",
+	{"update", cmd_update, 0, 1, "o", NULL, PV_CMD_UPDATES, "update [NAME]",
 	 "re-run the statements of stale objects",
 	 "An object remembers the statement that made it and the objects it "
 	 "read; when one of those is replaced (edit V ..., V = vehicle ...) "

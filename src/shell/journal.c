@@ -27,6 +27,7 @@ typedef struct entry {
 } entry;
 
 struct pv_journal {
+	const pv_cmdgroup *cmds; /* whose flags say what to leave out */
 	FILE *f;         /* the journal file, or NULL (in memory) */
 	char path[1100]; /* its name */
 	char cwd[1024];  /* working directory when it started */
@@ -99,21 +100,24 @@ static void prune(const char *dir)
 	free_list(v, n);
 }
 
-pv_journal *pv_journal_mem(const char *cwd)
+pv_journal *pv_journal_mem(const pv_cmdgroup *cmds, const char *cwd)
 {
 	pv_journal *j = calloc(1, sizeof *j);
-	if (j && cwd)
+	if (!j)
+		return NULL;
+	j->cmds = cmds;
+	if (cwd)
 		snprintf(j->cwd, sizeof j->cwd, "%s", cwd);
 	return j;
 }
 
-pv_status pv_journal_open(pv_journal **jp, const char *dir, const char *cwd,
-			  pv_err *e)
+pv_status pv_journal_open(pv_journal **jp, const pv_cmdgroup *cmds,
+			  const char *dir, const char *cwd, pv_err *e)
 {
 	time_t now = time(NULL);
 	struct tm tm;
 	char stamp[32];
-	pv_journal *j = pv_journal_mem(cwd);
+	pv_journal *j = pv_journal_mem(cmds, cwd);
 	int k;
 	*jp = NULL;
 	if (!j)
@@ -213,17 +217,29 @@ void pv_journal_settle(pv_journal *j, const pv_ctx *c)
 	j->nintr = c->nintr;
 }
 
-/* A `source` statement: replay runs its statements, not the file again. */
-static int is_source(const char *stmt)
+/* The flags of stmt's command (0 when it does not parse or is no command);
+ * *n receives the number of statements. */
+static unsigned cmd_flags(const pv_cmdgroup *cmds, const char *stmt, int *n)
 {
 	pv_stmt *st;
-	int n, r = 0;
+	const pv_cmd *cmd;
+	unsigned fl = 0;
 	pv_err e;
-	if (pv_parse(stmt, &st, &n, &e) != PV_OK)
+	*n = -1;
+	if (pv_parse(stmt, &st, n, &e) != PV_OK)
 		return 0;
-	r = n == 1 && strcmp(st[0].cmd, "source") == 0;
-	pv_stmts_free(st, n);
-	return r;
+	if (*n > 0 && (cmd = pv_cmd_find(cmds, st[0].cmd)) != NULL)
+		fl = cmd->flags;
+	pv_stmts_free(st, *n);
+	return fl;
+}
+
+/* A statement that runs a file's statements (`source`): replay runs
+ * those, not the file again. */
+static int is_source(const pv_cmdgroup *cmds, const char *stmt)
+{
+	int n;
+	return (cmd_flags(cmds, stmt, &n) & PV_CMD_SOURCES) && n == 1;
 }
 
 static int append(pv_journal *j, const char *stmt, int state, int container)
@@ -249,7 +265,7 @@ static int append(pv_journal *j, const char *stmt, int state, int container)
 
 void pv_journal_note(pv_journal *j, const pv_ctx *c, const char *stmt)
 {
-	int container = is_source(stmt);
+	int container = is_source(j->cmds, stmt);
 	pv_journal_settle(j, c);
 	if (append(j, stmt, container ? DONE : RUNNING, container) != 0)
 		return;
@@ -277,18 +293,11 @@ void pv_journal_adopt(pv_journal *j, const pv_ctx *c, const pv_journal *from)
 
 /* Statements not to replay (PV_CMD_NOJOURNAL in the command table): they
  * change nothing or must not repeat. */
-static int skipped(const char *stmt)
+static int skipped(const pv_cmdgroup *cmds, const char *stmt)
 {
-	pv_stmt *st;
-	const pv_cmd *cmd;
-	int n, r = 0;
-	pv_err e;
-	if (pv_parse(stmt, &st, &n, &e) != PV_OK)
-		return 1;
-	if (n > 0 && (cmd = pv_cmd_find(st[0].cmd)) != NULL)
-		r = (cmd->flags & PV_CMD_NOJOURNAL) != 0;
-	pv_stmts_free(st, n);
-	return r || n == 0;
+	int n;
+	unsigned fl = cmd_flags(cmds, stmt, &n);
+	return (fl & PV_CMD_NOJOURNAL) || n <= 0;
 }
 
 void pv_journal_script(const pv_journal *j, pv_buf *b)
@@ -302,7 +311,7 @@ void pv_journal_script(const pv_journal *j, pv_buf *b)
 		/* (the one running is `record` itself, or not yet settled) */
 		if ((j->v[i].state == DONE || j->v[i].state == RUNNING) &&
 		    !j->v[i].container &&
-		    !skipped(j->v[i].text))
+		    !skipped(j->cmds, j->v[i].text))
 			pv_buf_printf(b, "%s\n", j->v[i].text);
 }
 
@@ -349,10 +358,10 @@ void pv_journal_info_release(pv_journal_info *in)
 }
 
 /* The outcome of the statement held in prev: into b when it finished. */
-static void settle_loaded(pv_buf *b, const pv_buf *prev, int state,
-			  pv_journal_info *in)
+static void settle_loaded(const pv_cmdgroup *cmds, pv_buf *b,
+			  const pv_buf *prev, int state, pv_journal_info *in)
 {
-	if (skipped(prev->s))
+	if (skipped(cmds, prev->s))
 		return;
 	if (state == DONE) {
 		pv_buf_printf(b, "%s\n", prev->s);
@@ -363,8 +372,9 @@ static void settle_loaded(pv_buf *b, const pv_buf *prev, int state,
 		in->nintr++;
 }
 
-pv_status pv_journal_load(const char *path, pv_buf *b, char *cwd, size_t n,
-			  pv_journal_info *in, pv_err *e)
+pv_status pv_journal_load(const pv_cmdgroup *cmds, const char *path,
+			  pv_buf *b, char *cwd, size_t n, pv_journal_info *in,
+			  pv_err *e)
 {
 	FILE *f;
 	pv_lines rd;
@@ -391,7 +401,7 @@ pv_status pv_journal_load(const char *path, pv_buf *b, char *cwd, size_t n,
 			state = INTERRUPTED;
 		if (state >= 0) {
 			if (have)
-				settle_loaded(b, &prev, state, in);
+				settle_loaded(cmds, b, &prev, state, in);
 			have = 0;
 			continue;
 		}
@@ -400,12 +410,12 @@ pv_status pv_journal_load(const char *path, pv_buf *b, char *cwd, size_t n,
 		/* a statement after one without a mark: a journal written
 		 * before the marks, where going on meant it succeeded */
 		if (have)
-			settle_loaded(b, &prev, DONE, in);
+			settle_loaded(cmds, b, &prev, DONE, in);
 		pv_buf_reset(&prev);
 		pv_buf_puts(&prev, s);
 		have = 1;
 	}
-	if (have && r == 0 && !skipped(prev.s)) /* the session ended in it */
+	if (have && r == 0 && !skipped(cmds, prev.s)) /* the session ended in it */
 		pv_buf_puts(&in->unfinished, prev.s);
 	pv_buf_release(&prev);
 	pv_lines_release(&rd);

@@ -32,12 +32,13 @@ typedef struct pv_journal pv_journal;
 /* Start a journal in the state directory dir (which must exist): a new
  * file session-YYYYMMDD-HHMMSS-PID.pave; the oldest journals beyond the
  * newest 20 are removed.  cwd is recorded in the header.  *j is NULL on
- * failure. */
-pv_status pv_journal_open(pv_journal **j, const char *dir, const char *cwd,
-			  pv_err *e);
+ * failure.  The flags of cmds' commands (borrowed) say which statements
+ * a replay leaves out and which run others. */
+pv_status pv_journal_open(pv_journal **j, const pv_cmdgroup *cmds,
+			  const char *dir, const char *cwd, pv_err *e);
 /* An in-memory journal (no file), for record in --line without a state
  * directory. */
-pv_journal *pv_journal_mem(const char *cwd);
+pv_journal *pv_journal_mem(const pv_cmdgroup *cmds, const char *cwd);
 void pv_journal_close(pv_journal *j);
 /* The file name, or "" for an in-memory journal. */
 const char *pv_journal_path(const pv_journal *j);
@@ -80,7 +81,8 @@ void pv_journal_info_release(pv_journal_info *in);
  * record, screendump) one per line into b, the recorded cwd into cwd (""
  * when absent), and the counts and the unfinished statement into in
  * (initialised by the caller). */
-pv_status pv_journal_load(const char *path, pv_buf *b, char *cwd, size_t n,
-			  pv_journal_info *in, pv_err *e);
+pv_status pv_journal_load(const pv_cmdgroup *cmds, const char *path,
+			  pv_buf *b, char *cwd, size_t n, pv_journal_info *in,
+			  pv_err *e);
 
 #endif

@@ -103,7 +103,8 @@ static pv_status run_logical(pv_ctx *c, const char *text, int line)
 		rc = pv_exec(c, &st[i], &e);
 		/* set autoupdate on: the stale objects follow each change */
 		if (rc == PV_OK && c->set.autoupdate && !c->quit &&
-		    strcmp(st[i].cmd, "update") != 0) {
+		    !(pv_cmd_find(c->cmds, st[i].cmd)->flags &
+		      PV_CMD_UPDATES)) {
 			pv_buf_reset(&c->out);
 			rc = pv_update(c, NULL, 1, &e);
 			pv_emit(c, c->out.s ? c->out.s : "", c->out.len);

@@ -44,7 +44,7 @@ int pv_trial_init(pv_trial *t, pv_ctx *real, const char *name)
 	memset(t, 0, sizeof *t);
 	t->real = real;
 	snprintf(t->name, sizeof t->name, "%s", name);
-	t->c = pv_ctx_new();
+	t->c = pv_ctx_new(real->cmds);
 	if (!t->c)
 		return -1;
 	t->c->set = real->set;

@@ -9,6 +9,7 @@
 #include "base/budget.h"
 #include "base/textfile.h"
 #include "lang/args.h"
+#include "lang/values.h"
 #include "profile/cmd_stream.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/filter.h"
@@ -507,7 +508,7 @@ pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **m
 	if (pv_key_has(s, "output"))
 		return pv_arg_keyerr(s, "output", e, "is for file= (save "
 				     "writes a loaded profile)");
-	if (pv_stream_need_input(s, "detrend", 1, e) != PV_OK)
+	if (pv_stream_need_input(av, 1, e) != PV_OK)
 		return e->code;
 	p = pv_arg_obj(c, s, 0);
 	dx = pv_profile_dx(p);

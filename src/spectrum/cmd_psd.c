@@ -7,6 +7,7 @@
 #include <string.h>
 
 #include "lang/args.h"
+#include "lang/values.h"
 #include "spectrum/cmd_spectrum.h"
 #include "profile/cmd_stream.h"
 #include "profile/profile.h"
@@ -746,7 +747,7 @@ pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 					     "signals only");
 		return psd_file(c, s, made, e);
 	}
-	if (pv_stream_need_input(s, "psd", 1, e) != PV_OK)
+	if (pv_stream_need_input(av, 1, e) != PV_OK)
 		return e->code;
 	p = pv_arg_obj(c, s, 0);
 	if (p->kind == PV_OBJ_SIGNAL)

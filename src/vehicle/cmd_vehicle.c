@@ -125,7 +125,6 @@ static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 			  pv_err *e)
 {
 	const pv_vehicle *old;
-	const char *name = s->args[0].text;
 	pv_vehicle v;
 	pv_obj *o;
 	if (pv_arg_vehicle(c, s, 0, &old, NULL, e) != PV_OK)
@@ -141,16 +140,8 @@ static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 	o = pv_vehobj_new(&v, NULL);
 	if (!o)
 		return pv_err_nomem(e);
-	if (s->target) {
-		*made = o;
-		return PV_OK;
-	}
-	/* edit V key=... replaces V itself (nothing failed up to here) */
-	pv_out(c, "%s: %s\n", name, o->desc);
-	if (pv_ws_put(c->ws, name, o) != 0)
-		return pv_err_set(e, PV_ENOMEM, "out of memory storing '%s'",
-				  name);
-	snprintf(c->last, sizeof c->last, "%s", name);
+	/* without NAME =, edit V key=... replaces V (PV_CMD_INPLACE) */
+	*made = o;
 	return PV_OK;
 }
 
@@ -459,7 +450,8 @@ const pv_cmd pv_cmds_vehicle[] = {
 	 "derived values fn_body, zeta_body, fn_axle, zeta_tyre (rear: ...2) "
 	 "of eqs 3.3.2-3.3.5, ms1, ms2, wheelbase."},
 	{"edit", cmd_edit, 1, 1, "v", NULL,
-	 PV_CMD_MAKES | PV_CMD_ANYKEY | PV_CMD_FORM | PV_CMD_VPARAMS,
+	 PV_CMD_MAKES | PV_CMD_INPLACE | PV_CMD_ANYKEY | PV_CMD_FORM |
+	 PV_CMD_VPARAMS,
 	 "edit V [model=] [name=] [PARAM=VALUE...]",
 	 "change a vehicle's parameters (validated); no keys: print them",
 	 "Each key is a parameter (m, ip, ir, l1, l2, track, ms1, mu1, mu2, "

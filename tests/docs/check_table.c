@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "groups.h"
 #include "lang/commands.h"
 
 static int nbad, nchecks;
@@ -195,7 +196,7 @@ int main(int argc, char **argv)
 	man[n + 1] = '\0';
 	fclose(f);
 
-	for (g = pv_cmd_groups; g->title; g++)
+	for (g = pv_groups; g->title; g++)
 		for (c = g->cmds; c->name; c++) {
 			char usage[1024], mu[1024], first[1100];
 			const pv_keyspec *k;
@@ -210,7 +211,7 @@ int main(int argc, char **argv)
 			      "usage line differs", usage,
 			      man_usage(man, c->name, mu, sizeof mu));
 			pv_buf_init(&b);
-			check(pv_help_cmd(c->name, &b, &e) == PV_OK, c->name,
+			check(pv_help_cmd(pv_groups, c->name, &b, &e) == PV_OK, c->name,
 			      "help fails", NULL, NULL);
 			snprintf(first, sizeof first, "usage: %s\n", usage);
 			check(b.s && strncmp(b.s, first, strlen(first)) == 0,

@@ -8,13 +8,14 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "groups.h"
 #include "lang/interp.h"
 #include "shell/session.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
 	char *text = malloc(size + 1);
-	pv_ctx *c = pv_ctx_new();
+	pv_ctx *c = pv_ctx_new(pv_groups);
 	pv_err e;
 	if (!text || !c) {
 		free(text);

@@ -9,6 +9,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "groups.h"
 #include "lang/interp.h"
 #include "lang/parse.h"
 #include "ui.h"
@@ -68,7 +69,7 @@ static void discard(void *u, const char *t, size_t n)
 int main(void)
 {
 	char dir[] = "/tmp/pave-test-complete-XXXXXX";
-	pv_ctx *c = pv_ctx_new();
+	pv_ctx *c = pv_ctx_new(pv_groups);
 	const char *r;
 	FILE *f;
 

@@ -11,6 +11,7 @@
 #include "../lib/ptest_ctx.h"
 #include "index/comfort.h"
 #include "index/iri.h"
+#include "groups.h"
 #include "lang/interp.h"
 #include "profile/profile.h"
 
@@ -165,7 +166,7 @@ static void test_hrel(pv_ctx *c)
 
 int main(void)
 {
-	pv_ctx *c = pv_ctx_new();
+	pv_ctx *c = pv_ctx_new(pv_groups);
 	pv_gsl_install();
 	c->write = pv_write_discard;
 	c->report = pt_report;

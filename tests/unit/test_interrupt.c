@@ -20,6 +20,7 @@
 
 #include "../lib/ptest.h"
 #include "../lib/ptest_ctx.h"
+#include "groups.h"
 #include "base/budget.h"
 #include "base/interrupt.h"
 #include "index/agree.h"
@@ -51,7 +52,7 @@ static void stops(pv_ctx *c, const char *name, const char *stmt)
 
 int main(void)
 {
-	pv_ctx *c = pv_ctx_new();
+	pv_ctx *c = pv_ctx_new(pv_groups);
 	pv_err e;
 	char dir[] = "/tmp/pave-intr.XXXXXX", path[64];
 	double b;

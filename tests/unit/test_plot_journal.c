@@ -8,6 +8,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "groups.h"
 #include "shell/journal.h"
 
 static char dir[] = "/tmp/pave-test-journal-XXXXXX";
@@ -39,7 +40,7 @@ static void count_report(void *u, const pv_err *e, const char *line)
 int main(void)
 {
 	pv_journal *j;
-	pv_ctx *c = pv_ctx_new();
+	pv_ctx *c = pv_ctx_new(pv_groups);
 	pv_err e;
 	pv_buf b;
 	pv_journal_info in;
@@ -49,10 +50,10 @@ int main(void)
 	if (!mkdtemp(dir))
 		return 1;
 	pv_err_clear(&e);
-	pt_ok(pv_journal_open(&j, "/nonexistent/pave", "/", &e) == PV_EIO &&
+	pt_ok(pv_journal_open(&j, pv_groups, "/nonexistent/pave", "/", &e) == PV_EIO &&
 	      j == NULL, "a journal in a missing folder fails");
 	pt_has(e.msg, "cannot open journal", "message");
-	pt_ok(pv_journal_open(&j, dir, "/some/where", &e) == PV_OK && j,
+	pt_ok(pv_journal_open(&j, pv_groups, dir, "/some/where", &e) == PV_OK && j,
 	      "open a journal");
 	snprintf(first, sizeof first, "%s", pv_journal_path(j));
 	pt_has(first, "/session-", "journal file name");
@@ -84,7 +85,7 @@ int main(void)
 
 	pv_buf_init(&b);
 	pv_journal_info_init(&in);
-	pt_ok(pv_journal_load(first, &b, cwd, sizeof cwd, &in, &e) == PV_OK,
+	pt_ok(pv_journal_load(pv_groups, first, &b, cwd, sizeof cwd, &in, &e) == PV_OK,
 	      "load the journal");
 	pt_str(b.s, "P = load x.csv\nst = stats P\n", "its statements to replay");
 	pt_str(cwd, "/some/where", "its cwd");
@@ -106,7 +107,7 @@ int main(void)
 		fclose(f);
 		pv_buf_init(&b);
 		pv_journal_info_init(&in);
-		pt_ok(pv_journal_load(path, &b, cwd, sizeof cwd, &in, &e) ==
+		pt_ok(pv_journal_load(pv_groups, path, &b, cwd, sizeof cwd, &in, &e) ==
 		      PV_OK, "load a journal without its last newline");
 		pt_str(b.s, "echo a\necho s\n", "finished statements kept (the "
 		       "sourced one, not the source), failed and interrupted "
@@ -128,7 +129,7 @@ int main(void)
 		fclose(f);
 		pv_buf_init(&b);
 		pv_journal_info_init(&in);
-		pt_ok(pv_journal_load(old, &b, cwd, sizeof cwd, &in, &e) == PV_OK &&
+		pt_ok(pv_journal_load(pv_groups, old, &b, cwd, sizeof cwd, &in, &e) == PV_OK &&
 		      b.s && strcmp(b.s, "echo a\necho b\n") == 0 &&
 		      strcmp(in.unfinished.s, "echo c") == 0,
 		      "an old journal: unmarked statements followed by others "
@@ -146,7 +147,7 @@ int main(void)
 	{
 		pv_journal *j2;
 		char p2[1100];
-		pt_ok(pv_journal_open(&j2, dir, "/", &e) == PV_OK, "a journal "
+		pt_ok(pv_journal_open(&j2, pv_groups, dir, "/", &e) == PV_OK, "a journal "
 		      "with no statement");
 		snprintf(p2, sizeof p2, "%s", pv_journal_path(j2));
 		pt_ok(pv_journal_last(dir, NULL, path, sizeof path) == 0 &&
@@ -157,7 +158,7 @@ int main(void)
 	pt_ok(pv_journal_last("/nonexistent", NULL, path, sizeof path) == -1,
 	      "no journal in a missing folder");
 	pv_journal_info_init(&in);
-	pt_ok(pv_journal_load("/nonexistent/j.pave", &b, cwd, sizeof cwd, &in,
+	pt_ok(pv_journal_load(pv_groups, "/nonexistent/j.pave", &b, cwd, sizeof cwd, &in,
 			      &e) == PV_EIO, "loading a missing journal fails");
 	pv_journal_info_release(&in);
 	pv_journal_close(j);
@@ -170,7 +171,7 @@ int main(void)
 		f = fopen(path, "w");
 		fclose(f);
 	}
-	pt_ok(pv_journal_open(&j, dir, "/", &e) == PV_OK, "open another");
+	pt_ok(pv_journal_open(&j, pv_groups, dir, "/", &e) == PV_OK, "open another");
 	{
 		int kept = 0;
 		for (i = 0; i < 25; i++) {
@@ -182,7 +183,7 @@ int main(void)
 		      "ones left)", kept);
 	}
 	{
-		pv_journal *m = pv_journal_mem("/tmp");
+		pv_journal *m = pv_journal_mem(pv_groups, "/tmp");
 		pv_journal_note(m, c, "echo in memory");
 		pv_buf_init(&b);
 		pv_journal_script(m, &b);
@@ -202,7 +203,7 @@ int main(void)
 		void (*orep)(void *, const pv_err *, const char *) = c->report;
 		int k;
 		nreports = 0;
-		pt_ok(pv_journal_open(&jf, dir, "/", &e) == PV_OK, "a journal "
+		pt_ok(pv_journal_open(&jf, pv_groups, dir, "/", &e) == PV_OK, "a journal "
 		      "to fill");
 		getrlimit(RLIMIT_FSIZE, &old);
 		lim = old;

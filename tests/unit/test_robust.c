@@ -8,6 +8,7 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include "groups.h"
 #include "lang/interp.h"
 #include "profile/io_survey.h"
 #include "shell/session.h"
@@ -63,7 +64,7 @@ static void random_line(char *buf, size_t n)
 int main(int argc, char **argv)
 {
 	char line[1024], path[256], dir[] = "/tmp/pave-robust-XXXXXX";
-	pv_ctx *c = pv_ctx_new();
+	pv_ctx *c = pv_ctx_new(pv_groups);
 	int i, iters = argc > 1 ? atoi(argv[1]) : 3000, nread = 0, silent = 0;
 	const char *top = getenv("top_srcdir");
 

@@ -27,6 +27,7 @@
 #include <gsl/gsl_sf_gamma.h>
 
 #include "../lib/ptest.h"
+#include "groups.h"
 #include "base/fftplan.h"
 #include "lang/interp.h"
 #include "road/isocoh.h"
@@ -529,7 +530,7 @@ static double track_diff(pv_ctx *c, const char *P, double sign)
 
 static void test_command(void)
 {
-	pv_ctx *c = pv_ctx_new();
+	pv_ctx *c = pv_ctx_new(pv_groups);
 	c->write = pv_write_discard;
 	c->report = report;
 	pt_ok(run(c, "S = road iso8608 class=B") == PV_OK, "road in process");

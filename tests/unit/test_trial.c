@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "groups.h"
 #include "base/interrupt.h"
 #include "lang/interp.h"
 #include "shell/session.h"
@@ -28,7 +29,7 @@ static const char *setup =
 
 static pv_ctx *session(void)
 {
-	pv_ctx *c = pv_ctx_new();
+	pv_ctx *c = pv_ctx_new(pv_groups);
 	pv_err e;
 	if (!c)
 		return NULL;

@@ -6,6 +6,7 @@
  * throwaway table: a given value, a default with a comment, a word besides
  * a value, bounds, and each misuse a handler can make, which pv_exec turns
  * into PV_EINTERNAL. */
+#include "groups.h"
 #include "lang/interp.h"
 #include "lang/values.h"
 #include "tests/lib/ptest.h"
@@ -19,7 +20,7 @@ static void defaults(void)
 	const pv_cmd *c;
 	const pv_keyspec *k;
 	int nkeys = 0, ndef = 0, bad = 0;
-	for (g = pv_cmd_groups; g->title; g++)
+	for (g = pv_groups; g->title; g++)
 		for (c = g->cmds; c->name; c++) {
 			int n = 0;
 			for (k = c->keys; k && k->name; k++, n++) {
@@ -135,7 +136,7 @@ static pv_status run(pv_ctx *c, const char *line, pv_err *e)
 
 static void reading(void)
 {
-	pv_ctx *c = pv_ctx_new();
+	pv_ctx *c = pv_ctx_new(pv_groups);
 	pv_err e;
 	ask = "";
 	pt_ok(run(c, "try", &e) == PV_OK, "defaults alone: %s", e.msg);

@@ -9,6 +9,7 @@
 
 #include "../lib/ptest.h"
 #include "../lib/ptest_ctx.h"
+#include "groups.h"
 #include "lang/interp.h"
 #include "spectrum/specobj.h"
 
@@ -58,7 +59,7 @@ static pv_obj *cross_road(double g, double q)
 
 int main(void)
 {
-	pv_ctx *c = pv_ctx_new();
+	pv_ctx *c = pv_ctx_new(pv_groups);
 	double a, b;
 	pv_gsl_install();
 	c->write = pv_write_discard;
