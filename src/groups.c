@@ -14,16 +14,16 @@ extern const pv_cmd pv_cmds_plot[];
 extern const pv_cmd pv_cmds_batch[];
 
 const pv_cmdgroup pv_groups[] = {
-	{"Session", pv_cmds_session},
-	{"Data and workspace", pv_cmds_data},
-	{"Profiles", pv_cmds_profile},
-	{"Filters and spectra", pv_cmds_spectrum},
-	{"Road models, classification and synthesis", pv_cmds_road},
-	{"Vehicles and models", pv_cmds_vehicle},
-	{"Responses on random roads", pv_cmds_response},
-	{"Indices: roughness, ride comfort, agreement", pv_cmds_index},
-	{"From road to rig (chapter 5)", pv_cmds_rig},
-	{"Plots and the workbench", pv_cmds_plot},
-	{"Batch work", pv_cmds_batch},
-	{NULL, NULL},
+	{"Session", {pv_cmds_session}},
+	{"Data and workspace", {pv_cmds_data}},
+	{"Profiles", {pv_cmds_profile}},
+	{"Filters and spectra", {pv_cmds_spectrum}},
+	{"Road models, classification and synthesis", {pv_cmds_road}},
+	{"Vehicles and models", {pv_cmds_vehicle}},
+	{"Responses on random roads", {pv_cmds_response}},
+	{"Indices: roughness, ride comfort, agreement", {pv_cmds_index}},
+	{"From road to rig (chapter 5)", {pv_cmds_rig}},
+	{"Plots and the workbench", {pv_cmds_plot}},
+	{"Batch work", {pv_cmds_batch}},
+	{NULL, {NULL}},
 };

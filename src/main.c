@@ -140,9 +140,10 @@ static void version(void)
 static void list_commands(void)
 {
 	const pv_cmdgroup *g;
+	const pv_cmd *const *part;
 	const pv_cmd *c;
 	for (g = pv_groups; g->title; g++)
-		for (c = g->cmds; c->name; c++)
+		PV_GROUP_EACH(g, part, c)
 			printf("%s\n", c->name);
 }
 

@@ -241,8 +241,9 @@ void pv_ui_complete(const pv_ctx *c, const char *line, int start,
 	current(line, start, &sa);
 	if (!sa.cmd[0]) {
 		const pv_cmdgroup *g;
+		const pv_cmd *const *part;
 		for (g = c->cmds; g->title; g++)
-			for (pc = g->cmds; pc->name; pc++)
+			PV_GROUP_EACH(g, part, pc)
 				if (starts(pc->name, prefix))
 					add(u, pc->name);
 		return;

@@ -10,9 +10,10 @@
 const pv_cmd *pv_cmd_find(const pv_cmdgroup *groups, const char *name)
 {
 	const pv_cmdgroup *g;
+	const pv_cmd *const *part;
 	const pv_cmd *c;
 	for (g = groups; g && g->title; g++)
-		for (c = g->cmds; c->name; c++)
+		PV_GROUP_EACH(g, part, c)
 			if (strcmp(c->name, name) == 0)
 				return c;
 	return NULL;
@@ -199,11 +200,12 @@ static int distance(const char *a, const char *b)
 const char *pv_cmd_suggest(const pv_cmdgroup *groups, const char *name)
 {
 	const pv_cmdgroup *g;
+	const pv_cmd *const *part;
 	const pv_cmd *c;
 	const char *best = NULL;
 	int bd = 3;
 	for (g = groups; g && g->title; g++)
-		for (c = g->cmds; c->name; c++) {
+		PV_GROUP_EACH(g, part, c) {
 			int d = distance(name, c->name);
 			if (d < bd) {
 				bd = d;
@@ -273,11 +275,12 @@ static void key_help(pv_buf *b, const pv_keyspec *k)
 void pv_help_all(const pv_cmdgroup *groups, pv_buf *b)
 {
 	const pv_cmdgroup *g;
+	const pv_cmd *const *part;
 	const pv_cmd *c;
 	pv_buf_puts(b, "Commands (help COMMAND for details):\n");
 	for (g = groups; g && g->title; g++) {
 		pv_buf_printf(b, "\n%s:\n", g->title);
-		for (c = g->cmds; c->name; c++)
+		PV_GROUP_EACH(g, part, c)
 			pv_buf_printf(b, "  %-11s %s\n", c->name, c->summary);
 	}
 }

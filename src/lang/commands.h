@@ -149,10 +149,20 @@ typedef struct pv_cmd {
 	const char *help;        /* paragraphs for `help COMMAND` */
 } pv_cmd;
 
+/* A group of `help`: the commands of one or more tables (a command may be
+ * listed with a topic below the one whose folder defines it, as
+ * `isotropic`, made in road/, is with the spectra). */
+#define PV_GROUP_PARTS 4
 typedef struct pv_cmdgroup {
 	const char *title;       /* "Data and workspace" */
-	const pv_cmd *cmds;
+	const pv_cmd *cmds[PV_GROUP_PARTS]; /* tables, in order; NULL ends */
 } pv_cmdgroup;
+
+/* Every command c of group g, in order (p a `const pv_cmd *const *`). */
+#define PV_GROUP_EACH(g, p, c)                                        \
+	for ((p) = (g)->cmds; (p) < (g)->cmds + PV_GROUP_PARTS && *(p); \
+	     (p)++)                                                    \
+		for ((c) = *(p); (c)->name; (c)++)
 
 /* In groups (an array ending in {NULL, NULL}): the command called name, or
  * NULL. */

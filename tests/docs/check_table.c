@@ -175,6 +175,7 @@ static void help_keys(const pv_cmd *c, const char *help)
 int main(int argc, char **argv)
 {
 	const pv_cmdgroup *g;
+	const pv_cmd *const *part;
 	const pv_cmd *c;
 	FILE *f;
 	char *man;
@@ -197,7 +198,7 @@ int main(int argc, char **argv)
 	fclose(f);
 
 	for (g = pv_groups; g->title; g++)
-		for (c = g->cmds; c->name; c++) {
+		PV_GROUP_EACH(g, part, c) {
 			char usage[1024], mu[1024], first[1100];
 			const pv_keyspec *k;
 			pv_buf b;

@@ -17,11 +17,12 @@
 static void defaults(void)
 {
 	const pv_cmdgroup *g;
+	const pv_cmd *const *part;
 	const pv_cmd *c;
 	const pv_keyspec *k;
 	int nkeys = 0, ndef = 0, bad = 0;
 	for (g = pv_groups; g->title; g++)
-		for (c = g->cmds; c->name; c++) {
+		PV_GROUP_EACH(g, part, c) {
 			int n = 0;
 			for (k = c->keys; k && k->name; k++, n++) {
 				pv_val v;
