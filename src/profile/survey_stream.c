@@ -296,3 +296,25 @@ pv_status pv_stream_pass(const pv_stream *st, size_t overlap, pv_stream_fn fn,
 		free(P.buf[t]);
 	return rc;
 }
+
+static pv_status rows_pass(const pv_rows *r, size_t overlap, pv_rows_fn fn,
+			   void *ctx, pv_err *e)
+{
+	return pv_stream_pass(r->src, overlap, fn, ctx, e);
+}
+
+void pv_stream_rows(const pv_stream *s, pv_rows *r)
+{
+	int t;
+	memset(r, 0, sizeof *r);
+	r->n = s->n;
+	r->x0 = s->x0;
+	r->dx = s->dx;
+	r->ntracks = s->ntracks;
+	for (t = 0; t < s->ntracks && t < PV_ROWS_MAXTRACKS; t++)
+		r->names[t] = s->names[t];
+	r->chunk = s->chunk;
+	r->label = s->path;
+	r->pass = rows_pass;
+	r->src = s;
+}

@@ -25,6 +25,7 @@
 
 #include <stddef.h>
 
+#include "base/rows.h"
 #include "base/status.h"
 #include "profile/io_survey.h"
 #include "profile/profile.h"
@@ -51,9 +52,7 @@ typedef struct pv_stream {
 
 /* A consumer: tr[t][0 .. n-1] are samples first .. first+n-1 of track t;
  * last is 1 on the final call.  Returns PV_OK or an error set in e. */
-typedef pv_status (*pv_stream_fn)(void *ctx, const double *const *tr,
-				  size_t n, size_t first, int last,
-				  pv_err *e);
+typedef pv_rows_fn pv_stream_fn;
 
 /* Scan path (text or ERD by its signature) with the options of `load`;
  * chunk 0 takes pv_stream_chunk_default(). */
@@ -64,5 +63,9 @@ pv_status pv_stream_open(pv_stream *s, const char *path,
  * start of each chunk after the first. */
 pv_status pv_stream_pass(const pv_stream *s, size_t overlap, pv_stream_fn fn,
 			 void *ctx, pv_err *e);
+
+/* The stream as a source of rows (base/rows.h): a pv_rows_pass over r is
+ * a pv_stream_pass over s, which r borrows. */
+void pv_stream_rows(const pv_stream *s, pv_rows *r);
 
 #endif

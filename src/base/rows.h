@@ -1,0 +1,59 @@
+/* rows.h - a source of rows: the samples of one or more tracks on a
+ * uniform grid (x0 + i dx), handed to a consumer in order, chunk by chunk,
+ * once per pass and as many passes as asked.
+ *
+ * The numerical routines that can run over a survey larger than memory
+ * (the streamed Welch spectrum, the detrend written as it goes, the IRI,
+ * the statistics) take a pv_rows instead of arrays, so one routine serves
+ * both a loaded profile (pv_rows_mem) and a file read in chunks
+ * (pv_stream_rows, profile/survey_stream.h): a kernel fed in order does
+ * the same arithmetic either way, so the results are the same bytes.
+ *
+ * A pass hands chunks of at most `chunk` samples; the last `overlap`
+ * samples of one chunk start the next (a filter's look-ahead), so overlap
+ * must be less than chunk.  Memory is the source's: nothing for an array
+ * source, ntracks * chunk doubles for a file.  Ownership: a pv_rows and
+ * its arrays are borrowed by whoever passes over them.
+ */
+#ifndef PV_ROWS_H
+#define PV_ROWS_H
+
+#include <stddef.h>
+
+#include "base/status.h"
+
+#define PV_ROWS_MAXTRACKS 8
+
+/* A consumer: tr[t][0 .. n-1] are samples first .. first+n-1 of track t;
+ * last is 1 on the final call of a pass.  PV_OK, or an error set in e
+ * (which ends the pass with it). */
+typedef pv_status (*pv_rows_fn)(void *ctx, const double *const *tr,
+				size_t n, size_t first, int last, pv_err *e);
+
+typedef struct pv_rows pv_rows;
+struct pv_rows {
+	size_t n;                 /* samples per track */
+	double x0, dx;            /* the grid */
+	int ntracks;
+	const char *names[PV_ROWS_MAXTRACKS]; /* "z", "left", ...; borrowed */
+	size_t chunk;             /* samples a chunk holds at most */
+	const char *label;        /* what errors name (a file); borrowed */
+	/* one pass (pv_rows_pass checks overlap against chunk first) */
+	pv_status (*pass)(const pv_rows *r, size_t overlap, pv_rows_fn fn,
+			  void *ctx, pv_err *e);
+	const void *src;          /* the source's state; borrowed */
+	const double *mem[PV_ROWS_MAXTRACKS]; /* an array source's tracks */
+};
+
+/* A source over arrays in memory: tracks tr[0 .. ntracks-1] of n samples
+ * each, handed over in chunks of chunk samples (0: all at once).  The
+ * arrays are borrowed for r's life. */
+void pv_rows_mem(pv_rows *r, const double *const *tr, int ntracks,
+		 const char *const *names, size_t n, double x0, double dx,
+		 size_t chunk);
+
+/* One pass over r's samples.  overlap < r->chunk (else PV_EARG). */
+pv_status pv_rows_pass(const pv_rows *r, size_t overlap, pv_rows_fn fn,
+		       void *ctx, pv_err *e);
+
+#endif
