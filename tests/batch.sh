@@ -36,6 +36,18 @@ W
 	ok "-D: a bad name is a usage error (exit 2)" || not_ok "-D bad name ($st)"
 "$PAVE" -D novalue -c 'echo' > out 2> err; st=$?
 [ $st -eq 2 ] && grep -q "expected NAME=VALUE" err && ok "-D without =" || not_ok "-D no = ($st)"
+out=$("$PAVE" -D 'F=a;b "c" \d' -c 'echo ${F}; echo "[${F}]"') &&
+	[ "$out" = 'a;b "c" \d
+[a;b "c" \d]' ] && ok "-D: a value holding syntax stays one word of data, quoted or not" ||
+	not_ok "-D syntax: '$out'"
+out=$("$PAVE" -D V=50 -c 'echo speed=${V}km/h') && [ "$out" = "speed=50km/h" ] &&
+	ok "-D: a plain value goes in as written (speed=\${V}km/h)" || not_ok "-D plain: '$out'"
+big=$(head -c 100000 /dev/zero | tr '\0' x)
+line=$(printf '${V} %.0s' 1 2 3 4 5 6 7 8 9 10 11)
+"$PAVE" -D "V=$big" -c "echo $line" > out 2> err; st=$?
+[ $st -eq 1 ] && grep -q "makes the line longer than 1048576 bytes" err && [ ! -s out ] &&
+	ok "-D: an expansion beyond 1 MB is an error at its \${...}" ||
+	not_ok "-D bound ($st): $(head -c 200 err)"
 # the same bytes as the script with the value written in
 cp "$top_srcdir/data/surveys/demo_two_track.csv" demo.csv
 printf 'P = load ${F}\nst = stats P\nprint st.left.rms\n' > param.pave
@@ -105,6 +117,44 @@ echo "$work/missing.csv" >> list
 PAVE="$PAVE" "$top_srcdir/scripts/batch" -j 2 -D TAG=t -o bad.csv job.pave - < list 2> err; st=$?
 [ $st -eq 1 ] && grep -q "missing.csv failed" err && cmp -s serial.csv bad.csv &&
 	ok "a failing survey is named, its rows left out, exit 1" || not_ok "batch failure ($st)"
+
+PAVE="$PAVE" "$top_srcdir/scripts/batch" -j2 -D TAG=t job.pave - < list > /dev/null 2> err; st=$?
+[ $st -eq 1 ] && grep -q "missing.csv failed" err && ok "scripts/batch -j2 (the form make users type)" ||
+	not_ok "batch -j2 spelling ($st): $(cat err)"
+
+# ---- hostile survey names: data, never code; every row kept ----
+mkdir hostile && cd hostile || exit 1
+nl='
+'
+set -- 'a$(touch pwned).csv' 'b`touch pwned2`.csv' "it's.csv" 'say "x".csv' \
+	'semi;colon.csv' 'sp ace.csv' '-lead.csv' "new${nl}line.csv" 'back\slash.csv' \
+	'hash#.csv' 'eq=.csv' 'par(en).csv'
+for f in "$@"; do cp "$work/s1.csv" "./$f"; done
+printf 'P = load ${FILE}\nst = stats P\nrow survey=${FILE} st.left.rms\n' > hjob.pave
+PAVE="$PAVE" "$top_srcdir/scripts/batch" -j 2 -o h.csv hjob.pave "$@" 2> err; st=$?
+rows=$("$PAVE" -q -c 'T = load h.csv format=csv' 2>/dev/null; awk 'END { print NR }' h.csv)
+[ $st -eq 0 ] && [ ! -e pwned ] && [ ! -e pwned2 ] &&
+	ok "scripts/batch: no name runs anything (\$(...), backquotes)" ||
+	{ not_ok "batch hostile names ($st)"; cat err; ls; }
+n=0; for f in "$@"; do grep -qF -- "$(printf '%s' "$f" | head -n 1 | sed 's/"/""/g')" h.csv && n=$((n + 1)); done
+[ "$n" -eq $# ] && ok "scripts/batch: a row for each of the $# hostile names ($rows lines)" ||
+	{ not_ok "hostile rows: $n of $#"; cat h.csv; }
+cd "$work" || exit 1
+hl=$(printf '%s\n' 'x;touch pwned3' 'sp ace.csv')
+printf '%s\n' "$hl" > hlist
+cp s1.csv 'sp ace.csv'
+SLURM_ARRAY_TASK_ID=2 PAVE="$PAVE" bash "$top_srcdir/scripts/batch.slurm" hostile/hjob.pave hlist hrows &&
+	[ -s hrows/2.csv ] && [ ! -e pwned3 ] && ok "batch.slurm: a name with a blank is one survey" ||
+	{ not_ok "batch.slurm hostile"; cat hrows/2.err; }
+SLURM_ARRAY_TASK_ID=1 PAVE="$PAVE" bash "$top_srcdir/scripts/batch.slurm" hostile/hjob.pave hlist hrows 2> /dev/null
+[ ! -e pwned3 ] && [ ! -e 'x;touch pwned3' ] && ok "batch.slurm: a name with ';' runs nothing" ||
+	not_ok "batch.slurm ran a name"
+if command -v shellcheck > /dev/null; then
+	shellcheck "$top_srcdir/scripts/batch" "$top_srcdir/scripts/batch.slurm" > sc.out 2>&1 &&
+		ok "shellcheck: scripts/batch and batch.slurm are clean" || { not_ok "shellcheck"; cat sc.out; }
+else
+	not_ok "shellcheck is not installed (scripts/setup-deps installs it)"
+fi
 
 # ---- the Slurm script: syntax, and its task body for two indices ----
 bash -n "$top_srcdir/scripts/batch.slurm" && ok "batch.slurm: bash -n" || not_ok "batch.slurm syntax"

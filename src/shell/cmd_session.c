@@ -219,6 +219,7 @@ static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 			  pv_err *e)
 {
 	const char *p = s->rest;
+	int quoted = 0;
 	(void)made;
 	while (*p) {
 		const char *end;
@@ -236,9 +237,13 @@ static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 			continue;
 		}
 		if (*p == '"') { /* quotes group words; they are not printed */
+			quoted = !quoted;
 			p++;
 			continue;
 		}
+		/* inside quotes \" and \\ stand for " and \, as in the lexer */
+		if (quoted && p[0] == '\\' && (p[1] == '"' || p[1] == '\\'))
+			p++;
 		pv_out(c, "%c", *p++);
 	}
 	pv_out(c, "\n");

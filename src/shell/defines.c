@@ -86,6 +86,32 @@ const char *pv_defs_get(const pv_defs *d, const char *name)
 	return i < 0 ? NULL : d->value[i];
 }
 
+/* Does v hold anything the lexer would read as syntax (or nothing)? */
+static int needs_quotes(const char *v)
+{
+	return !*v || strpbrk(v, " \t\r\n;\"\\#=()") != NULL;
+}
+
+/* v into out: as written when plain, else quoted (when not inside quotes
+ * already) with `"` and `\` escaped, as the lexer unescapes them. */
+static void put_value(pv_buf *out, const char *v, int quoted)
+{
+	int q = !quoted && needs_quotes(v);
+	if (!q && !quoted) {
+		pv_buf_puts(out, v);
+		return;
+	}
+	if (q)
+		pv_buf_putc(out, '"');
+	for (; *v; v++) {
+		if (*v == '"' || *v == '\\')
+			pv_buf_putc(out, '\\');
+		pv_buf_putc(out, *v);
+	}
+	if (q)
+		pv_buf_putc(out, '"');
+}
+
 /* The lexer's rules (lex.h) for what is a comment: `#` at the start of a
  * word outside quotes; `\` escapes only inside quotes. */
 int pv_defs_expand(const pv_defs *d, const char *line, pv_buf *out,
@@ -128,7 +154,16 @@ int pv_defs_expand(const pv_defs *d, const char *line, pv_buf *out,
 					pv_err_at(e, (int)(p - line) + 1, (int)n + 3);
 					return -1;
 				}
-				pv_buf_put(out, d->value[i], strlen(d->value[i]));
+				put_value(out, d->value[i], quoted);
+				if (out->len > PV_DEF_LINE_MAX) {
+					pv_err_set(e, PV_ELIMIT, "'%.*s' makes the "
+						   "line longer than %zu bytes",
+						   (int)(n + 3), p,
+						   PV_DEF_LINE_MAX);
+					pv_err_at(e, (int)(p - line) + 1,
+						  (int)n + 3);
+					return -1;
+				}
 				p = end + 1;
 				any = 1;
 				wordstart = 0;

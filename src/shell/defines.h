@@ -2,9 +2,14 @@
  * a statement's words stand for VALUE, so one session file processes any
  * survey (`pave -D FILE=a.erd iri-report.pave`).
  *
- * Expansion is textual, on each logical line before it is parsed, so a
- * value lands where it is written: inside "..." it stays one word whatever
- * blanks it holds; outside quotes it splits on blanks as typed text would.
+ * Expansion is on each logical line before it is parsed, and a value is
+ * always data, never syntax: where it holds a character the lexer reads
+ * (blank, `;`, `"`, `\`, `#`, `=`, a parenthesis, a line end) or is empty, it
+ * goes in as one quoted word with `"` and `\` escaped (inside "..." just
+ * escaped), so `load ${FILE}` loads a file called `a;b c.csv` and runs
+ * nothing else; a plain value (a.erd, 50km/h) goes in as written, so
+ * `speed=${V}km/h` still reads one word.  An expanded line longer than
+ * PV_DEF_LINE_MAX is an error at the `${...}` that made it so.
  * A comment (a word starting with `#` outside quotes) is not expanded.
  * `${NAME.FIELD}` (with a dot) is left alone for `echo`, which reads fields.
  * An undefined `${NAME}` is an error at the column that uses it.
@@ -19,6 +24,7 @@
 #include "base/status.h"
 
 #define PV_DEF_MAX 256   /* parameters one run may define */
+#define PV_DEF_LINE_MAX ((size_t)1 << 20) /* bytes of an expanded line */
 
 typedef struct pv_defs {
 	char *name[PV_DEF_MAX];  /* owned */
