@@ -2,6 +2,7 @@
 #include "lang/commands.h"
 
 #include "lang/args.h"
+#include "lang/helptext.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -311,6 +312,9 @@ void pv_help_all(pv_buf *b)
 pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
 {
 	const pv_cmd *c = pv_cmd_find(name);
+	const pv_helptext *h;
+	const char *p, *nl;
+	pv_buf para;
 	char usage[1024];
 	int i;
 	if (!c) {
@@ -323,10 +327,21 @@ pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
 	}
 	pv_cmd_usage(c, usage, sizeof usage);
 	pv_buf_printf(b, "usage: %s\n%s\n", usage, c->summary);
-	if (c->help && c->help[0]) {
+	for (h = pv_helptexts; h->name && strcmp(h->name, c->name) != 0; h++)
+		;
+	/* the man page's help part (lang/helptext.h): each paragraph
+	 * wrapped, a blank line before it */
+	pv_buf_init(&para);
+	for (p = h->name ? h->text : ""; *p; p = *nl ? nl + 1 : nl) {
+		nl = strchr(p, '\n');
+		if (!nl)
+			nl = p + strlen(p);
+		pv_buf_reset(&para);
+		pv_buf_put(&para, p, (size_t)(nl - p));
 		pv_buf_putc(b, '\n');
-		wrap(b, c->help, 0, 76);
+		wrap(b, para.s ? para.s : "", 0, 76);
 	}
+	pv_buf_release(&para);
 	if (c->keys && c->keys[0].name) {
 		pv_buf_puts(b, "\nkeys:\n");
 		for (i = 0; c->keys[i].name; i++)

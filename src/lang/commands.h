@@ -127,7 +127,6 @@ typedef struct pv_cmd {
 	 * synopsis may spell out a grammar of keys itself (road). */
 	const char *synopsis;
 	const char *summary;     /* one line for `help` */
-	const char *help;        /* paragraphs for `help COMMAND` */
 } pv_cmd;
 
 typedef struct pv_cmdgroup {

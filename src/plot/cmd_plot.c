@@ -371,32 +371,11 @@ static const pv_keyspec plot_keys[] = {
 const pv_cmd pv_cmds_plot[] = {
 	{"plot", cmd_plot, 1, -1, "w", plot_keys, PV_CMD_PLOTWORDS,
 	 "plot OBJ... [loglog|logx|logy|linear]",
-	 "plot objects or columns as text (or an image)",
-	 "Draws each OBJ (an object, or one column of it written "
-	 "OBJ.COLUMN) against its abscissa: spectra and responses log-log "
-	 "with their confidence band (columns lower and upper), profiles and "
-	 "signals on linear axes, functions and tables on a log frequency axis "
-	 "when their abscissa is n or f. loglog, logx, logy and linear choose "
-	 "the axes; x= and y= give the ranges (units allowed, e.g. "
-	 "x=0.01:10c/m); title= the title. In a script the plot is printed, "
-	 "set width and set height giving its size; in the workbench it is "
-	 "shown in the plot pane. output=FILE.txt writes the text, "
-	 "output=FILE.png, .svg or .pdf an image (when pave was built with "
-	 "cairo) of 900 x 560 pixels (points for SVG and PDF) unless width= "
-	 "and height= say otherwise: pixels (800, 800px) or lengths (12cm, "
-	 "4in; PNG pixels at dpi=, default 96). font=FAMILY[:SIZE] chooses "
-	 "the labels' font (sans-serif:12)."},
+	 "plot objects or columns as text (or an image)"},
 	{"record", cmd_record, 1, 1, "F", NULL, PV_CMD_NOJOURNAL, "record FILE",
-	 "save the statements of this session as a script",
-	 "Writes every statement typed in this interactive session (the "
-	 "workbench or --line) that succeeded, in order, to FILE, a session "
-	 "file that replays the work: pave FILE. quit, record and screendump "
-	 "are left out."},
+	 "save the statements of this session as a script"},
 	{"screendump", cmd_screendump, 1, 1, "F", NULL,
 	 PV_CMD_NOJOURNAL, "screendump FILE",
-	 "write the workbench's screen as text",
-	 "Writes the visible screen of the workbench to FILE as plain text, "
-	 "one line per screen row (trailing blanks removed), for tests and "
-	 "reports."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "write the workbench's screen as text"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

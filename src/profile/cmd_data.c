@@ -177,38 +177,16 @@ static const pv_keyspec load_keys[] = {
 const pv_cmd pv_cmds_data[] = {
 	{"load", cmd_load, 1, 1, "F", load_keys, PV_CMD_MAKES,
 	 "load FILE",
-	 "read a survey file (CSV, text or ERD) as a profile",
-	 "Reads one or two tracks of elevation. Text files: CSV or whitespace "
-	 "columns, # comments, an optional header naming the columns x, z, "
-	 "left, right (units as left[mm], left(mm) or left_mm). Without a "
-	 "header, 1 column is z, 2 are x z, 3 are x left right; columns= names "
-	 "them (- skips one). units= gives the elevation unit, or one per "
-	 "column. The spacing comes from the x column, which must be uniform "
-	 "(resample=linear interpolates), or from dx=. ERD files are "
-	 "recognised by their first line; their header keys become metadata."},
+	 "read a survey file (CSV, text or ERD) as a profile"},
 	{"save", cmd_save, 2, 2, "oF", save_keys, 0, "save NAME FILE",
-	 "write an object to a file (CSV; .erd for ERD, .veh for vehicles)",
-	 "Writes CSV with a header naming each column and its unit, or ERD "
-	 "when FILE ends in .erd (profiles: elevations in mm, x in m; "
-	 "signals: a rig drive file, channels in m as mm, XUNITS s), or a "
-	 "vehicle file for a vehicle. The file is written to a temporary name "
-	 "beside it and renamed, so it is never left half-written; only a "
-	 "regular file is replaced (a device, FIFO or directory is an error), "
-	 "a symbolic link is written through to its target, and the file "
-	 "keeps its permissions. A read-only FILE is refused unless "
-	 "force=yes."},
+	 "write an object to a file (CSV; .erd for ERD, .veh for vehicles)"},
 	{"print", cmd_print, 1, 1, "w", NULL, 0, "print NAME|NAME.FIELD",
-	 "print an object as a table, or one field (in full in a script)",
-	 "print NAME prints the object's table with the current digits. "
-	 "print NAME.FIELD in a script prints one value alone with 17 "
-	 "significant digits (a script's output never changes); typed at the "
-	 "workbench or --line prompt, with the current digits (set digits) "
-	 "and its unit."},
+	 "print an object as a table, or one field (in full in a script)"},
 	{"info", cmd_info, 1, 1, "o", NULL, 0, "info NAME",
-	 "describe an object: columns, fields with units, metadata", ""},
+	 "describe an object: columns, fields with units, metadata"},
 	{"list", cmd_list, 0, 0, NULL, NULL, 0, "list",
-	 "list the objects of the workspace", ""},
+	 "list the objects of the workspace"},
 	{"delete", cmd_delete, 1, -1, "o", NULL, 0, "delete NAME...",
-	 "remove objects from the workspace", ""},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "remove objects from the workspace"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

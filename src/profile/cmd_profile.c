@@ -149,14 +149,6 @@ const pv_cmd pv_cmds_profile[] = {
 	{"stats", cmd_stats, 0, 1, "q", stats_keys, PV_CMD_MAKES,
 	 "stats P|W|file=F",
 	 "statistics of each track: n, length, dx, mean, rms, std, min, max, "
-	 "skewness, kurtosis",
-	 "Fields are named TRACK.NAME (st.left.rms). rms is about zero, std "
-	 "about the mean with divisor N-1; skewness and kurtosis are the "
-	 "moment ratios m3/m2^1.5 and m4/m2^2 (3 for a Gaussian). A signal W "
-	 "gives the same per channel (CHANNEL.NAME) with duration and dt "
-	 "in s and values in the channel's unit. 'stats file=F' reads the "
-	 "survey F in chunks instead of loading it (bounded memory whatever "
-	 "its size; dx=, units=, columns= as for load) and gives the same "
-	 "numbers to the last bit."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "skewness, kurtosis"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

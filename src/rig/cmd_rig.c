@@ -417,99 +417,25 @@ const pv_cmd pv_cmds_rig[] = {
 	 "wheels S|P speed= [vehicle=V | wheelbase= track=] [duration=] "
 	 "[dt=] [coherency=isotropic|g|G] [seed=] [method=fft|cosines] "
 	 "[amplitudes=fixed|random] [terms=]",
-	 "the four wheel displacements of eq 5.3.3 as a signal (t, z1..z4)",
-	 "Wheels numbered as fig 7: z1 front right, z2 rear right, z3 front "
-	 "left, z4 rear left; the rear wheels are the front ones delayed by "
-	 "a/v exactly (a phase e^(-i 2 pi f a/v) on every line, not a "
-	 "rounding to a sample). From a road spectrum S: the mean track and "
-	 "the slope are synthesised independent with the spectra of eq "
-	 "5.3.2, g from coherency= (isotropic, the default, for the track "
-	 "2b: eq 5.4.1; a number; or a coherency function), by method=fft "
-	 "(random phases on the lines k/T, amplitudes=fixed or random) or "
-	 "method=cosines (Shinozuka's random frequencies, eq 5.4.3-5.4.4, "
-	 "terms= each, default 1000; band by band its spectrum scatters with "
-	 "the count of terms in the band). dt= defaults to 1/(2 v n_last), "
-	 "duration= to 60 s. From a profile P (right track -> z1, left -> "
-	 "z3; one track feeds both sides): read at x = v t by linear "
-	 "interpolation, the front wheels a ahead of the rear, dt= default "
-	 "dx/v, duration= default the whole road past the wheelbase. The "
-	 "wheelbase a and track 2b come from vehicle=V or wheelbase= and "
-	 "track= (default 1.2 m). Fields speed, wheelbase, track, delay "
-	 "(a/v), and for a spectrum seed, ms (the lines' sum), method, "
-	 "coherency."},
+	 "the four wheel displacements of eq 5.3.3 as a signal (t, z1..z4)"},
 	{"simulate", pv_cmd_simulate, 2, 2, "vg", simulate_keys, PV_CMD_MAKES,
 	 "simulate V W [output=NAME,...] [method=exact|rk]",
-	 "the response in time of vehicle V to the wheel signals W",
-	 "Inputs: z1 for a one-input model, z1 and z2 (front, rear) for "
-	 "sdof2 and half, z1..z4 for the full car. method=exact (default): "
-	 "inputs linear between samples, x_{k+1} = Phi x_k + G0 w_k + G1 "
-	 "(w_{k+1} - w_k)/dt from the matrix exponential of the augmented "
-	 "system (Pade 6/6, scaling and squaring); method=rk: GSL's rk8pd "
-	 "on the same system from sample to sample (tolerance 1e-10). "
-	 "output= is a comma-separated list of outputs response knows "
-	 "(default body.acc); each becomes a channel with its unit. The "
-	 "state starts at rest at the static position of the first inputs. "
-	 "psd, stats and save read the result."},
+	 "the response in time of vehicle V to the wheel signals W"},
 	{"rig", pv_cmd_rig, 1, 1, "o", rig_keys, PV_CMD_MAKES,
 	 "rig S|W [speed=v|v1:v2:count] [band=f2:f1] [lambda=] [vehicle=V]",
 	 "actuator stroke, velocity, acceleration (and force) a road rig "
-	 "needs, eq 5.4.9",
-	 "From a road spectrum S at speed=: S_h(f) = J(f/v)/v (5.4.8) "
-	 "integrated over band= (default the spectrum's, f = v n) for the "
-	 "mean squares of displacement (5.4.9), velocity ((2 pi f)^2 S_h) "
-	 "and acceleration ((2 pi f)^4 S_h), exactly on each log-log "
-	 "segment; stroke 2 lambda sigma, velocity and acceleration lambda "
-	 "sigma (lambda= default 3). A two-slope road also gives the closed "
-	 "form 5.4.9 (fields ms_closed, vel_ms_closed, acc_ms_closed). "
-	 "With a grid of speeds (speed=5:40:8, linear), one row per speed "
-	 "(columns speed, rms, stroke, vel_rms, vel_max, acc_rms, acc_max, "
-	 "ms_closed) for plots of 5.4.9 against speed. With vehicle=V (one "
-	 "speed; quarter, half or full car) also the dynamic tyre force at "
-	 "each wheel, the force the actuator adds to hold the wheel on its "
-	 "path, from response's prediction over the band: columns force_rms "
-	 "and force_max (lambda sigma). From "
-	 "signals W: per channel the measured rms, 2 lambda rms, the stroke "
-	 "seen (max - min), the peak factor (largest |z - mean| over rms), "
-	 "and velocity and acceleration by central differences. A table "
-	 "with one row per wheel."},
+	 "needs, eq 5.4.9"},
 	{"points", pv_cmd_points, 1, 1, "v", points_keys, PV_CMD_MAKES,
 	 "points V output=a,b,... road=S speed= [coherency=] [f=] "
 	 "[spacing=lin|log]",
 	 "cross-spectral matrix of outputs of V on a random road (component "
-	 "test, 5.3)",
-	 "M_ij(f) = sum_rs conj(alpha_ir) S_in,rs alpha_js (eq 2.1.10, "
-	 "2.5.26), the inputs' matrix S_in from the road spectrum at f/v "
-	 "over v, the rear wheels a/v later and coherency= between the "
-	 "tracks (as for response; four wheels for the full car, front and "
-	 "rear for sdof2 and half, one input otherwise). Up to 8 outputs, "
-	 "e.g. the displacements where a component meets the car. Columns f "
-	 "(Hz; f= as for response), Sii (auto-spectra) and Cij, Qij (co- "
-	 "and quad-spectrum of the pair i < j, the csd convention); fields "
-	 "k, outI and unitI. drive turns it into time histories."},
+	 "test, 5.3)"},
 	{"drive", pv_cmd_drive, 1, 1, "s", drive_keys, PV_CMD_MAKES,
 	 "drive M [duration=] [dt=] [seed=]",
 	 "time histories with the cross-spectral matrix M (Shinozuka, "
-	 "multivariate)",
-	 "On each line f_k = k/T the Hermitian matrix M(f_k) (linear between "
-	 "M's rows, 0 outside them) is factored as L L^H through its "
-	 "eigenvectors, so a singular M (points that move together) is "
-	 "factored without loss, and channel j gets sqrt(N/(2 dt)) sum_m "
-	 "conj(L_jm) e^(i theta_m) with independent random phases. dt= "
-	 "defaults to 1/(2 f_last), duration= to 60 s. The signal's channels "
-	 "are named and in units as M's outputs; field rank is the smallest "
-	 "rank of M met."},
+	 "multivariate)"},
 	{"shape", pv_cmd_shape, 1, 1, "s", shape_keys, PV_CMD_MAKES,
 	 "shape S speed= band=f2:f1 [order=] [dt=] [duration=] [seed=]",
-	 "white noise through an IIR filter with the road's spectrum (5.4)",
-	 "The all-pole filter y_k = e_k - sum_j a_j y_(k-j) of order= p "
-	 "(default 20) whose spectrum 2 s2 dt/|A|^2 matches the first p "
-	 "autocovariances of the time spectrum J(f/v)/v (5.4.8) inside band= "
-	 "(Hz) and held at its end values outside it (Yule-Walker by "
-	 "Levinson-Durbin: the maximum-entropy fit), as a real-time rig "
-	 "controller would use. The result is a signal (channel z, m) "
-	 "driven by Gaussian white noise, started in steady state; fields "
-	 "fit_rms_db and fit_max_db (the filter's error against the target "
-	 "over the band, dB), order, s2, a1..ap, f2, f1, speed. dt= "
-	 "defaults to 1/(2.5 f1), duration= to 60 s."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "white noise through an IIR filter with the road's spectrum (5.4)"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

@@ -491,69 +491,16 @@ const pv_cmd pv_cmds_road[] = {
 	 "iso8608 class=|Gd= [w=] | braun type= condition= | "
 	 "pevzner surface= rms= | white J1= | mira type= class= | route=A|B|C]",
 	 "an analytic road spectrum (thesis 4.2, ISO 8608) tabulated over a "
-	 "band",
-	 "two-slope: eq 4.2.3, J(n0) (n/n0)^-w1 below n0 and ^-w2 above, n0 = "
-	 "1/(2 pi) c/m unless n0= is given. single: eq 4.2.2 in the form "
-	 "J(n0) (n/n0)^-w. iso8608: Gd(0.1 c/m) of class A..H (the class "
-	 "mean) or Gd=, slope w (default 2). braun: table 4 (type=cement, "
-	 "asphalt, macadam, cobble, unsurfaced; condition=very-good, good, "
-	 "medium, bad, very-bad); its J(n0) is per rad/m and is multiplied "
-	 "by 2 pi. pevzner: table 3 (surface=cobbles, cobbles-holes, "
-	 "asphalt, concrete) with mean square rms^2, turned into a spatial "
-	 "spectrum J(n) = 4 pi v R(0) Sbar(2 pi n v), which does not depend "
-	 "on v. white: the white slope spectrum eq 3.1.7, J1/(4 pi^2 n^2). "
-	 "mira: a table 5 class (type=motorway, principal, minor; "
-	 "class=very-good, good, average, poor, very-poor) at the geometric "
-	 "centre of its J(n0) range with the type's mean w1, w2. route=: "
-	 "table 6. The spectrum is tabulated on points= log-spaced "
-	 "frequencies over band= (default 0.01:10 c/m, 100 points a decade; "
-	 "the break n0 is added as a row) and is 0 outside the band. "
-	 "Fields: J0 = J(1/2 pi), Gd = J(0.1), n0, w1, w2 (and w), ms and "
-	 "rms over the band (exact), n1, n2, model, source."},
+	 "band"},
 	{"fit", cmd_fit, 1, 1, "s", fit_keys, PV_CMD_MAKES,
 	 "fit S",
 	 "least-squares fit of eq 4.2.3 (or 4.2.2, or ISO 8608) in log-log "
-	 "over third-octave bands",
-	 "The spectrum S (columns n, J) is averaged over base-10 third-octave "
-	 "bands wholly inside range= (default 0.011:2.83 c/m, the ISO 8608 "
-	 "octave centres, starting no lower than S's fields n_pass, the "
-	 "detrend's pass frequency, and n_resolved, the estimate's lowest "
-	 "resolved frequency, and clipped to S; a range= below either is "
-	 "fitted as given, with a warning); the model is averaged over the same "
-	 "bands exactly and ln(band means) are fitted by least squares. "
-	 "two-slope: J0, w1, w2 with n0 = 1/(2 pi) fixed; single: J0, w; "
-	 "iso: Gd at 0.1 c/m with w = 2. The result is the fitted law "
-	 "tabulated over the bands, with fields J0, Gd, w1, w2 (w), their "
-	 "standard errors J0.se, Gd.se, w1.se, w2.se, bands, resid, and the "
-	 "text fields class (thesis table 5), iso (ISO 8608 class of Gd), "
-	 "range_from (why the range starts where it does) and warnings (with "
-	 "nwarnings)."},
+	 "over third-octave bands"},
 	{"classify", cmd_classify, 1, 1, "s", fit_keys, PV_CMD_MAKES,
 	 "classify S",
-	 "thesis table 5 class and ISO 8608 class of a spectrum, with the rows",
-	 "Fits S as `fit` does, then prints the table 5 class of J(n0) with "
-	 "every table 5 row of that range (and how the fitted w1, w2 compare "
-	 "with the row's mean and standard deviation), and the ISO 8608 "
-	 "class of Gd(0.1 c/m) with its row. Makes the same object as fit."},
+	 "thesis table 5 class and ISO 8608 class of a spectrum, with the rows"},
 	{"synth", cmd_synth, 1, 1, "s", synth_keys, PV_CMD_MAKES,
 	 "synth S",
-	 "a Gaussian profile (one or two tracks) with the spectrum S",
-	 "FFT random-phase method (default): N = length/dx samples, one "
-	 "period N dx long, lines k/(N dx) below the Nyquist frequency "
-	 "1/(2 dx) with amplitude sqrt(2 G dn), G the mean of S over the "
-	 "line's cell, and uniform random phase, so the record's mean square "
-	 "is sum G dn exactly; S is used where it is defined (0 outside its "
-	 "band, nothing above Nyquist). "
-	 "amplitudes=random makes the line amplitudes Rayleigh (exactly "
-	 "Gaussian). method=shinozuka: eq 5.4.3 with terms= random "
-	 "frequencies drawn from J/sigma^2. tracks=2: left and right track= "
-	 "apart (default 1.2 m) by eq 5.3.1-5.3.3: the mean track has "
-	 "(1+g)/2 J, b psi has (1-g)/2 J, right = z + b psi, left = z - b "
-	 "psi. coherency=isotropic (default) computes g for a homogeneous "
-	 "isotropic surface with spectrum S (eq 2.7.14; x K1(x) for w = 2); "
-	 "parkhilovski takes the cross-slope spectrum roll=R (g = 1 - "
-	 "2 b^2 R/J); or the name of a function with columns n, g. seed= "
-	 "defaults to `set seed`. Fields: seed, period, dn, nyquist, ms (the "
-	 "mean square synthesised), ms_target (of S), captured, track."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "a Gaussian profile (one or two tracks) with the spectrum S"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

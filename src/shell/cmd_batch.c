@@ -182,16 +182,6 @@ done:
 const pv_cmd pv_cmds_batch[] = {
 	{"row", cmd_row, 0, -1, "w", NULL, PV_CMD_ANYKEY,
 	 "row [KEY=VALUE|NAME.FIELD]... [output=FILE]",
-	 "write results as one CSV row (batch work over many surveys)",
-	 "Writes one CSV row: each KEY=VALUE is a column KEY holding VALUE as "
-	 "written, each NAME.FIELD a column holding the field's value (%.17g, "
-	 "the C locale: it reads back to the same number), in the order "
-	 "written. A header names the columns, with the field's unit as "
-	 "NAME.FIELD[unit]. On standard output the header comes before the "
-	 "first row and again when the columns change; with output=FILE the "
-	 "row is appended to FILE, after a header when FILE is new or empty, "
-	 "and refused when FILE's header names other columns. With `pave -D "
-	 "FILE=a.erd job.pave` and scripts/batch, the rows of many surveys "
-	 "make one table."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "write results as one CSV row (batch work over many surveys)"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

@@ -501,57 +501,22 @@ static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 const pv_cmd pv_cmds_session[] = {
 	{"help", cmd_help, 0, 1, "w", NULL, 0, "help [COMMAND]",
-	 "list the commands, or describe one",
-	 "With no argument, lists every command with a one-line summary. "
-	 "help COMMAND prints its usage line, what it does and the keys it "
-	 "accepts."},
+	 "list the commands, or describe one"},
 	{"echo", cmd_echo, 0, -1, "w", NULL, PV_CMD_ANYKEY, "echo TEXT",
-	 "print a line of text",
-	 "Prints TEXT as written (double quotes are removed). ${NAME.FIELD} "
-	 "is replaced by the value of that field, so a script can report its "
-	 "results."},
+	 "print a line of text"},
 	{"set", cmd_set, 2, 2, "w", NULL, 0, "set KEY VALUE",
 	 "change a setting (digits, level, width, height, seed, echo, "
-	 "autoupdate, memory, threads)",
-	 "Settings: digits (significant digits printed, 6), level (confidence "
-	 "level of spectra, 0.95), width and height (plot size in characters, "
-	 "72 x 20), seed (default seed of random synthesis, 1), echo (on: "
-	 "print each statement before its output, off), autoupdate (on: after "
-	 "each statement, re-run the statements of stale objects as update "
-	 "does, so results follow an edit; off), memory (the memory budget of "
-	 "one statement, e.g. 512MB or 2GiB; a command that would need more "
-	 "refuses before it allocates; default an eighth of the machine's "
-	 "memory, 256 MiB to 4 GiB), threads (the threads one spectrum may "
-	 "use: Welch's segments and the Blackman-Tukey correlation's blocks "
-	 "are shared out, with the same bytes of result as one thread; 1 to "
-	 "64, or auto for the online cores; default 1; each thread's buffers "
-	 "count against memory)."},
+	 "autoupdate, memory, threads)"},
 	{"show", cmd_show, 0, 1, "w", NULL, 0, "show [KEY]",
-	 "show the settings", "Prints one setting, or all of them."},
+	 "show the settings"},
 	{"source", cmd_source, 1, 1, "F", NULL, 0, "source FILE",
-	 "run the commands of a session file",
-	 "Runs FILE as if its lines were typed here. A relative FILE is looked "
-	 "for in the current directory, then beside the running script. "
-	 "Scripts may nest 16 deep. Statements of FILE that succeeded keep "
-	 "their effect when a later one fails."},
+	 "run the commands of a session file"},
 	{"check", cmd_check, 2, 2, "ww", check_keys, 0,
 	 "check NAME.FIELD VALUE",
-	 "fail the script unless a field has the expected value",
-	 "Compares the field with VALUE: it passes when |field - VALUE| <= T, "
-	 "with T absolute (in the field's unit) or relative when written with "
-	 "% (tol=1%). Without tol= the values must be equal. VALUE may carry "
-	 "a unit of the field's kind. A text field (a class letter) is "
-	 "compared as text."},
+	 "fail the script unless a field has the expected value"},
 	{"update", cmd_update, 0, 1, "o", NULL, 0, "update [NAME]",
-	 "re-run the statements of stale objects",
-	 "An object remembers the statement that made it and the objects it "
-	 "read; when one of those is replaced (edit V ..., V = vehicle ...) "
-	 "or deleted, the object is stale, and list and info say so. update "
-	 "re-runs the statements of the stale objects in the order they were "
-	 "made, each after what it reads; update NAME only those NAME "
-	 "needs, and NAME. An object made from its own earlier value (edit V "
-	 "..., P = detrend P) is left stale: make it again."},
+	 "re-run the statements of stale objects"},
 	{"quit", cmd_quit, 0, 0, NULL, NULL, PV_CMD_NOJOURNAL, "quit",
-	 "stop reading commands", "Ends the script (or the workbench)."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "stop reading commands"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

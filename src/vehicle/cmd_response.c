@@ -435,57 +435,19 @@ const pv_cmd pv_cmds_response[] = {
 	{"response", cmd_response, 1, 1, "v", response_keys, PV_CMD_MAKES,
 	 "response V",
 	 "response spectrum of a vehicle output on a random road, with its "
-	 "mean square and rms",
-	 "S(f) = |T(f)|^2 J(f/v)/v: one input eq 2.2.6, two 2.3.8, four "
-	 "2.5.26 with coherency g (a number, isotropic: the homogeneous "
-	 "surface of section 2.7 for the vehicle's track, or a coherency "
-	 "function G with columns n, g) or, for a cross-spectrum road (csd: "
-	 "J_RL = co + i quad) without coherency=, 2.5.15. Without coherency= four inputs "
-	 "use isotropic. Columns f, S, T2 (= v S/J), Si (the input spectrum J/v, "
-	 "eq 2.2.5); fields ms, rms over the grid (default f=0.1:100Hz:2048) "
-	 "and ms_band, rms_band over band=f1:f2 (eq 3.1.11), speed. The road "
-	 "is 0 outside its tabulated band. weighting= (an acceleration "
-	 "output) multiplies S by the ISO 2631-1 W(f)^2, so rms is a_w "
-	 "(see comfort)."},
+	 "mean square and rms"},
 	{"rms", cmd_rms, 1, 1, "r", rms_keys, PV_CMD_MAKES, "rms R",
-	 "mean square and rms of a response over a band (eq 3.1.11)",
-	 "Trapezoidal integral of S(f) over band=f1:f2 (default the whole "
-	 "spectrum), with linear interpolation at the band edges. Fields ms, "
-	 "rms, f1, f2."},
+	 "mean square and rms of a response over a band (eq 3.1.11)"},
 	{"sweep", cmd_sweep, 1, 1, "v", sweep_keys, PV_CMD_MAKES,
 	 "sweep V",
 	 "mean square response against speed, a parameter or a position, "
-	 "with the minimum",
-	 "param= is speed (fig 16), x (the position of a point(...) or "
-	 "sill(...) output along the body, fig 28), zeta_body (the damping "
-	 "factor: zeta of the sdof models, else c1 and c2 set for zeta_body = "
-	 "zeta_body2 = value, figs 13, 14), wheelbase (a, or l1 and l2 scaled "
-	 "together) or any parameter of the vehicle (k1, m, ...). values= is "
-	 "a grid a:b:n (linear) or a list v1,v2,... Each value is a full "
-	 "response (see response) and its mean square over band=. An "
-	 "interior minimum is refined by Brent's method between its "
-	 "neighbours. Columns PARAM, ms, rms; fields min, min_ms, min_rms, "
-	 "refined. weighting= (an acceleration output) sweeps the ISO 2631-1 "
-	 "weighted mean square a_w^2 = int W(f)^2 S(f) df instead (as "
-	 "response weighting=), so the minimum is that of a_w."},
+	 "with the minimum"},
 	{"invert", cmd_invert, 1, 1, "w", pv_invert_keys, PV_CMD_MAKES,
 	 "invert R",
 	 "the transfer |T(f)|^2 = v S(f)/J(f/v) from a measured response "
-	 "spectrum (eq 4.6.3)",
-	 "R is a response object, or a file of two columns f [Hz] and S "
-	 "(CSV or whitespace, # comments, an optional header). Rows where "
-	 "the road spectrum is 0 (outside its band) are dropped. Columns f, "
-	 "T2; fields speed, peak, f_peak."},
+	 "spectrum (eq 4.6.3)"},
 	{"errorfn", cmd_errorfn, 0, 1, "v", pv_errorfn_keys, PV_CMD_MAKES,
 	 "errorfn [V]",
-	 "Lambda(f) of eq 5.2.8 and the test-error ratio of eq 5.2.6",
-	 "Lambda = (m w^2 - pT - p1)/(p1 (m w^2 - pT)), pT = kt + i w ct, "
-	 "p1 = k + i w c: the suspension of fig 68 (axle mass m between the "
-	 "tyre and the spring) seen from the chassis. From a vehicle V, m, "
-	 "kt, ct, k, c are mu1, kt1, ct1, k1, c1; keys override. With the "
-	 "chassis stiffnesses kalpha (in service) and kbeta (modified), "
-	 "alpha11 = 1/kalpha and beta11 = 1/kbeta, and ratio = |(beta11 + "
-	 "Lambda)/(alpha11 + Lambda)|, eq 5.2.6 (1 for a correct test). "
-	 "Columns f, L2 (|Lambda|^2), Lre, Lim [, ratio]."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "Lambda(f) of eq 5.2.8 and the test-error ratio of eq 5.2.6"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

@@ -447,53 +447,19 @@ static const pv_keyspec transfer_keys[] = {
 const pv_cmd pv_cmds_vehicle[] = {
 	{"vehicle", cmd_vehicle, 1, 2, "Fw", NULL, PV_CMD_MAKES,
 	 "vehicle FILE | vehicle new sdof|sdof2|quarter|half|full|golden",
-	 "read a vehicle file, or start from a model's default parameters",
-	 "A vehicle file has 'key = value unit' lines, # comments, 'model = "
-	 "NAME' and 'name = \"...\"' (pave-formats(5)); an error names the "
-	 "file and line. 'vehicle new MODEL' starts from thesis table 1 "
-	 "(sdof: fn 1.5 Hz, zeta 0.1; sdof2 adds a = 2.63 m) or vehicle B of "
-	 "appendix 3 (quarter, half; full doubles the half-vehicle masses and "
-	 "ASSUMES ir = 260 kgm2); golden is the IRI's Golden Car as a quarter "
-	 "car of 1 kg sprung mass (mu1 0.15 kg, k1 63.3 N/m, c1 6 Ns/m, kt1 "
-	 "653 N/m, ct1 0). Fields: every parameter (V.k1) and the "
-	 "derived values fn_body, zeta_body, fn_axle, zeta_tyre (rear: ...2) "
-	 "of eqs 3.3.2-3.3.5, ms1, ms2, wheelbase."},
+	 "read a vehicle file, or start from a model's default parameters"},
 	{"edit", cmd_edit, 1, 1, "v", NULL,
 	 PV_CMD_MAKES | PV_CMD_ANYKEY | PV_CMD_FORM | PV_CMD_VPARAMS,
 	 "edit V [model=] [name=] [PARAM=VALUE...]",
-	 "change a vehicle's parameters (validated); no keys: print them",
-	 "Each key is a parameter (m, ip, ir, l1, l2, track, ms1, mu1, mu2, "
-	 "k1, k2, c1, c2, kt1, kt2, ct1, ct2, karb1, karb2, fn, zeta, a; "
-	 "full car per wheel mu1r, k2l, ...; VALUE 'default' unsets one). A "
-	 "bad value (a negative mass, a zero stiffness) is an error naming "
-	 "the parameter, and nothing changes. 'edit V k1=20kN/m' replaces V; "
-	 "'W = edit V ...' leaves V alone and makes W. model= converts first "
-	 "(half to full doubles m and ip; needs ir). Without keys, in a "
-	 "script, prints the parameters as a vehicle file with their "
-	 "meanings and the derived values (the workbench opens its form, where the "
-	 "objects made from V follow each change live)."},
+	 "change a vehicle's parameters (validated); no keys: print them"},
 	{"modes", cmd_modes, 1, 1, "v", NULL, PV_CMD_MAKES, "modes V",
-	 "damped and undamped natural frequencies, damping ratios",
-	 "Damped modes from the state-space eigenproblem [0 I; -K -C] x = "
-	 "lambda [I 0; 0 M] x (GSL): fd = Im lambda/2pi, fn = |lambda|/2pi, "
-	 "zeta = -Re lambda/|lambda|, and the coordinate that dominates each "
-	 "mode; undamped modes from K phi = w^2 M phi. Fields f1.., zeta1.., "
-	 "dof1.., fu1..."},
+	 "damped and undamped natural frequencies, damping ratios"},
 	{"receptance", cmd_receptance, 1, 1, "v", receptance_keys,
 	 PV_CMD_MAKES, "receptance V",
-	 "complex receptance of an output to a unit displacement at a wheel",
-	 "alpha_r(if) of output= to input= (a wheel: front, rear, 1-4; default "
-	 "1, the front), solved at each frequency from (K - w^2 M + i w C) x "
-	 "= b, never by inverting a matrix. Columns f, re, im, mag, phase; "
-	 "fields peak, f_peak (and re, im, mag, phase for one frequency). "
-	 "Default f=0.1:100Hz:2048 (log)."},
+	 "complex receptance of an output to a unit displacement at a wheel"},
 	{"transfer", cmd_transfer, 1, 1, "v", transfer_keys, PV_CMD_MAKES,
 	 "transfer V",
 	 "the speed-dependent transfer |T(f)|^2 of eq 2.4.1, or Gamma_D^2, "
-	 "Gamma_X^2",
-	 "One input: |alpha|^2. Two: T2 = A + B cos 2pi fa/v + C sin 2pi fa/v "
-	 "with columns A, B, C (eq 2.3.8). Four (full car): GD2 and GX2 of eq "
-	 "2.5.22 with A..F (2.5.20), and T2 = GD2 + GX2 (g = 1, eq 3.5.8). "
-	 "speed=v1:v2:n with one f= gives T2 against speed (fig 5)."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "Gamma_X^2"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };
