@@ -22,8 +22,10 @@
 # cannot print roff.  Paragraphs are joined by "\n"; pv_help_cmd wraps each.
 #
 # Writes C (src/lang/helptext.c: {NAME, TEXT} pairs, see lang/helptext.h)
-# to stdout; errors go to stderr as FILE:LINE: message, and exit 1.
-# A section given twice (in one file or two) is an error too.
+# to stdout, or with -v text=1 one line "NAME<tab>PARAGRAPH" a paragraph
+# (for tests/docs/check-help.sh); errors go to stderr as FILE:LINE:
+# message, and exit 1.  A section given twice (in one file or two) is an
+# error too.
 
 BEGIN {
 	split("alpha a beta b gamma g delta d epsilon e zeta z eta y " \
@@ -241,7 +243,7 @@ state == "done" { next }
 $0 == marker {
 	endpara()
 	names[++n] = cmd
-	text[cmd] = help
+	text_of[cmd] = help
 	state = "done"
 	next
 }
@@ -285,6 +287,14 @@ END {
 	endsection()
 	if (nerr)
 		exit 1
+	if (text) {
+		for (i = 1; i <= n; i++) {
+			k = split(text_of[names[i]], paras, "\n")
+			for (j = 1; j <= k; j++)
+				print names[i] "\t" paras[j]
+		}
+		exit 0
+	}
 	print "/* helptext.c - the text `help CMD` prints after the usage"
 	print " * line and the summary: the help part of each command's"
 	print " * section of the man page, made by man/man2help.awk.  Do"
@@ -295,7 +305,7 @@ END {
 	print ""
 	print "const pv_helptext pv_helptexts[] = {"
 	for (i = 1; i <= n; i++)
-		printf "\t{\"%s\",\n%s},\n", names[i], cstring(text[names[i]])
+		printf "\t{\"%s\",\n%s},\n", names[i], cstring(text_of[names[i]])
 	print "\t{NULL, NULL},"
 	print "};"
 }
