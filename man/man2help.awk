@@ -305,7 +305,8 @@ END {
 	print ""
 	print "const pv_helptext pv_helptexts[] = {"
 	for (i = 1; i <= n; i++)
-		printf "\t{\"%s\",\n%s},\n", names[i], cstring(text_of[names[i]])
+		printf "\t{\"%s\",\n%s},\n", names[i],
+		       cstring(text_of[names[i]])
 	print "\t{NULL, NULL},"
 	print "};"
 }

@@ -18,7 +18,8 @@
 design="$top_srcdir/DESIGN.md"
 work=$(mktemp -d "${TMPDIR:-/tmp}/pave-design.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT INT TERM
-"$PAVE" --list-commands > "$work/cmds" || { not_ok "pave --list-commands"; done_testing; exit 1; }
+"$PAVE" --list-commands > "$work/cmds" ||
+	{ not_ok "pave --list-commands"; done_testing; exit 1; }
 
 # map_names DESIGN: the first word of each part of the command map, or
 # "?PART" for a part that is neither a command nor a note
@@ -51,7 +52,8 @@ map_errors "$design" > "$work/found"
 if [ -s "$work/found" ]; then
 	not_ok "DESIGN.md's command map is the table: $(tr '\n' ';' < "$work/found")"
 else
-	ok "DESIGN.md's command map names the $(wc -l < "$work/cmds") commands of the table, and only them"
+	ok "DESIGN.md's command map names the $(wc -l < "$work/cmds")" \
+		"commands of the table, and only them"
 fi
 
 # listed DESIGN: the listing's names as DIR/NAME (NAME may be a glob) or
@@ -100,20 +102,23 @@ listing_errors "$design" "$top_srcdir/src" > "$work/found2"
 if [ -s "$work/found2" ]; then
 	not_ok "DESIGN.md's layer listing is src/: $(tr '\n' ';' < "$work/found2")"
 else
-	ok "DESIGN.md's layer listing names the $(wc -l < "$work/listed") names of src/, each a file, and every file"
+	ok "DESIGN.md's layer listing names the $(wc -l < "$work/listed")" \
+		"names of src/, each a file, and every file"
 fi
 
 # plant: iri dropped from the map, and a name that is no command added
-sed '/this is the map:$/,/^[^ ]/{s/^    iri /    irx /}' "$design" > "$work/d1.md"
+sed '/this is the map:$/,/^[^ ]/{s/^    iri /    irx /}' "$design" \
+	> "$work/d1.md"
 map_errors "$work/d1.md" > "$work/p1"
-if grep -qx 'not in the map: iri' "$work/p1" && grep -qx 'not a command: irx' "$work/p1" &&
+if grep -qx 'not in the map: iri' "$work/p1" &&
+	grep -qx 'not a command: irx' "$work/p1" &&
 	[ "$(wc -l < "$work/p1")" -eq 2 ]; then
 	ok "a command missing from the map and a name that is no command are caught"
 else
 	not_ok "the map check missed a planted change: $(tr '\n' ';' < "$work/p1")"
 fi
 # plant: a listed name without its file, and a file not listed
-sed '/^## The layers and their folders/,/^## /{s/^\(src\/base\/ *\)status /\1status statu /}' \
+sed '/^## The layers/,/^## /{s/^\(src\/base\/ *\)status /\1status statu /}' \
 	"$design" > "$work/d2.md"
 mkdir "$work/src"
 cp -R "$top_srcdir"/src/* "$work/src/"
