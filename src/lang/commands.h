@@ -1,5 +1,6 @@
 /* commands.h - THE command table: one entry per command, the single source
- * for dispatch, argument and key checks, the usage line, `help`,
+ * for dispatch, argument and key checks, the usage line, `help` (all but
+ * the prose of `help CMD`, which is the man page's: lang/helptext.h),
  * completion, `--list-commands`, the journal's and the workbench's special
  * cases (flags) and the man-page check (tests/docs/check-commands.sh).
  *
