@@ -1,5 +1,6 @@
 /* commands.h - THE command table: one entry per command, the single source
- * for dispatch, argument and key checks, the usage line, `help`,
+ * for dispatch, argument and key checks, the usage line, `help` (all but
+ * the prose of `help CMD`, which is the man page's: lang/helptext.h),
  * completion, `--list-commands`, the journal's and the workbench's special
  * cases (flags) and the man-page check (tests/docs/check-commands.sh).
  *
@@ -146,7 +147,6 @@ typedef struct pv_cmd {
 	 * synopsis may spell out a grammar of keys itself (road). */
 	const char *synopsis;
 	const char *summary;     /* one line for `help` */
-	const char *help;        /* paragraphs for `help COMMAND` */
 } pv_cmd;
 
 /* A group of `help`: the commands of one or more tables (a command may be
