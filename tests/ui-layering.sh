@@ -23,7 +23,7 @@ rank() {
 	draw.h|draw.c) echo 2 ;;
 	pane.h|pane_plot.c|pane_objects.c|pane_log.c|status.c|cmdline.c) echo 3 ;;
 	form.h|form.c|form_draw.c|help.h|help.c) echo 4 ;;
-	keys.h|keys.c|keyfile.c|keys_default.h) echo 5 ;;
+	keys.h|keyname.c|keys.c|keyfile.c|keys_default.h) echo 5 ;;
 	loop.h|ui.c|run.c|screen.c|screendump.c) echo 6 ;;
 	esac
 }

@@ -48,7 +48,8 @@ void wb_keys_free(wb_keymap *km);
  * Returns 0 and fills path, or -1 when neither variable is usable. */
 int wb_keys_user_path(char *path, size_t n);
 
-/* Parse a key name ("F1", "C-l", "M-b", "?"); the key, or -1. */
+/* Key names (keyname.c, below keys.c and keyfile.c, which both use
+ * them).  Parse a key name ("F1", "C-l", "M-b", "?"); the key, or -1. */
 int wb_key_parse(const char *name, size_t len);
 /* The name of a key, into buf (n bytes); returns buf. */
 const char *wb_key_name(int key, char *buf, size_t n);

@@ -11,7 +11,8 @@
  *   form.h   the vehicle form (form.c, form_draw.c)
  *   help.h   the help screen (help.c)
  *   keys.h   the key table: bindings read from keys.pave, dispatch and
- *            the help's key list from the same table (keys.c, keyfile.c)
+ *            the help's key list from the same table (keyname.c,
+ *            keys.c, keyfile.c)
  *   loop.h   the screen, the running of lines, the event loop (ui.c,
  *            run.c, screen.c, screendump.c)
  * A layer hands a result up (a flag, wb->run) instead of calling up.
