@@ -1,92 +1,242 @@
 #!/bin/sh
-# layering.sh - the layers of src/ (DESIGN.md "Architecture").
+# layering.sh - the layers of src/ and ui/, as DESIGN.md declares them
+# ("The layers and their folders": the ```layers and ```ui-layers blocks
+# are read here, so the document and the check cannot disagree).
 #
-# 1. The folder rule, read from the #include lines:
-#      base/                 includes only base/
-#      lang/                 base/ and lang/
-#      shell/                anything in src/ (it is the session around it)
-#      profile/ spectrum/ road/ vehicle/ plot/ (the domains):
-#        numerical files     base/ and the domains, never lang/ or shell/;
-#        cmd_*.[ch], *obj.[ch]  speak the language: anything in src/
-#      every src/ header is named with its folder ("base/status.h"), so
-#      no include can slip past the rule, and only main.c reaches ui/.
-#    It is run on the tree, then on a copy with a planted violation, to
-#    prove it can fail.
-# 2. The core library (src/libpave.a) must not use curses or readline: no
-#    such #include in src/, and no undefined symbol of libpave that
-#    libncursesw, libtinfo or libreadline defines (and libc does not).
+# The rules are tests/layering/rules.awk's:
+# 1. Every .c/.h is placed: its folder (or the file itself) is a layer,
+#    and a ui/ file is in a layer of ui.
+# 2. Includes: every #include "..." of src/ and ui/ (ui's with a slash
+#    too) against the order and the roles: a layer uses only itself and
+#    the layers before it; inside a domain a numerical file includes no
+#    lang/ header and no cmd_* or *obj.* header; every src/ header is
+#    named with its folder; ui's own layers likewise; no curses or
+#    readline header below ui/.
+# 3. Symbols: nm of each object of libpave, libpaveui and pave: a symbol
+#    one object uses and another defines must be defined in a layer (and
+#    role) the user may use; no two objects (no cycle of objects) use
+#    each other's symbols, and no two folders either; no object outside
+#    lang/ and shell/ (trial runs) calls pv_ws_put or pv_ws_delete, and
+#    no lang/ object names a pv_cmds_ table.
+# 4. Greps (tests/layering/calls.awk): no key read (pv_key_*,
+#    pv_stmt_key) outside lang/ but in the own functions of the
+#    PV_CMD_ANYKEY commands (the exemption below), no command tested by
+#    its name.
+# 5. libpave's undefined symbols: none of curses or readline.
+# Each rule is proven able to fail: the fixtures tests/layering/*.plant
+# are planted, one at a time, in a copy of the tree (and as objects
+# compiled beside the tree's), and each must be found, by its line.
+# Violations main still has are listed in tests/layering.allow, each with
+# the change that removes it; a listed line that no longer occurs fails
+# too, so the list only shrinks.
 . "$top_srcdir/tests/lib/ptest.sh"
+: "${NM:=nm}" "${CC:=cc}"
 work=$(mktemp -d "${TMPDIR:-/tmp}/pave-layer.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT INT TERM
+fix="$top_srcdir/tests/layering"
 
-domains="profile spectrum road vehicle index rig plot"
-# violations TREE: print FILE: INCLUDE for each include that breaks the rule
-violations() {
-	(cd "$1" && for f in */*.c */*.h *.c *.h; do
-		[ -f "$f" ] || continue
-		dir=${f%/*}; [ "$dir" = "$f" ] && dir=.
-		base=${f##*/}
-		case $dir in
-		base) allow="base" ;;
-		lang) allow="base lang" ;;
-		shell|.) allow="base lang shell $domains" ;;
-		*)	case $base in
-			cmd_*|*obj.c|*obj.h) allow="base lang shell $domains" ;;
-			*) allow="base $domains" ;;
-			esac ;;
-		esac
-		sed -n 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*"\([^"]*\)".*/\1/p' "$f" |
-		while read -r inc; do
-			case $inc in
-			config.h) continue ;;
-			../ui/*) [ "$f" = main.c ] || echo "$f: $inc (only main.c reaches ui/)"; continue ;;
-			pave.h) [ "$dir" = . ] || echo "$f: $inc (the umbrella header is for main.c and ui/)"; continue ;;
-			groups.h) [ "$dir" = . ] || echo "$f: $inc (the list of every topic is for the top level)"; continue ;;
-			*/*) ;;
-			*) echo "$f: $inc (name the header with its folder)"; continue ;;
-			esac
-			top=${inc%%/*}
-			case " $allow " in
-			*" $top "*) ;;
-			*) echo "$f: $inc ($dir/ may include only: $allow)" ;;
-			esac
-		done
-	done)
+# The functions that read their keys themselves: those of the commands
+# flagged PV_CMD_ANYKEY (edit, echo, row), by file and function, each
+# with the handler it is (or serves).
+cat > "$work/exempt" <<'EOF'
+src/vehicle/cmd_vehicle.c	cmd_edit	cmd_edit
+src/vehicle/cmd_vehicle.c	edit_apply	cmd_edit
+src/shell/cmd_session.c	cmd_echo	cmd_echo
+src/shell/cmd_batch.c	cmd_row	cmd_row
+src/shell/cmd_batch.c	build	cmd_row
+EOF
+
+block() { # block TAG: the lines of DESIGN.md's ```TAG block
+	awk -v tag="$1" '$0 == "```" tag { on = 1; next } on && /^```/ { exit } on' \
+		"$top_srcdir/DESIGN.md"
 }
-violations "$top_srcdir/src" > "$work/found"
-if [ -s "$work/found" ]; then
-	not_ok "the folder rule holds in src/: $(tr '\n' ';' < "$work/found")"
-else
-	ok "the folder rule holds in src/ ($(ls -d "$top_srcdir"/src/*/ | wc -l) folders)"
+layers=$(block layers)
+uilayers=$(block ui-layers)
+if [ -z "$layers" ] || [ -z "$uilayers" ]; then
+	not_ok "DESIGN.md declares the layers (blocks \`\`\`layers, \`\`\`ui-layers)"
+	done_testing; exit 1
 fi
-# plant violations in a copy: a numerical file that speaks the language,
-# a base file that reaches up, and an unqualified include
-cp -R "$top_srcdir/src" "$work/tree"
-printf '#include "lang/interp.h"\n' >> "$work/tree/spectrum/spectrum.c"
-printf '#include "profile/profile.h"\n' >> "$work/tree/base/buf.c"
-printf '#include "units.h"\n' >> "$work/tree/road/roadtab.c"
-violations "$work/tree" > "$work/planted"
-n=$(wc -l < "$work/planted")
-if [ "$n" -eq 3 ] && grep -q '^spectrum/spectrum.c: lang/interp.h' "$work/planted" &&
-	grep -q '^base/buf.c: profile/profile.h' "$work/planted" &&
-	grep -q '^road/roadtab.c: units.h' "$work/planted"; then
-	ok "the folder rule finds the three planted violations (so it can fail)"
+ok "DESIGN.md declares $(echo "$layers" | wc -l) layers," \
+	"and $(echo "$uilayers" | wc -l) of ui"
+
+# nmsyms NAME OBJECT...: NAME TAB D|U TAB SYMBOL for the objects' symbols
+# (NAME "-": each object's own name in $work/objs, OBJECT TAB SOURCE)
+nmsyms() {
+	n=$1; shift
+	$NM -A "$@" | awk -v n="$n" -v map="$work/objs" 'BEGIN {
+		while (n == "-" && (getline l < map) > 0) {
+			split(l, w, "\t"); src[w[1]] = w[2] } }
+		{ i = index($0, ":"); o = substr($0, 1, i - 1); $0 = substr($0, i + 1)
+		  f = n == "-" ? src[o] : n }
+		NF == 2 && $1 == "U" { print f "\tU\t" $2 }
+		NF == 3 && $2 ~ /^[A-TV-Z]$/ { print f "\tD\t" $3 }'
+}
+# violations TREE SYMTAB: the violations of the tree (and the objects'
+# symbols), one a line: WHAT TAB DETAIL, sorted
+violations() {
+	(cd "$1" && find src ui -name '*.[ch]' | sort) > "$work/files"
+	(cd "$1" && awk '/^[ \t]*#[ \t]*include[ \t]*"/ { s = $0
+		sub(/^[^"]*"/, "", s); sub(/".*/, "", s); print FILENAME "\t" s }
+		/^[ \t]*#[ \t]*include[ \t]*</ { s = $0
+		sub(/^[^<]*/, "", s); sub(/>.*/, ">", s); print FILENAME "\t" s }' \
+		$(cat "$work/files")) > "$work/incs"
+	(cd "$1" && awk -f "$fix/calls.awk" $(grep '\.c$' "$work/files")) \
+		> "$work/greps"
+	awk -v layers="$layers" -v uilayers="$uilayers" -v files="$work/files" \
+		-v incs="$work/incs" -v syms="$2" -v greps="$work/greps" \
+		-v exempt="$work/exempt" -f "$fix/rules.awk" | sort
+}
+what() { cut -f1 "$@"; }
+# copy TREE: the tree's sources into TREE (a new copy)
+copy() {
+	rm -rf "$1" && mkdir -p "$1" &&
+	(cd "$top_srcdir" && find src ui -name '*.[ch]' | tar -cf - -T -) |
+		(cd "$1" && tar -xf -)
+}
+
+# the objects: each source's, as automake names it (NAME.o, or
+# PREFIX-NAME.o for a program's or a library's own flags)
+: > "$work/objs"
+missing=
+for s in $(cd "$top_srcdir" && find src ui -name '*.c' | sort); do
+	d=${s%/*}; n=${s##*/}; n=${n%.c}
+	o="$top_builddir/$d/$n.o"
+	if [ ! -f "$o" ]; then
+		set -- "$top_builddir/$d/"*-"$n.o"
+		o=$1
+		[ $# -eq 1 ] && [ -f "$o" ] || { missing="$missing $s"; continue; }
+	fi
+	printf '%s\t%s\n' "$o" "$s" >> "$work/objs"
+done
+if [ -n "$missing" ]; then
+	not_ok "every source has its object (build first):$missing"
 else
-	not_ok "the folder rule missed a planted violation: $(tr '\n' ';' < "$work/planted")"
+	ok "every source has its object ($(wc -l < "$work/objs"), read with $NM)"
+fi
+nmsyms - $(cut -f1 "$work/objs") > "$work/syms"
+
+copy "$work/tree"
+violations "$work/tree" "$work/syms" > "$work/found"
+
+# against the allow-list: what is not listed fails, and so does a listed
+# line that no longer occurs
+allowed() {
+	sed -e '/^#/d' -e '/^[[:space:]]*$/d' -e 's/[[:space:]]*  # .*$//' "$1" |
+		sort -u
+}
+allowed "$top_srcdir/tests/layering.allow" > "$work/allow"
+if grep -v -e '^#' -e '^[[:space:]]*$' -e '  # ..*' \
+	"$top_srcdir/tests/layering.allow" > "$work/bare"; then
+	not_ok "every line of tests/layering.allow says what removes it ('  # ...'):"
+	sed 's/^/#   /' "$work/bare"
+else
+	ok "every line of tests/layering.allow says what removes it"
+fi
+compare() { # compare FOUND ALLOW: the new lines, then the gone ones
+	what "$1" | sort -u | comm -23 - "$2" > "$work/new"
+	what "$1" | sort -u | comm -13 - "$2" > "$work/gone"
+}
+compare "$work/found" "$work/allow"
+n0=$(wc -l < "$work/new")
+g0=$(wc -l < "$work/gone")
+if [ -s "$work/new" ]; then
+	not_ok "no violation but those tests/layering.allow lists" \
+		"($(wc -l < "$work/new") new):"
+	awk -F'\t' 'NR == FNR { n[$0] = 1; next } $1 in n' "$work/new" "$work/found" |
+		sed 's/^/#   /; s/\t\(..*\)$/   [\1]/'
+else
+	ok "no violation but those tests/layering.allow lists" \
+		"($(wc -l < "$work/allow") still there)"
+fi
+if [ -s "$work/gone" ]; then
+	not_ok "every line of tests/layering.allow still occurs (take these out):"
+	sed 's/^/#   /' "$work/gone"
+else
+	ok "every line of tests/layering.allow still occurs"
+fi
+# and the list's check can fail: a line that does not occur, a line not
+# listed
+{ cat "$work/allow"
+  echo "include: base/buf.c: vehicle/model.h (base is below vehicle)"
+} | sort > "$work/allow2"
+sed 1d "$work/allow" > "$work/allow3"
+compare "$work/found" "$work/allow2"; g2=$(wc -l < "$work/gone")
+compare "$work/found" "$work/allow3"; n3=$(wc -l < "$work/new")
+if [ "$g2" -eq $((g0 + 1)) ] &&
+	{ [ ! -s "$work/allow" ] || [ "$n3" -eq $((n0 + 1)) ]; }; then
+	ok "the allow-list check finds a gone line and an unlisted one" \
+		"(so it can fail)"
+else
+	not_ok "the allow-list check missed a planted line" \
+		"($g2 gone, $n3 new; $g0, $n0 before)"
 fi
 
-if grep -rnE '#[[:space:]]*include[[:space:]]*[<"](n?curses|ncursesw/|readline/|term\.h|panel\.h|form\.h)' \
-	"$top_srcdir"/src --include='*.c' --include='*.h'; then
-	not_ok "src/ includes a curses or readline header"
-else
-	ok "src/ includes no curses or readline header"
-fi
+# the exempt functions serve handlers of PV_CMD_ANYKEY commands (the
+# table's entry names the handler and the flag)
+cut -f1,3 "$work/exempt" | sort -u > "$work/handlers"
+while read -r file h; do
+	if tr '\n' ' ' < "$top_srcdir/$file" | grep -o "{\"[a-z]*\", $h,[^}]*" |
+		grep -q PV_CMD_ANYKEY; then
+		ok "$h of $file is a PV_CMD_ANYKEY handler (it may read its keys)"
+	else
+		not_ok "$h of $file is not a PV_CMD_ANYKEY handler:" \
+			"take it out of the exemption"
+	fi
+done < "$work/handlers"
+
+# the fixtures, one at a time
+nfix=0
+what "$work/found" | sort -u > "$work/was"
+for f in "$fix"/*.plant; do
+	[ -f "$f" ] || continue
+	nfix=$((nfix + 1))
+	name=${f##*/}
+	copy "$work/tree"
+	cp "$work/syms" "$work/syms.p"
+	cur=
+	: > "$work/want"
+	while IFS= read -r l; do
+		case $l in
+		'in: '*) cur=${l#in: }; mkdir -p "$work/tree/${cur%/*}" ;;
+		'add: '*) printf '%s\n' "${l#add: }" >> "$work/tree/$cur" ;;
+		'object: '*) cur=${l#object: } ;;
+		'code: '*) printf '%s\n' "${l#code: }" > "$work/planted.c"
+			if $CC -c -o "$work/planted.o" "$work/planted.c" 2> "$work/cc.err"; then
+				nmsyms "$cur" "$work/planted.o" >> "$work/syms.p"
+			else
+				not_ok "$name: $CC compiles the planted object: $(cat "$work/cc.err")"
+			fi ;;
+		'want: '*) printf '%s\n' "${l#want: }" >> "$work/want" ;;
+		esac
+	done < "$f"
+	violations "$work/tree" "$work/syms.p" > "$work/planted"
+	# what the plant added (a circle it closes may come with it)
+	what "$work/planted" | sort -u | comm -13 "$work/was" - > "$work/added"
+	sort -u "$work/want" > "$work/want.s"
+	missed=$(comm -23 "$work/want.s" "$work/added")
+	extra=$(comm -13 "$work/want.s" "$work/added" | grep -v '^circle: ')
+	if [ ! -s "$work/want.s" ]; then
+		not_ok "$name wants nothing"
+	elif [ -z "$missed" ] && [ -z "$extra" ]; then
+		ok "$name is found: $(tr '\n' ';' < "$work/want.s")"
+	else
+		not_ok "$name: missed [$missed] extra [$extra]"
+	fi
+done
+[ "$nfix" -gt 0 ] || not_ok "no fixtures in $fix"
+
+# libpave uses no curses or readline: the includes are checked above, the
+# symbols here
 lib="$top_builddir/src/libpave.a"
 [ -f "$lib" ] || { not_ok "no $lib"; done_testing; exit 1; }
-: "${NM:=nm}"
-$NM -u "$lib" 2>/dev/null | awk '{print $NF}' | sed 's/@.*//' | sort -u > "$work/undef"
-[ -s "$work/undef" ] && ok "libpave has undefined symbols to check" || not_ok "nm found nothing in libpave"
-defs() { $NM -D --defined-only "$1" 2>/dev/null | awk '{print $NF}' | sed 's/@.*//' | sort -u; }
+$NM -u "$lib" 2>/dev/null | awk '{print $NF}' | sed 's/@.*//' | sort -u \
+	> "$work/undef"
+[ -s "$work/undef" ] && ok "libpave has undefined symbols to check" ||
+	not_ok "nm found nothing in libpave"
+defs() {
+	$NM -D --defined-only "$1" 2>/dev/null | awk '{print $NF}' |
+		sed 's/@.*//' | sort -u
+}
 libc=$(ldconfig -p | awk '$1 == "libc.so.6" { print $NF; exit }')
 defs "$libc" > "$work/libc"
 found=0

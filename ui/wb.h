@@ -2,8 +2,8 @@
  * to ui/).  One pv_wb exists while the workbench runs; every pane draws
  * from it into stdscr, and every key goes through keys.c.
  *
- * The layers of ui/, each header including only those below it (checked
- * by tests/ui-layering.sh):
+ * The layers of ui/, each header including only those below it (declared
+ * in DESIGN.md, checked by tests/layering.sh):
  *   wb.h     the state, its setters (wb.c), the layout (layout.c)
  *   draw.h   drawing primitives: boxes, clipped text, canvases (draw.c)
  *   pane.h   the panes: plot, objects and inspector, log, status line,

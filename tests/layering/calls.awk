@@ -1,0 +1,54 @@
+# calls.awk - what the greps of tests/layering.sh look for in C sources,
+# with the function each is in (a definition opens with "{" in column 0
+# after its name's line; file scope is "(file scope)"):
+#   key   a call of a lang/ key reader (pv_key_*, pv_stmt_key; not
+#         pv_key_describe, which describes a table's key)
+#   name  a command name tested: strcmp(...cmd..., "x"), the reverse, or
+#         pv_cmd_find(..., "x")
+# Prints KIND TAB FILE TAB FUNCTION TAB WHAT, once per file and function.
+function out(kind, what,    k) {
+	k = kind "\t" FILENAME "\t" (fn == "" ? "(file scope)" : fn)
+	if (!(k in seen)) { seen[k] = what; order[++n] = k }
+	else if (index(" " seen[k] " ", " " what " ") == 0) seen[k] = seen[k] " " what
+}
+BEGIN {
+	cmd = "([^;]*[^A-Za-z0-9_])?cmd(->name)?[ \t]*"
+	cmd_lit = "cmp[ \t]*\\(" cmd ",[ \t]*\""         # strcmp(s->cmd, "x")
+	lit_cmd = "cmp[ \t]*\\([ \t]*\"[^\"]*\"[ \t]*," cmd "\\)" # the reverse
+	find_lit = "pv_cmd_find[ \t]*\\([^;]*,[ \t]*\""   # pv_cmd_find(g, "x")
+}
+FNR == 1 { fn = ""; cand = ""; incomment = 0 }
+{
+	line = $0
+	# comments out (those over several lines too), strings kept
+	if (incomment) { if (sub(/^.*\*\//, "", line)) incomment = 0; else next }
+	gsub(/\/\*([^*]|\*+[^*\/])*\*+\//, "", line)
+	if (sub(/\/\*.*$/, "", line)) incomment = 1
+	sub(/\/\/.*$/, "", line)
+	code = line
+	gsub(/"([^"\\]|\\.)*"/, "\"\"", code)
+}
+/^[A-Za-z_]/ && code ~ /[A-Za-z_][A-Za-z0-9_]*[ \t]*\(/ && code !~ /;[ \t]*$/ {
+	s = code
+	sub(/\(.*/, "", s)
+	sub(/[ \t]+$/, "", s)
+	sub(/.*[^A-Za-z0-9_]/, "", s)
+	if (s != "") cand = s
+}
+/^\{/ { fn = cand }
+/^\}/ { fn = "" }
+{
+	s = code
+	while (match(s, /pv_(key_[a-z_]+|stmt_key)[ \t]*\(/)) {
+		m = substr(s, RSTART, RLENGTH)
+		sub(/[ \t]*\($/, "", m)
+		if (m != "pv_key_describe") out("key", m)
+		s = substr(s, RSTART + RLENGTH)
+	}
+	if (line ~ cmd_lit || line ~ lit_cmd || line ~ find_lit) {
+		w = line
+		sub(/^[ \t]+/, "", w)
+		out("name", w)
+	}
+}
+END { for (i = 1; i <= n; i++) print order[i] "\t" seen[order[i]] }
