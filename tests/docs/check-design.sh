@@ -6,7 +6,7 @@
 #      begins with a command; a line holding several parts them by three
 #      blanks or more; a part beginning with "->" or "(" says what the
 #      command before it makes.
-#   2. the layer listing (Part 1, the first ``` block of "The layers and
+#   2. the layer listing (Part 1, the first plain ``` block of "The layers and
 #      their folders") names only files that exist and every src/*.[ch]:
 #      a line "src/DIR/  name name* ..." (continued on indented lines)
 #      names DIR/name.c or DIR/name.h, a name with * is a glob; a line
@@ -61,7 +61,12 @@ fi
 listed() {
 	awk '
 	/^## The layers and their folders/ { want = 1; next }
-	want && /^```/ { if (inblock) exit; inblock = 1; next }
+	want && /^```/ {
+		if (inblock) exit
+		if (!fence && $0 == "```") inblock = 1
+		fence = !fence
+		next
+	}
 	!inblock { next }
 	/^src\/[a-z]+\// {
 		dir = $1; sub(/^src\//, "", dir); sub(/\/$/, "", dir)
