@@ -21,6 +21,7 @@
 
 #include <stddef.h>
 
+#include "road/roadmodel.h"
 #include "vehicle/model.h"
 
 /* The coefficients of eq 2.3.8 (A, B, C; a1, a2 = receptances 0, 1) and
@@ -40,20 +41,6 @@ void pv_resp_af(const double *ar, const double *ai, pv_afcoef *c);
 double pv_resp_alpha_sin_alpha(const double *ar, const double *ai,
 			       double phi, double JR, double JL, double xr,
 			       double xi);
-
-/* The road as a response sees it, sampled on the frequency grid. */
-typedef struct pv_roadsamples {
-	int nf;             /* frequencies */
-	const double *f;    /* Hz, increasing */
-	double speed;       /* v, m/s */
-	double a;           /* wheelbase: delay a/v of the rear inputs, m */
-	int inputs;         /* 1, 2 or 4 (see pv_response_eval) */
-	const double *J;    /* J_D(f/v), m^3; 0 outside the road's band */
-	const double *g;    /* coherency g(f/v) (eq 2.5.25), or NULL: gconst */
-	double gconst;
-	/* measured two-track spectra for eq 2.5.15, or all NULL */
-	const double *JR, *JL, *xr, *xi;
-} pv_roadsamples;
 
 /* Response spectrum S and transfer |T|^2 = v S / J_D (eq 4.6.3) of output
  * o of model m on road r; S and T2 have r->nf entries (T2 may be NULL).

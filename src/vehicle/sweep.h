@@ -1,16 +1,15 @@
-/* sweep.h - the road as a function of spatial frequency, and mean-square
- * responses swept over speed, a vehicle parameter, the damping factor, the
- * wheelbase or the position of a body point (thesis figs 13, 14, 16, 28),
- * with the minimum located.
+/* sweep.h - mean-square responses swept over speed, a vehicle parameter,
+ * the damping factor, the wheelbase or the position of a body point
+ * (thesis figs 13, 14, 16, 28), with the minimum located.
  *
  * A sweep evaluates, for each value, the response spectrum of the output
- * (response.h) and its mean square over the band (eq 3.1.11), optionally
- * of the ISO 2631-1 weighted spectrum W(f)^2 S(f) (index/comfort.h), so
- * the minimum is that of a_w^2 rather than of the plain mean square.  An
- * interior
- * minimum of the swept values is refined by Brent's method (GSL) between
- * its neighbours, each trial a full response.  Work arrays are allocated
- * once per sweep, never per frequency.
+ * (response.h) on the road (road/roadmodel.h) and its mean square over
+ * the band (eq 3.1.11), optionally of the ISO 2631-1 weighted spectrum
+ * W(f)^2 S(f) (index/comfort.h), so the minimum is that of a_w^2 rather
+ * than of the plain mean square.  An interior minimum of the swept values
+ * is refined by Brent's method (GSL) between its neighbours, each trial a
+ * full response.  Work arrays are allocated once per sweep, never per
+ * frequency.
  */
 #ifndef PV_SWEEP_H
 #define PV_SWEEP_H
@@ -19,33 +18,9 @@
  * over the frequency grid, so more is a typo, not a study. */
 #define PV_SWEEP_MAX 100000
 
+#include "road/roadmodel.h"
 #include "vehicle/response.h"
 #include "vehicle/vehicle.h"
-
-/* The road: J_D(n) and a coherency g(n) (or a constant), or the measured
- * two-track spectra for eq 2.5.15. */
-typedef struct pv_roadmodel {
-	double (*J)(const void *u, double n);   /* J_D, m^3, 0 off-band */
-	const void *ju;
-	double (*g)(const void *u, double n);   /* NULL: gconst */
-	const void *gu;
-	double gconst;
-	/* J_R, J_L and J_RL = xr + i xi at n, or NULL */
-	void (*cross)(const void *u, double n, double *JR, double *JL,
-		      double *xr, double *xi);
-	const void *cu;
-} pv_roadmodel;
-
-/* Sample the road at f/v into out, whose arrays point into buf (6 nf
- * doubles, caller-owned).  With fill = 0 only the pointers are set (buf
- * already holds a sampling at the same speed).  The sampling polls the
- * interruption flag (PV_EINTR, buf partly filled). */
-pv_status pv_roadmodel_sample(const pv_roadmodel *rf, const double *f,
-			      int nf, double v, double a, int inputs,
-			      double *buf, pv_roadsamples *out, pv_err *e);
-pv_status pv_roadmodel_view(const pv_roadmodel *rf, const double *f, int nf,
-			    double v, double a, int inputs, double *buf,
-			    int fill, pv_roadsamples *out, pv_err *e);
 
 typedef enum {
 	PV_SW_PARAM,     /* a vehicle parameter */
