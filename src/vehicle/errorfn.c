@@ -2,6 +2,7 @@
 #include "vehicle/errorfn.h"
 
 #include <complex.h>
+#include <math.h>
 
 void pv_errorfn_lambda(double m, double kt, double ct, double k, double c,
 		       double w, double *re, double *im)
@@ -20,4 +21,25 @@ void pv_errorfn_ratio(double lre, double lim, double ar, double ai,
 	double complex r = ((br + I * bi) + L) / ((ar + I * ai) + L);
 	*re = creal(r);
 	*im = cimag(r);
+}
+
+#define TWO_PI 6.283185307179586
+
+void pv_errorfn_grid(double m, double kt, double ct, double k, double c,
+		     double ka, double kb, const double *f, int nf,
+		     double *L2, double *Lre, double *Lim, double *ratio)
+{
+	int i;
+	for (i = 0; i < nf; i++) {
+		double lr, li, rr, rim;
+		pv_errorfn_lambda(m, kt, ct, k, c, TWO_PI * f[i], &lr, &li);
+		L2[i] = lr * lr + li * li;
+		Lre[i] = lr;
+		Lim[i] = li;
+		if (ratio) {
+			pv_errorfn_ratio(lr, li, 1 / ka, 0, 1 / kb, 0, &rr,
+					 &rim);
+			ratio[i] = hypot(rr, rim);
+		}
+	}
 }

@@ -24,4 +24,12 @@ void pv_errorfn_lambda(double m, double kt, double ct, double k, double c,
 void pv_errorfn_ratio(double lre, double lim, double ar, double ai,
 		      double br, double bi, double *re, double *im);
 
+/* At nf frequencies f (Hz): |Lambda|^2, Re and Im Lambda into L2, Lre,
+ * Lim and, when ratio is not NULL, |eq 5.2.6| for the chassis
+ * stiffnesses ka (in service) and kb (modified): alpha11 = 1/ka, beta11
+ * = 1/kb. */
+void pv_errorfn_grid(double m, double kt, double ct, double k, double c,
+		     double ka, double kb, const double *f, int nf,
+		     double *L2, double *Lre, double *Lim, double *ratio);
+
 #endif

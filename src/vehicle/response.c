@@ -8,6 +8,7 @@
 
 #include "base/interrupt.h"
 #include "base/table.h"
+#include "index/comfort.h"
 
 #define TWO_PI 6.283185307179586
 /* frequencies between polls of the interruption flag: ~1 ms of the
@@ -195,6 +196,117 @@ pv_status pv_transfer_at(const pv_model *m, const pv_outrow *o, int inputs,
 	if (check_inputs(m, inputs, e) != PV_OK)
 		return e->code;
 	return transfer(m, o, inputs, a, f, v, ws, rr, ri, c, gd2, gx2, e);
+}
+
+pv_status pv_receptance_grid(const pv_model *m, const pv_outrow *o, int r,
+			     const double *f, int nf, double *re, double *im,
+			     double *mag, double *ph, pv_err *e)
+{
+	pv_model_ws ws;
+	double ar[PV_MODEL_MAXIN], ai[PV_MODEL_MAXIN];
+	int k;
+	for (k = 0; k < nf; k++) {
+		if ((k % POLL_EVERY == 0 && pv_intr_poll(e)) ||
+		    pv_model_receptance(m, o, TWO_PI * f[k], &ws, ar, ai, e))
+			return e->code;
+		re[k] = ar[r];
+		im[k] = ai[r];
+		mag[k] = hypot(ar[r], ai[r]);
+		ph[k] = atan2(ai[r], ar[r]) * 360 / TWO_PI;
+		if (!isfinite(mag[k]))
+			return pv_err_set(e, PV_ENUM, "the receptance is not "
+					  "finite at %g Hz (parameters out of "
+					  "range?)", f[k]);
+	}
+	return PV_OK;
+}
+
+int pv_transfer_ncols(int inputs)
+{
+	return inputs == 1 ? 1 : inputs == 2 ? 4 : 9;
+}
+
+pv_status pv_transfer_grid(const pv_model *m, const pv_outrow *o,
+			   int inputs, double a, int along_v, const double *x,
+			   double other, int n, double *const *cols,
+			   pv_err *e)
+{
+	pv_model_ws ws;
+	int k, i, nc = pv_transfer_ncols(inputs), c0 = inputs == 4 ? 3 : 1;
+	for (k = 0; k < n; k++) {
+		double fk = along_v ? other : x[k], vk = along_v ? x[k] : other;
+		double gd, gx;
+		pv_afcoef cf;
+		const double *cv = &cf.A;
+		if ((k % POLL_EVERY == 0 && pv_intr_poll(e)) ||
+		    pv_transfer_at(m, o, inputs, a, fk, vk, &ws, &cf, &gd, &gx,
+				   e) != PV_OK)
+			return e->code;
+		cols[0][k] = gd + gx; /* g = 1 for four inputs (eq 3.5.8) */
+		if (inputs == 4) {
+			cols[1][k] = gd;
+			cols[2][k] = gx;
+		}
+		for (i = c0; i < nc; i++)
+			cols[i][k] = cv[i - c0];
+		if (!isfinite(cols[0][k]))
+			return pv_err_set(e, PV_ENUM, "the transfer is not "
+					  "finite at %g (parameters out of "
+					  "range?)", x[k]);
+	}
+	return PV_OK;
+}
+
+pv_status pv_response_road(const pv_model *m, const pv_outrow *o,
+			   const pv_roadmodel *rf, const double *f, int nf,
+			   double v, double a, int inputs, int weighting,
+			   double *buf, double *S, double *T2, double *Si,
+			   pv_err *e)
+{
+	pv_roadsamples ri;
+	pv_status rc;
+	int k;
+	rc = pv_roadmodel_sample(rf, f, nf, v, a, inputs, buf, &ri, e);
+	if (rc == PV_OK)
+		rc = pv_response_eval(m, o, &ri, S, T2, e);
+	if (rc != PV_OK)
+		return rc;
+	if (weighting >= 0) /* ISO 2631-1: S_w = W(f)^2 S */
+		for (k = 0; k < nf; k++)
+			S[k] *= pow(pv_weighting((pv_wtype)weighting, f[k]), 2);
+	for (k = 0; k < nf; k++)
+		Si[k] = ri.J[k] / v; /* eq 2.2.5 */
+	return PV_OK;
+}
+
+size_t pv_response_invert(const pv_roadmodel *rf, double v, double *f,
+			  double *S, size_t n)
+{
+	size_t i, k = 0;
+	/* the road is evaluated once per row */
+	for (i = 0; i < n; i++) {
+		double J = f[i] > 0 ? rf->J(rf->ju, f[i] / v) : 0;
+		if (J > 0) {
+			S[i] = v * S[i] / J; /* eq 4.6.3 */
+			k++;
+		} else
+			f[i] = 0;
+	}
+	return k;
+}
+
+double pv_resp_peak(const double *x, const double *y, size_t n,
+		    double *x_at)
+{
+	double peak = -1;
+	size_t i;
+	*x_at = 0;
+	for (i = 0; i < n; i++)
+		if (y[i] > peak) {
+			peak = y[i];
+			*x_at = x[i];
+		}
+	return peak;
 }
 
 double pv_resp_integral(const double *f, const double *y, int n, double f1,

@@ -72,6 +72,51 @@ pv_status pv_transfer_at(const pv_model *m, const pv_outrow *o, int inputs,
 double pv_resp_integral(const double *f, const double *y, int n, double f1,
 			double f2);
 
+/* The jobs of the commands over a grid; each polls the interruption flag
+ * every 4096 points (PV_EINTR) and gives PV_ENUM, naming the point, where
+ * a result is not finite (never a NaN out). */
+
+/* The receptance alpha_r of output o to input r at nf frequencies f (Hz):
+ * its real and imaginary parts, modulus and phase (degrees). */
+pv_status pv_receptance_grid(const pv_model *m, const pv_outrow *o, int r,
+			     const double *f, int nf, double *re, double *im,
+			     double *mag, double *ph, pv_err *e);
+
+/* The coefficient columns of pv_transfer_grid for `inputs` inputs: T2; T2
+ * and A, B, C; T2, GD2, GX2 and A..F. */
+int pv_transfer_ncols(int inputs);
+/* |T|^2 of eq 2.4.1 / 2.5.22 at n points: at frequencies x (Hz) and the
+ * speed `other` (m/s), or with along_v at speeds x and the frequency
+ * `other`.  cols[0] is T2 = Gamma_D^2 + Gamma_X^2 (g = 1, eq 3.5.8); for
+ * four inputs cols[1] and cols[2] are Gamma_D^2 and Gamma_X^2; then the
+ * coefficients A.. (pv_transfer_ncols columns in all). */
+pv_status pv_transfer_grid(const pv_model *m, const pv_outrow *o,
+			   int inputs, double a, int along_v, const double *x,
+			   double other, int n, double *const *cols,
+			   pv_err *e);
+
+/* The response of output o on road rf at speed v (wheelbase a, `inputs`
+ * inputs) at nf frequencies f: the road sampled into buf (6 nf doubles),
+ * S and T2 by pv_response_eval, S weighted by the ISO 2631-1 W(f)^2 when
+ * weighting is a pv_wtype (index/comfort.h; -1: not), and the input
+ * spectrum Si = J/v (eq 2.2.5). */
+pv_status pv_response_road(const pv_model *m, const pv_outrow *o,
+			   const pv_roadmodel *rf, const double *f, int nf,
+			   double v, double a, int inputs, int weighting,
+			   double *buf, double *S, double *T2, double *Si,
+			   pv_err *e);
+
+/* The transfer |T|^2 = v S/J(f/v) (eq 4.6.3) of a measured response S at
+ * n frequencies f, in place of S where the road's J is above 0; f[i] = 0
+ * marks the other rows (dropped).  Returns the rows kept. */
+size_t pv_response_invert(const pv_roadmodel *rf, double v, double *f,
+			  double *S, size_t n);
+
+/* The largest y[i] (the first of equals; -1 when none is above -1) and
+ * its x[i] into *x_at. */
+double pv_resp_peak(const double *x, const double *y, size_t n,
+		    double *x_at);
+
 /* Units for an output unit u ("m/s2"): the receptance "u/m", |T|^2
  * "(u/m)2", the spectrum "(u)2/Hz" and the mean square "(u)2" (no
  * parentheses around a plain symbol: "m2/Hz"). */
