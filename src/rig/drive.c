@@ -56,6 +56,44 @@ void pv_points_matrix(int nin, int k, const double complex *A,
 		}
 }
 
+pv_status pv_points_road(const pv_model *m, const pv_outrow *o, int k,
+			 const pv_roadmodel *rf, const double *f, int nf,
+			 double v, double a, double *buf, double *const *cols,
+			 pv_err *e)
+{
+	double complex A[PV_MODEL_MAXIN * PV_DRIVE_MAXK];
+	double complex Sin[16], Mk[PV_DRIVE_MAXK * PV_DRIVE_MAXK];
+	pv_roadsamples ri;
+	pv_model_ws ws;
+	pv_status rc;
+	int q, i, j, r;
+	if ((rc = pv_roadmodel_sample(rf, f, nf, v, a, m->nin, buf, &ri, e)))
+		return rc;
+	for (q = 0; q < nf; q++) {
+		double w = TWO_PI * f[q], g = ri.g ? ri.g[q] : ri.gconst;
+		double ar[PV_MODEL_MAXIN], ai[PV_MODEL_MAXIN];
+		int p = 0;
+		if ((q % 4096 == 0 && (rc = pv_intr_poll(e))) ||
+		    (rc = pv_model_factor(m, w, &ws, e)))
+			return rc;
+		for (i = 0; i < k; i++) {
+			pv_model_alpha(m, &o[i], w, &ws, ar, ai);
+			for (r = 0; r < m->nin; r++)
+				A[r * k + i] = ar[r] + I * ai[r];
+		}
+		/* eq 2.2.5: the inputs' spectrum in time is J(f/v)/v */
+		pv_points_sin(m->nin, ri.J[q] / v, g, w * a / v, Sin);
+		pv_points_matrix(m->nin, k, A, Sin, Mk);
+		for (i = 0; i < k; i++)
+			for (j = i; j < k; j++) {
+				cols[p++][q] = creal(Mk[i * k + j]);
+				if (i != j)
+					cols[p++][q] = cimag(Mk[i * k + j]);
+			}
+	}
+	return PV_OK;
+}
+
 pv_status pv_drive_factor(int k, const double complex *M, double complex *L,
 			  int *rank, pv_err *e)
 {

@@ -37,6 +37,8 @@
 
 #include "base/rng.h"
 #include "base/status.h"
+#include "road/roadmodel.h"
+#include "vehicle/model.h"
 
 #define PV_DRIVE_MAXK 8
 
@@ -46,6 +48,17 @@ void pv_points_sin(int nin, double J, double g, double phi,
 /* M = A^H S_in A; A is nin x k (A[r k + i] = alpha_ir), M k x k. */
 void pv_points_matrix(int nin, int k, const double complex *A,
 		      const double complex *Sin, double complex *M);
+
+/* The matrix of k outputs o of model m (m->nin inputs, wheelbase a) on
+ * road rf at speed v, at nf frequencies f: the road sampled into buf (6
+ * nf doubles), then at each frequency the columns, for i = 1..k and j =
+ * i..k, Sii = M_ii, or Cij = Re M_ij and Qij = Im M_ij, in that order in
+ * cols.  PV_ENUM (a singular dynamic stiffness), PV_EINTR (every 4096
+ * frequencies). */
+pv_status pv_points_road(const pv_model *m, const pv_outrow *o, int k,
+			 const pv_roadmodel *rf, const double *f, int nf,
+			 double v, double a, double *buf, double *const *cols,
+			 pv_err *e);
 
 /* L with L L^H = M (k x k Hermitian, row-major) by the eigenvectors;
  * negative eigenvalues (round-off) count as 0.  *rank receives the number

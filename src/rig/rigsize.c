@@ -3,6 +3,12 @@
 #include "rig/rigsize.h"
 
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "profile/stats.h"
+#include "road/isocoh.h"
+#include "vehicle/response.h"
 
 #define TWO_PI 6.283185307179586
 
@@ -52,4 +58,109 @@ double pv_rig_ms_table(const double *n, const double *J, size_t rows,
 		}
 	}
 	return s;
+}
+
+void pv_rig_ms3(const double *n, const double *J, size_t rows,
+		const pv_rig_law *law, double v, double fa, double fb,
+		double ms[3], double mc[3])
+{
+	int p;
+	for (p = 0; p < 3; p++) {
+		ms[p] = pv_rig_ms_table(n, J, rows, v, fa, fb, p);
+		/* the closed form 5.4.9 over the band clipped to the
+		 * table's (the law is 0 outside it) */
+		mc[p] = law ? pv_rig_ms_twoslope(law->J0, law->n0, law->w1,
+						 law->w2, v, fmax(fa, n[0] * v),
+						 fmin(fb, n[rows - 1] * v), p)
+			    : 0;
+	}
+}
+
+#define NF_FORCE 400
+
+pv_status pv_rig_tyre_forces(const pv_vehicle *V, const pv_roadmodel *road,
+			     const double *n, const double *J, size_t rows,
+			     double v, double fa, double fb, double rms[4],
+			     pv_err *e)
+{
+	static const char *const half_names[4] = {"tyre(front).force",
+						  "tyre(rear).force",
+						  "tyre(front).force",
+						  "tyre(rear).force"};
+	pv_model m;
+	pv_roadsamples ri;
+	double f[NF_FORCE], Jf[NF_FORCE], g[NF_FORCE], nq[NF_FORCE];
+	double Sr[NF_FORCE];
+	int i, q, nf = NF_FORCE;
+	if (pv_vehicle_build(V, &m, e))
+		return e->code;
+	for (q = 0; q < nf; q++) {
+		f[q] = fa * pow(fb / fa, q / (nf - 1.0));
+		nq[q] = f[q] / v;
+		Jf[q] = road->J(road->ju, nq[q]);
+	}
+	memset(&ri, 0, sizeof ri);
+	ri.nf = nf;
+	ri.f = f;
+	ri.speed = v;
+	ri.a = pv_vehicle_wheelbase(V);
+	ri.inputs = m.nin;
+	ri.J = Jf;
+	ri.gconst = 1;
+	if (m.nin == 4) {
+		if (pv_isocoh_many(n, J, rows, V->p[PV_P_TRACK], nq,
+				   (size_t)nf, g, e))
+			return e->code;
+		ri.g = g;
+	}
+	for (i = 0; i < 4; i++) {
+		char name[32];
+		pv_outrow o;
+		rms[i] = NAN;
+		if (V->model == PV_VM_QUARTER && i % 2)
+			continue;
+		if (V->model == PV_VM_FULL)
+			snprintf(name, sizeof name, "tyre(%d).force", i + 1);
+		else
+			snprintf(name, sizeof name, "%s", half_names[i]);
+		if (pv_vehicle_output(V, name, &o, e) ||
+		    pv_response_eval(&m, &o, &ri, Sr, NULL, e))
+			return e->code;
+		rms[i] = sqrt(pv_resp_integral(f, Sr, nf, fa, fb));
+	}
+	return PV_OK;
+}
+
+/* rms about the mean and largest |z - mean| of z[0..n-1] */
+static void rms_peak(const double *z, size_t n, double *rms, double *peak)
+{
+	pv_moments m;
+	size_t i;
+	pv_moments_of(z, n, &m);
+	*rms = m.std * sqrt((double)(n - 1) / (double)n);
+	*peak = 0;
+	for (i = 0; i < n; i++)
+		*peak = fmax(*peak, fabs(z[i] - m.mean));
+}
+
+void pv_rig_measure(const double *z, size_t n, double dt, double lambda,
+		    double *d, pv_rig_meas *out)
+{
+	double peak, lo = z[0], hi = z[0];
+	size_t k;
+	for (k = 0; k < n; k++) {
+		lo = fmin(lo, z[k]);
+		hi = fmax(hi, z[k]);
+	}
+	rms_peak(z, n, &out->rms, &peak);
+	out->stroke = 2 * lambda * out->rms;
+	out->seen = hi - lo;
+	out->pf = out->rms > 0 ? peak / out->rms : 0;
+	/* velocity and acceleration by central differences */
+	for (k = 1; k + 1 < n; k++)
+		d[k - 1] = (z[k + 1] - z[k - 1]) / (2 * dt);
+	rms_peak(d, n - 2, &out->vrms, &out->vpeak);
+	for (k = 1; k + 1 < n; k++)
+		d[k - 1] = (z[k + 1] - 2 * z[k] + z[k - 1]) / (dt * dt);
+	rms_peak(d, n - 2, &out->arms, &out->apeak);
 }

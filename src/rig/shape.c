@@ -117,3 +117,23 @@ pv_status pv_shape_run(const pv_shape *h, pv_rng *r, size_t burn, size_t N,
 	}
 	return PV_OK;
 }
+
+pv_status pv_shape_make(double (*T)(const void *u, double f), const void *u,
+			double f2, double f1, double dt, int p,
+			unsigned long seed, size_t N, pv_shape *h, double *y,
+			pv_err *e)
+{
+	pv_rng *r;
+	double burn;
+	pv_status rc;
+	if ((rc = pv_shape_design(T, u, f2, f1, dt, p, h, e)))
+		return rc;
+	r = pv_rng_new(seed);
+	if (!r)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	/* start in steady state: 20 time constants of the band's low end */
+	burn = fmax(4096, 20 / (f2 * dt));
+	rc = pv_shape_run(h, r, (size_t)fmin(burn, 1e8), N, y, e);
+	pv_rng_free(r);
+	return rc;
+}

@@ -54,4 +54,13 @@ pv_status pv_shape_design(double (*T)(const void *u, double f),
 pv_status pv_shape_run(const pv_shape *h, pv_rng *r, size_t burn, size_t N,
 		       double *y, pv_err *e);
 
+/* The signal of `shape`: the filter of order p for T over [f2, f1] at dt
+ * (pv_shape_design) into h, then y[0..N-1] driven by Gaussian white
+ * noise from a generator seeded with seed, started in steady state (20
+ * time constants of f2, at least 4096 samples, at most 1e8, burnt). */
+pv_status pv_shape_make(double (*T)(const void *u, double f), const void *u,
+			double f2, double f1, double dt, int p,
+			unsigned long seed, size_t N, pv_shape *h, double *y,
+			pv_err *e);
+
 #endif

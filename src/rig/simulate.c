@@ -3,6 +3,7 @@
 #include "rig/simulate.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <gsl/gsl_eigen.h>
@@ -535,4 +536,32 @@ pv_status pv_sim_rk(const pv_simsys *s, double dt, double tol,
 	}
 	gsl_odeiv2_driver_free(drv);
 	return PV_OK;
+}
+
+pv_status pv_sim_response(const pv_model *m, const pv_outrow *rows,
+			  int nout, int exact, double dt, double tol,
+			  const double *const *w, size_t N, double *const *y,
+			  pv_err *e)
+{
+	pv_simsys *sys = malloc(sizeof *sys);
+	pv_simdisc *d = malloc(sizeof *d);
+	pv_simout *so = malloc(sizeof *so * (size_t)(nout > 0 ? nout : 1));
+	pv_status rc;
+	int j;
+	if (!sys || !d || !so) {
+		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		goto out;
+	}
+	if ((rc = pv_sim_system(m, sys, e)) ||
+	    (exact && (rc = pv_sim_discretise(sys, dt, d, e))))
+		goto out;
+	for (j = 0; j < nout; j++)
+		pv_sim_output(m, sys, &rows[j], &so[j]);
+	rc = exact ? pv_sim_run(d, sys, w, N, so, nout, y, e)
+		   : pv_sim_rk(sys, dt, tol, w, N, so, nout, y, e);
+out:
+	free(sys);
+	free(d);
+	free(so);
+	return rc;
 }

@@ -115,4 +115,12 @@ pv_status pv_sim_rk(const pv_simsys *s, double dt, double tol,
 		    const double *const *w, size_t N, const pv_simout *out,
 		    int nout, double *const *y, pv_err *e);
 
+/* The job of `simulate`: the system of model m, its outputs rows[0..nout
+ * - 1], and the run over N samples of inputs w at dt by the exact method
+ * (exact = 1) or rk with tolerance tol, into y. */
+pv_status pv_sim_response(const pv_model *m, const pv_outrow *rows,
+			  int nout, int exact, double dt, double tol,
+			  const double *const *w, size_t N, double *const *y,
+			  pv_err *e);
+
 #endif

@@ -9,6 +9,7 @@
 
 #include "base/fftplan.h"
 #include "base/interrupt.h"
+#include "road/isocoh.h"
 
 #define TWO_PI 6.283185307179586
 /* recurrences are restarted exactly this often, so that their round-off
@@ -249,4 +250,130 @@ void pv_wheels_resample(const double *z, size_t n, double x0, double dxp,
 		fr = p - (double)i;
 		out[j] = z[i] + fr * (z[i + 1] - z[i]);
 	}
+}
+
+void pv_wheels_profile(const double *R, const double *L, size_t rows,
+		       double x0, double dxp, double a, double dx, size_t N,
+		       double *const z[4])
+{
+	pv_wheels_resample(R, rows, x0, dxp, x0 + a, dx, N, z[0]);
+	pv_wheels_resample(R, rows, x0, dxp, x0, dx, N, z[1]);
+	pv_wheels_resample(L, rows, x0, dxp, x0 + a, dx, N, z[2]);
+	pv_wheels_resample(L, rows, x0, dxp, x0, dx, N, z[3]);
+}
+
+/* g at m increasing frequencies x[] (held inside the rows for isotropic) */
+static pv_status coh_at(const pv_wheels_req *q, const double *n,
+			const double *J, size_t rows, const double *x,
+			size_t m, double *g, pv_err *e)
+{
+	size_t i;
+	if (!q->g)
+		return m ? pv_isocoh_many(n, J, rows, q->track, x, m, g, e)
+			 : PV_OK;
+	for (i = 0; i < m; i++)
+		g[i] = q->g(q->gu, x[i]);
+	return PV_OK;
+}
+
+/* method fft: lines of J on the record's grid, split by g */
+static pv_status from_spectrum_fft(const pv_wheels_req *q, const double *n,
+				   const double *J, size_t rows,
+				   double *const z[4], double *ms, pv_err *e)
+{
+	size_t half = q->N / 2, k, m = 0;
+	double dx = q->v * q->dt, dn = 1 / ((double)q->N * dx);
+	double *G = malloc(5 * (half + 1) * sizeof *G), *Gm, *Gs, *x, *g;
+	pv_rng *r = pv_rng_new(q->seed);
+	pv_wheels_ws *ws = pv_wheels_ws_new(q->N);
+	pv_status rc = PV_OK;
+	if (!G || !r || !ws) {
+		rc = pv_err_set(e, PV_ENOMEM, "wheels: out of memory for %zu "
+				"samples", q->N);
+		goto out;
+	}
+	Gm = G + half + 1;
+	Gs = Gm + half + 1;
+	x = Gs + half + 1;
+	g = x + half + 1;
+	if (pv_synth_lines(n, J, rows, q->N, dx, G) == 0) {
+		rc = pv_err_set(e, PV_EARG, "wheels: no line k/T of the record "
+				"(%g to %g Hz) lies in the band of the "
+				"spectrum (%g to %g Hz at %g m/s)", 1 / q->T,
+				0.5 / q->dt, n[0] * q->v, n[rows - 1] * q->v,
+				q->v);
+		goto out;
+	}
+	for (k = 0; k <= half; k++)
+		if (G[k] > 0)
+			x[m++] = fmin(fmax((double)k * dn, n[0]), n[rows - 1]);
+	rc = coh_at(q, n, J, rows, x, m, g, e);
+	if (rc)
+		goto out;
+	for (k = 0, m = 0; k <= half; k++) /* g per line, into x */
+		x[k] = G[k] > 0 ? g[m++] : 0;
+	pv_wheels_split(G, x, half, Gm, Gs);
+	*ms = 0;
+	for (k = 0; k <= half; k++)
+		*ms += G[k] * dn;
+	rc = pv_wheels_fft(q->N, dx, q->a, Gm, Gs, q->random_amp, r, ws, z, e);
+out:
+	free(G);
+	pv_rng_free(r);
+	pv_wheels_ws_free(ws);
+	return rc;
+}
+
+/* method cosines over [n_first, min(n_last, Nyquist)] */
+static pv_status from_spectrum_cos(const pv_wheels_req *q, const double *n,
+				   const double *J, size_t rows,
+				   double *const z[4], double *ms, pv_err *e)
+{
+	double dx = q->v * q->dt, hi = fmin(n[rows - 1], 0.5 / dx);
+	double *Jm = malloc(3 * rows * sizeof *Jm), *Js, *g;
+	pv_shino *wm = NULL, *ws = NULL;
+	pv_rng *r = pv_rng_new(q->seed);
+	pv_status rc = PV_OK;
+	size_t i;
+	if (!Jm || !r) {
+		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		goto out;
+	}
+	if (!(hi > n[0])) {
+		rc = pv_err_set(e, PV_EARG, "wheels: the spectrum (%g to %g "
+				"Hz) lies above the Nyquist frequency %g Hz",
+				n[0] * q->v, n[rows - 1] * q->v, 0.5 / q->dt);
+		goto out;
+	}
+	Js = Jm + rows;
+	g = Js + rows;
+	if ((rc = coh_at(q, n, J, rows, n, rows, g, e)))
+		goto out;
+	for (i = 0; i < rows; i++) {
+		double gi = fmax(-1.0, fmin(1.0, g[i]));
+		Jm[i] = 0.5 * (1 + gi) * J[i];
+		Js[i] = J[i] - Jm[i];
+	}
+	wm = pv_shino_new(n, Jm, rows, n[0], hi);
+	ws = pv_shino_new(n, Js, rows, n[0], hi);
+	if (!wm || !ws) {
+		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		goto out;
+	}
+	*ms = pv_shino_ms(wm) + pv_shino_ms(ws);
+	rc = pv_wheels_cosines(wm, ws, q->terms, q->N, dx, q->a, r, z, e);
+out:
+	pv_shino_free(wm);
+	pv_shino_free(ws);
+	free(Jm);
+	pv_rng_free(r);
+	return rc;
+}
+
+pv_status pv_wheels_spectrum(const pv_wheels_req *q, const double *n,
+			     const double *J, size_t rows, double *const z[4],
+			     double *ms, pv_err *e)
+{
+	return q->cosines ? from_spectrum_cos(q, n, J, rows, z, ms, e)
+			  : from_spectrum_fft(q, n, J, rows, z, ms, e);
 }

@@ -77,4 +77,37 @@ pv_status pv_wheels_cosines(const pv_shino *wm, const pv_shino *ws,
 void pv_wheels_resample(const double *z, size_t n, double x0, double dxp,
 			double s, double dx, size_t N, double *out);
 
+/* What `wheels` makes from a road spectrum: N samples at dt (duration T
+ * = N dt) at speed v with wheelbase a, by method fft (random_amp:
+ * Gaussian coefficients) or cosines (terms frequencies each part), from
+ * the generator seeded with seed; the coherency of the tracks g(gu, n),
+ * or with g NULL the isotropic one for the track 2b (eq 5.4.1). */
+typedef struct pv_wheels_req {
+	double v, a, track;  /* m/s, m, m */
+	double dt, T;        /* s */
+	size_t N;
+	int cosines;         /* 0: fft */
+	int random_amp;
+	size_t terms;
+	unsigned long seed;
+	double (*g)(const void *u, double n);
+	const void *gu;
+} pv_wheels_req;
+
+/* z[0..3] (N values each) from the spectrum rows n (c/m, > 0,
+ * increasing), J (m^3, >= 0), and into *ms the mean square of the lines
+ * (fft) or of the two parts (cosines).  PV_EARG when no line of the
+ * record lies in the band (fft) or the band lies above the Nyquist
+ * frequency (cosines); PV_ENOMEM, PV_ENUM, PV_EINTR. */
+pv_status pv_wheels_spectrum(const pv_wheels_req *q, const double *n,
+			     const double *J, size_t rows, double *const z[4],
+			     double *ms, pv_err *e);
+
+/* z[0..3] (N values each) from a measured road: R (right: z1, z2) and L
+ * (left: z3, z4) of `rows` values at x0 + i dxp, read at x0 + a + j dx
+ * (front) and x0 + j dx (rear). */
+void pv_wheels_profile(const double *R, const double *L, size_t rows,
+		       double x0, double dxp, double a, double dx, size_t N,
+		       double *const z[4]);
+
 #endif
