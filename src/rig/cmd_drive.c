@@ -13,17 +13,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/interrupt.h"
-#include "lang/args.h"
 #include "rig/cmd_rig.h"
 #include "rig/drive.h"
 #include "rig/signal.h"
 #include "vehicle/cmd_roadsrc.h"
 #include "vehicle/cmd_vehargs.h"
-#include "vehicle/response.h"
 #include "vehicle/vehicle.h"
-
-#define TWO_PI 6.283185307179586
 
 /* "m" -> "m2/Hz"; "m/s2" -> "(m/s2)2/Hz"; a pair: "m N/Hz" */
 static void psd_unit(const char *a, const char *b, char *out, size_t n)
@@ -38,53 +33,63 @@ static void psd_unit(const char *a, const char *b, char *out, size_t n)
 		snprintf(out, n, "(%s)2/Hz", a);
 }
 
-pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			pv_err *e)
+/* The matrix object of points into *made: column f, then Sii, or Cij and
+ * Qij, for i = 1..k and j = i..k, into col.  0, or -1 when out of
+ * memory. */
+static int points_object(pv_obj **made, const pv_outrow *o, int k,
+			 const double *f, int nf, double **col)
+{
+	pv_obj *M = *made = pv_obj_new(PV_OBJ_SPECTRUM, (size_t)nf);
+	int i, j, q = 0;
+	if (!M || !pv_obj_add_col(M, "f", "Hz"))
+		return -1;
+	memcpy(M->cols[0].v, f, sizeof *f * (size_t)nf);
+	for (i = 0; i < k; i++)
+		for (j = i; j < k; j++) {
+			char cn[32], u[80];
+			psd_unit(o[i].unit, o[j].unit, u, sizeof u);
+			snprintf(cn, sizeof cn, i == j ? "S%d%d" : "C%d%d",
+				 i + 1, j + 1);
+			if (!(col[q++] = pv_obj_add_col(M, cn, u)))
+				return -1;
+			if (i == j)
+				continue;
+			snprintf(cn, sizeof cn, "Q%d%d", i + 1, j + 1);
+			if (!(col[q++] = pv_obj_add_col(M, cn, u)))
+				return -1;
+		}
+	return 0;
+}
+
+pv_status cmd_points(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		     pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *v;
 	pv_model m;
 	pv_outrow o[PV_DRIVE_MAXK];
 	char names[PV_DRIVE_MAXK][64];
 	pv_arg_road rs;
-	pv_roadsamples ri;
-	pv_model_ws ws;
-	double *f = NULL, *buf = NULL, speed, a, track;
-	double complex A[PV_MODEL_MAXIN * PV_DRIVE_MAXK];
-	double complex Sin[16], Mk[PV_DRIVE_MAXK * PV_DRIVE_MAXK];
-	double *col[PV_DRIVE_MAXK * PV_DRIVE_MAXK];
-	int nf, k, i, j, r, q, bad = 0, road = 0;
+	double *f = NULL, *buf = NULL, speed = pv_args_num(av, "speed"), a;
+	double *col[PV_DRIVE_MAXK * PV_DRIVE_MAXK], track;
+	int nf, k, i, bad = 0;
 	pv_status rc = PV_OK;
 	pv_obj *M;
-	if (pv_arg_vehicle(c, s, 0, &v, &m, e))
-		return e->code;
-	if (!pv_key_has(s, "output")) {
-		pv_err_set(e, PV_EARG, "points needs output=a,b,... (the "
-			   "points where the component meets the car)");
-		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
-		return PV_EARG;
-	}
-	if (pv_rig_outputs(s, pv_key_str(s, "output", ""), names,
-			   PV_DRIVE_MAXK, &k, e))
+	/* output= and speed= are required: the table */
+	if (pv_arg_vehicle(c, av, 0, &v, &m, e) ||
+	    pv_rig_outputs(av, names, PV_DRIVE_MAXK, &k, e))
 		return e->code;
 	for (i = 0; i < k; i++)
 		if (pv_vehicle_output(v, names[i], &o[i], e) != PV_OK)
-			return pv_rig_at_key(s, "output", e);
-	if (!pv_key_has(s, "speed")) {
-		pv_err_set(e, PV_EARG, "points needs speed=");
-		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
-		return PV_EARG;
-	}
-	if (pv_key_positive(s, "speed", PV_Q_SPEED, 0, &speed, NULL, e) ||
-	    pv_arg_fgrid(s, &f, &nf, e))
+			return pv_args_at(av, "output", e);
+	if (pv_arg_fgrid(av, &f, &nf, e))
 		return e->code;
 	a = pv_vehicle_wheelbase(v);
 	track = isfinite(v->p[PV_P_TRACK]) ? v->p[PV_P_TRACK] : 0;
-	if (pv_arg_road_init(&rs, c, s, m.nin, track, f[0] / speed,
-			    f[nf - 1] / speed, e) != PV_OK) {
+	if (pv_arg_road_init(&rs, av, m.nin, track, f[0] / speed,
+			     f[nf - 1] / speed, e) != PV_OK) {
 		free(f);
 		return e->code;
 	}
-	road = 1;
 	if (rs.fn.cross) {
 		rc = pv_err_set(e, PV_EARG, "points: a measured cross spectrum "
 				"is not read here; give a road spectrum and "
@@ -92,55 +97,14 @@ pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj *
 		goto out;
 	}
 	buf = malloc(sizeof *buf * 6 * (size_t)nf);
-	M = *made = pv_obj_new(PV_OBJ_SPECTRUM, (size_t)nf);
-	if (!buf || !M || !pv_obj_add_col(M, "f", "Hz")) {
+	if (!buf || points_object(made, o, k, f, nf, col)) {
 		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
 		goto out;
 	}
-	memcpy(M->cols[0].v, f, sizeof *f * (size_t)nf);
-	for (i = 0, q = 0; i < k; i++)
-		for (j = i; j < k; j++) {
-			char cn[32], u[80];
-			psd_unit(o[i].unit, o[j].unit, u, sizeof u);
-			snprintf(cn, sizeof cn, i == j ? "S%d%d" : "C%d%d", i + 1,
-				 j + 1);
-			if (!(col[q++] = pv_obj_add_col(M, cn, u))) {
-				rc = pv_err_set(e, PV_ENOMEM, "out of memory");
-				goto out;
-			}
-			if (i == j)
-				continue;
-			snprintf(cn, sizeof cn, "Q%d%d", i + 1, j + 1);
-			if (!(col[q++] = pv_obj_add_col(M, cn, u))) {
-				rc = pv_err_set(e, PV_ENOMEM, "out of memory");
-				goto out;
-			}
-		}
-	if ((rc = pv_roadmodel_sample(&rs.fn, f, nf, speed, a, m.nin, buf,
-				      &ri, e)))
+	M = *made;
+	if ((rc = pv_points_road(&m, o, k, &rs.fn, f, nf, speed, a, buf, col,
+				 e)))
 		goto out;
-	for (q = 0; q < nf; q++) {
-		double w = TWO_PI * f[q], ar[PV_MODEL_MAXIN], ai[PV_MODEL_MAXIN];
-		double g = ri.g ? ri.g[q] : ri.gconst;
-		int p = 0;
-		if ((q % 4096 == 0 && (rc = pv_intr_poll(e))) ||
-		    (rc = pv_model_factor(&m, w, &ws, e)))
-			goto out;
-		for (i = 0; i < k; i++) {
-			pv_model_alpha(&m, &o[i], w, &ws, ar, ai);
-			for (r = 0; r < m.nin; r++)
-				A[r * k + i] = ar[r] + I * ai[r];
-		}
-		/* eq 2.2.5: the inputs' spectrum in time is J(f/v)/v */
-		pv_points_sin(m.nin, ri.J[q] / speed, g, w * a / speed, Sin);
-		pv_points_matrix(m.nin, k, A, Sin, Mk);
-		for (i = 0; i < k; i++)
-			for (j = i; j < k; j++) {
-				col[p++][q] = creal(Mk[i * k + j]);
-				if (i != j)
-					col[p++][q] = cimag(Mk[i * k + j]);
-			}
-	}
 	bad |= pv_obj_set_field(M, "k", k, "");
 	bad |= pv_obj_set_field(M, "speed", speed, "m/s");
 	for (i = 0; i < k; i++) {
@@ -152,13 +116,12 @@ pv_status pv_cmd_points(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj *
 	}
 	bad |= pv_obj_describe(M, "cross-spectral matrix of %d outputs of %s "
 			       "on %s at %g m/s (%s), %d rows", k,
-			       s->args[0].text, pv_key_str(s, "road", "?"),
+			       s->args[0].text, pv_args_text(av, "road"),
 			       speed, rs.what, nf);
 	if (bad)
 		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
 out:
-	if (road)
-		pv_arg_road_release(&rs);
+	pv_arg_road_release(&rs);
 	free(buf);
 	free(f);
 	return rc;
@@ -208,37 +171,11 @@ static pv_status read_matrix(const pv_stmt *s, const pv_obj *M, int *k,
 	return PV_OK;
 }
 
-pv_status pv_cmd_drive(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-		       pv_err *e)
+/* The channels' names and units of drive: M's outputs */
+static void drive_channels(const pv_obj *M, int k, const char **names,
+			   const char **units)
 {
-	const pv_obj *M = pv_arg_obj(c, s, 0);
-	const pv_col *fc;
-	double complex *Mr = NULL;
-	double dt, T, N, *fv = NULL, *z[PV_DRIVE_MAXK];
-	const char *names[PV_DRIVE_MAXK], *units[PV_DRIVE_MAXK];
-	long seed;
-	int k = 0, i, minrank = 0, bad = 0;
-	pv_rng *r = NULL;
-	pv_obj *D;
-	pv_status rc;
-	size_t q;
-	if (read_matrix(s, M, &k, &fc, &Mr, e))
-		return e->code;
-	rc = PV_OK;
-	if (pv_key_positive(s, "dt", PV_Q_TIME,
-			    1 / (2 * pv_col_at(fc, M->nrows - 1)), &dt, NULL, e) ||
-	    pv_key_positive(s, "duration", PV_Q_TIME, 60, &T, NULL, e) ||
-	    pv_key_long(s, "seed", (long)c->set.seed, 0, 4294967295L, &seed,
-			NULL, e)) {
-		rc = e->code;
-		goto out;
-	}
-	N = floor(T / dt + 0.5);
-	if (N < 16 || N > 268435456.0) {
-		rc = pv_err_set(e, PV_EARG, "duration=%g s, dt=%g s: %.0f "
-				"samples; expected 16 to 2^28", T, dt, N);
-		goto out;
-	}
+	int i;
 	for (i = 0; i < k; i++) {
 		char fn[32];
 		const pv_field *nf, *uf;
@@ -249,9 +186,33 @@ pv_status pv_cmd_drive(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **
 		names[i] = nf && nf->str ? nf->str : "z";
 		units[i] = uf && uf->str ? uf->str : "";
 	}
+}
+
+pv_status cmd_drive(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		    pv_obj **made, pv_err *e)
+{
+	const pv_obj *M = pv_arg_obj(c, s, 0);
+	const pv_col *fc;
+	double complex *Mr = NULL;
+	double dt, T = pv_args_num(av, "duration"), *fv = NULL;
+	double *z[PV_DRIVE_MAXK];
+	const char *names[PV_DRIVE_MAXK], *units[PV_DRIVE_MAXK];
+	long seed = pv_args_long_or(av, "seed", (long)c->set.seed);
+	int k = 0, i, minrank = 0, bad = 0;
+	pv_rng *r = NULL;
+	pv_obj *D;
+	pv_status rc;
+	size_t q, N;
+	char what[160];
+	if (read_matrix(s, M, &k, &fc, &Mr, e))
+		return e->code;
+	dt = pv_args_num_or(av, "dt", 1 / (2 * pv_col_at(fc, M->nrows - 1)));
+	if ((rc = pv_rig_samples(T, dt, &N, e)))
+		goto out;
+	drive_channels(M, k, names, units);
 	fv = malloc(M->nrows * sizeof *fv);
 	r = pv_rng_new((unsigned long)seed);
-	D = *made = pv_signal_new((size_t)N, dt, k, names, units);
+	D = *made = pv_signal_new(N, dt, k, names, units);
 	if (!fv || !r || !D) {
 		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
 		goto out;
@@ -260,15 +221,12 @@ pv_status pv_cmd_drive(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **
 		fv[q] = pv_col_at(fc, q);
 	for (i = 0; i < k; i++)
 		z[i] = pv_signal_ch_mut(D, i);
-	if ((rc = pv_drive_synth(k, fv, Mr, M->nrows, (size_t)N, dt, r, z,
-				 &minrank, e)))
+	if ((rc = pv_drive_synth(k, fv, Mr, M->nrows, N, dt, r, z, &minrank,
+				 e)))
 		goto out;
-	{
-		char what[160];
-		snprintf(what, sizeof what, "drive %s (seed %ld)",
-			 s->args[0].text, seed);
-		bad |= pv_signal_finish(D, what);
-	}
+	snprintf(what, sizeof what, "drive %s (seed %ld)", s->args[0].text,
+		 seed);
+	bad |= pv_signal_finish(D, what);
 	bad |= pv_obj_set_field(D, "seed", (double)seed, "");
 	bad |= pv_obj_set_field(D, "rank", minrank, "");
 	if (bad)

@@ -1,12 +1,9 @@
 /* cmd_simulate.c - simulate: a vehicle model's response in time to the
  * wheel signals of `wheels`, exact (first-order hold, matrix exponential)
  * or by rk8pd.  Numerics in simulate.c and expm.c. */
-#include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
-#include "lang/args.h"
 #include "rig/cmd_rig.h"
 #include "rig/signal.h"
 #include "rig/simulate.h"
@@ -21,10 +18,10 @@ const pv_keyword pv_rig_sim_methods[] = {
 /* rk8pd's absolute and relative tolerance per step */
 #define RK_TOL 1e-10
 
-pv_status pv_rig_outputs(const pv_stmt *s, const char *list,
-			 char names[][64], int max, int *n, pv_err *e)
+pv_status pv_rig_outputs(const pv_args *av, char names[][64], int max,
+			 int *n, pv_err *e)
 {
-	const char *p = list;
+	const char *p = pv_args_text(av, "output");
 	*n = 0;
 	while (*p) {
 		const char *q = p;
@@ -36,103 +33,88 @@ pv_status pv_rig_outputs(const pv_stmt *s, const char *list,
 		}
 		len = (size_t)(q - p);
 		if (len == 0 || len >= 64 || *n == max)
-			return pv_arg_keyerr(s, "output", e, "expected up to %d "
-					     "outputs separated by commas", max);
+			return pv_rig_keyerr(av, "output", e, "expected up to "
+					     "%d outputs separated by commas",
+					     max);
 		memcpy(names[*n], p, len);
 		names[(*n)++][len] = 0;
 		p = *q ? q + 1 : q;
 	}
 	if (*n == 0)
-		return pv_arg_keyerr(s, "output", e, "expected an output name");
+		return pv_rig_keyerr(av, "output", e, "expected an output "
+				     "name");
 	return PV_OK;
 }
 
-pv_status pv_cmd_simulate(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+/* The model's inputs from the wheels W: 1 front (z1); 2 front and rear
+ * (z1, z2); 4 wheels z1..z4 (thesis fig 7). */
+static pv_status input_channels(const pv_stmt *s, const pv_obj *W,
+				const pv_model *m, const pv_vehicle *v,
+				const double **w, pv_err *e)
 {
-	const pv_vehicle *v;
-	const pv_obj *W = pv_arg_obj(c, s, 1);
-	char names[MAXOUT][64];
-	const char *cn[MAXOUT], *cu[MAXOUT];
-	pv_outrow rows[MAXOUT];
-	pv_simout so[MAXOUT];
-	const double *w[PV_MODEL_MAXIN];
-	double *y[MAXOUT], dt = pv_signal_dt(W);
-	pv_model m;
-	pv_simsys *sys = NULL;
-	pv_simdisc *d = NULL;
-	pv_obj *H;
-	pv_status rc = PV_OK;
-	int nout, method, r, j, bad;
-	const pv_field *sp;
-	if (pv_arg_vehicle(c, s, 0, &v, &m, e) ||
-	    pv_rig_outputs(s, pv_key_str(s, "output", "body.acc"), names,
-			   MAXOUT, &nout, e) ||
-	    pv_key_choice(s, "method", pv_rig_sim_methods, SIM_EXACT, &method,
-			  NULL, e))
-		return e->code;
-	for (j = 0; j < nout; j++)
-		if (pv_vehicle_output(v, names[j], &rows[j], e) != PV_OK)
-			return pv_rig_at_key(s, "output", e);
-	/* the model's inputs from the wheels: 1 front (z1); 2 front and
-	 * rear (z1, z2); 4 wheels z1..z4 (thesis fig 7) */
-	for (r = 0; r < m.nin; r++) {
-		char ch[8];
+	int r;
+	for (r = 0; r < m->nin; r++) {
+		char ch[16];
 		const pv_col *col;
 		snprintf(ch, sizeof ch, "z%d", r + 1);
 		col = pv_signal_find(W, ch);
 		if (!col || !col->v)
 			return pv_err_set(e, PV_EARG, "'%s' has no channel %s "
 					  "for input %d (%s) of the %s model",
-					  s->args[1].text, ch, r + 1, m.input[r],
+					  s->args[1].text, ch, r + 1,
+					  m->input[r],
 					  pv_vmodel_name(v->model));
 		w[r] = col->v;
 	}
 	if (W->nrows < 2)
 		return pv_err_set(e, PV_EARG, "'%s' has fewer than 2 samples",
 				  s->args[1].text);
-	sys = malloc(sizeof *sys);
-	d = malloc(sizeof *d);
-	if (!sys || !d) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
-		goto out;
-	}
-	if ((rc = pv_sim_system(&m, sys, e)) ||
-	    (method == SIM_EXACT && (rc = pv_sim_discretise(sys, dt, d, e))))
-		goto out;
+	return PV_OK;
+}
+
+pv_status cmd_simulate(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		       pv_obj **made, pv_err *e)
+{
+	const pv_vehicle *v;
+	const pv_obj *W = pv_arg_obj(c, s, 1);
+	char names[MAXOUT][64], what[200];
+	const char *cn[MAXOUT], *cu[MAXOUT], *mname;
+	pv_outrow rows[MAXOUT];
+	const double *w[PV_MODEL_MAXIN];
+	double *y[MAXOUT], dt = pv_signal_dt(W);
+	pv_model m;
+	pv_obj *H;
+	int nout, method = pv_args_word(av, "method"), j, bad;
+	const pv_field *sp;
+	pv_status rc;
+	if (pv_arg_vehicle(c, av, 0, &v, &m, e) ||
+	    pv_rig_outputs(av, names, MAXOUT, &nout, e))
+		return e->code;
+	for (j = 0; j < nout; j++)
+		if (pv_vehicle_output(v, names[j], &rows[j], e) != PV_OK)
+			return pv_args_at(av, "output", e);
+	if (input_channels(s, W, &m, v, w, e) != PV_OK)
+		return e->code;
 	for (j = 0; j < nout; j++) {
-		pv_sim_output(&m, sys, &rows[j], &so[j]);
 		cn[j] = rows[j].name;
 		cu[j] = rows[j].unit;
 	}
 	H = *made = pv_signal_new(W->nrows, dt, nout, cn, cu);
-	if (!H) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
-		goto out;
-	}
+	if (!H)
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	for (j = 0; j < nout; j++)
 		y[j] = pv_signal_ch_mut(H, j);
-	rc = method == SIM_EXACT
-		     ? pv_sim_run(d, sys, w, W->nrows, so, nout, y, e)
-		     : pv_sim_rk(sys, dt, RK_TOL, w, W->nrows, so, nout, y, e);
-	if (rc)
-		goto out;
-	{
-		char what[200];
-		snprintf(what, sizeof what, "simulate %s %s (%s)",
-			 s->args[0].text, s->args[1].text,
-			 pv_rig_sim_methods[method].name);
-		bad = pv_signal_finish(H, what);
-	}
-	bad |= pv_obj_set_field_str(H, "method",
-				    pv_rig_sim_methods[method].name);
+	rc = pv_sim_response(&m, rows, nout, method == SIM_EXACT, dt, RK_TOL,
+			     w, W->nrows, y, e);
+	if (rc != PV_OK)
+		return rc;
+	mname = pv_rig_sim_methods[method].name;
+	snprintf(what, sizeof what, "simulate %s %s (%s)", s->args[0].text,
+		 s->args[1].text, mname);
+	bad = pv_signal_finish(H, what);
+	bad |= pv_obj_set_field_str(H, "method", mname);
 	bad |= pv_obj_set_field(H, "inputs", (double)m.nin, "");
 	if ((sp = pv_obj_field(W, "speed")) != NULL)
 		bad |= pv_obj_set_field(H, "speed", sp->v, "m/s");
-	if (bad)
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
-out:
-	free(sys);
-	free(d);
-	return rc;
+	return bad ? pv_err_set(e, PV_ENOMEM, "out of memory") : PV_OK;
 }

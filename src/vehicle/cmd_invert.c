@@ -4,14 +4,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lang/args.h"
+#include "vehicle/cmd_roadsrc.h"
 #include "vehicle/cmd_vehargs.h"
 #include "vehicle/errorfn.h"
 #include "vehicle/io_response.h"
 #include "vehicle/response.h"
-#include "spectrum/specobj.h"
-
-#define TWO_PI 6.283185307179586
 
 const pv_keyspec pv_invert_keys[] = {
 	{"road", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM,
@@ -78,34 +75,24 @@ static pv_status measured(const pv_ctx *c, const pv_stmt *s, double **f,
 	return PV_OK;
 }
 
-pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-		     pv_err *e)
+pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		     pv_obj **made, pv_err *e)
 {
-	const pv_obj *road;
-	double *f = NULL, *S = NULL, v, peak = -1, fpk = 0;
-	size_t n = 0, i, k = 0;
+	const pv_obj *road = pv_args_obj(av, "road"); /* required */
+	pv_roadmodel rf;
+	double *f = NULL, *S = NULL, v = pv_args_num(av, "speed"), peak, fpk;
+	size_t n = 0, i, k;
 	char unit[32], t2u[48] = "", ru[48], psd[48], msu[48];
 	pv_obj *o;
 	pv_status rc = PV_OK;
-	if (pv_arg_keyobj(c, s, "road", PV_OBJ_SPECTRUM, &road, e))
-		return e->code;
-	if ((rc = pv_key_positive(s, "speed", PV_Q_SPEED, 0, &v, NULL, e)) ||
-	    (rc = measured(c, s, &f, &S, &n, unit, sizeof unit, e)))
+	if ((rc = measured(c, s, &f, &S, &n, unit, sizeof unit, e)))
 		goto done;
-	/* |T|^2 in place of S where the road is not 0; f[i] = 0 marks the
-	 * other rows (dropped), so the road is evaluated once per row */
-	for (i = 0; i < n; i++) {
-		double J = f[i] > 0 ? pv_spec_eval(road, "J", f[i] / v) : 0;
-		if (J > 0) {
-			S[i] = v * S[i] / J; /* eq 4.6.3 */
-			k++;
-		} else
-			f[i] = 0;
-	}
+	pv_arg_road_spectrum(&rf, road);
+	k = pv_response_invert(&rf, v, f, S, n);
 	if (k == 0) {
 		rc = pv_err_set(e, PV_EARG, "no frequency of '%s' falls in the "
 				"band of road=%s at %g m/s", s->args[0].text,
-				pv_stmt_key(s, "road", NULL), v);
+				pv_args_text(av, "road"), v);
 		goto done;
 	}
 	if (unit[0])
@@ -115,17 +102,12 @@ pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **ma
 		rc = pv_err_nomem(e);
 		goto done;
 	}
-	for (i = 0, k = 0; i < n; i++) {
-		if (!(f[i] > 0))
-			continue;
-		o->cols[0].v[k] = f[i];
-		o->cols[1].v[k] = S[i];
-		if (S[i] > peak) {
-			peak = S[i];
-			fpk = f[i];
+	for (i = 0, k = 0; i < n; i++) /* the rows kept */
+		if (f[i] > 0) {
+			o->cols[0].v[k] = f[i];
+			o->cols[1].v[k++] = S[i];
 		}
-		k++;
-	}
+	peak = pv_resp_peak(o->cols[0].v, o->cols[1].v, k, &fpk);
 	if (pv_obj_set_field(o, "speed", v, "m/s") ||
 	    pv_obj_set_field(o, "peak", peak, t2u) ||
 	    pv_obj_set_field(o, "f_peak", fpk, "Hz")) {
@@ -134,7 +116,7 @@ pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **ma
 	}
 	pv_obj_describe(o, "|T|^2 = v S/J from %s on %s at %g m/s (eq 4.6.3), "
 			"%zu frequencies %g-%g Hz, peak %.4g at %.4g Hz",
-			s->args[0].text, pv_stmt_key(s, "road", NULL), v, k,
+			s->args[0].text, pv_args_text(av, "road"), v, k,
 			o->cols[0].v[0], o->cols[0].v[k - 1], peak, fpk);
 done:
 	free(f);
@@ -144,35 +126,38 @@ done:
 
 /* ---- errorfn [V] [m=] [kt=] [ct=] [k=] [c=] [kalpha=] [kbeta=] [f=] ---- */
 
-static pv_status ef_param(const pv_stmt *s, const char *key, pv_qkind k,
-			  double def, int positive, double *out, pv_err *e)
+/* key's value: given, else def (V's, or NAN without a vehicle); a value
+ * from V checked as the table checks one given */
+static pv_status ef_param(const pv_args *av, const char *key, double def,
+			  double *out, pv_err *e)
 {
-	int given;
-	if (pv_key_double(s, key, k, def, out, &given, e) != PV_OK)
-		return e->code;
+	const pv_keyspec *k = pv_cmd_key(av->cmd, key);
+	int positive = (k->flags & PV_KEY_POSITIVE) != 0;
+	*out = (k->flags & PV_KEY_DATADEF) ? pv_args_num_or(av, key, def)
+	       : pv_args_given(av, key) ? pv_args_num(av, key) : def;
 	if (isnan(*out)) {
 		pv_err_set(e, PV_EARG, "errorfn needs %s= (or a vehicle)", key);
-		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
+		pv_err_at(e, av->s->cmd_col, (int)strlen(av->s->cmd));
 		return PV_EARG;
 	}
 	if (positive ? !(*out > 0) : !(*out >= 0)) {
 		pv_err_set(e, PV_EARG, "%s=%g: expected a %s value", key, *out,
 			   positive ? "positive" : "non-negative");
-		return pv_arg_at_key(s, key, e);
+		return pv_args_at(av, key, e);
 	}
 	return PV_OK;
 }
 
-pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-		      pv_err *e)
+pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		      pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *v = NULL;
 	double m = NAN, kt = NAN, ct = 0, k = NAN, cc = 0, ka = NAN, kb = NAN;
 	double *f = NULL, *cols[5] = {NULL, NULL, NULL, NULL, NULL};
-	int nf, i, ratio;
+	int nf, ratio;
 	pv_obj *o;
 	if (s->nargs == 1) {
-		if (pv_arg_vehicle(c, s, 0, &v, NULL, e) != PV_OK)
+		if (pv_arg_vehicle(c, av, 0, &v, NULL, e) != PV_OK)
 			return e->code;
 		m = pv_vehicle_get(v, PV_P_MU1);
 		kt = pv_vehicle_get(v, PV_P_KT1);
@@ -180,17 +165,15 @@ pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **m
 		k = pv_vehicle_get(v, PV_P_K1);
 		cc = pv_vehicle_get(v, PV_P_C1);
 	}
-	if (ef_param(s, "m", PV_Q_MASS, m, 1, &m, e) ||
-	    ef_param(s, "kt", PV_Q_STIFF, kt, 1, &kt, e) ||
-	    ef_param(s, "ct", PV_Q_DAMP, ct, 0, &ct, e) ||
-	    ef_param(s, "k", PV_Q_STIFF, k, 1, &k, e) ||
-	    ef_param(s, "c", PV_Q_DAMP, cc, 0, &cc, e))
+	if (ef_param(av, "m", m, &m, e) || ef_param(av, "kt", kt, &kt, e) ||
+	    ef_param(av, "ct", ct, &ct, e) || ef_param(av, "k", k, &k, e) ||
+	    ef_param(av, "c", cc, &cc, e))
 		return e->code;
-	ratio = pv_key_has(s, "kalpha") || pv_key_has(s, "kbeta");
-	if (ratio && (ef_param(s, "kalpha", PV_Q_STIFF, ka, 1, &ka, e) ||
-		      ef_param(s, "kbeta", PV_Q_STIFF, kb, 1, &kb, e)))
+	ratio = pv_args_given(av, "kalpha") || pv_args_given(av, "kbeta");
+	if (ratio && (ef_param(av, "kalpha", ka, &ka, e) ||
+		      ef_param(av, "kbeta", kb, &kb, e)))
 		return e->code;
-	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
+	if (pv_arg_fgrid(av, &f, &nf, e) != PV_OK)
 		return e->code;
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)nf);
 	if (!o || !(cols[0] = pv_obj_add_col(o, "f", "Hz")) ||
@@ -201,18 +184,9 @@ pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **m
 		free(f);
 		return pv_err_nomem(e);
 	}
-	for (i = 0; i < nf; i++) {
-		double lr, li, rr, rim;
-		pv_errorfn_lambda(m, kt, ct, k, cc, TWO_PI * f[i], &lr, &li);
-		cols[0][i] = f[i];
-		cols[1][i] = lr * lr + li * li;
-		cols[2][i] = lr;
-		cols[3][i] = li;
-		if (ratio) {
-			pv_errorfn_ratio(lr, li, 1 / ka, 0, 1 / kb, 0, &rr, &rim);
-			cols[4][i] = hypot(rr, rim);
-		}
-	}
+	memcpy(cols[0], f, sizeof *f * (size_t)nf);
+	pv_errorfn_grid(m, kt, ct, k, cc, ka, kb, f, nf, cols[1], cols[2],
+			cols[3], cols[4]);
 	pv_obj_set_field(o, "m", m, "kg");
 	pv_obj_set_field(o, "kt", kt, "N/m");
 	pv_obj_set_field(o, "k", k, "N/m");

@@ -5,25 +5,24 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lang/args.h"
-#include "vehicle/cmd_vehargs.h"
-#include "vehicle/response.h"
-#include "vehicle/cmd_roadsrc.h"
-#include "vehicle/sweep.h"
 #include "index/cmd_index.h"
 #include "index/comfort.h"
+#include "vehicle/cmd_roadsrc.h"
+#include "vehicle/cmd_vehargs.h"
+#include "vehicle/response.h"
+#include "vehicle/sweep.h"
 
-/* band= (default: the whole grid) */
-static pv_status band_of(const pv_stmt *s, const double *f, int nf,
-			 double *f1, double *f2, int *given, pv_err *e)
+/* band= (DATADEF: the whole grid); 1 when given */
+static int band_of(const pv_args *av, const double *f, int nf, double *f1,
+		   double *f2)
 {
-	if (pv_key_range(s, "band", PV_Q_FREQ, f1, f2, given, e) != PV_OK)
-		return e->code;
-	if (!*given) {
-		*f1 = f[0];
-		*f2 = f[nf - 1];
+	if (pv_args_given(av, "band")) {
+		pv_args_range(av, "band", f1, f2);
+		return 1;
 	}
-	return PV_OK;
+	*f1 = f[0];
+	*f2 = f[nf - 1];
+	return 0;
 }
 
 static double track_of(const pv_vehicle *v)
@@ -55,28 +54,72 @@ static int ms_fields(pv_obj *o, const double *f, const double *S, int nf,
 
 /* ---- response V road=S speed= output= ---- */
 
-static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
+/* weighting= (DATADEF: none, -1) for output o */
+static pv_status weighting_of(const pv_args *av, const pv_outrow *o, int *w,
 			      pv_err *e)
+{
+	*w = pv_args_word_or(av, "weighting", -1);
+	if (*w >= 0 && strcmp(o->unit, "m/s2") != 0) {
+		pv_err_set(e, PV_EARG, "weighting= needs an acceleration "
+			   "output, not %s", o->name);
+		return pv_args_at(av, "weighting", e);
+	}
+	return PV_OK;
+}
+
+/* The fields and the description of response R (columns f, S, ...). */
+static int response_fields(pv_obj *R, const pv_args *av, const pv_outrow *o,
+			   const pv_arg_road *rs, int nf, double speed,
+			   int inputs, int w, const char *msu)
+{
+	const double *f = R->cols[0].v, *S = R->cols[1].v;
+	double f1, f2, rms;
+	int band = band_of(av, f, nf, &f1, &f2);
+	char bandtxt[96] = "";
+	if ((w >= 0 && pv_obj_set_field_str(R, "weighting",
+					     pv_weighting_name((pv_wtype)w))) ||
+	    ms_fields(R, f, S, nf, f1, f2, band, msu, o->unit) ||
+	    pv_obj_set_field(R, "speed", speed, "m/s") ||
+	    pv_obj_set_field(R, "inputs", inputs, "") ||
+	    pv_obj_set_field_str(R, "output", o->name) ||
+	    pv_obj_set_field_str(R, "unit", o->unit) ||
+	    pv_obj_set_field_str(R, "coherency", rs->what))
+		return -1;
+	rms = pv_obj_field(R, "rms")->v;
+	if (band)
+		snprintf(bandtxt, sizeof bandtxt, ", %.4g %s over %g-%g Hz",
+			 pv_obj_field(R, "rms_band")->v, o->unit, f1, f2);
+	pv_obj_describe(R, "response %s%s of %s on %s at %g m/s, %d "
+			"input%s%s%s, rms %.4g %s over %g-%g Hz%s", o->name,
+			w >= 0 ? " (ISO 2631-1 weighted)" : "",
+			av->s->args[0].text, pv_args_text(av, "road"), speed,
+			inputs, inputs == 1 ? "" : "s", inputs == 4 ? ", " : "",
+			inputs == 4 ? rs->what : "", rms, o->unit, f[0],
+			f[nf - 1], bandtxt);
+	return 0;
+}
+
+static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			      pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *v;
 	pv_model m;
 	pv_outrow o;
 	pv_arg_road rs;
-	pv_roadsamples ri;
-	double *f = NULL, *buf = NULL, *S, *T2, *Si, speed, f1, f2;
-	int nf, inputs, band, k;
+	double *f = NULL, *buf = NULL, *S, *T2, *Si, speed;
+	int nf, inputs, w;
 	char ru[40], t2u[40], psd[40], msu[40];
 	pv_obj *R;
 	pv_status rc;
 
-	if (pv_arg_vehicle(c, s, 0, &v, &m, e) || pv_arg_output(s, v, &o, e) ||
-	    pv_arg_inputs(s, v, &inputs, e))
+	(void)s;
+	if (pv_arg_vehicle(c, av, 0, &v, &m, e) ||
+	    pv_arg_output(av, v, &o, e) || pv_arg_inputs(av, v, &inputs, e))
 		return e->code;
-	if (pv_key_positive(s, "speed", PV_Q_SPEED, 0, &speed, NULL, e) ||
-	    pv_arg_fgrid(s, &f, &nf, e))
+	speed = pv_args_num(av, "speed"); /* required, > 0 */
+	if (pv_arg_fgrid(av, &f, &nf, e))
 		return e->code;
-	if (band_of(s, f, nf, &f1, &f2, &band, e) != PV_OK ||
-	    pv_arg_road_init(&rs, c, s, inputs, track_of(v), f[0] / speed,
+	if (pv_arg_road_init(&rs, av, inputs, track_of(v), f[0] / speed,
 			     f[nf - 1] / speed, e) != PV_OK) {
 		free(f);
 		return e->code;
@@ -92,58 +135,14 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv
 		goto done;
 	}
 	memcpy(R->cols[0].v, f, sizeof *f * (size_t)nf);
-	rc = pv_roadmodel_sample(&rs.fn, f, nf, speed, pv_vehicle_wheelbase(v),
-				 inputs, buf, &ri, e);
+	rc = weighting_of(av, &o, &w, e);
 	if (rc == PV_OK)
-		rc = pv_response_eval(&m, &o, &ri, S, T2, e);
-	if (rc != PV_OK)
-		goto done;
-	if (pv_key_has(s, "weighting")) { /* ISO 2631-1: S_w = W(f)^2 S */
-		int w;
-		if ((rc = pv_key_choice(s, "weighting", pv_kw_weighting, 0, &w,
-					NULL, e)))
-			goto done;
-		if (strcmp(o.unit, "m/s2") != 0) {
-			rc = pv_err_set(e, PV_EARG, "weighting= needs an "
-					"acceleration output, not %s", o.name);
-			pv_arg_at_key(s, "weighting", e);
-			goto done;
-		}
-		for (k = 0; k < nf; k++)
-			S[k] *= pow(pv_weighting((pv_wtype)w, f[k]), 2);
-		if (pv_obj_set_field_str(R, "weighting",
-					 pv_weighting_name((pv_wtype)w))) {
-			rc = pv_err_set(e, PV_ENOMEM, "out of memory");
-			goto done;
-		}
-	}
-	for (k = 0; k < nf; k++)
-		Si[k] = ri.J[k] / speed; /* eq 2.2.5 */
-	if (ms_fields(R, f, S, nf, f1, f2, band, msu, o.unit) ||
-	    pv_obj_set_field(R, "speed", speed, "m/s") ||
-	    pv_obj_set_field(R, "inputs", inputs, "") ||
-	    pv_obj_set_field_str(R, "output", o.name) ||
-	    pv_obj_set_field_str(R, "unit", o.unit) ||
-	    pv_obj_set_field_str(R, "coherency", rs.what)) {
+		rc = pv_response_road(&m, &o, &rs.fn, f, nf, speed,
+				      pv_vehicle_wheelbase(v), inputs, w, buf,
+				      S, T2, Si, e);
+	if (rc == PV_OK &&
+	    response_fields(R, av, &o, &rs, nf, speed, inputs, w, msu))
 		rc = pv_err_nomem(e);
-		goto done;
-	}
-	{
-		double rms = pv_obj_field(R, "rms")->v;
-		char bandtxt[96] = "";
-		if (band)
-			snprintf(bandtxt, sizeof bandtxt, ", %.4g %s over "
-				 "%g-%g Hz", pv_obj_field(R, "rms_band")->v,
-				 o.unit, f1, f2);
-		pv_obj_describe(R, "response %s%s of %s on %s at %g m/s, %d "
-				"input%s%s%s, rms %.4g %s over %g-%g Hz%s",
-				o.name, pv_key_has(s, "weighting") ?
-				" (ISO 2631-1 weighted)" : "", s->args[0].text,
-				pv_stmt_key(s, "road", NULL), speed, inputs,
-				inputs == 1 ? "" : "s", inputs == 4 ? ", " : "",
-				inputs == 4 ? rs.what : "", rms, o.unit, f[0],
-				f[nf - 1], bandtxt);
-	}
 done:
 	pv_arg_road_release(&rs);
 	free(buf);
@@ -153,21 +152,20 @@ done:
 
 /* ---- rms R [band=] ---- */
 
-static pv_status cmd_rms(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			 pv_err *e)
+static pv_status cmd_rms(pv_ctx *c, const pv_stmt *s,
+			 const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_obj *R = pv_arg_obj(c, s, 0);
 	const pv_col *cf = pv_obj_col(R, "f"), *cs = pv_obj_col(R, "S");
 	const pv_field *fu = pv_obj_field(R, "rms"), *fm = pv_obj_field(R, "ms");
 	const char *u = fu ? fu->unit : "", *mu = fm ? fm->unit : "";
 	double f1, f2, ms;
-	int given, nf = (int)R->nrows;
+	int nf = (int)R->nrows;
 	pv_obj *o;
 	if (!cf || !cs || !cf->v || !cs->v || nf < 2)
 		return pv_err_set(e, PV_ETYPE, "'%s' has no response spectrum "
 				  "(columns f, S)", s->args[0].text);
-	if (band_of(s, cf->v, nf, &f1, &f2, &given, e) != PV_OK)
-		return e->code;
+	band_of(av, cf->v, nf, &f1, &f2);
 	ms = pv_resp_integral(cf->v, cs->v, nf, f1, f2);
 	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o || pv_obj_set_field(o, "ms", ms, mu) ||
@@ -183,10 +181,10 @@ static pv_status cmd_rms(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj 
 
 /* ---- sweep V param= values= road= speed= output= ---- */
 
-static pv_status sweep_param(const pv_stmt *s, const pv_vehicle *v,
+static pv_status sweep_param(const pv_args *av, const pv_vehicle *v,
 			     pv_sweep_spec *sp, pv_qkind *k, pv_err *e)
 {
-	const char *p = pv_stmt_key(s, "param", NULL); /* required */
+	const char *p = pv_args_text(av, "param"); /* required */
 	sp->param = -1;
 	if (strcmp(p, "speed") == 0)
 		sp->kind = PV_SW_SPEED, *k = PV_Q_SPEED;
@@ -203,52 +201,78 @@ static pv_status sweep_param(const pv_stmt *s, const pv_vehicle *v,
 		pv_err_set(e, PV_EARG, "param=%s: expected speed, x, "
 			   "zeta_body, wheelbase or a parameter of the %s "
 			   "model", p, pv_vmodel_name(v->model));
-		return pv_arg_at_key(s, "param", e);
+		return pv_args_at(av, "param", e);
 	}
 	return PV_OK;
 }
 
-/* values=a:b:n (linear) or a comma list */
-static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
+/* values=v1,v2,... of kind k */
+static pv_status sweep_list(const pv_args *av, const char *t, pv_qkind k,
+			    double **vals, int *nv, pv_err *e)
+{
+	char buf[1024], *tok, *save = NULL;
+	if (strlen(t) >= sizeof buf) {
+		pv_err_set(e, PV_EARG, "values=: a list of at most %d "
+			   "characters (or a grid a:b:n)", (int)sizeof buf - 1);
+		return pv_args_at(av, "values", e);
+	}
+	snprintf(buf, sizeof buf, "%s", t);
+	*vals = malloc(sizeof **vals * (strlen(t) / 2 + 2));
+	if (!*vals)
+		return pv_err_nomem(e);
+	*nv = 0;
+	for (tok = strtok_r(buf, ",", &save); tok;
+	     tok = strtok_r(NULL, ",", &save))
+		if (pv_quantity_parse(tok, k, &(*vals)[(*nv)++], NULL, e) !=
+		    PV_OK) {
+			pv_err_prefix(e, "values=%s", t);
+			return pv_args_at(av, "values", e);
+		}
+	if (*nv == 0) {
+		pv_err_set(e, PV_EARG, "values=%s: expected at least one "
+			   "value", t);
+		return pv_args_at(av, "values", e);
+	}
+	return PV_OK;
+}
+
+/* values=a:b:n as kind k reads it (the table checked it as any quantity:
+ * the kind is param='s), spaced as any grid key: log for frequencies
+ * unless spacing= says (lang/args.c) */
+static pv_status sweep_grid(const pv_args *av, const char *t, pv_qkind k,
+			    pv_grid *g, pv_err *e)
+{
+	int lg = pv_args_given(av, "spacing") ? pv_args_word(av, "spacing")
+					      : k == PV_Q_FREQ ||
+						k == PV_Q_SPFREQ;
+	pv_status rc = pv_value_range(t, k, &g->a, &g->b, &g->n, e);
+	if (rc == PV_OK && lg && g->n > 1 && !(g->a > 0))
+		rc = pv_err_set(e, PV_EARG, "a log-spaced grid must start "
+				"above 0 (or give spacing=lin)");
+	if (rc != PV_OK) {
+		pv_err_prefix(e, "values=%s", t);
+		return pv_args_at(av, "values", e);
+	}
+	g->log = lg;
+	if (g->n > PV_SWEEP_MAX) {
+		pv_err_set(e, PV_ELIMIT, "values=%s: %d values, more than the "
+			   "%d a sweep takes", t, g->n, PV_SWEEP_MAX);
+		return pv_args_at(av, "values", e);
+	}
+	return PV_OK;
+}
+
+/* values=a:b:n (linear) or a comma list, as a new array (free() it) */
+static pv_status sweep_values(const pv_args *av, pv_qkind k, double **vals,
 			      int *nv, pv_err *e)
 {
-	const char *t = pv_stmt_key(s, "values", NULL); /* required */
+	const char *t = pv_args_text(av, "values"); /* required */
 	pv_grid g;
-	int i, given;
-	if (strchr(t, ',')) {
-		char buf[1024], *tok, *save = NULL;
-		if (strlen(t) >= sizeof buf) {
-			pv_err_set(e, PV_EARG, "values=: a list of at most %d "
-				   "characters (or a grid a:b:n)",
-				   (int)sizeof buf - 1);
-			return pv_arg_at_key(s, "values", e);
-		}
-		snprintf(buf, sizeof buf, "%s", t);
-		*vals = malloc(sizeof **vals * (strlen(t) / 2 + 2));
-		if (!*vals)
-			return pv_err_nomem(e);
-		*nv = 0;
-		for (tok = strtok_r(buf, ",", &save); tok;
-		     tok = strtok_r(NULL, ",", &save))
-			if (pv_quantity_parse(tok, k, &(*vals)[(*nv)++], NULL,
-					      e) != PV_OK) {
-				pv_err_prefix(e, "values=%s", t);
-				return pv_arg_at_key(s, "values", e);
-			}
-		if (*nv == 0) {
-			pv_err_set(e, PV_EARG, "values=%s: expected at least "
-				   "one value", t);
-			return pv_arg_at_key(s, "values", e);
-		}
-		return PV_OK;
-	}
-	if (pv_key_grid(s, "values", k, &g, &given, e) != PV_OK)
+	int i;
+	if (strchr(t, ','))
+		return sweep_list(av, t, k, vals, nv, e);
+	if (sweep_grid(av, t, k, &g, e) != PV_OK)
 		return e->code;
-	if (g.n > PV_SWEEP_MAX) {
-		pv_err_set(e, PV_ELIMIT, "values=%s: %d values, more than the "
-			   "%d a sweep takes", t, g.n, PV_SWEEP_MAX);
-		return pv_arg_at_key(s, "values", e);
-	}
 	*vals = malloc(sizeof **vals * (size_t)g.n);
 	if (!*vals)
 		return pv_err_nomem(e);
@@ -258,12 +282,38 @@ static pv_status sweep_values(const pv_stmt *s, pv_qkind k, double **vals,
 	return PV_OK;
 }
 
-static pv_status sweep_table(const pv_stmt *s, const pv_sweep_spec *sp,
+/* The output and every value checked before any numerics (o: the output
+ * of the last), then weighting= for that output. */
+static pv_status sweep_check(const pv_args *av, pv_sweep_spec *sp,
+			     const double *vals, int nv, pv_outrow *o,
+			     pv_err *e)
+{
+	char outname[160];
+	int i, w;
+	for (i = 0; i < nv; i++) {
+		pv_vehicle vv;
+		double sv;
+		if (pv_sweep_apply(sp, vals[i], &vv, outname, sizeof outname,
+				   &sv, e) != PV_OK)
+			return pv_args_at(av, sp->kind == PV_SW_X ? "output" :
+					  "values", e);
+		if (pv_vehicle_output(&vv, outname, o, e) != PV_OK)
+			return pv_args_at(av, "output", e);
+	}
+	/* ISO 2631-1: a_w^2 = int W^2 S */
+	if (weighting_of(av, o, &w, e) != PV_OK)
+		return e->code;
+	sp->weighted = w >= 0;
+	sp->weighting = sp->weighted ? w : 0;
+	return PV_OK;
+}
+
+static pv_status sweep_table(const pv_args *av, const pv_sweep_spec *sp,
 			     const double *vals, const double *ms, int nv,
 			     const pv_sweep_min *mn, pv_qkind k,
 			     const char *u, const char *msu, pv_obj **made)
 {
-	const char *p = pv_stmt_key(s, "param", NULL);
+	const char *p = pv_args_text(av, "param");
 	const char *vu = pv_qkind_si(k);
 	pv_obj *o = *made = pv_obj_new(PV_OBJ_TABLE, (size_t)nv);
 	double *cv, *cm, *cr;
@@ -301,8 +351,8 @@ static pv_status sweep_table(const pv_stmt *s, const pv_sweep_spec *sp,
 	return PV_OK;
 }
 
-static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			   pv_err *e)
+static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			   pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *v;
 	pv_outrow o;
@@ -311,70 +361,39 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 	pv_arg_road rs;
 	pv_qkind k = PV_Q_NONE;
 	double *f = NULL, *vals = NULL, *ms = NULL, vlo, vhi;
-	int nf, nv = 0, band, i;
-	char ru[40], t2u[40], psd[40], msu[40], outname[160];
+	int nv = 0, i;
+	char ru[40], t2u[40], psd[40], msu[40];
 	pv_status rc;
 
+	(void)s;
 	memset(&sp, 0, sizeof sp);
 	memset(&rs, 0, sizeof rs);
-	if (pv_arg_vehicle(c, s, 0, &v, NULL, e) ||
-	    sweep_param(s, v, &sp, &k, e) || pv_arg_inputs(s, v, &sp.inputs, e))
+	if (pv_arg_vehicle(c, av, 0, &v, NULL, e) ||
+	    sweep_param(av, v, &sp, &k, e) ||
+	    pv_arg_inputs(av, v, &sp.inputs, e))
 		return e->code;
 	sp.v = v;
-	sp.output = pv_stmt_key(s, "output", NULL); /* required */
+	sp.output = pv_args_text(av, "output"); /* required */
 	if (sp.kind != PV_SW_SPEED) {
-		if (!pv_key_has(s, "speed")) {
-			pv_err_set(e, PV_EARG, "sweep needs speed= (unless "
-				   "param=speed)");
-			return e->code;
-		}
-		if (pv_key_positive(s, "speed", PV_Q_SPEED, 0, &sp.speed,
-				    NULL, e))
-			return e->code;
+		if (!pv_args_given(av, "speed"))
+			return pv_err_set(e, PV_EARG, "sweep needs speed= "
+					  "(unless param=speed)");
+		sp.speed = pv_args_num(av, "speed");
 	}
-	if (sweep_values(s, k, &vals, &nv, e) != PV_OK)
-		goto fail;
-	/* check the output and every value before any numerics */
-	for (i = 0; i < nv; i++) {
-		pv_vehicle vv;
-		double sv;
-		if (pv_sweep_apply(&sp, vals[i], &vv, outname, sizeof outname,
-				   &sv, e) != PV_OK) {
-			pv_arg_at_key(s, sp.kind == PV_SW_X ? "output" :
-				      "values", e);
-			goto fail;
-		}
-		if (pv_vehicle_output(&vv, outname, &o, e) != PV_OK) {
-			pv_arg_at_key(s, "output", e);
-			goto fail;
-		}
-	}
-	if (pv_key_has(s, "weighting")) { /* ISO 2631-1: a_w^2 = int W^2 S */
-		if (pv_key_choice(s, "weighting", pv_kw_weighting, 0,
-				  &sp.weighting, NULL, e) != PV_OK)
-			goto fail;
-		if (strcmp(o.unit, "m/s2") != 0) {
-			pv_err_set(e, PV_EARG, "weighting= needs an "
-				   "acceleration output, not %s", o.name);
-			pv_arg_at_key(s, "weighting", e);
-			goto fail;
-		}
-		sp.weighted = 1;
-	}
-	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
+	if (sweep_values(av, k, &vals, &nv, e) != PV_OK ||
+	    sweep_check(av, &sp, vals, nv, &o, e) != PV_OK ||
+	    pv_arg_fgrid(av, &f, &sp.nf, e) != PV_OK)
 		goto fail;
 	sp.f = f;
-	sp.nf = nf;
-	if (band_of(s, f, nf, &sp.f1, &sp.f2, &band, e) != PV_OK)
-		goto fail;
+	band_of(av, f, sp.nf, &sp.f1, &sp.f2);
 	vlo = vhi = sp.speed;
 	if (sp.kind == PV_SW_SPEED)
 		for (vlo = vhi = vals[0], i = 1; i < nv; i++) {
 			vlo = fmin(vlo, vals[i]);
 			vhi = fmax(vhi, vals[i]);
 		}
-	if (pv_arg_road_init(&rs, c, s, sp.inputs, track_of(v), f[0] / vhi,
-			     f[nf - 1] / vlo, e) != PV_OK)
+	if (pv_arg_road_init(&rs, av, sp.inputs, track_of(v), f[0] / vhi,
+			     f[sp.nf - 1] / vlo, e) != PV_OK)
 		goto fail;
 	sp.road = &rs.fn;
 	ms = malloc(sizeof *ms * (size_t)nv);
@@ -385,20 +404,18 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 	if (pv_sweep_run(&sp, vals, nv, ms, &mn, e) != PV_OK)
 		goto fail;
 	pv_resp_units(o.unit, ru, t2u, psd, msu, sizeof ru);
-	rc = sweep_table(s, &sp, vals, ms, nv, &mn, k, o.unit, msu, made);
+	rc = sweep_table(av, &sp, vals, ms, nv, &mn, k, o.unit, msu, made);
 	if (rc != PV_OK)
 		pv_err_nomem(e);
+	goto done;
+fail:
+	rc = e->code;
+done:
 	pv_arg_road_release(&rs);
 	free(f);
 	free(vals);
 	free(ms);
 	return rc;
-fail:
-	pv_arg_road_release(&rs);
-	free(f);
-	free(vals);
-	free(ms);
-	return e->code;
 }
 
 static const pv_keyspec response_keys[] = {

@@ -6,12 +6,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lang/args.h"
-#include "vehicle/cmd_vehargs.h"
+#include "base/table.h"
 #include "road/isocoh.h"
 #include "spectrum/specobj.h"
-#include "base/table.h"
-#include "base/units.h"
 
 static double J_of(const void *u, double n)
 {
@@ -94,76 +91,85 @@ static pv_status isotropic(pv_arg_road *r, double d, double n_lo, double n_hi,
 	return rc;
 }
 
-static pv_status coherency(pv_arg_road *r, const pv_ctx *c, const pv_stmt *s,
-			   double d, double n_lo, double n_hi, pv_err *e)
+/* the isotropic g of the road for the track d */
+static pv_status set_isotropic(pv_arg_road *r, const pv_args *av, double d,
+			       double n_lo, double n_hi, pv_err *e)
 {
-	const char *w = pv_stmt_key(s, "coherency", NULL);
-	double g;
-	pv_err tmp;
+	if (isotropic(r, d, n_lo, n_hi, e) != PV_OK)
+		return pv_args_at(av, "coherency", e);
+	r->fn.g = g_table;
+	r->fn.gu = r;
+	snprintf(r->what, sizeof r->what, "isotropic, track %g m", d);
+	return PV_OK;
+}
+
+static pv_status coherency(pv_arg_road *r, const pv_args *av, double d,
+			   double n_lo, double n_hi, pv_err *e)
+{
+	const pv_val *w;
 	int measured = pv_obj_col(r->S, "co") && pv_obj_col(r->S, "quad");
-	if (!w && measured) {
+	if (!pv_args_given(av, "coherency")) {
+		if (!measured)
+			return set_isotropic(r, av, d, n_lo, n_hi, e);
 		r->fn.cross = cross_of;
 		r->fn.cu = r->S;
 		snprintf(r->what, sizeof r->what, "measured cross spectrum "
 			 "(eq 2.5.15)");
 		return PV_OK;
 	}
-	if (!w || strcmp(w, "isotropic") == 0) {
-		if (isotropic(r, d, n_lo, n_hi, e) != PV_OK)
-			return pv_arg_at_key(s, "coherency", e);
-		r->fn.g = g_table;
-		r->fn.gu = r;
-		snprintf(r->what, sizeof r->what, "isotropic, track %g m", d);
+	w = pv_args_val(av, "coherency");
+	if (w->word >= 0) /* isotropic */
+		return set_isotropic(r, av, d, n_lo, n_hi, e);
+	r->G = pv_args_obj(av, "coherency");
+	if (!r->G) { /* g in [-1, 1] (eq 2.6.14; the table's bounds) */
+		r->fn.gconst = w->x;
+		snprintf(r->what, sizeof r->what, "g = %g", w->x);
 		return PV_OK;
 	}
-	if (pv_quantity_parse(w, PV_Q_NONE, &g, NULL, &tmp) == PV_OK) {
-		if (!(g >= -1 && g <= 1)) {
-			pv_err_set(e, PV_EARG, "coherency=%s: expected g in "
-				   "[-1, 1] (eq 2.6.14)", w);
-			return pv_arg_at_key(s, "coherency", e);
-		}
-		r->fn.gconst = g;
-		snprintf(r->what, sizeof r->what, "g = %g", g);
-		return PV_OK;
-	}
-	r->G = pv_ws_get(c->ws, w);
-	if (!r->G || !pv_obj_col(r->G, "n") || !pv_obj_col(r->G, "g") ||
+	if (!pv_obj_col(r->G, "n") || !pv_obj_col(r->G, "g") ||
 	    r->G->nrows == 0) {
 		pv_err_set(e, PV_EARG, "coherency=%s: expected a number in "
 			   "[-1, 1], isotropic, or a coherency function "
-			   "(columns n, g)", w);
-		return pv_arg_at_key(s, "coherency", e);
+			   "(columns n, g)", w->text);
+		return pv_args_at(av, "coherency", e);
 	}
 	r->fn.g = g_func;
 	r->fn.gu = r->G;
-	snprintf(r->what, sizeof r->what, "%s", w);
+	snprintf(r->what, sizeof r->what, "%s", w->text);
 	return PV_OK;
 }
 
-pv_status pv_arg_road_init(pv_arg_road *r, const pv_ctx *c, const pv_stmt *s,
-			   int inputs, double d, double n_lo, double n_hi,
-			   pv_err *e)
+void pv_arg_road_spectrum(pv_roadmodel *fn, const pv_obj *S)
+{
+	memset(fn, 0, sizeof *fn);
+	fn->J = J_of;
+	fn->ju = S;
+}
+
+pv_status pv_arg_road_init(pv_arg_road *r, const pv_args *av, int inputs,
+			   double d, double n_lo, double n_hi, pv_err *e)
 {
 	memset(r, 0, sizeof *r);
-	if (pv_arg_keyobj(c, s, "road", PV_OBJ_SPECTRUM, &r->S, e) != PV_OK)
-		return e->code;
+	r->S = pv_args_obj(av, "road"); /* a spectrum: the table */
+	if (!r->S) /* a command table without PV_KEY_REQUIRED on road= */
+		return pv_err_set(e, PV_EARG, "'%s': road= is not required by "
+				  "the command table", av->s->cmd);
 	if (!pv_obj_col(r->S, "n") || !pv_obj_col(r->S, "J")) {
 		pv_err_set(e, PV_EARG, "road=%s: expected a spectrum with "
-			   "columns n and J", pv_stmt_key(s, "road", NULL));
-		return pv_arg_at_key(s, "road", e);
+			   "columns n and J", pv_args_text(av, "road"));
+		return pv_args_at(av, "road", e);
 	}
-	r->fn.J = J_of;
-	r->fn.ju = r->S;
+	pv_arg_road_spectrum(&r->fn, r->S);
 	if (inputs < 4) {
-		if (pv_key_has(s, "coherency")) {
+		if (pv_args_given(av, "coherency")) {
 			pv_err_set(e, PV_EARG, "coherency= applies to inputs=4 "
 				   "only (one track here)");
-			return pv_arg_at_key(s, "coherency", e);
+			return pv_args_at(av, "coherency", e);
 		}
 		snprintf(r->what, sizeof r->what, "one track");
 		return PV_OK;
 	}
-	if (coherency(r, c, s, d, n_lo, n_hi, e) != PV_OK) {
+	if (coherency(r, av, d, n_lo, n_hi, e) != PV_OK) {
 		pv_arg_road_release(r);
 		return e->code;
 	}

@@ -18,8 +18,8 @@
 #ifndef PV_CMD_ROADSRC_H
 #define PV_CMD_ROADSRC_H
 
-#include "lang/interp.h"
-#include "vehicle/sweep.h"
+#include "lang/values.h"
+#include "road/roadmodel.h"
 
 typedef struct pv_arg_road {
 	pv_roadmodel fn;            /* what the numerics read */
@@ -30,12 +30,15 @@ typedef struct pv_arg_road {
 	char what[64];           /* "isotropic", "g = 1", "G", "measured" */
 } pv_arg_road;
 
-/* Read road= and coherency= of statement s for `inputs` inputs of a
- * vehicle with track d (m; used by isotropic), tabulating g over
- * [n_lo, n_hi] c/m when needed. */
-pv_status pv_arg_road_init(pv_arg_road *r, const pv_ctx *c, const pv_stmt *s,
-			   int inputs, double d, double n_lo, double n_hi,
-			   pv_err *e);
+/* Read road= and coherency= for `inputs` inputs of a vehicle with track
+ * d (m; used by isotropic), tabulating g over [n_lo, n_hi] c/m when
+ * needed. */
+pv_status pv_arg_road_init(pv_arg_road *r, const pv_args *av, int inputs,
+			   double d, double n_lo, double n_hi, pv_err *e);
 void pv_arg_road_release(pv_arg_road *r);
+
+/* The road of spectrum S alone (columns n, J, read log-log as specobj.h
+ * reads them): J_D into fn, no coherency. */
+void pv_arg_road_spectrum(pv_roadmodel *fn, const pv_obj *S);
 
 #endif

@@ -5,24 +5,20 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/interrupt.h"
-#include "lang/args.h"
 #include "vehicle/cmd_vehargs.h"
-#include "lang/interp.h"
 #include "vehicle/response.h"
 #include "vehicle/vehobj.h"
 
-#define TWO_PI 6.283185307179586
-
 /* ---- vehicle FILE | vehicle new MODEL ---- */
 
-static pv_status cmd_vehicle(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			     pv_err *e)
+static pv_status cmd_vehicle(pv_ctx *c, const pv_stmt *s,
+			     const pv_args *av, pv_obj **made, pv_err *e)
 {
 	pv_vehicle v;
 	char path[1024];
 	const char *src = NULL;
 	const pv_word *w = &s->args[0];
+	(void)av; /* no keys */
 	if (strcmp(w->text, "new") == 0 && s->nargs == 1) {
 		pv_err_set(e, PV_EARG, "vehicle new: expected a model: %s, "
 			   "golden", pv_vmodel_list());
@@ -121,13 +117,13 @@ static pv_status edit_apply(const pv_stmt *s, pv_vehicle *v, pv_err *e)
 	return PV_OK;
 }
 
-static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s,
+			  const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *old;
 	pv_vehicle v;
 	pv_obj *o;
-	if (pv_arg_vehicle(c, s, 0, &old, NULL, e) != PV_OK)
+	if (pv_arg_vehicle(c, av, 0, &old, NULL, e) != PV_OK)
 		return e->code;
 	if (s->nkeys == 0 && !s->target) {
 		/* script mode: the TUI shows its form; here, the parameters */
@@ -228,14 +224,14 @@ static pv_status modes_object(const pv_model *m, const modes_data *d,
 	return PV_OK;
 }
 
-static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			   pv_err *e)
+static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s,
+			   const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *v;
 	pv_model m;
 	modes_data d;
 	int i;
-	if (pv_arg_vehicle(c, s, 0, &v, &m, e) != PV_OK)
+	if (pv_arg_vehicle(c, av, 0, &v, &m, e) != PV_OK)
 		return e->code;
 	if (pv_model_modes(&m, &d.md, e) != PV_OK)
 		return e->code;
@@ -253,23 +249,21 @@ static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 
 /* ---- receptance V output= [input=] [f=] ---- */
 
-static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-				pv_err *e)
+static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s,
+				const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *v;
 	pv_model m;
 	pv_outrow o;
-	pv_model_ws ws;
-	double *f = NULL, *re, *im, *mag, *ph, ar[4], ai[4], peak = -1, fpk = 0;
-	int nf, r = 0, k;
+	double *f = NULL, *re, *im, *mag, *ph, peak, fpk;
+	int nf, r;
 	char ru[40], t2[40], psd[40], ms[40];
-	const char *in = pv_stmt_key(s, "input", NULL);
 	pv_obj *fo;
-	if (pv_arg_vehicle(c, s, 0, &v, &m, e) || pv_arg_output(s, v, &o, e))
+	if (pv_arg_vehicle(c, av, 0, &v, &m, e) || pv_arg_output(av, v, &o, e))
 		return e->code;
-	if (in && pv_vehicle_input(v, in, &r, e) != PV_OK)
-		return pv_arg_at_key(s, "input", e);
-	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
+	if (pv_vehicle_input(v, pv_args_text(av, "input"), &r, e) != PV_OK)
+		return pv_args_at(av, "input", e);
+	if (pv_arg_fgrid(av, &f, &nf, e) != PV_OK)
 		return e->code;
 	pv_resp_units(o.unit, ru, t2, psd, ms, sizeof ru);
 	fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)nf);
@@ -282,27 +276,11 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, const pv_args *av, 
 		return pv_err_nomem(e);
 	}
 	memcpy(fo->cols[0].v, f, sizeof *f * (size_t)nf);
-	for (k = 0; k < nf; k++) {
-		if ((k % 4096 == 0 && pv_intr_poll(e)) ||
-		    pv_model_receptance(&m, &o, TWO_PI * f[k], &ws, ar, ai, e)) {
-			free(f);
-			return e->code;
-		}
-		re[k] = ar[r];
-		im[k] = ai[r];
-		mag[k] = hypot(ar[r], ai[r]);
-		ph[k] = atan2(ai[r], ar[r]) * 360 / TWO_PI;
-		if (!isfinite(mag[k])) { /* never a NaN or a sentinel out */
-			free(f);
-			return pv_err_set(e, PV_ENUM, "the receptance is not "
-					  "finite at %g Hz (parameters out of "
-					  "range?)", f[k]);
-		}
-		if (mag[k] > peak) {
-			peak = mag[k];
-			fpk = f[k];
-		}
+	if (pv_receptance_grid(&m, &o, r, f, nf, re, im, mag, ph, e)) {
+		free(f);
+		return e->code;
 	}
+	peak = pv_resp_peak(f, mag, (size_t)nf, &fpk);
 	pv_obj_set_field(fo, "peak", peak, ru);
 	pv_obj_set_field(fo, "f_peak", fpk, "Hz");
 	if (nf == 1) {
@@ -324,83 +302,69 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, const pv_args *av, 
 
 static const char *const coef_names[] = {"A", "B", "C", "D", "E", "F"};
 
-static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			      pv_err *e)
+/* The function of transfer into *made: column x (v or f, filled from the
+ * speeds vg or the frequencies f), then the columns of pv_transfer_grid,
+ * into cols.  0, or -1 when out of memory. */
+static int transfer_object(pv_obj **made, int inputs, int along_v,
+			   const pv_grid *vg, const double *f, int n,
+			   const char *t2u, double **cols)
+{
+	pv_obj *fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)n);
+	int i, nc = pv_transfer_ncols(inputs);
+	if (!fo || !pv_obj_add_col(fo, along_v ? "v" : "f",
+				   along_v ? "m/s" : "Hz"))
+		return -1;
+	for (i = 0; i < nc; i++) {
+		const char *nm = i == 0 ? "T2" : inputs != 4 ? coef_names[i - 1]
+				 : i == 1 ? "GD2" : i == 2 ? "GX2"
+				 : coef_names[i - 3];
+		if (!(cols[i] = pv_obj_add_col(fo, nm, t2u)))
+			return -1;
+	}
+	for (i = 0; i < n; i++)
+		fo->cols[0].v[i] = along_v ? pv_grid_at(vg, i) : f[i];
+	return 0;
+}
+
+static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			      pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *v;
 	pv_model m;
 	pv_outrow o;
-	pv_model_ws ws;
-	pv_grid vg = {0, 0, 1, 0};
-	double *f = NULL, *cols[10], a, peak = -1, xpk = 0;
-	int nf, inputs, k, nc, i, along_v;
+	pv_grid vg = pv_args_grid(av, "speed"); /* required, > 0 */
+	double *f = NULL, *cols[9], *x, a, peak, xpk;
+	int nf, inputs, along_v, n;
 	char ru[40], t2u[40], psd[40], ms[40];
 	pv_obj *fo;
-	if (pv_arg_vehicle(c, s, 0, &v, &m, e) || pv_arg_output(s, v, &o, e) ||
-	    pv_arg_inputs(s, v, &inputs, e))
-		return e->code;
-	/* speed= is required and > 0 (the table) */
-	if (pv_key_grid(s, "speed", PV_Q_SPEED, &vg, NULL, e) != PV_OK)
-		return e->code;
-	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
+	(void)s;
+	if (pv_arg_vehicle(c, av, 0, &v, &m, e) ||
+	    pv_arg_output(av, v, &o, e) || pv_arg_inputs(av, v, &inputs, e) ||
+	    pv_arg_fgrid(av, &f, &nf, e))
 		return e->code;
 	along_v = vg.n > 1;
 	if (along_v && nf != 1) {
 		free(f);
 		pv_err_set(e, PV_EARG, "speed=%s is a grid: give f= one "
 			   "frequency (a transfer against speed, fig 5)",
-			   pv_stmt_key(s, "speed", NULL));
-		return pv_arg_at_key(s, "speed", e);
+			   pv_args_text(av, "speed"));
+		return pv_args_at(av, "speed", e);
 	}
 	a = pv_vehicle_wheelbase(v);
 	pv_resp_units(o.unit, ru, t2u, psd, ms, sizeof ru);
-	nc = inputs == 1 ? 1 : inputs == 2 ? 4 : 9;
-	k = along_v ? vg.n : nf;
-	fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)k);
-	if (!fo || !pv_obj_add_col(fo, along_v ? "v" : "f",
-				   along_v ? "m/s" : "Hz")) {
+	n = along_v ? vg.n : nf;
+	if (transfer_object(made, inputs, along_v, &vg, f, n, t2u, cols)) {
 		free(f);
 		return pv_err_nomem(e);
 	}
-	for (i = 0; i < nc; i++) {
-		const char *nm = inputs == 4 ? (i == 0 ? "T2" : i == 1 ? "GD2" :
-				 i == 2 ? "GX2" : coef_names[i - 3])
-					     : (i == 0 ? "T2" : coef_names[i - 1]);
-		if (!(cols[i] = pv_obj_add_col(fo, nm, t2u))) {
-			free(f);
-			return pv_err_nomem(e);
-		}
+	fo = *made;
+	x = fo->cols[0].v;
+	if (pv_transfer_grid(&m, &o, inputs, a, along_v, x,
+			     along_v ? f[0] : vg.a, n, cols, e) != PV_OK) {
+		free(f);
+		return e->code;
 	}
-	for (k = 0; k < (int)fo->nrows; k++) {
-		double fk = along_v ? f[0] : f[k];
-		double vk = along_v ? pv_grid_at(&vg, k) : vg.a, gd, gx;
-		pv_afcoef cf;
-		const double *cv = &cf.A;
-		fo->cols[0].v[k] = along_v ? vk : fk;
-		if ((k % 4096 == 0 && pv_intr_poll(e)) ||
-		    pv_transfer_at(&m, &o, inputs, a, fk, vk, &ws, &cf, &gd,
-				   &gx, e) != PV_OK) {
-			free(f);
-			return e->code;
-		}
-		cols[0][k] = gd + gx; /* g = 1 for four inputs (eq 3.5.8) */
-		if (inputs == 4) {
-			cols[1][k] = gd;
-			cols[2][k] = gx;
-		}
-		for (i = inputs == 4 ? 3 : 1; i < nc; i++)
-			cols[i][k] = cv[i - (inputs == 4 ? 3 : 1)];
-		if (!isfinite(cols[0][k])) { /* never a NaN or a sentinel out */
-			free(f);
-			return pv_err_set(e, PV_ENUM, "the transfer is not finite "
-					  "at %g (parameters out of range?)",
-					  fo->cols[0].v[k]);
-		}
-		if (cols[0][k] > peak) {
-			peak = cols[0][k];
-			xpk = fo->cols[0].v[k];
-		}
-	}
+	peak = pv_resp_peak(x, cols[0], (size_t)n, &xpk);
 	pv_obj_set_field(fo, "peak", peak, t2u);
 	pv_obj_set_field(fo, along_v ? "v_peak" : "f_peak", xpk,
 			 along_v ? "m/s" : "Hz");
