@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "rig/cmd_rig.h"
+#include "rig/cmd_rigargs.h"
 #include "rig/drive.h"
 #include "rig/signal.h"
 #include "vehicle/cmd_roadsrc.h"

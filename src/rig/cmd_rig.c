@@ -2,45 +2,19 @@
  * (cmd_simulate.c) and rig, the equipment requirements of 5.4.6-5.4.9
  * (numerics in rigsize.c), and the group's command table. */
 #include <math.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "base/interrupt.h"
 #include "rig/cmd_rig.h"
+#include "rig/cmd_rigargs.h"
 #include "rig/rigsize.h"
 #include "rig/shape.h"
 #include "rig/signal.h"
 #include "vehicle/cmd_roadsrc.h"
 #include "vehicle/cmd_vehargs.h"
 #include "vehicle/vehobj.h"
-
-pv_status pv_rig_keyerr(const pv_args *av, const char *key, pv_err *e,
-			const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	pv_err_vset(e, PV_EARG, fmt, ap);
-	va_end(ap);
-	if (pv_args_given(av, key)) {
-		pv_err_prefix(e, "%s=%s", key, pv_args_val(av, key)->text);
-		pv_args_at(av, key, e);
-	} else {
-		pv_err_prefix(e, "%s", key);
-	}
-	return PV_EARG;
-}
-
-pv_status pv_rig_samples(double T, double dt, size_t *N, pv_err *e)
-{
-	double n = floor(T / dt + 0.5);
-	if (n < 16 || n > 268435456.0)
-		return pv_err_set(e, PV_EARG, "duration=%g s, dt=%g s: %.0f "
-				  "samples; expected 16 to 2^28", T, dt, n);
-	*N = (size_t)n;
-	return PV_OK;
-}
 
 /* the columns of rig's table */
 enum { C_WHEEL, C_RMS, C_STROKE, C_VRMS, C_VMAX, C_ARMS, C_AMAX, C_NPRED };

@@ -1,12 +1,9 @@
-/* cmd_rig.h - private to the command files of the rig group
- * (cmd_rig.c, cmd_wheels.c, cmd_simulate.c, cmd_drive.c, cmd_shape.c):
- * their handlers, which cmd_rig.c lists in the command table, and small
- * helpers they share.  Every key's value comes from the pv_args the
- * interpreter read against the table (lang/values.h). */
+/* cmd_rig.h - private to the command files of the rig group: the
+ * handlers and keyword tables of cmd_wheels.c, cmd_simulate.c,
+ * cmd_drive.c and cmd_shape.c, which cmd_rig.c lists in the command
+ * table (the helpers they share are cmd_rigargs.h). */
 #ifndef PV_CMD_RIG_H
 #define PV_CMD_RIG_H
-
-#include <stddef.h>
 
 #include "lang/interp.h"
 #include "lang/values.h"
@@ -22,32 +19,8 @@ pv_status cmd_drive(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 pv_status cmd_shape(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		    pv_obj **made, pv_err *e);          /* cmd_shape.c */
 
-#define PV_RIG_MAXOUT 16
-/* Split output= at the commas outside parentheses ("sill(x=1,y=0).acc,
- * body.acc" is two outputs) into names (at most max, 63 characters). */
-pv_status pv_rig_outputs(const pv_args *av, char names[][64], int max,
-			 int *n, pv_err *e);
-
 extern const pv_keyword pv_rig_wheel_methods[];  /* fft, cosines */
 extern const pv_keyword pv_rig_amplitudes[];     /* fixed, random */
 extern const pv_keyword pv_rig_sim_methods[];    /* exact, rk */
-
-/* The track 2b when neither track= nor the vehicle gives one, m. */
-#define PV_RIG_TRACK 1.2
-
-/* The wheelbase a (vehicle=V's, or wheelbase=; required) and the track
- * 2b (track=, else the vehicle's, else PV_RIG_TRACK) of a rig command. */
-pv_status pv_rig_geometry(const pv_args *av, double *a, double *track,
-			  pv_err *e);
-
-/* The samples of a record of duration T at interval dt (s): 16 to 2^28,
- * else an error naming both. */
-pv_status pv_rig_samples(double T, double dt, size_t *N, pv_err *e);
-
-/* "KEY=VALUE: message" with the caret under the value (or "KEY: message"
- * when the key is not given).  Returns PV_EARG. */
-pv_status pv_rig_keyerr(const pv_args *av, const char *key, pv_err *e,
-			const char *fmt, ...)
-	__attribute__((format(printf, 4, 5)));
 
 #endif

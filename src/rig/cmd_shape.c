@@ -4,6 +4,7 @@
 #include <stdio.h>
 
 #include "rig/cmd_rig.h"
+#include "rig/cmd_rigargs.h"
 #include "rig/shape.h"
 #include "rig/signal.h"
 #include "spectrum/specobj.h"

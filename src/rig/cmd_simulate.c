@@ -5,6 +5,7 @@
 #include <string.h>
 
 #include "rig/cmd_rig.h"
+#include "rig/cmd_rigargs.h"
 #include "rig/signal.h"
 #include "rig/simulate.h"
 #include "vehicle/cmd_vehargs.h"
@@ -17,34 +18,6 @@ const pv_keyword pv_rig_sim_methods[] = {
 #define MAXOUT PV_RIG_MAXOUT
 /* rk8pd's absolute and relative tolerance per step */
 #define RK_TOL 1e-10
-
-pv_status pv_rig_outputs(const pv_args *av, char names[][64], int max,
-			 int *n, pv_err *e)
-{
-	const char *p = pv_args_text(av, "output");
-	*n = 0;
-	while (*p) {
-		const char *q = p;
-		int depth = 0;
-		size_t len;
-		while (*q && (depth || *q != ',')) {
-			depth += *q == '(' ? 1 : *q == ')' ? -1 : 0;
-			q++;
-		}
-		len = (size_t)(q - p);
-		if (len == 0 || len >= 64 || *n == max)
-			return pv_rig_keyerr(av, "output", e, "expected up to "
-					     "%d outputs separated by commas",
-					     max);
-		memcpy(names[*n], p, len);
-		names[(*n)++][len] = 0;
-		p = *q ? q + 1 : q;
-	}
-	if (*n == 0)
-		return pv_rig_keyerr(av, "output", e, "expected an output "
-				     "name");
-	return PV_OK;
-}
 
 /* The model's inputs from the wheels W: 1 front (z1); 2 front and rear
  * (z1, z2); 4 wheels z1..z4 (thesis fig 7). */

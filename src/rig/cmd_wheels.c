@@ -7,9 +7,9 @@
 
 #include "profile/profile.h"
 #include "rig/cmd_rig.h"
+#include "rig/cmd_rigargs.h"
 #include "rig/signal.h"
 #include "rig/wheels.h"
-#include "vehicle/vehobj.h"
 
 enum { WM_FFT, WM_COSINES };
 
@@ -20,24 +20,6 @@ const pv_keyword pv_rig_amplitudes[] = {
 
 static const char *const wheel_names[4] = {"z1", "z2", "z3", "z4"};
 static const char *const wheel_units[4] = {"m", "m", "m", "m"};
-
-pv_status pv_rig_geometry(const pv_args *av, double *a, double *track,
-			  pv_err *e)
-{
-	const pv_obj *o = pv_args_obj(av, "vehicle"); /* a vehicle: the table */
-	const pv_vehicle *v = o ? pv_vehobj_get(o) : NULL;
-	double va = v ? pv_vehicle_wheelbase(v) : NAN;
-	double vt = v ? v->p[PV_P_TRACK] : NAN;
-	*a = pv_args_num_or(av, "wheelbase", va);
-	*track = pv_args_num_or(av, "track", isfinite(vt) ? vt : PV_RIG_TRACK);
-	if (!isfinite(*a)) {
-		pv_err_set(e, PV_EARG, "'%s' needs vehicle=V or wheelbase= "
-			   "(the delay a/v of the rear wheels)", av->s->cmd);
-		pv_err_at(e, av->s->cmd_col, (int)strlen(av->s->cmd));
-		return PV_EARG;
-	}
-	return PV_OK;
-}
 
 /* the rows n, J of a spectrum, checked */
 static pv_status spectrum_rows(const pv_stmt *s, const pv_obj *S,

@@ -1,0 +1,81 @@
+/* cmd_rigargs.c - argument helpers of the rig commands. */
+#include "rig/cmd_rigargs.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "vehicle/vehobj.h"
+
+pv_status pv_rig_keyerr(const pv_args *av, const char *key, pv_err *e,
+			const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	pv_err_vset(e, PV_EARG, fmt, ap);
+	va_end(ap);
+	if (pv_args_given(av, key)) {
+		pv_err_prefix(e, "%s=%s", key, pv_args_val(av, key)->text);
+		pv_args_at(av, key, e);
+	} else {
+		pv_err_prefix(e, "%s", key);
+	}
+	return PV_EARG;
+}
+
+pv_status pv_rig_samples(double T, double dt, size_t *N, pv_err *e)
+{
+	double n = floor(T / dt + 0.5);
+	if (n < 16 || n > 268435456.0)
+		return pv_err_set(e, PV_EARG, "duration=%g s, dt=%g s: %.0f "
+				  "samples; expected 16 to 2^28", T, dt, n);
+	*N = (size_t)n;
+	return PV_OK;
+}
+
+pv_status pv_rig_geometry(const pv_args *av, double *a, double *track,
+			  pv_err *e)
+{
+	const pv_obj *o = pv_args_obj(av, "vehicle"); /* a vehicle: the table */
+	const pv_vehicle *v = o ? pv_vehobj_get(o) : NULL;
+	double va = v ? pv_vehicle_wheelbase(v) : NAN;
+	double vt = v ? v->p[PV_P_TRACK] : NAN;
+	*a = pv_args_num_or(av, "wheelbase", va);
+	*track = pv_args_num_or(av, "track", isfinite(vt) ? vt : PV_RIG_TRACK);
+	if (!isfinite(*a)) {
+		pv_err_set(e, PV_EARG, "'%s' needs vehicle=V or wheelbase= "
+			   "(the delay a/v of the rear wheels)", av->s->cmd);
+		pv_err_at(e, av->s->cmd_col, (int)strlen(av->s->cmd));
+		return PV_EARG;
+	}
+	return PV_OK;
+}
+
+pv_status pv_rig_outputs(const pv_args *av, char names[][64], int max,
+			 int *n, pv_err *e)
+{
+	const char *p = pv_args_text(av, "output");
+	*n = 0;
+	while (*p) {
+		const char *q = p;
+		int depth = 0;
+		size_t len;
+		while (*q && (depth || *q != ',')) {
+			depth += *q == '(' ? 1 : *q == ')' ? -1 : 0;
+			q++;
+		}
+		len = (size_t)(q - p);
+		if (len == 0 || len >= 64 || *n == max)
+			return pv_rig_keyerr(av, "output", e, "expected up to "
+					     "%d outputs separated by commas",
+					     max);
+		memcpy(names[*n], p, len);
+		names[(*n)++][len] = 0;
+		p = *q ? q + 1 : q;
+	}
+	if (*n == 0)
+		return pv_rig_keyerr(av, "output", e, "expected an output "
+				     "name");
+	return PV_OK;
+}
