@@ -26,9 +26,8 @@
  *   pv_key_WHAT     lang/args.c's readers of one typed key (pv_key_double)
  * The road's numerics name what they hold: pv_roadlaw (an analytic
  * spectrum law, road/roadspec.h), pv_roadmodel (the road a response
- * reads: J_D(n), g(n) or measured cross spectra, vehicle/sweep.h),
- * pv_roadsamples (that road sampled on the frequency grid,
- * vehicle/response.h).
+ * reads: J_D(n), g(n) or measured cross spectra) and pv_roadsamples (that
+ * road sampled on the frequency grid), both road/roadmodel.h.
  */
 #ifndef PV_COMMANDS_H
 #define PV_COMMANDS_H
