@@ -190,6 +190,16 @@ size_t pv_iri_lookahead(const pv_iri_filter *f)
 	return need ? need : 1;
 }
 
+size_t pv_iri_chunk(const pv_iri_filter *f, size_t want)
+{
+	/* the first chunk holds the 11 m of the initial slope */
+	size_t need = (size_t)ceil(PV_IRI_INIT / f->dx) +
+		      2 * pv_iri_lookahead(f) + 4;
+	if (want == 0)
+		want = IRI_CHUNK;
+	return want > need ? want : need;
+}
+
 void pv_iri_steps(const pv_iri_filter *f, pv_iri_state *st, const double *y,
 		  const double *y2, size_t first, size_t end, double *r,
 		  const size_t *edges, size_t nbins, double *acc)

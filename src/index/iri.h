@@ -39,9 +39,12 @@
 #include <complex.h>
 #include <stddef.h>
 
+#include "base/rows.h"
 #include "base/status.h"
 
-#define PV_IRI_SPEED (80.0 / 3.6) /* m/s: the reference speed */
+/* m/s: E1926's reference speed, for callers of the numerics (the tests,
+ * bench_iri); the default of iri's speed= is its table's "80 km/h" */
+#define PV_IRI_SPEED (80.0 / 3.6)
 #define PV_IRI_BASE 0.25          /* m: moving-average base length */
 #define PV_IRI_INIT 11.0          /* m: initial-slope distance */
 #define PV_IN_PER_MI_PER_M_PER_KM 63.36 /* 1 m/km = 63.36 in/mi */
@@ -124,6 +127,65 @@ size_t pv_iri_lookahead(const pv_iri_filter *f);
 void pv_iri_steps(const pv_iri_filter *f, pv_iri_state *st, const double *y,
 		  const double *y2, size_t first, size_t end, double *r,
 		  const size_t *edges, size_t nbins, double *acc);
+
+/* ---- over a source of rows (base/rows.h, iri_rows.c) ----
+ *
+ * What `iri P` and `iri file=F` compute: the same recursion fed chunk by
+ * chunk in order, so a loaded profile (pv_rows_mem) and a survey read in
+ * chunks (pv_stream_rows) give the same bytes, and both the very
+ * operations of pv_iri_run on the whole arrays. */
+
+#define PV_IRI_MAXSER 3 /* series of one pass: left, right, mean */
+
+/* The series of one pass: series k is track ti[k] of the rows, or the
+ * mean profile of tracks ti[k] and ti2[k] when ti2[k] >= 0 (the HRI). */
+typedef struct pv_iri_series {
+	int n;
+	int ti[PV_IRI_MAXSER], ti2[PV_IRI_MAXSER];
+} pv_iri_series;
+
+/* The samples a chunk of rows should hold for f: at least want (0: as
+ * many as pv_iri_run steps between polls of the interruption flag), and
+ * always the first 11 m (the initial slope) and twice the look-ahead. */
+size_t pv_iri_chunk(const pv_iri_filter *f, size_t want);
+
+/* One pass over the r->n samples of each series of ser:
+ *   acc  when not NULL, acc[k nbins + j] += |r_i| of series k for the
+ *        steps edges[j] <= i < edges[j+1] (as pv_iri_run);
+ *   out  when not NULL, out[k] (when not NULL) receives r_i of series k
+ *        at every step (pv_iri_nsteps(f, r->n) values).
+ * r->chunk of at least pv_iri_chunk(f, 1) samples, or all of them. */
+pv_status pv_iri_pass(const pv_iri_filter *f, const pv_rows *r,
+		      const pv_iri_series *ser, const size_t *edges,
+		      size_t nbins, double *acc, double *const *out,
+		      pv_err *e);
+
+/* The segment table: the steps cut into segments of seglen (rounded to
+ * whole steps, the last one shorter), one simulation accumulating each
+ * segment's mean rectified slope. */
+typedef struct pv_iri_segs {
+	size_t m;          /* steps evaluated */
+	size_t nseg;
+	size_t *edges;     /* nseg + 1 step indices (edges[nseg] = m) */
+	double *iri;       /* iri[k nseg + j]: series k over segment j, m/km
+			    * (NAN for a segment of no step) */
+	double whole[PV_IRI_MAXSER]; /* each series over the m steps, m/km */
+} pv_iri_segs;
+
+/* Segments of seglen >= dx (m) over the rows of r, for each series of
+ * ser.  t's arrays are owned by t: pv_iri_segs_release frees them (also
+ * after a failure). */
+pv_status pv_iri_segments(const pv_iri_filter *f, const pv_rows *r,
+			  const pv_iri_series *ser, double seglen,
+			  pv_iri_segs *t, pv_err *e);
+void pv_iri_segs_release(pv_iri_segs *t);
+
+/* The running IRI: over a moving base of W steps (1 <= W <= the steps
+ * m), run[k][p] (m/km) of series k for the steps p .. p + W - 1, at each
+ * of the m - W + 1 positions p.  Allocates m doubles while it runs. */
+pv_status pv_iri_running(const pv_iri_filter *f, const pv_rows *r,
+			 const pv_iri_series *ser, size_t W,
+			 double *const *run, pv_err *e);
 
 /* The IRI (m/km) of the whole record: 1000 mean |r|. */
 pv_status pv_iri_of(const pv_iri_filter *f, const double *y,
