@@ -15,7 +15,7 @@
  * The gain sigma_b/sigma_a at the best lag is reported beside it: Pearson's
  * coefficient ignores a difference of scale, which a profiler's
  * calibration error is.
- * Cost: O(n (2 maxlag + 1)); allocates nothing.
+ * Cost: O(n (2 maxlag + 1)); pv_agree_best allocates nothing.
  */
 #ifndef PV_AGREE_H
 #define PV_AGREE_H
@@ -23,6 +23,7 @@
 #include <stddef.h>
 
 #include "base/status.h"
+#include "index/iri.h"
 
 typedef struct pv_agree {
 	long lag;        /* best lag, samples (b[i] ~ a[i + lag]) */
@@ -40,6 +41,22 @@ typedef struct pv_agree {
 pv_status pv_agree_best(const double *a, size_t na, const double *b,
 			size_t nb, long maxlag, pv_agree *out, double *curve,
 			pv_err *e);
+
+/* One run of a road for pv_agree_runs: a track y of n samples, or the
+ * mean profile of tracks y and y2 (y2 not NULL). */
+typedef struct pv_agree_run {
+	const double *y, *y2;
+	size_t n;
+} pv_agree_run;
+
+/* The agreement of two runs: each through the IRI filter f (filtered)
+ * or as its elevations, then pv_agree_best over lags -maxlag .. maxlag
+ * (curve as there).  iri[t] receives run t's IRI (m/km) either way.
+ * Needs pv_iri_nsteps(f, n) >= 4 of each run; allocates the filtered
+ * runs (and the elevations) while it runs. */
+pv_status pv_agree_runs(const pv_iri_filter *f, const pv_agree_run *run,
+			int filtered, long maxlag, pv_agree *out,
+			double *curve, double iri[2], pv_err *e);
 
 /* rho at one lag (NAN when the overlap has fewer than 2 samples or no
  * variance); *gain and *overlap may be NULL. */
