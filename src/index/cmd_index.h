@@ -5,6 +5,7 @@
 
 #include "index/iri.h"
 #include "lang/interp.h"
+#include "lang/values.h"
 
 /* cmd_iri.c */
 pv_status cmd_iri(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
@@ -17,9 +18,10 @@ pv_status cmd_weighting(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj *
 			   pv_err *e);
 
 /* The quarter car of vehicle= (a quarter-car vehicle object, divided by
- * its sprung mass), or the Golden Car when the key is absent. */
-pv_status pv_arg_qcar(const pv_ctx *c, const pv_stmt *s, pv_qcar *q,
-			const char **name, pv_err *e);
+ * its sprung mass), or the Golden Car when the key is absent; *name the
+ * vehicle's (borrowed from the statement) or "the Golden Car". */
+pv_status pv_arg_qcar(const pv_args *av, pv_qcar *q, const char **name,
+		      pv_err *e);
 
 /* Keyword tables of the group (for the command table). */
 extern const pv_keyword pv_kw_iri_track[];
