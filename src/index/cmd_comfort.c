@@ -3,30 +3,16 @@
  * the numerics are in comfort.c. */
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
-#include "base/interrupt.h"
 #include "index/cmd_index.h"
 #include "index/comfort.h"
-#include "lang/args.h"
-
-#define TWO_PI 6.283185307179586
-
 const pv_keyword pv_kw_weighting[] = {
 	{"wk", PV_W_K}, {"wd", PV_W_D}, {"wf", PV_W_F}, {"we", PV_W_E},
 	{NULL, 0}};
 enum { AX_Z, AX_X, AX_Y };
 const pv_keyword pv_kw_axis[] = {
 	{"z", AX_Z}, {"x", AX_X}, {"y", AX_Y}, {NULL, 0}};
-
-static pv_status at_key(const pv_stmt *s, const char *key, pv_err *e)
-{
-	const pv_word *w;
-	if (pv_stmt_key(s, key, &w))
-		pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text) : 1);
-	return e->code;
-}
 
 static int ends_with(const char *s, const char *suf)
 {
@@ -46,24 +32,24 @@ static int reaction_fields(pv_obj *o, double aw)
 
 /* ---- comfort R ---- */
 
-static pv_status comfort_spectrum(pv_ctx *c, const pv_stmt *s, pv_wtype w,
+static pv_status comfort_spectrum(const pv_stmt *s, const pv_args *av,
+				  const pv_obj *R, pv_wtype w,
 				  const char *axis, pv_obj **made, pv_err *e)
 {
-	const pv_obj *R = pv_arg_obj(c, s, 0);
 	const pv_col *cf = pv_obj_col(R, "f"), *cs = pv_obj_col(R, "S");
 	const pv_field *out = pv_obj_field(R, "output");
 	const char *oname = out && out->str ? out->str : "";
-	double *Sa, aw;
+	double aw;
 	int power;
-	size_t i, n = R->nrows;
+	size_t n = R->nrows;
 	pv_obj *o;
 	if (!cf || !cs || !cf->v || !cs->v || n < 2)
 		return pv_err_set(e, PV_ETYPE, "'%s' has no response spectrum "
 				  "(columns f, S)", s->args[0].text);
-	if (pv_key_has(s, "tau")) {
+	if (pv_args_given(av, "tau")) {
 		pv_err_set(e, PV_EARG, "tau= is for a time history, not a "
 			   "spectrum");
-		return at_key(s, "tau", e);
+		return pv_args_at(av, "tau", e);
 	}
 	/* S_a = (2 pi f)^power S of a displacement, velocity or
 	 * acceleration output */
@@ -77,13 +63,8 @@ static pv_status comfort_spectrum(pv_ctx *c, const pv_stmt *s, pv_wtype w,
 		return pv_err_set(e, PV_ETYPE, "'%s' is the response of '%s': "
 				  "comfort needs a displacement, velocity or "
 				  "acceleration", s->args[0].text, oname);
-	Sa = malloc(n * sizeof *Sa);
-	if (!Sa)
-		return pv_err_nomem(e);
-	for (i = 0; i < n; i++)
-		Sa[i] = cs->v[i] * pow(TWO_PI * cf->v[i], power);
-	aw = pv_comfort_spectral(w, cf->v, Sa, n);
-	free(Sa);
+	if (pv_comfort_response(w, cf->v, cs->v, n, power, &aw, e) != PV_OK)
+		return e->code;
 	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o || pv_obj_set_field(o, "aw", aw, "m/s2") ||
 	    pv_obj_set_field_str(o, "weighting", pv_weighting_name(w)) ||
@@ -98,100 +79,118 @@ static pv_status comfort_spectrum(pv_ctx *c, const pv_stmt *s, pv_wtype w,
 
 /* ---- comfort H ---- */
 
-static pv_status comfort_history(pv_ctx *c, const pv_stmt *s, pv_wtype w,
-				 const char *axis, pv_obj **made, pv_err *e)
+/* The signal column of H, its first time t0 and step dt, or an error. */
+static pv_status history_of(const pv_stmt *s, const pv_obj *H,
+			    const pv_col **ca, double *t0, double *dt,
+			    pv_err *e)
 {
-	const pv_obj *H = pv_arg_obj(c, s, 0);
-	const pv_col *ct = pv_obj_col(H, "t"), *ca = NULL;
-	double dt, tau, *a;
+	const pv_col *ct = pv_obj_col(H, "t");
 	size_t n = H->nrows, i;
-	int k, bad = 0;
-	pv_wfilter d;
-	pv_comfort r;
-	pv_obj *o;
-	char advice[256] = "";
+	int k;
+	*ca = NULL;
 	for (k = 0; k < H->ncols; k++)
 		if (&H->cols[k] != ct) {
-			ca = &H->cols[k];
+			*ca = &H->cols[k];
 			break;
 		}
-	if (!ct || !ca || n < 2)
+	if (!ct || !*ca || n < 2)
 		return pv_err_set(e, PV_ETYPE, "'%s' has no history (a column "
 				  "t and a signal)", s->args[0].text);
-	dt = pv_col_at(ct, 1) - pv_col_at(ct, 0);
+	*t0 = pv_col_at(ct, 0);
+	*dt = pv_col_at(ct, 1) - pv_col_at(ct, 0);
 	for (i = 2; i < n; i++)
-		if (fabs(pv_col_at(ct, i) - pv_col_at(ct, i - 1) - dt)
-		    > 1e-6 * fabs(dt))
+		if (fabs(pv_col_at(ct, i) - pv_col_at(ct, i - 1) - *dt)
+		    > 1e-6 * fabs(*dt))
 			return pv_err_set(e, PV_EARG, "'%s': t is not evenly "
 					  "spaced at row %zu", s->args[0].text,
 					  i + 1);
-	if (!(dt > 0))
+	if (!(*dt > 0))
 		return pv_err_set(e, PV_EARG, "'%s': t does not increase",
 				  s->args[0].text);
-	if (pv_key_positive(s, "tau", PV_Q_TIME, 1, &tau, NULL, e) ||
-	    pv_wfilter_design(&d, w, 1 / dt, e))
-		return e->code;
-	o = *made = pv_obj_new(PV_OBJ_TABLE, n);
-	if (!o || pv_obj_add_xcol(o, "t", "s", pv_col_at(ct, 0), dt) ||
-	    !(a = pv_obj_add_col(o, "aw", "m/s2")))
-		return pv_err_nomem(e);
-	for (i = 0; i < n; i++)
-		a[i] = pv_col_at(ca, i);
-	pv_wfilter_apply(&d, a, n, a);
-	if (pv_intr_poll(e) || pv_comfort_time(a, n, 1 / dt, tau, &r, e) != PV_OK)
-		return e->code;
-	/* clause 6.2.1 and 6.3.3 */
-	if (r.crest > 9)
+	return PV_OK;
+}
+
+/* The fields of clause 6 and its advice (6.2.1, 6.3.3), printed too. */
+static int history_fields(pv_ctx *c, pv_obj *o, const pv_comfort *r,
+			  double tau, pv_wtype w, const char *axis)
+{
+	char advice[256] = "";
+	int bad = 0;
+	if (r->crest > 9)
 		snprintf(advice, sizeof advice, "crest factor %.3g > 9: the "
 			 "basic method may underestimate; use MTVV and VDV",
-			 r.crest);
-	else if (r.r_mtvv > 1.5 || r.r_vdv > 1.75)
+			 r->crest);
+	else if (r->r_mtvv > 1.5 || r->r_vdv > 1.75)
 		snprintf(advice, sizeof advice, "MTVV/a_w %.3g or "
 			 "VDV/(a_w T^1/4) %.3g above 1.5 or 1.75: report "
-			 "MTVV and VDV too", r.r_mtvv, r.r_vdv);
-	bad |= pv_obj_set_field(o, "aw", r.aw, "m/s2");
-	bad |= pv_obj_set_field(o, "mtvv", r.mtvv, "m/s2");
-	bad |= pv_obj_set_field(o, "vdv", r.vdv, "m/s1.75");
-	bad |= pv_obj_set_field(o, "peak", r.peak, "m/s2");
-	bad |= pv_obj_set_field(o, "crest", r.crest, "");
-	bad |= pv_obj_set_field(o, "mtvv_ratio", r.r_mtvv, "");
-	bad |= pv_obj_set_field(o, "vdv_ratio", r.r_vdv, "");
-	bad |= pv_obj_set_field(o, "duration", r.duration, "s");
+			 "MTVV and VDV too", r->r_mtvv, r->r_vdv);
+	bad |= pv_obj_set_field(o, "aw", r->aw, "m/s2");
+	bad |= pv_obj_set_field(o, "mtvv", r->mtvv, "m/s2");
+	bad |= pv_obj_set_field(o, "vdv", r->vdv, "m/s1.75");
+	bad |= pv_obj_set_field(o, "peak", r->peak, "m/s2");
+	bad |= pv_obj_set_field(o, "crest", r->crest, "");
+	bad |= pv_obj_set_field(o, "mtvv_ratio", r->r_mtvv, "");
+	bad |= pv_obj_set_field(o, "vdv_ratio", r->r_vdv, "");
+	bad |= pv_obj_set_field(o, "duration", r->duration, "s");
 	bad |= pv_obj_set_field(o, "tau", tau, "s");
 	bad |= pv_obj_set_field_str(o, "weighting", pv_weighting_name(w));
 	bad |= pv_obj_set_field_str(o, "axis", axis);
-	bad |= reaction_fields(o, r.aw);
+	bad |= reaction_fields(o, r->aw);
 	if (advice[0]) {
 		bad |= pv_obj_set_field_str(o, "advice", advice);
 		pv_out(c, "%s\n", advice);
 	}
+	return bad;
+}
+
+static pv_status comfort_history(pv_ctx *c, const pv_stmt *s,
+				 const pv_args *av, const pv_obj *H,
+				 pv_wtype w, const char *axis, pv_obj **made,
+				 pv_err *e)
+{
+	const pv_col *ca;
+	double t0 = 0, dt = 0, tau = pv_args_num(av, "tau"), *a;
+	size_t n = H->nrows, i;
+	pv_wfilter d;
+	pv_comfort r;
+	pv_obj *o;
+	if (history_of(s, H, &ca, &t0, &dt, e) != PV_OK)
+		return e->code;
+	o = *made = pv_obj_new(PV_OBJ_TABLE, n);
+	if (!o || pv_obj_add_xcol(o, "t", "s", t0, dt) ||
+	    !(a = pv_obj_add_col(o, "aw", "m/s2")))
+		return pv_err_nomem(e);
+	for (i = 0; i < n; i++)
+		a[i] = pv_col_at(ca, i);
+	if (pv_comfort_history(w, 1 / dt, tau, a, n, &d, &r, e) != PV_OK)
+		return e->code;
+	if (history_fields(c, o, &r, tau, w, axis))
+		return pv_err_nomem(e);
 	if (d.no_lowpass)
 		pv_out(c, "note: the %g Hz sample rate leaves out the 100 Hz "
 		       "band limit\n", 1 / dt);
-	bad |= pv_obj_describe(o, "ISO 2631-1 evaluation of %s (%s, %s) at "
-			       "%g Hz: a_w %.4g m/s2, MTVV %.4g, VDV %.4g "
-			       "m/s1.75, crest %.3g, %s", s->args[0].text,
-			       ca->name, pv_weighting_name(w), 1 / dt, r.aw,
-			       r.mtvv, r.vdv, r.crest,
-			       pv_obj_field(o, "reaction")->str);
-	return bad ? pv_err_nomem(e) : PV_OK;
+	if (pv_obj_describe(o, "ISO 2631-1 evaluation of %s (%s, %s) at %g "
+			    "Hz: a_w %.4g m/s2, MTVV %.4g, VDV %.4g m/s1.75, "
+			    "crest %.3g, %s", s->args[0].text, ca->name,
+			    pv_weighting_name(w), 1 / dt, r.aw, r.mtvv, r.vdv,
+			    r.crest, pv_obj_field(o, "reaction")->str))
+		return pv_err_nomem(e);
+	return PV_OK;
 }
 
-pv_status cmd_comfort(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			 pv_err *e)
+pv_status cmd_comfort(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		      pv_obj **made, pv_err *e)
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
-	int ax, w, given;
-	if (pv_key_choice(s, "axis", pv_kw_axis, AX_Z, &ax, NULL, e) ||
-	    pv_key_choice(s, "weighting", pv_kw_weighting,
-			  ax == AX_Z ? PV_W_K : PV_W_D, &w, &given, e))
-		return e->code;
+	int ax = pv_args_word(av, "axis");
+	pv_wtype w = (pv_wtype)pv_args_word_or(av, "weighting",
+					       ax == AX_Z ? PV_W_K : PV_W_D);
 	if (o->kind == PV_OBJ_RESPONSE)
-		return comfort_spectrum(c, s, (pv_wtype)w,
-					pv_kw_axis[ax].name, made, e);
+		return comfort_spectrum(s, av, o, w, pv_kw_axis[ax].name, made,
+					e);
 	if (o->kind == PV_OBJ_SIGNAL)
-		return comfort_history(c, s, (pv_wtype)w,
-				       pv_kw_axis[ax].name, made, e);
+		return comfort_history(c, s, av, o, w, pv_kw_axis[ax].name,
+				       made, e);
 	pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a response or a "
 		   "signal", s->args[0].text, pv_kind_name(o->kind));
 	pv_err_at(e, s->args[0].col, s->args[0].len);
@@ -200,12 +199,26 @@ pv_status cmd_comfort(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **m
 
 /* ---- weighting NAME [f=] [fs=] ---- */
 
-pv_status cmd_weighting(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			   pv_err *e)
+/* The peak of the curve W over the frequencies f, as fields. */
+static int peak_fields(pv_obj *o, const double *f, const double *W, int n)
 {
-	pv_grid g = {0.01, 400, 300, 1};
-	int w, i, given;
-	double fs, *W, *D = NULL;
+	double pk = 0, fp = 0;
+	int i;
+	for (i = 0; i < n; i++)
+		if (W[i] > pk) {
+			pk = W[i];
+			fp = f[i];
+		}
+	return pv_obj_set_field(o, "peak", pk, "") ||
+	       pv_obj_set_field(o, "f_peak", fp, "Hz");
+}
+
+pv_status cmd_weighting(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			pv_obj **made, pv_err *e)
+{
+	pv_grid g = pv_args_grid(av, "f");
+	int w, i, given = pv_args_given(av, "fs");
+	double fs = pv_args_num_or(av, "fs", 0), *W, *D = NULL;
 	pv_wfilter d;
 	pv_obj *o;
 	(void)c;
@@ -216,44 +229,27 @@ pv_status cmd_weighting(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj *
 		return PV_EARG;
 	}
 	w = pv_kw_weighting[w].value;
-	if (pv_key_grid(s, "f", PV_Q_FREQ, &g, NULL, e) ||
-	    pv_key_positive(s, "fs", PV_Q_FREQ, 0, &fs, &given, e))
-		return e->code;
 	if (!(g.a > 0) && g.log) {
 		pv_err_set(e, PV_EARG, "f=: expected frequencies > 0 on a log "
 			   "grid");
-		return at_key(s, "f", e);
+		return pv_args_at(av, "f", e);
 	}
 	if (given && pv_wfilter_design(&d, (pv_wtype)w, fs, e) != PV_OK)
-		return at_key(s, "fs", e);
+		return pv_args_at(av, "fs", e);
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)g.n);
 	if (!o || !pv_obj_add_col(o, "f", "Hz") ||
 	    !(W = pv_obj_add_col(o, "W", "")) ||
 	    (given && !(D = pv_obj_add_col(o, "digital", ""))))
 		return pv_err_nomem(e);
-	for (i = 0; i < g.n; i++) {
-		double f = pv_grid_at(&g, i);
-		o->cols[0].v[i] = f;
-		W[i] = pv_weighting((pv_wtype)w, f);
-		if (D)
-			D[i] = f < fs / 2 ? cabs(pv_wfilter_response(&d, f))
-					  : NAN;
-	}
+	for (i = 0; i < g.n; i++)
+		o->cols[0].v[i] = pv_grid_at(&g, i);
+	pv_weighting_curve((pv_wtype)w, given ? &d : NULL, o->cols[0].v,
+			   (size_t)g.n, W, D);
 	if (pv_obj_set_field(o, "peak", 0, "") ||
 	    pv_obj_describe(o, "ISO 2631-1 weighting %s, %g-%g Hz%s",
 			    pv_weighting_name((pv_wtype)w), g.a, g.b,
-			    given ? " with its digital filter" : ""))
+			    given ? " with its digital filter" : "") ||
+	    peak_fields(o, o->cols[0].v, W, g.n))
 		return pv_err_nomem(e);
-	{
-		double pk = 0, fp = 0;
-		for (i = 0; i < g.n; i++)
-			if (W[i] > pk) {
-				pk = W[i];
-				fp = o->cols[0].v[i];
-			}
-		if (pv_obj_set_field(o, "peak", pk, "") ||
-		    pv_obj_set_field(o, "f_peak", fp, "Hz"))
-			return pv_err_nomem(e);
-	}
 	return PV_OK;
 }

@@ -3,6 +3,7 @@
 #include "index/comfort.h"
 
 #include <math.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "base/interrupt.h"
@@ -157,6 +158,44 @@ double pv_comfort_spectral(pv_wtype w, const double *f, const double *S,
 		prev = cur;
 	}
 	return sqrt(sum > 0 ? sum : 0);
+}
+
+void pv_weighting_curve(pv_wtype w, const pv_wfilter *d, const double *f,
+			size_t n, double *W, double *D)
+{
+	size_t i;
+	for (i = 0; i < n; i++) {
+		W[i] = pv_weighting(w, f[i]);
+		if (d)
+			D[i] = f[i] < d->fs / 2
+			       ? cabs(pv_wfilter_response(d, f[i])) : NAN;
+	}
+}
+
+pv_status pv_comfort_response(pv_wtype w, const double *f, const double *S,
+			      size_t n, int power, double *aw, pv_err *e)
+{
+	double *Sa = malloc((n ? n : 1) * sizeof *Sa);
+	size_t i;
+	if (!Sa)
+		return pv_err_nomem(e);
+	for (i = 0; i < n; i++)
+		Sa[i] = S[i] * pow(2 * PI * f[i], power);
+	*aw = pv_comfort_spectral(w, f, Sa, n);
+	free(Sa);
+	return PV_OK;
+}
+
+pv_status pv_comfort_history(pv_wtype w, double fs, double tau, double *a,
+			     size_t n, pv_wfilter *d, pv_comfort *out,
+			     pv_err *e)
+{
+	if (pv_wfilter_design(d, w, fs, e) != PV_OK)
+		return e->code;
+	pv_wfilter_apply(d, a, n, a);
+	if (pv_intr_poll(e) != PV_OK)
+		return PV_EINTR;
+	return pv_comfort_time(a, n, fs, tau, out, e);
 }
 
 pv_status pv_comfort_time(const double *aw, size_t n, double fs, double tau,

@@ -72,6 +72,17 @@ double complex pv_wfilter_response(const pv_wfilter *d, double f);
 double pv_comfort_spectral(pv_wtype w, const double *f, const double *S,
 			   size_t n);
 
+/* W(f[i]) of weighting w into W[] and, when d is not NULL, its digital
+ * filter's |H(f[i])| into D[] (NAN at or above the Nyquist frequency). */
+void pv_weighting_curve(pv_wtype w, const pv_wfilter *d, const double *f,
+			size_t n, double *W, double *D);
+
+/* a_w of a response spectrum S(f) (rows f[i], S[i]) of a displacement,
+ * velocity or acceleration (power 4, 2 or 0): pv_comfort_spectral of the
+ * acceleration PSD S (2 pi f)^power.  Allocates n doubles meanwhile. */
+pv_status pv_comfort_response(pv_wtype w, const double *f, const double *S,
+			      size_t n, int power, double *aw, pv_err *e);
+
 /* Clause 6 evaluation of an already weighted history. */
 typedef struct pv_comfort {
 	double aw;       /* rms, m/s^2 (eq 1) */
@@ -89,6 +100,13 @@ typedef struct pv_comfort {
  * interruption flag every 65536 samples (PV_EINTR). */
 pv_status pv_comfort_time(const double *aw, size_t n, double fs, double tau,
 			  pv_comfort *out, pv_err *e);
+
+/* Clause 6 of a raw history a[0 .. n-1] sampled at fs: weighted in place
+ * by w's digital filter (designed into *d), then pv_comfort_time over
+ * tau.  Polls the interruption flag (PV_EINTR). */
+pv_status pv_comfort_history(pv_wtype w, double fs, double tau, double *a,
+			     size_t n, pv_wfilter *d, pv_comfort *out,
+			     pv_err *e);
 
 /* Annex C: the reaction to a_w (m/s^2), and the 1-based row of the table
  * (1 not uncomfortable .. 6 extremely uncomfortable).  The ranges overlap;
