@@ -5,7 +5,6 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "lang/args.h"
 #include "road/cmd_road.h"
 #include "road/roadfit.h"
 #include "spectrum/cmd_spectrum.h"
@@ -23,31 +22,28 @@ typedef struct fitwhy {
 	pv_warn w;
 } fitwhy;
 
-/* Fit the statement's spectrum; f filled.  Default range 0.011:2.83 c/m,
+/* Fit the statement's spectrum; f filled.  The table's default range is
  * the span of the ISO 8608 octave centres, starting no lower than the
  * detrend's pass frequency (field n_pass, recorded by detrend and carried
  * by psd) and the estimate's lowest resolved frequency (n_resolved), and
  * clipped to the spectrum.  A given range below either is fitted as
  * asked, with a warning. */
-static pv_status do_fit(pv_ctx *c, const pv_stmt *s, pv_fit *f, fitwhy *y,
-			pv_err *e)
+static pv_status do_fit(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			pv_fit *f, fitwhy *y, pv_err *e)
 {
 	const pv_obj *S = pv_arg_obj(c, s, 0);
 	const pv_col *n = pv_obj_col(S, "n"), *J = pv_obj_col(S, "J");
-	double r1 = 0.011, r2 = 2.83;
+	double r1, r2;
 	double np = pv_arg_field_or(S, "n_pass", 0);
 	double nr = pv_arg_field_or(S, "n_resolved", 0);
-	int model, given;
+	int model = pv_args_word(av, "model");
 	memset(y, 0, sizeof *y);
 	if (!n || !J || !n->v || !J->v)
 		return pv_err_set(e, PV_ETYPE,
 				  "'%s' has no columns n and J to fit",
 				  s->args[0].text);
-	if (pv_key_range(s, "range", PV_Q_SPFREQ, &r1, &r2, &given, e) ||
-	    pv_key_choice(s, "model", pv_kw_fitmodel, PV_FIT_TWOSLOPE, &model,
-			  NULL, e))
-		return e->code;
-	if (given) {
+	pv_args_range(av, "range", &r1, &r2);
+	if (pv_args_given(av, "range")) {
 		snprintf(y->from, sizeof y->from, "range given");
 		if (r1 < np * (1 - 1e-9))
 			pv_warn_add(&y->w, "range starts at %g c/m, below the "
@@ -63,8 +59,8 @@ static pv_status do_fit(pv_ctx *c, const pv_stmt *s, pv_fit *f, fitwhy *y,
 			 np >= nr ? "detrend's pass frequency"
 				  : "estimate's lowest resolved frequency", r1);
 	} else
-		snprintf(y->from, sizeof y->from, "default range 0.011-2.83 "
-			 "c/m");
+		snprintf(y->from, sizeof y->from, "default range %g-%g c/m",
+			 r1, r2);
 	if (pv_roadlaw_fit(n->v, J->v, S->nrows, r1, r2, (pv_fitmodel)model, f,
 			   e)) {
 		pv_err_prefix(e, "%s", s->args[0].text);
@@ -88,7 +84,7 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f,
 	double Gd = pv_roadlaw_eval(&f->m, PV_N0_ISO);
 	const char *c5 = pv_class5_name(J0);
 	pv_obj *o = pv_roadlaw_object(&f->m, f->n1, f->n2,
-				      (size_t)ceil(100 * log10(f->n2 / f->n1)) + 1);
+				      pv_roadlaw_points(f->n1, f->n2));
 	int bad;
 	if (!o)
 		return pv_err_nomem(e);
@@ -122,11 +118,12 @@ static pv_status fit_object(const pv_stmt *s, const pv_fit *f,
 	return PV_OK;
 }
 
-pv_status cmd_fit(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
+pv_status cmd_fit(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		  pv_obj **made, pv_err *e)
 {
 	pv_fit f;
 	fitwhy y;
-	if (do_fit(c, s, &f, &y, e))
+	if (do_fit(c, s, av, &f, &y, e))
 		return e->code;
 	return fit_object(s, &f, &y, made, e);
 }
@@ -186,13 +183,13 @@ static void say_iso(pv_ctx *c, const pv_fit *f, double Gd)
 		       pv_iso8608[k].hi / CM3, pv_iso8608[k].mean / CM3);
 }
 
-pv_status cmd_classify(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-		       pv_err *e)
+pv_status cmd_classify(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		       pv_obj **made, pv_err *e)
 {
 	pv_fit f;
 	fitwhy y;
 	double J0, Gd;
-	if (do_fit(c, s, &f, &y, e))
+	if (do_fit(c, s, av, &f, &y, e))
 		return e->code;
 	J0 = pv_roadlaw_eval(&f.m, PV_N0_DODDS);
 	Gd = pv_roadlaw_eval(&f.m, PV_N0_ISO);

@@ -6,9 +6,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "lang/args.h"
+#include "lang/values.h"
 #include "road/cmd_road.h"
-#include "lang/interp.h"
 #include "road/roadspec.h"
 #include "spectrum/specobj.h"
 
@@ -69,128 +68,159 @@ typedef struct road_spec {
 	double phi0;         /* Braun: the printed value per rad/m, else 0 */
 } road_spec;
 
-/* Reject keys that the chosen model does not take, with the caret on it. */
-static pv_status check_model_keys(const pv_stmt *s, int model,
-				  const char *mname, pv_err *e)
+/* The given key, of those the model does not take (keys[], besides
+ * band= and points=), that comes first in the statement; NULL if none. */
+static const pv_word *foreign_key(const pv_args *av, const char *const *keys)
 {
+	const pv_word *first = NULL;
 	int i, j;
-	for (i = 0; i < s->nkeys; i++) {
-		const pv_word *w = &s->keys[i];
-		int ok = !strcmp(w->key, "band") || !strcmp(w->key, "points");
-		char list[128] = "";
-		for (j = 0; model_keys[model][j]; j++) {
-			ok |= !strcmp(w->key, model_keys[model][j]);
-			snprintf(list + strlen(list), sizeof list - strlen(list),
-				 "%s=, ", model_keys[model][j]);
-		}
-		if (ok)
+	for (i = 0; i < av->n; i++) {
+		const pv_word *w = av->v[i].w;
+		int ok;
+		if (!av->v[i].given)
 			continue;
-		pv_err_set(e, PV_EARG,
-			   "%s=: not a key of road %s (it takes %sband=, "
-			   "points=)", w->key, mname, list);
-		pv_err_at(e, w->col, w->len);
-		return PV_EARG;
+		ok = !strcmp(w->key, "band") || !strcmp(w->key, "points");
+		for (j = 0; keys[j]; j++)
+			ok |= !strcmp(w->key, keys[j]);
+		if (!ok && (!first || w->col < first->col))
+			first = w;
 	}
-	return PV_OK;
+	return first;
 }
 
-static pv_status need(const pv_stmt *s, const char *key, const char *mname,
+/* Reject keys that the chosen model does not take, with the caret on it. */
+static pv_status check_model_keys(const pv_args *av, int model,
+				  const char *mname, pv_err *e)
+{
+	const pv_word *w = foreign_key(av, model_keys[model]);
+	char list[128] = "";
+	int j;
+	if (!w)
+		return PV_OK;
+	for (j = 0; model_keys[model][j]; j++)
+		snprintf(list + strlen(list), sizeof list - strlen(list),
+			 "%s=, ", model_keys[model][j]);
+	pv_err_set(e, PV_EARG, "%s=: not a key of road %s (it takes %sband=, "
+		   "points=)", w->key, mname, list);
+	pv_err_at(e, w->col, w->len);
+	return PV_EARG;
+}
+
+static pv_status need(const pv_args *av, const char *key, const char *mname,
 		      pv_err *e)
 {
-	if (pv_key_has(s, key))
+	if (pv_args_given(av, key))
 		return PV_OK;
 	return pv_err_set(e, PV_EARG, "road %s: %s= is required", mname, key);
 }
 
-static pv_status need_double(const pv_stmt *s, const char *key, pv_qkind k,
-			     const char *mname, double *v, pv_err *e)
+/* A required number: *v, or an error. */
+static pv_status need_num(const pv_args *av, const char *key,
+			  const char *mname, double *v, pv_err *e)
 {
-	if (need(s, key, mname, e))
+	*v = 0;
+	if (need(av, key, mname, e))
 		return e->code;
-	return pv_key_double(s, key, k, 0, v, NULL, e);
+	*v = pv_args_num(av, key);
+	return PV_OK;
 }
 
-static pv_status need_positive(const pv_stmt *s, const char *key,
-			       pv_qkind k, const char *mname, double *v,
-			       pv_err *e)
+/* The word of key= in tab (a key whose words depend on the model), with
+ * the caret on a word not in it. */
+static pv_status choice(const pv_args *av, const char *key,
+			const pv_keyword *tab, int *v, pv_err *e)
 {
-	if (need(s, key, mname, e))
-		return e->code;
-	return pv_key_positive(s, key, k, 0, v, NULL, e);
+	*v = 0;
+	if (pv_keyword_lookup(tab, key, pv_args_text(av, key), v, e) != PV_OK)
+		return pv_args_at(av, key, e);
+	return PV_OK;
 }
 
-static pv_status need_choice(const pv_stmt *s, const char *key,
+/* A required word: of tab, or the table's when tab is NULL. */
+static pv_status need_choice(const pv_args *av, const char *key,
 			     const pv_keyword *tab, const char *mname,
 			     int *v, pv_err *e)
 {
-	if (need(s, key, mname, e))
+	*v = 0;
+	if (need(av, key, mname, e))
 		return e->code;
-	return pv_key_choice(s, key, tab, 0, v, NULL, e);
+	if (!tab) {
+		*v = pv_args_word(av, key);
+		return PV_OK;
+	}
+	return choice(av, key, tab, v, e);
 }
 
 /* "KEY=VALUE: what" with the caret under the key */
-static pv_status range_err(const pv_stmt *s, const char *key,
+static pv_status range_err(const pv_args *av, const char *key,
 			   const char *what, pv_err *e)
 {
-	const pv_word *w = NULL;
-	const char *t = pv_stmt_key(s, key, &w);
-	pv_err_set(e, PV_EARG, "%s=%s: %s", key, t ? t : "", what);
+	const pv_val *v = pv_args_given(av, key) ? pv_args_val(av, key) : NULL;
+	const pv_word *w = v ? v->w : NULL;
+	pv_err_set(e, PV_EARG, "%s=%s: %s", key, w ? w->text : "", what);
 	if (w)
-		pv_err_at(e, w->col, (int)(strlen(w->key) + 1 + strlen(w->text)));
+		pv_err_at(e, w->col, (int)(strlen(w->key) + 1 +
+					   strlen(w->text)));
 	return PV_EARG;
 }
 
-static pv_status build_twoslope(const pv_stmt *s, road_spec *r, int single,
+/* Physical ranges: measured slopes lie between 1 and 4 (table 6),
+ * roughness far below 1 m3; beyond is a typo that would give inf.  (Not
+ * the table's bounds: these messages say what the value is.) */
+static pv_status check_twoslope(const pv_args *av, int single, double J0,
+				double w1, double w2, double n0, pv_err *e)
+{
+	static const char *const wk[] = {"w1", "w2", "w"};
+	double wv[] = {w1, w2, w1};
+	int i;
+	for (i = single ? 2 : 0; i < (single ? 3 : 2); i++)
+		if (!(wv[i] >= 0 && wv[i] <= 10))
+			return range_err(av, wk[i], "expected a slope from 0 "
+					 "to 10", e);
+	if (!(J0 <= 1))
+		return range_err(av, "J0", "expected at most 1 m3", e);
+	if (!(n0 >= 1e-6 && n0 <= 1e3))
+		return range_err(av, "n0", "expected 1e-6 to 1000 c/m", e);
+	return PV_OK;
+}
+
+static pv_status build_twoslope(const pv_args *av, road_spec *r, int single,
 				pv_err *e)
 {
-	double J0, w1, w2, n0;
-	if (need_positive(s, "J0", PV_Q_PSD, r->model, &J0, e) ||
-	    (single ? need_double(s, "w", PV_Q_NONE, r->model, &w1, e)
-		    : (need_double(s, "w1", PV_Q_NONE, r->model, &w1, e) ||
-		       need_double(s, "w2", PV_Q_NONE, r->model, &w2, e))) ||
-	    pv_key_positive(s, "n0", PV_Q_SPFREQ, PV_N0_DODDS, &n0, NULL, e))
+	double J0, w1, w2 = 0, n0;
+	if (need_num(av, "J0", r->model, &J0, e) ||
+	    (single ? need_num(av, "w", r->model, &w1, e)
+		    : (need_num(av, "w1", r->model, &w1, e) ||
+		       need_num(av, "w2", r->model, &w2, e))))
 		return e->code;
+	n0 = pv_args_num_or(av, "n0", PV_N0_DODDS);
 	if (single)
 		w2 = w1;
-	/* physical ranges: measured slopes lie between 1 and 4 (table 6),
-	 * roughness far below 1 m3; beyond is a typo that would give inf */
-	{
-		static const char *const wk[] = {"w1", "w2", "w"};
-		double wv[] = {w1, w2, w1};
-		int i;
-		for (i = single ? 2 : 0; i < (single ? 3 : 2); i++)
-			if (!(wv[i] >= 0 && wv[i] <= 10))
-				return range_err(s, wk[i], "expected a slope "
-						 "from 0 to 10", e);
-		if (!(J0 <= 1))
-			return range_err(s, "J0", "expected at most 1 m3", e);
-		if (!(n0 >= 1e-6 && n0 <= 1e3))
-			return range_err(s, "n0", "expected 1e-6 to 1000 c/m",
-					 e);
-	}
+	if (check_twoslope(av, single, J0, w1, w2, n0, e) != PV_OK)
+		return e->code;
 	r->m = pv_roadlaw_power(J0, n0, w1, w2);
 	r->single = single;
 	snprintf(r->source, sizeof r->source, single ? "eq 4.2.2" : "eq 4.2.3");
 	return PV_OK;
 }
 
-static pv_status build_iso(const pv_stmt *s, road_spec *r, pv_err *e)
+static pv_status build_iso(const pv_args *av, road_spec *r, pv_err *e)
 {
-	int cls = -1, hasc = pv_key_has(s, "class"), hasg = pv_key_has(s, "Gd");
-	double Gd = 0, w;
+	int cls = -1, hasc = pv_args_given(av, "class");
+	int hasg = pv_args_given(av, "Gd");
+	double Gd = 0, w = pv_args_num(av, "w");
 	if (hasc == hasg)
 		return pv_err_set(e, PV_EARG,
 				  "road iso8608: give class=A..H or Gd=, "
 				  "not %s", hasc ? "both" : "neither");
-	if ((hasc && pv_key_choice(s, "class", kw_iso, 0, &cls, NULL, e)) ||
-	    (hasg && pv_key_positive(s, "Gd", PV_Q_PSD, 0, &Gd, NULL, e)) ||
-	    pv_key_double(s, "w", PV_Q_NONE, 2.0, &w, NULL, e))
+	if (hasc && choice(av, "class", kw_iso, &cls, e))
 		return e->code;
 	if (hasc) {
 		Gd = pv_iso8608[cls].mean;
 		snprintf(r->source, sizeof r->source,
 			 "ISO 8608 class %s mean", pv_iso8608[cls].name);
 	} else {
+		Gd = pv_args_num(av, "Gd");
 		snprintf(r->source, sizeof r->source, "ISO 8608 Gd(n0)");
 	}
 	r->m = pv_roadlaw_power(Gd, PV_N0_ISO, w, w);
@@ -198,46 +228,55 @@ static pv_status build_iso(const pv_stmt *s, road_spec *r, pv_err *e)
 	return PV_OK;
 }
 
-static pv_status build_braun(const pv_stmt *s, road_spec *r, pv_err *e)
+/* The words of a table row's condition= that type t has, into have. */
+static void braun_conditions(const char *type, char *have, size_t n)
+{
+	int i, j;
+	for (i = 0; pv_tab4_braun[i].type; i++) {
+		if (strcmp(pv_tab4_braun[i].type, type))
+			continue;
+		for (j = 0; kw_condition[j].name; j++)
+			if (!strcmp(conditions[j], pv_tab4_braun[i].condition))
+				snprintf(have + strlen(have), n - strlen(have),
+					 "%s%s", *have ? ", " : "",
+					 kw_condition[j].name);
+	}
+}
+
+static pv_status build_braun(const pv_args *av, road_spec *r, pv_err *e)
 {
 	int t, c, i;
 	char have[96] = "";
-	if (need_choice(s, "type", kw_braun_type, r->model, &t, e) ||
-	    need_choice(s, "condition", kw_condition, r->model, &c, e))
+	if (need_choice(av, "type", kw_braun_type, r->model, &t, e) ||
+	    need_choice(av, "condition", NULL, r->model, &c, e))
 		return e->code;
 	for (i = 0; pv_tab4_braun[i].type; i++) {
 		const pv_braun_row *b = &pv_tab4_braun[i];
-		int j;
-		if (strcmp(b->type, braun_types[t]))
+		if (strcmp(b->type, braun_types[t]) ||
+		    strcmp(b->condition, conditions[c]))
 			continue;
-		if (!strcmp(b->condition, conditions[c])) {
-			/* table 4 is per rad/m at 1 rad/m: x 2 pi per cycle */
-			r->phi0 = b->phi0 * CM3;
-			r->m = pv_roadlaw_power(6.283185307179586 * b->phi0 * CM3,
-						PV_N0_DODDS, b->w, b->w);
-			r->single = 1;
-			snprintf(r->source, sizeof r->source,
-				 "table 4 %s %s", b->type, b->condition);
-			return PV_OK;
-		}
-		for (j = 0; kw_condition[j].name; j++)
-			if (!strcmp(conditions[j], b->condition))
-				snprintf(have + strlen(have),
-					 sizeof have - strlen(have), "%s%s",
-					 *have ? ", " : "", kw_condition[j].name);
+		/* table 4 is per rad/m at 1 rad/m: x 2 pi per cycle */
+		r->phi0 = b->phi0 * CM3;
+		r->m = pv_roadlaw_power(6.283185307179586 * b->phi0 * CM3,
+					PV_N0_DODDS, b->w, b->w);
+		r->single = 1;
+		snprintf(r->source, sizeof r->source, "table 4 %s %s",
+			 b->type, b->condition);
+		return PV_OK;
 	}
+	braun_conditions(braun_types[t], have, sizeof have);
 	return pv_err_set(e, PV_EARG,
 			  "condition=%s: table 4 has no such row for "
 			  "type=%s (it has %s)",
 			  kw_condition[c].name, kw_braun_type[t].name, have);
 }
 
-static pv_status build_pevzner(const pv_stmt *s, road_spec *r, pv_err *e)
+static pv_status build_pevzner(const pv_args *av, road_spec *r, pv_err *e)
 {
 	int k;
 	double rms;
-	if (need_choice(s, "surface", kw_surface, r->model, &k, e) ||
-	    need_positive(s, "rms", PV_Q_LENGTH, r->model, &rms, e))
+	if (need_choice(av, "surface", NULL, r->model, &k, e) ||
+	    need_num(av, "rms", r->model, &rms, e))
 		return e->code;
 	r->m = pv_roadlaw_pevzner(&pv_tab3_pevzner[k], rms * rms);
 	snprintf(r->source, sizeof r->source, "table 3 %s",
@@ -245,72 +284,92 @@ static pv_status build_pevzner(const pv_stmt *s, road_spec *r, pv_err *e)
 	return PV_OK;
 }
 
-static pv_status build_mira(const pv_stmt *s, road_spec *r, pv_err *e)
+/* The words of class= that type has in table 5, into have. */
+static void mira_classes_of(const char *type, char *have, size_t n)
+{
+	int i, j;
+	for (i = 0; pv_tab5_classes[i].type; i++) {
+		if (strcmp(pv_tab5_classes[i].type, type))
+			continue;
+		for (j = 0; kw_mira_class[j].name; j++)
+			if (!strcmp(mira_classes[j], pv_tab5_classes[i].cls))
+				snprintf(have + strlen(have), n - strlen(have),
+					 "%s%s", *have ? ", " : "",
+					 kw_mira_class[j].name);
+	}
+}
+
+static pv_status build_mira(const pv_args *av, road_spec *r, pv_err *e)
 {
 	int t, c, i;
 	char have[96] = "";
-	if (need_choice(s, "type", kw_mira_type, r->model, &t, e) ||
-	    need_choice(s, "class", kw_mira_class, r->model, &c, e))
+	if (need_choice(av, "type", kw_mira_type, r->model, &t, e) ||
+	    need_choice(av, "class", kw_mira_class, r->model, &c, e))
 		return e->code;
 	for (i = 0; pv_tab5_classes[i].type; i++) {
 		const pv_class5_row *q = &pv_tab5_classes[i];
-		int j;
-		if (strcmp(q->type, mira_types[t]))
+		if (strcmp(q->type, mira_types[t]) ||
+		    strcmp(q->cls, mira_classes[c]))
 			continue;
-		if (!strcmp(q->cls, mira_classes[c])) {
-			/* the class centre: geometric mean of its range */
-			r->m = pv_roadlaw_power(sqrt(q->lo * q->hi),
-						PV_N0_DODDS, q->w1m, q->w2m);
-			snprintf(r->source, sizeof r->source,
-				 "table 5 %s %s", q->type, q->cls);
-			return PV_OK;
-		}
-		for (j = 0; kw_mira_class[j].name; j++)
-			if (!strcmp(mira_classes[j], q->cls))
-				snprintf(have + strlen(have),
-					 sizeof have - strlen(have), "%s%s",
-					 *have ? ", " : "", kw_mira_class[j].name);
+		/* the class centre: geometric mean of its range */
+		r->m = pv_roadlaw_power(sqrt(q->lo * q->hi), PV_N0_DODDS,
+					q->w1m, q->w2m);
+		snprintf(r->source, sizeof r->source, "table 5 %s %s",
+			 q->type, q->cls);
+		return PV_OK;
 	}
+	mira_classes_of(mira_types[t], have, sizeof have);
 	return pv_err_set(e, PV_EARG,
 			  "class=%s: table 5 has no such class for type=%s "
 			  "(it has %s)",
 			  kw_mira_class[c].name, kw_mira_type[t].name, have);
 }
 
-/* The model named by the statement (a word, or route= alone). */
-static pv_status road_build(const pv_stmt *s, road_spec *r, pv_err *e)
+static pv_status build_white(const pv_args *av, road_spec *r, pv_err *e)
 {
-	int model, k;
-	memset(r, 0, sizeof *r);
-	if (s->nargs == 0) {
-		const pv_route_row *q;
-		if (!pv_key_has(s, "route"))
-			return pv_err_set(e, PV_EARG,
-					  "road: expected a model (two-slope, "
-					  "single, iso8608, braun, pevzner, "
-					  "white, mira) or route=A|B|C");
-		if (s->nkeys > 1)
-			for (k = 0; k < s->nkeys; k++)
-				if (strcmp(s->keys[k].key, "route") &&
-				    strcmp(s->keys[k].key, "band") &&
-				    strcmp(s->keys[k].key, "points")) {
-					pv_err_set(e, PV_EARG,
-						   "%s=: not a key of road "
-						   "route= (it takes band=, "
-						   "points=)", s->keys[k].key);
-					pv_err_at(e, s->keys[k].col,
-						  s->keys[k].len);
-					return PV_EARG;
-				}
-		if (pv_key_choice(s, "route", kw_route, 0, &k, NULL, e))
-			return e->code;
-		q = &pv_tab6_routes[k];
-		r->model = "two-slope";
-		r->m = pv_roadlaw_power(q->J0, PV_N0_DODDS, q->w1, q->w2);
-		snprintf(r->source, sizeof r->source, "table 6 route %s %s",
-			 q->name, q->desc);
-		return PV_OK;
+	double J1;
+	if (need_num(av, "J1", r->model, &J1, e))
+		return e->code;
+	/* eq 3.1.7: J1/(4 pi^2 n^2) = J1 (n/n0)^-2 at n0 = 1/2pi */
+	r->m = pv_roadlaw_power(J1, PV_N0_DODDS, 2, 2);
+	r->single = 1;
+	snprintf(r->source, sizeof r->source, "eq 3.1.7");
+	return PV_OK;
+}
+
+/* road route=A|B|C alone: a table 6 row. */
+static pv_status build_route(const pv_args *av, road_spec *r, pv_err *e)
+{
+	static const char *const keys[] = {"route", NULL};
+	const pv_word *w = foreign_key(av, keys);
+	const pv_route_row *q;
+	if (!pv_args_given(av, "route"))
+		return pv_err_set(e, PV_EARG,
+				  "road: expected a model (two-slope, "
+				  "single, iso8608, braun, pevzner, "
+				  "white, mira) or route=A|B|C");
+	if (w) {
+		pv_err_set(e, PV_EARG, "%s=: not a key of road route= (it "
+			   "takes band=, points=)", w->key);
+		pv_err_at(e, w->col, w->len);
+		return PV_EARG;
 	}
+	q = &pv_tab6_routes[pv_args_word(av, "route")];
+	r->model = "two-slope";
+	r->m = pv_roadlaw_power(q->J0, PV_N0_DODDS, q->w1, q->w2);
+	snprintf(r->source, sizeof r->source, "table 6 route %s %s",
+		 q->name, q->desc);
+	return PV_OK;
+}
+
+/* The model named by the statement (a word, or route= alone). */
+static pv_status road_build(const pv_stmt *s, const pv_args *av,
+			    road_spec *r, pv_err *e)
+{
+	int model;
+	memset(r, 0, sizeof *r);
+	if (s->nargs == 0)
+		return build_route(av, r, e);
 	if (pv_keyword_lookup(road_models, "model", s->args[0].text, &model,
 			      e)) {
 		pv_err_set(e, PV_EARG, "'%s': not a road model (expected one "
@@ -320,31 +379,23 @@ static pv_status road_build(const pv_stmt *s, road_spec *r, pv_err *e)
 		return PV_EARG;
 	}
 	r->model = road_models[model].name;
-	if (check_model_keys(s, model, r->model, e))
+	if (check_model_keys(av, model, r->model, e))
 		return e->code;
 	switch (model) {
 	case M_TWOSLOPE:
-		return build_twoslope(s, r, 0, e);
+		return build_twoslope(av, r, 0, e);
 	case M_SINGLE:
-		return build_twoslope(s, r, 1, e);
+		return build_twoslope(av, r, 1, e);
 	case M_ISO:
-		return build_iso(s, r, e);
+		return build_iso(av, r, e);
 	case M_BRAUN:
-		return build_braun(s, r, e);
+		return build_braun(av, r, e);
 	case M_PEVZNER:
-		return build_pevzner(s, r, e);
-	case M_WHITE: {
-		double J1;
-		if (need_positive(s, "J1", PV_Q_LENGTH, r->model, &J1, e))
-			return e->code;
-		/* eq 3.1.7: J1/(4 pi^2 n^2) = J1 (n/n0)^-2 at n0 = 1/2pi */
-		r->m = pv_roadlaw_power(J1, PV_N0_DODDS, 2, 2);
-		r->single = 1;
-		snprintf(r->source, sizeof r->source, "eq 3.1.7");
-		return PV_OK;
-	}
+		return build_pevzner(av, r, e);
+	case M_WHITE:
+		return build_white(av, r, e);
 	default:
-		return build_mira(s, r, e);
+		return build_mira(av, r, e);
 	}
 }
 
@@ -387,35 +438,29 @@ pv_obj *pv_roadlaw_object(const pv_roadlaw *m, double n1, double n2,
 	return o;
 }
 
-pv_status pv_arg_band(const pv_stmt *s, double *n1, double *n2,
+pv_status pv_arg_band(const pv_args *av, double *n1, double *n2,
 		      long *points, pv_err *e)
 {
-	int given;
-	*n1 = 0.01;
-	*n2 = 10.0;
-	if (pv_key_range(s, "band", PV_Q_SPFREQ, n1, n2, &given, e))
-		return e->code;
+	pv_args_range(av, "band", n1, n2);
 	if (!(*n1 > 0)) {
-		const pv_word *w;
-		pv_stmt_key(s, "band", &w);
 		pv_err_set(e, PV_EARG, "band=%s: expected 0 < a < b (c/m)",
-			   w->text);
-		pv_err_at(e, w->vcol, (int)strlen(w->text));
-		return PV_EARG;
+			   pv_args_text(av, "band"));
+		return pv_args_at(av, "band", e);
 	}
-	return pv_key_long(s, "points", (long)ceil(100 * log10(*n2 / *n1)) + 1,
-			   2, 1000000, points, NULL, e);
+	*points = pv_args_long_or(av, "points",
+				  (long)pv_roadlaw_points(*n1, *n2));
+	return PV_OK;
 }
 
-static pv_status cmd_road(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_road(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	road_spec r;
 	double n1, n2;
 	long points;
 	pv_obj *o;
 	(void)c;
-	if (road_build(s, &r, e) || pv_arg_band(s, &n1, &n2, &points, e))
+	if (road_build(s, av, &r, e) || pv_arg_band(av, &n1, &n2, &points, e))
 		return e->code;
 	o = pv_roadlaw_object(&r.m, n1, n2, (size_t)points);
 	if (!o)
@@ -427,11 +472,10 @@ static pv_status cmd_road(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 	    pv_obj_set_field_str(o, "method", "analytic") ||
 	    (r.phi0 > 0 && pv_obj_set_field(o, "phi0", r.phi0, "m3/rad")))
 		return pv_err_nomem(e);
-	if (pv_obj_describe(o,
-			    "road spectrum %s (%s), J(n0)=%.4g cm3, %g-%g c/m, "
-			    "%zu rows",
-			    r.model, r.source, pv_roadlaw_eval(&r.m, PV_N0_DODDS) / CM3,
-			    n1, n2, o->nrows))
+	if (pv_obj_describe(o, "road spectrum %s (%s), J(n0)=%.4g cm3, %g-%g "
+			    "c/m, %zu rows", r.model, r.source,
+			    pv_roadlaw_eval(&r.m, PV_N0_DODDS) / CM3, n1, n2,
+			    o->nrows))
 		return pv_err_nomem(e);
 	return PV_OK;
 }
@@ -454,7 +498,8 @@ static const pv_keyspec road_keys[] = {
 	{"J1", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE},
 	{"route", PV_K_WORD, .choices = kw_route},
 	{"band", PV_K_RANGE, PV_Q_SPFREQ, .def = "0.01:10 c/m"},
-	{"points", PV_K_COUNT, .flags = PV_KEY_DATADEF, .def = "100 a decade"},
+	{"points", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN |
+	 PV_KEY_MAX, .min = 2, .max = 1000000, .def = "100 a decade"},
 	{NULL}};
 
 static const pv_keyspec synth_keys[] = {

@@ -4,6 +4,7 @@
 #define PV_CMD_ROAD_H
 
 #include "lang/interp.h"
+#include "lang/values.h"
 #include "road/roadspec.h"
 
 /* The fields of a model spectrum object: J0, Gd, n0, w1, w2 (w when
@@ -14,16 +15,17 @@ int pv_roadlaw_fields(pv_obj *o, const pv_roadlaw *m, int single, double n1,
  * object, or NULL when out of memory. */
 pv_obj *pv_roadlaw_object(const pv_roadlaw *m, double n1, double n2,
 			  size_t points);
-/* band= (default 0.01:10 c/m) and points= (default 100 a decade). */
-pv_status pv_arg_band(const pv_stmt *s, double *n1, double *n2,
+/* band= and points= (the table's; points= by default 100 a decade,
+ * pv_roadlaw_points). */
+pv_status pv_arg_band(const pv_args *av, double *n1, double *n2,
 		      long *points, pv_err *e);
 
-pv_status cmd_fit(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-		  pv_err *e);
-pv_status cmd_classify(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-		       pv_err *e);
-pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-		    pv_err *e);
+pv_status cmd_fit(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		  pv_obj **made, pv_err *e);
+pv_status cmd_classify(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		       pv_obj **made, pv_err *e);
+pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		    pv_obj **made, pv_err *e);
 
 extern const pv_keyword pv_kw_fitmodel[];
 extern const pv_keyword pv_kw_synth_method[];

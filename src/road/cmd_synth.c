@@ -8,7 +8,6 @@
 #include <string.h>
 
 #include "base/budget.h"
-#include "lang/args.h"
 #include "road/cmd_road.h"
 #include "base/fftplan.h"
 #include "road/isocoh.h"
@@ -66,65 +65,73 @@ static pv_status read_spectrum(const pv_stmt *s, const pv_obj *S,
 	return PV_OK;
 }
 
-static pv_status read_coherency(pv_ctx *c, const pv_stmt *s, synth_req *q,
-				pv_err *e)
+/* coherency=parkhilovski's roll=R, or coherency=G's function. */
+static pv_status read_coherency(const pv_args *av, synth_req *q, pv_err *e)
 {
-	const pv_word *w;
-	const char *v = pv_stmt_key(s, "coherency", &w);
-	q->coh = COH_ISO;
-	q->cohname = v ? v : "isotropic";
-	if (v && !strcmp(v, "parkhilovski")) {
-		const pv_word *rw;
-		const char *rn = pv_stmt_key(s, "roll", &rw);
-		q->coh = COH_PARK;
-		if (!rn)
-			return pv_err_set(e, PV_EARG,
-					  "coherency=parkhilovski needs roll=R, "
-					  "the spectrum of the cross slope psi");
-		q->G = pv_ws_get(c->ws, rn);
+	int w = pv_args_word(av, "coherency");
+	q->cohname = pv_args_text(av, "coherency");
+	q->coh = w == COH_PARK ? COH_PARK : w < 0 ? COH_OBJ : COH_ISO;
+	if (q->coh == COH_PARK) {
+		if (!pv_args_given(av, "roll"))
+			return pv_err_set(e, PV_EARG, "coherency=parkhilovski "
+					  "needs roll=R, the spectrum of the "
+					  "cross slope psi");
+		q->G = pv_args_obj(av, "roll");
 		if (!q->G || !pv_obj_col(q->G, "n") || !pv_obj_col(q->G, "J")) {
 			pv_err_set(e, PV_EARG, "roll=%s: expected a spectrum "
-				   "(columns n, J)", rn);
-			pv_err_at(e, rw->vcol, (int)strlen(rn));
-			return PV_EARG;
+				   "(columns n, J)", pv_args_text_or(av, "roll",
+								     ""));
+			return pv_args_at(av, "roll", e);
 		}
-	} else if (v && strcmp(v, "isotropic")) {
-		q->coh = COH_OBJ;
-		q->G = pv_ws_get(c->ws, v);
+	} else if (q->coh == COH_OBJ) {
+		q->G = pv_args_obj(av, "coherency");
 		if (!q->G || !pv_obj_col(q->G, "n") || !pv_obj_col(q->G, "g")) {
 			pv_err_set(e, PV_EARG, "coherency=%s: expected "
 				   "isotropic, parkhilovski or a coherency "
-				   "function (columns n, g)", v);
-			pv_err_at(e, w->vcol, (int)strlen(v));
-			return PV_EARG;
+				   "function (columns n, g)", q->cohname);
+			return pv_args_at(av, "coherency", e);
 		}
 	}
-	if (q->coh != COH_PARK && pv_key_has(s, "roll"))
+	if (q->coh != COH_PARK && pv_args_given(av, "roll"))
 		return pv_err_set(e, PV_EARG,
 				  "roll= is only for coherency=parkhilovski");
 	return PV_OK;
 }
 
-static pv_status read_request(pv_ctx *c, const pv_stmt *s, synth_req *q,
-			      pv_err *e)
+/* The keys that only some forms take. */
+static pv_status check_forms(const pv_args *av, const synth_req *q,
+			     pv_err *e)
 {
-	double len, N;
-	long tracks, seed;
+	if (q->tracks == 1 && (pv_args_given(av, "track") ||
+			       pv_args_given(av, "coherency") ||
+			       pv_args_given(av, "roll")))
+		return pv_err_set(e, PV_EARG, "track=, coherency= and roll= "
+				  "need tracks=2");
+	if (q->method == METHOD_SHINO && pv_args_given(av, "amplitudes"))
+		return pv_err_set(e, PV_EARG, "amplitudes= is only for "
+				  "method=fft");
+	if (q->method == METHOD_FFT && pv_args_given(av, "terms"))
+		return pv_err_set(e, PV_EARG, "terms= is only for "
+				  "method=shinozuka");
+	return PV_OK;
+}
+
+static pv_status read_request(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			      synth_req *q, pv_err *e)
+{
+	double len = pv_args_num(av, "length"), N;
+	char kv[128];
 	memset(q, 0, sizeof *q);
 	if (read_spectrum(s, pv_arg_obj(c, s, 0), q, e))
 		return e->code;
-	if (pv_key_positive(s, "length", PV_Q_LENGTH, 0, &len, NULL, e) ||
-	    pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &q->dx, NULL, e) ||
-	    pv_key_long(s, "tracks", 1, 1, 2, &tracks, NULL, e) ||
-	    pv_key_positive(s, "track", PV_Q_LENGTH, 1.2, &q->d, NULL, e) ||
-	    pv_key_long(s, "seed", (long)c->set.seed, 0, 4294967295L, &seed,
-			NULL, e) ||
-	    pv_key_choice(s, "method", pv_kw_synth_method, METHOD_FFT,
-			  &q->method, NULL, e) ||
-	    pv_key_choice(s, "amplitudes", pv_kw_amplitudes, 0,
-			  &q->random_amp, NULL, e) ||
-	    pv_key_long(s, "terms", 1000, 1, 10000000, &q->terms, NULL, e))
-		return e->code;
+	q->dx = pv_args_num(av, "dx");
+	q->tracks = (int)pv_args_long(av, "tracks");
+	q->d = pv_args_num(av, "track");
+	q->seed = (unsigned long)pv_args_long_or(av, "seed",
+						 (long)c->set.seed);
+	q->method = pv_args_word(av, "method");
+	q->random_amp = pv_args_word(av, "amplitudes");
+	q->terms = pv_args_long(av, "terms");
 	N = floor(len / q->dx + 0.5);
 	if (N < 16 || N > 268435456.0)
 		return pv_err_set(e, PV_EARG,
@@ -133,30 +140,15 @@ static pv_status read_request(pv_ctx *c, const pv_stmt *s, synth_req *q,
 	/* the profile (x and the tracks), then the FFT method's line
 	 * spectra (3 (N/2 + 1) values twice), its complex work array and a
 	 * real track buffer: about (8 tracks + 48) bytes a sample */
-	{
-		char kv[128];
-		const char *t = pv_stmt_key(s, "length", NULL);
-		snprintf(kv, sizeof kv, "length=%s", t ? t : "?");
-		if (pv_budget_need(N * (8.0 * (double)tracks + 56.0), kv,
-				   "a synthesis of that many samples", e))
-			return e->code;
-	}
+	snprintf(kv, sizeof kv, "length=%s", pv_args_text(av, "length"));
+	if (pv_budget_need(N * (8.0 * (double)q->tracks + 56.0), kv,
+			   "a synthesis of that many samples", e))
+		return e->code;
 	q->N = (size_t)N;
 	q->period = N * q->dx;
-	q->tracks = (int)tracks;
-	q->seed = (unsigned long)seed;
-	if (q->tracks == 1 && (pv_key_has(s, "track") ||
-			       pv_key_has(s, "coherency") ||
-			       pv_key_has(s, "roll")))
-		return pv_err_set(e, PV_EARG, "track=, coherency= and roll= "
-				  "need tracks=2");
-	if (q->method == METHOD_SHINO && pv_key_has(s, "amplitudes"))
-		return pv_err_set(e, PV_EARG, "amplitudes= is only for "
-				  "method=fft");
-	if (q->method == METHOD_FFT && pv_key_has(s, "terms"))
-		return pv_err_set(e, PV_EARG, "terms= is only for "
-				  "method=shinozuka");
-	return q->tracks == 2 ? read_coherency(c, s, q, e) : PV_OK;
+	if (check_forms(av, q, e) != PV_OK)
+		return e->code;
+	return q->tracks == 2 ? read_coherency(av, q, e) : PV_OK;
 }
 
 /* linear interpolation of column col of o in n, clamped to its ends */
@@ -346,8 +338,8 @@ static double spectrum_ms(const synth_req *q)
 				 q->n[q->rows - 1]);
 }
 
-pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-		    pv_err *e)
+pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		    pv_obj **made, pv_err *e)
 {
 	static const char *const one[] = {"z"}, *const two[] = {"left",
 								 "right"};
@@ -358,7 +350,7 @@ pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **mad
 	char src[160];
 	pv_status rc;
 	int bad;
-	if (read_request(c, s, &q, e))
+	if (read_request(c, s, av, &q, e))
 		return e->code;
 	p = pv_profile_new(q.N, 0, q.dx, q.tracks, q.tracks == 1 ? one : two);
 	r = pv_rng_new(q.seed);

@@ -145,6 +145,11 @@ size_t pv_roadlaw_rows(const pv_roadlaw *m, double n1, double n2,
 	return points + (size_t)needs_break(m, n1, n2, points);
 }
 
+size_t pv_roadlaw_points(double n1, double n2)
+{
+	return (size_t)ceil(100 * log10(n2 / n1)) + 1;
+}
+
 void pv_roadlaw_tabulate(const pv_roadlaw *m, double n1, double n2,
 			 size_t points, double *n, double *J)
 {

@@ -54,6 +54,9 @@ double pv_roadlaw_integral(const pv_roadlaw *m, double a, double b);
  * points, plus n0 when a two-slope break lies strictly inside. */
 size_t pv_roadlaw_rows(const pv_roadlaw *m, double n1, double n2,
 		       size_t points);
+/* The points of a tabulation over [n1, n2] at 100 a decade:
+ * ceil(100 log10(n2/n1)) + 1. */
+size_t pv_roadlaw_points(double n1, double n2);
 /* Fill n[rows] (increasing) and J[rows]; rows from pv_roadlaw_rows. */
 void pv_roadlaw_tabulate(const pv_roadlaw *m, double n1, double n2,
 			 size_t points, double *n, double *J);
