@@ -8,26 +8,31 @@ static const pv_keyspec iri_keys[] = {
 	{"speed", PV_K_QTY, PV_Q_SPEED, .def = "80 km/h",
 	 .flags = PV_KEY_POSITIVE, .meta = "80km/h"},
 	{"track", PV_K_WORD, .choices = pv_kw_iri_track, .def = "all"},
-	{"start", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF, .def = "the first sample"},
-	{"end", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF, .def = "the last sample"},
+	{"start", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF,
+	 .def = "the first sample"},
+	{"end", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF,
+	 .def = "the last sample"},
 	{"base", PV_K_QTY, PV_Q_LENGTH, .def = "25 ft (continuous only)",
 	 .flags = PV_KEY_POSITIVE, .meta = "25ft"},
-	{"above", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_DATADEF, .def = "none (continuous only)"},
+	{"above", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_DATADEF,
+	 .def = "none (continuous only)"},
 	{"units", PV_K_WORD, .choices = pv_kw_iri_units, .def = "m/km"},
 	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V",
 	 .flags = PV_KEY_DATADEF, .def = "the Golden Car"},
-	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = "none: the profile P",
-	 .meta = "F"},
+	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF,
+	 .def = "none: the profile P", .meta = "F"},
 	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "file=: from the x column"},
-	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: from the header or the count"},
+	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF,
+	 .def = "file=: from the header or the count"},
 	{NULL}};
 static const pv_keyspec agree_keys[] = {
 	{"filter", PV_K_WORD, .choices = pv_kw_agree_filter, .def = "iri"},
 	{"maxlag", PV_K_QTY, PV_Q_LENGTH, .def = "20 m",
 	 .flags = PV_KEY_POSITIVE, .meta = "20m"},
-	{"track", PV_K_WORD, .choices = pv_kw_iri_track, .flags = PV_KEY_DATADEF, .def = "the common "
-	 "tracks", .meta = "left|right|mean"},
+	{"track", PV_K_WORD, .choices = pv_kw_iri_track,
+	 .flags = PV_KEY_DATADEF, .def = "the common tracks",
+	 .meta = "left|right|mean"},
 	{"speed", PV_K_QTY, PV_Q_SPEED, .def = "80 km/h",
 	 .flags = PV_KEY_POSITIVE, .meta = ""},
 	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V",
@@ -68,10 +73,11 @@ const pv_cmd pv_cmds_index[] = {
 	 "base. track= keeps left, right or mean (HRI) only. units=in/mi "
 	 "multiplies by 63.36. 'iri P continuous' gives the IRI over a "
 	 "moving base= (25 ft, rounded to whole samples; field base) at every "
-	 "position (column x, the window's centre) and, with above=, lists the stretches whose IRI (MRI for "
-	 "two tracks) exceeds it, as fields s1.start, s1.end, s1.peak, ..., "
-	 "stretches, above_length. 'iri S' of a road spectrum (columns n, J) "
-	 "is the Gaussian-profile IRI = 1000 sqrt(2/pi) sigma/v, sigma^2 the "
+	 "position (column x, the window's centre) and, with above=, lists "
+	 "the stretches whose IRI (MRI for two tracks) exceeds it, as fields "
+	 "s1.start, s1.end, s1.peak, ..., stretches, above_length. 'iri S' "
+	 "of a road spectrum (columns n, J) is the Gaussian-profile IRI = "
+	 "1000 sqrt(2/pi) sigma/v, sigma^2 the "
 	 "integral of (2 pi n v)^2 |H_rel|^2 sinc^2(0.25 n) J(n) dn "
 	 "(tech-refs section 5). vehicle=V uses another quarter car (model "
 	 "quarter, ct1 = 0), divided by its sprung mass ms1. 'iri file=F' "

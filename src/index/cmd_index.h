@@ -8,14 +8,15 @@
 #include "lang/values.h"
 
 /* cmd_iri.c */
-pv_status cmd_iri(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
-pv_status cmd_agree(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-		       pv_err *e);
+pv_status cmd_iri(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		  pv_obj **made, pv_err *e);
+pv_status cmd_agree(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		    pv_obj **made, pv_err *e);
 /* cmd_comfort.c */
-pv_status cmd_comfort(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			 pv_err *e);
-pv_status cmd_weighting(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			   pv_err *e);
+pv_status cmd_comfort(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		      pv_obj **made, pv_err *e);
+pv_status cmd_weighting(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			pv_obj **made, pv_err *e);
 
 /* The quarter car of vehicle= (a quarter-car vehicle object, divided by
  * its sprung mass), or the Golden Car when the key is absent; *name the
