@@ -32,6 +32,7 @@
 #include <complex.h>
 #include <stddef.h>
 
+#include "base/object.h"
 #include "base/rng.h"
 #include "base/status.h"
 
@@ -66,5 +67,40 @@ double pv_shino_draw(const pv_shino *w, double u);
 /* z[N] at x_j = j dx from `terms` random frequencies and phases. */
 pv_status pv_synth_shinozuka(const pv_shino *w, size_t terms, size_t N,
 			     double dx, pv_rng *r, double *z, pv_err *e);
+
+/* ---- the one or two tracks of `synth` (synth_tracks.c) ---- */
+
+/* How the two tracks cohere. */
+typedef enum {
+	PV_SYNTH_ISOTROPIC, /* g of a homogeneous isotropic surface with
+			     * spectrum S (isocoh.h) */
+	PV_SYNTH_ROLL,      /* Parkhilovski: g = 1 - 2 b^2 R/J from the
+			     * cross-slope spectrum R (log-log in its rows) */
+	PV_SYNTH_TABLE      /* g(n) of a table (linear, held at its ends) */
+} pv_synth_coh;
+
+/* A synthesis: S's rows, the record, the tracks and the method. */
+typedef struct pv_synth_req {
+	const double *n, *J;  /* S's rows n > 0 increasing, J >= 0 */
+	size_t rows;
+	const pv_col *sx, *sJ;/* the same as columns (x and J), for S(n) */
+	size_t N;             /* samples = lines of the period */
+	double dx;            /* m */
+	int tracks;           /* 1 or 2 */
+	double d;             /* track width 2b, m */
+	pv_synth_coh coh;
+	const pv_col *gx, *gy;/* ROLL: R's x and J; TABLE: its n and g */
+	size_t grows;
+	int shinozuka;        /* the random-frequency method, else FFT */
+	int random_amp;       /* FFT: Rayleigh line amplitudes */
+	size_t terms;         /* shinozuka: frequencies drawn */
+} pv_synth_req;
+
+/* The record of q: one track into z0, or right into z0 and left into z1
+ * (N samples each); *ms the mean square synthesised (sum G dn, or the
+ * random-frequency sigma^2).  The generator r as above.  Allocates the
+ * lines and work arrays while it runs. */
+pv_status pv_synth_tracks(const pv_synth_req *q, pv_rng *r, double *z0,
+			  double *z1, double *ms, pv_err *e);
 
 #endif
