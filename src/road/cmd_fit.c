@@ -170,7 +170,8 @@ static void say_iso(pv_ctx *c, const pv_fit *f, double Gd)
 {
 	int k = pv_iso_class(Gd);
 	pv_out(c, "ISO 8608: Gd(0.1 c/m) = %.4g cm3 (+- %.2g %%) -> %s\n",
-	       Gd / CM3, shown(100 * f->se_lnGd), k < 0 ? "none" : pv_iso8608[k].name);
+	       Gd / CM3, shown(100 * f->se_lnGd),
+	       k < 0 ? "none" : pv_iso8608[k].name);
 	if (k < 0)
 		return;
 	if (isinf(pv_iso8608[k].hi))

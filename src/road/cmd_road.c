@@ -515,9 +515,10 @@ static const pv_keyspec synth_keys[] = {
 	 .choices = pv_kw_synth_coherency, .def = "isotropic",
 	 .meta = "isotropic|parkhilovski|G"},
 	{"roll", PV_K_OBJECT, .obj = PV_OBJ_SPECTRUM, .meta = "R",
-	 .flags = PV_KEY_DATADEF, .def = "none (coherency=parkhilovski needs it)"},
-	{"seed", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN | PV_KEY_MAX, .min = 0,
-	 .max = 4294967295.0, .def = "set seed"},
+	 .flags = PV_KEY_DATADEF,
+	 .def = "none (coherency=parkhilovski needs it)"},
+	{"seed", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN | PV_KEY_MAX,
+	 .min = 0, .max = 4294967295.0, .def = "set seed"},
 	{"method", PV_K_WORD, .choices = pv_kw_synth_method, .def = "fft"},
 	{"terms", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1,
 	 .max = 1e7, .def = "1000"},
@@ -564,8 +565,8 @@ const pv_cmd pv_cmds_road[] = {
 	 "octave centres, starting no lower than S's fields n_pass, the "
 	 "detrend's pass frequency, and n_resolved, the estimate's lowest "
 	 "resolved frequency, and clipped to S; a range= below either is "
-	 "fitted as given, with a warning); the model is averaged over the same "
-	 "bands exactly and ln(band means) are fitted by least squares. "
+	 "fitted as given, with a warning); the model is averaged over the "
+	 "same bands exactly and ln(band means) are fitted by least squares. "
 	 "two-slope: J0, w1, w2 with n0 = 1/(2 pi) fixed; single: J0, w; "
 	 "iso: Gd at 0.1 c/m with w = 2. The result is the fitted law "
 	 "tabulated over the bands, with fields J0, Gd, w1, w2 (w), their "
