@@ -29,6 +29,7 @@ include src/base/base.am
 include src/lang/lang.am
 include src/shell/shell.am
 include src/profile/profile.am
+include src/signal/signal.am
 include src/spectrum/spectrum.am
 include src/road/road.am
 include src/vehicle/vehicle.am
@@ -42,7 +43,8 @@ include data/data.am
 
 MAN_PARTS += man/pave-tail.man
 EXTRA_DIST += DESIGN.md $(MAN_PARTS) src/main.am src/base/base.am src/lang/lang.am \
-	src/shell/shell.am src/profile/profile.am src/spectrum/spectrum.am \
+	src/shell/shell.am src/profile/profile.am src/signal/signal.am \
+	src/spectrum/spectrum.am \
 	src/road/road.am src/vehicle/vehicle.am src/index/index.am \
 	src/rig/rig.am src/plot/plot.am \
 	ui/ui.am tests/tests.am

@@ -19,7 +19,7 @@
 work=$(mktemp -d "${TMPDIR:-/tmp}/pave-layer.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT INT TERM
 
-domains="profile spectrum road vehicle index rig plot"
+domains="profile signal spectrum road vehicle index rig plot"
 # violations TREE: print FILE: INCLUDE for each include that breaks the rule
 violations() {
 	(cd "$1" && for f in */*.c */*.h *.c *.h; do

@@ -17,7 +17,7 @@
 #include "lang/args.h"
 #include "rig/cmd_rig.h"
 #include "rig/drive.h"
-#include "rig/signal.h"
+#include "signal/signal.h"
 #include "vehicle/cmd_roadsrc.h"
 #include "vehicle/cmd_vehargs.h"
 #include "vehicle/response.h"

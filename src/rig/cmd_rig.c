@@ -14,7 +14,7 @@
 #include "rig/cmd_rig.h"
 #include "rig/rigsize.h"
 #include "rig/shape.h"
-#include "rig/signal.h"
+#include "signal/signal.h"
 #include "spectrum/specobj.h"
 #include "road/isocoh.h"
 #include "vehicle/response.h"

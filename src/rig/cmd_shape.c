@@ -8,7 +8,7 @@
 #include "lang/args.h"
 #include "rig/cmd_rig.h"
 #include "rig/shape.h"
-#include "rig/signal.h"
+#include "signal/signal.h"
 #include "spectrum/specobj.h"
 
 typedef struct target {

@@ -8,7 +8,7 @@
 
 #include "lang/args.h"
 #include "rig/cmd_rig.h"
-#include "rig/signal.h"
+#include "signal/signal.h"
 #include "rig/simulate.h"
 #include "vehicle/cmd_vehargs.h"
 #include "vehicle/vehicle.h"

@@ -10,7 +10,7 @@
 #include "lang/interp.h"
 #include "profile/profile.h"
 #include "rig/cmd_rig.h"
-#include "rig/signal.h"
+#include "signal/signal.h"
 #include "rig/wheels.h"
 #include "road/isocoh.h"
 #include "road/synth.h"

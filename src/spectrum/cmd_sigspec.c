@@ -11,7 +11,7 @@
 #include <string.h>
 
 #include "lang/args.h"
-#include "rig/signal.h"
+#include "signal/signal.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/specobj.h"
 #include "spectrum/spectrum.h"

@@ -1,5 +1,5 @@
 /* signal.c - multichannel time histories (signal.h). */
-#include "rig/signal.h"
+#include "signal/signal.h"
 
 #include <string.h>
 

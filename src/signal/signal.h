@@ -9,6 +9,9 @@
  * Fields n, dt (s), duration (s), fs (Hz).  Spectra of signals are in
  * Hz and per Hz (psd, csd, coherency on a signal).
  *
+ * A data kind of its own, below the spectra that read it and the rig
+ * commands that make it (DESIGN.md, the layers): it depends on base/ only.
+ *
  * Ownership: as every pv_obj; the channel arrays belong to the object.
  */
 #ifndef PV_SIGNAL_H
