@@ -5,6 +5,7 @@ extern const pv_cmd pv_cmds_session[];
 extern const pv_cmd pv_cmds_data[];
 extern const pv_cmd pv_cmds_profile[];
 extern const pv_cmd pv_cmds_spectrum[];
+extern const pv_cmd pv_cmds_isotropic[];
 extern const pv_cmd pv_cmds_road[];
 extern const pv_cmd pv_cmds_vehicle[];
 extern const pv_cmd pv_cmds_response[];
@@ -17,7 +18,7 @@ const pv_cmdgroup pv_groups[] = {
 	{"Session", {pv_cmds_session}},
 	{"Data and workspace", {pv_cmds_data}},
 	{"Profiles", {pv_cmds_profile}},
-	{"Filters and spectra", {pv_cmds_spectrum}},
+	{"Filters and spectra", {pv_cmds_spectrum, pv_cmds_isotropic}},
 	{"Road models, classification and synthesis", {pv_cmds_road}},
 	{"Vehicles and models", {pv_cmds_vehicle}},
 	{"Responses on random roads", {pv_cmds_response}},

@@ -1,6 +1,6 @@
 /* cmd_spectrum.c - the "Filters and spectra" command group (issue 3):
  * detrend, filter, histogram, peaks, acf, ccf, psd, csd, coherency,
- * decompose, isotropic.  This file holds the command table, the helpers
+ * decompose (isotropic, listed with them, is road/cmd_isotropic.c).  This file holds the command table, the helpers
  * the group's handlers share (cmd_spectrum.h) and the spectrum handlers;
  * the others are in cmd_filter.c, cmd_gauss.c, cmd_correl.c and
  * cmd_surface.c. */
@@ -234,19 +234,6 @@ static const pv_keyspec acf_keys[] = {
 static const pv_keyspec ccf_keys[] = {K_MAXLAG, {NULL}};
 static const pv_keyspec decompose_keys[] = {
 	K_TRACK_WIDTH, K_MAXLAG, {NULL}};
-static const pv_keyspec iso_keys[] = {
-	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
-	 .def = "1.2 m"},
-	{"route", PV_K_WORD, .choices = pv_kw_iso_routes,
-	 .def = "fit (for P)"},
-	{"lags", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 1,
-	 .def = "N/10 for P, 5/(n_first dx) for S"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
-	 .def = "1/(2 n_last)"},
-	{"output", PV_K_WORD, .choices = pv_kw_iso_outputs,
-	 .def = "coherency"},
-	{NULL}};
-
 const pv_cmd pv_cmds_spectrum[] = {
 	{"detrend", cmd_detrend, 0, 1, "p", detrend_keys, PV_CMD_MAKES,
 	 "detrend P|file=F",
@@ -399,27 +386,5 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "(max |R_RL(xi) - R_RL(-xi)| / sqrt(R_R(0) R_L(0)), eq 2.5.19), lost "
 	 "(0). psd D track=mean and track=slope give the spectra of eqs "
 	 "2.6.7-2.6.8."},
-	{"isotropic", cmd_isotropic, 1, 1, "o", iso_keys, PV_CMD_MAKES,
-	 "isotropic S|P",
-	 "coherency of a homogeneous isotropic surface, eqs 2.7.14-2.7.20",
-	 "R_RL(xi) = R(sqrt(xi^2 + d^2)), d = track= (default 1.2 m), and g "
-	 "= J_X/J_D. From a spectrum S: g at S's rows by the exact single "
-	 "integral J_X(n) = -int_n^inf J'(m) J0(2 pi d sqrt(m^2 - n^2)) dm "
-	 "over S's log-log interpolation, continued beyond its ends with its "
-	 "end slopes (for J ~ n^-w this is (2/Gamma(w/2)) (x/2)^(w/2) "
-	 "K_(w/2)(x), x = 2 pi n d); |g| <= 1 wherever J falls, and rows "
-	 "where a rising spectrum would pass 1 are clipped with a warning. "
-	 "From a profile P, route=fit (default): the two-slope law fitted to "
-	 "P's default spectrum (psd, then fit's default range) and that law's "
-	 "g at the estimate's rows, with fields J0, w1, w2; route=raw: the "
-	 "A2.6 autocorrelation (lags= default N/10), R_RL by cubic "
-	 "interpolation and 0 beyond the largest lag, both transformed with "
-	 "the Hamming lag window of A2.9-A2.13 - limits: g is not bounded "
-	 "(lag-window leakage on steep spectra and the cut R_RL give |g| > 1 "
-	 "and J_D <= 0 rows, counted in the field warnings). Columns n, g, J, "
-	 "JX and field g_low (g at the first row). output=correlation gives "
-	 "lag, R, RX instead (from S, R = int J cos(2 pi n rho) dn with lags= "
-	 "default 5/(n_first dx), at most 65536 with a warning, and dx= "
-	 "default 1/(2 n_last)). Fields warnings, nwarnings, route."},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
 };

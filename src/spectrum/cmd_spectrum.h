@@ -31,8 +31,6 @@ pv_status cmd_coherency_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			       pv_err *e);
 pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e);                              /* cmd_surface.c */
-pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			pv_err *e);
 
 extern const pv_keyword pv_kw_filter_methods[];  /* average, martin */
 extern const pv_keyword pv_kw_detrend_methods[]; /* mean, linear, + above */
@@ -42,8 +40,6 @@ extern const pv_keyword pv_kw_psd_methods[];     /* bt, fft, welch */
 extern const pv_keyword pv_kw_windows[];         /* hann, hamming, rect */
 extern const pv_keyword pv_kw_yesno[];           /* yes, no */
 extern const pv_keyword pv_kw_lagwins[];         /* parzen, hamming */
-extern const pv_keyword pv_kw_iso_routes[];      /* fit, raw */
-extern const pv_keyword pv_kw_iso_outputs[];     /* coherency, correlation */
 
 /* Track selections of track= (values of pv_kw_tracks). */
 enum { PV_TRACK_ALL = -1, PV_TRACK_LEFT, PV_TRACK_RIGHT, PV_TRACK_MEAN,
