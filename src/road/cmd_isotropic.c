@@ -9,7 +9,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lang/args.h"
 #include "profile/profile.h"
 #include "road/isocoh.h"
 #include "road/roadfit.h"
@@ -18,6 +17,8 @@
 #include "spectrum/specobj.h"
 #include "spectrum/spectrum.h"
 #include "spectrum/surface.h"
+
+extern const pv_cmd pv_cmds_road[]; /* cmd_road.c: fit's defaults */
 
 /* Largest lag count isotropic accepts (the spectrum route costs
  * lags x rows cosine pieces). */
@@ -33,25 +34,27 @@ static const pv_keyword kw_routes[] = {
 	{"fit", ROUTE_FIT}, {"raw", ROUTE_RAW}, {NULL, 0}};
 
 typedef struct isojob {
+	const pv_args *av; /* the statement's keys */
+	const char *label; /* the object's name */
 	double d;          /* track width 2b, m */
 	double dx;         /* lag spacing, m */
 	size_t m;          /* lags */
 	double nlo, nhi;   /* rows shown: n in [nlo, nhi] */
 	double *R, *RX;    /* m + 1 each; owned */
-	pv_warn w;        /* warnings */
+	pv_warn w;         /* warnings */
 	char how[200];     /* the route, for the summary */
 } isojob;
 
-static pv_status iso_lags(const pv_stmt *s, size_t def, size_t max,
-			  isojob *j, pv_err *e)
+/* lags= (default def, at most max) and the arrays of R and R_RL. */
+static pv_status iso_lags(size_t def, size_t max, isojob *j, pv_err *e)
 {
-	long v;
-	int given;
-	if (pv_key_long(s, "lags", (long)def, 2, 2000000000L, &v, &given, e))
-		return e->code;
+	int given = pv_args_given(j->av, "lags");
+	long v = pv_args_long_or(j->av, "lags", (long)def);
+	if (given && v < 2)
+		return pv_arg_keyerr(j->av, "lags", e, "expected at least 2");
 	if ((size_t)v > max)
-		return given ? pv_arg_keyerr(s, "lags", e, "expected at most %zu",
-					     max)
+		return given ? pv_arg_keyerr(j->av, "lags", e, "expected at most "
+					     "%zu", max)
 			     : pv_err_set(e, PV_EARG, "too few samples or "
 					  "spectrum rows for the isotropic "
 					  "model");
@@ -66,18 +69,17 @@ static pv_status iso_lags(const pv_stmt *s, size_t def, size_t max,
 /* From a profile, route=raw: R is the A2.6 autocorrelation (for two
  * tracks the mean of theirs), R_RL by eq 2.7.14 with cubic
  * interpolation. */
-static pv_status iso_profile(const pv_stmt *s, const pv_obj *p, isojob *j,
-			     pv_err *e)
+static pv_status iso_profile(const pv_obj *p, isojob *j, pv_err *e)
 {
 	size_t n = p->nrows, k;
 	int t, nt = pv_profile_ntracks(p);
 	pv_correl *w;
 	pv_status rc = PV_OK;
 	j->dx = pv_profile_dx(p);
-	if (pv_key_has(s, "dx"))
-		return pv_arg_keyerr(s, "dx", e, "applies to a spectrum only (a "
-				  "profile has its own spacing)");
-	if (iso_lags(s, n / 10 < 2 ? 2 : n / 10, n / 2, j, e))
+	if (pv_args_given(j->av, "dx"))
+		return pv_arg_keyerr(j->av, "dx", e, "applies to a spectrum only "
+				     "(a profile has its own spacing)");
+	if (iso_lags(n / 10 < 2 ? 2 : n / 10, n / 2, j, e))
 		return e->code;
 	if (nt > 2 || (nt == 2 && !pv_obj_col(p, "right")))
 		nt = 1;
@@ -104,16 +106,15 @@ static pv_status iso_profile(const pv_stmt *s, const pv_obj *p, isojob *j,
 
 /* The rows of S with n > 0 and J > 0, copied; *rows their number.  Rows
  * without are counted in a warning. */
-static pv_status positive_rows(const pv_stmt *s, const pv_obj *S, isojob *j,
-			       double **nout, double **Jout, size_t *rows,
-			       pv_err *e)
+static pv_status positive_rows(const pv_obj *S, isojob *j, double **nout,
+			       double **Jout, size_t *rows, pv_err *e)
 {
 	const pv_col *cn = pv_obj_col(S, "n"), *cj = pv_obj_col(S, "J");
 	size_t k, m = 0;
 	double *n, *J;
 	if (!cn || !cj || S->nrows < 2)
 		return pv_err_set(e, PV_EARG, "'%s' has no spectrum columns n "
-				  "and J with at least 2 rows", s->args[0].text);
+				  "and J with at least 2 rows", j->label);
 	n = malloc(2 * S->nrows * sizeof *n);
 	if (!n)
 		return pv_err_nomem(e);
@@ -127,11 +128,11 @@ static pv_status positive_rows(const pv_stmt *s, const pv_obj *S, isojob *j,
 	}
 	if (m < S->nrows)
 		pv_warn_add(&j->w, "%zu rows of '%s' without n > 0 and J > 0 "
-			     "left out", S->nrows - m, s->args[0].text);
+			     "left out", S->nrows - m, j->label);
 	if (m < 2) {
 		free(n);
 		return pv_err_set(e, PV_EARG, "'%s' has fewer than 2 rows with "
-				  "n > 0 and J > 0", s->args[0].text);
+				  "n > 0 and J > 0", j->label);
 	}
 	*nout = n;
 	*Jout = J;
@@ -141,31 +142,25 @@ static pv_status positive_rows(const pv_stmt *s, const pv_obj *S, isojob *j,
 
 /* From a spectrum, output=correlation: R(rho) = int J cos(2 pi n rho) dn
  * at every lag and at every sqrt(xi^2 + d^2), directly. */
-static pv_status iso_spectrum(const pv_stmt *s, const pv_obj *S, isojob *j,
-			      pv_err *e)
+static pv_status iso_spectrum(const pv_obj *S, isojob *j, pv_err *e)
 {
 	size_t rows, k, def;
 	double *n, *J, want;
-	int given;
-	if (positive_rows(s, S, j, &n, &J, &rows, e))
+	if (positive_rows(S, j, &n, &J, &rows, e))
 		return e->code;
 	j->nlo = n[0];
 	j->nhi = n[rows - 1];
-	if (pv_key_positive(s, "dx", PV_Q_LENGTH, 0.5 / j->nhi, &j->dx,
-			    &given, e)) {
-		free(n);
-		return e->code;
-	}
+	j->dx = pv_args_num_or(j->av, "dx", 0.5 / j->nhi);
 	/* maximum lag 5/n_first, so the lag window's bandwidth is a quarter
 	 * of the lowest frequency; at most ISO_DEF_LAGS lags */
 	want = ceil(5.0 / (j->nlo * j->dx));
 	def = want > ISO_DEF_LAGS ? ISO_DEF_LAGS : (size_t)want;
-	if (!pv_key_has(s, "lags") && want > ISO_DEF_LAGS)
+	if (!pv_args_given(j->av, "lags") && want > ISO_DEF_LAGS)
 		pv_warn_add(&j->w, "lags capped at %d (5/(n_first dx) would "
 			     "be %.0f): R is not resolved below %.3g c/m",
 			     ISO_DEF_LAGS, want,
 			     5.0 / (ISO_DEF_LAGS * j->dx));
-	if (iso_lags(s, def < 2 ? 2 : def, ISO_MAX_LAGS, j, e)) {
+	if (iso_lags(def < 2 ? 2 : def, ISO_MAX_LAGS, j, e)) {
 		free(n);
 		return e->code;
 	}
@@ -262,19 +257,27 @@ static pv_status iso_exact(isojob *j, const double *n, const double *J,
 	return PV_OK;
 }
 
+/* lags= and dx= belong to the lagged routes: elsewhere an error, msg. */
+static pv_status lagged_keys(const isojob *j, const char *msg, pv_err *e)
+{
+	int lags = pv_args_given(j->av, "lags");
+	if (lags || pv_args_given(j->av, "dx"))
+		return pv_arg_keyerr(j->av, lags ? "lags" : "dx", e, "%s", msg);
+	return PV_OK;
+}
+
 /* From a spectrum: g at its rows by the exact single integral of
  * isocoh.h (accurate for any slope; no lag window). */
-static pv_status iso_spec_coh(const pv_stmt *s, const pv_obj *S, isojob *j,
-			      pv_obj **made, pv_err *e)
+static pv_status iso_spec_coh(const pv_obj *S, isojob *j, pv_obj **made,
+			      pv_err *e)
 {
 	double *n, *J;
 	size_t rows;
 	pv_status rc;
-	if (pv_key_has(s, "lags") || pv_key_has(s, "dx"))
-		return pv_arg_keyerr(s, pv_key_has(s, "lags") ? "lags" : "dx", e,
-				  "applies to output=correlation (from a "
-				  "spectrum, g is the exact integral)");
-	if (positive_rows(s, S, j, &n, &J, &rows, e))
+	if (lagged_keys(j, "applies to output=correlation (from a spectrum, g "
+			"is the exact integral)", e))
+		return e->code;
+	if (positive_rows(S, j, &n, &J, &rows, e))
 		return e->code;
 	rc = iso_exact(j, n, J, rows, n, J, rows, made, e);
 	snprintf(j->how, sizeof j->how, "exact integral over the spectrum's "
@@ -283,69 +286,106 @@ static pv_status iso_spec_coh(const pv_stmt *s, const pv_obj *S, isojob *j,
 	return rc;
 }
 
-/* From a profile, route=fit (the default): the default spectral estimate
- * of the profile (as psd gives it), the two-slope law fitted to it over
- * fit's default range (from the detrend's pass frequency and the lowest
- * resolved band), and g of that law at the estimate's rows. */
-static pv_status iso_fit(const pv_stmt *s, const pv_obj *p, isojob *j,
-			 pv_obj **made, pv_err *e)
+/* fit's default range (its table's): route=fit fits over it, from no
+ * lower than the detrend's pass frequency and the lowest resolved band. */
+static pv_status fit_range(double *r1, double *r2, pv_err *e)
+{
+	const pv_cmd *fit = pv_cmds_road;
+	const pv_keyspec *k = NULL;
+	pv_val v;
+	while (fit->name && strcmp(fit->name, "fit") != 0)
+		fit++;
+	if (fit->name)
+		k = pv_cmd_key(fit, "range");
+	memset(&v, 0, sizeof v);
+	if (!k || pv_args_default(k, &v, e) != PV_OK)
+		return pv_err_set(e, PV_EINTERNAL, "fit's table has no default "
+				  "range");
+	*r1 = v.a;
+	*r2 = v.b;
+	return PV_OK;
+}
+
+/* The default spectral estimate of p (psd's defaults) at its rows from
+ * n_resolved with J > 0: their n in t->n, J in *J (k of them, free it). */
+static pv_status fit_estimate(const pv_ctx *c, const pv_obj *p, isojob *j,
+			      pv_specest *t, pv_arg_psdchoice *ch, double **J,
+			      size_t *k, pv_err *e)
 {
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	const pv_col *X = R ? R : pv_profile_track(p, 0);
 	pv_psdopts o;
+	size_t i;
+	memset(t, 0, sizeof *t);
+	*k = 0;
+	if (!X)
+		return pv_err_set(e, PV_EARG, "'%s' has no track", j->label);
+	if (pv_arg_psd_defaults(c, p->nrows, pv_profile_dx(p),
+				pv_arg_field_or(p, "n_pass", 0), &o, ch, e) ||
+	    pv_specest_run(X->v, R && L ? L->v : NULL, p->nrows,
+			   pv_profile_dx(p), &o, t, e))
+		return e->code;
+	if (!(*J = malloc((t->nrows ? t->nrows : 1) * sizeof **J)))
+		return pv_err_nomem(e);
+	for (i = 0; i < t->nrows; i++) {
+		double v = t->pyy ? 0.5 * (t->pxx[i] + t->pyy[i]) : t->pxx[i];
+		if (t->n[i] < t->n_resolved * (1 - 1e-9) || !(v > 0))
+			continue;
+		t->n[*k] = t->n[i];
+		(*J)[(*k)++] = v;
+	}
+	if (*k < 2)
+		return pv_err_set(e, PV_EARG, "'%s': the spectral estimate has "
+				  "too few rows to fit (try route=raw)",
+				  j->label);
+	return PV_OK;
+}
+
+/* g of the law m at the k rows n (J overwritten with the law's values):
+ * the law tabulated over the rows and n0 on both sides. */
+static pv_status law_coherency(isojob *j, const pv_roadlaw *m,
+			       const double *n, double *J, size_t k,
+			       pv_obj **made, pv_err *e)
+{
+	double lo = fmin(n[0], 0.5 * PV_N0_DODDS);
+	double hi = fmax(n[k - 1], 2.0 * PV_N0_DODDS), *tn;
+	size_t i, pts = (size_t)ceil(50 * log10(hi / lo)) + 2;
+	size_t rows = pv_roadlaw_rows(m, lo, hi, pts);
+	pv_status rc;
+	tn = malloc(2 * rows * sizeof *tn);
+	if (!tn)
+		return pv_err_nomem(e);
+	pv_roadlaw_tabulate(m, lo, hi, pts, tn, tn + rows);
+	for (i = 0; i < k; i++)
+		J[i] = pv_roadlaw_eval(m, n[i]);
+	rc = iso_exact(j, tn, tn + rows, rows, n, J, k, made, e);
+	free(tn);
+	return rc;
+}
+
+/* From a profile, route=fit (the default): the default spectral estimate
+ * of the profile (as psd gives it), the two-slope law fitted to it over
+ * fit's default range, and g of that law at the estimate's rows. */
+static pv_status iso_fit(const pv_ctx *c, const pv_obj *p, isojob *j,
+			 pv_obj **made, pv_err *e)
+{
 	pv_arg_psdchoice ch;
 	pv_specest t;
 	pv_fit f;
-	double *J = NULL, *tn = NULL, *tJ = NULL, r1, lo, hi;
-	size_t i, k = 0, rows, pts;
+	double *J = NULL, r1 = 0, r2 = 0;
+	size_t k;
 	pv_status rc;
-	if (pv_key_has(s, "lags") || pv_key_has(s, "dx"))
-		return pv_arg_keyerr(s, pv_key_has(s, "lags") ? "lags" : "dx", e,
-				  "applies to route=raw or output=correlation");
-	if (!X)
-		return pv_err_set(e, PV_EARG, "'%s' has no track",
-				  s->args[0].text);
-	if (pv_arg_psdopts(s, p, PV_PSD_BT, 1, &o, &ch, e))
+	if (lagged_keys(j, "applies to route=raw or output=correlation", e))
 		return e->code;
-	rc = pv_specest_run(X->v, R && L ? L->v : NULL, p->nrows,
-			    pv_profile_dx(p), &o, &t, e);
-	if (rc == PV_OK && !(J = malloc((t.nrows ? t.nrows : 1) * sizeof *J)))
-		rc = pv_err_nomem(e);
-	for (i = 0; rc == PV_OK && i < t.nrows; i++) {
-		double v = t.pyy ? 0.5 * (t.pxx[i] + t.pyy[i]) : t.pxx[i];
-		if (t.n[i] < t.n_resolved * (1 - 1e-9) || !(v > 0))
-			continue;
-		t.n[k] = t.n[i];
-		J[k++] = v;
-	}
-	r1 = fmax(0.011, fmax(ch.n_pass, t.n_resolved));
-	if (rc == PV_OK && k < 2)
-		rc = pv_err_set(e, PV_EARG, "'%s': the spectral estimate has "
-				"too few rows to fit (try route=raw)",
-				s->args[0].text);
-	if (rc == PV_OK &&
-	    pv_roadlaw_fit(t.n, J, k, r1, 2.83, PV_FIT_TWOSLOPE, &f, e) != PV_OK) {
-		pv_err_prefix(e, "'%s' (route=fit; try route=raw)",
-			      s->args[0].text);
+	rc = fit_estimate(c, p, j, &t, &ch, &J, &k, e);
+	if (rc == PV_OK && (rc = fit_range(&r1, &r2, e)) == PV_OK &&
+	    pv_roadlaw_fit(t.n, J, k, fmax(r1, fmax(ch.n_pass, t.n_resolved)),
+			   r2, PV_FIT_TWOSLOPE, &f, e) != PV_OK) {
+		pv_err_prefix(e, "'%s' (route=fit; try route=raw)", j->label);
 		rc = e->code;
 	}
-	if (rc == PV_OK) {
-		/* the law tabulated over the rows and n0 on both sides */
-		lo = fmin(t.n[0], 0.5 * PV_N0_DODDS);
-		hi = fmax(t.n[k - 1], 2.0 * PV_N0_DODDS);
-		pts = (size_t)ceil(50 * log10(hi / lo)) + 2;
-		rows = pv_roadlaw_rows(&f.m, lo, hi, pts);
-		tn = malloc(2 * rows * sizeof *tn);
-		if (!tn)
-			rc = pv_err_nomem(e);
-	}
-	if (rc == PV_OK) {
-		tJ = tn + rows;
-		pv_roadlaw_tabulate(&f.m, lo, hi, pts, tn, tJ);
-		for (i = 0; i < k; i++)
-			J[i] = pv_roadlaw_eval(&f.m, t.n[i]);
-		rc = iso_exact(j, tn, tJ, rows, t.n, J, k, made, e);
-	}
+	if (rc == PV_OK)
+		rc = law_coherency(j, &f.m, t.n, J, k, made, e);
 	if (rc == PV_OK) {
 		snprintf(j->how, sizeof j->how, "the two-slope law fitted over "
 			 "%.3g-%.3g c/m (J(n0) %.4g cm3, w1 %.3f, w2 %.3f)",
@@ -358,7 +398,6 @@ static pv_status iso_fit(const pv_stmt *s, const pv_obj *p, isojob *j,
 			rc = pv_err_nomem(e);
 	}
 	free(J);
-	free(tn);
 	pv_specest_release(&t);
 	return rc;
 }
@@ -377,65 +416,76 @@ static pv_status iso_correlation(const isojob *j, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			pv_err *e)
+/* The fields every isotropic object carries, and its summary. */
+static int iso_fields(pv_obj *o, const isojob *j, const pv_obj *a,
+		      int lagged, int out)
+{
+	int prof = a->kind == PV_OBJ_PROFILE;
+	return (lagged &&
+		(pv_obj_set_field(o, "lags", (double)j->m, "") ||
+		 pv_obj_set_field(o, "dx", j->dx, "m") ||
+		 pv_obj_set_field(o, "maxlag", (double)j->m * j->dx, "m") ||
+		 pv_obj_set_field(o, "bandwidth", pv_bt_bandwidth(j->m, j->dx),
+				  "c/m"))) ||
+	       pv_obj_set_field(o, "track", j->d, "m") ||
+	       pv_obj_set_field_str(o, "method", "isotropic") ||
+	       pv_obj_set_field_str(o, "route",
+				    lagged ? (prof ? "raw" : "correlation")
+					   : prof ? "fit" : "exact") ||
+	       pv_warn_fields(o, &j->w) ||
+	       pv_obj_describe(o, "homogeneous isotropic surface (eq 2.7.14) "
+			       "from %s %s, track 2b = %g m: %s, %s%s",
+			       pv_kind_name(a->kind), j->label, j->d,
+			       out == OUT_COHERENCY ? "g = J_X/J_D (eq 2.7.20)"
+						    : "R and R_RL",
+			       j->how, j->w.n ? ", with warnings" : "");
+}
+
+/* The lagged routes: R and R_RL at lags, then g through the lag window
+ * or the correlations themselves. */
+static pv_status iso_lagged(const pv_obj *a, isojob *j, int out,
+			    pv_obj **made, pv_err *e)
+{
+	pv_status rc = a->kind == PV_OBJ_PROFILE ? iso_profile(a, j, e)
+						 : iso_spectrum(a, j, e);
+	if (rc == PV_OK)
+		rc = out == OUT_COHERENCY ? iso_coherency(j, made, e)
+					  : iso_correlation(j, made, e);
+	if (out == OUT_CORRELATION)
+		snprintf(j->how, sizeof j->how, "%zu lags at %g m", j->m, j->dx);
+	return rc;
+}
+
+static pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s,
+			       const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_obj *a = pv_arg_obj(c, s, 0);
 	int prof = a->kind == PV_OBJ_PROFILE;
+	int out = pv_args_word(av, "output"), route = pv_args_word(av, "route");
+	int lagged;
 	isojob j;
-	int out, route, lagged;
 	pv_status rc;
 	memset(&j, 0, sizeof j);
+	j.av = av;
+	j.label = s->args[0].text;
+	j.d = pv_args_num(av, "track");
 	if (a->kind != PV_OBJ_SPECTRUM && !prof) {
 		pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a spectrum or "
-			   "a profile", s->args[0].text, pv_kind_name(a->kind));
-		pv_err_at(e, s->args[0].col, (int)strlen(s->args[0].text));
+			   "a profile", j.label, pv_kind_name(a->kind));
+		pv_err_at(e, s->args[0].col, (int)strlen(j.label));
 		return PV_ETYPE;
 	}
-	if (pv_key_positive(s, "track", PV_Q_LENGTH, PV_TRACK_WIDTH, &j.d,
-			    NULL, e) ||
-	    pv_key_choice(s, "output", kw_outputs, OUT_COHERENCY, &out,
-			  NULL, e) ||
-	    pv_key_choice(s, "route", kw_routes, ROUTE_FIT, &route, NULL,
-			  e))
-		return e->code;
-	if (!prof && pv_key_has(s, "route"))
-		return pv_arg_keyerr(s, "route", e, "applies to a profile only");
+	if (!prof && pv_args_given(av, "route"))
+		return pv_arg_keyerr(av, "route", e, "applies to a profile only");
 	if (prof && out == OUT_CORRELATION)
 		route = ROUTE_RAW;
 	lagged = out == OUT_CORRELATION || (prof && route == ROUTE_RAW);
-	if (!lagged)
-		rc = prof ? iso_fit(s, a, &j, made, e)
-			  : iso_spec_coh(s, a, &j, made, e);
-	else {
-		rc = prof ? iso_profile(s, a, &j, e) : iso_spectrum(s, a, &j, e);
-		if (rc == PV_OK)
-			rc = out == OUT_COHERENCY ? iso_coherency(&j, made, e)
-						  : iso_correlation(&j, made, e);
-		if (out == OUT_CORRELATION)
-			snprintf(j.how, sizeof j.how, "%zu lags at %g m", j.m,
-				 j.dx);
-	}
-	if (rc == PV_OK && lagged &&
-	    (pv_obj_set_field(*made, "lags", (double)j.m, "") ||
-	     pv_obj_set_field(*made, "dx", j.dx, "m") ||
-	     pv_obj_set_field(*made, "maxlag", (double)j.m * j.dx, "m") ||
-	     pv_obj_set_field(*made, "bandwidth", pv_bt_bandwidth(j.m, j.dx),
-			      "c/m")))
-		rc = pv_err_nomem(e);
-	if (rc == PV_OK &&
-	    (pv_obj_set_field(*made, "track", j.d, "m") ||
-	     pv_obj_set_field_str(*made, "method", "isotropic") ||
-	     pv_obj_set_field_str(*made, "route",
-				  lagged ? (prof ? "raw" : "correlation")
-					 : prof ? "fit" : "exact") ||
-	     pv_warn_fields(*made, &j.w) ||
-	     pv_obj_describe(*made, "homogeneous isotropic surface (eq 2.7.14) "
-			     "from %s %s, track 2b = %g m: %s, %s%s",
-			     pv_kind_name(a->kind), s->args[0].text, j.d,
-			     out == OUT_COHERENCY ? "g = J_X/J_D (eq 2.7.20)"
-						  : "R and R_RL",
-			     j.how, j.w.n ? ", with warnings" : "")))
+	if (lagged)
+		rc = iso_lagged(a, &j, out, made, e);
+	else
+		rc = prof ? iso_fit(c, a, &j, made, e)
+			  : iso_spec_coh(a, &j, made, e);
+	if (rc == PV_OK && iso_fields(*made, &j, a, lagged, out))
 		rc = pv_err_nomem(e);
 	free(j.R);
 	return rc;

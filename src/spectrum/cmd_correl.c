@@ -3,26 +3,22 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "lang/args.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/correl.h"
 #include "profile/profile.h"
 
-pv_status pv_arg_maxlag(const pv_stmt *s, size_t n, double dx, size_t *m,
+pv_status pv_arg_maxlag(const pv_args *av, size_t n, double dx, size_t *m,
 			pv_err *e)
 {
-	double L;
-	int given;
 	size_t def = n / 10 ? n / 10 : 1;
-	if (pv_key_positive(s, "maxlag", PV_Q_LENGTH, (double)def * dx, &L,
-			    &given, e))
-		return e->code;
-	*m = (size_t)floor(L / dx + 1e-9);
+	int given = pv_args_given(av, "maxlag");
+	*m = (size_t)floor(pv_args_num_or(av, "maxlag", (double)def * dx) / dx +
+			   1e-9);
 	if (given && *m < 1)
-		return pv_arg_keyerr(s, "maxlag", e, "expected at least one sample "
-				     "spacing (%g m)", dx);
+		return pv_arg_keyerr(av, "maxlag", e, "expected at least one "
+				     "sample spacing (%g m)", dx);
 	if (*m > n / 2)
-		return given ? pv_arg_keyerr(s, "maxlag", e, "expected at most "
+		return given ? pv_arg_keyerr(av, "maxlag", e, "expected at most "
 					     "N/2 samples (%g m)",
 					     (double)(n / 2) * dx)
 			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
@@ -75,10 +71,8 @@ pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 	int sel;
 	pv_obj *o;
 	pv_status rc;
-	if (pv_arg_maxlag(s, p->nrows, dx, &m, e) ||
-	    pv_key_choice(s, "track", pv_kw_tracks, PV_TRACK_ALL, &sel, NULL,
-			  e) ||
-	    pv_arg_slope_width(s, sel, &width, e))
+	if (pv_arg_maxlag(av, p->nrows, dx, &m, e) ||
+	    pv_arg_track(av, &sel, &width, e))
 		return e->code;
 	o = *made = corr_object(m + 1, 0, dx);
 	if (!o)
@@ -122,7 +116,7 @@ pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
-	if (pv_arg_maxlag(s, n, dx, &m, e))
+	if (pv_arg_maxlag(av, n, dx, &m, e))
 		return e->code;
 	o = *made = corr_object(2 * m + 1, -(double)m * dx, dx);
 	cr = o ? pv_obj_add_col(o, "R", "m2") : NULL;

@@ -8,7 +8,6 @@
 
 #include "base/budget.h"
 #include "base/textfile.h"
-#include "lang/args.h"
 #include "lang/values.h"
 #include "profile/cmd_stream.h"
 #include "spectrum/cmd_spectrum.h"
@@ -25,11 +24,6 @@ const pv_keyword pv_kw_detrend_methods[] = {
 	{"martin", M_MARTIN}, {NULL, 0}};
 const pv_keyword pv_kw_ends[] = {
 	{"drop", PV_ENDS_DROP}, {"reflect", PV_ENDS_REFLECT}, {NULL, 0}};
-
-/* Defaults: eq 4.3.1's 150 ft = 45.7 m; a termination wavelength of 50 m
- * (section 2.8: wavelengths above 50 m do not excite a vehicle). */
-#define MA_LENGTH 45.7
-#define MARTIN_CUTOFF 0.02
 
 /* A high-pass design read from the keys. */
 typedef struct design {
@@ -50,12 +44,11 @@ typedef struct design {
  * and the memory budget, before anything is allocated: the weights, and
  * for Martin's filter the 16k-point check of pv_martin_maxdev (a real
  * and a complex array). */
-static pv_status design_fits(const pv_stmt *s, const design *d, double dx,
+static pv_status design_fits(const pv_args *av, const design *d, double dx,
 			     const char *key, pv_err *e)
 {
 	char what[96], kv[160];
-	const pv_word *w = NULL;
-	const char *t = pv_stmt_key(s, key, &w);
+	const pv_word *w = pv_arg_given_word(av, key);
 	double bytes = 8.0 * ((double)d->k + 1);
 	if (d->method == M_MARTIN)
 		bytes += 8.0 * 2.0 * 16.0 * (double)d->k;
@@ -68,8 +61,8 @@ static pv_status design_fits(const pv_stmt *s, const design *d, double dx,
 				  "dropped" : "");
 	snprintf(what, sizeof what, "a filter of %.0f weights",
 		 2.0 * (double)d->k + 1);
-	if (t)
-		snprintf(kv, sizeof kv, "%s=%s", key, t);
+	if (w)
+		snprintf(kv, sizeof kv, "%s=%s", key, w->text);
 	else
 		snprintf(kv, sizeof kv, "dx=%g m", dx);
 	if (pv_budget_need(bytes, kv, what, e) != PV_OK) {
@@ -81,22 +74,21 @@ static pv_status design_fits(const pv_stmt *s, const design *d, double dx,
 	return PV_OK;
 }
 
-static pv_status design_ma(const pv_stmt *s, double dx, design *d,
+/* The moving average of length= (default eq 4.3.1's 150 ft = 45.7 m). */
+static pv_status design_ma(const pv_args *av, double dx, design *d,
 			   pv_err *e)
 {
-	if (pv_key_positive(s, "length", PV_Q_LENGTH, MA_LENGTH, &d->length,
-			    NULL, e))
-		return e->code;
+	d->length = pv_args_num(av, "length");
 	d->k = pv_ma_half(d->length, dx);
 	if (d->k == 0) {
-		if (pv_key_has(s, "length"))
-			return pv_arg_keyerr(s, "length", e, "expected at least "
+		if (pv_args_given(av, "length"))
+			return pv_arg_keyerr(av, "length", e, "expected at least "
 					     "3 samples (%g m)", 3 * dx);
 		return pv_err_set(e, PV_EARG, "the default length %g m is "
-				  "under 3 samples at dx = %g m", MA_LENGTH,
+				  "under 3 samples at dx = %g m", d->length,
 				  dx);
 	}
-	if (design_fits(s, d, dx, "length", e))
+	if (design_fits(av, d, dx, "length", e))
 		return e->code;
 	d->b = malloc((d->k + 1) * sizeof *d->b);
 	if (!d->b)
@@ -106,46 +98,45 @@ static pv_status design_ma(const pv_stmt *s, double dx, design *d,
 	return PV_OK;
 }
 
-static pv_status martin_band(const pv_stmt *s, double dx, design *d,
+/* Martin's band: the termination frequency cutoff= (default 0.02 c/m, a
+ * wavelength of 50 m: section 2.8, longer waves do not excite a vehicle)
+ * or 1/wavelength=, and the pass frequency transition= below it. */
+static pv_status martin_band(const pv_args *av, double dx, design *d,
 			     pv_err *e)
 {
-	double wl, tr;
-	int gc, gw, gt;
-	if (pv_key_positive(s, "cutoff", PV_Q_SPFREQ, MARTIN_CUTOFF, &d->ft,
-			    &gc, e) ||
-	    pv_key_positive(s, "wavelength", PV_Q_LENGTH, 0, &wl, &gw, e) ||
-	    pv_key_positive(s, "transition", PV_Q_SPFREQ, 0, &tr, &gt, e))
-		return e->code;
+	double tr;
+	int gc = pv_args_given(av, "cutoff"), gw = pv_args_given(av,
+								"wavelength");
+	d->ft = pv_args_num(av, "cutoff");
 	if (gc && gw)
-		return pv_arg_keyerr(s, "wavelength", e, "give cutoff= or "
+		return pv_arg_keyerr(av, "wavelength", e, "give cutoff= or "
 				     "wavelength=, not both");
 	if (gw)
-		d->ft = 1.0 / wl;
+		d->ft = 1.0 / pv_args_num(av, "wavelength");
 	if (d->ft > 0.5 / dx * (1 + 1e-12))
-		return pv_arg_keyerr(s, gw ? "wavelength" : gc ? "cutoff"
+		return pv_arg_keyerr(av, gw ? "wavelength" : gc ? "cutoff"
 					: "dx", e,
 				  "termination frequency %g c/m is above the "
 				  "Nyquist frequency %g c/m", d->ft, 0.5 / dx);
-	if (!gt)
-		tr = d->ft / 2;
+	tr = pv_args_num_or(av, "transition", d->ft / 2);
 	if (tr > d->ft)
-		return pv_arg_keyerr(s, "transition", e, "expected at most the "
+		return pv_arg_keyerr(av, "transition", e, "expected at most the "
 				     "termination frequency %g c/m", d->ft);
 	d->fc = d->ft - tr;
 	return PV_OK;
 }
 
-static pv_status design_martin(const pv_stmt *s, double dx, design *d,
+static pv_status design_martin(const pv_args *av, double dx, design *d,
 			       pv_err *e)
 {
-	long half;
-	int gh;
-	if (martin_band(s, dx, d, e) ||
-	    pv_key_long(s, "half", 0, 1, 100000000L, &half, &gh, e))
+	int gh = pv_args_given(av, "half");
+	if (martin_band(av, dx, d, e))
 		return e->code;
-	d->k = gh ? (size_t)half : pv_martin_half_rule(d->fc, d->ft, dx);
-	if (design_fits(s, d, dx, gh ? "half" : pv_key_has(s, "wavelength")
-			? "wavelength" : pv_key_has(s, "transition")
+	/* half= default: the rule that keeps the response within 2 % */
+	d->k = (size_t)pv_args_long_or(av, "half", (long)pv_martin_half_rule(
+					       d->fc, d->ft, dx));
+	if (design_fits(av, d, dx, gh ? "half" : pv_args_given(av, "wavelength")
+			? "wavelength" : pv_args_given(av, "transition")
 			? "transition" : "cutoff", e))
 		return e->code;
 	d->b = malloc((d->k + 1) * sizeof *d->b);
@@ -162,7 +153,7 @@ static const char *const martin_keys[] = {"cutoff", "wavelength",
 static const char *const ma_keys[] = {"length", NULL};
 
 /* name, n, ends: the profile to be filtered (name NULL: none). */
-static pv_status make_design(const pv_stmt *s, int method, double dx,
+static pv_status make_design(const pv_args *av, int method, double dx,
 			     const char *name, size_t n, int ends, design *d,
 			     pv_err *e)
 {
@@ -171,12 +162,12 @@ static pv_status make_design(const pv_stmt *s, int method, double dx,
 	d->name = name;
 	d->n = n;
 	d->ends = ends;
-	if (pv_arg_reject(s, method == M_AVERAGE ? martin_keys : ma_keys,
+	if (pv_arg_reject(av, method == M_AVERAGE ? martin_keys : ma_keys,
 			  method == M_AVERAGE ? "method=average"
 					   : "method=martin", e))
 		return e->code;
-	return method == M_AVERAGE ? design_ma(s, dx, d, e)
-				   : design_martin(s, dx, d, e);
+	return method == M_AVERAGE ? design_ma(av, dx, d, e)
+				   : design_martin(av, dx, d, e);
 }
 
 /* The lowest frequency the high-pass passes, recorded as n_pass so that
@@ -348,15 +339,16 @@ static pv_status dt_chunk(void *ctx, const double *const *tr, size_t n,
 	return dt_rows(S, m0, e);
 }
 
-static pv_status detrend_file(pv_ctx *c, const pv_stmt *s, int method,
+static pv_status detrend_file(pv_ctx *c, const pv_args *av, int method,
 			      int ends, pv_obj **made, pv_err *e)
 {
+	const pv_stmt *s = av->s;
 	pv_stream st;
 	dt_stream S;
 	design d;
 	char path[1024], opath[1024];
-	const char *fname = pv_key_str(s, "file", "");
-	const char *oname = pv_key_str(s, "output", NULL);
+	const char *fname = pv_args_text(av, "file");
+	const char *oname = pv_args_text_or(av, "output", NULL);
 	const char *names[PV_MAX_TRACKS];
 	size_t lost, span, nout;
 	pv_status rc;
@@ -364,7 +356,7 @@ static pv_status detrend_file(pv_ctx *c, const pv_stmt *s, int method,
 	int t, opened = 0;
 
 	if (method == M_MEAN || method == M_LINEAR)
-		return pv_arg_keyerr(s, "method", e, "file= is streamed with "
+		return pv_arg_keyerr(av, "method", e, "file= is streamed with "
 				     "method=martin or average only (mean and "
 				     "linear need the whole record first; load "
 				     "the file)");
@@ -373,14 +365,14 @@ static pv_status detrend_file(pv_ctx *c, const pv_stmt *s, int method,
 				  "(the CSV file the detrended survey is "
 				  "written to)");
 	if (pv_path_has_suffix(oname, ".erd"))
-		return pv_arg_keyerr(s, "output", e, "a streamed detrend writes "
+		return pv_arg_keyerr(av, "output", e, "a streamed detrend writes "
 				     "CSV; save ERD from a loaded profile");
 	if (pv_stream_from_stmt(c, s, 1, &st, path, sizeof path, e) != PV_OK)
 		return e->code;
 	pv_resolve_path(c, oname, opath, sizeof opath);
 	if (strcmp(opath, path) == 0)
-		return pv_arg_keyerr(s, "output", e, "is the file being read");
-	if ((rc = make_design(s, method, st.dx, fname, st.n, ends, &d, e))
+		return pv_arg_keyerr(av, "output", e, "is the file being read");
+	if ((rc = make_design(av, method, st.dx, fname, st.n, ends, &d, e))
 	    != PV_OK)
 		goto out0;
 	memset(&S, 0, sizeof S);
@@ -429,10 +421,7 @@ static pv_status detrend_file(pv_ctx *c, const pv_stmt *s, int method,
 			goto out;
 		}
 	if ((rc = pv_filew_open(&S.w, opath, e)) != PV_OK) {
-		const pv_word *w = NULL;
-		if (pv_stmt_key(s, "output", &w) && w)
-			pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text)
-				  : 1);
+		pv_args_at(av, "output", e);
 		goto out;
 	}
 	opened = 1;
@@ -499,24 +488,17 @@ pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **m
 	pv_obj *q;
 	size_t lost;
 
-	if (pv_key_choice(s, "method", pv_kw_detrend_methods, M_MARTIN, &method,
-			  NULL, e) ||
-	    pv_key_choice(s, "ends", pv_kw_ends, PV_ENDS_DROP, &ends, NULL, e))
-		return e->code;
-	if (pv_stream_wanted(s))
-		return detrend_file(c, s, method, ends, made, e);
-	if (pv_key_has(s, "output"))
-		return pv_arg_keyerr(s, "output", e, "is for file= (save "
+	method = pv_args_word(av, "method");
+	ends = pv_args_word(av, "ends");
+	if (pv_args_given(av, "file"))
+		return detrend_file(c, av, method, ends, made, e);
+	if (pv_args_given(av, "output"))
+		return pv_arg_keyerr(av, "output", e, "is for file= (save "
 				     "writes a loaded profile)");
 	if (pv_stream_need_input(av, 1, e) != PV_OK)
 		return e->code;
 	p = pv_arg_obj(c, s, 0);
 	dx = pv_profile_dx(p);
-
-	if (pv_key_choice(s, "method", pv_kw_detrend_methods, M_MARTIN, &method,
-			  NULL, e) ||
-	    pv_key_choice(s, "ends", pv_kw_ends, PV_ENDS_DROP, &ends, NULL, e))
-		return e->code;
 	if (p->nrows == 0)
 		return pv_err_set(e, PV_EARG, "'%s' has no samples",
 				  s->args[0].text);
@@ -524,12 +506,12 @@ pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **m
 	if (method == M_MEAN || method == M_LINEAR) {
 		static const char *const keys[] = {"length", "cutoff",
 			"wavelength", "transition", "half", "ends", NULL};
-		if (pv_arg_reject(s, keys, method == M_MEAN ? "method=mean"
+		if (pv_arg_reject(av, keys, method == M_MEAN ? "method=mean"
 							 : "method=linear", e))
 			return e->code;
 		rc = detrend_simple(p, method, made, e);
 	}
-	else if ((rc = make_design(s, method, dx, s->args[0].text, p->nrows,
+	else if ((rc = make_design(av, method, dx, s->args[0].text, p->nrows,
 				   ends, &d, e)) == PV_OK)
 		rc = detrend_fir(s, p, &d, (pv_ends)ends, made, e);
 	free(d.b);
@@ -610,23 +592,19 @@ static pv_status filter_table(const design *d, double dx, double a,
 
 pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
 {
-	double dx, a = 0, b;
-	long npts;
-	int method, gr;
+	int method = pv_args_word(av, "method");
+	double dx = pv_args_num(av, "dx"), a = 0, b = 0.5 / dx;
+	long npts = pv_args_long(av, "points");
+	int gr = pv_args_given(av, "range");
 	design d;
 	pv_status rc;
 	(void)c;
-	if (pv_key_choice(s, "method", pv_kw_filter_methods, M_MARTIN, &method,
-			  NULL, e) ||
-	    pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &dx, NULL, e) ||
-	    pv_key_long(s, "points", 1001, 2, 1000000, &npts, NULL, e))
-		return e->code;
-	b = 0.5 / dx;
-	if (pv_key_range(s, "range", PV_Q_SPFREQ, &a, &b, &gr, e))
-		return e->code;
+	(void)s;
+	if (gr) /* default: 0 to the Nyquist frequency */
+		pv_args_range(av, "range", &a, &b);
 	if (gr && a < 0)
-		return pv_arg_keyerr(s, "range", e, "expected frequencies >= 0");
-	rc = make_design(s, method, dx, NULL, 0, PV_ENDS_DROP, &d, e);
+		return pv_arg_keyerr(av, "range", e, "expected frequencies >= 0");
+	rc = make_design(av, method, dx, NULL, 0, PV_ENDS_DROP, &d, e);
 	if (rc == PV_OK)
 		rc = filter_table(&d, dx, a, b, (size_t)npts, made, e);
 	if (rc == PV_OK && (design_fields(*made, &d, dx) ||

@@ -3,16 +3,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 
-#include "lang/args.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/gauss.h"
 #include "profile/profile.h"
-
-/* Default classes: 32 over +- 4 sigma, a quarter sigma each. */
-#define HIST_BINS 32
-#define HIST_SPAN 4.0
-/* Default peak level: the thesis' example, 3 sigma (section 2.8). */
-#define PEAK_LEVEL 3.0
 
 pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e)
@@ -26,11 +19,11 @@ pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj *
 	pv_obj *o;
 	size_t i;
 	pv_status rc;
-	if (pv_key_long(s, "bins", HIST_BINS, 4, 100000, &bins, NULL, e) ||
-	    pv_key_positive(s, "span", PV_Q_NONE, HIST_SPAN, &span, NULL, e) ||
-	    pv_key_choice(s, "track", pv_kw_tracks, PV_TRACK_ALL, &sel, NULL,
-			  e) ||
-	    pv_arg_slope_width(s, sel, &width, e))
+	/* defaults (the table's): 32 classes over +- 4 sigma, a quarter
+	 * sigma each */
+	bins = pv_args_long(av, "bins");
+	span = pv_args_num(av, "span");
+	if (pv_arg_track(av, &sel, &width, e))
 		return e->code;
 	if ((rc = pv_arg_series(p, s->args[0].text, sel, width, &z, &name, &unit,
 				e)) != PV_OK)
@@ -99,14 +92,12 @@ pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **mad
 	double lambda, width, len = 0;
 	int sel, t, nt;
 	pv_obj *o;
-	if (pv_key_double(s, "level", PV_Q_NONE, PEAK_LEVEL, &lambda, NULL,
-			  e) ||
-	    pv_key_choice(s, "track", pv_kw_tracks, PV_TRACK_ALL, &sel, NULL,
-			  e) ||
-	    pv_arg_slope_width(s, sel, &width, e))
+	/* default (the table's): the thesis' example, 3 sigma (section 2.8) */
+	lambda = pv_args_num(av, "level");
+	if (pv_arg_track(av, &sel, &width, e))
 		return e->code;
 	if (lambda < 0)
-		return pv_arg_keyerr(s, "level", e, "expected a level lambda >= 0 "
+		return pv_arg_keyerr(av, "level", e, "expected a level lambda >= 0 "
 				     "in standard deviations");
 	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o)

@@ -17,21 +17,50 @@ const pv_keyword pv_kw_tracks[] = {
 	{"left", PV_TRACK_LEFT}, {"right", PV_TRACK_RIGHT},
 	{"mean", PV_TRACK_MEAN}, {"slope", PV_TRACK_SLOPE}, {NULL, 0}};
 
-pv_status pv_arg_keyerr(const pv_stmt *s, const char *key, pv_err *e,
-			const char *fmt, ...)
+const pv_word *pv_arg_given_word(const pv_args *av, const char *key)
 {
-	const pv_word *w = NULL;
-	va_list ap;
-	va_start(ap, fmt);
-	pv_err_vset(e, PV_EARG, fmt, ap);
-	va_end(ap);
-	if (pv_stmt_key(s, key, &w) && w) {
+	int i;
+	if (!pv_args_given(av, key)) /* (a key not in the table: noted) */
+		return NULL;
+	for (i = 0; i < av->n; i++)
+		if (strcmp(av->v[i].spec->name, key) == 0)
+			return av->v[i].w;
+	return NULL;
+}
+
+/* "KEY=VALUE: " before e's message, the caret under VALUE; or "KEY: ". */
+static pv_status keyerr_at(const pv_word *w, const char *key, pv_err *e)
+{
+	if (w) {
 		pv_err_prefix(e, "%s=%s", w->key, w->text);
 		pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text) : 1);
 	} else {
 		pv_err_prefix(e, "%s", key);
 	}
 	return PV_EARG;
+}
+
+pv_status pv_arg_keyerr_av(const pv_args *av, const char *key, pv_err *e,
+			   const char *fmt, ...)
+{
+	va_list ap;
+	va_start(ap, fmt);
+	pv_err_vset(e, PV_EARG, fmt, ap);
+	va_end(ap);
+	return keyerr_at(pv_arg_given_word(av, key), key, e);
+}
+
+pv_status pv_arg_keyerr_stmt(const pv_stmt *s, const char *key, pv_err *e,
+			     const char *fmt, ...)
+{
+	const pv_word *w = NULL;
+	va_list ap;
+	va_start(ap, fmt);
+	pv_err_vset(e, PV_EARG, fmt, ap);
+	va_end(ap);
+	if (!pv_stmt_key(s, key, &w))
+		w = NULL;
+	return keyerr_at(w, key, e);
 }
 
 void pv_warn_add(pv_warn *w, const char *fmt, ...)
@@ -60,26 +89,23 @@ double pv_arg_field_or(const pv_obj *o, const char *name, double def)
 	return f && !f->str ? f->v : def;
 }
 
-pv_status pv_arg_width(const pv_stmt *s, double *w, pv_err *e)
+pv_status pv_arg_track(const pv_args *av, int *sel, double *width,
+		       pv_err *e)
 {
-	return pv_key_positive(s, "track_width", PV_Q_LENGTH, PV_TRACK_WIDTH,
-			       w, NULL, e);
-}
-
-pv_status pv_arg_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e)
-{
-	if (pv_key_has(s, "track_width") && sel != PV_TRACK_SLOPE)
-		return pv_arg_keyerr(s, "track_width", e, "applies to "
+	*sel = pv_args_word_or(av, "track", PV_TRACK_ALL);
+	*width = pv_args_num(av, "track_width");
+	if (pv_args_given(av, "track_width") && *sel != PV_TRACK_SLOPE)
+		return pv_arg_keyerr(av, "track_width", e, "applies to "
 				     "track=slope only");
-	return pv_arg_width(s, w, e);
+	return PV_OK;
 }
 
-pv_status pv_arg_reject(const pv_stmt *s, const char *const *keys,
+pv_status pv_arg_reject(const pv_args *av, const char *const *keys,
 			const char *what, pv_err *e)
 {
 	for (; *keys; keys++)
-		if (pv_key_has(s, *keys))
-			return pv_arg_keyerr(s, *keys, e, "does not apply to %s",
+		if (pv_args_given(av, *keys))
+			return pv_arg_keyerr(av, *keys, e, "does not apply to %s",
 					     what);
 	return PV_OK;
 }
@@ -156,13 +182,15 @@ pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
 		 .def = "set level (0.95)"}
 #define K_METHOD(d) \
 	{"method", PV_K_WORD, .choices = pv_kw_psd_methods, .def = d}
-#define K_ESTIMATOR \
+/* smooth= is at least its default: 1, or 2 for coherency (one ordinate
+ * has no averaging) */
+#define K_ESTIMATOR(smooth) \
 	{"prewhiten", PV_K_WORD, .choices = pv_kw_yesno, .def = "yes"}, \
 	{"lagwindow", PV_K_WORD, .choices = pv_kw_lagwins, .def = "parzen"}, \
 	{"lags", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 1, \
 	 .def = "N/10, more to resolve the detrend's pass frequency, at most " \
 		"N/5"}, \
-	{"smooth", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, .def = "1"}, \
+	{"smooth", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, .def = smooth}, \
 	{"segment", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 1, \
 	 .def = "the power of two <= N/8, longer to resolve the detrend's " \
 		"pass frequency, at most N/3"}, \
@@ -204,7 +232,10 @@ static const pv_keyspec filter_keys[] = {
 	{NULL}};
 
 static const pv_keyspec psd_keys[] = {
-	K_METHOD("bt"), K_ESTIMATOR, K_TRACK, K_TRACK_WIDTH, K_LEVEL,
+	/* file= streams Welch's only, its default there */
+	{"method", PV_K_WORD, .choices = pv_kw_psd_methods,
+	 .flags = PV_KEY_DATADEF, .def = "bt"},
+	K_ESTIMATOR("1"), K_TRACK, K_TRACK_WIDTH, K_LEVEL,
 	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = "none: the object P or W", .meta = "F"},
 	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "file=: from the x column"},
@@ -212,11 +243,11 @@ static const pv_keyspec psd_keys[] = {
 	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: from the header or the count"},
 	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first (a signal's)"}, {NULL}};
 static const pv_keyspec csd_keys[] = {
-	K_METHOD("bt"), K_ESTIMATOR, K_LEVEL,
+	K_METHOD("bt"), K_ESTIMATOR("1"), K_LEVEL,
 	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first two (a signal's)",
 	 .meta = "a,b"}, {NULL}};
 static const pv_keyspec coh_keys[] = {
-	K_METHOD("welch"), K_ESTIMATOR, K_LEVEL,
+	K_METHOD("welch"), K_ESTIMATOR("2"), K_LEVEL,
 	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first two (a signal's)",
 	 .meta = "a,b"}, {NULL}};
 

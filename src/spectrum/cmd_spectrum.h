@@ -1,12 +1,14 @@
 /* cmd_spectrum.h - private to the command files of the "Filters and
- * spectra" group (cmd_spectrum.c, cmd_filter.c, cmd_correl.c,
- * cmd_surface.c): their handlers, which cmd_spectrum.c lists in the
- * command table, and small helpers they share.
+ * spectra" group (cmd_spectrum.c, cmd_filter.c, cmd_gauss.c,
+ * cmd_correl.c, cmd_psd*.c, cmd_surface.c; road/cmd_isotropic.c): their
+ * handlers, which cmd_spectrum.c lists in the command table, and small
+ * helpers they share, which read the keys from the handler's pv_args.
  */
 #ifndef PV_CMD_SPECTRUM_H
 #define PV_CMD_SPECTRUM_H
 
 #include "lang/interp.h"
+#include "lang/values.h"
 
 /* Handlers (each in the file named). */
 pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
@@ -22,13 +24,8 @@ pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
 pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e);                              /* cmd_psd.c */
-/* cmd_sigspec.c: the same on a signal (rig/signal.h) */
-pv_status cmd_psd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			 pv_err *e);
-pv_status cmd_csd_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			 pv_err *e);
-pv_status cmd_coherency_signal(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			       pv_err *e);
+pv_status pv_psd_file(pv_ctx *c, const pv_args *av, pv_obj **made,
+		      pv_err *e);                         /* cmd_psdfile.c */
 pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			pv_err *e);                              /* cmd_surface.c */
 
@@ -41,18 +38,32 @@ extern const pv_keyword pv_kw_windows[];         /* hann, hamming, rect */
 extern const pv_keyword pv_kw_yesno[];           /* yes, no */
 extern const pv_keyword pv_kw_lagwins[];         /* parzen, hamming */
 
+/* The group's table (cmd_spectrum.c). */
+extern const pv_cmd pv_cmds_spectrum[];
+
 /* Track selections of track= (values of pv_kw_tracks). */
 enum { PV_TRACK_ALL = -1, PV_TRACK_LEFT, PV_TRACK_RIGHT, PV_TRACK_MEAN,
        PV_TRACK_SLOPE };
 
-/* Default track width 2b (m): the thesis' measured tracks, 4 ft = 1.2 m
- * apart (section 4.3). */
-#define PV_TRACK_WIDTH 1.2
+/* The word KEY=VALUE of key when the statement gives it, else NULL (key
+ * must be in av's table). */
+const pv_word *pv_arg_given_word(const pv_args *av, const char *key);
 
-/* Set "KEY=VALUE: message" with the caret under the value of key (which
- * must be present in s).  Returns PV_EARG. */
-pv_status pv_arg_keyerr(const pv_stmt *s, const char *key, pv_err *e,
-			const char *fmt, ...) __attribute__((format(printf, 4, 5)));
+/* Set "KEY=VALUE: message" with the caret under the value of key when it
+ * is given, else "KEY: message".  Returns PV_EARG.  The first argument is
+ * the handler's pv_args; a statement is still taken (the _stmt form) for
+ * the callers above spectrum/ that do not read a pv_args yet, and goes
+ * once none is left. */
+pv_status pv_arg_keyerr_av(const pv_args *av, const char *key, pv_err *e,
+			   const char *fmt, ...)
+	__attribute__((format(printf, 4, 5)));
+pv_status pv_arg_keyerr_stmt(const pv_stmt *s, const char *key, pv_err *e,
+			     const char *fmt, ...)
+	__attribute__((format(printf, 4, 5)));
+#define pv_arg_keyerr(a, ...)                                          \
+	_Generic((a), const pv_args *: pv_arg_keyerr_av,               \
+		 pv_args *: pv_arg_keyerr_av,                          \
+		 default: pv_arg_keyerr_stmt)((a), __VA_ARGS__)
 
 /* What the defaults of an estimate followed, for its summary. */
 typedef struct pv_arg_psdchoice {
@@ -62,30 +73,27 @@ typedef struct pv_arg_psdchoice {
 	char chosen[200];  /* "lags=..." and why */
 } pv_arg_psdchoice;
 
-/* Spectral options from method=, prewhiten=, lagwindow=, lags=, smooth=,
- * segment=, overlap=, window= for profile p (cmd_psd.c).  Defaults:
- * prewhiten=yes, lagwindow=parzen; N' = N - 1 prewhitened, else N;
- * lags = N'/10, or more so that n_resolved = 2/(m dx) is the detrend's
- * pass frequency n_pass, at most N'/5; segment = the largest power of two
- * <= N'/8 (>= 16), or more so that n_resolved = 2/(L dx) is
- * n_pass, at most N'/3; overlap 0.5, hann, smooth = minsmooth.  Keys of
- * another method are errors. */
 struct pv_psdopts;
-/* A new estimate object (cmd_psd.c): column axis [unit] from t->n, then
- * names[i] in units[i] (arrays in cols[i]); *made set once it exists. */
-struct pv_specest;
-pv_status pv_arg_est_object(pv_kind k, const struct pv_specest *t,
-			    const char *axis, const char *unit,
-			    const char *const *names, const char *const *units,
-			    double **cols, pv_obj **made, pv_err *e);
-pv_status pv_arg_psdopts(const pv_stmt *s, const pv_obj *p, int defmethod,
-		      size_t minsmooth, struct pv_psdopts *o,
-		      pv_arg_psdchoice *ch, pv_err *e);
-/* The same for a record of n samples at dx (a streamed file), n_pass the
- * detrend's pass frequency (0: none). */
-pv_status pv_arg_psdopts_n(const pv_stmt *s, size_t n, double dx,
-			double n_pass, int defmethod, size_t minsmooth,
-			struct pv_psdopts *o, pv_arg_psdchoice *ch, pv_err *e);
+/* method= of psd, csd or coherency: given, or the table's default; psd's
+ * depends on file=: bt, and welch (the one method streamed) with file=. */
+int pv_arg_psd_method(const pv_args *av);
+/* Spectral options of method m (pv_arg_psd_method), prewhiten=,
+ * lagwindow=, lags=, smooth=, segment=, overlap=, window= for a record of
+ * n samples at dx, n_pass the detrend's pass frequency (0: none)
+ * (cmd_psdopts.c).  Defaults: the table's; N' = N - 1 prewhitened, else
+ * N; lags = N'/10, or more so that n_resolved = 2/(m dx) is n_pass, at
+ * most N'/5; segment = the largest power of two <= N'/8 (>= 16), or more
+ * so that n_resolved = 2/(L dx) is n_pass, at most N'/3.  smooth= is at
+ * least its default (coherency's is 2: one ordinate has no averaging).
+ * Keys of another method are errors. */
+pv_status pv_arg_psdopts(const pv_args *av, int m, size_t n, double dx,
+			 double n_pass, struct pv_psdopts *o,
+			 pv_arg_psdchoice *ch, pv_err *e);
+/* The options psd takes with no key given (its table's defaults) for a
+ * record of n samples at dx: the default estimate (isotropic route=fit). */
+pv_status pv_arg_psd_defaults(const pv_ctx *c, size_t n, double dx,
+			      double n_pass, struct pv_psdopts *o,
+			      pv_arg_psdchoice *ch, pv_err *e);
 
 /* Warnings carried by an estimate as data (fields "warnings", text,
  * "none" when there are none, and "nwarnings"), shown by info and tested
@@ -104,11 +112,11 @@ double pv_arg_field_or(const pv_obj *o, const char *name, double def);
 
 /* maxlag= (a length, default N/10 samples) as a lag count m, 1 <= m <=
  * N/2 (cmd_correl.c). */
-pv_status pv_arg_maxlag(const pv_stmt *s, size_t n, double dx, size_t *m,
+pv_status pv_arg_maxlag(const pv_args *av, size_t n, double dx, size_t *m,
 			pv_err *e);
 
 /* level=, default the setting; 0 < level < 1. */
-pv_status pv_arg_level(const pv_stmt *s, const pv_ctx *c, double *level,
+pv_status pv_arg_level(const pv_ctx *c, const pv_args *av, double *level,
 		       pv_err *e);
 
 /* One series of a profile, selected by track= (PV_TRACK_*):
@@ -122,15 +130,15 @@ pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
 			double width, double **z, const char **name,
 			const char **unit, pv_err *e);
 
-/* The track width 2b from track_width=, default PV_TRACK_WIDTH. */
-pv_status pv_arg_width(const pv_stmt *s, double *w, pv_err *e);
-/* The same for commands where only track=slope needs it: track_width=
- * with another selection sel is an error. */
-pv_status pv_arg_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e);
+/* The selection of track= (PV_TRACK_ALL when not given) and the track
+ * width 2b of track_width=, which only track=slope takes (given with
+ * another selection it is an error). */
+pv_status pv_arg_track(const pv_args *av, int *sel, double *width,
+		       pv_err *e);
 
 /* Error if any of the NULL-terminated keys is given: they do not apply to
  * what (e.g. "method=mean"). */
-pv_status pv_arg_reject(const pv_stmt *s, const char *const *keys,
+pv_status pv_arg_reject(const pv_args *av, const char *const *keys,
 			const char *what, pv_err *e);
 
 #endif

@@ -6,7 +6,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lang/args.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/correl.h"
 #include "profile/profile.h"
@@ -39,7 +38,8 @@ pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj *
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
-	if (pv_arg_width(s, &width, e) || pv_arg_maxlag(s, n, dx, &m, e))
+	width = pv_args_num(av, "track_width");
+	if (pv_arg_maxlag(av, n, dx, &m, e))
 		return e->code;
 	q = *made = pv_profile_new(n, pv_profile_x0(p), dx, 2, names);
 	if (!q || set_unit(&q->cols[2], "rad"))

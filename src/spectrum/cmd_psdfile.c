@@ -1,0 +1,37 @@
+/* cmd_psdfile.c - psd file=F: the survey F read in chunks (survey_stream.h)
+ * instead of loaded, in bounded memory whatever its size.  Only Welch's
+ * estimate streams (bt and fft need the whole record); its segments are
+ * fed in the order of the loaded profile's, so the numbers are the same
+ * bytes (psdrows.h; tests/stream.sh). */
+#include "profile/cmd_stream.h"
+#include "spectrum/cmd_psd.h"
+
+pv_status pv_psd_file(pv_ctx *c, const pv_args *av, pv_obj **made,
+		      pv_err *e)
+{
+	pv_stream st;
+	pv_rows r;
+	pv_specin in;
+	pv_psdopts o;
+	pv_arg_psdchoice ch;
+	double level;
+	char path[1024];
+	if (pv_stream_from_stmt(c, av->s, 1, &st, path, sizeof path, e) != PV_OK)
+		return e->code;
+	pv_stream_rows(&st, &r);
+	/* the series and options chosen as for a profile with these tracks */
+	if (pv_specin_rows(av, &r, pv_args_text(av, "file"), &in, e) != PV_OK ||
+	    pv_specin_options(c, av, &in, &o, &ch, &level, e) != PV_OK)
+		return e->code;
+	if (o.method != PV_PSD_WELCH)
+		return pv_arg_keyerr(av, "method", e, "file= is streamed with "
+				     "method=welch only (bt and fft need the "
+				     "whole record: load it)");
+	if (o.segment > PV_SERIES_MAXSEG)
+		return pv_arg_keyerr(av, "segment", e, "at most %zu samples with "
+				     "file=", PV_SERIES_MAXSEG);
+	if (st.chunk < pv_series_chunk(&o))
+		st.chunk = pv_series_chunk(&o);
+	pv_stream_rows(&st, &in.rows);
+	return pv_psd_estimate(&in, &o, &ch, level, made, e);
+}
