@@ -274,6 +274,14 @@ void pv_highpass_release(pv_highpass_state *st)
 	st->H = st->U = NULL;
 }
 
+size_t pv_highpass_span(size_t k)
+{
+	size_t K = 2 * k + 1;
+	if (k <= DIRECT_MAX_HALF)
+		return K;
+	return pv_fft_good_size(8 * K > 8192 ? 8 * K : 8192);
+}
+
 pv_status pv_highpass_begin(pv_highpass_state *st, const double *b,
 			    size_t k, size_t n, pv_ends ends, pv_err *e)
 {
@@ -289,14 +297,12 @@ pv_status pv_highpass_begin(pv_highpass_state *st, const double *b,
 				  "short for a filter of %zu weights (needs "
 				  "more than %zu)", n, K,
 				  ends == PV_ENDS_DROP ? 2 * k : k);
-	if (k <= DIRECT_MAX_HALF) {
-		st->span = K;
+	st->span = pv_highpass_span(k);
+	if (k <= DIRECT_MAX_HALF)
 		return PV_OK;
-	}
 	/* overlap-save: blocks of P inputs give P - 2k outputs each */
-	st->P = pv_fft_good_size(8 * K > 8192 ? 8 * K : 8192);
+	st->P = st->span;
 	st->step = st->P - 2 * k;
-	st->span = st->P;
 	st->u = pv_fft_alloc_real(st->P);
 	st->H = pv_fft_alloc_complex(st->P / 2 + 1);
 	st->U = pv_fft_alloc_complex(st->P / 2 + 1);

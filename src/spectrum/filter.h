@@ -130,6 +130,9 @@ typedef struct pv_highpass_state {
 	double complex *H, *U;
 } pv_highpass_state;
 
+/* The span of pv_highpass_begin's state for half-length k: inputs one
+ * output (the direct sum) or one overlap-save block reads. */
+size_t pv_highpass_span(size_t k);
 pv_status pv_highpass_begin(pv_highpass_state *st, const double *b,
 			    size_t k, size_t n, pv_ends ends, pv_err *e);
 pv_status pv_highpass_feed(pv_highpass_state *st, const double *z,
