@@ -18,8 +18,6 @@
 #include "spectrum/spectrum.h"
 #include "spectrum/surface.h"
 
-extern const pv_cmd pv_cmds_road[]; /* cmd_road.c: fit's defaults */
-
 /* Largest lag count isotropic accepts (the spectrum route costs
  * lags x rows cosine pieces). */
 #define ISO_MAX_LAGS 2000000
@@ -288,15 +286,12 @@ static pv_status iso_spec_coh(const pv_obj *S, isojob *j, pv_obj **made,
 
 /* fit's default range (its table's): route=fit fits over it, from no
  * lower than the detrend's pass frequency and the lowest resolved band. */
-static pv_status fit_range(double *r1, double *r2, pv_err *e)
+static pv_status fit_range(const pv_ctx *c, double *r1, double *r2,
+			   pv_err *e)
 {
-	const pv_cmd *fit = pv_cmds_road;
-	const pv_keyspec *k = NULL;
+	const pv_cmd *fit = pv_cmd_find(c->cmds, "fit");
+	const pv_keyspec *k = fit ? pv_cmd_key(fit, "range") : NULL;
 	pv_val v;
-	while (fit->name && strcmp(fit->name, "fit") != 0)
-		fit++;
-	if (fit->name)
-		k = pv_cmd_key(fit, "range");
 	memset(&v, 0, sizeof v);
 	if (!k || pv_args_default(k, &v, e) != PV_OK)
 		return pv_err_set(e, PV_EINTERNAL, "fit's table has no default "
@@ -378,7 +373,7 @@ static pv_status iso_fit(const pv_ctx *c, const pv_obj *p, isojob *j,
 	if (lagged_keys(j, "applies to route=raw or output=correlation", e))
 		return e->code;
 	rc = fit_estimate(c, p, j, &t, &ch, &J, &k, e);
-	if (rc == PV_OK && (rc = fit_range(&r1, &r2, e)) == PV_OK &&
+	if (rc == PV_OK && (rc = fit_range(c, &r1, &r2, e)) == PV_OK &&
 	    pv_roadlaw_fit(t.n, J, k, fmax(r1, fmax(ch.n_pass, t.n_resolved)),
 			   r2, PV_FIT_TWOSLOPE, &f, e) != PV_OK) {
 		pv_err_prefix(e, "'%s' (route=fit; try route=raw)", j->label);

@@ -7,25 +7,6 @@
 #include "spectrum/correl.h"
 #include "profile/profile.h"
 
-pv_status pv_arg_maxlag(const pv_args *av, size_t n, double dx, size_t *m,
-			pv_err *e)
-{
-	size_t def = n / 10 ? n / 10 : 1;
-	int given = pv_args_given(av, "maxlag");
-	*m = (size_t)floor(pv_args_num_or(av, "maxlag", (double)def * dx) / dx +
-			   1e-9);
-	if (given && *m < 1)
-		return pv_arg_keyerr(av, "maxlag", e, "expected at least one "
-				     "sample spacing (%g m)", dx);
-	if (*m > n / 2)
-		return given ? pv_arg_keyerr(av, "maxlag", e, "expected at most "
-					     "N/2 samples (%g m)",
-					     (double)(n / 2) * dx)
-			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
-					  "for a correlation", n);
-	return PV_OK;
-}
-
 /* Columns lag (x0 + i dx) and the named correlation columns. */
 static pv_obj *corr_object(size_t rows, double lag0, double dx)
 {

@@ -4,8 +4,8 @@
  * chunks (psd file=, cmd_psdfile.c), or of a signal chosen by channel=,
  * as a source of rows; the estimator's keys are read once for all
  * (cmd_psdopts.c, in cmd_spectrum.h); the numbers come from
- * psdrows.h; the objects are built by estobj.c, the handlers in
- * cmd_psd.c.  Profiles give rows n in c/m and densities per c/m; signals
+ * psdrows.h; the objects are built by psdobj.c with estobj.c's pieces;
+ * the handlers are cmd_psd.c.  Profiles give rows n in c/m and densities per c/m; signals
  * rows f in Hz and densities per Hz, with fewer fields (specobj.h).
  */
 #ifndef PV_CMD_PSD_H
@@ -47,10 +47,14 @@ pv_status pv_specin_options(const pv_ctx *c, const pv_args *av,
 			    const pv_specin *in, pv_psdopts *o,
 			    pv_arg_psdchoice *ch, double *level, pv_err *e);
 
-/* psd's estimate of in with options o and its object (cmd_psd.c). */
-pv_status pv_psd_estimate(const pv_specin *in, const pv_psdopts *o,
-			  const pv_arg_psdchoice *ch, double level,
-			  pv_obj **made, pv_err *e);
+/* What is made of an estimate. */
+typedef enum { PV_EST_PSD, PV_EST_CSD, PV_EST_COH } pv_estkind;
+
+/* The estimate of in with options o (chosen as ch) at the confidence
+ * level, and the object of kind k made of it (psdobj.c). */
+pv_status pv_est_run(const pv_specin *in, const pv_psdopts *o,
+		     const pv_arg_psdchoice *ch, double level, pv_estkind k,
+		     pv_obj **made, pv_err *e);
 
 /* ---- the objects (estobj.c) ---- */
 

@@ -33,5 +33,5 @@ pv_status pv_psd_file(pv_ctx *c, const pv_args *av, pv_obj **made,
 	if (st.chunk < pv_series_chunk(&o))
 		st.chunk = pv_series_chunk(&o);
 	pv_stream_rows(&st, &in.rows);
-	return pv_psd_estimate(&in, &o, &ch, level, made, e);
+	return pv_est_run(&in, &o, &ch, level, PV_EST_PSD, made, e);
 }

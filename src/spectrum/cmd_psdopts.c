@@ -200,12 +200,13 @@ pv_status pv_arg_psd_defaults(const pv_ctx *c, size_t n, double dx,
 			      double n_pass, pv_psdopts *o,
 			      pv_arg_psdchoice *ch, pv_err *e)
 {
-	const pv_cmd *psd = pv_cmds_spectrum;
+	const pv_cmd *psd = pv_cmd_find(c->cmds, "psd");
 	char misuse[PV_ARGS_MISUSE];
 	pv_stmt none;
 	pv_args a;
-	while (psd->name && strcmp(psd->name, "psd") != 0)
-		psd++;
+	if (!psd)
+		return pv_err_set(e, PV_EINTERNAL, "no psd command to take the "
+				  "default estimate of");
 	memset(&none, 0, sizeof none);
 	none.cmd = (char *)"psd";
 	if (pv_args_read(&a, psd, &none, c->ws, misuse, e) != PV_OK ||

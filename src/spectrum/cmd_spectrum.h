@@ -2,7 +2,8 @@
  * spectra" group (cmd_spectrum.c, cmd_filter.c, cmd_gauss.c,
  * cmd_correl.c, cmd_psd*.c, cmd_surface.c; road/cmd_isotropic.c): their
  * handlers, which cmd_spectrum.c lists in the command table, and small
- * helpers they share, which read the keys from the handler's pv_args.
+ * helpers they share (cmd_specargs.c, cmd_psdopts.c), which read the keys
+ * from the handler's pv_args.
  */
 #ifndef PV_CMD_SPECTRUM_H
 #define PV_CMD_SPECTRUM_H
@@ -37,9 +38,6 @@ extern const pv_keyword pv_kw_psd_methods[];     /* bt, fft, welch */
 extern const pv_keyword pv_kw_windows[];         /* hann, hamming, rect */
 extern const pv_keyword pv_kw_yesno[];           /* yes, no */
 extern const pv_keyword pv_kw_lagwins[];         /* parzen, hamming */
-
-/* The group's table (cmd_spectrum.c). */
-extern const pv_cmd pv_cmds_spectrum[];
 
 /* Track selections of track= (values of pv_kw_tracks). */
 enum { PV_TRACK_ALL = -1, PV_TRACK_LEFT, PV_TRACK_RIGHT, PV_TRACK_MEAN,
@@ -111,7 +109,7 @@ int pv_warn_fields(pv_obj *o, const pv_warn *w);
 double pv_arg_field_or(const pv_obj *o, const char *name, double def);
 
 /* maxlag= (a length, default N/10 samples) as a lag count m, 1 <= m <=
- * N/2 (cmd_correl.c). */
+ * N/2. */
 pv_status pv_arg_maxlag(const pv_args *av, size_t n, double dx, size_t *m,
 			pv_err *e);
 
