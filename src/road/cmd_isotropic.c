@@ -50,12 +50,12 @@ static pv_status iso_lags(size_t def, size_t max, isojob *j, pv_err *e)
 	long v = pv_args_long_or(j->av, "lags", (long)def);
 	if (given && v < 2)
 		return pv_arg_keyerr(j->av, "lags", e, "expected at least 2");
+	if ((size_t)v > max && given)
+		return pv_arg_keyerr(j->av, "lags", e, "expected at most %zu",
+				     max);
 	if ((size_t)v > max)
-		return given ? pv_arg_keyerr(j->av, "lags", e, "expected at most "
-					     "%zu", max)
-			     : pv_err_set(e, PV_EARG, "too few samples or "
-					  "spectrum rows for the isotropic "
-					  "model");
+		return pv_err_set(e, PV_EARG, "too few samples or spectrum "
+				  "rows for the isotropic model");
 	j->m = (size_t)v;
 	j->R = malloc(2 * (j->m + 1) * sizeof *j->R);
 	if (!j->R)
@@ -75,8 +75,8 @@ static pv_status iso_profile(const pv_obj *p, isojob *j, pv_err *e)
 	pv_status rc = PV_OK;
 	j->dx = pv_profile_dx(p);
 	if (pv_args_given(j->av, "dx"))
-		return pv_arg_keyerr(j->av, "dx", e, "applies to a spectrum only "
-				     "(a profile has its own spacing)");
+		return pv_arg_keyerr(j->av, "dx", e, "applies to a spectrum "
+				     "only (a profile has its own spacing)");
 	if (iso_lags(n / 10 < 2 ? 2 : n / 10, n / 2, j, e))
 		return e->code;
 	if (nt > 2 || (nt == 2 && !pv_obj_col(p, "right")))
@@ -447,7 +447,8 @@ static pv_status iso_lagged(const pv_obj *a, isojob *j, int out,
 		rc = out == OUT_COHERENCY ? iso_coherency(j, made, e)
 					  : iso_correlation(j, made, e);
 	if (out == OUT_CORRELATION)
-		snprintf(j->how, sizeof j->how, "%zu lags at %g m", j->m, j->dx);
+		snprintf(j->how, sizeof j->how, "%zu lags at %g m", j->m,
+			 j->dx);
 	return rc;
 }
 
@@ -471,7 +472,8 @@ static pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s,
 		return PV_ETYPE;
 	}
 	if (!prof && pv_args_given(av, "route"))
-		return pv_arg_keyerr(av, "route", e, "applies to a profile only");
+		return pv_arg_keyerr(av, "route", e, "applies to a profile "
+				     "only");
 	if (prof && out == OUT_CORRELATION)
 		route = ROUTE_RAW;
 	lagged = out == OUT_CORRELATION || (prof && route == ROUTE_RAW);

@@ -43,7 +43,8 @@ static pv_status acf_pair(const pv_obj *p, size_t m, pv_obj *o, pv_err *e)
 	return rc;
 }
 
-pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
+pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		  pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	double dx = pv_profile_dx(p), width, *z = NULL, *R, *rho;
@@ -85,7 +86,8 @@ pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 	return rc;
 }
 
-pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
+pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		  pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");

@@ -73,8 +73,8 @@ static pv_status detrend_fir(const pv_stmt *s, const pv_obj *p,
 				  "for a filter of %zu weights (%g m)%s",
 				  s->args[0].text, p->nrows, 2 * d->k + 1,
 				  (double)(2 * d->k) * dx,
-				  ends == PV_ENDS_DROP ? " when ends are dropped"
-						       : "");
+				  ends == PV_ENDS_DROP ? " when ends are "
+				  "dropped" : "");
 	q = new_like(p, nout, pv_profile_x0(p) + (double)lost * dx);
 	if (!q)
 		return pv_err_nomem(e);
@@ -107,8 +107,9 @@ static pv_status file_keys(const pv_args *av, int method, const char **oname,
 				  "(the CSV file the detrended survey is "
 				  "written to)");
 	if (pv_path_has_suffix(*oname, ".erd"))
-		return pv_arg_keyerr(av, "output", e, "a streamed detrend writes "
-				     "CSV; save ERD from a loaded profile");
+		return pv_arg_keyerr(av, "output", e, "a streamed detrend "
+				     "writes CSV; save ERD from a loaded "
+				     "profile");
 	return PV_OK;
 }
 
@@ -160,7 +161,7 @@ static pv_status detrend_file(pv_ctx *c, const pv_args *av, int method,
 	pv_rows r;
 	pv_status rc;
 	if (file_keys(av, method, &oname, e) != PV_OK ||
-	    pv_stream_from_stmt(c, av->s, 1, &st, path, sizeof path, e) != PV_OK)
+	    pv_stream_from_stmt(c, av->s, 1, &st, path, sizeof path, e))
 		return e->code;
 	pv_resolve_path(c, oname, opath, sizeof opath);
 	if (strcmp(opath, path) == 0)
@@ -184,7 +185,8 @@ static pv_status detrend_file(pv_ctx *c, const pv_args *av, int method,
 	return rc;
 }
 
-pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
+pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		      pv_obj **made, pv_err *e)
 {
 	const pv_obj *p;
 	double dx;
@@ -217,8 +219,8 @@ pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **m
 			return e->code;
 		rc = detrend_simple(p, method, made, e);
 	}
-	else if ((rc = pv_arg_highpass(av, method, dx, s->args[0].text, p->nrows,
-				   ends, &d, e)) == PV_OK)
+	else if ((rc = pv_arg_highpass(av, method, dx, s->args[0].text,
+				       p->nrows, ends, &d, e)) == PV_OK)
 		rc = detrend_fir(s, p, &d, (pv_ends)ends, made, e);
 	free(d.b);
 	if (rc != PV_OK)

@@ -14,8 +14,8 @@
 const pv_keyword pv_kw_filter_methods[] = {
 	{"average", PV_HP_AVERAGE}, {"martin", PV_HP_MARTIN}, {NULL, 0}};
 const pv_keyword pv_kw_detrend_methods[] = {
-	{"mean", PV_HP_MEAN}, {"linear", PV_HP_LINEAR}, {"average", PV_HP_AVERAGE},
-	{"martin", PV_HP_MARTIN}, {NULL, 0}};
+	{"mean", PV_HP_MEAN}, {"linear", PV_HP_LINEAR},
+	{"average", PV_HP_AVERAGE}, {"martin", PV_HP_MARTIN}, {NULL, 0}};
 const pv_keyword pv_kw_ends[] = {
 	{"drop", PV_ENDS_DROP}, {"reflect", PV_ENDS_REFLECT}, {NULL, 0}};
 
@@ -61,8 +61,8 @@ static pv_status design_ma(const pv_args *av, double dx, pv_hpdesign *d,
 	d->k = pv_ma_half(d->length, dx);
 	if (d->k == 0) {
 		if (pv_args_given(av, "length"))
-			return pv_arg_keyerr(av, "length", e, "expected at least "
-					     "3 samples (%g m)", 3 * dx);
+			return pv_arg_keyerr(av, "length", e, "expected at "
+					     "least 3 samples (%g m)", 3 * dx);
 		return pv_err_set(e, PV_EARG, "the default length %g m is "
 				  "under 3 samples at dx = %g m", d->length,
 				  dx);
@@ -99,8 +99,8 @@ static pv_status martin_band(const pv_args *av, double dx, pv_hpdesign *d,
 				  "Nyquist frequency %g c/m", d->ft, 0.5 / dx);
 	tr = pv_args_num_or(av, "transition", d->ft / 2);
 	if (tr > d->ft)
-		return pv_arg_keyerr(av, "transition", e, "expected at most the "
-				     "termination frequency %g c/m", d->ft);
+		return pv_arg_keyerr(av, "transition", e, "expected at most "
+				     "the termination frequency %g c/m", d->ft);
 	d->fc = d->ft - tr;
 	return PV_OK;
 }
@@ -223,7 +223,20 @@ static pv_status filter_table(const pv_hpdesign *d, double dx, double a,
 	return PV_OK;
 }
 
-pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
+static int filter_fields(pv_obj *o, const pv_hpdesign *d, double dx,
+			 int method)
+{
+	const char *name = pv_kw_filter_methods[method - PV_HP_AVERAGE].name;
+	return pv_highpass_fields(o, d, dx) ||
+	       pv_obj_set_field(o, "dx", dx, "m") ||
+	       pv_obj_set_field_str(o, "method", name) ||
+	       pv_obj_describe(o, "attenuation of the %s high-pass, %zu "
+			       "weights at %g m, max deviation from ideal "
+			       "%.3g", name, 2 * d->k + 1, dx, d->maxdev);
+}
+
+pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		     pv_obj **made, pv_err *e)
 {
 	int method = pv_args_word(av, "method");
 	double dx = pv_args_num(av, "dx"), a = 0, b = 0.5 / dx;
@@ -236,20 +249,12 @@ pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **ma
 	if (gr) /* default: 0 to the Nyquist frequency */
 		pv_args_range(av, "range", &a, &b);
 	if (gr && a < 0)
-		return pv_arg_keyerr(av, "range", e, "expected frequencies >= 0");
+		return pv_arg_keyerr(av, "range", e, "expected frequencies "
+				     ">= 0");
 	rc = pv_arg_highpass(av, method, dx, NULL, 0, PV_ENDS_DROP, &d, e);
 	if (rc == PV_OK)
 		rc = filter_table(&d, dx, a, b, (size_t)npts, made, e);
-	if (rc == PV_OK && (pv_highpass_fields(*made, &d, dx) ||
-			    pv_obj_set_field(*made, "dx", dx, "m") ||
-			    pv_obj_set_field_str(*made, "method",
-				   pv_kw_filter_methods[method - PV_HP_AVERAGE].name) ||
-			    pv_obj_describe(*made, "attenuation of the %s "
-					    "high-pass, %zu weights at %g m, "
-					    "max deviation from ideal %.3g",
-					    pv_kw_filter_methods[method -
-							       PV_HP_AVERAGE].name,
-					    2 * d.k + 1, dx, d.maxdev)))
+	if (rc == PV_OK && filter_fields(*made, &d, dx, method))
 		rc = pv_err_nomem(e);
 	free(d.b);
 	return rc;

@@ -7,8 +7,8 @@
 #include "spectrum/gauss.h"
 #include "profile/profile.h"
 
-pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			pv_err *e)
+pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	const char *name = NULL, *unit;
@@ -25,8 +25,8 @@ pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj *
 	span = pv_args_num(av, "span");
 	if (pv_arg_track(av, &sel, &width, e))
 		return e->code;
-	if ((rc = pv_arg_series(p, s->args[0].text, sel, width, &z, &name, &unit,
-				e)) != PV_OK)
+	if ((rc = pv_arg_series(p, s->args[0].text, sel, width, &z, &name,
+				&unit, e)) != PV_OK)
 		return rc;
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)bins);
 	zc = o ? pv_obj_add_col(o, "z", unit) : NULL;
@@ -86,7 +86,8 @@ static int peak_fields(pv_obj *o, const char *t, const char *unit,
 	return bad;
 }
 
-pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e)
+pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		    pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	double lambda, width, len = 0;
@@ -97,8 +98,8 @@ pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **mad
 	if (pv_arg_track(av, &sel, &width, e))
 		return e->code;
 	if (lambda < 0)
-		return pv_arg_keyerr(av, "level", e, "expected a level lambda >= 0 "
-				     "in standard deviations");
+		return pv_arg_keyerr(av, "level", e, "expected a level lambda "
+				     ">= 0 in standard deviations");
 	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o)
 		return pv_err_nomem(e);

@@ -5,8 +5,9 @@
  * as a source of rows; the estimator's keys are read once for all
  * (cmd_psdopts.c, in cmd_spectrum.h); the numbers come from
  * psdrows.h; the objects are built by psdobj.c with estobj.c's pieces;
- * the handlers are cmd_psd.c.  Profiles give rows n in c/m and densities per c/m; signals
- * rows f in Hz and densities per Hz, with fewer fields (specobj.h).
+ * the handlers are cmd_psd.c.  Profiles give rows n in c/m and
+ * densities per c/m; signals rows f in Hz and densities per Hz, with
+ * fewer fields (specobj.h).
  */
 #ifndef PV_CMD_PSD_H
 #define PV_CMD_PSD_H

@@ -16,7 +16,7 @@ pv_status pv_psd_file(pv_ctx *c, const pv_args *av, pv_obj **made,
 	pv_arg_psdchoice ch;
 	double level;
 	char path[1024];
-	if (pv_stream_from_stmt(c, av->s, 1, &st, path, sizeof path, e) != PV_OK)
+	if (pv_stream_from_stmt(c, av->s, 1, &st, path, sizeof path, e))
 		return e->code;
 	pv_stream_rows(&st, &r);
 	/* the series and options chosen as for a profile with these tracks */
@@ -28,8 +28,8 @@ pv_status pv_psd_file(pv_ctx *c, const pv_args *av, pv_obj **made,
 				     "method=welch only (bt and fft need the "
 				     "whole record: load it)");
 	if (o.segment > PV_SERIES_MAXSEG)
-		return pv_arg_keyerr(av, "segment", e, "at most %zu samples with "
-				     "file=", PV_SERIES_MAXSEG);
+		return pv_arg_keyerr(av, "segment", e, "at most %zu samples "
+				     "with file=", PV_SERIES_MAXSEG);
 	if (st.chunk < pv_series_chunk(&o))
 		st.chunk = pv_series_chunk(&o);
 	pv_stream_rows(&st, &in.rows);

@@ -50,6 +50,12 @@ static size_t grow(size_t def, double want, size_t cap, int *capped)
 	return def;
 }
 
+static pv_status too_few(size_t n, pv_err *e)
+{
+	return pv_err_set(e, PV_EARG, "%zu samples are too few for a spectrum "
+			  "(need at least 4)", n);
+}
+
 static pv_status read_lags(const pv_args *av, size_t n, double dx,
 			   pv_psdopts *o, pv_arg_psdchoice *ch, pv_err *e)
 {
@@ -62,13 +68,13 @@ static pv_status read_lags(const pv_args *av, size_t n, double dx,
 	v = pv_args_long_or(av, "lags", (long)def);
 	if (given && v < 2)
 		return pv_arg_keyerr(av, "lags", e, "expected at least 2");
+	if ((size_t)v > n / 2 && given)
+		return pv_arg_keyerr(av, "lags", e, "expected at most N/2 "
+				     "(%zu; N = %zu%s)", n / 2, n,
+				     o->prewhiten ? " first differences"
+				     : " samples");
 	if ((size_t)v > n / 2)
-		return given ? pv_arg_keyerr(av, "lags", e, "expected at most N/2 "
-					  "(%zu; N = %zu%s)", n / 2, n,
-					  o->prewhiten ? " first differences"
-						       : " samples")
-			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
-					  "for a spectrum (need at least 4)", n);
+		return too_few(n, e);
 	o->lags = (size_t)v;
 	if (given)
 		ch->capped = 0;
@@ -99,16 +105,15 @@ static pv_status read_welch(const pv_args *av, size_t n, double dx,
 	if (L < 4)
 		return pv_arg_keyerr(av, "segment", e, "expected at least 4 "
 				     "samples");
+	if ((size_t)L > n && given)
+		return pv_arg_keyerr(av, "segment", e, "longer than the data "
+				     "(N = %zu %s)", n, o->prewhiten ?
+				     "first differences" : "samples");
 	if ((size_t)L > n)
-		return given ? pv_arg_keyerr(av, "segment", e, "longer than the "
-					  "data (N = %zu %s)", n,
-					  o->prewhiten ? "first differences"
-						       : "samples")
-			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
-					  "for a spectrum (need at least 4)", n);
+		return too_few(n, e);
 	if (!(ov >= 0 && ov < 1))
-		return pv_arg_keyerr(av, "overlap", e, "expected a fraction from "
-				     "0 to below 1 (e.g. 0.5 or 50%%)");
+		return pv_arg_keyerr(av, "overlap", e, "expected a fraction "
+				     "from 0 to below 1 (e.g. 0.5 or 50%%)");
 	o->segment = (size_t)L;
 	o->noverlap = (size_t)floor(ov * (double)L + 1e-9);
 	o->window = (pv_window)w;
@@ -118,9 +123,9 @@ static pv_status read_welch(const pv_args *av, size_t n, double dx,
 		 given ? "given"
 		 : ch->n_pass > 0 ? (ch->capped ? "default: N/3, too short "
 				     "to resolve the detrend's pass frequency"
-				   : "default: the power of two <= N/8, or long "
-				     "enough to resolve the detrend's pass "
-				     "frequency")
+				   : "default: the power of two <= N/8, or "
+				     "long enough to resolve the detrend's "
+				     "pass frequency")
 				  : "default: the power of two <= N/8");
 	return PV_OK;
 }
@@ -144,8 +149,8 @@ static pv_status read_smooth(const pv_args *av, size_t n, pv_psdopts *o,
 	size_t least = least_smooth(av);
 	long sm = pv_args_long(av, "smooth");
 	if ((size_t)sm < least)
-		return pv_arg_keyerr(av, "smooth", e, "expected at least %zu (a "
-				     "single periodogram ordinate has no "
+		return pv_arg_keyerr(av, "smooth", e, "expected at least %zu "
+				     "(a single periodogram ordinate has no "
 				     "averaging)", least);
 	if (n < 3 || (size_t)sm > (n - 1) / 2) {
 		if (!pv_args_given(av, "smooth")) /* not the key's fault */
@@ -153,8 +158,9 @@ static pv_status read_smooth(const pv_args *av, size_t n, pv_psdopts *o,
 					  "spectrum: %zu used (after any "
 					  "prewhitening), at least %zu needed",
 					  n, 2 * least + 1);
-		return pv_arg_keyerr(av, "smooth", e, "expected at most %zu for "
-				     "%zu samples", n < 3 ? 0 : (n - 1) / 2, n);
+		return pv_arg_keyerr(av, "smooth", e, "expected at most %zu "
+				     "for %zu samples", n < 3 ? 0 : (n - 1) / 2,
+				     n);
 	}
 	o->smooth = (size_t)sm;
 	snprintf(ch->chosen, sizeof ch->chosen, "smooth=%ld", sm);
@@ -224,6 +230,7 @@ pv_status pv_arg_level(const pv_ctx *c, const pv_args *av, double *level,
 	*level = pv_args_num_or(av, "level", c->set.level);
 	if (!(*level > 0 && *level < 1))
 		return pv_arg_keyerr(av, "level", e, "expected a confidence "
-				     "level between 0 and 1 (e.g. 0.95 or 95%%)");
+				     "level between 0 and 1 (e.g. 0.95 or "
+				     "95%%)");
 	return PV_OK;
 }

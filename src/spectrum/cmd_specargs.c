@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lang/args.h"
 #include "profile/profile.h"
 #include "spectrum/cmd_spectrum.h"
 
@@ -103,8 +102,8 @@ pv_status pv_arg_reject(const pv_args *av, const char *const *keys,
 {
 	for (; *keys; keys++)
 		if (pv_args_given(av, *keys))
-			return pv_arg_keyerr(av, *keys, e, "does not apply to %s",
-					     what);
+			return pv_arg_keyerr(av, *keys, e, "does not apply to "
+					     "%s", what);
 	return PV_OK;
 }
 
@@ -177,11 +176,11 @@ pv_status pv_arg_maxlag(const pv_args *av, size_t n, double dx, size_t *m,
 	if (given && *m < 1)
 		return pv_arg_keyerr(av, "maxlag", e, "expected at least one "
 				     "sample spacing (%g m)", dx);
+	if (*m > n / 2 && given)
+		return pv_arg_keyerr(av, "maxlag", e, "expected at most N/2 "
+				     "samples (%g m)", (double)(n / 2) * dx);
 	if (*m > n / 2)
-		return given ? pv_arg_keyerr(av, "maxlag", e, "expected at most "
-					     "N/2 samples (%g m)",
-					     (double)(n / 2) * dx)
-			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
-					  "for a correlation", n);
+		return pv_err_set(e, PV_EARG, "%zu samples are too few for a "
+				  "correlation", n);
 	return PV_OK;
 }

@@ -26,11 +26,11 @@ static pv_status two_of(const pv_args *av, pv_specin *in, int sel, int L,
 			int R, pv_err *e)
 {
 	if (sel <= PV_TRACK_RIGHT || L < 0 || R < 0)
-		return pv_arg_keyerr(av, "track", e, "'%s' has no %s", in->label,
-				     sel <= PV_TRACK_RIGHT
-					  ? (sel ? "track 'right'" : "track 'left'")
-					  : "left and right tracks for the mean "
-					    "track and slope (eq 2.5.16)");
+		return pv_arg_keyerr(av, "track", e, "'%s' has no %s",
+				     in->label, sel > PV_TRACK_RIGHT
+				     ? "left and right tracks for the mean "
+				       "track and slope (eq 2.5.16)"
+				     : sel ? "track 'right'" : "track 'left'");
 	in->j.mode = sel == PV_TRACK_MEAN ? PV_SERIES_MEAN : PV_SERIES_SLOPE;
 	in->j.ix = R;
 	in->j.iy = L;
@@ -146,9 +146,9 @@ static pv_status channels(const pv_args *av, const pv_obj *W, int want,
 	for (i = 0; i < want; i++) {
 		ch[i] = pv_signal_find(W, buf[i]);
 		if (!ch[i] || !ch[i]->v)
-			return pv_arg_keyerr(av, "channel", e, "signal '%s' has no "
-					     "channel '%s'", av->s->args[0].text,
-					     buf[i]);
+			return pv_arg_keyerr(av, "channel", e, "signal '%s' "
+					     "has no channel '%s'",
+					     av->s->args[0].text, buf[i]);
 	}
 	return PV_OK;
 }
@@ -203,7 +203,8 @@ pv_status pv_specin_read(const pv_ctx *c, const pv_args *av, int want,
 	if (p->kind == PV_OBJ_SIGNAL)
 		return signal_in(av, p, want, in, e);
 	if (pv_args_given(av, "channel"))
-		return pv_arg_keyerr(av, "channel", e, "applies to signals only");
+		return pv_arg_keyerr(av, "channel", e, "applies to signals "
+				     "only");
 	for (t = 0; t < nt && t < PV_ROWS_MAXTRACKS; t++) {
 		tr[t] = pv_profile_track(p, t)->v;
 		names[t] = pv_profile_track(p, t)->name;

@@ -14,7 +14,8 @@
 #define K_TRACK_WIDTH {"track_width", PV_K_QTY, PV_Q_LENGTH, \
 		       .flags = PV_KEY_POSITIVE, .def = "1.2 m"}
 #define K_MAXLAG {"maxlag", PV_K_QTY, PV_Q_LENGTH, \
-		  .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, .def = "N/10 samples"}
+		  .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, \
+		  .def = "N/10 samples"}
 #define K_LEVEL {"level", PV_K_FRACTION, .flags = PV_KEY_DATADEF, \
 		 .def = "set level (0.95)"}
 #define K_METHOD(d) \
@@ -28,9 +29,9 @@
 	 .def = "N/10, more to resolve the detrend's pass frequency, at most " \
 		"N/5"}, \
 	{"smooth", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, .def = smooth}, \
-	{"segment", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 1, \
-	 .def = "the power of two <= N/8, longer to resolve the detrend's " \
-		"pass frequency, at most N/3"}, \
+	{"segment", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, \
+	 .min = 1, .def = "the power of two <= N/8, longer to resolve the " \
+		"detrend's pass frequency, at most N/3"}, \
 	{"overlap", PV_K_FRACTION, .def = "0.5"}, \
 	{"window", PV_K_WORD, .choices = pv_kw_windows, .def = "hann"}
 #define K_HIGHPASS \
@@ -39,31 +40,43 @@
 	{"cutoff", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_POSITIVE, \
 	 .def = "0.02 c/m"}, \
 	{"wavelength", PV_K_QTY, PV_Q_LENGTH, \
-	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE | PV_KEY_OR, .def = "1/cutoff"}, \
-	{"transition", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, \
-	 .def = "cutoff/2"}, \
-	{"half", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN | PV_KEY_MAX, .min = 1, \
+	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE | PV_KEY_OR, \
+	 .def = "1/cutoff"}, \
+	{"transition", PV_K_QTY, PV_Q_SPFREQ, \
+	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, .def = "cutoff/2"}, \
+	{"half", PV_K_COUNT, \
+	 .flags = PV_KEY_DATADEF | PV_KEY_MIN | PV_KEY_MAX, .min = 1, \
 	 .max = 1e8, .def = "within 2 % of the ideal"}
+/* The survey file= of a streamed command and load's keys for it. */
+#define K_FILE(what) \
+	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = what, \
+	 .meta = "F"}
+#define K_LOADKEYS \
+	{"dx", PV_K_QTY, PV_Q_LENGTH, \
+	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, \
+	 .def = "file=: from the x column"}, \
+	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, \
+	 .def = "file=: m, or the header's"}, \
+	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, \
+	 .def = "file=: from the header or the count"}
 
 static const pv_keyspec detrend_keys[] = {
-	{"method", PV_K_WORD, .choices = pv_kw_detrend_methods, .def = "martin"},
+	{"method", PV_K_WORD, .choices = pv_kw_detrend_methods,
+	 .def = "martin"},
 	K_HIGHPASS,
 	{"ends", PV_K_WORD, .choices = pv_kw_ends, .def = "drop"},
-	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = "none: the profile P", .meta = "F"},
-	{"output", PV_K_FILE_OUT, .flags = PV_KEY_DATADEF, .def = "file=: none, it must be given",
-	 .meta = "G"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
-	 .def = "file=: from the x column"},
-	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: m, or the header's"},
-	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: from the header or the count"},
+	K_FILE("none: the profile P"),
+	{"output", PV_K_FILE_OUT, .flags = PV_KEY_DATADEF,
+	 .def = "file=: none, it must be given", .meta = "G"},
+	K_LOADKEYS,
 	{NULL}};
 static const pv_keyspec filter_keys[] = {
 	{"method", PV_K_WORD, .choices = pv_kw_filter_methods, .def = "martin"},
 	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
 	 PV_KEY_REQUIRED},
 	K_HIGHPASS,
-	{"range", PV_K_RANGE, PV_Q_SPFREQ, .flags = PV_KEY_DATADEF, .def = "0 to the Nyquist "
-	 "frequency"},
+	{"range", PV_K_RANGE, PV_Q_SPFREQ, .flags = PV_KEY_DATADEF,
+	 .def = "0 to the Nyquist frequency"},
 	{"points", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 2,
 	 .max = 1e6, .def = "1001"},
 	{NULL}};
@@ -73,20 +86,17 @@ static const pv_keyspec psd_keys[] = {
 	{"method", PV_K_WORD, .choices = pv_kw_psd_methods,
 	 .flags = PV_KEY_DATADEF, .def = "bt"},
 	K_ESTIMATOR("1"), K_TRACK, K_TRACK_WIDTH, K_LEVEL,
-	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = "none: the object P or W", .meta = "F"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
-	 .def = "file=: from the x column"},
-	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: m, or the header's"},
-	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: from the header or the count"},
-	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first (a signal's)"}, {NULL}};
+	K_FILE("none: the object P or W"),
+	K_LOADKEYS,
+	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF,
+	 .def = "the first (a signal's)"},
+	{NULL}};
+#define K_CHANNELS {"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, \
+		    .def = "the first two (a signal's)", .meta = "a,b"}
 static const pv_keyspec csd_keys[] = {
-	K_METHOD("bt"), K_ESTIMATOR("1"), K_LEVEL,
-	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first two (a signal's)",
-	 .meta = "a,b"}, {NULL}};
+	K_METHOD("bt"), K_ESTIMATOR("1"), K_LEVEL, K_CHANNELS, {NULL}};
 static const pv_keyspec coh_keys[] = {
-	K_METHOD("welch"), K_ESTIMATOR("2"), K_LEVEL,
-	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first two (a signal's)",
-	 .meta = "a,b"}, {NULL}};
+	K_METHOD("welch"), K_ESTIMATOR("2"), K_LEVEL, K_CHANNELS, {NULL}};
 
 static const pv_keyspec hist_keys[] = {
 	{"bins", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 4,
@@ -190,15 +200,17 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "gamma^2 <= 1 by construction. dof 2N/(m int w^2): 3.709 N/m Parzen, "
 	 "2.516 N/m Hamming (the thesis' 2N/m is field dof_thesis). lags= m: "
 	 "default N/10, or enough that n_resolved, the first null of the "
-	 "spectral window, 2/(m dx), reaches the detrend's pass frequency (field n_pass of a detrended profile), at "
-	 "most N/5. method=fft: the periodogram A2.14-A2.15, averaged over "
+	 "spectral window, 2/(m dx), reaches the detrend's pass frequency "
+	 "(field n_pass of a detrended profile), at most N/5. method=fft: "
+	 "the periodogram A2.14-A2.15, averaged over "
 	 "smooth= adjacent ordinates (default 1; dof 2 smooth). method=welch: "
 	 "segment= samples (default the power of two <= N/8, or long enough "
 	 "that n_resolved, 2/(L dx), reaches n_pass, at most N/3), "
 	 "overlap= (0.5), window= (hann); overlap-corrected dof. prewhiten= "
 	 "applies to every method (N' = N - 1 differences). Prewhitened, rows "
-	 "below n_resolved (the first null of the spectral window) are not shown: recolouring "
-	 "magnifies what leaks into them. Rows with J <= 0 are dropped and "
+	 "below n_resolved (the first null of the spectral window) are not "
+	 "shown: recolouring magnifies what leaks into them. Rows with "
+	 "J <= 0 are dropped and "
 	 "counted in the field warnings (with nwarnings), which also notes a "
 	 "resolution short of n_pass and fewer than 8 dof; field chosen says "
 	 "what the defaults chose and why. Columns n, J, lower, "
@@ -218,8 +230,9 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "Columns n, co, quad (real and imaginary parts of J_RL, the "
 	 "transform of R_RL(xi) = <z_R(x) z_L(x + xi)>, eq 2.5.8), J = "
 	 "J_D with lower and upper, and left and right, the two tracks' own "
-	 "spectra (response uses each in eq 2.5.15). Field quad_db: 10 log10 of the integral of |co| over that of "
-	 "|quad|, how far the quad-spectrum lies below the co-spectrum "
+	 "spectra (response uses each in eq 2.5.15). Field quad_db: 10 log10 "
+	 "of the integral of |co| over that of |quad|, how far the "
+	 "quad-spectrum lies below the co-spectrum "
 	 "(about 20 dB in section 4.4). Estimator keys as for psd. On a "
 	 "signal W: channel=a,b (default the first two), columns f (Hz), "
 	 "co, quad and phase of S_ab = conj(A) B (a b delayed by tau from a "

@@ -11,24 +11,36 @@
 #include "lang/interp.h"
 #include "lang/values.h"
 
-/* Handlers (each in the file named). */
-pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
-pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
-pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			pv_err *e);                              /* cmd_gauss.c */
-pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-		    pv_err *e);
+/* Handlers (the file of each above it). */
+/* cmd_detrend.c */
+pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		      pv_obj **made, pv_err *e);
+/* cmd_filter.c */
+pv_status cmd_filter(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		     pv_obj **made, pv_err *e);
+/* cmd_gauss.c */
+pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			pv_obj **made, pv_err *e);
+pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		    pv_obj **made, pv_err *e);
 /* cmd_correl.c */
-pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
-pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
-pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
-pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made, pv_err *e);
-pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			pv_err *e);                              /* cmd_psd.c */
+pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		  pv_obj **made, pv_err *e);
+pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		  pv_obj **made, pv_err *e);
+/* cmd_psd.c */
+pv_status cmd_psd(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		  pv_obj **made, pv_err *e);
+pv_status cmd_csd(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		  pv_obj **made, pv_err *e);
+pv_status cmd_coherency(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			pv_obj **made, pv_err *e);
+/* cmd_surface.c */
+pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			pv_obj **made, pv_err *e);
+/* psd file=F (cmd_psdfile.c) */
 pv_status pv_psd_file(pv_ctx *c, const pv_args *av, pv_obj **made,
-		      pv_err *e);                         /* cmd_psdfile.c */
-pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			pv_err *e);                              /* cmd_surface.c */
+		      pv_err *e);
 
 extern const pv_keyword pv_kw_filter_methods[];  /* average, martin */
 extern const pv_keyword pv_kw_detrend_methods[]; /* mean, linear, + above */

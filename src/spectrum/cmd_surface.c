@@ -24,8 +24,8 @@ static int set_unit(pv_col *c, const char *unit)
 	return 0;
 }
 
-pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			pv_err *e)
+pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			pv_obj **made, pv_err *e)
 {
 	static const char *const names[2] = {"mean", "slope"};
 	const pv_obj *p = pv_arg_obj(c, s, 0);

@@ -26,7 +26,8 @@ static pv_status no_rows(const pv_specin *in, size_t before, pv_err *e)
 				  "with a positive spectrum", in->label);
 	return pv_err_set(e, PV_ENUM, "the estimate of '%s' has no row with "
 			  "a positive spectrum (%zu rows); try the defaults "
-			  "(prewhiten=yes lagwindow=parzen)", in->label, before);
+			  "(prewhiten=yes lagwindow=parzen)", in->label,
+			  before);
 }
 
 pv_status pv_est_keep(const pv_specin *in, const pv_psdopts *o,
@@ -78,10 +79,11 @@ static int method_fields(pv_obj *o, const pv_specin *in,
 			 const pv_psdopts *op, const pv_specest *t)
 {
 	double n = (double)in->rows.n, dx = in->rows.dx;
+	const char *lw = pv_keyword_name(pv_kw_lagwins, op->lagwin);
+	const char *win = pv_keyword_name(pv_kw_windows, op->window);
 	if (op->method == PV_PSD_BT)
 		return pv_obj_set_field(o, "lags", (double)op->lags, "") |
-		       pv_obj_set_field_str(o, "lagwindow",
-					    pv_keyword_name(pv_kw_lagwins, op->lagwin)) |
+		       pv_obj_set_field_str(o, "lagwindow", lw) |
 		       pv_obj_set_field(o, "maxlag", (double)op->lags * dx,
 					"m") |
 		       pv_obj_set_field(o, "dof_thesis",
@@ -93,8 +95,7 @@ static int method_fields(pv_obj *o, const pv_specin *in,
 	return pv_obj_set_field(o, "segment", (double)op->segment, "") |
 	       pv_obj_set_field(o, "overlap", (double)op->noverlap, "") |
 	       pv_obj_set_field(o, "segments", (double)t->nseg, "") |
-	       pv_obj_set_field_str(o, "window",
-				    pv_keyword_name(pv_kw_windows, op->window));
+	       pv_obj_set_field_str(o, "window", win);
 }
 
 int pv_est_fields(pv_obj *o, const pv_specin *in, const pv_psdopts *op,
@@ -120,11 +121,11 @@ int pv_est_fields(pv_obj *o, const pv_specin *in, const pv_psdopts *op,
 
 void pv_est_name(const pv_psdopts *o, char *buf, size_t len)
 {
+	int bt = o->method == PV_PSD_BT;
 	snprintf(buf, len, "%s (%s%s%s)", pv_kw_psd_methods[o->method].name,
 		 o->prewhiten ? "prewhitened" : "not prewhitened",
-		 o->method == PV_PSD_BT ? ", " : "",
-		 o->method == PV_PSD_BT ? pv_keyword_name(pv_kw_lagwins, o->lagwin)
-					: "");
+		 bt ? ", " : "", bt ? pv_keyword_name(pv_kw_lagwins, o->lagwin)
+		 : "");
 }
 
 void pv_est_warnings(pv_warn *w, const pv_specest *t,

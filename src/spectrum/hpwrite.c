@@ -59,9 +59,9 @@ pv_status pv_hpwrite_begin(pv_hpwrite *h, const pv_rows *r, const double *b,
 		    PV_OK)
 			return e->code;
 	if (r->chunk < pv_hpwrite_chunk(k))
-		return pv_err_set(e, PV_EARG, "%s: chunks of %zu samples, fewer "
-				  "than the %zu the filter needs", r->label,
-				  r->chunk, pv_hpwrite_chunk(k));
+		return pv_err_set(e, PV_EARG, "%s: chunks of %zu samples, "
+				  "fewer than the %zu the filter needs",
+				  r->label, r->chunk, pv_hpwrite_chunk(k));
 	return buffers(h, e);
 }
 

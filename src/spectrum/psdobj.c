@@ -101,15 +101,23 @@ static double quad_db(const pv_specest *t)
 	return sq > 0 ? 10.0 * log10(sc / sq) : HUGE_VAL;
 }
 
-/* csd of a profile: co, quad, J = J_D with limits, the two tracks' own
- * spectra (response uses each in eq 2.5.15). */
-static int csd_profile(pv_obj *o, const pv_specin *in, const pv_psdopts *op,
-		       const pv_arg_psdchoice *ch, const pv_specest *t,
-		       size_t before, size_t dropped)
+/* csd's fields after the estimate's, and its summary. */
+static int csd_fields(pv_obj *o, const pv_specin *in, const pv_psdopts *op,
+		      const pv_arg_psdchoice *ch, const pv_specest *t,
+		      size_t before, size_t dropped)
 {
-	double qdb = quad_db(t);
+	double qdb;
 	char est[64];
 	pv_warn w;
+	if (in->signal)
+		return pv_obj_set_field_str(o, "channel", in->ch[0]) ||
+		       pv_obj_set_field_str(o, "channel2", in->ch[1]) ||
+		       pv_obj_describe(o, "cross spectrum of %s channels %s, "
+				       "%s: %s, dof %.3g, %zu rows", in->label,
+				       in->ch[0], in->ch[1],
+				       pv_kw_psd_methods[op->method].name,
+				       t->dof, t->nrows);
+	qdb = quad_db(t);
 	memset(&w, 0, sizeof w);
 	pv_est_warnings(&w, t, ch, dropped, before, "J_L or J_R <= 0");
 	pv_est_name(op, est, sizeof est);
@@ -121,6 +129,9 @@ static int csd_profile(pv_obj *o, const pv_specin *in, const pv_psdopts *op,
 			       t->nrows, w.n ? ", with warnings" : "");
 }
 
+/* csd: co- and quad-spectrum; of a profile J = J_D with limits and the
+ * two tracks' own spectra (response uses each in eq 2.5.15), of a signal
+ * the phase and the two auto-spectra. */
 static pv_status csd_make(const pv_specin *in, const pv_psdopts *o,
 			  const pv_arg_psdchoice *ch, double level,
 			  pv_specest *t, double var, pv_obj **made, pv_err *e)
@@ -157,14 +168,7 @@ static pv_status csd_make(const pv_specin *in, const pv_psdopts *o,
 		col[6][i] = t->pxx[i];
 	}
 	if (pv_est_fields(*made, in, o, t, ch, level) ||
-	    (!in->signal && csd_profile(*made, in, o, ch, t, before, dropped)) ||
-	    (in->signal &&
-	     (pv_obj_set_field_str(*made, "channel", in->ch[0]) ||
-	      pv_obj_set_field_str(*made, "channel2", in->ch[1]) ||
-	      pv_obj_describe(*made, "cross spectrum of %s channels %s, %s: "
-			      "%s, dof %.3g, %zu rows", in->label, in->ch[0],
-			      in->ch[1], pv_kw_psd_methods[o->method].name,
-			      t->dof, t->nrows))))
+	    csd_fields(*made, in, o, ch, t, before, dropped))
 		return pv_err_nomem(e);
 	return PV_OK;
 }
@@ -198,19 +202,19 @@ static int coh_fields(pv_obj *o, const pv_specin *in, const pv_psdopts *op,
 		       pv_obj_set_field(o, "threshold", thr, "") ||
 		       pv_obj_set_field_str(o, "channel", in->ch[0]) ||
 		       pv_obj_set_field_str(o, "channel2", in->ch[1]) ||
-		       pv_obj_describe(o, "coherency of %s channels %s, %s: g = "
-				       "Re S12/((S11 + S22)/2) and gamma^2, %s, "
-				       "dof %.3g", in->label, in->ch[0],
-				       in->ch[1],
+		       pv_obj_describe(o, "coherency of %s channels %s, %s: "
+				       "g = Re S12/((S11 + S22)/2) and "
+				       "gamma^2, %s, dof %.3g", in->label,
+				       in->ch[0], in->ch[1],
 				       pv_kw_psd_methods[op->method].name,
 				       t->dof);
 	return pv_warn_fields(o, &w) ||
 	       pv_obj_set_field(o, "threshold", thr, "") ||
 	       pv_obj_set_field(o, "g_low", glow, "") ||
 	       pv_obj_describe(o, "coherency of %s: g = J_X/J_D (eq 2.5.24) "
-			       "and gamma^2, %s, %s, dof %.3g, gamma^2 threshold "
-			       "%.3g%s", in->label, est, ch->chosen, t->dof, thr,
-			       w.n ? ", with warnings" : "");
+			       "and gamma^2, %s, %s, dof %.3g, gamma^2 "
+			       "threshold %.3g%s", in->label, est, ch->chosen,
+			       t->dof, thr, w.n ? ", with warnings" : "");
 }
 
 /* coherency: g (eq 2.5.24) and gamma^2 (2.5.23) with g's bands; a
