@@ -507,25 +507,6 @@ static const pv_keyspec iso_keys[] = {
 const pv_cmd pv_cmds_isotropic[] = {
 	{"isotropic", cmd_isotropic, 1, 1, "o", iso_keys, PV_CMD_MAKES,
 	 "isotropic S|P",
-	 "coherency of a homogeneous isotropic surface, eqs 2.7.14-2.7.20",
-	 "R_RL(xi) = R(sqrt(xi^2 + d^2)), d = track= (default 1.2 m), and g "
-	 "= J_X/J_D. From a spectrum S: g at S's rows by the exact single "
-	 "integral J_X(n) = -int_n^inf J'(m) J0(2 pi d sqrt(m^2 - n^2)) dm "
-	 "over S's log-log interpolation, continued beyond its ends with its "
-	 "end slopes (for J ~ n^-w this is (2/Gamma(w/2)) (x/2)^(w/2) "
-	 "K_(w/2)(x), x = 2 pi n d); |g| <= 1 wherever J falls, and rows "
-	 "where a rising spectrum would pass 1 are clipped with a warning. "
-	 "From a profile P, route=fit (default): the two-slope law fitted to "
-	 "P's default spectrum (psd, then fit's default range) and that law's "
-	 "g at the estimate's rows, with fields J0, w1, w2; route=raw: the "
-	 "A2.6 autocorrelation (lags= default N/10), R_RL by cubic "
-	 "interpolation and 0 beyond the largest lag, both transformed with "
-	 "the Hamming lag window of A2.9-A2.13 - limits: g is not bounded "
-	 "(lag-window leakage on steep spectra and the cut R_RL give |g| > 1 "
-	 "and J_D <= 0 rows, counted in the field warnings). Columns n, g, J, "
-	 "JX and field g_low (g at the first row). output=correlation gives "
-	 "lag, R, RX instead (from S, R = int J cos(2 pi n rho) dn with lags= "
-	 "default 5/(n_first dx), at most 65536 with a warning, and dx= "
-	 "default 1/(2 n_last)). Fields warnings, nwarnings, route."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "coherency of a homogeneous isotropic surface, eqs 2.7.14-2.7.20"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };
