@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "profile/profile.h"
+#include "road/cmd_road.h"
 #include "road/isocoh.h"
 #include "road/roadfit.h"
 #include "spectrum/cmd_spectrum.h"
@@ -284,12 +285,46 @@ static pv_status iso_spec_coh(const pv_obj *S, isojob *j, pv_obj **made,
 	return rc;
 }
 
+extern const pv_cmd pv_cmds_road[]; /* cmd_road.c: fit's defaults */
+
+/* The entry of table t whose handler is run, or NULL. */
+static const pv_cmd *entry_of(const pv_cmd *t, pv_handler run)
+{
+	for (; t->name; t++)
+		if (t->run == run)
+			return t;
+	return NULL;
+}
+
+/* The options psd takes with no key given (its table's defaults) for the
+ * profile p: the default estimate route=fit fits. */
+static pv_status psd_defaults(const pv_ctx *c, const pv_obj *p,
+			      pv_psdopts *o, pv_arg_psdchoice *ch, pv_err *e)
+{
+	const pv_cmd *psd = entry_of(pv_cmds_spectrum, cmd_psd);
+	char misuse[PV_ARGS_MISUSE];
+	pv_stmt none;
+	pv_args a;
+	if (!psd)
+		return pv_err_set(e, PV_EINTERNAL, "no psd to take the default "
+				  "estimate of");
+	memset(&none, 0, sizeof none);
+	none.cmd = (char *)psd->name;
+	if (pv_args_read(&a, psd, &none, c->ws, misuse, e) != PV_OK ||
+	    pv_arg_psdopts(&a, pv_arg_psd_method(&a), p->nrows,
+			   pv_profile_dx(p), pv_arg_field_or(p, "n_pass", 0), o,
+			   ch, e) != PV_OK)
+		return e->code;
+	if (misuse[0])
+		return pv_err_set(e, PV_EINTERNAL, "%s", misuse);
+	return PV_OK;
+}
+
 /* fit's default range (its table's): route=fit fits over it, from no
  * lower than the detrend's pass frequency and the lowest resolved band. */
-static pv_status fit_range(const pv_ctx *c, double *r1, double *r2,
-			   pv_err *e)
+static pv_status fit_range(double *r1, double *r2, pv_err *e)
 {
-	const pv_cmd *fit = pv_cmd_find(c->cmds, "fit");
+	const pv_cmd *fit = entry_of(pv_cmds_road, cmd_fit);
 	const pv_keyspec *k = fit ? pv_cmd_key(fit, "range") : NULL;
 	pv_val v;
 	memset(&v, 0, sizeof v);
@@ -315,8 +350,7 @@ static pv_status fit_estimate(const pv_ctx *c, const pv_obj *p, isojob *j,
 	*k = 0;
 	if (!X)
 		return pv_err_set(e, PV_EARG, "'%s' has no track", j->label);
-	if (pv_arg_psd_defaults(c, p->nrows, pv_profile_dx(p),
-				pv_arg_field_or(p, "n_pass", 0), &o, ch, e) ||
+	if (psd_defaults(c, p, &o, ch, e) ||
 	    pv_specest_run(X->v, R && L ? L->v : NULL, p->nrows,
 			   pv_profile_dx(p), &o, t, e))
 		return e->code;
@@ -373,7 +407,7 @@ static pv_status iso_fit(const pv_ctx *c, const pv_obj *p, isojob *j,
 	if (lagged_keys(j, "applies to route=raw or output=correlation", e))
 		return e->code;
 	rc = fit_estimate(c, p, j, &t, &ch, &J, &k, e);
-	if (rc == PV_OK && (rc = fit_range(c, &r1, &r2, e)) == PV_OK &&
+	if (rc == PV_OK && (rc = fit_range(&r1, &r2, e)) == PV_OK &&
 	    pv_roadlaw_fit(t.n, J, k, fmax(r1, fmax(ch.n_pass, t.n_resolved)),
 			   r2, PV_FIT_TWOSLOPE, &f, e) != PV_OK) {
 		pv_err_prefix(e, "'%s' (route=fit; try route=raw)", j->label);

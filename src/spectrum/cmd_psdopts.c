@@ -1,5 +1,5 @@
-/* cmd_psdopts.c - the estimator's keys of psd, csd and coherency (and the
- * default estimate isotropic fits), read into a pv_psdopts: the method's
+/* cmd_psdopts.c - the estimator's keys of psd, csd and coherency (and of
+ * the default estimate isotropic fits), read into a pv_psdopts: the method's
  * own sizes with their data-dependent defaults, and the keys of another
  * method refused.  The other defaults are the table's (cmd_spectrum.c). */
 #include <math.h>
@@ -200,28 +200,6 @@ pv_status pv_arg_psdopts(const pv_args *av, int m, size_t n, double dx,
 	if (m == PV_PSD_WELCH)
 		return read_welch(av, n, dx, o, ch, e);
 	return read_smooth(av, n, o, ch, e);
-}
-
-pv_status pv_arg_psd_defaults(const pv_ctx *c, size_t n, double dx,
-			      double n_pass, pv_psdopts *o,
-			      pv_arg_psdchoice *ch, pv_err *e)
-{
-	const pv_cmd *psd = pv_cmd_find(c->cmds, "psd");
-	char misuse[PV_ARGS_MISUSE];
-	pv_stmt none;
-	pv_args a;
-	if (!psd)
-		return pv_err_set(e, PV_EINTERNAL, "no psd command to take the "
-				  "default estimate of");
-	memset(&none, 0, sizeof none);
-	none.cmd = (char *)"psd";
-	if (pv_args_read(&a, psd, &none, c->ws, misuse, e) != PV_OK ||
-	    pv_arg_psdopts(&a, pv_arg_psd_method(&a), n, dx, n_pass, o, ch,
-			   e) != PV_OK)
-		return e->code;
-	if (misuse[0])
-		return pv_err_set(e, PV_EINTERNAL, "%s", misuse);
-	return PV_OK;
 }
 
 pv_status pv_arg_level(const pv_ctx *c, const pv_args *av, double *level,

@@ -51,6 +51,10 @@ extern const pv_keyword pv_kw_windows[];         /* hann, hamming, rect */
 extern const pv_keyword pv_kw_yesno[];           /* yes, no */
 extern const pv_keyword pv_kw_lagwins[];         /* parzen, hamming */
 
+/* The group's table (cmd_spectrum.c): psd's entry gives the defaults of
+ * the estimate isotropic fits. */
+extern const pv_cmd pv_cmds_spectrum[];
+
 /* Track selections of track= (values of pv_kw_tracks). */
 enum { PV_TRACK_ALL = -1, PV_TRACK_LEFT, PV_TRACK_RIGHT, PV_TRACK_MEAN,
        PV_TRACK_SLOPE };
@@ -99,11 +103,6 @@ int pv_arg_psd_method(const pv_args *av);
 pv_status pv_arg_psdopts(const pv_args *av, int m, size_t n, double dx,
 			 double n_pass, struct pv_psdopts *o,
 			 pv_arg_psdchoice *ch, pv_err *e);
-/* The options psd takes with no key given (its table's defaults) for a
- * record of n samples at dx: the default estimate (isotropic route=fit). */
-pv_status pv_arg_psd_defaults(const pv_ctx *c, size_t n, double dx,
-			      double n_pass, struct pv_psdopts *o,
-			      pv_arg_psdchoice *ch, pv_err *e);
 
 /* Warnings carried by an estimate as data (fields "warnings", text,
  * "none" when there are none, and "nwarnings"), shown by info and tested
