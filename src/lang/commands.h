@@ -22,7 +22,7 @@
  *   pv_arg_WHAT     a helper that reads or reports an argument or key of a
  *                   statement, shared by handlers (pv_arg_obj in
  *                   lang/interp.h, the topics' cmd_*.h: pv_arg_vehicle,
- *                   pv_arg_road_init, pv_arg_keyerr, ...)
+ *                   pv_arg_road_init, ...; a key's error: pv_args_err)
  *   pv_key_WHAT     lang/args.c's readers of one typed key (pv_key_double)
  * The road's numerics name what they hold: pv_roadlaw (an analytic
  * spectrum law, road/roadspec.h), pv_roadmodel (the road a response

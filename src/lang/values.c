@@ -9,6 +9,7 @@
 #include "lang/values.h"
 
 #include <limits.h>
+#include <stdarg.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <string.h>
@@ -428,4 +429,20 @@ pv_status pv_args_at(const pv_args *a, const char *key, pv_err *e)
 		pv_err_at(e, v->w->vcol, v->w->text[0] ?
 			  (int)strlen(v->w->text) : 1);
 	return e->code;
+}
+
+pv_status pv_args_err(const pv_args *a, const char *key, pv_err *e,
+		      const char *fmt, ...)
+{
+	const pv_val *v = find(a, key);
+	va_list ap;
+	va_start(ap, fmt);
+	pv_err_vset(e, PV_EARG, fmt, ap);
+	va_end(ap);
+	if (v && v->w) {
+		pv_err_prefix(e, "%s=%s", key, v->w->text);
+		return pv_args_at(a, key, e);
+	}
+	pv_err_prefix(e, "%s", key);
+	return PV_EARG;
 }

@@ -105,4 +105,11 @@ const char *pv_args_text_or(const pv_args *a, const char *key,
  * pv_err_set. */
 pv_status pv_args_at(const pv_args *a, const char *key, pv_err *e);
 
+/* A mistake in key's value the table could not see: PV_EARG with the
+ * message "KEY=VALUE: MSG" and the caret under VALUE, or "KEY: MSG" when
+ * the key was not given (its default is at fault with another key). */
+pv_status pv_args_err(const pv_args *a, const char *key, pv_err *e,
+		      const char *fmt, ...)
+	__attribute__((format(printf, 4, 5)));
+
 #endif

@@ -16,7 +16,7 @@
 #include "rig/cmd_rig.h"
 #include "rig/cmd_rigargs.h"
 #include "rig/drive.h"
-#include "rig/signal.h"
+#include "signal/signal.h"
 #include "vehicle/cmd_roadsrc.h"
 #include "vehicle/cmd_vehargs.h"
 #include "vehicle/vehicle.h"

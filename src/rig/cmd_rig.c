@@ -11,7 +11,7 @@
 #include "rig/cmd_rigargs.h"
 #include "rig/rigsize.h"
 #include "rig/shape.h"
-#include "rig/signal.h"
+#include "signal/signal.h"
 #include "vehicle/cmd_roadsrc.h"
 #include "vehicle/cmd_vehargs.h"
 #include "vehicle/vehobj.h"
@@ -72,7 +72,7 @@ static pv_status pred_forces(const pv_args *av, const pv_obj *S, pv_obj *T,
 	int w, bad = 0;
 	if (V->model != PV_VM_QUARTER && V->model != PV_VM_HALF &&
 	    V->model != PV_VM_FULL)
-		return pv_rig_keyerr(av, "vehicle", e, "the %s model has no "
+		return pv_args_err(av, "vehicle", e, "the %s model has no "
 				     "tyres (expected quarter, half or full)",
 				     pv_vmodel_name(V->model));
 	pv_arg_road_spectrum(&road, S);
@@ -134,9 +134,9 @@ static pv_status pred_args(const pv_args *av, pv_grid *g, int *given,
 	if ((*given = pv_args_given(av, "band")))
 		pv_args_range(av, "band", bfa, bfb);
 	if (!(g->a > 0))
-		return pv_rig_keyerr(av, "speed", e, "expected speeds > 0");
+		return pv_args_err(av, "speed", e, "expected speeds > 0");
 	if (*given && !(*bfa > 0 && *bfb > *bfa))
-		return pv_rig_keyerr(av, "band", e, "expected f2:f1 with 0 < "
+		return pv_args_err(av, "band", e, "expected f2:f1 with 0 < "
 				     "f2 < f1");
 	return PV_OK;
 }
@@ -161,7 +161,7 @@ static pv_status rig_spectrum(const pv_args *av, const pv_obj *S,
 	closed = two_slope(S, &law);
 	rows = g.n > 1 ? g.n : 4;
 	if (pv_args_given(av, "vehicle") && g.n > 1)
-		return pv_rig_keyerr(av, "vehicle", e, "needs a single speed");
+		return pv_args_err(av, "vehicle", e, "needs a single speed");
 	if (pred_table(made, rows, g.n > 1, closed, col))
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	T = *made;
@@ -226,7 +226,7 @@ static pv_status rig_signal(const pv_args *av, const pv_obj *W, double lambda,
 	pv_obj *T;
 	for (key = spec_only; *key; key++)
 		if (pv_args_given(av, *key))
-			return pv_rig_keyerr(av, *key, e, "applies to a "
+			return pv_args_err(av, *key, e, "applies to a "
 					     "spectrum only; signal '%s' is "
 					     "measured as it is", name);
 	if (n < 3)

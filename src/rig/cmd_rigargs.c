@@ -8,22 +8,6 @@
 
 #include "vehicle/vehobj.h"
 
-pv_status pv_rig_keyerr(const pv_args *av, const char *key, pv_err *e,
-			const char *fmt, ...)
-{
-	va_list ap;
-	va_start(ap, fmt);
-	pv_err_vset(e, PV_EARG, fmt, ap);
-	va_end(ap);
-	if (pv_args_given(av, key)) {
-		pv_err_prefix(e, "%s=%s", key, pv_args_val(av, key)->text);
-		pv_args_at(av, key, e);
-	} else {
-		pv_err_prefix(e, "%s", key);
-	}
-	return PV_EARG;
-}
-
 pv_status pv_rig_samples(double T, double dt, size_t *N, pv_err *e)
 {
 	double n = floor(T / dt + 0.5);
@@ -67,7 +51,7 @@ pv_status pv_rig_outputs(const pv_args *av, char names[][64], int max,
 		}
 		len = (size_t)(q - p);
 		if (len == 0 || len >= 64 || *n == max)
-			return pv_rig_keyerr(av, "output", e, "expected up to "
+			return pv_args_err(av, "output", e, "expected up to "
 					     "%d outputs separated by commas",
 					     max);
 		memcpy(names[*n], p, len);
@@ -75,7 +59,7 @@ pv_status pv_rig_outputs(const pv_args *av, char names[][64], int max,
 		p = *q ? q + 1 : q;
 	}
 	if (*n == 0)
-		return pv_rig_keyerr(av, "output", e, "expected an output "
+		return pv_args_err(av, "output", e, "expected an output "
 				     "name");
 	return PV_OK;
 }

@@ -27,10 +27,4 @@ pv_status pv_rig_geometry(const pv_args *av, double *a, double *track,
  * else an error naming both. */
 pv_status pv_rig_samples(double T, double dt, size_t *N, pv_err *e);
 
-/* "KEY=VALUE: message" with the caret under the value (or "KEY: message"
- * when the key is not given).  Returns PV_EARG. */
-pv_status pv_rig_keyerr(const pv_args *av, const char *key, pv_err *e,
-			const char *fmt, ...)
-	__attribute__((format(printf, 4, 5)));
-
 #endif

@@ -6,7 +6,7 @@
 #include "rig/cmd_rig.h"
 #include "rig/cmd_rigargs.h"
 #include "rig/shape.h"
-#include "rig/signal.h"
+#include "signal/signal.h"
 #include "spectrum/specobj.h"
 
 typedef struct target {
@@ -26,14 +26,14 @@ static pv_status shape_band(const pv_args *av, const target *t, double f2,
 			    double f1, double dt, pv_err *e)
 {
 	if (!(f2 > 0))
-		return pv_rig_keyerr(av, "band", e, "expected f2:f1 with 0 < "
+		return pv_args_err(av, "band", e, "expected f2:f1 with 0 < "
 				     "f2 < f1");
 	if (!(time_spectrum(t, f2) > 0 && time_spectrum(t, f1) > 0))
-		return pv_rig_keyerr(av, "band", e, "the spectrum is 0 at an "
+		return pv_args_err(av, "band", e, "the spectrum is 0 at an "
 				     "end of the band (%g to %g c/m at %g m/s)",
 				     f2 / t->v, f1 / t->v, t->v);
 	if (f1 > 0.5 / dt)
-		return pv_rig_keyerr(av, "band", e, "f1 = %g Hz is above the "
+		return pv_args_err(av, "band", e, "f1 = %g Hz is above the "
 				     "Nyquist frequency 1/(2 dt) = %g Hz", f1,
 				     0.5 / dt);
 	return PV_OK;

@@ -6,7 +6,7 @@
 
 #include "rig/cmd_rig.h"
 #include "rig/cmd_rigargs.h"
-#include "rig/signal.h"
+#include "signal/signal.h"
 #include "rig/simulate.h"
 #include "vehicle/cmd_vehargs.h"
 #include "vehicle/vehicle.h"

@@ -8,7 +8,7 @@
 #include "profile/profile.h"
 #include "rig/cmd_rig.h"
 #include "rig/cmd_rigargs.h"
-#include "rig/signal.h"
+#include "signal/signal.h"
 #include "rig/wheels.h"
 
 enum { WM_FFT, WM_COSINES };
@@ -92,7 +92,7 @@ static pv_status read_coh(const pv_args *av, pv_wheels_req *q, double *g,
 		return PV_OK;
 	}
 	if (!pv_obj_col(G, "n") || !pv_obj_col(G, "g") || G->nrows < 1)
-		return pv_rig_keyerr(av, "coherency", e, "expected isotropic, "
+		return pv_args_err(av, "coherency", e, "expected isotropic, "
 				     "a number g or a coherency function "
 				     "(columns n, g)");
 	q->g = func_g;
@@ -126,7 +126,7 @@ static pv_status wheels_profile(const pv_args *av, const pv_obj *P,
 	int i;
 	for (k = spec_only; *k; k++)
 		if (pv_args_given(av, *k))
-			return pv_rig_keyerr(av, *k, e, "applies to a spectrum "
+			return pv_args_err(av, *k, e, "applies to a spectrum "
 					     "only, not to profile '%s'", name);
 	if (!R || !L)
 		R = L = pv_profile_track(P, 0);
@@ -178,10 +178,10 @@ static pv_status wheels_spectrum(const pv_ctx *c, const pv_args *av,
 	if (read_coh(av, q, &g, &cohname, e))
 		return e->code;
 	if (q->cosines && pv_args_given(av, "amplitudes"))
-		return pv_rig_keyerr(av, "amplitudes", e, "applies to "
+		return pv_args_err(av, "amplitudes", e, "applies to "
 				     "method=fft only");
 	if (!q->cosines && pv_args_given(av, "terms"))
-		return pv_rig_keyerr(av, "terms", e, "applies to "
+		return pv_args_err(av, "terms", e, "applies to "
 				     "method=cosines only");
 	*made = pv_signal_new(q->N, q->dt, 4, wheel_names, wheel_units);
 	if (!*made)

@@ -1,147 +1,10 @@
 /* cmd_spectrum.c - the "Filters and spectra" command group (issue 3):
- * detrend, filter, histogram, peaks, acf, ccf, psd, csd, coherency,
- * decompose, isotropic.  This file holds the command table, the helpers
- * the group's handlers share (cmd_spectrum.h) and the spectrum handlers;
- * the others are in cmd_filter.c, cmd_gauss.c, cmd_correl.c and
- * cmd_surface.c. */
-#include <stdarg.h>
-#include <stdio.h>
-#include <stdlib.h>
-#include <string.h>
-
-#include "lang/args.h"
+ * the table of detrend, filter, histogram, peaks, acf, ccf, psd, csd,
+ * coherency and decompose (isotropic, listed with them, is
+ * road/cmd_isotropic.c).  The handlers are in cmd_detrend.c,
+ * cmd_filter.c, cmd_gauss.c, cmd_correl.c, cmd_psd.c and cmd_surface.c;
+ * the helpers they share in cmd_specargs.c. */
 #include "spectrum/cmd_spectrum.h"
-#include "profile/profile.h"
-
-const pv_keyword pv_kw_tracks[] = {
-	{"left", PV_TRACK_LEFT}, {"right", PV_TRACK_RIGHT},
-	{"mean", PV_TRACK_MEAN}, {"slope", PV_TRACK_SLOPE}, {NULL, 0}};
-
-pv_status pv_arg_keyerr(const pv_stmt *s, const char *key, pv_err *e,
-			const char *fmt, ...)
-{
-	const pv_word *w = NULL;
-	va_list ap;
-	va_start(ap, fmt);
-	pv_err_vset(e, PV_EARG, fmt, ap);
-	va_end(ap);
-	if (pv_stmt_key(s, key, &w) && w) {
-		pv_err_prefix(e, "%s=%s", w->key, w->text);
-		pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text) : 1);
-	} else {
-		pv_err_prefix(e, "%s", key);
-	}
-	return PV_EARG;
-}
-
-void pv_warn_add(pv_warn *w, const char *fmt, ...)
-{
-	size_t used = strlen(w->text);
-	va_list ap;
-	if (used && used + 2 < sizeof w->text) {
-		strcpy(w->text + used, "; ");
-		used += 2;
-	}
-	va_start(ap, fmt);
-	vsnprintf(w->text + used, sizeof w->text - used, fmt, ap);
-	va_end(ap);
-	w->n++;
-}
-
-int pv_warn_fields(pv_obj *o, const pv_warn *w)
-{
-	return pv_obj_set_field_str(o, "warnings", w->n ? w->text : "none") |
-	       pv_obj_set_field(o, "nwarnings", (double)w->n, "");
-}
-
-double pv_arg_field_or(const pv_obj *o, const char *name, double def)
-{
-	const pv_field *f = pv_obj_field(o, name);
-	return f && !f->str ? f->v : def;
-}
-
-pv_status pv_arg_width(const pv_stmt *s, double *w, pv_err *e)
-{
-	return pv_key_positive(s, "track_width", PV_Q_LENGTH, PV_TRACK_WIDTH,
-			       w, NULL, e);
-}
-
-pv_status pv_arg_slope_width(const pv_stmt *s, int sel, double *w, pv_err *e)
-{
-	if (pv_key_has(s, "track_width") && sel != PV_TRACK_SLOPE)
-		return pv_arg_keyerr(s, "track_width", e, "applies to "
-				     "track=slope only");
-	return pv_arg_width(s, w, e);
-}
-
-pv_status pv_arg_reject(const pv_stmt *s, const char *const *keys,
-			const char *what, pv_err *e)
-{
-	for (; *keys; keys++)
-		if (pv_key_has(s, *keys))
-			return pv_arg_keyerr(s, *keys, e, "does not apply to %s",
-					     what);
-	return PV_OK;
-}
-
-static pv_status no_track(const pv_obj *p, const char *pname,
-			  const char *want, pv_err *e)
-{
-	/* the caller's statement is not known here: no caret */
-	char list[128] = "";
-	int t;
-	for (t = 0; t < pv_profile_ntracks(p); t++) {
-		strncat(list, t ? ", " : "", sizeof list - strlen(list) - 1);
-		strncat(list, pv_profile_track(p, t)->name,
-			sizeof list - strlen(list) - 1);
-	}
-	return pv_err_set(e, PV_EARG, "'%s' has no %s (its tracks: %s)",
-			  pname, want, list[0] ? list : "none");
-}
-
-pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
-			double width, double **z, const char **name,
-			const char **unit, pv_err *e)
-{
-	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
-	const pv_col *col = NULL;
-	size_t i, n = p->nrows;
-	double *out;
-
-	*unit = "m";
-	if (sel == PV_TRACK_ALL) {
-		col = pv_profile_track(p, 0);
-		if (!col)
-			return no_track(p, pname, "track", e);
-	} else {
-		*name = pv_kw_tracks[sel].name;
-		col = pv_obj_col(p, *name);
-		if (!col && sel <= PV_TRACK_RIGHT)
-			return no_track(p, pname, sel == PV_TRACK_LEFT ?
-					"track 'left'" : "track 'right'", e);
-		if (!col && (!L || !R))
-			return no_track(p, pname, "left and right tracks for "
-					"the mean track and slope "
-					"(eq 2.5.16)", e);
-	}
-	if (sel == PV_TRACK_SLOPE)
-		*unit = "rad";
-	out = malloc((n ? n : 1) * sizeof *out);
-	if (!out)
-		return pv_err_nomem(e);
-	if (col) {
-		*name = col->name;
-		memcpy(out, col->v, n * sizeof *out);
-	} else if (sel == PV_TRACK_MEAN) {
-		for (i = 0; i < n; i++)     /* eq 2.5.16 */
-			out[i] = 0.5 * (R->v[i] + L->v[i]);
-	} else {
-		for (i = 0; i < n; i++)     /* eq 2.5.16 */
-			out[i] = (R->v[i] - L->v[i]) / width;
-	}
-	*z = out;
-	return PV_OK;
-}
 
 /* ---- the command table ---- */
 
@@ -151,21 +14,24 @@ pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
 #define K_TRACK_WIDTH {"track_width", PV_K_QTY, PV_Q_LENGTH, \
 		       .flags = PV_KEY_POSITIVE, .def = "1.2 m"}
 #define K_MAXLAG {"maxlag", PV_K_QTY, PV_Q_LENGTH, \
-		  .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, .def = "N/10 samples"}
+		  .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, \
+		  .def = "N/10 samples"}
 #define K_LEVEL {"level", PV_K_FRACTION, .flags = PV_KEY_DATADEF, \
 		 .def = "set level (0.95)"}
 #define K_METHOD(d) \
 	{"method", PV_K_WORD, .choices = pv_kw_psd_methods, .def = d}
-#define K_ESTIMATOR \
+/* smooth= is at least its default: 1, or 2 for coherency (one ordinate
+ * has no averaging) */
+#define K_ESTIMATOR(smooth) \
 	{"prewhiten", PV_K_WORD, .choices = pv_kw_yesno, .def = "yes"}, \
 	{"lagwindow", PV_K_WORD, .choices = pv_kw_lagwins, .def = "parzen"}, \
 	{"lags", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 1, \
 	 .def = "N/10, more to resolve the detrend's pass frequency, at most " \
 		"N/5"}, \
-	{"smooth", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, .def = "1"}, \
-	{"segment", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 1, \
-	 .def = "the power of two <= N/8, longer to resolve the detrend's " \
-		"pass frequency, at most N/3"}, \
+	{"smooth", PV_K_COUNT, .flags = PV_KEY_MIN, .min = 1, .def = smooth}, \
+	{"segment", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, \
+	 .min = 1, .def = "the power of two <= N/8, longer to resolve the " \
+		"detrend's pass frequency, at most N/3"}, \
 	{"overlap", PV_K_FRACTION, .def = "0.5"}, \
 	{"window", PV_K_WORD, .choices = pv_kw_windows, .def = "hann"}
 #define K_HIGHPASS \
@@ -174,51 +40,63 @@ pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
 	{"cutoff", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_POSITIVE, \
 	 .def = "0.02 c/m"}, \
 	{"wavelength", PV_K_QTY, PV_Q_LENGTH, \
-	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE | PV_KEY_OR, .def = "1/cutoff"}, \
-	{"transition", PV_K_QTY, PV_Q_SPFREQ, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, \
-	 .def = "cutoff/2"}, \
-	{"half", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN | PV_KEY_MAX, .min = 1, \
+	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE | PV_KEY_OR, \
+	 .def = "1/cutoff"}, \
+	{"transition", PV_K_QTY, PV_Q_SPFREQ, \
+	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, .def = "cutoff/2"}, \
+	{"half", PV_K_COUNT, \
+	 .flags = PV_KEY_DATADEF | PV_KEY_MIN | PV_KEY_MAX, .min = 1, \
 	 .max = 1e8, .def = "within 2 % of the ideal"}
+/* The survey file= of a streamed command and load's keys for it. */
+#define K_FILE(what) \
+	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = what, \
+	 .meta = "F"}
+#define K_LOADKEYS \
+	{"dx", PV_K_QTY, PV_Q_LENGTH, \
+	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, \
+	 .def = "file=: from the x column"}, \
+	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, \
+	 .def = "file=: m, or the header's"}, \
+	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, \
+	 .def = "file=: from the header or the count"}
 
 static const pv_keyspec detrend_keys[] = {
-	{"method", PV_K_WORD, .choices = pv_kw_detrend_methods, .def = "martin"},
+	{"method", PV_K_WORD, .choices = pv_kw_detrend_methods,
+	 .def = "martin"},
 	K_HIGHPASS,
 	{"ends", PV_K_WORD, .choices = pv_kw_ends, .def = "drop"},
-	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = "none: the profile P", .meta = "F"},
-	{"output", PV_K_FILE_OUT, .flags = PV_KEY_DATADEF, .def = "file=: none, it must be given",
-	 .meta = "G"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
-	 .def = "file=: from the x column"},
-	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: m, or the header's"},
-	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: from the header or the count"},
+	K_FILE("none: the profile P"),
+	{"output", PV_K_FILE_OUT, .flags = PV_KEY_DATADEF,
+	 .def = "file=: none, it must be given", .meta = "G"},
+	K_LOADKEYS,
 	{NULL}};
 static const pv_keyspec filter_keys[] = {
 	{"method", PV_K_WORD, .choices = pv_kw_filter_methods, .def = "martin"},
 	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
 	 PV_KEY_REQUIRED},
 	K_HIGHPASS,
-	{"range", PV_K_RANGE, PV_Q_SPFREQ, .flags = PV_KEY_DATADEF, .def = "0 to the Nyquist "
-	 "frequency"},
+	{"range", PV_K_RANGE, PV_Q_SPFREQ, .flags = PV_KEY_DATADEF,
+	 .def = "0 to the Nyquist frequency"},
 	{"points", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 2,
 	 .max = 1e6, .def = "1001"},
 	{NULL}};
 
 static const pv_keyspec psd_keys[] = {
-	K_METHOD("bt"), K_ESTIMATOR, K_TRACK, K_TRACK_WIDTH, K_LEVEL,
-	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = "none: the object P or W", .meta = "F"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
-	 .def = "file=: from the x column"},
-	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: m, or the header's"},
-	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: from the header or the count"},
-	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first (a signal's)"}, {NULL}};
+	/* file= streams Welch's only, its default there */
+	{"method", PV_K_WORD, .choices = pv_kw_psd_methods,
+	 .flags = PV_KEY_DATADEF, .def = "bt"},
+	K_ESTIMATOR("1"), K_TRACK, K_TRACK_WIDTH, K_LEVEL,
+	K_FILE("none: the object P or W"),
+	K_LOADKEYS,
+	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF,
+	 .def = "the first (a signal's)"},
+	{NULL}};
+#define K_CHANNELS {"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, \
+		    .def = "the first two (a signal's)", .meta = "a,b"}
 static const pv_keyspec csd_keys[] = {
-	K_METHOD("bt"), K_ESTIMATOR, K_LEVEL,
-	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first two (a signal's)",
-	 .meta = "a,b"}, {NULL}};
+	K_METHOD("bt"), K_ESTIMATOR("1"), K_LEVEL, K_CHANNELS, {NULL}};
 static const pv_keyspec coh_keys[] = {
-	K_METHOD("welch"), K_ESTIMATOR, K_LEVEL,
-	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first two (a signal's)",
-	 .meta = "a,b"}, {NULL}};
+	K_METHOD("welch"), K_ESTIMATOR("2"), K_LEVEL, K_CHANNELS, {NULL}};
 
 static const pv_keyspec hist_keys[] = {
 	{"bins", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 4,
@@ -234,19 +112,6 @@ static const pv_keyspec acf_keys[] = {
 static const pv_keyspec ccf_keys[] = {K_MAXLAG, {NULL}};
 static const pv_keyspec decompose_keys[] = {
 	K_TRACK_WIDTH, K_MAXLAG, {NULL}};
-static const pv_keyspec iso_keys[] = {
-	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
-	 .def = "1.2 m"},
-	{"route", PV_K_WORD, .choices = pv_kw_iso_routes,
-	 .def = "fit (for P)"},
-	{"lags", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 1,
-	 .def = "N/10 for P, 5/(n_first dx) for S"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
-	 .def = "1/(2 n_last)"},
-	{"output", PV_K_WORD, .choices = pv_kw_iso_outputs,
-	 .def = "coherency"},
-	{NULL}};
-
 const pv_cmd pv_cmds_spectrum[] = {
 	{"detrend", cmd_detrend, 0, 1, "p", detrend_keys, PV_CMD_MAKES,
 	 "detrend P|file=F",
@@ -285,8 +150,5 @@ const pv_cmd pv_cmds_spectrum[] = {
 	 "decompose P",
 	 "mean track and slope (eq 2.5.16) as a profile, with the "
 	 "Parkhilovski checks"},
-	{"isotropic", cmd_isotropic, 1, 1, "o", iso_keys, PV_CMD_MAKES,
-	 "isotropic S|P",
-	 "coherency of a homogeneous isotropic surface, eqs 2.7.14-2.7.20"},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };
