@@ -1,4 +1,4 @@
-/* cmd_road.h - what the handlers of the road group share (cmd_road.c,
+/* cmd_road.h - what the handlers of the road group share (cmd_roadargs.c,
  * cmd_fit.c, cmd_synth.c); not a public interface. */
 #ifndef PV_CMD_ROAD_H
 #define PV_CMD_ROAD_H
