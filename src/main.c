@@ -279,9 +279,10 @@ int main(int argc, char **argv)
 		prelude = pv_journal_mem(c->cmds, cwd);
 		prelude_ctx = c;
 		fe.journal = prelude;
+		fe.record = pv_journal_record;
 		if (prelude) {
 			c->journal = prelude_note;
-			pv_frontend_set(c, &fe);
+			c->fe = &fe;
 		}
 	}
 	for (i = 0; i < nsrc && !pv_intr_ending(); i++) {
@@ -309,8 +310,8 @@ done:
 	if (prelude) {
 		if (c->journal == prelude_note)
 			c->journal = NULL;
-		if (pv_frontend_get(c) && pv_frontend_get(c)->journal == prelude)
-			pv_frontend_set(c, NULL);
+		if (c->fe && c->fe->journal == prelude)
+			c->fe = NULL;
 		pv_journal_close(prelude);
 	}
 	pv_ctx_free(c);

@@ -72,7 +72,7 @@ int pv_ui_line(pv_ctx *c, int recover)
 	sess = &s;
 	c->file = "<stdin>";
 	pv_ui_sess_begin(&s, c);
-	pv_frontend_set(c, &s.fe);
+	c->fe = &s.fe;
 	rl_readline_name = "pave";
 	pv_ui_rl_completion(c);
 	{

@@ -139,7 +139,7 @@ void pv_ui_sess_begin(pv_uisess *s, pv_ctx *c)
 {
 	char cwd[1024];
 	pv_err e;
-	const pv_frontend *before = pv_frontend_get(c);
+	const pv_frontend *before = c->fe;
 	memset(s, 0, sizeof s[0]);
 	s->cmds = c->cmds;
 	if (!getcwd(cwd, sizeof cwd))
@@ -166,6 +166,7 @@ void pv_ui_sess_begin(pv_uisess *s, pv_ctx *c)
 	if (s->journal && before && before->journal)
 		pv_journal_adopt(s->journal, c, before->journal);
 	s->fe.journal = s->journal;
+	s->fe.record = pv_journal_record;
 	cur = s;
 	cur_ctx = c;
 	c->journal = journal_hook;
@@ -175,7 +176,7 @@ void pv_ui_sess_end(pv_uisess *s, pv_ctx *c)
 {
 	if (s->journal)
 		pv_journal_settle(s->journal, c);
-	pv_frontend_set(c, NULL);
+	c->fe = NULL;
 	c->journal = NULL;
 	pv_journal_close(s->journal);
 	s->journal = NULL;

@@ -221,7 +221,7 @@ int pv_ui_run(pv_ctx *c, int recover, const char **kinds, const char **args,
 	wb.c = c;
 	wb.sess = &s;
 	wb_run_attach(&wb, &s.fe);
-	pv_frontend_set(c, &s.fe);
+	c->fe = &s.fe;
 	wb_layout(&wb, COLS, LINES);
 	wb_cmd_init(&wb);
 	show_existing(&wb);

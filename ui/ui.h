@@ -9,7 +9,6 @@
 #ifndef PV_UI_H
 #define PV_UI_H
 
-#include "shell/frontend.h"
 #include "lang/interp.h"
 #include "shell/journal.h"
 
@@ -24,7 +23,7 @@ typedef struct pv_uisess {
 	pv_journal *journal;  /* this session's journal; owned */
 	const pv_cmdgroup *cmds; /* the context's commands (their flags say
 			       * what a recovered journal replays) */
-	pv_frontend fe;       /* registered for the context; fe.journal */
+	pv_frontend fe;       /* lent to the context (c->fe); fe.journal */
 	char note[1200];      /* what the user should know (journal path, or
 			       * why there is no journal) */
 	char *unfinished;     /* after pv_ui_recover: the statement that was
@@ -56,8 +55,8 @@ int pv_ui_hist_load(pv_uisess *s, char *msg, size_t n);
 int pv_ui_hist_add(pv_uisess *s, const char *line, char *msg, size_t n);
 
 /* Open the state directory and a new journal, and make the context's
- * journal hook write to it.  The front end then sets fe's other hooks
- * and calls pv_frontend_set(c, &s->fe).  Never fails: without a state
+ * journal hook write to it, and s->fe's record hook write its script.
+ * The front end then sets fe's other hooks and lends it: c->fe = &s->fe.  Never fails: without a state
  * directory the journal is kept in memory (record still works). */
 void pv_ui_sess_begin(pv_uisess *s, pv_ctx *c);
 void pv_ui_sess_end(pv_uisess *s, pv_ctx *c);

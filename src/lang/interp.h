@@ -24,6 +24,30 @@ typedef struct pv_settings {
 	int autoupdate;       /* re-run stale statements after each one */
 } pv_settings;
 
+struct pv_plotreq;   /* plot/plotobj.h */
+struct pv_journal;   /* shell/journal.h */
+
+/* What an interactive front end lends the commands that need it: the plot
+ * pane (`plot` without output=), the screen (`screendump`) and the
+ * session's script (`record`).  A script has none (c->fe is NULL), so
+ * `plot` prints its canvas and `screendump` says it needs the workbench.
+ * The front end owns the structure and keeps it alive while c->fe points
+ * to it; the types it names are declared by the layers that own them. */
+typedef struct pv_frontend {
+	/* Show rq in the plot pane; NULL: `plot` prints the canvas. */
+	pv_status (*show_plot)(void *user, const struct pv_plotreq *rq,
+			       pv_err *e);
+	/* Write the visible screen as text to path; NULL: no screen. */
+	pv_status (*screendump)(void *user, const char *path, pv_err *e);
+	/* The statements of the session that succeeded, as a session file,
+	 * into b (pv_journal_record, shell/journal.h); NULL: no journal, a
+	 * script is its own record. */
+	pv_status (*record)(struct pv_journal *j, const pv_ctx *c, pv_buf *b,
+			    pv_err *e);
+	struct pv_journal *journal; /* what record writes; borrowed */
+	void *user;           /* passed to show_plot and screendump; borrowed */
+} pv_frontend;
+
 struct pv_ctx {
 	const pv_cmdgroup *cmds; /* the commands (borrowed: static tables) */
 	pv_ws *ws;            /* owned */
@@ -34,6 +58,7 @@ struct pv_ctx {
 	void (*report)(void *user, const pv_err *e, const char *line);
 	void (*journal)(void *user, const char *stmt); /* top level, may be NULL */
 	void *user;
+	const pv_frontend *fe; /* the interactive front end; NULL: a script */
 	/* where the input comes from (maintained by session.c) */
 	const char *file;     /* current source name ("-c", "<stdin>", path) */
 	int line;             /* current line */

@@ -1,15 +1,15 @@
 /* cmd_plot.c - plots and the workbench's commands: plot, record,
  * screendump (issue 5).  `plot` draws through plotobj.c; in a script it
  * prints the canvas (c->set.width x c->set.height), in the workbench it
- * hands the request to the plot pane (frontend.h); output= writes a file
- * in either case.  record and screendump need an interactive front end. */
+ * hands the request to the plot pane (the front end's, lang/interp.h);
+ * output= writes a file in either case.  record and screendump need an
+ * interactive front end. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "lang/args.h"
-#include "shell/frontend.h"
 #include "lang/interp.h"
 #include "plot/plotobj.h"
 #include "base/textfile.h"
@@ -286,7 +286,7 @@ static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 	pv_plotreq rq;
 	pv_objplot op;
 	const pv_word *ow = NULL;
-	const pv_frontend *fe = pv_frontend_get(c);
+	const pv_frontend *fe = c->fe;
 	double a, b, y0, y1;
 	(void)made;
 	if (parse_plot(c, s, &rq, e) != PV_OK)
@@ -321,18 +321,18 @@ static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			    pv_err *e)
 {
-	const pv_frontend *fe = pv_frontend_get(c);
+	const pv_frontend *fe = c->fe;
 	pv_buf b;
 	pv_status rc;
 	(void)made;
-	if (!fe || !fe->journal)
+	if (!fe || !fe->record)
 		return pv_err_set(e, PV_EARG, "'record' keeps what was typed in "
 				  "the workbench or at the --line prompt; a "
 				  "script is its own record");
-	pv_journal_settle(fe->journal, c);
 	pv_buf_init(&b);
-	pv_journal_script(fe->journal, &b);
-	rc = pv_file_write_buf(s->args[0].text, &b, e);
+	rc = fe->record(fe->journal, c, &b, e);
+	if (rc == PV_OK)
+		rc = pv_file_write_buf(s->args[0].text, &b, e);
 	pv_buf_release(&b);
 	if (rc != PV_OK)
 		return at(e, &s->args[0]);
@@ -343,7 +343,7 @@ static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_o
 static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 				pv_err *e)
 {
-	const pv_frontend *fe = pv_frontend_get(c);
+	const pv_frontend *fe = c->fe;
 	(void)made;
 	if (!fe || !fe->screendump)
 		return pv_err_set(e, PV_EARG, "'screendump' writes the "

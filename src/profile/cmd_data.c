@@ -5,7 +5,6 @@
 
 #include "lang/args.h"
 #include "lang/interp.h"
-#include "shell/frontend.h"
 #include "profile/io_survey.h"
 #include "profile/profile.h"
 #include "base/textfile.h"
@@ -92,7 +91,7 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 		}
 		if (f->str)
 			pv_out(c, "%s\n", f->str);
-		else if (pv_frontend_get(c) && pv_frontend_get(c)->journal) {
+		else if (c->fe && c->fe->journal) {
 			/* typed at a prompt: for a person, the current digits
 			 * and the unit (set digits 17 for all of them) */
 			pv_buf_num(&c->out, f->v, c->set.digits);

@@ -315,6 +315,15 @@ void pv_journal_script(const pv_journal *j, pv_buf *b)
 			pv_buf_printf(b, "%s\n", j->v[i].text);
 }
 
+pv_status pv_journal_record(pv_journal *j, const pv_ctx *c, pv_buf *b,
+			    pv_err *e)
+{
+	(void)e;
+	pv_journal_settle(j, c);
+	pv_journal_script(j, b);
+	return PV_OK;
+}
+
 /* Whether a journal file holds a statement (a line that is no comment). */
 static int has_statement(const char *path)
 {

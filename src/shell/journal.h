@@ -60,6 +60,12 @@ void pv_journal_adopt(pv_journal *j, const pv_ctx *c, const pv_journal *from);
  * comments, then one statement per line). */
 void pv_journal_script(const pv_journal *j, pv_buf *b);
 
+/* The record hook of a front end (lang/interp.h, pv_frontend.record):
+ * settle the statement before (`record` itself is the one running), then
+ * the script of j into b.  Never fails. */
+pv_status pv_journal_record(pv_journal *j, const pv_ctx *c, pv_buf *b,
+			    pv_err *e);
+
 /* The newest journal file in dir other than skip (may be NULL) that holds
  * a statement, into path; returns 0, or -1 when there is none.  (A
  * journal closed with no statement is removed.) */
