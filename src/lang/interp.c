@@ -60,6 +60,7 @@ void pv_ctx_free(pv_ctx *c)
 		return;
 	pv_ws_free(c->ws);
 	pv_buf_release(&c->out);
+	free(c->row_header);
 	free(c);
 }
 

@@ -70,6 +70,10 @@ struct pv_ctx {
 	int nintr;            /* of them, interrupted (SIGINT, interrupt.h) */
 	int quit;             /* `quit` was run */
 	char last[64];        /* name of the newest object made */
+	/* the CSV header `row` printed last to the output (shell/cmd_batch.c:
+	 * printed again only when the columns change), NULL before the
+	 * first; owned */
+	char *row_header;
 	/* ${NAME} parameters of `pave -D` (shell/defines.h); borrowed, may
 	 * be NULL */
 	const struct pv_defs *defs;

@@ -43,10 +43,6 @@ static void csv_cell(pv_buf *b, const char *s)
 		pv_buf_put(b, s, n);
 }
 
-/* The last header printed to standard output (process state, like the
- * terminal it describes). */
-static char *last_header;
-
 /* The statement's words in the order written: keys and arguments merged
  * by column. */
 static pv_status build(const pv_ctx *c, const pv_stmt *s, pv_buf *head,
@@ -161,14 +157,16 @@ static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj 
 	if (rc == PV_OK && out)
 		rc = append(c, out, &head, &row, e);
 	else if (rc == PV_OK) {
-		if (!last_header || strcmp(last_header, head.s) != 0) {
+		/* the context's, so a session prints it again only when the
+		 * columns change */
+		if (!c->row_header || strcmp(c->row_header, head.s) != 0) {
 			char *h = strdup(head.s);
 			if (!h) {
 				rc = pv_err_nomem(e);
 				goto done;
 			}
-			free(last_header);
-			last_header = h;
+			free(c->row_header);
+			c->row_header = h;
 			pv_out(c, "%s", head.s);
 		}
 		pv_out(c, "%s", row.s);
