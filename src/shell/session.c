@@ -7,6 +7,7 @@
 #include "base/interrupt.h"
 #include "base/textfile.h"
 #include "shell/defines.h"
+#include "shell/update.h"
 
 /* A source of physical lines: a stream or a string. */
 typedef struct src {

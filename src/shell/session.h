@@ -25,9 +25,4 @@ pv_status pv_run_text(pv_ctx *c, const char *name, const char *text,
  * messages and c->line is advanced. */
 pv_status pv_run_line(pv_ctx *c, const char *line);
 
-/* Re-run the statements of the stale objects (all, or those only needs,
- * and only itself), as `update` does; quiet: say nothing when nothing is
- * stale.  Its text goes to c->out; on failure e names the statement. */
-pv_status pv_update(pv_ctx *c, const char *only, int quiet, pv_err *e);
-
 #endif

@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shell/session.h"
+#include "shell/update.h"
 #include "shell/trial.h"
 
 /* A curve to plot: what the form's live plot shows. */

@@ -6,7 +6,7 @@
  * workspace itself stays as it was until the form records its `edit`.
  *
  * Bounds: at most PV_TRIAL_MAX dependents are followed, and each run
- * re-runs only the statements they need (update's order, session.h); a
+ * re-runs only the statements they need (update's order, update.h); a
  * run stops at the interruption flag (interrupt.h) like any statement, so
  * the caller bounds its time by raising it.
  *
