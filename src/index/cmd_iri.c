@@ -482,7 +482,7 @@ static pv_status iri_file(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			   "(load the survey)", k);
 		return pv_args_at(av, k, e);
 	}
-	if (pv_stream_from_stmt(c, s, 0, &st, path, sizeof path, e) != PV_OK ||
+	if (pv_stream_from_args(c, av, 0, &st, path, sizeof path, e) != PV_OK ||
 	    iri_setup(av, &j, st.ntracks, st.names, st.dx, st.x0, st.n,
 		      pv_args_text_or(av, "file", ""), e) != PV_OK)
 		return e->code;

@@ -3,8 +3,8 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "lang/args.h"
 #include "lang/interp.h"
+#include "lang/values.h"
 #include "profile/io_survey.h"
 #include "profile/profile.h"
 #include "base/textfile.h"
@@ -22,17 +22,15 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 {
 	pv_loadopts o;
 	char path[1024];
-	int fmt;
+	int fmt = pv_args_word_or(av, "format", FMT_AUTO);
 	pv_status rc;
 	const pv_word *w = &s->args[0];
 
 	memset(&o, 0, sizeof o);
-	if (pv_key_choice(s, "format", kw_formats, FMT_AUTO, &fmt, NULL, e) ||
-	    pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &o.dx, NULL, e) ||
-	    pv_key_choice(s, "resample", kw_resample, 0, &o.resample, NULL, e))
-		return e->code;
-	o.units = pv_key_str(s, "units", NULL);
-	o.columns = pv_key_str(s, "columns", NULL);
+	o.dx = pv_args_num_or(av, "dx", 0); /* 0: from the x column */
+	o.resample = pv_args_word(av, "resample");
+	o.units = pv_args_text_or(av, "units", NULL);
+	o.columns = pv_args_text_or(av, "columns", NULL);
 	pv_resolve_path(c, w->text, path, sizeof path);
 	if (fmt == FMT_AUTO)
 		fmt = pv_is_erd(path) ? FMT_ERD : FMT_CSV;
@@ -59,11 +57,8 @@ static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 	const pv_obj *o = pv_arg_obj(c, s, 0);
 	const char *path = s->args[1].text;
 	pv_status rc;
-	int force;
 	(void)made;
-	if (pv_key_choice(s, "force", force_kw, 0, &force, NULL, e))
-		return e->code;
-	if (force) /* a read-only FILE may be replaced (textfile.h) */
+	if (pv_args_word(av, "force")) /* a read-only FILE may be replaced (textfile.h) */
 		pv_file_allow_readonly(path);
 	if (pv_path_has_suffix(path, ".erd"))
 		rc = pv_save_erd(o, path, e);
@@ -82,6 +77,7 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 			   pv_err *e)
 {
 	const char *ref = s->args[0].text;
+	(void)av;
 	(void)made;
 	if (strchr(ref, '.')) {
 		const pv_field *f;
@@ -120,6 +116,7 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
+	(void)av;
 	(void)made;
 	(void)e;
 	pv_obj_info(pv_arg_obj(c, s, 0), s->args[0].text, &c->out,
@@ -133,6 +130,7 @@ static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 {
 	int i, n = pv_ws_count(c->ws);
 	(void)s;
+	(void)av;
 	(void)made;
 	(void)e;
 	if (n == 0)

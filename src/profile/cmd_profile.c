@@ -4,7 +4,6 @@
 #include <string.h>
 
 #include "lang/interp.h"
-#include "lang/args.h"
 #include "lang/values.h"
 #include "profile/cmd_stream.h"
 #include "profile/profile.h"
@@ -68,7 +67,7 @@ static pv_status stats_chunk(void *ctx, const double *const *tr, size_t n,
 	return PV_OK;
 }
 
-static pv_status stats_file(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+static pv_status stats_file(pv_ctx *c, const pv_args *av, pv_obj **made,
 			    pv_err *e)
 {
 	pv_stream st;
@@ -76,7 +75,7 @@ static pv_status stats_file(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	char path[1024];
 	pv_obj *o;
 	int t, bad = 0;
-	if (pv_stream_from_stmt(c, s, 1, &st, path, sizeof path, e) != PV_OK)
+	if (pv_stream_from_args(c, av, 1, &st, path, sizeof path, e) != PV_OK)
 		return e->code;
 	memset(&S, 0, sizeof S);
 	S.nt = st.ntracks;
@@ -94,7 +93,7 @@ static pv_status stats_file(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		bad |= stats_fields(o, st.names[t], "m", 0, &m, st.n, st.dx);
 	}
 	if (bad || pv_obj_describe(o, "statistics of %s (%d track%s, "
-				   "streamed)", pv_key_str(s, "file", ""),
+				   "streamed)", pv_args_text_or(av, "file", ""),
 				   S.nt, S.nt == 1 ? "" : "s"))
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
 	return PV_OK;
@@ -110,8 +109,8 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 	int t, nt, sig, bad = 0;
 	double dx;
 
-	if (pv_stream_wanted(s))
-		return stats_file(c, s, made, e);
+	if (pv_args_given(av, "file"))
+		return stats_file(c, av, made, e);
 	if (pv_stream_need_input(av, 1, e) != PV_OK)
 		return e->code;
 	p = pv_arg_obj(c, s, 0);

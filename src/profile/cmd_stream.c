@@ -1,32 +1,17 @@
 /* cmd_stream.c - file= for the streaming commands (cmd_stream.h). */
 #include "profile/cmd_stream.h"
 
-#include "lang/values.h"
-
 #include <stdio.h>
 #include <string.h>
 
-#include "lang/args.h"
 #include "lang/commands.h"
 
-int pv_stream_wanted(const pv_stmt *s)
-{
-	return pv_key_has(s, "file");
-}
-
-static pv_status at_key(const pv_stmt *s, const char *key, pv_err *e)
-{
-	const pv_word *w;
-	if (pv_stmt_key(s, key, &w))
-		pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text) : 1);
-	return e->code;
-}
-
-pv_status pv_stream_from_stmt(pv_ctx *c, const pv_stmt *s, int file_units,
+pv_status pv_stream_from_args(pv_ctx *c, const pv_args *av, int file_units,
 			      pv_stream *st, char *path, size_t n, pv_err *e)
 {
+	const pv_stmt *s = av->s;
+	const char *f = pv_args_text_or(av, "file", "");
 	pv_loadopts o;
-	const char *f = pv_key_str(s, "file", "");
 	pv_status rc;
 	memset(&o, 0, sizeof o);
 	if (s->nargs > 0) {
@@ -37,16 +22,15 @@ pv_status pv_stream_from_stmt(pv_ctx *c, const pv_stmt *s, int file_units,
 	}
 	if (!*f) {
 		pv_err_set(e, PV_EARG, "file=: expected a file name");
-		return at_key(s, "file", e);
+		return pv_args_at(av, "file", e);
 	}
-	if (pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &o.dx, NULL, e))
-		return e->code;
-	o.units = file_units ? pv_key_str(s, "units", NULL) : NULL;
-	o.columns = pv_key_str(s, "columns", NULL);
+	o.dx = pv_args_num_or(av, "dx", 0);
+	o.units = file_units ? pv_args_text_or(av, "units", NULL) : NULL;
+	o.columns = pv_args_text_or(av, "columns", NULL);
 	pv_resolve_path(c, f, path, n);
 	rc = pv_stream_open(st, path, &o, 0, e);
 	if (rc == PV_EIO)
-		at_key(s, "file", e);
+		pv_args_at(av, "file", e);
 	return rc;
 }
 
@@ -56,10 +40,11 @@ pv_status pv_stream_need_input(const pv_args *av, int file_units, pv_err *e)
 	const pv_stmt *s = av->s;
 	const char *what = av->cmd->name;
 	int i;
+	/* units= is the command's own key unless file_units */
 	for (i = 0; keys[i]; i++)
-		if (pv_key_has(s, keys[i]) && (file_units || i != 1)) {
+		if ((file_units || i != 1) && pv_args_given(av, keys[i])) {
 			pv_err_set(e, PV_EARG, "%s= is for file=", keys[i]);
-			return at_key(s, keys[i], e);
+			return pv_args_at(av, keys[i], e);
 		}
 	if (s->nargs == 0) {
 		char u[512];

@@ -161,7 +161,7 @@ static pv_status detrend_file(pv_ctx *c, const pv_args *av, int method,
 	pv_rows r;
 	pv_status rc;
 	if (file_keys(av, method, &oname, e) != PV_OK ||
-	    pv_stream_from_stmt(c, av->s, 1, &st, path, sizeof path, e))
+	    pv_stream_from_args(c, av, 1, &st, path, sizeof path, e))
 		return e->code;
 	pv_resolve_path(c, oname, opath, sizeof opath);
 	if (strcmp(opath, path) == 0)

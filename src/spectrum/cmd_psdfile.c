@@ -16,7 +16,7 @@ pv_status pv_psd_file(pv_ctx *c, const pv_args *av, pv_obj **made,
 	pv_arg_psdchoice ch;
 	double level;
 	char path[1024];
-	if (pv_stream_from_stmt(c, av->s, 1, &st, path, sizeof path, e))
+	if (pv_stream_from_args(c, av, 1, &st, path, sizeof path, e))
 		return e->code;
 	pv_stream_rows(&st, &r);
 	/* the series and options chosen as for a profile with these tracks */
