@@ -46,56 +46,31 @@ static int stats_fields(pv_obj *o, const char *track, const char *unit,
 	return bad;
 }
 
-/* stats file=F: the two passes of pv_moments_of, each over the chunks. */
-typedef struct {
-	pv_moments_acc a[PV_MAX_TRACKS];
-	int nt, pass;
-} stats_stream;
-
-static pv_status stats_chunk(void *ctx, const double *const *tr, size_t n,
-			     size_t first, int last, pv_err *e)
-{
-	stats_stream *S = ctx;
-	int t;
-	(void)first, (void)last, (void)e;
-	for (t = 0; t < S->nt; t++) {
-		if (S->pass == 1)
-			pv_moments_pass1(&S->a[t], tr[t], n);
-		else
-			pv_moments_pass2(&S->a[t], tr[t], n);
-	}
-	return PV_OK;
-}
-
+/* stats file=F: the moments of the survey streamed from F
+ * (pv_moments_rows over its chunks). */
 static pv_status stats_file(pv_ctx *c, const pv_args *av, pv_obj **made,
 			    pv_err *e)
 {
 	pv_stream st;
-	stats_stream S;
+	pv_rows r;
+	pv_moments m[PV_ROWS_MAXTRACKS];
 	char path[1024];
 	pv_obj *o;
 	int t, bad = 0;
 	if (pv_stream_from_args(c, av, 1, &st, path, sizeof path, e) != PV_OK)
 		return e->code;
-	memset(&S, 0, sizeof S);
-	S.nt = st.ntracks;
-	for (t = 0; t < S.nt; t++)
-		pv_moments_init(&S.a[t]);
-	for (S.pass = 1; S.pass <= 2; S.pass++)
-		if (pv_stream_pass(&st, 0, stats_chunk, &S, e) != PV_OK)
-			return e->code;
+	pv_stream_rows(&st, &r);
+	if (pv_moments_rows(&r, m, e) != PV_OK)
+		return e->code;
 	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
-	for (t = 0; t < S.nt; t++) {
-		pv_moments m;
-		pv_moments_finish(&S.a[t], &m);
-		bad |= stats_fields(o, st.names[t], "m", 0, &m, st.n, st.dx);
-	}
+		return pv_err_nomem(e);
+	for (t = 0; t < r.ntracks; t++)
+		bad |= stats_fields(o, r.names[t], "m", 0, &m[t], r.n, r.dx);
 	if (bad || pv_obj_describe(o, "statistics of %s (%d track%s, "
 				   "streamed)", pv_args_text_or(av, "file", ""),
-				   S.nt, S.nt == 1 ? "" : "s"))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+				   r.ntracks, r.ntracks == 1 ? "" : "s"))
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 

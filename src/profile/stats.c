@@ -69,3 +69,40 @@ void pv_moments_of(const double *z, size_t n, pv_moments *m)
 	pv_moments_pass2(&a, z, n);
 	pv_moments_finish(&a, m);
 }
+
+/* pv_moments_rows: one accumulator a track, fed pass 1 then pass 2. */
+typedef struct {
+	pv_moments_acc a[PV_ROWS_MAXTRACKS];
+	int nt, pass;
+} moments_job;
+
+static pv_status moments_chunk(void *ctx, const double *const *tr, size_t n,
+			       size_t first, int last, pv_err *e)
+{
+	moments_job *J = ctx;
+	int t;
+	(void)first, (void)last, (void)e;
+	for (t = 0; t < J->nt; t++) {
+		if (J->pass == 1)
+			pv_moments_pass1(&J->a[t], tr[t], n);
+		else
+			pv_moments_pass2(&J->a[t], tr[t], n);
+	}
+	return PV_OK;
+}
+
+pv_status pv_moments_rows(const pv_rows *r, pv_moments *m, pv_err *e)
+{
+	moments_job J;
+	int t;
+	memset(&J, 0, sizeof J);
+	J.nt = r->ntracks;
+	for (t = 0; t < J.nt; t++)
+		pv_moments_init(&J.a[t]);
+	for (J.pass = 1; J.pass <= 2; J.pass++)
+		if (pv_rows_pass(r, 0, moments_chunk, &J, e) != PV_OK)
+			return e->code;
+	for (t = 0; t < J.nt; t++)
+		pv_moments_finish(&J.a[t], &m[t]);
+	return PV_OK;
+}

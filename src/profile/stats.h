@@ -10,6 +10,9 @@
 
 #include <stddef.h>
 
+#include "base/rows.h"
+#include "base/status.h"
+
 typedef struct pv_moments {
 	size_t n;
 	double mean, rms, std, min, max, skew, kurt;
@@ -32,5 +35,11 @@ void pv_moments_pass1(pv_moments_acc *a, const double *z, size_t n);
 double pv_moments_mean(const pv_moments_acc *a);
 void pv_moments_pass2(pv_moments_acc *a, const double *z, size_t n);
 void pv_moments_finish(const pv_moments_acc *a, pv_moments *m);
+
+/* The moments of each track of r into m[0 .. r->ntracks - 1]: the two
+ * passes above, each a pass over r's chunks (so a survey streamed from a
+ * file, survey_stream.h, gives the bits of its loaded profile).  PV_OK, or
+ * the error of a pass (a read, an interruption).  Allocates nothing. */
+pv_status pv_moments_rows(const pv_rows *r, pv_moments *m, pv_err *e);
 
 #endif

@@ -1,12 +1,38 @@
 /* test_stats.c - moments of a track (src/profile/stats.c) against hand values and
- * a Gaussian sample's known kurtosis. */
+ * a Gaussian sample's known kurtosis; over a source of rows, the bits of
+ * the arrays' whatever the chunks. */
 #include "../lib/ptest.h"
 
 #include <gsl/gsl_randist.h>
 #include <gsl/gsl_rng.h>
 #include <stdlib.h>
 
+#include "base/interrupt.h"
+#include "base/rows.h"
 #include "profile/stats.h"
+
+/* pv_moments_rows over two tracks of g in chunks of chunk samples: the
+ * bits of pv_moments_of on each array. */
+static void rows_same(const double *g, size_t n, size_t chunk)
+{
+	const double *tr[2] = {g, g + 1};
+	pv_moments a[2], b;
+	pv_rows r;
+	pv_err e;
+	int t, same = 1;
+	pv_err_clear(&e);
+	pv_rows_mem(&r, tr, 2, NULL, n - 1, 0, 0.25, chunk);
+	pt_ok(pv_moments_rows(&r, a, &e) == PV_OK, "rows in chunks of %zu",
+	      chunk);
+	for (t = 0; t < 2; t++) {
+		pv_moments_of(tr[t], n - 1, &b);
+		same &= a[t].n == b.n && a[t].mean == b.mean &&
+			a[t].rms == b.rms && a[t].std == b.std &&
+			a[t].min == b.min && a[t].max == b.max &&
+			a[t].skew == b.skew && a[t].kurt == b.kurt;
+	}
+	pt_ok(same, "chunks of %zu: the bits of the whole arrays", chunk);
+}
 
 int main(void)
 {
@@ -38,6 +64,22 @@ int main(void)
 	/* kurtosis of a Gaussian sample: 3 with standard error sqrt(24/n) */
 	pt_abs(m.kurt, 3.0, 4 * sqrt(24.0 / (double)n), "Gaussian kurtosis 3");
 	pt_abs(m.skew, 0.0, 4 * sqrt(6.0 / (double)n), "Gaussian skewness 0");
+	/* the same sums fed chunk by chunk, in order */
+	rows_same(g, n, 0);
+	rows_same(g, n, 7);
+	rows_same(g, n, 65536);
+	{
+		const double *tr[1] = {g};
+		pv_moments a[1];
+		pv_rows rw;
+		pv_err e;
+		pv_err_clear(&e);
+		pv_rows_mem(&rw, tr, 1, NULL, n, 0, 1, 1000);
+		pv_intr_raise(); /* polled between chunks */
+		pt_ok(pv_moments_rows(&rw, a, &e) == PV_EINTR &&
+		      e.code == PV_EINTR, "an interrupted pass: its error");
+		pv_intr_clear();
+	}
 	gsl_rng_free(r);
 	free(g);
 	return pt_done();
