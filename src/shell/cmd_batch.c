@@ -149,6 +149,7 @@ static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj 
 	pv_buf head, row;
 	const char *out;
 	pv_status rc;
+	(void)av;
 	(void)made;
 
 	pv_buf_init(&head);

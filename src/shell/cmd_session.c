@@ -9,6 +9,7 @@
 #include "base/units.h"
 #include "lang/args.h"
 #include "lang/interp.h"
+#include "lang/values.h"
 #include "shell/session.h"
 #include "shell/update.h"
 
@@ -98,6 +99,7 @@ static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj 
 	const setting *st;
 	const char *t = s->args[1].text;
 	double v;
+	(void)av;
 	(void)made;
 	if (i < 0)
 		return unknown_setting(s, e);
@@ -181,6 +183,7 @@ static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 			  pv_err *e)
 {
 	int i;
+	(void)av;
 	(void)made;
 	if (s->nargs == 1) {
 		i = setting_find(s->args[0].text);
@@ -199,6 +202,7 @@ static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
+	(void)av;
 	(void)made;
 	if (s->nargs == 0) {
 		pv_help_all(c->cmds, &c->out);
@@ -218,6 +222,7 @@ static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 {
 	const char *p = s->rest;
 	int quoted = 0;
+	(void)av;
 	(void)made;
 	while (*p) {
 		const char *end;
@@ -253,6 +258,7 @@ static pv_status cmd_source(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_o
 {
 	char path[1024];
 	pv_status rc;
+	(void)av;
 	(void)made;
 	pv_resolve_path(c, s->args[0].text, path, sizeof path);
 	rc = pv_run_file(c, path, e);
@@ -276,15 +282,36 @@ static pv_status check_string(pv_ctx *c, const pv_stmt *s, const pv_field *f,
 	return PV_OK;
 }
 
+/* tol=T: absolute in the field's unit, or relative when it ends in %
+ * (*rel); the table's default 0 asks for equality. */
+static pv_status read_tol(const pv_args *av, double *tol, int *rel,
+			  pv_err *e)
+{
+	const pv_val *v = pv_args_val(av, "tol");
+	const char *ts = v->text;
+	size_t n = strlen(ts);
+	*tol = 0;
+	*rel = n && ts[n - 1] == '%';
+	if (pv_quantity_parse(ts, *rel ? PV_Q_NONE : PV_Q_ANY, tol, NULL,
+			      e) != PV_OK || *tol < 0) {
+		if (*tol < 0)
+			pv_err_set(e, PV_EARG, "tolerance must not be "
+				   "negative");
+		pv_err_prefix(e, "tol=%s", ts);
+		if (v->w)
+			pv_err_at(e, v->w->vcol, (int)n);
+		return PV_EARG;
+	}
+	return PV_OK;
+}
+
 static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			   pv_err *e)
 {
 	const pv_field *f;
-	const pv_word *tw;
-	double want, tol = 0, err;
+	double want, tol, err;
 	pv_qkind k;
-	int rel = 0;
-	const char *ts;
+	int rel;
 	(void)made;
 
 	if (pv_lookup_field(c, s->args[0].text, &f, e) != PV_OK) {
@@ -304,20 +331,8 @@ static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 		pv_err_at(e, s->args[1].col, s->args[1].len);
 		return PV_EUNIT;
 	}
-	ts = pv_stmt_key(s, "tol", &tw);
-	if (ts) {
-		size_t n = strlen(ts);
-		rel = n && ts[n - 1] == '%';
-		if (pv_quantity_parse(ts, rel ? PV_Q_NONE : PV_Q_ANY, &tol, NULL,
-				      e) != PV_OK || tol < 0) {
-			if (tol < 0)
-				pv_err_set(e, PV_EARG, "tolerance must not be "
-					   "negative");
-			pv_err_prefix(e, "tol=%s", ts);
-			pv_err_at(e, tw->vcol, (int)n);
-			return PV_EARG;
-		}
-	}
+	if (read_tol(av, &tol, &rel, e) != PV_OK)
+		return PV_EARG;
 	err = fabs(f->v - want);
 	if (rel)
 		tol *= fabs(want);
@@ -325,10 +340,12 @@ static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 		char vs[64], ws[64];
 		snprintf(vs, sizeof vs, "%.10g", f->v);
 		snprintf(ws, sizeof ws, "%.10g", want);
+		int given = pv_args_given(av, "tol");
 		return pv_err_set(e, PV_ECHECK, "check failed: %s = %s%s%s, "
 				  "expected %s %s%s", s->args[0].text, vs,
 				  f->unit[0] ? " " : "", f->unit, ws,
-				  ts ? "within " : "exactly", ts ? ts : "");
+				  given ? "within " : "exactly",
+				  given ? pv_args_text(av, "tol") : "");
 	}
 	pv_out(c, "check %s = ", s->args[0].text);
 	pv_outnum(c, f->v);
@@ -339,6 +356,7 @@ static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			  pv_err *e)
 {
+	(void)av;
 	(void)s;
 	(void)made;
 	(void)e;
@@ -354,6 +372,7 @@ static const pv_keyspec check_keys[] = {
 static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
 			    pv_err *e)
 {
+	(void)av;
 	(void)made;
 	if (pv_update(c, s->nargs ? s->args[0].text : NULL, 0, e) != PV_OK) {
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
