@@ -9,8 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "lang/args.h"
 #include "lang/interp.h"
+#include "lang/values.h"
 #include "plot/plotobj.h"
 #include "base/textfile.h"
 #include "base/units.h"
@@ -20,13 +20,6 @@
 static pv_status at(pv_err *e, const pv_word *w)
 {
 	pv_err_at(e, w->col, w->len > 0 ? w->len : 1);
-	return e->code;
-}
-
-/* The caret under a key's value. */
-static pv_status at_value(pv_err *e, const pv_word *w)
-{
-	pv_err_at(e, w->vcol, w->text[0] ? (int)strlen(w->text) : 1);
 	return e->code;
 }
 
@@ -70,27 +63,29 @@ static pv_status plot_word(const pv_ctx *c, const pv_word *w, pv_plotreq *rq,
 	return PV_OK;
 }
 
-static pv_status parse_plot(const pv_ctx *c, const pv_stmt *s, pv_plotreq *rq,
-			    pv_err *e)
+static pv_status parse_plot(const pv_ctx *c, const pv_args *av,
+			    pv_plotreq *rq, pv_err *e)
 {
+	const pv_stmt *s = av->s;
+	const char *t = pv_args_text_or(av, "title", NULL);
 	int i;
-	const char *t;
 	memset(rq, 0, sizeof *rq);
 	for (i = 0; i < s->nargs; i++)
 		if (plot_word(c, &s->args[i], rq, e) != PV_OK)
 			return e->code;
 	if (rq->n == 0) {
 		char usage[256];
-		pv_cmd_usage(pv_cmd_find(c->cmds, s->cmd), usage, sizeof usage);
+		pv_cmd_usage(av->cmd, usage, sizeof usage);
 		pv_err_set(e, PV_EARG, "'plot' needs an object to plot; usage: "
 			   "%s", usage);
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
 		return PV_EARG;
 	}
-	if (pv_key_range(s, "x", PV_Q_ANY, &rq->x0, &rq->x1, &rq->xfixed, e) ||
-	    pv_key_range(s, "y", PV_Q_ANY, &rq->y0, &rq->y1, &rq->yfixed, e))
-		return e->code;
-	t = pv_key_str(s, "title", NULL);
+	/* x= and y= default to the data's (pv_plot_limits) */
+	if ((rq->xfixed = pv_args_given(av, "x")))
+		pv_args_range(av, "x", &rq->x0, &rq->x1);
+	if ((rq->yfixed = pv_args_given(av, "y")))
+		pv_args_range(av, "y", &rq->y0, &rq->y1);
 	if (t) {
 		rq->has_title = 1;
 		snprintf(rq->title, sizeof rq->title, "%s", t);
@@ -100,13 +95,14 @@ static pv_status parse_plot(const pv_ctx *c, const pv_stmt *s, pv_plotreq *rq,
 
 /* The unit written on either end of x= or y= must be that of the axis
  * (a bare number is SI). */
-static pv_status range_unit(const pv_stmt *s, const char *key,
+static pv_status range_unit(const pv_args *av, const char *key,
 			    const char *unit, pv_err *e)
 {
 	const pv_word *w;
 	const char *p;
-	if (!pv_stmt_key(s, key, &w))
+	if (!pv_args_given(av, key))
 		return PV_OK;
+	w = pv_args_val(av, key)->w;
 	for (p = w->text; *p;) {
 		double v;
 		size_t n = pv_number_scan(p, &v);
@@ -139,16 +135,14 @@ static pv_status range_unit(const pv_stmt *s, const char *key,
 
 /* The error of pv_objplot_build or of the data, with the caret on the
  * key of a bad range, else on the first source word. */
-static pv_status plot_error(const pv_stmt *s, pv_err *e)
+static pv_status plot_error(const pv_args *av, pv_err *e)
 {
-	const pv_word *w;
+	const pv_stmt *s = av->s;
 	int i;
 	if ((e->msg[0] == 'x' || e->msg[0] == 'y') && e->msg[1] == '=') {
 		char key[2] = {e->msg[0], '\0'};
-		if (pv_stmt_key(s, key, &w)) {
-			pv_err_at(e, w->vcol, (int)strlen(w->text));
-			return e->code;
-		}
+		if (pv_args_given(av, key))
+			return pv_args_at(av, key, e);
 	}
 	for (i = 0; i < s->nargs; i++)
 		if (pv_keyword_find(scale_words, s->args[i].text) < 0)
@@ -180,11 +174,10 @@ static pv_status write_text(pv_ctx *c, const pv_objplot *op, const char *path,
 
 /* One side of an image: pixels ("800", "800px"), or a length ("12cm",
  * "4in") turned into pixels at dpi for PNG, into points for SVG and PDF. */
-static pv_status image_side(const pv_stmt *s, const char *key, int png,
+static pv_status image_side(const pv_args *av, const char *key, int png,
 			    double dpi, double *out, pv_err *e)
 {
-	const pv_word *w;
-	const char *t = pv_stmt_key(s, key, &w);
+	const char *t = pv_args_text_or(av, key, NULL); /* NULL: PV_IMG_W/H */
 	char num[64];
 	size_t n;
 	pv_qkind k;
@@ -199,7 +192,7 @@ static pv_status image_side(const pv_stmt *s, const char *key, int png,
 	    (k != PV_Q_NONE && k != PV_Q_LENGTH) || !(v > 0)) {
 		pv_err_set(e, PV_EARG, "%s=%s: expected pixels (800 or 800px) "
 			   "or a length (12cm, 4in)", key, t);
-		return at_value(e, w);
+		return pv_args_at(av, key, e);
 	}
 	if (k == PV_Q_LENGTH)
 		v = v / 0.0254 * (png ? dpi : 72);
@@ -207,56 +200,50 @@ static pv_status image_side(const pv_stmt *s, const char *key, int png,
 		pv_err_set(e, PV_EARG, "%s=%s is %.0f %s; expected %d to %d", key,
 			   t, v, png ? "pixels" : "points", PV_IMG_MIN,
 			   PV_IMG_MAX);
-		return at_value(e, w);
+		return pv_args_at(av, key, e);
 	}
 	*out = floor(v + 0.5);
 	return PV_OK;
 }
 
 /* width=, height=, dpi= and font=FAMILY[:SIZE] of an image. */
-static pv_status image_options(const pv_stmt *s, const char *path,
+static pv_status image_options(const pv_args *av, const char *path,
 			       pv_imgopt *o, char *font, size_t nfont,
 			       pv_err *e)
 {
 	int png = pv_path_has_suffix(path, ".png");
-	double dpi = 96;
-	const pv_word *w;
-	const char *f;
+	double dpi = pv_args_num(av, "dpi");
+	const char *f = pv_args_text(av, "font");
+	const char *colon = strrchr(f, ':');
+	size_t len = colon ? (size_t)(colon - f) : strlen(f);
 	memset(o, 0, sizeof *o);
-	if (pv_key_positive(s, "dpi", PV_Q_NONE, 96, &dpi, NULL, e) != PV_OK)
+	if (image_side(av, "width", png, dpi, &o->w, e) != PV_OK ||
+	    image_side(av, "height", png, dpi, &o->h, e) != PV_OK)
 		return e->code;
-	if (image_side(s, "width", png, dpi, &o->w, e) != PV_OK ||
-	    image_side(s, "height", png, dpi, &o->h, e) != PV_OK)
-		return e->code;
-	f = pv_stmt_key(s, "font", &w);
-	if (f) {
-		const char *colon = strrchr(f, ':');
-		size_t len = colon ? (size_t)(colon - f) : strlen(f);
-		if (colon) {
-			char *end;
-			o->fontsize = strtod(colon + 1, &end);
-			if (end == colon + 1 || *end || !(o->fontsize >= 4 &&
-							   o->fontsize <= 72)) {
-				pv_err_set(e, PV_EARG, "font=%s: expected "
-					   "FAMILY, FAMILY:SIZE or :SIZE, a size "
-					   "of 4 to 72 points", f);
-				return at_value(e, w);
-			}
+	if (colon) {
+		char *end;
+		o->fontsize = strtod(colon + 1, &end);
+		if (end == colon + 1 || *end || !(o->fontsize >= 4 &&
+						   o->fontsize <= 72)) {
+			pv_err_set(e, PV_EARG, "font=%s: expected FAMILY, "
+				   "FAMILY:SIZE or :SIZE, a size of 4 to 72 "
+				   "points", f);
+			return pv_args_at(av, "font", e);
 		}
-		if (len >= nfont) {
-			pv_err_set(e, PV_EARG, "font=%s: the family name is too "
-				   "long", f);
-			return at_value(e, w);
-		}
-		memcpy(font, f, len);
-		font[len] = '\0';
-		o->font = font;
 	}
+	if (len >= nfont) {
+		pv_err_set(e, PV_EARG, "font=%s: the family name is too long",
+			   f);
+		return pv_args_at(av, "font", e);
+	}
+	memcpy(font, f, len);
+	font[len] = '\0';
+	o->font = font;
 	return PV_OK;
 }
 
 static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
-			     const pv_stmt *s, const pv_word *w, pv_err *e)
+			     const pv_args *av, const pv_word *w, pv_err *e)
 {
 	const char *path = w->text;
 	pv_status rc;
@@ -266,7 +253,7 @@ static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
 		 pv_path_has_suffix(path, ".pdf")) {
 		pv_imgopt o;
 		char font[128];
-		if (image_options(s, path, &o, font, sizeof font, e) != PV_OK)
+		if (image_options(av, path, &o, font, sizeof font, e) != PV_OK)
 			return e->code;
 		rc = pv_plot_image(&op->p, path, &o, e);
 	} else
@@ -280,39 +267,51 @@ static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
 	return PV_OK;
 }
 
-static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+/* width=, height=, dpi= and font= are for an image: refused for a text
+ * plot (to the screen or output=FILE.txt), the caret on the first given. */
+static pv_status image_keys_only(const pv_args *av, pv_err *e)
+{
+	int i;
+	for (i = 0; image_keys[i]; i++)
+		if (pv_args_given(av, image_keys[i])) {
+			const pv_word *kw = pv_args_val(av, image_keys[i])->w;
+			pv_err_set(e, PV_EARG, "%s= is for images "
+				   "(output=FILE.png, .svg or .pdf); a text "
+				   "plot's size is set width and set height",
+				   image_keys[i]);
+			pv_err_at(e, kw->col, (int)strlen(kw->key));
+			return e->code;
+		}
+	return PV_OK;
+}
+
+static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	pv_plotreq rq;
 	pv_objplot op;
-	const pv_word *ow = NULL;
+	const pv_word *ow = pv_args_given(av, "output") ?
+			    pv_args_val(av, "output")->w : NULL;
 	const pv_frontend *fe = c->fe;
 	double a, b, y0, y1;
+	(void)s;
 	(void)made;
-	if (parse_plot(c, s, &rq, e) != PV_OK)
+	if (parse_plot(c, av, &rq, e) != PV_OK)
 		return e->code;
 	if (pv_objplot_build(&op, c->ws, &rq, e) != PV_OK)
-		return plot_error(s, e);
-	if ((op.xunit && range_unit(s, "x", op.xunit, e)) ||
-	    (op.yunit && range_unit(s, "y", op.yunit, e)))
+		return plot_error(av, e);
+	if ((op.xunit && range_unit(av, "x", op.xunit, e)) ||
+	    (op.yunit && range_unit(av, "y", op.yunit, e)))
 		return e->code;
+	/* a range the data cannot fill is refused before anything is
+	 * written */
 	if (pv_plot_limits(&op.p, &a, &b, &y0, &y1, e) != PV_OK)
-		return plot_error(s, e);
-	if (!pv_stmt_key(s, "output", &ow) || pv_path_has_suffix(ow->text, ".txt")) {
-		int i;
-		const pv_word *kw;
-		for (i = 0; image_keys[i]; i++)
-			if (pv_stmt_key(s, image_keys[i], &kw)) {
-				pv_err_set(e, PV_EARG, "%s= is for images "
-					   "(output=FILE.png, .svg or .pdf); a "
-					   "text plot's size is set width and set "
-					   "height", image_keys[i]);
-				pv_err_at(e, kw->col, (int)strlen(kw->key));
-				return e->code;
-			}
-	}
+		return plot_error(av, e);
+	if ((!ow || pv_path_has_suffix(ow->text, ".txt")) &&
+	    image_keys_only(av, e) != PV_OK)
+		return e->code;
 	if (ow)
-		return plot_output(c, &op, s, ow, e);
+		return plot_output(c, &op, av, ow, e);
 	if (fe && fe->show_plot)
 		return fe->show_plot(fe->user, &rq, e);
 	return write_text(c, &op, NULL, e);
@@ -324,6 +323,7 @@ static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_o
 	const pv_frontend *fe = c->fe;
 	pv_buf b;
 	pv_status rc;
+	(void)av;
 	(void)made;
 	if (!fe || !fe->record)
 		return pv_err_set(e, PV_EARG, "'record' keeps what was typed in "
@@ -344,6 +344,7 @@ static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, const pv_args *av, 
 				pv_err *e)
 {
 	const pv_frontend *fe = c->fe;
+	(void)av;
 	(void)made;
 	if (!fe || !fe->screendump)
 		return pv_err_set(e, PV_EARG, "'screendump' writes the "
@@ -358,7 +359,7 @@ static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, const pv_args *av, 
 static const pv_keyspec plot_keys[] = {
 	{"x", PV_K_RANGE, PV_Q_ANY, .flags = PV_KEY_DATADEF, .def = "the data", .meta = "a:b"},
 	{"y", PV_K_RANGE, PV_Q_ANY, .flags = PV_KEY_DATADEF, .def = "the data", .meta = "a:b"},
-	{"title", PV_K_TEXT, .def = "none"},
+	{"title", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "none"},
 	{"output", PV_K_FILE_OUT, .flags = PV_KEY_DATADEF, .def = "the screen", .meta = "FILE"},
 	/* images only (cmd_plot refuses them for text): pixels or lengths,
 	 * parsed by image_side() */
