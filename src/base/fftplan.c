@@ -15,7 +15,7 @@ typedef struct plan {
 	struct plan *next;
 } plan;
 
-static plan *plans;
+static plan *plans; /* process-global, as FFTW's planner (base/globals.h) */
 
 double *pv_fft_alloc_real(size_t n)
 {

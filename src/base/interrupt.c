@@ -10,6 +10,7 @@
 #error "the interruption flag needs a lock-free atomic int"
 #endif
 
+/* process-global, as a signal handler needs (base/globals.h) */
 static atomic_int flag;    /* an interruption is pending */
 static atomic_int ending;  /* the signal that ends the process */
 

@@ -78,7 +78,8 @@ void pv_err_prefix(pv_err *e, const char *fmt, ...)
 }
 
 /* GSL calls its handler and then returns an error code to the caller; the
- * default handler aborts instead, which would lose a user's session. */
+ * default handler aborts instead, which would lose a user's session.  The
+ * handler is the process's, so its record is too (base/globals.h). */
 static char gsl_last[512];
 static int gsl_have;
 

@@ -214,7 +214,8 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 
 #define TMP_TAG ".pave-tmp-" /* .NAME.pave-tmp-PID-XXXXXX beside NAME */
 
-static char allowed[4096]; /* pv_file_allow_readonly: the one path */
+/* pv_file_allow_readonly: the one path, for one save (base/globals.h) */
+static char allowed[4096];
 
 void pv_file_allow_readonly(const char *path)
 {

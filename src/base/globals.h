@@ -1,0 +1,45 @@
+/* globals.h - what stays process-global in libpave, and why.
+ *
+ * Everything a statement reads or changes lives in its context (pv_ctx,
+ * lang/interp.h): the workspace, the settings, the output, the front end
+ * lent to the commands (c->fe), the header `row` printed last
+ * (c->row_header).  Two contexts in one process (the form's trial runs,
+ * the tests, a fuzzer) do not see each other's.  What follows is shared by
+ * every context, each for a reason outside pave's control; nothing else
+ * in src/ may hold state in a static variable (a constant table made once
+ * is not state).  This header declares nothing: it is the list, and the
+ * definitions point here.
+ *
+ * The interruption flags (base/interrupt.c: `flag`, `ending`).  A signal
+ * handler can reach nothing but a global, and may touch only a lock-free
+ * atomic: SIGINT raises the flag, SIGHUP and SIGTERM also keep the signal
+ * that ends the process.  Every polling loop of every context reads it.
+ *
+ * The FFTW plan cache (base/fftplan.c: `plans`).  FFTW's planner is
+ * process-global and not thread-safe; a plan of one size serves every
+ * context, so the cache is made before a team starts (pv_fft_prepare) and
+ * only read while it runs, and freed once at exit (pv_fft_cleanup).
+ *
+ * The GSL error hook (base/status.c: `gsl_last`, `gsl_have`).  GSL has one
+ * error handler for the process (gsl_set_error_handler); pave's records
+ * the last message instead of aborting, for the error record that follows.
+ *
+ * The read-only allowance of `save FILE force=yes` (base/textfile.c:
+ * `allowed`).  Set for one path just before the save and cleared just
+ * after it, within one statement, so no state survives the statement.
+ *
+ * Until they move into the context: the memory budget (base/budget.c:
+ * `budget`, `set memory`) and the thread setting (base/threads.c:
+ * `setting`, `set threads`), read by the numerics, which take no context.
+ *
+ * Constant once made, so not state: the powers of ten of the decimal
+ * reader (base/numfmt.c: `p10tab`, made under pthread_once).
+ *
+ * Outside the library: the front ends keep what their callbacks without
+ * a user pointer need (ui/: the signal flags of curses and readline, the
+ * session a readline hook or the journal hook writes to; src/main.c: the
+ * journal of the sources run before an interactive session).
+ */
+#ifndef PV_GLOBALS_H
+#define PV_GLOBALS_H
+#endif
