@@ -106,6 +106,142 @@ static int in_area(const frame *f, int x, int y)
 	return x >= f->px0 && x <= f->px1 && y >= f->py0 && y <= f->py1;
 }
 
+/* The state of a min/max drawing (draw_curve_minmax): the column open,
+ * the rows its points span, and the last point drawn, which the next
+ * column's first is joined to. */
+typedef struct minmax {
+	pv_canvas *cv;
+	const frame *f;
+	char m;
+	int attr, *nov;
+	int col, open, have;      /* the open column; a last point */
+	double rmin, rmax;        /* the rows the open column spans */
+	double lx, ly;            /* the last point, in cells */
+} minmax;
+
+/* Draw the open column as the run of cells from rmin to rmax. */
+static void mm_flush(minmax *q)
+{
+	const frame *f = q->f;
+	if (q->open && q->col >= f->px0 && q->col <= f->px1) {
+		int r0 = cell(q->rmin), r1 = cell(q->rmax), r;
+		if (r0 < f->py0)
+			r0 = f->py0;
+		if (r1 > f->py1)
+			r1 = f->py1;
+		for (r = r0; r <= r1; r++)
+			*q->nov += pv_canvas_mark(q->cv, q->col, r, q->m,
+						  q->attr);
+	}
+	q->open = 0;
+}
+
+/* The segment from the last point to (cx, cy), when there is one. */
+static void mm_join(minmax *q, double cx, double cy)
+{
+	double a = q->lx, b = q->ly, c = cx, d = cy;
+	if (q->have && clip(q->f, &a, &b, &c, &d))
+		segment(q->cv, a, b, c, d, q->m, q->attr, q->nov);
+}
+
+/* A point that is not drawn: the curve breaks there. */
+static void mm_gap(minmax *q)
+{
+	mm_flush(q);
+	q->have = 0;
+}
+
+/* One point (cx, cy) of column c: a new column is drawn from the last
+ * point of the one before. */
+static void mm_point(minmax *q, int c, double cx, double cy)
+{
+	if (!q->open || c != q->col) {
+		mm_flush(q);
+		mm_join(q, cx, cy);
+		q->col = c;
+		q->rmin = q->rmax = cy;
+		q->open = 1;
+	}
+	if (cy < q->rmin)
+		q->rmin = cy;
+	if (cy > q->rmax)
+		q->rmax = cy;
+	q->lx = cx;
+	q->ly = cy;
+	q->have = 1;
+}
+
+/* The grid x0 + i dx: the end of the column c that point i starts, found
+ * by inverting the map (per: data units a column) and checked by it. */
+static size_t grid_column_end(const frame *f, const pv_series *s, size_t i,
+			      int c, double per)
+{
+	double est = ((f->v.tx0 + ((double)c + 0.5 - f->px0) * per) - s->x0)
+		     / s->dx;
+	size_t j = est <= (double)i ? i + 1
+		 : est >= (double)s->n ? s->n : (size_t)ceil(est);
+	while (j > i + 1 && cell(fcol(f, pv_plot_x(s, j - 1))) != c)
+		j--;
+	while (j < s->n && cell(fcol(f, pv_plot_x(s, j))) == c)
+		j++;
+	return j;
+}
+
+/* The lowest and highest y of points i .. j-1; 1 when one of them cannot
+ * be drawn (not finite, or not above 0 on a log axis lg). */
+static int grid_column_range(const pv_series *s, size_t i, size_t j,
+			     int lg, double *lo, double *hi)
+{
+	double l = s->y[i], h = s->y[i];
+	size_t k;
+	int bad = 0;
+	for (k = i; k < j; k++) {
+		double y = s->y[k];
+		bad |= !(y - y == 0) || (lg && !(y > 0));
+		l = y < l ? y : l;
+		h = y > h ? y : h;
+	}
+	*lo = l;
+	*hi = h;
+	return bad;
+}
+
+/* draw_curve_minmax on the grid x0 + i dx of a linear x axis: whole
+ * columns at once. */
+static void minmax_grid(minmax *q, const pv_series *s)
+{
+	const frame *f = q->f;
+	double per = (f->v.tx1 - f->v.tx0) / (double)(f->px1 - f->px0);
+	int lg = f->v.ys == PV_SCALE_LOG;
+	size_t i, j, k;
+	for (i = 0; i < s->n; i = j) {
+		double cx = fcol(f, pv_plot_x(s, i)), lo, hi;
+		int c = cell(cx);
+		j = grid_column_end(f, s, i, c, per);
+		if (grid_column_range(s, i, j, lg, &lo, &hi)) {
+			/* a gap: this column point by point */
+			for (k = i; k < j; k++) {
+				if (!pv_plot_usable(f->v.ys, s->y[k]))
+					mm_gap(q);
+				else
+					mm_point(q, c, cx, frow(f, s->y[k]));
+			}
+			mm_flush(q);
+			continue;
+		}
+		mm_join(q, cx, frow(f, s->y[i]));
+		q->col = c;
+		/* rows run downwards: the highest y is the lowest row */
+		q->rmin = frow(f, hi);
+		q->rmax = frow(f, lo);
+		q->open = 1;
+		mm_flush(q);
+		q->lx = fcol(f, pv_plot_x(s, j - 1));
+		q->ly = frow(f, s->y[j - 1]);
+		q->have = 1;
+	}
+}
+
 /* A curve of many more points than columns (a 10^7-sample profile),
  * drawn per column as the run of cells from its lowest to its highest
  * point, each column joined to the next by the segment from its last
@@ -118,135 +254,34 @@ static int in_area(const frame *f, int x, int y)
 static int draw_curve_minmax(pv_canvas *cv, const frame *f,
 			     const pv_series *s, char m, int attr, int *nov)
 {
-	size_t i;
-	int col = 0, open = 0, have = 0;
-	double rmin = 0, rmax = 0, lx = 0, ly = 0;
-	size_t ncol = (size_t)(f->px1 - f->px0 + 1);
+	size_t i, ncol = (size_t)(f->px1 - f->px0 + 1);
+	minmax q;
 	if (s->allpoints || s->n <= 4 * ncol || (!s->x && !(s->dx > 0)))
 		return 0;
 	if (s->x)
 		for (i = 1; i < s->n; i++)
 			if (!(s->x[i] > s->x[i - 1]))
 				return 0;
-#define FLUSH()                                                          \
-	do {                                                             \
-		if (open && col >= f->px0 && col <= f->px1) {            \
-			int r0 = cell(rmin), r1 = cell(rmax), r;         \
-			if (r0 < f->py0)                                 \
-				r0 = f->py0;                             \
-			if (r1 > f->py1)                                 \
-				r1 = f->py1;                             \
-			for (r = r0; r <= r1; r++)                       \
-				*nov += pv_canvas_mark(cv, col, r, m, attr); \
-		}                                                        \
-		open = 0;                                                \
-	} while (0)
+	memset(&q, 0, sizeof q);
+	q.cv = cv;
+	q.f = f;
+	q.m = m;
+	q.attr = attr;
+	q.nov = nov;
 	if (!s->x && f->v.xs == PV_SCALE_LIN) {
-		/* the grid x0 + i dx: whole columns at once, the index range
-		 * of each found by inverting the map and checked by it */
-		double per = (f->v.tx1 - f->v.tx0) / (double)(f->px1 - f->px0);
-		int lg = f->v.ys == PV_SCALE_LOG;
-		for (i = 0; i < s->n;) {
-			double cx = fcol(f, pv_plot_x(s, i)), lo, hi, est;
-			size_t j, k;
-			int c = cell(cx), bad = 0;
-			est = ((f->v.tx0 + ((double)c + 0.5 - f->px0) * per) - s->x0)
-			      / s->dx;
-			j = est <= (double)i ? i + 1
-			  : est >= (double)s->n ? s->n : (size_t)ceil(est);
-			while (j > i + 1 && cell(fcol(f, pv_plot_x(s, j - 1))) != c)
-				j--;
-			while (j < s->n && cell(fcol(f, pv_plot_x(s, j))) == c)
-				j++;
-			lo = hi = s->y[i];
-			for (k = i; k < j; k++) {
-				double y = s->y[k];
-				bad |= !(y - y == 0) || (lg && !(y > 0));
-				lo = y < lo ? y : lo;
-				hi = y > hi ? y : hi;
-			}
-			if (bad) { /* a gap: this column point by point */
-				for (k = i; k < j; k++) {
-					double y = s->y[k], cy;
-					if (!pv_plot_usable(f->v.ys, y)) {
-						FLUSH();
-						have = 0;
-						continue;
-					}
-					cy = frow(f, y);
-					if (!open) {
-						if (have) {
-							double a = lx, b = ly, cc = cx, d = cy;
-							if (clip(f, &a, &b, &cc, &d))
-								segment(cv, a, b, cc, d, m, attr, nov);
-						}
-						col = c;
-						rmin = rmax = cy;
-						open = 1;
-					}
-					rmin = cy < rmin ? cy : rmin;
-					rmax = cy > rmax ? cy : rmax;
-					lx = cx;
-					ly = cy;
-					have = 1;
-				}
-				FLUSH();
-				i = j;
-				continue;
-			}
-			{
-				double cy0 = frow(f, s->y[i]);
-				if (have) {
-					double a = lx, b = ly, cc = cx, d = cy0;
-					if (clip(f, &a, &b, &cc, &d))
-						segment(cv, a, b, cc, d, m, attr, nov);
-				}
-				col = c;
-				/* rows run downwards: the highest y is the lowest row */
-				rmin = frow(f, hi);
-				rmax = frow(f, lo);
-				open = 1;
-				FLUSH();
-				lx = fcol(f, pv_plot_x(s, j - 1));
-				ly = frow(f, s->y[j - 1]);
-				have = 1;
-			}
-			i = j;
-		}
+		minmax_grid(&q, s);
 		return 1;
 	}
 	for (i = 0; i < s->n; i++) {
-		double x = pv_plot_x(s, i), y = s->y[i], cx, cy;
-		int c;
+		double x = pv_plot_x(s, i), y = s->y[i], cx;
 		if (!pv_plot_usable(f->v.xs, x) || !pv_plot_usable(f->v.ys, y)) {
-			FLUSH();
-			have = 0;
+			mm_gap(&q);
 			continue;
 		}
 		cx = fcol(f, x);
-		cy = frow(f, y);
-		c = cell(cx);
-		if (!open || c != col) {
-			FLUSH();
-			if (have) { /* last point of the column before to this */
-				double a = lx, b = ly, cc = cx, d = cy;
-				if (clip(f, &a, &b, &cc, &d))
-					segment(cv, a, b, cc, d, m, attr, nov);
-			}
-			col = c;
-			rmin = rmax = cy;
-			open = 1;
-		}
-		if (cy < rmin)
-			rmin = cy;
-		if (cy > rmax)
-			rmax = cy;
-		lx = cx;
-		ly = cy;
-		have = 1;
+		mm_point(&q, cell(cx), cx, frow(f, y));
 	}
-	FLUSH();
-#undef FLUSH
+	mm_flush(&q);
 	return 1;
 }
 
