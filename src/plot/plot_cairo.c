@@ -186,15 +186,148 @@ static void band(cairo_t *cr, const geom *g, const pv_series *s)
 	cairo_fill(cr);
 }
 
+/* The state of a per-column path (curve_path): the pixel column open,
+ * the indices of its first, lowest, highest and last point so far, and
+ * whether the pen is down. */
+typedef struct colpath {
+	cairo_t *cr;
+	const geom *g;
+	const pv_series *s;
+	int col, open, pen;
+	size_t first, imin, imax, last;
+	double ymin, ymax;
+	size_t emitted;               /* points put on the path */
+} colpath;
+
+/* Put the open column's first, lowest, highest and last points on the
+ * path, in their order along the curve, each once. */
+static void cp_emit(colpath *q)
+{
+	size_t idx[4];
+	int j, k;
+	if (!q->open)
+		return;
+	idx[0] = q->first;
+	idx[1] = q->imin < q->imax ? q->imin : q->imax;
+	idx[2] = q->imin < q->imax ? q->imax : q->imin;
+	idx[3] = q->last;
+	for (j = 0; j < 4; j++) {
+		double px, py;
+		for (k = 0; k < j; k++)
+			if (idx[k] == idx[j])
+				break;
+		if (k < j)
+			continue;
+		px = gx(q->g, pv_plot_x(q->s, idx[j]));
+		py = gy(q->g, q->s->y[idx[j]]);
+		if (q->pen)
+			cairo_line_to(q->cr, px, py);
+		else
+			cairo_move_to(q->cr, px, py);
+		q->pen = 1;
+		q->emitted++;
+	}
+	q->open = 0;
+}
+
+/* A point that is not drawn: the path breaks there. */
+static void cp_gap(colpath *q)
+{
+	cp_emit(q);
+	q->pen = 0;
+}
+
+/* Point k of value y: it opens a column when none is (open), else joins
+ * the open one. */
+static void cp_point(colpath *q, size_t k, double y, int open)
+{
+	if (open) {
+		q->first = q->imin = q->imax = k;
+		q->ymin = q->ymax = y;
+		q->open = 1;
+	}
+	if (y < q->ymin)
+		q->ymin = y, q->imin = k;
+	if (y > q->ymax)
+		q->ymax = y, q->imax = k;
+	q->last = k;
+}
+
+/* The grid x0 + i dx: the end of pixel column c that point i starts,
+ * found by inverting the map (per: data units a pixel), checked by it. */
+static size_t cp_column_end(const geom *g, const pv_series *s, size_t i,
+			    int c, double per)
+{
+	double est = (g->v.tx0 + ((double)c + 1 - g->x0) * per - s->x0) /
+		     s->dx;
+	size_t je = est <= (double)i ? i + 1
+		  : est >= (double)s->n ? s->n : (size_t)ceil(est);
+	while (je > i + 1 && (int)floor(gx(g, pv_plot_x(s, je - 1))) != c)
+		je--;
+	while (je < s->n && (int)floor(gx(g, pv_plot_x(s, je))) == c)
+		je++;
+	return je;
+}
+
+/* Points i .. je-1 as one column, by a tight scan; 1 (nothing set) when
+ * one cannot be drawn (not finite, or not above 0 on a log axis lg). */
+static int cp_column(colpath *q, size_t i, size_t je, int lg)
+{
+	const double *y = q->s->y;
+	size_t k, imin = i, imax = i;
+	double ymin = y[i], ymax = y[i];
+	int bad = 0;
+	for (k = i; k < je; k++) {
+		bad |= !(y[k] - y[k] == 0) || (lg && !(y[k] > 0));
+		if (y[k] < ymin)
+			ymin = y[k], imin = k;
+		if (y[k] > ymax)
+			ymax = y[k], imax = k;
+	}
+	if (bad)
+		return 1;
+	q->first = i;
+	q->imin = imin;
+	q->imax = imax;
+	q->last = je - 1;
+	q->open = 1;
+	return 0;
+}
+
+/* curve_path on the grid x0 + i dx of a linear x axis: whole pixel
+ * columns at once. */
+static void cp_grid(colpath *q)
+{
+	const geom *g = q->g;
+	const pv_series *s = q->s;
+	double per = (g->v.tx1 - g->v.tx0) / (g->x1 - g->x0);
+	int lg = g->v.ys == PV_SCALE_LOG;
+	size_t i, je, k;
+	for (i = 0; i < s->n; i = je) {
+		int c = (int)floor(gx(g, pv_plot_x(s, i)));
+		je = cp_column_end(g, s, i, c, per);
+		if (cp_column(q, i, je, lg)) {
+			/* a gap: this column point by point */
+			for (k = i; k < je; k++) {
+				if (!pv_plot_usable(g->v.ys, s->y[k]))
+					cp_gap(q);
+				else
+					cp_point(q, k, s->y[k], !q->open);
+			}
+		}
+		cp_emit(q);
+	}
+}
+
 /* Many more points than pixel columns: per column its first, lowest,
  * highest and last point, in their order along the curve, so the path
- * has O(width) points and keeps every extreme (a spike). */
+ * has O(width) points and keeps every extreme (a spike).  Returns the
+ * points put on the path (at least 1), or 0 when the curve is drawn
+ * point by point instead. */
 static size_t curve_path(cairo_t *cr, const geom *g, const pv_series *s)
 {
-	size_t i, emitted = 0, idx[4];
-	int col = 0, open = 0, pen = 0, j, q;
-	size_t first = 0, imin = 0, imax = 0, last = 0;
-	double ymin = 0, ymax = 0;
+	colpath q;
+	size_t i;
 	double w = g->x1 - g->x0;
 	if (s->allpoints || s->n <= 8 * (size_t)(w > 1 ? w : 1) ||
 	    (!s->x && !(s->dx > 0)))
@@ -203,112 +336,29 @@ static size_t curve_path(cairo_t *cr, const geom *g, const pv_series *s)
 		for (i = 1; i < s->n; i++)
 			if (!(s->x[i] > s->x[i - 1]))
 				return 0;
-#define EMIT()                                                           \
-	do {                                                             \
-		if (!open)                                               \
-			break;                                           \
-		idx[0] = first, idx[1] = imin < imax ? imin : imax;      \
-		idx[2] = imin < imax ? imax : imin, idx[3] = last;       \
-		for (j = 0; j < 4; j++) {                                \
-			for (q = 0; q < j; q++)                          \
-				if (idx[q] == idx[j])                    \
-					break;                           \
-			if (q < j)                                       \
-				continue;                                \
-			{                                                \
-				double px = gx(g, pv_plot_x(s, idx[j]));  \
-				double py = gy(g, s->y[idx[j]]);          \
-				if (pen)                                 \
-					cairo_line_to(cr, px, py);       \
-				else                                     \
-					cairo_move_to(cr, px, py);       \
-				pen = 1;                                 \
-				emitted++;                               \
-			}                                                \
-		}                                                        \
-		open = 0;                                                \
-	} while (0)
+	memset(&q, 0, sizeof q);
+	q.cr = cr;
+	q.g = g;
+	q.s = s;
 	if (!s->x && g->v.xs == PV_SCALE_LIN) {
-		/* the grid x0 + i dx: each pixel column's index range found by
-		 * inverting the map (checked by it), then a tight scan */
-		double per = (g->v.tx1 - g->v.tx0) / (g->x1 - g->x0);
-		int lg = g->v.ys == PV_SCALE_LOG;
-		for (i = 0; i < s->n;) {
-			size_t je, k;
-			double est;
-			int c = (int)floor(gx(g, pv_plot_x(s, i))), bad = 0;
-			est = (g->v.tx0 + ((double)c + 1 - g->x0) * per - s->x0) / s->dx;
-			je = est <= (double)i ? i + 1
-			  : est >= (double)s->n ? s->n : (size_t)ceil(est);
-			while (je > i + 1 &&
-			       (int)floor(gx(g, pv_plot_x(s, je - 1))) != c)
-				je--;
-			while (je < s->n && (int)floor(gx(g, pv_plot_x(s, je))) == c)
-				je++;
-			first = imin = imax = i;
-			ymin = ymax = s->y[i];
-			for (k = i; k < je; k++) {
-				double y = s->y[k];
-				bad |= !(y - y == 0) || (lg && !(y > 0));
-				if (y < ymin)
-					ymin = y, imin = k;
-				if (y > ymax)
-					ymax = y, imax = k;
-			}
-			if (bad) { /* a gap: this column point by point */
-				for (k = i; k < je; k++) {
-					double y = s->y[k];
-					if (!pv_plot_usable(g->v.ys, y)) {
-						EMIT();
-						pen = 0;
-						continue;
-					}
-					if (!open) {
-						first = imin = imax = k;
-						ymin = ymax = y;
-						open = 1;
-					}
-					if (y < ymin)
-						ymin = y, imin = k;
-					if (y > ymax)
-						ymax = y, imax = k;
-					last = k;
-				}
-				EMIT();
-			} else {
-				last = je - 1;
-				open = 1;
-				EMIT();
-			}
-			i = je;
-		}
-		return emitted ? emitted : 1;
+		cp_grid(&q);
+		return q.emitted ? q.emitted : 1;
 	}
 	for (i = 0; i < s->n; i++) {
 		double x = pv_plot_x(s, i), y = s->y[i];
 		int c;
 		if (!pv_plot_usable(g->v.xs, x) || !pv_plot_usable(g->v.ys, y)) {
-			EMIT();
-			pen = 0;
+			cp_gap(&q);
 			continue;
 		}
 		c = (int)floor(gx(g, x));
-		if (!open || c != col) {
-			EMIT();
-			col = c;
-			first = imin = imax = i;
-			ymin = ymax = y;
-			open = 1;
-		}
-		if (y < ymin)
-			ymin = y, imin = i;
-		if (y > ymax)
-			ymax = y, imax = i;
-		last = i;
+		if (q.open && c != q.col)
+			cp_emit(&q);
+		q.col = c;
+		cp_point(&q, i, y, !q.open);
 	}
-	EMIT();
-#undef EMIT
-	return emitted ? emitted : 1;
+	cp_emit(&q);
+	return q.emitted ? q.emitted : 1;
 }
 
 static void curve(cairo_t *cr, const geom *g, const pv_series *s, int k)
@@ -488,12 +538,84 @@ static void svg_finish(sink *k, const pv_plot *p)
 	pv_buf_release(&d);
 }
 
+/* The image's size, label font and plotting area from o (NULL, or 0 in
+ * a field: PV_IMG_W x PV_IMG_H, 12 points). */
+static pv_status image_geom(const pv_imgopt *o, geom *g, pv_err *e)
+{
+	g->w = o && o->w > 0 ? o->w : PV_IMG_W;
+	g->h = o && o->h > 0 ? o->h : PV_IMG_H;
+	g->fs = o && o->fontsize > 0 ? o->fontsize : 12;
+	if (g->w < PV_IMG_MIN || g->h < PV_IMG_MIN || g->w > PV_IMG_MAX ||
+	    g->h > PV_IMG_MAX)
+		return pv_err_set(e, PV_EARG, "an image of %.0fx%.0f: each side "
+				  "must be %d to %d pixels (points)", g->w,
+				  g->h, PV_IMG_MIN, PV_IMG_MAX);
+	g->x0 = ML * g->fs;
+	g->x1 = g->w - MR * g->fs;
+	g->y0 = MT * g->fs;
+	g->y1 = g->h - MB * g->fs;
+	if (g->x1 - g->x0 < 10 * g->fs || g->y1 - g->y0 < 5 * g->fs)
+		return pv_err_set(e, PV_EARG, "an image of %.0fx%.0f has no room "
+				  "for its plot with %g-point labels (a larger "
+				  "image or a smaller font)", g->w, g->h, g->fs);
+	return PV_OK;
+}
+
+/* The surface of path's format, writing to k: a PNG in memory (written
+ * after drawing), an SVG collected in svgbuf, a PDF with the plot
+ * described as its title and subject. */
+static cairo_surface_t *image_surface(const pv_plot *p, const char *path,
+				      int png, const geom *g, sink *k,
+				      pv_buf *svgbuf)
+{
+	cairo_surface_t *sf;
+	pv_buf d;
+	if (png)
+		return cairo_image_surface_create(CAIRO_FORMAT_RGB24,
+						  (int)g->w, (int)g->h);
+	if (pv_path_has_suffix(path, ".svg")) {
+		pv_buf_init(svgbuf);
+		k->mem = svgbuf;
+		return cairo_svg_surface_create_for_stream(sink_write, k, g->w,
+							   g->h);
+	}
+	sf = cairo_pdf_surface_create_for_stream(sink_write, k, g->w, g->h);
+	pv_buf_init(&d);
+	describe(p, &d);
+	if (p->title && p->title[0])
+		cairo_pdf_surface_set_metadata(sf, CAIRO_PDF_METADATA_TITLE,
+					       p->title);
+	if (d.s)
+		cairo_pdf_surface_set_metadata(sf, CAIRO_PDF_METADATA_SUBJECT,
+					       d.s);
+	pv_buf_release(&d);
+	return sf;
+}
+
+/* Draw p on sf within the limits lim (x lo, hi, y lo, hi) and finish the
+ * surface (a PNG written to k): cairo's status. */
+static cairo_status_t image_draw(cairo_surface_t *sf, const pv_plot *p,
+				 const geom *g, const char *font,
+				 const double *lim, int png, sink *k)
+{
+	cairo_t *cr = cairo_create(sf);
+	cairo_status_t st;
+	draw(cr, p, *g, font, lim[0], lim[1], lim[2], lim[3]);
+	cairo_destroy(cr);
+	cairo_surface_flush(sf);
+	st = png ? cairo_surface_write_to_png_stream(sf, sink_write, k)
+		 : cairo_surface_status(sf);
+	cairo_surface_finish(sf);
+	if (st == CAIRO_STATUS_SUCCESS)
+		st = cairo_surface_status(sf);
+	return st;
+}
+
 pv_status pv_plot_image(const pv_plot *p, const char *path,
 			const pv_imgopt *o, pv_err *e)
 {
-	double xlo, xhi, ylo, yhi;
+	double lim[4];
 	cairo_surface_t *sf;
-	cairo_t *cr;
 	cairo_status_t st;
 	char tmp[1100];
 	int png = pv_path_has_suffix(path, ".png");
@@ -501,23 +623,8 @@ pv_status pv_plot_image(const pv_plot *p, const char *path,
 	sink k = {NULL, 0, NULL};
 	pv_buf svgbuf;
 	geom g;
-	g.w = o && o->w > 0 ? o->w : PV_IMG_W;
-	g.h = o && o->h > 0 ? o->h : PV_IMG_H;
-	g.fs = o && o->fontsize > 0 ? o->fontsize : 12;
-	if (g.w < PV_IMG_MIN || g.h < PV_IMG_MIN || g.w > PV_IMG_MAX ||
-	    g.h > PV_IMG_MAX)
-		return pv_err_set(e, PV_EARG, "an image of %.0fx%.0f: each side "
-				  "must be %d to %d pixels (points)", g.w, g.h,
-				  PV_IMG_MIN, PV_IMG_MAX);
-	g.x0 = ML * g.fs;
-	g.x1 = g.w - MR * g.fs;
-	g.y0 = MT * g.fs;
-	g.y1 = g.h - MB * g.fs;
-	if (g.x1 - g.x0 < 10 * g.fs || g.y1 - g.y0 < 5 * g.fs)
-		return pv_err_set(e, PV_EARG, "an image of %.0fx%.0f has no room "
-				  "for its plot with %g-point labels (a larger "
-				  "image or a smaller font)", g.w, g.h, g.fs);
-	if (pv_plot_limits(p, &xlo, &xhi, &ylo, &yhi, e) != PV_OK)
+	if (image_geom(o, &g, e) != PV_OK ||
+	    pv_plot_limits(p, &lim[0], &lim[1], &lim[2], &lim[3], e) != PV_OK)
 		return e->code;
 	/* written beside the target, then renamed (no half-written file) */
 	if ((size_t)snprintf(tmp, sizeof tmp, "%s.tmp", path) >= sizeof tmp)
@@ -527,35 +634,8 @@ pv_status pv_plot_image(const pv_plot *p, const char *path,
 	if (!k.f)
 		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", path,
 				  strerror(errno));
-	if (png)
-		sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)g.w,
-						(int)g.h);
-	else if (pv_path_has_suffix(path, ".svg")) {
-		pv_buf_init(&svgbuf);
-		k.mem = &svgbuf;
-		sf = cairo_svg_surface_create_for_stream(sink_write, &k, g.w, g.h);
-	} else {
-		pv_buf d;
-		sf = cairo_pdf_surface_create_for_stream(sink_write, &k, g.w, g.h);
-		pv_buf_init(&d);
-		describe(p, &d);
-		if (p->title && p->title[0])
-			cairo_pdf_surface_set_metadata(sf, CAIRO_PDF_METADATA_TITLE,
-						       p->title);
-		if (d.s)
-			cairo_pdf_surface_set_metadata(sf, CAIRO_PDF_METADATA_SUBJECT,
-						       d.s);
-		pv_buf_release(&d);
-	}
-	cr = cairo_create(sf);
-	draw(cr, p, g, font, xlo, xhi, ylo, yhi);
-	cairo_destroy(cr);
-	cairo_surface_flush(sf);
-	st = png ? cairo_surface_write_to_png_stream(sf, sink_write, &k)
-		 : cairo_surface_status(sf);
-	cairo_surface_finish(sf);
-	if (st == CAIRO_STATUS_SUCCESS)
-		st = cairo_surface_status(sf);
+	sf = image_surface(p, path, png, &g, &k, &svgbuf);
+	st = image_draw(sf, p, &g, font, lim, png, &k);
 	cairo_surface_destroy(sf);
 	if (k.mem) {
 		if (st == CAIRO_STATUS_SUCCESS)
