@@ -99,15 +99,15 @@ static pv_status no_fn(void *ctx, const double *const *tr, size_t n,
 	return PV_OK;
 }
 
-pv_status pv_stream_open(pv_stream *st, const char *path,
-			 const pv_loadopts *o, size_t chunk, pv_err *e)
+/* The first pass of pv_stream_open into S: the file's rows counted and
+ * checked as they go, and ERD's own increment. */
+static pv_status open_scan(pv_stream *st, const char *path,
+			   const pv_loadopts *o, size_t chunk, scan_sink *S,
+			   pv_err *e)
 {
-	scan_sink S;
-	int x, z, l, r, nt = 0, t;
 	pv_status rc;
-
 	memset(st, 0, sizeof *st);
-	memset(&S, 0, sizeof S);
+	memset(S, 0, sizeof *S);
 	st->path = path;
 	st->opts = *o;
 	st->erd = pv_is_erd(path);
@@ -115,29 +115,29 @@ pv_status pv_stream_open(pv_stream *st, const char *path,
 	if (st->chunk > SIZE_MAX / sizeof(double) / PV_MAX_TRACKS)
 		return pv_err_set(e, PV_EARG, "chunk of %zu samples is too "
 				  "large", st->chunk);
-	S.base.row = scan_row;
-	S.xcol = -1;
-	S.path = path;
-	if ((rc = scan(st, &S.base, e)) != PV_OK)
+	S->base.row = scan_row;
+	S->xcol = -1;
+	S->path = path;
+	if ((rc = scan(st, &S->base, e)) != PV_OK)
 		return rc;
-	if (!st->erd && S.n == 0)
+	if (!st->erd && S->n == 0)
 		return pv_err_set(e, PV_EFORMAT, "%s: no data rows (expected "
 				  "lines of numbers)", path);
 	if (st->erd) { /* pv_load_erd's rules for the increment */
-		if (o->dx > 0 && fabs(o->dx - S.base.dx) > 1e-9 * o->dx)
+		if (o->dx > 0 && fabs(o->dx - S->base.dx) > 1e-9 * o->dx)
 			return pv_err_set(e, PV_EARG, "dx=%.10g m disagrees with "
 					  "the increment in '%s' (%.10g m)",
-					  o->dx, path, S.base.dx);
-		st->opts.dx = S.base.dx;
+					  o->dx, path, S->base.dx);
+		st->opts.dx = S->base.dx;
 		st->opts.resample = 0;
 	}
-	if ((rc = pv_survey_roles(path, S.base.roles, S.base.ncol, &x, &z, &l,
-				  &r, e)) != PV_OK)
-		return rc;
-	if (S.n < 2)
-		return pv_err_set(e, PV_EFORMAT, "%s: %zu sample%s; a profile "
-				  "needs at least 2", path, S.n,
-				  S.n == 1 ? "" : "s");
+	return PV_OK;
+}
+
+/* The tracks of the columns z, left, right (those there are). */
+static void open_tracks(pv_stream *st, int z, int l, int r)
+{
+	int nt = 0;
 	if (z >= 0) {
 		st->names[nt] = "z";
 		st->src[nt++] = z;
@@ -151,27 +151,34 @@ pv_status pv_stream_open(pv_stream *st, const char *path,
 		st->src[nt++] = r;
 	}
 	st->ntracks = nt;
+}
+
+/* The grid from the x column x (or dx= without one), by load's rules. */
+static pv_status open_grid(pv_stream *st, const scan_sink *S, int x,
+			   const pv_loadopts *o, pv_err *e)
+{
+	const char *path = st->path;
 	st->xcol = x;
-	st->n = S.n;
+	st->n = S->n;
 	st->dx = st->opts.dx;
 	if (x >= 0) {
-		double d = (S.xlast - S.x0) / (double)(S.n - 1);
-		if (S.farline)
+		double d = (S->xlast - S->x0) / (double)(S->n - 1);
+		if (S->farline)
 			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g m is "
-					  "beyond +-%g m", path, S.farline,
-					  S.far, PV_MAX_X);
-		if (S.badline)
+					  "beyond +-%g m", path, S->farline,
+					  S->far, PV_MAX_X);
+		if (S->badline)
 			return pv_err_set(e, PV_EFORMAT, "%s:%d: x = %.10g is "
 					  "not greater than the x before it "
 					  "(%.10g); x must increase", path,
-					  S.badline, S.bad, S.before);
+					  S->badline, S->bad, S->before);
 		if (st->opts.resample)
 			return pv_err_set(e, PV_EARG, "%s: resample=linear is "
 					  "not done on a streamed file; load "
 					  "it (or resample it once and save "
 					  "it)", path);
 		/* the uniform-grid check needs d, so it runs in each pass */
-		st->x0 = S.x0;
+		st->x0 = S->x0;
 		if (o->dx > 0 && fabs(o->dx - d) > PV_X_TOL * d)
 			return pv_err_set(e, PV_EARG, "dx=%.10g m disagrees with "
 					  "the spacing of the x column in '%s' "
@@ -187,7 +194,27 @@ pv_status pv_stream_open(pv_stream *st, const char *path,
 		return pv_err_set(e, PV_EARG, "%s: a sample spacing of %.10g m; "
 				  "expected at most %g m", path, st->dx,
 				  PV_MAX_DX);
-	for (t = 0; t < nt; t++)
+	return PV_OK;
+}
+
+pv_status pv_stream_open(pv_stream *st, const char *path,
+			 const pv_loadopts *o, size_t chunk, pv_err *e)
+{
+	scan_sink S;
+	int x, z, l, r, t;
+	pv_status rc;
+	if ((rc = open_scan(st, path, o, chunk, &S, e)) != PV_OK ||
+	    (rc = pv_survey_roles(path, S.base.roles, S.base.ncol, &x, &z, &l,
+				  &r, e)) != PV_OK)
+		return rc;
+	if (S.n < 2)
+		return pv_err_set(e, PV_EFORMAT, "%s: %zu sample%s; a profile "
+				  "needs at least 2", path, S.n,
+				  S.n == 1 ? "" : "s");
+	open_tracks(st, z, l, r);
+	if ((rc = open_grid(st, &S, x, o, e)) != PV_OK)
+		return rc;
+	for (t = 0; t < st->ntracks; t++)
 		if (st->src[t] < PV_SURVEY_MAXCOL && S.zline[st->src[t]]) {
 			/* load checks the grid before the values: an x off
 			 * the grid is found by a pass, so look for it first */
