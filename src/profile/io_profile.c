@@ -118,64 +118,73 @@ static void interp(const double *x, const double *y, size_t n, double x0,
 	}
 }
 
-static pv_status from_cols(const char *path, const pv_colrole *roles,
-			   double **cols, int ncol, size_t nrow,
-			   const pv_loadopts *o, const linemap *linenos, int take,
-			   pv_obj **out, pv_err *e)
+/* The tracks of the columns z, left, right (those there are): their
+ * names and columns; returns their count. */
+static int track_cols(const roleidx *ri, const char **names, int *src)
 {
-	roleidx ri;
-	const char *names[2];
-	int src[2], nt = 0, t;
-	double dx = o->dx, x0 = 0.0;
-	size_t m = nrow, i;
-	pv_obj *p;
-	pv_status rc = find_roles(path, roles, ncol, &ri, e);
-
-	if (rc != PV_OK)
-		return rc;
-	if (nrow < 2)
-		return pv_err_set(e, PV_EFORMAT, "%s: %zu sample%s; a profile "
-				  "needs at least 2", path, nrow,
-				  nrow == 1 ? "" : "s");
-	if (ri.z >= 0) {
+	int nt = 0;
+	if (ri->z >= 0) {
 		names[nt] = "z";
-		src[nt++] = ri.z;
+		src[nt++] = ri->z;
 	}
-	if (ri.left >= 0) {
+	if (ri->left >= 0) {
 		names[nt] = "left";
-		src[nt++] = ri.left;
+		src[nt++] = ri->left;
 	}
-	if (ri.right >= 0) {
+	if (ri->right >= 0) {
 		names[nt] = "right";
-		src[nt++] = ri.right;
+		src[nt++] = ri->right;
 	}
-	if (ri.x >= 0) {
+	return nt;
+}
+
+/* The grid of the profile: x0, dx and its m samples, from the x column
+ * (checked, and resampled when asked) or dx=. */
+static pv_status grid_of(const char *path, double **cols, size_t nrow,
+			 const roleidx *ri, const pv_loadopts *o,
+			 const linemap *linenos, double *x0, double *dx,
+			 size_t *m, pv_err *e)
+{
+	*x0 = 0.0;
+	*dx = o->dx;
+	*m = nrow;
+	if (ri->x >= 0) {
 		double dxx = 0;
-		rc = check_x(path, cols[ri.x], nrow, linenos, &dxx, o->resample,
-			     e);
+		pv_status rc = check_x(path, cols[ri->x], nrow, linenos, &dxx,
+				       o->resample, e);
 		if (rc != PV_OK)
 			return rc;
-		x0 = cols[ri.x][0];
+		*x0 = cols[ri->x][0];
 		if (o->dx > 0 && !o->resample &&
 		    fabs(o->dx - dxx) > PV_X_TOL * dxx)
 			return pv_err_set(e, PV_EARG, "dx=%.10g m disagrees with "
 					  "the spacing of the x column in '%s' "
 					  "(%.10g m)", o->dx, path, dxx);
 		if (o->dx <= 0)
-			dx = dxx;
+			*dx = dxx;
 		if (o->resample)
-			m = (size_t)floor((cols[ri.x][nrow - 1] - x0) / dx *
-					  (1 + 1e-12)) + 1;
-	} else if (!(dx > 0)) {
+			*m = (size_t)floor((cols[ri->x][nrow - 1] - *x0) / *dx *
+					   (1 + 1e-12)) + 1;
+	} else if (!(*dx > 0)) {
 		return pv_err_set(e, PV_EARG, "%s: no x column; give dx= (the "
 				  "sample spacing)", path);
 	}
-	if (!(dx <= PV_MAX_DX))
+	if (!(*dx <= PV_MAX_DX))
 		return pv_err_set(e, PV_EARG, "%s: a sample spacing of %.10g m; "
-				  "expected at most %g m", path, dx, PV_MAX_DX);
-	if (m < 2)
+				  "expected at most %g m", path, *dx, PV_MAX_DX);
+	if (*m < 2)
 		return pv_err_set(e, PV_EARG, "%s: resampling at %.10g m leaves "
-				  "fewer than 2 samples", path, dx);
+				  "fewer than 2 samples", path, *dx);
+	return PV_OK;
+}
+
+/* Every elevation within +-PV_MAX_Z, else the first beyond, by line. */
+static pv_status check_z(const char *path, double *const *cols,
+			 const int *src, const char *const *names, int nt,
+			 size_t nrow, const linemap *linenos, pv_err *e)
+{
+	size_t i;
+	int t;
 	for (t = 0; t < nt; t++)
 		for (i = 0; i < nrow; i++)
 			if (!(fabs(cols[src[t]][i]) <= PV_MAX_Z)) {
@@ -190,35 +199,67 @@ static pv_status from_cols(const char *path, const pv_colrole *roles,
 						  names[t], cols[src[t]][i],
 						  PV_MAX_Z);
 			}
-	{
-		char what[64];
-		snprintf(what, sizeof what, "a profile of %zu samples", m);
-		if (pv_budget_need(8.0 * (double)m * (nt + 1), path, what, e))
-			return e->code;
-	}
-	if (take && !(o->resample && ri.x >= 0)) {
-		/* the reader's arrays become the tracks: no second copy */
-		p = pv_profile_new(m, x0, dx, 0, names);
-		for (t = 0; p && t < nt; t++) {
-			double *v = cols[src[t]], *fit = realloc(v, sizeof *v * m);
-			if (fit)
-				v = fit; /* shrunk to the rows read */
-			if (pv_obj_adopt_col(p, names[t], "m", v) != 0) {
-				pv_obj_free(p);
-				p = NULL;
-			} else {
-				cols[src[t]] = NULL;
-			}
+	return PV_OK;
+}
+
+/* The reader's arrays become the tracks of m samples: no second copy.
+ * Each array adopted is taken out of cols. */
+static pv_obj *adopt_tracks(double **cols, const int *src,
+			    const char **names, int nt, size_t m, double x0,
+			    double dx)
+{
+	pv_obj *p = pv_profile_new(m, x0, dx, 0, names);
+	int t;
+	for (t = 0; p && t < nt; t++) {
+		double *v = cols[src[t]], *fit = realloc(v, sizeof *v * m);
+		if (fit)
+			v = fit; /* shrunk to the rows read */
+		if (pv_obj_adopt_col(p, names[t], "m", v) != 0) {
+			pv_obj_free(p);
+			p = NULL;
+		} else {
+			cols[src[t]] = NULL;
 		}
-		if (!p)
-			return pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
-		*out = p;
-		return PV_OK;
 	}
-	p = pv_profile_new(m, x0, dx, nt, names);
+	return p;
+}
+
+static pv_status from_cols(const char *path, const pv_colrole *roles,
+			   double **cols, int ncol, size_t nrow,
+			   const pv_loadopts *o, const linemap *linenos, int take,
+			   pv_obj **out, pv_err *e)
+{
+	roleidx ri;
+	const char *names[2];
+	int src[2], nt, t, adopt;
+	double dx, x0;
+	size_t m, i;
+	char what[64];
+	pv_obj *p;
+	pv_status rc = find_roles(path, roles, ncol, &ri, e);
+
+	if (rc != PV_OK)
+		return rc;
+	if (nrow < 2)
+		return pv_err_set(e, PV_EFORMAT, "%s: %zu sample%s; a profile "
+				  "needs at least 2", path, nrow,
+				  nrow == 1 ? "" : "s");
+	nt = track_cols(&ri, names, src);
+	if ((rc = grid_of(path, cols, nrow, &ri, o, linenos, &x0, &dx, &m,
+			  e)) != PV_OK ||
+	    (rc = check_z(path, cols, src, names, nt, nrow, linenos, e)) !=
+	    PV_OK)
+		return rc;
+	snprintf(what, sizeof what, "a profile of %zu samples", m);
+	if (pv_budget_need(8.0 * (double)m * (nt + 1), path, what, e))
+		return e->code;
+	/* the reader's arrays are kept unless they are resampled */
+	adopt = take && !(o->resample && ri.x >= 0);
+	p = adopt ? adopt_tracks(cols, src, names, nt, m, x0, dx)
+		  : pv_profile_new(m, x0, dx, nt, names);
 	if (!p)
 		return pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
-	for (t = 0; t < nt; t++) {
+	for (t = 0; !adopt && t < nt; t++) {
 		double *z = pv_profile_track_mut(p, t);
 		if (o->resample && ri.x >= 0)
 			interp(cols[ri.x], cols[src[t]], nrow, x0, dx, z, m);
