@@ -72,15 +72,52 @@ static void catch_signals(void)
 }
 
 /* Before an interactive session (pave -c 'source demo.pave' -i), what the
- * sources run is journaled in memory; the session's journal adopts it
- * (ui/state.c), so --recover rebuilds it too. */
-static pv_journal *prelude;
-static pv_ctx *prelude_ctx;
+ * sources run is journaled in memory, lent to them as a front end with a
+ * journal (so `record` and print see a person's session); the session's
+ * journal adopts it (ui/state.c), so --recover rebuilds it too.  The
+ * journal hook finds it as the context's user, which the hooks of stdout
+ * and stderr do not read. */
+typedef struct prelude {
+	pv_journal *j;        /* owned; NULL when none was made */
+	pv_ctx *c;            /* the context it journals; borrowed */
+	pv_frontend fe;       /* lent to c while the sources run */
+} prelude;
 
 static void prelude_note(void *u, const char *stmt)
 {
-	(void)u;
-	pv_journal_note(prelude, prelude_ctx, stmt);
+	prelude *p = u;
+	pv_journal_note(p->j, p->c, stmt);
+}
+
+/* --line (or no usable terminal) after sources: journal them. */
+static void prelude_begin(prelude *p, pv_ctx *c)
+{
+	char cwd[1024];
+	if (!getcwd(cwd, sizeof cwd))
+		cwd[0] = '\0';
+	p->j = pv_journal_mem(c->cmds, cwd);
+	p->c = c;
+	p->fe.journal = p->j;
+	p->fe.record = pv_journal_record;
+	if (p->j) {
+		c->journal = prelude_note;
+		c->user = p;
+		c->fe = &p->fe;
+	}
+}
+
+static void prelude_end(prelude *p, pv_ctx *c)
+{
+	if (!p->j)
+		return;
+	if (c->journal == prelude_note)
+		c->journal = NULL;
+	if (c->user == p)
+		c->user = NULL;
+	if (c->fe == &p->fe)
+		c->fe = NULL;
+	pv_journal_close(p->j);
+	p->j = NULL;
 }
 
 /* The workbench needs a terminal on both ends that can address the
@@ -171,7 +208,18 @@ static int run_one(pv_ctx *c, const char *kind, const char *arg)
 	return rc != PV_OK && !c->keep_going;
 }
 
-int main(int argc, char **argv)
+/* What the command line asks. */
+typedef struct cli {
+	const char **kinds;   /* the sources in the order given: "s" a file,
+			       * "c" a text of commands; owned */
+	const char **args;    /* each source's file or text; owned */
+	int nsrc;
+	int line_mode, keep, quiet, inter, recover;
+} cli;
+
+/* Read the options into o and defs: -1 to go on, else the exit status
+ * (--help, --version, --list-commands, a bad option). */
+static int parse_args(int argc, char **argv, cli *o, pv_defs *defs)
 {
 	static const struct option opts[] = {
 		{"script", required_argument, NULL, 's'},
@@ -187,15 +235,101 @@ int main(int argc, char **argv)
 		{"version", no_argument, NULL, 'V'},
 		{NULL, 0, NULL, 0},
 	};
-	/* sources in the order given: kind 's' (file) or 'c' (text) */
-	const char **kinds = calloc((size_t)argc + 1, sizeof *kinds);
-	const char **args = calloc((size_t)argc + 1, sizeof *args);
-	int nsrc = 0, line_mode = 0, keep = 0, quiet = 0, inter = 0;
-	int recover = 0, opt, i, inside;
+	pv_err derr;
+	int opt, i;
+	while ((opt = getopt_long(argc, argv, "-s:c:kiqD:", opts, NULL)) != -1) {
+		switch (opt) {
+		case 's':
+		case 1: /* a FILE among the options */
+			o->kinds[o->nsrc] = "s";
+			o->args[o->nsrc++] = optarg;
+			break;
+		case 'c':
+			o->kinds[o->nsrc] = "c";
+			o->args[o->nsrc++] = optarg;
+			break;
+		case 'k': o->keep = 1; break;
+		case 'q': o->quiet = 1; break;
+		case 'D':
+			pv_err_clear(&derr);
+			if (pv_defs_add(defs, optarg, &derr) != PV_OK) {
+				fprintf(stderr, "pave: %s\n", derr.msg);
+				return 2;
+			}
+			break;
+		case 'L': o->line_mode = 1; o->inter = 1; break;
+		case 'R': o->recover = 1; o->inter = 1; break;
+		case 'i': o->inter = 1; break;
+		case 'C': list_commands(); return 0;
+		case 'h': usage(stdout); return 0;
+		case 'V': version(); return 0;
+		default:
+			fprintf(stderr, "Try 'pave --help' for more "
+				"information.\n");
+			return 2;
+		}
+	}
+	for (i = optind; i < argc; i++) {
+		o->kinds[o->nsrc] = "s";
+		o->args[o->nsrc++] = argv[i];
+	}
+	return -1;
+}
+
+/* The sources, then the interactive session when asked: the exit status
+ * (before a signal that ends pave). */
+static int run(pv_ctx *c, cli *o, prelude *pre)
+{
+	int i, inside, status;
+	if (o->nsrc == 0 && isatty(0) && isatty(1))
+		o->inter = 1;
+	if (o->nsrc == 0 && !o->inter) {
+		o->kinds[0] = "s";
+		o->args[o->nsrc++] = "-";
+	}
+	/* the workbench runs the sources itself, so their output is in its
+	 * log and their statements in its journal (not with stdin: that is
+	 * the terminal it reads keys from) */
+	inside = o->inter && !o->line_mode && use_curses();
+	for (i = 0; i < o->nsrc; i++)
+		if (strcmp(o->args[i], "-") == 0 && o->kinds[i][0] == 's')
+			inside = 0;
+	if (inside) {
+		status = pv_ui_run(c, o->recover, o->kinds, o->args, o->nsrc);
+		if (status >= 0)
+			return status;
+	}
+	if (o->inter && o->nsrc > 0)
+		prelude_begin(pre, c);
+	for (i = 0; i < o->nsrc && !pv_intr_ending(); i++) {
+		int stop = run_one(c, o->kinds[i], o->args[i]);
+		if (pre->j)
+			pv_journal_settle(pre->j, c);
+		if (stop)
+			break;
+	}
+	status = c->nfail ? 1 : 0;
+	if (c->nintr && !o->inter)
+		status = 128 + SIGINT; /* the shell's convention */
+	if (o->inter && !c->quit && (status == 0 || o->keep) &&
+	    !pv_intr_ending()) {
+		c->nfail = 0;
+		status = -1;
+		if (!o->line_mode && use_curses() && !inside)
+			status = pv_ui_run(c, o->recover, NULL, NULL, 0);
+		if (status < 0) /* no usable terminal: the plain prompt */
+			status = pv_ui_line(c, o->recover);
+	}
+	return status;
+}
+
+int main(int argc, char **argv)
+{
+	cli o;
+	prelude pre;
 	int status;
 	pv_ctx *c;
 	pv_defs defs;
-	pv_err derr;
 
 	/* Only the character type follows the user's locale: numbers are
 	 * read and printed the same way everywhere (DESIGN.md "Running it"). */
@@ -204,42 +338,17 @@ int main(int argc, char **argv)
 	setlocale(LC_MESSAGES, "C");
 	pv_gsl_install();
 	pv_defs_init(&defs);
-	if (!kinds || !args) {
+	memset(&o, 0, sizeof o);
+	memset(&pre, 0, sizeof pre);
+	o.kinds = calloc((size_t)argc + 1, sizeof *o.kinds);
+	o.args = calloc((size_t)argc + 1, sizeof *o.args);
+	if (!o.kinds || !o.args) {
 		fprintf(stderr, "pave: out of memory\n");
 		return 1;
 	}
-	while ((opt = getopt_long(argc, argv, "-s:c:kiqD:", opts, NULL)) != -1) {
-		switch (opt) {
-		case 's': kinds[nsrc] = "s"; args[nsrc++] = optarg; break;
-		case 'c': kinds[nsrc] = "c"; args[nsrc++] = optarg; break;
-		case 1: kinds[nsrc] = "s"; args[nsrc++] = optarg; break;
-		case 'k': keep = 1; break;
-		case 'q': quiet = 1; break;
-		case 'D':
-			pv_err_clear(&derr);
-			if (pv_defs_add(&defs, optarg, &derr) != PV_OK) {
-				fprintf(stderr, "pave: %s\n", derr.msg);
-				status = 2;
-				goto out;
-			}
-			break;
-		case 'L': line_mode = 1; inter = 1; break;
-		case 'R': recover = 1; inter = 1; break;
-		case 'i': inter = 1; break;
-		case 'C': list_commands(); status = 0; goto out;
-		case 'h': usage(stdout); status = 0; goto out;
-		case 'V': version(); status = 0; goto out;
-		default:
-			fprintf(stderr, "Try 'pave --help' for more "
-				"information.\n");
-			status = 2;
-			goto out;
-		}
-	}
-	for (i = optind; i < argc; i++) {
-		kinds[nsrc] = "s";
-		args[nsrc++] = argv[i];
-	}
+	status = parse_args(argc, argv, &o, &defs);
+	if (status >= 0)
+		goto out;
 	c = pv_ctx_new(pv_groups);
 	if (!c) {
 		fprintf(stderr, "pave: out of memory\n");
@@ -248,77 +357,20 @@ int main(int argc, char **argv)
 	}
 	c->write = write_stdout;
 	c->report = report_stderr;
-	c->keep_going = keep;
-	c->quiet = quiet;
+	c->keep_going = o.keep;
+	c->quiet = o.quiet;
 	c->defs = &defs;
 	catch_signals();
-	if (nsrc == 0 && isatty(0) && isatty(1))
-		inter = 1;
-	if (nsrc == 0 && !inter) {
-		kinds[0] = "s";
-		args[nsrc++] = "-";
-	}
-	/* the workbench runs the sources itself, so their output is in its
-	 * log and their statements in its journal (not with stdin: that is
-	 * the terminal it reads keys from) */
-	inside = inter && !line_mode && use_curses();
-	for (i = 0; i < nsrc; i++)
-		if (strcmp(args[i], "-") == 0 && kinds[i][0] == 's')
-			inside = 0;
-	if (inside) {
-		status = pv_ui_run(c, recover, kinds, args, nsrc);
-		if (status >= 0)
-			goto done;
-	}
-	if (inter && nsrc > 0) {
-		/* --line (or no usable terminal): the prelude journal */
-		char cwd[1024];
-		static pv_frontend fe;
-		if (!getcwd(cwd, sizeof cwd))
-			cwd[0] = '\0';
-		prelude = pv_journal_mem(c->cmds, cwd);
-		prelude_ctx = c;
-		fe.journal = prelude;
-		fe.record = pv_journal_record;
-		if (prelude) {
-			c->journal = prelude_note;
-			c->fe = &fe;
-		}
-	}
-	for (i = 0; i < nsrc && !pv_intr_ending(); i++) {
-		int stop = run_one(c, kinds[i], args[i]);
-		if (prelude)
-			pv_journal_settle(prelude, c);
-		if (stop)
-			break;
-	}
-	status = c->nfail ? 1 : 0;
-	if (c->nintr && !inter)
-		status = 128 + SIGINT; /* the shell's convention */
-	if (inter && !c->quit && (status == 0 || keep) && !pv_intr_ending()) {
-		c->nfail = 0;
-		status = -1;
-		if (!line_mode && use_curses() && !inside)
-			status = pv_ui_run(c, recover, NULL, NULL, 0);
-		if (status < 0) /* no usable terminal: the plain prompt */
-			status = pv_ui_line(c, recover);
-	}
-done:
+	status = run(c, &o, &pre);
 	if (pv_intr_ending())
 		status = 128 + pv_intr_ending();
 	fflush(stdout);
-	if (prelude) {
-		if (c->journal == prelude_note)
-			c->journal = NULL;
-		if (c->fe && c->fe->journal == prelude)
-			c->fe = NULL;
-		pv_journal_close(prelude);
-	}
+	prelude_end(&pre, c);
 	pv_ctx_free(c);
 	pv_fft_cleanup();
 out:
 	pv_defs_release(&defs);
-	free(kinds);
-	free(args);
+	free(o.kinds);
+	free(o.args);
 	return status;
 }
