@@ -317,8 +317,8 @@ static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	return write_text(c, &op, NULL, e);
 }
 
-static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			    pv_err *e)
+static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			    pv_obj **made, pv_err *e)
 {
 	const pv_frontend *fe = c->fe;
 	pv_buf b;
@@ -340,8 +340,8 @@ static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_o
 	return PV_OK;
 }
 
-static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-				pv_err *e)
+static pv_status cmd_screendump(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+				pv_obj **made, pv_err *e)
 {
 	const pv_frontend *fe = c->fe;
 	(void)av;

@@ -17,8 +17,8 @@ static const pv_keyword kw_formats[] = {
 static const pv_keyword kw_resample[] = {
 	{"none", 0}, {"linear", 1}, {NULL, 0}};
 
-static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	pv_loadopts o;
 	char path[1024];
@@ -51,8 +51,8 @@ static const pv_keyspec save_keys[] = {
 	{"force", PV_K_WORD, .choices = force_kw, .def = "no", .meta = "yes"},
 	{NULL}};
 
-static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
 	const char *path = s->args[1].text;
@@ -73,8 +73,8 @@ static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 	return PV_OK;
 }
 
-static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			   pv_err *e)
+static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			   pv_obj **made, pv_err *e)
 {
 	const char *ref = s->args[0].text;
 	(void)av;
@@ -113,8 +113,8 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 	return PV_OK;
 }
 
-static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	(void)av;
 	(void)made;
@@ -125,8 +125,8 @@ static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 	return PV_OK;
 }
 
-static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	int i, n = pv_ws_count(c->ws);
 	(void)s;
@@ -148,8 +148,8 @@ static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 	return PV_OK;
 }
 
-static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			    pv_err *e)
+static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			    pv_obj **made, pv_err *e)
 {
 	/* the interpreter deletes the names (PV_CMD_DELETES): every one
 	 * exists, so nothing can fail */

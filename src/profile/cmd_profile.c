@@ -76,8 +76,8 @@ static pv_status stats_file(pv_ctx *c, const pv_args *av, pv_obj **made,
 
 /* stats P: per track n, length, dx, mean, rms, std, min, max, skewness and
  * kurtosis as fields TRACK.NAME (conventions in stats.h). */
-static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			   pv_err *e)
+static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			   pv_obj **made, pv_err *e)
 {
 	const pv_obj *p;
 	pv_obj *o;

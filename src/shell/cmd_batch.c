@@ -143,8 +143,8 @@ static pv_status append(const pv_ctx *c, const char *name, const pv_buf *head,
 	return PV_OK;
 }
 
-static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			 pv_err *e)
+static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			 pv_obj **made, pv_err *e)
 {
 	pv_buf head, row;
 	const char *out;

@@ -92,8 +92,8 @@ static pv_status unknown_setting(const pv_stmt *s, pv_err *e)
 	return PV_EARG;
 }
 
-static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			 pv_err *e)
+static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			 pv_obj **made, pv_err *e)
 {
 	int i = setting_find(s->args[0].text);
 	const setting *st;
@@ -179,8 +179,8 @@ static void show_one(pv_ctx *c, int i, int all)
 	pv_out(c, "  # %s\n", settings[i].help);
 }
 
-static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	int i;
 	(void)av;
@@ -199,8 +199,8 @@ static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 
 /* ---- help, echo, source, check, quit ---- */
 
-static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	(void)av;
 	(void)made;
@@ -217,8 +217,8 @@ static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 
 /* echo prints its text as written; ${NAME.FIELD} is replaced by the
  * field's value (so a report can quote results). */
-static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	const char *p = s->rest;
 	int quoted = 0;
@@ -253,8 +253,8 @@ static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj
 	return PV_OK;
 }
 
-static pv_status cmd_source(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			    pv_err *e)
+static pv_status cmd_source(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			    pv_obj **made, pv_err *e)
 {
 	char path[1024];
 	pv_status rc;
@@ -305,8 +305,8 @@ static pv_status read_tol(const pv_args *av, double *tol, int *rel,
 	return PV_OK;
 }
 
-static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			   pv_err *e)
+static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			   pv_obj **made, pv_err *e)
 {
 	const pv_field *f;
 	double want, tol, err;
@@ -353,8 +353,8 @@ static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_ob
 	return PV_OK;
 }
 
-static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	(void)av;
 	(void)s;
@@ -369,8 +369,8 @@ static const pv_keyspec check_keys[] = {
 
 /* ---- update [NAME] ---- */
 
-static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, const pv_args *av, pv_obj **made,
-			    pv_err *e)
+static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			    pv_obj **made, pv_err *e)
 {
 	(void)av;
 	(void)made;
