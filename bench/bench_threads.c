@@ -23,6 +23,7 @@
 static double run(const double *x, int method, int threads, pv_specest *s)
 {
 	pv_psdopts o;
+	pv_limits lim = {0, threads};
 	pv_err e;
 	double t0;
 	memset(&o, 0, sizeof o);
@@ -33,7 +34,7 @@ static double run(const double *x, int method, int threads, pv_specest *s)
 	o.window = PV_WIN_HANN;
 	o.lagwin = PV_LAG_PARZEN;
 	o.prewhiten = 1;
-	pv_threads_set(threads);
+	o.lim = &lim;
 	t0 = pv_bench_now();
 	if (pv_specest_run(x, NULL, N, 0.025, &o, s, &e) != PV_OK) {
 		fprintf(stderr, "bench_threads: %s\n", e.msg);
@@ -84,7 +85,6 @@ int main(void)
 		       t[m][0][REPS / 2] / t[m][1][REPS / 2],
 		       same[m] ? "yes" : "NO");
 	}
-	pv_threads_set(1);
 	free(x);
 	gsl_rng_free(rng);
 	pv_fft_cleanup();

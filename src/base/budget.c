@@ -10,8 +10,6 @@
 #include <unistd.h>
 #include <sys/mman.h>
 
-static double budget; /* 0: not set, use the default */
-
 double pv_budget_default(void)
 {
 	long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGE_SIZE);
@@ -21,19 +19,9 @@ double pv_budget_default(void)
 	return fmin(fmax(b, 256.0 * 1024 * 1024), 4.0 * 1024 * 1024 * 1024);
 }
 
-double pv_budget_get(void)
+double pv_budget_of(const pv_limits *l)
 {
-	return budget > 0 ? budget : pv_budget_default();
-}
-
-int pv_budget_is_default(void)
-{
-	return budget <= 0;
-}
-
-void pv_budget_set(double bytes)
-{
-	budget = bytes;
+	return l && l->memory > 0 ? l->memory : pv_budget_default();
 }
 
 pv_status pv_budget_parse(const char *text, double *bytes, pv_err *e)
@@ -84,11 +72,11 @@ void pv_budget_format(double b, char *out, size_t n)
 		snprintf(out, n, "%.3g %s", b, u[k]);
 }
 
-pv_status pv_budget_need(double bytes, const char *key, const char *what,
-			 pv_err *e)
+pv_status pv_budget_need(const pv_limits *l, double bytes, const char *key,
+			 const char *what, pv_err *e)
 {
 	char need[32], have[32];
-	double lim = pv_budget_get();
+	double lim = pv_budget_of(l);
 	if (bytes <= lim)
 		return PV_OK;
 	pv_budget_format(bytes, need, sizeof need);

@@ -1,9 +1,10 @@
 /* globals.h - what stays process-global in libpave, and why.
  *
  * Everything a statement reads or changes lives in its context (pv_ctx,
- * lang/interp.h): the workspace, the settings, the output, the front end
- * lent to the commands (c->fe), the header `row` printed last
- * (c->row_header).  Two contexts in one process (the form's trial runs,
+ * lang/interp.h): the workspace, the settings, the memory budget and the
+ * thread setting (c->lim, base/limits.h: lent to the numerics in their
+ * options), the output, the front end lent to the commands (c->fe), the
+ * header `row` printed last (c->row_header).  Two contexts in one process (the form's trial runs,
  * the tests, a fuzzer) do not see each other's.  What follows is shared by
  * every context, each for a reason outside pave's control; nothing else
  * in src/ may hold state in a static variable (a constant table made once
@@ -27,10 +28,6 @@
  * The read-only allowance of `save FILE force=yes` (base/textfile.c:
  * `allowed`).  Set for one path just before the save and cleared just
  * after it, within one statement, so no state survives the statement.
- *
- * Until they move into the context: the memory budget (base/budget.c:
- * `budget`, `set memory`) and the thread setting (base/threads.c:
- * `setting`, `set threads`), read by the numerics, which take no context.
  *
  * Constant once made, so not state: the powers of ten of the decimal
  * reader (base/numfmt.c: `p10tab`, made under pthread_once).

@@ -38,6 +38,9 @@ struct pv_rows {
 	const char *names[PV_ROWS_MAXTRACKS]; /* "z", "left", ...; borrowed */
 	size_t chunk;             /* samples a chunk holds at most */
 	const char *label;        /* what errors name (a file); borrowed */
+	/* the budget the pass and its consumer allocate under (limits.h);
+	 * NULL: the default; borrowed */
+	const struct pv_limits *lim;
 	/* one pass (pv_rows_pass checks overlap against chunk first) */
 	pv_status (*pass)(const pv_rows *r, size_t overlap, pv_rows_fn fn,
 			  void *ctx, pv_err *e);

@@ -8,27 +8,24 @@
 
 #include "base/interrupt.h"
 
-static int setting = 1; /* 0: auto */
-
 int pv_threads_online(void)
 {
 	long n = sysconf(_SC_NPROCESSORS_ONLN);
 	return n < 1 ? 1 : n > PV_THREADS_MAX ? PV_THREADS_MAX : (int)n;
 }
 
-int pv_threads_get(void)
+int pv_threads_clip(int n)
 {
-	return setting == 0 ? pv_threads_online() : setting;
+	return n < 0 ? 1 : n > PV_THREADS_MAX ? PV_THREADS_MAX : n;
 }
 
-void pv_threads_set(int n)
+int pv_threads_of(const pv_limits *l)
 {
-	setting = n < 0 ? 1 : n > PV_THREADS_MAX ? PV_THREADS_MAX : n;
-}
-
-int pv_threads_is_auto(void)
-{
-	return setting == 0;
+	int n;
+	if (!l)
+		return 1;
+	n = pv_threads_clip(l->threads);
+	return n == 0 ? pv_threads_online() : n;
 }
 
 struct pv_team {

@@ -1,8 +1,9 @@
 /* threads.h - the worker threads of one computation, and how many the
  * session allows (`set threads N|auto`).
  *
- * Owns the setting (process state like the budget, budget.h: default 1,
- * at most PV_THREADS_MAX; auto = the online cores) and the team: a group
+ * Reads the setting, the threads of a pv_limits (limits.h, the
+ * context's: default 1, at most PV_THREADS_MAX; auto = the online cores),
+ * and owns the team: a group
  * of POSIX threads made for one call of a numerical routine and joined
  * before it returns, so nothing outlives a statement.  The caller is
  * worker 0; the others are made with every signal blocked, so SIGINT
@@ -28,17 +29,17 @@
 
 #include <stddef.h>
 
+#include "base/limits.h"
 #include "base/status.h"
 
 #define PV_THREADS_MAX 64
 
-/* The threads a computation may use (>= 1); auto resolves to the online
- * cores, clipped to PV_THREADS_MAX. */
-int pv_threads_get(void);
-/* n >= 1 (clipped to PV_THREADS_MAX), or 0 for auto. */
-void pv_threads_set(int n);
-/* 1 when the setting is auto. */
-int pv_threads_is_auto(void);
+/* The threads a computation of l may use (>= 1): l's setting clipped to
+ * PV_THREADS_MAX, auto (0) the online cores; 1 when l is NULL. */
+int pv_threads_of(const pv_limits *l);
+/* A setting as `set threads N` stores it: n >= 1 clipped to
+ * PV_THREADS_MAX, 0 (auto) kept, below 0 one. */
+int pv_threads_clip(int n);
 /* Online processors (sysconf), >= 1. */
 int pv_threads_online(void);
 

@@ -35,6 +35,7 @@ pv_ctx *pv_ctx_new(const pv_cmdgroup *groups)
 	c->set.width = 72;
 	c->set.height = 20;
 	c->set.seed = 1;
+	c->lim.threads = 1;
 	pv_buf_init(&c->out);
 	c->file = "-";
 	return c;
@@ -269,7 +270,7 @@ static pv_status check(const pv_ctx *c, const pv_cmd *cmd, const pv_stmt *s,
 				       s->args[cmd->max_args].text);
 		return at_word(e, s->cmd_col, s->cmd);
 	}
-	if (pv_args_read(a, cmd, s, c->ws, misuse, e) != PV_OK ||
+	if (pv_args_read(a, cmd, s, c->ws, &c->lim, misuse, e) != PV_OK ||
 	    check_args(c, cmd, s, e) != PV_OK)
 		return e->code;
 	return check_required(cmd, s, e);

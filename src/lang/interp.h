@@ -12,6 +12,7 @@
 #define PV_INTERP_H
 
 #include "base/buf.h"
+#include "base/limits.h"
 #include "lang/commands.h"
 #include "lang/workspace.h"
 
@@ -52,6 +53,8 @@ struct pv_ctx {
 	const pv_cmdgroup *cmds; /* the commands (borrowed: static tables) */
 	pv_ws *ws;            /* owned */
 	pv_settings set;
+	pv_limits lim;        /* set memory, set threads: lent to what the
+			       * statements run (base/limits.h) */
 	pv_buf out;           /* text of the running statement */
 	/* front end hooks; write and report must be set */
 	void (*write)(void *user, const char *text, size_t n);

@@ -252,13 +252,15 @@ pv_status pv_args_default(const pv_keyspec *k, pv_val *v, pv_err *e)
 }
 
 pv_status pv_args_read(pv_args *a, const pv_cmd *cmd, const pv_stmt *s,
-		       const pv_ws *ws, char *misuse, pv_err *e)
+		       const pv_ws *ws, const pv_limits *lim, char *misuse,
+		       pv_err *e)
 {
 	int i;
 	memset(a, 0, offsetof(pv_args, v));
 	a->cmd = cmd;
 	a->s = s;
 	a->ws = ws;
+	a->lim = lim;
 	a->misuse = misuse;
 	misuse[0] = '\0';
 	for (i = 0; cmd->keys && cmd->keys[i].name; i++) {

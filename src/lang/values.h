@@ -27,6 +27,7 @@
 #ifndef PV_VALUES_H
 #define PV_VALUES_H
 
+#include "base/limits.h"
 #include "lang/args.h"
 #include "lang/commands.h"
 #include "lang/workspace.h"
@@ -56,6 +57,9 @@ typedef struct pv_args {
 	const pv_ws *ws;     /* resolves object keys when the handler asks,
 			      * so the workspace notes the reads in the
 			      * handler's order (workspace.h) */
+	const pv_limits *lim; /* the memory and threads the statement runs
+			       * with (the context's), for the helpers that
+			       * size their work from keys */
 	int n;
 	pv_val v[PV_ARGS_MAX];
 	/* the first misuse by the handler (see above); written through a
@@ -68,9 +72,11 @@ typedef struct pv_args {
 /* Read the keys of s for cmd into a: each given key checked against its
  * spec (kind, unit, bounds, the object it names; the same messages and
  * carets as before), then the defaults.  The workspace ws resolves object
- * keys.  misuse is the caller's buffer of PV_ARGS_MISUSE bytes. */
+ * keys; lim (borrowed, may be NULL) is lent to the handler as a->lim.
+ * misuse is the caller's buffer of PV_ARGS_MISUSE bytes. */
 pv_status pv_args_read(pv_args *a, const pv_cmd *cmd, const pv_stmt *s,
-		       const pv_ws *ws, char *misuse, pv_err *e);
+		       const pv_ws *ws, const pv_limits *lim, char *misuse,
+		       pv_err *e);
 
 /* The value of a static default: the text of .def before " (" or "; ",
  * spaces removed, read as the key's kind into v.  PV_OK, or the error of

@@ -28,6 +28,7 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 
 	memset(&o, 0, sizeof o);
 	o.dx = pv_args_num_or(av, "dx", 0); /* 0: from the x column */
+	o.lim = av->lim;
 	o.resample = pv_args_word(av, "resample");
 	o.units = pv_args_text_or(av, "units", NULL);
 	o.columns = pv_args_text_or(av, "columns", NULL);

@@ -25,6 +25,7 @@ pv_status pv_stream_from_args(pv_ctx *c, const pv_args *av, int file_units,
 		return pv_args_at(av, "file", e);
 	}
 	o.dx = pv_args_num_or(av, "dx", 0);
+	o.lim = av->lim;
 	o.units = file_units ? pv_args_text_or(av, "units", NULL) : NULL;
 	o.columns = pv_args_text_or(av, "columns", NULL);
 	pv_resolve_path(c, f, path, n);

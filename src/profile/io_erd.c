@@ -405,7 +405,7 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 		 * (a streamed scan holds only a row, so it is not asked) */
 		char key[300];
 		snprintf(key, sizeof key, "%s:2", path);
-		rc = pv_budget_need((double)h.ns * (8.0 * (double)h.nch + 4.0),
+		rc = pv_budget_need(o->lim, (double)h.ns * (8.0 * (double)h.nch + 4.0),
 				    key, "the sample count of the header", e);
 	}
 	for (i = 0; rc == PV_OK && i < h.nch; i++)

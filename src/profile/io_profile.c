@@ -251,7 +251,7 @@ static pv_status from_cols(const char *path, const pv_colrole *roles,
 	    PV_OK)
 		return rc;
 	snprintf(what, sizeof what, "a profile of %zu samples", m);
-	if (pv_budget_need(8.0 * (double)m * (nt + 1), path, what, e))
+	if (pv_budget_need(o->lim, 8.0 * (double)m * (nt + 1), path, what, e))
 		return e->code;
 	/* the reader's arrays are kept unless they are resampled */
 	adopt = take && !(o->resample && ri.x >= 0);

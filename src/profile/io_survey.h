@@ -9,6 +9,7 @@
 #ifndef PV_IO_SURVEY_H
 #define PV_IO_SURVEY_H
 
+#include "base/limits.h"
 #include "base/object.h"
 
 typedef struct pv_loadopts {
@@ -16,6 +17,8 @@ typedef struct pv_loadopts {
 	const char *units;    /* units= : "mm" or one per column "m,mm,mm" */
 	const char *columns;  /* columns= : "x,left,right", "-" skips */
 	int resample;         /* resample=linear: interpolate onto uniform x */
+	const pv_limits *lim; /* the memory budget the arrays are asked of
+			       * (base/limits.h); NULL: the default */
 } pv_loadopts;
 
 /* Read path as a text survey.  *out is a new profile on success. */

@@ -24,6 +24,7 @@ typedef struct {
 	size_t n, cap;
 	int ncol;
 	double bytes;      /* the file's size, for the first allocation */
+	const pv_limits *lim; /* the budget the first allocation stays in */
 } rows;
 
 static void rows_free(rows *r)
@@ -42,7 +43,7 @@ static int rows_push(rows *r, const double *vals, int line)
 		 * (more than most do: pages never written cost nothing, and
 		 * the tracks are cut to size when kept), within the memory
 		 * budget; then doubling */
-		double most = pv_budget_get() / (8.0 * r->ncol + 4);
+		double most = pv_budget_of(r->lim) / (8.0 * r->ncol + 4);
 		double hint = r->bytes / (4.0 * r->ncol);
 		size_t cap = r->cap ? 2 * r->cap : hint > 1024 && most > 1024
 			? (size_t)(hint < most ? hint : most) : 1024;
@@ -490,6 +491,7 @@ pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
 	memset(&S, 0, sizeof S);
 	S.base.row = rows_row;
 	S.path = path;
+	S.R.lim = o->lim;
 	{
 		struct stat st; /* the size sizes the first allocation */
 		if (stat(path, &st) == 0 && S_ISREG(st.st_mode))

@@ -300,7 +300,7 @@ pv_status pv_stream_pass(const pv_stream *st, size_t overlap, pv_stream_fn fn,
 		 * budget is asked for */
 		char what[64];
 		snprintf(what, sizeof what, "a chunk of %zu samples", st->chunk);
-		if ((rc = pv_budget_need(8.0 * (double)st->chunk *
+		if ((rc = pv_budget_need(st->opts.lim, 8.0 * (double)st->chunk *
 					 st->ntracks, st->path, what, e))
 		    != PV_OK)
 			return rc;
@@ -344,4 +344,5 @@ void pv_stream_rows(const pv_stream *s, pv_rows *r)
 	r->label = s->path;
 	r->pass = rows_pass;
 	r->src = s;
+	r->lim = s->opts.lim;
 }

@@ -34,6 +34,7 @@ static const pv_keyword kw_routes[] = {
 
 typedef struct isojob {
 	const pv_args *av; /* the statement's keys */
+	const pv_limits *lim; /* the context's memory and threads */
 	const char *label; /* the object's name */
 	double d;          /* track width 2b, m */
 	double dx;         /* lag spacing, m */
@@ -82,7 +83,7 @@ static pv_status iso_profile(const pv_obj *p, isojob *j, pv_err *e)
 		return e->code;
 	if (nt > 2 || (nt == 2 && !pv_obj_col(p, "right")))
 		nt = 1;
-	w = pv_correl_new(j->m);
+	w = pv_correl_new(j->m, j->lim);
 	if (!w)
 		return pv_err_nomem(e);
 	memset(j->R, 0, (j->m + 1) * sizeof *j->R);
@@ -310,7 +311,7 @@ static pv_status psd_defaults(const pv_ctx *c, const pv_obj *p,
 				  "estimate of");
 	memset(&none, 0, sizeof none);
 	none.cmd = (char *)psd->name;
-	if (pv_args_read(&a, psd, &none, c->ws, misuse, e) != PV_OK ||
+	if (pv_args_read(&a, psd, &none, c->ws, &c->lim, misuse, e) != PV_OK ||
 	    pv_arg_psdopts(&a, pv_arg_psd_method(&a), p->nrows,
 			   pv_profile_dx(p), pv_arg_field_or(p, "n_pass", 0), o,
 			   ch, e) != PV_OK)
@@ -497,6 +498,7 @@ static pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s,
 	pv_status rc;
 	memset(&j, 0, sizeof j);
 	j.av = av;
+	j.lim = &c->lim;
 	j.label = s->args[0].text;
 	j.d = pv_args_num(av, "track");
 	if (a->kind != PV_OBJ_SPECTRUM && !prof) {

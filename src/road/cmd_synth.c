@@ -146,7 +146,7 @@ static pv_status read_request(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	 * spectra (3 (N/2 + 1) values twice), its complex work array and a
 	 * real track buffer: about (8 tracks + 48) bytes a sample */
 	snprintf(kv, sizeof kv, "length=%s", pv_args_text(av, "length"));
-	if (pv_budget_need(N * (8.0 * (double)q->j.tracks + 56.0), kv,
+	if (pv_budget_need(av->lim, N * (8.0 * (double)q->j.tracks + 56.0), kv,
 			   "a synthesis of that many samples", e))
 		return e->code;
 	q->j.N = (size_t)N;

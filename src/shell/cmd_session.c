@@ -49,8 +49,8 @@ static double setting_get(const pv_ctx *c, int i)
 	case 4: return (double)c->set.seed;
 	case 5: return c->set.echo;
 	case 6: return c->set.autoupdate;
-	case 8: return pv_threads_get();
-	default: return pv_budget_get();
+	case 8: return pv_threads_of(&c->lim);
+	default: return pv_budget_of(&c->lim);
 	}
 }
 
@@ -64,8 +64,8 @@ static void setting_put(pv_ctx *c, int i, double v)
 	case 4: c->set.seed = (unsigned long)v; break;
 	case 5: c->set.echo = (int)v; break;
 	case 6: c->set.autoupdate = (int)v; break;
-	case 8: pv_threads_set((int)v); break;
-	default: pv_budget_set(v); break;
+	case 8: c->lim.threads = pv_threads_clip((int)v); break;
+	default: c->lim.memory = v; break;
 	}
 }
 
@@ -165,13 +165,13 @@ static void show_one(pv_ctx *c, int i, int all)
 	if (settings[i].is_bool == 2) {
 		char b[32];
 		pv_budget_format(setting_get(c, i), b, sizeof b);
-		pv_out(c, "%s", all && pv_budget_is_default() ? "default" : b);
-	} else if (settings[i].is_bool == 3 && pv_threads_is_auto()) {
+		pv_out(c, "%s", all && c->lim.memory <= 0 ? "default" : b);
+	} else if (settings[i].is_bool == 3 && c->lim.threads == 0) {
 		/* the listing is the same on every machine */
 		if (all)
 			pv_out(c, "auto");
 		else
-			pv_out(c, "auto (%d)", pv_threads_get());
+			pv_out(c, "auto (%d)", pv_threads_of(&c->lim));
 	} else if (settings[i].is_bool == 1)
 		pv_out(c, "%s", setting_get(c, i) != 0 ? "on" : "off");
 	else

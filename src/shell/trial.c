@@ -48,6 +48,7 @@ int pv_trial_init(pv_trial *t, pv_ctx *real, const char *name)
 	if (!t->c)
 		return -1;
 	t->c->set = real->set;
+	t->c->lim = real->lim;
 	t->c->set.autoupdate = 0;
 	t->c->set.echo = 0;
 	t->c->write = pv_write_discard;

@@ -18,14 +18,15 @@ static pv_obj *corr_object(size_t rows, double lag0, double dx)
 	return o;
 }
 
-static pv_status acf_pair(const pv_obj *p, size_t m, pv_obj *o, pv_err *e)
+static pv_status acf_pair(const pv_obj *p, size_t m, const pv_limits *lim,
+			  pv_obj *o, pv_err *e)
 {
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	double *mr = pv_obj_add_col(o, "R", "m2");
 	double *rho = pv_obj_add_col(o, "rho", "");
 	double *l = pv_obj_add_col(o, "left", "m2");
 	double *r = pv_obj_add_col(o, "right", "m2");
-	pv_correl *w = pv_correl_new(m);
+	pv_correl *w = pv_correl_new(m, lim);
 	size_t i, n = p->nrows;
 	pv_status rc;
 	if (!mr || !rho || !l || !r || !w) {
@@ -61,7 +62,7 @@ pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		return pv_err_nomem(e);
 	if (sel == PV_TRACK_ALL && pv_obj_col(p, "left") &&
 	    pv_obj_col(p, "right"))
-		rc = acf_pair(p, m, o, e);
+		rc = acf_pair(p, m, &c->lim, o, e);
 	else if ((rc = pv_arg_series(p, s->args[0].text, sel, width, &z, &name,
 				     &unit, e)) == PV_OK) {
 		R = pv_obj_add_col(o, "R", unit[0] == 'm' ? "m2" : "rad2");

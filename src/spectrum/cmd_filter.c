@@ -44,7 +44,7 @@ static pv_status design_fits(const pv_args *av, const pv_hpdesign *d, double dx,
 		snprintf(kv, sizeof kv, "%s=%s", key, w->text);
 	else
 		snprintf(kv, sizeof kv, "dx=%g m", dx);
-	if (pv_budget_need(bytes, kv, what, e) != PV_OK) {
+	if (pv_budget_need(av->lim, bytes, kv, what, e) != PV_OK) {
 		if (w)
 			pv_err_at(e, w->col, (int)strlen(w->key) + 1 +
 				  (int)strlen(w->text));

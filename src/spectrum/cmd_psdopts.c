@@ -180,6 +180,7 @@ pv_status pv_arg_psdopts(const pv_args *av, int m, size_t n, double dx,
 			 pv_err *e)
 {
 	memset(o, 0, sizeof *o);
+	o->lim = av->lim;
 	memset(ch, 0, sizeof *ch);
 	ch->n_pass = n_pass;
 	if (only_for(av, "lags", m, PV_PSD_BT, e) ||

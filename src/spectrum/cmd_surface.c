@@ -46,7 +46,7 @@ pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		return pv_err_nomem(e);
 	pv_mean_slope(R->v, L->v, n, width, pv_profile_track_mut(q, 0),
 		      pv_profile_track_mut(q, 1));
-	rc = pv_parkhilovski(R->v, L->v, n, dx, width, m, &k, e);
+	rc = pv_parkhilovski(R->v, L->v, n, dx, width, m, &c->lim, &k, e);
 	if (rc != PV_OK)
 		return rc;
 	if (pv_obj_set_field(q, "track_width", width, "m") ||

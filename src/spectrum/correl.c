@@ -21,10 +21,11 @@ struct pv_correl {
 	size_t B, P;            /* block length, FFT length P = 2B */
 	double *a;              /* P reals: the inverted sums */
 	double complex *acc[4]; /* sums: xy lags >= 0, xy lags <= 0, xx, yy */
+	const pv_limits *lim;   /* borrowed: threads and budget, or NULL */
 	/* the blocks' spectra and FFT inputs are the team's (corr_run) */
 };
 
-pv_correl *pv_correl_new(size_t m)
+pv_correl *pv_correl_new(size_t m, const pv_limits *lim)
 {
 	pv_correl *w = calloc(1, sizeof *w);
 	size_t h;
@@ -32,6 +33,7 @@ pv_correl *pv_correl_new(size_t m)
 	if (!w)
 		return NULL;
 	w->m = m;
+	w->lim = lim;
 	w->B = pv_fft_good_size(m > MIN_BLOCK ? m : MIN_BLOCK);
 	w->P = 2 * w->B;
 	h = w->P / 2 + 1;
@@ -202,7 +204,7 @@ static pv_status corr_run(pv_correl *w, const double *x, const double *y,
 			  pv_err *e)
 {
 	corr_job J;
-	int nt = pv_threads_get(), i, two = y != NULL;
+	int nt = pv_threads_of(w->lim), i, two = y != NULL;
 	pv_status rc = PV_OK;
 	char key[48], what[64];
 	memset(&J, 0, sizeof J);
@@ -224,7 +226,8 @@ static pv_status corr_run(pv_correl *w, const double *x, const double *y,
 	snprintf(key, sizeof key, "lags=%zu", w->m);
 	snprintf(what, sizeof what, nt > 1 ? "the correlation on %d threads "
 		 "(set threads)" : "the correlation", nt);
-	if (pv_budget_need(corr_bytes(w, two, nt), key, what, e) != PV_OK)
+	if (pv_budget_need(w->lim, corr_bytes(w, two, nt), key, what, e) !=
+	    PV_OK)
 		return e->code;
 	if (pv_fft_prepare(w->P, 0) != 0 || pv_fft_prepare(w->P, 1) != 0)
 		return pv_err_set(e, PV_ENUM, "no FFT plan for %zu points",
@@ -274,7 +277,7 @@ static pv_status ready(pv_correl **w, pv_correl **own, size_t n, size_t m,
 		       pv_err *e)
 {
 	*own = NULL;
-	if (!*w && !(*w = *own = pv_correl_new(m)))
+	if (!*w && !(*w = *own = pv_correl_new(m, NULL)))
 		return pv_err_nomem(e);
 	return check(*w, n, m, e);
 }

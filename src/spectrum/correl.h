@@ -26,18 +26,21 @@
 
 #include <stddef.h>
 
+#include "base/limits.h"
 #include "base/status.h"
 
 /* Workspace for lags up to m; reusable for any record length.  Owns its
- * FFT buffers; free with pv_correl_free. */
+ * FFT buffers; free with pv_correl_free.  lim (borrowed for its life, or
+ * NULL: the defaults, one thread) sets the threads and the budget. */
 typedef struct pv_correl pv_correl;
 
 /* NULL when out of memory. */
-pv_correl *pv_correl_new(size_t m);
+pv_correl *pv_correl_new(size_t m, const pv_limits *lim);
 void pv_correl_free(pv_correl *w);
 
 /* A2.6 auto-correlation R[0..m] of x[0..n-1] less xmean; m < n.  w may be
- * NULL (a workspace is made for the call). */
+ * NULL (a workspace is made for the call, one thread, the default
+ * budget). */
 pv_status pv_correl_auto(pv_correl *w, const double *x, size_t n,
 			 double xmean, size_t m, double *R, pv_err *e);
 

@@ -28,7 +28,7 @@ static pv_status buffers(pv_hpwrite *h, pv_err *e)
 	int t;
 	snprintf(what, sizeof what, "a detrend in chunks of %zu samples",
 		 r->chunk);
-	if (pv_budget_need(8.0 * (double)r->chunk * nt +
+	if (pv_budget_need(r->lim, 8.0 * (double)r->chunk * nt +
 			   8.0 * (HPW_ROWS * (nt + 1.0) + 4.0 * (double)span *
 				  nt) + HPW_FLUSH, r->label, what, e) != PV_OK)
 		return e->code;

@@ -216,7 +216,7 @@ static pv_status run(const double *x, const double *y, size_t n, double dx,
 		df = 1.0 / (2.0 * (double)L * dx);
 		if ((rc = raw_alloc(r, L + 1, y != NULL, e)) ||
 		    (rc = pv_bt_lw(x, y, n, dx, L, o->lagwin, r->xx, r->yy,
-				   r->xy, e)) ||
+				   r->xy, o->lim, e)) ||
 		    (rc = alloc_rows(s, L - 1, y != NULL, e)))
 			return rc;
 		if (o->prewhiten)
@@ -242,7 +242,7 @@ static pv_status run(const double *x, const double *y, size_t n, double dx,
 		L = o->segment;
 		if ((rc = raw_alloc(r, L / 2 + 1, y != NULL, e)) ||
 		    (rc = pv_welch(x, y, n, dx, L, o->noverlap, o->window, r->xx,
-				   r->yy, r->xy, &s->nseg, e)) ||
+				   r->yy, r->xy, &s->nseg, o->lim, e)) ||
 		    (rc = alloc_rows(s, (L - 1) / 2, y != NULL, e)))
 			return rc;
 		if (o->prewhiten)
@@ -309,7 +309,7 @@ pv_status pv_specest_run(const double *x, const double *y, size_t n,
 		/* the first differences, N - 1 of them (spectrum.h) */
 		size_t two = y != NULL;
 		diff_job D;
-		int nt = pv_threads_get();
+		int nt = pv_threads_of(o->lim);
 		if (n < 2)
 			return pv_err_set(e, PV_EARG, "%zu samples are too few "
 					  "for a spectrum", n);
@@ -359,7 +359,7 @@ pv_status pv_specest_welch_fed(size_t n, int two, double dx,
 		return rc;
 	if ((rc = raw_alloc(&r, L / 2 + 1, two, e)) ||
 	    (rc = pv_welch_begin(&w, n, two, L, o->noverlap, o->window, r.xx,
-				 r.yy, r.xy, e)))
+				 r.yy, r.xy, o->lim, e)))
 		goto out;
 	if ((rc = feed(ctx, &w, e)) != PV_OK) {
 		pv_welch_release(&w);

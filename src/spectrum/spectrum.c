@@ -216,10 +216,10 @@ static void welch_worker(pv_team *t, int id, void *ctx)
 static pv_status welch_run(const double *x, const double *y, size_t first,
 			   size_t L, size_t step, const double *w, size_t j0,
 			   size_t j1, double *Pxx, double *Pyy,
-			   double complex *Pxy, pv_err *e)
+			   double complex *Pxy, const pv_limits *lim, pv_err *e)
 {
 	welch_job J;
-	int nt = pv_threads_get(), i, two = y != NULL;
+	int nt = pv_threads_of(lim), i, two = y != NULL;
 	pv_status rc = PV_OK;
 	char key[48], what[64];
 	if (j1 <= j0)
@@ -229,7 +229,7 @@ static pv_status welch_run(const double *x, const double *y, size_t first,
 	snprintf(key, sizeof key, "segment=%zu", L);
 	snprintf(what, sizeof what, nt > 1 ? "welch on %d threads (set "
 		 "threads)" : "welch", nt);
-	if (pv_budget_need(welch_bytes(L, two, nt), key, what, e) != PV_OK)
+	if (pv_budget_need(lim, welch_bytes(L, two, nt), key, what, e) != PV_OK)
 		return e->code;
 	if (pv_fft_prepare(L, 0) != 0)
 		return noplan(e, L);
@@ -280,10 +280,12 @@ void pv_welch_release(pv_welch_state *st)
 
 pv_status pv_welch_begin(pv_welch_state *st, size_t n, int two, size_t L,
 			 size_t noverlap, pv_window win, double *Pxx,
-			 double *Pyy, double complex *Pxy, pv_err *e)
+			 double *Pyy, double complex *Pxy,
+			 const pv_limits *lim, pv_err *e)
 {
 	size_t i;
 	memset(st, 0, sizeof *st);
+	st->lim = lim;
 	if (L < 2 || L > n || noverlap >= L)
 		return pv_err_set(e, PV_EARG, "segment of %zu samples with "
 				  "overlap %zu does not fit %zu samples", L,
@@ -324,7 +326,7 @@ pv_status pv_welch_feed(pv_welch_state *st, const double *x, const double *y,
 	if (j1 > st->K)
 		j1 = st->K;
 	rc = welch_run(x, st->two ? y : NULL, first, st->L, st->step, st->w,
-		       st->j, j1, st->Pxx, st->Pyy, st->Pxy, e);
+		       st->j, j1, st->Pxx, st->Pyy, st->Pxy, st->lim, e);
 	if (rc == PV_OK)
 		st->j = j1;
 	return rc;
@@ -347,12 +349,13 @@ pv_status pv_welch_end(pv_welch_state *st, double dx, size_t *nseg,
 
 pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
 		   size_t L, size_t noverlap, pv_window win, double *Pxx,
-		   double *Pyy, double complex *Pxy, size_t *nseg, pv_err *e)
+		   double *Pyy, double complex *Pxy, size_t *nseg,
+		   const pv_limits *lim, pv_err *e)
 {
 	pv_welch_state st;
 	pv_status rc;
 	if ((rc = pv_welch_begin(&st, n, y != NULL, L, noverlap, win, Pxx,
-				 Pyy, Pxy, e)) != PV_OK)
+				 Pyy, Pxy, lim, e)) != PV_OK)
 		return rc;
 	if ((rc = pv_welch_feed(&st, x, y, 0, n, e)) != PV_OK) {
 		pv_welch_release(&st);
@@ -464,18 +467,18 @@ static void to_biased(double *R, size_t m, size_t n, int cross)
 
 pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
 		size_t m, double *Jxx, double *Jyy, double complex *Jxy,
-		pv_err *e)
+		const pv_limits *lim, pv_err *e)
 {
-	return pv_bt_lw(x, y, n, dx, m, PV_LAG_HAMMING, Jxx, Jyy, Jxy, e);
+	return pv_bt_lw(x, y, n, dx, m, PV_LAG_HAMMING, Jxx, Jyy, Jxy, lim, e);
 }
 
 pv_status pv_bt_lw(const double *x, const double *y, size_t n, double dx,
 		   size_t m, pv_lagwin_kind lw, double *Jxx, double *Jyy,
-		   double complex *Jxy, pv_err *e)
+		   double complex *Jxy, const pv_limits *lim, pv_err *e)
 {
 	int biased = lw == PV_LAG_PARZEN;
 	double *R = malloc((4 * m + 4) * sizeof *R), *Ry, *Rp, *Rn;
-	pv_correl *w = pv_correl_new(m);
+	pv_correl *w = pv_correl_new(m, lim);
 	pv_status rc = bt_check(n, m, e);
 	if (rc == PV_OK && (!R || !w))
 		rc = nomem(e);

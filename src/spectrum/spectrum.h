@@ -93,6 +93,7 @@
 #include <complex.h>
 #include <stddef.h>
 
+#include "base/limits.h"
 #include "base/status.h"
 #include "base/window.h"
 
@@ -119,7 +120,8 @@ pv_status pv_periodogram(const double *x, const double *y, size_t n,
  * (< L), window win: Pxx[0..L/2] (and Pyy, Pxy).  *nseg receives K. */
 pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
 		   size_t L, size_t noverlap, pv_window win, double *Pxx,
-		   double *Pyy, double complex *Pxy, size_t *nseg, pv_err *e);
+		   double *Pyy, double complex *Pxy, size_t *nseg,
+		   const pv_limits *lim, pv_err *e);
 
 /* The same fed in pieces, for a record read in chunks (survey_stream.h):
  * begin for a record of n samples (two: y too), feed pieces in order --
@@ -135,6 +137,7 @@ pv_status pv_welch(const double *x, const double *y, size_t n, double dx,
 typedef struct pv_welch_state {
 	size_t L, h, step, K, j;  /* j: next segment */
 	int two;
+	const pv_limits *lim;     /* borrowed; NULL: the defaults */
 	double *w, U;             /* window, its square sum */
 	double *Pxx, *Pyy;        /* borrowed outputs */
 	double complex *Pxy;
@@ -142,7 +145,8 @@ typedef struct pv_welch_state {
 
 pv_status pv_welch_begin(pv_welch_state *st, size_t n, int two, size_t L,
 			 size_t noverlap, pv_window win, double *Pxx,
-			 double *Pyy, double complex *Pxy, pv_err *e);
+			 double *Pyy, double complex *Pxy,
+			 const pv_limits *lim, pv_err *e);
 pv_status pv_welch_feed(pv_welch_state *st, const double *x, const double *y,
 			size_t first, size_t navail, pv_err *e);
 pv_status pv_welch_end(pv_welch_state *st, double dx, size_t *nseg,
@@ -150,16 +154,17 @@ pv_status pv_welch_end(pv_welch_state *st, double dx, size_t *nseg,
 void pv_welch_release(pv_welch_state *st);
 
 /* Blackman-Tukey estimate with m lags (2 <= m < n): Jxx[0..m] (and Jyy,
- * Jxy).  Fast path. */
+ * Jxy).  Fast path, on the threads and within the budget of lim (NULL:
+ * the defaults). */
 pv_status pv_bt(const double *x, const double *y, size_t n, double dx,
 		size_t m, double *Jxx, double *Jyy, double complex *Jxy,
-		pv_err *e);
+		const pv_limits *lim, pv_err *e);
 
 /* The same with lag window lw (for PV_LAG_PARZEN on the biased
  * correlation). */
 pv_status pv_bt_lw(const double *x, const double *y, size_t n, double dx,
 		   size_t m, pv_lagwin_kind lw, double *Jxx, double *Jyy,
-		   double complex *Jxy, pv_err *e);
+		   double complex *Jxy, const pv_limits *lim, pv_err *e);
 
 /* The smoothed spectrum A2.9-A2.13 of a given correlation sequence:
  * Rp[k] = R(k), Rn[k] = R(-k), k = 0..m (pass Rn = Rp for an auto-
@@ -204,6 +209,8 @@ typedef struct pv_psdopts {
 	/* last, so that zeroed or positional options are the thesis' */
 	pv_lagwin_kind lagwin; /* bt: the lag window (0: Hamming) */
 	int prewhiten;      /* estimate first differences and recolour */
+	const pv_limits *lim; /* memory and threads (base/limits.h); NULL:
+			       * the defaults, one thread */
 } pv_psdopts;
 
 /* The cross-spectral matrix of one or two series on the rows shown. */

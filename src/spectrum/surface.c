@@ -101,14 +101,14 @@ static void scan(const double *R, size_t m, double *odd, double *big,
 
 pv_status pv_parkhilovski(const double *right, const double *left,
 			  size_t n, double dx, double width, size_t m,
-			  pv_parkh *out, pv_err *e)
+			  const pv_limits *lim, pv_parkh *out, pv_err *e)
 {
 	double *z = malloc(2 * n * sizeof *z), *psi = z + n;
 	double *R = malloc((4 * m + 3) * sizeof *R);
 	double *A = R + 2 * m + 1, *B = A + m + 1;  /* R(0)s at A[0], B[0] */
 	double odd, big, s;
 	long at;
-	pv_correl *w = pv_correl_new(m);
+	pv_correl *w = pv_correl_new(m, lim);
 	pv_status rc;
 	if (!z || !R || !w) {
 		rc = pv_err_nomem(e);

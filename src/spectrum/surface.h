@@ -39,6 +39,7 @@
 #include <complex.h>
 #include <stddef.h>
 
+#include "base/limits.h"
 #include "base/status.h"
 
 /* g[i] and gamma2[i] from the cross-spectral matrix rows (either output
@@ -75,7 +76,7 @@ typedef struct pv_parkh {
 /* The Parkhilovski checks over lags 0..m (m < n) of the tracks. */
 pv_status pv_parkhilovski(const double *right, const double *left,
 			  size_t n, double dx, double width, size_t m,
-			  pv_parkh *out, pv_err *e);
+			  const pv_limits *lim, pv_parkh *out, pv_err *e);
 
 /* Cross-correlation of an isotropic surface from a sampled R[0..m]:
  * RX[k] = R(sqrt((k dx)^2 + d^2)), k = 0..m, cubic interpolation, 0 where

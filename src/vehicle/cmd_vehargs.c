@@ -51,7 +51,7 @@ pv_status pv_arg_fgrid(const pv_args *av, double **f, int *nf, pv_err *e)
 		}
 		snprintf(kv, sizeof kv, "f=%s", pv_args_text(av, "f"));
 		snprintf(what, sizeof what, "a grid of %d frequencies", g.n);
-		if (pv_budget_need(8.0 * 13.0 * (double)g.n, kv, what, e))
+		if (pv_budget_need(av->lim, 8.0 * 13.0 * (double)g.n, kv, what, e))
 			return pv_args_at(av, "f", e);
 	}
 	*f = malloc(sizeof **f * (size_t)g.n);

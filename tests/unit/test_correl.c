@@ -42,7 +42,7 @@ static void against_direct(void)
 		double *a = malloc((2 * m + 1) * 8), *b = malloc((2 * m + 1) * 8);
 		double *p = malloc((m + 1) * 8), *q = malloc((m + 1) * 8);
 		double *ry = malloc((m + 1) * 8), big;
-		pv_correl *w = pv_correl_new(m);
+		pv_correl *w = pv_correl_new(m, NULL);
 		pv_err e;
 		for (k = 0; k < n; k++)
 			x[k] = sin(0.01 * (double)k * (double)k) +
@@ -78,7 +78,7 @@ static void against_direct(void)
 static void errors(void)
 {
 	double x[10] = {0}, R[20];
-	pv_correl *w = pv_correl_new(4);
+	pv_correl *w = pv_correl_new(4, NULL);
 	pv_err e;
 	pt_ok(pv_correl_auto(NULL, x, 10, 0, 10, R, &e) == PV_EARG,
 	      "lag = N rejected");

@@ -165,6 +165,19 @@ int main(void)
 	      strcmp(out.s, "b\n1\na\n4\n") == 0,
 	      "new columns: the header again");
 
+	/* the budget and the threads, per context (base/limits.h) */
+	pt_ok(pt_exec(c, "set memory 20MB", &e) == PV_OK &&
+	      pt_exec(c, "set threads 2", &e) == PV_OK &&
+	      c->lim.memory == 20e6 && c->lim.threads == 2 &&
+	      d->lim.memory == 0 && d->lim.threads == 1,
+	      "set memory and set threads change their own context only");
+	pt_ok(pt_exec(c, "Q = synth R length=300km dx=0.1m", &e) == PV_ELIMIT &&
+	      strstr(e.msg, "budget of 19.1 MiB"),
+	      "a synthesis beyond 20MB is refused in it: %s", e.msg);
+	pt_ok(pt_exec(d, "R = road iso8608 class=C", &e) == PV_OK &&
+	      pt_exec(d, "Q = synth R length=300km dx=0.1m", &e) == PV_OK,
+	      "... and made in the other, under the default budget");
+
 	unlink(path);
 	rmdir(dir);
 	pv_ctx_free(c);

@@ -212,13 +212,19 @@ int main(void)
 	pt_ok(pv_budget_parse("4096", &b, &e) == PV_OK && b == 4096, "bytes");
 	pt_ok(pv_budget_parse("-1GB", &b, &e) == PV_EARG, "negative refused");
 	pt_ok(pv_budget_parse("inf", &b, &e) == PV_EARG, "inf refused");
-	pt_ok(pv_budget_need(1e300, "k=v", "x", &e) == PV_ELIMIT &&
+	pt_ok(pv_budget_need(NULL, 1e300, "k=v", "x", &e) == PV_ELIMIT &&
 	      strstr(e.msg, "k=v: x needs") == e.msg, "1e300 bytes refused "
 	      "(%s)", e.msg);
-	pv_budget_set(32.0 * 1048576);
-	pt_ok(pv_budget_need(33.0 * 1048576, "k", "x", &e) == PV_ELIMIT &&
-	      pv_budget_need(32.0 * 1048576, "k", "x", &e) == PV_OK,
-	      "the budget is a bound, inclusive");
+	{
+		pv_limits lim = {32.0 * 1048576, 1};
+		pt_ok(pv_budget_need(&lim, 33.0 * 1048576, "k", "x", &e) ==
+		      PV_ELIMIT &&
+		      pv_budget_need(&lim, 32.0 * 1048576, "k", "x", &e) ==
+		      PV_OK, "the budget is a bound, inclusive");
+		pt_ok(pv_budget_of(NULL) == pv_budget_default() &&
+		      pv_budget_of(&lim) == lim.memory, "a budget of its "
+		      "own to each pv_limits, the default without one");
+	}
 	rmdir(dir);
 	pv_ctx_free(c);
 	printf("1..%d\n", pt_n);

@@ -80,12 +80,12 @@ static void welch_cases(const ref_file *f)
 		char name[160];
 		pv_err e;
 		pv_welch(xs, NULL, c[i].n, DX, c[i].L, c[i].ov, c[i].w, pxx,
-			 NULL, NULL, &K, &e);
+			 NULL, NULL, &K, NULL, &e);
 		snprintf(name, sizeof name, "welch n=%zu window=%s segment=%zu "
 			 "overlap=%zu", c[i].n, c[i].win, c[i].L, c[i].ov);
 		check_section(f, name, pxx, NULL, h);
 		pv_welch(xs, ys, c[i].n, DX, c[i].L, c[i].ov, c[i].w, pxx, pyy,
-			 pxy, &K, &e);
+			 pxy, &K, NULL, &e);
 		check_section(f, name, pxx, NULL, h);
 		for (k = 0; k < h; k++) {
 			re[k] = creal(pxy[k]);
@@ -135,7 +135,7 @@ static void bt_cases(const ref_file *f)
 		double complex *jxy = malloc((m + 1) * sizeof *jxy);
 		char name[96];
 		pv_err e;
-		pv_bt(xs, ys, n, DX, m, jx, jy, jxy, &e);
+		pv_bt(xs, ys, n, DX, m, jx, jy, jxy, NULL, &e);
 		snprintf(name, sizeof name, "bt n=%zu lags=%zu", n, m);
 		check_section(f, name, jx, NULL, m + 1);
 		for (k = 0; k <= m; k++) {
@@ -181,7 +181,7 @@ static void bt_fast_direct(void)
 			       cos(1.3 * (double)k);
 		for (k = 0; k < n; k++)
 			y[k] = x[(k * 7) % n] + 0.5 * sin(0.2 * (double)k);
-		pv_bt(x, y, n, DX, m, a[0], a[1], axy, &e);
+		pv_bt(x, y, n, DX, m, a[0], a[1], axy, NULL, &e);
 		pv_bt_direct(x, y, n, DX, m, a[2], a[3], axy + m + 1, &e);
 		for (k = 0; k <= m; k++) {
 			double t = fabs(a[0][k] - a[2][k]);
@@ -436,11 +436,11 @@ static void errors(void)
 	pv_specest s;
 	pv_psdopts o = {PV_PSD_BT, 5000, 1, 0, 0, PV_WIN_HANN, PV_LAG_HAMMING, 0};
 	pv_err e;
-	pt_ok(pv_bt(xs, NULL, 100, DX, 100, p, NULL, NULL, &e) == PV_EARG,
+	pt_ok(pv_bt(xs, NULL, 100, DX, 100, p, NULL, NULL, NULL, &e) == PV_EARG,
 	      "bt: m >= N rejected");
 	pt_has(e.msg, "do not fit", "message");
 	pt_ok(pv_welch(xs, NULL, 100, DX, 200, 0, PV_WIN_HANN, p, NULL, NULL,
-		       &K, &e) == PV_EARG, "welch: segment longer than the data");
+		       &K, NULL, &e) == PV_EARG, "welch: segment longer than the data");
 	pt_str(e.msg, "segment of 200 samples with overlap 0 does not fit 100 "
 	       "samples", "message");
 	pt_ok(pv_specest_run(xs, NULL, 4000, DX, &o, &s, &e) == PV_EARG,

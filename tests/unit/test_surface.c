@@ -44,7 +44,7 @@ static void coherence_scipy(void)
 			 c[i].ov);
 		r = ref_find(&f, name);
 		pv_welch(x, y, c[i].n, DX, c[i].L, c[i].ov, c[i].w, pxx, pyy,
-			 pxy, &K, &e);
+			 pxy, &K, NULL, &e);
 		pv_coherency(pxx, pyy, pxy, h, NULL, g2);
 		/* k = 0 is 0/0 after the mean is removed (a round-off ratio
 		 * in scipy for the rectangular window): not compared */
@@ -188,7 +188,7 @@ static void parkhilovski(gsl_rng *rng)
 		r[i] = zp + b * pp;
 		l[i] = zp - b * pp;
 	}
-	pt_ok(pv_parkhilovski(r, l, n, DX, 2 * b, m, &k, &e) == PV_OK,
+	pt_ok(pv_parkhilovski(r, l, n, DX, 2 * b, m, NULL, &k, &e) == PV_OK,
 	      "Parkhilovski check runs");
 	pt_ok(k.rho_max < 0.1, "independent mean and slope: max |rho_z psi| "
 	      "= %.3f < 0.1", k.rho_max);
@@ -196,7 +196,7 @@ static void parkhilovski(gsl_rng *rng)
 	/* the left track lags the right by 20 samples: not even */
 	for (i = n; i-- > 20;)
 		l[i] = r[i - 20];
-	pv_parkhilovski(r, l, n, DX, 2 * b, m, &k, &e);
+	pv_parkhilovski(r, l, n, DX, 2 * b, m, NULL, &k, &e);
 	pt_ok(k.evenness > 0.3, "left = right delayed 2 m: evenness %.3f > "
 	      "0.3", k.evenness);
 	pt_ok(k.rho_max > 0.3, "and mean and slope correlated: %.3f > 0.3",
@@ -314,7 +314,7 @@ static void errors(void)
 	double r[10] = {0}, l[10] = {0};
 	pv_parkh k;
 	pv_err e;
-	pt_ok(pv_parkhilovski(r, l, 10, DX, 1.2, 10, &k, &e) == PV_EARG,
+	pt_ok(pv_parkhilovski(r, l, 10, DX, 1.2, 10, NULL, &k, &e) == PV_EARG,
 	      "Parkhilovski check: lags beyond the record rejected");
 	pt_str(e.msg, "lag 10 needs more than 10 samples", "message");
 	pt_has(e.msg, "samples", "message names the samples");

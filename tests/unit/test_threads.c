@@ -109,17 +109,23 @@ static void test_team(void)
 	pt_ok(okorder, "a barrier: every worker's write is seen after it");
 	pt_ok(okstop, "pv_team_more: the flag stops every worker at the same "
 	      "round");
-	pv_threads_set(3);
-	pt_ok(pv_threads_get() == 3 && !pv_threads_is_auto(), "set threads 3");
-	pv_threads_set(0);
-	pt_ok(pv_threads_is_auto() && pv_threads_get() ==
-	      pv_threads_online() && pv_threads_get() >= 1,
-	      "auto = the online cores (%d)", pv_threads_get());
-	pv_threads_set(1000);
-	pt_ok(pv_threads_get() == PV_THREADS_MAX, "clipped to %d",
-	      PV_THREADS_MAX);
-	pv_threads_set(1);
+	{
+		pv_limits l3 = {0, 3}, la = {0, 0}, lb = {0, 1000};
+		pt_ok(pv_threads_of(&l3) == 3, "set threads 3");
+		pt_ok(pv_threads_of(&la) == pv_threads_online() &&
+		      pv_threads_of(&la) >= 1, "auto = the online cores (%d)",
+		      pv_threads_of(&la));
+		pt_ok(pv_threads_of(&lb) == PV_THREADS_MAX &&
+		      pv_threads_clip(1000) == PV_THREADS_MAX &&
+		      pv_threads_clip(0) == 0 && pv_threads_clip(-2) == 1,
+		      "clipped to %d", PV_THREADS_MAX);
+		pt_ok(pv_threads_of(NULL) == 1, "no limits: one thread");
+	}
 }
+
+/* the threads and budget the spectra below run with, as a context
+ * lends its own (base/limits.h) */
+static pv_limits lim = PV_LIMITS_DEFAULT;
 
 /* ---- spectra: the same doubles for any team ---- */
 
@@ -185,10 +191,11 @@ static void test_same_bytes(const double *x, const double *y)
 	static double X1[2 * M + 1], X[2 * M + 1];
 	size_t h = L / 2 + 1, K1, K2, K;
 	int nt, same[6] = {1, 1, 1, 1, 1, 1};
+	pv_correl *cw;
 	pv_err e;
-	pv_threads_set(1);
+	lim.threads = 1;
 	pt_ok(pv_welch(x, NULL, NREC, 0.05, L, L / 2, PV_WIN_HANN, P1, NULL,
-		       NULL, &K1, &e) == PV_OK, "welch, 1 thread");
+		       NULL, &K1, &lim, &e) == PV_OK, "welch, 1 thread");
 	plain_welch(x, NREC, L, L / 2, 0.05, 0, Pp);
 	pt_ok(maxrel(P1, Pp, h) < 1e-12, "welch = a plain sequential loop "
 	      "(%g)", maxrel(P1, Pp, h));
@@ -196,40 +203,43 @@ static void test_same_bytes(const double *x, const double *y)
 	pt_ok(memcmp(P, Pp, sizeof P) != 0 && maxrel(P, Pp, h) < 1e-12,
 	      "a reduction in two halves differs in the last bits (%g), so "
 	      "the memcmp below can fail", maxrel(P, Pp, h));
-	pv_welch(x, y, NREC, 0.05, L, L / 3, PV_WIN_HANN, Q1, Qy1, C1, &K2,
+	pv_welch(x, y, NREC, 0.05, L, L / 3, PV_WIN_HANN, Q1, Qy1, C1, &K2, &lim,
 		 &e);
-	pv_bt(x, NULL, NREC, 0.05, M, J1, NULL, NULL, &e);
-	pv_bt(x, y, NREC, 0.05, M, Jx1, Jy1, Jxy1, &e);
-	pv_correl_auto(NULL, x, NREC, pv_mean(x, NREC), M, R1, &e);
-	pv_correl_cross(NULL, x, y, NREC, pv_mean(x, NREC), pv_mean(y, NREC),
+	pv_bt(x, NULL, NREC, 0.05, M, J1, NULL, NULL, &lim, &e);
+	pv_bt(x, y, NREC, 0.05, M, Jx1, Jy1, Jxy1, &lim, &e);
+	/* a workspace of the limits: it reads lim.threads at each call */
+	cw = pv_correl_new(M, &lim);
+	pv_correl_auto(cw, x, NREC, pv_mean(x, NREC), M, R1, &e);
+	pv_correl_cross(cw, x, y, NREC, pv_mean(x, NREC), pv_mean(y, NREC),
 			M, X1, &e);
 	pv_correl_auto_direct(x, 200003, pv_mean(x, 200003), 300, Rd);
 	pv_correl_auto(NULL, x, 200003, pv_mean(x, 200003), 300, R, &e);
 	pt_ok(maxrel(R, Rd, 301) < 1e-9, "blocked correlation = the direct "
 	      "sums (%g)", maxrel(R, Rd, 301));
 	for (nt = 2; nt <= 4; nt++) {
-		pv_threads_set(nt);
+		lim.threads = nt;
 		pv_welch(x, NULL, NREC, 0.05, L, L / 2, PV_WIN_HANN, P, NULL,
-			 NULL, &K, &e);
+			 NULL, &K, &lim, &e);
 		same[0] &= memcmp(P, P1, sizeof P) == 0 && K == K1;
-		pv_welch(x, y, NREC, 0.05, L, L / 3, PV_WIN_HANN, P, Q, C, &K,
+		pv_welch(x, y, NREC, 0.05, L, L / 3, PV_WIN_HANN, P, Q, C, &K, &lim,
 			 &e);
 		same[1] &= memcmp(P, Q1, sizeof P) == 0 && K == K2 &&
 			   memcmp(Q, Qy1, sizeof Q) == 0 &&
 			   memcmp(C, C1, sizeof C) == 0;
-		pv_bt(x, NULL, NREC, 0.05, M, J, NULL, NULL, &e);
+		pv_bt(x, NULL, NREC, 0.05, M, J, NULL, NULL, &lim, &e);
 		same[2] &= memcmp(J, J1, sizeof J) == 0;
-		pv_bt(x, y, NREC, 0.05, M, J, Jy, Jxy, &e);
+		pv_bt(x, y, NREC, 0.05, M, J, Jy, Jxy, &lim, &e);
 		same[3] &= memcmp(J, Jx1, sizeof J) == 0 &&
 			   memcmp(Jy, Jy1, sizeof Jy) == 0 &&
 			   memcmp(Jxy, Jxy1, sizeof Jxy) == 0;
-		pv_correl_auto(NULL, x, NREC, pv_mean(x, NREC), M, R, &e);
+		pv_correl_auto(cw, x, NREC, pv_mean(x, NREC), M, R, &e);
 		same[4] &= memcmp(R, R1, sizeof R) == 0;
-		pv_correl_cross(NULL, x, y, NREC, pv_mean(x, NREC),
+		pv_correl_cross(cw, x, y, NREC, pv_mean(x, NREC),
 				pv_mean(y, NREC), M, X, &e);
 		same[5] &= memcmp(X, X1, sizeof X) == 0;
 	}
-	pv_threads_set(1);
+	lim.threads = 1;
+	pv_correl_free(cw);
 	pt_ok(same[0], "welch, one series: threads 2, 3, 4 = 1 (memcmp)");
 	pt_ok(same[1], "welch, two series (Pxx, Pyy, Pxy): threads 2, 3, 4 = 1");
 	pt_ok(same[2], "bt, one series: threads 2, 3, 4 = 1");
@@ -255,30 +265,30 @@ static void test_interrupts(const double *x, size_t n)
 	size_t K;
 	pv_err e;
 	pthread_t t;
-	pv_threads_set(2);
+	lim.threads = 2;
 	pv_intr_raise();
 	pt_ok(pv_welch(x, NULL, n, 0.05, L, L / 2, PV_WIN_HANN, P, NULL,
-		       NULL, &K, &e) == PV_EINTR, "welch, 2 threads, flag up: "
+		       NULL, &K, &lim, &e) == PV_EINTR, "welch, 2 threads, flag up: "
 	      "PV_EINTR (%s)", e.msg);
-	pt_ok(pv_bt(x, NULL, n, 0.05, 4096, J, NULL, NULL, &e) == PV_EINTR,
+	pt_ok(pv_bt(x, NULL, n, 0.05, 4096, J, NULL, NULL, &lim, &e) == PV_EINTR,
 	      "bt, 2 threads, flag up: PV_EINTR");
 	pv_intr_clear();
 	/* raised by another thread while the team works (10^7 samples, a
 	 * second or so of work at 2 threads) */
 	pthread_create(&t, NULL, raise_later, NULL);
 	pt_ok(pv_welch(x, NULL, n, 0.05, 256, 128, PV_WIN_HANN, P, NULL,
-		       NULL, &K, &e) == PV_EINTR, "welch: raised during the "
+		       NULL, &K, &lim, &e) == PV_EINTR, "welch: raised during the "
 	      "work, every thread stops (PV_EINTR)");
 	pthread_join(t, NULL);
 	pv_intr_clear();
 	pthread_create(&t, NULL, raise_later, NULL);
-	pt_ok(pv_bt(x, NULL, n, 0.05, 4096, J, NULL, NULL, &e) == PV_EINTR,
+	pt_ok(pv_bt(x, NULL, n, 0.05, 4096, J, NULL, NULL, &lim, &e) == PV_EINTR,
 	      "bt: raised during the work, PV_EINTR");
 	pthread_join(t, NULL);
 	pv_intr_clear();
 	pt_ok(pv_welch(x, NULL, n, 0.05, L, L / 2, PV_WIN_HANN, P, NULL,
-		       NULL, &K, &e) == PV_OK, "flag cleared: welch succeeds");
-	pv_threads_set(1);
+		       NULL, &K, &lim, &e) == PV_OK, "flag cleared: welch succeeds");
+	lim.threads = 1;
 }
 
 /* ---- the budget counts every thread ---- */
@@ -289,19 +299,18 @@ static void test_budget(const double *x)
 	static double P[LB / 2 + 1];
 	size_t K;
 	pv_err e;
-	double old = pv_budget_get();
-	pv_budget_set(PV_BUDGET_MIN); /* 16 MiB */
-	pv_threads_set(1);
+	lim.memory = PV_BUDGET_MIN; /* 16 MiB */
+	lim.threads = 1;
 	pt_ok(pv_welch(x, NULL, 3 * LB, 0.05, LB, LB / 2, PV_WIN_HANN, P,
-		       NULL, NULL, &K, &e) == PV_OK, "segment=2^19 fits 16 "
+		       NULL, NULL, &K, &lim, &e) == PV_OK, "segment=2^19 fits 16 "
 	      "MiB with one thread");
-	pv_threads_set(2);
+	lim.threads = 2;
 	pt_ok(pv_welch(x, NULL, 3 * LB, 0.05, LB, LB / 2, PV_WIN_HANN, P,
-		       NULL, NULL, &K, &e) == PV_ELIMIT &&
+		       NULL, NULL, &K, &lim, &e) == PV_ELIMIT &&
 	      strstr(e.msg, "on 2 threads") && strstr(e.msg, "segment=524288"),
 	      "with two it does not, and the message names both (%s)", e.msg);
-	pv_budget_set(old);
-	pv_threads_set(1);
+	lim.memory = 0;
+	lim.threads = 1;
 }
 
 int main(void)

@@ -122,7 +122,7 @@ static pv_status run(pv_ctx *c, const char *line, pv_err *e)
 		const pv_cmd *cmd = &try_cmds[0];
 		pv_args *a = malloc(sizeof *a);
 		char mis[PV_ARGS_MISUSE];
-		rc = pv_args_read(a, cmd, &st[0], c->ws, mis, e);
+		rc = pv_args_read(a, cmd, &st[0], c->ws, &c->lim, mis, e);
 		if (rc == PV_OK) {
 			pv_obj *made = NULL;
 			rc = cmd->run(c, &st[0], a, &made, e);
