@@ -96,12 +96,63 @@ static const char key_names[] = "F1..F12, a named key (Tab, S-Tab, Esc, "
 	"Enter, Space, Backspace, Up, Down, Left, Right, Home, End, PgUp, PgDn, "
 	"Ins, Del), C-x, M-x or one character";
 
+/* The context named by word 1, or an error listing the contexts. */
+static pv_status read_context(const words *ws, const char *line, int *ctx,
+			      pv_err *e)
+{
+	char expect[1024];
+	for (*ctx = 0; wb_ctx_name(*ctx); (*ctx)++)
+		if (strlen(wb_ctx_name(*ctx)) == ws->len[1] &&
+		    strncmp(wb_ctx_name(*ctx), ws->w[1], ws->len[1]) == 0)
+			return PV_OK;
+	list_contexts(expect, sizeof expect);
+	return bad(e, line, ws->w[1], ws->len[1], PV_EARG,
+		   "unknown context '%.*s' (expected one of: %s)", ws->w[1],
+		   ws->len[1], expect);
+}
+
+/* The action named by word 3 of a bind line in ctx, and its argument: the
+ * rest of the line for run (*arg, allocated), nothing for the others. */
+static pv_status read_action(const words *ws, const char *line, int ctx,
+			     int *action, char **arg, pv_err *e)
+{
+	char expect[1024];
+	*action = wb_action_find(ws->w[3], ws->len[3]);
+	if (*action < 0 || !wb_action_in(*action, ctx)) {
+		list_actions(ctx, expect, sizeof expect);
+		return bad(e, line, ws->w[3], ws->len[3], PV_EARG,
+			   *action < 0 ? "unknown action '%.*s' (expected "
+			   "one of: %s)" : "action '%.*s' is not one of "
+			   "this context's: %s", ws->w[3], ws->len[3], expect);
+	}
+	if (strcmp(wb_action_name(*action), "run") == 0) {
+		size_t n;
+		if (!ws->rest)
+			return bad(e, line, ws->w[3], ws->len[3], PV_ESYNTAX,
+				   "%.*s needs a command line%s", ws->w[3],
+				   ws->len[3], "");
+		n = strlen(ws->rest);
+		while (n && (ws->rest[n - 1] == ' ' || ws->rest[n - 1] == '\t'))
+			n--;
+		*arg = malloc(n + 1);
+		if (!*arg)
+			return pv_err_nomem(e);
+		memcpy(*arg, ws->rest, n);
+		(*arg)[n] = '\0';
+	} else if (ws->rest) {
+		const char *r = ws->rest;
+		size_t n = strcspn(r, " \t");
+		return bad(e, line, r, n, PV_ESYNTAX, "'%.*s': %s takes no "
+			   "more words", r, n, wb_action_name(*action));
+	}
+	return PV_OK;
+}
+
 /* One line of a keys file into km (bindings appended). */
 static pv_status one_line(wb_keymap *km, const char *line, pv_err *e)
 {
 	words ws;
 	int ctx, key, action = -1, unbind;
-	char expect[1024];
 	char *arg = NULL;
 	pv_status rc;
 	split(line, &ws);
@@ -118,56 +169,20 @@ static pv_status one_line(wb_keymap *km, const char *line, pv_err *e)
 			   ws.len[0], unbind ? " needs CONTEXT KEY" :
 			   " needs CONTEXT KEY ACTION");
 	}
-	for (ctx = 0; wb_ctx_name(ctx); ctx++)
-		if (strlen(wb_ctx_name(ctx)) == ws.len[1] &&
-		    strncmp(wb_ctx_name(ctx), ws.w[1], ws.len[1]) == 0)
-			break;
-	if (!wb_ctx_name(ctx)) {
-		list_contexts(expect, sizeof expect);
-		return bad(e, line, ws.w[1], ws.len[1], PV_EARG,
-			   "unknown context '%.*s' (expected one of: %s)",
-			   ws.w[1], ws.len[1], expect);
-	}
+	if ((rc = read_context(&ws, line, &ctx, e)) != PV_OK)
+		return rc;
 	key = wb_key_parse(ws.w[2], ws.len[2]);
 	if (key < 0)
 		return bad(e, line, ws.w[2], ws.len[2], PV_EARG,
 			   "unknown key '%.*s' (expected %s)", ws.w[2], ws.len[2],
 			   key_names);
-	if (unbind) {
-		if (ws.n > 3)
-			return bad(e, line, ws.w[3], ws.len[3], PV_ESYNTAX,
-				   "'%.*s': unbind takes CONTEXT KEY only%s",
-				   ws.w[3], ws.len[3], "");
-	} else {
-		action = wb_action_find(ws.w[3], ws.len[3]);
-		if (action < 0 || !wb_action_in(action, ctx)) {
-			list_actions(ctx, expect, sizeof expect);
-			return bad(e, line, ws.w[3], ws.len[3], PV_EARG,
-				   action < 0 ? "unknown action '%.*s' (expected "
-				   "one of: %s)" : "action '%.*s' is not one of "
-				   "this context's: %s", ws.w[3], ws.len[3], expect);
-		}
-		if (strcmp(wb_action_name(action), "run") == 0) {
-			size_t n;
-			if (!ws.rest)
-				return bad(e, line, ws.w[3], ws.len[3], PV_ESYNTAX,
-					   "%.*s needs a command line%s", ws.w[3],
-					   ws.len[3], "");
-			n = strlen(ws.rest);
-			while (n && (ws.rest[n - 1] == ' ' || ws.rest[n - 1] == '\t'))
-				n--;
-			arg = malloc(n + 1);
-			if (!arg)
-				return pv_err_nomem(e);
-			memcpy(arg, ws.rest, n);
-			arg[n] = '\0';
-		} else if (ws.rest) {
-			const char *r = ws.rest;
-			size_t n = strcspn(r, " \t");
-			return bad(e, line, r, n, PV_ESYNTAX, "'%.*s': %s takes no "
-				   "more words", r, n, wb_action_name(action));
-		}
-	}
+	if (unbind && ws.n > 3)
+		return bad(e, line, ws.w[3], ws.len[3], PV_ESYNTAX,
+			   "'%.*s': unbind takes CONTEXT KEY only%s", ws.w[3],
+			   ws.len[3], "");
+	if (!unbind && (rc = read_action(&ws, line, ctx, &action, &arg, e)) !=
+	    PV_OK)
+		return rc;
 	if ((rc = grow(km)) != PV_OK) {
 		free(arg);
 		return rc == PV_ENOMEM ? pv_err_nomem(e)

@@ -288,10 +288,73 @@ static int nearest_short(u128 X, u128 hr, int k, uint64_t *dout,
 	return 0;
 }
 
+/* The interval of doubles that read back as v (v > 0, finite): its
+ * mantissa and exponent, and the ends' numerators (nearest.h's
+ * convention); *be is v's biased exponent. */
+static void interval_of(double v, interval *I, int *be)
+{
+	uint64_t bits;
+	memcpy(&bits, &v, sizeof bits);
+	*be = (int)((bits >> 52) & 0x7ff);
+	I->m = bits & ((1ull << 52) - 1);
+	if (*be == 0) {
+		I->e = -1074;
+	} else {
+		I->e = *be - 1075;
+		I->m |= 1ull << 52;
+	}
+	I->nhi = 4 * I->m + 2;
+	/* at a power of two the double below is half as far away */
+	I->nlo = (I->m == 1ull << 52 && *be > 1) ? 4 * I->m - 1
+						 : 4 * I->m - 2;
+	I->closed = (I->m & 1) == 0;
+}
+
+/* Among the multiples d 10^j of 10^j next to X (on the scale of k), the
+ * one inside [lo, hi] nearest X into *best (ties to even, decided
+ * exactly); 0 when none is inside. */
+static int nearest_multiple(const interval *I, u128 X, u128 lo, u128 hi,
+			    int j, int k, uint64_t *best)
+{
+	const u128 slack = (u128)1 << 32;
+	uint64_t u = pow10u[j], q0 = (uint64_t)(X >> 64) / u;
+	u128 bestdist = 0;
+	int found = 0, t;
+	for (t = -1; t <= 2; t++) {
+		uint64_t d = q0 + (uint64_t)(int64_t)t;
+		u128 c = FIX(d * u), dist;
+		int side;
+		if (d == 0 || (t == -1 && q0 == 0))
+			continue;
+		dist = c > X ? c - X : X - c;
+		if (c > lo + slack && c < hi - slack)
+			side = 1;
+		else if (c + slack < lo || c > hi + slack)
+			side = -1;
+		else
+			side = inside(I, d, j - k) ? 1 : -1;
+		if (side < 0)
+			continue;
+		if (!found || dist + slack < bestdist) {
+			*best = d;
+			bestdist = dist;
+			found = 1;
+		} else if (dist <= bestdist + slack) {
+			/* too close to call: (best + d)/2 10^F against
+			 * v = m 2^e, exactly */
+			int cm = cmp_dec_bin(*best + d, j - k, I->m, I->e + 1);
+			if (cm < 0 || (cm == 0 && (d & 1) == 0)) {
+				*best = d;
+				bestdist = dist;
+			}
+		}
+	}
+	return found;
+}
+
 /* The digits d and exponent F (v ~ d 10^F) of the shortest decimal. */
 static void shortest(double v, uint64_t *dout, int *Fout)
 {
-	uint64_t bits;
 	int be, k, j, s;
 	interval I;
 	u128 X, hl, hr, lo, hi;
@@ -299,20 +362,7 @@ static void shortest(double v, uint64_t *dout, int *Fout)
 	 * times X < 2^57, and the truncations): far inside this */
 	const u128 slack = (u128)1 << 32;
 
-	memcpy(&bits, &v, sizeof bits);
-	be = (int)((bits >> 52) & 0x7ff);
-	I.m = bits & ((1ull << 52) - 1);
-	if (be == 0) {
-		I.e = -1074;
-	} else {
-		I.e = be - 1075;
-		I.m |= 1ull << 52;
-	}
-	I.nhi = 4 * I.m + 2;
-	/* at a power of two the double below is half as far away */
-	I.nlo = (I.m == 1ull << 52 && be > 1) ? 4 * I.m - 1 : 4 * I.m - 2;
-	I.closed = (I.m & 1) == 0;
-
+	interval_of(v, &I, &be);
 	/* k puts X on the 17-digit scale [1e16, 1e17); floor(b log10 2),
 	 * as (b 315653) >> 20 (exact for |b| < 1700), gives it to within
 	 * one from v's binary exponent b */
@@ -326,7 +376,7 @@ static void shortest(double v, uint64_t *dout, int *Fout)
 	    nearest_short(X, p10(k)->P >> (s + 1), k, dout, Fout))
 		return;
 	for (;;) {
-		uint64_t a, b;
+		uint64_t a, b, best = 0;
 		/* half an ulp on the X scale: 2^(e-1) 10^k */
 		hr = p10(k)->P >> (s + 1);
 		hl = I.nlo == 4 * I.m - 1 ? hr / 2 : hr;
@@ -345,45 +395,8 @@ static void shortest(double v, uint64_t *dout, int *Fout)
 			a /= 10;
 			b /= 10;
 		}
-		for (; j >= 0; j--) {
-			uint64_t u = pow10u[j], q0 = (uint64_t)(X >> 64) / u;
-			uint64_t best = 0;
-			u128 bestdist = 0;
-			int found = 0, t;
-			for (t = -1; t <= 2; t++) {
-				uint64_t d = q0 + (uint64_t)(int64_t)t;
-				u128 c = FIX(d * u), dist;
-				int side;
-				if (d == 0 || (t == -1 && q0 == 0))
-					continue;
-				dist = c > X ? c - X : X - c;
-				if (c > lo + slack && c < hi - slack)
-					side = 1;
-				else if (c + slack < lo || c > hi + slack)
-					side = -1;
-				else
-					side = inside(&I, d, j - k) ? 1 : -1;
-				if (side < 0)
-					continue;
-				if (!found) {
-					best = d;
-					bestdist = dist;
-					found = 1;
-				} else if (dist + slack < bestdist) {
-					best = d;
-					bestdist = dist;
-				} else if (dist <= bestdist + slack) {
-					/* too close to call: (best + d)/2 10^F
-					 * against v = m 2^e, exactly */
-					int cm = cmp_dec_bin(best + d, j - k, I.m,
-							     I.e + 1);
-					if (cm < 0 || (cm == 0 && (d & 1) == 0)) {
-						best = d;
-						bestdist = dist;
-					}
-				}
-			}
-			if (found) {
+		for (; j >= 0; j--)
+			if (nearest_multiple(&I, X, lo, hi, j, k, &best)) {
 				while (best % 10 == 0) {
 					best /= 10;
 					j++;
@@ -392,7 +405,6 @@ static void shortest(double v, uint64_t *dout, int *Fout)
 				*Fout = j - k;
 				return;
 			}
-		}
 		/* no 17-digit decimal fits (cannot happen for doubles, but the
 		 * search must end): one more digit */
 		k++;
@@ -406,27 +418,12 @@ static const char two[201] =
 	"34353637383940414243444546474849505152535455565758596061626364656667"
 	"6869707172737475767778798081828384858687888990919293949596979899";
 
-int pv_fmt_shortest(char *out, double v)
+/* The decimal digits of d, first first, ending at buf + size: two at a
+ * time, eight at a time in 32-bit arithmetic while d is long.  Returns
+ * where they start. */
+static int digits_of(uint64_t d, char *buf, int size)
 {
-	char buf[24], *dig;
-	uint64_t d;
-	int F, nd, x10, n = 0, i, p = (int)sizeof buf;
-
-	if (isnan(v))
-		return snprintf(out, PV_FMT_SHORTEST_MAX, "nan");
-	if (isinf(v))
-		return snprintf(out, PV_FMT_SHORTEST_MAX, "%s",
-				v > 0 ? "inf" : "-inf");
-	if (v == 0.0) {
-		out[0] = '0';
-		out[1] = '\0';
-		return 1;
-	}
-	if (v < 0)
-		out[n++] = '-';
-	shortest(fabs(v), &d, &F);
-	/* the digits, first first, two at a time; eight at a time in 32-bit
-	 * arithmetic while d is long */
+	int p = size;
 	while (d >= 100000000) {
 		uint32_t lo = (uint32_t)(d % 100000000);
 		int q;
@@ -448,9 +445,15 @@ int pv_fmt_shortest(char *out, double v)
 		memcpy(buf + p, two + 2 * d, 2);
 	} else
 		buf[--p] = (char)('0' + d);
-	dig = buf + p;
-	nd = (int)sizeof buf - p;
-	x10 = nd - 1 + F; /* exponent of the first digit */
+	return p;
+}
+
+/* The nd digits dig with the first at 10^x10, written at out + n as
+ * printf's %g would place them (exponent form outside 1e-5 .. 1e17);
+ * returns the new length. */
+static int place_digits(char *out, int n, const char *dig, int nd, int x10)
+{
+	int i;
 	if (x10 < -5 || x10 >= 17) {
 		out[n++] = dig[0];
 		if (nd > 1) {
@@ -485,6 +488,32 @@ int pv_fmt_shortest(char *out, double v)
 		memcpy(out + n, dig + x10 + 1, (size_t)(nd - x10 - 1));
 		n += nd - x10 - 1;
 	}
+	return n;
+}
+
+int pv_fmt_shortest(char *out, double v)
+{
+	char buf[24];
+	uint64_t d;
+	int F, p, nd, n = 0;
+
+	if (isnan(v))
+		return snprintf(out, PV_FMT_SHORTEST_MAX, "nan");
+	if (isinf(v))
+		return snprintf(out, PV_FMT_SHORTEST_MAX, "%s",
+				v > 0 ? "inf" : "-inf");
+	if (v == 0.0) {
+		out[0] = '0';
+		out[1] = '\0';
+		return 1;
+	}
+	if (v < 0)
+		out[n++] = '-';
+	shortest(fabs(v), &d, &F);
+	p = digits_of(d, buf, (int)sizeof buf);
+	nd = (int)sizeof buf - p;
+	/* nd - 1 + F: the exponent of the first digit */
+	n = place_digits(out, n, buf + p, nd, nd - 1 + F);
 	out[n] = '\0';
 	return n;
 }

@@ -72,6 +72,54 @@ static pv_status oom(pv_err *e)
 	return pv_err_set(e, PV_ENOMEM, "out of memory while reading the line");
 }
 
+/* The quoted part of a word starting at line[*i] (a '"'): its characters,
+ * \" and \\ unescaped, appended to out at *o; *i ends after the closing
+ * quote.  PV_ESYNTAX (the caret on the opening quote) when there is none. */
+static pv_status scan_quoted(const char *line, size_t *i, char *out,
+			     size_t *o, pv_err *e)
+{
+	size_t q = (*i)++;
+	while (line[*i] && line[*i] != '"') {
+		if (line[*i] == '\\' &&
+		    (line[*i + 1] == '"' || line[*i + 1] == '\\'))
+			(*i)++;
+		out[(*o)++] = line[(*i)++];
+	}
+	if (!line[*i]) {
+		pv_err_set(e, PV_ESYNTAX, "unterminated string, expected a "
+			   "closing '\"'");
+		pv_err_at(e, (int)q + 1, 1);
+		return PV_ESYNTAX;
+	}
+	(*i)++;
+	return PV_OK;
+}
+
+/* A word's text out (owned, taken) as KEY=VALUE when eq, the offset of
+ * its '=', is past the start: w->key, w->text and the value's column;
+ * else the whole text. */
+static pv_status split_key(pv_word *w, char *out, int eq, size_t o,
+			   pv_err *e)
+{
+	if (!(eq > 0 && !(o == 1))) {
+		w->text = out;
+		return PV_OK;
+	}
+	w->key = malloc((size_t)eq + 1);
+	w->text = strdup(out + eq + 1);
+	if (!w->key || !w->text) {
+		free(w->key);
+		free(w->text);
+		free(out);
+		return oom(e);
+	}
+	memcpy(w->key, out, (size_t)eq);
+	w->key[eq] = '\0';
+	w->vcol = w->col + eq + 1;
+	free(out);
+	return PV_OK;
+}
+
 /* Scan one word starting at line[*pos]; fills w.  Returns PV_OK. */
 static pv_status scan_word(const char *line, size_t *pos, pv_word *w,
 			   pv_err *e)
@@ -88,23 +136,11 @@ static pv_status scan_word(const char *line, size_t *pos, pv_word *w,
 				   c == '\r' || c == '\n'))
 			break;
 		if (c == '"') {
-			size_t q = i++;
 			quoted = 1;
-			while (line[i] && line[i] != '"') {
-				if (line[i] == '\\' &&
-				    (line[i + 1] == '"' || line[i + 1] == '\\'))
-					i++;
-				out[o++] = line[i++];
-			}
-			if (!line[i]) {
+			if (scan_quoted(line, &i, out, &o, e) != PV_OK) {
 				free(out);
-				pv_err_set(e, PV_ESYNTAX,
-					   "unterminated string, expected a "
-					   "closing '\"'");
-				pv_err_at(e, (int)q + 1, 1);
 				return PV_ESYNTAX;
 			}
-			i++;
 			continue;
 		}
 		if (c == '(') {
@@ -137,22 +173,8 @@ static pv_status scan_word(const char *line, size_t *pos, pv_word *w,
 	w->len = (int)(i - start);
 	w->vcol = w->col;
 	w->quoted = quoted;
-	if (eq > 0 && !(o == 1)) {
-		w->key = malloc((size_t)eq + 1);
-		w->text = strdup(out + eq + 1);
-		if (!w->key || !w->text) {
-			free(w->key);
-			free(w->text);
-			free(out);
-			return oom(e);
-		}
-		memcpy(w->key, out, (size_t)eq);
-		w->key[eq] = '\0';
-		w->vcol = w->col + eq + 1;
-		free(out);
-	} else {
-		w->text = out;
-	}
+	if (split_key(w, out, eq, o, e) != PV_OK)
+		return e->code;
 	*pos = i;
 	return PV_OK;
 }
