@@ -4,6 +4,7 @@
  * trailing blanks are removed.  The file is written whole or not at all. */
 #include <stdio.h>
 
+#include "base/filewrite.h"
 #include "base/textfile.h"
 #include "loop.h"
 

@@ -17,6 +17,7 @@
 
 #include <readline/history.h>
 
+#include "base/filewrite.h"
 #include "base/textfile.h"
 #include "ui.h"
 

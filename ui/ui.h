@@ -9,6 +9,7 @@
 #ifndef PV_UI_H
 #define PV_UI_H
 
+#include "base/filewrite.h"
 #include "lang/interp.h"
 #include "shell/journal.h"
 

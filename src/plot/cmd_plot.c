@@ -12,6 +12,7 @@
 #include "lang/interp.h"
 #include "lang/values.h"
 #include "plot/plotobj.h"
+#include "base/filewrite.h"
 #include "base/textfile.h"
 #include "base/units.h"
 

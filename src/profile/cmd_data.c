@@ -7,6 +7,7 @@
 #include "lang/values.h"
 #include "profile/io_survey.h"
 #include "profile/profile.h"
+#include "base/filewrite.h"
 #include "base/textfile.h"
 #include "base/units.h"
 

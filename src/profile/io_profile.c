@@ -10,6 +10,7 @@
 #include "base/budget.h"
 #include "profile/profile.h"
 #include "base/table.h"
+#include "base/filewrite.h"
 #include "base/textfile.h"
 #include "base/units.h"
 #include "base/numfmt.h"

@@ -1,5 +1,6 @@
 /* hpwrite.c - a high-pass over a source of rows written as CSV as it goes
  * (hpwrite.h). */
+#include "base/filewrite.h"
 #include "spectrum/hpwrite.h"
 
 #include <stdio.h>

@@ -26,6 +26,7 @@
 #include "base/buf.h"
 #include "base/object.h"
 #include "base/rows.h"
+#include "base/filewrite.h"
 #include "base/textfile.h"
 #include "spectrum/filter.h"
 

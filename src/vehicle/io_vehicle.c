@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/filewrite.h"
 #include "base/textfile.h"
 #include "vehicle/vehicle.h"
 

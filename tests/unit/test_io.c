@@ -6,6 +6,7 @@
 
 #include "profile/io_survey.h"
 #include "profile/profile.h"
+#include "base/filewrite.h"
 #include "base/textfile.h"
 
 static char dir[] = "/tmp/pave-test-io-XXXXXX";

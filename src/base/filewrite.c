@@ -1,0 +1,289 @@
+/* filewrite.c - the safe writer (filewrite.h): a temporary beside the
+ * target, written in chunks, fsync'ed and renamed over it. */
+#include "base/filewrite.h"
+
+#include <dirent.h>
+#include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include "base/interrupt.h"
+
+#define TMP_TAG ".pave-tmp-" /* .NAME.pave-tmp-PID-XXXXXX beside NAME */
+
+/* pv_file_allow_readonly: the one path, for one save (base/globals.h) */
+static char allowed[4096];
+
+void pv_file_allow_readonly(const char *path)
+{
+	snprintf(allowed, sizeof allowed, "%s", path ? path : "");
+}
+
+/* The file a write to path must replace: path itself, or the end of its
+ * chain of symbolic links (a relative link is relative to its folder).
+ * Returns 0, or -1 with errno (ELOOP for a chain too long). */
+static int resolve(const char *path, char *out, size_t n)
+{
+	char cur[4096], link[4096];
+	int hops;
+	snprintf(cur, sizeof cur, "%s", path);
+	for (hops = 0; hops < 40; hops++) {
+		struct stat st;
+		ssize_t k;
+		if (lstat(cur, &st) != 0 || !S_ISLNK(st.st_mode)) {
+			if (strlen(cur) >= n) {
+				errno = ENAMETOOLONG;
+				return -1;
+			}
+			snprintf(out, n, "%s", cur);
+			return 0;
+		}
+		k = readlink(cur, link, sizeof link - 1);
+		if (k < 0)
+			return -1;
+		link[k] = '\0';
+		if (link[0] == '/') {
+			snprintf(cur, sizeof cur, "%s", link);
+		} else {
+			char *slash = strrchr(cur, '/');
+			char next[8200];
+			if (slash)
+				snprintf(next, sizeof next, "%.*s/%s",
+					 (int)(slash - cur), cur, link);
+			else
+				snprintf(next, sizeof next, "%s", link);
+			if (strlen(next) >= sizeof cur) {
+				errno = ENAMETOOLONG;
+				return -1;
+			}
+			snprintf(cur, sizeof cur, "%s", next);
+		}
+	}
+	errno = ELOOP;
+	return -1;
+}
+
+static const char *kind_of(mode_t m)
+{
+	return S_ISDIR(m) ? "a directory" : S_ISCHR(m) ? "a character device"
+	       : S_ISBLK(m) ? "a block device" : S_ISFIFO(m) ? "a FIFO"
+	       : S_ISSOCK(m) ? "a socket" : "not a regular file";
+}
+
+/* dir and base of target into the buffers ("." when no slash). */
+static void split_path(const char *target, char *dir, size_t nd,
+		       const char **base)
+{
+	const char *slash = strrchr(target, '/');
+	if (!slash) {
+		snprintf(dir, nd, ".");
+		*base = target;
+	} else if (slash == target) {
+		snprintf(dir, nd, "/");
+		*base = slash + 1;
+	} else {
+		snprintf(dir, nd, "%.*s", (int)(slash - target), target);
+		*base = slash + 1;
+	}
+}
+
+/* Remove temporaries of ours for base in dir whose writer is gone (a save
+ * killed with SIGKILL cannot clean up after itself). */
+static void clean_stale(const char *dir, const char *base)
+{
+	DIR *d = opendir(dir);
+	struct dirent *de;
+	size_t bl = strlen(base), tl = strlen(TMP_TAG);
+	if (!d)
+		return;
+	while ((de = readdir(d)) != NULL) {
+		const char *nm = de->d_name, *p;
+		char *end, full[8400];
+		long pid;
+		if (nm[0] != '.' || strncmp(nm + 1, base, bl) != 0 ||
+		    strncmp(nm + 1 + bl, TMP_TAG, tl) != 0)
+			continue;
+		p = nm + 1 + bl + tl;
+		pid = strtol(p, &end, 10);
+		if (end == p || *end != '-' || strlen(end + 1) != 6 || pid <= 0)
+			continue;
+		if (pid != (long)getpid() &&
+		    (kill((pid_t)pid, 0) == 0 || errno != ESRCH))
+			continue; /* another pave is writing it now */
+		snprintf(full, sizeof full, "%s/%s", dir, nm);
+		unlink(full);
+	}
+	closedir(d);
+}
+
+static pv_status werr(pv_err *e, const char *path, const char *tmp, int err)
+{
+	if (tmp)
+		unlink(tmp);
+	return pv_err_set(e, err == EINTR ? PV_EINTR : PV_EIO,
+			  err == EINTR ? "interrupted writing '%s'; it is "
+			  "unchanged" : "cannot write '%s': %s", path,
+			  strerror(err));
+}
+
+pv_status pv_filew_open(pv_filew *w, const char *path, pv_err *e)
+{
+	char target[4096];
+	const char *base;
+	struct stat st;
+	int exists, err;
+
+	memset(w, 0, sizeof *w);
+	w->fd = -1;
+	w->path = path;
+	if (resolve(path, target, sizeof target) != 0)
+		return werr(e, path, NULL, errno);
+	exists = stat(target, &st) == 0;
+	if (!exists && errno != ENOENT)
+		return werr(e, path, NULL, errno);
+	if (exists && !S_ISREG(st.st_mode))
+		return pv_err_set(e, PV_EIO, "cannot write '%s': it is %s, "
+				  "expected a regular file", path,
+				  kind_of(st.st_mode));
+	/* no write bit at all counts as read-only even for root */
+	if (exists && (!(st.st_mode & 0222) ||
+		       (access(target, W_OK) != 0 && errno == EACCES)) &&
+	    strcmp(allowed, path) != 0)
+		return pv_err_set(e, PV_EIO, "cannot write '%s': it is "
+				  "read-only (save NAME FILE force=yes replaces "
+				  "it)", path);
+	if (exists)
+		w->mode = st.st_mode & 07777;
+	else {
+		mode_t mask = umask(0);
+		umask(mask);
+		w->mode = 0666 & ~mask;
+	}
+	w->target = malloc(strlen(target) + 1);
+	w->dir = malloc(strlen(target) + 2);
+	if (!w->target || !w->dir) {
+		pv_filew_abort(w);
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	}
+	strcpy(w->target, target);
+	split_path(target, w->dir, strlen(target) + 2, &base);
+	clean_stale(w->dir, base);
+	w->tmp = malloc(strlen(w->dir) + strlen(base) + 64);
+	if (!w->tmp) {
+		pv_filew_abort(w);
+		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	}
+	sprintf(w->tmp, "%s/.%s" TMP_TAG "%ld-XXXXXX", w->dir, base,
+		(long)getpid());
+	w->fd = mkstemp(w->tmp);
+	if (w->fd < 0) {
+		err = errno;
+		free(w->tmp);
+		w->tmp = NULL;
+		pv_filew_abort(w);
+		return werr(e, path, NULL, err);
+	}
+	return PV_OK;
+}
+
+void pv_filew_abort(pv_filew *w)
+{
+	if (w->fd >= 0)
+		close(w->fd);
+	if (w->tmp)
+		unlink(w->tmp);
+	free(w->tmp);
+	free(w->target);
+	free(w->dir);
+	w->fd = -1;
+	w->tmp = w->target = w->dir = NULL;
+}
+
+/* The failure of a write in progress: e from errno, the temporary gone. */
+static pv_status wfail(pv_filew *w, pv_err *e)
+{
+	int err = errno;
+	werr(e, w->path, NULL, err);
+	pv_filew_abort(w);
+	return e->code;
+}
+
+pv_status pv_filew_write(pv_filew *w, const char *data, size_t n, pv_err *e)
+{
+	size_t done = 0;
+	/* in chunks, so that Ctrl-C (interrupt.h) can stop a big one */
+	while (done < n) {
+		size_t k = n - done < (1u << 20) ? n - done : (1u << 20);
+		ssize_t r;
+		if (pv_intr_pending()) {
+			errno = EINTR;
+			return wfail(w, e);
+		}
+		r = write(w->fd, data + done, k);
+		if (r < 0 && errno == EINTR)
+			continue;
+		if (r <= 0) {
+			if (r == 0)
+				errno = EIO;
+			return wfail(w, e);
+		}
+		done += (size_t)r;
+	}
+	return PV_OK;
+}
+
+pv_status pv_filew_commit(pv_filew *w, pv_err *e)
+{
+	int dfd;
+	if (fchmod(w->fd, w->mode) != 0 ||
+	    (fsync(w->fd) != 0 && errno != EINVAL))
+		return wfail(w, e);
+	if (close(w->fd) != 0) {
+		w->fd = -1;
+		return wfail(w, e);
+	}
+	w->fd = -1;
+	if (pv_intr_pending()) {
+		errno = EINTR;
+		return wfail(w, e);
+	}
+	if (rename(w->tmp, w->target) != 0)
+		return wfail(w, e);
+	/* the rename itself is durable once the folder is synced */
+	dfd = open(w->dir, O_RDONLY | O_DIRECTORY);
+	if (dfd >= 0) {
+		(void)fsync(dfd);
+		close(dfd);
+	}
+	free(w->tmp);
+	w->tmp = NULL;
+	pv_filew_abort(w);
+	return PV_OK;
+}
+
+pv_status pv_file_write(const char *path, const char *data, size_t n,
+			pv_err *e)
+{
+	pv_filew w;
+	pv_status rc = pv_filew_open(&w, path, e);
+	if (rc == PV_OK)
+		rc = pv_filew_write(&w, data, n, e);
+	if (rc == PV_OK)
+		rc = pv_filew_commit(&w, e);
+	return rc;
+}
+
+pv_status pv_file_write_buf(const char *path, const pv_buf *b, pv_err *e)
+{
+	if (b->oom)
+		return pv_err_set(e, PV_ENOMEM, "out of memory writing '%s'",
+				  path);
+	return pv_file_write(path, b->s ? b->s : "", b->len, e);
+}
+
