@@ -1,12 +1,11 @@
-/* keyfile.c - the keys file (data/keys.pave describes the format): key
- * names, the reading of "bind CONTEXT KEY ACTION [LINE]" and "unbind
- * CONTEXT KEY" lines with file:line:column errors, the defaults compiled
- * in from data/keys.pave, and where the user's file is. */
-#include <ctype.h>
+/* keyfile.c - the keys file (data/keys.pave describes the format): the
+ * reading of "bind CONTEXT KEY ACTION [LINE]" and "unbind CONTEXT KEY"
+ * lines with file:line:column errors, against the actions of keys.c and
+ * the key names of keyname.c; the defaults compiled in from
+ * data/keys.pave, and where the user's file is. */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 
 #include "keys.h"
 
@@ -16,62 +15,6 @@ static const char defaults[] =
 	;
 
 #define MAXBIND 4096 /* bindings a map holds, defaults included */
-
-static const struct {
-	const char *name;
-	int key;
-} names[] = {
-	{"Tab", '\t'}, {"S-Tab", KEY_BTAB}, {"Esc", 27}, {"Enter", '\r'},
-	{"Space", ' '}, {"Backspace", KEY_BACKSPACE}, {"Up", KEY_UP},
-	{"Down", KEY_DOWN}, {"Left", KEY_LEFT}, {"Right", KEY_RIGHT},
-	{"Home", KEY_HOME}, {"End", KEY_END}, {"PgUp", KEY_PPAGE},
-	{"PgDn", KEY_NPAGE}, {"Ins", KEY_IC}, {"Del", KEY_DC},
-};
-#define NNAMES ((int)(sizeof names / sizeof names[0]))
-
-int wb_key_parse(const char *s, size_t len)
-{
-	int i, k;
-	if (len == 1 && s[0] > ' ' && s[0] < 127)
-		return s[0];
-	for (i = 0; i < NNAMES; i++)
-		if (strlen(names[i].name) == len &&
-		    strncasecmp(names[i].name, s, len) == 0)
-			return names[i].key;
-	if ((s[0] == 'F' || s[0] == 'f') && len >= 2 && len <= 3 &&
-	    isdigit((unsigned char)s[1]) && (len == 2 || isdigit((unsigned char)s[2]))) {
-		k = atoi(s + 1);
-		return k >= 1 && k <= 12 ? KEY_F(k) : -1;
-	}
-	if (len == 3 && (s[0] == 'C' || s[0] == 'c') && s[1] == '-' &&
-	    isalpha((unsigned char)s[2]))
-		return tolower((unsigned char)s[2]) & 0x1f;
-	if (len == 3 && (s[0] == 'M' || s[0] == 'm') && s[1] == '-' &&
-	    s[2] > ' ' && s[2] < 127)
-		return WB_META(s[2]);
-	return -1;
-}
-
-const char *wb_key_name(int key, char *buf, size_t n)
-{
-	int i;
-	for (i = 0; i < NNAMES; i++)
-		if (names[i].key == key) {
-			snprintf(buf, n, "%s", names[i].name);
-			return buf;
-		}
-	if (key >= KEY_F(1) && key <= KEY_F(12))
-		snprintf(buf, n, "F%d", key - KEY_F(0));
-	else if (key & WB_META_BIT)
-		snprintf(buf, n, "M-%c", key & 0x7f);
-	else if (key >= 1 && key < 32)
-		snprintf(buf, n, "C-%c", key + 'a' - 1);
-	else if (key > ' ' && key < 127)
-		snprintf(buf, n, "%c", key);
-	else
-		snprintf(buf, n, "key %d", key);
-	return buf;
-}
 
 static pv_status grow(wb_keymap *km)
 {
@@ -153,12 +96,63 @@ static const char key_names[] = "F1..F12, a named key (Tab, S-Tab, Esc, "
 	"Enter, Space, Backspace, Up, Down, Left, Right, Home, End, PgUp, PgDn, "
 	"Ins, Del), C-x, M-x or one character";
 
+/* The context named by word 1, or an error listing the contexts. */
+static pv_status read_context(const words *ws, const char *line, int *ctx,
+			      pv_err *e)
+{
+	char expect[1024];
+	for (*ctx = 0; wb_ctx_name(*ctx); (*ctx)++)
+		if (strlen(wb_ctx_name(*ctx)) == ws->len[1] &&
+		    strncmp(wb_ctx_name(*ctx), ws->w[1], ws->len[1]) == 0)
+			return PV_OK;
+	list_contexts(expect, sizeof expect);
+	return bad(e, line, ws->w[1], ws->len[1], PV_EARG,
+		   "unknown context '%.*s' (expected one of: %s)", ws->w[1],
+		   ws->len[1], expect);
+}
+
+/* The action named by word 3 of a bind line in ctx, and its argument: the
+ * rest of the line for run (*arg, allocated), nothing for the others. */
+static pv_status read_action(const words *ws, const char *line, int ctx,
+			     int *action, char **arg, pv_err *e)
+{
+	char expect[1024];
+	*action = wb_action_find(ws->w[3], ws->len[3]);
+	if (*action < 0 || !wb_action_in(*action, ctx)) {
+		list_actions(ctx, expect, sizeof expect);
+		return bad(e, line, ws->w[3], ws->len[3], PV_EARG,
+			   *action < 0 ? "unknown action '%.*s' (expected "
+			   "one of: %s)" : "action '%.*s' is not one of "
+			   "this context's: %s", ws->w[3], ws->len[3], expect);
+	}
+	if (strcmp(wb_action_name(*action), "run") == 0) {
+		size_t n;
+		if (!ws->rest)
+			return bad(e, line, ws->w[3], ws->len[3], PV_ESYNTAX,
+				   "%.*s needs a command line%s", ws->w[3],
+				   ws->len[3], "");
+		n = strlen(ws->rest);
+		while (n && (ws->rest[n - 1] == ' ' || ws->rest[n - 1] == '\t'))
+			n--;
+		*arg = malloc(n + 1);
+		if (!*arg)
+			return pv_err_nomem(e);
+		memcpy(*arg, ws->rest, n);
+		(*arg)[n] = '\0';
+	} else if (ws->rest) {
+		const char *r = ws->rest;
+		size_t n = strcspn(r, " \t");
+		return bad(e, line, r, n, PV_ESYNTAX, "'%.*s': %s takes no "
+			   "more words", r, n, wb_action_name(*action));
+	}
+	return PV_OK;
+}
+
 /* One line of a keys file into km (bindings appended). */
 static pv_status one_line(wb_keymap *km, const char *line, pv_err *e)
 {
 	words ws;
 	int ctx, key, action = -1, unbind;
-	char expect[1024];
 	char *arg = NULL;
 	pv_status rc;
 	split(line, &ws);
@@ -175,56 +169,20 @@ static pv_status one_line(wb_keymap *km, const char *line, pv_err *e)
 			   ws.len[0], unbind ? " needs CONTEXT KEY" :
 			   " needs CONTEXT KEY ACTION");
 	}
-	for (ctx = 0; wb_ctx_name(ctx); ctx++)
-		if (strlen(wb_ctx_name(ctx)) == ws.len[1] &&
-		    strncmp(wb_ctx_name(ctx), ws.w[1], ws.len[1]) == 0)
-			break;
-	if (!wb_ctx_name(ctx)) {
-		list_contexts(expect, sizeof expect);
-		return bad(e, line, ws.w[1], ws.len[1], PV_EARG,
-			   "unknown context '%.*s' (expected one of: %s)",
-			   ws.w[1], ws.len[1], expect);
-	}
+	if ((rc = read_context(&ws, line, &ctx, e)) != PV_OK)
+		return rc;
 	key = wb_key_parse(ws.w[2], ws.len[2]);
 	if (key < 0)
 		return bad(e, line, ws.w[2], ws.len[2], PV_EARG,
 			   "unknown key '%.*s' (expected %s)", ws.w[2], ws.len[2],
 			   key_names);
-	if (unbind) {
-		if (ws.n > 3)
-			return bad(e, line, ws.w[3], ws.len[3], PV_ESYNTAX,
-				   "'%.*s': unbind takes CONTEXT KEY only%s",
-				   ws.w[3], ws.len[3], "");
-	} else {
-		action = wb_action_find(ws.w[3], ws.len[3]);
-		if (action < 0 || !wb_action_in(action, ctx)) {
-			list_actions(ctx, expect, sizeof expect);
-			return bad(e, line, ws.w[3], ws.len[3], PV_EARG,
-				   action < 0 ? "unknown action '%.*s' (expected "
-				   "one of: %s)" : "action '%.*s' is not one of "
-				   "this context's: %s", ws.w[3], ws.len[3], expect);
-		}
-		if (strcmp(wb_action_name(action), "run") == 0) {
-			size_t n;
-			if (!ws.rest)
-				return bad(e, line, ws.w[3], ws.len[3], PV_ESYNTAX,
-					   "%.*s needs a command line%s", ws.w[3],
-					   ws.len[3], "");
-			n = strlen(ws.rest);
-			while (n && (ws.rest[n - 1] == ' ' || ws.rest[n - 1] == '\t'))
-				n--;
-			arg = malloc(n + 1);
-			if (!arg)
-				return pv_err_nomem(e);
-			memcpy(arg, ws.rest, n);
-			arg[n] = '\0';
-		} else if (ws.rest) {
-			const char *r = ws.rest;
-			size_t n = strcspn(r, " \t");
-			return bad(e, line, r, n, PV_ESYNTAX, "'%.*s': %s takes no "
-				   "more words", r, n, wb_action_name(action));
-		}
-	}
+	if (unbind && ws.n > 3)
+		return bad(e, line, ws.w[3], ws.len[3], PV_ESYNTAX,
+			   "'%.*s': unbind takes CONTEXT KEY only%s", ws.w[3],
+			   ws.len[3], "");
+	if (!unbind && (rc = read_action(&ws, line, ctx, &action, &arg, e)) !=
+	    PV_OK)
+		return rc;
 	if ((rc = grow(km)) != PV_OK) {
 		free(arg);
 		return rc == PV_ENOMEM ? pv_err_nomem(e)

@@ -2,8 +2,8 @@
  * to ui/).  One pv_wb exists while the workbench runs; every pane draws
  * from it into stdscr, and every key goes through keys.c.
  *
- * The layers of ui/, each header including only those below it (checked
- * by tests/ui-layering.sh):
+ * The layers of ui/, each header including only those below it (declared
+ * in DESIGN.md, checked by tests/layering.sh):
  *   wb.h     the state, its setters (wb.c), the layout (layout.c)
  *   draw.h   drawing primitives: boxes, clipped text, canvases (draw.c)
  *   pane.h   the panes: plot, objects and inspector, log, status line,
@@ -11,7 +11,8 @@
  *   form.h   the vehicle form (form.c, form_draw.c)
  *   help.h   the help screen (help.c)
  *   keys.h   the key table: bindings read from keys.pave, dispatch and
- *            the help's key list from the same table (keys.c, keyfile.c)
+ *            the help's key list from the same table (keyname.c,
+ *            keys.c, keyfile.c)
  *   loop.h   the screen, the running of lines, the event loop (ui.c,
  *            run.c, screen.c, screendump.c)
  * A layer hands a result up (a flag, wb->run) instead of calling up.

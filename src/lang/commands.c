@@ -1,44 +1,20 @@
-/* commands.c - the list of command groups, lookup and generated help. */
+/* commands.c - lookup in the command groups, and the generated usage
+ * lines and help. */
 #include "lang/commands.h"
 
 #include "lang/args.h"
+#include "lang/helptext.h"
 
 #include <stdio.h>
 #include <string.h>
 
-extern const pv_cmd pv_cmds_session[];
-extern const pv_cmd pv_cmds_data[];
-extern const pv_cmd pv_cmds_profile[];
-extern const pv_cmd pv_cmds_spectrum[];
-extern const pv_cmd pv_cmds_road[];
-extern const pv_cmd pv_cmds_vehicle[];
-extern const pv_cmd pv_cmds_response[];
-extern const pv_cmd pv_cmds_index[];
-extern const pv_cmd pv_cmds_rig[];
-extern const pv_cmd pv_cmds_plot[];
-extern const pv_cmd pv_cmds_batch[];
-
-const pv_cmdgroup pv_cmd_groups[] = {
-	{"Session", pv_cmds_session},
-	{"Data and workspace", pv_cmds_data},
-	{"Profiles", pv_cmds_profile},
-	{"Filters and spectra", pv_cmds_spectrum},
-	{"Road models, classification and synthesis", pv_cmds_road},
-	{"Vehicles and models", pv_cmds_vehicle},
-	{"Responses on random roads", pv_cmds_response},
-	{"Indices: roughness, ride comfort, agreement", pv_cmds_index},
-	{"From road to rig (chapter 5)", pv_cmds_rig},
-	{"Plots and the workbench", pv_cmds_plot},
-	{"Batch work", pv_cmds_batch},
-	{NULL, NULL},
-};
-
-const pv_cmd *pv_cmd_find(const char *name)
+const pv_cmd *pv_cmd_find(const pv_cmdgroup *groups, const char *name)
 {
 	const pv_cmdgroup *g;
+	const pv_cmd *const *part;
 	const pv_cmd *c;
-	for (g = pv_cmd_groups; g->title; g++)
-		for (c = g->cmds; c->name; c++)
+	for (g = groups; g && g->title; g++)
+		PV_GROUP_EACH(g, part, c)
 			if (strcmp(c->name, name) == 0)
 				return c;
 	return NULL;
@@ -222,14 +198,15 @@ static int distance(const char *a, const char *b)
 	return row[lb];
 }
 
-const char *pv_cmd_suggest(const char *name)
+const char *pv_cmd_suggest(const pv_cmdgroup *groups, const char *name)
 {
 	const pv_cmdgroup *g;
+	const pv_cmd *const *part;
 	const pv_cmd *c;
 	const char *best = NULL;
 	int bd = 3;
-	for (g = pv_cmd_groups; g->title; g++)
-		for (c = g->cmds; c->name; c++) {
+	for (g = groups; g && g->title; g++)
+		PV_GROUP_EACH(g, part, c) {
 			int d = distance(name, c->name);
 			if (d < bd) {
 				bd = d;
@@ -296,25 +273,30 @@ static void key_help(pv_buf *b, const pv_keyspec *k)
 	wrap_at(b, what, COL, WIDTH, col);
 }
 
-void pv_help_all(pv_buf *b)
+void pv_help_all(const pv_cmdgroup *groups, pv_buf *b)
 {
 	const pv_cmdgroup *g;
+	const pv_cmd *const *part;
 	const pv_cmd *c;
 	pv_buf_puts(b, "Commands (help COMMAND for details):\n");
-	for (g = pv_cmd_groups; g->title; g++) {
+	for (g = groups; g && g->title; g++) {
 		pv_buf_printf(b, "\n%s:\n", g->title);
-		for (c = g->cmds; c->name; c++)
+		PV_GROUP_EACH(g, part, c)
 			pv_buf_printf(b, "  %-11s %s\n", c->name, c->summary);
 	}
 }
 
-pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
+pv_status pv_help_cmd(const pv_cmdgroup *groups, const char *name, pv_buf *b,
+		      pv_err *e)
 {
-	const pv_cmd *c = pv_cmd_find(name);
+	const pv_cmd *c = pv_cmd_find(groups, name);
+	const pv_helptext *h;
+	const char *p, *nl;
+	pv_buf para;
 	char usage[1024];
 	int i;
 	if (!c) {
-		const char *sug = pv_cmd_suggest(name);
+		const char *sug = pv_cmd_suggest(groups, name);
 		if (sug)
 			return pv_err_set(e, PV_ENOTFOUND, "no help for '%s'; "
 					  "did you mean '%s'?", name, sug);
@@ -323,10 +305,21 @@ pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e)
 	}
 	pv_cmd_usage(c, usage, sizeof usage);
 	pv_buf_printf(b, "usage: %s\n%s\n", usage, c->summary);
-	if (c->help && c->help[0]) {
+	for (h = pv_helptexts; h->name && strcmp(h->name, c->name) != 0; h++)
+		;
+	/* the man page's help part (lang/helptext.h): each paragraph
+	 * wrapped, a blank line before it */
+	pv_buf_init(&para);
+	for (p = h->name ? h->text : ""; *p; p = *nl ? nl + 1 : nl) {
+		nl = strchr(p, '\n');
+		if (!nl)
+			nl = p + strlen(p);
+		pv_buf_reset(&para);
+		pv_buf_put(&para, p, (size_t)(nl - p));
 		pv_buf_putc(b, '\n');
-		wrap(b, c->help, 0, 76);
+		wrap(b, para.s ? para.s : "", 0, 76);
 	}
+	pv_buf_release(&para);
 	if (c->keys && c->keys[0].name) {
 		pv_buf_puts(b, "\nkeys:\n");
 		for (i = 0; c->keys[i].name; i++)

@@ -1,11 +1,14 @@
 /* commands.h - THE command table: one entry per command, the single source
- * for dispatch, argument and key checks, the usage line, `help`,
+ * for dispatch, argument and key checks, the usage line, `help` (all but
+ * the prose of `help CMD`, which is the man page's: lang/helptext.h),
  * completion, `--list-commands`, the journal's and the workbench's special
  * cases (flags) and the man-page check (tests/docs/check-commands.sh).
  *
  * Commands are grouped by topic; each topic file (cmd_data.c, ...) defines
- * one static-storage array ending in an entry whose name is NULL, and
- * commands.c lists the groups.  Only full command names are accepted, so a
+ * one static-storage array ending in an entry whose name is NULL.  The
+ * language names no topic: the program lists the groups (src/groups.c)
+ * and registers them in its context (pv_ctx_new), and every lookup below
+ * is in the groups it is given.  Only full command names are accepted, so a
  * new command can never break a saved script by making a prefix ambiguous.
  *
  * Names, one prefix per role:
@@ -19,13 +22,12 @@
  *   pv_arg_WHAT     a helper that reads or reports an argument or key of a
  *                   statement, shared by handlers (pv_arg_obj in
  *                   lang/interp.h, the topics' cmd_*.h: pv_arg_vehicle,
- *                   pv_arg_road_init, pv_arg_keyerr, ...)
+ *                   pv_arg_road_init, ...; a key's error: pv_args_err)
  *   pv_key_WHAT     lang/args.c's readers of one typed key (pv_key_double)
  * The road's numerics name what they hold: pv_roadlaw (an analytic
  * spectrum law, road/roadspec.h), pv_roadmodel (the road a response
- * reads: J_D(n), g(n) or measured cross spectra, vehicle/sweep.h),
- * pv_roadsamples (that road sampled on the frequency grid,
- * vehicle/response.h).
+ * reads: J_D(n), g(n) or measured cross spectra) and pv_roadsamples (that
+ * road sampled on the frequency grid), both road/roadmodel.h.
  */
 #ifndef PV_COMMANDS_H
 #define PV_COMMANDS_H
@@ -67,8 +69,12 @@ enum {
 	PV_KEY_MAX = 1u << 4,      /* .max is a bound (inclusive; for a grid:
 				    * its largest count) */
 	PV_KEY_LIST = 1u << 5,     /* also a list v1,v2,... (values=) */
-	PV_KEY_NUMBER = 1u << 6    /* an OBJECT key that also takes a plain
+	PV_KEY_NUMBER = 1u << 6,   /* an OBJECT key that also takes a plain
 				    * number within the bounds */
+	PV_KEY_DATADEF = 1u << 7   /* the default depends on the data, a
+				    * setting or another key (or there is
+				    * none): .def documents it, the handler
+				    * fills it (values.h) */
 };
 
 /* A key a command accepts: everything the key is, in one entry. */
@@ -100,16 +106,29 @@ enum {
 	PV_CMD_FORM = 1u << 4,     /* NAME alone: the workbench opens its form */
 	PV_CMD_VPARAMS = 1u << 5,  /* keys are a vehicle's parameters
 				    * (completion) */
-	PV_CMD_PLOTWORDS = 1u << 6 /* positional words include the plot scale
+	PV_CMD_PLOTWORDS = 1u << 6,/* positional words include the plot scale
 				    * words loglog, ... (completion) */
+	PV_CMD_SOURCES = 1u << 7,  /* runs the statements of a file, each
+				    * journaled itself (the journal keeps
+				    * the statement as a comment) */
+	PV_CMD_UPDATES = 1u << 8,  /* re-runs stale statements itself: no
+				    * `set autoupdate` pass after it */
+	PV_CMD_INPLACE = 1u << 9,  /* without NAME =, what it makes replaces
+				    * its first argument (edit V k1=...) */
+	PV_CMD_DELETES = 1u << 10  /* on success the interpreter deletes
+				    * every object named as an argument */
 };
 
-/* A handler parses its arguments, calls the core, writes any text with
- * pv_out() and, for PV_CMD_MAKES commands, returns the new object in *made
- * (with its description set).  On failure it returns the status with e set
- * and must leave the workspace untouched; any *made is freed by the caller. */
-typedef pv_status (*pv_handler)(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-				pv_err *e);
+typedef struct pv_args pv_args;
+
+/* A handler takes its keys' values from a (lang/values.h: read and checked
+ * against the table, defaults applied), calls the core, writes any text
+ * with pv_out() and, for PV_CMD_MAKES commands, returns the new object in
+ * *made (with its description set).  On failure it returns the status with
+ * e set; any *made is freed by the caller.  It never changes the
+ * workspace: only the interpreter stores what it made. */
+typedef pv_status (*pv_handler)(pv_ctx *c, const pv_stmt *s,
+				const pv_args *av, pv_obj **made, pv_err *e);
 
 typedef struct pv_cmd {
 	const char *name;        /* full name; NULL ends a group */
@@ -127,20 +146,28 @@ typedef struct pv_cmd {
 	 * synopsis may spell out a grammar of keys itself (road). */
 	const char *synopsis;
 	const char *summary;     /* one line for `help` */
-	const char *help;        /* paragraphs for `help COMMAND` */
 } pv_cmd;
 
+/* A group of `help`: the commands of one or more tables (a command may be
+ * listed with a topic below the one whose folder defines it, as
+ * `isotropic`, made in road/, is with the spectra). */
+#define PV_GROUP_PARTS 4
 typedef struct pv_cmdgroup {
 	const char *title;       /* "Data and workspace" */
-	const pv_cmd *cmds;
+	const pv_cmd *cmds[PV_GROUP_PARTS]; /* tables, in order; NULL ends */
 } pv_cmdgroup;
 
-/* The groups, ending in {NULL, NULL}. */
-extern const pv_cmdgroup pv_cmd_groups[];
+/* Every command c of group g, in order (p a `const pv_cmd *const *`). */
+#define PV_GROUP_EACH(g, p, c)                                        \
+	for ((p) = (g)->cmds; (p) < (g)->cmds + PV_GROUP_PARTS && *(p); \
+	     (p)++)                                                    \
+		for ((c) = *(p); (c)->name; (c)++)
 
-const pv_cmd *pv_cmd_find(const char *name);
+/* In groups (an array ending in {NULL, NULL}): the command called name, or
+ * NULL. */
+const pv_cmd *pv_cmd_find(const pv_cmdgroup *groups, const char *name);
 /* The closest command name to a misspelt one, or NULL (for "did you mean"). */
-const char *pv_cmd_suggest(const char *name);
+const char *pv_cmd_suggest(const pv_cmdgroup *groups, const char *name);
 /* The spec of key `key` of cmd, or NULL. */
 const pv_keyspec *pv_cmd_key(const pv_cmd *cmd, const char *key);
 
@@ -151,7 +178,8 @@ void pv_cmd_usage(const pv_cmd *cmd, char *buf, size_t n);
 void pv_key_describe(const pv_keyspec *k, char *buf, size_t n);
 
 /* Text of `help` and `help NAME` (NAME a command or a key topic). */
-void pv_help_all(pv_buf *b);
-pv_status pv_help_cmd(const char *name, pv_buf *b, pv_err *e);
+void pv_help_all(const pv_cmdgroup *groups, pv_buf *b);
+pv_status pv_help_cmd(const pv_cmdgroup *groups, const char *name, pv_buf *b,
+		      pv_err *e);
 
 #endif

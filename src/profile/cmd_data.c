@@ -3,11 +3,11 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "lang/args.h"
 #include "lang/interp.h"
-#include "shell/frontend.h"
+#include "lang/values.h"
 #include "profile/io_survey.h"
 #include "profile/profile.h"
+#include "base/filewrite.h"
 #include "base/textfile.h"
 #include "base/units.h"
 
@@ -18,22 +18,21 @@ static const pv_keyword kw_formats[] = {
 static const pv_keyword kw_resample[] = {
 	{"none", 0}, {"linear", 1}, {NULL, 0}};
 
-static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	pv_loadopts o;
 	char path[1024];
-	int fmt;
+	int fmt = pv_args_word_or(av, "format", FMT_AUTO);
 	pv_status rc;
 	const pv_word *w = &s->args[0];
 
 	memset(&o, 0, sizeof o);
-	if (pv_key_choice(s, "format", kw_formats, FMT_AUTO, &fmt, NULL, e) ||
-	    pv_key_positive(s, "dx", PV_Q_LENGTH, 0, &o.dx, NULL, e) ||
-	    pv_key_choice(s, "resample", kw_resample, 0, &o.resample, NULL, e))
-		return e->code;
-	o.units = pv_key_str(s, "units", NULL);
-	o.columns = pv_key_str(s, "columns", NULL);
+	o.dx = pv_args_num_or(av, "dx", 0); /* 0: from the x column */
+	o.lim = av->lim;
+	o.resample = pv_args_word(av, "resample");
+	o.units = pv_args_text_or(av, "units", NULL);
+	o.columns = pv_args_text_or(av, "columns", NULL);
 	pv_resolve_path(c, w->text, path, sizeof path);
 	if (fmt == FMT_AUTO)
 		fmt = pv_is_erd(path) ? FMT_ERD : FMT_CSV;
@@ -54,17 +53,14 @@ static const pv_keyspec save_keys[] = {
 	{"force", PV_K_WORD, .choices = force_kw, .def = "no", .meta = "yes"},
 	{NULL}};
 
-static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
 	const char *path = s->args[1].text;
 	pv_status rc;
-	int force;
 	(void)made;
-	if (pv_key_choice(s, "force", force_kw, 0, &force, NULL, e))
-		return e->code;
-	if (force) /* a read-only FILE may be replaced (textfile.h) */
+	if (pv_args_word(av, "force")) /* a read-only FILE may be replaced (textfile.h) */
 		pv_file_allow_readonly(path);
 	if (pv_path_has_suffix(path, ".erd"))
 		rc = pv_save_erd(o, path, e);
@@ -79,10 +75,11 @@ static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			   pv_err *e)
+static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			   pv_obj **made, pv_err *e)
 {
 	const char *ref = s->args[0].text;
+	(void)av;
 	(void)made;
 	if (strchr(ref, '.')) {
 		const pv_field *f;
@@ -92,7 +89,7 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		}
 		if (f->str)
 			pv_out(c, "%s\n", f->str);
-		else if (pv_frontend_get(c) && pv_frontend_get(c)->journal) {
+		else if (c->fe && c->fe->journal) {
 			/* typed at a prompt: for a person, the current digits
 			 * and the unit (set digits 17 for all of them) */
 			pv_buf_num(&c->out, f->v, c->set.digits);
@@ -118,9 +115,10 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
+	(void)av;
 	(void)made;
 	(void)e;
 	pv_obj_info(pv_arg_obj(c, s, 0), s->args[0].text, &c->out,
@@ -129,11 +127,12 @@ static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	int i, n = pv_ws_count(c->ws);
 	(void)s;
+	(void)av;
 	(void)made;
 	(void)e;
 	if (n == 0)
@@ -151,25 +150,26 @@ static pv_status cmd_list(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			    pv_err *e)
+static pv_status cmd_delete(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			    pv_obj **made, pv_err *e)
 {
-	int i;
+	/* the interpreter deletes the names (PV_CMD_DELETES): every one
+	 * exists, so nothing can fail */
+	(void)c;
+	(void)s;
+	(void)av;
 	(void)made;
 	(void)e;
-	/* every name was checked by the interpreter before we change anything */
-	for (i = 0; i < s->nargs; i++)
-		pv_ws_delete(c->ws, s->args[i].text);
 	return PV_OK;
 }
 
 static const pv_keyspec load_keys[] = {
 	{"format", PV_K_WORD, .choices = kw_formats,
-	 .def = "from the file's first line"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	 .flags = PV_KEY_DATADEF, .def = "from the file's first line"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "from the x column"},
-	{"units", PV_K_TEXT, .def = "m, or the header's"},
-	{"columns", PV_K_TEXT, .def = "from the header or the count"},
+	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "m, or the header's"},
+	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "from the header or the count"},
 	{"resample", PV_K_WORD, .choices = kw_resample, .def = "none",
 	 .meta = "linear"},
 	{NULL}};
@@ -177,38 +177,16 @@ static const pv_keyspec load_keys[] = {
 const pv_cmd pv_cmds_data[] = {
 	{"load", cmd_load, 1, 1, "F", load_keys, PV_CMD_MAKES,
 	 "load FILE",
-	 "read a survey file (CSV, text or ERD) as a profile",
-	 "Reads one or two tracks of elevation. Text files: CSV or whitespace "
-	 "columns, # comments, an optional header naming the columns x, z, "
-	 "left, right (units as left[mm], left(mm) or left_mm). Without a "
-	 "header, 1 column is z, 2 are x z, 3 are x left right; columns= names "
-	 "them (- skips one). units= gives the elevation unit, or one per "
-	 "column. The spacing comes from the x column, which must be uniform "
-	 "(resample=linear interpolates), or from dx=. ERD files are "
-	 "recognised by their first line; their header keys become metadata."},
+	 "read a survey file (CSV, text or ERD) as a profile"},
 	{"save", cmd_save, 2, 2, "oF", save_keys, 0, "save NAME FILE",
-	 "write an object to a file (CSV; .erd for ERD, .veh for vehicles)",
-	 "Writes CSV with a header naming each column and its unit, or ERD "
-	 "when FILE ends in .erd (profiles: elevations in mm, x in m; "
-	 "signals: a rig drive file, channels in m as mm, XUNITS s), or a "
-	 "vehicle file for a vehicle. The file is written to a temporary name "
-	 "beside it and renamed, so it is never left half-written; only a "
-	 "regular file is replaced (a device, FIFO or directory is an error), "
-	 "a symbolic link is written through to its target, and the file "
-	 "keeps its permissions. A read-only FILE is refused unless "
-	 "force=yes."},
+	 "write an object to a file (CSV; .erd for ERD, .veh for vehicles)"},
 	{"print", cmd_print, 1, 1, "w", NULL, 0, "print NAME|NAME.FIELD",
-	 "print an object as a table, or one field (in full in a script)",
-	 "print NAME prints the object's table with the current digits. "
-	 "print NAME.FIELD in a script prints one value alone with 17 "
-	 "significant digits (a script's output never changes); typed at the "
-	 "workbench or --line prompt, with the current digits (set digits) "
-	 "and its unit."},
+	 "print an object as a table, or one field (in full in a script)"},
 	{"info", cmd_info, 1, 1, "o", NULL, 0, "info NAME",
-	 "describe an object: columns, fields with units, metadata", ""},
+	 "describe an object: columns, fields with units, metadata"},
 	{"list", cmd_list, 0, 0, NULL, NULL, 0, "list",
-	 "list the objects of the workspace", ""},
-	{"delete", cmd_delete, 1, -1, "o", NULL, 0, "delete NAME...",
-	 "remove objects from the workspace", ""},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "list the objects of the workspace"},
+	{"delete", cmd_delete, 1, -1, "o", NULL, PV_CMD_DELETES, "delete NAME...",
+	 "remove objects from the workspace"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

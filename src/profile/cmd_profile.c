@@ -4,7 +4,7 @@
 #include <string.h>
 
 #include "lang/interp.h"
-#include "lang/args.h"
+#include "lang/values.h"
 #include "profile/cmd_stream.h"
 #include "profile/profile.h"
 #include "profile/stats.h"
@@ -46,72 +46,47 @@ static int stats_fields(pv_obj *o, const char *track, const char *unit,
 	return bad;
 }
 
-/* stats file=F: the two passes of pv_moments_of, each over the chunks. */
-typedef struct {
-	pv_moments_acc a[PV_MAX_TRACKS];
-	int nt, pass;
-} stats_stream;
-
-static pv_status stats_chunk(void *ctx, const double *const *tr, size_t n,
-			     size_t first, int last, pv_err *e)
-{
-	stats_stream *S = ctx;
-	int t;
-	(void)first, (void)last, (void)e;
-	for (t = 0; t < S->nt; t++) {
-		if (S->pass == 1)
-			pv_moments_pass1(&S->a[t], tr[t], n);
-		else
-			pv_moments_pass2(&S->a[t], tr[t], n);
-	}
-	return PV_OK;
-}
-
-static pv_status stats_file(pv_ctx *c, const pv_stmt *s, pv_obj **made,
+/* stats file=F: the moments of the survey streamed from F
+ * (pv_moments_rows over its chunks). */
+static pv_status stats_file(pv_ctx *c, const pv_args *av, pv_obj **made,
 			    pv_err *e)
 {
 	pv_stream st;
-	stats_stream S;
+	pv_rows r;
+	pv_moments m[PV_ROWS_MAXTRACKS];
 	char path[1024];
 	pv_obj *o;
 	int t, bad = 0;
-	if (pv_stream_from_stmt(c, s, 1, &st, path, sizeof path, e) != PV_OK)
+	if (pv_stream_from_args(c, av, 1, &st, path, sizeof path, e) != PV_OK)
 		return e->code;
-	memset(&S, 0, sizeof S);
-	S.nt = st.ntracks;
-	for (t = 0; t < S.nt; t++)
-		pv_moments_init(&S.a[t]);
-	for (S.pass = 1; S.pass <= 2; S.pass++)
-		if (pv_stream_pass(&st, 0, stats_chunk, &S, e) != PV_OK)
-			return e->code;
+	pv_stream_rows(&st, &r);
+	if (pv_moments_rows(&r, m, e) != PV_OK)
+		return e->code;
 	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
-	for (t = 0; t < S.nt; t++) {
-		pv_moments m;
-		pv_moments_finish(&S.a[t], &m);
-		bad |= stats_fields(o, st.names[t], "m", 0, &m, st.n, st.dx);
-	}
+		return pv_err_nomem(e);
+	for (t = 0; t < r.ntracks; t++)
+		bad |= stats_fields(o, r.names[t], "m", 0, &m[t], r.n, r.dx);
 	if (bad || pv_obj_describe(o, "statistics of %s (%d track%s, "
-				   "streamed)", pv_key_str(s, "file", ""),
-				   S.nt, S.nt == 1 ? "" : "s"))
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+				   "streamed)", pv_args_text_or(av, "file", ""),
+				   r.ntracks, r.ntracks == 1 ? "" : "s"))
+		return pv_err_nomem(e);
 	return PV_OK;
 }
 
 /* stats P: per track n, length, dx, mean, rms, std, min, max, skewness and
  * kurtosis as fields TRACK.NAME (conventions in stats.h). */
-static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			   pv_err *e)
+static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			   pv_obj **made, pv_err *e)
 {
 	const pv_obj *p;
 	pv_obj *o;
 	int t, nt, sig, bad = 0;
 	double dx;
 
-	if (pv_stream_wanted(s))
-		return stats_file(c, s, made, e);
-	if (pv_stream_need_input(s, "stats", 1, e) != PV_OK)
+	if (pv_args_given(av, "file"))
+		return stats_file(c, av, made, e);
+	if (pv_stream_need_input(av, 1, e) != PV_OK)
 		return e->code;
 	p = pv_arg_obj(c, s, 0);
 	/* a signal (rig/signal.h) has the same shape: an implicit first
@@ -138,25 +113,17 @@ static pv_status cmd_stats(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 }
 
 static const pv_keyspec stats_keys[] = {
-	{"file", PV_K_FILE_IN, .def = "none: the object P or W", .meta = "F"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF, .def = "none: the object P or W", .meta = "F"},
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "file=: from the x column"},
-	{"units", PV_K_TEXT, .def = "file=: m, or the header's"},
-	{"columns", PV_K_TEXT, .def = "file=: from the header or the count"},
+	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: m, or the header's"},
+	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "file=: from the header or the count"},
 	{NULL}};
 
 const pv_cmd pv_cmds_profile[] = {
 	{"stats", cmd_stats, 0, 1, "q", stats_keys, PV_CMD_MAKES,
 	 "stats P|W|file=F",
 	 "statistics of each track: n, length, dx, mean, rms, std, min, max, "
-	 "skewness, kurtosis",
-	 "Fields are named TRACK.NAME (st.left.rms). rms is about zero, std "
-	 "about the mean with divisor N-1; skewness and kurtosis are the "
-	 "moment ratios m3/m2^1.5 and m4/m2^2 (3 for a Gaussian). A signal W "
-	 "gives the same per channel (CHANNEL.NAME) with duration and dt "
-	 "in s and values in the channel's unit. 'stats file=F' reads the "
-	 "survey F in chunks instead of loading it (bounded memory whatever "
-	 "its size; dx=, units=, columns= as for load) and gives the same "
-	 "numbers to the last bit."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "skewness, kurtosis"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

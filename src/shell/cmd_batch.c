@@ -43,10 +43,6 @@ static void csv_cell(pv_buf *b, const char *s)
 		pv_buf_put(b, s, n);
 }
 
-/* The last header printed to standard output (process state, like the
- * terminal it describes). */
-static char *last_header;
-
 /* The statement's words in the order written: keys and arguments merged
  * by column. */
 static pv_status build(const pv_ctx *c, const pv_stmt *s, pv_buf *head,
@@ -147,12 +143,13 @@ static pv_status append(const pv_ctx *c, const char *name, const pv_buf *head,
 	return PV_OK;
 }
 
-static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			 pv_err *e)
+static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			 pv_obj **made, pv_err *e)
 {
 	pv_buf head, row;
 	const char *out;
 	pv_status rc;
+	(void)av;
 	(void)made;
 
 	pv_buf_init(&head);
@@ -161,14 +158,16 @@ static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	if (rc == PV_OK && out)
 		rc = append(c, out, &head, &row, e);
 	else if (rc == PV_OK) {
-		if (!last_header || strcmp(last_header, head.s) != 0) {
+		/* the context's, so a session prints it again only when the
+		 * columns change */
+		if (!c->row_header || strcmp(c->row_header, head.s) != 0) {
 			char *h = strdup(head.s);
 			if (!h) {
 				rc = pv_err_nomem(e);
 				goto done;
 			}
-			free(last_header);
-			last_header = h;
+			free(c->row_header);
+			c->row_header = h;
 			pv_out(c, "%s", head.s);
 		}
 		pv_out(c, "%s", row.s);
@@ -182,16 +181,6 @@ done:
 const pv_cmd pv_cmds_batch[] = {
 	{"row", cmd_row, 0, -1, "w", NULL, PV_CMD_ANYKEY,
 	 "row [KEY=VALUE|NAME.FIELD]... [output=FILE]",
-	 "write results as one CSV row (batch work over many surveys)",
-	 "Writes one CSV row: each KEY=VALUE is a column KEY holding VALUE as "
-	 "written, each NAME.FIELD a column holding the field's value (%.17g, "
-	 "the C locale: it reads back to the same number), in the order "
-	 "written. A header names the columns, with the field's unit as "
-	 "NAME.FIELD[unit]. On standard output the header comes before the "
-	 "first row and again when the columns change; with output=FILE the "
-	 "row is appended to FILE, after a header when FILE is new or empty, "
-	 "and refused when FILE's header names other columns. With `pave -D "
-	 "FILE=a.erd job.pave` and scripts/batch, the rows of many surveys "
-	 "make one table."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "write results as one CSV row (batch work over many surveys)"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

@@ -2,17 +2,16 @@
  * show, source, check, update, quit. */
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
-#include "lang/args.h"
-#include "lang/interp.h"
-#include "base/interrupt.h"
-#include "shell/session.h"
 #include "base/budget.h"
 #include "base/threads.h"
 #include "base/units.h"
-#include "lang/parse.h"
+#include "lang/args.h"
+#include "lang/interp.h"
+#include "lang/values.h"
+#include "shell/session.h"
+#include "shell/update.h"
 
 /* ---- settings: a table drives set, show and their help ---- */
 
@@ -50,8 +49,8 @@ static double setting_get(const pv_ctx *c, int i)
 	case 4: return (double)c->set.seed;
 	case 5: return c->set.echo;
 	case 6: return c->set.autoupdate;
-	case 8: return pv_threads_get();
-	default: return pv_budget_get();
+	case 8: return pv_threads_of(&c->lim);
+	default: return pv_budget_of(&c->lim);
 	}
 }
 
@@ -65,8 +64,8 @@ static void setting_put(pv_ctx *c, int i, double v)
 	case 4: c->set.seed = (unsigned long)v; break;
 	case 5: c->set.echo = (int)v; break;
 	case 6: c->set.autoupdate = (int)v; break;
-	case 8: pv_threads_set((int)v); break;
-	default: pv_budget_set(v); break;
+	case 8: c->lim.threads = pv_threads_clip((int)v); break;
+	default: c->lim.memory = v; break;
 	}
 }
 
@@ -93,13 +92,14 @@ static pv_status unknown_setting(const pv_stmt *s, pv_err *e)
 	return PV_EARG;
 }
 
-static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			 pv_err *e)
+static pv_status cmd_set(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			 pv_obj **made, pv_err *e)
 {
 	int i = setting_find(s->args[0].text);
 	const setting *st;
 	const char *t = s->args[1].text;
 	double v;
+	(void)av;
 	(void)made;
 	if (i < 0)
 		return unknown_setting(s, e);
@@ -165,13 +165,13 @@ static void show_one(pv_ctx *c, int i, int all)
 	if (settings[i].is_bool == 2) {
 		char b[32];
 		pv_budget_format(setting_get(c, i), b, sizeof b);
-		pv_out(c, "%s", all && pv_budget_is_default() ? "default" : b);
-	} else if (settings[i].is_bool == 3 && pv_threads_is_auto()) {
+		pv_out(c, "%s", all && c->lim.memory <= 0 ? "default" : b);
+	} else if (settings[i].is_bool == 3 && c->lim.threads == 0) {
 		/* the listing is the same on every machine */
 		if (all)
 			pv_out(c, "auto");
 		else
-			pv_out(c, "auto (%d)", pv_threads_get());
+			pv_out(c, "auto (%d)", pv_threads_of(&c->lim));
 	} else if (settings[i].is_bool == 1)
 		pv_out(c, "%s", setting_get(c, i) != 0 ? "on" : "off");
 	else
@@ -179,10 +179,11 @@ static void show_one(pv_ctx *c, int i, int all)
 	pv_out(c, "  # %s\n", settings[i].help);
 }
 
-static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	int i;
+	(void)av;
 	(void)made;
 	if (s->nargs == 1) {
 		i = setting_find(s->args[0].text);
@@ -198,15 +199,16 @@ static pv_status cmd_show(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 /* ---- help, echo, source, check, quit ---- */
 
-static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
+	(void)av;
 	(void)made;
 	if (s->nargs == 0) {
-		pv_help_all(&c->out);
+		pv_help_all(c->cmds, &c->out);
 		return PV_OK;
 	}
-	if (pv_help_cmd(s->args[0].text, &c->out, e) != PV_OK) {
+	if (pv_help_cmd(c->cmds, s->args[0].text, &c->out, e) != PV_OK) {
 		pv_err_at(e, s->args[0].col, s->args[0].len);
 		return e->code;
 	}
@@ -215,10 +217,12 @@ static pv_status cmd_help(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 /* echo prints its text as written; ${NAME.FIELD} is replaced by the
  * field's value (so a report can quote results). */
-static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
 	const char *p = s->rest;
+	int quoted = 0;
+	(void)av;
 	(void)made;
 	while (*p) {
 		const char *end;
@@ -236,20 +240,25 @@ static pv_status cmd_echo(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 			continue;
 		}
 		if (*p == '"') { /* quotes group words; they are not printed */
+			quoted = !quoted;
 			p++;
 			continue;
 		}
+		/* inside quotes \" and \\ stand for " and \, as in the lexer */
+		if (quoted && p[0] == '\\' && (p[1] == '"' || p[1] == '\\'))
+			p++;
 		pv_out(c, "%c", *p++);
 	}
 	pv_out(c, "\n");
 	return PV_OK;
 }
 
-static pv_status cmd_source(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			    pv_err *e)
+static pv_status cmd_source(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			    pv_obj **made, pv_err *e)
 {
 	char path[1024];
 	pv_status rc;
+	(void)av;
 	(void)made;
 	pv_resolve_path(c, s->args[0].text, path, sizeof path);
 	rc = pv_run_file(c, path, e);
@@ -273,15 +282,36 @@ static pv_status check_string(pv_ctx *c, const pv_stmt *s, const pv_field *f,
 	return PV_OK;
 }
 
-static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			   pv_err *e)
+/* tol=T: absolute in the field's unit, or relative when it ends in %
+ * (*rel); the table's default 0 asks for equality. */
+static pv_status read_tol(const pv_args *av, double *tol, int *rel,
+			  pv_err *e)
+{
+	const pv_val *v = pv_args_val(av, "tol");
+	const char *ts = v->text;
+	size_t n = strlen(ts);
+	*tol = 0;
+	*rel = n && ts[n - 1] == '%';
+	if (pv_quantity_parse(ts, *rel ? PV_Q_NONE : PV_Q_ANY, tol, NULL,
+			      e) != PV_OK || *tol < 0) {
+		if (*tol < 0)
+			pv_err_set(e, PV_EARG, "tolerance must not be "
+				   "negative");
+		pv_err_prefix(e, "tol=%s", ts);
+		if (v->w)
+			pv_err_at(e, v->w->vcol, (int)n);
+		return PV_EARG;
+	}
+	return PV_OK;
+}
+
+static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			   pv_obj **made, pv_err *e)
 {
 	const pv_field *f;
-	const pv_word *tw;
-	double want, tol = 0, err;
+	double want, tol, err;
 	pv_qkind k;
-	int rel = 0;
-	const char *ts;
+	int rel;
 	(void)made;
 
 	if (pv_lookup_field(c, s->args[0].text, &f, e) != PV_OK) {
@@ -301,20 +331,8 @@ static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		pv_err_at(e, s->args[1].col, s->args[1].len);
 		return PV_EUNIT;
 	}
-	ts = pv_stmt_key(s, "tol", &tw);
-	if (ts) {
-		size_t n = strlen(ts);
-		rel = n && ts[n - 1] == '%';
-		if (pv_quantity_parse(ts, rel ? PV_Q_NONE : PV_Q_ANY, &tol, NULL,
-				      e) != PV_OK || tol < 0) {
-			if (tol < 0)
-				pv_err_set(e, PV_EARG, "tolerance must not be "
-					   "negative");
-			pv_err_prefix(e, "tol=%s", ts);
-			pv_err_at(e, tw->vcol, (int)n);
-			return PV_EARG;
-		}
-	}
+	if (read_tol(av, &tol, &rel, e) != PV_OK)
+		return PV_EARG;
 	err = fabs(f->v - want);
 	if (rel)
 		tol *= fabs(want);
@@ -322,10 +340,12 @@ static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		char vs[64], ws[64];
 		snprintf(vs, sizeof vs, "%.10g", f->v);
 		snprintf(ws, sizeof ws, "%.10g", want);
+		int given = pv_args_given(av, "tol");
 		return pv_err_set(e, PV_ECHECK, "check failed: %s = %s%s%s, "
 				  "expected %s %s%s", s->args[0].text, vs,
 				  f->unit[0] ? " " : "", f->unit, ws,
-				  ts ? "within " : "exactly", ts ? ts : "");
+				  given ? "within " : "exactly",
+				  given ? pv_args_text(av, "tol") : "");
 	}
 	pv_out(c, "check %s = ", s->args[0].text);
 	pv_outnum(c, f->v);
@@ -333,9 +353,10 @@ static pv_status cmd_check(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	return PV_OK;
 }
 
-static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_quit(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			  pv_obj **made, pv_err *e)
 {
+	(void)av;
 	(void)s;
 	(void)made;
 	(void)e;
@@ -348,149 +369,10 @@ static const pv_keyspec check_keys[] = {
 
 /* ---- update [NAME] ---- */
 
-/* Is workspace entry i among what `update NAME` must refresh: NAME itself
- * or something NAME reads, however indirectly?  want marks them. */
-static void want_closure(const pv_ws *ws, const char *name, char *want,
-			 int depth)
+static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			    pv_obj **made, pv_err *e)
 {
-	int i, n = pv_ws_count(ws);
-	const char *r;
-	if (depth > n)
-		return;
-	for (i = 0; i < n; i++) {
-		const char *nm;
-		pv_ws_at(ws, i, &nm);
-		if (strcmp(nm, name) == 0) {
-			if (want[i])
-				return;
-			want[i] = 1;
-		}
-	}
-	for (i = 0; (r = pv_ws_read(ws, name, i)) != NULL; i++)
-		want_closure(ws, r, want, depth + 1);
-}
-
-/* Can entry nm run now: are all its reads fresh? */
-static int inputs_fresh(const pv_ws *ws, const char *nm)
-{
-	int k;
-	const char *r;
-	for (k = 0; (r = pv_ws_read(ws, nm, k)) != NULL; k++)
-		if (pv_ws_stale(ws, r, NULL, 0))
-			return 0;
-	return 1;
-}
-
-/* Re-runs the statements of stale objects (session.h), oldest first and
- * each once, an object only after what it reads is fresh.  The statements
- * run as typed (their output shows), so a failure stops here with what ran
- * so far kept, as in a script. */
-pv_status pv_update(pv_ctx *c, const char *only, int quiet, pv_err *e)
-{
-	int n = pv_ws_count(c->ws), i, ran = 0, left = 0;
-	char *want, *done;
-	pv_status rc = PV_OK;
-	if (n == 0) {
-		if (!quiet)
-			pv_out(c, "nothing to update (workspace empty)\n");
-		return PV_OK;
-	}
-	want = calloc((size_t)n * 2, 1);
-	if (!want)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
-	done = want + n;
-	if (only)
-		want_closure(c->ws, only, want, 0);
-	else
-		memset(want, 1, (size_t)n);
-	for (;;) {
-		int pick = -1;
-		for (i = 0; i < n && pick < 0; i++) {
-			const char *nm;
-			int rerun;
-			pv_ws_at(c->ws, i, &nm);
-			if (!want[i] || done[i] || !pv_ws_stale(c->ws, nm, NULL, 0))
-				continue;
-			if (!pv_ws_made_by(c->ws, nm, &rerun) || !rerun) {
-				done[i] = 1; /* stays stale: say so below */
-				left++;
-				continue;
-			}
-			if (inputs_fresh(c->ws, nm))
-				pick = i;
-		}
-		if (pick < 0)
-			break;
-		/* Ctrl-C (or the form's bound on its trial runs) between
-		 * statements: the rest is not run */
-		if (pv_intr_poll(e) != PV_OK) {
-			rc = PV_EINTR;
-			break;
-		}
-		{
-			const char *nm, *st;
-			char *text;
-			pv_stmt *sv;
-			int ns;
-			pv_ws_at(c->ws, pick, &nm);
-			done[pick] = 1;
-			st = pv_ws_made_by(c->ws, nm, NULL);
-			text = malloc(strlen(st) + 1);
-			if (!text) {
-				rc = pv_err_set(e, PV_ENOMEM, "out of memory");
-				break;
-			}
-			strcpy(text, st); /* the entry's copy goes with the run */
-			if (!c->quiet) { /* -q: no summaries, nor these */
-				pv_out(c, "update: %s\n", text); /* one log line */
-				pv_emit(c, c->out.s, c->out.len);
-				pv_buf_reset(&c->out);
-			}
-			rc = pv_parse(text, &sv, &ns, e);
-			if (rc == PV_OK) {
-				int k;
-				for (k = 0; k < ns && rc == PV_OK; k++)
-					rc = pv_exec(c, &sv[k], e);
-				pv_stmts_free(sv, ns);
-			}
-			if (rc != PV_OK) {
-				pv_err_prefix(e, "update: '%s' failed", text);
-				e->col = 0; /* its column is in that statement */
-				free(text);
-				break;
-			}
-			free(text);
-			ran++;
-		}
-	}
-	pv_buf_reset(&c->out);
-	if (rc == PV_OK) {
-		for (i = 0; i < n; i++) {
-			const char *nm;
-			char why[160];
-			int rerun;
-			pv_ws_at(c->ws, i, &nm);
-			if (!want[i] || !pv_ws_stale(c->ws, nm, why, sizeof why))
-				continue;
-			if (pv_ws_made_by(c->ws, nm, &rerun) && rerun)
-				pv_out(c, "%s: still stale (%s): what it reads "
-				       "could not be updated\n", nm, why);
-			else
-				pv_out(c, "%s: still stale (%s): it was made from "
-				       "its own earlier value; make it again\n",
-				       nm, why);
-		}
-		if (!ran && !left && !quiet)
-			pv_out(c, only ? "%s is up to date\n"
-				       : "nothing to update\n", only);
-	}
-	free(want);
-	return rc;
-}
-
-static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			    pv_err *e)
-{
+	(void)av;
 	(void)made;
 	if (pv_update(c, s->nargs ? s->args[0].text : NULL, 0, e) != PV_OK) {
 		pv_err_at(e, s->cmd_col, (int)strlen(s->cmd));
@@ -501,57 +383,22 @@ static pv_status cmd_update(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 const pv_cmd pv_cmds_session[] = {
 	{"help", cmd_help, 0, 1, "w", NULL, 0, "help [COMMAND]",
-	 "list the commands, or describe one",
-	 "With no argument, lists every command with a one-line summary. "
-	 "help COMMAND prints its usage line, what it does and the keys it "
-	 "accepts."},
+	 "list the commands, or describe one"},
 	{"echo", cmd_echo, 0, -1, "w", NULL, PV_CMD_ANYKEY, "echo TEXT",
-	 "print a line of text",
-	 "Prints TEXT as written (double quotes are removed). ${NAME.FIELD} "
-	 "is replaced by the value of that field, so a script can report its "
-	 "results."},
+	 "print a line of text"},
 	{"set", cmd_set, 2, 2, "w", NULL, 0, "set KEY VALUE",
 	 "change a setting (digits, level, width, height, seed, echo, "
-	 "autoupdate, memory, threads)",
-	 "Settings: digits (significant digits printed, 6), level (confidence "
-	 "level of spectra, 0.95), width and height (plot size in characters, "
-	 "72 x 20), seed (default seed of random synthesis, 1), echo (on: "
-	 "print each statement before its output, off), autoupdate (on: after "
-	 "each statement, re-run the statements of stale objects as update "
-	 "does, so results follow an edit; off), memory (the memory budget of "
-	 "one statement, e.g. 512MB or 2GiB; a command that would need more "
-	 "refuses before it allocates; default an eighth of the machine's "
-	 "memory, 256 MiB to 4 GiB), threads (the threads one spectrum may "
-	 "use: Welch's segments and the Blackman-Tukey correlation's blocks "
-	 "are shared out, with the same bytes of result as one thread; 1 to "
-	 "64, or auto for the online cores; default 1; each thread's buffers "
-	 "count against memory)."},
+	 "autoupdate, memory, threads)"},
 	{"show", cmd_show, 0, 1, "w", NULL, 0, "show [KEY]",
-	 "show the settings", "Prints one setting, or all of them."},
-	{"source", cmd_source, 1, 1, "F", NULL, 0, "source FILE",
-	 "run the commands of a session file",
-	 "Runs FILE as if its lines were typed here. A relative FILE is looked "
-	 "for in the current directory, then beside the running script. "
-	 "Scripts may nest 16 deep. Statements of FILE that succeeded keep "
-	 "their effect when a later one fails."},
+	 "show the settings"},
+	{"source", cmd_source, 1, 1, "F", NULL, PV_CMD_SOURCES, "source FILE",
+	 "run the commands of a session file"},
 	{"check", cmd_check, 2, 2, "ww", check_keys, 0,
 	 "check NAME.FIELD VALUE",
-	 "fail the script unless a field has the expected value",
-	 "Compares the field with VALUE: it passes when |field - VALUE| <= T, "
-	 "with T absolute (in the field's unit) or relative when written with "
-	 "% (tol=1%). Without tol= the values must be equal. VALUE may carry "
-	 "a unit of the field's kind. A text field (a class letter) is "
-	 "compared as text."},
-	{"update", cmd_update, 0, 1, "o", NULL, 0, "update [NAME]",
-	 "re-run the statements of stale objects",
-	 "An object remembers the statement that made it and the objects it "
-	 "read; when one of those is replaced (edit V ..., V = vehicle ...) "
-	 "or deleted, the object is stale, and list and info say so. update "
-	 "re-runs the statements of the stale objects in the order they were "
-	 "made, each after what it reads; update NAME only those NAME "
-	 "needs, and NAME. An object made from its own earlier value (edit V "
-	 "..., P = detrend P) is left stale: make it again."},
+	 "fail the script unless a field has the expected value"},
+	{"update", cmd_update, 0, 1, "o", NULL, PV_CMD_UPDATES, "update [NAME]",
+	 "re-run the statements of stale objects"},
 	{"quit", cmd_quit, 0, 0, NULL, NULL, PV_CMD_NOJOURNAL, "quit",
-	 "stop reading commands", "Ends the script (or the workbench)."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "stop reading commands"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

@@ -3,7 +3,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "shell/session.h"
+#include "shell/update.h"
 #include "shell/trial.h"
 
 /* A curve to plot: what the form's live plot shows. */
@@ -44,10 +44,11 @@ int pv_trial_init(pv_trial *t, pv_ctx *real, const char *name)
 	memset(t, 0, sizeof *t);
 	t->real = real;
 	snprintf(t->name, sizeof t->name, "%s", name);
-	t->c = pv_ctx_new();
+	t->c = pv_ctx_new(real->cmds);
 	if (!t->c)
 		return -1;
 	t->c->set = real->set;
+	t->c->lim = real->lim;
 	t->c->set.autoupdate = 0;
 	t->c->set.echo = 0;
 	t->c->write = pv_write_discard;

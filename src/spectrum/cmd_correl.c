@@ -3,32 +3,9 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "lang/args.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/correl.h"
 #include "profile/profile.h"
-
-pv_status pv_arg_maxlag(const pv_stmt *s, size_t n, double dx, size_t *m,
-			pv_err *e)
-{
-	double L;
-	int given;
-	size_t def = n / 10 ? n / 10 : 1;
-	if (pv_key_positive(s, "maxlag", PV_Q_LENGTH, (double)def * dx, &L,
-			    &given, e))
-		return e->code;
-	*m = (size_t)floor(L / dx + 1e-9);
-	if (given && *m < 1)
-		return pv_arg_keyerr(s, "maxlag", e, "expected at least one sample "
-				     "spacing (%g m)", dx);
-	if (*m > n / 2)
-		return given ? pv_arg_keyerr(s, "maxlag", e, "expected at most "
-					     "N/2 samples (%g m)",
-					     (double)(n / 2) * dx)
-			     : pv_err_set(e, PV_EARG, "%zu samples are too few "
-					  "for a correlation", n);
-	return PV_OK;
-}
 
 /* Columns lag (x0 + i dx) and the named correlation columns. */
 static pv_obj *corr_object(size_t rows, double lag0, double dx)
@@ -41,14 +18,15 @@ static pv_obj *corr_object(size_t rows, double lag0, double dx)
 	return o;
 }
 
-static pv_status acf_pair(const pv_obj *p, size_t m, pv_obj *o, pv_err *e)
+static pv_status acf_pair(const pv_obj *p, size_t m, const pv_limits *lim,
+			  pv_obj *o, pv_err *e)
 {
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	double *mr = pv_obj_add_col(o, "R", "m2");
 	double *rho = pv_obj_add_col(o, "rho", "");
 	double *l = pv_obj_add_col(o, "left", "m2");
 	double *r = pv_obj_add_col(o, "right", "m2");
-	pv_correl *w = pv_correl_new(m);
+	pv_correl *w = pv_correl_new(m, lim);
 	size_t i, n = p->nrows;
 	pv_status rc;
 	if (!mr || !rho || !l || !r || !w) {
@@ -66,7 +44,8 @@ static pv_status acf_pair(const pv_obj *p, size_t m, pv_obj *o, pv_err *e)
 	return rc;
 }
 
-pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		  pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	double dx = pv_profile_dx(p), width, *z = NULL, *R, *rho;
@@ -75,17 +54,15 @@ pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	int sel;
 	pv_obj *o;
 	pv_status rc;
-	if (pv_arg_maxlag(s, p->nrows, dx, &m, e) ||
-	    pv_key_choice(s, "track", pv_kw_tracks, PV_TRACK_ALL, &sel, NULL,
-			  e) ||
-	    pv_arg_slope_width(s, sel, &width, e))
+	if (pv_arg_maxlag(av, p->nrows, dx, &m, e) ||
+	    pv_arg_track(av, &sel, &width, e))
 		return e->code;
 	o = *made = corr_object(m + 1, 0, dx);
 	if (!o)
 		return pv_err_nomem(e);
 	if (sel == PV_TRACK_ALL && pv_obj_col(p, "left") &&
 	    pv_obj_col(p, "right"))
-		rc = acf_pair(p, m, o, e);
+		rc = acf_pair(p, m, &c->lim, o, e);
 	else if ((rc = pv_arg_series(p, s->args[0].text, sel, width, &z, &name,
 				     &unit, e)) == PV_OK) {
 		R = pv_obj_add_col(o, "R", unit[0] == 'm' ? "m2" : "rad2");
@@ -110,7 +87,8 @@ pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	return rc;
 }
 
-pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
+pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		  pv_obj **made, pv_err *e)
 {
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
@@ -122,7 +100,7 @@ pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, pv_obj **made, pv_err *e)
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
-	if (pv_arg_maxlag(s, n, dx, &m, e))
+	if (pv_arg_maxlag(av, n, dx, &m, e))
 		return e->code;
 	o = *made = corr_object(2 * m + 1, -(double)m * dx, dx);
 	cr = o ? pv_obj_add_col(o, "R", "m2") : NULL;

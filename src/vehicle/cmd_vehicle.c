@@ -5,24 +5,20 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "base/interrupt.h"
-#include "lang/args.h"
 #include "vehicle/cmd_vehargs.h"
-#include "lang/interp.h"
 #include "vehicle/response.h"
 #include "vehicle/vehobj.h"
 
-#define TWO_PI 6.283185307179586
-
 /* ---- vehicle FILE | vehicle new MODEL ---- */
 
-static pv_status cmd_vehicle(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			     pv_err *e)
+static pv_status cmd_vehicle(pv_ctx *c, const pv_stmt *s,
+			     const pv_args *av, pv_obj **made, pv_err *e)
 {
 	pv_vehicle v;
 	char path[1024];
 	const char *src = NULL;
 	const pv_word *w = &s->args[0];
+	(void)av; /* no keys */
 	if (strcmp(w->text, "new") == 0 && s->nargs == 1) {
 		pv_err_set(e, PV_EARG, "vehicle new: expected a model: %s, "
 			   "golden", pv_vmodel_list());
@@ -121,14 +117,13 @@ static pv_status edit_apply(const pv_stmt *s, pv_vehicle *v, pv_err *e)
 	return PV_OK;
 }
 
-static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			  pv_err *e)
+static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s,
+			  const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *old;
-	const char *name = s->args[0].text;
 	pv_vehicle v;
 	pv_obj *o;
-	if (pv_arg_vehicle(c, s, 0, &old, NULL, e) != PV_OK)
+	if (pv_arg_vehicle(c, av, 0, &old, NULL, e) != PV_OK)
 		return e->code;
 	if (s->nkeys == 0 && !s->target) {
 		/* script mode: the TUI shows its form; here, the parameters */
@@ -141,16 +136,8 @@ static pv_status cmd_edit(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 	o = pv_vehobj_new(&v, NULL);
 	if (!o)
 		return pv_err_nomem(e);
-	if (s->target) {
-		*made = o;
-		return PV_OK;
-	}
-	/* edit V key=... replaces V itself (nothing failed up to here) */
-	pv_out(c, "%s: %s\n", name, o->desc);
-	if (pv_ws_put(c->ws, name, o) != 0)
-		return pv_err_set(e, PV_ENOMEM, "out of memory storing '%s'",
-				  name);
-	snprintf(c->last, sizeof c->last, "%s", name);
+	/* without NAME =, edit V key=... replaces V (PV_CMD_INPLACE) */
+	*made = o;
 	return PV_OK;
 }
 
@@ -237,14 +224,14 @@ static pv_status modes_object(const pv_model *m, const modes_data *d,
 	return PV_OK;
 }
 
-static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			   pv_err *e)
+static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s,
+			   const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *v;
 	pv_model m;
 	modes_data d;
 	int i;
-	if (pv_arg_vehicle(c, s, 0, &v, &m, e) != PV_OK)
+	if (pv_arg_vehicle(c, av, 0, &v, &m, e) != PV_OK)
 		return e->code;
 	if (pv_model_modes(&m, &d.md, e) != PV_OK)
 		return e->code;
@@ -262,23 +249,21 @@ static pv_status cmd_modes(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 /* ---- receptance V output= [input=] [f=] ---- */
 
-static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-				pv_err *e)
+static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s,
+				const pv_args *av, pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *v;
 	pv_model m;
 	pv_outrow o;
-	pv_model_ws ws;
-	double *f = NULL, *re, *im, *mag, *ph, ar[4], ai[4], peak = -1, fpk = 0;
-	int nf, r = 0, k;
+	double *f = NULL, *re, *im, *mag, *ph, peak, fpk;
+	int nf, r;
 	char ru[40], t2[40], psd[40], ms[40];
-	const char *in = pv_stmt_key(s, "input", NULL);
 	pv_obj *fo;
-	if (pv_arg_vehicle(c, s, 0, &v, &m, e) || pv_arg_output(s, v, &o, e))
+	if (pv_arg_vehicle(c, av, 0, &v, &m, e) || pv_arg_output(av, v, &o, e))
 		return e->code;
-	if (in && pv_vehicle_input(v, in, &r, e) != PV_OK)
-		return pv_arg_at_key(s, "input", e);
-	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
+	if (pv_vehicle_input(v, pv_args_text(av, "input"), &r, e) != PV_OK)
+		return pv_args_at(av, "input", e);
+	if (pv_arg_fgrid(av, &f, &nf, e) != PV_OK)
 		return e->code;
 	pv_resp_units(o.unit, ru, t2, psd, ms, sizeof ru);
 	fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)nf);
@@ -291,27 +276,11 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 		return pv_err_nomem(e);
 	}
 	memcpy(fo->cols[0].v, f, sizeof *f * (size_t)nf);
-	for (k = 0; k < nf; k++) {
-		if ((k % 4096 == 0 && pv_intr_poll(e)) ||
-		    pv_model_receptance(&m, &o, TWO_PI * f[k], &ws, ar, ai, e)) {
-			free(f);
-			return e->code;
-		}
-		re[k] = ar[r];
-		im[k] = ai[r];
-		mag[k] = hypot(ar[r], ai[r]);
-		ph[k] = atan2(ai[r], ar[r]) * 360 / TWO_PI;
-		if (!isfinite(mag[k])) { /* never a NaN or a sentinel out */
-			free(f);
-			return pv_err_set(e, PV_ENUM, "the receptance is not "
-					  "finite at %g Hz (parameters out of "
-					  "range?)", f[k]);
-		}
-		if (mag[k] > peak) {
-			peak = mag[k];
-			fpk = f[k];
-		}
+	if (pv_receptance_grid(&m, &o, r, f, nf, re, im, mag, ph, e)) {
+		free(f);
+		return e->code;
 	}
+	peak = pv_resp_peak(f, mag, (size_t)nf, &fpk);
 	pv_obj_set_field(fo, "peak", peak, ru);
 	pv_obj_set_field(fo, "f_peak", fpk, "Hz");
 	if (nf == 1) {
@@ -333,83 +302,69 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s, pv_obj **made,
 
 static const char *const coef_names[] = {"A", "B", "C", "D", "E", "F"};
 
-static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, pv_obj **made,
-			      pv_err *e)
+/* The function of transfer into *made: column x (v or f, filled from the
+ * speeds vg or the frequencies f), then the columns of pv_transfer_grid,
+ * into cols.  0, or -1 when out of memory. */
+static int transfer_object(pv_obj **made, int inputs, int along_v,
+			   const pv_grid *vg, const double *f, int n,
+			   const char *t2u, double **cols)
+{
+	pv_obj *fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)n);
+	int i, nc = pv_transfer_ncols(inputs);
+	if (!fo || !pv_obj_add_col(fo, along_v ? "v" : "f",
+				   along_v ? "m/s" : "Hz"))
+		return -1;
+	for (i = 0; i < nc; i++) {
+		const char *nm = i == 0 ? "T2" : inputs != 4 ? coef_names[i - 1]
+				 : i == 1 ? "GD2" : i == 2 ? "GX2"
+				 : coef_names[i - 3];
+		if (!(cols[i] = pv_obj_add_col(fo, nm, t2u)))
+			return -1;
+	}
+	for (i = 0; i < n; i++)
+		fo->cols[0].v[i] = along_v ? pv_grid_at(vg, i) : f[i];
+	return 0;
+}
+
+static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+			      pv_obj **made, pv_err *e)
 {
 	const pv_vehicle *v;
 	pv_model m;
 	pv_outrow o;
-	pv_model_ws ws;
-	pv_grid vg = {0, 0, 1, 0};
-	double *f = NULL, *cols[10], a, peak = -1, xpk = 0;
-	int nf, inputs, k, nc, i, along_v;
+	pv_grid vg = pv_args_grid(av, "speed"); /* required, > 0 */
+	double *f = NULL, *cols[9], *x, a, peak, xpk;
+	int nf, inputs, along_v, n;
 	char ru[40], t2u[40], psd[40], ms[40];
 	pv_obj *fo;
-	if (pv_arg_vehicle(c, s, 0, &v, &m, e) || pv_arg_output(s, v, &o, e) ||
-	    pv_arg_inputs(s, v, &inputs, e))
-		return e->code;
-	/* speed= is required and > 0 (the table) */
-	if (pv_key_grid(s, "speed", PV_Q_SPEED, &vg, NULL, e) != PV_OK)
-		return e->code;
-	if (pv_arg_fgrid(s, &f, &nf, e) != PV_OK)
+	(void)s;
+	if (pv_arg_vehicle(c, av, 0, &v, &m, e) ||
+	    pv_arg_output(av, v, &o, e) || pv_arg_inputs(av, v, &inputs, e) ||
+	    pv_arg_fgrid(av, &f, &nf, e))
 		return e->code;
 	along_v = vg.n > 1;
 	if (along_v && nf != 1) {
 		free(f);
 		pv_err_set(e, PV_EARG, "speed=%s is a grid: give f= one "
 			   "frequency (a transfer against speed, fig 5)",
-			   pv_stmt_key(s, "speed", NULL));
-		return pv_arg_at_key(s, "speed", e);
+			   pv_args_text(av, "speed"));
+		return pv_args_at(av, "speed", e);
 	}
 	a = pv_vehicle_wheelbase(v);
 	pv_resp_units(o.unit, ru, t2u, psd, ms, sizeof ru);
-	nc = inputs == 1 ? 1 : inputs == 2 ? 4 : 9;
-	k = along_v ? vg.n : nf;
-	fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)k);
-	if (!fo || !pv_obj_add_col(fo, along_v ? "v" : "f",
-				   along_v ? "m/s" : "Hz")) {
+	n = along_v ? vg.n : nf;
+	if (transfer_object(made, inputs, along_v, &vg, f, n, t2u, cols)) {
 		free(f);
 		return pv_err_nomem(e);
 	}
-	for (i = 0; i < nc; i++) {
-		const char *nm = inputs == 4 ? (i == 0 ? "T2" : i == 1 ? "GD2" :
-				 i == 2 ? "GX2" : coef_names[i - 3])
-					     : (i == 0 ? "T2" : coef_names[i - 1]);
-		if (!(cols[i] = pv_obj_add_col(fo, nm, t2u))) {
-			free(f);
-			return pv_err_nomem(e);
-		}
+	fo = *made;
+	x = fo->cols[0].v;
+	if (pv_transfer_grid(&m, &o, inputs, a, along_v, x,
+			     along_v ? f[0] : vg.a, n, cols, e) != PV_OK) {
+		free(f);
+		return e->code;
 	}
-	for (k = 0; k < (int)fo->nrows; k++) {
-		double fk = along_v ? f[0] : f[k];
-		double vk = along_v ? pv_grid_at(&vg, k) : vg.a, gd, gx;
-		pv_afcoef cf;
-		const double *cv = &cf.A;
-		fo->cols[0].v[k] = along_v ? vk : fk;
-		if ((k % 4096 == 0 && pv_intr_poll(e)) ||
-		    pv_transfer_at(&m, &o, inputs, a, fk, vk, &ws, &cf, &gd,
-				   &gx, e) != PV_OK) {
-			free(f);
-			return e->code;
-		}
-		cols[0][k] = gd + gx; /* g = 1 for four inputs (eq 3.5.8) */
-		if (inputs == 4) {
-			cols[1][k] = gd;
-			cols[2][k] = gx;
-		}
-		for (i = inputs == 4 ? 3 : 1; i < nc; i++)
-			cols[i][k] = cv[i - (inputs == 4 ? 3 : 1)];
-		if (!isfinite(cols[0][k])) { /* never a NaN or a sentinel out */
-			free(f);
-			return pv_err_set(e, PV_ENUM, "the transfer is not finite "
-					  "at %g (parameters out of range?)",
-					  fo->cols[0].v[k]);
-		}
-		if (cols[0][k] > peak) {
-			peak = cols[0][k];
-			xpk = fo->cols[0].v[k];
-		}
-	}
+	peak = pv_resp_peak(x, cols[0], (size_t)n, &xpk);
 	pv_obj_set_field(fo, "peak", peak, t2u);
 	pv_obj_set_field(fo, along_v ? "v_peak" : "f_peak", xpk,
 			 along_v ? "m/s" : "Hz");
@@ -447,53 +402,20 @@ static const pv_keyspec transfer_keys[] = {
 const pv_cmd pv_cmds_vehicle[] = {
 	{"vehicle", cmd_vehicle, 1, 2, "Fw", NULL, PV_CMD_MAKES,
 	 "vehicle FILE | vehicle new sdof|sdof2|quarter|half|full|golden",
-	 "read a vehicle file, or start from a model's default parameters",
-	 "A vehicle file has 'key = value unit' lines, # comments, 'model = "
-	 "NAME' and 'name = \"...\"' (pave-formats(5)); an error names the "
-	 "file and line. 'vehicle new MODEL' starts from thesis table 1 "
-	 "(sdof: fn 1.5 Hz, zeta 0.1; sdof2 adds a = 2.63 m) or vehicle B of "
-	 "appendix 3 (quarter, half; full doubles the half-vehicle masses and "
-	 "ASSUMES ir = 260 kgm2); golden is the IRI's Golden Car as a quarter "
-	 "car of 1 kg sprung mass (mu1 0.15 kg, k1 63.3 N/m, c1 6 Ns/m, kt1 "
-	 "653 N/m, ct1 0). Fields: every parameter (V.k1) and the "
-	 "derived values fn_body, zeta_body, fn_axle, zeta_tyre (rear: ...2) "
-	 "of eqs 3.3.2-3.3.5, ms1, ms2, wheelbase."},
+	 "read a vehicle file, or start from a model's default parameters"},
 	{"edit", cmd_edit, 1, 1, "v", NULL,
-	 PV_CMD_MAKES | PV_CMD_ANYKEY | PV_CMD_FORM | PV_CMD_VPARAMS,
+	 PV_CMD_MAKES | PV_CMD_INPLACE | PV_CMD_ANYKEY | PV_CMD_FORM |
+	 PV_CMD_VPARAMS,
 	 "edit V [model=] [name=] [PARAM=VALUE...]",
-	 "change a vehicle's parameters (validated); no keys: print them",
-	 "Each key is a parameter (m, ip, ir, l1, l2, track, ms1, mu1, mu2, "
-	 "k1, k2, c1, c2, kt1, kt2, ct1, ct2, karb1, karb2, fn, zeta, a; "
-	 "full car per wheel mu1r, k2l, ...; VALUE 'default' unsets one). A "
-	 "bad value (a negative mass, a zero stiffness) is an error naming "
-	 "the parameter, and nothing changes. 'edit V k1=20kN/m' replaces V; "
-	 "'W = edit V ...' leaves V alone and makes W. model= converts first "
-	 "(half to full doubles m and ip; needs ir). Without keys, in a "
-	 "script, prints the parameters as a vehicle file with their "
-	 "meanings and the derived values (the workbench opens its form, where the "
-	 "objects made from V follow each change live)."},
+	 "change a vehicle's parameters (validated); no keys: print them"},
 	{"modes", cmd_modes, 1, 1, "v", NULL, PV_CMD_MAKES, "modes V",
-	 "damped and undamped natural frequencies, damping ratios",
-	 "Damped modes from the state-space eigenproblem [0 I; -K -C] x = "
-	 "lambda [I 0; 0 M] x (GSL): fd = Im lambda/2pi, fn = |lambda|/2pi, "
-	 "zeta = -Re lambda/|lambda|, and the coordinate that dominates each "
-	 "mode; undamped modes from K phi = w^2 M phi. Fields f1.., zeta1.., "
-	 "dof1.., fu1..."},
+	 "damped and undamped natural frequencies, damping ratios"},
 	{"receptance", cmd_receptance, 1, 1, "v", receptance_keys,
 	 PV_CMD_MAKES, "receptance V",
-	 "complex receptance of an output to a unit displacement at a wheel",
-	 "alpha_r(if) of output= to input= (a wheel: front, rear, 1-4; default "
-	 "1, the front), solved at each frequency from (K - w^2 M + i w C) x "
-	 "= b, never by inverting a matrix. Columns f, re, im, mag, phase; "
-	 "fields peak, f_peak (and re, im, mag, phase for one frequency). "
-	 "Default f=0.1:100Hz:2048 (log)."},
+	 "complex receptance of an output to a unit displacement at a wheel"},
 	{"transfer", cmd_transfer, 1, 1, "v", transfer_keys, PV_CMD_MAKES,
 	 "transfer V",
 	 "the speed-dependent transfer |T(f)|^2 of eq 2.4.1, or Gamma_D^2, "
-	 "Gamma_X^2",
-	 "One input: |alpha|^2. Two: T2 = A + B cos 2pi fa/v + C sin 2pi fa/v "
-	 "with columns A, B, C (eq 2.3.8). Four (full car): GD2 and GX2 of eq "
-	 "2.5.22 with A..F (2.5.20), and T2 = GD2 + GX2 (g = 1, eq 3.5.8). "
-	 "speed=v1:v2:n with one f= gives T2 against speed (fig 5)."},
-	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL, NULL},
+	 "Gamma_X^2"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

@@ -14,6 +14,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "groups.h"
 #include "lang/commands.h"
 
 static int nbad, nchecks;
@@ -174,6 +175,7 @@ static void help_keys(const pv_cmd *c, const char *help)
 int main(int argc, char **argv)
 {
 	const pv_cmdgroup *g;
+	const pv_cmd *const *part;
 	const pv_cmd *c;
 	FILE *f;
 	char *man;
@@ -195,8 +197,8 @@ int main(int argc, char **argv)
 	man[n + 1] = '\0';
 	fclose(f);
 
-	for (g = pv_cmd_groups; g->title; g++)
-		for (c = g->cmds; c->name; c++) {
+	for (g = pv_groups; g->title; g++)
+		PV_GROUP_EACH(g, part, c) {
 			char usage[1024], mu[1024], first[1100];
 			const pv_keyspec *k;
 			pv_buf b;
@@ -210,7 +212,7 @@ int main(int argc, char **argv)
 			      "usage line differs", usage,
 			      man_usage(man, c->name, mu, sizeof mu));
 			pv_buf_init(&b);
-			check(pv_help_cmd(c->name, &b, &e) == PV_OK, c->name,
+			check(pv_help_cmd(pv_groups, c->name, &b, &e) == PV_OK, c->name,
 			      "help fails", NULL, NULL);
 			snprintf(first, sizeof first, "usage: %s\n", usage);
 			check(b.s && strncmp(b.s, first, strlen(first)) == 0,
