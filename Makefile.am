@@ -75,7 +75,7 @@ bench: $(bench_programs) src/pave
 long_tests = tests/stream.sh tests/sessions/run-sessions.sh \
 	tests/threads.sh tests/batch.sh tests/save-safe.sh tests/determinism.sh \
 	tests/fuzz/replay.sh tests/unit/test_fastio tests/unit/test_rig \
-	tests/docs/check-commands.sh tests/layering.sh tests/ui-layering.sh
+	tests/docs/check-commands.sh tests/layering.sh
 all_test_logs = $(addsuffix .log,$(patsubst %.sh,%,$(TESTS)))
 long_test_logs = $(addsuffix .log,$(patsubst %.sh,%,$(long_tests)))
 TEST_LOGS = $(foreach l,$(long_test_logs),$(filter $(l),$(all_test_logs))) \
