@@ -88,7 +88,10 @@ pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	if ((rc = measured(c, s, &f, &S, &n, unit, sizeof unit, e)))
 		goto done;
 	pv_arg_road_spectrum(&rf, road);
-	k = pv_response_invert(&rf, v, f, S, n);
+	if ((rc = pv_response_invert(&rf, v, f, S, n, &k, e))) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		goto done;
+	}
 	if (k == 0) {
 		rc = pv_err_set(e, PV_EARG, "no frequency of '%s' falls in the "
 				"band of road=%s at %g m/s", s->args[0].text,

@@ -279,29 +279,38 @@ pv_status pv_response_road(const pv_model *m, const pv_outrow *o,
 	return PV_OK;
 }
 
-size_t pv_response_invert(const pv_roadmodel *rf, double v, double *f,
-			  double *S, size_t n)
+pv_status pv_response_invert(const pv_roadmodel *rf, double v, double *f,
+			     double *S, size_t n, size_t *kept, pv_err *e)
 {
 	size_t i, k = 0;
 	/* the road is evaluated once per row */
 	for (i = 0; i < n; i++) {
-		double J = f[i] > 0 ? rf->J(rf->ju, f[i] / v) : 0;
+		double J = f[i] > 0 ? rf->J(rf->ju, f[i] / v) : 0, S0 = S[i];
+		if (!(S0 >= 0) || !isfinite(S0))
+			return pv_err_set(e, PV_EARG, "S = %g at %g Hz: expected "
+					  "a spectrum, finite and >= 0", S0,
+					  f[i]);
 		if (J > 0) {
-			S[i] = v * S[i] / J; /* eq 4.6.3 */
+			S[i] = v * S0 / J; /* eq 4.6.3 */
+			if (!isfinite(S[i]))
+				return pv_err_set(e, PV_EARG, "S = %g at %g Hz: "
+						  "|T|^2 = v S/J overflows",
+						  S0, f[i]);
 			k++;
 		} else
 			f[i] = 0;
 	}
-	return k;
+	*kept = k;
+	return PV_OK;
 }
 
 double pv_resp_peak(const double *x, const double *y, size_t n,
 		    double *x_at)
 {
-	double peak = -1;
+	double peak = n ? y[0] : 0;
 	size_t i;
-	*x_at = 0;
-	for (i = 0; i < n; i++)
+	*x_at = n ? x[0] : 0;
+	for (i = 1; i < n; i++)
 		if (y[i] > peak) {
 			peak = y[i];
 			*x_at = x[i];

@@ -108,12 +108,14 @@ pv_status pv_response_road(const pv_model *m, const pv_outrow *o,
 
 /* The transfer |T|^2 = v S/J(f/v) (eq 4.6.3) of a measured response S at
  * n frequencies f, in place of S where the road's J is above 0; f[i] = 0
- * marks the other rows (dropped).  Returns the rows kept. */
-size_t pv_response_invert(const pv_roadmodel *rf, double v, double *f,
-			  double *S, size_t n);
+ * marks the other rows (dropped); the rows kept into *kept.  PV_EARG
+ * when an S is negative or not finite, or a |T|^2 overflows: no row of
+ * the result is a sentinel. */
+pv_status pv_response_invert(const pv_roadmodel *rf, double v, double *f,
+			     double *S, size_t n, size_t *kept, pv_err *e);
 
-/* The largest y[i] (the first of equals; -1 when none is above -1) and
- * its x[i] into *x_at. */
+/* The largest y[i] (the first of equals) and its x[i] into *x_at; 0 and
+ * 0 when n is 0. */
 double pv_resp_peak(const double *x, const double *y, size_t n,
 		    double *x_at);
 
