@@ -129,6 +129,15 @@ const char *pv_qkind_si(pv_qkind k)
 	return k < PV_Q_COUNT ? kinds[k].si : "";
 }
 
+int pv_qkind_range(pv_qkind k, double *lo, double *hi)
+{
+	if (k != PV_Q_SPEED)
+		return 0;
+	*lo = PV_SPEED_MIN;
+	*hi = PV_SPEED_MAX;
+	return 1;
+}
+
 void pv_units_list(pv_qkind k, char *buf, size_t n)
 {
 	size_t used = 0, i;

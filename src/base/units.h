@@ -37,6 +37,21 @@ typedef enum {
 const char *pv_qkind_name(pv_qkind k);
 const char *pv_qkind_si(pv_qkind k);
 
+/* What a physical quantity may be: beyond these a value is a unit mix-up
+ * or garbage, and the numerics would answer a NaN, an infinity or a 0
+ * that reads as a result (issue 19).  Every key of kind PV_Q_SPEED
+ * without bounds of its own is checked against the speed range
+ * (lang/values.c) and help states it; the sample spacing bounds the dx=
+ * keys (their table's .min/.max) and the files read (profile/io_survey.h). */
+#define PV_SPEED_MIN 0.01 /* m/s: 36 m an hour */
+#define PV_SPEED_MAX 1000 /* m/s: 3600 km/h, beyond any road vehicle */
+#define PV_DX_MIN 1e-6    /* m: a micrometre, below any profilometer */
+#define PV_DX_MAX 1e6     /* m */
+
+/* The physical range of kind k into *lo and *hi: 1, or 0 (nothing set)
+ * when the kind has none. */
+int pv_qkind_range(pv_qkind k, double *lo, double *hi);
+
 /* Append to buf (size n) the comma-separated list of units of kind k. */
 void pv_units_list(pv_qkind k, char *buf, size_t n);
 

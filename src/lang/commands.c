@@ -260,7 +260,15 @@ static void key_help(pv_buf *b, const pv_keyspec *k)
 	enum { COL = 16, WIDTH = 76 };
 	char what[512], name[64];
 	int col;
+	double lo, hi;
 	pv_key_describe(k, what, sizeof what - 128);
+	/* the kind's physical range, which values.c checks when the key has
+	 * no bounds of its own (a grid's .max is its count) */
+	if (!(k->flags & PV_KEY_MIN) && (!(k->flags & PV_KEY_MAX) ||
+	    k->kind == PV_K_GRID) && pv_qkind_range(k->q, &lo, &hi))
+		snprintf(what + strlen(what), sizeof what - strlen(what),
+			 ", within %.15g to %.15g %s", lo, hi,
+			 pv_qkind_si(k->q));
 	if (k->flags & PV_KEY_REQUIRED)
 		snprintf(what + strlen(what), sizeof what - strlen(what),
 			 "; required");

@@ -25,20 +25,29 @@ static pv_status bad_value(pv_err *e, const pv_word *w, const char *fmt,
 	return PV_EARG;
 }
 
-/* A number against the spec's sign and bounds. */
+/* A number against the spec's sign and bounds (a grid's .max is its
+ * count, not a bound of its values), else its kind's physical range. */
 static pv_status check_bounds(const pv_keyspec *k, const pv_word *w,
 			      double v, pv_err *e)
 {
+	int lo = (k->flags & PV_KEY_MIN) != 0;
+	int hi = (k->flags & PV_KEY_MAX) && k->kind != PV_K_GRID;
+	double a, b;
 	if ((k->flags & PV_KEY_POSITIVE) && !(v > 0))
 		return bad_value(e, w, "expected a value greater than 0", 0, 0);
-	if ((k->flags & PV_KEY_MIN) && (k->flags & PV_KEY_MAX) &&
-	    !(v >= k->min && v <= k->max))
+	if (lo && hi && !(v >= k->min && v <= k->max))
 		return bad_value(e, w, "expected a value from %.15g to %.15g",
 				 k->min, k->max);
-	if ((k->flags & PV_KEY_MIN) && !(v >= k->min))
+	if (lo && !(v >= k->min))
 		return bad_value(e, w, "expected a value >= %.15g", k->min, 0);
-	if ((k->flags & PV_KEY_MAX) && !(v <= k->max))
+	if (hi && !(v <= k->max))
 		return bad_value(e, w, "expected a value <= %.15g", k->max, 0);
+	if (!lo && !hi && pv_qkind_range(k->q, &a, &b) && !(v >= a && v <= b)) {
+		char fmt[80];
+		snprintf(fmt, sizeof fmt, "expected a %s from %%.15g to %%.15g %s",
+			 pv_qkind_name(k->q), pv_qkind_si(k->q));
+		return bad_value(e, w, fmt, a, b);
+	}
 	return PV_OK;
 }
 
@@ -79,7 +88,7 @@ static pv_status read_grid(const pv_stmt *s, const pv_keyspec *k,
 	if (g->n == 1)
 		return check_bounds(k, w, g->a, e);
 	if (check_bounds(k, w, g->a, e) != PV_OK ||
-	    ((k->flags & PV_KEY_POSITIVE) && !(g->b > 0)))
+	    check_bounds(k, w, g->b, e) != PV_OK)
 		return e->code;
 	return PV_OK;
 }
