@@ -502,10 +502,12 @@ int pv_fmt_shortest(char *out, double v)
 	if (isinf(v))
 		return snprintf(out, PV_FMT_SHORTEST_MAX, "%s",
 				v > 0 ? "inf" : "-inf");
-	if (v == 0.0) {
-		out[0] = '0';
-		out[1] = '\0';
-		return 1;
+	if (v == 0.0) { /* -0 as "-0", so that it reads back as itself */
+		if (signbit(v))
+			out[n++] = '-';
+		out[n++] = '0';
+		out[n] = '\0';
+		return n;
 	}
 	if (v < 0)
 		out[n++] = '-';

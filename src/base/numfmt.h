@@ -26,8 +26,9 @@
  * too near an end to call goes to the search.
  *
  * Format: fixed notation for decimal exponents -5 < x < 17 ("0.1",
- * "-12.5", "100"), otherwise "d.ddde-07" / "1e+300"; 0 as "0" (also -0:
- * the house format prints no -0); nan, inf, -inf as words. At most
+ * "-12.5", "100"), otherwise "d.ddde-07" / "1e+300"; 0 as "0" and -0 as
+ * "-0" (a file reads back bit for bit; the house format of printed
+ * numbers, pv_fmt_num, prints no -0); nan, inf, -inf as words. At most
  * PV_FMT_SHORTEST_MAX bytes including the NUL. No allocation; the table
  * of powers of ten is built once, by whichever thread comes first
  * (pthread_once).
