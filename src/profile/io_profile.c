@@ -170,9 +170,10 @@ static pv_status grid_of(const char *path, double **cols, size_t nrow,
 		return pv_err_set(e, PV_EARG, "%s: no x column; give dx= (the "
 				  "sample spacing)", path);
 	}
-	if (!(*dx <= PV_MAX_DX))
+	if (!(*dx >= PV_MIN_DX && *dx <= PV_MAX_DX))
 		return pv_err_set(e, PV_EARG, "%s: a sample spacing of %.10g m; "
-				  "expected at most %g m", path, *dx, PV_MAX_DX);
+				  "expected %g to %g m", path, *dx, PV_MIN_DX,
+				  PV_MAX_DX);
 	if (*m < 2)
 		return pv_err_set(e, PV_EARG, "%s: resampling at %.10g m leaves "
 				  "fewer than 2 samples", path, *dx);

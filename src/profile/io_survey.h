@@ -11,6 +11,7 @@
 
 #include "base/limits.h"
 #include "base/object.h"
+#include "base/units.h"
 
 typedef struct pv_loadopts {
 	double dx;            /* sample spacing in m when > 0 (dx=) */
@@ -90,7 +91,8 @@ pv_status pv_survey_roles(const char *path, const pv_colrole *roles,
  * garbage, not a road (and x = 1e308 would make dx infinite).  Checked
  * by pv_profile_from_cols and by the streamed reader alike. */
 #define PV_MAX_X 1e9   /* m: a million kilometres */
-#define PV_MAX_DX 1e6  /* m */
+#define PV_MIN_DX PV_DX_MIN /* m: 1e-320 is no spacing (base/units.h) */
+#define PV_MAX_DX PV_DX_MAX /* m */
 #define PV_MAX_Z 1e6   /* m */
 
 /* Relative tolerance on sample positions of an x column. */

@@ -190,10 +190,10 @@ static pv_status open_grid(pv_stream *st, const scan_sink *S, int x,
 		return pv_err_set(e, PV_EARG, "%s: no x column; give dx= (the "
 				  "sample spacing)", path);
 	}
-	if (!(st->dx <= PV_MAX_DX))
+	if (!(st->dx >= PV_MIN_DX && st->dx <= PV_MAX_DX))
 		return pv_err_set(e, PV_EARG, "%s: a sample spacing of %.10g m; "
-				  "expected at most %g m", path, st->dx,
-				  PV_MAX_DX);
+				  "expected %g to %g m", path, st->dx,
+				  PV_MIN_DX, PV_MAX_DX);
 	return PV_OK;
 }
 
