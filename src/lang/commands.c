@@ -94,8 +94,8 @@ static void bounds(pv_buf *b, const pv_keyspec *k)
 	int lo = (k->flags & PV_KEY_MIN) != 0, hi = (k->flags & PV_KEY_MAX) != 0;
 	if (k->kind == PV_K_GRID)
 		lo = hi = 0; /* its .max is the count, said with the kind */
-	if (k->flags & PV_KEY_POSITIVE)
-		pv_buf_puts(b, ", > 0");
+	if ((k->flags & PV_KEY_POSITIVE) && !(lo && k->min > 0))
+		pv_buf_puts(b, ", > 0"); /* else the bounds say it */
 	if (lo && hi)
 		pv_buf_printf(b, ", from %.15g to %.15g", k->min, k->max);
 	else if (lo)

@@ -32,12 +32,16 @@ static pv_status check_bounds(const pv_keyspec *k, const pv_word *w,
 {
 	int lo = (k->flags & PV_KEY_MIN) != 0;
 	int hi = (k->flags & PV_KEY_MAX) && k->kind != PV_K_GRID;
+	const char *si = k->kind == PV_K_FRACTION ? "" : pv_qkind_si(k->q);
 	double a, b;
 	if ((k->flags & PV_KEY_POSITIVE) && !(v > 0))
 		return bad_value(e, w, "expected a value greater than 0", 0, 0);
-	if (lo && hi && !(v >= k->min && v <= k->max))
-		return bad_value(e, w, "expected a value from %.15g to %.15g",
-				 k->min, k->max);
+	if (lo && hi && !(v >= k->min && v <= k->max)) {
+		char fmt[80]; /* the range in the unit the value is read in */
+		snprintf(fmt, sizeof fmt, "expected a value from %%.15g to "
+			 "%%.15g%s%s", *si ? " " : "", si);
+		return bad_value(e, w, fmt, k->min, k->max);
+	}
 	if (lo && !(v >= k->min))
 		return bad_value(e, w, "expected a value >= %.15g", k->min, 0);
 	if (hi && !(v <= k->max))

@@ -534,7 +534,8 @@ static const pv_keyspec iso_keys[] = {
 	 .def = "fit (for P)"},
 	{"lags", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 1,
 	 .def = "N/10 for P, 5/(n_first dx) for S"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE |
+	 PV_KEY_MIN | PV_KEY_MAX, .min = PV_DX_MIN, .max = PV_DX_MAX,
 	 .def = "1/(2 n_last)"},
 	{"output", PV_K_WORD, .choices = kw_outputs,
 	 .def = "coherency"},

@@ -452,7 +452,8 @@ static const pv_keyspec synth_keys[] = {
 	{"length", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
 	 PV_KEY_REQUIRED},
 	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
-	 PV_KEY_REQUIRED},
+	 PV_KEY_REQUIRED | PV_KEY_MIN | PV_KEY_MAX, .min = PV_DX_MIN,
+	 .max = PV_DX_MAX},
 	{"tracks", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1,
 	 .max = 2, .def = "1", .meta = "1|2"},
 	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
