@@ -42,11 +42,15 @@ const char *pv_qkind_si(pv_qkind k);
  * that reads as a result (issue 19).  Every key of kind PV_Q_SPEED
  * without bounds of its own is checked against the speed range
  * (lang/values.c) and help states it; the sample spacing bounds the dx=
- * keys (their table's .min/.max) and the files read (profile/io_survey.h). */
+ * keys (their table's .min/.max) and the files read (profile/io_survey.h),
+ * the track the track= keys. */
 #define PV_SPEED_MIN 0.01 /* m/s: 36 m an hour */
 #define PV_SPEED_MAX 1000 /* m/s: 3600 km/h, beyond any road vehicle */
 #define PV_DX_MIN 1e-6    /* m: a micrometre, below any profilometer */
 #define PV_DX_MAX 1e6     /* m */
+#define PV_TRACK_MIN 0.01 /* m: the distance between two wheel tracks */
+#define PV_TRACK_MAX 100  /* m: beyond, two roads, and the coherency of
+			   * 1e300 m takes minutes */
 
 /* The physical range of kind k into *lo and *hi: 1, or 0 (nothing set)
  * when the kind has none. */

@@ -296,7 +296,8 @@ static const pv_keyspec wheels_keys[] = {
 	{"vehicle", PV_K_OBJECT, .obj = PV_OBJ_VEHICLE, .meta = "V"},
 	{"wheelbase", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_MIN, .min = 0,
 	 .def = "the vehicle's"},
-	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
+	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE |
+	 PV_KEY_MIN | PV_KEY_MAX, .min = PV_TRACK_MIN, .max = PV_TRACK_MAX,
 	 .def = "the vehicle's, else " STR(PV_RIG_TRACK) " m"},
 	{"duration", PV_K_QTY, PV_Q_TIME, .flags = PV_KEY_POSITIVE,
 	 .def = "60 s; P: the whole road"},

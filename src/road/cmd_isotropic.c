@@ -528,7 +528,8 @@ static pv_status cmd_isotropic(pv_ctx *c, const pv_stmt *s,
  * spectra" group after spectrum/'s ---- */
 
 static const pv_keyspec iso_keys[] = {
-	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
+	 PV_KEY_MIN | PV_KEY_MAX, .min = PV_TRACK_MIN, .max = PV_TRACK_MAX,
 	 .def = "1.2 m"},
 	{"route", PV_K_WORD, .choices = kw_routes,
 	 .def = "fit (for P)"},

@@ -440,7 +440,10 @@ static const pv_keyspec road_keys[] = {
 	{"type", PV_K_WORD, .choices = NULL},
 	{"condition", PV_K_WORD, .choices = kw_condition},
 	{"surface", PV_K_WORD, .choices = kw_surface},
-	{"rms", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE},
+	/* a road's rms height: its square underflows or overflows far
+	 * outside these, and the spectrum built from it takes minutes */
+	{"rms", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE | PV_KEY_MIN |
+	 PV_KEY_MAX, .min = 1e-6, .max = 10},
 	{"J1", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE},
 	{"route", PV_K_WORD, .choices = kw_route},
 	{"band", PV_K_RANGE, PV_Q_SPFREQ, .def = "0.01:10 c/m"},
@@ -456,7 +459,8 @@ static const pv_keyspec synth_keys[] = {
 	 .max = PV_DX_MAX},
 	{"tracks", PV_K_COUNT, .flags = PV_KEY_MIN | PV_KEY_MAX, .min = 1,
 	 .max = 2, .def = "1", .meta = "1|2"},
-	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE,
+	{"track", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_POSITIVE |
+	 PV_KEY_MIN | PV_KEY_MAX, .min = PV_TRACK_MIN, .max = PV_TRACK_MAX,
 	 .def = "1.2 m"},
 	{"coherency", PV_K_OBJECT, .obj = PV_OBJ_FUNCTION,
 	 .choices = pv_kw_synth_coherency, .def = "isotropic",
