@@ -55,6 +55,12 @@ pv_status pv_arg_band(const pv_args *av, double *n1, double *n2,
 			   pv_args_text(av, "band"));
 		return pv_args_at(av, "band", e);
 	}
+	/* n0's range (cmd_road.c): a law's J at 1e-300 c/m is infinite */
+	if (!(*n1 >= 1e-6 && *n2 <= 1e3)) {
+		pv_err_set(e, PV_EARG, "band=%s: expected 1e-6 to 1000 c/m",
+			   pv_args_text(av, "band"));
+		return pv_args_at(av, "band", e);
+	}
 	*points = pv_args_long_or(av, "points",
 				  (long)pv_roadlaw_points(*n1, *n2));
 	return PV_OK;
