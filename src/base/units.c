@@ -131,11 +131,17 @@ const char *pv_qkind_si(pv_qkind k)
 
 int pv_qkind_range(pv_qkind k, double *lo, double *hi)
 {
-	if (k != PV_Q_SPEED)
-		return 0;
-	*lo = PV_SPEED_MIN;
-	*hi = PV_SPEED_MAX;
-	return 1;
+	if (k == PV_Q_SPEED) {
+		*lo = PV_SPEED_MIN;
+		*hi = PV_SPEED_MAX;
+		return 1;
+	}
+	if (k == PV_Q_FREQ) {
+		*lo = 0;
+		*hi = PV_FREQ_MAX;
+		return 1;
+	}
+	return 0;
 }
 
 void pv_units_list(pv_qkind k, char *buf, size_t n)

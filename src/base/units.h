@@ -40,12 +40,14 @@ const char *pv_qkind_si(pv_qkind k);
 /* What a physical quantity may be: beyond these a value is a unit mix-up
  * or garbage, and the numerics would answer a NaN, an infinity or a 0
  * that reads as a result (issue 19).  Every key of kind PV_Q_SPEED
- * without bounds of its own is checked against the speed range
+ * or PV_Q_FREQ without bounds of its own is checked against its range
  * (lang/values.c) and help states it; the sample spacing bounds the dx=
  * keys (their table's .min/.max) and the files read (profile/io_survey.h),
  * the track the track= keys. */
 #define PV_SPEED_MIN 0.01 /* m/s: 36 m an hour */
 #define PV_SPEED_MAX 1000 /* m/s: 3600 km/h, beyond any road vehicle */
+#define PV_FREQ_MAX 1e6   /* Hz: the keys of kind PV_Q_FREQ, from 0; a
+			   * vehicle's response at 1e300 Hz is NaN */
 #define PV_DX_MIN 1e-6    /* m: a micrometre, below any profilometer */
 #define PV_DX_MAX 1e6     /* m */
 #define PV_TRACK_MIN 0.01 /* m: the distance between two wheel tracks */
