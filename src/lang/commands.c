@@ -111,6 +111,14 @@ static void words(pv_buf *b, const pv_keyword *w, const char *sep)
 		pv_buf_printf(b, "%s%s", w == w0 ? "" : sep, w->name);
 }
 
+int pv_key_physical(const pv_keyspec *k, double *lo, double *hi)
+{
+	if ((k->flags & PV_KEY_MIN) || ((k->flags & PV_KEY_MAX) &&
+	    k->kind != PV_K_GRID))
+		return 0;
+	return pv_qkind_range(k->q, lo, hi);
+}
+
 void pv_key_describe(const pv_keyspec *k, char *buf, size_t n)
 {
 	pv_buf b;
@@ -262,10 +270,7 @@ static void key_help(pv_buf *b, const pv_keyspec *k)
 	int col;
 	double lo, hi;
 	pv_key_describe(k, what, sizeof what - 128);
-	/* the kind's physical range, which values.c checks when the key has
-	 * no bounds of its own (a grid's .max is its count) */
-	if (!(k->flags & PV_KEY_MIN) && (!(k->flags & PV_KEY_MAX) ||
-	    k->kind == PV_K_GRID) && pv_qkind_range(k->q, &lo, &hi))
+	if (pv_key_physical(k, &lo, &hi))
 		snprintf(what + strlen(what), sizeof what - strlen(what),
 			 ", within %.15g to %.15g %s", lo, hi,
 			 pv_qkind_si(k->q));

@@ -176,6 +176,11 @@ const pv_keyspec *pv_cmd_key(const pv_cmd *cmd, const char *key);
 void pv_cmd_usage(const pv_cmd *cmd, char *buf, size_t n);
 /* How a key's value is described in help: "length (m), default 1.2 m". */
 void pv_key_describe(const pv_keyspec *k, char *buf, size_t n);
+/* A key without bounds of its own whose kind has a physical range
+ * (pv_qkind_range: speed, frequency; a grid's .max is its count): 1 and
+ * the range into *lo, *hi, which the values are checked against and help
+ * states after the description; else 0. */
+int pv_key_physical(const pv_keyspec *k, double *lo, double *hi);
 
 /* Text of `help` and `help NAME` (NAME a command or a key topic). */
 void pv_help_all(const pv_cmdgroup *groups, pv_buf *b);

@@ -26,7 +26,8 @@ static pv_status bad_value(pv_err *e, const pv_word *w, const char *fmt,
 }
 
 /* A number against the spec's sign and bounds (a grid's .max is its
- * count, not a bound of its values), else its kind's physical range. */
+ * count, not a bound of its values), else its kind's physical range
+ * (pv_key_physical). */
 static pv_status check_bounds(const pv_keyspec *k, const pv_word *w,
 			      double v, pv_err *e)
 {
@@ -46,7 +47,7 @@ static pv_status check_bounds(const pv_keyspec *k, const pv_word *w,
 		return bad_value(e, w, "expected a value >= %.15g", k->min, 0);
 	if (hi && !(v <= k->max))
 		return bad_value(e, w, "expected a value <= %.15g", k->max, 0);
-	if (!lo && !hi && pv_qkind_range(k->q, &a, &b) && !(v >= a && v <= b)) {
+	if (pv_key_physical(k, &a, &b) && !(v >= a && v <= b)) {
 		char fmt[80];
 		snprintf(fmt, sizeof fmt, "expected a %s from %%.15g to %%.15g %s",
 			 pv_qkind_name(k->q), pv_qkind_si(k->q));

@@ -147,6 +147,7 @@ static void help_keys(const pv_cmd *c, const char *help)
 	for (k = c->keys; k->name; k++) {
 		char want[600], line[2048], got[2048], name[64];
 		const char *end = p;
+		double lo, hi;
 		size_t len;
 		/* a key's entry runs to the next line that is not indented
 		 * under it */
@@ -157,6 +158,10 @@ static void help_keys(const pv_cmd *c, const char *help)
 		snprintf(line, sizeof line, "%.*s", (int)len, p);
 		squeeze(line, got, sizeof got);
 		pv_key_describe(k, want, sizeof want - 200);
+		if (pv_key_physical(k, &lo, &hi)) /* the kind's range */
+			snprintf(want + strlen(want), sizeof want - strlen(want),
+				 ", within %.15g to %.15g %s", lo, hi,
+				 pv_qkind_si(k->q));
 		snprintf(name, sizeof name, "%s= ", k->name);
 		snprintf(line, sizeof line, "%s%s%s%s", name, want,
 			 (k->flags & PV_KEY_REQUIRED) ? "; required"
