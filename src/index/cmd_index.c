@@ -21,8 +21,7 @@ static const pv_keyspec iri_keys[] = {
 	 .flags = PV_KEY_DATADEF, .def = "the Golden Car"},
 	{"file", PV_K_FILE_IN, .flags = PV_KEY_DATADEF,
 	 .def = "none: the profile P", .meta = "F"},
-	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE |
-	 PV_KEY_MIN | PV_KEY_MAX, .min = PV_DX_MIN, .max = PV_DX_MAX,
+	{"dx", PV_K_QTY, PV_Q_LENGTH, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
 	 .def = "file=: from the x column"},
 	{"columns", PV_K_TEXT, .flags = PV_KEY_DATADEF,
 	 .def = "file=: from the header or the count"},

@@ -53,8 +53,7 @@
 	 .meta = "F"}
 #define K_LOADKEYS \
 	{"dx", PV_K_QTY, PV_Q_LENGTH, \
-	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE | PV_KEY_MIN | \
-	 PV_KEY_MAX, .min = PV_DX_MIN, .max = PV_DX_MAX, \
+	 .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE, \
 	 .def = "file=: from the x column"}, \
 	{"units", PV_K_TEXT, .flags = PV_KEY_DATADEF, \
 	 .def = "file=: m, or the header's"}, \
