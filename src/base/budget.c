@@ -72,18 +72,110 @@ void pv_budget_format(double b, char *out, size_t n)
 		snprintf(out, n, "%.3g %s", b, u[k]);
 }
 
+/* what l's statement holds */
+static double held_of(const pv_limits *l)
+{
+	return l && l->charge ? l->charge->held : 0;
+}
+
 pv_status pv_budget_need(const pv_limits *l, double bytes, const char *key,
 			 const char *what, pv_err *e)
 {
-	char need[32], have[32];
-	double lim = pv_budget_of(l);
-	if (bytes <= lim)
+	char need[32], have[32], left[32];
+	double lim = pv_budget_of(l), held = held_of(l);
+	if (bytes <= lim - held)
 		return PV_OK;
 	pv_budget_format(bytes, need, sizeof need);
 	pv_budget_format(lim, have, sizeof have);
-	return pv_err_set(e, PV_ELIMIT, "%s: %s needs %s, more than the memory "
-			  "budget of %s (set memory to change it)", key, what,
-			  need, have);
+	if (held > 0) {
+		pv_budget_format(fmax(lim - held, 0), left, sizeof left);
+		return pv_err_set(e, PV_ELIMIT, "%s%s%s needs %s, more than "
+				  "the %s left of the memory budget of %s "
+				  "(set memory to change it)", key ? key : "",
+				  key ? ": " : "", what, need, left, have);
+	}
+	return pv_err_set(e, PV_ELIMIT, "%s%s%s needs %s, more than the memory "
+			  "budget of %s (set memory to change it)",
+			  key ? key : "", key ? ": " : "", what, need, have);
+}
+
+pv_status pv_budget_charge(const pv_limits *l, double bytes, const char *key,
+			   const char *what, pv_err *e)
+{
+	pv_status rc = pv_budget_need(l, bytes, key, what, e);
+	if (rc == PV_OK && l && l->charge)
+		l->charge->held += bytes;
+	return rc;
+}
+
+void pv_budget_release(const pv_limits *l, double bytes)
+{
+	if (l && l->charge)
+		l->charge->held = fmax(l->charge->held - bytes, 0);
+}
+
+pv_status pv_budget_nomem(double bytes, const char *key, const char *what,
+			  pv_err *e)
+{
+	char size[32];
+	pv_budget_format(bytes, size, sizeof size);
+	return pv_err_set(e, PV_ENOMEM, "%s%sout of memory for %s (%s)",
+			  key ? key : "", key ? ": " : "", what, size);
+}
+
+/* A budgeted block: this header, then the caller's bytes (64-aligned as
+ * the header is 64 bytes long). */
+#define HEAD 64
+typedef union head {
+	double bytes;
+	unsigned char pad[HEAD];
+} head;
+
+void *pv_budget_alloc(const pv_limits *l, double bytes, const char *key,
+		      const char *what, pv_err *e)
+{
+	const size_t huge = (size_t)2 << 20;
+	void *q = NULL;
+	size_t n;
+	if (pv_budget_charge(l, bytes, key, what, e) != PV_OK)
+		return NULL;
+	/* a size the budget let through fits a size_t (at most 1 TiB) */
+	n = (size_t)fmax(bytes, 1) + HEAD;
+	if (posix_memalign(&q, n < 4 * huge ? HEAD : huge, n) != 0) {
+		pv_budget_release(l, bytes);
+		pv_budget_nomem(bytes, key, what, e);
+		return NULL;
+	}
+#ifdef MADV_HUGEPAGE
+	if (n >= 4 * huge) /* a hint only, as pv_big_alloc's */
+		(void)madvise(q, n & ~(huge - 1), MADV_HUGEPAGE);
+#endif
+	((head *)q)->bytes = bytes;
+	return (char *)q + HEAD;
+}
+
+void pv_budget_free(const pv_limits *l, void *p)
+{
+	head *h;
+	if (!p)
+		return;
+	h = (head *)(void *)((char *)p - HEAD);
+	pv_budget_release(l, h->bytes);
+	free(h);
+}
+
+double pv_budget_begin(pv_limits *l, pv_charge *acct)
+{
+	double held = acct->held;
+	acct->held = 0;
+	l->charge = acct;
+	return held;
+}
+
+void pv_budget_end(pv_limits *l, double held)
+{
+	if (l->charge)
+		l->charge->held = held;
 }
 
 void *pv_big_alloc(size_t n)

@@ -10,6 +10,7 @@
  */
 #include "lang/interp.h"
 
+#include "base/budget.h"
 #include "lang/values.h"
 
 #include <limits.h>
@@ -284,6 +285,7 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 	const char *name;
 	pv_args *a;
 	char misuse[PV_ARGS_MISUSE];
+	double held;
 
 	pv_buf_reset(&c->out);
 	if (!cmd) {
@@ -314,7 +316,10 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 	 * statement and its inputs (workspace.h); a handler that runs
 	 * statements itself (source, update) makes no object */
 	pv_ws_begin(c->ws, s->text);
+	/* the statement's own account of the budget (budget.h) */
+	held = pv_budget_begin(&c->lim, &c->charge);
 	rc = cmd->run(c, s, a, &made, e);
+	pv_budget_end(&c->lim, held);
 	if (misuse[0]) /* a bug of the handler's (values.h) */
 		rc = pv_err_set(e, PV_EINTERNAL, "%s", misuse);
 	free(a);

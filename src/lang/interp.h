@@ -55,6 +55,8 @@ struct pv_ctx {
 	pv_settings set;
 	pv_limits lim;        /* set memory, set threads: lent to what the
 			       * statements run (base/limits.h) */
+	pv_charge charge;     /* what the running statement holds of the
+			       * budget (lent in lim, base/budget.h) */
 	pv_buf out;           /* text of the running statement */
 	/* front end hooks; write and report must be set */
 	void (*write)(void *user, const char *text, size_t n);
