@@ -15,6 +15,9 @@
 #include <complex.h>
 #include <stddef.h>
 
+#include "base/limits.h"
+#include "base/status.h"
+
 /* Aligned arrays for the transforms; free with pv_fft_free.  NULL when out
  * of memory. */
 double *pv_fft_alloc_real(size_t n);
@@ -34,6 +37,20 @@ int pv_fft_c2r(size_t n, double complex *in, double *out);
  * must be aligned as pv_fft_alloc_* aligns them (PV_FFT_ALIGN bytes). */
 int pv_fft_prepare(size_t n, int kind);
 #define PV_FFT_ALIGN 64
+
+/* pv_fft_prepare within the memory budget (budget.h): a plan not yet
+ * made is charged to the statement (pv_fft_plan_bytes, kept as the plan
+ * stays cached) with the scratch arrays of its making (16 n bytes, freed
+ * at once) before FFTW is asked.  Errors: PV_ELIMIT, the budget's
+ * message naming key (NULL: none) and "an FFT plan of N points";
+ * PV_ENOMEM "out of memory for an FFT plan of N points (SIZE)"; PV_ENUM
+ * "no FFT plan for N points" when FFTW has none (more than 2^30). */
+pv_status pv_fft_plan(const pv_limits *l, size_t n, int kind, const char *key,
+		      pv_err *e);
+/* What the plan of n points holds, bytes: FFTW_ESTIMATE's plans measured
+ * 6 to 9.2 bytes a point for sizes of the factors 2, 3, 5, 7, and 18.7
+ * for a prime (Rader, Bluestein): 12 n and 24 n. */
+double pv_fft_plan_bytes(size_t n);
 
 /* Smallest size >= n of the form 2^a 3^b 5^c (fast for FFTW). */
 size_t pv_fft_good_size(size_t n);
