@@ -4,6 +4,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "vehicle/cmd_roadsrc.h"
 #include "vehicle/cmd_vehargs.h"
 #include "vehicle/errorfn.h"
@@ -43,6 +44,7 @@ static pv_status measured(const pv_ctx *c, const pv_stmt *s, double **f,
 	if (R) {
 		const pv_col *cf = pv_obj_col(R, "f"), *cs = pv_obj_col(R, "S");
 		const pv_field *u = pv_obj_field(R, "unit");
+		char what[64];
 		size_t i;
 		if ((!cf || !cs) && R->ncols >= 2) {
 			cf = &R->cols[0];
@@ -55,6 +57,15 @@ static pv_status measured(const pv_ctx *c, const pv_stmt *s, double **f,
 			return PV_ETYPE;
 		}
 		*n = R->nrows;
+		snprintf(what, sizeof what, "the inverse of %zu rows", *n);
+		/* the copies, and the function made of them (cmd_invert) */
+		if (pv_budget_need(&c->lim, 32.0 * (double)*n, w->text, what,
+				   e) != PV_OK ||
+		    pv_budget_charge(&c->lim, 16.0 * (double)*n, w->text, what,
+				     e) != PV_OK) {
+			pv_err_at(e, w->col, w->len);
+			return e->code;
+		}
 		*f = malloc(sizeof **f * *n);
 		*S = malloc(sizeof **S * *n);
 		if (!*f || !*S)
@@ -97,6 +108,11 @@ pv_status cmd_invert(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	}
 	if (unit[0])
 		pv_resp_units(unit, ru, t2u, psd, msu, sizeof ru);
+	if ((rc = pv_budget_charge(av->lim, 16.0 * (double)k, s->args[0].text,
+				   "the inverse's rows", e))) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		goto done;
+	}
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, k);
 	if (!o || !pv_obj_add_col(o, "f", "Hz") || !pv_obj_add_col(o, "T2", t2u)) {
 		rc = pv_err_nomem(e);
@@ -175,6 +191,10 @@ pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		return e->code;
 	if (pv_arg_fgrid(av, &f, &nf, e) != PV_OK)
 		return e->code;
+	if (pv_arg_need(av, "f", nf, 5 * sizeof *f, "a function", e)) {
+		free(f);
+		return e->code;
+	}
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)nf);
 	if (!o || !(cols[0] = pv_obj_add_col(o, "f", "Hz")) ||
 	    !(cols[1] = pv_obj_add_col(o, "L2", "(m/N)2")) ||

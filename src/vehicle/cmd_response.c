@@ -124,6 +124,11 @@ static pv_status cmd_response(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		free(f);
 		return e->code;
 	}
+	/* the road's samples (6 a frequency) and R's 4 columns */
+	if (pv_arg_need(av, "f", nf, 10 * sizeof *buf, "a response", e)) {
+		rc = e->code;
+		goto done;
+	}
 	buf = malloc(sizeof *buf * 6 * (size_t)nf);
 	R = *made = pv_obj_new(PV_OBJ_RESPONSE, (size_t)nf);
 	pv_resp_units(o.unit, ru, t2u, psd, msu, sizeof ru);
@@ -217,7 +222,7 @@ static pv_status sweep_list(const pv_args *av, const char *t, pv_qkind k,
 		return pv_args_at(av, "values", e);
 	}
 	snprintf(buf, sizeof buf, "%s", t);
-	*vals = malloc(sizeof **vals * (strlen(t) / 2 + 2));
+	*vals = malloc(sizeof **vals * (strlen(t) / 2 + 2)); /* bounded: buf */
 	if (!*vals)
 		return pv_err_nomem(e);
 	*nv = 0;
@@ -273,7 +278,7 @@ static pv_status sweep_values(const pv_args *av, pv_qkind k, double **vals,
 		return sweep_list(av, t, k, vals, nv, e);
 	if (sweep_grid(av, t, k, &g, e) != PV_OK)
 		return e->code;
-	*vals = malloc(sizeof **vals * (size_t)g.n);
+	*vals = malloc(sizeof **vals * (size_t)g.n); /* bounded: PV_SWEEP_MAX */
 	if (!*vals)
 		return pv_err_nomem(e);
 	for (i = 0; i < g.n; i++)
@@ -315,6 +320,7 @@ static pv_status sweep_table(const pv_args *av, const pv_sweep_spec *sp,
 {
 	const char *p = pv_args_text(av, "param");
 	const char *vu = pv_qkind_si(k);
+	/* bounded: PV_SWEEP_MAX values */
 	pv_obj *o = *made = pv_obj_new(PV_OBJ_TABLE, (size_t)nv);
 	double *cv, *cm, *cr;
 	int i, bad = 0;
@@ -396,7 +402,10 @@ static pv_status cmd_sweep(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			     f[sp.nf - 1] / vlo, e) != PV_OK)
 		goto fail;
 	sp.road = &rs.fn;
-	ms = malloc(sizeof *ms * (size_t)nv);
+	/* the spectra of pv_sweep_run (8 a frequency, sweep.c) */
+	if (pv_arg_need(av, "f", sp.nf, 8 * sizeof *ms, "a sweep", e))
+		goto fail;
+	ms = malloc(sizeof *ms * (size_t)nv); /* bounded: PV_SWEEP_MAX */
 	if (!ms) {
 		pv_err_nomem(e);
 		goto fail;

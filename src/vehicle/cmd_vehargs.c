@@ -37,6 +37,20 @@ pv_status pv_arg_output(const pv_args *av, const pv_vehicle *v,
 	return PV_OK;
 }
 
+pv_status pv_arg_need(const pv_args *av, const char *key, double rows,
+		      double per, const char *what, pv_err *e)
+{
+	char kv[160], w[96];
+	if (pv_args_given(av, key))
+		snprintf(kv, sizeof kv, "%s=%s", key, pv_args_text(av, key));
+	else
+		snprintf(kv, sizeof kv, "%s", key);
+	snprintf(w, sizeof w, "%s of %.0f rows", what, rows);
+	if (pv_budget_charge(av->lim, rows * per, kv, w, e) != PV_OK)
+		return pv_args_at(av, key, e);
+	return PV_OK;
+}
+
 pv_status pv_arg_fgrid(const pv_args *av, double **f, int *nf, pv_err *e)
 {
 	pv_grid g = pv_args_grid(av, "f");
@@ -54,6 +68,8 @@ pv_status pv_arg_fgrid(const pv_args *av, double **f, int *nf, pv_err *e)
 		if (pv_budget_need(av->lim, 8.0 * 13.0 * (double)g.n, kv, what, e))
 			return pv_args_at(av, "f", e);
 	}
+	if (pv_arg_need(av, "f", g.n, sizeof **f, "a grid", e) != PV_OK)
+		return e->code;
 	*f = malloc(sizeof **f * (size_t)g.n);
 	if (!*f)
 		return pv_err_nomem(e);

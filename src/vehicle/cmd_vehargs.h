@@ -35,8 +35,15 @@ pv_status pv_arg_vehicle(const pv_ctx *c, const pv_args *av, int i,
 /* output= (PV_KEY_REQUIRED in the table) as a row of v's model. */
 pv_status pv_arg_output(const pv_args *av, const pv_vehicle *v,
 			pv_outrow *o, pv_err *e);
-/* f= as a new array (free() it) of *nf frequencies (Hz, > 0 unless lin). */
+/* f= as a new array (free() it) of *nf frequencies (Hz, > 0 unless lin),
+ * charged to the budget; a grid given is first asked for 13 doubles a
+ * frequency (the response columns a command keeps), so a typo names f=. */
 pv_status pv_arg_fgrid(const pv_args *av, double **f, int *nf, pv_err *e);
+/* rows x per bytes charged to the statement's budget (base/budget.h)
+ * before they are made, the error naming key=VALUE (the key whose value
+ * sets rows) and "WHAT of ROWS rows", the caret on the key. */
+pv_status pv_arg_need(const pv_args *av, const char *key, double rows,
+		      double per, const char *what, pv_err *e);
 /* inputs= (default: every input of the model); its keyword table 1, 2, 4
  * for the command tables. */
 extern const pv_keyword pv_kw_inputs[];

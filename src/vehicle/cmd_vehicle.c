@@ -265,6 +265,10 @@ static pv_status cmd_receptance(pv_ctx *c, const pv_stmt *s,
 		return pv_args_at(av, "input", e);
 	if (pv_arg_fgrid(av, &f, &nf, e) != PV_OK)
 		return e->code;
+	if (pv_arg_need(av, "f", nf, 5 * sizeof *f, "a receptance", e)) {
+		free(f);
+		return e->code;
+	}
 	pv_resp_units(o.unit, ru, t2, psd, ms, sizeof ru);
 	fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)nf);
 	if (!fo || pv_obj_add_col(fo, "f", "Hz") == NULL ||
@@ -309,6 +313,7 @@ static int transfer_object(pv_obj **made, int inputs, int along_v,
 			   const pv_grid *vg, const double *f, int n,
 			   const char *t2u, double **cols)
 {
+	/* charged: cmd_transfer */
 	pv_obj *fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)n);
 	int i, nc = pv_transfer_ncols(inputs);
 	if (!fo || !pv_obj_add_col(fo, along_v ? "v" : "f",
@@ -353,6 +358,11 @@ static pv_status cmd_transfer(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	a = pv_vehicle_wheelbase(v);
 	pv_resp_units(o.unit, ru, t2u, psd, ms, sizeof ru);
 	n = along_v ? vg.n : nf;
+	if (pv_arg_need(av, along_v ? "speed" : "f", n, 8.0 *
+			(1 + pv_transfer_ncols(inputs)), "a transfer", e)) {
+		free(f);
+		return e->code;
+	}
 	if (transfer_object(made, inputs, along_v, &vg, f, n, t2u, cols)) {
 		free(f);
 		return pv_err_nomem(e);
