@@ -47,8 +47,8 @@ int main(void)
 	double dt = 0.002;
 	double dx = 20 * dt;
 	pv_rng *rng = pv_rng_new(1);
-	pv_wheels_ws *ws = pv_wheels_ws_new(N);
 	pv_err e;
+	pv_wheels_ws *ws = pv_wheels_ws_new(NULL, N, &e);
 	pv_gsl_install();
 	pv_roadlaw_tabulate(&B, 0.01, 10, 301, n, J);
 	for (k = 0; k < 4; k++)

@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "rig/cmd_rig.h"
 #include "rig/cmd_rigargs.h"
 #include "rig/drive.h"
@@ -40,6 +41,7 @@ static void psd_unit(const char *a, const char *b, char *out, size_t n)
 static int points_object(pv_obj **made, const pv_outrow *o, int k,
 			 const double *f, int nf, double **col)
 {
+	/* charged: cmd_points */
 	pv_obj *M = *made = pv_obj_new(PV_OBJ_SPECTRUM, (size_t)nf);
 	int i, j, q = 0;
 	if (!M || !pv_obj_add_col(M, "f", "Hz"))
@@ -97,6 +99,12 @@ pv_status cmd_points(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 				"coherency=");
 		goto out;
 	}
+	/* the road's samples (6 a frequency) and the matrix's columns */
+	if (pv_arg_need(av, "f", nf, sizeof *buf * (6 + 1 + k * k),
+			"a cross-spectral matrix", e)) {
+		rc = e->code;
+		goto out;
+	}
 	buf = malloc(sizeof *buf * 6 * (size_t)nf);
 	if (!buf || points_object(made, o, k, f, nf, col)) {
 		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
@@ -128,10 +136,10 @@ out:
 	return rc;
 }
 
-/* the matrix rows of a points object, Hermitian-filled */
-static pv_status read_matrix(const pv_stmt *s, const pv_obj *M, int *k,
-			     const pv_col **fc, double complex **out,
-			     pv_err *e)
+/* the matrix rows of a points object, Hermitian-filled, charged to l */
+static pv_status read_matrix(const pv_stmt *s, const pv_limits *l,
+			     const pv_obj *M, int *k, const pv_col **fc,
+			     double complex **out, pv_err *e)
 {
 	const pv_field *kf = pv_obj_field(M, "k");
 	size_t q, n = M->nrows;
@@ -142,6 +150,13 @@ static pv_status read_matrix(const pv_stmt *s, const pv_obj *M, int *k,
 				  "matrix (made by points: column f, field k)",
 				  s->args[0].text);
 	*k = (int)kf->v;
+	/* the matrices and drive's copy of the frequencies */
+	if (pv_budget_charge(l, (double)n * (*k * *k * sizeof **out + 8),
+			     s->args[0].text, "a cross-spectral matrix's rows",
+			     e) != PV_OK) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return e->code;
+	}
 	*out = malloc(n * (size_t)(*k * *k) * sizeof **out);
 	if (!*out)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
@@ -205,13 +220,14 @@ pv_status cmd_drive(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	pv_status rc;
 	size_t q, N;
 	char what[160];
-	if (read_matrix(s, M, &k, &fc, &Mr, e))
+	if (read_matrix(s, av->lim, M, &k, &fc, &Mr, e))
 		return e->code;
 	dt = pv_args_num_or(av, "dt", 1 / (2 * pv_col_at(fc, M->nrows - 1)));
-	if ((rc = pv_rig_samples(T, dt, &N, e)))
+	if ((rc = pv_rig_samples(T, dt, &N, e)) ||
+	    (rc = pv_rig_need(av, T, dt, N, k, pv_drive_bytes(k, N), e)))
 		goto out;
 	drive_channels(M, k, names, units);
-	fv = malloc(M->nrows * sizeof *fv);
+	fv = malloc(M->nrows * sizeof *fv); /* charged: read_matrix */
 	r = pv_rng_new((unsigned long)seed);
 	D = *made = pv_signal_new(N, dt, k, names, units);
 	if (!fv || !r || !D) {
@@ -222,8 +238,8 @@ pv_status cmd_drive(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		fv[q] = pv_col_at(fc, q);
 	for (i = 0; i < k; i++)
 		z[i] = pv_signal_ch_mut(D, i);
-	if ((rc = pv_drive_synth(k, fv, Mr, M->nrows, N, dt, r, z, &minrank,
-				 e)))
+	if ((rc = pv_drive_synth(av->lim, k, fv, Mr, M->nrows, N, dt, r, z,
+				 &minrank, e)))
 		goto out;
 	snprintf(what, sizeof what, "drive %s (seed %ld)", s->args[0].text,
 		 seed);

@@ -232,7 +232,8 @@ static pv_status rig_signal(const pv_args *av, const pv_obj *W, double lambda,
 	if (n < 3)
 		return pv_err_set(e, PV_EARG, "'%s' has fewer than 3 samples",
 				  name);
-	d = malloc(n * sizeof *d);
+	d = malloc(PV_RIG_WORK * sizeof *d);
+	/* bounded: a row a channel (at most 16) */
 	T = *made = pv_obj_new(PV_OBJ_TABLE, (size_t)nch);
 	for (i = 0; T && i < M_NCOL; i++)
 		if (!(col[i] = pv_obj_add_col(T, meas_names[i], meas_units[i])))

@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "vehicle/vehobj.h"
 
 pv_status pv_rig_samples(double T, double dt, size_t *N, pv_err *e)
@@ -16,6 +17,21 @@ pv_status pv_rig_samples(double T, double dt, size_t *N, pv_err *e)
 				  "samples; expected 16 to 2^28", T, dt, n);
 	*N = (size_t)n;
 	return PV_OK;
+}
+
+pv_status pv_rig_need(const pv_args *av, double T, double dt, size_t N,
+		      int nch, double work, pv_err *e)
+{
+	double out = 8.0 * (double)N * nch;
+	char key[96], what[96];
+	snprintf(key, sizeof key, "duration=%g s, dt=%g s", T, dt);
+	snprintf(what, sizeof what, "a record of %zu samples in %d channel%s",
+		 N, nch, nch == 1 ? "" : "s");
+	if (pv_budget_need(av->lim, out + work, key, what, e) == PV_OK &&
+	    pv_budget_charge(av->lim, out, key, what, e) == PV_OK)
+		return PV_OK;
+	return pv_args_at(av, pv_args_given(av, "duration") ? "duration"
+			  : "dt", e);
 }
 
 pv_status pv_rig_geometry(const pv_args *av, double *a, double *track,

@@ -27,4 +27,13 @@ pv_status pv_rig_geometry(const pv_args *av, double *a, double *track,
  * else an error naming both. */
 pv_status pv_rig_samples(double T, double dt, size_t *N, pv_err *e);
 
+/* The budget of a record of duration T at dt, N samples of nch
+ * channels (base/budget.h): the signal's 8 N nch bytes (charged here,
+ * before it is made) and the work bytes the numerics charge as they go,
+ * asked together first; the error names "duration=T s, dt=DT s" and "a
+ * record of N samples in NCH channels", the caret on duration= (else
+ * dt=) when given. */
+pv_status pv_rig_need(const pv_args *av, double T, double dt, size_t N,
+		      int nch, double work, pv_err *e);
+
 #endif

@@ -61,7 +61,8 @@ pv_status cmd_shape(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	pv_args_range(av, "band", &f2, &f1);
 	dt = pv_args_num_or(av, "dt", 1 / (2.5 * f1));
 	if (shape_band(av, &t, f2, f1, dt, e) ||
-	    pv_rig_samples(pv_args_num(av, "duration"), dt, &N, e))
+	    pv_rig_samples(pv_args_num(av, "duration"), dt, &N, e) ||
+	    pv_rig_need(av, pv_args_num(av, "duration"), dt, N, 1, 0, e))
 		return e->code;
 	W = *made = pv_signal_new(N, dt, 1, name, unit);
 	if (!W)

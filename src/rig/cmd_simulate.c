@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "rig/cmd_rig.h"
 #include "rig/cmd_rigargs.h"
 #include "signal/signal.h"
@@ -71,6 +72,13 @@ pv_status cmd_simulate(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	for (j = 0; j < nout; j++) {
 		cn[j] = rows[j].name;
 		cu[j] = rows[j].unit;
+	}
+	snprintf(what, sizeof what, "a response of %zu samples in %d "
+		 "channel%s", W->nrows, nout, nout == 1 ? "" : "s");
+	if (pv_budget_charge(av->lim, 8.0 * (double)W->nrows * nout,
+			     s->args[1].text, what, e) != PV_OK) {
+		pv_err_at(e, s->args[1].col, s->args[1].len);
+		return e->code;
 	}
 	H = *made = pv_signal_new(W->nrows, dt, nout, cn, cu);
 	if (!H)

@@ -145,6 +145,8 @@ static pv_status wheels_profile(const pv_args *av, const pv_obj *P,
 				  "has %g m", q->T, q->v,
 				  (double)(q->N - 1) * q->v * q->dt, name,
 				  room);
+	if (pv_rig_need(av, q->T, q->dt, q->N, 4, 0, e))
+		return e->code;
 	*made = pv_signal_new(q->N, q->dt, 4, wheel_names, wheel_units);
 	if (!*made)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
@@ -183,6 +185,10 @@ static pv_status wheels_spectrum(const pv_ctx *c, const pv_args *av,
 	if (!q->cosines && pv_args_given(av, "terms"))
 		return pv_args_err(av, "terms", e, "applies to "
 				     "method=cosines only");
+	q->lim = av->lim;
+	if (pv_rig_need(av, q->T, q->dt, q->N, 4, pv_wheels_bytes(q, S->nrows),
+			e))
+		return e->code;
 	*made = pv_signal_new(q->N, q->dt, 4, wheel_names, wheel_units);
 	if (!*made)
 		return pv_err_set(e, PV_ENOMEM, "out of memory for %zu "

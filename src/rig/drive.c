@@ -8,6 +8,7 @@
 
 #include <gsl/gsl_eigen.h>
 
+#include "base/budget.h"
 #include "base/fftplan.h"
 #include "base/interrupt.h"
 
@@ -156,9 +157,17 @@ static int matrix_at(int k, const double *f, const double complex *M,
 	return 1;
 }
 
-pv_status pv_drive_synth(int k, const double *f, const double complex *M,
-			 size_t nrows, size_t N, double dt, pv_rng *r,
-			 double *const *z, int *minrank, pv_err *e)
+double pv_drive_bytes(int k, size_t N)
+{
+	double lines = 16.0 * (double)(N / 2 + 1);
+	return (k + 1) * lines + 8.0 * (double)N + pv_fft_plan_bytes(N) +
+	       16 * ((double)N + 1);
+}
+
+pv_status pv_drive_synth(const pv_limits *l, int k, const double *f,
+			 const double complex *M, size_t nrows, size_t N,
+			 double dt, pv_rng *r, double *const *z, int *minrank,
+			 pv_err *e)
 {
 	size_t half = N / 2, kk, hint = 0, i;
 	double complex Mk[PV_DRIVE_MAXK * PV_DRIVE_MAXK];
@@ -171,12 +180,14 @@ pv_status pv_drive_synth(int k, const double *f, const double complex *M,
 		return pv_err_set(e, PV_EARG, "drive: %d channels; expected 1 "
 				  "to %d", k, PV_DRIVE_MAXK);
 	kk = (size_t)k * (half + 1);
-	X = malloc(kk * sizeof *X);
-	work = pv_fft_alloc_complex(half + 1);
-	zbuf = pv_fft_alloc_real(N);
-	if (!X || !work || !zbuf) {
-		rc = pv_err_set(e, PV_ENOMEM, "drive: out of memory for %d x "
-				"%zu samples", k, N);
+	if (!(X = pv_budget_alloc(l, (double)kk * sizeof *X, NULL,
+				  "drive's lines", e)) ||
+	    !(work = pv_budget_alloc(l, (double)(half + 1) * sizeof *work,
+				     NULL, "drive's transform", e)) ||
+	    !(zbuf = pv_budget_alloc(l, (double)N * sizeof *zbuf, NULL,
+				     "drive's transform", e)) ||
+	    pv_fft_plan(l, N, 1, NULL, e) != PV_OK) {
+		rc = e->code;
 		goto out;
 	}
 	memset(X, 0, kk * sizeof *X);
@@ -219,8 +230,8 @@ pv_status pv_drive_synth(int k, const double *f, const double complex *M,
 			z[j][i] = zbuf[i] * inv;
 	}
 out:
-	free(X);
-	pv_fft_free(work);
-	pv_fft_free(zbuf);
+	pv_budget_free(l, X);
+	pv_budget_free(l, work);
+	pv_budget_free(l, zbuf);
 	return rc;
 }

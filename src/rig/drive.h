@@ -27,7 +27,9 @@
  * Hermitian non-negative matrices is one), and is 0 outside them.
  *
  * Memory: pv_drive_synth allocates its arrays once (k (N/2 + 1) complex
- * values and the FFT buffers); nothing inside the line loop.
+ * values and the FFT buffers), charged to the budget it is given with
+ * the FFT plan (pv_drive_bytes states it beforehand); nothing inside
+ * the line loop.
  */
 #ifndef PV_DRIVE_H
 #define PV_DRIVE_H
@@ -35,6 +37,7 @@
 #include <complex.h>
 #include <stddef.h>
 
+#include "base/limits.h"
 #include "base/rng.h"
 #include "base/status.h"
 #include "road/roadmodel.h"
@@ -71,8 +74,12 @@ pv_status pv_drive_factor(int k, const double complex *M, double complex *L,
  * for each line the k phases in order.  *minrank gets the smallest rank
  * of a nonzero matrix met on a line inside the rows (0 when all are 0).
  * Polls the interruption flag every 4096 lines (PV_EINTR). */
-pv_status pv_drive_synth(int k, const double *f, const double complex *M,
-			 size_t nrows, size_t N, double dt, pv_rng *r,
-			 double *const *z, int *minrank, pv_err *e);
+pv_status pv_drive_synth(const pv_limits *l, int k, const double *f,
+			 const double complex *M, size_t nrows, size_t N,
+			 double dt, pv_rng *r, double *const *z, int *minrank,
+			 pv_err *e);
+/* What pv_drive_synth allocates for k channels of N samples besides z,
+ * bytes: the lines, the FFT buffers, the plan and its making. */
+double pv_drive_bytes(int k, size_t N);
 
 #endif

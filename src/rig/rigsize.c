@@ -143,6 +143,46 @@ static void rms_peak(const double *z, size_t n, double *rms, double *peak)
 		*peak = fmax(*peak, fabs(z[i] - m.mean));
 }
 
+/* the central differences of order 1 (velocity) or 2 (acceleration) at
+ * the samples i0 + 1 .. i0 + m of z into d[0 .. m - 1] */
+static void diffs(const double *z, size_t i0, size_t m, double dt, int order,
+		  double *d)
+{
+	size_t k;
+	for (k = i0 + 1; k < i0 + m + 1; k++)
+		d[k - 1 - i0] = order == 1 ? (z[k + 1] - z[k - 1]) / (2 * dt)
+				: (z[k + 1] - 2 * z[k] + z[k - 1]) / (dt * dt);
+}
+
+/* rms_peak of the n - 2 differences of z, PV_RIG_WORK at a time in d */
+static void diff_rms_peak(const double *z, size_t n, double dt, int order,
+			  double *d, double *rms, double *peak)
+{
+	size_t m = n - 2, i, c, k;
+	pv_moments_acc a;
+	pv_moments mo;
+	int pass;
+	pv_moments_init(&a);
+	for (pass = 1; pass <= 2; pass++)
+		for (i = 0; i < m; i += c) {
+			c = m - i < PV_RIG_WORK ? m - i : PV_RIG_WORK;
+			diffs(z, i, c, dt, order, d);
+			if (pass == 1)
+				pv_moments_pass1(&a, d, c);
+			else
+				pv_moments_pass2(&a, d, c);
+		}
+	pv_moments_finish(&a, &mo);
+	*rms = mo.std * sqrt((double)(m - 1) / (double)m);
+	*peak = 0;
+	for (i = 0; i < m; i += c) {
+		c = m - i < PV_RIG_WORK ? m - i : PV_RIG_WORK;
+		diffs(z, i, c, dt, order, d);
+		for (k = 0; k < c; k++)
+			*peak = fmax(*peak, fabs(d[k] - mo.mean));
+	}
+}
+
 void pv_rig_measure(const double *z, size_t n, double dt, double lambda,
 		    double *d, pv_rig_meas *out)
 {
@@ -157,10 +197,6 @@ void pv_rig_measure(const double *z, size_t n, double dt, double lambda,
 	out->seen = hi - lo;
 	out->pf = out->rms > 0 ? peak / out->rms : 0;
 	/* velocity and acceleration by central differences */
-	for (k = 1; k + 1 < n; k++)
-		d[k - 1] = (z[k + 1] - z[k - 1]) / (2 * dt);
-	rms_peak(d, n - 2, &out->vrms, &out->vpeak);
-	for (k = 1; k + 1 < n; k++)
-		d[k - 1] = (z[k + 1] - 2 * z[k] + z[k - 1]) / (dt * dt);
-	rms_peak(d, n - 2, &out->arms, &out->apeak);
+	diff_rms_peak(z, n, dt, 1, d, &out->vrms, &out->vpeak);
+	diff_rms_peak(z, n, dt, 2, d, &out->arms, &out->apeak);
 }

@@ -73,7 +73,10 @@ typedef struct pv_rig_meas {
 } pv_rig_meas;
 
 /* The needs of channel z (n >= 3 samples at dt) for factor lambda; work
- * holds n - 2 doubles. */
+ * holds PV_RIG_WORK doubles, the differences a piece at a time (the
+ * moments' passes fed in pieces give the bits of one piece, stats.h), so
+ * nothing grows with the record. */
+#define PV_RIG_WORK 65536
 void pv_rig_measure(const double *z, size_t n, double dt, double lambda,
 		    double *work, pv_rig_meas *out);
 

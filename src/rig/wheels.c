@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "base/fftplan.h"
 #include "base/interrupt.h"
 #include "road/isocoh.h"
@@ -74,23 +75,35 @@ static void draw_lines(size_t N, double dx, const double *Gm, const double *Gs,
 
 struct pv_wheels_ws {
 	size_t N;
+	const pv_limits *lim;   /* what the arrays are charged to */
 	double complex *A, *B;  /* the right and left sides' lines */
 	double complex *work;   /* a copy c2r may destroy */
 	double *zbuf;           /* c2r output (aligned) */
 };
 
-pv_wheels_ws *pv_wheels_ws_new(size_t N)
+/* the lines, the copy and the output of the workspace, bytes */
+static double ws_bytes(size_t N)
+{
+	return 3.0 * 16 * (double)(N / 2 + 1) + 8.0 * (double)N;
+}
+
+pv_wheels_ws *pv_wheels_ws_new(const pv_limits *l, size_t N, pv_err *e)
 {
 	pv_wheels_ws *w = calloc(1, sizeof *w);
-	size_t half = N / 2;
-	if (!w)
+	double lines = 16.0 * (double)(N / 2 + 1);
+	if (!w) {
+		pv_err_nomem(e);
 		return NULL;
+	}
 	w->N = N;
-	w->A = pv_fft_alloc_complex(half + 1);
-	w->B = pv_fft_alloc_complex(half + 1);
-	w->work = pv_fft_alloc_complex(half + 1);
-	w->zbuf = pv_fft_alloc_real(N);
-	if (!w->A || !w->B || !w->work || !w->zbuf) {
+	w->lim = l;
+	if (!(w->A = pv_budget_alloc(l, lines, NULL, "the wheels' lines", e)) ||
+	    !(w->B = pv_budget_alloc(l, lines, NULL, "the wheels' lines", e)) ||
+	    !(w->work = pv_budget_alloc(l, lines, NULL, "the wheels' lines",
+					e)) ||
+	    !(w->zbuf = pv_budget_alloc(l, 8.0 * (double)N, NULL,
+					"the wheels' transform", e)) ||
+	    pv_fft_plan(l, N, 1, NULL, e) != PV_OK) {
 		pv_wheels_ws_free(w);
 		return NULL;
 	}
@@ -101,10 +114,10 @@ void pv_wheels_ws_free(pv_wheels_ws *w)
 {
 	if (!w)
 		return;
-	pv_fft_free(w->A);
-	pv_fft_free(w->B);
-	pv_fft_free(w->work);
-	pv_fft_free(w->zbuf);
+	pv_budget_free(w->lim, w->A);
+	pv_budget_free(w->lim, w->B);
+	pv_budget_free(w->lim, w->work);
+	pv_budget_free(w->lim, w->zbuf);
 	free(w);
 }
 
@@ -190,17 +203,18 @@ static void add_term(double amp, double nr, double ph, size_t N, double dx,
 	}
 }
 
-pv_status pv_wheels_cosines(const pv_shino *wm, const pv_shino *ws,
-			    size_t terms, size_t N, double dx, double a,
-			    pv_rng *r, double *const z[4], pv_err *e)
+pv_status pv_wheels_cosines(const pv_limits *l, const pv_shino *wm,
+			    const pv_shino *ws, size_t terms, size_t N,
+			    double dx, double a, pv_rng *r, double *const z[4],
+			    pv_err *e)
 {
-	double *u = malloc(4 * N * sizeof *u), *ur, *v, *vr;
+	double *u = pv_budget_alloc(l, 4.0 * 8 * (double)N, NULL,
+				    "the sums of the cosines", e), *ur, *v, *vr;
 	const pv_shino *part[2] = {wm, ws};
 	size_t i, t;
 	int s;
 	if (!u)
-		return pv_err_set(e, PV_ENOMEM, "wheels: out of memory for %zu "
-				  "samples", N);
+		return e->code;
 	memset(u, 0, 4 * N * sizeof *u);
 	ur = u + N;
 	v = ur + N;
@@ -215,7 +229,7 @@ pv_status pv_wheels_cosines(const pv_shino *wm, const pv_shino *ws,
 			double nr = pv_shino_draw(part[s], pv_rng_uniform(r));
 			double ph = TWO_PI * pv_rng_uniform(r);
 			if (pv_intr_poll(e)) { /* a term is O(N): poll each */
-				free(u);
+				pv_budget_free(l, u);
 				return PV_EINTR;
 			}
 			add_term(amp, nr, ph, N, dx, a, s ? v : u, s ? vr : ur);
@@ -227,7 +241,7 @@ pv_status pv_wheels_cosines(const pv_shino *wm, const pv_shino *ws,
 		z[2][i] = u[i] - v[i];
 		z[3][i] = ur[i] - vr[i];
 	}
-	free(u);
+	pv_budget_free(l, u);
 	return PV_OK;
 }
 
@@ -283,13 +297,18 @@ static pv_status from_spectrum_fft(const pv_wheels_req *q, const double *n,
 {
 	size_t half = q->N / 2, k, m = 0;
 	double dx = q->v * q->dt, dn = 1 / ((double)q->N * dx);
-	double *G = malloc(5 * (half + 1) * sizeof *G), *Gm, *Gs, *x, *g;
-	pv_rng *r = pv_rng_new(q->seed);
-	pv_wheels_ws *ws = pv_wheels_ws_new(q->N);
+	double *G = pv_budget_alloc(q->lim, 5.0 * 8 * (double)(half + 1),
+				    NULL, "the wheels' line values", e);
+	double *Gm, *Gs, *x, *g;
+	pv_rng *r = NULL;
+	pv_wheels_ws *ws = NULL;
 	pv_status rc = PV_OK;
-	if (!G || !r || !ws) {
-		rc = pv_err_set(e, PV_ENOMEM, "wheels: out of memory for %zu "
-				"samples", q->N);
+	if (!G || !(ws = pv_wheels_ws_new(q->lim, q->N, e))) {
+		rc = e->code;
+		goto out;
+	}
+	if (!(r = pv_rng_new(q->seed))) {
+		rc = pv_err_nomem(e);
 		goto out;
 	}
 	Gm = G + half + 1;
@@ -318,7 +337,7 @@ static pv_status from_spectrum_fft(const pv_wheels_req *q, const double *n,
 		*ms += G[k] * dn;
 	rc = pv_wheels_fft(q->N, dx, q->a, Gm, Gs, q->random_amp, r, ws, z, e);
 out:
-	free(G);
+	pv_budget_free(q->lim, G);
 	pv_rng_free(r);
 	pv_wheels_ws_free(ws);
 	return rc;
@@ -330,6 +349,7 @@ static pv_status from_spectrum_cos(const pv_wheels_req *q, const double *n,
 				   double *const z[4], double *ms, pv_err *e)
 {
 	double dx = q->v * q->dt, hi = fmin(n[rows - 1], 0.5 / dx);
+	/* bounded: the spectrum's rows, an object the budget let be made */
 	double *Jm = malloc(3 * rows * sizeof *Jm), *Js, *g;
 	pv_shino *wm = NULL, *ws = NULL;
 	pv_rng *r = pv_rng_new(q->seed);
@@ -361,13 +381,24 @@ static pv_status from_spectrum_cos(const pv_wheels_req *q, const double *n,
 		goto out;
 	}
 	*ms = pv_shino_ms(wm) + pv_shino_ms(ws);
-	rc = pv_wheels_cosines(wm, ws, q->terms, q->N, dx, q->a, r, z, e);
+	rc = pv_wheels_cosines(q->lim, wm, ws, q->terms, q->N, dx, q->a, r, z,
+			       e);
 out:
 	pv_shino_free(wm);
 	pv_shino_free(ws);
 	free(Jm);
 	pv_rng_free(r);
 	return rc;
+}
+
+double pv_wheels_bytes(const pv_wheels_req *q, size_t rows)
+{
+	double N = (double)q->N;
+	if (q->cosines) /* the sums, Jm and the two tables of pv_shino_new */
+		return 4.0 * 8 * N + 3.0 * 8 * (double)rows +
+		       2 * 3.0 * 8 * ((double)rows + 2);
+	return 5.0 * 8 * (double)(q->N / 2 + 1) + ws_bytes(q->N) +
+	       pv_fft_plan_bytes(q->N) + 16 * (N + 1);
 }
 
 pv_status pv_wheels_spectrum(const pv_wheels_req *q, const double *n,

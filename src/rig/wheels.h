@@ -29,12 +29,16 @@
  * Ownership: the caller owns every array; method fft works in a
  * workspace the caller makes (pv_wheels_ws_new), method cosines
  * allocates its own once per call; nothing allocates inside a loop.
+ * Memory: what they allocate is charged to the budget they are given
+ * (base/budget.h; pv_wheels_bytes states it beforehand), its FFT plan
+ * too.
  */
 #ifndef PV_WHEELS_H
 #define PV_WHEELS_H
 
 #include <stddef.h>
 
+#include "base/limits.h"
 #include "base/rng.h"
 #include "base/status.h"
 #include "road/synth.h"
@@ -46,10 +50,12 @@ void pv_wheels_split(const double *G, const double *g, size_t half,
 		     double *Gm, double *Gs);
 
 /* The FFT arrays of method fft for records of N samples (3 (N/2 + 1)
- * complex and N real values, FFTW-aligned), made once and reused; NULL
- * when out of memory.  Free with pv_wheels_ws_free. */
+ * complex and N real values, FFTW-aligned) and the plan of their
+ * transform, made once and reused, charged to l (borrowed, may be NULL;
+ * the workspace keeps it for pv_wheels_ws_free); NULL with e set when
+ * beyond the budget or out of memory.  Free with pv_wheels_ws_free. */
 typedef struct pv_wheels_ws pv_wheels_ws;
-pv_wheels_ws *pv_wheels_ws_new(size_t N);
+pv_wheels_ws *pv_wheels_ws_new(const pv_limits *l, size_t N, pv_err *e);
 void pv_wheels_ws_free(pv_wheels_ws *w);
 
 /* Method fft: z[0..3] (each N values; wheels 1..4) from the lines Gm, Gs
@@ -65,8 +71,10 @@ pv_status pv_wheels_fft(size_t N, double dx, double a, const double *Gm,
 /* Method cosines: z[0..3] from `terms` random frequencies of the mean
  * track (wm) and of the slope (ws; either may be NULL for a zero part).
  * The generator draws each term's frequency then its phase, the mean
- * track's terms first.  Polls the interruption flag at each term. */
-pv_status pv_wheels_cosines(const pv_shino *wm, const pv_shino *ws,
+ * track's terms first.  Polls the interruption flag at each term.  Its
+ * sums (4 N doubles) are charged to l (may be NULL). */
+pv_status pv_wheels_cosines(const pv_limits *l, const pv_shino *wm,
+			    const pv_shino *ws,
 			    size_t terms, size_t N, double dx, double a,
 			    pv_rng *r, double *const z[4], pv_err *e);
 
@@ -92,7 +100,13 @@ typedef struct pv_wheels_req {
 	unsigned long seed;
 	double (*g)(const void *u, double n);
 	const void *gu;
+	const pv_limits *lim;  /* the budget (borrowed; NULL: the default) */
 } pv_wheels_req;
+
+/* What pv_wheels_spectrum allocates for q besides z, bytes, with the
+ * spectrum's rows: the lines and the FFT workspace and plan (fft), or
+ * the sums of the cosines and the frequencies' tables. */
+double pv_wheels_bytes(const pv_wheels_req *q, size_t rows);
 
 /* z[0..3] (N values each) from the spectrum rows n (c/m, > 0,
  * increasing), J (m^3, >= 0), and into *ms the mean square of the lines

@@ -223,7 +223,7 @@ static int make_wheels(wheelset *w, const pv_roadlaw *m, int random_amp,
 	for (i = 0; i < 4; i++)
 		w->z[i] = malloc(w->N * sizeof *w->z[i]);
 	{
-		pv_wheels_ws *ws = pv_wheels_ws_new(w->N);
+		pv_wheels_ws *ws = pv_wheels_ws_new(NULL, w->N, &e);
 		rc = pv_wheels_fft(w->N, dx, w->a, Gm, Gs, random_amp, r, ws,
 				   w->z, &e);
 		pv_wheels_ws_free(ws);
@@ -443,8 +443,8 @@ static void test_wheels_cosines(void)
 	for (i = 0; i < 4; i++)
 		z[i] = malloc(N * sizeof *z[i]);
 	/* g = 1 everywhere: the slope part is zero (NULL) */
-	pt_ok(pv_wheels_cosines(wm, NULL, 2000, N, dx, a, r, z, &e) == PV_OK,
-	      "wheels cosines runs");
+	pt_ok(pv_wheels_cosines(NULL, wm, NULL, 2000, N, dx, a, r, z, &e) ==
+	      PV_OK, "wheels cosines runs");
 	for (j = 15; j < N; j++)
 		worst = fmax(worst, fabs(z[1][j] - z[0][j - 15]));
 	pt_ok(worst < 1e-9 * sqrt(pv_shino_ms(wm)), "cosines: z2 = z1 15 "
@@ -959,7 +959,7 @@ static void drive_case(int rank, unsigned seed)
 		Mr[i] = Mr[K * K + i] = M[i];
 	for (i = 0; i < K; i++)
 		z[i] = malloc(N * sizeof *z[i]);
-	pv_drive_synth(K, f, Mr, 2, N, dt, r, z, &minrank, &e);
+	pv_drive_synth(NULL, K, f, Mr, 2, N, dt, r, z, &minrank, &e);
 	pt_ok(minrank == rank, "drive: rank %d reported on the lines", minrank);
 	for (i = 0; i < K; i++)
 		for (j = i + 1; j < K; j++) {
