@@ -4,6 +4,7 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include "base/budget.h"
 #include "base/interrupt.h"
 
 double pv_agree_at(const double *a, size_t na, const double *b, size_t nb,
@@ -99,46 +100,61 @@ pv_status pv_agree_best(const double *a, size_t na, const double *b,
 
 /* Run t filtered into buf[0] (its IRI into *iri) and, when elev, its
  * elevations into buf[1]. */
-static pv_status agree_one(const pv_iri_filter *f, const pv_agree_run *r,
-			   int elev, double **buf, double *iri, pv_err *e)
+static pv_status agree_one(const pv_limits *l, const pv_iri_filter *f,
+			   const pv_agree_run *r, int elev, double **buf,
+			   double *iri, pv_err *e)
 {
 	size_t m = pv_iri_nsteps(f, r->n), edges[2], i;
 	double acc = 0;
 	edges[0] = 0;
 	edges[1] = m;
-	if (!(buf[0] = malloc(m * sizeof(double))))
-		return pv_err_nomem(e);
+	if (!(buf[0] = pv_budget_alloc(l, (double)m * sizeof(double), NULL,
+				       "a filtered run", e)))
+		return e->code;
 	if (pv_iri_run(f, r->y, r->y2, r->n, buf[0], edges, 1, &acc, e))
 		return e->code;
 	*iri = 1000 * acc / (double)m;
 	if (!elev)
 		return PV_OK;
-	if (!(buf[1] = malloc(r->n * sizeof(double))))
-		return pv_err_nomem(e);
+	if (!(buf[1] = pv_budget_alloc(l, (double)r->n * sizeof(double), NULL,
+				       "a run's elevations", e)))
+		return e->code;
 	for (i = 0; i < r->n; i++)
 		buf[1][i] = r->y2 ? 0.5 * (r->y[i] + r->y2[i]) : r->y[i];
 	return PV_OK;
 }
 
-pv_status pv_agree_runs(const pv_iri_filter *f, const pv_agree_run *run,
-			int filtered, long maxlag, pv_agree *out,
-			double *curve, double iri[2], pv_err *e)
+double pv_agree_bytes(const pv_iri_filter *f, const pv_agree_run *run,
+		      int filtered)
+{
+	double b = 0;
+	int t;
+	for (t = 0; t < 2; t++)
+		b += 8.0 * (double)pv_iri_nsteps(f, run[t].n) +
+		     (filtered ? 0 : 8.0 * (double)run[t].n);
+	return b;
+}
+
+pv_status pv_agree_runs(const pv_limits *l, const pv_iri_filter *f,
+			const pv_agree_run *run, int filtered, long maxlag,
+			pv_agree *out, double *curve, double iri[2],
+			pv_err *e)
 {
 	double *buf[2][2] = {{0}};
 	size_t m0 = pv_iri_nsteps(f, run[0].n), m1 = pv_iri_nsteps(f, run[1].n);
 	pv_status rc;
 	int t;
-	if ((rc = agree_one(f, &run[0], !filtered, buf[0], &iri[0], e)) ==
+	if ((rc = agree_one(l, f, &run[0], !filtered, buf[0], &iri[0], e)) ==
 	    PV_OK)
-		rc = agree_one(f, &run[1], !filtered, buf[1], &iri[1], e);
+		rc = agree_one(l, f, &run[1], !filtered, buf[1], &iri[1], e);
 	if (rc == PV_OK)
 		rc = filtered ? pv_agree_best(buf[0][0], m0, buf[1][0], m1,
 					      maxlag, out, curve, e)
 			      : pv_agree_best(buf[0][1], run[0].n, buf[1][1],
 					      run[1].n, maxlag, out, curve, e);
 	for (t = 0; t < 2; t++) {
-		free(buf[t][0]);
-		free(buf[t][1]);
+		pv_budget_free(l, buf[t][0]);
+		pv_budget_free(l, buf[t][1]);
 	}
 	return rc;
 }

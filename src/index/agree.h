@@ -22,6 +22,7 @@
 
 #include <stddef.h>
 
+#include "base/limits.h"
 #include "base/status.h"
 #include "index/iri.h"
 
@@ -53,8 +54,12 @@ typedef struct pv_agree_run {
  * or as its elevations, then pv_agree_best over lags -maxlag .. maxlag
  * (curve as there).  iri[t] receives run t's IRI (m/km) either way.
  * Needs pv_iri_nsteps(f, n) >= 4 of each run; allocates the filtered
- * runs (and the elevations) while it runs. */
-pv_status pv_agree_runs(const pv_iri_filter *f, const pv_agree_run *run,
+ * runs (and the elevations) while it runs, charged to l (may be NULL;
+ * pv_agree_bytes states them beforehand). */
+double pv_agree_bytes(const pv_iri_filter *f, const pv_agree_run *run,
+		      int filtered);
+pv_status pv_agree_runs(const pv_limits *l, const pv_iri_filter *f,
+			const pv_agree_run *run,
 			int filtered, long maxlag, pv_agree *out,
 			double *curve, double iri[2], pv_err *e);
 

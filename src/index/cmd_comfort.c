@@ -5,6 +5,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "index/cmd_index.h"
 #include "index/comfort.h"
 const pv_keyword pv_kw_weighting[] = {
@@ -156,6 +157,11 @@ static pv_status comfort_history(pv_ctx *c, const pv_stmt *s,
 	pv_obj *o;
 	if (history_of(s, H, &ca, &t0, &dt, e) != PV_OK)
 		return e->code;
+	if (pv_budget_charge(av->lim, 8.0 * (double)n, s->args[0].text,
+			     "the weighted history", e) != PV_OK) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return e->code;
+	}
 	o = *made = pv_obj_new(PV_OBJ_TABLE, n);
 	if (!o || pv_obj_add_xcol(o, "t", "s", t0, dt) ||
 	    !(a = pv_obj_add_col(o, "aw", "m/s2")))

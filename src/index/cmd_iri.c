@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "index/agree.h"
 #include "index/cmd_index.h"
 #include "lang/values.h"
@@ -259,6 +260,7 @@ static pv_status iri_setup_profile(const pv_stmt *s, const pv_args *av,
 		tr[t] = pv_profile_track(p, t)->v + j->i0;
 	pv_rows_mem(r, tr, nt < PV_MAX_TRACKS ? nt : PV_MAX_TRACKS, names,
 		    j->nsub, j->x0, j->f.dx, pv_iri_chunk(&j->f, 0));
+	r->lim = av->lim;
 	return PV_OK;
 }
 
@@ -320,6 +322,7 @@ static pv_status seg_table(const iri_job *j, const pv_iri_segs *t,
 	double dx = j->f.dx;
 	size_t k, nseg = t->nseg;
 	int s;
+	/* charged: seg_need */
 	pv_obj *o = *made = pv_obj_new(PV_OBJ_TABLE, nseg);
 	if (!o || !pv_obj_add_col(o, "start", "m") ||
 	    !pv_obj_add_col(o, "end", "m") || add_cols(o, j, col))
@@ -339,6 +342,23 @@ static pv_status seg_table(const iri_job *j, const pv_iri_segs *t,
 	return seg_fields(o, j, whole, nseg) ? pv_err_nomem(e) : PV_OK;
 }
 
+/* the budget of the segment table: its columns (start, end, the series,
+ * the MRI of two tracks; charged now) and the sums of the pass */
+static pv_status seg_need(const pv_args *av, const iri_job *j,
+			  const pv_rows *r, double seg, pv_err *e)
+{
+	size_t nseg;
+	double sums = pv_iri_segs_bytes(&j->f, r->n, &j->ser, seg, &nseg);
+	double table = 8.0 * (double)nseg * (2 + j->ser.n + (j->two ? 1 : 0));
+	char kv[96], what[64];
+	snprintf(kv, sizeof kv, "segment=%g m", seg);
+	snprintf(what, sizeof what, "a table of %zu segments", nseg);
+	if (pv_budget_need(av->lim, table + sums, kv, what, e) != PV_OK ||
+	    pv_budget_charge(av->lim, table, kv, what, e) != PV_OK)
+		return pv_args_at(av, "segment", e);
+	return PV_OK;
+}
+
 static pv_status iri_segments(const pv_args *av, const iri_job *j,
 			      const pv_rows *r, pv_obj **made, pv_err *e)
 {
@@ -350,6 +370,8 @@ static pv_status iri_segments(const pv_args *av, const iri_job *j,
 			   "spacing (%g m)", seg, j->f.dx);
 		return pv_args_at(av, "segment", e);
 	}
+	if (seg_need(av, j, r, seg, e) != PV_OK)
+		return e->code;
 	rc = pv_iri_segments(&j->f, r, &j->ser, seg, &t, e);
 	if (rc == PV_OK)
 		rc = seg_table(j, &t, made, e);
@@ -411,7 +433,16 @@ static pv_status running_table(const pv_rows *r, const iri_job *j, size_t W,
 	size_t rows = j->m - W + 1, k;
 	int t;
 	pv_status rc;
-	pv_obj *o = *made = pv_obj_new(PV_OBJ_TABLE, rows);
+	pv_obj *o;
+	char what[64];
+	/* the columns, and the slopes pv_iri_running keeps (charged there) */
+	snprintf(what, sizeof what, "a running IRI of %zu positions", rows);
+	if (pv_budget_need(r->lim, 8.0 * (double)rows * (j->ser.n + j->two) +
+			   8.0 * (double)j->m, j->label, what, e) != PV_OK ||
+	    pv_budget_charge(r->lim, 8.0 * (double)rows * (j->ser.n + j->two),
+			     j->label, what, e) != PV_OK)
+		return e->code;
+	o = *made = pv_obj_new(PV_OBJ_TABLE, rows);
 	if (!o || pv_obj_add_xcol(o, "x", "m", j->x0 + 0.5 * (double)W * dx,
 				  dx) || add_cols(o, j, col))
 		return pv_err_nomem(e);
@@ -561,6 +592,7 @@ typedef struct agree_job {
 	long L;               /* lags, samples */
 	double dx;
 	pv_iri_filter f;
+	const pv_limits *lim; /* the budget (borrowed) */
 } agree_job;
 
 /* The tracks compared: by name, or the only ones, or their means. */
@@ -602,6 +634,31 @@ static pv_status agree_pairs(const pv_args *av, agree_job *J, pv_err *e)
 	return PV_OK;
 }
 
+/* The budget of agree: the curves (charged now) and a pair's filtered
+ * runs (charged by pv_agree_runs, a pair at a time), the error naming
+ * both runs. */
+static pv_status agree_need(const pv_stmt *s, const pv_args *av,
+			    const agree_job *J, pv_err *e)
+{
+	pv_agree_run run[2];
+	double curves = 8.0 * (double)(2 * J->L + 1) * J->npair;
+	char kv[160], what[64];
+	int t;
+	for (t = 0; t < 2; t++)
+		run[t].n = J->p[t]->nrows;
+	snprintf(kv, sizeof kv, "%s, %s", J->a1, J->a2);
+	snprintf(what, sizeof what, "comparing runs of %zu and %zu samples",
+		 run[0].n, run[1].n);
+	if (pv_budget_need(av->lim, curves + pv_agree_bytes(&J->f, run,
+							    J->filt), kv, what,
+			   e) != PV_OK ||
+	    pv_budget_charge(av->lim, curves, kv, what, e) != PV_OK) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return e->code;
+	}
+	return PV_OK;
+}
+
 /* The job of `agree`: the keys, the filter, the pairs and the lags. */
 static pv_status agree_setup(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			     agree_job *J, pv_err *e)
@@ -639,7 +696,8 @@ static pv_status agree_setup(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	mmin = m[0] < m[1] ? m[0] : m[1];
 	if ((size_t)J->L > mmin)
 		J->L = (long)mmin;
-	return PV_OK;
+	J->lim = av->lim;
+	return agree_need(s, av, J, e);
 }
 
 /* Pair k compared into column col (%) and its fields. */
@@ -658,7 +716,7 @@ static pv_status agree_pair(pv_ctx *c, const agree_job *J, int k,
 		run[t].y2 = mean ? pv_profile_track(p, 1)->v : NULL;
 		run[t].n = p->nrows;
 	}
-	if (pv_agree_runs(&J->f, run, J->filt, J->L, &g, col, iri, e))
+	if (pv_agree_runs(J->lim, &J->f, run, J->filt, J->L, &g, col, iri, e))
 		return e->code;
 	for (i = 0; i <= 2 * J->L; i++)
 		col[i] *= 100;
@@ -691,6 +749,7 @@ pv_status cmd_agree(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	int k;
 	if (agree_setup(c, s, av, &J, e) != PV_OK)
 		return e->code;
+	/* charged: agree_need */
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)(2 * J.L + 1));
 	if (!o || pv_obj_add_xcol(o, "lag", "m", -(double)J.L * J.dx, J.dx))
 		return pv_err_nomem(e);

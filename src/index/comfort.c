@@ -175,14 +175,19 @@ void pv_weighting_curve(pv_wtype w, const pv_wfilter *d, const double *f,
 pv_status pv_comfort_response(pv_wtype w, const double *f, const double *S,
 			      size_t n, int power, double *aw, pv_err *e)
 {
-	double *Sa = malloc((n ? n : 1) * sizeof *Sa);
+	/* pv_comfort_spectral of S_a = S (2 pi f)^power, each S_a[i] made
+	 * where it is used (the same operations: nothing allocated) */
+	double sum = 0, prev = 0;
 	size_t i;
-	if (!Sa)
-		return pv_err_nomem(e);
-	for (i = 0; i < n; i++)
-		Sa[i] = S[i] * pow(2 * PI * f[i], power);
-	*aw = pv_comfort_spectral(w, f, Sa, n);
-	free(Sa);
+	(void)e;
+	for (i = 0; i < n; i++) {
+		double W = pv_weighting(w, f[i]);
+		double cur = W * W * (S[i] * pow(2 * PI * f[i], power));
+		if (i > 0)
+			sum += 0.5 * (cur + prev) * (f[i] - f[i - 1]);
+		prev = cur;
+	}
+	*aw = sqrt(sum > 0 ? sum : 0);
 	return PV_OK;
 }
 

@@ -79,7 +79,8 @@ void pv_weighting_curve(pv_wtype w, const pv_wfilter *d, const double *f,
 
 /* a_w of a response spectrum S(f) (rows f[i], S[i]) of a displacement,
  * velocity or acceleration (power 4, 2 or 0): pv_comfort_spectral of the
- * acceleration PSD S (2 pi f)^power.  Allocates n doubles meanwhile. */
+ * acceleration PSD S (2 pi f)^power, each value made where it is used:
+ * nothing allocated (the bits of that function on a copy). */
 pv_status pv_comfort_response(pv_wtype w, const double *f, const double *S,
 			      size_t n, int power, double *aw, pv_err *e);
 

@@ -164,6 +164,7 @@ pv_status pv_iri_pass(const pv_iri_filter *f, const pv_rows *r,
  * whole steps, the last one shorter), one simulation accumulating each
  * segment's mean rectified slope. */
 typedef struct pv_iri_segs {
+	const struct pv_limits *lim; /* what the arrays are charged to */
 	size_t m;          /* steps evaluated */
 	size_t nseg;
 	size_t *edges;     /* nseg + 1 step indices (edges[nseg] = m) */
@@ -174,7 +175,10 @@ typedef struct pv_iri_segs {
 
 /* Segments of seglen >= dx (m) over the rows of r, for each series of
  * ser.  t's arrays are owned by t: pv_iri_segs_release frees them (also
- * after a failure). */
+ * after a failure); they are charged to r->lim (pv_iri_segs_bytes states
+ * them beforehand, with the count of segments). */
+double pv_iri_segs_bytes(const pv_iri_filter *f, size_t n,
+			 const pv_iri_series *ser, double seglen, size_t *nseg);
 pv_status pv_iri_segments(const pv_iri_filter *f, const pv_rows *r,
 			  const pv_iri_series *ser, double seglen,
 			  pv_iri_segs *t, pv_err *e);
@@ -182,7 +186,8 @@ void pv_iri_segs_release(pv_iri_segs *t);
 
 /* The running IRI: over a moving base of W steps (1 <= W <= the steps
  * m), run[k][p] (m/km) of series k for the steps p .. p + W - 1, at each
- * of the m - W + 1 positions p.  Allocates m doubles while it runs. */
+ * of the m - W + 1 positions p.  Allocates m doubles while it runs,
+ * charged to r->lim. */
 pv_status pv_iri_running(const pv_iri_filter *f, const pv_rows *r,
 			 const pv_iri_series *ser, size_t W,
 			 double *const *run, pv_err *e);

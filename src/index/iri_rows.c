@@ -7,6 +7,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
+
 /* One pass: the state of each series between chunks. */
 typedef struct iri_pass {
 	const pv_iri_filter *f;
@@ -62,10 +64,29 @@ pv_status pv_iri_pass(const pv_iri_filter *f, const pv_rows *r,
 
 void pv_iri_segs_release(pv_iri_segs *t)
 {
-	free(t->edges);
-	free(t->iri);
+	pv_budget_free(t->lim, t->edges);
+	pv_budget_free(t->lim, t->iri);
 	t->edges = NULL;
 	t->iri = NULL;
+}
+
+/* the steps and the count of segments of seglen */
+static size_t nsegs(const pv_iri_filter *f, size_t n, double seglen,
+		    size_t *m)
+{
+	size_t k;
+	*m = pv_iri_nsteps(f, n);
+	k = (size_t)ceil((double)*m / (seglen / f->dx) - 1e-9);
+	return k < 1 ? 1 : k;
+}
+
+double pv_iri_segs_bytes(const pv_iri_filter *f, size_t n,
+			 const pv_iri_series *ser, double seglen, size_t *nseg)
+{
+	size_t m;
+	*nseg = nsegs(f, n, seglen, &m);
+	return ((double)*nseg + 1) * sizeof(size_t) +
+	       (double)*nseg * ser->n * sizeof(double);
 }
 
 /* The segments' edges: segment j ends at step round((j + 1) steps). */
@@ -88,14 +109,16 @@ pv_status pv_iri_segments(const pv_iri_filter *f, const pv_rows *r,
 	int k;
 	pv_status rc;
 	memset(t, 0, sizeof *t);
-	t->m = pv_iri_nsteps(f, r->n);
-	t->nseg = (size_t)ceil((double)t->m / steps - 1e-9);
-	if (t->nseg < 1)
-		t->nseg = 1;
-	t->edges = malloc((t->nseg + 1) * sizeof *t->edges);
-	t->iri = acc = calloc(t->nseg * (size_t)ser->n, sizeof *acc);
-	if (!t->edges || !acc)
-		return pv_err_nomem(e);
+	t->lim = r->lim;
+	t->nseg = nsegs(f, r->n, seglen, &t->m);
+	if (!(t->edges = pv_budget_alloc(r->lim, ((double)t->nseg + 1) *
+					 sizeof *t->edges, NULL, "the segments",
+					 e)) ||
+	    !(t->iri = acc = pv_budget_alloc(r->lim, (double)t->nseg * ser->n *
+					     sizeof *acc, NULL,
+					     "the segments' sums", e)))
+		return e->code;
+	memset(acc, 0, t->nseg * (size_t)ser->n * sizeof *acc);
 	seg_edges(t, steps);
 	if ((rc = pv_iri_pass(f, r, ser, t->edges, t->nseg, acc, NULL, e)))
 		return rc;
@@ -140,11 +163,12 @@ pv_status pv_iri_running(const pv_iri_filter *f, const pv_rows *r,
 			 double *const *run, pv_err *e)
 {
 	size_t m = pv_iri_nsteps(f, r->n);
-	double *buf = malloc((m ? m : 1) * sizeof *buf);
+	double *buf = pv_budget_alloc(r->lim, (double)(m ? m : 1) * sizeof *buf,
+				      NULL, "the running IRI's slopes", e);
 	pv_status rc = PV_OK;
 	int k;
 	if (!buf)
-		return pv_err_nomem(e);
+		return e->code;
 	/* one series a pass, so the buffer is one series' */
 	for (k = 0; k < ser->n && rc == PV_OK; k++) {
 		pv_iri_series one = {1, {ser->ti[k]}, {ser->ti2[k]}};
@@ -152,6 +176,6 @@ pv_status pv_iri_running(const pv_iri_filter *f, const pv_rows *r,
 		if (rc == PV_OK)
 			running_mean(buf, m, W, run[k]);
 	}
-	free(buf);
+	pv_budget_free(r->lim, buf);
 	return rc;
 }
