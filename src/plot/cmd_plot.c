@@ -12,6 +12,7 @@
 #include "lang/interp.h"
 #include "lang/values.h"
 #include "plot/plotobj.h"
+#include "base/budget.h"
 #include "base/filewrite.h"
 #include "base/textfile.h"
 #include "base/units.h"
@@ -243,6 +244,23 @@ static pv_status image_options(const pv_args *av, const char *path,
 	return PV_OK;
 }
 
+/* A PNG is drawn on a surface of 4 bytes a pixel (cairo's RGB24),
+ * charged before it is made; SVG and PDF are drawn as vectors. */
+static pv_status image_need(const pv_args *av, const char *path,
+			    const pv_imgopt *o, pv_err *e)
+{
+	double w = o->w > 0 ? o->w : PV_IMG_W, h = o->h > 0 ? o->h : PV_IMG_H;
+	char kv[64], what[64];
+	if (!pv_path_has_suffix(path, ".png"))
+		return PV_OK;
+	snprintf(kv, sizeof kv, "width=%.0f, height=%.0f", w, h);
+	snprintf(what, sizeof what, "an image of %.0fx%.0f pixels", w, h);
+	if (pv_budget_charge(av->lim, 4 * w * h, kv, what, e) != PV_OK)
+		return pv_args_at(av, pv_args_given(av, "width") ? "width"
+				  : "height", e);
+	return PV_OK;
+}
+
 static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
 			     const pv_args *av, const pv_word *w, pv_err *e)
 {
@@ -254,7 +272,8 @@ static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
 		 pv_path_has_suffix(path, ".pdf")) {
 		pv_imgopt o;
 		char font[128];
-		if (image_options(av, path, &o, font, sizeof font, e) != PV_OK)
+		if (image_options(av, path, &o, font, sizeof font, e) ||
+		    image_need(av, path, &o, e))
 			return e->code;
 		rc = pv_plot_image(&op->p, path, &o, e);
 	} else

@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "lang/interp.h"
 #include "lang/values.h"
 #include "profile/io_survey.h"
@@ -79,7 +80,6 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			   pv_obj **made, pv_err *e)
 {
 	const char *ref = s->args[0].text;
-	(void)av;
 	(void)made;
 	if (strchr(ref, '.')) {
 		const pv_field *f;
@@ -109,6 +109,16 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			pv_err_set(e, PV_ENOTFOUND, "no object named '%s'", ref);
 			pv_err_at(e, s->args[0].col, s->args[0].len);
 			return PV_ENOTFOUND;
+		}
+		/* the table's text is the statement's output, held until it
+		 * ends: a column of digits + 8 characters a row (object.c),
+		 * in a buffer that doubles as it grows (buf.c) */
+		if (!(o->ops && o->ops->print) &&
+		    pv_budget_charge(av->lim, 2.0 * (double)o->nrows *
+				     (o->ncols * (c->set.digits + 8.0) + 1),
+				     ref, "the table's text", e) != PV_OK) {
+			pv_err_at(e, s->args[0].col, s->args[0].len);
+			return e->code;
 		}
 		pv_obj_print(o, &c->out, c->set.digits);
 	}
