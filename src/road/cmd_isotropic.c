@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "profile/profile.h"
 #include "road/cmd_road.h"
 #include "road/isocoh.h"
@@ -45,6 +46,26 @@ typedef struct isojob {
 	char how[200];     /* the route, for the summary */
 } isojob;
 
+/* The budget of m lags: R and R_RL (charged now), then J_D and J_X, an
+ * object of 4 columns of them and a profile's correlation workspace,
+ * naming lags= (else the object). */
+static pv_status iso_need(isojob *j, size_t m, pv_err *e)
+{
+	double lag = 8.0 * ((double)m + 1);
+	const char *key = j->label;
+	char kv[64], what[64];
+	if (pv_args_given(j->av, "lags")) {
+		snprintf(kv, sizeof kv, "lags=%zu", m);
+		key = kv;
+	}
+	snprintf(what, sizeof what, "an isotropic model of %zu lags", m);
+	if (pv_budget_need(j->lim, 8 * lag + pv_correl_bytes(m, 0, j->lim),
+			   key, what, e) != PV_OK ||
+	    pv_budget_charge(j->lim, 2 * lag, key, what, e) != PV_OK)
+		return pv_args_at(j->av, "lags", e);
+	return PV_OK;
+}
+
 /* lags= (default def, at most max) and the arrays of R and R_RL. */
 static pv_status iso_lags(size_t def, size_t max, isojob *j, pv_err *e)
 {
@@ -59,6 +80,8 @@ static pv_status iso_lags(size_t def, size_t max, isojob *j, pv_err *e)
 		return pv_err_set(e, PV_EARG, "too few samples or spectrum "
 				  "rows for the isotropic model");
 	j->m = (size_t)v;
+	if (iso_need(j, j->m, e) != PV_OK)
+		return e->code;
 	j->R = malloc(2 * (j->m + 1) * sizeof *j->R);
 	if (!j->R)
 		return pv_err_nomem(e);
@@ -190,6 +213,7 @@ static pv_status coh_object(size_t rows, pv_obj **made, double **on,
 /* Raw route: J_D and J_X through the lag window (A2.9-A2.13). */
 static pv_status iso_coherency(isojob *j, pv_obj **made, pv_err *e)
 {
+	/* budget: iso_need */
 	double *JD = malloc(2 * (j->m + 1) * sizeof *JD), *JX, *on, *og, *oj,
 	       *ox;
 	size_t r, rows = 0, i = 0, outside = 0;

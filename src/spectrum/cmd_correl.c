@@ -1,11 +1,35 @@
 /* cmd_correl.c - acf and ccf: the A2.6 correlation functions of profiles,
  * raw and normalised.  Numerics in correl.c. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
+#include "base/budget.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/correl.h"
 #include "profile/profile.h"
+
+/* The budget of a correlation of m lags: its object (rows x cols, charged
+ * now), the workspace of one pass (two series, two = 1) and extra bytes,
+ * naming maxlag= (else the profile). */
+static pv_status corr_need(const pv_args *av, const char *pname, size_t m,
+			   size_t rows, int cols, int two, double extra,
+			   pv_err *e)
+{
+	double out = 8.0 * (double)rows * cols;
+	const char *key = pname;
+	char kv[96], what[64];
+	if (pv_args_given(av, "maxlag")) {
+		snprintf(kv, sizeof kv, "maxlag=%s", pv_args_text(av, "maxlag"));
+		key = kv;
+	}
+	snprintf(what, sizeof what, "a correlation of %zu lags", m);
+	if (pv_budget_need(av->lim, out + pv_correl_bytes(m, two, av->lim) +
+			   extra, key, what, e) != PV_OK ||
+	    pv_budget_charge(av->lim, out, key, what, e) != PV_OK)
+		return pv_args_at(av, "maxlag", e);
+	return PV_OK;
+}
 
 /* Columns lag (x0 + i dx) and the named correlation columns. */
 static pv_obj *corr_object(size_t rows, double lag0, double dx)
@@ -51,20 +75,25 @@ pv_status cmd_acf(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	double dx = pv_profile_dx(p), width, *z = NULL, *R, *rho;
 	const char *name = "left and right (R = their mean)", *unit = "m";
 	size_t m, i;
-	int sel;
+	int sel, pair;
 	pv_obj *o;
 	pv_status rc;
 	if (pv_arg_maxlag(av, p->nrows, dx, &m, e) ||
 	    pv_arg_track(av, &sel, &width, e))
 		return e->code;
+	pair = sel == PV_TRACK_ALL && pv_obj_col(p, "left") &&
+	       pv_obj_col(p, "right");
+	/* the columns, and a copy of the series (pv_arg_series) */
+	if (corr_need(av, s->args[0].text, m, m + 1, pair ? 4 : 2, 0,
+		      pair ? 0 : 8.0 * (double)p->nrows, e))
+		return e->code;
 	o = *made = corr_object(m + 1, 0, dx);
 	if (!o)
 		return pv_err_nomem(e);
-	if (sel == PV_TRACK_ALL && pv_obj_col(p, "left") &&
-	    pv_obj_col(p, "right"))
+	if (pair)
 		rc = acf_pair(p, m, &c->lim, o, e);
-	else if ((rc = pv_arg_series(p, s->args[0].text, sel, width, &z, &name,
-				     &unit, e)) == PV_OK) {
+	else if ((rc = pv_arg_series(av, p, s->args[0].text, sel, width, &z,
+				     &name, &unit, e)) == PV_OK) {
 		R = pv_obj_add_col(o, "R", unit[0] == 'm' ? "m2" : "rad2");
 		rho = pv_obj_add_col(o, "rho", "");
 		if (!R || !rho)
@@ -100,7 +129,9 @@ pv_status cmd_ccf(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	if (!L)
 		return pv_err_set(e, PV_EARG, "'%s' has no left track",
 				  s->args[0].text);
-	if (pv_arg_maxlag(av, n, dx, &m, e))
+	if (pv_arg_maxlag(av, n, dx, &m, e) ||
+	    corr_need(av, s->args[0].text, m, 2 * m + 1, 2, 1,
+		      16.0 * ((double)m + 1), e))
 		return e->code;
 	o = *made = corr_object(2 * m + 1, -(double)m * dx, dx);
 	cr = o ? pv_obj_add_col(o, "R", "m2") : NULL;

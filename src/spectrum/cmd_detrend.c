@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "profile/cmd_stream.h"
 #include "profile/profile.h"
 #include "spectrum/cmd_filter.h"
@@ -210,6 +211,14 @@ pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	if (p->nrows == 0)
 		return pv_err_set(e, PV_EARG, "'%s' has no samples",
 				  s->args[0].text);
+	/* the detrended tracks, at most as many as P's (the filter's own
+	 * work is asked where it is made, filter.c) */
+	if (pv_budget_charge(av->lim, 8.0 * (double)p->nrows *
+			     pv_profile_ntracks(p), s->args[0].text,
+			     "the detrended profile", e) != PV_OK) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return e->code;
+	}
 	memset(&d, 0, sizeof d);
 	if (method == PV_HP_MEAN || method == PV_HP_LINEAR) {
 		static const char *const keys[] = {"length", "cutoff",

@@ -25,8 +25,8 @@ pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	span = pv_args_num(av, "span");
 	if (pv_arg_track(av, &sel, &width, e))
 		return e->code;
-	if ((rc = pv_arg_series(p, s->args[0].text, sel, width, &z, &name,
-				&unit, e)) != PV_OK)
+	if ((rc = pv_arg_series(av, p, s->args[0].text, sel, width, &z,
+				&name, &unit, e)) != PV_OK)
 		return rc;
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)bins);
 	zc = o ? pv_obj_add_col(o, "z", unit) : NULL;
@@ -116,8 +116,8 @@ pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			unit = col->unit;
 			z = col->v;
 		} else {
-			rc = pv_arg_series(p, s->args[0].text, sel, width, &own,
-					   &name, &unit, e);
+			rc = pv_arg_series(av, p, s->args[0].text, sel,
+					   width, &own, &name, &unit, e);
 			z = own;
 		}
 		if (rc == PV_OK)

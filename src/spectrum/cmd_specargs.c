@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "profile/profile.h"
 #include "spectrum/cmd_spectrum.h"
 
@@ -87,9 +88,9 @@ static pv_status no_track(const pv_obj *p, const char *pname,
 			  pname, want, list[0] ? list : "none");
 }
 
-pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
-			double width, double **z, const char **name,
-			const char **unit, pv_err *e)
+pv_status pv_arg_series(const pv_args *av, const pv_obj *p,
+			const char *pname, int sel, double width, double **z,
+			const char **name, const char **unit, pv_err *e)
 {
 	const pv_col *L = pv_obj_col(p, "left"), *R = pv_obj_col(p, "right");
 	const pv_col *col = NULL;
@@ -114,6 +115,9 @@ pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
 	}
 	if (sel == PV_TRACK_SLOPE)
 		*unit = "rad";
+	if (pv_budget_charge(av->lim, 8.0 * (double)n, pname, "a copy of the "
+			     "track", e) != PV_OK)
+		return e->code;
 	out = malloc((n ? n : 1) * sizeof *out);
 	if (!out)
 		return pv_err_nomem(e);

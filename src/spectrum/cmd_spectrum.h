@@ -117,11 +117,12 @@ pv_status pv_arg_level(const pv_ctx *c, const pv_args *av, double *level,
  * track width 2b).  A profile made by `decompose` has columns "mean" and
  * "slope" itself, used as they are.  The series is returned in a newly
  * allocated array *z of p->nrows values (free it), its name in *name and
- * the unit of its square spectrum in *unit.  PV_TRACK_ALL means the
- * first track.  Errors name the profile (pname) and what it lacks. */
-pv_status pv_arg_series(const pv_obj *p, const char *pname, int sel,
-			double width, double **z, const char **name,
-			const char **unit, pv_err *e);
+ * the unit of its square spectrum in *unit, charged to av's budget.
+ * PV_TRACK_ALL means the first track.  Errors name the profile (pname)
+ * and what it lacks. */
+pv_status pv_arg_series(const pv_args *av, const pv_obj *p,
+			const char *pname, int sel, double width, double **z,
+			const char **name, const char **unit, pv_err *e);
 
 /* The selection of track= (PV_TRACK_ALL when not given) and the track
  * width 2b of track_width=, which only track=slope takes (given with

@@ -6,6 +6,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/correl.h"
 #include "profile/profile.h"
@@ -41,6 +42,16 @@ pv_status cmd_decompose(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	width = pv_args_num(av, "track_width");
 	if (pv_arg_maxlag(av, n, dx, &m, e))
 		return e->code;
+	/* the two tracks made (charged now) and Parkhilovski's: the same
+	 * two again, the correlations and their workspace (surface.h) */
+	if (pv_budget_need(av->lim, 32.0 * (double)n + 8.0 * (4.0 * (double)m +
+			   3) + pv_correl_bytes(m, 1, av->lim),
+			   s->args[0].text, "the mean track and slope", e) ||
+	    pv_budget_charge(av->lim, 16.0 * (double)n, s->args[0].text,
+			     "the mean track and slope", e)) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return e->code;
+	}
 	q = *made = pv_profile_new(n, pv_profile_x0(p), dx, 2, names);
 	if (!q || set_unit(&q->cols[2], "rad"))
 		return pv_err_nomem(e);

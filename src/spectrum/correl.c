@@ -256,6 +256,16 @@ static pv_status corr_run(pv_correl *w, const double *x, const double *y,
 	return rc;
 }
 
+double pv_correl_bytes(size_t m, int two, const pv_limits *lim)
+{
+	pv_correl w;
+	memset(&w, 0, sizeof w);
+	w.B = pv_fft_good_size(m > MIN_BLOCK ? m : MIN_BLOCK);
+	w.P = 2 * w.B;
+	return (double)w.P * sizeof(double) + 4.0 * (double)(w.P / 2 + 1) *
+	       sizeof(double complex) + corr_bytes(&w, two, pv_threads_of(lim));
+}
+
 static pv_status run_auto(pv_correl *w, const double *x, size_t n,
 			  double mean, size_t m, double *R, pv_err *e)
 {

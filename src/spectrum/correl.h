@@ -36,6 +36,10 @@ typedef struct pv_correl pv_correl;
 
 /* NULL when out of memory. */
 pv_correl *pv_correl_new(size_t m, const pv_limits *lim);
+/* What a workspace for m lags and one pass over one series (or two,
+ * two = 1) take, bytes: the sums, and the team's FFT inputs and round of
+ * spectra for lim's threads (the part a pass asks of the budget). */
+double pv_correl_bytes(size_t m, int two, const pv_limits *lim);
 void pv_correl_free(pv_correl *w);
 
 /* A2.6 auto-correlation R[0..m] of x[0..n-1] less xmean; m < n.  w may be

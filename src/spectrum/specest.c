@@ -5,10 +5,14 @@
 
 #include <gsl/gsl_cdf.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
+#include "base/fftplan.h"
 #include "base/threads.h"
+#include "spectrum/correl.h"
 
 double pv_bt_dof(size_t n, size_t m)
 {
@@ -296,6 +300,28 @@ static void diff_worker(pv_team *t, int id, void *ctx)
 			D->uy[i] = D->y[i + 1] - D->y[i];
 }
 
+double pv_specest_bytes(size_t n, int two, const pv_psdopts *o)
+{
+	double N = (double)n, h, rows, work = 0;
+	switch (o->method) {
+	case PV_PSD_BT:
+		h = (double)o->lags + 1;
+		rows = h;
+		work = pv_correl_bytes(o->lags, two, o->lim);
+		break;
+	case PV_PSD_WELCH:
+		h = rows = (double)(o->segment / 2 + 1);
+		break;
+	default: /* the periodogram's input, spectra and plan */
+		h = rows = N / 2 + 1;
+		work = 8 * N + (two ? 2 : 1) * 16 * h + pv_fft_plan_bytes(n) +
+		       16 * (N + 1);
+	}
+	return (o->prewhiten ? (two + 1) * 8 * N : 0) + /* differences */
+	       h * (two ? 32 : 8) + rows * (two ? 40 : 16) + /* raw, kept */
+	       work + rows * 8 * 8;                      /* the object */
+}
+
 pv_status pv_specest_run(const double *x, const double *y, size_t n,
 			 double dx, const pv_psdopts *o, pv_specest *s,
 			 pv_err *e)
@@ -303,8 +329,19 @@ pv_status pv_specest_run(const double *x, const double *y, size_t n,
 	raw r;
 	pv_status rc;
 	double *u = NULL;
+	char key[48], what[64];
 	memset(s, 0, sizeof *s);
 	memset(&r, 0, sizeof r);
+	if (o->method == PV_PSD_BT)
+		snprintf(key, sizeof key, "lags=%zu", o->lags);
+	else if (o->method == PV_PSD_WELCH)
+		snprintf(key, sizeof key, "segment=%zu", o->segment);
+	else
+		snprintf(key, sizeof key, "method=fft");
+	snprintf(what, sizeof what, "a spectrum of %zu samples", n);
+	if (pv_budget_need(o->lim, pv_specest_bytes(n, y != NULL, o), key, what,
+			   e) != PV_OK)
+		return e->code;
 	if (o->prewhiten) {
 		/* the first differences, N - 1 of them (spectrum.h) */
 		size_t two = y != NULL;

@@ -228,11 +228,18 @@ typedef struct pv_specest {
 /* Estimate; y may be NULL.  Options are checked (lags 2..n/2, segment
  * 4..n, overlap < segment, smooth 1..(n-1)/2) with messages naming the
  * option; the command layer checks its keys first for better ones.
- * Release with pv_specest_release (also after a failure). */
+ * Release with pv_specest_release (also after a failure).  The estimate
+ * and the object made of its rows (pv_specest_bytes) are asked of the
+ * budget first, naming method=fft, lags= or segment=. */
 pv_status pv_specest_run(const double *x, const double *y, size_t n,
 			 double dx, const pv_psdopts *o, pv_specest *s,
 			 pv_err *e);
 void pv_specest_release(pv_specest *s);
+/* What pv_specest_run takes for n samples of one series (two = 0) or
+ * two, bytes: the first differences, the raw and kept ordinates, the
+ * method's work (the periodogram's arrays and plan, the correlation's
+ * workspace) and an object of 8 columns of the rows. */
+double pv_specest_bytes(size_t n, int two, const pv_psdopts *o);
 
 /* pv_specest_run for method welch with the record fed by feed(ctx, w, e),
  * which calls pv_welch_feed on w with every piece in order (a streamed
