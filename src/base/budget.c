@@ -87,13 +87,12 @@ pv_status pv_budget_need(const pv_limits *l, double bytes, const char *key,
 		return PV_OK;
 	pv_budget_format(bytes, need, sizeof need);
 	pv_budget_format(lim, have, sizeof have);
-	if (held > 0) {
-		pv_budget_format(fmax(lim - held, 0), left, sizeof left);
+	pv_budget_format(fmax(lim - held, 0), left, sizeof left);
+	if (strcmp(left, have) != 0) /* what is held shows */
 		return pv_err_set(e, PV_ELIMIT, "%s%s%s needs %s, more than "
 				  "the %s left of the memory budget of %s "
 				  "(set memory to change it)", key ? key : "",
 				  key ? ": " : "", what, need, left, have);
-	}
 	return pv_err_set(e, PV_ELIMIT, "%s%s%s needs %s, more than the memory "
 			  "budget of %s (set memory to change it)",
 			  key ? key : "", key ? ": " : "", what, need, have);
