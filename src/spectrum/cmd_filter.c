@@ -20,9 +20,9 @@ const pv_keyword pv_kw_ends[] = {
 	{"drop", PV_ENDS_DROP}, {"reflect", PV_ENDS_REFLECT}, {NULL, 0}};
 
 /* The half-length k just chosen must fit the record (when there is one)
- * and the memory budget, before anything is allocated: the weights, and
- * for Martin's filter the 16k-point check of pv_martin_maxdev (a real
- * and a complex array). */
+ * and the memory budget, before anything is allocated: the weights, for
+ * Martin's filter the 16k-point check of pv_martin_maxdev (a real and a
+ * complex array), and for a record the blocks of the high-pass. */
 static pv_status design_fits(const pv_args *av, const pv_hpdesign *d, double dx,
 			     const char *key, pv_err *e)
 {
@@ -38,6 +38,11 @@ static pv_status design_fits(const pv_args *av, const pv_hpdesign *d, double dx,
 				  (double)(2 * d->k) * dx,
 				  d->ends == PV_ENDS_DROP ? " when ends are "
 				  "dropped" : "");
+	/* a record's (a filter the record holds): the overlap-save block,
+	 * its spectra and plan (24 and 12 bytes a point) and the plan's
+	 * making (16), filter.c */
+	if (d->name)
+		bytes += 52.0 * (double)pv_highpass_span(d->k);
 	snprintf(what, sizeof what, "a filter of %.0f weights",
 		 2.0 * (double)d->k + 1);
 	if (w)
@@ -57,6 +62,7 @@ static pv_status design_fits(const pv_args *av, const pv_hpdesign *d, double dx,
 static pv_status design_ma(const pv_args *av, double dx, pv_hpdesign *d,
 			   pv_err *e)
 {
+	/* budget: design_fits */
 	d->length = pv_args_num(av, "length");
 	d->k = pv_ma_half(d->length, dx);
 	if (d->k == 0) {
@@ -108,6 +114,7 @@ static pv_status martin_band(const pv_args *av, double dx, pv_hpdesign *d,
 static pv_status design_martin(const pv_args *av, double dx, pv_hpdesign *d,
 			       pv_err *e)
 {
+	/* budget: design_fits */
 	int gh = pv_args_given(av, "half");
 	if (martin_band(av, dx, d, e))
 		return e->code;
@@ -196,6 +203,7 @@ static void filter_row(const pv_hpdesign *d, double dx, double n, double *amp,
 static pv_status filter_table(const pv_hpdesign *d, double dx, double a,
 			      double b, size_t npts, pv_obj **made, pv_err *e)
 {
+	/* bounded: points= of at most 10^6 (the table) */
 	pv_obj *o = pv_obj_new(PV_OBJ_FUNCTION, npts);
 	double *n, *g, *am, *id, *th = NULL;
 	size_t i;
