@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "base/budget.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/gauss.h"
 #include "profile/profile.h"
@@ -10,6 +11,7 @@
 pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			pv_obj **made, pv_err *e)
 {
+	/* bounded: bins= of at most 10^5 (the table) */
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	const char *name = NULL, *unit;
 	double *z = NULL, width, span, *zc, *den, *gs, *cnt;
@@ -100,6 +102,14 @@ pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	if (lambda < 0)
 		return pv_args_err(av, "level", e, "expected a level lambda "
 				     ">= 0 in standard deviations");
+	/* a track at a time: its periodogram, and a copy of a track chosen
+	 * (charged by pv_arg_series) */
+	if (pv_budget_need(av->lim, pv_peaks_bytes(p->nrows) +
+			   (sel == PV_TRACK_ALL ? 0 : 8.0 * (double)p->nrows),
+			   s->args[0].text, "the peaks of a track", e)) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return e->code;
+	}
 	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o)
 		return pv_err_nomem(e);

@@ -56,6 +56,7 @@ pv_status pv_histogram(const double *z, size_t n, size_t bins, double span,
 		       double *count, double *density, double *gauss,
 		       pv_hist *h, pv_err *e)
 {
+	/* bounded: bins= of at most 10^5 (the table) */
 	double *O, *E, s;
 	size_t i;
 	memset(h, 0, sizeof *h);
@@ -105,10 +106,16 @@ pv_status pv_histogram(const double *z, size_t n, size_t bins, double span,
 	return PV_OK;
 }
 
+double pv_peaks_bytes(size_t n)
+{
+	return 8.0 * (double)(n / 2 + 1) + pv_periodogram_bytes(n, 0);
+}
+
 /* sqrt(int n^2 J dn / int J dn) from the periodogram of z. */
 static pv_status moment_ratio(const double *z, size_t n, double dx,
 			      double *ratio, pv_err *e)
 {
+	/* budget: pv_peaks_bytes */
 	double *P = malloc((n / 2 + 1) * sizeof *P), m0 = 0, m2 = 0;
 	size_t r;
 	pv_status rc;

@@ -62,6 +62,9 @@ typedef struct pv_peakrate {
 	double zero_rate;    /* eq 2.8.4 at lambda = 0 */
 } pv_peakrate;
 
+/* What pv_peaks allocates for n samples, bytes: the periodogram of the
+ * zero-crossing rate (spectrum.h). */
+double pv_peaks_bytes(size_t n);
 pv_status pv_peaks(const double *z, size_t n, double dx, double lambda,
 		   pv_peakrate *r, pv_err *e);
 

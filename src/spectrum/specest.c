@@ -43,6 +43,7 @@ double pv_bt_lw_bandwidth(size_t m, double dx, pv_lagwin_kind lw)
 
 double pv_window_enbw(size_t L, pv_window win)
 {
+	/* budget: pv_specest_bytes */
 	double *w = malloc(L * sizeof *w), s = 0, s2 = 0;
 	size_t i;
 	if (!w)
@@ -61,6 +62,7 @@ double pv_window_enbw(size_t L, pv_window win)
  * where rho is the window's normalised overlap correlation. */
 double pv_welch_dof(size_t L, size_t noverlap, size_t K, pv_window win)
 {
+	/* budget: pv_specest_bytes */
 	double *w = malloc(L * sizeof *w), U = 0, sum = 0;
 	size_t S = L - noverlap, q, i;
 	if (!w)
@@ -102,6 +104,7 @@ static pv_status nomem(pv_err *e)
 
 static pv_status alloc_rows(pv_specest *s, size_t rows, int two, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	s->nrows = rows;
 	s->n = malloc((rows ? rows : 1) * sizeof *s->n);
 	s->pxx = malloc((rows ? rows : 1) * sizeof *s->pxx);
@@ -123,6 +126,7 @@ typedef struct raw {
 
 static pv_status raw_alloc(raw *r, size_t h, int two, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	r->h = h;
 	r->xx = malloc(h * sizeof *r->xx);
 	r->yy = two ? malloc(h * sizeof *r->yy) : NULL;
@@ -304,18 +308,18 @@ double pv_specest_bytes(size_t n, int two, const pv_psdopts *o)
 {
 	double N = (double)n, h, rows, work = 0;
 	switch (o->method) {
-	case PV_PSD_BT:
+	case PV_PSD_BT: /* the correlation, its lags and their transform */
 		h = (double)o->lags + 1;
 		rows = h;
-		work = pv_correl_bytes(o->lags, two, o->lim);
+		work = pv_correl_bytes(o->lags, two, o->lim) + 96 * h +
+		       pv_fft_plan_bytes(2 * o->lags) + 32 * h;
 		break;
 	case PV_PSD_WELCH:
 		h = rows = (double)(o->segment / 2 + 1);
 		break;
-	default: /* the periodogram's input, spectra and plan */
+	default:
 		h = rows = N / 2 + 1;
-		work = 8 * N + (two ? 2 : 1) * 16 * h + pv_fft_plan_bytes(n) +
-		       16 * (N + 1);
+		work = pv_periodogram_bytes(n, two);
 	}
 	return (o->prewhiten ? (two + 1) * 8 * N : 0) + /* differences */
 	       h * (two ? 32 : 8) + rows * (two ? 40 : 16) + /* raw, kept */

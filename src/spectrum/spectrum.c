@@ -69,10 +69,17 @@ static void scale_all(size_t h, size_t L, double s, double *Pxx,
 	}
 }
 
+double pv_periodogram_bytes(size_t n, int two)
+{
+	return 8.0 * (double)n + (two ? 2 : 1) * 16.0 * (double)(n / 2 + 1) +
+	       pv_fft_plan_bytes(n) + 16.0 * ((double)n + 1);
+}
+
 pv_status pv_periodogram(const double *x, const double *y, size_t n,
 			 double dx, int demean, double *Pxx, double *Pyy,
 			 double complex *Pxy, pv_err *e)
 {
+	/* budget: pv_periodogram_bytes */
 	size_t h = n / 2 + 1, i;
 	double *a = pv_fft_alloc_real(n), mx, my;
 	double complex *X = pv_fft_alloc_complex(h);
@@ -283,6 +290,7 @@ pv_status pv_welch_begin(pv_welch_state *st, size_t n, int two, size_t L,
 			 double *Pyy, double complex *Pxy,
 			 const pv_limits *lim, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	size_t i;
 	memset(st, 0, sizeof *st);
 	st->lim = lim;
@@ -410,6 +418,7 @@ static pv_status transform_lw(const double *Rp, const double *Rn, size_t m,
 			      double dx, pv_lagwin_kind lw, double *re,
 			      double complex *cx, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	double *c = pv_fft_alloc_real(2 * m);
 	double complex *C = pv_fft_alloc_complex(m + 1);
 	size_t r;
@@ -476,6 +485,7 @@ pv_status pv_bt_lw(const double *x, const double *y, size_t n, double dx,
 		   size_t m, pv_lagwin_kind lw, double *Jxx, double *Jyy,
 		   double complex *Jxy, const pv_limits *lim, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	int biased = lw == PV_LAG_PARZEN;
 	double *R = malloc((4 * m + 4) * sizeof *R), *Ry, *Rp, *Rn;
 	pv_correl *w = pv_correl_new(m, lim);
@@ -562,6 +572,7 @@ static void smooth(const double complex *Jr, size_t m, double complex *J)
 static pv_status bt_one(const double *Rp, const double *Rn, size_t m,
 			double dx, double *re, double complex *cx, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	double complex *Jr = malloc(2 * (m + 1) * sizeof *Jr), *J;
 	size_t r;
 	if (!Jr)
@@ -583,6 +594,7 @@ pv_status pv_bt_direct(const double *x, const double *y, size_t n,
 		       double dx, size_t m, double *Jxx, double *Jyy,
 		       double complex *Jxy, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	double *R, *Rp, *Rn, *Rxy;
 	double mx, my;
 	pv_status rc = bt_check(n, m, e);

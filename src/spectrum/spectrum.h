@@ -111,7 +111,10 @@ typedef enum {
 /* ---- raw estimators (scipy layout, index 0 .. Nyquist) ---- */
 
 /* Periodogram of x (and y) of n samples, each less its mean when demean
- * is set: Pxx[0..n/2] (and Pyy, Pxy; pass NULL for one series). */
+ * is set: Pxx[0..n/2] (and Pyy, Pxy; pass NULL for one series).
+ * pv_periodogram_bytes: what it allocates (its input, the spectra, the
+ * plan of n points and its making), for the callers' budget. */
+double pv_periodogram_bytes(size_t n, int two);
 pv_status pv_periodogram(const double *x, const double *y, size_t n,
 			 double dx, int demean, double *Pxx, double *Pyy,
 			 double complex *Pxy, pv_err *e);
