@@ -209,6 +209,7 @@ static pv_obj *adopt_tracks(double **cols, const int *src,
 			    const char **names, int nt, size_t m, double x0,
 			    double dx)
 {
+	/* budget: from_cols */
 	pv_obj *p = pv_profile_new(m, x0, dx, 0, names);
 	int t;
 	for (t = 0; p && t < nt; t++) {

@@ -37,6 +37,7 @@ static void rows_free(rows *r)
 
 static int rows_push(rows *r, const double *vals, int line)
 {
+	/* budget: rows_row */
 	int i;
 	if (r->n == r->cap) {
 		/* first as many rows as the file may hold at 4 bytes a value
@@ -450,6 +451,15 @@ static pv_status rows_row(pv_rowsink *s, const double *vals, int line,
 {
 	rows_sink *r = (rows_sink *)s;
 	r->R.ncol = s->ncol;
+	/* the first arrays stay within the budget (rows_push); doubled,
+	 * they are asked of it first */
+	if (r->R.n == r->R.cap && r->R.cap) {
+		char what[64];
+		snprintf(what, sizeof what, "room for %zu rows", 2 * r->R.cap);
+		if (pv_budget_need(r->R.lim, (8.0 * s->ncol + 4) * 2.0 *
+				   (double)r->R.cap, r->path, what, e))
+			return e->code;
+	}
 	if (rows_push(&r->R, vals, line) != 0)
 		return pv_err_set(e, PV_ENOMEM, "%s: out of memory", r->path);
 	return PV_OK;
