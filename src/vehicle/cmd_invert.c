@@ -79,7 +79,7 @@ static pv_status measured(const pv_ctx *c, const pv_stmt *s, double **f,
 		return PV_OK;
 	}
 	pv_resolve_path(c, w->text, path, sizeof path);
-	if (pv_read_response(path, f, S, n, e) != PV_OK) {
+	if (pv_read_response(&c->lim, path, f, S, n, e) != PV_OK) {
 		pv_err_at(e, w->col, w->len);
 		return e->code;
 	}

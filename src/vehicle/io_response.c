@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "base/textfile.h"
 #include "base/units.h"
 
@@ -44,18 +45,25 @@ static int number(const char *t, double *v)
 	return k > 0 && t[k] == '\0';
 }
 
-static pv_status push(double **f, double **S, size_t *n, size_t *cap,
-		      double x, double y)
+/* A row more, the arrays doubled when full: asked of the budget first
+ * (the two arrays, and the copies the inverse makes of them). */
+static pv_status push(const pv_limits *lim, const char *path, double **f,
+		      double **S, size_t *n, size_t *cap, double x, double y,
+		      pv_err *e)
 {
 	if (*n == *cap) {
 		size_t c = *cap ? 2 * *cap : 256;
-		double *nf = realloc(*f, sizeof *nf * c), *ns;
-		if (!nf)
-			return PV_ENOMEM;
+		double *nf, *ns;
+		char what[64];
+		snprintf(what, sizeof what, "a response of %zu rows", c);
+		if (pv_budget_need(lim, 32.0 * (double)c, path, what, e))
+			return e->code;
+		if (!(nf = realloc(*f, sizeof *nf * c)))
+			return pv_err_nomem(e);
 		*f = nf;
 		ns = realloc(*S, sizeof *ns * c);
 		if (!ns)
-			return PV_ENOMEM;
+			return pv_err_nomem(e);
 		*S = ns;
 		*cap = c;
 	}
@@ -65,8 +73,8 @@ static pv_status push(double **f, double **S, size_t *n, size_t *cap,
 	return PV_OK;
 }
 
-pv_status pv_read_response(const char *path, double **f, double **S,
-			   size_t *n, pv_err *e)
+pv_status pv_read_response(const pv_limits *lim, const char *path,
+			   double **f, double **S, size_t *n, pv_err *e)
 {
 	FILE *fp;
 	pv_lines r;
@@ -100,8 +108,8 @@ pv_status pv_read_response(const char *path, double **f, double **S,
 			rc = pv_err_set(e, PV_EFORMAT, "%s:%d: f = %g is not "
 					"above the previous row's", path,
 					r.line, x);
-		else if (push(f, S, n, &cap, x, y) != PV_OK)
-			rc = pv_err_nomem(e);
+		else
+			rc = push(lim, path, f, S, n, &cap, x, y, e);
 		data = 1;
 	}
 	if (rc == PV_OK && got < 0) {
