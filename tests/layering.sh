@@ -23,6 +23,12 @@
 #    PV_CMD_ANYKEY commands (the exemption below), no command tested by
 #    its name.
 # 5. libpave's undefined symbols: none of curses or readline.
+# 6. Allocations (tests/layering/allocs.awk, issue 19): in the domains,
+#    no malloc, calloc, realloc, FFT array or sized constructor of a
+#    size from the input (not a constant) outside a function that asks
+#    the budget (base/budget.h) or a statement marked /* budget: FUNC */
+#    (FUNC asks it) or /* bounded: WHY */; a function named *_need asks
+#    the budget.
 # Each rule is proven able to fail: the fixtures tests/layering/*.plant
 # are planted, one at a time, in a copy of the tree (and as objects
 # compiled beside the tree's), and each must be found, by its line.
@@ -82,9 +88,15 @@ violations() {
 		$(cat "$work/files")) > "$work/incs"
 	(cd "$1" && awk -f "$fix/calls.awk" $(grep '\.c$' "$work/files")) \
 		> "$work/greps"
-	awk -v layers="$layers" -v uilayers="$uilayers" -v files="$work/files" \
+	{ awk -v layers="$layers" -v uilayers="$uilayers" -v files="$work/files" \
 		-v incs="$work/incs" -v syms="$2" -v greps="$work/greps" \
-		-v exempt="$work/exempt" -f "$fix/rules.awk" | sort
+		-v exempt="$work/exempt" -f "$fix/rules.awk"
+	  allocs "$1"; } | sort
+}
+# allocs TREE: rule 6's violations, over the .c files of the domains
+allocs() {
+	(cd "$1" && awk -f "$fix/allocs.awk" $(echo "$layers" |
+		awk '$3 == "domain" { print $2 }' | sed 's|$|*.c|'))
 }
 what() { cut -f1 "$@"; }
 # copy TREE: the tree's sources into TREE (a new copy)

@@ -242,6 +242,7 @@ pv_status cmd_weighting(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	}
 	if (given && pv_wfilter_design(&d, (pv_wtype)w, fs, e) != PV_OK)
 		return pv_args_at(av, "fs", e);
+	/* bounded: f= of at most 10^6 points (the table) */
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)g.n);
 	if (!o || !pv_obj_add_col(o, "f", "Hz") ||
 	    !(W = pv_obj_add_col(o, "W", "")) ||

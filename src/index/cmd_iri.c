@@ -322,7 +322,7 @@ static pv_status seg_table(const iri_job *j, const pv_iri_segs *t,
 	double dx = j->f.dx;
 	size_t k, nseg = t->nseg;
 	int s;
-	/* charged: seg_need */
+	/* budget: seg_need */
 	pv_obj *o = *made = pv_obj_new(PV_OBJ_TABLE, nseg);
 	if (!o || !pv_obj_add_col(o, "start", "m") ||
 	    !pv_obj_add_col(o, "end", "m") || add_cols(o, j, col))
@@ -749,7 +749,7 @@ pv_status cmd_agree(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	int k;
 	if (agree_setup(c, s, av, &J, e) != PV_OK)
 		return e->code;
-	/* charged: agree_need */
+	/* budget: agree_need */
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)(2 * J.L + 1));
 	if (!o || pv_obj_add_xcol(o, "lag", "m", -(double)J.L * J.dx, J.dx))
 		return pv_err_nomem(e);

@@ -619,6 +619,7 @@ pv_status pv_plot_render(const pv_plot *p, pv_canvas *cv, pv_err *e)
 	/* curves met: again, with room in the legend to say what & means
 	 * and which curves lie wholly under it (a plot without overlaps
 	 * keeps its layout) */
+	/* bounded: a byte a curve */
 	hid = calloc((size_t)p->ns, 1);
 	if (hid)
 		hidden(p, cv, hid);

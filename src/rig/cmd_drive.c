@@ -41,7 +41,7 @@ static void psd_unit(const char *a, const char *b, char *out, size_t n)
 static int points_object(pv_obj **made, const pv_outrow *o, int k,
 			 const double *f, int nf, double **col)
 {
-	/* charged: cmd_points */
+	/* budget: cmd_points */
 	pv_obj *M = *made = pv_obj_new(PV_OBJ_SPECTRUM, (size_t)nf);
 	int i, j, q = 0;
 	if (!M || !pv_obj_add_col(M, "f", "Hz"))
@@ -227,7 +227,7 @@ pv_status cmd_drive(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	    (rc = pv_rig_need(av, T, dt, N, k, pv_drive_bytes(k, N), e)))
 		goto out;
 	drive_channels(M, k, names, units);
-	fv = malloc(M->nrows * sizeof *fv); /* charged: read_matrix */
+	fv = malloc(M->nrows * sizeof *fv); /* budget: read_matrix */
 	r = pv_rng_new((unsigned long)seed);
 	D = *made = pv_signal_new(N, dt, k, names, units);
 	if (!fv || !r || !D) {

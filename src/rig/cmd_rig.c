@@ -45,6 +45,7 @@ static int two_slope(const pv_obj *S, pv_rig_law *law)
 static int pred_table(pv_obj **made, int rows, int speeds, int closed,
 		      double **col)
 {
+	/* bounded: speeds= of at most 10^4, or a row a wheel */
 	pv_obj *T = *made = pv_obj_new(PV_OBJ_TABLE, (size_t)rows);
 	int i;
 	if (!T)

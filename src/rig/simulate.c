@@ -545,6 +545,7 @@ pv_status pv_sim_response(const pv_model *m, const pv_outrow *rows,
 {
 	pv_simsys *sys = malloc(sizeof *sys);
 	pv_simdisc *d = malloc(sizeof *d);
+	/* bounded: at most PV_RIG_MAXOUT outputs */
 	pv_simout *so = malloc(sizeof *so * (size_t)(nout > 0 ? nout : 1));
 	pv_status rc;
 	int j;

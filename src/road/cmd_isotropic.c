@@ -132,6 +132,7 @@ static pv_status iso_profile(const pv_obj *p, isojob *j, pv_err *e)
 static pv_status positive_rows(const pv_obj *S, isojob *j, double **nout,
 			       double **Jout, size_t *rows, pv_err *e)
 {
+	/* bounded: copies of the spectrum's rows */
 	const pv_col *cn = pv_obj_col(S, "n"), *cj = pv_obj_col(S, "J");
 	size_t k, m = 0;
 	double *n, *J;
@@ -202,6 +203,7 @@ static pv_status iso_spectrum(const pv_obj *S, isojob *j, pv_err *e)
 static pv_status coh_object(size_t rows, pv_obj **made, double **on,
 			    double **og, double **oj, double **ox, pv_err *e)
 {
+	/* budget: iso_need */
 	pv_obj *o = *made = pv_obj_new(PV_OBJ_FUNCTION, rows);
 	*on = o ? pv_obj_add_col(o, "n", "c/m") : NULL;
 	*og = *on ? pv_obj_add_col(o, "g", "") : NULL;
@@ -379,6 +381,7 @@ static pv_status fit_estimate(const pv_ctx *c, const pv_obj *p, isojob *j,
 	    pv_specest_run(X->v, R && L ? L->v : NULL, p->nrows,
 			   pv_profile_dx(p), &o, t, e))
 		return e->code;
+	/* budget: pv_specest_bytes */
 	if (!(*J = malloc((t->nrows ? t->nrows : 1) * sizeof **J)))
 		return pv_err_nomem(e);
 	for (i = 0; i < t->nrows; i++) {
@@ -401,6 +404,7 @@ static pv_status law_coherency(isojob *j, const pv_roadlaw *m,
 			       const double *n, double *J, size_t k,
 			       pv_obj **made, pv_err *e)
 {
+	/* bounded: copies of the spectrum's rows */
 	double lo = fmin(n[0], 0.5 * PV_N0_DODDS);
 	double hi = fmax(n[k - 1], 2.0 * PV_N0_DODDS), *tn;
 	size_t i, pts = (size_t)ceil(50 * log10(hi / lo)) + 2;
@@ -459,6 +463,7 @@ static pv_status iso_fit(const pv_ctx *c, const pv_obj *p, isojob *j,
 static pv_status iso_correlation(const isojob *j, pv_obj **made,
 				 pv_err *e)
 {
+	/* budget: iso_need */
 	pv_obj *o = *made = pv_obj_new(PV_OBJ_FUNCTION, j->m + 1);
 	double *R, *RX;
 	if (!o || pv_obj_add_xcol(o, "lag", "m", 0, j->dx) ||

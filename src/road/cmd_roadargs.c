@@ -40,6 +40,7 @@ pv_obj *pv_roadlaw_object(const pv_roadlaw *m, double n1, double n2,
 {
 	size_t rows = pv_roadlaw_rows(m, n1, n2, points);
 	double *n, *J;
+	/* bounded: points= of at most 10^6 (the table) */
 	pv_obj *o = pv_spec_new(rows, &n, &J);
 	if (o)
 		pv_roadlaw_tabulate(m, n1, n2, points, n, J);

@@ -194,6 +194,7 @@ static int synth_fields(const pv_stmt *s, const synth_req *q, pv_obj *p,
 pv_status cmd_synth(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		    pv_obj **made, pv_err *e)
 {
+	/* budget: read_request */
 	static const char *const one[] = {"z"}, *const two[] = {"left",
 								 "right"};
 	synth_req q;

@@ -194,6 +194,7 @@ pv_status pv_isocoh_many(const double *n, const double *J, size_t rows,
 	if (m < 3 || !(hi > lo))
 		return pv_isocoh(n, J, rows, d, x, m, g, e);
 	ng = (size_t)ceil(50 * log10(hi / lo)) + 2;
+	/* bounded: 50 points a decade of the rows */
 	gn = malloc(2 * ng * sizeof *gn);
 	if (!gn)
 		return pv_err_nomem(e);

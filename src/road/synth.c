@@ -110,6 +110,7 @@ static double seg_integral(const pv_shino *w, size_t i, double lo, double hi)
 pv_shino *pv_shino_new(const double *n, const double *J, size_t rows,
 		       double a, double b)
 {
+	/* bounded: a copy of the spectrum's rows */
 	pv_shino *w;
 	size_t i, m = 0;
 	a = fmax(a, n[0]);

@@ -47,6 +47,7 @@ static pv_status coherency_at(const pv_synth_req *q, const double *x,
 static pv_status split_lines(const pv_synth_req *q, const double *G,
 			     double *Gm, double *Gs, pv_err *e)
 {
+	/* budget: read_request */
 	size_t k, m = 0, half = q->N / 2;
 	double dn = 1 / ((double)q->N * q->dx), *x, *Jx, *g;
 	pv_status rc;
@@ -88,6 +89,7 @@ static double sum_ms(const double *G, size_t half, double dn)
 static pv_status run_fft(const pv_synth_req *q, pv_rng *r, double *z0,
 			 double *z1, double *ms, pv_err *e)
 {
+	/* budget: read_request */
 	size_t half = q->N / 2, k;
 	double period = (double)q->N * q->dx;
 	double *G = malloc(3 * (half + 1) * sizeof *G);
@@ -155,6 +157,7 @@ static pv_status run_shino(const pv_synth_req *q, pv_rng *r, double *z0,
 		pv_shino_free(w0);
 		return rc;
 	}
+	/* bounded: a copy of the spectrum's rows */
 	Jm = malloc(3 * q->rows * sizeof *Jm);
 	if (!Jm)
 		return pv_err_nomem(e);

@@ -34,6 +34,7 @@ static pv_status corr_need(const pv_args *av, const char *pname, size_t m,
 /* Columns lag (x0 + i dx) and the named correlation columns. */
 static pv_obj *corr_object(size_t rows, double lag0, double dx)
 {
+	/* budget: corr_need */
 	pv_obj *o = pv_obj_new(PV_OBJ_FUNCTION, rows);
 	if (o && pv_obj_add_xcol(o, "lag", "m", lag0, dx)) {
 		pv_obj_free(o);

@@ -34,6 +34,7 @@ static int detrend_track(pv_obj *q, int t, const double *z, size_t n,
 
 static pv_obj *new_like(const pv_obj *p, size_t n, double x0)
 {
+	/* budget: cmd_detrend */
 	const char *names[PV_MAX_TRACKS];
 	int t, nt = pv_profile_ntracks(p);
 	for (t = 0; t < nt && t < PV_MAX_TRACKS; t++)

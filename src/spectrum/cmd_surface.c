@@ -16,6 +16,7 @@
 
 static int set_unit(pv_col *c, const char *unit)
 {
+	/* bounded: a unit's name */
 	char *u = malloc(strlen(unit) + 1);
 	if (!u)
 		return -1;

@@ -27,6 +27,7 @@ struct pv_correl {
 
 pv_correl *pv_correl_new(size_t m, const pv_limits *lim)
 {
+	/* budget: pv_correl_bytes */
 	pv_correl *w = calloc(1, sizeof *w);
 	size_t h;
 	int i;

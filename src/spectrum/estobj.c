@@ -61,6 +61,7 @@ pv_status pv_est_object(pv_kind k, const pv_specin *in, const pv_specest *t,
 			const char *const *names, const char *const *units,
 			double **cols, pv_obj **made, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	pv_obj *o = *made = pv_obj_new(k, t->nrows);
 	double *n = o ? pv_obj_add_col(o, in->signal ? "f" : "n",
 				       in->signal ? "Hz" : "c/m") : NULL;

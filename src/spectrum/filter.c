@@ -186,6 +186,7 @@ static double golden_dev(const double *b, size_t k, double dx, double fc,
 pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
 			   double ft, double *dev, pv_err *e)
 {
+	/* budget: design_fits */
 	size_t P = pv_fft_good_size(16 * k > 4096 ? 16 * k : 4096), s, j;
 	double *a = pv_fft_alloc_real(P), worst = 0;
 	double complex *A = pv_fft_alloc_complex(P / 2 + 1);
@@ -285,6 +286,7 @@ size_t pv_highpass_span(size_t k)
 pv_status pv_highpass_begin(pv_highpass_state *st, const double *b,
 			    size_t k, size_t n, pv_ends ends, pv_err *e)
 {
+	/* budget: design_fits */
 	size_t j, K = 2 * k + 1;
 	memset(st, 0, sizeof *st);
 	st->b = b;

@@ -142,6 +142,7 @@ size_t pv_series_chunk(const pv_psdopts *o)
 static pv_status chunked(feed *F, const pv_psdopts *o, pv_specest *t,
 			 pv_err *e)
 {
+	/* bounded: a chunk of the stream (survey_stream.h) */
 	const pv_rows *r = F->r;
 	pv_status rc;
 	if (o->method != PV_PSD_WELCH)

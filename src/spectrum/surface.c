@@ -103,6 +103,7 @@ pv_status pv_parkhilovski(const double *right, const double *left,
 			  size_t n, double dx, double width, size_t m,
 			  const pv_limits *lim, pv_parkh *out, pv_err *e)
 {
+	/* budget: cmd_decompose */
 	double *z = malloc(2 * n * sizeof *z), *psi = z + n;
 	double *R = malloc((4 * m + 3) * sizeof *R);
 	double *A = R + 2 * m + 1, *B = A + m + 1;  /* R(0)s at A[0], B[0] */

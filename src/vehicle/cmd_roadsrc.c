@@ -47,6 +47,7 @@ static void cross_of(const void *u, double n, double *JR, double *JL,
 static pv_status isotropic(pv_arg_road *r, double d, double n_lo, double n_hi,
 			   pv_err *e)
 {
+	/* bounded: the road's rows, 40 points a decade */
 	const pv_col *cn = pv_obj_col(r->S, "n"), *cj = pv_obj_col(r->S, "J");
 	size_t i, m = 0, rows = r->S->nrows;
 	double *n = malloc(sizeof *n * (rows + 1)), *J = malloc(sizeof *J * (rows + 1));

@@ -187,6 +187,7 @@ static const pv_objops modes_ops = {md_free, md_copy, md_print, NULL};
 static pv_status modes_object(const pv_model *m, const modes_data *d,
 			      pv_obj **made)
 {
+	/* bounded: a row a mode, at most 2 PV_MODEL_MAXN */
 	pv_obj *o = pv_obj_new(PV_OBJ_TABLE, (size_t)d->md.nd);
 	double *cm, *cf, *cz, *cn;
 	int i, bad = 0;
@@ -313,7 +314,7 @@ static int transfer_object(pv_obj **made, int inputs, int along_v,
 			   const pv_grid *vg, const double *f, int n,
 			   const char *t2u, double **cols)
 {
-	/* charged: cmd_transfer */
+	/* budget: cmd_transfer */
 	pv_obj *fo = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)n);
 	int i, nc = pv_transfer_ncols(inputs);
 	if (!fo || !pv_obj_add_col(fo, along_v ? "v" : "f",

@@ -212,7 +212,7 @@ pv_status pv_sweep_run(const pv_sweep_spec *sp, const double *values,
 		return pv_err_set(e, PV_EARG, "weighting %d: expected a "
 				  "pv_wtype", sp->weighting);
 	/* S, the road (6 nf) and W^2 (nf), once per sweep */
-	S = malloc(sizeof *S * (size_t)sp->nf * 8); /* charged: cmd_sweep */
+	S = malloc(sizeof *S * (size_t)sp->nf * 8); /* budget: cmd_sweep */
 	if (!S)
 		return pv_err_nomem(e);
 	if (sp->weighted) {

@@ -11,6 +11,7 @@
 pv_status pv_vpreview_init(pv_vpreview *p, int nf, double f1, double f2,
 			   pv_err *e)
 {
+	/* bounded: at most 10^5 frequencies */
 	int i;
 	memset(p, 0, sizeof *p);
 	if (nf < 2 || nf > 100000 || !(f1 > 0) || !(f2 > f1))
