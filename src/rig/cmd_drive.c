@@ -231,7 +231,7 @@ pv_status cmd_drive(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	r = pv_rng_new((unsigned long)seed);
 	D = *made = pv_signal_new(N, dt, k, names, units);
 	if (!fv || !r || !D) {
-		rc = pv_err_set(e, PV_ENOMEM, "out of memory");
+		rc = D ? pv_err_nomem(e) : pv_rig_nomem(av, T, dt, N, k, e);
 		goto out;
 	}
 	for (q = 0; q < M->nrows; q++)

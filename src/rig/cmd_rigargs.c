@@ -34,6 +34,18 @@ pv_status pv_rig_need(const pv_args *av, double T, double dt, size_t N,
 			  : "dt", e);
 }
 
+pv_status pv_rig_nomem(const pv_args *av, double T, double dt, size_t N,
+		       int nch, pv_err *e)
+{
+	char key[96], what[96];
+	snprintf(key, sizeof key, "duration=%g s, dt=%g s", T, dt);
+	snprintf(what, sizeof what, "a record of %zu samples in %d channel%s",
+		 N, nch, nch == 1 ? "" : "s");
+	pv_budget_nomem(8.0 * (double)N * nch, key, what, e);
+	return pv_args_at(av, pv_args_given(av, "duration") ? "duration"
+			  : "dt", e);
+}
+
 pv_status pv_rig_geometry(const pv_args *av, double *a, double *track,
 			  pv_err *e)
 {

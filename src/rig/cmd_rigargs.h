@@ -35,5 +35,10 @@ pv_status pv_rig_samples(double T, double dt, size_t *N, pv_err *e);
  * dt=) when given. */
 pv_status pv_rig_need(const pv_args *av, double T, double dt, size_t N,
 		      int nch, double work, pv_err *e);
+/* The record asked for could not be made: PV_ENOMEM, "duration=T s,
+ * dt=DT s: out of memory for a record of N samples in NCH channels
+ * (SIZE)", the caret as pv_rig_need's. */
+pv_status pv_rig_nomem(const pv_args *av, double T, double dt, size_t N,
+		       int nch, pv_err *e);
 
 #endif

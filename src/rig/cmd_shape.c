@@ -66,7 +66,8 @@ pv_status cmd_shape(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		return e->code;
 	W = *made = pv_signal_new(N, dt, 1, name, unit);
 	if (!W)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_rig_nomem(av, pv_args_num(av, "duration"), dt, N, 1,
+				    e);
 	if ((rc = pv_shape_make(time_spectrum, &t, f2, f1, dt, (int)order,
 				(unsigned long)seed, N, &h,
 				pv_signal_ch_mut(W, 0), e)))

@@ -81,8 +81,12 @@ pv_status cmd_simulate(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		return e->code;
 	}
 	H = *made = pv_signal_new(W->nrows, dt, nout, cn, cu);
-	if (!H)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	if (!H) {
+		pv_budget_nomem(8.0 * (double)W->nrows * nout,
+				s->args[1].text, what, e);
+		pv_err_at(e, s->args[1].col, s->args[1].len);
+		return e->code;
+	}
 	for (j = 0; j < nout; j++)
 		y[j] = pv_signal_ch_mut(H, j);
 	rc = pv_sim_response(&m, rows, nout, method == SIM_EXACT, dt, RK_TOL,

@@ -149,7 +149,7 @@ static pv_status wheels_profile(const pv_args *av, const pv_obj *P,
 		return e->code;
 	*made = pv_signal_new(q->N, q->dt, 4, wheel_names, wheel_units);
 	if (!*made)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+		return pv_rig_nomem(av, q->T, q->dt, q->N, 4, e);
 	for (i = 0; i < 4; i++)
 		z[i] = pv_signal_ch_mut(*made, i);
 	pv_wheels_profile(R->v, L->v, P->nrows, x0, dxp, q->a, q->v * q->dt,
@@ -191,8 +191,7 @@ static pv_status wheels_spectrum(const pv_ctx *c, const pv_args *av,
 		return e->code;
 	*made = pv_signal_new(q->N, q->dt, 4, wheel_names, wheel_units);
 	if (!*made)
-		return pv_err_set(e, PV_ENOMEM, "out of memory for %zu "
-				  "samples", q->N);
+		return pv_rig_nomem(av, q->T, q->dt, q->N, 4, e);
 	for (i = 0; i < 4; i++)
 		z[i] = pv_signal_ch_mut(*made, i);
 	if ((rc = pv_wheels_spectrum(q, n, J, S->nrows, z, &ms, e)))
