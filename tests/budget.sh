@@ -61,4 +61,72 @@ out=$("$PAVE" -c 'RB = road route=B' -c 'S = synth RB length=10000m dx=0.1m' 2>&
 "$PAVE" -c 'set memory 16MiB; RB = road route=B' -c 'S = synth RB length=100000m dx=0.1m' > /dev/null 2> err; st=$?
 [ $st -eq 1 ] && grep -qx -- "-c:1: error: length=100000m: a synthesis of that many samples needs 61 MiB, more than the memory budget of 16 MiB (set memory to change it)" err \
 	&& ok "1 million samples do not fit 16 MiB" || not_ok "16 MiB ($st): $(cat err)"
+
+# issue 19: the newer commands within set memory 100MB (they peaked at
+# 0.8 to 1.8 GB), each refused before it takes memory: the statement's
+# peak (/usr/bin/time) at most 10 MB over its setup's alone.
+peak() { # peak SETUP [STATEMENT]: the run's peak in kB (file rusage),
+	# its status (file status) and its stderr (file err)
+	/usr/bin/time -f '%M' -o rusage "$PAVE" -c "$1" ${2:+-c "$2"} \
+		> /dev/null 2> err
+	echo $? > status
+}
+refused() { # refused DESCRIPTION MESSAGE SETUP STATEMENT
+	peak "$3"; s0=$(tail -n 1 rusage)
+	peak "$3" "$4"; s1=$(tail -n 1 rusage); st=$(cat status)
+	msg=$(grep '^-c:1: error: ' err | head -1 | sed 's/^-c:1: error: //')
+	if [ $st -eq 1 ] && [ "$msg" = "$2" ]; then ok "$1: refused"
+	else not_ok "$1 ($st): '$msg'"; fi
+	[ $((s1 - s0)) -lt 10000 ] && ok "$1: peak $s1 kB (setup $s0 kB)" ||
+		not_ok "$1: peak $s1 kB (setup $s0 kB)"
+}
+R='RB = road route=B'
+refused "wheels at 100MB" \
+	"duration=400000 s, dt=0.02 s: a record of 20000000 samples in 4 channels needs 2.09 GiB, more than the memory budget of 95.4 MiB (set memory to change it)" \
+	"set memory 100MB; $R" \
+	"W = wheels RB speed=20 wheelbase=2.5 duration=400000 dt=0.02"
+refused "shape at 100MB" \
+	"duration=1e+06 s, dt=0.02 s: a record of 50000000 samples in 1 channel needs 381 MiB, more than the memory budget of 95.4 MiB (set memory to change it)" \
+	"set memory 100MB; $R" \
+	"Z = shape RB speed=20 band=1:20Hz dt=0.02 duration=1000000"
+refused "simulate at 100MB" \
+	"W: a response of 1500000 samples in 9 channels needs 103 MiB, more than the memory budget of 95.4 MiB (set memory to change it)" \
+	"$R; V = vehicle new full; W = wheels RB speed=20 wheelbase=2.5 duration=30000 dt=0.02 method=cosines terms=10; set memory 100MB" \
+	"H = simulate V W output=body.acc,body.disp,body.vel,pitch.acc,roll.acc,wheel(1).acc,wheel(2).acc,wheel(3).acc,wheel(4).acc"
+M='V = vehicle new half; M = points V output=travel(front),body.acc road=RB speed=20'
+refused "drive at 100MB" \
+	"duration=1e+06 s, dt=0.02 s: a record of 50000000 samples in 2 channels needs 3.54 GiB, more than the 95.2 MiB left of the memory budget of 95.4 MiB (set memory to change it)" \
+	"set memory 100MB; $R; $M" "D = drive M duration=1000000 dt=0.02"
+refused "comfort at 100MB" \
+	"Z: the weighted history needs 114 MiB, more than the memory budget of 95.4 MiB (set memory to change it)" \
+	"$R; Z = shape RB speed=20 band=1:20Hz dt=0.02 duration=300000; set memory 100MB" \
+	"C = comfort Z"
+awk 'BEGIN { print "x,left,right"; for (i = 0; i < 2000000; i++)
+	printf "%d.%d,%d,%d\n", i / 10, i % 10, i % 7, i % 5 }' > iri.csv
+refused "streamed iri segment=0.1m at 100MB" \
+	"segment=0.1 m: a table of 1999997 segments needs 153 MiB, more than the memory budget of 95.4 MiB (set memory to change it)" \
+	"set memory 100MB" "I = iri file=iri.csv segment=0.1m"
+# the default budget (at most 4 GiB) refuses what took 22.3 GB
+peak "$R" "W = wheels RB speed=20 wheelbase=2.5 duration=5e6 dt=0.02"
+s1=$(tail -n 1 rusage); st=$(cat status)
+msg=$(grep '^-c:1: error: ' err | head -1 | sed 's/^-c:1: error: //')
+case $st:$msg in
+"1:duration=5e+06 s, dt=0.02 s: a record of 250000000 samples in 4 channels needs 26.1 GiB, more than the memory budget of "*)
+	ok "wheels duration=5e6 refused at the default budget" ;;
+*)	not_ok "wheels duration=5e6 at the default budget ($st): '$msg'" ;;
+esac
+[ "$s1" -lt 100000 ] && ok "  its peak $s1 kB" || not_ok "  its peak $s1 kB"
+# under ulimit -v the budget lets the record be asked for and the system
+# refuses it: the message says out of memory, with what and its size
+for stmt in "D = drive M duration=2000000 dt=0.02" \
+	"W = wheels RB speed=20 wheelbase=2.5 duration=1e6 dt=0.02"; do
+	(ulimit -v 1000000 && "$PAVE" -c "set memory 100GB; $R; $M" -c "$stmt") \
+		> /dev/null 2> err; st=$?
+	msg=$(grep '^-c:1: error: ' err | head -1 | sed 's/^-c:1: error: //')
+	case $st:$msg in
+	"1:duration="*": out of memory for a record of "*" samples in "*) \
+		ok "under ulimit -v: ${stmt%% *} says: $msg" ;;
+	*)	not_ok "under ulimit -v: $stmt ($st): '$msg'" ;;
+	esac
+done
 done_testing
