@@ -106,6 +106,30 @@ awk 'BEGIN { print "x,left,right"; for (i = 0; i < 2000000; i++)
 refused "streamed iri segment=0.1m at 100MB" \
 	"segment=0.1 m: a table of 1999997 segments needs 153 MiB, more than the memory budget of 95.4 MiB (set memory to change it)" \
 	"set memory 100MB" "I = iri file=iri.csv segment=0.1m"
+# the readers' arrays, asked for as they double: a text survey and a
+# response file of 2e6 rows in 16 MiB are refused, the statement within
+# the budget (it read on, 30 MB and more, before)
+awk 'BEGIN { print "x,z"; for (i = 0; i < 2000000; i++)
+	printf "%d.%d,%d\n", i / 10, i % 10, i % 7 }' > survey.csv
+awk 'BEGIN { print "f,S"; for (i = 1; i < 2000000; i++)
+	printf "%d.%03d,1\n", i / 1000, i % 1000 }' > response.csv
+for c in "load|P = load survey.csv|survey.csv: room for 1677720 rows needs 32 MiB" \
+	"invert|T = invert \"response.csv\" road=RB speed=20|response.csv: a response of 1048576 rows needs 32 MiB"; do
+	IFS='|' read -r name stmt want <<EOF2
+$c
+EOF2
+	peak "set memory 16MiB; $R"; s0=$(tail -n 1 rusage)
+	peak "set memory 16MiB; $R" "$stmt"; s1=$(tail -n 1 rusage)
+	st=$(cat status)
+	msg=$(grep '^-c:1: error: ' err | head -1 | sed 's/^-c:1: error: //')
+	case $st:$msg in
+	"1:$want, more than the memory budget of 16 MiB (set memory to change it)")
+		ok "$name of 2e6 rows refused at 16 MiB" ;;
+	*)	not_ok "$name of 2e6 rows at 16 MiB ($st): '$msg'" ;;
+	esac
+	[ $((s1 - s0)) -lt 16384 ] && ok "  its peak $s1 kB (setup $s0 kB)" ||
+		not_ok "  its peak $s1 kB (setup $s0 kB)"
+done
 # the default budget (at most 4 GiB) refuses what took 22.3 GB
 peak "$R" "W = wheels RB speed=20 wheelbase=2.5 duration=5e6 dt=0.02"
 s1=$(tail -n 1 rusage); st=$(cat status)
