@@ -296,12 +296,12 @@ pv_status pv_stream_pass(const pv_stream *st, size_t overlap, pv_stream_fn fn,
 	P.fn = fn;
 	P.ctx = ctx;
 	{
-		/* the chunks are all a pass holds, so they are what the
-		 * budget is asked for */
+		/* the chunks are all a pass holds: charged while it runs, so
+		 * what its consumer asks for is asked beside them */
 		char what[64];
 		snprintf(what, sizeof what, "a chunk of %zu samples", st->chunk);
-		if ((rc = pv_budget_need(st->opts.lim, 8.0 * (double)st->chunk *
-					 st->ntracks, st->path, what, e))
+		if ((rc = pv_budget_charge(st->opts.lim, 8.0 * (double)st->chunk
+					   * st->ntracks, st->path, what, e))
 		    != PV_OK)
 			return rc;
 	}
@@ -321,6 +321,7 @@ pv_status pv_stream_pass(const pv_stream *st, size_t overlap, pv_stream_fn fn,
 			e);
 	for (t = 0; t < st->ntracks; t++)
 		free(P.buf[t]);
+	pv_budget_release(st->opts.lim, 8.0 * (double)st->chunk * st->ntracks);
 	return rc;
 }
 

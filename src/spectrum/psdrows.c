@@ -5,6 +5,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
+
 /* The sums of the variance's two passes.  A series is x alone (two 0) or
  * a x + c y: the mean track a = c = 1/2, the slope a = -c = 1/(2b) (eq
  * 2.5.16). */
@@ -142,7 +144,6 @@ size_t pv_series_chunk(const pv_psdopts *o)
 static pv_status chunked(feed *F, const pv_psdopts *o, pv_specest *t,
 			 pv_err *e)
 {
-	/* bounded: a chunk of the stream (survey_stream.h) */
 	const pv_rows *r = F->r;
 	pv_status rc;
 	if (o->method != PV_PSD_WELCH)
@@ -155,13 +156,18 @@ static pv_status chunked(feed *F, const pv_psdopts *o, pv_specest *t,
 				  r->label ? r->label : "rows", r->chunk,
 				  pv_series_chunk(o), o->segment);
 	F->diff = o->prewhiten;
-	if (F->diff && (!(F->ux = malloc(r->chunk * sizeof(double))) ||
-			!(F->uy = malloc(r->chunk * sizeof(double)))))
-		return pv_err_nomem(e);
+	if (F->diff &&
+	    (!(F->ux = pv_budget_alloc(r->lim, 8.0 * (double)r->chunk,
+				       r->label, "a chunk's differences", e)) ||
+	     !(F->uy = pv_budget_alloc(r->lim, 8.0 * (double)r->chunk,
+				       r->label, "a chunk's differences", e)))) {
+		pv_budget_free(r->lim, F->ux);
+		return e->code;
+	}
 	rc = pv_specest_welch_fed(r->n, F->j->mode != PV_SERIES_ONE, r->dx, o,
 				  feed_welch, F, t, e);
-	free(F->ux);
-	free(F->uy);
+	pv_budget_free(r->lim, F->ux);
+	pv_budget_free(r->lim, F->uy);
 	return rc;
 }
 

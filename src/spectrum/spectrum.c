@@ -236,10 +236,12 @@ static pv_status welch_run(const double *x, const double *y, size_t first,
 	snprintf(key, sizeof key, "segment=%zu", L);
 	snprintf(what, sizeof what, nt > 1 ? "welch on %d threads (set "
 		 "threads)" : "welch", nt);
-	if (pv_budget_need(lim, welch_bytes(L, two, nt), key, what, e) != PV_OK)
+	/* the plan first (charged while cached), then the arrays beside it,
+	 * held until they are freed: a chunk's run asks as the first did */
+	if (pv_fft_plan(lim, L, 0, key, e) != PV_OK ||
+	    pv_budget_charge(lim, welch_bytes(L, two, nt), key, what, e) !=
+	    PV_OK)
 		return e->code;
-	if (pv_fft_prepare(L, 0) != 0)
-		return noplan(e, L);
 	memset(&J, 0, sizeof J);
 	J.x = x;
 	J.y = y;
@@ -276,6 +278,7 @@ static pv_status welch_run(const double *x, const double *y, size_t first,
 		pv_fft_free(J.Y[i]);
 	}
 	pv_fft_free(J.slots);
+	pv_budget_release(lim, welch_bytes(L, two, nt));
 	return rc;
 }
 
