@@ -106,18 +106,24 @@ awk 'BEGIN { print "x,left,right"; for (i = 0; i < 2000000; i++)
 refused "streamed iri segment=0.1m at 100MB" \
 	"segment=0.1 m: a table of 1999997 segments needs 153 MiB, more than the memory budget of 95.4 MiB (set memory to change it)" \
 	"set memory 100MB" "I = iri file=iri.csv segment=0.1m"
-# a streamed psd holds its chunks, their differences, the plan and the
-# segments' arrays at once: charged as they are made, a segment too long
-# is refused before a chunk is read (it read one, 104 MB, before)
-peak "set memory 64MB"; s0=$(tail -n 1 rusage)
-peak "set memory 64MB" "J = psd file=iri.csv segment=1500000"
-s1=$(tail -n 1 rusage); st=$(cat status)
-msg=$(grep '^-c:1: error: ' err | head -1 | sed 's/^-c:1: error: //')
-[ "$st:$msg" = "1:iri.csv: a chunk of 3000002 samples needs 45.8 MiB, more than the 15.3 MiB left of the memory budget of 61 MiB (set memory to change it)" ] &&
-	ok "psd file= segment=1500000 refused at 64MB" ||
-	not_ok "psd file= segment=1500000 at 64MB ($st): '$msg'"
-[ $((s1 - s0)) -lt 64000 ] && ok "  its peak $s1 kB (setup $s0 kB)" ||
-	not_ok "  its peak $s1 kB (setup $s0 kB)"
+# a streamed psd holds its chunks, their differences, the plan, the
+# segments' arrays and the spectra at once: each charged as it is made,
+# a segment too long is refused before anything is read (segment=1500000
+# read a chunk, 104 MB, before) and one that held more than the budget
+# (segment=500000 ran at 77 MB) is refused within it
+for c in "1500000|segment=1500000: welch's spectra needs 97.3 MiB, more than the memory budget of 61 MiB" \
+	"500000|iri.csv: a chunk of 1048576 samples needs 16 MiB, more than the 12.6 MiB left of the memory budget of 61 MiB"; do
+	seg=${c%%|*}
+	peak "set memory 64MB"; s0=$(tail -n 1 rusage)
+	peak "set memory 64MB" "J = psd file=iri.csv segment=$seg"
+	s1=$(tail -n 1 rusage); st=$(cat status)
+	msg=$(grep '^-c:1: error: ' err | head -1 | sed 's/^-c:1: error: //')
+	[ "$st:$msg" = "1:${c#*|} (set memory to change it)" ] &&
+		ok "psd file= segment=$seg refused at 64MB" ||
+		not_ok "psd file= segment=$seg at 64MB ($st): '$msg'"
+	[ $((s1 - s0)) -lt 64000 ] && ok "  its peak $s1 kB (setup $s0 kB)" ||
+		not_ok "  its peak $s1 kB (setup $s0 kB)"
+done
 # the readers' arrays, asked for as they double: a text survey and a
 # response file of 2e6 rows in 16 MiB are refused, the statement within
 # the budget (it read on, 30 MB and more, before)

@@ -2,6 +2,7 @@
 #include "spectrum/psdrows.h"
 
 #include <complex.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -145,6 +146,10 @@ static pv_status chunked(feed *F, const pv_psdopts *o, pv_specest *t,
 			 pv_err *e)
 {
 	const pv_rows *r = F->r;
+	pv_psdopts q = *o;
+	int two = F->j->mode != PV_SERIES_ONE;
+	double spectra;
+	char key[48];
 	pv_status rc;
 	if (o->method != PV_PSD_WELCH)
 		return pv_err_set(e, PV_EARG, "%s: only method=welch is "
@@ -155,19 +160,26 @@ static pv_status chunked(feed *F, const pv_psdopts *o, pv_specest *t,
 				  "fewer than the %zu a segment of %zu needs",
 				  r->label ? r->label : "rows", r->chunk,
 				  pv_series_chunk(o), o->segment);
+	/* held while the chunks run: the spectra and the object of their
+	 * rows (the differences are a chunk's, below, not the record's) */
+	q.prewhiten = 0;
+	spectra = pv_specest_bytes(r->n, two, &q);
+	snprintf(key, sizeof key, "segment=%zu", o->segment);
+	if (pv_budget_charge(r->lim, spectra, key, "welch's spectra", e))
+		return e->code;
 	F->diff = o->prewhiten;
 	if (F->diff &&
 	    (!(F->ux = pv_budget_alloc(r->lim, 8.0 * (double)r->chunk,
 				       r->label, "a chunk's differences", e)) ||
 	     !(F->uy = pv_budget_alloc(r->lim, 8.0 * (double)r->chunk,
-				       r->label, "a chunk's differences", e)))) {
-		pv_budget_free(r->lim, F->ux);
-		return e->code;
-	}
-	rc = pv_specest_welch_fed(r->n, F->j->mode != PV_SERIES_ONE, r->dx, o,
-				  feed_welch, F, t, e);
+				       r->label, "a chunk's differences", e))))
+		rc = e->code;
+	else
+		rc = pv_specest_welch_fed(r->n, two, r->dx, o, feed_welch, F,
+					  t, e);
 	pv_budget_free(r->lim, F->ux);
 	pv_budget_free(r->lim, F->uy);
+	pv_budget_release(r->lim, spectra);
 	return rc;
 }
 
