@@ -62,18 +62,15 @@ static void catch_signals(void)
 /* A whole text file, lines ended by newlines (textfile.h's checks). */
 static pv_status read_text(const char *path, pv_buf *b, pv_err *e)
 {
-	FILE *f;
 	pv_lines r;
 	int got;
-	if (pv_file_open(path, &f, e) != PV_OK)
+	if (pv_lines_open(&r, path, e) != PV_OK)
 		return e->code;
-	pv_lines_init(&r, f, path);
 	while ((got = pv_lines_next(&r, e)) == 1) {
 		pv_buf_puts(b, r.s);
 		pv_buf_putc(b, '\n');
 	}
 	pv_lines_release(&r);
-	fclose(f);
 	return got < 0 ? e->code : PV_OK;
 }
 

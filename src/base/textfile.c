@@ -1,10 +1,9 @@
-/* textfile.c - careful file access shared by every reader (textfile.h). */
+/* textfile.c - the one reader (textfile.h). */
 #include "base/textfile.h"
 
-#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
-#include <signal.h>
+#include <poll.h>
 #include <stdarg.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,49 +12,118 @@
 
 #include "base/interrupt.h"
 
-pv_status pv_file_open(const char *path, FILE **f, pv_err *e)
+/* A wait for a pipe's bytes wakes this often to read the flag, should a
+ * signal come between the flag's test and poll(2). */
+#define WAIT_MS 100
+
+static const char *kind_of(mode_t m)
 {
-	struct stat st;
-	if (stat(path, &st) != 0)
-		return pv_err_set(e, PV_EIO, "cannot open '%s': %s", path,
-				  strerror(errno));
-	if (S_ISDIR(st.st_mode))
-		return pv_err_set(e, PV_EIO, "'%s' is a directory, expected "
-				  "a file", path);
-	*f = fopen(path, "rb");
-	if (!*f)
-		return pv_err_set(e, PV_EIO, "cannot open '%s': %s", path,
-				  strerror(errno));
-	return PV_OK;
+	return S_ISREG(m) ? "a regular file" : S_ISFIFO(m) ? "a pipe or FIFO"
+	       : S_ISCHR(m) ? "a character device" : S_ISBLK(m)
+	       ? "a block device" : S_ISSOCK(m) ? "a socket" : "not a file";
+}
+
+static void id_of(const struct stat *st, pv_fileid *id)
+{
+	id->dev = (unsigned long long)st->st_dev;
+	id->ino = (unsigned long long)st->st_ino;
+	id->size = (long long)st->st_size;
+	id->mtime_ns = (long long)st->st_mtim.tv_sec * 1000000000LL +
+		       st->st_mtim.tv_nsec;
+	id->regular = S_ISREG(st->st_mode) != 0;
+	id->kind = kind_of(st->st_mode);
+}
+
+static void init(pv_lines *r, FILE *f, int fd, const char *name)
+{
+	memset(r, 0, sizeof *r);
+	r->f = f;
+	r->fd = fd;
+	r->name = name;
 }
 
 void pv_lines_init(pv_lines *r, FILE *f, const char *name)
 {
-	r->f = f;
-	r->name = name;
-	r->line = 0;
-	r->s = NULL;
-	r->cap = 0;
-	r->buf = NULL;
-	r->bcap = r->pos = r->end = 0;
-	r->block = r->eof = 0;
+	init(r, f, -1, name);
 }
 
-void pv_lines_init_file(pv_lines *r, FILE *f, const char *name)
+pv_status pv_lines_open(pv_lines *r, const char *path, pv_err *e)
 {
-	pv_lines_init(r, f, name);
-	r->block = 1;
+	struct stat st;
+	/* O_NONBLOCK: a FIFO with no writer opens at once (reads then
+	 * wait in poll, which Ctrl-C ends) */
+	int fd = open(path, O_RDONLY | O_NONBLOCK | O_NOCTTY | O_CLOEXEC);
+	init(r, NULL, -1, path);
+	if (fd < 0)
+		return pv_err_set(e, PV_EIO, "cannot open '%s': %s", path,
+				  strerror(errno));
+	if (fstat(fd, &st) != 0) {
+		int err = errno;
+		close(fd);
+		return pv_err_set(e, PV_EIO, "cannot open '%s': %s", path,
+				  strerror(err));
+	}
+	if (S_ISDIR(st.st_mode)) {
+		close(fd);
+		return pv_err_set(e, PV_EIO, "'%s' is a directory, expected "
+				  "a file", path);
+	}
+	if (S_ISREG(st.st_mode)) /* reads of a file never wait */
+		fcntl(fd, F_SETFL, fcntl(fd, F_GETFL) & ~O_NONBLOCK);
+	r->fd = fd;
+	id_of(&st, &r->id);
+	return PV_OK;
+}
+
+/* What differs between the file as it was (a) and as it is (b), or NULL
+ * when nothing does. */
+static const char *changed(const pv_fileid *a, const pv_fileid *b)
+{
+	if (a->dev != b->dev || a->ino != b->ino)
+		return "was replaced";
+	if (b->size > a->size)
+		return "grew";
+	if (b->size != a->size || b->mtime_ns != a->mtime_ns)
+		return "changed";
+	return NULL;
+}
+
+pv_status pv_lines_open_pass(pv_lines *r, const char *path,
+			     const pv_fileid *want, pv_err *e)
+{
+	const char *what;
+	pv_status rc = pv_lines_open(r, path, e);
+	if (rc != PV_OK)
+		return rc;
+	if (!r->id.regular) {
+		rc = pv_err_set(e, PV_EIO, "'%s' is %s, not a regular file: "
+				"it is read more than once", path, r->id.kind);
+		pv_lines_release(r);
+		return rc;
+	}
+	if (want && (what = changed(want, &r->id)) != NULL) {
+		rc = pv_err_set(e, PV_EIO, "'%s' %s between two passes of "
+				"reading it; run the statement again", path,
+				what);
+		pv_lines_release(r);
+		return rc;
+	}
+	r->strict = 1;
+	return PV_OK;
 }
 
 void pv_lines_release(pv_lines *r)
 {
-	if (!r->block)
+	if (r->fd < 0)
 		free(r->s);
+	else
+		close(r->fd);
 	free(r->buf);
 	r->s = NULL;
 	r->cap = 0;
 	r->buf = NULL;
 	r->bcap = r->pos = r->end = 0;
+	r->fd = -1;
 }
 
 static int fail(pv_lines *r, pv_err *e, const char *fmt, ...)
@@ -84,17 +152,56 @@ pv_status pv_lines_fold_error(pv_status rc, const char *path, pv_err *e)
 	return rc;
 }
 
-/* Bytes that are not text: NUL and the controls but tab, CR, FF, VT. */
+/* Bytes that are not text: NUL and the controls but tab, LF, CR, FF, VT. */
 static const unsigned char ctl[256] = {
 	1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 1, 1,
 	1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
 };
 
+/* Wait until the file (not a regular one) has bytes or its end; the
+ * interruption flag ends the wait.  Returns 0, or -1 with e set. */
+static int wait_readable(pv_lines *r, pv_err *e)
+{
+	struct pollfd p;
+	p.fd = r->fd;
+	p.events = POLLIN;
+	for (;;) {
+		int k;
+		if (pv_intr_poll(e) != PV_OK)
+			return -1;
+		p.revents = 0;
+		k = poll(&p, 1, WAIT_MS);
+		if (k > 0)
+			return 0; /* bytes, the end or an error: read says */
+		if (k < 0 && errno != EINTR && errno != EAGAIN)
+			return fail(r, e, "read error: %s", strerror(errno));
+	}
+}
+
+/* At the end of a pass: the file as it was opened, else e set. */
+static int still_same(pv_lines *r, pv_err *e)
+{
+	struct stat st;
+	pv_fileid now;
+	const char *what;
+	if (fstat(r->fd, &st) != 0)
+		return fail(r, e, "read error: %s", strerror(errno));
+	id_of(&st, &now);
+	if ((what = changed(&r->id, &now)) == NULL)
+		return 0;
+	pv_err_set(e, PV_EIO, "'%s' %s while it was read; run the statement "
+		   "again", r->name, what);
+	return -1;
+}
+
 /* Move the unread bytes to the front of buf (growing it when they fill
- * it) and read more.  Returns 0, or -1 with e set. */
+ * it) and read more: what one read(2) gives, so a pipe's bytes are used
+ * as they come.  Returns 0, or -1 with e set. */
 static int refill(pv_lines *r, pv_err *e)
 {
-	size_t k, got;
+	ssize_t got;
+	if (pv_intr_poll(e) != PV_OK) /* between blocks: Ctrl-C */
+		return -1;
 	if (r->pos > 0) {
 		memmove(r->buf, r->buf + r->pos, r->end - r->pos);
 		r->end -= r->pos;
@@ -108,15 +215,25 @@ static int refill(pv_lines *r, pv_err *e)
 		r->buf = b;
 		r->bcap = cap;
 	}
-	k = r->bcap - r->end;
-	got = fread(r->buf + r->end, 1, k, r->f);
-	r->end += got;
-	if (got < k) {
-		if (ferror(r->f))
-			return fail(r, e, "read error");
-		r->eof = 1;
+	for (;;) {
+		if (!r->id.regular && wait_readable(r, e) != 0)
+			return -1;
+		got = read(r->fd, r->buf + r->end, r->bcap - r->end);
+		if (got > 0) {
+			r->end += (size_t)got;
+			return 0;
+		}
+		if (got == 0) {
+			r->eof = 1;
+			return r->strict ? still_same(r, e) : 0;
+		}
+		if (errno == EINTR || errno == EAGAIN || errno == EWOULDBLOCK) {
+			if (pv_intr_poll(e) != PV_OK)
+				return -1;
+			continue;
+		}
+		return fail(r, e, "read error: %s", strerror(errno));
 	}
-	return 0;
 }
 
 static int next_block(pv_lines *r, pv_err *e)
@@ -126,7 +243,7 @@ static int next_block(pv_lines *r, pv_err *e)
 	unsigned char bad = 0;
 	for (;;) {
 		size_t avail = r->end - r->pos;
-		/* a line of PV_MAX_LINE - 1 bytes and its newline at most */
+		/* a line of PV_MAX_LINE - 1 bytes and its line end at most */
 		nl = avail ? memchr(r->buf + r->pos, '\n', avail < PV_MAX_LINE
 				    ? avail : PV_MAX_LINE) : NULL;
 		if (nl || avail >= PV_MAX_LINE || r->eof)
@@ -137,6 +254,7 @@ static int next_block(pv_lines *r, pv_err *e)
 	if (!nl && r->pos == r->end)
 		return 0;
 	r->line++;
+	r->ended = nl != NULL;
 	a = r->buf + r->pos;
 	n = nl ? (size_t)(nl - a) : r->end - r->pos;
 	if (!nl && n >= PV_MAX_LINE)
@@ -161,11 +279,25 @@ static int next_block(pv_lines *r, pv_err *e)
 	return 1;
 }
 
+int pv_lines_starts(pv_lines *r, const char *sig, pv_err *e)
+{
+	size_t k = strlen(sig), skip;
+	if (r->fd < 0)
+		return 0; /* byte mode: nothing can be peeked */
+	while (!r->eof && r->end - r->pos < k + 3)
+		if (refill(r, e) != 0)
+			return -1;
+	skip = r->end - r->pos >= 3 &&
+	       memcmp(r->buf + r->pos, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
+	return r->end - r->pos >= skip + k &&
+	       memcmp(r->buf + r->pos + skip, sig, k) == 0;
+}
+
 int pv_lines_next(pv_lines *r, pv_err *e)
 {
 	size_t n = 0;
 	int c;
-	if (r->block)
+	if (r->fd >= 0)
 		return next_block(r, e);
 	if (!r->s) {
 		r->cap = 256;
@@ -180,7 +312,12 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 		return 0;
 	}
 	r->line++;
-	while (c != EOF && c != '\n') {
+	r->ended = 0;
+	while (c != EOF) {
+		if (c == '\n') {
+			r->ended = 1;
+			break;
+		}
 		if (c == '\0' || (c < 32 && c != '\t' && c != '\r' && c != '\f'
 				  && c != '\v'))
 			return fail(r, e, "binary data (byte 0x%02x); "

@@ -11,10 +11,9 @@
 #include "base/textfile.h"
 #include "base/units.h"
 
-enum { FMT_AUTO, FMT_CSV, FMT_ERD };
-
 static const pv_keyword kw_formats[] = {
-	{"csv", FMT_CSV}, {"txt", FMT_CSV}, {"erd", FMT_ERD}, {NULL, 0}};
+	{"csv", PV_SURVEY_TEXT}, {"txt", PV_SURVEY_TEXT}, {"erd", PV_SURVEY_ERD},
+	{NULL, 0}};
 static const pv_keyword kw_resample[] = {
 	{"none", 0}, {"linear", 1}, {NULL, 0}};
 
@@ -23,7 +22,8 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 {
 	pv_loadopts o;
 	char path[1024];
-	int fmt = pv_args_word_or(av, "format", FMT_AUTO);
+	pv_survey_fmt fmt = (pv_survey_fmt)pv_args_word_or(av, "format",
+							   PV_SURVEY_AUTO);
 	pv_status rc;
 	const pv_word *w = &s->args[0];
 
@@ -34,10 +34,7 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	o.units = pv_args_text_or(av, "units", NULL);
 	o.columns = pv_args_text_or(av, "columns", NULL);
 	pv_resolve_path(c, w->text, path, sizeof path);
-	if (fmt == FMT_AUTO)
-		fmt = pv_is_erd(path) ? FMT_ERD : FMT_CSV;
-	rc = fmt == FMT_ERD ? pv_load_erd(path, &o, made, e)
-			    : pv_load_text(path, &o, made, e);
+	rc = pv_load_survey(path, fmt, &o, made, e);
 	if (rc != PV_OK) {
 		if (rc == PV_EIO)
 			pv_err_at(e, w->col, w->len);

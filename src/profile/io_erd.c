@@ -36,17 +36,9 @@ typedef struct {
 	int units_line, xunits_line; /* where they were, for errors */
 } erdhead;
 
-int pv_is_erd(const char *path)
+int pv_survey_is_erd(pv_lines *rd, pv_err *e)
 {
-	FILE *f = fopen(path, "rb");
-	char sig[12];
-	int ok;
-	if (!f)
-		return 0;
-	ok = fread(sig, 1, sizeof sig, f) == sizeof sig &&
-	     memcmp(sig, "ERDFILEV2.00", 12) == 0;
-	fclose(f);
-	return ok;
+	return pv_lines_starts(rd, "ERDFILEV2.00", e);
 }
 
 static void trim(char *s)
@@ -126,12 +118,12 @@ static pv_status read_header(pv_lines *rd, const char *path, erdhead *h,
 	memset(h, 0, sizeof *h);
 	r = pv_lines_next(rd, e);
 	if (r <= 0 || strncmp(rd->s, "ERDFILEV2.00", 12) != 0)
-		return r < 0 ? PV_EFORMAT
+		return r < 0 ? e->code
 			     : pv_err_set(e, PV_EFORMAT, "%s:1: expected "
 					  "'ERDFILEV2.00' (an ERD file)", path);
 	r = pv_lines_next(rd, e);
 	if (r < 0)
-		return PV_EFORMAT;
+		return e->code;
 	if (r == 0)
 		return pv_err_set(e, PV_EFORMAT, "%s:2: end of file; expected "
 				  "the ERD layout line", path);
@@ -167,7 +159,7 @@ static pv_status read_header(pv_lines *rd, const char *path, erdhead *h,
 		}
 	}
 	if (r < 0)
-		return PV_EFORMAT;
+		return e->code;
 	return pv_err_set(e, PV_EFORMAT, "%s:%d: end of file before the END "
 			  "line of the ERD header", path, rd->line);
 }
@@ -277,7 +269,7 @@ static pv_status read_data(pv_lines *rd, const char *path, const erdhead *h,
 		}
 	}
 	if (r < 0)
-		return PV_EFORMAT;
+		return e->code;
 	if (got == 0) {
 		char bin[1100];
 		struct stat st;
@@ -327,29 +319,20 @@ static pv_status erd_head(pv_lines *rd, const char *path,
 	return rc;
 }
 
-pv_status pv_scan_erd(const char *path, const pv_loadopts *o,
-		      pv_rowsink *sink, pv_err *e)
+pv_status pv_scan_erd(pv_lines *rd, const pv_loadopts *o, pv_rowsink *sink,
+		      pv_err *e)
 {
-	FILE *fp;
-	pv_lines rd;
+	const char *path = rd->name;
 	erdhead h;
 	double fac[ERD_MAXCH];
 	pv_obj *meta = pv_obj_new(PV_OBJ_PROFILE, 0);
 	pv_status rc;
 	if (!meta)
 		return pv_err_set(e, PV_ENOMEM, "out of memory");
-	rc = pv_file_open(path, &fp, e);
-	if (rc != PV_OK) {
-		pv_obj_free(meta);
-		return rc;
-	}
-	pv_lines_init_file(&rd, fp, path);
-	rc = erd_head(&rd, path, o, &h, meta, fac, sink, e);
+	rc = erd_head(rd, path, o, &h, meta, fac, sink, e);
 	if (rc == PV_OK)
-		rc = pv_lines_fold_error(read_data(&rd, path, &h, fac, sink, e),
+		rc = pv_lines_fold_error(read_data(rd, path, &h, fac, sink, e),
 				    path, e);
-	pv_lines_release(&rd);
-	fclose(fp);
 	pv_obj_free(meta);
 	return rc;
 }
@@ -374,11 +357,10 @@ static pv_status cols_row(pv_rowsink *s, const double *vals, int line,
 	return PV_OK;
 }
 
-pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
-		      pv_err *e)
+pv_status pv_load_erd_lines(pv_lines *rd, const pv_loadopts *o, pv_obj **out,
+			    pv_err *e)
 {
-	FILE *fp;
-	pv_lines rd;
+	const char *path = rd->name;
 	erdhead h;
 	pv_obj *meta = pv_obj_new(PV_OBJ_PROFILE, 0), *p = NULL;
 	double *cols[ERD_MAXCH] = {0}, fac[ERD_MAXCH];
@@ -390,16 +372,10 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 
 	if (!meta)
 		return pv_err_nomem(e);
-	rc = pv_file_open(path, &fp, e);
-	if (rc != PV_OK) {
-		pv_obj_free(meta);
-		return rc;
-	}
 	memset(&S, 0, sizeof S);
 	S.base.row = cols_row;
 	S.cols = cols;
-	pv_lines_init_file(&rd, fp, path);
-	rc = erd_head(&rd, path, o, &h, meta, fac, &S.base, e);
+	rc = erd_head(rd, path, o, &h, meta, fac, &S.base, e);
 	if (rc == PV_OK) {
 		/* the header's count is allocated before the data are read
 		 * (a streamed scan holds only a row, so it is not asked) */
@@ -415,10 +391,8 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 		rc = pv_err_set(e, PV_ENOMEM, "%s: out of memory", path);
 	S.lines = lines;
 	if (rc == PV_OK)
-		rc = pv_lines_fold_error(read_data(&rd, path, &h, fac, &S.base, e),
+		rc = pv_lines_fold_error(read_data(rd, path, &h, fac, &S.base, e),
 				    path, e);
-	pv_lines_release(&rd);
-	fclose(fp);
 	if (rc == PV_OK) {
 		if (oo.dx > 0 && fabs(oo.dx - S.base.dx) > 1e-9 * oo.dx)
 			rc = pv_err_set(e, PV_EARG, "dx=%.10g m disagrees with "

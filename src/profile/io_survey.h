@@ -4,13 +4,17 @@
  * optional header naming columns x, z, left, right with units in brackets
  * (`left[mm]`), parentheses or a suffix (`z_mm`).  ERD: the UMTRI/ProVAL
  * interchange format, text data only.  Every error names the file and line
- * and nothing is returned unless the whole file was good.
+ * and nothing is returned unless the whole file was good.  A file is
+ * opened once, through the one reader (base/textfile.h), and its format
+ * told from its first bytes in the reader's buffer, so a pipe or
+ * /dev/stdin loads whole.
  */
 #ifndef PV_IO_SURVEY_H
 #define PV_IO_SURVEY_H
 
 #include "base/limits.h"
 #include "base/object.h"
+#include "base/textfile.h"
 
 typedef struct pv_loadopts {
 	double dx;            /* sample spacing in m when > 0 (dx=) */
@@ -21,14 +25,29 @@ typedef struct pv_loadopts {
 			       * (base/limits.h); NULL: the default */
 } pv_loadopts;
 
-/* Read path as a text survey.  *out is a new profile on success. */
+/* The format of a survey file: told from its first bytes (ERD when they
+ * are the ERD signature, after any byte order mark; else text), or
+ * named. */
+typedef enum { PV_SURVEY_AUTO, PV_SURVEY_TEXT, PV_SURVEY_ERD } pv_survey_fmt;
+
+/* Read path as a survey of format fmt.  *out is a new profile on
+ * success. */
+pv_status pv_load_survey(const char *path, pv_survey_fmt fmt,
+			 const pv_loadopts *o, pv_obj **out, pv_err *e);
+/* The same, for a text survey and for an ERD file. */
 pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
 		       pv_err *e);
-/* Read path as an ERD file. */
 pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 		      pv_err *e);
-/* True when the file starts with the ERD signature. */
-int pv_is_erd(const char *path);
+/* The readers of each format, over a file rd opened (pv_lines_open) and
+ * not read from yet; the caller releases rd. */
+pv_status pv_load_text_lines(pv_lines *rd, const pv_loadopts *o,
+			     pv_obj **out, pv_err *e);
+pv_status pv_load_erd_lines(pv_lines *rd, const pv_loadopts *o, pv_obj **out,
+			    pv_err *e);
+/* Whether rd's file starts with the ERD signature (after any byte order
+ * mark), read from the reader's buffer: 1 or 0, -1 with e set. */
+int pv_survey_is_erd(pv_lines *rd, pv_err *e);
 
 /* Write a profile (or any object) as CSV, atomically. */
 pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e);
@@ -74,11 +93,12 @@ struct pv_rowsink {
 };
 
 /* The text and ERD readers without the profile: every check, unit and
- * message of pv_load_text and pv_load_erd, the rows handed to sink. */
-pv_status pv_scan_text(const char *path, const pv_loadopts *o,
-		       pv_rowsink *sink, pv_err *e);
-pv_status pv_scan_erd(const char *path, const pv_loadopts *o,
-		      pv_rowsink *sink, pv_err *e);
+ * message of pv_load_text and pv_load_erd, the rows of rd's file (opened,
+ * not read from yet; the caller releases it) handed to sink. */
+pv_status pv_scan_text(pv_lines *rd, const pv_loadopts *o, pv_rowsink *sink,
+		       pv_err *e);
+pv_status pv_scan_erd(pv_lines *rd, const pv_loadopts *o, pv_rowsink *sink,
+		      pv_err *e);
 
 /* Column index of x, z, left, right (-1 when absent), with the checks and
  * messages of pv_profile_from_cols. */

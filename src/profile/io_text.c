@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
-#include <sys/stat.h>
 
 #include "profile/profile.h"
 #include "base/budget.h"
@@ -374,19 +373,18 @@ static int fast_line(const char *s, char delim, const layout *L,
 	}
 }
 
-static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
-			   layout *L, pv_rowsink *sink, pv_err *e)
+static pv_status read_rows(pv_lines *rd, const pv_loadopts *o, layout *L,
+			   pv_rowsink *sink, pv_err *e)
 {
-	pv_lines rd;
+	const char *path = rd->name;
 	char *f[MAXCOL + 1];
 	double vals[MAXCOL];
 	char delim = 0;
 	int first = 1, r;
 	pv_status rc = PV_OK;
 
-	pv_lines_init_file(&rd, fp, path);
-	while ((r = pv_lines_next(&rd, e)) > 0) {
-		char *s = rd.s;
+	while ((r = pv_lines_next(rd, e)) > 0) {
+		char *s = rd->s;
 		int nf;
 		while (*s == ' ' || *s == '\t')
 			s++;
@@ -395,7 +393,7 @@ static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
 		if (first)
 			delim = detect_delim(s);
 		if (!first && fast_line(s, delim, L, vals) == 0) {
-			if ((rc = sink->row(sink, vals, rd.line, e)) != PV_OK)
+			if ((rc = sink->row(sink, vals, rd->line, e)) != PV_OK)
 				break;
 			continue;
 		}
@@ -407,13 +405,13 @@ static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
 				if (!is_number(f[i]) && !nonfinite_word(f[i]))
 					header = 1;
 			if (header && !o->columns) {
-				rc = roles_from_names(path, rd.line, f, nf, L, e);
+				rc = roles_from_names(path, rd->line, f, nf, L, e);
 			} else if (!L->ncol) {
 				default_roles(nf > MAXCOL ? MAXCOL + 1 : nf, L);
 				if (nf > MAXCOL)
 					rc = pv_err_set(e, PV_EFORMAT, "%s:%d: %d "
 							"columns; pave reads at "
-							"most %d", path, rd.line,
+							"most %d", path, rd->line,
 							nf, MAXCOL);
 			}
 			if (rc == PV_OK)
@@ -425,16 +423,15 @@ static pv_status read_rows(FILE *fp, const char *path, const pv_loadopts *o,
 			if (header)
 				continue;
 		}
-		rc = data_line(path, rd.line, f, nf > MAXCOL ? MAXCOL + 1 : nf,
+		rc = data_line(path, rd->line, f, nf > MAXCOL ? MAXCOL + 1 : nf,
 			       L, vals, e);
 		if (rc != PV_OK)
 			break;
-		if ((rc = sink->row(sink, vals, rd.line, e)) != PV_OK)
+		if ((rc = sink->row(sink, vals, rd->line, e)) != PV_OK)
 			break;
 	}
-	if (r < 0) /* the line reader's error */
-		rc = pv_lines_fold_error(PV_EFORMAT, path, e);
-	pv_lines_release(&rd);
+	if (r < 0) /* the line reader's error (or Ctrl-C) */
+		rc = pv_lines_fold_error(e->code, path, e);
 	return rc;
 }
 
@@ -455,10 +452,9 @@ static pv_status rows_row(pv_rowsink *s, const double *vals, int line,
 	return PV_OK;
 }
 
-pv_status pv_scan_text(const char *path, const pv_loadopts *o,
-		       pv_rowsink *sink, pv_err *e)
+pv_status pv_scan_text(pv_lines *rd, const pv_loadopts *o, pv_rowsink *sink,
+		       pv_err *e)
 {
-	FILE *fp;
 	layout L;
 	pv_status rc;
 
@@ -470,21 +466,17 @@ pv_status pv_scan_text(const char *path, const pv_loadopts *o,
 		int n;
 		snprintf(tmp, sizeof tmp, "%s", o->columns);
 		n = split(tmp, ',', f, MAXCOL + 1);
-		rc = roles_from_names(path, 0, f, n, &L, e);
+		rc = roles_from_names(rd->name, 0, f, n, &L, e);
 		if (rc != PV_OK)
 			return rc;
 	}
-	rc = pv_file_open(path, &fp, e);
-	if (rc != PV_OK)
-		return rc;
-	rc = read_rows(fp, path, o, &L, sink, e);
-	fclose(fp);
-	return rc;
+	return read_rows(rd, o, &L, sink, e);
 }
 
-pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
-		       pv_err *e)
+pv_status pv_load_text_lines(pv_lines *rd, const pv_loadopts *o,
+			     pv_obj **out, pv_err *e)
 {
+	const char *path = rd->name;
 	rows_sink S;
 	pv_status rc;
 
@@ -492,12 +484,9 @@ pv_status pv_load_text(const char *path, const pv_loadopts *o, pv_obj **out,
 	S.base.row = rows_row;
 	S.path = path;
 	S.R.lim = o->lim;
-	{
-		struct stat st; /* the size sizes the first allocation */
-		if (stat(path, &st) == 0 && S_ISREG(st.st_mode))
-			S.R.bytes = (double)st.st_size;
-	}
-	rc = pv_scan_text(path, o, &S.base, e);
+	if (rd->id.regular) /* the size sizes the first allocation */
+		S.R.bytes = (double)rd->id.size;
+	rc = pv_scan_text(rd, o, &S.base, e);
 	if (rc == PV_OK && S.R.n == 0)
 		rc = pv_err_set(e, PV_EFORMAT, "%s: no data rows (expected "
 				"lines of numbers)", path);

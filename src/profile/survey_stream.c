@@ -86,10 +86,29 @@ static pv_status scan_row(pv_rowsink *b, const double *v, int line,
 	return PV_OK;
 }
 
-static pv_status scan(const pv_stream *st, pv_rowsink *k, pv_err *e)
+/* A reading of st's file into k.  The first (first: st itself, to fill)
+ * records the file and tells its format; every later one must find the
+ * same file, unchanged (textfile.h), so no two passes mix two files. */
+static pv_status scan(const pv_stream *st, pv_stream *first, pv_rowsink *k,
+		      pv_err *e)
 {
-	return st->erd ? pv_scan_erd(st->path, &st->opts, k, e)
-		       : pv_scan_text(st->path, &st->opts, k, e);
+	pv_lines rd;
+	pv_status rc = pv_lines_open_pass(&rd, st->path, first ? NULL
+					  : &st->id, e);
+	if (rc != PV_OK)
+		return rc;
+	if (first) {
+		int erd = pv_survey_is_erd(&rd, e);
+		if (erd < 0)
+			rc = pv_lines_fold_error(e->code, st->path, e);
+		first->erd = erd > 0;
+		first->id = rd.id;
+	}
+	if (rc == PV_OK)
+		rc = st->erd ? pv_scan_erd(&rd, &st->opts, k, e)
+			     : pv_scan_text(&rd, &st->opts, k, e);
+	pv_lines_release(&rd);
+	return rc;
 }
 
 static pv_status no_fn(void *ctx, const double *const *tr, size_t n,
@@ -110,7 +129,6 @@ static pv_status open_scan(pv_stream *st, const char *path,
 	memset(S, 0, sizeof *S);
 	st->path = path;
 	st->opts = *o;
-	st->erd = pv_is_erd(path);
 	st->chunk = chunk ? chunk : pv_stream_chunk_default();
 	if (st->chunk > SIZE_MAX / sizeof(double) / PV_MAX_TRACKS)
 		return pv_err_set(e, PV_EARG, "chunk of %zu samples is too "
@@ -118,7 +136,7 @@ static pv_status open_scan(pv_stream *st, const char *path,
 	S->base.row = scan_row;
 	S->xcol = -1;
 	S->path = path;
-	if ((rc = scan(st, &S->base, e)) != PV_OK)
+	if ((rc = scan(st, st, &S->base, e)) != PV_OK)
 		return rc;
 	if (!st->erd && S->n == 0)
 		return pv_err_set(e, PV_EFORMAT, "%s: no data rows (expected "
@@ -311,7 +329,7 @@ pv_status pv_stream_pass(const pv_stream *st, size_t overlap, pv_stream_fn fn,
 					"chunk of %zu samples", st->path,
 					st->chunk);
 	if (rc == PV_OK)
-		rc = scan(st, &P.base, e);
+		rc = scan(st, NULL, &P.base, e);
 	if (rc == PV_OK && P.row != st->n)
 		rc = pv_err_set(e, PV_EIO, "%s: %zu samples, %zu at the first "
 				"reading: the file changed while it was read",

@@ -48,6 +48,8 @@ typedef struct pv_stream {
 	int xcol;               /* column of x, -1 when none */
 	double xstep;           /* the x column's mean step (grid check) */
 	size_t chunk;           /* samples per chunk (> overlap) */
+	pv_fileid id;           /* the file at the first reading: every pass
+				 * must find it so (textfile.h) */
 } pv_stream;
 
 /* A consumer: tr[t][0 .. n-1] are samples first .. first+n-1 of track t;

@@ -327,14 +327,15 @@ pv_status pv_journal_record(pv_journal *j, const pv_ctx *c, pv_buf *b,
 /* Whether a journal file holds a statement (a line that is no comment). */
 static int has_statement(const char *path)
 {
-	FILE *f = fopen(path, "r");
-	char line[256];
+	pv_lines rd;
+	pv_err e;
 	int r = 0;
-	if (!f)
+	pv_err_clear(&e);
+	if (pv_lines_open(&rd, path, &e) != PV_OK)
 		return 0;
-	while (!r && fgets(line, sizeof line, f))
-		r = line[0] != '#' && line[0] != '\n';
-	fclose(f);
+	while (!r && pv_lines_next(&rd, &e) > 0)
+		r = rd.s[0] != '#' && rd.s[0] != '\0';
+	pv_lines_release(&rd);
 	return r;
 }
 
@@ -385,16 +386,14 @@ pv_status pv_journal_load(const pv_cmdgroup *cmds, const char *path,
 			  pv_buf *b, char *cwd, size_t n, pv_journal_info *in,
 			  pv_err *e)
 {
-	FILE *f;
 	pv_lines rd;
 	pv_buf prev;
 	int r, have = 0;
-	pv_status rc = pv_file_open(path, &f, e);
+	pv_status rc = pv_lines_open(&rd, path, e);
 	if (rc != PV_OK)
 		return rc;
 	cwd[0] = '\0';
 	pv_buf_init(&prev);
-	pv_lines_init(&rd, f, path);
 	while ((r = pv_lines_next(&rd, e)) > 0) {
 		const char *s = rd.s;
 		int state = -1;
@@ -428,6 +427,5 @@ pv_status pv_journal_load(const pv_cmdgroup *cmds, const char *path,
 		pv_buf_puts(&in->unfinished, prev.s);
 	pv_buf_release(&prev);
 	pv_lines_release(&rd);
-	fclose(f);
 	return r < 0 ? e->code : PV_OK;
 }

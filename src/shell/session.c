@@ -11,7 +11,8 @@
 
 /* A source of physical lines: a stream or a string. */
 typedef struct src {
-	pv_lines rd;      /* stream reader, when f != NULL */
+	pv_lines rd;      /* stream reader, when reading */
+	int reading;      /* 1: a file or stream through rd */
 	const char *text; /* string source: rest of the text */
 	pv_buf tl;        /* string source: current line */
 	int line;
@@ -19,7 +20,7 @@ typedef struct src {
 
 static int src_next(src *s, const char **out, pv_err *e)
 {
-	if (s->rd.f) {
+	if (s->reading) {
 		int r = pv_lines_next(&s->rd, e);
 		s->line = s->rd.line;
 		*out = s->rd.s;
@@ -221,6 +222,7 @@ pv_status pv_run_stream(pv_ctx *c, const char *name, FILE *f, pv_err *e)
 	(void)e;
 	memset(&s, 0, sizeof s);
 	pv_lines_init(&s.rd, f, name);
+	s.reading = 1;
 	pv_buf_init(&s.tl);
 	rc = run_src(c, name, NULL, &s);
 	pv_lines_release(&s.rd);
@@ -229,7 +231,6 @@ pv_status pv_run_stream(pv_ctx *c, const char *name, FILE *f, pv_err *e)
 
 pv_status pv_run_file(pv_ctx *c, const char *path, pv_err *e)
 {
-	FILE *f;
 	src s;
 	char dir[1024];
 	pv_status rc;
@@ -238,16 +239,15 @@ pv_status pv_run_file(pv_ctx *c, const char *path, pv_err *e)
 		return pv_err_set(e, PV_EARG, "'%s': scripts nested more than "
 				  "%d deep (a script that sources itself?)",
 				  path, PV_MAX_DEPTH);
-	rc = pv_file_open(path, &f, e);
+	memset(&s, 0, sizeof s);
+	rc = pv_lines_open(&s.rd, path, e);
 	if (rc != PV_OK)
 		return rc;
+	s.reading = 1;
 	dir_of(path, dir, sizeof dir);
-	memset(&s, 0, sizeof s);
-	pv_lines_init(&s.rd, f, path);
 	pv_buf_init(&s.tl);
 	rc = run_src(c, path, dir, &s);
 	pv_lines_release(&s.rd);
-	fclose(f);
 	return rc;
 }
 

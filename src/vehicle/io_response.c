@@ -68,16 +68,14 @@ static pv_status push(double **f, double **S, size_t *n, size_t *cap,
 pv_status pv_read_response(const char *path, double **f, double **S,
 			   size_t *n, pv_err *e)
 {
-	FILE *fp;
 	pv_lines r;
 	size_t cap = 0;
 	int got = 0, data = 0;
 	pv_status rc = PV_OK;
 	*f = *S = NULL;
 	*n = 0;
-	if (pv_file_open(path, &fp, e) != PV_OK)
+	if (pv_lines_open(&r, path, e) != PV_OK)
 		return e->code;
-	pv_lines_init(&r, fp, path);
 	while (rc == PV_OK && (got = pv_lines_next(&r, e)) > 0) {
 		char *hash = strchr(r.s, '#'), *a, *b;
 		double x, y;
@@ -104,18 +102,12 @@ pv_status pv_read_response(const char *path, double **f, double **S,
 			rc = pv_err_nomem(e);
 		data = 1;
 	}
-	if (rc == PV_OK && got < 0) {
-		char msg[PV_ERR_MSG];
-		snprintf(msg, sizeof msg, "%s", e->msg);
-		rc = pv_err_set(e, PV_EFORMAT, "%s:%d: %s", path, r.line, msg);
-		e->file[0] = '\0';
-		e->line = 0;
-	}
+	if (rc == PV_OK && got < 0)
+		rc = pv_lines_fold_error(e->code, path, e);
 	if (rc == PV_OK && *n < 2)
 		rc = pv_err_set(e, PV_EFORMAT, "%s: expected at least two rows "
 				"of f [Hz] and S", path);
 	pv_lines_release(&r);
-	fclose(fp);
 	if (rc != PV_OK) {
 		free(*f);
 		free(*S);

@@ -156,16 +156,14 @@ static pv_status read_line(const pv_lines *r, char *s, pv_vehicle *v,
 
 pv_status pv_vehicle_read(const char *path, pv_vehicle *out, pv_err *e)
 {
-	FILE *f;
 	pv_lines r;
 	pv_vehicle v;
 	int seen[PV_P_COUNT] = {0}, model_line = 0, got;
 	pv_status rc = PV_OK;
 
-	if (pv_file_open(path, &f, e) != PV_OK)
+	if (pv_lines_open(&r, path, e) != PV_OK)
 		return e->code;
 	pv_vehicle_clear(&v, PV_VM_HALF);
-	pv_lines_init(&r, f, path);
 	while ((got = pv_lines_next(&r, e)) > 0) {
 		char *s = clean(r.s);
 		if (!*s)
@@ -174,16 +172,9 @@ pv_status pv_vehicle_read(const char *path, pv_vehicle *out, pv_err *e)
 		if (rc != PV_OK)
 			break;
 	}
-	if (got < 0) {
-		/* the line reader put the position in e->file/line */
-		char msg[PV_ERR_MSG];
-		snprintf(msg, sizeof msg, "%s", e->msg);
-		rc = pv_err_set(e, PV_EFORMAT, "%s:%d: %s", path, r.line, msg);
-		e->file[0] = '\0';
-		e->line = 0;
-	}
+	if (got < 0) /* the line reader put the position in e->file/line */
+		rc = pv_lines_fold_error(e->code, path, e);
 	pv_lines_release(&r);
-	fclose(f);
 	if (rc != PV_OK)
 		return rc;
 	if (!model_line)

@@ -194,7 +194,7 @@ static void test_lines(void)
 	long f, bad = 0, lines = 0, errs = 0;
 	snprintf(path, sizeof path, "%s/lines.txt", dir);
 	for (f = 0; f < 300; f++) {
-		FILE *w = fopen(path, "wb"), *r1, *r2;
+		FILE *w = fopen(path, "wb"), *r1;
 		pv_lines a, b;
 		pv_err ea, eb;
 		long k, len = f % 50 == 7 ? (1 << 20) + 10 : (long)(rnd() % 700000);
@@ -212,15 +212,21 @@ static void test_lines(void)
 		}
 		fclose(w);
 		r1 = fopen(path, "rb");
-		r2 = fopen(path, "rb");
 		pv_lines_init(&a, r1, "lines.txt");
-		pv_lines_init_file(&b, r2, "lines.txt");
 		pv_err_clear(&ea);
 		pv_err_clear(&eb);
+		if (pv_lines_open(&b, path, &eb) != PV_OK) {
+			bad++;
+			printf("# %s\n", eb.msg);
+			fclose(r1);
+			continue;
+		}
+		b.name = "lines.txt";
 		do {
 			ra = pv_lines_next(&a, &ea);
 			rb = pv_lines_next(&b, &eb);
 			if (ra != rb || a.line != b.line ||
+			    (ra > 0 && a.ended != b.ended) ||
 			    (ra > 0 && strcmp(a.s, b.s) != 0) ||
 			    (ra < 0 && strcmp(ea.msg, eb.msg) != 0)) {
 				if (bad++ < 5)
@@ -235,7 +241,6 @@ static void test_lines(void)
 		pv_lines_release(&a);
 		pv_lines_release(&b);
 		fclose(r1);
-		fclose(r2);
 	}
 	unlink(path);
 	pt_ok(bad == 0 && errs > 10 && lines > 100000, "300 random files: the "

@@ -29,8 +29,7 @@ static pv_obj *load(const char *name, const char *text, pv_loadopts *o,
 	const char *path = put(name, text);
 	pv_loadopts def = {0, NULL, NULL, 0};
 	pv_err_clear(e);
-	if ((pv_is_erd(path) ? pv_load_erd : pv_load_text)(path, o ? o : &def,
-							    &p, e) != PV_OK)
+	if (pv_load_survey(path, PV_SURVEY_AUTO, o ? o : &def, &p, e) != PV_OK)
 		return NULL;
 	return p;
 }

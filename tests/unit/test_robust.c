@@ -143,8 +143,7 @@ int main(int argc, char **argv)
 		if (rnd() % 2)
 			o.dx = 0.25;
 		pv_err_clear(&e);
-		if ((pv_is_erd(path) ? pv_load_erd : pv_load_text)(path, &o, &p,
-								    &e) == PV_OK) {
+		if (pv_load_survey(path, PV_SURVEY_AUTO, &o, &p, &e) == PV_OK) {
 			nread++;
 			pv_obj_free(p);
 		} else if (!e.msg[0]) {
