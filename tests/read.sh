@@ -1,0 +1,115 @@
+#!/bin/sh
+# read.sh - the one reader (base/textfile.h), from the outside: a pipe and
+# /dev/stdin are read whole (the format told from the reader's buffer, not
+# by opening the file again); a FIFO with no writer waits, and SIGINT,
+# SIGTERM and SIGHUP end the wait; a writer that comes later is read
+# whole; SIGINT in the middle of a large load stores nothing; a streamed
+# file= refuses a pipe by name.  tests/unit/test_interrupt.c raises the
+# flag in-process, tests/unit/test_stream.c replaces a file between two
+# passes.  A byte order mark before an ERD signature is no text.
+. "$top_srcdir/tests/lib/ptest.sh"
+work=$(mktemp -d "${TMPDIR:-/tmp}/pave-read.XXXXXX") || exit 1
+trap 'rm -rf "$work"' EXIT INT TERM
+cd "$work" || exit 1
+
+# a survey of n samples, one column z (no x: dx= gives the spacing)
+awk 'BEGIN { print "z"; for (i = 0; i < 200000; i++)
+	printf "%.6f\n", ((i * 7919) % 1000 - 500) / 1e5 }' > z.csv
+
+# ---- pipes and /dev/stdin: read whole ----
+n=$(cat z.csv | "$PAVE" -q -c 'P = load /dev/stdin dx=0.1' -c 'print P.n' 2>&1)
+[ "$n" = 200000 ] && ok "a pipe on /dev/stdin loads whole: 200000 samples" ||
+	not_ok "a pipe on /dev/stdin: $n (expected 200000)"
+n=$("$PAVE" -q -c 'P = load /dev/stdin dx=0.1' -c 'print P.n' < z.csv 2>&1)
+[ "$n" = 200000 ] && ok "a file on /dev/stdin loads whole" ||
+	not_ok "a file on /dev/stdin: $n"
+"$PAVE" -q -c 'P = load z.csv dx=0.1' -c 'save P z.erd' > /dev/null 2>&1
+n=$(cat z.erd | "$PAVE" -q -c 'P = load /dev/stdin' -c 'print P.n' 2>&1)
+[ "$n" = 200000 ] && ok "an ERD file through a pipe is told ERD and loads whole" ||
+	not_ok "ERD through a pipe: $n"
+cat z.csv | "$PAVE" -q -c 's = stats file=/dev/stdin dx=0.1' > out 2> err; st=$?
+[ $st -eq 1 ] && grep -q "'/dev/stdin' is a pipe or FIFO, not a regular file" err &&
+	ok "stats file= (two passes) refuses a pipe by name" ||
+	not_ok "stats file= of a pipe ($st): $(cat err)"
+
+# ---- a byte order mark ----
+printf '\357\273\277' > bom.erd && cat z.erd >> bom.erd
+n=$("$PAVE" -q -c 'P = load bom.erd' -c 'print P.n' 2>&1)
+[ "$n" = 200000 ] && ok "an ERD file with a byte order mark is told ERD" ||
+	not_ok "an ERD file with a BOM: $n"
+
+# ---- a FIFO ----
+mkfifo fifo
+(sleep 1; cat z.csv > fifo) &
+n=$("$PAVE" -q -c 'P = load fifo dx=0.1' -c 'print P.n' 2>&1)
+wait
+[ "$n" = 200000 ] && ok "a FIFO whose writer comes a second later loads whole" ||
+	not_ok "a FIFO with a late writer: $n"
+
+env --default-signal=INT true 2> /dev/null ||
+	{ echo "# env --default-signal (coreutils 8.31) not available: no signals"
+	  done_testing; exit; }
+
+# waiting SIG STATUS: pave waits on the FIFO with no writer (it has the
+# FIFO open: /proc/PID/fd), then SIG ends it with STATUS, "interrupted",
+# the statement after not run; the clock only for a hang (60 s)
+waiting() {
+	env --default-signal=INT "$PAVE" -c 'P = load fifo dx=0.1' \
+		-c 'print "after"' > w.out 2> w.err &
+	pid=$!
+	i=0
+	until ls -l /proc/$pid/fd 2> /dev/null | grep -q "$work/fifo"; do
+		alive $pid && [ $i -lt 1200 ] || break
+		sleep 0.05; i=$((i + 1))
+	done
+	kill -"$1" $pid
+	i=0
+	while [ $i -lt 3000 ] && alive $pid; do sleep 0.02; i=$((i + 1)); done
+	if alive $pid; then
+		kill -9 $pid; wait $pid
+		not_ok "a FIFO with no writer: pave still waited 60 s after SIG$1"
+		return
+	fi
+	wait $pid
+	st=$?
+	if [ $st -eq "$2" ] && grep -q '^-c:1: error: interrupted' w.err &&
+	   ! grep -q after w.out; then
+		ok "a FIFO with no writer: SIG$1 ends the wait ('interrupted', status $st)"
+	else
+		not_ok "a FIFO with no writer, SIG$1: status $st, $(cat w.err w.out)"
+	fi
+}
+waiting INT 130
+waiting TERM 143
+waiting HUP 129
+
+# ---- SIGINT in the middle of a large load: nothing stored ----
+# 157 MB of z (a block of 110000 rows, 150 times): the load takes about
+# 0.8 s of processor time; SIGINT goes when pave has used 150 ms of it
+awk 'BEGIN { for (i = 0; i < 110000; i++)
+	printf "%.6f\n", ((i * 7919) % 1000 - 500) / 1e5 }' > block
+i=0
+while [ $i -lt 150 ]; do cat block; i=$((i + 1)); done > big.z
+rm -f block
+env --default-signal=INT "$PAVE" -c 'P = load big.z dx=0.1' -c 'print "after"' \
+	> big.out 2> big.err &
+pid=$!
+if wait_cpu $pid 150; then
+	kill -INT $pid
+	i=0
+	while [ $i -lt 3000 ] && alive $pid; do sleep 0.02; i=$((i + 1)); done
+	alive $pid && { kill -9 $pid; echo "# still running 60 s after SIGINT"; }
+	wait $pid
+	st=$?
+	if [ $st -eq 130 ] && grep -q '^-c:1: error: interrupted' big.err &&
+	   ! grep -q '^P:' big.out && ! grep -q after big.out; then
+		ok "SIGINT during a 157 MB load: the load 'interrupted', P not stored, status 130"
+	else
+		not_ok "SIGINT during a large load: status $st, $(cat big.err big.out)"
+	fi
+else
+	wait $pid
+	not_ok "pave ended before it had worked 150 ms on the large load: $(cat big.err big.out)"
+fi
+rm -f big.z
+done_testing
