@@ -6,7 +6,8 @@
 # whole; SIGINT in the middle of a large load stores nothing; a streamed
 # file= refuses a pipe by name.  tests/unit/test_interrupt.c raises the
 # flag in-process, tests/unit/test_stream.c replaces a file between two
-# passes.  A byte order mark before an ERD signature is no text.
+# passes.  Line ends: LF, CR LF, or CR alone (a file whose first line
+# ends so), and a byte order mark before an ERD signature.
 . "$top_srcdir/tests/lib/ptest.sh"
 work=$(mktemp -d "${TMPDIR:-/tmp}/pave-read.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT INT TERM
@@ -32,11 +33,30 @@ cat z.csv | "$PAVE" -q -c 's = stats file=/dev/stdin dx=0.1' > out 2> err; st=$?
 	ok "stats file= (two passes) refuses a pipe by name" ||
 	not_ok "stats file= of a pipe ($st): $(cat err)"
 
-# ---- a byte order mark ----
+# ---- line ends and byte order marks ----
 printf '\357\273\277' > bom.erd && cat z.erd >> bom.erd
 n=$("$PAVE" -q -c 'P = load bom.erd' -c 'print P.n' 2>&1)
 [ "$n" = 200000 ] && ok "an ERD file with a byte order mark is told ERD" ||
 	not_ok "an ERD file with a BOM: $n"
+head -1001 z.csv | tr '\n' '\r' > cr.csv
+n=$("$PAVE" -q -c 'P = load cr.csv dx=0.1' -c 'print P.n' 2>&1)
+[ "$n" = 1000 ] && ok "a survey whose lines end in CR only: its 1000 rows" ||
+	not_ok "a CR-only survey: $n"
+head -1001 z.csv | sed 's/$/\r/' > crlf.csv
+n=$("$PAVE" -q -c 'P = load crlf.csv dx=0.1' -c 'print P.n' 2>&1)
+[ "$n" = 1000 ] && ok "CR LF line ends: 1000 rows" || not_ok "CR LF: $n"
+{ head -11 z.csv | tr '\n' '\r'; head -3 z.csv | tail -2; } > mixed.csv
+"$PAVE" -q -c 'P = load mixed.csv dx=0.1' > out 2> err; st=$?
+[ $st -eq 1 ] && grep -q "mixed.csv:12: LF in a file whose lines end in CR only" err &&
+	ok "an LF in a CR-only file: an error at its line" ||
+	not_ok "a CR file with an LF ($st): $(cat err)"
+printf 'echo one\recho two\r' > cr.pave
+[ "$("$PAVE" cr.pave 2>&1)" = "one
+two" ] && ok "a script of CR-only lines runs line by line" ||
+	not_ok "a CR-only script: $("$PAVE" cr.pave 2>&1)"
+[ "$(printf 'echo one\recho two\r' | "$PAVE" 2>&1)" = "one
+two" ] && ok "... and so on standard input" ||
+	not_ok "a CR-only script on stdin: $(printf 'echo one\recho two\r' | "$PAVE" 2>&1)"
 
 # ---- a FIFO ----
 mkfifo fifo

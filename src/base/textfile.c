@@ -158,6 +158,9 @@ static const unsigned char ctl[256] = {
 	1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1,
 };
 
+static const char mixed[] = "LF in a file whose lines end in CR only; "
+			    "expected one kind of line end";
+
 /* Wait until the file (not a regular one) has bytes or its end; the
  * interruption flag ends the wait.  Returns 0, or -1 with e set. */
 static int wait_readable(pv_lines *r, pv_err *e)
@@ -236,6 +239,31 @@ static int refill(pv_lines *r, pv_err *e)
 	}
 }
 
+/* The first line end in a[0 .. n), deciding r->eol at the file's first:
+ * a CR not followed by LF makes it a file of CR-only line ends.  NULL
+ * when none is whole in the bytes (a CR last, with more to come). */
+static char *find_eol(pv_lines *r, char *a, size_t n)
+{
+	char *nl, *cr;
+	if (r->eol)
+		return memchr(a, r->eol, n);
+	nl = memchr(a, '\n', n);
+	cr = memchr(a, '\r', nl ? (size_t)(nl - a) : n);
+	if (!cr) {
+		if (nl)
+			r->eol = '\n';
+		return nl;
+	}
+	if (cr + 1 == nl) {
+		r->eol = '\n';
+		return nl;
+	}
+	if (cr + 1 == a + n && !r->eof)
+		return NULL;
+	r->eol = '\r';
+	return cr;
+}
+
 static int next_block(pv_lines *r, pv_err *e)
 {
 	char *a, *nl = NULL;
@@ -244,8 +272,8 @@ static int next_block(pv_lines *r, pv_err *e)
 	for (;;) {
 		size_t avail = r->end - r->pos;
 		/* a line of PV_MAX_LINE - 1 bytes and its line end at most */
-		nl = avail ? memchr(r->buf + r->pos, '\n', avail < PV_MAX_LINE
-				    ? avail : PV_MAX_LINE) : NULL;
+		nl = avail ? find_eol(r, r->buf + r->pos, avail < PV_MAX_LINE
+				      ? avail : PV_MAX_LINE) : NULL;
 		if (nl || avail >= PV_MAX_LINE || r->eof)
 			break;
 		if (refill(r, e) != 0)
@@ -261,17 +289,23 @@ static int next_block(pv_lines *r, pv_err *e)
 		n = PV_MAX_LINE; /* the bytes the getc reader checks first */
 	for (i = 0; i < n; i++)
 		bad |= ctl[(unsigned char)a[i]];
-	if (bad)
-		for (i = 0; i < n; i++)
-			if (ctl[(unsigned char)a[i]])
+	if (r->eol == '\r' && memchr(a, '\n', n))
+		bad = 1;
+	if (bad) /* the first bad byte, as the byte-at-a-time reader */
+		for (i = 0; i < n; i++) {
+			unsigned char b = (unsigned char)a[i];
+			if (b == '\n')
+				return fail(r, e, "%s", mixed);
+			if (ctl[b])
 				return fail(r, e, "binary data (byte 0x%02x); "
-					    "expected text", (unsigned char)a[i]);
+					    "expected text", b);
+		}
 	if (!nl && r->end - r->pos >= PV_MAX_LINE)
 		return fail(r, e, "line longer than %d bytes", PV_MAX_LINE);
 	r->pos += nl ? n + 1 : n;
 	if (n && a[n - 1] == '\r')
 		n--;
-	a[n] = '\0'; /* the newline's place, or the spare byte after end */
+	a[n] = '\0'; /* the line end's place, or the spare byte after end */
 	/* a UTF-8 byte order mark (Windows editors write one) is not text */
 	if (r->line == 1 && n >= 3 && memcmp(a, "\xEF\xBB\xBF", 3) == 0)
 		a += 3;
@@ -293,10 +327,28 @@ int pv_lines_starts(pv_lines *r, const char *sig, pv_err *e)
 	       memcmp(r->buf + r->pos + skip, sig, k) == 0;
 }
 
+/* The byte after a CR in byte mode: LF ends the line with it, anything
+ * else is put back (and, at the file's first line end, makes CR alone
+ * the line end).  Returns 1 when the CR ended the line. */
+static int cr_ends(pv_lines *r)
+{
+	int d = getc_unlocked(r->f);
+	if (d == '\n' && r->eol != '\r') {
+		r->eol = '\n';
+		return 1;
+	}
+	if (d != EOF)
+		ungetc(d, r->f);
+	if (r->eol == '\n')
+		return 0; /* a CR inside a line of an LF file */
+	r->eol = '\r';
+	return 1;
+}
+
 int pv_lines_next(pv_lines *r, pv_err *e)
 {
 	size_t n = 0;
-	int c;
+	int c, cr = 0;
 	if (r->fd >= 0)
 		return next_block(r, e);
 	if (!r->s) {
@@ -314,7 +366,11 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 	r->line++;
 	r->ended = 0;
 	while (c != EOF) {
-		if (c == '\n') {
+		if (c == '\n' && r->eol == '\r')
+			return fail(r, e, "%s", mixed);
+		if (c == '\n' || (c == '\r' && (cr = cr_ends(r)) != 0)) {
+			if (!r->eol)
+				r->eol = '\n';
 			r->ended = 1;
 			break;
 		}
@@ -336,7 +392,7 @@ int pv_lines_next(pv_lines *r, pv_err *e)
 		r->s[n++] = (char)c;
 		c = getc_unlocked(r->f);
 	}
-	if (n && r->s[n - 1] == '\r')
+	if (!cr && n && r->s[n - 1] == '\r') /* CR LF, as next_block */
 		n--;
 	r->s[n] = '\0';
 	/* a UTF-8 byte order mark (Windows editors write one) is not text */

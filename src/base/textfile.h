@@ -16,8 +16,9 @@
  * - the file's identity (device, inode, size, modification time) is kept
  *   at open, so a file read in several passes (survey_stream.h) is
  *   refused when it was replaced or changed between them or during one;
- * - a UTF-8 byte order mark at the start is no text; lines end in LF or
- *   in CR LF.
+ * - a UTF-8 byte order mark at the start is no text; lines end in LF, in
+ *   CR LF, or -- when the file's first line end is one -- in CR alone
+ *   (classic Mac OS files).
  *
  * Outside this file nothing in src/ or ui/ opens a file for reading
  * (tests/layering.sh).  Writing is filewrite.h's.
@@ -55,6 +56,8 @@ typedef struct pv_lines {
 	size_t cap;
 	int ended;        /* the line last read had its line end (0: the
 			   * file's last line, cut short) */
+	char eol;         /* 0 until the first line end, then '\n' (LF or
+			   * CR LF) or '\r' (CR alone) */
 	/* block mode: buf holds bytes pos..end of what was read; lines are
 	 * found with memchr and handed out in place, never copied; buf
 	 * grows to a line's length at most */
