@@ -4,8 +4,8 @@
  * flag cleared the same statement succeeds, so it is the flag that stopped
  * it.  Covers the correlation blocks (BT psd, coherency), Welch segments,
  * the high-pass overlap-save blocks (detrend), Shinozuka terms (synth),
- * sweep values, the chunked save and the streamed passes of file= (rows
- * and Welch segments); the frequency grids of response (road sampling
+ * sweep values, the chunked save, the reader's blocks (load of CSV and
+ * ERD) and the streamed passes of file= (rows and Welch segments); the frequency grids of response (road sampling
  * and the per-frequency solve), receptance, transfer (against f and
  * against speed) and points; the IRI chunks (iri, iri continuous,
  * agree), agree's lags, comfort of a history; simulate's steps (exact
@@ -169,6 +169,15 @@ int main(void)
 		pv_intr_clear();
 		pt_ok(pt_exec(c, stmt, &e) == PV_OK && access(path, F_OK) == 0,
 		      "save without the flag writes it");
+		/* the reader polls before each block: a load stops */
+		snprintf(stmt, sizeof stmt, "L = load %s", path);
+		stops(c, "L", stmt);
+		snprintf(stmt, sizeof stmt, "save P %s/p.erd", dir);
+		pt_ok(pt_exec(c, stmt, &e) == PV_OK, "saved as ERD too");
+		snprintf(stmt, sizeof stmt, "LE = load %s/p.erd", dir);
+		stops(c, "LE", stmt);
+		snprintf(stmt, sizeof stmt, "%s/p.erd", dir);
+		remove(stmt);
 		/* streamed (file=): the passes poll every 65536 rows (the
 		 * 200000-row file), and the Welch segments of a file shorter
 		 * than that are polled as in memory */
