@@ -2,9 +2,13 @@
  * (pv_iri_steps vs pv_iri_run, the moments' passes vs pv_moments_of, the
  * high-pass's pieces vs pv_highpass, direct and FFT, both end rules), and
  * pv_stream hands over exactly the loaded profile's samples, in order, with
- * each chunk's overlap repeated. */
+ * each chunk's overlap repeated, and every pass reads the file the first
+ * reading read. */
+#include <fcntl.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "index/iri.h"
@@ -163,6 +167,89 @@ static void stream_file(void)
 	unlink(path);
 }
 
+/* A survey of n rows of z, each value written as seed + row, so two
+ * seeds give files of one size; 0 on success. */
+static int write_z(const char *path, int n, int seed)
+{
+	FILE *f = fopen(path, "w");
+	int i;
+	if (!f)
+		return -1;
+	fprintf(f, "z\n");
+	for (i = 0; i < n; i++)
+		fprintf(f, "%d.%03d\n", seed, i % 1000);
+	return fclose(f);
+}
+
+static pv_status sum_z(void *ctx, const double *const *tr, size_t n,
+		       size_t first, int last, pv_err *e)
+{
+	double *sum = ctx;
+	size_t i;
+	(void)first, (void)last, (void)e;
+	for (i = 0; i < n; i++)
+		*sum += tr[0][i];
+	return PV_OK;
+}
+
+/* The passes of one stream read one file (issue 19, item 5): a file
+ * renamed over between two passes, one grown or one changed in place
+ * with its size kept, is refused by name, not read as the second half
+ * of a mixed result. */
+static void stream_replaced(void)
+{
+	char dir[] = "/tmp/pave-test-replace-XXXXXX", path[64], other[64];
+	pv_loadopts o;
+	pv_stream st;
+	pv_err e;
+	double sum = 0;
+	FILE *f;
+	memset(&o, 0, sizeof o);
+	memset(&e, 0, sizeof e);
+	o.dx = 0.1;
+	if (!mkdtemp(dir))
+		return;
+	snprintf(path, sizeof path, "%s/s.csv", dir);
+	snprintf(other, sizeof other, "%s/new.csv", dir);
+	pt_ok(write_z(path, 3000, 1) == 0 &&
+	      pv_stream_open(&st, path, &o, 500, &e) == PV_OK &&
+	      pv_stream_pass(&st, 0, sum_z, &sum, &e) == PV_OK,
+	      "a stream over a 3000-row file and one pass (%s)", e.msg);
+	/* another file of the same size and rows, renamed over it */
+	pt_ok(write_z(other, 3000, 2) == 0 && rename(other, path) == 0 &&
+	      pv_stream_pass(&st, 0, sum_z, &sum, &e) == PV_EIO &&
+	      strstr(e.msg, path) && strstr(e.msg, "was replaced"),
+	      "a file renamed over between two passes is refused: %s", e.msg);
+	/* grown in place */
+	pt_ok(pv_stream_open(&st, path, &o, 500, &e) == PV_OK &&
+	      (f = fopen(path, "a")) != NULL && fprintf(f, "2.5\n") > 0 &&
+	      fclose(f) == 0 &&
+	      pv_stream_pass(&st, 0, sum_z, &sum, &e) == PV_EIO &&
+	      strstr(e.msg, path) && strstr(e.msg, "grew"),
+	      "a file grown between two passes is refused: %s", e.msg);
+	/* one digit changed in place, the size kept (the modification
+	 * time set apart: a file system's clock may not have ticked) */
+	{
+		struct timespec t[2] = {{0, UTIME_OMIT}, {1, 0}};
+		int fd;
+		pt_ok(pv_stream_open(&st, path, &o, 500, &e) == PV_OK &&
+		      (fd = open(path, O_WRONLY)) >= 0 &&
+		      pwrite(fd, "7", 1, 2) == 1 && futimens(fd, t) == 0 &&
+		      close(fd) == 0 &&
+		      pv_stream_pass(&st, 0, sum_z, &sum, &e) == PV_EIO &&
+		      strstr(e.msg, path) && strstr(e.msg, "changed"),
+		      "a file changed in place between two passes is refused: "
+		      "%s", e.msg);
+	}
+	memset(&e, 0, sizeof e);
+	pt_ok(pv_stream_open(&st, path, &o, 500, &e) == PV_OK &&
+	      pv_stream_pass(&st, 0, sum_z, &sum, &e) == PV_OK &&
+	      pv_stream_pass(&st, 0, sum_z, &sum, &e) == PV_OK,
+	      "  and one left alone is read in every pass (%s)", e.msg);
+	remove(path);
+	rmdir(dir);
+}
+
 /* pv_highpass_feed over pieces of random lengths overlapping by span, as
  * pv_stream_pass hands them over, against one pv_highpass call. */
 static void highpass_pieces(size_t k, pv_ends ends)
@@ -223,5 +310,6 @@ int main(void)
 	iri_pieces(0.3, 0);
 	moments_pieces();
 	stream_file();
+	stream_replaced();
 	return pt_done();
 }
