@@ -7,7 +7,8 @@
 # file= refuses a pipe by name.  tests/unit/test_interrupt.c raises the
 # flag in-process, tests/unit/test_stream.c replaces a file between two
 # passes.  Line ends: LF, CR LF, or CR alone (a file whose first line
-# ends so), and a byte order mark before an ERD signature.
+# ends so), and a byte order mark before an ERD signature.  A journal's
+# last line without its line end is truncated, not unfinished.
 . "$top_srcdir/tests/lib/ptest.sh"
 work=$(mktemp -d "${TMPDIR:-/tmp}/pave-read.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT INT TERM
@@ -57,6 +58,24 @@ two" ] && ok "a script of CR-only lines runs line by line" ||
 [ "$(printf 'echo one\recho two\r' | "$PAVE" 2>&1)" = "one
 two" ] && ok "... and so on standard input" ||
 	not_ok "a CR-only script on stdin: $(printf 'echo one\recho two\r' | "$PAVE" 2>&1)"
+
+# ---- a journal cut short by a full disk (--recover) ----
+# its last line has no line end: a write failed and the session went on
+# unjournaled, so the cut statement was not "running when that session
+# ended", is not run, nor asked about
+mkdir -p state/pave
+printf '# pave journal\n# cwd: %s\necho a\n#! done\necho b\n#! done\nP = lo' \
+	"$work" > state/pave/session-20000101-000000-1.pave
+XDG_STATE_HOME="$work/state" "$PAVE" --line --recover < /dev/null > out 2> err
+if grep -q "recovered 2 statements" err &&
+   grep -q "truncated at line 7 (a write failed" err &&
+   grep -q "not run: 'P = lo'" err && ! grep -q "running when" err &&
+   ! grep -q "no terminal to ask" err && grep -qx a out && grep -qx b out
+then
+	ok "--recover: a journal line cut short is said truncated, not run"
+else
+	not_ok "--recover of a truncated journal: $(cat out err)"
+fi
 
 # ---- a FIFO ----
 mkfifo fifo

@@ -252,6 +252,12 @@ int pv_ui_recover(pv_uisess *s, void (*run)(void *u, const char *stmt),
 		snprintf(more + len, sizeof more - len, "; not run: '%.300s', "
 			 "running when that session ended", in.unfinished.s);
 	}
+	if (in.cutline) /* a write failed: nothing to ask about */
+		snprintf(more + len, sizeof more - len, "; the journal is "
+			 "truncated at line %d (a write failed, a full disk?)"
+			 ": nothing after it was journaled%s%.300s%s",
+			 in.cutline, in.cut.len ? "; not run: '" : "",
+			 in.cut.len ? in.cut.s : "", in.cut.len ? "'" : "");
 	pv_journal_info_release(&in);
 	snprintf(s->note, sizeof s->note, "recovered %d statement%s from %.400s "
 		 "(in %.300s)%s", n, n == 1 ? "" : "s", path,

@@ -360,11 +360,13 @@ void pv_journal_info_init(pv_journal_info *in)
 {
 	memset(in, 0, sizeof *in);
 	pv_buf_init(&in->unfinished);
+	pv_buf_init(&in->cut);
 }
 
 void pv_journal_info_release(pv_journal_info *in)
 {
 	pv_buf_release(&in->unfinished);
+	pv_buf_release(&in->cut);
 }
 
 /* The outcome of the statement held in prev: into b when it finished. */
@@ -382,6 +384,23 @@ static void settle_loaded(const pv_cmdgroup *cmds, pv_buf *b,
 		in->nintr++;
 }
 
+/* The journal's last line, s, has no line end.  Every line is written
+ * whole with its line end, so it is a write that failed (a full disk),
+ * after which nothing more was written while the session went on: no
+ * statement running when the session ended.  A statement cut short is
+ * not run, one whose outcome mark was cut (prev) not replayed; either
+ * goes to in->cut. */
+static void last_cut(const pv_cmdgroup *cmds, const char *s, int line,
+		     const pv_buf *prev, int have, pv_journal_info *in)
+{
+	in->cutline = line;
+	if (s[0] && s[0] != '#') /* the statement itself */
+		pv_buf_puts(&in->cut, s);
+	else if (have && strncmp(s, "#!", 2) == 0 &&
+		 !skipped(cmds, prev->s)) /* its outcome */
+		pv_buf_puts(&in->cut, prev->s);
+}
+
 pv_status pv_journal_load(const pv_cmdgroup *cmds, const char *path,
 			  pv_buf *b, char *cwd, size_t n, pv_journal_info *in,
 			  pv_err *e)
@@ -397,6 +416,13 @@ pv_status pv_journal_load(const pv_cmdgroup *cmds, const char *path,
 	while ((r = pv_lines_next(&rd, e)) > 0) {
 		const char *s = rd.s;
 		int state = -1;
+		if (!rd.ended) { /* cut short: the last line */
+			if (have && s[0] && s[0] != '#') /* as below */
+				settle_loaded(cmds, b, &prev, DONE, in);
+			last_cut(cmds, s, rd.line, &prev, have, in);
+			have = 0;
+			break;
+		}
 		if (strncmp(s, "# cwd: ", 7) == 0 && !cwd[0]) {
 			snprintf(cwd, n, "%s", s + 7);
 			continue;

@@ -78,6 +78,12 @@ typedef struct pv_journal_info {
 	int nintr;           /* interrupted: not replayed */
 	pv_buf unfinished;   /* the one running when the session ended, or
 			      * empty; owned */
+	int cutline;         /* the journal's last line had no line end (a
+			      * write that failed, a full disk): its number,
+			      * or 0; nothing after it was journaled */
+	pv_buf cut;          /* then the statement it cut short (not run) or
+			      * whose outcome it cut (not replayed), or
+			      * empty; owned */
 } pv_journal_info;
 
 void pv_journal_info_init(pv_journal_info *in);
@@ -86,7 +92,8 @@ void pv_journal_info_release(pv_journal_info *in);
 /* Read a journal file: its statements that finished (without quit,
  * record, screendump) one per line into b, the recorded cwd into cwd (""
  * when absent), and the counts and the unfinished statement into in
- * (initialised by the caller). */
+ * (initialised by the caller); a last line cut short (no line end) is
+ * no statement running when the session ended, but in->cut. */
 pv_status pv_journal_load(const pv_cmdgroup *cmds, const char *path,
 			  pv_buf *b, char *cwd, size_t n, pv_journal_info *in,
 			  pv_err *e);

@@ -103,12 +103,12 @@ int main(void)
 		f = fopen(path, "w");
 		fputs("# pave journal\n# cwd: /x\necho a\n#! done\nbogus\n"
 		      "#! failed\nW = sweep\n#! interrupted\n#> source f.pave\n"
-		      "echo s\n#! done\necho b", f);
+		      "echo s\n#! done\necho b\n", f);
 		fclose(f);
 		pv_buf_init(&b);
 		pv_journal_info_init(&in);
 		pt_ok(pv_journal_load(pv_groups, path, &b, cwd, sizeof cwd, &in, &e) ==
-		      PV_OK, "load a journal without its last newline");
+		      PV_OK, "load a journal ended in a statement");
 		pt_str(b.s, "echo a\necho s\n", "finished statements kept (the "
 		       "sourced one, not the source), failed and interrupted "
 		       "dropped");
@@ -117,6 +117,40 @@ int main(void)
 		pt_str(in.unfinished.s, "echo b", "the unfinished statement");
 		pv_buf_release(&b);
 		pv_journal_info_release(&in);
+	}
+	/* a journal whose last write failed (a full disk, issue 19's item
+	 * 16): a line cut short is no statement running when the session
+	 * ended -- the session went on, journaled in memory only */
+	{
+		static const char *const tail[][3] = {
+			/* end of the file, the statement cut, its line */
+			{ "echo b\n#! done\nP = lo", "P = lo", "7" },
+			{ "echo b\n#! do", "echo b", "6" },
+			{ "echo b\n#! done\n# some comm", "", "7" },
+		};
+		size_t k;
+		for (k = 0; k < sizeof tail / sizeof tail[0]; k++) {
+			FILE *f = fopen(path, "w");
+			fprintf(f, "# pave journal\n# cwd: /x\necho a\n#! done\n"
+				"%s", tail[k][0]);
+			fclose(f);
+			pv_buf_init(&b);
+			pv_journal_info_init(&in);
+			pt_ok(pv_journal_load(pv_groups, path, &b, cwd,
+					      sizeof cwd, &in, &e) == PV_OK &&
+			      in.unfinished.len == 0 &&
+			      in.cutline == atoi(tail[k][2]) &&
+			      strcmp(in.cut.len ? in.cut.s : "",
+				     tail[k][1]) == 0,
+			      "a journal cut short (its end '%s'): truncated "
+			      "at line %s, '%s' not run, none unfinished",
+			      tail[k][0], tail[k][2], tail[k][1]);
+			pt_str(b.s ? b.s : "", k == 1 ? "echo a\n"
+			       : "echo a\necho b\n", "  the statements done "
+			       "before it replayed");
+			pv_buf_release(&b);
+			pv_journal_info_release(&in);
+		}
 	}
 	/* a journal from before the outcome marks: going on meant success */
 	{
