@@ -43,6 +43,14 @@ head -1001 z.csv | tr '\n' '\r' > cr.csv
 n=$("$PAVE" -q -c 'P = load cr.csv dx=0.1' -c 'print P.n' 2>&1)
 [ "$n" = 1000 ] && ok "a survey whose lines end in CR only: its 1000 rows" ||
 	not_ok "a CR-only survey: $n"
+printf 'q\r1\r2\r' > crq.csv
+"$PAVE" -q -c 'P = load crq.csv dx=0.1' > out 2> err; st=$?
+[ $st -eq 1 ] && grep -q "crq.csv:1: unknown column 'q'.*; its lines end in CR alone" err &&
+	ok "an error in a CR-only file says its lines end in CR" ||
+	not_ok "an error in a CR-only file ($st): $(cat err)"
+"$PAVE" -q -c 's = stats file=crq.csv dx=0.1' > out 2> err
+grep -q "its lines end in CR alone" err &&
+	ok "  and so does a streamed file=" || not_ok "a CR-only file=: $(cat err)"
 head -1001 z.csv | sed 's/$/\r/' > crlf.csv
 n=$("$PAVE" -q -c 'P = load crlf.csv dx=0.1' -c 'print P.n' 2>&1)
 [ "$n" = 1000 ] && ok "CR LF line ends: 1000 rows" || not_ok "CR LF: $n"

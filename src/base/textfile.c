@@ -152,6 +152,17 @@ pv_status pv_lines_fold_error(pv_status rc, const char *path, pv_err *e)
 	return rc;
 }
 
+pv_status pv_lines_eol_note(const pv_lines *r, pv_status rc, pv_err *e)
+{
+	size_t n = strlen(e->msg);
+	if (rc == PV_OK || rc == PV_EINTR || r->eol != '\r' ||
+	    strstr(e->msg, " CR ") != NULL)
+		return rc;
+	snprintf(e->msg + n, sizeof e->msg - n, "; its lines end in CR alone "
+		 "(classic Mac OS)");
+	return rc;
+}
+
 /* Bytes that are not text: NUL and the controls but tab, LF, CR, FF, VT. */
 static const unsigned char ctl[256] = {
 	1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 0, 0, 0, 1, 1,

@@ -103,6 +103,12 @@ int pv_lines_next(pv_lines *r, pv_err *e);
  * line into the message and clear them.  Returns rc. */
 pv_status pv_lines_fold_error(pv_status rc, const char *path, pv_err *e);
 
+/* For an error rc met reading r's file (not PV_EINTR): when the file's
+ * lines end in CR alone, say so after the message ("...; its lines end
+ * in CR alone"), since a message about the file's text may show what
+ * such a line end hides.  Returns rc. */
+pv_status pv_lines_eol_note(const pv_lines *r, pv_status rc, pv_err *e);
+
 /* True when the file name path ends in suffix (".erd"). */
 int pv_path_has_suffix(const char *path, const char *suffix);
 

@@ -20,6 +20,7 @@ pv_status pv_load_survey(const char *path, pv_survey_fmt fmt,
 	if (rc == PV_OK)
 		rc = fmt == PV_SURVEY_ERD ? pv_load_erd_lines(&rd, o, out, e)
 					  : pv_load_text_lines(&rd, o, out, e);
+	rc = pv_lines_eol_note(&rd, rc, e);
 	pv_lines_release(&rd);
 	return rc;
 }

@@ -107,6 +107,7 @@ static pv_status scan(const pv_stream *st, pv_stream *first, pv_rowsink *k,
 	if (rc == PV_OK)
 		rc = st->erd ? pv_scan_erd(&rd, &st->opts, k, e)
 			     : pv_scan_text(&rd, &st->opts, k, e);
+	rc = pv_lines_eol_note(&rd, rc, e);
 	pv_lines_release(&rd);
 	return rc;
 }
