@@ -23,6 +23,11 @@
 #    PV_CMD_ANYKEY commands (the exemption below), no command tested by
 #    its name.
 # 5. libpave's undefined symbols: none of curses or readline.
+# 6. The one reader (rules.awk's reader_*): no file read outside
+#    base/textfile.c -- by grep (calls.awk's "read": fopen "r...",
+#    open O_RDONLY, fread, fgets, getline, read, pread, mmap, ...) and
+#    by the objects' symbols of the calls that only read; the writer,
+#    base/filewrite.c, reads back only the file it appends to.
 # Each rule is proven able to fail: the fixtures tests/layering/*.plant
 # are planted, one at a time, in a copy of the tree (and as objects
 # compiled beside the tree's), and each must be found, by its line.

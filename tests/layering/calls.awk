@@ -3,6 +3,13 @@
 # after its name's line; file scope is "(file scope)"):
 #   key   a call of a lang/ key reader (pv_key_*, pv_stmt_key; not
 #         pv_key_describe, which describes a table's key)
+#   read  a file read by hand, not through base/textfile.h: fopen,
+#         freopen or fdopen with a mode that reads ("r", "rb", ...), open
+#         or openat with O_RDONLY (not O_DIRECTORY: a folder to sync),
+#         and the calls that read a stream or a descriptor opened
+#         elsewhere (fread, fgets, getc, getline, fscanf, read, pread,
+#         mmap, ...; not a member's x->read()); looked for in each
+#         statement whole, as reads() below
 #   name  a command name tested: strcmp(...cmd..., "x"), the reverse, or
 #         pv_cmd_find(..., "x")
 # Prints KIND TAB FILE TAB FUNCTION TAB WHAT, once per file and function.
@@ -52,3 +59,31 @@ FNR == 1 { fn = ""; cand = ""; incomment = 0 }
 	}
 }
 END { for (i = 1; i <= n; i++) print order[i] "\t" seen[order[i]] }
+
+# The readers (kind "read"): a statement is gathered whole, with its
+# strings (rstmt: fopen's mode) and without them (rcode: the calls, not
+# a message that says "read("), and looked at when it ends.
+function reads(    id, r_fopen, r_open, r_call, w) {
+	id = "(^|[^A-Za-z0-9_.>])"
+	r_fopen = id "(fopen|fopen64|freopen|freopen64|fdopen)[ \t]*\\([^;]*" \
+		  "\"r[bcemx]*\""
+	r_open = id "(open|open64|openat|openat64)[ \t]*\\([^;]*O_RDONLY"
+	r_call = id "(fread|fread_unlocked|fgets|fgets_unlocked|fgetc|" \
+		 "fgetc_unlocked|getc|getc_unlocked|getchar|getw|getline|" \
+		 "getdelim|fscanf|vfscanf|scanf|vscanf|read|pread|pread64|" \
+		 "readv|preadv|preadv2|mmap|mmap64)[ \t]*\\("
+	w = line
+	sub(/^[ \t]+/, "", w)
+	rstmt = rstmt (rstmt == "" ? "" : " ") w
+	w = code
+	sub(/^[ \t]+/, "", w)
+	rcode = rcode (rcode == "" ? "" : " ") w
+	if (line !~ /[;{}][ \t]*$/ && line !~ /^[ \t]*#/)
+		return
+	if (rstmt ~ r_fopen || (rcode ~ r_open && rcode !~ /O_DIRECTORY/) ||
+	    rcode ~ r_call)
+		out("read", substr(rstmt, 1, 120))
+	rstmt = rcode = ""
+}
+FNR == 1 { rstmt = rcode = "" }
+{ reads() }

@@ -154,6 +154,31 @@ function circles(kind, g, nodes,    a, b, n, i, j, k, q, seen, head, tail,
 		v("circle: " s " (" kind "s that use each other)", d)
 	}
 }
+# The one reader (issue 19): no file is read outside base/textfile.c --
+# a read found by its call (calls.awk's "read") or by its object's
+# symbol (rsyms: the calls that only read; fopen and open, whose mode
+# says, are the greps').  base/filewrite.c is the writer: it reads back
+# only the file it is appending to, which it opened and locked itself.
+function reader_ok(p) {
+	return p == "src/base/textfile.c" || p == "src/base/filewrite.c"
+}
+function reader_sym(a, s,    rsyms) {
+	rsyms = "^(read|pread|pread64|readv|preadv|preadv2|fread|" \
+		"fread_unlocked|fgets|fgets_unlocked|fgetc|fgetc_unlocked|getc|" \
+		"_IO_getc|getc_unlocked|getchar|getw|getline|getdelim|" \
+		"__getdelim|fscanf|__isoc99_fscanf|__isoc23_fscanf|vfscanf|" \
+		"__isoc99_vfscanf|scanf|__isoc99_scanf|__isoc23_scanf|mmap|" \
+		"mmap64|__read_chk|__pread_chk|__pread64_chk|__fread_chk|" \
+		"__fread_unlocked_chk|__fgets_chk|__fgets_unlocked_chk)$"
+	if (s ~ rsyms && !reader_ok(a))
+		v("read: " show(a) " calls " s " (reads a file itself, not " \
+		  "through base/textfile.h)", "")
+}
+function reader_grep(f) {
+	if (f[1] == "read" && !reader_ok(f[2]))
+		v("read: " show(f[2]) ": " f[3] " (reads a file itself, not " \
+		  "through base/textfile.h)", f[4])
+}
 function link(a, b) {
 	if (layerof(a) != layerof(b) && layerof(a) != "" && layerof(b) != "")
 		lg[layerof(a), layerof(b)] = 1
@@ -213,6 +238,7 @@ BEGIN {
 	for (i = 1; i <= nu; i++) {
 		a = ua[i]
 		s = us[i]
+		reader_sym(a, s)
 		la = layerof(a)
 		if (la == "lang" && s ~ /^pv_cmds_/)
 			v("topic: " show(a) " names " s " (the language names no topic)", "")
@@ -247,6 +273,7 @@ BEGIN {
 	}
 	while ((getline l < greps) > 0) {
 		split(l, f, "\t")
+		reader_grep(f)
 		if (f[1] == "key" && layerof(f[2]) != "lang" &&
 		    !((f[2] "\t" f[3]) in ex))
 			v("key: " show(f[2]) ": " f[3] " (reads a key itself, not " \
