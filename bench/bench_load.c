@@ -158,7 +158,7 @@ int main(void)
 		tl[r] = pv_bench_now() - t0;
 		tf[r] = scanf_loop(path, &sum);
 		t0 = pv_bench_now();
-		if (pv_save_csv(p, out, &e) != PV_OK)
+		if (pv_save_csv(p, out, NULL, &e) != PV_OK)
 			return fail(&e);
 		ts[r] = pv_bench_now() - t0;
 		tp[r] = printf_loop(outp, p);
@@ -201,11 +201,11 @@ int main(void)
 	snprintf(big, sizeof big, "%s-big.csv", path);
 	snprintf(bigerd, sizeof bigerd, "%s-big.erd", path);
 	t0 = pv_bench_now();
-	if (pv_save_csv(p, big, &e) != PV_OK)
+	if (pv_save_csv(p, big, NULL, &e) != PV_OK)
 		return fail(&e);
 	tcsv = pv_bench_now() - t0;
 	t0 = pv_bench_now();
-	if (pv_save_erd(p, bigerd, &e) != PV_OK)
+	if (pv_save_erd(p, bigerd, NULL, &e) != PV_OK)
 		return fail(&e);
 	terd = pv_bench_now() - t0;
 	printf("save 10^7 rows, two tracks: CSV %.2f s (%.0f MB, %.0f MB/s), "

@@ -105,6 +105,17 @@ dterr 'D = detrend file=d.csv' "'detrend file=' needs output="
 dterr 'D = detrend file=d.csv output=x.erd' "output=x.erd: a streamed detrend writes CSV"
 dterr 'D = detrend file=d.csv method=mean output=x.csv' "file= is streamed with method=martin or average only"
 dterr 'D = detrend file=d.csv output=d.csv' "output=d.csv: is the file being read"
+# issue 19 item 18: a read-only output is refused without advising a
+# force= that detrend does not have (save, which has it, still advises it)
+echo keep > ro.csv
+chmod 444 ro.csv
+"$PAVE" -c 'D = detrend file=a.csv output=ro.csv' > /dev/null 2> err
+grep -q "cannot write 'ro.csv': it is read-only" err && ! grep -q 'force' err &&
+	[ "$(cat ro.csv)" = keep ] && ok "detrend on a read-only output: no force= advised" ||
+	{ not_ok "detrend on a read-only output"; cat err; }
+"$PAVE" -c 'R = road route=B; save R ro.csv' > /dev/null 2> err
+grep -q "it is read-only (save NAME FILE force=yes replaces it)" err &&
+	ok "save on it advises its own force=yes" || { not_ok "save on a read-only file"; cat err; }
 dterr 'P = load a.csv; D = detrend P output=x.csv' "output=x.csv: is for file="
 dterr 'D = detrend file=a.csv output=/nonexistent/x.csv' "cannot write '/nonexistent/x.csv'"
 dterr 'D = detrend file=a.csv half=20000 output=x.csv' "has 30000 samples, too few for a filter of 40001 weights"

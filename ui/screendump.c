@@ -38,7 +38,7 @@ pv_status wb_screendump(pv_wb *wb, const char *path, pv_err *e)
 		pv_buf_putc(&b, '\n');
 	}
 	move(cy, cx);
-	rc = pv_file_write_buf(path, &b, e);
+	rc = pv_file_write_buf(path, &b, NULL, e);
 	pv_buf_release(&b);
 	return rc;
 }

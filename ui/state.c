@@ -115,7 +115,7 @@ int pv_ui_hist_add(pv_uisess *s, const char *line, char *msg, size_t n)
 	}
 	if (b.oom)
 		bad = pv_err_set(&e, PV_ENOMEM, "out of memory") != PV_OK;
-	else if (pv_file_write(s->hist, b.s ? b.s : "", b.len, &e) != PV_OK)
+	else if (pv_file_write(s->hist, b.s ? b.s : "", b.len, NULL, &e))
 		bad = 1;
 	pv_buf_release(&b);
 	if (!bad || s->hist_warned)

@@ -49,7 +49,7 @@ typedef struct pv_uisess {
 int pv_ui_hist_load(pv_uisess *s, char *msg, size_t n);
 /* Add line to the history and write the whole history file again: the
  * last PV_UI_HISTMAX lines go to a temporary beside it, which is renamed
- * over it (base/textfile.h, pv_file_write), so a full disk or any failed
+ * over it (base/filewrite.h, pv_file_write), so a full disk or any failed
  * write leaves the old file whole -- never truncated first.  Returns 1
  * with *msg set the first time a write fails (the front end shows it once,
  * visibly), else 0. */

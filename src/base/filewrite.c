@@ -1,4 +1,4 @@
-/* filewrite.c - the safe writer (filewrite.h): a temporary beside the
+/* filewrite.c - the one writer (filewrite.h): a temporary beside the
  * target, written in chunks, fsync'ed and renamed over it. */
 #include "base/filewrite.h"
 
@@ -6,7 +6,6 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <signal.h>
-#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -16,16 +15,14 @@
 #include "base/interrupt.h"
 
 #define TMP_TAG ".pave-tmp-" /* .NAME.pave-tmp-PID-XXXXXX beside NAME */
+#define CHUNK ((size_t)1 << 20)
 
-/* pv_file_allow_readonly: the one path, for one save (base/globals.h) */
-static char allowed[4096];
-
-void pv_file_allow_readonly(const char *path)
+void pv_wopt_init(pv_wopt *o)
 {
-	snprintf(allowed, sizeof allowed, "%s", path ? path : "");
+	memset(o, 0, sizeof *o);
 }
 
-/* The file a write to path must replace: path itself, or the end of its
+/* The file a write to path must write: path itself, or the end of its
  * chain of symbolic links (a relative link is relative to its folder).
  * Returns 0, or -1 with errno (ELOOP for a chain too long). */
 static int resolve(const char *path, char *out, size_t n)
@@ -76,6 +73,29 @@ static const char *kind_of(mode_t m)
 	       : S_ISSOCK(m) ? "a socket" : "not a regular file";
 }
 
+/* What an existing target st must be: a regular file, and writable
+ * unless forced (no write bit at all counts as read-only even for root). */
+static pv_status check_target(const pv_wopt *o, const char *target,
+			      const struct stat *st, const char *path,
+			      pv_err *e)
+{
+	if (!S_ISREG(st->st_mode))
+		return pv_err_set(e, PV_EIO, "cannot write '%s': it is %s, "
+				  "expected a regular file", path,
+				  kind_of(st->st_mode));
+	if ((!(st->st_mode & 0222) ||
+	     (access(target, W_OK) != 0 && errno == EACCES)) &&
+	    !(o && o->force)) {
+		if (o && o->hint[0])
+			return pv_err_set(e, PV_EIO, "cannot write '%s': it is "
+					  "read-only (%s replaces it)", path,
+					  o->hint);
+		return pv_err_set(e, PV_EIO, "cannot write '%s': it is "
+				  "read-only", path);
+	}
+	return PV_OK;
+}
+
 /* dir and base of target into the buffers ("." when no slash). */
 static void split_path(const char *target, char *dir, size_t nd,
 		       const char **base)
@@ -122,49 +142,19 @@ static void clean_stale(const char *dir, const char *base)
 	closedir(d);
 }
 
-static pv_status werr(pv_err *e, const char *path, const char *tmp, int err)
+static pv_status werr(pv_err *e, const char *path, int err)
 {
-	if (tmp)
-		unlink(tmp);
 	return pv_err_set(e, err == EINTR ? PV_EINTR : PV_EIO,
 			  err == EINTR ? "interrupted writing '%s'; it is "
 			  "unchanged" : "cannot write '%s': %s", path,
 			  strerror(err));
 }
 
-pv_status pv_filew_open(pv_filew *w, const char *path, pv_err *e)
+/* The temporary beside target (owned by w from here). */
+static pv_status make_tmp(pv_filew *w, const char *target, pv_err *e)
 {
-	char target[4096];
 	const char *base;
-	struct stat st;
-	int exists, err;
-
-	memset(w, 0, sizeof *w);
-	w->fd = -1;
-	w->path = path;
-	if (resolve(path, target, sizeof target) != 0)
-		return werr(e, path, NULL, errno);
-	exists = stat(target, &st) == 0;
-	if (!exists && errno != ENOENT)
-		return werr(e, path, NULL, errno);
-	if (exists && !S_ISREG(st.st_mode))
-		return pv_err_set(e, PV_EIO, "cannot write '%s': it is %s, "
-				  "expected a regular file", path,
-				  kind_of(st.st_mode));
-	/* no write bit at all counts as read-only even for root */
-	if (exists && (!(st.st_mode & 0222) ||
-		       (access(target, W_OK) != 0 && errno == EACCES)) &&
-	    strcmp(allowed, path) != 0)
-		return pv_err_set(e, PV_EIO, "cannot write '%s': it is "
-				  "read-only (save NAME FILE force=yes replaces "
-				  "it)", path);
-	if (exists)
-		w->mode = st.st_mode & 07777;
-	else {
-		mode_t mask = umask(0);
-		umask(mask);
-		w->mode = 0666 & ~mask;
-	}
+	int err;
 	w->target = malloc(strlen(target) + 1);
 	w->dir = malloc(strlen(target) + 2);
 	if (!w->target || !w->dir) {
@@ -181,15 +171,43 @@ pv_status pv_filew_open(pv_filew *w, const char *path, pv_err *e)
 	}
 	sprintf(w->tmp, "%s/.%s" TMP_TAG "%ld-XXXXXX", w->dir, base,
 		(long)getpid());
+	/* O_CREAT | O_EXCL: a name planted there, link or not, is refused */
 	w->fd = mkstemp(w->tmp);
 	if (w->fd < 0) {
 		err = errno;
 		free(w->tmp);
 		w->tmp = NULL;
 		pv_filew_abort(w);
-		return werr(e, path, NULL, err);
+		return werr(e, w->path, err);
 	}
 	return PV_OK;
+}
+
+pv_status pv_filew_open(pv_filew *w, const char *path, const pv_wopt *o,
+			pv_err *e)
+{
+	char target[4096];
+	struct stat st;
+	int exists;
+
+	memset(w, 0, sizeof *w);
+	w->fd = -1;
+	w->path = path;
+	if (resolve(path, target, sizeof target) != 0)
+		return werr(e, path, errno);
+	exists = stat(target, &st) == 0;
+	if (!exists && errno != ENOENT)
+		return werr(e, path, errno);
+	if (exists && check_target(o, target, &st, path, e) != PV_OK)
+		return e->code;
+	if (exists)
+		w->mode = st.st_mode & 07777;
+	else {
+		mode_t mask = umask(0);
+		umask(mask);
+		w->mode = 0666 & ~mask;
+	}
+	return make_tmp(w, target, e);
 }
 
 void pv_filew_abort(pv_filew *w)
@@ -209,32 +227,40 @@ void pv_filew_abort(pv_filew *w)
 static pv_status wfail(pv_filew *w, pv_err *e)
 {
 	int err = errno;
-	werr(e, w->path, NULL, err);
+	werr(e, w->path, err);
 	pv_filew_abort(w);
 	return e->code;
 }
 
-pv_status pv_filew_write(pv_filew *w, const char *data, size_t n, pv_err *e)
+/* n bytes to fd, in chunks so that Ctrl-C (interrupt.h) can stop a big
+ * write: 0, or -1 with errno (EINTR when interrupted). */
+static int put_all(int fd, const char *data, size_t n)
 {
 	size_t done = 0;
-	/* in chunks, so that Ctrl-C (interrupt.h) can stop a big one */
 	while (done < n) {
-		size_t k = n - done < (1u << 20) ? n - done : (1u << 20);
+		size_t k = n - done < CHUNK ? n - done : CHUNK;
 		ssize_t r;
 		if (pv_intr_pending()) {
 			errno = EINTR;
-			return wfail(w, e);
+			return -1;
 		}
-		r = write(w->fd, data + done, k);
+		r = write(fd, data + done, k);
 		if (r < 0 && errno == EINTR)
 			continue;
 		if (r <= 0) {
 			if (r == 0)
 				errno = EIO;
-			return wfail(w, e);
+			return -1;
 		}
 		done += (size_t)r;
 	}
+	return 0;
+}
+
+pv_status pv_filew_write(pv_filew *w, const char *data, size_t n, pv_err *e)
+{
+	if (put_all(w->fd, data, n) != 0)
+		return wfail(w, e);
 	return PV_OK;
 }
 
@@ -268,10 +294,10 @@ pv_status pv_filew_commit(pv_filew *w, pv_err *e)
 }
 
 pv_status pv_file_write(const char *path, const char *data, size_t n,
-			pv_err *e)
+			const pv_wopt *o, pv_err *e)
 {
 	pv_filew w;
-	pv_status rc = pv_filew_open(&w, path, e);
+	pv_status rc = pv_filew_open(&w, path, o, e);
 	if (rc == PV_OK)
 		rc = pv_filew_write(&w, data, n, e);
 	if (rc == PV_OK)
@@ -279,11 +305,11 @@ pv_status pv_file_write(const char *path, const char *data, size_t n,
 	return rc;
 }
 
-pv_status pv_file_write_buf(const char *path, const pv_buf *b, pv_err *e)
+pv_status pv_file_write_buf(const char *path, const pv_buf *b,
+			    const pv_wopt *o, pv_err *e)
 {
 	if (b->oom)
 		return pv_err_set(e, PV_ENOMEM, "out of memory writing '%s'",
 				  path);
-	return pv_file_write(path, b->s ? b->s : "", b->len, e);
+	return pv_file_write(path, b->s ? b->s : "", b->len, o, e);
 }
-

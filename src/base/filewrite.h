@@ -1,6 +1,21 @@
-/* filewrite.h - writing files the way every pave writer must: whole-file
- * atomic writes that replace only regular files (pv_file_write), and the
- * same in pieces for output that does not fit in memory (pv_filew).
+/* filewrite.h - the one writer: every file pave writes goes through
+ * here.  Whole files are replaced atomically (pv_file_write, or pv_filew
+ * in pieces for output that does not fit in memory).
+ *
+ * The rules of every write:
+ *  - only a regular file is written: a directory, device, FIFO or socket
+ *    is an error (so `save X /dev/null` never turns it into a file);
+ *  - a symbolic link is followed and its target written, the link kept;
+ *  - an existing file keeps its permission bits; a read-only one is
+ *    refused unless the statement's options allow it (force=yes).
+ * Replacing (pv_file_write, pv_filew): the data go to a temporary made by
+ * mkstemp beside the target (.NAME.pave-tmp-PID-XXXXXX: never a fixed
+ * name, never an existing file or a link), in 1 MiB chunks (a pending
+ * interruption stops the write), fsync'ed, renamed over the target, and
+ * the folder fsync'ed; on any failure or interruption the target is
+ * untouched and the temporary removed; temporaries left by a writer that
+ * is gone (SIGKILL) are removed by the next write beside them.  Not for
+ * many writers of one file at once: the last rename wins.
  */
 #ifndef PV_FILEWRITE_H
 #define PV_FILEWRITE_H
@@ -10,43 +25,41 @@
 #include "base/buf.h"
 #include "base/status.h"
 
-/* Write n bytes to path atomically and safely:
- *  - only a regular file is replaced: a directory, device, FIFO or socket
- *    is an error (so `save X /dev/null` never turns it into a file);
- *  - a symbolic link is followed and its target replaced, the link kept;
- *  - an existing file keeps its permission bits; a read-only one is
- *    refused unless pv_file_allow_readonly(path) was called (force=yes);
- *  - the data go to .NAME.pave-tmp-PID-XXXXXX in the target's folder,
- *    in 1 MiB chunks (a pending interruption stops the write), fsync'ed,
- *    renamed over the target, and the folder fsync'ed;
- *  - on any failure or interruption the target is untouched and the
- *    temporary removed; temporaries left by a writer that is gone
- *    (SIGKILL) are removed by the next write beside them.
- * Not for many writers of one file at once: the last rename wins. */
+/* What the statement allows, for its writes (NULL where a write takes a
+ * pv_wopt: nothing allowed).  Made by pv_wopt_init, or by lang's
+ * pv_arg_wopt from the command table. */
+typedef struct pv_wopt {
+	int force;        /* a read-only target may be replaced */
+	/* how the command says force, for the read-only message ("save
+	 * NAME FILE force=yes"); "": it has no way, and none is suggested */
+	char hint[128];
+} pv_wopt;
+
+void pv_wopt_init(pv_wopt *o);
+
+/* Write n bytes to path by the rules above. */
 pv_status pv_file_write(const char *path, const char *data, size_t n,
-			pv_err *e);
-/* The same in pieces, for output that does not fit in memory (a streamed
- * detrend): open makes the temporary (all of pv_file_write's checks),
- * write appends, commit renames it over the target; abort (or any
- * failure, which aborts itself) removes it and leaves the target as it
- * was.  pv_file_write is open, one write and commit. */
+			const pv_wopt *o, pv_err *e);
+/* pv_file_write of a built buffer: fails with "out of memory" when the
+ * buffer could not grow, so a partial text is never written. */
+pv_status pv_file_write_buf(const char *path, const pv_buf *b,
+			    const pv_wopt *o, pv_err *e);
+
+/* The same in pieces, for output that does not fit in memory (save of a
+ * long profile, a streamed detrend): open makes the temporary (all of
+ * the checks), write appends, commit renames it over the target; abort
+ * (or any failure, which aborts itself) removes it and leaves the target
+ * as it was.  pv_file_write is open, one write and commit. */
 typedef struct pv_filew {
 	int fd;
 	const char *path;      /* as given, for messages; borrowed */
 	char *target, *dir, *tmp; /* owned */
 	unsigned mode;
 } pv_filew;
-pv_status pv_filew_open(pv_filew *w, const char *path, pv_err *e);
+pv_status pv_filew_open(pv_filew *w, const char *path, const pv_wopt *o,
+			pv_err *e);
 pv_status pv_filew_write(pv_filew *w, const char *data, size_t n, pv_err *e);
 pv_status pv_filew_commit(pv_filew *w, pv_err *e);
 void pv_filew_abort(pv_filew *w);
-
-/* Let the next writes to exactly this path replace a read-only file
- * (save force=yes); NULL ends the permission.  Process state. */
-void pv_file_allow_readonly(const char *path);
-
-/* pv_file_write of a built buffer: fails with "out of memory" when the
- * buffer could not grow, so a partial text is never written. */
-pv_status pv_file_write_buf(const char *path, const pv_buf *b, pv_err *e);
 
 #endif

@@ -25,10 +25,6 @@
  * error handler for the process (gsl_set_error_handler); pave's records
  * the last message instead of aborting, for the error record that follows.
  *
- * The read-only allowance of `save FILE force=yes` (base/textfile.c:
- * `allowed`).  Set for one path just before the save and cleared just
- * after it, within one statement, so no state survives the statement.
- *
  * Constant once made, so not state: the powers of ten of the decimal
  * reader (base/numfmt.c: `p10tab`, made under pthread_once).
  *

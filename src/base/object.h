@@ -50,13 +50,16 @@ typedef struct pv_meta {
 } pv_meta;
 
 struct pv_obj;
+struct pv_wopt; /* base/filewrite.h */
 
 /* Kind-specific behaviour for objects with a payload. */
 typedef struct pv_objops {
 	void (*free)(void *data);
 	void *(*copy)(const void *data);                 /* NULL on failure */
 	void (*print)(const struct pv_obj *o, pv_buf *b, int digits);
-	pv_status (*save)(const struct pv_obj *o, const char *path, pv_err *e);
+	/* written through the safe writer with the statement's options */
+	pv_status (*save)(const struct pv_obj *o, const char *path,
+			  const struct pv_wopt *w, pv_err *e);
 } pv_objops;
 
 typedef struct pv_obj {

@@ -120,6 +120,17 @@ void pv_resolve_path(const pv_ctx *c, const char *path, char *out, size_t n)
 		snprintf(out, n, "%s", path); /* report the name as typed */
 }
 
+void pv_arg_wopt(const pv_ctx *c, const pv_args *av, pv_wopt *o)
+{
+	(void)c;
+	pv_wopt_init(o);
+	if (pv_cmd_key(av->cmd, "force")) {
+		o->force = pv_args_word(av, "force") == 1;
+		snprintf(o->hint, sizeof o->hint, "%s force=yes",
+			 av->cmd->synopsis);
+	}
+}
+
 pv_status pv_lookup_field(const pv_ctx *c, const char *ref,
 			  const pv_field **f, pv_err *e)
 {

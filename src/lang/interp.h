@@ -12,6 +12,7 @@
 #define PV_INTERP_H
 
 #include "base/buf.h"
+#include "base/filewrite.h"
 #include "base/limits.h"
 #include "lang/commands.h"
 #include "lang/workspace.h"
@@ -110,6 +111,12 @@ const pv_obj *pv_arg_obj(const pv_ctx *c, const pv_stmt *s, int i);
 /* Resolve a file name for reading: as given if it exists (or is absolute),
  * else relative to the directory of the running script. */
 void pv_resolve_path(const pv_ctx *c, const char *path, char *out, size_t n);
+
+/* The options of the statement's writes (base/filewrite.h), from the
+ * table: force when the command has a force key and it says yes, with
+ * the advice "SYNOPSIS force=yes" (a command without the key is advised
+ * nothing). */
+void pv_arg_wopt(const pv_ctx *c, const pv_args *av, pv_wopt *o);
 
 /* "NAME.FIELD" -> the field, or an error naming what is missing. */
 pv_status pv_lookup_field(const pv_ctx *c, const char *ref,

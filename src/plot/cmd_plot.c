@@ -152,7 +152,7 @@ static pv_status plot_error(const pv_args *av, pv_err *e)
 }
 
 static pv_status write_text(pv_ctx *c, const pv_objplot *op, const char *path,
-			    pv_err *e)
+			    const pv_wopt *wo, pv_err *e)
 {
 	pv_canvas *cv = pv_canvas_new(c->set.width, c->set.height);
 	pv_buf b;
@@ -164,7 +164,7 @@ static pv_status write_text(pv_ctx *c, const pv_objplot *op, const char *path,
 		pv_buf_init(&b);
 		pv_canvas_text(cv, &b);
 		if (path)
-			rc = pv_file_write_buf(path, &b, e);
+			rc = pv_file_write_buf(path, &b, wo, e);
 		else
 			pv_out(c, "%s", b.s);
 		pv_buf_release(&b);
@@ -247,9 +247,11 @@ static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
 			     const pv_args *av, const pv_word *w, pv_err *e)
 {
 	const char *path = w->text;
+	pv_wopt wo;
 	pv_status rc;
+	pv_arg_wopt(c, av, &wo);
 	if (pv_path_has_suffix(path, ".txt"))
-		rc = write_text(c, op, path, e);
+		rc = write_text(c, op, path, &wo, e);
 	else if (pv_path_has_suffix(path, ".png") || pv_path_has_suffix(path, ".svg") ||
 		 pv_path_has_suffix(path, ".pdf")) {
 		pv_imgopt o;
@@ -315,7 +317,7 @@ static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		return plot_output(c, &op, av, ow, e);
 	if (fe && fe->show_plot)
 		return fe->show_plot(fe->user, &rq, e);
-	return write_text(c, &op, NULL, e);
+	return write_text(c, &op, NULL, NULL, e);
 }
 
 static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av,
@@ -323,8 +325,8 @@ static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 {
 	const pv_frontend *fe = c->fe;
 	pv_buf b;
+	pv_wopt wo;
 	pv_status rc;
-	(void)av;
 	(void)made;
 	if (!fe || !fe->record)
 		return pv_err_set(e, PV_EARG, "'record' keeps what was typed in "
@@ -332,8 +334,9 @@ static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 				  "script is its own record");
 	pv_buf_init(&b);
 	rc = fe->record(fe->journal, c, &b, e);
+	pv_arg_wopt(c, av, &wo);
 	if (rc == PV_OK)
-		rc = pv_file_write_buf(s->args[0].text, &b, e);
+		rc = pv_file_write_buf(s->args[0].text, &b, &wo, e);
 	pv_buf_release(&b);
 	if (rc != PV_OK)
 		return at(e, &s->args[0]);

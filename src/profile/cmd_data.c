@@ -58,17 +58,16 @@ static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
 	const char *path = s->args[1].text;
+	pv_wopt wo;
 	pv_status rc;
 	(void)made;
-	if (pv_args_word(av, "force")) /* a read-only FILE may be replaced (textfile.h) */
-		pv_file_allow_readonly(path);
+	pv_arg_wopt(c, av, &wo); /* force=yes: a read-only FILE replaced */
 	if (pv_path_has_suffix(path, ".erd"))
-		rc = pv_save_erd(o, path, e);
+		rc = pv_save_erd(o, path, &wo, e);
 	else if (o->ops && o->ops->save && !pv_path_has_suffix(path, ".csv"))
-		rc = o->ops->save(o, path, e);
+		rc = o->ops->save(o, path, &wo, e);
 	else
-		rc = pv_save_csv(o, path, e);
-	pv_file_allow_readonly(NULL);
+		rc = pv_save_csv(o, path, &wo, e);
 	if (rc != PV_OK)
 		return rc;
 	pv_out(c, "saved %s to %s\n", s->args[0].text, path);

@@ -307,8 +307,8 @@ struct writer {
 	size_t (*fill)(writer *w, char *buf, size_t cap);
 };
 
-static pv_status write_chunks(const char *path, const pv_buf *head,
-			      writer *w, pv_err *e)
+static pv_status write_chunks(const char *path, const pv_wopt *wo,
+			      const pv_buf *head, writer *w, pv_err *e)
 {
 	pv_filew f;
 	pv_status rc;
@@ -317,7 +317,7 @@ static pv_status write_chunks(const char *path, const pv_buf *head,
 	if (head->oom || !(chunk = malloc(CHUNK)))
 		return pv_err_set(e, PV_ENOMEM, "out of memory writing '%s'",
 				  path);
-	rc = pv_filew_open(&f, path, e);
+	rc = pv_filew_open(&f, path, wo, e);
 	if (rc == PV_OK)
 		rc = pv_filew_write(&f, head->s ? head->s : "", head->len, e);
 	while (rc == PV_OK && (n = w->fill(w, chunk, CHUNK)) > 0)
@@ -333,7 +333,8 @@ static size_t csv_fill(writer *w, char *buf, size_t cap)
 	return pv_obj_csv_fill(w->o, &w->row, buf, cap);
 }
 
-pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e)
+pv_status pv_save_csv(const pv_obj *o, const char *path, const pv_wopt *wo,
+		      pv_err *e)
 {
 	pv_buf b;
 	pv_status rc;
@@ -345,13 +346,13 @@ pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e)
 		w.fill = csv_fill;
 		pv_buf_init(&b);
 		pv_obj_csv_head(o, &b);
-		rc = write_chunks(path, &b, &w, e);
+		rc = write_chunks(path, wo, &b, &w, e);
 		pv_buf_release(&b);
 		return rc;
 	}
 	pv_buf_init(&b);
 	pv_obj_csv(o, &b);
-	rc = pv_file_write_buf(path, &b, e);
+	rc = pv_file_write_buf(path, &b, wo, e);
 	pv_buf_release(&b);
 	return rc;
 }
@@ -402,7 +403,8 @@ static size_t erd_fill(writer *w, char *buf, size_t cap)
  * signal (a time history: implicit t column, then channels) is written
  * the same way with the time step as the increment, XUNITS s, and each
  * channel in its unit (m as mm, as for profiles): a rig drive file. */
-pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
+pv_status pv_save_erd(const pv_obj *p, const char *path, const pv_wopt *wo,
+		      pv_err *e)
 {
 	writer w;
 	pv_buf b;
@@ -453,7 +455,7 @@ pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e)
 	w.o = p;
 	w.nt = nt;
 	w.fill = erd_fill;
-	rc = write_chunks(path, &b, &w, e);
+	rc = write_chunks(path, wo, &b, &w, e);
 	pv_buf_release(&b);
 	return rc;
 }

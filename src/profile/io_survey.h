@@ -10,6 +10,7 @@
 #define PV_IO_SURVEY_H
 
 #include "base/limits.h"
+#include "base/filewrite.h"
 #include "base/object.h"
 
 typedef struct pv_loadopts {
@@ -30,10 +31,13 @@ pv_status pv_load_erd(const char *path, const pv_loadopts *o, pv_obj **out,
 /* True when the file starts with the ERD signature. */
 int pv_is_erd(const char *path);
 
-/* Write a profile (or any object) as CSV, atomically. */
-pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e);
+/* Write a profile (or any object) as CSV, through the safe writer with
+ * the statement's options w (base/filewrite.h; NULL: none). */
+pv_status pv_save_csv(const pv_obj *o, const char *path, const pv_wopt *w,
+		      pv_err *e);
 /* Write a profile as a text ERD file (elevations in mm, x in m). */
-pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e);
+pv_status pv_save_erd(const pv_obj *p, const char *path, const pv_wopt *w,
+		      pv_err *e);
 
 /* Roles of survey columns; shared by both readers. */
 typedef enum { PV_COL_SKIP, PV_COL_X, PV_COL_Z, PV_COL_LEFT, PV_COL_RIGHT }

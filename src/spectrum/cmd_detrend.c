@@ -138,14 +138,17 @@ static int file_fields(pv_obj *o, const pv_hpwrite *h, const pv_hpdesign *d,
 			       r->dx);
 }
 
-/* The high-pass d over the rows r to opath. */
-static pv_status file_write(const pv_args *av, const pv_rows *r,
-			    const pv_hpdesign *d, int ends, const char *opath,
-			    pv_hpwrite *h, pv_err *e)
+/* The high-pass d over the rows r to opath, the write's options from
+ * the table. */
+static pv_status file_write(const pv_ctx *c, const pv_args *av,
+			    const pv_rows *r, const pv_hpdesign *d, int ends,
+			    const char *opath, pv_hpwrite *h, pv_err *e)
 {
+	pv_wopt wo;
 	if (pv_hpwrite_begin(h, r, d->b, d->k, (pv_ends)ends, e) != PV_OK)
 		return e->code;
-	if (pv_hpwrite_open(h, opath, e) != PV_OK)
+	pv_arg_wopt(c, av, &wo);
+	if (pv_hpwrite_open(h, opath, &wo, e) != PV_OK)
 		return pv_args_at(av, "output", e);
 	return pv_hpwrite_run(h, e);
 }
@@ -173,7 +176,7 @@ static pv_status detrend_file(pv_ctx *c, const pv_args *av, int method,
 	if (st.chunk < pv_hpwrite_chunk(d.k))
 		st.chunk = pv_hpwrite_chunk(d.k);
 	pv_stream_rows(&st, &r);
-	rc = file_write(av, &r, &d, ends, opath, &h, e);
+	rc = file_write(c, av, &r, &d, ends, opath, &h, e);
 	if (rc == PV_OK && (!(*made = pv_obj_new(PV_OBJ_TABLE, 0)) ||
 			    file_fields(*made, &h, &d, method, ends, opath,
 					fname, oname)))

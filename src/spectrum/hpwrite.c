@@ -66,9 +66,10 @@ pv_status pv_hpwrite_begin(pv_hpwrite *h, const pv_rows *r, const double *b,
 	return buffers(h, e);
 }
 
-pv_status pv_hpwrite_open(pv_hpwrite *h, const char *path, pv_err *e)
+pv_status pv_hpwrite_open(pv_hpwrite *h, const char *path, const pv_wopt *o,
+			  pv_err *e)
 {
-	if (pv_filew_open(&h->w, path, e) != PV_OK)
+	if (pv_filew_open(&h->w, path, o, e) != PV_OK)
 		return e->code;
 	h->opened = 1;
 	return PV_OK;

@@ -8,7 +8,7 @@
  * formats the detrended profile (pv_obj_csv_head and pv_obj_csv_rows of
  * an object whose x column is x0 + i dx, x0 the first output's x), so the
  * file is the bytes load, detrend and save write.  The text is written in
- * pieces through pv_filew (base/textfile.h): the target is replaced only
+ * pieces through pv_filew (base/filewrite.h): the target is replaced only
  * when every row is written, and a failure leaves it as it was.
  *
  * Use: begin (the filters and buffers, asked of the memory budget), open
@@ -56,8 +56,10 @@ size_t pv_hpwrite_chunk(size_t k);
  * failure. */
 pv_status pv_hpwrite_begin(pv_hpwrite *h, const pv_rows *r, const double *b,
 			   size_t k, pv_ends ends, pv_err *e);
-/* Open the output path (pv_filew_open's checks and messages). */
-pv_status pv_hpwrite_open(pv_hpwrite *h, const char *path, pv_err *e);
+/* Open the output path (pv_filew_open's checks and messages, with the
+ * statement's options o). */
+pv_status pv_hpwrite_open(pv_hpwrite *h, const char *path, const pv_wopt *o,
+			  pv_err *e);
 /* One pass: every output row written and the file committed. */
 pv_status pv_hpwrite_run(pv_hpwrite *h, pv_err *e);
 /* Free the filters and buffers; a file opened and not committed is

@@ -241,13 +241,14 @@ void pv_vehicle_format(const pv_vehicle *v, pv_buf *b)
 	}
 }
 
-pv_status pv_vehicle_write(const char *path, const pv_vehicle *v, pv_err *e)
+pv_status pv_vehicle_write(const char *path, const pv_vehicle *v,
+			   const pv_wopt *w, pv_err *e)
 {
 	pv_buf b;
 	pv_status rc;
 	pv_buf_init(&b);
 	pv_vehicle_format(v, &b);
-	rc = pv_file_write_buf(path, &b, e);
+	rc = pv_file_write_buf(path, &b, w, e);
 	pv_buf_release(&b);
 	return rc;
 }

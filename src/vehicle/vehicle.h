@@ -29,6 +29,7 @@
 #define PV_VEHICLE_H
 
 #include "base/buf.h"
+#include "base/filewrite.h"
 #include "vehicle/model.h"
 #include "base/status.h"
 #include "base/units.h"
@@ -172,6 +173,7 @@ pv_status pv_vehicle_input(const pv_vehicle *v, const char *name, int *r,
  * pv_vehicle_write saves it atomically. */
 pv_status pv_vehicle_read(const char *path, pv_vehicle *v, pv_err *e);
 void pv_vehicle_format(const pv_vehicle *v, pv_buf *b);
-pv_status pv_vehicle_write(const char *path, const pv_vehicle *v, pv_err *e);
+pv_status pv_vehicle_write(const char *path, const pv_vehicle *v,
+			   const pv_wopt *w, pv_err *e);
 
 #endif

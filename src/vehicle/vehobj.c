@@ -24,9 +24,10 @@ static void veh_print(const pv_obj *o, pv_buf *b, int digits)
 	pv_vehicle_print(o->data, b, digits);
 }
 
-static pv_status veh_save(const pv_obj *o, const char *path, pv_err *e)
+static pv_status veh_save(const pv_obj *o, const char *path,
+			  const pv_wopt *w, pv_err *e)
 {
-	return pv_vehicle_write(path, o->data, e);
+	return pv_vehicle_write(path, o->data, w, e);
 }
 
 static const pv_objops veh_ops = {veh_free, veh_copy, veh_print, veh_save};

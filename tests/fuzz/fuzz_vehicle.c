@@ -41,7 +41,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	fclose(f);
 	pv_err_clear(&e);
 	if (pv_vehicle_read(in, &v, &e) == PV_OK) {
-		if (pv_vehicle_write(out, &v, &e) != PV_OK) {
+		if (pv_vehicle_write(out, &v, NULL, &e) != PV_OK) {
 			fprintf(stderr, "cannot save what was read: %s\n", e.msg);
 			abort();
 		}

@@ -297,7 +297,8 @@ static void test_round_trip(void)
 		for (i = 0; i < n; i++)
 			z[i] = random_value((long)(i * 2 + (size_t)t));
 	}
-	pt_ok(pv_save_csv(p, csv, &e) == PV_OK && pv_load_text(csv, &o, &q, &e)
+	pt_ok(pv_save_csv(p, csv, NULL, &e) == PV_OK &&
+	      pv_load_text(csv, &o, &q, &e)
 	      == PV_OK, "10^6 random doubles saved as CSV and loaded (%s)",
 	      e.msg);
 	for (t = 0; q && t < 2; t++)
@@ -307,7 +308,8 @@ static void test_round_trip(void)
 	pt_ok(q && bad == 0, "... and come back bit for bit (%ld differ)", bad);
 	badx = q ? (long)(q->nrows != n || q->cols[0].dx != 0.25) : 1;
 	pt_ok(badx == 0, "... on the same x grid");
-	pt_ok(pv_save_erd(p, erd, &e) == PV_OK && pv_load_erd(erd, &o, &r, &e)
+	pt_ok(pv_save_erd(p, erd, NULL, &e) == PV_OK &&
+	      pv_load_erd(erd, &o, &r, &e)
 	      == PV_OK, "the same profile saved as ERD (mm) and loaded (%s)",
 	      e.msg);
 	for (t = 0, bad = 0; r && t < 2; t++)

@@ -101,7 +101,7 @@ static void one(const char *dir, const double *b, size_t k, pv_ends ends,
 	pv_buf_init(&want);
 	rc = pv_hpwrite_begin(&h, &c.r, b, k, ends, &e);
 	if (rc == PV_OK)
-		rc = pv_hpwrite_open(&h, path, &e);
+		rc = pv_hpwrite_open(&h, path, NULL, &e);
 	if (rc == PV_OK)
 		rc = pv_hpwrite_run(&h, &e);
 	pt_ok(rc == PV_OK && h.nout == pv_highpass_len(N, k, ends), "k %zu, "
@@ -137,7 +137,8 @@ static void refused(const char *dir, const double *b, size_t k)
 	make_chunked(&c, 1 << 16);
 	snprintf(path, sizeof path, "%s/no/such/dir.csv", dir);
 	pt_ok(pv_hpwrite_begin(&h, &c.r, b, k, PV_ENDS_DROP, &e) == PV_OK &&
-	      pv_hpwrite_open(&h, path, &e) != PV_OK, "an output that cannot "
+	      pv_hpwrite_open(&h, path, NULL, &e) != PV_OK,
+	      "an output that cannot "
 	      "be opened: %s", e.msg);
 	pv_hpwrite_release(&h);
 	/* a pass that fails leaves the target as it was: none */
@@ -145,7 +146,7 @@ static void refused(const char *dir, const double *b, size_t k)
 	make_chunked(&c, 1 << 16);
 	c.r.n = N + 1; /* one sample more than the arrays' pass gives */
 	pt_ok(pv_hpwrite_begin(&h, &c.r, b, k, PV_ENDS_DROP, &e) == PV_OK &&
-	      pv_hpwrite_open(&h, path, &e) == PV_OK &&
+	      pv_hpwrite_open(&h, path, NULL, &e) == PV_OK &&
 	      pv_hpwrite_run(&h, &e) != PV_OK, "rows short of the record: %s",
 	      e.msg);
 	pv_hpwrite_release(&h);

@@ -153,8 +153,10 @@ int main(void)
 		FILE *f;
 		char buf[16] = "";
 		snprintf(path, sizeof path, "%s/out.txt", dir);
-		pt_ok(pv_file_write(path, "old\n", 4, &e) == PV_OK, "write");
-		pt_ok(pv_file_write(path, "new\n", 4, &e) == PV_OK, "rewrite");
+		pt_ok(pv_file_write(path, "old\n", 4, NULL, &e) == PV_OK,
+		      "write");
+		pt_ok(pv_file_write(path, "new\n", 4, NULL, &e) == PV_OK,
+		      "rewrite");
 		f = fopen(path, "r");
 		if (f) {
 			if (!fgets(buf, sizeof buf, f))
@@ -163,7 +165,7 @@ int main(void)
 		}
 		pt_str(buf, "new\n", "content replaced");
 		snprintf(path, sizeof path, "%s/nodir/out.txt", dir);
-		pt_ok(pv_file_write(path, "x", 1, &e) == PV_EIO,
+		pt_ok(pv_file_write(path, "x", 1, NULL, &e) == PV_EIO,
 		      "write into a missing folder fails");
 		snprintf(cmd, sizeof cmd, "ls %s | grep -c tmp > /dev/null", dir);
 		pt_ok(system(cmd) != 0, "no temporary files left");

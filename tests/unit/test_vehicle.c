@@ -180,7 +180,7 @@ static void test_files(void)
 	pv_vehicle_default(&v, PV_VM_FULL);
 	v.p[PV_P_L2] = 0.785; /* a value without an exact short form */
 	v.p[pv_vparam_find("ct2l")] = 1.0 / 3.0;
-	pt_ok(pv_vehicle_write(path, &v, &e) == PV_OK, "write");
+	pt_ok(pv_vehicle_write(path, &v, NULL, &e) == PV_OK, "write");
 	pt_ok(pv_vehicle_read(path, &w, &e) == PV_OK, "read back: %s", e.msg);
 	for (p = 0; p < PV_P_COUNT; p++)
 		if (!(isnan(v.p[p]) && isnan(w.p[p])) && v.p[p] != w.p[p])
