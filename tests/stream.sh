@@ -104,7 +104,20 @@ dterr() { # dterr STATEMENT EXPECTED-TEXT
 dterr 'D = detrend file=d.csv' "'detrend file=' needs output="
 dterr 'D = detrend file=d.csv output=x.erd' "output=x.erd: a streamed detrend writes CSV"
 dterr 'D = detrend file=d.csv method=mean output=x.csv' "file= is streamed with method=martin or average only"
-dterr 'D = detrend file=d.csv output=d.csv' "output=d.csv: is the file being read"
+dterr 'D = detrend file=d.csv output=d.csv' "cannot write 'd.csv': it is the file this statement reads (file=d.csv)"
+# issue 19 item 4: no spelling, link or hard link of the survey read is
+# written over (the writer compares device and inode with file=)
+cp d.csv d.keep
+ln -s d.csv d_link.csv
+ln d.csv d_hard.csv
+mkdir sub
+dterr 'D = detrend file=d.csv output=./d.csv' "cannot write './d.csv': it is the file this statement reads (file=d.csv)"
+dterr 'D = detrend file=d.csv output=sub/../d.csv' "cannot write 'sub/../d.csv': it is the file this statement reads"
+dterr 'D = detrend file=d.csv output=d_link.csv' "cannot write 'd_link.csv': it is the file this statement reads"
+dterr 'D = detrend file=d_link.csv output=d.csv' "cannot write 'd.csv': it is the file this statement reads (file=d_link.csv)"
+dterr 'D = detrend file=d.csv output=d_hard.csv' "cannot write 'd_hard.csv': it is the file this statement reads"
+cmp -s d.csv d.keep && [ -L d_link.csv ] && ok "and d.csv is as it was" || not_ok "d.csv changed"
+rm -f d_link.csv d_hard.csv d.keep
 # issue 19 item 18: a read-only output is refused without advising a
 # force= that detrend does not have (save, which has it, still advises it)
 echo keep > ro.csv

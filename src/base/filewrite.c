@@ -22,6 +22,20 @@ void pv_wopt_init(pv_wopt *o)
 	memset(o, 0, sizeof *o);
 }
 
+int pv_wopt_input(pv_wopt *o, const char *path, const char *what)
+{
+	struct stat st;
+	if (stat(path, &st) != 0)
+		return 0;
+	if (o->nin >= PV_WOPT_INPUTS)
+		return -1;
+	o->in[o->nin].dev = (unsigned long long)st.st_dev;
+	o->in[o->nin].ino = (unsigned long long)st.st_ino;
+	snprintf(o->in[o->nin].what, sizeof o->in[o->nin].what, "%s", what);
+	o->nin++;
+	return 0;
+}
+
 /* The file a write to path must write: path itself, or the end of its
  * chain of symbolic links (a relative link is relative to its folder).
  * Returns 0, or -1 with errno (ELOOP for a chain too long). */
@@ -73,8 +87,23 @@ static const char *kind_of(mode_t m)
 	       : S_ISSOCK(m) ? "a socket" : "not a regular file";
 }
 
-/* What an existing target st must be: a regular file, and writable
- * unless forced (no write bit at all counts as read-only even for root). */
+/* The target st (an existing file) against the statement's inputs. */
+static pv_status not_input(const pv_wopt *o, const struct stat *st,
+			   const char *path, pv_err *e)
+{
+	int i;
+	for (i = 0; o && i < o->nin; i++)
+		if (o->in[i].dev == (unsigned long long)st->st_dev &&
+		    o->in[i].ino == (unsigned long long)st->st_ino)
+			return pv_err_set(e, PV_EIO, "cannot write '%s': it is "
+					  "the file this statement reads (%s)",
+					  path, o->in[i].what);
+	return PV_OK;
+}
+
+/* What an existing target st must be: a regular file, no input, and
+ * writable unless forced (no write bit at all counts as read-only even
+ * for root). */
 static pv_status check_target(const pv_wopt *o, const char *target,
 			      const struct stat *st, const char *path,
 			      pv_err *e)
@@ -83,6 +112,8 @@ static pv_status check_target(const pv_wopt *o, const char *target,
 		return pv_err_set(e, PV_EIO, "cannot write '%s': it is %s, "
 				  "expected a regular file", path,
 				  kind_of(st->st_mode));
+	if (not_input(o, st, path, e) != PV_OK)
+		return e->code;
 	if ((!(st->st_mode & 0222) ||
 	     (access(target, W_OK) != 0 && errno == EACCES)) &&
 	    !(o && o->force)) {

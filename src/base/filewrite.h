@@ -7,7 +7,10 @@
  *    is an error (so `save X /dev/null` never turns it into a file);
  *  - a symbolic link is followed and its target written, the link kept;
  *  - an existing file keeps its permission bits; a read-only one is
- *    refused unless the statement's options allow it (force=yes).
+ *    refused unless the statement's options allow it (force=yes);
+ *  - the target is none of the statement's inputs (pv_wopt_input): its
+ *    device and inode are compared, so no spelling (./same.csv), link or
+ *    hard link writes over a file the statement reads.
  * Replacing (pv_file_write, pv_filew): the data go to a temporary made by
  * mkstemp beside the target (.NAME.pave-tmp-PID-XXXXXX: never a fixed
  * name, never an existing file or a link), in 1 MiB chunks (a pending
@@ -25,17 +28,27 @@
 #include "base/buf.h"
 #include "base/status.h"
 
-/* What the statement allows, for its writes (NULL where a write takes a
- * pv_wopt: nothing allowed).  Made by pv_wopt_init, or by lang's
- * pv_arg_wopt from the command table. */
+/* What the statement allows and reads, for its writes (NULL where a write
+ * takes a pv_wopt: nothing allowed, no inputs).  Made by pv_wopt_init
+ * and pv_wopt_input, or by lang's pv_arg_wopt from the command table. */
+#define PV_WOPT_INPUTS 8
 typedef struct pv_wopt {
 	int force;        /* a read-only target may be replaced */
 	/* how the command says force, for the read-only message ("save
 	 * NAME FILE force=yes"); "": it has no way, and none is suggested */
 	char hint[128];
+	int nin;
+	struct pv_wopt_in {
+		unsigned long long dev, ino;
+		char what[128]; /* "file=a.csv", for the message */
+	} in[PV_WOPT_INPUTS];
 } pv_wopt;
 
 void pv_wopt_init(pv_wopt *o);
+/* Note the file at path (links followed) as an input, named what in a
+ * message.  A path that names no file is no input (its reader says so);
+ * beyond PV_WOPT_INPUTS inputs, -1 and nothing noted, else 0. */
+int pv_wopt_input(pv_wopt *o, const char *path, const char *what);
 
 /* Write n bytes to path by the rules above. */
 pv_status pv_file_write(const char *path, const char *data, size_t n,

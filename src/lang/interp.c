@@ -122,12 +122,21 @@ void pv_resolve_path(const pv_ctx *c, const char *path, char *out, size_t n)
 
 void pv_arg_wopt(const pv_ctx *c, const pv_args *av, pv_wopt *o)
 {
-	(void)c;
+	int i;
 	pv_wopt_init(o);
 	if (pv_cmd_key(av->cmd, "force")) {
 		o->force = pv_args_word(av, "force") == 1;
 		snprintf(o->hint, sizeof o->hint, "%s force=yes",
 			 av->cmd->synopsis);
+	}
+	for (i = 0; i < av->n; i++) {
+		const pv_val *v = &av->v[i];
+		char path[1024], what[128];
+		if (v->spec->kind != PV_K_FILE_IN || !v->given || !v->text)
+			continue;
+		pv_resolve_path(c, v->text, path, sizeof path);
+		snprintf(what, sizeof what, "%s=%s", v->spec->name, v->text);
+		(void)pv_wopt_input(o, path, what);
 	}
 }
 

@@ -115,7 +115,8 @@ void pv_resolve_path(const pv_ctx *c, const char *path, char *out, size_t n);
 /* The options of the statement's writes (base/filewrite.h), from the
  * table: force when the command has a force key and it says yes, with
  * the advice "SYNOPSIS force=yes" (a command without the key is advised
- * nothing). */
+ * nothing); and as inputs, every file key given (PV_K_FILE_IN, resolved
+ * as the reader resolves it), which no output may be. */
 void pv_arg_wopt(const pv_ctx *c, const pv_args *av, pv_wopt *o);
 
 /* "NAME.FIELD" -> the field, or an error naming what is missing. */

@@ -138,8 +138,9 @@ static int file_fields(pv_obj *o, const pv_hpwrite *h, const pv_hpdesign *d,
 			       r->dx);
 }
 
-/* The high-pass d over the rows r to opath, the write's options from
- * the table. */
+/* The high-pass d over the rows r to opath: the write's options from
+ * the table (the file= read is an input, which no spelling or link of
+ * output= may overwrite). */
 static pv_status file_write(const pv_ctx *c, const pv_args *av,
 			    const pv_rows *r, const pv_hpdesign *d, int ends,
 			    const char *opath, pv_hpwrite *h, pv_err *e)
@@ -167,8 +168,6 @@ static pv_status detrend_file(pv_ctx *c, const pv_args *av, int method,
 	    pv_stream_from_args(c, av, 1, &st, path, sizeof path, e))
 		return e->code;
 	pv_resolve_path(c, oname, opath, sizeof opath);
-	if (strcmp(opath, path) == 0)
-		return pv_args_err(av, "output", e, "is the file being read");
 	if (pv_arg_highpass(av, method, st.dx, fname, st.n, ends, &d, e)) {
 		free(d.b);
 		return e->code;

@@ -57,7 +57,7 @@ size_t pv_hpwrite_chunk(size_t k);
 pv_status pv_hpwrite_begin(pv_hpwrite *h, const pv_rows *r, const double *b,
 			   size_t k, pv_ends ends, pv_err *e);
 /* Open the output path (pv_filew_open's checks and messages, with the
- * statement's options o). */
+ * statement's options o: the survey read is an input, never the output). */
 pv_status pv_hpwrite_open(pv_hpwrite *h, const char *path, const pv_wopt *o,
 			  pv_err *e);
 /* One pass: every output row written and the file committed. */
