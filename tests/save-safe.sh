@@ -121,4 +121,28 @@ done
 [ $hit -gt 0 ] && ok "$hit of the kills landed while the file was written" || not_ok "no kill landed while the file was written (T=$T ms, W=$W ms)"
 "$PAVE" -c "$mk" -c "save RB big.csv" > /dev/null
 [ -z "$(ls -a | grep 'pave-tmp')" ] && ok "after the next save no temporary is left" || not_ok "left: $(ls -a | grep pave-tmp)"
+# issue 19 item 6: standard output and error are written in place,
+# appending as the shell redirected them (>>), never replaced by a file
+"$PAVE" -q -c "$mk" -c "save RB ref.csv" > /dev/null 2>&1
+{ echo 'an earlier line'; cat ref.csv; echo 'saved RB to /dev/stdout'; } > want
+echo 'an earlier line' > log
+ino=$(stat -c %i log)
+"$PAVE" -q -c "$mk" -c "save RB /dev/stdout" >> log 2> err; st=$?
+[ $st -eq 0 ] && cmp -s log want && [ "$(stat -c %i log)" = "$ino" ] &&
+	ok "save RB /dev/stdout >> log: appended to the log, the same file" ||
+	not_ok "stdout >> log ($st): $(head -3 log) $(cat err)"
+echo 'an earlier line' > elog
+"$PAVE" -q -c "$mk" -c "save RB /dev/stderr" 2>> elog > /dev/null; st=$?
+{ echo 'an earlier line'; cat ref.csv; } > want
+[ $st -eq 0 ] && cmp -s elog want && ok "save RB /dev/stderr 2>> elog: appended" ||
+	not_ok "stderr >> elog ($st): $(head -3 elog)"
+ln -s /dev/stdout out.lnk
+echo 'an earlier line' > log
+"$PAVE" -q -c "$mk" -c "save RB out.lnk" >> log 2> err; st=$?
+[ $st -eq 0 ] && [ "$(head -1 log)" = 'an earlier line' ] && [ -L out.lnk ] &&
+	ok "a link to /dev/stdout: in place too, the link kept" ||
+	not_ok "link to stdout ($st): $(head -2 log) $(cat err)"
+"$PAVE" -q -c "$mk" -c "save RB /dev/fd/1" | sed '$d' > piped; st=$?
+cmp -s piped ref.csv && ok "save RB /dev/fd/1 into a pipe: the text" ||
+	not_ok "pipe: $(head -2 piped)"
 done_testing

@@ -1,5 +1,6 @@
 /* filewrite.c - the one writer (filewrite.h): a temporary beside the
- * target, written in chunks, fsync'ed and renamed over it. */
+ * target, written in chunks, fsync'ed and renamed over it; standard
+ * output and error written in place. */
 #include "base/filewrite.h"
 
 #include <dirent.h>
@@ -36,17 +37,35 @@ int pv_wopt_input(pv_wopt *o, const char *path, const char *what)
 	return 0;
 }
 
+/* 1 or 2 for a name of standard output or error, else 0. */
+static int std_name(const char *p)
+{
+	static const char *const names[][3] = {
+		{"/dev/stdout", "/dev/fd/1", "/proc/self/fd/1"},
+		{"/dev/stderr", "/dev/fd/2", "/proc/self/fd/2"}};
+	int s, i;
+	for (s = 0; s < 2; s++)
+		for (i = 0; i < 3; i++)
+			if (strcmp(p, names[s][i]) == 0)
+				return s + 1;
+	return 0;
+}
+
 /* The file a write to path must write: path itself, or the end of its
- * chain of symbolic links (a relative link is relative to its folder).
- * Returns 0, or -1 with errno (ELOOP for a chain too long). */
-static int resolve(const char *path, char *out, size_t n)
+ * chain of symbolic links (a relative link is relative to its folder);
+ * *std is 1 or 2 when the chain reaches a name of standard output or
+ * error first.  Returns 0, or -1 with errno (ELOOP: a chain too long). */
+static int resolve(const char *path, char *out, size_t n, int *std)
 {
 	char cur[4096], link[4096];
 	int hops;
 	snprintf(cur, sizeof cur, "%s", path);
+	*std = 0;
 	for (hops = 0; hops < 40; hops++) {
 		struct stat st;
 		ssize_t k;
+		if ((*std = std_name(cur)) != 0)
+			return 0;
 		if (lstat(cur, &st) != 0 || !S_ISLNK(st.st_mode)) {
 			if (strlen(cur) >= n) {
 				errno = ENAMETOOLONG;
@@ -181,6 +200,22 @@ static pv_status werr(pv_err *e, const char *path, int err)
 			  strerror(err));
 }
 
+/* Standard output or error as the target: stdio's text first, so what
+ * pave printed before comes before. */
+static pv_status open_std(pv_filew *w, int std, const pv_wopt *o,
+			  pv_err *e)
+{
+	struct stat st;
+	w->std = std;
+	w->fd = std;
+	if (fstat(std, &st) != 0)
+		return werr(e, w->path, errno);
+	if (not_input(o, &st, w->path, e) != PV_OK)
+		return e->code;
+	fflush(std == 1 ? stdout : stderr);
+	return PV_OK;
+}
+
 /* The temporary beside target (owned by w from here). */
 static pv_status make_tmp(pv_filew *w, const char *target, pv_err *e)
 {
@@ -219,13 +254,15 @@ pv_status pv_filew_open(pv_filew *w, const char *path, const pv_wopt *o,
 {
 	char target[4096];
 	struct stat st;
-	int exists;
+	int exists, std;
 
 	memset(w, 0, sizeof *w);
 	w->fd = -1;
 	w->path = path;
-	if (resolve(path, target, sizeof target) != 0)
+	if (resolve(path, target, sizeof target, &std) != 0)
 		return werr(e, path, errno);
+	if (std)
+		return open_std(w, std, o, e);
 	exists = stat(target, &st) == 0;
 	if (!exists && errno != ENOENT)
 		return werr(e, path, errno);
@@ -243,7 +280,7 @@ pv_status pv_filew_open(pv_filew *w, const char *path, const pv_wopt *o,
 
 void pv_filew_abort(pv_filew *w)
 {
-	if (w->fd >= 0)
+	if (w->fd >= 0 && !w->std)
 		close(w->fd);
 	if (w->tmp)
 		unlink(w->tmp);
@@ -298,6 +335,10 @@ pv_status pv_filew_write(pv_filew *w, const char *data, size_t n, pv_err *e)
 pv_status pv_filew_commit(pv_filew *w, pv_err *e)
 {
 	int dfd;
+	if (w->std) { /* in place: nothing to rename */
+		pv_filew_abort(w);
+		return PV_OK;
+	}
 	if (fchmod(w->fd, w->mode) != 0 ||
 	    (fsync(w->fd) != 0 && errno != EINVAL))
 		return wfail(w, e);

@@ -5,6 +5,12 @@
  * The rules of every write:
  *  - only a regular file is written: a directory, device, FIFO or socket
  *    is an error (so `save X /dev/null` never turns it into a file);
+ *  - but a target that names standard output or error (/dev/stdout,
+ *    /dev/stderr, /dev/fd/1 or 2, /proc/self/fd/1 or 2, or a link to one
+ *    of them) is written in place, to the descriptor the shell opened:
+ *    `save S /dev/stdout >> log` appends to the log as `>>` asked, a
+ *    pipe gets the text; nothing of such a target is replaced, so a
+ *    failure may leave part of the text written;
  *  - a symbolic link is followed and its target written, the link kept;
  *  - an existing file keeps its permission bits; a read-only one is
  *    refused unless the statement's options allow it (force=yes);
@@ -65,6 +71,7 @@ pv_status pv_file_write_buf(const char *path, const pv_buf *b,
  * as it was.  pv_file_write is open, one write and commit. */
 typedef struct pv_filew {
 	int fd;
+	int std;               /* 1 or 2: written in place to that descriptor */
 	const char *path;      /* as given, for messages; borrowed */
 	char *target, *dir, *tmp; /* owned */
 	unsigned mode;
