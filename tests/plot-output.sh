@@ -53,10 +53,41 @@ if grep -q '^#define HAVE_CAIRO 1' "$top_builddir/config.h"; then
 	# an unwritable file gives the system's reason, not cairo's
 	mkdir d.png
 	"$PAVE" -c "$load; plot W output=d.png" > /dev/null 2> err; st=$?
-	[ $st -eq 1 ] && grep -q "cannot write 'd.png': Is a directory" err && ok "a directory: 'Is a directory'" || not_ok "dir: $(cat err)"
+	[ $st -eq 1 ] && grep -q "cannot write 'd.png': it is a directory, expected a regular file" err &&
+		ok "a directory: refused as save refuses it" || not_ok "dir: $(cat err)"
 	"$PAVE" -c "$load; plot W output=nodir/w.svg" > /dev/null 2> err; st=$?
 	[ $st -eq 1 ] && grep -q "cannot write 'nodir/w.svg': No such file or directory" err && ok "no such folder: its reason" || not_ok "nodir: $(cat err)"
-	check "no temporary file left after failures" sh -c "! ls *.tmp d.png/* 2>/dev/null | grep -q ."
+	check "no temporary file left after failures" sh -c "! ls -A . d.png | grep -q -e '\\.tmp\$' -e pave-tmp"
+	# issue 19 item 2: images go through the safe writer.  A link planted
+	# at the old fixed temporary name is never followed
+	echo victim > victim.txt
+	ln -s victim.txt a.png.tmp
+	"$PAVE" -c "$load; plot W output=a.png" > /dev/null 2> err; st=$?
+	[ $st -eq 0 ] && [ "$(cat victim.txt)" = victim ] && [ -L a.png.tmp ] && test -s a.png &&
+		ok "a link planted at a.png.tmp: victim.txt untouched, a.png written" ||
+		not_ok "planted link ($st): victim.txt now $(head -c 20 victim.txt | od -c | head -1) $(cat err)"
+	# a FIFO, a read-only file and a symbolic link as the target
+	mkfifo fifo.png
+	"$PAVE" -c "$load; plot W output=fifo.png" > /dev/null 2> err; st=$?
+	[ $st -eq 1 ] && [ -p fifo.png ] && grep -q "cannot write 'fifo.png': it is a FIFO, expected a regular file" err &&
+		ok "a FIFO is refused and stays a FIFO" || not_ok "fifo ($st): $(ls -l fifo.png) $(cat err)"
+	echo keep > ro.png
+	chmod 400 ro.png
+	"$PAVE" -c "$load; plot W output=ro.png" > /dev/null 2> err; st=$?
+	[ $st -eq 1 ] && [ "$(cat ro.png)" = keep ] && grep -qx ".*cannot write 'ro.png': it is read-only" err &&
+		ok "a mode-400 file is refused (plot has no force=, none suggested) and kept" ||
+		not_ok "mode 400 ($st): $(od -c ro.png | head -1) $(cat err)"
+	echo old > p.png
+	chmod 600 p.png
+	"$PAVE" -c "$load; plot W output=p.png" > /dev/null 2> err; st=$?
+	[ $st -eq 0 ] && [ "$(stat -c %a p.png)" = 600 ] && cmp -s p.png w.png &&
+		ok "a mode-600 file is replaced and stays 600" || not_ok "mode 600 ($st): $(stat -c %a p.png) $(cat err)"
+	echo old > target.png
+	ln -s target.png link.png
+	"$PAVE" -c "$load; plot W output=link.png" > /dev/null 2> err; st=$?
+	[ $st -eq 0 ] && [ -L link.png ] && cmp -s target.png w.png &&
+		ok "a symbolic link is kept and its target written" || not_ok "link ($st): $(ls -l link.png) $(cat err)"
+	check "and no temporary is left" sh -c "! ls -A | grep -q pave-tmp"
 else
 	"$PAVE" -c "$load; plot W output=w.png" > /dev/null 2> err; st=$?
 	[ $st -eq 1 ] && grep -q "built without cairo" err && ok "no cairo: a clear error" || not_ok "no cairo: $(cat err)"

@@ -258,6 +258,7 @@ static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
 		char font[128];
 		if (image_options(av, path, &o, font, sizeof font, e) != PV_OK)
 			return e->code;
+		o.wopt = &wo;
 		rc = pv_plot_image(&op->p, path, &o, e);
 	} else
 		rc = pv_err_set(e, PV_EARG, "output=%s: expected a file name "

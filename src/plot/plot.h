@@ -43,6 +43,7 @@
 #include <stddef.h>
 
 #include "base/canvas.h"
+#include "base/filewrite.h"
 #include "base/status.h"
 
 typedef enum { PV_SCALE_LIN, PV_SCALE_LOG } pv_scale;
@@ -115,6 +116,7 @@ typedef struct pv_imgopt {
 	double w, h;          /* size; 0: PV_IMG_W x PV_IMG_H */
 	const char *font;     /* font family; NULL: "sans-serif"; borrowed */
 	double fontsize;      /* of tick and axis labels, points; 0: 12 */
+	const pv_wopt *wopt;  /* the write's options (NULL: none); borrowed */
 } pv_imgopt;
 
 #define PV_IMG_W 900
@@ -126,8 +128,10 @@ typedef struct pv_imgopt {
  * .svg or .pdf), o giving its size and font (NULL: the defaults).  Log
  * axes carry minor ticks at 2..9 times each decade; a band is drawn only
  * where both its edges can be shown (finite, and positive on a log axis).
- * The file is written to PATH.tmp and renamed; a file that cannot be
- * written fails with the system's reason.  Needs cairo (plot_cairo.c);
+ * The file is written by the safe writer (base/filewrite.h: a temporary
+ * made beside it, renamed over it, only a regular file replaced and its
+ * mode kept); a file that cannot be written fails with the system's
+ * reason.  Needs cairo (plot_cairo.c);
  * without it returns PV_EARG saying so.  pv_plot_image_available() tells
  * which. */
 pv_status pv_plot_image(const pv_plot *p, const char *path,

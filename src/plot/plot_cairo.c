@@ -2,12 +2,14 @@
  * the same series, ranges and ticks as the text plot (plot.c), in vector
  * form, at the size and font of a pv_imgopt (margins in units of the font
  * size), with minor ticks on log axes.  Every format is written through
- * our own FILE (cairo's stream functions), so a failed write reports the
- * system's reason; an SVG is collected in memory first to add its <title>
- * and <desc>.  Built with cairo when configure found it (HAVE_CAIRO);
- * otherwise pv_plot_image() explains that image export is not available. */
+ * the safe writer (cairo's stream functions into a pv_filew,
+ * base/filewrite.h), so a failed write reports the system's reason and
+ * leaves the file as it was; an SVG is collected in memory first to add
+ * its <title> and <desc>.  Built with cairo when configure found it
+ * (HAVE_CAIRO); otherwise pv_plot_image() explains that image export is not available. */
 #include "config.h"
 #include "plot/plot_int.h"
+#include "base/filewrite.h"
 #include "base/textfile.h"
 
 #include <errno.h>
@@ -448,11 +450,12 @@ static void draw(cairo_t *cr, const pv_plot *p, geom g, const char *font,
 	legend(cr, p, &g);
 }
 
-/* The image goes through our own FILE, so that a failure to write has the
- * system's reason (errno), not cairo's "error while writing". */
+/* The image goes through the safe writer, so that a failure to write has
+ * the system's reason, not cairo's "error while writing". */
 typedef struct sink {
-	FILE *f;
-	int err;     /* errno of the first failed write, 0 */
+	pv_filew *w;
+	int failed;  /* a write failed: e holds why, w is aborted */
+	pv_err *e;
 	pv_buf *mem; /* SVG: collected here first (see svg_finish) */
 } sink;
 
@@ -464,10 +467,8 @@ static cairo_status_t sink_write(void *closure, const unsigned char *data,
 		pv_buf_put(k->mem, (const char *)data, len);
 		return k->mem->oom ? CAIRO_STATUS_NO_MEMORY : CAIRO_STATUS_SUCCESS;
 	}
-	errno = 0;
-	if (fwrite(data, 1, len, k->f) != len) {
-		if (!k->err)
-			k->err = errno ? errno : EIO;
+	if (k->failed || pv_filew_write(k->w, (const char *)data, len, k->e)) {
+		k->failed = 1;
 		return CAIRO_STATUS_WRITE_ERROR;
 	}
 	return CAIRO_STATUS_SUCCESS;
@@ -527,7 +528,9 @@ static void svg_finish(sink *k, const pv_plot *p)
 	}
 	k->mem = NULL; /* from here on, to the file */
 	if (m->oom || extra.oom || d.oom) {
-		k->err = ENOMEM;
+		pv_filew_abort(k->w);
+		pv_err_nomem(k->e);
+		k->failed = 1;
 	} else {
 		sink_write(k, (const unsigned char *)m->s, (unsigned)head);
 		sink_write(k, (const unsigned char *)extra.s, (unsigned)extra.len);
@@ -617,23 +620,17 @@ pv_status pv_plot_image(const pv_plot *p, const char *path,
 	double lim[4];
 	cairo_surface_t *sf;
 	cairo_status_t st;
-	char tmp[1100];
 	int png = pv_path_has_suffix(path, ".png");
 	const char *font = o && o->font && o->font[0] ? o->font : "sans-serif";
-	sink k = {NULL, 0, NULL};
+	pv_filew w;
+	sink k = {&w, 0, e, NULL};
 	pv_buf svgbuf;
 	geom g;
 	if (image_geom(o, &g, e) != PV_OK ||
 	    pv_plot_limits(p, &lim[0], &lim[1], &lim[2], &lim[3], e) != PV_OK)
 		return e->code;
-	/* written beside the target, then renamed (no half-written file) */
-	if ((size_t)snprintf(tmp, sizeof tmp, "%s.tmp", path) >= sizeof tmp)
-		return pv_err_set(e, PV_EARG, "cannot write '%.60s...': the "
-				  "file name is too long", path);
-	k.f = fopen(tmp, "wb");
-	if (!k.f)
-		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", path,
-				  strerror(errno));
+	if (pv_filew_open(&w, path, o ? o->wopt : NULL, e) != PV_OK)
+		return e->code;
 	sf = image_surface(p, path, png, &g, &k, &svgbuf);
 	st = image_draw(sf, p, &g, font, lim, png, &k);
 	cairo_surface_destroy(sf);
@@ -642,22 +639,14 @@ pv_status pv_plot_image(const pv_plot *p, const char *path,
 			svg_finish(&k, p);
 		pv_buf_release(&svgbuf);
 	}
-	errno = 0;
-	if (fclose(k.f) != 0 && !k.err)
-		k.err = errno ? errno : EIO;
-	if (k.err || st != CAIRO_STATUS_SUCCESS) {
-		remove(tmp);
+	if (k.failed)
+		return e->code; /* the writer's reason; w is aborted */
+	if (st != CAIRO_STATUS_SUCCESS) {
+		pv_filew_abort(&w);
 		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", path,
-				  k.err ? strerror(k.err)
-					: cairo_status_to_string(st));
+				  cairo_status_to_string(st));
 	}
-	if (rename(tmp, path) != 0) {
-		int en = errno;
-		remove(tmp);
-		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", path,
-				  strerror(en));
-	}
-	return PV_OK;
+	return pv_filew_commit(&w, e);
 }
 
 #endif
