@@ -1,6 +1,6 @@
 /* filewrite.c - the one writer (filewrite.h): a temporary beside the
- * target, written in chunks, fsync'ed and renamed over it; standard
- * output and error written in place. */
+ * target, written in chunks, fsync'ed and renamed over it; whole lines
+ * appended under a lock; standard output and error written in place. */
 #include "base/filewrite.h"
 
 #include <dirent.h>
@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "base/interrupt.h"
@@ -301,14 +302,16 @@ static pv_status wfail(pv_filew *w, pv_err *e)
 }
 
 /* n bytes to fd, in chunks so that Ctrl-C (interrupt.h) can stop a big
- * write: 0, or -1 with errno (EINTR when interrupted). */
-static int put_all(int fd, const char *data, size_t n)
+ * write when poll is set: 0, or -1 with errno (EINTR when interrupted).
+ * Appends do not poll: a line is one write, and the journal's mark of
+ * an interrupted statement is written while the flag is up. */
+static int put_all(int fd, const char *data, size_t n, int poll)
 {
 	size_t done = 0;
 	while (done < n) {
 		size_t k = n - done < CHUNK ? n - done : CHUNK;
 		ssize_t r;
-		if (pv_intr_pending()) {
+		if (poll && pv_intr_pending()) {
 			errno = EINTR;
 			return -1;
 		}
@@ -327,7 +330,7 @@ static int put_all(int fd, const char *data, size_t n)
 
 pv_status pv_filew_write(pv_filew *w, const char *data, size_t n, pv_err *e)
 {
-	if (put_all(w->fd, data, n) != 0)
+	if (put_all(w->fd, data, n, 1) != 0)
 		return wfail(w, e);
 	return PV_OK;
 }
@@ -384,4 +387,202 @@ pv_status pv_file_write_buf(const char *path, const pv_buf *b,
 		return pv_err_set(e, PV_ENOMEM, "out of memory writing '%s'",
 				  path);
 	return pv_file_write(path, b->s ? b->s : "", b->len, o, e);
+}
+
+/* Appending. */
+
+/* The whole file locked for writing, waiting (in 5 ms naps, so Ctrl-C
+ * ends the wait: SA_RESTART would resume F_SETLKW) while another holds
+ * it.  A file system without locks is appended to unlocked. */
+static int lock_all(int fd)
+{
+	struct flock l;
+	memset(&l, 0, sizeof l);
+	l.l_type = F_WRLCK;
+	l.l_whence = SEEK_SET;
+	for (;;) {
+		struct timespec nap = {0, 5000000};
+		if (fcntl(fd, F_SETLK, &l) == 0)
+			return 0;
+		if (errno == ENOLCK || errno == EINVAL || errno == ENOSYS ||
+		    errno == EOPNOTSUPP)
+			return 0;
+		if (errno != EACCES && errno != EAGAIN && errno != EINTR)
+			return -1;
+		if (pv_intr_pending()) {
+			errno = EINTR;
+			return -1;
+		}
+		nanosleep(&nap, NULL);
+	}
+}
+
+/* size and nl of the open file a (its last byte read).  A standard
+ * stream's file is read through a descriptor of its own; one that cannot
+ * be read counts as no file (written to, never read). */
+static int measure(pv_filea *a)
+{
+	struct stat st;
+	char last = '\n';
+	if (fstat(a->fd, &st) != 0)
+		return -1;
+	if (S_ISREG(st.st_mode) && !a->own) {
+		char name[32];
+		snprintf(name, sizeof name, "/dev/fd/%d", a->fd);
+		a->rfd = open(name, O_RDONLY | O_NOCTTY | O_CLOEXEC);
+	}
+	if (!S_ISREG(st.st_mode) || a->rfd < 0) {
+		a->size = -1;
+		a->nl = 1;
+		return 0;
+	}
+	a->size = (long long)st.st_size;
+	if (a->size > 0 && pread(a->rfd, &last, 1, (off_t)(a->size - 1)) != 1)
+		return -1;
+	a->nl = last == '\n';
+	return 0;
+}
+
+static pv_status afail(pv_filea *a, pv_err *e)
+{
+	int err = errno;
+	pv_filea_close(a);
+	return err == EINTR ? pv_err_set(e, PV_EINTR, "interrupted waiting "
+					 "to write '%s'; it is unchanged",
+					 a->path)
+			    : werr(e, a->path, err);
+}
+
+/* Open target (resolved, and checked if it existed) for appending: not
+ * following a link planted since, and a regular file once open. */
+static pv_status open_append(pv_filea *a, const char *target,
+			     const pv_wopt *o, pv_err *e)
+{
+	struct stat st;
+	a->fd = open(target, O_RDWR | O_APPEND | O_CREAT | O_NOFOLLOW |
+		     O_NONBLOCK | O_NOCTTY | O_CLOEXEC, 0666);
+	if (a->fd < 0)
+		return werr(e, a->path, errno);
+	a->own = 1;
+	a->rfd = a->fd;
+	if (fstat(a->fd, &st) != 0)
+		return afail(a, e);
+	if (!S_ISREG(st.st_mode) || not_input(o, &st, a->path, e) != PV_OK) {
+		pv_filea_close(a);
+		if (!S_ISREG(st.st_mode))
+			return pv_err_set(e, PV_EIO, "cannot write '%s': it is "
+					  "%s, expected a regular file",
+					  a->path, kind_of(st.st_mode));
+		return e->code;
+	}
+	return PV_OK;
+}
+
+pv_status pv_filea_open(pv_filea *a, const char *path, const pv_wopt *o,
+			pv_err *e)
+{
+	char target[4096];
+	struct stat st;
+	int std;
+	memset(a, 0, sizeof *a);
+	a->fd = a->rfd = -1;
+	a->path = path;
+	if (resolve(path, target, sizeof target, &std) != 0)
+		return werr(e, path, errno);
+	if (std) {
+		a->fd = std;
+		fflush(std == 1 ? stdout : stderr);
+		if (fstat(std, &st) != 0)
+			return afail(a, e);
+		if (not_input(o, &st, path, e) != PV_OK)
+			return e->code;
+	} else if (stat(target, &st) == 0) {
+		if (check_target(o, target, &st, path, e) != PV_OK)
+			return e->code;
+		if (open_append(a, target, o, e) != PV_OK)
+			return e->code;
+	} else if (errno != ENOENT)
+		return werr(e, path, errno);
+	else if (open_append(a, target, o, e) != PV_OK)
+		return e->code;
+	if ((std && !S_ISREG(st.st_mode) ? 0 : lock_all(a->fd)) != 0 ||
+	    measure(a) != 0)
+		return afail(a, e);
+	return PV_OK;
+}
+
+pv_status pv_filea_create(pv_filea *a, const char *path, pv_err *e)
+{
+	memset(a, 0, sizeof *a);
+	a->rfd = -1;
+	a->path = path;
+	a->fd = open(path, O_WRONLY | O_APPEND | O_CREAT | O_EXCL |
+		     O_NOFOLLOW | O_NOCTTY | O_CLOEXEC, 0666);
+	if (a->fd < 0) {
+		a->errnum = errno;
+		return werr(e, path, a->errnum);
+	}
+	a->own = 1;
+	a->nl = 1;
+	return PV_OK;
+}
+
+long long pv_filea_read(pv_filea *a, long long off, char *buf, size_t n)
+{
+	ssize_t r;
+	if (a->size < 0)
+		return -1;
+	do
+		r = pread(a->rfd, buf, n, (off_t)off);
+	while (r < 0 && errno == EINTR);
+	return r;
+}
+
+pv_status pv_filea_lines(pv_filea *a, const char *data, size_t n, pv_err *e)
+{
+	char *all = NULL;
+	const char *p = data;
+	size_t m = n;
+	int err;
+	if (n == 0)
+		return PV_OK;
+	if (!a->nl) { /* the last line is ended first */
+		if (!(all = malloc(n + 1)))
+			return pv_err_nomem(e);
+		all[0] = '\n';
+		memcpy(all + 1, data, n);
+		p = all;
+		m = n + 1;
+	}
+	if (put_all(a->fd, p, m, 0) == 0) {
+		free(all);
+		if (a->size >= 0)
+			a->size += (long long)m;
+		a->nl = data[n - 1] == '\n';
+		return PV_OK;
+	}
+	err = a->errnum = errno;
+	free(all);
+	/* no part of a line stays (a size limit or a full disk cut it) */
+	if (a->size >= 0)
+		(void)ftruncate(a->fd, (off_t)a->size);
+	return werr(e, a->path, err);
+}
+
+void pv_filea_close(pv_filea *a)
+{
+	if (a->fd >= 0 && !a->own) { /* a standard stream stays open */
+		struct flock l;
+		memset(&l, 0, sizeof l);
+		l.l_type = F_UNLCK;
+		l.l_whence = SEEK_SET;
+		(void)fcntl(a->fd, F_SETLK, &l);
+	}
+	/* closing any descriptor of the file drops the process's lock */
+	if (a->rfd >= 0 && a->rfd != a->fd)
+		close(a->rfd);
+	if (a->fd >= 0 && a->own)
+		close(a->fd);
+	a->fd = a->rfd = -1;
+	a->own = 0;
 }

@@ -1,6 +1,7 @@
 /* filewrite.h - the one writer: every file pave writes goes through
  * here.  Whole files are replaced atomically (pv_file_write, or pv_filew
- * in pieces for output that does not fit in memory).
+ * in pieces for output that does not fit in memory); logs and tables
+ * many runs share are appended to a whole line at a time (pv_filea).
  *
  * The rules of every write:
  *  - only a regular file is written: a directory, device, FIFO or socket
@@ -81,5 +82,35 @@ pv_status pv_filew_open(pv_filew *w, const char *path, const pv_wopt *o,
 pv_status pv_filew_write(pv_filew *w, const char *data, size_t n, pv_err *e);
 pv_status pv_filew_commit(pv_filew *w, pv_err *e);
 void pv_filew_abort(pv_filew *w);
+
+/* Appending whole lines (row output=, the journal).  open takes the file
+ * (made if missing, by the rules above; standard output or error in
+ * place) and holds an advisory lock on it (fcntl, waited for while no
+ * interruption is pending) until close, so the writers of many runs
+ * take turns; create makes a new file and fails if the name exists in
+ * any form (O_EXCL: never a planted link, never another file; errnum
+ * EEXIST), for a log of pave's own.  lines appends text made of whole
+ * lines with one write: a file that does not end with a line end gets
+ * one first, and a failed write is cut back (ftruncate), so the file
+ * holds whole lines whatever happens. */
+typedef struct pv_filea {
+	int fd;
+	int own;               /* fd is ours to close (not stdout's) */
+	int rfd;               /* fd, or one to read a standard stream's
+				* file by (the shell opens it write-only) */
+	const char *path;      /* as given, for messages; borrowed */
+	long long size;        /* the size now; -1: not a file (a pipe) */
+	int nl;                /* empty or ending in a line end */
+	int errnum;            /* the errno of the last failure */
+} pv_filea;
+pv_status pv_filea_open(pv_filea *a, const char *path, const pv_wopt *o,
+			pv_err *e);
+pv_status pv_filea_create(pv_filea *a, const char *path, pv_err *e);
+/* Up to n bytes from offset off of an open file (its header): the count
+ * read, or -1 (not a file, or a failed read). */
+long long pv_filea_read(pv_filea *a, long long off, char *buf, size_t n);
+pv_status pv_filea_lines(pv_filea *a, const char *data, size_t n, pv_err *e);
+/* Unlock and close (a standard stream stays open). */
+void pv_filea_close(pv_filea *a);
 
 #endif

@@ -11,19 +11,18 @@
  * (scripts/batch does that).
  *
  * To standard output the header is printed before the first row and again
- * only when the columns change; to output=FILE the row is appended in one
- * write, after a header when the file is new or empty, and refused when
- * the file's header names other columns.
+ * only when the columns change; to output=FILE the row is appended by the
+ * safe writer (pv_filea, base/filewrite.h: whole lines in one write, under
+ * a lock, so the runs of a batch take turns), after a header when the
+ * file is new or empty, and refused when the file's header names other
+ * columns.
  */
-#include <errno.h>
-#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "base/buf.h"
+#include "base/filewrite.h"
 #include "lang/interp.h"
 
 /* A CSV cell: quoted when it holds a comma, a quote, a line end or blanks
@@ -95,52 +94,58 @@ static pv_status build(const pv_ctx *c, const pv_stmt *s, pv_buf *head,
 	return PV_OK;
 }
 
-static pv_status append(const pv_ctx *c, const char *name, const pv_buf *head,
-			const pv_buf *row, pv_err *e)
+/* Whether the file's first bytes are the header head: the file may be
+ * the header alone without its line end. */
+static int same_header(pv_filea *a, const pv_buf *head)
+{
+	char *have = malloc(head->len + 1);
+	long long r = have ? pv_filea_read(a, 0, have, head->len) : -1;
+	long long hl = (long long)head->len;
+	int same = r >= 0 && (r == hl || (r == a->size && r + 1 == hl)) &&
+		   memcmp(have, head->s, (size_t)r) == 0;
+	free(have);
+	return same;
+}
+
+/* The row appended to the file (the safe writer's pv_filea: locked, whole
+ * lines, a missing last line end repaired), after the header when the
+ * file is empty; refused when its header names other columns.  A target
+ * that is no file (a pipe on standard output) gets the header when the
+ * columns change, as standard output does. */
+static pv_status append(pv_ctx *c, const pv_args *av, const char *name,
+			const pv_buf *head, const pv_buf *row, pv_err *e)
 {
 	char path[1024];
-	struct stat st;
+	pv_wopt wo;
+	pv_filea a;
 	pv_buf all;
-	int fd;
-	ssize_t w;
+	pv_status rc;
+	int nohead;
 
 	pv_resolve_path(c, name, path, sizeof path);
-	fd = open(path, O_RDWR | O_APPEND | O_CREAT, 0666);
-	if (fd < 0)
-		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", name,
-				  strerror(errno));
-	if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-		close(fd);
-		return pv_err_set(e, PV_EIO, "'%s' is not a regular file", name);
-	}
-	pv_buf_init(&all);
-	if (st.st_size == 0)
-		pv_buf_put(&all, head->s, head->len);
-	else {
-		/* the file's header must be ours */
-		char *have = malloc(head->len + 1);
-		ssize_t r = have ? pread(fd, have, head->len, 0) : -1;
-		int same = r == (ssize_t)head->len &&
-			memcmp(have, head->s, head->len) == 0;
-		free(have);
-		if (!same) {
-			close(fd);
-			pv_buf_release(&all);
-			return pv_err_set(e, PV_EARG, "'%s' has other columns than "
-					  "%.*s", name, (int)head->len - 1, head->s);
+	pv_arg_wopt(c, av, &wo);
+	if (pv_filea_open(&a, path, &wo, e) != PV_OK)
+		return e->code;
+	if (a.size < 0) {
+		nohead = c->row_header && strcmp(c->row_header, head->s) == 0;
+		if (!nohead) {
+			free(c->row_header);
+			c->row_header = strdup(head->s);
 		}
-	}
+	} else if (a.size > 0 && !same_header(&a, head)) {
+		pv_filea_close(&a);
+		return pv_err_set(e, PV_EARG, "'%s' has other columns than "
+				  "%.*s", name, (int)head->len - 1, head->s);
+	} else
+		nohead = a.size > 0;
+	pv_buf_init(&all);
+	if (!nohead)
+		pv_buf_put(&all, head->s, head->len);
 	pv_buf_put(&all, row->s, row->len);
-	w = write(fd, all.s, all.len);
-	if (w != (ssize_t)all.len || close(fd) != 0) {
-		int err = errno;
-		pv_buf_release(&all);
-		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", name,
-				  w < 0 || w == (ssize_t)all.len ? strerror(err)
-				  : "short write");
-	}
+	rc = all.oom ? pv_err_nomem(e) : pv_filea_lines(&a, all.s, all.len, e);
 	pv_buf_release(&all);
-	return PV_OK;
+	pv_filea_close(&a);
+	return rc;
 }
 
 static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, const pv_args *av,
@@ -149,14 +154,13 @@ static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	pv_buf head, row;
 	const char *out;
 	pv_status rc;
-	(void)av;
 	(void)made;
 
 	pv_buf_init(&head);
 	pv_buf_init(&row);
 	rc = build(c, s, &head, &row, &out, e);
 	if (rc == PV_OK && out)
-		rc = append(c, out, &head, &row, e);
+		rc = append(c, av, out, &head, &row, e);
 	else if (rc == PV_OK) {
 		/* the context's, so a session prints it again only when the
 		 * columns change */
