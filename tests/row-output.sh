@@ -4,7 +4,9 @@
 # file without a final line end is repaired first, never merged into),
 # under a lock (many runs appending at once give one header and every
 # row), only regular files (a FIFO, a device refused; standard output in
-# place), read-only files refused.
+# place), read-only files refused; and formula-like text cells (= + - @)
+# quoted with a ' as OWASP's CSV-injection advice says, raw=yes writing
+# them as they are, numbers never touched.
 . "$top_srcdir/tests/lib/ptest.sh"
 work=$(mktemp -d "${TMPDIR:-/tmp}/pave-row.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT INT TERM
@@ -26,6 +28,24 @@ printf 'b\n1\n' > o.csv
 [ $st -eq 1 ] && grep -q "'o.csv' has other columns than a" err &&
 	[ "$(cat o.csv)" = "$(printf 'b\n1')" ] &&
 	ok "other columns: refused, the file as it was" || not_ok "other columns ($st): $(cat err)"
+
+# formula-like cells
+"$PAVE" -q -c 'row f="=1+1" p=+x m=-x at=@x n=-1.5 e=-2e-3 q=+3 s="a b" output=f.csv' \
+	> /dev/null 2> err; st=$?
+[ $st -eq 0 ] && [ "$(sed -n 2p f.csv)" = "\"'=1+1\",\"'+x\",\"'-x\",\"'@x\",-1.5,-2e-3,+3,a b" ] &&
+	ok "=1+1, +x, -x, @x quoted with a '; numbers as written" ||
+	not_ok "formula cells ($st): $(cat f.csv) $(cat err)"
+"$PAVE" -q -c 'row f="=1+1" p=+x m=-x at=@x raw=yes' > out 2> err; st=$?
+[ $st -eq 0 ] && [ "$(sed -n 2p out)" = "=1+1,+x,-x,@x" ] && [ "$(sed -n 1p out)" = "f,p,m,at" ] &&
+	ok "raw=yes writes them raw (and is no column)" || not_ok "raw=yes ($st): $(cat out) $(cat err)"
+"$PAVE" -q -c 'row f="=1+1"' > out 2> err
+[ "$(sed -n 2p out)" = "\"'=1+1\"" ] && ok "to standard output too" || not_ok "stdout: $(cat out)"
+"$PAVE" -q -c 'row f=x raw=maybe' > out 2> err; st=$?
+[ $st -eq 1 ] && grep -q "raw=maybe: expected one of: no, yes" err &&
+	ok "raw= takes yes or no" || not_ok "raw=maybe ($st): $(cat err)"
+"$PAVE" -q -c 'R = road route=B; F = fit R; row F.class output=c.csv' > /dev/null 2> err
+[ "$(sed -n 2p c.csv)" = "Good" ] && ok "a text field without a formula sign: as it is" ||
+	not_ok "text field: $(cat c.csv) $(cat err)"
 
 # many runs appending at once: one header, every row, whole lines
 i=0

@@ -15,7 +15,9 @@
  * safe writer (pv_filea, base/filewrite.h: whole lines in one write, under
  * a lock, so the runs of a batch take turns), after a header when the
  * file is new or empty, and refused when the file's header names other
- * columns.
+ * columns.  A text cell a spreadsheet would run as a formula (= + - @)
+ * is quoted with a ' before it, as OWASP's CSV-injection advice says;
+ * raw=yes writes it as it is.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -23,15 +25,34 @@
 
 #include "base/buf.h"
 #include "base/filewrite.h"
+#include "base/numfmt.h"
 #include "lang/interp.h"
 
+/* A cell a spreadsheet would take for a formula: text (not a number)
+ * that starts with = + - @, a tab or a carriage return (OWASP, "CSV
+ * Injection"). */
+static int formula_like(const char *s)
+{
+	double v;
+	size_t n = strlen(s);
+	if (!s[0] || !strchr("=+-@\t\r", s[0]))
+		return 0;
+	return !(pv_dec_scan(s, &v) == n ||
+		 strcmp(s, "-inf") == 0 || strcmp(s, "+inf") == 0);
+}
+
 /* A CSV cell: quoted when it holds a comma, a quote, a line end or blanks
- * at its ends (RFC 4180). */
-static void csv_cell(pv_buf *b, const char *s)
+ * at its ends (RFC 4180); a formula-like cell, unless raw, quoted with a
+ * ' before it, so a spreadsheet shows it as text (OWASP's advice). */
+static void csv_cell(pv_buf *b, const char *s, int raw)
 {
 	size_t n = strlen(s);
-	if (strpbrk(s, ",\"\r\n") || (n && (s[0] == ' ' || s[n - 1] == ' '))) {
+	int guard = !raw && formula_like(s);
+	if (guard || strpbrk(s, ",\"\r\n") ||
+	    (n && (s[0] == ' ' || s[n - 1] == ' '))) {
 		pv_buf_putc(b, '"');
+		if (guard)
+			pv_buf_putc(b, '\'');
 		for (; *s; s++) {
 			if (*s == '"')
 				pv_buf_putc(b, '"');
@@ -42,49 +63,75 @@ static void csv_cell(pv_buf *b, const char *s)
 		pv_buf_put(b, s, n);
 }
 
+/* The keys that are no columns: output=FILE and raw=yes|no. */
+typedef struct rowopts {
+	const char *out;
+	int raw;
+} rowopts;
+
+static pv_status row_key(const pv_word *w, rowopts *ro, pv_err *e)
+{
+	if (strcmp(w->key, "output") == 0) {
+		ro->out = w->text;
+		return PV_OK;
+	}
+	if (strcmp(w->text, "yes") == 0 || strcmp(w->text, "no") == 0) {
+		ro->raw = w->text[0] == 'y';
+		return PV_OK;
+	}
+	pv_err_set(e, PV_EARG, "raw=%s: expected one of: no, yes", w->text);
+	pv_err_at(e, w->vcol, (int)strlen(w->text) ? (int)strlen(w->text) : 1);
+	return e->code;
+}
+
+/* One NAME.FIELD: its header cell and its value. */
+static pv_status field_cell(const pv_ctx *c, const pv_word *w, int raw,
+			    pv_buf *head, pv_buf *row, pv_err *e)
+{
+	const pv_field *f;
+	char num[40];
+	if (pv_lookup_field(c, w->text, &f, e) != PV_OK) {
+		pv_err_at(e, w->col, w->len);
+		return e->code;
+	}
+	if (f->unit && f->unit[0])
+		pv_buf_printf(head, "%s[%s]", w->text, f->unit);
+	else
+		csv_cell(head, w->text, raw);
+	csv_cell(row, f->str ? f->str : pv_fmt_num(num, sizeof num, f->v, 17),
+		 raw);
+	return PV_OK;
+}
+
 /* The statement's words in the order written: keys and arguments merged
  * by column. */
 static pv_status build(const pv_ctx *c, const pv_stmt *s, pv_buf *head,
-		       pv_buf *row, const char **out, pv_err *e)
+		       pv_buf *row, rowopts *ro, pv_err *e)
 {
 	int ia = 0, ik = 0, ncell = 0;
-	*out = NULL;
+	memset(ro, 0, sizeof *ro);
+	for (ik = 0; ik < s->nkeys; ik++) /* raw= holds for every cell */
+		if ((strcmp(s->keys[ik].key, "output") == 0 ||
+		     strcmp(s->keys[ik].key, "raw") == 0) &&
+		    row_key(&s->keys[ik], ro, e) != PV_OK)
+			return e->code;
+	ik = 0;
 	while (ia < s->nargs || ik < s->nkeys) {
 		int take_key = ik < s->nkeys &&
 			(ia >= s->nargs || s->keys[ik].col < s->args[ia].col);
-		if (take_key) {
-			const pv_word *w = &s->keys[ik++];
-			if (strcmp(w->key, "output") == 0) {
-				*out = w->text;
-				continue;
-			}
-			if (ncell++) {
-				pv_buf_putc(head, ',');
-				pv_buf_putc(row, ',');
-			}
-			csv_cell(head, w->key);
-			csv_cell(row, w->text);
-		} else {
-			const pv_word *w = &s->args[ia++];
-			const pv_field *f;
-			char num[40];
-			if (pv_lookup_field(c, w->text, &f, e) != PV_OK) {
-				pv_err_at(e, w->col, w->len);
-				return e->code;
-			}
-			if (ncell++) {
-				pv_buf_putc(head, ',');
-				pv_buf_putc(row, ',');
-			}
-			if (f->unit && f->unit[0]) {
-				pv_buf_printf(head, "%s[%s]", w->text, f->unit);
-			} else
-				csv_cell(head, w->text);
-			if (f->str)
-				csv_cell(row, f->str);
-			else
-				csv_cell(row, pv_fmt_num(num, sizeof num, f->v, 17));
+		const pv_word *w = take_key ? &s->keys[ik++] : &s->args[ia++];
+		if (take_key && (strcmp(w->key, "output") == 0 ||
+				 strcmp(w->key, "raw") == 0))
+			continue;
+		if (ncell++) {
+			pv_buf_putc(head, ',');
+			pv_buf_putc(row, ',');
 		}
+		if (take_key) {
+			csv_cell(head, w->key, ro->raw);
+			csv_cell(row, w->text, ro->raw);
+		} else if (field_cell(c, w, ro->raw, head, row, e) != PV_OK)
+			return e->code;
 	}
 	if (ncell == 0)
 		return pv_err_set(e, PV_EARG, "row needs at least one NAME.FIELD "
@@ -152,15 +199,15 @@ static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			 pv_obj **made, pv_err *e)
 {
 	pv_buf head, row;
-	const char *out;
+	rowopts ro;
 	pv_status rc;
 	(void)made;
 
 	pv_buf_init(&head);
 	pv_buf_init(&row);
-	rc = build(c, s, &head, &row, &out, e);
-	if (rc == PV_OK && out)
-		rc = append(c, av, out, &head, &row, e);
+	rc = build(c, s, &head, &row, &ro, e);
+	if (rc == PV_OK && ro.out)
+		rc = append(c, av, ro.out, &head, &row, e);
 	else if (rc == PV_OK) {
 		/* the context's, so a session prints it again only when the
 		 * columns change */
@@ -184,7 +231,7 @@ done:
 
 const pv_cmd pv_cmds_batch[] = {
 	{"row", cmd_row, 0, -1, "w", NULL, PV_CMD_ANYKEY,
-	 "row [KEY=VALUE|NAME.FIELD]... [output=FILE]",
+	 "row [KEY=VALUE|NAME.FIELD]... [output=FILE] [raw=yes]",
 	 "write results as one CSV row (batch work over many surveys)"},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };
