@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "lang/parse.h"
+#include "base/filewrite.h"
 #include "base/textfile.h"
 
 #define KEEP_JOURNALS 20
@@ -28,7 +29,7 @@ typedef struct entry {
 
 struct pv_journal {
 	const pv_cmdgroup *cmds; /* whose flags say what to leave out */
-	FILE *f;         /* the journal file, or NULL (in memory) */
+	pv_filea f;      /* the journal file (f.fd < 0: in memory) */
 	char path[1100]; /* its name */
 	char cwd[1024];  /* working directory when it started */
 	entry *v;        /* statements in order; owned */
@@ -105,6 +106,7 @@ pv_journal *pv_journal_mem(const pv_cmdgroup *cmds, const char *cwd)
 	pv_journal *j = calloc(1, sizeof *j);
 	if (!j)
 		return NULL;
+	j->f.fd = -1;
 	j->cmds = cmds;
 	if (cwd)
 		snprintf(j->cwd, sizeof j->cwd, "%s", cwd);
@@ -118,13 +120,14 @@ pv_status pv_journal_open(pv_journal **jp, const pv_cmdgroup *cmds,
 	struct tm tm;
 	char stamp[32];
 	pv_journal *j = pv_journal_mem(cmds, cwd);
+	pv_err te; /* of each name tried */
 	int k;
 	*jp = NULL;
 	if (!j)
 		return pv_err_nomem(e);
 	gmtime_r(&now, &tm);
 	strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
-	for (k = 1; k < 100 && !j->f; k++) {
+	for (k = 1; k < 100 && j->f.fd < 0; k++) {
 		/* a second journal in the same second gets a suffix */
 		if (k == 1)
 			snprintf(j->path, sizeof j->path, "%s/session-%s-%ld.pave",
@@ -133,20 +136,27 @@ pv_status pv_journal_open(pv_journal **jp, const pv_cmdgroup *cmds,
 			snprintf(j->path, sizeof j->path,
 				 "%s/session-%s-%ld-%d.pave", dir, stamp,
 				 (long)getpid(), k);
-		j->f = fopen(j->path, "wx");
-		if (!j->f && errno != EEXIST)
+		/* a new file only: never a name planted there, link or not */
+		if (pv_filea_create(&j->f, j->path, &te) != PV_OK &&
+		    j->f.errnum != EEXIST)
 			break;
 	}
-	if (!j->f) {
+	if (j->f.fd < 0) {
 		pv_err_set(e, PV_EIO, "cannot open journal '%s': %s", j->path,
-			   strerror(errno));
+			   strerror(j->f.errnum));
 		free(j);
 		return e->code;
 	}
 	strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M:%S UTC", &tm);
-	fprintf(j->f, "# pave journal, started %s\n# cwd: %s\n", stamp,
-		j->cwd);
-	fflush(j->f);
+	{
+		pv_buf b;
+		pv_buf_init(&b);
+		pv_buf_printf(&b, "# pave journal, started %s\n# cwd: %s\n",
+			      stamp, j->cwd);
+		if (!b.oom)
+			(void)pv_filea_lines(&j->f, b.s, b.len, &te);
+		pv_buf_release(&b);
+	}
 	prune(dir);
 	*jp = j;
 	return PV_OK;
@@ -157,8 +167,8 @@ void pv_journal_close(pv_journal *j)
 	int i;
 	if (!j)
 		return;
-	if (j->f) {
-		fclose(j->f);
+	if (j->f.fd >= 0) {
+		pv_filea_close(&j->f);
 		if (j->n == 0) /* nothing typed: nothing to recover */
 			remove(j->path);
 	}
@@ -170,29 +180,34 @@ void pv_journal_close(pv_journal *j)
 
 const char *pv_journal_path(const pv_journal *j)
 {
-	return j->f ? j->path : "";
+	return j->f.fd >= 0 ? j->path : "";
 }
 
-/* Write a line and flush it; the first failure is reported once through
- * the context's report hook (a full disk must not pass unnoticed) and the
+/* Write a line, whole or not at all (pv_filea_lines: a full disk never
+ * leaves half a line); the first failure is reported once through the
+ * context's report hook (a full disk must not pass unnoticed) and the
  * journal file is given up, the statements still kept in memory. */
 static void put_line(pv_journal *j, const pv_ctx *c, const char *pre,
 		     const char *text)
 {
-	pv_err e;
-	int ok;
-	if (!j->f || j->werr)
+	pv_err e, we;
+	pv_buf b;
+	pv_status rc;
+	if (j->f.fd < 0 || j->werr)
 		return;
-	errno = 0;
-	ok = fprintf(j->f, "%s%s\n", pre, text) >= 0;
-	ok = fflush(j->f) == 0 && ok;
-	if (ok)
+	pv_buf_init(&b);
+	pv_buf_printf(&b, "%s%s\n", pre, text);
+	pv_err_clear(&we);
+	rc = b.oom ? pv_err_nomem(&we) : pv_filea_lines(&j->f, b.s, b.len, &we);
+	pv_buf_release(&b);
+	if (rc == PV_OK)
 		return;
 	j->werr = 1;
 	pv_err_clear(&e);
 	pv_err_set(&e, PV_EIO, "cannot write the journal '%s': %s; from here "
 		   "on the session is journaled in memory only (record still "
-		   "works)", j->path, strerror(errno ? errno : EIO));
+		   "works)", j->path, rc == PV_ENOMEM ? "out of memory"
+		   : strerror(j->f.errnum ? j->f.errnum : EIO));
 	snprintf(e.file, sizeof e.file, "pave");
 	if (c && c->report)
 		c->report(c->user, &e, NULL);
