@@ -64,11 +64,15 @@ static void catch_one(int sig, void (*fn)(int))
 	sigaction(sig, &sa, NULL);
 }
 
+/* A file size limit (ulimit -f) is an error of the write that meets it
+ * (EFBIG, as a full disk is ENOSPC; base/filewrite.h), not the end of
+ * pave with a temporary left behind: SIGXFSZ is ignored. */
 static void catch_signals(void)
 {
 	catch_one(SIGINT, on_interrupt);
 	catch_one(SIGHUP, on_end);
 	catch_one(SIGTERM, on_end);
+	signal(SIGXFSZ, SIG_IGN);
 }
 
 /* Before an interactive session (pave -c 'source demo.pave' -i), what the

@@ -17,7 +17,9 @@
  *    refused unless the statement's options allow it (force=yes);
  *  - the target is none of the statement's inputs (pv_wopt_input): its
  *    device and inode are compared, so no spelling (./same.csv), link or
- *    hard link writes over a file the statement reads.
+ *    hard link writes over a file the statement reads;
+ *  - a size limit (ulimit -f: EFBIG, with SIGXFSZ ignored, as main.c
+ *    does) or a full disk (ENOSPC) is an error like any other.
  * Replacing (pv_file_write, pv_filew): the data go to a temporary made by
  * mkstemp beside the target (.NAME.pave-tmp-PID-XXXXXX: never a fixed
  * name, never an existing file or a link), in 1 MiB chunks (a pending

@@ -31,7 +31,9 @@
  * Outside the library: the front ends keep what their callbacks without
  * a user pointer need (ui/: the signal flags of curses and readline, the
  * session a readline hook or the journal hook writes to; src/main.c: the
- * journal of the sources run before an interactive session).
+ * journal of the sources run before an interactive session; and the
+ * process's signal dispositions: SIGXFSZ ignored, so a file size limit
+ * is an error of the write, base/filewrite.h).
  */
 #ifndef PV_GLOBALS_H
 #define PV_GLOBALS_H
