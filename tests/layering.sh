@@ -16,12 +16,16 @@
 #    one object uses and another defines must be defined in a layer (and
 #    role) the user may use; no two objects (no cycle of objects) use
 #    each other's symbols, and no two folders either; no object outside
-#    lang/ and shell/ (trial runs) calls pv_ws_put or pv_ws_delete, and
-#    no lang/ object names a pv_cmds_ table.
+#    lang/ and shell/ (trial runs) calls pv_ws_put or pv_ws_delete, no
+#    lang/ object names a pv_cmds_ table, and no object but
+#    base/filewrite.o calls rename, creat, mkstemp or truncate.
 # 4. Greps (tests/layering/calls.awk): no key read (pv_key_*,
 #    pv_stmt_key) outside lang/ but in the own functions of the
 #    PV_CMD_ANYKEY commands (the exemption below), no command tested by
-#    its name.
+#    its name, and no file written outside base/filewrite.c (fopen,
+#    freopen, fdopen for writing, open with O_WRONLY/O_RDWR/O_CREAT/...,
+#    creat, rename, mkstemp, truncate: the safe writer is the one
+#    writer; the same calls found by their symbols in rule 3 too).
 # 5. libpave's undefined symbols: none of curses or readline.
 # Each rule is proven able to fail: the fixtures tests/layering/*.plant
 # are planted, one at a time, in a copy of the tree (and as objects

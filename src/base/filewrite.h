@@ -1,7 +1,8 @@
 /* filewrite.h - the one writer: every file pave writes goes through
- * here.  Whole files are replaced atomically (pv_file_write, or pv_filew
- * in pieces for output that does not fit in memory); logs and tables
- * many runs share are appended to a whole line at a time (pv_filea).
+ * here (tests/layering.sh finds any other writer in src/ and ui/).
+ * Whole files are replaced atomically (pv_file_write, or pv_filew in
+ * pieces for output that does not fit in memory); logs and tables many
+ * runs share are appended to a whole line at a time (pv_filea).
  *
  * The rules of every write:
  *  - only a regular file is written: a directory, device, FIFO or socket

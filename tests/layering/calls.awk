@@ -5,6 +5,12 @@
 #         pv_key_describe, which describes a table's key)
 #   name  a command name tested: strcmp(...cmd..., "x"), the reverse, or
 #         pv_cmd_find(..., "x")
+#   write a file written by hand: fopen, freopen or fdopen with a mode
+#         that writes (w, a or +; not of the literal "/dev/null", which
+#         is no file: readline's output thrown away), open or openat
+#         with O_WRONLY, O_RDWR, O_CREAT, O_APPEND or O_TRUNC, creat,
+#         rename, mkstemp and its kin, truncate; looked for in each
+#         statement whole (a call over several lines too)
 # Prints KIND TAB FILE TAB FUNCTION TAB WHAT, once per file and function.
 function out(kind, what,    k) {
 	k = kind "\t" FILENAME "\t" (fn == "" ? "(file scope)" : fn)
@@ -16,8 +22,14 @@ BEGIN {
 	cmd_lit = "cmp[ \t]*\\(" cmd ",[ \t]*\""         # strcmp(s->cmd, "x")
 	lit_cmd = "cmp[ \t]*\\([ \t]*\"[^\"]*\"[ \t]*," cmd "\\)" # the reverse
 	find_lit = "pv_cmd_find[ \t]*\\([^;]*,[ \t]*\""   # pv_cmd_find(g, "x")
+	id0 = "(^|[^A-Za-z0-9_])"
+	w_fopen = id0 "(fopen|freopen|fdopen)[ \t]*\\([^;]*\"[rwa]?b?[wa+][b+x]*\"[ \t]*\\)"
+	w_null = id0 "fopen[ \t]*\\([ \t]*\"/dev/null\""
+	w_open = id0 "(open|openat|open64)[ \t]*\\([^;]*O_(WRONLY|RDWR|CREAT|APPEND|TRUNC)"
+	w_call = id0 "(creat|creat64|rename|renameat|renameat2|mkstemp|mkostemp|" \
+		 "mkstemps|mkostemps|tmpfile|truncate|ftruncate)[ \t]*\\("
 }
-FNR == 1 { fn = ""; cand = ""; incomment = 0 }
+FNR == 1 { fn = ""; cand = ""; incomment = 0; stmt = "" }
 {
 	line = $0
 	# comments out (those over several lines too), strings kept
@@ -49,6 +61,16 @@ FNR == 1 { fn = ""; cand = ""; incomment = 0 }
 		w = line
 		sub(/^[ \t]+/, "", w)
 		out("name", w)
+	}
+	# a statement whole (strings kept, comments out) for the writers
+	w = line
+	sub(/^[ \t]+/, "", w)
+	stmt = stmt (stmt == "" ? "" : " ") w
+	if (line ~ /[;{}][ \t]*$/ || line ~ /^[ \t]*#/) {
+		if ((stmt ~ w_fopen && stmt !~ w_null) || stmt ~ w_open ||
+		    stmt ~ w_call)
+			out("write", substr(stmt, 1, 120))
+		stmt = ""
 	}
 }
 END { for (i = 1; i <= n; i++) print order[i] "\t" seen[order[i]] }

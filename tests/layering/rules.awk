@@ -4,9 +4,9 @@
 # Variables (awk -v): layers, uilayers (the two blocks of DESIGN.md);
 # and files to read: files (every .c/.h of the tree, one a line:
 # src/base/buf.c, ui/wb.h), incs (FILE TAB INCLUDE; <...> for a system
-# header), syms (FILE TAB D|U TAB SYMBOL, from nm), greps (key|name TAB
-# FILE TAB FUNCTION TAB WHAT, from calls.awk), exempt (FILE TAB FUNCTION
-# TAB HANDLER: a function that may read its keys itself).
+# header), syms (FILE TAB D|U TAB SYMBOL, from nm), greps (key|name|write
+# TAB FILE TAB FUNCTION TAB WHAT, from calls.awk), exempt (FILE TAB
+# FUNCTION TAB HANDLER: a function that may read its keys itself).
 # Prints one violation a line: WHAT TAB DETAIL (DETAIL may be empty).
 
 function v(what, detail) {
@@ -163,6 +163,10 @@ BEGIN {
 	block(layers, 0)
 	block(uilayers, 1)
 	curses = "^<(n?curses|ncursesw/|readline/|term\\.h|panel\\.h|form\\.h)"
+	# what only the safe writer calls (a file made, renamed or cut)
+	wsyms = "^(creat|creat64|rename|renameat|renameat2|mkstemp|mkstemp64|" \
+		"mkostemp|mkostemp64|mkstemps|mkostemps|tmpfile|tmpfile64|" \
+		"truncate|truncate64|ftruncate|ftruncate64)$"
 	# every file is placed: its folder (or itself) in the order, a ui/
 	# file in a layer of ui
 	while ((getline p < files) > 0) {
@@ -220,6 +224,9 @@ BEGIN {
 		    la != "shell")
 			v("store: " show(a) " calls " s " (the interpreter stores and " \
 			  "deletes)", "")
+		if (s ~ wsyms && a != "src/base/filewrite.c")
+			v("write: " show(a) " calls " s " (writes a file itself, " \
+			  "not through base/filewrite.h)", "")
 		if (!(s in def) || def[s] == a) continue
 		b = def[s]
 		if (!((a, b) in g)) {
@@ -254,5 +261,8 @@ BEGIN {
 		if (f[1] == "name")
 			v("name: " show(f[2]) ": " f[3] " (tests a command by its name)",
 			  f[4])
+		if (f[1] == "write" && f[2] != "src/base/filewrite.c")
+			v("write: " show(f[2]) ": " f[3] " (writes a file itself, " \
+			  "not through base/filewrite.h)", f[4])
 	}
 }
