@@ -2,16 +2,22 @@
  * options of a write (force and its advice, the inputs no write may go
  * over), and the appending of whole lines (pv_filea: a missing line end
  * repaired, a FIFO refused without blocking, a new file that never opens
- * a name planted there). */
+ * a name planted there, the lock that makes the appends of many runs
+ * take turns and that Ctrl-C ends the wait for). */
 #include "../lib/ptest.h"
 
 #include <errno.h>
+#include <fcntl.h>
+#include <signal.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "base/filewrite.h"
+#include "base/interrupt.h"
 
 static char dir[] = "/tmp/pave-test-filewrite-XXXXXX";
 
@@ -107,6 +113,83 @@ static void appending(void)
 	pt_str(text("log"), "one\n", "the log as written");
 }
 
+/* A child that takes the lock of name, says so on the pipe ready, then
+ * (after a nap long beside an open) appends text and ends, or with text
+ * NULL holds the lock until hold is closed. */
+static pid_t holder(const char *name, const char *text, int *ready,
+		    int *hold)
+{
+	int r[2], h[2];
+	pid_t pid;
+	if (pipe(r) != 0 || pipe(h) != 0)
+		return -1;
+	pid = fork();
+	if (pid == 0) {
+		struct flock l;
+		struct timespec nap = {0, 300000000};
+		char c = 'l';
+		int fd = open(at(name), O_WRONLY | O_APPEND);
+		memset(&l, 0, sizeof l);
+		l.l_type = F_WRLCK;
+		l.l_whence = SEEK_SET;
+		if (fd < 0 || fcntl(fd, F_SETLKW, &l) != 0 ||
+		    write(r[1], &c, 1) != 1)
+			_exit(1);
+		if (!text) {
+			close(h[1]);
+			while (read(h[0], &c, 1) > 0)
+				;
+			_exit(0);
+		}
+		nanosleep(&nap, NULL);
+		_exit(write(fd, text, strlen(text)) == (ssize_t)strlen(text) ?
+		      0 : 1);
+	}
+	close(r[1]);
+	close(h[0]);
+	*ready = r[0];
+	*hold = h[1];
+	return pid;
+}
+
+static void locking(void)
+{
+	pv_filea a;
+	pv_err e;
+	char c;
+	int ready, hold, st = -1;
+	pid_t pid;
+	put("l.csv", "");
+	pid = holder("l.csv", "a\n0\n", &ready, &hold);
+	pt_ok(pid > 0 && read(ready, &c, 1) == 1, "another run holds the lock");
+	/* the open waits for the other run's header, then sees it */
+	pt_ok(pv_filea_open(&a, at("l.csv"), NULL, &e) == PV_OK &&
+	      a.size == 4 && a.nl, "open waits for the lock: %lld bytes "
+	      "(4: the other run's rows, not 0)", a.size);
+	pt_ok(pv_filea_lines(&a, "1\n", 2, &e) == PV_OK, "then appends");
+	pv_filea_close(&a);
+	pt_ok(waitpid(pid, &st, 0) == pid && st == 0, "the other run ended");
+	pt_str(text("l.csv"), "a\n0\n1\n", "the rows in turn, one header");
+	close(ready);
+	close(hold);
+	/* an interruption ends the wait (alarm: a wait that never ends kills
+	 * the test) */
+	pid = holder("l.csv", NULL, &ready, &hold);
+	pt_ok(pid > 0 && read(ready, &c, 1) == 1, "a lock held for good");
+	alarm(20);
+	pv_intr_raise();
+	pt_ok(pv_filea_open(&a, at("l.csv"), NULL, &e) == PV_EINTR,
+	      "an interruption ends the wait");
+	pt_has(e.msg, "interrupted waiting to write", "its message");
+	pv_intr_clear();
+	alarm(0);
+	close(hold);
+	pt_ok(waitpid(pid, &st, 0) == pid && st == 0 &&
+	      strcmp(text("l.csv"), "a\n0\n1\n") == 0,
+	      "the file unchanged");
+	close(ready);
+}
+
 int main(void)
 {
 	char cmd[300];
@@ -114,6 +197,7 @@ int main(void)
 		return 1;
 	options();
 	appending();
+	locking();
 	snprintf(cmd, sizeof cmd, "rm -rf %s", dir);
 	if (system(cmd) != 0)
 		return 1;
