@@ -23,9 +23,10 @@
 #    pv_stmt_key) outside lang/ but in the own functions of the
 #    PV_CMD_ANYKEY commands (the exemption below), no command tested by
 #    its name, and no file written outside base/filewrite.c (fopen,
-#    freopen, fdopen for writing, open with O_WRONLY/O_RDWR/O_CREAT/...,
-#    creat, rename, mkstemp, truncate: the safe writer is the one
-#    writer; the same calls found by their symbols in rule 3 too).
+#    freopen, fdopen with any mode but one that only reads, open with
+#    O_WRONLY/O_RDWR/O_CREAT/... or without O_RDONLY, creat, rename,
+#    mkstemp, truncate: the safe writer is the one writer; the same
+#    calls found by their symbols in rule 3 too).
 # 5. libpave's undefined symbols: none of curses or readline.
 # Each rule is proven able to fail: the fixtures tests/layering/*.plant
 # are planted, one at a time, in a copy of the tree (and as objects

@@ -5,11 +5,13 @@
 #         pv_key_describe, which describes a table's key)
 #   name  a command name tested: strcmp(...cmd..., "x"), the reverse, or
 #         pv_cmd_find(..., "x")
-#   write a file written by hand: fopen, freopen or fdopen with a mode
-#         that writes (w, a or +; not of the literal "/dev/null", which
-#         is no file: readline's output thrown away), open or openat
-#         with O_WRONLY, O_RDWR, O_CREAT, O_APPEND or O_TRUNC, creat,
-#         rename, mkstemp and its kin, truncate; looked for in each
+#   write a file written by hand: fopen, freopen or fdopen with any mode
+#         but a literal that only reads ("r", "rb", ...; so a mode in a
+#         variable counts; not of the literal "/dev/null", which is no
+#         file: readline's output thrown away), open or openat with
+#         O_WRONLY, O_RDWR, O_CREAT, O_APPEND or O_TRUNC or without a
+#         literal O_RDONLY, creat, rename, mkstemp and its kin,
+#         truncate (not a member's x->open()); looked for in each
 #         statement whole (a call over several lines too)
 # Prints KIND TAB FILE TAB FUNCTION TAB WHAT, once per file and function.
 function out(kind, what,    k) {
@@ -22,12 +24,15 @@ BEGIN {
 	cmd_lit = "cmp[ \t]*\\(" cmd ",[ \t]*\""         # strcmp(s->cmd, "x")
 	lit_cmd = "cmp[ \t]*\\([ \t]*\"[^\"]*\"[ \t]*," cmd "\\)" # the reverse
 	find_lit = "pv_cmd_find[ \t]*\\([^;]*,[ \t]*\""   # pv_cmd_find(g, "x")
-	id0 = "(^|[^A-Za-z0-9_])"
-	w_fopen = id0 "(fopen|freopen|fdopen)[ \t]*\\([^;]*\"[rwa]?b?[wa+][b+x]*\"[ \t]*\\)"
+	id0 = "(^|[^A-Za-z0-9_.>])"
+	w_fopen = id0 "(fopen|fopen64|freopen|freopen64|fdopen)[ \t]*\\("
+	w_rmode = "\"r[bcem]*\"[ \t]*[,)]"       # a mode that only reads
 	w_null = id0 "fopen[ \t]*\\([ \t]*\"/dev/null\""
-	w_open = id0 "(open|openat|open64)[ \t]*\\([^;]*O_(WRONLY|RDWR|CREAT|APPEND|TRUNC)"
-	w_call = id0 "(creat|creat64|rename|renameat|renameat2|mkstemp|mkostemp|" \
-		 "mkstemps|mkostemps|tmpfile|truncate|ftruncate)[ \t]*\\("
+	w_open = id0 "(open|open64|openat|openat64)[ \t]*\\("
+	w_oflag = "O_(WRONLY|RDWR|CREAT|APPEND|TRUNC)"
+	w_call = id0 "(creat|creat64|rename|renameat|renameat2|mkstemp|" \
+		 "mkstemp64|mkostemp|mkstemps|mkostemps|tmpfile|tmpfile64|" \
+		 "truncate|truncate64|ftruncate|ftruncate64)[ \t]*\\("
 }
 FNR == 1 { fn = ""; cand = ""; incomment = 0; stmt = "" }
 {
@@ -67,7 +72,8 @@ FNR == 1 { fn = ""; cand = ""; incomment = 0; stmt = "" }
 	sub(/^[ \t]+/, "", w)
 	stmt = stmt (stmt == "" ? "" : " ") w
 	if (line ~ /[;{}][ \t]*$/ || line ~ /^[ \t]*#/) {
-		if ((stmt ~ w_fopen && stmt !~ w_null) || stmt ~ w_open ||
+		if ((stmt ~ w_fopen && stmt !~ w_rmode && stmt !~ w_null) ||
+		    (stmt ~ w_open && (stmt ~ w_oflag || stmt !~ /O_RDONLY/)) ||
 		    stmt ~ w_call)
 			out("write", substr(stmt, 1, 120))
 		stmt = ""
