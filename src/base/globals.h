@@ -25,17 +25,15 @@
  * error handler for the process (gsl_set_error_handler); pave's records
  * the last message instead of aborting, for the error record that follows.
  *
- * The read-only allowance of `save FILE force=yes` (base/textfile.c:
- * `allowed`).  Set for one path just before the save and cleared just
- * after it, within one statement, so no state survives the statement.
- *
  * Constant once made, so not state: the powers of ten of the decimal
  * reader (base/numfmt.c: `p10tab`, made under pthread_once).
  *
  * Outside the library: the front ends keep what their callbacks without
  * a user pointer need (ui/: the signal flags of curses and readline, the
  * session a readline hook or the journal hook writes to; src/main.c: the
- * journal of the sources run before an interactive session).
+ * journal of the sources run before an interactive session; and the
+ * process's signal dispositions: SIGXFSZ ignored, so a file size limit
+ * is an error of the write, base/filewrite.h).
  */
 #ifndef PV_GLOBALS_H
 #define PV_GLOBALS_H
