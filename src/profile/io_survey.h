@@ -13,6 +13,7 @@
 #define PV_IO_SURVEY_H
 
 #include "base/limits.h"
+#include "base/filewrite.h"
 #include "base/object.h"
 #include "base/textfile.h"
 
@@ -49,10 +50,13 @@ pv_status pv_load_erd_lines(pv_lines *rd, const pv_loadopts *o, pv_obj **out,
  * mark), read from the reader's buffer: 1 or 0, -1 with e set. */
 int pv_survey_is_erd(pv_lines *rd, pv_err *e);
 
-/* Write a profile (or any object) as CSV, atomically. */
-pv_status pv_save_csv(const pv_obj *o, const char *path, pv_err *e);
+/* Write a profile (or any object) as CSV, through the safe writer with
+ * the statement's options w (base/filewrite.h; NULL: none). */
+pv_status pv_save_csv(const pv_obj *o, const char *path, const pv_wopt *w,
+		      pv_err *e);
 /* Write a profile as a text ERD file (elevations in mm, x in m). */
-pv_status pv_save_erd(const pv_obj *p, const char *path, pv_err *e);
+pv_status pv_save_erd(const pv_obj *p, const char *path, const pv_wopt *w,
+		      pv_err *e);
 
 /* Roles of survey columns; shared by both readers. */
 typedef enum { PV_COL_SKIP, PV_COL_X, PV_COL_Z, PV_COL_LEFT, PV_COL_RIGHT }
