@@ -77,12 +77,33 @@ printf '# pave journal\n# cwd: %s\necho a\n#! done\necho b\n#! done\nP = lo' \
 XDG_STATE_HOME="$work/state" "$PAVE" --line --recover < /dev/null > out 2> err
 if grep -q "recovered 2 statements" err &&
    grep -q "truncated at line 7 (a write failed" err &&
-   grep -q "not run: 'P = lo'" err && ! grep -q "running when" err &&
+   grep -q "not replayed: 'P = lo'" err && ! grep -q "running when" err &&
    ! grep -q "no terminal to ask" err && grep -qx a out && grep -qx b out
 then
-	ok "--recover: a journal line cut short is said truncated, not run"
+	ok "--recover: a journal line cut short is said truncated, not replayed"
 else
 	not_ok "--recover of a truncated journal: $(cat out err)"
+fi
+
+# and a journal stopped by a file size limit (ulimit -f: EFBIG, as a full
+# disk's ENOSPC): the session goes on, and --recover says the journal was
+# truncated where its writes failed, offering nothing as unfinished
+i=0
+while [ $i -lt 300 ]; do echo "echo line$i"; i=$((i + 1)); done > many.pave
+rm -rf lim
+(ulimit -f 4 && XDG_STATE_HOME="$work/lim" exec "$PAVE" --line \
+	< many.pave 2> err) | tail -n 1 > out
+if [ "$(cat out)" = line299 ] && grep -q "cannot write the journal" err; then
+	ok "a journal past the file size limit: the session goes on to its end"
+else
+	not_ok "a session past the file size limit: $(cat out err)"
+fi
+XDG_STATE_HOME="$work/lim" "$PAVE" --line --recover < /dev/null > out 2> err
+if grep -q "; the journal is truncated at line [0-9]* (a write failed" err &&
+   ! grep -q "running when" err && ! grep -q "no terminal to ask" err; then
+	ok "--recover: the journal is said truncated where its writes failed"
+else
+	not_ok "--recover of a journal past the size limit: $(cat err)"
 fi
 
 # ---- a FIFO ----

@@ -256,7 +256,7 @@ int pv_ui_recover(pv_uisess *s, void (*run)(void *u, const char *stmt),
 		snprintf(more + len, sizeof more - len, "; the journal is "
 			 "truncated at line %d (a write failed, a full disk?)"
 			 ": nothing after it was journaled%s%.300s%s",
-			 in.cutline, in.cut.len ? "; not run: '" : "",
+			 in.cutline, in.cut.len ? "; not replayed: '" : "",
 			 in.cut.len ? in.cut.s : "", in.cut.len ? "'" : "");
 	pv_journal_info_release(&in);
 	snprintf(s->note, sizeof s->note, "recovered %d statement%s from %.400s "

@@ -569,6 +569,15 @@ pv_status pv_filea_lines(pv_filea *a, const char *data, size_t n, pv_err *e)
 	return werr(e, a->path, err);
 }
 
+int pv_filea_unend(pv_filea *a)
+{
+	if (a->size <= 0 || !a->nl || ftruncate(a->fd, (off_t)(a->size - 1)))
+		return -1;
+	a->size--;
+	a->nl = 0;
+	return 0;
+}
+
 void pv_filea_close(pv_filea *a)
 {
 	if (a->fd >= 0 && !a->own) { /* a standard stream stays open */

@@ -113,6 +113,12 @@ pv_status pv_filea_create(pv_filea *a, const char *path, pv_err *e);
  * read, or -1 (not a file, or a failed read). */
 long long pv_filea_read(pv_filea *a, long long off, char *buf, size_t n);
 pv_status pv_filea_lines(pv_filea *a, const char *data, size_t n, pv_err *e);
+/* Take the line end off the end of a's file (a regular file ending in
+ * one), so that its reader sees the log stopped there (the journal after
+ * a write that failed: shell/journal.h).  Shrinking needs no space, so
+ * it works on a full disk.  0, or -1 (not a file, no line end, or the
+ * ftruncate failed). */
+int pv_filea_unend(pv_filea *a);
 /* Unlock and close (a standard stream stays open). */
 void pv_filea_close(pv_filea *a);
 

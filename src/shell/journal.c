@@ -203,6 +203,10 @@ static void put_line(pv_journal *j, const pv_ctx *c, const char *pre,
 	if (rc == PV_OK)
 		return;
 	j->werr = 1;
+	/* the file holds whole lines (the failed one cut back): its last
+	 * line loses its line end, so --recover tells that the journal
+	 * stopped here while the session went on (pv_journal_load) */
+	(void)pv_filea_unend(&j->f);
 	pv_err_clear(&e);
 	pv_err_set(&e, PV_EIO, "cannot write the journal '%s': %s; from here "
 		   "on the session is journaled in memory only (record still "
@@ -399,18 +403,28 @@ static void settle_loaded(const pv_cmdgroup *cmds, pv_buf *b,
 		in->nintr++;
 }
 
+/* The outcome a mark line s records, or -1 when s is none. */
+static int state_of(const char *s)
+{
+	return strcmp(s, DONE_MARK) == 0 ? DONE : strcmp(s, FAILED_MARK) == 0
+	       ? FAILED : strcmp(s, INTR_MARK) == 0 ? INTERRUPTED : -1;
+}
+
 /* The journal's last line, s, has no line end.  Every line is written
- * whole with its line end, so it is a write that failed (a full disk),
- * after which nothing more was written while the session went on: no
- * statement running when the session ended.  A statement cut short is
- * not run, one whose outcome mark was cut (prev) not replayed; either
- * goes to in->cut. */
-static void last_cut(const pv_cmdgroup *cmds, const char *s, int line,
+ * whole with its line end, and a write that fails (a full disk) is cut
+ * back and takes the line end off the line before (put_line), so the
+ * journal stopped there while the session went on: no statement was
+ * running when the session ended.  The statement of that line (cut
+ * short, or whole with its outcome not written) or the one whose mark
+ * it cut (prev) is not replayed: it goes to in->cut.  (A whole mark is
+ * the outcome of prev, settled by the caller.) */
+static void last_cut(const pv_cmdgroup *cmds, const char *s,
 		     const pv_buf *prev, int have, pv_journal_info *in)
 {
-	in->cutline = line;
-	if (s[0] && s[0] != '#') /* the statement itself */
-		pv_buf_puts(&in->cut, s);
+	if (s[0] && s[0] != '#') { /* the statement itself */
+		if (!skipped(cmds, s))
+			pv_buf_puts(&in->cut, s);
+	}
 	else if (have && strncmp(s, "#!", 2) == 0 &&
 		 !skipped(cmds, prev->s)) /* its outcome */
 		pv_buf_puts(&in->cut, prev->s);
@@ -434,7 +448,11 @@ pv_status pv_journal_load(const pv_cmdgroup *cmds, const char *path,
 		if (!rd.ended) { /* cut short: the last line */
 			if (have && s[0] && s[0] != '#') /* as below */
 				settle_loaded(cmds, b, &prev, DONE, in);
-			last_cut(cmds, s, rd.line, &prev, have, in);
+			if (have && state_of(s) >= 0) /* whole, but its end */
+				settle_loaded(cmds, b, &prev, state_of(s), in);
+			else
+				last_cut(cmds, s, &prev, have, in);
+			in->cutline = rd.line;
 			have = 0;
 			break;
 		}
@@ -442,13 +460,7 @@ pv_status pv_journal_load(const pv_cmdgroup *cmds, const char *path,
 			snprintf(cwd, n, "%s", s + 7);
 			continue;
 		}
-		if (strcmp(s, DONE_MARK) == 0)
-			state = DONE;
-		else if (strcmp(s, FAILED_MARK) == 0)
-			state = FAILED;
-		else if (strcmp(s, INTR_MARK) == 0)
-			state = INTERRUPTED;
-		if (state >= 0) {
+		if ((state = state_of(s)) >= 0) {
 			if (have)
 				settle_loaded(cmds, b, &prev, state, in);
 			have = 0;

@@ -16,7 +16,10 @@
  * nothing on replay or must not be repeated (quit, record, screendump)
  * are left out of what pv_journal_load() and record return.  A write that
  * fails (a full disk) is reported once through the context's report hook;
- * the journal goes on in memory.
+ * the journal goes on in memory, and the file, cut back to whole lines,
+ * loses the line end of its last one: a journal whose last line has none
+ * stopped there while the session went on, and none of its statements
+ * was running when the session ended.
  *
  * Ownership: pv_journal_open() returns a journal freed by
  * pv_journal_close(); it owns its file and its statements.
@@ -81,9 +84,9 @@ typedef struct pv_journal_info {
 	int cutline;         /* the journal's last line had no line end (a
 			      * write that failed, a full disk): its number,
 			      * or 0; nothing after it was journaled */
-	pv_buf cut;          /* then the statement it cut short (not run) or
-			      * whose outcome it cut (not replayed), or
-			      * empty; owned */
+	pv_buf cut;          /* then the statement of that line or the one
+			      * whose outcome it cut, not replayed, or
+			      * empty (a whole outcome mark); owned */
 } pv_journal_info;
 
 void pv_journal_info_init(pv_journal_info *in);

@@ -122,11 +122,19 @@ int main(void)
 	 * 16): a line cut short is no statement running when the session
 	 * ended -- the session went on, journaled in memory only */
 	{
-		static const char *const tail[][3] = {
-			/* end of the file, the statement cut, its line */
-			{ "echo b\n#! done\nP = lo", "P = lo", "7" },
-			{ "echo b\n#! do", "echo b", "6" },
-			{ "echo b\n#! done\n# some comm", "", "7" },
+		static const char *const tail[][4] = {
+			/* end of the file, the statement cut, its line, the
+			 * statements replayed */
+			{ "echo b\n#! done\nP = lo", "P = lo", "7",
+			  "echo a\necho b\n" },
+			{ "echo b\n#! do", "echo b", "6", "echo a\n" },
+			{ "echo b\n#! done\n# some comm", "", "7",
+			  "echo a\necho b\n" },
+			/* as put_line leaves it: whole lines, the last
+			 * without its line end */
+			{ "echo b\n#! done", "", "6", "echo a\necho b\n" },
+			{ "echo b\n#! failed", "", "6", "echo a\n" },
+			{ "echo b", "echo b", "5", "echo a\n" },
 		};
 		size_t k;
 		for (k = 0; k < sizeof tail / sizeof tail[0]; k++) {
@@ -145,9 +153,8 @@ int main(void)
 			      "a journal cut short (its end '%s'): truncated "
 			      "at line %s, '%s' not run, none unfinished",
 			      tail[k][0], tail[k][2], tail[k][1]);
-			pt_str(b.s ? b.s : "", k == 1 ? "echo a\n"
-			       : "echo a\necho b\n", "  the statements done "
-			       "before it replayed");
+			pt_str(b.s ? b.s : "", tail[k][3], "  the statements "
+			       "done before it replayed");
 			pv_buf_release(&b);
 			pv_journal_info_release(&in);
 		}
