@@ -51,6 +51,10 @@ printf 'q\r1\r2\r' > crq.csv
 "$PAVE" -q -c 's = stats file=crq.csv dx=0.1' > out 2> err
 grep -q "its lines end in CR alone" err &&
 	ok "  and so does a streamed file=" || not_ok "a CR-only file=: $(cat err)"
+printf 'model = quarter\rbogus = 1\r' > cr.veh
+"$PAVE" -q -c 'V = vehicle cr.veh' > out 2> err
+grep -q "cr.veh:2: unknown parameter 'bogus'.*; its lines end in CR alone" err &&
+	ok "  and so does a vehicle file" || not_ok "a CR-only vehicle file: $(cat err)"
 head -1001 z.csv | sed 's/$/\r/' > crlf.csv
 n=$("$PAVE" -q -c 'P = load crlf.csv dx=0.1' -c 'print P.n' 2>&1)
 [ "$n" = 1000 ] && ok "CR LF line ends: 1000 rows" || not_ok "CR LF: $n"

@@ -107,6 +107,7 @@ pv_status pv_read_response(const char *path, double **f, double **S,
 	if (rc == PV_OK && *n < 2)
 		rc = pv_err_set(e, PV_EFORMAT, "%s: expected at least two rows "
 				"of f [Hz] and S", path);
+	rc = pv_lines_eol_note(&r, rc, e);
 	pv_lines_release(&r);
 	if (rc != PV_OK) {
 		free(*f);

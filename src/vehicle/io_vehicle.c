@@ -174,6 +174,7 @@ pv_status pv_vehicle_read(const char *path, pv_vehicle *out, pv_err *e)
 	}
 	if (got < 0) /* the line reader put the position in e->file/line */
 		rc = pv_lines_fold_error(e->code, path, e);
+	rc = pv_lines_eol_note(&r, rc, e);
 	pv_lines_release(&r);
 	if (rc != PV_OK)
 		return rc;
