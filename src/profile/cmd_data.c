@@ -12,10 +12,9 @@
 #include "base/textfile.h"
 #include "base/units.h"
 
-enum { FMT_AUTO, FMT_CSV, FMT_ERD };
-
 static const pv_keyword kw_formats[] = {
-	{"csv", FMT_CSV}, {"txt", FMT_CSV}, {"erd", FMT_ERD}, {NULL, 0}};
+	{"csv", PV_SURVEY_TEXT}, {"txt", PV_SURVEY_TEXT}, {"erd", PV_SURVEY_ERD},
+	{NULL, 0}};
 static const pv_keyword kw_resample[] = {
 	{"none", 0}, {"linear", 1}, {NULL, 0}};
 
@@ -24,7 +23,8 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 {
 	pv_loadopts o;
 	char path[1024];
-	int fmt = pv_args_word_or(av, "format", FMT_AUTO);
+	pv_survey_fmt fmt = (pv_survey_fmt)pv_args_word_or(av, "format",
+							   PV_SURVEY_AUTO);
 	pv_status rc;
 	const pv_word *w = &s->args[0];
 
@@ -35,10 +35,7 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	o.units = pv_args_text_or(av, "units", NULL);
 	o.columns = pv_args_text_or(av, "columns", NULL);
 	pv_resolve_path(c, w->text, path, sizeof path);
-	if (fmt == FMT_AUTO)
-		fmt = pv_is_erd(path) ? FMT_ERD : FMT_CSV;
-	rc = fmt == FMT_ERD ? pv_load_erd(path, &o, made, e)
-			    : pv_load_text(path, &o, made, e);
+	rc = pv_load_survey(path, fmt, &o, made, e);
 	if (rc != PV_OK) {
 		if (rc == PV_EIO)
 			pv_err_at(e, w->col, w->len);
@@ -59,17 +56,16 @@ static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
 	const char *path = s->args[1].text;
+	pv_wopt wo;
 	pv_status rc;
 	(void)made;
-	if (pv_args_word(av, "force")) /* a read-only FILE may be replaced (textfile.h) */
-		pv_file_allow_readonly(path);
+	pv_arg_wopt(c, av, &wo); /* force=yes: a read-only FILE replaced */
 	if (pv_path_has_suffix(path, ".erd"))
-		rc = pv_save_erd(o, path, e);
+		rc = pv_save_erd(o, path, &wo, e);
 	else if (o->ops && o->ops->save && !pv_path_has_suffix(path, ".csv"))
-		rc = o->ops->save(o, path, e);
+		rc = o->ops->save(o, path, &wo, e);
 	else
-		rc = pv_save_csv(o, path, e);
-	pv_file_allow_readonly(NULL);
+		rc = pv_save_csv(o, path, &wo, e);
 	if (rc != PV_OK)
 		return rc;
 	pv_out(c, "saved %s to %s\n", s->args[0].text, path);

@@ -11,28 +11,48 @@
  * (scripts/batch does that).
  *
  * To standard output the header is printed before the first row and again
- * only when the columns change; to output=FILE the row is appended in one
- * write, after a header when the file is new or empty, and refused when
- * the file's header names other columns.
+ * only when the columns change; to output=FILE the row is appended by the
+ * safe writer (pv_filea, base/filewrite.h: whole lines in one write, under
+ * a lock, so the runs of a batch take turns), after a header when the
+ * file is new or empty, and refused when the file's header names other
+ * columns.  A text cell a spreadsheet would run as a formula (= + - @)
+ * is quoted with a ' before it, as OWASP's CSV-injection advice says;
+ * raw=yes writes it as it is.
  */
-#include <errno.h>
-#include <fcntl.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <unistd.h>
 
 #include "base/buf.h"
+#include "base/filewrite.h"
+#include "base/numfmt.h"
 #include "lang/interp.h"
 
+/* A cell a spreadsheet would take for a formula: text (not a number)
+ * that starts with = + - @, a tab or a carriage return (OWASP, "CSV
+ * Injection"). */
+static int formula_like(const char *s)
+{
+	double v;
+	size_t n = strlen(s);
+	if (!s[0] || !strchr("=+-@\t\r", s[0]))
+		return 0;
+	return !(pv_dec_scan(s, &v) == n ||
+		 strcmp(s, "-inf") == 0 || strcmp(s, "+inf") == 0);
+}
+
 /* A CSV cell: quoted when it holds a comma, a quote, a line end or blanks
- * at its ends (RFC 4180). */
-static void csv_cell(pv_buf *b, const char *s)
+ * at its ends (RFC 4180); a formula-like cell, unless raw, quoted with a
+ * ' before it, so a spreadsheet shows it as text (OWASP's advice). */
+static void csv_cell(pv_buf *b, const char *s, int raw)
 {
 	size_t n = strlen(s);
-	if (strpbrk(s, ",\"\r\n") || (n && (s[0] == ' ' || s[n - 1] == ' '))) {
+	int guard = !raw && formula_like(s);
+	if (guard || strpbrk(s, ",\"\r\n") ||
+	    (n && (s[0] == ' ' || s[n - 1] == ' '))) {
 		pv_buf_putc(b, '"');
+		if (guard)
+			pv_buf_putc(b, '\'');
 		for (; *s; s++) {
 			if (*s == '"')
 				pv_buf_putc(b, '"');
@@ -43,49 +63,75 @@ static void csv_cell(pv_buf *b, const char *s)
 		pv_buf_put(b, s, n);
 }
 
+/* The keys that are no columns: output=FILE and raw=yes|no. */
+typedef struct rowopts {
+	const char *out;
+	int raw;
+} rowopts;
+
+static pv_status row_key(const pv_word *w, rowopts *ro, pv_err *e)
+{
+	if (strcmp(w->key, "output") == 0) {
+		ro->out = w->text;
+		return PV_OK;
+	}
+	if (strcmp(w->text, "yes") == 0 || strcmp(w->text, "no") == 0) {
+		ro->raw = w->text[0] == 'y';
+		return PV_OK;
+	}
+	pv_err_set(e, PV_EARG, "raw=%s: expected one of: no, yes", w->text);
+	pv_err_at(e, w->vcol, (int)strlen(w->text) ? (int)strlen(w->text) : 1);
+	return e->code;
+}
+
+/* One NAME.FIELD: its header cell and its value. */
+static pv_status field_cell(const pv_ctx *c, const pv_word *w, int raw,
+			    pv_buf *head, pv_buf *row, pv_err *e)
+{
+	const pv_field *f;
+	char num[40];
+	if (pv_lookup_field(c, w->text, &f, e) != PV_OK) {
+		pv_err_at(e, w->col, w->len);
+		return e->code;
+	}
+	if (f->unit && f->unit[0])
+		pv_buf_printf(head, "%s[%s]", w->text, f->unit);
+	else
+		csv_cell(head, w->text, raw);
+	csv_cell(row, f->str ? f->str : pv_fmt_num(num, sizeof num, f->v, 17),
+		 raw);
+	return PV_OK;
+}
+
 /* The statement's words in the order written: keys and arguments merged
  * by column. */
 static pv_status build(const pv_ctx *c, const pv_stmt *s, pv_buf *head,
-		       pv_buf *row, const char **out, pv_err *e)
+		       pv_buf *row, rowopts *ro, pv_err *e)
 {
 	int ia = 0, ik = 0, ncell = 0;
-	*out = NULL;
+	memset(ro, 0, sizeof *ro);
+	for (ik = 0; ik < s->nkeys; ik++) /* raw= holds for every cell */
+		if ((strcmp(s->keys[ik].key, "output") == 0 ||
+		     strcmp(s->keys[ik].key, "raw") == 0) &&
+		    row_key(&s->keys[ik], ro, e) != PV_OK)
+			return e->code;
+	ik = 0;
 	while (ia < s->nargs || ik < s->nkeys) {
 		int take_key = ik < s->nkeys &&
 			(ia >= s->nargs || s->keys[ik].col < s->args[ia].col);
-		if (take_key) {
-			const pv_word *w = &s->keys[ik++];
-			if (strcmp(w->key, "output") == 0) {
-				*out = w->text;
-				continue;
-			}
-			if (ncell++) {
-				pv_buf_putc(head, ',');
-				pv_buf_putc(row, ',');
-			}
-			csv_cell(head, w->key);
-			csv_cell(row, w->text);
-		} else {
-			const pv_word *w = &s->args[ia++];
-			const pv_field *f;
-			char num[40];
-			if (pv_lookup_field(c, w->text, &f, e) != PV_OK) {
-				pv_err_at(e, w->col, w->len);
-				return e->code;
-			}
-			if (ncell++) {
-				pv_buf_putc(head, ',');
-				pv_buf_putc(row, ',');
-			}
-			if (f->unit && f->unit[0]) {
-				pv_buf_printf(head, "%s[%s]", w->text, f->unit);
-			} else
-				csv_cell(head, w->text);
-			if (f->str)
-				csv_cell(row, f->str);
-			else
-				csv_cell(row, pv_fmt_num(num, sizeof num, f->v, 17));
+		const pv_word *w = take_key ? &s->keys[ik++] : &s->args[ia++];
+		if (take_key && (strcmp(w->key, "output") == 0 ||
+				 strcmp(w->key, "raw") == 0))
+			continue;
+		if (ncell++) {
+			pv_buf_putc(head, ',');
+			pv_buf_putc(row, ',');
 		}
+		if (take_key) {
+			csv_cell(head, w->key, ro->raw);
+			csv_cell(row, w->text, ro->raw);
+		} else if (field_cell(c, w, ro->raw, head, row, e) != PV_OK)
+			return e->code;
 	}
 	if (ncell == 0)
 		return pv_err_set(e, PV_EARG, "row needs at least one NAME.FIELD "
@@ -95,68 +141,73 @@ static pv_status build(const pv_ctx *c, const pv_stmt *s, pv_buf *head,
 	return PV_OK;
 }
 
-static pv_status append(const pv_ctx *c, const char *name, const pv_buf *head,
-			const pv_buf *row, pv_err *e)
+/* Whether the file's first bytes are the header head: the file may be
+ * the header alone without its line end. */
+static int same_header(pv_filea *a, const pv_buf *head)
+{
+	char *have = malloc(head->len + 1);
+	long long r = have ? pv_filea_read(a, 0, have, head->len) : -1;
+	long long hl = (long long)head->len;
+	int same = r >= 0 && (r == hl || (r == a->size && r + 1 == hl)) &&
+		   memcmp(have, head->s, (size_t)r) == 0;
+	free(have);
+	return same;
+}
+
+/* The row appended to the file (the safe writer's pv_filea: locked, whole
+ * lines, a missing last line end repaired), after the header when the
+ * file is empty; refused when its header names other columns.  A target
+ * that is no file (a pipe on standard output) gets the header when the
+ * columns change, as standard output does. */
+static pv_status append(pv_ctx *c, const pv_args *av, const char *name,
+			const pv_buf *head, const pv_buf *row, pv_err *e)
 {
 	char path[1024];
-	struct stat st;
+	pv_wopt wo;
+	pv_filea a;
 	pv_buf all;
-	int fd;
-	ssize_t w;
+	pv_status rc;
+	int nohead;
 
 	pv_resolve_path(c, name, path, sizeof path);
-	fd = open(path, O_RDWR | O_APPEND | O_CREAT, 0666);
-	if (fd < 0)
-		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", name,
-				  strerror(errno));
-	if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-		close(fd);
-		return pv_err_set(e, PV_EIO, "'%s' is not a regular file", name);
-	}
-	pv_buf_init(&all);
-	if (st.st_size == 0)
-		pv_buf_put(&all, head->s, head->len);
-	else {
-		/* the file's header must be ours */
-		char *have = malloc(head->len + 1);
-		ssize_t r = have ? pread(fd, have, head->len, 0) : -1;
-		int same = r == (ssize_t)head->len &&
-			memcmp(have, head->s, head->len) == 0;
-		free(have);
-		if (!same) {
-			close(fd);
-			pv_buf_release(&all);
-			return pv_err_set(e, PV_EARG, "'%s' has other columns than "
-					  "%.*s", name, (int)head->len - 1, head->s);
+	pv_arg_wopt(c, av, &wo);
+	if (pv_filea_open(&a, path, &wo, e) != PV_OK)
+		return e->code;
+	if (a.size < 0) {
+		nohead = c->row_header && strcmp(c->row_header, head->s) == 0;
+		if (!nohead) {
+			free(c->row_header);
+			c->row_header = strdup(head->s);
 		}
-	}
+	} else if (a.size > 0 && !same_header(&a, head)) {
+		pv_filea_close(&a);
+		return pv_err_set(e, PV_EARG, "'%s' has other columns than "
+				  "%.*s", name, (int)head->len - 1, head->s);
+	} else
+		nohead = a.size > 0;
+	pv_buf_init(&all);
+	if (!nohead)
+		pv_buf_put(&all, head->s, head->len);
 	pv_buf_put(&all, row->s, row->len);
-	w = write(fd, all.s, all.len);
-	if (w != (ssize_t)all.len || close(fd) != 0) {
-		int err = errno;
-		pv_buf_release(&all);
-		return pv_err_set(e, PV_EIO, "cannot write '%s': %s", name,
-				  w < 0 || w == (ssize_t)all.len ? strerror(err)
-				  : "short write");
-	}
+	rc = all.oom ? pv_err_nomem(e) : pv_filea_lines(&a, all.s, all.len, e);
 	pv_buf_release(&all);
-	return PV_OK;
+	pv_filea_close(&a);
+	return rc;
 }
 
 static pv_status cmd_row(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			 pv_obj **made, pv_err *e)
 {
 	pv_buf head, row;
-	const char *out;
+	rowopts ro;
 	pv_status rc;
-	(void)av;
 	(void)made;
 
 	pv_buf_init(&head);
 	pv_buf_init(&row);
-	rc = build(c, s, &head, &row, &out, e);
-	if (rc == PV_OK && out)
-		rc = append(c, out, &head, &row, e);
+	rc = build(c, s, &head, &row, &ro, e);
+	if (rc == PV_OK && ro.out)
+		rc = append(c, av, ro.out, &head, &row, e);
 	else if (rc == PV_OK) {
 		/* the context's, so a session prints it again only when the
 		 * columns change */
@@ -180,7 +231,7 @@ done:
 
 const pv_cmd pv_cmds_batch[] = {
 	{"row", cmd_row, 0, -1, "w", NULL, PV_CMD_ANYKEY,
-	 "row [KEY=VALUE|NAME.FIELD]... [output=FILE]",
+	 "row [KEY=VALUE|NAME.FIELD]... [output=FILE] [raw=yes]",
 	 "write results as one CSV row (batch work over many surveys)"},
 	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
 };

@@ -1,4 +1,4 @@
-# allocs.awk - rule 6 of tests/layering.sh: no large allocation outside
+# allocs.awk - rule 7 of tests/layering.sh: no large allocation outside
 # the budget (base/budget.h, issue 19).  Run on the .c files of the
 # domains (the folders DESIGN.md's layers mark "domain"); prints one
 # violation a line, WHAT TAB DETAIL, as rules.awk does.

@@ -4,9 +4,9 @@
 # Variables (awk -v): layers, uilayers (the two blocks of DESIGN.md);
 # and files to read: files (every .c/.h of the tree, one a line:
 # src/base/buf.c, ui/wb.h), incs (FILE TAB INCLUDE; <...> for a system
-# header), syms (FILE TAB D|U TAB SYMBOL, from nm), greps (key|name TAB
-# FILE TAB FUNCTION TAB WHAT, from calls.awk), exempt (FILE TAB FUNCTION
-# TAB HANDLER: a function that may read its keys itself).
+# header), syms (FILE TAB D|U TAB SYMBOL, from nm), greps (key|name|write
+# TAB FILE TAB FUNCTION TAB WHAT, from calls.awk), exempt (FILE TAB
+# FUNCTION TAB HANDLER: a function that may read its keys itself).
 # Prints one violation a line: WHAT TAB DETAIL (DETAIL may be empty).
 
 function v(what, detail) {
@@ -154,6 +154,31 @@ function circles(kind, g, nodes,    a, b, n, i, j, k, q, seen, head, tail,
 		v("circle: " s " (" kind "s that use each other)", d)
 	}
 }
+# The one reader (issue 19): no file is read outside base/textfile.c --
+# a read found by its call (calls.awk's "read") or by its object's
+# symbol (rsyms: the calls that only read; fopen and open, whose mode
+# says, are the greps').  base/filewrite.c is the writer: it reads back
+# only the file it is appending to, which it opened and locked itself.
+function reader_ok(p) {
+	return p == "src/base/textfile.c" || p == "src/base/filewrite.c"
+}
+function reader_sym(a, s,    rsyms) {
+	rsyms = "^(read|pread|pread64|readv|preadv|preadv2|fread|" \
+		"fread_unlocked|fgets|fgets_unlocked|fgetc|fgetc_unlocked|getc|" \
+		"_IO_getc|getc_unlocked|getchar|getw|getline|getdelim|" \
+		"__getdelim|fscanf|__isoc99_fscanf|__isoc23_fscanf|vfscanf|" \
+		"__isoc99_vfscanf|scanf|__isoc99_scanf|__isoc23_scanf|mmap|" \
+		"mmap64|__read_chk|__pread_chk|__pread64_chk|__fread_chk|" \
+		"__fread_unlocked_chk|__fgets_chk|__fgets_unlocked_chk)$"
+	if (s ~ rsyms && !reader_ok(a))
+		v("read: " show(a) " calls " s " (reads a file itself, not " \
+		  "through base/textfile.h)", "")
+}
+function reader_grep(f) {
+	if (f[1] == "read" && !reader_ok(f[2]))
+		v("read: " show(f[2]) ": " f[3] " (reads a file itself, not " \
+		  "through base/textfile.h)", f[4])
+}
 function link(a, b) {
 	if (layerof(a) != layerof(b) && layerof(a) != "" && layerof(b) != "")
 		lg[layerof(a), layerof(b)] = 1
@@ -163,6 +188,10 @@ BEGIN {
 	block(layers, 0)
 	block(uilayers, 1)
 	curses = "^<(n?curses|ncursesw/|readline/|term\\.h|panel\\.h|form\\.h)"
+	# what only the safe writer calls (a file made, renamed or cut)
+	wsyms = "^(creat|creat64|rename|renameat|renameat2|mkstemp|mkstemp64|" \
+		"mkostemp|mkostemp64|mkstemps|mkostemps|tmpfile|tmpfile64|" \
+		"truncate|truncate64|ftruncate|ftruncate64)$"
 	# every file is placed: its folder (or itself) in the order, a ui/
 	# file in a layer of ui
 	while ((getline p < files) > 0) {
@@ -213,6 +242,7 @@ BEGIN {
 	for (i = 1; i <= nu; i++) {
 		a = ua[i]
 		s = us[i]
+		reader_sym(a, s)
 		la = layerof(a)
 		if (la == "lang" && s ~ /^pv_cmds_/)
 			v("topic: " show(a) " names " s " (the language names no topic)", "")
@@ -220,6 +250,9 @@ BEGIN {
 		    la != "shell")
 			v("store: " show(a) " calls " s " (the interpreter stores and " \
 			  "deletes)", "")
+		if (s ~ wsyms && a != "src/base/filewrite.c")
+			v("write: " show(a) " calls " s " (writes a file itself, " \
+			  "not through base/filewrite.h)", "")
 		if (!(s in def) || def[s] == a) continue
 		b = def[s]
 		if (!((a, b) in g)) {
@@ -247,6 +280,7 @@ BEGIN {
 	}
 	while ((getline l < greps) > 0) {
 		split(l, f, "\t")
+		reader_grep(f)
 		if (f[1] == "key" && layerof(f[2]) != "lang" &&
 		    !((f[2] "\t" f[3]) in ex))
 			v("key: " show(f[2]) ": " f[3] " (reads a key itself, not " \
@@ -254,5 +288,8 @@ BEGIN {
 		if (f[1] == "name")
 			v("name: " show(f[2]) ": " f[3] " (tests a command by its name)",
 			  f[4])
+		if (f[1] == "write" && f[2] != "src/base/filewrite.c")
+			v("write: " show(f[2]) ": " f[3] " (writes a file itself, " \
+			  "not through base/filewrite.h)", f[4])
 	}
 }
