@@ -69,10 +69,17 @@ static void scale_all(size_t h, size_t L, double s, double *Pxx,
 	}
 }
 
+double pv_periodogram_bytes(size_t n, int two)
+{
+	return 8.0 * (double)n + (two ? 2 : 1) * 16.0 * (double)(n / 2 + 1) +
+	       pv_fft_plan_bytes(n) + 16.0 * ((double)n + 1);
+}
+
 pv_status pv_periodogram(const double *x, const double *y, size_t n,
 			 double dx, int demean, double *Pxx, double *Pyy,
 			 double complex *Pxy, pv_err *e)
 {
+	/* budget: pv_periodogram_bytes */
 	size_t h = n / 2 + 1, i;
 	double *a = pv_fft_alloc_real(n), mx, my;
 	double complex *X = pv_fft_alloc_complex(h);
@@ -229,10 +236,12 @@ static pv_status welch_run(const double *x, const double *y, size_t first,
 	snprintf(key, sizeof key, "segment=%zu", L);
 	snprintf(what, sizeof what, nt > 1 ? "welch on %d threads (set "
 		 "threads)" : "welch", nt);
-	if (pv_budget_need(lim, welch_bytes(L, two, nt), key, what, e) != PV_OK)
+	/* the plan first (charged while cached), then the arrays beside it,
+	 * held until they are freed: a chunk's run asks as the first did */
+	if (pv_fft_plan(lim, L, 0, key, e) != PV_OK ||
+	    pv_budget_charge(lim, welch_bytes(L, two, nt), key, what, e) !=
+	    PV_OK)
 		return e->code;
-	if (pv_fft_prepare(L, 0) != 0)
-		return noplan(e, L);
 	memset(&J, 0, sizeof J);
 	J.x = x;
 	J.y = y;
@@ -269,6 +278,7 @@ static pv_status welch_run(const double *x, const double *y, size_t first,
 		pv_fft_free(J.Y[i]);
 	}
 	pv_fft_free(J.slots);
+	pv_budget_release(lim, welch_bytes(L, two, nt));
 	return rc;
 }
 
@@ -283,6 +293,7 @@ pv_status pv_welch_begin(pv_welch_state *st, size_t n, int two, size_t L,
 			 double *Pyy, double complex *Pxy,
 			 const pv_limits *lim, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	size_t i;
 	memset(st, 0, sizeof *st);
 	st->lim = lim;
@@ -410,6 +421,7 @@ static pv_status transform_lw(const double *Rp, const double *Rn, size_t m,
 			      double dx, pv_lagwin_kind lw, double *re,
 			      double complex *cx, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	double *c = pv_fft_alloc_real(2 * m);
 	double complex *C = pv_fft_alloc_complex(m + 1);
 	size_t r;
@@ -476,6 +488,7 @@ pv_status pv_bt_lw(const double *x, const double *y, size_t n, double dx,
 		   size_t m, pv_lagwin_kind lw, double *Jxx, double *Jyy,
 		   double complex *Jxy, const pv_limits *lim, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	int biased = lw == PV_LAG_PARZEN;
 	double *R = malloc((4 * m + 4) * sizeof *R), *Ry, *Rp, *Rn;
 	pv_correl *w = pv_correl_new(m, lim);
@@ -562,6 +575,7 @@ static void smooth(const double complex *Jr, size_t m, double complex *J)
 static pv_status bt_one(const double *Rp, const double *Rn, size_t m,
 			double dx, double *re, double complex *cx, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	double complex *Jr = malloc(2 * (m + 1) * sizeof *Jr), *J;
 	size_t r;
 	if (!Jr)
@@ -583,6 +597,7 @@ pv_status pv_bt_direct(const double *x, const double *y, size_t n,
 		       double dx, size_t m, double *Jxx, double *Jyy,
 		       double complex *Jxy, pv_err *e)
 {
+	/* budget: pv_specest_bytes */
 	double *R, *Rp, *Rn, *Rxy;
 	double mx, my;
 	pv_status rc = bt_check(n, m, e);
