@@ -498,7 +498,7 @@ static pv_status iri_continuous(pv_ctx *c, const pv_args *av,
 }
 
 /* iri file=F [segment=] ...: the whole survey, streamed. */
-static pv_status iri_file(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+static pv_status iri_file(pv_ctx *c, const pv_args *av,
 			  pv_obj **made, pv_err *e)
 {
 	static const char *const bad[] = {"start", "end", "base", "above",
@@ -561,7 +561,7 @@ pv_status cmd_iri(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			pv_err_at(e, s->args[1].col, s->args[1].len);
 			return PV_EARG;
 		}
-		return iri_file(c, s, av, made, e);
+		return iri_file(c, av, made, e);
 	}
 	if (pv_stream_need_input(av, 0, e) != PV_OK)
 		return e->code;
