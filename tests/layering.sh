@@ -16,13 +16,29 @@
 #    one object uses and another defines must be defined in a layer (and
 #    role) the user may use; no two objects (no cycle of objects) use
 #    each other's symbols, and no two folders either; no object outside
-#    lang/ and shell/ (trial runs) calls pv_ws_put or pv_ws_delete, and
-#    no lang/ object names a pv_cmds_ table.
+#    lang/ and shell/ (trial runs) calls pv_ws_put or pv_ws_delete, no
+#    lang/ object names a pv_cmds_ table, and no object but
+#    base/filewrite.o calls rename, creat, mkstemp or truncate.
 # 4. Greps (tests/layering/calls.awk): no key read (pv_key_*,
 #    pv_stmt_key) outside lang/ but in the own functions of the
 #    PV_CMD_ANYKEY commands (the exemption below), no command tested by
-#    its name.
+#    its name, and no file written outside base/filewrite.c (fopen,
+#    freopen, fdopen with any mode but one that only reads, open with
+#    O_WRONLY/O_RDWR/O_CREAT/... or without O_RDONLY, creat, rename,
+#    mkstemp, truncate: the safe writer is the one writer; the same
+#    calls found by their symbols in rule 3 too).
 # 5. libpave's undefined symbols: none of curses or readline.
+# 6. The one reader (rules.awk's reader_*): no file read outside
+#    base/textfile.c -- by grep (calls.awk's "read": fopen "r...",
+#    open O_RDONLY, fread, fgets, getline, read, pread, mmap, ...) and
+#    by the objects' symbols of the calls that only read; the writer,
+#    base/filewrite.c, reads back only the file it appends to.
+# 7. Allocations (tests/layering/allocs.awk, issue 19): in the domains,
+#    no malloc, calloc, realloc, FFT array or sized constructor of a
+#    size from the input (not a constant) outside a function that asks
+#    the budget (base/budget.h) or a statement marked /* budget: FUNC */
+#    (FUNC asks it) or /* bounded: WHY */; a function named *_need asks
+#    the budget.
 # Each rule is proven able to fail: the fixtures tests/layering/*.plant
 # are planted, one at a time, in a copy of the tree (and as objects
 # compiled beside the tree's), and each must be found, by its line.
@@ -82,9 +98,15 @@ violations() {
 		$(cat "$work/files")) > "$work/incs"
 	(cd "$1" && awk -f "$fix/calls.awk" $(grep '\.c$' "$work/files")) \
 		> "$work/greps"
-	awk -v layers="$layers" -v uilayers="$uilayers" -v files="$work/files" \
+	{ awk -v layers="$layers" -v uilayers="$uilayers" -v files="$work/files" \
 		-v incs="$work/incs" -v syms="$2" -v greps="$work/greps" \
-		-v exempt="$work/exempt" -f "$fix/rules.awk" | sort
+		-v exempt="$work/exempt" -f "$fix/rules.awk"
+	  allocs "$1"; } | sort
+}
+# allocs TREE: rule 7's violations, over the .c files of the domains
+allocs() {
+	(cd "$1" && awk -f "$fix/allocs.awk" $(echo "$layers" |
+		awk '$3 == "domain" { print $2 }' | sed 's|$|*.c|'))
 }
 what() { cut -f1 "$@"; }
 # copy TREE: the tree's sources into TREE (a new copy)

@@ -12,6 +12,7 @@
 #define PV_INTERP_H
 
 #include "base/buf.h"
+#include "base/filewrite.h"
 #include "base/limits.h"
 #include "lang/commands.h"
 #include "lang/workspace.h"
@@ -55,6 +56,8 @@ struct pv_ctx {
 	pv_settings set;
 	pv_limits lim;        /* set memory, set threads: lent to what the
 			       * statements run (base/limits.h) */
+	pv_charge charge;     /* what the running statement holds of the
+			       * budget (lent in lim, base/budget.h) */
 	pv_buf out;           /* text of the running statement */
 	/* front end hooks; write and report must be set */
 	void (*write)(void *user, const char *text, size_t n);
@@ -110,6 +113,13 @@ const pv_obj *pv_arg_obj(const pv_ctx *c, const pv_stmt *s, int i);
 /* Resolve a file name for reading: as given if it exists (or is absolute),
  * else relative to the directory of the running script. */
 void pv_resolve_path(const pv_ctx *c, const char *path, char *out, size_t n);
+
+/* The options of the statement's writes (base/filewrite.h), from the
+ * table: force when the command has a force key and it says yes, with
+ * the advice "SYNOPSIS force=yes" (a command without the key is advised
+ * nothing); and as inputs, every file key given (PV_K_FILE_IN, resolved
+ * as the reader resolves it), which no output may be. */
+void pv_arg_wopt(const pv_ctx *c, const pv_args *av, pv_wopt *o);
 
 /* "NAME.FIELD" -> the field, or an error naming what is missing. */
 pv_status pv_lookup_field(const pv_ctx *c, const char *ref,

@@ -12,6 +12,7 @@
 #include "lang/interp.h"
 #include "lang/values.h"
 #include "plot/plotobj.h"
+#include "base/budget.h"
 #include "base/filewrite.h"
 #include "base/textfile.h"
 #include "base/units.h"
@@ -152,7 +153,7 @@ static pv_status plot_error(const pv_args *av, pv_err *e)
 }
 
 static pv_status write_text(pv_ctx *c, const pv_objplot *op, const char *path,
-			    pv_err *e)
+			    const pv_wopt *wo, pv_err *e)
 {
 	pv_canvas *cv = pv_canvas_new(c->set.width, c->set.height);
 	pv_buf b;
@@ -164,7 +165,7 @@ static pv_status write_text(pv_ctx *c, const pv_objplot *op, const char *path,
 		pv_buf_init(&b);
 		pv_canvas_text(cv, &b);
 		if (path)
-			rc = pv_file_write_buf(path, &b, e);
+			rc = pv_file_write_buf(path, &b, wo, e);
 		else
 			pv_out(c, "%s", b.s);
 		pv_buf_release(&b);
@@ -243,19 +244,40 @@ static pv_status image_options(const pv_args *av, const char *path,
 	return PV_OK;
 }
 
+/* A PNG is drawn on a surface of 4 bytes a pixel (cairo's RGB24),
+ * charged before it is made; SVG and PDF are drawn as vectors. */
+static pv_status image_need(const pv_args *av, const char *path,
+			    const pv_imgopt *o, pv_err *e)
+{
+	double w = o->w > 0 ? o->w : PV_IMG_W, h = o->h > 0 ? o->h : PV_IMG_H;
+	char kv[64], what[64];
+	if (!pv_path_has_suffix(path, ".png"))
+		return PV_OK;
+	snprintf(kv, sizeof kv, "width=%.0f, height=%.0f", w, h);
+	snprintf(what, sizeof what, "an image of %.0fx%.0f pixels", w, h);
+	if (pv_budget_charge(av->lim, 4 * w * h, kv, what, e) != PV_OK)
+		return pv_args_at(av, pv_args_given(av, "width") ? "width"
+				  : "height", e);
+	return PV_OK;
+}
+
 static pv_status plot_output(pv_ctx *c, const pv_objplot *op,
 			     const pv_args *av, const pv_word *w, pv_err *e)
 {
 	const char *path = w->text;
+	pv_wopt wo;
 	pv_status rc;
+	pv_arg_wopt(c, av, &wo);
 	if (pv_path_has_suffix(path, ".txt"))
-		rc = write_text(c, op, path, e);
+		rc = write_text(c, op, path, &wo, e);
 	else if (pv_path_has_suffix(path, ".png") || pv_path_has_suffix(path, ".svg") ||
 		 pv_path_has_suffix(path, ".pdf")) {
 		pv_imgopt o;
 		char font[128];
-		if (image_options(av, path, &o, font, sizeof font, e) != PV_OK)
+		if (image_options(av, path, &o, font, sizeof font, e) ||
+		    image_need(av, path, &o, e))
 			return e->code;
+		o.wopt = &wo;
 		rc = pv_plot_image(&op->p, path, &o, e);
 	} else
 		rc = pv_err_set(e, PV_EARG, "output=%s: expected a file name "
@@ -315,7 +337,7 @@ static pv_status cmd_plot(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		return plot_output(c, &op, av, ow, e);
 	if (fe && fe->show_plot)
 		return fe->show_plot(fe->user, &rq, e);
-	return write_text(c, &op, NULL, e);
+	return write_text(c, &op, NULL, NULL, e);
 }
 
 static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av,
@@ -323,8 +345,8 @@ static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 {
 	const pv_frontend *fe = c->fe;
 	pv_buf b;
+	pv_wopt wo;
 	pv_status rc;
-	(void)av;
 	(void)made;
 	if (!fe || !fe->record)
 		return pv_err_set(e, PV_EARG, "'record' keeps what was typed in "
@@ -332,8 +354,9 @@ static pv_status cmd_record(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 				  "script is its own record");
 	pv_buf_init(&b);
 	rc = fe->record(fe->journal, c, &b, e);
+	pv_arg_wopt(c, av, &wo);
 	if (rc == PV_OK)
-		rc = pv_file_write_buf(s->args[0].text, &b, e);
+		rc = pv_file_write_buf(s->args[0].text, &b, &wo, e);
 	pv_buf_release(&b);
 	if (rc != PV_OK)
 		return at(e, &s->args[0]);

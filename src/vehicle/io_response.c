@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "base/textfile.h"
 #include "base/units.h"
 
@@ -44,18 +45,25 @@ static int number(const char *t, double *v)
 	return k > 0 && t[k] == '\0';
 }
 
-static pv_status push(double **f, double **S, size_t *n, size_t *cap,
-		      double x, double y)
+/* A row more, the arrays doubled when full: asked of the budget first
+ * (the two arrays, and the copies the inverse makes of them). */
+static pv_status push(const pv_limits *lim, const char *path, double **f,
+		      double **S, size_t *n, size_t *cap, double x, double y,
+		      pv_err *e)
 {
 	if (*n == *cap) {
 		size_t c = *cap ? 2 * *cap : 256;
-		double *nf = realloc(*f, sizeof *nf * c), *ns;
-		if (!nf)
-			return PV_ENOMEM;
+		double *nf, *ns;
+		char what[64];
+		snprintf(what, sizeof what, "a response of %zu rows", c);
+		if (pv_budget_need(lim, 32.0 * (double)c, path, what, e))
+			return e->code;
+		if (!(nf = realloc(*f, sizeof *nf * c)))
+			return pv_err_nomem(e);
 		*f = nf;
 		ns = realloc(*S, sizeof *ns * c);
 		if (!ns)
-			return PV_ENOMEM;
+			return pv_err_nomem(e);
 		*S = ns;
 		*cap = c;
 	}
@@ -65,19 +73,17 @@ static pv_status push(double **f, double **S, size_t *n, size_t *cap,
 	return PV_OK;
 }
 
-pv_status pv_read_response(const char *path, double **f, double **S,
-			   size_t *n, pv_err *e)
+pv_status pv_read_response(const pv_limits *lim, const char *path,
+			   double **f, double **S, size_t *n, pv_err *e)
 {
-	FILE *fp;
 	pv_lines r;
 	size_t cap = 0;
 	int got = 0, data = 0;
 	pv_status rc = PV_OK;
 	*f = *S = NULL;
 	*n = 0;
-	if (pv_file_open(path, &fp, e) != PV_OK)
+	if (pv_lines_open(&r, path, e) != PV_OK)
 		return e->code;
-	pv_lines_init(&r, fp, path);
 	while (rc == PV_OK && (got = pv_lines_next(&r, e)) > 0) {
 		char *hash = strchr(r.s, '#'), *a, *b;
 		double x, y;
@@ -100,22 +106,17 @@ pv_status pv_read_response(const char *path, double **f, double **S,
 			rc = pv_err_set(e, PV_EFORMAT, "%s:%d: f = %g is not "
 					"above the previous row's", path,
 					r.line, x);
-		else if (push(f, S, n, &cap, x, y) != PV_OK)
-			rc = pv_err_nomem(e);
+		else
+			rc = push(lim, path, f, S, n, &cap, x, y, e);
 		data = 1;
 	}
-	if (rc == PV_OK && got < 0) {
-		char msg[PV_ERR_MSG];
-		snprintf(msg, sizeof msg, "%s", e->msg);
-		rc = pv_err_set(e, PV_EFORMAT, "%s:%d: %s", path, r.line, msg);
-		e->file[0] = '\0';
-		e->line = 0;
-	}
+	if (rc == PV_OK && got < 0)
+		rc = pv_lines_fold_error(e->code, path, e);
 	if (rc == PV_OK && *n < 2)
 		rc = pv_err_set(e, PV_EFORMAT, "%s: expected at least two rows "
 				"of f [Hz] and S", path);
+	rc = pv_lines_eol_note(&r, rc, e);
 	pv_lines_release(&r);
-	fclose(fp);
 	if (rc != PV_OK) {
 		free(*f);
 		free(*S);

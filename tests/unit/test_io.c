@@ -29,8 +29,7 @@ static pv_obj *load(const char *name, const char *text, pv_loadopts *o,
 	const char *path = put(name, text);
 	pv_loadopts def = {0, NULL, NULL, 0};
 	pv_err_clear(e);
-	if ((pv_is_erd(path) ? pv_load_erd : pv_load_text)(path, o ? o : &def,
-							    &p, e) != PV_OK)
+	if (pv_load_survey(path, PV_SURVEY_AUTO, o ? o : &def, &p, e) != PV_OK)
 		return NULL;
 	return p;
 }
@@ -153,8 +152,10 @@ int main(void)
 		FILE *f;
 		char buf[16] = "";
 		snprintf(path, sizeof path, "%s/out.txt", dir);
-		pt_ok(pv_file_write(path, "old\n", 4, &e) == PV_OK, "write");
-		pt_ok(pv_file_write(path, "new\n", 4, &e) == PV_OK, "rewrite");
+		pt_ok(pv_file_write(path, "old\n", 4, NULL, &e) == PV_OK,
+		      "write");
+		pt_ok(pv_file_write(path, "new\n", 4, NULL, &e) == PV_OK,
+		      "rewrite");
 		f = fopen(path, "r");
 		if (f) {
 			if (!fgets(buf, sizeof buf, f))
@@ -163,7 +164,7 @@ int main(void)
 		}
 		pt_str(buf, "new\n", "content replaced");
 		snprintf(path, sizeof path, "%s/nodir/out.txt", dir);
-		pt_ok(pv_file_write(path, "x", 1, &e) == PV_EIO,
+		pt_ok(pv_file_write(path, "x", 1, NULL, &e) == PV_EIO,
 		      "write into a missing folder fails");
 		snprintf(cmd, sizeof cmd, "ls %s | grep -c tmp > /dev/null", dir);
 		pt_ok(system(cmd) != 0, "no temporary files left");
