@@ -124,8 +124,12 @@ static const run runs[] = {
 	 "f=1:10Hz:700000",
 	 "W = sweep V param=speed values=10:30m/s:3 road=RB output=body.acc "
 	 "f=1:10Hz:300000", "f=1:10Hz:700000: "},
+	/* fits inverts a spectrum of as many rows: invert refuses a
+	 * negative S, which a profile's z has */
 	{"invert", M64, RB P1("220000"), "T = invert P road=RB speed=20",
-	 Q1("80000", M64) "T = invert Q road=RB speed=20", "P: "},
+	 "delete P; set memory 1GB; Q = synth RB length=160000m dx=0.1m; "
+	 "Q = psd Q method=fft; set memory " M64 "; "
+	 "T = invert Q road=RB speed=20", "P: "},
 	{"errorfn", M64, QUARTER, "L = errorfn V f=1:10Hz:700000",
 	 "L = errorfn V f=1:10Hz:300000", "f=1:10Hz:700000: "},
 	{"iri", M64, RB P2("100000"), "I = iri P segment=0.1m",
