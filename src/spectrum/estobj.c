@@ -19,15 +19,28 @@ static int bad_row(const pv_specin *in, double nmin, const pv_specest *t,
 		!(t->pxx[i] > 0 && t->pyy[i] > 0));
 }
 
-static pv_status no_rows(const pv_specin *in, size_t before, pv_err *e)
+/* The defaults are advised only to a statement that left them, and
+ * only those it left: with them, the series is constant or zero (issue
+ * 19 #17). */
+static pv_status no_rows(const pv_specin *in, const pv_psdopts *o,
+			 size_t before, pv_err *e)
 {
+	int lw = o->method == PV_PSD_BT && o->lagwin != PV_LAG_PARZEN;
 	if (in->signal)
 		return pv_err_set(e, PV_ENUM, "the estimate of '%s' has no row "
 				  "with a positive spectrum", in->label);
+	if (o->prewhiten && !lw)
+		return pv_err_set(e, PV_ENUM, "the estimate of '%s' has no row "
+				  "with a positive spectrum (%zu rows): a "
+				  "constant or zero series has none", in->label,
+				  before);
 	return pv_err_set(e, PV_ENUM, "the estimate of '%s' has no row with "
-			  "a positive spectrum (%zu rows); try the defaults "
-			  "(prewhiten=yes lagwindow=parzen)", in->label,
-			  before);
+			  "a positive spectrum (%zu rows); try the default%s "
+			  "(%s%s%s)", in->label, before,
+			  !o->prewhiten && lw ? "s" : "",
+			  o->prewhiten ? "" : "prewhiten=yes",
+			  !o->prewhiten && lw ? " " : "",
+			  lw ? "lagwindow=parzen" : "");
 }
 
 pv_status pv_est_keep(const pv_specin *in, const pv_psdopts *o,
@@ -54,7 +67,7 @@ pv_status pv_est_keep(const pv_specin *in, const pv_psdopts *o,
 	}
 	t->nrows = k;
 	*dropped = *before - k;
-	return k ? PV_OK : no_rows(in, *before, e);
+	return k ? PV_OK : no_rows(in, o, *before, e);
 }
 
 pv_status pv_est_object(pv_kind k, const pv_specin *in, const pv_specest *t,
