@@ -100,6 +100,12 @@ item "#17 ... (stats file=)" \
 "$PAVE" -c "E = load audit-tiny.erd" 2>&1 | grep -q "expected 1e-06 to 1e+06 m" &&
 	ok "#17 the spacing's range is in the message" ||
 	not_ok "#17 the spacing's range is not in the message"
+item "#17 psd of zeros with the defaults advises no defaults" \
+	"Z = load audit-zero.csv; Q = psd Z track=left" 'try the default|^Q:'
+"$PAVE" -c "Z = load audit-zero.csv; Q = psd Z track=left prewhiten=no" 2>&1 |
+	grep -q "; try the default (prewhiten=yes)$" &&
+	ok "#17 ... and one that left one is advised that one only" ||
+	not_ok "#17 psd prewhiten=no is not advised prewhiten=yes alone"
 printf 'x,z\n0,-0\n0.1,0\n0.2,-0\n' > audit-m0.csv
 "$PAVE" -c "P = load audit-m0.csv; save P audit-m0-out.csv force=yes
 save P audit-m0-out.erd force=yes; Q = load audit-m0-out.erd
