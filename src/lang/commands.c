@@ -94,8 +94,8 @@ static void bounds(pv_buf *b, const pv_keyspec *k)
 	int lo = (k->flags & PV_KEY_MIN) != 0, hi = (k->flags & PV_KEY_MAX) != 0;
 	if (k->kind == PV_K_GRID)
 		lo = hi = 0; /* its .max is the count, said with the kind */
-	if (k->flags & PV_KEY_POSITIVE)
-		pv_buf_puts(b, ", > 0");
+	if ((k->flags & PV_KEY_POSITIVE) && !(lo && k->min > 0))
+		pv_buf_puts(b, ", > 0"); /* else the bounds say it */
 	if (lo && hi)
 		pv_buf_printf(b, ", from %.15g to %.15g", k->min, k->max);
 	else if (lo)
@@ -109,6 +109,14 @@ static void words(pv_buf *b, const pv_keyword *w, const char *sep)
 	const pv_keyword *w0 = w;
 	for (; w && w->name; w++)
 		pv_buf_printf(b, "%s%s", w == w0 ? "" : sep, w->name);
+}
+
+int pv_key_physical(const pv_keyspec *k, double *lo, double *hi)
+{
+	if ((k->flags & PV_KEY_MIN) || ((k->flags & PV_KEY_MAX) &&
+	    k->kind != PV_K_GRID))
+		return 0;
+	return pv_qkind_range(k->q, lo, hi);
 }
 
 void pv_key_describe(const pv_keyspec *k, char *buf, size_t n)
@@ -260,7 +268,12 @@ static void key_help(pv_buf *b, const pv_keyspec *k)
 	enum { COL = 16, WIDTH = 76 };
 	char what[512], name[64];
 	int col;
+	double lo, hi;
 	pv_key_describe(k, what, sizeof what - 128);
+	if (pv_key_physical(k, &lo, &hi))
+		snprintf(what + strlen(what), sizeof what - strlen(what),
+			 ", within %.15g to %.15g %s", lo, hi,
+			 pv_qkind_si(k->q));
 	if (k->flags & PV_KEY_REQUIRED)
 		snprintf(what + strlen(what), sizeof what - strlen(what),
 			 "; required");
