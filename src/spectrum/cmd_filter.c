@@ -73,8 +73,7 @@ static pv_status design_ma(const pv_args *av, double dx, pv_hpdesign *d,
 	if (!d->b)
 		return pv_err_nomem(e);
 	pv_ma_design(d->k, d->b);
-	d->maxdev = pv_ma_maxdev(d->k);
-	return PV_OK;
+	return pv_ma_maxdev(d->k, &d->maxdev, e);
 }
 
 /* Martin's band: the termination frequency cutoff= (default 0.02 c/m, a
@@ -177,11 +176,15 @@ int pv_highpass_fields(pv_obj *o, const pv_hpdesign *d, double dx)
 
 /* ---- filter ---- */
 
-/* Row values of the attenuation function at n (c/m). */
-static void filter_row(const pv_hpdesign *d, double dx, double n, double *amp,
-		       double *ideal, double *thesis)
+/* Row values of the attenuation function at n (c/m); a row is a sum
+ * over the k weights, polled (PV_EINTR). */
+static pv_status filter_row(const pv_hpdesign *d, double dx, double n,
+			    double *amp, double *ideal, double *thesis,
+			    pv_err *e)
 {
-	double B = pv_fir_response(d->b, d->k, dx, n);
+	double B;
+	if (pv_fir_response_polled(d->b, d->k, dx, n, &B, e))
+		return PV_EINTR;
 	*amp = 1.0 - B;
 	if (d->method == PV_HP_MARTIN) {
 		*ideal = 1.0 - pv_martin_ideal(d->fc, d->ft, n);
@@ -191,6 +194,7 @@ static void filter_row(const pv_hpdesign *d, double dx, double n, double *amp,
 		*ideal = n * L >= 1.0 ? 1.0 : 0.0;
 		*thesis = 1.0 - (u == 0 ? 1.0 : sin(u) / u);
 	}
+	return PV_OK;
 }
 
 static pv_status filter_table(const pv_hpdesign *d, double dx, double a,
@@ -214,7 +218,8 @@ static pv_status filter_table(const pv_hpdesign *d, double dx, double a,
 		double t;
 		n[i] = npts > 1 ? a + (b - a) * (double)i / (double)(npts - 1)
 				: a;
-		filter_row(d, dx, n[i], &am[i], &id[i], &t);
+		if (filter_row(d, dx, n[i], &am[i], &id[i], &t, e))
+			return PV_EINTR;
 		g[i] = am[i] * am[i];
 		id[i] *= id[i];
 		if (th)

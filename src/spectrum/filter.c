@@ -13,6 +13,27 @@
 /* Above this half-length the high-pass runs by FFT overlap-save. */
 #define DIRECT_MAX_HALF 32
 
+/* The loops over weights, grid points or samples poll the interruption
+ * flag (interrupt.h) every POLL_MASK + 1 steps, about a millisecond of
+ * work, and between the transforms; the chunks do not change the order of
+ * the arithmetic. */
+#define POLL_MASK 65535u
+#define POLLED(i, e) (((i) & POLL_MASK) == POLL_MASK && pv_intr_poll(e))
+
+/* a[0..n-1] = 0, in chunks with a poll between (a large FFT's array is
+ * hundreds of megabytes, first touched here) */
+static pv_status zero_polled(double *a, size_t n, pv_err *e)
+{
+	size_t i, m;
+	for (i = 0; i < n; i += m) {
+		m = n - i < (size_t)1 << 20 ? n - i : (size_t)1 << 20;
+		memset(a + i, 0, m * sizeof *a);
+		if (pv_intr_poll(e))
+			return PV_EINTR;
+	}
+	return PV_OK;
+}
+
 void pv_detrend_mean(const double *z, size_t n, double *out, double *mean)
 {
 	double s = 0;
@@ -64,11 +85,13 @@ void pv_ma_design(size_t k, double *b)
 		b[s] = 1.0 / (double)(2 * k + 1);
 }
 
-double pv_ma_maxdev(size_t k)
+pv_status pv_ma_maxdev(size_t k, double *dev, pv_err *e)
 {
 	double M = (double)(2 * k + 1), worst = 0;
 	size_t i, npts = 64 * (2 * k + 1);
 	for (i = 0; i <= npts; i++) {
+		if (POLLED(i, e))
+			return PV_EINTR;
 		/* theta = pi n dx from pi/M to pi/2 */
 		double th = PV_PI / M + (PV_PI / 2 - PV_PI / M) * (double)i /
 					     (double)npts;
@@ -76,7 +99,8 @@ double pv_ma_maxdev(size_t k)
 		if (D > worst)
 			worst = D;
 	}
-	return worst;
+	*dev = worst;
+	return PV_OK;
 }
 
 /* h(t) rewritten to stay accurate near its removable singularity: with
@@ -117,13 +141,18 @@ pv_status pv_martin_design(double fc, double ft, double dx, size_t k,
 	if (k < 1)
 		return pv_err_set(e, PV_EARG, "half-length must be at least 1");
 	for (s = 0; s <= k; s++) {
+		if (POLLED(s, e))
+			return PV_EINTR;
 		b[s] = pv_martin_raw(fc, ft, dx, (long)s);
 		sum += s ? 2.0 * b[s] : b[s];
 	}
 	if (!(fabs(sum) > 0))
 		return pv_err_set(e, PV_ENUM, "Martin weights sum to zero");
-	for (s = 0; s <= k; s++)
+	for (s = 0; s <= k; s++) {
+		if (POLLED(s, e))
+			return PV_EINTR;
 		b[s] /= sum;
+	}
 	if (rawsum)
 		*rawsum = sum;
 	return PV_OK;
@@ -139,54 +168,124 @@ double pv_martin_ideal(double fc, double ft, double f)
 	return 0.5 * (1.0 + cos(PV_PI * (f - fc) / (ft - fc)));
 }
 
+/* The terms s0 .. s1 of B(f) added to *B in order: one loop for the
+ * whole sum and for its polled chunks, so both are the same bytes. */
+static void fir_terms(const double *b, size_t s0, size_t s1, double dx,
+		      double f, double *B)
+{
+	double acc = *B;
+	size_t s;
+	for (s = s0; s <= s1; s++)
+		acc += 2.0 * b[s] * cos(2.0 * PV_PI * f * (double)s * dx);
+	*B = acc;
+}
+
 double pv_fir_response(const double *b, size_t k, double dx, double f)
 {
 	double B = b[0];
-	size_t s;
-	for (s = 1; s <= k; s++)
-		B += 2.0 * b[s] * cos(2.0 * PV_PI * f * (double)s * dx);
+	if (k >= 1)
+		fir_terms(b, 1, k, dx, f, &B);
 	return B;
 }
 
-static double dev_at(const double *b, size_t k, double dx, double fc,
-		     double ft, double f)
+pv_status pv_fir_response_polled(const double *b, size_t k, double dx,
+				 double f, double *B, pv_err *e)
 {
-	return fabs(pv_fir_response(b, k, dx, f) - pv_martin_ideal(fc, ft, f));
+	double acc = b[0];
+	size_t s;
+	for (s = 1; s <= k; s += POLL_MASK + 1) {
+		size_t s1 = k - s > POLL_MASK ? s + POLL_MASK : k;
+		fir_terms(b, s, s1, dx, f, &acc);
+		if (s1 < k && pv_intr_poll(e))
+			return PV_EINTR;
+	}
+	*B = acc;
+	return PV_OK;
+}
+
+static pv_status dev_at(const double *b, size_t k, double dx, double fc,
+			double ft, double f, double *dev, pv_err *e)
+{
+	double B;
+	if (pv_fir_response_polled(b, k, dx, f, &B, e))
+		return PV_EINTR;
+	*dev = fabs(B - pv_martin_ideal(fc, ft, f));
+	return PV_OK;
 }
 
 /* Largest deviation on [lo, hi] by golden-section search (the deviation
- * is one ripple there), to 1e-9 of the interval; the ends are included. */
-static double golden_dev(const double *b, size_t k, double dx, double fc,
-			 double ft, double lo, double hi)
+ * is one ripple there), to 1e-9 of the interval; the ends are included.
+ * Each evaluation is a sum over the k weights, polled. */
+static pv_status golden_dev(const double *b, size_t k, double dx, double fc,
+			    double ft, double lo, double hi, double *g,
+			    pv_err *e)
 {
 	const double r = 0.6180339887498949;
 	double x1 = hi - r * (hi - lo), x2 = lo + r * (hi - lo);
-	double f1 = dev_at(b, k, dx, fc, ft, x1), f2 = dev_at(b, k, dx, fc, ft, x2);
-	double best = fmax(dev_at(b, k, dx, fc, ft, lo),
-			   dev_at(b, k, dx, fc, ft, hi));
+	double f1, f2, dlo, dhi, best;
 	int it;
+	if (dev_at(b, k, dx, fc, ft, x1, &f1, e) ||
+	    dev_at(b, k, dx, fc, ft, x2, &f2, e) ||
+	    dev_at(b, k, dx, fc, ft, lo, &dlo, e) ||
+	    dev_at(b, k, dx, fc, ft, hi, &dhi, e))
+		return PV_EINTR;
+	best = fmax(dlo, dhi);
 	for (it = 0; it < 60 && hi - lo > 1e-9 * (hi + 1e-300); it++) {
+		pv_status rc;
 		if (f1 > f2) {
 			hi = x2;
 			x2 = x1;
 			f2 = f1;
 			x1 = hi - r * (hi - lo);
-			f1 = dev_at(b, k, dx, fc, ft, x1);
+			rc = dev_at(b, k, dx, fc, ft, x1, &f1, e);
 		} else {
 			lo = x1;
 			x1 = x2;
 			f1 = f2;
 			x2 = lo + r * (hi - lo);
-			f2 = dev_at(b, k, dx, fc, ft, x2);
+			rc = dev_at(b, k, dx, fc, ft, x2, &f2, e);
 		}
+		if (rc != PV_OK)
+			return rc;
 	}
-	return fmax(best, fmax(f1, f2));
+	*g = fmax(best, fmax(f1, f2));
+	return PV_OK;
+}
+
+/* The deviations on the grid of the FFT of the zero-padded weights a[P]
+ * (A its transform), kept in a[0 .. P/2]; their largest in *worst. */
+static pv_status grid_dev(const double *b, size_t k, double dx, double fc,
+			  double ft, size_t P, double *a, double complex *A,
+			  double *worst, pv_err *e)
+{
+	size_t s, j;
+	if (zero_polled(a, P, e))
+		return PV_EINTR;
+	a[0] = b[0];
+	for (s = 1; s <= k; s++)
+		a[s] = a[P - s] = b[s];
+	/* the transform's output first touched here, polled, not in FFTW */
+	if (zero_polled((double *)A, 2 * (P / 2 + 1), e))
+		return PV_EINTR;
+	if (pv_fft_r2c(P, a, A) != 0)
+		return pv_err_set(e, PV_ENUM, "no FFT plan for %zu points", P);
+	*worst = 0;
+	for (j = 0; j <= P / 2; j++) {
+		double f = (double)j / ((double)P * dx);
+		double d = fabs(creal(A[j]) - pv_martin_ideal(fc, ft, f));
+		if (POLLED(j, e))
+			return PV_EINTR;
+		a[j] = d; /* the grid's deviations, kept for the refinement */
+		if (d > *worst)
+			*worst = d;
+	}
+	return PV_OK;
 }
 
 pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
 			   double ft, double *dev, pv_err *e)
 {
-	size_t P = pv_fft_good_size(16 * k > 4096 ? 16 * k : 4096), s, j;
+	size_t P = pv_fft_good_size(16 * k > 4096 ? 16 * k : 4096), j;
 	double *a = pv_fft_alloc_real(P), worst = 0;
 	double complex *A = pv_fft_alloc_complex(P / 2 + 1);
 	pv_status rc = PV_OK;
@@ -194,32 +293,24 @@ pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
 		rc = pv_err_nomem(e);
 		goto out;
 	}
-	memset(a, 0, P * sizeof *a);
-	a[0] = b[0];
-	for (s = 1; s <= k; s++)
-		a[s] = a[P - s] = b[s];
-	if (pv_fft_r2c(P, a, A) != 0) {
-		rc = pv_err_set(e, PV_ENUM, "no FFT plan for %zu points", P);
+	if ((rc = grid_dev(b, k, dx, fc, ft, P, a, A, &worst, e)) != PV_OK)
 		goto out;
-	}
-	for (j = 0; j <= P / 2; j++) {
-		double f = (double)j / ((double)P * dx);
-		double d = fabs(creal(A[j]) - pv_martin_ideal(fc, ft, f));
-		a[j] = d; /* the grid's deviations, kept for the refinement */
-		if (d > worst)
-			worst = d;
-	}
 	/* the grid misses the top of a ripple by up to ~3 %: refine every
 	 * grid maximum near the largest by golden section between its
 	 * neighbours */
 	for (j = 0; j <= P / 2; j++) {
 		double l = j ? a[j - 1] : -1, r = j < P / 2 ? a[j + 1] : -1;
 		double df = 1.0 / ((double)P * dx), g;
+		if (POLLED(j, e)) {
+			rc = PV_EINTR;
+			goto out;
+		}
 		if (a[j] < 0.8 * worst || a[j] < l || a[j] < r)
 			continue;
-		g = golden_dev(b, k, dx, fc, ft,
-			       fmax(0, (double)j * df - df),
-			       fmin(0.5 / dx, (double)j * df + df));
+		rc = golden_dev(b, k, dx, fc, ft, fmax(0, (double)j * df - df),
+				fmin(0.5 / dx, (double)j * df + df), &g, e);
+		if (rc != PV_OK)
+			goto out;
 		if (g > worst)
 			worst = g;
 	}
@@ -310,9 +401,16 @@ pv_status pv_highpass_begin(pv_highpass_state *st, const double *b,
 		pv_highpass_release(st);
 		return pv_err_nomem(e);
 	}
-	memset(st->u, 0, st->P * sizeof *st->u);
+	if (zero_polled(st->u, st->P, e)) {
+		pv_highpass_release(st);
+		return PV_EINTR;
+	}
 	for (j = 0; j < K; j++)
 		st->u[j] = b[j > k ? j - k : k - j];
+	if (pv_intr_poll(e)) {
+		pv_highpass_release(st);
+		return PV_EINTR;
+	}
 	if (pv_fft_r2c(st->P, st->u, st->H) != 0) {
 		pv_highpass_release(st);
 		return pv_err_set(e, PV_ENUM, "no FFT plan for %zu points",
@@ -321,9 +419,11 @@ pv_status pv_highpass_begin(pv_highpass_state *st, const double *b,
 	return PV_OK;
 }
 
-/* Outputs one at a time, each from its 2k + 1 inputs. */
-static void feed_direct(pv_highpass_state *st, const double *z, size_t first,
-			size_t navail, double *out, size_t *nput)
+/* Outputs one at a time, each from its 2k + 1 inputs (at most 65), a
+ * poll every 4096 of them. */
+static pv_status feed_direct(pv_highpass_state *st, const double *z,
+			     size_t first, size_t navail, double *out,
+			     size_t *nput, pv_err *e)
 {
 	const double *b = st->b;
 	size_t k = st->k, n = st->n, s;
@@ -333,20 +433,55 @@ static void feed_direct(pv_highpass_state *st, const double *z, size_t first,
 		need(c - (long)k, c + (long)k, n, &a, &d);
 		if (a < (long)first || d >= (long)(first + navail))
 			break;
+		if ((st->done & 4095) == 4095 && pv_intr_poll(e))
+			return PV_EINTR;
 		acc = b[0] * ext(z, first, n, c);
 		for (s = 1; s <= k; s++)
 			acc += b[s] * (ext(z, first, n, c - (long)s) +
 				       ext(z, first, n, c + (long)s));
 		out[(*nput)++] = ext(z, first, n, c) - acc;
 	}
+	return PV_OK;
+}
+
+/* One overlap-save block of P inputs from centre cb - k: its take
+ * outputs.  A block is three passes over P points and two transforms:
+ * polled between them and in the passes. */
+static pv_status fft_block(pv_highpass_state *st, const double *z,
+			   size_t first, long cb, size_t take, double *out,
+			   size_t *nput, pv_err *e)
+{
+	size_t k = st->k, n = st->n, P = st->P, i, j;
+	double *u = st->u;
+	for (i = 0; i < P; i++) {
+		if (POLLED(i, e))
+			return PV_EINTR;
+		u[i] = ext(z, first, n, cb - (long)k + (long)i);
+	}
+	if (pv_intr_poll(e))
+		return PV_EINTR;
+	pv_fft_r2c(P, u, st->U);
+	for (j = 0; j <= P / 2; j++) {
+		if (POLLED(j, e))
+			return PV_EINTR;
+		st->U[j] *= st->H[j];
+	}
+	pv_fft_c2r(P, st->U, u);
+	for (i = 0; i < take; i++) {
+		long c = cb + (long)i;
+		if (POLLED(i, e))
+			return PV_EINTR;
+		/* FFTW's c2r is unnormalised: divide by P */
+		out[(*nput)++] = ext(z, first, n, c) - u[2 * k + i] / (double)P;
+	}
+	return PV_OK;
 }
 
 static pv_status feed_fft(pv_highpass_state *st, const double *z,
 			  size_t first, size_t navail, double *out,
 			  size_t *nput, pv_err *e)
 {
-	size_t k = st->k, n = st->n, P = st->P, i, j;
-	double *u = st->u;
+	size_t k = st->k, n = st->n, P = st->P;
 	pv_status rc;
 	while (st->done < st->nout) {
 		long cb = st->c0 + (long)st->done; /* centre of the first output */
@@ -356,20 +491,10 @@ static pv_status feed_fft(pv_highpass_state *st, const double *z,
 		need(cb - (long)k, cb - (long)k + (long)P - 1, n, &a, &d);
 		if (a < (long)first || d >= (long)(first + navail))
 			break;
-		if ((rc = pv_intr_poll(e)) != PV_OK)
+		if ((rc = pv_intr_poll(e)) != PV_OK ||
+		    (rc = fft_block(st, z, first, cb, take, out, nput, e)) !=
+		    PV_OK)
 			return rc;
-		for (i = 0; i < P; i++)
-			u[i] = ext(z, first, n, cb - (long)k + (long)i);
-		pv_fft_r2c(P, u, st->U);
-		for (j = 0; j <= P / 2; j++)
-			st->U[j] *= st->H[j];
-		pv_fft_c2r(P, st->U, u);
-		for (i = 0; i < take; i++) {
-			long c = cb + (long)i;
-			/* FFTW's c2r is unnormalised: divide by P */
-			out[(*nput)++] = ext(z, first, n, c) -
-					 u[2 * k + i] / (double)P;
-		}
 		st->done += take;
 	}
 	return PV_OK;
@@ -380,10 +505,8 @@ pv_status pv_highpass_feed(pv_highpass_state *st, const double *z,
 			   size_t *nput, pv_err *e)
 {
 	*nput = 0;
-	if (!st->P) {
-		feed_direct(st, z, first, navail, out, nput);
-		return PV_OK;
-	}
+	if (!st->P)
+		return feed_direct(st, z, first, navail, out, nput, e);
 	return feed_fft(st, z, first, navail, out, nput, e);
 }
 

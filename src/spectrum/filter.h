@@ -83,12 +83,17 @@ double pv_martin_ideal(double fc, double ft, double f);
 /* Response of the symmetric low-pass b[0..k] at f (c/m):
  * B(f) = b_0 + 2 sum_{s=1}^{k} b_s cos(2 pi f s dx). */
 double pv_fir_response(const double *b, size_t k, double dx, double f);
+/* The same sum (the same bytes) in chunks with a poll of the interruption
+ * flag between them: PV_EINTR when it is raised, *B untouched. */
+pv_status pv_fir_response_polled(const double *b, size_t k, double dx,
+				 double f, double *B, pv_err *e);
 
 /* Largest |B(f) - H(f)| over 0 <= f <= 1/(2 dx): a grid of at least 16
  * points per ripple period 1/(k dx) (FFT of the zero-padded weights),
  * then each grid maximum within 80 % of the largest refined by golden
  * section between its grid neighbours (the grid alone reads a ripple's
- * top up to ~3 % low). */
+ * top up to ~3 % low).  Polled (the transform excepted): PV_EINTR when
+ * interrupted. */
 pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
 			   double ft, double *dev, pv_err *e);
 
@@ -97,8 +102,9 @@ pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
  * low-pass: max |D(n)| over n_t <= n <= 1/(2 dx), where
  * D(n) = sin(M pi n dx) / (M sin(pi n dx)) and M = 2k + 1 (the passband
  * ripple that "contaminates the data", thesis fig 42).  D depends on
- * n dx only, so the result does not depend on the spacing. */
-double pv_ma_maxdev(size_t k);
+ * n dx only, so the result does not depend on the spacing.  Its grid of
+ * 64 M points is polled: PV_EINTR when interrupted. */
+pv_status pv_ma_maxdev(size_t k, double *dev, pv_err *e);
 
 /* Number of output samples of pv_highpass for n inputs (0 if too short). */
 size_t pv_highpass_len(size_t n, size_t k, pv_ends ends);

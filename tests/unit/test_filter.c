@@ -238,7 +238,7 @@ static void moving_average(void)
 {
 	enum { N = 5000 };
 	static double z[N], y[N];
-	double b[300];
+	double b[300], dev = 0;
 	size_t k = pv_ma_half(45.7, 0.1), i;
 	pv_err e;
 	pt_ok(k == 228, "45.7 m at 0.1 m: 457 samples, k = 228 (got %zu)", k);
@@ -249,8 +249,8 @@ static void moving_average(void)
 	pt_abs(pv_fir_response(b, k, 0.1, 0.01),
 	       sin(457 * PV_PI * 0.001) / (457 * sin(PV_PI * 0.001)), 1e-12,
 	       "response is the Dirichlet kernel");
-	pt_abs(pv_ma_maxdev(k), 0.2172, 1e-3,
-	       "passband ripple: the first sidelobe, 0.217");
+	pt_ok(pv_ma_maxdev(k, &dev, &e) == PV_OK, "moving-average max_dev");
+	pt_abs(dev, 0.2172, 1e-3, "passband ripple: the first sidelobe, 0.217");
 	for (i = 0; i < N; i++)
 		z[i] = -2.0 + 0.003 * (double)i;
 	pv_highpass(b, k, z, N, PV_ENDS_DROP, y, &e);

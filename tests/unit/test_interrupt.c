@@ -10,8 +10,10 @@
  * against speed) and points; the IRI chunks (iri, iri continuous,
  * agree), agree's lags, comfort of a history; simulate's steps (exact
  * and rk), wheels (FFT passes and cosine terms), drive's lines, shape's
- * recursion, rig's speeds, the isotropic coherency's points; also the
- * budget's size parser. */
+ * recursion, rig's speeds, the isotropic coherency's points; the
+ * filter design (Martin's weights, max_dev's grid and refinement, the
+ * moving average's ripple grid, the rows of the attenuation table); also
+ * the budget's size parser. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,6 +28,7 @@
 #include "index/agree.h"
 #include "index/comfort.h"
 #include "road/isocoh.h"
+#include "spectrum/filter.h"
 #include "vehicle/response.h"
 #include "vehicle/vehicle.h"
 #include "lang/interp.h"
@@ -70,6 +73,10 @@ int main(void)
 	stops(c, "K", "K = psd P method=welch track=left");
 	stops(c, "G", "G = coherency P method=bt lags=2000");
 	stops(c, "D", "D = detrend P");
+	stops(c, "DA", "DA = detrend P method=average length=1000m");
+	/* filter: the design and its table (no workspace input to poll) */
+	stops(c, "FM", "FM = filter dx=0.01m");
+	stops(c, "FA", "FA = filter dx=0.01m method=average length=1000m");
 	stops(c, "Q", "Q = synth RB length=2000m dx=0.1m method=shinozuka "
 	      "terms=50");
 	stops(c, "W", "W = sweep V param=speed values=5:30m/s:6 road=RB "
@@ -158,6 +165,33 @@ int main(void)
 		      pv_isocoh(n, J, 3, 1.22, nq, 3, g, &e) == PV_OK,
 		      "  and without the flag they succeed (lag 0 of a run "
 		      "against itself)");
+	}
+	{ /* the design's loops by themselves: Martin's weights, max_dev
+	   * (the grid, then each golden section's sums over the weights),
+	   * the moving average's ripple, one row of the table */
+		enum { K = 100000 };
+		static double w[K + 1];
+		double dev = -1, B = -1;
+		pv_intr_raise();
+		pt_ok(pv_martin_design(0.01, 0.02, 0.01, K, w, NULL, &e) ==
+		      PV_EINTR && pv_ma_maxdev(K, &dev, &e) == PV_EINTR &&
+		      dev == -1, "pv_martin_design, pv_ma_maxdev: interrupted");
+		pv_intr_clear();
+		pt_ok(pv_martin_design(0.01, 0.02, 0.01, K, w, NULL, &e) ==
+		      PV_OK && pv_ma_maxdev(K, &dev, &e) == PV_OK && dev > 0.2 &&
+		      dev < 0.25, "  and without the flag they succeed "
+		      "(ripple %g)", dev);
+		pv_intr_raise();
+		pt_ok(pv_martin_maxdev(w, K, 0.01, 0.01, 0.02, &dev, &e) ==
+		      PV_EINTR && pv_fir_response_polled(w, K, 0.01, 0.1, &B,
+		      &e) == PV_EINTR && B == -1,
+		      "pv_martin_maxdev, pv_fir_response_polled: interrupted");
+		pv_intr_clear();
+		pt_ok(pv_martin_maxdev(w, K, 0.01, 0.01, 0.02, &dev, &e) ==
+		      PV_OK && pv_fir_response_polled(w, K, 0.01, 0.1, &B, &e) ==
+		      PV_OK && B == pv_fir_response(w, K, 0.01, 0.1),
+		      "  and without the flag they succeed, the polled sum "
+		      "the same bytes as the plain one");
 	}
 	snprintf(path, sizeof path, "%s/p.csv", dir);
 	{
