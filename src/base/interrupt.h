@@ -5,7 +5,9 @@
  * it between bounded chunks of work (one segment, one lag block, one sweep
  * value, one grid row) and give up with PV_EINTR, freeing what they had
  * built, so the statement fails and the workspace is as before it.  The
- * session loop clears the flag before each top-level line.
+ * session loop clears the flag before each top-level line and after it:
+ * the interruption is spent by the statement it stopped, never by the
+ * history or journal writes that follow.
  *
  * Only pv_intr_raise() and pv_intr_end() may be called from a signal
  * handler (they store to lock-free atomics and nothing else).

@@ -279,5 +279,10 @@ pv_status pv_run_line(pv_ctx *c, const char *line)
 		return PV_EREPORTED;
 	}
 	rc = run_logical(c, line, c->line);
+	/* a Ctrl-C during the line is spent with the statement it stopped:
+	 * what runs before the next line (the journal's settling, the next
+	 * line's history) must not fail "interrupted" in its place; SIGHUP
+	 * and SIGTERM stay raised (pv_intr_clear) */
+	pv_intr_clear();
 	return rc;
 }
