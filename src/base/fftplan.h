@@ -15,6 +15,8 @@
 #include <complex.h>
 #include <stddef.h>
 
+#include "base/status.h"
+
 /* Aligned arrays for the transforms; free with pv_fft_free.  NULL when out
  * of memory. */
 double *pv_fft_alloc_real(size_t n);
@@ -26,6 +28,20 @@ void pv_fft_free(void *p);
 int pv_fft_r2c(size_t n, double *in, double complex *out);
 /* Half-complex to real: in[n/2 + 1] -> out[n].  in is destroyed. */
 int pv_fft_c2r(size_t n, double complex *in, double *out);
+
+/* The same transforms, with the interruption flag (interrupt.h) polled:
+ * PV_EINTR "interrupted" when it is raised.  Up to PV_FFT_BIG points
+ * these are pv_fft_r2c and pv_fft_c2r (the same bytes); above, where one
+ * FFTW call and its planning run for a second, an even n is done by the
+ * four-step algorithm from transforms of about sqrt(n / 2) points (a real
+ * transform as a complex one of n / 2), polled between their batches:
+ * the same values to rounding.  The input is destroyed, r2c's too.
+ * PV_ENUM "no FFT plan" when no plan could be made. */
+#define PV_FFT_BIG ((size_t)1 << 22)
+pv_status pv_fft_r2c_polled(size_t n, double *in, double complex *out,
+			    pv_err *e);
+pv_status pv_fft_c2r_polled(size_t n, double complex *in, double *out,
+			    pv_err *e);
 
 /* Make the plan of an r2c (kind 0) or c2r (kind 1) transform of n points
  * now, so that worker threads (threads.h) only look it up: plans are made

@@ -265,10 +265,9 @@ static pv_status grid_dev(const double *b, size_t k, double dx, double fc,
 	for (s = 1; s <= k; s++)
 		a[s] = a[P - s] = b[s];
 	/* the transform's output first touched here, polled, not in FFTW */
-	if (zero_polled((double *)A, 2 * (P / 2 + 1), e))
-		return PV_EINTR;
-	if (pv_fft_r2c(P, a, A) != 0)
-		return pv_err_set(e, PV_ENUM, "no FFT plan for %zu points", P);
+	if (zero_polled((double *)A, 2 * (P / 2 + 1), e) ||
+	    pv_fft_r2c_polled(P, a, A, e))
+		return e->code;
 	*worst = 0;
 	for (j = 0; j <= P / 2; j++) {
 		double f = (double)j / ((double)P * dx);
@@ -407,14 +406,9 @@ pv_status pv_highpass_begin(pv_highpass_state *st, const double *b,
 	}
 	for (j = 0; j < K; j++)
 		st->u[j] = b[j > k ? j - k : k - j];
-	if (pv_intr_poll(e)) {
+	if (pv_fft_r2c_polled(st->P, st->u, st->H, e) != PV_OK) {
 		pv_highpass_release(st);
-		return PV_EINTR;
-	}
-	if (pv_fft_r2c(st->P, st->u, st->H) != 0) {
-		pv_highpass_release(st);
-		return pv_err_set(e, PV_ENUM, "no FFT plan for %zu points",
-				  st->P);
+		return e->code;
 	}
 	return PV_OK;
 }
@@ -446,7 +440,7 @@ static pv_status feed_direct(pv_highpass_state *st, const double *z,
 
 /* One overlap-save block of P inputs from centre cb - k: its take
  * outputs.  A block is three passes over P points and two transforms:
- * polled between them and in the passes. */
+ * polled in the passes and the transforms (fftplan.h). */
 static pv_status fft_block(pv_highpass_state *st, const double *z,
 			   size_t first, long cb, size_t take, double *out,
 			   size_t *nput, pv_err *e)
@@ -458,15 +452,15 @@ static pv_status fft_block(pv_highpass_state *st, const double *z,
 			return PV_EINTR;
 		u[i] = ext(z, first, n, cb - (long)k + (long)i);
 	}
-	if (pv_intr_poll(e))
-		return PV_EINTR;
-	pv_fft_r2c(P, u, st->U);
+	if (pv_fft_r2c_polled(P, u, st->U, e))
+		return e->code;
 	for (j = 0; j <= P / 2; j++) {
 		if (POLLED(j, e))
 			return PV_EINTR;
 		st->U[j] *= st->H[j];
 	}
-	pv_fft_c2r(P, st->U, u);
+	if (pv_fft_c2r_polled(P, st->U, u, e))
+		return e->code;
 	for (i = 0; i < take; i++) {
 		long c = cb + (long)i;
 		if (POLLED(i, e))

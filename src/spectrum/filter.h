@@ -92,7 +92,7 @@ pv_status pv_fir_response_polled(const double *b, size_t k, double dx,
  * points per ripple period 1/(k dx) (FFT of the zero-padded weights),
  * then each grid maximum within 80 % of the largest refined by golden
  * section between its grid neighbours (the grid alone reads a ripple's
- * top up to ~3 % low).  Polled (the transform excepted): PV_EINTR when
+ * top up to ~3 % low).  Polled, the transform too (fftplan.h): PV_EINTR when
  * interrupted. */
 pv_status pv_martin_maxdev(const double *b, size_t k, double dx, double fc,
 			   double ft, double *dev, pv_err *e);

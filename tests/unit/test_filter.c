@@ -5,10 +5,12 @@
  * direct sum, and the error paths. */
 #include <math.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "../lib/ptest.h"
 #include "spectrum/filter.h"
 #include "base/fftplan.h"
+#include "base/interrupt.h"
 #include "base/window.h"
 
 #define K 300
@@ -290,6 +292,54 @@ static void errors(void)
 	      "reflection needs only n > k");
 }
 
+/* The polled transforms: the same bytes as FFTW up to PV_FFT_BIG, the
+ * same values to rounding above (the four-step), PV_EINTR with the flag
+ * raised. */
+static void polled_fft(size_t n, int same)
+{
+	double *x = pv_fft_alloc_real(n), *y = pv_fft_alloc_real(n);
+	double *r = pv_fft_alloc_real(n);
+	double complex *A = pv_fft_alloc_complex(n / 2 + 1);
+	double complex *B = pv_fft_alloc_complex(n / 2 + 1);
+	double big = 0, d = 0, dr = 0;
+	size_t i;
+	pv_err e;
+	if (!x || !y || !r || !A || !B) {
+		pt_ok(0, "out of memory for %zu points", n);
+		goto out;
+	}
+	for (i = 0; i < n; i++)
+		x[i] = y[i] = sin(0.001 * (double)i * (double)(i % 977)) +
+			      (i % 7 == 0);
+	pt_ok(pv_fft_r2c(n, x, A) == 0 && pv_fft_r2c_polled(n, y, B, &e) ==
+	      PV_OK, "r2c of %zu points, polled", n);
+	for (i = 0; i <= n / 2; i++) {
+		big = fmax(big, cabs(A[i]));
+		d = fmax(d, cabs(A[i] - B[i]));
+	}
+	memcpy(B, A, (n / 2 + 1) * sizeof *A);
+	pt_ok(pv_fft_c2r(n, A, r) == 0 && pv_fft_c2r_polled(n, B, y, &e) ==
+	      PV_OK, "c2r of %zu points, polled", n);
+	for (i = 0; i < n; i++)
+		dr = fmax(dr, fabs(r[i] - y[i]));
+	if (same)
+		pt_ok(d == 0 && dr == 0, "  the same bytes as FFTW");
+	else
+		pt_ok(d < 1e-13 * big && dr < 1e-13 * big * 2, "  FFTW's to "
+		      "rounding: %.3g, %.3g of the largest term", d / big,
+		      dr / big / 2);
+	pv_intr_raise();
+	pt_ok(pv_fft_r2c_polled(n, x, B, &e) == PV_EINTR &&
+	      pv_fft_c2r_polled(n, B, x, &e) == PV_EINTR, "  interrupted");
+	pv_intr_clear();
+out:
+	pv_fft_free(x);
+	pv_fft_free(y);
+	pv_fft_free(r);
+	pv_fft_free(A);
+	pv_fft_free(B);
+}
+
 int main(void)
 {
 	worked_design();
@@ -299,6 +349,8 @@ int main(void)
 	moving_average();
 	simple();
 	errors();
+	polled_fft(4096, 1);
+	polled_fft(PV_FFT_BIG + PV_FFT_BIG / 2, 0);
 	pv_fft_cleanup();
 	return pt_done();
 }
