@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/interrupt.h"
 #include "profile/profile.h"
 #include "road/cmd_road.h"
 #include "road/isocoh.h"
@@ -166,6 +167,10 @@ static pv_status iso_spectrum(const pv_obj *S, isojob *j, pv_err *e)
 	}
 	for (k = 0; k <= j->m; k++) {
 		double xi = (double)k * j->dx;
+		if (pv_intr_poll(e)) { /* a lag is two integrals over rows */
+			free(n);
+			return PV_EINTR;
+		}
 		j->R[k] = pv_spec_corr(n, J, rows, xi);
 		j->RX[k] = pv_spec_corr(n, J, rows,
 					sqrt(xi * xi + j->d * j->d));

@@ -13,7 +13,7 @@
  * recursion, rig's speeds, the isotropic coherency's points; the
  * filter design (Martin's weights, max_dev's grid and refinement, the
  * moving average's ripple grid, the rows of the attenuation table); also
- * the budget's size parser. */
+ * the budget's size parser; isotropic's lags from a spectrum. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -111,6 +111,10 @@ int main(void)
 	stops(c, "HK", "HK = simulate V WF output=body.acc method=rk");
 	stops(c, "DR", "DR = drive M duration=80 dt=0.02 seed=3");
 	stops(c, "RG", "RG = rig RB speed=5:30m/s:20 band=1:20Hz lambda=2");
+	/* isotropic from a spectrum: each lag of its correlations */
+	pt_ok(pt_exec(c, "SW = psd P method=welch track=left", &e) == PV_OK,
+	      "a Welch spectrum");
+	stops(c, "IC", "IC = isotropic SW output=correlation lags=100");
 	{ /* the per-frequency solve, the running rms, the lag loop and
 	   * the coherency's points by themselves (in the commands an
 	   * earlier poll, the road's sampling, the grid's, the filter's,
