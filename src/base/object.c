@@ -1,5 +1,6 @@
 /* object.c - tables with units, fields and metadata. */
 #include "base/object.h"
+#include "base/interrupt.h"
 #include "base/numfmt.h"
 
 #include "base/table.h"
@@ -313,17 +314,17 @@ static void col_head(pv_buf *b, const pv_col *c)
 		pv_buf_printf(b, "[%s]", c->unit);
 }
 
-void pv_obj_print(const pv_obj *o, pv_buf *b, int digits)
+pv_status pv_obj_print(const pv_obj *o, pv_buf *b, int digits, pv_err *e)
 {
 	size_t r;
 	int i, w = digits + 7;
 	if (o->ops && o->ops->print) {
 		o->ops->print(o, b, digits);
-		return;
+		return PV_OK;
 	}
 	if (o->ncols == 0) {
 		pv_obj_info(o, NULL, b, digits);
-		return;
+		return PV_OK;
 	}
 	pv_buf_puts(b, "#");
 	for (i = 0; i < o->ncols; i++) {
@@ -335,6 +336,9 @@ void pv_obj_print(const pv_obj *o, pv_buf *b, int digits)
 	}
 	pv_buf_putc(b, '\n');
 	for (r = 0; r < o->nrows; r++) {
+		/* a row is a few microseconds: 10^6 of them seconds */
+		if ((r & 4095) == 4095 && pv_intr_poll(e))
+			return PV_EINTR;
 		for (i = 0; i < o->ncols; i++) {
 			char num[40];
 			pv_fmt_num(num, sizeof num, pv_col_at(&o->cols[i], r),
@@ -343,6 +347,7 @@ void pv_obj_print(const pv_obj *o, pv_buf *b, int digits)
 		}
 		pv_buf_putc(b, '\n');
 	}
+	return PV_OK;
 }
 
 /* a field's value: its text, or its number to `digits` */

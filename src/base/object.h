@@ -112,8 +112,10 @@ const char *pv_obj_meta(const pv_obj *o, const char *key);
 int pv_obj_describe(pv_obj *o, const char *fmt, ...)
 	__attribute__((format(printf, 2, 3)));
 
-/* Print the whole object (its table, or the payload's own form). */
-void pv_obj_print(const pv_obj *o, pv_buf *b, int digits);
+/* Print the whole object (its table, or the payload's own form); a
+ * table's rows poll the interruption flag (interrupt.h): PV_EINTR, the
+ * rows so far left in b. */
+pv_status pv_obj_print(const pv_obj *o, pv_buf *b, int digits, pv_err *e);
 /* List fields, columns and metadata, for `info`. */
 void pv_obj_info(const pv_obj *o, const char *name, pv_buf *b, int digits);
 /* Write the table as CSV: header "name[unit],...", then rows. */

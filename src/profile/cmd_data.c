@@ -110,9 +110,8 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			pv_err_at(e, s->args[0].col, s->args[0].len);
 			return PV_ENOTFOUND;
 		}
-		pv_obj_print(o, &c->out, c->set.digits);
+		return pv_obj_print(o, &c->out, c->set.digits, e);
 	}
-	return PV_OK;
 }
 
 static pv_status cmd_info(pv_ctx *c, const pv_stmt *s, const pv_args *av,

@@ -13,7 +13,8 @@
  * recursion, rig's speeds, the isotropic coherency's points; the
  * filter design (Martin's weights, max_dev's grid and refinement, the
  * moving average's ripple grid, the rows of the attenuation table); also
- * the budget's size parser; isotropic's lags from a spectrum. */
+ * the budget's size parser; print's rows; isotropic's lags from a
+ * spectrum. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -74,6 +75,7 @@ int main(void)
 	stops(c, "G", "G = coherency P method=bt lags=2000");
 	stops(c, "D", "D = detrend P");
 	stops(c, "DA", "DA = detrend P method=average length=1000m");
+	stops(c, "", "print P"); /* its rows, every 4096 */
 	/* filter: the design and its table (no workspace input to poll) */
 	stops(c, "FM", "FM = filter dx=0.01m");
 	stops(c, "FA", "FA = filter dx=0.01m method=average length=1000m");
