@@ -36,7 +36,8 @@ int pv_fft_c2r(size_t n, double complex *in, double *out);
  * four-step algorithm from transforms of about sqrt(n / 2) points (a real
  * transform as a complex one of n / 2), polled between their batches:
  * the same values to rounding.  The input is destroyed, r2c's too.
- * PV_ENUM "no FFT plan" when no plan could be made. */
+ * PV_ENUM "no FFT plan" when no plan could be made.  Above PV_FFT_BIG
+ * they plan as they go: not from the worker threads of a team. */
 #define PV_FFT_BIG ((size_t)1 << 22)
 pv_status pv_fft_r2c_polled(size_t n, double *in, double complex *out,
 			    pv_err *e);

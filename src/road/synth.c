@@ -74,6 +74,8 @@ pv_status pv_synth_fft(size_t N, double dx, const double *G, int random_amp,
 	double c = (double)N / (2 * dx), inv = 1.0 / (double)N;
 	for (k = 0; k <= half; k++) {
 		double a = sqrt(G[k] * c);
+		if ((k & 65535) == 65535 && pv_intr_poll(e))
+			return PV_EINTR; /* 10^7 draws take a second */
 		if (G[k] <= 0 || k == 0 || (N % 2 == 0 && k == half)) {
 			work[k] = 0;
 			continue;
@@ -86,13 +88,14 @@ pv_status pv_synth_fft(size_t N, double dx, const double *G, int random_amp,
 			work[k] = a * (cos(ph) + I * sin(ph));
 		}
 	}
-	/* z_j = (1/N) sum_k X_k e^{+2 pi i jk/N}: pv_fft_c2r omits the 1/N */
-	if (pv_fft_c2r(N, work, zbuf))
-		return pv_err_set(e, PV_ENUM, "synth: no FFT plan for %zu points",
-				  N);
+	/* z_j = (1/N) sum_k X_k e^{+2 pi i jk/N}: pv_fft_c2r omits the 1/N;
+	 * polled (fftplan.h), as one FFTW call of 10^7 points is a second */
+	if (pv_fft_c2r_polled(N, work, zbuf, e))
+		return e->code == PV_ENUM ? pv_err_set(e, PV_ENUM, "synth: no "
+				   "FFT plan for %zu points", N) : e->code;
 	for (k = 0; k < N; k++)
 		z[k] = zbuf[k] * inv;
-	return PV_OK;
+	return pv_intr_poll(e);
 }
 
 struct pv_shino {
