@@ -10,6 +10,7 @@
  */
 #include "lang/interp.h"
 
+#include "base/budget.h"
 #include "lang/values.h"
 
 #include <limits.h>
@@ -118,6 +119,26 @@ void pv_resolve_path(const pv_ctx *c, const char *path, char *out, size_t n)
 	snprintf(out, n, "%s/%s", c->dir, path);
 	if (stat(out, &st) != 0)
 		snprintf(out, n, "%s", path); /* report the name as typed */
+}
+
+void pv_arg_wopt(const pv_ctx *c, const pv_args *av, pv_wopt *o)
+{
+	int i;
+	pv_wopt_init(o);
+	if (pv_cmd_key(av->cmd, "force")) {
+		o->force = pv_args_word(av, "force") == 1;
+		snprintf(o->hint, sizeof o->hint, "%s force=yes",
+			 av->cmd->synopsis);
+	}
+	for (i = 0; i < av->n; i++) {
+		const pv_val *v = &av->v[i];
+		char path[1024], what[128];
+		if (v->spec->kind != PV_K_FILE_IN || !v->given || !v->text)
+			continue;
+		pv_resolve_path(c, v->text, path, sizeof path);
+		snprintf(what, sizeof what, "%s=%s", v->spec->name, v->text);
+		(void)pv_wopt_input(o, path, what);
+	}
 }
 
 pv_status pv_lookup_field(const pv_ctx *c, const char *ref,
@@ -284,6 +305,7 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 	const char *name;
 	pv_args *a;
 	char misuse[PV_ARGS_MISUSE];
+	double held;
 
 	pv_buf_reset(&c->out);
 	if (!cmd) {
@@ -314,7 +336,10 @@ pv_status pv_exec(pv_ctx *c, const pv_stmt *s, pv_err *e)
 	 * statement and its inputs (workspace.h); a handler that runs
 	 * statements itself (source, update) makes no object */
 	pv_ws_begin(c->ws, s->text);
+	/* the statement's own account of the budget (budget.h) */
+	held = pv_budget_begin(&c->lim, &c->charge);
 	rc = cmd->run(c, s, a, &made, e);
+	pv_budget_end(&c->lim, held);
 	if (misuse[0]) /* a bug of the handler's (values.h) */
 		rc = pv_err_set(e, PV_EINTERNAL, "%s", misuse);
 	free(a);

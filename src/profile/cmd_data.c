@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "lang/interp.h"
 #include "lang/values.h"
 #include "profile/io_survey.h"
@@ -11,10 +12,9 @@
 #include "base/textfile.h"
 #include "base/units.h"
 
-enum { FMT_AUTO, FMT_CSV, FMT_ERD };
-
 static const pv_keyword kw_formats[] = {
-	{"csv", FMT_CSV}, {"txt", FMT_CSV}, {"erd", FMT_ERD}, {NULL, 0}};
+	{"csv", PV_SURVEY_TEXT}, {"txt", PV_SURVEY_TEXT}, {"erd", PV_SURVEY_ERD},
+	{NULL, 0}};
 static const pv_keyword kw_resample[] = {
 	{"none", 0}, {"linear", 1}, {NULL, 0}};
 
@@ -23,7 +23,8 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 {
 	pv_loadopts o;
 	char path[1024];
-	int fmt = pv_args_word_or(av, "format", FMT_AUTO);
+	pv_survey_fmt fmt = (pv_survey_fmt)pv_args_word_or(av, "format",
+							   PV_SURVEY_AUTO);
 	pv_status rc;
 	const pv_word *w = &s->args[0];
 
@@ -34,10 +35,7 @@ static pv_status cmd_load(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	o.units = pv_args_text_or(av, "units", NULL);
 	o.columns = pv_args_text_or(av, "columns", NULL);
 	pv_resolve_path(c, w->text, path, sizeof path);
-	if (fmt == FMT_AUTO)
-		fmt = pv_is_erd(path) ? FMT_ERD : FMT_CSV;
-	rc = fmt == FMT_ERD ? pv_load_erd(path, &o, made, e)
-			    : pv_load_text(path, &o, made, e);
+	rc = pv_load_survey(path, fmt, &o, made, e);
 	if (rc != PV_OK) {
 		if (rc == PV_EIO)
 			pv_err_at(e, w->col, w->len);
@@ -58,17 +56,16 @@ static pv_status cmd_save(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 {
 	const pv_obj *o = pv_arg_obj(c, s, 0);
 	const char *path = s->args[1].text;
+	pv_wopt wo;
 	pv_status rc;
 	(void)made;
-	if (pv_args_word(av, "force")) /* a read-only FILE may be replaced (textfile.h) */
-		pv_file_allow_readonly(path);
+	pv_arg_wopt(c, av, &wo); /* force=yes: a read-only FILE replaced */
 	if (pv_path_has_suffix(path, ".erd"))
-		rc = pv_save_erd(o, path, e);
+		rc = pv_save_erd(o, path, &wo, e);
 	else if (o->ops && o->ops->save && !pv_path_has_suffix(path, ".csv"))
-		rc = o->ops->save(o, path, e);
+		rc = o->ops->save(o, path, &wo, e);
 	else
-		rc = pv_save_csv(o, path, e);
-	pv_file_allow_readonly(NULL);
+		rc = pv_save_csv(o, path, &wo, e);
 	if (rc != PV_OK)
 		return rc;
 	pv_out(c, "saved %s to %s\n", s->args[0].text, path);
@@ -79,7 +76,6 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			   pv_obj **made, pv_err *e)
 {
 	const char *ref = s->args[0].text;
-	(void)av;
 	(void)made;
 	if (strchr(ref, '.')) {
 		const pv_field *f;
@@ -109,6 +105,16 @@ static pv_status cmd_print(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			pv_err_set(e, PV_ENOTFOUND, "no object named '%s'", ref);
 			pv_err_at(e, s->args[0].col, s->args[0].len);
 			return PV_ENOTFOUND;
+		}
+		/* the table's text is the statement's output, held until it
+		 * ends: a column of digits + 8 characters a row (object.c),
+		 * in a buffer that doubles as it grows (buf.c) */
+		if (!(o->ops && o->ops->print) &&
+		    pv_budget_charge(av->lim, 2.0 * (double)o->nrows *
+				     (o->ncols * (c->set.digits + 8.0) + 1),
+				     ref, "the table's text", e) != PV_OK) {
+			pv_err_at(e, s->args[0].col, s->args[0].len);
+			return e->code;
 		}
 		return pv_obj_print(o, &c->out, c->set.digits, e);
 	}

@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "rig/cmd_rig.h"
 #include "rig/cmd_rigargs.h"
 #include "signal/signal.h"
@@ -72,9 +73,20 @@ pv_status cmd_simulate(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		cn[j] = rows[j].name;
 		cu[j] = rows[j].unit;
 	}
+	snprintf(what, sizeof what, "a response of %zu samples in %d "
+		 "channel%s", W->nrows, nout, nout == 1 ? "" : "s");
+	if (pv_budget_charge(av->lim, 8.0 * (double)W->nrows * nout,
+			     s->args[1].text, what, e) != PV_OK) {
+		pv_err_at(e, s->args[1].col, s->args[1].len);
+		return e->code;
+	}
 	H = *made = pv_signal_new(W->nrows, dt, nout, cn, cu);
-	if (!H)
-		return pv_err_set(e, PV_ENOMEM, "out of memory");
+	if (!H) {
+		pv_budget_nomem(8.0 * (double)W->nrows * nout,
+				s->args[1].text, what, e);
+		pv_err_at(e, s->args[1].col, s->args[1].len);
+		return e->code;
+	}
 	for (j = 0; j < nout; j++)
 		y[j] = pv_signal_ch_mut(H, j);
 	rc = pv_sim_response(&m, rows, nout, method == SIM_EXACT, dt, RK_TOL,

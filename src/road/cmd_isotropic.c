@@ -9,6 +9,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "base/interrupt.h"
 #include "profile/profile.h"
 #include "road/cmd_road.h"
@@ -46,6 +47,26 @@ typedef struct isojob {
 	char how[200];     /* the route, for the summary */
 } isojob;
 
+/* The budget of m lags: R and R_RL (charged now), then J_D and J_X, an
+ * object of 4 columns of them and a profile's correlation workspace,
+ * naming lags= (else the object). */
+static pv_status iso_need(isojob *j, size_t m, pv_err *e)
+{
+	double lag = 8.0 * ((double)m + 1);
+	const char *key = j->label;
+	char kv[64], what[64];
+	if (pv_args_given(j->av, "lags")) {
+		snprintf(kv, sizeof kv, "lags=%zu", m);
+		key = kv;
+	}
+	snprintf(what, sizeof what, "an isotropic model of %zu lags", m);
+	if (pv_budget_need(j->lim, 8 * lag + pv_correl_bytes(m, 0, j->lim),
+			   key, what, e) != PV_OK ||
+	    pv_budget_charge(j->lim, 2 * lag, key, what, e) != PV_OK)
+		return pv_args_at(j->av, "lags", e);
+	return PV_OK;
+}
+
 /* lags= (default def, at most max) and the arrays of R and R_RL. */
 static pv_status iso_lags(size_t def, size_t max, isojob *j, pv_err *e)
 {
@@ -60,6 +81,8 @@ static pv_status iso_lags(size_t def, size_t max, isojob *j, pv_err *e)
 		return pv_err_set(e, PV_EARG, "too few samples or spectrum "
 				  "rows for the isotropic model");
 	j->m = (size_t)v;
+	if (iso_need(j, j->m, e) != PV_OK)
+		return e->code;
 	j->R = malloc(2 * (j->m + 1) * sizeof *j->R);
 	if (!j->R)
 		return pv_err_nomem(e);
@@ -110,6 +133,7 @@ static pv_status iso_profile(const pv_obj *p, isojob *j, pv_err *e)
 static pv_status positive_rows(const pv_obj *S, isojob *j, double **nout,
 			       double **Jout, size_t *rows, pv_err *e)
 {
+	/* bounded: copies of the spectrum's rows */
 	const pv_col *cn = pv_obj_col(S, "n"), *cj = pv_obj_col(S, "J");
 	size_t k, m = 0;
 	double *n, *J;
@@ -184,6 +208,7 @@ static pv_status iso_spectrum(const pv_obj *S, isojob *j, pv_err *e)
 static pv_status coh_object(size_t rows, pv_obj **made, double **on,
 			    double **og, double **oj, double **ox, pv_err *e)
 {
+	/* budget: iso_need */
 	pv_obj *o = *made = pv_obj_new(PV_OBJ_FUNCTION, rows);
 	*on = o ? pv_obj_add_col(o, "n", "c/m") : NULL;
 	*og = *on ? pv_obj_add_col(o, "g", "") : NULL;
@@ -195,6 +220,7 @@ static pv_status coh_object(size_t rows, pv_obj **made, double **on,
 /* Raw route: J_D and J_X through the lag window (A2.9-A2.13). */
 static pv_status iso_coherency(isojob *j, pv_obj **made, pv_err *e)
 {
+	/* budget: iso_need */
 	double *JD = malloc(2 * (j->m + 1) * sizeof *JD), *JX, *on, *og, *oj,
 	       *ox;
 	size_t r, rows = 0, i = 0, outside = 0;
@@ -360,6 +386,7 @@ static pv_status fit_estimate(const pv_ctx *c, const pv_obj *p, isojob *j,
 	    pv_specest_run(X->v, R && L ? L->v : NULL, p->nrows,
 			   pv_profile_dx(p), &o, t, e))
 		return e->code;
+	/* budget: pv_specest_bytes */
 	if (!(*J = malloc((t->nrows ? t->nrows : 1) * sizeof **J)))
 		return pv_err_nomem(e);
 	for (i = 0; i < t->nrows; i++) {
@@ -382,6 +409,7 @@ static pv_status law_coherency(isojob *j, const pv_roadlaw *m,
 			       const double *n, double *J, size_t k,
 			       pv_obj **made, pv_err *e)
 {
+	/* bounded: copies of the spectrum's rows */
 	double lo = fmin(n[0], 0.5 * PV_N0_DODDS);
 	double hi = fmax(n[k - 1], 2.0 * PV_N0_DODDS), *tn;
 	size_t i, pts = (size_t)ceil(50 * log10(hi / lo)) + 2;
@@ -440,6 +468,7 @@ static pv_status iso_fit(const pv_ctx *c, const pv_obj *p, isojob *j,
 static pv_status iso_correlation(const isojob *j, pv_obj **made,
 				 pv_err *e)
 {
+	/* budget: iso_need */
 	pv_obj *o = *made = pv_obj_new(PV_OBJ_FUNCTION, j->m + 1);
 	double *R, *RX;
 	if (!o || pv_obj_add_xcol(o, "lag", "m", 0, j->dx) ||

@@ -10,6 +10,7 @@
 #include <unistd.h>
 
 #include "lang/parse.h"
+#include "base/filewrite.h"
 #include "base/textfile.h"
 
 #define KEEP_JOURNALS 20
@@ -28,7 +29,7 @@ typedef struct entry {
 
 struct pv_journal {
 	const pv_cmdgroup *cmds; /* whose flags say what to leave out */
-	FILE *f;         /* the journal file, or NULL (in memory) */
+	pv_filea f;      /* the journal file (f.fd < 0: in memory) */
 	char path[1100]; /* its name */
 	char cwd[1024];  /* working directory when it started */
 	entry *v;        /* statements in order; owned */
@@ -105,6 +106,7 @@ pv_journal *pv_journal_mem(const pv_cmdgroup *cmds, const char *cwd)
 	pv_journal *j = calloc(1, sizeof *j);
 	if (!j)
 		return NULL;
+	j->f.fd = -1;
 	j->cmds = cmds;
 	if (cwd)
 		snprintf(j->cwd, sizeof j->cwd, "%s", cwd);
@@ -118,13 +120,14 @@ pv_status pv_journal_open(pv_journal **jp, const pv_cmdgroup *cmds,
 	struct tm tm;
 	char stamp[32];
 	pv_journal *j = pv_journal_mem(cmds, cwd);
+	pv_err te; /* of each name tried */
 	int k;
 	*jp = NULL;
 	if (!j)
 		return pv_err_nomem(e);
 	gmtime_r(&now, &tm);
 	strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &tm);
-	for (k = 1; k < 100 && !j->f; k++) {
+	for (k = 1; k < 100 && j->f.fd < 0; k++) {
 		/* a second journal in the same second gets a suffix */
 		if (k == 1)
 			snprintf(j->path, sizeof j->path, "%s/session-%s-%ld.pave",
@@ -133,20 +136,27 @@ pv_status pv_journal_open(pv_journal **jp, const pv_cmdgroup *cmds,
 			snprintf(j->path, sizeof j->path,
 				 "%s/session-%s-%ld-%d.pave", dir, stamp,
 				 (long)getpid(), k);
-		j->f = fopen(j->path, "wx");
-		if (!j->f && errno != EEXIST)
+		/* a new file only: never a name planted there, link or not */
+		if (pv_filea_create(&j->f, j->path, &te) != PV_OK &&
+		    j->f.errnum != EEXIST)
 			break;
 	}
-	if (!j->f) {
+	if (j->f.fd < 0) {
 		pv_err_set(e, PV_EIO, "cannot open journal '%s': %s", j->path,
-			   strerror(errno));
+			   strerror(j->f.errnum));
 		free(j);
 		return e->code;
 	}
 	strftime(stamp, sizeof stamp, "%Y-%m-%d %H:%M:%S UTC", &tm);
-	fprintf(j->f, "# pave journal, started %s\n# cwd: %s\n", stamp,
-		j->cwd);
-	fflush(j->f);
+	{
+		pv_buf b;
+		pv_buf_init(&b);
+		pv_buf_printf(&b, "# pave journal, started %s\n# cwd: %s\n",
+			      stamp, j->cwd);
+		if (!b.oom)
+			(void)pv_filea_lines(&j->f, b.s, b.len, &te);
+		pv_buf_release(&b);
+	}
 	prune(dir);
 	*jp = j;
 	return PV_OK;
@@ -157,8 +167,8 @@ void pv_journal_close(pv_journal *j)
 	int i;
 	if (!j)
 		return;
-	if (j->f) {
-		fclose(j->f);
+	if (j->f.fd >= 0) {
+		pv_filea_close(&j->f);
 		if (j->n == 0) /* nothing typed: nothing to recover */
 			remove(j->path);
 	}
@@ -170,29 +180,38 @@ void pv_journal_close(pv_journal *j)
 
 const char *pv_journal_path(const pv_journal *j)
 {
-	return j->f ? j->path : "";
+	return j->f.fd >= 0 ? j->path : "";
 }
 
-/* Write a line and flush it; the first failure is reported once through
- * the context's report hook (a full disk must not pass unnoticed) and the
+/* Write a line, whole or not at all (pv_filea_lines: a full disk never
+ * leaves half a line); the first failure is reported once through the
+ * context's report hook (a full disk must not pass unnoticed) and the
  * journal file is given up, the statements still kept in memory. */
 static void put_line(pv_journal *j, const pv_ctx *c, const char *pre,
 		     const char *text)
 {
-	pv_err e;
-	int ok;
-	if (!j->f || j->werr)
+	pv_err e, we;
+	pv_buf b;
+	pv_status rc;
+	if (j->f.fd < 0 || j->werr)
 		return;
-	errno = 0;
-	ok = fprintf(j->f, "%s%s\n", pre, text) >= 0;
-	ok = fflush(j->f) == 0 && ok;
-	if (ok)
+	pv_buf_init(&b);
+	pv_buf_printf(&b, "%s%s\n", pre, text);
+	pv_err_clear(&we);
+	rc = b.oom ? pv_err_nomem(&we) : pv_filea_lines(&j->f, b.s, b.len, &we);
+	pv_buf_release(&b);
+	if (rc == PV_OK)
 		return;
 	j->werr = 1;
+	/* the file holds whole lines (the failed one cut back): its last
+	 * line loses its line end, so --recover tells that the journal
+	 * stopped here while the session went on (pv_journal_load) */
+	(void)pv_filea_unend(&j->f);
 	pv_err_clear(&e);
 	pv_err_set(&e, PV_EIO, "cannot write the journal '%s': %s; from here "
 		   "on the session is journaled in memory only (record still "
-		   "works)", j->path, strerror(errno ? errno : EIO));
+		   "works)", j->path, rc == PV_ENOMEM ? "out of memory"
+		   : strerror(j->f.errnum ? j->f.errnum : EIO));
 	snprintf(e.file, sizeof e.file, "pave");
 	if (c && c->report)
 		c->report(c->user, &e, NULL);
@@ -327,14 +346,15 @@ pv_status pv_journal_record(pv_journal *j, const pv_ctx *c, pv_buf *b,
 /* Whether a journal file holds a statement (a line that is no comment). */
 static int has_statement(const char *path)
 {
-	FILE *f = fopen(path, "r");
-	char line[256];
+	pv_lines rd;
+	pv_err e;
 	int r = 0;
-	if (!f)
+	pv_err_clear(&e);
+	if (pv_lines_open(&rd, path, &e) != PV_OK)
 		return 0;
-	while (!r && fgets(line, sizeof line, f))
-		r = line[0] != '#' && line[0] != '\n';
-	fclose(f);
+	while (!r && pv_lines_next(&rd, &e) > 0)
+		r = rd.s[0] != '#' && rd.s[0] != '\0';
+	pv_lines_release(&rd);
 	return r;
 }
 
@@ -359,11 +379,13 @@ void pv_journal_info_init(pv_journal_info *in)
 {
 	memset(in, 0, sizeof *in);
 	pv_buf_init(&in->unfinished);
+	pv_buf_init(&in->cut);
 }
 
 void pv_journal_info_release(pv_journal_info *in)
 {
 	pv_buf_release(&in->unfinished);
+	pv_buf_release(&in->cut);
 }
 
 /* The outcome of the statement held in prev: into b when it finished. */
@@ -381,34 +403,64 @@ static void settle_loaded(const pv_cmdgroup *cmds, pv_buf *b,
 		in->nintr++;
 }
 
+/* The outcome a mark line s records, or -1 when s is none. */
+static int state_of(const char *s)
+{
+	return strcmp(s, DONE_MARK) == 0 ? DONE : strcmp(s, FAILED_MARK) == 0
+	       ? FAILED : strcmp(s, INTR_MARK) == 0 ? INTERRUPTED : -1;
+}
+
+/* The journal's last line, s, has no line end.  Every line is written
+ * whole with its line end, and a write that fails (a full disk) is cut
+ * back and takes the line end off the line before (put_line), so the
+ * journal stopped there while the session went on: no statement was
+ * running when the session ended.  The statement of that line (cut
+ * short, or whole with its outcome not written) or the one whose mark
+ * it cut (prev) is not replayed: it goes to in->cut.  (A whole mark is
+ * the outcome of prev, settled by the caller.) */
+static void last_cut(const pv_cmdgroup *cmds, const char *s,
+		     const pv_buf *prev, int have, pv_journal_info *in)
+{
+	if (s[0] && s[0] != '#') { /* the statement itself */
+		if (!skipped(cmds, s))
+			pv_buf_puts(&in->cut, s);
+	}
+	else if (have && strncmp(s, "#!", 2) == 0 &&
+		 !skipped(cmds, prev->s)) /* its outcome */
+		pv_buf_puts(&in->cut, prev->s);
+}
+
 pv_status pv_journal_load(const pv_cmdgroup *cmds, const char *path,
 			  pv_buf *b, char *cwd, size_t n, pv_journal_info *in,
 			  pv_err *e)
 {
-	FILE *f;
 	pv_lines rd;
 	pv_buf prev;
 	int r, have = 0;
-	pv_status rc = pv_file_open(path, &f, e);
+	pv_status rc = pv_lines_open(&rd, path, e);
 	if (rc != PV_OK)
 		return rc;
 	cwd[0] = '\0';
 	pv_buf_init(&prev);
-	pv_lines_init(&rd, f, path);
 	while ((r = pv_lines_next(&rd, e)) > 0) {
 		const char *s = rd.s;
 		int state = -1;
+		if (!rd.ended) { /* cut short: the last line */
+			if (have && s[0] && s[0] != '#') /* as below */
+				settle_loaded(cmds, b, &prev, DONE, in);
+			if (have && state_of(s) >= 0) /* whole, but its end */
+				settle_loaded(cmds, b, &prev, state_of(s), in);
+			else
+				last_cut(cmds, s, &prev, have, in);
+			in->cutline = rd.line;
+			have = 0;
+			break;
+		}
 		if (strncmp(s, "# cwd: ", 7) == 0 && !cwd[0]) {
 			snprintf(cwd, n, "%s", s + 7);
 			continue;
 		}
-		if (strcmp(s, DONE_MARK) == 0)
-			state = DONE;
-		else if (strcmp(s, FAILED_MARK) == 0)
-			state = FAILED;
-		else if (strcmp(s, INTR_MARK) == 0)
-			state = INTERRUPTED;
-		if (state >= 0) {
+		if ((state = state_of(s)) >= 0) {
 			if (have)
 				settle_loaded(cmds, b, &prev, state, in);
 			have = 0;
@@ -428,6 +480,5 @@ pv_status pv_journal_load(const pv_cmdgroup *cmds, const char *path,
 		pv_buf_puts(&in->unfinished, prev.s);
 	pv_buf_release(&prev);
 	pv_lines_release(&rd);
-	fclose(f);
 	return r < 0 ? e->code : PV_OK;
 }

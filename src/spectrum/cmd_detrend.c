@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "base/budget.h"
 #include "profile/cmd_stream.h"
 #include "profile/profile.h"
 #include "spectrum/cmd_filter.h"
@@ -33,6 +34,7 @@ static int detrend_track(pv_obj *q, int t, const double *z, size_t n,
 
 static pv_obj *new_like(const pv_obj *p, size_t n, double x0)
 {
+	/* budget: cmd_detrend */
 	const char *names[PV_MAX_TRACKS];
 	int t, nt = pv_profile_ntracks(p);
 	for (t = 0; t < nt && t < PV_MAX_TRACKS; t++)
@@ -138,14 +140,18 @@ static int file_fields(pv_obj *o, const pv_hpwrite *h, const pv_hpdesign *d,
 			       r->dx);
 }
 
-/* The high-pass d over the rows r to opath. */
-static pv_status file_write(const pv_args *av, const pv_rows *r,
-			    const pv_hpdesign *d, int ends, const char *opath,
-			    pv_hpwrite *h, pv_err *e)
+/* The high-pass d over the rows r to opath: the write's options from
+ * the table (the file= read is an input, which no spelling or link of
+ * output= may overwrite). */
+static pv_status file_write(const pv_ctx *c, const pv_args *av,
+			    const pv_rows *r, const pv_hpdesign *d, int ends,
+			    const char *opath, pv_hpwrite *h, pv_err *e)
 {
+	pv_wopt wo;
 	if (pv_hpwrite_begin(h, r, d->b, d->k, (pv_ends)ends, e) != PV_OK)
 		return e->code;
-	if (pv_hpwrite_open(h, opath, e) != PV_OK)
+	pv_arg_wopt(c, av, &wo);
+	if (pv_hpwrite_open(h, opath, &wo, e) != PV_OK)
 		return pv_args_at(av, "output", e);
 	return pv_hpwrite_run(h, e);
 }
@@ -164,8 +170,6 @@ static pv_status detrend_file(pv_ctx *c, const pv_args *av, int method,
 	    pv_stream_from_args(c, av, 1, &st, path, sizeof path, e))
 		return e->code;
 	pv_resolve_path(c, oname, opath, sizeof opath);
-	if (strcmp(opath, path) == 0)
-		return pv_args_err(av, "output", e, "is the file being read");
 	if (pv_arg_highpass(av, method, st.dx, fname, st.n, ends, &d, e)) {
 		free(d.b);
 		return e->code;
@@ -173,7 +177,7 @@ static pv_status detrend_file(pv_ctx *c, const pv_args *av, int method,
 	if (st.chunk < pv_hpwrite_chunk(d.k))
 		st.chunk = pv_hpwrite_chunk(d.k);
 	pv_stream_rows(&st, &r);
-	rc = file_write(av, &r, &d, ends, opath, &h, e);
+	rc = file_write(c, av, &r, &d, ends, opath, &h, e);
 	if (rc == PV_OK && (!(*made = pv_obj_new(PV_OBJ_TABLE, 0)) ||
 			    file_fields(*made, &h, &d, method, ends, opath,
 					fname, oname)))
@@ -210,6 +214,14 @@ pv_status cmd_detrend(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	if (p->nrows == 0)
 		return pv_err_set(e, PV_EARG, "'%s' has no samples",
 				  s->args[0].text);
+	/* the detrended tracks, at most as many as P's (the filter's own
+	 * work is asked where it is made, filter.c) */
+	if (pv_budget_charge(av->lim, 8.0 * (double)p->nrows *
+			     pv_profile_ntracks(p), s->args[0].text,
+			     "the detrended profile", e) != PV_OK) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return e->code;
+	}
 	memset(&d, 0, sizeof d);
 	if (method == PV_HP_MEAN || method == PV_HP_LINEAR) {
 		static const char *const keys[] = {"length", "cutoff",

@@ -3,6 +3,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 
+#include "base/budget.h"
 #include "spectrum/cmd_spectrum.h"
 #include "spectrum/gauss.h"
 #include "profile/profile.h"
@@ -10,6 +11,7 @@
 pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			pv_obj **made, pv_err *e)
 {
+	/* bounded: bins= of at most 10^5 (the table) */
 	const pv_obj *p = pv_arg_obj(c, s, 0);
 	const char *name = NULL, *unit;
 	double *z = NULL, width, span, *zc, *den, *gs, *cnt;
@@ -25,8 +27,8 @@ pv_status cmd_histogram(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	span = pv_args_num(av, "span");
 	if (pv_arg_track(av, &sel, &width, e))
 		return e->code;
-	if ((rc = pv_arg_series(p, s->args[0].text, sel, width, &z, &name,
-				&unit, e)) != PV_OK)
+	if ((rc = pv_arg_series(av, p, s->args[0].text, sel, width, &z,
+				&name, &unit, e)) != PV_OK)
 		return rc;
 	o = *made = pv_obj_new(PV_OBJ_FUNCTION, (size_t)bins);
 	zc = o ? pv_obj_add_col(o, "z", unit) : NULL;
@@ -100,6 +102,14 @@ pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 	if (lambda < 0)
 		return pv_args_err(av, "level", e, "expected a level lambda "
 				     ">= 0 in standard deviations");
+	/* a track at a time: its periodogram, and a copy of a track chosen
+	 * (charged by pv_arg_series) */
+	if (pv_budget_need(av->lim, pv_peaks_bytes(p->nrows) +
+			   (sel == PV_TRACK_ALL ? 0 : 8.0 * (double)p->nrows),
+			   s->args[0].text, "the peaks of a track", e)) {
+		pv_err_at(e, s->args[0].col, s->args[0].len);
+		return e->code;
+	}
 	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
 	if (!o)
 		return pv_err_nomem(e);
@@ -116,8 +126,8 @@ pv_status cmd_peaks(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 			unit = col->unit;
 			z = col->v;
 		} else {
-			rc = pv_arg_series(p, s->args[0].text, sel, width, &own,
-					   &name, &unit, e);
+			rc = pv_arg_series(av, p, s->args[0].text, sel,
+					   width, &own, &name, &unit, e);
 			z = own;
 		}
 		if (rc == PV_OK)
