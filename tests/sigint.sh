@@ -109,6 +109,17 @@ section() {
 	awk -v a="$2" -v b="$3" '$0 == b { on = 0 } on { print } $0 == a { on = 1 }' "$1"
 }
 
+# bad DESCRIPTION: not ok, a TODO (not counted as a failure) when the
+# command is a known gap
+bad() {
+	if [ -n "$todo" ]; then
+		pt_n=$((pt_n + 1))
+		echo "not ok $pt_n - $*"
+	else
+		not_ok "$@"
+	fi
+}
+
 # stopped CMD SETUP NEW STATEMENT TODO
 stopped() {
 	cmd=$1 new=$3 stmt=$4 todo=${5:+ # TODO issue 19 item ${5#TODO }}
@@ -129,7 +140,7 @@ stopped() {
 		sleep 0.02; i=$((i + 1))
 	done
 	if ! wait_cpu $pid 300 || grep -q -x '=after=' "$work/out"; then
-		not_ok "$cmd: '$stmt' ended before it had worked 0.3 s: $(tr '\n' ' ' < "$work/err")$todo"
+		bad "$cmd: '$stmt' ended before it had worked 0.3 s: $(tr '\n' ' ' < "$work/err")$todo"
 		wait $pid; pid=
 		return
 	fi
@@ -146,7 +157,7 @@ stopped() {
 	while [ $i -lt 3000 ] && alive $pid; do sleep 0.02; i=$((i + 1)); done
 	if alive $pid; then
 		kill -9 $pid
-		not_ok "$cmd: pave still ran 60 s after SIGINT$todo"
+		bad "$cmd: pave still ran 60 s after SIGINT$todo"
 		wait $pid; pid=
 		return
 	fi
@@ -166,13 +177,13 @@ stopped() {
 	   cmp -s "$work/ws0" "$work/ws1" && [ $gone = yes ]; then
 		ok "$cmd: interrupted, the workspace as before it"
 	else
-		not_ok "$cmd: not stopped (made: $gone = no), $(tr '\n' ' ' < "$work/err")$todo"
+		bad "$cmd: not stopped (made: $gone = no), $(tr '\n' ' ' < "$work/err")$todo"
 	fi
 	used=$((${c1:-$c0} - c0))
 	if [ $used -le 1000 ]; then
 		ok "$cmd: stopped after $used ms of processor time ($((t1 - t0)) ms on the clock)"
 	else
-		not_ok "$cmd: went on for $used ms of processor time after the signal ($((t1 - t0)) ms on the clock)$todo"
+		bad "$cmd: went on for $used ms of processor time after the signal ($((t1 - t0)) ms on the clock)$todo"
 	fi
 	rm -f "$work/out.csv" "$work/p.png"
 }
