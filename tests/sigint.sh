@@ -130,13 +130,16 @@ stopped() {
 		echo 'echo =after='; echo 'list'; echo 'echo =end='
 	} > "$work/in"
 	line=$(grep -n -x -F "$stmt" "$work/in" | cut -d: -f1)
+	# gone before the job starts: its redirection may come after the
+	# first look for "=started=" below
+	rm -f "$work/out" "$work/err"
 	HOME=$work/home XDG_STATE_HOME=$work/state \
 		env --default-signal=INT "$PAVE" --line < "$work/in" \
 		> "$work/out" 2> "$work/err" &
 	pid=$!
 	i=0
 	while [ $i -lt 3000 ] && alive $pid &&
-	      ! grep -q -x '=started=' "$work/out"; do
+	      ! grep -s -q -x '=started=' "$work/out"; do
 		sleep 0.02; i=$((i + 1))
 	done
 	if ! wait_cpu $pid 300 || grep -q -x '=after=' "$work/out"; then
