@@ -10,8 +10,11 @@
  * against speed) and points; the IRI chunks (iri, iri continuous,
  * agree), agree's lags, comfort of a history; simulate's steps (exact
  * and rk), wheels (FFT passes and cosine terms), drive's lines, shape's
- * recursion, rig's speeds, the isotropic coherency's points; also the
- * budget's size parser. */
+ * recursion, rig's speeds, the isotropic coherency's points; the
+ * filter design (Martin's weights, max_dev's grid and refinement, the
+ * moving average's ripple grid, the rows of the attenuation table); also
+ * the budget's size parser; print's rows; isotropic's lags from a
+ * spectrum. */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -26,6 +29,7 @@
 #include "index/agree.h"
 #include "index/comfort.h"
 #include "road/isocoh.h"
+#include "spectrum/filter.h"
 #include "vehicle/response.h"
 #include "vehicle/vehicle.h"
 #include "lang/interp.h"
@@ -70,6 +74,11 @@ int main(void)
 	stops(c, "K", "K = psd P method=welch track=left");
 	stops(c, "G", "G = coherency P method=bt lags=2000");
 	stops(c, "D", "D = detrend P");
+	stops(c, "DA", "DA = detrend P method=average length=1000m");
+	stops(c, "", "print P"); /* its rows, every 4096 */
+	/* filter: the design and its table (no workspace input to poll) */
+	stops(c, "FM", "FM = filter dx=0.01m");
+	stops(c, "FA", "FA = filter dx=0.01m method=average length=1000m");
 	stops(c, "Q", "Q = synth RB length=2000m dx=0.1m method=shinozuka "
 	      "terms=50");
 	stops(c, "W", "W = sweep V param=speed values=5:30m/s:6 road=RB "
@@ -104,6 +113,10 @@ int main(void)
 	stops(c, "HK", "HK = simulate V WF output=body.acc method=rk");
 	stops(c, "DR", "DR = drive M duration=80 dt=0.02 seed=3");
 	stops(c, "RG", "RG = rig RB speed=5:30m/s:20 band=1:20Hz lambda=2");
+	/* isotropic from a spectrum: each lag of its correlations */
+	pt_ok(pt_exec(c, "SW = psd P method=welch track=left", &e) == PV_OK,
+	      "a Welch spectrum");
+	stops(c, "IC", "IC = isotropic SW output=correlation lags=100");
 	{ /* the per-frequency solve, the running rms, the lag loop and
 	   * the coherency's points by themselves (in the commands an
 	   * earlier poll, the road's sampling, the grid's, the filter's,
@@ -158,6 +171,33 @@ int main(void)
 		      pv_isocoh(n, J, 3, 1.22, nq, 3, g, &e) == PV_OK,
 		      "  and without the flag they succeed (lag 0 of a run "
 		      "against itself)");
+	}
+	{ /* the design's loops by themselves: Martin's weights, max_dev
+	   * (the grid, then each golden section's sums over the weights),
+	   * the moving average's ripple, one row of the table */
+		enum { K = 100000 };
+		static double w[K + 1];
+		double dev = -1, B = -1;
+		pv_intr_raise();
+		pt_ok(pv_martin_design(0.01, 0.02, 0.01, K, w, NULL, &e) ==
+		      PV_EINTR && pv_ma_maxdev(K, &dev, &e) == PV_EINTR &&
+		      dev == -1, "pv_martin_design, pv_ma_maxdev: interrupted");
+		pv_intr_clear();
+		pt_ok(pv_martin_design(0.01, 0.02, 0.01, K, w, NULL, &e) ==
+		      PV_OK && pv_ma_maxdev(K, &dev, &e) == PV_OK && dev > 0.2 &&
+		      dev < 0.25, "  and without the flag they succeed "
+		      "(ripple %g)", dev);
+		pv_intr_raise();
+		pt_ok(pv_martin_maxdev(w, K, 0.01, 0.01, 0.02, &dev, &e) ==
+		      PV_EINTR && pv_fir_response_polled(w, K, 0.01, 0.1, &B,
+		      &e) == PV_EINTR && B == -1,
+		      "pv_martin_maxdev, pv_fir_response_polled: interrupted");
+		pv_intr_clear();
+		pt_ok(pv_martin_maxdev(w, K, 0.01, 0.01, 0.02, &dev, &e) ==
+		      PV_OK && pv_fir_response_polled(w, K, 0.01, 0.1, &B, &e) ==
+		      PV_OK && B == pv_fir_response(w, K, 0.01, 0.1),
+		      "  and without the flag they succeed, the polled sum "
+		      "the same bytes as the plain one");
 	}
 	snprintf(path, sizeof path, "%s/p.csv", dir);
 	{
