@@ -72,7 +72,8 @@ bench: $(bench_programs) src/pave
 # alone at the end (the order of their times in the sanitizer build, where
 # they are longest; scripts/test runs both builds' suites at once).
 # make check TESTS='...' keeps working: the order is taken from TESTS.
-long_tests = tests/stream.sh tests/sessions/run-sessions.sh \
+long_tests = tests/audit.sh tests/sigint.sh tests/unit/test_budget_all \
+	tests/stream.sh tests/sessions/run-sessions.sh \
 	tests/threads.sh tests/batch.sh tests/save-safe.sh tests/determinism.sh \
 	tests/fuzz/replay.sh tests/unit/test_fastio tests/unit/test_rig \
 	tests/docs/check-commands.sh tests/layering.sh
