@@ -1,23 +1,22 @@
 /* fuzz_survey.c - libFuzzer harness: any bytes as a survey file, read as
  * text and as ERD.  Replayed by make check over tests/fuzz/corpus/survey,
  * tests/bad and data/surveys; fuzzed by make fuzz (tests/fuzz/fuzz.am).
+ * The input is written in the current folder (a scratch folder, on tmpfs
+ * under make fuzz): under /tmp it cost a disk write per run.
  * (436k and 363k runs of the two harnesses for 150 s each found no crash
  * on 2026-12-14.) */
 #include <stdint.h>
 #include <stdio.h>
-#include <unistd.h>
 
 #include "profile/io_survey.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-	static char path[64];
-	pv_loadopts o = {0, NULL, NULL, 0};
+	static const char path[] = "fuzz-survey-input";
+	pv_loadopts o = {0};
 	pv_obj *p = NULL;
 	pv_err e;
 	FILE *f;
-	if (!path[0])
-		snprintf(path, sizeof path, "/tmp/pave-fuzz-%d", (int)getpid());
 	f = fopen(path, "wb");
 	if (!f)
 		return 0;

@@ -2,13 +2,14 @@
  * reads must save and read back to the same vehicle (model, name, every
  * parameter bit for bit), else abort().  Built by make check with the
  * plain driver (replay.c) over tests/fuzz/corpus/vehicle, and by make fuzz
- * with libFuzzer. */
+ * with libFuzzer.  The files are written in the current folder (a
+ * scratch folder, on tmpfs under make fuzz): under /tmp each run cost the
+ * safe writer's fsync on disk. */
 #include <math.h>
 #include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <unistd.h>
 
 #include "vehicle/vehicle.h"
 
@@ -25,15 +26,11 @@ static int same(const pv_vehicle *a, const pv_vehicle *b)
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-	static char in[64], out[64];
+	static const char in[] = "fuzz-vehicle-in.veh";
+	static const char out[] = "fuzz-vehicle-out.veh";
 	pv_vehicle v, w;
 	pv_err e;
 	FILE *f;
-	if (!in[0]) {
-		snprintf(in, sizeof in, "/tmp/pave-fuzzveh-%d.veh", (int)getpid());
-		snprintf(out, sizeof out, "/tmp/pave-fuzzveh-%d-out.veh",
-			 (int)getpid());
-	}
 	f = fopen(in, "wb");
 	if (!f)
 		return 0;
