@@ -8,7 +8,7 @@
  * in a 110-byte file had its 2.24 GiB allocated (untouched, so instant in
  * pave) before the data was found short, which under ASan took 10 s.
  * (436k and 363k runs of the two harnesses for 150 s each found no crash
- * on 2026-12-14.) */
+ * on 2026-12-14; 10^6 runs on 2026-12-21 none, only that slow unit.) */
 #include <stdint.h>
 #include <stdio.h>
 
