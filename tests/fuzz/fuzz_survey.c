@@ -1,23 +1,28 @@
 /* fuzz_survey.c - libFuzzer harness: any bytes as a survey file, read as
  * text and as ERD.  Replayed by make check over tests/fuzz/corpus/survey,
  * tests/bad and data/surveys; fuzzed by make fuzz (tests/fuzz/fuzz.am).
+ * The input is written in the current folder (a scratch folder, on tmpfs
+ * under make fuzz): under /tmp it cost a disk write per run.
+ * The loads run under the smallest settable budget (16 MiB): with the
+ * default one (an eighth of the memory) an ERD header of 2 10^8 samples
+ * in a 110-byte file had its 2.24 GiB allocated (untouched, so instant in
+ * pave) before the data was found short, which under ASan took 10 s.
  * (436k and 363k runs of the two harnesses for 150 s each found no crash
- * on 2026-12-14.) */
+ * on 2026-12-14; 10^6 runs on 2026-12-21 none, only that slow unit.) */
 #include <stdint.h>
 #include <stdio.h>
-#include <unistd.h>
 
+#include "base/budget.h"
 #include "profile/io_survey.h"
 
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
-	static char path[64];
-	pv_loadopts o = {0, NULL, NULL, 0};
+	static const char path[] = "fuzz-survey-input";
+	static const pv_limits lim = {.memory = PV_BUDGET_MIN, .threads = 1};
+	pv_loadopts o = {0};
 	pv_obj *p = NULL;
 	pv_err e;
 	FILE *f;
-	if (!path[0])
-		snprintf(path, sizeof path, "/tmp/pave-fuzz-%d", (int)getpid());
 	f = fopen(path, "wb");
 	if (!f)
 		return 0;
@@ -26,6 +31,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 	if (size && data[0] & 1)
 		o.dx = 0.1;
 	o.resample = size > 1 && (data[1] & 1);
+	o.lim = &lim;
 	if (pv_load_text(path, &o, &p, &e) == PV_OK)
 		pv_obj_free(p);
 	p = NULL;
