@@ -35,6 +35,7 @@ include src/road/road.am
 include src/vehicle/vehicle.am
 include src/index/index.am
 include src/rig/rig.am
+include src/fatigue/fatigue.am
 include src/plot/plot.am
 include ui/ui.am
 include tests/tests.am
@@ -46,7 +47,7 @@ EXTRA_DIST += DESIGN.md $(MAN_PARTS) src/main.am src/base/base.am src/lang/lang.
 	src/shell/shell.am src/profile/profile.am src/signal/signal.am \
 	src/spectrum/spectrum.am \
 	src/road/road.am src/vehicle/vehicle.am src/index/index.am \
-	src/rig/rig.am src/plot/plot.am \
+	src/rig/rig.am src/fatigue/fatigue.am src/plot/plot.am \
 	ui/ui.am tests/tests.am
 
 # (into the source tree, which two build folders may share: each writes
