@@ -1,0 +1,272 @@
+/* spectral.c - spectral moments and the amplitude densities of the
+ * narrow-band, Wirsching-Light, Dirlik, Tovo-Benasciutti and Zhao-Baker
+ * methods (spectral.h). */
+#include "fatigue/spectral.h"
+
+#include <math.h>
+
+#include <gsl/gsl_sf_gamma.h>
+
+#define PI 3.141592653589793
+
+/* expm1(p L)/p: int_a^b f^(p-1) df = a^p E(p, L), L = log(b/a) */
+static double E(double p, double L)
+{
+	return expm1(p * L) / p;
+}
+
+double pv_spec_moment(const double *f, const double *G, size_t n, double j)
+{
+	double sum = 0;
+	size_t i;
+	for (i = 1; i < n; i++) {
+		double a = f[i - 1], b = f[i], h = b - a, J0, J1;
+		if (!(h > 0))
+			continue;
+		/* G = G[i-1] + s (f - a); J0 = int f^j, J1 = int f^j (f - a),
+		 * by log1p/expm1 so a narrow row far from 0 keeps its digits */
+		if (a == 0) {
+			J0 = pow(b, j + 1) / (j + 1);
+			J1 = pow(b, j + 2) / (j + 2);
+		} else {
+			double L = log1p(h / a);
+			J0 = pow(a, j + 1) * E(j + 1, L);
+			J1 = pow(a, j + 2) * (E(j + 2, L) - E(j + 1, L));
+		}
+		sum += G[i - 1] * J0 + (G[i] - G[i - 1]) / h * J1;
+	}
+	return sum;
+}
+
+pv_status pv_specmom_eval(const double *f, const double *G, size_t n,
+			  pv_specmom *m, pv_err *e)
+{
+	size_t i;
+	if (n < 2)
+		return pv_err_set(e, PV_EARG, "spectral fatigue: a spectrum "
+				  "of %zu rows, expected at least 2", n);
+	for (i = 0; i < n; i++) {
+		if (!isfinite(f[i]) || !isfinite(G[i]))
+			return pv_err_set(e, PV_EARG, "spectral fatigue: row "
+					  "%zu is not finite", i + 1);
+		if (f[i] < 0 || G[i] < 0)
+			return pv_err_set(e, PV_EARG, "spectral fatigue: row "
+					  "%zu is negative", i + 1);
+		if (i > 0 && !(f[i] > f[i - 1]))
+			return pv_err_set(e, PV_EARG, "spectral fatigue: "
+					  "frequencies not increasing at row "
+					  "%zu", i + 1);
+	}
+	m->m0 = pv_spec_moment(f, G, n, 0);
+	m->m075 = pv_spec_moment(f, G, n, 0.75);
+	m->m1 = pv_spec_moment(f, G, n, 1);
+	m->m15 = pv_spec_moment(f, G, n, 1.5);
+	m->m2 = pv_spec_moment(f, G, n, 2);
+	m->m4 = pv_spec_moment(f, G, n, 4);
+	if (!(m->m0 > 0) || !(m->m2 > 0) || !(m->m4 > 0))
+		return pv_err_set(e, PV_EARG, "spectral fatigue: the spectrum "
+				  "has no power above 0 Hz (m0 %g, m2 %g, m4 %g)",
+				  m->m0, m->m2, m->m4);
+	m->nu0 = sqrt(m->m2 / m->m0);
+	m->nup = sqrt(m->m4 / m->m2);
+	m->a1 = m->m1 / sqrt(m->m0 * m->m2);
+	m->a2 = m->m2 / sqrt(m->m0 * m->m4);
+	m->a075 = m->m075 / sqrt(m->m0 * m->m15);
+	return PV_OK;
+}
+
+static const char *const names[PV_SF_COUNT] = {
+	"narrowband", "wirsching-light", "dirlik", "tovo-benasciutti",
+	"zhao-baker"};
+
+const char *pv_sf_method_name(pv_sf_method m)
+{
+	return (unsigned)m < PV_SF_COUNT ? names[m] : "?";
+}
+
+/* A Rayleigh density of scale sigma as a term */
+static pv_sf_term rayleigh(double w, double sigma)
+{
+	return (pv_sf_term){w, sqrt(2.0) * sigma, 2};
+}
+
+static void dirlik(const pv_specmom *m, pv_sfdist *d)
+{
+	double a2 = m->a2, rm = sqrt(m->m0);
+	double xm = m->m1 / m->m0 * sqrt(m->m2 / m->m4);
+	double D1 = 2 * (xm - a2 * a2) / (1 + a2 * a2);
+	double R = (a2 - xm - D1 * D1) / (1 - a2 - D1 + D1 * D1);
+	double D2 = (1 - a2 - D1 + D1 * D1) / (1 - R);
+	double D3 = 1 - D1 - D2;
+	double Q = 1.25 * (a2 - D3 - D2 * R) / D1;
+	d->rate = m->nup;
+	d->nt = 0;
+	/* D1 -> 0 as the band narrows; its term goes with it */
+	if (D1 != 0)
+		d->t[d->nt++] = (pv_sf_term){D1, Q * rm, 1};
+	d->t[d->nt++] = rayleigh(D2, fabs(R) * rm);
+	d->t[d->nt++] = rayleigh(D3, rm);
+	d->par[0] = D1, d->par[1] = D2, d->par[2] = D3;
+	d->par[3] = Q, d->par[4] = R, d->par[5] = xm;
+}
+
+static void tovo(const pv_specmom *m, pv_sfdist *d)
+{
+	double a1 = m->a1, a2 = m->a2, rm = sqrt(m->m0), b, sum;
+	b = (a1 - a2) * (1.112 * (1 + a1 * a2 - (a1 + a2)) * exp(2.11 * a2)
+			 + (a1 - a2)) / ((a2 - 1) * (a2 - 1));
+	/* at alpha2 = 1 both counts are the narrow band's: b is moot */
+	if (!isfinite(b) || b > 1)
+		b = 1;
+	if (b < 0)
+		b = 0;
+	sum = b * a2 + 1 - b;
+	d->rate = m->nup * sum;
+	d->nt = 2;
+	d->t[0] = rayleigh(b * a2 / sum, rm);
+	d->t[1] = rayleigh((1 - b) / sum, a2 * rm);
+	d->par[0] = b;
+}
+
+static void zhao(const pv_specmom *m, pv_sfdist *d)
+{
+	double a2 = m->a2, rm = sqrt(m->m0);
+	double al = 8 - 7 * a2, be = a2 < 0.9 ? 1.1 : 1.1 + 9 * (a2 - 0.9);
+	double w = (1 - a2) / (1 - sqrt(2 / PI) * tgamma(1 + 1 / be)
+			       * pow(al, -1 / be));
+	d->rate = m->nup;
+	d->nt = 2;
+	/* alpha Z^beta = (Z/lambda)^beta, lambda = alpha^(-1/beta) */
+	d->t[0] = (pv_sf_term){w, rm * pow(al, -1 / be), be};
+	d->t[1] = rayleigh(1 - w, rm);
+	d->par[0] = w, d->par[1] = al, d->par[2] = be;
+}
+
+pv_status pv_sf_dist(const pv_specmom *m, pv_sf_method method, double k,
+		     pv_sfdist *d, pv_err *e)
+{
+	double rm = sqrt(m->m0);
+	int i;
+	*d = (pv_sfdist){0};
+	d->method = method;
+	switch (method) {
+	case PV_SF_NB:
+		d->rate = m->nu0;
+		d->nt = 1;
+		d->t[0] = rayleigh(1, rm);
+		break;
+	case PV_SF_WL: {
+		double eps = sqrt(fmax(0, 1 - m->a2 * m->a2)), a, c, rho;
+		if (!(k > 0))
+			return pv_err_set(e, PV_EARG, "wirsching-light: S-N "
+					  "exponent %g, expected above 0", k);
+		a = 0.926 - 0.033 * k;
+		c = 1.587 * k - 2.323;
+		rho = a + (1 - a) * pow(1 - eps, c);
+		d->rate = rho * m->nu0;
+		d->nt = 1;
+		d->t[0] = rayleigh(1, rm);
+		d->par[0] = rho, d->par[1] = eps;
+		break;
+	}
+	case PV_SF_DIRLIK:
+		dirlik(m, d);
+		break;
+	case PV_SF_TB:
+		tovo(m, d);
+		break;
+	case PV_SF_ZB:
+		zhao(m, d);
+		break;
+	default:
+		return pv_err_set(e, PV_EARG, "unknown spectral fatigue "
+				  "method");
+	}
+	for (i = 0; i < d->nt; i++)
+		if (!isfinite(d->t[i].w) || !(d->t[i].s > 0)
+		    || !isfinite(d->t[i].s))
+			return pv_err_set(e, PV_ENUM, "%s: the parameters of "
+					  "this spectrum are unusable (alpha1 "
+					  "%g, alpha2 %g)", names[method],
+					  m->a1, m->a2);
+	if (!(d->rate > 0) || !isfinite(d->rate))
+		return pv_err_set(e, PV_ENUM, "%s: cycle rate %g", names[method],
+				  d->rate);
+	return PV_OK;
+}
+
+double pv_sf_pdf(const pv_sfdist *d, double S)
+{
+	double p = 0;
+	int i;
+	for (i = 0; i < d->nt; i++) {
+		const pv_sf_term *t = &d->t[i];
+		double z = S / t->s;
+		p += t->w * t->b / t->s * pow(z, t->b - 1) * exp(-pow(z, t->b));
+	}
+	return p;
+}
+
+/* int_lo^hi of t's density times (S/s)^q: the regularised incomplete
+ * gamma of a = 1 + q/b between (lo/s)^b and (hi/s)^b, times Gamma(a)
+ * (left to the caller, in logarithms) */
+static double band(const pv_sf_term *t, double q, double lo, double hi)
+{
+	double a = 1 + q / t->b;
+	double xl = lo > 0 ? pow(lo / t->s, t->b) : 0;
+	double xh = isinf(hi) ? INFINITY : pow(hi / t->s, t->b);
+	double big = 1e5 + 10 * a; /* past it P(a, x) is 1 to the last bit */
+	if (!(xh > xl))
+		return 0;
+	if (xl >= big)
+		return 0;
+	if (xh >= big) /* the upper tail: Q keeps its digits */
+		return xl > 0 ? gsl_sf_gamma_inc_Q(a, xl) : 1;
+	return (xl > 0 ? gsl_sf_gamma_inc_Q(a, xl) : 1)
+	       - gsl_sf_gamma_inc_Q(a, xh);
+}
+
+double pv_sf_partial(const pv_sfdist *d, double q, double lo, double hi)
+{
+	double sum = 0;
+	int i;
+	for (i = 0; i < d->nt; i++) {
+		const pv_sf_term *t = &d->t[i];
+		sum += t->w * pow(t->s, q) * tgamma(1 + q / t->b)
+		       * band(t, q, lo, hi);
+	}
+	return sum;
+}
+
+double pv_sf_damage_dist(const pv_sfdist *d, const pv_sn *sn)
+{
+	pv_sn_piece p[2];
+	int np = pv_sn_pieces(sn, p), i, j;
+	double sum = 0;
+	for (j = 0; j < np; j++)
+		for (i = 0; i < d->nt; i++) {
+			const pv_sf_term *t = &d->t[i];
+			double q = p[j].q, part = band(t, q, p[j].lo, p[j].hi);
+			if (t->w == 0 || part == 0)
+				continue;
+			sum += copysign(exp(log(fabs(t->w)) + q * log(t->s)
+					    + lgamma(1 + q / t->b)
+					    - log(p[j].c)), t->w) * part;
+		}
+	return d->rate * sum;
+}
+
+pv_status pv_sf_damage(const pv_specmom *m, pv_sf_method method,
+		       const pv_sn *sn, double *rate, pv_err *e)
+{
+	pv_sfdist d;
+	pv_status rc = pv_sf_dist(m, method, sn->k, &d, e);
+	*rate = 0;
+	if (rc != PV_OK)
+		return rc;
+	*rate = pv_sf_damage_dist(&d, sn);
+	if (!isfinite(*rate) || *rate < 0)
+		return pv_err_set(e, PV_ENUM, "%s: damage rate %g",
+				  names[method], *rate);
+	return PV_OK;
+}
