@@ -207,23 +207,53 @@ double pv_sf_pdf(const pv_sfdist *d, double S)
 	return p;
 }
 
-/* int_lo^hi of t's density times (S/s)^q: the regularised incomplete
- * gamma of a = 1 + q/b between (lo/s)^b and (hi/s)^b, times Gamma(a)
- * (left to the caller, in logarithms) */
+/* log of the leading term of P(a, x) (x < a) or Q(a, x) (x >= a): below
+ * -700 the function is 0 to a double, and GSL would call its error
+ * handler for the underflow, so it is not asked */
+static double lead(double a, double x)
+{
+	return x < a ? a * log(x) - x - lgamma(a + 1)
+		     : (a - 1) * log(x) - x - lgamma(a);
+}
+
+/* Q(a, x), the regularised upper incomplete gamma function */
+static double upper(double a, double x)
+{
+	if (!(x > 0))
+		return 1;
+	if (isinf(x))
+		return 0;
+	if (lead(a, x) < -700)
+		return x < a ? 1 : 0;
+	return gsl_sf_gamma_inc_Q(a, x);
+}
+
+/* P(a, x) = 1 - Q(a, x), computed as itself where it is small */
+static double lower(double a, double x)
+{
+	if (!(x > 0))
+		return 0;
+	if (isinf(x))
+		return 1;
+	if (lead(a, x) < -700)
+		return x < a ? 0 : 1;
+	return gsl_sf_gamma_inc_P(a, x);
+}
+
+/* int_lo^hi of t's density times (S/s)^q / Gamma(a), a = 1 + q/b: the
+ * regularised incomplete gamma of a between (lo/s)^b and (hi/s)^b (Gamma
+ * left to the caller, in logarithms); each end by the function that is
+ * small there, so neither tail loses its digits */
 static double band(const pv_sf_term *t, double q, double lo, double hi)
 {
 	double a = 1 + q / t->b;
 	double xl = lo > 0 ? pow(lo / t->s, t->b) : 0;
 	double xh = isinf(hi) ? INFINITY : pow(hi / t->s, t->b);
-	double big = 1e5 + 10 * a; /* past it P(a, x) is 1 to the last bit */
 	if (!(xh > xl))
 		return 0;
-	if (xl >= big)
-		return 0;
-	if (xh >= big) /* the upper tail: Q keeps its digits */
-		return xl > 0 ? gsl_sf_gamma_inc_Q(a, xl) : 1;
-	return (xl > 0 ? gsl_sf_gamma_inc_Q(a, xl) : 1)
-	       - gsl_sf_gamma_inc_Q(a, xh);
+	if (xh <= a)
+		return lower(a, xh) - lower(a, xl);
+	return upper(a, xl) - upper(a, xh);
 }
 
 double pv_sf_partial(const pv_sfdist *d, double q, double lo, double hi)

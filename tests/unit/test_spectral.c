@@ -282,6 +282,34 @@ static void test_scale(void)
 	pt_rel(d2, d1, 1e-12, "the same at 1e6 times the stress, C 1e104");
 }
 
+/* knees far in either tail: the incomplete gamma functions underflow
+ * there, and must do so without a GSL error */
+static void test_tails(void)
+{
+	double f[6], G[6], d, dn;
+	pv_specmom m;
+	pv_sn sn;
+	pv_err e = {0};
+	int j, ok = 1;
+	bimodal(f, G);
+	pv_specmom_eval(f, G, 6, &m, &e);
+	pv_gsl_clear();
+	for (j = 0; j < PV_SF_COUNT; j++) {
+		pv_sn_init(&sn, 12, 1e90, PV_SN_CUTOFF, 200 * sqrt(m.m0), 0, &e);
+		ok &= pv_sf_damage(&m, j, &sn, &d, &e) == PV_OK && d >= 0
+		      && d < 1e-300;
+		pv_sn_init(&sn, 12, 1e90, PV_SN_NONE, 0, 0, &e);
+		pv_sf_damage(&m, j, &sn, &dn, &e);
+		pv_sn_init(&sn, 12, 1e90, PV_SN_HAIBACH, 1e-6 * sqrt(m.m0), 0,
+			   &e);
+		ok &= pv_sf_damage(&m, j, &sn, &d, &e) == PV_OK
+		      && fabs(d - dn) <= 1e-12 * dn;
+	}
+	pt_ok(ok, "a knee at 200 rms: no damage; at 1e-6 rms: Basquin's");
+	pt_ok(pv_gsl_last() == NULL, "and no GSL error: %s",
+	      pv_gsl_last() ? pv_gsl_last() : "none");
+}
+
 static void test_errors(void)
 {
 	double f[] = {1, 2, 2}, G[] = {1, 1, 1}, Gz[] = {0, 0, 0};
@@ -303,6 +331,7 @@ static void test_errors(void)
 
 int main(void)
 {
+	pv_gsl_install();
 	test_moments();
 	test_narrowband();
 	test_methods();
@@ -310,6 +339,7 @@ int main(void)
 	test_wl_below();
 	test_knee();
 	test_scale();
+	test_tails();
 	test_errors();
 	return pt_done();
 }
