@@ -103,6 +103,7 @@ static pv_status push(pv_rainflow *rf, double v, pv_err *e)
 				  "cycles %zu of %zu)", rf->ns, rf->scap,
 				  rf->nc, rf->ccap);
 	rf->stack[rf->ns++] = v;
+	rf->ntp++;
 	if (rf->method == PV_RF_THREE)
 		three_point(rf);
 	else

@@ -70,6 +70,7 @@ typedef struct pv_rainflow {
 	int have;           /* a sample has been fed */
 	int done;           /* pv_rf_finish has run */
 	size_t fed;         /* samples fed, for the poll */
+	size_t ntp;         /* turning points met */
 } pv_rainflow;
 
 /* Bytes pv_rf_init allocates for these capacities (for the budget). */

@@ -73,6 +73,12 @@ int pv_sn_pieces(const pv_sn *sn, pv_sn_piece p[2])
 	return n;
 }
 
+const char *pv_sn_mean_name(pv_sn_mean m)
+{
+	static const char *const names[] = {"none", "goodman", "gerber"};
+	return (unsigned)m < 3 ? names[m] : "?";
+}
+
 pv_status pv_sn_equivalent(pv_sn_mean corr, double Su, double Sa, double Sm,
 			   double *Seq, pv_err *e)
 {

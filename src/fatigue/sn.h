@@ -82,6 +82,9 @@ typedef struct pv_sn_piece {
 } pv_sn_piece;
 int pv_sn_pieces(const pv_sn *sn, pv_sn_piece p[2]);
 
+/* "none", "goodman", "gerber" */
+const char *pv_sn_mean_name(pv_sn_mean m);
+
 /* The fully reversed amplitude of equal life of Sa at mean Sm by corr
  * (Su the ultimate strength, > 0, needed unless PV_SN_MEAN_NONE).  A
  * mean at or above Su is an error: the part fails at once. */

@@ -43,6 +43,7 @@ static void test_astm(pv_rf_method m, const char *name)
 	}
 	pt_abs(pv_rf_total(rf.cyc, rf.nc), sum, 0,
 	       "no range but 3, 4, 6, 8, 9");
+	pt_ok(rf.ntp == NASTM, "%zu turning points met", rf.ntp);
 	pv_rf_release(&rf);
 }
 
