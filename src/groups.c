@@ -11,6 +11,7 @@ extern const pv_cmd pv_cmds_vehicle[];
 extern const pv_cmd pv_cmds_response[];
 extern const pv_cmd pv_cmds_index[];
 extern const pv_cmd pv_cmds_rig[];
+extern const pv_cmd pv_cmds_fatigue[];
 extern const pv_cmd pv_cmds_plot[];
 extern const pv_cmd pv_cmds_batch[];
 
@@ -24,6 +25,7 @@ const pv_cmdgroup pv_groups[] = {
 	{"Responses on random roads", {pv_cmds_response}},
 	{"Indices: roughness, ride comfort, agreement", {pv_cmds_index}},
 	{"From road to rig (chapter 5)", {pv_cmds_rig}},
+	{"Durability: fatigue damage", {pv_cmds_fatigue}},
 	{"Plots and the workbench", {pv_cmds_plot}},
 	{"Batch work", {pv_cmds_batch}},
 	{NULL, {NULL}},

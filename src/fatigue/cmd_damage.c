@@ -1,0 +1,247 @@
+/* cmd_damage.c - damage R|C: the fatigue damage rate and life of a
+ * response spectrum by a spectral method, or Miner's damage of rainflow
+ * counts, on an S-N curve object (numerics in spectral.c and sn.c). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/budget.h"
+#include "fatigue/cmd_fatigue.h"
+#include "fatigue/rainflow.h"
+#include "fatigue/sn.h"
+#include "fatigue/snobj.h"
+#include "fatigue/spectral.h"
+
+#define PDF_ROWS 201   /* the amplitude density's rows, 0 .. 8 rms */
+#define M4_TAIL 0.1    /* a top row holding more of m4 is worth a note */
+
+/* The unit of R's values: its field unit (a response's), else its S
+ * column's without "2/Hz" (a signal's spectrum); none when scaled. */
+static const char *unit_of(const pv_obj *o, double scale, char *buf,
+			   size_t n)
+{
+	const pv_field *u = pv_obj_field(o, "unit");
+	const pv_col *S = pv_obj_col(o, "S");
+	size_t l;
+	if (scale != 1)
+		return "";
+	if (u && u->str)
+		return u->str;
+	l = S && S->unit ? strlen(S->unit) : 0;
+	if (l > 4 && l - 4 < n && strcmp(S->unit + l - 4, "2/Hz") == 0) {
+		memcpy(buf, S->unit, l - 4);
+		buf[l - 4] = '\0';
+		return buf;
+	}
+	return "";
+}
+
+/* The method's parameters as fields, under the names its paper uses. */
+static int method_fields(pv_obj *o, const pv_sfdist *d)
+{
+	static const char *const dirlik[] = {"D1", "D2", "D3", "Q", "R", "xm"};
+	static const char *const zb[] = {"w", "alpha", "beta"};
+	static const char *const wl[] = {"rho", "eps"};
+	const char *const *names = NULL;
+	int n = 0, i, bad = 0;
+	switch (d->method) {
+	case PV_SF_DIRLIK: names = dirlik, n = 6; break;
+	case PV_SF_ZB: names = zb, n = 3; break;
+	case PV_SF_WL: names = wl, n = 2; break;
+	case PV_SF_TB: bad |= pv_obj_set_field(o, "b", d->par[0], ""); break;
+	default: break;
+	}
+	for (i = 0; i < n; i++)
+		bad |= pv_obj_set_field(o, names[i], d->par[i], "");
+	return bad;
+}
+
+static int moment_fields(pv_obj *o, const pv_specmom *m, const char *u)
+{
+	char u2[4][56];
+	int bad = 0, j;
+	/* m_j in unit^2 Hz^j */
+	for (j = 0; j < 4; j++)
+		snprintf(u2[j], sizeof u2[j], "%s%s%s%s", u, u[0] ? "2" : "",
+			 j ? (u[0] ? " Hz" : "Hz") : "",
+			 j == 2 ? "2" : j == 3 ? "4" : "");
+	bad |= pv_obj_set_field(o, "m0", m->m0, u2[0]);
+	bad |= pv_obj_set_field(o, "m1", m->m1, u2[1]);
+	bad |= pv_obj_set_field(o, "m2", m->m2, u2[2]);
+	bad |= pv_obj_set_field(o, "m4", m->m4, u2[3]);
+	bad |= pv_obj_set_field(o, "nu0", m->nu0, "Hz");
+	bad |= pv_obj_set_field(o, "nup", m->nup, "Hz");
+	bad |= pv_obj_set_field(o, "alpha1", m->a1, "");
+	bad |= pv_obj_set_field(o, "alpha2", m->a2, "");
+	bad |= pv_obj_set_field(o, "alpha075", m->a075, "");
+	return bad;
+}
+
+/* The rows of R scaled to stress, their moments, and the share of m4 in
+ * the top row interval (*tail). */
+static pv_status moments(const pv_args *av, const pv_obj *R, double sc,
+			 pv_specmom *m, double *tail, pv_err *e)
+{
+	const pv_col *cf = pv_obj_col(R, "f"), *cs = pv_obj_col(R, "S");
+	size_t n = R->nrows, i;
+	double *f, *G;
+	pv_status rc;
+	if (!cf || !cs || n < 2) {
+		pv_err_set(e, PV_ETYPE, "'%s' has no spectrum in Hz (columns "
+			   "f, S)", av->s->args[0].text);
+		pv_err_at(e, av->s->args[0].col, av->s->args[0].len);
+		return PV_ETYPE;
+	}
+	if (!(f = malloc(2 * n * sizeof *f)))
+		return pv_err_nomem(e);
+	G = f + n;
+	for (i = 0; i < n; i++) {
+		f[i] = pv_col_at(cf, i);
+		G[i] = pv_col_at(cs, i) * sc * sc;
+	}
+	rc = pv_specmom_eval(f, G, n, m, e);
+	if (rc == PV_OK)
+		*tail = pv_spec_moment(f + n - 2, G + n - 2, 2, 4) / m->m4;
+	free(f);
+	return rc;
+}
+
+static pv_status spectral(pv_ctx *c, const pv_args *av, const pv_obj *R,
+			  const pv_sn *sn, pv_obj **made, pv_err *e)
+{
+	const char *name = av->s->args[0].text;
+	double sc = pv_args_num(av, "scale"), tail = 0, rate, rm, *S, *p;
+	pv_sf_method meth = (pv_sf_method)pv_args_word(av, "method");
+	char ub[40], pu[48], life[96];
+	const char *u = unit_of(R, sc, ub, sizeof ub);
+	pv_specmom m;
+	pv_sfdist d;
+	pv_obj *o;
+	int i, bad;
+	if (pv_args_given(av, "mean") || pv_args_given(av, "su"))
+		return pv_args_err(av, pv_args_given(av, "mean") ? "mean"
+				   : "su", e, "applies to rainflow counts (a "
+				   "spectrum is of a process of mean zero)");
+	if (moments(av, R, sc, &m, &tail, e) != PV_OK
+	    || pv_sf_dist(&m, meth, sn->k, &d, e) != PV_OK)
+		return e->code;
+	rate = pv_sf_damage_dist(&d, sn);
+	if (!isfinite(rate))
+		return pv_err_set(e, PV_ENUM, "%s: damage rate %g",
+				  pv_sf_method_name(meth), rate);
+	if (tail > M4_TAIL)
+		pv_out(c, "note: the top row interval of '%s' holds %.0f%% of "
+		       "m4: nu_p and the methods that use it depend on where "
+		       "the spectrum ends\n", name, 100 * tail);
+	o = *made = pv_obj_new(PV_OBJ_TABLE, PDF_ROWS);
+	snprintf(pu, sizeof pu, "%s%s", u[0] ? "1/" : "", u);
+	if (!o || !(S = pv_obj_add_col(o, "S", u))
+	    || !(p = pv_obj_add_col(o, "p", pu)))
+		return pv_err_nomem(e);
+	rm = sqrt(m.m0);
+	for (i = 0; i < PDF_ROWS; i++) {
+		S[i] = 8 * rm * i / (PDF_ROWS - 1);
+		p[i] = pv_sf_pdf(&d, S[i]);
+	}
+	if (rate > 0)
+		snprintf(life, sizeof life, "%.4g a second, life %.4g s (%.4g "
+			 "h)", rate, 1 / rate, 1 / rate / 3600);
+	else
+		snprintf(life, sizeof life, "no damage (every amplitude "
+			 "below the knee)");
+	bad = pv_obj_set_field(o, "rate", rate, "1/s")
+	      || (rate > 0 && pv_obj_set_field(o, "life", 1 / rate, "s"))
+	      || pv_obj_set_field(o, "cycle_rate", d.rate, "Hz")
+	      || pv_obj_set_field(o, "rms", rm, u)
+	      || moment_fields(o, &m, u) || method_fields(o, &d)
+	      || pv_obj_set_field_str(o, "method", pv_sf_method_name(meth))
+	      || pv_obj_describe(o, "damage of %s (%s) on %s: %s; rms %.4g%s%s, "
+				 "alpha2 %.3g", name, pv_sf_method_name(meth),
+				 pv_args_val(av, "sn")->text, life, rm,
+				 u[0] ? " " : "", u, m.a2);
+	return bad ? pv_err_nomem(e) : PV_OK;
+}
+
+static pv_status miner(const pv_args *av, const pv_obj *C, const pv_sn *sn,
+		       pv_obj **made, pv_err *e)
+{
+	const char *name = av->s->args[0].text;
+	const pv_col *cr = pv_obj_col(C, "range"), *cm = pv_obj_col(C, "mean");
+	const pv_col *cn = pv_obj_col(C, "count");
+	const pv_field *fd = pv_obj_field(C, "duration");
+	double sc = pv_args_num(av, "scale"), su = 0, D, dur;
+	pv_sn_mean corr = (pv_sn_mean)pv_args_word(av, "mean");
+	size_t n = C->nrows, i;
+	pv_rf_cycle *cyc;
+	char life[128] = "";
+	pv_obj *o;
+	pv_status rc;
+	int bad;
+	if (!cr || !cm || !cn || C->ncols != 3) {
+		pv_err_set(e, PV_ETYPE, "'%s' has no rainflow counts (columns "
+			   "range, mean, count; a matrix is for reading, not "
+			   "for damage)", name);
+		pv_err_at(e, av->s->args[0].col, av->s->args[0].len);
+		return PV_ETYPE;
+	}
+	if (pv_args_given(av, "method"))
+		return pv_args_err(av, "method", e, "applies to spectra; "
+				   "rainflow counts take Miner's sum");
+	if (corr != PV_SN_MEAN_NONE && !pv_args_given(av, "su"))
+		return pv_args_err(av, "mean", e, "needs su= (the ultimate "
+				   "strength)");
+	su = pv_args_num_or(av, "su", 0);
+	if (pv_budget_need(av->lim, (double)sizeof *cyc * (double)n, name,
+			   "Miner's sum", e) != PV_OK)
+		return e->code;
+	if (!(cyc = malloc((n ? n : 1) * sizeof *cyc)))
+		return pv_err_nomem(e);
+	for (i = 0; i < n; i++) {
+		double r = sc * pv_col_at(cr, i), mu = sc * pv_col_at(cm, i);
+		cyc[i] = (pv_rf_cycle){mu - r / 2, mu + r / 2, pv_col_at(cn, i)};
+	}
+	rc = pv_sn_miner(sn, corr, su, cyc, n, &D, e);
+	free(cyc);
+	if (rc != PV_OK)
+		return rc == PV_EARG ? pv_args_at(av, "su", e) : rc;
+	dur = fd ? fd->v : 0;
+	o = *made = pv_obj_new(PV_OBJ_TABLE, 0);
+	if (!o)
+		return pv_err_nomem(e);
+	bad = pv_obj_set_field(o, "damage", D, "");
+	if (D > 0) {
+		bad |= pv_obj_set_field(o, "repeats", 1 / D, "");
+		snprintf(life, sizeof life, " (%.4g repeats", 1 / D);
+		if (dur > 0) {
+			bad |= pv_obj_set_field(o, "rate", D / dur, "1/s");
+			bad |= pv_obj_set_field(o, "life", dur / D, "s");
+			snprintf(life + strlen(life), sizeof life - strlen(life),
+				 ", life %.4g s", dur / D);
+		}
+		strcat(life, ")");
+	}
+	bad |= pv_obj_set_field_str(o, "mean", pv_sn_mean_name(corr));
+	bad |= pv_obj_describe(o, "Miner damage of %s on %s: %.4g%s", name,
+			       pv_args_val(av, "sn")->text, D, life);
+	return bad ? pv_err_nomem(e) : PV_OK;
+}
+
+pv_status cmd_damage(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		     pv_obj **made, pv_err *e)
+{
+	const pv_obj *o = pv_arg_obj(c, s, 0);
+	const pv_obj *so = pv_args_obj(av, "sn");
+	pv_sn sn;
+	if (pv_snobj_read(so, pv_args_val(av, "sn")->text, &sn, e) != PV_OK)
+		return pv_args_at(av, "sn", e);
+	if (o->kind == PV_OBJ_RESPONSE || o->kind == PV_OBJ_SPECTRUM)
+		return spectral(c, av, o, &sn, made, e);
+	if (o->kind == PV_OBJ_TABLE)
+		return miner(av, o, &sn, made, e);
+	pv_err_set(e, PV_ETYPE, "'%s' is a %s, expected a response or "
+		   "spectrum, or rainflow counts", s->args[0].text,
+		   pv_kind_name(o->kind));
+	pv_err_at(e, s->args[0].col, s->args[0].len);
+	return PV_ETYPE;
+}

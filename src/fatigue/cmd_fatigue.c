@@ -1,0 +1,100 @@
+/* cmd_fatigue.c - the command group "Durability": sn, rainflow, damage
+ * (handlers of the last two in cmd_rainflow.c and cmd_damage.c). */
+#include "fatigue/cmd_fatigue.h"
+
+#include "fatigue/rainflow.h"
+#include "fatigue/sn.h"
+#include "fatigue/snobj.h"
+#include "fatigue/spectral.h"
+
+const pv_keyword pv_kw_rf_methods[] = {
+	{"three", PV_RF_THREE}, {"four", PV_RF_FOUR}, {NULL, 0}};
+const pv_keyword pv_kw_sf_methods[] = {
+	{"dirlik", PV_SF_DIRLIK}, {"narrowband", PV_SF_NB},
+	{"wirsching-light", PV_SF_WL}, {"tovo-benasciutti", PV_SF_TB},
+	{"zhao-baker", PV_SF_ZB}, {NULL, 0}};
+const pv_keyword pv_kw_sn_below[] = {
+	{"haibach", PV_SN_HAIBACH}, {"cutoff", PV_SN_CUTOFF}, {NULL, 0}};
+const pv_keyword pv_kw_sn_mean[] = {
+	{"none", PV_SN_MEAN_NONE}, {"goodman", PV_SN_GOODMAN},
+	{"gerber", PV_SN_GERBER}, {NULL, 0}};
+
+static const pv_keyspec sn_keys[] = {
+	{"k", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_REQUIRED | PV_KEY_POSITIVE
+	 | PV_KEY_MAX, .max = 50},
+	{"C", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
+	 .def = "from S= and N="},
+	{"S", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE
+	 | PV_KEY_OR, .def = "none"},
+	{"N", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_POSITIVE,
+	 .def = "2e6 (cycles, with S=)"},
+	{"knee", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
+	 .def = "none"},
+	{"below", PV_K_WORD, .choices = pv_kw_sn_below,
+	 .def = "haibach (with knee=)"},
+	{"range", PV_K_BOOL, .def = "no"},
+	{NULL}};
+static const pv_keyspec rainflow_keys[] = {
+	{"channel", PV_K_TEXT, .flags = PV_KEY_DATADEF, .def = "the first"},
+	{"method", PV_K_WORD, .choices = pv_kw_rf_methods, .def = "three"},
+	{"bins", PV_K_COUNT, .flags = PV_KEY_DATADEF | PV_KEY_MIN | PV_KEY_MAX,
+	 .min = 1, .max = 1000, .def = "none: a row a cycle"},
+	{NULL}};
+static const pv_keyspec damage_keys[] = {
+	{"sn", PV_K_OBJECT, .obj = PV_OBJ_TABLE, .flags = PV_KEY_REQUIRED,
+	 .meta = "SN"},
+	{"method", PV_K_WORD, .choices = pv_kw_sf_methods,
+	 .def = "dirlik (spectra)"},
+	{"scale", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_POSITIVE, .def = "1"},
+	{"mean", PV_K_WORD, .choices = pv_kw_sn_mean,
+	 .def = "none (rainflow counts)"},
+	{"su", PV_K_QTY, PV_Q_NONE, .flags = PV_KEY_DATADEF | PV_KEY_POSITIVE,
+	 .def = "none (needed by mean=)"},
+	{NULL}};
+
+const pv_cmd pv_cmds_fatigue[] = {
+	{"sn", cmd_sn, 0, 0, "", sn_keys, PV_CMD_MAKES, "sn",
+	 "an S-N curve N S^k = C in stress amplitudes, with an optional knee "
+	 "(endurance limit or Haibach's slope 2k-1)"},
+	{"rainflow", cmd_rainflow, 1, 1, "g", rainflow_keys, PV_CMD_MAKES,
+	 "rainflow H",
+	 "rainflow cycle counts of a signal (ASTM E1049), as cycles or a "
+	 "range-mean matrix"},
+	{"damage", cmd_damage, 1, 1, "o", damage_keys, PV_CMD_MAKES,
+	 "damage R|C",
+	 "fatigue damage rate and life of a response spectrum (Dirlik, ...) "
+	 "or of rainflow counts (Miner)"},
+	{NULL, NULL, 0, 0, NULL, NULL, 0, NULL, NULL},
+};
+
+pv_status cmd_sn(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		 pv_obj **made, pv_err *e)
+{
+	double k = pv_args_num(av, "k"), C;
+	int hasC = pv_args_given(av, "C"), hasS = pv_args_given(av, "S");
+	pv_sn_knee knee = PV_SN_NONE;
+	pv_sn sn;
+	(void)s;
+	if (hasC && hasS)
+		return pv_args_err(av, "S", e, "give C= or S=, not both");
+	if (!hasC && !hasS)
+		return pv_err_set(e, PV_EARG, "'%s' needs C= or S= (the "
+				  "amplitude of a life of N= cycles)",
+				  av->cmd->name);
+	if (!hasS && pv_args_given(av, "N"))
+		return pv_args_err(av, "N", e, "applies with S=");
+	C = hasC ? pv_args_num_or(av, "C", 0)
+		 : pv_sn_C_through(k, pv_args_num_or(av, "S", 0),
+				   pv_args_num(av, "N"));
+	if (pv_args_given(av, "knee"))
+		knee = (pv_sn_knee)pv_args_word(av, "below");
+	else if (pv_args_given(av, "below"))
+		return pv_args_err(av, "below", e, "applies with knee=");
+	if (pv_sn_init(&sn, k, C, knee, pv_args_num_or(av, "knee", 0),
+		       pv_args_word(av, "range"), e) != PV_OK)
+		return e->code;
+	if (k < 3 || k > 12)
+		pv_out(c, "note: k = %g is outside the usual 3 to 12\n", k);
+	*made = pv_snobj_new(&sn);
+	return *made ? PV_OK : pv_err_nomem(e);
+}

@@ -1,0 +1,25 @@
+/* cmd_fatigue.h - the handlers of the durability commands (issue 23),
+ * shared by their files and the group's table in cmd_fatigue.c. */
+#ifndef PV_CMD_FATIGUE_H
+#define PV_CMD_FATIGUE_H
+
+#include "lang/interp.h"
+#include "lang/values.h"
+
+/* cmd_fatigue.c */
+pv_status cmd_sn(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		 pv_obj **made, pv_err *e);
+/* cmd_rainflow.c */
+pv_status cmd_rainflow(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		       pv_obj **made, pv_err *e);
+/* cmd_damage.c */
+pv_status cmd_damage(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		     pv_obj **made, pv_err *e);
+
+/* Keyword tables of the group (for the command table). */
+extern const pv_keyword pv_kw_rf_methods[];
+extern const pv_keyword pv_kw_sf_methods[];
+extern const pv_keyword pv_kw_sn_below[];
+extern const pv_keyword pv_kw_sn_mean[];
+
+#endif

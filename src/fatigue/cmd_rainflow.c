@@ -1,0 +1,165 @@
+/* cmd_rainflow.c - rainflow H: the cycles of one channel of a signal, as
+ * a table of cycles or a range-mean matrix (numerics in rainflow.c). */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "base/budget.h"
+#include "fatigue/cmd_fatigue.h"
+#include "fatigue/rainflow.h"
+#include "signal/signal.h"
+
+/* The channel named by channel=, or the first. */
+static pv_status channel(const pv_args *av, const pv_obj *H,
+			 const pv_col **ch, pv_err *e)
+{
+	const char *name = pv_args_text_or(av, "channel", NULL);
+	*ch = name ? pv_signal_find(H, name) : pv_signal_ch(H, 0);
+	if (name && (!*ch || !(*ch)->v))
+		return pv_args_err(av, "channel", e, "signal '%s' has no "
+				     "channel '%s'", av->s->args[0].text, name);
+	if (!*ch || !(*ch)->v)
+		return pv_err_set(e, PV_EARG, "signal '%s' has no channel",
+				  av->s->args[0].text);
+	return PV_OK;
+}
+
+/* The largest range and the span of the means of the records. */
+static void span(const pv_rainflow *rf, double *r, double *lo, double *hi)
+{
+	size_t i;
+	*r = 0;
+	*lo = INFINITY;
+	*hi = -INFINITY;
+	for (i = 0; i < rf->nc; i++) {
+		double m = pv_rf_mean(&rf->cyc[i]);
+		*r = fmax(*r, pv_rf_range(&rf->cyc[i]));
+		*lo = fmin(*lo, m);
+		*hi = fmax(*hi, m);
+	}
+}
+
+/* The counts' summary as fields. */
+static int summary(pv_obj *o, const pv_rainflow *rf, const pv_col *ch,
+		   const char *method, double duration, double rmax)
+{
+	size_t i, full = 0;
+	int bad = 0;
+	for (i = 0; i < rf->nc; i++)
+		full += rf->cyc[i].count == 1;
+	bad |= pv_obj_set_field(o, "cycles", pv_rf_total(rf->cyc, rf->nc),
+				"cycles");
+	bad |= pv_obj_set_field(o, "full", (double)full, "");
+	bad |= pv_obj_set_field(o, "halves", (double)(rf->nc - full), "");
+	bad |= pv_obj_set_field(o, "residue", (double)rf->ns, "");
+	bad |= pv_obj_set_field(o, "turning", (double)rf->ntp, "");
+	bad |= pv_obj_set_field(o, "max_range", rmax, ch->unit);
+	bad |= pv_obj_set_field(o, "duration", duration, "s");
+	bad |= pv_obj_set_field_str(o, "method", method);
+	bad |= pv_obj_set_field_str(o, "channel", ch->name);
+	bad |= pv_obj_set_field_str(o, "unit", ch->unit);
+	return bad;
+}
+
+/* One row a counted record, in the order counted (the residue's halves
+ * last). */
+static pv_obj *cycles_table(const pv_rainflow *rf, const char *unit)
+{
+	pv_obj *o = pv_obj_new(PV_OBJ_TABLE, rf->nc);
+	double *r, *m, *n;
+	size_t i;
+	if (!o || !(r = pv_obj_add_col(o, "range", unit))
+	    || !(m = pv_obj_add_col(o, "mean", unit))
+	    || !(n = pv_obj_add_col(o, "count", "cycles"))) {
+		pv_obj_free(o);
+		return NULL;
+	}
+	for (i = 0; i < rf->nc; i++) {
+		r[i] = pv_rf_range(&rf->cyc[i]);
+		m[i] = pv_rf_mean(&rf->cyc[i]);
+		n[i] = rf->cyc[i].count;
+	}
+	return o;
+}
+
+/* The range-mean matrix: a row a range bin (its centre in column range),
+ * a column a mean bin (named by its centre), bins x bins cells. */
+static pv_obj *matrix_table(const pv_rainflow *rf, const char *unit,
+			    size_t bins, double rmax, double lo, double hi)
+{
+	pv_obj *o = pv_obj_new(PV_OBJ_TABLE, bins);
+	double *M = NULL, *r;
+	size_t i, j;
+	if (!o || !(r = pv_obj_add_col(o, "range", unit)))
+		goto fail;
+	for (i = 0; i < bins; i++)
+		r[i] = rmax * ((double)i + 0.5) / (double)bins;
+	if (!(M = calloc(bins * bins, sizeof *M)))
+		goto fail;
+	pv_rf_matrix(rf->cyc, rf->nc, bins, rmax, bins, lo, hi, M);
+	for (j = 0; j < bins; j++) {
+		char name[40];
+		double *col;
+		snprintf(name, sizeof name, "%.6g",
+			 lo + (hi - lo) * ((double)j + 0.5) / (double)bins);
+		if (!(col = pv_obj_add_col(o, name, "cycles")))
+			goto fail;
+		for (i = 0; i < bins; i++)
+			col[i] = M[i * bins + j];
+	}
+	free(M);
+	return o;
+fail:
+	free(M);
+	pv_obj_free(o);
+	return NULL;
+}
+
+pv_status cmd_rainflow(pv_ctx *c, const pv_stmt *s, const pv_args *av,
+		       pv_obj **made, pv_err *e)
+{
+	const pv_obj *H = pv_arg_obj(c, s, 0);
+	const pv_col *ch;
+	int m = pv_args_word(av, "method"), bad;
+	size_t bins = (size_t)pv_args_long_or(av, "bins", 0), n = H->nrows;
+	const char *mname = m == PV_RF_THREE ? "three-point" : "four-point";
+	double rmax, lo, hi, dur = (double)n * pv_signal_dt(H);
+	char shape[64] = "";
+	pv_rainflow rf;
+	pv_obj *o;
+	if (channel(av, H, &ch, e) != PV_OK)
+		return e->code;
+	/* the counter's buffers, then the table of cycles or the matrix */
+	if (pv_budget_need(av->lim, pv_rf_bytes(n + 1, n + 1)
+			   + (bins ? 16.0 * (double)bins * (double)bins
+				   : 24.0 * (double)n), s->args[0].text,
+			   "rainflow counting", e) != PV_OK
+	    || pv_rf_count(&rf, (pv_rf_method)m, ch->v, n, av->lim,
+			   s->args[0].text, e) != PV_OK)
+		return e->code;
+	span(&rf, &rmax, &lo, &hi);
+	if (bins == 0) {
+		o = cycles_table(&rf, ch->unit);
+	} else {
+		/* no cycles, or all at one mean: bins about what there is */
+		if (!(rmax > 0))
+			rmax = 1;
+		if (!(hi > lo)) {
+			lo = rf.nc ? lo - rmax / 2 : -rmax / 2;
+			hi = lo + rmax;
+		}
+		o = matrix_table(&rf, ch->unit, bins, rmax, lo, hi);
+		snprintf(shape, sizeof shape, ", as a %zu x %zu range-mean "
+			 "matrix", bins, bins);
+	}
+	*made = o;
+	bad = !o || summary(o, &rf, ch, mname, dur, rf.nc ? rmax : 0)
+	      || pv_obj_describe(o, "rainflow of %s channel %s (ASTM E1049, "
+				 "%s): %.10g cycles, ranges up to %.4g %s, "
+				 "residue of %zu points%s", s->args[0].text,
+				 ch->name, mname, pv_rf_total(rf.cyc, rf.nc),
+				 rf.nc ? rmax : 0, ch->unit, rf.ns, shape);
+	pv_rf_release(&rf);
+	return bad ? pv_err_nomem(e) : PV_OK;
+}
