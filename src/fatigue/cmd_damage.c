@@ -156,8 +156,9 @@ static pv_status spectral(pv_ctx *c, const pv_args *av, const pv_obj *R,
 	      || pv_obj_set_field(o, "rms", rm, u)
 	      || moment_fields(o, &m, u) || method_fields(o, &d)
 	      || pv_obj_set_field_str(o, "method", pv_sf_method_name(meth))
-	      || pv_obj_describe(o, "damage of %s (%s) on %s: %s; rms %.4g%s%s, "
-				 "alpha2 %.3g", name, pv_sf_method_name(meth),
+	      || pv_obj_describe(o, "damage of %s (%s) on %s: %s; rms "
+				 "%.4g%s%s, alpha2 %.3g", name,
+				 pv_sf_method_name(meth),
 				 pv_args_val(av, "sn")->text, life, rm,
 				 u[0] ? " " : "", u, m.a2);
 	return bad ? pv_err_nomem(e) : PV_OK;
@@ -199,7 +200,8 @@ static pv_status miner(const pv_args *av, const pv_obj *C, const pv_sn *sn,
 		return pv_err_nomem(e);
 	for (i = 0; i < n; i++) {
 		double r = sc * pv_col_at(cr, i), mu = sc * pv_col_at(cm, i);
-		cyc[i] = (pv_rf_cycle){mu - r / 2, mu + r / 2, pv_col_at(cn, i)};
+		cyc[i] = (pv_rf_cycle){mu - r / 2, mu + r / 2,
+				       pv_col_at(cn, i)};
 	}
 	rc = pv_sn_miner(sn, corr, su, cyc, n, &D, e);
 	free(cyc);
@@ -216,8 +218,9 @@ static pv_status miner(const pv_args *av, const pv_obj *C, const pv_sn *sn,
 		if (dur > 0) {
 			bad |= pv_obj_set_field(o, "rate", D / dur, "1/s");
 			bad |= pv_obj_set_field(o, "life", dur / D, "s");
-			snprintf(life + strlen(life), sizeof life - strlen(life),
-				 ", life %.4g s", dur / D);
+			size_t l = strlen(life);
+			snprintf(life + l, sizeof life - l, ", life %.4g s",
+				 dur / D);
 		}
 		strcat(life, ")");
 	}

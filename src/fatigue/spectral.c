@@ -65,8 +65,8 @@ pv_status pv_specmom_eval(const double *f, const double *G, size_t n,
 	m->m4 = pv_spec_moment(f, G, n, 4);
 	if (!(m->m0 > 0) || !(m->m2 > 0) || !(m->m4 > 0))
 		return pv_err_set(e, PV_EARG, "spectral fatigue: the spectrum "
-				  "has no power above 0 Hz (m0 %g, m2 %g, m4 %g)",
-				  m->m0, m->m2, m->m4);
+				  "has no power above 0 Hz (m0 %g, m2 %g, "
+				  "m4 %g)", m->m0, m->m2, m->m4);
 	m->nu0 = sqrt(m->m2 / m->m0);
 	m->nup = sqrt(m->m4 / m->m2);
 	m->a1 = m->m1 / sqrt(m->m0 * m->m2);
@@ -190,8 +190,8 @@ pv_status pv_sf_dist(const pv_specmom *m, pv_sf_method method, double k,
 					  "%g, alpha2 %g)", names[method],
 					  m->a1, m->a2);
 	if (!(d->rate > 0) || !isfinite(d->rate))
-		return pv_err_set(e, PV_ENUM, "%s: cycle rate %g", names[method],
-				  d->rate);
+		return pv_err_set(e, PV_ENUM, "%s: cycle rate %g",
+				  names[method], d->rate);
 	return PV_OK;
 }
 

@@ -4,10 +4,11 @@ independent implementation of ASTM E1049-85 section 5.4.4 (the three-point
 method) and of the four-point method (Amzallag et al. 1994), for
 tests/unit/test_rainflow.c.
 
-Run once:  /usr/bin/python3 tests/ref/rainflow_ref.py > tests/ref/rainflow_ref.txt
-(Debian python3-numpy).  The history is written with repr(), so the C test
-reads the same doubles; each cycle is written as its two extremes and its
-count, so no arithmetic of this script's can differ from pave's.
+Run once (Debian python3-numpy):
+    /usr/bin/python3 tests/ref/rainflow_ref.py > tests/ref/rainflow_ref.txt
+The history is written with repr(), so the C test reads the same doubles;
+each cycle is written as its two extremes and its count, so no arithmetic
+of this script's can differ from pave's.
 
 Format: "@ hist NAME" then one sample a line; "@ three NAME" and
 "@ four NAME" then "from to count" a line, in the order counted.

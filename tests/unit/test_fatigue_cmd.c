@@ -50,7 +50,8 @@ static void test_rainflow(pv_ctx *c)
 	pt_abs(pt_field(c, "C.max_range"), 9, 0, "largest range 9");
 	pt_str(sfield(c, "C.method"), "three-point", "method three");
 	pt_ok(pt_run(c, "C4 = rainflow H method=four", &e) == PV_OK
-	      && pt_field(c, "C4.cycles") == 4 && pt_field(c, "C4.residue") == 7,
+	      && pt_field(c, "C4.cycles") == 4
+	      && pt_field(c, "C4.residue") == 7,
 	      "four-point: 4 cycles, a residue of 7 points");
 	pt_ok(pt_run(c, "M = rainflow H bins=5", &e) == PV_OK
 	      && pt_field(c, "M.cycles") == 4, "bins=5: a matrix");

@@ -28,7 +28,8 @@ static double count_of(const pv_rf_cycle *c, size_t n, double r)
 static void test_astm(pv_rf_method m, const char *name)
 {
 	/* E1049-85 figure 6 / table 4 */
-	static const double r[] = {3, 4, 6, 8, 9}, want[] = {.5, 1.5, .5, 1, .5};
+	static const double r[] = {3, 4, 6, 8, 9};
+	static const double want[] = {.5, 1.5, .5, 1, .5};
 	pv_rainflow rf;
 	pv_err e = {0};
 	double sum = 0;

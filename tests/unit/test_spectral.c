@@ -295,7 +295,8 @@ static void test_tails(void)
 	pv_specmom_eval(f, G, 6, &m, &e);
 	pv_gsl_clear();
 	for (j = 0; j < PV_SF_COUNT; j++) {
-		pv_sn_init(&sn, 12, 1e90, PV_SN_CUTOFF, 200 * sqrt(m.m0), 0, &e);
+		pv_sn_init(&sn, 12, 1e90, PV_SN_CUTOFF, 200 * sqrt(m.m0), 0,
+			   &e);
 		ok &= pv_sf_damage(&m, j, &sn, &d, &e) == PV_OK && d >= 0
 		      && d < 1e-300;
 		pv_sn_init(&sn, 12, 1e90, PV_SN_NONE, 0, 0, &e);
