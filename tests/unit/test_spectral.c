@@ -4,7 +4,9 @@
  * integrating to 1, Dirlik near the narrow band on a single narrow mode,
  * Wirsching-Light below it, a knee, and the error paths. */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "fatigue/sn.h"
 #include "fatigue/spectral.h"
@@ -311,6 +313,91 @@ static void test_tails(void)
 	      pv_gsl_last() ? pv_gsl_last() : "none");
 }
 
+/* tests/ref/spectral_ref.txt: sections "@ NAME rows|moments|k" of
+ * lines of up to 6 numbers */
+typedef struct {
+	char name[64];
+	size_t n;
+	double v[512][6];
+} refsec;
+
+static int ref_read(refsec *s, int max)
+{
+	const char *top = getenv("top_srcdir");
+	char path[1024], line[512];
+	FILE *fp;
+	int ns = 0;
+	snprintf(path, sizeof path, "%s/tests/ref/spectral_ref.txt",
+		 top ? top : "..");
+	if (!(fp = fopen(path, "r")))
+		return -1;
+	while (fgets(line, sizeof line, fp)) {
+		refsec *c;
+		if (line[0] == '#')
+			continue;
+		if (line[0] == '@') {
+			if (ns == max)
+				break;
+			c = &s[ns++];
+			c->n = 0;
+			line[strcspn(line, "\n")] = '\0';
+			snprintf(c->name, sizeof c->name, "%s", line + 2);
+			continue;
+		}
+		if (ns == 0 || s[ns - 1].n == 512)
+			continue;
+		c = &s[ns - 1];
+		memset(c->v[c->n], 0, sizeof c->v[0]);
+		sscanf(line, "%lf %lf %lf %lf %lf %lf", &c->v[c->n][0],
+		       &c->v[c->n][1], &c->v[c->n][2], &c->v[c->n][3],
+		       &c->v[c->n][4], &c->v[c->n][5]);
+		c->n++;
+	}
+	fclose(fp);
+	return ns;
+}
+
+/* Each spectrum's moments and every method's rate at k = 3, 5, 8 against
+ * an independent numpy implementation (tests/ref/spectral_ref.py). */
+static void test_reference(void)
+{
+	static refsec s[12];
+	int ns = ref_read(s, 12), i;
+	pt_ok(ns == 9, "tests/ref/spectral_ref.txt: %d sections", ns);
+	for (i = 0; i + 2 < ns; i += 3) {
+		double f[512], G[512], got[6];
+		pv_specmom m;
+		pv_err e = {0};
+		size_t j, r;
+		int ok = 1, meth;
+		for (j = 0; j < s[i].n; j++)
+			f[j] = s[i].v[j][0], G[j] = s[i].v[j][1];
+		pt_ok(pv_specmom_eval(f, G, s[i].n, &m, &e) == PV_OK, "%s",
+		      s[i].name);
+		got[0] = m.m0, got[1] = m.m075, got[2] = m.m1, got[3] = m.m15;
+		got[4] = m.m2, got[5] = m.m4;
+		for (j = 0; j < 6; j++)
+			ok &= fabs(got[j] - s[i + 1].v[j][0])
+			      <= 1e-11 * s[i + 1].v[j][0];
+		pt_ok(ok && s[i + 1].n == 6, "%s: m0 .. m4 as numpy's",
+		      s[i + 1].name);
+		for (r = 0; r < s[i + 2].n; r++)
+			for (meth = 0; meth < PV_SF_COUNT; meth++) {
+				char what[128];
+				pv_sn sn;
+				double d;
+				pv_sn_init(&sn, s[i + 2].v[r][0], 1, PV_SN_NONE,
+					   0, 0, &e);
+				pv_sf_damage(&m, meth, &sn, &d, &e);
+				snprintf(what, sizeof what, "%.*s, k %g: %s",
+					 (int)strcspn(s[i].name, " "),
+					 s[i].name, s[i + 2].v[r][0],
+					 pv_sf_method_name(meth));
+				pt_rel(d, s[i + 2].v[r][1 + meth], 1e-10, what);
+			}
+	}
+}
+
 static void test_errors(void)
 {
 	double f[] = {1, 2, 2}, G[] = {1, 1, 1}, Gz[] = {0, 0, 0};
@@ -341,6 +428,7 @@ int main(void)
 	test_knee();
 	test_scale();
 	test_tails();
+	test_reference();
 	test_errors();
 	return pt_done();
 }
