@@ -15,27 +15,125 @@ static double E(double p, double L)
 	return expm1(p * L) / p;
 }
 
+/* int_a^b f^j G df, G linear from Ga to Gb, for j = 0, 1, ..., 8: G as
+ * the endpoint weights Ga (1 - u/h) + Gb u/h, u = f - a, and (a + u)^j by
+ * the binomial theorem; every term is positive, so nothing cancels and
+ * no transcendental function is called. */
+static double whole(double a, double h, double Ga, double Gb, int j)
+{
+	/* C(j, i), 1/((i+1)(i+2)), 1/(i+2): no division in the loop */
+	static const double C[9][9] = {
+		{1}, {1, 1}, {1, 2, 1}, {1, 3, 3, 1}, {1, 4, 6, 4, 1},
+		{1, 5, 10, 10, 5, 1}, {1, 6, 15, 20, 15, 6, 1},
+		{1, 7, 21, 35, 35, 21, 7, 1}, {1, 8, 28, 56, 70, 56, 28, 8, 1}};
+	static const double r12[9] = {1.0 / 2, 1.0 / 6, 1.0 / 12, 1.0 / 20,
+		1.0 / 30, 1.0 / 42, 1.0 / 56, 1.0 / 72, 1.0 / 90};
+	static const double r2[9] = {1.0 / 2, 1.0 / 3, 1.0 / 4, 1.0 / 5,
+		1.0 / 6, 1.0 / 7, 1.0 / 8, 1.0 / 9, 1.0 / 10};
+	double ap[9], hp = h, sa = 0, sb = 0;
+	int i;
+	ap[0] = 1;
+	for (i = 1; i <= j; i++)
+		ap[i] = ap[i - 1] * a;
+	for (i = 0; i <= j; i++) {
+		double t = C[j][i] * ap[j - i] * hp; /* C a^(j-i) h^(i+1) */
+		sa += t * r12[i];
+		sb += t * r2[i];
+		hp *= h;
+	}
+	return Ga * sa + Gb * sb;
+}
+
+/* f^j, by square roots for the two fractional moments */
+static double fpow(double f, double j)
+{
+	if (j == 0.75) {
+		double r = sqrt(f);
+		return r * sqrt(r);
+	}
+	if (j == 1.5)
+		return f * sqrt(f);
+	return pow(f, j);
+}
+
+/* A row interval of wider than this relative width takes the closed
+ * form; narrower, 3-point Gauss-Legendre, whose error on f^j times a
+ * line is about 4e-6 (h/a)^6 of the integral: below 1e-13 here. */
+#define GL_WIDTH 0.05
+
+/* int_a^b f^j G df for any j >= 0 */
+static double part(double a, double b, double Ga, double Gb, double j)
+{
+	double h = b - a, J0, J1;
+	if (j == floor(j) && j <= 8)
+		return whole(a, h, Ga, Gb, (int)j);
+	if (a > 0 && h <= GL_WIDTH * a) {
+		static const double x = 0.7745966692414834; /* sqrt(3/5) */
+		double c = a + h / 2, d = h / 2, s = (Gb - Ga) / h, sum = 0;
+		double u[3] = {c - d * x, c, c + d * x}, w[3] = {5, 8, 5};
+		int k;
+		for (k = 0; k < 3; k++)
+			sum += w[k] * fpow(u[k], j) * (Ga + s * (u[k] - a));
+		return sum * d / 9;
+	}
+	/* G = Ga + s (f - a); J0 = int f^j, J1 = int f^j (f - a), by
+	 * log1p/expm1 so a row far from 0 keeps its digits */
+	if (a == 0) {
+		J0 = pow(b, j + 1) / (j + 1);
+		J1 = pow(b, j + 2) / (j + 2);
+	} else {
+		double L = log1p(h / a);
+		J0 = pow(a, j + 1) * E(j + 1, L);
+		J1 = pow(a, j + 2) * (E(j + 2, L) - E(j + 1, L));
+	}
+	return Ga * J0 + (Gb - Ga) / h * J1;
+}
+
 double pv_spec_moment(const double *f, const double *G, size_t n, double j)
 {
 	double sum = 0;
 	size_t i;
+	for (i = 1; i < n; i++)
+		if (f[i] > f[i - 1])
+			sum += part(f[i - 1], f[i], G[i - 1], G[i], j);
+	return sum;
+}
+
+/* The six moments in one pass, each row interval as part() takes it but
+ * with the Gauss-Legendre nodes' square roots shared by m0.75 and m1.5 */
+static void all_moments(const double *f, const double *G, size_t n,
+			pv_specmom *m)
+{
+	static const double x = 0.7745966692414834, w[3] = {5, 8, 5};
+	double s[6] = {0, 0, 0, 0, 0, 0};
+	size_t i;
 	for (i = 1; i < n; i++) {
-		double a = f[i - 1], b = f[i], h = b - a, J0, J1;
+		double a = f[i - 1], b = f[i], h = b - a, Ga = G[i - 1];
+		double Gb = G[i];
 		if (!(h > 0))
 			continue;
-		/* G = G[i-1] + s (f - a); J0 = int f^j, J1 = int f^j (f - a),
-		 * by log1p/expm1 so a narrow row far from 0 keeps its digits */
-		if (a == 0) {
-			J0 = pow(b, j + 1) / (j + 1);
-			J1 = pow(b, j + 2) / (j + 2);
+		s[0] += whole(a, h, Ga, Gb, 0);
+		s[2] += whole(a, h, Ga, Gb, 1);
+		s[4] += whole(a, h, Ga, Gb, 2);
+		s[5] += whole(a, h, Ga, Gb, 4);
+		if (a > 0 && h <= GL_WIDTH * a) {
+			double c = a + h / 2, d = h / 2, sl = (Gb - Ga) / h;
+			double u[3] = {c - d * x, c, c + d * x}, p = 0, q = 0;
+			int k;
+			for (k = 0; k < 3; k++) {
+				double r = sqrt(u[k]), g = Ga + sl * (u[k] - a);
+				p += w[k] * g * r * sqrt(r);
+				q += w[k] * g * u[k] * r;
+			}
+			s[1] += p * d / 9;
+			s[3] += q * d / 9;
 		} else {
-			double L = log1p(h / a);
-			J0 = pow(a, j + 1) * E(j + 1, L);
-			J1 = pow(a, j + 2) * (E(j + 2, L) - E(j + 1, L));
+			s[1] += part(a, b, Ga, Gb, 0.75);
+			s[3] += part(a, b, Ga, Gb, 1.5);
 		}
-		sum += G[i - 1] * J0 + (G[i] - G[i - 1]) / h * J1;
 	}
-	return sum;
+	m->m0 = s[0], m->m075 = s[1], m->m1 = s[2];
+	m->m15 = s[3], m->m2 = s[4], m->m4 = s[5];
 }
 
 pv_status pv_specmom_eval(const double *f, const double *G, size_t n,
@@ -57,12 +155,7 @@ pv_status pv_specmom_eval(const double *f, const double *G, size_t n,
 					  "frequencies not increasing at row "
 					  "%zu", i + 1);
 	}
-	m->m0 = pv_spec_moment(f, G, n, 0);
-	m->m075 = pv_spec_moment(f, G, n, 0.75);
-	m->m1 = pv_spec_moment(f, G, n, 1);
-	m->m15 = pv_spec_moment(f, G, n, 1.5);
-	m->m2 = pv_spec_moment(f, G, n, 2);
-	m->m4 = pv_spec_moment(f, G, n, 4);
+	all_moments(f, G, n, m);
 	if (!(m->m0 > 0) || !(m->m2 > 0) || !(m->m4 > 0))
 		return pv_err_set(e, PV_EARG, "spectral fatigue: the spectrum "
 				  "has no power above 0 Hz (m0 %g, m2 %g, "

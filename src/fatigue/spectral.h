@@ -3,8 +3,9 @@
  * fatigue).
  *
  * Owns: the spectral moments of a PSD G(f) (f in Hz, G piecewise linear
- *   between its rows, each moment integrated exactly on each row
- *   interval):
+ *   between its rows; each row interval integrated exactly, by the
+ *   binomial theorem for the whole orders and in closed form or by
+ *   3-point Gauss-Legendre, 1e-13 close, on narrow rows for 0.75, 1.5):
  *     m_j = int f^j G(f) df,  j = 0, 0.75, 1, 1.5, 2, 4;
  *   the rates nu0+ = sqrt(m2/m0) (mean up-crossings, Rice) and
  *   nu_p = sqrt(m4/m2) (peaks); the bandwidth parameters
