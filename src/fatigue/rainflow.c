@@ -26,8 +26,10 @@ pv_status pv_rf_init(pv_rainflow *rf, pv_rf_method method, size_t stack_cap,
 	if (cycle_cap < 2)
 		cycle_cap = 2;
 	rf->method = method;
-	rf->stack = malloc(stack_cap * sizeof *rf->stack);
-	rf->cyc = malloc(cycle_cap * sizeof *rf->cyc);
+	/* sized for the worst case, touched as far as the history needs:
+	 * huge pages make that a few faults, not one a 4 KiB page */
+	rf->stack = pv_big_alloc(stack_cap * sizeof *rf->stack);
+	rf->cyc = pv_big_alloc(cycle_cap * sizeof *rf->cyc);
 	if (!rf->stack || !rf->cyc) {
 		pv_rf_release(rf);
 		return pv_err_nomem(e);
@@ -111,40 +113,69 @@ static pv_status push(pv_rainflow *rf, double v, pv_err *e)
 	return PV_OK;
 }
 
+/* The samples x[i0 .. i1-1] after the first: the extreme followed and
+ * its direction in locals (the stack's stores could alias them). */
+static pv_status run(pv_rainflow *rf, const double *x, size_t i0, size_t i1,
+		     pv_err *e)
+{
+	double last = rf->last;
+	int dir = rf->dir;
+	size_t i;
+	pv_status rc = PV_OK;
+	for (i = i0; i < i1; i++) {
+		double v = x[i];
+		if (!isfinite(v)) {
+			rc = pv_err_set(e, PV_EARG, "rainflow: sample %zu is "
+					"not finite", rf->fed + i);
+			break;
+		}
+		if (v == last)
+			continue;
+		if (dir == 0 || (v > last) == (dir > 0)) {
+			if (dir == 0)
+				dir = v > last ? 1 : -1;
+			last = v;
+			continue;
+		}
+		/* a reversal: the extreme followed is a turning point */
+		if ((rc = push(rf, last, e)) != PV_OK)
+			break;
+		dir = -dir;
+		last = v;
+	}
+	rf->last = last;
+	rf->dir = dir;
+	return rc;
+}
+
 pv_status pv_rf_feed(pv_rainflow *rf, const double *x, size_t n, pv_err *e)
 {
-	size_t i;
+	size_t i = 0;
 	pv_status rc;
 	if (rf->done)
 		return pv_err_set(e, PV_EINTERNAL, "rainflow: fed after its "
 				  "end");
-	for (i = 0; i < n; i++) {
-		double v = x[i];
-		if (!isfinite(v))
+	if (n > 0 && !rf->have) { /* the first sample is a turning point */
+		if (!isfinite(x[0]))
 			return pv_err_set(e, PV_EARG, "rainflow: sample %zu is "
-					  "not finite", rf->fed + i);
-		if ((rf->fed + i) % 65536 == 65535 && pv_intr_poll(e))
-			return PV_EINTR;
-		if (!rf->have) { /* the first sample is a turning point */
-			rf->have = 1;
-			rf->last = v;
-			if ((rc = push(rf, v, e)) != PV_OK)
-				return rc;
-			continue;
-		}
-		if (v == rf->last)
-			continue;
-		if (rf->dir == 0 || (v > rf->last) == (rf->dir > 0)) {
-			if (rf->dir == 0)
-				rf->dir = v > rf->last ? 1 : -1;
-			rf->last = v;
-			continue;
-		}
-		/* a reversal: the extreme followed is a turning point */
-		if ((rc = push(rf, rf->last, e)) != PV_OK)
+					  "not finite", rf->fed);
+		rf->have = 1;
+		rf->last = x[0];
+		if ((rc = push(rf, x[0], e)) != PV_OK)
 			return rc;
-		rf->dir = -rf->dir;
-		rf->last = v;
+		i = 1;
+	}
+	/* chunks ending where the count of samples fed crosses a multiple
+	 * of 65536, so the polls fall where they did sample by sample */
+	while (i < n) {
+		size_t at = rf->fed + i, end = i + (65536 - at % 65536);
+		if (end > n)
+			end = n;
+		if ((rc = run(rf, x, i, end, e)) != PV_OK)
+			return rc;
+		i = end;
+		if ((rf->fed + i) % 65536 == 0 && pv_intr_poll(e))
+			return PV_EINTR;
 	}
 	rf->fed += n;
 	return PV_OK;
