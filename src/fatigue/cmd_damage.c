@@ -3,12 +3,9 @@
  * counts, on an S-N curve object (numerics in spectral.c and sn.c). */
 #include <math.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 
-#include "base/budget.h"
 #include "fatigue/cmd_fatigue.h"
-#include "fatigue/rainflow.h"
 #include "fatigue/sn.h"
 #include "fatigue/snobj.h"
 #include "fatigue/spectral.h"
@@ -78,33 +75,26 @@ static int moment_fields(pv_obj *o, const pv_specmom *m, const char *u)
 	return bad;
 }
 
-/* The rows of R scaled to stress, their moments, and the share of m4 in
- * the top row interval (*tail). */
+/* The moments of R's rows, read in place, scaled to stress (every m_j
+ * goes with sc^2; the rates and alphas do not change), and the share of
+ * m4 in the top row interval (*tail). */
 static pv_status moments(const pv_args *av, const pv_obj *R, double sc,
 			 pv_specmom *m, double *tail, pv_err *e)
 {
 	const pv_col *cf = pv_obj_col(R, "f"), *cs = pv_obj_col(R, "S");
-	size_t n = R->nrows, i;
-	double *f, *G;
-	pv_status rc;
-	if (!cf || !cs || n < 2) {
+	size_t n = R->nrows;
+	if (!cf || !cs || !cf->v || !cs->v || n < 2) {
 		pv_err_set(e, PV_ETYPE, "'%s' has no spectrum in Hz (columns "
 			   "f, S)", av->s->args[0].text);
 		pv_err_at(e, av->s->args[0].col, av->s->args[0].len);
 		return PV_ETYPE;
 	}
-	if (!(f = malloc(2 * n * sizeof *f)))
-		return pv_err_nomem(e);
-	G = f + n;
-	for (i = 0; i < n; i++) {
-		f[i] = pv_col_at(cf, i);
-		G[i] = pv_col_at(cs, i) * sc * sc;
-	}
-	rc = pv_specmom_eval(f, G, n, m, e);
-	if (rc == PV_OK)
-		*tail = pv_spec_moment(f + n - 2, G + n - 2, 2, 4) / m->m4;
-	free(f);
-	return rc;
+	if (pv_specmom_eval(cf->v, cs->v, n, m, e) != PV_OK)
+		return e->code;
+	*tail = pv_spec_moment(cf->v + n - 2, cs->v + n - 2, 2, 4) / m->m4;
+	m->m0 *= sc * sc, m->m075 *= sc * sc, m->m1 *= sc * sc;
+	m->m15 *= sc * sc, m->m2 *= sc * sc, m->m4 *= sc * sc;
+	return PV_OK;
 }
 
 static pv_status spectral(pv_ctx *c, const pv_args *av, const pv_obj *R,
@@ -173,13 +163,12 @@ static pv_status miner(const pv_args *av, const pv_obj *C, const pv_sn *sn,
 	const pv_field *fd = pv_obj_field(C, "duration");
 	double sc = pv_args_num(av, "scale"), su = 0, D, dur;
 	pv_sn_mean corr = (pv_sn_mean)pv_args_word(av, "mean");
-	size_t n = C->nrows, i;
-	pv_rf_cycle *cyc;
 	char life[128] = "";
 	pv_obj *o;
 	pv_status rc;
 	int bad;
-	if (!cr || !cm || !cn || C->ncols != 3) {
+	if (!cr || !cm || !cn || !cr->v || !cm->v || !cn->v
+	    || C->ncols != 3) {
 		pv_err_set(e, PV_ETYPE, "'%s' has no rainflow counts (columns "
 			   "range, mean, count; a matrix is for reading, not "
 			   "for damage)", name);
@@ -193,18 +182,8 @@ static pv_status miner(const pv_args *av, const pv_obj *C, const pv_sn *sn,
 		return pv_args_err(av, "mean", e, "needs su= (the ultimate "
 				   "strength)");
 	su = pv_args_num_or(av, "su", 0);
-	if (pv_budget_need(av->lim, (double)sizeof *cyc * (double)n, name,
-			   "Miner's sum", e) != PV_OK)
-		return e->code;
-	if (!(cyc = malloc((n ? n : 1) * sizeof *cyc)))
-		return pv_err_nomem(e);
-	for (i = 0; i < n; i++) {
-		double r = sc * pv_col_at(cr, i), mu = sc * pv_col_at(cm, i);
-		cyc[i] = (pv_rf_cycle){mu - r / 2, mu + r / 2,
-				       pv_col_at(cn, i)};
-	}
-	rc = pv_sn_miner(sn, corr, su, cyc, n, &D, e);
-	free(cyc);
+	rc = pv_sn_miner_cols(sn, corr, su, cr->v, cm->v, cn->v, C->nrows, sc,
+			      &D, e);
 	if (rc != PV_OK)
 		return rc == PV_EARG ? pv_args_at(av, "su", e) : rc;
 	dur = fd ? fd->v : 0;

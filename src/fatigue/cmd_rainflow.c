@@ -66,6 +66,7 @@ static int summary(pv_obj *o, const pv_rainflow *rf, const pv_col *ch,
  * last). */
 static pv_obj *cycles_table(const pv_rainflow *rf, const char *unit)
 {
+	/* budget: cmd_rainflow */
 	pv_obj *o = pv_obj_new(PV_OBJ_TABLE, rf->nc);
 	double *r, *m, *n;
 	size_t i;
@@ -88,6 +89,7 @@ static pv_obj *cycles_table(const pv_rainflow *rf, const char *unit)
 static pv_obj *matrix_table(const pv_rainflow *rf, const char *unit,
 			    size_t bins, double rmax, double lo, double hi)
 {
+	/* budget: cmd_rainflow */
 	pv_obj *o = pv_obj_new(PV_OBJ_TABLE, bins);
 	double *M = NULL, *r;
 	size_t i, j;

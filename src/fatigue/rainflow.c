@@ -27,7 +27,8 @@ pv_status pv_rf_init(pv_rainflow *rf, pv_rf_method method, size_t stack_cap,
 		cycle_cap = 2;
 	rf->method = method;
 	/* sized for the worst case, touched as far as the history needs:
-	 * huge pages make that a few faults, not one a 4 KiB page */
+	 * huge pages make that a few faults, not one a 4 KiB page;
+	 * budget: pv_rf_bytes */
 	rf->stack = pv_big_alloc(stack_cap * sizeof *rf->stack);
 	rf->cyc = pv_big_alloc(cycle_cap * sizeof *rf->cyc);
 	if (!rf->stack || !rf->cyc) {

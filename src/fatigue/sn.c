@@ -104,6 +104,29 @@ pv_status pv_sn_equivalent(pv_sn_mean corr, double Su, double Sa, double Sm,
 	return PV_OK;
 }
 
+pv_status pv_sn_miner_cols(const pv_sn *sn, pv_sn_mean corr, double Su,
+			   const double *range, const double *mean,
+			   const double *count, size_t n, double scale,
+			   double *D, pv_err *e)
+{
+	double sum = 0;
+	size_t i;
+	pv_status rc;
+	*D = 0;
+	for (i = 0; i < n; i++) {
+		double S;
+		if (i % 65536 == 65535 && pv_intr_poll(e))
+			return PV_EINTR;
+		rc = pv_sn_equivalent(corr, Su, 0.5 * scale * range[i],
+				      scale * mean[i], &S, e);
+		if (rc != PV_OK)
+			return rc;
+		sum += count[i] * pv_sn_damage1(sn, S);
+	}
+	*D = sum;
+	return PV_OK;
+}
+
 pv_status pv_sn_miner(const pv_sn *sn, pv_sn_mean corr, double Su,
 		      const pv_rf_cycle *c, size_t n, double *D, pv_err *e)
 {

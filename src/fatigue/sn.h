@@ -91,6 +91,14 @@ const char *pv_sn_mean_name(pv_sn_mean m);
 pv_status pv_sn_equivalent(pv_sn_mean corr, double Su, double Sa, double Sm,
 			   double *Seq, pv_err *e);
 
+/* Miner's damage of the cycles of columns range[], mean[] and count[]
+ * (n rows, a rainflow table's), stresses scale times their values, as
+ * pv_sn_miner; reads the columns in place. */
+pv_status pv_sn_miner_cols(const pv_sn *sn, pv_sn_mean corr, double Su,
+			   const double *range, const double *mean,
+			   const double *count, size_t n, double scale,
+			   double *D, pv_err *e);
+
 /* Miner's damage of rainflow cycles c[0 .. n-1] (amplitude half the
  * range, mean as counted) on curve sn with mean-stress correction corr.
  * Polls the interruption flag every 65536 cycles (PV_EINTR). */
