@@ -18,6 +18,7 @@ double pv_rf_bytes(size_t stack_cap, size_t cycle_cap)
 pv_status pv_rf_init(pv_rainflow *rf, pv_rf_method method, size_t stack_cap,
 		     size_t cycle_cap, pv_err *e)
 {
+	/* budget: pv_rf_bytes (its callers ask for these capacities) */
 	memset(rf, 0, sizeof *rf);
 	if (method != PV_RF_THREE && method != PV_RF_FOUR)
 		return pv_err_set(e, PV_EARG, "unknown rainflow method");
@@ -27,8 +28,7 @@ pv_status pv_rf_init(pv_rainflow *rf, pv_rf_method method, size_t stack_cap,
 		cycle_cap = 2;
 	rf->method = method;
 	/* sized for the worst case, touched as far as the history needs:
-	 * huge pages make that a few faults, not one a 4 KiB page;
-	 * budget: pv_rf_bytes */
+	 * huge pages make that a few faults, not one a 4 KiB page */
 	rf->stack = pv_big_alloc(stack_cap * sizeof *rf->stack);
 	rf->cyc = pv_big_alloc(cycle_cap * sizeof *rf->cyc);
 	if (!rf->stack || !rf->cyc) {
