@@ -101,6 +101,9 @@ plot|$prof|$work/p.png=plot P output=$work/p.png width=4000 height=4000|TODO 10
 record||- writes this session's statements
 screendump||- writes the workbench's screen
 row||- writes one row
+sn||- builds one curve (71 rows)
+rainflow||- $pass (the counts: 0.1 s for 10^7 samples)
+damage||- the moments in one pass over a spectrum, the density 201 rows
 EOF
 }
 

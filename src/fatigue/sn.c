@@ -12,6 +12,9 @@ pv_status pv_sn_init(pv_sn *sn, double k, double C, pv_sn_knee knee,
 	if (!(k > 0 && k <= 50))
 		return pv_err_set(e, PV_EARG, "S-N exponent %g: expected a "
 				  "number above 0 and at most 50", k);
+	if (isfinite(k) && C > 0 && !isfinite(C))
+		return pv_err_set(e, PV_EARG, "S-N constant beyond the "
+				  "largest number: expected a curve within it");
 	if (!(C > 0) || !isfinite(C))
 		return pv_err_set(e, PV_EARG, "S-N constant %g: expected a "
 				  "positive number", C);
@@ -30,6 +33,14 @@ pv_status pv_sn_init(pv_sn *sn, double k, double C, pv_sn_knee knee,
 	if (!isfinite(sn->C) || !(sn->C > 0))
 		return pv_err_set(e, PV_EARG, "S-N constant %g for ranges: "
 				  "out of range in amplitudes", C);
+	/* a knee below one cycle or beyond the doubles is no knee: its
+	 * life would print as 0 or inf */
+	if (knee != PV_SN_NONE && !(isfinite(sn->Nk) && sn->Nk >= 1))
+		return pv_err_set(e, PV_EARG, "S-N knee at %g: its life is "
+				  "%s; expected a knee within the curve",
+				  knee_S, isfinite(sn->Nk) ?
+				  "under one cycle" : "beyond the largest "
+				  "number of cycles");
 	return PV_OK;
 }
 

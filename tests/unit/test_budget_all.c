@@ -136,6 +136,10 @@ static const run runs[] = {
 	 "I = iri P segment=0.3m", "segment=0.1 m: "},
 	{"agree", M64, RB P1("220000"), "A = agree P P filter=none",
 	 Q1("80000", M64) "A = agree Q Q filter=none", "P, P: "},
+	{"rainflow", M64, RB "Z = shape RB speed=20 band=1:20Hz dt=0.02 "
+	 "duration=30000", "C = rainflow Z",
+	 "delete Z; Y = shape RB speed=20 band=1:20Hz dt=0.02 "
+	 "duration=10000; C = rainflow Y", "Z: "},
 	{"comfort", M64, RB "Z = shape RB speed=20 band=1:20Hz dt=0.02 "
 	 "duration=170000", "C = comfort Z",
 	 "delete Z; Y = shape RB speed=20 band=1:20Hz dt=0.02 "
@@ -200,6 +204,9 @@ static const struct {
 	{"record", "the session's statements"},
 	{"screendump", "the screen"},
 	{"row", "one row of fields"},
+	{"sn", "71 rows: the curve's table is bounded"},
+	{"damage", "the moments and Miner's sum read the columns in place; "
+		   "the density has 201 rows"},
 	{NULL, NULL}};
 
 static long hwm_kb(void)
