@@ -77,8 +77,14 @@ refused() { # refused DESCRIPTION MESSAGE SETUP STATEMENT
 	msg=$(grep '^-c:1: error: ' err | head -1 | sed 's/^-c:1: error: //')
 	if [ $st -eq 1 ] && [ "$msg" = "$2" ]; then ok "$1: refused"
 	else not_ok "$1 ($st): '$msg'"; fi
-	[ $((s1 - s0)) -lt 10000 ] && ok "$1: peak $s1 kB (setup $s0 kB)" ||
-		not_ok "$1: peak $s1 kB (setup $s0 kB)"
+	below 10000 "$s0" "$s1" "$1"
+}
+# below BOUND_KB S0 S1 DESCRIPTION: the statement's peak S1 at most BOUND
+# over its setup's S0; not compared under ASan (the plain build does)
+below() {
+	if pt_asan; then ok "# SKIP $4: peak $3 kB, not compared under ASan"
+	elif [ $(($3 - $2)) -lt "$1" ]; then ok "$4: peak $3 kB (setup $2 kB)"
+	else not_ok "$4: peak $3 kB (setup $2 kB)"; fi
 }
 R='RB = road route=B'
 refused "wheels at 100MB" \
@@ -121,8 +127,7 @@ for c in "1500000|segment=1500000: welch's spectra needs 97.3 MiB, more than the
 	[ "$st:$msg" = "1:${c#*|} (set memory to change it)" ] &&
 		ok "psd file= segment=$seg refused at 64MB" ||
 		not_ok "psd file= segment=$seg at 64MB ($st): '$msg'"
-	[ $((s1 - s0)) -lt 64000 ] && ok "  its peak $s1 kB (setup $s0 kB)" ||
-		not_ok "  its peak $s1 kB (setup $s0 kB)"
+	below 64000 "$s0" "$s1" "  psd file= segment=$seg"
 done
 # the readers' arrays, asked for as they double: a text survey and a
 # response file of 2e6 rows in 16 MiB are refused, the statement within
@@ -145,8 +150,7 @@ EOF2
 		ok "$name of 2e6 rows refused at 16 MiB" ;;
 	*)	not_ok "$name of 2e6 rows at 16 MiB ($st): '$msg'" ;;
 	esac
-	[ $((s1 - s0)) -lt 16384 ] && ok "  its peak $s1 kB (setup $s0 kB)" ||
-		not_ok "  its peak $s1 kB (setup $s0 kB)"
+	below 16384 "$s0" "$s1" "  $name"
 done
 # the default budget (at most 4 GiB) refuses what took 22.3 GB
 peak "$R" "W = wheels RB speed=20 wheelbase=2.5 duration=5e6 dt=0.02"
@@ -157,10 +161,14 @@ case $st:$msg in
 	ok "wheels duration=5e6 refused at the default budget" ;;
 *)	not_ok "wheels duration=5e6 at the default budget ($st): '$msg'" ;;
 esac
-[ "$s1" -lt 100000 ] && ok "  its peak $s1 kB" || not_ok "  its peak $s1 kB"
+below 100000 0 "$s1" "  wheels duration=5e6"
 # under ulimit -v the budget lets the record be asked for and the system
 # refuses it: the message says out of memory, with what and its size
-for stmt in "D = drive M duration=2000000 dt=0.02" \
+# (not under ASan: its shadow memory needs terabytes of address space)
+if pt_asan; then
+	ok "# SKIP ulimit -v: drive, under ASan"
+	ok "# SKIP ulimit -v: wheels, under ASan"
+else for stmt in "D = drive M duration=2000000 dt=0.02" \
 	"W = wheels RB speed=20 wheelbase=2.5 duration=1e6 dt=0.02"; do
 	(ulimit -v 1000000 && "$PAVE" -c "set memory 100GB; $R; $M" -c "$stmt") \
 		> /dev/null 2> err; st=$?
@@ -171,4 +179,5 @@ for stmt in "D = drive M duration=2000000 dt=0.02" \
 	*)	not_ok "under ulimit -v: $stmt ($st): '$msg'" ;;
 	esac
 done
+fi
 done_testing

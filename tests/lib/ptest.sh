@@ -5,6 +5,9 @@ pt_fail=0
 ok() { pt_n=$((pt_n + 1)); echo "ok $pt_n - $*"; }
 not_ok() { pt_n=$((pt_n + 1)); pt_fail=$((pt_fail + 1)); echo "not ok $pt_n - $*"; }
 skip_all() { echo "1..0 # SKIP $*"; exit 0; }
+# pt_asan: $PAVE is built with AddressSanitizer (its shadow memory and
+# quarantine make peaks meaningless and ulimit -v impossible)
+pt_asan() { grep -qa __asan_init "$PAVE"; }
 check() { # check DESCRIPTION COMMAND...
 	d=$1; shift
 	if "$@"; then ok "$d"; else not_ok "$d"; fi
