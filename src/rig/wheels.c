@@ -103,7 +103,7 @@ pv_wheels_ws *pv_wheels_ws_new(const pv_limits *l, size_t N, pv_err *e)
 					e)) ||
 	    !(w->zbuf = pv_budget_alloc(l, 8.0 * (double)N, NULL,
 					"the wheels' transform", e)) ||
-	    pv_fft_plan(l, N, 1, NULL, e) != PV_OK) {
+	    ((N <= PV_FFT_BIG || N % 2) && pv_fft_plan(l, N, 1, NULL, e))) {
 		pv_wheels_ws_free(w);
 		return NULL;
 	}
@@ -121,13 +121,19 @@ void pv_wheels_ws_free(pv_wheels_ws *w)
 	free(w);
 }
 
-/* z = IDFT(X) (the 1/N of tech-refs 7c is in the lines already) */
-static int one_channel(pv_wheels_ws *w, double complex *X, double *z)
+/* z = IDFT(X) (the 1/N of tech-refs 7c is in the lines already),
+ * polled (fftplan.h): one FFTW call of 10^7 points runs for a second;
+ * above PV_FFT_BIG the four-step transform plans its own small pieces,
+ * so the workspace plans the whole transform only up to it */
+static pv_status one_channel(pv_wheels_ws *w, double complex *X, double *z,
+			     pv_err *e)
 {
-	if (pv_fft_c2r(w->N, X, w->zbuf))
-		return -1;
+	if (pv_fft_c2r_polled(w->N, X, w->zbuf, e))
+		return e->code == PV_ENUM ? pv_err_set(e, PV_ENUM, "wheels: "
+				   "no FFT plan for %zu points", w->N)
+					  : e->code;
 	memcpy(z, w->zbuf, w->N * sizeof *z);
-	return 0;
+	return PV_OK;
 }
 
 /* work = X (the front wheel's lines, for c2r to destroy), and X times
@@ -161,17 +167,15 @@ pv_status pv_wheels_fft(size_t N, double dx, double a, const double *Gm,
 		return PV_EINTR;
 	draw_lines(N, dx, Gm, Gs, random_amp, r, ws->A, ws->B);
 	copy_delay(half, th, ws->A, ws->work);
-	if (one_channel(ws, ws->work, z[0]))
-		goto noplan;
+	if (one_channel(ws, ws->work, z[0], e))
+		return e->code;
 	if (pv_intr_poll(e))
 		return PV_EINTR;
 	copy_delay(half, th, ws->B, ws->work);
-	if (one_channel(ws, ws->work, z[2]) || one_channel(ws, ws->A, z[1]) ||
-	    one_channel(ws, ws->B, z[3]))
-		goto noplan;
+	if (one_channel(ws, ws->work, z[2], e) ||
+	    one_channel(ws, ws->A, z[1], e) || one_channel(ws, ws->B, z[3], e))
+		return e->code;
 	return PV_OK;
-noplan:
-	return pv_err_set(e, PV_ENUM, "wheels: no FFT plan for %zu points", N);
 }
 
 /* add amp cos(2 pi nr x_j + ph) to f[j] and amp cos(2 pi nr (x_j - a) +
