@@ -208,8 +208,11 @@ pv_status cmd_errorfn(pv_ctx *c, const pv_stmt *s, const pv_args *av,
 		return pv_err_nomem(e);
 	}
 	memcpy(cols[0], f, sizeof *f * (size_t)nf);
-	pv_errorfn_grid(m, kt, ct, k, cc, ka, kb, f, nf, cols[1], cols[2],
-			cols[3], cols[4]);
+	if (pv_errorfn_grid(m, kt, ct, k, cc, ka, kb, f, nf, cols[1],
+			    cols[2], cols[3], cols[4], e)) {
+		free(f);
+		return e->code;
+	}
 	pv_obj_set_field(o, "m", m, "kg");
 	pv_obj_set_field(o, "kt", kt, "N/m");
 	pv_obj_set_field(o, "k", k, "N/m");

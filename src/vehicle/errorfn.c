@@ -4,6 +4,8 @@
 #include <complex.h>
 #include <math.h>
 
+#include "base/interrupt.h"
+
 void pv_errorfn_lambda(double m, double kt, double ct, double k, double c,
 		       double w, double *re, double *im)
 {
@@ -25,13 +27,16 @@ void pv_errorfn_ratio(double lre, double lim, double ar, double ai,
 
 #define TWO_PI 6.283185307179586
 
-void pv_errorfn_grid(double m, double kt, double ct, double k, double c,
-		     double ka, double kb, const double *f, int nf,
-		     double *L2, double *Lre, double *Lim, double *ratio)
+pv_status pv_errorfn_grid(double m, double kt, double ct, double k,
+			  double c, double ka, double kb, const double *f,
+			  int nf, double *L2, double *Lre, double *Lim,
+			  double *ratio, pv_err *e)
 {
 	int i;
 	for (i = 0; i < nf; i++) {
 		double lr, li, rr, rim;
+		if (i % 65536 == 0 && pv_intr_poll(e))
+			return PV_EINTR;
 		pv_errorfn_lambda(m, kt, ct, k, c, TWO_PI * f[i], &lr, &li);
 		L2[i] = lr * lr + li * li;
 		Lre[i] = lr;
@@ -42,4 +47,5 @@ void pv_errorfn_grid(double m, double kt, double ct, double k, double c,
 			ratio[i] = hypot(rr, rim);
 		}
 	}
+	return PV_OK;
 }

@@ -15,6 +15,8 @@
 #ifndef PV_ERRORFN_H
 #define PV_ERRORFN_H
 
+#include "base/status.h"
+
 /* Lambda(w) into (*re, *im). */
 void pv_errorfn_lambda(double m, double kt, double ct, double k, double c,
 		       double w, double *re, double *im);
@@ -27,9 +29,11 @@ void pv_errorfn_ratio(double lre, double lim, double ar, double ai,
 /* At nf frequencies f (Hz): |Lambda|^2, Re and Im Lambda into L2, Lre,
  * Lim and, when ratio is not NULL, |eq 5.2.6| for the chassis
  * stiffnesses ka (in service) and kb (modified): alpha11 = 1/ka, beta11
- * = 1/kb. */
-void pv_errorfn_grid(double m, double kt, double ct, double k, double c,
-		     double ka, double kb, const double *f, int nf,
-		     double *L2, double *Lre, double *Lim, double *ratio);
+ * = 1/kb.  The interruption flag is polled every 65536 frequencies (10^7
+ * of them take a second): PV_EINTR, the columns part filled. */
+pv_status pv_errorfn_grid(double m, double kt, double ct, double k,
+			  double c, double ka, double kb, const double *f,
+			  int nf, double *L2, double *Lre, double *Lim,
+			  double *ratio, pv_err *e);
 
 #endif

@@ -91,6 +91,7 @@ int main(void)
 	stops(c, "R4", "R4 = response V road=RB speed=20 output=body.acc "
 	      "f=0.5:20Hz:10000");
 	stops(c, "X", "X = receptance V output=body.disp f=0.5:20Hz:10000");
+	stops(c, "EF", "EF = errorfn V f=0.1:100Hz:100000");
 	stops(c, "TF", "TF = transfer V output=body.disp speed=20 "
 	      "f=0.5:20Hz:10000");
 	stops(c, "TV", "TV = transfer V output=body.disp speed=5:30m/s:10000 "
