@@ -184,4 +184,15 @@ else
 	not_ok "pave ended before it had worked 150 ms on the large load: $(cat big.err big.out)"
 fi
 rm -f big.z
+
+# an ERD header claiming more samples than its file can hold is refused
+# before its arrays are asked for (the fuzzer's 110-byte file claiming
+# 2e8 samples allocated 2.2 GiB, and took 10 s under ASan)
+f=$top_srcdir/tests/fuzz/corpus/survey/erd_count_2e8_short.erd
+"$PAVE" -q -c "P = load $f" > short.out 2> short.err; st=$?
+if [ $st -eq 1 ] && grep -qx -- "-c:1: error: $f:2: 200000000 samples in 1 channel, more than its 110 bytes can hold" short.err; then
+	ok "an ERD count its file cannot hold: refused at line 2"
+else
+	not_ok "an ERD count its file cannot hold ($st): $(cat short.err)"
+fi
 done_testing
