@@ -14,12 +14,14 @@ Q = load flat.txt dx=0.025; plot Q y=-0.01:0.06 output=flat.svg' > out 2> err
 if grep -q "cairo" err; then
 	skip_all "pave was built without cairo"
 fi
-# the longest path's points and its smallest y (svg y grows downwards)
+# the curve's points and its smallest y (svg y grows downwards): the
+# curve is stroked in pieces of 512 points (plot_cairo.c, CP_STROKE), each
+# a path of more than 20 points; an axis or tick is a path of a few
 curve() {
 	awk '{ while (match($0, /d="[^"]*"/)) { d = substr($0, RSTART + 3, RLENGTH - 4)
 		$0 = substr($0, RSTART + RLENGTH); n = split(d, t, " "); pts = 0; my = 1e9
 		for (i = 1; i <= n; i++) if (t[i] == "L" || t[i] == "M") { pts++; if (t[i + 2] + 0 < my) my = t[i + 2] + 0 }
-		if (pts > best) { best = pts; bmy = my } } }
+		if (pts > 20) { best += pts; if (my < bmy || bmy == "") bmy = my } } }
 		END { print best, bmy }' "$1"
 }
 set -- $(curve spike.svg); sp=$1; sy=$2

@@ -43,7 +43,7 @@ echo 'F = filter dx=0.0001m' > "$work/long.pave"
 # COMMAND | SET-UP | LONG STATEMENT (NEW: the object it makes, or a file
 # it writes; "-" for none); LONG "-" with a reason: cannot run long.
 # "TODO N" after the statement: known not to stop yet (issue 19 item N;
-# seen: csd's BT estimate once 2 s after the signal, plot's image 43 s):
+# seen: csd's BT estimate once 2 s after the signal):
 # a failure is a TODO, a pass a plain pass (no XPASS to fail the run).
 table() {
 	cat << EOF
@@ -97,7 +97,7 @@ rig||- at most 10^4 speeds, 0.3 s
 points|$veh|M=points V output=body.acc road=RB speed=20 f=0.5:20Hz:5000000
 drive|$veh; M = points V output=body.acc road=RB speed=20 f=0.5:20Hz:1000|DR=drive M duration=200000 dt=0.02 seed=3
 shape|$road|Z=shape RB speed=20 band=1:20Hz order=12 dt=0.02 duration=2000000 seed=5
-plot|$prof|$work/p.png=plot P output=$work/p.png width=4000 height=4000|TODO 10
+plot|$prof|$work/p.png=plot P output=$work/p.png width=4000 height=4000
 record||- writes this session's statements
 screendump||- writes the workbench's screen
 row||- writes one row

@@ -11,6 +11,7 @@
 #include "plot/plot_int.h"
 #include "base/filewrite.h"
 #include "base/textfile.h"
+#include "base/interrupt.h"
 
 #include <errno.h>
 #include <string.h>
@@ -199,7 +200,17 @@ typedef struct colpath {
 	size_t first, imin, imax, last;
 	double ymin, ymax;
 	size_t emitted;               /* points put on the path */
+	size_t stroked;               /* emitted at the last stroke */
+	double lx, ly;                /* the last point put on the path */
+	int stop;                     /* interrupted: the path ends here */
 } colpath;
+
+/* A dense curve is stroked CP_STROKE points at a time, the interruption
+ * flag polled between: cairo's stroke of one path of 16000 points across
+ * a 4000-pixel image runs for seconds and cannot be stopped inside.  The
+ * next piece starts at the last point, so the line is unbroken (only the
+ * miter join at the few seams is a butt). */
+#define CP_STROKE 512
 
 /* Put the open column's first, lowest, highest and last points on the
  * path, in their order along the curve, each once. */
@@ -228,8 +239,16 @@ static void cp_emit(colpath *q)
 			cairo_move_to(q->cr, px, py);
 		q->pen = 1;
 		q->emitted++;
+		q->lx = px;
+		q->ly = py;
 	}
 	q->open = 0;
+	if (q->emitted - q->stroked >= CP_STROKE) {
+		cairo_stroke(q->cr);
+		cairo_move_to(q->cr, q->lx, q->ly);
+		q->stroked = q->emitted;
+		q->stop = pv_intr_pending();
+	}
 }
 
 /* A point that is not drawn: the path breaks there. */
@@ -305,7 +324,7 @@ static void cp_grid(colpath *q)
 	double per = (g->v.tx1 - g->v.tx0) / (g->x1 - g->x0);
 	int lg = g->v.ys == PV_SCALE_LOG;
 	size_t i, je, k;
-	for (i = 0; i < s->n; i = je) {
+	for (i = 0; i < s->n && !q->stop; i = je) {
 		int c = (int)floor(gx(g, pv_plot_x(s, i)));
 		je = cp_column_end(g, s, i, c, per);
 		if (cp_column(q, i, je, lg)) {
@@ -346,7 +365,7 @@ static size_t curve_path(cairo_t *cr, const geom *g, const pv_series *s)
 		cp_grid(&q);
 		return q.emitted ? q.emitted : 1;
 	}
-	for (i = 0; i < s->n; i++) {
+	for (i = 0; i < s->n && !q.stop; i++) {
 		double x = pv_plot_x(s, i), y = s->y[i];
 		int c;
 		if (!pv_plot_usable(g->v.xs, x) || !pv_plot_usable(g->v.ys, y)) {
@@ -367,10 +386,12 @@ static void curve(cairo_t *cr, const geom *g, const pv_series *s, int k)
 {
 	size_t i;
 	int pen = 0;
+	if (pv_intr_pending()) /* the image is abandoned (sink_interrupted) */
+		return;
+	/* set before the path: curve_path strokes its pieces as it goes */
+	cairo_set_source_rgb(cr, palette[k][0], palette[k][1], palette[k][2]);
+	cairo_set_line_width(cr, 1.4);
 	if (curve_path(cr, g, s)) {
-		cairo_set_source_rgb(cr, palette[k][0], palette[k][1],
-				     palette[k][2]);
-		cairo_set_line_width(cr, 1.4);
 		cairo_stroke(cr);
 		return;
 	}
@@ -459,15 +480,31 @@ typedef struct sink {
 	pv_buf *mem; /* SVG: collected here first (see svg_finish) */
 } sink;
 
+/* An interruption ends the image where it is: the PNG encoder and the
+ * PDF/SVG surfaces call sink_write a few kB at a time, so a Ctrl-C during
+ * a large image stops it there (cairo has no other way to stop a write).
+ * 1 when interrupted: e says so and w is aborted, as for a failed write. */
+static int sink_interrupted(sink *k)
+{
+	if (!pv_intr_pending())
+		return 0;
+	k->failed = 1;
+	pv_intr_poll(k->e);
+	pv_filew_abort(k->w);
+	return 1;
+}
+
 static cairo_status_t sink_write(void *closure, const unsigned char *data,
 				 unsigned int len)
 {
 	sink *k = closure;
+	if (k->failed || sink_interrupted(k))
+		return CAIRO_STATUS_WRITE_ERROR;
 	if (k->mem) {
 		pv_buf_put(k->mem, (const char *)data, len);
 		return k->mem->oom ? CAIRO_STATUS_NO_MEMORY : CAIRO_STATUS_SUCCESS;
 	}
-	if (k->failed || pv_filew_write(k->w, (const char *)data, len, k->e)) {
+	if (pv_filew_write(k->w, (const char *)data, len, k->e)) {
 		k->failed = 1;
 		return CAIRO_STATUS_WRITE_ERROR;
 	}
@@ -606,8 +643,11 @@ static cairo_status_t image_draw(cairo_surface_t *sf, const pv_plot *p,
 	draw(cr, p, *g, font, lim[0], lim[1], lim[2], lim[3]);
 	cairo_destroy(cr);
 	cairo_surface_flush(sf);
-	st = png ? cairo_surface_write_to_png_stream(sf, sink_write, k)
-		 : cairo_surface_status(sf);
+	if (k->failed || sink_interrupted(k)) /* during the drawing */
+		st = CAIRO_STATUS_WRITE_ERROR;
+	else
+		st = png ? cairo_surface_write_to_png_stream(sf, sink_write, k)
+			 : cairo_surface_status(sf);
 	cairo_surface_finish(sf);
 	if (st == CAIRO_STATUS_SUCCESS)
 		st = cairo_surface_status(sf);
