@@ -55,7 +55,7 @@ source|$road|F=source $work/long.pave
 check||- compares one field
 update|$road; Q = synth RB length=1000000m dx=0.1m; RB = road route=C|-=update Q
 quit||- ends the session
-load||P=load $work/big.csv|TODO 12
+load||- loads 2 10^6 rows in 0.3 s; read.sh interrupts a 157 MB load
 save|$big|$work/out.csv=save P $work/out.csv
 print|$prof|-=print P
 info||- prints one object's fields
