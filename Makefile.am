@@ -83,9 +83,13 @@ long_test_logs = $(addsuffix .log,$(patsubst %.sh,%,$(long_tests)))
 TEST_LOGS = $(foreach l,$(long_test_logs),$(filter $(l),$(all_test_logs))) \
 	$(filter-out $(long_test_logs),$(all_test_logs))
 
-# make check-fast: the suite without the terminal tests (tmux), for the
-# edit-test loop; scripts/test runs everything, also under the sanitizers.
-fast_tests = $(filter-out tests/tmux/% tests/line-mode.sh,$(TESTS))
+# make check-fast: the suite without the terminal tests (tmux) and the
+# table-wide sweeps (the printed-field audit, sigint.sh, test_budget_all:
+# every command again, a minute of processor time between them) and
+# determinism.sh (the sessions three times), for the edit-test loop;
+# scripts/test runs everything, also under the sanitizers.
+fast_tests = $(filter-out tests/tmux/% tests/line-mode.sh tests/audit.sh \
+	tests/sigint.sh tests/unit/test_budget_all tests/determinism.sh,$(TESTS))
 check-fast:
 	@$(MAKE) $(AM_MAKEFLAGS) check TESTS='$(fast_tests)'
 .PHONY: check-fast
