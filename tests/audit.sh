@@ -233,12 +233,20 @@ for c in $cmds; do
 		not_ok "$c: pave ended with status $st: $(tail -3 run.err)"
 		continue
 	fi
+	# each statement's output (after its @@N) and error (line 3 N of
+	# run.pave) into out.N and err.N, in one pass over each file
+	rm -f out.* err.*
+	awk '/^@@[0-9]+$/ { if (f) close(f); f = "out." substr($0, 3); next }
+		f { print >> f }' run.out
+	awk 'match($0, /^run\.pave:[0-9]+: error: /) {
+		l = substr($0, 10); sub(/:.*/, "", l)
+		if (l % 3 == 0) { f = "err." (l / 3); print substr($0, RLENGTH + 1) >> f; close(f) }
+	}' run.err
 	n=0
 	while IFS='	' read -r key stmt; do
 		n=$((n + 1))
-		line=$((3 * n))
-		out=$(awk -v id="@@$n" '$0 == id { p = 1; next } /^@@[0-9]+$/ { p = 0 } p' run.out)
-		err=$(sed -n "s/^run.pave:$line: error: //p" run.err)
+		out=$(cat "out.$n" 2> /dev/null)
+		err=$(cat "err.$n" 2> /dev/null)
 		bad=
 		# nan and inf in what it printed or its error, -1 in what
 		# it printed
