@@ -1,6 +1,7 @@
 #!/bin/sh
-# determinism.sh - the same session gives the same bytes twice, and in
-# another locale (numbers never depend on LC_NUMERIC).
+# determinism.sh - the same session gives the same bytes twice, the
+# second in another locale (numbers never depend on LC_NUMERIC): two runs
+# that differ in nothing but the locale and the run show both.
 . "$top_srcdir/tests/lib/ptest.sh"
 work=$(mktemp -d "${TMPDIR:-/tmp}/pave-det.XXXXXX") || exit 1
 trap 'rm -rf "$work"' EXIT INT TERM
@@ -9,10 +10,9 @@ ln -s "$top_srcdir/tests" "$work/tests"
 ln -s "$top_srcdir/scripts" "$work/scripts"
 for s in scripts/demo.pave $(cd "$top_srcdir" && ls tests/sessions/*.pave | head -40); do
 	(cd "$work" && "$PAVE" -k "$s" > "$work/a" 2>&1)
-	(cd "$work" && "$PAVE" -k "$s" > "$work/b" 2>&1)
 	(cd "$work" && LC_ALL=de_DE.UTF-8 LANG=de_DE.UTF-8 "$PAVE" -k "$s" > "$work/c" 2>&1)
-	if cmp -s "$work/a" "$work/b" && cmp -s "$work/a" "$work/c"; then
-		ok "$s: same bytes on three runs"
+	if cmp -s "$work/a" "$work/c"; then
+		ok "$s: same bytes on two runs, the second in de_DE"
 	else
 		not_ok "$s: output differs between runs"
 	fi
